@@ -1,0 +1,161 @@
+//! The fade curves and the per-axis weights they define, at a point and averaged over a piece.
+
+/// The fade curve `f` that blends neighbouring lattice points along each axis.
+///
+/// The per-axis weight of lattice point `L` at `x` is `w(x − L) = 1 − f(|x − L|)` for
+/// `|x − L| ≤ 1`; both curves satisfy `f(1 − t) = 1 − f(t)`, so the weights of a cell's two
+/// corners sum to 1.
+///
+/// ```
+/// use inoise_core::{Fade, Perlin};
+/// assert_eq!(Perlin::improved().fade(), Fade::Quintic);
+/// assert_eq!(Perlin::classic().fade(), Fade::Cubic);
+/// assert_eq!(Fade::Quintic.eval(0.5), 0.5);
+/// assert_eq!(Fade::Cubic.eval(0.25), 0.15625);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+pub enum Fade {
+    /// `6t⁵ − 15t⁴ + 10t³`: Perlin's improved noise (2002), continuous second derivative.
+    #[default]
+    Quintic,
+    /// `3t² − 2t³`: Perlin's original noise (1985), the one the sketch's renderers used.
+    Cubic,
+}
+
+/// Weights and wavelet values of the two corners of a cell, at a point or averaged over a
+/// piece `[u0, u1]` of the cell (in local coordinates).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct CornerWeights {
+    /// Mean of `w` for the cell's low corner: `1 − f(t)`.
+    pub w_lo: f64,
+    /// Mean of `w` for the high corner: `f(t)`.
+    pub w_hi: f64,
+    /// Mean of `ψ` for the low corner: `t·(1 − f(t))`.
+    pub psi_lo: f64,
+    /// Mean of `ψ` for the high corner: `(t − 1)·f(t)`.
+    pub psi_hi: f64,
+}
+
+impl Fade {
+    /// `f(t)`, the fade curve at `t` (meant for `t` in `[0, 1]`).
+    #[must_use]
+    #[inline]
+    pub fn eval(self, t: f64) -> f64 {
+        match self {
+            Self::Quintic => t * t * t * (t * (t * 6.0 - 15.0) + 10.0),
+            Self::Cubic => t * t * (3.0 - 2.0 * t),
+        }
+    }
+
+    /// Corner weights at the point `t` of a cell.
+    #[inline(always)]
+    pub(crate) fn at(self, t: f64) -> CornerWeights {
+        let f = self.eval(t);
+        let w_lo = 1.0 - f;
+        CornerWeights { w_lo, w_hi: f, psi_lo: t * w_lo, psi_hi: (t - 1.0) * f }
+    }
+
+    /// Corner weights averaged over the piece `[u0, u1]` of a cell, `0 ≤ u0 ≤ u1 ≤ 1`.
+    ///
+    /// Never a difference of antiderivatives: the mean of `t^k` is `s_k / (k + 1)` with
+    /// `s_k = Σ_m u0^m u1^(k−m)`, a sum of non-negative terms, which equals `(k + 1)·u^k` when
+    /// `u0 = u1 = u`, so a degenerate piece gives the point value.
+    #[inline]
+    pub(crate) fn mean(self, u0: f64, u1: f64) -> CornerWeights {
+        let s1 = u1 + u0;
+        let p2 = u0 * u0;
+        let s2 = u1 * s1 + p2;
+        let p3 = p2 * u0;
+        let s3 = u1 * s2 + p3;
+        let p4 = p3 * u0;
+        let s4 = u1 * s3 + p4;
+        // mean(f) and mean(t·f): coefficients c_k / (k + 1) against s_k.
+        let (f, tf) = match self {
+            Self::Quintic => {
+                let p5 = p4 * u0;
+                let s5 = u1 * s4 + p5;
+                let s6 = u1 * s5 + p5 * u0;
+                (2.5 * s3 - 3.0 * s4 + s5, 2.0 * s4 - 2.5 * s5 + (6.0 / 7.0) * s6)
+            }
+            Self::Cubic => (s2 - 0.5 * s3, 0.75 * s3 - 0.4 * s4),
+        };
+        let t = 0.5 * s1;
+        CornerWeights { w_lo: 1.0 - f, w_hi: f, psi_lo: t - tf, psi_hi: tf - f }
+    }
+
+    /// Corner weights averaged over a whole cell.
+    #[inline]
+    pub(crate) fn full_cell(self) -> CornerWeights {
+        self.mean(0.0, 1.0)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn close(a: f64, b: f64, tol: f64) -> bool {
+        (a - b).abs() <= tol
+    }
+
+    #[test]
+    fn fades_are_symmetric_and_hit_the_ends() {
+        for fade in [Fade::Quintic, Fade::Cubic] {
+            assert_eq!(fade.eval(0.0), 0.0);
+            assert_eq!(fade.eval(1.0), 1.0);
+            for i in 0..=64 {
+                let t = f64::from(i) / 64.0;
+                assert!(close(fade.eval(1.0 - t), 1.0 - fade.eval(t), 1e-15), "{fade:?} t={t}");
+            }
+        }
+    }
+
+    #[test]
+    fn degenerate_mean_is_the_point_value() {
+        // Both sides round terms as large as 15 (e.g. 3·s4 = 15u⁴): a few ulp of 16 is 4e-15.
+        for fade in [Fade::Quintic, Fade::Cubic] {
+            for i in 0..=100 {
+                let u = f64::from(i) / 100.0;
+                let (m, p) = (fade.mean(u, u), fade.at(u));
+                for (a, b) in [(m.w_lo, p.w_lo), (m.w_hi, p.w_hi), (m.psi_lo, p.psi_lo), (m.psi_hi, p.psi_hi)] {
+                    assert!(close(a, b, 4e-15), "{fade:?} u={u}: {a} vs {b}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn full_cell_means_match_exact_integrals() {
+        // ∫₀¹ f = 1/2 for both; ∫₀¹ t·f = 5/14 (quintic), 7/20 (cubic), by hand integration
+        // of the monomials.
+        let q = Fade::Quintic.full_cell();
+        assert!(close(q.w_hi, 0.5, 1e-16) && close(q.psi_lo, 0.5 - 5.0 / 14.0, 1e-16));
+        assert!(close(q.psi_hi, 5.0 / 14.0 - 0.5, 1e-16));
+        let c = Fade::Cubic.full_cell();
+        assert!(close(c.w_hi, 0.5, 1e-16) && close(c.psi_lo, 0.5 - 7.0 / 20.0, 1e-16));
+    }
+
+    #[test]
+    fn piece_means_match_simpson_on_pieces() {
+        // Composite Simpson with 2000 panels on degree ≤ 6 polynomials: error < 1e-13.
+        for fade in [Fade::Quintic, Fade::Cubic] {
+            for (u0, u1) in [(0.0, 1.0), (0.1, 0.9), (0.3, 0.31), (0.0, 0.5), (0.75, 1.0)] {
+                let n = 2000;
+                let h = (u1 - u0) / f64::from(n);
+                let mut acc = [0.0; 4];
+                for k in 0..=n {
+                    let wgt = if k == 0 || k == n { 1.0 } else if k % 2 == 1 { 4.0 } else { 2.0 };
+                    let p = fade.at(u0 + h * f64::from(k));
+                    for (a, v) in acc.iter_mut().zip([p.w_lo, p.w_hi, p.psi_lo, p.psi_hi]) {
+                        *a += wgt * v;
+                    }
+                }
+                let m = fade.mean(u0, u1);
+                for (a, v) in acc.iter().zip([m.w_lo, m.w_hi, m.psi_lo, m.psi_hi]) {
+                    let simpson = a * h / 3.0 / (u1 - u0);
+                    assert!(close(simpson, v, 1e-13), "{fade:?} [{u0}, {u1}]: {simpson} vs {v}");
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,58 @@
+//! The two float types the public API accepts.
+
+mod sealed {
+    pub trait Sealed {}
+    impl Sealed for f32 {}
+    impl Sealed for f64 {}
+}
+
+/// `f32` or `f64`: the coordinate and result type of every noise function.
+///
+/// Sealed: it cannot be implemented outside this crate. Every kernel computes in `f64`;
+/// `f32` inputs are widened exactly and the result is rounded once to `f32`, so both
+/// types see the same noise field and `f32` results are correctly rounded to within
+/// the `f64` kernel's error.
+///
+/// ```
+/// use inoise_core::{Float, Perlin};
+/// fn sample<T: Float>(p: [T; 3]) -> T {
+///     Perlin::improved().noise3(p)
+/// }
+/// assert_eq!(sample([0.5f32, 0.5, 0.5]), -0.25f32);
+/// assert_eq!(sample([0.5f64, 0.5, 0.5]), -0.25f64);
+/// ```
+pub trait Float: sealed::Sealed + Copy + PartialOrd {
+    /// Widens (or keeps) the value as `f64`; exact for both types.
+    fn to_f64(self) -> f64;
+    /// Rounds an `f64` result to this type.
+    fn from_f64(v: f64) -> Self;
+}
+
+impl Float for f64 {
+    #[inline(always)]
+    fn to_f64(self) -> f64 {
+        self
+    }
+    #[inline(always)]
+    fn from_f64(v: f64) -> Self {
+        v
+    }
+}
+
+impl Float for f32 {
+    #[inline(always)]
+    fn to_f64(self) -> f64 {
+        f64::from(self)
+    }
+    #[inline(always)]
+    #[allow(clippy::cast_possible_truncation)]
+    fn from_f64(v: f64) -> Self {
+        v as f32
+    }
+}
+
+/// Widens every coordinate of a point to `f64`.
+#[inline(always)]
+pub(crate) fn widen<T: Float, const D: usize>(p: [T; D]) -> [f64; D] {
+    p.map(Float::to_f64)
+}

@@ -1,0 +1,128 @@
+//! Gradient sets per dimension, all with integer (or dyadic) components so lattice sums of
+//! them are exact.
+//!
+//! | dim | gradients | hash bits | `max ‖g‖₁` |
+//! | --- | --- | --- | --- |
+//! | 1 | `±1/8, ±2/8, …, ±8/8` (none zero) | `h & 15` | 1 |
+//! | 2 | `(±1, ±½)`, `(±½, ±1)`: 8 directions of equal length | `h & 7` | 1.5 |
+//! | 3 | Perlin's reference `grad()`: the 12 cube edges, 4 repeated | `h & 15` | 2 |
+//! | 4 | the 32 edges of the tesseract: one zero, three `±1` | `h & 31` | 3 |
+
+/// 1D: `h & 7` picks the magnitude `(1 + (h & 7)) / 8`, bit 3 the sign.
+#[inline(always)]
+pub(crate) fn grad1(h: u8) -> [f64; 1] {
+    let m = f64::from(1 + (h & 7)) * 0.125;
+    [if h & 8 == 0 { m } else { -m }]
+}
+
+const GRAD2: [[f64; 2]; 8] = [
+    [1.0, 0.5],
+    [-1.0, 0.5],
+    [1.0, -0.5],
+    [-1.0, -0.5],
+    [0.5, 1.0],
+    [-0.5, 1.0],
+    [0.5, -1.0],
+    [-0.5, -1.0],
+];
+
+/// 2D: eight directions at alternating 36.9° and 53.1° spacing, all of length √5/2.
+#[inline(always)]
+pub(crate) fn grad2(h: u8) -> [f64; 2] {
+    GRAD2[usize::from(h & 7)]
+}
+
+/// Perlin's `grad(hash, x, y, z)` of `ImprovedNoise` (2002) written out as vectors:
+/// `u = h < 8 ? x : y`, `v = h < 4 ? y : (h == 12 || h == 14 ? x : z)`, negated by bits 0, 1.
+const GRAD3: [[f64; 3]; 16] = [
+    [1.0, 1.0, 0.0],
+    [-1.0, 1.0, 0.0],
+    [1.0, -1.0, 0.0],
+    [-1.0, -1.0, 0.0],
+    [1.0, 0.0, 1.0],
+    [-1.0, 0.0, 1.0],
+    [1.0, 0.0, -1.0],
+    [-1.0, 0.0, -1.0],
+    [0.0, 1.0, 1.0],
+    [0.0, -1.0, 1.0],
+    [0.0, 1.0, -1.0],
+    [0.0, -1.0, -1.0],
+    [1.0, 1.0, 0.0],
+    [0.0, -1.0, 1.0],
+    [-1.0, 1.0, 0.0],
+    [0.0, -1.0, -1.0],
+];
+
+/// 3D: Perlin's reference gradients, so `noise3` reproduces `ImprovedNoise`.
+#[inline(always)]
+pub(crate) fn grad3(h: u8) -> [f64; 3] {
+    GRAD3[usize::from(h & 15)]
+}
+
+/// 4D: `h & 31` — bits 3–4 choose the zero axis, bits 0–2 the signs of the other three.
+#[inline(always)]
+pub(crate) fn grad4(h: u8) -> [f64; 4] {
+    let s = |bit: u8| if h & bit == 0 { 1.0 } else { -1.0 };
+    let (a, b, c) = (s(1), s(2), s(4));
+    match (h >> 3) & 3 {
+        0 => [0.0, a, b, c],
+        1 => [a, 0.0, b, c],
+        2 => [a, b, 0.0, c],
+        _ => [a, b, c, 0.0],
+    }
+}
+
+/// The bound `max ‖g‖₁` of each dimension's gradients, which bounds the noise (see crate docs).
+pub(crate) const L1_BOUND: [f64; 4] = [1.0, 1.5, 2.0, 3.0];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn perlin_grad(h: u8, x: f64, y: f64, z: f64) -> f64 {
+        // Straight transcription of the branchy reference, to check the table against.
+        let h = h & 15;
+        let u = if h < 8 { x } else { y };
+        let v = if h < 4 {
+            y
+        } else if h == 12 || h == 14 {
+            x
+        } else {
+            z
+        };
+        (if h & 1 == 0 { u } else { -u }) + (if h & 2 == 0 { v } else { -v })
+    }
+
+    #[test]
+    fn grad3_is_perlins() {
+        for h in 0..=255u8 {
+            let g = grad3(h);
+            let (x, y, z) = (0.3, -1.7, 2.9);
+            assert_eq!(g[0] * x + g[1] * y + g[2] * z, perlin_grad(h, x, y, z), "h = {h}");
+        }
+    }
+
+    #[test]
+    fn bounds_hold_and_no_gradient_vanishes() {
+        for h in 0..=255u8 {
+            let norms = [
+                grad1(h).iter().map(|v| v.abs()).sum::<f64>(),
+                grad2(h).iter().map(|v| v.abs()).sum(),
+                grad3(h).iter().map(|v| v.abs()).sum(),
+                grad4(h).iter().map(|v| v.abs()).sum(),
+            ];
+            for (n, b) in norms.iter().zip(L1_BOUND) {
+                assert!(*n > 0.0 && *n <= b);
+            }
+        }
+        let mut dirs: [[f64; 4]; 32] = [[0.0; 4]; 32];
+        for (h, d) in dirs.iter_mut().enumerate() {
+            *d = grad4(h as u8);
+        }
+        for i in 0..32 {
+            for j in 0..i {
+                assert_ne!(dirs[i], dirs[j], "4D gradients {i} and {j} coincide");
+            }
+        }
+    }
+}

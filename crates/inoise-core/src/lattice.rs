@@ -1,0 +1,100 @@
+//! Splitting a coordinate exactly into a lattice cell and a fraction (DESIGN.md §3.1).
+
+/// Beyond 2^52 in magnitude every `f64` is an integer.
+const ALL_INTEGERS: f64 = 4_503_599_627_370_496.0;
+
+/// A coordinate split as `x = cell + t`, exactly (up to one case below).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Split {
+    /// `floor(x)`, an integer-valued float (any magnitude up to `f64::MAX`).
+    pub cell: f64,
+    /// `cell mod 256`, exact for every finite `x`.
+    pub residue: u8,
+    /// `x - cell` in `[0, 1)`; NaN when `x` is not finite.
+    pub t: f64,
+}
+
+/// Splits `x` into lattice cell, its residue mod 256, and the fraction in the cell.
+///
+/// For `|x| < 2^52` the cell goes through an `i64`, exact there; beyond, `x` is already an
+/// integer and its residue is reduced as a float, exactly. Never an `as i32` cast: that
+/// saturates past 2^31 and breaks periodicity far from the origin. The one inexact case:
+/// for `x` in `(-2^-54, 0)`, `x + 1` rounds to 1, so `x` is taken as the lattice point 0,
+/// a displacement below 2^-54.
+#[inline(always)]
+pub(crate) fn split(x: f64) -> Split {
+    if x.abs() < ALL_INTEGERS {
+        #[allow(clippy::cast_possible_truncation)]
+        let mut i = x as i64;
+        #[allow(clippy::cast_precision_loss)]
+        if (i as f64) > x {
+            i -= 1;
+        }
+        #[allow(clippy::cast_precision_loss)]
+        let mut t = x - i as f64;
+        if t >= 1.0 {
+            t = 0.0;
+            i += 1;
+        }
+        #[allow(clippy::cast_precision_loss, clippy::cast_sign_loss)]
+        Split { cell: i as f64, residue: (i & 255) as u8, t }
+    } else {
+        // Integer-valued, or ±∞/NaN (then t is NaN and the residue is irrelevant).
+        // x / 256 and 256·floor(x / 256) are exact, and so is the difference (< 256).
+        let r = x - 256.0 * libm::floor(x / 256.0);
+        #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+        Split { cell: x, residue: r as u8, t: x - x }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn splits_are_exact_and_in_range() {
+        let cases: [(f64, f64, u8, f64); 10] = [
+            (0.0, 0.0, 0, 0.0),
+            (-0.0, 0.0, 0, 0.0),
+            (0.75, 0.0, 0, 0.75),
+            (-0.25, -1.0, 255, 0.75),
+            (-1.0, -1.0, 255, 0.0),
+            (255.5, 255.0, 255, 0.5),
+            (256.5, 256.0, 0, 0.5),
+            (-256.5, -257.0, 255, 0.5),
+            (4_503_599_627_370_497.0, 4_503_599_627_370_497.0, 1, 0.0),
+            (-4_503_599_627_370_497.0, -4_503_599_627_370_497.0, 255, 0.0),
+        ];
+        for (x, cell, residue, t) in cases {
+            let s = split(x);
+            assert_eq!((s.cell, s.residue, s.t), (cell, residue, t), "x = {x:e} ({:#x})", x.to_bits());
+        }
+    }
+
+    #[test]
+    fn tiny_negative_rounds_to_the_lattice_point() {
+        let s = split(-1e-300);
+        assert_eq!((s.cell, s.residue, s.t), (0.0, 0, 0.0));
+        let s = split(-f64::EPSILON);
+        assert_eq!(s.cell, -1.0);
+        assert!(s.t < 1.0);
+    }
+
+    #[test]
+    fn huge_values_reduce_exactly() {
+        // 2^60 + 256·k + r: the residue is r whatever the magnitude.
+        let x = 1_152_921_504_606_846_976.0 + 512.0 * 3.0 + 256.0; // ulp is 256 here
+        assert_eq!(split(x).residue, 0);
+        assert_eq!(split(f64::MAX).residue, 0);
+        assert_eq!(split(-f64::MAX).residue, 0);
+        assert_eq!(split(9.3e18).residue, (9_300_000_000_000_000_000u64 % 256) as u8);
+        assert_eq!(split(2f64.powi(53) + 2.0).residue, 2);
+    }
+
+    #[test]
+    fn non_finite_gives_nan_fraction() {
+        for x in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            assert!(split(x).t.is_nan());
+        }
+    }
+}

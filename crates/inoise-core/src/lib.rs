@@ -1,0 +1,100 @@
+//! Perlin gradient noise and its **exact box-filtered mean**, after Ian Stephenson's
+//! SIGGRAPH 2001 sketch *AntiAliasing Perlin Noise*.
+//!
+//! [`Perlin::inoise3`] returns the average of [`Perlin::noise3`] over an axis-aligned box —
+//! a pixel's footprint in texture space — computed from the lattice gradients, not by
+//! sampling. Footprints much larger than a lattice cell average out to near zero by
+//! themselves, so the texture does not alias and no frequency clamping is needed.
+//!
+//! ```
+//! use inoise_core::Perlin;
+//! let n = Perlin::improved();
+//! // Point noise reproduces Ken Perlin's ImprovedNoise.
+//! assert!((n.noise3([3.14, 42.0, 7.0]) - 0.13691995878400012).abs() < 1e-14);
+//! // The mean over a box; a zero-width box is the point value.
+//! let m = n.inoise3([0.2, 0.3, 0.4], [0.9, 1.7, 0.45]);
+//! assert!(m.abs() <= inoise_core::BOUND_3D);
+//! assert_eq!(n.inoise3([0.5; 3], [0.5; 3]), n.noise3([0.5; 3]));
+//! ```
+//!
+//! # The noise
+//!
+//! `n(p) = Σ_L g(L)·(p − L)·Π_e w(p_e − L_e)` over integer lattice points `L`, with
+//! `w(s) = 1 − f(|s|)` for `|s| ≤ 1` (else 0) and `f` the [`Fade`] curve. The gradient `g(L)`
+//! is chosen by the nested hash `P[… P[P[X] + Y] …]` with every index mod 256, on a
+//! 256-entry permutation `P`: Perlin's reference table ([`Perlin::improved`],
+//! [`Perlin::classic`]), a documented shuffle of it ([`Perlin::seeded`]), or a table of
+//! your own ([`Perlin::from_permutation`]). So the field has period 256 on every axis,
+//! for every finite input however large.
+//!
+//! | dim | gradients | `|n| ≤` |
+//! | --- | --- | --- |
+//! | 1 | `±1/8, ±2/8, …, ±1` by `h & 15` | [`BOUND_1D`] = 1 |
+//! | 2 | `(±1, ±½)`, `(±½, ±1)` by `h & 7` | [`BOUND_2D`] = 1.5 |
+//! | 3 | Perlin's reference `grad()`: 12 cube edges, 4 repeated, by `h & 15` | [`BOUND_3D`] = 2 |
+//! | 4 | the 32 tesseract edges (one zero, three `±1`) by `h & 31` | [`BOUND_4D`] = 3 |
+//!
+//! The bounds follow from `|g·(p − L)| ≤ ‖g‖₁` for the corners that contribute and
+//! `Σ_L Π_e w = 1`; they hold for box means too. They are safe, not tight.
+//!
+//! # Conventions
+//!
+//! - Every function takes `f32` or `f64` ([`Float`]), points as arrays (`glam` vectors
+//!   convert with `.into()`/`to_array()`). Kernels run in `f64`; `f32` is widened exactly
+//!   and rounded once at the end.
+//! - A box is `[lo, hi]` per axis. `lo > hi` on an axis gives the same mean as the swapped
+//!   box; `lo == hi` gives the point value along that axis; all-degenerate gives `noise`.
+//! - NaN or ±∞ in any coordinate gives NaN. Nothing panics, for any input.
+//! - Deterministic: the same inputs give the same bits on every platform with IEEE `f64`
+//!   (no FMA contraction, no platform math beyond `libm::floor`).
+//!
+//! # Accuracy (tested, see `tests/` of the workspace)
+//!
+//! | | `f64` | `f32` |
+//! | --- | --- | --- |
+//! | `inoise` against the exact mean, any finite box | ≤ 1e-12 | ≤ 1e-5 |
+//! | `noise3` against Perlin's reference, `|x| < 2³¹` | ≤ 1e-14 | ≤ 1e-6 |
+//!
+//! # Cost
+//!
+//! A box inside one cell costs about two point samples per dimension's corner count, as the
+//! sketch says. Larger boxes never loop over their lattice cells: each axis folds its
+//! interior by residue mod 256, so the cost of any box — up to `[-f64::MAX, f64::MAX]` —
+//! is bounded (about 1 ms worst case in 4D). Large boxes use two 10 KiB tables on the stack.
+//!
+//! # `no_std`
+//!
+//! This crate is `#![no_std]`, uses no allocation and no `unsafe`, and depends only on
+//! `libm` (for `floor`). It has no cargo features.
+
+#![no_std]
+#![forbid(unsafe_code)]
+#![warn(missing_docs, clippy::pedantic)]
+#![allow(clippy::many_single_char_names, clippy::similar_names, clippy::module_name_repetitions)]
+
+#[cfg(test)]
+extern crate std;
+
+mod axis;
+mod fade;
+mod float;
+mod grad;
+mod lattice;
+mod perlin;
+mod perm;
+mod point;
+mod sum;
+
+pub use fade::Fade;
+pub use float::Float;
+pub use perlin::Perlin;
+pub use perm::{PermutationError, REFERENCE_PERMUTATION};
+
+/// `|noise1| ≤ BOUND_1D`, and so for every `inoise1`.
+pub const BOUND_1D: f64 = grad::L1_BOUND[0];
+/// `|noise2| ≤ BOUND_2D`, and so for every `inoise2`.
+pub const BOUND_2D: f64 = grad::L1_BOUND[1];
+/// `|noise3| ≤ BOUND_3D`, and so for every `inoise3`.
+pub const BOUND_3D: f64 = grad::L1_BOUND[2];
+/// `|noise4| ≤ BOUND_4D`, and so for every `inoise4`.
+pub const BOUND_4D: f64 = grad::L1_BOUND[3];

@@ -1,0 +1,278 @@
+//! The public noise generator: a permutation and a fade curve.
+
+use crate::axis::AxisWeights;
+use crate::fade::Fade;
+use crate::float::{widen, Float};
+use crate::grad::{grad1, grad2, grad3, grad4};
+use crate::perm::{self, PermutationError, REFERENCE_PERMUTATION};
+use crate::point;
+use crate::sum::{self, Grad};
+
+/// A Perlin noise field: point samples (`noise1`..`noise4`) and exact box means
+/// (`inoise1`..`inoise4`) of the same field. 257 bytes, `Copy`, no allocation.
+///
+/// ```
+/// use inoise_core::Perlin;
+/// let n = Perlin::improved();
+/// let point = n.noise2([1.25, 3.5]);
+/// let mean = n.inoise2([1.0, 3.0], [1.5, 4.0]); // average over a 0.5 × 1 box
+/// assert!(point.abs() <= inoise_core::BOUND_2D && mean.abs() <= inoise_core::BOUND_2D);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Perlin {
+    perm: [u8; 256],
+    fade: Fade,
+}
+
+impl Default for Perlin {
+    /// [`Perlin::improved`].
+    fn default() -> Self {
+        Self::improved()
+    }
+}
+
+impl Perlin {
+    /// Perlin's reference permutation with the quintic fade: `noise3` is Ken Perlin's
+    /// `ImprovedNoise` (2002).
+    ///
+    /// ```
+    /// let n = inoise_core::Perlin::improved();
+    /// assert_eq!(n.noise3([0.5, 0.5, 0.5]), -0.25);
+    /// ```
+    #[must_use]
+    pub const fn improved() -> Self {
+        Self { perm: REFERENCE_PERMUTATION, fade: Fade::Quintic }
+    }
+
+    /// Perlin's reference permutation with the cubic fade of the original (1985) noise.
+    ///
+    /// ```
+    /// let c = inoise_core::Perlin::classic();
+    /// assert_eq!(c.fade(), inoise_core::Fade::Cubic);
+    /// ```
+    #[must_use]
+    pub const fn classic() -> Self {
+        Self { perm: REFERENCE_PERMUTATION, fade: Fade::Cubic }
+    }
+
+    /// A field whose permutation is the reference table shuffled by `seed`, quintic fade.
+    ///
+    /// The shuffle is fixed by this documentation and the same on every platform: for `i`
+    /// from 255 down to 1, draw `r` from SplitMix64 seeded with `seed` (Steele, Lea, Flood
+    /// 2014: state `+= 0x9E3779B97F4A7C15`, then the two xor-shift-multiply rounds), take
+    /// `j = ((r >> 32) * (i + 1)) >> 32`, and swap entries `i` and `j`.
+    ///
+    /// ```
+    /// use inoise_core::Perlin;
+    /// let a = Perlin::seeded(7);
+    /// assert_eq!(a, Perlin::seeded(7));
+    /// assert_ne!(a.permutation(), Perlin::seeded(8).permutation());
+    /// ```
+    #[must_use]
+    pub const fn seeded(seed: u64) -> Self {
+        Self { perm: perm::shuffled(seed), fade: Fade::Quintic }
+    }
+
+    /// A field on your own permutation, quintic fade. Errors unless `table` holds each of
+    /// `0..=255` exactly once.
+    ///
+    /// ```
+    /// use inoise_core::{Perlin, PermutationError};
+    /// let identity: Vec<u8> = (0..=255).collect();
+    /// assert!(Perlin::from_permutation(&identity).is_ok());
+    /// assert_eq!(Perlin::from_permutation(&[1, 2, 3]), Err(PermutationError::WrongLength(3)));
+    /// ```
+    ///
+    /// # Errors
+    /// [`PermutationError::WrongLength`] unless there are 256 entries,
+    /// [`PermutationError::Repeated`] if a value occurs twice.
+    pub fn from_permutation(table: &[u8]) -> Result<Self, PermutationError> {
+        Ok(Self { perm: perm::validate(table)?, fade: Fade::Quintic })
+    }
+
+    /// The same permutation with another fade curve.
+    ///
+    /// ```
+    /// use inoise_core::{Fade, Perlin};
+    /// assert_eq!(Perlin::improved().with_fade(Fade::Cubic), Perlin::classic());
+    /// ```
+    #[must_use]
+    pub const fn with_fade(self, fade: Fade) -> Self {
+        Self { perm: self.perm, fade }
+    }
+
+    /// The permutation table.
+    ///
+    /// ```
+    /// assert_eq!(inoise_core::Perlin::improved().permutation()[0], 151);
+    /// ```
+    #[must_use]
+    pub const fn permutation(&self) -> &[u8; 256] {
+        &self.perm
+    }
+
+    /// The fade curve.
+    ///
+    /// ```
+    /// assert_eq!(inoise_core::Perlin::improved().fade(), inoise_core::Fade::Quintic);
+    /// ```
+    #[must_use]
+    pub const fn fade(&self) -> Fade {
+        self.fade
+    }
+
+    #[inline(always)]
+    fn point<T: Float, const D: usize>(&self, p: [T; D], grad: Grad<D>) -> T {
+        T::from_f64(point::noise(&self.perm, self.fade, widen(p), grad))
+    }
+
+    /// The box mean in `f64`: NaN for any non-finite coordinate, axes swapped where reversed.
+    #[inline]
+    fn box_mean<T: Float, const D: usize>(&self, lo: [T; D], hi: [T; D], grad: Grad<D>) -> T {
+        let (lo, hi) = (widen(lo), widen(hi));
+        if lo.iter().chain(&hi).any(|v| !v.is_finite()) {
+            return T::from_f64(f64::NAN);
+        }
+        let axes = core::array::from_fn(|e| {
+            let (a, b) = (lo[e], hi[e]);
+            if a <= b {
+                AxisWeights::mean(self.fade, a, b)
+            } else {
+                AxisWeights::mean(self.fade, b, a)
+            }
+        });
+        T::from_f64(sum::contract(&self.perm, &axes, grad))
+    }
+
+    /// 1D noise at `x`.
+    ///
+    /// ```
+    /// let n = inoise_core::Perlin::improved();
+    /// assert_eq!(n.noise1(3.0), 0.0); // zero at every lattice point
+    /// assert!(n.noise1(3.5f32).abs() <= inoise_core::BOUND_1D as f32);
+    /// ```
+    #[must_use]
+    #[inline]
+    pub fn noise1<T: Float>(&self, x: T) -> T {
+        self.point([x], grad1)
+    }
+
+    /// 2D noise at `p`.
+    ///
+    /// ```
+    /// let n = inoise_core::Perlin::improved();
+    /// assert_eq!(n.noise2([-4.0, 9.0]), 0.0);
+    /// ```
+    #[must_use]
+    #[inline]
+    pub fn noise2<T: Float>(&self, p: impl Into<[T; 2]>) -> T {
+        self.point(p.into(), grad2)
+    }
+
+    /// 3D noise at `p`: Perlin's `ImprovedNoise.noise(x, y, z)` for [`Perlin::improved`].
+    ///
+    /// ```
+    /// let n = inoise_core::Perlin::improved();
+    /// assert!((n.noise3([-3.14, -42.5, 7.25]) + 0.7063475021053753).abs() < 1e-14);
+    /// ```
+    #[must_use]
+    #[inline]
+    pub fn noise3<T: Float>(&self, p: impl Into<[T; 3]>) -> T {
+        self.point(p.into(), grad3)
+    }
+
+    /// 4D noise at `p`.
+    ///
+    /// ```
+    /// let n = inoise_core::Perlin::improved();
+    /// assert!(n.noise4([0.1, 0.2, 0.3, 0.4]).abs() <= inoise_core::BOUND_4D);
+    /// assert!(n.noise4([f64::NAN, 0.0, 0.0, 0.0]).is_nan());
+    /// ```
+    #[must_use]
+    #[inline]
+    pub fn noise4<T: Float>(&self, p: impl Into<[T; 4]>) -> T {
+        self.point(p.into(), grad4)
+    }
+
+    /// The exact mean of [`noise1`](Self::noise1) over `[lo, hi]`.
+    ///
+    /// ```
+    /// let n = inoise_core::Perlin::improved();
+    /// // A whole period averages to zero; a degenerate interval is the point value.
+    /// assert!(n.inoise1(0.0, 256.0).abs() < 1e-15);
+    /// assert_eq!(n.inoise1(0.3, 0.3), n.noise1(0.3));
+    /// ```
+    #[must_use]
+    #[inline]
+    pub fn inoise1<T: Float>(&self, lo: T, hi: T) -> T {
+        self.box_mean([lo], [hi], grad1)
+    }
+
+    /// The exact mean of [`noise2`](Self::noise2) over the box `[lo, hi]`.
+    ///
+    /// ```
+    /// let n = inoise_core::Perlin::improved();
+    /// let m = n.inoise2([0.0, 0.0], [0.5, 0.25]);
+    /// assert_eq!(m, n.inoise2([0.5, 0.25], [0.0, 0.0])); // corners in any order
+    /// ```
+    #[must_use]
+    #[inline]
+    pub fn inoise2<T: Float>(&self, lo: impl Into<[T; 2]>, hi: impl Into<[T; 2]>) -> T {
+        self.box_mean(lo.into(), hi.into(), grad2)
+    }
+
+    /// The exact mean of [`noise3`](Self::noise3) over the box `[lo, hi]`.
+    ///
+    /// ```
+    /// let n = inoise_core::Perlin::improved();
+    /// let m = n.inoise3([0.1f32, 0.2, 0.3], [0.2, 0.3, 0.4]);
+    /// assert!(m.abs() <= 2.0);
+    /// assert!(n.inoise3([0.0, 0.0, 0.0], [f64::INFINITY, 1.0, 1.0]).is_nan());
+    /// ```
+    #[must_use]
+    #[inline]
+    pub fn inoise3<T: Float>(&self, lo: impl Into<[T; 3]>, hi: impl Into<[T; 3]>) -> T {
+        self.box_mean(lo.into(), hi.into(), grad3)
+    }
+
+    /// The exact mean of [`noise4`](Self::noise4) over the box `[lo, hi]`.
+    ///
+    /// ```
+    /// let n = inoise_core::Perlin::improved();
+    /// let whole = n.inoise4([-f64::MAX; 4], [f64::MAX; 4]);
+    /// assert!(whole.abs() < 1e-12); // the noise averages to zero over whole periods
+    /// ```
+    #[must_use]
+    #[inline]
+    pub fn inoise4<T: Float>(&self, lo: impl Into<[T; 4]>, hi: impl Into<[T; 4]>) -> T {
+        self.box_mean(lo.into(), hi.into(), grad4)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn direct_and_tabled_sums_agree() {
+        // Boxes of a few to a few hundred cells, so both strategies run on the same input.
+        let n = Perlin::improved();
+        let boxes: [([f64; 3], [f64; 3]); 4] = [
+            ([0.3, 0.6, 0.1], [2.7, 1.2, 3.9]),
+            ([-5.5, 3.25, 7.0], [4.5, 12.0, 9.75]),
+            ([100.1, -40.2, 0.0], [131.9, -20.7, 16.5]),
+            ([0.5, 0.5, 0.5], [300.5, 1.5, 2.5]),
+        ];
+        for (lo, hi) in boxes {
+            let axes = core::array::from_fn(|e| AxisWeights::mean(n.fade, lo[e], hi[e]));
+            let d = sum::direct_sum(&n.perm, &axes, grad3);
+            let t = sum::tabled_sum(&n.perm, &axes, grad3);
+            assert!((d - t).abs() < 1e-14, "{lo:?}..{hi:?}: direct {d} tabled {t}");
+        }
+        let (lo, hi) = ([0.3, -2.6, 1.1, 0.0], [3.7, 6.2, 2.9, 5.5]);
+        let axes = core::array::from_fn(|e| AxisWeights::mean(n.fade, lo[e], hi[e]));
+        let d = sum::direct_sum(&n.perm, &axes, grad4);
+        let t = sum::tabled_sum(&n.perm, &axes, grad4);
+        assert!((d - t).abs() < 1e-14, "4D: direct {d} tabled {t}");
+    }
+}

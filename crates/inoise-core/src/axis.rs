@@ -61,7 +61,10 @@ impl AxisWeights {
         let a = split(lo);
         let b = split(hi);
         if a.cell == b.cell {
-            return Self::one_cell(a.residue, fade.mean(a.t, b.t));
+            // A degenerate axis takes the point weights themselves, not their (equal up to
+            // rounding) mean over a zero-width piece.
+            let c = if a.t == b.t { fade.at(a.t) } else { fade.mean(a.t, b.t) };
+            return Self::one_cell(a.residue, c);
         }
         let span = b.cell - a.cell; // ≥ 1; rounds only past 2^53, where it no longer matters
         if span == f64::INFINITY {

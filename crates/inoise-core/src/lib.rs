@@ -10,9 +10,10 @@
 //! use inoise_core::Perlin;
 //! let n = Perlin::improved();
 //! // Point noise reproduces Ken Perlin's ImprovedNoise.
-//! assert!((n.noise3([3.14, 42.0, 7.0]) - 0.13691995878400012).abs() < 1e-14);
+//! let v: f64 = n.noise3([3.14, 42.0, 7.0]);
+//! assert!((v - 0.13691995878400012).abs() < 1e-14);
 //! // The mean over a box; a zero-width box is the point value.
-//! let m = n.inoise3([0.2, 0.3, 0.4], [0.9, 1.7, 0.45]);
+//! let m: f64 = n.inoise3([0.2, 0.3, 0.4], [0.9, 1.7, 0.45]);
 //! assert!(m.abs() <= inoise_core::BOUND_3D);
 //! assert_eq!(n.inoise3([0.5; 3], [0.5; 3]), n.noise3([0.5; 3]));
 //! ```
@@ -40,7 +41,9 @@
 //! # Conventions
 //!
 //! - Every function takes `f32` or `f64` ([`Float`]), points as arrays (`glam` vectors
-//!   convert with `.into()`/`to_array()`). Kernels run in `f64`; `f32` is widened exactly
+//!   convert with `.into()`/`to_array()`). The methods are generic, so a result computed
+//!   from untyped literals needs a type (`let v: f64 = n.noise1(0.5);`) before calling
+//!   methods on it. Kernels run in `f64`; `f32` is widened exactly
 //!   and rounded once at the end.
 //! - A box is `[lo, hi]` per axis. `lo > hi` on an axis gives the same mean as the swapped
 //!   box; `lo == hi` gives the point value along that axis; all-degenerate gives `noise`.

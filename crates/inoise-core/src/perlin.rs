@@ -14,8 +14,8 @@ use crate::sum::{self, Grad};
 /// ```
 /// use inoise_core::Perlin;
 /// let n = Perlin::improved();
-/// let point = n.noise2([1.25, 3.5]);
-/// let mean = n.inoise2([1.0, 3.0], [1.5, 4.0]); // average over a 0.5 × 1 box
+/// let point: f64 = n.noise2([1.25, 3.5]);
+/// let mean: f64 = n.inoise2([1.0, 3.0], [1.5, 4.0]); // average over a 0.5 × 1 box
 /// assert!(point.abs() <= inoise_core::BOUND_2D && mean.abs() <= inoise_core::BOUND_2D);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -133,6 +133,10 @@ impl Perlin {
         if lo.iter().chain(&hi).any(|v| !v.is_finite()) {
             return T::from_f64(f64::NAN);
         }
+        if lo == hi {
+            // All axes degenerate: the point value, bit for bit.
+            return T::from_f64(point::noise(&self.perm, self.fade, lo, grad));
+        }
         let axes = core::array::from_fn(|e| {
             let (a, b) = (lo[e], hi[e]);
             if a <= b {
@@ -173,7 +177,8 @@ impl Perlin {
     ///
     /// ```
     /// let n = inoise_core::Perlin::improved();
-    /// assert!((n.noise3([-3.14, -42.5, 7.25]) + 0.7063475021053753).abs() < 1e-14);
+    /// let v: f64 = n.noise3([-3.14, -42.5, 7.25]);
+    /// assert!((v + 0.7063475021053753).abs() < 1e-14);
     /// ```
     #[must_use]
     #[inline]
@@ -185,7 +190,7 @@ impl Perlin {
     ///
     /// ```
     /// let n = inoise_core::Perlin::improved();
-    /// assert!(n.noise4([0.1, 0.2, 0.3, 0.4]).abs() <= inoise_core::BOUND_4D);
+    /// assert!(n.noise4([0.1f64, 0.2, 0.3, 0.4]).abs() <= inoise_core::BOUND_4D);
     /// assert!(n.noise4([f64::NAN, 0.0, 0.0, 0.0]).is_nan());
     /// ```
     #[must_use]
@@ -199,7 +204,7 @@ impl Perlin {
     /// ```
     /// let n = inoise_core::Perlin::improved();
     /// // A whole period averages to zero; a degenerate interval is the point value.
-    /// assert!(n.inoise1(0.0, 256.0).abs() < 1e-15);
+    /// assert!(n.inoise1(0.0f64, 256.0).abs() < 1e-15);
     /// assert_eq!(n.inoise1(0.3, 0.3), n.noise1(0.3));
     /// ```
     #[must_use]

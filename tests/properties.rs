@@ -1,0 +1,129 @@
+//! Property tests (proptest) of the contract in DESIGN.md §4: periodicity, swap symmetry,
+//! the degenerate limit, continuity as the width shrinks, bounds, NaN propagation and
+//! freedom from panics for arbitrary bit patterns (run with overflow checks on).
+
+mod common;
+
+use common::{inoise, noise, show};
+use inoise::{Perlin, BOUND_1D, BOUND_2D, BOUND_3D, BOUND_4D};
+use proptest::prelude::*;
+
+const BOUNDS: [f64; 4] = [BOUND_1D, BOUND_2D, BOUND_3D, BOUND_4D];
+
+fn perlin() -> impl Strategy<Value = Perlin> + Clone {
+    prop_oneof![Just(Perlin::improved()), Just(Perlin::classic()), any::<u64>().prop_map(Perlin::seeded)]
+}
+
+/// Multiples of 1/1024 in ±2^20: adding 256·k stays exact, so the shifted box is the same box.
+fn dyadic() -> impl Strategy<Value = f64> + Clone {
+    (-(1i64 << 30)..(1i64 << 30)).prop_map(|k| k as f64 / 1024.0)
+}
+
+/// Any finite f64 at all, from raw bits.
+fn finite() -> impl Strategy<Value = f64> + Clone {
+    any::<u64>().prop_map(f64::from_bits).prop_filter("finite", |x| x.is_finite())
+}
+
+/// Any f64 bit pattern, NaN and infinities included, biased towards the special values.
+fn any_bits() -> impl Strategy<Value = f64> + Clone {
+    prop_oneof![
+        any::<u64>().prop_map(f64::from_bits),
+        Just(f64::NAN),
+        Just(f64::INFINITY),
+        Just(f64::NEG_INFINITY),
+        Just(f64::MAX),
+        Just(-f64::MAX),
+        Just(-0.0),
+        Just(f64::MIN_POSITIVE),
+        Just(-5e-324),
+    ]
+}
+
+fn boxes<const D: usize>(coord: impl Strategy<Value = f64> + Clone) -> impl Strategy<Value = ([f64; D], [f64; D])> {
+    (proptest::array::uniform(coord.clone()), proptest::array::uniform(coord))
+}
+
+macro_rules! per_dimension {
+    ($name:ident, $d:literal) => {
+        mod $name {
+            use super::*;
+
+            proptest! {
+                #![proptest_config(ProptestConfig::with_cases(256))]
+
+                #[test]
+                fn period_256_on_every_axis((lo, hi) in boxes::<$d>(dyadic()), k in -4i32..=4, axis in 0usize..$d, n in perlin()) {
+                    let (mut lo2, mut hi2) = (lo, hi);
+                    lo2[axis] += 256.0 * f64::from(k);
+                    hi2[axis] += 256.0 * f64::from(k);
+                    prop_assert_eq!(inoise(&n, lo, hi).to_bits(), inoise(&n, lo2, hi2).to_bits(),
+                        "lo = [{}], hi = [{}]", show(lo), show(hi));
+                    prop_assert_eq!(noise(&n, lo).to_bits(), noise(&n, lo2).to_bits());
+                }
+
+                #[test]
+                fn swapping_ends_keeps_the_mean((lo, hi) in boxes::<$d>(finite()), axis in 0usize..$d, n in perlin()) {
+                    let (mut lo2, mut hi2) = (lo, hi);
+                    core::mem::swap(&mut lo2[axis], &mut hi2[axis]);
+                    prop_assert_eq!(inoise(&n, lo, hi).to_bits(), inoise(&n, lo2, hi2).to_bits(),
+                        "lo = [{}], hi = [{}]", show(lo), show(hi));
+                }
+
+                #[test]
+                fn zero_width_box_is_the_point_value(p in proptest::array::uniform::<_, $d>(finite()), n in perlin()) {
+                    prop_assert_eq!(inoise(&n, p, p).to_bits(), noise(&n, p).to_bits(), "p = [{}]", show(p));
+                }
+
+                #[test]
+                fn shrinking_boxes_converge_to_the_point(p in proptest::array::uniform::<_, $d>(-1e6f64..1e6), n in perlin()) {
+                    // |∂n/∂x_e| ≤ max|g_e| + max‖g‖₁·Σ_L|w′| ≤ 1 + 3·2·15/8 < 12.5, so a box of
+                    // half-width ε lies within D·12.5·ε of the point value.
+                    for eps in [1e-4, 1e-6, 1e-8] {
+                        let lo = p.map(|x| x - eps);
+                        let hi = p.map(|x| x + eps);
+                        let bound = $d as f64 * 12.5 * eps + 1e-13;
+                        let err = (inoise(&n, lo, hi) - noise(&n, p)).abs();
+                        prop_assert!(err <= bound, "p = [{}], eps = {eps:e}: {err:e} > {bound:e}", show(p));
+                    }
+                }
+
+                #[test]
+                fn means_and_points_respect_the_bound((lo, hi) in boxes::<$d>(finite()), n in perlin()) {
+                    let m = inoise(&n, lo, hi);
+                    prop_assert!(m.is_finite() && m.abs() <= BOUNDS[$d - 1], "lo = [{}], hi = [{}]: {m}", show(lo), show(hi));
+                    let v = noise(&n, lo);
+                    prop_assert!(v.is_finite() && v.abs() <= BOUNDS[$d - 1], "p = [{}]: {v}", show(lo));
+                }
+
+                #[test]
+                fn nan_exactly_when_an_input_is_not_finite((lo, hi) in boxes::<$d>(any_bits()), n in perlin()) {
+                    let finite = lo.iter().chain(&hi).all(|x| x.is_finite());
+                    let m = inoise(&n, lo, hi);
+                    prop_assert_eq!(m.is_nan(), !finite, "lo = [{}], hi = [{}]: {}", show(lo), show(hi), m);
+                    let v = noise(&n, lo);
+                    prop_assert_eq!(v.is_nan(), !lo.iter().all(|x| x.is_finite()), "p = [{}]: {}", show(lo), v);
+                }
+            }
+        }
+    };
+}
+
+per_dimension!(d1, 1);
+per_dimension!(d2, 2);
+per_dimension!(d3, 3);
+per_dimension!(d4, 4);
+
+proptest! {
+    #[test]
+    fn f32_agrees_with_f64_at_the_same_point(p in proptest::array::uniform3(any::<u32>().prop_map(f32::from_bits)), w in proptest::array::uniform3(0f32..2.0)) {
+        let n = Perlin::improved();
+        let lo = p;
+        let hi: [f32; 3] = core::array::from_fn(|e| lo[e] + w[e]);
+        let (m32, m64): (f32, f64) = (n.inoise3(lo, hi), n.inoise3(lo.map(f64::from), hi.map(f64::from)));
+        if m64.is_nan() {
+            prop_assert!(m32.is_nan());
+        } else {
+            prop_assert!((f64::from(m32) - m64).abs() <= 1e-7, "{lo:?}..{hi:?}: {m32} vs {m64}");
+        }
+    }
+}

@@ -7,7 +7,7 @@
 //! ```
 //! use inoise::Perlin;
 //! let n = Perlin::improved();
-//! let pixel = n.inoise2([10.0, 20.0], [10.75, 20.5]);
+//! let pixel: f64 = n.inoise2([10.0, 20.0], [10.75, 20.5]);
 //! assert!(pixel.abs() <= inoise::BOUND_2D);
 //! ```
 

@@ -9,10 +9,21 @@
 //! | 4 | the 32 edges of the tesseract: one zero, three `±1` | `h & 31` | 3 |
 
 /// 1D: `h & 7` picks the magnitude `(1 + (h & 7)) / 8`, bit 3 the sign.
+const GRAD1: [f64; 16] = {
+    let mut g = [0.0; 16];
+    let mut h = 0;
+    while h < 16 {
+        let m = (1 + (h & 7)) as f64 * 0.125;
+        g[h] = if h & 8 == 0 { m } else { -m };
+        h += 1;
+    }
+    g
+};
+
+/// 1D gradients, by table so the hot loop has no data-dependent branch.
 #[inline(always)]
 pub(crate) fn grad1(h: u8) -> [f64; 1] {
-    let m = f64::from(1 + (h & 7)) * 0.125;
-    [if h & 8 == 0 { m } else { -m }]
+    [GRAD1[usize::from(h & 15)]]
 }
 
 const GRAD2: [[f64; 2]; 8] = [
@@ -60,16 +71,35 @@ pub(crate) fn grad3(h: u8) -> [f64; 3] {
 }
 
 /// 4D: `h & 31` — bits 3–4 choose the zero axis, bits 0–2 the signs of the other three.
+const GRAD4: [[f64; 4]; 32] = {
+    let mut g = [[0.0; 4]; 32];
+    let mut h = 0;
+    while h < 32 {
+        let mut signs = [0.0; 3];
+        let mut k = 0;
+        while k < 3 {
+            signs[k] = if h & (1 << k) == 0 { 1.0 } else { -1.0 };
+            k += 1;
+        }
+        let zero = (h >> 3) & 3;
+        let mut axis = 0;
+        let mut next = 0;
+        while axis < 4 {
+            if axis != zero {
+                g[h][axis] = signs[next];
+                next += 1;
+            }
+            axis += 1;
+        }
+        h += 1;
+    }
+    g
+};
+
+/// 4D gradients, by table so the hot loop has no data-dependent branch.
 #[inline(always)]
 pub(crate) fn grad4(h: u8) -> [f64; 4] {
-    let s = |bit: u8| if h & bit == 0 { 1.0 } else { -1.0 };
-    let (a, b, c) = (s(1), s(2), s(4));
-    match (h >> 3) & 3 {
-        0 => [0.0, a, b, c],
-        1 => [a, 0.0, b, c],
-        2 => [a, b, 0.0, c],
-        _ => [a, b, c, 0.0],
-    }
+    GRAD4[usize::from(h & 31)]
 }
 
 /// The bound `max ‖g‖₁` of each dimension's gradients, which bounds the noise (see crate docs).

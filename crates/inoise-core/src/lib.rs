@@ -79,6 +79,7 @@
 extern crate std;
 
 mod axis;
+mod corners;
 mod fade;
 mod float;
 mod grad;

@@ -1,6 +1,7 @@
 //! The public noise generator: a permutation and a fade curve.
 
 use crate::axis::AxisWeights;
+use crate::corners::{corner_sum, Corners};
 use crate::fade::Fade;
 use crate::float::{widen, Float};
 use crate::grad::{grad1, grad2, grad3, grad4};
@@ -122,30 +123,43 @@ impl Perlin {
     }
 
     #[inline(always)]
-    fn point<T: Float, const D: usize>(&self, p: [T; D], grad: Grad<D>) -> T {
+    fn point<T: Float, const D: usize>(&self, p: [T; D], grad: impl Grad<D>) -> T {
         T::from_f64(point::noise(&self.perm, self.fade, widen(p), grad))
     }
 
     /// The box mean in `f64`: NaN for any non-finite coordinate, axes swapped where reversed.
+    ///
+    /// A non-finite coordinate either fails the small-box test (its cell is ±∞ or NaN, so
+    /// not within one of the other end's) and is caught before the general sums, or, with
+    /// both ends ±∞ alike, gives NaN fractions and so NaN weights.
     #[inline]
-    fn box_mean<T: Float, const D: usize>(&self, lo: [T; D], hi: [T; D], grad: Grad<D>) -> T {
+    fn box_mean<T: Float, const D: usize>(&self, lo: [T; D], hi: [T; D], grad: impl Grad<D>) -> T {
         let (lo, hi) = (widen(lo), widen(hi));
-        if lo.iter().chain(&hi).any(|v| !v.is_finite()) {
-            return T::from_f64(f64::NAN);
-        }
         if lo == hi {
             // All axes degenerate: the point value, bit for bit.
             return T::from_f64(point::noise(&self.perm, self.fade, lo, grad));
         }
-        let axes = core::array::from_fn(|e| {
-            let (a, b) = (lo[e], hi[e]);
-            if a <= b {
-                AxisWeights::mean(self.fade, a, b)
-            } else {
-                AxisWeights::mean(self.fade, b, a)
+        let ordered = |e: usize| if lo[e] <= hi[e] { (lo[e], hi[e]) } else { (hi[e], lo[e]) };
+        // At most one lattice line crossed per axis: the corner kernel; else the general sums.
+        let mut corners = [Corners::EMPTY; D];
+        for (e, c) in corners.iter_mut().enumerate() {
+            let (a, b) = ordered(e);
+            match Corners::small_box(self.fade, a, b) {
+                Some(small) => *c = small,
+                None => {
+                    // Non-finite coordinates end up here (or give NaN weights above).
+                    if lo.iter().chain(&hi).any(|v| !v.is_finite()) {
+                        return T::from_f64(f64::NAN);
+                    }
+                    let axes = core::array::from_fn(|e| {
+                        let (a, b) = ordered(e);
+                        AxisWeights::mean(self.fade, a, b)
+                    });
+                    return T::from_f64(sum::contract(&self.perm, &axes, grad));
+                }
             }
-        });
-        T::from_f64(sum::contract(&self.perm, &axes, grad))
+        }
+        T::from_f64(corner_sum(&self.perm, &corners, grad))
     }
 
     /// 1D noise at `x`.

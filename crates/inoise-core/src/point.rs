@@ -1,37 +1,53 @@
-//! Point noise: the sum over the 2^D corners of the cell containing the point.
+//! Point noise: the classic lerp form over the 2^D corners of the cell holding the point,
+//! `Σ_x w_x Σ_y w_y … g(L)·(p − L)`, one unrolled loop per axis.
 
 use crate::fade::Fade;
 use crate::lattice::split;
 use crate::sum::Grad;
 
-/// `n(p) = Σ_corners g(L)·(p − L) · Π_e w(p_e − L_e)` over the cell's 2^D corners.
-///
-/// The corner loops have constant bounds, so they unroll and shared hash prefixes are
-/// loaded once. Non-finite coordinates give a NaN fraction, hence a NaN result.
-#[inline(always)]
-pub(crate) fn noise<const D: usize>(perm: &[u8; 256], fade: Fade, p: [f64; D], grad: Grad<D>) -> f64 {
-    let cells = p.map(split);
-    let weights = cells.map(|c| fade.at(c.t));
-    let mut sum = 0.0;
-    for corner in 0..(1usize << D) {
-        let mut h = 0u8;
-        let mut weight = 1.0;
-        let mut offset = [0.0; D];
-        for (e, (cell, w)) in cells.iter().zip(&weights).enumerate() {
-            let high = (corner >> e) & 1 == 1;
-            let lattice = cell.residue.wrapping_add(u8::from(high));
-            h = perm[usize::from(h.wrapping_add(lattice))];
-            if high {
-                weight *= w.w_hi;
-                offset[e] = cell.t - 1.0;
-            } else {
-                weight *= w.w_lo;
-                offset[e] = cell.t;
-            }
+/// One axis of the cell: the low corner's residue, the two corner weights and offsets.
+#[derive(Clone, Copy)]
+struct Axis {
+    residue: u8,
+    w: [f64; 2],
+    d: [f64; 2],
+}
+
+/// One loop per axis; `$h` is the hash prefix, `[$($d),*]` the offsets chosen outside.
+macro_rules! lerp {
+    ($perm:ident, $grad:ident, $h:expr, [$($d:ident),*], ) => {{
+        let mut dot = 0.0;
+        for (g, d) in $grad($h).iter().zip([$($d),*]) {
+            dot += g * d;
         }
-        let g = grad(h);
-        let dot: f64 = g.iter().zip(&offset).map(|(g, d)| g * d).sum();
-        sum += weight * dot;
+        dot
+    }};
+    ($perm:ident, $grad:ident, $h:expr, [$($d:ident),*], $ax:ident $(, $rest:ident)*) => {{
+        let prefix: u8 = $h;
+        let mut acc = 0.0;
+        for i in 0..2 {
+            let h = $perm[usize::from(prefix.wrapping_add($ax.residue).wrapping_add(i as u8))];
+            let di = $ax.d[i];
+            acc += $ax.w[i] * lerp!($perm, $grad, h, [$($d,)* di], $($rest),*);
+        }
+        acc
+    }};
+}
+
+/// `n(p) = Σ_corners g(L)·(p − L) · Π_e w(p_e − L_e)`. Non-finite coordinates give a NaN
+/// fraction, hence a NaN result.
+#[inline(always)]
+pub(crate) fn noise<const D: usize>(perm: &[u8; 256], fade: Fade, p: [f64; D], grad: impl Grad<D>) -> f64 {
+    let axes = p.map(|x| {
+        let s = split(x);
+        let c = fade.at(s.t);
+        Axis { residue: s.residue, w: [c.w_lo, c.w_hi], d: [s.t, s.t - 1.0] }
+    });
+    match axes.as_slice() {
+        [x] => lerp!(perm, grad, 0, [], x),
+        [x, y] => lerp!(perm, grad, 0, [], x, y),
+        [x, y, z] => lerp!(perm, grad, 0, [], x, y, z),
+        [x, y, z, w] => lerp!(perm, grad, 0, [], x, y, z, w),
+        _ => f64::NAN,
     }
-    sum
 }

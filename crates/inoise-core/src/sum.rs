@@ -3,17 +3,20 @@
 
 use crate::axis::AxisWeights;
 
-/// A dimension's gradient set, indexed by the final hash.
-pub(crate) type Grad<const D: usize> = fn(u8) -> [f64; D];
+/// A dimension's gradient set, indexed by the final hash. Passed as a function item (a
+/// zero-sized type), so every kernel is monomorphised with its gradients inlined.
+pub(crate) trait Grad<const D: usize>: Fn(u8) -> [f64; D] + Copy {}
+impl<const D: usize, F: Fn(u8) -> [f64; D] + Copy> Grad<D> for F {}
 
 /// Widest table row: one pure-`Ŵ` sum per outer gradient component (≤ 3 in 4D, padded to
 /// 4) plus the mixed sum in slot [`MIXED`].
-const ROW: usize = 5;
-const MIXED: usize = 4;
-type Table = [[f64; ROW]; 256];
+pub(crate) const ROW: usize = 5;
+pub(crate) const MIXED: usize = 4;
+pub(crate) type Row = [f64; ROW];
+type Table = [Row; 256];
 
 /// Contracts the axes by whichever of the two strategies is cheaper for these sizes.
-pub(crate) fn contract<const D: usize>(perm: &[u8; 256], axes: &[AxisWeights; D], grad: Grad<D>) -> f64 {
+pub(crate) fn contract<const D: usize>(perm: &[u8; 256], axes: &[AxisWeights; D], grad: impl Grad<D>) -> f64 {
     let direct = axes.iter().fold(D, |acc, a| acc.saturating_mul(a.len()));
     let tabled = axes
         .iter()
@@ -28,7 +31,7 @@ pub(crate) fn contract<const D: usize>(perm: &[u8; 256], axes: &[AxisWeights; D]
 }
 
 /// Nested loops over every combination of entries: cost `Π len`, best for small boxes.
-pub(crate) fn direct_sum<const D: usize>(perm: &[u8; 256], axes: &[AxisWeights; D], grad: Grad<D>) -> f64 {
+pub(crate) fn direct_sum<const D: usize>(perm: &[u8; 256], axes: &[AxisWeights; D], grad: impl Grad<D>) -> f64 {
     let mut acc = 0.0;
     walk(perm, axes, grad, 0, 0, 1.0, [0.0; D], &mut acc);
     acc
@@ -40,7 +43,7 @@ pub(crate) fn direct_sum<const D: usize>(perm: &[u8; 256], axes: &[AxisWeights; 
 fn walk<const D: usize>(
     perm: &[u8; 256],
     axes: &[AxisWeights; D],
-    grad: Grad<D>,
+    grad: impl Grad<D>,
     depth: usize,
     hash: u8,
     pure_w: f64,
@@ -69,7 +72,7 @@ fn walk<const D: usize>(
 /// `256 · Σ_{e≥1} len_e`, independent of the product of sizes. Row `A` at level `e` holds,
 /// for the axes `e..D` below prefix `A`, the sums `Σ g_k Π Ŵ` for each outer component
 /// `k < e` and the mixed sum `Σ_{k≥e} g_k Ψ̂_k Π_{j≠k} Ŵ_j`.
-pub(crate) fn tabled_sum<const D: usize>(perm: &[u8; 256], axes: &[AxisWeights; D], grad: Grad<D>) -> f64 {
+pub(crate) fn tabled_sum<const D: usize>(perm: &[u8; 256], axes: &[AxisWeights; D], grad: impl Grad<D>) -> f64 {
     // Level D: the gradients themselves, no mixed part yet.
     let leaf = |h: u8| {
         let mut row = [0.0; ROW];

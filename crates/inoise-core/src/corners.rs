@@ -1,0 +1,98 @@
+//! The small-box kernel: boxes that cross at most one lattice line per axis, so two or three
+//! consecutive lattice points per axis, summed in nested loops (one per axis, written out by
+//! a macro). Most pixel footprints are such boxes.
+//!
+//! Each loop level returns a row like those of [`crate::sum`]'s tables: for the axes
+//! below it, `Σ g_k Π Ŵ` for every outer component `k` and the mixed sum
+//! `Σ_k g_k Ψ̂_k Π_{e≠k} Ŵ_e`. That costs `D` multiply-adds per lattice point, the same as
+//! a point sample's `g·(p − L)`, with no division and no cancellation.
+
+use crate::fade::Fade;
+use crate::lattice::split;
+use crate::sum::{Grad, Row, MIXED, ROW};
+
+/// Two or three consecutive lattice points `residue, residue+1, …` of one axis of a box,
+/// with their mean weights `w` and mean wavelets `psi`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Corners {
+    residue: u8,
+    n: usize,
+    w: [f64; 3],
+    psi: [f64; 3],
+}
+
+impl Corners {
+    pub(crate) const EMPTY: Self = Self { residue: 0, n: 0, w: [0.0; 3], psi: [0.0; 3] };
+
+    #[inline(always)]
+    fn len(&self) -> usize {
+        self.n.min(3)
+    }
+
+    /// The axis `[lo, hi]` (finite, `lo ≤ hi`) if it crosses at most one lattice line.
+    ///
+    /// Inside one cell it is the two corners' means over `[ta, tb]` (the point weights when
+    /// `lo == hi`); across one line, the pieces `[ta, 1]` and `[0, tb]` weighted by length,
+    /// the shared lattice point taking a share from each.
+    #[inline(always)]
+    pub(crate) fn small_box(fade: Fade, lo: f64, hi: f64) -> Option<Self> {
+        let a = split(lo);
+        let b = split(hi);
+        if a.cell == b.cell {
+            let m = if a.t == b.t { fade.at(a.t) } else { fade.mean(a.t, b.t) };
+            return Some(Self { residue: a.residue, n: 2, w: [m.w_lo, m.w_hi, 0.0], psi: [m.psi_lo, m.psi_hi, 0.0] });
+        }
+        if b.cell - a.cell != 1.0 {
+            return None;
+        }
+        let (la, lb) = (1.0 - a.t, b.t);
+        let inv = 1.0 / (la + lb);
+        let (fa, fb) = (la * inv, lb * inv);
+        let (ma, mb) = (fade.mean(a.t, 1.0), fade.mean(0.0, b.t));
+        Some(Self {
+            residue: a.residue,
+            n: 3,
+            w: [fa * ma.w_lo, fa * ma.w_hi + fb * mb.w_lo, fb * mb.w_hi],
+            psi: [fa * ma.psi_lo, fa * ma.psi_hi + fb * mb.psi_lo, fb * mb.psi_hi],
+        })
+    }
+}
+
+/// One loop per axis. `$h` is the hash prefix; each `($ax, $e)` is an axis and its index.
+macro_rules! nest {
+    ($perm:ident, $grad:ident, $h:expr, ) => {{
+        let mut row: Row = [0.0; ROW];
+        for (r, g) in row.iter_mut().zip($grad($h)) {
+            *r = g;
+        }
+        row
+    }};
+    ($perm:ident, $grad:ident, $h:expr, ($ax:ident, $e:literal) $(, ($rest:ident, $re:literal))*) => {{
+        let mut row: Row = [0.0; ROW];
+        let prefix: u8 = $h;
+        for i in 0..$ax.len() {
+            let h = $perm[usize::from(prefix.wrapping_add($ax.residue).wrapping_add(i as u8))];
+            let sub = nest!($perm, $grad, h, $(($rest, $re)),*);
+            let (w, psi) = ($ax.w[i], $ax.psi[i]);
+            for k in 0..$e {
+                row[k] += w * sub[k];
+            }
+            row[MIXED] += w * sub[MIXED] + psi * sub[$e];
+        }
+        row
+    }};
+}
+
+/// `Σ_L Σ_k g_k(L) Ψ̂_k(L_k) Π_{e≠k} Ŵ_e(L_e)` over the given lattice points, `D = 1..=4`.
+#[inline(always)]
+#[allow(clippy::reversed_empty_ranges)]
+pub(crate) fn corner_sum<const D: usize>(perm: &[u8; 256], axes: &[Corners; D], grad: impl Grad<D>) -> f64 {
+    let row = match axes.as_slice() {
+        [x] => nest!(perm, grad, 0, (x, 0)),
+        [x, y] => nest!(perm, grad, 0, (x, 0), (y, 1)),
+        [x, y, z] => nest!(perm, grad, 0, (x, 0), (y, 1), (z, 2)),
+        [x, y, z, w] => nest!(perm, grad, 0, (x, 0), (y, 1), (z, 2), (w, 3)),
+        _ => [f64::NAN; ROW],
+    };
+    row[MIXED]
+}

@@ -23,7 +23,12 @@ pub(crate) struct Interior {
 }
 
 impl Interior {
-    const EMPTY: Self = Self { start: 0, extra_len: 0, base: 0.0, extra: 0.0 };
+    const EMPTY: Self = Self {
+        start: 0,
+        extra_len: 0,
+        base: 0.0,
+        extra: 0.0,
+    };
 
     /// Number of distinct residues this run touches.
     fn len(&self) -> usize {
@@ -46,9 +51,21 @@ pub(crate) struct AxisWeights {
 impl AxisWeights {
     #[inline(always)]
     fn one_cell(residue: u8, c: CornerWeights) -> Self {
-        let lo = Weight { residue, w: c.w_lo, psi: c.psi_lo };
-        let hi = Weight { residue: residue.wrapping_add(1), w: c.w_hi, psi: c.psi_hi };
-        Self { edges: [lo, hi, lo, lo], n_edges: 2, interior: Interior::EMPTY }
+        let lo = Weight {
+            residue,
+            w: c.w_lo,
+            psi: c.psi_lo,
+        };
+        let hi = Weight {
+            residue: residue.wrapping_add(1),
+            w: c.w_hi,
+            psi: c.psi_hi,
+        };
+        Self {
+            edges: [lo, hi, lo, lo],
+            n_edges: 2,
+            interior: Interior::EMPTY,
+        }
     }
 
     /// The mean weights over `[lo, hi]`, finite with `lo ≤ hi`.
@@ -63,34 +80,72 @@ impl AxisWeights {
         if a.cell == b.cell {
             // A degenerate axis takes the point weights themselves, not their (equal up to
             // rounding) mean over a zero-width piece.
-            let c = if a.t == b.t { fade.at(a.t) } else { fade.mean(a.t, b.t) };
+            let c = if a.t == b.t {
+                fade.at(a.t)
+            } else {
+                fade.mean(a.t, b.t)
+            };
             return Self::one_cell(a.residue, c);
         }
         let span = b.cell - a.cell; // ≥ 1; rounds only past 2^53, where it no longer matters
         if span == f64::INFINITY {
             // Wider than f64 can count (only near ±f64::MAX): the boundary weighs ~1/span ≈ 0
             // and the interior is uniform over residues to within 256/span ≈ 1e-306.
-            let interior = Interior { start: 0, extra_len: 0, base: 1.0 / 256.0, extra: 0.0 };
-            return Self { edges: [Weight { residue: 0, w: 0.0, psi: 0.0 }; 4], n_edges: 0, interior };
+            let interior = Interior {
+                start: 0,
+                extra_len: 0,
+                base: 1.0 / 256.0,
+                extra: 0.0,
+            };
+            return Self {
+                edges: [Weight {
+                    residue: 0,
+                    w: 0.0,
+                    psi: 0.0,
+                }; 4],
+                n_edges: 0,
+                interior,
+            };
         }
         let (la, lb) = (1.0 - a.t, b.t);
         let (ma, mb) = (fade.mean(a.t, 1.0), fade.mean(0.0, b.t));
         // Whole cells between the partial ones: the first lends its low-corner half to point
         // ia+1, the last its high-corner half to point ib.
         let whole = span >= 2.0;
-        let full = if whole { fade.full_cell() } else { CornerWeights { w_lo: 0.0, w_hi: 0.0, psi_lo: 0.0, psi_hi: 0.0 } };
+        let full = if whole {
+            fade.full_cell()
+        } else {
+            CornerWeights {
+                w_lo: 0.0,
+                w_hi: 0.0,
+                psi_lo: 0.0,
+                psi_hi: 0.0,
+            }
+        };
         let width = la + lb + (span - 1.0);
         let inv = 1.0 / width;
         let (ra, rb) = (a.residue, b.residue);
         let edges = [
-            Weight { residue: ra, w: la * ma.w_lo * inv, psi: la * ma.psi_lo * inv },
+            Weight {
+                residue: ra,
+                w: la * ma.w_lo * inv,
+                psi: la * ma.psi_lo * inv,
+            },
             Weight {
                 residue: ra.wrapping_add(1),
                 w: (la * ma.w_hi + full.w_lo) * inv,
                 psi: (la * ma.psi_hi + full.psi_lo) * inv,
             },
-            Weight { residue: rb, w: (lb * mb.w_lo + full.w_hi) * inv, psi: (lb * mb.psi_lo + full.psi_hi) * inv },
-            Weight { residue: rb.wrapping_add(1), w: lb * mb.w_hi * inv, psi: lb * mb.psi_hi * inv },
+            Weight {
+                residue: rb,
+                w: (lb * mb.w_lo + full.w_hi) * inv,
+                psi: (lb * mb.psi_lo + full.psi_hi) * inv,
+            },
+            Weight {
+                residue: rb.wrapping_add(1),
+                w: lb * mb.w_hi * inv,
+                psi: lb * mb.psi_hi * inv,
+            },
         ];
         let interior = if span >= 3.0 {
             // span − 2 interior points from ia+2; their count mod 256 comes from the exact
@@ -98,11 +153,20 @@ impl AxisWeights {
             let count = span - 2.0;
             let extra_len = rb.wrapping_sub(ra).wrapping_sub(2);
             let periods = libm::floor(count / 256.0);
-            Interior { start: ra.wrapping_add(2), extra_len, base: periods * inv, extra: inv }
+            Interior {
+                start: ra.wrapping_add(2),
+                extra_len,
+                base: periods * inv,
+                extra: inv,
+            }
         } else {
             Interior::EMPTY
         };
-        Self { edges, n_edges: 4, interior }
+        Self {
+            edges,
+            n_edges: 4,
+            interior,
+        }
     }
 
     /// How many entries [`Self::for_each`] visits.
@@ -128,11 +192,19 @@ impl AxisWeights {
         if run.base > 0.0 {
             for j in 0..=255u8 {
                 let extra = if j < run.extra_len { run.extra } else { 0.0 };
-                f(Weight { residue: run.start.wrapping_add(j), w: run.base + extra, psi: 0.0 });
+                f(Weight {
+                    residue: run.start.wrapping_add(j),
+                    w: run.base + extra,
+                    psi: 0.0,
+                });
             }
         } else {
             for j in 0..run.extra_len {
-                f(Weight { residue: run.start.wrapping_add(j), w: run.extra, psi: 0.0 });
+                f(Weight {
+                    residue: run.start.wrapping_add(j),
+                    w: run.extra,
+                    psi: 0.0,
+                });
             }
         }
     }
@@ -181,12 +253,22 @@ mod tests {
         let mut per_residue = [0.0f64; 256];
         a.for_each(|e| per_residue[usize::from(e.residue)] += e.w);
         let edge_residues: [usize; 4] = [0, 1, 600 % 256, 600 % 256 + 1];
-        assert_eq!(a.edges().iter().map(|e| usize::from(e.residue)).collect::<std::vec::Vec<_>>(), edge_residues);
+        assert_eq!(
+            a.edges()
+                .iter()
+                .map(|e| usize::from(e.residue))
+                .collect::<std::vec::Vec<_>>(),
+            edge_residues
+        );
         let unit = 1.0 / 600.0;
         // Away from the edges: 3 (3, 259, 515) and 87 (87, 343, 599) occur three times, 90
         // (90, 346) and 255 (255, 511) twice.
         for (r, times) in [(3, 3.0), (87, 3.0), (90, 2.0), (255, 2.0)] {
-            assert!((per_residue[r] - times * unit).abs() < 1e-15, "residue {r}: {}", per_residue[r]);
+            assert!(
+                (per_residue[r] - times * unit).abs() < 1e-15,
+                "residue {r}: {}",
+                per_residue[r]
+            );
         }
     }
 }

@@ -22,7 +22,12 @@ pub(crate) struct Corners {
 }
 
 impl Corners {
-    pub(crate) const EMPTY: Self = Self { residue: 0, n: 0, w: [0.0; 3], psi: [0.0; 3] };
+    pub(crate) const EMPTY: Self = Self {
+        residue: 0,
+        n: 0,
+        w: [0.0; 3],
+        psi: [0.0; 3],
+    };
 
     #[inline(always)]
     fn len(&self) -> usize {
@@ -39,8 +44,17 @@ impl Corners {
         let a = split(lo);
         let b = split(hi);
         if a.cell == b.cell {
-            let m = if a.t == b.t { fade.at(a.t) } else { fade.mean(a.t, b.t) };
-            return Some(Self { residue: a.residue, n: 2, w: [m.w_lo, m.w_hi, 0.0], psi: [m.psi_lo, m.psi_hi, 0.0] });
+            let m = if a.t == b.t {
+                fade.at(a.t)
+            } else {
+                fade.mean(a.t, b.t)
+            };
+            return Some(Self {
+                residue: a.residue,
+                n: 2,
+                w: [m.w_lo, m.w_hi, 0.0],
+                psi: [m.psi_lo, m.psi_hi, 0.0],
+            });
         }
         if b.cell - a.cell != 1.0 {
             return None;
@@ -48,12 +62,16 @@ impl Corners {
         let (la, lb) = (1.0 - a.t, b.t);
         let inv = 1.0 / (la + lb);
         let (fa, fb) = (la * inv, lb * inv);
-        let (ma, mb) = (fade.mean(a.t, 1.0), fade.mean(0.0, b.t));
+        let (ma, mb) = (fade.mean(a.t, 1.0), fade.mean_from_zero(b.t));
         Some(Self {
             residue: a.residue,
             n: 3,
             w: [fa * ma.w_lo, fa * ma.w_hi + fb * mb.w_lo, fb * mb.w_hi],
-            psi: [fa * ma.psi_lo, fa * ma.psi_hi + fb * mb.psi_lo, fb * mb.psi_hi],
+            psi: [
+                fa * ma.psi_lo,
+                fa * ma.psi_hi + fb * mb.psi_lo,
+                fb * mb.psi_hi,
+            ],
         })
     }
 }
@@ -69,9 +87,10 @@ macro_rules! nest {
     }};
     ($perm:ident, $grad:ident, $h:expr, ($ax:ident, $e:literal) $(, ($rest:ident, $re:literal))*) => {{
         let mut row: Row = [0.0; ROW];
-        let prefix: u8 = $h;
+        let mut lattice = u8::wrapping_add($h, $ax.residue);
         for i in 0..$ax.len() {
-            let h = $perm[usize::from(prefix.wrapping_add($ax.residue).wrapping_add(i as u8))];
+            let h = $perm[usize::from(lattice)];
+            lattice = lattice.wrapping_add(1);
             let sub = nest!($perm, $grad, h, $(($rest, $re)),*);
             let (w, psi) = ($ax.w[i], $ax.psi[i]);
             for k in 0..$e {
@@ -86,7 +105,11 @@ macro_rules! nest {
 /// `Σ_L Σ_k g_k(L) Ψ̂_k(L_k) Π_{e≠k} Ŵ_e(L_e)` over the given lattice points, `D = 1..=4`.
 #[inline(always)]
 #[allow(clippy::reversed_empty_ranges)]
-pub(crate) fn corner_sum<const D: usize>(perm: &[u8; 256], axes: &[Corners; D], grad: impl Grad<D>) -> f64 {
+pub(crate) fn corner_sum<const D: usize>(
+    perm: &[u8; 256],
+    axes: &[Corners; D],
+    grad: impl Grad<D>,
+) -> f64 {
     let row = match axes.as_slice() {
         [x] => nest!(perm, grad, 0, (x, 0)),
         [x, y] => nest!(perm, grad, 0, (x, 0), (y, 1)),

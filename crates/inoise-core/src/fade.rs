@@ -52,7 +52,12 @@ impl Fade {
     pub(crate) fn at(self, t: f64) -> CornerWeights {
         let f = self.eval(t);
         let w_lo = 1.0 - f;
-        CornerWeights { w_lo, w_hi: f, psi_lo: t * w_lo, psi_hi: (t - 1.0) * f }
+        CornerWeights {
+            w_lo,
+            w_hi: f,
+            psi_lo: t * w_lo,
+            psi_hi: (t - 1.0) * f,
+        }
     }
 
     /// Corner weights averaged over the piece `[u0, u1]` of a cell, `0 ≤ u0 ≤ u1 ≤ 1`.
@@ -62,25 +67,54 @@ impl Fade {
     /// `u0 = u1 = u`, so a degenerate piece gives the point value.
     #[inline]
     pub(crate) fn mean(self, u0: f64, u1: f64) -> CornerWeights {
+        // s_k = u1·s_{k−1} + u0^k unrolled twice, s_k = u1²·s_{k−2} + u0^(k−1)·s_1, so the
+        // even and odd chains run side by side: half the latency, still no subtraction.
         let s1 = u1 + u0;
-        let p2 = u0 * u0;
-        let s2 = u1 * s1 + p2;
+        let (p2, q2) = (u0 * u0, u1 * u1);
         let p3 = p2 * u0;
-        let s3 = u1 * s2 + p3;
-        let p4 = p3 * u0;
-        let s4 = u1 * s3 + p4;
+        let s2 = q2 + u0 * s1;
+        let s3 = (q2 + p2) * s1;
+        let s4 = q2 * s2 + p3 * s1;
         // mean(f) and mean(t·f): coefficients c_k / (k + 1) against s_k.
         let (f, tf) = match self {
             Self::Quintic => {
-                let p5 = p4 * u0;
-                let s5 = u1 * s4 + p5;
-                let s6 = u1 * s5 + p5 * u0;
-                (2.5 * s3 - 3.0 * s4 + s5, 2.0 * s4 - 2.5 * s5 + (6.0 / 7.0) * s6)
+                let p4 = p2 * p2;
+                let s5 = q2 * s3 + p4 * s1;
+                let s6 = q2 * s4 + p4 * u0 * s1;
+                (
+                    2.5 * s3 - 3.0 * s4 + s5,
+                    2.0 * s4 - 2.5 * s5 + (6.0 / 7.0) * s6,
+                )
             }
             Self::Cubic => (s2 - 0.5 * s3, 0.75 * s3 - 0.4 * s4),
         };
         let t = 0.5 * s1;
-        CornerWeights { w_lo: 1.0 - f, w_hi: f, psi_lo: t - tf, psi_hi: tf - f }
+        CornerWeights {
+            w_lo: 1.0 - f,
+            w_hi: f,
+            psi_lo: t - tf,
+            psi_hi: tf - f,
+        }
+    }
+
+    /// [`Self::mean`] over `[0, u]`, where `s_k = u^k`: the same values, fewer operations.
+    #[inline]
+    pub(crate) fn mean_from_zero(self, u: f64) -> CornerWeights {
+        let u2 = u * u;
+        let u3 = u2 * u;
+        let (f, tf) = match self {
+            Self::Quintic => (
+                u3 * (2.5 + u * (u - 3.0)),
+                u3 * u * (2.0 + u * ((6.0 / 7.0) * u - 2.5)),
+            ),
+            Self::Cubic => (u2 * (1.0 - 0.5 * u), u3 * (0.75 - 0.4 * u)),
+        };
+        CornerWeights {
+            w_lo: 1.0 - f,
+            w_hi: f,
+            psi_lo: 0.5 * u - tf,
+            psi_hi: tf - f,
+        }
     }
 
     /// Corner weights averaged over a whole cell.
@@ -105,7 +139,10 @@ mod tests {
             assert_eq!(fade.eval(1.0), 1.0);
             for i in 0..=64 {
                 let t = f64::from(i) / 64.0;
-                assert!(close(fade.eval(1.0 - t), 1.0 - fade.eval(t), 1e-15), "{fade:?} t={t}");
+                assert!(
+                    close(fade.eval(1.0 - t), 1.0 - fade.eval(t), 1e-15),
+                    "{fade:?} t={t}"
+                );
             }
         }
     }
@@ -117,8 +154,31 @@ mod tests {
             for i in 0..=100 {
                 let u = f64::from(i) / 100.0;
                 let (m, p) = (fade.mean(u, u), fade.at(u));
-                for (a, b) in [(m.w_lo, p.w_lo), (m.w_hi, p.w_hi), (m.psi_lo, p.psi_lo), (m.psi_hi, p.psi_hi)] {
+                for (a, b) in [
+                    (m.w_lo, p.w_lo),
+                    (m.w_hi, p.w_hi),
+                    (m.psi_lo, p.psi_lo),
+                    (m.psi_hi, p.psi_hi),
+                ] {
                     assert!(close(a, b, 4e-15), "{fade:?} u={u}: {a} vs {b}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn means_from_zero_match_the_general_mean() {
+        for fade in [Fade::Quintic, Fade::Cubic] {
+            for i in 0..=100 {
+                let u = f64::from(i) / 100.0;
+                let (a, b) = (fade.mean(0.0, u), fade.mean_from_zero(u));
+                for (x, y) in [
+                    (a.w_lo, b.w_lo),
+                    (a.w_hi, b.w_hi),
+                    (a.psi_lo, b.psi_lo),
+                    (a.psi_hi, b.psi_hi),
+                ] {
+                    assert!(close(x, y, 4e-15), "{fade:?} u={u}: {x} vs {y}");
                 }
             }
         }
@@ -144,7 +204,13 @@ mod tests {
                 let h = (u1 - u0) / f64::from(n);
                 let mut acc = [0.0; 4];
                 for k in 0..=n {
-                    let wgt = if k == 0 || k == n { 1.0 } else if k % 2 == 1 { 4.0 } else { 2.0 };
+                    let wgt = if k == 0 || k == n {
+                        1.0
+                    } else if k % 2 == 1 {
+                        4.0
+                    } else {
+                        2.0
+                    };
                     let p = fade.at(u0 + h * f64::from(k));
                     for (a, v) in acc.iter_mut().zip([p.w_lo, p.w_hi, p.psi_lo, p.psi_hi]) {
                         *a += wgt * v;
@@ -153,7 +219,10 @@ mod tests {
                 let m = fade.mean(u0, u1);
                 for (a, v) in acc.iter().zip([m.w_lo, m.w_hi, m.psi_lo, m.psi_hi]) {
                     let simpson = a * h / 3.0 / (u1 - u0);
-                    assert!(close(simpson, v, 1e-13), "{fade:?} [{u0}, {u1}]: {simpson} vs {v}");
+                    assert!(
+                        close(simpson, v, 1e-13),
+                        "{fade:?} [{u0}, {u1}]: {simpson} vs {v}"
+                    );
                 }
             }
         }

@@ -13,6 +13,7 @@ const GRAD1: [f64; 16] = {
     let mut g = [0.0; 16];
     let mut h = 0;
     while h < 16 {
+        #[allow(clippy::cast_precision_loss)]
         let m = (1 + (h & 7)) as f64 * 0.125;
         g[h] = if h & 8 == 0 { m } else { -m };
         h += 1;
@@ -128,7 +129,11 @@ mod tests {
         for h in 0..=255u8 {
             let g = grad3(h);
             let (x, y, z) = (0.3, -1.7, 2.9);
-            assert_eq!(g[0] * x + g[1] * y + g[2] * z, perlin_grad(h, x, y, z), "h = {h}");
+            assert_eq!(
+                g[0] * x + g[1] * y + g[2] * z,
+                perlin_grad(h, x, y, z),
+                "h = {h}"
+            );
         }
     }
 
@@ -146,8 +151,8 @@ mod tests {
             }
         }
         let mut dirs: [[f64; 4]; 32] = [[0.0; 4]; 32];
-        for (h, d) in dirs.iter_mut().enumerate() {
-            *d = grad4(h as u8);
+        for (h, d) in (0u8..).zip(dirs.iter_mut()) {
+            *d = grad4(h);
         }
         for i in 0..32 {
             for j in 0..i {

@@ -37,13 +37,25 @@ pub(crate) fn split(x: f64) -> Split {
             i += 1;
         }
         #[allow(clippy::cast_precision_loss, clippy::cast_sign_loss)]
-        Split { cell: i as f64, residue: (i & 255) as u8, t }
+        Split {
+            cell: i as f64,
+            residue: (i & 255) as u8,
+            t,
+        }
     } else {
         // Integer-valued, or ±∞/NaN (then t is NaN and the residue is irrelevant).
         // x / 256 and 256·floor(x / 256) are exact, and so is the difference (< 256).
         let r = x - 256.0 * libm::floor(x / 256.0);
+        // `x − x`: 0 for a finite x, NaN for ±∞ and NaN.
+        #[allow(clippy::eq_op)]
+        let t = x - x;
         #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
-        Split { cell: x, residue: r as u8, t: x - x }
+        let residue = r as u8; // r is an integer in [0, 256); NaN saturates to 0
+        Split {
+            cell: x,
+            residue,
+            t,
+        }
     }
 }
 
@@ -67,7 +79,12 @@ mod tests {
         ];
         for (x, cell, residue, t) in cases {
             let s = split(x);
-            assert_eq!((s.cell, s.residue, s.t), (cell, residue, t), "x = {x:e} ({:#x})", x.to_bits());
+            assert_eq!(
+                (s.cell, s.residue, s.t),
+                (cell, residue, t),
+                "x = {x:e} ({:#x})",
+                x.to_bits()
+            );
         }
     }
 
@@ -87,7 +104,8 @@ mod tests {
         assert_eq!(split(x).residue, 0);
         assert_eq!(split(f64::MAX).residue, 0);
         assert_eq!(split(-f64::MAX).residue, 0);
-        assert_eq!(split(9.3e18).residue, (9_300_000_000_000_000_000u64 % 256) as u8);
+        // 9.3e18 = 93·10^17 and 2^17 divides 10^17, so it is ≡ 0 (mod 256).
+        assert_eq!(split(9.3e18).residue, 0);
         assert_eq!(split(2f64.powi(53) + 2.0).residue, 2);
     }
 

@@ -1,5 +1,5 @@
 //! Perlin gradient noise and its **exact box-filtered mean**, after Ian Stephenson's
-//! SIGGRAPH 2001 sketch *AntiAliasing Perlin Noise*.
+//! SIGGRAPH 2001 sketch *`AntiAliasing` Perlin Noise*.
 //!
 //! [`Perlin::inoise3`] returns the average of [`Perlin::noise3`] over an axis-aligned box —
 //! a pixel's footprint in texture space — computed from the lattice gradients, not by
@@ -73,7 +73,14 @@
 #![no_std]
 #![forbid(unsafe_code)]
 #![warn(missing_docs, clippy::pedantic)]
-#![allow(clippy::many_single_char_names, clippy::similar_names, clippy::module_name_repetitions)]
+#![allow(
+    clippy::many_single_char_names,
+    clippy::similar_names,
+    clippy::module_name_repetitions
+)]
+// Exact float comparisons are the point here (lattice cells, degenerate intervals), and the
+// hot kernels are forced inline so each dimension's loops specialise.
+#![allow(clippy::float_cmp, clippy::inline_always)]
 
 #[cfg(test)]
 extern crate std;

@@ -42,7 +42,10 @@ impl Perlin {
     /// ```
     #[must_use]
     pub const fn improved() -> Self {
-        Self { perm: REFERENCE_PERMUTATION, fade: Fade::Quintic }
+        Self {
+            perm: REFERENCE_PERMUTATION,
+            fade: Fade::Quintic,
+        }
     }
 
     /// Perlin's reference permutation with the cubic fade of the original (1985) noise.
@@ -53,14 +56,17 @@ impl Perlin {
     /// ```
     #[must_use]
     pub const fn classic() -> Self {
-        Self { perm: REFERENCE_PERMUTATION, fade: Fade::Cubic }
+        Self {
+            perm: REFERENCE_PERMUTATION,
+            fade: Fade::Cubic,
+        }
     }
 
     /// A field whose permutation is the reference table shuffled by `seed`, quintic fade.
     ///
     /// The shuffle is fixed by this documentation and the same on every platform: for `i`
-    /// from 255 down to 1, draw `r` from SplitMix64 seeded with `seed` (Steele, Lea, Flood
-    /// 2014: state `+= 0x9E3779B97F4A7C15`, then the two xor-shift-multiply rounds), take
+    /// from 255 down to 1, draw `r` from `SplitMix64` seeded with `seed` (Steele, Lea, Flood
+    /// 2014: state `+= 0x9E37_79B9_7F4A_7C15`, then the two xor-shift-multiply rounds), take
     /// `j = ((r >> 32) * (i + 1)) >> 32`, and swap entries `i` and `j`.
     ///
     /// ```
@@ -71,7 +77,10 @@ impl Perlin {
     /// ```
     #[must_use]
     pub const fn seeded(seed: u64) -> Self {
-        Self { perm: perm::shuffled(seed), fade: Fade::Quintic }
+        Self {
+            perm: perm::shuffled(seed),
+            fade: Fade::Quintic,
+        }
     }
 
     /// A field on your own permutation, quintic fade. Errors unless `table` holds each of
@@ -88,7 +97,10 @@ impl Perlin {
     /// [`PermutationError::WrongLength`] unless there are 256 entries,
     /// [`PermutationError::Repeated`] if a value occurs twice.
     pub fn from_permutation(table: &[u8]) -> Result<Self, PermutationError> {
-        Ok(Self { perm: perm::validate(table)?, fade: Fade::Quintic })
+        Ok(Self {
+            perm: perm::validate(table)?,
+            fade: Fade::Quintic,
+        })
     }
 
     /// The same permutation with another fade curve.
@@ -99,7 +111,10 @@ impl Perlin {
     /// ```
     #[must_use]
     pub const fn with_fade(self, fade: Fade) -> Self {
-        Self { perm: self.perm, fade }
+        Self {
+            perm: self.perm,
+            fade,
+        }
     }
 
     /// The permutation table.
@@ -139,25 +154,29 @@ impl Perlin {
             // All axes degenerate: the point value, bit for bit.
             return T::from_f64(point::noise(&self.perm, self.fade, lo, grad));
         }
-        let ordered = |e: usize| if lo[e] <= hi[e] { (lo[e], hi[e]) } else { (hi[e], lo[e]) };
+        let ordered = |e: usize| {
+            if lo[e] <= hi[e] {
+                (lo[e], hi[e])
+            } else {
+                (hi[e], lo[e])
+            }
+        };
         // At most one lattice line crossed per axis: the corner kernel; else the general sums.
         let mut corners = [Corners::EMPTY; D];
         for (e, c) in corners.iter_mut().enumerate() {
             let (a, b) = ordered(e);
-            match Corners::small_box(self.fade, a, b) {
-                Some(small) => *c = small,
-                None => {
-                    // Non-finite coordinates end up here (or give NaN weights above).
-                    if lo.iter().chain(&hi).any(|v| !v.is_finite()) {
-                        return T::from_f64(f64::NAN);
-                    }
-                    let axes = core::array::from_fn(|e| {
-                        let (a, b) = ordered(e);
-                        AxisWeights::mean(self.fade, a, b)
-                    });
-                    return T::from_f64(sum::contract(&self.perm, &axes, grad));
+            let Some(small) = Corners::small_box(self.fade, a, b) else {
+                // Non-finite coordinates end up here (or give NaN weights above).
+                if lo.iter().chain(&hi).any(|v| !v.is_finite()) {
+                    return T::from_f64(f64::NAN);
                 }
-            }
+                let axes = core::array::from_fn(|e| {
+                    let (a, b) = ordered(e);
+                    AxisWeights::mean(self.fade, a, b)
+                });
+                return T::from_f64(sum::contract(&self.perm, &axes, grad));
+            };
+            *c = small;
         }
         T::from_f64(corner_sum(&self.perm, &corners, grad))
     }
@@ -286,7 +305,10 @@ mod tests {
             let axes = core::array::from_fn(|e| AxisWeights::mean(n.fade, lo[e], hi[e]));
             let d = sum::direct_sum(&n.perm, &axes, grad3);
             let t = sum::tabled_sum(&n.perm, &axes, grad3);
-            assert!((d - t).abs() < 1e-14, "{lo:?}..{hi:?}: direct {d} tabled {t}");
+            assert!(
+                (d - t).abs() < 1e-14,
+                "{lo:?}..{hi:?}: direct {d} tabled {t}"
+            );
         }
         let (lo, hi) = ([0.3, -2.6, 1.1, 0.0], [3.7, 6.2, 2.9, 5.5]);
         let axes = core::array::from_fn(|e| AxisWeights::mean(n.fade, lo[e], hi[e]));

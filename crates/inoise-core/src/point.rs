@@ -23,10 +23,11 @@ macro_rules! lerp {
         dot
     }};
     ($perm:ident, $grad:ident, $h:expr, [$($d:ident),*], $ax:ident $(, $rest:ident)*) => {{
-        let prefix: u8 = $h;
+        let mut lattice = u8::wrapping_add($h, $ax.residue);
         let mut acc = 0.0;
         for i in 0..2 {
-            let h = $perm[usize::from(prefix.wrapping_add($ax.residue).wrapping_add(i as u8))];
+            let h = $perm[usize::from(lattice)];
+            lattice = lattice.wrapping_add(1);
             let di = $ax.d[i];
             acc += $ax.w[i] * lerp!($perm, $grad, h, [$($d,)* di], $($rest),*);
         }
@@ -37,11 +38,20 @@ macro_rules! lerp {
 /// `n(p) = Σ_corners g(L)·(p − L) · Π_e w(p_e − L_e)`. Non-finite coordinates give a NaN
 /// fraction, hence a NaN result.
 #[inline(always)]
-pub(crate) fn noise<const D: usize>(perm: &[u8; 256], fade: Fade, p: [f64; D], grad: impl Grad<D>) -> f64 {
+pub(crate) fn noise<const D: usize>(
+    perm: &[u8; 256],
+    fade: Fade,
+    p: [f64; D],
+    grad: impl Grad<D>,
+) -> f64 {
     let axes = p.map(|x| {
         let s = split(x);
         let c = fade.at(s.t);
-        Axis { residue: s.residue, w: [c.w_lo, c.w_hi], d: [s.t, s.t - 1.0] }
+        Axis {
+            residue: s.residue,
+            w: [c.w_lo, c.w_hi],
+            d: [s.t, s.t - 1.0],
+        }
     });
     match axes.as_slice() {
         [x] => lerp!(perm, grad, 0, [], x),

@@ -16,13 +16,15 @@ pub(crate) type Row = [f64; ROW];
 type Table = [Row; 256];
 
 /// Contracts the axes by whichever of the two strategies is cheaper for these sizes.
-pub(crate) fn contract<const D: usize>(perm: &[u8; 256], axes: &[AxisWeights; D], grad: impl Grad<D>) -> f64 {
+pub(crate) fn contract<const D: usize>(
+    perm: &[u8; 256],
+    axes: &[AxisWeights; D],
+    grad: impl Grad<D>,
+) -> f64 {
     let direct = axes.iter().fold(D, |acc, a| acc.saturating_mul(a.len()));
-    let tabled = axes
-        .iter()
-        .enumerate()
-        .skip(1)
-        .fold(0usize, |acc, (e, a)| acc.saturating_add(256 * (e + 1) * a.len()));
+    let tabled = axes.iter().enumerate().skip(1).fold(0usize, |acc, (e, a)| {
+        acc.saturating_add(256 * (e + 1) * a.len())
+    });
     if direct <= tabled {
         direct_sum(perm, axes, grad)
     } else {
@@ -31,7 +33,11 @@ pub(crate) fn contract<const D: usize>(perm: &[u8; 256], axes: &[AxisWeights; D]
 }
 
 /// Nested loops over every combination of entries: cost `Π len`, best for small boxes.
-pub(crate) fn direct_sum<const D: usize>(perm: &[u8; 256], axes: &[AxisWeights; D], grad: impl Grad<D>) -> f64 {
+pub(crate) fn direct_sum<const D: usize>(
+    perm: &[u8; 256],
+    axes: &[AxisWeights; D],
+    grad: impl Grad<D>,
+) -> f64 {
     let mut acc = 0.0;
     walk(perm, axes, grad, 0, 0, 1.0, [0.0; D], &mut acc);
     acc
@@ -72,7 +78,11 @@ fn walk<const D: usize>(
 /// `256 · Σ_{e≥1} len_e`, independent of the product of sizes. Row `A` at level `e` holds,
 /// for the axes `e..D` below prefix `A`, the sums `Σ g_k Π Ŵ` for each outer component
 /// `k < e` and the mixed sum `Σ_{k≥e} g_k Ψ̂_k Π_{j≠k} Ŵ_j`.
-pub(crate) fn tabled_sum<const D: usize>(perm: &[u8; 256], axes: &[AxisWeights; D], grad: impl Grad<D>) -> f64 {
+pub(crate) fn tabled_sum<const D: usize>(
+    perm: &[u8; 256],
+    axes: &[AxisWeights; D],
+    grad: impl Grad<D>,
+) -> f64 {
     // Level D: the gradients themselves, no mixed part yet.
     let leaf = |h: u8| {
         let mut row = [0.0; ROW];
@@ -87,7 +97,11 @@ pub(crate) fn tabled_sum<const D: usize>(perm: &[u8; 256], axes: &[AxisWeights; 
         for (prefix, row) in (0..=255u8).zip(level.iter_mut()) {
             axis.for_each(|en| {
                 let h = perm[usize::from(prefix.wrapping_add(en.residue))];
-                let sub = if e + 1 == D { leaf(h) } else { below[usize::from(h)] };
+                let sub = if e + 1 == D {
+                    leaf(h)
+                } else {
+                    below[usize::from(h)]
+                };
                 for (r, s) in row.iter_mut().zip(&sub).take(e) {
                     *r += en.w * s;
                 }
@@ -100,7 +114,11 @@ pub(crate) fn tabled_sum<const D: usize>(perm: &[u8; 256], axes: &[AxisWeights; 
     if let Some(first) = axes.first() {
         first.for_each(|en| {
             let h = perm[usize::from(en.residue)];
-            let sub = if D == 1 { leaf(h) } else { below[usize::from(h)] };
+            let sub = if D == 1 {
+                leaf(h)
+            } else {
+                below[usize::from(h)]
+            };
             acc += en.w * sub[MIXED] + en.psi * sub[0];
         });
     }

@@ -15,3 +15,8 @@
 #![forbid(unsafe_code)]
 
 pub use inoise_core::*;
+
+/// The README's code blocks, compiled and run as doctests.
+#[doc = include_str!("../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctests;

@@ -111,7 +111,16 @@ pub(crate) fn corner_sum<const D: usize>(
     grad: impl Grad<D>,
 ) -> f64 {
     let row = match axes.as_slice() {
-        [x] => nest!(perm, grad, 0, (x, 0)),
+        // 1D needs no weights, only `Σ g Ψ̂` (an unused third point has `Ψ̂ = 0`).
+        [x] => {
+            let mut row: Row = [0.0; ROW];
+            let mut lattice = x.residue;
+            for psi in x.psi {
+                row[MIXED] += psi * grad(perm[usize::from(lattice)])[0];
+                lattice = lattice.wrapping_add(1);
+            }
+            row
+        }
         [x, y] => nest!(perm, grad, 0, (x, 0), (y, 1)),
         [x, y, z] => nest!(perm, grad, 0, (x, 0), (y, 1), (z, 2)),
         [x, y, z, w] => nest!(perm, grad, 0, (x, 0), (y, 1), (z, 2), (w, 3)),

@@ -51,8 +51,13 @@ impl Float for f32 {
     }
 }
 
-/// Widens every coordinate of a point to `f64`.
+/// Widens every coordinate of a point to `f64`. A plain loop: `<[T; N]>::map` is not
+/// always inlined, and a call per coordinate costs as much as the noise itself.
 #[inline(always)]
 pub(crate) fn widen<T: Float, const D: usize>(p: [T; D]) -> [f64; D] {
-    p.map(Float::to_f64)
+    let mut out = [0.0; D];
+    for (o, v) in out.iter_mut().zip(p) {
+        *o = v.to_f64();
+    }
+    out
 }

@@ -144,9 +144,9 @@ impl Perlin {
 
     /// The box mean in `f64`: NaN for any non-finite coordinate, axes swapped where reversed.
     ///
-    /// A non-finite coordinate either fails the small-box test (its cell is ±∞ or NaN, so
-    /// not within one of the other end's) and is caught before the general sums, or, with
-    /// both ends ±∞ alike, gives NaN fractions and so NaN weights.
+    /// A non-finite coordinate either fails the small-box test and is caught in
+    /// [`Self::large_box_mean`], or, with both ends the same infinity, gives NaN fractions and
+    /// so NaN weights.
     #[inline]
     fn box_mean<T: Float, const D: usize>(&self, lo: [T; D], hi: [T; D], grad: impl Grad<D>) -> T {
         let (lo, hi) = (widen(lo), widen(hi));
@@ -166,19 +166,35 @@ impl Perlin {
         for (e, c) in corners.iter_mut().enumerate() {
             let (a, b) = ordered(e);
             let Some(small) = Corners::small_box(self.fade, a, b) else {
-                // Non-finite coordinates end up here (or give NaN weights above).
-                if lo.iter().chain(&hi).any(|v| !v.is_finite()) {
-                    return T::from_f64(f64::NAN);
-                }
-                let axes = core::array::from_fn(|e| {
-                    let (a, b) = ordered(e);
-                    AxisWeights::mean(self.fade, a, b)
-                });
-                return T::from_f64(sum::contract(&self.perm, &axes, grad));
+                return T::from_f64(self.large_box_mean(lo, hi, grad));
             };
             *c = small;
         }
         T::from_f64(corner_sum(&self.perm, &corners, grad))
+    }
+
+    /// Boxes crossing two or more lattice lines on some axis, and non-finite input (whose
+    /// cells are ±∞ or NaN, so never within one line of the other end). Out of line so the
+    /// small-box path stays compact.
+    #[inline(never)]
+    fn large_box_mean<const D: usize>(
+        &self,
+        lo: [f64; D],
+        hi: [f64; D],
+        grad: impl Grad<D>,
+    ) -> f64 {
+        if lo.iter().chain(&hi).any(|v| !v.is_finite()) {
+            return f64::NAN;
+        }
+        let axes = core::array::from_fn(|e| {
+            let (a, b) = if lo[e] <= hi[e] {
+                (lo[e], hi[e])
+            } else {
+                (hi[e], lo[e])
+            };
+            AxisWeights::mean(self.fade, a, b)
+        });
+        sum::contract(&self.perm, &axes, grad)
     }
 
     /// 1D noise at `x`.

@@ -44,15 +44,21 @@ pub(crate) fn noise<const D: usize>(
     p: [f64; D],
     grad: impl Grad<D>,
 ) -> f64 {
-    let axes = p.map(|x| {
+    // A loop, not `<[f64; D]>::map`, which is not always inlined.
+    let mut axes = [Axis {
+        residue: 0,
+        w: [0.0; 2],
+        d: [0.0; 2],
+    }; D];
+    for (axis, &x) in axes.iter_mut().zip(&p) {
         let s = split(x);
         let c = fade.at(s.t);
-        Axis {
+        *axis = Axis {
             residue: s.residue,
             w: [c.w_lo, c.w_hi],
             d: [s.t, s.t - 1.0],
-        }
-    });
+        };
+    }
     match axes.as_slice() {
         [x] => lerp!(perm, grad, 0, [], x),
         [x, y] => lerp!(perm, grad, 0, [], x, y),

@@ -13,9 +13,7 @@ const N: usize = 4096;
 
 fn points<const D: usize>(seed: u64, range: f64) -> Vec<[f64; D]> {
     let mut rng = fastrand::Rng::with_seed(seed);
-    (0..N)
-        .map(|_| core::array::from_fn(|_| (rng.f64() * 2.0 - 1.0) * range))
-        .collect()
+    (0..N).map(|_| core::array::from_fn(|_| (rng.f64() * 2.0 - 1.0) * range)).collect()
 }
 
 /// Boxes of at most 0.6 cells per axis (a pixel footprint at texture scale).
@@ -54,30 +52,17 @@ fn box_vs_point(c: &mut Criterion) {
                 b.iter(|| pts.iter().map(|&p| n.$point(black_box(p))).sum::<f64>())
             });
             g.bench_function(BenchmarkId::new("box<=0.6", $d), |b| {
-                b.iter(|| {
-                    boxes
-                        .iter()
-                        .map(|&(lo, hi)| n.$mean(black_box(lo), black_box(hi)))
-                        .sum::<f64>()
-                })
+                b.iter(|| boxes.iter().map(|&(lo, hi)| n.$mean(black_box(lo), black_box(hi))).sum::<f64>())
             });
         };
     }
     let pts1: Vec<f64> = points::<1>(11, 100.0).into_iter().map(|p| p[0]).collect();
-    let boxes1: Vec<(f64, f64)> = small_boxes::<1>(21)
-        .into_iter()
-        .map(|(a, b)| (a[0], b[0]))
-        .collect();
+    let boxes1: Vec<(f64, f64)> = small_boxes::<1>(21).into_iter().map(|(a, b)| (a[0], b[0])).collect();
     g.bench_function(BenchmarkId::new("point", 1), |b| {
         b.iter(|| pts1.iter().map(|&x| n.noise1(black_box(x))).sum::<f64>())
     });
     g.bench_function(BenchmarkId::new("box<=0.6", 1), |b| {
-        b.iter(|| {
-            boxes1
-                .iter()
-                .map(|&(lo, hi)| n.inoise1(black_box(lo), black_box(hi)))
-                .sum::<f64>()
-        })
+        b.iter(|| boxes1.iter().map(|&(lo, hi)| n.inoise1(black_box(lo), black_box(hi))).sum::<f64>())
     });
     dim!(2, noise2, inoise2);
     dim!(3, noise3, inoise3);

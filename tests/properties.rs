@@ -11,11 +11,7 @@ use proptest::prelude::*;
 const BOUNDS: [f64; 4] = [BOUND_1D, BOUND_2D, BOUND_3D, BOUND_4D];
 
 fn perlin() -> impl Strategy<Value = Perlin> + Clone {
-    prop_oneof![
-        Just(Perlin::improved()),
-        Just(Perlin::classic()),
-        any::<u64>().prop_map(Perlin::seeded)
-    ]
+    prop_oneof![Just(Perlin::improved()), Just(Perlin::classic()), any::<u64>().prop_map(Perlin::seeded)]
 }
 
 /// Multiples of 1/1024 in ±2^20: adding 256·k stays exact, so the shifted box is the same box.
@@ -25,9 +21,7 @@ fn dyadic() -> impl Strategy<Value = f64> + Clone {
 
 /// Any finite f64 at all, from raw bits.
 fn finite() -> impl Strategy<Value = f64> + Clone {
-    any::<u64>()
-        .prop_map(f64::from_bits)
-        .prop_filter("finite", |x| x.is_finite())
+    any::<u64>().prop_map(f64::from_bits).prop_filter("finite", |x| x.is_finite())
 }
 
 /// Any f64 bit pattern, NaN and infinities included, biased towards the special values.
@@ -48,10 +42,7 @@ fn any_bits() -> impl Strategy<Value = f64> + Clone {
 fn boxes<const D: usize>(
     coord: impl Strategy<Value = f64> + Clone,
 ) -> impl Strategy<Value = ([f64; D], [f64; D])> {
-    (
-        proptest::array::uniform(coord.clone()),
-        proptest::array::uniform(coord),
-    )
+    (proptest::array::uniform(coord.clone()), proptest::array::uniform(coord))
 }
 
 macro_rules! per_dimension {

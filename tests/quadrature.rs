@@ -11,11 +11,7 @@ const TOL64: f64 = 1e-12;
 const TOL32: f64 = 1e-5;
 
 fn fields() -> [Perlin; 3] {
-    [
-        Perlin::improved(),
-        Perlin::classic(),
-        Perlin::seeded(2001).with_fade(Fade::Quintic),
-    ]
+    [Perlin::improved(), Perlin::classic(), Perlin::seeded(2001).with_fade(Fade::Quintic)]
 }
 
 /// Random boxes spanning up to `cells` cells per axis near the origin.
@@ -40,20 +36,9 @@ fn against_quadrature<const D: usize>(count: usize, cells: f64) -> f64 {
         for (lo, hi) in random_boxes::<D>(0xD1 + k as u64, count, cells) {
             let got = inoise(n, lo, hi);
             let want = reference(n, lo, hi);
-            worst = worst.max(check_box(
-                &format!("{D}D field {k}"),
-                lo,
-                hi,
-                got,
-                want,
-                TOL64,
-            ));
+            worst = worst.max(check_box(&format!("{D}D field {k}"), lo, hi, got, want, TOL64));
             // Reversed on every axis: the same box, so the same bits.
-            assert_eq!(
-                inoise(n, hi, lo).to_bits(),
-                got.to_bits(),
-                "reversed {D}D box"
-            );
+            assert_eq!(inoise(n, hi, lo).to_bits(), got.to_bits(), "reversed {D}D box");
         }
     }
     worst
@@ -92,14 +77,7 @@ fn tiny_boxes() {
                 uniform(&mut rng, -3.0, 3.0),
             ];
             let hi = lo.map(|x| x + 1e-9);
-            check_box(
-                "tiny 3D",
-                lo,
-                hi,
-                inoise(&n, lo, hi),
-                reference(&n, lo, hi),
-                TOL64,
-            );
+            check_box("tiny 3D", lo, hi, inoise(&n, lo, hi), reference(&n, lo, hi), TOL64);
         }
     }
 }
@@ -109,31 +87,11 @@ fn straddling_lattice_lines_by_one_ulp() {
     let n = Perlin::improved();
     for k in [-3.0f64, -1.0, 0.0, 1.0, 2.0, 17.0, 255.0, 256.0] {
         let (below, above) = (k.next_down(), k.next_up());
-        for (lo, hi) in [
-            (below, above),
-            (below, k),
-            (k, above),
-            (below, k + 0.5),
-            (k - 0.5, above),
-        ] {
+        for (lo, hi) in [(below, above), (below, k), (k, above), (below, k + 0.5), (k - 0.5, above)] {
             let lo3 = [lo, 0.3, k + 0.25];
             let hi3 = [hi, 0.7, k + 0.75];
-            check_box(
-                "straddle",
-                lo3,
-                hi3,
-                inoise(&n, lo3, hi3),
-                reference(&n, lo3, hi3),
-                TOL64,
-            );
-            check_box(
-                "straddle 1D",
-                [lo],
-                [hi],
-                inoise(&n, [lo], [hi]),
-                reference(&n, [lo], [hi]),
-                TOL64,
-            );
+            check_box("straddle", lo3, hi3, inoise(&n, lo3, hi3), reference(&n, lo3, hi3), TOL64);
+            check_box("straddle 1D", [lo], [hi], inoise(&n, [lo], [hi]), reference(&n, [lo], [hi]), TOL64);
         }
     }
 }
@@ -144,29 +102,11 @@ fn degenerate_axes_give_point_values_along_them() {
         for (lo, mut hi) in random_boxes::<3>(77, 60, 2.0) {
             // Axis 1 degenerate: the reference puts one node there (weight 1).
             hi[1] = lo[1];
-            check_box(
-                "one degenerate axis",
-                lo,
-                hi,
-                inoise(&n, lo, hi),
-                reference(&n, lo, hi),
-                TOL64,
-            );
+            check_box("one degenerate axis", lo, hi, inoise(&n, lo, hi), reference(&n, lo, hi), TOL64);
             hi[0] = lo[0];
-            check_box(
-                "two degenerate axes",
-                lo,
-                hi,
-                inoise(&n, lo, hi),
-                reference(&n, lo, hi),
-                TOL64,
-            );
+            check_box("two degenerate axes", lo, hi, inoise(&n, lo, hi), reference(&n, lo, hi), TOL64);
             hi = lo;
-            assert_eq!(
-                inoise(&n, lo, hi).to_bits(),
-                n.noise3(lo).to_bits(),
-                "all degenerate: noise(lo)"
-            );
+            assert_eq!(inoise(&n, lo, hi).to_bits(), n.noise3(lo).to_bits(), "all degenerate: noise(lo)");
         }
     }
 }
@@ -175,29 +115,13 @@ fn degenerate_axes_give_point_values_along_them() {
 fn boxes_spanning_hundreds_of_cells() {
     // Interior folding: 300 and 700 cells on one axis (quadrature over every cell).
     let n = Perlin::improved();
-    for (lo, hi) in [
-        ([0.3, -0.2], [300.9, 0.4]),
-        ([-350.25, 1.5], [349.5, 2.0]),
-        ([5.5, -1.0], [6.0, 699.75]),
-    ] {
-        check_box(
-            "long 2D",
-            lo,
-            hi,
-            inoise(&n, lo, hi),
-            reference(&n, lo, hi),
-            TOL64,
-        );
+    for (lo, hi) in
+        [([0.3, -0.2], [300.9, 0.4]), ([-350.25, 1.5], [349.5, 2.0]), ([5.5, -1.0], [6.0, 699.75])]
+    {
+        check_box("long 2D", lo, hi, inoise(&n, lo, hi), reference(&n, lo, hi), TOL64);
     }
     let (lo, hi) = ([0.5, 0.1, 0.2], [260.5, 1.9, 0.3]);
-    check_box(
-        "long 3D",
-        lo,
-        hi,
-        inoise(&n, lo, hi),
-        reference(&n, lo, hi),
-        TOL64,
-    );
+    check_box("long 3D", lo, hi, inoise(&n, lo, hi), reference(&n, lo, hi), TOL64);
 }
 
 /// Far boxes and their hand-reduced equivalents near the origin. Each reduction shifts by a
@@ -233,14 +157,7 @@ fn far_from_the_origin_and_the_whole_range() {
             let hi3 = [0.9, hi, -0.4];
             let want = reference(&n, [0.2, rlo, -1.3], [0.9, rhi, -0.4]);
             check_box("far 3D", lo3, hi3, inoise(&n, lo3, hi3), want, TOL64);
-            check_box(
-                "far 1D",
-                [lo],
-                [hi],
-                inoise(&n, [lo], [hi]),
-                reference(&n, [rlo], [rhi]),
-                TOL64,
-            );
+            check_box("far 1D", [lo], [hi], inoise(&n, [lo], [hi]), reference(&n, [rlo], [rhi]), TOL64);
             let lo2 = [lo, lo];
             let hi2 = [hi, hi];
             check_box(
@@ -274,12 +191,7 @@ fn f32_boxes_within_1e_5() {
         let got = inoise_f32(&n, lo, hi);
         let want = reference(&n, lo.map(f64::from), hi.map(f64::from));
         let err = (got - want).abs();
-        assert!(
-            err <= TOL32,
-            "f32: {err:e}\n lo = [{}]\n hi = [{}]",
-            show32(lo),
-            show32(hi)
-        );
+        assert!(err <= TOL32, "f32: {err:e}\n lo = [{}]\n hi = [{}]", show32(lo), show32(hi));
         worst = worst.max(err);
     }
     // Far f32: 3e38 ≡ 0 (mod 256) with a whole-period ulp; the whole f32 range likewise.
@@ -288,9 +200,6 @@ fn f32_boxes_within_1e_5() {
     let want = reference(&n, [0.0, 0.25], [256.0, 0.5]);
     assert!((got - want).abs() <= TOL32, "far f32: {got:e} vs {want:e}");
     let got = inoise_f32(&n, [-f32::MAX, 0.25], [f32::MAX, 0.5]);
-    assert!(
-        (got - want).abs() <= TOL32,
-        "whole f32 range: {got:e} vs {want:e}"
-    );
+    assert!((got - want).abs() <= TOL32, "whole f32 range: {got:e} vs {want:e}");
     eprintln!("worst f32 |inoise − quadrature|: {worst:e}");
 }

@@ -14,14 +14,11 @@ use inoise::{Fade, Perlin};
 const DATA: &str = include_str!("data/vectors.txt");
 
 fn rows(kind: &str) -> impl Iterator<Item = Vec<&'static str>> + '_ {
-    DATA.lines()
-        .filter(move |l| l.split(' ').next() == Some(kind))
-        .map(|l| l.split(' ').skip(1).collect())
+    DATA.lines().filter(move |l| l.split(' ').next() == Some(kind)).map(|l| l.split(' ').skip(1).collect())
 }
 
 fn num(s: &str) -> f64 {
-    s.parse()
-        .unwrap_or_else(|_| panic!("bad number {s:?} in vectors.txt"))
+    s.parse().unwrap_or_else(|_| panic!("bad number {s:?} in vectors.txt"))
 }
 
 fn field(name: &str) -> Perlin {
@@ -43,15 +40,8 @@ fn seeded_shuffle_is_the_documented_one() {
     let mut n = 0;
     for r in rows("perm") {
         let seed: u64 = r[0].parse().unwrap_or_default();
-        let want: Vec<u8> = r[1..]
-            .iter()
-            .map(|s| s.parse().unwrap_or_default())
-            .collect();
-        assert_eq!(
-            &Perlin::seeded(seed).permutation()[..16],
-            &want[..],
-            "seed {seed}"
-        );
+        let want: Vec<u8> = r[1..].iter().map(|s| s.parse().unwrap_or_default()).collect();
+        assert_eq!(&Perlin::seeded(seed).permutation()[..16], &want[..], "seed {seed}");
         n += 1;
     }
     assert_eq!(n, 3);
@@ -67,12 +57,7 @@ fn noise3_matches_perlins_improved_noise() {
         let p = fixed::<3>(&v);
         let got: f64 = n.noise3(p);
         let err = (got - v[3]).abs();
-        assert!(
-            err <= 1e-14,
-            "noise3 at [{}]: {got} vs Perlin {}",
-            show(p),
-            v[3]
-        );
+        assert!(err <= 1e-14, "noise3 at [{}]: {got} vs Perlin {}", show(p), v[3]);
         worst.0 = worst.0.max(err);
         count += 1;
     }
@@ -82,11 +67,7 @@ fn noise3_matches_perlins_improved_noise() {
         let p32 = fixed::<3>(&v).map(|x| x as f32);
         let got: f32 = n.noise3(p32);
         let err32 = (f64::from(got) - v[3]).abs();
-        assert!(
-            err32 <= 1e-6,
-            "f32 noise3 at {p32:?}: {got} vs Perlin {}",
-            v[3]
-        );
+        assert!(err32 <= 1e-6, "f32 noise3 at {p32:?}: {got} vs Perlin {}", v[3]);
         worst.1 = worst.1.max(err32);
     }
     // Published values (DESIGN.md §1, from ImprovedNoise.java).
@@ -99,10 +80,7 @@ fn noise3_matches_perlins_improved_noise() {
         assert!((got - want).abs() <= 1e-14, "noise3({p:?}) = {got}");
     }
     assert_eq!(count, 200);
-    eprintln!(
-        "worst |noise3 − ImprovedNoise|: f64 {:e}, f32 {:e}",
-        worst.0, worst.1
-    );
+    eprintln!("worst |noise3 − ImprovedNoise|: f64 {:e}, f32 {:e}", worst.0, worst.1);
 }
 
 #[test]
@@ -119,12 +97,7 @@ fn noise_of_every_dimension_matches_the_exact_definition() {
             3 => noise(&n, fixed::<3>(&v)),
             _ => noise(&n, fixed::<4>(&v)),
         };
-        assert!(
-            (got - want).abs() <= 1e-14,
-            "{} {dim}D at {:?}: {got} vs exact {want}",
-            r[0],
-            &v[..dim]
-        );
+        assert!((got - want).abs() <= 1e-14, "{} {dim}D at {:?}: {got} vs exact {want}", r[0], &v[..dim]);
         count += 1;
     }
     assert_eq!(count, 400);

@@ -24,10 +24,7 @@ pub fn axis_nodes(lo: f64, hi: f64) -> Vec<(f64, f64)> {
     }
     let first = lo.floor();
     let cells = hi.floor() - first;
-    assert!(
-        cells <= 4096.0,
-        "quadrature reference only for boxes of a few thousand cells"
-    );
+    assert!(cells <= 4096.0, "quadrature reference only for boxes of a few thousand cells");
     // (cell mod 256, local start, length): lengths from the exact endpoints, since a local
     // start such as `-5e-324 - (-1)` rounds to 1.
     let mut pieces = Vec::new();
@@ -121,18 +118,12 @@ pub fn inoise_f32<const D: usize>(n: &Perlin, lo: [f32; D], hi: [f32; D]) -> f64
 
 /// Decimal and bit pattern of each coordinate, for replaying a failure.
 pub fn show<const D: usize>(v: [f64; D]) -> String {
-    v.iter()
-        .map(|x| format!("{x:e} ({:#018x})", x.to_bits()))
-        .collect::<Vec<_>>()
-        .join(", ")
+    v.iter().map(|x| format!("{x:e} ({:#018x})", x.to_bits())).collect::<Vec<_>>().join(", ")
 }
 
 /// `show` for `f32`.
 pub fn show32<const D: usize>(v: [f32; D]) -> String {
-    v.iter()
-        .map(|x| format!("{x:e} ({:#010x})", x.to_bits()))
-        .collect::<Vec<_>>()
-        .join(", ")
+    v.iter().map(|x| format!("{x:e} ({:#010x})", x.to_bits())).collect::<Vec<_>>().join(", ")
 }
 
 /// Asserts `|got − want| ≤ tol`, printing the box in decimal and bits otherwise; returns the error.

@@ -12,32 +12,22 @@ pub(crate) struct Weight {
     pub psi: f64,
 }
 
-/// The lattice points strictly inside the interval, where `Ŵ = 1/width` and `Ψ̂ = 0`, folded
-/// mod 256: every residue gets `base`, and the `extra_len` residues from `start` get `extra` more.
+/// The lattice points strictly inside the interval that are left after whole periods are
+/// dropped: `len` consecutive residues from `start`, each with `Ŵ = weight`, `Ψ̂ = 0`.
+///
+/// Whole periods drop out exactly: for any fixed other coordinates, the noise integrates to
+/// zero over a period along any axis, since every wavelet there integrates to zero and the
+/// other components' gradients sum to zero over the 256 hash values (see `grad.rs`). So the
+/// interior points of `N` whole periods contribute nothing, whatever `N`.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct Interior {
-    start: u8,
-    extra_len: u8,
-    base: f64,
-    extra: f64,
+pub(crate) struct Run {
+    pub start: u8,
+    pub len: u8,
+    pub weight: f64,
 }
 
-impl Interior {
-    const EMPTY: Self = Self {
-        start: 0,
-        extra_len: 0,
-        base: 0.0,
-        extra: 0.0,
-    };
-
-    /// Number of distinct residues this run touches.
-    fn len(&self) -> usize {
-        if self.base > 0.0 {
-            256
-        } else {
-            usize::from(self.extra_len)
-        }
-    }
+impl Run {
+    const EMPTY: Self = Self { start: 0, len: 0, weight: 0.0 };
 }
 
 /// The weights of one axis of a box: up to four boundary points plus the folded interior.
@@ -45,27 +35,15 @@ impl Interior {
 pub(crate) struct AxisWeights {
     edges: [Weight; 4],
     n_edges: u8,
-    interior: Interior,
+    run: Run,
 }
 
 impl AxisWeights {
     #[inline(always)]
     fn one_cell(residue: u8, c: CornerWeights) -> Self {
-        let lo = Weight {
-            residue,
-            w: c.w_lo,
-            psi: c.psi_lo,
-        };
-        let hi = Weight {
-            residue: residue.wrapping_add(1),
-            w: c.w_hi,
-            psi: c.psi_hi,
-        };
-        Self {
-            edges: [lo, hi, lo, lo],
-            n_edges: 2,
-            interior: Interior::EMPTY,
-        }
+        let lo = Weight { residue, w: c.w_lo, psi: c.psi_lo };
+        let hi = Weight { residue: residue.wrapping_add(1), w: c.w_hi, psi: c.psi_hi };
+        Self { edges: [lo, hi, lo, lo], n_edges: 2, run: Run::EMPTY }
     }
 
     /// The mean weights over `[lo, hi]`, finite with `lo ≤ hi`.
@@ -80,32 +58,15 @@ impl AxisWeights {
         if a.cell == b.cell {
             // A degenerate axis takes the point weights themselves, not their (equal up to
             // rounding) mean over a zero-width piece.
-            let c = if a.t == b.t {
-                fade.at(a.t)
-            } else {
-                fade.mean(a.t, b.t)
-            };
+            let c = if a.t == b.t { fade.at(a.t) } else { fade.mean(a.t, b.t) };
             return Self::one_cell(a.residue, c);
         }
         let span = b.cell - a.cell; // ≥ 1; rounds only past 2^53, where it no longer matters
         if span == f64::INFINITY {
             // Wider than f64 can count (only near ±f64::MAX): the boundary weighs ~1/span ≈ 0
-            // and the interior is uniform over residues to within 256/span ≈ 1e-306.
-            let interior = Interior {
-                start: 0,
-                extra_len: 0,
-                base: 1.0 / 256.0,
-                extra: 0.0,
-            };
-            return Self {
-                edges: [Weight {
-                    residue: 0,
-                    w: 0.0,
-                    psi: 0.0,
-                }; 4],
-                n_edges: 0,
-                interior,
-            };
+            // and the rest is whole periods, which contribute nothing (see [`Run`]).
+            let zero = Weight { residue: 0, w: 0.0, psi: 0.0 };
+            return Self { edges: [zero; 4], n_edges: 0, run: Run::EMPTY };
         }
         let (la, lb) = (1.0 - a.t, b.t);
         let (ma, mb) = (fade.mean(a.t, 1.0), fade.mean(0.0, b.t));
@@ -115,22 +76,13 @@ impl AxisWeights {
         let full = if whole {
             fade.full_cell()
         } else {
-            CornerWeights {
-                w_lo: 0.0,
-                w_hi: 0.0,
-                psi_lo: 0.0,
-                psi_hi: 0.0,
-            }
+            CornerWeights { w_lo: 0.0, w_hi: 0.0, psi_lo: 0.0, psi_hi: 0.0 }
         };
         let width = la + lb + (span - 1.0);
         let inv = 1.0 / width;
         let (ra, rb) = (a.residue, b.residue);
         let edges = [
-            Weight {
-                residue: ra,
-                w: la * ma.w_lo * inv,
-                psi: la * ma.psi_lo * inv,
-            },
+            Weight { residue: ra, w: la * ma.w_lo * inv, psi: la * ma.psi_lo * inv },
             Weight {
                 residue: ra.wrapping_add(1),
                 w: (la * ma.w_hi + full.w_lo) * inv,
@@ -141,38 +93,22 @@ impl AxisWeights {
                 w: (lb * mb.w_lo + full.w_hi) * inv,
                 psi: (lb * mb.psi_lo + full.psi_hi) * inv,
             },
-            Weight {
-                residue: rb.wrapping_add(1),
-                w: lb * mb.w_hi * inv,
-                psi: lb * mb.psi_hi * inv,
-            },
+            Weight { residue: rb.wrapping_add(1), w: lb * mb.w_hi * inv, psi: lb * mb.psi_hi * inv },
         ];
-        let interior = if span >= 3.0 {
-            // span − 2 interior points from ia+2; their count mod 256 comes from the exact
-            // residues, the number of whole periods from the (possibly rounded) span.
-            let count = span - 2.0;
-            let extra_len = rb.wrapping_sub(ra).wrapping_sub(2);
-            let periods = libm::floor(count / 256.0);
-            Interior {
-                start: ra.wrapping_add(2),
-                extra_len,
-                base: periods * inv,
-                extra: inv,
-            }
+        // span − 2 interior points from ia+2; all but `count mod 256` of them make up whole
+        // periods, and that remainder comes exactly from the residues.
+        let run = if span >= 3.0 {
+            Run { start: ra.wrapping_add(2), len: rb.wrapping_sub(ra).wrapping_sub(2), weight: inv }
         } else {
-            Interior::EMPTY
+            Run::EMPTY
         };
-        Self {
-            edges,
-            n_edges: 4,
-            interior,
-        }
+        Self { edges, n_edges: 4, run }
     }
 
     /// How many entries [`Self::for_each`] visits.
     #[inline]
     pub(crate) fn len(&self) -> usize {
-        usize::from(self.n_edges) + self.interior.len()
+        usize::from(self.n_edges) + usize::from(self.run.len)
     }
 
     /// The boundary points: the only ones with `Ψ̂ ≠ 0`.
@@ -181,31 +117,24 @@ impl AxisWeights {
         self.edges.get(..usize::from(self.n_edges)).unwrap_or(&[])
     }
 
-    /// Visits every entry: boundary points, then interior residues (`psi = 0`). Entries may
-    /// repeat a residue; the sum over entries is what counts.
+    /// The interior points left after whole periods.
+    #[inline(always)]
+    pub(crate) fn run(&self) -> Run {
+        self.run
+    }
+
+    /// Visits every entry: boundary points, then the run (`psi = 0`). Entries may repeat a
+    /// residue; the sum over entries is what counts.
     #[inline(always)]
     pub(crate) fn for_each(&self, mut f: impl FnMut(Weight)) {
         for &e in self.edges() {
             f(e);
         }
-        let run = self.interior;
-        if run.base > 0.0 {
-            for j in 0..=255u8 {
-                let extra = if j < run.extra_len { run.extra } else { 0.0 };
-                f(Weight {
-                    residue: run.start.wrapping_add(j),
-                    w: run.base + extra,
-                    psi: 0.0,
-                });
-            }
-        } else {
-            for j in 0..run.extra_len {
-                f(Weight {
-                    residue: run.start.wrapping_add(j),
-                    w: run.extra,
-                    psi: 0.0,
-                });
-            }
+        let run = self.run;
+        let mut residue = run.start;
+        for _ in 0..run.len {
+            f(Weight { residue, w: run.weight, psi: 0.0 });
+            residue = residue.wrapping_add(1);
         }
     }
 }
@@ -214,7 +143,7 @@ impl AxisWeights {
 mod tests {
     use super::*;
 
-    fn totals(a: &AxisWeights) -> (f64, usize) {
+    fn total_weight(a: &AxisWeights) -> (f64, usize) {
         let (mut sum, mut n) = (0.0, 0);
         a.for_each(|e| {
             sum += e.w;
@@ -224,7 +153,9 @@ mod tests {
     }
 
     #[test]
-    fn weights_are_a_partition_of_unity() {
+    fn weights_and_dropped_periods_make_a_partition_of_unity() {
+        // Σ_L ∫w(x − L) = width; whole periods of interior points (weight 1/width each) are
+        // left out, so Σ Ŵ = 1 − 256·N/width with N = floor((span − 2) / 256).
         for fade in [Fade::Quintic, Fade::Cubic] {
             for (lo, hi) in [
                 (0.25, 0.75),
@@ -233,42 +164,29 @@ mod tests {
                 (0.5, 3.5),
                 (-3.3, 700.1),
                 (1e15, 1e15 + 1000.5),
-                (-f64::MAX, f64::MAX),
-                (-1e300, 1e300),
                 (1.0 - f64::EPSILON / 2.0, 1.0 + f64::EPSILON),
             ] {
                 let a = AxisWeights::mean(fade, lo, hi);
-                let (sum, n) = totals(&a);
-                assert!((sum - 1.0).abs() < 1e-13, "[{lo:e}, {hi:e}]: Σw = {sum}");
+                let (sum, n) = total_weight(&a);
+                let span = libm::floor(hi) - libm::floor(lo);
+                let periods = if span >= 2.0 { libm::floor((span - 2.0) / 256.0) } else { 0.0 };
+                let want = 1.0 - 256.0 * periods / (hi - lo);
+                assert!((sum - want).abs() < 1e-13, "[{lo:e}, {hi:e}]: Σw = {sum}, want {want}");
                 assert_eq!(n, a.len());
-                assert!(n <= 260);
+                assert!(n <= 259);
             }
         }
     }
 
     #[test]
-    fn interior_counts_fold_by_period() {
-        // [0.5, 600.5]: interior points 2..=599, i.e. 598 = 2·256 + 86 points.
+    fn the_run_is_what_whole_periods_leave() {
+        // [0.5, 600.5]: interior points 2..=599, 598 = 2·256 + 86 of them: the run is the 86
+        // residues 2..=87, each once, at 1/600.
         let a = AxisWeights::mean(Fade::Quintic, 0.5, 600.5);
-        let mut per_residue = [0.0f64; 256];
-        a.for_each(|e| per_residue[usize::from(e.residue)] += e.w);
-        let edge_residues: [usize; 4] = [0, 1, 600 % 256, 600 % 256 + 1];
-        assert_eq!(
-            a.edges()
-                .iter()
-                .map(|e| usize::from(e.residue))
-                .collect::<std::vec::Vec<_>>(),
-            edge_residues
-        );
-        let unit = 1.0 / 600.0;
-        // Away from the edges: 3 (3, 259, 515) and 87 (87, 343, 599) occur three times, 90
-        // (90, 346) and 255 (255, 511) twice.
-        for (r, times) in [(3, 3.0), (87, 3.0), (90, 2.0), (255, 2.0)] {
-            assert!(
-                (per_residue[r] - times * unit).abs() < 1e-15,
-                "residue {r}: {}",
-                per_residue[r]
-            );
-        }
+        assert_eq!(a.run(), Run { start: 2, len: 86, weight: 1.0 / 600.0 });
+        let edge_residues: std::vec::Vec<u8> = a.edges().iter().map(|e| e.residue).collect();
+        assert_eq!(edge_residues, [0, 1, 88, 89]);
+        // The whole range is all whole periods and a negligible boundary.
+        assert_eq!(AxisWeights::mean(Fade::Quintic, -f64::MAX, f64::MAX).len(), 0);
     }
 }

@@ -22,12 +22,7 @@ pub(crate) struct Corners {
 }
 
 impl Corners {
-    pub(crate) const EMPTY: Self = Self {
-        residue: 0,
-        n: 0,
-        w: [0.0; 3],
-        psi: [0.0; 3],
-    };
+    pub(crate) const EMPTY: Self = Self { residue: 0, n: 0, w: [0.0; 3], psi: [0.0; 3] };
 
     #[inline(always)]
     fn len(&self) -> usize {
@@ -44,11 +39,7 @@ impl Corners {
         let a = split(lo);
         let b = split(hi);
         if a.cell == b.cell {
-            let m = if a.t == b.t {
-                fade.at(a.t)
-            } else {
-                fade.mean(a.t, b.t)
-            };
+            let m = if a.t == b.t { fade.at(a.t) } else { fade.mean(a.t, b.t) };
             return Some(Self {
                 residue: a.residue,
                 n: 2,
@@ -67,11 +58,7 @@ impl Corners {
             residue: a.residue,
             n: 3,
             w: [fa * ma.w_lo, fa * ma.w_hi + fb * mb.w_lo, fb * mb.w_hi],
-            psi: [
-                fa * ma.psi_lo,
-                fa * ma.psi_hi + fb * mb.psi_lo,
-                fb * mb.psi_hi,
-            ],
+            psi: [fa * ma.psi_lo, fa * ma.psi_hi + fb * mb.psi_lo, fb * mb.psi_hi],
         })
     }
 }
@@ -105,11 +92,7 @@ macro_rules! nest {
 /// `Σ_L Σ_k g_k(L) Ψ̂_k(L_k) Π_{e≠k} Ŵ_e(L_e)` over the given lattice points, `D = 1..=4`.
 #[inline(always)]
 #[allow(clippy::reversed_empty_ranges)]
-pub(crate) fn corner_sum<const D: usize>(
-    perm: &[u8; 256],
-    axes: &[Corners; D],
-    grad: impl Grad<D>,
-) -> f64 {
+pub(crate) fn corner_sum<const D: usize>(perm: &[u8; 256], axes: &[Corners; D], grad: impl Grad<D>) -> f64 {
     let row = match axes.as_slice() {
         // 1D needs no weights, only `Σ g Ψ̂` (an unused third point has `Ψ̂ = 0`).
         [x] => {

@@ -52,12 +52,7 @@ impl Fade {
     pub(crate) fn at(self, t: f64) -> CornerWeights {
         let f = self.eval(t);
         let w_lo = 1.0 - f;
-        CornerWeights {
-            w_lo,
-            w_hi: f,
-            psi_lo: t * w_lo,
-            psi_hi: (t - 1.0) * f,
-        }
+        CornerWeights { w_lo, w_hi: f, psi_lo: t * w_lo, psi_hi: (t - 1.0) * f }
     }
 
     /// Corner weights averaged over the piece `[u0, u1]` of a cell, `0 ≤ u0 ≤ u1 ≤ 1`.
@@ -81,20 +76,12 @@ impl Fade {
                 let p4 = p2 * p2;
                 let s5 = q2 * s3 + p4 * s1;
                 let s6 = q2 * s4 + p4 * u0 * s1;
-                (
-                    2.5 * s3 - 3.0 * s4 + s5,
-                    2.0 * s4 - 2.5 * s5 + (6.0 / 7.0) * s6,
-                )
+                (2.5 * s3 - 3.0 * s4 + s5, 2.0 * s4 - 2.5 * s5 + (6.0 / 7.0) * s6)
             }
             Self::Cubic => (s2 - 0.5 * s3, 0.75 * s3 - 0.4 * s4),
         };
         let t = 0.5 * s1;
-        CornerWeights {
-            w_lo: 1.0 - f,
-            w_hi: f,
-            psi_lo: t - tf,
-            psi_hi: tf - f,
-        }
+        CornerWeights { w_lo: 1.0 - f, w_hi: f, psi_lo: t - tf, psi_hi: tf - f }
     }
 
     /// [`Self::mean`] over `[0, u]`, where `s_k = u^k`: the same values, fewer operations.
@@ -103,18 +90,10 @@ impl Fade {
         let u2 = u * u;
         let u3 = u2 * u;
         let (f, tf) = match self {
-            Self::Quintic => (
-                u3 * (2.5 + u * (u - 3.0)),
-                u3 * u * (2.0 + u * ((6.0 / 7.0) * u - 2.5)),
-            ),
+            Self::Quintic => (u3 * (2.5 + u * (u - 3.0)), u3 * u * (2.0 + u * ((6.0 / 7.0) * u - 2.5))),
             Self::Cubic => (u2 * (1.0 - 0.5 * u), u3 * (0.75 - 0.4 * u)),
         };
-        CornerWeights {
-            w_lo: 1.0 - f,
-            w_hi: f,
-            psi_lo: 0.5 * u - tf,
-            psi_hi: tf - f,
-        }
+        CornerWeights { w_lo: 1.0 - f, w_hi: f, psi_lo: 0.5 * u - tf, psi_hi: tf - f }
     }
 
     /// Corner weights averaged over a whole cell.
@@ -139,10 +118,7 @@ mod tests {
             assert_eq!(fade.eval(1.0), 1.0);
             for i in 0..=64 {
                 let t = f64::from(i) / 64.0;
-                assert!(
-                    close(fade.eval(1.0 - t), 1.0 - fade.eval(t), 1e-15),
-                    "{fade:?} t={t}"
-                );
+                assert!(close(fade.eval(1.0 - t), 1.0 - fade.eval(t), 1e-15), "{fade:?} t={t}");
             }
         }
     }
@@ -154,12 +130,8 @@ mod tests {
             for i in 0..=100 {
                 let u = f64::from(i) / 100.0;
                 let (m, p) = (fade.mean(u, u), fade.at(u));
-                for (a, b) in [
-                    (m.w_lo, p.w_lo),
-                    (m.w_hi, p.w_hi),
-                    (m.psi_lo, p.psi_lo),
-                    (m.psi_hi, p.psi_hi),
-                ] {
+                for (a, b) in [(m.w_lo, p.w_lo), (m.w_hi, p.w_hi), (m.psi_lo, p.psi_lo), (m.psi_hi, p.psi_hi)]
+                {
                     assert!(close(a, b, 4e-15), "{fade:?} u={u}: {a} vs {b}");
                 }
             }
@@ -172,12 +144,8 @@ mod tests {
             for i in 0..=100 {
                 let u = f64::from(i) / 100.0;
                 let (a, b) = (fade.mean(0.0, u), fade.mean_from_zero(u));
-                for (x, y) in [
-                    (a.w_lo, b.w_lo),
-                    (a.w_hi, b.w_hi),
-                    (a.psi_lo, b.psi_lo),
-                    (a.psi_hi, b.psi_hi),
-                ] {
+                for (x, y) in [(a.w_lo, b.w_lo), (a.w_hi, b.w_hi), (a.psi_lo, b.psi_lo), (a.psi_hi, b.psi_hi)]
+                {
                     assert!(close(x, y, 4e-15), "{fade:?} u={u}: {x} vs {y}");
                 }
             }
@@ -219,10 +187,7 @@ mod tests {
                 let m = fade.mean(u0, u1);
                 for (a, v) in acc.iter().zip([m.w_lo, m.w_hi, m.psi_lo, m.psi_hi]) {
                     let simpson = a * h / 3.0 / (u1 - u0);
-                    assert!(
-                        close(simpson, v, 1e-13),
-                        "{fade:?} [{u0}, {u1}]: {simpson} vs {v}"
-                    );
+                    assert!(close(simpson, v, 1e-13), "{fade:?} [{u0}, {u1}]: {simpson} vs {v}");
                 }
             }
         }

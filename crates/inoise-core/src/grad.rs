@@ -27,16 +27,8 @@ pub(crate) fn grad1(h: u8) -> [f64; 1] {
     [GRAD1[usize::from(h & 15)]]
 }
 
-const GRAD2: [[f64; 2]; 8] = [
-    [1.0, 0.5],
-    [-1.0, 0.5],
-    [1.0, -0.5],
-    [-1.0, -0.5],
-    [0.5, 1.0],
-    [-0.5, 1.0],
-    [0.5, -1.0],
-    [-0.5, -1.0],
-];
+const GRAD2: [[f64; 2]; 8] =
+    [[1.0, 0.5], [-1.0, 0.5], [1.0, -0.5], [-1.0, -0.5], [0.5, 1.0], [-0.5, 1.0], [0.5, -1.0], [-0.5, -1.0]];
 
 /// 2D: eight directions at alternating 36.9° and 53.1° spacing, all of length √5/2.
 #[inline(always)]
@@ -129,12 +121,29 @@ mod tests {
         for h in 0..=255u8 {
             let g = grad3(h);
             let (x, y, z) = (0.3, -1.7, 2.9);
-            assert_eq!(
-                g[0] * x + g[1] * y + g[2] * z,
-                perlin_grad(h, x, y, z),
-                "h = {h}"
-            );
+            assert_eq!(g[0] * x + g[1] * y + g[2] * z, perlin_grad(h, x, y, z), "h = {h}");
         }
+    }
+
+    #[test]
+    fn every_component_sums_to_zero_over_all_hashes() {
+        // This is why whole periods of a box drop out (axis.rs, `Run`).
+        let mut sums = [[0.0f64; 4]; 4];
+        for h in 0..=255u8 {
+            for (k, g) in grad1(h).iter().enumerate() {
+                sums[0][k] += g;
+            }
+            for (k, g) in grad2(h).iter().enumerate() {
+                sums[1][k] += g;
+            }
+            for (k, g) in grad3(h).iter().enumerate() {
+                sums[2][k] += g;
+            }
+            for (k, g) in grad4(h).iter().enumerate() {
+                sums[3][k] += g;
+            }
+        }
+        assert_eq!(sums, [[0.0; 4]; 4]);
     }
 
     #[test]

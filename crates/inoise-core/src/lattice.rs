@@ -37,11 +37,7 @@ pub(crate) fn split(x: f64) -> Split {
             i += 1;
         }
         #[allow(clippy::cast_precision_loss, clippy::cast_sign_loss)]
-        Split {
-            cell: i as f64,
-            residue: (i & 255) as u8,
-            t,
-        }
+        Split { cell: i as f64, residue: (i & 255) as u8, t }
     } else {
         // Integer-valued, or ±∞/NaN (then t is NaN and the residue is irrelevant).
         // x / 256 and 256·floor(x / 256) are exact, and so is the difference (< 256).
@@ -51,11 +47,7 @@ pub(crate) fn split(x: f64) -> Split {
         let t = x - x;
         #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
         let residue = r as u8; // r is an integer in [0, 256); NaN saturates to 0
-        Split {
-            cell: x,
-            residue,
-            t,
-        }
+        Split { cell: x, residue, t }
     }
 }
 
@@ -79,12 +71,7 @@ mod tests {
         ];
         for (x, cell, residue, t) in cases {
             let s = split(x);
-            assert_eq!(
-                (s.cell, s.residue, s.t),
-                (cell, residue, t),
-                "x = {x:e} ({:#x})",
-                x.to_bits()
-            );
+            assert_eq!((s.cell, s.residue, s.t), (cell, residue, t), "x = {x:e} ({:#x})", x.to_bits());
         }
     }
 

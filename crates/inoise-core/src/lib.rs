@@ -73,11 +73,7 @@
 #![no_std]
 #![forbid(unsafe_code)]
 #![warn(missing_docs, clippy::pedantic)]
-#![allow(
-    clippy::many_single_char_names,
-    clippy::similar_names,
-    clippy::module_name_repetitions
-)]
+#![allow(clippy::many_single_char_names, clippy::similar_names, clippy::module_name_repetitions)]
 // Exact float comparisons are the point here (lattice cells, degenerate intervals), and the
 // hot kernels are forced inline so each dimension's loops specialise.
 #![allow(clippy::float_cmp, clippy::inline_always)]

@@ -42,10 +42,7 @@ impl Perlin {
     /// ```
     #[must_use]
     pub const fn improved() -> Self {
-        Self {
-            perm: REFERENCE_PERMUTATION,
-            fade: Fade::Quintic,
-        }
+        Self { perm: REFERENCE_PERMUTATION, fade: Fade::Quintic }
     }
 
     /// Perlin's reference permutation with the cubic fade of the original (1985) noise.
@@ -56,10 +53,7 @@ impl Perlin {
     /// ```
     #[must_use]
     pub const fn classic() -> Self {
-        Self {
-            perm: REFERENCE_PERMUTATION,
-            fade: Fade::Cubic,
-        }
+        Self { perm: REFERENCE_PERMUTATION, fade: Fade::Cubic }
     }
 
     /// A field whose permutation is the reference table shuffled by `seed`, quintic fade.
@@ -77,10 +71,7 @@ impl Perlin {
     /// ```
     #[must_use]
     pub const fn seeded(seed: u64) -> Self {
-        Self {
-            perm: perm::shuffled(seed),
-            fade: Fade::Quintic,
-        }
+        Self { perm: perm::shuffled(seed), fade: Fade::Quintic }
     }
 
     /// A field on your own permutation, quintic fade. Errors unless `table` holds each of
@@ -97,10 +88,7 @@ impl Perlin {
     /// [`PermutationError::WrongLength`] unless there are 256 entries,
     /// [`PermutationError::Repeated`] if a value occurs twice.
     pub fn from_permutation(table: &[u8]) -> Result<Self, PermutationError> {
-        Ok(Self {
-            perm: perm::validate(table)?,
-            fade: Fade::Quintic,
-        })
+        Ok(Self { perm: perm::validate(table)?, fade: Fade::Quintic })
     }
 
     /// The same permutation with another fade curve.
@@ -111,10 +99,7 @@ impl Perlin {
     /// ```
     #[must_use]
     pub const fn with_fade(self, fade: Fade) -> Self {
-        Self {
-            perm: self.perm,
-            fade,
-        }
+        Self { perm: self.perm, fade }
     }
 
     /// The permutation table.
@@ -177,21 +162,12 @@ impl Perlin {
     /// cells are ±∞ or NaN, so never within one line of the other end). Out of line so the
     /// small-box path stays compact.
     #[inline(never)]
-    fn large_box_mean<const D: usize>(
-        &self,
-        lo: [f64; D],
-        hi: [f64; D],
-        grad: impl Grad<D>,
-    ) -> f64 {
+    fn large_box_mean<const D: usize>(&self, lo: [f64; D], hi: [f64; D], grad: impl Grad<D>) -> f64 {
         if lo.iter().chain(&hi).any(|v| !v.is_finite()) {
             return f64::NAN;
         }
         let axes = core::array::from_fn(|e| {
-            let (a, b) = if lo[e] <= hi[e] {
-                (lo[e], hi[e])
-            } else {
-                (hi[e], lo[e])
-            };
+            let (a, b) = if lo[e] <= hi[e] { (lo[e], hi[e]) } else { (hi[e], lo[e]) };
             AxisWeights::mean(self.fade, a, b)
         });
         sum::contract(&self.perm, &axes, grad)
@@ -308,28 +284,27 @@ mod tests {
     use super::*;
 
     #[test]
-    fn direct_and_tabled_sums_agree() {
+    fn direct_and_windowed_sums_agree() {
         // Boxes of a few to a few hundred cells, so both strategies run on the same input.
         let n = Perlin::improved();
-        let boxes: [([f64; 3], [f64; 3]); 4] = [
+        let boxes: [([f64; 3], [f64; 3]); 5] = [
             ([0.3, 0.6, 0.1], [2.7, 1.2, 3.9]),
             ([-5.5, 3.25, 7.0], [4.5, 12.0, 9.75]),
             ([100.1, -40.2, 0.0], [131.9, -20.7, 16.5]),
             ([0.5, 0.5, 0.5], [300.5, 1.5, 2.5]),
+            // Runs of 200+ residues on two axes, and whole periods dropped on one.
+            ([0.25, -3.5, 0.75], [230.5, 210.0, 600.25]),
         ];
         for (lo, hi) in boxes {
             let axes = core::array::from_fn(|e| AxisWeights::mean(n.fade, lo[e], hi[e]));
             let d = sum::direct_sum(&n.perm, &axes, grad3);
-            let t = sum::tabled_sum(&n.perm, &axes, grad3);
-            assert!(
-                (d - t).abs() < 1e-14,
-                "{lo:?}..{hi:?}: direct {d} tabled {t}"
-            );
+            let t = sum::windowed_sum(&n.perm, &axes, grad3);
+            assert!((d - t).abs() < 1e-14, "{lo:?}..{hi:?}: direct {d} windowed {t}");
         }
         let (lo, hi) = ([0.3, -2.6, 1.1, 0.0], [3.7, 6.2, 2.9, 5.5]);
         let axes = core::array::from_fn(|e| AxisWeights::mean(n.fade, lo[e], hi[e]));
         let d = sum::direct_sum(&n.perm, &axes, grad4);
-        let t = sum::tabled_sum(&n.perm, &axes, grad4);
-        assert!((d - t).abs() < 1e-14, "4D: direct {d} tabled {t}");
+        let t = sum::windowed_sum(&n.perm, &axes, grad4);
+        assert!((d - t).abs() < 1e-14, "4D: direct {d} windowed {t}");
     }
 }

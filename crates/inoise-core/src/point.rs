@@ -38,26 +38,13 @@ macro_rules! lerp {
 /// `n(p) = Σ_corners g(L)·(p − L) · Π_e w(p_e − L_e)`. Non-finite coordinates give a NaN
 /// fraction, hence a NaN result.
 #[inline(always)]
-pub(crate) fn noise<const D: usize>(
-    perm: &[u8; 256],
-    fade: Fade,
-    p: [f64; D],
-    grad: impl Grad<D>,
-) -> f64 {
+pub(crate) fn noise<const D: usize>(perm: &[u8; 256], fade: Fade, p: [f64; D], grad: impl Grad<D>) -> f64 {
     // A loop, not `<[f64; D]>::map`, which is not always inlined.
-    let mut axes = [Axis {
-        residue: 0,
-        w: [0.0; 2],
-        d: [0.0; 2],
-    }; D];
+    let mut axes = [Axis { residue: 0, w: [0.0; 2], d: [0.0; 2] }; D];
     for (axis, &x) in axes.iter_mut().zip(&p) {
         let s = split(x);
         let c = fade.at(s.t);
-        *axis = Axis {
-            residue: s.residue,
-            w: [c.w_lo, c.w_hi],
-            d: [s.t, s.t - 1.0],
-        };
+        *axis = Axis { residue: s.residue, w: [c.w_lo, c.w_hi], d: [s.t, s.t - 1.0] };
     }
     match axes.as_slice() {
         [x] => lerp!(perm, grad, 0, [], x),

@@ -81,7 +81,8 @@ fn versus_supersampling(c: &mut Criterion) {
     let mut k = 4;
     loop {
         let mut rng = fastrand::Rng::with_seed(11);
-        let worst = bs.iter().zip(&exact).map(|(b, e)| (sampled(k, b.0, &mut rng) - e).abs()).fold(0.0, f64::max);
+        let worst =
+            bs.iter().zip(&exact).map(|(b, e)| (sampled(k, b.0, &mut rng) - e).abs()).fold(0.0, f64::max);
         if worst <= 1e-3 {
             eprintln!("supersampling: {k}×{k} samples reach 1e-3 on every 4×4-cell box (worst {worst:.2e})");
             break;

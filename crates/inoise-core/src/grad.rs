@@ -32,8 +32,8 @@ const GRAD2: [[f64; 2]; 8] =
 
 /// 2D: eight directions at alternating 36.9° and 53.1° spacing, all of length √5/2.
 #[inline(always)]
-pub(crate) fn grad2(h: u8) -> [f64; 2] {
-    GRAD2[usize::from(h & 7)]
+pub(crate) const fn grad2(h: u8) -> [f64; 2] {
+    GRAD2[(h & 7) as usize]
 }
 
 /// Perlin's `grad(hash, x, y, z)` of `ImprovedNoise` (2002) written out as vectors:

@@ -91,6 +91,8 @@ mod perlin;
 mod perm;
 mod point;
 mod sum;
+#[cfg(feature = "tables")]
+mod tables;
 
 pub use fade::Fade;
 pub use float::Float;

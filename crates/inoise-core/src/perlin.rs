@@ -8,6 +8,8 @@ use crate::grad::{grad1, grad2, grad3, grad4};
 use crate::perm::{self, PermutationError, REFERENCE_PERMUTATION};
 use crate::point;
 use crate::sum::{self, Grad};
+#[cfg(feature = "tables")]
+use crate::tables;
 
 /// A Perlin noise field: point samples (`noise1`..`noise4`) and exact box means
 /// (`inoise1`..`inoise4`) of the same field. 257 bytes, `Copy`, no allocation.
@@ -166,10 +168,16 @@ impl Perlin {
         if lo.iter().chain(&hi).any(|v| !v.is_finite()) {
             return f64::NAN;
         }
-        let axes = core::array::from_fn(|e| {
+        let axes: [AxisWeights; D] = core::array::from_fn(|e| {
             let (a, b) = if lo[e] <= hi[e] { (lo[e], hi[e]) } else { (hi[e], lo[e]) };
             AxisWeights::mean(self.fade, a, b)
         });
+        #[cfg(feature = "tables")]
+        if let [x, y] = axes.as_slice() {
+            if self.perm == REFERENCE_PERMUTATION {
+                return tables::box_mean2(&self.perm, &tables::REFERENCE_TABLES2, x, y);
+            }
+        }
         sum::contract(&self.perm, &axes, grad)
     }
 
@@ -282,6 +290,26 @@ impl Perlin {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[cfg(feature = "tables")]
+    #[test]
+    fn tabled_2d_path_agrees_with_the_table_free_one() {
+        let n = Perlin::improved();
+        let mut seed = 1u64;
+        let mut next = move || {
+            seed = seed.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407);
+            f64::from(u32::try_from(seed >> 32).unwrap_or(0)) / 4_294_967_296.0
+        };
+        for _ in 0..300 {
+            let lo = [next() * 2000.0 - 1000.0, next() * 2000.0 - 1000.0];
+            let w = [next() * 700.0, next() * 700.0];
+            let axes: [AxisWeights; 2] =
+                core::array::from_fn(|e| AxisWeights::mean(n.fade, lo[e], lo[e] + w[e]));
+            let tabled = tables::box_mean2(&n.perm, &tables::REFERENCE_TABLES2, &axes[0], &axes[1]);
+            let plain = sum::contract(&n.perm, &axes, grad2);
+            assert!((tabled - plain).abs() <= 1e-14, "{lo:?} + {w:?}: tabled {tabled} plain {plain}");
+        }
+    }
 
     #[test]
     fn direct_and_windowed_sums_agree() {

@@ -17,6 +17,10 @@ type Table = [Row; 256];
 
 /// Contracts the axes by whichever of the two strategies is cheaper for these sizes.
 pub(crate) fn contract<const D: usize>(perm: &[u8; 256], axes: &[AxisWeights; D], grad: impl Grad<D>) -> f64 {
+    if let [axis] = axes.as_slice() {
+        // 1D: `Σ g Ψ̂`, and the interior run has `Ψ̂ = 0`: the edges are everything.
+        return axis.edges().iter().map(|e| e.psi * grad(perm[usize::from(e.residue)])[0]).sum();
+    }
     let direct = axes.iter().fold(D, |acc, a| acc.saturating_mul(a.len()));
     // Per table level: 256 rows of (≤ 4 edges + 1 window), plus a 256-row prefix sum.
     let windowed = 256 * 7 * D * D;
@@ -69,79 +73,88 @@ fn walk<const D: usize>(
     });
 }
 
-/// The sum over a run of `len` consecutive positions from `start` (cyclic, mod 256) of a
-/// sequence whose prefix sums are `prefix` (`prefix[i] = Σ_{j<i} q_j`, 257 rows).
-#[inline(always)]
-fn window(prefix: &[Row; 257], start: u8, len: u8) -> Row {
-    let (s, l) = (usize::from(start), usize::from(len));
-    let mut out = [0.0; ROW];
-    for (k, o) in out.iter_mut().enumerate() {
-        let at = |i: usize| prefix.get(i).map_or(0.0, |r| r[k]);
-        *o = if s + l <= 256 { at(s + l) - at(s) } else { at(256) - at(s) + at(s + l - 256) };
-    }
-    out
-}
-
 /// Innermost axis first, one table row per hash prefix (256 of them). Row `A` at level `e`
 /// holds, for the axes `e..D` below prefix `A`, the sums `Σ g_k Π Ŵ` for each outer component
 /// `k < e` and the mixed sum `Σ_{k≥e} g_k Ψ̂_k Π_{j≠k} Ŵ_j`.
 ///
 /// An axis's interior run needs the rows below at `P[A + start + j]` for `j < len`: prefix
-/// sums of the rows below in the order `P[0], P[1], …` make that one window, so each level
-/// costs 256 rows of (edges + 1 window) whatever the box: the cost of any box is bounded by
-/// a constant, about `256 · 7 · D²` operations.
-pub(crate) fn windowed_sum<const D: usize>(perm: &[u8; 256], axes: &[AxisWeights; D], grad: impl Grad<D>) -> f64 {
-    // Level D: the gradients themselves, no mixed part yet.
-    let leaf = |h: u8| {
-        let mut row = [0.0; ROW];
-        for (r, g) in row.iter_mut().zip(grad(h)) {
+/// sums of the rows below in the order `P[0], P[1], …` make that one window. Every component
+/// of every row sums to zero over all 256 prefixes (each is a combination of gradient sums
+/// over a whole period, `grad.rs`), so a window may wrap: it is `prefix[end] − prefix[start]`
+/// with `end = start + len mod 256`. Each level costs 256 rows of (edges + 1 window) whatever
+/// the box, so the cost of any box is bounded by a constant.
+pub(crate) fn windowed_sum<const D: usize>(
+    perm: &[u8; 256],
+    axes: &[AxisWeights; D],
+    grad: impl Grad<D>,
+) -> f64 {
+    let mut below: Table = [[0.0; ROW]; 256];
+    for h in 0..=255u8 {
+        for (r, g) in below[usize::from(h)].iter_mut().zip(grad(h)) {
             *r = g;
         }
-        row
-    };
-    let mut below: Table = [[0.0; ROW]; 256];
-    let mut prefix: [Row; 257] = [[0.0; ROW]; 257];
-    // Row `A` of level `e` (only components `k < e` and the mixed one are kept).
-    let level_row = |axis: &AxisWeights, e: usize, a: u8, below: &Table, prefix: &[Row; 257]| {
-        let sub = |h: u8| if e + 1 == D { leaf(h) } else { below[usize::from(h)] };
-        let mut row = [0.0; ROW];
-        for en in axis.edges() {
-            let s = sub(perm[usize::from(a.wrapping_add(en.residue))]);
-            for (r, v) in row.iter_mut().zip(&s).take(e) {
-                *r += en.w * v;
-            }
-            row[MIXED] += en.w * s[MIXED] + en.psi * s[e];
-        }
-        let run = axis.run();
-        if run.len > 0 {
-            let s = window(prefix, a.wrapping_add(run.start), run.len);
-            for (r, v) in row.iter_mut().zip(&s).take(e) {
-                *r += run.weight * v;
-            }
-            row[MIXED] += run.weight * s[MIXED];
-        }
-        row
-    };
+    }
+    let mut prefix: Table = [[0.0; ROW]; 256];
     for (e, axis) in axes.iter().enumerate().rev() {
-        // Prefix sums of the rows below, in hash order P[0], P[1], ….
-        let mut acc = [0.0; ROW];
-        for (i, p) in prefix.iter_mut().enumerate() {
-            *p = acc;
-            if let Some(&h) = perm.get(i) {
-                let r = if e + 1 == D { leaf(h) } else { below[usize::from(h)] };
-                for (a, v) in acc.iter_mut().zip(&r) {
-                    *a += v;
-                }
-            }
-        }
-        if e == 0 {
-            return level_row(axis, 0, 0, &below, &prefix)[MIXED];
-        }
-        let mut level: Table = [[0.0; ROW]; 256];
-        for (a, row) in (0..=255u8).zip(level.iter_mut()) {
-            *row = level_row(axis, e, a, &below, &prefix);
-        }
+        prefix_in_hash_order(perm, &below, &mut prefix);
+        let level = match e {
+            0 => return level_row::<0>(perm, axis, 0, &below, &prefix)[MIXED],
+            1 => level_table::<1>(perm, axis, &below, &prefix),
+            2 => level_table::<2>(perm, axis, &below, &prefix),
+            _ => level_table::<3>(perm, axis, &below, &prefix),
+        };
         below = level;
     }
     0.0
+}
+
+/// `prefix[i] = Σ_{j<i} rows[P[j]]` for `i < 256` (the full sum is zero).
+#[inline(always)]
+fn prefix_in_hash_order(perm: &[u8; 256], rows: &Table, prefix: &mut Table) {
+    let mut acc = [0.0; ROW];
+    for (p, &h) in prefix.iter_mut().zip(perm) {
+        *p = acc;
+        for (a, v) in acc.iter_mut().zip(&rows[usize::from(h)]) {
+            *a += v;
+        }
+    }
+}
+
+/// All 256 rows of level `E`.
+#[inline(always)]
+fn level_table<const E: usize>(perm: &[u8; 256], axis: &AxisWeights, below: &Table, prefix: &Table) -> Table {
+    let mut level: Table = [[0.0; ROW]; 256];
+    for (a, row) in (0..=255u8).zip(level.iter_mut()) {
+        *row = level_row::<E>(perm, axis, a, below, prefix);
+    }
+    level
+}
+
+/// Row `a` of level `E`: components `k < E` and the mixed one.
+#[inline(always)]
+fn level_row<const E: usize>(
+    perm: &[u8; 256],
+    axis: &AxisWeights,
+    a: u8,
+    below: &Table,
+    prefix: &Table,
+) -> Row {
+    let mut row = [0.0; ROW];
+    for en in axis.edges() {
+        let sub = &below[usize::from(perm[usize::from(a.wrapping_add(en.residue))])];
+        for k in 0..E {
+            row[k] += en.w * sub[k];
+        }
+        row[MIXED] += en.w * sub[MIXED] + en.psi * sub[E];
+    }
+    let run = axis.run();
+    if run.len > 0 {
+        let start = a.wrapping_add(run.start);
+        let (p0, p1) = (&prefix[usize::from(start)], &prefix[usize::from(start.wrapping_add(run.len))]);
+        for k in 0..E {
+            row[k] += run.weight * (p1[k] - p0[k]);
+        }
+        row[MIXED] += run.weight * (p1[MIXED] - p0[MIXED]);
+    }
+    row
 }

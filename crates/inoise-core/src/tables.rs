@@ -1,0 +1,131 @@
+//! Prefix sums of 2D gradients along the hash sequence, so a run of interior lattice points
+//! of any length costs O(1) and a 2D box of any size costs O(1) (DESIGN.md §2).
+//!
+//! Gradient components in 2D are `±1` and `±½`, so twice them are small integers and every
+//! sum here is an exact integer (`|sum| ≤ 512`, an `i16`). Over a whole period each sum is 0
+//! (`grad.rs`), so the tables need only positions `0..256` and windows may wrap freely.
+
+use crate::axis::AxisWeights;
+use crate::grad::grad2;
+
+/// `s0[r] = Σ_{i<r} 2·g₀(P[i])` and `t1[y][r] = Σ_{x<r} 2·g₁(P[(P[x] + y) mod 256])`: 128 KiB.
+#[derive(Debug)]
+pub struct Tables2 {
+    s0: [i16; 256],
+    t1: [[i16; 256]; 256],
+}
+
+/// Twice a 2D gradient component, as an integer (components are ±1 and ±½).
+const fn twice(h: u8, k: usize) -> i16 {
+    let g = grad2(h)[k];
+    if g == 1.0 {
+        2
+    } else if g == 0.5 {
+        1
+    } else if g == -0.5 {
+        -1
+    } else {
+        -2
+    }
+}
+
+impl Tables2 {
+    /// Builds the tables for a permutation (`const`, so the reference one costs nothing at run
+    /// time).
+    // Only ever evaluated at compile time, into a static: the large local never hits a stack.
+    #[allow(clippy::large_stack_arrays)]
+    pub(crate) const fn build(perm: &[u8; 256]) -> Self {
+        let mut s0 = [0i16; 256];
+        let mut t1 = [[0i16; 256]; 256];
+        let mut r = 1;
+        while r < 256 {
+            s0[r] = s0[r - 1] + twice(perm[r - 1], 0);
+            r += 1;
+        }
+        let mut y = 0;
+        while y < 256 {
+            let mut r = 1;
+            while r < 256 {
+                let h = perm[(perm[r - 1] as usize + y) & 255];
+                t1[y][r] = t1[y][r - 1] + twice(h, 1);
+                r += 1;
+            }
+            y += 1;
+        }
+        Self { s0, t1 }
+    }
+
+    /// `Σ_{j<len} g₀(P[start + j])`, cyclic.
+    #[inline(always)]
+    pub(crate) fn run0(&self, start: u8, len: u8) -> f64 {
+        let end = start.wrapping_add(len);
+        0.5 * f64::from(self.s0[usize::from(end)] - self.s0[usize::from(start)])
+    }
+
+    /// `Σ_{j<len} g₁(P[(P[start + j] + y) mod 256])`, cyclic.
+    #[inline(always)]
+    pub(crate) fn run1(&self, y: u8, start: u8, len: u8) -> f64 {
+        let row = &self.t1[usize::from(y)];
+        let end = start.wrapping_add(len);
+        0.5 * f64::from(row[usize::from(end)] - row[usize::from(start)])
+    }
+}
+
+/// The tables of [`crate::REFERENCE_PERMUTATION`], built at compile time.
+pub(crate) static REFERENCE_TABLES2: Tables2 = Tables2::build(&crate::perm::REFERENCE_PERMUTATION);
+
+/// The 2D box mean from its two axes in O(1), with `perm` the permutation `tables` was built
+/// for: `Σ_{x,y} g₀(H) Ψ̂x Ŵy + g₁(H) Ŵx Ψ̂y`, `H = P[(P[x] + y) mod 256]`, where `Ψ̂` is
+/// non-zero only at the (≤ 4) edge points of each axis and each axis's interior run is one
+/// table window.
+pub(crate) fn box_mean2(perm: &[u8; 256], tables: &Tables2, x: &AxisWeights, y: &AxisWeights) -> f64 {
+    let hash = |a: u8, b: u8| perm[usize::from(perm[usize::from(a)].wrapping_add(b))];
+    let (run_x, run_y) = (x.run(), y.run());
+    let mut sum = 0.0;
+    // g₀ terms: x at its edges, y over edges and run.
+    for ex in x.edges() {
+        let mut inner = 0.0;
+        for ey in y.edges() {
+            inner += ey.w * grad2(hash(ex.residue, ey.residue))[0];
+        }
+        let base = perm[usize::from(ex.residue)].wrapping_add(run_y.start);
+        inner += run_y.weight * tables.run0(base, run_y.len);
+        sum += ex.psi * inner;
+    }
+    // g₁ terms: y at its edges, x over edges and run.
+    for ey in y.edges() {
+        let mut inner = 0.0;
+        for ex in x.edges() {
+            inner += ex.w * grad2(hash(ex.residue, ey.residue))[1];
+        }
+        inner += run_x.weight * tables.run1(ey.residue, run_x.start, run_x.len);
+        sum += ey.psi * inner;
+    }
+    sum
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn windows_match_direct_sums() {
+        let perm = &crate::perm::REFERENCE_PERMUTATION;
+        let t = &REFERENCE_TABLES2;
+        for (start, len) in [(0u8, 0u8), (0, 255), (17, 40), (250, 20), (255, 255), (128, 1)] {
+            let mut direct0 = 0.0;
+            let mut direct1 = [0.0; 3];
+            for j in 0..len {
+                let i = start.wrapping_add(j);
+                direct0 += grad2(perm[usize::from(i)])[0];
+                for (d, y) in direct1.iter_mut().zip([0u8, 77, 255]) {
+                    *d += grad2(perm[usize::from(perm[usize::from(i)].wrapping_add(y))])[1];
+                }
+            }
+            assert_eq!(t.run0(start, len), direct0, "run0({start}, {len})");
+            for (d, y) in direct1.iter().zip([0u8, 77, 255]) {
+                assert_eq!(t.run1(y, start, len), *d, "run1({y}, {start}, {len})");
+            }
+        }
+    }
+}

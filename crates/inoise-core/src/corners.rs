@@ -1,34 +1,58 @@
-//! The small-box kernel: boxes that cross at most one lattice line per axis, so two or three
-//! consecutive lattice points per axis, summed in nested loops (one per axis, written out by
-//! a macro). Most pixel footprints are such boxes.
+//! The small-box kernel: boxes whose every axis touches at most `N` consecutive lattice points
+//! (mod 256), summed in nested loops (one per axis, written out by a macro). `N = 3` is a box
+//! crossing at most one lattice line per axis, as most pixel footprints do; `N = 8` covers
+//! boxes of a few cells.
 //!
 //! Each loop level returns a row like those of [`crate::sum`]'s tables: for the axes
 //! below it, `Σ g_k Π Ŵ` for every outer component `k` and the mixed sum
 //! `Σ_k g_k Ψ̂_k Π_{e≠k} Ŵ_e`. That costs `D` multiply-adds per lattice point, the same as
 //! a point sample's `g·(p − L)`, with no division and no cancellation.
 
+use crate::axis::AxisWeights;
 use crate::fade::Fade;
 use crate::lattice::split;
 use crate::sum::{Grad, Row, MIXED, ROW};
 
-/// Two or three consecutive lattice points `residue, residue+1, …` of one axis of a box,
-/// with their mean weights `w` and mean wavelets `psi`.
+/// Up to `N` consecutive lattice points `residue, residue+1, …` (mod 256) of one axis of a
+/// box, with their mean weights `w` and mean wavelets `psi`.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct Corners {
+pub(crate) struct Corners<const N: usize> {
     residue: u8,
     n: usize,
-    w: [f64; 3],
-    psi: [f64; 3],
+    w: [f64; N],
+    psi: [f64; N],
 }
 
-impl Corners {
-    pub(crate) const EMPTY: Self = Self { residue: 0, n: 0, w: [0.0; 3], psi: [0.0; 3] };
+impl<const N: usize> Corners<N> {
+    pub(crate) const EMPTY: Self = Self { residue: 0, n: 0, w: [0.0; N], psi: [0.0; N] };
 
     #[inline(always)]
     fn len(&self) -> usize {
-        self.n.min(3)
+        self.n.min(N)
     }
 
+    /// The axis as consecutive residues from its first lattice point, if they fit in `N`.
+    /// Entries are placed by residue, so points a whole period apart (whose gradients are the
+    /// same) share a slot.
+    pub(crate) fn from_axis(axis: &AxisWeights) -> Option<Self> {
+        let first = axis.edges().first().map_or(0, |e| e.residue);
+        let mut out = Self { residue: first, ..Self::EMPTY };
+        let mut fits = true;
+        axis.for_each(|e| {
+            let slot = usize::from(e.residue.wrapping_sub(first));
+            if let (Some(w), Some(psi)) = (out.w.get_mut(slot), out.psi.get_mut(slot)) {
+                *w += e.w;
+                *psi += e.psi;
+                out.n = out.n.max(slot + 1);
+            } else {
+                fits = false;
+            }
+        });
+        fits.then_some(out)
+    }
+}
+
+impl Corners<3> {
     /// The axis `[lo, hi]` (finite, `lo ≤ hi`) if it crosses at most one lattice line.
     ///
     /// Inside one cell it is the two corners' means over `[ta, tb]` (the point weights when
@@ -92,7 +116,11 @@ macro_rules! nest {
 /// `Σ_L Σ_k g_k(L) Ψ̂_k(L_k) Π_{e≠k} Ŵ_e(L_e)` over the given lattice points, `D = 1..=4`.
 #[inline(always)]
 #[allow(clippy::reversed_empty_ranges)]
-pub(crate) fn corner_sum<const D: usize>(perm: &[u8; 256], axes: &[Corners; D], grad: impl Grad<D>) -> f64 {
+pub(crate) fn corner_sum<const D: usize, const N: usize>(
+    perm: &[u8; 256],
+    axes: &[Corners<N>; D],
+    grad: impl Grad<D>,
+) -> f64 {
     let row = match axes.as_slice() {
         // 1D needs no weights, only `Σ g Ψ̂` (an unused third point has `Ψ̂ = 0`).
         [x] => {

@@ -178,6 +178,19 @@ impl Perlin {
                 return tables::box_mean2(&self.perm, &tables::REFERENCE_TABLES2, x, y);
             }
         }
+        // A few cells per axis (at most 8 lattice points mod 256): the corner kernel's tight
+        // loops, up to 8^D points, beat the general sums.
+        let mut corners = [Corners::<8>::EMPTY; D];
+        let mut fits = true;
+        for (c, axis) in corners.iter_mut().zip(&axes) {
+            match Corners::from_axis(axis) {
+                Some(k) => *c = k,
+                None => fits = false,
+            }
+        }
+        if fits {
+            return corner_sum(&self.perm, &corners, grad);
+        }
         sum::contract(&self.perm, &axes, grad)
     }
 

@@ -21,8 +21,9 @@ pub(crate) fn contract<const D: usize>(perm: &[u8; 256], axes: &[AxisWeights; D]
         // 1D: `Σ g Ψ̂`, and the interior run has `Ψ̂ = 0`: the edges are everything.
         return axis.edges().iter().map(|e| e.psi * grad(perm[usize::from(e.residue)])[0]).sum();
     }
-    let direct = axes.iter().fold(D, |acc, a| acc.saturating_mul(a.len()));
-    // Per table level: 256 rows of (≤ 4 edges + 1 window), plus a 256-row prefix sum.
+    // Rough costs in the same unit, from the benches: a leaf of the recursive walk costs
+    // about 16·D of it; the windowed levels about 7·D per row, 256 rows per level.
+    let direct = axes.iter().fold(16 * D, |acc, a| acc.saturating_mul(a.len()));
     let windowed = 256 * 7 * D * D;
     if direct <= windowed {
         direct_sum(perm, axes, grad)
@@ -88,22 +89,22 @@ pub(crate) fn windowed_sum<const D: usize>(
     axes: &[AxisWeights; D],
     grad: impl Grad<D>,
 ) -> f64 {
+    // `below` holds the rows of the level under the current one; level D is the gradients.
     let mut below: Table = [[0.0; ROW]; 256];
-    for h in 0..=255u8 {
-        for (r, g) in below[usize::from(h)].iter_mut().zip(grad(h)) {
+    for (h, row) in (0..=255u8).zip(below.iter_mut()) {
+        for (r, g) in row.iter_mut().zip(grad(h)) {
             *r = g;
         }
     }
     let mut prefix: Table = [[0.0; ROW]; 256];
     for (e, axis) in axes.iter().enumerate().rev() {
         prefix_in_hash_order(perm, &below, &mut prefix);
-        let level = match e {
+        match e {
             0 => return level_row::<0>(perm, axis, 0, &below, &prefix)[MIXED],
-            1 => level_table::<1>(perm, axis, &below, &prefix),
-            2 => level_table::<2>(perm, axis, &below, &prefix),
-            _ => level_table::<3>(perm, axis, &below, &prefix),
-        };
-        below = level;
+            1 => level_table::<1>(perm, axis, &mut below, &prefix),
+            2 => level_table::<2>(perm, axis, &mut below, &prefix),
+            _ => level_table::<3>(perm, axis, &mut below, &prefix),
+        }
     }
     0.0
 }
@@ -120,14 +121,14 @@ fn prefix_in_hash_order(perm: &[u8; 256], rows: &Table, prefix: &mut Table) {
     }
 }
 
-/// All 256 rows of level `E`.
+/// Replaces the rows below with all 256 rows of level `E`.
 #[inline(always)]
-fn level_table<const E: usize>(perm: &[u8; 256], axis: &AxisWeights, below: &Table, prefix: &Table) -> Table {
+fn level_table<const E: usize>(perm: &[u8; 256], axis: &AxisWeights, below: &mut Table, prefix: &Table) {
     let mut level: Table = [[0.0; ROW]; 256];
     for (a, row) in (0..=255u8).zip(level.iter_mut()) {
         *row = level_row::<E>(perm, axis, a, below, prefix);
     }
-    level
+    *below = level;
 }
 
 /// Row `a` of level `E`: components `k < E` and the mixed one.

@@ -49,9 +49,37 @@ pub fn axis_nodes(lo: f64, hi: f64) -> Vec<(f64, f64)> {
     nodes
 }
 
+/// Nodes for the mean over `[cuts[0], cuts[last]]` split at every given (sorted) cut.
+pub fn nodes_between(cuts: &[f64]) -> Vec<(f64, f64)> {
+    let (lo, hi) = (cuts[0], cuts[cuts.len() - 1]);
+    if lo == hi {
+        return vec![(lo, 1.0)];
+    }
+    let mut nodes = Vec::new();
+    for w in cuts.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        let share = (b - a) / (hi - lo);
+        for (xi, wt) in GL4 {
+            nodes.push((a + 0.5 * (b - a) * (1.0 + xi), 0.5 * wt * share));
+        }
+    }
+    nodes
+}
+
+/// Tensor-product quadrature mean of `f` with each axis split at its cuts.
+pub fn quad_mean_split<const D: usize>(cuts: &[Vec<f64>; D], f: impl Fn([f64; D]) -> f64) -> f64 {
+    let axes: Vec<Vec<(f64, f64)>> = cuts.iter().map(|c| nodes_between(c)).collect();
+    tensor_sum(&axes, f)
+}
+
 /// Tensor-product quadrature mean of `f` over the box.
 pub fn quad_mean<const D: usize>(lo: [f64; D], hi: [f64; D], f: impl Fn([f64; D]) -> f64) -> f64 {
     let axes: Vec<Vec<(f64, f64)>> = (0..D).map(|e| axis_nodes(lo[e], hi[e])).collect();
+    tensor_sum(&axes, f)
+}
+
+/// `Σ Π w_e · f(x)` over the tensor product of per-axis nodes.
+fn tensor_sum<const D: usize>(axes: &[Vec<(f64, f64)>], f: impl Fn([f64; D]) -> f64) -> f64 {
     let mut idx = [0usize; D];
     let mut acc = 0.0;
     loop {

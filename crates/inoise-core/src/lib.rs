@@ -84,6 +84,7 @@ extern crate std;
 mod axis;
 mod corners;
 mod fade;
+mod fbm;
 mod float;
 mod grad;
 mod lattice;
@@ -95,6 +96,7 @@ mod sum;
 mod tables;
 
 pub use fade::Fade;
+pub use fbm::{Fbm, FbmError};
 pub use float::Float;
 pub use perlin::Perlin;
 pub use perm::{PermutationError, REFERENCE_PERMUTATION};

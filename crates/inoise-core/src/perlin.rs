@@ -194,6 +194,18 @@ impl Perlin {
         sum::contract(&self.perm, &axes, grad)
     }
 
+    /// [`Self::noise1`] on a one-element array, so fBm can treat every dimension alike.
+    #[inline]
+    pub(crate) fn noise1_arr(&self, p: [f64; 1]) -> f64 {
+        self.noise1(p[0])
+    }
+
+    /// [`Self::inoise1`] on one-element arrays.
+    #[inline]
+    pub(crate) fn inoise1_arr(&self, lo: [f64; 1], hi: [f64; 1]) -> f64 {
+        self.inoise1(lo[0], hi[0])
+    }
+
     /// 1D noise at `x`.
     ///
     /// ```

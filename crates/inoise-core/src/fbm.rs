@@ -1,0 +1,217 @@
+//! Fractal Brownian motion: a sum of octaves of the noise, and its exact box mean.
+
+use core::fmt;
+
+use crate::float::{widen, Float};
+use crate::perlin::Perlin;
+
+/// Why [`Fbm::new`] rejected a configuration.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum FbmError {
+    /// `octaves` must be in `1..=Fbm::MAX_OCTAVES`; holds the value given.
+    Octaves(u32),
+    /// `lacunarity` must be finite and positive; holds the value given.
+    Lacunarity(f64),
+    /// `gain` must be finite; holds the value given.
+    Gain(f64),
+}
+
+impl fmt::Display for FbmError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::Octaves(n) => write!(f, "fBm needs 1..={} octaves, got {n}", Fbm::MAX_OCTAVES),
+            Self::Lacunarity(l) => write!(f, "fBm lacunarity must be finite and positive, got {l}"),
+            Self::Gain(g) => write!(f, "fBm gain must be finite, got {g}"),
+        }
+    }
+}
+
+impl core::error::Error for FbmError {}
+
+/// Fractal Brownian motion over a [`Perlin`] field:
+/// `fbm(p) = Σ_{i<octaves} gainⁱ · noise(lacunarityⁱ · p + i·s)`, with the fixed per-axis shift
+/// `s = (0.3183…, 0.5774…, 0.7071…, 0.4142…)` so the octaves do not vanish together at lattice
+/// points.
+///
+/// The box versions (`ifbm1`..`ifbm4`) are exact: the mean over a box is the sum of each
+/// octave's mean over the box scaled by its frequency (an affine change of variables keeps
+/// means), so octaves far above the footprint's Nyquist limit average to nearly zero by
+/// themselves: no frequency clamping.
+///
+/// ```
+/// use inoise_core::{Fbm, Perlin};
+/// let f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;
+/// let v: f64 = f.fbm2([0.3, 0.7]);
+/// let m: f64 = f.ifbm2([0.0, 0.5], [0.6, 0.9]);
+/// assert!(v.abs() <= f.bound(2) && m.abs() <= f.bound(2));
+/// // Over a footprint many cells wide the fine octaves vanish, and so does most of the sum.
+/// let wide: f64 = f.ifbm2([0.0, 0.0], [300.0, 300.0]);
+/// assert!(wide.abs() < 0.01);
+/// # Ok::<(), inoise_core::FbmError>(())
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Fbm {
+    noise: Perlin,
+    octaves: u32,
+    lacunarity: f64,
+    gain: f64,
+}
+
+impl Fbm {
+    /// Per-axis offset added to octave `i`'s coordinates, times `i`: irrational-looking steps
+    /// (1/π, 1/√3, 1/√2, √2 − 1, to 9 digits) so that octaves do not all sit on lattice points,
+    /// where every octave is zero, at once.
+    ///
+    /// ```
+    /// assert_eq!(inoise_core::Fbm::OCTAVE_SHIFT[0], 0.318_309_886);
+    /// ```
+    pub const OCTAVE_SHIFT: [f64; 4] = [0.318_309_886, 0.577_350_269, 0.707_106_781, 0.414_213_562];
+
+    /// The most octaves [`Fbm::new`] accepts.
+    pub const MAX_OCTAVES: u32 = 64;
+
+    /// An fBm with `octaves` octaves, frequency × `lacunarity` and amplitude × `gain` per octave.
+    ///
+    /// ```
+    /// use inoise_core::{Fbm, FbmError, Perlin};
+    /// assert!(Fbm::new(Perlin::improved(), 8, 2.0, 0.5).is_ok());
+    /// assert_eq!(Fbm::new(Perlin::improved(), 0, 2.0, 0.5), Err(FbmError::Octaves(0)));
+    /// assert!(Fbm::new(Perlin::improved(), 4, f64::NAN, 0.5).is_err());
+    /// ```
+    ///
+    /// # Errors
+    /// [`FbmError`] if `octaves` is 0 or above [`Fbm::MAX_OCTAVES`], `lacunarity` is not finite
+    /// and positive, or `gain` is not finite.
+    pub fn new(noise: Perlin, octaves: u32, lacunarity: f64, gain: f64) -> Result<Self, FbmError> {
+        if octaves == 0 || octaves > Self::MAX_OCTAVES {
+            return Err(FbmError::Octaves(octaves));
+        }
+        if !(lacunarity.is_finite() && lacunarity > 0.0) {
+            return Err(FbmError::Lacunarity(lacunarity));
+        }
+        if !gain.is_finite() {
+            return Err(FbmError::Gain(gain));
+        }
+        Ok(Self { noise, octaves, lacunarity, gain })
+    }
+
+    /// The underlying noise field.
+    ///
+    /// ```
+    /// # use inoise_core::{Fbm, Perlin};
+    /// let f = Fbm::new(Perlin::classic(), 3, 2.0, 0.5).unwrap();
+    /// assert_eq!(f.noise(), Perlin::classic());
+    /// ```
+    #[must_use]
+    pub const fn noise(&self) -> Perlin {
+        self.noise
+    }
+
+    /// A bound on `|fbm|` and `|ifbm|` in dimension `dim` (1 to 4): `Σ |gain|ⁱ · BOUND`.
+    ///
+    /// ```
+    /// # use inoise_core::{Fbm, Perlin};
+    /// let f = Fbm::new(Perlin::improved(), 2, 2.0, 0.5).unwrap();
+    /// assert_eq!(f.bound(3), 1.5 * inoise_core::BOUND_3D);
+    /// ```
+    #[must_use]
+    pub fn bound(&self, dim: usize) -> f64 {
+        let per_octave = crate::grad::L1_BOUND.get(dim.wrapping_sub(1)).copied().unwrap_or(f64::NAN);
+        let mut amplitude = 1.0;
+        let mut total = 0.0;
+        for _ in 0..self.octaves {
+            total += amplitude;
+            amplitude *= self.gain.abs();
+        }
+        total * per_octave
+    }
+
+    /// Sums `amplitude · f(frequency, shift)` over the octaves.
+    #[inline]
+    fn octaves<const D: usize>(&self, mut f: impl FnMut(f64, [f64; D]) -> f64) -> f64 {
+        let (mut frequency, mut amplitude, mut total) = (1.0, 1.0, 0.0);
+        for i in 0..self.octaves {
+            let mut shift = [0.0; D];
+            for (s, step) in shift.iter_mut().zip(Self::OCTAVE_SHIFT) {
+                *s = f64::from(i) * step;
+            }
+            total += amplitude * f(frequency, shift);
+            frequency *= self.lacunarity;
+            amplitude *= self.gain;
+        }
+        total
+    }
+}
+
+/// `fbmD` and `ifbmD` for one dimension.
+macro_rules! fbm_dim {
+    ($dim:literal, $fbm:ident, $ifbm:ident, $noise:ident, $inoise:ident, $point_doc:literal, $box_doc:literal) => {
+        impl Fbm {
+            #[doc = $point_doc]
+            #[must_use]
+            #[inline]
+            pub fn $fbm<T: Float>(&self, p: impl Into<[T; $dim]>) -> T {
+                let p: [f64; $dim] = widen(p.into());
+                T::from_f64(self.octaves::<$dim>(|freq, shift| {
+                    let mut q = p;
+                    for (q, s) in q.iter_mut().zip(shift) {
+                        *q = *q * freq + s;
+                    }
+                    self.noise.$noise(q)
+                }))
+            }
+
+            #[doc = $box_doc]
+            #[must_use]
+            #[inline]
+            pub fn $ifbm<T: Float>(&self, lo: impl Into<[T; $dim]>, hi: impl Into<[T; $dim]>) -> T {
+                let (lo, hi): ([f64; $dim], [f64; $dim]) = (widen(lo.into()), widen(hi.into()));
+                T::from_f64(self.octaves::<$dim>(|freq, shift| {
+                    let (mut a, mut b) = (lo, hi);
+                    for ((a, b), s) in a.iter_mut().zip(b.iter_mut()).zip(shift) {
+                        *a = *a * freq + s;
+                        *b = *b * freq + s;
+                    }
+                    self.noise.$inoise(a, b)
+                }))
+            }
+        }
+    };
+}
+
+fbm_dim!(
+    1,
+    fbm1,
+    ifbm1,
+    noise1_arr,
+    inoise1_arr,
+    "1D fBm at `p` (a one-element array).\n\n```\n# use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nlet v: f64 = f.fbm1([0.25]);\nassert!(v.abs() <= f.bound(1));\n```",
+    "The exact mean of [`Fbm::fbm1`] over `[lo, hi]`.\n\n```\n# use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nassert_eq!(f.ifbm1([0.25], [0.25]), f.fbm1([0.25f64]));\n```"
+);
+fbm_dim!(
+    2,
+    fbm2,
+    ifbm2,
+    noise2,
+    inoise2,
+    "2D fBm at `p`.\n\n```\n# use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nassert!(f.fbm2([0.25f64, 0.5]).abs() <= f.bound(2));\n```",
+    "The exact mean of [`Fbm::fbm2`] over the box `[lo, hi]`.\n\n```\n# use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nassert!(f.ifbm2([0.0f64, 0.0], [0.5, 0.5]).abs() <= f.bound(2));\n```"
+);
+fbm_dim!(
+    3,
+    fbm3,
+    ifbm3,
+    noise3,
+    inoise3,
+    "3D fBm at `p`.\n\n```\n# use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nassert!(f.fbm3([0.25f64, 0.5, 0.75]).abs() <= f.bound(3));\n```",
+    "The exact mean of [`Fbm::fbm3`] over the box `[lo, hi]`.\n\n```\n# use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nassert!(f.ifbm3([0.0f64; 3], [0.5; 3]).abs() <= f.bound(3));\n```"
+);
+fbm_dim!(
+    4,
+    fbm4,
+    ifbm4,
+    noise4,
+    inoise4,
+    "4D fBm at `p`.\n\n```\n# use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nassert!(f.fbm4([0.25f64; 4]).abs() <= f.bound(4));\n```",
+    "The exact mean of [`Fbm::fbm4`] over the box `[lo, hi]`.\n\n```\n# use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nassert!(f.ifbm4([0.0f64; 4], [0.5; 4]).abs() <= f.bound(4));\n```"
+);

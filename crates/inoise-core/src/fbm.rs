@@ -65,6 +65,8 @@ impl Fbm {
     /// ```
     /// assert_eq!(inoise_core::Fbm::OCTAVE_SHIFT[0], 0.318_309_886);
     /// ```
+    // Written to 9 digits on purpose: the values are part of the field's definition.
+    #[allow(clippy::approx_constant)]
     pub const OCTAVE_SHIFT: [f64; 4] = [0.318_309_886, 0.577_350_269, 0.707_106_781, 0.414_213_562];
 
     /// The most octaves [`Fbm::new`] accepts.

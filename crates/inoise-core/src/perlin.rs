@@ -25,6 +25,9 @@ use crate::tables;
 pub struct Perlin {
     perm: [u8; 256],
     fade: Fade,
+    /// `perm` is [`REFERENCE_PERMUTATION`] (so its compile-time tables apply); derived from
+    /// `perm`, kept to save a 256-byte comparison per large box.
+    reference: bool,
 }
 
 impl Default for Perlin {
@@ -44,7 +47,7 @@ impl Perlin {
     /// ```
     #[must_use]
     pub const fn improved() -> Self {
-        Self { perm: REFERENCE_PERMUTATION, fade: Fade::Quintic }
+        Self { perm: REFERENCE_PERMUTATION, fade: Fade::Quintic, reference: true }
     }
 
     /// Perlin's reference permutation with the cubic fade of the original (1985) noise.
@@ -55,7 +58,7 @@ impl Perlin {
     /// ```
     #[must_use]
     pub const fn classic() -> Self {
-        Self { perm: REFERENCE_PERMUTATION, fade: Fade::Cubic }
+        Self { perm: REFERENCE_PERMUTATION, fade: Fade::Cubic, reference: true }
     }
 
     /// A field whose permutation is the reference table shuffled by `seed`, quintic fade.
@@ -73,7 +76,8 @@ impl Perlin {
     /// ```
     #[must_use]
     pub const fn seeded(seed: u64) -> Self {
-        Self { perm: perm::shuffled(seed), fade: Fade::Quintic }
+        let perm = perm::shuffled(seed);
+        Self { perm, fade: Fade::Quintic, reference: perm::is_reference(&perm) }
     }
 
     /// A field on your own permutation, quintic fade. Errors unless `table` holds each of
@@ -90,7 +94,8 @@ impl Perlin {
     /// [`PermutationError::WrongLength`] unless there are 256 entries,
     /// [`PermutationError::Repeated`] if a value occurs twice.
     pub fn from_permutation(table: &[u8]) -> Result<Self, PermutationError> {
-        Ok(Self { perm: perm::validate(table)?, fade: Fade::Quintic })
+        let perm = perm::validate(table)?;
+        Ok(Self { perm, fade: Fade::Quintic, reference: perm::is_reference(&perm) })
     }
 
     /// The same permutation with another fade curve.
@@ -101,7 +106,7 @@ impl Perlin {
     /// ```
     #[must_use]
     pub const fn with_fade(self, fade: Fade) -> Self {
-        Self { perm: self.perm, fade }
+        Self { perm: self.perm, fade, reference: self.reference }
     }
 
     /// The permutation table.
@@ -174,7 +179,7 @@ impl Perlin {
         });
         #[cfg(feature = "tables")]
         if let [x, y] = axes.as_slice() {
-            if self.perm == REFERENCE_PERMUTATION {
+            if self.reference {
                 return tables::box_mean2(&self.perm, &tables::REFERENCE_TABLES2, x, y);
             }
         }

@@ -44,6 +44,18 @@ impl fmt::Display for PermutationError {
 
 impl core::error::Error for PermutationError {}
 
+/// Whether `perm` is the reference table (`const`: a loop, as `==` on arrays is not).
+pub(crate) const fn is_reference(perm: &[u8; 256]) -> bool {
+    let mut i = 0;
+    while i < 256 {
+        if perm[i] != REFERENCE_PERMUTATION[i] {
+            return false;
+        }
+        i += 1;
+    }
+    true
+}
+
 /// Checks that `table` holds each of `0..=255` exactly once.
 pub(crate) fn validate(table: &[u8]) -> Result<[u8; 256], PermutationError> {
     let perm: [u8; 256] = table.try_into().map_err(|_| PermutationError::WrongLength(table.len()))?;

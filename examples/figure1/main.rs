@@ -1,0 +1,176 @@
+//! Figure 1 of Stephenson's sketch, re-created: a plane receding to the horizon, textured
+//! with fBm, point-sampled at pixel centres (top left) against `ifbm` box means over each
+//! pixel's texture-space footprint (top right; two boxes, its upper and lower halves); below, 4×4 supersampling (left) and a dense
+//! supersampled ground truth (right). Prints each method's RMSE against the truth and its
+//! render time.
+//!
+//! Run: `cargo run --release --example figure1 [-- --width 320 --height 200 --out figure1.png
+//!       --crop figure1_horizon.png --truth 48 --check-truth --json]`
+
+mod render;
+
+use render::{gray, rmse, Image, Scene};
+use std::io::Write;
+use std::path::PathBuf;
+use std::time::Instant;
+
+struct Args {
+    width: usize,
+    height: usize,
+    out: PathBuf,
+    crop: Option<PathBuf>,
+    truth: usize,
+    check_truth: bool,
+    json: bool,
+}
+
+fn parse() -> Result<Args, String> {
+    let mut a = Args {
+        width: 320,
+        height: 200,
+        out: PathBuf::from("figure1.png"),
+        crop: None,
+        truth: 48,
+        check_truth: false,
+        json: false,
+    };
+    let mut it = std::env::args().skip(1);
+    while let Some(flag) = it.next() {
+        let mut value = || it.next().ok_or(format!("{flag} needs a value"));
+        let number = |v: String| v.parse::<usize>().map_err(|e| format!("{flag}: {e}"));
+        match flag.as_str() {
+            "--width" => a.width = number(value()?)?,
+            "--height" => a.height = number(value()?)?,
+            "--out" => a.out = PathBuf::from(value()?),
+            "--crop" => a.crop = Some(PathBuf::from(value()?)),
+            "--truth" => a.truth = number(value()?)?,
+            "--check-truth" => a.check_truth = true,
+            "--json" => a.json = true,
+            "--help" | "-h" => {
+                return Err("usage: figure1 [--width W] [--height H] [--out PNG] [--crop PNG] \
+                            [--truth N] [--check-truth] [--json]"
+                    .into())
+            }
+            other => return Err(format!("unknown flag {other} (try --help)")),
+        }
+    }
+    if a.width < 4 || a.height < 4 || a.truth == 0 {
+        return Err("width and height must be at least 4, truth at least 1".into());
+    }
+    Ok(a)
+}
+
+fn timed(f: impl FnOnce() -> Image) -> (Image, f64) {
+    let t = Instant::now();
+    let img = f();
+    (img, t.elapsed().as_secs_f64() * 1e3)
+}
+
+/// Writes 8-bit grey panels side by side (`cols` per row), 2-pixel white gutters.
+fn write_grid(path: &PathBuf, panels: &[&[u8]], w: usize, h: usize, cols: usize) -> Result<(), String> {
+    let rows = panels.len().div_ceil(cols);
+    let (gw, gh) = (cols * w + (cols - 1) * 2, rows * h + (rows - 1) * 2);
+    let mut pixels = vec![255u8; gw * gh];
+    for (k, panel) in panels.iter().enumerate() {
+        let (ox, oy) = ((k % cols) * (w + 2), (k / cols) * (h + 2));
+        for y in 0..h {
+            pixels[(oy + y) * gw + ox..][..w].copy_from_slice(&panel[y * w..][..w]);
+        }
+    }
+    let file = std::fs::File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let mut enc = png::Encoder::new(std::io::BufWriter::new(file), gw as u32, gh as u32);
+    enc.set_color(png::ColorType::Grayscale);
+    enc.set_depth(png::BitDepth::Eight);
+    enc.set_compression(png::Compression::High);
+    let mut writer = enc.write_header().map_err(|e| e.to_string())?;
+    writer.write_image_data(&pixels).map_err(|e| e.to_string())
+}
+
+fn run() -> Result<(), String> {
+    let args = parse()?;
+    let scene = Scene::new(args.width, args.height);
+    let started = Instant::now();
+    let note = |what: &str| {
+        if started.elapsed().as_secs_f64() > 1.0 && !args.json {
+            eprintln!("[{:6.1} s] {what}", started.elapsed().as_secs_f64());
+        }
+    };
+
+    let (point, point_ms) = timed(|| scene.point());
+    let (inoise, inoise_ms) = timed(|| scene.inoise());
+    let (ss4, ss4_ms) = timed(|| scene.supersampled(4, 4, 4));
+    note("point, inoise and 4×4 done; ground truth next");
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let height = args.height;
+    let last = std::sync::atomic::AtomicUsize::new(0);
+    let progress = |rows: usize| {
+        let pct = rows * 100 / height;
+        if started.elapsed().as_secs_f64() > 1.0 && pct / 10 > last.swap(pct / 10, std::sync::atomic::Ordering::Relaxed) {
+            eprintln!("[{:6.1} s] ground truth {pct}%", started.elapsed().as_secs_f64());
+        }
+    };
+    let (truth, truth_ms) = timed(|| scene.supersampled_parallel(args.truth, args.truth, 32, threads, &progress));
+    let (point_rmse, inoise_rmse, ss4_rmse) = (rmse(&point, &truth), rmse(&inoise, &truth), rmse(&ss4, &truth));
+    let convergence = if args.check_truth {
+        note("second ground truth with twice the samples");
+        let finer = scene.supersampled_parallel(args.truth, 2 * args.truth, 64, threads, &|_| {});
+        Some(rmse(&truth, &finer))
+    } else {
+        None
+    };
+
+    let panels: Vec<Vec<u8>> = [&point, &inoise, &ss4, &truth].iter().map(|i| i.values.iter().map(|&v| gray(v)).collect()).collect();
+    write_grid(&args.out, &[&panels[0], &panels[1], &panels[2], &panels[3]], args.width, args.height, 2)?;
+    // The horizon, where aliasing is worst: the top third of the ground, 3× nearest-neighbour.
+    let crop_path = args.crop.clone().unwrap_or_else(|| args.out.with_file_name(format!(
+        "{}_horizon.png",
+        args.out.file_stem().map_or("figure1".into(), |s| s.to_string_lossy())
+    )));
+    let (cw, ch, zoom) = (args.width / 2, args.height / 6, 3);
+    let (x0, y0) = (args.width / 4, args.height / 5);
+    let crop = |img: &[u8]| -> Vec<u8> {
+        let mut out = Vec::with_capacity(cw * ch * zoom * zoom);
+        for y in 0..ch * zoom {
+            for x in 0..cw * zoom {
+                out.push(img[(y0 + y / zoom).min(args.height - 1) * args.width + x0 + x / zoom]);
+            }
+        }
+        out
+    };
+    write_grid(&crop_path, &[&crop(&panels[0]), &crop(&panels[1]), &crop(&panels[3])], cw * zoom, ch * zoom, 3)?;
+
+    if args.json {
+        let mut line = format!(
+            "{{\"point_rmse\": {point_rmse}, \"inoise_rmse\": {inoise_rmse}, \"ss4_rmse\": {ss4_rmse}, \
+             \"point_ms\": {point_ms:.3}, \"inoise_ms\": {inoise_ms:.3}, \"ss4_ms\": {ss4_ms:.3}, \
+             \"truth_ms\": {truth_ms:.3}, \"width\": {}, \"height\": {}, \"truth_samples\": {}",
+            args.width,
+            args.height,
+            args.truth * args.truth
+        );
+        if let Some(c) = convergence {
+            line += &format!(", \"truth_doubling_rms\": {c}");
+        }
+        line += "}";
+        println!("{line}");
+    } else {
+        println!("{}×{} pixels per panel, ground truth {}×{} jittered samples per pixel", args.width, args.height, args.truth, args.truth);
+        println!("method        RMSE vs truth   time (ms, 1 thread)");
+        println!("point         {point_rmse:>12.5}   {point_ms:>10.1}");
+        println!("inoise        {inoise_rmse:>12.5}   {inoise_ms:>10.1}");
+        println!("4×4 ss        {ss4_rmse:>12.5}   {ss4_ms:>10.1}");
+        println!("truth                         {truth_ms:>10.1} ({threads} threads)");
+        if let Some(c) = convergence {
+            println!("truth with twice the samples differs by RMS {c:.6} ({:.3} of the inoise RMSE)", c / inoise_rmse);
+        }
+        println!("wrote {} and {}", args.out.display(), crop_path.display());
+    }
+    std::io::stdout().flush().map_err(|e| e.to_string())
+}
+
+fn main() {
+    if let Err(e) = run() {
+        eprintln!("figure1: {e}");
+        std::process::exit(2);
+    }
+}

@@ -1,0 +1,188 @@
+//! The scene of Figure 1 and its four renderings: a ground plane textured with fBm, seen from
+//! a camera looking towards the horizon. Shared by `examples/figure1` and `tests/figure1.rs`.
+
+use glam::DVec3;
+use inoise::{Fbm, Perlin};
+
+/// Texture frequency: lattice cells per world unit at the base octave.
+const TEXTURE_SCALE: f64 = 4.0;
+/// Eye height above the plane, in world units.
+const EYE_HEIGHT: f64 = 1.0;
+/// Rays that miss the plane, or hit it beyond this distance, see the far-field value.
+const FAR: f64 = 1e6;
+
+/// The scene: camera and texture.
+pub struct Scene {
+    pub width: usize,
+    pub height: usize,
+    fbm: Fbm,
+    eye: DVec3,
+    forward: DVec3,
+    right: DVec3,
+    up: DVec3,
+    tan_half_fov: f64,
+}
+
+/// One rendering: texture values (not display values), row-major, and which pixels show ground.
+pub struct Image {
+    pub values: Vec<f64>,
+    pub ground: Vec<bool>,
+}
+
+impl Scene {
+    /// The default scene at `width × height` pixels: 8 octaves, lacunarity 2, gain 0.5; the
+    /// horizon a fifth of the way down.
+    pub fn new(width: usize, height: usize) -> Self {
+        let fbm = Fbm::new(Perlin::improved(), 8, 2.0, 0.5).expect("constant fBm parameters are valid");
+        let tan_half_fov = (30f64).to_radians().tan();
+        // Pitch down so the horizon (direction with y = 0) lands at 1/5 of the height.
+        let horizon_ndc = 1.0 - 2.0 * 0.2;
+        let pitch = (horizon_ndc * tan_half_fov).atan();
+        let forward = DVec3::new(0.0, -pitch.sin(), pitch.cos());
+        let right = DVec3::X;
+        let up = forward.cross(right);
+        Self { width, height, fbm, eye: DVec3::new(0.0, EYE_HEIGHT, 0.0), forward, right, up, tan_half_fov }
+    }
+
+    /// Texture coordinates where the ray through image point `(px, py)` (pixels, y down) meets
+    /// the plane, or `None` if it misses it (or meets it beyond `FAR`).
+    fn hit(&self, px: f64, py: f64) -> Option<[f64; 2]> {
+        let aspect = self.width as f64 / self.height as f64;
+        let nx = (2.0 * px / self.width as f64 - 1.0) * self.tan_half_fov * aspect;
+        let ny = (1.0 - 2.0 * py / self.height as f64) * self.tan_half_fov;
+        let dir = (self.forward + nx * self.right + ny * self.up).normalize();
+        if dir.y >= 0.0 {
+            return None;
+        }
+        let t = -self.eye.y / dir.y;
+        if t > FAR {
+            return None;
+        }
+        let p = self.eye + t * dir;
+        Some([p.x * TEXTURE_SCALE, p.z * TEXTURE_SCALE])
+    }
+
+    /// The texture seen along a ray; the far field (sky and beyond `FAR`) is the texture's
+    /// mean, 0.
+    fn shade(&self, px: f64, py: f64) -> f64 {
+        self.hit(px, py).map_or(0.0, |uv| self.fbm.fbm2(uv))
+    }
+
+    fn render(&self, mut pixel: impl FnMut(usize, usize) -> f64) -> Image {
+        let mut values = Vec::with_capacity(self.width * self.height);
+        let mut ground = Vec::with_capacity(self.width * self.height);
+        for y in 0..self.height {
+            for x in 0..self.width {
+                values.push(pixel(x, y));
+                ground.push(self.hit(x as f64 + 0.5, y as f64 + 0.5).is_some());
+            }
+        }
+        Image { values, ground }
+    }
+
+    /// Point sampling at pixel centres.
+    pub fn point(&self) -> Image {
+        self.render(|x, y| self.shade(x as f64 + 0.5, y as f64 + 0.5))
+    }
+
+    /// `ifbm2` box means over each pixel's texture-space footprint: the axis-aligned bounds
+    /// of the four corners' hits of the pixel's upper half, and of its lower half, averaged.
+    /// Two boxes because a footprint under perspective is far from a box: its far half covers
+    /// much more texture than its near half, while the pixel weights both halves equally.
+    /// A corner that misses the plane stretches its box to `FAR`.
+    pub fn inoise(&self) -> Image {
+        self.render(|x, y| {
+            let (x, y) = (x as f64, y as f64);
+            0.5 * (self.box_over(x, x + 1.0, y, y + 0.5) + self.box_over(x, x + 1.0, y + 0.5, y + 1.0))
+        })
+    }
+
+    /// `ifbm2` over the texture-space bounds of the screen rectangle's four corners.
+    fn box_over(&self, x0: f64, x1: f64, y0: f64, y1: f64) -> f64 {
+        let mut lo = [f64::INFINITY; 2];
+        let mut hi = [f64::NEG_INFINITY; 2];
+        for (cx, cy) in [(x0, y0), (x1, y0), (x0, y1), (x1, y1)] {
+            let uv = self.hit(cx, cy).unwrap_or_else(|| self.far_point(cx));
+            for e in 0..2 {
+                lo[e] = lo[e].min(uv[e]);
+                hi[e] = hi[e].max(uv[e]);
+            }
+        }
+        self.fbm.ifbm2(lo, hi)
+    }
+
+    /// Where a corner above the horizon is taken to land: straight ahead at `FAR`.
+    fn far_point(&self, cx: f64) -> [f64; 2] {
+        let aspect = self.width as f64 / self.height as f64;
+        let nx = (2.0 * cx / self.width as f64 - 1.0) * self.tan_half_fov * aspect;
+        [nx * FAR * TEXTURE_SCALE, FAR * TEXTURE_SCALE]
+    }
+
+    /// The mean of `n × m` stratified jittered samples per pixel (`seed` picks the jitter).
+    pub fn supersampled(&self, n: usize, m: usize, seed: u64) -> Image {
+        let mut rng = fastrand::Rng::with_seed(seed);
+        self.render(|x, y| self.pixel_mean(x, y, n, m, &mut rng))
+    }
+
+    fn pixel_mean(&self, x: usize, y: usize, n: usize, m: usize, rng: &mut fastrand::Rng) -> f64 {
+        let mut acc = 0.0;
+        for i in 0..n {
+            for j in 0..m {
+                let px = x as f64 + (i as f64 + rng.f64()) / n as f64;
+                let py = y as f64 + (j as f64 + rng.f64()) / m as f64;
+                acc += self.shade(px, py);
+            }
+        }
+        acc / (n * m) as f64
+    }
+
+    /// `supersampled` spread over `threads` bands of rows, calling `progress(rows_done)`.
+    pub fn supersampled_parallel(
+        &self,
+        n: usize,
+        m: usize,
+        seed: u64,
+        threads: usize,
+        progress: &(dyn Fn(usize) + Sync),
+    ) -> Image {
+        let rows_per_band = self.height.div_ceil(threads.max(1)).max(1);
+        let done = std::sync::atomic::AtomicUsize::new(0);
+        let mut values = vec![0.0; self.width * self.height];
+        std::thread::scope(|s| {
+            for (band, chunk) in values.chunks_mut(self.width * rows_per_band).enumerate() {
+                let done = &done;
+                s.spawn(move || {
+                    let mut rng = fastrand::Rng::with_seed(seed.wrapping_add(band as u64));
+                    for (r, row) in chunk.chunks_mut(self.width).enumerate() {
+                        let y = band * rows_per_band + r;
+                        for (x, v) in row.iter_mut().enumerate() {
+                            *v = self.pixel_mean(x, y, n, m, &mut rng);
+                        }
+                        progress(done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1);
+                    }
+                });
+            }
+        });
+        let ground = (0..self.width * self.height)
+            .map(|i| self.hit((i % self.width) as f64 + 0.5, (i / self.width) as f64 + 0.5).is_some())
+            .collect();
+        Image { values, ground }
+    }
+}
+
+/// RMS difference over the pixels whose centre sees the ground.
+pub fn rmse(a: &Image, b: &Image) -> f64 {
+    let (mut sum, mut n) = (0.0, 0usize);
+    for ((x, y), g) in a.values.iter().zip(&b.values).zip(&a.ground) {
+        if *g {
+            sum += (x - y) * (x - y);
+            n += 1;
+        }
+    }
+    (sum / n.max(1) as f64).sqrt()
+}
+
+/// Display value of a texture value, 0–255.
+pub fn gray(v: f64) -> u8 {
+    ((0.5 + 0.9 * v).clamp(0.0, 1.0) * 255.0).round() as u8
+}

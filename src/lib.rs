@@ -16,6 +16,9 @@
 
 pub use inoise_core::*;
 
+/// SIMD lanes and batch slices: [`inoise_simd`].
+pub use inoise_simd as simd;
+
 /// The README's code blocks, compiled and run as doctests.
 #[doc = include_str!("../README.md")]
 #[cfg(doctest)]

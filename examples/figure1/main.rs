@@ -105,12 +105,16 @@ fn run() -> Result<(), String> {
     let last = std::sync::atomic::AtomicUsize::new(0);
     let progress = |rows: usize| {
         let pct = rows * 100 / height;
-        if started.elapsed().as_secs_f64() > 1.0 && pct / 10 > last.swap(pct / 10, std::sync::atomic::Ordering::Relaxed) {
+        if started.elapsed().as_secs_f64() > 1.0
+            && pct / 10 > last.swap(pct / 10, std::sync::atomic::Ordering::Relaxed)
+        {
             eprintln!("[{:6.1} s] ground truth {pct}%", started.elapsed().as_secs_f64());
         }
     };
-    let (truth, truth_ms) = timed(|| scene.supersampled_parallel(args.truth, args.truth, 32, threads, &progress));
-    let (point_rmse, inoise_rmse, ss4_rmse) = (rmse(&point, &truth), rmse(&inoise, &truth), rmse(&ss4, &truth));
+    let (truth, truth_ms) =
+        timed(|| scene.supersampled_parallel(args.truth, args.truth, 32, threads, &progress));
+    let (point_rmse, inoise_rmse, ss4_rmse) =
+        (rmse(&point, &truth), rmse(&inoise, &truth), rmse(&ss4, &truth));
     let convergence = if args.check_truth {
         note("second ground truth with twice the samples");
         let finer = scene.supersampled_parallel(args.truth, 2 * args.truth, 64, threads, &|_| {});
@@ -119,13 +123,16 @@ fn run() -> Result<(), String> {
         None
     };
 
-    let panels: Vec<Vec<u8>> = [&point, &inoise, &ss4, &truth].iter().map(|i| i.values.iter().map(|&v| gray(v)).collect()).collect();
+    let panels: Vec<Vec<u8>> =
+        [&point, &inoise, &ss4, &truth].iter().map(|i| i.values.iter().map(|&v| gray(v)).collect()).collect();
     write_grid(&args.out, &[&panels[0], &panels[1], &panels[2], &panels[3]], args.width, args.height, 2)?;
     // The horizon, where aliasing is worst: the top third of the ground, 3× nearest-neighbour.
-    let crop_path = args.crop.clone().unwrap_or_else(|| args.out.with_file_name(format!(
-        "{}_horizon.png",
-        args.out.file_stem().map_or("figure1".into(), |s| s.to_string_lossy())
-    )));
+    let crop_path = args.crop.clone().unwrap_or_else(|| {
+        args.out.with_file_name(format!(
+            "{}_horizon.png",
+            args.out.file_stem().map_or("figure1".into(), |s| s.to_string_lossy())
+        ))
+    });
     let (cw, ch, zoom) = (args.width / 2, args.height / 6, 3);
     let (x0, y0) = (args.width / 4, args.height / 5);
     let crop = |img: &[u8]| -> Vec<u8> {
@@ -137,7 +144,13 @@ fn run() -> Result<(), String> {
         }
         out
     };
-    write_grid(&crop_path, &[&crop(&panels[0]), &crop(&panels[1]), &crop(&panels[3])], cw * zoom, ch * zoom, 3)?;
+    write_grid(
+        &crop_path,
+        &[&crop(&panels[0]), &crop(&panels[1]), &crop(&panels[3])],
+        cw * zoom,
+        ch * zoom,
+        3,
+    )?;
 
     if args.json {
         let mut line = format!(
@@ -154,14 +167,20 @@ fn run() -> Result<(), String> {
         line += "}";
         println!("{line}");
     } else {
-        println!("{}×{} pixels per panel, ground truth {}×{} jittered samples per pixel", args.width, args.height, args.truth, args.truth);
+        println!(
+            "{}×{} pixels per panel, ground truth {}×{} jittered samples per pixel",
+            args.width, args.height, args.truth, args.truth
+        );
         println!("method        RMSE vs truth   time (ms, 1 thread)");
         println!("point         {point_rmse:>12.5}   {point_ms:>10.1}");
         println!("inoise        {inoise_rmse:>12.5}   {inoise_ms:>10.1}");
         println!("4×4 ss        {ss4_rmse:>12.5}   {ss4_ms:>10.1}");
         println!("truth                         {truth_ms:>10.1} ({threads} threads)");
         if let Some(c) = convergence {
-            println!("truth with twice the samples differs by RMS {c:.6} ({:.3} of the inoise RMSE)", c / inoise_rmse);
+            println!(
+                "truth with twice the samples differs by RMS {c:.6} ({:.3} of the inoise RMSE)",
+                c / inoise_rmse
+            );
         }
         println!("wrote {} and {}", args.out.display(), crop_path.display());
     }

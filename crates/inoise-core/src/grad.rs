@@ -22,8 +22,9 @@ const GRAD1: [f64; 16] = {
 };
 
 /// 1D gradients, by table so the hot loop has no data-dependent branch.
+#[must_use]
 #[inline(always)]
-pub(crate) fn grad1(h: u8) -> [f64; 1] {
+pub fn grad1(h: u8) -> [f64; 1] {
     [GRAD1[usize::from(h & 15)]]
 }
 
@@ -31,8 +32,9 @@ const GRAD2: [[f64; 2]; 8] =
     [[1.0, 0.5], [-1.0, 0.5], [1.0, -0.5], [-1.0, -0.5], [0.5, 1.0], [-0.5, 1.0], [0.5, -1.0], [-0.5, -1.0]];
 
 /// 2D: eight directions at alternating 36.9° and 53.1° spacing, all of length √5/2.
+#[must_use]
 #[inline(always)]
-pub(crate) const fn grad2(h: u8) -> [f64; 2] {
+pub const fn grad2(h: u8) -> [f64; 2] {
     GRAD2[(h & 7) as usize]
 }
 
@@ -58,8 +60,9 @@ const GRAD3: [[f64; 3]; 16] = [
 ];
 
 /// 3D: Perlin's reference gradients, so `noise3` reproduces `ImprovedNoise`.
+#[must_use]
 #[inline(always)]
-pub(crate) fn grad3(h: u8) -> [f64; 3] {
+pub fn grad3(h: u8) -> [f64; 3] {
     GRAD3[usize::from(h & 15)]
 }
 
@@ -90,8 +93,9 @@ const GRAD4: [[f64; 4]; 32] = {
 };
 
 /// 4D gradients, by table so the hot loop has no data-dependent branch.
+#[must_use]
 #[inline(always)]
-pub(crate) fn grad4(h: u8) -> [f64; 4] {
+pub fn grad4(h: u8) -> [f64; 4] {
     GRAD4[usize::from(h & 31)]
 }
 

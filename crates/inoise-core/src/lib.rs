@@ -101,6 +101,16 @@ pub use float::Float;
 pub use perlin::Perlin;
 pub use perm::{PermutationError, REFERENCE_PERMUTATION};
 
+/// The gradient of each dimension as a function of the final hash value (the tables in the
+/// crate docs), for code that evaluates this noise its own way, such as `inoise-simd`.
+///
+/// ```
+/// assert_eq!(inoise_core::gradients::grad3(0), [1.0, 1.0, 0.0]);
+/// ```
+pub mod gradients {
+    pub use crate::grad::{grad1, grad2, grad3, grad4};
+}
+
 /// `|noise1| ≤ BOUND_1D`, and so for every `inoise1`.
 pub const BOUND_1D: f64 = grad::L1_BOUND[0];
 /// `|noise2| ≤ BOUND_2D`, and so for every `inoise2`.

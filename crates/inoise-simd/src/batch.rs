@@ -1,0 +1,244 @@
+//! Noise and box means over slices: `f32` eight lanes at a time (`f32x8`), `f64` four
+//! (`f64x4`). Any length (the tail runs as a padded vector), no allocation. Each function
+//! panics only if its slices' lengths differ.
+
+use crate::lane::Lane;
+use crate::lanes;
+use inoise_core::{Float, Perlin};
+use wide::{f32x8, f64x4};
+
+mod sealed {
+    pub trait Sealed {}
+    impl Sealed for f32 {}
+    impl Sealed for f64 {}
+}
+
+/// `f32` or `f64`, with the lane type its batches run on.
+pub trait BatchFloat: Float + sealed::Sealed + Default {
+    /// `f32x8` for `f32`, `f64x4` for `f64`.
+    type Lane: Lane<Scalar = Self>;
+}
+
+impl BatchFloat for f32 {
+    type Lane = f32x8;
+}
+
+impl BatchFloat for f64 {
+    type Lane = f64x4;
+}
+
+type LaneOf<T> = <T as BatchFloat>::Lane;
+
+/// Runs `f` over `out.len()` inputs, `LANES` at a time; `get(i)` is input `i` as `D` lanes' worth
+/// of coordinates. The tail pads with input 0 (whose results are discarded).
+#[inline(always)]
+fn run<T: BatchFloat, const D: usize, const K: usize>(
+    out: &mut [T],
+    get: impl Fn(usize) -> [[T; D]; K],
+    f: impl Fn([[LaneOf<T>; D]; K]) -> LaneOf<T>,
+) {
+    let n = LaneOf::<T>::LANES;
+    for (c, chunk) in out.chunks_mut(n).enumerate() {
+        let mut cols = [[LaneOf::<T>::zeros(); D]; K];
+        for lane in 0..n {
+            let i = c * n + if lane < chunk.len() { lane } else { 0 };
+            for (col, v) in cols.iter_mut().zip(get(i)) {
+                for (slot, x) in col.iter_mut().zip(v) {
+                    if let Some(s) = slot.as_mut().get_mut(lane) {
+                        *s = x;
+                    }
+                }
+            }
+        }
+        let v = f(cols.map(|k| k.map(LaneOf::<T>::from_array))).to_array();
+        for (o, r) in chunk.iter_mut().zip(v.as_ref()) {
+            *o = *r;
+        }
+    }
+}
+
+fn check(what: &str, a: usize, b: usize) {
+    assert!(a == b, "inoise_simd::batch::{what}: input has {a} elements but output has {b}");
+}
+
+/// [`Perlin::noise1`] of every `xs[i]` into `out[i]`.
+///
+/// ```
+/// let n = inoise_core::Perlin::improved();
+/// let xs = [0.5f32, 1.0, 2.25];
+/// let mut out = [0.0f32; 3];
+/// inoise_simd::batch::noise1(&n, &xs, &mut out);
+/// assert_eq!(out[1], 0.0);
+/// ```
+///
+/// # Panics
+/// If `xs.len() != out.len()`.
+pub fn noise1<T: BatchFloat>(perlin: &Perlin, xs: &[T], out: &mut [T]) {
+    check("noise1", xs.len(), out.len());
+    run(out, |i| [[xs[i]]], |[[x]]| lanes::noise1(perlin, x));
+}
+
+/// [`Perlin::noise2`] of every point.
+///
+/// ```
+/// let n = inoise_core::Perlin::improved();
+/// let mut out = [0.0f64; 2];
+/// inoise_simd::batch::noise2(&n, &[[0.5, 0.5], [3.0, 4.0]], &mut out);
+/// assert_eq!(out[1], 0.0);
+/// ```
+///
+/// # Panics
+/// If `ps.len() != out.len()`.
+pub fn noise2<T: BatchFloat>(perlin: &Perlin, ps: &[[T; 2]], out: &mut [T]) {
+    check("noise2", ps.len(), out.len());
+    run(out, |i| [ps[i]], |[p]| lanes::noise2(perlin, p));
+}
+
+/// [`Perlin::noise3`] of every point.
+///
+/// ```
+/// let n = inoise_core::Perlin::improved();
+/// let mut out = [0.0f32; 9];
+/// inoise_simd::batch::noise3(&n, &[[0.5f32; 3]; 9], &mut out);
+/// assert_eq!(out, [-0.25; 9]);
+/// ```
+///
+/// # Panics
+/// If `ps.len() != out.len()`.
+pub fn noise3<T: BatchFloat>(perlin: &Perlin, ps: &[[T; 3]], out: &mut [T]) {
+    check("noise3", ps.len(), out.len());
+    run(out, |i| [ps[i]], |[p]| lanes::noise3(perlin, p));
+}
+
+/// [`Perlin::noise4`] of every point.
+///
+/// ```
+/// let n = inoise_core::Perlin::improved();
+/// let mut out = [1.0f64; 1];
+/// inoise_simd::batch::noise4(&n, &[[2.0, 3.0, 4.0, 5.0]], &mut out);
+/// assert_eq!(out, [0.0]);
+/// ```
+///
+/// # Panics
+/// If `ps.len() != out.len()`.
+pub fn noise4<T: BatchFloat>(perlin: &Perlin, ps: &[[T; 4]], out: &mut [T]) {
+    check("noise4", ps.len(), out.len());
+    run(out, |i| [ps[i]], |[p]| lanes::noise4(perlin, p));
+}
+
+/// [`Perlin::inoise1`] of every interval `[lo[i], hi[i]]`.
+///
+/// ```
+/// let n = inoise_core::Perlin::improved();
+/// let mut out = [1.0f64; 2];
+/// inoise_simd::batch::inoise1(&n, &[0.0, 0.25], &[256.0, 0.25], &mut out);
+/// assert!(out[0].abs() < 1e-15 && out[1] == n.noise1(0.25));
+/// ```
+///
+/// # Panics
+/// If the three slices' lengths differ.
+pub fn inoise1<T: BatchFloat>(perlin: &Perlin, lo: &[T], hi: &[T], out: &mut [T]) {
+    check("inoise1", lo.len(), out.len());
+    check("inoise1", hi.len(), out.len());
+    run(out, |i| [[lo[i]], [hi[i]]], |[[a], [b]]| lanes::inoise1(perlin, a, b));
+}
+
+/// [`Perlin::inoise2`] of every box `[lo[i], hi[i]]`.
+///
+/// ```
+/// let n = inoise_core::Perlin::improved();
+/// let mut out = [0.0f32; 1];
+/// inoise_simd::batch::inoise2(&n, &[[0.1, 0.2]], &[[0.6, 0.5]], &mut out);
+/// assert!((out[0] - n.inoise2([0.1f32, 0.2], [0.6, 0.5])).abs() < 1e-6);
+/// ```
+///
+/// # Panics
+/// If the three slices' lengths differ.
+pub fn inoise2<T: BatchFloat>(perlin: &Perlin, lo: &[[T; 2]], hi: &[[T; 2]], out: &mut [T]) {
+    check("inoise2", lo.len(), out.len());
+    check("inoise2", hi.len(), out.len());
+    run(out, |i| [lo[i], hi[i]], |[a, b]| lanes::inoise2(perlin, a, b));
+}
+
+/// [`Perlin::inoise3`] of every box.
+///
+/// ```
+/// let n = inoise_core::Perlin::improved();
+/// let mut out = [0.0f64; 1];
+/// inoise_simd::batch::inoise3(&n, &[[0.1; 3]], &[[0.4; 3]], &mut out);
+/// assert!((out[0] - n.inoise3([0.1f64; 3], [0.4; 3])).abs() < 1e-14);
+/// ```
+///
+/// # Panics
+/// If the three slices' lengths differ.
+pub fn inoise3<T: BatchFloat>(perlin: &Perlin, lo: &[[T; 3]], hi: &[[T; 3]], out: &mut [T]) {
+    check("inoise3", lo.len(), out.len());
+    check("inoise3", hi.len(), out.len());
+    // 3D boxes go through the scalar core lane by lane anyway (see `lanes::inoise3`).
+    for ((o, a), b) in out.iter_mut().zip(lo).zip(hi) {
+        *o = perlin.inoise3(*a, *b);
+    }
+}
+
+/// [`Perlin::inoise4`] of every box.
+///
+/// ```
+/// let n = inoise_core::Perlin::improved();
+/// let mut out = [0.0f64; 1];
+/// inoise_simd::batch::inoise4(&n, &[[0.1; 4]], &[[0.4; 4]], &mut out);
+/// assert!((out[0] - n.inoise4([0.1f64; 4], [0.4; 4])).abs() < 1e-14);
+/// ```
+///
+/// # Panics
+/// If the three slices' lengths differ.
+pub fn inoise4<T: BatchFloat>(perlin: &Perlin, lo: &[[T; 4]], hi: &[[T; 4]], out: &mut [T]) {
+    check("inoise4", lo.len(), out.len());
+    check("inoise4", hi.len(), out.len());
+    for ((o, a), b) in out.iter_mut().zip(lo).zip(hi) {
+        *o = perlin.inoise4(*a, *b);
+    }
+}
+
+/// Parallel versions of the batch functions (feature `rayon`): the slices are cut into
+/// chunks of [`par::CHUNK`] elements processed on rayon's thread pool. Same results as the
+/// sequential functions, element for element.
+#[cfg(feature = "rayon")]
+pub mod par {
+    use super::BatchFloat;
+    use inoise_core::Perlin;
+    use rayon::prelude::*;
+
+    /// Elements per parallel task.
+    pub const CHUNK: usize = 4096;
+
+    macro_rules! par_points {
+        ($name:ident, $in:ty) => {
+            #[doc = concat!("[`super::", stringify!($name), "`] across threads.\n\n```\nlet n = inoise_core::Perlin::improved();\nlet input = vec![Default::default(); 10_000];\nlet mut a = vec![0.0f64; 10_000];\nlet mut b = a.clone();\ninoise_simd::batch::par::", stringify!($name), "(&n, &input, &mut a);\ninoise_simd::batch::", stringify!($name), "(&n, &input, &mut b);\nassert_eq!(a, b);\n```\n\n# Panics\nIf the slices' lengths differ.")]
+            pub fn $name<T: BatchFloat + Send + Sync>(perlin: &Perlin, input: &[$in], out: &mut [T]) {
+                super::check(stringify!($name), input.len(), out.len());
+                input.par_chunks(CHUNK).zip(out.par_chunks_mut(CHUNK)).for_each(|(i, o)| super::$name(perlin, i, o));
+            }
+        };
+    }
+    macro_rules! par_boxes {
+        ($name:ident, $in:ty) => {
+            #[doc = concat!("[`super::", stringify!($name), "`] across threads.\n\n```\nlet n = inoise_core::Perlin::improved();\nlet lo = vec![Default::default(); 10_000];\nlet hi = lo.clone();\nlet mut a = vec![0.0f64; 10_000];\nlet mut b = a.clone();\ninoise_simd::batch::par::", stringify!($name), "(&n, &lo, &hi, &mut a);\ninoise_simd::batch::", stringify!($name), "(&n, &lo, &hi, &mut b);\nassert_eq!(a, b);\n```\n\n# Panics\nIf the slices' lengths differ.")]
+            pub fn $name<T: BatchFloat + Send + Sync>(perlin: &Perlin, lo: &[$in], hi: &[$in], out: &mut [T]) {
+                super::check(stringify!($name), lo.len(), out.len());
+                super::check(stringify!($name), hi.len(), out.len());
+                lo.par_chunks(CHUNK)
+                    .zip(hi.par_chunks(CHUNK))
+                    .zip(out.par_chunks_mut(CHUNK))
+                    .for_each(|((l, h), o)| super::$name(perlin, l, h, o));
+            }
+        };
+    }
+    par_points!(noise1, T);
+    par_points!(noise2, [T; 2]);
+    par_points!(noise3, [T; 3]);
+    par_points!(noise4, [T; 4]);
+    par_boxes!(inoise1, T);
+    par_boxes!(inoise2, [T; 2]);
+    par_boxes!(inoise3, [T; 3]);
+    par_boxes!(inoise4, [T; 4]);
+}

@@ -1,0 +1,141 @@
+//! Box means on lanes in 1D and 2D, for boxes that cross at most one lattice line per axis
+//! (most pixel footprints): per-axis weights in SIMD, then the contraction over the 3 lattice
+//! points per axis in SIMD with the hash chains one lane at a time. Lanes with larger boxes, huge or
+//! non-finite coordinates take the scalar core; no lane affects another.
+
+use crate::lane::{lane_f64, residues, Lane};
+use crate::point::fix_lanes;
+use inoise_core::{Fade, Float, Perlin};
+
+/// Mean corner weights over `[u0, u1]` in local cell coordinates: the lane twin of the core's
+/// divided differences (`s_k = Σ u0^m u1^(k−m)`, non-negative terms, two chains).
+#[inline(always)]
+fn mean<L: Lane>(fade: Fade, u0: L, u1: L) -> [L; 4] {
+    let s1 = u1 + u0;
+    let (p2, q2) = (u0 * u0, u1 * u1);
+    let p3 = p2 * u0;
+    let s2 = q2 + u0 * s1;
+    let s3 = (q2 + p2) * s1;
+    let s4 = q2 * s2 + p3 * s1;
+    let (f, tf) = match fade {
+        Fade::Quintic => {
+            let p4 = p2 * p2;
+            let s5 = q2 * s3 + p4 * s1;
+            let s6 = q2 * s4 + p4 * u0 * s1;
+            (
+                L::splat(2.5) * s3 - L::splat(3.0) * s4 + s5,
+                L::splat(2.0) * s4 - L::splat(2.5) * s5 + L::splat(6.0 / 7.0) * s6,
+            )
+        }
+        Fade::Cubic => (s2 - L::splat(0.5) * s3, L::splat(0.75) * s3 - L::splat(0.4) * s4),
+    };
+    let t = L::splat(0.5) * s1;
+    [L::splat(1.0) - f, f, t - tf, tf - f]
+}
+
+/// The box mean of dimension `D`, one box per lane. `scalar` is the core's box mean.
+#[inline(always)]
+pub(crate) fn box_mean<L: Lane, const D: usize>(
+    perlin: &Perlin,
+    lo: [L; D],
+    hi: [L; D],
+    grad: impl Fn(u8) -> [f64; D],
+    scalar: impl Fn([f64; D], [f64; D]) -> f64,
+) -> L {
+    let (zero, one) = (L::splat(0.0), L::splat(1.0));
+    let mut ok = u32::MAX;
+    let mut w = [[zero; 3]; D];
+    let mut psi = [[zero; 3]; D];
+    let mut res = [[0u8; 16]; D];
+    for e in 0..D {
+        ok &= lo[e].small_mask() & hi[e].small_mask();
+        let (a, b) = (lo[e].min(hi[e]), lo[e].max(hi[e]));
+        let (ca, cb) = (a.floor_small(), b.floor_small());
+        let (ta, tb) = (a - ca, b - cb);
+        let span = cb - ca;
+        // Crossing two or more lines: the scalar core.
+        ok &= span.le_mask(one);
+        // Inside one cell: the piece [ta, tb]; across one line: [ta, 1] and [0, tb].
+        let u = L::select_eq(span, zero, tb, one);
+        let ub = L::select_eq(span, zero, zero, tb);
+        let (la, lb) = (u - ta, ub);
+        let width = la + lb;
+        let fa = L::select_gt(width, zero, la.div(width), one);
+        let fb = L::select_gt(width, zero, lb.div(width), zero);
+        let ma = mean(perlin.fade(), ta, u);
+        let mb = mean(perlin.fade(), zero, ub);
+        w[e] = [fa * ma[0], fa * ma[1] + fb * mb[0], fb * mb[1]];
+        psi[e] = [fa * ma[2], fa * ma[3] + fb * mb[2], fb * mb[3]];
+        res[e] = residues(ca);
+    }
+    let value = contract(perlin.permutation(), &w, &psi, &res, grad);
+    fix_lanes(value, ok, |lane| {
+        let (l, h) = (lo.map(L::to_array), hi.map(L::to_array));
+        scalar(
+            core::array::from_fn(|e| lane_f64::<L>(&l[e], lane)),
+            core::array::from_fn(|e| lane_f64::<L>(&h[e], lane)),
+        )
+    })
+}
+
+/// Rows as in the core's sums: `[Σ g_k Π Ŵ for outer k…, mixed]`, the mixed one in slot 4.
+const MIXED: usize = 4;
+
+/// `Σ_L Σ_k g_k Ψ̂_k Π_{e≠k} Ŵ_e` over 3 lattice points per axis, all lanes at once.
+#[inline(always)]
+fn contract<L: Lane, const D: usize>(
+    perm: &[u8; 256],
+    w: &[[L; 3]; D],
+    psi: &[[L; 3]; D],
+    res: &[[u8; 16]; D],
+    grad: impl Fn(u8) -> [f64; D],
+) -> L {
+    // Leaves in order with the last axis fastest: 3^D of them (used for D ≤ 2, so ≤ 9; the
+    // arrays allow 3D).
+    let leaves = 3usize.pow(D as u32);
+    let mut g = [[L::zeros(); D]; 27];
+    for lane in 0..L::LANES {
+        let mut hashes = [0u8; 27];
+        let mut count = 1;
+        for r in res {
+            for j in (0..count).rev() {
+                let prefix = hashes[j];
+                for k in (0..3u8).rev() {
+                    hashes[3 * j + usize::from(k)] =
+                        perm[usize::from(prefix.wrapping_add(r[lane]).wrapping_add(k))];
+                }
+            }
+            count *= 3;
+        }
+        for (gc, &h) in g.iter_mut().zip(&hashes).take(leaves) {
+            for (gk, v) in gc.iter_mut().zip(grad(h)) {
+                if let Some(slot) = gk.as_mut().get_mut(lane) {
+                    *slot = <L::Scalar as Float>::from_f64(v);
+                }
+            }
+        }
+    }
+    let zero = L::splat(0.0);
+    let mut rows = [[zero; 5]; 27];
+    for (row, gc) in rows.iter_mut().zip(&g).take(leaves) {
+        for (r, gk) in row.iter_mut().zip(gc) {
+            *r = L::from_array(*gk);
+        }
+    }
+    let mut n = leaves;
+    for e in (0..D).rev() {
+        n /= 3;
+        for j in 0..n {
+            let mut out = [zero; 5];
+            for i in 0..3 {
+                let sub = rows[3 * j + i];
+                for k in 0..e {
+                    out[k] = out[k] + w[e][i] * sub[k];
+                }
+                out[MIXED] = out[MIXED] + w[e][i] * sub[MIXED] + psi[e][i] * sub[e];
+            }
+            rows[j] = out;
+        }
+    }
+    rows[0][MIXED]
+}

@@ -13,8 +13,8 @@ mod sealed {
 
 /// A SIMD vector of 4 or 8 coordinates, one point or box per lane: `f32x4`, `f32x8`, `f64x4`.
 ///
-/// Sealed. Arithmetic is in the lane type (`f32` lanes compute in `f32`, within 1e-6 of the
-/// `f64` scalar core); lanes never interact.
+/// Sealed. The kernels compute in `f64x4` lanes whatever the type (see the crate docs); lanes
+/// never interact.
 ///
 /// ```
 /// use inoise_simd::{wide::f32x8, Lane};

@@ -21,7 +21,7 @@ use wide::f64x4;
 #[must_use]
 #[inline]
 pub fn noise1<L: Lane>(perlin: &Perlin, x: L) -> L {
-    noise(perlin, [x], grad1, |p| perlin.noise1(p[0]))
+    in_f64_lanes([x], [x], |a, _| noise(perlin, a, grad1, |p| perlin.noise1(p[0])))
 }
 
 /// [`Perlin::noise2`] per lane.
@@ -36,7 +36,7 @@ pub fn noise1<L: Lane>(perlin: &Perlin, x: L) -> L {
 #[must_use]
 #[inline]
 pub fn noise2<L: Lane>(perlin: &Perlin, p: [L; 2]) -> L {
-    noise(perlin, p, grad2, |q| perlin.noise2(q))
+    in_f64_lanes(p, p, |a, _| noise(perlin, a, grad2, |q| perlin.noise2(q)))
 }
 
 /// [`Perlin::noise3`] per lane.
@@ -50,7 +50,7 @@ pub fn noise2<L: Lane>(perlin: &Perlin, p: [L; 2]) -> L {
 #[must_use]
 #[inline]
 pub fn noise3<L: Lane>(perlin: &Perlin, p: [L; 3]) -> L {
-    noise(perlin, p, grad3, |q| perlin.noise3(q))
+    in_f64_lanes(p, p, |a, _| noise(perlin, a, grad3, |q| perlin.noise3(q)))
 }
 
 /// [`Perlin::noise4`] per lane.
@@ -65,7 +65,7 @@ pub fn noise3<L: Lane>(perlin: &Perlin, p: [L; 3]) -> L {
 #[must_use]
 #[inline]
 pub fn noise4<L: Lane>(perlin: &Perlin, p: [L; 4]) -> L {
-    noise(perlin, p, grad4, |q| perlin.noise4(q))
+    in_f64_lanes(p, p, |a, _| noise(perlin, a, grad4, |q| perlin.noise4(q)))
 }
 
 /// [`Perlin::inoise1`] per lane.
@@ -100,9 +100,10 @@ pub fn inoise2<L: Lane>(perlin: &Perlin, lo: [L; 2], hi: [L; 2]) -> L {
     in_f64_lanes(lo, hi, |a, b| box_mean(perlin, a, b, grad2, |a, b| perlin.inoise2(a, b)))
 }
 
-/// Runs a box kernel on `f64x4` lanes, four of `L`'s lanes at a time. Box weights are
-/// differences of polynomial terms up to ~15 in size, which `f32` arithmetic cannot hold to
-/// 1e-6; `f64` lanes can, and `f32` inputs widen exactly.
+/// Runs a kernel on `f64x4` lanes, four of `L`'s lanes at a time. Fades and box weights are
+/// sums of polynomial terms up to ~15 in size, which `f32` arithmetic cannot hold to 1e-6
+/// (measured: 1e-6 errors in 4D at |x| ≈ 5000); `f64` lanes can, and `f32` inputs widen
+/// exactly.
 #[inline(always)]
 fn in_f64_lanes<L: Lane, const D: usize>(
     lo: [L; D],

@@ -12,7 +12,8 @@
 //!   slices across threads.
 //!
 //! Agreement with the scalar core, tested lane by lane: within 1e-14 for `f64` lanes and
-//! 1e-6 for `f32` lanes (which compute in `f32`).
+//! 1e-6 for `f32` lanes. All lanes compute in `f64` (`f32` lanes four at a time): in `f32`
+//! the fades and box weights lose up to 1e-6.
 //!
 //! ```
 //! use inoise_simd::{batch, lanes, wide::f32x8, Lane};

@@ -1,0 +1,155 @@
+//! An independent reference for box means: Gauss–Legendre quadrature of point noise per
+//! cell (DESIGN.md §5), and replayable failure output. Used by the tests and the fuzzers.
+
+use inoise::Perlin;
+
+/// 4-point Gauss–Legendre nodes and weights on [-1, 1] (Abramowitz & Stegun, Table 25.4):
+/// exact for polynomials of degree ≤ 7, and noise is degree ≤ 6 per axis inside a cell.
+pub const GL4: [(f64, f64); 4] = [
+    (-0.861_136_311_594_052_6, 0.347_854_845_137_453_9),
+    (-0.339_981_043_584_856_3, 0.652_145_154_862_546_1),
+    (0.339_981_043_584_856_3, 0.652_145_154_862_546_1),
+    (0.861_136_311_594_052_6, 0.347_854_845_137_453_9),
+];
+
+/// Quadrature nodes for the mean over `[lo, hi]` along one axis: `(x, weight)`, weights
+/// summing to 1. The interval is split at lattice lines and each piece integrated in its
+/// cell's local coordinate, placed at `cell mod 256` (periodicity) so node positions round
+/// by at most ulp(256)/2 ≈ 3e-14. A degenerate interval is the single node `lo`.
+pub fn axis_nodes(lo: f64, hi: f64) -> Vec<(f64, f64)> {
+    let (lo, hi) = if lo <= hi { (lo, hi) } else { (hi, lo) };
+    if lo == hi {
+        return vec![(lo, 1.0)];
+    }
+    let first = lo.floor();
+    let cells = hi.floor() - first;
+    assert!(cells <= 4096.0, "quadrature reference only for boxes of a few thousand cells");
+    // (cell mod 256, local start, length): lengths from the exact endpoints, since a local
+    // start such as `-5e-324 - (-1)` rounds to 1.
+    let mut pieces = Vec::new();
+    let mut c = first;
+    while c <= hi.floor() {
+        let start = if c == first { lo } else { c };
+        let end = if c == hi.floor() { hi } else { c + 1.0 };
+        if end > start {
+            pieces.push((c.rem_euclid(256.0), start - c, end - start));
+        }
+        c += 1.0;
+    }
+    let total: f64 = pieces.iter().map(|p| p.2).sum();
+    let mut nodes = Vec::with_capacity(4 * pieces.len());
+    for (base, u0, len) in pieces {
+        // Share before halving: a subnormal piece's half-length may round to 0.
+        let share = len / total;
+        for (xi, w) in GL4 {
+            nodes.push((base + (u0 + 0.5 * len * (1.0 + xi)), 0.5 * w * share));
+        }
+    }
+    nodes
+}
+
+/// Nodes for the mean over `[cuts[0], cuts[last]]` split at every given (sorted) cut.
+pub fn nodes_between(cuts: &[f64]) -> Vec<(f64, f64)> {
+    let (lo, hi) = (cuts[0], cuts[cuts.len() - 1]);
+    if lo == hi {
+        return vec![(lo, 1.0)];
+    }
+    let mut nodes = Vec::new();
+    for w in cuts.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        let share = (b - a) / (hi - lo);
+        for (xi, wt) in GL4 {
+            nodes.push((a + 0.5 * (b - a) * (1.0 + xi), 0.5 * wt * share));
+        }
+    }
+    nodes
+}
+
+/// Tensor-product quadrature mean of `f` with each axis split at its cuts.
+pub fn quad_mean_split<const D: usize>(cuts: &[Vec<f64>; D], f: impl Fn([f64; D]) -> f64) -> f64 {
+    let axes: Vec<Vec<(f64, f64)>> = cuts.iter().map(|c| nodes_between(c)).collect();
+    tensor_sum(&axes, f)
+}
+
+/// Tensor-product quadrature mean of `f` over the box.
+pub fn quad_mean<const D: usize>(lo: [f64; D], hi: [f64; D], f: impl Fn([f64; D]) -> f64) -> f64 {
+    let axes: Vec<Vec<(f64, f64)>> = (0..D).map(|e| axis_nodes(lo[e], hi[e])).collect();
+    tensor_sum(&axes, f)
+}
+
+/// `Σ Π w_e · f(x)` over the tensor product of per-axis nodes.
+fn tensor_sum<const D: usize>(axes: &[Vec<(f64, f64)>], f: impl Fn([f64; D]) -> f64) -> f64 {
+    let mut idx = [0usize; D];
+    let mut acc = 0.0;
+    loop {
+        let mut p = [0.0; D];
+        let mut w = 1.0;
+        for e in 0..D {
+            let (x, we) = axes[e][idx[e]];
+            p[e] = x;
+            w *= we;
+        }
+        acc += w * f(p);
+        let mut e = 0;
+        loop {
+            if e == D {
+                return acc;
+            }
+            idx[e] += 1;
+            if idx[e] < axes[e].len() {
+                break;
+            }
+            idx[e] = 0;
+            e += 1;
+        }
+    }
+}
+
+/// The quadrature mean of the noise of dimension `D` of `n`.
+pub fn reference<const D: usize>(n: &Perlin, lo: [f64; D], hi: [f64; D]) -> f64 {
+    quad_mean(lo, hi, |p| noise(n, p))
+}
+
+/// `noise1`..`noise4` by dimension.
+pub fn noise<const D: usize>(n: &Perlin, p: [f64; D]) -> f64 {
+    match D {
+        1 => n.noise1(p[0]),
+        2 => n.noise2([p[0], p[1]]),
+        3 => n.noise3([p[0], p[1], p[2]]),
+        4 => n.noise4([p[0], p[1], p[2], p[3]]),
+        _ => unreachable!(),
+    }
+}
+
+/// `inoise1`..`inoise4` by dimension.
+pub fn inoise<const D: usize>(n: &Perlin, lo: [f64; D], hi: [f64; D]) -> f64 {
+    match D {
+        1 => n.inoise1(lo[0], hi[0]),
+        2 => n.inoise2([lo[0], lo[1]], [hi[0], hi[1]]),
+        3 => n.inoise3([lo[0], lo[1], lo[2]], [hi[0], hi[1], hi[2]]),
+        4 => n.inoise4([lo[0], lo[1], lo[2], lo[3]], [hi[0], hi[1], hi[2], hi[3]]),
+        _ => unreachable!(),
+    }
+}
+
+/// `f32` versions, widened back for comparison.
+pub fn inoise_f32<const D: usize>(n: &Perlin, lo: [f32; D], hi: [f32; D]) -> f64 {
+    f64::from(match D {
+        1 => n.inoise1(lo[0], hi[0]),
+        2 => n.inoise2([lo[0], lo[1]], [hi[0], hi[1]]),
+        3 => n.inoise3([lo[0], lo[1], lo[2]], [hi[0], hi[1], hi[2]]),
+        4 => n.inoise4([lo[0], lo[1], lo[2], lo[3]], [hi[0], hi[1], hi[2], hi[3]]),
+        _ => unreachable!(),
+    })
+}
+
+/// Decimal and bit pattern of each coordinate, for replaying a failure.
+pub fn show<const D: usize>(v: [f64; D]) -> String {
+    v.iter().map(|x| format!("{x:e} ({:#018x})", x.to_bits())).collect::<Vec<_>>().join(", ")
+}
+
+/// `show` for `f32`.
+pub fn show32<const D: usize>(v: [f32; D]) -> String {
+    v.iter().map(|x| format!("{x:e} ({:#010x})", x.to_bits())).collect::<Vec<_>>().join(", ")
+}
+

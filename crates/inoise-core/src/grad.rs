@@ -22,6 +22,11 @@ const GRAD1: [f64; 16] = {
 };
 
 /// 1D gradients, by table so the hot loop has no data-dependent branch.
+///
+/// ```
+/// use inoise_core::gradients::grad1;
+/// assert_eq!((grad1(0), grad1(7), grad1(8)), ([0.125], [1.0], [-0.125]));
+/// ```
 #[must_use]
 #[inline(always)]
 pub fn grad1(h: u8) -> [f64; 1] {
@@ -32,6 +37,11 @@ const GRAD2: [[f64; 2]; 8] =
     [[1.0, 0.5], [-1.0, 0.5], [1.0, -0.5], [-1.0, -0.5], [0.5, 1.0], [-0.5, 1.0], [0.5, -1.0], [-0.5, -1.0]];
 
 /// 2D: eight directions at alternating 36.9° and 53.1° spacing, all of length √5/2.
+///
+/// ```
+/// use inoise_core::gradients::grad2;
+/// assert_eq!((grad2(0), grad2(7), grad2(8)), ([1.0, 0.5], [-0.5, -1.0], [1.0, 0.5]));
+/// ```
 #[must_use]
 #[inline(always)]
 pub const fn grad2(h: u8) -> [f64; 2] {
@@ -60,6 +70,11 @@ const GRAD3: [[f64; 3]; 16] = [
 ];
 
 /// 3D: Perlin's reference gradients, so `noise3` reproduces `ImprovedNoise`.
+///
+/// ```
+/// use inoise_core::gradients::grad3;
+/// assert_eq!((grad3(13), grad3(14)), ([0.0, -1.0, 1.0], [-1.0, 1.0, 0.0]));
+/// ```
 #[must_use]
 #[inline(always)]
 pub fn grad3(h: u8) -> [f64; 3] {
@@ -93,6 +108,11 @@ const GRAD4: [[f64; 4]; 32] = {
 };
 
 /// 4D gradients, by table so the hot loop has no data-dependent branch.
+///
+/// ```
+/// use inoise_core::gradients::grad4;
+/// assert_eq!((grad4(0), grad4(31)), ([0.0, 1.0, 1.0, 1.0], [-1.0, -1.0, -1.0, 0.0]));
+/// ```
 #[must_use]
 #[inline(always)]
 pub fn grad4(h: u8) -> [f64; 4] {

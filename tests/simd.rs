@@ -1,85 +1,30 @@
 //! SIMD lanes and batch slices against the scalar core, lane by lane and for every lane
-//! width: within 1e-14 for f64 lanes and 1e-6 for f32 lanes, on hand-picked hard inputs
+//! width (the check is `inoise_props::lanes_agree`, shared with the fuzzer): within 1e-14 for f64 lanes and 1e-6 for f32 lanes, on hand-picked hard inputs
 //! first (tiny, degenerate, reversed, lattice-straddling, far, whole-range, NaN among finite
 //! lanes) and proptest's random ones after; slices of length 0, 1, 7, 8, 9 and 1001.
 
 use inoise::simd::wide::{f32x4, f32x8, f64x4};
-use inoise::simd::{batch, lanes, Lane};
-use inoise::{Float, Perlin};
+use inoise::simd::batch;
+use inoise::Perlin;
+use inoise_props::lanes_agree;
 use proptest::prelude::*;
 
-/// Tolerance per lane type: the contract's SIMD-vs-scalar bounds.
-fn tol<L: Lane>() -> f64 {
-    if core::mem::size_of::<L::Scalar>() == 4 {
-        1e-6
-    } else {
-        1e-14
-    }
-}
-
-fn same(got: f64, want: f64, tol: f64) -> bool {
-    (got.is_nan() && want.is_nan()) || (got - want).abs() <= tol
-}
-
-/// Fills lanes from `vals` (cycled), for each lane width, and checks every lane of every
-/// point and box function against the scalar core.
-fn check_lanes<L: Lane>(n: &Perlin, lo: &[[f64; 4]], hi: &[[f64; 4]]) {
-    let t = tol::<L>();
+fn check_all_widths(n: &Perlin, lo: &[[f64; 4]], hi: &[[f64; 4]]) {
     for start in 0..lo.len() {
-        let pick = |src: &[[f64; 4]], e: usize| {
-            let mut a = L::zeros();
-            for (i, s) in a.as_mut().iter_mut().enumerate() {
-                *s = L::Scalar::from_f64(src[(start + i) % src.len()][e]);
-            }
-            a
-        };
-        let l: [L::Array; 4] = core::array::from_fn(|e| pick(lo, e));
-        let h: [L::Array; 4] = core::array::from_fn(|e| pick(hi, e));
-        let v = |a: &[L::Array; 4]| a.map(L::from_array);
-        let (lv, hv) = (v(&l), v(&h));
-        let results = [
-            lanes::noise1(n, lv[0]).to_array(),
-            lanes::noise2(n, [lv[0], lv[1]]).to_array(),
-            lanes::noise3(n, [lv[0], lv[1], lv[2]]).to_array(),
-            lanes::noise4(n, lv).to_array(),
-            lanes::inoise1(n, lv[0], hv[0]).to_array(),
-            lanes::inoise2(n, [lv[0], lv[1]], [hv[0], hv[1]]).to_array(),
-            lanes::inoise3(n, [lv[0], lv[1], lv[2]], [hv[0], hv[1], hv[2]]).to_array(),
-            lanes::inoise4(n, lv, hv).to_array(),
-        ];
-        for lane in 0..L::LANES {
-            let p: [L::Scalar; 4] = core::array::from_fn(|e| l[e].as_ref()[lane]);
-            let q: [L::Scalar; 4] = core::array::from_fn(|e| h[e].as_ref()[lane]);
-            let want = [
-                n.noise1(p[0]).to_f64(),
-                n.noise2([p[0], p[1]]).to_f64(),
-                n.noise3([p[0], p[1], p[2]]).to_f64(),
-                n.noise4(p).to_f64(),
-                n.inoise1(p[0], q[0]).to_f64(),
-                n.inoise2([p[0], p[1]], [q[0], q[1]]).to_f64(),
-                n.inoise3([p[0], p[1], p[2]], [q[0], q[1], q[2]]).to_f64(),
-                n.inoise4(p, q).to_f64(),
-            ];
-            for (f, (r, w)) in results.iter().zip(want).enumerate() {
-                let got = r.as_ref()[lane].to_f64();
-                assert!(
-                    same(got, w, t),
-                    "{} lanes, function {f}, lane {lane}: {got:e} vs scalar {w:e}\n lo = {:?} ({:?})\n hi = {:?} ({:?})",
-                    L::LANES,
-                    p.map(|x| x.to_f64()),
-                    p.map(|x| x.to_f64().to_bits()),
-                    q.map(|x| x.to_f64()),
-                    q.map(|x| x.to_f64().to_bits())
-                );
+        for result in [
+            lanes_agree::<f32x4>(n, lo, hi, start, 1e-6),
+            lanes_agree::<f32x8>(n, lo, hi, start, 1e-6),
+            lanes_agree::<f64x4>(n, lo, hi, start, 1e-14),
+        ] {
+            if let Err(failure) = result {
+                panic!("{failure}");
             }
         }
     }
 }
 
-fn check_all_widths(n: &Perlin, lo: &[[f64; 4]], hi: &[[f64; 4]]) {
-    check_lanes::<f32x4>(n, lo, hi);
-    check_lanes::<f32x8>(n, lo, hi);
-    check_lanes::<f64x4>(n, lo, hi);
+fn same(got: f64, want: f64, tol: f64) -> bool {
+    (got.is_nan() && want.is_nan()) || (got - want).abs() <= tol
 }
 
 #[test]

@@ -95,11 +95,17 @@ fn lanes_all<L: Lane>(n: &Perlin, l: [L; 4], h: [L; 4]) -> [L::Array; 8] {
     ]
 }
 
-fn check_lane_type<L: Lane>(n: &Perlin, lo: &[[f64; 4]; 8], hi: &[[f64; 4]; 8], tol: f64) -> Result<(), String> {
-    let fill = |src: &[[f64; 4]; 8], e: usize| {
+/// Every lane of every lane function against the scalar core, within `tol`: lane `i` takes
+/// box `(start + i) mod len` of `lo`/`hi` (4D corners; lower dimensions use leading axes).
+///
+/// # Errors
+/// The first disagreement, replayable.
+pub fn lanes_agree<L: Lane>(n: &Perlin, lo: &[[f64; 4]], hi: &[[f64; 4]], start: usize, tol: f64) -> Result<(), String> {
+    let len = lo.len().min(hi.len()).max(1);
+    let fill = |src: &[[f64; 4]], e: usize| {
         let mut a = L::zeros();
         for (i, s) in a.as_mut().iter_mut().enumerate() {
-            *s = L::Scalar::from_f64(src[i % 8][e]);
+            *s = L::Scalar::from_f64(src.get((start + i) % len).map_or(0.0, |p| p[e]));
         }
         a
     };
@@ -135,9 +141,9 @@ pub fn simd_vs_scalar(input: &Boxes) -> Result<(), String> {
     let n = input.field.perlin();
     let lo = input.lo.map(bits);
     let hi = input.hi.map(bits);
-    check_lane_type::<f64x4>(&n, &lo, &hi, 1e-14)?;
-    check_lane_type::<f32x8>(&n, &lo, &hi, 1e-6)?;
-    check_lane_type::<f32x4>(&n, &lo, &hi, 1e-6)?;
+    lanes_agree::<f64x4>(&n, &lo, &hi, 0, 1e-14)?;
+    lanes_agree::<f32x8>(&n, &lo, &hi, 0, 1e-6)?;
+    lanes_agree::<f32x4>(&n, &lo, &hi, 0, 1e-6)?;
     // Batches, 7 elements (a partial vector) of 3D points and 2D boxes, f64 and f32.
     let pts: Vec<[f64; 3]> = lo.iter().take(7).map(|p| first::<3>(*p)).collect();
     let mut out = vec![0.0; 7];

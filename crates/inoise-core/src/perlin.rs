@@ -4,6 +4,7 @@ use crate::axis::AxisWeights;
 use crate::corners::{corner_sum, Corners};
 use crate::fade::Fade;
 use crate::float::{widen, Float};
+use crate::lattice::split;
 use crate::grad::{grad1, grad2, grad3, grad4};
 use crate::perm::{self, PermutationError, REFERENCE_PERMUTATION};
 use crate::point;
@@ -273,7 +274,32 @@ impl Perlin {
     #[must_use]
     #[inline]
     pub fn inoise1<T: Float>(&self, lo: T, hi: T) -> T {
-        self.box_mean([lo], [hi], grad1)
+        // 1D has its own small-box kernel: the mean is `Σ g Ψ̂` alone (no weights to carry),
+        // over 2 lattice points inside a cell or 3 across one line.
+        let (a, b) = (lo.to_f64(), hi.to_f64());
+        let (a, b) = if a <= b { (a, b) } else { (b, a) };
+        if a == b {
+            return self.noise1(lo);
+        }
+        let sa = split(a);
+        let g = |r: u8| grad1(self.perm[usize::from(r)])[0];
+        let r = sa.residue;
+        // `b − cell` is `b`'s fraction whenever `b` is in the same cell (exact there, as in
+        // `split`), so the common case needs one split.
+        let tb = b - sa.cell;
+        if tb < 1.0 {
+            let m = self.fade.mean(sa.t, tb);
+            return T::from_f64(g(r) * m.psi_lo + g(r.wrapping_add(1)) * m.psi_hi);
+        }
+        let sb = split(b);
+        if sb.cell - sa.cell == 1.0 {
+            let (la, lb) = (1.0 - sa.t, sb.t);
+            let (ma, mb) = (self.fade.mean(sa.t, 1.0), self.fade.mean_from_zero(sb.t));
+            let (g0, g1, g2) = (g(r), g(r.wrapping_add(1)), g(r.wrapping_add(2)));
+            let sum = la * (g0 * ma.psi_lo + g1 * ma.psi_hi) + lb * (g1 * mb.psi_lo + g2 * mb.psi_hi);
+            return T::from_f64(sum / (la + lb));
+        }
+        T::from_f64(self.large_box_mean([a], [b], grad1))
     }
 
     /// The exact mean of [`noise2`](Self::noise2) over the box `[lo, hi]`.

@@ -60,15 +60,21 @@
 //!
 //! # Cost
 //!
-//! A box inside one cell costs about two point samples per dimension's corner count, as the
-//! sketch says. Larger boxes never loop over their lattice cells: each axis folds its
-//! interior by residue mod 256, so the cost of any box — up to `[-f64::MAX, f64::MAX]` —
-//! is bounded (about 1 ms worst case in 4D). Large boxes use two 10 KiB tables on the stack.
+//! A box crossing at most one lattice line per axis (most pixel footprints) costs a few
+//! point samples. Larger boxes never loop over their lattice cells: whole periods of an axis
+//! contribute exactly nothing and drop out, the rest is at most 255 consecutive residues per
+//! axis, and runs of them are windows of prefix sums, so every box — up to
+//! `[-f64::MAX, f64::MAX]` — costs a bounded amount (tens of µs at worst in 4D, see the
+//! workspace README). With the `tables` feature, 2D boxes of any size cost O(1).
+//! Boxes spanning many cells in 3D and 4D use three 10 KiB tables on the stack.
 //!
-//! # `no_std`
+//! # `no_std` and features
 //!
 //! This crate is `#![no_std]`, uses no allocation and no `unsafe`, and depends only on
-//! `libm` (for `floor`). It has no cargo features.
+//! `libm` (for `floor`). Feature `tables` (default): 128 KiB of prefix-summed gradients for
+//! the reference permutation, built at compile time into read-only data, for O(1) 2D boxes of
+//! any size. Without it the same results (within the accuracy contract, tested) come from
+//! the table-free path and the state is 258 bytes.
 
 #![no_std]
 #![forbid(unsafe_code)]

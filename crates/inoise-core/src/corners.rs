@@ -35,6 +35,9 @@ impl<const N: usize> Corners<N> {
     /// Entries are placed by residue, so points a whole period apart (whose gradients are the
     /// same) share a slot.
     pub(crate) fn from_axis(axis: &AxisWeights) -> Option<Self> {
+        if axis.len() > 4 + N {
+            return None; // more residues than slots, even if some coincide mod 256
+        }
         let first = axis.edges().first().map_or(0, |e| e.residue);
         let mut out = Self { residue: first, ..Self::EMPTY };
         let mut fits = true;

@@ -84,27 +84,29 @@ fn walk<const D: usize>(
 /// over a whole period, `grad.rs`), so a window may wrap: it is `prefix[end] − prefix[start]`
 /// with `end = start + len mod 256`. Each level costs 256 rows of (edges + 1 window) whatever
 /// the box, so the cost of any box is bounded by a constant.
-pub(crate) fn windowed_sum<const D: usize>(
-    perm: &[u8; 256],
-    axes: &[AxisWeights; D],
-    grad: impl Grad<D>,
-) -> f64 {
-    // `below` holds the rows of the level under the current one; level D is the gradients.
-    let mut below: Table = [[0.0; ROW]; 256];
-    for (h, row) in (0..=255u8).zip(below.iter_mut()) {
-        for (r, g) in row.iter_mut().zip(grad(h)) {
+pub(crate) fn windowed_sum<const D: usize>(perm: &[u8; 256], axes: &[AxisWeights; D], grad: impl Grad<D>) -> f64 {
+    // Two row buffers, swapped by reference between levels (no 10 KiB copies); the first
+    // starts as level D, the gradients themselves.
+    let mut buf_a: Table = core::array::from_fn(|h| {
+        let mut row = [0.0; ROW];
+        #[allow(clippy::cast_possible_truncation)] // h < 256
+        for (r, g) in row.iter_mut().zip(grad(h as u8)) {
             *r = g;
         }
-    }
+        row
+    });
+    let mut buf_b: Table = [[0.0; ROW]; 256];
     let mut prefix: Table = [[0.0; ROW]; 256];
+    let (mut below, mut level) = (&mut buf_a, &mut buf_b);
     for (e, axis) in axes.iter().enumerate().rev() {
-        prefix_in_hash_order(perm, &below, &mut prefix);
+        prefix_in_hash_order(perm, below, &mut prefix);
         match e {
-            0 => return level_row::<0>(perm, axis, 0, &below, &prefix)[MIXED],
-            1 => level_table::<1>(perm, axis, &mut below, &prefix),
-            2 => level_table::<2>(perm, axis, &mut below, &prefix),
-            _ => level_table::<3>(perm, axis, &mut below, &prefix),
+            0 => return level_row::<0>(perm, axis, 0, below, &prefix)[MIXED],
+            1 => level_table::<1>(perm, axis, below, &prefix, level),
+            2 => level_table::<2>(perm, axis, below, &prefix, level),
+            _ => level_table::<3>(perm, axis, below, &prefix, level),
         }
+        core::mem::swap(&mut below, &mut level);
     }
     0.0
 }
@@ -121,14 +123,12 @@ fn prefix_in_hash_order(perm: &[u8; 256], rows: &Table, prefix: &mut Table) {
     }
 }
 
-/// Replaces the rows below with all 256 rows of level `E`.
+/// Writes all 256 rows of level `E` into `level`.
 #[inline(always)]
-fn level_table<const E: usize>(perm: &[u8; 256], axis: &AxisWeights, below: &mut Table, prefix: &Table) {
-    let mut level: Table = [[0.0; ROW]; 256];
+fn level_table<const E: usize>(perm: &[u8; 256], axis: &AxisWeights, below: &Table, prefix: &Table, level: &mut Table) {
     for (a, row) in (0..=255u8).zip(level.iter_mut()) {
         *row = level_row::<E>(perm, axis, a, below, prefix);
     }
-    *below = level;
 }
 
 /// Row `a` of level `E`: components `k < E` and the mixed one.

@@ -3,8 +3,8 @@
 //! first (tiny, degenerate, reversed, lattice-straddling, far, whole-range, NaN among finite
 //! lanes) and proptest's random ones after; slices of length 0, 1, 7, 8, 9 and 1001.
 
-use inoise::simd::wide::{f32x4, f32x8, f64x4};
 use inoise::simd::batch;
+use inoise::simd::wide::{f32x4, f32x8, f64x4};
 use inoise::Perlin;
 use inoise_props::lanes_agree;
 use proptest::prelude::*;

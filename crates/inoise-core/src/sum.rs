@@ -84,7 +84,11 @@ fn walk<const D: usize>(
 /// over a whole period, `grad.rs`), so a window may wrap: it is `prefix[end] − prefix[start]`
 /// with `end = start + len mod 256`. Each level costs 256 rows of (edges + 1 window) whatever
 /// the box, so the cost of any box is bounded by a constant.
-pub(crate) fn windowed_sum<const D: usize>(perm: &[u8; 256], axes: &[AxisWeights; D], grad: impl Grad<D>) -> f64 {
+pub(crate) fn windowed_sum<const D: usize>(
+    perm: &[u8; 256],
+    axes: &[AxisWeights; D],
+    grad: impl Grad<D>,
+) -> f64 {
     // Two row buffers, swapped by reference between levels (no 10 KiB copies); the first
     // starts as level D, the gradients themselves.
     let mut buf_a: Table = core::array::from_fn(|h| {
@@ -125,7 +129,13 @@ fn prefix_in_hash_order(perm: &[u8; 256], rows: &Table, prefix: &mut Table) {
 
 /// Writes all 256 rows of level `E` into `level`.
 #[inline(always)]
-fn level_table<const E: usize>(perm: &[u8; 256], axis: &AxisWeights, below: &Table, prefix: &Table, level: &mut Table) {
+fn level_table<const E: usize>(
+    perm: &[u8; 256],
+    axis: &AxisWeights,
+    below: &Table,
+    prefix: &Table,
+    level: &mut Table,
+) {
     for (a, row) in (0..=255u8).zip(level.iter_mut()) {
         *row = level_row::<E>(perm, axis, a, below, prefix);
     }

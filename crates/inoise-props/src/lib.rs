@@ -100,7 +100,13 @@ fn lanes_all<L: Lane>(n: &Perlin, l: [L; 4], h: [L; 4]) -> [L::Array; 8] {
 ///
 /// # Errors
 /// The first disagreement, replayable.
-pub fn lanes_agree<L: Lane>(n: &Perlin, lo: &[[f64; 4]], hi: &[[f64; 4]], start: usize, tol: f64) -> Result<(), String> {
+pub fn lanes_agree<L: Lane>(
+    n: &Perlin,
+    lo: &[[f64; 4]],
+    hi: &[[f64; 4]],
+    start: usize,
+    tol: f64,
+) -> Result<(), String> {
     let len = lo.len().min(hi.len()).max(1);
     let fill = |src: &[[f64; 4]], e: usize| {
         let mut a = L::zeros();
@@ -148,8 +154,12 @@ pub fn simd_vs_scalar(input: &Boxes) -> Result<(), String> {
     let pts: Vec<[f64; 3]> = lo.iter().take(7).map(|p| first::<3>(*p)).collect();
     let mut out = vec![0.0; 7];
     batch::noise3(&n, &pts, &mut out);
-    let (l2, h2): (Vec<[f32; 2]>, Vec<[f32; 2]>) =
-        lo.iter().zip(&hi).take(7).map(|(a, b)| ([a[0] as f32, a[1] as f32], [b[0] as f32, b[1] as f32])).unzip();
+    let (l2, h2): (Vec<[f32; 2]>, Vec<[f32; 2]>) = lo
+        .iter()
+        .zip(&hi)
+        .take(7)
+        .map(|(a, b)| ([a[0] as f32, a[1] as f32], [b[0] as f32, b[1] as f32]))
+        .unzip();
     let mut out32 = vec![0.0f32; 7];
     batch::inoise2(&n, &l2, &h2, &mut out32);
     for i in 0..7 {
@@ -189,7 +199,11 @@ pub fn huge_coords(input: &Boxes) -> Result<(), String> {
         for e in 0..4 {
             let s = 256.0 * f64::from(input.shift[e]);
             // Only where both ends shift exactly (otherwise it is another box).
-            if (lo[e] + s) - s == lo[e] && (hi[e] + s) - s == hi[e] && (lo[e] + s).is_finite() && (hi[e] + s).is_finite() {
+            if (lo[e] + s) - s == lo[e]
+                && (hi[e] + s) - s == hi[e]
+                && (lo[e] + s).is_finite()
+                && (hi[e] + s).is_finite()
+            {
                 lo2[e] = lo[e] + s;
                 hi2[e] = hi[e] + s;
             }
@@ -200,7 +214,8 @@ pub fn huge_coords(input: &Boxes) -> Result<(), String> {
                 let m = inoise(&n, l, h);
                 let twin = inoise(&n, l2, h2);
                 let swapped = inoise(&n, h, l);
-                let ctx = || format!("{}D lo = [{}], hi = [{}], shifted lo = [{}]", $d, show(l), show(h), show(l2));
+                let ctx =
+                    || format!("{}D lo = [{}], hi = [{}], shifted lo = [{}]", $d, show(l), show(h), show(l2));
                 if !m.is_finite() || m.abs() > BOUNDS[$d - 1] {
                     return Err(format!("mean {m:e} not finite within the bound: {}", ctx()));
                 }
@@ -292,13 +307,20 @@ pub struct SmallBox {
 pub fn quadrature(input: &SmallBox) -> Result<(), String> {
     let n = input.field.perlin();
     let lo = input.lo.map(|v| f64::from(v) / f64::from(u32::MAX) * 600.0 - 300.0);
-    let hi: [f64; 3] = core::array::from_fn(|e| lo[e] + f64::from(input.width[e]) / f64::from(u32::MAX) * 3.0);
+    let hi: [f64; 3] =
+        core::array::from_fn(|e| lo[e] + f64::from(input.width[e]) / f64::from(u32::MAX) * 3.0);
     macro_rules! dim {
         ($d:literal) => {{
-            let (l, h): ([f64; $d], [f64; $d]) = (core::array::from_fn(|e| lo[e]), core::array::from_fn(|e| hi[e]));
+            let (l, h): ([f64; $d], [f64; $d]) =
+                (core::array::from_fn(|e| lo[e]), core::array::from_fn(|e| hi[e]));
             let (got, want) = (inoise(&n, l, h), quadrature_mean(&n, l, h));
             if (got - want).abs() > 1e-12 {
-                return Err(format!("{}D: {got:e} vs quadrature {want:e}\n lo = [{}]\n hi = [{}]", $d, show(l), show(h)));
+                return Err(format!(
+                    "{}D: {got:e} vs quadrature {want:e}\n lo = [{}]\n hi = [{}]",
+                    $d,
+                    show(l),
+                    show(h)
+                ));
             }
         }};
     }

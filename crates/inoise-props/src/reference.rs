@@ -152,4 +152,3 @@ pub fn show<const D: usize>(v: [f64; D]) -> String {
 pub fn show32<const D: usize>(v: [f32; D]) -> String {
     v.iter().map(|x| format!("{x:e} ({:#010x})", x.to_bits())).collect::<Vec<_>>().join(", ")
 }
-

@@ -89,55 +89,67 @@ pub(crate) fn windowed_sum<const D: usize>(
     axes: &[AxisWeights; D],
     grad: impl Grad<D>,
 ) -> f64 {
-    // Two row buffers, swapped by reference between levels (no 10 KiB copies); the first
-    // starts as level D, the gradients themselves.
-    let mut buf_a: Table = core::array::from_fn(|h| {
+    // Level D is the gradients themselves (read through `grad`, not tabulated); levels below
+    // alternate between two buffers, swapped by reference.
+    let leaf = |h: u8| {
         let mut row = [0.0; ROW];
-        #[allow(clippy::cast_possible_truncation)] // h < 256
-        for (r, g) in row.iter_mut().zip(grad(h as u8)) {
+        for (r, g) in row.iter_mut().zip(grad(h)) {
             *r = g;
         }
         row
-    });
+    };
+    let mut buf_a: Table = [[0.0; ROW]; 256];
     let mut buf_b: Table = [[0.0; ROW]; 256];
     let mut prefix: Table = [[0.0; ROW]; 256];
     let (mut below, mut level) = (&mut buf_a, &mut buf_b);
     for (e, axis) in axes.iter().enumerate().rev() {
-        prefix_in_hash_order(perm, below, &mut prefix);
+        let top = e + 1 == D;
+        macro_rules! step {
+            ($e:literal) => {{
+                if top {
+                    prefix_in_hash_order::<$e>(perm, leaf, &mut prefix);
+                } else {
+                    prefix_in_hash_order::<$e>(perm, |h| below[usize::from(h)], &mut prefix);
+                }
+                if $e == 0 {
+                    return if top {
+                        level_row::<0>(perm, axis, 0, leaf, &prefix)[MIXED]
+                    } else {
+                        level_row::<0>(perm, axis, 0, |h| below[usize::from(h)], &prefix)[MIXED]
+                    };
+                }
+                for (a, row) in (0..=255u8).zip(level.iter_mut()) {
+                    *row = if top {
+                        level_row::<$e>(perm, axis, a, leaf, &prefix)
+                    } else {
+                        level_row::<$e>(perm, axis, a, |h| below[usize::from(h)], &prefix)
+                    };
+                }
+            }};
+        }
         match e {
-            0 => return level_row::<0>(perm, axis, 0, below, &prefix)[MIXED],
-            1 => level_table::<1>(perm, axis, below, &prefix, level),
-            2 => level_table::<2>(perm, axis, below, &prefix, level),
-            _ => level_table::<3>(perm, axis, below, &prefix, level),
+            0 => step!(0),
+            1 => step!(1),
+            2 => step!(2),
+            _ => step!(3),
         }
         core::mem::swap(&mut below, &mut level);
     }
     0.0
 }
 
-/// `prefix[i] = Σ_{j<i} rows[P[j]]` for `i < 256` (the full sum is zero).
+/// `prefix[i] = Σ_{j<i} row(P[j])` for `i < 256` (the full sum is zero), in the components
+/// a level `E` window reads: `k < E` and the mixed one.
 #[inline(always)]
-fn prefix_in_hash_order(perm: &[u8; 256], rows: &Table, prefix: &mut Table) {
+fn prefix_in_hash_order<const E: usize>(perm: &[u8; 256], row: impl Fn(u8) -> Row, prefix: &mut Table) {
     let mut acc = [0.0; ROW];
     for (p, &h) in prefix.iter_mut().zip(perm) {
         *p = acc;
-        for (a, v) in acc.iter_mut().zip(&rows[usize::from(h)]) {
-            *a += v;
+        let r = row(h);
+        for k in 0..E {
+            acc[k] += r[k];
         }
-    }
-}
-
-/// Writes all 256 rows of level `E` into `level`.
-#[inline(always)]
-fn level_table<const E: usize>(
-    perm: &[u8; 256],
-    axis: &AxisWeights,
-    below: &Table,
-    prefix: &Table,
-    level: &mut Table,
-) {
-    for (a, row) in (0..=255u8).zip(level.iter_mut()) {
-        *row = level_row::<E>(perm, axis, a, below, prefix);
+        acc[MIXED] += r[MIXED];
     }
 }
 
@@ -147,12 +159,12 @@ fn level_row<const E: usize>(
     perm: &[u8; 256],
     axis: &AxisWeights,
     a: u8,
-    below: &Table,
+    below: impl Fn(u8) -> Row,
     prefix: &Table,
 ) -> Row {
     let mut row = [0.0; ROW];
     for en in axis.edges() {
-        let sub = &below[usize::from(perm[usize::from(a.wrapping_add(en.residue))])];
+        let sub = below(perm[usize::from(a.wrapping_add(en.residue))]);
         for k in 0..E {
             row[k] += en.w * sub[k];
         }

@@ -3,9 +3,9 @@
 //! points per axis in SIMD with the hash chains one lane at a time. Lanes with larger boxes, huge or
 //! non-finite coordinates take the scalar core; no lane affects another.
 
-use crate::lane::{lane_f64, residues, Lane};
+use crate::lane::{gather_gradients, lane_f64, residues, Lane};
 use crate::point::fix_lanes;
-use inoise_core::{Fade, Float, Perlin};
+use inoise_core::{Fade, Perlin};
 
 /// Mean corner weights over `[u0, u1]` in local cell coordinates: the lane twin of the core's
 /// divided differences (`s_k = Σ u0^m u1^(k−m)`, non-negative terms, two chains).
@@ -93,28 +93,7 @@ fn contract<L: Lane, const D: usize>(
     // Leaves in order with the last axis fastest: 3^D of them (used for D ≤ 2, so ≤ 9; the
     // arrays allow 3D).
     let leaves = 3usize.pow(D as u32);
-    let mut g = [[L::zeros(); D]; 27];
-    for lane in 0..L::LANES {
-        let mut hashes = [0u8; 27];
-        let mut count = 1;
-        for r in res {
-            for j in (0..count).rev() {
-                let prefix = hashes[j];
-                for k in (0..3u8).rev() {
-                    hashes[3 * j + usize::from(k)] =
-                        perm[usize::from(prefix.wrapping_add(r[lane]).wrapping_add(k))];
-                }
-            }
-            count *= 3;
-        }
-        for (gc, &h) in g.iter_mut().zip(&hashes).take(leaves) {
-            for (gk, v) in gc.iter_mut().zip(grad(h)) {
-                if let Some(slot) = gk.as_mut().get_mut(lane) {
-                    *slot = <L::Scalar as Float>::from_f64(v);
-                }
-            }
-        }
-    }
+    let g = gather_gradients::<L, D, 3, 27>(perm, res, grad);
     let zero = L::splat(0.0);
     let mut rows = [[zero; 5]; 27];
     for (row, gc) in rows.iter_mut().zip(&g).take(leaves) {

@@ -151,3 +151,38 @@ pub(crate) fn residues<L: Lane>(cell: L) -> [u8; 16] {
     }
     out
 }
+
+/// The gradients at the `K^D` lattice points `residue_e + 0..K` of every axis, hashed one lane
+/// at a time (the lookups cannot be vectorised), in order with the last axis fastest. `M` is
+/// the capacity, at least `K^D`.
+#[inline(always)]
+pub(crate) fn gather_gradients<L: Lane, const D: usize, const K: u8, const M: usize>(
+    perm: &[u8; 256],
+    res: &[[u8; 16]; D],
+    grad: impl Fn(u8) -> [f64; D],
+) -> [[L::Array; D]; M] {
+    let points = usize::from(K).pow(D as u32);
+    let mut g = [[L::zeros(); D]; M];
+    for lane in 0..L::LANES {
+        let mut hashes = [0u8; M];
+        let mut count = 1;
+        for r in res {
+            for j in (0..count).rev() {
+                let prefix = hashes[j];
+                for k in (0..K).rev() {
+                    hashes[usize::from(K) * j + usize::from(k)] =
+                        perm[usize::from(prefix.wrapping_add(r[lane]).wrapping_add(k))];
+                }
+            }
+            count *= usize::from(K);
+        }
+        for (gc, &h) in g.iter_mut().zip(&hashes).take(points) {
+            for (gk, v) in gc.iter_mut().zip(grad(h)) {
+                if let Some(slot) = gk.as_mut().get_mut(lane) {
+                    *slot = <L::Scalar as Float>::from_f64(v);
+                }
+            }
+        }
+    }
+    g
+}

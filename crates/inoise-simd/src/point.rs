@@ -1,7 +1,7 @@
 //! Point noise on lanes: fractions, fades, offsets and the lerp reduction in SIMD; the hash
 //! chains (table lookups, one lane at a time) in scalar code.
 
-use crate::lane::{lane_f64, residues, Lane};
+use crate::lane::{gather_gradients, lane_f64, residues, Lane};
 use inoise_core::{Fade, Float, Perlin};
 
 /// The fade curve on lanes (Horner, as the scalar core).
@@ -35,28 +35,7 @@ pub(crate) fn noise<L: Lane, const D: usize>(
     // Gradient components per corner: corner `c` has axis `e` at bit `D − 1 − e`, so the
     // last axis alternates fastest and the reduction pairs neighbours.
     let corners = 1usize << D;
-    let mut g = [[L::zeros(); D]; 16];
-    for lane in 0..L::LANES {
-        let mut hashes = [0u8; 16];
-        let mut count = 1;
-        for r in &res {
-            for j in (0..count).rev() {
-                let prefix = hashes[j];
-                for b in (0..2u8).rev() {
-                    hashes[2 * j + usize::from(b)] =
-                        perm[usize::from(prefix.wrapping_add(r[lane]).wrapping_add(b))];
-                }
-            }
-            count *= 2;
-        }
-        for (gc, &h) in g.iter_mut().zip(&hashes).take(corners) {
-            for (gk, v) in gc.iter_mut().zip(grad(h)) {
-                if let Some(slot) = gk.as_mut().get_mut(lane) {
-                    *slot = <L::Scalar as Float>::from_f64(v);
-                }
-            }
-        }
-    }
+    let g = gather_gradients::<L, D, 2, 16>(perm, &res, grad);
     let mut v = [L::splat(0.0); 16];
     for (c, (vc, gc)) in v.iter_mut().zip(&g).take(corners).enumerate() {
         let mut dot = L::splat(0.0);

@@ -14,15 +14,50 @@ pub(crate) struct Split {
     pub t: f64,
 }
 
+/// `1.5 · 2^52`: for `|x| < 2^51`, `x + ROUNDER` lies in `[2^52, 2^53)`, where the spacing of
+/// doubles is 1, so the addition rounds `x` to the nearest integer and the low mantissa bits
+/// hold that integer plus `2^51` (≡ 0 mod 256).
+const ROUNDER: f64 = 6_755_399_441_055_744.0;
+
+/// Below `2^51` in magnitude the rounding addition is exact up to its intended rounding.
+const ROUNDABLE: f64 = 2_251_799_813_685_248.0;
+
 /// Splits `x` into lattice cell, its residue mod 256, and the fraction in the cell.
 ///
-/// For `|x| < 2^52` the cell goes through an `i64`, exact there; beyond, `x` is already an
-/// integer and its residue is reduced as a float, exactly. Never an `as i32` cast: that
-/// saturates past 2^31 and breaks periodicity far from the origin. The one inexact case:
-/// for `x` in `(-2^-54, 0)`, `x + 1` rounds to 1, so `x` is taken as the lattice point 0,
-/// a displacement below 2^-54.
+/// For `|x| < 2^51` the cell comes from a rounding addition, branch-free and without a
+/// float–integer conversion (whose saturation checks cost as much as the rest); larger
+/// magnitudes go through [`split_far`]. The one inexact case: for `x` in `(-2^-54, 0)`,
+/// `x + 1` rounds to 1, so `x` is taken as the lattice point 0, a displacement below 2^-54.
 #[inline(always)]
 pub(crate) fn split(x: f64) -> Split {
+    if x.abs() < ROUNDABLE {
+        let biased = x + ROUNDER;
+        let nearest = biased - ROUNDER;
+        // All ones when x lies below its nearest integer (or is −0.0, fixed by the carry).
+        // A mask from the sign bit, not an `if`: the case is a coin flip, and an `f64`
+        // select without SSE4.1 is compiled to a branch that mispredicts half the time.
+        #[allow(clippy::cast_possible_wrap, clippy::cast_sign_loss)]
+        let below = (((x - nearest).to_bits() as i64) >> 63) as u64;
+        let one_if_below = f64::from_bits(below & 1f64.to_bits());
+        let cell = nearest - one_if_below;
+        let t = x - cell;
+        // `t == 1` only for a tiny negative `x` (see above) or −0.0: the lattice point above.
+        let carry = t >= 1.0;
+        #[allow(clippy::cast_possible_truncation)]
+        let residue = (biased.to_bits().wrapping_sub(below & 1) as u8).wrapping_add(u8::from(carry));
+        Split { cell: if carry { cell + 1.0 } else { cell }, residue, t: if carry { 0.0 } else { t } }
+    } else {
+        split_far(x)
+    }
+}
+
+/// [`split`] for `|x| ≥ 2^51`, ±∞ and NaN.
+///
+/// Below 2^52 the cell goes through an `i64`, exact there; beyond, `x` is already an
+/// integer and its residue is reduced as a float, exactly. Never an `as i32` cast: that
+/// saturates past 2^31 and breaks periodicity far from the origin.
+#[inline(never)]
+fn split_far(x: f64) -> Split {
     if x.abs() < ALL_INTEGERS {
         #[allow(clippy::cast_possible_truncation)]
         let mut i = x as i64;
@@ -30,12 +65,9 @@ pub(crate) fn split(x: f64) -> Split {
         if (i as f64) > x {
             i -= 1;
         }
+        // No fraction reaches 1 here: |x| ≥ 2^51.
         #[allow(clippy::cast_precision_loss)]
-        let mut t = x - i as f64;
-        if t >= 1.0 {
-            t = 0.0;
-            i += 1;
-        }
+        let t = x - i as f64;
         #[allow(clippy::cast_precision_loss, clippy::cast_sign_loss)]
         Split { cell: i as f64, residue: (i & 255) as u8, t }
     } else {
@@ -82,6 +114,48 @@ mod tests {
         let s = split(-f64::EPSILON);
         assert_eq!(s.cell, -1.0);
         assert!(s.t < 1.0);
+    }
+
+    fn assert_split_is_floor(x: f64) {
+        let s = split(x);
+        let cell = libm::floor(x);
+        let residue = cell - 256.0 * libm::floor(cell / 256.0);
+        let t = x - cell;
+        // The one documented exception: a fraction that rounds up to 1 is the point above.
+        let expected = if t >= 1.0 { (cell + 1.0, (residue + 1.0) % 256.0, 0.0) } else { (cell, residue, t) };
+        assert_eq!((s.cell, f64::from(s.residue), s.t), expected, "x = {x:e} ({:#x})", x.to_bits());
+    }
+
+    /// Every split agrees with `libm::floor` and a residue reduced by exact float arithmetic,
+    /// on both sides of the 2^51 and 2^52 switch points and across magnitudes.
+    #[test]
+    fn agrees_with_floor_everywhere() {
+        for x in [0.0, -0.0, 0.5, -0.5, 1.0, -1.0, 255.999_999_999, -256.0, -1e-300, -1e-17] {
+            assert_split_is_floor(x);
+        }
+        for edge in [ROUNDABLE, ALL_INTEGERS] {
+            let (mut up, mut down) = (edge, edge);
+            for _ in 0..8 {
+                for x in [up, -up, down, -down] {
+                    assert_split_is_floor(x);
+                }
+                up = f64::from_bits(up.to_bits() + 1);
+                down = f64::from_bits(down.to_bits() - 1);
+            }
+        }
+        // A Weyl walk over bit patterns, mixed: every exponent, both signs.
+        let mut state = 0x9E37_79B9_7F4A_7C15_u64;
+        for _ in 0..20_000 {
+            state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+            let x = f64::from_bits(state ^ (state >> 29));
+            if x.is_finite() {
+                assert_split_is_floor(x);
+                // The same mantissa at every magnitude from 2^-8 to 2^60.
+                for k in -8..=60 {
+                    assert_split_is_floor(libm::ldexp(libm::frexp(x).0, k));
+                }
+            }
+        }
     }
 
     #[test]

@@ -291,10 +291,13 @@ impl Perlin {
             let m = self.fade.mean(sa.t, tb);
             return T::from_f64(g(r) * m.psi_lo + g(r.wrapping_add(1)) * m.psi_hi);
         }
-        let sb = split(b);
-        if sb.cell - sa.cell == 1.0 {
-            let (la, lb) = (1.0 - sa.t, sb.t);
-            let (ma, mb) = (self.fade.mean(sa.t, 1.0), self.fade.mean_from_zero(sb.t));
+        if tb < 2.0 {
+            // One line crossed. `b − next` is `b`'s own fraction, exact, except when `tb`
+            // rounded up to 1 from below: then it is a tiny negative, a piece of length 0.
+            // (Both pieces computed unconditionally, to spare the branch above its
+            // mispredictions, measured slower: 13.7 against 11.4 ns.)
+            let (la, lb) = (1.0 - sa.t, (b - (sa.cell + 1.0)).max(0.0));
+            let (ma, mb) = (self.fade.mean(sa.t, 1.0), self.fade.mean_from_zero(lb));
             let (g0, g1, g2) = (g(r), g(r.wrapping_add(1)), g(r.wrapping_add(2)));
             let sum = la * (g0 * ma.psi_lo + g1 * ma.psi_hi) + lb * (g1 * mb.psi_lo + g2 * mb.psi_hi);
             return T::from_f64(sum / (la + lb));

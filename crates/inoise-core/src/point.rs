@@ -16,9 +16,13 @@ struct Axis {
 /// One loop per axis; `$h` is the hash prefix, `[$($d),*]` the offsets chosen outside.
 macro_rules! lerp {
     ($perm:ident, $grad:ident, $h:expr, [$($d:ident),*], ) => {{
-        let mut dot = 0.0;
-        for (g, d) in $grad($h).iter().zip([$($d),*]) {
-            dot += g * d;
+        // Started from the first product, not 0.0: `0.0 + x` is not an identity for -0.0,
+        // so the compiler would keep the addition.
+        let g = $grad($h);
+        let d = [$($d),*];
+        let mut dot = g[0] * d[0];
+        for k in 1..d.len() {
+            dot += g[k] * d[k];
         }
         dot
     }};
@@ -39,12 +43,27 @@ macro_rules! lerp {
 /// fraction, hence a NaN result.
 #[inline(always)]
 pub(crate) fn noise<const D: usize>(perm: &[u8; 256], fade: Fade, p: [f64; D], grad: impl Grad<D>) -> f64 {
+    // One kernel per fade, chosen once: a fade match per axis costs a branch each and
+    // keeps the three axes from being scheduled together.
+    match fade {
+        Fade::Quintic => noise_with(perm, |t| Fade::Quintic.eval(t), p, grad),
+        Fade::Cubic => noise_with(perm, |t| Fade::Cubic.eval(t), p, grad),
+    }
+}
+
+#[inline(always)]
+fn noise_with<const D: usize>(
+    perm: &[u8; 256],
+    fade: impl Fn(f64) -> f64,
+    p: [f64; D],
+    grad: impl Grad<D>,
+) -> f64 {
     // A loop, not `<[f64; D]>::map`, which is not always inlined.
     let mut axes = [Axis { residue: 0, w: [0.0; 2], d: [0.0; 2] }; D];
     for (axis, &x) in axes.iter_mut().zip(&p) {
         let s = split(x);
-        let c = fade.at(s.t);
-        *axis = Axis { residue: s.residue, w: [c.w_lo, c.w_hi], d: [s.t, s.t - 1.0] };
+        let f = fade(s.t);
+        *axis = Axis { residue: s.residue, w: [1.0 - f, f], d: [s.t, s.t - 1.0] };
     }
     match axes.as_slice() {
         [x] => lerp!(perm, grad, 0, [], x),

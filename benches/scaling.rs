@@ -57,6 +57,30 @@ fn scaling(c: &mut Criterion) {
     dim!(2, inoise2);
     dim!(3, inoise3);
     dim!(4, inoise4);
+
+    // A seeded permutation: the table-free path of `Perlin` against `TabledPerlin`.
+    let seeded = Perlin::seeded(2001);
+    let tabled = inoise::TabledPerlin::new(seeded);
+    let mut g = c.benchmark_group("scaling_2d_seeded");
+    for cells in SIZES {
+        let bs = boxes::<2>(2, cells);
+        g.bench_function(BenchmarkId::new("plain", cells), |b| {
+            let mut i = 0;
+            b.iter(|| {
+                i = (i + 1) % BOXES;
+                seeded.inoise2(black_box(bs[i].0), black_box(bs[i].1))
+            })
+        });
+        g.bench_function(BenchmarkId::new("tabled", cells), |b| {
+            let mut i = 0;
+            b.iter(|| {
+                i = (i + 1) % BOXES;
+                tabled.inoise2(black_box(bs[i].0), black_box(bs[i].1))
+            })
+        });
+    }
+    g.bench_function("TabledPerlin::new", |b| b.iter(|| inoise::TabledPerlin::new(black_box(seeded))));
+    g.finish();
 }
 
 /// `inoise2` over a 4×4-cell box against the mean of k×k point samples at cell-stratified

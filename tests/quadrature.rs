@@ -203,3 +203,24 @@ fn f32_boxes_within_1e_5() {
     assert!((got - want).abs() <= TOL32, "whole f32 range: {got:e} vs {want:e}");
     eprintln!("worst f32 |inoise − quadrature|: {worst:e}");
 }
+
+/// `TabledPerlin` (heap tables, any permutation) against quadrature on seeded fields, from
+/// boxes inside a cell to boxes of a few hundred cells, and on the far and whole-range
+/// boxes against their reduced equivalents.
+#[test]
+fn tabled_seeded_fields_against_quadrature() {
+    for (k, n) in [Perlin::seeded(77), Perlin::seeded(1 << 40).with_fade(Fade::Cubic)].iter().enumerate() {
+        let t = inoise::TabledPerlin::new(*n);
+        for cells in [0.6, 3.0, 40.0] {
+            for (lo, hi) in random_boxes::<2>(0x7AB + k as u64, 40, cells) {
+                check_box("tabled 2D", lo, hi, t.inoise2(lo, hi), reference(n, lo, hi), TOL64);
+            }
+        }
+        let (lo, hi) = ([-350.25, 1.5], [349.5, 2.0]);
+        check_box("tabled long 2D", lo, hi, t.inoise2(lo, hi), reference(n, lo, hi), TOL64);
+        for (lo, hi, rlo, rhi) in far_cases() {
+            let want = reference(n, [rlo, 0.25], [rhi, 3.5]);
+            check_box("tabled far 2D", [lo, 0.25], [hi, 3.5], t.inoise2([lo, 0.25], [hi, 3.5]), want, TOL64);
+        }
+    }
+}

@@ -84,6 +84,8 @@
 // hot kernels are forced inline so each dimension's loops specialise.
 #![allow(clippy::float_cmp, clippy::inline_always)]
 
+#[cfg(feature = "alloc")]
+extern crate alloc;
 #[cfg(test)]
 extern crate std;
 
@@ -98,7 +100,11 @@ mod perlin;
 mod perm;
 mod point;
 mod sum;
-#[cfg(feature = "tables")]
+// Always compiled (a few small functions); the tables themselves exist only with the
+// `tables` (static, reference permutation) or `alloc` (heap, any permutation) feature.
+#[cfg(feature = "alloc")]
+mod tabled;
+#[cfg_attr(not(any(feature = "tables", feature = "alloc")), allow(dead_code))]
 mod tables;
 
 pub use fade::Fade;
@@ -106,6 +112,8 @@ pub use fbm::{Fbm, FbmError};
 pub use float::Float;
 pub use perlin::Perlin;
 pub use perm::{PermutationError, REFERENCE_PERMUTATION};
+#[cfg(feature = "alloc")]
+pub use tabled::TabledPerlin;
 
 /// The gradient of each dimension as a function of the final hash value (the tables in the
 /// crate docs), for code that evaluates this noise its own way, such as `inoise-simd`.

@@ -9,8 +9,7 @@ use crate::lattice::split;
 use crate::perm::{self, PermutationError, REFERENCE_PERMUTATION};
 use crate::point;
 use crate::sum::{self, Grad};
-#[cfg(feature = "tables")]
-use crate::tables;
+use crate::tables::{self, Tables2};
 
 /// A Perlin noise field: point samples (`noise1`..`noise4`) and exact box means
 /// (`inoise1`..`inoise4`) of the same field. 257 bytes, `Copy`, no allocation.
@@ -140,8 +139,16 @@ impl Perlin {
     /// A non-finite coordinate either fails the small-box test and is caught in
     /// [`Self::large_box_mean`], or, with both ends the same infinity, gives NaN fractions and
     /// so NaN weights.
+    ///
+    /// `tables2`, for 2D only, are prefix sums built for this permutation.
     #[inline]
-    fn box_mean<T: Float, const D: usize>(&self, lo: [T; D], hi: [T; D], grad: impl Grad<D>) -> T {
+    pub(crate) fn box_mean<T: Float, const D: usize>(
+        &self,
+        lo: [T; D],
+        hi: [T; D],
+        grad: impl Grad<D>,
+        tables2: Option<Tables2<'_>>,
+    ) -> T {
         let (lo, hi) = (widen(lo), widen(hi));
         if lo == hi {
             // All axes degenerate: the point value, bit for bit.
@@ -159,7 +166,7 @@ impl Perlin {
         for (e, c) in corners.iter_mut().enumerate() {
             let (a, b) = ordered(e);
             let Some(small) = Corners::small_box(self.fade, a, b) else {
-                return T::from_f64(self.large_box_mean(lo, hi, grad));
+                return T::from_f64(self.large_box_mean(lo, hi, grad, tables2));
             };
             *c = small;
         }
@@ -170,7 +177,13 @@ impl Perlin {
     /// cells are ±∞ or NaN, so never within one line of the other end). Out of line so the
     /// small-box path stays compact.
     #[inline(never)]
-    fn large_box_mean<const D: usize>(&self, lo: [f64; D], hi: [f64; D], grad: impl Grad<D>) -> f64 {
+    fn large_box_mean<const D: usize>(
+        &self,
+        lo: [f64; D],
+        hi: [f64; D],
+        grad: impl Grad<D>,
+        tables2: Option<Tables2<'_>>,
+    ) -> f64 {
         if lo.iter().chain(&hi).any(|v| !v.is_finite()) {
             return f64::NAN;
         }
@@ -178,11 +191,8 @@ impl Perlin {
             let (a, b) = if lo[e] <= hi[e] { (lo[e], hi[e]) } else { (hi[e], lo[e]) };
             AxisWeights::mean(self.fade, a, b)
         });
-        #[cfg(feature = "tables")]
-        if let [x, y] = axes.as_slice() {
-            if self.reference {
-                return tables::box_mean2(&self.perm, &tables::REFERENCE_TABLES2, x, y);
-            }
+        if let ([x, y], Some(t)) = (axes.as_slice(), tables2) {
+            return tables::box_mean2(&self.perm, t, x, y);
         }
         // A few cells per axis (at most 8 lattice points mod 256): the corner kernel's tight
         // loops, up to 8^D points, beat the general sums.
@@ -198,6 +208,18 @@ impl Perlin {
             return corner_sum(&self.perm, &corners, grad);
         }
         sum::contract(&self.perm, &axes, grad)
+    }
+
+    /// The compile-time 2D tables, when this is the reference permutation and the `tables`
+    /// feature is on.
+    #[inline(always)]
+    #[cfg_attr(not(feature = "tables"), allow(clippy::unused_self))]
+    pub(crate) fn reference_tables2(&self) -> Option<Tables2<'static>> {
+        #[cfg(feature = "tables")]
+        if self.reference {
+            return Some(tables::REFERENCE_TABLES2);
+        }
+        None
     }
 
     /// [`Self::noise1`] on a one-element array, so fBm can treat every dimension alike.
@@ -302,7 +324,7 @@ impl Perlin {
             let sum = la * (g0 * ma.psi_lo + g1 * ma.psi_hi) + lb * (g1 * mb.psi_lo + g2 * mb.psi_hi);
             return T::from_f64(sum / (la + lb));
         }
-        T::from_f64(self.large_box_mean([a], [b], grad1))
+        T::from_f64(self.large_box_mean([a], [b], grad1, None))
     }
 
     /// The exact mean of [`noise2`](Self::noise2) over the box `[lo, hi]`.
@@ -315,7 +337,7 @@ impl Perlin {
     #[must_use]
     #[inline]
     pub fn inoise2<T: Float>(&self, lo: impl Into<[T; 2]>, hi: impl Into<[T; 2]>) -> T {
-        self.box_mean(lo.into(), hi.into(), grad2)
+        self.box_mean(lo.into(), hi.into(), grad2, self.reference_tables2())
     }
 
     /// The exact mean of [`noise3`](Self::noise3) over the box `[lo, hi]`.
@@ -329,7 +351,7 @@ impl Perlin {
     #[must_use]
     #[inline]
     pub fn inoise3<T: Float>(&self, lo: impl Into<[T; 3]>, hi: impl Into<[T; 3]>) -> T {
-        self.box_mean(lo.into(), hi.into(), grad3)
+        self.box_mean(lo.into(), hi.into(), grad3, None)
     }
 
     /// The exact mean of [`noise4`](Self::noise4) over the box `[lo, hi]`.
@@ -342,7 +364,7 @@ impl Perlin {
     #[must_use]
     #[inline]
     pub fn inoise4<T: Float>(&self, lo: impl Into<[T; 4]>, hi: impl Into<[T; 4]>) -> T {
-        self.box_mean(lo.into(), hi.into(), grad4)
+        self.box_mean(lo.into(), hi.into(), grad4, None)
     }
 }
 
@@ -364,7 +386,7 @@ mod tests {
             let w = [next() * 700.0, next() * 700.0];
             let axes: [AxisWeights; 2] =
                 core::array::from_fn(|e| AxisWeights::mean(n.fade, lo[e], lo[e] + w[e]));
-            let tabled = tables::box_mean2(&n.perm, &tables::REFERENCE_TABLES2, &axes[0], &axes[1]);
+            let tabled = tables::box_mean2(&n.perm, tables::REFERENCE_TABLES2, &axes[0], &axes[1]);
             let plain = sum::contract(&n.perm, &axes, grad2);
             assert!((tabled - plain).abs() <= 1e-14, "{lo:?} + {w:?}: tabled {tabled} plain {plain}");
         }

@@ -8,11 +8,17 @@
 use crate::axis::AxisWeights;
 use crate::grad::grad2;
 
-/// `s0[r] = Σ_{i<r} 2·g₀(P[i])` and `t1[y][r] = Σ_{x<r} 2·g₁(P[(P[x] + y) mod 256])`: 128 KiB.
-#[derive(Debug)]
-pub struct Tables2 {
-    s0: [i16; 256],
-    t1: [[i16; 256]; 256],
+/// `s0[r] = Σ_{i<r} 2·g₀(P[i])`, one entry per residue.
+pub(crate) type Prefix0 = [i16; 256];
+/// `t1[y][r] = Σ_{x<r} 2·g₁(P[(P[x] + y) mod 256])`: 128 KiB.
+pub(crate) type Prefix1 = [[i16; 256]; 256];
+
+/// A view of the two tables of one permutation, wherever they live (read-only data for the
+/// reference permutation, the heap for [`crate::TabledPerlin`]).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Tables2<'a> {
+    s0: &'a Prefix0,
+    t1: &'a Prefix1,
 }
 
 /// Twice a 2D gradient component, as an integer (components are ±1 and ±½).
@@ -29,56 +35,83 @@ const fn twice(h: u8, k: usize) -> i16 {
     }
 }
 
-impl Tables2 {
-    /// Builds the tables for a permutation (`const`, so the reference one costs nothing at run
-    /// time).
-    // Only ever evaluated at compile time, into a static: the large local never hits a stack.
-    #[allow(clippy::large_stack_arrays)]
-    pub(crate) const fn build(perm: &[u8; 256]) -> Self {
-        let mut s0 = [0i16; 256];
-        let mut t1 = [[0i16; 256]; 256];
+/// Fills `s0` for `perm` (`const`, so the reference table costs nothing at run time).
+pub(crate) const fn fill_prefix0(perm: &[u8; 256], s0: &mut Prefix0) {
+    s0[0] = 0;
+    let mut r = 1;
+    while r < 256 {
+        s0[r] = s0[r - 1] + twice(perm[r - 1], 0);
+        r += 1;
+    }
+}
+
+/// Fills `t1` for `perm` in place (`const` for the reference table; on the heap otherwise,
+/// so the 128 KiB never pass through a stack).
+pub(crate) const fn fill_prefix1(perm: &[u8; 256], t1: &mut Prefix1) {
+    let mut y = 0;
+    while y < 256 {
+        t1[y][0] = 0;
         let mut r = 1;
         while r < 256 {
-            s0[r] = s0[r - 1] + twice(perm[r - 1], 0);
+            let h = perm[(perm[r - 1] as usize + y) & 255];
+            t1[y][r] = t1[y][r - 1] + twice(h, 1);
             r += 1;
         }
-        let mut y = 0;
-        while y < 256 {
-            let mut r = 1;
-            while r < 256 {
-                let h = perm[(perm[r - 1] as usize + y) & 255];
-                t1[y][r] = t1[y][r - 1] + twice(h, 1);
-                r += 1;
-            }
-            y += 1;
-        }
+        y += 1;
+    }
+}
+
+impl<'a> Tables2<'a> {
+    /// The view of two filled tables.
+    pub(crate) const fn new(s0: &'a Prefix0, t1: &'a Prefix1) -> Self {
         Self { s0, t1 }
     }
 
     /// `Σ_{j<len} g₀(P[start + j])`, cyclic.
     #[inline(always)]
-    pub(crate) fn run0(&self, start: u8, len: u8) -> f64 {
+    pub(crate) fn run0(self, start: u8, len: u8) -> f64 {
         let end = start.wrapping_add(len);
         0.5 * f64::from(self.s0[usize::from(end)] - self.s0[usize::from(start)])
     }
 
     /// `Σ_{j<len} g₁(P[(P[start + j] + y) mod 256])`, cyclic.
     #[inline(always)]
-    pub(crate) fn run1(&self, y: u8, start: u8, len: u8) -> f64 {
+    pub(crate) fn run1(self, y: u8, start: u8, len: u8) -> f64 {
         let row = &self.t1[usize::from(y)];
         let end = start.wrapping_add(len);
         0.5 * f64::from(row[usize::from(end)] - row[usize::from(start)])
     }
 }
 
+#[cfg(feature = "tables")]
+mod reference {
+    use super::{fill_prefix0, fill_prefix1, Prefix0, Prefix1};
+    use crate::perm::REFERENCE_PERMUTATION;
+
+    pub(super) static S0: Prefix0 = {
+        let mut s0 = [0; 256];
+        fill_prefix0(&REFERENCE_PERMUTATION, &mut s0);
+        s0
+    };
+
+    // Only ever evaluated at compile time, into a static: the large local never hits a stack.
+    #[allow(clippy::large_stack_arrays)]
+    pub(super) static T1: Prefix1 = {
+        let mut t1 = [[0; 256]; 256];
+        fill_prefix1(&REFERENCE_PERMUTATION, &mut t1);
+        t1
+    };
+}
+
 /// The tables of [`crate::REFERENCE_PERMUTATION`], built at compile time.
-pub(crate) static REFERENCE_TABLES2: Tables2 = Tables2::build(&crate::perm::REFERENCE_PERMUTATION);
+#[cfg(feature = "tables")]
+pub(crate) const REFERENCE_TABLES2: Tables2<'static> = Tables2::new(&reference::S0, &reference::T1);
 
 /// The 2D box mean from its two axes in O(1), with `perm` the permutation `tables` was built
 /// for: `Σ_{x,y} g₀(H) Ψ̂x Ŵy + g₁(H) Ŵx Ψ̂y`, `H = P[(P[x] + y) mod 256]`, where `Ψ̂` is
 /// non-zero only at the (≤ 4) edge points of each axis and each axis's interior run is one
 /// table window.
-pub(crate) fn box_mean2(perm: &[u8; 256], tables: &Tables2, x: &AxisWeights, y: &AxisWeights) -> f64 {
+pub(crate) fn box_mean2(perm: &[u8; 256], tables: Tables2<'_>, x: &AxisWeights, y: &AxisWeights) -> f64 {
     let hash = |a: u8, b: u8| perm[usize::from(perm[usize::from(a)].wrapping_add(b))];
     let (run_x, run_y) = (x.run(), y.run());
     let mut sum = 0.0;
@@ -104,14 +137,14 @@ pub(crate) fn box_mean2(perm: &[u8; 256], tables: &Tables2, x: &AxisWeights, y: 
     sum
 }
 
-#[cfg(test)]
+#[cfg(all(test, feature = "tables"))]
 mod tests {
     use super::*;
 
     #[test]
     fn windows_match_direct_sums() {
         let perm = &crate::perm::REFERENCE_PERMUTATION;
-        let t = &REFERENCE_TABLES2;
+        let t = REFERENCE_TABLES2;
         for (start, len) in [(0u8, 0u8), (0, 255), (17, 40), (250, 20), (255, 255), (128, 1)] {
             let mut direct0 = 0.0;
             let mut direct1 = [0.0; 3];

@@ -2,8 +2,10 @@
 //! (`f64x4`). Any length (the tail runs as a padded vector), no allocation. Each function
 //! panics only if its slices' lengths differ.
 
+use crate::block::{Kernel, BLOCK};
 use crate::lane::Lane;
 use crate::lanes;
+use inoise_core::gradients::{grad1, grad2, grad3, grad4};
 use inoise_core::{Float, Perlin};
 use wide::{f32x8, f64x4};
 
@@ -57,6 +59,33 @@ fn run<T: BatchFloat, const D: usize, const K: usize>(
     }
 }
 
+/// Point batches run 64 points at a time through [`Kernel`] where its byte-table lookups
+/// are single instructions (AVX-512 VBMI: `vpermi2b`). Without it `wide` emulates them, which
+/// measured slower than the lane kernels (AVX2: 33 ns per 3D point against 24 scalar), so
+/// those run instead. Both paths are compiled and tested in every build.
+const BLOCKS: bool = cfg!(all(target_arch = "x86_64", target_feature = "avx512vbmi"));
+
+/// Runs a 64-point block kernel over `out.len()` points; `get(i)` is point `i`. The tail
+/// block pads with zeros (whose results are discarded).
+#[inline(always)]
+fn run_blocks<T: BatchFloat, const D: usize>(
+    out: &mut [T],
+    get: impl Fn(usize) -> [T; D],
+    kernel: impl Fn(&[[f64; BLOCK]; D]) -> [f64; BLOCK],
+) {
+    for (b, chunk) in out.chunks_mut(BLOCK).enumerate() {
+        let mut coords = [[0.0; BLOCK]; D];
+        for i in 0..chunk.len() {
+            for (c, v) in coords.iter_mut().zip(get(b * BLOCK + i)) {
+                c[i & (BLOCK - 1)] = v.to_f64();
+            }
+        }
+        for (o, v) in chunk.iter_mut().zip(kernel(&coords)) {
+            *o = T::from_f64(v);
+        }
+    }
+}
+
 fn check(what: &str, a: usize, b: usize) {
     assert!(a == b, "inoise_simd::batch::{what}: input has {a} elements but output has {b}");
 }
@@ -75,7 +104,12 @@ fn check(what: &str, a: usize, b: usize) {
 /// If `xs.len() != out.len()`.
 pub fn noise1<T: BatchFloat>(perlin: &Perlin, xs: &[T], out: &mut [T]) {
     check("noise1", xs.len(), out.len());
-    run(out, |i| [[xs[i]]], |[[x]]| lanes::noise1(perlin, x));
+    if BLOCKS {
+        let kernel = Kernel::new(perlin, grad1);
+        run_blocks(out, |i| [xs[i]], |c| kernel.noise(c, |q| perlin.noise1(q[0])));
+    } else {
+        run(out, |i| [[xs[i]]], |[[x]]| lanes::noise1(perlin, x));
+    }
 }
 
 /// [`Perlin::noise2`] of every point.
@@ -91,7 +125,12 @@ pub fn noise1<T: BatchFloat>(perlin: &Perlin, xs: &[T], out: &mut [T]) {
 /// If `ps.len() != out.len()`.
 pub fn noise2<T: BatchFloat>(perlin: &Perlin, ps: &[[T; 2]], out: &mut [T]) {
     check("noise2", ps.len(), out.len());
-    run(out, |i| [ps[i]], |[p]| lanes::noise2(perlin, p));
+    if BLOCKS {
+        let kernel = Kernel::new(perlin, grad2);
+        run_blocks(out, |i| ps[i], |c| kernel.noise(c, |q| perlin.noise2(q)));
+    } else {
+        run(out, |i| [ps[i]], |[p]| lanes::noise2(perlin, p));
+    }
 }
 
 /// [`Perlin::noise3`] of every point.
@@ -107,7 +146,12 @@ pub fn noise2<T: BatchFloat>(perlin: &Perlin, ps: &[[T; 2]], out: &mut [T]) {
 /// If `ps.len() != out.len()`.
 pub fn noise3<T: BatchFloat>(perlin: &Perlin, ps: &[[T; 3]], out: &mut [T]) {
     check("noise3", ps.len(), out.len());
-    run(out, |i| [ps[i]], |[p]| lanes::noise3(perlin, p));
+    if BLOCKS {
+        let kernel = Kernel::new(perlin, grad3);
+        run_blocks(out, |i| ps[i], |c| kernel.noise(c, |q| perlin.noise3(q)));
+    } else {
+        run(out, |i| [ps[i]], |[p]| lanes::noise3(perlin, p));
+    }
 }
 
 /// [`Perlin::noise4`] of every point.
@@ -123,7 +167,12 @@ pub fn noise3<T: BatchFloat>(perlin: &Perlin, ps: &[[T; 3]], out: &mut [T]) {
 /// If `ps.len() != out.len()`.
 pub fn noise4<T: BatchFloat>(perlin: &Perlin, ps: &[[T; 4]], out: &mut [T]) {
     check("noise4", ps.len(), out.len());
-    run(out, |i| [ps[i]], |[p]| lanes::noise4(perlin, p));
+    if BLOCKS {
+        let kernel = Kernel::new(perlin, grad4);
+        run_blocks(out, |i| ps[i], |c| kernel.noise(c, |q| perlin.noise4(q)));
+    } else {
+        run(out, |i| [ps[i]], |[p]| lanes::noise4(perlin, p));
+    }
 }
 
 /// [`Perlin::inoise1`] of every interval `[lo[i], hi[i]]`.

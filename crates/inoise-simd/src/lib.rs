@@ -48,6 +48,7 @@
 extern crate std;
 
 pub mod batch;
+mod block;
 mod boxes;
 mod lane;
 pub mod lanes;

@@ -1,0 +1,253 @@
+//! Batches of 64 points at a time: the hash chains on 64 byte lanes at once (one `u8x64`
+//! lookup in the 256-entry permutation per lattice point; two `vpermi2b` with AVX-512 VBMI),
+//! everything else in eight `f64x8` vectors, so nothing runs one lane at a time.
+//!
+//! Agreement with the scalar core: fractions, fades, dots and the lerp reduction are the
+//! core's operations in the same order in `f64`; lanes outside the exact range (huge, NaN,
+//! ±∞, or the tiny negatives whose fraction rounds up to 1) are recomputed by the core.
+
+use inoise_core::{Fade, Perlin};
+use wide::{bytemuck, f64x8, u64x8, u8x64, ShuffleExt};
+
+/// Points per block.
+pub(crate) const BLOCK: usize = 64;
+const CHUNKS: usize = BLOCK / 8;
+
+/// `1.5 · 2^52`: adding it rounds `|x| < 2^51` to an integer held in the low mantissa bits
+/// (plus `2^51`, ≡ 0 mod 256), as in the core's lattice split.
+const ROUNDER: f64 = 6_755_399_441_055_744.0;
+/// `2^51`.
+const ROUNDABLE: f64 = 2_251_799_813_685_248.0;
+
+/// The fade curve on eight lanes (Horner, as the scalar core).
+#[inline(always)]
+fn fade(f: Fade, t: f64x8) -> f64x8 {
+    let s = f64x8::splat;
+    match f {
+        Fade::Quintic => t * t * t * (t * (t * s(6.0) - s(15.0)) + s(10.0)),
+        Fade::Cubic => t * t * (s(3.0) - s(2.0) * t),
+    }
+}
+
+/// One axis of a block: fractions, residues mod 256, and which lanes split exactly here.
+struct Axis {
+    t: [f64x8; CHUNKS],
+    residue: u8x64,
+    exact: u64,
+}
+
+#[inline(always)]
+fn chunk(xs: &[f64; BLOCK], k: usize) -> f64x8 {
+    let mut lanes = [0.0; 8];
+    lanes.copy_from_slice(&xs[8 * k..8 * k + 8]);
+    f64x8::new(lanes)
+}
+
+/// `x = cell + t` per lane: round by the addition, step down where that rounded up.
+#[inline(always)]
+fn split(xs: &[f64; BLOCK]) -> Axis {
+    let (rounder, one) = (f64x8::splat(ROUNDER), f64x8::splat(1.0));
+    let mut t = [f64x8::ZERO; CHUNKS];
+    let mut residue = [0u8; BLOCK];
+    let mut exact = 0u64;
+    for (k, tk) in t.iter_mut().enumerate() {
+        let x = chunk(xs, k);
+        let biased = x + rounder;
+        let nearest = biased - rounder;
+        let below = nearest.simd_gt(x);
+        *tk = x - (nearest - (below & one));
+        // NaN compares false: NaN and ±∞ lanes are not exact.
+        let ok = x.abs().simd_lt(f64x8::splat(ROUNDABLE)) & tk.simd_lt(one);
+        exact |= u64::from(ok.to_bitmask() as u8) << (8 * k);
+        // `below` is all ones (−1) where the rounding went up.
+        let r = bytemuck::cast::<f64x8, u64x8>(biased) + bytemuck::cast::<f64x8, u64x8>(below);
+        for (slot, v) in residue[8 * k..].iter_mut().zip(r.to_array()) {
+            *slot = v as u8;
+        }
+    }
+    Axis { t, residue: u8x64::new(residue), exact }
+}
+
+/// What a block needs from the field, built once per batch: the permutation as four
+/// `u8x64` (a 256-entry byte table) and each gradient component as a 32-entry `f64` table
+/// (the sets of 16 or 8 repeat).
+pub(crate) struct Kernel<const D: usize> {
+    perm: [u8x64; 4],
+    grad: [[f64x8; 4]; D],
+    fade: Fade,
+}
+
+impl<const D: usize> Kernel<D> {
+    pub(crate) fn new(perlin: &Perlin, grad: impl Fn(u8) -> [f64; D]) -> Self {
+        let p = perlin.permutation();
+        let mut perm = [u8x64::splat(0); 4];
+        for (v, chunk) in perm.iter_mut().zip(p.chunks_exact(64)) {
+            let mut bytes = [0u8; 64];
+            bytes.copy_from_slice(chunk);
+            *v = u8x64::new(bytes);
+        }
+        let mut table = [[[0.0; 8]; 4]; D];
+        for h in 0..32u8 {
+            for (e, g) in grad(h).into_iter().enumerate() {
+                if let Some(t) = table.get_mut(e) {
+                    t[usize::from(h / 8)][usize::from(h % 8)] = g;
+                }
+            }
+        }
+        Self { perm, grad: table.map(|t| t.map(f64x8::new)), fade: perlin.fade() }
+    }
+
+    /// Noise at 64 points, `coords[e][i]` the coordinate `e` of point `i`. `scalar` is the
+    /// core's noise, for lanes outside the exact range.
+    #[inline(always)]
+    pub(crate) fn noise(&self, coords: &[[f64; BLOCK]; D], scalar: impl Fn([f64; D]) -> f64) -> [f64; BLOCK] {
+        let mut axes = [const { Axis { t: [f64x8::ZERO; CHUNKS], residue: u8x64::ZERO, exact: 0 } }; D];
+        for (axis, xs) in axes.iter_mut().zip(coords) {
+            *axis = split(xs);
+        }
+        // Corner `c` has axis `e` at bit `D − 1 − e` (the last axis alternates fastest), as
+        // the lerp reduction below pairs neighbours.
+        let corners = 1usize << D;
+        let mut hash = [u8x64::ZERO; 16];
+        let mut count = 1;
+        for axis in &axes {
+            for j in (0..count).rev() {
+                let base = hash[j] + axis.residue;
+                hash[2 * j] = self.perm.shuffle(base);
+                hash[2 * j + 1] = self.perm.shuffle(base + u8x64::splat(1));
+            }
+            count *= 2;
+        }
+        let mut hash_bytes = [[0u8; BLOCK]; 16];
+        for (b, h) in hash_bytes.iter_mut().zip(&hash).take(corners) {
+            *b = h.to_array();
+        }
+        let mask = u64x8::splat(if D == 4 { 31 } else { 15 });
+        let one = f64x8::splat(1.0);
+        let mut out = [0.0; BLOCK];
+        for k in 0..CHUNKS {
+            let mut v = [f64x8::ZERO; 16];
+            for (c, vc) in v.iter_mut().enumerate().take(corners) {
+                let mut lanes = [0u64; 8];
+                for (l, b) in lanes.iter_mut().zip(&hash_bytes[c][8 * k..]) {
+                    *l = u64::from(*b);
+                }
+                let h = u64x8::new(lanes) & mask;
+                let mut dot = f64x8::ZERO;
+                for (e, (axis, tab)) in axes.iter().zip(&self.grad).enumerate() {
+                    let g = if D == 4 { tab.shuffle(h) } else { [tab[0], tab[1]].shuffle(h) };
+                    let high = (c >> (D - 1 - e)) & 1 == 1;
+                    let d = if high { axis.t[k] - one } else { axis.t[k] };
+                    // The first product on its own, as the core (`0 + x` is not `x` for −0).
+                    dot = if e == 0 { g * d } else { dot + g * d };
+                }
+                *vc = dot;
+            }
+            let mut n = corners;
+            for axis in axes.iter().rev() {
+                let w1 = fade(self.fade, axis.t[k]);
+                let w0 = one - w1;
+                n /= 2;
+                for j in 0..n {
+                    v[j] = w0 * v[2 * j] + w1 * v[2 * j + 1];
+                }
+            }
+            for (o, r) in out[8 * k..].iter_mut().zip(v[0].to_array()) {
+                *o = r;
+            }
+        }
+        let exact = axes.iter().fold(u64::MAX, |m, a| m & a.exact);
+        if exact != u64::MAX {
+            for (i, o) in out.iter_mut().enumerate() {
+                if exact & (1 << i) == 0 {
+                    let mut p = [0.0; D];
+                    for (pe, c) in p.iter_mut().zip(coords) {
+                        *pe = c[i];
+                    }
+                    *o = scalar(p);
+                }
+            }
+        }
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use inoise_core::gradients::{grad1, grad2, grad3, grad4};
+
+    /// Hard coordinates first (lattice points, ±0, tiny negatives whose fraction rounds to 1,
+    /// both sides of 2^51 and 2^52, far, non-finite), then pseudo-random ones at every scale.
+    fn coordinate(i: usize, seed: &mut u64) -> f64 {
+        const HARD: [f64; 20] = [
+            0.0,
+            -0.0,
+            1.0,
+            -1.0,
+            -1e-300,
+            -1e-17,
+            255.5,
+            -256.25,
+            ROUNDABLE - 0.5,
+            -ROUNDABLE + 0.5,
+            ROUNDABLE,
+            4_503_599_627_370_495.5,
+            4_503_599_627_370_496.0,
+            1e15 + 0.125,
+            9.3e18,
+            1e308,
+            f64::MAX,
+            f64::NAN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+        ];
+        if let Some(&x) = HARD.get(i) {
+            return x;
+        }
+        *seed = seed.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407);
+        let u = (*seed >> 11) as f64 / 9_007_199_254_740_992.0;
+        let scale = [1.0, 300.0, 1e6, 1e12][(*seed >> 3) as usize & 3];
+        (u - 0.5) * scale
+    }
+
+    fn agrees<const D: usize>(
+        perlin: &Perlin,
+        grad: impl Fn(u8) -> [f64; D] + Copy,
+        scalar: impl Fn([f64; D]) -> f64,
+    ) {
+        let kernel = Kernel::new(perlin, grad);
+        let mut seed = 0x5EED;
+        for round in 0..40 {
+            let mut coords = [[0.0; BLOCK]; D];
+            for (e, axis) in coords.iter_mut().enumerate() {
+                for (i, x) in axis.iter_mut().enumerate() {
+                    // Hard values move between lanes and axes from round to round.
+                    *x = coordinate((i + 7 * e + 13 * round) % (BLOCK + 30), &mut seed);
+                }
+            }
+            let got = kernel.noise(&coords, &scalar);
+            for i in 0..BLOCK {
+                let p: [f64; D] = core::array::from_fn(|e| coords[e][i]);
+                let want = scalar(p);
+                let ok = if want.is_nan() { got[i].is_nan() } else { (got[i] - want).abs() <= 1e-14 };
+                assert!(
+                    ok,
+                    "{D}D lane {i}: block {} core {want} at {p:?} ({:x?})",
+                    got[i],
+                    p.map(f64::to_bits)
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn blocks_agree_with_the_core_in_every_dimension() {
+        for perlin in [Perlin::improved(), Perlin::classic(), Perlin::seeded(99)] {
+            agrees(&perlin, grad1, |p| perlin.noise1(p[0]));
+            agrees(&perlin, grad2, |p| perlin.noise2(p));
+            agrees(&perlin, grad3, |p| perlin.noise3(p));
+            agrees(&perlin, grad4, |p| perlin.noise4(p));
+        }
+    }
+}

@@ -4,7 +4,7 @@
 //! lanes) and proptest's random ones after; slices of length 0, 1, 7, 8, 9 and 1001.
 
 use inoise::simd::batch;
-use inoise::simd::wide::{f32x4, f32x8, f64x4};
+use inoise::simd::wide::{f32x4, f32x8, f64x4, f64x8};
 use inoise::Perlin;
 use inoise_props::lanes_agree;
 use proptest::prelude::*;
@@ -15,6 +15,7 @@ fn check_all_widths(n: &Perlin, lo: &[[f64; 4]], hi: &[[f64; 4]]) {
             lanes_agree::<f32x4>(n, lo, hi, start, 1e-6),
             lanes_agree::<f32x8>(n, lo, hi, start, 1e-6),
             lanes_agree::<f64x4>(n, lo, hi, start, 1e-14),
+            lanes_agree::<f64x8>(n, lo, hi, start, 1e-14),
         ] {
             if let Err(failure) = result {
                 panic!("{failure}");

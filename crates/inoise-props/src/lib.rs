@@ -13,7 +13,7 @@
 pub mod reference;
 
 use arbitrary::Arbitrary;
-use inoise::simd::wide::{f32x4, f32x8, f64x4};
+use inoise::simd::wide::{f32x4, f32x8, f64x4, f64x8};
 use inoise::simd::{batch, lanes, Lane};
 use inoise::{Float, Perlin, BOUND_1D, BOUND_2D, BOUND_3D, BOUND_4D};
 use reference::{inoise, noise, reference as quadrature_mean, show};
@@ -148,6 +148,7 @@ pub fn simd_vs_scalar(input: &Boxes) -> Result<(), String> {
     let lo = input.lo.map(bits);
     let hi = input.hi.map(bits);
     lanes_agree::<f64x4>(&n, &lo, &hi, 0, 1e-14)?;
+    lanes_agree::<f64x8>(&n, &lo, &hi, 0, 1e-14)?;
     lanes_agree::<f32x8>(&n, &lo, &hi, 0, 1e-6)?;
     lanes_agree::<f32x4>(&n, &lo, &hi, 0, 1e-6)?;
     // Batches, 7 elements (a partial vector) of 3D points and 2D boxes, f64 and f32.

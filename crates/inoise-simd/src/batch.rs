@@ -65,19 +65,22 @@ fn run<T: BatchFloat, const D: usize, const K: usize>(
 /// those run instead. Both paths are compiled and tested in every build.
 const BLOCKS: bool = cfg!(all(target_arch = "x86_64", target_feature = "avx512vbmi"));
 
-/// Runs a 64-point block kernel over `out.len()` points; `get(i)` is point `i`. The tail
-/// block pads with zeros (whose results are discarded).
+/// Runs a 64-element block kernel over `out.len()` elements; `get(i)` is element `i` as `K`
+/// points (1 for noise, 2 for a box's corners). The tail block pads with zeros (whose
+/// results are discarded).
 #[inline(always)]
-fn run_blocks<T: BatchFloat, const D: usize>(
+fn run_blocks<T: BatchFloat, const D: usize, const K: usize>(
     out: &mut [T],
-    get: impl Fn(usize) -> [T; D],
-    kernel: impl Fn(&[[f64; BLOCK]; D]) -> [f64; BLOCK],
+    get: impl Fn(usize) -> [[T; D]; K],
+    kernel: impl Fn(&[[[f64; BLOCK]; D]; K]) -> [f64; BLOCK],
 ) {
     for (b, chunk) in out.chunks_mut(BLOCK).enumerate() {
-        let mut coords = [[0.0; BLOCK]; D];
+        let mut coords = [[[0.0; BLOCK]; D]; K];
         for i in 0..chunk.len() {
-            for (c, v) in coords.iter_mut().zip(get(b * BLOCK + i)) {
-                c[i & (BLOCK - 1)] = v.to_f64();
+            for (point, v) in coords.iter_mut().zip(get(b * BLOCK + i)) {
+                for (c, x) in point.iter_mut().zip(v) {
+                    c[i & (BLOCK - 1)] = x.to_f64();
+                }
             }
         }
         for (o, v) in chunk.iter_mut().zip(kernel(&coords)) {
@@ -106,7 +109,7 @@ pub fn noise1<T: BatchFloat>(perlin: &Perlin, xs: &[T], out: &mut [T]) {
     check("noise1", xs.len(), out.len());
     if BLOCKS {
         let kernel = Kernel::new(perlin, grad1);
-        run_blocks(out, |i| [xs[i]], |c| kernel.noise(c, |q| perlin.noise1(q[0])));
+        run_blocks(out, |i| [[xs[i]]], |[c]| kernel.noise(c, |q| perlin.noise1(q[0])));
     } else {
         run(out, |i| [[xs[i]]], |[[x]]| lanes::noise1(perlin, x));
     }
@@ -127,7 +130,7 @@ pub fn noise2<T: BatchFloat>(perlin: &Perlin, ps: &[[T; 2]], out: &mut [T]) {
     check("noise2", ps.len(), out.len());
     if BLOCKS {
         let kernel = Kernel::new(perlin, grad2);
-        run_blocks(out, |i| ps[i], |c| kernel.noise(c, |q| perlin.noise2(q)));
+        run_blocks(out, |i| [ps[i]], |[c]| kernel.noise(c, |q| perlin.noise2(q)));
     } else {
         run(out, |i| [ps[i]], |[p]| lanes::noise2(perlin, p));
     }
@@ -148,7 +151,7 @@ pub fn noise3<T: BatchFloat>(perlin: &Perlin, ps: &[[T; 3]], out: &mut [T]) {
     check("noise3", ps.len(), out.len());
     if BLOCKS {
         let kernel = Kernel::new(perlin, grad3);
-        run_blocks(out, |i| ps[i], |c| kernel.noise(c, |q| perlin.noise3(q)));
+        run_blocks(out, |i| [ps[i]], |[c]| kernel.noise(c, |q| perlin.noise3(q)));
     } else {
         run(out, |i| [ps[i]], |[p]| lanes::noise3(perlin, p));
     }
@@ -169,7 +172,7 @@ pub fn noise4<T: BatchFloat>(perlin: &Perlin, ps: &[[T; 4]], out: &mut [T]) {
     check("noise4", ps.len(), out.len());
     if BLOCKS {
         let kernel = Kernel::new(perlin, grad4);
-        run_blocks(out, |i| ps[i], |c| kernel.noise(c, |q| perlin.noise4(q)));
+        run_blocks(out, |i| [ps[i]], |[c]| kernel.noise(c, |q| perlin.noise4(q)));
     } else {
         run(out, |i| [ps[i]], |[p]| lanes::noise4(perlin, p));
     }
@@ -189,7 +192,16 @@ pub fn noise4<T: BatchFloat>(perlin: &Perlin, ps: &[[T; 4]], out: &mut [T]) {
 pub fn inoise1<T: BatchFloat>(perlin: &Perlin, lo: &[T], hi: &[T], out: &mut [T]) {
     check("inoise1", lo.len(), out.len());
     check("inoise1", hi.len(), out.len());
-    run(out, |i| [[lo[i]], [hi[i]]], |[[a], [b]]| lanes::inoise1(perlin, a, b));
+    if BLOCKS {
+        let kernel = Kernel::new(perlin, grad1);
+        run_blocks(
+            out,
+            |i| [[lo[i]], [hi[i]]],
+            |[a, b]| kernel.box_mean(a, b, |a, b| perlin.inoise1(a[0], b[0])),
+        );
+    } else {
+        run(out, |i| [[lo[i]], [hi[i]]], |[[a], [b]]| lanes::inoise1(perlin, a, b));
+    }
 }
 
 /// [`Perlin::inoise2`] of every box `[lo[i], hi[i]]`.
@@ -206,7 +218,12 @@ pub fn inoise1<T: BatchFloat>(perlin: &Perlin, lo: &[T], hi: &[T], out: &mut [T]
 pub fn inoise2<T: BatchFloat>(perlin: &Perlin, lo: &[[T; 2]], hi: &[[T; 2]], out: &mut [T]) {
     check("inoise2", lo.len(), out.len());
     check("inoise2", hi.len(), out.len());
-    run(out, |i| [lo[i], hi[i]], |[a, b]| lanes::inoise2(perlin, a, b));
+    if BLOCKS {
+        let kernel = Kernel::new(perlin, grad2);
+        run_blocks(out, |i| [lo[i], hi[i]], |[a, b]| kernel.box_mean(a, b, |a, b| perlin.inoise2(a, b)));
+    } else {
+        run(out, |i| [lo[i], hi[i]], |[a, b]| lanes::inoise2(perlin, a, b));
+    }
 }
 
 /// [`Perlin::inoise3`] of every box.
@@ -223,9 +240,14 @@ pub fn inoise2<T: BatchFloat>(perlin: &Perlin, lo: &[[T; 2]], hi: &[[T; 2]], out
 pub fn inoise3<T: BatchFloat>(perlin: &Perlin, lo: &[[T; 3]], hi: &[[T; 3]], out: &mut [T]) {
     check("inoise3", lo.len(), out.len());
     check("inoise3", hi.len(), out.len());
-    // 3D boxes go through the scalar core lane by lane anyway (see `lanes::inoise3`).
-    for ((o, a), b) in out.iter_mut().zip(lo).zip(hi) {
-        *o = perlin.inoise3(*a, *b);
+    if BLOCKS {
+        let kernel = Kernel::new(perlin, grad3);
+        run_blocks(out, |i| [lo[i], hi[i]], |[a, b]| kernel.box_mean(a, b, |a, b| perlin.inoise3(a, b)));
+    } else {
+        // Lane by lane through the scalar core (see `lanes::inoise3`).
+        for ((o, a), b) in out.iter_mut().zip(lo).zip(hi) {
+            *o = perlin.inoise3(*a, *b);
+        }
     }
 }
 

@@ -6,6 +6,7 @@
 //! core's operations in the same order in `f64`; lanes outside the exact range (huge, NaN,
 //! ±∞, or the tiny negatives whose fraction rounds up to 1) are recomputed by the core.
 
+use crate::boxes::axis_weights;
 use inoise_core::{Fade, Perlin};
 use wide::{bytemuck, f64x8, u64x8, u8x64, ShuffleExt};
 
@@ -172,6 +173,128 @@ impl<const D: usize> Kernel<D> {
     }
 }
 
+impl<const D: usize> Kernel<D> {
+    /// Box means of 64 boxes between `lo` and `hi` (either order per axis), each crossing at
+    /// most one lattice line per axis: 3 lattice points per axis, `3^D ≤ 27` per box, so
+    /// `D ≤ 3`. Other lanes (larger, huge or non-finite boxes) go to `scalar`, the core.
+    #[inline(always)]
+    pub(crate) fn box_mean(
+        &self,
+        lo: &[[f64; BLOCK]; D],
+        hi: &[[f64; BLOCK]; D],
+        scalar: impl Fn([f64; D], [f64; D]) -> f64,
+    ) -> [f64; BLOCK] {
+        const MIXED: usize = 4;
+        if D > 3 {
+            // 81 points per box: beyond the arrays here (and the core's own kernel is fast).
+            let mut out = [0.0; BLOCK];
+            for (i, o) in out.iter_mut().enumerate() {
+                *o = scalar(core::array::from_fn(|e| lo[e][i]), core::array::from_fn(|e| hi[e][i]));
+            }
+            return out;
+        }
+        let zero3 = [f64x8::ZERO; 3];
+        let mut w = [[zero3; CHUNKS]; D];
+        let mut psi = [[zero3; CHUNKS]; D];
+        let mut residue = [u8x64::ZERO; D];
+        let mut exact = u64::MAX;
+        for e in 0..D {
+            let mut bytes = [0u8; BLOCK];
+            let mut ok = 0u64;
+            for k in 0..CHUNKS {
+                let axis = axis_weights(self.fade, chunk(&lo[e], k), chunk(&hi[e], k));
+                (w[e][k], psi[e][k]) = (axis.w, axis.psi);
+                ok |= u64::from(axis.ok & 0xff) << (8 * k);
+                // `cell` is an integer below 2^51 in every exact lane: its low bits after the
+                // rounding addition are its residue.
+                let bits = bytemuck::cast::<f64x8, u64x8>(axis.cell + f64x8::splat(ROUNDER));
+                for (slot, v) in bytes[8 * k..].iter_mut().zip(bits.to_array()) {
+                    *slot = v as u8;
+                }
+            }
+            residue[e] = u8x64::new(bytes);
+            exact &= ok;
+        }
+        // Leaves in order with the last axis fastest.
+        let leaves = 3usize.pow(D as u32);
+        let mut hash = [u8x64::ZERO; 27];
+        let mut count = 1;
+        for r in &residue {
+            for j in (0..count).rev() {
+                let base = hash[j] + *r;
+                for i in (0..3u8).rev() {
+                    if let Some(h) = hash.get_mut(3 * j + usize::from(i)) {
+                        *h = self.perm.shuffle(base + u8x64::splat(i));
+                    }
+                }
+            }
+            count *= 3;
+        }
+        let mut hash_bytes = [[0u8; BLOCK]; 27];
+        for (b, h) in hash_bytes.iter_mut().zip(&hash).take(leaves) {
+            *b = h.to_array();
+        }
+        let mask = u64x8::splat(15);
+        let mut out = [0.0; BLOCK];
+        for k in 0..CHUNKS {
+            // Rows as in the core's sums, `[Σ g_j Π Ŵ for outer j…, mixed]`, starting with the
+            // innermost axis contracted straight from the gradients (no row per leaf).
+            let last = D - 1;
+            let (wl, pl) = (&w[last][k], &psi[last][k]);
+            let mut rows = [[f64x8::ZERO; 5]; 9];
+            for (j, row) in rows.iter_mut().enumerate().take(leaves / 3) {
+                for i in 0..3 {
+                    let mut lanes = [0u64; 8];
+                    for (l, b) in lanes.iter_mut().zip(&hash_bytes[3 * j + i][8 * k..]) {
+                        *l = u64::from(*b);
+                    }
+                    let h = u64x8::new(lanes) & mask;
+                    for (c, tab) in self.grad.iter().enumerate() {
+                        let g = [tab[0], tab[1]].shuffle(h);
+                        if c == last {
+                            row[MIXED] = pl[i].mul_add(g, row[MIXED]);
+                        } else {
+                            row[c] = wl[i].mul_add(g, row[c]);
+                        }
+                    }
+                }
+            }
+            let mut n = leaves / 3;
+            for e in (0..last).rev() {
+                n /= 3;
+                for j in 0..n {
+                    let mut acc = [f64x8::ZERO; 5];
+                    for i in 0..3 {
+                        // By reference: a copied row is a 320-byte `memcpy` call.
+                        let sub = &rows[3 * j + i];
+                        let (wi, pi) = (w[e][k][i], psi[e][k][i]);
+                        for kk in 0..e {
+                            acc[kk] = wi.mul_add(sub[kk], acc[kk]);
+                        }
+                        acc[MIXED] = wi.mul_add(sub[MIXED], pi.mul_add(sub[e], acc[MIXED]));
+                    }
+                    rows[j] = acc;
+                }
+            }
+            for (o, r) in out[8 * k..].iter_mut().zip(rows[0][MIXED].to_array()) {
+                *o = r;
+            }
+        }
+        if exact != u64::MAX {
+            for (i, o) in out.iter_mut().enumerate() {
+                if exact & (1 << i) == 0 {
+                    let (mut a, mut b) = ([0.0; D], [0.0; D]);
+                    for e in 0..D {
+                        (a[e], b[e]) = (lo[e][i], hi[e][i]);
+                    }
+                    *o = scalar(a, b);
+                }
+            }
+        }
+        out
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -248,6 +371,59 @@ mod tests {
             agrees(&perlin, grad2, |p| perlin.noise2(p));
             agrees(&perlin, grad3, |p| perlin.noise3(p));
             agrees(&perlin, grad4, |p| perlin.noise4(p));
+        }
+    }
+
+    fn boxes_agree<const D: usize>(
+        perlin: &Perlin,
+        grad: impl Fn(u8) -> [f64; D] + Copy,
+        scalar: impl Fn([f64; D], [f64; D]) -> f64,
+    ) {
+        let kernel = Kernel::new(perlin, grad);
+        let mut seed = 0xB0C5_u64;
+        let mut next = move || {
+            seed = seed.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407);
+            (seed >> 11) as f64 / 9_007_199_254_740_992.0
+        };
+        for round in 0..40 {
+            let (mut lo, mut hi) = ([[0.0; BLOCK]; D], [[0.0; BLOCK]; D]);
+            for e in 0..D {
+                for i in 0..BLOCK {
+                    let x = coordinate((i + 5 * e + 11 * round) % (BLOCK + 40), &mut seed_of(round, i, e));
+                    // Widths: zero, tiny, up to 0.6 cells, across 1 or 2 lines, reversed.
+                    let w = [0.0, 1e-9, 0.6 * next(), 1.0 + next(), -0.6 * next(), 2.5][(i + e + round) % 6];
+                    (lo[e][i], hi[e][i]) = (x, x + w);
+                }
+            }
+            let got = kernel.box_mean(&lo, &hi, &scalar);
+            for i in 0..BLOCK {
+                let a: [f64; D] = core::array::from_fn(|e| lo[e][i]);
+                let b: [f64; D] = core::array::from_fn(|e| hi[e][i]);
+                let want = scalar(a, b);
+                let ok = if want.is_nan() { got[i].is_nan() } else { (got[i] - want).abs() <= 1e-14 };
+                assert!(
+                    ok,
+                    "{D}D box lane {i}: block {} core {want}\n lo {a:?} ({:x?})\n hi {b:?} ({:x?})",
+                    got[i],
+                    a.map(f64::to_bits),
+                    b.map(f64::to_bits)
+                );
+            }
+        }
+    }
+
+    /// A per-lane generator state, so box corners vary independently of the widths.
+    fn seed_of(round: usize, i: usize, e: usize) -> u64 {
+        (round * 4099 + i * 67 + e * 7 + 1) as u64
+    }
+
+    #[test]
+    fn box_blocks_agree_with_the_core() {
+        for perlin in [Perlin::improved(), Perlin::classic(), Perlin::seeded(5)] {
+            boxes_agree(&perlin, grad1, |a, b| perlin.inoise1(a[0], b[0]));
+            boxes_agree(&perlin, grad2, |a, b| perlin.inoise2(a, b));
+            boxes_agree(&perlin, grad3, |a, b| perlin.inoise3(a, b));
+            boxes_agree(&perlin, grad4, |a, b| perlin.inoise4(a, b));
         }
     }
 }

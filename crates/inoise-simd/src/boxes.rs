@@ -33,6 +33,43 @@ fn mean<L: Lane>(fade: Fade, u0: L, u1: L) -> [L; 4] {
     [L::splat(1.0) - f, f, t - tf, tf - f]
 }
 
+/// One axis of a box per lane: the mean weights `Ŵ`, `Ψ̂` of the lattice points `cell`,
+/// `cell + 1`, `cell + 2`, and the lanes (bits of `ok`) for which they are the whole story:
+/// small finite coordinates crossing at most one lattice line.
+pub(crate) struct AxisLanes<L> {
+    pub w: [L; 3],
+    pub psi: [L; 3],
+    pub cell: L,
+    pub ok: u32,
+}
+
+/// [`AxisLanes`] of the interval between `lo` and `hi` (either order).
+#[inline(always)]
+pub(crate) fn axis_weights<L: Lane>(fade: Fade, lo: L, hi: L) -> AxisLanes<L> {
+    let (zero, one) = (L::splat(0.0), L::splat(1.0));
+    let (a, b) = (lo.min(hi), lo.max(hi));
+    let (ca, cb) = (a.floor_small(), b.floor_small());
+    let (ta, tb) = (a - ca, b - cb);
+    let span = cb - ca;
+    // Crossing two or more lines: the scalar core.
+    let ok = lo.small_mask() & hi.small_mask() & span.le_mask(one);
+    // Inside one cell: the piece [ta, tb]; across one line: [ta, 1] and [0, tb].
+    let u = L::select_eq(span, zero, tb, one);
+    let ub = L::select_eq(span, zero, zero, tb);
+    let (la, lb) = (u - ta, ub);
+    let width = la + lb;
+    let fa = L::select_gt(width, zero, la.div(width), one);
+    let fb = L::select_gt(width, zero, lb.div(width), zero);
+    let ma = mean(fade, ta, u);
+    let mb = mean(fade, zero, ub);
+    AxisLanes {
+        w: [fa * ma[0], fa * ma[1] + fb * mb[0], fb * mb[1]],
+        psi: [fa * ma[2], fa * ma[3] + fb * mb[2], fb * mb[3]],
+        cell: ca,
+        ok,
+    }
+}
+
 /// The box mean of dimension `D`, one box per lane. `scalar` is the core's box mean.
 #[inline(always)]
 pub(crate) fn box_mean<L: Lane, const D: usize>(
@@ -42,31 +79,14 @@ pub(crate) fn box_mean<L: Lane, const D: usize>(
     grad: impl Fn(u8) -> [f64; D],
     scalar: impl Fn([f64; D], [f64; D]) -> f64,
 ) -> L {
-    let (zero, one) = (L::splat(0.0), L::splat(1.0));
     let mut ok = u32::MAX;
-    let mut w = [[zero; 3]; D];
-    let mut psi = [[zero; 3]; D];
+    let mut w = [[L::splat(0.0); 3]; D];
+    let mut psi = [[L::splat(0.0); 3]; D];
     let mut res = [[0u8; 16]; D];
     for e in 0..D {
-        ok &= lo[e].small_mask() & hi[e].small_mask();
-        let (a, b) = (lo[e].min(hi[e]), lo[e].max(hi[e]));
-        let (ca, cb) = (a.floor_small(), b.floor_small());
-        let (ta, tb) = (a - ca, b - cb);
-        let span = cb - ca;
-        // Crossing two or more lines: the scalar core.
-        ok &= span.le_mask(one);
-        // Inside one cell: the piece [ta, tb]; across one line: [ta, 1] and [0, tb].
-        let u = L::select_eq(span, zero, tb, one);
-        let ub = L::select_eq(span, zero, zero, tb);
-        let (la, lb) = (u - ta, ub);
-        let width = la + lb;
-        let fa = L::select_gt(width, zero, la.div(width), one);
-        let fb = L::select_gt(width, zero, lb.div(width), zero);
-        let ma = mean(perlin.fade(), ta, u);
-        let mb = mean(perlin.fade(), zero, ub);
-        w[e] = [fa * ma[0], fa * ma[1] + fb * mb[0], fb * mb[1]];
-        psi[e] = [fa * ma[2], fa * ma[3] + fb * mb[2], fb * mb[3]];
-        res[e] = residues(ca);
+        let axis = axis_weights(perlin.fade(), lo[e], hi[e]);
+        (w[e], psi[e], res[e]) = (axis.w, axis.psi, residues(axis.cell));
+        ok &= axis.ok;
     }
     let value = contract(perlin.permutation(), &w, &psi, &res, grad);
     fix_lanes(value, ok, |lane| {

@@ -2,16 +2,18 @@
 
 use core::ops::{Add, BitAnd, Mul, Sub};
 use inoise_core::Float;
-use wide::{f32x4, f32x8, f64x4};
+use wide::{f32x4, f32x8, f64x4, f64x8};
 
 mod sealed {
     pub trait Sealed {}
     impl Sealed for wide::f32x4 {}
     impl Sealed for wide::f32x8 {}
     impl Sealed for wide::f64x4 {}
+    impl Sealed for wide::f64x8 {}
 }
 
-/// A SIMD vector of 4 or 8 coordinates, one point or box per lane: `f32x4`, `f32x8`, `f64x4`.
+/// A SIMD vector of 4 or 8 coordinates, one point or box per lane: `f32x4`, `f32x8`, `f64x4`,
+/// `f64x8`.
 ///
 /// Sealed. The kernels compute in `f64x4` lanes whatever the type (see the crate docs); lanes
 /// never interact.
@@ -132,6 +134,7 @@ macro_rules! lane {
 lane!(f32x4, f32, 4, 12_582_912.0, 4_194_304.0);
 lane!(f32x8, f32, 8, 12_582_912.0, 4_194_304.0);
 lane!(f64x4, f64, 4, 6_755_399_441_055_744.0, 2_251_799_813_685_248.0);
+lane!(f64x8, f64, 8, 6_755_399_441_055_744.0, 2_251_799_813_685_248.0);
 
 /// Lane `i` of `v` as `f64`.
 #[inline(always)]

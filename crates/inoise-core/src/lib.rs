@@ -66,7 +66,7 @@
 //! axis, and runs of them are windows of prefix sums, so every box — up to
 //! `[-f64::MAX, f64::MAX]` — costs a bounded amount (tens of µs at worst in 4D, see the
 //! workspace README). With the `tables` feature, 2D boxes of any size cost O(1).
-//! Boxes spanning many cells in 3D and 4D use three 10 KiB tables on the stack.
+//! Boxes spanning many cells in 3D and 4D use four 10 KiB tables on the stack.
 //!
 //! # `no_std` and features
 //!

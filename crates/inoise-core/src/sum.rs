@@ -1,7 +1,7 @@
 //! The box mean as a contraction of per-axis weights with the lattice gradients:
 //! `Σ_L Σ_k g_k(L) · Ψ̂_k(L_k) · Π_{e≠k} Ŵ_e(L_e)` (DESIGN.md §2).
 
-use crate::axis::AxisWeights;
+use crate::axis::{AxisWeights, Run, Weight};
 
 /// A dimension's gradient set, indexed by the final hash. Passed as a function item (a
 /// zero-sized type), so every kernel is monomorphised with its gradients inlined.
@@ -89,8 +89,10 @@ pub(crate) fn windowed_sum<const D: usize>(
     axes: &[AxisWeights; D],
     grad: impl Grad<D>,
 ) -> f64 {
-    // Level D is the gradients themselves (read through `grad`, not tabulated); levels below
-    // alternate between two buffers, swapped by reference.
+    // Level D is the gradients themselves (read through `grad`, not tabulated). Each level
+    // below is computed in hash order, `a = P[0], P[1], …`, so the prefix sums the next level's
+    // windows need accumulate in the same pass; tables alternate between two pairs of
+    // buffers, swapped by reference.
     let leaf = |h: u8| {
         let mut row = [0.0; ROW];
         for (r, g) in row.iter_mut().zip(grad(h)) {
@@ -98,32 +100,43 @@ pub(crate) fn windowed_sum<const D: usize>(
         }
         row
     };
-    let mut buf_a: Table = [[0.0; ROW]; 256];
-    let mut buf_b: Table = [[0.0; ROW]; 256];
-    let mut prefix: Table = [[0.0; ROW]; 256];
+    let (mut buf_a, mut buf_b): (Table, Table) = ([[0.0; ROW]; 256], [[0.0; ROW]; 256]);
+    let (mut pre_a, mut pre_b): (Table, Table) = ([[0.0; ROW]; 256], [[0.0; ROW]; 256]);
     let (mut below, mut level) = (&mut buf_a, &mut buf_b);
+    let (mut prefix, mut next_prefix) = (&mut pre_a, &mut pre_b);
     for (e, axis) in axes.iter().enumerate().rev() {
         let top = e + 1 == D;
+        let mut edges = [Weight { residue: 0, w: 0.0, psi: 0.0 }; 4];
+        for (slot, en) in edges.iter_mut().zip(axis.edges()) {
+            *slot = *en;
+        }
+        let run = axis.run();
         macro_rules! step {
             ($e:literal) => {{
                 if top {
-                    prefix_in_hash_order::<$e>(perm, leaf, &mut prefix);
-                } else {
-                    prefix_in_hash_order::<$e>(perm, |h| below[usize::from(h)], &mut prefix);
+                    prefix_in_hash_order::<$e>(perm, leaf, prefix);
                 }
                 if $e == 0 {
                     return if top {
-                        level_row::<0>(perm, axis, 0, leaf, &prefix)[MIXED]
+                        level_row::<0>(perm, &edges, run, 0, leaf, prefix)[MIXED]
                     } else {
-                        level_row::<0>(perm, axis, 0, |h| below[usize::from(h)], &prefix)[MIXED]
+                        level_row::<0>(perm, &edges, run, 0, |h| below[usize::from(h)], prefix)[MIXED]
                     };
                 }
-                for (a, row) in (0..=255u8).zip(level.iter_mut()) {
-                    *row = if top {
-                        level_row::<$e>(perm, axis, a, leaf, &prefix)
+                let mut acc = [0.0; ROW];
+                for (&a, p) in perm.iter().zip(next_prefix.iter_mut()) {
+                    let row = if top {
+                        level_row::<$e>(perm, &edges, run, a, leaf, prefix)
                     } else {
-                        level_row::<$e>(perm, axis, a, |h| below[usize::from(h)], &prefix)
+                        level_row::<$e>(perm, &edges, run, a, |h| below[usize::from(h)], prefix)
                     };
+                    level[usize::from(a)] = row;
+                    // The next level (`$e − 1`) reads components `k < $e − 1` and the mixed one.
+                    *p = acc;
+                    for k in 0..usize::saturating_sub($e, 1) {
+                        acc[k] += row[k];
+                    }
+                    acc[MIXED] += row[MIXED];
                 }
             }};
         }
@@ -134,6 +147,7 @@ pub(crate) fn windowed_sum<const D: usize>(
             _ => step!(3),
         }
         core::mem::swap(&mut below, &mut level);
+        core::mem::swap(&mut prefix, &mut next_prefix);
     }
     0.0
 }
@@ -153,24 +167,26 @@ fn prefix_in_hash_order<const E: usize>(perm: &[u8; 256], row: impl Fn(u8) -> Ro
     }
 }
 
-/// Row `a` of level `E`: components `k < E` and the mixed one.
+/// Row `a` of level `E`: components `k < E` and the mixed one. `edges` is the axis's
+/// boundary points padded with zero weights to four (a fixed, unrolled loop: large boxes
+/// have four anyway), `run` its interior.
 #[inline(always)]
 fn level_row<const E: usize>(
     perm: &[u8; 256],
-    axis: &AxisWeights,
+    edges: &[Weight; 4],
+    run: Run,
     a: u8,
     below: impl Fn(u8) -> Row,
     prefix: &Table,
 ) -> Row {
     let mut row = [0.0; ROW];
-    for en in axis.edges() {
+    for en in edges {
         let sub = below(perm[usize::from(a.wrapping_add(en.residue))]);
         for k in 0..E {
             row[k] += en.w * sub[k];
         }
         row[MIXED] += en.w * sub[MIXED] + en.psi * sub[E];
     }
-    let run = axis.run();
     if run.len > 0 {
         let start = a.wrapping_add(run.start);
         let (p0, p1) = (&prefix[usize::from(start)], &prefix[usize::from(start.wrapping_add(run.len))]);

@@ -1,6 +1,13 @@
-//! Noise and box means over slices: `f32` eight lanes at a time (`f32x8`), `f64` four
-//! (`f64x4`). Any length (the tail runs as a padded vector), no allocation. Each function
-//! panics only if its slices' lengths differ.
+//! Noise and box means over slices of `f32` or `f64`, any length, no allocation. Each
+//! function panics only if its slices' lengths differ.
+//!
+//! Built with AVX-512 VBMI (`RUSTFLAGS="-C target-cpu=native"` on a CPU that has it), points
+//! in 1D–4D and boxes in 1D–3D run 64 at a time through a block kernel: the hash chains on
+//! 64 byte lanes at once, the arithmetic in `f64x8` (the tail block is padded). Otherwise
+//! points and 1D, 3D, 4D boxes go through the scalar core one by one and small 2D boxes
+//! through the lane kernels, 8 `f32` or 4 `f64` at a time — each the faster choice measured on that build.
+//! Boxes crossing two or more lattice lines on some axis, and huge or non-finite inputs,
+//! always take the scalar core (with its prefix-sum tables).
 
 use crate::block::{Kernel, BLOCK};
 use crate::lane::Lane;
@@ -59,10 +66,11 @@ fn run<T: BatchFloat, const D: usize, const K: usize>(
     }
 }
 
-/// Point batches run 64 points at a time through [`Kernel`] where its byte-table lookups
-/// are single instructions (AVX-512 VBMI: `vpermi2b`). Without it `wide` emulates them, which
-/// measured slower than the lane kernels (AVX2: 33 ns per 3D point against 24 scalar), so
-/// those run instead. Both paths are compiled and tested in every build.
+/// Batches run 64 elements at a time through [`Kernel`] where its byte-table lookups are
+/// single instructions (AVX-512 VBMI: `vpermi2b`). Without it `wide` emulates them, which
+/// measured slower than the scalar core (AVX2: 33 ns per 3D point against 23), so points
+/// and 1D/3D/4D boxes then go through the core one by one and small 2D boxes through the
+/// lane kernels (the faster of the two there, measured: 31 against 39 ns a box). Both paths are compiled and tested in every build.
 const BLOCKS: bool = cfg!(all(target_arch = "x86_64", target_feature = "avx512vbmi"));
 
 /// Runs a 64-element block kernel over `out.len()` elements; `get(i)` is element `i` as `K`
@@ -89,6 +97,14 @@ fn run_blocks<T: BatchFloat, const D: usize, const K: usize>(
     }
 }
 
+/// `out[i] = f(&input[i])`, the scalar core element by element.
+#[inline(always)]
+fn scalar<T, I>(out: &mut [T], input: &[I], f: impl Fn(&I) -> T) {
+    for (o, x) in out.iter_mut().zip(input) {
+        *o = f(x);
+    }
+}
+
 fn check(what: &str, a: usize, b: usize) {
     assert!(a == b, "inoise_simd::batch::{what}: input has {a} elements but output has {b}");
 }
@@ -111,7 +127,7 @@ pub fn noise1<T: BatchFloat>(perlin: &Perlin, xs: &[T], out: &mut [T]) {
         let kernel = Kernel::new(perlin, grad1);
         run_blocks(out, |i| [[xs[i]]], |[c]| kernel.noise(c, |q| perlin.noise1(q[0])));
     } else {
-        run(out, |i| [[xs[i]]], |[[x]]| lanes::noise1(perlin, x));
+        scalar(out, xs, |x| perlin.noise1(*x));
     }
 }
 
@@ -132,7 +148,7 @@ pub fn noise2<T: BatchFloat>(perlin: &Perlin, ps: &[[T; 2]], out: &mut [T]) {
         let kernel = Kernel::new(perlin, grad2);
         run_blocks(out, |i| [ps[i]], |[c]| kernel.noise(c, |q| perlin.noise2(q)));
     } else {
-        run(out, |i| [ps[i]], |[p]| lanes::noise2(perlin, p));
+        scalar(out, ps, |p| perlin.noise2(*p));
     }
 }
 
@@ -153,7 +169,7 @@ pub fn noise3<T: BatchFloat>(perlin: &Perlin, ps: &[[T; 3]], out: &mut [T]) {
         let kernel = Kernel::new(perlin, grad3);
         run_blocks(out, |i| [ps[i]], |[c]| kernel.noise(c, |q| perlin.noise3(q)));
     } else {
-        run(out, |i| [ps[i]], |[p]| lanes::noise3(perlin, p));
+        scalar(out, ps, |p| perlin.noise3(*p));
     }
 }
 
@@ -174,7 +190,7 @@ pub fn noise4<T: BatchFloat>(perlin: &Perlin, ps: &[[T; 4]], out: &mut [T]) {
         let kernel = Kernel::new(perlin, grad4);
         run_blocks(out, |i| [ps[i]], |[c]| kernel.noise(c, |q| perlin.noise4(q)));
     } else {
-        run(out, |i| [ps[i]], |[p]| lanes::noise4(perlin, p));
+        scalar(out, ps, |p| perlin.noise4(*p));
     }
 }
 
@@ -200,7 +216,9 @@ pub fn inoise1<T: BatchFloat>(perlin: &Perlin, lo: &[T], hi: &[T], out: &mut [T]
             |[a, b]| kernel.box_mean(a, b, |a, b| perlin.inoise1(a[0], b[0])),
         );
     } else {
-        run(out, |i| [[lo[i]], [hi[i]]], |[[a], [b]]| lanes::inoise1(perlin, a, b));
+        for ((o, a), b) in out.iter_mut().zip(lo).zip(hi) {
+            *o = perlin.inoise1(*a, *b);
+        }
     }
 }
 
@@ -244,7 +262,7 @@ pub fn inoise3<T: BatchFloat>(perlin: &Perlin, lo: &[[T; 3]], hi: &[[T; 3]], out
         let kernel = Kernel::new(perlin, grad3);
         run_blocks(out, |i| [lo[i], hi[i]], |[a, b]| kernel.box_mean(a, b, |a, b| perlin.inoise3(a, b)));
     } else {
-        // Lane by lane through the scalar core (see `lanes::inoise3`).
+        // Box by box through the scalar core (see `lanes::inoise3`).
         for ((o, a), b) in out.iter_mut().zip(lo).zip(hi) {
             *o = perlin.inoise3(*a, *b);
         }

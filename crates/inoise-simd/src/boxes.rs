@@ -1,10 +1,9 @@
-//! Box means on lanes in 1D and 2D, for boxes that cross at most one lattice line per axis
+//! Box means on lanes (used for 2D), for boxes that cross at most one lattice line per axis
 //! (most pixel footprints): per-axis weights in SIMD, then the contraction over the 3 lattice
 //! points per axis in SIMD with the hash chains one lane at a time. Lanes with larger boxes, huge or
 //! non-finite coordinates take the scalar core; no lane affects another.
 
-use crate::lane::{gather_gradients, lane_f64, residues, Lane};
-use crate::point::fix_lanes;
+use crate::lane::{fix_lanes, gather_gradients, lane_f64, residues, Lane};
 use inoise_core::{Fade, Perlin};
 
 /// Mean corner weights over `[u0, u1]` in local cell coordinates: the lane twin of the core's

@@ -189,3 +189,19 @@ pub(crate) fn gather_gradients<L: Lane, const D: usize, const K: u8, const M: us
     }
     g
 }
+
+/// Replaces the lanes whose bit is clear in `ok` by `scalar(lane)`.
+#[inline(always)]
+pub(crate) fn fix_lanes<L: Lane>(v: L, ok: u32, scalar: impl Fn(usize) -> f64) -> L {
+    let all = if L::LANES >= 32 { u32::MAX } else { (1u32 << L::LANES) - 1 };
+    if ok & all == all {
+        return v;
+    }
+    let mut out = v.to_array();
+    for (lane, o) in out.as_mut().iter_mut().enumerate() {
+        if ok & (1 << lane) == 0 {
+            *o = <L::Scalar as Float>::from_f64(scalar(lane));
+        }
+    }
+    L::from_array(out)
+}

@@ -4,8 +4,7 @@
 use crate::boxes::box_mean;
 use crate::lane::lane_f64;
 use crate::lane::Lane;
-use crate::point::noise;
-use inoise_core::gradients::{grad1, grad2, grad3, grad4};
+use inoise_core::gradients::grad2;
 use inoise_core::Perlin;
 use wide::f64x4;
 
@@ -21,7 +20,7 @@ use wide::f64x4;
 #[must_use]
 #[inline]
 pub fn noise1<L: Lane>(perlin: &Perlin, x: L) -> L {
-    in_f64_lanes([x], [x], |a, _| noise(perlin, a, grad1, |p| perlin.noise1(p[0])))
+    per_lane([x], [x], |p, _| perlin.noise1(p[0]))
 }
 
 /// [`Perlin::noise2`] per lane.
@@ -36,7 +35,7 @@ pub fn noise1<L: Lane>(perlin: &Perlin, x: L) -> L {
 #[must_use]
 #[inline]
 pub fn noise2<L: Lane>(perlin: &Perlin, p: [L; 2]) -> L {
-    in_f64_lanes(p, p, |a, _| noise(perlin, a, grad2, |q| perlin.noise2(q)))
+    per_lane(p, p, |q, _| perlin.noise2(q))
 }
 
 /// [`Perlin::noise3`] per lane.
@@ -50,7 +49,7 @@ pub fn noise2<L: Lane>(perlin: &Perlin, p: [L; 2]) -> L {
 #[must_use]
 #[inline]
 pub fn noise3<L: Lane>(perlin: &Perlin, p: [L; 3]) -> L {
-    in_f64_lanes(p, p, |a, _| noise(perlin, a, grad3, |q| perlin.noise3(q)))
+    per_lane(p, p, |q, _| perlin.noise3(q))
 }
 
 /// [`Perlin::noise4`] per lane.
@@ -65,7 +64,7 @@ pub fn noise3<L: Lane>(perlin: &Perlin, p: [L; 3]) -> L {
 #[must_use]
 #[inline]
 pub fn noise4<L: Lane>(perlin: &Perlin, p: [L; 4]) -> L {
-    in_f64_lanes(p, p, |a, _| noise(perlin, a, grad4, |q| perlin.noise4(q)))
+    per_lane(p, p, |q, _| perlin.noise4(q))
 }
 
 /// [`Perlin::inoise1`] per lane.
@@ -81,7 +80,7 @@ pub fn noise4<L: Lane>(perlin: &Perlin, p: [L; 4]) -> L {
 #[must_use]
 #[inline]
 pub fn inoise1<L: Lane>(perlin: &Perlin, lo: L, hi: L) -> L {
-    in_f64_lanes([lo], [hi], |a, b| box_mean(perlin, a, b, grad1, |a, b| perlin.inoise1(a[0], b[0])))
+    per_lane([lo], [hi], |a, b| perlin.inoise1(a[0], b[0]))
 }
 
 /// [`Perlin::inoise2`] per lane.
@@ -156,16 +155,18 @@ pub fn inoise4<L: Lane>(perlin: &Perlin, lo: [L; 4], hi: [L; 4]) -> L {
     per_lane(lo, hi, |a, b| perlin.inoise4(a, b))
 }
 
-/// Each lane through the scalar core. In 3D and 4D the vector path (27 or 81 lattice points
-/// per lane, hashed one lane at a time) measured slower than the core's own small-box kernel,
-/// which visits only the 2 or 3 points each axis needs.
+/// Each lane through the scalar core. For points in every dimension and for 3D and 4D boxes,
+/// a vector kernel that hashes one lane at a time measured slower than the core itself (3D
+/// points, `f32x8`: 29 against 23 ns a lane, default build and native alike); the hash
+/// lookups, not the arithmetic, are the cost. Batches of 64 use [`crate::batch`]'s block
+/// kernel instead where the lookups vectorise.
 #[inline(always)]
 fn per_lane<L: Lane, const D: usize>(
     lo: [L; D],
     hi: [L; D],
     scalar: impl Fn([f64; D], [f64; D]) -> f64,
 ) -> L {
-    crate::point::fix_lanes(lo[0], 0, |lane| {
+    crate::lane::fix_lanes(lo[0], 0, |lane| {
         let (l, h) = (lo.map(L::to_array), hi.map(L::to_array));
         let at = |v: &L::Array| crate::lane::lane_f64::<L>(v, lane);
         scalar(core::array::from_fn(|e| at(&l[e])), core::array::from_fn(|e| at(&h[e])))

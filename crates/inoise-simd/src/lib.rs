@@ -1,19 +1,22 @@
 //! **inoise-simd**: [`inoise_core`]'s noise and exact box means on SIMD lanes — 4 or 8 points
 //! or boxes per call — and over whole slices.
 //!
-//! - [`lanes`]: one point or box per lane of `f32x4`, `f32x8` or `f64x4` ([`Lane`]). Lanes are
-//!   independent: each gets its own exact mean, a lane whose box crosses two or more lattice
-//!   lines on some axis (or has huge or non-finite coordinates) is computed by the scalar
-//!   core, and a NaN lane gives NaN in that lane only. Points (1D–4D) and boxes (1D, 2D) run
-//!   in SIMD with the lattice hashing done one lane at a time; 3D and 4D boxes run each lane
-//!   through the scalar core, which measured faster.
-//! - [`batch`]: slices of `f32` or `f64` points and boxes, any length, no allocation
-//!   (`f32` runs 8 lanes at a time, `f64` 4); `batch::par` (feature `rayon`) splits large
-//!   slices across threads.
+//! - [`lanes`]: one point or box per lane of `f32x4`, `f32x8`, `f64x4` or `f64x8` ([`Lane`]).
+//!   Lanes are independent: each gets its own exact mean, and a NaN lane gives NaN in that
+//!   lane only. Small 2D boxes (at most one lattice line crossed per axis) run in SIMD with
+//!   the lattice hashing one lane at a time; points, 1D/3D/4D boxes and every lane with a
+//!   larger, huge or non-finite box go through the scalar core lane by lane, which measured
+//!   faster than hashing lane by lane in a vector kernel.
+//! - [`batch`]: slices of `f32` or `f64` points and boxes, any length, no allocation. With
+//!   AVX-512 VBMI enabled at compile time, points (1D–4D) and small boxes (1D–3D) run 64 at a
+//!   time through a block kernel whose hash lookups are 64 bytes per instruction pair
+//!   (`vpermi2b`), the arithmetic in `f64x8`: 5.4× the scalar core for 3D points and 4.3×
+//!   for small 3D boxes on this project's test machine (README). `batch::par` (feature
+//!   `rayon`) splits large slices across threads.
 //!
 //! Agreement with the scalar core, tested lane by lane: within 1e-14 for `f64` lanes and
-//! 1e-6 for `f32` lanes. All lanes compute in `f64` (`f32` lanes four at a time): in `f32`
-//! the fades and box weights lose up to 1e-6.
+//! 1e-6 for `f32` lanes. All vector arithmetic is in `f64` (`f32` inputs widen exactly): in
+//! `f32` the fades and box weights lose up to 1e-6.
 //!
 //! ```
 //! use inoise_simd::{batch, lanes, wide::f32x8, Lane};
@@ -32,8 +35,9 @@
 //! # Building for the host CPU
 //!
 //! `wide` picks SSE2, AVX, AVX2 or AVX-512 code at compile time only, so build with
-//! `RUSTFLAGS="-C target-cpu=native"` to use what the machine has. The default build is fast
-//! too: cells are split with an add-and-subtract rounding trick, not per-lane `floor` calls.
+//! `RUSTFLAGS="-C target-cpu=native"` to use what the machine has. The default build is never
+//! slower than the scalar core (each batch takes the faster path measured there), and cells
+//! are split with an add-and-subtract rounding trick, never per-lane `floor` calls.
 //!
 //! # Features
 //!
@@ -52,7 +56,6 @@ mod block;
 mod boxes;
 mod lane;
 pub mod lanes;
-mod point;
 
 pub use lane::Lane;
 pub use wide;

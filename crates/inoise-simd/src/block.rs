@@ -121,9 +121,9 @@ impl<const D: usize> Kernel<D> {
         }
         let mut hash_bytes = [[0u8; BLOCK]; 16];
         for (b, h) in hash_bytes.iter_mut().zip(&hash).take(corners) {
-            *b = h.to_array();
+            // Reduced to a gradient index here, once for all 64 lanes.
+            *b = (*h & u8x64::splat(if D == 4 { 31 } else { 15 })).to_array();
         }
-        let mask = u64x8::splat(if D == 4 { 31 } else { 15 });
         let one = f64x8::splat(1.0);
         let mut out = [0.0; BLOCK];
         for k in 0..CHUNKS {
@@ -133,7 +133,7 @@ impl<const D: usize> Kernel<D> {
                 for (l, b) in lanes.iter_mut().zip(&hash_bytes[c][8 * k..]) {
                     *l = u64::from(*b);
                 }
-                let h = u64x8::new(lanes) & mask;
+                let h = u64x8::new(lanes);
                 let mut dot = f64x8::ZERO;
                 for (e, (axis, tab)) in axes.iter().zip(&self.grad).enumerate() {
                     let g = if D == 4 { tab.shuffle(h) } else { [tab[0], tab[1]].shuffle(h) };
@@ -232,9 +232,9 @@ impl<const D: usize> Kernel<D> {
         }
         let mut hash_bytes = [[0u8; BLOCK]; 27];
         for (b, h) in hash_bytes.iter_mut().zip(&hash).take(leaves) {
-            *b = h.to_array();
+            // Reduced to a gradient index here, once for all 64 lanes.
+            *b = (*h & u8x64::splat(15)).to_array();
         }
-        let mask = u64x8::splat(15);
         let mut out = [0.0; BLOCK];
         for k in 0..CHUNKS {
             // Rows as in the core's sums, `[Σ g_j Π Ŵ for outer j…, mixed]`, starting with the
@@ -248,7 +248,7 @@ impl<const D: usize> Kernel<D> {
                     for (l, b) in lanes.iter_mut().zip(&hash_bytes[3 * j + i][8 * k..]) {
                         *l = u64::from(*b);
                     }
-                    let h = u64x8::new(lanes) & mask;
+                    let h = u64x8::new(lanes);
                     for (c, tab) in self.grad.iter().enumerate() {
                         let g = [tab[0], tab[1]].shuffle(h);
                         if c == last {

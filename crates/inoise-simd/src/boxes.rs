@@ -32,6 +32,21 @@ fn mean<L: Lane>(fade: Fade, u0: L, u1: L) -> [L; 4] {
     [L::splat(1.0) - f, f, t - tf, tf - f]
 }
 
+/// [`mean`] over `[0, u]`, where `s_k = u^k`: the same values, fewer operations (the core's
+/// `Fade::mean_from_zero`).
+#[inline(always)]
+fn mean_from_zero<L: Lane>(fade: Fade, u: L) -> [L; 4] {
+    let (u2, s) = (u * u, L::splat);
+    let u3 = u2 * u;
+    let (f, tf) = match fade {
+        Fade::Quintic => {
+            (u3 * (s(2.5) + u * (u - s(3.0))), u3 * u * (s(2.0) + u * (s(6.0 / 7.0) * u - s(2.5))))
+        }
+        Fade::Cubic => (u2 * (s(1.0) - s(0.5) * u), u3 * (s(0.75) - s(0.4) * u)),
+    };
+    [s(1.0) - f, f, s(0.5) * u - tf, tf - f]
+}
+
 /// One axis of a box per lane: the mean weights `Ŵ`, `Ψ̂` of the lattice points `cell`,
 /// `cell + 1`, `cell + 2`, and the lanes (bits of `ok`) for which they are the whole story:
 /// small finite coordinates crossing at most one lattice line.
@@ -57,10 +72,12 @@ pub(crate) fn axis_weights<L: Lane>(fade: Fade, lo: L, hi: L) -> AxisLanes<L> {
     let ub = L::select_eq(span, zero, zero, tb);
     let (la, lb) = (u - ta, ub);
     let width = la + lb;
-    let fa = L::select_gt(width, zero, la.div(width), one);
-    let fb = L::select_gt(width, zero, lb.div(width), zero);
+    // One division, not two: a vector division costs as much as the rest of the axis.
+    let inv = one.div(width);
+    let fa = L::select_gt(width, zero, la * inv, one);
+    let fb = L::select_gt(width, zero, lb * inv, zero);
     let ma = mean(fade, ta, u);
-    let mb = mean(fade, zero, ub);
+    let mb = mean_from_zero(fade, ub);
     AxisLanes {
         w: [fa * ma[0], fa * ma[1] + fb * mb[0], fb * mb[1]],
         psi: [fa * ma[2], fa * ma[3] + fb * mb[2], fb * mb[3]],

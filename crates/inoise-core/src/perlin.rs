@@ -317,7 +317,7 @@ impl Perlin {
             // One line crossed. `b − next` is `b`'s own fraction, exact, except when `tb`
             // rounded up to 1 from below: then it is a tiny negative, a piece of length 0.
             // (Both pieces computed unconditionally, to spare the branch above its
-            // mispredictions, measured slower: 13.7 against 11.4 ns.)
+            // mispredictions, measured slower.)
             let (la, lb) = (1.0 - sa.t, (b - (sa.cell + 1.0)).max(0.0));
             let (ma, mb) = (self.fade.mean(sa.t, 1.0), self.fade.mean_from_zero(lb));
             let (g0, g1, g2) = (g(r), g(r.wrapping_add(1)), g(r.wrapping_add(2)));

@@ -68,9 +68,10 @@ fn run<T: BatchFloat, const D: usize, const K: usize>(
 
 /// Batches run 64 elements at a time through [`Kernel`] where its byte-table lookups are
 /// single instructions (AVX-512 VBMI: `vpermi2b`). Without it `wide` emulates them, which
-/// measured slower than the scalar core (AVX2: 33 ns per 3D point against 23), so points
+/// measured slower than the scalar core (AVX2 build, 3D points), so points
 /// and 1D/3D/4D boxes then go through the core one by one and small 2D boxes through the
-/// lane kernels (the faster of the two there, measured: 31 against 39 ns a box). Both paths are compiled and tested in every build.
+/// lane kernels (the faster of the two there, measured). Both paths are compiled and tested
+/// in every build.
 const BLOCKS: bool = cfg!(all(target_arch = "x86_64", target_feature = "avx512vbmi"));
 
 /// Runs a 64-element block kernel over `out.len()` elements; `get(i)` is element `i` as `K`

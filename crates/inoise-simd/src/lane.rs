@@ -15,8 +15,8 @@ mod sealed {
 /// A SIMD vector of 4 or 8 coordinates, one point or box per lane: `f32x4`, `f32x8`, `f64x4`,
 /// `f64x8`.
 ///
-/// Sealed. The kernels compute in `f64x4` lanes whatever the type (see the crate docs); lanes
-/// never interact.
+/// Sealed. The vector kernels compute in `f64` lanes whatever the type (see the crate docs);
+/// lanes never interact.
 ///
 /// ```
 /// use inoise_simd::{wide::f32x8, Lane};

@@ -157,7 +157,7 @@ pub fn inoise4<L: Lane>(perlin: &Perlin, lo: [L; 4], hi: [L; 4]) -> L {
 
 /// Each lane through the scalar core. For points in every dimension and for 3D and 4D boxes,
 /// a vector kernel that hashes one lane at a time measured slower than the core itself (3D
-/// points, `f32x8`: 29 against 23 ns a lane, default build and native alike); the hash
+/// points, `f32x8`, default build and native alike); the hash
 /// lookups, not the arithmetic, are the cost. Batches of 64 use [`crate::batch`]'s block
 /// kernel instead where the lookups vectorise.
 #[inline(always)]

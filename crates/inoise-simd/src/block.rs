@@ -356,7 +356,7 @@ mod tests {
                 let ok = if want.is_nan() { got[i].is_nan() } else { (got[i] - want).abs() <= 1e-14 };
                 assert!(
                     ok,
-                    "{D}D lane {i}: block {} core {want} at {p:?} ({:x?})",
+                    "{D}D lane {i}: block {:e} core {want:e} at {p:?} ({:x?})",
                     got[i],
                     p.map(f64::to_bits)
                 );
@@ -390,8 +390,10 @@ mod tests {
             for e in 0..D {
                 for i in 0..BLOCK {
                     let x = coordinate((i + 5 * e + 11 * round) % (BLOCK + 40), &mut seed_of(round, i, e));
-                    // Widths: zero, tiny, up to 0.6 cells, across 1 or 2 lines, reversed.
-                    let w = [0.0, 1e-9, 0.6 * next(), 1.0 + next(), -0.6 * next(), 2.5][(i + e + round) % 6];
+                    // Widths: zero, tiny, subnormal, up to 0.6 cells, across 1 or 2 lines,
+                    // reversed.
+                    let w = [0.0, 1e-9, 5e-310, 0.6 * next(), 1.0 + next(), -0.6 * next(), 2.5]
+                        [(i + e + round) % 7];
                     (lo[e][i], hi[e][i]) = (x, x + w);
                 }
             }
@@ -403,7 +405,7 @@ mod tests {
                 let ok = if want.is_nan() { got[i].is_nan() } else { (got[i] - want).abs() <= 1e-14 };
                 assert!(
                     ok,
-                    "{D}D box lane {i}: block {} core {want}\n lo {a:?} ({:x?})\n hi {b:?} ({:x?})",
+                    "{D}D box lane {i}: block {:e} core {want:e}\n lo {a:?} ({:x?})\n hi {b:?} ({:x?})",
                     got[i],
                     a.map(f64::to_bits),
                     b.map(f64::to_bits)

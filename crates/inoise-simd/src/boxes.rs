@@ -72,10 +72,10 @@ pub(crate) fn axis_weights<L: Lane>(fade: Fade, lo: L, hi: L) -> AxisLanes<L> {
     let ub = L::select_eq(span, zero, zero, tb);
     let (la, lb) = (u - ta, ub);
     let width = la + lb;
-    // One division, not two: a vector division costs as much as the rest of the axis.
-    let inv = one.div(width);
-    let fa = L::select_gt(width, zero, la * inv, one);
-    let fb = L::select_gt(width, zero, lb * inv, zero);
+    // One division, not two (a vector division costs as much as the rest of the axis), and
+    // not through `1 / width`, which overflows for subnormal widths.
+    let fb = L::select_gt(width, zero, lb.div(width), zero);
+    let fa = one - fb;
     let ma = mean(fade, ta, u);
     let mb = mean_from_zero(fade, ub);
     AxisLanes {

@@ -77,8 +77,8 @@ const GRAD3: [[f64; 3]; 16] = [
 /// ```
 #[must_use]
 #[inline(always)]
-pub fn grad3(h: u8) -> [f64; 3] {
-    GRAD3[usize::from(h & 15)]
+pub const fn grad3(h: u8) -> [f64; 3] {
+    GRAD3[(h & 15) as usize]
 }
 
 /// 4D: `h & 31` — bits 3–4 choose the zero axis, bits 0–2 the signs of the other three.

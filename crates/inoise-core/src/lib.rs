@@ -65,16 +65,18 @@
 //! contribute exactly nothing and drop out, the rest is at most 255 consecutive residues per
 //! axis, and runs of them are windows of prefix sums, so every box — up to
 //! `[-f64::MAX, f64::MAX]` — costs a bounded amount (tens of µs at worst in 4D, see the
-//! workspace README). With the `tables` feature, 2D boxes of any size cost O(1).
-//! Boxes spanning many cells in 3D and 4D use four 10 KiB tables on the stack.
+//! workspace README). With the `tables` feature and the reference permutation, 2D boxes of
+//! any size cost O(1) and 3D boxes O(min(n, 256)) in their first axis's length `n`.
+//! Boxes spanning many cells in 3D and 4D otherwise use four 10 KiB tables on the stack.
 //!
 //! # `no_std` and features
 //!
 //! This crate is `#![no_std]`, uses no allocation and no `unsafe`, and depends only on
-//! `libm` (for `floor`). Feature `tables` (default): 128 KiB of prefix-summed gradients for
-//! the reference permutation, built at compile time into read-only data, for O(1) 2D boxes of
-//! any size. Without it the same results (within the accuracy contract, tested) come from
-//! the table-free path and the state is 258 bytes.
+//! `libm` (for `floor`). Feature `tables` (default): 384.5 KiB of prefix-summed gradients for
+//! the reference permutation (128 KiB for 2D, 256.5 KiB for 3D), built at compile time into
+//! read-only data. Without it the same results (within the accuracy contract, tested) come
+//! from the table-free path and the state is 258 bytes. Feature `alloc`: `TabledPerlin`,
+//! the 2D tables of any permutation on the heap.
 
 #![no_std]
 #![forbid(unsafe_code)]
@@ -106,6 +108,8 @@ mod sum;
 mod tabled;
 #[cfg_attr(not(any(feature = "tables", feature = "alloc")), allow(dead_code))]
 mod tables;
+#[cfg(feature = "tables")]
+mod tables3;
 
 pub use fade::Fade;
 pub use fbm::{Fbm, FbmError};

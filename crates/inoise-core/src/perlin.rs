@@ -10,6 +10,8 @@ use crate::perm::{self, PermutationError, REFERENCE_PERMUTATION};
 use crate::point;
 use crate::sum::{self, Grad};
 use crate::tables::{self, Tables2};
+#[cfg(feature = "tables")]
+use crate::tables3;
 
 /// A Perlin noise field: point samples (`noise1`..`noise4`) and exact box means
 /// (`inoise1`..`inoise4`) of the same field. 257 bytes, `Copy`, no allocation.
@@ -193,6 +195,14 @@ impl Perlin {
         });
         if let ([x, y], Some(t)) = (axes.as_slice(), tables2) {
             return tables::box_mean2(&self.perm, t, x, y);
+        }
+        #[cfg(feature = "tables")]
+        if let [x, y, z] = axes.as_slice() {
+            // The reference permutation's 3D tables: O(n) in the first axis's length.
+            let (direct, windowed) = sum::estimates(&axes);
+            if self.reference && tables3::cost(x, y, z) < direct.min(windowed) {
+                return tables3::box_mean3(x, y, z);
+            }
         }
         // A few cells per axis (at most 8 lattice points mod 256): the corner kernel's tight
         // loops, up to 8^D points, beat the general sums.

@@ -21,15 +21,20 @@ pub(crate) fn contract<const D: usize>(perm: &[u8; 256], axes: &[AxisWeights; D]
         // 1D: `Σ g Ψ̂`, and the interior run has `Ψ̂ = 0`: the edges are everything.
         return axis.edges().iter().map(|e| e.psi * grad(perm[usize::from(e.residue)])[0]).sum();
     }
-    // Rough costs in the same unit, from the benches: a leaf of the recursive walk costs
-    // about 16·D of it; the windowed levels about 7·D per row, 256 rows per level.
-    let direct = axes.iter().fold(16 * D, |acc, a| acc.saturating_mul(a.len()));
-    let windowed = 256 * 7 * D * D;
+    let (direct, windowed) = estimates(axes);
     if direct <= windowed {
         direct_sum(perm, axes, grad)
     } else {
         windowed_sum(perm, axes, grad)
     }
+}
+
+/// Rough costs of [`direct_sum`] and [`windowed_sum`] in one unit, from the benches: a leaf
+/// of the recursive walk costs about 16·D of it; the windowed levels about 7·D per row, 256
+/// rows per level.
+pub(crate) fn estimates<const D: usize>(axes: &[AxisWeights; D]) -> (usize, usize) {
+    let direct = axes.iter().fold(16 * D, |acc, a| acc.saturating_mul(a.len()));
+    (direct, 256 * 7 * D * D)
 }
 
 /// Nested loops over every combination of entries: cost `Π len`, best for small boxes.

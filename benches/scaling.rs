@@ -81,6 +81,27 @@ fn scaling(c: &mut Criterion) {
     }
     g.bench_function("TabledPerlin::new", |b| b.iter(|| inoise::TabledPerlin::new(black_box(seeded))));
     g.finish();
+
+    // 3D likewise.
+    let mut g = c.benchmark_group("scaling_3d_seeded");
+    for cells in SIZES {
+        let bs = boxes::<3>(3, cells);
+        g.bench_function(BenchmarkId::new("plain", cells), |b| {
+            let mut i = 0;
+            b.iter(|| {
+                i = (i + 1) % BOXES;
+                seeded.inoise3(black_box(bs[i].0), black_box(bs[i].1))
+            })
+        });
+        g.bench_function(BenchmarkId::new("tabled", cells), |b| {
+            let mut i = 0;
+            b.iter(|| {
+                i = (i + 1) % BOXES;
+                tabled.inoise3(black_box(bs[i].0), black_box(bs[i].1))
+            })
+        });
+    }
+    g.finish();
 }
 
 /// `inoise2` over a 4×4-cell box against the mean of k×k point samples at cell-stratified

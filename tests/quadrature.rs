@@ -205,8 +205,8 @@ fn f32_boxes_within_1e_5() {
 }
 
 /// `TabledPerlin` (heap tables, any permutation) against quadrature on seeded fields, from
-/// boxes inside a cell to boxes of a few hundred cells, and on the far and whole-range
-/// boxes against their reduced equivalents.
+/// boxes inside a cell to boxes of a few hundred cells (2D) and a few dozen (3D), and on the
+/// far and whole-range boxes against their reduced equivalents.
 #[test]
 fn tabled_seeded_fields_against_quadrature() {
     for (k, n) in [Perlin::seeded(77), Perlin::seeded(1 << 40).with_fade(Fade::Cubic)].iter().enumerate() {
@@ -218,6 +218,10 @@ fn tabled_seeded_fields_against_quadrature() {
         }
         let (lo, hi) = ([-350.25, 1.5], [349.5, 2.0]);
         check_box("tabled long 2D", lo, hi, t.inoise2(lo, hi), reference(n, lo, hi), TOL64);
+        // 3D: long first axis (the tabled path), inner axes with runs and without.
+        for (lo, hi) in [([0.3, -1.2, 5.5], [30.9, 2.4, 6.1]), ([-12.25, 3.5, -2.0], [9.5, 4.0, 3.75])] {
+            check_box("tabled 3D", lo, hi, t.inoise3(lo, hi), reference(n, lo, hi), TOL64);
+        }
         for (lo, hi, rlo, rhi) in far_cases() {
             let want = reference(n, [rlo, 0.25], [rhi, 3.5]);
             check_box("tabled far 2D", [lo, 0.25], [hi, 3.5], t.inoise2([lo, 0.25], [hi, 3.5]), want, TOL64);

@@ -108,7 +108,7 @@ mod sum;
 mod tabled;
 #[cfg_attr(not(any(feature = "tables", feature = "alloc")), allow(dead_code))]
 mod tables;
-#[cfg(feature = "tables")]
+#[cfg_attr(not(any(feature = "tables", feature = "alloc")), allow(dead_code))]
 mod tables3;
 
 pub use fade::Fade;

@@ -10,8 +10,15 @@ use crate::perm::{self, PermutationError, REFERENCE_PERMUTATION};
 use crate::point;
 use crate::sum::{self, Grad};
 use crate::tables::{self, Tables2};
-#[cfg(feature = "tables")]
-use crate::tables3;
+use crate::tables3::{self, Tables3};
+
+/// Prefix-sum tables built for a field's permutation, where it has them: 2D (O(1) boxes) and
+/// 3D (O(n) boxes).
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct Accel<'a> {
+    pub two: Option<Tables2<'a>>,
+    pub three: Option<Tables3<'a>>,
+}
 
 /// A Perlin noise field: point samples (`noise1`..`noise4`) and exact box means
 /// (`inoise1`..`inoise4`) of the same field. 257 bytes, `Copy`, no allocation.
@@ -142,14 +149,14 @@ impl Perlin {
     /// [`Self::large_box_mean`], or, with both ends the same infinity, gives NaN fractions and
     /// so NaN weights.
     ///
-    /// `tables2`, for 2D only, are prefix sums built for this permutation.
+    /// `accel` holds prefix sums built for this permutation, if any.
     #[inline]
     pub(crate) fn box_mean<T: Float, const D: usize>(
         &self,
         lo: [T; D],
         hi: [T; D],
         grad: impl Grad<D>,
-        tables2: Option<Tables2<'_>>,
+        accel: Accel<'_>,
     ) -> T {
         let (lo, hi) = (widen(lo), widen(hi));
         if lo == hi {
@@ -168,7 +175,7 @@ impl Perlin {
         for (e, c) in corners.iter_mut().enumerate() {
             let (a, b) = ordered(e);
             let Some(small) = Corners::small_box(self.fade, a, b) else {
-                return T::from_f64(self.large_box_mean(lo, hi, grad, tables2));
+                return T::from_f64(self.large_box_mean(lo, hi, grad, accel));
             };
             *c = small;
         }
@@ -184,7 +191,7 @@ impl Perlin {
         lo: [f64; D],
         hi: [f64; D],
         grad: impl Grad<D>,
-        tables2: Option<Tables2<'_>>,
+        accel: Accel<'_>,
     ) -> f64 {
         if lo.iter().chain(&hi).any(|v| !v.is_finite()) {
             return f64::NAN;
@@ -193,15 +200,14 @@ impl Perlin {
             let (a, b) = if lo[e] <= hi[e] { (lo[e], hi[e]) } else { (hi[e], lo[e]) };
             AxisWeights::mean(self.fade, a, b)
         });
-        if let ([x, y], Some(t)) = (axes.as_slice(), tables2) {
+        if let ([x, y], Some(t)) = (axes.as_slice(), accel.two) {
             return tables::box_mean2(&self.perm, t, x, y);
         }
-        #[cfg(feature = "tables")]
-        if let [x, y, z] = axes.as_slice() {
-            // The reference permutation's 3D tables: O(n) in the first axis's length.
+        if let ([x, y, z], Some(t)) = (axes.as_slice(), accel.three) {
+            // O(n) in the first axis's length, when that beats the general sums.
             let (direct, windowed) = sum::estimates(&axes);
-            if self.reference && tables3::cost(x, y, z) < direct.min(windowed) {
-                return tables3::box_mean3(x, y, z);
+            if tables3::cost(x, y, z) < direct.min(windowed) {
+                return tables3::box_mean3(t, x, y, z);
             }
         }
         // A few cells per axis (at most 8 lattice points mod 256): the corner kernel's tight
@@ -220,16 +226,16 @@ impl Perlin {
         sum::contract(&self.perm, &axes, grad)
     }
 
-    /// The compile-time 2D tables, when this is the reference permutation and the `tables`
+    /// The compile-time tables, when this is the reference permutation and the `tables`
     /// feature is on.
     #[inline(always)]
     #[cfg_attr(not(feature = "tables"), allow(clippy::unused_self))]
-    pub(crate) fn reference_tables2(&self) -> Option<Tables2<'static>> {
+    pub(crate) fn reference_accel(&self) -> Accel<'static> {
         #[cfg(feature = "tables")]
         if self.reference {
-            return Some(tables::REFERENCE_TABLES2);
+            return Accel { two: Some(tables::REFERENCE_TABLES2), three: Some(tables3::REFERENCE_TABLES3) };
         }
-        None
+        Accel::default()
     }
 
     /// [`Self::noise1`] on a one-element array, so fBm can treat every dimension alike.
@@ -334,7 +340,7 @@ impl Perlin {
             let sum = la * (g0 * ma.psi_lo + g1 * ma.psi_hi) + lb * (g1 * mb.psi_lo + g2 * mb.psi_hi);
             return T::from_f64(sum / (la + lb));
         }
-        T::from_f64(self.large_box_mean([a], [b], grad1, None))
+        T::from_f64(self.large_box_mean([a], [b], grad1, Accel::default()))
     }
 
     /// The exact mean of [`noise2`](Self::noise2) over the box `[lo, hi]`.
@@ -347,7 +353,7 @@ impl Perlin {
     #[must_use]
     #[inline]
     pub fn inoise2<T: Float>(&self, lo: impl Into<[T; 2]>, hi: impl Into<[T; 2]>) -> T {
-        self.box_mean(lo.into(), hi.into(), grad2, self.reference_tables2())
+        self.box_mean(lo.into(), hi.into(), grad2, self.reference_accel())
     }
 
     /// The exact mean of [`noise3`](Self::noise3) over the box `[lo, hi]`.
@@ -361,7 +367,7 @@ impl Perlin {
     #[must_use]
     #[inline]
     pub fn inoise3<T: Float>(&self, lo: impl Into<[T; 3]>, hi: impl Into<[T; 3]>) -> T {
-        self.box_mean(lo.into(), hi.into(), grad3, None)
+        self.box_mean(lo.into(), hi.into(), grad3, self.reference_accel())
     }
 
     /// The exact mean of [`noise4`](Self::noise4) over the box `[lo, hi]`.
@@ -374,7 +380,7 @@ impl Perlin {
     #[must_use]
     #[inline]
     pub fn inoise4<T: Float>(&self, lo: impl Into<[T; 4]>, hi: impl Into<[T; 4]>) -> T {
-        self.box_mean(lo.into(), hi.into(), grad4, None)
+        self.box_mean(lo.into(), hi.into(), grad4, Accel::default())
     }
 }
 

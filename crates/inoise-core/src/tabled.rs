@@ -1,18 +1,21 @@
-//! A noise field with its 2D prefix-sum tables on the heap (feature `alloc`), so seeded and
-//! user permutations get the O(1) 2D box mean that the reference permutation has built in.
+//! A noise field with its prefix-sum tables on the heap (feature `alloc`), so seeded and
+//! user permutations get the O(1) 2D and O(n) 3D box means that the reference permutation
+//! has built in.
 
 use alloc::boxed::Box;
 use alloc::vec;
 use core::fmt;
 
 use crate::float::Float;
-use crate::grad::grad2;
-use crate::perlin::Perlin;
+use crate::grad::{grad2, grad3};
+use crate::perlin::{Accel, Perlin};
 use crate::tables::{fill_prefix0, fill_prefix1, Prefix0, Prefix1, Tables2};
+use crate::tables3::{fill_inner, fill_outer, Inner2, Outer, Tables3};
 
-/// A [`Perlin`] field with its 2D gradient prefix sums built at run time (128.5 KiB on the
-/// heap), so [`inoise2`](Self::inoise2) costs O(1) for boxes of any size whatever the
-/// permutation. Every other function is the wrapped field's, value for value.
+/// A [`Perlin`] field with its 2D and 3D gradient prefix sums built at run time (384.5 KiB on
+/// the heap), so [`inoise2`](Self::inoise2) costs O(1) for boxes of any size and
+/// [`inoise3`](Self::inoise3) O(min(n, 256)), whatever the permutation. Use
+/// [`perlin`](Self::perlin) for everything else (1D and 4D have no tables).
 ///
 /// For the reference permutation with the `tables` feature the compile-time tables are
 /// shared and nothing is allocated.
@@ -28,13 +31,29 @@ use crate::tables::{fill_prefix0, fill_prefix1, Prefix0, Prefix1, Tables2};
 #[derive(Clone)]
 pub struct TabledPerlin {
     noise: Perlin,
-    s0: Prefix0,
     /// `None` when the compile-time tables of the reference permutation apply.
-    t1: Option<Box<Prefix1>>,
+    heap: Option<Heap>,
+}
+
+/// The tables of one permutation: 2D (`s0`, `t1`) and 3D (`s3`, `t0`, `t2`), 384.5 KiB.
+#[derive(Clone)]
+struct Heap {
+    s0: Prefix0,
+    t1: Box<Prefix1>,
+    s3: Outer,
+    t0: Box<Inner2>,
+    t2: Box<Inner2>,
+}
+
+/// 256 zeroed rows of 256 `i16` on the heap, never on a stack (a `Box::new` of an array
+/// literal may pass through one in debug builds). The conversion cannot fail (256 rows).
+fn zeroed_rows() -> Option<Box<[[i16; 256]; 256]>> {
+    let rows: Box<[[i16; 256]]> = vec![[0; 256]; 256].into_boxed_slice();
+    rows.try_into().ok()
 }
 
 impl TabledPerlin {
-    /// Builds the tables for `noise`'s permutation (about 65 000 additions).
+    /// Builds the tables for `noise`'s permutation (about 200 000 additions).
     ///
     /// ```
     /// let t = inoise_core::TabledPerlin::new(inoise_core::Perlin::seeded(1));
@@ -42,22 +61,25 @@ impl TabledPerlin {
     /// ```
     #[must_use]
     pub fn new(noise: Perlin) -> Self {
-        let mut s0 = [0; 256];
-        fill_prefix0(noise.permutation(), &mut s0);
-        let t1 = if noise.reference_tables2().is_some() {
+        let reference = noise.reference_accel();
+        let heap = if reference.two.is_some() && reference.three.is_some() {
             None
+        } else if let (Some(mut t1), Some(mut t0), Some(mut t2)) =
+            (zeroed_rows(), zeroed_rows(), zeroed_rows())
+        {
+            let perm = noise.permutation();
+            let (mut s0, mut s3) = ([0; 256], [[0; 256]; 2]);
+            fill_prefix0(perm, &mut s0);
+            fill_prefix1(perm, &mut t1);
+            fill_outer(perm, &mut s3);
+            fill_inner(perm, 0, &mut t0);
+            fill_inner(perm, 2, &mut t2);
+            Some(Heap { s0, t1, s3, t0, t2 })
         } else {
-            // Zeroed on the heap, then filled in place: the 128 KiB never pass through a
-            // stack (a `Box::new` of an array literal may, in debug builds). The conversion
-            // cannot fail (256 rows); if it did, the field would fall back to the table-free
-            // path, same results.
-            let rows: Box<[[i16; 256]]> = vec![[0; 256]; 256].into_boxed_slice();
-            Box::<Prefix1>::try_from(rows).ok().map(|mut t1| {
-                fill_prefix1(noise.permutation(), &mut t1);
-                t1
-            })
+            // Unreachable (see `zeroed_rows`); the table-free path gives the same results.
+            None
         };
-        Self { noise, s0, t1 }
+        Self { noise, heap }
     }
 
     /// The wrapped field.
@@ -71,10 +93,13 @@ impl TabledPerlin {
         &self.noise
     }
 
-    fn tables2(&self) -> Option<Tables2<'_>> {
-        match &self.t1 {
-            Some(t1) => Some(Tables2::new(&self.s0, t1)),
-            None => self.noise.reference_tables2(),
+    fn accel(&self) -> Accel<'_> {
+        match &self.heap {
+            Some(h) => Accel {
+                two: Some(Tables2::new(&h.s0, &h.t1)),
+                three: Some(Tables3::new(self.noise.permutation(), &h.s3, &h.t0, &h.t2)),
+            },
+            None => self.noise.reference_accel(),
         }
     }
 
@@ -104,7 +129,38 @@ impl TabledPerlin {
     #[must_use]
     #[inline]
     pub fn inoise2<T: Float>(&self, lo: impl Into<[T; 2]>, hi: impl Into<[T; 2]>) -> T {
-        self.noise.box_mean(lo.into(), hi.into(), grad2, self.tables2())
+        self.noise.box_mean(lo.into(), hi.into(), grad2, self.accel())
+    }
+
+    /// [`Perlin::noise3`] of the wrapped field.
+    ///
+    /// ```
+    /// use inoise_core::{Perlin, TabledPerlin};
+    /// let n = Perlin::seeded(3);
+    /// assert_eq!(TabledPerlin::new(n).noise3([0.3, 0.7, 0.1]), n.noise3([0.3, 0.7, 0.1]));
+    /// ```
+    #[must_use]
+    #[inline]
+    pub fn noise3<T: Float>(&self, p: impl Into<[T; 3]>) -> T {
+        self.noise.noise3(p)
+    }
+
+    /// The exact mean of [`noise3`](Self::noise3) over the box `[lo, hi]`, in O(min(n, 256))
+    /// for a box spanning `n` cells on its first axis; the same contract as
+    /// [`Perlin::inoise3`].
+    ///
+    /// ```
+    /// use inoise_core::{Perlin, TabledPerlin};
+    /// let n = Perlin::seeded(5);
+    /// let t = TabledPerlin::new(n);
+    /// let (lo, hi) = ([0.25, -3.5, 10.0], [40.5, 2.0, 31.75]);
+    /// let (a, b): (f64, f64) = (t.inoise3(lo, hi), n.inoise3(lo, hi));
+    /// assert!((a - b).abs() < 1e-12);
+    /// ```
+    #[must_use]
+    #[inline]
+    pub fn inoise3<T: Float>(&self, lo: impl Into<[T; 3]>, hi: impl Into<[T; 3]>) -> T {
+        self.noise.box_mean(lo.into(), hi.into(), grad3, self.accel())
     }
 }
 
@@ -139,7 +195,7 @@ mod tests {
         };
         for noise in [Perlin::seeded(1), Perlin::seeded(0xDEAD_BEEF).with_fade(crate::Fade::Cubic)] {
             let tabled = TabledPerlin::new(noise);
-            assert!(tabled.t1.is_some());
+            assert!(tabled.heap.is_some());
             for _ in 0..200 {
                 let lo = [next() * 2000.0 - 1000.0, next() * 2000.0 - 1000.0];
                 let w = [next() * 900.0, next() * 900.0];
@@ -158,10 +214,40 @@ mod tests {
         }
     }
 
+    /// Heap 3D tables against the general sums: first axes from a few to several hundred
+    /// cells (where the tabled path is chosen), inner axes of every kind.
+    #[test]
+    fn heap_3d_tables_agree_with_the_general_sums() {
+        let mut seed = 17u64;
+        let mut next = move || {
+            seed = seed.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407);
+            f64::from(u32::try_from(seed >> 32).unwrap_or(0)) / 4_294_967_296.0
+        };
+        for noise in [Perlin::seeded(3), Perlin::seeded(44).with_fade(crate::Fade::Cubic)] {
+            let tabled = TabledPerlin::new(noise);
+            for wx in [2.5, 9.0, 33.3, 90.0] {
+                for wyz in [[0.3, 5.5], [12.0, 0.0], [300.0, 40.5], [1.5, 700.0]] {
+                    let lo = [next() * 600.0 - 300.0, next() * 600.0 - 300.0, next() * 600.0 - 300.0];
+                    let hi = [lo[0] + wx, lo[1] + wyz[0], lo[2] + wyz[1]];
+                    let axes: [AxisWeights; 3] =
+                        core::array::from_fn(|e| AxisWeights::mean(noise.fade(), lo[e], hi[e]));
+                    let plain = sum::contract(noise.permutation(), &axes, grad3);
+                    let fast: f64 = tabled.inoise3(lo, hi);
+                    assert!(
+                        (fast - plain).abs() <= 1e-13,
+                        "{lo:?}..{hi:?} ({:x?}..{:x?}): tabled {fast:e} plain {plain:e}",
+                        lo.map(f64::to_bits),
+                        hi.map(f64::to_bits)
+                    );
+                }
+            }
+        }
+    }
+
     #[cfg(feature = "tables")]
     #[test]
     fn reference_permutation_shares_the_static_tables() {
-        assert!(TabledPerlin::new(Perlin::improved()).t1.is_none());
-        assert!(TabledPerlin::new(Perlin::seeded(2)).t1.is_some());
+        assert!(TabledPerlin::new(Perlin::improved()).heap.is_none());
+        assert!(TabledPerlin::new(Perlin::seeded(2)).heap.is_some());
     }
 }

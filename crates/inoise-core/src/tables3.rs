@@ -1,5 +1,5 @@
-//! 3D boxes in O(n): compile-time prefix sums of 3D gradient components for the reference
-//! permutation (feature `tables`), so the two inner axes of a box cost O(1) per outer
+//! 3D boxes in O(n): prefix sums of 3D gradient components (compile-time for the reference
+//! permutation with feature `tables`, on the heap for `TabledPerlin`), so the two inner axes of a box cost O(1) per outer
 //! lattice point, and a box spanning `n` cells on its first axis costs O(min(n, 256))
 //! (DESIGN.md §2).
 //!
@@ -16,7 +16,28 @@
 
 use crate::axis::{AxisWeights, Run, Weight};
 use crate::grad::grad3;
-use crate::perm::REFERENCE_PERMUTATION as P;
+
+/// `S_k[r]` for `k = 0, 1`.
+pub(crate) type Outer = [[i16; 256]; 2];
+/// `T_k[z][r]` for one component `k`: 128 KiB.
+pub(crate) type Inner2 = [[i16; 256]; 256];
+
+/// The tables of one permutation, wherever they live (read-only data for the reference
+/// permutation, the heap for `TabledPerlin`).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Tables3<'a> {
+    perm: &'a [u8; 256],
+    s: &'a Outer,
+    t0: &'a Inner2,
+    t2: &'a Inner2,
+}
+
+impl<'a> Tables3<'a> {
+    /// The view of filled tables for `perm`.
+    pub(crate) const fn new(perm: &'a [u8; 256], s: &'a Outer, t0: &'a Inner2, t2: &'a Inner2) -> Self {
+        Self { perm, s, t0, t2 }
+    }
+}
 
 /// A 3D gradient component (±1 or 0) as an integer.
 const fn unit(g: f64) -> i16 {
@@ -29,50 +50,84 @@ const fn unit(g: f64) -> i16 {
     }
 }
 
-/// `S_k[r]` for `k = 0, 1`.
-static S: [[i16; 256]; 2] = {
-    let mut s = [[0i16; 256]; 2];
+/// Fills `S_0`, `S_1` for `perm`.
+pub(crate) const fn fill_outer(perm: &[u8; 256], s: &mut Outer) {
+    s[0][0] = 0;
+    s[1][0] = 0;
     let mut r = 1;
     while r < 256 {
-        let g = grad3(P[r - 1]);
+        let g = grad3(perm[r - 1]);
         s[0][r] = s[0][r - 1] + unit(g[0]);
         s[1][r] = s[1][r - 1] + unit(g[1]);
         r += 1;
     }
-    s
-};
+}
 
-/// `T_k[z][r]` for one component `k` (0 or 2). Only ever evaluated at compile time, into a
-/// static: the large local never hits a stack.
-#[allow(clippy::large_stack_arrays)]
-const fn inner_prefix(k: usize) -> [[i16; 256]; 256] {
-    let mut t = [[0i16; 256]; 256];
+/// Fills `T_k` for `perm` in place (`const` for the reference tables; on the heap otherwise,
+/// so the 128 KiB never pass through a stack).
+pub(crate) const fn fill_inner(perm: &[u8; 256], k: usize, t: &mut Inner2) {
     let mut z = 0;
     while z < 256 {
+        t[z][0] = 0;
         let mut r = 1;
         while r < 256 {
-            let h = P[(P[r - 1] as usize + z) & 255];
+            let h = perm[(perm[r - 1] as usize + z) & 255];
             t[z][r] = t[z][r - 1] + unit(grad3(h)[k]);
             r += 1;
         }
         z += 1;
     }
-    t
 }
 
-static T0: [[i16; 256]; 256] = inner_prefix(0);
-static T2: [[i16; 256]; 256] = inner_prefix(2);
+#[cfg(feature = "tables")]
+mod reference {
+    use super::{fill_inner, fill_outer, Inner2, Outer};
+    use crate::perm::REFERENCE_PERMUTATION;
 
-/// `Σ_{j<len} g_k(P[start + j])`, cyclic.
-#[inline(always)]
-fn s_window(k: usize, start: u8, len: u8) -> f64 {
-    let s = &S[k & 1];
-    f64::from(s[usize::from(start.wrapping_add(len))] - s[usize::from(start)])
+    pub(super) static S: Outer = {
+        let mut s = [[0; 256]; 2];
+        fill_outer(&REFERENCE_PERMUTATION, &mut s);
+        s
+    };
+
+    // Only ever evaluated at compile time, into statics: the large locals never hit a stack.
+    #[allow(clippy::large_stack_arrays)]
+    pub(super) static T0: Inner2 = {
+        let mut t = [[0; 256]; 256];
+        fill_inner(&REFERENCE_PERMUTATION, 0, &mut t);
+        t
+    };
+
+    #[allow(clippy::large_stack_arrays)]
+    pub(super) static T2: Inner2 = {
+        let mut t = [[0; 256]; 256];
+        fill_inner(&REFERENCE_PERMUTATION, 2, &mut t);
+        t
+    };
+}
+
+/// The tables of [`crate::REFERENCE_PERMUTATION`], built at compile time.
+#[cfg(feature = "tables")]
+pub(crate) const REFERENCE_TABLES3: Tables3<'static> =
+    Tables3::new(&crate::perm::REFERENCE_PERMUTATION, &reference::S, &reference::T0, &reference::T2);
+
+impl Tables3<'_> {
+    /// `Σ_{j<len} g_k(P[start + j])`, cyclic.
+    #[inline(always)]
+    fn s_window(&self, k: usize, start: u8, len: u8) -> f64 {
+        let s = &self.s[k & 1];
+        f64::from(s[usize::from(start.wrapping_add(len))] - s[usize::from(start)])
+    }
+
+    #[inline(always)]
+    fn p(&self, i: u8) -> u8 {
+        self.perm[usize::from(i)]
+    }
 }
 
 /// `Σ_{j<len} g_k(P[(P[start + j] + z) mod 256])`, cyclic.
 #[inline(always)]
-fn t_window(t: &[[i16; 256]; 256], z: u8, start: u8, len: u8) -> f64 {
+fn t_window(t: &Inner2, z: u8, start: u8, len: u8) -> f64 {
     let row = &t[usize::from(z)];
     f64::from(row[usize::from(start.wrapping_add(len))] - row[usize::from(start)])
 }
@@ -86,6 +141,7 @@ pub(crate) fn cost(x: &AxisWeights, y: &AxisWeights, z: &AxisWeights) -> usize {
 
 /// The weights of the two inner axes, shared by every outer lattice point.
 struct Inner<'a> {
+    tables: Tables3<'a>,
     ey: &'a [Weight],
     ry: Run,
     ez: &'a [Weight],
@@ -98,19 +154,21 @@ impl Inner<'_> {
     fn a12(&self, c: u8) -> f64 {
         let mut sum = 0.0;
         for ey in self.ey {
-            let q = P[usize::from(c.wrapping_add(ey.residue))];
+            let q = self.tables.p(c.wrapping_add(ey.residue));
             for ez in self.ez {
-                let g = grad3(P[usize::from(q.wrapping_add(ez.residue))]);
+                let g = grad3(self.tables.p(q.wrapping_add(ez.residue)));
                 sum += ey.psi * ez.w * g[1] + ey.w * ez.psi * g[2];
             }
             if self.rz.len > 0 {
-                sum += ey.psi * self.rz.weight * s_window(1, q.wrapping_add(self.rz.start), self.rz.len);
+                sum += ey.psi
+                    * self.rz.weight
+                    * self.tables.s_window(1, q.wrapping_add(self.rz.start), self.rz.len);
             }
         }
         if self.ry.len > 0 {
             let start = c.wrapping_add(self.ry.start);
             for ez in self.ez {
-                sum += self.ry.weight * ez.psi * t_window(&T2, ez.residue, start, self.ry.len);
+                sum += self.ry.weight * ez.psi * t_window(self.tables.t2, ez.residue, start, self.ry.len);
             }
         }
         sum
@@ -121,26 +179,28 @@ impl Inner<'_> {
     fn a0(&self, c: u8) -> f64 {
         let mut sum = 0.0;
         for ey in self.ey {
-            let q = P[usize::from(c.wrapping_add(ey.residue))];
+            let q = self.tables.p(c.wrapping_add(ey.residue));
             for ez in self.ez {
-                sum += ey.w * ez.w * grad3(P[usize::from(q.wrapping_add(ez.residue))])[0];
+                sum += ey.w * ez.w * grad3(self.tables.p(q.wrapping_add(ez.residue)))[0];
             }
             if self.rz.len > 0 {
-                sum += ey.w * self.rz.weight * s_window(0, q.wrapping_add(self.rz.start), self.rz.len);
+                sum += ey.w
+                    * self.rz.weight
+                    * self.tables.s_window(0, q.wrapping_add(self.rz.start), self.rz.len);
             }
         }
         if self.ry.len > 0 {
             let start = c.wrapping_add(self.ry.start);
             for ez in self.ez {
-                sum += self.ry.weight * ez.w * t_window(&T0, ez.residue, start, self.ry.len);
+                sum += self.ry.weight * ez.w * t_window(self.tables.t0, ez.residue, start, self.ry.len);
             }
             if self.rz.len > 0 {
                 // Run × run: one `S` window per `y` of the run.
                 let mut runs = 0.0;
                 let mut y = start;
                 for _ in 0..self.ry.len {
-                    let q = P[usize::from(y)];
-                    runs += s_window(0, q.wrapping_add(self.rz.start), self.rz.len);
+                    let q = self.tables.p(y);
+                    runs += self.tables.s_window(0, q.wrapping_add(self.rz.start), self.rz.len);
                     y = y.wrapping_add(1);
                 }
                 sum += self.ry.weight * self.rz.weight * runs;
@@ -150,13 +210,13 @@ impl Inner<'_> {
     }
 }
 
-/// The 3D box mean for the reference permutation from its three axes, in
+/// The 3D box mean from its three axes, with `tables` built for the field's permutation, in
 /// O(len(x) · (edges(y)·edges(z))) plus O(len(y)) per boundary `x`.
-pub(crate) fn box_mean3(x: &AxisWeights, y: &AxisWeights, z: &AxisWeights) -> f64 {
-    let inner = Inner { ey: y.edges(), ry: y.run(), ez: z.edges(), rz: z.run() };
+pub(crate) fn box_mean3(tables: Tables3<'_>, x: &AxisWeights, y: &AxisWeights, z: &AxisWeights) -> f64 {
+    let inner = Inner { tables, ey: y.edges(), ry: y.run(), ez: z.edges(), rz: z.run() };
     let mut sum = 0.0;
     for ex in x.edges() {
-        let c = P[usize::from(ex.residue)];
+        let c = tables.p(ex.residue);
         sum += ex.psi * inner.a0(c) + ex.w * inner.a12(c);
     }
     let rx = x.run();
@@ -164,7 +224,7 @@ pub(crate) fn box_mean3(x: &AxisWeights, y: &AxisWeights, z: &AxisWeights) -> f6
         let mut run = 0.0;
         let mut r = rx.start;
         for _ in 0..rx.len {
-            run += inner.a12(P[usize::from(r)]);
+            run += inner.a12(tables.p(r));
             r = r.wrapping_add(1);
         }
         sum += rx.weight * run;
@@ -172,7 +232,7 @@ pub(crate) fn box_mean3(x: &AxisWeights, y: &AxisWeights, z: &AxisWeights) -> f6
     sum
 }
 
-#[cfg(test)]
+#[cfg(all(test, feature = "tables"))]
 mod tests {
     use super::*;
     use crate::fade::Fade;
@@ -196,8 +256,8 @@ mod tests {
                         let hi = [lo[0] + wx, lo[1] + wy, lo[2] + wz];
                         let axes: [AxisWeights; 3] =
                             core::array::from_fn(|e| AxisWeights::mean(fade, lo[e], hi[e]));
-                        let want = sum::contract(&P, &axes, grad3);
-                        let got = box_mean3(&axes[0], &axes[1], &axes[2]);
+                        let want = sum::contract(&crate::perm::REFERENCE_PERMUTATION, &axes, grad3);
+                        let got = box_mean3(REFERENCE_TABLES3, &axes[0], &axes[1], &axes[2]);
                         assert!(
                             (got - want).abs() <= 1e-13,
                             "{lo:?}..{hi:?} ({:x?}..{:x?}): tabled {got:e} general {want:e}",

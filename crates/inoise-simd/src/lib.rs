@@ -10,7 +10,7 @@
 //! - [`batch`]: slices of `f32` or `f64` points and boxes, any length, no allocation. With
 //!   AVX-512 VBMI enabled at compile time, points (1D–4D) and small boxes (1D–3D) run 64 at a
 //!   time through a block kernel whose hash lookups are 64 bytes per instruction pair
-//!   (`vpermi2b`), the arithmetic in `f64x8`: 5.4× the scalar core for 3D points and 4.3×
+//!   (`vpermi2b`), the arithmetic in `f64x8`: 5.4× the scalar core for 3D points and 4.6×
 //!   for small 3D boxes on this project's test machine (README). `batch::par` (feature
 //!   `rayon`) splits large slices across threads.
 //!

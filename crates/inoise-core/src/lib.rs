@@ -137,3 +137,13 @@ pub const BOUND_2D: f64 = grad::L1_BOUND[1];
 pub const BOUND_3D: f64 = grad::L1_BOUND[2];
 /// `|noise4| ≤ BOUND_4D`, and so for every `inoise4`.
 pub const BOUND_4D: f64 = grad::L1_BOUND[3];
+
+/// A seeded uniform generator on `[0, 1)` for the unit tests (an LCG's high bits), so their
+/// inputs are the same every run.
+#[cfg(all(test, any(feature = "tables", feature = "alloc")))]
+pub(crate) fn uniform_for_tests(mut seed: u64) -> impl FnMut() -> f64 {
+    move || {
+        seed = seed.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407);
+        f64::from(u32::try_from(seed >> 32).unwrap_or(0)) / 4_294_967_296.0
+    }
+}

@@ -392,11 +392,7 @@ mod tests {
     #[test]
     fn tabled_2d_path_agrees_with_the_table_free_one() {
         let n = Perlin::improved();
-        let mut seed = 1u64;
-        let mut next = move || {
-            seed = seed.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407);
-            f64::from(u32::try_from(seed >> 32).unwrap_or(0)) / 4_294_967_296.0
-        };
+        let mut next = crate::uniform_for_tests(1);
         for _ in 0..300 {
             let lo = [next() * 2000.0 - 1000.0, next() * 2000.0 - 1000.0];
             let w = [next() * 700.0, next() * 700.0];

@@ -188,11 +188,7 @@ mod tests {
     /// boxes from a few cells to several periods.
     #[test]
     fn heap_tables_agree_with_the_table_free_path() {
-        let mut seed = 5u64;
-        let mut next = move || {
-            seed = seed.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407);
-            f64::from(u32::try_from(seed >> 32).unwrap_or(0)) / 4_294_967_296.0
-        };
+        let mut next = crate::uniform_for_tests(5);
         for noise in [Perlin::seeded(1), Perlin::seeded(0xDEAD_BEEF).with_fade(crate::Fade::Cubic)] {
             let tabled = TabledPerlin::new(noise);
             assert!(tabled.heap.is_some());
@@ -218,11 +214,7 @@ mod tests {
     /// cells (where the tabled path is chosen), inner axes of every kind.
     #[test]
     fn heap_3d_tables_agree_with_the_general_sums() {
-        let mut seed = 17u64;
-        let mut next = move || {
-            seed = seed.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407);
-            f64::from(u32::try_from(seed >> 32).unwrap_or(0)) / 4_294_967_296.0
-        };
+        let mut next = crate::uniform_for_tests(17);
         for noise in [Perlin::seeded(3), Perlin::seeded(44).with_fade(crate::Fade::Cubic)] {
             let tabled = TabledPerlin::new(noise);
             for wx in [2.5, 9.0, 33.3, 90.0] {

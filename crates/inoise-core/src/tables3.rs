@@ -242,11 +242,7 @@ mod tests {
     /// several periods, in every combination of short and long.
     #[test]
     fn agrees_with_the_general_sums() {
-        let mut seed = 9u64;
-        let mut next = move || {
-            seed = seed.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407);
-            f64::from(u32::try_from(seed >> 32).unwrap_or(0)) / 4_294_967_296.0
-        };
+        let mut next = crate::uniform_for_tests(9);
         let widths = [0.0, 0.4, 1.5, 7.3, 40.0, 255.5, 700.25];
         for fade in [Fade::Quintic, Fade::Cubic] {
             for (i, wx) in widths.iter().enumerate() {

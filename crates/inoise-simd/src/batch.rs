@@ -106,6 +106,14 @@ fn scalar<T, I>(out: &mut [T], input: &[I], f: impl Fn(&I) -> T) {
     }
 }
 
+/// `out[i] = f(lo[i], hi[i])`, the scalar core box by box.
+#[inline(always)]
+fn scalar_boxes<T, I: Copy>(out: &mut [T], lo: &[I], hi: &[I], f: impl Fn(I, I) -> T) {
+    for ((o, a), b) in out.iter_mut().zip(lo).zip(hi) {
+        *o = f(*a, *b);
+    }
+}
+
 fn check(what: &str, a: usize, b: usize) {
     assert!(a == b, "inoise_simd::batch::{what}: input has {a} elements but output has {b}");
 }
@@ -217,9 +225,7 @@ pub fn inoise1<T: BatchFloat>(perlin: &Perlin, lo: &[T], hi: &[T], out: &mut [T]
             |[a, b]| kernel.box_mean(a, b, |a, b| perlin.inoise1(a[0], b[0])),
         );
     } else {
-        for ((o, a), b) in out.iter_mut().zip(lo).zip(hi) {
-            *o = perlin.inoise1(*a, *b);
-        }
+        scalar_boxes(out, lo, hi, |a, b| perlin.inoise1(a, b));
     }
 }
 
@@ -263,10 +269,7 @@ pub fn inoise3<T: BatchFloat>(perlin: &Perlin, lo: &[[T; 3]], hi: &[[T; 3]], out
         let kernel = Kernel::new(perlin, grad3);
         run_blocks(out, |i| [lo[i], hi[i]], |[a, b]| kernel.box_mean(a, b, |a, b| perlin.inoise3(a, b)));
     } else {
-        // Box by box through the scalar core (see `lanes::inoise3`).
-        for ((o, a), b) in out.iter_mut().zip(lo).zip(hi) {
-            *o = perlin.inoise3(*a, *b);
-        }
+        scalar_boxes(out, lo, hi, |a, b| perlin.inoise3(a, b));
     }
 }
 
@@ -284,9 +287,7 @@ pub fn inoise3<T: BatchFloat>(perlin: &Perlin, lo: &[[T; 3]], hi: &[[T; 3]], out
 pub fn inoise4<T: BatchFloat>(perlin: &Perlin, lo: &[[T; 4]], hi: &[[T; 4]], out: &mut [T]) {
     check("inoise4", lo.len(), out.len());
     check("inoise4", hi.len(), out.len());
-    for ((o, a), b) in out.iter_mut().zip(lo).zip(hi) {
-        *o = perlin.inoise4(*a, *b);
-    }
+    scalar_boxes(out, lo, hi, |a, b| perlin.inoise4(a, b));
 }
 
 /// Parallel versions of the batch functions (feature `rayon`): the slices are cut into

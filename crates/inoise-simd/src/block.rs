@@ -7,6 +7,7 @@
 //! ±∞, or the tiny negatives whose fraction rounds up to 1) are recomputed by the core.
 
 use crate::boxes::axis_weights;
+use crate::lane::Lane;
 use inoise_core::{Fade, Perlin};
 use wide::{bytemuck, f64x8, u64x8, u8x64, ShuffleExt};
 
@@ -14,11 +15,19 @@ use wide::{bytemuck, f64x8, u64x8, u8x64, ShuffleExt};
 pub(crate) const BLOCK: usize = 64;
 const CHUNKS: usize = BLOCK / 8;
 
-/// `1.5 · 2^52`: adding it rounds `|x| < 2^51` to an integer held in the low mantissa bits
-/// (plus `2^51`, ≡ 0 mod 256), as in the core's lattice split.
+/// `1.5 · 2^52`: an integer below 2^51 in magnitude plus this holds the integer in its low
+/// mantissa bits (plus `2^51`, ≡ 0 mod 256).
 const ROUNDER: f64 = 6_755_399_441_055_744.0;
-/// `2^51`.
-const ROUNDABLE: f64 = 2_251_799_813_685_248.0;
+
+/// The residues mod 256 of eight integer-valued lanes (exact where `|cell| < 2^51`, the
+/// lanes [`Lane::small_mask`] admits), into `out[..8]`.
+#[inline(always)]
+fn residues(cell: f64x8, out: &mut [u8]) {
+    let bits = bytemuck::cast::<f64x8, u64x8>(cell + f64x8::splat(ROUNDER));
+    for (slot, v) in out.iter_mut().zip(bits.to_array()) {
+        *slot = v as u8;
+    }
+}
 
 /// The fade curve on eight lanes (Horner, as the scalar core).
 #[inline(always)]
@@ -44,27 +53,21 @@ fn chunk(xs: &[f64; BLOCK], k: usize) -> f64x8 {
     f64x8::new(lanes)
 }
 
-/// `x = cell + t` per lane: round by the addition, step down where that rounded up.
+/// `x = cell + t` per lane, with the lanes' shared floor.
 #[inline(always)]
 fn split(xs: &[f64; BLOCK]) -> Axis {
-    let (rounder, one) = (f64x8::splat(ROUNDER), f64x8::splat(1.0));
     let mut t = [f64x8::ZERO; CHUNKS];
     let mut residue = [0u8; BLOCK];
     let mut exact = 0u64;
     for (k, tk) in t.iter_mut().enumerate() {
         let x = chunk(xs, k);
-        let biased = x + rounder;
-        let nearest = biased - rounder;
-        let below = nearest.simd_gt(x);
-        *tk = x - (nearest - (below & one));
-        // NaN compares false: NaN and ±∞ lanes are not exact.
-        let ok = x.abs().simd_lt(f64x8::splat(ROUNDABLE)) & tk.simd_lt(one);
-        exact |= u64::from(ok.to_bitmask() as u8) << (8 * k);
-        // `below` is all ones (−1) where the rounding went up.
-        let r = bytemuck::cast::<f64x8, u64x8>(biased) + bytemuck::cast::<f64x8, u64x8>(below);
-        for (slot, v) in residue[8 * k..].iter_mut().zip(r.to_array()) {
-            *slot = v as u8;
-        }
+        let cell = x.floor_small();
+        *tk = x - cell;
+        // Not small: huge, NaN, ±∞. A fraction of 1: a tiny negative `x` (the core's split
+        // takes it as the lattice point above).
+        let ok = x.small_mask() & tk.simd_lt(f64x8::splat(1.0)).to_bitmask();
+        exact |= u64::from(ok & 0xff) << (8 * k);
+        residues(cell, &mut residue[8 * k..]);
     }
     Axis { t, residue: u8x64::new(residue), exact }
 }
@@ -205,12 +208,7 @@ impl<const D: usize> Kernel<D> {
                 let axis = axis_weights(self.fade, chunk(&lo[e], k), chunk(&hi[e], k));
                 (w[e][k], psi[e][k]) = (axis.w, axis.psi);
                 ok |= u64::from(axis.ok & 0xff) << (8 * k);
-                // `cell` is an integer below 2^51 in every exact lane: its low bits after the
-                // rounding addition are its residue.
-                let bits = bytemuck::cast::<f64x8, u64x8>(axis.cell + f64x8::splat(ROUNDER));
-                for (slot, v) in bytes[8 * k..].iter_mut().zip(bits.to_array()) {
-                    *slot = v as u8;
-                }
+                residues(axis.cell, &mut bytes[8 * k..]);
             }
             residue[e] = u8x64::new(bytes);
             exact &= ok;
@@ -303,6 +301,7 @@ mod tests {
     /// Hard coordinates first (lattice points, ±0, tiny negatives whose fraction rounds to 1,
     /// both sides of 2^51 and 2^52, far, non-finite), then pseudo-random ones at every scale.
     fn coordinate(i: usize, seed: &mut u64) -> f64 {
+        const ROUNDABLE: f64 = <f64x8 as Lane>::SMALL; // 2^51
         const HARD: [f64; 20] = [
             0.0,
             -0.0,

@@ -4,7 +4,7 @@
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use inoise::simd::batch;
-use inoise::Perlin;
+use inoise::{Fbm, Perlin};
 use std::hint::black_box;
 
 const N: usize = 4096;
@@ -47,6 +47,23 @@ fn simd(c: &mut Criterion) {
         })
     });
     g.bench_function("inoise3<=0.6/batch", |b| b.iter(|| batch::inoise3(&n, black_box(&p3), &h3, &mut out)));
+    g.finish();
+
+    // 8-octave fBm over pixel footprints of at most 1/64 cell (64 pixels per lattice cell at
+    // the base octave, so up to 2 cells at the top one).
+    let f = Fbm::new(n, 8, 2.0, 0.5).expect("constant fBm parameters are valid");
+    let fine: Vec<[f32; 2]> =
+        p2.iter().zip(&h2).map(|(l, h)| [0, 1].map(|e| l[e] + (h[e] - l[e]) / 38.4)).collect();
+    let mut g = c.benchmark_group("simd_f32_fbm8");
+    g.throughput(Throughput::Elements(N as u64));
+    g.bench_function("ifbm2/scalar", |b| {
+        b.iter(|| {
+            for ((o, l), h) in out.iter_mut().zip(&p2).zip(&fine) {
+                *o = f.ifbm2(black_box(*l), *h);
+            }
+        })
+    });
+    g.bench_function("ifbm2/batch", |b| b.iter(|| batch::ifbm2(&f, black_box(&p2), &fine, &mut out)));
     g.finish();
 }
 

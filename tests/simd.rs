@@ -5,7 +5,7 @@
 
 use inoise::simd::batch;
 use inoise::simd::wide::{f32x4, f32x8, f64x4, f64x8};
-use inoise::Perlin;
+use inoise::{Fbm, Perlin};
 use inoise_props::lanes_agree;
 use proptest::prelude::*;
 
@@ -100,6 +100,82 @@ fn batches_of_every_length_match_the_scalar_core() {
         for (x, o) in xs.iter().zip(&out32) {
             assert!(same(f64::from(*o), f64::from(n.noise1(*x)), 1e-6), "noise1 f32 len {len}");
         }
+    }
+}
+
+/// Batch fBm against the scalar `Fbm`, element by element: within `1e-14 · Σ|gain|ⁱ` in f64
+/// (each octave is a batch evaluation within 1e-14 of the core, summed in the same order)
+/// and 1e-6 in f32, NaN elements only where the input has them.
+#[test]
+fn fbm_batches_match_the_scalar_fbm() {
+    let mut rng = fastrand::Rng::with_seed(21);
+    let mut hard: Vec<([f64; 4], [f64; 4])> = vec![
+        ([0.5; 4], [0.5; 4]),                                                    // degenerate
+        ([0.7, 0.9, 0.2, 0.1], [0.2, 0.3, 0.1, 0.05]),                           // reversed
+        ([f64::NAN, 0.5, 0.5, 0.5], [0.6, 0.7, 0.8, 0.9]),                       // NaN among finite elements
+        ([1e15, -1e15, 3e10, 7.0], [1e15 + 0.5, -1e15 + 0.25, 3e10 + 1.0, 7.5]), // far
+        ([-3.3, 2.2, 1.1, 0.0], [40.0, 2.9, 1.2, 0.4]), // wide: the scalar path per octave
+    ];
+    for len in [0usize, 1, 63, 64, 65, 1001] {
+        let mut lo: Vec<[f64; 4]> =
+            (0..len).map(|_| core::array::from_fn(|_| rng.f64() * 40.0 - 20.0)).collect();
+        let mut hi: Vec<[f64; 4]> = lo.iter().map(|p| p.map(|x| x + rng.f64() * 0.3)).collect();
+        for (k, (a, b)) in hard.iter().enumerate().take(len) {
+            // Spread the hard cases over the slice, so they land in different blocks.
+            let at = (k * 211) % len;
+            (lo[at], hi[at]) = (*a, *b);
+        }
+        for (octaves, lacunarity, gain, field) in
+            [(8, 2.0, 0.5, Perlin::improved()), (5, 2.7, -0.6, Perlin::seeded(9))]
+        {
+            let f = Fbm::new(field, octaves, lacunarity, gain).expect("valid fBm");
+            let tol = 1e-14 * (0..octaves).map(|i| gain.abs().powi(i as i32)).sum::<f64>();
+            macro_rules! dim {
+                ($d:literal, $fbm:ident, $ifbm:ident) => {{
+                    let a: Vec<[f64; $d]> = lo.iter().map(|p| core::array::from_fn(|e| p[e])).collect();
+                    let b: Vec<[f64; $d]> = hi.iter().map(|p| core::array::from_fn(|e| p[e])).collect();
+                    let mut out = vec![0.0f64; len];
+                    batch::$fbm(&f, &a, &mut out);
+                    for (p, o) in a.iter().zip(&out) {
+                        assert!(same(*o, f.$fbm(*p), tol), "{} len {len} at {p:?}: {o:e}", stringify!($fbm));
+                    }
+                    batch::$ifbm(&f, &a, &b, &mut out);
+                    for ((p, q), o) in a.iter().zip(&b).zip(&out) {
+                        assert!(
+                            same(*o, f.$ifbm(*p, *q), tol),
+                            "{} len {len} on {p:?}..{q:?}: {o:e}",
+                            stringify!($ifbm)
+                        );
+                    }
+                    let a32: Vec<[f32; $d]> = a.iter().map(|p| p.map(|x| x as f32)).collect();
+                    let b32: Vec<[f32; $d]> = b.iter().map(|p| p.map(|x| x as f32)).collect();
+                    let mut out32 = vec![0.0f32; len];
+                    batch::$ifbm(&f, &a32, &b32, &mut out32);
+                    for ((p, q), o) in a32.iter().zip(&b32).zip(&out32) {
+                        let want: f32 = f.$ifbm(*p, *q);
+                        assert!(
+                            same(f64::from(*o), f64::from(want), 1e-6),
+                            "{} f32 len {len} on {p:?}..{q:?}",
+                            stringify!($ifbm)
+                        );
+                    }
+                }};
+            }
+            dim!(2, fbm2, ifbm2);
+            dim!(3, fbm3, ifbm3);
+            dim!(4, fbm4, ifbm4);
+            let (a, b): (Vec<f64>, Vec<f64>) = lo.iter().zip(&hi).map(|(p, q)| (p[0], q[0])).unzip();
+            let mut out = vec![0.0f64; len];
+            batch::fbm1(&f, &a, &mut out);
+            for (x, o) in a.iter().zip(&out) {
+                assert!(same(*o, f.fbm1([*x]), tol), "fbm1 len {len} at {x:e}");
+            }
+            batch::ifbm1(&f, &a, &b, &mut out);
+            for ((x, y), o) in a.iter().zip(&b).zip(&out) {
+                assert!(same(*o, f.ifbm1([*x], [*y]), tol), "ifbm1 len {len} on {x:e}..{y:e}");
+            }
+        }
+        hard.rotate_left(1);
     }
 }
 

@@ -128,22 +128,143 @@ impl Fbm {
         total * per_octave
     }
 
-    /// Sums `amplitude · f(frequency, shift)` over the octaves.
+    /// The number of octaves.
+    ///
+    /// ```
+    /// # use inoise_core::{Fbm, Perlin};
+    /// assert_eq!(Fbm::new(Perlin::improved(), 6, 2.0, 0.5).unwrap().octave_count(), 6);
+    /// ```
+    #[must_use]
+    pub const fn octave_count(&self) -> u32 {
+        self.octaves
+    }
+
+    /// The frequency ratio between consecutive octaves.
+    ///
+    /// ```
+    /// # use inoise_core::{Fbm, Perlin};
+    /// assert_eq!(Fbm::new(Perlin::improved(), 6, 2.5, 0.5).unwrap().lacunarity(), 2.5);
+    /// ```
+    #[must_use]
+    pub const fn lacunarity(&self) -> f64 {
+        self.lacunarity
+    }
+
+    /// The amplitude ratio between consecutive octaves.
+    ///
+    /// ```
+    /// # use inoise_core::{Fbm, Perlin};
+    /// assert_eq!(Fbm::new(Perlin::improved(), 6, 2.0, -0.4).unwrap().gain(), -0.4);
+    /// ```
+    #[must_use]
+    pub const fn gain(&self) -> f64 {
+        self.gain
+    }
+
+    /// The octaves, lowest frequency first: what [`Fbm::fbm2`] and the others sum, exposed so
+    /// that other evaluators (SIMD batches) produce the same coordinates bit for bit.
+    ///
+    /// ```
+    /// # use inoise_core::{Fbm, Perlin};
+    /// let f = Fbm::new(Perlin::improved(), 3, 2.0, 0.5).unwrap();
+    /// let p = [0.25f64, 0.5];
+    /// let sum: f64 = f.octaves().map(|o| o.amplitude * f.noise().noise2(o.apply(p))).sum();
+    /// assert_eq!(sum, f.fbm2(p));
+    /// ```
+    #[must_use]
+    pub const fn octaves(&self) -> Octaves {
+        Octaves {
+            index: 0,
+            count: self.octaves,
+            frequency: 1.0,
+            amplitude: 1.0,
+            lacunarity: self.lacunarity,
+            gain: self.gain,
+        }
+    }
+
+    /// Sums `amplitude · f(octave)` over the octaves.
     #[inline]
-    fn octaves<const D: usize>(&self, mut f: impl FnMut(f64, [f64; D]) -> f64) -> f64 {
-        let (mut frequency, mut amplitude, mut total) = (1.0, 1.0, 0.0);
-        for i in 0..self.octaves {
-            let mut shift = [0.0; D];
-            for (s, step) in shift.iter_mut().zip(Self::OCTAVE_SHIFT) {
-                *s = f64::from(i) * step;
-            }
-            total += amplitude * f(frequency, shift);
-            frequency *= self.lacunarity;
-            amplitude *= self.gain;
+    fn sum_octaves(&self, mut f: impl FnMut(&Octave) -> f64) -> f64 {
+        let mut total = 0.0;
+        for octave in self.octaves() {
+            total += octave.amplitude * f(&octave);
         }
         total
     }
 }
+
+/// One octave of an [`Fbm`]: it samples the noise at `p · frequency + shift` and weighs the
+/// sample by `amplitude`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Octave {
+    /// `lacunarityⁱ` for octave `i`, by repeated multiplication.
+    pub frequency: f64,
+    /// `gainⁱ`, by repeated multiplication.
+    pub amplitude: f64,
+    /// `i · Fbm::OCTAVE_SHIFT[axis]`, per axis (the first `D` are used in `D` dimensions).
+    pub shift: [f64; 4],
+}
+
+impl Octave {
+    /// `p · frequency + shift` on each axis: where this octave samples the noise.
+    ///
+    /// ```
+    /// # use inoise_core::{Fbm, Perlin};
+    /// let f = Fbm::new(Perlin::improved(), 2, 2.0, 0.5).unwrap();
+    /// let second = f.octaves().nth(1).unwrap();
+    /// assert_eq!(second.apply([1.0]), [2.0 + Fbm::OCTAVE_SHIFT[0]]);
+    /// ```
+    #[must_use]
+    #[inline]
+    pub fn apply<const D: usize>(&self, p: [f64; D]) -> [f64; D] {
+        let mut q = p;
+        for (q, s) in q.iter_mut().zip(self.shift) {
+            *q = *q * self.frequency + s;
+        }
+        q
+    }
+}
+
+/// The iterator of [`Fbm::octaves`].
+#[derive(Clone, Debug)]
+pub struct Octaves {
+    index: u32,
+    count: u32,
+    frequency: f64,
+    amplitude: f64,
+    lacunarity: f64,
+    gain: f64,
+}
+
+impl Iterator for Octaves {
+    type Item = Octave;
+
+    #[inline]
+    fn next(&mut self) -> Option<Octave> {
+        if self.index >= self.count {
+            return None;
+        }
+        let i = f64::from(self.index);
+        let octave = Octave {
+            frequency: self.frequency,
+            amplitude: self.amplitude,
+            shift: Fbm::OCTAVE_SHIFT.map(|step| i * step),
+        };
+        self.index += 1;
+        self.frequency *= self.lacunarity;
+        self.amplitude *= self.gain;
+        Some(octave)
+    }
+
+    #[inline]
+    fn size_hint(&self) -> (usize, Option<usize>) {
+        let left = usize::try_from(self.count.saturating_sub(self.index)).unwrap_or(usize::MAX);
+        (left, Some(left))
+    }
+}
+
+impl ExactSizeIterator for Octaves {}
 
 /// `fbmD` and `ifbmD` for one dimension.
 macro_rules! fbm_dim {
@@ -154,13 +275,7 @@ macro_rules! fbm_dim {
             #[inline]
             pub fn $fbm<T: Float>(&self, p: impl Into<[T; $dim]>) -> T {
                 let p: [f64; $dim] = widen(p.into());
-                T::from_f64(self.octaves::<$dim>(|freq, shift| {
-                    let mut q = p;
-                    for (q, s) in q.iter_mut().zip(shift) {
-                        *q = *q * freq + s;
-                    }
-                    self.noise.$noise(q)
-                }))
+                T::from_f64(self.sum_octaves(|o| self.noise.$noise(o.apply(p))))
             }
 
             #[doc = $box_doc]
@@ -168,14 +283,7 @@ macro_rules! fbm_dim {
             #[inline]
             pub fn $ifbm<T: Float>(&self, lo: impl Into<[T; $dim]>, hi: impl Into<[T; $dim]>) -> T {
                 let (lo, hi): ([f64; $dim], [f64; $dim]) = (widen(lo.into()), widen(hi.into()));
-                T::from_f64(self.octaves::<$dim>(|freq, shift| {
-                    let (mut a, mut b) = (lo, hi);
-                    for ((a, b), s) in a.iter_mut().zip(b.iter_mut()).zip(shift) {
-                        *a = *a * freq + s;
-                        *b = *b * freq + s;
-                    }
-                    self.noise.$inoise(a, b)
-                }))
+                T::from_f64(self.sum_octaves(|o| self.noise.$inoise(o.apply(lo), o.apply(hi))))
             }
         }
     };

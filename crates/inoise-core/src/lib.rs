@@ -112,7 +112,7 @@ mod tables;
 mod tables3;
 
 pub use fade::Fade;
-pub use fbm::{Fbm, FbmError};
+pub use fbm::{Fbm, FbmError, Octave, Octaves};
 pub use float::Float;
 pub use perlin::Perlin;
 pub use perm::{PermutationError, REFERENCE_PERMUTATION};

@@ -9,6 +9,9 @@
 //! Boxes crossing two or more lattice lines on some axis, and huge or non-finite inputs,
 //! always take the scalar core (with its prefix-sum tables).
 
+mod fbm;
+pub use fbm::{fbm1, fbm2, fbm3, fbm4, ifbm1, ifbm2, ifbm3, ifbm4};
+
 use crate::block::{Kernel, BLOCK};
 use crate::lane::Lane;
 use crate::lanes;
@@ -296,40 +299,90 @@ pub fn inoise4<T: BatchFloat>(perlin: &Perlin, lo: &[[T; 4]], hi: &[[T; 4]], out
 #[cfg(feature = "rayon")]
 pub mod par {
     use super::BatchFloat;
-    use inoise_core::Perlin;
+    use inoise_core::{Fbm, Perlin};
     use rayon::prelude::*;
 
     /// Elements per parallel task.
     pub const CHUNK: usize = 4096;
 
+    // `$field` is the field type the sequential function takes, `$make` a doc-test line
+    // that builds one as `n`.
     macro_rules! par_points {
-        ($name:ident, $in:ty) => {
-            #[doc = concat!("[`super::", stringify!($name), "`] across threads.\n\n```\nlet n = inoise_core::Perlin::improved();\nlet input = vec![Default::default(); 10_000];\nlet mut a = vec![0.0f64; 10_000];\nlet mut b = a.clone();\ninoise_simd::batch::par::", stringify!($name), "(&n, &input, &mut a);\ninoise_simd::batch::", stringify!($name), "(&n, &input, &mut b);\nassert_eq!(a, b);\n```\n\n# Panics\nIf the slices' lengths differ.")]
-            pub fn $name<T: BatchFloat + Send + Sync>(perlin: &Perlin, input: &[$in], out: &mut [T]) {
+        ($name:ident, $field:ty, $make:literal, $in:ty) => {
+            #[doc = concat!("[`super::", stringify!($name), "`] across threads.\n\n```\n", $make, "\nlet input = vec![Default::default(); 10_000];\nlet mut a = vec![0.0f64; 10_000];\nlet mut b = a.clone();\ninoise_simd::batch::par::", stringify!($name), "(&n, &input, &mut a);\ninoise_simd::batch::", stringify!($name), "(&n, &input, &mut b);\nassert_eq!(a, b);\n```\n\n# Panics\nIf the slices' lengths differ.")]
+            pub fn $name<T: BatchFloat + Send + Sync>(field: &$field, input: &[$in], out: &mut [T]) {
                 super::check(stringify!($name), input.len(), out.len());
-                input.par_chunks(CHUNK).zip(out.par_chunks_mut(CHUNK)).for_each(|(i, o)| super::$name(perlin, i, o));
+                input.par_chunks(CHUNK).zip(out.par_chunks_mut(CHUNK)).for_each(|(i, o)| super::$name(field, i, o));
             }
         };
     }
     macro_rules! par_boxes {
-        ($name:ident, $in:ty) => {
-            #[doc = concat!("[`super::", stringify!($name), "`] across threads.\n\n```\nlet n = inoise_core::Perlin::improved();\nlet lo = vec![Default::default(); 10_000];\nlet hi = lo.clone();\nlet mut a = vec![0.0f64; 10_000];\nlet mut b = a.clone();\ninoise_simd::batch::par::", stringify!($name), "(&n, &lo, &hi, &mut a);\ninoise_simd::batch::", stringify!($name), "(&n, &lo, &hi, &mut b);\nassert_eq!(a, b);\n```\n\n# Panics\nIf the slices' lengths differ.")]
-            pub fn $name<T: BatchFloat + Send + Sync>(perlin: &Perlin, lo: &[$in], hi: &[$in], out: &mut [T]) {
+        ($name:ident, $field:ty, $make:literal, $in:ty) => {
+            #[doc = concat!("[`super::", stringify!($name), "`] across threads.\n\n```\n", $make, "\nlet lo = vec![Default::default(); 10_000];\nlet hi = lo.clone();\nlet mut a = vec![0.0f64; 10_000];\nlet mut b = a.clone();\ninoise_simd::batch::par::", stringify!($name), "(&n, &lo, &hi, &mut a);\ninoise_simd::batch::", stringify!($name), "(&n, &lo, &hi, &mut b);\nassert_eq!(a, b);\n```\n\n# Panics\nIf the slices' lengths differ.")]
+            pub fn $name<T: BatchFloat + Send + Sync>(field: &$field, lo: &[$in], hi: &[$in], out: &mut [T]) {
                 super::check(stringify!($name), lo.len(), out.len());
                 super::check(stringify!($name), hi.len(), out.len());
                 lo.par_chunks(CHUNK)
                     .zip(hi.par_chunks(CHUNK))
                     .zip(out.par_chunks_mut(CHUNK))
-                    .for_each(|((l, h), o)| super::$name(perlin, l, h, o));
+                    .for_each(|((l, h), o)| super::$name(field, l, h, o));
             }
         };
     }
-    par_points!(noise1, T);
-    par_points!(noise2, [T; 2]);
-    par_points!(noise3, [T; 3]);
-    par_points!(noise4, [T; 4]);
-    par_boxes!(inoise1, T);
-    par_boxes!(inoise2, [T; 2]);
-    par_boxes!(inoise3, [T; 3]);
-    par_boxes!(inoise4, [T; 4]);
+    par_points!(noise1, Perlin, "let n = inoise_core::Perlin::improved();", T);
+    par_points!(noise2, Perlin, "let n = inoise_core::Perlin::improved();", [T; 2]);
+    par_points!(noise3, Perlin, "let n = inoise_core::Perlin::improved();", [T; 3]);
+    par_points!(noise4, Perlin, "let n = inoise_core::Perlin::improved();", [T; 4]);
+    par_boxes!(inoise1, Perlin, "let n = inoise_core::Perlin::improved();", T);
+    par_boxes!(inoise2, Perlin, "let n = inoise_core::Perlin::improved();", [T; 2]);
+    par_boxes!(inoise3, Perlin, "let n = inoise_core::Perlin::improved();", [T; 3]);
+    par_boxes!(inoise4, Perlin, "let n = inoise_core::Perlin::improved();", [T; 4]);
+    par_points!(
+        fbm1,
+        Fbm,
+        "let n = inoise_core::Fbm::new(inoise_core::Perlin::improved(), 6, 2.0, 0.5).unwrap();",
+        T
+    );
+    par_points!(
+        fbm2,
+        Fbm,
+        "let n = inoise_core::Fbm::new(inoise_core::Perlin::improved(), 6, 2.0, 0.5).unwrap();",
+        [T; 2]
+    );
+    par_points!(
+        fbm3,
+        Fbm,
+        "let n = inoise_core::Fbm::new(inoise_core::Perlin::improved(), 6, 2.0, 0.5).unwrap();",
+        [T; 3]
+    );
+    par_points!(
+        fbm4,
+        Fbm,
+        "let n = inoise_core::Fbm::new(inoise_core::Perlin::improved(), 6, 2.0, 0.5).unwrap();",
+        [T; 4]
+    );
+    par_boxes!(
+        ifbm1,
+        Fbm,
+        "let n = inoise_core::Fbm::new(inoise_core::Perlin::improved(), 6, 2.0, 0.5).unwrap();",
+        T
+    );
+    par_boxes!(
+        ifbm2,
+        Fbm,
+        "let n = inoise_core::Fbm::new(inoise_core::Perlin::improved(), 6, 2.0, 0.5).unwrap();",
+        [T; 2]
+    );
+    par_boxes!(
+        ifbm3,
+        Fbm,
+        "let n = inoise_core::Fbm::new(inoise_core::Perlin::improved(), 6, 2.0, 0.5).unwrap();",
+        [T; 3]
+    );
+    par_boxes!(
+        ifbm4,
+        Fbm,
+        "let n = inoise_core::Fbm::new(inoise_core::Perlin::improved(), 6, 2.0, 0.5).unwrap();",
+        [T; 4]
+    );
 }

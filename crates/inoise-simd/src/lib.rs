@@ -11,8 +11,10 @@
 //!   AVX-512 VBMI enabled at compile time, points (1D–4D) and small boxes (1D–3D) run 64 at a
 //!   time through a block kernel whose hash lookups are 64 bytes per instruction pair
 //!   (`vpermi2b`), the arithmetic in `f64x8`: 5.4× the scalar core for 3D points and 4.6×
-//!   for small 3D boxes on this project's test machine (README). `batch::par` (feature
-//!   `rayon`) splits large slices across threads.
+//!   for small 3D boxes on this project's test machine (README). `batch::fbm1..4` and
+//!   `batch::ifbm1..4` do the same for an [`inoise_core::Fbm`], octave by octave (2.5× the
+//!   scalar `ifbm2` for 8-octave pixel footprints with VBMI, the scalar `Fbm` without).
+//!   `batch::par` (feature `rayon`) splits large slices across threads.
 //!
 //! Agreement with the scalar core, tested lane by lane: within 1e-14 for `f64` lanes and
 //! 1e-6 for `f32` lanes. All vector arithmetic is in `f64` (`f32` inputs widen exactly): in

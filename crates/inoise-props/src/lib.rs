@@ -15,7 +15,7 @@ pub mod reference;
 use arbitrary::Arbitrary;
 use inoise::simd::wide::{f32x4, f32x8, f64x4, f64x8};
 use inoise::simd::{batch, lanes, Lane};
-use inoise::{Float, Perlin, BOUND_1D, BOUND_2D, BOUND_3D, BOUND_4D};
+use inoise::{Fbm, Float, Perlin, BOUND_1D, BOUND_2D, BOUND_3D, BOUND_4D};
 use reference::{inoise, noise, reference as quadrature_mean, show};
 
 /// Which field to test: the reference table with either fade, or a seeded shuffle.
@@ -138,8 +138,9 @@ pub fn lanes_agree<L: Lane>(
 }
 
 /// Lanes of every width and the batch functions agree with the scalar core within the
-/// contract (1e-14 f64, 1e-6 f32), NaN exactly where the scalar core gives NaN, which is
-/// exactly where an input is NaN or ±∞.
+/// contract (1e-14 f64, 1e-6 f32), batch fBm with the scalar `Fbm` within 1e-14 per unit of
+/// amplitude, NaN exactly where the scalar core gives NaN, which is exactly where an input is
+/// NaN or ±∞.
 ///
 /// # Errors
 /// The first disagreement, replayable.
@@ -171,6 +172,18 @@ pub fn simd_vs_scalar(input: &Boxes) -> Result<(), String> {
         let w = f64::from(n.inoise2(l2[i], h2[i]));
         if !same(f64::from(out32[i]), w, 1e-6) {
             return Err(format!("batch inoise2 f32[{i}]: {} vs {w:e}: {:?}..{:?}", out32[i], l2[i], h2[i]));
+        }
+    }
+    // Batch fBm (4 octaves) over the 3D boxes: each octave within 1e-14 of the core's.
+    let fbm = Fbm::new(n, 4, 2.0, 0.5).map_err(|e| e.to_string())?;
+    let (l3, h3): (Vec<[f64; 3]>, Vec<[f64; 3]>) =
+        lo.iter().zip(&hi).map(|(a, b)| (first::<3>(*a), first::<3>(*b))).unzip();
+    let mut out = vec![0.0; l3.len()];
+    batch::ifbm3(&fbm, &l3, &h3, &mut out);
+    for (i, o) in out.iter().enumerate() {
+        let w: f64 = fbm.ifbm3(l3[i], h3[i]);
+        if !same(*o, w, 1.875e-14) {
+            return Err(format!("batch ifbm3[{i}]: {o:e} vs {w:e}: [{}]..[{}]", show(l3[i]), show(h3[i])));
         }
     }
     // NaN iff an input is not finite.

@@ -196,6 +196,14 @@ impl Fbm {
 
 /// One octave of an [`Fbm`]: it samples the noise at `p · frequency + shift` and weighs the
 /// sample by `amplitude`.
+///
+/// ```
+/// # use inoise_core::{Fbm, Perlin};
+/// let f = Fbm::new(Perlin::improved(), 3, 2.0, 0.5).unwrap();
+/// let third = f.octaves().last().unwrap();
+/// assert_eq!((third.frequency, third.amplitude), (4.0, 0.25));
+/// assert_eq!(third.shift[1], 2.0 * Fbm::OCTAVE_SHIFT[1]);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Octave {
     /// `lacunarityⁱ` for octave `i`, by repeated multiplication.
@@ -226,7 +234,15 @@ impl Octave {
     }
 }
 
-/// The iterator of [`Fbm::octaves`].
+/// The iterator of [`Fbm::octaves`]: exactly [`Fbm::octave_count`] octaves.
+///
+/// ```
+/// # use inoise_core::{Fbm, Perlin};
+/// let f = Fbm::new(Perlin::improved(), 5, 1.5, 0.5).unwrap();
+/// assert_eq!(f.octaves().len(), 5);
+/// let freqs: Vec<f64> = f.octaves().map(|o| o.frequency).collect();
+/// assert_eq!(freqs, [1.0, 1.5, 2.25, 3.375, 5.0625]);
+/// ```
 #[derive(Clone, Debug)]
 pub struct Octaves {
     index: u32,

@@ -135,6 +135,7 @@ impl Fbm {
     /// assert_eq!(Fbm::new(Perlin::improved(), 6, 2.0, 0.5).unwrap().octave_count(), 6);
     /// ```
     #[must_use]
+    #[inline]
     pub const fn octave_count(&self) -> u32 {
         self.octaves
     }
@@ -146,6 +147,7 @@ impl Fbm {
     /// assert_eq!(Fbm::new(Perlin::improved(), 6, 2.5, 0.5).unwrap().lacunarity(), 2.5);
     /// ```
     #[must_use]
+    #[inline]
     pub const fn lacunarity(&self) -> f64 {
         self.lacunarity
     }
@@ -157,6 +159,7 @@ impl Fbm {
     /// assert_eq!(Fbm::new(Perlin::improved(), 6, 2.0, -0.4).unwrap().gain(), -0.4);
     /// ```
     #[must_use]
+    #[inline]
     pub const fn gain(&self) -> f64 {
         self.gain
     }
@@ -172,6 +175,7 @@ impl Fbm {
     /// assert_eq!(sum, f.fbm2(p));
     /// ```
     #[must_use]
+    #[inline]
     pub const fn octaves(&self) -> Octaves {
         Octaves {
             index: 0,

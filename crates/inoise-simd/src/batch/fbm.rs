@@ -3,8 +3,8 @@
 //! evaluated by the parent's batch functions 64 elements at a time, and summed in the same
 //! order, so these agree with `Fbm::fbm*` and `Fbm::ifbm*` as closely as the batch noise agrees
 //! with the scalar core. Without it, the octaves' `f64` boxes would go through lane kernels
-//! that measured slower than the scalar `Fbm` (8-octave `ifbm2`: 329 vs 317 ns per box in one run), so
-//! every element goes through the scalar `Fbm`.
+//! that measured slower than the scalar `Fbm` (8-octave `ifbm2`: 329 vs 317 ns per box in one
+//! run), so every element goes through the scalar `Fbm`.
 
 use super::{check, scalar, scalar_boxes, BatchFloat, BLOCKS};
 use inoise_core::{Fbm, Float, Perlin};

@@ -12,7 +12,7 @@
 //!   time through a block kernel whose hash lookups are 64 bytes per instruction pair
 //!   (`vpermi2b`), the arithmetic in `f64x8`: 5.4× the scalar core for 3D points and 4.6×
 //!   for small 3D boxes on this project's test machine (README). `batch::fbm1..4` and
-//!   `batch::ifbm1..4` do the same for an [`inoise_core::Fbm`], octave by octave (2.6× the
+//!   `batch::ifbm1..4` do the same for an [`inoise_core::Fbm`], octave by octave (2.8× the
 //!   scalar `ifbm2` for 8-octave pixel footprints with VBMI, the scalar `Fbm` without).
 //!   `batch::par` (feature `rayon`) splits large slices across threads.
 //!

@@ -1,58 +1,50 @@
 //! fBm over slices. With the block kernel (AVX-512 VBMI) each octave's coordinates are mapped
 //! exactly as the scalar [`Fbm`] maps them ([`inoise_core::Octave::apply`], in `f64`),
-//! evaluated by the parent's batch functions 64 elements at a time, and summed in the same
+//! evaluated 64 elements at a time by one [`Kernel`] built per call, and summed in the same
 //! order, so these agree with `Fbm::fbm*` and `Fbm::ifbm*` as closely as the batch noise agrees
 //! with the scalar core. Without it, the octaves' `f64` boxes would go through lane kernels
 //! that measured slower than the scalar `Fbm` (8-octave `ifbm2`: 329 vs 317 ns per box in one
 //! run), so every element goes through the scalar `Fbm`.
 
 use super::{check, scalar, scalar_boxes, BatchFloat, BLOCKS};
-use inoise_core::{Fbm, Float, Perlin};
+use crate::block::{Kernel, BLOCK};
+use inoise_core::gradients::{grad1, grad2, grad3, grad4};
+use inoise_core::{Fbm, Float};
 
-/// Elements per chunk: one block of the block kernel. A chunk's scratch lives on the stack:
-/// `2·K·D + 2` arrays of 64 `f64` for `K` corners in `D` dimensions (at most 9 KiB).
-const CHUNK: usize = crate::block::BLOCK;
-
-/// Coordinates of one chunk: `K` corners (1 for points, 2 for boxes), each `D`-dimensional.
-type Corners<const D: usize, const K: usize> = [[[f64; D]; CHUNK]; K];
-
-/// `out[i] = Σ_octaves amplitude · eval(octave's coordinates of element i)`, `CHUNK` elements
-/// at a time; `get(i)` is element `i`'s corners, `eval(perlin, corners, len, values)` one
-/// octave's batch evaluation of the first `len` elements into `values`.
+/// `out[i] = Σ_octaves amplitude · kernel(octave's coordinates)[i]`, [`BLOCK`] elements at a
+/// time; `get(i)` is element `i`'s `K` corners (1 for points, 2 for boxes), `kernel` one
+/// block's evaluation in the block kernel's layout (corner, axis, element). A block's scratch
+/// lives on the stack: `2·K·D + 1` arrays of 64 `f64` (at most 8.5 KiB).
 #[inline(always)]
 fn sum_octaves<T: BatchFloat, const D: usize, const K: usize>(
     fbm: &Fbm,
     out: &mut [T],
     get: impl Fn(usize) -> [[T; D]; K],
-    eval: impl Fn(&Perlin, &Corners<D, K>, usize, &mut [f64]),
+    kernel: impl Fn(&[[[f64; BLOCK]; D]; K]) -> [f64; BLOCK],
 ) {
-    let perlin = fbm.noise();
-    for (c, chunk) in out.chunks_mut(CHUNK).enumerate() {
+    for (c, chunk) in out.chunks_mut(BLOCK).enumerate() {
         let len = chunk.len();
-        let mut base: Corners<D, K> = [[[0.0; D]; CHUNK]; K];
-        for i in 0..len {
-            for (corner, p) in base.iter_mut().zip(get(c * CHUNK + i)) {
-                if let Some(slot) = corner.get_mut(i) {
-                    *slot = p.map(Float::to_f64);
-                }
-            }
+        let mut base = [[[0.0f64; D]; K]; BLOCK];
+        for (i, corners) in base.iter_mut().enumerate().take(len) {
+            *corners = get(c * BLOCK + i).map(|p| p.map(Float::to_f64));
         }
-        let mut total = [0.0f64; CHUNK];
-        let mut values = [0.0f64; CHUNK];
-        let mut coords: Corners<D, K> = base;
+        // The tail's padding lanes stay zero; their results are discarded.
+        let mut coords = [[[0.0f64; BLOCK]; D]; K];
+        let mut total = [0.0f64; BLOCK];
         for octave in fbm.octaves() {
-            for (scaled, corner) in coords.iter_mut().zip(&base) {
-                for (q, p) in scaled.iter_mut().zip(corner).take(len) {
-                    *q = octave.apply(*p);
+            for (i, corners) in base.iter().enumerate().take(len) {
+                for (corner, p) in coords.iter_mut().zip(corners) {
+                    for (axis, q) in corner.iter_mut().zip(octave.apply(*p)) {
+                        axis[i] = q;
+                    }
                 }
             }
-            eval(&perlin, &coords, len, &mut values[..len]);
-            for (t, v) in total.iter_mut().zip(&values).take(len) {
+            for (t, v) in total.iter_mut().zip(kernel(&coords)).take(len) {
                 *t += octave.amplitude * v;
             }
         }
-        for (o, t) in chunk.iter_mut().zip(&total) {
-            *o = T::from_f64(*t);
+        for (o, t) in chunk.iter_mut().zip(total) {
+            *o = T::from_f64(t);
         }
     }
 }
@@ -74,7 +66,9 @@ fn sum_octaves<T: BatchFloat, const D: usize, const K: usize>(
 pub fn fbm1<T: BatchFloat>(fbm: &Fbm, xs: &[T], out: &mut [T]) {
     check("fbm1", xs.len(), out.len());
     if BLOCKS {
-        sum_octaves(fbm, out, |i| [[xs[i]]], |n, [p], len, v| super::noise1(n, p[..len].as_flattened(), v));
+        let n = fbm.noise();
+        let kernel = Kernel::new(&n, grad1);
+        sum_octaves(fbm, out, |i| [[xs[i]]], |[c]| kernel.noise(c, |q| n.noise1(q[0])));
     } else {
         scalar(out, xs, |x| fbm.fbm1([*x]));
     }
@@ -96,7 +90,9 @@ pub fn fbm1<T: BatchFloat>(fbm: &Fbm, xs: &[T], out: &mut [T]) {
 pub fn fbm2<T: BatchFloat>(fbm: &Fbm, ps: &[[T; 2]], out: &mut [T]) {
     check("fbm2", ps.len(), out.len());
     if BLOCKS {
-        sum_octaves(fbm, out, |i| [ps[i]], |n, [p], len, v| super::noise2(n, &p[..len], v));
+        let n = fbm.noise();
+        let kernel = Kernel::new(&n, grad2);
+        sum_octaves(fbm, out, |i| [ps[i]], |[c]| kernel.noise(c, |q| n.noise2(q)));
     } else {
         scalar(out, ps, |p| fbm.fbm2(*p));
     }
@@ -118,7 +114,9 @@ pub fn fbm2<T: BatchFloat>(fbm: &Fbm, ps: &[[T; 2]], out: &mut [T]) {
 pub fn fbm3<T: BatchFloat>(fbm: &Fbm, ps: &[[T; 3]], out: &mut [T]) {
     check("fbm3", ps.len(), out.len());
     if BLOCKS {
-        sum_octaves(fbm, out, |i| [ps[i]], |n, [p], len, v| super::noise3(n, &p[..len], v));
+        let n = fbm.noise();
+        let kernel = Kernel::new(&n, grad3);
+        sum_octaves(fbm, out, |i| [ps[i]], |[c]| kernel.noise(c, |q| n.noise3(q)));
     } else {
         scalar(out, ps, |p| fbm.fbm3(*p));
     }
@@ -140,7 +138,9 @@ pub fn fbm3<T: BatchFloat>(fbm: &Fbm, ps: &[[T; 3]], out: &mut [T]) {
 pub fn fbm4<T: BatchFloat>(fbm: &Fbm, ps: &[[T; 4]], out: &mut [T]) {
     check("fbm4", ps.len(), out.len());
     if BLOCKS {
-        sum_octaves(fbm, out, |i| [ps[i]], |n, [p], len, v| super::noise4(n, &p[..len], v));
+        let n = fbm.noise();
+        let kernel = Kernel::new(&n, grad4);
+        sum_octaves(fbm, out, |i| [ps[i]], |[c]| kernel.noise(c, |q| n.noise4(q)));
     } else {
         scalar(out, ps, |p| fbm.fbm4(*p));
     }
@@ -164,11 +164,13 @@ pub fn ifbm1<T: BatchFloat>(fbm: &Fbm, lo: &[T], hi: &[T], out: &mut [T]) {
     check("ifbm1", lo.len(), out.len());
     check("ifbm1", hi.len(), out.len());
     if BLOCKS {
+        let n = fbm.noise();
+        let kernel = Kernel::new(&n, grad1);
         sum_octaves(
             fbm,
             out,
             |i| [[lo[i]], [hi[i]]],
-            |n, [a, b], len, v| super::inoise1(n, a[..len].as_flattened(), b[..len].as_flattened(), v),
+            |[a, b]| kernel.box_mean(a, b, |a, b| n.inoise1(a[0], b[0])),
         );
     } else {
         scalar_boxes(out, lo, hi, |a, b| fbm.ifbm1([a], [b]));
@@ -192,12 +194,9 @@ pub fn ifbm2<T: BatchFloat>(fbm: &Fbm, lo: &[[T; 2]], hi: &[[T; 2]], out: &mut [
     check("ifbm2", lo.len(), out.len());
     check("ifbm2", hi.len(), out.len());
     if BLOCKS {
-        sum_octaves(
-            fbm,
-            out,
-            |i| [lo[i], hi[i]],
-            |n, [a, b], len, v| super::inoise2(n, &a[..len], &b[..len], v),
-        );
+        let n = fbm.noise();
+        let kernel = Kernel::new(&n, grad2);
+        sum_octaves(fbm, out, |i| [lo[i], hi[i]], |[a, b]| kernel.box_mean(a, b, |a, b| n.inoise2(a, b)));
     } else {
         scalar_boxes(out, lo, hi, |a, b| fbm.ifbm2(a, b));
     }
@@ -220,12 +219,9 @@ pub fn ifbm3<T: BatchFloat>(fbm: &Fbm, lo: &[[T; 3]], hi: &[[T; 3]], out: &mut [
     check("ifbm3", lo.len(), out.len());
     check("ifbm3", hi.len(), out.len());
     if BLOCKS {
-        sum_octaves(
-            fbm,
-            out,
-            |i| [lo[i], hi[i]],
-            |n, [a, b], len, v| super::inoise3(n, &a[..len], &b[..len], v),
-        );
+        let n = fbm.noise();
+        let kernel = Kernel::new(&n, grad3);
+        sum_octaves(fbm, out, |i| [lo[i], hi[i]], |[a, b]| kernel.box_mean(a, b, |a, b| n.inoise3(a, b)));
     } else {
         scalar_boxes(out, lo, hi, |a, b| fbm.ifbm3(a, b));
     }
@@ -247,21 +243,15 @@ pub fn ifbm3<T: BatchFloat>(fbm: &Fbm, lo: &[[T; 3]], hi: &[[T; 3]], out: &mut [
 pub fn ifbm4<T: BatchFloat>(fbm: &Fbm, lo: &[[T; 4]], hi: &[[T; 4]], out: &mut [T]) {
     check("ifbm4", lo.len(), out.len());
     check("ifbm4", hi.len(), out.len());
-    if BLOCKS {
-        sum_octaves(
-            fbm,
-            out,
-            |i| [lo[i], hi[i]],
-            |n, [a, b], len, v| super::inoise4(n, &a[..len], &b[..len], v),
-        );
-    } else {
-        scalar_boxes(out, lo, hi, |a, b| fbm.ifbm4(a, b));
-    }
+    // 4D boxes have no block kernel (see `batch::inoise4`): octave by octave they would be
+    // the scalar core's calls anyway.
+    scalar_boxes(out, lo, hi, |a, b| fbm.ifbm4(a, b));
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use inoise_core::Perlin;
 
     /// The octave-by-octave path in every build (the public functions take it only with
     /// VBMI): against the scalar `Fbm`, within 1e-14 per octave's unit amplitude.
@@ -278,6 +268,8 @@ mod tests {
             let u = (state >> 11) as f64 / (1u64 << 53) as f64;
             u * 60.0 - 30.0
         };
+        let n = f.noise();
+        let kernel = Kernel::new(&n, grad3);
         for len in [1usize, 64, 100] {
             let lo: [[f64; 3]; 100] = core::array::from_fn(|_| core::array::from_fn(|_| next()));
             let hi: [[f64; 3]; 100] = lo.map(|p| p.map(|x| x + (next() + 30.0) / 200.0));
@@ -286,15 +278,13 @@ mod tests {
                 &f,
                 &mut out[..len],
                 |i| [lo[i], hi[i]],
-                |n, [a, b], k, v| {
-                    super::super::inoise3(n, &a[..k], &b[..k], v);
-                },
+                |[a, b]| kernel.box_mean(a, b, |a, b| n.inoise3(a, b)),
             );
             for i in 0..len {
                 let want: f64 = f.ifbm3(lo[i], hi[i]);
                 assert!((out[i] - want).abs() <= tol, "ifbm3 {:?}..{:?}: {} vs {want}", lo[i], hi[i], out[i]);
             }
-            sum_octaves(&f, &mut out[..len], |i| [lo[i]], |n, [p], k, v| super::super::noise3(n, &p[..k], v));
+            sum_octaves(&f, &mut out[..len], |i| [lo[i]], |[c]| kernel.noise(c, |q| n.noise3(q)));
             for i in 0..len {
                 let want: f64 = f.fbm3(lo[i]);
                 assert!((out[i] - want).abs() <= tol, "fbm3 {:?}: {} vs {want}", lo[i], out[i]);

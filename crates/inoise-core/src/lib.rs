@@ -76,7 +76,7 @@
 //! the reference permutation (128 KiB for 2D, 256.5 KiB for 3D), built at compile time into
 //! read-only data. Without it the same results (within the accuracy contract, tested) come
 //! from the table-free path and the state is 258 bytes. Feature `alloc`: `TabledPerlin`,
-//! the 2D tables of any permutation on the heap.
+//! the 2D and 3D tables of any permutation on the heap.
 
 #![no_std]
 #![forbid(unsafe_code)]
@@ -101,11 +101,13 @@ mod lattice;
 mod perlin;
 mod perm;
 mod point;
+#[cfg_attr(not(any(feature = "tables", feature = "alloc")), allow(dead_code))]
+mod prefix;
 mod sum;
-// Always compiled (a few small functions); the tables themselves exist only with the
-// `tables` (static, reference permutation) or `alloc` (heap, any permutation) feature.
 #[cfg(feature = "alloc")]
 mod tabled;
+// Always compiled (a few small functions); the tables themselves exist only with the
+// `tables` (static, reference permutation) or `alloc` (heap, any permutation) feature.
 #[cfg_attr(not(any(feature = "tables", feature = "alloc")), allow(dead_code))]
 mod tables;
 #[cfg_attr(not(any(feature = "tables", feature = "alloc")), allow(dead_code))]

@@ -7,11 +7,12 @@
 
 use crate::axis::AxisWeights;
 use crate::grad::grad2;
+use crate::prefix::{fill_row, fill_rows, window, Row, Rows};
 
 /// `s0[r] = Σ_{i<r} 2·g₀(P[i])`, one entry per residue.
-pub(crate) type Prefix0 = [i16; 256];
+pub(crate) type Prefix0 = Row;
 /// `t1[y][r] = Σ_{x<r} 2·g₁(P[(P[x] + y) mod 256])`: 128 KiB.
-pub(crate) type Prefix1 = [[i16; 256]; 256];
+pub(crate) type Prefix1 = Rows;
 
 /// A view of the two tables of one permutation, wherever they live (read-only data for the
 /// reference permutation, the heap for [`crate::TabledPerlin`]).
@@ -21,44 +22,37 @@ pub(crate) struct Tables2<'a> {
     t1: &'a Prefix1,
 }
 
-/// Twice a 2D gradient component, as an integer (components are ±1 and ±½).
-const fn twice(h: u8, k: usize) -> i16 {
-    let g = grad2(h)[k];
-    if g == 1.0 {
-        2
-    } else if g == 0.5 {
-        1
-    } else if g == -0.5 {
-        -1
-    } else {
-        -2
+/// Twice component `k` of each 2D gradient, as an integer (components are ±1 and ±½).
+const fn twice(k: usize) -> [i16; 256] {
+    let mut comp = [0; 256];
+    let mut h = 0;
+    while h < 256 {
+        #[allow(clippy::cast_possible_truncation)]
+        let g = grad2(h as u8)[k];
+        comp[h] = if g == 1.0 {
+            2
+        } else if g == 0.5 {
+            1
+        } else if g == -0.5 {
+            -1
+        } else {
+            -2
+        };
+        h += 1;
     }
+    comp
 }
+
+const TWICE: [[i16; 256]; 2] = [twice(0), twice(1)];
 
 /// Fills `s0` for `perm` (`const`, so the reference table costs nothing at run time).
 pub(crate) const fn fill_prefix0(perm: &[u8; 256], s0: &mut Prefix0) {
-    s0[0] = 0;
-    let mut r = 1;
-    while r < 256 {
-        s0[r] = s0[r - 1] + twice(perm[r - 1], 0);
-        r += 1;
-    }
+    fill_row(perm, &TWICE[0], s0);
 }
 
-/// Fills `t1` for `perm` in place (`const` for the reference table; on the heap otherwise,
-/// so the 128 KiB never pass through a stack).
+/// Fills `t1` for `perm` in place.
 pub(crate) const fn fill_prefix1(perm: &[u8; 256], t1: &mut Prefix1) {
-    let mut y = 0;
-    while y < 256 {
-        t1[y][0] = 0;
-        let mut r = 1;
-        while r < 256 {
-            let h = perm[(perm[r - 1] as usize + y) & 255];
-            t1[y][r] = t1[y][r - 1] + twice(h, 1);
-            r += 1;
-        }
-        y += 1;
-    }
+    fill_rows(perm, &TWICE[1], t1);
 }
 
 impl<'a> Tables2<'a> {
@@ -70,16 +64,13 @@ impl<'a> Tables2<'a> {
     /// `Σ_{j<len} g₀(P[start + j])`, cyclic.
     #[inline(always)]
     pub(crate) fn run0(self, start: u8, len: u8) -> f64 {
-        let end = start.wrapping_add(len);
-        0.5 * f64::from(self.s0[usize::from(end)] - self.s0[usize::from(start)])
+        0.5 * f64::from(window(self.s0, start, len))
     }
 
     /// `Σ_{j<len} g₁(P[(P[start + j] + y) mod 256])`, cyclic.
     #[inline(always)]
     pub(crate) fn run1(self, y: u8, start: u8, len: u8) -> f64 {
-        let row = &self.t1[usize::from(y)];
-        let end = start.wrapping_add(len);
-        0.5 * f64::from(row[usize::from(end)] - row[usize::from(start)])
+        0.5 * f64::from(window(&self.t1[usize::from(y)], start, len))
     }
 }
 

@@ -1,7 +1,7 @@
 //! 3D boxes in O(n): prefix sums of 3D gradient components (compile-time for the reference
-//! permutation with feature `tables`, on the heap for `TabledPerlin`), so the two inner axes of a box cost O(1) per outer
-//! lattice point, and a box spanning `n` cells on its first axis costs O(min(n, 256))
-//! (DESIGN.md §2).
+//! permutation with feature `tables`, on the heap for `TabledPerlin`), so the two inner axes
+//! of a box cost O(1) per outer lattice point, and a box spanning `n` cells on its first axis
+//! costs O(min(n, 256)) (DESIGN.md §2).
 //!
 //! With `H = P[P[P[x] + y] + z]` and, per axis, boundary points `E` (weights `Ŵ`, `Ψ̂`) and an
 //! interior run `R` (weight `Ŵ_R`, `Ψ̂ = 0`), the mean is
@@ -16,11 +16,12 @@
 
 use crate::axis::{AxisWeights, Run, Weight};
 use crate::grad::grad3;
+use crate::prefix::{fill_row, fill_rows, window, Row, Rows};
 
 /// `S_k[r]` for `k = 0, 1`.
-pub(crate) type Outer = [[i16; 256]; 2];
+pub(crate) type Outer = [Row; 2];
 /// `T_k[z][r]` for one component `k`: 128 KiB.
-pub(crate) type Inner2 = [[i16; 256]; 256];
+pub(crate) type Inner2 = Rows;
 
 /// The tables of one permutation, wherever they live (read-only data for the reference
 /// permutation, the heap for `TabledPerlin`).
@@ -39,44 +40,36 @@ impl<'a> Tables3<'a> {
     }
 }
 
-/// A 3D gradient component (±1 or 0) as an integer.
-const fn unit(g: f64) -> i16 {
-    if g > 0.0 {
-        1
-    } else if g < 0.0 {
-        -1
-    } else {
-        0
+/// Component `k` of each 3D gradient (±1 or 0) as an integer.
+const fn unit(k: usize) -> [i16; 256] {
+    let mut comp = [0; 256];
+    let mut h = 0;
+    while h < 256 {
+        #[allow(clippy::cast_possible_truncation)]
+        let g = grad3(h as u8)[k];
+        comp[h] = if g > 0.0 {
+            1
+        } else if g < 0.0 {
+            -1
+        } else {
+            0
+        };
+        h += 1;
     }
+    comp
 }
+
+const UNIT: [[i16; 256]; 3] = [unit(0), unit(1), unit(2)];
 
 /// Fills `S_0`, `S_1` for `perm`.
 pub(crate) const fn fill_outer(perm: &[u8; 256], s: &mut Outer) {
-    s[0][0] = 0;
-    s[1][0] = 0;
-    let mut r = 1;
-    while r < 256 {
-        let g = grad3(perm[r - 1]);
-        s[0][r] = s[0][r - 1] + unit(g[0]);
-        s[1][r] = s[1][r - 1] + unit(g[1]);
-        r += 1;
-    }
+    fill_row(perm, &UNIT[0], &mut s[0]);
+    fill_row(perm, &UNIT[1], &mut s[1]);
 }
 
-/// Fills `T_k` for `perm` in place (`const` for the reference tables; on the heap otherwise,
-/// so the 128 KiB never pass through a stack).
+/// Fills `T_k` for `perm` in place.
 pub(crate) const fn fill_inner(perm: &[u8; 256], k: usize, t: &mut Inner2) {
-    let mut z = 0;
-    while z < 256 {
-        t[z][0] = 0;
-        let mut r = 1;
-        while r < 256 {
-            let h = perm[(perm[r - 1] as usize + z) & 255];
-            t[z][r] = t[z][r - 1] + unit(grad3(h)[k]);
-            r += 1;
-        }
-        z += 1;
-    }
+    fill_rows(perm, &UNIT[k], t);
 }
 
 #[cfg(feature = "tables")]
@@ -115,8 +108,7 @@ impl Tables3<'_> {
     /// `Σ_{j<len} g_k(P[start + j])`, cyclic.
     #[inline(always)]
     fn s_window(&self, k: usize, start: u8, len: u8) -> f64 {
-        let s = &self.s[k & 1];
-        f64::from(s[usize::from(start.wrapping_add(len))] - s[usize::from(start)])
+        f64::from(window(&self.s[k & 1], start, len))
     }
 
     #[inline(always)]
@@ -128,8 +120,7 @@ impl Tables3<'_> {
 /// `Σ_{j<len} g_k(P[(P[start + j] + z) mod 256])`, cyclic.
 #[inline(always)]
 fn t_window(t: &Inner2, z: u8, start: u8, len: u8) -> f64 {
-    let row = &t[usize::from(z)];
-    f64::from(row[usize::from(start.wrapping_add(len))] - row[usize::from(start)])
+    f64::from(window(&t[usize::from(z)], start, len))
 }
 
 /// Rough cost of [`box_mean3`] in the unit of `sum::contract`'s estimates.

@@ -61,47 +61,33 @@ fn scaling(c: &mut Criterion) {
     // A seeded permutation: the table-free path of `Perlin` against `TabledPerlin`.
     let seeded = Perlin::seeded(2001);
     let tabled = inoise::TabledPerlin::new(seeded);
-    let mut g = c.benchmark_group("scaling_2d_seeded");
-    for cells in SIZES {
-        let bs = boxes::<2>(2, cells);
-        g.bench_function(BenchmarkId::new("plain", cells), |b| {
-            let mut i = 0;
-            b.iter(|| {
-                i = (i + 1) % BOXES;
-                seeded.inoise2(black_box(bs[i].0), black_box(bs[i].1))
-            })
-        });
-        g.bench_function(BenchmarkId::new("tabled", cells), |b| {
-            let mut i = 0;
-            b.iter(|| {
-                i = (i + 1) % BOXES;
-                tabled.inoise2(black_box(bs[i].0), black_box(bs[i].1))
-            })
-        });
+    macro_rules! seeded_dim {
+        ($d:literal, $group:literal, $f:ident) => {{
+            let mut g = c.benchmark_group($group);
+            for cells in SIZES {
+                let bs = boxes::<$d>($d, cells);
+                g.bench_function(BenchmarkId::new("plain", cells), |b| {
+                    let mut i = 0;
+                    b.iter(|| {
+                        i = (i + 1) % BOXES;
+                        seeded.$f(black_box(bs[i].0), black_box(bs[i].1))
+                    })
+                });
+                g.bench_function(BenchmarkId::new("tabled", cells), |b| {
+                    let mut i = 0;
+                    b.iter(|| {
+                        i = (i + 1) % BOXES;
+                        tabled.$f(black_box(bs[i].0), black_box(bs[i].1))
+                    })
+                });
+            }
+            g
+        }};
     }
+    let mut g = seeded_dim!(2, "scaling_2d_seeded", inoise2);
     g.bench_function("TabledPerlin::new", |b| b.iter(|| inoise::TabledPerlin::new(black_box(seeded))));
     g.finish();
-
-    // 3D likewise.
-    let mut g = c.benchmark_group("scaling_3d_seeded");
-    for cells in SIZES {
-        let bs = boxes::<3>(3, cells);
-        g.bench_function(BenchmarkId::new("plain", cells), |b| {
-            let mut i = 0;
-            b.iter(|| {
-                i = (i + 1) % BOXES;
-                seeded.inoise3(black_box(bs[i].0), black_box(bs[i].1))
-            })
-        });
-        g.bench_function(BenchmarkId::new("tabled", cells), |b| {
-            let mut i = 0;
-            b.iter(|| {
-                i = (i + 1) % BOXES;
-                tabled.inoise3(black_box(bs[i].0), black_box(bs[i].1))
-            })
-        });
-    }
-    g.finish();
+    seeded_dim!(3, "scaling_3d_seeded", inoise3).finish();
 }
 
 /// `inoise2` over a 4×4-cell box against the mean of k×k point samples at cell-stratified

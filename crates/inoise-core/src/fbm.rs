@@ -119,12 +119,8 @@ impl Fbm {
     #[must_use]
     pub fn bound(&self, dim: usize) -> f64 {
         let per_octave = crate::grad::L1_BOUND.get(dim.wrapping_sub(1)).copied().unwrap_or(f64::NAN);
-        let mut amplitude = 1.0;
-        let mut total = 0.0;
-        for _ in 0..self.octaves {
-            total += amplitude;
-            amplitude *= self.gain.abs();
-        }
+        // |gainⁱ| by repeated multiplication is |gain|ⁱ by repeated multiplication, bit for bit.
+        let total: f64 = self.octaves().map(|o| o.amplitude.abs()).sum();
         total * per_octave
     }
 

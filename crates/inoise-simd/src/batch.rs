@@ -5,7 +5,9 @@
 //! in 1D–4D and boxes in 1D–3D run 64 at a time through a block kernel: the hash chains on
 //! 64 byte lanes at once, the arithmetic in `f64x8` (the tail block is padded). Otherwise
 //! points and 1D, 3D, 4D boxes go through the scalar core one by one and small 2D boxes
-//! through the lane kernels, 8 `f32` or 4 `f64` at a time — each the faster choice measured on that build.
+//! through the lane kernels, 8 `f32` or 4 `f64` at a time: each the faster choice measured
+//! on that build. fBm (`fbm1..4`, `ifbm1..4`) goes octave by octave through the block kernel,
+//! or element by element through the scalar `Fbm`.
 //! Boxes crossing two or more lattice lines on some axis, and huge or non-finite inputs,
 //! always take the scalar core (with its prefix-sum tables).
 

@@ -1,4 +1,7 @@
-//! The fade curves and the per-axis weights they define, at a point and averaged over a piece.
+//! The fade curves and the per-axis weights they define, at a point and averaged over a piece,
+//! written once over a lane type ([`crate::kernel::Simd`]).
+
+use crate::kernel::{Scalar, Simd};
 
 /// The fade curve `f` that blends neighbouring lattice points along each axis.
 ///
@@ -23,17 +26,91 @@ pub enum Fade {
 }
 
 /// Weights and wavelet values of the two corners of a cell, at a point or averaged over a
-/// piece `[u0, u1]` of the cell (in local coordinates).
+/// piece `[u0, u1]` of the cell (in local coordinates), in `f64` or in lanes of a backend.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct CornerWeights {
+pub(crate) struct CornerWeights<F = f64> {
     /// Mean of `w` for the cell's low corner: `1 − f(t)`.
-    pub w_lo: f64,
+    pub w_lo: F,
     /// Mean of `w` for the high corner: `f(t)`.
-    pub w_hi: f64,
+    pub w_hi: F,
     /// Mean of `ψ` for the low corner: `t·(1 − f(t))`.
-    pub psi_lo: f64,
+    pub psi_lo: F,
     /// Mean of `ψ` for the high corner: `(t − 1)·f(t)`.
-    pub psi_hi: f64,
+    pub psi_hi: F,
+}
+
+impl<F: Copy> CornerWeights<F> {
+    #[inline(always)]
+    pub(crate) fn to_array(self) -> [F; 4] {
+        [self.w_lo, self.w_hi, self.psi_lo, self.psi_hi]
+    }
+
+    #[inline(always)]
+    pub(crate) fn from_array([w_lo, w_hi, psi_lo, psi_hi]: [F; 4]) -> Self {
+        Self { w_lo, w_hi, psi_lo, psi_hi }
+    }
+}
+
+/// `f(t)`: the quintic fade when `Q`, else the cubic one (Horner).
+#[inline(always)]
+pub(crate) fn curve<S: Simd, const Q: bool>(s: S, t: S::F) -> S::F {
+    let c = |v| s.splat(v);
+    if Q {
+        t * t * t * (t * (t * c(6.0) - c(15.0)) + c(10.0))
+    } else {
+        t * t * (c(3.0) - c(2.0) * t)
+    }
+}
+
+/// Corner weights at the point `t` of a cell.
+#[inline(always)]
+pub(crate) fn at<S: Simd, const Q: bool>(s: S, t: S::F) -> CornerWeights<S::F> {
+    let f = curve::<S, Q>(s, t);
+    let w_lo = s.splat(1.0) - f;
+    CornerWeights { w_lo, w_hi: f, psi_lo: t * w_lo, psi_hi: (t - s.splat(1.0)) * f }
+}
+
+/// Corner weights averaged over the piece `[u0, u1]` of a cell, `0 ≤ u0 ≤ u1 ≤ 1`.
+///
+/// Never a difference of antiderivatives: the mean of `t^k` is `s_k / (k + 1)` with
+/// `s_k = Σ_m u0^m u1^(k−m)`, a sum of non-negative terms, which equals `(k + 1)·u^k` when
+/// `u0 = u1 = u`, so a degenerate piece gives the point value (up to rounding).
+#[inline(always)]
+pub(crate) fn mean<S: Simd, const Q: bool>(s: S, u0: S::F, u1: S::F) -> CornerWeights<S::F> {
+    let c = |v| s.splat(v);
+    // s_k = u1·s_{k−1} + u0^k unrolled twice, s_k = u1²·s_{k−2} + u0^(k−1)·s_1, so the
+    // even and odd chains run side by side: half the latency, still no subtraction.
+    let s1 = u1 + u0;
+    let (p2, q2) = (u0 * u0, u1 * u1);
+    let p3 = p2 * u0;
+    let s2 = q2 + u0 * s1;
+    let s3 = (q2 + p2) * s1;
+    let s4 = q2 * s2 + p3 * s1;
+    // mean(f) and mean(t·f): coefficients c_k / (k + 1) against s_k.
+    let (f, tf) = if Q {
+        let p4 = p2 * p2;
+        let s5 = q2 * s3 + p4 * s1;
+        let s6 = q2 * s4 + p4 * u0 * s1;
+        (c(2.5) * s3 - c(3.0) * s4 + s5, c(2.0) * s4 - c(2.5) * s5 + c(6.0 / 7.0) * s6)
+    } else {
+        (s2 - c(0.5) * s3, c(0.75) * s3 - c(0.4) * s4)
+    };
+    let t = c(0.5) * s1;
+    CornerWeights { w_lo: c(1.0) - f, w_hi: f, psi_lo: t - tf, psi_hi: tf - f }
+}
+
+/// [`mean`] over `[0, u]`, where `s_k = u^k`: the same values, fewer operations.
+#[inline(always)]
+pub(crate) fn mean_from_zero<S: Simd, const Q: bool>(s: S, u: S::F) -> CornerWeights<S::F> {
+    let c = |v| s.splat(v);
+    let u2 = u * u;
+    let u3 = u2 * u;
+    let (f, tf) = if Q {
+        (u3 * (c(2.5) + u * (u - c(3.0))), u3 * u * (c(2.0) + u * (c(6.0 / 7.0) * u - c(2.5))))
+    } else {
+        (u2 * (c(1.0) - c(0.5) * u), u3 * (c(0.75) - c(0.4) * u))
+    };
+    CornerWeights { w_lo: c(1.0) - f, w_hi: f, psi_lo: c(0.5) * u - tf, psi_hi: tf - f }
 }
 
 impl Fade {
@@ -42,58 +119,36 @@ impl Fade {
     #[inline]
     pub fn eval(self, t: f64) -> f64 {
         match self {
-            Self::Quintic => t * t * t * (t * (t * 6.0 - 15.0) + 10.0),
-            Self::Cubic => t * t * (3.0 - 2.0 * t),
+            Self::Quintic => curve::<Scalar, true>(Scalar, t),
+            Self::Cubic => curve::<Scalar, false>(Scalar, t),
         }
     }
 
     /// Corner weights at the point `t` of a cell.
     #[inline(always)]
     pub(crate) fn at(self, t: f64) -> CornerWeights {
-        let f = self.eval(t);
-        let w_lo = 1.0 - f;
-        CornerWeights { w_lo, w_hi: f, psi_lo: t * w_lo, psi_hi: (t - 1.0) * f }
+        match self {
+            Self::Quintic => at::<Scalar, true>(Scalar, t),
+            Self::Cubic => at::<Scalar, false>(Scalar, t),
+        }
     }
 
-    /// Corner weights averaged over the piece `[u0, u1]` of a cell, `0 ≤ u0 ≤ u1 ≤ 1`.
-    ///
-    /// Never a difference of antiderivatives: the mean of `t^k` is `s_k / (k + 1)` with
-    /// `s_k = Σ_m u0^m u1^(k−m)`, a sum of non-negative terms, which equals `(k + 1)·u^k` when
-    /// `u0 = u1 = u`, so a degenerate piece gives the point value.
+    /// Corner weights averaged over the piece `[u0, u1]` of a cell (see [`mean`]).
     #[inline]
     pub(crate) fn mean(self, u0: f64, u1: f64) -> CornerWeights {
-        // s_k = u1·s_{k−1} + u0^k unrolled twice, s_k = u1²·s_{k−2} + u0^(k−1)·s_1, so the
-        // even and odd chains run side by side: half the latency, still no subtraction.
-        let s1 = u1 + u0;
-        let (p2, q2) = (u0 * u0, u1 * u1);
-        let p3 = p2 * u0;
-        let s2 = q2 + u0 * s1;
-        let s3 = (q2 + p2) * s1;
-        let s4 = q2 * s2 + p3 * s1;
-        // mean(f) and mean(t·f): coefficients c_k / (k + 1) against s_k.
-        let (f, tf) = match self {
-            Self::Quintic => {
-                let p4 = p2 * p2;
-                let s5 = q2 * s3 + p4 * s1;
-                let s6 = q2 * s4 + p4 * u0 * s1;
-                (2.5 * s3 - 3.0 * s4 + s5, 2.0 * s4 - 2.5 * s5 + (6.0 / 7.0) * s6)
-            }
-            Self::Cubic => (s2 - 0.5 * s3, 0.75 * s3 - 0.4 * s4),
-        };
-        let t = 0.5 * s1;
-        CornerWeights { w_lo: 1.0 - f, w_hi: f, psi_lo: t - tf, psi_hi: tf - f }
+        match self {
+            Self::Quintic => mean::<Scalar, true>(Scalar, u0, u1),
+            Self::Cubic => mean::<Scalar, false>(Scalar, u0, u1),
+        }
     }
 
-    /// [`Self::mean`] over `[0, u]`, where `s_k = u^k`: the same values, fewer operations.
-    #[inline]
+    /// Corner weights averaged over `[0, u]` (see [`mean_from_zero`]).
+    #[cfg(test)]
     pub(crate) fn mean_from_zero(self, u: f64) -> CornerWeights {
-        let u2 = u * u;
-        let u3 = u2 * u;
-        let (f, tf) = match self {
-            Self::Quintic => (u3 * (2.5 + u * (u - 3.0)), u3 * u * (2.0 + u * ((6.0 / 7.0) * u - 2.5))),
-            Self::Cubic => (u2 * (1.0 - 0.5 * u), u3 * (0.75 - 0.4 * u)),
-        };
-        CornerWeights { w_lo: 1.0 - f, w_hi: f, psi_lo: 0.5 * u - tf, psi_hi: tf - f }
+        match self {
+            Self::Quintic => mean_from_zero::<Scalar, true>(Scalar, u),
+            Self::Cubic => mean_from_zero::<Scalar, false>(Scalar, u),
+        }
     }
 
     /// Corner weights averaged over a whole cell.

@@ -119,6 +119,44 @@ pub fn grad4(h: u8) -> [f64; 4] {
     GRAD4[usize::from(h & 31)]
 }
 
+/// `COMPONENTS[D − 1][e][h]` is component `e` of the `D`-dimensional gradient of hash `h`, for
+/// `h < 32` (every set repeats with period 32 or less), so kernels on any lane type look up
+/// exactly these values. Unused components are zero.
+pub(crate) const COMPONENTS: [[[f64; 32]; 4]; 4] = {
+    let mut t = [[[0.0; 32]; 4]; 4];
+    let mut h = 0;
+    while h < 32 {
+        #[allow(clippy::cast_possible_truncation)]
+        let b = h as u8;
+        t[0][0][h] = GRAD1[h & 15];
+        let (g2, g3, g4) = (grad2(b), grad3(b), GRAD4[h]);
+        let mut e = 0;
+        while e < 4 {
+            if e < 2 {
+                t[1][e][h] = g2[e];
+            }
+            if e < 3 {
+                t[2][e][h] = g3[e];
+            }
+            t[3][e][h] = g4[e];
+            e += 1;
+        }
+        h += 1;
+    }
+    t
+};
+
+/// The gradient of hash `h` in dimension `D` (1 to 4), from [`COMPONENTS`].
+#[inline(always)]
+pub(crate) fn grad_of<const D: usize>(h: u8) -> [f64; D] {
+    const { assert!(D >= 1 && D <= 4, "dimensions are 1 to 4") };
+    let mut g = [0.0; D];
+    for (ge, table) in g.iter_mut().zip(&COMPONENTS[D - 1]) {
+        *ge = table[usize::from(h & 31)];
+    }
+    g
+}
+
 /// The bound `max ‖g‖₁` of each dimension's gradients, which bounds the noise (see crate docs).
 pub(crate) const L1_BOUND: [f64; 4] = [1.0, 1.5, 2.0, 3.0];
 

@@ -1,4 +1,7 @@
-//! Splitting a coordinate exactly into a lattice cell and a fraction (DESIGN.md §3.1).
+//! Splitting a coordinate exactly into a lattice cell and a fraction (docs/MATH.md, "The
+//! lattice split").
+
+use crate::kernel::{self, Scalar, ROUNDABLE, ROUNDER};
 
 /// Beyond 2^52 in magnitude every `f64` is an integer.
 const ALL_INTEGERS: f64 = 4_503_599_627_370_496.0;
@@ -14,38 +17,20 @@ pub(crate) struct Split {
     pub t: f64,
 }
 
-/// `1.5 · 2^52`: for `|x| < 2^51`, `x + ROUNDER` lies in `[2^52, 2^53)`, where the spacing of
-/// doubles is 1, so the addition rounds `x` to the nearest integer and the low mantissa bits
-/// hold that integer plus `2^51` (≡ 0 mod 256).
-const ROUNDER: f64 = 6_755_399_441_055_744.0;
-
-/// Below `2^51` in magnitude the rounding addition is exact up to its intended rounding.
-const ROUNDABLE: f64 = 2_251_799_813_685_248.0;
-
 /// Splits `x` into lattice cell, its residue mod 256, and the fraction in the cell.
 ///
-/// For `|x| < 2^51` the cell comes from a rounding addition, branch-free and without a
-/// float–integer conversion (whose saturation checks cost as much as the rest); larger
-/// magnitudes go through [`split_far`]. The one inexact case: for `x` in `(-2^-54, 0)`,
-/// `x + 1` rounds to 1, so `x` is taken as the lattice point 0, a displacement below 2^-54.
+/// For `|x| < 2^51` the cell comes from the rounding addition of [`kernel::split_near`], the
+/// same code every SIMD backend runs; larger magnitudes go through [`split_far`]. The one
+/// inexact case: for `x` in `(-2^-54, 0)`, `x + 1` rounds to 1, so `x` is taken as the lattice
+/// point 0, a displacement below 2^-54.
 #[inline(always)]
 pub(crate) fn split(x: f64) -> Split {
     if x.abs() < ROUNDABLE {
-        let biased = x + ROUNDER;
-        let nearest = biased - ROUNDER;
-        // All ones when x lies below its nearest integer (or is −0.0, fixed by the carry).
-        // A mask from the sign bit, not an `if`: the case is a coin flip, and an `f64`
-        // select without SSE4.1 is compiled to a branch that mispredicts half the time.
-        #[allow(clippy::cast_possible_wrap, clippy::cast_sign_loss)]
-        let below = (((x - nearest).to_bits() as i64) >> 63) as u64;
-        let one_if_below = f64::from_bits(below & 1f64.to_bits());
-        let cell = nearest - one_if_below;
-        let t = x - cell;
-        // `t == 1` only for a tiny negative `x` (see above) or −0.0: the lattice point above.
-        let carry = t >= 1.0;
+        let (cell, t) = kernel::split_near(Scalar, x);
+        // `cell + ROUNDER` holds the cell in its low mantissa bits (see `ROUNDER`).
         #[allow(clippy::cast_possible_truncation)]
-        let residue = (biased.to_bits().wrapping_sub(below & 1) as u8).wrapping_add(u8::from(carry));
-        Split { cell: if carry { cell + 1.0 } else { cell }, residue, t: if carry { 0.0 } else { t } }
+        let residue = (cell + ROUNDER).to_bits() as u8;
+        Split { cell, residue, t }
     } else {
         split_far(x)
     }

@@ -97,10 +97,10 @@ mod fade;
 mod fbm;
 mod float;
 mod grad;
+pub mod kernel;
 mod lattice;
 mod perlin;
 mod perm;
-mod point;
 #[cfg_attr(not(any(feature = "tables", feature = "alloc")), allow(dead_code))]
 mod prefix;
 mod sum;

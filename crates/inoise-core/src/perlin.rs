@@ -1,19 +1,28 @@
 //! The public noise generator: a permutation and a fade curve.
 
 use crate::axis::AxisWeights;
-use crate::corners::{corner_sum, Corners};
+use crate::corners;
 use crate::fade::Fade;
 use crate::float::{widen, Float};
-use crate::grad::{grad1, grad2, grad3, grad4};
-use crate::lattice::split;
+use crate::grad::grad_of;
+use crate::kernel::{self, Scalar, Tables};
 use crate::perm::{self, PermutationError, REFERENCE_PERMUTATION};
-use crate::point;
-use crate::sum::{self, Grad};
+use crate::sum;
 use crate::tables::{self, Tables2};
 use crate::tables3::{self, Tables3};
 
 /// Prefix-sum tables built for a field's permutation, where it has them: 2D (O(1) boxes) and
 /// 3D (O(n) boxes).
+/// Each coordinate as a one-element block of the [`Scalar`] kernels.
+#[inline(always)]
+fn lanes<const D: usize>(p: [f64; D]) -> [[f64; 1]; D] {
+    let mut out = [[0.0]; D];
+    for (o, v) in out.iter_mut().zip(p) {
+        *o = [v];
+    }
+    out
+}
+
 #[derive(Clone, Copy, Debug, Default)]
 pub(crate) struct Accel<'a> {
     pub two: Option<Tables2<'a>>,
@@ -139,60 +148,32 @@ impl Perlin {
     }
 
     #[inline(always)]
-    fn point<T: Float, const D: usize>(&self, p: [T; D], grad: impl Grad<D>) -> T {
-        T::from_f64(point::noise(&self.perm, self.fade, widen(p), grad))
+    pub(crate) fn point<T: Float, const D: usize>(&self, p: [T; D]) -> T {
+        let (v, _) = kernel::noise(Scalar, &Tables::new(Scalar, self), &lanes(widen(p)), 1);
+        T::from_f64(v[0])
     }
 
     /// The box mean in `f64`: NaN for any non-finite coordinate, axes swapped where reversed.
     ///
-    /// A non-finite coordinate either fails the small-box test and is caught in
-    /// [`Self::large_box_mean`], or, with both ends the same infinity, gives NaN fractions and
-    /// so NaN weights.
+    /// The kernel takes boxes crossing at most one lattice line per axis (and all-degenerate
+    /// ones); the rest, non-finite coordinates among them (whose cells are ±∞ or NaN, so never
+    /// within one line of the other end), go to [`Self::large_box_mean`].
     ///
     /// `accel` holds prefix sums built for this permutation, if any.
     #[inline]
-    pub(crate) fn box_mean<T: Float, const D: usize>(
-        &self,
-        lo: [T; D],
-        hi: [T; D],
-        grad: impl Grad<D>,
-        accel: Accel<'_>,
-    ) -> T {
+    pub(crate) fn box_mean<T: Float, const D: usize>(&self, lo: [T; D], hi: [T; D], accel: Accel<'_>) -> T {
         let (lo, hi) = (widen(lo), widen(hi));
-        if lo == hi {
-            // All axes degenerate: the point value, bit for bit.
-            return T::from_f64(point::noise(&self.perm, self.fade, lo, grad));
+        let (v, ok) = kernel::box_mean(Scalar, &Tables::new(Scalar, self), &lanes(lo), &lanes(hi), 1);
+        if ok == 0 {
+            return T::from_f64(self.large_box_mean(lo, hi, accel));
         }
-        let ordered = |e: usize| {
-            if lo[e] <= hi[e] {
-                (lo[e], hi[e])
-            } else {
-                (hi[e], lo[e])
-            }
-        };
-        // At most one lattice line crossed per axis: the corner kernel; else the general sums.
-        let mut corners = [Corners::EMPTY; D];
-        for (e, c) in corners.iter_mut().enumerate() {
-            let (a, b) = ordered(e);
-            let Some(small) = Corners::small_box(self.fade, a, b) else {
-                return T::from_f64(self.large_box_mean(lo, hi, grad, accel));
-            };
-            *c = small;
-        }
-        T::from_f64(corner_sum(&self.perm, &corners, grad))
+        T::from_f64(v[0])
     }
 
-    /// Boxes crossing two or more lattice lines on some axis, and non-finite input (whose
-    /// cells are ±∞ or NaN, so never within one line of the other end). Out of line so the
-    /// small-box path stays compact.
+    /// Boxes crossing two or more lattice lines on some axis, and non-finite input. Out of
+    /// line so the small-box path stays compact.
     #[inline(never)]
-    fn large_box_mean<const D: usize>(
-        &self,
-        lo: [f64; D],
-        hi: [f64; D],
-        grad: impl Grad<D>,
-        accel: Accel<'_>,
-    ) -> f64 {
+    fn large_box_mean<const D: usize>(&self, lo: [f64; D], hi: [f64; D], accel: Accel<'_>) -> f64 {
         if lo.iter().chain(&hi).any(|v| !v.is_finite()) {
             return f64::NAN;
         }
@@ -210,20 +191,14 @@ impl Perlin {
                 return tables3::box_mean3(t, x, y, z);
             }
         }
-        // A few cells per axis (at most 8 lattice points mod 256): the corner kernel's tight
-        // loops, up to 8^D points, beat the general sums.
-        let mut corners = [Corners::<8>::EMPTY; D];
-        let mut fits = true;
-        for (c, axis) in corners.iter_mut().zip(&axes) {
-            match Corners::from_axis(axis) {
-                Some(k) => *c = k,
-                None => fits = false,
+        // A few cells per axis (at most 8 lattice points mod 256): the small-box kernel's
+        // contraction, up to 8^D points, beats the general sums.
+        if D >= 2 {
+            if let Some(value) = corners::contract_few(self, &axes) {
+                return value;
             }
         }
-        if fits {
-            return corner_sum(&self.perm, &corners, grad);
-        }
-        sum::contract(&self.perm, &axes, grad)
+        sum::contract(&self.perm, &axes, grad_of::<D>)
     }
 
     /// The compile-time tables, when this is the reference permutation and the `tables`
@@ -260,7 +235,7 @@ impl Perlin {
     #[must_use]
     #[inline]
     pub fn noise1<T: Float>(&self, x: T) -> T {
-        self.point([x], grad1)
+        self.point([x])
     }
 
     /// 2D noise at `p`.
@@ -272,7 +247,7 @@ impl Perlin {
     #[must_use]
     #[inline]
     pub fn noise2<T: Float>(&self, p: impl Into<[T; 2]>) -> T {
-        self.point(p.into(), grad2)
+        self.point(p.into())
     }
 
     /// 3D noise at `p`: Perlin's `ImprovedNoise.noise(x, y, z)` for [`Perlin::improved`].
@@ -285,7 +260,7 @@ impl Perlin {
     #[must_use]
     #[inline]
     pub fn noise3<T: Float>(&self, p: impl Into<[T; 3]>) -> T {
-        self.point(p.into(), grad3)
+        self.point(p.into())
     }
 
     /// 4D noise at `p`.
@@ -298,7 +273,7 @@ impl Perlin {
     #[must_use]
     #[inline]
     pub fn noise4<T: Float>(&self, p: impl Into<[T; 4]>) -> T {
-        self.point(p.into(), grad4)
+        self.point(p.into())
     }
 
     /// The exact mean of [`noise1`](Self::noise1) over `[lo, hi]`.
@@ -312,35 +287,7 @@ impl Perlin {
     #[must_use]
     #[inline]
     pub fn inoise1<T: Float>(&self, lo: T, hi: T) -> T {
-        // 1D has its own small-box kernel: the mean is `Σ g Ψ̂` alone (no weights to carry),
-        // over 2 lattice points inside a cell or 3 across one line.
-        let (a, b) = (lo.to_f64(), hi.to_f64());
-        let (a, b) = if a <= b { (a, b) } else { (b, a) };
-        if a == b {
-            return self.noise1(lo);
-        }
-        let sa = split(a);
-        let g = |r: u8| grad1(self.perm[usize::from(r)])[0];
-        let r = sa.residue;
-        // `b − cell` is `b`'s fraction whenever `b` is in the same cell (exact there, as in
-        // `split`), so the common case needs one split.
-        let tb = b - sa.cell;
-        if tb < 1.0 {
-            let m = self.fade.mean(sa.t, tb);
-            return T::from_f64(g(r) * m.psi_lo + g(r.wrapping_add(1)) * m.psi_hi);
-        }
-        if tb < 2.0 {
-            // One line crossed. `b − next` is `b`'s own fraction, exact, except when `tb`
-            // rounded up to 1 from below: then it is a tiny negative, a piece of length 0.
-            // (Both pieces computed unconditionally, to spare the branch above its
-            // mispredictions, measured slower.)
-            let (la, lb) = (1.0 - sa.t, (b - (sa.cell + 1.0)).max(0.0));
-            let (ma, mb) = (self.fade.mean(sa.t, 1.0), self.fade.mean_from_zero(lb));
-            let (g0, g1, g2) = (g(r), g(r.wrapping_add(1)), g(r.wrapping_add(2)));
-            let sum = la * (g0 * ma.psi_lo + g1 * ma.psi_hi) + lb * (g1 * mb.psi_lo + g2 * mb.psi_hi);
-            return T::from_f64(sum / (la + lb));
-        }
-        T::from_f64(self.large_box_mean([a], [b], grad1, Accel::default()))
+        self.box_mean([lo], [hi], Accel::default())
     }
 
     /// The exact mean of [`noise2`](Self::noise2) over the box `[lo, hi]`.
@@ -353,7 +300,7 @@ impl Perlin {
     #[must_use]
     #[inline]
     pub fn inoise2<T: Float>(&self, lo: impl Into<[T; 2]>, hi: impl Into<[T; 2]>) -> T {
-        self.box_mean(lo.into(), hi.into(), grad2, self.reference_accel())
+        self.box_mean(lo.into(), hi.into(), self.reference_accel())
     }
 
     /// The exact mean of [`noise3`](Self::noise3) over the box `[lo, hi]`.
@@ -367,7 +314,7 @@ impl Perlin {
     #[must_use]
     #[inline]
     pub fn inoise3<T: Float>(&self, lo: impl Into<[T; 3]>, hi: impl Into<[T; 3]>) -> T {
-        self.box_mean(lo.into(), hi.into(), grad3, self.reference_accel())
+        self.box_mean(lo.into(), hi.into(), self.reference_accel())
     }
 
     /// The exact mean of [`noise4`](Self::noise4) over the box `[lo, hi]`.
@@ -380,13 +327,14 @@ impl Perlin {
     #[must_use]
     #[inline]
     pub fn inoise4<T: Float>(&self, lo: impl Into<[T; 4]>, hi: impl Into<[T; 4]>) -> T {
-        self.box_mean(lo.into(), hi.into(), grad4, Accel::default())
+        self.box_mean(lo.into(), hi.into(), Accel::default())
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::grad::{grad3, grad4};
 
     #[cfg(feature = "tables")]
     #[test]
@@ -399,7 +347,7 @@ mod tests {
             let axes: [AxisWeights; 2] =
                 core::array::from_fn(|e| AxisWeights::mean(n.fade, lo[e], lo[e] + w[e]));
             let tabled = tables::box_mean2(&n.perm, tables::REFERENCE_TABLES2, &axes[0], &axes[1]);
-            let plain = sum::contract(&n.perm, &axes, grad2);
+            let plain = sum::contract(&n.perm, &axes, crate::grad::grad2);
             assert!((tabled - plain).abs() <= 1e-14, "{lo:?} + {w:?}: tabled {tabled} plain {plain}");
         }
     }

@@ -7,7 +7,6 @@ use alloc::vec;
 use core::fmt;
 
 use crate::float::Float;
-use crate::grad::{grad2, grad3};
 use crate::perlin::{Accel, Perlin};
 use crate::tables::{fill_prefix0, fill_prefix1, Prefix0, Prefix1, Tables2};
 use crate::tables3::{fill_inner, fill_outer, Inner2, Outer, Tables3};
@@ -129,7 +128,7 @@ impl TabledPerlin {
     #[must_use]
     #[inline]
     pub fn inoise2<T: Float>(&self, lo: impl Into<[T; 2]>, hi: impl Into<[T; 2]>) -> T {
-        self.noise.box_mean(lo.into(), hi.into(), grad2, self.accel())
+        self.noise.box_mean(lo.into(), hi.into(), self.accel())
     }
 
     /// [`Perlin::noise3`] of the wrapped field.
@@ -160,7 +159,7 @@ impl TabledPerlin {
     #[must_use]
     #[inline]
     pub fn inoise3<T: Float>(&self, lo: impl Into<[T; 3]>, hi: impl Into<[T; 3]>) -> T {
-        self.noise.box_mean(lo.into(), hi.into(), grad3, self.accel())
+        self.noise.box_mean(lo.into(), hi.into(), self.accel())
     }
 }
 
@@ -182,6 +181,7 @@ impl fmt::Debug for TabledPerlin {
 mod tests {
     use super::*;
     use crate::axis::AxisWeights;
+    use crate::grad::{grad2, grad3};
     use crate::sum;
 
     /// Heap tables against the table-free sums, for seeded permutations and both fades, on

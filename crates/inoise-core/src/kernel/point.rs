@@ -1,0 +1,117 @@
+//! Point noise over a block: the classic lerp form over the `2^D` corners of each element's
+//! cell, `Σ_x w_x Σ_y w_y … g(L)·(p − L)`.
+
+use super::{Simd, Split, Tables};
+use crate::fade::{curve, Fade};
+
+/// Corners of a 4D cell, the most any dimension has.
+const CORNERS: usize = 16;
+
+/// `Σ_corners Π_e w_e · dot(corner)`, one axis per level, the first axis outermost (corner
+/// index bits from the first axis down), as nested lerps: pure values, no array to index.
+macro_rules! lerp {
+    ($dot:ident, $c:expr, $w:ident) => {
+        $w.0 * $dot(2 * $c) + $w.1 * $dot(2 * $c + 1)
+    };
+    ($dot:ident, $c:expr, $w:ident $(, $rest:ident)+) => {
+        $w.0 * lerp!($dot, 2 * $c $(, $rest)+) + $w.1 * lerp!($dot, 2 * $c + 1 $(, $rest)+)
+    };
+}
+
+/// The noise of dimension `D` at every element of a block (`x[e]` holds coordinate `e`), and
+/// the bit mask of the elements computed here (the others are for the scalar core). Only the
+/// first `chunks` chunks are computed (at least 1, at most [`Simd::CHUNKS`]); the others are
+/// left at zero.
+///
+/// ```
+/// use inoise_core::kernel::{self, Scalar, Tables};
+/// let n = inoise_core::Perlin::improved();
+/// let (v, _) = kernel::noise(Scalar, &Tables::<Scalar, 2>::new(Scalar, &n), &[[1.25], [3.5]], 1);
+/// assert_eq!(v[0], n.noise2([1.25, 3.5]));
+/// ```
+#[inline(always)]
+pub fn noise<S: Simd, const D: usize>(
+    s: S,
+    tables: &Tables<'_, S, D>,
+    x: &[S::Block; D],
+    chunks: usize,
+) -> (S::Block, u64) {
+    let chunks = chunks.clamp(1, S::CHUNKS);
+    // One kernel per fade, chosen once: a fade match per axis would cost a branch each.
+    match tables.fade {
+        Fade::Quintic => noise_with::<S, D, true>(s, tables, x, chunks),
+        Fade::Cubic => noise_with::<S, D, false>(s, tables, x, chunks),
+    }
+}
+
+#[inline(always)]
+fn noise_with<S: Simd, const D: usize, const Q: bool>(
+    s: S,
+    tables: &Tables<'_, S, D>,
+    x: &[S::Block; D],
+    chunks: usize,
+) -> (S::Block, u64) {
+    let mut axes = [s.split(&x[0], chunks); D];
+    for e in 1..D {
+        axes[e] = s.split(&x[e], chunks);
+    }
+    let grads = corner_gradients(s, tables, &axes);
+    let one = s.splat(1.0);
+    let mut out = s.block(s.splat(0.0));
+    for (k, o) in out.as_mut().iter_mut().take(chunks).enumerate() {
+        let t: [S::F; D] = core::array::from_fn(|e| axes[e].t.as_ref()[k]);
+        // `g·(p − L)` at corner `c`, whose bit `D − 1 − e` says whether axis `e` is at the
+        // cell's high side.
+        let dot = |c: usize| {
+            let mut dot = one;
+            for (e, (g, te)) in grads[c].iter().zip(t).enumerate() {
+                let g = s.grad_chunk(&tables.grad[e], g, k);
+                let d = if (c >> (D - 1 - e)) & 1 == 1 { te - one } else { te };
+                // The first product on its own: `0 + x` is not `x` for `x = −0`.
+                dot = if e == 0 { g * d } else { dot + g * d };
+            }
+            dot
+        };
+        let w: [(S::F, S::F); D] = core::array::from_fn(|e| {
+            let w1 = curve::<S, Q>(s, t[e]);
+            (one - w1, w1)
+        });
+        *o = match w.as_slice() {
+            [x] => lerp!(dot, 0, x),
+            [x, y] => lerp!(dot, 0, x, y),
+            [x, y, z] => lerp!(dot, 0, x, y, z),
+            [x, y, z, v] => lerp!(dot, 0, x, y, z, v),
+            _ => unreachable!("`Tables::new` admits dimensions 1 to 4"),
+        };
+    }
+    let ok = axes.iter().fold(u64::MAX, |m, a| m & a.ok);
+    (out, ok)
+}
+
+/// The gradient components of every corner of every element's cell: the hash chains
+/// `P[… P[P[X] + Y] …]` on whole blocks of bytes, corners in the order of [`noise_with`].
+#[inline(always)]
+fn corner_gradients<S: Simd, const D: usize>(
+    s: S,
+    tables: &Tables<'_, S, D>,
+    axes: &[Split<S>; D],
+) -> [[S::GradBytes; D]; CORNERS] {
+    let mut hash = [s.u8_splat(0); CORNERS];
+    let mut count = 1;
+    let one = s.u8_splat(1);
+    for axis in axes {
+        for j in (0..count).rev() {
+            let base = s.u8_add(hash[j], axis.residue);
+            hash[2 * j] = s.lookup(&tables.perm, base);
+            hash[2 * j + 1] = s.lookup(&tables.perm, s.u8_add(base, one));
+        }
+        count *= 2;
+    }
+    let mut grads = [[S::GradBytes::default(); D]; CORNERS];
+    for (g, &h) in grads.iter_mut().zip(&hash).take(1 << D) {
+        for (ge, table) in g.iter_mut().zip(&tables.grad) {
+            *ge = s.grad_lookup(table, h);
+        }
+    }
+    grads
+}

@@ -1,69 +1,104 @@
-//! SIMD batches against the scalar core on the same pre-generated random inputs (4096).
-//! Run for the host CPU: `RUSTFLAGS="-C target-cpu=native" cargo bench --bench simd`
-//! (and without RUSTFLAGS for the default build).
+//! Batch kernels on every backend this CPU supports against the scalar core, on the same
+//! pre-generated random inputs (4096; boxes at most 0.6 cells per axis), in one run:
+//! `cargo bench --bench simd` (default build flags). The backend of the `batch::` free
+//! functions is `Backend::active()`, which `INOISE_SIMD` overrides; these benches name
+//! each backend explicitly through `Batch::with_backend`. `-- --list` shows the groups.
 
-use criterion::{criterion_group, criterion_main, Criterion, Throughput};
-use inoise::simd::batch;
+use criterion::measurement::WallTime;
+use criterion::{criterion_group, criterion_main, BenchmarkGroup, Criterion, Throughput};
+use inoise::simd::{lanes, wide::f32x8, Backend, Batch, Lane};
 use inoise::{Fbm, Perlin};
 use std::hint::black_box;
 
 const N: usize = 4096;
 
-fn inputs<const D: usize>(seed: u64) -> (Vec<[f32; D]>, Vec<[f32; D]>) {
+fn inputs<const D: usize>(seed: u64) -> (Vec<[f64; D]>, Vec<[f64; D]>) {
     let mut rng = fastrand::Rng::with_seed(seed);
-    let lo: Vec<[f32; D]> = (0..N).map(|_| core::array::from_fn(|_| rng.f32() * 200.0 - 100.0)).collect();
-    let hi = lo.iter().map(|p| p.map(|x| x + 0.6 * rng.f32())).collect();
+    let lo: Vec<[f64; D]> = (0..N).map(|_| core::array::from_fn(|_| rng.f64() * 200.0 - 100.0)).collect();
+    let hi = lo.iter().map(|p| p.map(|x| x + 0.6 * rng.f64())).collect();
     (lo, hi)
+}
+
+fn narrow<const D: usize>(v: &[[f64; D]]) -> Vec<[f32; D]> {
+    v.iter().map(|p| p.map(|x| x as f32)).collect()
+}
+
+fn backends() -> impl Iterator<Item = Backend> {
+    Backend::ALL.into_iter().filter(|b| b.is_supported())
+}
+
+/// `noise3`, `inoise2` and `inoise3` in element type `T`, every backend.
+fn group<T: inoise::simd::batch::BatchFloat>(
+    g: &mut BenchmarkGroup<'_, WallTime>,
+    n: &Perlin,
+    (p3, h3): &(Vec<[T; 3]>, Vec<[T; 3]>),
+    (p2, h2): &(Vec<[T; 2]>, Vec<[T; 2]>),
+) {
+    let mut out = vec![T::default(); N];
+    for b in backends() {
+        let batch = Batch::with_backend(n, b).expect("listed as supported");
+        g.bench_function(format!("noise3/{b}"), |bench| bench.iter(|| batch.noise3(black_box(p3), &mut out)));
+        g.bench_function(format!("inoise2/{b}"), |bench| {
+            bench.iter(|| batch.inoise2(black_box(p2), h2, &mut out))
+        });
+        g.bench_function(format!("inoise3/{b}"), |bench| {
+            bench.iter(|| batch.inoise3(black_box(p3), h3, &mut out))
+        });
+    }
 }
 
 fn simd(c: &mut Criterion) {
     let n = Perlin::improved();
-    let mut out = vec![0.0f32; N];
     let (p3, h3) = inputs::<3>(1);
     let (p2, h2) = inputs::<2>(2);
     let mut g = c.benchmark_group("simd_f32");
     g.throughput(Throughput::Elements(N as u64));
-    g.bench_function("noise3/scalar", |b| {
+    group::<f32>(&mut g, &n, &(narrow(&p3), narrow(&h3)), &(narrow(&p2), narrow(&h2)));
+    g.finish();
+    let mut g = c.benchmark_group("simd_f64");
+    g.throughput(Throughput::Elements(N as u64));
+    group::<f64>(&mut g, &n, &(p3.clone(), h3), &(p2.clone(), h2.clone()));
+    g.finish();
+
+    // One `f32x8` at a time through `lanes::noise3` (on the active backend) against the
+    // scalar core point by point.
+    let x: Vec<[f32x8; 3]> = narrow(&p3)
+        .chunks_exact(8)
+        .map(|c| core::array::from_fn(|e| f32x8::from_array(core::array::from_fn(|i| c[i][e]))))
+        .collect();
+    let mut g = c.benchmark_group("lanes_f32x8");
+    g.throughput(Throughput::Elements(N as u64));
+    g.bench_function("noise3/scalar core", |b| {
         b.iter(|| {
-            for (o, p) in out.iter_mut().zip(&p3) {
-                *o = n.noise3(black_box(*p));
+            let mut acc = 0.0f32;
+            for v in &x {
+                for i in 0..8 {
+                    acc += n.noise3(black_box(core::array::from_fn::<f32, 3, _>(|e| v[e].to_array()[i])));
+                }
             }
+            acc
         })
     });
-    g.bench_function("noise3/batch", |b| b.iter(|| batch::noise3(&n, black_box(&p3), &mut out)));
-    g.bench_function("inoise2<=0.6/scalar", |b| {
-        b.iter(|| {
-            for ((o, l), h) in out.iter_mut().zip(&p2).zip(&h2) {
-                *o = n.inoise2(black_box(*l), *h);
-            }
-        })
+    g.bench_function(format!("noise3/{}", Backend::active()), |b| {
+        b.iter(|| x.iter().map(|v| lanes::noise3(&n, black_box(*v)).to_array()[0]).sum::<f32>())
     });
-    g.bench_function("inoise2<=0.6/batch", |b| b.iter(|| batch::inoise2(&n, black_box(&p2), &h2, &mut out)));
-    g.bench_function("inoise3<=0.6/scalar", |b| {
-        b.iter(|| {
-            for ((o, l), h) in out.iter_mut().zip(&p3).zip(&h3) {
-                *o = n.inoise3(black_box(*l), *h);
-            }
-        })
-    });
-    g.bench_function("inoise3<=0.6/batch", |b| b.iter(|| batch::inoise3(&n, black_box(&p3), &h3, &mut out)));
     g.finish();
 
     // 8-octave fBm over pixel footprints of at most 1/64 cell (64 pixels per lattice cell at
     // the base octave, so up to 2 cells at the top one).
     let f = Fbm::new(n, 8, 2.0, 0.5).expect("constant fBm parameters are valid");
+    let (l2, h2) = (narrow(&p2), narrow(&h2));
     let fine: Vec<[f32; 2]> =
-        p2.iter().zip(&h2).map(|(l, h)| [0, 1].map(|e| l[e] + (h[e] - l[e]) / 38.4)).collect();
+        l2.iter().zip(&h2).map(|(l, h)| [0, 1].map(|e| l[e] + (h[e] - l[e]) / 38.4)).collect();
+    let mut out = vec![0.0f32; N];
     let mut g = c.benchmark_group("simd_f32_fbm8");
     g.throughput(Throughput::Elements(N as u64));
-    g.bench_function("ifbm2/scalar", |b| {
-        b.iter(|| {
-            for ((o, l), h) in out.iter_mut().zip(&p2).zip(&fine) {
-                *o = f.ifbm2(black_box(*l), *h);
-            }
-        })
-    });
-    g.bench_function("ifbm2/batch", |b| b.iter(|| batch::ifbm2(&f, black_box(&p2), &fine, &mut out)));
+    for b in backends() {
+        let batch = Batch::with_backend(&f, b).expect("listed as supported");
+        g.bench_function(format!("ifbm2/{b}"), |bench| {
+            bench.iter(|| batch.ifbm2(black_box(&l2), &fine, &mut out))
+        });
+    }
     g.finish();
 }
 

@@ -54,11 +54,10 @@ impl<F: Copy> CornerWeights<F> {
 /// `f(t)`: the quintic fade when `Q`, else the cubic one (Horner).
 #[inline(always)]
 pub(crate) fn curve<S: Simd, const Q: bool>(s: S, t: S::F) -> S::F {
-    let c = |v| s.splat(v);
     if Q {
-        t * t * t * (t * (t * c(6.0) - c(15.0)) + c(10.0))
+        t * t * t * (t * (t * s.splat(6.0) - s.splat(15.0)) + s.splat(10.0))
     } else {
-        t * t * (c(3.0) - c(2.0) * t)
+        t * t * (s.splat(3.0) - s.splat(2.0) * t)
     }
 }
 
@@ -77,7 +76,6 @@ pub(crate) fn at<S: Simd, const Q: bool>(s: S, t: S::F) -> CornerWeights<S::F> {
 /// `u0 = u1 = u`, so a degenerate piece gives the point value (up to rounding).
 #[inline(always)]
 pub(crate) fn mean<S: Simd, const Q: bool>(s: S, u0: S::F, u1: S::F) -> CornerWeights<S::F> {
-    let c = |v| s.splat(v);
     // s_k = u1·s_{k−1} + u0^k unrolled twice, s_k = u1²·s_{k−2} + u0^(k−1)·s_1, so the
     // even and odd chains run side by side: half the latency, still no subtraction.
     let s1 = u1 + u0;
@@ -91,26 +89,31 @@ pub(crate) fn mean<S: Simd, const Q: bool>(s: S, u0: S::F, u1: S::F) -> CornerWe
         let p4 = p2 * p2;
         let s5 = q2 * s3 + p4 * s1;
         let s6 = q2 * s4 + p4 * u0 * s1;
-        (c(2.5) * s3 - c(3.0) * s4 + s5, c(2.0) * s4 - c(2.5) * s5 + c(6.0 / 7.0) * s6)
+        (
+            s.splat(2.5) * s3 - s.splat(3.0) * s4 + s5,
+            s.splat(2.0) * s4 - s.splat(2.5) * s5 + s.splat(6.0 / 7.0) * s6,
+        )
     } else {
-        (s2 - c(0.5) * s3, c(0.75) * s3 - c(0.4) * s4)
+        (s2 - s.splat(0.5) * s3, s.splat(0.75) * s3 - s.splat(0.4) * s4)
     };
-    let t = c(0.5) * s1;
-    CornerWeights { w_lo: c(1.0) - f, w_hi: f, psi_lo: t - tf, psi_hi: tf - f }
+    let t = s.splat(0.5) * s1;
+    CornerWeights { w_lo: s.splat(1.0) - f, w_hi: f, psi_lo: t - tf, psi_hi: tf - f }
 }
 
 /// [`mean`] over `[0, u]`, where `s_k = u^k`: the same values, fewer operations.
 #[inline(always)]
 pub(crate) fn mean_from_zero<S: Simd, const Q: bool>(s: S, u: S::F) -> CornerWeights<S::F> {
-    let c = |v| s.splat(v);
     let u2 = u * u;
     let u3 = u2 * u;
     let (f, tf) = if Q {
-        (u3 * (c(2.5) + u * (u - c(3.0))), u3 * u * (c(2.0) + u * (c(6.0 / 7.0) * u - c(2.5))))
+        (
+            u3 * (s.splat(2.5) + u * (u - s.splat(3.0))),
+            u3 * u * (s.splat(2.0) + u * (s.splat(6.0 / 7.0) * u - s.splat(2.5))),
+        )
     } else {
-        (u2 * (c(1.0) - c(0.5) * u), u3 * (c(0.75) - c(0.4) * u))
+        (u2 * (s.splat(1.0) - s.splat(0.5) * u), u3 * (s.splat(0.75) - s.splat(0.4) * u))
     };
-    CornerWeights { w_lo: c(1.0) - f, w_hi: f, psi_lo: c(0.5) * u - tf, psi_hi: tf - f }
+    CornerWeights { w_lo: s.splat(1.0) - f, w_hi: f, psi_lo: s.splat(0.5) * u - tf, psi_hi: tf - f }
 }
 
 impl Fade {

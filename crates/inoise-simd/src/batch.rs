@@ -1,25 +1,22 @@
-//! Noise and box means over slices of `f32` or `f64`, any length, no allocation. Each
-//! function panics only if its slices' lengths differ.
+//! Noise, box means and fBm over slices of `f32` or `f64`, any length, no allocation, on the
+//! best backend this CPU supports ([`Backend::active`]) or one you choose ([`Batch`]). Every
+//! backend gives the scalar core's results bit for bit. Each function panics only if its
+//! slices' lengths differ.
 //!
-//! Built with AVX-512 VBMI (`RUSTFLAGS="-C target-cpu=native"` on a CPU that has it), points
-//! in 1D–4D and boxes in 1D–3D run 64 at a time through a block kernel: the hash chains on
-//! 64 byte lanes at once, the arithmetic in `f64x8` (the tail block is padded). Otherwise
-//! points and 1D, 3D, 4D boxes go through the scalar core one by one and small 2D boxes
-//! through the lane kernels, 8 `f32` or 4 `f64` at a time: each the faster choice measured
-//! on that build. fBm (`fbm1..4`, `ifbm1..4`) goes octave by octave through the block kernel,
-//! or element by element through the scalar `Fbm`.
-//! Boxes crossing two or more lattice lines on some axis, and huge or non-finite inputs,
-//! always take the scalar core (with its prefix-sum tables).
+//! Elements run a block at a time through the core's kernels (32 elements with AVX2, 64
+//! with AVX-512 VBMI, 16 with NEON); the elements a kernel leaves, boxes crossing two or more
+//! lattice lines on some axis and huge or non-finite inputs, take the scalar core (with its
+//! prefix-sum tables). fBm (`fbm1..4`, `ifbm1..4`) goes octave by octave through the same
+//! kernels and sums the octaves in the scalar `Fbm`'s order.
 
 mod fbm;
 pub use fbm::{fbm1, fbm2, fbm3, fbm4, ifbm1, ifbm2, ifbm3, ifbm4};
 
-use crate::block::{Kernel, BLOCK};
-use crate::lane::Lane;
-use crate::lanes;
-use inoise_core::gradients::{grad1, grad2, grad3, grad4};
+use inoise_core::kernel::Simd;
 use inoise_core::{Float, Perlin};
-use wide::{f32x8, f64x4};
+
+use crate::backend::{dispatch, Backend, Job, Unsupported};
+use crate::drive::{self, Element};
 
 mod sealed {
     pub trait Sealed {}
@@ -27,277 +24,195 @@ mod sealed {
     impl Sealed for f64 {}
 }
 
-/// `f32` or `f64`, with the lane type its batches run on.
-pub trait BatchFloat: Float + sealed::Sealed + Default {
-    /// `f32x8` for `f32`, `f64x4` for `f64`.
-    type Lane: Lane<Scalar = Self>;
+/// `f32` or `f64`: the element type of the batch functions.
+pub trait BatchFloat: Float + sealed::Sealed + Default + Send + Sync {}
+
+impl BatchFloat for f32 {}
+impl BatchFloat for f64 {}
+
+/// The batch functions on one field and one backend, for code that must not depend on the
+/// process's choice ([`Backend::active`], which `INOISE_SIMD` can override): the methods of
+/// `Batch<Perlin>` are the free functions `noise1..4` and `inoise1..4`, those of `Batch<Fbm>`
+/// the free functions `fbm1..4` and `ifbm1..4`, with the same results.
+///
+/// ```
+/// use inoise_simd::{Backend, Batch};
+/// let n = inoise_core::Perlin::improved();
+/// let pts = [[0.5f64, 0.5, 0.5], [1.25, 2.5, -3.75]];
+/// let mut fast = [0.0; 2];
+/// Batch::new(&n).noise3(&pts, &mut fast);
+/// let mut plain = [0.0; 2];
+/// Batch::with_backend(&n, Backend::Scalar)?.noise3(&pts, &mut plain);
+/// assert_eq!(fast, plain);
+/// # Ok::<(), inoise_simd::Unsupported>(())
+/// ```
+#[derive(Clone, Copy, Debug)]
+pub struct Batch<'a, F = Perlin> {
+    field: &'a F,
+    backend: Backend,
 }
 
-impl BatchFloat for f32 {
-    type Lane = f32x8;
-}
+impl<'a, F> Batch<'a, F> {
+    /// Batches on `field` with [`Backend::active`].
+    ///
+    /// ```
+    /// let n = inoise_core::Perlin::improved();
+    /// assert_eq!(inoise_simd::Batch::new(&n).backend(), inoise_simd::Backend::active());
+    /// ```
+    #[must_use]
+    pub fn new(field: &'a F) -> Self {
+        Self { field, backend: Backend::active() }
+    }
 
-impl BatchFloat for f64 {
-    type Lane = f64x4;
-}
-
-type LaneOf<T> = <T as BatchFloat>::Lane;
-
-/// Runs `f` over `out.len()` inputs, `LANES` at a time; `get(i)` is input `i` as `D` lanes' worth
-/// of coordinates. The tail pads with input 0 (whose results are discarded).
-#[inline(always)]
-fn run<T: BatchFloat, const D: usize, const K: usize>(
-    out: &mut [T],
-    get: impl Fn(usize) -> [[T; D]; K],
-    f: impl Fn([[LaneOf<T>; D]; K]) -> LaneOf<T>,
-) {
-    let n = LaneOf::<T>::LANES;
-    for (c, chunk) in out.chunks_mut(n).enumerate() {
-        let mut cols = [[LaneOf::<T>::zeros(); D]; K];
-        for lane in 0..n {
-            let i = c * n + if lane < chunk.len() { lane } else { 0 };
-            for (col, v) in cols.iter_mut().zip(get(i)) {
-                for (slot, x) in col.iter_mut().zip(v) {
-                    if let Some(s) = slot.as_mut().get_mut(lane) {
-                        *s = x;
-                    }
-                }
-            }
+    /// Batches on `field` with `backend`.
+    ///
+    /// ```
+    /// use inoise_simd::{Backend, Batch};
+    /// let n = inoise_core::Perlin::improved();
+    /// assert_eq!(Batch::with_backend(&n, Backend::Scalar)?.backend(), Backend::Scalar);
+    /// # Ok::<(), inoise_simd::Unsupported>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`Unsupported`] if this CPU or build cannot run `backend`.
+    pub fn with_backend(field: &'a F, backend: Backend) -> Result<Self, Unsupported> {
+        if backend.is_supported() {
+            Ok(Self { field, backend })
+        } else {
+            Err(Unsupported(backend))
         }
-        let v = f(cols.map(|k| k.map(LaneOf::<T>::from_array))).to_array();
-        for (o, r) in chunk.iter_mut().zip(v.as_ref()) {
-            *o = *r;
-        }
+    }
+
+    /// The backend these batches run on.
+    ///
+    /// ```
+    /// let n = inoise_core::Perlin::improved();
+    /// assert!(inoise_simd::Batch::new(&n).backend().is_supported());
+    /// ```
+    #[must_use]
+    pub fn backend(&self) -> Backend {
+        self.backend
+    }
+
+    /// The field.
+    ///
+    /// ```
+    /// let n = inoise_core::Perlin::classic();
+    /// assert_eq!(inoise_simd::Batch::new(&n).field(), &n);
+    /// ```
+    #[must_use]
+    pub fn field(&self) -> &'a F {
+        self.field
     }
 }
 
-/// Batches run 64 elements at a time through [`Kernel`] where its byte-table lookups are
-/// single instructions (AVX-512 VBMI: `vpermi2b`). Without it `wide` emulates them, which
-/// measured slower than the scalar core (AVX2 build, 3D points), so points
-/// and 1D/3D/4D boxes then go through the core one by one and small 2D boxes through the
-/// lane kernels (the faster of the two there, measured). Both paths are compiled and tested
-/// in every build.
-const BLOCKS: bool = cfg!(all(target_arch = "x86_64", target_feature = "avx512vbmi"));
+/// Noise at `input[i]` into `out[i]`.
+struct Points<'a, T, E, const D: usize> {
+    perlin: &'a Perlin,
+    input: &'a [E],
+    out: &'a mut [T],
+}
 
-/// Runs a 64-element block kernel over `out.len()` elements; `get(i)` is element `i` as `K`
-/// points (1 for noise, 2 for a box's corners). The tail block pads with zeros (whose
-/// results are discarded).
-#[inline(always)]
-fn run_blocks<T: BatchFloat, const D: usize, const K: usize>(
-    out: &mut [T],
-    get: impl Fn(usize) -> [[T; D]; K],
-    kernel: impl Fn(&[[[f64; BLOCK]; D]; K]) -> [f64; BLOCK],
-) {
-    for (b, chunk) in out.chunks_mut(BLOCK).enumerate() {
-        let mut coords = [[[0.0; BLOCK]; D]; K];
-        for i in 0..chunk.len() {
-            for (point, v) in coords.iter_mut().zip(get(b * BLOCK + i)) {
-                for (c, x) in point.iter_mut().zip(v) {
-                    c[i & (BLOCK - 1)] = x.to_f64();
-                }
-            }
-        }
-        for (o, v) in chunk.iter_mut().zip(kernel(&coords)) {
-            *o = T::from_f64(v);
-        }
+impl<T: BatchFloat, E: Element<T, D>, const D: usize> Job for Points<'_, T, E, D> {
+    type Output = ();
+    #[inline(always)]
+    fn run<S: Simd>(self, s: S) {
+        drive::points(s, self.perlin, self.input, self.out);
     }
 }
 
-/// `out[i] = f(&input[i])`, the scalar core element by element.
-#[inline(always)]
-fn scalar<T, I>(out: &mut [T], input: &[I], f: impl Fn(&I) -> T) {
-    for (o, x) in out.iter_mut().zip(input) {
-        *o = f(x);
+/// Box means over `[lo[i], hi[i]]` into `out[i]`.
+struct Boxes<'a, T, E, const D: usize> {
+    perlin: &'a Perlin,
+    lo: &'a [E],
+    hi: &'a [E],
+    out: &'a mut [T],
+}
+
+impl<T: BatchFloat, E: Element<T, D>, const D: usize> Job for Boxes<'_, T, E, D> {
+    type Output = ();
+    #[inline(always)]
+    fn run<S: Simd>(self, s: S) {
+        drive::boxes(s, self.perlin, self.lo, self.hi, self.out);
     }
 }
 
-/// `out[i] = f(lo[i], hi[i])`, the scalar core box by box.
-#[inline(always)]
-fn scalar_boxes<T, I: Copy>(out: &mut [T], lo: &[I], hi: &[I], f: impl Fn(I, I) -> T) {
-    for ((o, a), b) in out.iter_mut().zip(lo).zip(hi) {
-        *o = f(*a, *b);
-    }
-}
-
-fn check(what: &str, a: usize, b: usize) {
+pub(crate) fn check(what: &str, a: usize, b: usize) {
     assert!(a == b, "inoise_simd::batch::{what}: input has {a} elements but output has {b}");
 }
 
-/// [`Perlin::noise1`] of every `xs[i]` into `out[i]`.
-///
-/// ```
-/// let n = inoise_core::Perlin::improved();
-/// let xs = [0.5f32, 1.0, 2.25];
-/// let mut out = [0.0f32; 3];
-/// inoise_simd::batch::noise1(&n, &xs, &mut out);
-/// assert_eq!(out[1], 0.0);
-/// ```
-///
-/// # Panics
-/// If `xs.len() != out.len()`.
-pub fn noise1<T: BatchFloat>(perlin: &Perlin, xs: &[T], out: &mut [T]) {
-    check("noise1", xs.len(), out.len());
-    if BLOCKS {
-        let kernel = Kernel::new(perlin, grad1);
-        run_blocks(out, |i| [[xs[i]]], |[c]| kernel.noise(c, |q| perlin.noise1(q[0])));
-    } else {
-        scalar(out, xs, |x| perlin.noise1(*x));
+impl Batch<'_, Perlin> {
+    /// Noise at every `input[i]` into `out[i]` on this backend (lengths already checked).
+    #[inline]
+    pub(crate) fn points<T: BatchFloat, E: Element<T, D>, const D: usize>(&self, input: &[E], out: &mut [T]) {
+        dispatch(self.backend, Points { perlin: self.field, input, out });
+    }
+
+    /// Box means over every `[lo[i], hi[i]]` into `out[i]` on this backend (lengths already
+    /// checked).
+    #[inline]
+    pub(crate) fn boxes<T: BatchFloat, E: Element<T, D>, const D: usize>(
+        &self,
+        lo: &[E],
+        hi: &[E],
+        out: &mut [T],
+    ) {
+        dispatch(self.backend, Boxes { perlin: self.field, lo, hi, out });
     }
 }
 
-/// [`Perlin::noise2`] of every point.
-///
-/// ```
-/// let n = inoise_core::Perlin::improved();
-/// let mut out = [0.0f64; 2];
-/// inoise_simd::batch::noise2(&n, &[[0.5, 0.5], [3.0, 4.0]], &mut out);
-/// assert_eq!(out[1], 0.0);
-/// ```
-///
-/// # Panics
-/// If `ps.len() != out.len()`.
-pub fn noise2<T: BatchFloat>(perlin: &Perlin, ps: &[[T; 2]], out: &mut [T]) {
-    check("noise2", ps.len(), out.len());
-    if BLOCKS {
-        let kernel = Kernel::new(perlin, grad2);
-        run_blocks(out, |i| [ps[i]], |[c]| kernel.noise(c, |q| perlin.noise2(q)));
-    } else {
-        scalar(out, ps, |p| perlin.noise2(*p));
-    }
+/// The batch methods of `Batch<Perlin>` and the free functions that call them.
+macro_rules! perlin_batches {
+    ($(($noise:ident, $inoise:ident, $d:literal, $pt:ty, $example:literal, $box_example:literal)),* $(,)?) => {
+        impl Batch<'_, Perlin> {
+            $(
+                #[doc = concat!("[`Perlin::", stringify!($noise), "`] of every `input[i]` into `out[i]`.\n\n```\n", $example, "\n```\n\n# Panics\nIf `input.len() != out.len()`.")]
+                pub fn $noise<T: BatchFloat>(&self, input: &[$pt], out: &mut [T]) {
+                    check(stringify!($noise), input.len(), out.len());
+                    self.points::<T, $pt, $d>(input, out);
+                }
+
+                #[doc = concat!("[`Perlin::", stringify!($inoise), "`] of every box `[lo[i], hi[i]]` into `out[i]`.\n\n```\n", $box_example, "\n```\n\n# Panics\nIf the three slices' lengths differ.")]
+                pub fn $inoise<T: BatchFloat>(&self, lo: &[$pt], hi: &[$pt], out: &mut [T]) {
+                    check(stringify!($inoise), lo.len(), out.len());
+                    check(stringify!($inoise), hi.len(), out.len());
+                    self.boxes::<T, $pt, $d>(lo, hi, out);
+                }
+            )*
+        }
+
+        $(
+            #[doc = concat!("[`Perlin::", stringify!($noise), "`] of every `input[i]` into `out[i]`, on [`Backend::active`].\n\n```\n", $example, "\n```\n\n# Panics\nIf `input.len() != out.len()`.")]
+            pub fn $noise<T: BatchFloat>(perlin: &Perlin, input: &[$pt], out: &mut [T]) {
+                Batch::new(perlin).$noise(input, out);
+            }
+
+            #[doc = concat!("[`Perlin::", stringify!($inoise), "`] of every box `[lo[i], hi[i]]` into `out[i]`, on [`Backend::active`].\n\n```\n", $box_example, "\n```\n\n# Panics\nIf the three slices' lengths differ.")]
+            pub fn $inoise<T: BatchFloat>(perlin: &Perlin, lo: &[$pt], hi: &[$pt], out: &mut [T]) {
+                Batch::new(perlin).$inoise(lo, hi, out);
+            }
+        )*
+    };
 }
 
-/// [`Perlin::noise3`] of every point.
-///
-/// ```
-/// let n = inoise_core::Perlin::improved();
-/// let mut out = [0.0f32; 9];
-/// inoise_simd::batch::noise3(&n, &[[0.5f32; 3]; 9], &mut out);
-/// assert_eq!(out, [-0.25; 9]);
-/// ```
-///
-/// # Panics
-/// If `ps.len() != out.len()`.
-pub fn noise3<T: BatchFloat>(perlin: &Perlin, ps: &[[T; 3]], out: &mut [T]) {
-    check("noise3", ps.len(), out.len());
-    if BLOCKS {
-        let kernel = Kernel::new(perlin, grad3);
-        run_blocks(out, |i| [ps[i]], |[c]| kernel.noise(c, |q| perlin.noise3(q)));
-    } else {
-        scalar(out, ps, |p| perlin.noise3(*p));
-    }
-}
-
-/// [`Perlin::noise4`] of every point.
-///
-/// ```
-/// let n = inoise_core::Perlin::improved();
-/// let mut out = [1.0f64; 1];
-/// inoise_simd::batch::noise4(&n, &[[2.0, 3.0, 4.0, 5.0]], &mut out);
-/// assert_eq!(out, [0.0]);
-/// ```
-///
-/// # Panics
-/// If `ps.len() != out.len()`.
-pub fn noise4<T: BatchFloat>(perlin: &Perlin, ps: &[[T; 4]], out: &mut [T]) {
-    check("noise4", ps.len(), out.len());
-    if BLOCKS {
-        let kernel = Kernel::new(perlin, grad4);
-        run_blocks(out, |i| [ps[i]], |[c]| kernel.noise(c, |q| perlin.noise4(q)));
-    } else {
-        scalar(out, ps, |p| perlin.noise4(*p));
-    }
-}
-
-/// [`Perlin::inoise1`] of every interval `[lo[i], hi[i]]`.
-///
-/// ```
-/// let n = inoise_core::Perlin::improved();
-/// let mut out = [1.0f64; 2];
-/// inoise_simd::batch::inoise1(&n, &[0.0, 0.25], &[256.0, 0.25], &mut out);
-/// assert!(out[0].abs() < 1e-15 && out[1] == n.noise1(0.25));
-/// ```
-///
-/// # Panics
-/// If the three slices' lengths differ.
-pub fn inoise1<T: BatchFloat>(perlin: &Perlin, lo: &[T], hi: &[T], out: &mut [T]) {
-    check("inoise1", lo.len(), out.len());
-    check("inoise1", hi.len(), out.len());
-    if BLOCKS {
-        let kernel = Kernel::new(perlin, grad1);
-        run_blocks(
-            out,
-            |i| [[lo[i]], [hi[i]]],
-            |[a, b]| kernel.box_mean(a, b, |a, b| perlin.inoise1(a[0], b[0])),
-        );
-    } else {
-        scalar_boxes(out, lo, hi, |a, b| perlin.inoise1(a, b));
-    }
-}
-
-/// [`Perlin::inoise2`] of every box `[lo[i], hi[i]]`.
-///
-/// ```
-/// let n = inoise_core::Perlin::improved();
-/// let mut out = [0.0f32; 1];
-/// inoise_simd::batch::inoise2(&n, &[[0.1, 0.2]], &[[0.6, 0.5]], &mut out);
-/// assert!((out[0] - n.inoise2([0.1f32, 0.2], [0.6, 0.5])).abs() < 1e-6);
-/// ```
-///
-/// # Panics
-/// If the three slices' lengths differ.
-pub fn inoise2<T: BatchFloat>(perlin: &Perlin, lo: &[[T; 2]], hi: &[[T; 2]], out: &mut [T]) {
-    check("inoise2", lo.len(), out.len());
-    check("inoise2", hi.len(), out.len());
-    if BLOCKS {
-        let kernel = Kernel::new(perlin, grad2);
-        run_blocks(out, |i| [lo[i], hi[i]], |[a, b]| kernel.box_mean(a, b, |a, b| perlin.inoise2(a, b)));
-    } else {
-        run(out, |i| [lo[i], hi[i]], |[a, b]| lanes::inoise2(perlin, a, b));
-    }
-}
-
-/// [`Perlin::inoise3`] of every box.
-///
-/// ```
-/// let n = inoise_core::Perlin::improved();
-/// let mut out = [0.0f64; 1];
-/// inoise_simd::batch::inoise3(&n, &[[0.1; 3]], &[[0.4; 3]], &mut out);
-/// assert!((out[0] - n.inoise3([0.1f64; 3], [0.4; 3])).abs() < 1e-14);
-/// ```
-///
-/// # Panics
-/// If the three slices' lengths differ.
-pub fn inoise3<T: BatchFloat>(perlin: &Perlin, lo: &[[T; 3]], hi: &[[T; 3]], out: &mut [T]) {
-    check("inoise3", lo.len(), out.len());
-    check("inoise3", hi.len(), out.len());
-    if BLOCKS {
-        let kernel = Kernel::new(perlin, grad3);
-        run_blocks(out, |i| [lo[i], hi[i]], |[a, b]| kernel.box_mean(a, b, |a, b| perlin.inoise3(a, b)));
-    } else {
-        scalar_boxes(out, lo, hi, |a, b| perlin.inoise3(a, b));
-    }
-}
-
-/// [`Perlin::inoise4`] of every box.
-///
-/// ```
-/// let n = inoise_core::Perlin::improved();
-/// let mut out = [0.0f64; 1];
-/// inoise_simd::batch::inoise4(&n, &[[0.1; 4]], &[[0.4; 4]], &mut out);
-/// assert!((out[0] - n.inoise4([0.1f64; 4], [0.4; 4])).abs() < 1e-14);
-/// ```
-///
-/// # Panics
-/// If the three slices' lengths differ.
-pub fn inoise4<T: BatchFloat>(perlin: &Perlin, lo: &[[T; 4]], hi: &[[T; 4]], out: &mut [T]) {
-    check("inoise4", lo.len(), out.len());
-    check("inoise4", hi.len(), out.len());
-    scalar_boxes(out, lo, hi, |a, b| perlin.inoise4(a, b));
-}
+perlin_batches!(
+    (noise1, inoise1, 1, T,
+     "let n = inoise_core::Perlin::improved();\nlet mut out = [0.0f32; 3];\ninoise_simd::batch::noise1(&n, &[0.5f32, 1.0, 2.25], &mut out);\nassert_eq!(out, [n.noise1(0.5f32), 0.0, n.noise1(2.25f32)]);",
+     "let n = inoise_core::Perlin::improved();\nlet mut out = [1.0f64; 2];\ninoise_simd::batch::inoise1(&n, &[0.0, 0.25], &[256.0, 0.25], &mut out);\nassert_eq!(out, [n.inoise1(0.0, 256.0), n.noise1(0.25)]);"),
+    (noise2, inoise2, 2, [T; 2],
+     "let n = inoise_core::Perlin::improved();\nlet mut out = [0.0f64; 2];\ninoise_simd::batch::noise2(&n, &[[0.5, 0.5], [3.0, 4.0]], &mut out);\nassert_eq!(out, [n.noise2([0.5, 0.5]), 0.0]);",
+     "let n = inoise_core::Perlin::improved();\nlet mut out = [0.0f32; 1];\ninoise_simd::batch::inoise2(&n, &[[0.1, 0.2]], &[[0.6, 0.5]], &mut out);\nassert_eq!(out[0], n.inoise2([0.1f32, 0.2], [0.6, 0.5]));"),
+    (noise3, inoise3, 3, [T; 3],
+     "let n = inoise_core::Perlin::improved();\nlet mut out = [0.0f32; 9];\ninoise_simd::batch::noise3(&n, &[[0.5f32; 3]; 9], &mut out);\nassert_eq!(out, [-0.25; 9]);",
+     "let n = inoise_core::Perlin::improved();\nlet mut out = [0.0f64; 1];\ninoise_simd::batch::inoise3(&n, &[[0.1; 3]], &[[0.4; 3]], &mut out);\nassert_eq!(out[0], n.inoise3([0.1f64; 3], [0.4; 3]));"),
+    (noise4, inoise4, 4, [T; 4],
+     "let n = inoise_core::Perlin::improved();\nlet mut out = [1.0f64; 1];\ninoise_simd::batch::noise4(&n, &[[2.0, 3.0, 4.0, 5.0]], &mut out);\nassert_eq!(out, [0.0]);",
+     "let n = inoise_core::Perlin::improved();\nlet mut out = [0.0f64; 1];\ninoise_simd::batch::inoise4(&n, &[[0.1; 4]], &[[0.4; 4]], &mut out);\nassert_eq!(out[0], n.inoise4([0.1f64; 4], [0.4; 4]));"),
+);
 
 /// Parallel versions of the batch functions (feature `rayon`): the slices are cut into
-/// chunks of [`par::CHUNK`] elements processed on rayon's thread pool. Same results as the
-/// sequential functions, element for element.
+/// chunks of [`par::CHUNK`] elements processed on rayon's thread pool, each on
+/// [`Backend::active`]. Same results as the sequential functions, element for element.
 #[cfg(feature = "rayon")]
 pub mod par {
     use super::BatchFloat;

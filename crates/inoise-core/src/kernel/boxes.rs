@@ -49,20 +49,21 @@ fn box_mean1_with<S: Simd, const Q: bool>(
     let mut small = 0;
     for (k, o) in out.as_mut().iter_mut().enumerate().take(chunks) {
         let (ta, cell, b) = (sa.t.as_ref()[k], sa.cell.as_ref()[k], b.as_ref()[k]);
-        let [g0, g1, g2] = g.map(|gi| s.grad_chunk(table, &gi, k));
+        let [g0, g1, g2] =
+            [s.grad_chunk(table, &g[0], k), s.grad_chunk(table, &g[1], k), s.grad_chunk(table, &g[2], k)];
         // `b − cell` is `b`'s fraction whenever `b` is in the same cell (exact there, as in the
         // split), so the common case needs one split.
         let tb = b - cell;
         let within = s.lt(tb, one);
         small |= s.bits(s.lt(tb, two)) << (k * S::LANES);
-        [*o] = pick(
+        [*o] = pick!(
             s,
             within,
-            || {
+            {
                 let m = mean::<S, Q>(s, ta, tb);
                 [g0 * m.psi_lo + g1 * m.psi_hi]
             },
-            || {
+            {
                 // One line crossed. `b − next` is `b`'s own fraction, exact, except when `tb`
                 // rounded up to 1 from below: then it is a tiny negative, a piece of length 0.
                 let la = one - ta;
@@ -71,7 +72,7 @@ fn box_mean1_with<S: Simd, const Q: bool>(
                 let (ma, mb) = (mean::<S, Q>(s, ta, one), mean_from_zero::<S, Q>(s, lb));
                 let sum = la * (g0 * ma.psi_lo + g1 * ma.psi_hi) + lb * (g1 * mb.psi_lo + g2 * mb.psi_hi);
                 [sum / (la + lb)]
-            },
+            }
         );
     }
     with_points(s, tables, &[*lo], (out, sa.ok & small), degenerate, chunks)
@@ -231,20 +232,16 @@ fn small_axis<S: Simd, const Q: bool>(
         let same = s.eq(ca, cb);
         within |= s.bits(same) << (k * S::LANES);
         small |= s.bits(same | s.eq(cb - ca, one)) << (k * S::LANES);
-        let [w0, w1, w2, p0, p1, p2] = pick(
+        let [w0, w1, w2, p0, p1, p2] = pick!(
             s,
             same,
-            || {
-                let m = pick(
-                    s,
-                    s.eq(ta, tb),
-                    || at::<S, Q>(s, ta).to_array(),
-                    || mean::<S, Q>(s, ta, tb).to_array(),
-                );
+            {
+                let m =
+                    pick!(s, s.eq(ta, tb), at::<S, Q>(s, ta).to_array(), mean::<S, Q>(s, ta, tb).to_array());
                 let m = CornerWeights::from_array(m);
                 [m.w_lo, m.w_hi, zero, m.psi_lo, m.psi_hi, zero]
             },
-            || {
+            {
                 let (la, lb) = (one - ta, tb);
                 let inv = one / (la + lb);
                 let (fa, fb) = (la * inv, lb * inv);
@@ -257,7 +254,7 @@ fn small_axis<S: Simd, const Q: bool>(
                     fa * ma.psi_hi + fb * mb.psi_lo,
                     fb * mb.psi_hi,
                 ]
-            },
+            }
         );
         for (slot, v) in axis.w.iter_mut().zip([w0, w1, w2]) {
             let slot: &mut S::Block = slot;

@@ -362,22 +362,25 @@ impl Simd for Scalar {
     }
 }
 
-/// `m ? a() : b()` lane by lane, evaluating only the side that some lane needs: for
-/// [`Scalar`] a branch, for wider backends both sides and a select where the lanes disagree.
-#[inline(always)]
-pub(crate) fn pick<S: Simd, const K: usize>(
-    s: S,
-    m: S::M,
-    a: impl FnOnce() -> [S::F; K],
-    b: impl FnOnce() -> [S::F; K],
-) -> [S::F; K] {
-    let bits = s.bits(m);
-    if bits == lanes_mask(S::LANES) {
-        a()
-    } else if bits == 0 {
-        b()
-    } else {
-        let (x, y) = (a(), b());
-        core::array::from_fn(|i| s.select(m, x[i], y[i]))
-    }
+/// `m ? a : b` lane by lane, evaluating only the side some lane needs: for [`Scalar`] a
+/// branch, for wider backends both sides and a select where the lanes disagree. `a` and `b`
+/// are expressions of arrays `[S::F; K]`; a macro, not a function of closures, because a
+/// closure's body is compiled outside the backend's `#[target_feature]` function.
+macro_rules! pick {
+    ($s:ident, $m:expr, $a:expr, $b:expr) => {{
+        let m = $m;
+        let bits = $s.bits(m);
+        if bits == $crate::kernel::lanes_mask(S::LANES) {
+            $a
+        } else if bits == 0 {
+            $b
+        } else {
+            let (mut x, y) = ($a, $b);
+            for (xi, yi) in x.iter_mut().zip(y) {
+                *xi = $s.select(m, *xi, yi);
+            }
+            x
+        }
+    }};
 }
+pub(crate) use pick;

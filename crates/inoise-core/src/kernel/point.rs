@@ -7,14 +7,15 @@ use crate::fade::{curve, Fade};
 /// Corners of a 4D cell, the most any dimension has.
 const CORNERS: usize = 16;
 
-/// `Σ_corners Π_e w_e · dot(corner)`, one axis per level, the first axis outermost (corner
-/// index bits from the first axis down), as nested lerps: pure values, no array to index.
+/// `Σ_corners Π_e w_e · dots[corner]`, one axis per level, the first axis outermost (corner
+/// index bits from the first axis down), as nested lerps on constant indices, so the corner
+/// values stay in registers.
 macro_rules! lerp {
-    ($dot:ident, $c:expr, $w:ident) => {
-        $w.0 * $dot(2 * $c) + $w.1 * $dot(2 * $c + 1)
+    ($dots:ident, $c:expr, $w:ident) => {
+        $w.0 * $dots[2 * $c] + $w.1 * $dots[2 * $c + 1]
     };
-    ($dot:ident, $c:expr, $w:ident $(, $rest:ident)+) => {
-        $w.0 * lerp!($dot, 2 * $c $(, $rest)+) + $w.1 * lerp!($dot, 2 * $c + 1 $(, $rest)+)
+    ($dots:ident, $c:expr, $w:ident $(, $rest:ident)+) => {
+        $w.0 * lerp!($dots, 2 * $c $(, $rest)+) + $w.1 * lerp!($dots, 2 * $c + 1 $(, $rest)+)
     };
 }
 
@@ -59,28 +60,29 @@ fn noise_with<S: Simd, const D: usize, const Q: bool>(
     let one = s.splat(1.0);
     let mut out = s.block(s.splat(0.0));
     for (k, o) in out.as_mut().iter_mut().take(chunks).enumerate() {
-        let t: [S::F; D] = core::array::from_fn(|e| axes[e].t.as_ref()[k]);
+        let mut t = [one; D];
+        let mut w = [(one, one); D];
+        for ((te, we), axis) in t.iter_mut().zip(&mut w).zip(&axes) {
+            *te = axis.t.as_ref()[k];
+            let w1 = curve::<S, Q>(s, *te);
+            *we = (one - w1, w1);
+        }
         // `g·(p − L)` at corner `c`, whose bit `D − 1 − e` says whether axis `e` is at the
         // cell's high side.
-        let dot = |c: usize| {
-            let mut dot = one;
-            for (e, (g, te)) in grads[c].iter().zip(t).enumerate() {
+        let mut dots = [one; CORNERS];
+        for (c, (dot, gc)) in dots.iter_mut().zip(&grads).enumerate().take(1 << D) {
+            for (e, (g, te)) in gc.iter().zip(t).enumerate() {
                 let g = s.grad_chunk(&tables.grad[e], g, k);
                 let d = if (c >> (D - 1 - e)) & 1 == 1 { te - one } else { te };
                 // The first product on its own: `0 + x` is not `x` for `x = −0`.
-                dot = if e == 0 { g * d } else { dot + g * d };
+                *dot = if e == 0 { g * d } else { *dot + g * d };
             }
-            dot
-        };
-        let w: [(S::F, S::F); D] = core::array::from_fn(|e| {
-            let w1 = curve::<S, Q>(s, t[e]);
-            (one - w1, w1)
-        });
+        }
         *o = match w.as_slice() {
-            [x] => lerp!(dot, 0, x),
-            [x, y] => lerp!(dot, 0, x, y),
-            [x, y, z] => lerp!(dot, 0, x, y, z),
-            [x, y, z, v] => lerp!(dot, 0, x, y, z, v),
+            [x] => lerp!(dots, 0, x),
+            [x, y] => lerp!(dots, 0, x, y),
+            [x, y, z] => lerp!(dots, 0, x, y, z),
+            [x, y, z, v] => lerp!(dots, 0, x, y, z, v),
             _ => unreachable!("`Tables::new` admits dimensions 1 to 4"),
         };
     }

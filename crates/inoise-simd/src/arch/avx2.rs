@@ -1,0 +1,338 @@
+//! AVX2 (x86-64, Haswell and later, Zen and later): `f64` lanes in 256-bit registers, blocks of
+//! 32 elements whose hash bytes fill one 256-bit register.
+//!
+//! The 256-entry permutation lookup has no AVX2 instruction. `vpshufb` looks up 16 entries
+//! (the low 4 bits of each index; an index with bit 7 set gives 0), so the table is cut into
+//! 16 rows and chained: the row `k` term is looked up at `index − 16k`, which has bit 7 clear
+//! exactly when the index is in `16k .. 16k + 128`. Storing each row XOR the previous one
+//! makes the terms of rows `0..8` telescope to the right entry for indices below 128, and
+//! rows `8..16` likewise above; bit 7 of the index picks between the two chains. 16 shuffles,
+//! 15 subtractions, 14 XORs and a blend per 32 lookups.
+//!
+//! Every value of this module's vector types comes from an [`Avx2`] token, which exists only
+//! once AVX2 has been detected: that is what each `unsafe` block relies on.
+
+#![allow(unsafe_code)]
+
+use core::arch::x86_64::{
+    __m128i, __m256d, __m256i, _mm256_add_epi8, _mm256_add_pd, _mm256_and_pd, _mm256_and_si256,
+    _mm256_blendv_epi8, _mm256_blendv_pd, _mm256_broadcastsi128_si256, _mm256_castpd_si256,
+    _mm256_castsi256_pd, _mm256_cmp_pd, _mm256_cvtepi32_pd, _mm256_div_pd, _mm256_loadu_pd,
+    _mm256_loadu_si256, _mm256_movemask_pd, _mm256_mul_pd, _mm256_or_pd, _mm256_or_si256,
+    _mm256_permute4x64_epi64, _mm256_set1_epi64x, _mm256_set1_epi8, _mm256_set1_pd, _mm256_shuffle_epi8,
+    _mm256_slli_epi16, _mm256_storeu_pd, _mm256_storeu_si256, _mm256_sub_epi8, _mm256_sub_pd, _mm256_xor_pd,
+    _mm256_xor_si256, _mm_cvtepi8_epi32, _mm_cvtsi32_si128, _mm_loadu_si128, _CMP_EQ_OQ, _CMP_LE_OQ,
+    _CMP_LT_OQ,
+};
+use core::ops::{Add, BitAnd, BitOr, Div, Mul, Not, Sub};
+
+use inoise_core::kernel::Simd;
+
+use crate::backend::Job;
+
+/// Proof that this CPU runs AVX2: only [`Avx2::new`] makes one.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Avx2 {
+    _private: (),
+}
+
+impl Avx2 {
+    /// The token, if this CPU has AVX2 (at run time with `std`, at compile time without).
+    #[inline]
+    pub(crate) fn new() -> Option<Self> {
+        #[cfg(feature = "std")]
+        let ok = std::is_x86_feature_detected!("avx2");
+        #[cfg(not(feature = "std"))]
+        let ok = cfg!(target_feature = "avx2");
+        ok.then_some(Self { _private: () })
+    }
+
+    /// Runs `job` on this backend, compiled for AVX2.
+    #[inline]
+    pub(crate) fn run<J: Job>(self, job: J) -> J::Output {
+        // SAFETY: `self` exists, so AVX2 was detected on this CPU (`Avx2::new`).
+        unsafe { run_avx2(self, job) }
+    }
+}
+
+#[target_feature(enable = "avx2")]
+fn run_avx2<J: Job>(s: Avx2, job: J) -> J::Output {
+    job.run(s)
+}
+
+/// Four `f64` lanes.
+#[derive(Clone, Copy)]
+pub(crate) struct F64x4(__m256d);
+
+/// Four lane conditions, in the sign bit of each lane (what `vblendvpd` and `vmovmskpd` read;
+/// comparisons set every bit).
+#[derive(Clone, Copy)]
+pub(crate) struct Mask4(__m256d);
+
+/// Calls AVX2 intrinsics on values of this module's types.
+macro_rules! avx2 {
+    ($e:expr) => {
+        // SAFETY: a value of this module's types exists only once an `Avx2` token does, so
+        // AVX2 was detected on this CPU (`Avx2::new`).
+        unsafe { $e }
+    };
+}
+
+macro_rules! binary {
+    ($t:ident, $tr:ident, $f:ident, $op:ident) => {
+        impl $tr for $t {
+            type Output = Self;
+            #[inline(always)]
+            fn $f(self, o: Self) -> Self {
+                Self(avx2!($op(self.0, o.0)))
+            }
+        }
+    };
+}
+
+binary!(F64x4, Add, add, _mm256_add_pd);
+binary!(F64x4, Sub, sub, _mm256_sub_pd);
+binary!(F64x4, Mul, mul, _mm256_mul_pd);
+binary!(F64x4, Div, div, _mm256_div_pd);
+binary!(Mask4, BitAnd, bitand, _mm256_and_pd);
+binary!(Mask4, BitOr, bitor, _mm256_or_pd);
+
+impl Not for Mask4 {
+    type Output = Self;
+    #[inline(always)]
+    fn not(self) -> Self {
+        Self(avx2!(_mm256_xor_pd(self.0, _mm256_castsi256_pd(_mm256_set1_epi64x(-1)))))
+    }
+}
+
+/// `vpshufb` controls moving the low byte of each 64-bit lane of chunk `k` to bytes `2k` and
+/// `2k + 1` of its 128-bit half (every other byte cleared: bit 7 set).
+const LOW_BYTES: [[u8; 32]; 8] = {
+    let mut c = [[0x80; 32]; 8];
+    let mut k = 0;
+    while k < 8 {
+        let mut half = 0;
+        while half < 2 {
+            c[k][16 * half + 2 * k] = 0;
+            c[k][16 * half + 2 * k + 1] = 8;
+            half += 1;
+        }
+        k += 1;
+    }
+    c
+};
+
+/// After the quarters are swapped (`[q0, q2, q1, q3]`), each half holds its 16 elements in
+/// the order `0 1 4 5 8 9 12 13 | 2 3 6 7 10 11 14 15`; this `vpshufb` control undoes that.
+const ELEMENT_ORDER: [u8; 32] = {
+    let half = [0, 1, 8, 9, 2, 3, 10, 11, 4, 5, 12, 13, 6, 7, 14, 15];
+    let mut c = [0; 32];
+    let mut i = 0;
+    while i < 16 {
+        c[i] = half[i];
+        c[16 + i] = half[i];
+        i += 1;
+    }
+    c
+};
+
+/// A gradient component table: bytes `g` where every entry is an integer (3D, 4D), else `8·g`
+/// (components are multiples of 1/8 in `[−1, 1]`, so exact either way); entries 0–15 and
+/// 16–31, each in both 128-bit halves.
+#[derive(Clone, Copy)]
+pub(crate) struct GradTable {
+    halves: [__m256i; 2],
+    integers: bool,
+}
+
+/// One gradient component per element of a block, four bytes per chunk of four lanes.
+#[derive(Clone, Copy, Default)]
+pub(crate) struct Bytes32([i32; 8]);
+
+impl Simd for Avx2 {
+    type F = F64x4;
+    type M = Mask4;
+    type U8 = __m256i;
+    type Block = [F64x4; 8];
+    /// The 16 rows of the permutation, each XOR the previous one within its half (see the
+    /// module docs), in both 128-bit halves of a register.
+    type Perm<'a> = [__m256i; 16];
+    type Grad<'a> = GradTable;
+    type GradBytes = Bytes32;
+    const LANES: usize = 4;
+    const CHUNKS: usize = 8;
+
+    #[inline(always)]
+    fn splat(self, v: f64) -> F64x4 {
+        F64x4(avx2!(_mm256_set1_pd(v)))
+    }
+    #[inline(always)]
+    fn load(self, x: &[f64]) -> F64x4 {
+        let mut lanes = [f64::NAN; 4];
+        if let Some(first) = x.first_chunk::<4>() {
+            lanes = *first;
+        } else {
+            for (l, v) in lanes.iter_mut().zip(x) {
+                *l = *v;
+            }
+        }
+        // SAFETY: AVX2 was detected (the token `self`), and `lanes` holds 4 `f64`.
+        F64x4(unsafe { _mm256_loadu_pd(lanes.as_ptr()) })
+    }
+    #[inline(always)]
+    fn store(self, v: F64x4, out: &mut [f64]) {
+        let mut lanes = [0.0; 4];
+        // SAFETY: AVX2 was detected (the token `self`), and `lanes` holds 4 `f64`.
+        unsafe { _mm256_storeu_pd(lanes.as_mut_ptr(), v.0) };
+        for (o, l) in out.iter_mut().zip(lanes) {
+            *o = l;
+        }
+    }
+    #[inline(always)]
+    fn block(self, v: F64x4) -> [F64x4; 8] {
+        [v; 8]
+    }
+    #[inline(always)]
+    fn abs(self, a: F64x4) -> F64x4 {
+        F64x4(avx2!(_mm256_and_pd(a.0, _mm256_castsi256_pd(_mm256_set1_epi64x(i64::MAX)))))
+    }
+    #[inline(always)]
+    fn lt(self, a: F64x4, b: F64x4) -> Mask4 {
+        Mask4(avx2!(_mm256_cmp_pd::<_CMP_LT_OQ>(a.0, b.0)))
+    }
+    #[inline(always)]
+    fn le(self, a: F64x4, b: F64x4) -> Mask4 {
+        Mask4(avx2!(_mm256_cmp_pd::<_CMP_LE_OQ>(a.0, b.0)))
+    }
+    #[inline(always)]
+    fn eq(self, a: F64x4, b: F64x4) -> Mask4 {
+        Mask4(avx2!(_mm256_cmp_pd::<_CMP_EQ_OQ>(a.0, b.0)))
+    }
+    #[inline(always)]
+    fn sign(self, a: F64x4) -> Mask4 {
+        Mask4(a.0)
+    }
+    #[inline(always)]
+    fn select(self, m: Mask4, a: F64x4, b: F64x4) -> F64x4 {
+        F64x4(avx2!(_mm256_blendv_pd(b.0, a.0, m.0)))
+    }
+    #[inline(always)]
+    fn mask(self, m: Mask4, a: F64x4) -> F64x4 {
+        F64x4(avx2!(_mm256_blendv_pd(_mm256_set1_pd(0.0), a.0, m.0)))
+    }
+    #[inline(always)]
+    fn bits(self, m: Mask4) -> u64 {
+        #[allow(clippy::cast_sign_loss)]
+        let b = avx2!(_mm256_movemask_pd(m.0)) as u64;
+        b
+    }
+    #[inline(always)]
+    fn u8_splat(self, v: u8) -> __m256i {
+        #[allow(clippy::cast_possible_wrap)]
+        let v = v as i8;
+        avx2!(_mm256_set1_epi8(v))
+    }
+    #[inline(always)]
+    fn u8_add(self, a: __m256i, b: __m256i) -> __m256i {
+        avx2!(_mm256_add_epi8(a, b))
+    }
+    #[inline(always)]
+    fn low_bytes(self, v: &[F64x4; 8]) -> __m256i {
+        // Chunk `k`'s low bytes go to bytes `2k, 2k + 1` of each 128-bit half (its lanes 0, 1
+        // in the low half, 2, 3 in the high half); the halves' 64-bit quarters and then the
+        // bytes within each half are put back in element order.
+        let mut packed = self.u8_splat(0);
+        for (chunk, control) in v.iter().zip(&LOW_BYTES) {
+            // SAFETY: AVX2 was detected (the token `self`), and `control` holds 32 bytes.
+            let c = unsafe { _mm256_loadu_si256(control.as_ptr().cast()) };
+            packed = avx2!(_mm256_or_si256(packed, _mm256_shuffle_epi8(_mm256_castpd_si256(chunk.0), c)));
+        }
+        let quarters = avx2!(_mm256_permute4x64_epi64::<0b11_01_10_00>(packed));
+        // SAFETY: AVX2 was detected (the token `self`), and `ELEMENT_ORDER` holds 32 bytes.
+        let order = unsafe { _mm256_loadu_si256(ELEMENT_ORDER.as_ptr().cast()) };
+        avx2!(_mm256_shuffle_epi8(quarters, order))
+    }
+    #[inline(always)]
+    fn perm(self, table: &[u8; 256]) -> [__m256i; 16] {
+        let mut rows = [[0u8; 16]; 16];
+        for (row, src) in rows.iter_mut().zip(table.chunks_exact(16)) {
+            row.copy_from_slice(src);
+        }
+        // Each row XOR the one before it, from the end so the originals are still there; rows
+        // 0 and 8 start their chains as they are.
+        for k in (1..16).rev() {
+            if k != 8 {
+                let prev = rows[k - 1];
+                for (b, p) in rows[k].iter_mut().zip(prev) {
+                    *b ^= p;
+                }
+            }
+        }
+        let mut out = [self.u8_splat(0); 16];
+        for (o, row) in out.iter_mut().zip(&rows) {
+            // SAFETY: AVX2 was detected (the token `self`), and `row` holds 16 bytes.
+            *o = unsafe { _mm256_broadcastsi128_si256(_mm_loadu_si128(row.as_ptr().cast::<__m128i>())) };
+        }
+        out
+    }
+    #[inline(always)]
+    fn lookup(self, table: &[__m256i; 16], i: __m256i) -> __m256i {
+        let sixteen = self.u8_splat(16);
+        let mut index = i;
+        let mut low = avx2!(_mm256_shuffle_epi8(table[0], index));
+        for row in &table[1..8] {
+            index = avx2!(_mm256_sub_epi8(index, sixteen));
+            low = avx2!(_mm256_xor_si256(low, _mm256_shuffle_epi8(*row, index)));
+        }
+        index = avx2!(_mm256_sub_epi8(index, sixteen));
+        let mut high = avx2!(_mm256_shuffle_epi8(table[8], index));
+        for row in &table[9..] {
+            index = avx2!(_mm256_sub_epi8(index, sixteen));
+            high = avx2!(_mm256_xor_si256(high, _mm256_shuffle_epi8(*row, index)));
+        }
+        avx2!(_mm256_blendv_epi8(low, high, i))
+    }
+    #[inline(always)]
+    fn grad(self, table: &[f64; 32]) -> GradTable {
+        // Integers as they are (3D and 4D), else eighths: exact either way.
+        #[allow(clippy::cast_possible_truncation)]
+        let integers = table.iter().all(|&g| f64::from(g as i8) == g);
+        let scale = if integers { 1.0 } else { 8.0 };
+        let mut bytes = [[0u8; 16]; 2];
+        for (half, src) in bytes.iter_mut().zip(table.chunks_exact(16)) {
+            for (b, g) in half.iter_mut().zip(src) {
+                #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+                let v = (g * scale) as i8 as u8;
+                *b = v;
+            }
+        }
+        let mut halves = [self.u8_splat(0); 2];
+        for (o, half) in halves.iter_mut().zip(&bytes) {
+            // SAFETY: AVX2 was detected (the token `self`), and `half` holds 16 bytes.
+            *o = unsafe { _mm256_broadcastsi128_si256(_mm_loadu_si128(half.as_ptr().cast::<__m128i>())) };
+        }
+        GradTable { halves, integers }
+    }
+    #[inline(always)]
+    fn grad_lookup(self, table: &GradTable, h: __m256i) -> Bytes32 {
+        let low4 = avx2!(_mm256_and_si256(h, _mm256_set1_epi8(15)));
+        let [t0, t1] = table.halves;
+        let (a, b) = avx2!((_mm256_shuffle_epi8(t0, low4), _mm256_shuffle_epi8(t1, low4)));
+        // Bit 4 of each byte moved to bit 7, where `vpblendvb` reads it.
+        let g = avx2!(_mm256_blendv_epi8(a, b, _mm256_slli_epi16::<3>(h)));
+        let mut out = Bytes32::default();
+        // SAFETY: AVX2 was detected (the token `self`), and `out` holds 32 bytes.
+        unsafe { _mm256_storeu_si256(out.0.as_mut_ptr().cast(), g) };
+        out
+    }
+    #[inline(always)]
+    fn grad_chunk(self, table: &GradTable, g: &Bytes32, k: usize) -> F64x4 {
+        // `k < CHUNKS = 8`: the mask only spares a bounds check.
+        let v = F64x4(avx2!(_mm256_cvtepi32_pd(_mm_cvtepi8_epi32(_mm_cvtsi32_si128(g.0[k & 7])))));
+        if table.integers {
+            v
+        } else {
+            v * self.splat(0.125)
+        }
+    }
+}

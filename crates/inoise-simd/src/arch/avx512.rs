@@ -1,0 +1,261 @@
+//! AVX-512 with VBMI (x86-64, Ice Lake and later Intel, Zen 4 and later AMD): `f64` lanes in
+//! 512-bit registers, blocks of 64 elements whose hash bytes fill one 512-bit register.
+//!
+//! `vpermi2b` looks up 128 bytes of a two-register table by the low 7 bits of each index, so a
+//! 256-entry permutation lookup is two of them and a blend on bit 7; `vpermb` looks up a
+//! 64-byte table, which holds a 32-entry gradient table twice.
+//!
+//! Every value of this module's vector types comes from an [`Avx512Vbmi`] token, which exists
+//! only once AVX-512 F, BW and VBMI have been detected: that is what each `unsafe` block relies
+//! on.
+
+#![allow(unsafe_code)]
+
+use core::arch::x86_64::{
+    __m512d, __m512i, __mmask8, _mm256_cvtepi8_epi32, _mm512_abs_pd, _mm512_add_epi8, _mm512_add_pd,
+    _mm512_castpd_si512, _mm512_cmp_pd_mask, _mm512_cmplt_epi64_mask, _mm512_cvtepi32_pd,
+    _mm512_cvtepi64_epi8, _mm512_div_pd, _mm512_loadu_pd, _mm512_loadu_si512, _mm512_mask_blend_epi8,
+    _mm512_mask_blend_pd, _mm512_maskz_mov_pd, _mm512_movepi8_mask, _mm512_mul_pd, _mm512_permutex2var_epi8,
+    _mm512_permutexvar_epi8, _mm512_set1_epi8, _mm512_set1_pd, _mm512_setzero_si512, _mm512_storeu_pd,
+    _mm512_storeu_si512, _mm512_sub_pd, _mm_cvtsi128_si64, _mm_cvtsi64_si128, _CMP_EQ_OQ, _CMP_LE_OQ,
+    _CMP_LT_OQ,
+};
+use core::ops::{Add, BitAnd, BitOr, Div, Mul, Not, Sub};
+
+use inoise_core::kernel::Simd;
+
+use crate::backend::Job;
+
+/// Proof that this CPU runs AVX-512 F, BW and VBMI: only [`Avx512Vbmi::new`] makes one.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Avx512Vbmi {
+    _private: (),
+}
+
+impl Avx512Vbmi {
+    /// The token, if this CPU has AVX-512 F, BW and VBMI (at run time with `std`, at compile
+    /// time without).
+    #[inline]
+    pub(crate) fn new() -> Option<Self> {
+        #[cfg(feature = "std")]
+        let ok = std::is_x86_feature_detected!("avx512f")
+            && std::is_x86_feature_detected!("avx512bw")
+            && std::is_x86_feature_detected!("avx512vbmi");
+        #[cfg(not(feature = "std"))]
+        let ok =
+            cfg!(all(target_feature = "avx512f", target_feature = "avx512bw", target_feature = "avx512vbmi"));
+        ok.then_some(Self { _private: () })
+    }
+
+    /// Runs `job` on this backend, compiled for AVX-512 VBMI.
+    #[inline]
+    pub(crate) fn run<J: Job>(self, job: J) -> J::Output {
+        // SAFETY: `self` exists, so AVX-512 F, BW and VBMI were detected (`Avx512Vbmi::new`).
+        unsafe { run_avx512(self, job) }
+    }
+}
+
+#[target_feature(enable = "avx2,avx512f,avx512bw,avx512vbmi")]
+fn run_avx512<J: Job>(s: Avx512Vbmi, job: J) -> J::Output {
+    job.run(s)
+}
+
+/// Eight `f64` lanes.
+#[derive(Clone, Copy)]
+pub(crate) struct F64x8(__m512d);
+
+/// Eight lane conditions, one bit each.
+#[derive(Clone, Copy)]
+pub(crate) struct Mask8(__mmask8);
+
+/// Calls AVX-512 intrinsics on values of this module's types.
+macro_rules! avx512 {
+    ($e:expr) => {
+        // SAFETY: a value of this module's types exists only once an `Avx512Vbmi` token does,
+        // so AVX-512 F, BW and VBMI were detected on this CPU (`Avx512Vbmi::new`).
+        unsafe { $e }
+    };
+}
+
+macro_rules! binary {
+    ($tr:ident, $f:ident, $op:ident) => {
+        impl $tr for F64x8 {
+            type Output = Self;
+            #[inline(always)]
+            fn $f(self, o: Self) -> Self {
+                Self(avx512!($op(self.0, o.0)))
+            }
+        }
+    };
+}
+
+binary!(Add, add, _mm512_add_pd);
+binary!(Sub, sub, _mm512_sub_pd);
+binary!(Mul, mul, _mm512_mul_pd);
+binary!(Div, div, _mm512_div_pd);
+
+impl BitAnd for Mask8 {
+    type Output = Self;
+    #[inline(always)]
+    fn bitand(self, o: Self) -> Self {
+        Self(self.0 & o.0)
+    }
+}
+
+impl BitOr for Mask8 {
+    type Output = Self;
+    #[inline(always)]
+    fn bitor(self, o: Self) -> Self {
+        Self(self.0 | o.0)
+    }
+}
+
+impl Not for Mask8 {
+    type Output = Self;
+    #[inline(always)]
+    fn not(self) -> Self {
+        Self(!self.0)
+    }
+}
+
+/// One gradient component per element of a block, eight bytes per chunk of eight lanes.
+#[derive(Clone, Copy, Default)]
+pub(crate) struct Bytes64([i64; 8]);
+
+impl Simd for Avx512Vbmi {
+    type F = F64x8;
+    type M = Mask8;
+    type U8 = __m512i;
+    type Block = [F64x8; 8];
+    /// The permutation in four registers of 64 entries.
+    type Perm<'a> = [__m512i; 4];
+    /// The table as bytes `8·g` (exact: components are multiples of 1/8 in `[−1, 1]`), twice.
+    type Grad<'a> = __m512i;
+    type GradBytes = Bytes64;
+    const LANES: usize = 8;
+    const CHUNKS: usize = 8;
+
+    #[inline(always)]
+    fn splat(self, v: f64) -> F64x8 {
+        F64x8(avx512!(_mm512_set1_pd(v)))
+    }
+    #[inline(always)]
+    fn load(self, x: &[f64]) -> F64x8 {
+        let mut lanes = [f64::NAN; 8];
+        if let Some(first) = x.first_chunk::<8>() {
+            lanes = *first;
+        } else {
+            for (l, v) in lanes.iter_mut().zip(x) {
+                *l = *v;
+            }
+        }
+        // SAFETY: AVX-512 F was detected (the token `self`), and `lanes` holds 8 `f64`.
+        F64x8(unsafe { _mm512_loadu_pd(lanes.as_ptr()) })
+    }
+    #[inline(always)]
+    fn store(self, v: F64x8, out: &mut [f64]) {
+        let mut lanes = [0.0; 8];
+        // SAFETY: AVX-512 F was detected (the token `self`), and `lanes` holds 8 `f64`.
+        unsafe { _mm512_storeu_pd(lanes.as_mut_ptr(), v.0) };
+        for (o, l) in out.iter_mut().zip(lanes) {
+            *o = l;
+        }
+    }
+    #[inline(always)]
+    fn block(self, v: F64x8) -> [F64x8; 8] {
+        [v; 8]
+    }
+    #[inline(always)]
+    fn abs(self, a: F64x8) -> F64x8 {
+        F64x8(avx512!(_mm512_abs_pd(a.0)))
+    }
+    #[inline(always)]
+    fn lt(self, a: F64x8, b: F64x8) -> Mask8 {
+        Mask8(avx512!(_mm512_cmp_pd_mask::<_CMP_LT_OQ>(a.0, b.0)))
+    }
+    #[inline(always)]
+    fn le(self, a: F64x8, b: F64x8) -> Mask8 {
+        Mask8(avx512!(_mm512_cmp_pd_mask::<_CMP_LE_OQ>(a.0, b.0)))
+    }
+    #[inline(always)]
+    fn eq(self, a: F64x8, b: F64x8) -> Mask8 {
+        Mask8(avx512!(_mm512_cmp_pd_mask::<_CMP_EQ_OQ>(a.0, b.0)))
+    }
+    #[inline(always)]
+    fn sign(self, a: F64x8) -> Mask8 {
+        Mask8(avx512!(_mm512_cmplt_epi64_mask(_mm512_castpd_si512(a.0), _mm512_setzero_si512())))
+    }
+    #[inline(always)]
+    fn select(self, m: Mask8, a: F64x8, b: F64x8) -> F64x8 {
+        F64x8(avx512!(_mm512_mask_blend_pd(m.0, b.0, a.0)))
+    }
+    #[inline(always)]
+    fn mask(self, m: Mask8, a: F64x8) -> F64x8 {
+        F64x8(avx512!(_mm512_maskz_mov_pd(m.0, a.0)))
+    }
+    #[inline(always)]
+    fn bits(self, m: Mask8) -> u64 {
+        u64::from(m.0)
+    }
+    #[inline(always)]
+    fn u8_splat(self, v: u8) -> __m512i {
+        #[allow(clippy::cast_possible_wrap)]
+        let v = v as i8;
+        avx512!(_mm512_set1_epi8(v))
+    }
+    #[inline(always)]
+    fn u8_add(self, a: __m512i, b: __m512i) -> __m512i {
+        avx512!(_mm512_add_epi8(a, b))
+    }
+    #[inline(always)]
+    fn low_bytes(self, v: &[F64x8; 8]) -> __m512i {
+        let mut bytes = [0i64; 8];
+        for (chunk, out) in v.iter().zip(&mut bytes) {
+            // `vpmovqb`: the low byte of each 64-bit lane, eight bytes.
+            *out = avx512!(_mm_cvtsi128_si64(_mm512_cvtepi64_epi8(_mm512_castpd_si512(chunk.0))));
+        }
+        // SAFETY: AVX-512 F was detected (the token `self`), and `bytes` holds 64 bytes.
+        unsafe { _mm512_loadu_si512(bytes.as_ptr().cast()) }
+    }
+    #[inline(always)]
+    fn perm(self, table: &[u8; 256]) -> [__m512i; 4] {
+        let mut out = [avx512!(_mm512_setzero_si512()); 4];
+        for (o, chunk) in out.iter_mut().zip(table.chunks_exact(64)) {
+            // SAFETY: AVX-512 F was detected (the token `self`), and `chunk` holds 64 bytes.
+            *o = unsafe { _mm512_loadu_si512(chunk.as_ptr().cast()) };
+        }
+        out
+    }
+    #[inline(always)]
+    fn lookup(self, table: &[__m512i; 4], i: __m512i) -> __m512i {
+        let low = avx512!(_mm512_permutex2var_epi8(table[0], i, table[1]));
+        let high = avx512!(_mm512_permutex2var_epi8(table[2], i, table[3]));
+        avx512!(_mm512_mask_blend_epi8(_mm512_movepi8_mask(i), low, high))
+    }
+    #[inline(always)]
+    fn grad(self, table: &[f64; 32]) -> __m512i {
+        let mut bytes = [0u8; 64];
+        for (b, g) in bytes.iter_mut().zip(table.iter().chain(table)) {
+            #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+            let v = (g * 8.0) as i8 as u8;
+            *b = v;
+        }
+        // SAFETY: AVX-512 F was detected (the token `self`), and `bytes` holds 64 bytes.
+        unsafe { _mm512_loadu_si512(bytes.as_ptr().cast()) }
+    }
+    #[inline(always)]
+    fn grad_lookup(self, table: &__m512i, h: __m512i) -> Bytes64 {
+        // `vpermb` reads the low 6 bits of each index: the 32 entries twice cover them.
+        let g = avx512!(_mm512_permutexvar_epi8(h, *table));
+        let mut out = Bytes64::default();
+        // SAFETY: AVX-512 F was detected (the token `self`), and `out` holds 64 bytes.
+        unsafe { _mm512_storeu_si512(out.0.as_mut_ptr().cast(), g) };
+        out
+    }
+    #[inline(always)]
+    fn grad_chunk(self, _table: &__m512i, g: &Bytes64, k: usize) -> F64x8 {
+        let eight = g.0.get(k).copied().unwrap_or(0);
+        let v = avx512!(_mm512_cvtepi32_pd(_mm256_cvtepi8_epi32(_mm_cvtsi64_si128(eight))));
+        F64x8(v) * self.splat(0.125)
+    }
+}

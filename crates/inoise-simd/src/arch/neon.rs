@@ -1,0 +1,231 @@
+//! NEON (aarch64: Apple silicon, Graviton, phones): `f64` lanes in 128-bit registers, blocks
+//! of 16 elements whose hash bytes fill one 128-bit register.
+//!
+//! `tbl` looks up 64 bytes of a four-register table (an index past the end gives 0) and `tbx`
+//! likewise but keeps the destination byte, so a 256-entry permutation lookup is one `tbl`
+//! and three `tbx` at `index − 64k`; a 32-entry gradient table is one two-register `tbl`.
+//!
+//! NEON is part of the aarch64 targets this is compiled for (it is enabled at compile time),
+//! so its arithmetic intrinsics are safe to call; only the loads and stores through pointers
+//! need `unsafe`.
+
+#![allow(unsafe_code)]
+
+use core::arch::aarch64::{
+    float64x2_t, uint64x2_t, uint8x16_t, uint8x16x2_t, uint8x16x4_t, vabsq_f64, vaddq_f64, vaddq_u8,
+    vandq_u64, vandq_u8, vbslq_f64, vceqq_f64, vcleq_f64, vcltq_f64, vcltzq_s64, vdivq_f64, vdupq_n_f64,
+    vdupq_n_u64, vdupq_n_u8, veorq_u64, vgetq_lane_u64, vld1q_f64, vld1q_u8, vmulq_f64, vorrq_u64,
+    vqtbl2q_u8, vqtbl4q_u8, vqtbx4q_u8, vreinterpretq_f64_u64, vreinterpretq_s64_f64, vreinterpretq_u64_f64,
+    vst1q_f64, vst1q_u8, vsubq_f64, vsubq_u8,
+};
+use core::ops::{Add, BitAnd, BitOr, Div, Mul, Not, Sub};
+
+use inoise_core::kernel::Simd;
+
+use crate::backend::Job;
+
+/// The NEON backend (always available where this module is compiled).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Neon {
+    _private: (),
+}
+
+impl Neon {
+    /// The token.
+    #[inline]
+    pub(crate) fn new() -> Option<Self> {
+        Some(Self { _private: () })
+    }
+
+    /// Runs `job` on this backend.
+    #[inline]
+    pub(crate) fn run<J: Job>(self, job: J) -> J::Output {
+        job.run(self)
+    }
+}
+
+/// Two `f64` lanes.
+#[derive(Clone, Copy)]
+pub(crate) struct F64x2(float64x2_t);
+
+/// Two lane conditions, all bits of a lane set or clear.
+#[derive(Clone, Copy)]
+pub(crate) struct Mask2(uint64x2_t);
+
+macro_rules! binary {
+    ($t:ident, $tr:ident, $f:ident, $op:ident) => {
+        impl $tr for $t {
+            type Output = Self;
+            #[inline(always)]
+            fn $f(self, o: Self) -> Self {
+                Self($op(self.0, o.0))
+            }
+        }
+    };
+}
+
+binary!(F64x2, Add, add, vaddq_f64);
+binary!(F64x2, Sub, sub, vsubq_f64);
+binary!(F64x2, Mul, mul, vmulq_f64);
+binary!(F64x2, Div, div, vdivq_f64);
+binary!(Mask2, BitAnd, bitand, vandq_u64);
+binary!(Mask2, BitOr, bitor, vorrq_u64);
+
+impl Not for Mask2 {
+    type Output = Self;
+    #[inline(always)]
+    fn not(self) -> Self {
+        Self(veorq_u64(self.0, vdupq_n_u64(u64::MAX)))
+    }
+}
+
+/// One gradient component per element of a block.
+#[derive(Clone, Copy, Default)]
+pub(crate) struct Bytes16([[i8; 2]; 8]);
+
+impl Simd for Neon {
+    type F = F64x2;
+    type M = Mask2;
+    type U8 = uint8x16_t;
+    type Block = [F64x2; 8];
+    type Perm<'a> = [uint8x16x4_t; 4];
+    /// The table as bytes `8·g` (exact: components are multiples of 1/8 in `[−1, 1]`).
+    type Grad<'a> = uint8x16x2_t;
+    type GradBytes = Bytes16;
+    const LANES: usize = 2;
+    const CHUNKS: usize = 8;
+
+    #[inline(always)]
+    fn splat(self, v: f64) -> F64x2 {
+        F64x2(vdupq_n_f64(v))
+    }
+    #[inline(always)]
+    fn load(self, x: &[f64]) -> F64x2 {
+        let mut lanes = [f64::NAN; 2];
+        for (l, v) in lanes.iter_mut().zip(x) {
+            *l = *v;
+        }
+        // SAFETY: `lanes` holds 2 `f64`.
+        F64x2(unsafe { vld1q_f64(lanes.as_ptr()) })
+    }
+    #[inline(always)]
+    fn store(self, v: F64x2, out: &mut [f64]) {
+        let mut lanes = [0.0; 2];
+        // SAFETY: `lanes` holds 2 `f64`.
+        unsafe { vst1q_f64(lanes.as_mut_ptr(), v.0) };
+        for (o, l) in out.iter_mut().zip(lanes) {
+            *o = l;
+        }
+    }
+    #[inline(always)]
+    fn block(self, v: F64x2) -> [F64x2; 8] {
+        [v; 8]
+    }
+    #[inline(always)]
+    fn abs(self, a: F64x2) -> F64x2 {
+        F64x2(vabsq_f64(a.0))
+    }
+    #[inline(always)]
+    fn lt(self, a: F64x2, b: F64x2) -> Mask2 {
+        Mask2(vcltq_f64(a.0, b.0))
+    }
+    #[inline(always)]
+    fn le(self, a: F64x2, b: F64x2) -> Mask2 {
+        Mask2(vcleq_f64(a.0, b.0))
+    }
+    #[inline(always)]
+    fn eq(self, a: F64x2, b: F64x2) -> Mask2 {
+        Mask2(vceqq_f64(a.0, b.0))
+    }
+    #[inline(always)]
+    fn sign(self, a: F64x2) -> Mask2 {
+        Mask2(vcltzq_s64(vreinterpretq_s64_f64(a.0)))
+    }
+    #[inline(always)]
+    fn select(self, m: Mask2, a: F64x2, b: F64x2) -> F64x2 {
+        F64x2(vbslq_f64(m.0, a.0, b.0))
+    }
+    #[inline(always)]
+    fn mask(self, m: Mask2, a: F64x2) -> F64x2 {
+        F64x2(vreinterpretq_f64_u64(vandq_u64(m.0, vreinterpretq_u64_f64(a.0))))
+    }
+    #[inline(always)]
+    fn bits(self, m: Mask2) -> u64 {
+        (vgetq_lane_u64::<0>(m.0) & 1) | ((vgetq_lane_u64::<1>(m.0) & 1) << 1)
+    }
+    #[inline(always)]
+    fn u8_splat(self, v: u8) -> uint8x16_t {
+        vdupq_n_u8(v)
+    }
+    #[inline(always)]
+    fn u8_add(self, a: uint8x16_t, b: uint8x16_t) -> uint8x16_t {
+        vaddq_u8(a, b)
+    }
+    #[inline(always)]
+    fn low_bytes(self, v: &[F64x2; 8]) -> uint8x16_t {
+        let mut bytes = [0u8; 16];
+        for (chunk, out) in v.iter().zip(bytes.chunks_exact_mut(2)) {
+            let bits = vreinterpretq_u64_f64(chunk.0);
+            #[allow(clippy::cast_possible_truncation)]
+            let pair = [vgetq_lane_u64::<0>(bits) as u8, vgetq_lane_u64::<1>(bits) as u8];
+            out.copy_from_slice(&pair);
+        }
+        // SAFETY: `bytes` holds 16 bytes.
+        unsafe { vld1q_u8(bytes.as_ptr()) }
+    }
+    #[inline(always)]
+    fn perm(self, table: &[u8; 256]) -> [uint8x16x4_t; 4] {
+        let row = |i: usize| {
+            let mut r = [0u8; 16];
+            if let Some(src) = table.get(16 * i..16 * i + 16) {
+                r.copy_from_slice(src);
+            }
+            // SAFETY: `r` holds 16 bytes.
+            unsafe { vld1q_u8(r.as_ptr()) }
+        };
+        core::array::from_fn(|q| uint8x16x4_t(row(4 * q), row(4 * q + 1), row(4 * q + 2), row(4 * q + 3)))
+    }
+    #[inline(always)]
+    fn lookup(self, table: &[uint8x16x4_t; 4], i: uint8x16_t) -> uint8x16_t {
+        let sixty_four = vdupq_n_u8(64);
+        let mut index = i;
+        let mut out = vqtbl4q_u8(table[0], index);
+        for quarter in &table[1..] {
+            index = vsubq_u8(index, sixty_four);
+            out = vqtbx4q_u8(out, *quarter, index);
+        }
+        out
+    }
+    #[inline(always)]
+    fn grad(self, table: &[f64; 32]) -> uint8x16x2_t {
+        let mut bytes = [[0u8; 16]; 2];
+        for (half, src) in bytes.iter_mut().zip(table.chunks_exact(16)) {
+            for (b, g) in half.iter_mut().zip(src) {
+                #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+                let v = (g * 8.0) as i8 as u8;
+                *b = v;
+            }
+        }
+        // SAFETY: each half holds 16 bytes.
+        unsafe { uint8x16x2_t(vld1q_u8(bytes[0].as_ptr()), vld1q_u8(bytes[1].as_ptr())) }
+    }
+    #[inline(always)]
+    fn grad_lookup(self, table: &uint8x16x2_t, h: uint8x16_t) -> Bytes16 {
+        let g = vqtbl2q_u8(*table, vandq_u8(h, vdupq_n_u8(31)));
+        let mut bytes = [0u8; 16];
+        // SAFETY: `bytes` holds 16 bytes.
+        unsafe { vst1q_u8(bytes.as_mut_ptr(), g) };
+        let mut out = Bytes16::default();
+        for (o, pair) in out.0.iter_mut().zip(bytes.chunks_exact(2)) {
+            #[allow(clippy::cast_possible_wrap)]
+            let p = [pair[0] as i8, pair[1] as i8];
+            *o = p;
+        }
+        out
+    }
+    #[inline(always)]
+    fn grad_chunk(self, _table: &uint8x16x2_t, g: &Bytes16, k: usize) -> F64x2 {
+        let [a, b] = g.0.get(k).copied().unwrap_or([0, 0]);
+        self.load(&[f64::from(a), f64::from(b)]) * self.splat(0.125)
+    }
+}

@@ -14,7 +14,7 @@ pub mod reference;
 
 use arbitrary::Arbitrary;
 use inoise::simd::wide::{f32x4, f32x8, f64x4, f64x8};
-use inoise::simd::{batch, lanes, Lane};
+use inoise::simd::{lanes, Backend, Batch, Lane};
 use inoise::{Fbm, Float, Perlin, BOUND_1D, BOUND_2D, BOUND_3D, BOUND_4D};
 use reference::{inoise, noise, reference as quadrature_mean, show};
 
@@ -58,13 +58,9 @@ fn bits(v: [u64; 4]) -> [f64; 4] {
     v.map(f64::from_bits)
 }
 
-fn same(got: f64, want: f64, tol: f64) -> bool {
-    (got.is_nan() && want.is_nan()) || (got - want).abs() <= tol
-}
-
 const BOUNDS: [f64; 4] = [BOUND_1D, BOUND_2D, BOUND_3D, BOUND_4D];
 
-fn first<const D: usize>(v: [f64; 4]) -> [f64; D] {
+fn first<T: Copy, const D: usize>(v: [T; 4]) -> [T; D] {
     core::array::from_fn(|e| v[e])
 }
 
@@ -95,7 +91,14 @@ fn lanes_all<L: Lane>(n: &Perlin, l: [L; 4], h: [L; 4]) -> [L::Array; 8] {
     ]
 }
 
-/// Every lane of every lane function against the scalar core, within `tol`: lane `i` takes
+/// `got` and `want` have the same bits, or are both NaN. (Which NaN an operation on two NaNs
+/// returns is left open by IEEE 754 and by the compiler, which may swap an addition's
+/// operands; NaN in, NaN out is the contract, not the payload.)
+pub fn same_bits(got: f64, want: f64) -> bool {
+    got.to_bits() == want.to_bits() || (got.is_nan() && want.is_nan())
+}
+
+/// Every lane of every lane function against the scalar core, bit for bit: lane `i` takes
 /// box `(start + i) mod len` of `lo`/`hi` (4D corners; lower dimensions use leading axes).
 ///
 /// # Errors
@@ -105,7 +108,6 @@ pub fn lanes_agree<L: Lane>(
     lo: &[[f64; 4]],
     hi: &[[f64; 4]],
     start: usize,
-    tol: f64,
 ) -> Result<(), String> {
     let len = lo.len().min(hi.len()).max(1);
     let fill = |src: &[[f64; 4]], e: usize| {
@@ -124,10 +126,11 @@ pub fn lanes_agree<L: Lane>(
         let want = scalar_all(n, p, q);
         for (f, (g, w)) in got.iter().zip(want).enumerate() {
             let g = g.as_ref()[lane].to_f64();
-            if !same(g, w, tol) {
+            if !same_bits(g, w) {
                 return Err(format!(
-                    "{}-lane function {f} lane {lane}: {g:e} vs scalar {w:e}\n lo = [{}]\n hi = [{}]",
+                    "{}-lane function {f} lane {lane} on {}: {g:e} vs scalar {w:e}\n lo = [{}]\n hi = [{}]",
                     L::LANES,
+                    Backend::active(),
                     show(p.map(Float::to_f64)),
                     show(q.map(Float::to_f64))
                 ));
@@ -137,10 +140,124 @@ pub fn lanes_agree<L: Lane>(
     Ok(())
 }
 
-/// Lanes of every width and the batch functions agree with the scalar core within the
-/// contract (1e-14 f64, 1e-6 f32), batch fBm with the scalar `Fbm` within 1e-14 per unit of
-/// amplitude, NaN exactly where the scalar core gives NaN, which is exactly where an input is
-/// NaN or ±∞.
+/// All eight batch functions on `backend` against the scalar core, bit for bit, in `f64` and
+/// in `f32`, over the boxes `lo[i]..hi[i]` (4D corners; lower dimensions use leading axes;
+/// points are the low corners).
+///
+/// # Errors
+/// The first disagreement, replayable.
+pub fn batches_agree(n: &Perlin, backend: Backend, lo: &[[f64; 4]], hi: &[[f64; 4]]) -> Result<(), String> {
+    let batch = Batch::with_backend(n, backend).map_err(|e| e.to_string())?;
+    let len = lo.len().min(hi.len());
+    let (lo, hi) = (&lo[..len], &hi[..len]);
+    batches_agree_in::<f64>(n, &batch, lo, hi)?;
+    let narrow =
+        |v: &[[f64; 4]]| -> Vec<[f64; 4]> { v.iter().map(|p| p.map(|x| f64::from(x as f32))).collect() };
+    batches_agree_in::<f32>(n, &batch, &narrow(lo), &narrow(hi))
+}
+
+fn batches_agree_in<T: inoise::simd::batch::BatchFloat>(
+    n: &Perlin,
+    batch: &Batch<'_>,
+    lo: &[[f64; 4]],
+    hi: &[[f64; 4]],
+) -> Result<(), String> {
+    let len = lo.len();
+    let cast = |v: &[[f64; 4]]| -> Vec<[T; 4]> { v.iter().map(|p| p.map(T::from_f64)).collect() };
+    let (l, h) = (cast(lo), cast(hi));
+    let mut out = vec![T::default(); len];
+    let check = |what: &str, out: &[T], scalar: &dyn Fn(usize) -> T| -> Result<(), String> {
+        for (i, o) in out.iter().enumerate() {
+            let (got, want) = (o.to_f64(), scalar(i).to_f64());
+            if !same_bits(got, want) {
+                return Err(format!(
+                    "batch {what} ({}, {} bits) element {i} of {len}: {got:e} vs scalar {want:e}\n lo = [{}]\n hi = [{}]",
+                    batch.backend(),
+                    8 * core::mem::size_of::<T>(),
+                    show(lo[i]),
+                    show(hi[i])
+                ));
+            }
+        }
+        Ok(())
+    };
+    macro_rules! dim {
+        ($d:literal, $noise:ident, $inoise:ident) => {{
+            let a: Vec<[T; $d]> = l.iter().map(|p| first::<T, $d>(*p)).collect();
+            let b: Vec<[T; $d]> = h.iter().map(|p| first::<T, $d>(*p)).collect();
+            batch.$noise(&a, &mut out);
+            check(stringify!($noise), &out, &|i| n.$noise(a[i]))?;
+            batch.$inoise(&a, &b, &mut out);
+            check(stringify!($inoise), &out, &|i| n.$inoise(a[i], b[i]))?;
+        }};
+    }
+    let (a, b): (Vec<T>, Vec<T>) = l.iter().zip(&h).map(|(p, q)| (p[0], q[0])).unzip();
+    batch.noise1(&a, &mut out);
+    check("noise1", &out, &|i| n.noise1(a[i]))?;
+    batch.inoise1(&a, &b, &mut out);
+    check("inoise1", &out, &|i| n.inoise1(a[i], b[i]))?;
+    dim!(2, noise2, inoise2);
+    dim!(3, noise3, inoise3);
+    dim!(4, noise4, inoise4);
+    Ok(())
+}
+
+/// The batch fBm functions on `backend` (`fbm1..4`, `ifbm1..4`) against the scalar `Fbm`, bit
+/// for bit, in `f64`.
+///
+/// # Errors
+/// The first disagreement, replayable.
+pub fn fbm_batches_agree(
+    fbm: &Fbm,
+    backend: Backend,
+    lo: &[[f64; 4]],
+    hi: &[[f64; 4]],
+) -> Result<(), String> {
+    let batch = Batch::with_backend(fbm, backend).map_err(|e| e.to_string())?;
+    let len = lo.len().min(hi.len());
+    let mut out = vec![0.0f64; len];
+    let check = |what: &str, out: &[f64], scalar: &dyn Fn(usize) -> f64| -> Result<(), String> {
+        for (i, &got) in out.iter().enumerate() {
+            let want = scalar(i);
+            if !same_bits(got, want) {
+                return Err(format!(
+                    "batch {what} ({backend}) element {i} of {len}: {got:e} vs scalar Fbm {want:e}\n lo = [{}]\n hi = [{}]",
+                    show(lo[i]),
+                    show(hi[i])
+                ));
+            }
+        }
+        Ok(())
+    };
+    macro_rules! dim {
+        ($d:literal, $fbm:ident, $ifbm:ident) => {{
+            let a: Vec<[f64; $d]> = lo[..len].iter().map(|p| first::<f64, $d>(*p)).collect();
+            let b: Vec<[f64; $d]> = hi[..len].iter().map(|p| first::<f64, $d>(*p)).collect();
+            batch.$fbm(&a, &mut out);
+            check(stringify!($fbm), &out, &|i| fbm.$fbm(a[i]))?;
+            batch.$ifbm(&a, &b, &mut out);
+            check(stringify!($ifbm), &out, &|i| fbm.$ifbm(a[i], b[i]))?;
+        }};
+    }
+    let (a, b): (Vec<f64>, Vec<f64>) = lo[..len].iter().zip(&hi[..len]).map(|(p, q)| (p[0], q[0])).unzip();
+    batch.fbm1(&a, &mut out);
+    check("fbm1", &out, &|i| fbm.fbm1([a[i]]))?;
+    batch.ifbm1(&a, &b, &mut out);
+    check("ifbm1", &out, &|i| fbm.ifbm1([a[i]], [b[i]]))?;
+    dim!(2, fbm2, ifbm2);
+    dim!(3, fbm3, ifbm3);
+    dim!(4, fbm4, ifbm4);
+    Ok(())
+}
+
+/// The backends this CPU and build run, `scalar` first.
+pub fn supported_backends() -> impl Iterator<Item = Backend> {
+    Backend::ALL.into_iter().filter(|b| b.is_supported())
+}
+
+/// Lanes of every width (on the active backend) and the batch functions and batch fBm on every
+/// backend this CPU supports give the scalar core's bits; NaN exactly where an input is NaN or
+/// ±∞.
 ///
 /// # Errors
 /// The first disagreement, replayable.
@@ -148,43 +265,14 @@ pub fn simd_vs_scalar(input: &Boxes) -> Result<(), String> {
     let n = input.field.perlin();
     let lo = input.lo.map(bits);
     let hi = input.hi.map(bits);
-    lanes_agree::<f64x4>(&n, &lo, &hi, 0, 1e-14)?;
-    lanes_agree::<f64x8>(&n, &lo, &hi, 0, 1e-14)?;
-    lanes_agree::<f32x8>(&n, &lo, &hi, 0, 1e-6)?;
-    lanes_agree::<f32x4>(&n, &lo, &hi, 0, 1e-6)?;
-    // Batches, 7 elements (a partial vector) of 3D points and 2D boxes, f64 and f32.
-    let pts: Vec<[f64; 3]> = lo.iter().take(7).map(|p| first::<3>(*p)).collect();
-    let mut out = vec![0.0; 7];
-    batch::noise3(&n, &pts, &mut out);
-    let (l2, h2): (Vec<[f32; 2]>, Vec<[f32; 2]>) = lo
-        .iter()
-        .zip(&hi)
-        .take(7)
-        .map(|(a, b)| ([a[0] as f32, a[1] as f32], [b[0] as f32, b[1] as f32]))
-        .unzip();
-    let mut out32 = vec![0.0f32; 7];
-    batch::inoise2(&n, &l2, &h2, &mut out32);
-    for i in 0..7 {
-        let w = n.noise3(pts[i]);
-        if !same(out[i], w, 1e-14) {
-            return Err(format!("batch noise3[{i}]: {:e} vs {w:e} at [{}]", out[i], show(pts[i])));
-        }
-        let w = f64::from(n.inoise2(l2[i], h2[i]));
-        if !same(f64::from(out32[i]), w, 1e-6) {
-            return Err(format!("batch inoise2 f32[{i}]: {} vs {w:e}: {:?}..{:?}", out32[i], l2[i], h2[i]));
-        }
-    }
-    // Batch fBm (4 octaves) over the 3D boxes: each octave within 1e-14 of the core's.
+    lanes_agree::<f64x4>(&n, &lo, &hi, 0)?;
+    lanes_agree::<f64x8>(&n, &lo, &hi, 0)?;
+    lanes_agree::<f32x8>(&n, &lo, &hi, 0)?;
+    lanes_agree::<f32x4>(&n, &lo, &hi, 0)?;
     let fbm = Fbm::new(n, 4, 2.0, 0.5).map_err(|e| e.to_string())?;
-    let (l3, h3): (Vec<[f64; 3]>, Vec<[f64; 3]>) =
-        lo.iter().zip(&hi).map(|(a, b)| (first::<3>(*a), first::<3>(*b))).unzip();
-    let mut out = vec![0.0; l3.len()];
-    batch::ifbm3(&fbm, &l3, &h3, &mut out);
-    for (i, o) in out.iter().enumerate() {
-        let w: f64 = fbm.ifbm3(l3[i], h3[i]);
-        if !same(*o, w, 1.875e-14) {
-            return Err(format!("batch ifbm3[{i}]: {o:e} vs {w:e}: [{}]..[{}]", show(l3[i]), show(h3[i])));
-        }
+    for backend in supported_backends() {
+        batches_agree(&n, backend, &lo, &hi)?;
+        fbm_batches_agree(&fbm, backend, &lo, &hi)?;
     }
     // NaN iff an input is not finite.
     for (a, b) in lo.iter().zip(&hi) {
@@ -224,7 +312,12 @@ pub fn huge_coords(input: &Boxes) -> Result<(), String> {
         }
         macro_rules! dim {
             ($d:literal) => {{
-                let (l, h, l2, h2) = (first::<$d>(lo), first::<$d>(hi), first::<$d>(lo2), first::<$d>(hi2));
+                let (l, h, l2, h2) = (
+                    first::<f64, $d>(lo),
+                    first::<f64, $d>(hi),
+                    first::<f64, $d>(lo2),
+                    first::<f64, $d>(hi2),
+                );
                 let m = inoise(&n, l, h);
                 let twin = inoise(&n, l2, h2);
                 let swapped = inoise(&n, h, l);
@@ -273,7 +366,7 @@ pub fn tiny_boxes(input: &Point) -> Result<(), String> {
     }
     macro_rules! dim {
         ($d:literal) => {{
-            let c = first::<$d>(p);
+            let c = first::<f64, $d>(p);
             let v = noise(&n, c);
             let zero = inoise(&n, c, c);
             if zero.to_bits() != v.to_bits() {

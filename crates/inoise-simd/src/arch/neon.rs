@@ -5,9 +5,8 @@
 //! likewise but keeps the destination byte, so a 256-entry permutation lookup is one `tbl`
 //! and three `tbx` at `index − 64k`; a 32-entry gradient table is one two-register `tbl`.
 //!
-//! NEON is part of the aarch64 targets this is compiled for (it is enabled at compile time),
-//! so its arithmetic intrinsics are safe to call; only the loads and stores through pointers
-//! need `unsafe`.
+//! This module is compiled only where NEON is enabled at compile time (every aarch64 Linux,
+//! macOS and Android target), which is what each `unsafe` block relies on.
 
 #![allow(unsafe_code)]
 
@@ -52,13 +51,22 @@ pub(crate) struct F64x2(float64x2_t);
 #[derive(Clone, Copy)]
 pub(crate) struct Mask2(uint64x2_t);
 
+/// Calls NEON intrinsics.
+macro_rules! neon {
+    ($e:expr) => {
+        // SAFETY: this module is compiled only with NEON enabled at compile time
+        // (`target_feature = "neon"`), so every CPU this code runs on has it.
+        unsafe { $e }
+    };
+}
+
 macro_rules! binary {
     ($t:ident, $tr:ident, $f:ident, $op:ident) => {
         impl $tr for $t {
             type Output = Self;
             #[inline(always)]
             fn $f(self, o: Self) -> Self {
-                Self($op(self.0, o.0))
+                Self(neon!($op(self.0, o.0)))
             }
         }
     };
@@ -75,7 +83,7 @@ impl Not for Mask2 {
     type Output = Self;
     #[inline(always)]
     fn not(self) -> Self {
-        Self(veorq_u64(self.0, vdupq_n_u64(u64::MAX)))
+        Self(neon!(veorq_u64(self.0, vdupq_n_u64(u64::MAX))))
     }
 }
 
@@ -97,7 +105,7 @@ impl Simd for Neon {
 
     #[inline(always)]
     fn splat(self, v: f64) -> F64x2 {
-        F64x2(vdupq_n_f64(v))
+        F64x2(neon!(vdupq_n_f64(v)))
     }
     #[inline(always)]
     fn load(self, x: &[f64]) -> F64x2 {
@@ -105,13 +113,13 @@ impl Simd for Neon {
         for (l, v) in lanes.iter_mut().zip(x) {
             *l = *v;
         }
-        // SAFETY: `lanes` holds 2 `f64`.
+        // SAFETY: NEON is enabled (module docs), and `lanes` holds 2 `f64`.
         F64x2(unsafe { vld1q_f64(lanes.as_ptr()) })
     }
     #[inline(always)]
     fn store(self, v: F64x2, out: &mut [f64]) {
         let mut lanes = [0.0; 2];
-        // SAFETY: `lanes` holds 2 `f64`.
+        // SAFETY: NEON is enabled (module docs), and `lanes` holds 2 `f64`.
         unsafe { vst1q_f64(lanes.as_mut_ptr(), v.0) };
         for (o, l) in out.iter_mut().zip(lanes) {
             *o = l;
@@ -123,54 +131,54 @@ impl Simd for Neon {
     }
     #[inline(always)]
     fn abs(self, a: F64x2) -> F64x2 {
-        F64x2(vabsq_f64(a.0))
+        F64x2(neon!(vabsq_f64(a.0)))
     }
     #[inline(always)]
     fn lt(self, a: F64x2, b: F64x2) -> Mask2 {
-        Mask2(vcltq_f64(a.0, b.0))
+        Mask2(neon!(vcltq_f64(a.0, b.0)))
     }
     #[inline(always)]
     fn le(self, a: F64x2, b: F64x2) -> Mask2 {
-        Mask2(vcleq_f64(a.0, b.0))
+        Mask2(neon!(vcleq_f64(a.0, b.0)))
     }
     #[inline(always)]
     fn eq(self, a: F64x2, b: F64x2) -> Mask2 {
-        Mask2(vceqq_f64(a.0, b.0))
+        Mask2(neon!(vceqq_f64(a.0, b.0)))
     }
     #[inline(always)]
     fn sign(self, a: F64x2) -> Mask2 {
-        Mask2(vcltzq_s64(vreinterpretq_s64_f64(a.0)))
+        Mask2(neon!(vcltzq_s64(vreinterpretq_s64_f64(a.0))))
     }
     #[inline(always)]
     fn select(self, m: Mask2, a: F64x2, b: F64x2) -> F64x2 {
-        F64x2(vbslq_f64(m.0, a.0, b.0))
+        F64x2(neon!(vbslq_f64(m.0, a.0, b.0)))
     }
     #[inline(always)]
     fn mask(self, m: Mask2, a: F64x2) -> F64x2 {
-        F64x2(vreinterpretq_f64_u64(vandq_u64(m.0, vreinterpretq_u64_f64(a.0))))
+        F64x2(neon!(vreinterpretq_f64_u64(vandq_u64(m.0, vreinterpretq_u64_f64(a.0)))))
     }
     #[inline(always)]
     fn bits(self, m: Mask2) -> u64 {
-        (vgetq_lane_u64::<0>(m.0) & 1) | ((vgetq_lane_u64::<1>(m.0) & 1) << 1)
+        neon!((vgetq_lane_u64::<0>(m.0) & 1) | ((vgetq_lane_u64::<1>(m.0) & 1) << 1))
     }
     #[inline(always)]
     fn u8_splat(self, v: u8) -> uint8x16_t {
-        vdupq_n_u8(v)
+        neon!(vdupq_n_u8(v))
     }
     #[inline(always)]
     fn u8_add(self, a: uint8x16_t, b: uint8x16_t) -> uint8x16_t {
-        vaddq_u8(a, b)
+        neon!(vaddq_u8(a, b))
     }
     #[inline(always)]
     fn low_bytes(self, v: &[F64x2; 8]) -> uint8x16_t {
         let mut bytes = [0u8; 16];
         for (chunk, out) in v.iter().zip(bytes.chunks_exact_mut(2)) {
-            let bits = vreinterpretq_u64_f64(chunk.0);
+            let bits = neon!(vreinterpretq_u64_f64(chunk.0));
             #[allow(clippy::cast_possible_truncation)]
-            let pair = [vgetq_lane_u64::<0>(bits) as u8, vgetq_lane_u64::<1>(bits) as u8];
+            let pair = neon!([vgetq_lane_u64::<0>(bits) as u8, vgetq_lane_u64::<1>(bits) as u8]);
             out.copy_from_slice(&pair);
         }
-        // SAFETY: `bytes` holds 16 bytes.
+        // SAFETY: NEON is enabled (module docs), and `bytes` holds 16 bytes.
         unsafe { vld1q_u8(bytes.as_ptr()) }
     }
     #[inline(always)]
@@ -180,19 +188,19 @@ impl Simd for Neon {
             if let Some(src) = table.get(16 * i..16 * i + 16) {
                 r.copy_from_slice(src);
             }
-            // SAFETY: `r` holds 16 bytes.
+            // SAFETY: NEON is enabled (module docs), and `r` holds 16 bytes.
             unsafe { vld1q_u8(r.as_ptr()) }
         };
         core::array::from_fn(|q| uint8x16x4_t(row(4 * q), row(4 * q + 1), row(4 * q + 2), row(4 * q + 3)))
     }
     #[inline(always)]
     fn lookup(self, table: &[uint8x16x4_t; 4], i: uint8x16_t) -> uint8x16_t {
-        let sixty_four = vdupq_n_u8(64);
+        let sixty_four = neon!(vdupq_n_u8(64));
         let mut index = i;
-        let mut out = vqtbl4q_u8(table[0], index);
+        let mut out = neon!(vqtbl4q_u8(table[0], index));
         for quarter in &table[1..] {
-            index = vsubq_u8(index, sixty_four);
-            out = vqtbx4q_u8(out, *quarter, index);
+            index = neon!(vsubq_u8(index, sixty_four));
+            out = neon!(vqtbx4q_u8(out, *quarter, index));
         }
         out
     }
@@ -206,14 +214,14 @@ impl Simd for Neon {
                 *b = v;
             }
         }
-        // SAFETY: each half holds 16 bytes.
+        // SAFETY: NEON is enabled (module docs), and each half holds 16 bytes.
         unsafe { uint8x16x2_t(vld1q_u8(bytes[0].as_ptr()), vld1q_u8(bytes[1].as_ptr())) }
     }
     #[inline(always)]
     fn grad_lookup(self, table: &uint8x16x2_t, h: uint8x16_t) -> Bytes16 {
-        let g = vqtbl2q_u8(*table, vandq_u8(h, vdupq_n_u8(31)));
+        let g = neon!(vqtbl2q_u8(*table, vandq_u8(h, vdupq_n_u8(31))));
         let mut bytes = [0u8; 16];
-        // SAFETY: `bytes` holds 16 bytes.
+        // SAFETY: NEON is enabled (module docs), and `bytes` holds 16 bytes.
         unsafe { vst1q_u8(bytes.as_mut_ptr(), g) };
         let mut out = Bytes16::default();
         for (o, pair) in out.0.iter_mut().zip(bytes.chunks_exact(2)) {

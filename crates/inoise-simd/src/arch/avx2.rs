@@ -254,20 +254,7 @@ impl Simd for Avx2 {
     }
     #[inline(always)]
     fn perm(self, table: &[u8; 256]) -> [__m256i; 16] {
-        let mut rows = [[0u8; 16]; 16];
-        for (row, src) in rows.iter_mut().zip(table.chunks_exact(16)) {
-            row.copy_from_slice(src);
-        }
-        // Each row XOR the one before it, from the end so the originals are still there; rows
-        // 0 and 8 start their chains as they are.
-        for k in (1..16).rev() {
-            if k != 8 {
-                let prev = rows[k - 1];
-                for (b, p) in rows[k].iter_mut().zip(prev) {
-                    *b ^= p;
-                }
-            }
-        }
+        let rows = crate::arch::xor_rows(table);
         let mut out = [self.u8_splat(0); 16];
         for (o, row) in out.iter_mut().zip(&rows) {
             // SAFETY: AVX2 was detected (the token `self`), and `row` holds 16 bytes.

@@ -5,9 +5,13 @@
 //! 256-entry permutation lookup is two of them and a blend on bit 7; `vpermb` looks up a
 //! 64-byte table, which holds a 32-entry gradient table twice.
 //!
-//! Every value of this module's vector types comes from an [`Avx512Vbmi`] token, which exists
-//! only once AVX-512 F, BW and VBMI have been detected: that is what each `unsafe` block relies
-//! on.
+//! Every value of this module's vector types comes from an [`Avx512`] token, which exists
+//! only once AVX-512 F, BW (and, for the backend, VBMI) have been detected: that is what each
+//! `unsafe` block relies on.
+//!
+//! The unit tests also run these kernels with the lookups done without VBMI (a `vpshufb`
+//! chain, as in the AVX2 backend), so that CPUs with AVX-512 F and BW but no VBMI check all
+//! the rest of this backend.
 
 #![allow(unsafe_code)]
 
@@ -16,7 +20,7 @@ use core::arch::x86_64::{
     _mm512_castpd_si512, _mm512_cmp_pd_mask, _mm512_cmplt_epi64_mask, _mm512_cvtepi32_pd,
     _mm512_cvtepi64_epi8, _mm512_div_pd, _mm512_loadu_pd, _mm512_loadu_si512, _mm512_mask_blend_epi8,
     _mm512_mask_blend_pd, _mm512_maskz_mov_pd, _mm512_movepi8_mask, _mm512_mul_pd, _mm512_permutex2var_epi8,
-    _mm512_permutexvar_epi8, _mm512_set1_epi8, _mm512_set1_pd, _mm512_setzero_si512, _mm512_storeu_pd,
+    _mm512_permutexvar_epi8, _mm512_set1_epi8, _mm512_and_si512, _mm512_broadcast_i32x4, _mm512_shuffle_epi8, _mm512_sub_epi8, _mm512_test_epi8_mask, _mm512_xor_si512, _mm_loadu_si128, _mm512_set1_pd, _mm512_setzero_si512, _mm512_storeu_pd,
     _mm512_storeu_si512, _mm512_sub_pd, _mm_cvtsi128_si64, _mm_cvtsi64_si128, _CMP_EQ_OQ, _CMP_LE_OQ,
     _CMP_LT_OQ,
 };
@@ -26,37 +30,51 @@ use inoise_core::kernel::Simd;
 
 use crate::backend::Job;
 
-/// Proof that this CPU runs AVX-512 F, BW and VBMI: only [`Avx512Vbmi::new`] makes one.
+/// Proof that this CPU runs AVX-512 F and BW, and VBMI if `VBMI`: only [`Avx512::new`] makes
+/// one. The backend is `Avx512<true>`; `Avx512<false>` exists for the tests.
 #[derive(Clone, Copy, Debug)]
-pub(crate) struct Avx512Vbmi {
+pub(crate) struct Avx512<const VBMI: bool> {
     _private: (),
 }
 
-impl Avx512Vbmi {
-    /// The token, if this CPU has AVX-512 F, BW and VBMI (at run time with `std`, at compile
-    /// time without).
+/// The `avx512vbmi` backend.
+pub(crate) type Avx512Vbmi = Avx512<true>;
+
+impl<const VBMI: bool> Avx512<VBMI> {
+    /// The token, if this CPU has AVX-512 F and BW, and VBMI if `VBMI` (at run time with `std`,
+    /// at compile time without).
     #[inline]
     pub(crate) fn new() -> Option<Self> {
         #[cfg(feature = "std")]
         let ok = std::is_x86_feature_detected!("avx512f")
             && std::is_x86_feature_detected!("avx512bw")
-            && std::is_x86_feature_detected!("avx512vbmi");
+            && (!VBMI || std::is_x86_feature_detected!("avx512vbmi"));
         #[cfg(not(feature = "std"))]
-        let ok =
-            cfg!(all(target_feature = "avx512f", target_feature = "avx512bw", target_feature = "avx512vbmi"));
+        let ok = cfg!(all(target_feature = "avx512f", target_feature = "avx512bw"))
+            && (!VBMI || cfg!(target_feature = "avx512vbmi"));
         ok.then_some(Self { _private: () })
     }
 
-    /// Runs `job` on this backend, compiled for AVX-512 VBMI.
+    /// Runs `job` on this backend, compiled for AVX-512 (with VBMI if `VBMI`).
     #[inline]
     pub(crate) fn run<J: Job>(self, job: J) -> J::Output {
-        // SAFETY: `self` exists, so AVX-512 F, BW and VBMI were detected (`Avx512Vbmi::new`).
-        unsafe { run_avx512(self, job) }
+        if VBMI {
+            // SAFETY: `self` exists, so AVX-512 F, BW and VBMI were detected (`Avx512::new`).
+            unsafe { run_vbmi(self, job) }
+        } else {
+            // SAFETY: `self` exists, so AVX-512 F and BW were detected (`Avx512::new`).
+            unsafe { run_bw(self, job) }
+        }
     }
 }
 
 #[target_feature(enable = "avx2,avx512f,avx512bw,avx512vbmi")]
-fn run_avx512<J: Job>(s: Avx512Vbmi, job: J) -> J::Output {
+fn run_vbmi<J: Job, const VBMI: bool>(s: Avx512<VBMI>, job: J) -> J::Output {
+    job.run(s)
+}
+
+#[target_feature(enable = "avx2,avx512f,avx512bw")]
+fn run_bw<J: Job, const VBMI: bool>(s: Avx512<VBMI>, job: J) -> J::Output {
     job.run(s)
 }
 
@@ -71,8 +89,9 @@ pub(crate) struct Mask8(__mmask8);
 /// Calls AVX-512 intrinsics on values of this module's types.
 macro_rules! avx512 {
     ($e:expr) => {
-        // SAFETY: a value of this module's types exists only once an `Avx512Vbmi` token does,
-        // so AVX-512 F, BW and VBMI were detected on this CPU (`Avx512Vbmi::new`).
+        // SAFETY: a value of this module's types exists only once an `Avx512` token does, so
+        // AVX-512 F and BW were detected on this CPU (`Avx512::new`); the VBMI instructions
+        // run only with an `Avx512<true>`, which also needs VBMI detected.
         unsafe { $e }
     };
 }
@@ -122,15 +141,18 @@ impl Not for Mask8 {
 #[derive(Clone, Copy, Default)]
 pub(crate) struct Bytes64([i64; 8]);
 
-impl Simd for Avx512Vbmi {
+impl<const VBMI: bool> Simd for Avx512<VBMI> {
     type F = F64x8;
     type M = Mask8;
     type U8 = __m512i;
     type Block = [F64x8; 8];
-    /// The permutation in four registers of 64 entries.
-    type Perm<'a> = [__m512i; 4];
-    /// The table as bytes `8·g` (exact: components are multiples of 1/8 in `[−1, 1]`), twice.
-    type Grad<'a> = __m512i;
+    /// With VBMI, the permutation in four registers of 64 entries (the first four); without,
+    /// its 16 rows XOR-chained as in the AVX2 backend, each in all four 128-bit lanes.
+    type Perm<'a> = [__m512i; 16];
+    /// The table as bytes `8·g` (exact: components are multiples of 1/8 in `[−1, 1]`): with
+    /// VBMI all 32 entries twice (the first register); without, entries 0–15 and 16–31, each
+    /// in all four 128-bit lanes.
+    type Grad<'a> = [__m512i; 2];
     type GradBytes = Bytes64;
     const LANES: usize = 8;
     const CHUNKS: usize = 8;
@@ -218,43 +240,83 @@ impl Simd for Avx512Vbmi {
         unsafe { _mm512_loadu_si512(bytes.as_ptr().cast()) }
     }
     #[inline(always)]
-    fn perm(self, table: &[u8; 256]) -> [__m512i; 4] {
-        let mut out = [avx512!(_mm512_setzero_si512()); 4];
-        for (o, chunk) in out.iter_mut().zip(table.chunks_exact(64)) {
-            // SAFETY: AVX-512 F was detected (the token `self`), and `chunk` holds 64 bytes.
-            *o = unsafe { _mm512_loadu_si512(chunk.as_ptr().cast()) };
+    fn perm(self, table: &[u8; 256]) -> [__m512i; 16] {
+        let mut out = [avx512!(_mm512_setzero_si512()); 16];
+        if VBMI {
+            for (o, chunk) in out.iter_mut().zip(table.chunks_exact(64)) {
+                // SAFETY: AVX-512 F was detected (the token `self`), and `chunk` holds 64 bytes.
+                *o = unsafe { _mm512_loadu_si512(chunk.as_ptr().cast()) };
+            }
+        } else {
+            for (o, row) in out.iter_mut().zip(&crate::arch::xor_rows(table)) {
+                // SAFETY: AVX-512 F was detected (the token `self`), and `row` holds 16 bytes.
+                *o = unsafe { _mm512_broadcast_i32x4(_mm_loadu_si128(row.as_ptr().cast())) };
+            }
         }
         out
     }
     #[inline(always)]
-    fn lookup(self, table: &[__m512i; 4], i: __m512i) -> __m512i {
-        let low = avx512!(_mm512_permutex2var_epi8(table[0], i, table[1]));
-        let high = avx512!(_mm512_permutex2var_epi8(table[2], i, table[3]));
-        avx512!(_mm512_mask_blend_epi8(_mm512_movepi8_mask(i), low, high))
+    fn lookup(self, table: &[__m512i; 16], i: __m512i) -> __m512i {
+        let high_half = avx512!(_mm512_movepi8_mask(i));
+        if VBMI {
+            let low = avx512!(_mm512_permutex2var_epi8(table[0], i, table[1]));
+            let high = avx512!(_mm512_permutex2var_epi8(table[2], i, table[3]));
+            return avx512!(_mm512_mask_blend_epi8(high_half, low, high));
+        }
+        let sixteen = self.u8_splat(16);
+        let mut index = i;
+        let mut low = avx512!(_mm512_shuffle_epi8(table[0], index));
+        for row in &table[1..8] {
+            index = avx512!(_mm512_sub_epi8(index, sixteen));
+            low = avx512!(_mm512_xor_si512(low, _mm512_shuffle_epi8(*row, index)));
+        }
+        index = avx512!(_mm512_sub_epi8(index, sixteen));
+        let mut high = avx512!(_mm512_shuffle_epi8(table[8], index));
+        for row in &table[9..] {
+            index = avx512!(_mm512_sub_epi8(index, sixteen));
+            high = avx512!(_mm512_xor_si512(high, _mm512_shuffle_epi8(*row, index)));
+        }
+        avx512!(_mm512_mask_blend_epi8(high_half, low, high))
     }
     #[inline(always)]
-    fn grad(self, table: &[f64; 32]) -> __m512i {
+    fn grad(self, table: &[f64; 32]) -> [__m512i; 2] {
         let mut bytes = [0u8; 64];
         for (b, g) in bytes.iter_mut().zip(table.iter().chain(table)) {
             #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
             let v = (g * 8.0) as i8 as u8;
             *b = v;
         }
-        // SAFETY: AVX-512 F was detected (the token `self`), and `bytes` holds 64 bytes.
-        unsafe { _mm512_loadu_si512(bytes.as_ptr().cast()) }
+        let mut out = [avx512!(_mm512_setzero_si512()); 2];
+        if VBMI {
+            // SAFETY: AVX-512 F was detected (the token `self`), and `bytes` holds 64 bytes.
+            out[0] = unsafe { _mm512_loadu_si512(bytes.as_ptr().cast()) };
+        } else {
+            for (o, half) in out.iter_mut().zip(bytes.chunks_exact(16)) {
+                // SAFETY: AVX-512 F was detected (the token `self`), and `half` holds 16 bytes.
+                *o = unsafe { _mm512_broadcast_i32x4(_mm_loadu_si128(half.as_ptr().cast())) };
+            }
+        }
+        out
     }
     #[inline(always)]
-    fn grad_lookup(self, table: &__m512i, h: __m512i) -> Bytes64 {
-        // `vpermb` reads the low 6 bits of each index: the 32 entries twice cover them.
-        let g = avx512!(_mm512_permutexvar_epi8(h, *table));
+    fn grad_lookup(self, table: &[__m512i; 2], h: __m512i) -> Bytes64 {
+        let g = if VBMI {
+            // `vpermb` reads the low 6 bits of each index: the 32 entries twice cover them.
+            avx512!(_mm512_permutexvar_epi8(h, table[0]))
+        } else {
+            let low4 = avx512!(_mm512_and_si512(h, _mm512_set1_epi8(15)));
+            let (a, b) = avx512!((_mm512_shuffle_epi8(table[0], low4), _mm512_shuffle_epi8(table[1], low4)));
+            avx512!(_mm512_mask_blend_epi8(_mm512_test_epi8_mask(h, _mm512_set1_epi8(16)), a, b))
+        };
         let mut out = Bytes64::default();
         // SAFETY: AVX-512 F was detected (the token `self`), and `out` holds 64 bytes.
         unsafe { _mm512_storeu_si512(out.0.as_mut_ptr().cast(), g) };
         out
     }
     #[inline(always)]
-    fn grad_chunk(self, _table: &__m512i, g: &Bytes64, k: usize) -> F64x8 {
-        let eight = g.0.get(k).copied().unwrap_or(0);
+    fn grad_chunk(self, _table: &[__m512i; 2], g: &Bytes64, k: usize) -> F64x8 {
+        // `k < CHUNKS = 8`: the mask only spares a bounds check.
+        let eight = g.0[k & 7];
         let v = avx512!(_mm512_cvtepi32_pd(_mm256_cvtepi8_epi32(_mm_cvtsi64_si128(eight))));
         F64x8(v) * self.splat(0.125)
     }

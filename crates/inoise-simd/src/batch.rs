@@ -331,38 +331,59 @@ mod tests {
         for perlin in [Perlin::improved(), Perlin::classic(), Perlin::seeded(7)] {
             for len in [1usize, 13, 64, 65, 200] {
                 let lo: std::vec::Vec<[f64; 3]> = (0..len)
-                    .map(|i| core::array::from_fn(|e| hard.get((i * 7 + e) % 97).copied().unwrap_or(next() * 80.0 - 40.0)))
+                    .map(|i| {
+                        core::array::from_fn(|e| {
+                            hard.get((i * 7 + e) % 97).copied().unwrap_or(next() * 80.0 - 40.0)
+                        })
+                    })
                     .collect();
                 let hi: std::vec::Vec<[f64; 3]> = lo.iter().map(|p| p.map(|x| x + next() * 1.4)).collect();
                 let mut out = std::vec![0.0f64; len];
                 token.run(Points { perlin: &perlin, input: &lo, out: &mut out });
                 for (p, o) in lo.iter().zip(&out) {
                     let want: f64 = perlin.noise3(*p);
-                    assert!(o.to_bits() == want.to_bits() || (o.is_nan() && want.is_nan()), "noise3 {p:?}: {o} vs {want}");
+                    assert!(
+                        o.to_bits() == want.to_bits() || (o.is_nan() && want.is_nan()),
+                        "noise3 {p:?}: {o} vs {want}"
+                    );
                 }
                 token.run(Boxes { perlin: &perlin, lo: &lo, hi: &hi, out: &mut out });
                 for ((a, b), o) in lo.iter().zip(&hi).zip(&out) {
                     let want: f64 = perlin.inoise3(*a, *b);
-                    assert!(o.to_bits() == want.to_bits() || (o.is_nan() && want.is_nan()), "inoise3 {a:?}..{b:?}: {o} vs {want}");
+                    assert!(
+                        o.to_bits() == want.to_bits() || (o.is_nan() && want.is_nan()),
+                        "inoise3 {a:?}..{b:?}: {o} vs {want}"
+                    );
                 }
                 let (l2, h2): (std::vec::Vec<[f64; 2]>, std::vec::Vec<[f64; 2]>) =
                     lo.iter().zip(&hi).map(|(a, b)| ([a[0], a[1]], [b[0], b[1]])).unzip();
                 token.run(Boxes { perlin: &perlin, lo: &l2, hi: &h2, out: &mut out });
                 for ((a, b), o) in l2.iter().zip(&h2).zip(&out) {
                     let want: f64 = perlin.inoise2(*a, *b);
-                    assert!(o.to_bits() == want.to_bits() || (o.is_nan() && want.is_nan()), "inoise2 {a:?}..{b:?}: {o} vs {want}");
+                    assert!(
+                        o.to_bits() == want.to_bits() || (o.is_nan() && want.is_nan()),
+                        "inoise2 {a:?}..{b:?}: {o} vs {want}"
+                    );
                 }
-                let (l1, h1): (std::vec::Vec<f64>, std::vec::Vec<f64>) = lo.iter().zip(&hi).map(|(a, b)| (a[0], b[0])).unzip();
+                let (l1, h1): (std::vec::Vec<f64>, std::vec::Vec<f64>) =
+                    lo.iter().zip(&hi).map(|(a, b)| (a[0], b[0])).unzip();
                 token.run(Boxes { perlin: &perlin, lo: &l1, hi: &h1, out: &mut out });
                 for ((a, b), o) in l1.iter().zip(&h1).zip(&out) {
                     let want: f64 = perlin.inoise1(*a, *b);
-                    assert!(o.to_bits() == want.to_bits() || (o.is_nan() && want.is_nan()), "inoise1 {a}..{b}: {o} vs {want}");
+                    assert!(
+                        o.to_bits() == want.to_bits() || (o.is_nan() && want.is_nan()),
+                        "inoise1 {a}..{b}: {o} vs {want}"
+                    );
                 }
-                let p4: std::vec::Vec<[f64; 4]> = lo.iter().map(|a| [a[0], a[1], a[2], a[0] - a[1]]).collect();
+                let p4: std::vec::Vec<[f64; 4]> =
+                    lo.iter().map(|a| [a[0], a[1], a[2], a[0] - a[1]]).collect();
                 token.run(Points { perlin: &perlin, input: &p4, out: &mut out });
                 for (p, o) in p4.iter().zip(&out) {
                     let want: f64 = perlin.noise4(*p);
-                    assert!(o.to_bits() == want.to_bits() || (o.is_nan() && want.is_nan()), "noise4 {p:?}: {o} vs {want}");
+                    assert!(
+                        o.to_bits() == want.to_bits() || (o.is_nan() && want.is_nan()),
+                        "noise4 {p:?}: {o} vs {want}"
+                    );
                 }
             }
         }

@@ -7,6 +7,8 @@ pub(crate) mod avx2;
 pub(crate) mod avx512;
 #[cfg(all(target_arch = "aarch64", target_feature = "neon"))]
 pub(crate) mod neon;
+#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+pub(crate) mod wasm;
 
 /// The permutation cut into 16 rows of 16, each row XOR the one before it except rows 0 and
 /// 8: the `vpshufb` tables of the AVX2 lookup (see `avx2.rs`).

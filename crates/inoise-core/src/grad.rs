@@ -119,10 +119,40 @@ pub fn grad4(h: u8) -> [f64; 4] {
     GRAD4[usize::from(h & 31)]
 }
 
-/// `COMPONENTS[D − 1][e][h]` is component `e` of the `D`-dimensional gradient of hash `h`, for
-/// `h < 32` (every set repeats with period 32 or less), so kernels on any lane type look up
-/// exactly these values. Unused components are zero.
-pub(crate) const COMPONENTS: [[[f64; 32]; 4]; 4] = {
+/// One component of a dimension's gradients as a function of the final hash `h` (mod 32; every
+/// set repeats with period 32 or less), in the forms the backends load: the values, and the
+/// same as bytes `8·g` (exact: every component is a multiple of 1/8 in `[−1, 1]`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Component {
+    /// `values[h]`: the component of the gradient of hash `h`.
+    pub values: [f64; 32],
+    /// `eighths[h] = 8 · values[h]`, exactly.
+    pub eighths: [i8; 32],
+    /// Whether every value is an integer (`−1`, `0` or `1`: 3D and 4D), so `values[h]` is
+    /// `eighths[h] / 8` and also simply `values[h] as i8`.
+    pub integers: bool,
+}
+
+impl Component {
+    /// From the values (multiples of 1/8 in `[−1, 1]`, which every gradient set here has).
+    const fn new(values: [f64; 32]) -> Self {
+        let mut eighths = [0; 32];
+        let mut integers = true;
+        let mut h = 0;
+        while h < 32 {
+            #[allow(clippy::cast_possible_truncation)]
+            let e = (values[h] * 8.0) as i8;
+            eighths[h] = e;
+            integers &= e % 8 == 0;
+            h += 1;
+        }
+        Self { values, eighths, integers }
+    }
+}
+
+/// `COMPONENTS[D − 1][e]` is component `e` of the `D`-dimensional gradients, so kernels on any
+/// lane type look up exactly these values. Unused components are zero.
+pub(crate) const COMPONENTS: [[Component; 4]; 4] = {
     let mut t = [[[0.0; 32]; 4]; 4];
     let mut h = 0;
     while h < 32 {
@@ -143,7 +173,17 @@ pub(crate) const COMPONENTS: [[[f64; 32]; 4]; 4] = {
         }
         h += 1;
     }
-    t
+    let mut out = [[Component::new([0.0; 32]); 4]; 4];
+    let mut d = 0;
+    while d < 4 {
+        let mut e = 0;
+        while e < 4 {
+            out[d][e] = Component::new(t[d][e]);
+            e += 1;
+        }
+        d += 1;
+    }
+    out
 };
 
 /// The gradient of hash `h` in dimension `D` (1 to 4), from [`COMPONENTS`].
@@ -151,8 +191,8 @@ pub(crate) const COMPONENTS: [[[f64; 32]; 4]; 4] = {
 pub(crate) fn grad_of<const D: usize>(h: u8) -> [f64; D] {
     const { assert!(D >= 1 && D <= 4, "dimensions are 1 to 4") };
     let mut g = [0.0; D];
-    for (ge, table) in g.iter_mut().zip(&COMPONENTS[D - 1]) {
-        *ge = table[usize::from(h & 31)];
+    for (ge, component) in g.iter_mut().zip(&COMPONENTS[D - 1]) {
+        *ge = component.values[usize::from(h & 31)];
     }
     g
 }

@@ -1,5 +1,4 @@
-//! Splitting a coordinate exactly into a lattice cell and a fraction (docs/MATH.md, "The
-//! lattice split").
+//! Splitting a coordinate exactly into a lattice cell and a fraction (docs/MATH.md §6).
 
 use crate::kernel::{self, Scalar, ROUNDABLE, ROUNDER};
 

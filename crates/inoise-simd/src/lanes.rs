@@ -1,11 +1,23 @@
 //! One point or box per lane, for code that already works in `wide` vectors. Each function
 //! is the scalar method of the same name on [`Perlin`], lane by lane and bit for bit, computed
-//! by the kernels of [`Backend::active`](crate::Backend::active) on one block.
+//! by the kernels of [`Backend::active`] on one block, or by the scalar core lane by lane where
+//! that is faster for so few elements (with AVX2, whose lookups cost as much for 8 elements
+//! as for its blocks of 32).
 
 use inoise_core::Perlin;
 
+use crate::backend::Backend;
 use crate::batch::Batch;
 use crate::lane::Lane;
+
+/// The batches for one vector: the active backend if it pays for so few elements, else the
+/// scalar core.
+#[inline(always)]
+fn batch(perlin: &Perlin) -> Batch<'_> {
+    let active = Backend::active();
+    let backend = if active.takes_single_vectors() { active } else { Backend::Scalar };
+    Batch::with_backend(perlin, backend).unwrap_or_else(|_| Batch::new(perlin))
+}
 
 /// The lanes as points, lane `i` the point of element `i`.
 #[inline(always)]
@@ -24,7 +36,7 @@ fn points<L: Lane, const D: usize>(perlin: &Perlin, p: [L; D]) -> L {
     let input = elements(p);
     let mut out = L::zeros();
     let n = out.as_ref().len();
-    Batch::new(perlin).points(input.get(..n).unwrap_or(&[]), out.as_mut());
+    batch(perlin).points(input.get(..n).unwrap_or(&[]), out.as_mut());
     L::from_array(out)
 }
 
@@ -33,7 +45,7 @@ fn boxes<L: Lane, const D: usize>(perlin: &Perlin, lo: [L; D], hi: [L; D]) -> L 
     let (a, b) = (elements(lo), elements(hi));
     let mut out = L::zeros();
     let n = out.as_ref().len();
-    Batch::new(perlin).boxes(a.get(..n).unwrap_or(&[]), b.get(..n).unwrap_or(&[]), out.as_mut());
+    batch(perlin).boxes(a.get(..n).unwrap_or(&[]), b.get(..n).unwrap_or(&[]), out.as_mut());
     L::from_array(out)
 }
 

@@ -28,6 +28,7 @@ mod point;
 use core::ops::{Add, BitAnd, BitOr, Div, Mul, Not, Sub};
 
 use crate::fade::Fade;
+pub use crate::grad::Component;
 use crate::grad::COMPONENTS;
 use crate::lattice;
 use crate::perlin::Perlin;
@@ -108,9 +109,8 @@ pub trait Simd: Copy + 'static {
     fn perm(self, table: &[u8; 256]) -> Self::Perm<'_>;
     /// `table[i]` for every byte `i`.
     fn lookup(self, table: &Self::Perm<'_>, i: Self::U8) -> Self::U8;
-    /// A gradient component table prepared for lookups. Entries are multiples of 1/8 in
-    /// `[−1, 1]`; entry `h` is the component of the gradient of hash `h` (mod 32).
-    fn grad(self, table: &[f64; 32]) -> Self::Grad<'_>;
+    /// A gradient component prepared for lookups.
+    fn grad(self, component: &'static Component) -> Self::Grad<'static>;
     /// The gradient component of every hash byte `h` (taken mod 32).
     fn grad_lookup(self, table: &Self::Grad<'_>, h: Self::U8) -> Self::GradBytes;
     /// Chunk `k` of a [`Self::grad_lookup`] result as `f64` lanes (the table's values exactly).
@@ -240,11 +240,12 @@ impl<'a, S: Simd + 'a, const D: usize> Tables<'a, S, D> {
     #[inline(always)]
     pub fn new(s: S, perlin: &'a Perlin) -> Self {
         const { assert!(D >= 1 && D <= 4, "dimensions are 1 to 4") };
-        Self {
-            perm: s.perm(perlin.permutation()),
-            grad: core::array::from_fn(|e| s.grad(&COMPONENTS[D - 1][e])),
-            fade: perlin.fade(),
+        let components = &COMPONENTS[D - 1];
+        let mut grad = [s.grad(&components[0]); D];
+        for (g, component) in grad.iter_mut().zip(components).skip(1) {
+            *g = s.grad(component);
         }
+        Self { perm: s.perm(perlin.permutation()), grad, fade: perlin.fade() }
     }
 }
 
@@ -344,8 +345,8 @@ impl Simd for Scalar {
         table[usize::from(i)]
     }
     #[inline(always)]
-    fn grad(self, table: &[f64; 32]) -> &[f64; 32] {
-        table
+    fn grad(self, component: &'static Component) -> &'static [f64; 32] {
+        &component.values
     }
     #[inline(always)]
     fn grad_lookup(self, _table: &&[f64; 32], h: u8) -> u8 {

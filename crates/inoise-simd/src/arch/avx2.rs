@@ -26,7 +26,7 @@ use core::arch::x86_64::{
 };
 use core::ops::{Add, BitAnd, BitOr, Div, Mul, Not, Sub};
 
-use inoise_core::kernel::Simd;
+use inoise_core::kernel::{Component, Simd};
 
 use crate::backend::Job;
 
@@ -280,16 +280,14 @@ impl Simd for Avx2 {
         avx2!(_mm256_blendv_epi8(low, high, i))
     }
     #[inline(always)]
-    fn grad(self, table: &[f64; 32]) -> GradTable {
+    fn grad(self, component: &'static Component) -> GradTable {
         // Integers as they are (3D and 4D), else eighths: exact either way.
-        #[allow(clippy::cast_possible_truncation)]
-        let integers = table.iter().all(|&g| f64::from(g as i8) == g);
-        let scale = if integers { 1.0 } else { 8.0 };
+        let integers = component.integers;
         let mut bytes = [[0u8; 16]; 2];
-        for (half, src) in bytes.iter_mut().zip(table.chunks_exact(16)) {
-            for (b, g) in half.iter_mut().zip(src) {
-                #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
-                let v = (g * scale) as i8 as u8;
+        for (half, src) in bytes.iter_mut().zip(component.eighths.chunks_exact(16)) {
+            for (b, e) in half.iter_mut().zip(src) {
+                #[allow(clippy::cast_sign_loss)]
+                let v = if integers { e / 8 } else { *e } as u8;
                 *b = v;
             }
         }

@@ -27,7 +27,7 @@ use core::arch::x86_64::{
 };
 use core::ops::{Add, BitAnd, BitOr, Div, Mul, Not, Sub};
 
-use inoise_core::kernel::Simd;
+use inoise_core::kernel::{Component, Simd};
 
 use crate::backend::Job;
 
@@ -280,11 +280,11 @@ impl<const VBMI: bool> Simd for Avx512<VBMI> {
         avx512!(_mm512_mask_blend_epi8(high_half, low, high))
     }
     #[inline(always)]
-    fn grad(self, table: &[f64; 32]) -> [__m512i; 2] {
+    fn grad(self, component: &'static Component) -> [__m512i; 2] {
         let mut bytes = [0u8; 64];
-        for (b, g) in bytes.iter_mut().zip(table.iter().chain(table)) {
-            #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
-            let v = (g * 8.0) as i8 as u8;
+        for (b, e) in bytes.iter_mut().zip(component.eighths.iter().chain(&component.eighths)) {
+            #[allow(clippy::cast_sign_loss)]
+            let v = *e as u8;
             *b = v;
         }
         let mut out = [avx512!(_mm512_setzero_si512()); 2];

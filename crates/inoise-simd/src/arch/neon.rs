@@ -19,7 +19,7 @@ use core::arch::aarch64::{
 };
 use core::ops::{Add, BitAnd, BitOr, Div, Mul, Not, Sub};
 
-use inoise_core::kernel::Simd;
+use inoise_core::kernel::{Component, Simd};
 
 use crate::backend::Job;
 
@@ -205,12 +205,12 @@ impl Simd for Neon {
         out
     }
     #[inline(always)]
-    fn grad(self, table: &[f64; 32]) -> uint8x16x2_t {
+    fn grad(self, component: &'static Component) -> uint8x16x2_t {
         let mut bytes = [[0u8; 16]; 2];
-        for (half, src) in bytes.iter_mut().zip(table.chunks_exact(16)) {
-            for (b, g) in half.iter_mut().zip(src) {
-                #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
-                let v = (g * 8.0) as i8 as u8;
+        for (half, src) in bytes.iter_mut().zip(component.eighths.chunks_exact(16)) {
+            for (b, e) in half.iter_mut().zip(src) {
+                #[allow(clippy::cast_sign_loss)]
+                let v = *e as u8;
                 *b = v;
             }
         }

@@ -78,10 +78,70 @@ impl AxisWeights {
         } else {
             CornerWeights { w_lo: 0.0, w_hi: 0.0, psi_lo: 0.0, psi_hi: 0.0 }
         };
+        let (ra, rb) = (a.residue, b.residue);
+        let edges = Self::edges_of(ra, rb, la, lb, span, ma, mb, full);
+        let inv = 1.0 / (la + lb + (span - 1.0));
+        // span − 2 interior points from ia+2; all but `count mod 256` of them make up whole
+        // periods, and that remainder comes exactly from the residues.
+        let run = if span >= 3.0 {
+            Run { start: ra.wrapping_add(2), len: rb.wrapping_sub(ra).wrapping_sub(2), weight: inv }
+        } else {
+            Run::EMPTY
+        };
+        Self { edges, n_edges: 4, run }
+    }
+
+    /// The derivatives of [`Self::mean`]'s weights for a shift of `[lo, hi]` (finite,
+    /// `lo ≤ hi`): `(w(hi − L) − w(lo − L)) / (hi − lo)` for each lattice point `L`, computed as
+    /// the same pieces' means of the weights' derivatives (no difference of end values), the
+    /// point derivatives for a degenerate axis. Points whose support lies inside the interval
+    /// have derivative 0, so there is no interior run.
+    pub(crate) fn slope(fade: Fade, lo: f64, hi: f64) -> Self {
+        let a = split(lo);
+        let b = split(hi);
+        if a.cell == b.cell {
+            let c = if a.t == b.t { fade.at_slope(a.t) } else { fade.mean_slope(a.t, b.t) };
+            return Self::one_cell(a.residue, c);
+        }
+        let span = b.cell - a.cell;
+        if span == f64::INFINITY {
+            // As in `mean`: the boundary weighs ~1/span ≈ 0.
+            let zero = Weight { residue: 0, w: 0.0, psi: 0.0 };
+            return Self { edges: [zero; 4], n_edges: 0, run: Run::EMPTY };
+        }
+        let (la, lb) = (1.0 - a.t, b.t);
+        let (ma, mb) = (fade.mean_slope(a.t, 1.0), fade.mean_slope(0.0, b.t));
+        // A whole cell's integral of each weight's derivative: its change across the cell.
+        let full = if span >= 2.0 {
+            CornerWeights { w_lo: -1.0, w_hi: 1.0, psi_lo: 0.0, psi_hi: 0.0 }
+        } else {
+            CornerWeights { w_lo: 0.0, w_hi: 0.0, psi_lo: 0.0, psi_hi: 0.0 }
+        };
+        Self {
+            edges: Self::edges_of(a.residue, b.residue, la, lb, span, ma, mb, full),
+            n_edges: 4,
+            run: Run::EMPTY,
+        }
+    }
+
+    /// The four boundary points of an interval spanning `span ≥ 1` cells, from its partial
+    /// pieces' corner means `ma` (over `[ta, 1]`, length `la`) and `mb` (over `[0, tb]`, length
+    /// `lb`) and a whole cell's `full`, each divided by the width.
+    #[allow(clippy::too_many_arguments)]
+    #[inline]
+    fn edges_of(
+        ra: u8,
+        rb: u8,
+        la: f64,
+        lb: f64,
+        span: f64,
+        ma: CornerWeights,
+        mb: CornerWeights,
+        full: CornerWeights,
+    ) -> [Weight; 4] {
         let width = la + lb + (span - 1.0);
         let inv = 1.0 / width;
-        let (ra, rb) = (a.residue, b.residue);
-        let edges = [
+        [
             Weight { residue: ra, w: la * ma.w_lo * inv, psi: la * ma.psi_lo * inv },
             Weight {
                 residue: ra.wrapping_add(1),
@@ -94,15 +154,7 @@ impl AxisWeights {
                 psi: (lb * mb.psi_lo + full.psi_hi) * inv,
             },
             Weight { residue: rb.wrapping_add(1), w: lb * mb.w_hi * inv, psi: lb * mb.psi_hi * inv },
-        ];
-        // span − 2 interior points from ia+2; all but `count mod 256` of them make up whole
-        // periods, and that remainder comes exactly from the residues.
-        let run = if span >= 3.0 {
-            Run { start: ra.wrapping_add(2), len: rb.wrapping_sub(ra).wrapping_sub(2), weight: inv }
-        } else {
-            Run::EMPTY
-        };
-        Self { edges, n_edges: 4, run }
+        ]
     }
 
     /// How many entries [`Self::for_each`] visits.

@@ -44,9 +44,9 @@ pub(crate) fn contract_few<const D: usize>(perlin: &Perlin, axes: &[AxisWeights;
     }
     let tables = Tables::new(Scalar, perlin);
     let [value] = match D {
-        2 => contract::<Scalar, D, N, 64>(Scalar, &tables, &blocks, 1),
-        3 => contract::<Scalar, D, N, 512>(Scalar, &tables, &blocks, 1),
-        _ => contract::<Scalar, D, N, 4096>(Scalar, &tables, &blocks, 1),
+        2 => contract::<Scalar, D, N, 64, false>(Scalar, &tables, &blocks, &blocks, 1).0,
+        3 => contract::<Scalar, D, N, 512, false>(Scalar, &tables, &blocks, &blocks, 1).0,
+        _ => contract::<Scalar, D, N, 4096, false>(Scalar, &tables, &blocks, &blocks, 1).0,
     };
     Some(value)
 }

@@ -116,6 +116,53 @@ pub(crate) fn mean_from_zero<S: Simd, const Q: bool>(s: S, u: S::F) -> CornerWei
     CornerWeights { w_lo: s.splat(1.0) - f, w_hi: f, psi_lo: s.splat(0.5) * u - tf, psi_hi: tf - f }
 }
 
+/// `f′(t)`: `30t²(t − 1)²` (quintic) or `6t(1 − t)` (cubic).
+#[inline(always)]
+pub(crate) fn slope<S: Simd, const Q: bool>(s: S, t: S::F) -> S::F {
+    if Q {
+        let u = t * (t - s.splat(1.0));
+        s.splat(30.0) * u * u
+    } else {
+        s.splat(6.0) * t * (s.splat(1.0) - t)
+    }
+}
+
+/// The derivatives of the corner weights at the point `t` of a cell: `−f′`, `f′`,
+/// `1 − f − t f′`, `f + (t − 1) f′`.
+#[inline(always)]
+pub(crate) fn at_slope<S: Simd, const Q: bool>(s: S, t: S::F) -> CornerWeights<S::F> {
+    let (f, d) = (curve::<S, Q>(s, t), slope::<S, Q>(s, t));
+    let one = s.splat(1.0);
+    CornerWeights { w_lo: s.splat(0.0) - d, w_hi: d, psi_lo: one - f - t * d, psi_hi: f + (t - one) * d }
+}
+
+/// The means of the corner weights' derivatives over the piece `[u0, u1]`, `0 ≤ u0 ≤ u1 ≤ 1`,
+/// by the same divided differences as [`mean`] (no difference of end values, so no
+/// cancellation for short pieces), equal to [`at_slope`] when `u0 = u1`.
+#[inline(always)]
+pub(crate) fn mean_slope<S: Simd, const Q: bool>(s: S, u0: S::F, u1: S::F) -> CornerWeights<S::F> {
+    let s1 = u1 + u0;
+    let (p2, q2) = (u0 * u0, u1 * u1);
+    let p3 = p2 * u0;
+    let s2 = q2 + u0 * s1;
+    let s3 = (q2 + p2) * s1;
+    // mean(f), mean(f′) and mean(t·f′): coefficients c_k / (k + 1) against s_k.
+    let (f, d, td) = if Q {
+        let s4 = q2 * s2 + p3 * s1;
+        let p4 = p2 * p2;
+        let s5 = q2 * s3 + p4 * s1;
+        (
+            s.splat(2.5) * s3 - s.splat(3.0) * s4 + s5,
+            s.splat(6.0) * s4 - s.splat(15.0) * s3 + s.splat(10.0) * s2,
+            s.splat(5.0) * s5 - s.splat(12.0) * s4 + s.splat(7.5) * s3,
+        )
+    } else {
+        (s2 - s.splat(0.5) * s3, s.splat(3.0) * s1 - s.splat(2.0) * s2, s.splat(2.0) * s2 - s.splat(1.5) * s3)
+    };
+    let one = s.splat(1.0);
+    CornerWeights { w_lo: s.splat(0.0) - d, w_hi: d, psi_lo: one - f - td, psi_hi: f + td - d }
+}
+
 impl Fade {
     /// `f(t)`, the fade curve at `t` (meant for `t` in `[0, 1]`).
     #[must_use]
@@ -125,6 +172,35 @@ impl Fade {
             Self::Quintic => curve::<Scalar, true>(Scalar, t),
             Self::Cubic => curve::<Scalar, false>(Scalar, t),
         }
+    }
+
+    /// The fade's steepest slope, `max f′`: `15/8` (quintic, at `t = 1/2`) or `3/2` (cubic).
+    ///
+    /// ```
+    /// use inoise_core::Fade;
+    /// assert_eq!((Fade::Quintic.max_slope(), Fade::Cubic.max_slope()), (1.875, 1.5));
+    /// ```
+    #[must_use]
+    pub const fn max_slope(self) -> f64 {
+        match self {
+            Self::Quintic => 1.875,
+            Self::Cubic => 1.5,
+        }
+    }
+
+    /// The bound on each gradient component of noise with this fade whose values are bounded
+    /// by `value_bound` (`BOUND_1D`…): `1 + 2·max_slope·value_bound` (see [`SLOPE_3D`]).
+    ///
+    /// ```
+    /// use inoise_core::{Fade, BOUND_3D, SLOPE_3D};
+    /// assert_eq!(Fade::Quintic.slope_bound(BOUND_3D), SLOPE_3D);
+    /// assert_eq!(Fade::Cubic.slope_bound(BOUND_3D), 7.0);
+    /// ```
+    ///
+    /// [`SLOPE_3D`]: crate::SLOPE_3D
+    #[must_use]
+    pub fn slope_bound(self, value_bound: f64) -> f64 {
+        1.0 + 2.0 * self.max_slope() * value_bound
     }
 
     /// Corner weights at the point `t` of a cell.
@@ -151,6 +227,24 @@ impl Fade {
         match self {
             Self::Quintic => mean_from_zero::<Scalar, true>(Scalar, u),
             Self::Cubic => mean_from_zero::<Scalar, false>(Scalar, u),
+        }
+    }
+
+    /// The corner weights' derivatives at the point `t` of a cell (see [`at_slope`]).
+    #[inline]
+    pub(crate) fn at_slope(self, t: f64) -> CornerWeights {
+        match self {
+            Self::Quintic => at_slope::<Scalar, true>(Scalar, t),
+            Self::Cubic => at_slope::<Scalar, false>(Scalar, t),
+        }
+    }
+
+    /// The means of the corner weights' derivatives over `[u0, u1]` (see [`mean_slope`]).
+    #[inline]
+    pub(crate) fn mean_slope(self, u0: f64, u1: f64) -> CornerWeights {
+        match self {
+            Self::Quintic => mean_slope::<Scalar, true>(Scalar, u0, u1),
+            Self::Cubic => mean_slope::<Scalar, false>(Scalar, u0, u1),
         }
     }
 

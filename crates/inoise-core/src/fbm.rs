@@ -124,6 +124,23 @@ impl Fbm {
         total * per_octave
     }
 
+    /// A bound on each gradient component of `fbm` and `ifbm` in dimension `dim` (1 to 4):
+    /// `Σ |gain|ⁱ · lacunarityⁱ · slope bound` (the field's fade's, [`Fade::slope_bound`]).
+    ///
+    /// ```
+    /// # use inoise_core::{Fbm, Perlin};
+    /// let f = Fbm::new(Perlin::improved(), 2, 2.0, 0.5).unwrap();
+    /// assert_eq!(f.slope_bound(3), 2.0 * inoise_core::SLOPE_3D);
+    /// ```
+    ///
+    /// [`Fade::slope_bound`]: crate::Fade::slope_bound
+    #[must_use]
+    pub fn slope_bound(&self, dim: usize) -> f64 {
+        let per_octave = crate::grad::L1_BOUND.get(dim.wrapping_sub(1)).copied().unwrap_or(f64::NAN);
+        let total: f64 = self.octaves().map(|o| (o.amplitude * o.frequency).abs()).sum();
+        total * self.noise.fade().slope_bound(per_octave)
+    }
+
     /// The number of octaves.
     ///
     /// ```
@@ -191,6 +208,26 @@ impl Fbm {
             total += octave.amplitude * f(&octave);
         }
         total
+    }
+
+    /// [`Self::sum_octaves`] of values and gradients: the value summed as there, each
+    /// octave's gradient scaled by `amplitude · frequency` (the chain rule for `p · frequency`).
+    #[inline]
+    fn sum_octaves_deriv<const D: usize>(
+        &self,
+        mut f: impl FnMut(&Octave) -> (f64, [f64; D]),
+    ) -> (f64, [f64; D]) {
+        let mut total = 0.0;
+        let mut grad = [0.0; D];
+        for octave in self.octaves() {
+            let (v, g) = f(&octave);
+            total += octave.amplitude * v;
+            let scale = octave.amplitude * octave.frequency;
+            for (t, ge) in grad.iter_mut().zip(g) {
+                *t += scale * ge;
+            }
+        }
+        (total, grad)
     }
 }
 
@@ -304,6 +341,79 @@ macro_rules! fbm_dim {
         }
     };
 }
+
+/// `fbmD_deriv` and `ifbmD_deriv` for one dimension; `$accel` is the field's tables for it.
+macro_rules! fbm_deriv_dim {
+    ($dim:literal, $fbm:ident, $ifbm:ident, $accel:ident, $point_doc:literal, $box_doc:literal) => {
+        impl Fbm {
+            #[doc = $point_doc]
+            #[must_use]
+            #[inline]
+            pub fn $fbm<T: Float>(&self, p: impl Into<[T; $dim]>) -> (T, [T; $dim]) {
+                let p: [f64; $dim] = widen(p.into());
+                narrow(self.sum_octaves_deriv(|o| self.noise.point_deriv::<f64, $dim>(o.apply(p))))
+            }
+
+            #[doc = $box_doc]
+            #[must_use]
+            #[inline]
+            pub fn $ifbm<T: Float>(
+                &self,
+                lo: impl Into<[T; $dim]>,
+                hi: impl Into<[T; $dim]>,
+            ) -> (T, [T; $dim]) {
+                let (lo, hi): ([f64; $dim], [f64; $dim]) = (widen(lo.into()), widen(hi.into()));
+                let accel = self.noise.$accel();
+                narrow(self.sum_octaves_deriv(|o| {
+                    self.noise.box_mean_deriv::<f64, $dim>(o.apply(lo), o.apply(hi), accel)
+                }))
+            }
+        }
+    };
+}
+
+/// A value and gradient rounded to `T`.
+#[inline]
+fn narrow<T: Float, const D: usize>((v, g): (f64, [f64; D])) -> (T, [T; D]) {
+    let mut out = [T::from_f64(0.0); D];
+    for (o, ge) in out.iter_mut().zip(g) {
+        *o = T::from_f64(ge);
+    }
+    (T::from_f64(v), out)
+}
+
+fbm_deriv_dim!(
+    1,
+    fbm1_deriv,
+    ifbm1_deriv,
+    no_accel,
+    "[`Fbm::fbm1`] and its derivative: each octave's derivative scaled by its frequency and amplitude; the value is `fbm1`'s bits.\n\n```\n# use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nlet (v, [d]): (f64, [f64; 1]) = f.fbm1_deriv([0.25]);\nassert_eq!(v, f.fbm1([0.25f64]));\nlet h = 1e-6;\nassert!((d - (f.fbm1([0.25 + h]) - f.fbm1([0.25 - h])) / (2.0 * h)).abs() < 1e-6);\n```",
+    "[`Fbm::ifbm1`] and its derivative for a shift of the interval; the value is `ifbm1`'s bits.\n\n```\n# use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nassert_eq!(f.ifbm1_deriv([0.25], [0.25]), f.fbm1_deriv([0.25f64]));\n```"
+);
+fbm_deriv_dim!(
+    2,
+    fbm2_deriv,
+    ifbm2_deriv,
+    reference_accel,
+    "[`Fbm::fbm2`] and its gradient: each octave's gradient scaled by its frequency and amplitude; the value is `fbm2`'s bits.\n\n```\n# use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nlet (v, g): (f64, [f64; 2]) = f.fbm2_deriv([0.25, 0.5]);\nassert_eq!(v, f.fbm2([0.25f64, 0.5]));\nassert!(g.iter().all(|c| c.abs() <= f.slope_bound(2)));\n```",
+    "[`Fbm::ifbm2`] and its gradient for a shift of the box; the value is `ifbm2`'s bits.\n\n```\n# use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nlet (m, _): (f64, [f64; 2]) = f.ifbm2_deriv([0.0, 0.0], [0.5, 0.5]);\nassert_eq!(m, f.ifbm2([0.0f64, 0.0], [0.5, 0.5]));\n```"
+);
+fbm_deriv_dim!(
+    3,
+    fbm3_deriv,
+    ifbm3_deriv,
+    reference_accel,
+    "[`Fbm::fbm3`] and its gradient: each octave's gradient scaled by its frequency and amplitude; the value is `fbm3`'s bits.\n\n```\n# use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nlet (v, _): (f64, [f64; 3]) = f.fbm3_deriv([0.25, 0.5, 0.75]);\nassert_eq!(v, f.fbm3([0.25f64, 0.5, 0.75]));\n```",
+    "[`Fbm::ifbm3`] and its gradient for a shift of the box; the value is `ifbm3`'s bits.\n\n```\n# use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nlet (m, _): (f64, [f64; 3]) = f.ifbm3_deriv([0.0; 3], [0.5; 3]);\nassert_eq!(m, f.ifbm3([0.0f64; 3], [0.5; 3]));\n```"
+);
+fbm_deriv_dim!(
+    4,
+    fbm4_deriv,
+    ifbm4_deriv,
+    no_accel,
+    "[`Fbm::fbm4`] and its gradient: each octave's gradient scaled by its frequency and amplitude; the value is `fbm4`'s bits.\n\n```\n# use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nlet (v, _): (f64, [f64; 4]) = f.fbm4_deriv([0.25; 4]);\nassert_eq!(v, f.fbm4([0.25f64; 4]));\n```",
+    "[`Fbm::ifbm4`] and its gradient for a shift of the box; the value is `ifbm4`'s bits.\n\n```\n# use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nlet (m, _): (f64, [f64; 4]) = f.ifbm4_deriv([0.0; 4], [0.5; 4]);\nassert_eq!(m, f.ifbm4([0.0f64; 4], [0.5; 4]));\n```"
+);
 
 fbm_dim!(
     1,

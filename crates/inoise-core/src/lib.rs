@@ -140,6 +140,21 @@ pub const BOUND_3D: f64 = grad::L1_BOUND[2];
 /// `|noise4| ≤ BOUND_4D`, and so for every `inoise4`.
 pub const BOUND_4D: f64 = grad::L1_BOUND[3];
 
+/// `|∂noise1/∂x| ≤ SLOPE_1D`, for both fades, and so for the derivative of every `inoise1`.
+///
+/// Each gradient component of the `D`-dimensional noise is bounded by `1 + 2·f′max·B` with `B`
+/// the dimension's value bound (`BOUND_1D`…) and `f′max` the fade's steepest slope, `15/8`
+/// (quintic) or `3/2` (cubic): the gradients' components are at most 1 in magnitude and the
+/// weights' derivatives sum to `2 f′` in magnitude (see the crate docs). These constants are
+/// the quintic values; [`Fade::slope_bound`] gives either.
+pub const SLOPE_1D: f64 = 1.0 + 2.0 * 1.875 * BOUND_1D;
+/// `|∂noise2/∂x_e| ≤ SLOPE_2D` for each axis, both fades, points and box means alike.
+pub const SLOPE_2D: f64 = 1.0 + 2.0 * 1.875 * BOUND_2D;
+/// `|∂noise3/∂x_e| ≤ SLOPE_3D` for each axis, both fades, points and box means alike.
+pub const SLOPE_3D: f64 = 1.0 + 2.0 * 1.875 * BOUND_3D;
+/// `|∂noise4/∂x_e| ≤ SLOPE_4D` for each axis, both fades, points and box means alike.
+pub const SLOPE_4D: f64 = 1.0 + 2.0 * 1.875 * BOUND_4D;
+
 /// A seeded uniform generator on `[0, 1)` for the unit tests (an LCG's high bits), so their
 /// inputs are the same every run.
 #[cfg(all(test, any(feature = "tables", feature = "alloc")))]

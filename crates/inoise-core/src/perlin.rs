@@ -153,6 +153,16 @@ impl Perlin {
         T::from_f64(v[0])
     }
 
+    #[inline(always)]
+    pub(crate) fn point_deriv<T: Float, const D: usize>(&self, p: [T; D]) -> (T, [T; D]) {
+        let (v, g, _) = kernel::noise_deriv(Scalar, &Tables::new(Scalar, self), &lanes(widen(p)), 1);
+        let mut grad = [T::from_f64(0.0); D];
+        for (o, ge) in grad.iter_mut().zip(g) {
+            *o = T::from_f64(ge[0]);
+        }
+        (T::from_f64(v[0]), grad)
+    }
+
     /// The box mean in `f64`: NaN for any non-finite coordinate, axes swapped where reversed.
     ///
     /// The kernel takes boxes crossing at most one lattice line per axis (and all-degenerate
@@ -177,16 +187,54 @@ impl Perlin {
         if lo.iter().chain(&hi).any(|v| !v.is_finite()) {
             return f64::NAN;
         }
-        let axes: [AxisWeights; D] = core::array::from_fn(|e| {
+        self.contract_axes(&Self::axes(lo, hi, |a, b| AxisWeights::mean(self.fade, a, b)), accel)
+    }
+
+    /// [`Self::large_box_mean`] and its gradient: each component the same contraction with that
+    /// axis's weights replaced by their derivatives ([`AxisWeights::slope`]).
+    #[inline(never)]
+    fn large_box_mean_deriv<const D: usize>(
+        &self,
+        lo: [f64; D],
+        hi: [f64; D],
+        accel: Accel<'_>,
+    ) -> (f64, [f64; D]) {
+        if lo.iter().chain(&hi).any(|v| !v.is_finite()) {
+            return (f64::NAN, [f64::NAN; D]);
+        }
+        let axes = Self::axes(lo, hi, |a, b| AxisWeights::mean(self.fade, a, b));
+        let slopes = Self::axes(lo, hi, |a, b| AxisWeights::slope(self.fade, a, b));
+        let mut grad = [0.0; D];
+        for (k, (g, slope)) in grad.iter_mut().zip(slopes).enumerate() {
+            let mut with_slope = axes;
+            with_slope[k] = slope;
+            *g = self.contract_axes(&with_slope, accel);
+        }
+        (self.contract_axes(&axes, accel), grad)
+    }
+
+    /// `weights(a, b)` of every axis, each in order.
+    #[inline]
+    fn axes<const D: usize>(
+        lo: [f64; D],
+        hi: [f64; D],
+        weights: impl Fn(f64, f64) -> AxisWeights,
+    ) -> [AxisWeights; D] {
+        core::array::from_fn(|e| {
             let (a, b) = if lo[e] <= hi[e] { (lo[e], hi[e]) } else { (hi[e], lo[e]) };
-            AxisWeights::mean(self.fade, a, b)
-        });
+            weights(a, b)
+        })
+    }
+
+    /// `Σ_L Σ_k g_k(L) Ψ̂_k(L_k) Π_{e≠k} Ŵ_e(L_e)` for per-axis weights of any size, by the
+    /// cheapest strategy for them.
+    fn contract_axes<const D: usize>(&self, axes: &[AxisWeights; D], accel: Accel<'_>) -> f64 {
         if let ([x, y], Some(t)) = (axes.as_slice(), accel.two) {
             return tables::box_mean2(&self.perm, t, x, y);
         }
         if let ([x, y, z], Some(t)) = (axes.as_slice(), accel.three) {
             // O(n) in the first axis's length, when that beats the general sums.
-            let (direct, windowed) = sum::estimates(&axes);
+            let (direct, windowed) = sum::estimates(axes);
             if tables3::cost(x, y, z) < direct.min(windowed) {
                 return tables3::box_mean3(t, x, y, z);
             }
@@ -194,11 +242,37 @@ impl Perlin {
         // A few cells per axis (at most 8 lattice points mod 256): the small-box kernel's
         // contraction, up to 8^D points, beats the general sums.
         if D >= 2 {
-            if let Some(value) = corners::contract_few(self, &axes) {
+            if let Some(value) = corners::contract_few(self, axes) {
                 return value;
             }
         }
-        sum::contract(&self.perm, &axes, grad_of::<D>)
+        sum::contract(&self.perm, axes, grad_of::<D>)
+    }
+
+    /// The box mean and its gradient in `f64` (see [`Self::box_mean`]).
+    #[inline]
+    pub(crate) fn box_mean_deriv<T: Float, const D: usize>(
+        &self,
+        lo: [T; D],
+        hi: [T; D],
+        accel: Accel<'_>,
+    ) -> (T, [T; D]) {
+        let (lo, hi) = (widen(lo), widen(hi));
+        let (v, g, ok) =
+            kernel::box_mean_deriv(Scalar, &Tables::new(Scalar, self), &lanes(lo), &lanes(hi), 1);
+        let (v, g) = if ok == 0 { self.large_box_mean_deriv(lo, hi, accel) } else { (v[0], g.map(|b| b[0])) };
+        let mut grad = [T::from_f64(0.0); D];
+        for (o, ge) in grad.iter_mut().zip(g) {
+            *o = T::from_f64(ge);
+        }
+        (T::from_f64(v), grad)
+    }
+
+    /// No tables (1D and 4D have none).
+    #[inline(always)]
+    #[allow(clippy::unused_self)]
+    pub(crate) fn no_accel(&self) -> Accel<'static> {
+        Accel::default()
     }
 
     /// The compile-time tables, when this is the reference permutation and the `tables`
@@ -276,6 +350,71 @@ impl Perlin {
         self.point(p.into())
     }
 
+    /// [`noise1`](Self::noise1) and its derivative `dn/dx`, exactly (not a finite difference):
+    /// the value is `noise1(x)` bit for bit, and `|dn/dx| ≤` [`SLOPE_1D`](crate::SLOPE_1D)
+    /// (see the crate docs). NaN or ±∞ gives NaN in both.
+    ///
+    /// ```
+    /// let n = inoise_core::Perlin::improved();
+    /// let (v, d): (f64, f64) = n.noise1_deriv(3.0);
+    /// assert_eq!((v, d), (0.0, n.noise1_deriv(3.0).1)); // at a lattice point: the gradient
+    /// assert_eq!(n.noise1_deriv(0.3f64).0, n.noise1(0.3));
+    /// ```
+    #[must_use]
+    #[inline]
+    pub fn noise1_deriv<T: Float>(&self, x: T) -> (T, T) {
+        let (v, [d]) = self.point_deriv([x]);
+        (v, d)
+    }
+
+    /// [`noise2`](Self::noise2) and its gradient `(∂n/∂x, ∂n/∂y)`, exactly: the value is
+    /// `noise2(p)` bit for bit; each component is bounded by
+    /// [`SLOPE_2D`](crate::SLOPE_2D).
+    ///
+    /// ```
+    /// let n = inoise_core::Perlin::improved();
+    /// let (v, [dx, dy]): (f64, [f64; 2]) = n.noise2_deriv([1.25, 3.5]);
+    /// assert_eq!(v, n.noise2([1.25, 3.5]));
+    /// // The gradient is the slope of the value: a central difference agrees.
+    /// let h = 1e-6;
+    /// let fd = (n.noise2([1.25 + h, 3.5]) - n.noise2([1.25 - h, 3.5])) / (2.0 * h);
+    /// assert!((dx - fd).abs() < 1e-6 && dy.abs() <= inoise_core::SLOPE_2D);
+    /// ```
+    #[must_use]
+    #[inline]
+    pub fn noise2_deriv<T: Float>(&self, p: impl Into<[T; 2]>) -> (T, [T; 2]) {
+        self.point_deriv(p.into())
+    }
+
+    /// [`noise3`](Self::noise3) and its gradient, exactly: the value is `noise3(p)` bit for
+    /// bit; each component is bounded by [`SLOPE_3D`](crate::SLOPE_3D).
+    ///
+    /// ```
+    /// let n = inoise_core::Perlin::improved();
+    /// let (v, g): (f32, [f32; 3]) = n.noise3_deriv([0.5f32, 0.5, 0.5]);
+    /// assert_eq!(v, -0.25);
+    /// assert!(g.iter().all(|c| c.abs() <= inoise_core::SLOPE_3D as f32));
+    /// ```
+    #[must_use]
+    #[inline]
+    pub fn noise3_deriv<T: Float>(&self, p: impl Into<[T; 3]>) -> (T, [T; 3]) {
+        self.point_deriv(p.into())
+    }
+
+    /// [`noise4`](Self::noise4) and its gradient, exactly: the value is `noise4(p)` bit for
+    /// bit; each component is bounded by [`SLOPE_4D`](crate::SLOPE_4D).
+    ///
+    /// ```
+    /// let n = inoise_core::Perlin::improved();
+    /// let (v, g): (f64, [f64; 4]) = n.noise4_deriv([0.1, f64::NAN, 0.3, 0.4]);
+    /// assert!(v.is_nan() && g.iter().all(|c| c.is_nan()));
+    /// ```
+    #[must_use]
+    #[inline]
+    pub fn noise4_deriv<T: Float>(&self, p: impl Into<[T; 4]>) -> (T, [T; 4]) {
+        self.point_deriv(p.into())
+    }
+
     /// The exact mean of [`noise1`](Self::noise1) over `[lo, hi]`.
     ///
     /// ```
@@ -290,6 +429,25 @@ impl Perlin {
         self.box_mean([lo], [hi], Accel::default())
     }
 
+    /// [`inoise1`](Self::inoise1) and its derivative for a shift of the interval: `d/dt` of the
+    /// mean over `[lo + t, hi + t]` at `t = 0`, which is `(noise1(hi) − noise1(lo)) / (hi − lo)`
+    /// computed without that cancellation (and `noise1_deriv(lo)` for `lo == hi`). The value
+    /// is `inoise1`'s bits; a reversed interval gives the same pair.
+    ///
+    /// ```
+    /// let n = inoise_core::Perlin::improved();
+    /// let (m, d): (f64, f64) = n.inoise1_deriv(0.25, 1.5);
+    /// assert_eq!(m, n.inoise1(0.25, 1.5));
+    /// let fd = (n.noise1(1.5f64) - n.noise1(0.25)) / 1.25;
+    /// assert!((d - fd).abs() < 1e-14);
+    /// ```
+    #[must_use]
+    #[inline]
+    pub fn inoise1_deriv<T: Float>(&self, lo: T, hi: T) -> (T, T) {
+        let (v, [d]) = self.box_mean_deriv([lo], [hi], Accel::default());
+        (v, d)
+    }
+
     /// The exact mean of [`noise2`](Self::noise2) over the box `[lo, hi]`.
     ///
     /// ```
@@ -301,6 +459,28 @@ impl Perlin {
     #[inline]
     pub fn inoise2<T: Float>(&self, lo: impl Into<[T; 2]>, hi: impl Into<[T; 2]>) -> T {
         self.box_mean(lo.into(), hi.into(), self.reference_accel())
+    }
+
+    /// [`inoise2`](Self::inoise2) and its gradient: for each axis `e`, the derivative of the mean
+    /// for a shift of the box along `e`, which for an axis of nonzero width is (the mean over
+    /// the face at `hi_e` − the mean over the face at `lo_e`) / width, and for a zero-width
+    /// axis the derivative of the lower-dimensional mean along it. Computed exactly from the
+    /// same per-axis weights, without cancellation; the value is `inoise2`'s bits, and each
+    /// component is bounded by [`SLOPE_2D`](crate::SLOPE_2D).
+    ///
+    /// ```
+    /// let n = inoise_core::Perlin::improved();
+    /// let (lo, hi) = ([0.1, 0.2], [0.6, 0.7]);
+    /// let (m, [dx, dy]): (f64, [f64; 2]) = n.inoise2_deriv(lo, hi);
+    /// assert_eq!(m, n.inoise2(lo, hi));
+    /// // The x component is the difference of the faces' means over the width.
+    /// let faces = (n.inoise2([0.6, 0.2], [0.6, 0.7]) - n.inoise2([0.1, 0.2], [0.1, 0.7])) / 0.5;
+    /// assert!((dx - faces).abs() < 1e-12 && dy.abs() <= inoise_core::SLOPE_2D);
+    /// ```
+    #[must_use]
+    #[inline]
+    pub fn inoise2_deriv<T: Float>(&self, lo: impl Into<[T; 2]>, hi: impl Into<[T; 2]>) -> (T, [T; 2]) {
+        self.box_mean_deriv(lo.into(), hi.into(), self.reference_accel())
     }
 
     /// The exact mean of [`noise3`](Self::noise3) over the box `[lo, hi]`.
@@ -317,6 +497,24 @@ impl Perlin {
         self.box_mean(lo.into(), hi.into(), self.reference_accel())
     }
 
+    /// [`inoise3`](Self::inoise3) and its gradient: for each axis `e`, the derivative of the mean
+    /// for a shift of the box along `e`, which for an axis of nonzero width is (the mean over
+    /// the face at `hi_e` − the mean over the face at `lo_e`) / width, and for a zero-width
+    /// axis the derivative of the lower-dimensional mean along it. Computed exactly from the
+    /// same per-axis weights, without cancellation; the value is `inoise3`'s bits, and each
+    /// component is bounded by [`SLOPE_3D`](crate::SLOPE_3D).
+    ///
+    /// ```
+    /// let n = inoise_core::Perlin::improved();
+    /// let (m, g): (f64, [f64; 3]) = n.inoise3_deriv([0.5; 3], [0.5; 3]);
+    /// assert_eq!((m, g), n.noise3_deriv([0.5; 3])); // a point: the point gradient
+    /// ```
+    #[must_use]
+    #[inline]
+    pub fn inoise3_deriv<T: Float>(&self, lo: impl Into<[T; 3]>, hi: impl Into<[T; 3]>) -> (T, [T; 3]) {
+        self.box_mean_deriv(lo.into(), hi.into(), self.reference_accel())
+    }
+
     /// The exact mean of [`noise4`](Self::noise4) over the box `[lo, hi]`.
     ///
     /// ```
@@ -328,6 +526,24 @@ impl Perlin {
     #[inline]
     pub fn inoise4<T: Float>(&self, lo: impl Into<[T; 4]>, hi: impl Into<[T; 4]>) -> T {
         self.box_mean(lo.into(), hi.into(), Accel::default())
+    }
+
+    /// [`inoise4`](Self::inoise4) and its gradient: for each axis `e`, the derivative of the mean
+    /// for a shift of the box along `e`, which for an axis of nonzero width is (the mean over
+    /// the face at `hi_e` − the mean over the face at `lo_e`) / width, and for a zero-width
+    /// axis the derivative of the lower-dimensional mean along it. Computed exactly from the
+    /// same per-axis weights, without cancellation; the value is `inoise4`'s bits, and each
+    /// component is bounded by [`SLOPE_4D`](crate::SLOPE_4D).
+    ///
+    /// ```
+    /// let n = inoise_core::Perlin::improved();
+    /// let (m, g): (f64, [f64; 4]) = n.inoise4_deriv([0.0; 4], [f64::INFINITY; 4]);
+    /// assert!(m.is_nan() && g.iter().all(|c| c.is_nan()));
+    /// ```
+    #[must_use]
+    #[inline]
+    pub fn inoise4_deriv<T: Float>(&self, lo: impl Into<[T; 4]>, hi: impl Into<[T; 4]>) -> (T, [T; 4]) {
+        self.box_mean_deriv(lo.into(), hi.into(), Accel::default())
     }
 }
 

@@ -163,6 +163,67 @@ impl TabledPerlin {
     }
 }
 
+impl TabledPerlin {
+    /// [`Perlin::noise2_deriv`] of the wrapped field.
+    ///
+    /// ```
+    /// use inoise_core::{Perlin, TabledPerlin};
+    /// let n = Perlin::seeded(3);
+    /// assert_eq!(TabledPerlin::new(n).noise2_deriv([0.3, 0.7]), n.noise2_deriv([0.3, 0.7]));
+    /// ```
+    #[must_use]
+    #[inline]
+    pub fn noise2_deriv<T: Float>(&self, p: impl Into<[T; 2]>) -> (T, [T; 2]) {
+        self.noise.noise2_deriv(p)
+    }
+
+    /// [`Perlin::inoise2_deriv`] with this field's tables: O(1) for any box, gradient
+    /// included.
+    ///
+    /// ```
+    /// use inoise_core::{Perlin, TabledPerlin};
+    /// let n = Perlin::seeded(11);
+    /// let t = TabledPerlin::new(n);
+    /// let (lo, hi) = ([-300.25, 12.5], [411.0, 913.75]);
+    /// let ((a, ga), (b, gb)): ((f64, [f64; 2]), (f64, [f64; 2])) = (t.inoise2_deriv(lo, hi), n.inoise2_deriv(lo, hi));
+    /// assert!((a - b).abs() < 1e-12 && (ga[0] - gb[0]).abs() < 1e-12 && (ga[1] - gb[1]).abs() < 1e-12);
+    /// ```
+    #[must_use]
+    #[inline]
+    pub fn inoise2_deriv<T: Float>(&self, lo: impl Into<[T; 2]>, hi: impl Into<[T; 2]>) -> (T, [T; 2]) {
+        self.noise.box_mean_deriv(lo.into(), hi.into(), self.accel())
+    }
+
+    /// [`Perlin::noise3_deriv`] of the wrapped field.
+    ///
+    /// ```
+    /// use inoise_core::{Perlin, TabledPerlin};
+    /// let n = Perlin::seeded(3);
+    /// assert_eq!(TabledPerlin::new(n).noise3_deriv([0.3, 0.7, 0.1]), n.noise3_deriv([0.3, 0.7, 0.1]));
+    /// ```
+    #[must_use]
+    #[inline]
+    pub fn noise3_deriv<T: Float>(&self, p: impl Into<[T; 3]>) -> (T, [T; 3]) {
+        self.noise.noise3_deriv(p)
+    }
+
+    /// [`Perlin::inoise3_deriv`] with this field's tables, gradient included.
+    ///
+    /// ```
+    /// use inoise_core::{Perlin, TabledPerlin};
+    /// let n = Perlin::seeded(5);
+    /// let t = TabledPerlin::new(n);
+    /// let (lo, hi) = ([0.25, -3.5, 10.0], [40.5, 2.0, 31.75]);
+    /// let ((a, ga), (b, gb)): ((f64, [f64; 3]), (f64, [f64; 3])) = (t.inoise3_deriv(lo, hi), n.inoise3_deriv(lo, hi));
+    /// assert!((a - b).abs() < 1e-12 && ga.iter().zip(gb).all(|(x, y)| (x - y).abs() < 1e-12));
+    /// ```
+    #[must_use]
+    #[inline]
+    pub fn inoise3_deriv<T: Float>(&self, lo: impl Into<[T; 3]>, hi: impl Into<[T; 3]>) -> (T, [T; 3]) {
+        self.noise.box_mean_deriv(lo.into(), hi.into(), self.accel())
+    }
+}
+
 impl From<Perlin> for TabledPerlin {
     /// [`TabledPerlin::new`].
     fn from(noise: Perlin) -> Self {

@@ -152,3 +152,50 @@ pub fn show<const D: usize>(v: [f64; D]) -> String {
 pub fn show32<const D: usize>(v: [f32; D]) -> String {
     v.iter().map(|x| format!("{x:e} ({:#010x})", x.to_bits())).collect::<Vec<_>>().join(", ")
 }
+
+/// `noise1_deriv`..`noise4_deriv` by dimension.
+pub fn noise_deriv<const D: usize>(n: &Perlin, p: [f64; D]) -> (f64, [f64; D]) {
+    let mut g = [0.0; D];
+    let v = match D {
+        1 => {
+            let (v, d) = n.noise1_deriv(p[0]);
+            g[0] = d;
+            v
+        }
+        2 => put(&mut g, n.noise2_deriv([p[0], p[1]])),
+        3 => put(&mut g, n.noise3_deriv([p[0], p[1], p[2]])),
+        4 => put(&mut g, n.noise4_deriv([p[0], p[1], p[2], p[3]])),
+        _ => unreachable!(),
+    };
+    (v, g)
+}
+
+/// `inoise1_deriv`..`inoise4_deriv` by dimension.
+pub fn inoise_deriv<const D: usize>(n: &Perlin, lo: [f64; D], hi: [f64; D]) -> (f64, [f64; D]) {
+    let mut g = [0.0; D];
+    let v = match D {
+        1 => {
+            let (v, d) = n.inoise1_deriv(lo[0], hi[0]);
+            g[0] = d;
+            v
+        }
+        2 => put(&mut g, n.inoise2_deriv([lo[0], lo[1]], [hi[0], hi[1]])),
+        3 => put(&mut g, n.inoise3_deriv([lo[0], lo[1], lo[2]], [hi[0], hi[1], hi[2]])),
+        4 => put(&mut g, n.inoise4_deriv([lo[0], lo[1], lo[2], lo[3]], [hi[0], hi[1], hi[2], hi[3]])),
+        _ => unreachable!(),
+    };
+    (v, g)
+}
+
+fn put<const D: usize, const K: usize>(g: &mut [f64; D], (v, src): (f64, [f64; K])) -> f64 {
+    for (o, s) in g.iter_mut().zip(src) {
+        *o = s;
+    }
+    v
+}
+
+/// The quadrature mean of the point gradient's component `k` over the box: by the
+/// divergence theorem the gradient of the box mean (for a shift), computed independently.
+pub fn reference_slope<const D: usize>(n: &Perlin, lo: [f64; D], hi: [f64; D], k: usize) -> f64 {
+    quad_mean(lo, hi, |p| noise_deriv(n, p).1[k])
+}

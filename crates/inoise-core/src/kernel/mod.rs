@@ -33,8 +33,8 @@ use crate::grad::COMPONENTS;
 use crate::lattice;
 use crate::perlin::Perlin;
 
-pub use boxes::box_mean;
-pub use point::noise;
+pub use boxes::{box_mean, box_mean_deriv};
+pub use point::{noise, noise_deriv};
 
 /// A lane type: the operations the kernels are made of.
 ///

@@ -2,7 +2,7 @@
 //! cell, `Σ_x w_x Σ_y w_y … g(L)·(p − L)`.
 
 use super::{Simd, Split, Tables};
-use crate::fade::{curve, Fade};
+use crate::fade::{curve, slope, Fade};
 
 /// Corners of a 4D cell, the most any dimension has.
 const CORNERS: usize = 16;
@@ -88,6 +88,109 @@ fn noise_with<S: Simd, const D: usize, const Q: bool>(
     }
     let ok = axes.iter().fold(u64::MAX, |m, a| m & a.ok);
     (out, ok)
+}
+
+/// [`lerp!`] with the gradient: `(value, [∂value/∂t_j; D])`, each `$w` an axis's
+/// `(w₀, w₁, f′)` and index `e`. A lerp along axis `e` adds `f′(t_e)·(b − a)` to the derivative
+/// along `e`; the value is [`lerp!`]'s, operation for operation.
+macro_rules! lerp_slope {
+    ($dots:ident, $g:ident, $c:expr, ($w:ident, $e:literal)) => {{
+        let (a, b) = ($dots[2 * $c], $dots[2 * $c + 1]);
+        let mut grad = $g[2 * $c];
+        for (j, (gj, gb)) in grad.iter_mut().zip($g[2 * $c + 1]).enumerate() {
+            *gj = $w.0 * *gj + $w.1 * gb;
+            if j == $e {
+                *gj = *gj + $w.2 * (b - a);
+            }
+        }
+        ($w.0 * a + $w.1 * b, grad)
+    }};
+    ($dots:ident, $g:ident, $c:expr, ($w:ident, $e:literal) $(, ($rest:ident, $re:literal))+) => {{
+        let (a, ga) = lerp_slope!($dots, $g, 2 * $c $(, ($rest, $re))+);
+        let (b, gb) = lerp_slope!($dots, $g, 2 * $c + 1 $(, ($rest, $re))+);
+        let mut grad = ga;
+        for (j, (gj, gbj)) in grad.iter_mut().zip(gb).enumerate() {
+            *gj = $w.0 * *gj + $w.1 * gbj;
+            if j == $e {
+                *gj = *gj + $w.2 * (b - a);
+            }
+        }
+        ($w.0 * a + $w.1 * b, grad)
+    }};
+}
+
+/// [`noise`] and its gradient: the value (bit for bit [`noise`]'s), `∂n/∂x_e` for each axis
+/// `e`, and the mask of elements computed here.
+///
+/// ```
+/// use inoise_core::kernel::{self, Scalar, Tables};
+/// let n = inoise_core::Perlin::improved();
+/// let t = Tables::<Scalar, 2>::new(Scalar, &n);
+/// let (v, [dx, dy], ok) = kernel::noise_deriv(Scalar, &t, &[[1.25], [3.5]], 1);
+/// assert_eq!((v[0], ok), (n.noise2([1.25, 3.5]), 1));
+/// assert_eq!((dx[0], dy[0]), { let (_, g) = n.noise2_deriv([1.25, 3.5]); (g[0], g[1]) });
+/// ```
+#[inline(always)]
+pub fn noise_deriv<S: Simd, const D: usize>(
+    s: S,
+    tables: &Tables<'_, S, D>,
+    x: &[S::Block; D],
+    chunks: usize,
+) -> (S::Block, [S::Block; D], u64) {
+    let chunks = chunks.clamp(1, S::CHUNKS);
+    match tables.fade {
+        Fade::Quintic => noise_deriv_with::<S, D, true>(s, tables, x, chunks),
+        Fade::Cubic => noise_deriv_with::<S, D, false>(s, tables, x, chunks),
+    }
+}
+
+#[inline(always)]
+fn noise_deriv_with<S: Simd, const D: usize, const Q: bool>(
+    s: S,
+    tables: &Tables<'_, S, D>,
+    x: &[S::Block; D],
+    chunks: usize,
+) -> (S::Block, [S::Block; D], u64) {
+    let mut axes = [s.split(&x[0], chunks); D];
+    for e in 1..D {
+        axes[e] = s.split(&x[e], chunks);
+    }
+    let grads = corner_gradients(s, tables, &axes);
+    let one = s.splat(1.0);
+    let mut out = s.block(s.splat(0.0));
+    let mut out_grad = [out; D];
+    for k in 0..chunks {
+        let mut t = [one; D];
+        let mut w = [(one, one, one); D];
+        for ((te, we), axis) in t.iter_mut().zip(&mut w).zip(&axes) {
+            *te = axis.t.as_ref()[k];
+            let w1 = curve::<S, Q>(s, *te);
+            *we = (one - w1, w1, slope::<S, Q>(s, *te));
+        }
+        // As in `noise_with`, keeping each corner's gradient for the derivatives.
+        let mut dots = [one; CORNERS];
+        let mut g = [[one; D]; CORNERS];
+        for (c, ((dot, gc), bytes)) in dots.iter_mut().zip(&mut g).zip(&grads).enumerate().take(1 << D) {
+            for (e, ((ge, b), te)) in gc.iter_mut().zip(bytes).zip(t).enumerate() {
+                *ge = s.grad_chunk(&tables.grad[e], b, k);
+                let d = if (c >> (D - 1 - e)) & 1 == 1 { te - one } else { te };
+                *dot = if e == 0 { *ge * d } else { *dot + *ge * d };
+            }
+        }
+        let (v, grad) = match w.as_slice() {
+            [x] => lerp_slope!(dots, g, 0, (x, 0)),
+            [x, y] => lerp_slope!(dots, g, 0, (x, 0), (y, 1)),
+            [x, y, z] => lerp_slope!(dots, g, 0, (x, 0), (y, 1), (z, 2)),
+            [x, y, z, u] => lerp_slope!(dots, g, 0, (x, 0), (y, 1), (z, 2), (u, 3)),
+            _ => unreachable!("`Tables::new` admits dimensions 1 to 4"),
+        };
+        out.as_mut()[k] = v;
+        for (o, ge) in out_grad.iter_mut().zip(grad) {
+            o.as_mut()[k] = ge;
+        }
+    }
+    let ok = axes.iter().fold(u64::MAX, |m, a| m & a.ok);
+    (out, out_grad, ok)
 }
 
 /// The gradient components of every corner of every element's cell: the hash chains

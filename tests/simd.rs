@@ -11,7 +11,7 @@
 use inoise::simd::wide::{f32x4, f32x8, f64x4, f64x8};
 use inoise::simd::{batch, Backend, Batch};
 use inoise::{Fbm, Perlin};
-use inoise_props::{batches_agree, fbm_batches_agree, lanes_agree, supported_backends};
+use inoise_props::{batches_agree, fbm_batches_agree, lanes_agree, slope_batches_agree, supported_backends};
 use proptest::prelude::*;
 
 /// Hard boxes (4D corners; lower dimensions use the leading axes).
@@ -111,6 +111,28 @@ fn fbm_batches_give_the_scalar_fbm_bits_on_every_backend() {
             let f = Fbm::new(field, octaves, lacunarity, gain).expect("valid fBm");
             for b in supported_backends() {
                 ok(fbm_batches_agree(&f, b, &lo, &hi));
+            }
+        }
+    }
+}
+
+#[test]
+fn derivative_batches_give_the_scalar_bits_on_every_backend() {
+    let (hard_lo, hard_hi) = hard();
+    let mut rng = fastrand::Rng::with_seed(44);
+    let f = Fbm::new(Perlin::seeded(12), 5, 2.0, 0.5).expect("valid fBm");
+    for len in [1usize, 17, 33, 65, 200] {
+        let mut lo: Vec<[f64; 4]> =
+            (0..len).map(|_| core::array::from_fn(|_| rng.f64() * 60.0 - 30.0)).collect();
+        let mut hi: Vec<[f64; 4]> =
+            lo.iter().map(|p| p.map(|x| x + rng.f64() * [0.6, 1.2, 2.5][rng.usize(..3)])).collect();
+        for (k, (a, b)) in hard_lo.iter().zip(&hard_hi).enumerate().take(len) {
+            let at = (k * 37) % len;
+            (lo[at], hi[at]) = (*a, *b);
+        }
+        for n in fields() {
+            for b in supported_backends() {
+                ok(slope_batches_agree(&n, &f, b, &lo, &hi));
             }
         }
     }

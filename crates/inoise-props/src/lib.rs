@@ -250,6 +250,93 @@ pub fn fbm_batches_agree(
     Ok(())
 }
 
+/// The derivative batch functions on `backend` (`noise1_deriv..4`, `inoise1_deriv..4`, and
+/// for `fbm` its `fbm*_deriv`, `ifbm*_deriv`) against the scalar core, bit for bit, value and
+/// gradient, in `f64`.
+///
+/// # Errors
+/// The first disagreement, replayable.
+pub fn slope_batches_agree(
+    n: &Perlin,
+    fbm: &Fbm,
+    backend: Backend,
+    lo: &[[f64; 4]],
+    hi: &[[f64; 4]],
+) -> Result<(), String> {
+    let batch = Batch::with_backend(n, backend).map_err(|e| e.to_string())?;
+    let fbatch = Batch::with_backend(fbm, backend).map_err(|e| e.to_string())?;
+    let len = lo.len().min(hi.len());
+    let (lo, hi) = (&lo[..len], &hi[..len]);
+    let mut values = vec![0.0f64; len];
+    let fail = |what: &str, i: usize, got: (f64, &[f64]), want: (f64, &[f64])| {
+        format!(
+            "batch {what} ({backend}) element {i} of {len}: {got:?} vs scalar {want:?}\n lo = [{}]\n hi = [{}]",
+            show(lo[i]),
+            show(hi[i])
+        )
+    };
+    let agree = |got: (f64, &[f64]), want: (f64, &[f64])| {
+        same_bits(got.0, want.0)
+            && got.1.len() == want.1.len()
+            && got.1.iter().zip(want.1).all(|(a, b)| same_bits(*a, *b))
+    };
+    macro_rules! dim {
+        ($d:literal, $noise:ident, $inoise:ident, $fbm:ident, $ifbm:ident) => {{
+            let a: Vec<[f64; $d]> = lo.iter().map(|p| first::<f64, $d>(*p)).collect();
+            let b: Vec<[f64; $d]> = hi.iter().map(|p| first::<f64, $d>(*p)).collect();
+            let mut grads = vec![[0.0f64; $d]; len];
+            batch.$noise(&a, &mut values, &mut grads);
+            for i in 0..len {
+                let (v, g) = n.$noise(a[i]);
+                if !agree((values[i], &grads[i]), (v, &g)) {
+                    return Err(fail(stringify!($noise), i, (values[i], &grads[i]), (v, &g)));
+                }
+            }
+            batch.$inoise(&a, &b, &mut values, &mut grads);
+            for i in 0..len {
+                let (v, g) = n.$inoise(a[i], b[i]);
+                if !agree((values[i], &grads[i]), (v, &g)) {
+                    return Err(fail(stringify!($inoise), i, (values[i], &grads[i]), (v, &g)));
+                }
+            }
+            fbatch.$fbm(&a, &mut values, &mut grads);
+            for i in 0..len {
+                let (v, g) = fbm.$fbm(a[i]);
+                if !agree((values[i], &grads[i]), (v, &g)) {
+                    return Err(fail(stringify!($fbm), i, (values[i], &grads[i]), (v, &g)));
+                }
+            }
+            fbatch.$ifbm(&a, &b, &mut values, &mut grads);
+            for i in 0..len {
+                let (v, g) = fbm.$ifbm(a[i], b[i]);
+                if !agree((values[i], &grads[i]), (v, &g)) {
+                    return Err(fail(stringify!($ifbm), i, (values[i], &grads[i]), (v, &g)));
+                }
+            }
+        }};
+    }
+    let (a, b): (Vec<f64>, Vec<f64>) = lo.iter().zip(hi).map(|(p, q)| (p[0], q[0])).unzip();
+    let mut grads = vec![0.0f64; len];
+    batch.noise1_deriv(&a, &mut values, &mut grads);
+    for i in 0..len {
+        let (v, g) = n.noise1_deriv(a[i]);
+        if !agree((values[i], &[grads[i]]), (v, &[g])) {
+            return Err(fail("noise1_deriv", i, (values[i], &[grads[i]]), (v, &[g])));
+        }
+    }
+    batch.inoise1_deriv(&a, &b, &mut values, &mut grads);
+    for i in 0..len {
+        let (v, g) = n.inoise1_deriv(a[i], b[i]);
+        if !agree((values[i], &[grads[i]]), (v, &[g])) {
+            return Err(fail("inoise1_deriv", i, (values[i], &[grads[i]]), (v, &[g])));
+        }
+    }
+    dim!(2, noise2_deriv, inoise2_deriv, fbm2_deriv, ifbm2_deriv);
+    dim!(3, noise3_deriv, inoise3_deriv, fbm3_deriv, ifbm3_deriv);
+    dim!(4, noise4_deriv, inoise4_deriv, fbm4_deriv, ifbm4_deriv);
+    Ok(())
+}
+
 /// The backends this CPU and build run, `scalar` first.
 pub fn supported_backends() -> impl Iterator<Item = Backend> {
     Backend::ALL.into_iter().filter(|b| b.is_supported())
@@ -273,6 +360,7 @@ pub fn simd_vs_scalar(input: &Boxes) -> Result<(), String> {
     for backend in supported_backends() {
         batches_agree(&n, backend, &lo, &hi)?;
         fbm_batches_agree(&fbm, backend, &lo, &hi)?;
+        slope_batches_agree(&n, &fbm, backend, &lo, &hi)?;
     }
     // NaN iff an input is not finite.
     for (a, b) in lo.iter().zip(&hi) {

@@ -10,13 +10,16 @@
 //! kernels and sums the octaves in the scalar `Fbm`'s order.
 
 mod fbm;
-pub use fbm::{fbm1, fbm2, fbm3, fbm4, ifbm1, ifbm2, ifbm3, ifbm4};
+pub use fbm::{
+    fbm1, fbm1_deriv, fbm2, fbm2_deriv, fbm3, fbm3_deriv, fbm4, fbm4_deriv, ifbm1, ifbm1_deriv, ifbm2,
+    ifbm2_deriv, ifbm3, ifbm3_deriv, ifbm4, ifbm4_deriv,
+};
 
 use inoise_core::kernel::Simd;
 use inoise_core::{Float, Perlin};
 
 use crate::backend::{dispatch, Backend, Job, Unsupported};
-use crate::drive::{self, Element};
+use crate::drive::{self, Element, GradElement};
 
 mod sealed {
     pub trait Sealed {}
@@ -136,6 +139,94 @@ impl<T: BatchFloat, E: Element<T, D>, const D: usize> Job for Boxes<'_, T, E, D>
         drive::boxes(s, self.perlin, self.lo, self.hi, self.out);
     }
 }
+
+/// Noise and gradient at `input[i]` into `out[i]`, `grads[i]`.
+struct PointSlopes<'a, T, E, G, const D: usize> {
+    perlin: &'a Perlin,
+    input: &'a [E],
+    out: &'a mut [T],
+    grads: &'a mut [G],
+}
+
+impl<T: BatchFloat, E: Element<T, D>, G: GradElement<T, D>, const D: usize> Job
+    for PointSlopes<'_, T, E, G, D>
+{
+    type Output = ();
+    #[inline(always)]
+    fn run<S: Simd>(self, s: S) {
+        drive::points_deriv(s, self.perlin, self.input, self.out, self.grads);
+    }
+}
+
+/// Box means and gradients over `[lo[i], hi[i]]` into `out[i]`, `grads[i]`.
+struct BoxSlopes<'a, T, E, G, const D: usize> {
+    perlin: &'a Perlin,
+    lo: &'a [E],
+    hi: &'a [E],
+    out: &'a mut [T],
+    grads: &'a mut [G],
+}
+
+impl<T: BatchFloat, E: Element<T, D>, G: GradElement<T, D>, const D: usize> Job
+    for BoxSlopes<'_, T, E, G, D>
+{
+    type Output = ();
+    #[inline(always)]
+    fn run<S: Simd>(self, s: S) {
+        drive::boxes_deriv(s, self.perlin, (self.lo, self.hi), self.out, self.grads);
+    }
+}
+
+/// The derivative batch methods of `Batch<Perlin>` and the free functions that call them.
+macro_rules! perlin_slope_batches {
+    ($(($noise:ident, $inoise:ident, $d:literal, $pt:ty, $gt:ty, $example:literal, $box_example:literal)),* $(,)?) => {
+        impl Batch<'_, Perlin> {
+            $(
+                #[doc = concat!("[`Perlin::", stringify!($noise), "`] of every `input[i]`: the value into `values[i]`, the gradient into `grads[i]`, the scalar core's bits.\n\n```\n", $example, "\n```\n\n# Panics\nIf the slices' lengths differ.")]
+                pub fn $noise<T: BatchFloat>(&self, input: &[$pt], values: &mut [T], grads: &mut [$gt]) {
+                    check(stringify!($noise), input.len(), values.len());
+                    check(stringify!($noise), grads.len(), values.len());
+                    dispatch(self.backend, PointSlopes::<T, $pt, $gt, $d> { perlin: self.field, input, out: values, grads });
+                }
+
+                #[doc = concat!("[`Perlin::", stringify!($inoise), "`] of every box `[lo[i], hi[i]]`: the mean into `values[i]`, its gradient into `grads[i]`, the scalar core's bits.\n\n```\n", $box_example, "\n```\n\n# Panics\nIf the slices' lengths differ.")]
+                pub fn $inoise<T: BatchFloat>(&self, lo: &[$pt], hi: &[$pt], values: &mut [T], grads: &mut [$gt]) {
+                    check(stringify!($inoise), lo.len(), values.len());
+                    check(stringify!($inoise), hi.len(), values.len());
+                    check(stringify!($inoise), grads.len(), values.len());
+                    dispatch(self.backend, BoxSlopes::<T, $pt, $gt, $d> { perlin: self.field, lo, hi, out: values, grads });
+                }
+            )*
+        }
+
+        $(
+            #[doc = concat!("[`Perlin::", stringify!($noise), "`] of every `input[i]` into `values[i]` and `grads[i]`, on [`Backend::active`].\n\n```\n", $example, "\n```\n\n# Panics\nIf the slices' lengths differ.")]
+            pub fn $noise<T: BatchFloat>(perlin: &Perlin, input: &[$pt], values: &mut [T], grads: &mut [$gt]) {
+                Batch::new(perlin).$noise(input, values, grads);
+            }
+
+            #[doc = concat!("[`Perlin::", stringify!($inoise), "`] of every box `[lo[i], hi[i]]` into `values[i]` and `grads[i]`, on [`Backend::active`].\n\n```\n", $box_example, "\n```\n\n# Panics\nIf the slices' lengths differ.")]
+            pub fn $inoise<T: BatchFloat>(perlin: &Perlin, lo: &[$pt], hi: &[$pt], values: &mut [T], grads: &mut [$gt]) {
+                Batch::new(perlin).$inoise(lo, hi, values, grads);
+            }
+        )*
+    };
+}
+
+perlin_slope_batches!(
+    (noise1_deriv, inoise1_deriv, 1, T, T,
+     "let n = inoise_core::Perlin::improved();\nlet (mut v, mut g) = ([0.0f64; 2], [0.0f64; 2]);\ninoise_simd::batch::noise1_deriv(&n, &[0.5, 2.25], &mut v, &mut g);\nassert_eq!((v[1], g[1]), n.noise1_deriv(2.25));",
+     "let n = inoise_core::Perlin::improved();\nlet (mut v, mut g) = ([0.0f64; 1], [0.0f64; 1]);\ninoise_simd::batch::inoise1_deriv(&n, &[0.25], &[1.5], &mut v, &mut g);\nassert_eq!((v[0], g[0]), n.inoise1_deriv(0.25, 1.5));"),
+    (noise2_deriv, inoise2_deriv, 2, [T; 2], [T; 2],
+     "let n = inoise_core::Perlin::improved();\nlet (mut v, mut g) = ([0.0f32; 1], [[0.0f32; 2]; 1]);\ninoise_simd::batch::noise2_deriv(&n, &[[0.3, 0.7]], &mut v, &mut g);\nassert_eq!((v[0], g[0]), n.noise2_deriv([0.3f32, 0.7]));",
+     "let n = inoise_core::Perlin::improved();\nlet (mut v, mut g) = ([0.0f64; 1], [[0.0f64; 2]; 1]);\ninoise_simd::batch::inoise2_deriv(&n, &[[0.1, 0.2]], &[[0.6, 0.5]], &mut v, &mut g);\nassert_eq!((v[0], g[0]), n.inoise2_deriv([0.1, 0.2], [0.6, 0.5]));"),
+    (noise3_deriv, inoise3_deriv, 3, [T; 3], [T; 3],
+     "let n = inoise_core::Perlin::improved();\nlet (mut v, mut g) = ([0.0f64; 1], [[0.0f64; 3]; 1]);\ninoise_simd::batch::noise3_deriv(&n, &[[0.3, 0.7, 1.9]], &mut v, &mut g);\nassert_eq!((v[0], g[0]), n.noise3_deriv([0.3, 0.7, 1.9]));",
+     "let n = inoise_core::Perlin::improved();\nlet (mut v, mut g) = ([0.0f64; 1], [[0.0f64; 3]; 1]);\ninoise_simd::batch::inoise3_deriv(&n, &[[0.1; 3]], &[[0.4; 3]], &mut v, &mut g);\nassert_eq!((v[0], g[0]), n.inoise3_deriv([0.1; 3], [0.4; 3]));"),
+    (noise4_deriv, inoise4_deriv, 4, [T; 4], [T; 4],
+     "let n = inoise_core::Perlin::improved();\nlet (mut v, mut g) = ([0.0f64; 1], [[0.0f64; 4]; 1]);\ninoise_simd::batch::noise4_deriv(&n, &[[0.3, 0.7, 1.9, -2.0]], &mut v, &mut g);\nassert_eq!((v[0], g[0]), n.noise4_deriv([0.3, 0.7, 1.9, -2.0]));",
+     "let n = inoise_core::Perlin::improved();\nlet (mut v, mut g) = ([0.0f64; 1], [[0.0f64; 4]; 1]);\ninoise_simd::batch::inoise4_deriv(&n, &[[0.1; 4]], &[[0.4; 4]], &mut v, &mut g);\nassert_eq!((v[0], g[0]), n.inoise4_deriv([0.1; 4], [0.4; 4]));"),
+);
 
 pub(crate) fn check(what: &str, a: usize, b: usize) {
     assert!(a == b, "inoise_simd::batch::{what}: input has {a} elements but output has {b}");

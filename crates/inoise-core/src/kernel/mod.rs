@@ -227,6 +227,33 @@ pub fn scalar_box_mean<const D: usize>(perlin: &Perlin, lo: [f64; D], hi: [f64; 
     perlin.box_mean(lo, hi, perlin.reference_accel())
 }
 
+/// The scalar core's noise and gradient at `p` in dimension `D` (1 to 4): `noise3_deriv` for
+/// `D = 3` and so on.
+///
+/// ```
+/// let n = inoise_core::Perlin::improved();
+/// assert_eq!(inoise_core::kernel::scalar_noise_deriv(&n, [0.3, 0.7]), n.noise2_deriv([0.3, 0.7]));
+/// ```
+#[must_use]
+#[inline]
+pub fn scalar_noise_deriv<const D: usize>(perlin: &Perlin, p: [f64; D]) -> (f64, [f64; D]) {
+    perlin.point_deriv(p)
+}
+
+/// The scalar core's box mean and gradient over `[lo, hi]` in dimension `D` (1 to 4), any
+/// box: `inoise3_deriv` for `D = 3` and so on.
+///
+/// ```
+/// let n = inoise_core::Perlin::improved();
+/// let (lo, hi) = ([0.3, 0.7, 2.0], [9.5, 0.8, 2.5]);
+/// assert_eq!(inoise_core::kernel::scalar_box_mean_deriv(&n, lo, hi), n.inoise3_deriv(lo, hi));
+/// ```
+#[must_use]
+#[inline]
+pub fn scalar_box_mean_deriv<const D: usize>(perlin: &Perlin, lo: [f64; D], hi: [f64; D]) -> (f64, [f64; D]) {
+    perlin.box_mean_deriv(lo, hi, perlin.reference_accel())
+}
+
 /// What a kernel needs from a field: the permutation and gradients prepared for the backend,
 /// and the fade.
 pub struct Tables<'a, S: Simd + 'a, const D: usize> {

@@ -5,7 +5,7 @@ use core::fmt;
 use core::str::FromStr;
 use core::sync::atomic::{AtomicU8, Ordering};
 
-use inoise_core::kernel::{Scalar, Simd};
+use inoise_core::kernel::Simd;
 
 #[cfg(all(target_arch = "aarch64", target_feature = "neon"))]
 use crate::arch::neon::Neon;
@@ -195,6 +195,9 @@ pub(crate) trait Job {
     /// Runs on `s`, which the caller has compiled for (each backend's `run` is a
     /// `#[target_feature]` function that inlines this).
     fn run<S: Simd>(self, s: S) -> Self::Output;
+    /// Runs on the scalar core (kept apart from [`Self::run`] so that no block kernel is
+    /// compiled for the one-lane backend, which never runs one).
+    fn run_scalar(self) -> Self::Output;
 }
 
 /// Runs `job` on `backend`, or on the scalar core if this CPU lacks it.
@@ -227,5 +230,5 @@ pub(crate) fn dispatch<J: Job>(backend: Backend, job: J) -> J::Output {
         }
         _ => {}
     }
-    job.run(Scalar)
+    job.run_scalar()
 }

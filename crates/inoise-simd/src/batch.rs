@@ -9,26 +9,19 @@
 //! prefix-sum tables). fBm (`fbm1..4`, `ifbm1..4`) goes octave by octave through the same
 //! kernels and sums the octaves in the scalar `Fbm`'s order.
 
+mod entry;
 mod fbm;
 pub use fbm::{
     fbm1, fbm1_deriv, fbm2, fbm2_deriv, fbm3, fbm3_deriv, fbm4, fbm4_deriv, ifbm1, ifbm1_deriv, ifbm2,
     ifbm2_deriv, ifbm3, ifbm3_deriv, ifbm4, ifbm4_deriv,
 };
 
-use inoise_core::kernel::Simd;
 use inoise_core::{Float, Perlin};
 
-use crate::backend::{dispatch, Backend, Job, Unsupported};
-use crate::drive::{self, Element, GradElement};
-
-mod sealed {
-    pub trait Sealed {}
-    impl Sealed for f32 {}
-    impl Sealed for f64 {}
-}
+use crate::backend::{Backend, Unsupported};
 
 /// `f32` or `f64`: the element type of the batch functions.
-pub trait BatchFloat: Float + sealed::Sealed + Default + Send + Sync {}
+pub trait BatchFloat: Float + entry::Entry + Default + Send + Sync {}
 
 impl BatchFloat for f32 {}
 impl BatchFloat for f64 {}
@@ -109,74 +102,6 @@ impl<'a, F> Batch<'a, F> {
     }
 }
 
-/// Noise at `input[i]` into `out[i]`.
-struct Points<'a, T, E, const D: usize> {
-    perlin: &'a Perlin,
-    input: &'a [E],
-    out: &'a mut [T],
-}
-
-impl<T: BatchFloat, E: Element<T, D>, const D: usize> Job for Points<'_, T, E, D> {
-    type Output = ();
-    #[inline(always)]
-    fn run<S: Simd>(self, s: S) {
-        drive::points(s, self.perlin, self.input, self.out);
-    }
-}
-
-/// Box means over `[lo[i], hi[i]]` into `out[i]`.
-struct Boxes<'a, T, E, const D: usize> {
-    perlin: &'a Perlin,
-    lo: &'a [E],
-    hi: &'a [E],
-    out: &'a mut [T],
-}
-
-impl<T: BatchFloat, E: Element<T, D>, const D: usize> Job for Boxes<'_, T, E, D> {
-    type Output = ();
-    #[inline(always)]
-    fn run<S: Simd>(self, s: S) {
-        drive::boxes(s, self.perlin, self.lo, self.hi, self.out);
-    }
-}
-
-/// Noise and gradient at `input[i]` into `out[i]`, `grads[i]`.
-struct PointSlopes<'a, T, E, G, const D: usize> {
-    perlin: &'a Perlin,
-    input: &'a [E],
-    out: &'a mut [T],
-    grads: &'a mut [G],
-}
-
-impl<T: BatchFloat, E: Element<T, D>, G: GradElement<T, D>, const D: usize> Job
-    for PointSlopes<'_, T, E, G, D>
-{
-    type Output = ();
-    #[inline(always)]
-    fn run<S: Simd>(self, s: S) {
-        drive::points_deriv(s, self.perlin, self.input, self.out, self.grads);
-    }
-}
-
-/// Box means and gradients over `[lo[i], hi[i]]` into `out[i]`, `grads[i]`.
-struct BoxSlopes<'a, T, E, G, const D: usize> {
-    perlin: &'a Perlin,
-    lo: &'a [E],
-    hi: &'a [E],
-    out: &'a mut [T],
-    grads: &'a mut [G],
-}
-
-impl<T: BatchFloat, E: Element<T, D>, G: GradElement<T, D>, const D: usize> Job
-    for BoxSlopes<'_, T, E, G, D>
-{
-    type Output = ();
-    #[inline(always)]
-    fn run<S: Simd>(self, s: S) {
-        drive::boxes_deriv(s, self.perlin, (self.lo, self.hi), self.out, self.grads);
-    }
-}
-
 /// The derivative batch methods of `Batch<Perlin>` and the free functions that call them.
 macro_rules! perlin_slope_batches {
     ($(($noise:ident, $inoise:ident, $d:literal, $pt:ty, $gt:ty, $example:literal, $box_example:literal)),* $(,)?) => {
@@ -186,7 +111,7 @@ macro_rules! perlin_slope_batches {
                 pub fn $noise<T: BatchFloat>(&self, input: &[$pt], values: &mut [T], grads: &mut [$gt]) {
                     check(stringify!($noise), input.len(), values.len());
                     check(stringify!($noise), grads.len(), values.len());
-                    dispatch(self.backend, PointSlopes::<T, $pt, $gt, $d> { perlin: self.field, input, out: values, grads });
+                    T::$noise(self.backend, self.field, input, values, grads);
                 }
 
                 #[doc = concat!("[`Perlin::", stringify!($inoise), "`] of every box `[lo[i], hi[i]]`: the mean into `values[i]`, its gradient into `grads[i]`, the scalar core's bits.\n\n```\n", $box_example, "\n```\n\n# Panics\nIf the slices' lengths differ.")]
@@ -194,7 +119,7 @@ macro_rules! perlin_slope_batches {
                     check(stringify!($inoise), lo.len(), values.len());
                     check(stringify!($inoise), hi.len(), values.len());
                     check(stringify!($inoise), grads.len(), values.len());
-                    dispatch(self.backend, BoxSlopes::<T, $pt, $gt, $d> { perlin: self.field, lo, hi, out: values, grads });
+                    T::$inoise(self.backend, self.field, lo, hi, values, grads);
                 }
             )*
         }
@@ -232,26 +157,6 @@ pub(crate) fn check(what: &str, a: usize, b: usize) {
     assert!(a == b, "inoise_simd::batch::{what}: input has {a} elements but output has {b}");
 }
 
-impl Batch<'_, Perlin> {
-    /// Noise at every `input[i]` into `out[i]` on this backend (lengths already checked).
-    #[inline]
-    pub(crate) fn points<T: BatchFloat, E: Element<T, D>, const D: usize>(&self, input: &[E], out: &mut [T]) {
-        dispatch(self.backend, Points { perlin: self.field, input, out });
-    }
-
-    /// Box means over every `[lo[i], hi[i]]` into `out[i]` on this backend (lengths already
-    /// checked).
-    #[inline]
-    pub(crate) fn boxes<T: BatchFloat, E: Element<T, D>, const D: usize>(
-        &self,
-        lo: &[E],
-        hi: &[E],
-        out: &mut [T],
-    ) {
-        dispatch(self.backend, Boxes { perlin: self.field, lo, hi, out });
-    }
-}
-
 /// The batch methods of `Batch<Perlin>` and the free functions that call them.
 macro_rules! perlin_batches {
     ($(($noise:ident, $inoise:ident, $d:literal, $pt:ty, $example:literal, $box_example:literal)),* $(,)?) => {
@@ -260,14 +165,14 @@ macro_rules! perlin_batches {
                 #[doc = concat!("[`Perlin::", stringify!($noise), "`] of every `input[i]` into `out[i]`.\n\n```\n", $example, "\n```\n\n# Panics\nIf `input.len() != out.len()`.")]
                 pub fn $noise<T: BatchFloat>(&self, input: &[$pt], out: &mut [T]) {
                     check(stringify!($noise), input.len(), out.len());
-                    self.points::<T, $pt, $d>(input, out);
+                    T::$noise(self.backend, self.field, input, out);
                 }
 
                 #[doc = concat!("[`Perlin::", stringify!($inoise), "`] of every box `[lo[i], hi[i]]` into `out[i]`.\n\n```\n", $box_example, "\n```\n\n# Panics\nIf the three slices' lengths differ.")]
                 pub fn $inoise<T: BatchFloat>(&self, lo: &[$pt], hi: &[$pt], out: &mut [T]) {
                     check(stringify!($inoise), lo.len(), out.len());
                     check(stringify!($inoise), hi.len(), out.len());
-                    self.boxes::<T, $pt, $d>(lo, hi, out);
+                    T::$inoise(self.backend, self.field, lo, hi, out);
                 }
             )*
         }
@@ -397,9 +302,27 @@ pub mod par {
 
 #[cfg(all(test, target_arch = "x86_64"))]
 mod tests {
-    use super::{Boxes, Points};
+    use core::marker::PhantomData;
+
     use crate::arch::avx512::Avx512;
+    use crate::drive::{Element, Field, Mean, MeanSlope, Noise, NoiseSlope, Op, Run, Slices};
     use inoise_core::Perlin;
+
+    /// Kernel `K` on the AVX-512 backend without VBMI, over `lo..hi` (points: `lo`).
+    fn run<K: Op<D, G>, E: Element<f64, D>, const D: usize, const G: usize>(
+        token: Avx512<false>,
+        perlin: &Perlin,
+        (lo, hi): (&[E], &[E]),
+        out: &mut [f64],
+        grads: &mut [[f64; D]],
+    ) {
+        let io = &mut Slices { lo, hi, out, grads };
+        token.run(Run::<K, D, G> { field: Field::Perlin(perlin), io, op: PhantomData });
+    }
+
+    fn same(a: f64, b: f64) -> bool {
+        a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan())
+    }
 
     /// The AVX-512 backend with its lookups done without VBMI: on CPUs with AVX-512 F and BW
     /// but no VBMI this checks everything of that backend but its two VBMI instructions.
@@ -430,51 +353,42 @@ mod tests {
                     .collect();
                 let hi: std::vec::Vec<[f64; 3]> = lo.iter().map(|p| p.map(|x| x + next() * 1.4)).collect();
                 let mut out = std::vec![0.0f64; len];
-                token.run(Points { perlin: &perlin, input: &lo, out: &mut out });
+                let mut grads = std::vec![[0.0f64; 3]; len];
+                run::<Noise, _, 3, 0>(token, &perlin, (&lo, &lo), &mut out, &mut []);
                 for (p, o) in lo.iter().zip(&out) {
-                    let want: f64 = perlin.noise3(*p);
-                    assert!(
-                        o.to_bits() == want.to_bits() || (o.is_nan() && want.is_nan()),
-                        "noise3 {p:?}: {o} vs {want}"
-                    );
+                    assert!(same(*o, perlin.noise3(*p)), "noise3 {p:?}: {o}");
                 }
-                token.run(Boxes { perlin: &perlin, lo: &lo, hi: &hi, out: &mut out });
+                run::<Mean, _, 3, 0>(token, &perlin, (&lo, &hi), &mut out, &mut []);
                 for ((a, b), o) in lo.iter().zip(&hi).zip(&out) {
-                    let want: f64 = perlin.inoise3(*a, *b);
-                    assert!(
-                        o.to_bits() == want.to_bits() || (o.is_nan() && want.is_nan()),
-                        "inoise3 {a:?}..{b:?}: {o} vs {want}"
-                    );
+                    assert!(same(*o, perlin.inoise3(*a, *b)), "inoise3 {a:?}..{b:?}: {o}");
+                }
+                run::<NoiseSlope, _, 3, 3>(token, &perlin, (&lo, &lo), &mut out, &mut grads);
+                for ((p, o), g) in lo.iter().zip(&out).zip(&grads) {
+                    let (v, d) = perlin.noise3_deriv(*p);
+                    assert!(same(*o, v) && (0..3).all(|e| same(g[e], d[e])), "noise3_deriv {p:?}");
+                }
+                run::<MeanSlope, _, 3, 3>(token, &perlin, (&lo, &hi), &mut out, &mut grads);
+                for (((a, b), o), g) in lo.iter().zip(&hi).zip(&out).zip(&grads) {
+                    let (v, d) = perlin.inoise3_deriv(*a, *b);
+                    assert!(same(*o, v) && (0..3).all(|e| same(g[e], d[e])), "inoise3_deriv {a:?}..{b:?}");
                 }
                 let (l2, h2): (std::vec::Vec<[f64; 2]>, std::vec::Vec<[f64; 2]>) =
                     lo.iter().zip(&hi).map(|(a, b)| ([a[0], a[1]], [b[0], b[1]])).unzip();
-                token.run(Boxes { perlin: &perlin, lo: &l2, hi: &h2, out: &mut out });
+                run::<Mean, _, 2, 0>(token, &perlin, (&l2, &h2), &mut out, &mut []);
                 for ((a, b), o) in l2.iter().zip(&h2).zip(&out) {
-                    let want: f64 = perlin.inoise2(*a, *b);
-                    assert!(
-                        o.to_bits() == want.to_bits() || (o.is_nan() && want.is_nan()),
-                        "inoise2 {a:?}..{b:?}: {o} vs {want}"
-                    );
+                    assert!(same(*o, perlin.inoise2(*a, *b)), "inoise2 {a:?}..{b:?}: {o}");
                 }
                 let (l1, h1): (std::vec::Vec<f64>, std::vec::Vec<f64>) =
                     lo.iter().zip(&hi).map(|(a, b)| (a[0], b[0])).unzip();
-                token.run(Boxes { perlin: &perlin, lo: &l1, hi: &h1, out: &mut out });
+                run::<Mean, _, 1, 0>(token, &perlin, (&l1, &h1), &mut out, &mut []);
                 for ((a, b), o) in l1.iter().zip(&h1).zip(&out) {
-                    let want: f64 = perlin.inoise1(*a, *b);
-                    assert!(
-                        o.to_bits() == want.to_bits() || (o.is_nan() && want.is_nan()),
-                        "inoise1 {a}..{b}: {o} vs {want}"
-                    );
+                    assert!(same(*o, perlin.inoise1(*a, *b)), "inoise1 {a}..{b}: {o}");
                 }
                 let p4: std::vec::Vec<[f64; 4]> =
                     lo.iter().map(|a| [a[0], a[1], a[2], a[0] - a[1]]).collect();
-                token.run(Points { perlin: &perlin, input: &p4, out: &mut out });
+                run::<Noise, _, 4, 0>(token, &perlin, (&p4, &p4), &mut out, &mut []);
                 for (p, o) in p4.iter().zip(&out) {
-                    let want: f64 = perlin.noise4(*p);
-                    assert!(
-                        o.to_bits() == want.to_bits() || (o.is_nan() && want.is_nan()),
-                        "noise4 {p:?}: {o} vs {want}"
-                    );
+                    assert!(same(*o, perlin.noise4(*p)), "noise4 {p:?}: {o}");
                 }
             }
         }

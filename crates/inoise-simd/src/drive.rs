@@ -1,21 +1,144 @@
-//! The batch drivers, generic over the backend: inputs staged axis by axis in `f64`, up to
-//! [`STAGE`] elements at a time, run through the core's kernels a block at a time; the
-//! elements a kernel leaves (huge or non-finite coordinates, boxes crossing two or more
-//! lattice lines on an axis) go to the scalar core, so every result is the scalar core's.
+//! The batch driver, generic over the backend and over the kernel: inputs staged axis by axis
+//! in `f64`, [`STAGE`] elements at a time, run through one of the core's kernels a block at a
+//! time, octave by octave for fBm; the elements a kernel leaves (huge or non-finite
+//! coordinates, boxes crossing two or more lattice lines on an axis) go to the scalar core, so
+//! every result is the scalar core's.
 //!
-//! No closures here or in the kernels: a closure's body is compiled outside the backend's
-//! `#[target_feature]` function, where the kernels' intrinsics would not inline.
+//! The slices are read and written through [`Io`], a trait object, a stage at a time: the
+//! driver and the kernels under it are then compiled once per kernel and dimension, not again
+//! for each element type (`f32`, `f64`) and slice shape.
+//!
+//! No closures in the driver or the kernels: a closure's body is compiled outside the
+//! backend's `#[target_feature]` function, where the kernels' intrinsics would not inline.
+
+use core::marker::PhantomData;
 
 use inoise_core::kernel::{self, Simd, Tables};
-use inoise_core::{Fbm, Float, Octave, Perlin};
+use inoise_core::{Fbm, Octave, Perlin};
 
+use crate::backend::Job;
 use crate::batch::BatchFloat;
 
 /// Elements staged per pass: the widest block (AVX-512, 64).
 const STAGE: usize = 64;
 
-/// Coordinates of up to [`STAGE`] elements, axis by axis.
-type Stage<const D: usize> = [[f64; STAGE]; D];
+/// Coordinates (or results) of up to [`STAGE`] elements, axis by axis.
+pub(crate) type Stage<const D: usize> = [[f64; STAGE]; D];
+
+/// One of the four kernels: values (`G = 0`) or values and gradients (`G = D`), at points or
+/// over boxes.
+pub(crate) trait Op<const D: usize, const G: usize> {
+    /// Boxes (two corners per element) rather than points.
+    const BOXES: bool;
+    /// The kernel on `chunks` chunks of a block (`hi` unused for points): results, gradients,
+    /// and a bit per lane it computed.
+    fn block<S: Simd>(
+        s: S,
+        tables: &Tables<'_, S, D>,
+        lo: &[S::Block; D],
+        hi: &[S::Block; D],
+        chunks: usize,
+    ) -> (S::Block, [S::Block; G], u64);
+    /// The scalar core on one element.
+    fn one(perlin: &Perlin, lo: [f64; D], hi: [f64; D]) -> (f64, [f64; G]);
+}
+
+/// Noise at points.
+pub(crate) struct Noise;
+/// Box means.
+pub(crate) struct Mean;
+/// Noise and gradient at points.
+pub(crate) struct NoiseSlope;
+/// Box means and their gradients.
+pub(crate) struct MeanSlope;
+
+impl<const D: usize> Op<D, 0> for Noise {
+    const BOXES: bool = false;
+    #[inline(always)]
+    fn block<S: Simd>(
+        s: S,
+        t: &Tables<'_, S, D>,
+        lo: &[S::Block; D],
+        _: &[S::Block; D],
+        chunks: usize,
+    ) -> (S::Block, [S::Block; 0], u64) {
+        let (v, ok) = kernel::noise(s, t, lo, chunks);
+        (v, [], ok)
+    }
+    // Out of line: the fallback is rare, and one copy serves every backend.
+    #[inline(never)]
+    fn one(perlin: &Perlin, p: [f64; D], _: [f64; D]) -> (f64, [f64; 0]) {
+        (kernel::scalar_noise(perlin, p), [])
+    }
+}
+
+impl<const D: usize> Op<D, 0> for Mean {
+    const BOXES: bool = true;
+    #[inline(always)]
+    fn block<S: Simd>(
+        s: S,
+        t: &Tables<'_, S, D>,
+        lo: &[S::Block; D],
+        hi: &[S::Block; D],
+        chunks: usize,
+    ) -> (S::Block, [S::Block; 0], u64) {
+        let (v, ok) = kernel::box_mean(s, t, lo, hi, chunks);
+        (v, [], ok)
+    }
+    #[inline(never)]
+    fn one(perlin: &Perlin, lo: [f64; D], hi: [f64; D]) -> (f64, [f64; 0]) {
+        (kernel::scalar_box_mean(perlin, lo, hi), [])
+    }
+}
+
+impl<const D: usize> Op<D, D> for NoiseSlope {
+    const BOXES: bool = false;
+    #[inline(always)]
+    fn block<S: Simd>(
+        s: S,
+        t: &Tables<'_, S, D>,
+        lo: &[S::Block; D],
+        _: &[S::Block; D],
+        chunks: usize,
+    ) -> (S::Block, [S::Block; D], u64) {
+        kernel::noise_deriv(s, t, lo, chunks)
+    }
+    #[inline(never)]
+    fn one(perlin: &Perlin, p: [f64; D], _: [f64; D]) -> (f64, [f64; D]) {
+        kernel::scalar_noise_deriv(perlin, p)
+    }
+}
+
+impl<const D: usize> Op<D, D> for MeanSlope {
+    const BOXES: bool = true;
+    #[inline(always)]
+    fn block<S: Simd>(
+        s: S,
+        t: &Tables<'_, S, D>,
+        lo: &[S::Block; D],
+        hi: &[S::Block; D],
+        chunks: usize,
+    ) -> (S::Block, [S::Block; D], u64) {
+        kernel::box_mean_deriv(s, t, lo, hi, chunks)
+    }
+    #[inline(never)]
+    fn one(perlin: &Perlin, lo: [f64; D], hi: [f64; D]) -> (f64, [f64; D]) {
+        kernel::scalar_box_mean_deriv(perlin, lo, hi)
+    }
+}
+
+/// A batch's slices as the driver sees them: `len` elements, staged and stored a stage at a
+/// time in `f64`.
+pub(crate) trait Io<const D: usize> {
+    /// Number of elements.
+    fn len(&self) -> usize;
+    /// Elements `start..` (at most [`STAGE`]) of the points or low corners (`hi == false`) or
+    /// of the high corners into `out`, the rest of `out` zero.
+    fn stage(&self, start: usize, hi: bool, out: &mut Stage<D>);
+    /// Results of elements `start..` (at most [`STAGE`]) from `values` and, if the batch has
+    /// gradients, from `grads` (one row per axis).
+    fn put(&mut self, start: usize, values: &[f64; STAGE], grads: &[[f64; STAGE]]);
+}
 
 /// A slice element that is a point of dimension `D`: `[T; D]`, or a bare `T` in 1D.
 pub(crate) trait Element<T, const D: usize>: Copy {
@@ -37,21 +160,256 @@ impl<T: BatchFloat, const D: usize> Element<T, D> for [T; D] {
     }
 }
 
-/// Whether `S` is the one-lane backend, which is the scalar core itself.
-const fn scalar<S: Simd>() -> bool {
-    S::LANES * S::CHUNKS == 1
+/// A slice element that holds a gradient of dimension `D`: `[T; D]`, or a bare `T` in 1D.
+pub(crate) trait GradElement<T, const D: usize>: Copy {
+    /// Stores component `e` of `g`, rounded to `T`.
+    fn set(&mut self, e: usize, g: f64);
 }
 
-/// Stages `input` (at most [`STAGE`] elements), zeroing the rest so a partial block's padding
-/// lanes are cheap ones (a lattice point; degenerate boxes).
-#[inline(always)]
-fn stage<T: Float, E: Element<T, D>, const D: usize>(out: &mut Stage<D>, input: &[E]) {
-    for (e, axis) in out.iter_mut().enumerate() {
-        for (slot, p) in axis.iter_mut().zip(input) {
-            *slot = p.coords()[e].to_f64();
+impl<T: BatchFloat> GradElement<T, 1> for T {
+    #[inline(always)]
+    fn set(&mut self, _: usize, g: f64) {
+        *self = T::from_f64(g);
+    }
+}
+
+impl<T: BatchFloat, const D: usize> GradElement<T, D> for [T; D] {
+    #[inline(always)]
+    fn set(&mut self, e: usize, g: f64) {
+        if let Some(o) = self.get_mut(e) {
+            *o = T::from_f64(g);
         }
-        for slot in axis.iter_mut().skip(input.len()) {
-            *slot = 0.0;
+    }
+}
+
+/// The slices of one batch: points (`lo == hi`) or boxes, values and, unless `grads` is
+/// empty, gradients; all of `out`'s length (checked by the callers).
+pub(crate) struct Slices<'a, T, E, G> {
+    pub(crate) lo: &'a [E],
+    pub(crate) hi: &'a [E],
+    pub(crate) out: &'a mut [T],
+    pub(crate) grads: &'a mut [G],
+}
+
+impl<T: BatchFloat, E: Element<T, D>, G: GradElement<T, D>, const D: usize> Io<D> for Slices<'_, T, E, G> {
+    fn len(&self) -> usize {
+        self.out.len()
+    }
+
+    fn stage(&self, start: usize, hi: bool, out: &mut Stage<D>) {
+        let input = if hi { self.hi } else { self.lo };
+        let input = input.get(start..).unwrap_or(&[]);
+        for (e, axis) in out.iter_mut().enumerate() {
+            for (slot, p) in axis.iter_mut().zip(input) {
+                *slot = p.coords()[e].to_f64();
+            }
+            for slot in axis.iter_mut().skip(input.len()) {
+                *slot = 0.0;
+            }
+        }
+    }
+
+    fn put(&mut self, start: usize, values: &[f64; STAGE], grads: &[[f64; STAGE]]) {
+        for (o, v) in self.out.get_mut(start..).unwrap_or(&mut []).iter_mut().zip(values) {
+            *o = T::from_f64(*v);
+        }
+        for (i, g) in self.grads.get_mut(start..).unwrap_or(&mut []).iter_mut().take(STAGE).enumerate() {
+            for (e, axis) in grads.iter().enumerate() {
+                g.set(e, axis.get(i).copied().unwrap_or(0.0));
+            }
+        }
+    }
+}
+
+/// What a batch evaluates: a field's noise, or an fBm's sum over its octaves.
+#[derive(Clone, Copy)]
+pub(crate) enum Field<'a> {
+    Perlin(&'a Perlin),
+    Fbm(&'a Fbm),
+}
+
+/// Kernel `K` over a batch's slices: the [`Job`] the entry points dispatch.
+pub(crate) struct Run<'a, K, const D: usize, const G: usize> {
+    pub(crate) field: Field<'a>,
+    pub(crate) io: &'a mut dyn Io<D>,
+    pub(crate) op: PhantomData<K>,
+}
+
+impl<K: Op<D, G>, const D: usize, const G: usize> Job for Run<'_, K, D, G> {
+    type Output = ();
+    #[inline(always)]
+    fn run<S: Simd>(self, s: S) {
+        let (perlin, fbm) = self.field.parts();
+        let lanes = Lanes::<S, K, D> { s, tables: Tables::new(s, &perlin), op: PhantomData };
+        drive(&lanes, &perlin, fbm, self.io);
+    }
+
+    fn run_scalar(self) {
+        let (perlin, fbm) = self.field.parts();
+        drive(&OneByOne::<K>(PhantomData), &perlin, fbm, self.io);
+    }
+}
+
+impl<'a> Field<'a> {
+    /// The noise, and the fBm if it is one.
+    fn parts(self) -> (Perlin, Option<&'a Fbm>) {
+        match self {
+            Field::Perlin(p) => (*p, None),
+            Field::Fbm(f) => (f.noise(), Some(f)),
+        }
+    }
+}
+
+/// The layers of a batch: the field itself once (`None`), or each octave of an fBm.
+enum Layers {
+    Plain(bool),
+    Octaves(inoise_core::Octaves),
+}
+
+impl Iterator for Layers {
+    type Item = Option<Octave>;
+    #[inline(always)]
+    fn next(&mut self) -> Option<Option<Octave>> {
+        match self {
+            Self::Plain(done) => (!core::mem::replace(done, true)).then_some(None),
+            Self::Octaves(o) => o.next().map(Some),
+        }
+    }
+}
+
+/// How a stage of elements is evaluated: kernel `K` a block at a time on a backend
+/// ([`Lanes`]), or the scalar core element by element ([`OneByOne`]).
+trait Evaluate<const D: usize, const G: usize> {
+    /// Boxes rather than points (whose `hi` is unused).
+    const BOXES: bool;
+    /// `out.0[..n]` (and `out.1[e][..n]`) for the staged elements `corners` (low, high).
+    fn stage(
+        &self,
+        perlin: &Perlin,
+        corners: (&Stage<D>, &Stage<D>),
+        n: usize,
+        out: (&mut [f64; STAGE], &mut [[f64; STAGE]; G]),
+    );
+}
+
+/// Kernel `K` on backend `S`, a block at a time, the scalar core for the elements it leaves.
+struct Lanes<'t, S: Simd, K, const D: usize> {
+    s: S,
+    tables: Tables<'t, S, D>,
+    op: PhantomData<K>,
+}
+
+/// The scalar core, element by element: the one-lane backend.
+struct OneByOne<K>(PhantomData<K>);
+
+impl<K: Op<D, G>, const D: usize, const G: usize> Evaluate<D, G> for OneByOne<K> {
+    const BOXES: bool = K::BOXES;
+    fn stage(
+        &self,
+        perlin: &Perlin,
+        (lo, hi): (&Stage<D>, &Stage<D>),
+        n: usize,
+        (res, res_grad): (&mut [f64; STAGE], &mut [[f64; STAGE]; G]),
+    ) {
+        for i in 0..n {
+            one::<K, D, G>(perlin, (lo, hi), i, (res, res_grad));
+        }
+    }
+}
+
+/// Element `i` of `res` (and `res_grad`) from the scalar core.
+#[inline(always)]
+fn one<K: Op<D, G>, const D: usize, const G: usize>(
+    perlin: &Perlin,
+    (lo, hi): (&Stage<D>, &Stage<D>),
+    i: usize,
+    (res, res_grad): (&mut [f64; STAGE], &mut [[f64; STAGE]; G]),
+) {
+    let (v, g) = K::one(perlin, at(lo, i), at(hi, i));
+    if let Some(o) = res.get_mut(i) {
+        *o = v;
+    }
+    for (ga, x) in res_grad.iter_mut().zip(g) {
+        if let Some(o) = ga.get_mut(i) {
+            *o = x;
+        }
+    }
+}
+
+/// Runs `eval` over `io`, a stage at a time: the field once, or every octave of `fbm` summed
+/// in the scalar `Fbm`'s order (values by `amplitude`, gradients by `amplitude · frequency`).
+#[inline(always)]
+fn drive<V: Evaluate<D, G>, const D: usize, const G: usize>(
+    eval: &V,
+    perlin: &Perlin,
+    fbm: Option<&Fbm>,
+    io: &mut dyn Io<D>,
+) {
+    let len = io.len();
+    let (mut lo, mut hi) = ([[0.0; STAGE]; D], [[0.0; STAGE]; D]);
+    let (mut res, mut res_grad) = ([0.0; STAGE], [[0.0; STAGE]; G]);
+    let mut start = 0;
+    while start < len {
+        let n = (len - start).min(STAGE);
+        io.stage(start, false, &mut lo);
+        if V::BOXES {
+            io.stage(start, true, &mut hi);
+        }
+        let layers = match fbm {
+            Some(f) => Layers::Octaves(f.octaves()),
+            None => Layers::Plain(false),
+        };
+        let (mut total, mut grad) = ([0.0; STAGE], [[0.0; STAGE]; G]);
+        for layer in layers {
+            let (l, h) = match &layer {
+                None => (lo, hi),
+                Some(o) => (octave_stage(&lo, o, n), if V::BOXES { octave_stage(&hi, o, n) } else { hi }),
+            };
+            eval.stage(perlin, (&l, &h), n, (&mut res, &mut res_grad));
+            match &layer {
+                None => (total, grad) = (res, res_grad),
+                Some(o) => add_octave((&mut total, &mut grad), o, (&res, &res_grad), n),
+            }
+        }
+        io.put(start, &total, &grad);
+        start += STAGE;
+    }
+}
+
+impl<S: Simd, K: Op<D, G>, const D: usize, const G: usize> Evaluate<D, G> for Lanes<'_, S, K, D> {
+    const BOXES: bool = K::BOXES;
+    #[inline(always)]
+    fn stage(
+        &self,
+        perlin: &Perlin,
+        (lo, hi): (&Stage<D>, &Stage<D>),
+        n: usize,
+        (res, res_grad): (&mut [f64; STAGE], &mut [[f64; STAGE]; G]),
+    ) {
+        let s = self.s;
+        let block = S::LANES * S::CHUNKS;
+        let mut start = 0;
+        while start < n {
+            let m = (n - start).min(block);
+            let chunks = m.div_ceil(S::LANES);
+            let (v, g, ok) = K::block(s, &self.tables, &blocks(s, lo, start), &blocks(s, hi, start), chunks);
+            let dst = res.get_mut(start..).unwrap_or(&mut []);
+            for (c, o) in v.as_ref().iter().take(chunks).zip(dst.chunks_mut(S::LANES)) {
+                s.store(*c, o);
+            }
+            for (ge, ga) in g.iter().zip(res_grad.iter_mut()) {
+                let gdst = ga.get_mut(start..).unwrap_or(&mut []);
+                for (c, o) in ge.as_ref().iter().take(chunks).zip(gdst.chunks_mut(S::LANES)) {
+                    s.store(*c, o);
+                }
+            }
+            let mut left = !ok & if m >= 64 { u64::MAX } else { (1 << m) - 1 };
+            while left != 0 {
+                let i = start + left.trailing_zeros() as usize;
+                left &= left - 1;
+                one::<K, D, G>(perlin, (lo, hi), i, (res, res_grad));
+            }
+            start += block;
         }
     }
 }
@@ -79,108 +437,6 @@ fn blocks<S: Simd, const D: usize>(s: S, stage: &Stage<D>, start: usize) -> [S::
     out
 }
 
-/// `$out[..$len]` from a kernel run block by block: `$kernel` evaluates the block at
-/// `$start`, whose first `$chunks` chunks hold elements, and `$fallback` is the scalar core's
-/// value for element `$i`, for the elements the kernel leaves.
-macro_rules! by_blocks {
-    ($s:ident, $len:expr, $out:expr, |$start:ident, $chunks:ident| $kernel:expr, |$i:ident| $fallback:expr $(,)?) => {{
-        let (len, out): (usize, &mut [f64; STAGE]) = ($len, $out);
-        let block = S::LANES * S::CHUNKS;
-        let mut $start = 0;
-        while $start < len {
-            let n = (len - $start).min(block);
-            let $chunks = n.div_ceil(S::LANES);
-            let (v, ok): (S::Block, u64) = $kernel;
-            let dst = out.get_mut($start..).unwrap_or(&mut []);
-            for (c, o) in v.as_ref().iter().take($chunks).zip(dst.chunks_mut(S::LANES)) {
-                $s.store(*c, o);
-            }
-            let mut left = !ok & if n >= 64 { u64::MAX } else { (1 << n) - 1 };
-            while left != 0 {
-                let lane = left.trailing_zeros() as usize;
-                left &= left - 1;
-                let $i = $start + lane;
-                if let Some(o) = dst.get_mut(lane) {
-                    *o = $fallback;
-                }
-            }
-            $start += block;
-        }
-    }};
-}
-
-/// `out[i] = noise(input[i])`, `out.len() == input.len()`.
-#[inline(always)]
-pub(crate) fn points<S: Simd, T: Float, E: Element<T, D>, const D: usize>(
-    s: S,
-    perlin: &Perlin,
-    input: &[E],
-    out: &mut [T],
-) {
-    if scalar::<S>() {
-        for (o, p) in out.iter_mut().zip(input) {
-            *o = T::from_f64(kernel::scalar_noise(perlin, widen(p.coords())));
-        }
-        return;
-    }
-    let tables = Tables::<S, D>::new(s, perlin);
-    let mut st = [[0.0; STAGE]; D];
-    let mut res = [0.0; STAGE];
-    for (inp, chunk) in input.chunks(STAGE).zip(out.chunks_mut(STAGE)) {
-        stage(&mut st, inp);
-        by_blocks!(
-            s,
-            inp.len(),
-            &mut res,
-            |start, chunks| kernel::noise(s, &tables, &blocks(s, &st, start), chunks),
-            |i| kernel::scalar_noise(perlin, at(&st, i)),
-        );
-        for (o, r) in chunk.iter_mut().zip(res) {
-            *o = T::from_f64(r);
-        }
-    }
-}
-
-/// `out[i] = inoise(lo[i], hi[i])`, the slices of one length.
-#[inline(always)]
-pub(crate) fn boxes<S: Simd, T: Float, E: Element<T, D>, const D: usize>(
-    s: S,
-    perlin: &Perlin,
-    lo: &[E],
-    hi: &[E],
-    out: &mut [T],
-) {
-    if scalar::<S>() {
-        for ((o, a), b) in out.iter_mut().zip(lo).zip(hi) {
-            *o = T::from_f64(kernel::scalar_box_mean(perlin, widen(a.coords()), widen(b.coords())));
-        }
-        return;
-    }
-    let tables = Tables::<S, D>::new(s, perlin);
-    let (mut a, mut b) = ([[0.0; STAGE]; D], [[0.0; STAGE]; D]);
-    let mut res = [0.0; STAGE];
-    for ((l, h), chunk) in lo.chunks(STAGE).zip(hi.chunks(STAGE)).zip(out.chunks_mut(STAGE)) {
-        stage(&mut a, l);
-        stage(&mut b, h);
-        by_blocks!(
-            s,
-            chunk.len(),
-            &mut res,
-            |start, chunks| kernel::box_mean(
-                s,
-                &tables,
-                &blocks(s, &a, start),
-                &blocks(s, &b, start),
-                chunks
-            ),
-            |i| kernel::scalar_box_mean(perlin, at(&a, i), at(&b, i)),
-        );
-        for (o, r) in chunk.iter_mut().zip(res) {
-            *o = T::from_f64(r);
-        }
-    }
-}
-
 /// `stage` mapped by an octave, `x · frequency + shift` per axis (in `f64`, as
 /// [`Octave::apply`] does).
 #[inline(always)]
@@ -194,258 +450,13 @@ fn octave_stage<const D: usize>(stage: &Stage<D>, octave: &Octave, len: usize) -
     out
 }
 
-/// `out[i] = fbm(input[i])`: each octave through the point kernel, summed in the scalar
-/// `Fbm`'s order. `scalar_fbm` is the scalar `Fbm` (what the one-lane backend runs).
-#[inline(always)]
-pub(crate) fn fbm_points<S: Simd, T: Float, E: Element<T, D>, const D: usize>(
-    s: S,
-    fbm: &Fbm,
-    input: &[E],
-    out: &mut [T],
-    scalar_fbm: impl Fn([T; D]) -> T,
-) {
-    if scalar::<S>() {
-        for (o, p) in out.iter_mut().zip(input) {
-            *o = scalar_fbm(p.coords());
-        }
-        return;
-    }
-    let perlin = fbm.noise();
-    let tables = Tables::<S, D>::new(s, &perlin);
-    let mut base = [[0.0; STAGE]; D];
-    let mut res = [0.0; STAGE];
-    for (inp, chunk) in input.chunks(STAGE).zip(out.chunks_mut(STAGE)) {
-        let len = inp.len();
-        stage(&mut base, inp);
-        let mut total = [0.0; STAGE];
-        for octave in fbm.octaves() {
-            let st = octave_stage(&base, &octave, len);
-            by_blocks!(
-                s,
-                len,
-                &mut res,
-                |start, chunks| kernel::noise(s, &tables, &blocks(s, &st, start), chunks),
-                |i| kernel::scalar_noise(&perlin, at(&st, i)),
-            );
-            for (t, r) in total.iter_mut().zip(res).take(len) {
-                *t += octave.amplitude * r;
-            }
-        }
-        for (o, t) in chunk.iter_mut().zip(total) {
-            *o = T::from_f64(t);
-        }
-    }
-}
-
-/// `out[i] = ifbm(lo[i], hi[i])`: each octave through the box kernel, summed in the scalar
-/// `Fbm`'s order. `scalar_ifbm` is the scalar `Fbm` (what the one-lane backend runs).
-#[inline(always)]
-pub(crate) fn fbm_boxes<S: Simd, T: Float, E: Element<T, D>, const D: usize>(
-    s: S,
-    fbm: &Fbm,
-    lo: &[E],
-    hi: &[E],
-    out: &mut [T],
-    scalar_ifbm: impl Fn([T; D], [T; D]) -> T,
-) {
-    if scalar::<S>() {
-        for ((o, a), b) in out.iter_mut().zip(lo).zip(hi) {
-            *o = scalar_ifbm(a.coords(), b.coords());
-        }
-        return;
-    }
-    let perlin = fbm.noise();
-    let tables = Tables::<S, D>::new(s, &perlin);
-    let (mut a, mut b) = ([[0.0; STAGE]; D], [[0.0; STAGE]; D]);
-    let mut res = [0.0; STAGE];
-    for ((l, h), chunk) in lo.chunks(STAGE).zip(hi.chunks(STAGE)).zip(out.chunks_mut(STAGE)) {
-        let len = chunk.len();
-        stage(&mut a, l);
-        stage(&mut b, h);
-        let mut total = [0.0; STAGE];
-        for octave in fbm.octaves() {
-            let (oa, ob) = (octave_stage(&a, &octave, len), octave_stage(&b, &octave, len));
-            by_blocks!(
-                s,
-                len,
-                &mut res,
-                |start, chunks| kernel::box_mean(
-                    s,
-                    &tables,
-                    &blocks(s, &oa, start),
-                    &blocks(s, &ob, start),
-                    chunks
-                ),
-                |i| kernel::scalar_box_mean(&perlin, at(&oa, i), at(&ob, i)),
-            );
-            for (t, r) in total.iter_mut().zip(res).take(len) {
-                *t += octave.amplitude * r;
-            }
-        }
-        for (o, t) in chunk.iter_mut().zip(total) {
-            *o = T::from_f64(t);
-        }
-    }
-}
-
-/// A slice element that holds a gradient of dimension `D`: `[T; D]`, or a bare `T` in 1D.
-pub(crate) trait GradElement<T, const D: usize>: Copy {
-    /// Stores `g`, rounded to `T`.
-    fn set(&mut self, g: [f64; D]);
-}
-
-impl<T: BatchFloat> GradElement<T, 1> for T {
-    #[inline(always)]
-    fn set(&mut self, g: [f64; 1]) {
-        *self = T::from_f64(g[0]);
-    }
-}
-
-impl<T: BatchFloat, const D: usize> GradElement<T, D> for [T; D] {
-    #[inline(always)]
-    fn set(&mut self, g: [f64; D]) {
-        for (o, v) in self.iter_mut().zip(g) {
-            *o = T::from_f64(v);
-        }
-    }
-}
-
-/// [`by_blocks`] for kernels that also give a gradient: `$grad[e][..$len]` gets its components,
-/// and `$fallback` is the scalar core's `(value, gradient)`.
-macro_rules! by_blocks_slope {
-    ($s:ident, $len:expr, $out:expr, $grad:expr, |$start:ident, $chunks:ident| $kernel:expr, |$i:ident| $fallback:expr $(,)?) => {{
-        let (len, out, grad): (usize, &mut [f64; STAGE], &mut [[f64; STAGE]; D]) = ($len, $out, $grad);
-        let block = S::LANES * S::CHUNKS;
-        let mut $start = 0;
-        while $start < len {
-            let n = (len - $start).min(block);
-            let $chunks = n.div_ceil(S::LANES);
-            let (v, g, ok): (S::Block, [S::Block; D], u64) = $kernel;
-            let dst = out.get_mut($start..).unwrap_or(&mut []);
-            for (c, o) in v.as_ref().iter().take($chunks).zip(dst.chunks_mut(S::LANES)) {
-                $s.store(*c, o);
-            }
-            for (ge, ga) in g.iter().zip(grad.iter_mut()) {
-                let gdst = ga.get_mut($start..).unwrap_or(&mut []);
-                for (c, o) in ge.as_ref().iter().take($chunks).zip(gdst.chunks_mut(S::LANES)) {
-                    $s.store(*c, o);
-                }
-            }
-            let mut left = !ok & if n >= 64 { u64::MAX } else { (1 << n) - 1 };
-            while left != 0 {
-                let lane = left.trailing_zeros() as usize;
-                left &= left - 1;
-                let $i = $start + lane;
-                let (fv, fg): (f64, [f64; D]) = $fallback;
-                if let Some(o) = dst.get_mut(lane) {
-                    *o = fv;
-                }
-                for (ga, x) in grad.iter_mut().zip(fg) {
-                    if let Some(o) = ga.get_mut($i) {
-                        *o = x;
-                    }
-                }
-            }
-            $start += block;
-        }
-    }};
-}
-
-/// Element `i` of every axis of a result stage, as a gradient.
-#[inline(always)]
-fn grad_at<const D: usize>(grad: &[[f64; STAGE]; D], i: usize) -> [f64; D] {
-    at(grad, i)
-}
-
-/// `out[i], grads[i] = noise_deriv(input[i])`, the slices of one length.
-#[inline(always)]
-pub(crate) fn points_deriv<S: Simd, T: Float, E: Element<T, D>, G: GradElement<T, D>, const D: usize>(
-    s: S,
-    perlin: &Perlin,
-    input: &[E],
-    out: &mut [T],
-    grads: &mut [G],
-) {
-    if scalar::<S>() {
-        for ((o, g), p) in out.iter_mut().zip(grads.iter_mut()).zip(input) {
-            let (v, d) = kernel::scalar_noise_deriv(perlin, widen(p.coords()));
-            (*o, ()) = (T::from_f64(v), g.set(d));
-        }
-        return;
-    }
-    let tables = Tables::<S, D>::new(s, perlin);
-    let mut st = [[0.0; STAGE]; D];
-    let (mut res, mut res_grad) = ([0.0; STAGE], [[0.0; STAGE]; D]);
-    for ((inp, chunk), gchunk) in input.chunks(STAGE).zip(out.chunks_mut(STAGE)).zip(grads.chunks_mut(STAGE))
-    {
-        stage(&mut st, inp);
-        by_blocks_slope!(
-            s,
-            inp.len(),
-            &mut res,
-            &mut res_grad,
-            |start, chunks| kernel::noise_deriv(s, &tables, &blocks(s, &st, start), chunks),
-            |i| kernel::scalar_noise_deriv(perlin, at(&st, i)),
-        );
-        for (i, ((o, g), r)) in chunk.iter_mut().zip(gchunk.iter_mut()).zip(res).enumerate() {
-            *o = T::from_f64(r);
-            g.set(grad_at(&res_grad, i));
-        }
-    }
-}
-
-/// `out[i], grads[i] = inoise_deriv(lo[i], hi[i])`, the slices of one length.
-#[inline(always)]
-pub(crate) fn boxes_deriv<S: Simd, T: Float, E: Element<T, D>, G: GradElement<T, D>, const D: usize>(
-    s: S,
-    perlin: &Perlin,
-    (lo, hi): (&[E], &[E]),
-    out: &mut [T],
-    grads: &mut [G],
-) {
-    if scalar::<S>() {
-        for (((o, g), a), b) in out.iter_mut().zip(grads.iter_mut()).zip(lo).zip(hi) {
-            let (v, d) = kernel::scalar_box_mean_deriv(perlin, widen(a.coords()), widen(b.coords()));
-            (*o, ()) = (T::from_f64(v), g.set(d));
-        }
-        return;
-    }
-    let tables = Tables::<S, D>::new(s, perlin);
-    let (mut a, mut b) = ([[0.0; STAGE]; D], [[0.0; STAGE]; D]);
-    let (mut res, mut res_grad) = ([0.0; STAGE], [[0.0; STAGE]; D]);
-    let stages =
-        lo.chunks(STAGE).zip(hi.chunks(STAGE)).zip(out.chunks_mut(STAGE)).zip(grads.chunks_mut(STAGE));
-    for (((l, h), chunk), gchunk) in stages {
-        stage(&mut a, l);
-        stage(&mut b, h);
-        by_blocks_slope!(
-            s,
-            chunk.len(),
-            &mut res,
-            &mut res_grad,
-            |start, chunks| kernel::box_mean_deriv(
-                s,
-                &tables,
-                &blocks(s, &a, start),
-                &blocks(s, &b, start),
-                chunks
-            ),
-            |i| kernel::scalar_box_mean_deriv(perlin, at(&a, i), at(&b, i)),
-        );
-        for (i, ((o, g), r)) in chunk.iter_mut().zip(gchunk.iter_mut()).zip(res).enumerate() {
-            *o = T::from_f64(r);
-            g.set(grad_at(&res_grad, i));
-        }
-    }
-}
-
 /// `(total, gradient) += octave · (value, gradient)` for the first `len` elements, as the
 /// scalar `Fbm` sums them.
 #[inline(always)]
-fn add_octave<const D: usize>(
-    (total, grad): (&mut [f64; STAGE], &mut [[f64; STAGE]; D]),
+fn add_octave<const G: usize>(
+    (total, grad): (&mut [f64; STAGE], &mut [[f64; STAGE]; G]),
     octave: &Octave,
-    (res, res_grad): (&[f64; STAGE], &[[f64; STAGE]; D]),
+    (res, res_grad): (&[f64; STAGE], &[[f64; STAGE]; G]),
     len: usize,
 ) {
     for (t, r) in total.iter_mut().zip(res).take(len) {
@@ -457,108 +468,4 @@ fn add_octave<const D: usize>(
             *g += scale * r;
         }
     }
-}
-
-/// `out[i], grads[i] = fbm_deriv(input[i])`; `scalar` is the scalar `Fbm`'s.
-#[inline(always)]
-pub(crate) fn fbm_points_deriv<S: Simd, T: Float, E: Element<T, D>, G: GradElement<T, D>, const D: usize>(
-    s: S,
-    fbm: &Fbm,
-    input: &[E],
-    (out, grads): (&mut [T], &mut [G]),
-    scalar_fbm: impl Fn([T; D]) -> (T, [T; D]),
-) {
-    if scalar::<S>() {
-        for ((o, g), p) in out.iter_mut().zip(grads.iter_mut()).zip(input) {
-            let (v, d) = scalar_fbm(p.coords());
-            *o = v;
-            g.set(widen(d));
-        }
-        return;
-    }
-    let perlin = fbm.noise();
-    let tables = Tables::<S, D>::new(s, &perlin);
-    let mut base = [[0.0; STAGE]; D];
-    let (mut res, mut res_grad) = ([0.0; STAGE], [[0.0; STAGE]; D]);
-    for ((inp, chunk), gchunk) in input.chunks(STAGE).zip(out.chunks_mut(STAGE)).zip(grads.chunks_mut(STAGE))
-    {
-        let len = inp.len();
-        stage(&mut base, inp);
-        let (mut total, mut grad) = ([0.0; STAGE], [[0.0; STAGE]; D]);
-        for octave in fbm.octaves() {
-            let st = octave_stage(&base, &octave, len);
-            by_blocks_slope!(
-                s,
-                len,
-                &mut res,
-                &mut res_grad,
-                |start, chunks| kernel::noise_deriv(s, &tables, &blocks(s, &st, start), chunks),
-                |i| kernel::scalar_noise_deriv(&perlin, at(&st, i)),
-            );
-            add_octave((&mut total, &mut grad), &octave, (&res, &res_grad), len);
-        }
-        for (i, ((o, g), t)) in chunk.iter_mut().zip(gchunk.iter_mut()).zip(total).enumerate() {
-            *o = T::from_f64(t);
-            g.set(grad_at(&grad, i));
-        }
-    }
-}
-
-/// `out[i], grads[i] = ifbm_deriv(lo[i], hi[i])`; `scalar` is the scalar `Fbm`'s.
-#[inline(always)]
-pub(crate) fn fbm_boxes_deriv<S: Simd, T: Float, E: Element<T, D>, G: GradElement<T, D>, const D: usize>(
-    s: S,
-    fbm: &Fbm,
-    (lo, hi): (&[E], &[E]),
-    (out, grads): (&mut [T], &mut [G]),
-    scalar_ifbm: impl Fn([T; D], [T; D]) -> (T, [T; D]),
-) {
-    if scalar::<S>() {
-        for (((o, g), a), b) in out.iter_mut().zip(grads.iter_mut()).zip(lo).zip(hi) {
-            let (v, d) = scalar_ifbm(a.coords(), b.coords());
-            *o = v;
-            g.set(widen(d));
-        }
-        return;
-    }
-    let perlin = fbm.noise();
-    let tables = Tables::<S, D>::new(s, &perlin);
-    let (mut a, mut b) = ([[0.0; STAGE]; D], [[0.0; STAGE]; D]);
-    let (mut res, mut res_grad) = ([0.0; STAGE], [[0.0; STAGE]; D]);
-    let stages =
-        lo.chunks(STAGE).zip(hi.chunks(STAGE)).zip(out.chunks_mut(STAGE)).zip(grads.chunks_mut(STAGE));
-    for (((l, h), chunk), gchunk) in stages {
-        let len = chunk.len();
-        stage(&mut a, l);
-        stage(&mut b, h);
-        let (mut total, mut grad) = ([0.0; STAGE], [[0.0; STAGE]; D]);
-        for octave in fbm.octaves() {
-            let (oa, ob) = (octave_stage(&a, &octave, len), octave_stage(&b, &octave, len));
-            by_blocks_slope!(
-                s,
-                len,
-                &mut res,
-                &mut res_grad,
-                |start, chunks| {
-                    kernel::box_mean_deriv(s, &tables, &blocks(s, &oa, start), &blocks(s, &ob, start), chunks)
-                },
-                |i| kernel::scalar_box_mean_deriv(&perlin, at(&oa, i), at(&ob, i)),
-            );
-            add_octave((&mut total, &mut grad), &octave, (&res, &res_grad), len);
-        }
-        for (i, ((o, g), t)) in chunk.iter_mut().zip(gchunk.iter_mut()).zip(total).enumerate() {
-            *o = T::from_f64(t);
-            g.set(grad_at(&grad, i));
-        }
-    }
-}
-
-/// Every coordinate as `f64`.
-#[inline(always)]
-fn widen<T: Float, const D: usize>(p: [T; D]) -> [f64; D] {
-    let mut out = [0.0; D];
-    for (o, x) in out.iter_mut().zip(p) {
-        *o = x.to_f64();
-    }
-    out
 }

@@ -31,22 +31,13 @@ fn elements<L: Lane, const D: usize>(p: [L; D]) -> [[L::Scalar; D]; 8] {
     out
 }
 
-#[inline(always)]
-fn points<L: Lane, const D: usize>(perlin: &Perlin, p: [L; D]) -> L {
-    let input = elements(p);
-    let mut out = L::zeros();
-    let n = out.as_ref().len();
-    batch(perlin).points(input.get(..n).unwrap_or(&[]), out.as_mut());
-    L::from_array(out)
-}
-
-#[inline(always)]
-fn boxes<L: Lane, const D: usize>(perlin: &Perlin, lo: [L; D], hi: [L; D]) -> L {
-    let (a, b) = (elements(lo), elements(hi));
-    let mut out = L::zeros();
-    let n = out.as_ref().len();
-    batch(perlin).boxes(a.get(..n).unwrap_or(&[]), b.get(..n).unwrap_or(&[]), out.as_mut());
-    L::from_array(out)
+/// The vector's lanes and a zeroed result, for a batch function to fill.
+macro_rules! run {
+    ($perlin:expr, $f:ident, $($arg:expr),+) => {{
+        let mut out = L::zeros();
+        batch($perlin).$f($($arg.as_ref().get(..L::LANES).unwrap_or(&[]),)+ out.as_mut());
+        L::from_array(out)
+    }};
 }
 
 /// [`Perlin::noise1`] per lane.
@@ -60,7 +51,7 @@ fn boxes<L: Lane, const D: usize>(perlin: &Perlin, lo: [L; D], hi: [L; D]) -> L 
 #[must_use]
 #[inline]
 pub fn noise1<L: Lane>(perlin: &Perlin, x: L) -> L {
-    points(perlin, [x])
+    run!(perlin, noise1, x.to_array())
 }
 
 /// [`Perlin::noise2`] per lane.
@@ -75,7 +66,7 @@ pub fn noise1<L: Lane>(perlin: &Perlin, x: L) -> L {
 #[must_use]
 #[inline]
 pub fn noise2<L: Lane>(perlin: &Perlin, p: [L; 2]) -> L {
-    points(perlin, p)
+    run!(perlin, noise2, elements(p))
 }
 
 /// [`Perlin::noise3`] per lane.
@@ -89,7 +80,7 @@ pub fn noise2<L: Lane>(perlin: &Perlin, p: [L; 2]) -> L {
 #[must_use]
 #[inline]
 pub fn noise3<L: Lane>(perlin: &Perlin, p: [L; 3]) -> L {
-    points(perlin, p)
+    run!(perlin, noise3, elements(p))
 }
 
 /// [`Perlin::noise4`] per lane.
@@ -104,7 +95,7 @@ pub fn noise3<L: Lane>(perlin: &Perlin, p: [L; 3]) -> L {
 #[must_use]
 #[inline]
 pub fn noise4<L: Lane>(perlin: &Perlin, p: [L; 4]) -> L {
-    points(perlin, p)
+    run!(perlin, noise4, elements(p))
 }
 
 /// [`Perlin::inoise1`] per lane.
@@ -120,7 +111,7 @@ pub fn noise4<L: Lane>(perlin: &Perlin, p: [L; 4]) -> L {
 #[must_use]
 #[inline]
 pub fn inoise1<L: Lane>(perlin: &Perlin, lo: L, hi: L) -> L {
-    boxes(perlin, [lo], [hi])
+    run!(perlin, inoise1, lo.to_array(), hi.to_array())
 }
 
 /// [`Perlin::inoise2`] per lane.
@@ -136,7 +127,7 @@ pub fn inoise1<L: Lane>(perlin: &Perlin, lo: L, hi: L) -> L {
 #[must_use]
 #[inline]
 pub fn inoise2<L: Lane>(perlin: &Perlin, lo: [L; 2], hi: [L; 2]) -> L {
-    boxes(perlin, lo, hi)
+    run!(perlin, inoise2, elements(lo), elements(hi))
 }
 
 /// [`Perlin::inoise3`] per lane.
@@ -152,7 +143,7 @@ pub fn inoise2<L: Lane>(perlin: &Perlin, lo: [L; 2], hi: [L; 2]) -> L {
 #[must_use]
 #[inline]
 pub fn inoise3<L: Lane>(perlin: &Perlin, lo: [L; 3], hi: [L; 3]) -> L {
-    boxes(perlin, lo, hi)
+    run!(perlin, inoise3, elements(lo), elements(hi))
 }
 
 /// [`Perlin::inoise4`] per lane.
@@ -168,5 +159,5 @@ pub fn inoise3<L: Lane>(perlin: &Perlin, lo: [L; 3], hi: [L; 3]) -> L {
 #[must_use]
 #[inline]
 pub fn inoise4<L: Lane>(perlin: &Perlin, lo: [L; 4], hi: [L; 4]) -> L {
-    boxes(perlin, lo, hi)
+    run!(perlin, inoise4, elements(lo), elements(hi))
 }

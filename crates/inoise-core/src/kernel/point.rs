@@ -90,33 +90,33 @@ fn noise_with<S: Simd, const D: usize, const Q: bool>(
     (out, ok)
 }
 
-/// [`lerp!`] with the gradient: `(value, [∂value/∂t_j; D])`, each `$w` an axis's
-/// `(w₀, w₁, f′)` and index `e`. A lerp along axis `e` adds `f′(t_e)·(b − a)` to the derivative
-/// along `e`; the value is [`lerp!`]'s, operation for operation.
-macro_rules! lerp_slope {
-    ($dots:ident, $g:ident, $c:expr, ($w:ident, $e:literal)) => {{
-        let (a, b) = ($dots[2 * $c], $dots[2 * $c + 1]);
-        let mut grad = $g[2 * $c];
-        for (j, (gj, gb)) in grad.iter_mut().zip($g[2 * $c + 1]).enumerate() {
-            *gj = $w.0 * *gj + $w.1 * gb;
-            if j == $e {
-                *gj = *gj + $w.2 * (b - a);
+/// [`lerp!`] with the gradient, level by level from the last axis up (the same operations on
+/// the same operands, so the value is [`lerp!`]'s bit for bit): corners `2j` and `2j + 1`
+/// become corner `j` by the lerp along axis `e` with `w = (w₀, w₁, f′)`, and that lerp adds
+/// `f′(t_e)·(b − a)` to the derivative along `e`. Returns `(value, [∂value/∂t_j; D])`.
+#[inline(always)]
+fn lerp_slope<S: Simd, const D: usize>(
+    mut dots: [S::F; CORNERS],
+    mut g: [[S::F; D]; CORNERS],
+    w: &[(S::F, S::F, S::F); D],
+) -> (S::F, [S::F; D]) {
+    for (e, we) in w.iter().enumerate().rev() {
+        // `j < 2^e ≤ 8`, so `2j + 1 < CORNERS`: the indices are in bounds.
+        for j in 0..(1 << e) {
+            let (a, b) = (dots[2 * j], dots[2 * j + 1]);
+            let gb = g[2 * j + 1];
+            let mut grad = g[2 * j];
+            for (i, (gi, gbi)) in grad.iter_mut().zip(gb).enumerate() {
+                *gi = we.0 * *gi + we.1 * gbi;
+                if i == e {
+                    *gi = *gi + we.2 * (b - a);
+                }
             }
+            dots[j] = we.0 * a + we.1 * b;
+            g[j] = grad;
         }
-        ($w.0 * a + $w.1 * b, grad)
-    }};
-    ($dots:ident, $g:ident, $c:expr, ($w:ident, $e:literal) $(, ($rest:ident, $re:literal))+) => {{
-        let (a, ga) = lerp_slope!($dots, $g, 2 * $c $(, ($rest, $re))+);
-        let (b, gb) = lerp_slope!($dots, $g, 2 * $c + 1 $(, ($rest, $re))+);
-        let mut grad = ga;
-        for (j, (gj, gbj)) in grad.iter_mut().zip(gb).enumerate() {
-            *gj = $w.0 * *gj + $w.1 * gbj;
-            if j == $e {
-                *gj = *gj + $w.2 * (b - a);
-            }
-        }
-        ($w.0 * a + $w.1 * b, grad)
-    }};
+    }
+    (dots[0], g[0])
 }
 
 /// [`noise`] and its gradient: the value (bit for bit [`noise`]'s), `∂n/∂x_e` for each axis
@@ -177,13 +177,7 @@ fn noise_deriv_with<S: Simd, const D: usize, const Q: bool>(
                 *dot = if e == 0 { *ge * d } else { *dot + *ge * d };
             }
         }
-        let (v, grad) = match w.as_slice() {
-            [x] => lerp_slope!(dots, g, 0, (x, 0)),
-            [x, y] => lerp_slope!(dots, g, 0, (x, 0), (y, 1)),
-            [x, y, z] => lerp_slope!(dots, g, 0, (x, 0), (y, 1), (z, 2)),
-            [x, y, z, u] => lerp_slope!(dots, g, 0, (x, 0), (y, 1), (z, 2), (u, 3)),
-            _ => unreachable!("`Tables::new` admits dimensions 1 to 4"),
-        };
+        let (v, grad) = lerp_slope::<S, D>(dots, g, &w);
         out.as_mut()[k] = v;
         for (o, ge) in out_grad.iter_mut().zip(grad) {
             o.as_mut()[k] = ge;

@@ -3,93 +3,9 @@
 //! as the noise, and summed in the same order, so these are `Fbm::fbm*` and `Fbm::ifbm*` bit
 //! for bit.
 
-use inoise_core::kernel::Simd;
 use inoise_core::Fbm;
 
 use super::{check, Batch, BatchFloat};
-use crate::backend::{dispatch, Job};
-use crate::drive::{self, Element, GradElement};
-
-/// fBm at `input[i]` into `out[i]`; `scalar` is the scalar `Fbm`'s value.
-struct Points<'a, T, E, F, const D: usize> {
-    fbm: &'a Fbm,
-    input: &'a [E],
-    out: &'a mut [T],
-    scalar: F,
-}
-
-impl<T: BatchFloat, E: Element<T, D>, F: Fn([T; D]) -> T, const D: usize> Job for Points<'_, T, E, F, D> {
-    type Output = ();
-    #[inline(always)]
-    fn run<S: Simd>(self, s: S) {
-        drive::fbm_points(s, self.fbm, self.input, self.out, self.scalar);
-    }
-}
-
-/// fBm box means over `[lo[i], hi[i]]` into `out[i]`; `scalar` is the scalar `Fbm`'s value.
-struct Boxes<'a, T, E, F, const D: usize> {
-    fbm: &'a Fbm,
-    lo: &'a [E],
-    hi: &'a [E],
-    out: &'a mut [T],
-    scalar: F,
-}
-
-impl<T: BatchFloat, E: Element<T, D>, F: Fn([T; D], [T; D]) -> T, const D: usize> Job
-    for Boxes<'_, T, E, F, D>
-{
-    type Output = ();
-    #[inline(always)]
-    fn run<S: Simd>(self, s: S) {
-        drive::fbm_boxes(s, self.fbm, self.lo, self.hi, self.out, self.scalar);
-    }
-}
-
-/// fBm and its gradient at `input[i]` into `out[i]`, `grads[i]`; `scalar` is the scalar
-/// `Fbm`'s.
-struct PointSlopes<'a, T, E, G, F, const D: usize> {
-    fbm: &'a Fbm,
-    input: &'a [E],
-    out: &'a mut [T],
-    grads: &'a mut [G],
-    scalar: F,
-}
-
-impl<T: BatchFloat, E: Element<T, D>, G: GradElement<T, D>, F: Fn([T; D]) -> (T, [T; D]), const D: usize> Job
-    for PointSlopes<'_, T, E, G, F, D>
-{
-    type Output = ();
-    #[inline(always)]
-    fn run<S: Simd>(self, s: S) {
-        drive::fbm_points_deriv(s, self.fbm, self.input, (self.out, self.grads), self.scalar);
-    }
-}
-
-/// fBm box means and gradients over `[lo[i], hi[i]]` into `out[i]`, `grads[i]`; `scalar` is
-/// the scalar `Fbm`'s.
-struct BoxSlopes<'a, T, E, G, F, const D: usize> {
-    fbm: &'a Fbm,
-    lo: &'a [E],
-    hi: &'a [E],
-    out: &'a mut [T],
-    grads: &'a mut [G],
-    scalar: F,
-}
-
-impl<
-        T: BatchFloat,
-        E: Element<T, D>,
-        G: GradElement<T, D>,
-        F: Fn([T; D], [T; D]) -> (T, [T; D]),
-        const D: usize,
-    > Job for BoxSlopes<'_, T, E, G, F, D>
-{
-    type Output = ();
-    #[inline(always)]
-    fn run<S: Simd>(self, s: S) {
-        drive::fbm_boxes_deriv(s, self.fbm, (self.lo, self.hi), (self.out, self.grads), self.scalar);
-    }
-}
 
 /// The derivative batch methods of `Batch<Fbm>` and the free functions that call them.
 macro_rules! fbm_slope_batches {
@@ -100,9 +16,7 @@ macro_rules! fbm_slope_batches {
                 pub fn $fbm<T: BatchFloat>(&self, input: &[$pt], values: &mut [T], grads: &mut [$gt]) {
                     check(stringify!($fbm), input.len(), values.len());
                     check(stringify!($fbm), grads.len(), values.len());
-                    let fbm = self.field;
-                    let scalar = |p: [T; $d]| fbm.$fbm(p);
-                    dispatch(self.backend, PointSlopes::<T, $pt, $gt, _, $d> { fbm, input, out: values, grads, scalar });
+                    T::$fbm(self.backend, self.field, input, values, grads);
                 }
 
                 #[doc = concat!("[`Fbm::", stringify!($ifbm), "`] of every box `[lo[i], hi[i]]` into `values[i]` and `grads[i]`, the scalar `Fbm`'s bits.\n\n# Panics\nIf the slices' lengths differ.")]
@@ -110,9 +24,7 @@ macro_rules! fbm_slope_batches {
                     check(stringify!($ifbm), lo.len(), values.len());
                     check(stringify!($ifbm), hi.len(), values.len());
                     check(stringify!($ifbm), grads.len(), values.len());
-                    let fbm = self.field;
-                    let scalar = |a: [T; $d], b: [T; $d]| fbm.$ifbm(a, b);
-                    dispatch(self.backend, BoxSlopes::<T, $pt, $gt, _, $d> { fbm, lo, hi, out: values, grads, scalar });
+                    T::$ifbm(self.backend, self.field, lo, hi, values, grads);
                 }
             )*
         }
@@ -150,16 +62,14 @@ macro_rules! fbm_batches {
                 #[doc = concat!("[`Fbm::", stringify!($fbm), "`] of every `input[i]` into `out[i]`.\n\n```\n", $example, "\n```\n\n# Panics\nIf `input.len() != out.len()`.")]
                 pub fn $fbm<T: BatchFloat>(&self, input: &[$pt], out: &mut [T]) {
                     check(stringify!($fbm), input.len(), out.len());
-                    let fbm = self.field;
-                    dispatch(self.backend, Points::<T, $pt, _, $d> { fbm, input, out, scalar: |p| fbm.$fbm(p) });
+                    T::$fbm(self.backend, self.field, input, out);
                 }
 
                 #[doc = concat!("[`Fbm::", stringify!($ifbm), "`] of every box `[lo[i], hi[i]]` into `out[i]`.\n\n```\n", $box_example, "\n```\n\n# Panics\nIf the three slices' lengths differ.")]
                 pub fn $ifbm<T: BatchFloat>(&self, lo: &[$pt], hi: &[$pt], out: &mut [T]) {
                     check(stringify!($ifbm), lo.len(), out.len());
                     check(stringify!($ifbm), hi.len(), out.len());
-                    let fbm = self.field;
-                    dispatch(self.backend, Boxes::<T, $pt, _, $d> { fbm, lo, hi, out, scalar: |a, b| fbm.$ifbm(a, b) });
+                    T::$ifbm(self.backend, self.field, lo, hi, out);
                 }
             )*
         }

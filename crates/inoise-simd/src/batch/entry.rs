@@ -1,0 +1,92 @@
+//! The batch functions' entry points, one per element type, operation and dimension, each a
+//! plain (non-generic) function: they, and every backend's kernels under them, are compiled
+//! once, in this crate. Were the public generic functions to dispatch themselves, every crate
+//! calling them would compile all the backends' kernels again.
+
+use core::marker::PhantomData;
+
+use inoise_core::{Fbm, Perlin};
+
+use crate::backend::{dispatch, Backend};
+
+use crate::drive::{Field, Io, Mean, MeanSlope, Noise, NoiseSlope, Op, Run, Slices};
+
+/// Calls `$m!($($args)*; dims)`, `dims` one entry per dimension: its number, element and
+/// gradient types (in terms of `Self`), the names of its batch functions and of the scalar
+/// `Fbm` methods they match.
+macro_rules! with_dims {
+    ($m:ident $(, $args:tt)*) => {
+        $m!($($args),*;
+            (1, Self, Self, noise1, inoise1, noise1_deriv, inoise1_deriv, fbm1, ifbm1, fbm1_deriv, ifbm1_deriv),
+            (2, [Self; 2], [Self; 2], noise2, inoise2, noise2_deriv, inoise2_deriv, fbm2, ifbm2, fbm2_deriv, ifbm2_deriv),
+            (3, [Self; 3], [Self; 3], noise3, inoise3, noise3_deriv, inoise3_deriv, fbm3, ifbm3, fbm3_deriv, ifbm3_deriv),
+            (4, [Self; 4], [Self; 4], noise4, inoise4, noise4_deriv, inoise4_deriv, fbm4, ifbm4, fbm4_deriv, ifbm4_deriv)
+        );
+    };
+}
+
+macro_rules! entry_trait {
+    (; $(($d:literal, $pt:ty, $gt:ty, $noise:ident, $inoise:ident, $nd:ident, $id:ident, $fbm:ident, $ifbm:ident, $fd:ident, $ifd:ident)),*) => {
+        /// The entry points for one element type (the slices' lengths already checked).
+        pub trait Entry: Sized {
+            $(
+                fn $noise(b: Backend, f: &Perlin, input: &[$pt], out: &mut [Self]);
+                fn $inoise(b: Backend, f: &Perlin, lo: &[$pt], hi: &[$pt], out: &mut [Self]);
+                fn $nd(b: Backend, f: &Perlin, input: &[$pt], out: &mut [Self], grads: &mut [$gt]);
+                fn $id(b: Backend, f: &Perlin, lo: &[$pt], hi: &[$pt], out: &mut [Self], grads: &mut [$gt]);
+                fn $fbm(b: Backend, f: &Fbm, input: &[$pt], out: &mut [Self]);
+                fn $ifbm(b: Backend, f: &Fbm, lo: &[$pt], hi: &[$pt], out: &mut [Self]);
+                fn $fd(b: Backend, f: &Fbm, input: &[$pt], out: &mut [Self], grads: &mut [$gt]);
+                fn $ifd(b: Backend, f: &Fbm, lo: &[$pt], hi: &[$pt], out: &mut [Self], grads: &mut [$gt]);
+            )*
+        }
+    };
+}
+
+macro_rules! entry_impl {
+    ($t:ty; $(($d:literal, $pt:ty, $gt:ty, $noise:ident, $inoise:ident, $nd:ident, $id:ident, $fbm:ident, $ifbm:ident, $fd:ident, $ifd:ident)),*) => {
+        impl Entry for $t {
+            $(
+                fn $noise(b: Backend, f: &Perlin, input: &[$pt], out: &mut [Self]) {
+                    let grads: &mut [$gt] = &mut [];
+                    run::<Noise, $d, 0>(b, Field::Perlin(f), &mut Slices { lo: input, hi: input, out, grads });
+                }
+                fn $inoise(b: Backend, f: &Perlin, lo: &[$pt], hi: &[$pt], out: &mut [Self]) {
+                    let grads: &mut [$gt] = &mut [];
+                    run::<Mean, $d, 0>(b, Field::Perlin(f), &mut Slices { lo, hi, out, grads });
+                }
+                fn $nd(b: Backend, f: &Perlin, input: &[$pt], out: &mut [Self], grads: &mut [$gt]) {
+                    run::<NoiseSlope, $d, $d>(b, Field::Perlin(f), &mut Slices { lo: input, hi: input, out, grads });
+                }
+                fn $id(b: Backend, f: &Perlin, lo: &[$pt], hi: &[$pt], out: &mut [Self], grads: &mut [$gt]) {
+                    run::<MeanSlope, $d, $d>(b, Field::Perlin(f), &mut Slices { lo, hi, out, grads });
+                }
+                fn $fbm(b: Backend, f: &Fbm, input: &[$pt], out: &mut [Self]) {
+                    let grads: &mut [$gt] = &mut [];
+                    run::<Noise, $d, 0>(b, Field::Fbm(f), &mut Slices { lo: input, hi: input, out, grads });
+                }
+                fn $ifbm(b: Backend, f: &Fbm, lo: &[$pt], hi: &[$pt], out: &mut [Self]) {
+                    let grads: &mut [$gt] = &mut [];
+                    run::<Mean, $d, 0>(b, Field::Fbm(f), &mut Slices { lo, hi, out, grads });
+                }
+                fn $fd(b: Backend, f: &Fbm, input: &[$pt], out: &mut [Self], grads: &mut [$gt]) {
+                    run::<NoiseSlope, $d, $d>(b, Field::Fbm(f), &mut Slices { lo: input, hi: input, out, grads });
+                }
+                fn $ifd(b: Backend, f: &Fbm, lo: &[$pt], hi: &[$pt], out: &mut [Self], grads: &mut [$gt]) {
+                    run::<MeanSlope, $d, $d>(b, Field::Fbm(f), &mut Slices { lo, hi, out, grads });
+                }
+            )*
+        }
+    };
+}
+
+/// Kernel `K` over `io` on backend `b`: one copy per kernel and dimension, shared by both
+/// element types.
+#[inline(never)]
+fn run<K: Op<D, G>, const D: usize, const G: usize>(b: Backend, field: Field<'_>, io: &mut dyn Io<D>) {
+    dispatch(b, Run::<K, D, G> { field, io, op: PhantomData });
+}
+
+with_dims!(entry_trait);
+with_dims!(entry_impl, f32);
+with_dims!(entry_impl, f64);

@@ -89,5 +89,38 @@ fn worst_case_box(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, noise3_vs_noise_crate, box_vs_point, worst_case_box);
+/// Values with their gradients against values alone, 2D and 3D, points and boxes ≤ 0.6 cells.
+fn deriv_vs_value(c: &mut Criterion) {
+    let n = Perlin::improved();
+    let mut g = c.benchmark_group("deriv_vs_value");
+    g.throughput(Throughput::Elements(N as u64));
+    macro_rules! dim {
+        ($d:literal, $point:ident, $point_deriv:ident, $mean:ident, $mean_deriv:ident) => {
+            let pts = points::<$d>(30 + $d, 100.0);
+            let boxes = small_boxes::<$d>(40 + $d);
+            g.bench_function(BenchmarkId::new(stringify!($point), $d), |b| {
+                b.iter(|| pts.iter().map(|&p| n.$point(black_box(p))).sum::<f64>())
+            });
+            g.bench_function(BenchmarkId::new(stringify!($point_deriv), $d), |b| {
+                b.iter(|| pts.iter().map(|&p| n.$point_deriv(black_box(p)).1[0]).sum::<f64>())
+            });
+            g.bench_function(BenchmarkId::new(stringify!($mean), $d), |b| {
+                b.iter(|| boxes.iter().map(|&(lo, hi)| n.$mean(black_box(lo), black_box(hi))).sum::<f64>())
+            });
+            g.bench_function(BenchmarkId::new(stringify!($mean_deriv), $d), |b| {
+                b.iter(|| {
+                    boxes
+                        .iter()
+                        .map(|&(lo, hi)| n.$mean_deriv(black_box(lo), black_box(hi)).1[0])
+                        .sum::<f64>()
+                })
+            });
+        };
+    }
+    dim!(2, noise2, noise2_deriv, inoise2, inoise2_deriv);
+    dim!(3, noise3, noise3_deriv, inoise3, inoise3_deriv);
+    g.finish();
+}
+
+criterion_group!(benches, noise3_vs_noise_crate, box_vs_point, worst_case_box, deriv_vs_value);
 criterion_main!(benches);

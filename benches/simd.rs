@@ -100,6 +100,23 @@ fn simd(c: &mut Criterion) {
         });
     }
     g.finish();
+
+    // Values with gradients, f64, every backend.
+    let (p3, h3) = inputs::<3>(3);
+    let mut out = vec![0.0f64; N];
+    let mut grads = vec![[0.0f64; 3]; N];
+    let mut g = c.benchmark_group("simd_f64_deriv");
+    g.throughput(Throughput::Elements(N as u64));
+    for b in backends() {
+        let batch = Batch::with_backend(&n, b).expect("listed as supported");
+        g.bench_function(format!("noise3_deriv/{b}"), |bench| {
+            bench.iter(|| batch.noise3_deriv(black_box(&p3), &mut out, &mut grads))
+        });
+        g.bench_function(format!("inoise3_deriv/{b}"), |bench| {
+            bench.iter(|| batch.inoise3_deriv(black_box(&p3), &h3, &mut out, &mut grads))
+        });
+    }
+    g.finish();
 }
 
 criterion_group!(benches, simd);

@@ -99,6 +99,12 @@ impl Scene {
 
     /// `ifbm2` over the texture-space bounds of the screen rectangle's four corners.
     fn box_over(&self, x0: f64, x1: f64, y0: f64, y1: f64) -> f64 {
+        let (lo, hi) = self.bounds(x0, x1, y0, y1);
+        self.fbm.ifbm2(lo, hi)
+    }
+
+    /// The texture-space bounds of the screen rectangle's four corners.
+    fn bounds(&self, x0: f64, x1: f64, y0: f64, y1: f64) -> ([f64; 2], [f64; 2]) {
         let mut lo = [f64::INFINITY; 2];
         let mut hi = [f64::NEG_INFINITY; 2];
         for (cx, cy) in [(x0, y0), (x1, y0), (x0, y1), (x1, y1)] {
@@ -108,7 +114,27 @@ impl Scene {
                 hi[e] = hi[e].max(uv[e]);
             }
         }
-        self.fbm.ifbm2(lo, hi)
+        (lo, hi)
+    }
+
+    /// The two boxes of pixel `(x, y)`'s footprint that [`Self::inoise`] averages (upper
+    /// half, lower half), for renderings other than the texture value.
+    #[allow(dead_code)] // used by examples/bump, not by tests/figure1.rs
+    pub fn footprint(&self, x: usize, y: usize) -> [([f64; 2], [f64; 2]); 2] {
+        let (x, y) = (x as f64, y as f64);
+        [self.bounds(x, x + 1.0, y, y + 0.5), self.bounds(x, x + 1.0, y + 0.5, y + 1.0)]
+    }
+
+    /// Texture coordinates seen at image point `(px, py)`, if the ray meets the plane.
+    #[allow(dead_code)] // used by examples/bump
+    pub fn texture_point(&self, px: f64, py: f64) -> Option<[f64; 2]> {
+        self.hit(px, py)
+    }
+
+    /// The texture.
+    #[allow(dead_code)] // used by examples/bump
+    pub fn fbm(&self) -> &Fbm {
+        &self.fbm
     }
 
     /// Where a corner above the horizon is taken to land: straight ahead at `FAR`.

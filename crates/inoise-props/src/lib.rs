@@ -495,7 +495,9 @@ pub struct SmallBox {
     pub width: [u32; 3],
 }
 
-/// `inoise` equals Gauss–Legendre quadrature of `noise` within 1e-12 (f64), 1D to 3D.
+/// `inoise` equals Gauss–Legendre quadrature of `noise` within 1e-12 (f64), 1D to 3D, and
+/// each component of `inoise*_deriv`'s gradient equals quadrature of the point gradient's
+/// (the gradient of the mean is the mean of the gradient) within 1e-12.
 ///
 /// # Errors
 /// The first failure, replayable.
@@ -516,6 +518,18 @@ pub fn quadrature(input: &SmallBox) -> Result<(), String> {
                     show(l),
                     show(h)
                 ));
+            }
+            let (value, grad) = reference::inoise_deriv(&n, l, h);
+            for (k, g) in grad.iter().enumerate() {
+                let want = reference::reference_slope(&n, l, h, k);
+                if value.to_bits() != got.to_bits() || (g - want).abs() > 1e-12 {
+                    return Err(format!(
+                        "{}D gradient {k}: {g:e} vs quadrature {want:e} (value {value:e}, inoise {got:e})\n lo = [{}]\n hi = [{}]",
+                        $d,
+                        show(l),
+                        show(h)
+                    ));
+                }
             }
         }};
     }

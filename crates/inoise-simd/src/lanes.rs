@@ -10,15 +10,6 @@ use crate::backend::Backend;
 use crate::batch::Batch;
 use crate::lane::Lane;
 
-/// The batches for one vector: the active backend if it pays for so few elements, else the
-/// scalar core.
-#[inline(always)]
-fn batch(perlin: &Perlin) -> Batch<'_> {
-    let active = Backend::active();
-    let backend = if active.takes_single_vectors() { active } else { Backend::Scalar };
-    Batch::with_backend(perlin, backend).unwrap_or_else(|_| Batch::new(perlin))
-}
-
 /// The lanes as points, lane `i` the point of element `i`.
 #[inline(always)]
 fn elements<L: Lane, const D: usize>(p: [L; D]) -> [[L::Scalar; D]; 8] {
@@ -31,11 +22,37 @@ fn elements<L: Lane, const D: usize>(p: [L; D]) -> [[L::Scalar; D]; 8] {
     out
 }
 
-/// The vector's lanes and a zeroed result, for a batch function to fill.
+/// `$f` (a batch function and the `Perlin` method of the same name) on the vector's lanes:
+/// one block of the active backend's kernel where that pays for so few elements, else the
+/// scalar core lane by lane, directly (the batch machinery costs more than it saves on 8).
 macro_rules! run {
-    ($perlin:expr, $f:ident, $($arg:expr),+) => {{
+    ($perlin:expr, $f:ident, $a:expr) => {{
+        let (perlin, a) = ($perlin, $a);
         let mut out = L::zeros();
-        batch($perlin).$f($($arg.as_ref().get(..L::LANES).unwrap_or(&[]),)+ out.as_mut());
+        let active = Backend::active();
+        let batch = Batch::with_backend(perlin, active).ok().filter(|_| active.takes_single_vectors());
+        if let Some(batch) = batch {
+            batch.$f(a.as_ref().get(..L::LANES).unwrap_or(&[]), out.as_mut());
+        } else {
+            for (o, x) in out.as_mut().iter_mut().zip(a.as_ref()) {
+                *o = perlin.$f(*x);
+            }
+        }
+        L::from_array(out)
+    }};
+    ($perlin:expr, $f:ident, $a:expr, $b:expr) => {{
+        let (perlin, a, b) = ($perlin, $a, $b);
+        let mut out = L::zeros();
+        let active = Backend::active();
+        let batch = Batch::with_backend(perlin, active).ok().filter(|_| active.takes_single_vectors());
+        if let Some(batch) = batch {
+            let n = L::LANES;
+            batch.$f(a.as_ref().get(..n).unwrap_or(&[]), b.as_ref().get(..n).unwrap_or(&[]), out.as_mut());
+        } else {
+            for ((o, x), y) in out.as_mut().iter_mut().zip(a.as_ref()).zip(b.as_ref()) {
+                *o = perlin.$f(*x, *y);
+            }
+        }
         L::from_array(out)
     }};
 }

@@ -1,4 +1,4 @@
-//! Property tests (proptest) of the contract in DESIGN.md §4: periodicity, swap symmetry,
+//! Property tests (proptest) of the accuracy contract (README, "Accuracy contract"): periodicity, swap symmetry,
 //! the degenerate limit, continuity as the width shrinks, bounds, NaN propagation and
 //! freedom from panics for arbitrary bit patterns (run with overflow checks on).
 

@@ -70,7 +70,7 @@ fn noise3_matches_perlins_improved_noise() {
         assert!(err32 <= 1e-6, "f32 noise3 at {p32:?}: {got} vs Perlin {}", v[3]);
         worst.1 = worst.1.max(err32);
     }
-    // Published values (DESIGN.md §1, from ImprovedNoise.java).
+    // Published values (from Perlin's ImprovedNoise.java).
     for (p, want) in [
         ([3.14, 42.0, 7.0], 0.13691995878400012),
         ([0.5, 0.5, 0.5], -0.25),

@@ -1,5 +1,5 @@
 //! One axis of a box: the mean weight `Ŵ` and mean wavelet `Ψ̂` of every lattice point whose
-//! support meets the interval, folded by residue mod 256 (DESIGN.md §2, §3).
+//! support meets the interval, folded by residue mod 256 (docs/MATH.md §4, §5).
 
 use crate::fade::{CornerWeights, Fade};
 use crate::lattice::split;

@@ -1,5 +1,5 @@
 //! The box mean as a contraction of per-axis weights with the lattice gradients:
-//! `Σ_L Σ_k g_k(L) · Ψ̂_k(L_k) · Π_{e≠k} Ŵ_e(L_e)` (DESIGN.md §2).
+//! `Σ_L Σ_k g_k(L) · Ψ̂_k(L_k) · Π_{e≠k} Ŵ_e(L_e)` (docs/MATH.md §2).
 
 use crate::axis::{AxisWeights, Run, Weight};
 

@@ -1,5 +1,5 @@
 //! Prefix sums of 2D gradients along the hash sequence, so a run of interior lattice points
-//! of any length costs O(1) and a 2D box of any size costs O(1) (DESIGN.md §2).
+//! of any length costs O(1) and a 2D box of any size costs O(1) (docs/MATH.md §5).
 //!
 //! Gradient components in 2D are `±1` and `±½`, so twice them are small integers and every
 //! sum here is an exact integer (`|sum| ≤ 512`, an `i16`). Over a whole period each sum is 0

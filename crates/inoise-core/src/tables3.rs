@@ -1,7 +1,7 @@
 //! 3D boxes in O(n): prefix sums of 3D gradient components (compile-time for the reference
 //! permutation with feature `tables`, on the heap for `TabledPerlin`), so the two inner axes
 //! of a box cost O(1) per outer lattice point, and a box spanning `n` cells on its first axis
-//! costs O(min(n, 256)) (DESIGN.md §2).
+//! costs O(min(n, 256)) (docs/MATH.md §5).
 //!
 //! With `H = P[P[P[x] + y] + z]` and, per axis, boundary points `E` (weights `Ŵ`, `Ψ̂`) and an
 //! interior run `R` (weight `Ŵ_R`, `Ψ̂ = 0`), the mean is

@@ -1,5 +1,5 @@
 //! An independent reference for box means: Gauss–Legendre quadrature of point noise per
-//! cell (DESIGN.md §5), and replayable failure output. Used by the tests and the fuzzers.
+//! cell (docs/MATH.md §1), and replayable failure output. Used by the tests and the fuzzers.
 
 use inoise::Perlin;
 

@@ -13,7 +13,7 @@
 #[path = "../figure1/render.rs"]
 mod render;
 
-use render::{rmse, Image, Scene};
+use render::{rmse, write_grid, Image, Scene};
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -137,24 +137,9 @@ fn timed(f: impl FnOnce() -> Vec<f64>) -> (Vec<f64>, f64) {
     (v, t.elapsed().as_secs_f64() * 1e3)
 }
 
-fn write_png(path: &PathBuf, panels: &[&[f64]], w: usize, h: usize) -> Result<(), String> {
-    let (gw, gh) = (2 * w + 2, 2 * h + 2);
-    let mut pixels = vec![255u8; gw * gh];
-    for (k, panel) in panels.iter().enumerate() {
-        let (ox, oy) = ((k % 2) * (w + 2), (k / 2) * (h + 2));
-        for y in 0..h {
-            for x in 0..w {
-                pixels[(oy + y) * gw + ox + x] = (panel[y * w + x].clamp(0.0, 1.0) * 255.0).round() as u8;
-            }
-        }
-    }
-    let file = std::fs::File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
-    let mut enc = png::Encoder::new(std::io::BufWriter::new(file), gw as u32, gh as u32);
-    enc.set_color(png::ColorType::Grayscale);
-    enc.set_depth(png::BitDepth::Eight);
-    enc.set_compression(png::Compression::High);
-    let mut writer = enc.write_header().map_err(|e| e.to_string())?;
-    writer.write_image_data(&pixels).map_err(|e| e.to_string())
+/// Shading (0–1) as 8-bit grey.
+fn grey(values: &[f64]) -> Vec<u8> {
+    values.iter().map(|v| (v.clamp(0.0, 1.0) * 255.0).round() as u8).collect()
 }
 
 fn run() -> Result<(), String> {
@@ -174,12 +159,9 @@ fn run() -> Result<(), String> {
         (image(&scene, point), image(&scene, inoise), image(&scene, ss4), image(&scene, truth));
     let (point_rmse, inoise_rmse, ss4_rmse) =
         (rmse(&point, &truth), rmse(&inoise, &truth), rmse(&ss4, &truth));
-    write_png(
-        &args.out,
-        &[&point.values, &inoise.values, &ss4.values, &truth.values],
-        args.width,
-        args.height,
-    )?;
+    let panels = [&point, &inoise, &ss4, &truth].map(|img| grey(&img.values));
+    let panels: Vec<&[u8]> = panels.iter().map(Vec::as_slice).collect();
+    write_grid(&args.out, &panels, args.width, args.height, 2)?;
     if args.json {
         println!(
             "{{\"width\": {}, \"height\": {}, \"truth\": {}, \"point_rmse\": {point_rmse:.6}, \

@@ -9,7 +9,7 @@
 
 mod render;
 
-use render::{gray, rmse, Image, Scene};
+use render::{gray, rmse, write_grid, Image, Scene};
 use std::io::Write;
 use std::path::PathBuf;
 use std::time::Instant;
@@ -64,26 +64,6 @@ fn timed(f: impl FnOnce() -> Image) -> (Image, f64) {
     let t = Instant::now();
     let img = f();
     (img, t.elapsed().as_secs_f64() * 1e3)
-}
-
-/// Writes 8-bit grey panels side by side (`cols` per row), 2-pixel white gutters.
-fn write_grid(path: &PathBuf, panels: &[&[u8]], w: usize, h: usize, cols: usize) -> Result<(), String> {
-    let rows = panels.len().div_ceil(cols);
-    let (gw, gh) = (cols * w + (cols - 1) * 2, rows * h + (rows - 1) * 2);
-    let mut pixels = vec![255u8; gw * gh];
-    for (k, panel) in panels.iter().enumerate() {
-        let (ox, oy) = ((k % cols) * (w + 2), (k / cols) * (h + 2));
-        for y in 0..h {
-            pixels[(oy + y) * gw + ox..][..w].copy_from_slice(&panel[y * w..][..w]);
-        }
-    }
-    let file = std::fs::File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
-    let mut enc = png::Encoder::new(std::io::BufWriter::new(file), gw as u32, gh as u32);
-    enc.set_color(png::ColorType::Grayscale);
-    enc.set_depth(png::BitDepth::Eight);
-    enc.set_compression(png::Compression::High);
-    let mut writer = enc.write_header().map_err(|e| e.to_string())?;
-    writer.write_image_data(&pixels).map_err(|e| e.to_string())
 }
 
 fn run() -> Result<(), String> {

@@ -212,3 +212,30 @@ pub fn rmse(a: &Image, b: &Image) -> f64 {
 pub fn gray(v: f64) -> u8 {
     ((0.5 + 0.9 * v).clamp(0.0, 1.0) * 255.0).round() as u8
 }
+
+#[allow(dead_code)] // used by the examples, not by tests/figure1.rs
+/// Writes 8-bit grey panels side by side (`cols` per row), 2-pixel white gutters.
+pub fn write_grid(
+    path: &std::path::Path,
+    panels: &[&[u8]],
+    w: usize,
+    h: usize,
+    cols: usize,
+) -> Result<(), String> {
+    let rows = panels.len().div_ceil(cols);
+    let (gw, gh) = (cols * w + (cols - 1) * 2, rows * h + (rows - 1) * 2);
+    let mut pixels = vec![255u8; gw * gh];
+    for (k, panel) in panels.iter().enumerate() {
+        let (ox, oy) = ((k % cols) * (w + 2), (k / cols) * (h + 2));
+        for y in 0..h {
+            pixels[(oy + y) * gw + ox..][..w].copy_from_slice(&panel[y * w..][..w]);
+        }
+    }
+    let file = std::fs::File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let mut enc = png::Encoder::new(std::io::BufWriter::new(file), gw as u32, gh as u32);
+    enc.set_color(png::ColorType::Grayscale);
+    enc.set_depth(png::BitDepth::Eight);
+    enc.set_compression(png::Compression::High);
+    let mut writer = enc.write_header().map_err(|e| e.to_string())?;
+    writer.write_image_data(&pixels).map_err(|e| e.to_string())
+}

@@ -1,8 +1,10 @@
 //! One axis of a box: the mean weight `Ŵ` and mean wavelet `Ψ̂` of every lattice point whose
-//! support meets the interval, folded by residue mod 256 (docs/MATH.md §4, §5).
+//! support meets the interval, folded by residue mod the axis's period (docs/MATH.md §4, §5,
+//! §8).
 
 use crate::fade::{CornerWeights, Fade};
-use crate::lattice::split;
+use crate::lattice::{split, Split};
+use crate::period::Period;
 
 /// One lattice point's share of an axis: `Ŵ` and `Ψ̂` already divided by the box width.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -31,20 +33,45 @@ impl Run {
 }
 
 /// The weights of one axis of a box: up to four boundary points plus the folded interior.
+///
+/// On the plain field (period 256) the interior is one run; whole periods add nothing. On a
+/// shorter period `P` the interior's `q·P + m` points fold into every residue `q` times (the
+/// `extra[0]` run over all `P` residues at weight `q / width`) and `m` residues once more,
+/// which may wrap past `P − 1` (`run` up to the wrap, `extra[1]` from 0).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct AxisWeights {
     edges: [Weight; 4],
     n_edges: u8,
     run: Run,
+    extra: [Run; 2],
+}
+
+/// A split coordinate's residue and that of the lattice point above it, mod the period.
+#[inline(always)]
+fn residues(period: Period, s: &Split) -> (u8, u8) {
+    if period == Period::PLAIN {
+        (s.residue, s.residue.wrapping_add(1))
+    } else {
+        let r = period.residue(s.cell);
+        (r, period.add(r, 1))
+    }
 }
 
 impl AxisWeights {
     #[inline(always)]
-    fn one_cell(residue: u8, c: CornerWeights) -> Self {
+    fn one_cell((residue, above): (u8, u8), c: CornerWeights) -> Self {
         let lo = Weight { residue, w: c.w_lo, psi: c.psi_lo };
-        let hi = Weight { residue: residue.wrapping_add(1), w: c.w_hi, psi: c.psi_hi };
-        Self { edges: [lo, hi, lo, lo], n_edges: 2, run: Run::EMPTY }
+        let hi = Weight { residue: above, w: c.w_hi, psi: c.psi_hi };
+        Self { edges: [lo, hi, lo, lo], n_edges: 2, run: Run::EMPTY, extra: [Run::EMPTY; 2] }
     }
+
+    /// No lattice point with any weight (boxes wider than `f64` can count, on the plain field).
+    const NOTHING: Self = Self {
+        edges: [Weight { residue: 0, w: 0.0, psi: 0.0 }; 4],
+        n_edges: 0,
+        run: Run::EMPTY,
+        extra: [Run::EMPTY; 2],
+    };
 
     /// The mean weights over `[lo, hi]`, finite with `lo ≤ hi`.
     ///
@@ -52,21 +79,33 @@ impl AxisWeights {
     /// averaged on its own and combined by length. Points `ia`, `ia+1`, `ib`, `ib+1` take the
     /// partial pieces (and the next whole cell); points `ia+2 ..= ib−1` have their whole support
     /// inside, so `∫w = 1` and `∫ψ = 0` exactly.
+    #[cfg(test)]
     pub(crate) fn mean(fade: Fade, lo: f64, hi: f64) -> Self {
+        Self::mean_in(fade, Period::PLAIN, lo, hi)
+    }
+
+    /// [`Self::mean`] with the lattice taken mod `period`.
+    pub(crate) fn mean_in(fade: Fade, period: Period, lo: f64, hi: f64) -> Self {
         let a = split(lo);
         let b = split(hi);
         if a.cell == b.cell {
             // A degenerate axis takes the point weights themselves, not their (equal up to
             // rounding) mean over a zero-width piece.
             let c = if a.t == b.t { fade.at(a.t) } else { fade.mean(a.t, b.t) };
-            return Self::one_cell(a.residue, c);
+            return Self::one_cell(residues(period, &a), c);
         }
         let span = b.cell - a.cell; // ≥ 1; rounds only past 2^53, where it no longer matters
         if span == f64::INFINITY {
             // Wider than f64 can count (only near ±f64::MAX): the boundary weighs ~1/span ≈ 0
-            // and the rest is whole periods, which contribute nothing (see [`Run`]).
-            let zero = Weight { residue: 0, w: 0.0, psi: 0.0 };
-            return Self { edges: [zero; 4], n_edges: 0, run: Run::EMPTY };
+            // and the rest is whole periods. On the plain field they contribute nothing (see
+            // [`Run`]); on a shorter period every residue weighs 1/P.
+            if period == Period::PLAIN {
+                return Self::NOTHING;
+            }
+            let p = period.len();
+            #[allow(clippy::cast_possible_truncation)]
+            let all = Run { start: 0, len: p as u8, weight: 1.0 / f64::from(p) }; // p ≤ 255 here
+            return Self { extra: [all, Run::EMPTY], ..Self::NOTHING };
         }
         let (la, lb) = (1.0 - a.t, b.t);
         let (ma, mb) = (fade.mean(a.t, 1.0), fade.mean(0.0, b.t));
@@ -78,17 +117,36 @@ impl AxisWeights {
         } else {
             CornerWeights { w_lo: 0.0, w_hi: 0.0, psi_lo: 0.0, psi_hi: 0.0 }
         };
-        let (ra, rb) = (a.residue, b.residue);
+        let (ra, rb) = (residues(period, &a), residues(period, &b));
         let edges = Self::edges_of(ra, rb, la, lb, span, ma, mb, full);
         let inv = 1.0 / (la + lb + (span - 1.0));
-        // span − 2 interior points from ia+2; all but `count mod 256` of them make up whole
-        // periods, and that remainder comes exactly from the residues.
-        let run = if span >= 3.0 {
-            Run { start: ra.wrapping_add(2), len: rb.wrapping_sub(ra).wrapping_sub(2), weight: inv }
-        } else {
-            Run::EMPTY
-        };
-        Self { edges, n_edges: 4, run }
+        if span < 3.0 {
+            return Self { edges, n_edges: 4, run: Run::EMPTY, extra: [Run::EMPTY; 2] };
+        }
+        if period == Period::PLAIN {
+            // span − 2 interior points from ia+2; all but `count mod 256` of them make up whole
+            // periods, and that remainder comes exactly from the residues.
+            let run = Run {
+                start: ra.0.wrapping_add(2),
+                len: rb.0.wrapping_sub(ra.0).wrapping_sub(2),
+                weight: inv,
+            };
+            return Self { edges, n_edges: 4, run, extra: [Run::EMPTY; 2] };
+        }
+        // n = span − 2 = q·P + m interior points from residue ia+2 (mod P).
+        let p = period.len();
+        let start = period.add(ra.0, 2);
+        // (rb − ra − 2) mod P, from the residues, so it stays exact past 2^53.
+        let m = period.add(rb.0, 2 * p - 2 - u16::from(ra.0));
+        let q = ((span - 2.0) - f64::from(m)) / f64::from(p); // exact below 2^53
+        let first = u16::from(m).min(p - u16::from(start));
+        #[allow(clippy::cast_possible_truncation)] // all below P ≤ 255
+        let (run, wrap, base) = (
+            Run { start, len: first as u8, weight: inv },
+            Run { start: 0, len: (u16::from(m) - first) as u8, weight: inv },
+            Run { start: 0, len: if q > 0.0 { p as u8 } else { 0 }, weight: q * inv },
+        );
+        Self { edges, n_edges: 4, run, extra: [base, wrap] }
     }
 
     /// The derivatives of [`Self::mean`]'s weights for a shift of `[lo, hi]` (finite,
@@ -96,18 +154,17 @@ impl AxisWeights {
     /// the same pieces' means of the weights' derivatives (no difference of end values), the
     /// point derivatives for a degenerate axis. Points whose support lies inside the interval
     /// have derivative 0, so there is no interior run.
-    pub(crate) fn slope(fade: Fade, lo: f64, hi: f64) -> Self {
+    pub(crate) fn slope_in(fade: Fade, period: Period, lo: f64, hi: f64) -> Self {
         let a = split(lo);
         let b = split(hi);
         if a.cell == b.cell {
             let c = if a.t == b.t { fade.at_slope(a.t) } else { fade.mean_slope(a.t, b.t) };
-            return Self::one_cell(a.residue, c);
+            return Self::one_cell(residues(period, &a), c);
         }
         let span = b.cell - a.cell;
         if span == f64::INFINITY {
             // As in `mean`: the boundary weighs ~1/span ≈ 0.
-            let zero = Weight { residue: 0, w: 0.0, psi: 0.0 };
-            return Self { edges: [zero; 4], n_edges: 0, run: Run::EMPTY };
+            return Self::NOTHING;
         }
         let (la, lb) = (1.0 - a.t, b.t);
         let (ma, mb) = (fade.mean_slope(a.t, 1.0), fade.mean_slope(0.0, b.t));
@@ -118,9 +175,10 @@ impl AxisWeights {
             CornerWeights { w_lo: 0.0, w_hi: 0.0, psi_lo: 0.0, psi_hi: 0.0 }
         };
         Self {
-            edges: Self::edges_of(a.residue, b.residue, la, lb, span, ma, mb, full),
+            edges: Self::edges_of(residues(period, &a), residues(period, &b), la, lb, span, ma, mb, full),
             n_edges: 4,
             run: Run::EMPTY,
+            extra: [Run::EMPTY; 2],
         }
     }
 
@@ -130,8 +188,8 @@ impl AxisWeights {
     #[allow(clippy::too_many_arguments)]
     #[inline]
     fn edges_of(
-        ra: u8,
-        rb: u8,
+        (ra, ra1): (u8, u8),
+        (rb, rb1): (u8, u8),
         la: f64,
         lb: f64,
         span: f64,
@@ -144,7 +202,7 @@ impl AxisWeights {
         [
             Weight { residue: ra, w: la * ma.w_lo * inv, psi: la * ma.psi_lo * inv },
             Weight {
-                residue: ra.wrapping_add(1),
+                residue: ra1,
                 w: (la * ma.w_hi + full.w_lo) * inv,
                 psi: (la * ma.psi_hi + full.psi_lo) * inv,
             },
@@ -153,14 +211,14 @@ impl AxisWeights {
                 w: (lb * mb.w_lo + full.w_hi) * inv,
                 psi: (lb * mb.psi_lo + full.psi_hi) * inv,
             },
-            Weight { residue: rb.wrapping_add(1), w: lb * mb.w_hi * inv, psi: lb * mb.psi_hi * inv },
+            Weight { residue: rb1, w: lb * mb.w_hi * inv, psi: lb * mb.psi_hi * inv },
         ]
     }
 
     /// How many entries [`Self::for_each`] visits.
     #[inline]
     pub(crate) fn len(&self) -> usize {
-        usize::from(self.n_edges) + usize::from(self.run.len)
+        self.runs().iter().fold(usize::from(self.n_edges), |n, r| n + usize::from(r.len))
     }
 
     /// The boundary points: the only ones with `Ψ̂ ≠ 0`.
@@ -169,10 +227,18 @@ impl AxisWeights {
         self.edges.get(..usize::from(self.n_edges)).unwrap_or(&[])
     }
 
-    /// The interior points left after whole periods.
+    /// The interior points left after whole periods, on the plain field: the one run there
+    /// is (the prefix-sum tables, built for the plain field only, read just this one).
     #[inline(always)]
     pub(crate) fn run(&self) -> Run {
         self.run
+    }
+
+    /// Every run of the interior: [`Self::run`], then on a shorter period the whole periods'
+    /// run over all residues and the part of the remainder that wrapped past the period.
+    #[inline(always)]
+    pub(crate) fn runs(&self) -> [Run; 3] {
+        [self.run, self.extra[0], self.extra[1]]
     }
 
     /// Visits every entry: boundary points, then the run (`psi = 0`). Entries may repeat a
@@ -182,11 +248,12 @@ impl AxisWeights {
         for &e in self.edges() {
             f(e);
         }
-        let run = self.run;
-        let mut residue = run.start;
-        for _ in 0..run.len {
-            f(Weight { residue, w: run.weight, psi: 0.0 });
-            residue = residue.wrapping_add(1);
+        for run in self.runs() {
+            let mut residue = run.start;
+            for _ in 0..run.len {
+                f(Weight { residue, w: run.weight, psi: 0.0 });
+                residue = residue.wrapping_add(1);
+            }
         }
     }
 }

@@ -165,6 +165,33 @@ impl Fbm {
         self.lacunarity
     }
 
+    /// Whether this fBm repeats with its field's period ([`Perlin::period`]) on every axis:
+    /// true exactly when the lacunarity is a whole number.
+    ///
+    /// Octave `i` samples the field at `lacunarityⁱ · p + shift`; moving `p` by one period `P`
+    /// moves that by `lacunarityⁱ · P`, a whole number of periods only for a whole-number
+    /// lacunarity. With `tiles()` false the sum still exists but shows a seam at the period.
+    /// The repeat holds to the rounding of the octaves' coordinates: `lacunarityⁱ · p + shift`
+    /// and its shifted copy round differently (the shifts are not on a binary grid), so the
+    /// two sides agree within about 1e-12, not bit for bit.
+    ///
+    /// ```
+    /// use inoise_core::{Fbm, Perlin};
+    /// let field = Perlin::improved().with_period([16, 16, 256, 256])?;
+    /// let f = Fbm::new(field, 5, 2.0, 0.5)?;
+    /// assert!(f.tiles());
+    /// let (a, b): (f64, f64) = (f.fbm2([0.25, 1.5]), f.fbm2([0.25 + 16.0, 1.5]));
+    /// assert!((a - b).abs() < 1e-12);
+    /// assert!(!Fbm::new(field, 5, 1.9, 0.5)?.tiles());
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    ///
+    /// [`Perlin::period`]: crate::Perlin::period
+    #[must_use]
+    pub fn tiles(&self) -> bool {
+        libm::floor(self.lacunarity) == self.lacunarity
+    }
+
     /// The amplitude ratio between consecutive octaves.
     ///
     /// ```

@@ -99,6 +99,7 @@ mod float;
 mod grad;
 pub mod kernel;
 mod lattice;
+mod period;
 mod perlin;
 mod perm;
 #[cfg_attr(not(any(feature = "tables", feature = "alloc")), allow(dead_code))]
@@ -116,6 +117,7 @@ mod tables3;
 pub use fade::Fade;
 pub use fbm::{Fbm, FbmError, Octave, Octaves};
 pub use float::Float;
+pub use period::PeriodError;
 pub use perlin::Perlin;
 pub use perm::{PermutationError, REFERENCE_PERMUTATION};
 #[cfg(feature = "alloc")]

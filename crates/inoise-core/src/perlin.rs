@@ -6,6 +6,7 @@ use crate::fade::Fade;
 use crate::float::{widen, Float};
 use crate::grad::grad_of;
 use crate::kernel::{self, Scalar, Tables};
+use crate::period::{self, Period, PeriodError};
 use crate::perm::{self, PermutationError, REFERENCE_PERMUTATION};
 use crate::sum;
 use crate::tables::{self, Tables2};
@@ -30,7 +31,8 @@ pub(crate) struct Accel<'a> {
 }
 
 /// A Perlin noise field: point samples (`noise1`..`noise4`) and exact box means
-/// (`inoise1`..`inoise4`) of the same field. 257 bytes, `Copy`, no allocation.
+/// (`inoise1`..`inoise4`) of the same field, with period 256 on every axis or a shorter one
+/// of your choice ([`Perlin::with_period`]). 266 bytes, `Copy`, no allocation.
 ///
 /// ```
 /// use inoise_core::Perlin;
@@ -46,6 +48,11 @@ pub struct Perlin {
     /// `perm` is [`REFERENCE_PERMUTATION`] (so its compile-time tables apply); derived from
     /// `perm`, kept to save a 256-byte comparison per large box.
     reference: bool,
+    /// The period of each axis, in `1..=256`.
+    period: [u16; 4],
+    /// Some axis has a period below 256 (so the lattice is reduced mod `period`, not by the
+    /// hash's own mod 256); derived from `period`.
+    periodic: bool,
 }
 
 impl Default for Perlin {
@@ -65,7 +72,13 @@ impl Perlin {
     /// ```
     #[must_use]
     pub const fn improved() -> Self {
-        Self { perm: REFERENCE_PERMUTATION, fade: Fade::Quintic, reference: true }
+        Self {
+            perm: REFERENCE_PERMUTATION,
+            fade: Fade::Quintic,
+            reference: true,
+            period: period::PLAIN,
+            periodic: false,
+        }
     }
 
     /// Perlin's reference permutation with the cubic fade of the original (1985) noise.
@@ -76,7 +89,13 @@ impl Perlin {
     /// ```
     #[must_use]
     pub const fn classic() -> Self {
-        Self { perm: REFERENCE_PERMUTATION, fade: Fade::Cubic, reference: true }
+        Self {
+            perm: REFERENCE_PERMUTATION,
+            fade: Fade::Cubic,
+            reference: true,
+            period: period::PLAIN,
+            periodic: false,
+        }
     }
 
     /// A field whose permutation is the reference table shuffled by `seed`, quintic fade.
@@ -95,7 +114,13 @@ impl Perlin {
     #[must_use]
     pub const fn seeded(seed: u64) -> Self {
         let perm = perm::shuffled(seed);
-        Self { perm, fade: Fade::Quintic, reference: perm::is_reference(&perm) }
+        Self {
+            perm,
+            fade: Fade::Quintic,
+            reference: perm::is_reference(&perm),
+            period: period::PLAIN,
+            periodic: false,
+        }
     }
 
     /// A field on your own permutation, quintic fade. Errors unless `table` holds each of
@@ -113,7 +138,13 @@ impl Perlin {
     /// [`PermutationError::Repeated`] if a value occurs twice.
     pub fn from_permutation(table: &[u8]) -> Result<Self, PermutationError> {
         let perm = perm::validate(table)?;
-        Ok(Self { perm, fade: Fade::Quintic, reference: perm::is_reference(&perm) })
+        Ok(Self {
+            perm,
+            fade: Fade::Quintic,
+            reference: perm::is_reference(&perm),
+            period: period::PLAIN,
+            periodic: false,
+        })
     }
 
     /// The same permutation with another fade curve.
@@ -124,7 +155,57 @@ impl Perlin {
     /// ```
     #[must_use]
     pub const fn with_fade(self, fade: Fade) -> Self {
-        Self { perm: self.perm, fade, reference: self.reference }
+        Self { fade, ..self }
+    }
+
+    /// The same field made periodic: axis `e` (of `noise1`..`noise4` alike) repeats every
+    /// `period[e]` cells, `period[e]` in `1..=256`.
+    ///
+    /// The gradient at lattice point `L` is the one this field has at `(L_e mod period_e)`, so
+    /// `noise(p + k·period_e·ê) == noise(p)` bit for bit wherever the shifted coordinate is
+    /// exact, and every box mean, fBm and batch function inherits the period. `[256; 4]` is
+    /// the plain field, bit for bit (256 is the permutation's own period). Box means stay
+    /// exact and cost no more for huge boxes: whole periods of an axis fold into one weight
+    /// per residue (docs/MATH.md §8).
+    ///
+    /// A field with a period below 256 is evaluated by the general per-axis sums rather than
+    /// the small-box kernels, on every backend: a point costs about as much as a small box.
+    ///
+    /// ```
+    /// use inoise_core::{Perlin, PeriodError};
+    /// let tile = Perlin::improved().with_period([8, 8, 256, 256])?;
+    /// let (p, q) = ([1.25, 3.5], [1.25 + 8.0, 3.5 - 16.0]);
+    /// assert_eq!(tile.noise2::<f64>(p), tile.noise2(q));
+    /// // One whole period on every axis averages to zero.
+    /// assert!(tile.inoise2::<f64>([0.0, 0.0], [8.0, 8.0]).abs() < 1e-15);
+    /// assert_eq!(Perlin::improved().with_period([256; 4])?, Perlin::improved());
+    /// assert_eq!(Perlin::improved().with_period([4, 257, 4, 4]), Err(PeriodError { axis: 1, value: 257 }));
+    /// # Ok::<(), PeriodError>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`PeriodError`] naming the first axis whose period is 0 or above 256.
+    pub fn with_period(self, period: [u16; 4]) -> Result<Self, PeriodError> {
+        let period = period::validate(period)?;
+        Ok(Self { period, periodic: period != period::PLAIN, ..self })
+    }
+
+    /// The period of each axis: `[256; 4]` unless set by [`Perlin::with_period`].
+    ///
+    /// ```
+    /// use inoise_core::Perlin;
+    /// assert_eq!(Perlin::improved().period(), [256; 4]);
+    /// assert_eq!(Perlin::seeded(3).with_period([5, 6, 7, 8]).map(|p| p.period()), Ok([5, 6, 7, 8]));
+    /// ```
+    #[must_use]
+    pub const fn period(&self) -> [u16; 4] {
+        self.period
+    }
+
+    /// Whether some axis has a period below 256 (the kernels' fast paths do not apply).
+    #[inline(always)]
+    pub(crate) const fn is_periodic(&self) -> bool {
+        self.periodic
     }
 
     /// The permutation table.
@@ -149,12 +230,21 @@ impl Perlin {
 
     #[inline(always)]
     pub(crate) fn point<T: Float, const D: usize>(&self, p: [T; D]) -> T {
+        if self.periodic {
+            let p = widen(p);
+            return T::from_f64(self.large_box_mean(p, p, Accel::default()));
+        }
         let (v, _) = kernel::noise(Scalar, &Tables::new(Scalar, self), &lanes(widen(p)), 1);
         T::from_f64(v[0])
     }
 
     #[inline(always)]
     pub(crate) fn point_deriv<T: Float, const D: usize>(&self, p: [T; D]) -> (T, [T; D]) {
+        if self.periodic {
+            let p = widen(p);
+            let (v, g) = self.large_box_mean_deriv(p, p, Accel::default());
+            return (T::from_f64(v), g.map(T::from_f64));
+        }
         let (v, g, _) = kernel::noise_deriv(Scalar, &Tables::new(Scalar, self), &lanes(widen(p)), 1);
         let mut grad = [T::from_f64(0.0); D];
         for (o, ge) in grad.iter_mut().zip(g) {
@@ -173,6 +263,9 @@ impl Perlin {
     #[inline]
     pub(crate) fn box_mean<T: Float, const D: usize>(&self, lo: [T; D], hi: [T; D], accel: Accel<'_>) -> T {
         let (lo, hi) = (widen(lo), widen(hi));
+        if self.periodic {
+            return T::from_f64(self.large_box_mean(lo, hi, accel));
+        }
         let (v, ok) = kernel::box_mean(Scalar, &Tables::new(Scalar, self), &lanes(lo), &lanes(hi), 1);
         if ok == 0 {
             return T::from_f64(self.large_box_mean(lo, hi, accel));
@@ -180,14 +273,14 @@ impl Perlin {
         T::from_f64(v[0])
     }
 
-    /// Boxes crossing two or more lattice lines on some axis, and non-finite input. Out of
-    /// line so the small-box path stays compact.
+    /// Boxes crossing two or more lattice lines on some axis, non-finite input, and every box
+    /// and point of a periodic field. Out of line so the small-box path stays compact.
     #[inline(never)]
     fn large_box_mean<const D: usize>(&self, lo: [f64; D], hi: [f64; D], accel: Accel<'_>) -> f64 {
         if lo.iter().chain(&hi).any(|v| !v.is_finite()) {
             return f64::NAN;
         }
-        self.contract_axes(&Self::axes(lo, hi, |a, b| AxisWeights::mean(self.fade, a, b)), accel)
+        self.contract_axes(&self.axes(lo, hi, AxisWeights::mean_in), accel)
     }
 
     /// [`Self::large_box_mean`] and its gradient: each component the same contraction with that
@@ -202,8 +295,8 @@ impl Perlin {
         if lo.iter().chain(&hi).any(|v| !v.is_finite()) {
             return (f64::NAN, [f64::NAN; D]);
         }
-        let axes = Self::axes(lo, hi, |a, b| AxisWeights::mean(self.fade, a, b));
-        let slopes = Self::axes(lo, hi, |a, b| AxisWeights::slope(self.fade, a, b));
+        let axes = self.axes(lo, hi, AxisWeights::mean_in);
+        let slopes = self.axes(lo, hi, AxisWeights::slope_in);
         let mut grad = [0.0; D];
         for (k, (g, slope)) in grad.iter_mut().zip(slopes).enumerate() {
             let mut with_slope = axes;
@@ -213,22 +306,29 @@ impl Perlin {
         (self.contract_axes(&axes, accel), grad)
     }
 
-    /// `weights(a, b)` of every axis, each in order.
+    /// `weights(fade, period, a, b)` of every axis, each in order.
     #[inline]
     fn axes<const D: usize>(
+        &self,
         lo: [f64; D],
         hi: [f64; D],
-        weights: impl Fn(f64, f64) -> AxisWeights,
+        weights: impl Fn(Fade, Period, f64, f64) -> AxisWeights,
     ) -> [AxisWeights; D] {
+        let periods = Period::of::<D>(&self.period);
         core::array::from_fn(|e| {
             let (a, b) = if lo[e] <= hi[e] { (lo[e], hi[e]) } else { (hi[e], lo[e]) };
-            weights(a, b)
+            weights(self.fade, periods[e], a, b)
         })
     }
 
     /// `Σ_L Σ_k g_k(L) Ψ̂_k(L_k) Π_{e≠k} Ŵ_e(L_e)` for per-axis weights of any size, by the
     /// cheapest strategy for them.
     fn contract_axes<const D: usize>(&self, axes: &[AxisWeights; D], accel: Accel<'_>) -> f64 {
+        if self.periodic {
+            // The tables and the small-box kernel step through residues mod 256; the general
+            // sums take each point's residue as given.
+            return sum::contract(&self.perm, axes, grad_of::<D>);
+        }
         if let ([x, y], Some(t)) = (axes.as_slice(), accel.two) {
             return tables::box_mean2(&self.perm, t, x, y);
         }
@@ -258,6 +358,10 @@ impl Perlin {
         accel: Accel<'_>,
     ) -> (T, [T; D]) {
         let (lo, hi) = (widen(lo), widen(hi));
+        if self.periodic {
+            let (v, g) = self.large_box_mean_deriv(lo, hi, accel);
+            return (T::from_f64(v), g.map(T::from_f64));
+        }
         let (v, g, ok) =
             kernel::box_mean_deriv(Scalar, &Tables::new(Scalar, self), &lanes(lo), &lanes(hi), 1);
         let (v, g) = if ok == 0 { self.large_box_mean_deriv(lo, hi, accel) } else { (v[0], g.map(|b| b[0])) };

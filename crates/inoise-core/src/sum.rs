@@ -115,7 +115,7 @@ pub(crate) fn windowed_sum<const D: usize>(
         for (slot, en) in edges.iter_mut().zip(axis.edges()) {
             *slot = *en;
         }
-        let run = axis.run();
+        let runs = axis.runs();
         macro_rules! step {
             ($e:literal) => {{
                 if top {
@@ -123,17 +123,17 @@ pub(crate) fn windowed_sum<const D: usize>(
                 }
                 if $e == 0 {
                     return if top {
-                        level_row::<0>(perm, &edges, run, 0, leaf, prefix)[MIXED]
+                        level_row::<0>(perm, &edges, &runs, 0, leaf, prefix)[MIXED]
                     } else {
-                        level_row::<0>(perm, &edges, run, 0, |h| below[usize::from(h)], prefix)[MIXED]
+                        level_row::<0>(perm, &edges, &runs, 0, |h| below[usize::from(h)], prefix)[MIXED]
                     };
                 }
                 let mut acc = [0.0; ROW];
                 for (&a, p) in perm.iter().zip(next_prefix.iter_mut()) {
                     let row = if top {
-                        level_row::<$e>(perm, &edges, run, a, leaf, prefix)
+                        level_row::<$e>(perm, &edges, &runs, a, leaf, prefix)
                     } else {
-                        level_row::<$e>(perm, &edges, run, a, |h| below[usize::from(h)], prefix)
+                        level_row::<$e>(perm, &edges, &runs, a, |h| below[usize::from(h)], prefix)
                     };
                     level[usize::from(a)] = row;
                     // The next level (`$e − 1`) reads components `k < $e − 1` and the mixed one.
@@ -174,12 +174,12 @@ fn prefix_in_hash_order<const E: usize>(perm: &[u8; 256], row: impl Fn(u8) -> Ro
 
 /// Row `a` of level `E`: components `k < E` and the mixed one. `edges` is the axis's
 /// boundary points padded with zero weights to four (a fixed, unrolled loop: large boxes
-/// have four anyway), `run` its interior.
+/// have four anyway), `runs` its interior (each run a window of consecutive residues).
 #[inline(always)]
 fn level_row<const E: usize>(
     perm: &[u8; 256],
     edges: &[Weight; 4],
-    run: Run,
+    runs: &[Run; 3],
     a: u8,
     below: impl Fn(u8) -> Row,
     prefix: &Table,
@@ -192,7 +192,7 @@ fn level_row<const E: usize>(
         }
         row[MIXED] += en.w * sub[MIXED] + en.psi * sub[E];
     }
-    if run.len > 0 {
+    for run in runs.iter().filter(|r| r.len > 0) {
         let start = a.wrapping_add(run.start);
         let (p0, p1) = (&prefix[usize::from(start)], &prefix[usize::from(start.wrapping_add(run.len))]);
         for k in 0..E {

@@ -251,6 +251,11 @@ impl<K: Op<D, G>, const D: usize, const G: usize> Job for Run<'_, K, D, G> {
 }
 
 impl<'a> Field<'a> {
+    /// Whether the field has a period below 256 on some axis.
+    pub(crate) fn is_periodic(self) -> bool {
+        self.parts().0.period() != [256; 4]
+    }
+
     /// The noise, and the fBm if it is one.
     fn parts(self) -> (Perlin, Option<&'a Fbm>) {
         match self {

@@ -122,7 +122,7 @@ pub fn box_mean<S: Simd, const D: usize>(
     chunks: usize,
 ) -> (S::Block, u64) {
     let (v, _, ok) = box_mean_any::<S, D, false>(s, tables, lo, hi, chunks);
-    (v, ok)
+    (v, ok & tables.exact)
 }
 
 /// [`box_mean`] and its gradient: the derivative of the mean for a shift of the box along each
@@ -146,7 +146,8 @@ pub fn box_mean_deriv<S: Simd, const D: usize>(
     hi: &[S::Block; D],
     chunks: usize,
 ) -> (S::Block, [S::Block; D], u64) {
-    box_mean_any::<S, D, true>(s, tables, lo, hi, chunks)
+    let (v, g, ok) = box_mean_any::<S, D, true>(s, tables, lo, hi, chunks);
+    (v, g, ok & tables.exact)
 }
 
 /// [`box_mean`] (and with `SLOPE` [`box_mean_deriv`]) for every dimension.
@@ -160,7 +161,7 @@ fn box_mean_any<S: Simd, const D: usize, const SLOPE: bool>(
 ) -> (S::Block, [S::Block; D], u64) {
     let chunks = chunks.clamp(1, S::CHUNKS);
     if let ([lo], [hi], [grad]) = (lo.as_slice(), hi.as_slice(), tables.grad.as_slice()) {
-        let tables = Tables { perm: tables.perm, grad: [*grad], fade: tables.fade };
+        let tables = Tables { perm: tables.perm, grad: [*grad], fade: tables.fade, exact: tables.exact };
         let (v, [d], ok) = match tables.fade {
             Fade::Quintic => box_mean1_with::<S, true, SLOPE>(s, &tables, lo, hi, chunks),
             Fade::Cubic => box_mean1_with::<S, false, SLOPE>(s, &tables, lo, hi, chunks),

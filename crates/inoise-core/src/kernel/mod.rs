@@ -256,10 +256,17 @@ pub fn scalar_box_mean_deriv<const D: usize>(perlin: &Perlin, lo: [f64; D], hi: 
 
 /// What a kernel needs from a field: the permutation and gradients prepared for the backend,
 /// and the fade.
+///
+/// The kernels step through lattice residues mod 256, so they compute no element of a field
+/// with a period below 256 ([`Perlin::with_period`]): for such a field every kernel's mask is
+/// 0, for every backend, and the caller evaluates each element with the scalar core (which
+/// handles periods), as it does for the other lanes a kernel leaves.
 pub struct Tables<'a, S: Simd + 'a, const D: usize> {
     perm: S::Perm<'a>,
     grad: [S::Grad<'static>; D],
     fade: Fade,
+    /// The mask of elements a kernel may report as computed: all, or none for a periodic field.
+    exact: u64,
 }
 
 impl<'a, S: Simd + 'a, const D: usize> Tables<'a, S, D> {
@@ -272,7 +279,8 @@ impl<'a, S: Simd + 'a, const D: usize> Tables<'a, S, D> {
         for (g, component) in grad.iter_mut().zip(components).skip(1) {
             *g = s.grad(component);
         }
-        Self { perm: s.perm(perlin.permutation()), grad, fade: perlin.fade() }
+        let exact = if perlin.is_periodic() { 0 } else { u64::MAX };
+        Self { perm: s.perm(perlin.permutation()), grad, fade: perlin.fade(), exact }
     }
 }
 

@@ -39,10 +39,11 @@ pub fn noise<S: Simd, const D: usize>(
 ) -> (S::Block, u64) {
     let chunks = chunks.clamp(1, S::CHUNKS);
     // One kernel per fade, chosen once: a fade match per axis would cost a branch each.
-    match tables.fade {
+    let (v, ok) = match tables.fade {
         Fade::Quintic => noise_with::<S, D, true>(s, tables, x, chunks),
         Fade::Cubic => noise_with::<S, D, false>(s, tables, x, chunks),
-    }
+    };
+    (v, ok & tables.exact)
 }
 
 #[inline(always)]
@@ -138,10 +139,11 @@ pub fn noise_deriv<S: Simd, const D: usize>(
     chunks: usize,
 ) -> (S::Block, [S::Block; D], u64) {
     let chunks = chunks.clamp(1, S::CHUNKS);
-    match tables.fade {
+    let (v, g, ok) = match tables.fade {
         Fade::Quintic => noise_deriv_with::<S, D, true>(s, tables, x, chunks),
         Fade::Cubic => noise_deriv_with::<S, D, false>(s, tables, x, chunks),
-    }
+    };
+    (v, g, ok & tables.exact)
 }
 
 #[inline(always)]

@@ -7,7 +7,7 @@ use core::marker::PhantomData;
 
 use inoise_core::{Fbm, Perlin};
 
-use crate::backend::{dispatch, Backend};
+use crate::backend::{dispatch, Backend, Job};
 
 use crate::drive::{Field, Io, Mean, MeanSlope, Noise, NoiseSlope, Op, Run, Slices};
 
@@ -81,10 +81,16 @@ macro_rules! entry_impl {
 }
 
 /// Kernel `K` over `io` on backend `b`: one copy per kernel and dimension, shared by both
-/// element types.
+/// element types. A field with a period below 256 goes straight to the scalar core: the block
+/// kernels compute none of its elements (see `inoise_core::kernel::Tables`).
 #[inline(never)]
 fn run<K: Op<D, G>, const D: usize, const G: usize>(b: Backend, field: Field<'_>, io: &mut dyn Io<D>) {
-    dispatch(b, Run::<K, D, G> { field, io, op: PhantomData });
+    let job = Run::<K, D, G> { field, io, op: PhantomData };
+    if field.is_periodic() {
+        job.run_scalar();
+    } else {
+        dispatch(b, job);
+    }
 }
 
 with_dims!(entry_trait);

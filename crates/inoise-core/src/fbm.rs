@@ -55,6 +55,9 @@ pub struct Fbm {
     octaves: u32,
     lacunarity: f64,
     gain: f64,
+    /// The factor each octave's period grows by while it stays within 256: the lacunarity
+    /// when it is a whole number up to 256, else 1 (see [`Fbm::tiles`]).
+    growth: u16,
 }
 
 impl Fbm {
@@ -94,7 +97,10 @@ impl Fbm {
         if !gain.is_finite() {
             return Err(FbmError::Gain(gain));
         }
-        Ok(Self { noise, octaves, lacunarity, gain })
+        let whole = libm::floor(lacunarity) == lacunarity;
+        #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+        let growth = if whole && lacunarity <= 256.0 { lacunarity as u16 } else { 1 }; // 1..=256
+        Ok(Self { noise, octaves, lacunarity, gain, growth })
     }
 
     /// The underlying noise field.
@@ -171,6 +177,12 @@ impl Fbm {
     /// Octave `i` samples the field at `lacunarityⁱ · p + shift`; moving `p` by one period `P`
     /// moves that by `lacunarityⁱ · P`, a whole number of periods only for a whole-number
     /// lacunarity. With `tiles()` false the sum still exists but shows a seam at the period.
+    ///
+    /// So that the finer octaves of a tile do not repeat the coarsest one `lacunarityⁱ` times,
+    /// each octave's field has its own period where the lacunarity `L` is whole: octave `i`
+    /// uses `P·Lⁱ` on an axis of period `P` while that is at most 256, and keeps the last such
+    /// period after (it still divides `P·Lⁱ`, so the octave still tiles). The plain field's
+    /// 256 never grows. [`Octave::period`] and [`Fbm::octave_noise`] give each octave's.
     /// The repeat holds to the rounding of the octaves' coordinates: `lacunarityⁱ · p + shift`
     /// and its shifted copy round differently (the shifts are not on a binary grid), so the
     /// two sides agree within about 1e-12, not bit for bit.
@@ -190,6 +202,21 @@ impl Fbm {
     #[must_use]
     pub fn tiles(&self) -> bool {
         libm::floor(self.lacunarity) == self.lacunarity
+    }
+
+    /// The field octave `octave` samples: [`Fbm::noise`] with the octave's period
+    /// ([`Octave::period`]).
+    ///
+    /// ```
+    /// use inoise_core::{Fbm, Perlin};
+    /// let f = Fbm::new(Perlin::improved().with_period([8, 100, 256, 256])?, 4, 2.0, 0.5)?;
+    /// let periods: Vec<[u16; 4]> = f.octaves().map(|o| f.octave_noise(&o).period()).collect();
+    /// assert_eq!(periods, [[8, 100, 256, 256], [16, 200, 256, 256], [32, 200, 256, 256], [64, 200, 256, 256]]);
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    #[must_use]
+    pub fn octave_noise(&self, octave: &Octave) -> Perlin {
+        self.noise.at_period(octave.period)
     }
 
     /// The amplitude ratio between consecutive octaves.
@@ -224,16 +251,33 @@ impl Fbm {
             amplitude: 1.0,
             lacunarity: self.lacunarity,
             gain: self.gain,
+            period: self.noise.period(),
+            growth: self.growth,
+        }
+    }
+
+    /// `f(field, octave)` for each octave, with the octave's field: the fBm's own unless the
+    /// octave's period differs (no copy in the usual case).
+    #[inline(always)]
+    fn each_octave(&self, mut f: impl FnMut(&Perlin, &Octave)) {
+        let base = self.noise.period();
+        for octave in self.octaves() {
+            let scaled;
+            let field = if octave.period == base {
+                &self.noise
+            } else {
+                scaled = self.noise.at_period(octave.period);
+                &scaled
+            };
+            f(field, &octave);
         }
     }
 
     /// Sums `amplitude · f(octave)` over the octaves.
     #[inline]
-    fn sum_octaves(&self, mut f: impl FnMut(&Octave) -> f64) -> f64 {
+    fn sum_octaves(&self, mut f: impl FnMut(&Perlin, &Octave) -> f64) -> f64 {
         let mut total = 0.0;
-        for octave in self.octaves() {
-            total += octave.amplitude * f(&octave);
-        }
+        self.each_octave(|field, octave| total += octave.amplitude * f(field, octave));
         total
     }
 
@@ -242,18 +286,18 @@ impl Fbm {
     #[inline]
     fn sum_octaves_deriv<const D: usize>(
         &self,
-        mut f: impl FnMut(&Octave) -> (f64, [f64; D]),
+        mut f: impl FnMut(&Perlin, &Octave) -> (f64, [f64; D]),
     ) -> (f64, [f64; D]) {
         let mut total = 0.0;
         let mut grad = [0.0; D];
-        for octave in self.octaves() {
-            let (v, g) = f(&octave);
+        self.each_octave(|field, octave| {
+            let (v, g) = f(field, octave);
             total += octave.amplitude * v;
             let scale = octave.amplitude * octave.frequency;
             for (t, ge) in grad.iter_mut().zip(g) {
                 *t += scale * ge;
             }
-        }
+        });
         (total, grad)
     }
 }
@@ -276,9 +320,24 @@ pub struct Octave {
     pub amplitude: f64,
     /// `i · Fbm::OCTAVE_SHIFT[axis]`, per axis (the first `D` are used in `D` dimensions).
     pub shift: [f64; 4],
+    /// The period of the octave's field (see [`Fbm::tiles`]); valid by construction.
+    period: [u16; 4],
 }
 
 impl Octave {
+    /// The period of each axis of the field this octave samples ([`Fbm::octave_noise`]).
+    ///
+    /// ```
+    /// # use inoise_core::{Fbm, Perlin};
+    /// let f = Fbm::new(Perlin::improved().with_period([4; 4]).unwrap(), 3, 3.0, 0.5).unwrap();
+    /// let p: Vec<u16> = f.octaves().map(|o| o.period()[0]).collect();
+    /// assert_eq!(p, [4, 12, 36]);
+    /// ```
+    #[must_use]
+    pub const fn period(&self) -> [u16; 4] {
+        self.period
+    }
+
     /// `p · frequency + shift` on each axis: where this octave samples the noise.
     ///
     /// ```
@@ -315,6 +374,8 @@ pub struct Octaves {
     amplitude: f64,
     lacunarity: f64,
     gain: f64,
+    period: [u16; 4],
+    growth: u16,
 }
 
 impl Iterator for Octaves {
@@ -330,7 +391,17 @@ impl Iterator for Octaves {
             frequency: self.frequency,
             amplitude: self.amplitude,
             shift: Fbm::OCTAVE_SHIFT.map(|step| i * step),
+            period: self.period,
         };
+        for p in &mut self.period {
+            // Both at most 256, so the product fits; growth 1 (or 256 at 256) keeps it.
+            let grown = u32::from(*p) * u32::from(self.growth);
+            if let Ok(g) = u16::try_from(grown) {
+                if g <= 256 {
+                    *p = g;
+                }
+            }
+        }
         self.index += 1;
         self.frequency *= self.lacunarity;
         self.amplitude *= self.gain;
@@ -355,7 +426,7 @@ macro_rules! fbm_dim {
             #[inline]
             pub fn $fbm<T: Float>(&self, p: impl Into<[T; $dim]>) -> T {
                 let p: [f64; $dim] = widen(p.into());
-                T::from_f64(self.sum_octaves(|o| self.noise.$noise(o.apply(p))))
+                T::from_f64(self.sum_octaves(|n, o| n.$noise(o.apply(p))))
             }
 
             #[doc = $box_doc]
@@ -363,7 +434,7 @@ macro_rules! fbm_dim {
             #[inline]
             pub fn $ifbm<T: Float>(&self, lo: impl Into<[T; $dim]>, hi: impl Into<[T; $dim]>) -> T {
                 let (lo, hi): ([f64; $dim], [f64; $dim]) = (widen(lo.into()), widen(hi.into()));
-                T::from_f64(self.sum_octaves(|o| self.noise.$inoise(o.apply(lo), o.apply(hi))))
+                T::from_f64(self.sum_octaves(|n, o| n.$inoise(o.apply(lo), o.apply(hi))))
             }
         }
     };
@@ -378,7 +449,7 @@ macro_rules! fbm_deriv_dim {
             #[inline]
             pub fn $fbm<T: Float>(&self, p: impl Into<[T; $dim]>) -> (T, [T; $dim]) {
                 let p: [f64; $dim] = widen(p.into());
-                narrow(self.sum_octaves_deriv(|o| self.noise.point_deriv::<f64, $dim>(o.apply(p))))
+                narrow(self.sum_octaves_deriv(|n, o| n.point_deriv::<f64, $dim>(o.apply(p))))
             }
 
             #[doc = $box_doc]
@@ -391,9 +462,7 @@ macro_rules! fbm_deriv_dim {
             ) -> (T, [T; $dim]) {
                 let (lo, hi): ([f64; $dim], [f64; $dim]) = (widen(lo.into()), widen(hi.into()));
                 let accel = self.noise.$accel();
-                narrow(self.sum_octaves_deriv(|o| {
-                    self.noise.box_mean_deriv::<f64, $dim>(o.apply(lo), o.apply(hi), accel)
-                }))
+                narrow(self.sum_octaves_deriv(|n, o| n.box_mean_deriv::<f64, $dim>(o.apply(lo), o.apply(hi), accel)))
             }
         }
     };

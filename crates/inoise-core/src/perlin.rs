@@ -202,6 +202,11 @@ impl Perlin {
         self.period
     }
 
+    /// [`Self::with_period`] for a period known to be valid (an [`crate::Octave`]'s).
+    pub(crate) fn at_period(self, period: [u16; 4]) -> Self {
+        Self { period, periodic: period != period::PLAIN, ..self }
+    }
+
     /// Whether some axis has a period below 256 (the kernels' fast paths do not apply).
     #[inline(always)]
     pub(crate) const fn is_periodic(&self) -> bool {

@@ -370,7 +370,13 @@ fn drive<V: Evaluate<D, G>, const D: usize, const G: usize>(
                 None => (lo, hi),
                 Some(o) => (octave_stage(&lo, o, n), if V::BOXES { octave_stage(&hi, o, n) } else { hi }),
             };
-            eval.stage(perlin, (&l, &h), n, (&mut res, &mut res_grad));
+            // An octave of a periodic fBm may have a longer period than the field (the block
+            // kernels' `Lanes` only run plain fields, whose octaves all have period 256).
+            let field = match (&layer, fbm) {
+                (Some(o), Some(f)) => f.octave_noise(o),
+                _ => *perlin,
+            };
+            eval.stage(&field, (&l, &h), n, (&mut res, &mut res_grad));
             match &layer {
                 None => (total, grad) = (res, res_grad),
                 Some(o) => add_octave((&mut total, &mut grad), o, (&res, &res_grad), n),

@@ -89,6 +89,40 @@ fn worst_case_box(c: &mut Criterion) {
     g.finish();
 }
 
+/// A periodic field (period 7 on every axis) against the plain one: points and small boxes
+/// (which the plain field runs through the small-box kernels and a periodic one through the
+/// per-axis sums), and huge boxes, which should cost no more on the periodic field.
+fn periodic_vs_plain(c: &mut Criterion) {
+    let plain = Perlin::seeded(5);
+    let seven = plain.with_period([7; 4]).expect("7 is a valid period");
+    let pts = points::<3>(7, 100.0);
+    let boxes = small_boxes::<3>(8);
+    let mut g = c.benchmark_group("periodic_vs_plain");
+    for (name, n) in [("plain", plain), ("period7", seven)] {
+        let mut i = 0;
+        g.bench_function(BenchmarkId::new("noise3", name), |b| {
+            b.iter(|| {
+                i = (i + 1) % N;
+                n.noise3(black_box(pts[i]))
+            })
+        });
+        g.bench_function(BenchmarkId::new("inoise3 box<=0.6", name), |b| {
+            b.iter(|| {
+                i = (i + 1) % N;
+                let (lo, hi) = boxes[i];
+                n.inoise3(black_box(lo), black_box(hi))
+            })
+        });
+        g.bench_function(BenchmarkId::new("inoise3 [0.37, 1000.61]^3", name), |b| {
+            b.iter(|| n.inoise3(black_box([0.37; 3]), black_box([1000.61; 3])))
+        });
+        g.bench_function(BenchmarkId::new("inoise4 [0.37, 1000.61]^4", name), |b| {
+            b.iter(|| n.inoise4(black_box([0.37; 4]), black_box([1000.61; 4])))
+        });
+    }
+    g.finish();
+}
+
 /// Values with their gradients against values alone, 2D and 3D, points and boxes ≤ 0.6 cells.
 fn deriv_vs_value(c: &mut Criterion) {
     let n = Perlin::improved();
@@ -122,5 +156,12 @@ fn deriv_vs_value(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, noise3_vs_noise_crate, box_vs_point, worst_case_box, deriv_vs_value);
+criterion_group!(
+    benches,
+    noise3_vs_noise_crate,
+    box_vs_point,
+    worst_case_box,
+    deriv_vs_value,
+    periodic_vs_plain
+);
 criterion_main!(benches);

@@ -23,7 +23,11 @@ fn the_texture_wraps() {
             let (x0, x1) = spec.texel(y);
             let (y0, y1) = spec.texel(spec.size);
             let below: f64 = fbm.ifbm2([x0, y0], [x1, y1]);
-            assert!((below - values[y]).abs() <= 1e-12, "period {period} column {y}: {below:e} vs {:e}", values[y]);
+            assert!(
+                (below - values[y]).abs() <= 1e-12,
+                "period {period} column {y}: {below:e} vs {:e}",
+                values[y]
+            );
         }
         // The tiled preview is the texture twice in each direction.
         let t = tiled(&values, spec.size);

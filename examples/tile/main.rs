@@ -100,7 +100,7 @@ fn run() -> Result<(), String> {
     if args.truth > 0 {
         let truth = spec.supersampled(&fbm, args.truth);
         println!(
-            "RMSE against {k}x{k} supersampling: box-filtered {:.4}, point-sampled {:.4}",
+            "RMSE against {k}x{k} supersampling: box-filtered {:.1e}, point-sampled {:.4}",
             rmse(&boxed, &truth),
             rmse(&point, &truth),
             k = args.truth

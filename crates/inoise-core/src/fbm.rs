@@ -462,7 +462,11 @@ macro_rules! fbm_deriv_dim {
             ) -> (T, [T; $dim]) {
                 let (lo, hi): ([f64; $dim], [f64; $dim]) = (widen(lo.into()), widen(hi.into()));
                 let accel = self.noise.$accel();
-                narrow(self.sum_octaves_deriv(|n, o| n.box_mean_deriv::<f64, $dim>(o.apply(lo), o.apply(hi), accel)))
+                narrow(
+                    self.sum_octaves_deriv(|n, o| {
+                        n.box_mean_deriv::<f64, $dim>(o.apply(lo), o.apply(hi), accel)
+                    }),
+                )
             }
         }
     };

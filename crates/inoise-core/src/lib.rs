@@ -28,6 +28,25 @@
 //! your own ([`Perlin::from_permutation`]). So the field has period 256 on every axis,
 //! for every finite input however large.
 //!
+//! # Periodic fields
+//!
+//! [`Perlin::with_period`] makes axis `e` repeat every `period[e]` cells (1 to 256): the
+//! gradient at lattice point `L` is the plain field's at `(L_e mod period_e)`, so
+//! `noise(p + k·period_e·ê) == noise(p)` bit for bit wherever the shift is exact, and every
+//! box mean, fBm (with a whole-number lacunarity, [`Fbm::tiles`]) and batch inherits it. Box
+//! means stay exact at any size: whole periods fold into one weight per residue. A texture
+//! baked from texel means over one period tiles without a seam and without aliasing.
+//!
+//! ```
+//! use inoise_core::{Fbm, Perlin};
+//! let field = Perlin::improved().with_period([4, 4, 256, 256])?;
+//! let tile = Fbm::new(field, 5, 2.0, 0.5)?;
+//! // The texel left of the origin is the texel at the far edge of the period.
+//! let (a, b): (f64, f64) = (tile.ifbm2([-0.25, 0.0], [0.0, 0.25]), tile.ifbm2([3.75, 0.0], [4.0, 0.25]));
+//! assert!((a - b).abs() < 1e-12);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+//!
 //! | dim | gradients | `|n| ≤` |
 //! | --- | --- | --- |
 //! | 1 | `±1/8, ±2/8, …, ±1` by `h & 15` | [`BOUND_1D`] = 1 |
@@ -75,7 +94,7 @@
 //! `libm` (for `floor`). Feature `tables` (default): 384.5 KiB of prefix-summed gradients for
 //! the reference permutation (128 KiB for 2D, 256.5 KiB for 3D), built at compile time into
 //! read-only data. Without it the same results (within the accuracy contract, tested) come
-//! from the table-free path and the state is 258 bytes. Feature `alloc`: `TabledPerlin`,
+//! from the table-free path and the state is 266 bytes. Feature `alloc`: `TabledPerlin`,
 //! the 2D and 3D tables of any permutation on the heap.
 
 #![no_std]

@@ -4,6 +4,10 @@
 use core::fmt;
 use core::num::NonZeroU16;
 
+use crate::fade::{CornerWeights, Fade};
+use crate::grad::grad_of;
+use crate::lattice::split;
+
 /// The period of every axis of the plain field: the permutation's length.
 pub(crate) const PLAIN: [u16; 4] = [256; 4];
 
@@ -63,13 +67,24 @@ impl Period {
         self.0.get()
     }
 
-    /// `cell mod period` for an integer-valued `cell` of any magnitude, exactly: `fmod` is
-    /// exact in IEEE arithmetic, and adding the period to a negative remainder (an integer
-    /// above `−256`) is too. NaN and ±∞ give 0 (their callers return NaN anyway).
+    /// `cell mod period` for an integer-valued `cell` of any magnitude, exactly: below 2^52
+    /// by a floored quotient, beyond by `fmod` (exact in IEEE arithmetic), a negative
+    /// remainder (an integer above `−256`) plus the period. NaN and ±∞ give 0 (their callers
+    /// return NaN anyway).
     pub(crate) fn residue(self, cell: f64) -> u8 {
         let p = f64::from(self.len());
-        let r = libm::fmod(cell, p);
-        let r = if r < 0.0 { r + p } else { r };
+        let r = if cell.abs() < 4_503_599_627_370_496.0 {
+            // Below 2^52, `cell / p` is within half an ulp < 1/(2p) of `k + j/p`, so it never
+            // rounds onto or across an integer: its floor is exact, and so is `cell − k·p`.
+            cell - p * libm::floor(cell / p)
+        } else {
+            let r = libm::fmod(cell, p);
+            if r < 0.0 {
+                r + p
+            } else {
+                r
+            }
+        };
         #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
         let residue = r as u8; // an integer in [0, p) ⊂ [0, 255]; NaN saturates to 0
         residue
@@ -81,6 +96,63 @@ impl Period {
         let sum = ((u16::from(r) + k) % self.0) as u8; // below the period, so ≤ 255
         sum
     }
+}
+
+/// The noise of a periodic field at `p`, and with `SLOPE` its gradient: the `2^D` corners of
+/// the cell, each hashed from its residues mod the periods (first axis outermost, as the
+/// kernels do), `value = Σ_corners Π_e w_e · g·(p − L)`. The value's operations do not depend
+/// on `SLOPE`, so a derivative's value is the point value bit for bit. NaN or ±∞ gives NaN
+/// (their fractions are NaN).
+pub(crate) fn point<const D: usize, const SLOPE: bool>(
+    perm: &[u8; 256],
+    fade: Fade,
+    periods: [Period; D],
+    p: [f64; D],
+) -> (f64, [f64; D]) {
+    let mut low = [0u8; D];
+    let mut high = [0u8; D];
+    let mut t = [0.0; D];
+    let mut w = [CornerWeights { w_lo: 0.0, w_hi: 0.0, psi_lo: 0.0, psi_hi: 0.0 }; D];
+    let mut dw = w;
+    for e in 0..D {
+        let s = split(p[e]);
+        low[e] = periods[e].residue(s.cell);
+        high[e] = periods[e].add(low[e], 1);
+        t[e] = s.t;
+        w[e] = fade.at(s.t);
+        if SLOPE {
+            dw[e] = fade.at_slope(s.t);
+        }
+    }
+    let (mut value, mut grad) = (0.0, [0.0; D]);
+    for corner in 0..(1usize << D) {
+        // Bit `D − 1 − e` of `corner`: axis `e` at the cell's high side.
+        let up = |e: usize| (corner >> (D - 1 - e)) & 1 == 1;
+        let mut hash = 0u8;
+        let mut weight = 1.0;
+        for e in 0..D {
+            let (r, we) = if up(e) { (high[e], w[e].w_hi) } else { (low[e], w[e].w_lo) };
+            hash = perm[usize::from(hash.wrapping_add(r))];
+            weight *= we;
+        }
+        let g = grad_of::<D>(hash);
+        let mut dot = 0.0;
+        for e in 0..D {
+            dot += g[e] * if up(e) { t[e] - 1.0 } else { t[e] };
+        }
+        value += weight * dot;
+        if SLOPE {
+            for (j, gj) in grad.iter_mut().enumerate() {
+                let mut others = 1.0;
+                for e in (0..D).filter(|&e| e != j) {
+                    others *= if up(e) { w[e].w_hi } else { w[e].w_lo };
+                }
+                let dwj = if up(j) { dw[j].w_hi } else { dw[j].w_lo };
+                *gj += dwj * others * dot + weight * g[j];
+            }
+        }
+    }
+    (value, grad)
 }
 
 #[cfg(test)]

@@ -236,8 +236,8 @@ impl Perlin {
     #[inline(always)]
     pub(crate) fn point<T: Float, const D: usize>(&self, p: [T; D]) -> T {
         if self.periodic {
-            let p = widen(p);
-            return T::from_f64(self.large_box_mean(p, p, Accel::default()));
+            let (v, _) = period::point::<D, false>(&self.perm, self.fade, Period::of(&self.period), widen(p));
+            return T::from_f64(v);
         }
         let (v, _) = kernel::noise(Scalar, &Tables::new(Scalar, self), &lanes(widen(p)), 1);
         T::from_f64(v[0])
@@ -246,8 +246,7 @@ impl Perlin {
     #[inline(always)]
     pub(crate) fn point_deriv<T: Float, const D: usize>(&self, p: [T; D]) -> (T, [T; D]) {
         if self.periodic {
-            let p = widen(p);
-            let (v, g) = self.large_box_mean_deriv(p, p, Accel::default());
+            let (v, g) = period::point::<D, true>(&self.perm, self.fade, Period::of(&self.period), widen(p));
             return (T::from_f64(v), g.map(T::from_f64));
         }
         let (v, g, _) = kernel::noise_deriv(Scalar, &Tables::new(Scalar, self), &lanes(widen(p)), 1);
@@ -269,6 +268,12 @@ impl Perlin {
     pub(crate) fn box_mean<T: Float, const D: usize>(&self, lo: [T; D], hi: [T; D], accel: Accel<'_>) -> T {
         let (lo, hi) = (widen(lo), widen(hi));
         if self.periodic {
+            if lo == hi {
+                // All axes degenerate: the point value, bit for bit.
+                return T::from_f64(
+                    period::point::<D, false>(&self.perm, self.fade, Period::of(&self.period), lo).0,
+                );
+            }
             return T::from_f64(self.large_box_mean(lo, hi, accel));
         }
         let (v, ok) = kernel::box_mean(Scalar, &Tables::new(Scalar, self), &lanes(lo), &lanes(hi), 1);
@@ -364,7 +369,11 @@ impl Perlin {
     ) -> (T, [T; D]) {
         let (lo, hi) = (widen(lo), widen(hi));
         if self.periodic {
-            let (v, g) = self.large_box_mean_deriv(lo, hi, accel);
+            let (v, g) = if lo == hi {
+                period::point::<D, true>(&self.perm, self.fade, Period::of(&self.period), lo)
+            } else {
+                self.large_box_mean_deriv(lo, hi, accel)
+            };
             return (T::from_f64(v), g.map(T::from_f64));
         }
         let (v, g, ok) =

@@ -30,7 +30,9 @@ use crate::tables3::{fill_inner, fill_outer, Inner2, Outer, Tables3};
 #[derive(Clone)]
 pub struct TabledPerlin {
     noise: Perlin,
-    /// `None` when the compile-time tables of the reference permutation apply.
+    /// `None` when the compile-time tables of the reference permutation apply, or when the
+    /// field is periodic (the tables hold sums over residues mod 256, which a shorter period
+    /// does not follow; such a field takes the table-free path).
     heap: Option<Heap>,
 }
 
@@ -52,7 +54,10 @@ fn zeroed_rows() -> Option<Box<[[i16; 256]; 256]>> {
 }
 
 impl TabledPerlin {
-    /// Builds the tables for `noise`'s permutation (about 200 000 additions).
+    /// Builds the tables for `noise`'s permutation (about 200 000 additions). A periodic
+    /// field ([`Perlin::with_period`] below 256 on some axis) gets no tables: the tables
+    /// follow the permutation's own period, 256, so its means come from the table-free path
+    /// (the same results as [`Perlin`]'s).
     ///
     /// ```
     /// let t = inoise_core::TabledPerlin::new(inoise_core::Perlin::seeded(1));
@@ -61,7 +66,7 @@ impl TabledPerlin {
     #[must_use]
     pub fn new(noise: Perlin) -> Self {
         let reference = noise.reference_accel();
-        let heap = if reference.two.is_some() && reference.three.is_some() {
+        let heap = if noise.is_periodic() || (reference.two.is_some() && reference.three.is_some()) {
             None
         } else if let (Some(mut t1), Some(mut t0), Some(mut t2)) =
             (zeroed_rows(), zeroed_rows(), zeroed_rows())

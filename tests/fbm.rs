@@ -43,8 +43,8 @@ fn ifbm_matches_quadrature_of_fbm_on_small_boxes() {
         for _ in 0..40 {
             let lo = [uniform(&mut rng, -10.0, 10.0)];
             let hi = [lo[0] + uniform(&mut rng, 0.0, 1.5)];
-            let want = quad_mean_split(&[breakpoints(lo[0], hi[0], 0, octaves, lacunarity)], |p| f.fbm1(p));
-            let got: f64 = f.ifbm1(lo, hi);
+            let want = quad_mean_split(&[breakpoints(lo[0], hi[0], 0, octaves, lacunarity)], |p| f.fbm1(p[0]));
+            let got: f64 = f.ifbm1(lo[0], hi[0]);
             assert!((got - want).abs() <= 1e-12, "ifbm1 [{}]..[{}]", show(lo), show(hi));
             worst[0] = worst[0].max((got - want).abs());
         }

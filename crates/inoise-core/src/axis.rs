@@ -40,10 +40,29 @@ impl Run {
 /// which may wrap past `P − 1` (`run` up to the wrap, `extra[1]` from 0).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct AxisWeights {
-    edges: [Weight; 4],
-    n_edges: u8,
+    edges: Edges,
     run: Run,
     extra: [Run; 2],
+}
+
+/// The boundary points of an axis: none (a box wider than `f64` can count), the two corners
+/// of one cell, or the four points around the two ends of a longer interval.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Edges {
+    Zero,
+    Two([Weight; 2]),
+    Four([Weight; 4]),
+}
+
+impl Edges {
+    #[inline(always)]
+    fn as_slice(&self) -> &[Weight] {
+        match self {
+            Self::Zero => &[],
+            Self::Two(e) => e,
+            Self::Four(e) => e,
+        }
+    }
 }
 
 /// A split coordinate's residue and that of the lattice point above it, mod the period.
@@ -62,13 +81,12 @@ impl AxisWeights {
     fn one_cell((residue, above): (u8, u8), c: CornerWeights) -> Self {
         let lo = Weight { residue, w: c.w_lo, psi: c.psi_lo };
         let hi = Weight { residue: above, w: c.w_hi, psi: c.psi_hi };
-        Self { edges: [lo, hi, lo, lo], n_edges: 2, run: Run::EMPTY, extra: [Run::EMPTY; 2] }
+        Self { edges: Edges::Two([lo, hi]), run: Run::EMPTY, extra: [Run::EMPTY; 2] }
     }
 
     /// No lattice point with any weight (boxes wider than `f64` can count, on the plain field).
     const NOTHING: Self = Self {
-        edges: [Weight { residue: 0, w: 0.0, psi: 0.0 }; 4],
-        n_edges: 0,
+        edges: Edges::Zero,
         run: Run::EMPTY,
         extra: [Run::EMPTY; 2],
     };
@@ -118,10 +136,10 @@ impl AxisWeights {
             CornerWeights { w_lo: 0.0, w_hi: 0.0, psi_lo: 0.0, psi_hi: 0.0 }
         };
         let (ra, rb) = (residues(period, &a), residues(period, &b));
-        let edges = Self::edges_of(ra, rb, la, lb, span, ma, mb, full);
+        let edges = Edges::Four(Self::edges_of(ra, rb, la, lb, span, ma, mb, full));
         let inv = 1.0 / (la + lb + (span - 1.0));
         if span < 3.0 {
-            return Self { edges, n_edges: 4, run: Run::EMPTY, extra: [Run::EMPTY; 2] };
+            return Self { edges, run: Run::EMPTY, extra: [Run::EMPTY; 2] };
         }
         if period == Period::PLAIN {
             // span − 2 interior points from ia+2; all but `count mod 256` of them make up whole
@@ -131,7 +149,7 @@ impl AxisWeights {
                 len: rb.0.wrapping_sub(ra.0).wrapping_sub(2),
                 weight: inv,
             };
-            return Self { edges, n_edges: 4, run, extra: [Run::EMPTY; 2] };
+            return Self { edges, run, extra: [Run::EMPTY; 2] };
         }
         // n = span − 2 = q·P + m interior points from residue ia+2 (mod P).
         let p = period.len();
@@ -146,7 +164,7 @@ impl AxisWeights {
             Run { start: 0, len: (u16::from(m) - first) as u8, weight: inv },
             Run { start: 0, len: if q > 0.0 { p as u8 } else { 0 }, weight: q * inv },
         );
-        Self { edges, n_edges: 4, run, extra: [base, wrap] }
+        Self { edges, run, extra: [base, wrap] }
     }
 
     /// The derivatives of [`Self::mean`]'s weights for a shift of `[lo, hi]` (finite,
@@ -175,8 +193,7 @@ impl AxisWeights {
             CornerWeights { w_lo: 0.0, w_hi: 0.0, psi_lo: 0.0, psi_hi: 0.0 }
         };
         Self {
-            edges: Self::edges_of(residues(period, &a), residues(period, &b), la, lb, span, ma, mb, full),
-            n_edges: 4,
+            edges: Edges::Four(Self::edges_of(residues(period, &a), residues(period, &b), la, lb, span, ma, mb, full)),
             run: Run::EMPTY,
             extra: [Run::EMPTY; 2],
         }
@@ -218,13 +235,13 @@ impl AxisWeights {
     /// How many entries [`Self::for_each`] visits.
     #[inline]
     pub(crate) fn len(&self) -> usize {
-        self.runs().iter().fold(usize::from(self.n_edges), |n, r| n + usize::from(r.len))
+        self.runs().iter().fold(self.edges().len(), |n, r| n + usize::from(r.len))
     }
 
     /// The boundary points: the only ones with `Ψ̂ ≠ 0`.
     #[inline(always)]
     pub(crate) fn edges(&self) -> &[Weight] {
-        self.edges.get(..usize::from(self.n_edges)).unwrap_or(&[])
+        self.edges.as_slice()
     }
 
     /// The interior points left after whole periods, on the plain field: the one run there

@@ -43,7 +43,7 @@ impl core::error::Error for FbmError {}
 /// let f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;
 /// let v: f64 = f.fbm2([0.3, 0.7]);
 /// let m: f64 = f.ifbm2([0.0, 0.5], [0.6, 0.9]);
-/// assert!(v.abs() <= f.bound(2) && m.abs() <= f.bound(2));
+/// assert!(v.abs() <= f.bound::<2>() && m.abs() <= f.bound::<2>());
 /// // Over a footprint many cells wide the fine octaves vanish, and so does most of the sum.
 /// let wide: f64 = f.ifbm2([0.0, 0.0], [300.0, 300.0]);
 /// assert!(wide.abs() < 0.01);
@@ -115,34 +115,36 @@ impl Fbm {
         self.noise
     }
 
-    /// A bound on `|fbm|` and `|ifbm|` in dimension `dim` (1 to 4): `Σ |gain|ⁱ · BOUND`.
+    /// A bound on `|fbm|` and `|ifbm|` in dimension `D` (1 to 4, checked at compile time):
+    /// `Σ |gain|ⁱ · BOUND`.
     ///
     /// ```
     /// # use inoise_core::{Fbm, Perlin};
     /// let f = Fbm::new(Perlin::improved(), 2, 2.0, 0.5).unwrap();
-    /// assert_eq!(f.bound(3), 1.5 * inoise_core::BOUND_3D);
+    /// assert_eq!(f.bound::<3>(), 1.5 * inoise_core::BOUND_3D);
     /// ```
     #[must_use]
-    pub fn bound(&self, dim: usize) -> f64 {
-        let per_octave = crate::grad::L1_BOUND.get(dim.wrapping_sub(1)).copied().unwrap_or(f64::NAN);
+    pub fn bound<const D: usize>(&self) -> f64 {
+        let per_octave = crate::grad::l1_bound::<D>();
         // |gainⁱ| by repeated multiplication is |gain|ⁱ by repeated multiplication, bit for bit.
         let total: f64 = self.octaves().map(|o| o.amplitude.abs()).sum();
         total * per_octave
     }
 
-    /// A bound on each gradient component of `fbm` and `ifbm` in dimension `dim` (1 to 4):
-    /// `Σ |gain|ⁱ · lacunarityⁱ · slope bound` (the field's fade's, [`Fade::slope_bound`]).
+    /// A bound on each gradient component of `fbm` and `ifbm` in dimension `D` (1 to 4,
+    /// checked at compile time): `Σ |gain|ⁱ · lacunarityⁱ · slope bound` (the field's fade's,
+    /// [`Fade::slope_bound`]).
     ///
     /// ```
     /// # use inoise_core::{Fbm, Perlin};
     /// let f = Fbm::new(Perlin::improved(), 2, 2.0, 0.5).unwrap();
-    /// assert_eq!(f.slope_bound(3), 2.0 * inoise_core::SLOPE_3D);
+    /// assert_eq!(f.slope_bound::<3>(), 2.0 * inoise_core::SLOPE_3D);
     /// ```
     ///
     /// [`Fade::slope_bound`]: crate::Fade::slope_bound
     #[must_use]
-    pub fn slope_bound(&self, dim: usize) -> f64 {
-        let per_octave = crate::grad::L1_BOUND.get(dim.wrapping_sub(1)).copied().unwrap_or(f64::NAN);
+    pub fn slope_bound<const D: usize>(&self) -> f64 {
+        let per_octave = crate::grad::l1_bound::<D>();
         let total: f64 = self.octaves().map(|o| (o.amplitude * o.frequency).abs()).sum();
         total * self.noise.fade().slope_bound(per_octave)
     }
@@ -483,19 +485,11 @@ fn narrow<T: Float, const D: usize>((v, g): (f64, [f64; D])) -> (T, [T; D]) {
 }
 
 fbm_deriv_dim!(
-    1,
-    fbm1_deriv,
-    ifbm1_deriv,
-    no_accel,
-    "[`Fbm::fbm1`] and its derivative: each octave's derivative scaled by its frequency and amplitude; the value is `fbm1`'s bits.\n\n```\n# use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nlet (v, [d]): (f64, [f64; 1]) = f.fbm1_deriv([0.25]);\nassert_eq!(v, f.fbm1([0.25f64]));\nlet h = 1e-6;\nassert!((d - (f.fbm1([0.25 + h]) - f.fbm1([0.25 - h])) / (2.0 * h)).abs() < 1e-6);\n```",
-    "[`Fbm::ifbm1`] and its derivative for a shift of the interval; the value is `ifbm1`'s bits.\n\n```\n# use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nassert_eq!(f.ifbm1_deriv([0.25], [0.25]), f.fbm1_deriv([0.25f64]));\n```"
-);
-fbm_deriv_dim!(
     2,
     fbm2_deriv,
     ifbm2_deriv,
     reference_accel,
-    "[`Fbm::fbm2`] and its gradient: each octave's gradient scaled by its frequency and amplitude; the value is `fbm2`'s bits.\n\n```\n# use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nlet (v, g): (f64, [f64; 2]) = f.fbm2_deriv([0.25, 0.5]);\nassert_eq!(v, f.fbm2([0.25f64, 0.5]));\nassert!(g.iter().all(|c| c.abs() <= f.slope_bound(2)));\n```",
+    "[`Fbm::fbm2`] and its gradient: each octave's gradient scaled by its frequency and amplitude; the value is `fbm2`'s bits.\n\n```\n# use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nlet (v, g): (f64, [f64; 2]) = f.fbm2_deriv([0.25, 0.5]);\nassert_eq!(v, f.fbm2([0.25f64, 0.5]));\nassert!(g.iter().all(|c| c.abs() <= f.slope_bound::<2>()));\n```",
     "[`Fbm::ifbm2`] and its gradient for a shift of the box; the value is `ifbm2`'s bits.\n\n```\n# use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nlet (m, _): (f64, [f64; 2]) = f.ifbm2_deriv([0.0, 0.0], [0.5, 0.5]);\nassert_eq!(m, f.ifbm2([0.0f64, 0.0], [0.5, 0.5]));\n```"
 );
 fbm_deriv_dim!(
@@ -516,22 +510,13 @@ fbm_deriv_dim!(
 );
 
 fbm_dim!(
-    1,
-    fbm1,
-    ifbm1,
-    noise1_arr,
-    inoise1_arr,
-    "1D fBm at `p` (a one-element array).\n\n```\n# use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nlet v: f64 = f.fbm1([0.25]);\nassert!(v.abs() <= f.bound(1));\n```",
-    "The exact mean of [`Fbm::fbm1`] over `[lo, hi]`.\n\n```\n# use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nassert_eq!(f.ifbm1([0.25], [0.25]), f.fbm1([0.25f64]));\n```"
-);
-fbm_dim!(
     2,
     fbm2,
     ifbm2,
     noise2,
     inoise2,
-    "2D fBm at `p`.\n\n```\n# use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nassert!(f.fbm2([0.25f64, 0.5]).abs() <= f.bound(2));\n```",
-    "The exact mean of [`Fbm::fbm2`] over the box `[lo, hi]`.\n\n```\n# use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nassert!(f.ifbm2([0.0f64, 0.0], [0.5, 0.5]).abs() <= f.bound(2));\n```"
+    "2D fBm at `p`.\n\n```\n# use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nassert!(f.fbm2([0.25f64, 0.5]).abs() <= f.bound::<2>());\n```",
+    "The exact mean of [`Fbm::fbm2`] over the box `[lo, hi]`.\n\n```\n# use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nassert!(f.ifbm2([0.0f64, 0.0], [0.5, 0.5]).abs() <= f.bound::<2>());\n```"
 );
 fbm_dim!(
     3,
@@ -539,8 +524,8 @@ fbm_dim!(
     ifbm3,
     noise3,
     inoise3,
-    "3D fBm at `p`.\n\n```\n# use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nassert!(f.fbm3([0.25f64, 0.5, 0.75]).abs() <= f.bound(3));\n```",
-    "The exact mean of [`Fbm::fbm3`] over the box `[lo, hi]`.\n\n```\n# use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nassert!(f.ifbm3([0.0f64; 3], [0.5; 3]).abs() <= f.bound(3));\n```"
+    "3D fBm at `p`.\n\n```\n# use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nassert!(f.fbm3([0.25f64, 0.5, 0.75]).abs() <= f.bound::<3>());\n```",
+    "The exact mean of [`Fbm::fbm3`] over the box `[lo, hi]`.\n\n```\n# use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nassert!(f.ifbm3([0.0f64; 3], [0.5; 3]).abs() <= f.bound::<3>());\n```"
 );
 fbm_dim!(
     4,
@@ -548,6 +533,78 @@ fbm_dim!(
     ifbm4,
     noise4,
     inoise4,
-    "4D fBm at `p`.\n\n```\n# use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nassert!(f.fbm4([0.25f64; 4]).abs() <= f.bound(4));\n```",
-    "The exact mean of [`Fbm::fbm4`] over the box `[lo, hi]`.\n\n```\n# use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nassert!(f.ifbm4([0.0f64; 4], [0.5; 4]).abs() <= f.bound(4));\n```"
+    "4D fBm at `p`.\n\n```\n# use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nassert!(f.fbm4([0.25f64; 4]).abs() <= f.bound::<4>());\n```",
+    "The exact mean of [`Fbm::fbm4`] over the box `[lo, hi]`.\n\n```\n# use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nassert!(f.ifbm4([0.0f64; 4], [0.5; 4]).abs() <= f.bound::<4>());\n```"
 );
+
+/// 1D takes and returns scalars, as [`Perlin::noise1`] does.
+///
+/// [`Perlin::noise1`]: crate::Perlin::noise1
+impl Fbm {
+    /// 1D fBm at `x`.
+    ///
+    /// ```
+    /// # use inoise_core::{Fbm, Perlin};
+    /// let f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();
+    /// let v: f64 = f.fbm1(0.25);
+    /// assert!(v.abs() <= f.bound::<1>());
+    /// ```
+    #[must_use]
+    #[inline]
+    pub fn fbm1<T: Float>(&self, x: T) -> T {
+        let p = widen([x]);
+        T::from_f64(self.sum_octaves(|n, o| n.noise1_arr(o.apply(p))))
+    }
+
+    /// The exact mean of [`Fbm::fbm1`] over `[lo, hi]`.
+    ///
+    /// ```
+    /// # use inoise_core::{Fbm, Perlin};
+    /// let f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();
+    /// assert_eq!(f.ifbm1(0.25, 0.25), f.fbm1(0.25f64));
+    /// ```
+    #[must_use]
+    #[inline]
+    pub fn ifbm1<T: Float>(&self, lo: T, hi: T) -> T {
+        let (lo, hi) = (widen([lo]), widen([hi]));
+        T::from_f64(self.sum_octaves(|n, o| n.inoise1_arr(o.apply(lo), o.apply(hi))))
+    }
+
+    /// [`Fbm::fbm1`] and its derivative: each octave's derivative scaled by its frequency and
+    /// amplitude; the value is `fbm1`'s bits.
+    ///
+    /// ```
+    /// # use inoise_core::{Fbm, Perlin};
+    /// let f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();
+    /// let (v, d): (f64, f64) = f.fbm1_deriv(0.25);
+    /// assert_eq!(v, f.fbm1(0.25f64));
+    /// let h = 1e-6;
+    /// assert!((d - (f.fbm1(0.25 + h) - f.fbm1(0.25 - h)) / (2.0 * h)).abs() < 1e-6);
+    /// ```
+    #[must_use]
+    #[inline]
+    pub fn fbm1_deriv<T: Float>(&self, x: T) -> (T, T) {
+        let p = widen([x]);
+        let (v, [d]) = narrow::<T, 1>(self.sum_octaves_deriv(|n, o| n.point_deriv::<f64, 1>(o.apply(p))));
+        (v, d)
+    }
+
+    /// [`Fbm::ifbm1`] and its derivative for a shift of the interval; the value is `ifbm1`'s
+    /// bits.
+    ///
+    /// ```
+    /// # use inoise_core::{Fbm, Perlin};
+    /// let f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();
+    /// assert_eq!(f.ifbm1_deriv(0.25, 0.25), f.fbm1_deriv(0.25f64));
+    /// ```
+    #[must_use]
+    #[inline]
+    pub fn ifbm1_deriv<T: Float>(&self, lo: T, hi: T) -> (T, T) {
+        let (lo, hi) = (widen([lo]), widen([hi]));
+        let accel = self.noise.no_accel();
+        let (v, [d]) = narrow::<T, 1>(
+            self.sum_octaves_deriv(|n, o| n.box_mean_deriv::<f64, 1>(o.apply(lo), o.apply(hi), accel)),
+        );
+        (v, d)
+    }
+}

@@ -200,6 +200,12 @@ pub(crate) fn grad_of<const D: usize>(h: u8) -> [f64; D] {
 /// The bound `max ‖g‖₁` of each dimension's gradients, which bounds the noise (see crate docs).
 pub(crate) const L1_BOUND: [f64; 4] = [1.0, 1.5, 2.0, 3.0];
 
+/// [`L1_BOUND`] of dimension `D`, 1 to 4 (a compile-time error otherwise).
+pub(crate) const fn l1_bound<const D: usize>() -> f64 {
+    const { assert!(D >= 1 && D <= 4, "dimensions are 1 to 4") };
+    L1_BOUND[D - 1]
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -185,3 +185,8 @@ pub(crate) fn uniform_for_tests(mut seed: u64) -> impl FnMut() -> f64 {
         f64::from(u32::try_from(seed >> 32).unwrap_or(0)) / 4_294_967_296.0
     }
 }
+
+/// The crate README's code blocks, compiled and run as doctests.
+#[doc = include_str!("../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctests;

@@ -52,9 +52,9 @@ impl Period {
     pub(crate) const PLAIN: Self = Self(NonZeroU16::MIN.saturating_add(255));
 
     /// The first `D` periods of a validated `period` (`D ≤ 4`).
-    pub(crate) fn of<const D: usize>(period: &[u16; 4]) -> [Self; D] {
+    pub(crate) fn of<const D: usize>(period: [u16; 4]) -> [Self; D] {
         let mut out = [Self::PLAIN; D];
-        for (o, &p) in out.iter_mut().zip(period) {
+        for (o, p) in out.iter_mut().zip(period) {
             if let Some(p) = NonZeroU16::new(p) {
                 *o = Self(p);
             }
@@ -162,7 +162,7 @@ mod tests {
     #[test]
     fn residues_are_floor_mod() {
         for p in [1u16, 2, 3, 7, 100, 255, 256] {
-            let [period] = Period::of::<1>(&[p, 0, 0, 0]);
+            let [period] = Period::of::<1>([p, 0, 0, 0]);
             for cell in [-1000.0, -257.0, -256.0, -7.0, -1.0, -0.0, 0.0, 1.0, 6.0, 7.0, 255.0, 256.0, 1e6] {
                 let want = cell - f64::from(p) * libm::floor(cell / f64::from(p));
                 assert_eq!(f64::from(period.residue(cell)), want, "cell {cell} period {p}");

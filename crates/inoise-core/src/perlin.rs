@@ -236,7 +236,7 @@ impl Perlin {
     #[inline(always)]
     pub(crate) fn point<T: Float, const D: usize>(&self, p: [T; D]) -> T {
         if self.periodic {
-            let (v, _) = period::point::<D, false>(&self.perm, self.fade, Period::of(&self.period), widen(p));
+            let (v, _) = period::point::<D, false>(&self.perm, self.fade, Period::of(self.period), widen(p));
             return T::from_f64(v);
         }
         let (v, _) = kernel::noise(Scalar, &Tables::new(Scalar, self), &lanes(widen(p)), 1);
@@ -246,7 +246,7 @@ impl Perlin {
     #[inline(always)]
     pub(crate) fn point_deriv<T: Float, const D: usize>(&self, p: [T; D]) -> (T, [T; D]) {
         if self.periodic {
-            let (v, g) = period::point::<D, true>(&self.perm, self.fade, Period::of(&self.period), widen(p));
+            let (v, g) = period::point::<D, true>(&self.perm, self.fade, Period::of(self.period), widen(p));
             return (T::from_f64(v), g.map(T::from_f64));
         }
         let (v, g, _) = kernel::noise_deriv(Scalar, &Tables::new(Scalar, self), &lanes(widen(p)), 1);
@@ -271,7 +271,7 @@ impl Perlin {
             if lo == hi {
                 // All axes degenerate: the point value, bit for bit.
                 return T::from_f64(
-                    period::point::<D, false>(&self.perm, self.fade, Period::of(&self.period), lo).0,
+                    period::point::<D, false>(&self.perm, self.fade, Period::of(self.period), lo).0,
                 );
             }
             return T::from_f64(self.large_box_mean(lo, hi, accel));
@@ -324,7 +324,7 @@ impl Perlin {
         hi: [f64; D],
         weights: impl Fn(Fade, Period, f64, f64) -> AxisWeights,
     ) -> [AxisWeights; D] {
-        let periods = Period::of::<D>(&self.period);
+        let periods = Period::of::<D>(self.period);
         core::array::from_fn(|e| {
             let (a, b) = if lo[e] <= hi[e] { (lo[e], hi[e]) } else { (hi[e], lo[e]) };
             weights(self.fade, periods[e], a, b)
@@ -370,7 +370,7 @@ impl Perlin {
         let (lo, hi) = (widen(lo), widen(hi));
         if self.periodic {
             let (v, g) = if lo == hi {
-                period::point::<D, true>(&self.perm, self.fade, Period::of(&self.period), lo)
+                period::point::<D, true>(&self.perm, self.fade, Period::of(self.period), lo)
             } else {
                 self.large_box_mean_deriv(lo, hi, accel)
             };

@@ -47,10 +47,14 @@ struct Heap {
 }
 
 /// 256 zeroed rows of 256 `i16` on the heap, never on a stack (a `Box::new` of an array
-/// literal may pass through one in debug builds). The conversion cannot fail (256 rows).
-fn zeroed_rows() -> Option<Box<[[i16; 256]; 256]>> {
+/// literal may pass through one in debug builds).
+fn zeroed_rows() -> Box<[[i16; 256]; 256]> {
     let rows: Box<[[i16; 256]]> = vec![[0; 256]; 256].into_boxed_slice();
-    rows.try_into().ok()
+    match rows.try_into() {
+        Ok(table) => table,
+        // The slice was made with 256 rows just above, so its length is the array's.
+        Err(_) => unreachable!("a 256-row slice converts to a 256-row array"),
+    }
 }
 
 impl TabledPerlin {
@@ -68,9 +72,8 @@ impl TabledPerlin {
         let reference = noise.reference_accel();
         let heap = if noise.is_periodic() || (reference.two.is_some() && reference.three.is_some()) {
             None
-        } else if let (Some(mut t1), Some(mut t0), Some(mut t2)) =
-            (zeroed_rows(), zeroed_rows(), zeroed_rows())
-        {
+        } else {
+            let (mut t1, mut t0, mut t2) = (zeroed_rows(), zeroed_rows(), zeroed_rows());
             let perm = noise.permutation();
             let (mut s0, mut s3) = ([0; 256], [[0; 256]; 2]);
             fill_prefix0(perm, &mut s0);
@@ -79,9 +82,6 @@ impl TabledPerlin {
             fill_inner(perm, 0, &mut t0);
             fill_inner(perm, 2, &mut t2);
             Some(Heap { s0, t1, s3, t0, t2 })
-        } else {
-            // Unreachable (see `zeroed_rows`); the table-free path gives the same results.
-            None
         };
         Self { noise, heap }
     }

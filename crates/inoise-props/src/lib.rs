@@ -241,9 +241,9 @@ pub fn fbm_batches_agree(
     }
     let (a, b): (Vec<f64>, Vec<f64>) = lo[..len].iter().zip(&hi[..len]).map(|(p, q)| (p[0], q[0])).unzip();
     batch.fbm1(&a, &mut out);
-    check("fbm1", &out, &|i| fbm.fbm1([a[i]]))?;
+    check("fbm1", &out, &|i| fbm.fbm1(a[i]))?;
     batch.ifbm1(&a, &b, &mut out);
-    check("ifbm1", &out, &|i| fbm.ifbm1([a[i]], [b[i]]))?;
+    check("ifbm1", &out, &|i| fbm.ifbm1(a[i], b[i]))?;
     dim!(2, fbm2, ifbm2);
     dim!(3, fbm3, ifbm3);
     dim!(4, fbm4, ifbm4);

@@ -62,3 +62,8 @@ pub use backend::{Backend, UnknownBackend, Unsupported};
 pub use batch::Batch;
 pub use lane::Lane;
 pub use wide;
+
+/// The crate README's code blocks, compiled and run as doctests.
+#[doc = include_str!("../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctests;

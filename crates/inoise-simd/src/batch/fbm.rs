@@ -45,7 +45,7 @@ macro_rules! fbm_slope_batches {
 
 fbm_slope_batches!(
     (fbm1_deriv, ifbm1_deriv, 1, T, T,
-     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;\nlet (mut v, mut g) = ([0.0f64; 1], [0.0f64; 1]);\ninoise_simd::batch::fbm1_deriv(&f, &[0.25], &mut v, &mut g);\nassert_eq!((v[0], [g[0]]), f.fbm1_deriv([0.25]));\n# Ok::<(), inoise_core::FbmError>(())"),
+     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;\nlet (mut v, mut g) = ([0.0f64; 1], [0.0f64; 1]);\ninoise_simd::batch::fbm1_deriv(&f, &[0.25], &mut v, &mut g);\nassert_eq!((v[0], g[0]), f.fbm1_deriv(0.25));\n# Ok::<(), inoise_core::FbmError>(())"),
     (fbm2_deriv, ifbm2_deriv, 2, [T; 2], [T; 2],
      "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;\nlet (mut v, mut g) = ([0.0f32; 1], [[0.0f32; 2]; 1]);\ninoise_simd::batch::fbm2_deriv(&f, &[[0.3, 0.7]], &mut v, &mut g);\nassert_eq!((v[0], g[0]), f.fbm2_deriv([0.3f32, 0.7]));\n# Ok::<(), inoise_core::FbmError>(())"),
     (fbm3_deriv, ifbm3_deriv, 3, [T; 3], [T; 3],
@@ -90,8 +90,8 @@ macro_rules! fbm_batches {
 
 fbm_batches!(
     (fbm1, ifbm1, 1, T,
-     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;\nlet mut out = [0.0f64; 3];\ninoise_simd::batch::fbm1(&f, &[0.25, 1.5, -7.75], &mut out);\nassert_eq!(out[2], f.fbm1([-7.75f64]));\n# Ok::<(), inoise_core::FbmError>(())",
-     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;\nlet mut out = [0.0f64; 2];\ninoise_simd::batch::ifbm1(&f, &[0.25, 3.0], &[0.75, 3.0], &mut out);\nassert_eq!(out, [f.ifbm1([0.25], [0.75]), f.fbm1([3.0])]);\n# Ok::<(), inoise_core::FbmError>(())"),
+     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;\nlet mut out = [0.0f64; 3];\ninoise_simd::batch::fbm1(&f, &[0.25, 1.5, -7.75], &mut out);\nassert_eq!(out[2], f.fbm1(-7.75f64));\n# Ok::<(), inoise_core::FbmError>(())",
+     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;\nlet mut out = [0.0f64; 2];\ninoise_simd::batch::ifbm1(&f, &[0.25, 3.0], &[0.75, 3.0], &mut out);\nassert_eq!(out, [f.ifbm1(0.25, 0.75), f.fbm1(3.0)]);\n# Ok::<(), inoise_core::FbmError>(())"),
     (fbm2, ifbm2, 2, [T; 2],
      "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;\nlet mut out = [0.0f32; 1];\ninoise_simd::batch::fbm2(&f, &[[0.3, 0.7]], &mut out);\nassert_eq!(out[0], f.fbm2([0.3f32, 0.7]));\n# Ok::<(), inoise_core::FbmError>(())",
      "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 8, 2.0, 0.5)?;\nlet mut out = [0.0f32; 1];\ninoise_simd::batch::ifbm2(&f, &[[0.1, 0.2]], &[[0.35, 0.3]], &mut out);\nassert_eq!(out[0], f.ifbm2([0.1f32, 0.2], [0.35, 0.3]));\n# Ok::<(), inoise_core::FbmError>(())"),

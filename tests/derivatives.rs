@@ -10,6 +10,7 @@ mod common;
 
 use common::{inoise, inoise_deriv, noise, noise_deriv, reference_slope, show};
 use inoise::{Fade, Perlin, BOUND_1D, BOUND_2D, BOUND_3D, BOUND_4D};
+use inoise_core::testing::tolerance;
 use proptest::prelude::*;
 
 const BOUNDS: [f64; 4] = [BOUND_1D, BOUND_2D, BOUND_3D, BOUND_4D];
@@ -30,7 +31,7 @@ fn inside(rng: &mut fastrand::Rng) -> f64 {
 
 fn check_point_gradients<const D: usize>() {
     let mut rng = fastrand::Rng::with_seed(31 + D as u64);
-    let h = 1e-6;
+    let h = tolerance::FD_STEP;
     for n in fields() {
         let bound = n.fade().slope_bound(BOUNDS[D - 1]);
         for _ in 0..2000 {
@@ -43,7 +44,7 @@ fn check_point_gradients<const D: usize>() {
                 b[k] += h;
                 let fd = (noise(&n, b) - noise(&n, a)) / (b[k] - a[k]);
                 assert!(
-                    (g[k] - fd).abs() <= 1e-6,
+                    (g[k] - fd).abs() <= tolerance::DERIV_FD,
                     "{D}D ∂{k} at [{}] ({:?}): {:e} vs central difference {fd:e}",
                     show(p),
                     n.fade(),
@@ -113,17 +114,17 @@ fn check_box_gradients<const D: usize>(widths: &[f64], tol: f64) {
 /// hundreds (the tables and the general sums).
 #[test]
 fn box_gradients_are_the_face_differences() {
-    check_box_gradients::<1>(&[0.6, 2.5, 40.0, 700.0], 1e-9);
-    check_box_gradients::<2>(&[0.6, 2.5, 40.0, 700.0], 1e-9);
-    check_box_gradients::<3>(&[0.6, 2.5, 40.0], 1e-9);
-    check_box_gradients::<4>(&[0.6, 2.5], 1e-9);
+    check_box_gradients::<1>(&[0.6, 2.5, 40.0, 700.0], tolerance::FACE_DIFFERENCE);
+    check_box_gradients::<2>(&[0.6, 2.5, 40.0, 700.0], tolerance::FACE_DIFFERENCE);
+    check_box_gradients::<3>(&[0.6, 2.5, 40.0], tolerance::FACE_DIFFERENCE);
+    check_box_gradients::<4>(&[0.6, 2.5], tolerance::FACE_DIFFERENCE);
 }
 
 /// A zero-width axis: the derivative of the lower-dimensional mean along it, against central
 /// differences of that mean (the axis's coordinate kept inside a cell).
 fn check_flat_axes<const D: usize>() {
     let mut rng = fastrand::Rng::with_seed(5 + D as u64);
-    let h = 1e-6;
+    let h = tolerance::FD_STEP;
     for n in fields() {
         for _ in 0..400 {
             let lo: [f64; D] = core::array::from_fn(|_| inside(&mut rng));
@@ -134,7 +135,7 @@ fn check_flat_axes<const D: usize>() {
             let (fa, fb) = (face(lo, hi, k, lo[k] - h), face(lo, hi, k, lo[k] + h));
             let fd = (inoise(&n, fb.0, fb.1) - inoise(&n, fa.0, fa.1)) / (2.0 * h);
             assert!(
-                (g[k] - fd).abs() <= 1e-6,
+                (g[k] - fd).abs() <= tolerance::DERIV_FD,
                 "{D}D flat ∂{k} on [{}]..[{}]: {:e} vs central difference {fd:e}",
                 show(lo),
                 show(hi),
@@ -162,7 +163,7 @@ fn check_quadrature<const D: usize>(cases: usize) {
             for (k, gk) in g.iter().enumerate() {
                 let want = reference_slope(&n, lo, hi, k);
                 assert!(
-                    (gk - want).abs() <= 1e-12,
+                    (gk - want).abs() <= tolerance::MEAN_DERIV_F64,
                     "{D}D ∂{k} on [{}]..[{}] ({:?}): {gk:e} vs quadrature {want:e}",
                     show(lo),
                     show(hi),

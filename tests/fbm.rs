@@ -5,6 +5,7 @@ mod common;
 
 use common::{quad_mean_split, show, uniform};
 use inoise::{Fbm, Perlin};
+use inoise_core::testing::tolerance;
 
 fn breakpoints(lo: f64, hi: f64, axis: usize, octaves: u32, lacunarity: f64) -> Vec<f64> {
     let mut lines = vec![lo, hi];
@@ -37,15 +38,16 @@ fn ifbm_matches_quadrature_of_fbm_on_small_boxes() {
             let want = quad_mean_split(&cuts, |p| f.fbm2(p));
             let got: f64 = f.ifbm2(lo, hi);
             let err = (got - want).abs();
-            assert!(err <= 1e-12, "ifbm2: {err:e}\n lo = [{}]\n hi = [{}]", show(lo), show(hi));
+            assert!(err <= tolerance::MEAN_F64, "ifbm2: {err:e}\n lo = [{}]\n hi = [{}]", show(lo), show(hi));
             worst[1] = worst[1].max(err);
         }
         for _ in 0..40 {
             let lo = [uniform(&mut rng, -10.0, 10.0)];
             let hi = [lo[0] + uniform(&mut rng, 0.0, 1.5)];
-            let want = quad_mean_split(&[breakpoints(lo[0], hi[0], 0, octaves, lacunarity)], |p| f.fbm1(p[0]));
+            let want =
+                quad_mean_split(&[breakpoints(lo[0], hi[0], 0, octaves, lacunarity)], |p| f.fbm1(p[0]));
             let got: f64 = f.ifbm1(lo[0], hi[0]);
-            assert!((got - want).abs() <= 1e-12, "ifbm1 [{}]..[{}]", show(lo), show(hi));
+            assert!((got - want).abs() <= tolerance::MEAN_F64, "ifbm1 [{}]..[{}]", show(lo), show(hi));
             worst[0] = worst[0].max((got - want).abs());
         }
         for _ in 0..8 {
@@ -54,7 +56,7 @@ fn ifbm_matches_quadrature_of_fbm_on_small_boxes() {
             let cuts = [0, 1, 2].map(|e| breakpoints(lo[e], hi[e], e, octaves, lacunarity));
             let want = quad_mean_split(&cuts, |p| f.fbm3(p));
             let got: f64 = f.ifbm3(lo, hi);
-            assert!((got - want).abs() <= 1e-12, "ifbm3 [{}]..[{}]", show(lo), show(hi));
+            assert!((got - want).abs() <= tolerance::MEAN_F64, "ifbm3 [{}]..[{}]", show(lo), show(hi));
             worst[2] = worst[2].max((got - want).abs());
         }
     }

@@ -8,6 +8,7 @@ use common::{check_box, quad_mean_split, show, uniform};
 use inoise::gradients::{grad1, grad2, grad3, grad4};
 use inoise::simd::Batch;
 use inoise::{Fade, Fbm, PeriodError, Perlin};
+use inoise_core::testing::tolerance;
 use inoise_props::{batches_agree, fbm_batches_agree, slope_batches_agree, supported_backends};
 
 /// The periods the issue names, and a few more.
@@ -79,9 +80,17 @@ fn the_definition_is_the_plain_field_at_period_256() {
             let p: [f64; 4] = core::array::from_fn(|_| uniform(&mut rng, -600.0, 600.0));
             let q = [p[0], p[1], p[2]];
             let (got, want) = (n.noise3(q), definition(&n, q));
-            assert!((got - want).abs() <= 1e-14, "noise3 at [{}]: {got:e} vs {want:e}", show(q));
+            assert!(
+                (got - want).abs() <= tolerance::POINT_F64,
+                "noise3 at [{}]: {got:e} vs {want:e}",
+                show(q)
+            );
             let (got, want) = (n.noise4(p), definition(&n, p));
-            assert!((got - want).abs() <= 1e-14, "noise4 at [{}]: {got:e} vs {want:e}", show(p));
+            assert!(
+                (got - want).abs() <= tolerance::POINT_F64,
+                "noise4 at [{}]: {got:e} vs {want:e}",
+                show(p)
+            );
         }
     }
 }
@@ -94,12 +103,28 @@ fn periodic_points_match_the_definition() {
             let p: [f64; 4] = core::array::from_fn(|_| uniform(&mut rng, -700.0, 700.0));
             let what = format!("period {:?} fade {:?}", n.period(), n.fade());
             let err = |got: f64, want: f64| (got - want).abs();
-            assert!(err(n.noise1(p[0]), definition(&n, [p[0]])) <= 1e-14, "noise1 {what} [{}]", show(p));
+            assert!(
+                err(n.noise1(p[0]), definition(&n, [p[0]])) <= tolerance::POINT_F64,
+                "noise1 {what} [{}]",
+                show(p)
+            );
             let p2 = [p[0], p[1]];
-            assert!(err(n.noise2(p2), definition(&n, p2)) <= 1e-14, "noise2 {what} [{}]", show(p));
+            assert!(
+                err(n.noise2(p2), definition(&n, p2)) <= tolerance::POINT_F64,
+                "noise2 {what} [{}]",
+                show(p)
+            );
             let p3 = [p[0], p[1], p[2]];
-            assert!(err(n.noise3(p3), definition(&n, p3)) <= 1e-14, "noise3 {what} [{}]", show(p));
-            assert!(err(n.noise4(p), definition(&n, p)) <= 1e-14, "noise4 {what} [{}]", show(p));
+            assert!(
+                err(n.noise3(p3), definition(&n, p3)) <= tolerance::POINT_F64,
+                "noise3 {what} [{}]",
+                show(p)
+            );
+            assert!(
+                err(n.noise4(p), definition(&n, p)) <= tolerance::POINT_F64,
+                "noise4 {what} [{}]",
+                show(p)
+            );
         }
     }
 }
@@ -159,7 +184,7 @@ fn derivatives_repeat_to_the_bit_and_match_differences() {
         assert_eq!(v, n.noise3(p));
         // Central differences of the definition, away from lattice lines (the cubic fade's
         // second derivative jumps there).
-        let h = 1e-6;
+        let h = tolerance::FD_STEP;
         for (e, ge) in g.iter().enumerate() {
             let frac = p[e] - p[e].floor();
             if frac < 2.0 * h || frac > 1.0 - 2.0 * h {
@@ -169,7 +194,12 @@ fn derivatives_repeat_to_the_bit_and_match_differences() {
             up[e] += h;
             down[e] -= h;
             let fd = (definition(&n, up) - definition(&n, down)) / (2.0 * h);
-            assert!((ge - fd).abs() <= 1e-6, "∂{e} {:?} at [{}]: {ge:e} vs {fd:e}", n.period(), show(p));
+            assert!(
+                (ge - fd).abs() <= tolerance::DERIV_FD,
+                "∂{e} {:?} at [{}]: {ge:e} vs {fd:e}",
+                n.period(),
+                show(p)
+            );
         }
         let hi = [p[0] + 2.5, p[1] + 0.25, p[2] + 300.0];
         let hq: [f64; 3] = core::array::from_fn(|e| hi[e] + (q[e] - p[e]));
@@ -216,17 +246,35 @@ fn periodic_box_means_match_quadrature() {
                     [hi1],
                     n.inoise1(lo[0], hi1),
                     quadrature(&n, [lo[0]], [hi1]),
-                    1e-12,
+                    tolerance::MEAN_F64,
                 ));
                 let (l2, h2) = ([lo[0], lo[1]], [hi[0], hi[1]]);
-                worst =
-                    worst.max(check_box("inoise2", l2, h2, n.inoise2(l2, h2), quadrature(&n, l2, h2), 1e-12));
+                worst = worst.max(check_box(
+                    "inoise2",
+                    l2,
+                    h2,
+                    n.inoise2(l2, h2),
+                    quadrature(&n, l2, h2),
+                    tolerance::MEAN_F64,
+                ));
                 let (l3, h3) = ([lo[0], lo[1], lo[2]], [hi[0], hi[1], hi[2]]);
-                worst =
-                    worst.max(check_box("inoise3", l3, h3, n.inoise3(l3, h3), quadrature(&n, l3, h3), 1e-12));
+                worst = worst.max(check_box(
+                    "inoise3",
+                    l3,
+                    h3,
+                    n.inoise3(l3, h3),
+                    quadrature(&n, l3, h3),
+                    tolerance::MEAN_F64,
+                ));
                 let h4 = lo.map(|x| x + 1.25);
-                worst =
-                    worst.max(check_box("inoise4", lo, h4, n.inoise4(lo, h4), quadrature(&n, lo, h4), 1e-12));
+                worst = worst.max(check_box(
+                    "inoise4",
+                    lo,
+                    h4,
+                    n.inoise4(lo, h4),
+                    quadrature(&n, lo, h4),
+                    tolerance::MEAN_F64,
+                ));
             }
         }
     }
@@ -250,7 +298,13 @@ fn whole_periods_average_out() {
                 n.inoise3([lo[0], lo[1], lo[2]], [hi[0], hi[1], hi[2]]),
                 n.inoise4(lo, hi),
             ] {
-                assert!(m.abs() <= 1e-13, "{:?}: [{}]..[{}]: {m:e}", n.period(), show(lo), show(hi));
+                assert!(
+                    m.abs() <= tolerance::WHOLE_PERIOD,
+                    "{:?}: [{}]..[{}]: {m:e}",
+                    n.period(),
+                    show(lo),
+                    show(hi)
+                );
                 worst = worst.max(m.abs());
             }
             // One axis over whole periods: the same mean wherever it starts and however many
@@ -259,20 +313,24 @@ fn whole_periods_average_out() {
             let one = n.inoise3([lo[0], lo[1], lo[2]], [lo[0] + period[0], other[0], other[1]]);
             let start = uniform(&mut rng, -5000.0, 5000.0);
             let many = n.inoise3([start, lo[1], lo[2]], [start + k * period[0], other[0], other[1]]);
-            assert!((one - many).abs() <= 1e-13, "{:?}: {one:e} vs {many:e} (k = {k})", n.period());
+            assert!(
+                (one - many).abs() <= tolerance::WHOLE_PERIOD,
+                "{:?}: {one:e} vs {many:e} (k = {k})",
+                n.period()
+            );
             // A huge box: k whole periods plus a rest is the width-weighted mix of the two.
             let rest = uniform(&mut rng, 0.0, period[0]);
             let big = n.inoise2([start, lo[1]], [start + k * period[0] + rest, other[0]]);
             let periods = n.inoise2([start, lo[1]], [start + period[0], other[0]]);
             let tail = n.inoise2([start, lo[1]], [start + rest, other[0]]);
             let mix = (k * period[0] * periods + rest * tail) / (k * period[0] + rest);
-            assert!((big - mix).abs() <= 1e-13, "{:?}: {big:e} vs {mix:e}", n.period());
+            assert!((big - mix).abs() <= tolerance::WHOLE_PERIOD, "{:?}: {big:e} vs {mix:e}", n.period());
         }
     }
     // Beyond what f64 can count: every residue weighs the same.
     let n = Perlin::improved().with_period([7, 7, 7, 7]).unwrap();
     let m: f64 = n.inoise2([-f64::MAX, -f64::MAX], [f64::MAX, f64::MAX]);
-    assert!(m.abs() <= 1e-13, "whole range: {m:e}");
+    assert!(m.abs() <= tolerance::WHOLE_PERIOD, "whole range: {m:e}");
     eprintln!("whole-period means: worst |mean| {worst:e}");
 }
 
@@ -291,7 +349,7 @@ fn period_256_is_the_plain_field_and_others_differ() {
         assert!(differs, "a period-7 field should differ from the plain one");
         // Inside the first period, away from the wrap, the lattice points are the same ones.
         let p = [2.5, 3.25, 1.75];
-        assert!((seven.noise3::<f64>(p) - base.noise3::<f64>(p)).abs() <= 1e-15);
+        assert!((seven.noise3::<f64>(p) - base.noise3::<f64>(p)).abs() <= tolerance::POINT_F64);
     }
 }
 
@@ -332,11 +390,19 @@ fn fbm_tiles_with_a_whole_lacunarity() {
             let a = [dyadic(&mut rng, 50.0), dyadic(&mut rng, 50.0)];
             let b = [a[0] + p, a[1] - 2.0 * p];
             let (x, y): (f64, f64) = (fbm.fbm2(a), fbm.fbm2(b));
-            assert!((x - y).abs() <= 1e-12, "fbm2 period {period} [{}]: {x:e} vs {y:e}", show(a));
+            assert!(
+                (x - y).abs() <= tolerance::MEAN_F64,
+                "fbm2 period {period} [{}]: {x:e} vs {y:e}",
+                show(a)
+            );
             let w = [0.125, 0.375];
             let (x, y): (f64, f64) =
                 (fbm.ifbm2(a, [a[0] + w[0], a[1] + w[1]]), fbm.ifbm2(b, [b[0] + w[0], b[1] + w[1]]));
-            assert!((x - y).abs() <= 1e-12, "ifbm2 period {period} [{}]: {x:e} vs {y:e}", show(a));
+            assert!(
+                (x - y).abs() <= tolerance::MEAN_F64,
+                "ifbm2 period {period} [{}]: {x:e} vs {y:e}",
+                show(a)
+            );
         }
     }
 }

@@ -6,6 +6,7 @@ mod common;
 
 use common::{inoise, noise, show};
 use inoise::{Perlin, BOUND_1D, BOUND_2D, BOUND_3D, BOUND_4D};
+use inoise_core::testing::tolerance;
 use proptest::prelude::*;
 
 const BOUNDS: [f64; 4] = [BOUND_1D, BOUND_2D, BOUND_3D, BOUND_4D];
@@ -24,18 +25,12 @@ fn finite() -> impl Strategy<Value = f64> + Clone {
     any::<u64>().prop_map(f64::from_bits).prop_filter("finite", |x| x.is_finite())
 }
 
-/// Any f64 bit pattern, NaN and infinities included, biased towards the special values.
+/// Any f64 bit pattern, NaN and infinities included, half the time one of the shared edge
+/// cases (`inoise_core::testing::edge_coordinates`).
 fn any_bits() -> impl Strategy<Value = f64> + Clone {
     prop_oneof![
         any::<u64>().prop_map(f64::from_bits),
-        Just(f64::NAN),
-        Just(f64::INFINITY),
-        Just(f64::NEG_INFINITY),
-        Just(f64::MAX),
-        Just(-f64::MAX),
-        Just(-0.0),
-        Just(f64::MIN_POSITIVE),
-        Just(-5e-324),
+        prop::sample::select(inoise_core::testing::edge_coordinates().collect::<Vec<_>>()),
     ]
 }
 
@@ -83,7 +78,7 @@ macro_rules! per_dimension {
                     for eps in [1e-4, 1e-6, 1e-8] {
                         let lo = p.map(|x| x - eps);
                         let hi = p.map(|x| x + eps);
-                        let bound = $d as f64 * 12.5 * eps + 1e-13;
+                        let bound = $d as f64 * 12.5 * eps + tolerance::ROUNDING;
                         let err = (inoise(&n, lo, hi) - noise(&n, p)).abs();
                         prop_assert!(err <= bound, "p = [{}], eps = {eps:e}: {err:e} > {bound:e}", show(p));
                     }
@@ -125,7 +120,8 @@ proptest! {
         if m64.is_nan() {
             prop_assert!(m32.is_nan());
         } else {
-            prop_assert!((f64::from(m32) - m64).abs() <= 1e-7, "{lo:?}..{hi:?}: {m32} vs {m64}");
+            // The kernels compute in f64 from the exactly widened input and round once.
+            prop_assert_eq!(m32.to_bits(), (m64 as f32).to_bits(), "{:?}..{:?}: {} vs {}", lo, hi, m32, m64);
         }
     }
 }

@@ -7,8 +7,8 @@ mod common;
 use common::{check_box, inoise, inoise_f32, reference, show32, uniform};
 use inoise::{Fade, Perlin};
 
-const TOL64: f64 = 1e-12;
-const TOL32: f64 = 1e-5;
+const TOL64: f64 = inoise_core::testing::tolerance::MEAN_F64;
+const TOL32: f64 = inoise_core::testing::tolerance::MEAN_F32;
 
 fn fields() -> [Perlin; 3] {
     [Perlin::improved(), Perlin::classic(), Perlin::seeded(2001).with_fade(Fade::Quintic)]

@@ -65,6 +65,33 @@ fn ok(result: Result<(), String>) {
     }
 }
 
+/// Boxes from the shared edge cases (`inoise_core::testing::edge_coordinates`): each corner
+/// an edge value on every axis, as points, as boxes between two edge values, and as quarter
+/// cells from one.
+fn edge_boxes() -> (Vec<[f64; 4]>, Vec<[f64; 4]>) {
+    let edges: Vec<f64> = inoise_core::testing::edge_coordinates().collect();
+    let at = |i: usize| -> [f64; 4] { core::array::from_fn(|e| edges[(i + 17 * e) % edges.len()]) };
+    let mut lo = Vec::new();
+    let mut hi = Vec::new();
+    for i in 0..edges.len() {
+        let p = at(i);
+        lo.extend([p, p, p]);
+        hi.extend([p, at(i + 1), p.map(|x| x + 0.25)]);
+    }
+    (lo, hi)
+}
+
+#[test]
+fn edge_cases_give_the_scalar_bits_on_every_backend() {
+    let (lo, hi) = edge_boxes();
+    for n in fields() {
+        for b in supported_backends() {
+            ok(batches_agree(&n, b, &lo, &hi));
+            ok(slope_batches_agree(&n, &Fbm::new(n, 3, 2.0, 0.5).unwrap(), b, &lo, &hi));
+        }
+    }
+}
+
 #[test]
 fn hard_inputs_give_the_scalar_bits_on_every_backend() {
     let (lo, hi) = hard();

@@ -4,6 +4,7 @@
 #[path = "../examples/tile/texture.rs"]
 mod texture;
 
+use inoise_core::testing::tolerance;
 use texture::{rmse, tiled, Spec};
 
 #[test]
@@ -18,13 +19,16 @@ fn the_texture_wraps() {
             let (x0, x1) = spec.texel(spec.size);
             let next: f64 = fbm.ifbm2([x0, y0], [x1, y1]);
             let first = values[y * spec.size];
-            assert!((next - first).abs() <= 1e-12, "period {period} row {y}: {next:e} vs {first:e}");
+            assert!(
+                (next - first).abs() <= tolerance::MEAN_F64,
+                "period {period} row {y}: {next:e} vs {first:e}"
+            );
             // And across the bottom edge.
             let (x0, x1) = spec.texel(y);
             let (y0, y1) = spec.texel(spec.size);
             let below: f64 = fbm.ifbm2([x0, y0], [x1, y1]);
             assert!(
-                (below - values[y]).abs() <= 1e-12,
+                (below - values[y]).abs() <= tolerance::MEAN_F64,
                 "period {period} column {y}: {below:e} vs {:e}",
                 values[y]
             );

@@ -75,6 +75,52 @@ fn digest() -> u64 {
     h.0
 }
 
+/// The same for periodic fields (their own evaluators: corners hashed mod the period, the
+/// per-axis sums with folded periods) and a tiling fBm with growing octave periods.
+fn periodic_digest() -> u64 {
+    let mut h = Fnv(0xcbf2_9ce4_8422_2325);
+    let cases = inputs(1500);
+    let fields = [
+        Perlin::improved().with_period([7, 16, 100, 255]),
+        Perlin::seeded(42).with_fade(Fade::Cubic).with_period([1, 2, 3, 5]),
+    ];
+    for n in fields.into_iter().map(|f| f.expect("valid periods")) {
+        for (lo, hi) in &cases {
+            let (l, u) = (*lo, *hi);
+            h.add(n.noise1(l[0]));
+            h.add(n.noise2([l[0], l[1]]));
+            h.add(n.noise3([l[0], l[1], l[2]]));
+            h.add(n.noise4(l));
+            h.add(n.inoise1(l[0], u[0]));
+            h.add(n.inoise2([l[0], l[1]], [u[0], u[1]]));
+            h.add(n.inoise3([l[0], l[1], l[2]], [u[0], u[1], u[2]]));
+            h.add(n.inoise4(l, u));
+            let (v, g) = n.noise3_deriv([l[0], l[1], l[2]]);
+            h.add(v);
+            g.into_iter().for_each(|x| h.add(x));
+        }
+    }
+    let tile = Perlin::improved().with_period([8, 8, 256, 256]).expect("valid periods");
+    let f = Fbm::new(tile, 6, 2.0, 0.5).expect("valid fBm");
+    for (lo, hi) in cases.iter().take(300) {
+        h.add(f.fbm2([lo[0], lo[1]]));
+        h.add(f.ifbm2([lo[0], lo[1]], [hi[0], hi[1]]));
+    }
+    h.0
+}
+
+#[test]
+fn periodic_fields_give_the_pinned_bits_on_every_platform() {
+    let got = periodic_digest();
+    assert_eq!(
+        got, PINNED_PERIODIC,
+        "digest {got:#018x}, pinned {PINNED_PERIODIC:#018x}: periodic outputs changed"
+    );
+}
+
+/// The digest of [`periodic_digest`] as of this release (x86-64; aarch64 and wasm32 in CI).
+const PINNED_PERIODIC: u64 = 0x8afb_a34a_7e14_1326;
+
 #[test]
 fn the_scalar_core_gives_the_pinned_bits_on_every_platform() {
     let got = digest();

@@ -10,6 +10,7 @@ mod common;
 
 use common::{check_box, inoise, noise, show};
 use inoise::{Fade, Perlin};
+use inoise_core::testing::tolerance;
 
 const DATA: &str = include_str!("data/vectors.txt");
 
@@ -57,7 +58,7 @@ fn noise3_matches_perlins_improved_noise() {
         let p = fixed::<3>(&v);
         let got: f64 = n.noise3(p);
         let err = (got - v[3]).abs();
-        assert!(err <= 1e-14, "noise3 at [{}]: {got} vs Perlin {}", show(p), v[3]);
+        assert!(err <= tolerance::POINT_F64, "noise3 at [{}]: {got} vs Perlin {}", show(p), v[3]);
         worst.0 = worst.0.max(err);
         count += 1;
     }
@@ -67,7 +68,7 @@ fn noise3_matches_perlins_improved_noise() {
         let p32 = fixed::<3>(&v).map(|x| x as f32);
         let got: f32 = n.noise3(p32);
         let err32 = (f64::from(got) - v[3]).abs();
-        assert!(err32 <= 1e-6, "f32 noise3 at {p32:?}: {got} vs Perlin {}", v[3]);
+        assert!(err32 <= tolerance::POINT_F32, "f32 noise3 at {p32:?}: {got} vs Perlin {}", v[3]);
         worst.1 = worst.1.max(err32);
     }
     // Published values (from Perlin's ImprovedNoise.java).
@@ -77,7 +78,7 @@ fn noise3_matches_perlins_improved_noise() {
         ([-3.14, -42.5, 7.25], -0.7063475021053753),
     ] {
         let got: f64 = n.noise3(p);
-        assert!((got - want).abs() <= 1e-14, "noise3({p:?}) = {got}");
+        assert!((got - want).abs() <= tolerance::POINT_F64, "noise3({p:?}) = {got}");
     }
     assert_eq!(count, 200);
     eprintln!("worst |noise3 − ImprovedNoise|: f64 {:e}, f32 {:e}", worst.0, worst.1);
@@ -97,7 +98,12 @@ fn noise_of_every_dimension_matches_the_exact_definition() {
             3 => noise(&n, fixed::<3>(&v)),
             _ => noise(&n, fixed::<4>(&v)),
         };
-        assert!((got - want).abs() <= 1e-14, "{} {dim}D at {:?}: {got} vs exact {want}", r[0], &v[..dim]);
+        assert!(
+            (got - want).abs() <= tolerance::POINT_F64,
+            "{} {dim}D at {:?}: {got} vs exact {want}",
+            r[0],
+            &v[..dim]
+        );
         count += 1;
     }
     assert_eq!(count, 400);
@@ -118,7 +124,7 @@ fn box_means_match_exact_rational_integration() {
                 fixed(hi),
                 inoise(&n, fixed::<1>(lo), fixed(hi)),
                 want,
-                1e-12,
+                tolerance::MEAN_F64,
             ),
             2 => check_box(
                 "exact 2D",
@@ -126,7 +132,7 @@ fn box_means_match_exact_rational_integration() {
                 fixed(hi),
                 inoise(&n, fixed::<2>(lo), fixed(hi)),
                 want,
-                1e-12,
+                tolerance::MEAN_F64,
             ),
             3 => check_box(
                 "exact 3D",
@@ -134,7 +140,7 @@ fn box_means_match_exact_rational_integration() {
                 fixed(hi),
                 inoise(&n, fixed::<3>(lo), fixed(hi)),
                 want,
-                1e-12,
+                tolerance::MEAN_F64,
             ),
             _ => check_box(
                 "exact 4D",
@@ -142,7 +148,7 @@ fn box_means_match_exact_rational_integration() {
                 fixed(hi),
                 inoise(&n, fixed::<4>(lo), fixed(hi)),
                 want,
-                1e-12,
+                tolerance::MEAN_F64,
             ),
         };
         worst[dim - 1] = worst[dim - 1].max(err);

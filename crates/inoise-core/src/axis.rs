@@ -85,11 +85,7 @@ impl AxisWeights {
     }
 
     /// No lattice point with any weight (boxes wider than `f64` can count, on the plain field).
-    const NOTHING: Self = Self {
-        edges: Edges::Zero,
-        run: Run::EMPTY,
-        extra: [Run::EMPTY; 2],
-    };
+    const NOTHING: Self = Self { edges: Edges::Zero, run: Run::EMPTY, extra: [Run::EMPTY; 2] };
 
     /// The mean weights over `[lo, hi]`, finite with `lo ≤ hi`.
     ///
@@ -193,7 +189,16 @@ impl AxisWeights {
             CornerWeights { w_lo: 0.0, w_hi: 0.0, psi_lo: 0.0, psi_hi: 0.0 }
         };
         Self {
-            edges: Edges::Four(Self::edges_of(residues(period, &a), residues(period, &b), la, lb, span, ma, mb, full)),
+            edges: Edges::Four(Self::edges_of(
+                residues(period, &a),
+                residues(period, &b),
+                la,
+                lb,
+                span,
+                ma,
+                mb,
+                full,
+            )),
             run: Run::EMPTY,
             extra: [Run::EMPTY; 2],
         }

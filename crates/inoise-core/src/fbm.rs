@@ -312,7 +312,7 @@ impl Fbm {
 /// let f = Fbm::new(Perlin::improved(), 3, 2.0, 0.5).unwrap();
 /// let third = f.octaves().last().unwrap();
 /// assert_eq!((third.frequency, third.amplitude), (4.0, 0.25));
-/// assert_eq!(third.shift[1], 2.0 * Fbm::OCTAVE_SHIFT[1]);
+/// assert_eq!(third.shift::<3>()[1], 2.0 * Fbm::OCTAVE_SHIFT[1]);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Octave {
@@ -320,13 +320,28 @@ pub struct Octave {
     pub frequency: f64,
     /// `gainⁱ`, by repeated multiplication.
     pub amplitude: f64,
-    /// `i · Fbm::OCTAVE_SHIFT[axis]`, per axis (the first `D` are used in `D` dimensions).
-    pub shift: [f64; 4],
+    /// `i · Fbm::OCTAVE_SHIFT[axis]`, per axis; see [`Octave::shift`].
+    shift: [f64; 4],
     /// The period of the octave's field (see [`Fbm::tiles`]); valid by construction.
     period: [u16; 4],
 }
 
 impl Octave {
+    /// The offset added to each of the `D` coordinates (1 to 4, checked at compile time):
+    /// `i · Fbm::OCTAVE_SHIFT[axis]` for octave `i`.
+    ///
+    /// ```
+    /// # use inoise_core::{Fbm, Perlin};
+    /// let f = Fbm::new(Perlin::improved(), 3, 2.0, 0.5).unwrap();
+    /// let third = f.octaves().last().unwrap();
+    /// assert_eq!(third.shift::<2>(), [2.0 * Fbm::OCTAVE_SHIFT[0], 2.0 * Fbm::OCTAVE_SHIFT[1]]);
+    /// ```
+    #[must_use]
+    pub fn shift<const D: usize>(&self) -> [f64; D] {
+        const { assert!(D >= 1 && D <= 4, "dimensions are 1 to 4") };
+        core::array::from_fn(|e| self.shift[e])
+    }
+
     /// The period of each axis of the field this octave samples ([`Fbm::octave_noise`]).
     ///
     /// ```

@@ -114,8 +114,10 @@ mod tests {
     /// on both sides of the 2^51 and 2^52 switch points and across magnitudes.
     #[test]
     fn agrees_with_floor_everywhere() {
-        for x in [0.0, -0.0, 0.5, -0.5, 1.0, -1.0, 255.999_999_999, -256.0, -1e-300, -1e-17] {
-            assert_split_is_floor(x);
+        for x in [255.999_999_999, -1e-300, -1e-17].into_iter().chain(crate::testing::edge_coordinates()) {
+            if x.is_finite() {
+                assert_split_is_floor(x);
+            }
         }
         for edge in [ROUNDABLE, ALL_INTEGERS] {
             let (mut up, mut down) = (edge, edge);

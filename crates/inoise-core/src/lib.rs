@@ -132,6 +132,8 @@ mod tabled;
 mod tables;
 #[cfg_attr(not(any(feature = "tables", feature = "alloc")), allow(dead_code))]
 mod tables3;
+#[cfg(any(test, feature = "testing"))]
+pub mod testing;
 
 pub use fade::Fade;
 pub use fbm::{Fbm, FbmError, Octave, Octaves};

@@ -16,6 +16,7 @@ use arbitrary::Arbitrary;
 use inoise::simd::wide::{f32x4, f32x8, f64x4, f64x8};
 use inoise::simd::{lanes, Backend, Batch, Lane};
 use inoise::{Fbm, Float, Perlin, BOUND_1D, BOUND_2D, BOUND_3D, BOUND_4D};
+use inoise_core::testing::{edge_coordinates, tolerance, EDGE_COUNT};
 use reference::{inoise, noise, reference as quadrature_mean, show};
 
 /// Which field to test: the reference table with either fade, or a seeded shuffle.
@@ -55,7 +56,17 @@ pub struct Boxes {
 }
 
 fn bits(v: [u64; 4]) -> [f64; 4] {
-    v.map(f64::from_bits)
+    v.map(coordinate)
+}
+
+/// A fuzzed coordinate: the `k`-th of the shared edge cases
+/// ([`inoise_core::testing::edge_coordinates`]) for the bit patterns `k` below their count
+/// (subnormals that the edge cases stand for), so one small integer reaches each; any other
+/// pattern is that `f64`.
+#[must_use]
+pub fn coordinate(bits: u64) -> f64 {
+    let edge = usize::try_from(bits).ok().filter(|&k| k < EDGE_COUNT);
+    edge.and_then(|k| edge_coordinates().nth(k)).unwrap_or_else(|| f64::from_bits(bits))
 }
 
 const BOUNDS: [f64; 4] = [BOUND_1D, BOUND_2D, BOUND_3D, BOUND_4D];
@@ -414,7 +425,7 @@ pub fn huge_coords(input: &Boxes) -> Result<(), String> {
                 if !m.is_finite() || m.abs() > BOUNDS[$d - 1] {
                     return Err(format!("mean {m:e} not finite within the bound: {}", ctx()));
                 }
-                if (m - twin).abs() > 1e-12 {
+                if (m - twin).abs() > tolerance::MEAN_F64 {
                     return Err(format!("period: {m:e} vs shifted {twin:e}: {}", ctx()));
                 }
                 if m.to_bits() != swapped.to_bits() {
@@ -467,7 +478,7 @@ pub fn tiny_boxes(input: &Point) -> Result<(), String> {
                 // The box as rounded: its half-widths bound the distance to the point.
                 let reach: f64 = (0..$d).map(|e| (hi[e] - c[e]).max(c[e] - lo[e])).sum();
                 let m = inoise(&n, lo, hi);
-                if (m - v).abs() > 12.5 * reach + 1e-13 {
+                if (m - v).abs() > 12.5 * reach + tolerance::ROUNDING {
                     return Err(format!(
                         "{}D eps 2^-{k}: mean {m:e} vs noise {v:e} (reach {reach:e}) at [{}]",
                         $d,
@@ -511,7 +522,7 @@ pub fn quadrature(input: &SmallBox) -> Result<(), String> {
             let (l, h): ([f64; $d], [f64; $d]) =
                 (core::array::from_fn(|e| lo[e]), core::array::from_fn(|e| hi[e]));
             let (got, want) = (inoise(&n, l, h), quadrature_mean(&n, l, h));
-            if (got - want).abs() > 1e-12 {
+            if (got - want).abs() > tolerance::MEAN_F64 {
                 return Err(format!(
                     "{}D: {got:e} vs quadrature {want:e}\n lo = [{}]\n hi = [{}]",
                     $d,
@@ -522,7 +533,7 @@ pub fn quadrature(input: &SmallBox) -> Result<(), String> {
             let (value, grad) = reference::inoise_deriv(&n, l, h);
             for (k, g) in grad.iter().enumerate() {
                 let want = reference::reference_slope(&n, l, h, k);
-                if value.to_bits() != got.to_bits() || (g - want).abs() > 1e-12 {
+                if value.to_bits() != got.to_bits() || (g - want).abs() > tolerance::MEAN_DERIV_F64 {
                     return Err(format!(
                         "{}D gradient {k}: {g:e} vs quadrature {want:e} (value {value:e}, inoise {got:e})\n lo = [{}]\n hi = [{}]",
                         $d,

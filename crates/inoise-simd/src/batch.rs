@@ -341,13 +341,14 @@ mod tests {
             let u = (seed >> 11) as f64 / 9_007_199_254_740_992.0;
             u
         };
-        let hard = [0.0, -0.0, 1.0, -1e-300, 255.5, 2_251_799_813_685_248.0, 1e300, f64::NAN, f64::INFINITY];
+        // The shared edge cases, interleaved with random coordinates.
+        let hard: std::vec::Vec<f64> = inoise_core::testing::edge_coordinates().collect();
         for perlin in [Perlin::improved(), Perlin::classic(), Perlin::seeded(7)] {
             for len in [1usize, 13, 64, 65, 200] {
                 let lo: std::vec::Vec<[f64; 3]> = (0..len)
                     .map(|i| {
                         core::array::from_fn(|e| {
-                            hard.get((i * 7 + e) % 97).copied().unwrap_or(next() * 80.0 - 40.0)
+                            hard.get((i * 7 + e) % (2 * hard.len())).copied().unwrap_or(next() * 80.0 - 40.0)
                         })
                     })
                     .collect();

@@ -453,7 +453,7 @@ fn blocks<S: Simd, const D: usize>(s: S, stage: &Stage<D>, start: usize) -> [S::
 #[inline(always)]
 fn octave_stage<const D: usize>(stage: &Stage<D>, octave: &Octave, len: usize) -> Stage<D> {
     let mut out = *stage;
-    for (axis, shift) in out.iter_mut().zip(octave.shift) {
+    for (axis, shift) in out.iter_mut().zip(octave.shift::<D>()) {
         for x in axis.iter_mut().take(len) {
             *x = *x * octave.frequency + shift;
         }

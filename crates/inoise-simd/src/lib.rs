@@ -36,7 +36,9 @@
 //! type, so a lane's operations are the scalar core's operations in the same order: `f64` and
 //! `f32` results (all kernels compute in `f64` and round once) are the scalar core's bits on
 //! every backend. Elements a kernel does not take (boxes crossing two or more lattice lines on
-//! an axis, coordinates of magnitude `2^51` or more, NaN, ±∞) go to the scalar core.
+//! an axis, coordinates of magnitude `2^51` or more, NaN, ±∞) go to the scalar core, and so
+//! does every element of a periodic field ([`inoise_core::Perlin::with_period`] below 256):
+//! its results are the scalar core's bits too, at the scalar core's speed.
 //!
 //! # Features
 //!

@@ -119,6 +119,12 @@ fn periodic_vs_plain(c: &mut Criterion) {
         g.bench_function(BenchmarkId::new("inoise4 [0.37, 1000.61]^4", name), |b| {
             b.iter(|| n.inoise4(black_box([0.37; 4]), black_box([1000.61; 4])))
         });
+        g.bench_function(BenchmarkId::new("inoise3 [0.37, 1e12]^3", name), |b| {
+            b.iter(|| n.inoise3(black_box([0.37; 3]), black_box([1e12; 3])))
+        });
+        g.bench_function(BenchmarkId::new("inoise3 whole range", name), |b| {
+            b.iter(|| n.inoise3(black_box([-f64::MAX; 3]), black_box([f64::MAX; 3])))
+        });
     }
     g.finish();
 }

@@ -119,7 +119,7 @@ fn periodic_fields_give_the_pinned_bits_on_every_platform() {
 }
 
 /// The digest of [`periodic_digest`] as of this release (x86-64; aarch64 and wasm32 in CI).
-const PINNED_PERIODIC: u64 = 0x8afb_a34a_7e14_1326;
+const PINNED_PERIODIC: u64 = 0x3e5f_91aa_bf9c_7414;
 
 #[test]
 fn the_scalar_core_gives_the_pinned_bits_on_every_platform() {

@@ -46,20 +46,36 @@ pub(crate) struct AxisWeights {
 }
 
 /// The boundary points of an axis: none (a box wider than `f64` can count), the two corners
-/// of one cell, or the four points around the two ends of a longer interval.
+/// of one cell, the three points of an interval crossing one lattice line (merged so on
+/// periodic fields, whose sums do not merge them), or the four points around the two ends
+/// of a longer interval.
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum Edges {
     Zero,
     Two([Weight; 2]),
+    Three([Weight; 3]),
     Four([Weight; 4]),
 }
 
 impl Edges {
+    /// The four boundary points of an interval; on a periodic field crossing one line, the
+    /// middle two (the same lattice point) merged. The plain field keeps four: its sums and
+    /// kernels give the bits they always have.
+    #[inline(always)]
+    fn of(e: [Weight; 4], period: Period, span: f64) -> Self {
+        if period == Period::PLAIN || span != 1.0 {
+            return Self::Four(e);
+        }
+        let [a, b, c, d] = e;
+        Self::Three([a, Weight { residue: b.residue, w: b.w + c.w, psi: b.psi + c.psi }, d])
+    }
+
     #[inline(always)]
     fn as_slice(&self) -> &[Weight] {
         match self {
             Self::Zero => &[],
             Self::Two(e) => e,
+            Self::Three(e) => e,
             Self::Four(e) => e,
         }
     }
@@ -132,7 +148,7 @@ impl AxisWeights {
             CornerWeights { w_lo: 0.0, w_hi: 0.0, psi_lo: 0.0, psi_hi: 0.0 }
         };
         let (ra, rb) = (residues(period, &a), residues(period, &b));
-        let edges = Edges::Four(Self::edges_of(ra, rb, la, lb, span, ma, mb, full));
+        let edges = Edges::of(Self::edges_of(ra, rb, la, lb, span, ma, mb, full), period, span);
         let inv = 1.0 / (la + lb + (span - 1.0));
         if span < 3.0 {
             return Self { edges, run: Run::EMPTY, extra: [Run::EMPTY; 2] };
@@ -189,16 +205,11 @@ impl AxisWeights {
             CornerWeights { w_lo: 0.0, w_hi: 0.0, psi_lo: 0.0, psi_hi: 0.0 }
         };
         Self {
-            edges: Edges::Four(Self::edges_of(
-                residues(period, &a),
-                residues(period, &b),
-                la,
-                lb,
+            edges: Edges::of(
+                Self::edges_of(residues(period, &a), residues(period, &b), la, lb, span, ma, mb, full),
+                period,
                 span,
-                ma,
-                mb,
-                full,
-            )),
+            ),
             run: Run::EMPTY,
             extra: [Run::EMPTY; 2],
         }

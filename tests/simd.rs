@@ -14,39 +14,9 @@ use inoise::{Fbm, Perlin};
 use inoise_props::{batches_agree, fbm_batches_agree, lanes_agree, slope_batches_agree, supported_backends};
 use proptest::prelude::*;
 
-/// Hard boxes (4D corners; lower dimensions use the leading axes).
+/// The shared hard boxes (`inoise_core::testing::hard_boxes`), as corner lists.
 fn hard() -> (Vec<[f64; 4]>, Vec<[f64; 4]>) {
-    let k = 3.0f64;
-    let r = 2_251_799_813_685_248.0f64; // 2^51: where the rounding split ends
-    let cases: Vec<([f64; 4], [f64; 4])> = vec![
-        ([0.1, 0.2, 0.3, 0.4], [0.5, 0.6, 0.7, 0.8]),
-        ([0.5; 4], [0.5; 4]),                                                 // degenerate
-        ([0.0, -0.0, 1.0, -1.0], [0.0, -0.0, 1.0, -1.0]),                     // lattice points
-        ([-0.0, 0.0, -0.0, 0.0], [0.0, -0.0, 0.0, -0.0]),                     // ±0 corners
-        ([0.7, 0.9, 0.2, 0.1], [0.2, 0.3, 0.1, 0.05]),                        // reversed
-        ([0.7, 0.2, 0.2, 0.1], [0.2, 0.2, 0.6, 0.1]),                         // mixed degenerate axes
-        ([k.next_down(); 4], [k.next_up(); 4]),                               // straddling by one ulp
-        ([-1e-300, -1e-17, -5e-324, -f64::EPSILON], [1e-300, 0.0, 0.0, 0.0]), // fractions rounding to 1
-        ([1e-9, -1e-9, 5.0, -5.0], [2e-9, 1e-9, 5.0 + 1e-9, -5.0 + 1e-9]),    // tiny
-        ([-2.7e-11, 1e-320, 0.0, 0.0], [-3.8e-260, -1.9e-303, 5e-310, 5e-324]), // subnormal widths
-        ([-7.5, 100.25, -0.75, 12.0], [-6.9, 100.75, 0.25, 12.5]),            // across one line
-        ([-3.3, 2.2, 1.1, 0.0], [40.0, 2.9, 1.2, 0.4]),                       // a long axis
-        ([0.5, 0.5, 0.5, 0.5], [2.5, 0.6, 0.7, 0.8]),                         // across two lines
-        ([r - 0.5, -r + 0.5, r - 1.5, 0.25], [r - 0.25, -r + 0.75, r - 1.0, 0.5]), // just below 2^51
-        ([r, -r, r + 1.0, 0.25], [r + 0.5, -r + 0.5, r + 1.5, 0.5]),          // at and past 2^51
-        (
-            [4_503_599_627_370_495.5, 4_503_599_627_370_496.0, 1e15 + 0.125, 1.0],
-            [4_503_599_627_370_496.0, 4_503_599_627_370_497.0, 1e15 + 0.5, 1.5],
-        ),
-        ([1e15, -1e15, 3e38, 1e308], [1e15 + 0.5, -1e15 + 0.25, 3e38, 1e308]), // far
-        ([9.3e18, -9.3e18, f64::MAX, -f64::MAX], [9.3e18, -9.3e18, f64::MAX, -f64::MAX]),
-        ([-f64::MAX; 4], [f64::MAX; 4]),                   // whole range
-        ([f64::NAN, 0.5, 0.5, 0.5], [0.6, 0.7, 0.8, 0.9]), // NaN among finite
-        ([0.25, f64::INFINITY, 0.5, 0.5], [0.5, 0.5, 0.5, 0.5]),
-        ([0.25, 0.5, f64::NEG_INFINITY, 0.5], [0.5, 0.5, f64::NEG_INFINITY, 0.5]),
-        ([255.5, -256.25, 511.75, -0.5], [256.5, -255.75, 512.25, 0.5]), // residues wrapping
-    ];
-    cases.into_iter().unzip()
+    inoise_core::testing::hard_boxes().into_iter().unzip()
 }
 
 /// `cases` repeated, each round shifted by one element, to `len` elements: every hard case

@@ -48,7 +48,7 @@ pub mod tolerance {
 
 /// Lattice lines and switch points the walks centre on: 0, ±1, ±255, ±256 (residue wrap),
 /// the rounding split's end 2⁵¹ and 2⁵² (every double an integer beyond), a far 10¹⁵.
-const CENTRES: [f64; 10] = [
+pub const CENTRES: [f64; 10] = [
     0.0,
     1.0,
     -1.0,
@@ -63,7 +63,7 @@ const CENTRES: [f64; 10] = [
 
 /// Values that are hard on their own: signed zeros, the smallest subnormal, a tiny negative
 /// whose fraction rounds to 1, half-cells, the largest finite values, ±∞ and NaN.
-const SPECIAL: [f64; 14] = [
+pub const SPECIAL: [f64; 14] = [
     -0.0,
     5e-324,
     -5e-324,

@@ -53,6 +53,24 @@ pub struct Boxes {
     pub hi: [[u64; 4]; 8],
     /// Shifts in periods per axis, for `huge_coords`.
     pub shift: [i16; 4],
+    /// A period per axis (`0` standing for 256) to make the field periodic, or the plain field.
+    pub period: Option<[u8; 4]>,
+}
+
+impl Boxes {
+    /// The field, with the input's periods if it has them.
+    ///
+    /// # Errors
+    /// If `with_period` refused a period in `1..=256` (it should not).
+    pub fn perlin(&self) -> Result<Perlin, String> {
+        let n = self.field.perlin();
+        match self.period {
+            None => Ok(n),
+            Some(p) => {
+                n.with_period(p.map(|v| if v == 0 { 256 } else { u16::from(v) })).map_err(|e| e.to_string())
+            }
+        }
+    }
 }
 
 fn bits(v: [u64; 4]) -> [f64; 4] {
@@ -354,13 +372,13 @@ pub fn supported_backends() -> impl Iterator<Item = Backend> {
 }
 
 /// Lanes of every width (on the active backend) and the batch functions and batch fBm on every
-/// backend this CPU supports give the scalar core's bits; NaN exactly where an input is NaN or
-/// ±∞.
+/// backend this CPU supports give the scalar core's bits, on plain and periodic fields; NaN
+/// exactly where an input is NaN or ±∞.
 ///
 /// # Errors
 /// The first disagreement, replayable.
 pub fn simd_vs_scalar(input: &Boxes) -> Result<(), String> {
-    let n = input.field.perlin();
+    let n = input.perlin()?;
     let lo = input.lo.map(bits);
     let hi = input.hi.map(bits);
     lanes_agree::<f64x4>(&n, &lo, &hi, 0)?;
@@ -384,13 +402,14 @@ pub fn simd_vs_scalar(input: &Boxes) -> Result<(), String> {
     Ok(())
 }
 
-/// For finite boxes: the twin shifted by whole periods (where the shift is exact) has the
-/// same mean; the mean is finite and within the noise's bound; swapping the corners keeps it.
+/// For finite boxes, on plain and periodic fields: the twin shifted by whole periods of the
+/// field (where the shift is exact) has the same mean; the mean is finite and within the
+/// noise's bound; swapping the corners keeps it.
 ///
 /// # Errors
 /// The first failure, replayable.
 pub fn huge_coords(input: &Boxes) -> Result<(), String> {
-    let n = input.field.perlin();
+    let n = input.perlin()?;
     for (a, b) in input.lo.iter().zip(&input.hi) {
         let (lo, hi) = (bits(*a), bits(*b));
         if !lo.iter().chain(&hi).all(|v| v.is_finite()) {
@@ -398,7 +417,7 @@ pub fn huge_coords(input: &Boxes) -> Result<(), String> {
         }
         let (mut lo2, mut hi2) = (lo, hi);
         for e in 0..4 {
-            let s = 256.0 * f64::from(input.shift[e]);
+            let s = f64::from(n.period()[e]) * f64::from(input.shift[e]);
             // Only where both ends shift exactly (otherwise it is another box).
             if (lo[e] + s) - s == lo[e]
                 && (hi[e] + s) - s == hi[e]

@@ -402,6 +402,14 @@ pub fn simd_vs_scalar(input: &Boxes) -> Result<(), String> {
     Ok(())
 }
 
+/// Whether `a + b` is finite and exact: the rounding error of the sum (Knuth's TwoSum) is 0.
+fn exact_sum(a: f64, b: f64) -> bool {
+    let sum = a + b;
+    let b_part = sum - a;
+    let error = (a - (sum - b_part)) + (b - b_part);
+    sum.is_finite() && error == 0.0
+}
+
 /// For finite boxes, on plain and periodic fields: the twin shifted by whole periods of the
 /// field (where the shift is exact) has the same mean; the mean is finite and within the
 /// noise's bound; swapping the corners keeps it.
@@ -418,12 +426,9 @@ pub fn huge_coords(input: &Boxes) -> Result<(), String> {
         let (mut lo2, mut hi2) = (lo, hi);
         for e in 0..4 {
             let s = f64::from(n.period()[e]) * f64::from(input.shift[e]);
-            // Only where both ends shift exactly (otherwise it is another box).
-            if (lo[e] + s) - s == lo[e]
-                && (hi[e] + s) - s == hi[e]
-                && (lo[e] + s).is_finite()
-                && (hi[e] + s).is_finite()
-            {
+            // Only where both ends shift exactly (otherwise it is another box): a round trip
+            // is not enough, since `x + s` may round to a neighbour that `− s` rounds back.
+            if exact_sum(lo[e], s) && exact_sum(hi[e], s) {
                 lo2[e] = lo[e] + s;
                 hi2[e] = hi[e] + s;
             }
@@ -439,8 +444,17 @@ pub fn huge_coords(input: &Boxes) -> Result<(), String> {
                 let m = inoise(&n, l, h);
                 let twin = inoise(&n, l2, h2);
                 let swapped = inoise(&n, h, l);
-                let ctx =
-                    || format!("{}D lo = [{}], hi = [{}], shifted lo = [{}]", $d, show(l), show(h), show(l2));
+                let ctx = || {
+                    format!(
+                        "{}D {:?} period {:?} lo = [{}], hi = [{}], shifted lo = [{}]",
+                        $d,
+                        input.field,
+                        n.period(),
+                        show(l),
+                        show(h),
+                        show(l2)
+                    )
+                };
                 if !m.is_finite() || m.abs() > BOUNDS[$d - 1] {
                     return Err(format!("mean {m:e} not finite within the bound: {}", ctx()));
                 }

@@ -21,6 +21,20 @@ impl Fnv {
     }
 }
 
+impl Fnv {
+    /// `noise1..4` at `l` and `inoise1..4` over `[l, u]`, in that order.
+    fn add_points_and_means(&mut self, n: &Perlin, l: [f64; 4], u: [f64; 4]) {
+        self.add(n.noise1(l[0]));
+        self.add(n.noise2([l[0], l[1]]));
+        self.add(n.noise3([l[0], l[1], l[2]]));
+        self.add(n.noise4(l));
+        self.add(n.inoise1(l[0], u[0]));
+        self.add(n.inoise2([l[0], l[1]], [u[0], u[1]]));
+        self.add(n.inoise3([l[0], l[1], l[2]], [u[0], u[1], u[2]]));
+        self.add(n.inoise4(l, u));
+    }
+}
+
 /// The inputs: a seeded LCG's high bits mapped to assorted scales, plus special values.
 fn inputs(count: usize) -> Vec<([f64; 4], [f64; 4])> {
     let mut state = 0x853c_49e6_748f_ea9b_u64;
@@ -54,14 +68,7 @@ fn digest() -> u64 {
     {
         for (lo, hi) in &cases {
             let (l, u) = (*lo, *hi);
-            h.add(n.noise1(l[0]));
-            h.add(n.noise2([l[0], l[1]]));
-            h.add(n.noise3([l[0], l[1], l[2]]));
-            h.add(n.noise4(l));
-            h.add(n.inoise1(l[0], u[0]));
-            h.add(n.inoise2([l[0], l[1]], [u[0], u[1]]));
-            h.add(n.inoise3([l[0], l[1], l[2]], [u[0], u[1], u[2]]));
-            h.add(n.inoise4(l, u));
+            h.add_points_and_means(&n, l, u);
             let (l32, u32) = (l.map(|x| x as f32), u.map(|x| x as f32));
             h.add(f64::from(n.noise3([l32[0], l32[1], l32[2]])));
             h.add(f64::from(n.inoise2([l32[0], l32[1]], [u32[0], u32[1]])));
@@ -87,14 +94,7 @@ fn periodic_digest() -> u64 {
     for n in fields.into_iter().map(|f| f.expect("valid periods")) {
         for (lo, hi) in &cases {
             let (l, u) = (*lo, *hi);
-            h.add(n.noise1(l[0]));
-            h.add(n.noise2([l[0], l[1]]));
-            h.add(n.noise3([l[0], l[1], l[2]]));
-            h.add(n.noise4(l));
-            h.add(n.inoise1(l[0], u[0]));
-            h.add(n.inoise2([l[0], l[1]], [u[0], u[1]]));
-            h.add(n.inoise3([l[0], l[1], l[2]], [u[0], u[1], u[2]]));
-            h.add(n.inoise4(l, u));
+            h.add_points_and_means(&n, l, u);
             let (v, g) = n.noise3_deriv([l[0], l[1], l[2]]);
             h.add(v);
             g.into_iter().for_each(|x| h.add(x));

@@ -50,9 +50,6 @@ pub struct Perlin {
     reference: bool,
     /// The period of each axis, in `1..=256`.
     period: [u16; 4],
-    /// Some axis has a period below 256 (so the lattice is reduced mod `period`, not by the
-    /// hash's own mod 256); derived from `period`.
-    periodic: bool,
 }
 
 impl Default for Perlin {
@@ -72,13 +69,7 @@ impl Perlin {
     /// ```
     #[must_use]
     pub const fn improved() -> Self {
-        Self {
-            perm: REFERENCE_PERMUTATION,
-            fade: Fade::Quintic,
-            reference: true,
-            period: period::PLAIN,
-            periodic: false,
-        }
+        Self { perm: REFERENCE_PERMUTATION, fade: Fade::Quintic, reference: true, period: period::PLAIN }
     }
 
     /// Perlin's reference permutation with the cubic fade of the original (1985) noise.
@@ -89,13 +80,7 @@ impl Perlin {
     /// ```
     #[must_use]
     pub const fn classic() -> Self {
-        Self {
-            perm: REFERENCE_PERMUTATION,
-            fade: Fade::Cubic,
-            reference: true,
-            period: period::PLAIN,
-            periodic: false,
-        }
+        Self { perm: REFERENCE_PERMUTATION, fade: Fade::Cubic, reference: true, period: period::PLAIN }
     }
 
     /// A field whose permutation is the reference table shuffled by `seed`, quintic fade.
@@ -114,13 +99,7 @@ impl Perlin {
     #[must_use]
     pub const fn seeded(seed: u64) -> Self {
         let perm = perm::shuffled(seed);
-        Self {
-            perm,
-            fade: Fade::Quintic,
-            reference: perm::is_reference(&perm),
-            period: period::PLAIN,
-            periodic: false,
-        }
+        Self { perm, fade: Fade::Quintic, reference: perm::is_reference(&perm), period: period::PLAIN }
     }
 
     /// A field on your own permutation, quintic fade. Errors unless `table` holds each of
@@ -138,13 +117,7 @@ impl Perlin {
     /// [`PermutationError::Repeated`] if a value occurs twice.
     pub fn from_permutation(table: &[u8]) -> Result<Self, PermutationError> {
         let perm = perm::validate(table)?;
-        Ok(Self {
-            perm,
-            fade: Fade::Quintic,
-            reference: perm::is_reference(&perm),
-            period: period::PLAIN,
-            periodic: false,
-        })
+        Ok(Self { perm, fade: Fade::Quintic, reference: perm::is_reference(&perm), period: period::PLAIN })
     }
 
     /// The same permutation with another fade curve.
@@ -187,7 +160,7 @@ impl Perlin {
     /// [`PeriodError`] naming the first axis whose period is 0 or above 256.
     pub fn with_period(self, period: [u16; 4]) -> Result<Self, PeriodError> {
         let period = period::validate(period)?;
-        Ok(Self { period, periodic: period != period::PLAIN, ..self })
+        Ok(Self { period, ..self })
     }
 
     /// The period of each axis: `[256; 4]` unless set by [`Perlin::with_period`].
@@ -204,13 +177,19 @@ impl Perlin {
 
     /// [`Self::with_period`] for a period known to be valid (an [`crate::Octave`]'s).
     pub(crate) fn at_period(self, period: [u16; 4]) -> Self {
-        Self { period, periodic: period != period::PLAIN, ..self }
+        Self { period, ..self }
     }
 
     /// Whether some axis has a period below 256 (the kernels' fast paths do not apply).
     #[inline(always)]
-    pub(crate) const fn is_periodic(&self) -> bool {
-        self.periodic
+    pub(crate) fn is_periodic(&self) -> bool {
+        self.period != period::PLAIN
+    }
+
+    /// [`period::point`] of this field: the periodic point evaluator, with `SLOPE` its gradient.
+    #[inline(always)]
+    fn periodic_point<const D: usize, const SLOPE: bool>(&self, p: [f64; D]) -> (f64, [f64; D]) {
+        period::point::<D, SLOPE>(&self.perm, self.fade, Period::of(self.period), p)
     }
 
     /// The permutation table.
@@ -235,8 +214,8 @@ impl Perlin {
 
     #[inline(always)]
     pub(crate) fn point<T: Float, const D: usize>(&self, p: [T; D]) -> T {
-        if self.periodic {
-            let (v, _) = period::point::<D, false>(&self.perm, self.fade, Period::of(self.period), widen(p));
+        if self.is_periodic() {
+            let (v, _) = self.periodic_point::<D, false>(widen(p));
             return T::from_f64(v);
         }
         let (v, _) = kernel::noise(Scalar, &Tables::new(Scalar, self), &lanes(widen(p)), 1);
@@ -245,8 +224,8 @@ impl Perlin {
 
     #[inline(always)]
     pub(crate) fn point_deriv<T: Float, const D: usize>(&self, p: [T; D]) -> (T, [T; D]) {
-        if self.periodic {
-            let (v, g) = period::point::<D, true>(&self.perm, self.fade, Period::of(self.period), widen(p));
+        if self.is_periodic() {
+            let (v, g) = self.periodic_point::<D, true>(widen(p));
             return (T::from_f64(v), g.map(T::from_f64));
         }
         let (v, g, _) = kernel::noise_deriv(Scalar, &Tables::new(Scalar, self), &lanes(widen(p)), 1);
@@ -267,12 +246,10 @@ impl Perlin {
     #[inline]
     pub(crate) fn box_mean<T: Float, const D: usize>(&self, lo: [T; D], hi: [T; D], accel: Accel<'_>) -> T {
         let (lo, hi) = (widen(lo), widen(hi));
-        if self.periodic {
+        if self.is_periodic() {
             if lo == hi {
                 // All axes degenerate: the point value, bit for bit.
-                return T::from_f64(
-                    period::point::<D, false>(&self.perm, self.fade, Period::of(self.period), lo).0,
-                );
+                return T::from_f64(self.periodic_point::<D, false>(lo).0);
             }
             return T::from_f64(self.large_box_mean(lo, hi, accel));
         }
@@ -334,7 +311,7 @@ impl Perlin {
     /// `Σ_L Σ_k g_k(L) Ψ̂_k(L_k) Π_{e≠k} Ŵ_e(L_e)` for per-axis weights of any size, by the
     /// cheapest strategy for them.
     fn contract_axes<const D: usize>(&self, axes: &[AxisWeights; D], accel: Accel<'_>) -> f64 {
-        if self.periodic {
+        if self.is_periodic() {
             // The tables and the small-box kernel step through residues mod 256; the general
             // sums take each point's residue as given.
             return sum::contract(&self.perm, axes, grad_of::<D>);
@@ -368,9 +345,9 @@ impl Perlin {
         accel: Accel<'_>,
     ) -> (T, [T; D]) {
         let (lo, hi) = (widen(lo), widen(hi));
-        if self.periodic {
+        if self.is_periodic() {
             let (v, g) = if lo == hi {
-                period::point::<D, true>(&self.perm, self.fade, Period::of(self.period), lo)
+                self.periodic_point::<D, true>(lo)
             } else {
                 self.large_box_mean_deriv(lo, hi, accel)
             };

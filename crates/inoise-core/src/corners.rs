@@ -1,11 +1,12 @@
 //! Boxes of a few cells per axis (at most 8 lattice points mod 256 each): the per-axis weights
-//! laid out by residue for the small-box kernel's contraction ([`kernel::boxes::contract`]),
+//! laid out by residue for the small-box kernel's contraction (`kernel/contract.rs`),
 //! whose nested loops over up to `8^D` points beat the general sums here.
 
 use crate::axis::AxisWeights;
-use crate::kernel::boxes::{contract, AxisBlock};
+use crate::fade::Fade;
+use crate::kernel::contract::contract;
+use crate::kernel::small_axis::AxisBlock;
 use crate::kernel::{Scalar, Tables};
-use crate::perlin::Perlin;
 
 /// Lattice points per axis this path takes.
 const N: usize = 8;
@@ -36,17 +37,17 @@ fn from_axis(axis: &AxisWeights) -> Option<AxisBlock<Scalar, N>> {
 }
 
 /// The box mean from its axes (`D` = 2 to 4) if every axis fits in [`N`] points.
-pub(crate) fn contract_few<const D: usize>(perlin: &Perlin, axes: &[AxisWeights; D]) -> Option<f64> {
+pub(crate) fn contract_few<const D: usize>(perm: &[u8; 256], fade: Fade, axes: &[AxisWeights; D]) -> Option<f64> {
     let mut blocks: [AxisBlock<Scalar, N>; D] =
         core::array::from_fn(|_| AxisBlock { residue: 0, points: 0, w: [[0.0]; N], psi: [[0.0]; N] });
     for (block, axis) in blocks.iter_mut().zip(axes) {
         *block = from_axis(axis)?;
     }
-    let tables = Tables::new(Scalar, perlin);
+    let tables = Tables::new(Scalar, perm, fade);
     let [value] = match D {
-        2 => contract::<Scalar, D, N, 64, false>(Scalar, &tables, &blocks, &blocks, 1).0,
-        3 => contract::<Scalar, D, N, 512, false>(Scalar, &tables, &blocks, &blocks, 1).0,
-        _ => contract::<Scalar, D, N, 4096, false>(Scalar, &tables, &blocks, &blocks, 1).0,
+        2 => contract::<Scalar, D, N, 64, 0>(Scalar, &tables, &blocks, &blocks, 1).0,
+        3 => contract::<Scalar, D, N, 512, 0>(Scalar, &tables, &blocks, &blocks, 1).0,
+        _ => contract::<Scalar, D, N, 4096, 0>(Scalar, &tables, &blocks, &blocks, 1).0,
     };
     Some(value)
 }

@@ -1,7 +1,8 @@
 //! The fade curves and the per-axis weights they define, at a point and averaged over a piece,
-//! written once over a lane type ([`crate::kernel::Simd`]).
+//! written once over a lane type ([`crate::kernel::Simd`]) and over the choice of curve
+//! ([`Curve`]: fixed at compile time, or a run-time [`Fade`]).
 
-use crate::kernel::{Scalar, Simd};
+use crate::kernel::lanes::{Scalar, Simd};
 
 /// The fade curve `f` that blends neighbouring lattice points along each axis.
 ///
@@ -51,10 +52,48 @@ impl<F: Copy> CornerWeights<F> {
     }
 }
 
-/// `f(t)`: the quintic fade when `Q`, else the cubic one (Horner).
+/// Which fade a kernel evaluates: [`Quintic`] or [`Cubic`], fixed at compile time (the scalar
+/// core: one kernel per fade, no branch inside), or a [`Fade`] value (the SIMD kernels: one
+/// kernel for both, a branch per fade evaluation that the predictor always gets right). Both
+/// run the same operations, so their results are the same bits.
+pub(crate) trait Curve: Copy {
+    /// Whether this is the quintic fade.
+    fn quintic(self) -> bool;
+}
+
+/// The quintic fade, chosen at compile time.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Quintic;
+
+/// The cubic fade, chosen at compile time.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Cubic;
+
+impl Curve for Quintic {
+    #[inline(always)]
+    fn quintic(self) -> bool {
+        true
+    }
+}
+
+impl Curve for Cubic {
+    #[inline(always)]
+    fn quintic(self) -> bool {
+        false
+    }
+}
+
+impl Curve for Fade {
+    #[inline(always)]
+    fn quintic(self) -> bool {
+        matches!(self, Self::Quintic)
+    }
+}
+
+/// `f(t)`: the quintic fade for `c`, else the cubic one (Horner).
 #[inline(always)]
-pub(crate) fn curve<S: Simd, const Q: bool>(s: S, t: S::F) -> S::F {
-    if Q {
+pub(crate) fn curve<S: Simd, C: Curve>(s: S, c: C, t: S::F) -> S::F {
+    if c.quintic() {
         t * t * t * (t * (t * s.splat(6.0) - s.splat(15.0)) + s.splat(10.0))
     } else {
         t * t * (s.splat(3.0) - s.splat(2.0) * t)
@@ -63,8 +102,8 @@ pub(crate) fn curve<S: Simd, const Q: bool>(s: S, t: S::F) -> S::F {
 
 /// Corner weights at the point `t` of a cell.
 #[inline(always)]
-pub(crate) fn at<S: Simd, const Q: bool>(s: S, t: S::F) -> CornerWeights<S::F> {
-    let f = curve::<S, Q>(s, t);
+pub(crate) fn at<S: Simd, C: Curve>(s: S, c: C, t: S::F) -> CornerWeights<S::F> {
+    let f = curve(s, c, t);
     let w_lo = s.splat(1.0) - f;
     CornerWeights { w_lo, w_hi: f, psi_lo: t * w_lo, psi_hi: (t - s.splat(1.0)) * f }
 }
@@ -75,7 +114,7 @@ pub(crate) fn at<S: Simd, const Q: bool>(s: S, t: S::F) -> CornerWeights<S::F> {
 /// `s_k = Σ_m u0^m u1^(k−m)`, a sum of non-negative terms, which equals `(k + 1)·u^k` when
 /// `u0 = u1 = u`, so a degenerate piece gives the point value (up to rounding).
 #[inline(always)]
-pub(crate) fn mean<S: Simd, const Q: bool>(s: S, u0: S::F, u1: S::F) -> CornerWeights<S::F> {
+pub(crate) fn mean<S: Simd, C: Curve>(s: S, c: C, u0: S::F, u1: S::F) -> CornerWeights<S::F> {
     // s_k = u1·s_{k−1} + u0^k unrolled twice, s_k = u1²·s_{k−2} + u0^(k−1)·s_1, so the
     // even and odd chains run side by side: half the latency, still no subtraction.
     let s1 = u1 + u0;
@@ -85,7 +124,7 @@ pub(crate) fn mean<S: Simd, const Q: bool>(s: S, u0: S::F, u1: S::F) -> CornerWe
     let s3 = (q2 + p2) * s1;
     let s4 = q2 * s2 + p3 * s1;
     // mean(f) and mean(t·f): coefficients c_k / (k + 1) against s_k.
-    let (f, tf) = if Q {
+    let (f, tf) = if c.quintic() {
         let p4 = p2 * p2;
         let s5 = q2 * s3 + p4 * s1;
         let s6 = q2 * s4 + p4 * u0 * s1;
@@ -102,10 +141,10 @@ pub(crate) fn mean<S: Simd, const Q: bool>(s: S, u0: S::F, u1: S::F) -> CornerWe
 
 /// [`mean`] over `[0, u]`, where `s_k = u^k`: the same values, fewer operations.
 #[inline(always)]
-pub(crate) fn mean_from_zero<S: Simd, const Q: bool>(s: S, u: S::F) -> CornerWeights<S::F> {
+pub(crate) fn mean_from_zero<S: Simd, C: Curve>(s: S, c: C, u: S::F) -> CornerWeights<S::F> {
     let u2 = u * u;
     let u3 = u2 * u;
-    let (f, tf) = if Q {
+    let (f, tf) = if c.quintic() {
         (
             u3 * (s.splat(2.5) + u * (u - s.splat(3.0))),
             u3 * u * (s.splat(2.0) + u * (s.splat(6.0 / 7.0) * u - s.splat(2.5))),
@@ -118,8 +157,8 @@ pub(crate) fn mean_from_zero<S: Simd, const Q: bool>(s: S, u: S::F) -> CornerWei
 
 /// `f′(t)`: `30t²(t − 1)²` (quintic) or `6t(1 − t)` (cubic).
 #[inline(always)]
-pub(crate) fn slope<S: Simd, const Q: bool>(s: S, t: S::F) -> S::F {
-    if Q {
+pub(crate) fn slope<S: Simd, C: Curve>(s: S, c: C, t: S::F) -> S::F {
+    if c.quintic() {
         let u = t * (t - s.splat(1.0));
         s.splat(30.0) * u * u
     } else {
@@ -130,8 +169,8 @@ pub(crate) fn slope<S: Simd, const Q: bool>(s: S, t: S::F) -> S::F {
 /// The derivatives of the corner weights at the point `t` of a cell: `−f′`, `f′`,
 /// `1 − f − t f′`, `f + (t − 1) f′`.
 #[inline(always)]
-pub(crate) fn at_slope<S: Simd, const Q: bool>(s: S, t: S::F) -> CornerWeights<S::F> {
-    let (f, d) = (curve::<S, Q>(s, t), slope::<S, Q>(s, t));
+pub(crate) fn at_slope<S: Simd, C: Curve>(s: S, c: C, t: S::F) -> CornerWeights<S::F> {
+    let (f, d) = (curve(s, c, t), slope(s, c, t));
     let one = s.splat(1.0);
     CornerWeights { w_lo: s.splat(0.0) - d, w_hi: d, psi_lo: one - f - t * d, psi_hi: f + (t - one) * d }
 }
@@ -140,14 +179,14 @@ pub(crate) fn at_slope<S: Simd, const Q: bool>(s: S, t: S::F) -> CornerWeights<S
 /// by the same divided differences as [`mean`] (no difference of end values, so no
 /// cancellation for short pieces), equal to [`at_slope`] when `u0 = u1`.
 #[inline(always)]
-pub(crate) fn mean_slope<S: Simd, const Q: bool>(s: S, u0: S::F, u1: S::F) -> CornerWeights<S::F> {
+pub(crate) fn mean_slope<S: Simd, C: Curve>(s: S, c: C, u0: S::F, u1: S::F) -> CornerWeights<S::F> {
     let s1 = u1 + u0;
     let (p2, q2) = (u0 * u0, u1 * u1);
     let p3 = p2 * u0;
     let s2 = q2 + u0 * s1;
     let s3 = (q2 + p2) * s1;
     // mean(f), mean(f′) and mean(t·f′): coefficients c_k / (k + 1) against s_k.
-    let (f, d, td) = if Q {
+    let (f, d, td) = if c.quintic() {
         let s4 = q2 * s2 + p3 * s1;
         let p4 = p2 * p2;
         let s5 = q2 * s3 + p4 * s1;
@@ -168,10 +207,7 @@ impl Fade {
     #[must_use]
     #[inline]
     pub fn eval(self, t: f64) -> f64 {
-        match self {
-            Self::Quintic => curve::<Scalar, true>(Scalar, t),
-            Self::Cubic => curve::<Scalar, false>(Scalar, t),
-        }
+        curve(Scalar, self, t)
     }
 
     /// The fade's steepest slope, `max f′`: `15/8` (quintic, at `t = 1/2`) or `3/2` (cubic).
@@ -206,46 +242,31 @@ impl Fade {
     /// Corner weights at the point `t` of a cell.
     #[inline(always)]
     pub(crate) fn at(self, t: f64) -> CornerWeights {
-        match self {
-            Self::Quintic => at::<Scalar, true>(Scalar, t),
-            Self::Cubic => at::<Scalar, false>(Scalar, t),
-        }
+        at(Scalar, self, t)
     }
 
     /// Corner weights averaged over the piece `[u0, u1]` of a cell (see [`mean`]).
     #[inline]
     pub(crate) fn mean(self, u0: f64, u1: f64) -> CornerWeights {
-        match self {
-            Self::Quintic => mean::<Scalar, true>(Scalar, u0, u1),
-            Self::Cubic => mean::<Scalar, false>(Scalar, u0, u1),
-        }
+        mean(Scalar, self, u0, u1)
     }
 
     /// Corner weights averaged over `[0, u]` (see [`mean_from_zero`]).
     #[cfg(test)]
     pub(crate) fn mean_from_zero(self, u: f64) -> CornerWeights {
-        match self {
-            Self::Quintic => mean_from_zero::<Scalar, true>(Scalar, u),
-            Self::Cubic => mean_from_zero::<Scalar, false>(Scalar, u),
-        }
+        mean_from_zero(Scalar, self, u)
     }
 
     /// The corner weights' derivatives at the point `t` of a cell (see [`at_slope`]).
     #[inline]
     pub(crate) fn at_slope(self, t: f64) -> CornerWeights {
-        match self {
-            Self::Quintic => at_slope::<Scalar, true>(Scalar, t),
-            Self::Cubic => at_slope::<Scalar, false>(Scalar, t),
-        }
+        at_slope(Scalar, self, t)
     }
 
     /// The means of the corner weights' derivatives over `[u0, u1]` (see [`mean_slope`]).
     #[inline]
     pub(crate) fn mean_slope(self, u0: f64, u1: f64) -> CornerWeights {
-        match self {
-            Self::Quintic => mean_slope::<Scalar, true>(Scalar, u0, u1),
-            Self::Cubic => mean_slope::<Scalar, false>(Scalar, u0, u1),
-        }
+        mean_slope(Scalar, self, u0, u1)
     }
 
     /// Corner weights averaged over a whole cell.

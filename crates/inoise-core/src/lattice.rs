@@ -1,6 +1,80 @@
-//! Splitting a coordinate exactly into a lattice cell and a fraction (docs/MATH.md §6).
+//! Splitting a coordinate exactly into a lattice cell and a fraction (docs/MATH.md §6): the
+//! rounding split every backend runs on its lanes, and the scalar split with its far path.
 
-use crate::kernel::{self, Scalar, ROUNDABLE, ROUNDER};
+use crate::kernel::lanes::{Scalar, Simd};
+
+/// `1.5 · 2^52`: for `|x| < 2^51`, `x + ROUNDER` lies in `[2^52, 2^53)`, where the spacing of
+/// doubles is 1, so the addition rounds `x` to the nearest integer and the low mantissa bits
+/// hold that integer plus `2^51` (≡ 0 mod 256).
+pub(crate) const ROUNDER: f64 = 6_755_399_441_055_744.0;
+
+/// Below `2^51` in magnitude the rounding addition is exact up to its intended rounding.
+pub(crate) const ROUNDABLE: f64 = 2_251_799_813_685_248.0;
+
+/// `x = cell + t` for `|x| < 2^51`: `cell` from the rounding addition, branch-free and without
+/// a float–integer conversion, one lower where that rounded up.
+///
+/// The one inexact case: for `x` in `(−2^−54, 0)`, `x + 1` rounds to 1, so the fraction would
+/// be 1; `x` is taken as the lattice point 0, a displacement below `2^−54`. `−0.0` is 0.
+#[inline(always)]
+pub(crate) fn split_near<S: Simd>(s: S, x: S::F) -> (S::F, S::F) {
+    let (one, zero, rounder) = (s.splat(1.0), s.splat(0.0), s.splat(ROUNDER));
+    let nearest = (x + rounder) - rounder;
+    // The sign bit, not `x < nearest`: it also catches −0.0 (fixed by the carry below). A
+    // coin flip for random input, so a mask, never a branch.
+    let below = s.sign(x - nearest);
+    let cell = nearest - s.mask(below, one);
+    let t = x - cell;
+    let carry = s.le(one, t);
+    (s.select(carry, cell + one, cell), s.select(carry, zero, t))
+}
+
+/// One axis of a block split at the lattice: `x = cell + t`, `t` in `[0, 1)`.
+#[derive(Clone, Copy)]
+pub(crate) struct BlockSplit<S: Simd> {
+    /// `floor(x)` (an integer-valued float).
+    pub cell: S::Block,
+    /// `x − cell`.
+    pub t: S::Block,
+    /// `cell mod 256`, per element.
+    pub residue: S::U8,
+    /// Bit `i` set where element `i` was split exactly (and so can be computed here).
+    pub ok: u64,
+}
+
+/// The first `chunks` chunks of a block split at the lattice. On lanes, [`split_near`]: exact
+/// for `|x| < 2^51`, the other lanes (huge, NaN, ±∞) not `ok`. On the one-lane [`Scalar`]
+/// backend, [`split`] with its far path: every input, always `ok` (non-finite input gives a
+/// NaN fraction).
+#[inline(always)]
+pub(crate) fn split_block<S: Simd>(s: S, x: &S::Block, chunks: usize) -> BlockSplit<S> {
+    if S::LANES * S::CHUNKS == 1 {
+        // `Scalar`: one element, moved through `f64` (free once inlined).
+        let mut v = [0.0];
+        if let Some(&x0) = x.as_ref().first() {
+            s.store(x0, &mut v);
+        }
+        let one = split(v[0]);
+        return BlockSplit {
+            cell: s.block(s.load(&[one.cell])),
+            t: s.block(s.load(&[one.t])),
+            residue: s.u8_splat(one.residue),
+            ok: 1,
+        };
+    }
+    let (mut cell, mut t, mut biased) = (*x, *x, *x);
+    let mut ok = 0;
+    let parts = cell.as_mut().iter_mut().zip(t.as_mut()).zip(biased.as_mut());
+    for (k, ((c, f), b)) in parts.enumerate().take(chunks) {
+        let xk = *b;
+        let (ck, tk) = split_near(s, xk);
+        ok |= s.bits(s.lt(s.abs(xk), s.splat(ROUNDABLE))) << (k * S::LANES);
+        *b = ck + s.splat(ROUNDER);
+        *c = ck;
+        *f = tk;
+    }
+    BlockSplit { cell, t, residue: s.low_bytes(&biased), ok }
+}
 
 /// Beyond 2^52 in magnitude every `f64` is an integer.
 const ALL_INTEGERS: f64 = 4_503_599_627_370_496.0;
@@ -18,14 +92,14 @@ pub(crate) struct Split {
 
 /// Splits `x` into lattice cell, its residue mod 256, and the fraction in the cell.
 ///
-/// For `|x| < 2^51` the cell comes from the rounding addition of [`kernel::split_near`], the
+/// For `|x| < 2^51` the cell comes from the rounding addition of [`split_near`], the
 /// same code every SIMD backend runs; larger magnitudes go through [`split_far`]. The one
 /// inexact case: for `x` in `(-2^-54, 0)`, `x + 1` rounds to 1, so `x` is taken as the lattice
 /// point 0, a displacement below 2^-54.
 #[inline(always)]
 pub(crate) fn split(x: f64) -> Split {
     if x.abs() < ROUNDABLE {
-        let (cell, t) = kernel::split_near(Scalar, x);
+        let (cell, t) = split_near(Scalar, x);
         // `cell + ROUNDER` holds the cell in its low mantissa bits (see `ROUNDER`).
         #[allow(clippy::cast_possible_truncation)]
         let residue = (cell + ROUNDER).to_bits() as u8;

@@ -98,17 +98,18 @@ impl Period {
     }
 }
 
-/// The noise of a periodic field at `p`, and with `SLOPE` its gradient: the `2^D` corners of
+/// The noise of a periodic field at `p`, and with `G = D` its gradient: the `2^D` corners of
 /// the cell, each hashed from its residues mod the periods (first axis outermost, as the
 /// kernels do), `value = Σ_corners Π_e w_e · g·(p − L)`. The value's operations do not depend
-/// on `SLOPE`, so a derivative's value is the point value bit for bit. NaN or ±∞ gives NaN
+/// on `G`, so a derivative's value is the point value bit for bit. NaN or ±∞ gives NaN
 /// (their fractions are NaN).
-pub(crate) fn point<const D: usize, const SLOPE: bool>(
+pub(crate) fn point<const D: usize, const G: usize>(
     perm: &[u8; 256],
     fade: Fade,
     periods: [Period; D],
     p: [f64; D],
-) -> (f64, [f64; D]) {
+) -> (f64, [f64; G]) {
+    const { assert!(G == 0 || G == D, "gradients: none or one per axis") };
     let mut low = [0u8; D];
     let mut high = [0u8; D];
     let mut t = [0.0; D];
@@ -120,11 +121,11 @@ pub(crate) fn point<const D: usize, const SLOPE: bool>(
         high[e] = periods[e].add(low[e], 1);
         t[e] = s.t;
         w[e] = fade.at(s.t);
-        if SLOPE {
+        if G > 0 {
             dw[e] = fade.at_slope(s.t);
         }
     }
-    let (mut value, mut grad) = (0.0, [0.0; D]);
+    let (mut value, mut grad) = (0.0, [0.0; G]);
     for corner in 0..(1usize << D) {
         // Bit `D − 1 − e` of `corner`: axis `e` at the cell's high side.
         let up = |e: usize| (corner >> (D - 1 - e)) & 1 == 1;
@@ -141,7 +142,7 @@ pub(crate) fn point<const D: usize, const SLOPE: bool>(
             dot += g[e] * if up(e) { t[e] - 1.0 } else { t[e] };
         }
         value += weight * dot;
-        if SLOPE {
+        if G > 0 {
             for (j, gj) in grad.iter_mut().enumerate() {
                 let mut others = 1.0;
                 for e in (0..D).filter(|&e| e != j) {

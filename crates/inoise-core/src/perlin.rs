@@ -2,7 +2,7 @@
 
 use crate::axis::AxisWeights;
 use crate::corners;
-use crate::fade::Fade;
+use crate::fade::{Cubic, Fade, Quintic};
 use crate::float::{widen, Float};
 use crate::grad::grad_of;
 use crate::kernel::{self, Scalar, Tables};
@@ -12,8 +12,6 @@ use crate::sum;
 use crate::tables::{self, Tables2};
 use crate::tables3::{self, Tables3};
 
-/// Prefix-sum tables built for a field's permutation, where it has them: 2D (O(1) boxes) and
-/// 3D (O(n) boxes).
 /// Each coordinate as a one-element block of the [`Scalar`] kernels.
 #[inline(always)]
 fn lanes<const D: usize>(p: [f64; D]) -> [[f64; 1]; D] {
@@ -24,6 +22,8 @@ fn lanes<const D: usize>(p: [f64; D]) -> [[f64; 1]; D] {
     out
 }
 
+/// Prefix-sum tables built for a field's permutation, where it has them: 2D (O(1) boxes) and
+/// 3D (O(n) boxes).
 #[derive(Clone, Copy, Debug, Default)]
 pub(crate) struct Accel<'a> {
     pub two: Option<Tables2<'a>>,
@@ -180,18 +180,6 @@ impl Perlin {
         Self { period, ..self }
     }
 
-    /// Whether some axis has a period below 256 (the kernels' fast paths do not apply).
-    #[inline(always)]
-    pub(crate) fn is_periodic(&self) -> bool {
-        self.period != period::PLAIN
-    }
-
-    /// [`period::point`] of this field: the periodic point evaluator, with `SLOPE` its gradient.
-    #[inline(always)]
-    fn periodic_point<const D: usize, const SLOPE: bool>(&self, p: [f64; D]) -> (f64, [f64; D]) {
-        period::point::<D, SLOPE>(&self.perm, self.fade, Period::of(self.period), p)
-    }
-
     /// The permutation table.
     ///
     /// ```
@@ -212,83 +200,119 @@ impl Perlin {
         self.fade
     }
 
+    /// Whether one of the first `D` axes (those a `D`-dimensional call uses) has a period
+    /// below 256, so that the kernels, which step through residues mod 256, do not apply.
+    /// The other axes' periods do not change the path, so they do not change a result's bits.
+    #[inline(always)]
+    pub(crate) fn is_periodic_in<const D: usize>(&self) -> bool {
+        let mut differ = 0;
+        for &p in self.period.iter().take(D) {
+            differ |= p ^ 256;
+        }
+        differ != 0
+    }
+
+    /// The point value at `p` and, for `G = D`, its gradient.
+    #[inline(always)]
+    pub(crate) fn point_any<const D: usize, const G: usize>(&self, p: [f64; D]) -> (f64, [f64; G]) {
+        if self.is_periodic_in::<D>() {
+            return period::point::<D, G>(&self.perm, self.fade, Period::of(self.period), p);
+        }
+        let tables = Tables::new(Scalar, &self.perm, self.fade);
+        let r = match self.fade {
+            Fade::Quintic => kernel::noise_with::<Scalar, Quintic, D, G>(Scalar, Quintic, &tables, &lanes(p), 1),
+            Fade::Cubic => kernel::noise_with::<Scalar, Cubic, D, G>(Scalar, Cubic, &tables, &lanes(p), 1),
+        };
+        (r.value[0], r.grad.map(|g| g[0]))
+    }
+
     #[inline(always)]
     pub(crate) fn point<T: Float, const D: usize>(&self, p: [T; D]) -> T {
-        if self.is_periodic() {
-            let (v, _) = self.periodic_point::<D, false>(widen(p));
-            return T::from_f64(v);
-        }
-        let (v, _) = kernel::noise(Scalar, &Tables::new(Scalar, self), &lanes(widen(p)), 1);
-        T::from_f64(v[0])
+        T::from_f64(self.point_any::<D, 0>(widen(p)).0)
     }
 
     #[inline(always)]
     pub(crate) fn point_deriv<T: Float, const D: usize>(&self, p: [T; D]) -> (T, [T; D]) {
-        if self.is_periodic() {
-            let (v, g) = self.periodic_point::<D, true>(widen(p));
-            return (T::from_f64(v), g.map(T::from_f64));
-        }
-        let (v, g, _) = kernel::noise_deriv(Scalar, &Tables::new(Scalar, self), &lanes(widen(p)), 1);
-        let mut grad = [T::from_f64(0.0); D];
-        for (o, ge) in grad.iter_mut().zip(g) {
-            *o = T::from_f64(ge[0]);
-        }
-        (T::from_f64(v[0]), grad)
+        let (v, g) = self.point_any::<D, D>(widen(p));
+        (T::from_f64(v), g.map(T::from_f64))
     }
 
-    /// The box mean in `f64`: NaN for any non-finite coordinate, axes swapped where reversed.
+    /// The box mean in `f64` and, for `G = D`, its gradient: NaN for any non-finite
+    /// coordinate, axes swapped where reversed, the point value (bit for bit) where every
+    /// axis has zero width.
     ///
-    /// The kernel takes boxes crossing at most one lattice line per axis (and all-degenerate
-    /// ones); the rest, non-finite coordinates among them (whose cells are ±∞ or NaN, so never
-    /// within one line of the other end), go to [`Self::large_box_mean`].
+    /// The kernel takes boxes crossing at most one lattice line per axis; the rest,
+    /// non-finite coordinates among them (whose cells are ±∞ or NaN, so never within one line
+    /// of the other end), and every box of a periodic field go to [`Self::large_box_mean`].
     ///
     /// `accel` holds prefix sums built for this permutation, if any.
     #[inline]
-    pub(crate) fn box_mean<T: Float, const D: usize>(&self, lo: [T; D], hi: [T; D], accel: Accel<'_>) -> T {
-        let (lo, hi) = (widen(lo), widen(hi));
-        if self.is_periodic() {
-            if lo == hi {
-                // All axes degenerate: the point value, bit for bit.
-                return T::from_f64(self.periodic_point::<D, false>(lo).0);
-            }
-            return T::from_f64(self.large_box_mean(lo, hi, accel));
-        }
-        let (v, ok) = kernel::box_mean(Scalar, &Tables::new(Scalar, self), &lanes(lo), &lanes(hi), 1);
-        if ok == 0 {
-            return T::from_f64(self.large_box_mean(lo, hi, accel));
-        }
-        T::from_f64(v[0])
-    }
-
-    /// Boxes crossing two or more lattice lines on some axis, non-finite input, and every box
-    /// and point of a periodic field. Out of line so the small-box path stays compact.
-    #[inline(never)]
-    fn large_box_mean<const D: usize>(&self, lo: [f64; D], hi: [f64; D], accel: Accel<'_>) -> f64 {
-        if lo.iter().chain(&hi).any(|v| !v.is_finite()) {
-            return f64::NAN;
-        }
-        self.contract_axes(&self.axes(lo, hi, AxisWeights::mean_in), accel)
-    }
-
-    /// [`Self::large_box_mean`] and its gradient: each component the same contraction with that
-    /// axis's weights replaced by their derivatives ([`AxisWeights::slope`]).
-    #[inline(never)]
-    fn large_box_mean_deriv<const D: usize>(
+    pub(crate) fn box_mean_any<const D: usize, const G: usize>(
         &self,
         lo: [f64; D],
         hi: [f64; D],
         accel: Accel<'_>,
-    ) -> (f64, [f64; D]) {
+    ) -> (f64, [f64; G]) {
+        if lo == hi {
+            return self.point_any::<D, G>(lo);
+        }
+        // An axis of width 2 or more crosses two lattice lines, which the kernel does not take
+        // (nor NaN, which fails the test too): straight to the large-box path.
+        let wide = lo.iter().zip(&hi).any(|(l, h)| !((h - l).abs() < 2.0));
+        if wide || self.is_periodic_in::<D>() {
+            return self.large_box_mean::<D, G>(lo, hi, accel);
+        }
+        let tables = Tables::new(Scalar, &self.perm, self.fade);
+        let (l, h) = (lanes(lo), lanes(hi));
+        let r = match self.fade {
+            Fade::Quintic => kernel::box_mean_with::<Scalar, Quintic, D, G>(Scalar, Quintic, &tables, &l, &h, 1),
+            Fade::Cubic => kernel::box_mean_with::<Scalar, Cubic, D, G>(Scalar, Cubic, &tables, &l, &h, 1),
+        };
+        if r.computed == 0 {
+            return self.large_box_mean::<D, G>(lo, hi, accel);
+        }
+        (r.value[0], r.grad.map(|g| g[0]))
+    }
+
+    #[inline(always)]
+    pub(crate) fn box_mean<T: Float, const D: usize>(&self, lo: [T; D], hi: [T; D], accel: Accel<'_>) -> T {
+        T::from_f64(self.box_mean_any::<D, 0>(widen(lo), widen(hi), accel).0)
+    }
+
+    #[inline(always)]
+    pub(crate) fn box_mean_deriv<T: Float, const D: usize>(
+        &self,
+        lo: [T; D],
+        hi: [T; D],
+        accel: Accel<'_>,
+    ) -> (T, [T; D]) {
+        let (v, g) = self.box_mean_any::<D, D>(widen(lo), widen(hi), accel);
+        (T::from_f64(v), g.map(T::from_f64))
+    }
+
+    /// Boxes crossing two or more lattice lines on some axis, non-finite input, and every box
+    /// of a periodic field; with `G = D` the gradient too, each component the same contraction
+    /// with that axis's weights replaced by their derivatives ([`AxisWeights::slope_in`]). Out
+    /// of line so the small-box path stays compact.
+    #[inline(never)]
+    fn large_box_mean<const D: usize, const G: usize>(
+        &self,
+        lo: [f64; D],
+        hi: [f64; D],
+        accel: Accel<'_>,
+    ) -> (f64, [f64; G]) {
         if lo.iter().chain(&hi).any(|v| !v.is_finite()) {
-            return (f64::NAN, [f64::NAN; D]);
+            return (f64::NAN, [f64::NAN; G]);
         }
         let axes = self.axes(lo, hi, AxisWeights::mean_in);
-        let slopes = self.axes(lo, hi, AxisWeights::slope_in);
-        let mut grad = [0.0; D];
-        for (k, (g, slope)) in grad.iter_mut().zip(slopes).enumerate() {
-            let mut with_slope = axes;
-            with_slope[k] = slope;
-            *g = self.contract_axes(&with_slope, accel);
+        let mut grad = [0.0; G];
+        if G > 0 {
+            let slopes = self.axes(lo, hi, AxisWeights::slope_in);
+            for (k, (g, slope)) in grad.iter_mut().zip(slopes).enumerate() {
+                let mut with_slope = axes;
+                with_slope[k] = slope;
+                *g = self.contract_axes(&with_slope, accel);
+            }
         }
         (self.contract_axes(&axes, accel), grad)
     }
@@ -311,7 +335,7 @@ impl Perlin {
     /// `Σ_L Σ_k g_k(L) Ψ̂_k(L_k) Π_{e≠k} Ŵ_e(L_e)` for per-axis weights of any size, by the
     /// cheapest strategy for them.
     fn contract_axes<const D: usize>(&self, axes: &[AxisWeights; D], accel: Accel<'_>) -> f64 {
-        if self.is_periodic() {
+        if self.is_periodic_in::<D>() {
             // The tables and the small-box kernel step through residues mod 256; the general
             // sums take each point's residue as given.
             return sum::contract(&self.perm, axes, grad_of::<D>);
@@ -329,38 +353,11 @@ impl Perlin {
         // A few cells per axis (at most 8 lattice points mod 256): the small-box kernel's
         // contraction, up to 8^D points, beats the general sums.
         if D >= 2 {
-            if let Some(value) = corners::contract_few(self, axes) {
+            if let Some(value) = corners::contract_few(&self.perm, self.fade, axes) {
                 return value;
             }
         }
         sum::contract(&self.perm, axes, grad_of::<D>)
-    }
-
-    /// The box mean and its gradient in `f64` (see [`Self::box_mean`]).
-    #[inline]
-    pub(crate) fn box_mean_deriv<T: Float, const D: usize>(
-        &self,
-        lo: [T; D],
-        hi: [T; D],
-        accel: Accel<'_>,
-    ) -> (T, [T; D]) {
-        let (lo, hi) = (widen(lo), widen(hi));
-        if self.is_periodic() {
-            let (v, g) = if lo == hi {
-                self.periodic_point::<D, true>(lo)
-            } else {
-                self.large_box_mean_deriv(lo, hi, accel)
-            };
-            return (T::from_f64(v), g.map(T::from_f64));
-        }
-        let (v, g, ok) =
-            kernel::box_mean_deriv(Scalar, &Tables::new(Scalar, self), &lanes(lo), &lanes(hi), 1);
-        let (v, g) = if ok == 0 { self.large_box_mean_deriv(lo, hi, accel) } else { (v[0], g.map(|b| b[0])) };
-        let mut grad = [T::from_f64(0.0); D];
-        for (o, ge) in grad.iter_mut().zip(g) {
-            *o = T::from_f64(ge);
-        }
-        (T::from_f64(v), grad)
     }
 
     /// No tables (1D and 4D have none).
@@ -640,6 +637,63 @@ impl Perlin {
     pub fn inoise4_deriv<T: Float>(&self, lo: impl Into<[T; 4]>, hi: impl Into<[T; 4]>) -> (T, [T; 4]) {
         self.box_mean_deriv(lo.into(), hi.into(), Accel::default())
     }
+}
+
+/// The scalar core's noise at `p` in dimension `D` (1 to 4): `perlin.noise3(p)` for `D = 3`
+/// and so on, for code generic over the dimension (a backend's fallback for the elements its
+/// kernels leave).
+///
+/// ```
+/// let n = inoise_core::Perlin::improved();
+/// assert_eq!(inoise_core::kernel::scalar_noise(&n, [0.3, 0.7]), n.noise2([0.3, 0.7]));
+/// ```
+#[must_use]
+#[inline]
+pub fn scalar_noise<const D: usize>(perlin: &Perlin, p: [f64; D]) -> f64 {
+    perlin.point(p)
+}
+
+/// The scalar core's mean over the box `[lo, hi]` in dimension `D` (1 to 4), any box:
+/// `perlin.inoise3(lo, hi)` for `D = 3` and so on.
+///
+/// ```
+/// let n = inoise_core::Perlin::improved();
+/// let (lo, hi) = ([0.3, 0.7, 2.0], [9.5, 0.8, 2.5]);
+/// assert_eq!(inoise_core::kernel::scalar_box_mean(&n, lo, hi), n.inoise3(lo, hi));
+/// ```
+#[must_use]
+#[inline]
+pub fn scalar_box_mean<const D: usize>(perlin: &Perlin, lo: [f64; D], hi: [f64; D]) -> f64 {
+    // The reference tables serve 2D and 3D only; `inoise1` and `inoise4` take none, and
+    // neither does this in those dimensions (the large-box path ignores them there).
+    perlin.box_mean(lo, hi, perlin.reference_accel())
+}
+
+/// The scalar core's noise and gradient at `p` in dimension `D` (1 to 4): `noise3_deriv` for
+/// `D = 3` and so on.
+///
+/// ```
+/// let n = inoise_core::Perlin::improved();
+/// assert_eq!(inoise_core::kernel::scalar_noise_deriv(&n, [0.3, 0.7]), n.noise2_deriv([0.3, 0.7]));
+/// ```
+#[must_use]
+#[inline]
+pub fn scalar_noise_deriv<const D: usize>(perlin: &Perlin, p: [f64; D]) -> (f64, [f64; D]) {
+    perlin.point_deriv(p)
+}
+
+/// The scalar core's box mean and gradient over `[lo, hi]` in dimension `D` (1 to 4), any
+/// box: `inoise3_deriv` for `D = 3` and so on.
+///
+/// ```
+/// let n = inoise_core::Perlin::improved();
+/// let (lo, hi) = ([0.3, 0.7, 2.0], [9.5, 0.8, 2.5]);
+/// assert_eq!(inoise_core::kernel::scalar_box_mean_deriv(&n, lo, hi), n.inoise3_deriv(lo, hi));
+/// ```
+#[must_use]
+#[inline]
+pub fn scalar_box_mean_deriv<const D: usize>(perlin: &Perlin, lo: [f64; D], hi: [f64; D]) -> (f64, [f64; D]) {
+    perlin.box_mean_deriv(lo, hi, perlin.reference_accel())
 }
 
 #[cfg(test)]

@@ -31,8 +31,9 @@ use crate::tables3::{fill_inner, fill_outer, Inner2, Outer, Tables3};
 pub struct TabledPerlin {
     noise: Perlin,
     /// `None` when the compile-time tables of the reference permutation apply, or when the
-    /// field is periodic (the tables hold sums over residues mod 256, which a shorter period
-    /// does not follow; such a field takes the table-free path).
+    /// field is periodic on axis 0 or 1, where neither table applies (they hold sums over
+    /// residues mod 256, which a shorter period does not follow; a call periodic on one of its
+    /// axes takes the table-free path).
     heap: Option<Heap>,
 }
 
@@ -58,10 +59,10 @@ fn zeroed_rows() -> Box<[[i16; 256]; 256]> {
 }
 
 impl TabledPerlin {
-    /// Builds the tables for `noise`'s permutation (about 200 000 additions). A periodic
-    /// field ([`Perlin::with_period`] below 256 on some axis) gets no tables: the tables
-    /// follow the permutation's own period, 256, so its means come from the table-free path
-    /// (the same results as [`Perlin`]'s).
+    /// Builds the tables for `noise`'s permutation (about 200 000 additions). The tables
+    /// follow the permutation's own period, 256, so a call on a field with a shorter period on
+    /// one of the call's axes ([`Perlin::with_period`]) takes the table-free path (the same
+    /// results as [`Perlin`]'s); a field periodic on axis 0 or 1 gets no tables at all.
     ///
     /// ```
     /// let t = inoise_core::TabledPerlin::new(inoise_core::Perlin::seeded(1));
@@ -70,7 +71,7 @@ impl TabledPerlin {
     #[must_use]
     pub fn new(noise: Perlin) -> Self {
         let reference = noise.reference_accel();
-        let heap = if noise.is_periodic() || (reference.two.is_some() && reference.three.is_some()) {
+        let heap = if noise.is_periodic_in::<2>() || (reference.two.is_some() && reference.three.is_some()) {
             None
         } else {
             let (mut t1, mut t0, mut t2) = (zeroed_rows(), zeroed_rows(), zeroed_rows());

@@ -188,46 +188,58 @@ impl FromStr for Backend {
     }
 }
 
-/// Work to run on one backend: generic over the lane type, so one source serves them all.
-pub(crate) trait Job {
+/// Work compiled for one backend's instructions: generic over the lane type, so one source
+/// serves them all. Jobs are small (a kernel over one stage of a batch, or a field's tables),
+/// so each backend compiles each kernel once, in a function of its own.
+pub(crate) trait Job<S> {
     type Output;
-    /// Runs on `s`, which the caller has compiled for (each backend's `run` is a
-    /// `#[target_feature]` function that inlines this).
-    fn run<S: Simd>(self, s: S) -> Self::Output;
-    /// Runs on the scalar core (kept apart from [`Self::run`] so that no block kernel is
-    /// compiled for the one-lane backend, which never runs one).
-    fn run_scalar(self) -> Self::Output;
+    /// Runs on `s`, inside the backend's `#[target_feature]` function ([`Token::run`]).
+    fn run(self, s: S) -> Self::Output;
 }
 
-/// Runs `job` on `backend`, or on the scalar core if this CPU lacks it.
+/// A backend's token: proof that its instructions run here, and the way in to them.
+pub(crate) trait Token: Simd {
+    /// Runs `job` compiled for this backend's instructions.
+    fn run<J: Job<Self>>(self, job: J) -> J::Output;
+}
+
+/// A batch to run on whichever backend [`dispatch`] picks.
+pub(crate) trait Batchable {
+    /// On backend `s`.
+    fn on<S: Token>(self, s: S);
+    /// On the scalar core.
+    fn on_scalar(self);
+}
+
+/// Runs `batch` on `backend`, or on the scalar core if this CPU lacks it.
 #[inline]
-pub(crate) fn dispatch<J: Job>(backend: Backend, job: J) -> J::Output {
+pub(crate) fn dispatch<B: Batchable>(backend: Backend, batch: B) {
     match backend {
         #[cfg(target_arch = "x86_64")]
         Backend::Avx512Vbmi => {
             if let Some(s) = Avx512Vbmi::new() {
-                return s.run(job);
+                return batch.on(s);
             }
         }
         #[cfg(target_arch = "x86_64")]
         Backend::Avx2 => {
             if let Some(s) = Avx2::new() {
-                return s.run(job);
+                return batch.on(s);
             }
         }
         #[cfg(all(target_arch = "aarch64", target_feature = "neon"))]
         Backend::Neon => {
             if let Some(s) = Neon::new() {
-                return s.run(job);
+                return batch.on(s);
             }
         }
         #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
         Backend::Simd128 => {
             if let Some(s) = Simd128::new() {
-                return s.run(job);
+                return batch.on(s);
             }
         }
         _ => {}
     }
-    job.run_scalar()
+    batch.on_scalar();
 }

@@ -305,7 +305,8 @@ mod tests {
     use core::marker::PhantomData;
 
     use crate::arch::avx512::Avx512;
-    use crate::drive::{Element, Field, Mean, MeanSlope, Noise, NoiseSlope, Op, Run, Slices};
+    use crate::backend::Batchable;
+    use crate::drive::{Boxes, Element, Field, Op, Points, Run, Slices};
     use inoise_core::Perlin;
 
     /// Kernel `K` on the AVX-512 backend without VBMI, over `lo..hi` (points: `lo`).
@@ -317,7 +318,7 @@ mod tests {
         grads: &mut [[f64; D]],
     ) {
         let io = &mut Slices { lo, hi, out, grads };
-        token.run(Run::<K, D, G> { field: Field::Perlin(perlin), io, op: PhantomData });
+        Run::<K, D, G> { field: Field::Perlin(perlin), io, op: PhantomData }.on(token);
     }
 
     fn same(a: f64, b: f64) -> bool {
@@ -355,39 +356,39 @@ mod tests {
                 let hi: std::vec::Vec<[f64; 3]> = lo.iter().map(|p| p.map(|x| x + next() * 1.4)).collect();
                 let mut out = std::vec![0.0f64; len];
                 let mut grads = std::vec![[0.0f64; 3]; len];
-                run::<Noise, _, 3, 0>(token, &perlin, (&lo, &lo), &mut out, &mut []);
+                run::<Points, _, 3, 0>(token, &perlin, (&lo, &lo), &mut out, &mut []);
                 for (p, o) in lo.iter().zip(&out) {
                     assert!(same(*o, perlin.noise3(*p)), "noise3 {p:?}: {o}");
                 }
-                run::<Mean, _, 3, 0>(token, &perlin, (&lo, &hi), &mut out, &mut []);
+                run::<Boxes, _, 3, 0>(token, &perlin, (&lo, &hi), &mut out, &mut []);
                 for ((a, b), o) in lo.iter().zip(&hi).zip(&out) {
                     assert!(same(*o, perlin.inoise3(*a, *b)), "inoise3 {a:?}..{b:?}: {o}");
                 }
-                run::<NoiseSlope, _, 3, 3>(token, &perlin, (&lo, &lo), &mut out, &mut grads);
+                run::<Points, _, 3, 3>(token, &perlin, (&lo, &lo), &mut out, &mut grads);
                 for ((p, o), g) in lo.iter().zip(&out).zip(&grads) {
                     let (v, d) = perlin.noise3_deriv(*p);
                     assert!(same(*o, v) && (0..3).all(|e| same(g[e], d[e])), "noise3_deriv {p:?}");
                 }
-                run::<MeanSlope, _, 3, 3>(token, &perlin, (&lo, &hi), &mut out, &mut grads);
+                run::<Boxes, _, 3, 3>(token, &perlin, (&lo, &hi), &mut out, &mut grads);
                 for (((a, b), o), g) in lo.iter().zip(&hi).zip(&out).zip(&grads) {
                     let (v, d) = perlin.inoise3_deriv(*a, *b);
                     assert!(same(*o, v) && (0..3).all(|e| same(g[e], d[e])), "inoise3_deriv {a:?}..{b:?}");
                 }
                 let (l2, h2): (std::vec::Vec<[f64; 2]>, std::vec::Vec<[f64; 2]>) =
                     lo.iter().zip(&hi).map(|(a, b)| ([a[0], a[1]], [b[0], b[1]])).unzip();
-                run::<Mean, _, 2, 0>(token, &perlin, (&l2, &h2), &mut out, &mut []);
+                run::<Boxes, _, 2, 0>(token, &perlin, (&l2, &h2), &mut out, &mut []);
                 for ((a, b), o) in l2.iter().zip(&h2).zip(&out) {
                     assert!(same(*o, perlin.inoise2(*a, *b)), "inoise2 {a:?}..{b:?}: {o}");
                 }
                 let (l1, h1): (std::vec::Vec<f64>, std::vec::Vec<f64>) =
                     lo.iter().zip(&hi).map(|(a, b)| (a[0], b[0])).unzip();
-                run::<Mean, _, 1, 0>(token, &perlin, (&l1, &h1), &mut out, &mut []);
+                run::<Boxes, _, 1, 0>(token, &perlin, (&l1, &h1), &mut out, &mut []);
                 for ((a, b), o) in l1.iter().zip(&h1).zip(&out) {
                     assert!(same(*o, perlin.inoise1(*a, *b)), "inoise1 {a}..{b}: {o}");
                 }
                 let p4: std::vec::Vec<[f64; 4]> =
                     lo.iter().map(|a| [a[0], a[1], a[2], a[0] - a[1]]).collect();
-                run::<Noise, _, 4, 0>(token, &perlin, (&p4, &p4), &mut out, &mut []);
+                run::<Points, _, 4, 0>(token, &perlin, (&p4, &p4), &mut out, &mut []);
                 for (p, o) in p4.iter().zip(&out) {
                     assert!(same(*o, perlin.noise4(*p)), "noise4 {p:?}: {o}");
                 }

@@ -1,58 +1,55 @@
-//! The batch driver, generic over the backend and over the kernel: inputs staged axis by axis
-//! in `f64`, [`STAGE`] elements at a time, run through one of the core's kernels a block at a
-//! time, octave by octave for fBm; the elements a kernel leaves (huge or non-finite
-//! coordinates, boxes crossing two or more lattice lines on an axis) go to the scalar core, so
-//! every result is the scalar core's.
+//! The batch driver: inputs staged axis by axis in `f64`, [`STAGE`] elements at a time, run
+//! through one of the core's kernels, octave by octave for fBm, summed in the scalar `Fbm`'s
+//! order; the elements a kernel leaves (huge or non-finite coordinates, boxes crossing two or
+//! more lattice lines on an axis) go to the scalar core, and zero-width boxes to the point
+//! kernel, so every result is the scalar core's.
+//!
+//! The driver itself runs no vector instruction: it moves `f64` stages. Each backend runs
+//! two kinds of [`Job`] compiled for its instructions: [`Prepare`] (the field's tables, once
+//! per batch) and [`Kernel`] (one kernel over one stage). So a backend compiles each kernel
+//! once per operation and dimension, as a function of its own, and the driver, the staging
+//! and the fBm octaves not at all.
 //!
 //! The slices are read and written through [`Io`], a trait object, a stage at a time: the
-//! driver and the kernels under it are then compiled once per kernel and dimension, not again
-//! for each element type (`f32`, `f64`) and slice shape.
-//!
-//! No closures in the driver or the kernels: a closure's body is compiled outside the
-//! backend's `#[target_feature]` function, where the kernels' intrinsics would not inline.
+//! driver is then compiled once per kernel and dimension, not again for each element type
+//! (`f32`, `f64`) and slice shape.
 
 use core::marker::PhantomData;
 
-use inoise_core::kernel::{self, Simd, Tables};
-use inoise_core::{Fbm, Octave, Perlin};
+use inoise_core::kernel::{self, Evaluated, Simd, Tables};
+use inoise_core::{Fade, Fbm, Octave, Perlin};
 
-use crate::backend::Job;
+use crate::backend::{Batchable, Job, Token};
 use crate::batch::BatchFloat;
 
 /// Elements staged per pass: the widest block (AVX-512, 64).
-const STAGE: usize = 64;
+pub(crate) const STAGE: usize = 64;
 
 /// Coordinates (or results) of up to [`STAGE`] elements, axis by axis.
 pub(crate) type Stage<const D: usize> = [[f64; STAGE]; D];
 
-/// One of the four kernels: values (`G = 0`) or values and gradients (`G = D`), at points or
-/// over boxes.
+/// One of the two kernels with `G` gradient components (`G` is 0, or `D` for gradients).
 pub(crate) trait Op<const D: usize, const G: usize> {
     /// Boxes (two corners per element) rather than points.
     const BOXES: bool;
-    /// The kernel on `chunks` chunks of a block (`hi` unused for points): results, gradients,
-    /// and a bit per lane it computed.
+    /// The kernel on `chunks` chunks of a block (`hi` unused for points).
     fn block<S: Simd>(
         s: S,
         tables: &Tables<'_, S, D>,
         lo: &[S::Block; D],
         hi: &[S::Block; D],
         chunks: usize,
-    ) -> (S::Block, [S::Block; G], u64);
+    ) -> Evaluated<S, G>;
     /// The scalar core on one element.
     fn one(perlin: &Perlin, lo: [f64; D], hi: [f64; D]) -> (f64, [f64; G]);
 }
 
-/// Noise at points.
-pub(crate) struct Noise;
-/// Box means.
-pub(crate) struct Mean;
-/// Noise and gradient at points.
-pub(crate) struct NoiseSlope;
-/// Box means and their gradients.
-pub(crate) struct MeanSlope;
+/// Noise (and gradients) at points.
+pub(crate) struct Points;
+/// Box means (and gradients).
+pub(crate) struct Boxes;
 
-impl<const D: usize> Op<D, 0> for Noise {
+impl<const D: usize, const G: usize> Op<D, G> for Points {
     const BOXES: bool = false;
     #[inline(always)]
     fn block<S: Simd>(
@@ -61,18 +58,22 @@ impl<const D: usize> Op<D, 0> for Noise {
         lo: &[S::Block; D],
         _: &[S::Block; D],
         chunks: usize,
-    ) -> (S::Block, [S::Block; 0], u64) {
-        let (v, ok) = kernel::noise(s, t, lo, chunks);
-        (v, [], ok)
+    ) -> Evaluated<S, G> {
+        kernel::noise(s, t, lo, chunks)
     }
     // Out of line: the fallback is rare, and one copy serves every backend.
     #[inline(never)]
-    fn one(perlin: &Perlin, p: [f64; D], _: [f64; D]) -> (f64, [f64; 0]) {
-        (kernel::scalar_noise(perlin, p), [])
+    fn one(perlin: &Perlin, p: [f64; D], _: [f64; D]) -> (f64, [f64; G]) {
+        if G == 0 {
+            (kernel::scalar_noise(perlin, p), [0.0; G])
+        } else {
+            let (v, g) = kernel::scalar_noise_deriv(perlin, p);
+            (v, widen_grad(g))
+        }
     }
 }
 
-impl<const D: usize> Op<D, 0> for Mean {
+impl<const D: usize, const G: usize> Op<D, G> for Boxes {
     const BOXES: bool = true;
     #[inline(always)]
     fn block<S: Simd>(
@@ -81,50 +82,28 @@ impl<const D: usize> Op<D, 0> for Mean {
         lo: &[S::Block; D],
         hi: &[S::Block; D],
         chunks: usize,
-    ) -> (S::Block, [S::Block; 0], u64) {
-        let (v, ok) = kernel::box_mean(s, t, lo, hi, chunks);
-        (v, [], ok)
+    ) -> Evaluated<S, G> {
+        kernel::box_mean(s, t, lo, hi, chunks)
     }
     #[inline(never)]
-    fn one(perlin: &Perlin, lo: [f64; D], hi: [f64; D]) -> (f64, [f64; 0]) {
-        (kernel::scalar_box_mean(perlin, lo, hi), [])
+    fn one(perlin: &Perlin, lo: [f64; D], hi: [f64; D]) -> (f64, [f64; G]) {
+        if G == 0 {
+            (kernel::scalar_box_mean(perlin, lo, hi), [0.0; G])
+        } else {
+            let (v, g) = kernel::scalar_box_mean_deriv(perlin, lo, hi);
+            (v, widen_grad(g))
+        }
     }
 }
 
-impl<const D: usize> Op<D, D> for NoiseSlope {
-    const BOXES: bool = false;
-    #[inline(always)]
-    fn block<S: Simd>(
-        s: S,
-        t: &Tables<'_, S, D>,
-        lo: &[S::Block; D],
-        _: &[S::Block; D],
-        chunks: usize,
-    ) -> (S::Block, [S::Block; D], u64) {
-        kernel::noise_deriv(s, t, lo, chunks)
+/// A gradient as the `G` components an operation has (`G = D` when it has any).
+#[inline(always)]
+fn widen_grad<const D: usize, const G: usize>(g: [f64; D]) -> [f64; G] {
+    let mut out = [0.0; G];
+    for (o, x) in out.iter_mut().zip(g) {
+        *o = x;
     }
-    #[inline(never)]
-    fn one(perlin: &Perlin, p: [f64; D], _: [f64; D]) -> (f64, [f64; D]) {
-        kernel::scalar_noise_deriv(perlin, p)
-    }
-}
-
-impl<const D: usize> Op<D, D> for MeanSlope {
-    const BOXES: bool = true;
-    #[inline(always)]
-    fn block<S: Simd>(
-        s: S,
-        t: &Tables<'_, S, D>,
-        lo: &[S::Block; D],
-        hi: &[S::Block; D],
-        chunks: usize,
-    ) -> (S::Block, [S::Block; D], u64) {
-        kernel::box_mean_deriv(s, t, lo, hi, chunks)
-    }
-    #[inline(never)]
-    fn one(perlin: &Perlin, lo: [f64; D], hi: [f64; D]) -> (f64, [f64; D]) {
-        kernel::scalar_box_mean_deriv(perlin, lo, hi)
-    }
+    out
 }
 
 /// A batch's slices as the driver sees them: `len` elements, staged and stored a stage at a
@@ -228,32 +207,11 @@ pub(crate) enum Field<'a> {
     Fbm(&'a Fbm),
 }
 
-/// Kernel `K` over a batch's slices: the [`Job`] the entry points dispatch.
-pub(crate) struct Run<'a, K, const D: usize, const G: usize> {
-    pub(crate) field: Field<'a>,
-    pub(crate) io: &'a mut dyn Io<D>,
-    pub(crate) op: PhantomData<K>,
-}
-
-impl<K: Op<D, G>, const D: usize, const G: usize> Job for Run<'_, K, D, G> {
-    type Output = ();
-    #[inline(always)]
-    fn run<S: Simd>(self, s: S) {
-        let (perlin, fbm) = self.field.parts();
-        let lanes = Lanes::<S, K, D> { s, tables: Tables::new(s, &perlin), op: PhantomData };
-        drive(&lanes, &perlin, fbm, self.io);
-    }
-
-    fn run_scalar(self) {
-        let (perlin, fbm) = self.field.parts();
-        drive(&OneByOne::<K>(PhantomData), &perlin, fbm, self.io);
-    }
-}
-
 impl<'a> Field<'a> {
-    /// Whether the field has a period below 256 on some axis.
-    pub(crate) fn is_periodic(self) -> bool {
-        self.parts().0.period() != [256; 4]
+    /// Whether the field has a period below 256 on one of the first `D` axes (those a batch
+    /// of dimension `D` uses; the others' periods do not matter to it).
+    pub(crate) fn is_periodic_in<const D: usize>(self) -> bool {
+        self.parts().0.period().iter().take(D).any(|&p| p != 256)
     }
 
     /// The noise, and the fBm if it is one.
@@ -282,8 +240,65 @@ impl Iterator for Layers {
     }
 }
 
-/// How a stage of elements is evaluated: kernel `K` a block at a time on a backend
-/// ([`Lanes`]), or the scalar core element by element ([`OneByOne`]).
+/// The [`Job`] that prepares a field's tables for a backend, once per batch.
+pub(crate) struct Prepare<'a, const D: usize> {
+    pub(crate) perm: &'a [u8; 256],
+    pub(crate) fade: Fade,
+}
+
+impl<'a, S: Simd + 'a, const D: usize> Job<S> for Prepare<'a, D> {
+    type Output = Tables<'a, S, D>;
+    #[inline(always)]
+    fn run(self, s: S) -> Tables<'a, S, D> {
+        Tables::new(s, self.perm, self.fade)
+    }
+}
+
+/// The [`Job`] that runs kernel `K` over one stage: `n` elements of `lo` (and `hi`) into `res`
+/// (and `grad`), a block at a time. Returns the bit masks of the elements left to the scalar
+/// core and of the zero-width boxes (for the point kernel).
+pub(crate) struct Kernel<'a, 't, S: Simd, K, const D: usize, const G: usize> {
+    tables: &'a Tables<'t, S, D>,
+    lo: &'a Stage<D>,
+    hi: &'a Stage<D>,
+    n: usize,
+    res: &'a mut [f64; STAGE],
+    grad: &'a mut [[f64; STAGE]; G],
+    op: PhantomData<K>,
+}
+
+impl<S: Simd, K: Op<D, G>, const D: usize, const G: usize> Job<S> for Kernel<'_, '_, S, K, D, G> {
+    type Output = (u64, u64);
+    #[inline(always)]
+    fn run(self, s: S) -> (u64, u64) {
+        let block = S::LANES * S::CHUNKS;
+        let (mut left, mut degenerate) = (0, 0);
+        let mut start = 0;
+        while start < self.n {
+            let m = (self.n - start).min(block);
+            let chunks = m.div_ceil(S::LANES);
+            let r = K::block(s, self.tables, &blocks(s, self.lo, start), &blocks(s, self.hi, start), chunks);
+            let dst = self.res.get_mut(start..).unwrap_or(&mut []);
+            for (c, o) in r.value.as_ref().iter().take(chunks).zip(dst.chunks_mut(S::LANES)) {
+                s.store(*c, o);
+            }
+            for (ge, ga) in r.grad.iter().zip(self.grad.iter_mut()) {
+                let gdst = ga.get_mut(start..).unwrap_or(&mut []);
+                for (c, o) in ge.as_ref().iter().take(chunks).zip(gdst.chunks_mut(S::LANES)) {
+                    s.store(*c, o);
+                }
+            }
+            let elements = if m >= 64 { u64::MAX } else { (1 << m) - 1 };
+            left |= (!r.computed & !r.degenerate & elements) << start;
+            degenerate |= (r.degenerate & elements) << start;
+            start += block;
+        }
+        (left, degenerate)
+    }
+}
+
+/// How a stage of elements is evaluated: kernel `K` on a backend ([`Lanes`]), or the scalar
+/// core element by element ([`OneByOne`]).
 trait Evaluate<const D: usize, const G: usize> {
     /// Boxes rather than points (whose `hi` is unused).
     const BOXES: bool;
@@ -297,7 +312,8 @@ trait Evaluate<const D: usize, const G: usize> {
     );
 }
 
-/// Kernel `K` on backend `S`, a block at a time, the scalar core for the elements it leaves.
+/// Kernel `K` on backend `S`, a stage at a time; the point kernel for zero-width boxes, the
+/// scalar core for the elements the kernels leave.
 struct Lanes<'t, S: Simd, K, const D: usize> {
     s: S,
     tables: Tables<'t, S, D>,
@@ -322,6 +338,53 @@ impl<K: Op<D, G>, const D: usize, const G: usize> Evaluate<D, G> for OneByOne<K>
     }
 }
 
+impl<S: Token, K: Op<D, G>, const D: usize, const G: usize> Evaluate<D, G> for Lanes<'_, S, K, D> {
+    const BOXES: bool = K::BOXES;
+    fn stage(
+        &self,
+        perlin: &Perlin,
+        (lo, hi): (&Stage<D>, &Stage<D>),
+        n: usize,
+        (res, grad): (&mut [f64; STAGE], &mut [[f64; STAGE]; G]),
+    ) {
+        let job = Kernel::<S, K, D, G> { tables: &self.tables, lo, hi, n, res, grad, op: PhantomData };
+        let (mut left, degenerate) = self.s.run(job);
+        if degenerate != 0 {
+            // Boxes of zero width on every axis: the point value, bit for bit.
+            let (mut points, mut point_grad) = ([0.0; STAGE], [[0.0; STAGE]; G]);
+            let job = Kernel::<S, Points, D, G> {
+                tables: &self.tables,
+                lo,
+                hi: lo,
+                n,
+                res: &mut points,
+                grad: &mut point_grad,
+                op: PhantomData,
+            };
+            let (point_left, _) = self.s.run(job);
+            let mut bits = degenerate;
+            while bits != 0 {
+                let i = bits.trailing_zeros() as usize;
+                bits &= bits - 1;
+                if let (Some(r), Some(p)) = (res.get_mut(i), points.get(i)) {
+                    *r = *p;
+                }
+                for (g, pg) in grad.iter_mut().zip(&point_grad) {
+                    if let (Some(r), Some(p)) = (g.get_mut(i), pg.get(i)) {
+                        *r = *p;
+                    }
+                }
+            }
+            left |= point_left & degenerate;
+        }
+        while left != 0 {
+            let i = left.trailing_zeros() as usize;
+            left &= left - 1;
+            one::<K, D, G>(perlin, (lo, hi), i, (res, grad));
+        }
+    }
+}
+
 /// Element `i` of `res` (and `res_grad`) from the scalar core.
 #[inline(always)]
 fn one<K: Op<D, G>, const D: usize, const G: usize>(
@@ -341,9 +404,31 @@ fn one<K: Op<D, G>, const D: usize, const G: usize>(
     }
 }
 
+/// Kernel `K` over a batch's slices: what the entry points dispatch to a backend.
+pub(crate) struct Run<'a, K, const D: usize, const G: usize> {
+    pub(crate) field: Field<'a>,
+    pub(crate) io: &'a mut dyn Io<D>,
+    pub(crate) op: PhantomData<K>,
+}
+
+impl<K: Op<D, G>, const D: usize, const G: usize> Batchable for Run<'_, K, D, G> {
+    /// On backend `s`: the field's tables prepared once, then the kernel a stage at a time.
+    fn on<S: Token>(self, s: S) {
+        let (perlin, fbm) = self.field.parts();
+        let tables = s.run(Prepare::<D> { perm: perlin.permutation(), fade: perlin.fade() });
+        let lanes = Lanes::<S, K, D> { s, tables, op: PhantomData };
+        drive(&lanes, &perlin, fbm, self.io);
+    }
+
+    /// On the scalar core, element by element.
+    fn on_scalar(self) {
+        let (perlin, fbm) = self.field.parts();
+        drive(&OneByOne::<K>(PhantomData), &perlin, fbm, self.io);
+    }
+}
+
 /// Runs `eval` over `io`, a stage at a time: the field once, or every octave of `fbm` summed
 /// in the scalar `Fbm`'s order (values by `amplitude`, gradients by `amplitude · frequency`).
-#[inline(always)]
 fn drive<V: Evaluate<D, G>, const D: usize, const G: usize>(
     eval: &V,
     perlin: &Perlin,
@@ -371,7 +456,7 @@ fn drive<V: Evaluate<D, G>, const D: usize, const G: usize>(
                 Some(o) => (octave_stage(&lo, o, n), if V::BOXES { octave_stage(&hi, o, n) } else { hi }),
             };
             // An octave of a periodic fBm may have a longer period than the field (the block
-            // kernels' `Lanes` only run plain fields, whose octaves all have period 256).
+            // kernels' `Lanes` only run fields plain on the batch's axes, whose octaves are too).
             let field = match (&layer, fbm) {
                 (Some(o), Some(f)) => f.octave_noise(o),
                 _ => *perlin,
@@ -384,44 +469,6 @@ fn drive<V: Evaluate<D, G>, const D: usize, const G: usize>(
         }
         io.put(start, &total, &grad);
         start += STAGE;
-    }
-}
-
-impl<S: Simd, K: Op<D, G>, const D: usize, const G: usize> Evaluate<D, G> for Lanes<'_, S, K, D> {
-    const BOXES: bool = K::BOXES;
-    #[inline(always)]
-    fn stage(
-        &self,
-        perlin: &Perlin,
-        (lo, hi): (&Stage<D>, &Stage<D>),
-        n: usize,
-        (res, res_grad): (&mut [f64; STAGE], &mut [[f64; STAGE]; G]),
-    ) {
-        let s = self.s;
-        let block = S::LANES * S::CHUNKS;
-        let mut start = 0;
-        while start < n {
-            let m = (n - start).min(block);
-            let chunks = m.div_ceil(S::LANES);
-            let (v, g, ok) = K::block(s, &self.tables, &blocks(s, lo, start), &blocks(s, hi, start), chunks);
-            let dst = res.get_mut(start..).unwrap_or(&mut []);
-            for (c, o) in v.as_ref().iter().take(chunks).zip(dst.chunks_mut(S::LANES)) {
-                s.store(*c, o);
-            }
-            for (ge, ga) in g.iter().zip(res_grad.iter_mut()) {
-                let gdst = ga.get_mut(start..).unwrap_or(&mut []);
-                for (c, o) in ge.as_ref().iter().take(chunks).zip(gdst.chunks_mut(S::LANES)) {
-                    s.store(*c, o);
-                }
-            }
-            let mut left = !ok & if m >= 64 { u64::MAX } else { (1 << m) - 1 };
-            while left != 0 {
-                let i = start + left.trailing_zeros() as usize;
-                left &= left - 1;
-                one::<K, D, G>(perlin, (lo, hi), i, (res, res_grad));
-            }
-            start += block;
-        }
     }
 }
 

@@ -1,106 +1,139 @@
 //! Point noise over a block: the classic lerp form over the `2^D` corners of each element's
-//! cell, `Σ_x w_x Σ_y w_y … g(L)·(p − L)`.
+//! cell, `Σ_x w_x Σ_y w_y … g(L)·(p − L)`, and with it, if asked, the gradient.
 
-use super::{Simd, Split, Tables};
-use crate::fade::{curve, slope, Fade};
+use super::lanes::Simd;
+use super::output::Evaluated;
+use super::tables::Tables;
+use crate::fade::{curve, slope, Curve};
+use crate::lattice::{split_block, BlockSplit};
 
 /// Corners of a 4D cell, the most any dimension has.
 const CORNERS: usize = 16;
 
-/// `Σ_corners Π_e w_e · dots[corner]`, one axis per level, the first axis outermost (corner
-/// index bits from the first axis down), as nested lerps on constant indices, so the corner
-/// values stay in registers.
-macro_rules! lerp {
-    ($dots:ident, $c:expr, $w:ident) => {
-        $w.0 * $dots[2 * $c] + $w.1 * $dots[2 * $c + 1]
+/// `$body` once for each corner index 0 to 15, bound to the constant `$c`.
+macro_rules! each_corner {
+    ($c:ident, $body:block) => {
+        each_corner!(@ $c, $body, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15)
     };
-    ($dots:ident, $c:expr, $w:ident $(, $rest:ident)+) => {
-        $w.0 * lerp!($dots, 2 * $c $(, $rest)+) + $w.1 * lerp!($dots, 2 * $c + 1 $(, $rest)+)
+    (@ $c:ident, $body:block, $($n:literal),+) => {
+        $({
+            const $c: usize = $n;
+            $body
+        })+
     };
 }
 
-/// The noise of dimension `D` at every element of a block (`x[e]` holds coordinate `e`), and
-/// the bit mask of the elements computed here (the others are for the scalar core). Only the
-/// first `chunks` chunks are computed (at least 1, at most [`Simd::CHUNKS`]); the others are
-/// left at zero.
+/// `Σ_corners Π_e w_e · dots[corner]`, one axis per level, the first axis outermost (corner
+/// index bits from the first axis down), as nested lerps on constant indices, so the corner
+/// values stay in registers. `$w` holds `(w₀, w₁, f′)` per axis; the axes are listed by index.
+macro_rules! lerp {
+    ($dots:ident, $c:expr, $w:ident; $e:literal) => {
+        $w[$e].0 * $dots[2 * $c] + $w[$e].1 * $dots[2 * $c + 1]
+    };
+    ($dots:ident, $c:expr, $w:ident; $e:literal $(, $rest:literal)+) => {
+        $w[$e].0 * lerp!($dots, 2 * $c, $w; $($rest),+) + $w[$e].1 * lerp!($dots, 2 * $c + 1, $w; $($rest),+)
+    };
+}
+
+/// The noise of dimension `D` at every element of a block (`x[e]` holds coordinate `e`), with
+/// `G = D` also its gradient (`G = 0`: none), on the field's fade. Only the first `chunks`
+/// chunks are computed (at least 1, at most [`Simd::CHUNKS`]); the others are left at zero.
+/// Elements with a coordinate of magnitude `2^51` or more, NaN or ±∞ are not computed (except
+/// on [`Scalar`](super::Scalar), which computes every element).
 ///
 /// ```
 /// use inoise_core::kernel::{self, Scalar, Tables};
 /// let n = inoise_core::Perlin::improved();
-/// let (v, _) = kernel::noise(Scalar, &Tables::<Scalar, 2>::new(Scalar, &n), &[[1.25], [3.5]], 1);
-/// assert_eq!(v[0], n.noise2([1.25, 3.5]));
+/// let t = Tables::<Scalar, 2>::new(Scalar, n.permutation(), n.fade());
+/// let r = kernel::noise::<_, 2, 0>(Scalar, &t, &[[1.25], [3.5]], 1);
+/// assert_eq!((r.value[0], r.computed), (n.noise2([1.25, 3.5]), 1));
+/// let r = kernel::noise::<_, 2, 2>(Scalar, &t, &[[1.25], [3.5]], 1);
+/// assert_eq!([r.grad[0][0], r.grad[1][0]], n.noise2_deriv([1.25, 3.5]).1);
 /// ```
 #[inline(always)]
-pub fn noise<S: Simd, const D: usize>(
+pub fn noise<S: Simd, const D: usize, const G: usize>(
     s: S,
     tables: &Tables<'_, S, D>,
     x: &[S::Block; D],
     chunks: usize,
-) -> (S::Block, u64) {
-    let chunks = chunks.clamp(1, S::CHUNKS);
-    // One kernel per fade, chosen once: a fade match per axis would cost a branch each.
-    let (v, ok) = match tables.fade {
-        Fade::Quintic => noise_with::<S, D, true>(s, tables, x, chunks),
-        Fade::Cubic => noise_with::<S, D, false>(s, tables, x, chunks),
-    };
-    (v, ok & tables.exact)
+) -> Evaluated<S, G> {
+    noise_with(s, tables.fade, tables, x, chunks)
 }
 
+/// [`noise`] on the fade `c` (a compile-time choice for the scalar core).
 #[inline(always)]
-fn noise_with<S: Simd, const D: usize, const Q: bool>(
+pub(crate) fn noise_with<S: Simd, C: Curve, const D: usize, const G: usize>(
     s: S,
+    c: C,
     tables: &Tables<'_, S, D>,
     x: &[S::Block; D],
     chunks: usize,
-) -> (S::Block, u64) {
-    let mut axes = [s.split(&x[0], chunks); D];
+) -> Evaluated<S, G> {
+    const { assert!(G == 0 || G == D, "gradients: none or one per axis") };
+    let chunks = chunks.clamp(1, S::CHUNKS);
+    let mut axes = [split_block(s, &x[0], chunks); D];
     for e in 1..D {
-        axes[e] = s.split(&x[e], chunks);
+        axes[e] = split_block(s, &x[e], chunks);
     }
     let grads = corner_gradients(s, tables, &axes);
     let one = s.splat(1.0);
-    let mut out = s.block(s.splat(0.0));
-    for (k, o) in out.as_mut().iter_mut().take(chunks).enumerate() {
+    let mut out = Evaluated::none(s, 0);
+    for k in 0..chunks {
         let mut t = [one; D];
-        let mut w = [(one, one); D];
+        let mut w = [(one, one, one); D];
         for ((te, we), axis) in t.iter_mut().zip(&mut w).zip(&axes) {
             *te = axis.t.as_ref()[k];
-            let w1 = curve::<S, Q>(s, *te);
-            *we = (one - w1, w1);
+            let w1 = curve(s, c, *te);
+            *we = (one - w1, w1, if G > 0 { slope(s, c, *te) } else { one });
         }
         // `g·(p − L)` at corner `c`, whose bit `D − 1 − e` says whether axis `e` is at the
-        // cell's high side.
+        // cell's high side; for the gradient, each corner's `g` is kept too.
         let mut dots = [one; CORNERS];
-        for (c, (dot, gc)) in dots.iter_mut().zip(&grads).enumerate().take(1 << D) {
-            for (e, (g, te)) in gc.iter().zip(t).enumerate() {
-                let g = s.grad_chunk(&tables.grad[e], g, k);
-                let d = if (c >> (D - 1 - e)) & 1 == 1 { te - one } else { te };
-                // The first product on its own: `0 + x` is not `x` for `x = −0`.
-                *dot = if e == 0 { g * d } else { *dot + g * d };
+        let mut g = [[one; D]; CORNERS];
+        // Unrolled by the macro (a loop over 16 corners is too long for the compiler to
+        // unroll on its own), so each corner's offsets are chosen at compile time.
+        each_corner!(CORNER, {
+            if CORNER < (1 << D) {
+                for e in 0..D {
+                    let ge = s.grad_chunk(&tables.grad[e], &grads[CORNER][e], k);
+                    if G > 0 {
+                        g[CORNER][e] = ge;
+                    }
+                    let d = if (CORNER >> (D - 1 - e)) & 1 == 1 { t[e] - one } else { t[e] };
+                    // The first product on its own: `0 + x` is not `x` for `x = −0`.
+                    dots[CORNER] = if e == 0 { ge * d } else { dots[CORNER] + ge * d };
+                }
+            }
+        });
+        if G == 0 {
+            out.value.as_mut()[k] = match D {
+                1 => lerp!(dots, 0, w; 0),
+                2 => lerp!(dots, 0, w; 0, 1),
+                3 => lerp!(dots, 0, w; 0, 1, 2),
+                _ => lerp!(dots, 0, w; 0, 1, 2, 3),
+            };
+        } else {
+            let (v, grad) = lerp_slope::<S, D, G>(dots, g, &w);
+            out.value.as_mut()[k] = v;
+            for (o, ge) in out.grad.iter_mut().zip(grad) {
+                o.as_mut()[k] = ge;
             }
         }
-        *o = match w.as_slice() {
-            [x] => lerp!(dots, 0, x),
-            [x, y] => lerp!(dots, 0, x, y),
-            [x, y, z] => lerp!(dots, 0, x, y, z),
-            [x, y, z, v] => lerp!(dots, 0, x, y, z, v),
-            _ => unreachable!("`Tables::new` admits dimensions 1 to 4"),
-        };
     }
-    let ok = axes.iter().fold(u64::MAX, |m, a| m & a.ok);
-    (out, ok)
+    out.computed = axes.iter().fold(u64::MAX, |m, a| m & a.ok) & super::lanes::lanes_mask(S::LANES * chunks);
+    out
 }
 
 /// [`lerp!`] with the gradient, level by level from the last axis up (the same operations on
 /// the same operands, so the value is [`lerp!`]'s bit for bit): corners `2j` and `2j + 1`
 /// become corner `j` by the lerp along axis `e` with `w = (w₀, w₁, f′)`, and that lerp adds
-/// `f′(t_e)·(b − a)` to the derivative along `e`. Returns `(value, [∂value/∂t_j; D])`.
+/// `f′(t_e)·(b − a)` to the derivative along `e`. Returns `(value, gradient)`.
 #[inline(always)]
-fn lerp_slope<S: Simd, const D: usize>(
+fn lerp_slope<S: Simd, const D: usize, const G: usize>(
     mut dots: [S::F; CORNERS],
     mut g: [[S::F; D]; CORNERS],
     w: &[(S::F, S::F, S::F); D],
-) -> (S::F, [S::F; D]) {
+) -> (S::F, [S::F; G]) {
     for (e, we) in w.iter().enumerate().rev() {
         // `j < 2^e ≤ 8`, so `2j + 1 < CORNERS`: the indices are in bounds.
         for j in 0..(1 << e) {
@@ -113,80 +146,15 @@ fn lerp_slope<S: Simd, const D: usize>(
                     *gi = *gi + we.2 * (b - a);
                 }
             }
-            dots[j] = we.0 * a + we.1 * b;
             g[j] = grad;
+            dots[j] = we.0 * a + we.1 * b;
         }
     }
-    (dots[0], g[0])
-}
-
-/// [`noise`] and its gradient: the value (bit for bit [`noise`]'s), `∂n/∂x_e` for each axis
-/// `e`, and the mask of elements computed here.
-///
-/// ```
-/// use inoise_core::kernel::{self, Scalar, Tables};
-/// let n = inoise_core::Perlin::improved();
-/// let t = Tables::<Scalar, 2>::new(Scalar, &n);
-/// let (v, [dx, dy], ok) = kernel::noise_deriv(Scalar, &t, &[[1.25], [3.5]], 1);
-/// assert_eq!((v[0], ok), (n.noise2([1.25, 3.5]), 1));
-/// assert_eq!((dx[0], dy[0]), { let (_, g) = n.noise2_deriv([1.25, 3.5]); (g[0], g[1]) });
-/// ```
-#[inline(always)]
-pub fn noise_deriv<S: Simd, const D: usize>(
-    s: S,
-    tables: &Tables<'_, S, D>,
-    x: &[S::Block; D],
-    chunks: usize,
-) -> (S::Block, [S::Block; D], u64) {
-    let chunks = chunks.clamp(1, S::CHUNKS);
-    let (v, g, ok) = match tables.fade {
-        Fade::Quintic => noise_deriv_with::<S, D, true>(s, tables, x, chunks),
-        Fade::Cubic => noise_deriv_with::<S, D, false>(s, tables, x, chunks),
-    };
-    (v, g, ok & tables.exact)
-}
-
-#[inline(always)]
-fn noise_deriv_with<S: Simd, const D: usize, const Q: bool>(
-    s: S,
-    tables: &Tables<'_, S, D>,
-    x: &[S::Block; D],
-    chunks: usize,
-) -> (S::Block, [S::Block; D], u64) {
-    let mut axes = [s.split(&x[0], chunks); D];
-    for e in 1..D {
-        axes[e] = s.split(&x[e], chunks);
+    let mut grad = [dots[0]; G];
+    for (o, gi) in grad.iter_mut().zip(g[0]) {
+        *o = gi;
     }
-    let grads = corner_gradients(s, tables, &axes);
-    let one = s.splat(1.0);
-    let mut out = s.block(s.splat(0.0));
-    let mut out_grad = [out; D];
-    for k in 0..chunks {
-        let mut t = [one; D];
-        let mut w = [(one, one, one); D];
-        for ((te, we), axis) in t.iter_mut().zip(&mut w).zip(&axes) {
-            *te = axis.t.as_ref()[k];
-            let w1 = curve::<S, Q>(s, *te);
-            *we = (one - w1, w1, slope::<S, Q>(s, *te));
-        }
-        // As in `noise_with`, keeping each corner's gradient for the derivatives.
-        let mut dots = [one; CORNERS];
-        let mut g = [[one; D]; CORNERS];
-        for (c, ((dot, gc), bytes)) in dots.iter_mut().zip(&mut g).zip(&grads).enumerate().take(1 << D) {
-            for (e, ((ge, b), te)) in gc.iter_mut().zip(bytes).zip(t).enumerate() {
-                *ge = s.grad_chunk(&tables.grad[e], b, k);
-                let d = if (c >> (D - 1 - e)) & 1 == 1 { te - one } else { te };
-                *dot = if e == 0 { *ge * d } else { *dot + *ge * d };
-            }
-        }
-        let (v, grad) = lerp_slope::<S, D>(dots, g, &w);
-        out.as_mut()[k] = v;
-        for (o, ge) in out_grad.iter_mut().zip(grad) {
-            o.as_mut()[k] = ge;
-        }
-    }
-    let ok = axes.iter().fold(u64::MAX, |m, a| m & a.ok);
-    (out, out_grad, ok)
+    (dots[0], grad)
 }
 
 /// The gradient components of every corner of every element's cell: the hash chains
@@ -195,7 +163,7 @@ fn noise_deriv_with<S: Simd, const D: usize, const Q: bool>(
 fn corner_gradients<S: Simd, const D: usize>(
     s: S,
     tables: &Tables<'_, S, D>,
-    axes: &[Split<S>; D],
+    axes: &[BlockSplit<S>; D],
 ) -> [[S::GradBytes; D]; CORNERS] {
     let mut hash = [s.u8_splat(0); CORNERS];
     let mut count = 1;

@@ -28,7 +28,7 @@ use core::ops::{Add, BitAnd, BitOr, Div, Mul, Not, Sub};
 
 use inoise_core::kernel::{Component, Simd};
 
-use crate::backend::Job;
+use crate::backend::{Job, Token};
 
 /// Proof that this CPU runs AVX2: only [`Avx2::new`] makes one.
 #[derive(Clone, Copy, Debug)]
@@ -47,16 +47,21 @@ impl Avx2 {
         ok.then_some(Self { _private: () })
     }
 
-    /// Runs `job` on this backend, compiled for AVX2.
+}
+
+impl Token for Avx2 {
+    /// Runs `job` compiled for AVX2.
     #[inline]
-    pub(crate) fn run<J: Job>(self, job: J) -> J::Output {
+    fn run<J: Job<Self>>(self, job: J) -> J::Output {
         // SAFETY: `self` exists, so AVX2 was detected on this CPU (`Avx2::new`).
         unsafe { run_avx2(self, job) }
     }
 }
 
+/// A job compiled for AVX2: one function per job type, never inlined into its (non-AVX2)
+/// caller, so each kernel is compiled once, on its own.
 #[target_feature(enable = "avx2")]
-fn run_avx2<J: Job>(s: Avx2, job: J) -> J::Output {
+fn run_avx2<J: Job<Avx2>>(s: Avx2, job: J) -> J::Output {
     job.run(s)
 }
 

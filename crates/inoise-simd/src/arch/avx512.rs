@@ -29,7 +29,7 @@ use core::ops::{Add, BitAnd, BitOr, Div, Mul, Not, Sub};
 
 use inoise_core::kernel::{Component, Simd};
 
-use crate::backend::Job;
+use crate::backend::{Job, Token};
 
 /// Proof that this CPU runs AVX-512 F and BW, and VBMI if `VBMI`: only [`Avx512::new`] makes
 /// one. The backend is `Avx512<true>`; `Avx512<false>` exists for the tests.
@@ -56,9 +56,12 @@ impl<const VBMI: bool> Avx512<VBMI> {
         ok.then_some(Self { _private: () })
     }
 
-    /// Runs `job` on this backend, compiled for AVX-512 (with VBMI if `VBMI`).
+}
+
+impl<const VBMI: bool> Token for Avx512<VBMI> {
+    /// Runs `job` compiled for AVX-512 (with VBMI if `VBMI`).
     #[inline]
-    pub(crate) fn run<J: Job>(self, job: J) -> J::Output {
+    fn run<J: Job<Self>>(self, job: J) -> J::Output {
         if VBMI {
             // SAFETY: `self` exists, so AVX-512 F, BW and VBMI were detected (`Avx512::new`).
             unsafe { run_vbmi(self, job) }
@@ -69,13 +72,15 @@ impl<const VBMI: bool> Avx512<VBMI> {
     }
 }
 
+/// A job compiled for AVX-512 with VBMI: one function per job type (see `run_avx2`).
 #[target_feature(enable = "avx2,avx512f,avx512bw,avx512vbmi")]
-fn run_vbmi<J: Job, const VBMI: bool>(s: Avx512<VBMI>, job: J) -> J::Output {
+fn run_vbmi<J: Job<Avx512<VBMI>>, const VBMI: bool>(s: Avx512<VBMI>, job: J) -> J::Output {
     job.run(s)
 }
 
+/// A job compiled for AVX-512 F and BW.
 #[target_feature(enable = "avx2,avx512f,avx512bw")]
-fn run_bw<J: Job, const VBMI: bool>(s: Avx512<VBMI>, job: J) -> J::Output {
+fn run_bw<J: Job<Avx512<VBMI>>, const VBMI: bool>(s: Avx512<VBMI>, job: J) -> J::Output {
     job.run(s)
 }
 

@@ -21,7 +21,7 @@ use core::ops::{Add, BitAnd, BitOr, Div, Mul, Not, Sub};
 
 use inoise_core::kernel::{Component, Simd};
 
-use crate::backend::Job;
+use crate::backend::{Job, Token};
 
 /// The NEON backend (always available where this module is compiled).
 #[derive(Clone, Copy, Debug)]
@@ -35,12 +35,21 @@ impl Neon {
     pub(crate) fn new() -> Option<Self> {
         Some(Self { _private: () })
     }
+}
 
-    /// Runs `job` on this backend.
+impl Token for Neon {
+    /// Runs `job` (the instructions are enabled at compile time, so any function can).
     #[inline]
-    pub(crate) fn run<J: Job>(self, job: J) -> J::Output {
-        job.run(self)
+    fn run<J: Job<Self>>(self, job: J) -> J::Output {
+        run_neon(self, job)
     }
+}
+
+/// A job in a function of its own, as on the x86 backends (`run_avx2`): each kernel compiled
+/// once, not inlined into the driver.
+#[inline(never)]
+fn run_neon<J: Job<Neon>>(s: Neon, job: J) -> J::Output {
+    job.run(s)
 }
 
 /// Two `f64` lanes.

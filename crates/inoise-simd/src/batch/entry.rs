@@ -7,9 +7,8 @@ use core::marker::PhantomData;
 
 use inoise_core::{Fbm, Perlin};
 
-use crate::backend::{dispatch, Backend, Job};
-
-use crate::drive::{Field, Io, Mean, MeanSlope, Noise, NoiseSlope, Op, Run, Slices};
+use crate::backend::{dispatch, Backend, Batchable};
+use crate::drive::{Boxes, Field, Io, Op, Points, Run, Slices};
 
 /// Calls `$m!($($args)*; dims)`, `dims` one entry per dimension: its number, element and
 /// gradient types (in terms of `Self`), the names of its batch functions and of the scalar
@@ -49,31 +48,31 @@ macro_rules! entry_impl {
             $(
                 fn $noise(b: Backend, f: &Perlin, input: &[$pt], out: &mut [Self]) {
                     let grads: &mut [$gt] = &mut [];
-                    run::<Noise, $d, 0>(b, Field::Perlin(f), &mut Slices { lo: input, hi: input, out, grads });
+                    run::<Points, $d, 0>(b, Field::Perlin(f), &mut Slices { lo: input, hi: input, out, grads });
                 }
                 fn $inoise(b: Backend, f: &Perlin, lo: &[$pt], hi: &[$pt], out: &mut [Self]) {
                     let grads: &mut [$gt] = &mut [];
-                    run::<Mean, $d, 0>(b, Field::Perlin(f), &mut Slices { lo, hi, out, grads });
+                    run::<Boxes, $d, 0>(b, Field::Perlin(f), &mut Slices { lo, hi, out, grads });
                 }
                 fn $nd(b: Backend, f: &Perlin, input: &[$pt], out: &mut [Self], grads: &mut [$gt]) {
-                    run::<NoiseSlope, $d, $d>(b, Field::Perlin(f), &mut Slices { lo: input, hi: input, out, grads });
+                    run::<Points, $d, $d>(b, Field::Perlin(f), &mut Slices { lo: input, hi: input, out, grads });
                 }
                 fn $id(b: Backend, f: &Perlin, lo: &[$pt], hi: &[$pt], out: &mut [Self], grads: &mut [$gt]) {
-                    run::<MeanSlope, $d, $d>(b, Field::Perlin(f), &mut Slices { lo, hi, out, grads });
+                    run::<Boxes, $d, $d>(b, Field::Perlin(f), &mut Slices { lo, hi, out, grads });
                 }
                 fn $fbm(b: Backend, f: &Fbm, input: &[$pt], out: &mut [Self]) {
                     let grads: &mut [$gt] = &mut [];
-                    run::<Noise, $d, 0>(b, Field::Fbm(f), &mut Slices { lo: input, hi: input, out, grads });
+                    run::<Points, $d, 0>(b, Field::Fbm(f), &mut Slices { lo: input, hi: input, out, grads });
                 }
                 fn $ifbm(b: Backend, f: &Fbm, lo: &[$pt], hi: &[$pt], out: &mut [Self]) {
                     let grads: &mut [$gt] = &mut [];
-                    run::<Mean, $d, 0>(b, Field::Fbm(f), &mut Slices { lo, hi, out, grads });
+                    run::<Boxes, $d, 0>(b, Field::Fbm(f), &mut Slices { lo, hi, out, grads });
                 }
                 fn $fd(b: Backend, f: &Fbm, input: &[$pt], out: &mut [Self], grads: &mut [$gt]) {
-                    run::<NoiseSlope, $d, $d>(b, Field::Fbm(f), &mut Slices { lo: input, hi: input, out, grads });
+                    run::<Points, $d, $d>(b, Field::Fbm(f), &mut Slices { lo: input, hi: input, out, grads });
                 }
                 fn $ifd(b: Backend, f: &Fbm, lo: &[$pt], hi: &[$pt], out: &mut [Self], grads: &mut [$gt]) {
-                    run::<MeanSlope, $d, $d>(b, Field::Fbm(f), &mut Slices { lo, hi, out, grads });
+                    run::<Boxes, $d, $d>(b, Field::Fbm(f), &mut Slices { lo, hi, out, grads });
                 }
             )*
         }
@@ -81,13 +80,13 @@ macro_rules! entry_impl {
 }
 
 /// Kernel `K` over `io` on backend `b`: one copy per kernel and dimension, shared by both
-/// element types. A field with a period below 256 goes straight to the scalar core: the block
-/// kernels compute none of its elements (see `inoise_core::kernel::Tables`).
+/// element types. A field with a period below 256 on one of the `D` axes goes straight to the
+/// scalar core: the block kernels evaluate the plain field (see `inoise_core::kernel::Tables`).
 #[inline(never)]
 fn run<K: Op<D, G>, const D: usize, const G: usize>(b: Backend, field: Field<'_>, io: &mut dyn Io<D>) {
     let job = Run::<K, D, G> { field, io, op: PhantomData };
-    if field.is_periodic() {
-        job.run_scalar();
+    if field.is_periodic_in::<D>() {
+        job.on_scalar();
     } else {
         dispatch(b, job);
     }

@@ -1,0 +1,237 @@
+//! The lane abstraction every kernel is written over: [`Simd`], its one-lane implementation
+//! [`Scalar`] (what every method of `Perlin` runs), and the per-lane choice [`pick!`]. A leaf
+//! module: it depends on nothing else in the crate but the gradient tables' layout.
+
+use core::ops::{Add, BitAnd, BitOr, Div, Mul, Not, Sub};
+
+use crate::grad::Component;
+
+/// A lane type: the operations the kernels are made of.
+///
+/// Implementations must give IEEE double results lane by lane for the arithmetic (`+`, `−`,
+/// `×`, `÷` correctly rounded, no contraction into fused multiply-adds) and the exact
+/// semantics documented on each method; that is what makes every backend's bits the scalar
+/// ones. A value of a backend's types should exist only where its instructions run (a
+/// token type proves it), so the methods can be safe.
+pub trait Simd: Copy + 'static {
+    /// [`Self::LANES`] `f64` lanes.
+    type F: Copy
+        + Add<Output = Self::F>
+        + Sub<Output = Self::F>
+        + Mul<Output = Self::F>
+        + Div<Output = Self::F>;
+    /// One boolean per lane of [`Self::F`].
+    type M: Copy + BitAnd<Output = Self::M> + BitOr<Output = Self::M> + Not<Output = Self::M>;
+    /// One byte per element of a block: lattice residues and hash values.
+    type U8: Copy;
+    /// [`Self::CHUNKS`] values of [`Self::F`]: one coordinate of every element of a block.
+    type Block: Copy + AsRef<[Self::F]> + AsMut<[Self::F]>;
+    /// The 256-entry permutation, prepared for [`Self::lookup`].
+    type Perm<'a>: Copy
+    where
+        Self: 'a;
+    /// One component of a dimension's gradients, prepared for [`Self::grad_lookup`].
+    type Grad<'a>: Copy
+    where
+        Self: 'a;
+    /// One gradient component for every element of a block, as [`Self::grad_lookup`] leaves
+    /// it for [`Self::grad_chunk`] to read.
+    type GradBytes: Copy + Default;
+
+    /// Lanes of [`Self::F`].
+    const LANES: usize;
+    /// [`Self::F`] values per [`Self::Block`]; a block holds `LANES × CHUNKS` elements.
+    const CHUNKS: usize;
+
+    /// Every lane `v`.
+    fn splat(self, v: f64) -> Self::F;
+    /// Lanes from `x[..LANES]`; lanes past the end of `x` are NaN.
+    fn load(self, x: &[f64]) -> Self::F;
+    /// Writes the lanes to `out[..LANES]` (as many as fit).
+    fn store(self, v: Self::F, out: &mut [f64]);
+    /// Every chunk `v`.
+    fn block(self, v: Self::F) -> Self::Block;
+    /// `|a|`.
+    fn abs(self, a: Self::F) -> Self::F;
+    /// `a < b` (false where either is NaN).
+    fn lt(self, a: Self::F, b: Self::F) -> Self::M;
+    /// `a ≤ b` (false where either is NaN).
+    fn le(self, a: Self::F, b: Self::F) -> Self::M;
+    /// `a == b` (false where either is NaN; `−0 == +0`).
+    fn eq(self, a: Self::F, b: Self::F) -> Self::M;
+    /// Lanes whose sign bit is set (`−0.0` included).
+    fn sign(self, a: Self::F) -> Self::M;
+    /// `m ? a : b`, lane by lane.
+    fn select(self, m: Self::M, a: Self::F, b: Self::F) -> Self::F;
+    /// `m ? a : +0.0`, lane by lane, without a branch: for conditions no predictor can guess.
+    fn mask(self, m: Self::M, a: Self::F) -> Self::F;
+    /// Bit `i` set where lane `i` of `m` is.
+    fn bits(self, m: Self::M) -> u64;
+
+    /// Every byte `v`.
+    fn u8_splat(self, v: u8) -> Self::U8;
+    /// `a + b` mod 256, byte by byte.
+    fn u8_add(self, a: Self::U8, b: Self::U8) -> Self::U8;
+    /// Byte `i` of the result is the low byte of the bits of element `i` of `v`: the
+    /// residue mod 256 of a lattice cell `c` when `v` holds `c + 1.5·2^52` with `|c| < 2^51`.
+    fn low_bytes(self, v: &Self::Block) -> Self::U8;
+    /// The permutation prepared for lookups.
+    fn perm(self, table: &[u8; 256]) -> Self::Perm<'_>;
+    /// `table[i]` for every byte `i`.
+    fn lookup(self, table: &Self::Perm<'_>, i: Self::U8) -> Self::U8;
+    /// A gradient component prepared for lookups.
+    fn grad(self, component: &'static Component) -> Self::Grad<'static>;
+    /// The gradient component of every hash byte `h` (taken mod 32).
+    fn grad_lookup(self, table: &Self::Grad<'_>, h: Self::U8) -> Self::GradBytes;
+    /// Chunk `k` of a [`Self::grad_lookup`] result as `f64` lanes (the table's values exactly).
+    fn grad_chunk(self, table: &Self::Grad<'_>, g: &Self::GradBytes, k: usize) -> Self::F;
+
+    /// Whether every lane of `m` is set.
+    #[inline(always)]
+    fn all(self, m: Self::M) -> bool {
+        self.bits(m) == lanes_mask(Self::LANES)
+    }
+}
+
+/// The low `n` bits set.
+#[inline(always)]
+pub(crate) const fn lanes_mask(n: usize) -> u64 {
+    if n >= 64 {
+        u64::MAX
+    } else {
+        (1 << n) - 1
+    }
+}
+
+/// The one-lane backend: plain `f64` arithmetic and the permutation indexed directly. Its
+/// blocks are split with the far path too (`lattice::split_block`), so every input is
+/// handled here.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Scalar;
+
+impl Simd for Scalar {
+    type F = f64;
+    /// All ones or all zeros: [`Simd::mask`] is bitwise, [`Simd::select`] a plain `if`
+    /// (a branch or a conditional move, whichever the compiler finds cheaper).
+    type M = u64;
+    type U8 = u8;
+    type Block = [f64; 1];
+    type Perm<'a> = &'a [u8; 256];
+    type Grad<'a> = &'a [f64; 32];
+    /// The hash itself: the component is read from the table directly.
+    type GradBytes = u8;
+    const LANES: usize = 1;
+    const CHUNKS: usize = 1;
+
+    #[inline(always)]
+    fn splat(self, v: f64) -> f64 {
+        v
+    }
+    #[inline(always)]
+    fn load(self, x: &[f64]) -> f64 {
+        x.first().copied().unwrap_or(f64::NAN)
+    }
+    #[inline(always)]
+    fn store(self, v: f64, out: &mut [f64]) {
+        if let Some(o) = out.first_mut() {
+            *o = v;
+        }
+    }
+    #[inline(always)]
+    fn block(self, v: f64) -> [f64; 1] {
+        [v]
+    }
+    #[inline(always)]
+    fn abs(self, a: f64) -> f64 {
+        a.abs()
+    }
+    #[inline(always)]
+    fn lt(self, a: f64, b: f64) -> u64 {
+        u64::from(a < b).wrapping_neg()
+    }
+    #[inline(always)]
+    fn le(self, a: f64, b: f64) -> u64 {
+        u64::from(a <= b).wrapping_neg()
+    }
+    #[inline(always)]
+    fn eq(self, a: f64, b: f64) -> u64 {
+        u64::from(a == b).wrapping_neg()
+    }
+    #[inline(always)]
+    #[allow(clippy::cast_possible_wrap, clippy::cast_sign_loss)]
+    fn sign(self, a: f64) -> u64 {
+        ((a.to_bits() as i64) >> 63) as u64
+    }
+    #[inline(always)]
+    fn select(self, m: u64, a: f64, b: f64) -> f64 {
+        if m == 0 {
+            b
+        } else {
+            a
+        }
+    }
+    #[inline(always)]
+    fn mask(self, m: u64, a: f64) -> f64 {
+        f64::from_bits(a.to_bits() & m)
+    }
+    #[inline(always)]
+    fn bits(self, m: u64) -> u64 {
+        m & 1
+    }
+    #[inline(always)]
+    fn u8_splat(self, v: u8) -> u8 {
+        v
+    }
+    #[inline(always)]
+    fn u8_add(self, a: u8, b: u8) -> u8 {
+        a.wrapping_add(b)
+    }
+    #[inline(always)]
+    #[allow(clippy::cast_possible_truncation)]
+    fn low_bytes(self, v: &[f64; 1]) -> u8 {
+        v[0].to_bits() as u8
+    }
+    #[inline(always)]
+    fn perm(self, table: &[u8; 256]) -> &[u8; 256] {
+        table
+    }
+    #[inline(always)]
+    fn lookup(self, table: &&[u8; 256], i: u8) -> u8 {
+        table[usize::from(i)]
+    }
+    #[inline(always)]
+    fn grad(self, component: &'static Component) -> &'static [f64; 32] {
+        &component.values
+    }
+    #[inline(always)]
+    fn grad_lookup(self, _table: &&[f64; 32], h: u8) -> u8 {
+        h
+    }
+    #[inline(always)]
+    fn grad_chunk(self, table: &&[f64; 32], g: &u8, _k: usize) -> f64 {
+        table[usize::from(g & 31)]
+    }
+}
+
+/// `m ? a : b` lane by lane, evaluating only the side some lane needs: for [`Scalar`] a
+/// branch, for wider backends both sides and a select where the lanes disagree. `a` and `b`
+/// are expressions of arrays `[S::F; K]`; a macro, not a function of closures, because a
+/// closure's body is compiled outside the backend's `#[target_feature]` function.
+macro_rules! pick {
+    ($s:ident, $m:expr, $a:expr, $b:expr) => {{
+        let m = $m;
+        let bits = $s.bits(m);
+        if bits == $crate::kernel::lanes::lanes_mask(S::LANES) {
+            $a
+        } else if bits == 0 {
+            $b
+        } else {
+            let (mut x, y) = ($a, $b);
+            for (xi, yi) in x.iter_mut().zip(y) {
+                *xi = $s.select(m, *xi, yi);
+            }
+            x
+        }
+    }};
+}
+pub(crate) use pick;

@@ -215,13 +215,21 @@ impl Perlin {
     /// The point value at `p` and, for `G = D`, its gradient.
     #[inline(always)]
     pub(crate) fn point_any<const D: usize, const G: usize>(&self, p: [f64; D]) -> (f64, [f64; G]) {
+        self.point_with::<D, G, true>(p)
+    }
+
+    /// [`Self::point_any`] with the fade chosen at compile time (`FIXED`: one kernel per fade,
+    /// no branch inside) or at run time (one kernel for both, the same bits).
+    #[inline(always)]
+    fn point_with<const D: usize, const G: usize, const FIXED: bool>(&self, p: [f64; D]) -> (f64, [f64; G]) {
         if self.is_periodic_in::<D>() {
             return period::point::<D, G>(&self.perm, self.fade, Period::of(self.period), p);
         }
         let tables = Tables::new(Scalar, &self.perm, self.fade);
-        let r = match self.fade {
-            Fade::Quintic => kernel::noise_with::<Scalar, Quintic, D, G>(Scalar, Quintic, &tables, &lanes(p), 1),
-            Fade::Cubic => kernel::noise_with::<Scalar, Cubic, D, G>(Scalar, Cubic, &tables, &lanes(p), 1),
+        let r = match (FIXED, self.fade) {
+            (false, fade) => kernel::noise_with::<Scalar, Fade, D, G>(Scalar, fade, &tables, &lanes(p), 1),
+            (true, Fade::Quintic) => kernel::noise_with::<Scalar, Quintic, D, G>(Scalar, Quintic, &tables, &lanes(p), 1),
+            (true, Fade::Cubic) => kernel::noise_with::<Scalar, Cubic, D, G>(Scalar, Cubic, &tables, &lanes(p), 1),
         };
         (r.value[0], r.grad.map(|g| g[0]))
     }
@@ -253,8 +261,20 @@ impl Perlin {
         hi: [f64; D],
         accel: Accel<'_>,
     ) -> (f64, [f64; G]) {
+        self.box_mean_with::<D, G, true>(lo, hi, accel)
+    }
+
+    /// [`Self::box_mean_any`] with the fade chosen at compile time or at run time (see
+    /// [`Self::point_with`]).
+    #[inline(always)]
+    fn box_mean_with<const D: usize, const G: usize, const FIXED: bool>(
+        &self,
+        lo: [f64; D],
+        hi: [f64; D],
+        accel: Accel<'_>,
+    ) -> (f64, [f64; G]) {
         if lo == hi {
-            return self.point_any::<D, G>(lo);
+            return self.point_with::<D, G, FIXED>(lo);
         }
         // An axis of width 2 or more crosses two lattice lines, which the kernel does not take
         // (nor NaN, which fails the test too): straight to the large-box path.
@@ -264,9 +284,10 @@ impl Perlin {
         }
         let tables = Tables::new(Scalar, &self.perm, self.fade);
         let (l, h) = (lanes(lo), lanes(hi));
-        let r = match self.fade {
-            Fade::Quintic => kernel::box_mean_with::<Scalar, Quintic, D, G>(Scalar, Quintic, &tables, &l, &h, 1),
-            Fade::Cubic => kernel::box_mean_with::<Scalar, Cubic, D, G>(Scalar, Cubic, &tables, &l, &h, 1),
+        let r = match (FIXED, self.fade) {
+            (false, fade) => kernel::box_mean_with::<Scalar, Fade, D, G>(Scalar, fade, &tables, &l, &h, 1),
+            (true, Fade::Quintic) => kernel::box_mean_with::<Scalar, Quintic, D, G>(Scalar, Quintic, &tables, &l, &h, 1),
+            (true, Fade::Cubic) => kernel::box_mean_with::<Scalar, Cubic, D, G>(Scalar, Cubic, &tables, &l, &h, 1),
         };
         if r.computed == 0 {
             return self.large_box_mean::<D, G>(lo, hi, accel);
@@ -639,9 +660,45 @@ impl Perlin {
     }
 }
 
+/// The scalar core's value (and, if `grad` is not empty, gradient) at the point `lo` or over
+/// the box `[lo, hi]`, in the dimension `lo.len()` (1 to 4; other lengths give NaN). Not
+/// generic, so it is compiled once, here: a backend's fallback for the elements its kernels
+/// leave calls it rather than compiling the scalar core again.
+fn scalar_any(perlin: &Perlin, lo: &[f64], hi: Option<&[f64]>, grad: &mut [f64]) -> f64 {
+    /// One dimension: the point or box path with or without the gradient.
+    macro_rules! dim {
+        ($d:literal, $lo:expr) => {{
+            let lo: [f64; $d] = $lo;
+            let mut h = lo;
+            for (x, y) in h.iter_mut().zip(hi.unwrap_or(&[])) {
+                *x = *y;
+            }
+            let accel = perlin.reference_accel();
+            // One kernel for both fades: a fallback, where compiling less matters more.
+            let (v, g) = match (hi.is_some(), grad.is_empty()) {
+                (false, true) => (perlin.point_with::<$d, 0, false>(lo).0, [0.0; $d]),
+                (false, false) => perlin.point_with::<$d, $d, false>(lo),
+                (true, true) => (perlin.box_mean_with::<$d, 0, false>(lo, h, accel).0, [0.0; $d]),
+                (true, false) => perlin.box_mean_with::<$d, $d, false>(lo, h, accel),
+            };
+            for (o, x) in grad.iter_mut().zip(g) {
+                *o = x;
+            }
+            v
+        }};
+    }
+    match *lo {
+        [x] => dim!(1, [x]),
+        [x, y] => dim!(2, [x, y]),
+        [x, y, z] => dim!(3, [x, y, z]),
+        [x, y, z, w] => dim!(4, [x, y, z, w]),
+        _ => f64::NAN,
+    }
+}
+
 /// The scalar core's noise at `p` in dimension `D` (1 to 4): `perlin.noise3(p)` for `D = 3`
 /// and so on, for code generic over the dimension (a backend's fallback for the elements its
-/// kernels leave).
+/// kernels leave). Compiled once, in this crate.
 ///
 /// ```
 /// let n = inoise_core::Perlin::improved();
@@ -650,11 +707,12 @@ impl Perlin {
 #[must_use]
 #[inline]
 pub fn scalar_noise<const D: usize>(perlin: &Perlin, p: [f64; D]) -> f64 {
-    perlin.point(p)
+    scalar_any(perlin, &p, None, &mut [])
 }
 
 /// The scalar core's mean over the box `[lo, hi]` in dimension `D` (1 to 4), any box:
-/// `perlin.inoise3(lo, hi)` for `D = 3` and so on.
+/// `perlin.inoise3(lo, hi)` for `D = 3` and so on (with the reference tables where they
+/// apply). Compiled once, in this crate.
 ///
 /// ```
 /// let n = inoise_core::Perlin::improved();
@@ -664,13 +722,11 @@ pub fn scalar_noise<const D: usize>(perlin: &Perlin, p: [f64; D]) -> f64 {
 #[must_use]
 #[inline]
 pub fn scalar_box_mean<const D: usize>(perlin: &Perlin, lo: [f64; D], hi: [f64; D]) -> f64 {
-    // The reference tables serve 2D and 3D only; `inoise1` and `inoise4` take none, and
-    // neither does this in those dimensions (the large-box path ignores them there).
-    perlin.box_mean(lo, hi, perlin.reference_accel())
+    scalar_any(perlin, &lo, Some(&hi), &mut [])
 }
 
 /// The scalar core's noise and gradient at `p` in dimension `D` (1 to 4): `noise3_deriv` for
-/// `D = 3` and so on.
+/// `D = 3` and so on. Compiled once, in this crate.
 ///
 /// ```
 /// let n = inoise_core::Perlin::improved();
@@ -679,11 +735,12 @@ pub fn scalar_box_mean<const D: usize>(perlin: &Perlin, lo: [f64; D], hi: [f64; 
 #[must_use]
 #[inline]
 pub fn scalar_noise_deriv<const D: usize>(perlin: &Perlin, p: [f64; D]) -> (f64, [f64; D]) {
-    perlin.point_deriv(p)
+    let mut grad = [0.0; D];
+    (scalar_any(perlin, &p, None, &mut grad), grad)
 }
 
 /// The scalar core's box mean and gradient over `[lo, hi]` in dimension `D` (1 to 4), any
-/// box: `inoise3_deriv` for `D = 3` and so on.
+/// box: `inoise3_deriv` for `D = 3` and so on. Compiled once, in this crate.
 ///
 /// ```
 /// let n = inoise_core::Perlin::improved();
@@ -693,7 +750,8 @@ pub fn scalar_noise_deriv<const D: usize>(perlin: &Perlin, p: [f64; D]) -> (f64,
 #[must_use]
 #[inline]
 pub fn scalar_box_mean_deriv<const D: usize>(perlin: &Perlin, lo: [f64; D], hi: [f64; D]) -> (f64, [f64; D]) {
-    perlin.box_mean_deriv(lo, hi, perlin.reference_accel())
+    let mut grad = [0.0; D];
+    (scalar_any(perlin, &lo, Some(&hi), &mut grad), grad)
 }
 
 #[cfg(test)]

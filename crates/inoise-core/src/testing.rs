@@ -138,9 +138,265 @@ pub fn hard_boxes() -> [([f64; 4], [f64; 4]); 23] {
     ]
 }
 
+/// An operation of a [`Simd`](crate::kernel::Simd) backend that gave another result than the
+/// scalar operation it stands for: the operation, the lane (or byte, or hash) and its inputs.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LaneError {
+    /// What was checked.
+    pub op: &'static str,
+    /// The lane, byte or table index.
+    pub index: usize,
+    /// The inputs (unused ones zero).
+    pub inputs: [f64; 2],
+    /// What the backend gave and what was expected.
+    pub got: f64,
+    /// What the scalar operation gives.
+    pub expected: f64,
+}
+
+impl core::fmt::Display for LaneError {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        let [a, b] = self.inputs;
+        write!(
+            f,
+            "{} at lane {}: inputs {a:e} ({:#018x}), {b:e} ({:#018x}): got {:e} ({:#018x}), expected {:e} ({:#018x})",
+            self.op,
+            self.index,
+            a.to_bits(),
+            b.to_bits(),
+            self.got,
+            self.got.to_bits(),
+            self.expected,
+            self.expected.to_bits()
+        )
+    }
+}
+
+/// Values every lane operation is checked on: signed zeros, subnormals, ±1, halves, the
+/// rounding split's edge, huge, ±∞ and NaN (with its sign bit clear and set).
+const LANE_VALUES: [f64; 16] = [
+    0.0,
+    -0.0,
+    5e-324,
+    -2.5e-310,
+    1.0,
+    -1.0,
+    0.5,
+    -3.75,
+    255.5,
+    2_251_799_813_685_248.0,
+    -1e300,
+    f64::MAX,
+    f64::INFINITY,
+    f64::NEG_INFINITY,
+    f64::NAN,
+    -f64::NAN,
+];
+
+/// Same bits, or both NaN (which NaN an operation returns is not part of the contract).
+fn same(a: f64, b: f64) -> bool {
+    a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan())
+}
+
+/// Checks each operation of a backend's [`Simd`](crate::kernel::Simd) implementation lane by
+/// lane against the scalar operation it stands for, as the kernels rely on it: loads and
+/// stores, `+ − × ÷` (IEEE, no fused multiply-add), `abs`, the comparisons (false on NaN,
+/// `−0 == +0`), `sign` (set for `−0.0`), `select`, `mask`, `bits`, `all`, the byte operations
+/// (`u8_add` wrapping, `low_bytes` in element order), a permutation lookup of every index
+/// 0–255, and every gradient component of every dimension for every hash 0–255. Run it where
+/// the backend's instructions are enabled (inside its `#[target_feature]` function).
+///
+/// ```
+/// use inoise_core::kernel::Scalar;
+/// assert_eq!(inoise_core::testing::check_lanes(Scalar), Ok(()));
+/// ```
+///
+/// # Errors
+/// The first operation whose result differs, with its inputs.
+#[allow(clippy::too_many_lines)]
+pub fn check_lanes<S: crate::kernel::Simd>(s: S) -> Result<(), LaneError> {
+    use crate::grad::COMPONENTS;
+    use crate::lattice::ROUNDER;
+
+    let lanes = S::LANES;
+    let err = |op, index, inputs, got, expected| Err(LaneError { op, index, inputs, got, expected });
+    let mut buf = [0.0; 64];
+    let mut pairs = [[0.0; 2]; 256];
+    for (i, p) in pairs.iter_mut().enumerate() {
+        *p = [LANE_VALUES[i % 16], LANE_VALUES[i / 16]];
+    }
+    // Every pair of values, `lanes` at a time.
+    for group in pairs.chunks(lanes) {
+        let (mut a, mut b) = ([0.0; 64], [0.0; 64]);
+        for (i, p) in group.iter().enumerate() {
+            (a[i], b[i]) = (p[0], p[1]);
+        }
+        let (va, vb) = (s.load(&a[..lanes]), s.load(&b[..lanes]));
+        let binary: [(&str, S::F, fn(f64, f64) -> f64); 4] = [
+            ("add", va + vb, |x, y| x + y),
+            ("sub", va - vb, |x, y| x - y),
+            ("mul", va * vb, |x, y| x * y),
+            ("div", va / vb, |x, y| x / y),
+        ];
+        for (op, v, f) in binary {
+            s.store(v, &mut buf[..lanes]);
+            for (i, p) in group.iter().enumerate() {
+                if !same(buf[i], f(p[0], p[1])) {
+                    return err(op, i, *p, buf[i], f(p[0], p[1]));
+                }
+            }
+        }
+        s.store(s.abs(va), &mut buf[..lanes]);
+        for (i, p) in group.iter().enumerate() {
+            if !same(buf[i], p[0].abs()) {
+                return err("abs", i, *p, buf[i], p[0].abs());
+            }
+        }
+        let masks: [(&str, S::M, fn(f64, f64) -> bool); 4] = [
+            ("lt", s.lt(va, vb), |x, y| x < y),
+            ("le", s.le(va, vb), |x, y| x <= y),
+            ("eq", s.eq(va, vb), |x, y| x == y),
+            ("sign", s.sign(va), |x, _| x.is_sign_negative()),
+        ];
+        for (op, m, f) in masks {
+            let bits = s.bits(m);
+            s.store(s.select(m, va, vb), &mut buf[..lanes]);
+            let mut masked = [0.0; 64];
+            s.store(s.mask(m, va), &mut masked[..lanes]);
+            let mut all = true;
+            for (i, p) in group.iter().enumerate() {
+                let want = f(p[0], p[1]);
+                all &= want;
+                let got = (bits >> i) & 1 == 1;
+                if got != want {
+                    return err(op, i, *p, f64::from(u8::from(got)), f64::from(u8::from(want)));
+                }
+                let (sel, msk) = if want { (p[0], p[0]) } else { (p[1], 0.0) };
+                if !same(buf[i], sel) {
+                    return err("select", i, *p, buf[i], sel);
+                }
+                if !same(masked[i], msk) {
+                    return err("mask", i, *p, masked[i], msk);
+                }
+            }
+            if group.len() == lanes && s.all(m) != all {
+                return err("all", 0, group[0], f64::from(u8::from(s.all(m))), f64::from(u8::from(all)));
+            }
+            let combined = [("and", m & s.lt(va, vb)), ("or", m | s.lt(va, vb)), ("not", !m)];
+            for (op, c) in combined {
+                let bits_c = s.bits(c);
+                for (i, p) in group.iter().enumerate() {
+                    let (x, y) = (f(p[0], p[1]), p[0] < p[1]);
+                    let want = match op {
+                        "and" => x && y,
+                        "or" => x || y,
+                        _ => !x,
+                    };
+                    if ((bits_c >> i) & 1 == 1) != want {
+                        return err(op, i, *p, f64::from(u8::from(!want)), f64::from(u8::from(want)));
+                    }
+                }
+            }
+        }
+    }
+    // A short load fills the missing lanes with NaN; a block repeats its value.
+    s.store(s.load(&[2.5]), &mut buf[..lanes]);
+    for (i, v) in buf.iter().enumerate().take(lanes) {
+        let want = if i == 0 { 2.5 } else { f64::NAN };
+        if !same(*v, want) {
+            return err("load", i, [2.5, 0.0], *v, want);
+        }
+    }
+    for (k, chunk) in s.block(s.splat(-7.25)).as_ref().iter().enumerate() {
+        s.store(*chunk, &mut buf[..lanes]);
+        if buf.iter().take(lanes).any(|v| *v != -7.25) {
+            return err("block", k, [-7.25, 0.0], buf[0], -7.25);
+        }
+    }
+    // Bytes: element `i` of a block holding `c + ROUNDER` gives byte `c mod 256` in place `i`.
+    let elements = lanes * S::CHUNKS;
+    let mut block = s.block(s.splat(0.0));
+    for base in [0usize, 100, 250] {
+        for (k, chunk) in block.as_mut().iter_mut().enumerate() {
+            let mut v = [0.0; 64];
+            for (i, x) in v.iter_mut().enumerate().take(lanes) {
+                // Cells from −300 up: negative cells too, residues wrapping.
+                #[allow(clippy::cast_precision_loss)]
+                let cell = (base + k * lanes + i) as f64 - 300.0;
+                *x = cell + ROUNDER;
+            }
+            *chunk = s.load(&v[..lanes]);
+        }
+        let bytes = s.low_bytes(&block);
+        let mut out = [0u8; 64];
+        s.store_bytes(bytes, &mut out[..elements]);
+        let added = s.u8_add(bytes, s.u8_splat(200));
+        let mut sum = [0u8; 64];
+        s.store_bytes(added, &mut sum[..elements]);
+        for (i, (b, a)) in out.iter().zip(&sum).enumerate().take(elements) {
+            #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+            let want = ((base + i + 512 - 300) % 256) as u8; // cell mod 256, cell = base + i − 300
+            if *b != want {
+                return err("low_bytes", i, [0.0; 2], f64::from(*b), f64::from(want));
+            }
+            if *a != want.wrapping_add(200) {
+                return err("u8_add", i, [0.0; 2], f64::from(*a), f64::from(want.wrapping_add(200)));
+            }
+        }
+    }
+    // Lookups of every index, a block at a time, in a permutation with no fixed pattern.
+    let perm = crate::perm::shuffled(0x5EED);
+    let table = s.perm(&perm);
+    let mut index = [0u8; 256];
+    for start in (0..256).step_by(elements.min(256)) {
+        let idx = {
+            for (k, chunk) in block.as_mut().iter_mut().enumerate() {
+                let mut v = [0.0; 64];
+                for (i, x) in v.iter_mut().enumerate().take(lanes) {
+                    #[allow(clippy::cast_precision_loss)]
+                    let h = ((start + k * lanes + i) % 256) as f64;
+                    *x = h + ROUNDER;
+                }
+                *chunk = s.load(&v[..lanes]);
+            }
+            s.low_bytes(&block)
+        };
+        s.store_bytes(s.lookup(&table, idx), &mut index[..elements.min(256)]);
+        for (i, got) in index.iter().enumerate().take(elements.min(256)) {
+            let h = (start + i) % 256;
+            if *got != perm[h] {
+                return err("lookup", h, [0.0; 2], f64::from(*got), f64::from(perm[h]));
+            }
+        }
+        // Every gradient component of every dimension at these hashes.
+        for components in &COMPONENTS {
+            for component in components {
+                let g = s.grad(component);
+                let bytes = s.grad_lookup(&g, idx);
+                for k in 0..S::CHUNKS {
+                    s.store(s.grad_chunk(&g, &bytes, k), &mut buf[..lanes]);
+                    for (i, v) in buf.iter().enumerate().take(lanes) {
+                        let h = (start + k * lanes + i) % 256;
+                        let want = component.values[h % 32];
+                        if !same(*v, want) {
+                            return err("grad_lookup", h, [0.0; 2], *v, want);
+                        }
+                    }
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_scalar_lanes_pass_their_own_check() {
+        assert_eq!(check_lanes(crate::kernel::Scalar), Ok(()));
+    }
 
     #[test]
     fn the_walks_are_one_ulp_apart_and_counted() {

@@ -188,25 +188,10 @@ impl FromStr for Backend {
     }
 }
 
-/// Work compiled for one backend's instructions: generic over the lane type, so one source
-/// serves them all. Jobs are small (a kernel over one stage of a batch, or a field's tables),
-/// so each backend compiles each kernel once, in a function of its own.
-pub(crate) trait Job<S> {
-    type Output;
-    /// Runs on `s`, inside the backend's `#[target_feature]` function ([`Token::run`]).
-    fn run(self, s: S) -> Self::Output;
-}
-
-/// A backend's token: proof that its instructions run here, and the way in to them.
-pub(crate) trait Token: Simd {
-    /// Runs `job` compiled for this backend's instructions.
-    fn run<J: Job<Self>>(self, job: J) -> J::Output;
-}
-
 /// A batch to run on whichever backend [`dispatch`] picks.
 pub(crate) trait Batchable {
     /// On backend `s`.
-    fn on<S: Token>(self, s: S);
+    fn on<S: Simd>(self, s: S);
     /// On the scalar core.
     fn on_scalar(self);
 }

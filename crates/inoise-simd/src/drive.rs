@@ -5,7 +5,7 @@
 //! kernel, so every result is the scalar core's.
 //!
 //! The driver itself runs no vector instruction: it moves `f64` stages. Each backend runs
-//! two kinds of [`Job`] compiled for its instructions: [`Prepare`] (the field's tables, once
+//! two kinds of [`Job`] compiled for its instructions ([`Simd::run`]): [`Prepare`] (the field's tables, once
 //! per batch) and [`Kernel`] (one kernel over one stage). So a backend compiles each kernel
 //! once per operation and dimension, as a function of its own, and the driver, the staging
 //! and the fBm octaves not at all.
@@ -16,10 +16,10 @@
 
 use core::marker::PhantomData;
 
-use inoise_core::kernel::{self, Evaluated, Simd, Tables};
+use inoise_core::kernel::{self, Evaluated, Job, Simd, Tables};
 use inoise_core::{Fade, Fbm, Octave, Perlin};
 
-use crate::backend::{Batchable, Job, Token};
+use crate::backend::Batchable;
 use crate::batch::BatchFloat;
 
 /// Elements staged per pass: the widest block (AVX-512, 64).
@@ -301,7 +301,7 @@ impl<S: Simd, K: Op<D, G>, const D: usize, const G: usize> Job<S> for Kernel<'_,
 /// core element by element ([`OneByOne`]).
 trait Evaluate<const D: usize, const G: usize> {
     /// Boxes rather than points (whose `hi` is unused).
-    const BOXES: bool;
+    fn boxes(&self) -> bool;
     /// `out.0[..n]` (and `out.1[e][..n]`) for the staged elements `corners` (low, high).
     fn stage(
         &self,
@@ -324,7 +324,9 @@ struct Lanes<'t, S: Simd, K, const D: usize> {
 struct OneByOne<K>(PhantomData<K>);
 
 impl<K: Op<D, G>, const D: usize, const G: usize> Evaluate<D, G> for OneByOne<K> {
-    const BOXES: bool = K::BOXES;
+    fn boxes(&self) -> bool {
+        K::BOXES
+    }
     fn stage(
         &self,
         perlin: &Perlin,
@@ -338,8 +340,10 @@ impl<K: Op<D, G>, const D: usize, const G: usize> Evaluate<D, G> for OneByOne<K>
     }
 }
 
-impl<S: Token, K: Op<D, G>, const D: usize, const G: usize> Evaluate<D, G> for Lanes<'_, S, K, D> {
-    const BOXES: bool = K::BOXES;
+impl<S: Simd, K: Op<D, G>, const D: usize, const G: usize> Evaluate<D, G> for Lanes<'_, S, K, D> {
+    fn boxes(&self) -> bool {
+        K::BOXES
+    }
     fn stage(
         &self,
         perlin: &Perlin,
@@ -413,7 +417,7 @@ pub(crate) struct Run<'a, K, const D: usize, const G: usize> {
 
 impl<K: Op<D, G>, const D: usize, const G: usize> Batchable for Run<'_, K, D, G> {
     /// On backend `s`: the field's tables prepared once, then the kernel a stage at a time.
-    fn on<S: Token>(self, s: S) {
+    fn on<S: Simd>(self, s: S) {
         let (perlin, fbm) = self.field.parts();
         let tables = s.run(Prepare::<D> { perm: perlin.permutation(), fade: perlin.fade() });
         let lanes = Lanes::<S, K, D> { s, tables, op: PhantomData };
@@ -429,8 +433,9 @@ impl<K: Op<D, G>, const D: usize, const G: usize> Batchable for Run<'_, K, D, G>
 
 /// Runs `eval` over `io`, a stage at a time: the field once, or every octave of `fbm` summed
 /// in the scalar `Fbm`'s order (values by `amplitude`, gradients by `amplitude · frequency`).
-fn drive<V: Evaluate<D, G>, const D: usize, const G: usize>(
-    eval: &V,
+/// `eval` is a trait object, so this is compiled once per dimension and gradient count.
+fn drive<const D: usize, const G: usize>(
+    eval: &dyn Evaluate<D, G>,
     perlin: &Perlin,
     fbm: Option<&Fbm>,
     io: &mut dyn Io<D>,
@@ -442,7 +447,8 @@ fn drive<V: Evaluate<D, G>, const D: usize, const G: usize>(
     while start < len {
         let n = (len - start).min(STAGE);
         io.stage(start, false, &mut lo);
-        if V::BOXES {
+        let boxes = eval.boxes();
+        if boxes {
             io.stage(start, true, &mut hi);
         }
         let layers = match fbm {
@@ -453,7 +459,7 @@ fn drive<V: Evaluate<D, G>, const D: usize, const G: usize>(
         for layer in layers {
             let (l, h) = match &layer {
                 None => (lo, hi),
-                Some(o) => (octave_stage(&lo, o, n), if V::BOXES { octave_stage(&hi, o, n) } else { hi }),
+                Some(o) => (octave_stage(&lo, o, n), if boxes { octave_stage(&hi, o, n) } else { hi }),
             };
             // An octave of a periodic fBm may have a longer period than the field (the block
             // kernels' `Lanes` only run fields plain on the batch's axes, whose octaves are too).

@@ -6,7 +6,7 @@ use super::box1::box_mean1;
 use super::contract::contract;
 use super::lanes::{lanes_mask, Simd};
 use super::output::Evaluated;
-use super::small_axis::{small_axis, AxisBlock};
+use super::small_axis::{AxisBlock, SmallAxisJob};
 use super::tables::Tables;
 use crate::fade::Curve;
 
@@ -92,7 +92,7 @@ fn axes<S: Simd, C: Curve, const D: usize, const G: usize>(
     let (mut degenerate, mut ok) = (u64::MAX, u64::MAX);
     let (mut axes, mut slopes) = ([AxisBlock::empty(s); D], [AxisBlock::empty(s); D]);
     for ((axis, slope), (l, h)) in axes.iter_mut().zip(&mut slopes).zip(lo.iter().zip(hi)) {
-        let a = small_axis::<S, C, G>(s, c, l, h, chunks);
+        let a = s.run(SmallAxisJob::<S, C, G> { c, lo: l, hi: h, chunks });
         *axis = a.weights;
         if G > 0 {
             *slope = a.slopes;

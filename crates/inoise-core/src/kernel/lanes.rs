@@ -75,6 +75,9 @@ pub trait Simd: Copy + 'static {
     /// Byte `i` of the result is the low byte of the bits of element `i` of `v`: the
     /// residue mod 256 of a lattice cell `c` when `v` holds `c + 1.5·2^52` with `|c| < 2^51`.
     fn low_bytes(self, v: &Self::Block) -> Self::U8;
+    /// Writes byte `i` of `v` to `out[i]`, as many as fit (for tests and debugging: the
+    /// kernels never read bytes back).
+    fn store_bytes(self, v: Self::U8, out: &mut [u8]);
     /// The permutation prepared for lookups.
     fn perm(self, table: &[u8; 256]) -> Self::Perm<'_>;
     /// `table[i]` for every byte `i`.
@@ -91,6 +94,25 @@ pub trait Simd: Copy + 'static {
     fn all(self, m: Self::M) -> bool {
         self.bits(m) == lanes_mask(Self::LANES)
     }
+
+    /// Runs `job` with this backend's instructions enabled. The default runs it in place (the
+    /// right thing for [`Scalar`] and for backends enabled at compile time); a backend detected
+    /// at run time runs it in a `#[target_feature]` function of its own, not inlined into the
+    /// caller. The kernels run their larger stages through this, so each stage is compiled
+    /// once per backend rather than once in every kernel that uses it.
+    #[inline(always)]
+    fn run<J: Job<Self>>(self, job: J) -> J::Output {
+        job.run(self)
+    }
+}
+
+/// Work for one backend, generic over the lane type so one source serves them all: a kernel
+/// over a block, or one of its stages ([`Simd::run`]).
+pub trait Job<S> {
+    /// What the job returns.
+    type Output;
+    /// Runs on `s`, with `s`'s instructions enabled.
+    fn run(self, s: S) -> Self::Output;
 }
 
 /// The low `n` bits set.
@@ -192,6 +214,12 @@ impl Simd for Scalar {
         v[0].to_bits() as u8
     }
     #[inline(always)]
+    fn store_bytes(self, v: u8, out: &mut [u8]) {
+        if let Some(o) = out.first_mut() {
+            *o = v;
+        }
+    }
+    #[inline(always)]
     fn perm(self, table: &[u8; 256]) -> &[u8; 256] {
         table
     }
@@ -215,22 +243,25 @@ impl Simd for Scalar {
 
 /// `m ? a : b` lane by lane, evaluating only the side some lane needs: for [`Scalar`] a
 /// branch, for wider backends both sides and a select where the lanes disagree. `a` and `b`
-/// are expressions of arrays `[S::F; K]`; a macro, not a function of closures, because a
-/// closure's body is compiled outside the backend's `#[target_feature]` function.
+/// are expressions of arrays `[S::F; K]`, each written out once; a macro, not a function of
+/// closures, because a closure's body is compiled outside the backend's `#[target_feature]`
+/// function.
 macro_rules! pick {
     ($s:ident, $m:expr, $a:expr, $b:expr) => {{
         let m = $m;
         let bits = $s.bits(m);
-        if bits == $crate::kernel::lanes::lanes_mask(S::LANES) {
-            $a
-        } else if bits == 0 {
-            $b
-        } else {
-            let (mut x, y) = ($a, $b);
-            for (xi, yi) in x.iter_mut().zip(y) {
-                *xi = $s.select(m, *xi, yi);
+        let b = if bits != $crate::kernel::lanes::lanes_mask(S::LANES) { Some($b) } else { None };
+        match b {
+            Some(b) if bits == 0 => b,
+            b => {
+                let mut a = $a;
+                if let Some(b) = b {
+                    for (ai, bi) in a.iter_mut().zip(b) {
+                        *ai = $s.select(m, *ai, bi);
+                    }
+                }
+                a
             }
-            x
         }
     }};
 }

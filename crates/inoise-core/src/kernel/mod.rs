@@ -51,7 +51,7 @@ pub(crate) use point::noise_with;
 pub use crate::grad::Component;
 pub use crate::perlin::{scalar_box_mean, scalar_box_mean_deriv, scalar_noise, scalar_noise_deriv};
 pub use boxes::box_mean;
-pub use lanes::{Scalar, Simd};
+pub use lanes::{Job, Scalar, Simd};
 pub use output::Evaluated;
 pub use point::noise;
 pub use tables::Tables;

@@ -90,21 +90,19 @@ pub(crate) fn noise_with<S: Simd, C: Curve, const D: usize, const G: usize>(
         // cell's high side; for the gradient, each corner's `g` is kept too.
         let mut dots = [one; CORNERS];
         let mut g = [[one; D]; CORNERS];
-        // Unrolled by the macro (a loop over 16 corners is too long for the compiler to
-        // unroll on its own), so each corner's offsets are chosen at compile time.
-        each_corner!(CORNER, {
-            if CORNER < (1 << D) {
-                for e in 0..D {
-                    let ge = s.grad_chunk(&tables.grad[e], &grads[CORNER][e], k);
-                    if G > 0 {
-                        g[CORNER][e] = ge;
-                    }
-                    let d = if (CORNER >> (D - 1 - e)) & 1 == 1 { t[e] - one } else { t[e] };
-                    // The first product on its own: `0 + x` is not `x` for `x = −0`.
-                    dots[CORNER] = if e == 0 { ge * d } else { dots[CORNER] + ge * d };
+        if S::CHUNKS == 1 {
+            // Unrolled by the macro (16 corners are too many for the compiler to unroll on
+            // its own), so each corner's offsets are chosen at compile time.
+            each_corner!(CORNER, {
+                if CORNER < (1 << D) {
+                    dots[CORNER] = corner_dot::<S, D, G>(s, tables, &grads[CORNER], k, &t, CORNER, &mut g[CORNER]);
                 }
+            });
+        } else {
+            for (corner, (dot, gc)) in dots.iter_mut().zip(&mut g).enumerate().take(1 << D) {
+                *dot = corner_dot::<S, D, G>(s, tables, &grads[corner], k, &t, corner, gc);
             }
-        });
+        }
         if G == 0 {
             out.value.as_mut()[k] = match D {
                 1 => lerp!(dots, 0, w; 0),
@@ -122,6 +120,32 @@ pub(crate) fn noise_with<S: Simd, C: Curve, const D: usize, const G: usize>(
     }
     out.computed = axes.iter().fold(u64::MAX, |m, a| m & a.ok) & super::lanes::lanes_mask(S::LANES * chunks);
     out
+}
+
+/// `g·(p − L)` at `corner`, whose bit `D − 1 − e` says whether axis `e` is at the cell's high
+/// side, for chunk `k`; with `G > 0` the corner's gradient goes to `g`.
+#[inline(always)]
+fn corner_dot<S: Simd, const D: usize, const G: usize>(
+    s: S,
+    tables: &Tables<'_, S, D>,
+    bytes: &[S::GradBytes; D],
+    k: usize,
+    t: &[S::F; D],
+    corner: usize,
+    g: &mut [S::F; D],
+) -> S::F {
+    let one = s.splat(1.0);
+    let mut dot = one;
+    for e in 0..D {
+        let ge = s.grad_chunk(&tables.grad[e], &bytes[e], k);
+        if G > 0 {
+            g[e] = ge;
+        }
+        let d = if (corner >> (D - 1 - e)) & 1 == 1 { t[e] - one } else { t[e] };
+        // The first product on its own: `0 + x` is not `x` for `x = −0`.
+        dot = if e == 0 { ge * d } else { dot + ge * d };
+    }
+    dot
 }
 
 /// [`lerp!`] with the gradient, level by level from the last axis up (the same operations on

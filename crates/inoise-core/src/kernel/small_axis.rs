@@ -2,7 +2,7 @@
 //! the mean weights `Ŵ`, `Ψ̂` (and, for gradients, their derivatives) of the at most 3 lattice
 //! points it touches, when it crosses at most one lattice line (docs/MATH.md §3, §7).
 
-use super::lanes::{lanes_mask, pick, Simd};
+use super::lanes::{lanes_mask, pick, Job, Simd};
 use crate::fade::{at, at_slope, mean, mean_from_zero, mean_slope, CornerWeights, Curve};
 use crate::lattice::split_block;
 
@@ -35,6 +35,23 @@ pub(crate) struct SmallAxis<S: Simd> {
     pub ok: u64,
     /// Bit `i` set where element `i`'s interval has zero width.
     pub degenerate: u64,
+}
+
+/// [`small_axis`] as a stage of its own ([`Simd::run`]): one copy per backend and gradient
+/// count, shared by the box kernels of every dimension, rather than one per axis of each.
+pub(crate) struct SmallAxisJob<'a, S: Simd, C, const G: usize> {
+    pub c: C,
+    pub lo: &'a S::Block,
+    pub hi: &'a S::Block,
+    pub chunks: usize,
+}
+
+impl<S: Simd, C: Curve, const G: usize> Job<S> for SmallAxisJob<'_, S, C, G> {
+    type Output = SmallAxis<S>;
+    #[inline(always)]
+    fn run(self, s: S) -> SmallAxis<S> {
+        small_axis::<S, C, G>(s, self.c, self.lo, self.hi, self.chunks)
+    }
 }
 
 /// Each element's interval in order (`a ≤ b` where both are numbers; the scalar core's

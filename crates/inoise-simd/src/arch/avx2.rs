@@ -26,9 +26,8 @@ use core::arch::x86_64::{
 };
 use core::ops::{Add, BitAnd, BitOr, Div, Mul, Not, Sub};
 
-use inoise_core::kernel::{Component, Simd};
+use inoise_core::kernel::{Component, Job, Simd};
 
-use crate::backend::{Job, Token};
 
 /// Proof that this CPU runs AVX2: only [`Avx2::new`] makes one.
 #[derive(Clone, Copy, Debug)]
@@ -49,17 +48,11 @@ impl Avx2 {
 
 }
 
-impl Token for Avx2 {
-    /// Runs `job` compiled for AVX2.
-    #[inline]
-    fn run<J: Job<Self>>(self, job: J) -> J::Output {
-        // SAFETY: `self` exists, so AVX2 was detected on this CPU (`Avx2::new`).
-        unsafe { run_avx2(self, job) }
-    }
-}
 
-/// A job compiled for AVX2: one function per job type, never inlined into its (non-AVX2)
-/// caller, so each kernel is compiled once, on its own.
+/// A job compiled for AVX2: one function per job type, never inlined (into a caller without
+/// AVX2 it cannot be; into a kernel it must not be, or each kernel would compile its stages
+/// again), so each kernel and stage is compiled once, on its own.
+#[inline(never)]
 #[target_feature(enable = "avx2")]
 fn run_avx2<J: Job<Avx2>>(s: Avx2, job: J) -> J::Output {
     job.run(s)
@@ -242,6 +235,15 @@ impl Simd for Avx2 {
         avx2!(_mm256_add_epi8(a, b))
     }
     #[inline(always)]
+    fn store_bytes(self, v: __m256i, out: &mut [u8]) {
+        let mut bytes = [0u8; 32];
+        // SAFETY: AVX2 was detected (the token `self`), and `bytes` holds 32 bytes.
+        unsafe { _mm256_storeu_si256(bytes.as_mut_ptr().cast(), v) };
+        for (o, b) in out.iter_mut().zip(bytes) {
+            *o = b;
+        }
+    }
+    #[inline(always)]
     fn low_bytes(self, v: &[F64x4; 8]) -> __m256i {
         // Chunk `k`'s low bytes go to bytes `2k, 2k + 1` of each 128-bit half (its lanes 0, 1
         // in the low half, 2, 3 in the high half); the halves' 64-bit quarters and then the
@@ -324,5 +326,11 @@ impl Simd for Avx2 {
         } else {
             v * self.splat(0.125)
         }
+    }
+    /// Runs `job` compiled for AVX2.
+    #[inline]
+    fn run<J: Job<Self>>(self, job: J) -> J::Output {
+        // SAFETY: `self` exists, so AVX2 was detected on this CPU (`Avx2::new`).
+        unsafe { run_avx2(self, job) }
     }
 }

@@ -27,9 +27,8 @@ use core::arch::x86_64::{
 };
 use core::ops::{Add, BitAnd, BitOr, Div, Mul, Not, Sub};
 
-use inoise_core::kernel::{Component, Simd};
+use inoise_core::kernel::{Component, Job, Simd};
 
-use crate::backend::{Job, Token};
 
 /// Proof that this CPU runs AVX-512 F and BW, and VBMI if `VBMI`: only [`Avx512::new`] makes
 /// one. The backend is `Avx512<true>`; `Avx512<false>` exists for the tests.
@@ -58,27 +57,16 @@ impl<const VBMI: bool> Avx512<VBMI> {
 
 }
 
-impl<const VBMI: bool> Token for Avx512<VBMI> {
-    /// Runs `job` compiled for AVX-512 (with VBMI if `VBMI`).
-    #[inline]
-    fn run<J: Job<Self>>(self, job: J) -> J::Output {
-        if VBMI {
-            // SAFETY: `self` exists, so AVX-512 F, BW and VBMI were detected (`Avx512::new`).
-            unsafe { run_vbmi(self, job) }
-        } else {
-            // SAFETY: `self` exists, so AVX-512 F and BW were detected (`Avx512::new`).
-            unsafe { run_bw(self, job) }
-        }
-    }
-}
 
 /// A job compiled for AVX-512 with VBMI: one function per job type (see `run_avx2`).
+#[inline(never)]
 #[target_feature(enable = "avx2,avx512f,avx512bw,avx512vbmi")]
 fn run_vbmi<J: Job<Avx512<VBMI>>, const VBMI: bool>(s: Avx512<VBMI>, job: J) -> J::Output {
     job.run(s)
 }
 
 /// A job compiled for AVX-512 F and BW.
+#[inline(never)]
 #[target_feature(enable = "avx2,avx512f,avx512bw")]
 fn run_bw<J: Job<Avx512<VBMI>>, const VBMI: bool>(s: Avx512<VBMI>, job: J) -> J::Output {
     job.run(s)
@@ -236,6 +224,15 @@ impl<const VBMI: bool> Simd for Avx512<VBMI> {
         avx512!(_mm512_add_epi8(a, b))
     }
     #[inline(always)]
+    fn store_bytes(self, v: __m512i, out: &mut [u8]) {
+        let mut bytes = [0u8; 64];
+        // SAFETY: AVX-512 F was detected (the token `self`), and `bytes` holds 64 bytes.
+        unsafe { _mm512_storeu_si512(bytes.as_mut_ptr().cast(), v) };
+        for (o, b) in out.iter_mut().zip(bytes) {
+            *o = b;
+        }
+    }
+    #[inline(always)]
     fn low_bytes(self, v: &[F64x8; 8]) -> __m512i {
         let mut bytes = [0i64; 8];
         for (chunk, out) in v.iter().zip(&mut bytes) {
@@ -325,5 +322,16 @@ impl<const VBMI: bool> Simd for Avx512<VBMI> {
         let eight = g.0[k & 7];
         let v = avx512!(_mm512_cvtepi32_pd(_mm256_cvtepi8_epi32(_mm_cvtsi64_si128(eight))));
         F64x8(v) * self.splat(0.125)
+    }
+    /// Runs `job` compiled for AVX-512 (with VBMI if `VBMI`).
+    #[inline]
+    fn run<J: Job<Self>>(self, job: J) -> J::Output {
+        if VBMI {
+            // SAFETY: `self` exists, so AVX-512 F, BW and VBMI were detected (`Avx512::new`).
+            unsafe { run_vbmi(self, job) }
+        } else {
+            // SAFETY: `self` exists, so AVX-512 F and BW were detected (`Avx512::new`).
+            unsafe { run_bw(self, job) }
+        }
     }
 }

@@ -29,3 +29,49 @@ pub(crate) fn xor_rows(table: &[u8; 256]) -> [[u8; 16]; 16] {
     }
     rows
 }
+
+#[cfg(test)]
+mod tests {
+    use inoise_core::kernel::{Job, Simd};
+    use inoise_core::testing::{check_lanes, LaneError};
+
+    /// [`check_lanes`] as a job, so it runs with the backend's instructions enabled.
+    struct Check;
+
+    impl<S: Simd> Job<S> for Check {
+        type Output = Result<(), LaneError>;
+        fn run(self, s: S) -> Result<(), LaneError> {
+            check_lanes(s)
+        }
+    }
+
+    fn check<S: Simd>(name: &str, token: Option<S>, ran: &mut std::vec::Vec<std::string::String>) {
+        if let Some(t) = token {
+            if let Err(e) = t.run(Check) {
+                panic!("{name}: {e}");
+            }
+            ran.push(name.into());
+        }
+    }
+
+    /// Every operation of every backend this CPU runs, lane by lane against the scalar
+    /// operation (a lookup of all 256 bytes, every gradient component, the byte order of
+    /// `low_bytes`, `sign(−0.0)`, NaN comparisons): a wrong operation shows here by name,
+    /// not only as a wrong noise value.
+    #[test]
+    fn every_backend_op_matches_the_scalar_op() {
+        let mut ran = std::vec::Vec::new();
+        #[cfg(target_arch = "x86_64")]
+        {
+            check("avx2", super::avx2::Avx2::new(), &mut ran);
+            check("avx512 without vbmi", super::avx512::Avx512::<false>::new(), &mut ran);
+            check("avx512vbmi", super::avx512::Avx512::<true>::new(), &mut ran);
+        }
+        #[cfg(all(target_arch = "aarch64", target_feature = "neon"))]
+        check("neon", super::neon::Neon::new(), &mut ran);
+        #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+        check("simd128", super::wasm::Simd128::new(), &mut ran);
+        std::println!("lane check ran on: scalar (core), {}", ran.join(", "));
+        assert_eq!(check_lanes(inoise_core::kernel::Scalar), Ok(()));
+    }
+}

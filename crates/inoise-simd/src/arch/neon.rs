@@ -19,9 +19,8 @@ use core::arch::aarch64::{
 };
 use core::ops::{Add, BitAnd, BitOr, Div, Mul, Not, Sub};
 
-use inoise_core::kernel::{Component, Simd};
+use inoise_core::kernel::{Component, Job, Simd};
 
-use crate::backend::{Job, Token};
 
 /// The NEON backend (always available where this module is compiled).
 #[derive(Clone, Copy, Debug)]
@@ -37,13 +36,6 @@ impl Neon {
     }
 }
 
-impl Token for Neon {
-    /// Runs `job` (the instructions are enabled at compile time, so any function can).
-    #[inline]
-    fn run<J: Job<Self>>(self, job: J) -> J::Output {
-        run_neon(self, job)
-    }
-}
 
 /// A job in a function of its own, as on the x86 backends (`run_avx2`): each kernel compiled
 /// once, not inlined into the driver.
@@ -179,6 +171,15 @@ impl Simd for Neon {
         neon!(vaddq_u8(a, b))
     }
     #[inline(always)]
+    fn store_bytes(self, v: uint8x16_t, out: &mut [u8]) {
+        let mut bytes = [0u8; 16];
+        // SAFETY: NEON is enabled at compile time, and `bytes` holds 16 bytes.
+        unsafe { vst1q_u8(bytes.as_mut_ptr(), v) };
+        for (o, b) in out.iter_mut().zip(bytes) {
+            *o = b;
+        }
+    }
+    #[inline(always)]
     fn low_bytes(self, v: &[F64x2; 8]) -> uint8x16_t {
         let mut bytes = [0u8; 16];
         for (chunk, out) in v.iter().zip(bytes.chunks_exact_mut(2)) {
@@ -244,5 +245,10 @@ impl Simd for Neon {
     fn grad_chunk(self, _table: &uint8x16x2_t, g: &Bytes16, k: usize) -> F64x2 {
         let [a, b] = g.0.get(k).copied().unwrap_or([0, 0]);
         self.load(&[f64::from(a), f64::from(b)]) * self.splat(0.125)
+    }
+    /// Runs `job` (the instructions are enabled at compile time, so any function can).
+    #[inline]
+    fn run<J: Job<Self>>(self, job: J) -> J::Output {
+        run_neon(self, job)
     }
 }

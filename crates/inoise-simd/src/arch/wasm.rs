@@ -18,9 +18,8 @@ use core::arch::wasm32::{
 };
 use core::ops::{Add, BitAnd, BitOr, Div, Mul, Not, Sub};
 
-use inoise_core::kernel::{Component, Simd};
+use inoise_core::kernel::{Component, Job, Simd};
 
-use crate::backend::{Job, Token};
 
 /// The `simd128` backend (always available where this module is compiled).
 #[derive(Clone, Copy, Debug)]
@@ -36,13 +35,6 @@ impl Simd128 {
     }
 }
 
-impl Token for Simd128 {
-    /// Runs `job` (the instructions are enabled at compile time, so any function can).
-    #[inline]
-    fn run<J: Job<Self>>(self, job: J) -> J::Output {
-        run_simd128(self, job)
-    }
-}
 
 /// A job in a function of its own, as on the x86 backends (`run_avx2`): each kernel compiled
 /// once, not inlined into the driver.
@@ -170,6 +162,15 @@ impl Simd for Simd128 {
         u8x16_add(a, b)
     }
     #[inline(always)]
+    fn store_bytes(self, v: v128, out: &mut [u8]) {
+        let mut bytes = [0u8; 16];
+        // SAFETY: `bytes` holds 16 bytes, all written by the store.
+        unsafe { v128_store(bytes.as_mut_ptr().cast(), v) };
+        for (o, b) in out.iter_mut().zip(bytes) {
+            *o = b;
+        }
+    }
+    #[inline(always)]
     fn low_bytes(self, v: &[F64x2; 8]) -> v128 {
         let mut bytes = [0u8; 16];
         for (chunk, out) in v.iter().zip(bytes.chunks_exact_mut(2)) {
@@ -235,5 +236,10 @@ impl Simd for Simd128 {
     fn grad_chunk(self, _table: &[v128; 2], g: &Bytes16, k: usize) -> F64x2 {
         let [a, b] = g.0[k & 7];
         F64x2(f64x2(f64::from(a), f64::from(b))) * self.splat(0.125)
+    }
+    /// Runs `job` (the instructions are enabled at compile time, so any function can).
+    #[inline]
+    fn run<J: Job<Self>>(self, job: J) -> J::Output {
+        run_simd128(self, job)
     }
 }

@@ -101,7 +101,7 @@ impl AxisWeights {
     }
 
     /// No lattice point with any weight (boxes wider than `f64` can count, on the plain field).
-    const NOTHING: Self = Self { edges: Edges::Zero, run: Run::EMPTY, extra: [Run::EMPTY; 2] };
+    pub(crate) const NOTHING: Self = Self { edges: Edges::Zero, run: Run::EMPTY, extra: [Run::EMPTY; 2] };
 
     /// The mean weights over `[lo, hi]`, finite with `lo ≤ hi`.
     ///

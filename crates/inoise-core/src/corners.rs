@@ -37,7 +37,11 @@ fn from_axis(axis: &AxisWeights) -> Option<AxisBlock<Scalar, N>> {
 }
 
 /// The box mean from its axes (`D` = 2 to 4) if every axis fits in [`N`] points.
-pub(crate) fn contract_few<const D: usize>(perm: &[u8; 256], fade: Fade, axes: &[AxisWeights; D]) -> Option<f64> {
+pub(crate) fn contract_few<const D: usize>(
+    perm: &[u8; 256],
+    fade: Fade,
+    axes: &[AxisWeights; D],
+) -> Option<f64> {
     let mut blocks: [AxisBlock<Scalar, N>; D] =
         core::array::from_fn(|_| AxisBlock { residue: 0, points: 0, w: [[0.0]; N], psi: [[0.0]; N] });
     for (block, axis) in blocks.iter_mut().zip(axes) {

@@ -228,8 +228,12 @@ impl Perlin {
         let tables = Tables::new(Scalar, &self.perm, self.fade);
         let r = match (FIXED, self.fade) {
             (false, fade) => kernel::noise_with::<Scalar, Fade, D, G>(Scalar, fade, &tables, &lanes(p), 1),
-            (true, Fade::Quintic) => kernel::noise_with::<Scalar, Quintic, D, G>(Scalar, Quintic, &tables, &lanes(p), 1),
-            (true, Fade::Cubic) => kernel::noise_with::<Scalar, Cubic, D, G>(Scalar, Cubic, &tables, &lanes(p), 1),
+            (true, Fade::Quintic) => {
+                kernel::noise_with::<Scalar, Quintic, D, G>(Scalar, Quintic, &tables, &lanes(p), 1)
+            }
+            (true, Fade::Cubic) => {
+                kernel::noise_with::<Scalar, Cubic, D, G>(Scalar, Cubic, &tables, &lanes(p), 1)
+            }
         };
         (r.value[0], r.grad.map(|g| g[0]))
     }
@@ -276,18 +280,19 @@ impl Perlin {
         if lo == hi {
             return self.point_with::<D, G, FIXED>(lo);
         }
-        // An axis of width 2 or more crosses two lattice lines, which the kernel does not take
-        // (nor NaN, which fails the test too): straight to the large-box path.
-        let wide = lo.iter().zip(&hi).any(|(l, h)| !((h - l).abs() < 2.0));
-        if wide || self.is_periodic_in::<D>() {
+        if self.is_periodic_in::<D>() {
             return self.large_box_mean::<D, G>(lo, hi, accel);
         }
         let tables = Tables::new(Scalar, &self.perm, self.fade);
         let (l, h) = (lanes(lo), lanes(hi));
         let r = match (FIXED, self.fade) {
             (false, fade) => kernel::box_mean_with::<Scalar, Fade, D, G>(Scalar, fade, &tables, &l, &h, 1),
-            (true, Fade::Quintic) => kernel::box_mean_with::<Scalar, Quintic, D, G>(Scalar, Quintic, &tables, &l, &h, 1),
-            (true, Fade::Cubic) => kernel::box_mean_with::<Scalar, Cubic, D, G>(Scalar, Cubic, &tables, &l, &h, 1),
+            (true, Fade::Quintic) => {
+                kernel::box_mean_with::<Scalar, Quintic, D, G>(Scalar, Quintic, &tables, &l, &h, 1)
+            }
+            (true, Fade::Cubic) => {
+                kernel::box_mean_with::<Scalar, Cubic, D, G>(Scalar, Cubic, &tables, &l, &h, 1)
+            }
         };
         if r.computed == 0 {
             return self.large_box_mean::<D, G>(lo, hi, accel);
@@ -347,10 +352,12 @@ impl Perlin {
         weights: impl Fn(Fade, Period, f64, f64) -> AxisWeights,
     ) -> [AxisWeights; D] {
         let periods = Period::of::<D>(self.period);
-        core::array::from_fn(|e| {
+        let mut out = [AxisWeights::NOTHING; D];
+        for (e, o) in out.iter_mut().enumerate() {
             let (a, b) = if lo[e] <= hi[e] { (lo[e], hi[e]) } else { (hi[e], lo[e]) };
-            weights(self.fade, periods[e], a, b)
-        })
+            *o = weights(self.fade, periods[e], a, b);
+        }
+        out
     }
 
     /// `Σ_L Σ_k g_k(L) Ψ̂_k(L_k) Π_{e≠k} Ŵ_e(L_e)` for per-axis weights of any size, by the

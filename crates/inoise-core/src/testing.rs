@@ -193,6 +193,11 @@ const LANE_VALUES: [f64; 16] = [
     -f64::NAN,
 ];
 
+/// A scalar operation a lane operation stands for.
+type Binary = fn(f64, f64) -> f64;
+/// A scalar comparison a lane mask stands for.
+type Compare = fn(f64, f64) -> bool;
+
 /// Same bits, or both NaN (which NaN an operation returns is not part of the contract).
 fn same(a: f64, b: f64) -> bool {
     a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan())
@@ -232,7 +237,7 @@ pub fn check_lanes<S: crate::kernel::Simd>(s: S) -> Result<(), LaneError> {
             (a[i], b[i]) = (p[0], p[1]);
         }
         let (va, vb) = (s.load(&a[..lanes]), s.load(&b[..lanes]));
-        let binary: [(&str, S::F, fn(f64, f64) -> f64); 4] = [
+        let binary: [(&str, S::F, Binary); 4] = [
             ("add", va + vb, |x, y| x + y),
             ("sub", va - vb, |x, y| x - y),
             ("mul", va * vb, |x, y| x * y),
@@ -252,7 +257,7 @@ pub fn check_lanes<S: crate::kernel::Simd>(s: S) -> Result<(), LaneError> {
                 return err("abs", i, *p, buf[i], p[0].abs());
             }
         }
-        let masks: [(&str, S::M, fn(f64, f64) -> bool); 4] = [
+        let masks: [(&str, S::M, Compare); 4] = [
             ("lt", s.lt(va, vb), |x, y| x < y),
             ("le", s.le(va, vb), |x, y| x <= y),
             ("eq", s.eq(va, vb), |x, y| x == y),

@@ -158,6 +158,7 @@ impl Backend {
     /// Whether this backend's kernels pay for one vector of at most 8 elements (the `lanes`
     /// functions): where a block's lookups cost the same for 8 elements as for a full block
     /// of 32 (AVX2), the scalar core is faster (docs/PERFORMANCE.md).
+    #[cfg(feature = "lanes")]
     pub(crate) const fn takes_single_vectors(self) -> bool {
         !matches!(self, Self::Avx2)
     }

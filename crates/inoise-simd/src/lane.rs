@@ -47,7 +47,7 @@ macro_rules! lane {
             const LANES: usize = $n;
             #[inline(always)]
             fn from_array(a: Self::Array) -> Self {
-                $v::new(a)
+                <$v>::from(a)
             }
             #[inline(always)]
             fn to_array(self) -> Self::Array {

@@ -1,19 +1,27 @@
 //! **inoise-simd**: [`inoise_core`]'s noise, exact box means and fBm over whole slices
-//! ([`batch`]) and on `wide` vectors ([`lanes`]), on the fastest instruction set the CPU has,
-//! with the scalar core's results bit for bit.
+//! ([`batch`]) and, with feature `lanes`, on `wide` vectors (`lanes`), on the fastest
+//! instruction set the CPU has, with the scalar core's results bit for bit.
 //!
 //! ```
-//! use inoise_simd::{batch, lanes, wide::f32x8, Lane};
+//! use inoise_simd::batch;
 //! use inoise_core::Perlin;
 //! let n = Perlin::improved();
 //! let pts = vec![[0.5f64, 0.5, 0.5]; 10];
 //! let mut out = vec![0.0; 10];
 //! batch::noise3(&n, &pts, &mut out);
 //! assert!(out.iter().all(|&v| v == n.noise3([0.5, 0.5, 0.5])));
+//! ```
 //!
+//! With `lanes`:
+//!
+//! ```
+//! # #[cfg(feature = "lanes")] {
+//! use inoise_simd::{lanes, wide::f32x8, Lane};
+//! let n = inoise_core::Perlin::improved();
 //! let x = f32x8::from_array([0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8]);
 //! let v = lanes::noise3(&n, [x, x, x]).to_array();
 //! assert_eq!(v[4], n.noise3([0.5f32, 0.5, 0.5]));
+//! # }
 //! ```
 //!
 //! # Backends
@@ -23,6 +31,7 @@
 //! | `avx512vbmi` | x86-64 with AVX-512 F, BW, VBMI: Intel Ice Lake and later, AMD Zen 4 and later | 64 |
 //! | `avx2` | x86-64 with AVX2: Intel Haswell and later, AMD Zen and later | 32 |
 //! | `neon` | aarch64 | 16 |
+//! | `simd128` | wasm32 built with `-C target-feature=+simd128` | 16 |
 //! | `scalar` | every CPU: the scalar core element by element | 1 |
 //!
 //! With the `std` feature (default) the batch functions pick the best backend this CPU has
@@ -45,6 +54,9 @@
 //! - `std` (default): run-time CPU detection and `INOISE_SIMD`. Without it the crate is
 //!   `no_std`.
 //! - `rayon` (implies `std`): `batch::par`.
+//! - `lanes`: the `lanes` functions on `wide`'s `f32x4`, `f32x8`, `f64x4` and `f64x8`, the
+//!   `Lane` trait, and `wide` re-exported. Off by default: compiling `wide` takes longer than
+//!   this crate, and the batches do not need it.
 
 #![no_std]
 #![deny(unsafe_code, unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]
@@ -57,12 +69,16 @@ mod arch;
 mod backend;
 pub mod batch;
 mod drive;
+#[cfg(feature = "lanes")]
 mod lane;
+#[cfg(feature = "lanes")]
 pub mod lanes;
 
 pub use backend::{Backend, UnknownBackend, Unsupported};
 pub use batch::Batch;
+#[cfg(feature = "lanes")]
 pub use lane::Lane;
+#[cfg(feature = "lanes")]
 pub use wide;
 
 /// The crate README's code blocks, compiled and run as doctests.

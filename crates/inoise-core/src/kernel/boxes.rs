@@ -91,14 +91,17 @@ fn axes<S: Simd, C: Curve, const D: usize, const G: usize>(
 ) -> Evaluated<S, G> {
     let (mut degenerate, mut ok) = (u64::MAX, u64::MAX);
     let (mut axes, mut slopes) = ([AxisBlock::empty(s); D], [AxisBlock::empty(s); D]);
-    for ((axis, slope), (l, h)) in axes.iter_mut().zip(&mut slopes).zip(lo.iter().zip(hi)) {
-        let a = s.run(SmallAxisJob::<S, C, G> { c, lo: l, hi: h, chunks });
-        *axis = a.weights;
-        if G > 0 {
-            *slope = a.slopes;
-        }
+    for (e, (l, h)) in lo.iter().zip(hi).enumerate() {
+        let (weights, slopes) = (&mut axes[e], &mut slopes[e]);
+        let a = s.run(SmallAxisJob::<S, C, G> { c, lo: l, hi: h, chunks, weights, slopes });
         degenerate &= a.degenerate;
         ok &= a.ok;
+        if ok == 0 {
+            // No element left for the contraction; none of them is a degenerate box the point
+            // kernel could take either (those have every axis within a cell), so the rest is for
+            // the scalar core. The scalar core itself stops at its first large axis here.
+            return Evaluated::none(s, 0);
+        }
     }
     let all = lanes_mask(S::LANES * chunks);
     let computed = ok & !degenerate & all;
@@ -106,10 +109,12 @@ fn axes<S: Simd, C: Curve, const D: usize, const G: usize>(
         // Nothing for the contraction (every box degenerate, large, huge or non-finite).
         return Evaluated::none(s, degenerate & all);
     }
+    // Without gradients the slopes are not read (nor, so, kept).
+    let sl = if G > 0 { &slopes } else { &axes };
     let (value, grad) = match D {
-        2 => contract::<S, D, 3, 9, G>(s, tables, &axes, &slopes, chunks),
-        3 => contract::<S, D, 3, 27, G>(s, tables, &axes, &slopes, chunks),
-        _ => contract::<S, D, 3, 81, G>(s, tables, &axes, &slopes, chunks),
+        2 => contract::<S, D, 3, 9, G>(s, tables, &axes, sl, chunks),
+        3 => contract::<S, D, 3, 27, G>(s, tables, &axes, sl, chunks),
+        _ => contract::<S, D, 3, 81, G>(s, tables, &axes, sl, chunks),
     };
     let mut g = [value; G];
     for (o, ge) in g.iter_mut().zip(grad) {

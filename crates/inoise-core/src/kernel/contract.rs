@@ -83,8 +83,7 @@ macro_rules! nest {
         let zero = $s.splat(0.0);
         let mut rows = [[zero; ROW]; 5];
         let mut lattice = $s.u8_add($h, $ax.residue);
-        let weights = $ax.w.iter().zip(&$ax.psi).zip($sl.w.iter().zip(&$sl.psi));
-        for (i, ((w, psi), (dw, dpsi))) in weights.enumerate().take($ax.points) {
+        for (i, (w, psi)) in $ax.w.iter().zip(&$ax.psi).enumerate().take($ax.points) {
             let inline: [S::GradBytes; D];
             let leaf = if S::CHUNKS == 1 {
                 let h = $s.lookup(&$tables.perm, lattice);
@@ -101,7 +100,9 @@ macro_rules! nest {
                 }
                 accumulate_leaf(&mut rows[0], &g, w.as_ref()[$k], psi.as_ref()[$k], $e);
                 if G > 0 {
-                    accumulate_leaf(&mut rows[$e + 1], &g, dw.as_ref()[$k], dpsi.as_ref()[$k], $e);
+                    // The slopes are read only here: without gradients they are not touched.
+                    let (dw, dpsi) = ($sl.w[i].as_ref()[$k], $sl.psi[i].as_ref()[$k]);
+                    accumulate_leaf(&mut rows[$e + 1], &g, dw, dpsi, $e);
                 }
             }
         }
@@ -110,15 +111,15 @@ macro_rules! nest {
     ($s:ident, $tables:ident, $leaves:ident, $k:ident, $idx:expr, $h:expr, ($ax:expr, $sl:expr, $e:literal) $(, ($rest:expr, $rsl:expr, $re:literal))+) => {{
         let mut rows = [[$s.splat(0.0); ROW]; 5];
         let mut lattice = $s.u8_add($h, $ax.residue);
-        let weights = $ax.w.iter().zip(&$ax.psi).zip($sl.w.iter().zip(&$sl.psi));
-        for (i, ((w, psi), (dw, dpsi))) in weights.enumerate().take($ax.points) {
+        for (i, (w, psi)) in $ax.w.iter().zip(&$ax.psi).enumerate().take($ax.points) {
             let h = if S::CHUNKS == 1 { $s.lookup(&$tables.perm, lattice) } else { lattice };
             lattice = $s.u8_add(lattice, $s.u8_splat(1));
             let subs = nest!($s, $tables, $leaves, $k, $idx * N + i, h $(, ($rest, $rsl, $re))+);
             let (w, psi) = (w.as_ref()[$k], psi.as_ref()[$k]);
             accumulate(&mut rows[0], &subs[0], w, psi, $e);
             if G > 0 {
-                accumulate(&mut rows[$e + 1], &subs[0], dw.as_ref()[$k], dpsi.as_ref()[$k], $e);
+                let (dw, dpsi) = ($sl.w[i].as_ref()[$k], $sl.psi[i].as_ref()[$k]);
+                accumulate(&mut rows[$e + 1], &subs[0], dw, dpsi, $e);
                 for r in $e + 2..=D {
                     accumulate(&mut rows[r], &subs[r], w, psi, $e);
                 }

@@ -95,7 +95,8 @@ pub(crate) fn noise_with<S: Simd, C: Curve, const D: usize, const G: usize>(
             // its own), so each corner's offsets are chosen at compile time.
             each_corner!(CORNER, {
                 if CORNER < (1 << D) {
-                    dots[CORNER] = corner_dot::<S, D, G>(s, tables, &grads[CORNER], k, &t, CORNER, &mut g[CORNER]);
+                    dots[CORNER] =
+                        corner_dot::<S, D, G>(s, tables, &grads[CORNER], k, &t, CORNER, &mut g[CORNER]);
                 }
             });
         } else {

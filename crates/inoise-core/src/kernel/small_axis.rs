@@ -25,12 +25,9 @@ impl<S: Simd, const N: usize> AxisBlock<S, N> {
     }
 }
 
-/// One axis of a block of boxes: its weights, with `G > 0` also their derivatives for a shift
-/// of the interval (else zeros), and which elements it holds.
+/// Which elements of a block one axis holds.
 #[derive(Clone, Copy)]
-pub(crate) struct SmallAxis<S: Simd> {
-    pub weights: AxisBlock<S, 3>,
-    pub slopes: AxisBlock<S, 3>,
+pub(crate) struct SmallAxis {
     /// Bit `i` set where element `i` crosses at most one lattice line and was split exactly.
     pub ok: u64,
     /// Bit `i` set where element `i`'s interval has zero width.
@@ -44,13 +41,15 @@ pub(crate) struct SmallAxisJob<'a, S: Simd, C, const G: usize> {
     pub lo: &'a S::Block,
     pub hi: &'a S::Block,
     pub chunks: usize,
+    pub weights: &'a mut AxisBlock<S, 3>,
+    pub slopes: &'a mut AxisBlock<S, 3>,
 }
 
 impl<S: Simd, C: Curve, const G: usize> Job<S> for SmallAxisJob<'_, S, C, G> {
-    type Output = SmallAxis<S>;
+    type Output = SmallAxis;
     #[inline(always)]
-    fn run(self, s: S) -> SmallAxis<S> {
-        small_axis::<S, C, G>(s, self.c, self.lo, self.hi, self.chunks)
+    fn run(self, s: S) -> SmallAxis {
+        small_axis::<S, C, G>(s, self.c, self.lo, self.hi, self.chunks, self.weights, self.slopes)
     }
 }
 
@@ -70,7 +69,8 @@ pub(crate) fn order<S: Simd>(s: S, lo: &S::Block, hi: &S::Block, chunks: usize) 
 }
 
 /// The interval between `lo` and `hi` (either order) of every element of a block, if it
-/// crosses at most one lattice line.
+/// crosses at most one lattice line: its weights into `axis`, with `G > 0` their derivatives
+/// for a shift of the interval into `slope` (untouched otherwise).
 ///
 /// Inside one cell it is the two corners' means over `[ta, tb]` (the point weights when
 /// `a == b`); across one line, the pieces `[ta, 1]` and `[0, tb]` weighted by length, the
@@ -86,19 +86,29 @@ pub(crate) fn small_axis<S: Simd, C: Curve, const G: usize>(
     lo: &S::Block,
     hi: &S::Block,
     chunks: usize,
-) -> SmallAxis<S> {
+    axis: &mut AxisBlock<S, 3>,
+    slope: &mut AxisBlock<S, 3>,
+) -> SmallAxis {
     let (a, b, degenerate) = order(s, lo, hi, chunks);
     let (sa, sb) = (split_block(s, &a, chunks), split_block(s, &b, chunks));
     let (zero, one) = (s.splat(0.0), s.splat(1.0));
-    let mut axis = AxisBlock { residue: sa.residue, points: 2, ..AxisBlock::empty(s) };
-    let mut slope = AxisBlock::empty(s);
+    (axis.residue, axis.points) = (sa.residue, 2);
     let (mut within, mut small) = (0, 0);
+    for k in 0..chunks {
+        let (ca, cb) = (sa.cell.as_ref()[k], sb.cell.as_ref()[k]);
+        let same = s.eq(ca, cb);
+        within |= s.bits(same) << (k * S::LANES);
+        small |= s.bits(same | s.eq(cb - ca, one)) << (k * S::LANES);
+    }
+    let ok = sa.ok & sb.ok & small;
+    if ok == 0 {
+        // Every element crosses two lines or more (or is huge): no weights are read.
+        return SmallAxis { ok, degenerate };
+    }
     for k in 0..chunks {
         let (ca, cb) = (sa.cell.as_ref()[k], sb.cell.as_ref()[k]);
         let (ta, tb) = (sa.t.as_ref()[k], sb.t.as_ref()[k]);
         let same = s.eq(ca, cb);
-        within |= s.bits(same) << (k * S::LANES);
-        small |= s.bits(same | s.eq(cb - ca, one)) << (k * S::LANES);
         let weights = pick!(
             s,
             same,
@@ -108,30 +118,36 @@ pub(crate) fn small_axis<S: Simd, C: Curve, const G: usize>(
                 across_line(s, ta, tb, ma, mb)
             }
         );
-        put_weights(&mut axis, k, weights);
+        put_weights(axis, k, weights);
         if G > 0 {
             let slopes = pick!(
                 s,
                 same,
                 in_cell(
                     zero,
-                    pick!(s, s.eq(ta, tb), at_slope(s, c, ta).to_array(), mean_slope(s, c, ta, tb).to_array())
+                    pick!(
+                        s,
+                        s.eq(ta, tb),
+                        at_slope(s, c, ta).to_array(),
+                        mean_slope(s, c, ta, tb).to_array()
+                    )
                 ),
                 {
                     let (ma, mb) = (mean_slope(s, c, ta, one), mean_slope(s, c, zero, tb));
                     across_line(s, ta, tb, ma, mb)
                 }
             );
-            put_weights(&mut slope, k, slopes);
+            put_weights(slope, k, slopes);
         }
     }
     let all = lanes_mask(S::LANES * chunks);
     if within & all != all {
         axis.points = 3;
     }
-    slope.residue = axis.residue;
-    slope.points = axis.points;
-    SmallAxis { weights: axis, slopes: slope, ok: sa.ok & sb.ok & small, degenerate }
+    if G > 0 {
+        (slope.residue, slope.points) = (axis.residue, axis.points);
+    }
+    SmallAxis { ok, degenerate }
 }
 
 /// The three lattice points' `[w; 3]` and `[ψ; 3]` of an interval within one cell, from its two
@@ -145,7 +161,13 @@ fn in_cell<F: Copy>(zero: F, m: [F; 4]) -> [F; 6] {
 /// The three lattice points' `[w; 3]` and `[ψ; 3]` of an interval across one line, from the
 /// two pieces' corner means `ma` (over `[ta, 1]`) and `mb` (over `[0, tb]`), weighted by length.
 #[inline(always)]
-fn across_line<S: Simd>(s: S, ta: S::F, tb: S::F, ma: CornerWeights<S::F>, mb: CornerWeights<S::F>) -> [S::F; 6] {
+fn across_line<S: Simd>(
+    s: S,
+    ta: S::F,
+    tb: S::F,
+    ma: CornerWeights<S::F>,
+    mb: CornerWeights<S::F>,
+) -> [S::F; 6] {
     let (la, lb) = (s.splat(1.0) - ta, tb);
     let inv = s.splat(1.0) / (la + lb);
     let (fa, fb) = (la * inv, lb * inv);

@@ -28,7 +28,6 @@ use core::ops::{Add, BitAnd, BitOr, Div, Mul, Not, Sub};
 
 use inoise_core::kernel::{Component, Job, Simd};
 
-
 /// Proof that this CPU runs AVX2: only [`Avx2::new`] makes one.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Avx2 {
@@ -45,9 +44,7 @@ impl Avx2 {
         let ok = cfg!(target_feature = "avx2");
         ok.then_some(Self { _private: () })
     }
-
 }
-
 
 /// A job compiled for AVX2: one function per job type, never inlined (into a caller without
 /// AVX2 it cannot be; into a kernel it must not be, or each kernel would compile its stages

@@ -29,7 +29,6 @@ use core::ops::{Add, BitAnd, BitOr, Div, Mul, Not, Sub};
 
 use inoise_core::kernel::{Component, Job, Simd};
 
-
 /// Proof that this CPU runs AVX-512 F and BW, and VBMI if `VBMI`: only [`Avx512::new`] makes
 /// one. The backend is `Avx512<true>`; `Avx512<false>` exists for the tests.
 #[derive(Clone, Copy, Debug)]
@@ -54,9 +53,7 @@ impl<const VBMI: bool> Avx512<VBMI> {
             && (!VBMI || cfg!(target_feature = "avx512vbmi"));
         ok.then_some(Self { _private: () })
     }
-
 }
-
 
 /// A job compiled for AVX-512 with VBMI: one function per job type (see `run_avx2`).
 #[inline(never)]

@@ -21,7 +21,6 @@ use core::ops::{Add, BitAnd, BitOr, Div, Mul, Not, Sub};
 
 use inoise_core::kernel::{Component, Job, Simd};
 
-
 /// The NEON backend (always available where this module is compiled).
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Neon {
@@ -35,7 +34,6 @@ impl Neon {
         Some(Self { _private: () })
     }
 }
-
 
 /// A job in a function of its own, as on the x86 backends (`run_avx2`): each kernel compiled
 /// once, not inlined into the driver.

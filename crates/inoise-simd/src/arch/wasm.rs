@@ -20,7 +20,6 @@ use core::ops::{Add, BitAnd, BitOr, Div, Mul, Not, Sub};
 
 use inoise_core::kernel::{Component, Job, Simd};
 
-
 /// The `simd128` backend (always available where this module is compiled).
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Simd128 {
@@ -34,7 +33,6 @@ impl Simd128 {
         Some(Self { _private: () })
     }
 }
-
 
 /// A job in a function of its own, as on the x86 backends (`run_avx2`): each kernel compiled
 /// once, not inlined into the driver.

@@ -10,13 +10,8 @@
 //! kernels and sums the octaves in the scalar `Fbm`'s order.
 
 mod entry;
-mod fbm;
-pub use fbm::{
-    fbm1, fbm1_deriv, fbm2, fbm2_deriv, fbm3, fbm3_deriv, fbm4, fbm4_deriv, ifbm1, ifbm1_deriv, ifbm2,
-    ifbm2_deriv, ifbm3, ifbm3_deriv, ifbm4, ifbm4_deriv,
-};
 
-use inoise_core::{Float, Perlin};
+use inoise_core::{Fbm, Float, Perlin};
 
 use crate::backend::{Backend, Unsupported};
 
@@ -102,19 +97,20 @@ impl<'a, F> Batch<'a, F> {
     }
 }
 
-/// The derivative batch methods of `Batch<Perlin>` and the free functions that call them.
-macro_rules! perlin_slope_batches {
-    ($(($noise:ident, $inoise:ident, $d:literal, $pt:ty, $gt:ty, $example:literal, $box_example:literal)),* $(,)?) => {
-        impl Batch<'_, Perlin> {
+/// The derivative batch methods of `Batch<$field>` and the free functions that call them,
+/// for a `Perlin` or an `Fbm`: `$what` says whose bits the results are.
+macro_rules! slope_batches {
+    ($field:ident, $what:literal; $(($noise:ident, $inoise:ident, $d:literal, $pt:ty, $gt:ty, $example:literal, $box_example:literal)),* $(,)?) => {
+        impl Batch<'_, $field> {
             $(
-                #[doc = concat!("[`Perlin::", stringify!($noise), "`] of every `input[i]`: the value into `values[i]`, the gradient into `grads[i]`, the scalar core's bits.\n\n```\n", $example, "\n```\n\n# Panics\nIf the slices' lengths differ.")]
+                #[doc = concat!("[`", stringify!($field), "::", stringify!($noise), "`] of every `input[i]`: the value into `values[i]`, the gradient into `grads[i]`, ", $what, ".\n\n```\n", $example, "\n```\n\n# Panics\nIf the slices' lengths differ.")]
                 pub fn $noise<T: BatchFloat>(&self, input: &[$pt], values: &mut [T], grads: &mut [$gt]) {
                     check(stringify!($noise), input.len(), values.len());
                     check(stringify!($noise), grads.len(), values.len());
                     T::$noise(self.backend, self.field, input, values, grads);
                 }
 
-                #[doc = concat!("[`Perlin::", stringify!($inoise), "`] of every box `[lo[i], hi[i]]`: the mean into `values[i]`, its gradient into `grads[i]`, the scalar core's bits.\n\n```\n", $box_example, "\n```\n\n# Panics\nIf the slices' lengths differ.")]
+                #[doc = concat!("[`", stringify!($field), "::", stringify!($inoise), "`] of every box `[lo[i], hi[i]]`: the mean into `values[i]`, its gradient into `grads[i]`, ", $what, ".\n\n```\n", $box_example, "\n```\n\n# Panics\nIf the slices' lengths differ.")]
                 pub fn $inoise<T: BatchFloat>(&self, lo: &[$pt], hi: &[$pt], values: &mut [T], grads: &mut [$gt]) {
                     check(stringify!($inoise), lo.len(), values.len());
                     check(stringify!($inoise), hi.len(), values.len());
@@ -125,20 +121,20 @@ macro_rules! perlin_slope_batches {
         }
 
         $(
-            #[doc = concat!("[`Perlin::", stringify!($noise), "`] of every `input[i]` into `values[i]` and `grads[i]`, on [`Backend::active`].\n\n```\n", $example, "\n```\n\n# Panics\nIf the slices' lengths differ.")]
-            pub fn $noise<T: BatchFloat>(perlin: &Perlin, input: &[$pt], values: &mut [T], grads: &mut [$gt]) {
-                Batch::new(perlin).$noise(input, values, grads);
+            #[doc = concat!("[`", stringify!($field), "::", stringify!($noise), "`] of every `input[i]` into `values[i]` and `grads[i]`, on [`Backend::active`].\n\n```\n", $example, "\n```\n\n# Panics\nIf the slices' lengths differ.")]
+            pub fn $noise<T: BatchFloat>(field: &$field, input: &[$pt], values: &mut [T], grads: &mut [$gt]) {
+                Batch::new(field).$noise(input, values, grads);
             }
 
-            #[doc = concat!("[`Perlin::", stringify!($inoise), "`] of every box `[lo[i], hi[i]]` into `values[i]` and `grads[i]`, on [`Backend::active`].\n\n```\n", $box_example, "\n```\n\n# Panics\nIf the slices' lengths differ.")]
-            pub fn $inoise<T: BatchFloat>(perlin: &Perlin, lo: &[$pt], hi: &[$pt], values: &mut [T], grads: &mut [$gt]) {
-                Batch::new(perlin).$inoise(lo, hi, values, grads);
+            #[doc = concat!("[`", stringify!($field), "::", stringify!($inoise), "`] of every box `[lo[i], hi[i]]` into `values[i]` and `grads[i]`, on [`Backend::active`].\n\n```\n", $box_example, "\n```\n\n# Panics\nIf the slices' lengths differ.")]
+            pub fn $inoise<T: BatchFloat>(field: &$field, lo: &[$pt], hi: &[$pt], values: &mut [T], grads: &mut [$gt]) {
+                Batch::new(field).$inoise(lo, hi, values, grads);
             }
         )*
     };
 }
 
-perlin_slope_batches!(
+slope_batches!(Perlin, "the scalar core's bits";
     (noise1_deriv, inoise1_deriv, 1, T, T,
      "let n = inoise_core::Perlin::improved();\nlet (mut v, mut g) = ([0.0f64; 2], [0.0f64; 2]);\ninoise_simd::batch::noise1_deriv(&n, &[0.5, 2.25], &mut v, &mut g);\nassert_eq!((v[1], g[1]), n.noise1_deriv(2.25));",
      "let n = inoise_core::Perlin::improved();\nlet (mut v, mut g) = ([0.0f64; 1], [0.0f64; 1]);\ninoise_simd::batch::inoise1_deriv(&n, &[0.25], &[1.5], &mut v, &mut g);\nassert_eq!((v[0], g[0]), n.inoise1_deriv(0.25, 1.5));"),
@@ -157,18 +153,19 @@ pub(crate) fn check(what: &str, a: usize, b: usize) {
     assert!(a == b, "inoise_simd::batch::{what}: input has {a} elements but output has {b}");
 }
 
-/// The batch methods of `Batch<Perlin>` and the free functions that call them.
-macro_rules! perlin_batches {
-    ($(($noise:ident, $inoise:ident, $d:literal, $pt:ty, $example:literal, $box_example:literal)),* $(,)?) => {
-        impl Batch<'_, Perlin> {
+/// The batch methods of `Batch<$field>` and the free functions that call them, for a
+/// `Perlin` or an `Fbm`.
+macro_rules! value_batches {
+    ($field:ident, $what:literal; $(($noise:ident, $inoise:ident, $d:literal, $pt:ty, $example:literal, $box_example:literal)),* $(,)?) => {
+        impl Batch<'_, $field> {
             $(
-                #[doc = concat!("[`Perlin::", stringify!($noise), "`] of every `input[i]` into `out[i]`.\n\n```\n", $example, "\n```\n\n# Panics\nIf `input.len() != out.len()`.")]
+                #[doc = concat!("[`", stringify!($field), "::", stringify!($noise), "`] of every `input[i]` into `out[i]`.\n\n```\n", $example, "\n```\n\n# Panics\nIf `input.len() != out.len()`.")]
                 pub fn $noise<T: BatchFloat>(&self, input: &[$pt], out: &mut [T]) {
                     check(stringify!($noise), input.len(), out.len());
                     T::$noise(self.backend, self.field, input, out);
                 }
 
-                #[doc = concat!("[`Perlin::", stringify!($inoise), "`] of every box `[lo[i], hi[i]]` into `out[i]`.\n\n```\n", $box_example, "\n```\n\n# Panics\nIf the three slices' lengths differ.")]
+                #[doc = concat!("[`", stringify!($field), "::", stringify!($inoise), "`] of every box `[lo[i], hi[i]]` into `out[i]`.\n\n```\n", $box_example, "\n```\n\n# Panics\nIf the three slices' lengths differ.")]
                 pub fn $inoise<T: BatchFloat>(&self, lo: &[$pt], hi: &[$pt], out: &mut [T]) {
                     check(stringify!($inoise), lo.len(), out.len());
                     check(stringify!($inoise), hi.len(), out.len());
@@ -178,20 +175,20 @@ macro_rules! perlin_batches {
         }
 
         $(
-            #[doc = concat!("[`Perlin::", stringify!($noise), "`] of every `input[i]` into `out[i]`, on [`Backend::active`].\n\n```\n", $example, "\n```\n\n# Panics\nIf `input.len() != out.len()`.")]
-            pub fn $noise<T: BatchFloat>(perlin: &Perlin, input: &[$pt], out: &mut [T]) {
-                Batch::new(perlin).$noise(input, out);
+            #[doc = concat!("[`", stringify!($field), "::", stringify!($noise), "`] of every `input[i]` into `out[i]`, on [`Backend::active`].\n\n```\n", $example, "\n```\n\n# Panics\nIf `input.len() != out.len()`.")]
+            pub fn $noise<T: BatchFloat>(field: &$field, input: &[$pt], out: &mut [T]) {
+                Batch::new(field).$noise(input, out);
             }
 
-            #[doc = concat!("[`Perlin::", stringify!($inoise), "`] of every box `[lo[i], hi[i]]` into `out[i]`, on [`Backend::active`].\n\n```\n", $box_example, "\n```\n\n# Panics\nIf the three slices' lengths differ.")]
-            pub fn $inoise<T: BatchFloat>(perlin: &Perlin, lo: &[$pt], hi: &[$pt], out: &mut [T]) {
-                Batch::new(perlin).$inoise(lo, hi, out);
+            #[doc = concat!("[`", stringify!($field), "::", stringify!($inoise), "`] of every box `[lo[i], hi[i]]` into `out[i]`, on [`Backend::active`].\n\n```\n", $box_example, "\n```\n\n# Panics\nIf the three slices' lengths differ.")]
+            pub fn $inoise<T: BatchFloat>(field: &$field, lo: &[$pt], hi: &[$pt], out: &mut [T]) {
+                Batch::new(field).$inoise(lo, hi, out);
             }
         )*
     };
 }
 
-perlin_batches!(
+value_batches!(Perlin, "the scalar core's bits";
     (noise1, inoise1, 1, T,
      "let n = inoise_core::Perlin::improved();\nlet mut out = [0.0f32; 3];\ninoise_simd::batch::noise1(&n, &[0.5f32, 1.0, 2.25], &mut out);\nassert_eq!(out, [n.noise1(0.5f32), 0.0, n.noise1(2.25f32)]);",
      "let n = inoise_core::Perlin::improved();\nlet mut out = [1.0f64; 2];\ninoise_simd::batch::inoise1(&n, &[0.0, 0.25], &[256.0, 0.25], &mut out);\nassert_eq!(out, [n.inoise1(0.0, 256.0), n.noise1(0.25)]);"),
@@ -204,6 +201,40 @@ perlin_batches!(
     (noise4, inoise4, 4, [T; 4],
      "let n = inoise_core::Perlin::improved();\nlet mut out = [1.0f64; 1];\ninoise_simd::batch::noise4(&n, &[[2.0, 3.0, 4.0, 5.0]], &mut out);\nassert_eq!(out, [0.0]);",
      "let n = inoise_core::Perlin::improved();\nlet mut out = [0.0f64; 1];\ninoise_simd::batch::inoise4(&n, &[[0.1; 4]], &[[0.4; 4]], &mut out);\nassert_eq!(out[0], n.inoise4([0.1f64; 4], [0.4; 4]));"),
+);
+
+// fBm over slices: each octave's coordinates mapped exactly as the scalar `Fbm` maps them
+// (`Octave::apply`, in `f64`), evaluated a block at a time by the same kernels as the noise,
+// and summed in the same order, so these are `Fbm::fbm*` and `Fbm::ifbm*` bit for bit.
+
+slope_batches!(Fbm, "the scalar `Fbm`'s bits";
+    (fbm1_deriv, ifbm1_deriv, 1, T, T,
+     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;\nlet (mut v, mut g) = ([0.0f64; 1], [0.0f64; 1]);\ninoise_simd::batch::fbm1_deriv(&f, &[0.25], &mut v, &mut g);\nassert_eq!((v[0], g[0]), f.fbm1_deriv(0.25));\n# Ok::<(), inoise_core::FbmError>(())",
+     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5)?;\nlet (mut v, mut g) = ([0.0f64; 1], [0.0f64; 1]);\ninoise_simd::batch::ifbm1_deriv(&f, &[0.25], &[1.5], &mut v, &mut g);\nassert_eq!((v[0], g[0]), f.ifbm1_deriv(0.25, 1.5));\n# Ok::<(), inoise_core::FbmError>(())"),
+    (fbm2_deriv, ifbm2_deriv, 2, [T; 2], [T; 2],
+     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;\nlet (mut v, mut g) = ([0.0f32; 1], [[0.0f32; 2]; 1]);\ninoise_simd::batch::fbm2_deriv(&f, &[[0.3, 0.7]], &mut v, &mut g);\nassert_eq!((v[0], g[0]), f.fbm2_deriv([0.3f32, 0.7]));\n# Ok::<(), inoise_core::FbmError>(())",
+     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5)?;\nlet (mut v, mut g) = ([0.0f64; 1], [[0.0f64; 2]; 1]);\ninoise_simd::batch::ifbm2_deriv(&f, &[[0.1; 2]], &[[0.4; 2]], &mut v, &mut g);\nassert_eq!((v[0], g[0]), f.ifbm2_deriv([0.1; 2], [0.4; 2]));\n# Ok::<(), inoise_core::FbmError>(())"),
+    (fbm3_deriv, ifbm3_deriv, 3, [T; 3], [T; 3],
+     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;\nlet (mut v, mut g) = ([0.0f64; 1], [[0.0f64; 3]; 1]);\ninoise_simd::batch::fbm3_deriv(&f, &[[0.3, 0.7, 1.1]], &mut v, &mut g);\nassert_eq!((v[0], g[0]), f.fbm3_deriv([0.3, 0.7, 1.1]));\n# Ok::<(), inoise_core::FbmError>(())",
+     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5)?;\nlet (mut v, mut g) = ([0.0f64; 1], [[0.0f64; 3]; 1]);\ninoise_simd::batch::ifbm3_deriv(&f, &[[0.1; 3]], &[[0.4; 3]], &mut v, &mut g);\nassert_eq!((v[0], g[0]), f.ifbm3_deriv([0.1; 3], [0.4; 3]));\n# Ok::<(), inoise_core::FbmError>(())"),
+    (fbm4_deriv, ifbm4_deriv, 4, [T; 4], [T; 4],
+     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;\nlet (mut v, mut g) = ([0.0f64; 1], [[0.0f64; 4]; 1]);\ninoise_simd::batch::fbm4_deriv(&f, &[[0.3, 0.7, 1.1, -2.0]], &mut v, &mut g);\nassert_eq!((v[0], g[0]), f.fbm4_deriv([0.3, 0.7, 1.1, -2.0]));\n# Ok::<(), inoise_core::FbmError>(())",
+     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5)?;\nlet (mut v, mut g) = ([0.0f64; 1], [[0.0f64; 4]; 1]);\ninoise_simd::batch::ifbm4_deriv(&f, &[[0.1; 4]], &[[0.4; 4]], &mut v, &mut g);\nassert_eq!((v[0], g[0]), f.ifbm4_deriv([0.1; 4], [0.4; 4]));\n# Ok::<(), inoise_core::FbmError>(())"),
+);
+
+value_batches!(Fbm, "the scalar `Fbm`'s bits";
+    (fbm1, ifbm1, 1, T,
+     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;\nlet mut out = [0.0f64; 3];\ninoise_simd::batch::fbm1(&f, &[0.25, 1.5, -7.75], &mut out);\nassert_eq!(out[2], f.fbm1(-7.75f64));\n# Ok::<(), inoise_core::FbmError>(())",
+     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;\nlet mut out = [0.0f64; 2];\ninoise_simd::batch::ifbm1(&f, &[0.25, 3.0], &[0.75, 3.0], &mut out);\nassert_eq!(out, [f.ifbm1(0.25, 0.75), f.fbm1(3.0)]);\n# Ok::<(), inoise_core::FbmError>(())"),
+    (fbm2, ifbm2, 2, [T; 2],
+     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;\nlet mut out = [0.0f32; 1];\ninoise_simd::batch::fbm2(&f, &[[0.3, 0.7]], &mut out);\nassert_eq!(out[0], f.fbm2([0.3f32, 0.7]));\n# Ok::<(), inoise_core::FbmError>(())",
+     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 8, 2.0, 0.5)?;\nlet mut out = [0.0f32; 1];\ninoise_simd::batch::ifbm2(&f, &[[0.1, 0.2]], &[[0.35, 0.3]], &mut out);\nassert_eq!(out[0], f.ifbm2([0.1f32, 0.2], [0.35, 0.3]));\n# Ok::<(), inoise_core::FbmError>(())"),
+    (fbm3, ifbm3, 3, [T; 3],
+     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;\nlet mut out = [0.0f64; 1];\ninoise_simd::batch::fbm3(&f, &[[0.3, 0.7, 1.1]], &mut out);\nassert_eq!(out[0], f.fbm3([0.3f64, 0.7, 1.1]));\n# Ok::<(), inoise_core::FbmError>(())",
+     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 5, 2.0, 0.5)?;\nlet mut out = [0.0f64; 1];\ninoise_simd::batch::ifbm3(&f, &[[0.1; 3]], &[[0.4; 3]], &mut out);\nassert_eq!(out[0], f.ifbm3([0.1f64; 3], [0.4; 3]));\n# Ok::<(), inoise_core::FbmError>(())"),
+    (fbm4, ifbm4, 4, [T; 4],
+     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;\nlet mut out = [0.0f64; 1];\ninoise_simd::batch::fbm4(&f, &[[0.3, 0.7, 1.1, -2.0]], &mut out);\nassert_eq!(out[0], f.fbm4([0.3f64, 0.7, 1.1, -2.0]));\n# Ok::<(), inoise_core::FbmError>(())",
+     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 3, 2.0, 0.5)?;\nlet mut out = [0.0f64; 1];\ninoise_simd::batch::ifbm4(&f, &[[0.1; 4]], &[[0.4; 4]], &mut out);\nassert_eq!(out[0], f.ifbm4([0.1f64; 4], [0.4; 4]));\n# Ok::<(), inoise_core::FbmError>(())"),
 );
 
 /// Parallel versions of the batch functions (feature `rayon`): the slices are cut into

@@ -24,7 +24,7 @@ use core::arch::x86_64::{
     _mm256_xor_si256, _mm_cvtepi8_epi32, _mm_cvtsi32_si128, _mm_loadu_si128, _CMP_EQ_OQ, _CMP_LE_OQ,
     _CMP_LT_OQ,
 };
-use core::ops::{Add, BitAnd, BitOr, Div, Mul, Not, Sub};
+use core::ops::Not;
 
 use inoise_core::kernel::{Component, Job, Simd};
 
@@ -73,24 +73,8 @@ macro_rules! avx2 {
     };
 }
 
-macro_rules! binary {
-    ($t:ident, $tr:ident, $f:ident, $op:ident) => {
-        impl $tr for $t {
-            type Output = Self;
-            #[inline(always)]
-            fn $f(self, o: Self) -> Self {
-                Self(avx2!($op(self.0, o.0)))
-            }
-        }
-    };
-}
-
-binary!(F64x4, Add, add, _mm256_add_pd);
-binary!(F64x4, Sub, sub, _mm256_sub_pd);
-binary!(F64x4, Mul, mul, _mm256_mul_pd);
-binary!(F64x4, Div, div, _mm256_div_pd);
-binary!(Mask4, BitAnd, bitand, _mm256_and_pd);
-binary!(Mask4, BitOr, bitor, _mm256_or_pd);
+binary_ops!(F64x4, avx2: (Add, add, _mm256_add_pd), (Sub, sub, _mm256_sub_pd), (Mul, mul, _mm256_mul_pd), (Div, div, _mm256_div_pd));
+binary_ops!(Mask4, avx2: (BitAnd, bitand, _mm256_and_pd), (BitOr, bitor, _mm256_or_pd));
 
 impl Not for Mask4 {
     type Output = Self;
@@ -268,19 +252,15 @@ impl Simd for Avx2 {
     }
     #[inline(always)]
     fn lookup(self, table: &[__m256i; 16], i: __m256i) -> __m256i {
-        let sixteen = self.u8_splat(16);
-        let mut index = i;
-        let mut low = avx2!(_mm256_shuffle_epi8(table[0], index));
-        for row in &table[1..8] {
-            index = avx2!(_mm256_sub_epi8(index, sixteen));
-            low = avx2!(_mm256_xor_si256(low, _mm256_shuffle_epi8(*row, index)));
-        }
-        index = avx2!(_mm256_sub_epi8(index, sixteen));
-        let mut high = avx2!(_mm256_shuffle_epi8(table[8], index));
-        for row in &table[9..] {
-            index = avx2!(_mm256_sub_epi8(index, sixteen));
-            high = avx2!(_mm256_xor_si256(high, _mm256_shuffle_epi8(*row, index)));
-        }
+        let (low, high) = xor_chain_lookup!(
+            avx2,
+            table,
+            i,
+            self.u8_splat(16),
+            _mm256_shuffle_epi8,
+            _mm256_sub_epi8,
+            _mm256_xor_si256
+        );
         avx2!(_mm256_blendv_epi8(low, high, i))
     }
     #[inline(always)]

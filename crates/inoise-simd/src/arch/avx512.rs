@@ -25,7 +25,7 @@ use core::arch::x86_64::{
     _mm512_sub_epi8, _mm512_sub_pd, _mm512_test_epi8_mask, _mm512_xor_si512, _mm_cvtsi128_si64,
     _mm_cvtsi64_si128, _mm_loadu_si128, _CMP_EQ_OQ, _CMP_LE_OQ, _CMP_LT_OQ,
 };
-use core::ops::{Add, BitAnd, BitOr, Div, Mul, Not, Sub};
+use core::ops::{BitAnd, BitOr, Not};
 
 use inoise_core::kernel::{Component, Job, Simd};
 
@@ -87,22 +87,7 @@ macro_rules! avx512 {
     };
 }
 
-macro_rules! binary {
-    ($tr:ident, $f:ident, $op:ident) => {
-        impl $tr for F64x8 {
-            type Output = Self;
-            #[inline(always)]
-            fn $f(self, o: Self) -> Self {
-                Self(avx512!($op(self.0, o.0)))
-            }
-        }
-    };
-}
-
-binary!(Add, add, _mm512_add_pd);
-binary!(Sub, sub, _mm512_sub_pd);
-binary!(Mul, mul, _mm512_mul_pd);
-binary!(Div, div, _mm512_div_pd);
+binary_ops!(F64x8, avx512: (Add, add, _mm512_add_pd), (Sub, sub, _mm512_sub_pd), (Mul, mul, _mm512_mul_pd), (Div, div, _mm512_div_pd));
 
 impl BitAnd for Mask8 {
     type Output = Self;
@@ -263,19 +248,15 @@ impl<const VBMI: bool> Simd for Avx512<VBMI> {
             let high = avx512!(_mm512_permutex2var_epi8(table[2], i, table[3]));
             return avx512!(_mm512_mask_blend_epi8(high_half, low, high));
         }
-        let sixteen = self.u8_splat(16);
-        let mut index = i;
-        let mut low = avx512!(_mm512_shuffle_epi8(table[0], index));
-        for row in &table[1..8] {
-            index = avx512!(_mm512_sub_epi8(index, sixteen));
-            low = avx512!(_mm512_xor_si512(low, _mm512_shuffle_epi8(*row, index)));
-        }
-        index = avx512!(_mm512_sub_epi8(index, sixteen));
-        let mut high = avx512!(_mm512_shuffle_epi8(table[8], index));
-        for row in &table[9..] {
-            index = avx512!(_mm512_sub_epi8(index, sixteen));
-            high = avx512!(_mm512_xor_si512(high, _mm512_shuffle_epi8(*row, index)));
-        }
+        let (low, high) = xor_chain_lookup!(
+            avx512,
+            table,
+            i,
+            self.u8_splat(16),
+            _mm512_shuffle_epi8,
+            _mm512_sub_epi8,
+            _mm512_xor_si512
+        );
         avx512!(_mm512_mask_blend_epi8(high_half, low, high))
     }
     #[inline(always)]

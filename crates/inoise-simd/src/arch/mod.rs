@@ -1,6 +1,48 @@
 //! The backends: one module per instruction set, each a token type implementing
 //! [`inoise_core::kernel::Simd`]. All of this crate's `unsafe` code is here.
 
+/// `impl $trait for $t` for each `($trait, $method, $op)`: `Self($wrap!($op(self.0, o.0)))`,
+/// where `$wrap` is the backend's macro that calls its intrinsics (and states why it may).
+macro_rules! binary_ops {
+    ($t:ident, $wrap:ident: $(($tr:ident, $f:ident, $op:ident)),+ $(,)?) => {
+        $(
+            impl core::ops::$tr for $t {
+                type Output = Self;
+                #[inline(always)]
+                fn $f(self, o: Self) -> Self {
+                    Self($wrap!($op(self.0, o.0)))
+                }
+            }
+        )+
+    };
+}
+
+/// The 256-entry lookup of the x86 backends without a byte permute across 256 entries
+/// (`vpshufb` looks up 16 entries per 128-bit lane; see `avx2.rs`): the low and high chains
+/// over the 16 XOR-chained rows of `$table` ([`xor_rows`]) at index `$i`, for the caller to
+/// blend on bit 7 of the index. `$shuffle`, `$sub`, `$xor` are the register width's byte
+/// shuffle, subtraction and XOR, `$sixteen` every byte 16, `$wrap` the backend's intrinsic
+/// macro.
+#[cfg(target_arch = "x86_64")]
+macro_rules! xor_chain_lookup {
+    ($wrap:ident, $table:expr, $i:expr, $sixteen:expr, $shuffle:ident, $sub:ident, $xor:ident) => {{
+        let (table, sixteen) = ($table, $sixteen);
+        let mut index = $i;
+        let mut low = $wrap!($shuffle(table[0], index));
+        for row in &table[1..8] {
+            index = $wrap!($sub(index, sixteen));
+            low = $wrap!($xor(low, $shuffle(*row, index)));
+        }
+        index = $wrap!($sub(index, sixteen));
+        let mut high = $wrap!($shuffle(table[8], index));
+        for row in &table[9..] {
+            index = $wrap!($sub(index, sixteen));
+            high = $wrap!($xor(high, $shuffle(*row, index)));
+        }
+        (low, high)
+    }};
+}
+
 #[cfg(target_arch = "x86_64")]
 pub(crate) mod avx2;
 #[cfg(target_arch = "x86_64")]

@@ -17,7 +17,7 @@ use core::arch::aarch64::{
     vqtbl2q_u8, vqtbl4q_u8, vqtbx4q_u8, vreinterpretq_f64_u64, vreinterpretq_s64_f64, vreinterpretq_u64_f64,
     vst1q_f64, vst1q_u8, vsubq_f64, vsubq_u8,
 };
-use core::ops::{Add, BitAnd, BitOr, Div, Mul, Not, Sub};
+use core::ops::Not;
 
 use inoise_core::kernel::{Component, Job, Simd};
 
@@ -59,24 +59,8 @@ macro_rules! neon {
     };
 }
 
-macro_rules! binary {
-    ($t:ident, $tr:ident, $f:ident, $op:ident) => {
-        impl $tr for $t {
-            type Output = Self;
-            #[inline(always)]
-            fn $f(self, o: Self) -> Self {
-                Self(neon!($op(self.0, o.0)))
-            }
-        }
-    };
-}
-
-binary!(F64x2, Add, add, vaddq_f64);
-binary!(F64x2, Sub, sub, vsubq_f64);
-binary!(F64x2, Mul, mul, vmulq_f64);
-binary!(F64x2, Div, div, vdivq_f64);
-binary!(Mask2, BitAnd, bitand, vandq_u64);
-binary!(Mask2, BitOr, bitor, vorrq_u64);
+binary_ops!(F64x2, neon: (Add, add, vaddq_f64), (Sub, sub, vsubq_f64), (Mul, mul, vmulq_f64), (Div, div, vdivq_f64));
+binary_ops!(Mask2, neon: (BitAnd, bitand, vandq_u64), (BitOr, bitor, vorrq_u64));
 
 impl Not for Mask2 {
     type Output = Self;

@@ -16,7 +16,7 @@ use core::arch::wasm32::{
     i64x2_bitmask, i64x2_shr, i8x16_swizzle, u64x2_extract_lane, u8x16_add, u8x16_splat, u8x16_sub, v128,
     v128_and, v128_bitselect, v128_load, v128_not, v128_or, v128_store,
 };
-use core::ops::{Add, BitAnd, BitOr, Div, Mul, Not, Sub};
+use core::ops::Not;
 
 use inoise_core::kernel::{Component, Job, Simd};
 
@@ -49,24 +49,15 @@ pub(crate) struct F64x2(v128);
 #[derive(Clone, Copy)]
 pub(crate) struct Mask2(v128);
 
-macro_rules! binary {
-    ($t:ident, $tr:ident, $f:ident, $op:ident) => {
-        impl $tr for $t {
-            type Output = Self;
-            #[inline(always)]
-            fn $f(self, o: Self) -> Self {
-                Self($op(self.0, o.0))
-            }
-        }
+/// Calls `simd128` functions (safe: the instructions are enabled at compile time).
+macro_rules! plain {
+    ($e:expr) => {
+        $e
     };
 }
 
-binary!(F64x2, Add, add, f64x2_add);
-binary!(F64x2, Sub, sub, f64x2_sub);
-binary!(F64x2, Mul, mul, f64x2_mul);
-binary!(F64x2, Div, div, f64x2_div);
-binary!(Mask2, BitAnd, bitand, v128_and);
-binary!(Mask2, BitOr, bitor, v128_or);
+binary_ops!(F64x2, plain: (Add, add, f64x2_add), (Sub, sub, f64x2_sub), (Mul, mul, f64x2_mul), (Div, div, f64x2_div));
+binary_ops!(Mask2, plain: (BitAnd, bitand, v128_and), (BitOr, bitor, v128_or));
 
 impl Not for Mask2 {
     type Output = Self;

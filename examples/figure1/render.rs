@@ -1,8 +1,49 @@
 //! The scene of Figure 1 and its four renderings: a ground plane textured with fBm, seen from
 //! a camera looking towards the horizon. Shared by `examples/figure1` and `tests/figure1.rs`.
 
-use glam::DVec3;
+use std::ops::{Add, Mul};
+
 use inoise::{Fbm, Perlin};
+
+/// A 3-vector, the little of one the camera needs (glam interoperates with the library too,
+/// see the README; the example does without it to build in less time).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct DVec3 {
+    x: f64,
+    y: f64,
+    z: f64,
+}
+
+impl DVec3 {
+    const X: Self = Self { x: 1.0, y: 0.0, z: 0.0 };
+
+    const fn new(x: f64, y: f64, z: f64) -> Self {
+        Self { x, y, z }
+    }
+
+    fn cross(self, o: Self) -> Self {
+        Self::new(self.y * o.z - o.y * self.z, self.z * o.x - o.z * self.x, self.x * o.y - o.x * self.y)
+    }
+
+    fn normalize(self) -> Self {
+        let length = (self.x * self.x + self.y * self.y + self.z * self.z).sqrt();
+        length.recip() * self
+    }
+}
+
+impl Add for DVec3 {
+    type Output = Self;
+    fn add(self, o: Self) -> Self {
+        Self::new(self.x + o.x, self.y + o.y, self.z + o.z)
+    }
+}
+
+impl Mul<DVec3> for f64 {
+    type Output = DVec3;
+    fn mul(self, v: DVec3) -> DVec3 {
+        DVec3::new(self * v.x, self * v.y, self * v.z)
+    }
+}
 
 /// Texture frequency: lattice cells per world unit at the base octave.
 const TEXTURE_SCALE: f64 = 4.0;

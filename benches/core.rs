@@ -2,7 +2,7 @@
 //! samples, and the worst-case cost of one box. Inputs are 4096 pre-generated random
 //! values cycled through; results go through `black_box`.
 //!
-//! Run: `cargo bench -p inoise --bench core` (add `-- --quick` for a short run).
+//! Run: `cargo bench -p inoise-bench --bench core` (add `-- --quick` for a short run).
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use inoise::Perlin;

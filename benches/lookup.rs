@@ -2,7 +2,7 @@
 //! made of (14 per 3D point, 39 per small 3D box): scalar loads, the AVX2 backend's `vpshufb`
 //! chain (32 lanes), and `vpgatherdd` from a 32-bit table (8 lanes), over 32 768 pre-generated
 //! random indices, each result fed back as the next index so nothing is hoisted.
-//! `cargo bench -p inoise --bench lookup`; x86-64 with AVX2 only (elsewhere it measures scalar alone).
+//! `cargo bench -p inoise-bench --bench lookup`; x86-64 with AVX2 only (elsewhere it measures scalar alone).
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use std::hint::black_box;

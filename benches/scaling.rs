@@ -1,7 +1,7 @@
 //! Cost of one box against its size, 1D–4D, and `inoise2` against supersampling.
 //!
 //! Each size cycles through 256 pre-generated boxes of that many cells per axis at random
-//! positions. Run: `cargo bench -p inoise --bench scaling`.
+//! positions. Run: `cargo bench -p inoise-bench --bench scaling`.
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use inoise::Perlin;

@@ -1,6 +1,6 @@
 //! Batch kernels on every backend this CPU supports against the scalar core, on the same
 //! pre-generated random inputs (4096; boxes at most 0.6 cells per axis), in one run:
-//! `cargo bench -p inoise --bench simd` (default build flags). The backend of the `batch::` free
+//! `cargo bench -p inoise-bench --bench simd` (default build flags). The backend of the `batch::` free
 //! functions is `Backend::active()`, which `INOISE_SIMD` overrides; these benches name
 //! each backend explicitly through `Batch::with_backend`. `-- --list` shows the groups.
 

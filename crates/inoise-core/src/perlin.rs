@@ -258,41 +258,51 @@ impl Perlin {
     /// of the other end), and every box of a periodic field go to [`Self::large_box_mean`].
     ///
     /// `accel` holds prefix sums built for this permutation, if any.
-    #[inline]
+    ///
+    /// Compiled once, here, for each dimension and gradient count (`concrete_box_means!`): a
+    /// caller's crate compiles only the conversions, not the box kernels again.
+    #[inline(always)]
     pub(crate) fn box_mean_any<const D: usize, const G: usize>(
         &self,
         lo: [f64; D],
         hi: [f64; D],
         accel: Accel<'_>,
     ) -> (f64, [f64; G]) {
-        self.box_mean_with::<D, G, true>(lo, hi, accel)
+        let a = &accel;
+        let (v, g) = match (D, G) {
+            (1, 0) => lift(self.box1(fit(lo), fit(hi), a)),
+            (1, _) => lift(self.box1_deriv(fit(lo), fit(hi), a)),
+            (2, 0) => lift(self.box2(fit(lo), fit(hi), a)),
+            (2, _) => lift(self.box2_deriv(fit(lo), fit(hi), a)),
+            (3, 0) => lift(self.box3(fit(lo), fit(hi), a)),
+            (3, _) => lift(self.box3_deriv(fit(lo), fit(hi), a)),
+            (4, 0) => lift(self.box4(fit(lo), fit(hi), a)),
+            _ => lift(self.box4_deriv(fit(lo), fit(hi), a)),
+        };
+        (v, g)
     }
 
-    /// [`Self::box_mean_any`] with the fade chosen at compile time or at run time (see
-    /// [`Self::point_with`]).
+    /// [`Self::box_mean_any`] itself, one kernel per fade.
     #[inline(always)]
-    fn box_mean_with<const D: usize, const G: usize, const FIXED: bool>(
+    fn box_mean_with<const D: usize, const G: usize>(
         &self,
         lo: [f64; D],
         hi: [f64; D],
         accel: Accel<'_>,
     ) -> (f64, [f64; G]) {
         if lo == hi {
-            return self.point_with::<D, G, FIXED>(lo);
+            return self.point_any::<D, G>(lo);
         }
         if self.is_periodic_in::<D>() {
             return self.large_box_mean::<D, G>(lo, hi, accel);
         }
         let tables = Tables::new(Scalar, &self.perm, self.fade);
         let (l, h) = (lanes(lo), lanes(hi));
-        let r = match (FIXED, self.fade) {
-            (false, fade) => kernel::box_mean_with::<Scalar, Fade, D, G>(Scalar, fade, &tables, &l, &h, 1),
-            (true, Fade::Quintic) => {
+        let r = match self.fade {
+            Fade::Quintic => {
                 kernel::box_mean_with::<Scalar, Quintic, D, G>(Scalar, Quintic, &tables, &l, &h, 1)
             }
-            (true, Fade::Cubic) => {
-                kernel::box_mean_with::<Scalar, Cubic, D, G>(Scalar, Cubic, &tables, &l, &h, 1)
-            }
+            Fade::Cubic => kernel::box_mean_with::<Scalar, Cubic, D, G>(Scalar, Cubic, &tables, &l, &h, 1),
         };
         if r.computed == 0 {
             return self.large_box_mean::<D, G>(lo, hi, accel);
@@ -667,6 +677,50 @@ impl Perlin {
     }
 }
 
+/// `a`'s first `K` entries (the rest zero): between a generic `[f64; D]` and a concrete
+/// `[f64; K]` with `K = D` (so nothing is lost).
+#[inline(always)]
+fn fit<const D: usize, const K: usize>(a: [f64; D]) -> [f64; K] {
+    let mut out = [0.0; K];
+    for (o, x) in out.iter_mut().zip(a) {
+        *o = x;
+    }
+    out
+}
+
+/// A concrete result `(value, [f64; K])` as the generic `(value, [f64; G])`, `K = G`.
+#[inline(always)]
+fn lift<const K: usize, const G: usize>((v, g): (f64, [f64; K])) -> (f64, [f64; G]) {
+    (v, fit(g))
+}
+
+/// The box means of one dimension and gradient count as non-generic functions, compiled once
+/// in this crate (they are not `#[inline]`, so other crates call them, as they call
+/// [`scalar_box_mean`]).
+macro_rules! concrete_box_means {
+    ($(($name:ident, $d:literal, $g:literal)),+) => {
+        impl Perlin {
+            $(
+                #[inline(never)]
+                fn $name(&self, lo: [f64; $d], hi: [f64; $d], accel: &Accel<'_>) -> (f64, [f64; $g]) {
+                    self.box_mean_with::<$d, $g>(lo, hi, *accel)
+                }
+            )+
+        }
+    };
+}
+
+concrete_box_means!(
+    (box1, 1, 0),
+    (box1_deriv, 1, 1),
+    (box2, 2, 0),
+    (box2_deriv, 2, 2),
+    (box3, 3, 0),
+    (box3_deriv, 3, 3),
+    (box4, 4, 0),
+    (box4_deriv, 4, 4)
+);
+
 /// The scalar core's value (and, if `grad` is not empty, gradient) at the point `lo` or over
 /// the box `[lo, hi]`, in the dimension `lo.len()` (1 to 4; other lengths give NaN). Not
 /// generic, so it is compiled once, here: a backend's fallback for the elements its kernels
@@ -685,8 +739,8 @@ fn scalar_any(perlin: &Perlin, lo: &[f64], hi: Option<&[f64]>, grad: &mut [f64])
             let (v, g) = match (hi.is_some(), grad.is_empty()) {
                 (false, true) => (perlin.point_with::<$d, 0, false>(lo).0, [0.0; $d]),
                 (false, false) => perlin.point_with::<$d, $d, false>(lo),
-                (true, true) => (perlin.box_mean_with::<$d, 0, false>(lo, h, accel).0, [0.0; $d]),
-                (true, false) => perlin.box_mean_with::<$d, $d, false>(lo, h, accel),
+                (true, true) => (perlin.box_mean_any::<$d, 0>(lo, h, accel).0, [0.0; $d]),
+                (true, false) => perlin.box_mean_any::<$d, $d>(lo, h, accel),
             };
             for (o, x) in grad.iter_mut().zip(g) {
                 *o = x;

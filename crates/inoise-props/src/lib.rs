@@ -87,6 +87,36 @@ pub fn coordinate(bits: u64) -> f64 {
     edge.and_then(|k| edge_coordinates().nth(k)).unwrap_or_else(|| f64::from_bits(bits))
 }
 
+/// The boxes of a [`Boxes`] input for the SIMD agreement. One input in eight (the low three
+/// bits of its first pattern all set) takes any corners ([`coordinate`]): nearly always huge
+/// boxes, which every backend hands to the scalar core's large-box path. The others are boxes
+/// crossing at most a lattice line or two per axis, where the SIMD kernels do the work: each near corner is one of the
+/// shared edge cases for the patterns below their count, else a position in `[−1000, 1000)`
+/// from the top 53 bits; each far corner is the near one plus an offset in `(−4, 4)` cells
+/// from its pattern's top 53 bits (the pattern 0: zero, a degenerate axis).
+#[must_use]
+pub fn simd_boxes(input: &Boxes) -> ([[f64; 4]; 8], [[f64; 4]; 8]) {
+    if input.lo[0][0] & 7 == 7 {
+        return (input.lo.map(bits), input.hi.map(bits));
+    }
+    #[allow(clippy::cast_precision_loss)]
+    let unit = |b: u64| (b >> 11) as f64 / 9_007_199_254_740_992.0; // [0, 1)
+    let near = |b: u64| {
+        let edge = usize::try_from(b).ok().filter(|&k| k < EDGE_COUNT);
+        edge.and_then(|k| edge_coordinates().nth(k)).unwrap_or_else(|| 2000.0 * unit(b) - 1000.0)
+    };
+    let lo = input.lo.map(|p| p.map(near));
+    let mut hi = lo;
+    for (h, raw) in hi.iter_mut().zip(&input.hi) {
+        for (x, &b) in h.iter_mut().zip(raw) {
+            if b != 0 {
+                *x += unit(b) - 0.5;
+            }
+        }
+    }
+    (lo, hi)
+}
+
 const BOUNDS: [f64; 4] = [BOUND_1D, BOUND_2D, BOUND_3D, BOUND_4D];
 
 fn first<T: Copy, const D: usize>(v: [T; 4]) -> [T; D] {
@@ -379,13 +409,14 @@ pub fn supported_backends() -> impl Iterator<Item = Backend> {
 /// The first disagreement, replayable.
 pub fn simd_vs_scalar(input: &Boxes) -> Result<(), String> {
     let n = input.perlin()?;
-    let lo = input.lo.map(bits);
-    let hi = input.hi.map(bits);
+    let (lo, hi) = simd_boxes(input);
     lanes_agree::<f64x4>(&n, &lo, &hi, 0)?;
     lanes_agree::<f64x8>(&n, &lo, &hi, 0)?;
     lanes_agree::<f32x8>(&n, &lo, &hi, 0)?;
     lanes_agree::<f32x4>(&n, &lo, &hi, 0)?;
-    let fbm = Fbm::new(n, 4, 2.0, 0.5).map_err(|e| e.to_string())?;
+    // Two octaves check the octave mapping and summation order; more would only widen the
+    // boxes into the scalar core's large-box path, which every backend shares.
+    let fbm = Fbm::new(n, 2, 2.0, 0.5).map_err(|e| e.to_string())?;
     for backend in supported_backends() {
         batches_agree(&n, backend, &lo, &hi)?;
         fbm_batches_agree(&fbm, backend, &lo, &hi)?;

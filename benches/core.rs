@@ -4,7 +4,7 @@
 //!
 //! Run: `cargo bench -p inoise-bench --bench core` (add `-- --quick` for a short run).
 
-use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use inoise::Perlin;
 use noise::NoiseFn;
 use std::hint::black_box;

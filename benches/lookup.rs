@@ -4,7 +4,7 @@
 //! random indices, each result fed back as the next index so nothing is hoisted.
 //! `cargo bench -p inoise-bench --bench lookup`; x86-64 with AVX2 only (elsewhere it measures scalar alone).
 
-use criterion::{criterion_group, criterion_main, Criterion, Throughput};
+use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use std::hint::black_box;
 
 const LEN: usize = 32 * 1024;

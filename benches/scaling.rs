@@ -3,7 +3,7 @@
 //! Each size cycles through 256 pre-generated boxes of that many cells per axis at random
 //! positions. Run: `cargo bench -p inoise-bench --bench scaling`.
 
-use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
+use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use inoise::Perlin;
 use std::hint::black_box;
 

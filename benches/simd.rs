@@ -5,8 +5,8 @@
 //! each backend explicitly through `Batch::with_backend`. `-- --list` shows the groups.
 
 use criterion::measurement::WallTime;
-use criterion::{criterion_group, criterion_main, BenchmarkGroup, Criterion, Throughput};
-use inoise::simd::{lanes, wide::f32x8, Backend, Batch, Lane};
+use criterion::{BenchmarkGroup, Criterion, Throughput, criterion_group, criterion_main};
+use inoise::simd::{Backend, Batch, Lane, lanes, wide::f32x8};
 use inoise::{Fbm, Perlin};
 use std::hint::black_box;
 

@@ -9,7 +9,7 @@
 mod common;
 
 use common::{inoise, inoise_deriv, noise, noise_deriv, reference_slope, show};
-use inoise::{Fade, Perlin, BOUND_1D, BOUND_2D, BOUND_3D, BOUND_4D};
+use inoise::{BOUND_1D, BOUND_2D, BOUND_3D, BOUND_4D, Fade, Perlin};
 use inoise_core::testing::tolerance;
 use proptest::prelude::*;
 

@@ -6,7 +6,7 @@
 #[allow(dead_code)] // the display mapping is only used by the example
 mod render;
 
-use render::{rmse, Scene};
+use render::{Scene, rmse};
 
 #[test]
 fn tiny_render_ranks_the_methods() {

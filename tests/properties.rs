@@ -5,7 +5,7 @@
 mod common;
 
 use common::{inoise, noise, show};
-use inoise::{Perlin, BOUND_1D, BOUND_2D, BOUND_3D, BOUND_4D};
+use inoise::{BOUND_1D, BOUND_2D, BOUND_3D, BOUND_4D, Perlin};
 use inoise_core::testing::tolerance;
 use proptest::prelude::*;
 

@@ -9,7 +9,7 @@
 //! slices of every length around the block sizes (16, 32, 64).
 
 use inoise::simd::wide::{f32x4, f32x8, f64x4, f64x8};
-use inoise::simd::{batch, Backend, Batch};
+use inoise::simd::{Backend, Batch, batch};
 use inoise::{Fbm, Perlin};
 use inoise_props::{batches_agree, fbm_batches_agree, lanes_agree, slope_batches_agree, supported_backends};
 use proptest::prelude::*;

@@ -5,7 +5,7 @@
 mod texture;
 
 use inoise_core::testing::tolerance;
-use texture::{rmse, tiled, Spec};
+use texture::{Spec, rmse, tiled};
 
 #[test]
 fn the_texture_wraps() {

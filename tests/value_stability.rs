@@ -47,11 +47,7 @@ fn inputs(count: usize) -> Vec<([f64; 4], [f64; 4])> {
         .map(|i| {
             let scale = [1.0, 10.0, 300.0, 1e6, 1e15][i % 5];
             let lo: [f64; 4] = core::array::from_fn(|e| {
-                if (i + e) % 97 < special.len() {
-                    special[(i + e) % 97]
-                } else {
-                    (next() - 0.5) * scale
-                }
+                if (i + e) % 97 < special.len() { special[(i + e) % 97] } else { (next() - 0.5) * scale }
             });
             let width = [0.0, 0.3, 1.4, 7.0, 300.0][(i / 5) % 5];
             let hi: [f64; 4] = core::array::from_fn(|e| lo[e] + next() * width);

@@ -13,7 +13,7 @@
 #[path = "../figure1/render.rs"]
 mod render;
 
-use render::{rmse, write_grid, Image, Scene};
+use render::{Image, Scene, rmse, write_grid};
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -45,7 +45,7 @@ fn parse() -> Result<Args, String> {
             "--help" | "-h" => {
                 return Err("usage: bump [--width W] [--height H] [--out PNG] [--truth N] [--json]\n\
                             Renders Figure 2 (filtered bump mapping) and prints RMSE and times."
-                    .into())
+                    .into());
             }
             other => return Err(format!("unknown flag {other} (try --help)")),
         }

@@ -9,7 +9,7 @@
 
 mod render;
 
-use render::{gray, rmse, write_grid, Image, Scene};
+use render::{Image, Scene, gray, rmse, write_grid};
 use std::io::Write;
 use std::path::PathBuf;
 use std::time::Instant;
@@ -49,7 +49,7 @@ fn parse() -> Result<Args, String> {
             "--help" | "-h" => {
                 return Err("usage: figure1 [--width W] [--height H] [--out PNG] [--crop PNG] \
                             [--truth N] [--check-truth] [--json]"
-                    .into())
+                    .into());
             }
             other => return Err(format!("unknown flag {other} (try --help)")),
         }

@@ -12,7 +12,7 @@ mod texture;
 
 use std::path::PathBuf;
 use std::time::Instant;
-use texture::{rmse, tiled, write_png16, Spec};
+use texture::{Spec, rmse, tiled, write_png16};
 
 const USAGE: &str = "usage: tile [--size N] [--period P] [--out PNG] [--octaves N] [--seed S] [--gain G]
             [--preview PNG] [--compare PNG] [--truth K]

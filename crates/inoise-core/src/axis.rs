@@ -3,7 +3,7 @@
 //! §8).
 
 use crate::fade::{CornerWeights, Fade};
-use crate::lattice::{split, Split};
+use crate::lattice::{Split, split};
 use crate::period::Period;
 
 /// One lattice point's share of an axis: `Ŵ` and `Ψ̂` already divided by the box width.

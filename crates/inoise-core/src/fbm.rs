@@ -2,7 +2,7 @@
 
 use core::fmt;
 
-use crate::float::{widen, Float};
+use crate::float::{Float, widen};
 use crate::perlin::Perlin;
 
 /// Why [`Fbm::new`] rejected a configuration.
@@ -413,10 +413,10 @@ impl Iterator for Octaves {
         for p in &mut self.period {
             // Both at most 256, so the product fits; growth 1 (or 256 at 256) keeps it.
             let grown = u32::from(*p) * u32::from(self.growth);
-            if let Ok(g) = u16::try_from(grown) {
-                if g <= 256 {
-                    *p = g;
-                }
+            if let Ok(g) = u16::try_from(grown)
+                && g <= 256
+            {
+                *p = g;
             }
         }
         self.index += 1;

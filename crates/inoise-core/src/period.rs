@@ -79,11 +79,7 @@ impl Period {
             cell - p * libm::floor(cell / p)
         } else {
             let r = libm::fmod(cell, p);
-            if r < 0.0 {
-                r + p
-            } else {
-                r
-            }
+            if r < 0.0 { r + p } else { r }
         };
         #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
         let residue = r as u8; // an integer in [0, p) ⊂ [0, 255]; NaN saturates to 0

@@ -3,7 +3,7 @@
 use crate::axis::AxisWeights;
 use crate::corners;
 use crate::fade::{Cubic, Fade, Quintic};
-use crate::float::{widen, Float};
+use crate::float::{Float, widen};
 use crate::grad::grad_of;
 use crate::kernel::{self, Scalar, Tables};
 use crate::period::{self, Period, PeriodError};
@@ -390,10 +390,10 @@ impl Perlin {
         }
         // A few cells per axis (at most 8 lattice points mod 256): the small-box kernel's
         // contraction, up to 8^D points, beats the general sums.
-        if D >= 2 {
-            if let Some(value) = corners::contract_few(&self.perm, self.fade, axes) {
-                return value;
-            }
+        if D >= 2
+            && let Some(value) = corners::contract_few(&self.perm, self.fade, axes)
+        {
+            return value;
         }
         sum::contract(&self.perm, axes, grad_of::<D>)
     }

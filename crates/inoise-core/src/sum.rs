@@ -22,11 +22,7 @@ pub(crate) fn contract<const D: usize>(perm: &[u8; 256], axes: &[AxisWeights; D]
         return axis.edges().iter().map(|e| e.psi * grad(perm[usize::from(e.residue)])[0]).sum();
     }
     let (direct, windowed) = estimates(axes);
-    if direct <= windowed {
-        direct_sum(perm, axes, grad)
-    } else {
-        windowed_sum(perm, axes, grad)
-    }
+    if direct <= windowed { direct_sum(perm, axes, grad) } else { windowed_sum(perm, axes, grad) }
 }
 
 /// Rough costs of [`direct_sum`] and [`windowed_sum`] in one unit, from the benches: a leaf

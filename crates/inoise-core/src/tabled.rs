@@ -8,8 +8,8 @@ use core::fmt;
 
 use crate::float::Float;
 use crate::perlin::{Accel, Perlin};
-use crate::tables::{fill_prefix0, fill_prefix1, Prefix0, Prefix1, Tables2};
-use crate::tables3::{fill_inner, fill_outer, Inner2, Outer, Tables3};
+use crate::tables::{Prefix0, Prefix1, Tables2, fill_prefix0, fill_prefix1};
+use crate::tables3::{Inner2, Outer, Tables3, fill_inner, fill_outer};
 
 /// A [`Perlin`] field with its 2D and 3D gradient prefix sums built at run time (384.5 KiB on
 /// the heap), so [`inoise2`](Self::inoise2) costs O(1) for boxes of any size and

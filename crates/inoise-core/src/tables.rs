@@ -7,7 +7,7 @@
 
 use crate::axis::AxisWeights;
 use crate::grad::grad2;
-use crate::prefix::{fill_row, fill_rows, window, Row, Rows};
+use crate::prefix::{Row, Rows, fill_row, fill_rows, window};
 
 /// `s0[r] = Σ_{i<r} 2·g₀(P[i])`, one entry per residue.
 pub(crate) type Prefix0 = Row;
@@ -76,7 +76,7 @@ impl<'a> Tables2<'a> {
 
 #[cfg(feature = "tables")]
 mod reference {
-    use super::{fill_prefix0, fill_prefix1, Prefix0, Prefix1};
+    use super::{Prefix0, Prefix1, fill_prefix0, fill_prefix1};
     use crate::perm::REFERENCE_PERMUTATION;
 
     pub(super) static S0: Prefix0 = {

@@ -16,7 +16,7 @@
 
 use crate::axis::{AxisWeights, Run, Weight};
 use crate::grad::grad3;
-use crate::prefix::{fill_row, fill_rows, window, Row, Rows};
+use crate::prefix::{Row, Rows, fill_row, fill_rows, window};
 
 /// `S_k[r]` for `k = 0, 1`.
 pub(crate) type Outer = [Row; 2];
@@ -74,7 +74,7 @@ pub(crate) const fn fill_inner(perm: &[u8; 256], k: usize, t: &mut Inner2) {
 
 #[cfg(feature = "tables")]
 mod reference {
-    use super::{fill_inner, fill_outer, Inner2, Outer};
+    use super::{Inner2, Outer, fill_inner, fill_outer};
     use crate::perm::REFERENCE_PERMUTATION;
 
     pub(super) static S: Outer = {

@@ -14,9 +14,9 @@ pub mod reference;
 
 use arbitrary::Arbitrary;
 use inoise::simd::wide::{f32x4, f32x8, f64x4, f64x8};
-use inoise::simd::{lanes, Backend, Batch, Lane};
-use inoise::{Fbm, Float, Perlin, BOUND_1D, BOUND_2D, BOUND_3D, BOUND_4D};
-use inoise_core::testing::{edge_coordinates, tolerance, EDGE_COUNT};
+use inoise::simd::{Backend, Batch, Lane, lanes};
+use inoise::{BOUND_1D, BOUND_2D, BOUND_3D, BOUND_4D, Fbm, Float, Perlin};
+use inoise_core::testing::{EDGE_COUNT, edge_coordinates, tolerance};
 use reference::{inoise, noise, reference as quadrature_mean, show};
 
 /// Which field to test: the reference table with either fade, or a seeded shuffle.

@@ -67,11 +67,7 @@ impl<'a, F> Batch<'a, F> {
     /// # Errors
     /// [`Unsupported`] if this CPU or build cannot run `backend`.
     pub fn with_backend(field: &'a F, backend: Backend) -> Result<Self, Unsupported> {
-        if backend.is_supported() {
-            Ok(Self { field, backend })
-        } else {
-            Err(Unsupported(backend))
-        }
+        if backend.is_supported() { Ok(Self { field, backend }) } else { Err(Unsupported(backend)) }
     }
 
     /// The backend these batches run on.

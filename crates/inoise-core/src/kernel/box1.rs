@@ -1,11 +1,11 @@
 //! The 1D box mean over a block: `Σ g Ψ̂` alone (no weights to carry), over the 2 lattice
 //! points of a cell or 3 across one line; a box within one cell needs one split.
 
-use super::lanes::{lanes_mask, pick, Simd};
+use super::lanes::{Simd, lanes_mask, pick};
 use super::output::Evaluated;
 use super::small_axis::order;
 use super::tables::Tables;
-use crate::fade::{mean, mean_from_zero, mean_slope, Curve};
+use crate::fade::{Curve, mean, mean_from_zero, mean_slope};
 use crate::lattice::split_block;
 
 /// The 1D box mean of every element of a block, with `G = 1` also its derivative for a shift

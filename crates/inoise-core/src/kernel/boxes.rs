@@ -4,7 +4,7 @@
 
 use super::box1::box_mean1;
 use super::contract::contract;
-use super::lanes::{lanes_mask, Simd};
+use super::lanes::{Simd, lanes_mask};
 use super::output::Evaluated;
 use super::small_axis::{AxisBlock, SmallAxisJob};
 use super::tables::Tables;

@@ -118,11 +118,7 @@ pub trait Job<S> {
 /// The low `n` bits set.
 #[inline(always)]
 pub(crate) const fn lanes_mask(n: usize) -> u64 {
-    if n >= 64 {
-        u64::MAX
-    } else {
-        (1 << n) - 1
-    }
+    if n >= 64 { u64::MAX } else { (1 << n) - 1 }
 }
 
 /// The one-lane backend: plain `f64` arithmetic and the permutation indexed directly. Its
@@ -186,11 +182,7 @@ impl Simd for Scalar {
     }
     #[inline(always)]
     fn select(self, m: u64, a: f64, b: f64) -> f64 {
-        if m == 0 {
-            b
-        } else {
-            a
-        }
+        if m == 0 { b } else { a }
     }
     #[inline(always)]
     fn mask(self, m: u64, a: f64) -> f64 {

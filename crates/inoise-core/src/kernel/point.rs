@@ -4,8 +4,8 @@
 use super::lanes::Simd;
 use super::output::Evaluated;
 use super::tables::Tables;
-use crate::fade::{curve, slope, Curve};
-use crate::lattice::{split_block, BlockSplit};
+use crate::fade::{Curve, curve, slope};
+use crate::lattice::{BlockSplit, split_block};
 
 /// Corners of a 4D cell, the most any dimension has.
 const CORNERS: usize = 16;

@@ -2,8 +2,8 @@
 //! the mean weights `Ŵ`, `Ψ̂` (and, for gradients, their derivatives) of the at most 3 lattice
 //! points it touches, when it crosses at most one lattice line (docs/MATH.md §3, §7).
 
-use super::lanes::{lanes_mask, pick, Job, Simd};
-use crate::fade::{at, at_slope, mean, mean_from_zero, mean_slope, CornerWeights, Curve};
+use super::lanes::{Job, Simd, lanes_mask, pick};
+use crate::fade::{CornerWeights, Curve, at, at_slope, mean, mean_from_zero, mean_slope};
 use crate::lattice::split_block;
 
 /// One axis of a block of boxes: up to `N` consecutive lattice points from `residue` (mod

@@ -15,14 +15,13 @@
 #![allow(unsafe_code)]
 
 use core::arch::x86_64::{
-    __m128i, __m256d, __m256i, _mm256_add_epi8, _mm256_add_pd, _mm256_and_pd, _mm256_and_si256,
-    _mm256_blendv_epi8, _mm256_blendv_pd, _mm256_broadcastsi128_si256, _mm256_castpd_si256,
-    _mm256_castsi256_pd, _mm256_cmp_pd, _mm256_cvtepi32_pd, _mm256_div_pd, _mm256_loadu_pd,
-    _mm256_loadu_si256, _mm256_movemask_pd, _mm256_mul_pd, _mm256_or_pd, _mm256_or_si256,
-    _mm256_permute4x64_epi64, _mm256_set1_epi64x, _mm256_set1_epi8, _mm256_set1_pd, _mm256_shuffle_epi8,
-    _mm256_slli_epi16, _mm256_storeu_pd, _mm256_storeu_si256, _mm256_sub_epi8, _mm256_sub_pd, _mm256_xor_pd,
-    _mm256_xor_si256, _mm_cvtepi8_epi32, _mm_cvtsi32_si128, _mm_loadu_si128, _CMP_EQ_OQ, _CMP_LE_OQ,
-    _CMP_LT_OQ,
+    __m128i, __m256d, __m256i, _CMP_EQ_OQ, _CMP_LE_OQ, _CMP_LT_OQ, _mm_cvtepi8_epi32, _mm_cvtsi32_si128,
+    _mm_loadu_si128, _mm256_add_epi8, _mm256_add_pd, _mm256_and_pd, _mm256_and_si256, _mm256_blendv_epi8,
+    _mm256_blendv_pd, _mm256_broadcastsi128_si256, _mm256_castpd_si256, _mm256_castsi256_pd, _mm256_cmp_pd,
+    _mm256_cvtepi32_pd, _mm256_div_pd, _mm256_loadu_pd, _mm256_loadu_si256, _mm256_movemask_pd,
+    _mm256_mul_pd, _mm256_or_pd, _mm256_or_si256, _mm256_permute4x64_epi64, _mm256_set1_epi8,
+    _mm256_set1_epi64x, _mm256_set1_pd, _mm256_shuffle_epi8, _mm256_slli_epi16, _mm256_storeu_pd,
+    _mm256_storeu_si256, _mm256_sub_epi8, _mm256_sub_pd, _mm256_xor_pd, _mm256_xor_si256,
 };
 use core::ops::Not;
 
@@ -298,11 +297,7 @@ impl Simd for Avx2 {
     fn grad_chunk(self, table: &GradTable, g: &Bytes32, k: usize) -> F64x4 {
         // `k < CHUNKS = 8`: the mask only spares a bounds check.
         let v = F64x4(avx2!(_mm256_cvtepi32_pd(_mm_cvtepi8_epi32(_mm_cvtsi32_si128(g.0[k & 7])))));
-        if table.integers {
-            v
-        } else {
-            v * self.splat(0.125)
-        }
+        if table.integers { v } else { v * self.splat(0.125) }
     }
     /// Runs `job` compiled for AVX2.
     #[inline]

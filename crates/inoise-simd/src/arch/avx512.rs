@@ -16,14 +16,14 @@
 #![allow(unsafe_code)]
 
 use core::arch::x86_64::{
-    __m512d, __m512i, __mmask8, _mm256_cvtepi8_epi32, _mm512_abs_pd, _mm512_add_epi8, _mm512_add_pd,
-    _mm512_and_si512, _mm512_broadcast_i32x4, _mm512_castpd_si512, _mm512_cmp_pd_mask,
-    _mm512_cmplt_epi64_mask, _mm512_cvtepi32_pd, _mm512_cvtepi64_epi8, _mm512_div_pd, _mm512_loadu_pd,
-    _mm512_loadu_si512, _mm512_mask_blend_epi8, _mm512_mask_blend_pd, _mm512_maskz_mov_pd,
-    _mm512_movepi8_mask, _mm512_mul_pd, _mm512_permutex2var_epi8, _mm512_permutexvar_epi8, _mm512_set1_epi8,
-    _mm512_set1_pd, _mm512_setzero_si512, _mm512_shuffle_epi8, _mm512_storeu_pd, _mm512_storeu_si512,
-    _mm512_sub_epi8, _mm512_sub_pd, _mm512_test_epi8_mask, _mm512_xor_si512, _mm_cvtsi128_si64,
-    _mm_cvtsi64_si128, _mm_loadu_si128, _CMP_EQ_OQ, _CMP_LE_OQ, _CMP_LT_OQ,
+    __m512d, __m512i, __mmask8, _CMP_EQ_OQ, _CMP_LE_OQ, _CMP_LT_OQ, _mm_cvtsi64_si128, _mm_cvtsi128_si64,
+    _mm_loadu_si128, _mm256_cvtepi8_epi32, _mm512_abs_pd, _mm512_add_epi8, _mm512_add_pd, _mm512_and_si512,
+    _mm512_broadcast_i32x4, _mm512_castpd_si512, _mm512_cmp_pd_mask, _mm512_cmplt_epi64_mask,
+    _mm512_cvtepi32_pd, _mm512_cvtepi64_epi8, _mm512_div_pd, _mm512_loadu_pd, _mm512_loadu_si512,
+    _mm512_mask_blend_epi8, _mm512_mask_blend_pd, _mm512_maskz_mov_pd, _mm512_movepi8_mask, _mm512_mul_pd,
+    _mm512_permutex2var_epi8, _mm512_permutexvar_epi8, _mm512_set1_epi8, _mm512_set1_pd,
+    _mm512_setzero_si512, _mm512_shuffle_epi8, _mm512_storeu_pd, _mm512_storeu_si512, _mm512_sub_epi8,
+    _mm512_sub_pd, _mm512_test_epi8_mask, _mm512_xor_si512,
 };
 use core::ops::{BitAnd, BitOr, Not};
 

@@ -75,7 +75,7 @@ pub(crate) fn xor_rows(table: &[u8; 256]) -> [[u8; 16]; 16] {
 #[cfg(test)]
 mod tests {
     use inoise_core::kernel::{Job, Simd};
-    use inoise_core::testing::{check_lanes, LaneError};
+    use inoise_core::testing::{LaneError, check_lanes};
 
     /// [`check_lanes`] as a job, so it runs with the backend's instructions enabled.
     struct Check;

@@ -11,9 +11,9 @@
 #![allow(unsafe_code)]
 
 use core::arch::aarch64::{
-    float64x2_t, uint64x2_t, uint8x16_t, uint8x16x2_t, uint8x16x4_t, vabsq_f64, vaddq_f64, vaddq_u8,
-    vandq_u64, vandq_u8, vbslq_f64, vceqq_f64, vcleq_f64, vcltq_f64, vcltzq_s64, vdivq_f64, vdupq_n_f64,
-    vdupq_n_u64, vdupq_n_u8, veorq_u64, vgetq_lane_u64, vld1q_f64, vld1q_u8, vmulq_f64, vorrq_u64,
+    float64x2_t, uint8x16_t, uint8x16x2_t, uint8x16x4_t, uint64x2_t, vabsq_f64, vaddq_f64, vaddq_u8,
+    vandq_u8, vandq_u64, vbslq_f64, vceqq_f64, vcleq_f64, vcltq_f64, vcltzq_s64, vdivq_f64, vdupq_n_f64,
+    vdupq_n_u8, vdupq_n_u64, veorq_u64, vgetq_lane_u64, vld1q_f64, vld1q_u8, vmulq_f64, vorrq_u64,
     vqtbl2q_u8, vqtbl4q_u8, vqtbx4q_u8, vreinterpretq_f64_u64, vreinterpretq_s64_f64, vreinterpretq_u64_f64,
     vst1q_f64, vst1q_u8, vsubq_f64, vsubq_u8,
 };

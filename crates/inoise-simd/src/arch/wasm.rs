@@ -13,7 +13,7 @@
 
 use core::arch::wasm32::{
     f64x2, f64x2_abs, f64x2_add, f64x2_div, f64x2_eq, f64x2_le, f64x2_lt, f64x2_mul, f64x2_splat, f64x2_sub,
-    i64x2_bitmask, i64x2_shr, i8x16_swizzle, u64x2_extract_lane, u8x16_add, u8x16_splat, u8x16_sub, v128,
+    i8x16_swizzle, i64x2_bitmask, i64x2_shr, u8x16_add, u8x16_splat, u8x16_sub, u64x2_extract_lane, v128,
     v128_and, v128_bitselect, v128_load, v128_not, v128_or, v128_store,
 };
 use core::ops::Not;

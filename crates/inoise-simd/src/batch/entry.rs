@@ -7,7 +7,7 @@ use core::marker::PhantomData;
 
 use inoise_core::{Fbm, Perlin};
 
-use crate::backend::{dispatch, Backend, Batchable};
+use crate::backend::{Backend, Batchable, dispatch};
 use crate::drive::{Boxes, Field, Io, Op, Points, Run, Slices};
 
 /// Calls `$m!($($args)*; dims)`, `dims` one entry per dimension: its number, element and

@@ -34,6 +34,7 @@ fn check_point_gradients<const D: usize>() {
     let h = tolerance::FD_STEP;
     for n in fields() {
         let bound = n.fade().slope_bound(BOUNDS[D - 1]);
+        let tol = tolerance::point_fd(n.fade(), BOUNDS[D - 1]);
         for _ in 0..2000 {
             let p: [f64; D] = core::array::from_fn(|_| inside(&mut rng));
             let (v, g) = noise_deriv(&n, p);
@@ -44,7 +45,7 @@ fn check_point_gradients<const D: usize>() {
                 b[k] += h;
                 let fd = (noise(&n, b) - noise(&n, a)) / (b[k] - a[k]);
                 assert!(
-                    (g[k] - fd).abs() <= tolerance::DERIV_FD,
+                    (g[k] - fd).abs() <= tol,
                     "{D}D ∂{k} at [{}] ({:?}): {:e} vs central difference {fd:e}",
                     show(p),
                     n.fade(),
@@ -72,7 +73,7 @@ fn face<const D: usize>(lo: [f64; D], hi: [f64; D], k: usize, x: f64) -> ([f64; 
     (a, b)
 }
 
-fn check_box_gradients<const D: usize>(widths: &[f64], tol: f64) {
+fn check_box_gradients<const D: usize>(widths: &[f64]) {
     let mut rng = fastrand::Rng::with_seed(77 + D as u64);
     for n in fields() {
         let bound = n.fade().slope_bound(BOUNDS[D - 1]);
@@ -90,7 +91,9 @@ fn check_box_gradients<const D: usize>(widths: &[f64], tol: f64) {
                 );
                 for k in 0..D {
                     let (fa, fb) = (face(lo, hi, k, lo[k]), face(lo, hi, k, hi[k]));
-                    let want = (inoise(&n, fb.0, fb.1) - inoise(&n, fa.0, fa.1)) / (hi[k] - lo[k]);
+                    let w = hi[k] - lo[k];
+                    let want = (inoise(&n, fb.0, fb.1) - inoise(&n, fa.0, fa.1)) / w;
+                    let tol = tolerance::face_difference(w);
                     assert!(
                         (g[k] - want).abs() <= tol,
                         "{D}D ∂{k} on [{}]..[{}] ({:?}): {:e} vs faces {want:e}",
@@ -114,18 +117,19 @@ fn check_box_gradients<const D: usize>(widths: &[f64], tol: f64) {
 /// hundreds (the tables and the general sums).
 #[test]
 fn box_gradients_are_the_face_differences() {
-    check_box_gradients::<1>(&[0.6, 2.5, 40.0, 700.0], tolerance::FACE_DIFFERENCE);
-    check_box_gradients::<2>(&[0.6, 2.5, 40.0, 700.0], tolerance::FACE_DIFFERENCE);
-    check_box_gradients::<3>(&[0.6, 2.5, 40.0], tolerance::FACE_DIFFERENCE);
-    check_box_gradients::<4>(&[0.6, 2.5], tolerance::FACE_DIFFERENCE);
+    check_box_gradients::<1>(&[0.6, 2.5, 40.0, 700.0]);
+    check_box_gradients::<2>(&[0.6, 2.5, 40.0, 700.0]);
+    check_box_gradients::<3>(&[0.6, 2.5, 40.0]);
+    check_box_gradients::<4>(&[0.6, 2.5]);
 }
 
 /// A zero-width axis: the derivative of the lower-dimensional mean along it, against central
 /// differences of that mean (the axis's coordinate kept inside a cell).
 fn check_flat_axes<const D: usize>() {
     let mut rng = fastrand::Rng::with_seed(5 + D as u64);
-    let h = tolerance::FD_STEP;
+    let h = tolerance::MEAN_FD_STEP;
     for n in fields() {
+        let tol = tolerance::mean_fd(n.fade(), BOUNDS[D - 1]);
         for _ in 0..400 {
             let lo: [f64; D] = core::array::from_fn(|_| inside(&mut rng));
             let mut hi: [f64; D] = core::array::from_fn(|e| lo[e] + uniform(&mut rng, 0.0, 1.5));
@@ -135,7 +139,7 @@ fn check_flat_axes<const D: usize>() {
             let (fa, fb) = (face(lo, hi, k, lo[k] - h), face(lo, hi, k, lo[k] + h));
             let fd = (inoise(&n, fb.0, fb.1) - inoise(&n, fa.0, fa.1)) / (2.0 * h);
             assert!(
-                (g[k] - fd).abs() <= tolerance::DERIV_FD,
+                (g[k] - fd).abs() <= tol,
                 "{D}D flat ∂{k} on [{}]..[{}]: {:e} vs central difference {fd:e}",
                 show(lo),
                 show(hi),
@@ -182,25 +186,39 @@ fn box_gradients_are_the_mean_of_the_point_gradient() {
     check_quadrature::<4>(8);
 }
 
+/// Boxes `c ± ε` inside a cell, `c` on a 2⁻²⁰ grid and `ε` a power of two so the corners are
+/// exact and the centre is `c`: the mean is the point's first-order expansion to second order
+/// (here the first-order term vanishes) and the box gradient the point gradient to second
+/// order, both within the bounds derived in `tolerance::tiny_box*`.
 #[test]
-fn tiny_boxes_converge_to_the_point_gradient() {
+fn tiny_boxes_converge_to_the_point_to_second_order() {
     let mut rng = fastrand::Rng::with_seed(99);
+    let b = BOUND_3D;
     for n in fields() {
         for _ in 0..500 {
-            let c: [f64; 3] = core::array::from_fn(|_| inside(&mut rng));
-            let (_, want) = noise_deriv(&n, c);
-            for eps in [1e-3, 1e-6, 1e-9] {
+            let c: [f64; 3] =
+                core::array::from_fn(|_| (inside(&mut rng) * 1_048_576.0).round() / 1_048_576.0);
+            let (v, want) = noise_deriv(&n, c);
+            for k in [10, 14, 20, 26, 32] {
+                let eps = 0.5f64.powi(k);
                 let lo = c.map(|x| x - eps);
                 let hi = c.map(|x| x + eps);
-                let (_, g) = inoise_deriv(&n, lo, hi);
-                for k in 0..3 {
-                    // The gradient's own slope (second derivatives) is at most a few hundred.
+                let reach = 3.0 * eps;
+                let (m, g) = inoise_deriv(&n, lo, hi);
+                let tol = tolerance::tiny_box(n.fade(), b, reach);
+                assert!(
+                    (m - v).abs() <= tol,
+                    "mean at [{}] ± 2^-{k}: {m:e} vs noise {v:e} (bound {tol:e})",
+                    show(c)
+                );
+                let tol = tolerance::tiny_box_gradient(n.fade(), b, reach);
+                for e in 0..3 {
                     assert!(
-                        (g[k] - want[k]).abs() <= 300.0 * eps,
-                        "∂{k} at [{}] ± {eps:e}: {} vs {}",
+                        (g[e] - want[e]).abs() <= tol,
+                        "∂{e} at [{}] ± 2^-{k}: {:e} vs {:e} (bound {tol:e})",
                         show(c),
-                        g[k],
-                        want[k]
+                        g[e],
+                        want[e]
                     );
                 }
             }
@@ -279,12 +297,14 @@ proptest! {
         }
         let (l3, h3) = ([lo[0], lo[1], lo[2]], [hi[0], hi[1], hi[2]]);
         let (m, g) = n.inoise3_deriv(l3, h3);
-        prop_assert!(m.to_bits() == n.inoise3(l3, h3).to_bits() || m.is_nan());
+        let plain: f64 = n.inoise3(l3, h3);
+        prop_assert!(m.to_bits() == plain.to_bits() || (m.is_nan() && plain.is_nan()));
         if l3.iter().chain(&h3).all(|v| v.is_finite()) {
             prop_assert!(g.iter().all(|c| c.is_finite() && c.abs() <= inoise::SLOPE_3D), "{g:?}");
         }
         let (v, g) = n.noise2_deriv([lo[0], lo[1]]);
-        prop_assert!(v.to_bits() == n.noise2([lo[0], lo[1]]).to_bits() || v.is_nan());
+        let plain: f64 = n.noise2([lo[0], lo[1]]);
+        prop_assert!(v.to_bits() == plain.to_bits() || (v.is_nan() && plain.is_nan()));
         if lo[0].is_finite() && lo[1].is_finite() {
             prop_assert!(g.iter().all(|c| c.abs() <= inoise::SLOPE_2D));
         }

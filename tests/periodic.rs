@@ -4,9 +4,8 @@
 
 mod common;
 
-use common::{check_box, quad_mean_split, show, uniform};
-use inoise::gradients::{grad1, grad2, grad3, grad4};
-use inoise::simd::Batch;
+use common::{check_box, quad_mean_split, reference, reference_slope, show, uniform};
+use inoise::simd::{Backend, Batch};
 use inoise::{Fade, Fbm, PeriodError, Perlin};
 use inoise_core::testing::tolerance;
 use inoise_props::{batches_agree, fbm_batches_agree, slope_batches_agree, supported_backends};
@@ -28,35 +27,9 @@ fn fields(rng: &mut fastrand::Rng) -> Vec<Perlin> {
     out
 }
 
-/// The noise from its definition, independent of the crate's evaluation: corners `L` of the
-/// cell, gradient `grad(P[… P[P[X] + Y] …])` with `X = L_0 mod period_0` and so on, weight
-/// `Π (1 − f(|p_e − L_e|))`, value `Σ weight · g·(p − L)`.
+/// The noise from its definition (`inoise_props::reference::definition`), value only.
 fn definition<const D: usize>(n: &Perlin, p: [f64; D]) -> f64 {
-    let perm = n.permutation();
-    let period = n.period();
-    let fade = n.fade();
-    let mut total = 0.0;
-    for corner in 0..(1usize << D) {
-        let mut hash = 0u8;
-        let mut weight = 1.0;
-        let mut d = [0.0; D];
-        for e in 0..D {
-            let up = (corner >> e) & 1;
-            let l = p[e].floor() + up as f64;
-            let residue = l.rem_euclid(f64::from(period[e])) as u8;
-            hash = perm[usize::from(hash.wrapping_add(residue))];
-            d[e] = p[e] - l;
-            weight *= 1.0 - fade.eval(d[e].abs());
-        }
-        let g: Vec<f64> = match D {
-            1 => grad1(hash).to_vec(),
-            2 => grad2(hash).to_vec(),
-            3 => grad3(hash).to_vec(),
-            _ => grad4(hash).to_vec(),
-        };
-        total += weight * g.iter().zip(&d).map(|(g, d)| g * d).sum::<f64>();
-    }
-    total
+    common::definition(n, p).0
 }
 
 fn noise<const D: usize>(n: &Perlin, p: [f64; D]) -> f64 {
@@ -185,6 +158,7 @@ fn derivatives_repeat_to_the_bit_and_match_differences() {
         // Central differences of the definition, away from lattice lines (the cubic fade's
         // second derivative jumps there).
         let h = tolerance::FD_STEP;
+        let tol = tolerance::point_fd(n.fade(), inoise::BOUND_3D);
         for (e, ge) in g.iter().enumerate() {
             let frac = p[e] - p[e].floor();
             if frac < 2.0 * h || frac > 1.0 - 2.0 * h {
@@ -194,12 +168,7 @@ fn derivatives_repeat_to_the_bit_and_match_differences() {
             up[e] += h;
             down[e] -= h;
             let fd = (definition(&n, up) - definition(&n, down)) / (2.0 * h);
-            assert!(
-                (ge - fd).abs() <= tolerance::DERIV_FD,
-                "∂{e} {:?} at [{}]: {ge:e} vs {fd:e}",
-                n.period(),
-                show(p)
-            );
+            assert!((ge - fd).abs() <= tol, "∂{e} {:?} at [{}]: {ge:e} vs {fd:e}", n.period(), show(p));
         }
         let hi = [p[0] + 2.5, p[1] + 0.25, p[2] + 300.0];
         let hq: [f64; 3] = core::array::from_fn(|e| hi[e] + (q[e] - p[e]));
@@ -281,6 +250,96 @@ fn periodic_box_means_match_quadrature() {
     eprintln!("periodic box means vs quadrature: worst {worst:e}");
 }
 
+/// Every period 1–256 (one axis, the others random), boxes of up to hundreds of cells along
+/// the first axis: the mean and each gradient component against quadrature of the definition
+/// (`reference`, `reference_slope`: cells placed at their residue, the point value and
+/// gradient from the definition), the large-box paths included.
+#[test]
+fn every_period_matches_quadrature_of_the_definition() {
+    let mut rng = fastrand::Rng::with_seed(11);
+    let (mut worst, mut worst_slope): (f64, f64) = (0.0, 0.0);
+    let bases = [Perlin::improved(), Perlin::classic(), Perlin::seeded(rng.u64(..))];
+    for p in 1..=256u16 {
+        let other = |rng: &mut fastrand::Rng| rng.u16(1..=256);
+        let n = bases[usize::from(p) % 3]
+            .with_fade([Fade::Quintic, Fade::Cubic][usize::from(p / 3) % 2])
+            .with_period([p, other(&mut rng), other(&mut rng), 256])
+            .unwrap();
+        let long =
+            [uniform(&mut rng, 0.0, 2.0), uniform(&mut rng, 3.0, 40.0), uniform(&mut rng, 100.0, 600.0)]
+                [usize::from(p) % 3];
+        let lo = [
+            uniform(&mut rng, -1000.0, 1000.0),
+            uniform(&mut rng, -1000.0, 1000.0),
+            uniform(&mut rng, -50.0, 50.0),
+        ];
+        let hi = [lo[0] + long, lo[1] + uniform(&mut rng, 0.0, 2.5), lo[2] + uniform(&mut rng, 0.0, 1.5)];
+        let (l1, h1) = ([lo[0]], [hi[0]]);
+        let (l2, h2) = ([lo[0], lo[1]], [hi[0], hi[1]]);
+        worst = worst.max(check_box(
+            "inoise1",
+            l1,
+            h1,
+            n.inoise1(lo[0], hi[0]),
+            reference(&n, l1, h1),
+            tolerance::MEAN_F64,
+        ));
+        worst = worst.max(check_box(
+            "inoise2",
+            l2,
+            h2,
+            n.inoise2(l2, h2),
+            reference(&n, l2, h2),
+            tolerance::MEAN_F64,
+        ));
+        let (_, d) = n.inoise1_deriv(lo[0], hi[0]);
+        worst_slope = worst_slope.max(check_box(
+            "∂ inoise1",
+            l1,
+            h1,
+            d,
+            reference_slope(&n, l1, h1, 0),
+            tolerance::MEAN_DERIV_F64,
+        ));
+        let (_, g) = n.inoise2_deriv(l2, h2);
+        for (k, gk) in g.iter().enumerate() {
+            worst_slope = worst_slope.max(check_box(
+                "∂ inoise2",
+                l2,
+                h2,
+                *gk,
+                reference_slope(&n, l2, h2, k),
+                tolerance::MEAN_DERIV_F64,
+            ));
+        }
+        if long < 40.0 {
+            let h3 = [lo[0] + long.min(3.0), hi[1], hi[2]];
+            worst = worst.max(check_box(
+                "inoise3",
+                lo,
+                h3,
+                n.inoise3(lo, h3),
+                reference(&n, lo, h3),
+                tolerance::MEAN_F64,
+            ));
+            let (_, g) = n.inoise3_deriv(lo, h3);
+            for (k, gk) in g.iter().enumerate() {
+                worst_slope = worst_slope.max(check_box(
+                    "∂ inoise3",
+                    lo,
+                    h3,
+                    *gk,
+                    reference_slope(&n, lo, h3, k),
+                    tolerance::MEAN_DERIV_F64,
+                ));
+            }
+        }
+    }
+    eprintln!(
+        "every period vs quadrature of the definition: worst mean {worst:e}, worst gradient {worst_slope:e}"
+    );
+}
+
 #[test]
 fn whole_periods_average_out() {
     let mut rng = fastrand::Rng::with_seed(6);
@@ -344,7 +403,8 @@ fn period_256_is_the_plain_field_and_others_differ() {
         let mut rng = fastrand::Rng::with_seed(8);
         let differs = (0..100).any(|_| {
             let p = [uniform(&mut rng, 0.0, 50.0), uniform(&mut rng, 0.0, 50.0)];
-            (seven.noise2::<f64>(p) - base.noise2::<f64>(p)).abs() > 0.1
+            // Beyond both values' errors: the exact values differ.
+            (seven.noise2::<f64>(p) - base.noise2::<f64>(p)).abs() > 2.0 * tolerance::POINT_F64
         });
         assert!(differs, "a period-7 field should differ from the plain one");
         // Inside the first period, away from the wrap, the lattice points are the same ones.
@@ -407,24 +467,22 @@ fn fbm_tiles_with_a_whole_lacunarity() {
     }
 }
 
+/// The batch entry points send a field periodic on one of the call's axes to the scalar core
+/// (`inoise-simd`'s `batch/entry.rs`: the block kernels evaluate the plain field), so here
+/// every backend runs the same scalar path: this checks the routing and the staging (element
+/// order, f32 conversion, fBm octaves), once, on the scalar backend. A field periodic only on
+/// axes a call does not use takes the kernels, which `periods_of_unused_axes_leave_the_kernels`
+/// checks on every backend.
 #[test]
 fn batches_give_the_scalar_bits_on_periodic_fields() {
     let mut rng = fastrand::Rng::with_seed(10);
     let len = 70; // more than a block, not a multiple of one
-    let lo: Vec<[f64; 4]> =
-        (0..len).map(|_| core::array::from_fn(|_| uniform(&mut rng, -300.0, 300.0))).collect();
-    let hi: Vec<[f64; 4]> = lo
-        .iter()
-        .enumerate()
-        .map(|(i, p)| p.map(|x| x + [0.0, 0.3, 1.7, 25.0, 600.0][i % 5] * rng.f64()))
-        .collect();
+    let (lo, hi) = boxes(&mut rng, len);
     for n in fields(&mut rng).into_iter().step_by(5) {
         let fbm = Fbm::new(n, 4, 2.0, 0.5).unwrap();
-        for backend in supported_backends() {
-            batches_agree(&n, backend, &lo, &hi).unwrap();
-            slope_batches_agree(&n, &fbm, backend, &lo, &hi).unwrap();
-            fbm_batches_agree(&fbm, backend, &lo, &hi).unwrap();
-        }
+        batches_agree(&n, Backend::Scalar, &lo, &hi).unwrap();
+        slope_batches_agree(&n, &fbm, Backend::Scalar, &lo, &hi).unwrap();
+        fbm_batches_agree(&fbm, Backend::Scalar, &lo, &hi).unwrap();
         // And on the process's active backend, through the free functions' `Batch`.
         let batch = Batch::new(&n);
         let pts: Vec<[f64; 2]> = lo.iter().map(|p| [p[0], p[1]]).collect();
@@ -432,6 +490,38 @@ fn batches_give_the_scalar_bits_on_periodic_fields() {
         batch.noise2(&pts, &mut out);
         for (o, p) in out.iter().zip(&pts) {
             assert_eq!(o.to_bits(), n.noise2(*p).to_bits());
+        }
+    }
+}
+
+/// Boxes from degenerate to hundreds of cells wide.
+fn boxes(rng: &mut fastrand::Rng, len: usize) -> (Vec<[f64; 4]>, Vec<[f64; 4]>) {
+    let lo: Vec<[f64; 4]> = (0..len).map(|_| core::array::from_fn(|_| uniform(rng, -300.0, 300.0))).collect();
+    let hi: Vec<[f64; 4]> = lo
+        .iter()
+        .enumerate()
+        .map(|(i, p)| p.map(|x| x + [0.0, 0.3, 1.7, 25.0, 600.0][i % 5] * rng.f64()))
+        .collect();
+    (lo, hi)
+}
+
+/// A field periodic in `w` alone is the plain field in 1D–3D: its `noise3` is the plain
+/// field's bit for bit, and its 1D–3D batches run the kernels on every backend (with the
+/// scalar core's bits, which `batches_agree` checks in every dimension).
+#[test]
+fn periods_of_unused_axes_leave_the_kernels() {
+    let mut rng = fastrand::Rng::with_seed(12);
+    let (lo, hi) = boxes(&mut rng, 70);
+    for base in [Perlin::improved(), Perlin::seeded(rng.u64(..))] {
+        let n = base.with_period([256, 256, 256, 7]).unwrap();
+        for (a, b) in lo.iter().zip(&hi) {
+            let (l, h) = ([a[0], a[1], a[2]], [b[0], b[1], b[2]]);
+            assert_eq!(n.noise3(l).to_bits(), base.noise3(l).to_bits(), "noise3 at [{}]", show(l));
+            let (m, plain): (f64, f64) = (n.inoise3(l, h), base.inoise3(l, h));
+            assert_eq!(m.to_bits(), plain.to_bits(), "inoise3 on [{}]..[{}]", show(l), show(h));
+        }
+        for backend in supported_backends() {
+            batches_agree(&n, backend, &lo, &hi).unwrap();
         }
     }
 }

@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{inoise, noise, show};
+use common::{inoise, noise, noise_deriv, show};
 use inoise::{BOUND_1D, BOUND_2D, BOUND_3D, BOUND_4D, Perlin};
 use inoise_core::testing::tolerance;
 use proptest::prelude::*;
@@ -73,13 +73,16 @@ macro_rules! per_dimension {
 
                 #[test]
                 fn shrinking_boxes_converge_to_the_point(p in proptest::array::uniform::<_, $d>(-1e6f64..1e6), n in perlin()) {
-                    // |∂n/∂x_e| ≤ max|g_e| + max‖g‖₁·Σ_L|w′| ≤ 1 + 3·2·15/8 < 12.5, so a box of
-                    // half-width ε lies within D·12.5·ε of the point value.
-                    for eps in [1e-4, 1e-6, 1e-8] {
+                    // Second order: the mean is the point's first-order expansion about the
+                    // box's centre within ½·H·reach² (`tolerance::tiny_box`).
+                    let (v, grad) = noise_deriv(&n, p);
+                    for eps in [1e-2, 1e-4, 1e-6, 1e-8] {
                         let lo = p.map(|x| x - eps);
                         let hi = p.map(|x| x + eps);
-                        let bound = $d as f64 * 12.5 * eps + tolerance::ROUNDING;
-                        let err = (inoise(&n, lo, hi) - noise(&n, p)).abs();
+                        let reach: f64 = (0..$d).map(|e| (hi[e] - p[e]).max(p[e] - lo[e])).sum();
+                        let linear: f64 = (0..$d).map(|e| grad[e] * 0.5 * ((hi[e] - p[e]) + (lo[e] - p[e]))).sum();
+                        let bound = tolerance::tiny_box(n.fade(), BOUNDS[$d - 1], reach);
+                        let err = (inoise(&n, lo, hi) - v - linear).abs();
                         prop_assert!(err <= bound, "p = [{}], eps = {eps:e}: {err:e} > {bound:e}", show(p));
                     }
                 }

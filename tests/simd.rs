@@ -179,15 +179,19 @@ proptest! {
     }
 }
 
-/// `INOISE_SIMD` names the active backend where this CPU supports it; otherwise (unset,
-/// unknown, unsupported) the detected one runs. CI runs this file once per backend.
+/// `INOISE_SIMD` names the active backend, and must name one this CPU supports: CI picks it
+/// from `/proc/cpuinfo`, and a backend wrongly judged unsupported would leave every test of
+/// this file comparing the scalar core with itself. Unset, the detected one runs.
 #[test]
 fn inoise_simd_chooses_the_active_backend() {
     let active = Backend::active();
-    let asked = std::env::var("INOISE_SIMD").ok();
-    match asked.as_deref().map(str::parse::<Backend>) {
-        Some(Ok(b)) if b.is_supported() => assert_eq!(active, b, "INOISE_SIMD={b}"),
-        _ => assert_eq!(active, Backend::detected(), "INOISE_SIMD={asked:?}"),
+    match std::env::var("INOISE_SIMD") {
+        Ok(name) => {
+            let b: Backend = name.parse().unwrap_or_else(|e| panic!("INOISE_SIMD={name}: {e}"));
+            assert!(b.is_supported(), "INOISE_SIMD={name}, but this build judges it unsupported");
+            assert_eq!(active, b, "INOISE_SIMD={name}");
+        }
+        Err(_) => assert_eq!(active, Backend::detected()),
     }
     eprintln!("active backend: {active} (detected {})", Backend::detected());
     // The free functions run on it: the same bits as a handle made for it.
@@ -197,6 +201,61 @@ fn inoise_simd_chooses_the_active_backend() {
     batch::noise3(&n, &pts, &mut a);
     Batch::with_backend(&n, active).expect("active is supported").noise3(&pts, &mut b);
     assert_eq!(a.map(f64::to_bits), b.map(f64::to_bits));
+}
+
+/// The CPU's feature flags as the kernel reports them (`/proc/cpuinfo`), where there is one.
+fn cpu_flags() -> Option<Vec<String>> {
+    let info = std::fs::read_to_string("/proc/cpuinfo").ok()?;
+    let line = info.lines().find(|l| l.starts_with("flags"))?;
+    Some(line.split_whitespace().map(str::to_owned).collect())
+}
+
+/// Which backends this run covers, decided independently of `Backend::is_supported`: on
+/// x86-64 from the flags `/proc/cpuinfo` lists (what CI chooses `INOISE_SIMD` from) or else
+/// `is_x86_feature_detected!`, elsewhere from the compile-time target features. Prints what
+/// runs and what is skipped (`.ci/run` shows it with `--nocapture`).
+#[test]
+fn the_supported_backends_are_the_ones_the_cpu_has() {
+    let has = |flag: &str| -> bool {
+        #[cfg(target_arch = "x86_64")]
+        if let Some(flags) = cpu_flags() {
+            return flags.iter().any(|f| f == flag);
+        }
+        #[cfg(target_arch = "x86_64")]
+        {
+            match flag {
+                "avx2" => std::is_x86_feature_detected!("avx2"),
+                "avx512f" => std::is_x86_feature_detected!("avx512f"),
+                "avx512bw" => std::is_x86_feature_detected!("avx512bw"),
+                "avx512vbmi" => std::is_x86_feature_detected!("avx512vbmi"),
+                _ => false,
+            }
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        {
+            let _ = flag;
+            false
+        }
+    };
+    let (mut ran, mut skipped) = (Vec::new(), Vec::new());
+    for b in Backend::ALL {
+        let expected = match b {
+            Backend::Scalar => true,
+            Backend::Avx2 => cfg!(target_arch = "x86_64") && has("avx2"),
+            Backend::Avx512Vbmi => {
+                cfg!(target_arch = "x86_64") && has("avx512f") && has("avx512bw") && has("avx512vbmi")
+            }
+            Backend::Neon => cfg!(all(target_arch = "aarch64", target_feature = "neon")),
+            Backend::Simd128 => cfg!(all(target_arch = "wasm32", target_feature = "simd128")),
+        };
+        assert_eq!(b.is_supported(), expected, "{b}: is_supported() disagrees with the CPU's flags");
+        if expected { ran.push(b.name()) } else { skipped.push(b.name()) }
+    }
+    eprintln!(
+        "backends tested: {}; skipped (not on this CPU or target): {}",
+        ran.join(", "),
+        skipped.join(", ")
+    );
 }
 
 #[test]

@@ -32,15 +32,103 @@ pub mod tolerance {
     /// Slack for rounding in identities between our own functions (a bound plus rounding,
     /// two orders of evaluation of one sum): a tenth of [`MEAN_F64`].
     pub const ROUNDING: f64 = MEAN_F64 / 10.0;
-    /// A gradient against a central difference `(f(x + h) − f(x − h)) / 2h` with `h = 1e-6`:
-    /// the truncation error `h²·max|f‴|/6` is below 1e-9 for the bounded fades, the rounding
-    /// error `2·POINT_F64 / 2h` is 1e-8; 1e-6 leaves room for both.
-    pub const DERIV_FD: f64 = 1e-6;
-    /// The step of those central differences.
+    /// A point gradient (`noise*_deriv`) against an independent gradient (quadrature of the
+    /// point gradient, the definition): as for the values it is the gradient of.
+    pub const POINT_DERIV_F64: f64 = POINT_F64;
+    /// The step of the central differences of point values ([`point_fd`]).
     pub const FD_STEP: f64 = 1e-6;
-    /// A box gradient against (mean over the high face − mean over the low face) / width, for
-    /// widths ≥ 0.5: two means each within [`MEAN_F64`], divided by the width, with room.
-    pub const FACE_DIFFERENCE: f64 = 1e-9;
+    /// The step of the central differences of box means ([`mean_fd`]): 2⁻¹⁵ ≈ 3.1e-5, near
+    /// the step `(3·MEAN_F64 / T)^(1/3)` that balances the rounding of the two means against
+    /// the truncation for the third-derivative bounds `T` of 1D–4D (about 70 to 400).
+    pub const MEAN_FD_STEP: f64 = 1.0 / 32768.0;
+
+    /// Largest `|f′|`, `|f″|` and `|f‴|` of a fade on `[0, 1]`. Quintic `6t⁵ − 15t⁴ + 10t³`:
+    /// `f′ = 30t²(1 − t)²` peaks at `t = ½` (15/8); `f″ = 60t(1 − t)(1 − 2t)` at
+    /// `t = ½ ± √3/6` (10/√3); `f‴ = 60(6t² − 6t + 1)` at the ends (60). Cubic `3t² − 2t³`:
+    /// `f′ = 6t(1 − t)` (3/2), `f″ = 6(1 − 2t)` (6), `f‴ = −12` (12). Checked against sampled
+    /// differences in this module's tests.
+    #[must_use]
+    pub fn fade_derivative_bounds(fade: crate::Fade) -> [f64; 3] {
+        match fade {
+            crate::Fade::Quintic => [1.875, 10.0 / 1.732_050_807_568_877_2, 60.0],
+            crate::Fade::Cubic => [1.5, 6.0, 12.0],
+        }
+    }
+
+    /// A bound on every second partial derivative of the noise of value bound `b` (the
+    /// dimension's `max ‖g‖₁`, `BOUND_1D`…) inside a cell, and so of every box mean (the mean
+    /// of the derivative). The noise is `Σ_c W_c(x)·L_c(x)`, with `W_c = Π w_e` the corner
+    /// weights (`w = 1 − f(t)` or `f(t)`, `|w′| ≤ f′max`) summing to 1 and `L_c = g_c·(x − c)`,
+    /// `|L_c| ≤ b`, `|∂L_c| ≤ 1` (every gradient component is at most 1). Along one axis:
+    /// `f″max·|L₁ − L₀| + 2·f′max·|g₁ − g₀| ≤ 2·f″max·b + 4·f′max`; across two axes the
+    /// double difference of `L` and the differences of `g`: `4·f′max²·b + 4·f′max`.
+    #[must_use]
+    pub fn second_derivative_bound(fade: crate::Fade, b: f64) -> f64 {
+        let [d1, d2, _] = fade_derivative_bounds(fade);
+        (2.0 * d2 * b + 4.0 * d1).max(4.0 * d1 * d1 * b + 4.0 * d1)
+    }
+
+    /// A bound on every third partial derivative inside a cell, as for
+    /// [`second_derivative_bound`]: along one axis `2·f‴max·b + 6·f″max` (`f‴·ΔL + 3f″·Δg`),
+    /// twice along one and once along another `4·f′max·f″max·b + 2·f″max + 8·f′max²`, along
+    /// three `8·f′max³·b + 12·f′max²`.
+    #[must_use]
+    pub fn third_derivative_bound(fade: crate::Fade, b: f64) -> f64 {
+        let [d1, d2, d3] = fade_derivative_bounds(fade);
+        let pure = 2.0 * d3 * b + 6.0 * d2;
+        let mixed = 4.0 * d1 * d2 * b + 2.0 * d2 + 8.0 * d1 * d1;
+        let three = 8.0 * d1 * d1 * d1 * b + 12.0 * d1 * d1;
+        pure.max(mixed).max(three)
+    }
+
+    /// A point gradient against the central difference `(f(x + h) − f(x − h)) / 2h`,
+    /// `h =` [`FD_STEP`], the stencil inside one cell: the two values' errors
+    /// `2·POINT_F64 / 2h` (1e-8), the truncation `h²/6 · T` ([`third_derivative_bound`]:
+    /// below 1e-10), and the gradient's own [`POINT_DERIV_F64`].
+    #[must_use]
+    pub fn point_fd(fade: crate::Fade, b: f64) -> f64 {
+        let h = FD_STEP;
+        POINT_F64 / h + h * h / 6.0 * third_derivative_bound(fade, b) + POINT_DERIV_F64
+    }
+
+    /// A box gradient along a zero-width axis against the central difference of the
+    /// lower-dimensional mean, `h =` [`MEAN_FD_STEP`], inside one cell along that axis: as
+    /// [`point_fd`] with [`MEAN_F64`] for the values and [`MEAN_DERIV_F64`] for the gradient
+    /// (about 1e-7).
+    #[must_use]
+    pub fn mean_fd(fade: crate::Fade, b: f64) -> f64 {
+        let h = MEAN_FD_STEP;
+        MEAN_F64 / h + h * h / 6.0 * third_derivative_bound(fade, b) + MEAN_DERIV_F64
+    }
+
+    /// A box gradient component against (mean over the high face − mean over the low face) /
+    /// width `w`, the faces' means computed with `inoise` on degenerate faces: the identity is
+    /// exact, the two means are each within [`MEAN_F64`] (`2·MEAN_F64 / w`), the gradient
+    /// within [`MEAN_DERIV_F64`], and dividing by the rounded width adds [`ROUNDING`].
+    #[must_use]
+    pub fn face_difference(w: f64) -> f64 {
+        2.0 * MEAN_F64 / w + MEAN_DERIV_F64 + ROUNDING
+    }
+
+    /// The mean over a box against the point's first-order Taylor expansion,
+    /// `|m − v(c) − ∇v(c)·(mid − c)|`, where `reach` bounds `‖x − c‖₁` over the box: the
+    /// remainder `½·H·reach²` ([`second_derivative_bound`]), the mean's [`MEAN_F64`], the
+    /// value's [`POINT_F64`], and [`ROUNDING`] for the expansion's own arithmetic. Valid where
+    /// the box lies in the cells around `c` (the noise is C¹, piecewise C² with bounded
+    /// second derivatives, so Taylor's bound holds across lattice lines too).
+    #[must_use]
+    pub fn tiny_box(fade: crate::Fade, b: f64, reach: f64) -> f64 {
+        0.5 * second_derivative_bound(fade, b) * reach * reach + MEAN_F64 + POINT_F64 + ROUNDING
+    }
+
+    /// A box gradient over `[c − ε, c + ε]` (corners exact, so its centre is `c`) against the
+    /// point gradient at `c`, the box inside one cell: the first-order term averages out over
+    /// the symmetric box, the remainder is `½·T·(D·ε)²` ([`third_derivative_bound`]), plus
+    /// the two gradients' own errors.
+    #[must_use]
+    pub fn tiny_box_gradient(fade: crate::Fade, b: f64, reach: f64) -> f64 {
+        0.5 * third_derivative_bound(fade, b) * reach * reach + MEAN_DERIV_F64 + POINT_DERIV_F64
+    }
     /// A box gradient against quadrature of the point gradient (the gradient of the mean is
     /// the mean of the gradient): as for the means.
     pub const MEAN_DERIV_F64: f64 = MEAN_F64;
@@ -401,6 +489,46 @@ mod tests {
     #[test]
     fn the_scalar_lanes_pass_their_own_check() {
         assert_eq!(check_lanes(crate::kernel::Scalar), Ok(()));
+    }
+
+    /// The fade bounds the derivative tolerances rest on are the sampled maxima: no smaller
+    /// (a bound) and within 0.5 % (not loose). Differences of `Fade::eval` over `[2h, 1 − 2h]`
+    /// (`f‴` peaks at the ends, where the sample is 0.2 % below it).
+    #[test]
+    fn the_fade_derivative_bounds_are_the_maxima() {
+        for fade in [crate::Fade::Quintic, crate::Fade::Cubic] {
+            let bounds = tolerance::fade_derivative_bounds(fade);
+            assert_eq!(bounds[0], fade.max_slope());
+            let f = |t: f64| fade.eval(t);
+            let h = 1e-4;
+            let mut max = [0.0f64; 3];
+            for i in 0..=1000 {
+                let t = 2.0 * h + (1.0 - 4.0 * h) * f64::from(i) / 1000.0;
+                let d1 = (f(t + h) - f(t - h)) / (2.0 * h);
+                let d2 = (f(t + h) - 2.0 * f(t) + f(t - h)) / (h * h);
+                let d3 =
+                    (f(t + 2.0 * h) - 2.0 * f(t + h) + 2.0 * f(t - h) - f(t - 2.0 * h)) / (2.0 * h * h * h);
+                for (m, d) in max.iter_mut().zip([d1, d2, d3]) {
+                    *m = m.max(d.abs());
+                }
+            }
+            for k in 0..3 {
+                assert!(
+                    max[k] <= bounds[k] * (1.0 + 1e-4),
+                    "{fade:?} f^({}) sampled {} > {}",
+                    k + 1,
+                    max[k],
+                    bounds[k]
+                );
+                assert!(
+                    max[k] >= bounds[k] * (1.0 - 5e-3),
+                    "{fade:?} f^({}) sampled {} ≪ {}",
+                    k + 1,
+                    max[k],
+                    bounds[k]
+                );
+            }
+        }
     }
 
     #[test]

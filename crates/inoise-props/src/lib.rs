@@ -17,7 +17,7 @@ use inoise::simd::wide::{f32x4, f32x8, f64x4, f64x8};
 use inoise::simd::{Backend, Batch, Lane, lanes};
 use inoise::{BOUND_1D, BOUND_2D, BOUND_3D, BOUND_4D, Fbm, Float, Perlin};
 use inoise_core::testing::{EDGE_COUNT, edge_coordinates, tolerance};
-use reference::{inoise, noise, reference as quadrature_mean, show};
+use reference::{inoise, reference as quadrature_mean, show};
 
 /// Which field to test: the reference table with either fade, or a seeded shuffle.
 #[derive(Arbitrary, Clone, Copy, Debug)]
@@ -87,24 +87,31 @@ pub fn coordinate(bits: u64) -> f64 {
     edge.and_then(|k| edge_coordinates().nth(k)).unwrap_or_else(|| f64::from_bits(bits))
 }
 
+/// `[0, 1)` from a pattern's top 53 bits.
+#[allow(clippy::cast_precision_loss)]
+fn unit(b: u64) -> f64 {
+    (b >> 11) as f64 / 9_007_199_254_740_992.0
+}
+
+/// A coordinate near the origin: the `k`-th shared edge case for the patterns `k` below their
+/// count, else a position in `[−1000, 1000)` from the top 53 bits.
+fn near(b: u64) -> f64 {
+    let edge = usize::try_from(b).ok().filter(|&k| k < EDGE_COUNT);
+    edge.and_then(|k| edge_coordinates().nth(k)).unwrap_or_else(|| 2000.0 * unit(b) - 1000.0)
+}
+
 /// The boxes of a [`Boxes`] input for the SIMD agreement. One input in eight (the low three
 /// bits of its first pattern all set) takes any corners ([`coordinate`]): nearly always huge
 /// boxes, which every backend hands to the scalar core's large-box path. The others are boxes
 /// crossing at most a lattice line or two per axis, where the SIMD kernels do the work: each near corner is one of the
 /// shared edge cases for the patterns below their count, else a position in `[−1000, 1000)`
-/// from the top 53 bits; each far corner is the near one plus an offset in `(−4, 4)` cells
+/// from the top 53 bits; each far corner is the near one plus an offset in `[−½, ½)` cells
 /// from its pattern's top 53 bits (the pattern 0: zero, a degenerate axis).
 #[must_use]
 pub fn simd_boxes(input: &Boxes) -> ([[f64; 4]; 8], [[f64; 4]; 8]) {
     if input.lo[0][0] & 7 == 7 {
         return (input.lo.map(bits), input.hi.map(bits));
     }
-    #[allow(clippy::cast_precision_loss)]
-    let unit = |b: u64| (b >> 11) as f64 / 9_007_199_254_740_992.0; // [0, 1)
-    let near = |b: u64| {
-        let edge = usize::try_from(b).ok().filter(|&k| k < EDGE_COUNT);
-        edge.and_then(|k| edge_coordinates().nth(k)).unwrap_or_else(|| 2000.0 * unit(b) - 1000.0)
-    };
     let lo = input.lo.map(|p| p.map(near));
     let mut hi = lo;
     for (h, raw) in hi.iter_mut().zip(&input.hi) {
@@ -433,17 +440,48 @@ pub fn simd_vs_scalar(input: &Boxes) -> Result<(), String> {
     Ok(())
 }
 
-/// Whether `a + b` is finite and exact: the rounding error of the sum (Knuth's TwoSum) is 0.
-fn exact_sum(a: f64, b: f64) -> bool {
-    let sum = a + b;
-    let b_part = sum - a;
-    let error = (a - (sum - b_part)) + (b - b_part);
-    sum.is_finite() && error == 0.0
+/// A whole number of periods `period·k` (`k ≠ 0`) that shifts both `lo` and `hi` exactly once
+/// they are rounded to a grid, and that grid: `(grid, shift)` with `grid` a power of two for
+/// which every multiple of it up to `2⁵³·grid` is an `f64`, the shift a multiple of it and
+/// `|lo| + |hi| + |shift|` below that. `None` where the box is too near `f64::MAX` for any
+/// shift to stay finite.
+#[must_use]
+pub fn exact_shift(lo: f64, hi: f64, period: u16, k: i16) -> Option<(f64, f64)> {
+    let k = if k == 0 { 1.0 } else { f64::from(k) };
+    let mut unit = 1.0f64;
+    for _ in 0..4 {
+        let shift = f64::from(period) * k * unit;
+        let reach = lo.abs() + hi.abs() + shift.abs();
+        // The smallest power of two above `reach`, and its ulp: multiples of that ulp below
+        // it are exact.
+        let top = 2.0f64.powi(floor_log2(reach) + 1);
+        let grid = top * f64::EPSILON / 2.0;
+        if !top.is_finite() {
+            return None;
+        }
+        if grid <= unit {
+            return Some((grid, shift));
+        }
+        unit = grid;
+    }
+    None
 }
 
-/// For finite boxes, on plain and periodic fields: the twin shifted by whole periods of the
-/// field (where the shift is exact) has the same mean; the mean is finite and within the
-/// noise's bound; swapping the corners keeps it.
+/// `⌊log₂ x⌋` for finite positive `x` (0 for `x < 1`).
+fn floor_log2(x: f64) -> i32 {
+    if x < 1.0 {
+        return 0;
+    }
+    // The biased exponent: 1023 for [1, 2).
+    #[allow(clippy::cast_possible_truncation, clippy::cast_possible_wrap)]
+    let e = ((x.to_bits() >> 52) & 0x7ff) as i32;
+    e - 1023
+}
+
+/// For finite boxes, on plain and periodic fields: the mean is finite and within the noise's
+/// bound and swapping the corners keeps it; and the box rounded to a grid on which a whole
+/// number of periods shifts it exactly ([`exact_shift`], every axis moved where it can be,
+/// at least one) has the same mean, bit for bit, as its shifted twin.
 ///
 /// # Errors
 /// The first failure, replayable.
@@ -454,46 +492,54 @@ pub fn huge_coords(input: &Boxes) -> Result<(), String> {
         if !lo.iter().chain(&hi).all(|v| v.is_finite()) {
             continue;
         }
-        let (mut lo2, mut hi2) = (lo, hi);
+        let (mut glo, mut ghi, mut lo2, mut hi2) = (lo, hi, lo, hi);
+        let mut moved = [false; 4];
         for e in 0..4 {
-            let s = f64::from(n.period()[e]) * f64::from(input.shift[e]);
-            // Only where both ends shift exactly (otherwise it is another box): a round trip
-            // is not enough, since `x + s` may round to a neighbour that `− s` rounds back.
-            if exact_sum(lo[e], s) && exact_sum(hi[e], s) {
-                lo2[e] = lo[e] + s;
-                hi2[e] = hi[e] + s;
+            if let Some((grid, s)) = exact_shift(lo[e], hi[e], n.period()[e], input.shift[e]) {
+                glo[e] = (lo[e] / grid).round() * grid;
+                ghi[e] = (hi[e] / grid).round() * grid;
+                lo2[e] = glo[e] + s;
+                hi2[e] = ghi[e] + s;
+                moved[e] = true;
             }
         }
         macro_rules! dim {
             ($d:literal) => {{
-                let (l, h, l2, h2) = (
+                let (l, h, gl, gh, l2, h2) = (
                     first::<f64, $d>(lo),
                     first::<f64, $d>(hi),
+                    first::<f64, $d>(glo),
+                    first::<f64, $d>(ghi),
                     first::<f64, $d>(lo2),
                     first::<f64, $d>(hi2),
                 );
                 let m = inoise(&n, l, h);
-                let twin = inoise(&n, l2, h2);
                 let swapped = inoise(&n, h, l);
                 let ctx = || {
                     format!(
-                        "{}D {:?} period {:?} lo = [{}], hi = [{}], shifted lo = [{}]",
+                        "{}D {:?} period {:?} lo = [{}], hi = [{}]; on the grid lo = [{}], hi = [{}]; shifted lo = [{}], hi = [{}]",
                         $d,
                         input.field,
                         n.period(),
                         show(l),
                         show(h),
-                        show(l2)
+                        show(gl),
+                        show(gh),
+                        show(l2),
+                        show(h2)
                     )
                 };
                 if !m.is_finite() || m.abs() > BOUNDS[$d - 1] {
                     return Err(format!("mean {m:e} not finite within the bound: {}", ctx()));
                 }
-                if (m - twin).abs() > tolerance::MEAN_F64 {
-                    return Err(format!("period: {m:e} vs shifted {twin:e}: {}", ctx()));
-                }
                 if m.to_bits() != swapped.to_bits() {
                     return Err(format!("swap: {m:e} vs {swapped:e}: {}", ctx()));
+                }
+                if moved[..$d].iter().any(|&m| m) {
+                    let (on_grid, twin) = (inoise(&n, gl, gh), inoise(&n, l2, h2));
+                    if on_grid.to_bits() != twin.to_bits() {
+                        return Err(format!("period: {on_grid:e} vs shifted {twin:e}: {}", ctx()));
+                    }
                 }
             }};
         }
@@ -510,27 +556,31 @@ pub fn huge_coords(input: &Boxes) -> Result<(), String> {
 pub struct Point {
     /// The field.
     pub field: Field,
-    /// The point, any bits.
+    /// The point: any bits ([`coordinate`]) when the low three bits of the first pattern are
+    /// all set, else near the origin (an edge case or a position in `[−1000, 1000)`), where
+    /// the boxes shrink inside cells rather than rounding to the point at once.
     pub p: [u64; 4],
     /// Relative shape of the box around it, per axis.
     pub shape: [u8; 4],
 }
 
-/// As a box shrinks around a point its mean converges to the point value, within the
-/// Lipschitz bound `D·12.5·ε` (see `tests/properties.rs`), and the zero-width box is it.
+/// As a box shrinks around a point its mean converges to the point's first-order expansion
+/// to second order, `|m − v − ∇v·(mid − c)| ≤ ½·H·reach² + …`
+/// (`inoise_core::testing::tolerance::tiny_box`, which `noise(hi)` for the mean would not
+/// meet), and the zero-width box is the point's value.
 ///
 /// # Errors
 /// The first failure, replayable.
 pub fn tiny_boxes(input: &Point) -> Result<(), String> {
     let n = input.field.perlin();
-    let p = bits(input.p);
+    let p = if input.p[0] & 7 == 7 { bits(input.p) } else { input.p.map(near) };
     if !p.iter().all(|v| v.is_finite()) {
         return Ok(());
     }
     macro_rules! dim {
         ($d:literal) => {{
             let c = first::<f64, $d>(p);
-            let v = noise(&n, c);
+            let (v, grad) = reference::noise_deriv(&n, c);
             let zero = inoise(&n, c, c);
             if zero.to_bits() != v.to_bits() {
                 return Err(format!("zero-width box {zero:e} vs noise {v:e} at [{}]", show(c)));
@@ -541,10 +591,13 @@ pub fn tiny_boxes(input: &Point) -> Result<(), String> {
                 let hi: [f64; $d] = core::array::from_fn(|e| c[e] + eps);
                 // The box as rounded: its half-widths bound the distance to the point.
                 let reach: f64 = (0..$d).map(|e| (hi[e] - c[e]).max(c[e] - lo[e])).sum();
+                // ∇v·(mid − c), the centre's offset from the rounded corners' exact offsets.
+                let linear: f64 = (0..$d).map(|e| grad[e] * 0.5 * ((hi[e] - c[e]) + (lo[e] - c[e]))).sum();
                 let m = inoise(&n, lo, hi);
-                if (m - v).abs() > 12.5 * reach + tolerance::ROUNDING {
+                let tol = tolerance::tiny_box(n.fade(), BOUNDS[$d - 1], reach);
+                if (m - v - linear).abs() > tol {
                     return Err(format!(
-                        "{}D eps 2^-{k}: mean {m:e} vs noise {v:e} (reach {reach:e}) at [{}]",
+                        "{}D eps 2^-{k}: mean {m:e} vs noise {v:e} + {linear:e} (reach {reach:e}, bound {tol:e}) at [{}]",
                         $d,
                         show(c)
                     ));
@@ -559,7 +612,8 @@ pub fn tiny_boxes(input: &Point) -> Result<(), String> {
     Ok(())
 }
 
-/// A box near the origin spanning at most 3 cells per axis, for `quadrature`.
+/// A box near the origin spanning at most 3 cells per axis (the first up to 600 when
+/// `long`), on a plain or periodic field, for `quadrature`.
 #[derive(Arbitrary, Clone, Debug)]
 pub struct SmallBox {
     /// The field.
@@ -568,19 +622,34 @@ pub struct SmallBox {
     pub lo: [u32; 3],
     /// Width per axis, mapped into [0, 3].
     pub width: [u32; 3],
+    /// A period per axis (`0` standing for 256), or the plain field.
+    pub period: Option<[u8; 3]>,
+    /// The first axis 200 times as long: hundreds of cells, the large-box paths (1D and 2D).
+    pub long: bool,
 }
 
-/// `inoise` equals Gauss–Legendre quadrature of `noise` within 1e-12 (f64), 1D to 3D, and
+/// `inoise` equals Gauss–Legendre quadrature of `noise` (of the definition, for a periodic
+/// field: [`reference::definition`]) within 1e-12 (f64), 1D to 3D, and
 /// each component of `inoise*_deriv`'s gradient equals quadrature of the point gradient's
 /// (the gradient of the mean is the mean of the gradient) within 1e-12.
 ///
 /// # Errors
 /// The first failure, replayable.
 pub fn quadrature(input: &SmallBox) -> Result<(), String> {
-    let n = input.field.perlin();
+    let mut n = input.field.perlin();
+    if let Some([a, b, c]) = input.period {
+        let p = |v: u8| if v == 0 { 256 } else { u16::from(v) };
+        n = n.with_period([p(a), p(b), p(c), 256]).map_err(|e| e.to_string())?;
+    }
     let lo = input.lo.map(|v| f64::from(v) / f64::from(u32::MAX) * 600.0 - 300.0);
-    let hi: [f64; 3] =
+    let mut hi: [f64; 3] =
         core::array::from_fn(|e| lo[e] + f64::from(input.width[e]) / f64::from(u32::MAX) * 3.0);
+    let dims = if input.long {
+        hi[0] = lo[0] + (hi[0] - lo[0]) * 200.0;
+        2
+    } else {
+        3
+    };
     macro_rules! dim {
         ($d:literal) => {{
             let (l, h): ([f64; $d], [f64; $d]) =
@@ -610,6 +679,8 @@ pub fn quadrature(input: &SmallBox) -> Result<(), String> {
     }
     dim!(1);
     dim!(2);
-    dim!(3);
+    if dims == 3 {
+        dim!(3);
+    }
     Ok(())
 }

@@ -1,7 +1,9 @@
 //! An independent reference for box means: Gauss–Legendre quadrature of point noise per
-//! cell (docs/MATH.md §1), and replayable failure output. Used by the tests and the fuzzers.
+//! cell (docs/MATH.md §1), the noise of a periodic field from its definition, and replayable
+//! failure output. Used by the tests and the fuzzers.
 
-use inoise::Perlin;
+use inoise::gradients::{grad1, grad2, grad3, grad4};
+use inoise::{Fade, Perlin};
 
 /// 4-point Gauss–Legendre nodes and weights on [-1, 1] (Abramowitz & Stegun, Table 25.4):
 /// exact for polynomials of degree ≤ 7, and noise is degree ≤ 6 per axis inside a cell.
@@ -12,11 +14,12 @@ pub const GL4: [(f64, f64); 4] = [
     (0.861_136_311_594_052_6, 0.347_854_845_137_453_9),
 ];
 
-/// Quadrature nodes for the mean over `[lo, hi]` along one axis: `(x, weight)`, weights
-/// summing to 1. The interval is split at lattice lines and each piece integrated in its
-/// cell's local coordinate, placed at `cell mod 256` (periodicity) so node positions round
-/// by at most ulp(256)/2 ≈ 3e-14. A degenerate interval is the single node `lo`.
-pub fn axis_nodes(lo: f64, hi: f64) -> Vec<(f64, f64)> {
+/// Quadrature nodes for the mean over `[lo, hi]` along one axis of period `period` (256 for
+/// a plain field): `(x, weight)`, weights summing to 1. The interval is split at lattice
+/// lines and each piece integrated in its cell's local coordinate, placed at
+/// `cell mod period` (the field repeats with its period) so node positions round by at most
+/// ulp(256)/2 ≈ 3e-14. A degenerate interval is the single node `lo`.
+pub fn axis_nodes(lo: f64, hi: f64, period: u16) -> Vec<(f64, f64)> {
     let (lo, hi) = if lo <= hi { (lo, hi) } else { (hi, lo) };
     if lo == hi {
         return vec![(lo, 1.0)];
@@ -32,7 +35,7 @@ pub fn axis_nodes(lo: f64, hi: f64) -> Vec<(f64, f64)> {
         let start = if c == first { lo } else { c };
         let end = if c == hi.floor() { hi } else { c + 1.0 };
         if end > start {
-            pieces.push((c.rem_euclid(256.0), start - c, end - start));
+            pieces.push((c.rem_euclid(f64::from(period)), start - c, end - start));
         }
         c += 1.0;
     }
@@ -71,9 +74,14 @@ pub fn quad_mean_split<const D: usize>(cuts: &[Vec<f64>; D], f: impl Fn([f64; D]
     tensor_sum(&axes, f)
 }
 
-/// Tensor-product quadrature mean of `f` over the box.
-pub fn quad_mean<const D: usize>(lo: [f64; D], hi: [f64; D], f: impl Fn([f64; D]) -> f64) -> f64 {
-    let axes: Vec<Vec<(f64, f64)>> = (0..D).map(|e| axis_nodes(lo[e], hi[e])).collect();
+/// Tensor-product quadrature mean of `f` over the box, for a field of the given periods.
+pub fn quad_mean<const D: usize>(
+    lo: [f64; D],
+    hi: [f64; D],
+    period: [u16; 4],
+    f: impl Fn([f64; D]) -> f64,
+) -> f64 {
+    let axes: Vec<Vec<(f64, f64)>> = (0..D).map(|e| axis_nodes(lo[e], hi[e], period[e])).collect();
     tensor_sum(&axes, f)
 }
 
@@ -105,9 +113,71 @@ fn tensor_sum<const D: usize>(axes: &[Vec<(f64, f64)>], f: impl Fn([f64; D]) -> 
     }
 }
 
-/// The quadrature mean of the noise of dimension `D` of `n`.
+/// Whether any axis of `n` has a period other than 256.
+fn periodic(n: &Perlin) -> bool {
+    n.period().iter().any(|&p| p != 256)
+}
+
+/// The quadrature mean of the noise of dimension `D` of `n`: of the crate's point noise for a
+/// plain field (checked against Perlin's published values), of [`definition`] for a periodic
+/// one (independent of the crate's periodic evaluation).
 pub fn reference<const D: usize>(n: &Perlin, lo: [f64; D], hi: [f64; D]) -> f64 {
-    quad_mean(lo, hi, |p| noise(n, p))
+    if periodic(n) {
+        quad_mean(lo, hi, n.period(), |p| definition(n, p).0)
+    } else {
+        quad_mean(lo, hi, n.period(), |p| noise(n, p))
+    }
+}
+
+/// The fade's slope from its polynomial, independent of the crate's.
+fn fade_slope(fade: Fade, t: f64) -> f64 {
+    match fade {
+        Fade::Quintic => 30.0 * t * t * (1.0 - t) * (1.0 - t),
+        Fade::Cubic => 6.0 * t * (1.0 - t),
+    }
+}
+
+/// The noise and its gradient at `p` from the definition, independent of the crate's
+/// evaluation: corners `L` of the cell, gradient `grad(P[… P[P[X] + Y] …])` with
+/// `X = L_0 mod period_0` and so on, weight `Π (1 − f(|p_e − L_e|))`, value
+/// `Σ weight · g·(p − L)`, and the gradient by the product rule.
+pub fn definition<const D: usize>(n: &Perlin, p: [f64; D]) -> (f64, [f64; D]) {
+    let perm = n.permutation();
+    let period = n.period();
+    let fade = n.fade();
+    let (mut value, mut grad) = (0.0, [0.0; D]);
+    for corner in 0..(1usize << D) {
+        let mut hash = 0u8;
+        let mut w = [1.0; D];
+        let mut dw = [0.0; D];
+        let mut d = [0.0; D];
+        for e in 0..D {
+            let l = p[e].floor() + ((corner >> e) & 1) as f64;
+            #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+            let residue = l.rem_euclid(f64::from(period[e])) as u8;
+            hash = perm[usize::from(hash.wrapping_add(residue))];
+            d[e] = p[e] - l;
+            w[e] = 1.0 - fade.eval(d[e].abs());
+            // d/dp of 1 − f(|d|): −f′(|d|)·sign(d).
+            dw[e] = -fade_slope(fade, d[e].abs()) * d[e].signum();
+        }
+        let mut g = [0.0; D];
+        let src: &[f64] = match D {
+            1 => &grad1(hash),
+            2 => &grad2(hash),
+            3 => &grad3(hash),
+            _ => &grad4(hash),
+        };
+        g.copy_from_slice(&src[..D]);
+        let dot: f64 = g.iter().zip(&d).map(|(g, d)| g * d).sum();
+        let weight: f64 = w.iter().product();
+        value += weight * dot;
+        for k in 0..D {
+            let others: f64 = (0..D).filter(|&e| e != k).map(|e| w[e]).product();
+            grad[k] += dw[k] * others * dot + weight * g[k];
+        }
+    }
+    (value, grad)
 }
 
 /// `noise1`..`noise4` by dimension.
@@ -196,6 +266,11 @@ fn put<const D: usize, const K: usize>(g: &mut [f64; D], (v, src): (f64, [f64; K
 
 /// The quadrature mean of the point gradient's component `k` over the box: by the
 /// divergence theorem the gradient of the box mean (for a shift), computed independently.
+/// For a periodic field, of [`definition`]'s gradient.
 pub fn reference_slope<const D: usize>(n: &Perlin, lo: [f64; D], hi: [f64; D], k: usize) -> f64 {
-    quad_mean(lo, hi, |p| noise_deriv(n, p).1[k])
+    if periodic(n) {
+        quad_mean(lo, hi, n.period(), |p| definition(n, p).1[k])
+    } else {
+        quad_mean(lo, hi, n.period(), |p| noise_deriv(n, p).1[k])
+    }
 }

@@ -356,7 +356,16 @@ mod tests {
     /// but no VBMI this checks everything of that backend but its two VBMI instructions.
     #[test]
     fn avx512_kernels_without_vbmi_give_the_scalar_bits() {
-        let Some(token) = Avx512::<false>::new() else {
+        // Skipped only where the CPU's own flags say so, not on the detection's word.
+        let listed = std::fs::read_to_string("/proc/cpuinfo").ok().map(|info| {
+            let flags = info.lines().find(|l| l.starts_with("flags")).unwrap_or_default();
+            ["avx512f", "avx512bw"].iter().all(|f| flags.split_whitespace().any(|g| g == *f))
+        });
+        let token = Avx512::<false>::new();
+        if let Some(listed) = listed {
+            assert_eq!(token.is_some(), listed, "AVX-512 F and BW detection disagrees with /proc/cpuinfo");
+        }
+        let Some(token) = token else {
             std::eprintln!("SKIPPED: this CPU has no AVX-512 F and BW");
             return;
         };

@@ -684,3 +684,47 @@ pub fn quadrature(input: &SmallBox) -> Result<(), String> {
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::exact_shift;
+
+    /// Knuth's TwoSum error of `a + b`: zero exactly when the sum is exact.
+    fn error(a: f64, b: f64) -> f64 {
+        let sum = a + b;
+        let b_part = sum - a;
+        (a - (sum - b_part)) + (b - b_part)
+    }
+
+    /// The grid and shift make both rounded corners shift exactly, for coordinates of every
+    /// magnitude, and a shift exists for all but boxes within a factor 4 of `f64::MAX`.
+    #[test]
+    fn exact_shifts_are_exact_and_found() {
+        let mut state = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        for _ in 0..20_000 {
+            let (lo, hi) = (f64::from_bits(next()), f64::from_bits(next()));
+            if !lo.is_finite() || !hi.is_finite() {
+                continue;
+            }
+            #[allow(clippy::cast_possible_truncation)]
+            let (period, k) = (1 + (next() % 256) as u16, next() as i16);
+            match exact_shift(lo, hi, period, k) {
+                Some((grid, s)) => {
+                    assert!(s != 0.0 && (s / f64::from(period)).fract() == 0.0, "{lo:e} {hi:e}: shift {s:e}");
+                    for x in [lo, hi] {
+                        let g = (x / grid).round() * grid;
+                        assert!(g.is_finite() && (g - x).abs() <= grid / 2.0, "{x:e} on grid {grid:e}: {g:e}");
+                        assert_eq!(error(g, s), 0.0, "{x:e} ({g:e} on grid {grid:e}) + {s:e} rounds");
+                    }
+                }
+                None => assert!(lo.abs().max(hi.abs()) > f64::MAX / 4.0, "no shift for {lo:e}, {hi:e}"),
+            }
+        }
+    }
+}

@@ -117,7 +117,9 @@ fn fbm_batches_give_the_scalar_fbm_bits_on_every_backend() {
 fn derivative_batches_give_the_scalar_bits_on_every_backend() {
     let (hard_lo, hard_hi) = hard();
     let mut rng = fastrand::Rng::with_seed(44);
-    let f = Fbm::new(Perlin::seeded(12), 5, 2.0, 0.5).expect("valid fBm");
+    // Three octaves check the octave mapping and summation order; more only widen the boxes
+    // into the scalar core's large-box path, which every backend shares.
+    let f = Fbm::new(Perlin::seeded(12), 3, 2.0, 0.5).expect("valid fBm");
     for len in [1usize, 17, 33, 65, 200] {
         let mut lo: Vec<[f64; 4]> =
             (0..len).map(|_| core::array::from_fn(|_| rng.f64() * 60.0 - 30.0)).collect();

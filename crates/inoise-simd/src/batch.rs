@@ -430,5 +430,6 @@ mod tests {
                 }
             }
         }
+        std::eprintln!("RAN: the AVX-512 kernels without VBMI gave the scalar bits");
     }
 }

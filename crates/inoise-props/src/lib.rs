@@ -719,7 +719,10 @@ mod tests {
                     assert!(s != 0.0 && (s / f64::from(period)).fract() == 0.0, "{lo:e} {hi:e}: shift {s:e}");
                     for x in [lo, hi] {
                         let g = (x / grid).round() * grid;
-                        assert!(g.is_finite() && (g - x).abs() <= grid / 2.0, "{x:e} on grid {grid:e}: {g:e}");
+                        assert!(
+                            g.is_finite() && (g - x).abs() <= grid / 2.0,
+                            "{x:e} on grid {grid:e}: {g:e}"
+                        );
                         assert_eq!(error(g, s), 0.0, "{x:e} ({g:e} on grid {grid:e}) + {s:e} rounds");
                     }
                 }

@@ -206,6 +206,7 @@ fn inoise_simd_chooses_the_active_backend() {
 }
 
 /// The CPU's feature flags as the kernel reports them (`/proc/cpuinfo`), where there is one.
+#[cfg(target_arch = "x86_64")]
 fn cpu_flags() -> Option<Vec<String>> {
     let info = std::fs::read_to_string("/proc/cpuinfo").ok()?;
     let line = info.lines().find(|l| l.starts_with("flags"))?;

@@ -3,6 +3,11 @@
 
 /// `impl $trait for $t` for each `($trait, $method, $op)`: `Self($wrap!($op(self.0, o.0)))`,
 /// where `$wrap` is the backend's macro that calls its intrinsics (and states why it may).
+#[cfg(any(
+    target_arch = "x86_64",
+    all(target_arch = "aarch64", target_feature = "neon"),
+    all(target_arch = "wasm32", target_feature = "simd128")
+))]
 macro_rules! binary_ops {
     ($t:ident, $wrap:ident: $(($tr:ident, $f:ident, $op:ident)),+ $(,)?) => {
         $(

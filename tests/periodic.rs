@@ -250,6 +250,15 @@ fn periodic_box_means_match_quadrature() {
     eprintln!("periodic box means vs quadrature: worst {worst:e}");
 }
 
+/// Each component of a box gradient `g` against quadrature of the definition's gradient,
+/// within `MEAN_DERIV_F64`; the largest error.
+fn slope_errors<const D: usize>(n: &Perlin, lo: [f64; D], hi: [f64; D], g: [f64; D]) -> f64 {
+    let what = format!("∂ inoise{D}");
+    (0..D)
+        .map(|k| check_box(&what, lo, hi, g[k], reference_slope(n, lo, hi, k), tolerance::MEAN_DERIV_F64))
+        .fold(0.0, f64::max)
+}
+
 /// Every period 1–256 (one axis, the others random), boxes of up to hundreds of cells along
 /// the first axis: the mean and each gradient component against quadrature of the definition
 /// (`reference`, `reference_slope`: cells placed at their residue, the point value and
@@ -292,26 +301,8 @@ fn every_period_matches_quadrature_of_the_definition() {
             reference(&n, l2, h2),
             tolerance::MEAN_F64,
         ));
-        let (_, d) = n.inoise1_deriv(lo[0], hi[0]);
-        worst_slope = worst_slope.max(check_box(
-            "∂ inoise1",
-            l1,
-            h1,
-            d,
-            reference_slope(&n, l1, h1, 0),
-            tolerance::MEAN_DERIV_F64,
-        ));
-        let (_, g) = n.inoise2_deriv(l2, h2);
-        for (k, gk) in g.iter().enumerate() {
-            worst_slope = worst_slope.max(check_box(
-                "∂ inoise2",
-                l2,
-                h2,
-                *gk,
-                reference_slope(&n, l2, h2, k),
-                tolerance::MEAN_DERIV_F64,
-            ));
-        }
+        worst_slope = worst_slope.max(slope_errors(&n, l1, h1, [n.inoise1_deriv(lo[0], hi[0]).1]));
+        worst_slope = worst_slope.max(slope_errors(&n, l2, h2, n.inoise2_deriv(l2, h2).1));
         if long < 40.0 {
             let h3 = [lo[0] + long.min(3.0), hi[1], hi[2]];
             worst = worst.max(check_box(
@@ -322,17 +313,7 @@ fn every_period_matches_quadrature_of_the_definition() {
                 reference(&n, lo, h3),
                 tolerance::MEAN_F64,
             ));
-            let (_, g) = n.inoise3_deriv(lo, h3);
-            for (k, gk) in g.iter().enumerate() {
-                worst_slope = worst_slope.max(check_box(
-                    "∂ inoise3",
-                    lo,
-                    h3,
-                    *gk,
-                    reference_slope(&n, lo, h3, k),
-                    tolerance::MEAN_DERIV_F64,
-                ));
-            }
+            worst_slope = worst_slope.max(slope_errors(&n, lo, h3, n.inoise3_deriv(lo, h3).1));
         }
     }
     eprintln!(

@@ -192,15 +192,6 @@ impl FromStr for Backend {
 /// A batch to run on whichever backend [`dispatch`] picks.
 pub(crate) trait Batchable {
     /// On backend `s`.
-    // Only a vector backend runs these; a target without one (thumbv7em) has only the scalar core.
-    #[cfg_attr(
-        not(any(
-            target_arch = "x86_64",
-            all(target_arch = "aarch64", target_feature = "neon"),
-            all(target_arch = "wasm32", target_feature = "simd128")
-        )),
-        allow(dead_code)
-    )]
     fn on<S: Simd>(self, s: S);
     /// On the scalar core.
     fn on_scalar(self);

@@ -33,15 +33,6 @@ pub(crate) trait Op<const D: usize, const G: usize> {
     /// Boxes (two corners per element) rather than points.
     const BOXES: bool;
     /// The kernel on `chunks` chunks of a block (`hi` unused for points).
-    // Only a vector backend runs these; a target without one (thumbv7em) has only the scalar core.
-    #[cfg_attr(
-        not(any(
-            target_arch = "x86_64",
-            all(target_arch = "aarch64", target_feature = "neon"),
-            all(target_arch = "wasm32", target_feature = "simd128")
-        )),
-        allow(dead_code)
-    )]
     fn block<S: Simd>(
         s: S,
         tables: &Tables<'_, S, D>,
@@ -250,15 +241,6 @@ impl Iterator for Layers {
 }
 
 /// The [`Job`] that prepares a field's tables for a backend, once per batch.
-// Only a vector backend runs these; a target without one (thumbv7em) has only the scalar core.
-#[cfg_attr(
-    not(any(
-        target_arch = "x86_64",
-        all(target_arch = "aarch64", target_feature = "neon"),
-        all(target_arch = "wasm32", target_feature = "simd128")
-    )),
-    allow(dead_code)
-)]
 pub(crate) struct Prepare<'a, const D: usize> {
     pub(crate) perm: &'a [u8; 256],
     pub(crate) fade: Fade,
@@ -275,15 +257,6 @@ impl<'a, S: Simd + 'a, const D: usize> Job<S> for Prepare<'a, D> {
 /// The [`Job`] that runs kernel `K` over one stage: `n` elements of `lo` (and `hi`) into `res`
 /// (and `grad`), a block at a time. Returns the bit masks of the elements left to the scalar
 /// core and of the zero-width boxes (for the point kernel).
-// Only a vector backend runs these; a target without one (thumbv7em) has only the scalar core.
-#[cfg_attr(
-    not(any(
-        target_arch = "x86_64",
-        all(target_arch = "aarch64", target_feature = "neon"),
-        all(target_arch = "wasm32", target_feature = "simd128")
-    )),
-    allow(dead_code)
-)]
 pub(crate) struct Kernel<'a, 't, S: Simd, K, const D: usize, const G: usize> {
     tables: &'a Tables<'t, S, D>,
     lo: &'a Stage<D>,

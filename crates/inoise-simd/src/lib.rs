@@ -61,6 +61,16 @@
 #![no_std]
 #![deny(unsafe_code, unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]
 #![warn(missing_docs)]
+// The batch driver's vector path (jobs, kernels, dispatch) is dead on targets with no vector
+// backend (thumbv7em): only the scalar core runs there.
+#![cfg_attr(
+    not(any(
+        target_arch = "x86_64",
+        all(target_arch = "aarch64", target_feature = "neon"),
+        all(target_arch = "wasm32", target_feature = "simd128")
+    )),
+    allow(dead_code)
+)]
 
 #[cfg(any(feature = "std", test))]
 extern crate std;

@@ -288,3 +288,47 @@ fn mismatched_lengths_panic_with_a_message() {
     let mut out = [0.0f64; 2];
     batch::noise2(&Perlin::improved(), &[[0.0, 0.0]; 3], &mut out);
 }
+
+#[test]
+#[should_panic(expected = "grid::inoise3: the grid has 8 elements but the output has 7")]
+fn grids_panic_on_an_output_of_another_length() {
+    let grid = inoise::Grid::new([0.0f32; 3], [0.5; 3], [2, 2, 2]).unwrap();
+    let mut out = [0.0f32; 7];
+    inoise::simd::grid::inoise3(&Perlin::improved(), &grid, &mut out);
+}
+
+/// Every grid function against the pointwise functions, bit for bit, on every backend
+/// (`inoise_props::grids_agree`, also run by the `simd_vs_scalar` fuzz target): steps of a
+/// fraction of a cell, several cells and several periods, negative ones, rows shorter and
+/// longer than a block (and than the 64-element stage), origins at the shared edge cases
+/// (huge, NaN, ±∞, tiny negatives), plain and periodic fields.
+#[test]
+fn grids_give_the_pointwise_bits_on_every_backend() {
+    use inoise_props::{GridCase, grids_agree};
+    let mut rng = fastrand::Rng::with_seed(31);
+    let steps = [0.125, -0.3, 1.7, 3.0, 256.25, -1e-3, 0.625];
+    let sizes = [[67, 3, 2], [1, 1, 1], [130, 1, 1], [5, 13, 2], [16, 4, 3]];
+    let edges: Vec<f64> = inoise_core::testing::edge_coordinates().collect();
+    let mut cases = Vec::new();
+    for (k, size) in sizes.into_iter().enumerate() {
+        let origin = core::array::from_fn(|_| rng.f64() * 60.0 - 30.0);
+        let step = core::array::from_fn(|a| steps[(k + 2 * a) % steps.len()]);
+        cases.push(GridCase { origin, step, size });
+    }
+    for (k, &x) in edges.iter().enumerate() {
+        let origin = [x, edges[(k + 5) % edges.len()], rng.f64() * 8.0];
+        cases.push(GridCase { origin, step: [0.25, -0.125, 0.5], size: [3, 2, 2] });
+    }
+    // Steps `Grid::new` refuses, on the second axis: both grids must be refused.
+    cases.push(GridCase { origin: [0.5; 3], step: [0.5, 0.0, 1.0], size: [4, 4, 4] });
+    cases.push(GridCase { origin: [0.5; 3], step: [0.5, f64::NAN, 1.0], size: [4, 4, 4] });
+    let periodic = Perlin::seeded(5).with_period([3, 8, 5, 256]).unwrap();
+    for n in [Perlin::improved(), Perlin::classic(), periodic] {
+        let f = Fbm::new(n, 3, 2.0, 0.5).unwrap();
+        for case in &cases {
+            for b in supported_backends() {
+                ok(grids_agree(&n, &f, b, case));
+            }
+        }
+    }
+}

@@ -16,7 +16,10 @@ fn the_texture_wraps() {
     for (period, seed) in [(1u16, None), (5, Some(3)), (8, None), (100, Some(11))] {
         let spec = Spec { size: 24, period, octaves: 5, seed, gain: 0.5 };
         let fbm = spec.fbm().unwrap();
-        let values = spec.box_filtered(&fbm);
+        let values = spec.box_filtered(&fbm).unwrap();
+        // The grid bake is the per-texel `ifbm2`, bit for bit.
+        let per_texel = spec.box_filtered_per_texel(&fbm);
+        assert!(values.iter().zip(&per_texel).all(|(a, b)| a.to_bits() == b.to_bits()), "period {period}");
         // The column after the last one (x from P to P + P/N) is the first column.
         for y in 0..spec.size {
             let (y0, y1) = spec.texel(y);
@@ -102,7 +105,7 @@ fn box_filtered_texels_are_the_exact_texel_means() {
         let fbm = spec.fbm().unwrap();
         let amplitudes: f64 = fbm.octaves().map(|o| o.amplitude.abs()).sum();
         let tol = tolerance::MEAN_F64 * amplitudes + tolerance::ROUNDING;
-        let boxed = spec.box_filtered(&fbm);
+        let boxed = spec.box_filtered(&fbm).unwrap();
         // Texel i's cuts along x (axis 0) and along y (axis 1): the octave shifts differ.
         let cuts: [Vec<Vec<f64>>; 2] = [0, 1].map(|axis| {
             (0..spec.size)

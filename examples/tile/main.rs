@@ -82,8 +82,14 @@ fn run() -> Result<(), String> {
     let n = spec.size;
 
     let start = Instant::now();
-    let boxed = spec.box_filtered(&fbm);
+    let boxed = spec.box_filtered(&fbm)?;
     let box_ms = start.elapsed().as_secs_f64() * 1e3;
+    let start = Instant::now();
+    let per_texel = spec.box_filtered_per_texel(&fbm);
+    let per_texel_ms = start.elapsed().as_secs_f64() * 1e3;
+    if per_texel.iter().zip(&boxed).any(|(a, b)| a.to_bits() != b.to_bits()) {
+        return Err("the grid bake and the per-texel ifbm2 calls disagree".into());
+    }
     let start = Instant::now();
     let point = spec.point_sampled(&fbm);
     let point_ms = start.elapsed().as_secs_f64() * 1e3;
@@ -96,7 +102,9 @@ fn run() -> Result<(), String> {
         write_png16(path, &[&tiled(&boxed, n), &tiled(&point, n)], 2 * n, 2 * n)?;
         println!("wrote {} (left: box-filtered, right: point-sampled)", path.display());
     }
-    println!("box-filtered {box_ms:.0} ms, point-sampled {point_ms:.0} ms");
+    println!(
+        "box-filtered {box_ms:.0} ms through grid::ifbm2 ({per_texel_ms:.0} ms as per-texel ifbm2 calls, the same bits), point-sampled {point_ms:.0} ms"
+    );
     if args.truth > 0 {
         let truth = spec.supersampled(&fbm, args.truth);
         println!(

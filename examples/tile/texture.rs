@@ -1,8 +1,8 @@
 //! A tileable fBm texture: one period of a periodic field, each texel the exact mean of the
-//! fBm over its square (`ifbm2`), or for comparison a point sample at its centre or a
+//! fBm over its square (`ifbm2`, baked over a `Grid`), or for comparison a point sample at its centre or a
 //! supersampled mean. Shared by `examples/tile` and `tests/tile.rs`.
 
-use inoise::{Fbm, Perlin};
+use inoise::{Fbm, Grid, Perlin};
 
 /// What the texture is made of.
 #[derive(Clone, Copy, Debug)]
@@ -27,11 +27,18 @@ impl Spec {
         Ok(fbm)
     }
 
-    /// Texel `i`'s extent along an axis, `[i·P/N, (i + 1)·P/N]`; `i` may run past the last
-    /// texel (the next period).
+    /// The texture's grid: `size × size` texels from the origin, `P/N` cells apart, so the
+    /// texels tile one period (to within the rounding of `P/N`).
+    pub fn grid(&self) -> Result<Grid<f64, 2>, String> {
+        let step = f64::from(self.period) / self.size as f64;
+        Grid::new([0.0; 2], [step; 2], [self.size; 2]).map_err(|e| e.to_string())
+    }
+
+    /// Texel `i`'s extent along an axis, `[i·s, (i + 1)·s]` with `s = P/N`, as the grid's
+    /// cells are; `i` may run past the last texel (the next period).
     pub fn texel(&self, i: usize) -> (f64, f64) {
-        let (p, n) = (f64::from(self.period), self.size as f64);
-        (i as f64 * p / n, (i + 1) as f64 * p / n)
+        let s = f64::from(self.period) / self.size as f64;
+        (i as f64 * s, (i + 1) as f64 * s)
     }
 
     /// Texel `(x, y)` (row `y`, column `x`) by `f(lo, hi)` of its square.
@@ -47,8 +54,17 @@ impl Spec {
         out
     }
 
-    /// Each texel the exact mean of the fBm over its square.
-    pub fn box_filtered(&self, fbm: &Fbm) -> Vec<f64> {
+    /// Each texel the exact mean of the fBm over its square, baked over the texture's grid
+    /// (`inoise::simd::grid::ifbm2`).
+    pub fn box_filtered(&self, fbm: &Fbm) -> Result<Vec<f64>, String> {
+        let grid = self.grid()?;
+        let mut out = vec![0.0; grid.len()];
+        inoise::simd::grid::ifbm2(fbm, &grid, &mut out);
+        Ok(out)
+    }
+
+    /// [`Spec::box_filtered`] texel by texel through `Fbm::ifbm2`: the same values.
+    pub fn box_filtered_per_texel(&self, fbm: &Fbm) -> Vec<f64> {
         self.texels(|lo, hi| fbm.ifbm2(lo, hi))
     }
 

@@ -1,9 +1,25 @@
 //! The two float types the public API accepts.
 
-mod sealed {
-    pub trait Sealed {}
-    impl Sealed for f32 {}
-    impl Sealed for f64 {}
+pub(crate) mod sealed {
+    /// What only this crate can implement, and the arithmetic it needs in the type itself.
+    pub trait Sealed: Sized {
+        /// `origin + step * (i as Self)`, each operation rounded in `Self` (a grid's point).
+        fn grid_coordinate(origin: Self, step: Self, i: usize) -> Self;
+    }
+    impl Sealed for f32 {
+        #[inline(always)]
+        #[allow(clippy::cast_precision_loss)]
+        fn grid_coordinate(origin: f32, step: f32, i: usize) -> f32 {
+            origin + step * i as f32
+        }
+    }
+    impl Sealed for f64 {
+        #[inline(always)]
+        #[allow(clippy::cast_precision_loss)]
+        fn grid_coordinate(origin: f64, step: f64, i: usize) -> f64 {
+            origin + step * i as f64
+        }
+    }
 }
 
 /// `f32` or `f64`: the coordinate and result type of every noise function.

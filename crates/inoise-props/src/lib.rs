@@ -13,9 +13,10 @@
 pub mod reference;
 
 use arbitrary::Arbitrary;
+use inoise::simd::batch::BatchFloat;
 use inoise::simd::wide::{f32x4, f32x8, f64x4, f64x8};
 use inoise::simd::{Backend, Batch, Lane, lanes};
-use inoise::{BOUND_1D, BOUND_2D, BOUND_3D, BOUND_4D, Fbm, Float, Perlin};
+use inoise::{BOUND_1D, BOUND_2D, BOUND_3D, BOUND_4D, Fbm, Float, Grid, GridError, Perlin};
 use inoise_core::testing::{EDGE_COUNT, edge_coordinates, tolerance};
 use reference::{inoise, reference as quadrature_mean, show};
 
@@ -51,7 +52,7 @@ pub struct Boxes {
     pub lo: [[u64; 4]; 8],
     /// High corners, any bits.
     pub hi: [[u64; 4]; 8],
-    /// Shifts in periods per axis, for `huge_coords`.
+    /// Shifts in periods per axis, for `huge_coords`; the scale of the grid steps ([`grid_case`]).
     pub shift: [i16; 4],
     /// A period per axis (`0` standing for 256) to make the field periodic, or the plain field.
     pub period: Option<[u8; 4]>,
@@ -127,6 +128,11 @@ pub fn simd_boxes(input: &Boxes) -> ([[f64; 4]; 8], [[f64; 4]; 8]) {
 const BOUNDS: [f64; 4] = [BOUND_1D, BOUND_2D, BOUND_3D, BOUND_4D];
 
 fn first<T: Copy, const D: usize>(v: [T; 4]) -> [T; D] {
+    core::array::from_fn(|e| v[e])
+}
+
+/// The first `D` of three axes.
+fn lead<T: Copy, const D: usize>(v: [T; 3]) -> [T; D] {
     core::array::from_fn(|e| v[e])
 }
 
@@ -403,6 +409,140 @@ pub fn slope_batches_agree(
     Ok(())
 }
 
+/// A grid of the grid agreement ([`grids_agree`]): origin, step and size per axis (2D grids
+/// use the first two).
+#[derive(Clone, Copy, Debug)]
+pub struct GridCase {
+    /// The first point.
+    pub origin: [f64; 3],
+    /// The spacing (zero or non-finite: [`Grid::new`] must refuse it).
+    pub step: [f64; 3],
+    /// Points per axis.
+    pub size: [usize; 3],
+}
+
+impl GridCase {
+    /// The case in decimal and bits, to replay it.
+    #[must_use]
+    pub fn show(&self) -> String {
+        format!("origin = [{}], step = [{}], size = {:?}", show(self.origin), show(self.step), self.size)
+    }
+}
+
+/// The grid of a [`Boxes`] input for [`grids_agree`]: the origin is the second box's low
+/// corner as [`simd_boxes`] makes it, the step its width scaled by `2^(shift & 15)` (so steps
+/// of a fraction of a cell up to whole periods, zero and non-finite ones when the box is
+/// degenerate or raw), and 1 to 8 points on `x`, 1 to 3 on the other axes (from the top bits
+/// of the third box's low corner): rows shorter and longer than a block's lanes.
+#[must_use]
+pub fn grid_case(input: &Boxes) -> GridCase {
+    let (lo, hi) = simd_boxes(input);
+    let origin = first::<f64, 3>(lo[1]);
+    let mut step = [0.0; 3];
+    for (a, s) in step.iter_mut().enumerate() {
+        *s = (hi[1][a] - lo[1][a]) * f64::from(1u32 << (input.shift[a] & 15));
+    }
+    let top = |b: u64, n: u64| usize::try_from(1 + (b >> 58) % n).unwrap_or(1);
+    let size = [top(input.lo[2][0], 8), top(input.lo[2][1], 3), top(input.lo[2][2], 3)];
+    GridCase { origin, step, size }
+}
+
+/// Every grid function of `inoise::simd::grid` (values and derivatives, `Perlin` and `Fbm`,
+/// 2D and 3D) on `backend`, in `f64` and in `f32` (the case's origin and step rounded to
+/// `f32`), against the pointwise functions over [`Grid::points`] and [`Grid::cells`], bit for
+/// bit. A step [`Grid::new`] refuses must be refused with the axis it names.
+///
+/// # Errors
+/// The first disagreement, replayable.
+pub fn grids_agree(n: &Perlin, fbm: &Fbm, backend: Backend, case: &GridCase) -> Result<(), String> {
+    grids_agree_in::<f64>(n, fbm, backend, case, case.origin, case.step)?;
+    #[allow(clippy::cast_possible_truncation)]
+    let narrow = |v: [f64; 3]| v.map(|x| x as f32);
+    grids_agree_in::<f32>(n, fbm, backend, case, narrow(case.origin), narrow(case.step))
+}
+
+fn grids_agree_in<T: BatchFloat>(
+    n: &Perlin,
+    fbm: &Fbm,
+    backend: Backend,
+    case: &GridCase,
+    origin: [T; 3],
+    step: [T; 3],
+) -> Result<(), String> {
+    let bits = 8 * core::mem::size_of::<T>();
+    let batch = Batch::with_backend(n, backend).map_err(|e| e.to_string())?;
+    let fbatch = Batch::with_backend(fbm, backend).map_err(|e| e.to_string())?;
+    macro_rules! dim {
+        ($d:literal, $($grid:ident, $b:ident, $scalar:ident, $iter:ident, $kind:tt);* $(;)?) => {{
+            let bad = |s: &T| !s.to_f64().is_finite() || s.to_f64() == 0.0;
+            let expected = lead::<T, $d>(step).iter().position(bad).map(|a| {
+                if step[a].to_f64().is_finite() { GridError::ZeroStep(a) } else { GridError::NonFiniteStep(a) }
+            });
+            match (Grid::new(lead::<T, $d>(origin), lead::<T, $d>(step), lead::<usize, $d>(case.size)), expected) {
+                (Ok(grid), None) => {
+                    let len = grid.len();
+                    let fail = |what: &str, k: usize, got: String, want: String| {
+                        format!("grid::{what} ({backend}, {bits} bits) element {k} ({:?}) of {len}: {got} vs pointwise {want}\n {}", grid.index(k), case.show())
+                    };
+                    $( dim!(@ $kind, grid, len, fail, $grid, $b, $scalar, $iter, $d); )*
+                }
+                (Err(e), Some(x)) if e == x => {}
+                (r, x) => {
+                    return Err(format!("Grid::new ({bits} bits, {}D) gave {:?}, expected {x:?}: {}", $d, r.err(), case.show()));
+                }
+            }
+        }};
+        (@ value, $grid:ident, $len:ident, $fail:ident, $name:ident, $b:ident, $scalar:ident, $iter:ident, $d:literal) => {{
+            let mut out = vec![T::default(); $len];
+            $b.$name(&$grid, &mut out);
+            for (k, (x, got)) in $grid.$iter().zip(&out).enumerate() {
+                let want = dim!(@ call, $b, $scalar, $iter, x);
+                if !same_bits(got.to_f64(), want.to_f64()) {
+                    return Err($fail(stringify!($name), k, format!("{:e}", got.to_f64()), format!("{:e}", want.to_f64())));
+                }
+            }
+        }};
+        (@ slope, $grid:ident, $len:ident, $fail:ident, $name:ident, $b:ident, $scalar:ident, $iter:ident, $d:literal) => {{
+            let (mut values, mut grads) = (vec![T::default(); $len], vec![[T::default(); $d]; $len]);
+            $b.$name(&$grid, &mut values, &mut grads);
+            for (k, (x, (got, got_grad))) in $grid.$iter().zip(values.iter().zip(&grads)).enumerate() {
+                let (want, want_grad) = dim!(@ call, $b, $scalar, $iter, x);
+                let same = same_bits(got.to_f64(), want.to_f64())
+                    && got_grad.iter().zip(&want_grad).all(|(a, b)| same_bits(a.to_f64(), b.to_f64()));
+                if !same {
+                    let show = |v: T, g: &[T; $d]| format!("{:e} {:?}", v.to_f64(), g.map(|x| x.to_f64()));
+                    return Err($fail(stringify!($name), k, show(*got, got_grad), show(want, &want_grad)));
+                }
+            }
+        }};
+        (@ call, batch, $scalar:ident, points, $x:ident) => { n.$scalar($x) };
+        (@ call, batch, $scalar:ident, cells, $x:ident) => { n.$scalar($x.0, $x.1) };
+        (@ call, fbatch, $scalar:ident, points, $x:ident) => { fbm.$scalar($x) };
+        (@ call, fbatch, $scalar:ident, cells, $x:ident) => { fbm.$scalar($x.0, $x.1) };
+    }
+    dim!(2,
+        noise2_grid, batch, noise2, points, value;
+        inoise2_grid, batch, inoise2, cells, value;
+        fbm2_grid, fbatch, fbm2, points, value;
+        ifbm2_grid, fbatch, ifbm2, cells, value;
+        noise2_deriv_grid, batch, noise2_deriv, points, slope;
+        inoise2_deriv_grid, batch, inoise2_deriv, cells, slope;
+        fbm2_deriv_grid, fbatch, fbm2_deriv, points, slope;
+        ifbm2_deriv_grid, fbatch, ifbm2_deriv, cells, slope;
+    );
+    dim!(3,
+        noise3_grid, batch, noise3, points, value;
+        inoise3_grid, batch, inoise3, cells, value;
+        fbm3_grid, fbatch, fbm3, points, value;
+        ifbm3_grid, fbatch, ifbm3, cells, value;
+        noise3_deriv_grid, batch, noise3_deriv, points, slope;
+        inoise3_deriv_grid, batch, inoise3_deriv, cells, slope;
+        fbm3_deriv_grid, fbatch, fbm3_deriv, points, slope;
+        ifbm3_deriv_grid, fbatch, ifbm3_deriv, cells, slope;
+    );
+    Ok(())
+}
+
 /// The backends this CPU and build run, `scalar` first.
 pub fn supported_backends() -> impl Iterator<Item = Backend> {
     Backend::ALL.into_iter().filter(|b| b.is_supported())
@@ -428,6 +568,10 @@ pub fn simd_vs_scalar(input: &Boxes) -> Result<(), String> {
         batches_agree(&n, backend, &lo, &hi)?;
         fbm_batches_agree(&fbm, backend, &lo, &hi)?;
         slope_batches_agree(&n, &fbm, backend, &lo, &hi)?;
+    }
+    let grid = grid_case(input);
+    for backend in supported_backends() {
+        grids_agree(&n, &fbm, backend, &grid)?;
     }
     // NaN iff an input is not finite.
     for (a, b) in lo.iter().zip(&hi) {

@@ -9,14 +9,14 @@
 //! prefix-sum tables). fBm (`fbm1..4`, `ifbm1..4`) goes octave by octave through the same
 //! kernels and sums the octaves in the scalar `Fbm`'s order.
 
-mod entry;
+pub(crate) mod entry;
 
 use inoise_core::{Fbm, Float, Perlin};
 
 use crate::backend::{Backend, Unsupported};
 
 /// `f32` or `f64`: the element type of the batch functions.
-pub trait BatchFloat: Float + entry::Entry + Default + Send + Sync {}
+pub trait BatchFloat: Float + entry::Entry + entry::GridEntry + Default + Send + Sync {}
 
 impl BatchFloat for f32 {}
 impl BatchFloat for f64 {}
@@ -39,8 +39,8 @@ impl BatchFloat for f64 {}
 /// ```
 #[derive(Clone, Copy, Debug)]
 pub struct Batch<'a, F = Perlin> {
-    field: &'a F,
-    backend: Backend,
+    pub(crate) field: &'a F,
+    pub(crate) backend: Backend,
 }
 
 impl<'a, F> Batch<'a, F> {

@@ -17,10 +17,13 @@
 use core::marker::PhantomData;
 
 use inoise_core::kernel::{self, Evaluated, Job, Simd, Tables};
-use inoise_core::{Fade, Fbm, Octave, Perlin};
+use inoise_core::{Fade, Fbm, Grid, Octave, Perlin};
 
 use crate::backend::Batchable;
 use crate::batch::BatchFloat;
+
+mod grid;
+pub(crate) use grid::{GridRows, GridRun};
 
 /// Elements staged per pass: the widest block (AVX-512, 64).
 pub(crate) const STAGE: usize = 64;
@@ -189,14 +192,75 @@ impl<T: BatchFloat, E: Element<T, D>, G: GradElement<T, D>, const D: usize> Io<D
     }
 
     fn put(&mut self, start: usize, values: &[f64; STAGE], grads: &[[f64; STAGE]]) {
-        for (o, v) in self.out.get_mut(start..).unwrap_or(&mut []).iter_mut().zip(values) {
-            *o = T::from_f64(*v);
+        put(self.out, self.grads, start, values, grads);
+    }
+}
+
+/// Results of elements `start..` (at most [`STAGE`]) into `out` and, unless it is empty, `grads`.
+fn put<T: BatchFloat, G: GradElement<T, D>, const D: usize>(
+    out: &mut [T],
+    grads: &mut [G],
+    start: usize,
+    values: &[f64; STAGE],
+    grad_stage: &[[f64; STAGE]],
+) {
+    for (o, v) in out.get_mut(start..).unwrap_or(&mut []).iter_mut().zip(values) {
+        *o = T::from_f64(*v);
+    }
+    for (i, g) in grads.get_mut(start..).unwrap_or(&mut []).iter_mut().take(STAGE).enumerate() {
+        for (e, axis) in grad_stage.iter().enumerate() {
+            g.set(e, axis.get(i).copied().unwrap_or(0.0));
         }
-        for (i, g) in self.grads.get_mut(start..).unwrap_or(&mut []).iter_mut().take(STAGE).enumerate() {
-            for (e, axis) in grads.iter().enumerate() {
-                g.set(e, axis.get(i).copied().unwrap_or(0.0));
+    }
+}
+
+/// A grid's points (or texels, `lo` at each point and `hi` at the next point on every axis)
+/// and the slices of its results, all of the grid's length (checked by the callers).
+pub(crate) struct GridSlices<'a, T, G, const D: usize> {
+    pub(crate) grid: &'a Grid<T, D>,
+    pub(crate) out: &'a mut [T],
+    pub(crate) grads: &'a mut [G],
+}
+
+impl<T: BatchFloat, G: GradElement<T, D>, const D: usize> Io<D> for GridSlices<'_, T, G, D> {
+    fn len(&self) -> usize {
+        self.out.len()
+    }
+
+    fn stage(&self, start: usize, hi: bool, out: &mut Stage<D>) {
+        let n = self.grid.len().saturating_sub(start).min(STAGE);
+        let size = self.grid.size();
+        let mut index = self.grid.index(start).unwrap_or([0; D]);
+        for i in 0..n {
+            let mut at = index;
+            if hi {
+                for a in &mut at {
+                    *a = a.saturating_add(1);
+                }
+            }
+            for (axis, x) in out.iter_mut().zip(self.grid.point(at)) {
+                if let Some(slot) = axis.get_mut(i) {
+                    *slot = x.to_f64();
+                }
+            }
+            // The next index in storage order, `x` fastest.
+            for (a, &s) in index.iter_mut().zip(&size) {
+                *a += 1;
+                if *a < s {
+                    break;
+                }
+                *a = 0;
             }
         }
+        for axis in out.iter_mut() {
+            for slot in axis.iter_mut().skip(n) {
+                *slot = 0.0;
+            }
+        }
+    }
+
+    fn put(&mut self, start: usize, values: &[f64; STAGE], grads: &[[f64; STAGE]]) {
+        put(self.out, self.grads, start, values, grads);
     }
 }
 

@@ -79,6 +79,7 @@ mod arch;
 mod backend;
 pub mod batch;
 mod drive;
+pub mod grid;
 #[cfg(feature = "lanes")]
 mod lane;
 #[cfg(feature = "lanes")]

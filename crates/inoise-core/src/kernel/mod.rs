@@ -31,6 +31,7 @@
 //! | `tables.rs` | [`Tables`]: a field prepared for a backend |
 //! | `output.rs` | [`Evaluated`]: a kernel's results |
 //! | `point.rs` | the point kernel [`noise`] |
+//! | `grid.rs` | the point kernel on a grid's rows: [`grid_columns`], [`grid_noise`] |
 //! | `small_axis.rs` | one axis of a small box: order, split, weights |
 //! | `contract.rs` | the contraction of the axes' weights with the gradients (2D–4D) |
 //! | `box1.rs` | the 1D box kernel |
@@ -39,6 +40,7 @@
 mod box1;
 mod boxes;
 pub(crate) mod contract;
+mod grid;
 pub(crate) mod lanes;
 mod output;
 pub(crate) mod point;
@@ -51,6 +53,7 @@ pub(crate) use point::noise_with;
 pub use crate::grad::Component;
 pub use crate::perlin::{scalar_box_mean, scalar_box_mean_deriv, scalar_noise, scalar_noise_deriv};
 pub use boxes::box_mean;
+pub use grid::{GridColumns, grid_columns, grid_noise};
 pub use lanes::{Job, Scalar, Simd};
 pub use output::Evaluated;
 pub use point::noise;

@@ -69,22 +69,88 @@ pub(crate) fn noise_with<S: Simd, C: Curve, const D: usize, const G: usize>(
     x: &[S::Block; D],
     chunks: usize,
 ) -> Evaluated<S, G> {
+    let chunks = chunks.clamp(1, S::CHUNKS);
+    let mut axes = [point_axis::<S, C, G>(s, c, &x[0], chunks); D];
+    for e in 1..D {
+        axes[e] = point_axis::<S, C, G>(s, c, &x[e], chunks);
+    }
+    let first = first_hashes(s, tables, &axes[0]);
+    noise_of_axes(s, tables, &axes, first, chunks)
+}
+
+/// One axis of a block of points split at the lattice, with its fade weights: everything of
+/// the point kernel that depends on one coordinate alone, so a grid computes it once per row
+/// or column ([`noise_of_axes`]).
+#[derive(Clone, Copy)]
+pub(crate) struct PointAxis<S: Simd> {
+    /// The fraction `t` in the cell.
+    pub(crate) t: S::Block,
+    /// `1 − f(t)`, the weight of the cell's low side.
+    pub(crate) w0: S::Block,
+    /// `f(t)`, the weight of the high side.
+    pub(crate) w1: S::Block,
+    /// `f′(t)` (gradients only; else 1).
+    pub(crate) slope: S::Block,
+    /// The cell's residue mod 256.
+    pub(crate) residue: S::U8,
+    /// The elements split exactly.
+    pub(crate) ok: u64,
+}
+
+/// The first `chunks` chunks of `x` split, with the fade `c`'s weights (and, for `G > 0`,
+/// slopes).
+#[inline(always)]
+pub(crate) fn point_axis<S: Simd, C: Curve, const G: usize>(
+    s: S,
+    c: C,
+    x: &S::Block,
+    chunks: usize,
+) -> PointAxis<S> {
+    let split: BlockSplit<S> = split_block(s, x, chunks);
+    let one = s.splat(1.0);
+    let (mut w0, mut w1, mut slopes) = (split.t, split.t, split.t);
+    let parts = w0.as_mut().iter_mut().zip(w1.as_mut()).zip(slopes.as_mut()).zip(split.t.as_ref());
+    for (((w0k, w1k), sk), &t) in parts.take(chunks) {
+        let f = curve(s, c, t);
+        *w1k = f;
+        *w0k = one - f;
+        *sk = if G > 0 { slope(s, c, t) } else { one };
+    }
+    PointAxis { t: split.t, w0, w1, slope: slopes, residue: split.residue, ok: split.ok }
+}
+
+/// The first level of the hash chain, `P[X]` and `P[X + 1]`, from the first axis: it depends
+/// on that axis alone.
+#[inline(always)]
+pub(crate) fn first_hashes<S: Simd, const D: usize>(
+    s: S,
+    tables: &Tables<'_, S, D>,
+    axis: &PointAxis<S>,
+) -> [S::U8; 2] {
+    [s.lookup(&tables.perm, axis.residue), s.lookup(&tables.perm, s.u8_add(axis.residue, s.u8_splat(1)))]
+}
+
+/// The point kernel from its axes ([`point_axis`]) and first hashes ([`first_hashes`] of
+/// `axes[0]`): the rest of the hash chain, the gradients' dot products and the lerps.
+#[inline(always)]
+pub(crate) fn noise_of_axes<S: Simd, const D: usize, const G: usize>(
+    s: S,
+    tables: &Tables<'_, S, D>,
+    axes: &[PointAxis<S>; D],
+    first: [S::U8; 2],
+    chunks: usize,
+) -> Evaluated<S, G> {
     const { assert!(G == 0 || G == D, "gradients: none or one per axis") };
     let chunks = chunks.clamp(1, S::CHUNKS);
-    let mut axes = [split_block(s, &x[0], chunks); D];
-    for e in 1..D {
-        axes[e] = split_block(s, &x[e], chunks);
-    }
-    let grads = corner_gradients(s, tables, &axes);
+    let grads = corner_gradients(s, tables, first, axes);
     let one = s.splat(1.0);
     let mut out = Evaluated::none(s, 0);
     for k in 0..chunks {
         let mut t = [one; D];
         let mut w = [(one, one, one); D];
-        for ((te, we), axis) in t.iter_mut().zip(&mut w).zip(&axes) {
+        for ((te, we), axis) in t.iter_mut().zip(&mut w).zip(axes) {
             *te = axis.t.as_ref()[k];
-            let w1 = curve(s, c, *te);
-            *we = (one - w1, w1, if G > 0 { slope(s, c, *te) } else { one });
+            *we = (axis.w0.as_ref()[k], axis.w1.as_ref()[k], axis.slope.as_ref()[k]);
         }
         // `g·(p − L)` at corner `c`, whose bit `D − 1 − e` says whether axis `e` is at the
         // cell's high side; for the gradient, each corner's `g` is kept too.
@@ -183,17 +249,20 @@ fn lerp_slope<S: Simd, const D: usize, const G: usize>(
 }
 
 /// The gradient components of every corner of every element's cell: the hash chains
-/// `P[… P[P[X] + Y] …]` on whole blocks of bytes, corners in the order of [`noise_with`].
+/// `P[… P[P[X] + Y] …]` on whole blocks of bytes from the first level `first`
+/// ([`first_hashes`]), corners in the order of [`noise_of_axes`].
 #[inline(always)]
 fn corner_gradients<S: Simd, const D: usize>(
     s: S,
     tables: &Tables<'_, S, D>,
-    axes: &[BlockSplit<S>; D],
+    first: [S::U8; 2],
+    axes: &[PointAxis<S>; D],
 ) -> [[S::GradBytes; D]; CORNERS] {
     let mut hash = [s.u8_splat(0); CORNERS];
-    let mut count = 1;
+    [hash[0], hash[1]] = first;
+    let mut count = 2;
     let one = s.u8_splat(1);
-    for axis in axes {
+    for axis in axes.iter().skip(1) {
         for j in (0..count).rev() {
             let base = s.u8_add(hash[j], axis.residue);
             hash[2 * j] = s.lookup(&tables.perm, base);

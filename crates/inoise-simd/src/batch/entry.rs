@@ -5,10 +5,10 @@
 
 use core::marker::PhantomData;
 
-use inoise_core::{Fbm, Perlin};
+use inoise_core::{Fbm, Grid, Perlin};
 
 use crate::backend::{Backend, Batchable, dispatch};
-use crate::drive::{Boxes, Field, Io, Op, Points, Run, Slices};
+use crate::drive::{Boxes, Field, GridRows, GridRun, GridSlices, Io, Op, Points, Run, Slices};
 
 /// Calls `$m!($($args)*; dims)`, `dims` one entry per dimension: its number, element and
 /// gradient types (in terms of `Self`), the names of its batch functions and of the scalar
@@ -79,6 +79,84 @@ macro_rules! entry_impl {
     };
 }
 
+/// As `with_dims`, for the grids (2D and 3D): the dimension, the gradient type, the names of
+/// the grid entry points.
+macro_rules! with_grid_dims {
+    ($m:ident $(, $args:tt)*) => {
+        $m!($($args),*;
+            (2, [Self; 2], noise2_grid, inoise2_grid, noise2_deriv_grid, inoise2_deriv_grid, fbm2_grid, ifbm2_grid, fbm2_deriv_grid, ifbm2_deriv_grid),
+            (3, [Self; 3], noise3_grid, inoise3_grid, noise3_deriv_grid, inoise3_deriv_grid, fbm3_grid, ifbm3_grid, fbm3_deriv_grid, ifbm3_deriv_grid)
+        );
+    };
+}
+
+macro_rules! grid_entry_trait {
+    (; $(($d:literal, $gt:ty, $noise:ident, $inoise:ident, $nd:ident, $id:ident, $fbm:ident, $ifbm:ident, $fd:ident, $ifd:ident)),*) => {
+        /// The grid entry points for one element type (the output lengths already checked).
+        pub trait GridEntry: Sized {
+            $(
+                fn $noise(b: Backend, f: &Perlin, grid: &Grid<Self, $d>, out: &mut [Self]);
+                fn $inoise(b: Backend, f: &Perlin, grid: &Grid<Self, $d>, out: &mut [Self]);
+                fn $nd(b: Backend, f: &Perlin, grid: &Grid<Self, $d>, out: &mut [Self], grads: &mut [$gt]);
+                fn $id(b: Backend, f: &Perlin, grid: &Grid<Self, $d>, out: &mut [Self], grads: &mut [$gt]);
+                fn $fbm(b: Backend, f: &Fbm, grid: &Grid<Self, $d>, out: &mut [Self]);
+                fn $ifbm(b: Backend, f: &Fbm, grid: &Grid<Self, $d>, out: &mut [Self]);
+                fn $fd(b: Backend, f: &Fbm, grid: &Grid<Self, $d>, out: &mut [Self], grads: &mut [$gt]);
+                fn $ifd(b: Backend, f: &Fbm, grid: &Grid<Self, $d>, out: &mut [Self], grads: &mut [$gt]);
+            )*
+        }
+    };
+}
+
+macro_rules! grid_entry_impl {
+    ($t:ty; $(($d:literal, $gt:ty, $noise:ident, $inoise:ident, $nd:ident, $id:ident, $fbm:ident, $ifbm:ident, $fd:ident, $ifd:ident)),*) => {
+        impl GridEntry for $t {
+            $(
+                fn $noise(b: Backend, f: &Perlin, grid: &Grid<Self, $d>, out: &mut [Self]) {
+                    let grads: &mut [$gt] = &mut [];
+                    grid_points::<$d>(b, f, &mut GridSlices { grid, out, grads });
+                }
+                fn $inoise(b: Backend, f: &Perlin, grid: &Grid<Self, $d>, out: &mut [Self]) {
+                    let grads: &mut [$gt] = &mut [];
+                    run::<Boxes, $d, 0>(b, Field::Perlin(f), &mut GridSlices { grid, out, grads });
+                }
+                fn $nd(b: Backend, f: &Perlin, grid: &Grid<Self, $d>, out: &mut [Self], grads: &mut [$gt]) {
+                    run::<Points, $d, $d>(b, Field::Perlin(f), &mut GridSlices { grid, out, grads });
+                }
+                fn $id(b: Backend, f: &Perlin, grid: &Grid<Self, $d>, out: &mut [Self], grads: &mut [$gt]) {
+                    run::<Boxes, $d, $d>(b, Field::Perlin(f), &mut GridSlices { grid, out, grads });
+                }
+                fn $fbm(b: Backend, f: &Fbm, grid: &Grid<Self, $d>, out: &mut [Self]) {
+                    let grads: &mut [$gt] = &mut [];
+                    run::<Points, $d, 0>(b, Field::Fbm(f), &mut GridSlices { grid, out, grads });
+                }
+                fn $ifbm(b: Backend, f: &Fbm, grid: &Grid<Self, $d>, out: &mut [Self]) {
+                    let grads: &mut [$gt] = &mut [];
+                    run::<Boxes, $d, 0>(b, Field::Fbm(f), &mut GridSlices { grid, out, grads });
+                }
+                fn $fd(b: Backend, f: &Fbm, grid: &Grid<Self, $d>, out: &mut [Self], grads: &mut [$gt]) {
+                    run::<Points, $d, $d>(b, Field::Fbm(f), &mut GridSlices { grid, out, grads });
+                }
+                fn $ifd(b: Backend, f: &Fbm, grid: &Grid<Self, $d>, out: &mut [Self], grads: &mut [$gt]) {
+                    run::<Boxes, $d, $d>(b, Field::Fbm(f), &mut GridSlices { grid, out, grads });
+                }
+            )*
+        }
+    };
+}
+
+/// The noise over a grid on backend `b`, through the grid job (`drive::GridRun`); a field
+/// periodic on one of the `D` axes on the scalar core, point by point.
+#[inline(never)]
+fn grid_points<const D: usize>(b: Backend, f: &Perlin, rows: &mut dyn GridRows<D>) {
+    let job = GridRun::<D> { perlin: f, rows };
+    if Field::Perlin(f).is_periodic_in::<D>() {
+        job.on_scalar();
+    } else {
+        dispatch(b, job);
+    }
+}
+
 /// Kernel `K` over `io` on backend `b`: one copy per kernel and dimension, shared by both
 /// element types. A field with a period below 256 on one of the `D` axes goes straight to the
 /// scalar core: the block kernels evaluate the plain field (see `inoise_core::kernel::Tables`).
@@ -95,3 +173,7 @@ fn run<K: Op<D, G>, const D: usize, const G: usize>(b: Backend, field: Field<'_>
 with_dims!(entry_trait);
 with_dims!(entry_impl, f32);
 with_dims!(entry_impl, f64);
+
+with_grid_dims!(grid_entry_trait);
+with_grid_dims!(grid_entry_impl, f32);
+with_grid_dims!(grid_entry_impl, f64);

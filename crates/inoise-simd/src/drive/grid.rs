@@ -1,0 +1,159 @@
+//! Grids of points on a backend: the grid's first axis a block of columns at a time, each
+//! block split and weighted once ([`kernel::grid_columns`]) and then run down every row of the
+//! grid ([`kernel::grid_noise`]), whose other coordinates are split once per row. The
+//! elements the kernel leaves (huge or non-finite coordinates) take the scalar core, point by
+//! point, as do fields periodic on one of the grid's axes (see `entry.rs`).
+
+use inoise_core::kernel::{self, Job, Simd, Tables};
+use inoise_core::{Grid, Perlin};
+
+use super::{GradElement, GridSlices, Prepare, STAGE};
+use crate::backend::Batchable;
+use crate::batch::BatchFloat;
+
+/// A grid's coordinates and the slice of its values, as the grid job sees them.
+pub(crate) trait GridRows<const D: usize> {
+    /// Points per axis.
+    fn size(&self) -> [usize; D];
+    /// Coordinate `i` of axis `axis`, in `f64`.
+    fn coordinate(&self, axis: usize, i: usize) -> f64;
+    /// The values of elements `x0..x0 + values.len()` of row `row` (the rows numbered over the
+    /// axes after the first, in storage order); those whose bit in `computed` is clear are
+    /// taken from the scalar core instead.
+    fn put_row(&mut self, perlin: &Perlin, row: usize, x0: usize, values: &[f64], computed: u64);
+}
+
+impl<T: BatchFloat, G: GradElement<T, D>, const D: usize> GridRows<D> for GridSlices<'_, T, G, D> {
+    fn size(&self) -> [usize; D] {
+        self.grid.size()
+    }
+
+    fn coordinate(&self, axis: usize, i: usize) -> f64 {
+        let mut index = [0; D];
+        if let Some(a) = index.get_mut(axis) {
+            *a = i;
+        }
+        // Each axis's coordinate depends on its own index alone.
+        self.grid.point(index).get(axis).map_or(0.0, |x| x.to_f64())
+    }
+
+    fn put_row(&mut self, perlin: &Perlin, row: usize, x0: usize, values: &[f64], computed: u64) {
+        let size = self.grid.size();
+        let start = row.saturating_mul(size[0]).saturating_add(x0);
+        let Some(out) = self.out.get_mut(start..) else { return };
+        for (i, (o, &v)) in out.iter_mut().zip(values).enumerate() {
+            *o = if i < 64 && computed >> i & 1 == 1 {
+                T::from_f64(v)
+            } else {
+                T::from_f64(kernel::scalar_noise(perlin, widen(point_of(self.grid, row, x0 + i))))
+            };
+        }
+    }
+}
+
+/// The point at index `x` of row `row`.
+fn point_of<T: BatchFloat, const D: usize>(grid: &Grid<T, D>, row: usize, x: usize) -> [T; D] {
+    let size = grid.size();
+    let mut index = [0; D];
+    let mut rest = row;
+    for (e, i) in index.iter_mut().enumerate() {
+        if e == 0 {
+            *i = x;
+        } else {
+            // Only non-empty grids have rows.
+            *i = rest % size[e].max(1);
+            rest /= size[e].max(1);
+        }
+    }
+    grid.point(index)
+}
+
+fn widen<T: BatchFloat, const D: usize>(p: [T; D]) -> [f64; D] {
+    let mut out = [0.0; D];
+    for (o, x) in out.iter_mut().zip(p) {
+        *o = x.to_f64();
+    }
+    out
+}
+
+/// The noise over a grid: what the grid entry points dispatch to a backend.
+pub(crate) struct GridRun<'a, const D: usize> {
+    pub(crate) perlin: &'a Perlin,
+    pub(crate) rows: &'a mut dyn GridRows<D>,
+}
+
+impl<const D: usize> Batchable for GridRun<'_, D> {
+    fn on<S: Simd>(self, s: S) {
+        let tables = s.run(Prepare::<D> { perm: self.perlin.permutation(), fade: self.perlin.fade() });
+        s.run(GridPoints { tables: &tables, perlin: self.perlin, rows: self.rows });
+    }
+
+    /// Point by point on the scalar core: every element left to it.
+    fn on_scalar(self) {
+        let size = self.rows.size();
+        let rows: usize = size.iter().skip(1).product();
+        let mut x0 = 0;
+        while x0 < size[0] {
+            let n = (size[0] - x0).min(STAGE);
+            for row in 0..rows {
+                self.rows.put_row(self.perlin, row, x0, &[0.0; STAGE][..n], 0);
+            }
+            x0 += STAGE;
+        }
+    }
+}
+
+/// The [`Job`] that evaluates a whole grid: for each block of columns, every row.
+struct GridPoints<'a, 't, S: Simd, const D: usize> {
+    tables: &'a Tables<'t, S, D>,
+    perlin: &'a Perlin,
+    rows: &'a mut dyn GridRows<D>,
+}
+
+impl<S: Simd, const D: usize> Job<S> for GridPoints<'_, '_, S, D> {
+    type Output = ();
+    #[inline(always)]
+    fn run(self, s: S) {
+        let size = self.rows.size();
+        let rows: usize = size.iter().skip(1).product();
+        let block = S::LANES * S::CHUNKS;
+        let mut xs = [0.0; STAGE];
+        let mut values = [0.0; STAGE];
+        let mut x0 = 0;
+        while x0 < size[0] {
+            let n = (size[0] - x0).min(block);
+            for (i, x) in xs.iter_mut().enumerate().take(n) {
+                *x = self.rows.coordinate(0, x0 + i);
+            }
+            let chunks = n.div_ceil(S::LANES);
+            let mut xb = s.block(s.splat(0.0));
+            for (c, x) in xb.as_mut().iter_mut().zip(xs.chunks_exact(S::LANES)) {
+                *c = s.load(x);
+            }
+            let columns = kernel::grid_columns::<S, D, 0>(s, self.tables, &xb, chunks);
+            let mut index = [0usize; D];
+            let mut row_at = [0.0; D];
+            for (e, y) in row_at.iter_mut().enumerate().skip(1) {
+                *y = self.rows.coordinate(e, 0);
+            }
+            for row in 0..rows {
+                let r = kernel::grid_noise::<S, D, 0>(s, self.tables, &columns, row_at);
+                for (c, o) in r.value.as_ref().iter().take(chunks).zip(values.chunks_mut(S::LANES)) {
+                    s.store(*c, o);
+                }
+                self.rows.put_row(self.perlin, row, x0, &values[..n], r.computed);
+                // The next row: the axes after the first, the second fastest.
+                for e in 1..D {
+                    index[e] += 1;
+                    if index[e] < size[e] {
+                        row_at[e] = self.rows.coordinate(e, index[e]);
+                        break;
+                    }
+                    index[e] = 0;
+                    row_at[e] = self.rows.coordinate(e, 0);
+                }
+            }
+            x0 += block;
+        }
+    }
+}

@@ -1,0 +1,107 @@
+//! Noise, box means and fBm over a regular [`Grid`]: every point of a heightmap or voxel
+//! volume, or every texel of a texture as the exact mean over the texel, into one slice in the
+//! grid's storage order (`x` fastest), on [`Backend::active`](crate::Backend::active) or (the
+//! `*_grid` methods of [`Batch`]) a backend you choose.
+//!
+//! The results are the pointwise functions' bits on every backend: `noise3(&n, &grid, out)`
+//! gives `out[k] == n.noise3(p)` for the `k`-th point `p` of [`Grid::points`], and
+//! `inoise3(&n, &grid, out)` gives `out[k] == n.inoise3(lo, hi)` for the `k`-th texel
+//! `(lo, hi)` of [`Grid::cells`]; the same for the fBm functions with [`Fbm::fbm3`] and
+//! [`Fbm::ifbm3`], and for the derivatives. Each function panics only if an output slice's
+//! length is not the grid's.
+//!
+//! ```
+//! use inoise_core::{Grid, Perlin};
+//! let n = Perlin::improved();
+//! // A 256 × 256 texture over 32 × 32 cells: each value the exact mean over its texel.
+//! let grid = Grid::new([0.0f32; 2], [0.125; 2], [256, 256])?;
+//! let mut texture = vec![0.0f32; grid.len()];
+//! inoise_simd::grid::inoise2(&n, &grid, &mut texture);
+//! let (lo, hi) = grid.cell([17, 3]);
+//! assert_eq!(texture[17 + 256 * 3], n.inoise2(lo, hi));
+//! # Ok::<(), inoise_core::GridError>(())
+//! ```
+
+use inoise_core::{Fbm, Grid, Perlin};
+
+use crate::batch::{Batch, BatchFloat};
+
+fn check(what: &str, grid: usize, out: usize) {
+    assert!(grid == out, "inoise_simd::grid::{what}: the grid has {grid} elements but the output has {out}");
+}
+
+/// The value grids of `$field` (a `Perlin` or an `Fbm`, made by the doc-test line `$make`):
+/// the free function `$name`, the method `$method` of `Batch<$field>`, the entry point
+/// `$entry`, the pointwise `$scalar` over the grid's `$iter` (`points` or `cells`, bound to
+/// `$pat` and passed as `$args`).
+macro_rules! value_grids {
+    ($field:ident, $make:literal; $(($name:ident, $method:ident, $entry:ident, $d:literal, $scalar:ident, $iter:literal, $pat:literal, $args:literal)),* $(,)?) => {
+        impl Batch<'_, $field> {
+            $(
+                #[doc = concat!("[`", stringify!($field), "::", stringify!($scalar), "`] over every ", $iter, " of `grid` into `out`, in the grid's order: [`grid::", stringify!($name), "`](crate::grid::", stringify!($name), ") on this backend.\n\n```\nuse inoise_core::{Fbm, Grid, Perlin};\nuse inoise_simd::{Backend, Batch};\n", $make, "\nlet grid = Grid::new([-0.3f64; ", stringify!($d), "], [0.375; ", stringify!($d), "], [7; ", stringify!($d), "])?;\nlet mut out = vec![0.0; grid.len()];\nBatch::with_backend(&n, Backend::Scalar)?.", stringify!($method), "(&grid, &mut out);\nassert!(grid.", $iter, "s().zip(&out).all(|(", $pat, ", &v)| v == n.", stringify!($scalar), "(", $args, ")));\n# Ok::<(), Box<dyn std::error::Error>>(())\n```\n\n# Panics\nIf `out.len() != grid.len()`.")]
+                pub fn $method<T: BatchFloat>(&self, grid: &Grid<T, $d>, out: &mut [T]) {
+                    check(stringify!($name), grid.len(), out.len());
+                    T::$entry(self.backend, self.field, grid, out);
+                }
+            )*
+        }
+
+        $(
+            #[doc = concat!("[`", stringify!($field), "::", stringify!($scalar), "`] over every ", $iter, " of `grid` into `out`, in the grid's order, on [`Backend::active`](crate::Backend::active).\n\n```\nuse inoise_core::{Fbm, Grid, Perlin};\n", $make, "\nlet grid = Grid::new([0.1f32; ", stringify!($d), "], [0.125; ", stringify!($d), "], [9; ", stringify!($d), "])?;\nlet mut out = vec![0.0; grid.len()];\ninoise_simd::grid::", stringify!($name), "(&n, &grid, &mut out);\nassert!(grid.", $iter, "s().zip(&out).all(|(", $pat, ", &v)| v == n.", stringify!($scalar), "(", $args, ")));\n# Ok::<(), Box<dyn std::error::Error>>(())\n```\n\n# Panics\nIf `out.len() != grid.len()`.")]
+            pub fn $name<T: BatchFloat>(field: &$field, grid: &Grid<T, $d>, out: &mut [T]) {
+                Batch::new(field).$method(grid, out);
+            }
+        )*
+    };
+}
+
+/// As [`value_grids`], with gradients (`values` and `grads`).
+macro_rules! slope_grids {
+    ($field:ident, $make:literal; $(($name:ident, $method:ident, $entry:ident, $d:literal, $scalar:ident, $iter:literal, $pat:literal, $args:literal)),* $(,)?) => {
+        impl Batch<'_, $field> {
+            $(
+                #[doc = concat!("[`", stringify!($field), "::", stringify!($scalar), "`] over every ", $iter, " of `grid`: the values into `values`, the gradients into `grads`, in the grid's order: [`grid::", stringify!($name), "`](crate::grid::", stringify!($name), ") on this backend.\n\n```\nuse inoise_core::{Fbm, Grid, Perlin};\nuse inoise_simd::{Backend, Batch};\n", $make, "\nlet grid = Grid::new([-0.3f64; ", stringify!($d), "], [0.375; ", stringify!($d), "], [5; ", stringify!($d), "])?;\nlet (mut v, mut g) = (vec![0.0; grid.len()], vec![[0.0; ", stringify!($d), "]; grid.len()]);\nBatch::with_backend(&n, Backend::Scalar)?.", stringify!($method), "(&grid, &mut v, &mut g);\nassert!(grid.", $iter, "s().zip(v.iter().zip(&g)).all(|(", $pat, ", (&v, &g))| (v, g) == n.", stringify!($scalar), "(", $args, ")));\n# Ok::<(), Box<dyn std::error::Error>>(())\n```\n\n# Panics\nIf `values` or `grads` is not of the grid's length.")]
+                pub fn $method<T: BatchFloat>(&self, grid: &Grid<T, $d>, values: &mut [T], grads: &mut [[T; $d]]) {
+                    check(stringify!($name), grid.len(), values.len());
+                    check(stringify!($name), grid.len(), grads.len());
+                    T::$entry(self.backend, self.field, grid, values, grads);
+                }
+            )*
+        }
+
+        $(
+            #[doc = concat!("[`", stringify!($field), "::", stringify!($scalar), "`] over every ", $iter, " of `grid` into `values` and `grads`, in the grid's order, on [`Backend::active`](crate::Backend::active).\n\n```\nuse inoise_core::{Fbm, Grid, Perlin};\n", $make, "\nlet grid = Grid::new([0.1f32; ", stringify!($d), "], [0.125; ", stringify!($d), "], [6; ", stringify!($d), "])?;\nlet (mut v, mut g) = (vec![0.0; grid.len()], vec![[0.0; ", stringify!($d), "]; grid.len()]);\ninoise_simd::grid::", stringify!($name), "(&n, &grid, &mut v, &mut g);\nassert!(grid.", $iter, "s().zip(v.iter().zip(&g)).all(|(", $pat, ", (&v, &g))| (v, g) == n.", stringify!($scalar), "(", $args, ")));\n# Ok::<(), Box<dyn std::error::Error>>(())\n```\n\n# Panics\nIf `values` or `grads` is not of the grid's length.")]
+            pub fn $name<T: BatchFloat>(field: &$field, grid: &Grid<T, $d>, values: &mut [T], grads: &mut [[T; $d]]) {
+                Batch::new(field).$method(grid, values, grads);
+            }
+        )*
+    };
+}
+
+value_grids!(Perlin, "let n = Perlin::improved();";
+    (noise2, noise2_grid, noise2_grid, 2, noise2, "point", "p", "p"),
+    (noise3, noise3_grid, noise3_grid, 3, noise3, "point", "p", "p"),
+    (inoise2, inoise2_grid, inoise2_grid, 2, inoise2, "cell", "(lo, hi)", "lo, hi"),
+    (inoise3, inoise3_grid, inoise3_grid, 3, inoise3, "cell", "(lo, hi)", "lo, hi"),
+);
+
+value_grids!(Fbm, "let n = Fbm::new(Perlin::improved(), 5, 2.0, 0.5)?;";
+    (fbm2, fbm2_grid, fbm2_grid, 2, fbm2, "point", "p", "p"),
+    (fbm3, fbm3_grid, fbm3_grid, 3, fbm3, "point", "p", "p"),
+    (ifbm2, ifbm2_grid, ifbm2_grid, 2, ifbm2, "cell", "(lo, hi)", "lo, hi"),
+    (ifbm3, ifbm3_grid, ifbm3_grid, 3, ifbm3, "cell", "(lo, hi)", "lo, hi"),
+);
+
+slope_grids!(Perlin, "let n = Perlin::improved();";
+    (noise2_deriv, noise2_deriv_grid, noise2_deriv_grid, 2, noise2_deriv, "point", "p", "p"),
+    (noise3_deriv, noise3_deriv_grid, noise3_deriv_grid, 3, noise3_deriv, "point", "p", "p"),
+    (inoise2_deriv, inoise2_deriv_grid, inoise2_deriv_grid, 2, inoise2_deriv, "cell", "(lo, hi)", "lo, hi"),
+    (inoise3_deriv, inoise3_deriv_grid, inoise3_deriv_grid, 3, inoise3_deriv, "cell", "(lo, hi)", "lo, hi"),
+);
+
+slope_grids!(Fbm, "let n = Fbm::new(Perlin::improved(), 4, 2.0, 0.5)?;";
+    (fbm2_deriv, fbm2_deriv_grid, fbm2_deriv_grid, 2, fbm2_deriv, "point", "p", "p"),
+    (fbm3_deriv, fbm3_deriv_grid, fbm3_deriv_grid, 3, fbm3_deriv, "point", "p", "p"),
+    (ifbm2_deriv, ifbm2_deriv_grid, ifbm2_deriv_grid, 2, ifbm2_deriv, "cell", "(lo, hi)", "lo, hi"),
+    (ifbm3_deriv, ifbm3_deriv_grid, ifbm3_deriv_grid, 3, ifbm3_deriv, "cell", "(lo, hi)", "lo, hi"),
+);

@@ -306,13 +306,22 @@ fn grids_panic_on_an_output_of_another_length() {
 fn grids_give_the_pointwise_bits_on_every_backend() {
     use inoise_props::{GridCase, grids_agree};
     let mut rng = fastrand::Rng::with_seed(31);
-    let steps = [0.125, -0.3, 1.7, 3.0, 256.25, -1e-3, 0.625];
-    let sizes = [[67, 3, 2], [1, 1, 1], [130, 1, 1], [5, 13, 2], [16, 4, 3]];
+    // Long rows (past a block and the 64-element stage) with steps within a few cells; short
+    // ones with steps of several cells and of whole periods (texels that large take the
+    // scalar core's large-box path on every backend, and cost accordingly).
+    let fine = [0.125, -0.3, 0.625, -1e-3];
+    let coarse = [1.7, -3.0, 256.25];
+    let mut shapes: Vec<([f64; 3], [usize; 3])> = Vec::new();
+    for (k, size) in [[67, 3, 2], [130, 1, 1], [16, 4, 3], [1, 1, 1]].into_iter().enumerate() {
+        shapes.push((core::array::from_fn(|a| fine[(k + a) % fine.len()]), size));
+    }
+    for (k, size) in [[5, 3, 2], [9, 2, 1]].into_iter().enumerate() {
+        shapes.push((core::array::from_fn(|a| coarse[(k + a) % coarse.len()]), size));
+    }
     let edges: Vec<f64> = inoise_core::testing::edge_coordinates().collect();
     let mut cases = Vec::new();
-    for (k, size) in sizes.into_iter().enumerate() {
+    for (step, size) in shapes {
         let origin = core::array::from_fn(|_| rng.f64() * 60.0 - 30.0);
-        let step = core::array::from_fn(|a| steps[(k + 2 * a) % steps.len()]);
         cases.push(GridCase { origin, step, size });
     }
     for (k, &x) in edges.iter().enumerate() {

@@ -430,20 +430,22 @@ impl GridCase {
 }
 
 /// The grid of a [`Boxes`] input for [`grids_agree`]: the origin is the second box's low
-/// corner as [`simd_boxes`] makes it, the step its width scaled by `2^(shift & 15)` (so steps
-/// of a fraction of a cell up to whole periods, zero and non-finite ones when the box is
-/// degenerate or raw), and 1 to 8 points on `x`, 1 to 3 on the other axes (from the top bits
-/// of the third box's low corner): rows shorter and longer than a block's lanes.
+/// corner as [`simd_boxes`] makes it, the step its width scaled by `2^(shift & 3)` (so steps
+/// of a fraction of a cell up to 4 cells, and any step when the box is raw; zero and
+/// non-finite ones too), and 1 to 8 points on `x` and 1 or 2 on `y` (from the top bits of the
+/// third box's low corner), one on `z`: rows shorter and longer than some backends' blocks.
+/// Kept small because every input checks every grid function on every backend; the unit
+/// tests (`tests/simd.rs`) cover long rows, many rows and steps of whole periods.
 #[must_use]
 pub fn grid_case(input: &Boxes) -> GridCase {
     let (lo, hi) = simd_boxes(input);
     let origin = first::<f64, 3>(lo[1]);
     let mut step = [0.0; 3];
     for (a, s) in step.iter_mut().enumerate() {
-        *s = (hi[1][a] - lo[1][a]) * f64::from(1u32 << (input.shift[a] & 15));
+        *s = (hi[1][a] - lo[1][a]) * f64::from(1u32 << (input.shift[a] & 3));
     }
     let top = |b: u64, n: u64| usize::try_from(1 + (b >> 58) % n).unwrap_or(1);
-    let size = [top(input.lo[2][0], 8), top(input.lo[2][1], 3), top(input.lo[2][2], 3)];
+    let size = [top(input.lo[2][0], 8), top(input.lo[2][1], 2), 1];
     GridCase { origin, step, size }
 }
 

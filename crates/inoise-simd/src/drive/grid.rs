@@ -21,6 +21,8 @@ pub(crate) trait GridRows<const D: usize> {
     /// axes after the first, in storage order); those whose bit in `computed` is clear are
     /// taken from the scalar core instead.
     fn put_row(&mut self, perlin: &Perlin, row: usize, x0: usize, values: &[f64], computed: u64);
+    /// Every element from the pointwise function, in storage order.
+    fn pointwise(&mut self, perlin: &Perlin);
 }
 
 impl<T: BatchFloat, G: GradElement<T, D>, const D: usize> GridRows<D> for GridSlices<'_, T, G, D> {
@@ -45,9 +47,26 @@ impl<T: BatchFloat, G: GradElement<T, D>, const D: usize> GridRows<D> for GridSl
             *o = if i < 64 && computed >> i & 1 == 1 {
                 T::from_f64(v)
             } else {
-                T::from_f64(kernel::scalar_noise(perlin, widen(point_of(self.grid, row, x0 + i))))
+                point_noise(perlin, point_of(self.grid, row, x0 + i))
             };
         }
+    }
+
+    fn pointwise(&mut self, perlin: &Perlin) {
+        for (o, p) in self.out.iter_mut().zip(self.grid.points()) {
+            *o = point_noise(perlin, p);
+        }
+    }
+}
+
+/// The pointwise noise of a grid's point, `perlin.noise2(p)` or `perlin.noise3(p)`.
+#[inline(always)]
+fn point_noise<T: BatchFloat, const D: usize>(perlin: &Perlin, p: [T; D]) -> T {
+    const { assert!(D == 2 || D == 3, "grids of points are 2D or 3D") };
+    let at = |e: usize| p.get(e).copied().unwrap_or(p[0]);
+    match D {
+        2 => perlin.noise2([at(0), at(1)]),
+        _ => perlin.noise3([at(0), at(1), at(2)]),
     }
 }
 
@@ -68,14 +87,6 @@ fn point_of<T: BatchFloat, const D: usize>(grid: &Grid<T, D>, row: usize, x: usi
     grid.point(index)
 }
 
-fn widen<T: BatchFloat, const D: usize>(p: [T; D]) -> [f64; D] {
-    let mut out = [0.0; D];
-    for (o, x) in out.iter_mut().zip(p) {
-        *o = x.to_f64();
-    }
-    out
-}
-
 /// The noise over a grid: what the grid entry points dispatch to a backend.
 pub(crate) struct GridRun<'a, const D: usize> {
     pub(crate) perlin: &'a Perlin,
@@ -88,18 +99,9 @@ impl<const D: usize> Batchable for GridRun<'_, D> {
         s.run(GridPoints { tables: &tables, perlin: self.perlin, rows: self.rows });
     }
 
-    /// Point by point on the scalar core: every element left to it.
+    /// Point by point on the scalar core.
     fn on_scalar(self) {
-        let size = self.rows.size();
-        let rows: usize = size.iter().skip(1).product();
-        let mut x0 = 0;
-        while x0 < size[0] {
-            let n = (size[0] - x0).min(STAGE);
-            for row in 0..rows {
-                self.rows.put_row(self.perlin, row, x0, &[0.0; STAGE][..n], 0);
-            }
-            x0 += STAGE;
-        }
+        self.rows.pointwise(self.perlin);
     }
 }
 

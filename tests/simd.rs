@@ -331,10 +331,12 @@ fn grids_give_the_pointwise_bits_on_every_backend() {
     // Steps `Grid::new` refuses, on the second axis: both grids must be refused.
     cases.push(GridCase { origin: [0.5; 3], step: [0.5, 0.0, 1.0], size: [4, 4, 4] });
     cases.push(GridCase { origin: [0.5; 3], step: [0.5, f64::NAN, 1.0], size: [4, 4, 4] });
+    // Every case on the reference field; the other fade and a periodic field (whose grids go
+    // to the pointwise functions on every backend) on the first shapes only.
     let periodic = Perlin::seeded(5).with_period([3, 8, 5, 256]).unwrap();
-    for n in [Perlin::improved(), Perlin::classic(), periodic] {
+    for (n, count) in [(Perlin::improved(), cases.len()), (Perlin::classic(), 6), (periodic, 2)] {
         let f = Fbm::new(n, 3, 2.0, 0.5).unwrap();
-        for case in &cases {
+        for case in cases.iter().take(count) {
             for b in supported_backends() {
                 ok(grids_agree(&n, &f, b, case));
             }

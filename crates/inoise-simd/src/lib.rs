@@ -1,6 +1,7 @@
 //! **inoise-simd**: [`inoise_core`]'s noise, exact box means and fBm over whole slices
-//! ([`batch`]) and, with feature `lanes`, on `wide` vectors (`lanes`), on the fastest
-//! instruction set the CPU has, with the scalar core's results bit for bit.
+//! ([`batch`]), over regular grids of points and texels ([`grid`], on an
+//! [`inoise_core::Grid`]) and, with feature `lanes`, on `wide` vectors (`lanes`), on the
+//! fastest instruction set the CPU has, with the scalar core's results bit for bit.
 //!
 //! ```
 //! use inoise_simd::batch;

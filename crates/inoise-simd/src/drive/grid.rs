@@ -4,8 +4,8 @@
 //! elements the kernel leaves (huge or non-finite coordinates) take the scalar core, point by
 //! point, as do fields periodic on one of the grid's axes (see `entry.rs`).
 
+use inoise_core::Perlin;
 use inoise_core::kernel::{self, Job, Simd, Tables};
-use inoise_core::{Grid, Perlin};
 
 use super::{GradElement, GridSlices, Prepare, STAGE};
 use crate::backend::Batchable;
@@ -44,11 +44,11 @@ impl<T: BatchFloat, G: GradElement<T, D>, const D: usize> GridRows<D> for GridSl
         let start = row.saturating_mul(size[0]).saturating_add(x0);
         let Some(out) = self.out.get_mut(start..) else { return };
         for (i, (o, &v)) in out.iter_mut().zip(values).enumerate() {
-            *o = if i < 64 && computed >> i & 1 == 1 {
-                T::from_f64(v)
-            } else {
-                point_noise(perlin, point_of(self.grid, row, x0 + i))
-            };
+            if i < 64 && computed >> i & 1 == 1 {
+                *o = T::from_f64(v);
+            } else if let Some(index) = self.grid.index(start + i) {
+                *o = point_noise(perlin, self.grid.point(index));
+            }
         }
     }
 
@@ -68,23 +68,6 @@ fn point_noise<T: BatchFloat, const D: usize>(perlin: &Perlin, p: [T; D]) -> T {
         2 => perlin.noise2([at(0), at(1)]),
         _ => perlin.noise3([at(0), at(1), at(2)]),
     }
-}
-
-/// The point at index `x` of row `row`.
-fn point_of<T: BatchFloat, const D: usize>(grid: &Grid<T, D>, row: usize, x: usize) -> [T; D] {
-    let size = grid.size();
-    let mut index = [0; D];
-    let mut rest = row;
-    for (e, i) in index.iter_mut().enumerate() {
-        if e == 0 {
-            *i = x;
-        } else {
-            // Only non-empty grids have rows.
-            *i = rest % size[e].max(1);
-            rest /= size[e].max(1);
-        }
-    }
-    grid.point(index)
 }
 
 /// The noise over a grid: what the grid entry points dispatch to a backend.

@@ -1,5 +1,5 @@
 //! The scene of Figure 1 and its four renderings: a ground plane textured with fBm, seen from
-//! a camera looking towards the horizon. Shared by `examples/figure1` and `tests/figure1.rs`.
+//! a camera looking towards the horizon. Shared by `examples/figure1` and `tests/suite/figure1.rs`.
 
 use std::ops::{Add, Mul};
 
@@ -160,7 +160,7 @@ impl Scene {
 
     /// The two boxes of pixel `(x, y)`'s footprint that [`Self::inoise`] averages (upper
     /// half, lower half), for renderings other than the texture value.
-    #[allow(dead_code)] // used by examples/bump, not by tests/figure1.rs
+    #[allow(dead_code)] // used by examples/bump, not by tests/suite/figure1.rs
     pub fn footprint(&self, x: usize, y: usize) -> [([f64; 2], [f64; 2]); 2] {
         let (x, y) = (x as f64, y as f64);
         [self.bounds(x, x + 1.0, y, y + 0.5), self.bounds(x, x + 1.0, y + 0.5, y + 1.0)]
@@ -254,7 +254,7 @@ pub fn gray(v: f64) -> u8 {
     ((0.5 + 0.9 * v).clamp(0.0, 1.0) * 255.0).round() as u8
 }
 
-#[allow(dead_code)] // used by the examples, not by tests/figure1.rs
+#[allow(dead_code)] // used by the examples, not by tests/suite/figure1.rs
 /// Writes 8-bit grey panels side by side (`cols` per row), 2-pixel white gutters.
 pub fn write_grid(
     path: &std::path::Path,

@@ -1,6 +1,6 @@
 //! A tileable fBm texture: one period of a periodic field, each texel the exact mean of the
 //! fBm over its square (`ifbm2`, baked over a `Grid`), or for comparison a point sample at its centre or a
-//! supersampled mean. Shared by `examples/tile` and `tests/tile.rs`.
+//! supersampled mean. Shared by `examples/tile` and `tests/suite/tile.rs`.
 
 use inoise::{Fbm, Grid, Perlin};
 
@@ -112,7 +112,7 @@ pub fn tiled(values: &[f64], size: usize) -> Vec<f64> {
     out
 }
 
-#[allow(dead_code)] // used by the example, not by tests/tile.rs
+#[allow(dead_code)] // used by the example, not by tests/suite/tile.rs
 /// Writes 16-bit grey panels of `w × h` side by side with a 4-pixel white gutter.
 pub fn write_png16(path: &std::path::Path, panels: &[&[f64]], w: usize, h: usize) -> Result<(), String> {
     let gutter = 4;

@@ -1,6 +1,6 @@
 //! The properties `inoise` is fuzzed against (`fuzz/`), as ordinary Rust so that the stable
 //! test suite replays the committed corpus and every regression input
-//! (`tests/fuzz_replay.rs`). Each property returns `Err` with a replayable description (inputs
+//! (`tests/suite/fuzz_replay.rs`). Each property returns `Err` with a replayable description (inputs
 //! in decimal and bits) when it fails.
 //!
 //! ```
@@ -435,7 +435,7 @@ impl GridCase {
 /// non-finite ones too), and 1 to 8 points on `x` and 1 or 2 on `y` (from the top bits of the
 /// third box's low corner), one on `z`: rows shorter and longer than some backends' blocks.
 /// Kept small because every input checks every grid function on every backend; the unit
-/// tests (`tests/simd.rs`) cover long rows, many rows and steps of whole periods.
+/// tests (`tests/suite/simd.rs`) cover long rows, many rows and steps of whole periods.
 #[must_use]
 pub fn grid_case(input: &Boxes) -> GridCase {
     let (lo, hi) = simd_boxes(input);

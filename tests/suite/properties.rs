@@ -2,7 +2,7 @@
 //! the degenerate limit, continuity as the width shrinks, bounds, NaN propagation and
 //! freedom from panics for arbitrary bit patterns (run with overflow checks on).
 
-mod common;
+use crate::common;
 
 use common::{inoise, noise, noise_deriv, show};
 use inoise::{BOUND_1D, BOUND_2D, BOUND_3D, BOUND_4D, Perlin};

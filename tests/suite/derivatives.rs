@@ -6,7 +6,7 @@
 //! the gradient of the mean). Plus: the value is the plain function's bits, bounds, periodicity
 //! and reversal to the bit, NaN propagation, no panics on any bits (proptest).
 
-mod common;
+use crate::common;
 
 use common::{inoise, inoise_deriv, noise, noise_deriv, reference_slope, show};
 use inoise::{BOUND_1D, BOUND_2D, BOUND_3D, BOUND_4D, Fade, Perlin};

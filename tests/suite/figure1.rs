@@ -2,7 +2,7 @@
 //! within the fBm bound, and box filtering is closer to the supersampled truth than point
 //! sampling, by the margin the full-size figure shows.
 
-#[path = "../examples/figure1/render.rs"]
+#[path = "../../examples/figure1/render.rs"]
 #[allow(dead_code)] // the display mapping is only used by the example
 mod render;
 

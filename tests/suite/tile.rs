@@ -2,8 +2,8 @@
 //! the field is periodic), and each box-filtered texel is the exact mean of the fBm over its
 //! square (against quadrature of the point fBm), where point sampling and supersampling are not.
 
-mod common;
-#[path = "../examples/tile/texture.rs"]
+use crate::common;
+#[path = "../../examples/tile/texture.rs"]
 mod texture;
 
 use common::{check_box, quad_mean_split};

@@ -2,7 +2,7 @@
 //! quadrature of point `noise` per cell and axis (exact for the per-cell polynomials up to
 //! rounding, ≈ 1e-13 here), on every kind of box the contract names.
 
-mod common;
+use crate::common;
 
 use common::{check_box, inoise, inoise_f32, reference, show32, uniform};
 use inoise::{Fade, Perlin};

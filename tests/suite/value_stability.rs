@@ -411,7 +411,7 @@ const PINNED_COARSE: u64 = 0x9633_5a8a_b07e_2f10;
 /// fine digest needs a CHANGELOG entry naming it.
 #[test]
 fn the_changelog_names_every_pinned_digest() {
-    const CHANGELOG: &str = include_str!("../CHANGELOG.md");
+    const CHANGELOG: &str = include_str!("../../CHANGELOG.md");
     assert_eq!(spelled(PINNED), "0x7cb0_1234_189e_7c11");
     for (name, digest) in [
         ("PINNED", PINNED),

@@ -1,7 +1,7 @@
 //! `ifbm` against Gauss–Legendre quadrature of `fbm` itself: each axis is split at the lattice
 //! lines of every octave (where fBm stops being one polynomial), 4 nodes per piece.
 
-mod common;
+use crate::common;
 
 use common::{quad_mean_split, show, uniform};
 use inoise::{Fbm, Perlin};

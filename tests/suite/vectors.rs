@@ -6,13 +6,13 @@
 // 3.14 is Perlin's published input, not an approximation of π.
 #![allow(clippy::approx_constant)]
 
-mod common;
+use crate::common;
 
 use common::{check_box, inoise, noise, show};
 use inoise::{Fade, Perlin};
 use inoise_core::testing::tolerance;
 
-const DATA: &str = include_str!("data/vectors.txt");
+const DATA: &str = include_str!("../data/vectors.txt");
 
 fn rows(kind: &str) -> impl Iterator<Item = Vec<&'static str>> + '_ {
     DATA.lines().filter(move |l| l.split(' ').next() == Some(kind)).map(|l| l.split(' ').skip(1).collect())

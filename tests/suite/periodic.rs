@@ -2,7 +2,7 @@
 //! reference written here from the definition (hash of `L mod period`), quadrature of that
 //! reference for box means, whole periods, fBm across the seam, and the batches bit for bit.
 
-mod common;
+use crate::common;
 
 use common::{check_box, quad_mean_split, reference, reference_slope, show, uniform};
 use inoise::simd::{Backend, Batch};

@@ -5,15 +5,29 @@
 
 mod common;
 
-mod derivatives;
-mod fbm;
-mod figure1;
-mod fuzz_replay;
-mod glam_interop;
-mod periodic;
-mod properties;
-mod quadrature;
+// What depends on the target: every backend against the scalar core, the scalar core's
+// digests and Perlin's published values. CI builds the suite with `--cfg inoise_emulated`
+// for the targets it runs under emulation (aarch64 under qemu, wasm32 under Node), where
+// only these are run.
 mod simd;
-mod tile;
 mod value_stability;
 mod vectors;
+
+#[cfg(not(inoise_emulated))]
+mod derivatives;
+#[cfg(not(inoise_emulated))]
+mod fbm;
+#[cfg(not(inoise_emulated))]
+mod figure1;
+#[cfg(not(inoise_emulated))]
+mod fuzz_replay;
+#[cfg(not(inoise_emulated))]
+mod glam_interop;
+#[cfg(not(inoise_emulated))]
+mod periodic;
+#[cfg(not(inoise_emulated))]
+mod properties;
+#[cfg(not(inoise_emulated))]
+mod quadrature;
+#[cfg(not(inoise_emulated))]
+mod tile;

@@ -43,6 +43,15 @@ impl<T: BatchFloat, G: GradElement<T, D>, const D: usize> GridRows<D> for GridSl
         let size = self.grid.size();
         let start = row.saturating_mul(size[0]).saturating_add(x0);
         let Some(out) = self.out.get_mut(start..) else { return };
+        let n = values.len().min(out.len());
+        let all = if n >= 64 { u64::MAX } else { (1 << n) - 1 };
+        if computed & all == all {
+            // The usual case, as a loop the compiler vectorises.
+            for (o, &v) in out.iter_mut().zip(values) {
+                *o = T::from_f64(v);
+            }
+            return;
+        }
         for (i, (o, &v)) in out.iter_mut().zip(values).enumerate() {
             if i < 64 && computed >> i & 1 == 1 {
                 *o = T::from_f64(v);

@@ -296,7 +296,7 @@ fn same(a: f64, b: f64) -> bool {
 /// stores, `+ − × ÷` (IEEE, no fused multiply-add), `abs`, the comparisons (false on NaN,
 /// `−0 == +0`), `sign` (set for `−0.0`), `select`, `mask`, `bits`, `all`, the byte operations
 /// (`u8_add` wrapping, `low_bytes` in element order), a permutation lookup of every index
-/// 0–255, and every gradient component of every dimension for every hash 0–255. Run it where
+/// 0–255, a 16-byte table's lookup of the indices below 16, and every gradient component of every dimension for every hash 0–255. Run it where
 /// the backend's instructions are enabled (inside its `#[target_feature]` function).
 ///
 /// ```
@@ -459,6 +459,18 @@ pub fn check_lanes<S: crate::kernel::Simd>(s: S) -> Result<(), LaneError> {
             let h = (start + i) % 256;
             if *got != perm[h] {
                 return err("lookup", h, [0.0; 2], f64::from(*got), f64::from(perm[h]));
+            }
+        }
+        // The one-register table at the indices below 16 (others are unspecified).
+        let small: [u8; 16] = core::array::from_fn(|i| perm[255 - i]);
+        s.store_bytes(s.lookup16(&small, idx), &mut index[..elements.min(256)]);
+        for (i, got) in index.iter().enumerate().take(elements.min(256)) {
+            let h = (start + i) % 256;
+            match small.get(h) {
+                Some(&want) if *got != want => {
+                    return err("lookup16", h, [0.0; 2], f64::from(*got), f64::from(want));
+                }
+                _ => {}
             }
         }
         // Every gradient component of every dimension at these hashes.

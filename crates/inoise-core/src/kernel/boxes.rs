@@ -73,7 +73,7 @@ fn one_axis<S: Simd, C: Curve, const D: usize, const G: usize>(
     let (Some(lo), Some(hi), Some(&grad)) = (lo.first(), hi.first(), tables.grad.first()) else {
         return Evaluated::none(s, 0);
     };
-    let tables = Tables { perm: tables.perm, grad: [grad], fade: tables.fade };
+    let tables = Tables { perm: tables.perm, raw: tables.raw, grad: [grad], fade: tables.fade };
     let r = box_mean1::<S, C, 1>(s, c, &tables, lo, hi, chunks);
     let [slope] = r.grad;
     Evaluated { value: r.value, grad: [slope; G], computed: r.computed, degenerate: r.degenerate }

@@ -1,10 +1,13 @@
 //! The point kernel on a grid: the first axis split and faded once per block of columns, the
-//! other axes once per row, the first level of the hash chain once per column block; the
-//! rest is [`noise`](super::noise)'s, operation for operation.
+//! other axes once per row, the first level of the hash chain once per column block. Where
+//! the block's columns lie in a few neighbouring cells, each row hashes those cells' corners
+//! once on the scalar core and hands every element its corners' hashes by a one-register
+//! lookup ([`Simd::lookup16`]), in place of the vector hash chain; the rest is
+//! [`noise`](super::noise)'s, operation for operation.
 
-use super::lanes::{Scalar, Simd};
+use super::lanes::{Scalar, Simd, lanes_mask};
 use super::output::Evaluated;
-use super::point::{PointAxis, first_hashes, noise_of_axes, point_axis};
+use super::point::{CORNERS, PointAxis, first_hashes, noise_of_axes, noise_of_hashes, point_axis};
 use super::tables::Tables;
 use crate::fade::{Fade, curve, slope};
 use crate::lattice::{ROUNDABLE, split};
@@ -16,6 +19,91 @@ pub struct GridColumns<S: Simd> {
     axis: PointAxis<S>,
     first: [S::U8; 2],
     chunks: usize,
+    near: Option<NearCells<S>>,
+}
+
+/// A block of columns whose cells lie among 15 neighbouring residues, and so whose cells'
+/// lattice points fit a 16-byte table.
+#[derive(Clone, Copy)]
+struct NearCells<S: Simd> {
+    /// The number of lattice points from the lowest cell's (at most 16).
+    points: usize,
+    /// `P[X]` for those lattice points `X`.
+    first: [u8; 16],
+    /// Each element's cell as its lattice point's index in `first`.
+    offset: S::U8,
+}
+
+/// The block's [`NearCells`], if its computed elements' cells lie among 15 neighbouring
+/// residues (mod 256, which is all the hashes see).
+#[inline(always)]
+fn near_cells<S: Simd, const D: usize>(
+    s: S,
+    tables: &Tables<'_, S, D>,
+    axis: &PointAxis<S>,
+    chunks: usize,
+) -> Option<NearCells<S>> {
+    let mut residues = [0u8; 64];
+    s.store_bytes(axis.residue, &mut residues);
+    let ok = axis.ok & lanes_mask(chunks * S::LANES);
+    let lead = *residues.get(usize::try_from(ok.trailing_zeros()).ok()?)?;
+    // Each computed element's residue as a signed offset from the first one's.
+    let (mut low, mut high) = (0i8, 0i8);
+    for (i, &r) in residues.iter().enumerate() {
+        if ok >> i & 1 == 1 {
+            #[allow(clippy::cast_possible_wrap)]
+            let o = r.wrapping_sub(lead) as i8;
+            (low, high) = (low.min(o), high.max(o));
+        }
+    }
+    // The cells `low..=high` from `lead`, and the lattice point above the last.
+    let points = usize::try_from(i16::from(high) - i16::from(low) + 2).ok().filter(|&p| p <= 16)?;
+    #[allow(clippy::cast_sign_loss)]
+    let base = lead.wrapping_add(low as u8);
+    let mut first = [0u8; 16];
+    for (x, f) in (base..=u8::MAX).chain(0..base).zip(&mut first).take(points) {
+        *f = tables.raw[usize::from(x)];
+    }
+    Some(NearCells { points, first, offset: s.u8_add(axis.residue, s.u8_splat(base.wrapping_neg())) })
+}
+
+/// The hashes of every element's corners along one row of [`NearCells`], whose axes after
+/// the first have the residues `residue[1..]`: each lattice point's chain once, on the scalar
+/// core, then one [`Simd::lookup16`] per corner. The same hashes as the vector chain's.
+#[inline(always)]
+fn row_hashes<S: Simd, const D: usize>(
+    s: S,
+    tables: &Tables<'_, S, D>,
+    near: &NearCells<S>,
+    residue: [u8; D],
+) -> [S::U8; CORNERS] {
+    let rest = 1 << (D - 1);
+    // `table[j][k]`: the hash at lattice point `k` of the first axis and corner `j` of the
+    // others (bit `D − 1 − e` of `j · 2` for axis `e`, as in the point kernel).
+    let mut table = [[0u8; 16]; CORNERS / 2];
+    for (k, &x) in near.first.iter().enumerate().take(near.points) {
+        let mut hash = [0u8; CORNERS / 2];
+        hash[0] = x;
+        let mut count = 1;
+        for &r in residue.iter().skip(1) {
+            for j in (0..count).rev() {
+                let base = hash[j].wrapping_add(r);
+                hash[2 * j] = tables.raw[usize::from(base)];
+                hash[2 * j + 1] = tables.raw[usize::from(base.wrapping_add(1))];
+            }
+            count *= 2;
+        }
+        for (t, &h) in table.iter_mut().zip(&hash).take(rest) {
+            t[k] = h;
+        }
+    }
+    let high = s.u8_add(near.offset, s.u8_splat(1));
+    let mut out = [s.u8_splat(0); CORNERS];
+    for (c, o) in out.iter_mut().enumerate().take(1 << D) {
+        let index = if c >> (D - 1) == 1 { high } else { near.offset };
+        *o = s.lookup16(&table[c & (rest - 1)], index);
+    }
+    out
 }
 
 /// The first `chunks` chunks of the block `x` (at least 1, at most [`Simd::CHUNKS`]) as the
@@ -38,7 +126,8 @@ pub fn grid_columns<S: Simd, const D: usize, const G: usize>(
 ) -> GridColumns<S> {
     let chunks = chunks.clamp(1, S::CHUNKS);
     let axis = point_axis::<S, _, G>(s, tables.fade, x, chunks);
-    GridColumns { axis, first: first_hashes(s, tables, &axis), chunks }
+    let near = near_cells(s, tables, &axis, chunks);
+    GridColumns { axis, first: first_hashes(s, tables, &axis), chunks, near }
 }
 
 /// The noise of dimension `D` (and, `G = D`, its gradient) at the points whose first
@@ -64,27 +153,35 @@ pub fn grid_noise<S: Simd, const D: usize, const G: usize>(
     row: [f64; D],
 ) -> Evaluated<S, G> {
     let mut axes = [columns.axis; D];
-    for (axis, &y) in axes.iter_mut().zip(&row).skip(1) {
-        *axis = row_axis::<S, G>(s, tables.fade, y);
+    let mut residue = [0u8; D];
+    for ((axis, r), &y) in axes.iter_mut().zip(&mut residue).zip(&row).skip(1) {
+        (*axis, *r) = row_axis::<S, G>(s, tables.fade, y);
     }
-    noise_of_axes(s, tables, &axes, columns.first, columns.chunks)
+    match &columns.near {
+        Some(near) => {
+            let hash = row_hashes(s, tables, near, residue);
+            noise_of_hashes(s, tables, &axes, &hash, columns.chunks)
+        }
+        None => noise_of_axes(s, tables, &axes, columns.first, columns.chunks),
+    }
 }
 
 /// One coordinate shared by every element, split and weighted once on the scalar core (the
-/// same operations as on lanes, so the same bits) and broadcast. Not computed (`ok` clear)
-/// from `2^51` in magnitude, as the lanes' split would not be.
+/// same operations as on lanes, so the same bits) and broadcast, with its residue. Not
+/// computed (`ok` clear) from `2^51` in magnitude, as the lanes' split would not be.
 #[inline(always)]
-fn row_axis<S: Simd, const G: usize>(s: S, fade: Fade, y: f64) -> PointAxis<S> {
+fn row_axis<S: Simd, const G: usize>(s: S, fade: Fade, y: f64) -> (PointAxis<S>, u8) {
     let part = split(y);
     let f = curve(Scalar, fade, part.t);
     let d = if G > 0 { slope(Scalar, fade, part.t) } else { 1.0 };
     let all = |v: f64| s.block(s.splat(v));
-    PointAxis {
+    let axis = PointAxis {
         t: all(part.t),
         w0: all(1.0 - f),
         w1: all(f),
         slope: all(d),
         residue: s.u8_splat(part.residue),
         ok: if y.abs() < ROUNDABLE { u64::MAX } else { 0 },
-    }
+    };
+    (axis, part.residue)
 }

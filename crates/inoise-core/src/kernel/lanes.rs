@@ -82,6 +82,9 @@ pub trait Simd: Copy + 'static {
     fn perm(self, table: &[u8; 256]) -> Self::Perm<'_>;
     /// `table[i]` for every byte `i`.
     fn lookup(self, table: &Self::Perm<'_>, i: Self::U8) -> Self::U8;
+    /// `table[i]` for every byte `i` below 16 (from 16 up, some byte): a table small enough for
+    /// one register, such as the hashes of a grid row's few cells.
+    fn lookup16(self, table: &[u8; 16], i: Self::U8) -> Self::U8;
     /// A gradient component prepared for lookups.
     fn grad(self, component: &'static Component) -> Self::Grad<'static>;
     /// The gradient component of every hash byte `h` (taken mod 32).
@@ -218,6 +221,10 @@ impl Simd for Scalar {
     #[inline(always)]
     fn lookup(self, table: &&[u8; 256], i: u8) -> u8 {
         table[usize::from(i)]
+    }
+    #[inline(always)]
+    fn lookup16(self, table: &[u8; 16], i: u8) -> u8 {
+        table[usize::from(i & 15)]
     }
     #[inline(always)]
     fn grad(self, component: &'static Component) -> &'static [f64; 32] {

@@ -8,7 +8,7 @@ use crate::fade::{Curve, curve, slope};
 use crate::lattice::{BlockSplit, split_block};
 
 /// Corners of a 4D cell, the most any dimension has.
-const CORNERS: usize = 16;
+pub(crate) const CORNERS: usize = 16;
 
 /// `$body` once for each corner index 0 to 15, bound to the constant `$c`.
 macro_rules! each_corner {
@@ -140,9 +140,23 @@ pub(crate) fn noise_of_axes<S: Simd, const D: usize, const G: usize>(
     first: [S::U8; 2],
     chunks: usize,
 ) -> Evaluated<S, G> {
+    let hash = corner_hashes(s, tables, first, axes);
+    noise_of_hashes(s, tables, axes, &hash, chunks)
+}
+
+/// The point kernel from its axes and the hashes of every element's corners (in the order of
+/// [`corner_hashes`]): the gradients' dot products and the lerps.
+#[inline(always)]
+pub(crate) fn noise_of_hashes<S: Simd, const D: usize, const G: usize>(
+    s: S,
+    tables: &Tables<'_, S, D>,
+    axes: &[PointAxis<S>; D],
+    hash: &[S::U8; CORNERS],
+    chunks: usize,
+) -> Evaluated<S, G> {
     const { assert!(G == 0 || G == D, "gradients: none or one per axis") };
     let chunks = chunks.clamp(1, S::CHUNKS);
-    let grads = corner_gradients(s, tables, first, axes);
+    let grads = corner_gradients(s, tables, hash);
     let one = s.splat(1.0);
     let mut out = Evaluated::none(s, 0);
     for k in 0..chunks {
@@ -248,16 +262,16 @@ fn lerp_slope<S: Simd, const D: usize, const G: usize>(
     (dots[0], grad)
 }
 
-/// The gradient components of every corner of every element's cell: the hash chains
-/// `P[… P[P[X] + Y] …]` on whole blocks of bytes from the first level `first`
-/// ([`first_hashes`]), corners in the order of [`noise_of_axes`].
+/// The hash of every corner of every element's cell: the chains `P[… P[P[X] + Y] …]` on whole
+/// blocks of bytes from the first level `first` ([`first_hashes`]). Corner `c`'s bit
+/// `D − 1 − e` says whether axis `e` is at the cell's high side.
 #[inline(always)]
-fn corner_gradients<S: Simd, const D: usize>(
+fn corner_hashes<S: Simd, const D: usize>(
     s: S,
     tables: &Tables<'_, S, D>,
     first: [S::U8; 2],
     axes: &[PointAxis<S>; D],
-) -> [[S::GradBytes; D]; CORNERS] {
+) -> [S::U8; CORNERS] {
     let mut hash = [s.u8_splat(0); CORNERS];
     [hash[0], hash[1]] = first;
     let mut count = 2;
@@ -270,8 +284,18 @@ fn corner_gradients<S: Simd, const D: usize>(
         }
         count *= 2;
     }
+    hash
+}
+
+/// The gradient components of the `2^D` corners' hashes.
+#[inline(always)]
+fn corner_gradients<S: Simd, const D: usize>(
+    s: S,
+    tables: &Tables<'_, S, D>,
+    hash: &[S::U8; CORNERS],
+) -> [[S::GradBytes; D]; CORNERS] {
     let mut grads = [[S::GradBytes::default(); D]; CORNERS];
-    for (g, &h) in grads.iter_mut().zip(&hash).take(1 << D) {
+    for (g, &h) in grads.iter_mut().zip(hash).take(1 << D) {
         for (ge, table) in g.iter_mut().zip(&tables.grad) {
             *ge = s.grad_lookup(table, h);
         }

@@ -20,6 +20,8 @@ use crate::grad::COMPONENTS;
 /// ```
 pub struct Tables<'a, S: Simd + 'a, const D: usize> {
     pub(crate) perm: S::Perm<'a>,
+    /// The permutation itself, for hashes the scalar core computes for a whole block.
+    pub(crate) raw: &'a [u8; 256],
     pub(crate) grad: [S::Grad<'static>; D],
     pub(crate) fade: Fade,
 }
@@ -35,7 +37,7 @@ impl<'a, S: Simd + 'a, const D: usize> Tables<'a, S, D> {
         for e in 1..D {
             grad[e] = s.grad(&components[e]);
         }
-        Self { perm: s.perm(perm), grad, fade }
+        Self { perm: s.perm(perm), raw: perm, grad, fade }
     }
 
     /// The fade the kernels evaluate.

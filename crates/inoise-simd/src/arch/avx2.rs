@@ -263,6 +263,12 @@ impl Simd for Avx2 {
         avx2!(_mm256_blendv_epi8(low, high, i))
     }
     #[inline(always)]
+    fn lookup16(self, table: &[u8; 16], i: __m256i) -> __m256i {
+        // SAFETY: AVX2 was detected (the token `self`), and `table` holds 16 bytes.
+        let t = unsafe { _mm256_broadcastsi128_si256(_mm_loadu_si128(table.as_ptr().cast::<__m128i>())) };
+        avx2!(_mm256_shuffle_epi8(t, i))
+    }
+    #[inline(always)]
     fn grad(self, component: &'static Component) -> GradTable {
         // Integers as they are (3D and 4D), else eighths: exact either way.
         let integers = component.integers;

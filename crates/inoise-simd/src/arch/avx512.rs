@@ -260,6 +260,12 @@ impl<const VBMI: bool> Simd for Avx512<VBMI> {
         avx512!(_mm512_mask_blend_epi8(high_half, low, high))
     }
     #[inline(always)]
+    fn lookup16(self, table: &[u8; 16], i: __m512i) -> __m512i {
+        // SAFETY: AVX-512 F and BW were detected (the token `self`), and `table` holds 16 bytes.
+        let t = unsafe { _mm512_broadcast_i32x4(_mm_loadu_si128(table.as_ptr().cast())) };
+        avx512!(_mm512_shuffle_epi8(t, i))
+    }
+    #[inline(always)]
     fn grad(self, component: &'static Component) -> [__m512i; 2] {
         let mut bytes = [0u8; 64];
         for (b, e) in bytes.iter_mut().zip(component.eighths.iter().chain(&component.eighths)) {

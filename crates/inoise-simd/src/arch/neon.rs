@@ -14,8 +14,8 @@ use core::arch::aarch64::{
     float64x2_t, uint8x16_t, uint8x16x2_t, uint8x16x4_t, uint64x2_t, vabsq_f64, vaddq_f64, vaddq_u8,
     vandq_u8, vandq_u64, vbslq_f64, vceqq_f64, vcleq_f64, vcltq_f64, vcltzq_s64, vdivq_f64, vdupq_n_f64,
     vdupq_n_u8, vdupq_n_u64, veorq_u64, vgetq_lane_u64, vld1q_f64, vld1q_u8, vmulq_f64, vorrq_u64,
-    vqtbl2q_u8, vqtbl4q_u8, vqtbx4q_u8, vreinterpretq_f64_u64, vreinterpretq_s64_f64, vreinterpretq_u64_f64,
-    vst1q_f64, vst1q_u8, vsubq_f64, vsubq_u8,
+    vqtbl1q_u8, vqtbl2q_u8, vqtbl4q_u8, vqtbx4q_u8, vreinterpretq_f64_u64, vreinterpretq_s64_f64,
+    vreinterpretq_u64_f64, vst1q_f64, vst1q_u8, vsubq_f64, vsubq_u8,
 };
 use core::ops::Not;
 
@@ -195,6 +195,12 @@ impl Simd for Neon {
             out = neon!(vqtbx4q_u8(out, *quarter, index));
         }
         out
+    }
+    #[inline(always)]
+    fn lookup16(self, table: &[u8; 16], i: uint8x16_t) -> uint8x16_t {
+        // SAFETY: NEON is enabled at compile time, and `table` holds 16 bytes.
+        let t = unsafe { vld1q_u8(table.as_ptr()) };
+        neon!(vqtbl1q_u8(t, i))
     }
     #[inline(always)]
     fn grad(self, component: &'static Component) -> uint8x16x2_t {

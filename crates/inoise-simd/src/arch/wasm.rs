@@ -191,6 +191,12 @@ impl Simd for Simd128 {
         out
     }
     #[inline(always)]
+    fn lookup16(self, table: &[u8; 16], i: v128) -> v128 {
+        // SAFETY: `simd128` is enabled (module docs), and `table` holds 16 bytes.
+        let t = unsafe { v128_load(table.as_ptr().cast()) };
+        i8x16_swizzle(t, i)
+    }
+    #[inline(always)]
     fn grad(self, component: &'static Component) -> [v128; 2] {
         let mut bytes = [[0u8; 16]; 2];
         for (half, src) in bytes.iter_mut().zip(component.eighths.chunks_exact(16)) {

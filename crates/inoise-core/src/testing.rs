@@ -296,7 +296,8 @@ fn same(a: f64, b: f64) -> bool {
 /// stores, `+ − × ÷` (IEEE, no fused multiply-add), `abs`, the comparisons (false on NaN,
 /// `−0 == +0`), `sign` (set for `−0.0`), `select`, `mask`, `bits`, `all`, the byte operations
 /// (`u8_add` wrapping, `low_bytes` in element order), a permutation lookup of every index
-/// 0–255, a 16-byte table's lookup of the indices below 16, and every gradient component of every dimension for every hash 0–255. Run it where
+/// 0–255, a 16-byte table's lookup of every index 0–15 at every element, and every gradient
+/// component of every dimension for every hash 0–255. Run it where
 /// the backend's instructions are enabled (inside its `#[target_feature]` function).
 ///
 /// ```
@@ -461,18 +462,6 @@ pub fn check_lanes<S: crate::kernel::Simd>(s: S) -> Result<(), LaneError> {
                 return err("lookup", h, [0.0; 2], f64::from(*got), f64::from(perm[h]));
             }
         }
-        // The one-register table at the indices below 16 (others are unspecified).
-        let small: [u8; 16] = core::array::from_fn(|i| perm[255 - i]);
-        s.store_bytes(s.lookup16(&small, idx), &mut index[..elements.min(256)]);
-        for (i, got) in index.iter().enumerate().take(elements.min(256)) {
-            let h = (start + i) % 256;
-            match small.get(h) {
-                Some(&want) if *got != want => {
-                    return err("lookup16", h, [0.0; 2], f64::from(*got), f64::from(want));
-                }
-                _ => {}
-            }
-        }
         // Every gradient component of every dimension at these hashes.
         for components in &COMPONENTS {
             for component in components {
@@ -488,6 +477,27 @@ pub fn check_lanes<S: crate::kernel::Simd>(s: S) -> Result<(), LaneError> {
                         }
                     }
                 }
+            }
+        }
+    }
+    // The one-register table, every index below 16 at every element (a 128-bit shuffle must
+    // see the table in each of its lanes).
+    let small: [u8; 16] = core::array::from_fn(|i| perm[255 - i]);
+    for shift in 0..16 {
+        for (k, chunk) in block.as_mut().iter_mut().enumerate() {
+            let mut v = [0.0; 64];
+            for (i, x) in v.iter_mut().enumerate().take(lanes) {
+                #[allow(clippy::cast_precision_loss)]
+                let h = ((shift + k * lanes + i) % 16) as f64;
+                *x = h + ROUNDER;
+            }
+            *chunk = s.load(&v[..lanes]);
+        }
+        s.store_bytes(s.lookup16(&small, s.low_bytes(&block)), &mut index[..elements.min(256)]);
+        for (i, got) in index.iter().enumerate().take(elements.min(256)) {
+            let h = (shift + i) % 16;
+            if *got != small[h] {
+                return err("lookup16", h, [0.0; 2], f64::from(*got), f64::from(small[h]));
             }
         }
     }

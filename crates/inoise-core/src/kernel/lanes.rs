@@ -75,8 +75,8 @@ pub trait Simd: Copy + 'static {
     /// Byte `i` of the result is the low byte of the bits of element `i` of `v`: the
     /// residue mod 256 of a lattice cell `c` when `v` holds `c + 1.5·2^52` with `|c| < 2^51`.
     fn low_bytes(self, v: &Self::Block) -> Self::U8;
-    /// Writes byte `i` of `v` to `out[i]`, as many as fit (for tests and debugging: the
-    /// kernels never read bytes back).
+    /// Writes byte `i` of `v` to `out[i]`, as many as fit (for tests, and for the grid
+    /// kernel's look at a block's cells once per block of columns).
     fn store_bytes(self, v: Self::U8, out: &mut [u8]);
     /// The permutation prepared for lookups.
     fn perm(self, table: &[u8; 256]) -> Self::Perm<'_>;

@@ -120,6 +120,12 @@ impl<S: Simd, const D: usize> Job<S> for GridPoints<'_, '_, S, D> {
                 *x = self.rows.coordinate(0, x0 + i);
             }
             let chunks = n.div_ceil(S::LANES);
+            // The last chunk's lanes past the grid repeat its last column, so they lie in its
+            // cells (`grid_columns` looks at every lane's cell).
+            let last = xs.get(n.wrapping_sub(1)).copied().unwrap_or(0.0);
+            for x in xs.iter_mut().take(chunks * S::LANES).skip(n) {
+                *x = last;
+            }
             let mut xb = s.block(s.splat(0.0));
             for (c, x) in xb.as_mut().iter_mut().zip(xs.chunks_exact(S::LANES)) {
                 *c = s.load(x);

@@ -443,18 +443,7 @@ pub fn check_lanes<S: crate::kernel::Simd>(s: S) -> Result<(), LaneError> {
     let table = s.perm(&perm);
     let mut index = [0u8; 256];
     for start in (0..256).step_by(elements.min(256)) {
-        let idx = {
-            for (k, chunk) in block.as_mut().iter_mut().enumerate() {
-                let mut v = [0.0; 64];
-                for (i, x) in v.iter_mut().enumerate().take(lanes) {
-                    #[allow(clippy::cast_precision_loss)]
-                    let h = ((start + k * lanes + i) % 256) as f64;
-                    *x = h + ROUNDER;
-                }
-                *chunk = s.load(&v[..lanes]);
-            }
-            s.low_bytes(&block)
-        };
+        let idx = block_bytes(s, |e| start + e);
         s.store_bytes(s.lookup(&table, idx), &mut index[..elements.min(256)]);
         for (i, got) in index.iter().enumerate().take(elements.min(256)) {
             let h = (start + i) % 256;
@@ -484,16 +473,10 @@ pub fn check_lanes<S: crate::kernel::Simd>(s: S) -> Result<(), LaneError> {
     // see the table in each of its lanes).
     let small: [u8; 16] = core::array::from_fn(|i| perm[255 - i]);
     for shift in 0..16 {
-        for (k, chunk) in block.as_mut().iter_mut().enumerate() {
-            let mut v = [0.0; 64];
-            for (i, x) in v.iter_mut().enumerate().take(lanes) {
-                #[allow(clippy::cast_precision_loss)]
-                let h = ((shift + k * lanes + i) % 16) as f64;
-                *x = h + ROUNDER;
-            }
-            *chunk = s.load(&v[..lanes]);
-        }
-        s.store_bytes(s.lookup16(&small, s.low_bytes(&block)), &mut index[..elements.min(256)]);
+        s.store_bytes(
+            s.lookup16(&small, block_bytes(s, |e| (shift + e) % 16)),
+            &mut index[..elements.min(256)],
+        );
         for (i, got) in index.iter().enumerate().take(elements.min(256)) {
             let h = (shift + i) % 16;
             if *got != small[h] {
@@ -502,6 +485,22 @@ pub fn check_lanes<S: crate::kernel::Simd>(s: S) -> Result<(), LaneError> {
         }
     }
     Ok(())
+}
+
+/// Byte `byte(e) mod 256` at every element `e` of a block, made as the kernels make their
+/// bytes: `low_bytes` of `byte(e) + 1.5·2^52`.
+fn block_bytes<S: crate::kernel::Simd>(s: S, byte: impl Fn(usize) -> usize) -> S::U8 {
+    let mut block = s.block(s.splat(0.0));
+    for (k, chunk) in block.as_mut().iter_mut().enumerate() {
+        let mut v = [0.0; 64];
+        for (i, x) in v.iter_mut().enumerate().take(S::LANES) {
+            #[allow(clippy::cast_precision_loss)]
+            let h = (byte(k * S::LANES + i) % 256) as f64;
+            *x = h + crate::lattice::ROUNDER;
+        }
+        *chunk = s.load(&v[..S::LANES]);
+    }
+    s.low_bytes(&block)
 }
 
 #[cfg(test)]

@@ -12,14 +12,22 @@ use super::tables::Tables;
 use crate::fade::{Fade, curve, slope};
 use crate::lattice::{ROUNDABLE, split};
 
-/// A block of a grid's first-axis coordinates, split and weighted, and the first level of
-/// their hash chains: what [`grid_noise`] shares between the rows of a grid.
+/// A block of a grid's first-axis coordinates, split and weighted, and what its rows start
+/// their corners' hashes from: what [`grid_noise`] shares between the rows of a grid.
 #[derive(Clone, Copy)]
 pub struct GridColumns<S: Simd> {
     axis: PointAxis<S>,
-    first: [S::U8; 2],
     chunks: usize,
-    near: Option<NearCells<S>>,
+    hashes: ColumnHashes<S>,
+}
+
+/// How the rows of a block of columns hash their corners.
+#[derive(Clone, Copy)]
+enum ColumnHashes<S: Simd> {
+    /// The block's cells are few: per row on the scalar core ([`row_hashes`]).
+    Near(NearCells<S>),
+    /// The vector chain from the first level, `P[X]` and `P[X + 1]`.
+    Chain([S::U8; 2]),
 }
 
 /// A block of columns whose cells lie among 15 neighbouring residues, and so whose cells'
@@ -126,8 +134,11 @@ pub fn grid_columns<S: Simd, const D: usize, const G: usize>(
 ) -> GridColumns<S> {
     let chunks = chunks.clamp(1, S::CHUNKS);
     let axis = point_axis::<S, _, G>(s, tables.fade, x, chunks);
-    let near = near_cells(s, tables, &axis, chunks);
-    GridColumns { axis, first: first_hashes(s, tables, &axis), chunks, near }
+    let hashes = match near_cells(s, tables, &axis, chunks) {
+        Some(near) => ColumnHashes::Near(near),
+        None => ColumnHashes::Chain(first_hashes(s, tables, &axis)),
+    };
+    GridColumns { axis, chunks, hashes }
 }
 
 /// The noise of dimension `D` (and, `G = D`, its gradient) at the points whose first
@@ -157,12 +168,12 @@ pub fn grid_noise<S: Simd, const D: usize, const G: usize>(
     for ((axis, r), &y) in axes.iter_mut().zip(&mut residue).zip(&row).skip(1) {
         (*axis, *r) = row_axis::<S, G>(s, tables.fade, y);
     }
-    match &columns.near {
-        Some(near) => {
+    match &columns.hashes {
+        ColumnHashes::Near(near) => {
             let hash = row_hashes(s, tables, near, residue);
             noise_of_hashes(s, tables, &axes, &hash, columns.chunks)
         }
-        None => noise_of_axes(s, tables, &axes, columns.first, columns.chunks),
+        ColumnHashes::Chain(first) => noise_of_axes(s, tables, &axes, *first, columns.chunks),
     }
 }
 

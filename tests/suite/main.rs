@@ -20,6 +20,8 @@ mod fbm;
 #[cfg(not(inoise_emulated))]
 mod figure1;
 #[cfg(not(inoise_emulated))]
+mod footprint;
+#[cfg(not(inoise_emulated))]
 mod fuzz_replay;
 #[cfg(not(inoise_emulated))]
 mod glam_interop;

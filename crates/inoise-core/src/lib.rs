@@ -68,7 +68,8 @@
 //!   box; `lo == hi` gives the point value along that axis; all-degenerate gives `noise`.
 //! - NaN or ±∞ in any coordinate gives NaN. Nothing panics, for any input.
 //! - Deterministic: the same inputs give the same bits on every platform with IEEE `f64`
-//!   (no FMA contraction, no platform math beyond `libm::floor`).
+//!   (no FMA contraction, no platform math beyond `libm`'s `floor`, `ceil` and the
+//!   correctly rounded `sqrt`).
 //!
 //! # Accuracy (tested, see `tests/` of the workspace)
 //!
@@ -115,6 +116,7 @@ mod corners;
 mod fade;
 mod fbm;
 mod float;
+mod footprint;
 mod grad;
 mod grid;
 pub mod kernel;
@@ -139,6 +141,7 @@ pub mod testing;
 pub use fade::Fade;
 pub use fbm::{Fbm, FbmError, Octave, Octaves};
 pub use float::Float;
+pub use footprint::{Footprint, FootprintError, Probe, Probes};
 pub use grid::{Grid, GridError};
 pub use period::PeriodError;
 pub use perlin::Perlin;

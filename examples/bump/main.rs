@@ -1,7 +1,7 @@
 //! Figure 2, filtered bump mapping: the receding plane of Figure 1 as a height field
 //! `h = AMPLITUDE · fbm(u, v)`, lit by one distant light (Lambert, `max(0, n·l)`), four ways:
 //! normals from the point gradient at each pixel centre (top left); normals from the gradient
-//! of the box mean over each pixel's footprint, `ifbm2_deriv` (top right); 4×4 supersampled
+//! of the mean over each pixel's footprint, `ifbm2_footprint_deriv` (top right); 4×4 supersampled
 //! shading with point normals (bottom left); and a dense supersampled ground truth (bottom
 //! right). Prints each method's RMSE against the truth and its render time.
 //!
@@ -27,11 +27,19 @@ struct Args {
     height: usize,
     out: PathBuf,
     truth: usize,
+    probes: usize,
     json: bool,
 }
 
 fn parse() -> Result<Args, String> {
-    let mut a = Args { width: 320, height: 200, out: PathBuf::from("figure2.png"), truth: 24, json: false };
+    let mut a = Args {
+        width: 320,
+        height: 200,
+        out: PathBuf::from("figure2.png"),
+        truth: 24,
+        probes: render::DEFAULT_PROBES,
+        json: false,
+    };
     let mut it = std::env::args().skip(1);
     while let Some(flag) = it.next() {
         let mut value = || it.next().ok_or(format!("{flag} needs a value"));
@@ -41,9 +49,10 @@ fn parse() -> Result<Args, String> {
             "--height" => a.height = number(value()?)?,
             "--out" => a.out = PathBuf::from(value()?),
             "--truth" => a.truth = number(value()?)?,
+            "--probes" => a.probes = number(value()?)?,
             "--json" => a.json = true,
             "--help" | "-h" => {
-                return Err("usage: bump [--width W] [--height H] [--out PNG] [--truth N] [--json]\n\
+                return Err("usage: bump [--width W] [--height H] [--out PNG] [--truth N] [--probes 1..64] [--json]\n\
                             Renders Figure 2 (filtered bump mapping) and prints RMSE and times."
                     .into());
             }
@@ -119,16 +128,13 @@ fn supersampled(scene: &Scene, x: usize, y: usize, n: usize, seed: u64) -> f64 {
     acc / (n * n) as f64
 }
 
-/// Shading from the box-mean gradient: the two footprint halves' gradients averaged (the
-/// gradient of the mean over the whole footprint, as the pixel weights the halves).
+/// Shading from the gradient of the mean over the pixel's footprint (the footprint of its four
+/// corners' hits, as figure1's inoise panel takes it).
 fn filtered(scene: &Scene, x: usize, y: usize) -> f64 {
     if scene.texture_point(x as f64 + 0.5, y as f64 + 0.5).is_none() {
         return flat();
     }
-    let [(lo0, hi0), (lo1, hi1)] = scene.footprint(x, y);
-    let (_, g0) = scene.fbm().ifbm2_deriv(lo0, hi0);
-    let (_, g1) = scene.fbm().ifbm2_deriv(lo1, hi1);
-    shade([0.5 * (g0[0] + g1[0]), 0.5 * (g0[1] + g1[1])])
+    shade(scene.fbm().ifbm2_footprint_deriv(&scene.footprint(x, y)).1)
 }
 
 fn timed(f: impl FnOnce() -> Vec<f64>) -> (Vec<f64>, f64) {
@@ -144,7 +150,9 @@ fn grey(values: &[f64]) -> Vec<u8> {
 
 fn run() -> Result<(), String> {
     let args = parse()?;
-    let scene = Scene::new(args.width, args.height);
+    let scene = Scene::new(args.width, args.height)
+        .with_max_probes(args.probes)
+        .map_err(|e| format!("--probes: {e}"))?;
     let all = 0..scene.height;
     let (point, point_ms) =
         timed(|| render(&scene, all.clone(), &|x, y| point_shade(&scene, x as f64 + 0.5, y as f64 + 0.5)));
@@ -172,7 +180,7 @@ fn run() -> Result<(), String> {
     } else {
         println!("{:<28} {:>8} {:>10}", "method", "RMSE", "time (ms)");
         println!("{:<28} {point_rmse:>8.4} {point_ms:>10.1}", "point-gradient normals");
-        println!("{:<28} {inoise_rmse:>8.4} {inoise_ms:>10.1}", "box-mean-gradient normals");
+        println!("{:<28} {inoise_rmse:>8.4} {inoise_ms:>10.1}", "footprint-mean normals");
         println!("{:<28} {ss4_rmse:>8.4} {ss4_ms:>10.1}", "4×4 supersampled shading");
         println!("wrote {}", args.out.display());
     }

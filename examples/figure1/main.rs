@@ -1,11 +1,13 @@
 //! Figure 1 of Stephenson's sketch, re-created: a plane receding to the horizon, textured
-//! with fBm, point-sampled at pixel centres (top left) against `ifbm` box means over each
-//! pixel's texture-space footprint (top right; two boxes, its upper and lower halves); below, 4×4 supersampling (left) and a dense
-//! supersampled ground truth (right). Prints each method's RMSE against the truth and its
-//! render time.
+//! with fBm, point-sampled at pixel centres (top left) against the fBm's mean over each
+//! pixel's footprint (top right; `ifbm2_footprint` from the four corners' hits); below, 4×4
+//! supersampling (left) and a dense supersampled ground truth (right). Prints each method's
+//! RMSE against the truth and its render time (the median of `--repeat` runs), 8×8
+//! supersampling's too.
 //!
 //! Run: `cargo run --release --example figure1 [-- --width 320 --height 200 --out figure1.png
-//!       --crop figure1_horizon.png --truth 48 --check-truth --json]`
+//!       --crop figure1_horizon.png --truth 48 --yaw 0 --probes 8 --repeat 3 --check-truth
+//!       --json]`
 
 mod render;
 
@@ -20,6 +22,9 @@ struct Args {
     out: PathBuf,
     crop: Option<PathBuf>,
     truth: usize,
+    yaw: f64,
+    probes: usize,
+    repeat: usize,
     check_truth: bool,
     json: bool,
 }
@@ -31,6 +36,9 @@ fn parse() -> Result<Args, String> {
         out: PathBuf::from("figure1.png"),
         crop: None,
         truth: 48,
+        yaw: 0.0,
+        probes: render::DEFAULT_PROBES,
+        repeat: 3,
         check_truth: false,
         json: false,
     };
@@ -44,31 +52,48 @@ fn parse() -> Result<Args, String> {
             "--out" => a.out = PathBuf::from(value()?),
             "--crop" => a.crop = Some(PathBuf::from(value()?)),
             "--truth" => a.truth = number(value()?)?,
+            "--yaw" => {
+                a.yaw = value()?.parse::<f64>().map_err(|e| format!("--yaw: {e}"))?;
+                if !a.yaw.is_finite() {
+                    return Err("--yaw must be a finite number of degrees".into());
+                }
+            }
+            "--probes" => a.probes = number(value()?)?,
+            "--repeat" => a.repeat = number(value()?)?,
             "--check-truth" => a.check_truth = true,
             "--json" => a.json = true,
             "--help" | "-h" => {
                 return Err("usage: figure1 [--width W] [--height H] [--out PNG] [--crop PNG] \
-                            [--truth N] [--check-truth] [--json]"
+                            [--truth N] [--yaw DEGREES] [--probes 1..64] [--repeat N] [--check-truth] [--json]"
                     .into());
             }
             other => return Err(format!("unknown flag {other} (try --help)")),
         }
     }
-    if a.width < 4 || a.height < 4 || a.truth == 0 {
-        return Err("width and height must be at least 4, truth at least 1".into());
+    if a.width < 4 || a.height < 4 || a.truth == 0 || a.repeat == 0 {
+        return Err("width and height must be at least 4, truth and repeat at least 1".into());
     }
     Ok(a)
 }
 
-fn timed(f: impl FnOnce() -> Image) -> (Image, f64) {
-    let t = Instant::now();
-    let img = f();
-    (img, t.elapsed().as_secs_f64() * 1e3)
+/// The image and the median of `repeat` render times in ms.
+fn timed(repeat: usize, f: impl Fn() -> Image) -> (Image, f64) {
+    let mut times = Vec::with_capacity(repeat);
+    let mut img = None;
+    for _ in 0..repeat {
+        let t = Instant::now();
+        img = Some(f());
+        times.push(t.elapsed().as_secs_f64() * 1e3);
+    }
+    times.sort_by(f64::total_cmp);
+    (img.unwrap_or_else(&f), times[times.len() / 2])
 }
 
 fn run() -> Result<(), String> {
     let args = parse()?;
-    let scene = Scene::new(args.width, args.height);
+    let scene = Scene::with_yaw(args.width, args.height, args.yaw)
+        .with_max_probes(args.probes)
+        .map_err(|e| format!("--probes: {e}"))?;
     let started = Instant::now();
     let note = |what: &str| {
         if started.elapsed().as_secs_f64() > 1.0 && !args.json {
@@ -76,10 +101,12 @@ fn run() -> Result<(), String> {
         }
     };
 
-    let (point, point_ms) = timed(|| scene.point());
-    let (inoise, inoise_ms) = timed(|| scene.inoise());
-    let (ss4, ss4_ms) = timed(|| scene.supersampled(4, 4, 4));
-    note("point, inoise and 4×4 done; ground truth next");
+    let r = args.repeat;
+    let (point, point_ms) = timed(r, || scene.point());
+    let (inoise, inoise_ms) = timed(r, || scene.inoise());
+    let (ss4, ss4_ms) = timed(r, || scene.supersampled(4, 4, 4));
+    let (ss8, ss8_ms) = timed(1, || scene.supersampled(8, 8, 8));
+    note("point, inoise, 4×4 and 8×8 done; ground truth next");
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
     let height = args.height;
     let last = std::sync::atomic::AtomicUsize::new(0);
@@ -92,9 +119,9 @@ fn run() -> Result<(), String> {
         }
     };
     let (truth, truth_ms) =
-        timed(|| scene.supersampled_parallel(args.truth, args.truth, 32, threads, &progress));
-    let (point_rmse, inoise_rmse, ss4_rmse) =
-        (rmse(&point, &truth), rmse(&inoise, &truth), rmse(&ss4, &truth));
+        timed(1, || scene.supersampled_parallel(args.truth, args.truth, 32, threads, &progress));
+    let (point_rmse, inoise_rmse, ss4_rmse, ss8_rmse) =
+        (rmse(&point, &truth), rmse(&inoise, &truth), rmse(&ss4, &truth), rmse(&ss8, &truth));
     let convergence = if args.check_truth {
         note("second ground truth with twice the samples");
         let finer = scene.supersampled_parallel(args.truth, 2 * args.truth, 64, threads, &|_| {});
@@ -136,10 +163,13 @@ fn run() -> Result<(), String> {
         let mut line = format!(
             "{{\"point_rmse\": {point_rmse}, \"inoise_rmse\": {inoise_rmse}, \"ss4_rmse\": {ss4_rmse}, \
              \"point_ms\": {point_ms:.3}, \"inoise_ms\": {inoise_ms:.3}, \"ss4_ms\": {ss4_ms:.3}, \
-             \"truth_ms\": {truth_ms:.3}, \"width\": {}, \"height\": {}, \"truth_samples\": {}",
+             \"truth_ms\": {truth_ms:.3}, \"width\": {}, \"height\": {}, \"truth_samples\": {}, \
+             \"ss8_rmse\": {ss8_rmse}, \"ss8_ms\": {ss8_ms:.3}, \"yaw\": {}, \"max_probes\": {}",
             args.width,
             args.height,
-            args.truth * args.truth
+            args.truth * args.truth,
+            args.yaw,
+            args.probes
         );
         if let Some(c) = convergence {
             line += &format!(", \"truth_doubling_rms\": {c}");
@@ -148,13 +178,15 @@ fn run() -> Result<(), String> {
         println!("{line}");
     } else {
         println!(
-            "{}×{} pixels per panel, ground truth {}×{} jittered samples per pixel",
-            args.width, args.height, args.truth, args.truth
+            "{}×{} pixels per panel, ground truth {}×{} jittered samples per pixel, yaw {}°, \
+             at most {} probes per footprint",
+            args.width, args.height, args.truth, args.truth, args.yaw, args.probes
         );
-        println!("method        RMSE vs truth   time (ms, 1 thread)");
+        println!("method        RMSE vs truth   time (ms, 1 thread, median of {r})");
         println!("point         {point_rmse:>12.5}   {point_ms:>10.1}");
         println!("inoise        {inoise_rmse:>12.5}   {inoise_ms:>10.1}");
         println!("4×4 ss        {ss4_rmse:>12.5}   {ss4_ms:>10.1}");
+        println!("8×8 ss        {ss8_rmse:>12.5}   {ss8_ms:>10.1} (one run)");
         println!("truth                         {truth_ms:>10.1} ({threads} threads)");
         if let Some(c) = convergence {
             println!(

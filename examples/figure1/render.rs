@@ -3,7 +3,7 @@
 
 use std::ops::{Add, Mul};
 
-use inoise::{Fbm, Perlin};
+use inoise::{Fbm, Footprint, Perlin};
 
 /// A 3-vector, the little of one the camera needs (glam interoperates with the library too,
 /// see the README; the example does without it to build in less time).
@@ -15,8 +15,6 @@ struct DVec3 {
 }
 
 impl DVec3 {
-    const X: Self = Self { x: 1.0, y: 0.0, z: 0.0 };
-
     const fn new(x: f64, y: f64, z: f64) -> Self {
         Self { x, y, z }
     }
@@ -62,7 +60,12 @@ pub struct Scene {
     right: DVec3,
     up: DVec3,
     tan_half_fov: f64,
+    max_probes: usize,
 }
+
+/// Probes per footprint for the inoise panel: fewer than the library's default (16), which
+/// keeps its error within half of 4×4 supersampling's at less than its cost (README, Figure 1).
+pub const DEFAULT_PROBES: usize = 8;
 
 /// One rendering: texture values (not display values), row-major, and which pixels show ground.
 pub struct Image {
@@ -73,16 +76,34 @@ pub struct Image {
 impl Scene {
     /// The default scene at `width × height` pixels: 8 octaves, lacunarity 2, gain 0.5; the
     /// horizon a fifth of the way down.
+    #[allow(dead_code)] // used by examples/bump and tests/suite/figure1.rs
     pub fn new(width: usize, height: usize) -> Self {
+        Self::with_yaw(width, height, 0.0)
+    }
+
+    /// The scene with the camera turned by `yaw_degrees` about the vertical axis, so that the
+    /// pixels' footprints are sheared and rotated against the lattice.
+    pub fn with_yaw(width: usize, height: usize, yaw_degrees: f64) -> Self {
         let fbm = Fbm::new(Perlin::improved(), 8, 2.0, 0.5).expect("constant fBm parameters are valid");
         let tan_half_fov = (30f64).to_radians().tan();
         // Pitch down so the horizon (direction with y = 0) lands at 1/5 of the height.
         let horizon_ndc = 1.0 - 2.0 * 0.2;
         let pitch = (horizon_ndc * tan_half_fov).atan();
-        let forward = DVec3::new(0.0, -pitch.sin(), pitch.cos());
-        let right = DVec3::X;
+        let yaw = yaw_degrees.to_radians();
+        let forward = DVec3::new(yaw.sin() * pitch.cos(), -pitch.sin(), yaw.cos() * pitch.cos());
+        let right = DVec3::new(yaw.cos(), 0.0, -yaw.sin());
         let up = forward.cross(right);
-        Self { width, height, fbm, eye: DVec3::new(0.0, EYE_HEIGHT, 0.0), forward, right, up, tan_half_fov }
+        Self {
+            width,
+            height,
+            fbm,
+            eye: DVec3::new(0.0, EYE_HEIGHT, 0.0),
+            forward,
+            right,
+            up,
+            tan_half_fov,
+            max_probes: DEFAULT_PROBES,
+        }
     }
 
     /// Texture coordinates where the ray through image point `(px, py)` (pixels, y down) meets
@@ -126,44 +147,78 @@ impl Scene {
         self.render(|x, y| self.shade(x as f64 + 0.5, y as f64 + 0.5))
     }
 
-    /// `ifbm2` box means over each pixel's texture-space footprint: the axis-aligned bounds
-    /// of the four corners' hits of the pixel's upper half, and of its lower half, averaged.
-    /// Two boxes because a footprint under perspective is far from a box: its far half covers
-    /// much more texture than its near half, while the pixel weights both halves equally.
-    /// A corner that misses the plane stretches its box to `FAR`.
+    /// At most `max_probes` box means per pixel footprint for [`Self::inoise`].
+    ///
+    /// # Errors
+    /// The library's, for a count outside 1 to `Footprint::MAX_PROBES`.
+    pub fn with_max_probes(self, max_probes: usize) -> Result<Self, inoise::FootprintError> {
+        Footprint::from_corners([[0.0f64; 2]; 4]).with_max_probes(max_probes)?;
+        Ok(Self { max_probes, ..self })
+    }
+
+    /// The mean of the fBm over each pixel, from the footprint its four corners' hits span
+    /// (`Fbm::ifbm2_footprint`, a row at a time through the batch function): under
+    /// perspective a footprint is far from a box, and the footprint mean weighs its far and
+    /// near parts as the pixel does. A pixel with no corner on the ground sees the far field.
     pub fn inoise(&self) -> Image {
-        self.render(|x, y| {
-            let (x, y) = (x as f64, y as f64);
-            0.5 * (self.box_over(x, x + 1.0, y, y + 0.5) + self.box_over(x, x + 1.0, y + 0.5, y + 1.0))
-        })
-    }
-
-    /// `ifbm2` over the texture-space bounds of the screen rectangle's four corners.
-    fn box_over(&self, x0: f64, x1: f64, y0: f64, y1: f64) -> f64 {
-        let (lo, hi) = self.bounds(x0, x1, y0, y1);
-        self.fbm.ifbm2(lo, hi)
-    }
-
-    /// The texture-space bounds of the screen rectangle's four corners.
-    fn bounds(&self, x0: f64, x1: f64, y0: f64, y1: f64) -> ([f64; 2], [f64; 2]) {
-        let mut lo = [f64::INFINITY; 2];
-        let mut hi = [f64::NEG_INFINITY; 2];
-        for (cx, cy) in [(x0, y0), (x1, y0), (x0, y1), (x1, y1)] {
-            let uv = self.hit(cx, cy).unwrap_or_else(|| self.far_point(cx));
-            for e in 0..2 {
-                lo[e] = lo[e].min(uv[e]);
-                hi[e] = hi[e].max(uv[e]);
+        let mut values = Vec::with_capacity(self.width * self.height);
+        let mut footprints = Vec::with_capacity(self.width);
+        let mut row = vec![0.0; self.width];
+        let mut above = self.corner_row(0);
+        for y in 0..self.height {
+            let below = self.corner_row(y + 1);
+            footprints.clear();
+            for x in 0..self.width {
+                footprints.push(self.footprint_of(&above, &below, x));
             }
+            inoise::simd::batch::ifbm2_footprint(&self.fbm, &footprints, &mut row);
+            for (x, v) in row.iter_mut().enumerate() {
+                if [above[x], above[x + 1], below[x], below[x + 1]].iter().all(Option::is_none) {
+                    *v = 0.0;
+                }
+            }
+            values.extend_from_slice(&row);
+            above = below;
         }
-        (lo, hi)
+        let ground = (0..self.width * self.height)
+            .map(|i| self.hit((i % self.width) as f64 + 0.5, (i / self.width) as f64 + 0.5).is_some())
+            .collect();
+        Image { values, ground }
     }
 
-    /// The two boxes of pixel `(x, y)`'s footprint that [`Self::inoise`] averages (upper
-    /// half, lower half), for renderings other than the texture value.
+    /// The hits of the pixel corners along row boundary `y`.
+    fn corner_row(&self, y: usize) -> Vec<Option<[f64; 2]>> {
+        (0..=self.width).map(|x| self.hit(x as f64, y as f64)).collect()
+    }
+
+    /// Pixel `x`'s footprint between the corner rows above and below it.
+    fn footprint_of(
+        &self,
+        above: &[Option<[f64; 2]>],
+        below: &[Option<[f64; 2]>],
+        x: usize,
+    ) -> Footprint<f64, 2> {
+        self.footprint_from([above[x], above[x + 1], below[x + 1], below[x]], x)
+    }
+
+    /// The footprint of pixel column `x` from its corners' hits in footprint order (top left,
+    /// top right, bottom right, bottom left); a corner that misses the plane lands at `FAR`.
+    fn footprint_from(&self, hits: [Option<[f64; 2]>; 4], x: usize) -> Footprint<f64, 2> {
+        let columns = [x, x + 1, x + 1, x];
+        let mut corners = [[0.0; 2]; 4];
+        for ((c, hit), cx) in corners.iter_mut().zip(hits).zip(columns) {
+            *c = hit.unwrap_or_else(|| self.far_point(cx as f64));
+        }
+        let footprint = Footprint::from_corners(corners);
+        // `max_probes` was checked by `with_max_probes`; the default is valid.
+        footprint.with_max_probes(self.max_probes).unwrap_or(footprint)
+    }
+
+    /// Pixel `(x, y)`'s footprint, for renderings other than the texture value.
     #[allow(dead_code)] // used by examples/bump, not by tests/suite/figure1.rs
-    pub fn footprint(&self, x: usize, y: usize) -> [([f64; 2], [f64; 2]); 2] {
-        let (x, y) = (x as f64, y as f64);
-        [self.bounds(x, x + 1.0, y, y + 0.5), self.bounds(x, x + 1.0, y + 0.5, y + 1.0)]
+    pub fn footprint(&self, x: usize, y: usize) -> Footprint<f64, 2> {
+        let hit = |cx: usize, cy: usize| self.hit(cx as f64, cy as f64);
+        self.footprint_from([hit(x, y), hit(x + 1, y), hit(x + 1, y + 1), hit(x, y + 1)], x)
     }
 
     /// Texture coordinates seen at image point `(px, py)`, if the ray meets the plane.
@@ -178,11 +233,15 @@ impl Scene {
         &self.fbm
     }
 
-    /// Where a corner above the horizon is taken to land: straight ahead at `FAR`.
+    /// Where a corner above the horizon is taken to land: ahead (along the camera's heading)
+    /// at `FAR`.
     fn far_point(&self, cx: f64) -> [f64; 2] {
         let aspect = self.width as f64 / self.height as f64;
         let nx = (2.0 * cx / self.width as f64 - 1.0) * self.tan_half_fov * aspect;
-        [nx * FAR * TEXTURE_SCALE, FAR * TEXTURE_SCALE]
+        let heading = self.forward.x.hypot(self.forward.z);
+        let (fx, fz) = (self.forward.x / heading, self.forward.z / heading);
+        let (x, z) = (nx * self.right.x + fx, nx * self.right.z + fz);
+        [x * FAR * TEXTURE_SCALE, z * FAR * TEXTURE_SCALE]
     }
 
     /// The mean of `n × m` stratified jittered samples per pixel (`seed` picks the jitter).

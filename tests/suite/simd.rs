@@ -343,3 +343,83 @@ fn grids_give_the_pointwise_bits_on_every_backend() {
         }
     }
 }
+
+/// Footprint batches against the scalar footprint means, bit for bit, on every backend: random
+/// footprints of every size and shape (rectangles, parallelograms, warped quads, degenerate
+/// and non-finite ones), in slices long enough that footprints straddle the batches' gathers.
+#[test]
+fn footprint_batches_give_the_scalar_bits_on_every_backend() {
+    use inoise::Footprint;
+    let mut rng = fastrand::Rng::with_seed(31);
+    let mut quads: Vec<[[f64; 3]; 4]> = Vec::new();
+    for k in 0..700 {
+        let c: [f64; 3] = core::array::from_fn(|_| rng.f64() * 80.0 - 40.0);
+        let size = [0.01, 0.3, 2.0, 30.0][k % 4];
+        let d = |rng: &mut fastrand::Rng| -> [f64; 3] { core::array::from_fn(|_| (rng.f64() - 0.5) * size) };
+        let (dx, dy) = (d(&mut rng), d(&mut rng));
+        let mut q = [[0.0; 3]; 4];
+        for (i, (sx, sy)) in [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)].into_iter().enumerate() {
+            q[i] = core::array::from_fn(|e| {
+                c[e] + 0.5 * (sx * dx[e] + sy * dy[e]) + (rng.f64() - 0.5) * 0.1 * size * (k % 3) as f64
+            });
+        }
+        match k % 50 {
+            7 => q[2][1] = f64::NAN,
+            11 => q = [c; 4],
+            13 => {
+                q = [
+                    c,
+                    [c[0] + size, c[1], c[2]],
+                    [c[0] + size, c[1] + size, c[2]],
+                    [c[0], c[1] + size, c[2]],
+                ]
+            }
+            _ => {}
+        }
+        quads.push(q);
+    }
+    let plane = |q: &[[f64; 3]; 4]| q.map(|p| [p[0], p[1]]);
+    let n = Perlin::seeded(12);
+    let f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5).unwrap();
+    let fp2: Vec<Footprint<f64, 2>> = quads.iter().map(|q| Footprint::from_corners(plane(q))).collect();
+    let fp3: Vec<Footprint<f64, 3>> = quads.iter().map(|q| Footprint::from_corners(*q)).collect();
+    let fp2f: Vec<Footprint<f32, 2>> =
+        quads.iter().map(|q| Footprint::from_corners(plane(q).map(|p| p.map(|v| v as f32)))).collect();
+    let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+    for b in supported_backends() {
+        let (mut a, mut a3, mut af, mut fa, mut fa3) = (
+            vec![0.0; quads.len()],
+            vec![0.0; quads.len()],
+            vec![0.0f32; quads.len()],
+            vec![0.0; quads.len()],
+            vec![0.0; quads.len()],
+        );
+        Batch::with_backend(&n, b).unwrap().inoise2_footprint(&fp2, &mut a);
+        Batch::with_backend(&n, b).unwrap().inoise3_footprint(&fp3, &mut a3);
+        Batch::with_backend(&n, b).unwrap().inoise2_footprint(&fp2f, &mut af);
+        Batch::with_backend(&f, b).unwrap().ifbm2_footprint(&fp2, &mut fa);
+        Batch::with_backend(&f, b).unwrap().ifbm3_footprint(&fp3, &mut fa3);
+        let want: Vec<f64> = fp2.iter().map(|fp| n.inoise2_footprint(fp)).collect();
+        assert_eq!(bits(&a), bits(&want), "{b}: inoise2_footprint");
+        let want: Vec<f64> = fp3.iter().map(|fp| n.inoise3_footprint(fp)).collect();
+        assert_eq!(bits(&a3), bits(&want), "{b}: inoise3_footprint");
+        let want: Vec<f32> = fp2f.iter().map(|fp| n.inoise2_footprint(fp)).collect();
+        assert!(af.iter().zip(&want).all(|(x, y)| x.to_bits() == y.to_bits()), "{b}: inoise2_footprint f32");
+        let want: Vec<f64> = fp2.iter().map(|fp| f.ifbm2_footprint(fp)).collect();
+        assert_eq!(bits(&fa), bits(&want), "{b}: ifbm2_footprint");
+        let want: Vec<f64> = fp3.iter().map(|fp| f.ifbm3_footprint(fp)).collect();
+        assert_eq!(bits(&fa3), bits(&want), "{b}: ifbm3_footprint");
+    }
+    // The free functions take the active backend.
+    let mut free = vec![0.0; quads.len()];
+    batch::inoise2_footprint(&n, &fp2, &mut free);
+    let want: Vec<f64> = fp2.iter().map(|fp| n.inoise2_footprint(fp)).collect();
+    assert_eq!(bits(&free), bits(&want));
+}
+
+#[test]
+#[should_panic(expected = "inoise2_footprint: input has 2 elements but output has 1")]
+fn footprint_batches_panic_on_an_output_of_another_length() {
+    let fp = inoise::Footprint::from_corners([[0.0f64, 0.0]; 4]);
+    batch::inoise2_footprint(&Perlin::improved(), &[fp; 2], &mut [0.0; 1]);
+}

@@ -220,6 +220,31 @@ impl<const D: usize> Probes<D> {
     }
 }
 
+impl<const D: usize> Probes<D> {
+    /// [`Probes::combine`] of values and their gradients: both weighted alike, in probe order.
+    ///
+    /// ```
+    /// use inoise_core::{Footprint, Perlin};
+    /// let n = Perlin::improved();
+    /// let fp = Footprint::from_derivatives([1.0f64, 2.0], [0.5, 0.5], [-0.2, 0.4]);
+    /// let (v, g) = n.footprint_probes(&fp).combine_deriv(|p| n.inoise2_deriv(p.lo, p.hi));
+    /// assert_eq!((v, g), n.inoise2_footprint_deriv(&fp));
+    /// ```
+    #[must_use]
+    pub fn combine_deriv(&self, mut mean: impl FnMut(&Probe<D>) -> (f64, [f64; D])) -> (f64, [f64; D]) {
+        let (mut sum, mut total, mut grad) = (0.0, 0.0, [0.0; D]);
+        for p in self.as_slice() {
+            let (v, g) = mean(p);
+            sum += p.weight * v;
+            for (s, ge) in grad.iter_mut().zip(g) {
+                *s += p.weight * ge;
+            }
+            total += p.weight;
+        }
+        if total == 1.0 { (sum, grad) } else { (sum / total, grad.map(|g| g / total)) }
+    }
+}
+
 /// The relative change of the footprint's Jacobian across one density piece above which the
 /// piece is split, for a footprint of a cell or more (the screen-space weight of a bilinear
 /// footprint varies across it, and the pieces are taken as parallelograms); smaller
@@ -614,6 +639,25 @@ impl Perlin {
         T::from_f64(self.footprint_probes(footprint).combine(|p| self.inoise2(p.lo, p.hi)))
     }
 
+    /// [`Perlin::inoise2_footprint`] and its gradient: the derivative of the mean for a shift
+    /// of the whole footprint along each axis (the probes' [`inoise2_deriv`](Self::inoise2_deriv)
+    /// gradients, weighted as their means are), for normals of a filtered height field.
+    ///
+    /// ```
+    /// use inoise_core::{Footprint, Perlin};
+    /// let n = Perlin::improved();
+    /// let rect = Footprint::from_corners([[0.1f64, 0.2], [0.6, 0.2], [0.6, 0.7], [0.1, 0.7]]);
+    /// assert_eq!(n.inoise2_footprint_deriv(&rect), n.inoise2_deriv([0.1, 0.2], [0.6, 0.7]));
+    /// ```
+    #[must_use]
+    pub fn inoise2_footprint_deriv<T: Float>(&self, footprint: &Footprint<T, 2>) -> (T, [T; 2]) {
+        if !footprint.corners.iter().flatten().all(|v| v.is_finite()) {
+            return (T::from_f64(f64::NAN), [T::from_f64(f64::NAN); 2]);
+        }
+        let (v, g) = self.footprint_probes(footprint).combine_deriv(|p| self.inoise2_deriv(p.lo, p.hi));
+        (T::from_f64(v), g.map(T::from_f64))
+    }
+
     /// The mean of [`noise3`](Self::noise3) over a footprint in 3D (a surface patch of a solid
     /// texture), as [`Perlin::inoise2_footprint`]: the patch is cut in the axis plane it
     /// projects onto most, each box spanning the patch's spread along the third axis.
@@ -670,6 +714,27 @@ impl Fbm {
             return T::from_f64(f64::NAN);
         }
         T::from_f64(self.footprint_probes(footprint).combine(|p| self.ifbm2(p.lo, p.hi)))
+    }
+
+    /// [`Fbm::ifbm2_footprint`] and its gradient, as [`Perlin::inoise2_footprint_deriv`]:
+    /// the normals of a height field filtered over each pixel's footprint.
+    ///
+    /// ```
+    /// use inoise_core::{Fbm, Footprint, Perlin};
+    /// let f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;
+    /// let fp = Footprint::from_derivatives([3.0f64, 1.0], [0.2, 0.1], [-0.1, 0.3]);
+    /// let (v, g) = f.ifbm2_footprint_deriv(&fp);
+    /// assert_eq!(v, f.ifbm2_footprint(&fp));
+    /// assert!(g[0].abs() <= f.slope_bound::<2>() && g[1].abs() <= f.slope_bound::<2>());
+    /// # Ok::<(), inoise_core::FbmError>(())
+    /// ```
+    #[must_use]
+    pub fn ifbm2_footprint_deriv<T: Float>(&self, footprint: &Footprint<T, 2>) -> (T, [T; 2]) {
+        if !footprint.corners.iter().flatten().all(|v| v.is_finite()) {
+            return (T::from_f64(f64::NAN), [T::from_f64(f64::NAN); 2]);
+        }
+        let (v, g) = self.footprint_probes(footprint).combine_deriv(|p| self.ifbm2_deriv(p.lo, p.hi));
+        (T::from_f64(v), g.map(T::from_f64))
     }
 
     /// The mean of [`Fbm::fbm3`] over a footprint in 3D, as [`Perlin::inoise3_footprint`].

@@ -10,6 +10,9 @@
 //! kernels and sums the octaves in the scalar `Fbm`'s order.
 
 pub(crate) mod entry;
+mod footprint;
+
+pub use footprint::{ifbm2_footprint, ifbm3_footprint, inoise2_footprint, inoise3_footprint};
 
 use inoise_core::{Fbm, Float, Perlin};
 

@@ -1,0 +1,119 @@
+//! Footprint means over slices: each footprint's probes (the scalar core's,
+//! `footprint_probes`) gathered with their neighbours' into one batch of boxes, evaluated by
+//! the box kernels, and combined per footprint in the scalar core's order, so the results are
+//! `inoise2_footprint` and the others bit for bit.
+
+use inoise_core::{Fbm, Footprint, Perlin, Probes};
+
+use super::{Batch, BatchFloat, check};
+
+/// Boxes gathered before a batch call: at least one footprint's worth
+/// ([`Footprint::MAX_PROBES`]), enough that the per-call set-up is spread thin.
+const GATHER: usize = 256;
+
+/// `out[i]` = the mean of footprint `i`: non-finite footprints NaN, the rest the weighted
+/// means of `probes(footprint)`'s boxes as `boxes(lo, hi, means)` gives them.
+fn footprint_means<T: BatchFloat, const D: usize>(
+    footprints: &[Footprint<T, D>],
+    out: &mut [T],
+    probes: impl Fn(&Footprint<T, D>) -> Probes<D>,
+    mut boxes: impl FnMut(&[[f64; D]], &[[f64; D]], &mut [f64]),
+) {
+    let mut lo = [[0.0; D]; GATHER];
+    let mut hi = [[0.0; D]; GATHER];
+    let mut weight = [0.0; GATHER];
+    let mut means = [0.0; GATHER];
+    // The footprints gathered: (output index, first box, number of boxes).
+    let mut pending = [(0usize, 0usize, 0usize); GATHER];
+    let (mut boxes_used, mut footprints_used) = (0usize, 0usize);
+    let mut flush = |lo: &[[f64; D]; GATHER],
+                     hi: &[[f64; D]; GATHER],
+                     weight: &[f64; GATHER],
+                     pending: &[(usize, usize, usize)],
+                     used: usize,
+                     out: &mut [T]| {
+        let (Some(l), Some(h), Some(m)) = (lo.get(..used), hi.get(..used), means.get_mut(..used)) else {
+            return;
+        };
+        boxes(l, h, m);
+        for &(index, first, count) in pending {
+            let (Some(w), Some(v), Some(o)) =
+                (weight.get(first..first + count), means.get(first..first + count), out.get_mut(index))
+            else {
+                continue;
+            };
+            // `Probes::combine`'s sums, in its order.
+            let (mut sum, mut total) = (0.0, 0.0);
+            for (w, v) in w.iter().zip(v) {
+                sum += w * v;
+                total += w;
+            }
+            *o = T::from_f64(if total == 1.0 { sum } else { sum / total });
+        }
+    };
+    for (index, fp) in footprints.iter().enumerate() {
+        if !fp.corners().iter().flatten().all(|v| v.is_finite()) {
+            if let Some(o) = out.get_mut(index) {
+                *o = T::from_f64(f64::NAN);
+            }
+            continue;
+        }
+        let p = probes(fp);
+        if boxes_used + p.len() > GATHER {
+            flush(&lo, &hi, &weight, pending.get(..footprints_used).unwrap_or(&[]), boxes_used, out);
+            (boxes_used, footprints_used) = (0, 0);
+        }
+        for (k, probe) in p.as_slice().iter().enumerate() {
+            if let (Some(l), Some(h), Some(w)) =
+                (lo.get_mut(boxes_used + k), hi.get_mut(boxes_used + k), weight.get_mut(boxes_used + k))
+            {
+                (*l, *h, *w) = (probe.lo, probe.hi, probe.weight);
+            }
+        }
+        if let Some(slot) = pending.get_mut(footprints_used) {
+            *slot = (index, boxes_used, p.len());
+            footprints_used += 1;
+        }
+        boxes_used += p.len();
+    }
+    flush(&lo, &hi, &weight, pending.get(..footprints_used).unwrap_or(&[]), boxes_used, out);
+}
+
+/// The footprint batches of `Batch<$field>` and the free functions that call them.
+macro_rules! footprint_batches {
+    ($field:ident, $probes:ident; $(($name:ident, $d:literal, $boxes:ident, $example:literal)),* $(,)?) => {
+        impl Batch<'_, $field> {
+            $(
+                #[doc = concat!("[`", stringify!($field), "::", stringify!($name), "`] of every footprint into `out[i]`, the scalar core's bits: each footprint's probes gathered with its neighbours' into batches of box means.\n\n```\n", $example, "\n```\n\n# Panics\nIf `footprints.len() != out.len()`.")]
+                pub fn $name<T: BatchFloat>(&self, footprints: &[Footprint<T, $d>], out: &mut [T]) {
+                    check(stringify!($name), footprints.len(), out.len());
+                    let field = self.field;
+                    footprint_means(footprints, out, |fp| field.$probes(fp), |lo, hi, m| {
+                        <f64 as super::entry::Entry>::$boxes(self.backend, field, lo, hi, m);
+                    });
+                }
+            )*
+        }
+
+        $(
+            #[doc = concat!("[`", stringify!($field), "::", stringify!($name), "`] of every footprint into `out[i]`, on [`Backend::active`](crate::Backend::active).\n\n```\n", $example, "\n```\n\n# Panics\nIf `footprints.len() != out.len()`.")]
+            pub fn $name<T: BatchFloat>(field: &$field, footprints: &[Footprint<T, $d>], out: &mut [T]) {
+                Batch::new(field).$name(footprints, out);
+            }
+        )*
+    };
+}
+
+footprint_batches!(Perlin, footprint_probes;
+    (inoise2_footprint, 2, inoise2,
+     "use inoise_core::{Footprint, Perlin};\nlet n = Perlin::improved();\nlet fps = [Footprint::from_derivatives([0.5f32, 0.5], [1.0, 0.5], [-0.5, 1.0]); 3];\nlet mut out = [0.0f32; 3];\ninoise_simd::batch::inoise2_footprint(&n, &fps, &mut out);\nassert_eq!(out[2], n.inoise2_footprint(&fps[2]));"),
+    (inoise3_footprint, 3, inoise3,
+     "use inoise_core::{Footprint, Perlin};\nlet n = Perlin::improved();\nlet fps = [Footprint::from_derivatives([0.5f64; 3], [1.0, 0.5, 0.0], [0.0, 0.5, 1.0])];\nlet mut out = [0.0f64; 1];\ninoise_simd::batch::inoise3_footprint(&n, &fps, &mut out);\nassert_eq!(out[0], n.inoise3_footprint(&fps[0]));"),
+);
+
+footprint_batches!(Fbm, footprint_probes;
+    (ifbm2_footprint, 2, ifbm2,
+     "use inoise_core::{Fbm, Footprint, Perlin};\nlet f = Fbm::new(Perlin::improved(), 8, 2.0, 0.5)?;\nlet fps = [Footprint::from_corners([[0.0f64, 0.0], [0.3, 0.1], [0.35, 0.4], [0.05, 0.3]])];\nlet mut out = [0.0f64; 1];\ninoise_simd::batch::ifbm2_footprint(&f, &fps, &mut out);\nassert_eq!(out[0], f.ifbm2_footprint(&fps[0]));\n# Ok::<(), inoise_core::FbmError>(())"),
+    (ifbm3_footprint, 3, ifbm3,
+     "use inoise_core::{Fbm, Footprint, Perlin};\nlet f = Fbm::new(Perlin::improved(), 5, 2.0, 0.5)?;\nlet fps = [Footprint::from_derivatives([0.5f64; 3], [0.3, 0.1, 0.0], [0.0, 0.1, 0.3])];\nlet mut out = [0.0f64; 1];\ninoise_simd::batch::ifbm3_footprint(&f, &fps, &mut out);\nassert_eq!(out[0], f.ifbm3_footprint(&fps[0]));\n# Ok::<(), inoise_core::FbmError>(())"),
+);

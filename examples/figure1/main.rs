@@ -2,11 +2,12 @@
 //! with fBm, point-sampled at pixel centres (top left) against the fBm's mean over each
 //! pixel's footprint (top right; `ifbm2_footprint` from the four corners' hits); below, 4×4
 //! supersampling (left) and a dense supersampled ground truth (right). Prints each method's
-//! RMSE against the truth and its render time (the median of `--repeat` runs), 8×8
+//! RMSE against the truth and its render time (the median of `--repeat` rounds, the three
+//! methods timed in turn in each), 8×8
 //! supersampling's too.
 //!
 //! Run: `cargo run --release --example figure1 [-- --width 320 --height 200 --out figure1.png
-//!       --crop figure1_horizon.png --truth 48 --yaw 0 --probes 8 --repeat 3 --check-truth
+//!       --crop figure1_horizon.png --truth 48 --yaw 0 --probes 6 --repeat 5 --check-truth
 //!       --json]`
 
 mod render;
@@ -38,7 +39,7 @@ fn parse() -> Result<Args, String> {
         truth: 48,
         yaw: 0.0,
         probes: render::DEFAULT_PROBES,
-        repeat: 3,
+        repeat: 5,
         check_truth: false,
         json: false,
     };
@@ -76,6 +77,27 @@ fn parse() -> Result<Args, String> {
     Ok(a)
 }
 
+/// Each method's image and median render time in ms over `rounds` rounds, the methods timed
+/// in turn within each round so that a change in the machine's speed reaches all of them.
+fn timed_rounds<const N: usize>(rounds: usize, methods: [&dyn Fn() -> Image; N]) -> [(Image, f64); N] {
+    let mut times = [(); N].map(|()| Vec::with_capacity(rounds));
+    let mut images: [Option<Image>; N] = [(); N].map(|()| None);
+    for _ in 0..rounds.max(1) {
+        for ((method, t), img) in methods.iter().zip(&mut times).zip(&mut images) {
+            let start = Instant::now();
+            *img = Some(method());
+            t.push(start.elapsed().as_secs_f64() * 1e3);
+        }
+    }
+    let mut out = methods.map(|m| (Image { values: Vec::new(), ground: Vec::new() }, 0.0, m));
+    for ((o, img), t) in out.iter_mut().zip(images).zip(&mut times) {
+        t.sort_by(f64::total_cmp);
+        o.0 = img.unwrap_or_else(|| (o.2)());
+        o.1 = t[t.len() / 2];
+    }
+    out.map(|(img, ms, _)| (img, ms))
+}
+
 /// The image and the median of `repeat` render times in ms.
 fn timed(repeat: usize, f: impl Fn() -> Image) -> (Image, f64) {
     let mut times = Vec::with_capacity(repeat);
@@ -102,9 +124,8 @@ fn run() -> Result<(), String> {
     };
 
     let r = args.repeat;
-    let (point, point_ms) = timed(r, || scene.point());
-    let (inoise, inoise_ms) = timed(r, || scene.inoise());
-    let (ss4, ss4_ms) = timed(r, || scene.supersampled(4, 4, 4));
+    let [(point, point_ms), (inoise, inoise_ms), (ss4, ss4_ms)] =
+        timed_rounds(r, [&|| scene.point(), &|| scene.inoise(), &|| scene.supersampled(4, 4, 4)]);
     let (ss8, ss8_ms) = timed(1, || scene.supersampled(8, 8, 8));
     note("point, inoise, 4×4 and 8×8 done; ground truth next");
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get());

@@ -65,7 +65,7 @@ pub struct Scene {
 
 /// Probes per footprint for the inoise panel: fewer than the library's default (16), which
 /// keeps its error within half of 4×4 supersampling's at less than its cost (README, Figure 1).
-pub const DEFAULT_PROBES: usize = 8;
+pub const DEFAULT_PROBES: usize = 6;
 
 /// One rendering: texture values (not display values), row-major, and which pixels show ground.
 pub struct Image {
@@ -161,23 +161,24 @@ impl Scene {
     /// perspective a footprint is far from a box, and the footprint mean weighs its far and
     /// near parts as the pixel does. A pixel with no corner on the ground sees the far field.
     pub fn inoise(&self) -> Image {
-        let mut values = Vec::with_capacity(self.width * self.height);
-        let mut footprints = Vec::with_capacity(self.width);
-        let mut row = vec![0.0; self.width];
+        let mut values = vec![0.0; self.width * self.height];
+        let (mut footprints, mut columns, mut means) = (Vec::new(), Vec::new(), Vec::new());
         let mut above = self.corner_row(0);
-        for y in 0..self.height {
+        for (y, row) in values.chunks_mut(self.width).enumerate() {
             let below = self.corner_row(y + 1);
             footprints.clear();
+            columns.clear();
             for x in 0..self.width {
-                footprints.push(self.footprint_of(&above, &below, x));
-            }
-            inoise::simd::batch::ifbm2_footprint(&self.fbm, &footprints, &mut row);
-            for (x, v) in row.iter_mut().enumerate() {
-                if [above[x], above[x + 1], below[x], below[x + 1]].iter().all(Option::is_none) {
-                    *v = 0.0;
+                if [above[x], above[x + 1], below[x], below[x + 1]].iter().any(Option::is_some) {
+                    footprints.push(self.footprint_of(&above, &below, x));
+                    columns.push(x);
                 }
             }
-            values.extend_from_slice(&row);
+            means.resize(footprints.len(), 0.0);
+            inoise::simd::batch::ifbm2_footprint(&self.fbm, &footprints, &mut means);
+            for (&x, &m) in columns.iter().zip(&means) {
+                row[x] = m;
+            }
             above = below;
         }
         let ground = (0..self.width * self.height)

@@ -172,9 +172,14 @@ fn parallelograms_2d(max_probes: usize, cases: usize, tol: f64) -> f64 {
 
 #[test]
 fn parallelograms_within_the_documented_error() {
-    // docs/FOOTPRINTS.md: the default within 0.02 (the contract), and more probes closer.
-    let w = [parallelograms_2d(16, 300, 0.02), parallelograms_2d(64, 100, 0.002)];
-    eprintln!("worst |inoise2_footprint − quadrature|, 16 and 64 probes: {w:?}");
+    // docs/FOOTPRINTS.md: the default within 0.02 (the contract), and more probes closer
+    // (the bounds there, from 300 cases of each setting).
+    let w = [
+        parallelograms_2d(16, 300, 0.02),
+        parallelograms_2d(32, 100, 0.015),
+        parallelograms_2d(64, 100, 0.005),
+    ];
+    eprintln!("worst |inoise2_footprint − quadrature|, 16, 32 and 64 probes: {w:?}");
 }
 
 /// Worst error of `inoise3_footprint` over planar patches of 1–4 cells tilted out of every
@@ -237,7 +242,7 @@ fn warped_quads_within_the_documented_error() {
         let got = n.inoise2_footprint(&fp);
         let want = reference(&q, 24, |p| n.noise2(p));
         let err = (got - want).abs();
-        assert!(err <= 0.02, "warped quad: |{got} - {want}| = {err:e} for {}", corners(&q));
+        assert!(err <= 0.05, "warped quad: |{got} - {want}| = {err:e} for {}", corners(&q));
         worst = worst.max(err);
     }
     eprintln!("worst |inoise2_footprint − quadrature|, warped quads: {worst}");

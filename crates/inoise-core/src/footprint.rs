@@ -691,9 +691,16 @@ impl Fbm {
     /// ```
     #[must_use]
     pub fn footprint_probes<T: Float, const D: usize>(&self, footprint: &Footprint<T, D>) -> Probes<D> {
-        let total: f64 = self.octaves().map(|o| o.amplitude.abs()).sum();
+        // Each octave's share of the amplitude and its frequency, once per footprint.
+        let mut octaves = [(0.0, 0.0); Fbm::MAX_OCTAVES as usize];
+        let mut total = 0.0;
+        for (slot, o) in octaves.iter_mut().zip(self.octaves()) {
+            *slot = (o.amplitude.abs(), o.frequency);
+            total += o.amplitude.abs();
+        }
+        let used = octaves.get(..self.octaves().len()).unwrap_or(&octaves);
         probes_with(&footprint.corners, footprint.max_probes, |x| {
-            let s: f64 = self.octaves().map(|o| o.amplitude.abs() * cell_sensitivity(x * o.frequency)).sum();
+            let s: f64 = used.iter().map(|&(a, f)| a * cell_sensitivity(x * f)).sum();
             if total > 0.0 { s / total } else { 1.0 }
         })
     }

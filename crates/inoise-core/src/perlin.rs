@@ -725,6 +725,17 @@ concrete_box_means!(
 /// the box `[lo, hi]`, in the dimension `lo.len()` (1 to 4; other lengths give NaN). Not
 /// generic, so it is compiled once, here: a backend's fallback for the elements its kernels
 /// leave calls it rather than compiling the scalar core again.
+/// Whether some axis of the box crosses two lattice lines or more (or is not finite): the
+/// boxes the small-box kernel leaves to [`Perlin::large_box_mean`] (its `ok`, from the same
+/// split, the ends in the kernel's order), so going there directly gives the same bits.
+fn crosses_two_lines<const D: usize>(lo: &[f64; D], hi: &[f64; D]) -> bool {
+    lo.iter().zip(hi).any(|(&l, &h)| {
+        let (a, b) = if l <= h { (l, h) } else { (h, l) };
+        let (ca, cb) = (crate::lattice::split(a).cell, crate::lattice::split(b).cell);
+        !(ca == cb || cb - ca == 1.0)
+    })
+}
+
 fn scalar_any(perlin: &Perlin, lo: &[f64], hi: Option<&[f64]>, grad: &mut [f64]) -> f64 {
     /// One dimension: the point or box path with or without the gradient.
     macro_rules! dim {
@@ -739,6 +750,12 @@ fn scalar_any(perlin: &Perlin, lo: &[f64], hi: Option<&[f64]>, grad: &mut [f64])
             let (v, g) = match (hi.is_some(), grad.is_empty()) {
                 (false, true) => (perlin.point_with::<$d, 0, false>(lo).0, [0.0; $d]),
                 (false, false) => perlin.point_with::<$d, $d, false>(lo),
+                // What a backend leaves is mostly boxes crossing two lattice lines or more,
+                // which the small-box kernel would only try and leave again.
+                (true, true) if crosses_two_lines(&lo, &h) => {
+                    (perlin.large_box_mean::<$d, 0>(lo, h, accel).0, [0.0; $d])
+                }
+                (true, false) if crosses_two_lines(&lo, &h) => perlin.large_box_mean::<$d, $d>(lo, h, accel),
                 (true, true) => (perlin.box_mean_any::<$d, 0>(lo, h, accel).0, [0.0; $d]),
                 (true, false) => perlin.box_mean_any::<$d, $d>(lo, h, accel),
             };

@@ -63,8 +63,9 @@ pub struct Scene {
     max_probes: usize,
 }
 
-/// Probes per footprint for the inoise panel: fewer than the library's default (16), which
-/// keeps its error within half of 4×4 supersampling's at less than its cost (README, Figure 1).
+/// Probes per footprint for the inoise panel: fewer than the library's default (16), the
+/// setting of the README's Figure 1 table, where the error is under half of 4×4
+/// supersampling's at about its cost.
 pub const DEFAULT_PROBES: usize = 6;
 
 /// One rendering: texture values (not display values), row-major, and which pixels show ground.

@@ -297,3 +297,98 @@ proptest! {
         prop_assert_eq!(m.to_bits(), probes.combine(|p| n.inoise2(p.lo, p.hi)).to_bits());
     }
 }
+
+/// The gradient of the footprint mean, for a shift of the whole footprint, is the mean of the
+/// point gradient over it: `ifbm2_footprint_deriv` and `inoise2_footprint_deriv` against
+/// quadrature of `noise2_deriv` / `fbm2_deriv`, and their values are the means' bits.
+#[test]
+fn footprint_gradients_against_quadrature() {
+    let n = Perlin::improved();
+    let f = Fbm::new(Perlin::seeded(4), 4, 2.0, 0.5).unwrap();
+    let mut rng = fastrand::Rng::with_seed(123);
+    let mut worst = [0.0f64; 2];
+    for k in 0..40 {
+        let centre = [uniform(&mut rng, -50.0, 50.0), uniform(&mut rng, -50.0, 50.0)];
+        let (length, anisotropy) = (uniform(&mut rng, 0.3, 3.0), uniform(&mut rng, 1.0, 6.0));
+        let angle = uniform(&mut rng, 0.0, std::f64::consts::TAU);
+        let shear = uniform(&mut rng, 0.0, std::f64::consts::PI);
+        let (centre, b, c) = parallelogram(centre, length, anisotropy, angle, shear);
+        let fp = Footprint::from_derivatives(centre, b, c);
+        let q = fp.corners();
+        let (v, g) = n.inoise2_footprint_deriv(&fp);
+        assert_eq!(v.to_bits(), n.inoise2_footprint(&fp).to_bits());
+        let (fv, fg) = f.ifbm2_footprint_deriv(&fp);
+        assert_eq!(fv.to_bits(), f.ifbm2_footprint(&fp).to_bits());
+        for e in 0..2 {
+            let want = reference(&q, 24, |p| n.noise2_deriv(p).1[e]);
+            let err = (g[e] - want).abs();
+            // docs/FOOTPRINTS.md's bounds for gradients (components up to SLOPE_2D = 6.6, and
+            // about four times that for the fBm).
+            assert!(err <= 0.1, "case {k} axis {e}: |{} - {want}| = {err:e} for {}", g[e], corners(&q));
+            worst[0] = worst[0].max(err);
+            let want = reference(&q, 48, |p| f.fbm2_deriv(p).1[e]);
+            let err = (fg[e] - want).abs();
+            assert!(err <= 0.2, "fbm case {k} axis {e}: |{} - {want}| = {err:e} for {}", fg[e], corners(&q));
+            worst[1] = worst[1].max(err);
+        }
+    }
+    eprintln!("worst gradient error, noise and fBm: {worst:?}");
+}
+
+#[test]
+fn every_kind_of_footprint_stays_within_its_probes() {
+    let n = Perlin::improved();
+    let f = Fbm::new(n, 8, 2.0, 0.5).unwrap();
+    let mut rng = fastrand::Rng::with_seed(8);
+    for _ in 0..300 {
+        let max = 1 + rng.usize(..64);
+        let q: [[f64; 3]; 4] =
+            core::array::from_fn(|_| core::array::from_fn(|_| uniform(&mut rng, -3.0, 3.0)));
+        let flat = Footprint::from_corners(q.map(|p| [p[0], p[1]])).with_max_probes(max).unwrap();
+        let solid = Footprint::from_corners(q).with_max_probes(max).unwrap();
+        for probes in [n.footprint_probes(&flat).len(), f.footprint_probes(&flat).len()] {
+            assert!((1..=max).contains(&probes), "{probes} probes of at most {max}");
+        }
+        for probes in [n.footprint_probes(&solid).len(), f.footprint_probes(&solid).len()] {
+            assert!((1..=max).contains(&probes), "3D: {probes} probes of at most {max}");
+        }
+        let (m, m3) = (n.inoise2_footprint(&flat), n.inoise3_footprint(&solid));
+        assert!(m.abs() <= inoise::BOUND_2D && m3.abs() <= inoise::BOUND_3D, "{m} {m3}");
+        assert!(f.ifbm2_footprint(&flat).abs() <= f.bound::<2>());
+    }
+}
+
+#[test]
+fn degenerate_and_huge_footprints_stay_finite() {
+    let n = Perlin::improved();
+    let f = Fbm::new(n, 6, 2.0, 0.5).unwrap();
+    // Collinear corners (zero area), a lattice point (whose noise is −0 or +0: the bits kept),
+    // and extents up to f64::MAX, whose edges and area overflow.
+    let big = f64::MAX;
+    let cases: [[[f64; 2]; 4]; 6] = [
+        [[0.0, 0.0], [1.0, 1.0], [2.0, 2.0], [1.0, 1.0]],
+        [[0.25, 0.5], [3.25, 0.5], [3.25, 0.5], [0.25, 0.5]],
+        [[-1.0, 2.0]; 4],
+        [[0.0, 0.0], [1e155, 1e155], [0.0, 2e155], [-1e155, 1e155]],
+        [[-big, -big], [big, -big * 0.5], [big, big], [-big * 0.5, big]],
+        [[-big, 0.0], [big, 0.0], [0.0, big], [0.0, -big]],
+    ];
+    for (k, q) in cases.iter().enumerate() {
+        let fp = Footprint::from_corners(*q);
+        let (m, fm) = (n.inoise2_footprint(&fp), f.ifbm2_footprint(&fp));
+        assert!(m.is_finite() && m.abs() <= inoise::BOUND_2D, "inoise2_footprint {m} for {}", corners(q));
+        assert!(!n.footprint_probes(&fp).is_empty());
+        if k < 4 {
+            assert!(fm.is_finite() && fm.abs() <= f.bound::<2>(), "ifbm2_footprint {fm} for {}", corners(q));
+        } else {
+            // Near f64::MAX the finer octaves' coordinates overflow, and `ifbm2` of the corners'
+            // bounds, the one probe here, is NaN itself.
+            let (lo, hi) = ([-big, -big], [big, big]);
+            assert_eq!(fm.to_bits(), f.ifbm2(lo, hi).to_bits(), "ifbm2_footprint {fm} for {}", corners(q));
+        }
+    }
+    for p in [[-1.0f64, 2.0], [3.0, -7.0], [0.0, 0.0]] {
+        let fp = Footprint::from_corners([p; 4]);
+        assert_eq!(n.inoise2_footprint(&fp).to_bits(), n.noise2(p).to_bits(), "lattice point {p:?}");
+    }
+}

@@ -9,6 +9,14 @@ use crate::float::{Float, widen};
 use crate::{Fbm, Perlin};
 
 /// Why [`Footprint::with_max_probes`] refused a setting.
+///
+/// ```
+/// use inoise_core::{Footprint, FootprintError};
+/// let fp = Footprint::from_corners([[0.0f64, 0.0]; 4]);
+/// let err = fp.with_max_probes(65).unwrap_err();
+/// assert_eq!(err, FootprintError::MaxProbes(65));
+/// assert_eq!(err.to_string(), "a footprint takes 1 to 64 probes, not 65");
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum FootprintError {
     /// The number of probes is 0 or above [`Footprint::MAX_PROBES`].
@@ -40,8 +48,8 @@ impl core::error::Error for FootprintError {}
 /// The mean is a weighted sum of exact box means, the probes ([`Perlin::footprint_probes`]):
 /// an axis-aligned rectangle is one probe, the box itself, so its mean is
 /// [`Perlin::inoise2`]'s bits; other footprints are cut into slabs across one axis, each
-/// slab's box having the slab's area and centroid, as many as the footprint's shear and size
-/// call for, at most [`Footprint::max_probes`] (default [`Footprint::DEFAULT_MAX_PROBES`]).
+/// slab's box having the slab's area, as many as the footprint's shear and size call for, at
+/// most [`Footprint::max_probes`] (default [`Footprint::DEFAULT_MAX_PROBES`]).
 ///
 /// ```
 /// use inoise_core::{Footprint, Perlin};
@@ -63,8 +71,20 @@ pub struct Footprint<T, const D: usize> {
 
 impl<T: Float, const D: usize> Footprint<T, D> {
     /// The most probes a footprint can be given.
+    ///
+    /// ```
+    /// use inoise_core::Footprint;
+    /// let fp = Footprint::from_corners([[0.0f64, 0.0]; 4]);
+    /// assert!(fp.with_max_probes(Footprint::<f64, 2>::MAX_PROBES).is_ok());
+    /// ```
     pub const MAX_PROBES: usize = 64;
     /// The probes a footprint may use unless [`Footprint::with_max_probes`] says otherwise.
+    ///
+    /// ```
+    /// use inoise_core::Footprint;
+    /// let fp = Footprint::from_derivatives([0.0f64; 3], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]);
+    /// assert_eq!(fp.max_probes(), Footprint::<f64, 3>::DEFAULT_MAX_PROBES);
+    /// ```
     pub const DEFAULT_MAX_PROBES: usize = 16;
 
     /// The footprint seen through a pixel's four corners, in the order `(x0, y0)`, `(x1, y0)`,
@@ -133,12 +153,24 @@ impl<T: Float, const D: usize> Footprint<T, D> {
     }
 
     /// The most box means this footprint's mean may take.
+    ///
+    /// ```
+    /// use inoise_core::Footprint;
+    /// let fp = Footprint::from_corners([[0.0f64, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]);
+    /// assert_eq!(fp.max_probes(), Footprint::<f64, 2>::DEFAULT_MAX_PROBES);
+    /// ```
     #[must_use]
     pub const fn max_probes(&self) -> usize {
         self.max_probes
     }
 
     /// The corners, widened to `f64`, in the order given.
+    ///
+    /// ```
+    /// use inoise_core::Footprint;
+    /// let fp = Footprint::from_corners([[0.5f32, 0.25], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]);
+    /// assert_eq!(fp.corners()[0], [0.5, 0.25]);
+    /// ```
     #[must_use]
     pub const fn corners(&self) -> [[f64; D]; 4] {
         self.corners
@@ -146,6 +178,14 @@ impl<T: Float, const D: usize> Footprint<T, D> {
 }
 
 /// One box of a footprint's mean: the mean is `Σ weight · inoise(lo, hi)` over its probes.
+///
+/// ```
+/// use inoise_core::{Footprint, Perlin};
+/// let rect = Footprint::from_corners([[0.0f64, 0.0], [2.0, 0.0], [2.0, 1.0], [0.0, 1.0]]);
+/// let probes = Perlin::improved().footprint_probes(&rect);
+/// let p = probes.as_slice()[0];
+/// assert_eq!((p.lo, p.hi, p.weight), ([0.0, 0.0], [2.0, 1.0], 1.0));
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Probe<const D: usize> {
     /// One corner of the box.
@@ -157,7 +197,14 @@ pub struct Probe<const D: usize> {
 }
 
 /// The probes of one footprint, at most [`Footprint::MAX_PROBES`], in the order their
-/// weighted means are summed.
+/// weighted means are summed ([`Perlin::footprint_probes`], [`Fbm::footprint_probes`]).
+///
+/// ```
+/// use inoise_core::{Footprint, Perlin};
+/// let fp = Footprint::from_derivatives([0.0f64; 2], [3.0, 3.0], [-0.3, 0.3]).with_max_probes(8)?;
+/// assert!(Perlin::improved().footprint_probes(&fp).len() <= 8);
+/// # Ok::<(), inoise_core::FootprintError>(())
+/// ```
 #[derive(Clone, Copy, Debug)]
 pub struct Probes<const D: usize> {
     len: usize,
@@ -195,23 +242,44 @@ impl<const D: usize> Probes<D> {
         self.probes.get(..self.len).unwrap_or(&[])
     }
 
-    /// How many probes there are (at least 1).
+    /// How many probes there are (at least 1 for a footprint's).
+    ///
+    /// ```
+    /// use inoise_core::{Footprint, Perlin};
+    /// let rect = Footprint::from_corners([[0.0f64, 0.0], [2.0, 0.0], [2.0, 1.0], [0.0, 1.0]]);
+    /// assert_eq!(Perlin::improved().footprint_probes(&rect).len(), 1);
+    /// ```
     #[must_use]
     pub const fn len(&self) -> usize {
         self.len
     }
 
     /// Whether there are none (never, for a footprint's probes).
+    ///
+    /// ```
+    /// use inoise_core::{Footprint, Perlin};
+    /// let fp = Footprint::from_derivatives([0.0f64; 2], [1.0, 1.0], [-1.0, 1.0]);
+    /// assert!(!Perlin::improved().footprint_probes(&fp).is_empty());
+    /// ```
     #[must_use]
     pub const fn is_empty(&self) -> bool {
         self.len == 0
     }
 
     /// `Σ weight · mean(lo, hi) / Σ weight`, in probe order: one probe of weight 1 gives its
-    /// mean's bits.
+    /// mean's bits. The footprint means are this over their probes.
+    ///
+    /// ```
+    /// use inoise_core::{Footprint, Perlin};
+    /// let n = Perlin::improved();
+    /// let fp = Footprint::from_derivatives([5.0f64, 6.0], [0.8, 0.3], [-0.2, 0.5]);
+    /// let m = n.footprint_probes(&fp).combine(|p| n.inoise2(p.lo, p.hi));
+    /// assert_eq!(m, n.inoise2_footprint(&fp));
+    /// ```
     #[must_use]
     pub fn combine(&self, mut mean: impl FnMut(&Probe<D>) -> f64) -> f64 {
-        let (mut sum, mut total) = (0.0, 0.0);
+        // From −0, so that one probe of weight 1 keeps a mean of −0.
+        let (mut sum, mut total) = (-0.0, 0.0);
         for p in self.as_slice() {
             sum += p.weight * mean(p);
             total += p.weight;
@@ -232,7 +300,7 @@ impl<const D: usize> Probes<D> {
     /// ```
     #[must_use]
     pub fn combine_deriv(&self, mut mean: impl FnMut(&Probe<D>) -> (f64, [f64; D])) -> (f64, [f64; D]) {
-        let (mut sum, mut total, mut grad) = (0.0, 0.0, [0.0; D]);
+        let (mut sum, mut total, mut grad) = (-0.0, 0.0, [-0.0; D]);
         for p in self.as_slice() {
             let (v, g) = mean(p);
             sum += p.weight * v;
@@ -250,6 +318,10 @@ impl<const D: usize> Probes<D> {
 /// footprint varies across it, and the pieces are taken as parallelograms); smaller
 /// footprints, where the shape matters less, allow more in proportion.
 const DENSITY_CHANGE: f64 = 0.15;
+
+/// Footprints this wide (in cells) are one box, their bounds: every product the probes take
+/// of two extents stays finite below it.
+const HUGE: f64 = 1e150;
 
 /// The slab count's target, times the budget: the share of a piece's area its slabs' boxes
 /// may misplace ("slivers", see [`slab_count`]), `SLIVERS / max_probes`.
@@ -506,6 +578,7 @@ fn probes_with<const D: usize>(
     max_probes: usize,
     sensitivity: impl Fn(f64) -> f64,
 ) -> Probes<D> {
+    const { assert!(D == 2 || D == 3, "footprints are 2D or 3D") };
     let mut out = Probes::new();
     let max_probes = max_probes.clamp(1, 64);
     if is_box(corners) {
@@ -513,6 +586,18 @@ fn probes_with<const D: usize>(
         return out;
     }
     let whole = Patch::of(corners);
+    let finite = |v: &[f64; D]| v.iter().all(|x| x.is_finite());
+    let measurable = finite(&whole.centre)
+        && finite(&whole.b)
+        && finite(&whole.c)
+        && finite(&whole.d)
+        && whole.size() < HUGE;
+    if !measurable {
+        // Extents whose squares could overflow: the corners' bounds, whose mean is finite and,
+        // at such sizes, near 0 whatever the shape.
+        out.push(bounds(corners));
+        return out;
+    }
     let (plane, normal) = whole.plane();
     if let Some(p) = normal
         && (at(&whole.b, p) != 0.0 || at(&whole.c, p) != 0.0 || at(&whole.d, p) != 0.0)
@@ -558,7 +643,23 @@ fn probes_with<const D: usize>(
             slabs(&piece, plane, n, a, share, &mut out);
         }
     }
+    if out.is_empty() {
+        // No slab with a positive area survived rounding (never seen; kept so that a mean
+        // always has a probe).
+        out.push(bounds(corners));
+    }
     out
+}
+
+/// One probe: the corners' bounding box.
+fn bounds<const D: usize>(corners: &[[f64; D]; 4]) -> Probe<D> {
+    let (mut lo, mut hi) = (corners[0], corners[0]);
+    for c in corners {
+        for ((l, h), &v) in lo.iter_mut().zip(hi.iter_mut()).zip(c) {
+            (*l, *h) = (l.min(v), h.max(v));
+        }
+    }
+    Probe { lo, hi, weight: 1.0 }
 }
 
 /// A 3D footprint outside every axis plane: its points' coordinates are correlated on all
@@ -659,8 +760,9 @@ impl Perlin {
     }
 
     /// The mean of [`noise3`](Self::noise3) over a footprint in 3D (a surface patch of a solid
-    /// texture), as [`Perlin::inoise2_footprint`]: the patch is cut in the axis plane it
-    /// projects onto most, each box spanning the patch's spread along the third axis.
+    /// texture), as [`Perlin::inoise2_footprint`]: a patch in an axis plane is cut there as in
+    /// 2D; one tilted out of every axis plane becomes a grid of boxes, each with its piece's
+    /// centroid and spread on all three axes.
     ///
     /// ```
     /// use inoise_core::{Footprint, Perlin};

@@ -68,8 +68,8 @@
 //!   box; `lo == hi` gives the point value along that axis; all-degenerate gives `noise`.
 //! - NaN or ±∞ in any coordinate gives NaN. Nothing panics, for any input.
 //! - Deterministic: the same inputs give the same bits on every platform with IEEE `f64`
-//!   (no FMA contraction, no platform math beyond `libm`'s `floor`, `ceil` and the
-//!   correctly rounded `sqrt`).
+//!   (no FMA contraction, no platform math beyond `libm`'s `floor`, `ceil`, `round` and
+//!   the correctly rounded `sqrt`).
 //!
 //! # Accuracy (tested, see `tests/` of the workspace)
 //!

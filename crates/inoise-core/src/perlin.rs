@@ -721,13 +721,10 @@ concrete_box_means!(
     (box4_deriv, 4, 4)
 );
 
-/// The scalar core's value (and, if `grad` is not empty, gradient) at the point `lo` or over
-/// the box `[lo, hi]`, in the dimension `lo.len()` (1 to 4; other lengths give NaN). Not
-/// generic, so it is compiled once, here: a backend's fallback for the elements its kernels
-/// leave calls it rather than compiling the scalar core again.
-/// Whether some axis of the box crosses two lattice lines or more (or is not finite): the
-/// boxes the small-box kernel leaves to [`Perlin::large_box_mean`] (its `ok`, from the same
-/// split, the ends in the kernel's order), so going there directly gives the same bits.
+/// Whether some axis of the box crosses two lattice lines or more (or is not finite): boxes
+/// the small-box kernel would leave to [`Perlin::large_box_mean`] (its test in 2D to 4D, from
+/// the same split, the ends in the kernel's order; 1D's kernel declines these too), so going
+/// there directly gives the same bits.
 fn crosses_two_lines<const D: usize>(lo: &[f64; D], hi: &[f64; D]) -> bool {
     lo.iter().zip(hi).any(|(&l, &h)| {
         let (a, b) = if l <= h { (l, h) } else { (h, l) };
@@ -736,6 +733,10 @@ fn crosses_two_lines<const D: usize>(lo: &[f64; D], hi: &[f64; D]) -> bool {
     })
 }
 
+/// The scalar core's value (and, if `grad` is not empty, gradient) at the point `lo` or over
+/// the box `[lo, hi]`, in the dimension `lo.len()` (1 to 4; other lengths give NaN). Not
+/// generic, so it is compiled once, here: a backend's fallback for the elements its kernels
+/// leave calls it rather than compiling the scalar core again.
 fn scalar_any(perlin: &Perlin, lo: &[f64], hi: Option<&[f64]>, grad: &mut [f64]) -> f64 {
     /// One dimension: the point or box path with or without the gradient.
     macro_rules! dim {

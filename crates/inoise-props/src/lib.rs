@@ -16,7 +16,7 @@ use arbitrary::Arbitrary;
 use inoise::simd::batch::BatchFloat;
 use inoise::simd::wide::{f32x4, f32x8, f64x4, f64x8};
 use inoise::simd::{Backend, Batch, Lane, lanes};
-use inoise::{BOUND_1D, BOUND_2D, BOUND_3D, BOUND_4D, Fbm, Float, Grid, GridError, Perlin};
+use inoise::{BOUND_1D, BOUND_2D, BOUND_3D, BOUND_4D, Fbm, Float, Footprint, Grid, GridError, Perlin};
 use inoise_core::testing::{EDGE_COUNT, edge_coordinates, tolerance};
 use reference::{inoise, reference as quadrature_mean, show};
 
@@ -545,14 +545,78 @@ fn grids_agree_in<T: BatchFloat>(
     Ok(())
 }
 
+/// Footprints from the boxes: box `k`'s low and high corners and two of its other coordinates
+/// as a quadrilateral (a rectangle where those coincide), in 2D and, lifted by the fourth
+/// coordinates, in 3D.
+fn footprints(lo: &[[f64; 4]; 8], hi: &[[f64; 4]; 8]) -> (Vec<Footprint<f64, 2>>, Vec<Footprint<f64, 3>>) {
+    let mut flat = Vec::new();
+    let mut lifted = Vec::new();
+    for (a, b) in lo.iter().zip(hi) {
+        let quad = [[a[0], a[1]], [b[0], a[1] + (b[2] - a[2])], [b[0], b[1]], [a[0] + (b[3] - a[3]), b[1]]];
+        flat.push(Footprint::from_corners(quad));
+        let z = [a[2], a[3], b[2], b[3]];
+        lifted.push(Footprint::from_corners(core::array::from_fn(|k| [quad[k][0], quad[k][1], z[k]])));
+    }
+    (flat, lifted)
+}
+
+/// The footprint batches (`inoise2/3_footprint`, `ifbm2/3_footprint`) on `backend` against the
+/// scalar footprint means, bit for bit, and NaN exactly where a corner is not finite.
+///
+/// # Errors
+/// The first disagreement, replayable.
+pub fn footprints_agree(
+    n: &Perlin,
+    fbm: &Fbm,
+    backend: Backend,
+    lo: &[[f64; 4]; 8],
+    hi: &[[f64; 4]; 8],
+) -> Result<(), String> {
+    let (flat, lifted) = footprints(lo, hi);
+    let batch = Batch::with_backend(n, backend).map_err(|e| e.to_string())?;
+    let fbatch = Batch::with_backend(fbm, backend).map_err(|e| e.to_string())?;
+    let mut out = vec![0.0; flat.len()];
+    let check = |what: &str, out: &[f64], want: &dyn Fn(usize) -> f64, corners: &dyn Fn(usize) -> String| {
+        for (k, &got) in out.iter().enumerate() {
+            if !same_bits(got, want(k)) {
+                return Err(format!(
+                    "{what} ({backend}) footprint {k}: {got:e} vs scalar {:e}\n corners {}",
+                    want(k),
+                    corners(k)
+                ));
+            }
+        }
+        Ok(())
+    };
+    let show2 =
+        |k: usize| flat[k].corners().iter().map(|c| format!("[{}]", show(*c))).collect::<Vec<_>>().join(", ");
+    let show3 = |k: usize| {
+        lifted[k].corners().iter().map(|c| format!("[{}]", show(*c))).collect::<Vec<_>>().join(", ")
+    };
+    batch.inoise2_footprint(&flat, &mut out);
+    check("inoise2_footprint", &out, &|k| n.inoise2_footprint(&flat[k]), &show2)?;
+    for (k, fp) in flat.iter().enumerate() {
+        let finite = fp.corners().iter().flatten().all(|v| v.is_finite());
+        if out[k].is_nan() == finite {
+            return Err(format!("inoise2_footprint = {} for the corners {}", out[k], show2(k)));
+        }
+    }
+    fbatch.ifbm2_footprint(&flat, &mut out);
+    check("ifbm2_footprint", &out, &|k| fbm.ifbm2_footprint(&flat[k]), &show2)?;
+    batch.inoise3_footprint(&lifted, &mut out);
+    check("inoise3_footprint", &out, &|k| n.inoise3_footprint(&lifted[k]), &show3)?;
+    fbatch.ifbm3_footprint(&lifted, &mut out);
+    check("ifbm3_footprint", &out, &|k| fbm.ifbm3_footprint(&lifted[k]), &show3)
+}
+
 /// The backends this CPU and build run, `scalar` first.
 pub fn supported_backends() -> impl Iterator<Item = Backend> {
     Backend::ALL.into_iter().filter(|b| b.is_supported())
 }
 
-/// Lanes of every width (on the active backend) and the batch functions and batch fBm on every
-/// backend this CPU supports give the scalar core's bits, on plain and periodic fields; NaN
-/// exactly where an input is NaN or ±∞.
+/// Lanes of every width (on the active backend) and the batch functions, batch fBm, grids and
+/// footprint batches on every backend this CPU supports give the scalar core's bits, on plain
+/// and periodic fields; NaN exactly where an input is NaN or ±∞.
 ///
 /// # Errors
 /// The first disagreement, replayable.
@@ -570,6 +634,7 @@ pub fn simd_vs_scalar(input: &Boxes) -> Result<(), String> {
         batches_agree(&n, backend, &lo, &hi)?;
         fbm_batches_agree(&fbm, backend, &lo, &hi)?;
         slope_batches_agree(&n, &fbm, backend, &lo, &hi)?;
+        footprints_agree(&n, &fbm, backend, &lo, &hi)?;
     }
     let grid = grid_case(input);
     for backend in supported_backends() {

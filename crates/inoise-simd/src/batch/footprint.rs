@@ -42,8 +42,8 @@ fn footprint_means<T: BatchFloat, const D: usize>(
             else {
                 continue;
             };
-            // `Probes::combine`'s sums, in its order.
-            let (mut sum, mut total) = (0.0, 0.0);
+            // `Probes::combine`'s sums, in its order, from its −0.
+            let (mut sum, mut total) = (-0.0, 0.0);
             for (w, v) in w.iter().zip(v) {
                 sum += w * v;
                 total += w;

@@ -128,13 +128,24 @@ fn supersampled(scene: &Scene, x: usize, y: usize, n: usize, seed: u64) -> f64 {
     acc / (n * n) as f64
 }
 
-/// Shading from the gradient of the mean over the pixel's footprint (the footprint of its four
-/// corners' hits, as figure1's inoise panel takes it).
-fn filtered(scene: &Scene, x: usize, y: usize) -> f64 {
-    if scene.texture_point(x as f64 + 0.5, y as f64 + 0.5).is_none() {
-        return flat();
+/// Shading from the gradient of the mean over each pixel's footprint (the footprint of its
+/// four corners' hits, as figure1's inoise panel takes it), a row at a time through the batch
+/// function; pixels whose centre misses the plane see the flat far field.
+fn filtered(scene: &Scene) -> Vec<f64> {
+    let mut shades = vec![flat(); scene.width * scene.height];
+    let (mut values, mut grads) = (Vec::new(), Vec::new());
+    for (y, row) in shades.chunks_mut(scene.width).enumerate() {
+        let (columns, footprints) = scene.row_footprints(y);
+        values.resize(footprints.len(), 0.0);
+        grads.resize(footprints.len(), [0.0; 2]);
+        inoise::simd::batch::ifbm2_footprint_deriv(scene.fbm(), &footprints, &mut values, &mut grads);
+        for (&x, g) in columns.iter().zip(&grads) {
+            if scene.texture_point(x as f64 + 0.5, y as f64 + 0.5).is_some() {
+                row[x] = shade(*g);
+            }
+        }
     }
-    shade(scene.fbm().ifbm2_footprint_deriv(&scene.footprint(x, y)).1)
+    shades
 }
 
 fn timed(f: impl FnOnce() -> Vec<f64>) -> (Vec<f64>, f64) {
@@ -156,7 +167,7 @@ fn run() -> Result<(), String> {
     let all = 0..scene.height;
     let (point, point_ms) =
         timed(|| render(&scene, all.clone(), &|x, y| point_shade(&scene, x as f64 + 0.5, y as f64 + 0.5)));
-    let (inoise, inoise_ms) = timed(|| render(&scene, all.clone(), &|x, y| filtered(&scene, x, y)));
+    let (inoise, inoise_ms) = timed(|| filtered(&scene));
     let (ss4, ss4_ms) = timed(|| render(&scene, all.clone(), &|x, y| supersampled(&scene, x, y, 4, 4)));
     if !args.json {
         eprintln!("ground truth, {0}×{0} samples per pixel…", args.truth);

@@ -163,29 +163,28 @@ impl Scene {
     /// near parts as the pixel does. A pixel with no corner on the ground sees the far field.
     pub fn inoise(&self) -> Image {
         let mut values = vec![0.0; self.width * self.height];
-        let (mut footprints, mut columns, mut means) = (Vec::new(), Vec::new(), Vec::new());
-        let mut above = self.corner_row(0);
+        let mut means = Vec::new();
         for (y, row) in values.chunks_mut(self.width).enumerate() {
-            let below = self.corner_row(y + 1);
-            footprints.clear();
-            columns.clear();
-            for x in 0..self.width {
-                if [above[x], above[x + 1], below[x], below[x + 1]].iter().any(Option::is_some) {
-                    footprints.push(self.footprint_of(&above, &below, x));
-                    columns.push(x);
-                }
-            }
+            let (columns, footprints) = self.row_footprints(y);
             means.resize(footprints.len(), 0.0);
             inoise::simd::batch::ifbm2_footprint(&self.fbm, &footprints, &mut means);
             for (&x, &m) in columns.iter().zip(&means) {
                 row[x] = m;
             }
-            above = below;
         }
         let ground = (0..self.width * self.height)
             .map(|i| self.hit((i % self.width) as f64 + 0.5, (i / self.width) as f64 + 0.5).is_some())
             .collect();
         Image { values, ground }
+    }
+
+    /// The footprints of row `y`'s pixels with a corner on the ground, and their columns.
+    pub fn row_footprints(&self, y: usize) -> (Vec<usize>, Vec<Footprint<f64, 2>>) {
+        let (above, below) = (self.corner_row(y), self.corner_row(y + 1));
+        (0..self.width)
+            .filter(|&x| [above[x], above[x + 1], below[x], below[x + 1]].iter().any(Option::is_some))
+            .map(|x| (x, self.footprint_of(&above, &below, x)))
+            .unzip()
     }
 
     /// The hits of the pixel corners along row boundary `y`.
@@ -214,13 +213,6 @@ impl Scene {
         let footprint = Footprint::from_corners(corners);
         // `max_probes` was checked by `with_max_probes`; the default is valid.
         footprint.with_max_probes(self.max_probes).unwrap_or(footprint)
-    }
-
-    /// Pixel `(x, y)`'s footprint, for renderings other than the texture value.
-    #[allow(dead_code)] // used by examples/bump, not by tests/suite/figure1.rs
-    pub fn footprint(&self, x: usize, y: usize) -> Footprint<f64, 2> {
-        let hit = |cx: usize, cy: usize| self.hit(cx as f64, cy as f64);
-        self.footprint_from([hit(x, y), hit(x + 1, y), hit(x + 1, y + 1), hit(x, y + 1)], x)
     }
 
     /// Texture coordinates seen at image point `(px, py)`, if the ray meets the plane.

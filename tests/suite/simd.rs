@@ -409,6 +409,36 @@ fn footprint_batches_give_the_scalar_bits_on_every_backend() {
         assert_eq!(bits(&fa), bits(&want), "{b}: ifbm2_footprint");
         let want: Vec<f64> = fp3.iter().map(|fp| f.ifbm3_footprint(fp)).collect();
         assert_eq!(bits(&fa3), bits(&want), "{b}: ifbm3_footprint");
+        // Gradients: values and every component, f64 and f32.
+        let (mut v, mut g) = (vec![0.0; quads.len()], vec![[0.0; 2]; quads.len()]);
+        Batch::with_backend(&n, b).unwrap().inoise2_footprint_deriv(&fp2, &mut v, &mut g);
+        for (k, fp) in fp2.iter().enumerate() {
+            let (wv, wg) = n.inoise2_footprint_deriv(fp);
+            assert_eq!(
+                (v[k].to_bits(), g[k].map(f64::to_bits)),
+                (wv.to_bits(), wg.map(f64::to_bits)),
+                "{b}: inoise2_footprint_deriv {k}"
+            );
+        }
+        Batch::with_backend(&f, b).unwrap().ifbm2_footprint_deriv(&fp2, &mut v, &mut g);
+        for (k, fp) in fp2.iter().enumerate() {
+            let (wv, wg) = f.ifbm2_footprint_deriv(fp);
+            assert_eq!(
+                (v[k].to_bits(), g[k].map(f64::to_bits)),
+                (wv.to_bits(), wg.map(f64::to_bits)),
+                "{b}: ifbm2_footprint_deriv {k}"
+            );
+        }
+        let (mut v32, mut g32) = (vec![0.0f32; quads.len()], vec![[0.0f32; 2]; quads.len()]);
+        Batch::with_backend(&f, b).unwrap().ifbm2_footprint_deriv(&fp2f, &mut v32, &mut g32);
+        for (k, fp) in fp2f.iter().enumerate() {
+            let (wv, wg) = f.ifbm2_footprint_deriv(fp);
+            assert_eq!(
+                (v32[k].to_bits(), g32[k].map(f32::to_bits)),
+                (wv.to_bits(), wg.map(f32::to_bits)),
+                "{b}: ifbm2_footprint_deriv f32 {k}"
+            );
+        }
     }
     // The free functions take the active backend.
     let mut free = vec![0.0; quads.len()];

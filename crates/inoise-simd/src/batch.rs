@@ -12,7 +12,10 @@
 pub(crate) mod entry;
 mod footprint;
 
-pub use footprint::{ifbm2_footprint, ifbm3_footprint, inoise2_footprint, inoise3_footprint};
+pub use footprint::{
+    ifbm2_footprint, ifbm2_footprint_deriv, ifbm3_footprint, inoise2_footprint, inoise2_footprint_deriv,
+    inoise3_footprint,
+};
 
 use inoise_core::{Fbm, Float, Perlin};
 

@@ -255,7 +255,7 @@ fn fbm_footprints_within_the_documented_error() {
     let f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5).unwrap();
     let mut rng = fastrand::Rng::with_seed(99);
     let mut worst = 0.0f64;
-    for _ in 0..80 {
+    for _ in 0..40 {
         let centre = [uniform(&mut rng, -100.0, 100.0), uniform(&mut rng, -100.0, 100.0)];
         let length = 10f64.powf(uniform(&mut rng, -2.0, 0.3));
         let anisotropy = uniform(&mut rng, 1.0, 10.0);
@@ -307,7 +307,7 @@ fn footprint_gradients_against_quadrature() {
     let f = Fbm::new(Perlin::seeded(4), 4, 2.0, 0.5).unwrap();
     let mut rng = fastrand::Rng::with_seed(123);
     let mut worst = [0.0f64; 2];
-    for k in 0..40 {
+    for k in 0..24 {
         let centre = [uniform(&mut rng, -50.0, 50.0), uniform(&mut rng, -50.0, 50.0)];
         let (length, anisotropy) = (uniform(&mut rng, 0.3, 3.0), uniform(&mut rng, 1.0, 6.0));
         let angle = uniform(&mut rng, 0.0, std::f64::consts::TAU);

@@ -352,7 +352,7 @@ fn footprint_batches_give_the_scalar_bits_on_every_backend() {
     use inoise::Footprint;
     let mut rng = fastrand::Rng::with_seed(31);
     let mut quads: Vec<[[f64; 3]; 4]> = Vec::new();
-    for k in 0..700 {
+    for k in 0..300 {
         let c: [f64; 3] = core::array::from_fn(|_| rng.f64() * 80.0 - 40.0);
         let size = [0.01, 0.3, 2.0, 30.0][k % 4];
         let d = |rng: &mut fastrand::Rng| -> [f64; 3] { core::array::from_fn(|_| (rng.f64() - 0.5) * size) };

@@ -547,34 +547,35 @@ fn grids_agree_in<T: BatchFloat>(
 
 /// Footprints from the boxes: box `k`'s low and high corners and two of its other coordinates
 /// as a quadrilateral (a rectangle where those coincide), in 2D and, lifted by the fourth
-/// coordinates, in 3D.
+/// coordinates, in 3D. At most 4 probes each: agreement does not depend on their number, and
+/// every input checks every backend.
 fn footprints(lo: &[[f64; 4]; 8], hi: &[[f64; 4]; 8]) -> (Vec<Footprint<f64, 2>>, Vec<Footprint<f64, 3>>) {
+    let few = |fp: Footprint<f64, 2>| fp.with_max_probes(4).unwrap_or(fp);
+    let few3 = |fp: Footprint<f64, 3>| fp.with_max_probes(4).unwrap_or(fp);
     let mut flat = Vec::new();
     let mut lifted = Vec::new();
     for (a, b) in lo.iter().zip(hi) {
         let quad = [[a[0], a[1]], [b[0], a[1] + (b[2] - a[2])], [b[0], b[1]], [a[0] + (b[3] - a[3]), b[1]]];
-        flat.push(Footprint::from_corners(quad));
+        flat.push(few(Footprint::from_corners(quad)));
         let z = [a[2], a[3], b[2], b[3]];
-        lifted.push(Footprint::from_corners(core::array::from_fn(|k| [quad[k][0], quad[k][1], z[k]])));
+        lifted.push(few3(Footprint::from_corners(core::array::from_fn(|k| [quad[k][0], quad[k][1], z[k]]))));
     }
     (flat, lifted)
 }
 
-/// The footprint batches (`inoise2/3_footprint`, `ifbm2/3_footprint`) on `backend` against the
+/// The footprint batches (`inoise2_footprint`, `inoise3_footprint`) on `backend` against the
 /// scalar footprint means, bit for bit, and NaN exactly where a corner is not finite.
 ///
 /// # Errors
 /// The first disagreement, replayable.
 pub fn footprints_agree(
     n: &Perlin,
-    fbm: &Fbm,
     backend: Backend,
     lo: &[[f64; 4]; 8],
     hi: &[[f64; 4]; 8],
 ) -> Result<(), String> {
     let (flat, lifted) = footprints(lo, hi);
     let batch = Batch::with_backend(n, backend).map_err(|e| e.to_string())?;
-    let fbatch = Batch::with_backend(fbm, backend).map_err(|e| e.to_string())?;
     let mut out = vec![0.0; flat.len()];
     let check = |what: &str, out: &[f64], want: &dyn Fn(usize) -> f64, corners: &dyn Fn(usize) -> String| {
         for (k, &got) in out.iter().enumerate() {
@@ -601,12 +602,10 @@ pub fn footprints_agree(
             return Err(format!("inoise2_footprint = {} for the corners {}", out[k], show2(k)));
         }
     }
-    fbatch.ifbm2_footprint(&flat, &mut out);
-    check("ifbm2_footprint", &out, &|k| fbm.ifbm2_footprint(&flat[k]), &show2)?;
+    // fBm footprints share the gathering and combining with these, their boxes being the fBm
+    // batches checked beside this; tests/suite/simd.rs compares them too.
     batch.inoise3_footprint(&lifted, &mut out);
-    check("inoise3_footprint", &out, &|k| n.inoise3_footprint(&lifted[k]), &show3)?;
-    fbatch.ifbm3_footprint(&lifted, &mut out);
-    check("ifbm3_footprint", &out, &|k| fbm.ifbm3_footprint(&lifted[k]), &show3)
+    check("inoise3_footprint", &out, &|k| n.inoise3_footprint(&lifted[k]), &show3)
 }
 
 /// The backends this CPU and build run, `scalar` first.
@@ -634,7 +633,7 @@ pub fn simd_vs_scalar(input: &Boxes) -> Result<(), String> {
         batches_agree(&n, backend, &lo, &hi)?;
         fbm_batches_agree(&fbm, backend, &lo, &hi)?;
         slope_batches_agree(&n, &fbm, backend, &lo, &hi)?;
-        footprints_agree(&n, &fbm, backend, &lo, &hi)?;
+        footprints_agree(&n, backend, &lo, &hi)?;
     }
     let grid = grid_case(input);
     for backend in supported_backends() {

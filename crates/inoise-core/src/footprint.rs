@@ -175,6 +175,18 @@ impl<T: Float, const D: usize> Footprint<T, D> {
     pub const fn corners(&self) -> [[f64; D]; 4] {
         self.corners
     }
+
+    /// Whether every corner is finite (otherwise the footprint's means are NaN).
+    ///
+    /// ```
+    /// use inoise_core::Footprint;
+    /// assert!(Footprint::from_corners([[0.0f64, 1.0]; 4]).is_finite());
+    /// assert!(!Footprint::from_corners([[0.0f64, f64::NAN]; 4]).is_finite());
+    /// ```
+    #[must_use]
+    pub fn is_finite(&self) -> bool {
+        self.corners.iter().flatten().all(|v| v.is_finite())
+    }
 }
 
 /// One box of a footprint's mean: the mean is `Σ weight · inoise(lo, hi)` over its probes.
@@ -698,6 +710,31 @@ fn tilted<const D: usize>(
     }
 }
 
+/// A footprint's mean from its probes' means: NaN if a corner is not finite.
+fn footprint_mean<T: Float, const D: usize>(
+    footprint: &Footprint<T, D>,
+    probes: impl FnOnce() -> Probes<D>,
+    mean: impl FnMut(&Probe<D>) -> f64,
+) -> T {
+    if !footprint.is_finite() {
+        return T::from_f64(f64::NAN);
+    }
+    T::from_f64(probes().combine(mean))
+}
+
+/// [`footprint_mean`] with the gradient: NaN on every component if a corner is not finite.
+fn footprint_mean_deriv<T: Float, const D: usize>(
+    footprint: &Footprint<T, D>,
+    probes: impl FnOnce() -> Probes<D>,
+    mean: impl FnMut(&Probe<D>) -> (f64, [f64; D]),
+) -> (T, [T; D]) {
+    if !footprint.is_finite() {
+        return (T::from_f64(f64::NAN), [T::from_f64(f64::NAN); D]);
+    }
+    let (v, g) = probes().combine_deriv(mean);
+    (T::from_f64(v), g.map(T::from_f64))
+}
+
 /// The sensitivity of one octave of unit cells to a footprint of extent `x` cells: a
 /// footprint well inside a cell sees the noise as nearly linear, where shape barely matters.
 fn cell_sensitivity(x: f64) -> f64 {
@@ -734,10 +771,7 @@ impl Perlin {
     /// ```
     #[must_use]
     pub fn inoise2_footprint<T: Float>(&self, footprint: &Footprint<T, 2>) -> T {
-        if !footprint.corners.iter().flatten().all(|v| v.is_finite()) {
-            return T::from_f64(f64::NAN);
-        }
-        T::from_f64(self.footprint_probes(footprint).combine(|p| self.inoise2(p.lo, p.hi)))
+        footprint_mean(footprint, || self.footprint_probes(footprint), |p| self.inoise2(p.lo, p.hi))
     }
 
     /// [`Perlin::inoise2_footprint`] and its gradient: the derivative of the mean for a shift
@@ -752,11 +786,11 @@ impl Perlin {
     /// ```
     #[must_use]
     pub fn inoise2_footprint_deriv<T: Float>(&self, footprint: &Footprint<T, 2>) -> (T, [T; 2]) {
-        if !footprint.corners.iter().flatten().all(|v| v.is_finite()) {
-            return (T::from_f64(f64::NAN), [T::from_f64(f64::NAN); 2]);
-        }
-        let (v, g) = self.footprint_probes(footprint).combine_deriv(|p| self.inoise2_deriv(p.lo, p.hi));
-        (T::from_f64(v), g.map(T::from_f64))
+        footprint_mean_deriv(
+            footprint,
+            || self.footprint_probes(footprint),
+            |p| self.inoise2_deriv(p.lo, p.hi),
+        )
     }
 
     /// The mean of [`noise3`](Self::noise3) over a footprint in 3D (a surface patch of a solid
@@ -772,10 +806,7 @@ impl Perlin {
     /// ```
     #[must_use]
     pub fn inoise3_footprint<T: Float>(&self, footprint: &Footprint<T, 3>) -> T {
-        if !footprint.corners.iter().flatten().all(|v| v.is_finite()) {
-            return T::from_f64(f64::NAN);
-        }
-        T::from_f64(self.footprint_probes(footprint).combine(|p| self.inoise3(p.lo, p.hi)))
+        footprint_mean(footprint, || self.footprint_probes(footprint), |p| self.inoise3(p.lo, p.hi))
     }
 }
 
@@ -819,10 +850,7 @@ impl Fbm {
     /// ```
     #[must_use]
     pub fn ifbm2_footprint<T: Float>(&self, footprint: &Footprint<T, 2>) -> T {
-        if !footprint.corners.iter().flatten().all(|v| v.is_finite()) {
-            return T::from_f64(f64::NAN);
-        }
-        T::from_f64(self.footprint_probes(footprint).combine(|p| self.ifbm2(p.lo, p.hi)))
+        footprint_mean(footprint, || self.footprint_probes(footprint), |p| self.ifbm2(p.lo, p.hi))
     }
 
     /// [`Fbm::ifbm2_footprint`] and its gradient, as [`Perlin::inoise2_footprint_deriv`]:
@@ -839,11 +867,7 @@ impl Fbm {
     /// ```
     #[must_use]
     pub fn ifbm2_footprint_deriv<T: Float>(&self, footprint: &Footprint<T, 2>) -> (T, [T; 2]) {
-        if !footprint.corners.iter().flatten().all(|v| v.is_finite()) {
-            return (T::from_f64(f64::NAN), [T::from_f64(f64::NAN); 2]);
-        }
-        let (v, g) = self.footprint_probes(footprint).combine_deriv(|p| self.ifbm2_deriv(p.lo, p.hi));
-        (T::from_f64(v), g.map(T::from_f64))
+        footprint_mean_deriv(footprint, || self.footprint_probes(footprint), |p| self.ifbm2_deriv(p.lo, p.hi))
     }
 
     /// The mean of [`Fbm::fbm3`] over a footprint in 3D, as [`Perlin::inoise3_footprint`].
@@ -857,9 +881,6 @@ impl Fbm {
     /// ```
     #[must_use]
     pub fn ifbm3_footprint<T: Float>(&self, footprint: &Footprint<T, 3>) -> T {
-        if !footprint.corners.iter().flatten().all(|v| v.is_finite()) {
-            return T::from_f64(f64::NAN);
-        }
-        T::from_f64(self.footprint_probes(footprint).combine(|p| self.ifbm3(p.lo, p.hi)))
+        footprint_mean(footprint, || self.footprint_probes(footprint), |p| self.ifbm3(p.lo, p.hi))
     }
 }

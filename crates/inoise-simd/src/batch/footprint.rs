@@ -76,7 +76,7 @@ fn footprint_means<T: BatchFloat, const D: usize>(
         }
     };
     for (index, fp) in footprints.iter().enumerate() {
-        if !fp.corners().iter().flatten().all(|v| v.is_finite()) {
+        if !fp.is_finite() {
             if let Some(o) = out.get_mut(index) {
                 *o = T::from_f64(f64::NAN);
             }

@@ -87,8 +87,9 @@ fn run() -> Result<(), String> {
     let start = Instant::now();
     let per_texel = spec.box_filtered_per_texel(&fbm);
     let per_texel_ms = start.elapsed().as_secs_f64() * 1e3;
-    if per_texel.iter().zip(&boxed).any(|(a, b)| a.to_bits() != b.to_bits()) {
-        return Err("the grid bake and the per-texel ifbm2 calls disagree".into());
+    // The grid bake shares each row's sums between its texels, so it rounds differently.
+    if per_texel.iter().zip(&boxed).any(|(a, b)| (a - b).abs() > 1e-12) {
+        return Err("the grid bake and the per-texel ifbm2 calls disagree by more than 1e-12".into());
     }
     let start = Instant::now();
     let point = spec.point_sampled(&fbm);
@@ -103,7 +104,7 @@ fn run() -> Result<(), String> {
         println!("wrote {} (left: box-filtered, right: point-sampled)", path.display());
     }
     println!(
-        "box-filtered {box_ms:.0} ms through grid::ifbm2 ({per_texel_ms:.0} ms as per-texel ifbm2 calls, the same bits), point-sampled {point_ms:.0} ms"
+        "box-filtered {box_ms:.0} ms through grid::ifbm2 ({per_texel_ms:.0} ms as per-texel ifbm2 calls, within 1e-12), point-sampled {point_ms:.0} ms"
     );
     if args.truth > 0 {
         let truth = spec.supersampled(&fbm, args.truth);

@@ -63,7 +63,7 @@ impl Spec {
         Ok(out)
     }
 
-    /// [`Spec::box_filtered`] texel by texel through `Fbm::ifbm2`: the same values.
+    /// [`Spec::box_filtered`] texel by texel through `Fbm::ifbm2`: the same values, to rounding.
     pub fn box_filtered_per_texel(&self, fbm: &Fbm) -> Vec<f64> {
         self.texels(|lo, hi| fbm.ifbm2(lo, hi))
     }

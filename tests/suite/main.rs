@@ -32,4 +32,6 @@ mod properties;
 #[cfg(not(inoise_emulated))]
 mod quadrature;
 #[cfg(not(inoise_emulated))]
+mod texels;
+#[cfg(not(inoise_emulated))]
 mod tile;

@@ -297,18 +297,19 @@ fn grids_panic_on_an_output_of_another_length() {
     inoise::simd::grid::inoise3(&Perlin::improved(), &grid, &mut out);
 }
 
-/// Every grid function against the pointwise functions, bit for bit, on every backend
+/// Every grid function against the pointwise functions on every backend, bit for bit (the
+/// texel means: the scalar backend's bits, and the pointwise means to rounding)
 /// (`inoise_props::grids_agree`, also run by the `simd_vs_scalar` fuzz target): steps of a
 /// fraction of a cell, several cells and several periods, negative ones, rows shorter and
 /// longer than a block (and than the 64-element stage), origins at the shared edge cases
 /// (huge, NaN, ±∞, tiny negatives), plain and periodic fields.
 #[test]
-fn grids_give_the_pointwise_bits_on_every_backend() {
+fn grids_give_the_pointwise_values_on_every_backend() {
     use inoise_props::{GridCase, grids_agree};
     let mut rng = fastrand::Rng::with_seed(31);
     // Long rows (past a block and the 64-element stage) with steps within a few cells; short
     // ones with steps of several cells and of whole periods (texels that large take the
-    // scalar core's large-box path on every backend, and cost accordingly).
+    // large-box strategies, and cost accordingly).
     let fine = [0.125, -0.3, 0.625, -1e-3];
     let coarse = [1.7, -3.0, 256.25];
     let mut shapes: Vec<([f64; 3], [usize; 3])> = Vec::new();

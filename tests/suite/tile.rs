@@ -17,9 +17,14 @@ fn the_texture_wraps() {
         let spec = Spec { size: 24, period, octaves: 5, seed, gain: 0.5 };
         let fbm = spec.fbm().unwrap();
         let values = spec.box_filtered(&fbm).unwrap();
-        // The grid bake is the per-texel `ifbm2`, bit for bit.
+        // The grid bake is the per-texel `ifbm2` to rounding (separable sums, another order).
         let per_texel = spec.box_filtered_per_texel(&fbm);
-        assert!(values.iter().zip(&per_texel).all(|(a, b)| a.to_bits() == b.to_bits()), "period {period}");
+        for (k, (a, b)) in values.iter().zip(&per_texel).enumerate() {
+            assert!(
+                (a - b).abs() <= tolerance::MEAN_F64,
+                "period {period} texel {k}: grid {a:e} vs ifbm2 {b:e}"
+            );
+        }
         // The column after the last one (x from P to P + P/N) is the first column.
         for y in 0..spec.size {
             let (y0, y1) = spec.texel(y);

@@ -14,6 +14,13 @@ pub enum GridError {
     NonFiniteStep(usize),
     /// The number of points, the product of the sizes, does not fit in `usize`.
     TooLarge,
+    /// An output slice does not have one element per point of the grid.
+    OutputLength {
+        /// The grid's number of points.
+        expected: usize,
+        /// The slice's length.
+        found: usize,
+    },
 }
 
 impl fmt::Display for GridError {
@@ -22,6 +29,9 @@ impl fmt::Display for GridError {
             Self::ZeroStep(a) => write!(f, "grid step on axis {a} is zero"),
             Self::NonFiniteStep(a) => write!(f, "grid step on axis {a} is not finite"),
             Self::TooLarge => write!(f, "grid has more points than usize can count"),
+            Self::OutputLength { expected, found } => {
+                write!(f, "the grid has {expected} elements but the output has {found}")
+            }
         }
     }
 }

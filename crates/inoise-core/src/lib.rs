@@ -137,6 +137,7 @@ mod tables;
 mod tables3;
 #[cfg(any(test, feature = "testing"))]
 pub mod testing;
+mod texels;
 
 pub use fade::Fade;
 pub use fbm::{Fbm, FbmError, Octave, Octaves};

@@ -372,7 +372,7 @@ impl Perlin {
 
     /// `Σ_L Σ_k g_k(L) Ψ̂_k(L_k) Π_{e≠k} Ŵ_e(L_e)` for per-axis weights of any size, by the
     /// cheapest strategy for them.
-    fn contract_axes<const D: usize>(&self, axes: &[AxisWeights; D], accel: Accel<'_>) -> f64 {
+    pub(crate) fn contract_axes<const D: usize>(&self, axes: &[AxisWeights; D], accel: Accel<'_>) -> f64 {
         if self.is_periodic_in::<D>() {
             // The tables and the small-box kernel step through residues mod 256; the general
             // sums take each point's residue as given.

@@ -170,6 +170,27 @@ pub fn same_bits(got: f64, want: f64) -> bool {
     got.to_bits() == want.to_bits() || (got.is_nan() && want.is_nan())
 }
 
+/// Whether a grid's texel mean `got` agrees with the pointwise mean `want` of the same texel:
+/// both NaN, or in `f64` within [`tolerance::MEAN_F64`] (the contract's bound for a mean;
+/// the two differ by the rounding of two orders of one sum), in `f32` the same value or a
+/// neighbour (each rounds an `f64` mean that close to the other's once).
+#[must_use]
+pub fn texel_mean_agrees<T: Float>(got: T, want: T) -> bool {
+    let (g, w) = (got.to_f64(), want.to_f64());
+    if g.is_nan() || w.is_nan() {
+        return g.is_nan() && w.is_nan();
+    }
+    if core::mem::size_of::<T>() == 8 {
+        return (g - w).abs() <= tolerance::MEAN_F64;
+    }
+    #[allow(clippy::cast_possible_truncation)]
+    let order = |v: f64| {
+        let bits = i64::from((v as f32).to_bits());
+        if bits < 0x8000_0000 { bits } else { 0x8000_0000 - bits }
+    };
+    (order(g) - order(w)).abs() <= 1
+}
+
 /// Every lane of every lane function against the scalar core, bit for bit: lane `i` takes
 /// box `(start + i) mod len` of `lo`/`hi` (4D corners; lower dimensions use leading axes).
 ///
@@ -451,8 +472,11 @@ pub fn grid_case(input: &Boxes) -> GridCase {
 
 /// Every grid function of `inoise::simd::grid` (values and derivatives, `Perlin` and `Fbm`,
 /// 2D and 3D) on `backend`, in `f64` and in `f32` (the case's origin and step rounded to
-/// `f32`), against the pointwise functions over [`Grid::points`] and [`Grid::cells`], bit for
-/// bit. A step [`Grid::new`] refuses must be refused with the axis it names.
+/// `f32`), against the pointwise functions over [`Grid::points`] and [`Grid::cells`]: bit for
+/// bit, except the texel means (`inoise*_grid`, `ifbm*_grid`), separable sums in another
+/// order, which must give the scalar backend's bits and agree with the pointwise means as
+/// [`texel_mean_agrees`] says. A step [`Grid::new`] refuses must be refused with the axis it
+/// names.
 ///
 /// # Errors
 /// The first disagreement, replayable.
@@ -474,6 +498,8 @@ fn grids_agree_in<T: BatchFloat>(
     let bits = 8 * core::mem::size_of::<T>();
     let batch = Batch::with_backend(n, backend).map_err(|e| e.to_string())?;
     let fbatch = Batch::with_backend(fbm, backend).map_err(|e| e.to_string())?;
+    let scalar = Batch::with_backend(n, Backend::Scalar).map_err(|e| e.to_string())?;
+    let fscalar = Batch::with_backend(fbm, Backend::Scalar).map_err(|e| e.to_string())?;
     macro_rules! dim {
         ($d:literal, $($grid:ident, $b:ident, $scalar:ident, $iter:ident, $kind:tt);* $(;)?) => {{
             let bad = |s: &T| !s.to_f64().is_finite() || s.to_f64() == 0.0;
@@ -504,6 +530,23 @@ fn grids_agree_in<T: BatchFloat>(
                 }
             }
         }};
+        (@ mean, $grid:ident, $len:ident, $fail:ident, $name:ident, $b:ident, $scalar:ident, $iter:ident, $d:literal) => {{
+            let mut out = vec![T::default(); $len];
+            $b.$name(&$grid, &mut out);
+            let mut on_scalar = vec![T::default(); $len];
+            dim!(@ scalar, $b).$name(&$grid, &mut on_scalar);
+            for (k, ((x, got), reference)) in $grid.$iter().zip(&out).zip(&on_scalar).enumerate() {
+                let want = dim!(@ call, $b, $scalar, $iter, x);
+                if !same_bits(got.to_f64(), reference.to_f64()) {
+                    return Err($fail(stringify!($name), k, format!("{:e}", got.to_f64()), format!("{:e} (the scalar backend's grid)", reference.to_f64())));
+                }
+                if !texel_mean_agrees(*got, want) {
+                    return Err($fail(stringify!($name), k, format!("{:e}", got.to_f64()), format!("{:e}", want.to_f64())));
+                }
+            }
+        }};
+        (@ scalar, batch) => { scalar };
+        (@ scalar, fbatch) => { fscalar };
         (@ slope, $grid:ident, $len:ident, $fail:ident, $name:ident, $b:ident, $scalar:ident, $iter:ident, $d:literal) => {{
             let (mut values, mut grads) = (vec![T::default(); $len], vec![[T::default(); $d]; $len]);
             $b.$name(&$grid, &mut values, &mut grads);
@@ -524,9 +567,9 @@ fn grids_agree_in<T: BatchFloat>(
     }
     dim!(2,
         noise2_grid, batch, noise2, points, value;
-        inoise2_grid, batch, inoise2, cells, value;
+        inoise2_grid, batch, inoise2, cells, mean;
         fbm2_grid, fbatch, fbm2, points, value;
-        ifbm2_grid, fbatch, ifbm2, cells, value;
+        ifbm2_grid, fbatch, ifbm2, cells, mean;
         noise2_deriv_grid, batch, noise2_deriv, points, slope;
         inoise2_deriv_grid, batch, inoise2_deriv, cells, slope;
         fbm2_deriv_grid, fbatch, fbm2_deriv, points, slope;
@@ -534,9 +577,9 @@ fn grids_agree_in<T: BatchFloat>(
     );
     dim!(3,
         noise3_grid, batch, noise3, points, value;
-        inoise3_grid, batch, inoise3, cells, value;
+        inoise3_grid, batch, inoise3, cells, mean;
         fbm3_grid, fbatch, fbm3, points, value;
-        ifbm3_grid, fbatch, ifbm3, cells, value;
+        ifbm3_grid, fbatch, ifbm3, cells, mean;
         noise3_deriv_grid, batch, noise3_deriv, points, slope;
         inoise3_deriv_grid, batch, inoise3_deriv, cells, slope;
         fbm3_deriv_grid, fbatch, fbm3_deriv, points, slope;

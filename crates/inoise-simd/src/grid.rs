@@ -3,22 +3,25 @@
 //! grid's storage order (`x` fastest), on [`Backend::active`](crate::Backend::active) or (the
 //! `*_grid` methods of [`Batch`]) a backend you choose.
 //!
-//! The results are the pointwise functions' bits on every backend: `noise3(&n, &grid, out)`
-//! gives `out[k] == n.noise3(p)` for the `k`-th point `p` of [`Grid::points`], and
-//! `inoise3(&n, &grid, out)` gives `out[k] == n.inoise3(lo, hi)` for the `k`-th texel
-//! `(lo, hi)` of [`Grid::cells`]; the same for the fBm functions with [`Fbm::fbm3`] and
-//! [`Fbm::ifbm3`], and for the derivatives. Each function panics only if an output slice's
-//! length is not the grid's.
+//! The points are the pointwise functions' bits on every backend: `noise3(&n, &grid, out)`
+//! gives `out[k] == n.noise3(p)` for the `k`-th point `p` of [`Grid::points`], the same for
+//! [`Fbm::fbm3`] and for the derivatives, points and texels. The texel means (`inoise2`,
+//! `inoise3`, `ifbm2`, `ifbm3`) are the scalar core's separable sums
+//! ([`Perlin::inoise2_grid`], [`Fbm::ifbm2_grid`] and the 3D ones), which share each row's
+//! sums between its texels: the same bits on every backend and platform, within
+//! `inoise_core::testing::tolerance::MEAN_F64` of `n.inoise3(lo, hi)` for the `k`-th texel
+//! `(lo, hi)` of [`Grid::cells`] in `f64` (in `f32`, that value or its neighbour). Each
+//! function panics only if an output slice's length is not the grid's.
 //!
 //! ```
 //! use inoise_core::{Grid, Perlin};
 //! let n = Perlin::improved();
 //! // A 256 × 256 texture over 32 × 32 cells: each value the exact mean over its texel.
-//! let grid = Grid::new([0.0f32; 2], [0.125; 2], [256, 256])?;
-//! let mut texture = vec![0.0f32; grid.len()];
+//! let grid = Grid::new([0.0f64; 2], [0.125; 2], [256, 256])?;
+//! let mut texture = vec![0.0; grid.len()];
 //! inoise_simd::grid::inoise2(&n, &grid, &mut texture);
 //! let (lo, hi) = grid.cell([17, 3]);
-//! assert_eq!(texture[17 + 256 * 3], n.inoise2(lo, hi));
+//! assert!((texture[17 + 256 * 3] - n.inoise2(lo, hi)).abs() < 1e-12);
 //! # Ok::<(), inoise_core::GridError>(())
 //! ```
 
@@ -35,10 +38,10 @@ fn check(what: &str, grid: usize, out: usize) {
 /// `$entry`, the pointwise `$scalar` over the grid's `$iter` (`points` or `cells`, bound to
 /// `$pat` and passed as `$args`).
 macro_rules! value_grids {
-    ($field:ident, $make:literal; $(($name:ident, $method:ident, $entry:ident, $d:literal, $scalar:ident, $iter:literal, $pat:literal, $args:literal)),* $(,)?) => {
+    ($field:ident, $make:literal; $(($name:ident, $method:ident, $entry:ident, $d:literal, $scalar:ident, $iter:literal, $pat:literal, $args:literal, $pre:literal, $post:literal)),* $(,)?) => {
         impl Batch<'_, $field> {
             $(
-                #[doc = concat!("[`", stringify!($field), "::", stringify!($scalar), "`] over every ", $iter, " of `grid` into `out`, in the grid's order: [`grid::", stringify!($name), "`](crate::grid::", stringify!($name), ") on this backend.\n\n```\nuse inoise_core::{Fbm, Grid, Perlin};\nuse inoise_simd::{Backend, Batch};\n", $make, "\nlet grid = Grid::new([-0.3f64; ", stringify!($d), "], [0.375; ", stringify!($d), "], [7; ", stringify!($d), "])?;\nlet mut out = vec![0.0; grid.len()];\nBatch::with_backend(&n, Backend::Scalar)?.", stringify!($method), "(&grid, &mut out);\nassert!(grid.", $iter, "s().zip(&out).all(|(", $pat, ", &v)| v == n.", stringify!($scalar), "(", $args, ")));\n# Ok::<(), Box<dyn std::error::Error>>(())\n```\n\n# Panics\nIf `out.len() != grid.len()`.")]
+                #[doc = concat!("[`", stringify!($field), "::", stringify!($scalar), "`] over every ", $iter, " of `grid` into `out`, in the grid's order: [`grid::", stringify!($name), "`](crate::grid::", stringify!($name), ") on this backend.\n\n```\nuse inoise_core::{Fbm, Grid, Perlin};\nuse inoise_simd::{Backend, Batch};\n", $make, "\nlet grid = Grid::new([-0.3f64; ", stringify!($d), "], [0.375; ", stringify!($d), "], [7; ", stringify!($d), "])?;\nlet mut out = vec![0.0; grid.len()];\nBatch::with_backend(&n, Backend::Scalar)?.", stringify!($method), "(&grid, &mut out);\nassert!(grid.", $iter, "s().zip(&out).all(|(", $pat, ", &v)| ", $pre, "n.", stringify!($scalar), "(", $args, ")", $post, "));\n# Ok::<(), Box<dyn std::error::Error>>(())\n```\n\n# Panics\nIf `out.len() != grid.len()`.")]
                 pub fn $method<T: BatchFloat>(&self, grid: &Grid<T, $d>, out: &mut [T]) {
                     check(stringify!($name), grid.len(), out.len());
                     T::$entry(self.backend, self.field, grid, out);
@@ -47,7 +50,7 @@ macro_rules! value_grids {
         }
 
         $(
-            #[doc = concat!("[`", stringify!($field), "::", stringify!($scalar), "`] over every ", $iter, " of `grid` into `out`, in the grid's order, on [`Backend::active`](crate::Backend::active).\n\n```\nuse inoise_core::{Fbm, Grid, Perlin};\n", $make, "\nlet grid = Grid::new([0.1f32; ", stringify!($d), "], [0.125; ", stringify!($d), "], [9; ", stringify!($d), "])?;\nlet mut out = vec![0.0; grid.len()];\ninoise_simd::grid::", stringify!($name), "(&n, &grid, &mut out);\nassert!(grid.", $iter, "s().zip(&out).all(|(", $pat, ", &v)| v == n.", stringify!($scalar), "(", $args, ")));\n# Ok::<(), Box<dyn std::error::Error>>(())\n```\n\n# Panics\nIf `out.len() != grid.len()`.")]
+            #[doc = concat!("[`", stringify!($field), "::", stringify!($scalar), "`] over every ", $iter, " of `grid` into `out`, in the grid's order, on [`Backend::active`](crate::Backend::active).\n\n```\nuse inoise_core::{Fbm, Grid, Perlin};\n", $make, "\nlet grid = Grid::new([0.1f32; ", stringify!($d), "], [0.125; ", stringify!($d), "], [9; ", stringify!($d), "])?;\nlet mut out = vec![0.0; grid.len()];\ninoise_simd::grid::", stringify!($name), "(&n, &grid, &mut out);\nassert!(grid.", $iter, "s().zip(&out).all(|(", $pat, ", &v)| ", $pre, "n.", stringify!($scalar), "(", $args, ")", $post, "));\n# Ok::<(), Box<dyn std::error::Error>>(())\n```\n\n# Panics\nIf `out.len() != grid.len()`.")]
             pub fn $name<T: BatchFloat>(field: &$field, grid: &Grid<T, $d>, out: &mut [T]) {
                 Batch::new(field).$method(grid, out);
             }
@@ -79,17 +82,17 @@ macro_rules! slope_grids {
 }
 
 value_grids!(Perlin, "let n = Perlin::improved();";
-    (noise2, noise2_grid, noise2_grid, 2, noise2, "point", "p", "p"),
-    (noise3, noise3_grid, noise3_grid, 3, noise3, "point", "p", "p"),
-    (inoise2, inoise2_grid, inoise2_grid, 2, inoise2, "cell", "(lo, hi)", "lo, hi"),
-    (inoise3, inoise3_grid, inoise3_grid, 3, inoise3, "cell", "(lo, hi)", "lo, hi"),
+    (noise2, noise2_grid, noise2_grid, 2, noise2, "point", "p", "p", "v == ", ""),
+    (noise3, noise3_grid, noise3_grid, 3, noise3, "point", "p", "p", "v == ", ""),
+    (inoise2, inoise2_grid, inoise2_grid, 2, inoise2, "cell", "(lo, hi)", "lo, hi", "(v - ", ").abs() < 1e-6"),
+    (inoise3, inoise3_grid, inoise3_grid, 3, inoise3, "cell", "(lo, hi)", "lo, hi", "(v - ", ").abs() < 1e-6"),
 );
 
 value_grids!(Fbm, "let n = Fbm::new(Perlin::improved(), 5, 2.0, 0.5)?;";
-    (fbm2, fbm2_grid, fbm2_grid, 2, fbm2, "point", "p", "p"),
-    (fbm3, fbm3_grid, fbm3_grid, 3, fbm3, "point", "p", "p"),
-    (ifbm2, ifbm2_grid, ifbm2_grid, 2, ifbm2, "cell", "(lo, hi)", "lo, hi"),
-    (ifbm3, ifbm3_grid, ifbm3_grid, 3, ifbm3, "cell", "(lo, hi)", "lo, hi"),
+    (fbm2, fbm2_grid, fbm2_grid, 2, fbm2, "point", "p", "p", "v == ", ""),
+    (fbm3, fbm3_grid, fbm3_grid, 3, fbm3, "point", "p", "p", "v == ", ""),
+    (ifbm2, ifbm2_grid, ifbm2_grid, 2, ifbm2, "cell", "(lo, hi)", "lo, hi", "(v - ", ").abs() < 1e-6"),
+    (ifbm3, ifbm3_grid, ifbm3_grid, 3, ifbm3, "cell", "(lo, hi)", "lo, hi", "(v - ", ").abs() < 1e-6"),
 );
 
 slope_grids!(Perlin, "let n = Perlin::improved();";

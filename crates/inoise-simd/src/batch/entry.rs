@@ -116,9 +116,12 @@ macro_rules! grid_entry_impl {
                     let grads: &mut [$gt] = &mut [];
                     grid_points::<$d>(b, f, &mut GridSlices { grid, out, grads });
                 }
-                fn $inoise(b: Backend, f: &Perlin, grid: &Grid<Self, $d>, out: &mut [Self]) {
-                    let grads: &mut [$gt] = &mut [];
-                    run::<Boxes, $d, 0>(b, Field::Perlin(f), &mut GridSlices { grid, out, grads });
+                fn $inoise(_: Backend, f: &Perlin, grid: &Grid<Self, $d>, out: &mut [Self]) {
+                    // The separable texel means of the scalar core: the same on every backend
+                    // (and faster than the box kernels texel by texel). The caller checked the
+                    // length, the one error.
+                    let checked = f.$inoise(grid, out);
+                    debug_assert!(checked.is_ok());
                 }
                 fn $nd(b: Backend, f: &Perlin, grid: &Grid<Self, $d>, out: &mut [Self], grads: &mut [$gt]) {
                     run::<Points, $d, $d>(b, Field::Perlin(f), &mut GridSlices { grid, out, grads });
@@ -130,9 +133,9 @@ macro_rules! grid_entry_impl {
                     let grads: &mut [$gt] = &mut [];
                     run::<Points, $d, 0>(b, Field::Fbm(f), &mut GridSlices { grid, out, grads });
                 }
-                fn $ifbm(b: Backend, f: &Fbm, grid: &Grid<Self, $d>, out: &mut [Self]) {
-                    let grads: &mut [$gt] = &mut [];
-                    run::<Boxes, $d, 0>(b, Field::Fbm(f), &mut GridSlices { grid, out, grads });
+                fn $ifbm(_: Backend, f: &Fbm, grid: &Grid<Self, $d>, out: &mut [Self]) {
+                    let checked = f.$ifbm(grid, out);
+                    debug_assert!(checked.is_ok());
                 }
                 fn $fd(b: Backend, f: &Fbm, grid: &Grid<Self, $d>, out: &mut [Self], grads: &mut [$gt]) {
                     run::<Points, $d, $d>(b, Field::Fbm(f), &mut GridSlices { grid, out, grads });

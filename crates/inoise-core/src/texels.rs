@@ -1,0 +1,304 @@
+//! Exact texel means over a [`Grid`], computed separably (docs/MATH.md §9).
+//!
+//! A box mean is `Σ_L Σ_k g_k(L) Ψ̂_k(L_k) Π_{e≠k} Ŵ_e(L_e)` over the lattice points `L`, with
+//! per-axis weights of the box's interval on each axis. On a grid the texels of one column
+//! share their interval on `x`, those of one row their intervals on the other axes. Splitting
+//! the sum at the first axis,
+//!
+//! `mean = Σ_{Lx} Ψ̂_x(Lx)·A(Lx) + Ŵ_x(Lx)·B(Lx)`, with
+//! `A(Lx) = Σ_{L'} g_x(Lx, L') Π_{e>0} Ŵ_e` and
+//! `B(Lx) = Σ_{L'} Σ_{k>0} g_k(Lx, L') Ψ̂_k Π_{e>0, e≠k} Ŵ_e`,
+//!
+//! where `A` and `B` depend on the row only. So each row computes `A` and `B` once for the
+//! lattice columns its texels touch, and each texel costs two multiply-adds per lattice column
+//! of its `x` interval. The weights are [`AxisWeights`], the large-box path's own (any size,
+//! whole periods dropped, periodic fields folded), so every grid takes this path.
+//!
+//! The texels are taken in tiles of [`COLUMNS`] × [`ROWS`]: a tile's column weights are
+//! computed once per octave and its sums kept in `f64` across the octaves, on the stack
+//! (about 5 KB). The sums run in another order than the pointwise functions', so results agree
+//! with them to rounding, not to the bit.
+
+use crate::axis::{AxisWeights, Weight};
+use crate::grad::grad_of;
+use crate::period::Period;
+use crate::{Fbm, Float, Grid, GridError, Perlin};
+
+/// Texel columns per tile.
+const COLUMNS: usize = 16;
+/// Texel rows per tile (in 3D, rows of every `(y, z)`, `y` fastest).
+const ROWS: usize = 16;
+/// The largest step, in cells of a layer, that takes the separable sums: a row's sums cover
+/// the lattice columns its tile's texels touch, about `COLUMNS · step` of them, each over the
+/// row's lattice points, so their cost per texel grows with the square of the step. Beyond,
+/// each texel takes the large-box strategies on the tile's weights, in constant time.
+const SEPARABLE: f64 = 2.0;
+
+/// One term of a sum of noise: the field, where it samples (`x · frequency + shift` on each
+/// axis) and its weight in the sum; a plain field is one layer with frequency 1, shift 0.
+struct Layer<'a, const D: usize> {
+    field: &'a Perlin,
+    frequency: f64,
+    shift: [f64; D],
+    amplitude: f64,
+}
+
+/// Visits every entry of `axis` as `(residue, Ŵ, Ψ̂)`, entries of equal residue in a row
+/// merged (an interval crossing one lattice line lists that point twice).
+#[inline(always)]
+fn entries(axis: &AxisWeights, mut f: impl FnMut(u8, f64, f64)) {
+    let mut pending: Option<Weight> = None;
+    axis.for_each(|e| match &mut pending {
+        Some(p) if p.residue == e.residue => {
+            p.w += e.w;
+            p.psi += e.psi;
+        }
+        _ => {
+            if let Some(p) = pending.replace(e) {
+                f(p.residue, p.w, p.psi);
+            }
+        }
+    });
+    if let Some(p) = pending {
+        f(p.residue, p.w, p.psi);
+    }
+}
+
+/// The weights of the interval between `a` and `b` (either order) as a layer samples it, or
+/// `None` where an end is not finite.
+#[inline]
+fn weights(
+    field: &Perlin,
+    period: Period,
+    frequency: f64,
+    shift: f64,
+    a: f64,
+    b: f64,
+) -> Option<AxisWeights> {
+    let (a, b) = (a * frequency + shift, b * frequency + shift);
+    if !(a.is_finite() && b.is_finite()) {
+        return None;
+    }
+    let (lo, hi) = if a <= b { (a, b) } else { (b, a) };
+    Some(AxisWeights::mean_in(field.fade(), period, lo, hi))
+}
+
+/// A bit set of residues.
+#[derive(Clone, Copy)]
+struct Residues([u64; 4]);
+
+impl Residues {
+    fn insert(&mut self, r: u8) {
+        if let Some(word) = self.0.get_mut(usize::from(r >> 6)) {
+            *word |= 1 << (r & 63);
+        }
+    }
+
+    /// Every residue in the set, in increasing order.
+    fn for_each(&self, mut f: impl FnMut(u8)) {
+        for (w, &word) in (0u8..).zip(&self.0) {
+            let mut bits = word;
+            while bits != 0 {
+                // Below 64, so the residue fits a byte.
+                #[allow(clippy::cast_possible_truncation)]
+                let r = (w << 6) | bits.trailing_zeros() as u8;
+                f(r);
+                bits &= bits - 1;
+            }
+        }
+    }
+}
+
+/// `(A, B)` of the docs above for lattice column `r` and a row's axes after the first.
+#[inline(always)]
+fn row_sums<const D: usize>(perm: &[u8; 256], rest: &[AxisWeights], r: u8) -> (f64, f64) {
+    let first = perm[usize::from(r)];
+    let (mut a, mut b) = (0.0, 0.0);
+    match rest {
+        [y] => entries(y, |ry, wy, py| {
+            let g = grad_of::<D>(perm[usize::from(first.wrapping_add(ry))]);
+            if let [gx, gy, ..] = g.as_slice() {
+                a += gx * wy;
+                b += gy * py;
+            }
+        }),
+        [y, z] => entries(y, |ry, wy, py| {
+            let second = perm[usize::from(first.wrapping_add(ry))];
+            entries(z, |rz, wz, pz| {
+                let g = grad_of::<D>(perm[usize::from(second.wrapping_add(rz))]);
+                if let [gx, gy, gz, ..] = g.as_slice() {
+                    a += gx * (wy * wz);
+                    b += gy * (py * wz) + gz * (wy * pz);
+                }
+            });
+        }),
+        _ => {}
+    }
+    (a, b)
+}
+
+/// A sum of layers, visited one by one.
+type Layers<'a, const D: usize> = dyn Fn(&mut dyn FnMut(&Layer<'_, D>)) + 'a;
+
+/// The texel means of the sum of `layers` over `grid` into `out` (its length checked).
+fn texel_means<T: Float, const D: usize>(
+    grid: &Grid<T, D>,
+    out: &mut [T],
+    layers: &Layers<'_, D>,
+) -> Result<(), GridError> {
+    const { assert!(D == 2 || D == 3, "texel grids are 2D or 3D") };
+    if out.len() != grid.len() {
+        return Err(GridError::OutputLength { expected: grid.len(), found: out.len() });
+    }
+    let size = grid.size();
+    let width = size.first().copied().unwrap_or(0);
+    let rows = size.iter().skip(1).product::<usize>();
+    for row0 in (0..rows).step_by(ROWS) {
+        for col0 in (0..width).step_by(COLUMNS) {
+            let tile = Tile { col0, cols: COLUMNS.min(width - col0), row0, rows: ROWS.min(rows - row0) };
+            let mut acc = [[0.0f64; COLUMNS]; ROWS];
+            layers(&mut |layer: &Layer<'_, D>| add_layer(grid, &tile, layer, &mut acc));
+            for (q, acc_row) in acc.iter().enumerate().take(tile.rows) {
+                let start = (row0 + q) * width + col0;
+                if let Some(dst) = out.get_mut(start..start + tile.cols) {
+                    for (o, &v) in dst.iter_mut().zip(acc_row) {
+                        *o = T::from_f64(v);
+                    }
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
+/// A tile of texels: `cols` columns from `col0`, `rows` rows from `row0` (rows count every
+/// axis after the first, `y` fastest).
+struct Tile {
+    col0: usize,
+    cols: usize,
+    row0: usize,
+    rows: usize,
+}
+
+/// Adds `layer`'s texel means over `tile` to `acc`.
+fn add_layer<T: Float, const D: usize>(
+    grid: &Grid<T, D>,
+    tile: &Tile,
+    layer: &Layer<'_, D>,
+    acc: &mut [[f64; COLUMNS]; ROWS],
+) {
+    let field = layer.field;
+    let period = Period::of::<D>(field.period());
+    let perm = field.permutation();
+    let ny = grid.size().get(1).copied().unwrap_or(1);
+    let coordinate = |axis: usize, i: usize| {
+        let mut index = [0; D];
+        if let Some(x) = index.get_mut(axis) {
+            *x = i;
+        }
+        grid.point(index).get(axis).map_or(f64::NAN, |v| v.to_f64())
+    };
+    // The interval of texel `i` on `axis` as the layer samples it.
+    let ends = |axis: usize, i: usize| {
+        let (Some(&period), Some(&shift)) = (period.get(axis), layer.shift.get(axis)) else {
+            return None;
+        };
+        weights(field, period, layer.frequency, shift, coordinate(axis, i), coordinate(axis, i + 1))
+    };
+    let separable = grid.step().iter().all(|s| s.to_f64().abs() * layer.frequency.abs() <= SEPARABLE);
+    let mut columns = [None; COLUMNS];
+    let mut needed = Residues([0; 4]);
+    for (c, column) in columns.iter_mut().enumerate().take(tile.cols) {
+        *column = ends(0, tile.col0 + c);
+        if let (true, Some(axis)) = (separable, column) {
+            entries(axis, |r, _, _| needed.insert(r));
+        }
+    }
+    let accel = field.reference_accel();
+    let (mut sum_a, mut sum_b) = ([0.0f64; 256], [0.0f64; 256]);
+    for (q, acc_row) in acc.iter_mut().enumerate().take(tile.rows) {
+        let row = tile.row0 + q;
+        let mut axes = [AxisWeights::NOTHING; D];
+        let mut finite = true;
+        for (k, slot) in axes.iter_mut().enumerate().skip(1) {
+            let i = if k == 1 { row % ny } else { row / ny };
+            match ends(k, i) {
+                Some(axis) => *slot = axis,
+                None => finite = false,
+            }
+        }
+        if !finite {
+            for v in acc_row.iter_mut() {
+                *v = f64::NAN;
+            }
+            continue;
+        }
+        if separable {
+            let rest = axes.get(1..).unwrap_or(&[]);
+            needed.for_each(|r| {
+                let (a, b) = row_sums::<D>(perm, rest, r);
+                sum_a[usize::from(r)] = a;
+                sum_b[usize::from(r)] = b;
+            });
+        }
+        for (v, column) in acc_row.iter_mut().zip(&columns).take(tile.cols) {
+            let mean = column.as_ref().map_or(f64::NAN, |axis| {
+                if separable {
+                    let mut m = 0.0;
+                    entries(axis, |r, w, psi| m += psi * sum_a[usize::from(r)] + w * sum_b[usize::from(r)]);
+                    m
+                } else {
+                    // Texels of several cells: the large-box strategies (tables, windowed sums)
+                    // on the shared weights, texel by texel.
+                    if let Some(first) = axes.first_mut() {
+                        *first = *axis;
+                    }
+                    field.contract_axes(&axes, accel)
+                }
+            });
+            *v += layer.amplitude * mean;
+        }
+    }
+}
+
+macro_rules! perlin_grids {
+    ($(($name:ident, $d:literal, $pointwise:ident)),*) => {
+        impl Perlin {
+            $(
+                #[doc = concat!("[`", stringify!($pointwise), "`](Self::", stringify!($pointwise), ") over every texel of `grid` ([`Grid::cells`]) into `out`, in the grid's order, computed separably: each row's sums are shared by its texels, so a texel costs a few multiply-adds once its row's are done (docs/MATH.md §9).\n\nThe values agree with the texel-by-texel `", stringify!($pointwise), "` to rounding (within 1e-12 in `f64`, the accuracy contract's bound; in `f32` the same value or its neighbour), for any grid, field and origin (a texel with a coordinate that is not finite is NaN); the same on every platform. No allocation.\n\n# Errors\n[`GridError::OutputLength`] if `out.len() != grid.len()`.\n\n```\nuse inoise_core::{Grid, Perlin};\nlet n = Perlin::improved();\nlet grid = Grid::new([0.3f64; ", stringify!($d), "], [0.125; ", stringify!($d), "], [9; ", stringify!($d), "])?;\nlet mut out = vec![0.0; grid.len()];\nn.", stringify!($name), "(&grid, &mut out)?;\nfor ((lo, hi), v) in grid.cells().zip(&out) {\n    assert!((v - n.", stringify!($pointwise), "(lo, hi)).abs() < 1e-12);\n}\n# Ok::<(), inoise_core::GridError>(())\n```")]
+                pub fn $name<T: Float>(&self, grid: &Grid<T, $d>, out: &mut [T]) -> Result<(), GridError> {
+                    texel_means(grid, out, &|visit| {
+                        visit(&Layer { field: self, frequency: 1.0, shift: [0.0; $d], amplitude: 1.0 });
+                    })
+                }
+            )*
+        }
+    };
+}
+
+perlin_grids!((inoise2_grid, 2, inoise2), (inoise3_grid, 3, inoise3));
+
+macro_rules! fbm_grids {
+    ($(($name:ident, $d:literal, $pointwise:ident)),*) => {
+        impl Fbm {
+            $(
+                #[doc = concat!("[`", stringify!($pointwise), "`](Self::", stringify!($pointwise), ") over every texel of `grid` ([`Grid::cells`]) into `out`, in the grid's order, computed separably octave by octave, as [`Perlin::", stringify!($name), "`] is.\n\nThe values agree with the texel-by-texel `", stringify!($pointwise), "` to rounding (within 1e-12 in `f64`, the accuracy contract's bound; in `f32` the same value or its neighbour). No allocation.\n\n# Errors\n[`GridError::OutputLength`] if `out.len() != grid.len()`.\n\n```\nuse inoise_core::{Fbm, Grid, Perlin};\nlet f = Fbm::new(Perlin::improved(), 5, 2.0, 0.5)?;\nlet grid = Grid::new([-1.7f64; ", stringify!($d), "], [0.25; ", stringify!($d), "], [6; ", stringify!($d), "])?;\nlet mut out = vec![0.0; grid.len()];\nf.", stringify!($name), "(&grid, &mut out)?;\nfor ((lo, hi), v) in grid.cells().zip(&out) {\n    assert!((v - f.", stringify!($pointwise), "(lo, hi)).abs() < 1e-12);\n}\n# Ok::<(), Box<dyn std::error::Error>>(())\n```")]
+                pub fn $name<T: Float>(&self, grid: &Grid<T, $d>, out: &mut [T]) -> Result<(), GridError> {
+                    texel_means(grid, out, &|visit| {
+                        for octave in self.octaves() {
+                            let field = self.octave_noise(&octave);
+                            visit(&Layer {
+                                field: &field,
+                                frequency: octave.frequency,
+                                shift: octave.shift::<$d>(),
+                                amplitude: octave.amplitude,
+                            });
+                        }
+                    })
+                }
+            )*
+        }
+    };
+}
+
+fbm_grids!((ifbm2_grid, 2, ifbm2), (ifbm3_grid, 3, ifbm3));

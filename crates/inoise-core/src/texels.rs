@@ -22,6 +22,7 @@
 use crate::axis::{AxisWeights, Weight};
 use crate::grad::grad_of;
 use crate::period::Period;
+use crate::tables::Tables2;
 use crate::{Fbm, Float, Grid, GridError, Perlin};
 
 /// Texel columns per tile.
@@ -205,16 +206,24 @@ fn add_layer<T: Float, const D: usize>(
         };
         weights(field, period, layer.frequency, shift, coordinate(axis, i), coordinate(axis, i + 1))
     };
-    let separable = grid.step().iter().all(|s| s.to_f64().abs() * layer.frequency.abs() <= SEPARABLE);
+    let accel = field.reference_accel();
+    let mode = if grid.step().iter().all(|s| s.to_f64().abs() * layer.frequency.abs() <= SEPARABLE) {
+        Mode::Separable
+    } else if let (Some(tables), false) = (accel.two.filter(|_| D == 2), field.is_periodic_in::<D>()) {
+        Mode::Tabled(tables)
+    } else {
+        Mode::PerTexel
+    };
     let mut columns = [None; COLUMNS];
     let mut needed = Residues([0; 4]);
     for (c, column) in columns.iter_mut().enumerate().take(tile.cols) {
         *column = ends(0, tile.col0 + c);
-        if let (true, Some(axis)) = (separable, column) {
-            entries(axis, |r, _, _| needed.insert(r));
+        match (&mode, &*column) {
+            (Mode::Separable, Some(axis)) => entries(axis, |r, _, _| needed.insert(r)),
+            (Mode::Tabled(_), Some(axis)) => axis.edges().iter().for_each(|e| needed.insert(e.residue)),
+            _ => {}
         }
     }
-    let accel = field.reference_accel();
     let (mut sum_a, mut sum_b) = ([0.0f64; 256], [0.0f64; 256]);
     for (q, acc_row) in acc.iter_mut().enumerate().take(tile.rows) {
         let row = tile.row0 + q;
@@ -233,32 +242,80 @@ fn add_layer<T: Float, const D: usize>(
             }
             continue;
         }
-        if separable {
-            let rest = axes.get(1..).unwrap_or(&[]);
-            needed.for_each(|r| {
+        let rest = axes.get(1..).unwrap_or(&[]);
+        match (&mode, rest) {
+            (Mode::Separable, _) => needed.for_each(|r| {
                 let (a, b) = row_sums::<D>(perm, rest, r);
                 sum_a[usize::from(r)] = a;
                 sum_b[usize::from(r)] = b;
-            });
+            }),
+            (Mode::Tabled(tables), [y]) => needed.for_each(|r| {
+                let (a, b) = tabled_row_sums(perm, *tables, y, r);
+                sum_a[usize::from(r)] = a;
+                sum_b[usize::from(r)] = b;
+            }),
+            _ => {}
         }
         for (v, column) in acc_row.iter_mut().zip(&columns).take(tile.cols) {
-            let mean = column.as_ref().map_or(f64::NAN, |axis| {
-                if separable {
+            let mean = column.as_ref().map_or(f64::NAN, |axis| match (&mode, rest) {
+                (Mode::Separable, _) => {
                     let mut m = 0.0;
                     entries(axis, |r, w, psi| m += psi * sum_a[usize::from(r)] + w * sum_b[usize::from(r)]);
                     m
-                } else {
-                    // Texels of several cells: the large-box strategies (tables, windowed sums)
-                    // on the shared weights, texel by texel.
-                    if let Some(first) = axes.first_mut() {
+                }
+                (Mode::Tabled(tables), [y]) => {
+                    // The edges through the row's sums; the interior run, whose `Ψ̂` is 0, through
+                    // `B` summed over it: per `y` edge, one window of the tables.
+                    let mut m = 0.0;
+                    for e in axis.edges() {
+                        m += e.psi * sum_a[usize::from(e.residue)] + e.w * sum_b[usize::from(e.residue)];
+                    }
+                    let run = axis.run();
+                    let mut inner = 0.0;
+                    for ey in y.edges() {
+                        inner += ey.psi * tables.run1(ey.residue, run.start, run.len);
+                    }
+                    m + run.weight * inner
+                }
+                _ => {
+                    // The large-box strategies (windowed sums) on the shared weights.
+                    let mut all = axes;
+                    if let Some(first) = all.first_mut() {
                         *first = *axis;
                     }
-                    field.contract_axes(&axes, accel)
+                    field.contract_axes(&all, accel)
                 }
             });
             *v += layer.amplitude * mean;
         }
     }
+}
+
+/// How a layer's texels are summed.
+enum Mode {
+    /// Each row's `A` and `B` over every lattice column its tile's texels touch.
+    Separable,
+    /// 2D texels of several cells on a field with prefix-sum tables: `A` and `B` at the
+    /// columns' edge points only (each with one window for the row's run), and each texel's
+    /// interior run as one window per edge of the row (the tables' `run1`).
+    Tabled(Tables2<'static>),
+    /// Texel by texel, by the large-box strategies.
+    PerTexel,
+}
+
+/// `(A, B)` at lattice column `r` for a row `y` through the tables: `A` over `y`'s edges and,
+/// as one window, its run; `B` over its edges (the run's `Ψ̂` is 0).
+#[inline]
+fn tabled_row_sums(perm: &[u8; 256], tables: Tables2<'_>, y: &AxisWeights, r: u8) -> (f64, f64) {
+    let first = perm[usize::from(r)];
+    let (mut a, mut b) = (0.0, 0.0);
+    for e in y.edges() {
+        let g = grad_of::<2>(perm[usize::from(first.wrapping_add(e.residue))]);
+        a += e.w * g[0];
+        b += e.psi * g[1];
+    }
+    let run = y.run();
+    (a + run.weight * tables.run0(first.wrapping_add(run.start), run.len), b)
 }
 
 macro_rules! perlin_grids {

@@ -67,6 +67,24 @@ fn grid(c: &mut Criterion) {
     }
     g.finish();
 
+    let mut out = vec![0.0f32; g3.len()];
+    let mut g = c.benchmark_group("grid_inoise3_64^3");
+    g.throughput(Throughput::Elements(g3.len() as u64));
+    g.sample_size(10);
+    g.bench_function("scalar core per texel", |b| {
+        b.iter(|| g3.cells().zip(out.iter_mut()).for_each(|((lo, hi), o)| *o = n.inoise3(black_box(lo), hi)))
+    });
+    g.bench_function("scalar core noise3 per point", |b| {
+        b.iter(|| g3.points().zip(out.iter_mut()).for_each(|(p, o)| *o = n.noise3(black_box(p))))
+    });
+    for backend in backends() {
+        let batch = Batch::with_backend(&n, backend).expect("listed as supported");
+        g.bench_function(format!("grid/{backend}"), |b| {
+            b.iter(|| batch.inoise3_grid(black_box(&g3), &mut out))
+        });
+    }
+    g.finish();
+
     let f = Fbm::new(n, 8, 2.0, 0.5).expect("constant fBm parameters are valid");
     let t2 = Grid::new(origin::<2>(&mut rng), [0.125; 2], [256, 256]).expect("valid grid");
     let mut out = vec![0.0f32; t2.len()];

@@ -32,7 +32,8 @@ const ROWS: usize = 16;
 /// The largest step, in cells of a layer, that takes the separable sums: a row's sums cover
 /// the lattice columns its tile's texels touch, about `COLUMNS · step` of them, each over the
 /// row's lattice points, so their cost per texel grows with the square of the step. Beyond,
-/// each texel takes the large-box strategies on the tile's weights, in constant time.
+/// 2D texels on a tabled field take [`Mode::Tabled`], the others the large-box strategies on
+/// the tile's weights, both in constant time per texel.
 const SEPARABLE: f64 = 2.0;
 
 /// One term of a sum of noise: the field, where it samples (`x · frequency + shift` on each
@@ -336,10 +337,10 @@ macro_rules! perlin_grids {
 perlin_grids!((inoise2_grid, 2, inoise2), (inoise3_grid, 3, inoise3));
 
 macro_rules! fbm_grids {
-    ($(($name:ident, $d:literal, $pointwise:ident)),*) => {
+    ($(($name:ident, $d:literal, $pointwise:ident, $perlin:ident)),*) => {
         impl Fbm {
             $(
-                #[doc = concat!("[`", stringify!($pointwise), "`](Self::", stringify!($pointwise), ") over every texel of `grid` ([`Grid::cells`]) into `out`, in the grid's order, computed separably octave by octave, as [`Perlin::", stringify!($name), "`] is.\n\nThe values agree with the texel-by-texel `", stringify!($pointwise), "` to rounding (within 1e-12 in `f64`, the accuracy contract's bound; in `f32` the same value or its neighbour). No allocation.\n\n# Errors\n[`GridError::OutputLength`] if `out.len() != grid.len()`.\n\n```\nuse inoise_core::{Fbm, Grid, Perlin};\nlet f = Fbm::new(Perlin::improved(), 5, 2.0, 0.5)?;\nlet grid = Grid::new([-1.7f64; ", stringify!($d), "], [0.25; ", stringify!($d), "], [6; ", stringify!($d), "])?;\nlet mut out = vec![0.0; grid.len()];\nf.", stringify!($name), "(&grid, &mut out)?;\nfor ((lo, hi), v) in grid.cells().zip(&out) {\n    assert!((v - f.", stringify!($pointwise), "(lo, hi)).abs() < 1e-12);\n}\n# Ok::<(), Box<dyn std::error::Error>>(())\n```")]
+                #[doc = concat!("[`", stringify!($pointwise), "`](Self::", stringify!($pointwise), ") over every texel of `grid` ([`Grid::cells`]) into `out`, in the grid's order, computed separably octave by octave, as [`Perlin::", stringify!($perlin), "`] is.\n\nThe values agree with the texel-by-texel `", stringify!($pointwise), "` to rounding (within 1e-12 in `f64`, the accuracy contract's bound; in `f32` the same value or its neighbour). No allocation.\n\n# Errors\n[`GridError::OutputLength`] if `out.len() != grid.len()`.\n\n```\nuse inoise_core::{Fbm, Grid, Perlin};\nlet f = Fbm::new(Perlin::improved(), 5, 2.0, 0.5)?;\nlet grid = Grid::new([-1.7f64; ", stringify!($d), "], [0.25; ", stringify!($d), "], [6; ", stringify!($d), "])?;\nlet mut out = vec![0.0; grid.len()];\nf.", stringify!($name), "(&grid, &mut out)?;\nfor ((lo, hi), v) in grid.cells().zip(&out) {\n    assert!((v - f.", stringify!($pointwise), "(lo, hi)).abs() < 1e-12);\n}\n# Ok::<(), Box<dyn std::error::Error>>(())\n```")]
                 pub fn $name<T: Float>(&self, grid: &Grid<T, $d>, out: &mut [T]) -> Result<(), GridError> {
                     texel_means(grid, out, &|visit| {
                         for octave in self.octaves() {
@@ -358,4 +359,4 @@ macro_rules! fbm_grids {
     };
 }
 
-fbm_grids!((ifbm2_grid, 2, ifbm2), (ifbm3_grid, 3, ifbm3));
+fbm_grids!((ifbm2_grid, 2, ifbm2, inoise2_grid), (ifbm3_grid, 3, ifbm3, inoise3_grid));

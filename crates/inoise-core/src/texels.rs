@@ -66,6 +66,45 @@ fn entries(axis: &AxisWeights, mut f: impl FnMut(u8, f64, f64)) {
     }
 }
 
+/// Entries per axis kept merged for the separable sums: an interval of at most 2 cells has at
+/// most 5 (four edge points and one interior point), a little more on short periods.
+const MERGED: usize = 8;
+
+/// An axis's [`entries`], merged and stored, for the loops that visit them once per row or
+/// texel.
+#[derive(Clone, Copy)]
+struct Merged {
+    len: usize,
+    residue: [u8; MERGED],
+    w: [f64; MERGED],
+    psi: [f64; MERGED],
+}
+
+impl Merged {
+    /// `axis`'s entries, if there are at most [`MERGED`].
+    fn of(axis: &AxisWeights) -> Option<Self> {
+        let mut m = Self { len: 0, residue: [0; MERGED], w: [0.0; MERGED], psi: [0.0; MERGED] };
+        let mut fits = true;
+        entries(axis, |r, w, psi| {
+            if let (Some(rs), Some(ws), Some(ps)) =
+                (m.residue.get_mut(m.len), m.w.get_mut(m.len), m.psi.get_mut(m.len))
+            {
+                (*rs, *ws, *ps) = (r, w, psi);
+                m.len += 1;
+            } else {
+                fits = false;
+            }
+        });
+        fits.then_some(m)
+    }
+
+    /// The entries as `(residue, Ŵ, Ψ̂)`.
+    #[inline(always)]
+    fn iter(&self) -> impl Iterator<Item = (u8, f64, f64)> + '_ {
+        self.residue.iter().zip(&self.w).zip(&self.psi).take(self.len).map(|((&r, &w), &psi)| (r, w, psi))
+    }
+}
+
 /// The weights of the interval between `a` and `b` (either order) as a layer samples it, or
 /// `None` where an end is not finite.
 #[inline]
@@ -113,27 +152,31 @@ impl Residues {
 
 /// `(A, B)` of the docs above for lattice column `r` and a row's axes after the first.
 #[inline(always)]
-fn row_sums<const D: usize>(perm: &[u8; 256], rest: &[AxisWeights], r: u8) -> (f64, f64) {
+fn row_sums<const D: usize>(perm: &[u8; 256], rest: &[Merged], r: u8) -> (f64, f64) {
     let first = perm[usize::from(r)];
     let (mut a, mut b) = (0.0, 0.0);
     match rest {
-        [y] => entries(y, |ry, wy, py| {
-            let g = grad_of::<D>(perm[usize::from(first.wrapping_add(ry))]);
-            if let [gx, gy, ..] = g.as_slice() {
-                a += gx * wy;
-                b += gy * py;
-            }
-        }),
-        [y, z] => entries(y, |ry, wy, py| {
-            let second = perm[usize::from(first.wrapping_add(ry))];
-            entries(z, |rz, wz, pz| {
-                let g = grad_of::<D>(perm[usize::from(second.wrapping_add(rz))]);
-                if let [gx, gy, gz, ..] = g.as_slice() {
-                    a += gx * (wy * wz);
-                    b += gy * (py * wz) + gz * (wy * pz);
+        [y] => {
+            for (ry, wy, py) in y.iter() {
+                let g = grad_of::<D>(perm[usize::from(first.wrapping_add(ry))]);
+                if let [gx, gy, ..] = g.as_slice() {
+                    a += gx * wy;
+                    b += gy * py;
                 }
-            });
-        }),
+            }
+        }
+        [y, z] => {
+            for (ry, wy, py) in y.iter() {
+                let second = perm[usize::from(first.wrapping_add(ry))];
+                for (rz, wz, pz) in z.iter() {
+                    let g = grad_of::<D>(perm[usize::from(second.wrapping_add(rz))]);
+                    if let [gx, gy, gz, ..] = g.as_slice() {
+                        a += gx * (wy * wz);
+                        b += gy * (py * wz) + gz * (wy * pz);
+                    }
+                }
+            }
+        }
         _ => {}
     }
     (a, b)
@@ -216,11 +259,15 @@ fn add_layer<T: Float, const D: usize>(
         Mode::PerTexel
     };
     let mut columns = [None; COLUMNS];
+    let mut merged = [None; COLUMNS];
     let mut needed = Residues([0; 4]);
-    for (c, column) in columns.iter_mut().enumerate().take(tile.cols) {
+    for ((c, column), m) in columns.iter_mut().enumerate().zip(&mut merged).take(tile.cols) {
         *column = ends(0, tile.col0 + c);
         match (&mode, &*column) {
-            (Mode::Separable, Some(axis)) => entries(axis, |r, _, _| needed.insert(r)),
+            (Mode::Separable, Some(axis)) => {
+                *m = Merged::of(axis);
+                m.iter().flat_map(Merged::iter).for_each(|(r, _, _)| needed.insert(r));
+            }
             (Mode::Tabled(_), Some(axis)) => axis.edges().iter().for_each(|e| needed.insert(e.residue)),
             _ => {}
         }
@@ -244,40 +291,36 @@ fn add_layer<T: Float, const D: usize>(
             continue;
         }
         let rest = axes.get(1..).unwrap_or(&[]);
-        match (&mode, rest) {
-            (Mode::Separable, _) => needed.for_each(|r| {
-                let (a, b) = row_sums::<D>(perm, rest, r);
+        // The row's merged entries (in the separable mode); a row with too many for them takes
+        // the large-box strategies texel by texel.
+        let row_merged = match mode {
+            Mode::Separable => row_entries(rest),
+            _ => None,
+        };
+        let row_merged = row_merged.as_ref().and_then(|m| m.get(..D - 1));
+        match (&mode, rest, row_merged) {
+            (Mode::Separable, _, Some(rm)) => needed.for_each(|r| {
+                let (a, b) = row_sums::<D>(perm, rm, r);
                 sum_a[usize::from(r)] = a;
                 sum_b[usize::from(r)] = b;
             }),
-            (Mode::Tabled(tables), [y]) => needed.for_each(|r| {
+            (Mode::Tabled(tables), [y], _) => needed.for_each(|r| {
                 let (a, b) = tabled_row_sums(perm, *tables, y, r);
                 sum_a[usize::from(r)] = a;
                 sum_b[usize::from(r)] = b;
             }),
             _ => {}
         }
-        for (v, column) in acc_row.iter_mut().zip(&columns).take(tile.cols) {
-            let mean = column.as_ref().map_or(f64::NAN, |axis| match (&mode, rest) {
-                (Mode::Separable, _) => {
+        for ((v, column), col_merged) in acc_row.iter_mut().zip(&columns).zip(&merged).take(tile.cols) {
+            let mean = column.as_ref().map_or(f64::NAN, |axis| match (&mode, rest, col_merged, row_merged) {
+                (Mode::Separable, _, Some(cm), Some(_)) => {
                     let mut m = 0.0;
-                    entries(axis, |r, w, psi| m += psi * sum_a[usize::from(r)] + w * sum_b[usize::from(r)]);
+                    for (r, w, psi) in cm.iter() {
+                        m += psi * sum_a[usize::from(r)] + w * sum_b[usize::from(r)];
+                    }
                     m
                 }
-                (Mode::Tabled(tables), [y]) => {
-                    // The edges through the row's sums; the interior run, whose `Ψ̂` is 0, through
-                    // `B` summed over it: per `y` edge, one window of the tables.
-                    let mut m = 0.0;
-                    for e in axis.edges() {
-                        m += e.psi * sum_a[usize::from(e.residue)] + e.w * sum_b[usize::from(e.residue)];
-                    }
-                    let run = axis.run();
-                    let mut inner = 0.0;
-                    for ey in y.edges() {
-                        inner += ey.psi * tables.run1(ey.residue, run.start, run.len);
-                    }
-                    m + run.weight * inner
-                }
+                (Mode::Tabled(tables), [y], _, _) => tabled_texel(*tables, axis, y, &sum_a, &sum_b),
                 _ => {
                     // The large-box strategies (windowed sums) on the shared weights.
                     let mut all = axes;
@@ -290,6 +333,39 @@ fn add_layer<T: Float, const D: usize>(
             *v += layer.amplitude * mean;
         }
     }
+}
+
+/// The merged entries of a row's axes after the first (the unused second slot, in 2D, a copy
+/// of the first), if each has at most [`MERGED`].
+#[inline(always)]
+fn row_entries(rest: &[AxisWeights]) -> Option<[Merged; 2]> {
+    match rest {
+        [y] => Merged::of(y).map(|y| [y, y]),
+        [y, z] => Some([Merged::of(y)?, Merged::of(z)?]),
+        _ => None,
+    }
+}
+
+/// A 2D texel of several cells through the tables: its `x` edges through the row's sums, its
+/// interior run (whose `Ψ̂` is 0) through `B` summed over it, one window per edge of `y`.
+#[inline]
+fn tabled_texel(
+    tables: Tables2<'_>,
+    x: &AxisWeights,
+    y: &AxisWeights,
+    sum_a: &[f64; 256],
+    sum_b: &[f64; 256],
+) -> f64 {
+    let mut m = 0.0;
+    for e in x.edges() {
+        m += e.psi * sum_a[usize::from(e.residue)] + e.w * sum_b[usize::from(e.residue)];
+    }
+    let run = x.run();
+    let mut inner = 0.0;
+    for ey in y.edges() {
+        inner += ey.psi * tables.run1(ey.residue, run.start, run.len);
+    }
+    m + run.weight * inner
 }
 
 /// How a layer's texels are summed.

@@ -801,6 +801,23 @@ pub fn scalar_noise<const D: usize>(perlin: &Perlin, p: [f64; D]) -> f64 {
 #[must_use]
 #[inline]
 pub fn scalar_box_mean<const D: usize>(perlin: &Perlin, lo: [f64; D], hi: [f64; D]) -> f64 {
+    const { assert!(D >= 1 && D <= 4, "dimensions are 1 to 4") };
+    // Straight to the box mean compiled for this dimension: most boxes here are small.
+    perlin.box_mean_any::<D, 0>(lo, hi, perlin.reference_accel()).0
+}
+
+/// [`scalar_box_mean`] for a box a block kernel left: the same bits, with boxes crossing two
+/// lattice lines or more (most of what the kernels leave) sent to the large-box path before
+/// the small-box kernel would try them again. Compiled once, in this crate.
+///
+/// ```
+/// let n = inoise_core::Perlin::improved();
+/// let (lo, hi) = ([0.3, 0.7, 2.0], [9.5, 0.8, 2.5]);
+/// assert_eq!(inoise_core::kernel::scalar_box_mean_left(&n, lo, hi), n.inoise3(lo, hi));
+/// ```
+#[must_use]
+#[inline]
+pub fn scalar_box_mean_left<const D: usize>(perlin: &Perlin, lo: [f64; D], hi: [f64; D]) -> f64 {
     scalar_any(perlin, &lo, Some(&hi), &mut [])
 }
 
@@ -829,6 +846,25 @@ pub fn scalar_noise_deriv<const D: usize>(perlin: &Perlin, p: [f64; D]) -> (f64,
 #[must_use]
 #[inline]
 pub fn scalar_box_mean_deriv<const D: usize>(perlin: &Perlin, lo: [f64; D], hi: [f64; D]) -> (f64, [f64; D]) {
+    const { assert!(D >= 1 && D <= 4, "dimensions are 1 to 4") };
+    perlin.box_mean_any::<D, D>(lo, hi, perlin.reference_accel())
+}
+
+/// [`scalar_box_mean_deriv`] for a box a block kernel left, as [`scalar_box_mean_left`] is
+/// for the values: the same bits. Compiled once, in this crate.
+///
+/// ```
+/// let n = inoise_core::Perlin::improved();
+/// let (lo, hi) = ([0.3, 0.7, 2.0], [9.5, 0.8, 2.5]);
+/// assert_eq!(inoise_core::kernel::scalar_box_mean_deriv_left(&n, lo, hi), n.inoise3_deriv(lo, hi));
+/// ```
+#[must_use]
+#[inline]
+pub fn scalar_box_mean_deriv_left<const D: usize>(
+    perlin: &Perlin,
+    lo: [f64; D],
+    hi: [f64; D],
+) -> (f64, [f64; D]) {
     let mut grad = [0.0; D];
     (scalar_any(perlin, &lo, Some(&hi), &mut grad), grad)
 }

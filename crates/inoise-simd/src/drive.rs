@@ -45,6 +45,10 @@ pub(crate) trait Op<const D: usize, const G: usize> {
     ) -> Evaluated<S, G>;
     /// The scalar core on one element.
     fn one(perlin: &Perlin, lo: [f64; D], hi: [f64; D]) -> (f64, [f64; G]);
+    /// The scalar core on an element a block kernel left: [`Op::one`]'s bits.
+    fn left(perlin: &Perlin, lo: [f64; D], hi: [f64; D]) -> (f64, [f64; G]) {
+        Self::one(perlin, lo, hi)
+    }
 }
 
 /// Noise (and gradients) at points.
@@ -94,6 +98,16 @@ impl<const D: usize, const G: usize> Op<D, G> for Boxes {
             (kernel::scalar_box_mean(perlin, lo, hi), [0.0; G])
         } else {
             let (v, g) = kernel::scalar_box_mean_deriv(perlin, lo, hi);
+            (v, widen_grad(g))
+        }
+    }
+    // What a kernel leaves is mostly boxes crossing two lattice lines or more.
+    #[inline(never)]
+    fn left(perlin: &Perlin, lo: [f64; D], hi: [f64; D]) -> (f64, [f64; G]) {
+        if G == 0 {
+            (kernel::scalar_box_mean_left(perlin, lo, hi), [0.0; G])
+        } else {
+            let (v, g) = kernel::scalar_box_mean_deriv_left(perlin, lo, hi);
             (v, widen_grad(g))
         }
     }
@@ -448,7 +462,7 @@ impl<S: Simd, K: Op<D, G>, const D: usize, const G: usize> Evaluate<D, G> for La
         while left != 0 {
             let i = left.trailing_zeros() as usize;
             left &= left - 1;
-            one::<K, D, G>(perlin, (lo, hi), i, (res, grad));
+            put_one::<D, G>(K::left(perlin, at(lo, i), at(hi, i)), i, (res, grad));
         }
     }
 }
@@ -461,7 +475,16 @@ fn one<K: Op<D, G>, const D: usize, const G: usize>(
     i: usize,
     (res, res_grad): (&mut [f64; STAGE], &mut [[f64; STAGE]; G]),
 ) {
-    let (v, g) = K::one(perlin, at(lo, i), at(hi, i));
+    put_one::<D, G>(K::one(perlin, at(lo, i), at(hi, i)), i, (res, res_grad));
+}
+
+/// `(v, g)` into element `i` of `res` (and `res_grad`).
+#[inline(always)]
+fn put_one<const D: usize, const G: usize>(
+    (v, g): (f64, [f64; G]),
+    i: usize,
+    (res, res_grad): (&mut [f64; STAGE], &mut [[f64; STAGE]; G]),
+) {
     if let Some(o) = res.get_mut(i) {
         *o = v;
     }

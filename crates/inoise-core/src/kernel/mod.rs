@@ -51,7 +51,10 @@ pub(crate) use boxes::box_mean_with;
 pub(crate) use point::noise_with;
 
 pub use crate::grad::Component;
-pub use crate::perlin::{scalar_box_mean, scalar_box_mean_deriv, scalar_noise, scalar_noise_deriv};
+pub use crate::perlin::{
+    scalar_box_mean, scalar_box_mean_deriv, scalar_box_mean_deriv_left, scalar_box_mean_left, scalar_noise,
+    scalar_noise_deriv,
+};
 pub use boxes::box_mean;
 pub use grid::{GridColumns, grid_columns, grid_noise};
 pub use lanes::{Job, Scalar, Simd};

@@ -1,7 +1,8 @@
 //! The scalar core's texel grids (`Perlin::inoise2_grid`, `inoise3_grid`, `Fbm::ifbm2_grid`,
-//! `ifbm3_grid`): separable sums, against the texel-by-texel means of the same cells, for
-//! steps on both sides of the separable/large-box switch, on plain, periodic and seeded
-//! fields of both fades, in `f64` and `f32`, and the one error.
+//! `ifbm3_grid`): separable sums, against the texel-by-texel means of the same cells
+//! (`inoise_props::texel_mean_agrees`: two orders of one sum), for steps on both sides of the
+//! switch from the separable form, on plain, periodic and seeded fields of both fades, in
+//! `f64` and `f32`, across tiles, past the merged entries, and the one error.
 
 use inoise::{Fbm, Grid, GridError, Perlin};
 use inoise_props::texel_mean_agrees;
@@ -73,6 +74,30 @@ fn texel_grids_agree_with_the_pointwise_means() {
             check("ifbm2_grid f32", &g2f, &out, |lo, hi| f.ifbm2(lo, hi));
         }
     }
+}
+
+#[test]
+fn texel_grids_across_tiles_and_past_the_merged_entries() {
+    let n = Perlin::improved();
+    let f = Fbm::new(n, 3, 2.0, 0.5).unwrap();
+    // 3D texels within 2 cells (the separable sums on every axis), 5 · 4 = 20 rows: past one
+    // tile of 16, so rows of a tile span several `z`.
+    let g3 = Grid::new([0.3, -7.7, 2.2], [0.125, 0.37, -0.9], [17, 5, 4]).unwrap();
+    let mut out = vec![0.0; g3.len()];
+    n.inoise3_grid(&g3, &mut out).unwrap();
+    check("inoise3_grid", &g3, &out, |lo, hi| n.inoise3(lo, hi));
+    f.ifbm3_grid(&g3, &mut out).unwrap();
+    check("ifbm3_grid", &g3, &out, |lo, hi| f.ifbm3(lo, hi));
+    // A step of 2 cells in f32 at 2^26, where f32 steps by 8: the step takes the separable
+    // form, but the texels are 0 or 8 cells wide, more entries than are kept merged.
+    let g2 = Grid::new([67_108_864.0f32, 0.5], [2.0, 2.0], [21, 18]).unwrap();
+    let mut out = vec![0.0f32; g2.len()];
+    n.inoise2_grid(&g2, &mut out).unwrap();
+    check("inoise2_grid", &g2, &out, |lo, hi| n.inoise2(lo, hi));
+    let g2 = Grid::new([0.5f32, 67_108_864.0], [2.0, 2.0], [21, 18]).unwrap();
+    n.inoise2_grid(&g2, &mut out).unwrap();
+    check("inoise2_grid", &g2, &out, |lo, hi| n.inoise2(lo, hi));
+    assert!(g2.cells().any(|(lo, hi)| (hi[1] - lo[1]).abs() == 8.0), "texels 8 cells high");
 }
 
 #[test]

@@ -21,7 +21,7 @@ fn the_texture_wraps() {
         let per_texel = spec.box_filtered_per_texel(&fbm);
         for (k, (a, b)) in values.iter().zip(&per_texel).enumerate() {
             assert!(
-                (a - b).abs() <= tolerance::MEAN_F64,
+                (a - b).abs() <= tolerance::ROUNDING,
                 "period {period} texel {k}: grid {a:e} vs ifbm2 {b:e}"
             );
         }

@@ -5,7 +5,7 @@
 //!
 //! Two kinds of pin:
 //!
-//! - **Fine** ([`PINNED`], [`PINNED_PERIODIC`], [`PINNED_DERIV`]): every bit of every result.
+//! - **Fine** ([`PINNED`], [`PINNED_PERIODIC`], [`PINNED_DERIV`], [`PINNED_TEXELS`]): every bit of every result.
 //!   A change is a change of the noise's outputs, if only in the last bits (a new evaluation
 //!   order within the accuracy contract may do that in a minor release): re-pinning one needs
 //!   a CHANGELOG.md entry naming the new digest spelled as here, `0x` and four underscored
@@ -16,7 +16,7 @@
 //!   field itself changed (permutation, gradients, fade, hashing, periods, octave rule), which
 //!   is a breaking change (README, "Value stability").
 
-use inoise::{Fade, Fbm, Perlin};
+use inoise::{Fade, Fbm, Grid, Perlin};
 
 /// FNV-1a, 64 bits (Fowler, Noll, Vo; the published offset basis and prime).
 struct Fnv(u64);
@@ -384,6 +384,47 @@ fn derivatives_give_the_pinned_bits_on_every_platform() {
 /// under Node agree).
 const PINNED_DERIV: u64 = 0x7798_f015_9baa_8158;
 
+/// The texel grids (`inoise2_grid`, `inoise3_grid`, `ifbm2_grid`, `ifbm3_grid`) over grids
+/// that take each of their forms (separable, tabled, per texel), on a plain, a seeded and a
+/// periodic field.
+fn texel_digest() -> u64 {
+    let mut h = Fnv::new();
+    let fields =
+        [Perlin::improved(), Perlin::seeded(7), Perlin::improved().with_period([6, 10, 256, 256]).unwrap()];
+    let grids = [
+        ([0.3, -7.7, 2.2], [0.125, 0.37, -0.9]),
+        ([1e6 + 0.5, 3.25, -40.0], [1.7, -3.0, 0.5]),
+        ([-2.5, 0.75, 9.0], [300.0, 2.5, 11.0]),
+    ];
+    for n in fields {
+        let f = Fbm::new(n, 4, 2.0, 0.5).unwrap();
+        for (origin, step) in grids {
+            let g2 = Grid::new([origin[0], origin[1]], [step[0], step[1]], [19, 17]).unwrap();
+            let mut out = vec![0.0; g2.len()];
+            n.inoise2_grid(&g2, &mut out).unwrap();
+            h.add_all(out.iter().copied());
+            f.ifbm2_grid(&g2, &mut out).unwrap();
+            h.add_all(out.iter().copied());
+            let g3 = Grid::new(origin, step, [9, 5, 4]).unwrap();
+            let mut out = vec![0.0; g3.len()];
+            n.inoise3_grid(&g3, &mut out).unwrap();
+            h.add_all(out.iter().copied());
+            f.ifbm3_grid(&g3, &mut out).unwrap();
+            h.add_all(out.iter().copied());
+        }
+    }
+    h.0
+}
+
+#[test]
+fn texel_grids_give_the_pinned_bits_on_every_platform() {
+    let got = texel_digest();
+    assert_eq!(got, PINNED_TEXELS, "{}", fine_mismatch("the texel grids", got, PINNED_TEXELS));
+}
+
+/// The digest of [`texel_digest`] as of this release (x86-64; aarch64 and wasm32 in CI).
+const PINNED_TEXELS: u64 = 0x3632_1151_1f08_4ca9;
+
 #[test]
 fn the_field_gives_the_coarse_values_it_always_gave() {
     let (got, margin) = coarse_digest();
@@ -417,6 +458,7 @@ fn the_changelog_names_every_pinned_digest() {
         ("PINNED", PINNED),
         ("PINNED_PERIODIC", PINNED_PERIODIC),
         ("PINNED_DERIV", PINNED_DERIV),
+        ("PINNED_TEXELS", PINNED_TEXELS),
         ("PINNED_COARSE", PINNED_COARSE),
     ] {
         let s = spelled(digest);

@@ -5,7 +5,8 @@ use core::fmt;
 
 use crate::float::{Float, sealed::Sealed};
 
-/// Why [`Grid::new`] refused a grid.
+/// Why [`Grid::new`] refused a grid, or a grid's output could not be written
+/// ([`GridError::OutputLength`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum GridError {
     /// The step on this axis is zero (every point of the axis would coincide).

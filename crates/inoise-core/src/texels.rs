@@ -12,11 +12,13 @@
 //! where `A` and `B` depend on the row only. So each row computes `A` and `B` once for the
 //! lattice columns its texels touch, and each texel costs two multiply-adds per lattice column
 //! of its `x` interval. The weights are [`AxisWeights`], the large-box path's own (any size,
-//! whole periods dropped, periodic fields folded), so every grid takes this path.
+//! whole periods dropped, periodic fields folded), so any grid can be summed this way; texels
+//! of more than [`SEPARABLE`] cells take cheaper forms ([`Mode`]).
 //!
 //! The texels are taken in tiles of [`COLUMNS`] × [`ROWS`]: a tile's column weights are
 //! computed once per octave and its sums kept in `f64` across the octaves, on the stack
-//! (about 5 KB). The sums run in another order than the pointwise functions', so results agree
+//! (about 12 KB with the row sums; the large-box strategies of [`Mode::PerTexel`] add what
+//! they need). The sums run in another order than the pointwise functions', so results agree
 //! with them to rounding, not to the bit.
 
 use crate::axis::{AxisWeights, Weight};
@@ -399,7 +401,7 @@ macro_rules! perlin_grids {
     ($(($name:ident, $d:literal, $pointwise:ident)),*) => {
         impl Perlin {
             $(
-                #[doc = concat!("[`", stringify!($pointwise), "`](Self::", stringify!($pointwise), ") over every texel of `grid` ([`Grid::cells`]) into `out`, in the grid's order, computed separably: each row's sums are shared by its texels, so a texel costs a few multiply-adds once its row's are done (docs/MATH.md §9).\n\nThe values agree with the texel-by-texel `", stringify!($pointwise), "` to rounding (within 1e-12 in `f64`, the accuracy contract's bound; in `f32` the same value or its neighbour), for any grid, field and origin (a texel with a coordinate that is not finite is NaN); the same on every platform. No allocation.\n\n# Errors\n[`GridError::OutputLength`] if `out.len() != grid.len()`.\n\n```\nuse inoise_core::{Grid, Perlin};\nlet n = Perlin::improved();\nlet grid = Grid::new([0.3f64; ", stringify!($d), "], [0.125; ", stringify!($d), "], [9; ", stringify!($d), "])?;\nlet mut out = vec![0.0; grid.len()];\nn.", stringify!($name), "(&grid, &mut out)?;\nfor ((lo, hi), v) in grid.cells().zip(&out) {\n    assert!((v - n.", stringify!($pointwise), "(lo, hi)).abs() < 1e-12);\n}\n# Ok::<(), inoise_core::GridError>(())\n```")]
+                #[doc = concat!("[`", stringify!($pointwise), "`](Self::", stringify!($pointwise), ") over every texel of `grid` ([`Grid::cells`]) into `out`, in the grid's order, computed separably: each row's sums are shared by its texels, so a texel of up to 2 cells costs a few multiply-adds once its row's are done (docs/MATH.md §9).\n\nThe values agree with the texel-by-texel `", stringify!($pointwise), "` to rounding (well within the accuracy contract's 1e-12 in `f64`; in `f32` the same value or a neighbour), for any grid, field and origin (a texel with a coordinate that is not finite is NaN); the same on every platform. No allocation.\n\n# Errors\n[`GridError::OutputLength`] if `out.len() != grid.len()`.\n\n```\nuse inoise_core::{Grid, Perlin};\nlet n = Perlin::improved();\nlet grid = Grid::new([0.3f64; ", stringify!($d), "], [0.125; ", stringify!($d), "], [9; ", stringify!($d), "])?;\nlet mut out = vec![0.0; grid.len()];\nn.", stringify!($name), "(&grid, &mut out)?;\nfor ((lo, hi), v) in grid.cells().zip(&out) {\n    assert!((v - n.", stringify!($pointwise), "(lo, hi)).abs() < 1e-12);\n}\n# Ok::<(), inoise_core::GridError>(())\n```")]
                 pub fn $name<T: Float>(&self, grid: &Grid<T, $d>, out: &mut [T]) -> Result<(), GridError> {
                     texel_means(grid, out, &|visit| {
                         visit(&Layer { field: self, frequency: 1.0, shift: [0.0; $d], amplitude: 1.0 });
@@ -416,7 +418,7 @@ macro_rules! fbm_grids {
     ($(($name:ident, $d:literal, $pointwise:ident, $perlin:ident)),*) => {
         impl Fbm {
             $(
-                #[doc = concat!("[`", stringify!($pointwise), "`](Self::", stringify!($pointwise), ") over every texel of `grid` ([`Grid::cells`]) into `out`, in the grid's order, computed separably octave by octave, as [`Perlin::", stringify!($perlin), "`] is.\n\nThe values agree with the texel-by-texel `", stringify!($pointwise), "` to rounding (within 1e-12 in `f64`, the accuracy contract's bound; in `f32` the same value or its neighbour). No allocation.\n\n# Errors\n[`GridError::OutputLength`] if `out.len() != grid.len()`.\n\n```\nuse inoise_core::{Fbm, Grid, Perlin};\nlet f = Fbm::new(Perlin::improved(), 5, 2.0, 0.5)?;\nlet grid = Grid::new([-1.7f64; ", stringify!($d), "], [0.25; ", stringify!($d), "], [6; ", stringify!($d), "])?;\nlet mut out = vec![0.0; grid.len()];\nf.", stringify!($name), "(&grid, &mut out)?;\nfor ((lo, hi), v) in grid.cells().zip(&out) {\n    assert!((v - f.", stringify!($pointwise), "(lo, hi)).abs() < 1e-12);\n}\n# Ok::<(), Box<dyn std::error::Error>>(())\n```")]
+                #[doc = concat!("[`", stringify!($pointwise), "`](Self::", stringify!($pointwise), ") over every texel of `grid` ([`Grid::cells`]) into `out`, in the grid's order, computed separably octave by octave, as [`Perlin::", stringify!($perlin), "`] is.\n\nThe values agree with the texel-by-texel `", stringify!($pointwise), "` to rounding (in `f64` within 1e-12 times the sum of the octaves' amplitudes; in `f32` the same value or a neighbour). No allocation.\n\n# Errors\n[`GridError::OutputLength`] if `out.len() != grid.len()`.\n\n```\nuse inoise_core::{Fbm, Grid, Perlin};\nlet f = Fbm::new(Perlin::improved(), 5, 2.0, 0.5)?;\nlet grid = Grid::new([-1.7f64; ", stringify!($d), "], [0.25; ", stringify!($d), "], [6; ", stringify!($d), "])?;\nlet mut out = vec![0.0; grid.len()];\nf.", stringify!($name), "(&grid, &mut out)?;\nfor ((lo, hi), v) in grid.cells().zip(&out) {\n    assert!((v - f.", stringify!($pointwise), "(lo, hi)).abs() < 1e-12);\n}\n# Ok::<(), Box<dyn std::error::Error>>(())\n```")]
                 pub fn $name<T: Float>(&self, grid: &Grid<T, $d>, out: &mut [T]) -> Result<(), GridError> {
                     texel_means(grid, out, &|visit| {
                         for octave in self.octaves() {

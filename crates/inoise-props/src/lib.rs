@@ -171,17 +171,21 @@ pub fn same_bits(got: f64, want: f64) -> bool {
 }
 
 /// Whether a grid's texel mean `got` agrees with the pointwise mean `want` of the same texel:
-/// both NaN, or in `f64` within [`tolerance::MEAN_F64`] (the contract's bound for a mean;
-/// the two differ by the rounding of two orders of one sum), in `f32` the same value or a
-/// neighbour (each rounds an `f64` mean that close to the other's once).
+/// both NaN, or within [`tolerance::ROUNDING`] (two orders of evaluation of one sum; the
+/// fields here have amplitudes summing below 2), or in `f32` the same value or a neighbour
+/// (each rounds an `f64` mean that close to the other's once; near zero, where an `f32` step
+/// is finer than the `f64` rounding, the absolute bound is the one that holds).
 #[must_use]
 pub fn texel_mean_agrees<T: Float>(got: T, want: T) -> bool {
     let (g, w) = (got.to_f64(), want.to_f64());
     if g.is_nan() || w.is_nan() {
         return g.is_nan() && w.is_nan();
     }
+    if (g - w).abs() <= tolerance::ROUNDING {
+        return true;
+    }
     if core::mem::size_of::<T>() == 8 {
-        return (g - w).abs() <= tolerance::MEAN_F64;
+        return false;
     }
     #[allow(clippy::cast_possible_truncation)]
     let order = |v: f64| {

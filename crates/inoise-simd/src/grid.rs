@@ -10,7 +10,7 @@
 //! ([`Perlin::inoise2_grid`], [`Fbm::ifbm2_grid`] and the 3D ones), which share each row's
 //! sums between its texels: the same bits on every backend and platform, within
 //! `inoise_core::testing::tolerance::MEAN_F64` of `n.inoise3(lo, hi)` for the `k`-th texel
-//! `(lo, hi)` of [`Grid::cells`] in `f64` (in `f32`, that value or its neighbour). Each
+//! `(lo, hi)` of [`Grid::cells`] in `f64` (in `f32`, that value or a neighbour). Each
 //! function panics only if an output slice's length is not the grid's.
 //!
 //! ```

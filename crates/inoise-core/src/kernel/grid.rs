@@ -163,17 +163,24 @@ pub fn grid_noise<S: Simd, const D: usize, const G: usize>(
     columns: &GridColumns<S>,
     row: [f64; D],
 ) -> Evaluated<S, G> {
-    let mut axes = [columns.axis; D];
+    // The row's axes after the first (grids are 2D or 3D); the columns' axis is read in
+    // place, not copied.
+    let second = row.get(1).map(|&y| row_axis::<S, G>(s, tables.fade, y));
+    let third = row.get(2).map(|&z| row_axis::<S, G>(s, tables.fade, z));
+    let mut axes = [&columns.axis; D];
     let mut residue = [0u8; D];
-    for ((axis, r), &y) in axes.iter_mut().zip(&mut residue).zip(&row).skip(1) {
-        (*axis, *r) = row_axis::<S, G>(s, tables.fade, y);
+    for (e, axis) in [(1, &second), (2, &third)] {
+        if let (Some(a), Some(r), Some((row_axis, row_residue))) = (axes.get_mut(e), residue.get_mut(e), axis)
+        {
+            (*a, *r) = (row_axis, *row_residue);
+        }
     }
     match &columns.hashes {
         ColumnHashes::Near(near) => {
             let hash = row_hashes(s, tables, near, residue);
-            noise_of_hashes(s, tables, &axes, &hash, columns.chunks)
+            noise_of_hashes(s, tables, axes, &hash, columns.chunks)
         }
-        ColumnHashes::Chain(first) => noise_of_axes(s, tables, &axes, *first, columns.chunks),
+        ColumnHashes::Chain(first) => noise_of_axes(s, tables, axes, *first, columns.chunks),
     }
 }
 

@@ -75,7 +75,7 @@ pub(crate) fn noise_with<S: Simd, C: Curve, const D: usize, const G: usize>(
         axes[e] = point_axis::<S, C, G>(s, c, &x[e], chunks);
     }
     let first = first_hashes(s, tables, &axes[0]);
-    noise_of_axes(s, tables, &axes, first, chunks)
+    noise_of_axes(s, tables, axes.each_ref(), first, chunks)
 }
 
 /// One axis of a block of points split at the lattice, with its fade weights: everything of
@@ -136,7 +136,7 @@ pub(crate) fn first_hashes<S: Simd, const D: usize>(
 pub(crate) fn noise_of_axes<S: Simd, const D: usize, const G: usize>(
     s: S,
     tables: &Tables<'_, S, D>,
-    axes: &[PointAxis<S>; D],
+    axes: [&PointAxis<S>; D],
     first: [S::U8; 2],
     chunks: usize,
 ) -> Evaluated<S, G> {
@@ -150,7 +150,7 @@ pub(crate) fn noise_of_axes<S: Simd, const D: usize, const G: usize>(
 pub(crate) fn noise_of_hashes<S: Simd, const D: usize, const G: usize>(
     s: S,
     tables: &Tables<'_, S, D>,
-    axes: &[PointAxis<S>; D],
+    axes: [&PointAxis<S>; D],
     hash: &[S::U8; CORNERS],
     chunks: usize,
 ) -> Evaluated<S, G> {
@@ -270,7 +270,7 @@ fn corner_hashes<S: Simd, const D: usize>(
     s: S,
     tables: &Tables<'_, S, D>,
     first: [S::U8; 2],
-    axes: &[PointAxis<S>; D],
+    axes: [&PointAxis<S>; D],
 ) -> [S::U8; CORNERS] {
     let mut hash = [s.u8_splat(0); CORNERS];
     [hash[0], hash[1]] = first;

@@ -71,12 +71,7 @@ impl<const D: usize, const G: usize> Op<D, G> for Points {
     // Out of line: the fallback is rare, and one copy serves every backend.
     #[inline(never)]
     fn one(perlin: &Perlin, p: [f64; D], _: [f64; D]) -> (f64, [f64; G]) {
-        if G == 0 {
-            (kernel::scalar_noise(perlin, p), [0.0; G])
-        } else {
-            let (v, g) = kernel::scalar_noise_deriv(perlin, p);
-            (v, widen_grad(g))
-        }
+        value_or_deriv(|| kernel::scalar_noise(perlin, p), || kernel::scalar_noise_deriv(perlin, p))
     }
 }
 
@@ -94,22 +89,33 @@ impl<const D: usize, const G: usize> Op<D, G> for Boxes {
     }
     #[inline(never)]
     fn one(perlin: &Perlin, lo: [f64; D], hi: [f64; D]) -> (f64, [f64; G]) {
-        if G == 0 {
-            (kernel::scalar_box_mean(perlin, lo, hi), [0.0; G])
-        } else {
-            let (v, g) = kernel::scalar_box_mean_deriv(perlin, lo, hi);
-            (v, widen_grad(g))
-        }
+        value_or_deriv(
+            || kernel::scalar_box_mean(perlin, lo, hi),
+            || kernel::scalar_box_mean_deriv(perlin, lo, hi),
+        )
     }
     // What a kernel leaves is mostly boxes crossing two lattice lines or more.
     #[inline(never)]
     fn left(perlin: &Perlin, lo: [f64; D], hi: [f64; D]) -> (f64, [f64; G]) {
-        if G == 0 {
-            (kernel::scalar_box_mean_left(perlin, lo, hi), [0.0; G])
-        } else {
-            let (v, g) = kernel::scalar_box_mean_deriv_left(perlin, lo, hi);
-            (v, widen_grad(g))
-        }
+        value_or_deriv(
+            || kernel::scalar_box_mean_left(perlin, lo, hi),
+            || kernel::scalar_box_mean_deriv_left(perlin, lo, hi),
+        )
+    }
+}
+
+/// `value()` for `G = 0`, else `deriv()` with its gradient as the `G` components: what an
+/// operation's scalar path returns.
+#[inline(always)]
+fn value_or_deriv<const D: usize, const G: usize>(
+    value: impl FnOnce() -> f64,
+    deriv: impl FnOnce() -> (f64, [f64; D]),
+) -> (f64, [f64; G]) {
+    if G == 0 {
+        (value(), [0.0; G])
+    } else {
+        let (v, g) = deriv();
+        (v, widen_grad(g))
     }
 }
 

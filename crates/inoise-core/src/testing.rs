@@ -296,8 +296,9 @@ fn same(a: f64, b: f64) -> bool {
 /// stores, `+ − × ÷` (IEEE, no fused multiply-add), `abs`, the comparisons (false on NaN,
 /// `−0 == +0`), `sign` (set for `−0.0`), `select`, `mask`, `bits`, `all`, the byte operations
 /// (`u8_add` wrapping, `low_bytes` in element order), a permutation lookup of every index
-/// 0–255, a 16-byte table's lookup of every index 0–15 at every element, and every gradient
-/// component of every dimension for every hash 0–255. Run it where
+/// 0–255, a 16-byte table's lookup of every index 0–15 at every element, bytes loaded in
+/// element order (`load_bytes`), and every gradient component of every dimension for every
+/// hash 0–255. Run it where
 /// the backend's instructions are enabled (inside its `#[target_feature]` function).
 ///
 /// ```
@@ -482,6 +483,16 @@ pub fn check_lanes<S: crate::kernel::Simd>(s: S) -> Result<(), LaneError> {
             if *got != small[h] {
                 return err("lookup16", h, [0.0; 2], f64::from(*got), f64::from(small[h]));
             }
+        }
+    }
+    // Bytes loaded in element order, those from 16 up 0.
+    let bytes: [u8; 16] = core::array::from_fn(|i| perm[(3 * i + 7) % 256]);
+    let mut back = [0xAAu8; 64];
+    s.store_bytes(s.load_bytes(&bytes), &mut back[..elements]);
+    for (i, got) in back.iter().enumerate().take(elements) {
+        let want = bytes.get(i).copied().unwrap_or(0);
+        if *got != want {
+            return err("load_bytes", i, [0.0; 2], f64::from(*got), f64::from(want));
         }
     }
     Ok(())

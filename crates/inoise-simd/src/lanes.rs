@@ -1,12 +1,16 @@
 //! One point or box per lane, for code that already works in `wide` vectors. Each function
-//! is the scalar method of the same name on [`Perlin`], lane by lane and bit for bit, computed
-//! by the kernels of [`Backend::active`] on one block, or by the scalar core lane by lane where
-//! that is faster for so few elements (with AVX2, whose lookups cost as much for 8 elements
-//! as for its blocks of 32).
+//! is the scalar method of the same name on [`Perlin`], lane by lane and bit for bit.
+//!
+//! Points go straight to the active backend's point kernel, one block holding the vector,
+//! with no batch driver; on AVX2, whose 256-entry lookup costs as much for 8 elements as for
+//! its blocks of 32, each element's corners are hashed on the scalar core instead
+//! ([`kernel::noise_scalar_hashes`]). Boxes run one block of the active backend's batch
+//! kernels, or the scalar core lane by lane where that is faster for so few elements (AVX2).
 
-use inoise_core::Perlin;
+use inoise_core::kernel::{self, Job, Simd, Tables};
+use inoise_core::{Fade, Float, Perlin};
 
-use crate::backend::Backend;
+use crate::backend::{Backend, Batchable, dispatch};
 use crate::batch::Batch;
 use crate::lane::Lane;
 
@@ -20,6 +24,125 @@ fn elements<L: Lane, const D: usize>(p: [L; D]) -> [[L::Scalar; D]; 8] {
         }
     }
     out
+}
+
+/// The lanes' coordinates in `f64`, axis by axis.
+#[inline(always)]
+fn coordinates<L: Lane, const D: usize>(p: [L; D]) -> [[f64; 8]; D] {
+    let mut out = [[0.0; 8]; D];
+    for (o, axis) in out.iter_mut().zip(p) {
+        for (x, v) in o.iter_mut().zip(axis.to_array().as_ref()) {
+            *x = v.to_f64();
+        }
+    }
+    out
+}
+
+/// The noise at the lanes' points: the kernel's values where `computed` has the lane's bit,
+/// the scalar core's elsewhere.
+#[inline(always)]
+fn finish<L: Lane, const D: usize>(
+    perlin: &Perlin,
+    x: &[[f64; 8]; D],
+    (values, computed): ([f64; 8], u64),
+) -> L {
+    let mut out = L::zeros();
+    for (i, (o, v)) in out.as_mut().iter_mut().zip(values).enumerate() {
+        let v = if computed >> i & 1 == 1 {
+            v
+        } else {
+            let mut p = [0.0; D];
+            for (pe, axis) in p.iter_mut().zip(x) {
+                *pe = axis.get(i).copied().unwrap_or(0.0);
+            }
+            kernel::scalar_noise(perlin, p)
+        };
+        *o = L::Scalar::from_f64(v);
+    }
+    L::from_array(out)
+}
+
+/// The first `n` (at most 8) points `x` on the active backend's point kernel: the values,
+/// and the bit mask of the elements computed. Not generic over the lane type, so the kernels
+/// are compiled once, in this crate, whatever lane types its users call.
+fn vector_noise<const D: usize>(perlin: &Perlin, x: &[[f64; 8]; D], n: usize) -> ([f64; 8], u64) {
+    let mut out = ([0.0; 8], 0);
+    // The kernels evaluate the plain field only (see `Tables`).
+    if perlin.period().iter().take(D).all(|&p| p == 256) {
+        let backend = Backend::active();
+        let job =
+            VectorPoints { perm: perlin.permutation(), fade: perlin.fade(), x, n, scalar_hashes: false };
+        #[cfg(target_arch = "x86_64")]
+        if backend == Backend::Avx2
+            && let Some(s) = crate::arch::avx2::Avx2Eight::new()
+        {
+            return s.run(VectorPoints { scalar_hashes: true, ..job });
+        }
+        dispatch(backend, Vector { job, out: &mut out });
+    }
+    out
+}
+
+macro_rules! vector_noise_d {
+    ($($name:ident: $d:literal),*) => {
+        $(
+            #[inline(never)]
+            fn $name(perlin: &Perlin, x: &[[f64; 8]; $d], n: usize) -> ([f64; 8], u64) {
+                vector_noise(perlin, x, n)
+            }
+        )*
+    };
+}
+vector_noise_d!(vector_noise1: 1, vector_noise2: 2, vector_noise3: 3, vector_noise4: 4);
+
+/// A [`VectorPoints`] job on whichever backend [`dispatch`] picks, its results into `out`
+/// (none computed on the scalar core).
+struct Vector<'a, 'x, const D: usize> {
+    job: VectorPoints<'a, 'x, D>,
+    out: &'a mut ([f64; 8], u64),
+}
+
+impl<const D: usize> Batchable for Vector<'_, '_, D> {
+    fn on<S: Simd>(self, s: S) {
+        *self.out = s.run(self.job);
+    }
+    fn on_scalar(self) {}
+}
+
+/// The point kernel on the first `n` points of `x`, one block, the field's tables prepared in
+/// the same call.
+struct VectorPoints<'a, 'x, const D: usize> {
+    perm: &'a [u8; 256],
+    fade: Fade,
+    x: &'x [[f64; 8]; D],
+    n: usize,
+    scalar_hashes: bool,
+}
+
+impl<S: Simd, const D: usize> Job<S> for VectorPoints<'_, '_, D> {
+    type Output = ([f64; 8], u64);
+    #[inline(always)]
+    fn run(self, s: S) -> ([f64; 8], u64) {
+        let tables = Tables::<S, D>::new(s, self.perm, self.fade);
+        let n = self.n.min(8);
+        let mut x = [s.block(s.splat(0.0)); D];
+        for (b, axis) in x.iter_mut().zip(self.x) {
+            for (c, xs) in b.as_mut().iter_mut().zip(axis.get(..n).unwrap_or(axis).chunks(S::LANES)) {
+                *c = s.load(xs);
+            }
+        }
+        let chunks = n.div_ceil(S::LANES);
+        let r = if self.scalar_hashes {
+            kernel::noise_scalar_hashes::<S, D, 0>(s, &tables, &x, chunks)
+        } else {
+            kernel::noise::<S, D, 0>(s, &tables, &x, chunks)
+        };
+        let mut values = [0.0; 8];
+        for (c, o) in r.value.as_ref().iter().zip(values.chunks_mut(S::LANES)) {
+            s.store(*c, o);
+        }
+        (values, r.computed & ((1 << n) - 1))
+    }
 }
 
 /// `$f` (a batch function and the `Perlin` method of the same name) on the vector's lanes:
@@ -68,7 +191,8 @@ macro_rules! run {
 #[must_use]
 #[inline]
 pub fn noise1<L: Lane>(perlin: &Perlin, x: L) -> L {
-    run!(perlin, noise1, x.to_array())
+    let x = coordinates([x]);
+    finish::<L, 1>(perlin, &x, vector_noise1(perlin, &x, L::LANES))
 }
 
 /// [`Perlin::noise2`] per lane.
@@ -83,7 +207,8 @@ pub fn noise1<L: Lane>(perlin: &Perlin, x: L) -> L {
 #[must_use]
 #[inline]
 pub fn noise2<L: Lane>(perlin: &Perlin, p: [L; 2]) -> L {
-    run!(perlin, noise2, elements(p))
+    let x = coordinates(p);
+    finish::<L, 2>(perlin, &x, vector_noise2(perlin, &x, L::LANES))
 }
 
 /// [`Perlin::noise3`] per lane.
@@ -97,7 +222,8 @@ pub fn noise2<L: Lane>(perlin: &Perlin, p: [L; 2]) -> L {
 #[must_use]
 #[inline]
 pub fn noise3<L: Lane>(perlin: &Perlin, p: [L; 3]) -> L {
-    run!(perlin, noise3, elements(p))
+    let x = coordinates(p);
+    finish::<L, 3>(perlin, &x, vector_noise3(perlin, &x, L::LANES))
 }
 
 /// [`Perlin::noise4`] per lane.
@@ -112,7 +238,8 @@ pub fn noise3<L: Lane>(perlin: &Perlin, p: [L; 3]) -> L {
 #[must_use]
 #[inline]
 pub fn noise4<L: Lane>(perlin: &Perlin, p: [L; 4]) -> L {
-    run!(perlin, noise4, elements(p))
+    let x = coordinates(p);
+    finish::<L, 4>(perlin, &x, vector_noise4(perlin, &x, L::LANES))
 }
 
 /// [`Perlin::inoise1`] per lane.

@@ -7,7 +7,9 @@
 
 use super::lanes::{Scalar, Simd, lanes_mask};
 use super::output::Evaluated;
-use super::point::{CORNERS, PointAxis, first_hashes, noise_of_axes, noise_of_hashes, point_axis};
+use super::point::{
+    CORNERS, PointAxis, chain_rest, first_hashes, noise_of_axes, noise_of_hashes, point_axis,
+};
 use super::tables::Tables;
 use crate::fade::{Fade, curve, slope};
 use crate::lattice::{ROUNDABLE, split};
@@ -90,17 +92,7 @@ fn row_hashes<S: Simd, const D: usize>(
     // others (bit `D − 1 − e` of `j · 2` for axis `e`, as in the point kernel).
     let mut table = [[0u8; 16]; CORNERS / 2];
     for (k, &x) in near.first.iter().enumerate().take(near.points) {
-        let mut hash = [0u8; CORNERS / 2];
-        hash[0] = x;
-        let mut count = 1;
-        for &r in residue.iter().skip(1) {
-            for j in (0..count).rev() {
-                let base = hash[j].wrapping_add(r);
-                hash[2 * j] = tables.raw[usize::from(base)];
-                hash[2 * j + 1] = tables.raw[usize::from(base.wrapping_add(1))];
-            }
-            count *= 2;
-        }
+        let hash = chain_rest::<D>(tables.raw, x, &residue);
         for (t, &h) in table.iter_mut().zip(&hash).take(rest) {
             t[k] = h;
         }

@@ -78,6 +78,9 @@ pub trait Simd: Copy + 'static {
     /// Writes byte `i` of `v` to `out[i]`, as many as fit (for tests, and for the grid
     /// kernel's look at a block's cells once per block of columns).
     fn store_bytes(self, v: Self::U8, out: &mut [u8]);
+    /// Byte `i` is `bytes[i]` for `i` below 16 (as many as the register holds), the others 0:
+    /// the hashes of a few elements, computed on the scalar core.
+    fn load_bytes(self, bytes: &[u8; 16]) -> Self::U8;
     /// The permutation prepared for lookups.
     fn perm(self, table: &[u8; 256]) -> Self::Perm<'_>;
     /// `table[i]` for every byte `i`.
@@ -213,6 +216,10 @@ impl Simd for Scalar {
         if let Some(o) = out.first_mut() {
             *o = v;
         }
+    }
+    #[inline(always)]
+    fn load_bytes(self, bytes: &[u8; 16]) -> u8 {
+        bytes[0]
     }
     #[inline(always)]
     fn perm(self, table: &[u8; 256]) -> &[u8; 256] {

@@ -30,7 +30,7 @@
 //! | `lanes.rs` | the lane type [`Simd`], [`Scalar`], `pick!` |
 //! | `tables.rs` | [`Tables`]: a field prepared for a backend |
 //! | `output.rs` | [`Evaluated`]: a kernel's results |
-//! | `point.rs` | the point kernel [`noise`] |
+//! | `point.rs` | the point kernel [`noise`], and [`noise_scalar_hashes`] for a vector or two |
 //! | `grid.rs` | the point kernel on a grid's rows: [`grid_columns`], [`grid_noise`] |
 //! | `small_axis.rs` | one axis of a small box: order, split, weights |
 //! | `contract.rs` | the contraction of the axes' weights with the gradients (2D–4D) |
@@ -59,5 +59,5 @@ pub use boxes::box_mean;
 pub use grid::{GridColumns, grid_columns, grid_noise};
 pub use lanes::{Job, Scalar, Simd};
 pub use output::Evaluated;
-pub use point::noise;
+pub use point::{noise, noise_scalar_hashes};
 pub use tables::Tables;

@@ -78,6 +78,82 @@ pub(crate) fn noise_with<S: Simd, C: Curve, const D: usize, const G: usize>(
     noise_of_axes(s, tables, axes.each_ref(), first, chunks)
 }
 
+/// [`noise`] with each element's corner hashes chained on the scalar core (14 table loads
+/// for a 3D element) in place of the vector chain, whose lookups cost as much for a few
+/// elements as for a full block on some backends (AVX2's 16-shuffle chain): for a block of a
+/// vector or two. The same bits as [`noise`], for the first 16 elements; any after those are
+/// not computed.
+///
+/// ```
+/// use inoise_core::kernel::{self, Scalar, Tables};
+/// let n = inoise_core::Perlin::improved();
+/// let t = Tables::<Scalar, 3>::new(Scalar, n.permutation(), n.fade());
+/// let r = kernel::noise_scalar_hashes::<_, 3, 0>(Scalar, &t, &[[1.25], [3.5], [-0.75]], 1);
+/// assert_eq!((r.value[0], r.computed), (n.noise3([1.25, 3.5, -0.75]), 1));
+/// ```
+#[inline(always)]
+pub fn noise_scalar_hashes<S: Simd, const D: usize, const G: usize>(
+    s: S,
+    tables: &Tables<'_, S, D>,
+    x: &[S::Block; D],
+    chunks: usize,
+) -> Evaluated<S, G> {
+    let chunks = chunks.clamp(1, S::CHUNKS);
+    let mut axes = [point_axis::<S, _, G>(s, tables.fade, &x[0], chunks); D];
+    for e in 1..D {
+        axes[e] = point_axis::<S, _, G>(s, tables.fade, &x[e], chunks);
+    }
+    let elements = (chunks * S::LANES).min(16);
+    // Each axis's residues, then each element's corners' hashes, 16 bytes per corner.
+    let mut residues = [[0u8; 16]; D];
+    for (r, axis) in residues.iter_mut().zip(&axes) {
+        s.store_bytes(axis.residue, r);
+    }
+    let rest = 1 << (D - 1);
+    let mut bytes = [[0u8; 16]; CORNERS];
+    for i in 0..elements {
+        let mut at = [0u8; D];
+        for (a, r) in at.iter_mut().zip(&residues) {
+            *a = r.get(i).copied().unwrap_or(0);
+        }
+        for (side, lattice) in [at[0], at[0].wrapping_add(1)].into_iter().enumerate() {
+            let chain = chain_rest::<D>(tables.raw, tables.raw[usize::from(lattice)], &at);
+            for (row, &h) in bytes.iter_mut().skip(side * rest).zip(&chain).take(rest) {
+                if let Some(b) = row.get_mut(i) {
+                    *b = h;
+                }
+            }
+        }
+    }
+    let mut hash = [s.u8_splat(0); CORNERS];
+    for (h, row) in hash.iter_mut().zip(&bytes).take(1 << D) {
+        *h = s.load_bytes(row);
+    }
+    let mut out = noise_of_hashes(s, tables, axes.each_ref(), &hash, chunks);
+    out.computed &= super::lanes::lanes_mask(elements);
+    out
+}
+
+/// The hashes of the `2^(D − 1)` corners of a cell that share its lattice point on the first
+/// axis, whose first level `P[X]` is `first`: the chains `P[… P[first + Y] …]` over the other
+/// axes' residues `residue[1..]` (`residue[0]` is not read), on the scalar core, in the order of
+/// the corners (bit `D − 2 − e'` for the `e'`-th axis after the first).
+#[inline(always)]
+pub(crate) fn chain_rest<const D: usize>(raw: &[u8; 256], first: u8, residue: &[u8; D]) -> [u8; CORNERS / 2] {
+    let mut hash = [0u8; CORNERS / 2];
+    hash[0] = first;
+    let mut count = 1;
+    for &r in residue.iter().skip(1) {
+        for j in (0..count).rev() {
+            let base = hash[j].wrapping_add(r);
+            hash[2 * j] = raw[usize::from(base)];
+            hash[2 * j + 1] = raw[usize::from(base.wrapping_add(1))];
+        }
+        count *= 2;
+    }
+    hash
+}
+
 /// One axis of a block of points split at the lattice, with its fade weights: everything of
 /// the point kernel that depends on one coordinate alone, so a grid computes it once per row
 /// or column ([`noise_of_axes`]).

@@ -22,6 +22,7 @@ use core::arch::x86_64::{
     _mm256_mul_pd, _mm256_or_pd, _mm256_or_si256, _mm256_permute4x64_epi64, _mm256_set1_epi8,
     _mm256_set1_epi64x, _mm256_set1_pd, _mm256_shuffle_epi8, _mm256_slli_epi16, _mm256_storeu_pd,
     _mm256_storeu_si256, _mm256_sub_epi8, _mm256_sub_pd, _mm256_xor_pd, _mm256_xor_si256,
+    _mm256_zextsi128_si256,
 };
 use core::ops::Not;
 
@@ -113,6 +114,24 @@ const ELEMENT_ORDER: [u8; 32] = {
     }
     c
 };
+
+/// Byte `i` the low byte of element `i` of the chunks `v` (at most 8), in element order.
+#[inline(always)]
+fn low_bytes(s: Avx2, v: &[F64x4]) -> __m256i {
+    // Chunk `k`'s low bytes go to bytes `2k, 2k + 1` of each 128-bit half (its lanes 0, 1 in
+    // the low half, 2, 3 in the high half); the halves' 64-bit quarters and then the bytes
+    // within each half are put back in element order.
+    let mut packed = s.u8_splat(0);
+    for (chunk, control) in v.iter().zip(&LOW_BYTES) {
+        // SAFETY: AVX2 was detected (the token `s`), and `control` holds 32 bytes.
+        let c = unsafe { _mm256_loadu_si256(control.as_ptr().cast()) };
+        packed = avx2!(_mm256_or_si256(packed, _mm256_shuffle_epi8(_mm256_castpd_si256(chunk.0), c)));
+    }
+    let quarters = avx2!(_mm256_permute4x64_epi64::<0b11_01_10_00>(packed));
+    // SAFETY: AVX2 was detected (the token `s`), and `ELEMENT_ORDER` holds 32 bytes.
+    let order = unsafe { _mm256_loadu_si256(ELEMENT_ORDER.as_ptr().cast()) };
+    avx2!(_mm256_shuffle_epi8(quarters, order))
+}
 
 /// A gradient component table: bytes `g` where every entry is an integer (3D, 4D), else `8·g`
 /// (components are multiples of 1/8 in `[−1, 1]`, so exact either way); entries 0–15 and
@@ -224,20 +243,13 @@ impl Simd for Avx2 {
         }
     }
     #[inline(always)]
+    fn load_bytes(self, bytes: &[u8; 16]) -> __m256i {
+        // SAFETY: AVX2 was detected (the token `self`), and `bytes` holds 16 bytes.
+        unsafe { _mm256_zextsi128_si256(_mm_loadu_si128(bytes.as_ptr().cast())) }
+    }
+    #[inline(always)]
     fn low_bytes(self, v: &[F64x4; 8]) -> __m256i {
-        // Chunk `k`'s low bytes go to bytes `2k, 2k + 1` of each 128-bit half (its lanes 0, 1
-        // in the low half, 2, 3 in the high half); the halves' 64-bit quarters and then the
-        // bytes within each half are put back in element order.
-        let mut packed = self.u8_splat(0);
-        for (chunk, control) in v.iter().zip(&LOW_BYTES) {
-            // SAFETY: AVX2 was detected (the token `self`), and `control` holds 32 bytes.
-            let c = unsafe { _mm256_loadu_si256(control.as_ptr().cast()) };
-            packed = avx2!(_mm256_or_si256(packed, _mm256_shuffle_epi8(_mm256_castpd_si256(chunk.0), c)));
-        }
-        let quarters = avx2!(_mm256_permute4x64_epi64::<0b11_01_10_00>(packed));
-        // SAFETY: AVX2 was detected (the token `self`), and `ELEMENT_ORDER` holds 32 bytes.
-        let order = unsafe { _mm256_loadu_si256(ELEMENT_ORDER.as_ptr().cast()) };
-        avx2!(_mm256_shuffle_epi8(quarters, order))
+        low_bytes(self, v)
     }
     #[inline(always)]
     fn perm(self, table: &[u8; 256]) -> [__m256i; 16] {
@@ -310,5 +322,162 @@ impl Simd for Avx2 {
     fn run<J: Job<Self>>(self, job: J) -> J::Output {
         // SAFETY: `self` exists, so AVX2 was detected on this CPU (`Avx2::new`).
         unsafe { run_avx2(self, job) }
+    }
+}
+
+/// AVX2 on blocks of 8 elements (two chunks): one `f32x8` or `f64x8` of the `lanes`
+/// functions. The same registers and operations as [`Avx2`], but blocks a quarter the size, so
+/// a kernel on one vector does not move 32 elements' worth of data; its permutation lookup is
+/// the table indexed byte by byte, since the 16-shuffle chain costs as much for 8 elements as
+/// for 32 (kernels for so few elements hash on the scalar core anyway,
+/// [`kernel::noise_scalar_hashes`](inoise_core::kernel::noise_scalar_hashes)).
+#[cfg(feature = "lanes")]
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Avx2Eight {
+    _private: (),
+}
+
+#[cfg(feature = "lanes")]
+impl Avx2Eight {
+    /// The token, if this CPU has AVX2.
+    #[inline]
+    pub(crate) fn new() -> Option<Self> {
+        Avx2::new().map(|_| Self { _private: () })
+    }
+
+    /// The full-width token: this one exists only once AVX2 was detected.
+    #[inline(always)]
+    fn wide(self) -> Avx2 {
+        Avx2 { _private: () }
+    }
+}
+
+/// A job compiled for AVX2 on blocks of 8, as [`run_avx2`].
+#[cfg(feature = "lanes")]
+#[inline(never)]
+#[target_feature(enable = "avx2")]
+fn run_avx2_eight<J: Job<Avx2Eight>>(s: Avx2Eight, job: J) -> J::Output {
+    job.run(s)
+}
+
+#[cfg(feature = "lanes")]
+impl Simd for Avx2Eight {
+    type F = F64x4;
+    type M = Mask4;
+    type U8 = __m256i;
+    type Block = [F64x4; 2];
+    type Perm<'a> = &'a [u8; 256];
+    type Grad<'a> = GradTable;
+    /// The low 8 bytes of [`Avx2`]'s.
+    type GradBytes = [i32; 2];
+    const LANES: usize = 4;
+    const CHUNKS: usize = 2;
+
+    #[inline(always)]
+    fn splat(self, v: f64) -> F64x4 {
+        self.wide().splat(v)
+    }
+    #[inline(always)]
+    fn load(self, x: &[f64]) -> F64x4 {
+        self.wide().load(x)
+    }
+    #[inline(always)]
+    fn store(self, v: F64x4, out: &mut [f64]) {
+        self.wide().store(v, out);
+    }
+    #[inline(always)]
+    fn block(self, v: F64x4) -> [F64x4; 2] {
+        [v; 2]
+    }
+    #[inline(always)]
+    fn abs(self, a: F64x4) -> F64x4 {
+        self.wide().abs(a)
+    }
+    #[inline(always)]
+    fn lt(self, a: F64x4, b: F64x4) -> Mask4 {
+        self.wide().lt(a, b)
+    }
+    #[inline(always)]
+    fn le(self, a: F64x4, b: F64x4) -> Mask4 {
+        self.wide().le(a, b)
+    }
+    #[inline(always)]
+    fn eq(self, a: F64x4, b: F64x4) -> Mask4 {
+        self.wide().eq(a, b)
+    }
+    #[inline(always)]
+    fn sign(self, a: F64x4) -> Mask4 {
+        self.wide().sign(a)
+    }
+    #[inline(always)]
+    fn select(self, m: Mask4, a: F64x4, b: F64x4) -> F64x4 {
+        self.wide().select(m, a, b)
+    }
+    #[inline(always)]
+    fn mask(self, m: Mask4, a: F64x4) -> F64x4 {
+        self.wide().mask(m, a)
+    }
+    #[inline(always)]
+    fn bits(self, m: Mask4) -> u64 {
+        self.wide().bits(m)
+    }
+    #[inline(always)]
+    fn u8_splat(self, v: u8) -> __m256i {
+        self.wide().u8_splat(v)
+    }
+    #[inline(always)]
+    fn u8_add(self, a: __m256i, b: __m256i) -> __m256i {
+        self.wide().u8_add(a, b)
+    }
+    #[inline(always)]
+    fn low_bytes(self, v: &[F64x4; 2]) -> __m256i {
+        low_bytes(self.wide(), v)
+    }
+    #[inline(always)]
+    fn store_bytes(self, v: __m256i, out: &mut [u8]) {
+        self.wide().store_bytes(v, out);
+    }
+    #[inline(always)]
+    fn load_bytes(self, bytes: &[u8; 16]) -> __m256i {
+        self.wide().load_bytes(bytes)
+    }
+    #[inline(always)]
+    fn perm(self, table: &[u8; 256]) -> &[u8; 256] {
+        table
+    }
+    #[inline(always)]
+    fn lookup(self, table: &&[u8; 256], i: __m256i) -> __m256i {
+        let mut bytes = [0u8; 32];
+        self.store_bytes(i, &mut bytes);
+        let mut out = [0u8; 16];
+        for (o, b) in out.iter_mut().zip(&bytes) {
+            *o = table[usize::from(*b)];
+        }
+        self.load_bytes(&out)
+    }
+    #[inline(always)]
+    fn lookup16(self, table: &[u8; 16], i: __m256i) -> __m256i {
+        self.wide().lookup16(table, i)
+    }
+    #[inline(always)]
+    fn grad(self, component: &'static Component) -> GradTable {
+        self.wide().grad(component)
+    }
+    #[inline(always)]
+    fn grad_lookup(self, table: &GradTable, h: __m256i) -> [i32; 2] {
+        let Bytes32(all) = self.wide().grad_lookup(table, h);
+        [all[0], all[1]]
+    }
+    #[inline(always)]
+    fn grad_chunk(self, table: &GradTable, g: &[i32; 2], k: usize) -> F64x4 {
+        // `k < CHUNKS = 2`: the mask only spares a bounds check.
+        let v = F64x4(avx2!(_mm256_cvtepi32_pd(_mm_cvtepi8_epi32(_mm_cvtsi32_si128(g[k & 1])))));
+        if table.integers { v } else { v * self.splat(0.125) }
+    }
+    /// Runs `job` compiled for AVX2.
+    #[inline]
+    fn run<J: Job<Self>>(self, job: J) -> J::Output {
+        // SAFETY: `self` exists, so AVX2 was detected on this CPU (`Avx2Eight::new`).
+        unsafe { run_avx2_eight(self, job) }
     }
 }

@@ -23,7 +23,7 @@ use core::arch::x86_64::{
     _mm512_mask_blend_epi8, _mm512_mask_blend_pd, _mm512_maskz_mov_pd, _mm512_movepi8_mask, _mm512_mul_pd,
     _mm512_permutex2var_epi8, _mm512_permutexvar_epi8, _mm512_set1_epi8, _mm512_set1_pd,
     _mm512_setzero_si512, _mm512_shuffle_epi8, _mm512_storeu_pd, _mm512_storeu_si512, _mm512_sub_epi8,
-    _mm512_sub_pd, _mm512_test_epi8_mask, _mm512_xor_si512,
+    _mm512_sub_pd, _mm512_test_epi8_mask, _mm512_xor_si512, _mm512_zextsi128_si512,
 };
 use core::ops::{BitAnd, BitOr, Not};
 
@@ -213,6 +213,11 @@ impl<const VBMI: bool> Simd for Avx512<VBMI> {
         for (o, b) in out.iter_mut().zip(bytes) {
             *o = b;
         }
+    }
+    #[inline(always)]
+    fn load_bytes(self, bytes: &[u8; 16]) -> __m512i {
+        // SAFETY: AVX-512 F was detected (the token `self`), and `bytes` holds 16 bytes.
+        unsafe { _mm512_zextsi128_si512(_mm_loadu_si128(bytes.as_ptr().cast())) }
     }
     #[inline(always)]
     fn low_bytes(self, v: &[F64x8; 8]) -> __m512i {

@@ -111,6 +111,8 @@ mod tests {
         #[cfg(target_arch = "x86_64")]
         {
             check("avx2", super::avx2::Avx2::new(), &mut ran);
+            #[cfg(feature = "lanes")]
+            check("avx2 on blocks of 8", super::avx2::Avx2Eight::new(), &mut ran);
             check("avx512 without vbmi", super::avx512::Avx512::<false>::new(), &mut ran);
             check("avx512vbmi", super::avx512::Avx512::<true>::new(), &mut ran);
         }

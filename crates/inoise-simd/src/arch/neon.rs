@@ -162,6 +162,11 @@ impl Simd for Neon {
         }
     }
     #[inline(always)]
+    fn load_bytes(self, bytes: &[u8; 16]) -> uint8x16_t {
+        // SAFETY: NEON is enabled at compile time, and `bytes` holds 16 bytes.
+        unsafe { vld1q_u8(bytes.as_ptr()) }
+    }
+    #[inline(always)]
     fn low_bytes(self, v: &[F64x2; 8]) -> uint8x16_t {
         let mut bytes = [0u8; 16];
         for (chunk, out) in v.iter().zip(bytes.chunks_exact_mut(2)) {

@@ -160,6 +160,11 @@ impl Simd for Simd128 {
         }
     }
     #[inline(always)]
+    fn load_bytes(self, bytes: &[u8; 16]) -> v128 {
+        // SAFETY: `bytes` holds 16 bytes, all read by the load.
+        unsafe { v128_load(bytes.as_ptr().cast()) }
+    }
+    #[inline(always)]
     fn low_bytes(self, v: &[F64x2; 8]) -> v128 {
         let mut bytes = [0u8; 16];
         for (chunk, out) in v.iter().zip(bytes.chunks_exact_mut(2)) {

@@ -47,6 +47,14 @@ fn finish<L: Lane, const D: usize>(
     (values, computed): ([f64; 8], u64),
 ) -> L {
     let mut out = L::zeros();
+    let all = (1 << L::LANES) - 1;
+    if computed & all == all {
+        // The usual case, as a loop the compiler vectorises.
+        for (o, v) in out.as_mut().iter_mut().zip(values) {
+            *o = L::Scalar::from_f64(v);
+        }
+        return L::from_array(out);
+    }
     for (i, (o, v)) in out.as_mut().iter_mut().zip(values).enumerate() {
         let v = if computed >> i & 1 == 1 {
             v

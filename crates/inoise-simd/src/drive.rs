@@ -307,23 +307,6 @@ impl<'a> Field<'a> {
     }
 }
 
-/// The layers of a batch: the field itself once (`None`), or each octave of an fBm.
-enum Layers {
-    Plain(bool),
-    Octaves(inoise_core::Octaves),
-}
-
-impl Iterator for Layers {
-    type Item = Option<Octave>;
-    #[inline(always)]
-    fn next(&mut self) -> Option<Option<Octave>> {
-        match self {
-            Self::Plain(done) => (!core::mem::replace(done, true)).then_some(None),
-            Self::Octaves(o) => o.next().map(Some),
-        }
-    }
-}
-
 /// The [`Job`] that prepares a field's tables for a backend, once per batch.
 pub(crate) struct Prepare<'a, const D: usize> {
     pub(crate) perm: &'a [u8; 256],
@@ -534,37 +517,34 @@ fn drive<const D: usize, const G: usize>(
     io: &mut dyn Io<D>,
 ) {
     let len = io.len();
+    let boxes = eval.boxes();
     let (mut lo, mut hi) = ([[0.0; STAGE]; D], [[0.0; STAGE]; D]);
     let (mut res, mut res_grad) = ([0.0; STAGE], [[0.0; STAGE]; G]);
     let mut start = 0;
     while start < len {
         let n = (len - start).min(STAGE);
         io.stage(start, false, &mut lo);
-        let boxes = eval.boxes();
         if boxes {
             io.stage(start, true, &mut hi);
         }
-        let layers = match fbm {
-            Some(f) => Layers::Octaves(f.octaves()),
-            None => Layers::Plain(false),
+        let Some(f) = fbm else {
+            eval.stage(perlin, (&lo, &hi), n, (&mut res, &mut res_grad));
+            io.put(start, &res, &res_grad);
+            start += STAGE;
+            continue;
         };
         let (mut total, mut grad) = ([0.0; STAGE], [[0.0; STAGE]; G]);
-        for layer in layers {
-            let (l, h) = match &layer {
-                None => (lo, hi),
-                Some(o) => (octave_stage(&lo, o, n), if boxes { octave_stage(&hi, o, n) } else { hi }),
-            };
+        let (mut octave_lo, mut octave_hi) = ([[0.0; STAGE]; D], [[0.0; STAGE]; D]);
+        for o in f.octaves() {
+            octave_stage(&lo, &o, n, &mut octave_lo);
+            if boxes {
+                octave_stage(&hi, &o, n, &mut octave_hi);
+            }
             // An octave of a periodic fBm may have a longer period than the field (the block
             // kernels' `Lanes` only run fields plain on the batch's axes, whose octaves are too).
-            let field = match (&layer, fbm) {
-                (Some(o), Some(f)) => f.octave_noise(o),
-                _ => *perlin,
-            };
-            eval.stage(&field, (&l, &h), n, (&mut res, &mut res_grad));
-            match &layer {
-                None => (total, grad) = (res, res_grad),
-                Some(o) => add_octave((&mut total, &mut grad), o, (&res, &res_grad), n),
-            }
+            let field = f.octave_noise(&o);
+            eval.stage(&field, (&octave_lo, &octave_hi), n, (&mut res, &mut res_grad));
+            add_octave((&mut total, &mut grad), &o, (&res, &res_grad), n);
         }
         io.put(start, &total, &grad);
         start += STAGE;
@@ -594,17 +574,15 @@ fn blocks<S: Simd, const D: usize>(s: S, stage: &Stage<D>, start: usize) -> [S::
     out
 }
 
-/// `stage` mapped by an octave, `x · frequency + shift` per axis (in `f64`, as
-/// [`Octave::apply`] does).
+/// The first `len` elements of `stage` mapped by an octave into `out`, `x · frequency + shift`
+/// per axis (in `f64`, as [`Octave::apply`] does).
 #[inline(always)]
-fn octave_stage<const D: usize>(stage: &Stage<D>, octave: &Octave, len: usize) -> Stage<D> {
-    let mut out = *stage;
-    for (axis, shift) in out.iter_mut().zip(octave.shift::<D>()) {
-        for x in axis.iter_mut().take(len) {
-            *x = *x * octave.frequency + shift;
+fn octave_stage<const D: usize>(stage: &Stage<D>, octave: &Octave, len: usize, out: &mut Stage<D>) {
+    for ((o, axis), shift) in out.iter_mut().zip(stage).zip(octave.shift::<D>()) {
+        for (y, x) in o.iter_mut().zip(axis).take(len) {
+            *y = *x * octave.frequency + shift;
         }
     }
-    out
 }
 
 /// `(total, gradient) += octave · (value, gradient)` for the first `len` elements, as the

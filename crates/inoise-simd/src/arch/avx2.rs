@@ -178,6 +178,11 @@ impl Simd for Avx2 {
     }
     #[inline(always)]
     fn store(self, v: F64x4, out: &mut [f64]) {
+        if let Some(full) = out.first_chunk_mut::<4>() {
+            // SAFETY: AVX2 was detected (the token `self`), and `full` holds 4 `f64`.
+            unsafe { _mm256_storeu_pd(full.as_mut_ptr(), v.0) };
+            return;
+        }
         let mut lanes = [0.0; 4];
         // SAFETY: AVX2 was detected (the token `self`), and `lanes` holds 4 `f64`.
         unsafe { _mm256_storeu_pd(lanes.as_mut_ptr(), v.0) };

@@ -152,6 +152,11 @@ impl<const VBMI: bool> Simd for Avx512<VBMI> {
     }
     #[inline(always)]
     fn store(self, v: F64x8, out: &mut [f64]) {
+        if let Some(full) = out.first_chunk_mut::<8>() {
+            // SAFETY: AVX-512 F was detected (the token `self`), and `full` holds 8 `f64`.
+            unsafe { _mm512_storeu_pd(full.as_mut_ptr(), v.0) };
+            return;
+        }
         let mut lanes = [0.0; 8];
         // SAFETY: AVX-512 F was detected (the token `self`), and `lanes` holds 8 `f64`.
         unsafe { _mm512_storeu_pd(lanes.as_mut_ptr(), v.0) };

@@ -101,6 +101,11 @@ impl Simd for Neon {
     }
     #[inline(always)]
     fn store(self, v: F64x2, out: &mut [f64]) {
+        if let Some(full) = out.first_chunk_mut::<2>() {
+            // SAFETY: NEON is enabled (module docs), and `full` holds 2 `f64`.
+            unsafe { vst1q_f64(full.as_mut_ptr(), v.0) };
+            return;
+        }
         let mut lanes = [0.0; 2];
         // SAFETY: NEON is enabled (module docs), and `lanes` holds 2 `f64`.
         unsafe { vst1q_f64(lanes.as_mut_ptr(), v.0) };

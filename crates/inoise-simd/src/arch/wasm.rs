@@ -99,6 +99,11 @@ impl Simd for Simd128 {
     }
     #[inline(always)]
     fn store(self, v: F64x2, out: &mut [f64]) {
+        if let Some(full) = out.first_chunk_mut::<2>() {
+            // SAFETY: `simd128` is enabled (module docs), and `full` holds 2 `f64`.
+            unsafe { v128_store(full.as_mut_ptr().cast(), v.0) };
+            return;
+        }
         let mut lanes = [0.0; 2];
         // SAFETY: `simd128` is enabled (module docs), and `lanes` holds 16 bytes.
         unsafe { v128_store(lanes.as_mut_ptr().cast(), v.0) };

@@ -2,7 +2,8 @@
 //! pre-generated random inputs (4096; boxes at most 0.6 cells per axis), in one run:
 //! `cargo bench -p inoise-bench --bench simd` (default build flags). The backend of the `batch::` free
 //! functions is `Backend::active()`, which `INOISE_SIMD` overrides; these benches name
-//! each backend explicitly through `Batch::with_backend`. `-- --list` shows the groups.
+//! each backend explicitly through `Batch::with_backend`, beside the scalar core called element
+//! by element (`scalar core`). `-- --list` shows the groups.
 
 use criterion::measurement::WallTime;
 use criterion::{BenchmarkGroup, Criterion, Throughput, criterion_group, criterion_main};
@@ -35,6 +36,29 @@ fn group<T: inoise::simd::batch::BatchFloat>(
     (p2, h2): &(Vec<[T; 2]>, Vec<[T; 2]>),
 ) {
     let mut out = vec![T::default(); N];
+    // The scalar core called element by element, as a loop over the slices would: the
+    // baseline of the ratios (the `scalar` backend adds the batch driver's staging).
+    g.bench_function("noise3/scalar core", |bench| {
+        bench.iter(|| {
+            for (o, p) in out.iter_mut().zip(black_box(p3)) {
+                *o = n.noise3(*p);
+            }
+        })
+    });
+    g.bench_function("inoise2/scalar core", |bench| {
+        bench.iter(|| {
+            for ((o, l), h) in out.iter_mut().zip(black_box(p2)).zip(h2) {
+                *o = n.inoise2(*l, *h);
+            }
+        })
+    });
+    g.bench_function("inoise3/scalar core", |bench| {
+        bench.iter(|| {
+            for ((o, l), h) in out.iter_mut().zip(black_box(p3)).zip(h3) {
+                *o = n.inoise3(*l, *h);
+            }
+        })
+    });
     for b in backends() {
         let batch = Batch::with_backend(n, b).expect("listed as supported");
         g.bench_function(format!("noise3/{b}"), |bench| bench.iter(|| batch.noise3(black_box(p3), &mut out)));

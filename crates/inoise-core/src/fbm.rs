@@ -457,9 +457,9 @@ macro_rules! fbm_dim {
     };
 }
 
-/// `fbmD_deriv` and `ifbmD_deriv` for one dimension; `$accel` is the field's tables for it.
+/// `fbmD_deriv` and `ifbmD_deriv` for one dimension.
 macro_rules! fbm_deriv_dim {
-    ($dim:literal, $fbm:ident, $ifbm:ident, $accel:ident, $point_doc:literal, $box_doc:literal) => {
+    ($dim:literal, $fbm:ident, $ifbm:ident, $point_doc:literal, $box_doc:literal) => {
         impl Fbm {
             #[doc = $point_doc]
             #[must_use]
@@ -478,10 +478,9 @@ macro_rules! fbm_deriv_dim {
                 hi: impl Into<[T; $dim]>,
             ) -> (T, [T; $dim]) {
                 let (lo, hi): ([f64; $dim], [f64; $dim]) = (widen(lo.into()), widen(hi.into()));
-                let accel = self.noise.$accel();
                 narrow(
                     self.sum_octaves_deriv(|n, o| {
-                        n.box_mean_deriv::<f64, $dim>(o.apply(lo), o.apply(hi), accel)
+                        n.box_mean_deriv::<f64, $dim>(o.apply(lo), o.apply(hi), None)
                     }),
                 )
             }
@@ -503,7 +502,6 @@ fbm_deriv_dim!(
     2,
     fbm2_deriv,
     ifbm2_deriv,
-    reference_accel,
     "[`Fbm::fbm2`] and its gradient: each octave's gradient scaled by its frequency and amplitude; the value is `fbm2`'s bits.\n\n```\n# use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nlet (v, g): (f64, [f64; 2]) = f.fbm2_deriv([0.25, 0.5]);\nassert_eq!(v, f.fbm2([0.25f64, 0.5]));\nassert!(g.iter().all(|c| c.abs() <= f.slope_bound::<2>()));\n```",
     "[`Fbm::ifbm2`] and its gradient for a shift of the box; the value is `ifbm2`'s bits.\n\n```\n# use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nlet (m, _): (f64, [f64; 2]) = f.ifbm2_deriv([0.0, 0.0], [0.5, 0.5]);\nassert_eq!(m, f.ifbm2([0.0f64, 0.0], [0.5, 0.5]));\n```"
 );
@@ -511,7 +509,6 @@ fbm_deriv_dim!(
     3,
     fbm3_deriv,
     ifbm3_deriv,
-    reference_accel,
     "[`Fbm::fbm3`] and its gradient: each octave's gradient scaled by its frequency and amplitude; the value is `fbm3`'s bits.\n\n```\n# use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nlet (v, _): (f64, [f64; 3]) = f.fbm3_deriv([0.25, 0.5, 0.75]);\nassert_eq!(v, f.fbm3([0.25f64, 0.5, 0.75]));\n```",
     "[`Fbm::ifbm3`] and its gradient for a shift of the box; the value is `ifbm3`'s bits.\n\n```\n# use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nlet (m, _): (f64, [f64; 3]) = f.ifbm3_deriv([0.0; 3], [0.5; 3]);\nassert_eq!(m, f.ifbm3([0.0f64; 3], [0.5; 3]));\n```"
 );
@@ -519,7 +516,6 @@ fbm_deriv_dim!(
     4,
     fbm4_deriv,
     ifbm4_deriv,
-    no_accel,
     "[`Fbm::fbm4`] and its gradient: each octave's gradient scaled by its frequency and amplitude; the value is `fbm4`'s bits.\n\n```\n# use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nlet (v, _): (f64, [f64; 4]) = f.fbm4_deriv([0.25; 4]);\nassert_eq!(v, f.fbm4([0.25f64; 4]));\n```",
     "[`Fbm::ifbm4`] and its gradient for a shift of the box; the value is `ifbm4`'s bits.\n\n```\n# use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nlet (m, _): (f64, [f64; 4]) = f.ifbm4_deriv([0.0; 4], [0.5; 4]);\nassert_eq!(m, f.ifbm4([0.0f64; 4], [0.5; 4]));\n```"
 );
@@ -616,9 +612,8 @@ impl Fbm {
     #[inline]
     pub fn ifbm1_deriv<T: Float>(&self, lo: T, hi: T) -> (T, T) {
         let (lo, hi) = (widen([lo]), widen([hi]));
-        let accel = self.noise.no_accel();
         let (v, [d]) = narrow::<T, 1>(
-            self.sum_octaves_deriv(|n, o| n.box_mean_deriv::<f64, 1>(o.apply(lo), o.apply(hi), accel)),
+            self.sum_octaves_deriv(|n, o| n.box_mean_deriv::<f64, 1>(o.apply(lo), o.apply(hi), None)),
         );
         (v, d)
     }

@@ -266,9 +266,9 @@ impl Perlin {
         &self,
         lo: [f64; D],
         hi: [f64; D],
-        accel: Accel<'_>,
+        accel: Option<&Accel<'_>>,
     ) -> (f64, [f64; G]) {
-        let a = &accel;
+        let a = accel;
         let (v, g) = match (D, G) {
             (1, 0) => lift(self.box1(fit(lo), fit(hi), a)),
             (1, _) => lift(self.box1_deriv(fit(lo), fit(hi), a)),
@@ -311,7 +311,12 @@ impl Perlin {
     }
 
     #[inline(always)]
-    pub(crate) fn box_mean<T: Float, const D: usize>(&self, lo: [T; D], hi: [T; D], accel: Accel<'_>) -> T {
+    pub(crate) fn box_mean<T: Float, const D: usize>(
+        &self,
+        lo: [T; D],
+        hi: [T; D],
+        accel: Option<&Accel<'_>>,
+    ) -> T {
         T::from_f64(self.box_mean_any::<D, 0>(widen(lo), widen(hi), accel).0)
     }
 
@@ -320,7 +325,7 @@ impl Perlin {
         &self,
         lo: [T; D],
         hi: [T; D],
-        accel: Accel<'_>,
+        accel: Option<&Accel<'_>>,
     ) -> (T, [T; D]) {
         let (v, g) = self.box_mean_any::<D, D>(widen(lo), widen(hi), accel);
         (T::from_f64(v), g.map(T::from_f64))
@@ -396,13 +401,6 @@ impl Perlin {
             return value;
         }
         sum::contract(&self.perm, axes, grad_of::<D>)
-    }
-
-    /// No tables (1D and 4D have none).
-    #[inline(always)]
-    #[allow(clippy::unused_self)]
-    pub(crate) fn no_accel(&self) -> Accel<'static> {
-        Accel::default()
     }
 
     /// The compile-time tables, when this is the reference permutation and the `tables`
@@ -556,7 +554,7 @@ impl Perlin {
     #[must_use]
     #[inline]
     pub fn inoise1<T: Float>(&self, lo: T, hi: T) -> T {
-        self.box_mean([lo], [hi], Accel::default())
+        self.box_mean([lo], [hi], None)
     }
 
     /// [`inoise1`](Self::inoise1) and its derivative for a shift of the interval: `d/dt` of the
@@ -574,7 +572,7 @@ impl Perlin {
     #[must_use]
     #[inline]
     pub fn inoise1_deriv<T: Float>(&self, lo: T, hi: T) -> (T, T) {
-        let (v, [d]) = self.box_mean_deriv([lo], [hi], Accel::default());
+        let (v, [d]) = self.box_mean_deriv([lo], [hi], None);
         (v, d)
     }
 
@@ -588,7 +586,7 @@ impl Perlin {
     #[must_use]
     #[inline]
     pub fn inoise2<T: Float>(&self, lo: impl Into<[T; 2]>, hi: impl Into<[T; 2]>) -> T {
-        self.box_mean(lo.into(), hi.into(), self.reference_accel())
+        self.box_mean(lo.into(), hi.into(), None)
     }
 
     /// [`inoise2`](Self::inoise2) and its gradient: for each axis `e`, the derivative of the mean
@@ -610,7 +608,7 @@ impl Perlin {
     #[must_use]
     #[inline]
     pub fn inoise2_deriv<T: Float>(&self, lo: impl Into<[T; 2]>, hi: impl Into<[T; 2]>) -> (T, [T; 2]) {
-        self.box_mean_deriv(lo.into(), hi.into(), self.reference_accel())
+        self.box_mean_deriv(lo.into(), hi.into(), None)
     }
 
     /// The exact mean of [`noise3`](Self::noise3) over the box `[lo, hi]`.
@@ -624,7 +622,7 @@ impl Perlin {
     #[must_use]
     #[inline]
     pub fn inoise3<T: Float>(&self, lo: impl Into<[T; 3]>, hi: impl Into<[T; 3]>) -> T {
-        self.box_mean(lo.into(), hi.into(), self.reference_accel())
+        self.box_mean(lo.into(), hi.into(), None)
     }
 
     /// [`inoise3`](Self::inoise3) and its gradient: for each axis `e`, the derivative of the mean
@@ -642,7 +640,7 @@ impl Perlin {
     #[must_use]
     #[inline]
     pub fn inoise3_deriv<T: Float>(&self, lo: impl Into<[T; 3]>, hi: impl Into<[T; 3]>) -> (T, [T; 3]) {
-        self.box_mean_deriv(lo.into(), hi.into(), self.reference_accel())
+        self.box_mean_deriv(lo.into(), hi.into(), None)
     }
 
     /// The exact mean of [`noise4`](Self::noise4) over the box `[lo, hi]`.
@@ -655,7 +653,7 @@ impl Perlin {
     #[must_use]
     #[inline]
     pub fn inoise4<T: Float>(&self, lo: impl Into<[T; 4]>, hi: impl Into<[T; 4]>) -> T {
-        self.box_mean(lo.into(), hi.into(), Accel::default())
+        self.box_mean(lo.into(), hi.into(), None)
     }
 
     /// [`inoise4`](Self::inoise4) and its gradient: for each axis `e`, the derivative of the mean
@@ -673,7 +671,7 @@ impl Perlin {
     #[must_use]
     #[inline]
     pub fn inoise4_deriv<T: Float>(&self, lo: impl Into<[T; 4]>, hi: impl Into<[T; 4]>) -> (T, [T; 4]) {
-        self.box_mean_deriv(lo.into(), hi.into(), Accel::default())
+        self.box_mean_deriv(lo.into(), hi.into(), None)
     }
 }
 
@@ -702,8 +700,10 @@ macro_rules! concrete_box_means {
         impl Perlin {
             $(
                 #[inline(never)]
-                fn $name(&self, lo: [f64; $d], hi: [f64; $d], accel: &Accel<'_>) -> (f64, [f64; $g]) {
-                    self.box_mean_with::<$d, $g>(lo, hi, *accel)
+                fn $name(&self, lo: [f64; $d], hi: [f64; $d], accel: Option<&Accel<'_>>) -> (f64, [f64; $g]) {
+                    // Built here, not by every caller (`None`: the field's reference tables).
+                    let accel = accel.copied().unwrap_or_else(|| self.reference_accel());
+                    self.box_mean_with::<$d, $g>(lo, hi, accel)
                 }
             )+
         }
@@ -757,8 +757,8 @@ fn scalar_any(perlin: &Perlin, lo: &[f64], hi: Option<&[f64]>, grad: &mut [f64])
                     (perlin.large_box_mean::<$d, 0>(lo, h, accel).0, [0.0; $d])
                 }
                 (true, false) if crosses_two_lines(&lo, &h) => perlin.large_box_mean::<$d, $d>(lo, h, accel),
-                (true, true) => (perlin.box_mean_any::<$d, 0>(lo, h, accel).0, [0.0; $d]),
-                (true, false) => perlin.box_mean_any::<$d, $d>(lo, h, accel),
+                (true, true) => (perlin.box_mean_any::<$d, 0>(lo, h, None).0, [0.0; $d]),
+                (true, false) => perlin.box_mean_any::<$d, $d>(lo, h, None),
             };
             for (o, x) in grad.iter_mut().zip(g) {
                 *o = x;
@@ -803,7 +803,7 @@ pub fn scalar_noise<const D: usize>(perlin: &Perlin, p: [f64; D]) -> f64 {
 pub fn scalar_box_mean<const D: usize>(perlin: &Perlin, lo: [f64; D], hi: [f64; D]) -> f64 {
     const { assert!(D >= 1 && D <= 4, "dimensions are 1 to 4") };
     // Straight to the box mean compiled for this dimension: most boxes here are small.
-    perlin.box_mean_any::<D, 0>(lo, hi, perlin.reference_accel()).0
+    perlin.box_mean_any::<D, 0>(lo, hi, None).0
 }
 
 /// [`scalar_box_mean`] for a box a block kernel left: the same bits, with boxes crossing two
@@ -847,7 +847,7 @@ pub fn scalar_noise_deriv<const D: usize>(perlin: &Perlin, p: [f64; D]) -> (f64,
 #[inline]
 pub fn scalar_box_mean_deriv<const D: usize>(perlin: &Perlin, lo: [f64; D], hi: [f64; D]) -> (f64, [f64; D]) {
     const { assert!(D >= 1 && D <= 4, "dimensions are 1 to 4") };
-    perlin.box_mean_any::<D, D>(lo, hi, perlin.reference_accel())
+    perlin.box_mean_any::<D, D>(lo, hi, None)
 }
 
 /// [`scalar_box_mean_deriv`] for a box a block kernel left, as [`scalar_box_mean_left`] is

@@ -134,7 +134,7 @@ impl TabledPerlin {
     #[must_use]
     #[inline]
     pub fn inoise2<T: Float>(&self, lo: impl Into<[T; 2]>, hi: impl Into<[T; 2]>) -> T {
-        self.noise.box_mean(lo.into(), hi.into(), self.accel())
+        self.noise.box_mean(lo.into(), hi.into(), Some(&self.accel()))
     }
 
     /// [`Perlin::noise3`] of the wrapped field.
@@ -165,7 +165,7 @@ impl TabledPerlin {
     #[must_use]
     #[inline]
     pub fn inoise3<T: Float>(&self, lo: impl Into<[T; 3]>, hi: impl Into<[T; 3]>) -> T {
-        self.noise.box_mean(lo.into(), hi.into(), self.accel())
+        self.noise.box_mean(lo.into(), hi.into(), Some(&self.accel()))
     }
 }
 
@@ -197,7 +197,7 @@ impl TabledPerlin {
     #[must_use]
     #[inline]
     pub fn inoise2_deriv<T: Float>(&self, lo: impl Into<[T; 2]>, hi: impl Into<[T; 2]>) -> (T, [T; 2]) {
-        self.noise.box_mean_deriv(lo.into(), hi.into(), self.accel())
+        self.noise.box_mean_deriv(lo.into(), hi.into(), Some(&self.accel()))
     }
 
     /// [`Perlin::noise3_deriv`] of the wrapped field.
@@ -226,7 +226,7 @@ impl TabledPerlin {
     #[must_use]
     #[inline]
     pub fn inoise3_deriv<T: Float>(&self, lo: impl Into<[T; 3]>, hi: impl Into<[T; 3]>) -> (T, [T; 3]) {
-        self.noise.box_mean_deriv(lo.into(), hi.into(), self.accel())
+        self.noise.box_mean_deriv(lo.into(), hi.into(), Some(&self.accel()))
     }
 }
 

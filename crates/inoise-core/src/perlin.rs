@@ -257,7 +257,8 @@ impl Perlin {
     /// non-finite coordinates among them (whose cells are ±∞ or NaN, so never within one line
     /// of the other end), and every box of a periodic field go to [`Self::large_box_mean`].
     ///
-    /// `accel` holds prefix sums built for this permutation, if any.
+    /// `accel` holds prefix sums built for this permutation (a `TabledPerlin`'s), or is `None`
+    /// for the compile-time reference tables where this is the reference permutation.
     ///
     /// Compiled once, here, for each dimension and gradient count (`concrete_box_means!`): a
     /// caller's crate compiles only the conversions, not the box kernels again.
@@ -269,17 +270,17 @@ impl Perlin {
         accel: Option<&Accel<'_>>,
     ) -> (f64, [f64; G]) {
         let a = accel;
-        let (v, g) = match (D, G) {
-            (1, 0) => lift(self.box1(fit(lo), fit(hi), a)),
-            (1, _) => lift(self.box1_deriv(fit(lo), fit(hi), a)),
-            (2, 0) => lift(self.box2(fit(lo), fit(hi), a)),
-            (2, _) => lift(self.box2_deriv(fit(lo), fit(hi), a)),
-            (3, 0) => lift(self.box3(fit(lo), fit(hi), a)),
-            (3, _) => lift(self.box3_deriv(fit(lo), fit(hi), a)),
-            (4, 0) => lift(self.box4(fit(lo), fit(hi), a)),
-            _ => lift(self.box4_deriv(fit(lo), fit(hi), a)),
-        };
-        (v, g)
+        let ([x0, y0, z0, w0], [x1, y1, z1, w1]) = (fit::<D, 4>(lo), fit::<D, 4>(hi));
+        match (D, G) {
+            (1, 0) => lift(self.box1(x0, x1, a)),
+            (1, _) => lift(self.box1_deriv(x0, x1, a)),
+            (2, 0) => lift(self.box2(x0, y0, x1, y1, a)),
+            (2, _) => lift(self.box2_deriv(x0, y0, x1, y1, a)),
+            (3, 0) => lift(self.box3(x0, y0, z0, x1, y1, z1, a)),
+            (3, _) => lift(self.box3_deriv(x0, y0, z0, x1, y1, z1, a)),
+            (4, 0) => lift(self.box4(x0, y0, z0, w0, x1, y1, z1, w1, a)),
+            _ => lift(self.box4_deriv(x0, y0, z0, w0, x1, y1, z1, w1, a)),
+        }
     }
 
     /// [`Self::box_mean_any`] itself, one kernel per fade.
@@ -288,13 +289,13 @@ impl Perlin {
         &self,
         lo: [f64; D],
         hi: [f64; D],
-        accel: Accel<'_>,
+        accel: Option<&Accel<'_>>,
     ) -> (f64, [f64; G]) {
         if lo == hi {
             return self.point_any::<D, G>(lo);
         }
         if self.is_periodic_in::<D>() {
-            return self.large_box_mean::<D, G>(lo, hi, accel);
+            return self.large_box_mean::<D, G>(lo, hi, self.accel_or_reference(accel));
         }
         let tables = Tables::new(Scalar, &self.perm, self.fade);
         let (l, h) = (lanes(lo), lanes(hi));
@@ -305,7 +306,7 @@ impl Perlin {
             Fade::Cubic => kernel::box_mean_with::<Scalar, Cubic, D, G>(Scalar, Cubic, &tables, &l, &h, 1),
         };
         if r.computed == 0 {
-            return self.large_box_mean::<D, G>(lo, hi, accel);
+            return self.large_box_mean::<D, G>(lo, hi, self.accel_or_reference(accel));
         }
         (r.value[0], r.grad.map(|g| g[0]))
     }
@@ -401,6 +402,13 @@ impl Perlin {
             return value;
         }
         sum::contract(&self.perm, axes, grad_of::<D>)
+    }
+
+    /// `accel`, or for `None` the reference tables ([`Self::reference_accel`]): built where a
+    /// large box needs them, not by every caller of a box mean.
+    #[inline(always)]
+    fn accel_or_reference<'a>(&self, accel: Option<&Accel<'a>>) -> Accel<'a> {
+        accel.copied().unwrap_or_else(|| self.reference_accel())
     }
 
     /// The compile-time tables, when this is the reference permutation and the `tables`
@@ -696,14 +704,15 @@ fn lift<const K: usize, const G: usize>((v, g): (f64, [f64; K])) -> (f64, [f64; 
 /// in this crate (they are not `#[inline]`, so other crates call them, as they call
 /// [`scalar_box_mean`]).
 macro_rules! concrete_box_means {
-    ($(($name:ident, $d:literal, $g:literal)),+) => {
+    ($(($name:ident, $d:literal, $g:literal, [$($l:ident),+], [$($h:ident),+])),+) => {
         impl Perlin {
             $(
+                // The corners as separate `f64` arguments, so they come in registers, not
+                // through memory.
                 #[inline(never)]
-                fn $name(&self, lo: [f64; $d], hi: [f64; $d], accel: Option<&Accel<'_>>) -> (f64, [f64; $g]) {
-                    // Built here, not by every caller (`None`: the field's reference tables).
-                    let accel = accel.copied().unwrap_or_else(|| self.reference_accel());
-                    self.box_mean_with::<$d, $g>(lo, hi, accel)
+                #[allow(clippy::too_many_arguments)]
+                fn $name(&self, $($l: f64,)+ $($h: f64,)+ accel: Option<&Accel<'_>>) -> (f64, [f64; $g]) {
+                    self.box_mean_with::<$d, $g>([$($l),+], [$($h),+], accel)
                 }
             )+
         }
@@ -711,14 +720,14 @@ macro_rules! concrete_box_means {
 }
 
 concrete_box_means!(
-    (box1, 1, 0),
-    (box1_deriv, 1, 1),
-    (box2, 2, 0),
-    (box2_deriv, 2, 2),
-    (box3, 3, 0),
-    (box3_deriv, 3, 3),
-    (box4, 4, 0),
-    (box4_deriv, 4, 4)
+    (box1, 1, 0, [x0], [x1]),
+    (box1_deriv, 1, 1, [x0], [x1]),
+    (box2, 2, 0, [x0, y0], [x1, y1]),
+    (box2_deriv, 2, 2, [x0, y0], [x1, y1]),
+    (box3, 3, 0, [x0, y0, z0], [x1, y1, z1]),
+    (box3_deriv, 3, 3, [x0, y0, z0], [x1, y1, z1]),
+    (box4, 4, 0, [x0, y0, z0, w0], [x1, y1, z1, w1]),
+    (box4_deriv, 4, 4, [x0, y0, z0, w0], [x1, y1, z1, w1])
 );
 
 /// Whether some axis of the box crosses two lattice lines or more (or is not finite): boxes

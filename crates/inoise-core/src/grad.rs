@@ -150,6 +150,13 @@ impl Component {
     }
 }
 
+/// Whether component `e` of the `D`-dimensional gradients has integer values only
+/// ([`Component::integers`]): a constant the kernels pass to [`Simd::grad_chunk`](crate::kernel::Simd::grad_chunk).
+#[inline(always)]
+pub(crate) fn integers<const D: usize>(e: usize) -> bool {
+    COMPONENTS.get(D.wrapping_sub(1)).and_then(|c| c.get(e)).is_some_and(|c| c.integers)
+}
+
 /// `COMPONENTS[D − 1][e]` is component `e` of the `D`-dimensional gradients, so kernels on any
 /// lane type look up exactly these values. Unused components are zero.
 pub(crate) const COMPONENTS: [[Component; 4]; 4] = {

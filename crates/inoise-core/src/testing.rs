@@ -458,7 +458,7 @@ pub fn check_lanes<S: crate::kernel::Simd>(s: S) -> Result<(), LaneError> {
                 let g = s.grad(component);
                 let bytes = s.grad_lookup(&g, idx);
                 for k in 0..S::CHUNKS {
-                    s.store(s.grad_chunk(&g, &bytes, k), &mut buf[..lanes]);
+                    s.store(s.grad_chunk(&g, &bytes, k, component.integers), &mut buf[..lanes]);
                     for (i, v) in buf.iter().enumerate().take(lanes) {
                         let h = (start + k * lanes + i) % 256;
                         let want = component.values[h % 32];

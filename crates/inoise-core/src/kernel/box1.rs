@@ -38,8 +38,7 @@ pub(crate) fn box_mean1<S: Simd, C: Curve, const G: usize>(
     let mut small = 0;
     for k in 0..chunks {
         let (ta, cell, b) = (sa.t.as_ref()[k], sa.cell.as_ref()[k], b.as_ref()[k]);
-        let [g0, g1, g2] =
-            [s.grad_chunk(table, &g[0], k), s.grad_chunk(table, &g[1], k), s.grad_chunk(table, &g[2], k)];
+        let [g0, g1, g2] = g.each_ref().map(|gi| s.grad_chunk(table, gi, k, crate::grad::integers::<1>(0)));
         // `b − cell` is `b`'s fraction whenever `b` is in the same cell (exact there, as in the
         // split), so the common case needs one split.
         let tb = b - cell;

@@ -95,8 +95,8 @@ macro_rules! nest {
             };
             if let Some(leaf) = leaf {
                 let mut g = [zero; D];
-                for ((gj, bytes), table) in g.iter_mut().zip(leaf).zip(&$tables.grad) {
-                    *gj = $s.grad_chunk(table, bytes, $k);
+                for (j, ((gj, bytes), table)) in g.iter_mut().zip(leaf).zip(&$tables.grad).enumerate() {
+                    *gj = $s.grad_chunk(table, bytes, $k, crate::grad::integers::<D>(j));
                 }
                 accumulate_leaf(&mut rows[0], &g, w.as_ref()[$k], psi.as_ref()[$k], $e);
                 if G > 0 {

@@ -93,7 +93,10 @@ pub trait Simd: Copy + 'static {
     /// The gradient component of every hash byte `h` (taken mod 32).
     fn grad_lookup(self, table: &Self::Grad<'_>, h: Self::U8) -> Self::GradBytes;
     /// Chunk `k` of a [`Self::grad_lookup`] result as `f64` lanes (the table's values exactly).
-    fn grad_chunk(self, table: &Self::Grad<'_>, g: &Self::GradBytes, k: usize) -> Self::F;
+    /// `integers` is [`Component::integers`] of the component `table` was prepared from: the
+    /// kernels pass it as a compile-time constant (it follows from the dimension), so a backend
+    /// whose tables hold integers as they are can branch on it for free.
+    fn grad_chunk(self, table: &Self::Grad<'_>, g: &Self::GradBytes, k: usize, integers: bool) -> Self::F;
 
     /// Whether every lane of `m` is set.
     #[inline(always)]
@@ -242,7 +245,7 @@ impl Simd for Scalar {
         h
     }
     #[inline(always)]
-    fn grad_chunk(self, table: &&[f64; 32], g: &u8, _k: usize) -> f64 {
+    fn grad_chunk(self, table: &&[f64; 32], g: &u8, _k: usize, _integers: bool) -> f64 {
         table[usize::from(g & 31)]
     }
 }

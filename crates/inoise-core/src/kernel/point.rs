@@ -5,6 +5,7 @@ use super::lanes::Simd;
 use super::output::Evaluated;
 use super::tables::Tables;
 use crate::fade::{Curve, curve, slope};
+use crate::grad::integers;
 use crate::lattice::{BlockSplit, split_block};
 
 /// Corners of a 4D cell, the most any dimension has.
@@ -294,7 +295,7 @@ fn corner_dot<S: Simd, const D: usize, const G: usize>(
     let one = s.splat(1.0);
     let mut dot = one;
     for e in 0..D {
-        let ge = s.grad_chunk(&tables.grad[e], &bytes[e], k);
+        let ge = s.grad_chunk(&tables.grad[e], &bytes[e], k, integers::<D>(e));
         if G > 0 {
             g[e] = ge;
         }

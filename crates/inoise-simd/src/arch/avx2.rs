@@ -139,7 +139,6 @@ fn low_bytes(s: Avx2, v: &[F64x4]) -> __m256i {
 #[derive(Clone, Copy)]
 pub(crate) struct GradTable {
     halves: [__m256i; 2],
-    integers: bool,
 }
 
 /// One gradient component per element of a block, four bytes per chunk of four lanes.
@@ -302,7 +301,7 @@ impl Simd for Avx2 {
             // SAFETY: AVX2 was detected (the token `self`), and `half` holds 16 bytes.
             *o = unsafe { _mm256_broadcastsi128_si256(_mm_loadu_si128(half.as_ptr().cast::<__m128i>())) };
         }
-        GradTable { halves, integers }
+        GradTable { halves }
     }
     #[inline(always)]
     fn grad_lookup(self, table: &GradTable, h: __m256i) -> Bytes32 {
@@ -317,10 +316,10 @@ impl Simd for Avx2 {
         out
     }
     #[inline(always)]
-    fn grad_chunk(self, table: &GradTable, g: &Bytes32, k: usize) -> F64x4 {
+    fn grad_chunk(self, _table: &GradTable, g: &Bytes32, k: usize, integers: bool) -> F64x4 {
         // `k < CHUNKS = 8`: the mask only spares a bounds check.
         let v = F64x4(avx2!(_mm256_cvtepi32_pd(_mm_cvtepi8_epi32(_mm_cvtsi32_si128(g.0[k & 7])))));
-        if table.integers { v } else { v * self.splat(0.125) }
+        if integers { v } else { v * self.splat(0.125) }
     }
     /// Runs `job` compiled for AVX2.
     #[inline]
@@ -474,10 +473,10 @@ impl Simd for Avx2Eight {
         [all[0], all[1]]
     }
     #[inline(always)]
-    fn grad_chunk(self, table: &GradTable, g: &[i32; 2], k: usize) -> F64x4 {
+    fn grad_chunk(self, _table: &GradTable, g: &[i32; 2], k: usize, integers: bool) -> F64x4 {
         // `k < CHUNKS = 2`: the mask only spares a bounds check.
         let v = F64x4(avx2!(_mm256_cvtepi32_pd(_mm_cvtepi8_epi32(_mm_cvtsi32_si128(g[k & 1])))));
-        if table.integers { v } else { v * self.splat(0.125) }
+        if integers { v } else { v * self.splat(0.125) }
     }
     /// Runs `job` compiled for AVX2.
     #[inline]

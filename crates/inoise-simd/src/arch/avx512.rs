@@ -311,7 +311,7 @@ impl<const VBMI: bool> Simd for Avx512<VBMI> {
         out
     }
     #[inline(always)]
-    fn grad_chunk(self, _table: &[__m512i; 2], g: &Bytes64, k: usize) -> F64x8 {
+    fn grad_chunk(self, _table: &[__m512i; 2], g: &Bytes64, k: usize, _integers: bool) -> F64x8 {
         // `k < CHUNKS = 8`: the mask only spares a bounds check.
         let eight = g.0[k & 7];
         let v = avx512!(_mm512_cvtepi32_pd(_mm256_cvtepi8_epi32(_mm_cvtsi64_si128(eight))));

@@ -240,7 +240,7 @@ impl Simd for Neon {
         out
     }
     #[inline(always)]
-    fn grad_chunk(self, _table: &uint8x16x2_t, g: &Bytes16, k: usize) -> F64x2 {
+    fn grad_chunk(self, _table: &uint8x16x2_t, g: &Bytes16, k: usize, _integers: bool) -> F64x2 {
         let [a, b] = g.0.get(k).copied().unwrap_or([0, 0]);
         self.load(&[f64::from(a), f64::from(b)]) * self.splat(0.125)
     }

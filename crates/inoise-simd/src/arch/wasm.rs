@@ -238,7 +238,7 @@ impl Simd for Simd128 {
         out
     }
     #[inline(always)]
-    fn grad_chunk(self, _table: &[v128; 2], g: &Bytes16, k: usize) -> F64x2 {
+    fn grad_chunk(self, _table: &[v128; 2], g: &Bytes16, k: usize, _integers: bool) -> F64x2 {
         let [a, b] = g.0[k & 7];
         F64x2(f64x2(f64::from(a), f64::from(b))) * self.splat(0.125)
     }

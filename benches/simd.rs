@@ -37,7 +37,8 @@ fn group<T: inoise::simd::batch::BatchFloat>(
 ) {
     let mut out = vec![T::default(); N];
     // The scalar core called element by element, as a loop over the slices would: the
-    // baseline of the ratios (the `scalar` backend adds the batch driver's staging).
+    // baseline a caller compares against (the `scalar` backend adds the batch driver's
+    // staging).
     g.bench_function("noise3/scalar core", |bench| {
         bench.iter(|| {
             for (o, p) in out.iter_mut().zip(black_box(p3)) {
@@ -104,7 +105,10 @@ fn simd(c: &mut Criterion) {
         })
     });
     g.bench_function(format!("noise3/{}", Backend::active()), |b| {
-        b.iter(|| x.iter().map(|v| lanes::noise3(&n, black_box(*v)).to_array()[0]).sum::<f32>())
+        // Every lane summed, as the scalar loop sums every point.
+        b.iter(|| {
+            x.iter().map(|v| lanes::noise3(&n, black_box(*v)).to_array().iter().sum::<f32>()).sum::<f32>()
+        })
     });
     g.finish();
 

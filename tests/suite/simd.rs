@@ -142,8 +142,9 @@ fn lanes_of_every_width_give_the_scalar_bits() {
     let (lo, hi) = hard();
     // A field periodic on some axes but not others: its points must not take the kernels,
     // which know only the plain field, on the axes where it is periodic.
-    let periodic = Perlin::seeded(9).with_period([256, 7, 256, 12]).expect("valid periods");
-    for n in fields().into_iter().chain([periodic]) {
+    let periodic = [[256, 7, 256, 12], [7, 256, 256, 256]]
+        .map(|p| Perlin::seeded(9).with_period(p).expect("valid periods"));
+    for n in fields().into_iter().chain(periodic) {
         for start in 0..lo.len() {
             ok(lanes_agree::<f32x4>(&n, &lo, &hi, start));
             ok(lanes_agree::<f32x8>(&n, &lo, &hi, start));

@@ -755,7 +755,6 @@ fn scalar_any(perlin: &Perlin, lo: &[f64], hi: Option<&[f64]>, grad: &mut [f64])
             for (x, y) in h.iter_mut().zip(hi.unwrap_or(&[])) {
                 *x = *y;
             }
-            let accel = perlin.reference_accel();
             // One kernel for both fades: a fallback, where compiling less matters more.
             let (v, g) = match (hi.is_some(), grad.is_empty()) {
                 (false, true) => (perlin.point_with::<$d, 0, false>(lo).0, [0.0; $d]),
@@ -763,9 +762,11 @@ fn scalar_any(perlin: &Perlin, lo: &[f64], hi: Option<&[f64]>, grad: &mut [f64])
                 // What a backend leaves is mostly boxes crossing two lattice lines or more,
                 // which the small-box kernel would only try and leave again.
                 (true, true) if crosses_two_lines(&lo, &h) => {
-                    (perlin.large_box_mean::<$d, 0>(lo, h, accel).0, [0.0; $d])
+                    (perlin.large_box_mean::<$d, 0>(lo, h, perlin.reference_accel()).0, [0.0; $d])
                 }
-                (true, false) if crosses_two_lines(&lo, &h) => perlin.large_box_mean::<$d, $d>(lo, h, accel),
+                (true, false) if crosses_two_lines(&lo, &h) => {
+                    perlin.large_box_mean::<$d, $d>(lo, h, perlin.reference_accel())
+                }
                 (true, true) => (perlin.box_mean_any::<$d, 0>(lo, h, None).0, [0.0; $d]),
                 (true, false) => perlin.box_mean_any::<$d, $d>(lo, h, None),
             };

@@ -498,6 +498,107 @@ pub fn check_lanes<S: crate::kernel::Simd>(s: S) -> Result<(), LaneError> {
     Ok(())
 }
 
+/// Checks [`kernel::noise_scalar_hashes`](crate::kernel::noise_scalar_hashes) against
+/// [`kernel::noise`](crate::kernel::noise) on backend `s`, bit for bit: values, gradients and
+/// the computed masks, in 1 to 4 dimensions, on blocks of one chunk and of every chunk, with
+/// coordinates spread over many cells and residues, and NaN, ±∞, `2^51` and `−0` among them.
+/// Past the first 16 elements (all the scalar chain takes), nothing may be computed. Run it
+/// where the backend's instructions are enabled.
+///
+/// ```
+/// use inoise_core::kernel::Scalar;
+/// assert_eq!(inoise_core::testing::check_scalar_hashes(Scalar), Ok(()));
+/// ```
+///
+/// # Errors
+/// The first element whose value, gradient or computed bit differs, with its coordinates
+/// (the first two axes).
+pub fn check_scalar_hashes<S: crate::kernel::Simd>(s: S) -> Result<(), LaneError> {
+    scalar_hashes_in::<S, 1>(s)?;
+    scalar_hashes_in::<S, 2>(s)?;
+    scalar_hashes_in::<S, 3>(s)?;
+    scalar_hashes_in::<S, 4>(s)
+}
+
+/// [`check_scalar_hashes`] in dimension `D`.
+fn scalar_hashes_in<S: crate::kernel::Simd, const D: usize>(s: S) -> Result<(), LaneError> {
+    use crate::kernel::{Tables, noise, noise_scalar_hashes};
+    let perm = crate::perm::shuffled(0x00C0_FFEE);
+    let lanes = S::LANES;
+    for fade in [crate::Fade::Quintic, crate::Fade::Cubic] {
+        let tables = Tables::<S, D>::new(s, &perm, fade);
+        for round in 0..24usize {
+            // Coordinate `e` of element `i`: spread over ±150 cells; one element per round an
+            // edge value on one axis.
+            let mut coords = [[0.0f64; 64]; D];
+            for (e, c) in coords.iter_mut().enumerate() {
+                for (i, x) in c.iter_mut().enumerate() {
+                    #[allow(clippy::cast_precision_loss)]
+                    let spread = ((i * 37 + e * 101 + round * 53) % 611) as f64 * 0.4913 - 150.0;
+                    *x = if i == round % 16 && e == round % D { LANE_VALUES[round % 16] } else { spread };
+                }
+            }
+            let mut x = [s.block(s.splat(0.0)); D];
+            for (b, c) in x.iter_mut().zip(&coords) {
+                for (chunk, v) in b.as_mut().iter_mut().zip(c.chunks(lanes)) {
+                    *chunk = s.load(v);
+                }
+            }
+            for chunks in [1, S::CHUNKS] {
+                let elements = (chunks * lanes).min(64);
+                let mask = |m: u64| m & if elements >= 64 { u64::MAX } else { (1 << elements) - 1 };
+                let sixteen = mask(u64::MAX) & 0xFFFF;
+                let (a, b) = (
+                    noise::<S, D, 0>(s, &tables, &x, chunks),
+                    noise_scalar_hashes::<S, D, 0>(s, &tables, &x, chunks),
+                );
+                let (ag, bg) = (
+                    noise::<S, D, D>(s, &tables, &x, chunks),
+                    noise_scalar_hashes::<S, D, D>(s, &tables, &x, chunks),
+                );
+                let at = |i: usize| [coords[0][i % 64], coords[D - 1][i % 64]];
+                for (got, want, g) in
+                    [(b.computed, a.computed, bg.computed), (bg.computed, ag.computed, b.computed)]
+                {
+                    if mask(got) != mask(want) & sixteen || mask(g) != mask(got) {
+                        let i = (mask(got) ^ (mask(want) & sixteen)).trailing_zeros() as usize;
+                        #[allow(clippy::cast_precision_loss)]
+                        return Err(LaneError {
+                            op: "noise_scalar_hashes computed",
+                            index: i,
+                            inputs: at(i),
+                            got: (got >> (i % 64) & 1) as f64,
+                            expected: ((want & sixteen) >> (i % 64) & 1) as f64,
+                        });
+                    }
+                }
+                let (mut want_buf, mut got_buf) = ([0.0; 64], [0.0; 64]);
+                for k in 0..chunks {
+                    let pairs = [(a.value, b.value), (ag.value, bg.value)]
+                        .into_iter()
+                        .chain(ag.grad.iter().zip(&bg.grad).map(|(p, q)| (*p, *q)));
+                    for (n, (want, got)) in pairs.enumerate() {
+                        s.store(want.as_ref()[k], &mut want_buf[..lanes]);
+                        s.store(got.as_ref()[k], &mut got_buf[..lanes]);
+                        for (l, (&w, &g)) in want_buf.iter().zip(&got_buf).enumerate().take(lanes) {
+                            let i = k * lanes + l;
+                            if b.computed >> (i % 64) & 1 == 1 && !same(g, w) {
+                                let op = if n < 2 {
+                                    "noise_scalar_hashes value"
+                                } else {
+                                    "noise_scalar_hashes gradient"
+                                };
+                                return Err(LaneError { op, index: i, inputs: at(i), got: g, expected: w });
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
 /// Byte `byte(e) mod 256` at every element `e` of a block, made as the kernels make their
 /// bytes: `low_bytes` of `byte(e) + 1.5·2^52`.
 fn block_bytes<S: crate::kernel::Simd>(s: S, byte: impl Fn(usize) -> usize) -> S::U8 {

@@ -10,7 +10,7 @@
 use inoise_core::kernel::{self, Job, Simd, Tables};
 use inoise_core::{Fade, Float, Perlin};
 
-use crate::backend::{Backend, Batchable, dispatch};
+use crate::backend::Backend;
 use crate::batch::Batch;
 use crate::lane::Lane;
 
@@ -77,16 +77,38 @@ fn vector_noise<const D: usize>(perlin: &Perlin, x: &[[f64; 8]; D], n: usize) ->
     let mut out = ([0.0; 8], 0);
     // The kernels evaluate the plain field only (see `Tables`).
     if perlin.period().iter().take(D).all(|&p| p == 256) {
-        let backend = Backend::active();
         let job =
             VectorPoints { perm: perlin.permutation(), fade: perlin.fade(), x, n, scalar_hashes: false };
-        #[cfg(target_arch = "x86_64")]
-        if backend == Backend::Avx2
-            && let Some(s) = crate::arch::avx2::Avx2Eight::new()
-        {
-            return s.run(VectorPoints { scalar_hashes: true, ..job });
+        // Each backend's token, as `dispatch` would pick it, except that AVX2 takes its blocks
+        // of 8 with the hashes on the scalar core (so its 32-element kernels are not compiled
+        // for this job).
+        match Backend::active() {
+            #[cfg(target_arch = "x86_64")]
+            Backend::Avx2 => {
+                if let Some(s) = crate::arch::avx2::Avx2Eight::new() {
+                    out = s.run(VectorPoints { scalar_hashes: true, ..job });
+                }
+            }
+            #[cfg(target_arch = "x86_64")]
+            Backend::Avx512Vbmi => {
+                if let Some(s) = crate::arch::avx512::Avx512Vbmi::new() {
+                    out = s.run(job);
+                }
+            }
+            #[cfg(all(target_arch = "aarch64", target_feature = "neon"))]
+            Backend::Neon => {
+                if let Some(s) = crate::arch::neon::Neon::new() {
+                    out = s.run(job);
+                }
+            }
+            #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+            Backend::Simd128 => {
+                if let Some(s) = crate::arch::wasm::Simd128::new() {
+                    out = s.run(job);
+                }
+            }
+            _ => {}
         }
-        dispatch(backend, Vector { job, out: &mut out });
     }
     out
 }
@@ -102,20 +124,6 @@ macro_rules! vector_noise_d {
     };
 }
 vector_noise_d!(vector_noise1: 1, vector_noise2: 2, vector_noise3: 3, vector_noise4: 4);
-
-/// A [`VectorPoints`] job on whichever backend [`dispatch`] picks, its results into `out`
-/// (none computed on the scalar core).
-struct Vector<'a, 'x, const D: usize> {
-    job: VectorPoints<'a, 'x, D>,
-    out: &'a mut ([f64; 8], u64),
-}
-
-impl<const D: usize> Batchable for Vector<'_, '_, D> {
-    fn on<S: Simd>(self, s: S) {
-        *self.out = s.run(self.job);
-    }
-    fn on_scalar(self) {}
-}
 
 /// The point kernel on the first `n` points of `x`, one block, the field's tables prepared in
 /// the same call.
@@ -153,24 +161,10 @@ impl<S: Simd, const D: usize> Job<S> for VectorPoints<'_, '_, D> {
     }
 }
 
-/// `$f` (a batch function and the `Perlin` method of the same name) on the vector's lanes:
-/// one block of the active backend's kernel where that pays for so few elements, else the
-/// scalar core lane by lane, directly (the batch machinery costs more than it saves on 8).
+/// `$f` (a batch box function and the `Perlin` method of the same name) on the vectors'
+/// lanes: one block of the active backend's kernel where that pays for so few elements, else
+/// the scalar core lane by lane, directly (the batch machinery costs more than it saves on 8).
 macro_rules! run {
-    ($perlin:expr, $f:ident, $a:expr) => {{
-        let (perlin, a) = ($perlin, $a);
-        let mut out = L::zeros();
-        let active = Backend::active();
-        let batch = Batch::with_backend(perlin, active).ok().filter(|_| active.takes_single_vectors());
-        if let Some(batch) = batch {
-            batch.$f(a.as_ref().get(..L::LANES).unwrap_or(&[]), out.as_mut());
-        } else {
-            for (o, x) in out.as_mut().iter_mut().zip(a.as_ref()) {
-                *o = perlin.$f(*x);
-            }
-        }
-        L::from_array(out)
-    }};
     ($perlin:expr, $f:ident, $a:expr, $b:expr) => {{
         let (perlin, a, b) = ($perlin, $a, $b);
         let mut out = L::zeros();

@@ -449,6 +449,8 @@ impl Simd for Avx2Eight {
     fn perm(self, table: &[u8; 256]) -> &[u8; 256] {
         table
     }
+    /// The first 16 bytes looked up one by one, the rest 0: enough for this token's blocks of
+    /// 8 elements.
     #[inline(always)]
     fn lookup(self, table: &&[u8; 256], i: __m256i) -> __m256i {
         let mut bytes = [0u8; 32];

@@ -80,7 +80,7 @@ pub(crate) fn xor_rows(table: &[u8; 256]) -> [[u8; 16]; 16] {
 #[cfg(test)]
 mod tests {
     use inoise_core::kernel::{Job, Simd};
-    use inoise_core::testing::{LaneError, check_lanes};
+    use inoise_core::testing::{LaneError, check_lanes, check_scalar_hashes};
 
     /// [`check_lanes`] as a job, so it runs with the backend's instructions enabled.
     struct Check;
@@ -88,7 +88,8 @@ mod tests {
     impl<S: Simd> Job<S> for Check {
         type Output = Result<(), LaneError>;
         fn run(self, s: S) -> Result<(), LaneError> {
-            check_lanes(s)
+            check_lanes(s)?;
+            check_scalar_hashes(s)
         }
     }
 
@@ -104,7 +105,8 @@ mod tests {
     /// Every operation of every backend this CPU runs, lane by lane against the scalar
     /// operation (a lookup of all 256 bytes, every gradient component, the byte order of
     /// `low_bytes`, `sign(−0.0)`, NaN comparisons): a wrong operation shows here by name,
-    /// not only as a wrong noise value.
+    /// not only as a wrong noise value. And the point kernel with the hashes on the scalar
+    /// core against the vector chain's, on each backend.
     #[test]
     fn every_backend_op_matches_the_scalar_op() {
         let mut ran = std::vec::Vec::new();
@@ -122,5 +124,6 @@ mod tests {
         check("simd128", super::wasm::Simd128::new(), &mut ran);
         std::println!("lane check ran on: scalar (core), {}", ran.join(", "));
         assert_eq!(check_lanes(inoise_core::kernel::Scalar), Ok(()));
+        assert_eq!(check_scalar_hashes(inoise_core::kernel::Scalar), Ok(()));
     }
 }

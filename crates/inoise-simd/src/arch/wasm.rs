@@ -166,7 +166,7 @@ impl Simd for Simd128 {
     }
     #[inline(always)]
     fn load_bytes(self, bytes: &[u8; 16]) -> v128 {
-        // SAFETY: `bytes` holds 16 bytes, all read by the load.
+        // SAFETY: `simd128` is enabled (module docs), and `bytes` holds 16 bytes.
         unsafe { v128_load(bytes.as_ptr().cast()) }
     }
     #[inline(always)]

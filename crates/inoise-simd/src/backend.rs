@@ -155,15 +155,6 @@ impl Backend {
         chosen
     }
 
-    /// Whether this backend's box kernels pay for one vector of at most 8 boxes (the `lanes`
-    /// box functions): where a block's lookups cost the same for 8 elements as for a full
-    /// block of 32 (AVX2), the scalar core is faster (docs/PERFORMANCE.md). The point
-    /// functions take the point kernel on every backend.
-    #[cfg(feature = "lanes")]
-    pub(crate) const fn takes_single_vectors(self) -> bool {
-        !matches!(self, Self::Avx2)
-    }
-
     #[cfg(feature = "std")]
     fn from_env() -> Option<Self> {
         std::env::var("INOISE_SIMD").ok()?.trim().parse().ok()

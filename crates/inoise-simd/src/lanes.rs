@@ -1,30 +1,19 @@
 //! One point or box per lane, for code that already works in `wide` vectors. Each function
 //! is the scalar method of the same name on [`Perlin`], lane by lane and bit for bit.
 //!
-//! Points go straight to the active backend's point kernel, one block holding the vector,
-//! with no batch driver; on AVX2, whose 256-entry lookup costs as much for 8 elements as for
-//! its blocks of 32, each element's corners are hashed on the scalar core instead
-//! ([`kernel::noise_scalar_hashes`]). Boxes run one block of the active backend's batch
-//! kernels, or the scalar core lane by lane where that is faster for so few elements (AVX2).
+//! The lanes go straight to the active backend's point or box kernel, one block holding the
+//! vector, with no batch driver. On AVX2, whose 256-entry lookup costs as much for 8 elements
+//! as for its blocks of 32, that block holds 8 elements and the lookups are scalar: the points'
+//! corners are hashed on the scalar core ([`kernel::noise_scalar_hashes`]), the boxes' lattice
+//! points looked up byte by byte. The elements a kernel leaves (non-finite or huge
+//! coordinates, boxes crossing two lattice lines) and every lane of a field periodic on one of
+//! the used axes take the scalar core.
 
 use inoise_core::kernel::{self, Job, Simd, Tables};
 use inoise_core::{Fade, Float, Perlin};
 
 use crate::backend::Backend;
-use crate::batch::Batch;
 use crate::lane::Lane;
-
-/// The lanes as points, lane `i` the point of element `i`.
-#[inline(always)]
-fn elements<L: Lane, const D: usize>(p: [L; D]) -> [[L::Scalar; D]; 8] {
-    let mut out = [[L::Scalar::default(); D]; 8];
-    for (e, axis) in p.into_iter().enumerate() {
-        for (o, x) in out.iter_mut().zip(axis.to_array().as_ref()) {
-            o[e] = *x;
-        }
-    }
-    out
-}
 
 /// The lanes' coordinates in `f64`, axis by axis.
 #[inline(always)]
@@ -38,13 +27,28 @@ fn coordinates<L: Lane, const D: usize>(p: [L; D]) -> [[f64; 8]; D] {
     out
 }
 
-/// The noise at the lanes' points: the kernel's values where `computed` has the lane's bit,
-/// the scalar core's elsewhere.
+/// Element `i` of lanes `x`.
+#[inline(always)]
+fn element<const D: usize>(x: &[[f64; 8]; D], i: usize) -> [f64; D] {
+    let mut p = [0.0; D];
+    for (pe, axis) in p.iter_mut().zip(x) {
+        *pe = axis.get(i).copied().unwrap_or(0.0);
+    }
+    p
+}
+
+/// What a vector's kernel call gave: the values, and the bit masks of the elements computed
+/// and of the boxes of zero width (whose mean is the point value).
+type VectorResult = ([f64; 8], u64, u64);
+
+/// The noise at the lanes' points (`hi` `None`) or the means over their boxes: the kernel's
+/// values where `computed` has the lane's bit, the scalar core's elsewhere.
 #[inline(always)]
 fn finish<L: Lane, const D: usize>(
     perlin: &Perlin,
-    x: &[[f64; 8]; D],
-    (values, computed): ([f64; 8], u64),
+    lo: &[[f64; 8]; D],
+    hi: Option<&[[f64; 8]; D]>,
+    (values, computed, degenerate): VectorResult,
 ) -> L {
     let mut out = L::zeros();
     let all = (1 << L::LANES) - 1;
@@ -56,37 +60,40 @@ fn finish<L: Lane, const D: usize>(
         return L::from_array(out);
     }
     for (i, (o, v)) in out.as_mut().iter_mut().zip(values).enumerate() {
-        let v = if computed >> i & 1 == 1 {
-            v
-        } else {
-            let mut p = [0.0; D];
-            for (pe, axis) in p.iter_mut().zip(x) {
-                *pe = axis.get(i).copied().unwrap_or(0.0);
+        let v = match hi {
+            _ if computed >> i & 1 == 1 => v,
+            Some(hi) if degenerate >> i & 1 == 0 => {
+                kernel::scalar_box_mean_left(perlin, element(lo, i), element(hi, i))
             }
-            kernel::scalar_noise(perlin, p)
+            // A point, or a box of zero width on every axis: the point value, bit for bit.
+            _ => kernel::scalar_noise(perlin, element(lo, i)),
         };
         *o = L::Scalar::from_f64(v);
     }
     L::from_array(out)
 }
 
-/// The first `n` (at most 8) points `x` on the active backend's point kernel: the values,
-/// and the bit mask of the elements computed. Not generic over the lane type, so the kernels
-/// are compiled once, in this crate, whatever lane types its users call.
-fn vector_noise<const D: usize>(perlin: &Perlin, x: &[[f64; 8]; D], n: usize) -> ([f64; 8], u64) {
-    let mut out = ([0.0; 8], 0);
+/// The first `n` (at most 8) points `lo` (`hi` `None`) or boxes `lo`–`hi` on the active
+/// backend's kernel. Not generic over the lane type (its callers below are not), so the
+/// kernels are compiled once, in this crate, whatever lane types its users call.
+fn vector<const D: usize>(
+    perlin: &Perlin,
+    lo: &[[f64; 8]; D],
+    hi: Option<&[[f64; 8]; D]>,
+    n: usize,
+) -> VectorResult {
+    let mut out = ([0.0; 8], 0, 0);
     // The kernels evaluate the plain field only (see `Tables`).
     if perlin.period().iter().take(D).all(|&p| p == 256) {
         let job =
-            VectorPoints { perm: perlin.permutation(), fade: perlin.fade(), x, n, scalar_hashes: false };
+            VectorJob { perm: perlin.permutation(), fade: perlin.fade(), lo, hi, n, scalar_hashes: false };
         // Each backend's token, as `dispatch` would pick it, except that AVX2 takes its blocks
-        // of 8 with the hashes on the scalar core (so its 32-element kernels are not compiled
-        // for this job).
+        // of 8 with scalar lookups (so its 32-element kernels are not compiled for this job).
         match Backend::active() {
             #[cfg(target_arch = "x86_64")]
             Backend::Avx2 => {
                 if let Some(s) = crate::arch::avx2::Avx2Eight::new() {
-                    out = s.run(VectorPoints { scalar_hashes: true, ..job });
+                    out = s.run(VectorJob { scalar_hashes: true, ..job });
                 }
             }
             #[cfg(target_arch = "x86_64")]
@@ -113,73 +120,71 @@ fn vector_noise<const D: usize>(perlin: &Perlin, x: &[[f64; 8]; D], n: usize) ->
     out
 }
 
-macro_rules! vector_noise_d {
-    ($($name:ident: $d:literal),*) => {
+macro_rules! vector_d {
+    ($($points:ident, $boxes:ident: $d:literal;)*) => {
         $(
             #[inline(never)]
-            fn $name(perlin: &Perlin, x: &[[f64; 8]; $d], n: usize) -> ([f64; 8], u64) {
-                vector_noise(perlin, x, n)
+            fn $points(perlin: &Perlin, x: &[[f64; 8]; $d], n: usize) -> VectorResult {
+                vector(perlin, x, None, n)
+            }
+            #[inline(never)]
+            fn $boxes(perlin: &Perlin, lo: &[[f64; 8]; $d], hi: &[[f64; 8]; $d], n: usize) -> VectorResult {
+                vector(perlin, lo, Some(hi), n)
             }
         )*
     };
 }
-vector_noise_d!(vector_noise1: 1, vector_noise2: 2, vector_noise3: 3, vector_noise4: 4);
+vector_d!(
+    vector_noise1, vector_box1: 1;
+    vector_noise2, vector_box2: 2;
+    vector_noise3, vector_box3: 3;
+    vector_noise4, vector_box4: 4;
+);
 
-/// The point kernel on the first `n` points of `x`, one block, the field's tables prepared in
-/// the same call.
-struct VectorPoints<'a, 'x, const D: usize> {
+/// The point or box kernel on the first `n` elements, one block, the field's tables prepared
+/// in the same call.
+struct VectorJob<'a, 'x, const D: usize> {
     perm: &'a [u8; 256],
     fade: Fade,
-    x: &'x [[f64; 8]; D],
+    lo: &'x [[f64; 8]; D],
+    hi: Option<&'x [[f64; 8]; D]>,
     n: usize,
+    /// Points: their corners hashed on the scalar core ([`kernel::noise_scalar_hashes`]).
     scalar_hashes: bool,
 }
 
-impl<S: Simd, const D: usize> Job<S> for VectorPoints<'_, '_, D> {
-    type Output = ([f64; 8], u64);
+/// The first `n` elements of lanes `x` as blocks.
+#[inline(always)]
+fn blocks<S: Simd, const D: usize>(s: S, x: &[[f64; 8]; D], n: usize) -> [S::Block; D] {
+    let mut out = [s.block(s.splat(0.0)); D];
+    for (b, axis) in out.iter_mut().zip(x) {
+        for (c, xs) in b.as_mut().iter_mut().zip(axis.get(..n).unwrap_or(axis).chunks(S::LANES)) {
+            *c = s.load(xs);
+        }
+    }
+    out
+}
+
+impl<S: Simd, const D: usize> Job<S> for VectorJob<'_, '_, D> {
+    type Output = VectorResult;
     #[inline(always)]
-    fn run(self, s: S) -> ([f64; 8], u64) {
+    fn run(self, s: S) -> VectorResult {
         let tables = Tables::<S, D>::new(s, self.perm, self.fade);
         let n = self.n.min(8);
-        let mut x = [s.block(s.splat(0.0)); D];
-        for (b, axis) in x.iter_mut().zip(self.x) {
-            for (c, xs) in b.as_mut().iter_mut().zip(axis.get(..n).unwrap_or(axis).chunks(S::LANES)) {
-                *c = s.load(xs);
-            }
-        }
         let chunks = n.div_ceil(S::LANES);
-        let r = if self.scalar_hashes {
-            kernel::noise_scalar_hashes::<S, D, 0>(s, &tables, &x, chunks)
-        } else {
-            kernel::noise::<S, D, 0>(s, &tables, &x, chunks)
+        let lo = blocks(s, self.lo, n);
+        let r = match self.hi {
+            Some(hi) => kernel::box_mean::<S, D, 0>(s, &tables, &lo, &blocks(s, hi, n), chunks),
+            None if self.scalar_hashes => kernel::noise_scalar_hashes::<S, D, 0>(s, &tables, &lo, chunks),
+            None => kernel::noise::<S, D, 0>(s, &tables, &lo, chunks),
         };
         let mut values = [0.0; 8];
         for (c, o) in r.value.as_ref().iter().zip(values.chunks_mut(S::LANES)) {
             s.store(*c, o);
         }
-        (values, r.computed & ((1 << n) - 1))
+        let mask = (1 << n) - 1;
+        (values, r.computed & mask, r.degenerate & mask)
     }
-}
-
-/// `$f` (a batch box function and the `Perlin` method of the same name) on the vectors'
-/// lanes: one block of the active backend's kernel where that pays for so few elements, else
-/// the scalar core lane by lane, directly (the batch machinery costs more than it saves on 8).
-macro_rules! run {
-    ($perlin:expr, $f:ident, $a:expr, $b:expr) => {{
-        let (perlin, a, b) = ($perlin, $a, $b);
-        let mut out = L::zeros();
-        let active = Backend::active();
-        let batch = Batch::with_backend(perlin, active).ok().filter(|_| active.takes_single_vectors());
-        if let Some(batch) = batch {
-            let n = L::LANES;
-            batch.$f(a.as_ref().get(..n).unwrap_or(&[]), b.as_ref().get(..n).unwrap_or(&[]), out.as_mut());
-        } else {
-            for ((o, x), y) in out.as_mut().iter_mut().zip(a.as_ref()).zip(b.as_ref()) {
-                *o = perlin.$f(*x, *y);
-            }
-        }
-        L::from_array(out)
-    }};
 }
 
 /// [`Perlin::noise1`] per lane.
@@ -194,7 +199,7 @@ macro_rules! run {
 #[inline]
 pub fn noise1<L: Lane>(perlin: &Perlin, x: L) -> L {
     let x = coordinates([x]);
-    finish::<L, 1>(perlin, &x, vector_noise1(perlin, &x, L::LANES))
+    finish::<L, 1>(perlin, &x, None, vector_noise1(perlin, &x, L::LANES))
 }
 
 /// [`Perlin::noise2`] per lane.
@@ -210,7 +215,7 @@ pub fn noise1<L: Lane>(perlin: &Perlin, x: L) -> L {
 #[inline]
 pub fn noise2<L: Lane>(perlin: &Perlin, p: [L; 2]) -> L {
     let x = coordinates(p);
-    finish::<L, 2>(perlin, &x, vector_noise2(perlin, &x, L::LANES))
+    finish::<L, 2>(perlin, &x, None, vector_noise2(perlin, &x, L::LANES))
 }
 
 /// [`Perlin::noise3`] per lane.
@@ -225,7 +230,7 @@ pub fn noise2<L: Lane>(perlin: &Perlin, p: [L; 2]) -> L {
 #[inline]
 pub fn noise3<L: Lane>(perlin: &Perlin, p: [L; 3]) -> L {
     let x = coordinates(p);
-    finish::<L, 3>(perlin, &x, vector_noise3(perlin, &x, L::LANES))
+    finish::<L, 3>(perlin, &x, None, vector_noise3(perlin, &x, L::LANES))
 }
 
 /// [`Perlin::noise4`] per lane.
@@ -241,7 +246,7 @@ pub fn noise3<L: Lane>(perlin: &Perlin, p: [L; 3]) -> L {
 #[inline]
 pub fn noise4<L: Lane>(perlin: &Perlin, p: [L; 4]) -> L {
     let x = coordinates(p);
-    finish::<L, 4>(perlin, &x, vector_noise4(perlin, &x, L::LANES))
+    finish::<L, 4>(perlin, &x, None, vector_noise4(perlin, &x, L::LANES))
 }
 
 /// [`Perlin::inoise1`] per lane.
@@ -257,7 +262,8 @@ pub fn noise4<L: Lane>(perlin: &Perlin, p: [L; 4]) -> L {
 #[must_use]
 #[inline]
 pub fn inoise1<L: Lane>(perlin: &Perlin, lo: L, hi: L) -> L {
-    run!(perlin, inoise1, lo.to_array(), hi.to_array())
+    let (lo, hi) = (coordinates([lo]), coordinates([hi]));
+    finish::<L, 1>(perlin, &lo, Some(&hi), vector_box1(perlin, &lo, &hi, L::LANES))
 }
 
 /// [`Perlin::inoise2`] per lane.
@@ -273,7 +279,8 @@ pub fn inoise1<L: Lane>(perlin: &Perlin, lo: L, hi: L) -> L {
 #[must_use]
 #[inline]
 pub fn inoise2<L: Lane>(perlin: &Perlin, lo: [L; 2], hi: [L; 2]) -> L {
-    run!(perlin, inoise2, elements(lo), elements(hi))
+    let (lo, hi) = (coordinates(lo), coordinates(hi));
+    finish::<L, 2>(perlin, &lo, Some(&hi), vector_box2(perlin, &lo, &hi, L::LANES))
 }
 
 /// [`Perlin::inoise3`] per lane.
@@ -289,7 +296,8 @@ pub fn inoise2<L: Lane>(perlin: &Perlin, lo: [L; 2], hi: [L; 2]) -> L {
 #[must_use]
 #[inline]
 pub fn inoise3<L: Lane>(perlin: &Perlin, lo: [L; 3], hi: [L; 3]) -> L {
-    run!(perlin, inoise3, elements(lo), elements(hi))
+    let (lo, hi) = (coordinates(lo), coordinates(hi));
+    finish::<L, 3>(perlin, &lo, Some(&hi), vector_box3(perlin, &lo, &hi, L::LANES))
 }
 
 /// [`Perlin::inoise4`] per lane.
@@ -305,5 +313,6 @@ pub fn inoise3<L: Lane>(perlin: &Perlin, lo: [L; 3], hi: [L; 3]) -> L {
 #[must_use]
 #[inline]
 pub fn inoise4<L: Lane>(perlin: &Perlin, lo: [L; 4], hi: [L; 4]) -> L {
-    run!(perlin, inoise4, elements(lo), elements(hi))
+    let (lo, hi) = (coordinates(lo), coordinates(hi));
+    finish::<L, 4>(perlin, &lo, Some(&hi), vector_box4(perlin, &lo, &hi, L::LANES))
 }

@@ -449,14 +449,13 @@ impl Simd for Avx2Eight {
     fn perm(self, table: &[u8; 256]) -> &[u8; 256] {
         table
     }
-    /// The first 16 bytes looked up one by one, the rest 0: enough for this token's blocks of
-    /// 8 elements.
+    /// The bytes of this token's 8 elements looked up one by one, the rest 0.
     #[inline(always)]
     fn lookup(self, table: &&[u8; 256], i: __m256i) -> __m256i {
         let mut bytes = [0u8; 32];
         self.store_bytes(i, &mut bytes);
         let mut out = [0u8; 16];
-        for (o, b) in out.iter_mut().zip(&bytes) {
+        for (o, b) in out.iter_mut().zip(&bytes).take(8) {
             *o = table[usize::from(*b)];
         }
         self.load_bytes(&out)

@@ -85,8 +85,8 @@ fn simd(c: &mut Criterion) {
     group::<f64>(&mut g, &n, &(p3.clone(), h3), &(p2.clone(), h2.clone()));
     g.finish();
 
-    // One `f32x8` at a time through `lanes::noise3` (on the active backend) against the
-    // scalar core point by point.
+    // One `f32x8` at a time through `lanes::noise3` and `lanes::inoise2` (on the active
+    // backend) against the scalar core element by element.
     let x: Vec<[f32x8; 3]> = narrow(&p3)
         .chunks_exact(8)
         .map(|c| core::array::from_fn(|e| f32x8::from_array(core::array::from_fn(|i| c[i][e]))))
@@ -108,6 +108,33 @@ fn simd(c: &mut Criterion) {
         // Every lane summed, as the scalar loop sums every point.
         b.iter(|| {
             x.iter().map(|v| lanes::noise3(&n, black_box(*v)).to_array().iter().sum::<f32>()).sum::<f32>()
+        })
+    });
+    // Boxes: `lanes::inoise2` on pairs of `f32x8` corners, the same boxes as `simd_f32`.
+    let pack = |v: &[[f32; 2]]| -> Vec<[f32x8; 2]> {
+        v.chunks_exact(8)
+            .map(|c| core::array::from_fn(|e| f32x8::from_array(core::array::from_fn(|i| c[i][e]))))
+            .collect()
+    };
+    let (bl, bh) = (pack(&narrow(&p2)), pack(&narrow(&h2)));
+    g.bench_function("inoise2/scalar core", |b| {
+        b.iter(|| {
+            let mut acc = 0.0f32;
+            for (l, h) in bl.iter().zip(&bh) {
+                for i in 0..8 {
+                    let corner = |v: &[f32x8; 2]| core::array::from_fn::<f32, 2, _>(|e| v[e].to_array()[i]);
+                    acc += n.inoise2(black_box(corner(l)), corner(h));
+                }
+            }
+            acc
+        })
+    });
+    g.bench_function(format!("inoise2/{}", Backend::active()), |b| {
+        b.iter(|| {
+            bl.iter()
+                .zip(&bh)
+                .map(|(l, h)| lanes::inoise2(&n, black_box(*l), *h).to_array().iter().sum::<f32>())
+                .sum::<f32>()
         })
     });
     g.finish();

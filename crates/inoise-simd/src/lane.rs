@@ -16,8 +16,8 @@ mod sealed {
 /// `f64x8`.
 ///
 /// Sealed. The [`lanes`](crate::lanes) functions run the active backend's kernels on the
-/// lanes, or the scalar core lane by lane where that is faster (see the module docs); lanes
-/// never interact.
+/// lanes, and the scalar core on the lanes those leave (see the module docs); lanes never
+/// interact.
 ///
 /// ```
 /// use inoise_simd::{wide::f32x8, Lane};

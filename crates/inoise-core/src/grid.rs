@@ -183,6 +183,22 @@ impl<T: Float, const D: usize> Grid<T, D> {
         p
     }
 
+    /// Coordinate `axis` of the points whose index on that axis is `i`: [`Grid::point`]'s
+    /// value there, `origin[axis] + step[axis] * (i as T)` (each axis's coordinate depends on
+    /// its own index alone); `None` for an axis the grid does not have.
+    ///
+    /// ```
+    /// let g = inoise_core::Grid::new([0.1f64, 0.0], [0.1, 1.0], [10, 10])?;
+    /// assert_eq!(g.coordinate(0, 2), Some(g.point([2, 7])[0]));
+    /// assert_eq!(g.coordinate(2, 0), None);
+    /// # Ok::<(), inoise_core::GridError>(())
+    /// ```
+    #[must_use]
+    #[inline]
+    pub fn coordinate(&self, axis: usize, i: usize) -> Option<T> {
+        Some(<T as Sealed>::grid_coordinate(*self.origin.get(axis)?, *self.step.get(axis)?, i))
+    }
+
     /// Texel `index`: the box from [`Grid::point`]`(index)` to the point one further on every
     /// axis, as `(lo, hi)` (for a negative step `hi < lo` on that axis, which the box means
     /// treat as the swapped interval).

@@ -238,13 +238,7 @@ fn add_layer<T: Float, const D: usize>(
     let period = Period::of::<D>(field.period());
     let perm = field.permutation();
     let ny = grid.size().get(1).copied().unwrap_or(1);
-    let coordinate = |axis: usize, i: usize| {
-        let mut index = [0; D];
-        if let Some(x) = index.get_mut(axis) {
-            *x = i;
-        }
-        grid.point(index).get(axis).map_or(f64::NAN, |v| v.to_f64())
-    };
+    let coordinate = |axis: usize, i: usize| grid.coordinate(axis, i).map_or(f64::NAN, Float::to_f64);
     // The interval of texel `i` on `axis` as the layer samples it.
     let ends = |axis: usize, i: usize| {
         let (Some(&period), Some(&shift)) = (period.get(axis), layer.shift.get(axis)) else {

@@ -73,27 +73,26 @@ fn finish<L: Lane, const D: usize>(
     L::from_array(out)
 }
 
-/// The first `n` (at most 8) points `lo` (`hi` `None`) or boxes `lo`–`hi` on the active
+/// The first `n` (at most 8) points `lo` or, `BOXES`, boxes `lo`–`hi` on the active
 /// backend's kernel. Not generic over the lane type (its callers below are not), so the
 /// kernels are compiled once, in this crate, whatever lane types its users call.
-fn vector<const D: usize>(
+fn vector<const D: usize, const BOXES: bool>(
     perlin: &Perlin,
     lo: &[[f64; 8]; D],
-    hi: Option<&[[f64; 8]; D]>,
+    hi: &[[f64; 8]; D],
     n: usize,
 ) -> VectorResult {
     let mut out = ([0.0; 8], 0, 0);
     // The kernels evaluate the plain field only (see `Tables`).
     if perlin.period().iter().take(D).all(|&p| p == 256) {
-        let job =
-            VectorJob { perm: perlin.permutation(), fade: perlin.fade(), lo, hi, n, scalar_hashes: false };
+        let job = VectorJob::<D, BOXES> { perm: perlin.permutation(), fade: perlin.fade(), lo, hi, n };
         // Each backend's token, as `dispatch` would pick it, except that AVX2 takes its blocks
         // of 8 with scalar lookups (so its 32-element kernels are not compiled for this job).
         match Backend::active() {
             #[cfg(target_arch = "x86_64")]
             Backend::Avx2 => {
                 if let Some(s) = crate::arch::avx2::Avx2Eight::new() {
-                    out = s.run(VectorJob { scalar_hashes: true, ..job });
+                    out = s.run(job);
                 }
             }
             #[cfg(target_arch = "x86_64")]
@@ -125,11 +124,11 @@ macro_rules! vector_d {
         $(
             #[inline(never)]
             fn $points(perlin: &Perlin, x: &[[f64; 8]; $d], n: usize) -> VectorResult {
-                vector(perlin, x, None, n)
+                vector::<$d, false>(perlin, x, x, n)
             }
             #[inline(never)]
             fn $boxes(perlin: &Perlin, lo: &[[f64; 8]; $d], hi: &[[f64; 8]; $d], n: usize) -> VectorResult {
-                vector(perlin, lo, Some(hi), n)
+                vector::<$d, true>(perlin, lo, hi, n)
             }
         )*
     };
@@ -141,16 +140,14 @@ vector_d!(
     vector_noise4, vector_box4: 4;
 );
 
-/// The point or box kernel on the first `n` elements, one block, the field's tables prepared
-/// in the same call.
-struct VectorJob<'a, 'x, const D: usize> {
+/// The point (or, `BOXES`, box) kernel on the first `n` elements, one block, the field's
+/// tables prepared in the same call; `hi` is read for boxes only.
+struct VectorJob<'a, 'x, const D: usize, const BOXES: bool> {
     perm: &'a [u8; 256],
     fade: Fade,
     lo: &'x [[f64; 8]; D],
-    hi: Option<&'x [[f64; 8]; D]>,
+    hi: &'x [[f64; 8]; D],
     n: usize,
-    /// Points: their corners hashed on the scalar core ([`kernel::noise_scalar_hashes`]).
-    scalar_hashes: bool,
 }
 
 /// The first `n` elements of lanes `x` as blocks.
@@ -165,7 +162,7 @@ fn blocks<S: Simd, const D: usize>(s: S, x: &[[f64; 8]; D], n: usize) -> [S::Blo
     out
 }
 
-impl<S: Simd, const D: usize> Job<S> for VectorJob<'_, '_, D> {
+impl<S: Simd, const D: usize, const BOXES: bool> Job<S> for VectorJob<'_, '_, D, BOXES> {
     type Output = VectorResult;
     #[inline(always)]
     fn run(self, s: S) -> VectorResult {
@@ -173,10 +170,14 @@ impl<S: Simd, const D: usize> Job<S> for VectorJob<'_, '_, D> {
         let n = self.n.min(8);
         let chunks = n.div_ceil(S::LANES);
         let lo = blocks(s, self.lo, n);
-        let r = match self.hi {
-            Some(hi) => kernel::box_mean::<S, D, 0>(s, &tables, &lo, &blocks(s, hi, n), chunks),
-            None if self.scalar_hashes => kernel::noise_scalar_hashes::<S, D, 0>(s, &tables, &lo, chunks),
-            None => kernel::noise::<S, D, 0>(s, &tables, &lo, chunks),
+        // A block of one vector (AVX2's `Avx2Eight`) hashes its points' corners on the scalar
+        // core; wider blocks keep the backend's lookups.
+        let r = if BOXES {
+            kernel::box_mean::<S, D, 0>(s, &tables, &lo, &blocks(s, self.hi, n), chunks)
+        } else if S::LANES * S::CHUNKS <= 8 {
+            kernel::noise_scalar_hashes::<S, D, 0>(s, &tables, &lo, chunks)
+        } else {
+            kernel::noise::<S, D, 0>(s, &tables, &lo, chunks)
         };
         let mut values = [0.0; 8];
         for (c, o) in r.value.as_ref().iter().zip(values.chunks_mut(S::LANES)) {

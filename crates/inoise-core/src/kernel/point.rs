@@ -71,10 +71,7 @@ pub(crate) fn noise_with<S: Simd, C: Curve, const D: usize, const G: usize>(
     chunks: usize,
 ) -> Evaluated<S, G> {
     let chunks = chunks.clamp(1, S::CHUNKS);
-    let mut axes = [point_axis::<S, C, G>(s, c, &x[0], chunks); D];
-    for e in 1..D {
-        axes[e] = point_axis::<S, C, G>(s, c, &x[e], chunks);
-    }
+    let axes = point_axes::<S, C, D, G>(s, c, x, chunks);
     let first = first_hashes(s, tables, &axes[0]);
     noise_of_axes(s, tables, axes.each_ref(), first, chunks)
 }
@@ -100,10 +97,7 @@ pub fn noise_scalar_hashes<S: Simd, const D: usize, const G: usize>(
     chunks: usize,
 ) -> Evaluated<S, G> {
     let chunks = chunks.clamp(1, S::CHUNKS);
-    let mut axes = [point_axis::<S, _, G>(s, tables.fade, &x[0], chunks); D];
-    for e in 1..D {
-        axes[e] = point_axis::<S, _, G>(s, tables.fade, &x[e], chunks);
-    }
+    let axes = point_axes::<S, _, D, G>(s, tables.fade, x, chunks);
     let elements = (chunks * S::LANES).min(16);
     // Each axis's residues, then each element's corners' hashes, 16 bytes per corner.
     let mut residues = [[0u8; 16]; D];
@@ -172,6 +166,22 @@ pub(crate) struct PointAxis<S: Simd> {
     pub(crate) residue: S::U8,
     /// The elements split exactly.
     pub(crate) ok: u64,
+}
+
+/// Every axis of a block of points ([`point_axis`]). (Not `array::from_fn`, which made the
+/// scalar core far slower.)
+#[inline(always)]
+fn point_axes<S: Simd, C: Curve, const D: usize, const G: usize>(
+    s: S,
+    c: C,
+    x: &[S::Block; D],
+    chunks: usize,
+) -> [PointAxis<S>; D] {
+    let mut axes = [point_axis::<S, C, G>(s, c, &x[0], chunks); D];
+    for e in 1..D {
+        axes[e] = point_axis::<S, C, G>(s, c, &x[e], chunks);
+    }
+    axes
 }
 
 /// The first `chunks` chunks of `x` split, with the fade `c`'s weights (and, for `G > 0`,

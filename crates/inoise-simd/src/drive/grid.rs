@@ -31,12 +31,7 @@ impl<T: BatchFloat, G: GradElement<T, D>, const D: usize> GridRows<D> for GridSl
     }
 
     fn coordinate(&self, axis: usize, i: usize) -> f64 {
-        let mut index = [0; D];
-        if let Some(a) = index.get_mut(axis) {
-            *a = i;
-        }
-        // Each axis's coordinate depends on its own index alone.
-        self.grid.point(index).get(axis).map_or(0.0, |x| x.to_f64())
+        self.grid.coordinate(axis, i).map_or(0.0, |x| x.to_f64())
     }
 
     fn put_row(&mut self, perlin: &Perlin, row: usize, x0: usize, values: &[f64], computed: u64) {

@@ -90,9 +90,11 @@ fn axes<S: Simd, C: Curve, const D: usize, const G: usize>(
     chunks: usize,
 ) -> Evaluated<S, G> {
     let (mut degenerate, mut ok) = (u64::MAX, u64::MAX);
-    let (mut axes, mut slopes) = ([AxisBlock::empty(s); D], [AxisBlock::empty(s); D]);
-    for (e, (l, h)) in lo.iter().zip(hi).enumerate() {
-        let (weights, slopes) = (&mut axes[e], &mut slopes[e]);
+    // Without gradients there are no slopes to keep: `G = 0` blocks of them.
+    let (mut axes, mut slopes) = ([AxisBlock::empty(s); D], [AxisBlock::empty(s); G]);
+    let mut slots = slopes.iter_mut();
+    for ((l, h), weights) in lo.iter().zip(hi).zip(&mut axes) {
+        let slopes = slots.next();
         let a = s.run(SmallAxisJob::<S, C, G> { c, lo: l, hi: h, chunks, weights, slopes });
         degenerate &= a.degenerate;
         ok &= a.ok;
@@ -109,8 +111,8 @@ fn axes<S: Simd, C: Curve, const D: usize, const G: usize>(
         // Nothing for the contraction (every box degenerate, large, huge or non-finite).
         return Evaluated::none(s, degenerate & all);
     }
-    // Without gradients the slopes are not read (nor, so, kept).
-    let sl = if G > 0 { &slopes } else { &axes };
+    // Without gradients the slopes are not read: the weights stand in.
+    let sl = <&[AxisBlock<S, 3>; D]>::try_from(slopes.as_slice()).unwrap_or(&axes);
     let (value, grad) = match D {
         2 => contract::<S, D, 3, 9, G>(s, tables, &axes, sl, chunks),
         3 => contract::<S, D, 3, 27, G>(s, tables, &axes, sl, chunks),

@@ -42,7 +42,9 @@ pub(crate) struct SmallAxisJob<'a, S: Simd, C, const G: usize> {
     pub hi: &'a S::Block,
     pub chunks: usize,
     pub weights: &'a mut AxisBlock<S, 3>,
-    pub slopes: &'a mut AxisBlock<S, 3>,
+    /// Where `G > 0`, the weights' derivatives (none without gradients, so no block of them
+    /// is made).
+    pub slopes: Option<&'a mut AxisBlock<S, 3>>,
 }
 
 impl<S: Simd, C: Curve, const G: usize> Job<S> for SmallAxisJob<'_, S, C, G> {
@@ -70,7 +72,7 @@ pub(crate) fn order<S: Simd>(s: S, lo: &S::Block, hi: &S::Block, chunks: usize) 
 
 /// The interval between `lo` and `hi` (either order) of every element of a block, if it
 /// crosses at most one lattice line: its weights into `axis`, with `G > 0` their derivatives
-/// for a shift of the interval into `slope` (untouched otherwise).
+/// for a shift of the interval into `slope` (untouched otherwise, or where `None`).
 ///
 /// Inside one cell it is the two corners' means over `[ta, tb]` (the point weights when
 /// `a == b`); across one line, the pieces `[ta, 1]` and `[0, tb]` weighted by length, the
@@ -87,7 +89,7 @@ pub(crate) fn small_axis<S: Simd, C: Curve, const G: usize>(
     hi: &S::Block,
     chunks: usize,
     axis: &mut AxisBlock<S, 3>,
-    slope: &mut AxisBlock<S, 3>,
+    mut slope: Option<&mut AxisBlock<S, 3>>,
 ) -> SmallAxis {
     let (a, b, degenerate) = order(s, lo, hi, chunks);
     let (sa, sb) = (split_block(s, &a, chunks), split_block(s, &b, chunks));
@@ -119,7 +121,9 @@ pub(crate) fn small_axis<S: Simd, C: Curve, const G: usize>(
             }
         );
         put_weights(axis, k, weights);
-        if G > 0 {
+        if G > 0
+            && let Some(slope) = slope.as_deref_mut()
+        {
             let slopes = pick!(
                 s,
                 same,
@@ -144,7 +148,9 @@ pub(crate) fn small_axis<S: Simd, C: Curve, const G: usize>(
     if within & all != all {
         axis.points = 3;
     }
-    if G > 0 {
+    if G > 0
+        && let Some(slope) = slope
+    {
         (slope.residue, slope.points) = (axis.residue, axis.points);
     }
     SmallAxis { ok, degenerate }

@@ -8,19 +8,25 @@
 use super::lanes::{Scalar, Simd, lanes_mask};
 use super::output::Evaluated;
 use super::point::{
-    CORNERS, PointAxis, chain_rest, first_hashes, noise_of_axes, noise_of_hashes, point_axis,
+    CORNERS, Gradients, PointAxis, chain_rest, corner_gradients, corner_hashes, first_hashes,
+    noise_of_gradients, point_axis,
 };
 use super::tables::Tables;
 use crate::fade::{Fade, curve, slope};
 use crate::lattice::{ROUNDABLE, split};
 
-/// A block of a grid's first-axis coordinates, split and weighted, and what its rows start
-/// their corners' hashes from: what [`grid_noise`] shares between the rows of a grid.
+/// A block of a grid's first-axis coordinates, split and weighted, what its rows start their
+/// corners' hashes from, and the last row's corner gradients: what [`grid_noise`] shares
+/// between the rows of a grid.
 #[derive(Clone, Copy)]
-pub struct GridColumns<S: Simd> {
+pub struct GridColumns<S: Simd, const D: usize> {
     axis: PointAxis<S>,
     chunks: usize,
     hashes: ColumnHashes<S>,
+    /// The residues of the axes after the first of the row `gradients` are for (`None` before
+    /// the first row): a row in the same cells, as most rows of a fine grid are, reuses them.
+    row: Option<[u8; D]>,
+    gradients: Gradients<S, D>,
 }
 
 /// How the rows of a block of columns hash their corners.
@@ -113,8 +119,8 @@ fn row_hashes<S: Simd, const D: usize>(
 /// use inoise_core::kernel::{self, Scalar, Tables};
 /// let n = inoise_core::Perlin::improved();
 /// let t = Tables::<Scalar, 2>::new(Scalar, n.permutation(), n.fade());
-/// let columns = kernel::grid_columns::<_, 2, 0>(Scalar, &t, &[0.25], 1);
-/// let r = kernel::grid_noise::<_, 2, 0>(Scalar, &t, &columns, [0.0, 3.5]);
+/// let mut columns = kernel::grid_columns::<_, 2, 0>(Scalar, &t, &[0.25], 1);
+/// let r = kernel::grid_noise::<_, 2, 0>(Scalar, &t, &mut columns, [0.0, 3.5]);
 /// assert_eq!((r.value[0], r.computed), (n.noise2([0.25, 3.5]), 1));
 /// ```
 #[inline(always)]
@@ -123,14 +129,15 @@ pub fn grid_columns<S: Simd, const D: usize, const G: usize>(
     tables: &Tables<'_, S, D>,
     x: &S::Block,
     chunks: usize,
-) -> GridColumns<S> {
+) -> GridColumns<S, D> {
     let chunks = chunks.clamp(1, S::CHUNKS);
     let axis = point_axis::<S, _, G>(s, tables.fade, x, chunks);
     let hashes = match near_cells(s, tables, &axis, chunks) {
         Some(near) => ColumnHashes::Near(near),
         None => ColumnHashes::Chain(first_hashes(s, tables, &axis)),
     };
-    GridColumns { axis, chunks, hashes }
+    let gradients = [[S::GradBytes::default(); D]; CORNERS];
+    GridColumns { axis, chunks, hashes, row: None, gradients }
 }
 
 /// The noise of dimension `D` (and, `G = D`, its gradient) at the points whose first
@@ -139,20 +146,27 @@ pub fn grid_columns<S: Simd, const D: usize, const G: usize>(
 /// those points. Elements are computed where the columns' coordinates and every `row[e]` are
 /// below `2^51` in magnitude.
 ///
+/// The corners' hashes and gradients depend on the row only through its cells, so a row in
+/// the cells of the one before (`columns` keeps them) skips both: any order of rows gives the
+/// same bits, a grid's order (rows of one cell in turn) the fewest lookups.
+///
 /// ```
 /// use inoise_core::kernel::{self, Scalar, Tables};
 /// let n = inoise_core::Perlin::classic();
 /// let t = Tables::<Scalar, 3>::new(Scalar, n.permutation(), n.fade());
-/// let columns = kernel::grid_columns::<_, 3, 3>(Scalar, &t, &[-7.125], 1);
-/// let r = kernel::grid_noise::<_, 3, 3>(Scalar, &t, &columns, [0.0, 1.5, 2.75]);
+/// let mut columns = kernel::grid_columns::<_, 3, 3>(Scalar, &t, &[-7.125], 1);
+/// let r = kernel::grid_noise::<_, 3, 3>(Scalar, &t, &mut columns, [0.0, 1.5, 2.75]);
 /// let (v, g) = n.noise3_deriv([-7.125, 1.5, 2.75]);
 /// assert_eq!((r.value[0], [r.grad[0][0], r.grad[1][0], r.grad[2][0]]), (v, g));
+/// // The next row, in the same cells: the same corners, taken from `columns`.
+/// let r = kernel::grid_noise::<_, 3, 0>(Scalar, &t, &mut columns, [0.0, 1.625, 2.75]);
+/// assert_eq!(r.value[0], n.noise3([-7.125, 1.625, 2.75]));
 /// ```
 #[inline(always)]
 pub fn grid_noise<S: Simd, const D: usize, const G: usize>(
     s: S,
     tables: &Tables<'_, S, D>,
-    columns: &GridColumns<S>,
+    columns: &mut GridColumns<S, D>,
     row: [f64; D],
 ) -> Evaluated<S, G> {
     // The row's axes after the first (grids are 2D or 3D); the columns' axis is read in
@@ -167,13 +181,15 @@ pub fn grid_noise<S: Simd, const D: usize, const G: usize>(
             (*a, *r) = (row_axis, *row_residue);
         }
     }
-    match &columns.hashes {
-        ColumnHashes::Near(near) => {
-            let hash = row_hashes(s, tables, near, residue);
-            noise_of_hashes(s, tables, axes, &hash, columns.chunks)
-        }
-        ColumnHashes::Chain(first) => noise_of_axes(s, tables, axes, *first, columns.chunks),
+    if columns.row != Some(residue) {
+        let hash = match &columns.hashes {
+            ColumnHashes::Near(near) => row_hashes(s, tables, near, residue),
+            ColumnHashes::Chain(first) => corner_hashes(s, tables, *first, axes),
+        };
+        let gradients = corner_gradients(s, tables, &hash);
+        (columns.row, columns.gradients) = (Some(residue), gradients);
     }
+    noise_of_gradients(s, tables, axes, &columns.gradients, columns.chunks)
 }
 
 /// One coordinate shared by every element, split and weighted once on the scalar core (the

@@ -241,9 +241,20 @@ pub(crate) fn noise_of_hashes<S: Simd, const D: usize, const G: usize>(
     hash: &[S::U8; CORNERS],
     chunks: usize,
 ) -> Evaluated<S, G> {
+    noise_of_gradients(s, tables, axes, &corner_gradients(s, tables, hash), chunks)
+}
+
+/// [`noise_of_hashes`] from the corners' gradient components ([`corner_gradients`]).
+#[inline(always)]
+pub(crate) fn noise_of_gradients<S: Simd, const D: usize, const G: usize>(
+    s: S,
+    tables: &Tables<'_, S, D>,
+    axes: [&PointAxis<S>; D],
+    grads: &Gradients<S, D>,
+    chunks: usize,
+) -> Evaluated<S, G> {
     const { assert!(G == 0 || G == D, "gradients: none or one per axis") };
     let chunks = chunks.clamp(1, S::CHUNKS);
-    let grads = corner_gradients(s, tables, hash);
     let one = s.splat(1.0);
     let mut out = Evaluated::none(s, 0);
     for k in 0..chunks {
@@ -353,7 +364,7 @@ fn lerp_slope<S: Simd, const D: usize, const G: usize>(
 /// blocks of bytes from the first level `first` ([`first_hashes`]). Corner `c`'s bit
 /// `D − 1 − e` says whether axis `e` is at the cell's high side.
 #[inline(always)]
-fn corner_hashes<S: Simd, const D: usize>(
+pub(crate) fn corner_hashes<S: Simd, const D: usize>(
     s: S,
     tables: &Tables<'_, S, D>,
     first: [S::U8; 2],
@@ -374,13 +385,17 @@ fn corner_hashes<S: Simd, const D: usize>(
     hash
 }
 
+/// Each corner's gradient components for every element of a block, as
+/// [`Simd::grad_lookup`] leaves them.
+pub(crate) type Gradients<S, const D: usize> = [[<S as Simd>::GradBytes; D]; CORNERS];
+
 /// The gradient components of the `2^D` corners' hashes.
 #[inline(always)]
-fn corner_gradients<S: Simd, const D: usize>(
+pub(crate) fn corner_gradients<S: Simd, const D: usize>(
     s: S,
     tables: &Tables<'_, S, D>,
     hash: &[S::U8; CORNERS],
-) -> [[S::GradBytes; D]; CORNERS] {
+) -> Gradients<S, D> {
     let mut grads = [[S::GradBytes::default(); D]; CORNERS];
     for (g, &h) in grads.iter_mut().zip(hash).take(1 << D) {
         for (ge, table) in g.iter_mut().zip(&tables.grad) {

@@ -125,14 +125,14 @@ impl<S: Simd, const D: usize> Job<S> for GridPoints<'_, '_, S, D> {
             for (c, x) in xb.as_mut().iter_mut().zip(xs.chunks_exact(S::LANES)) {
                 *c = s.load(x);
             }
-            let columns = kernel::grid_columns::<S, D, 0>(s, self.tables, &xb, chunks);
+            let mut columns = kernel::grid_columns::<S, D, 0>(s, self.tables, &xb, chunks);
             let mut index = [0usize; D];
             let mut row_at = [0.0; D];
             for (e, y) in row_at.iter_mut().enumerate().skip(1) {
                 *y = self.rows.coordinate(e, 0);
             }
             for row in 0..rows {
-                let r = kernel::grid_noise::<S, D, 0>(s, self.tables, &columns, row_at);
+                let r = kernel::grid_noise::<S, D, 0>(s, self.tables, &mut columns, row_at);
                 for (c, o) in r.value.as_ref().iter().take(chunks).zip(values.chunks_mut(S::LANES)) {
                     s.store(*c, o);
                 }

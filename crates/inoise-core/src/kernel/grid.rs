@@ -2,7 +2,8 @@
 //! other axes once per row, the first level of the hash chain once per column block. Where
 //! the block's columns lie in a few neighbouring cells, each row hashes those cells' corners
 //! once on the scalar core and hands every element its corners' hashes by a one-register
-//! lookup ([`Simd::lookup16`]), in place of the vector hash chain; the rest is
+//! lookup ([`Simd::lookup16`]), in place of the vector hash chain. The corners' gradients
+//! are kept for the next row, which reuses them where it lies in the same cells. The rest is
 //! [`noise`](super::noise)'s, operation for operation.
 
 use super::lanes::{Scalar, Simd, lanes_mask};
@@ -23,8 +24,9 @@ pub struct GridColumns<S: Simd, const D: usize> {
     axis: PointAxis<S>,
     chunks: usize,
     hashes: ColumnHashes<S>,
-    /// The residues of the axes after the first of the row `gradients` are for (`None` before
-    /// the first row): a row in the same cells, as most rows of a fine grid are, reuses them.
+    /// The residues, on the axes after the first, of the row whose corners `gradients` holds
+    /// (`None` before the first row): a row in the same cells, as most rows of a fine grid
+    /// are, reuses them.
     row: Option<[u8; D]>,
     gradients: Gradients<S, D>,
 }

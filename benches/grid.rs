@@ -101,6 +101,18 @@ fn grid(c: &mut Criterion) {
         });
     }
     g.finish();
+
+    let mut g = c.benchmark_group("grid_fbm2_256^2_8_octaves");
+    g.throughput(Throughput::Elements(t2.len() as u64));
+    g.sample_size(10);
+    g.bench_function("scalar Fbm per point", |b| {
+        b.iter(|| t2.points().zip(out.iter_mut()).for_each(|(p, o)| *o = f.fbm2(black_box(p))))
+    });
+    for backend in backends() {
+        let batch = Batch::with_backend(&f, backend).expect("listed as supported");
+        g.bench_function(format!("grid/{backend}"), |b| b.iter(|| batch.fbm2_grid(black_box(&t2), &mut out)));
+    }
+    g.finish();
 }
 
 criterion_group!(benches, grid);

@@ -23,7 +23,7 @@ use crate::backend::Batchable;
 use crate::batch::BatchFloat;
 
 mod grid;
-pub(crate) use grid::{GridRows, GridRun};
+pub(crate) use grid::{GridRows, GridRun, takes_fbm};
 
 /// Elements staged per pass: the widest block (AVX-512, 64).
 pub(crate) const STAGE: usize = 64;

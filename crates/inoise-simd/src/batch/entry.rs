@@ -8,7 +8,7 @@ use core::marker::PhantomData;
 use inoise_core::{Fbm, Grid, Perlin};
 
 use crate::backend::{Backend, Batchable, dispatch};
-use crate::drive::{Boxes, Field, GridRows, GridRun, GridSlices, Io, Op, Points, Run, Slices};
+use crate::drive::{Boxes, Field, GridRows, GridRun, GridSlices, Io, Op, Points, Run, Slices, takes_fbm};
 
 /// Calls `$m!($($args)*; dims)`, `dims` one entry per dimension: its number, element and
 /// gradient types (in terms of `Self`), the names of its batch functions and of the scalar
@@ -114,7 +114,7 @@ macro_rules! grid_entry_impl {
             $(
                 fn $noise(b: Backend, f: &Perlin, grid: &Grid<Self, $d>, out: &mut [Self]) {
                     let grads: &mut [$gt] = &mut [];
-                    grid_points::<$d>(b, f, &mut GridSlices { grid, out, grads });
+                    grid_points::<$d>(b, Field::Perlin(f), &mut GridSlices { grid, out, grads });
                 }
                 fn $inoise(_: Backend, f: &Perlin, grid: &Grid<Self, $d>, out: &mut [Self]) {
                     // The separable texel means of the scalar core: the same on every backend
@@ -131,7 +131,12 @@ macro_rules! grid_entry_impl {
                 }
                 fn $fbm(b: Backend, f: &Fbm, grid: &Grid<Self, $d>, out: &mut [Self]) {
                     let grads: &mut [$gt] = &mut [];
-                    run::<Points, $d, 0>(b, Field::Fbm(f), &mut GridSlices { grid, out, grads });
+                    let rows = &mut GridSlices { grid, out, grads };
+                    if takes_fbm::<$d>(f) {
+                        grid_points::<$d>(b, Field::Fbm(f), rows);
+                    } else {
+                        run::<Points, $d, 0>(b, Field::Fbm(f), rows);
+                    }
                 }
                 fn $ifbm(_: Backend, f: &Fbm, grid: &Grid<Self, $d>, out: &mut [Self]) {
                     let checked = f.$ifbm(grid, out);
@@ -148,12 +153,13 @@ macro_rules! grid_entry_impl {
     };
 }
 
-/// The noise over a grid on backend `b`, through the grid job (`drive::GridRun`); a field
-/// periodic on one of the `D` axes on the scalar core, point by point.
+/// The noise over a grid on backend `b`, through the grid job (`drive::GridRun`; an fBm one it
+/// takes, `drive::takes_fbm`); a field periodic on one of the `D` axes on the scalar core,
+/// point by point.
 #[inline(never)]
-fn grid_points<const D: usize>(b: Backend, f: &Perlin, rows: &mut dyn GridRows<D>) {
-    let job = GridRun::<D> { perlin: f, rows };
-    if Field::Perlin(f).is_periodic_in::<D>() {
+fn grid_points<const D: usize>(b: Backend, field: Field<'_>, rows: &mut dyn GridRows<D>) {
+    let job = GridRun::<D> { field, rows };
+    if field.is_periodic_in::<D>() {
         job.on_scalar();
     } else {
         dispatch(b, job);

@@ -1,13 +1,15 @@
 //! Grids of points on a backend: the grid's first axis a block of columns at a time, each
 //! block split and weighted once ([`kernel::grid_columns`]) and then run down every row of the
-//! grid ([`kernel::grid_noise`]), whose other coordinates are split once per row. The
-//! elements the kernel leaves (huge or non-finite coordinates) take the scalar core, point by
-//! point, as do fields periodic on one of the grid's axes (see `entry.rs`).
+//! grid ([`kernel::grid_noise`]), whose other coordinates are split once per row. An fBm is
+//! its octaves' grids, each block of columns prepared once per octave and each row's values
+//! summed over the octaves as `Fbm::fbm2` sums them. The elements the kernel leaves (huge or
+//! non-finite coordinates) take the scalar core, point by point, as do fields periodic on one
+//! of the grid's axes (see `entry.rs`).
 
-use inoise_core::Perlin;
-use inoise_core::kernel::{self, Job, Simd, Tables};
+use inoise_core::kernel::{self, GridColumns, Job, Simd, Tables};
+use inoise_core::{Fbm, Perlin};
 
-use super::{GradElement, GridSlices, Prepare, STAGE};
+use super::{Field, GradElement, GridSlices, Prepare, STAGE};
 use crate::backend::Batchable;
 use crate::batch::BatchFloat;
 
@@ -20,9 +22,9 @@ pub(crate) trait GridRows<const D: usize> {
     /// The values of elements `x0..x0 + values.len()` of row `row` (the rows numbered over the
     /// axes after the first, in storage order); those whose bit in `computed` is clear are
     /// taken from the scalar core instead.
-    fn put_row(&mut self, perlin: &Perlin, row: usize, x0: usize, values: &[f64], computed: u64);
+    fn put_row(&mut self, field: Field<'_>, row: usize, x0: usize, values: &[f64], computed: u64);
     /// Every element from the pointwise function, in storage order.
-    fn pointwise(&mut self, perlin: &Perlin);
+    fn pointwise(&mut self, field: Field<'_>);
 }
 
 impl<T: BatchFloat, G: GradElement<T, D>, const D: usize> GridRows<D> for GridSlices<'_, T, G, D> {
@@ -34,7 +36,7 @@ impl<T: BatchFloat, G: GradElement<T, D>, const D: usize> GridRows<D> for GridSl
         self.grid.coordinate(axis, i).map_or(0.0, |x| x.to_f64())
     }
 
-    fn put_row(&mut self, perlin: &Perlin, row: usize, x0: usize, values: &[f64], computed: u64) {
+    fn put_row(&mut self, field: Field<'_>, row: usize, x0: usize, values: &[f64], computed: u64) {
         let size = self.grid.size();
         let start = row.saturating_mul(size[0]).saturating_add(x0);
         let Some(out) = self.out.get_mut(start..) else { return };
@@ -51,51 +53,89 @@ impl<T: BatchFloat, G: GradElement<T, D>, const D: usize> GridRows<D> for GridSl
             if i < 64 && computed >> i & 1 == 1 {
                 *o = T::from_f64(v);
             } else if let Some(index) = self.grid.index(start + i) {
-                *o = point_noise(perlin, self.grid.point(index));
+                *o = point_noise(field, self.grid.point(index));
             }
         }
     }
 
-    fn pointwise(&mut self, perlin: &Perlin) {
+    fn pointwise(&mut self, field: Field<'_>) {
         for (o, p) in self.out.iter_mut().zip(self.grid.points()) {
-            *o = point_noise(perlin, p);
+            *o = point_noise(field, p);
         }
     }
 }
 
-/// The pointwise noise of a grid's point, `perlin.noise2(p)` or `perlin.noise3(p)`.
+/// The pointwise value of a grid's point: `noise2(p)` or `noise3(p)` of a plain field,
+/// `fbm2(p)` or `fbm3(p)` of an fBm.
 #[inline(always)]
-fn point_noise<T: BatchFloat, const D: usize>(perlin: &Perlin, p: [T; D]) -> T {
+fn point_noise<T: BatchFloat, const D: usize>(field: Field<'_>, p: [T; D]) -> T {
     const { assert!(D == 2 || D == 3, "grids of points are 2D or 3D") };
     let at = |e: usize| p.get(e).copied().unwrap_or(p[0]);
-    match D {
-        2 => perlin.noise2([at(0), at(1)]),
-        _ => perlin.noise3([at(0), at(1), at(2)]),
+    match (field, D) {
+        (Field::Perlin(n), 2) => n.noise2([at(0), at(1)]),
+        (Field::Perlin(n), _) => n.noise3([at(0), at(1), at(2)]),
+        (Field::Fbm(f), 2) => f.fbm2([at(0), at(1)]),
+        (Field::Fbm(f), _) => f.fbm3([at(0), at(1), at(2)]),
     }
 }
 
-/// The noise over a grid: what the grid entry points dispatch to a backend.
+/// The most octaves an fBm grid keeps a block of columns for: a longer fBm takes the batch
+/// driver (`entry.rs`).
+pub(crate) const GRID_OCTAVES: usize = 16;
+
+/// One octave of an fBm grid: the noise at `p · frequency + shift` (each axis), weighed by
+/// `amplitude`.
+#[derive(Clone, Copy)]
+struct Octave {
+    frequency: f64,
+    shift: [f64; 4],
+    amplitude: f64,
+}
+
+/// Whether the grid job takes `fbm` over `D` axes: at most [`GRID_OCTAVES`] octaves, none of
+/// them periodic on those axes (whose grids the kernels do not evaluate).
+pub(crate) fn takes_fbm<const D: usize>(fbm: &Fbm) -> bool {
+    fbm.octaves().count() <= GRID_OCTAVES
+        && fbm.octaves().all(|o| fbm.octave_noise(&o).period().iter().take(D).all(|&p| p == 256))
+}
+
+/// The noise over a grid: what the grid entry points dispatch to a backend. An fBm must be one
+/// the grid job takes ([`takes_fbm`]).
 pub(crate) struct GridRun<'a, const D: usize> {
-    pub(crate) perlin: &'a Perlin,
+    pub(crate) field: Field<'a>,
     pub(crate) rows: &'a mut dyn GridRows<D>,
 }
 
 impl<const D: usize> Batchable for GridRun<'_, D> {
     fn on<S: Simd>(self, s: S) {
-        let tables = s.run(Prepare::<D> { perm: self.perlin.permutation(), fade: self.perlin.fade() });
-        s.run(GridPoints { tables: &tables, perlin: self.perlin, rows: self.rows });
+        let noise: Perlin = match self.field {
+            Field::Perlin(n) => *n,
+            Field::Fbm(f) => f.noise(),
+        };
+        // A plain field is its noise as it is; an fBm its octaves, lowest first.
+        let mut octaves = [None; GRID_OCTAVES];
+        if let Field::Fbm(f) = self.field {
+            for (slot, o) in octaves.iter_mut().zip(f.octaves()) {
+                *slot =
+                    Some(Octave { frequency: o.frequency, shift: o.shift::<4>(), amplitude: o.amplitude });
+            }
+        }
+        let tables = s.run(Prepare::<D> { perm: noise.permutation(), fade: noise.fade() });
+        s.run(GridPoints { tables: &tables, field: self.field, octaves, rows: self.rows });
     }
 
     /// Point by point on the scalar core.
     fn on_scalar(self) {
-        self.rows.pointwise(self.perlin);
+        self.rows.pointwise(self.field);
     }
 }
 
 /// The [`Job`] that evaluates a whole grid: for each block of columns, every row.
 struct GridPoints<'a, 't, S: Simd, const D: usize> {
     tables: &'a Tables<'t, S, D>,
-    perlin: &'a Perlin,
+    field: Field<'a>,
+    /// An fBm's octaves (all `None` for a plain field).
+    octaves: [Option<Octave>; GRID_OCTAVES],
     rows: &'a mut dyn GridRows<D>,
 }
 
@@ -104,7 +144,6 @@ impl<S: Simd, const D: usize> Job<S> for GridPoints<'_, '_, S, D> {
     #[inline(always)]
     fn run(self, s: S) {
         let size = self.rows.size();
-        let rows: usize = size.iter().skip(1).product();
         let block = S::LANES * S::CHUNKS;
         let mut xs = [0.0; STAGE];
         let mut values = [0.0; STAGE];
@@ -121,34 +160,159 @@ impl<S: Simd, const D: usize> Job<S> for GridPoints<'_, '_, S, D> {
             for x in xs.iter_mut().take(chunks * S::LANES).skip(n) {
                 *x = last;
             }
-            let mut xb = s.block(s.splat(0.0));
-            for (c, x) in xb.as_mut().iter_mut().zip(xs.chunks_exact(S::LANES)) {
-                *c = s.load(x);
-            }
-            let mut columns = kernel::grid_columns::<S, D, 0>(s, self.tables, &xb, chunks);
-            let mut index = [0usize; D];
-            let mut row_at = [0.0; D];
-            for (e, y) in row_at.iter_mut().enumerate().skip(1) {
-                *y = self.rows.coordinate(e, 0);
-            }
-            for row in 0..rows {
-                let r = kernel::grid_noise::<S, D, 0>(s, self.tables, &mut columns, row_at);
-                for (c, o) in r.value.as_ref().iter().take(chunks).zip(values.chunks_mut(S::LANES)) {
-                    s.store(*c, o);
-                }
-                self.rows.put_row(self.perlin, row, x0, &values[..n], r.computed);
-                // The next row: the axes after the first, the second fastest.
-                for e in 1..D {
-                    index[e] += 1;
-                    if index[e] < size[e] {
-                        row_at[e] = self.rows.coordinate(e, index[e]);
-                        break;
+            let (tables, field) = (self.tables, self.field);
+            let rows = &mut *self.rows;
+            if let Field::Fbm(_) = field {
+                // Each octave's columns, at `x · frequency + shift` (`Octave::apply`'s
+                // operations); made only for an fBm.
+                let mut layers: [Option<(Octave, GridColumns<S, D>)>; GRID_OCTAVES] = [None; GRID_OCTAVES];
+                for (layer, o) in layers.iter_mut().zip(&self.octaves) {
+                    if let Some(o) = o {
+                        let at = columns_at(s, tables, &xs, chunks, Some((o.frequency, o.shift[0])));
+                        *layer = Some((*o, at));
                     }
-                    index[e] = 0;
-                    row_at[e] = self.rows.coordinate(e, 0);
                 }
+                each_row(rows, field, (x0, n), &mut values, &mut FbmRows { s, tables, layers, chunks });
+            } else {
+                let columns = columns_at(s, tables, &xs, chunks, None);
+                each_row(rows, field, (x0, n), &mut values, &mut PlainRows { s, tables, columns, chunks });
             }
             x0 += block;
         }
     }
+}
+
+/// The values of a block of columns along one row, into `values`; returns the elements
+/// computed. (A trait, not a closure: its methods are inlined into the backend's job, whose
+/// instructions a closure called out of line would not have.)
+trait RowValues<const D: usize> {
+    /// The row whose coordinates after the first are `row[1..]`.
+    fn row(&mut self, row: [f64; D], values: &mut [f64; STAGE]) -> u64;
+}
+
+/// A plain field's rows.
+struct PlainRows<'a, 't, S: Simd, const D: usize> {
+    s: S,
+    tables: &'a Tables<'t, S, D>,
+    columns: GridColumns<S, D>,
+    chunks: usize,
+}
+
+impl<S: Simd, const D: usize> RowValues<D> for PlainRows<'_, '_, S, D> {
+    #[inline(always)]
+    fn row(&mut self, row: [f64; D], values: &mut [f64; STAGE]) -> u64 {
+        let s = self.s;
+        let r = kernel::grid_noise::<S, D, 0>(s, self.tables, &mut self.columns, row);
+        for (c, o) in r.value.as_ref().iter().take(self.chunks).zip(values.chunks_mut(S::LANES)) {
+            s.store(*c, o);
+        }
+        r.computed
+    }
+}
+
+/// An fBm's rows, each octave with its columns.
+struct FbmRows<'a, 't, S: Simd, const D: usize> {
+    s: S,
+    tables: &'a Tables<'t, S, D>,
+    layers: [Option<(Octave, GridColumns<S, D>)>; GRID_OCTAVES],
+    chunks: usize,
+}
+
+impl<S: Simd, const D: usize> RowValues<D> for FbmRows<'_, '_, S, D> {
+    #[inline(always)]
+    fn row(&mut self, row: [f64; D], values: &mut [f64; STAGE]) -> u64 {
+        fbm_row(self.s, self.tables, &mut self.layers, row, self.chunks, values)
+    }
+}
+
+/// The block's columns `xs` (`chunks` chunks of them) as they are or, with `Some((frequency,
+/// shift))`, as an octave samples them: `x · frequency + shift`, `Octave::apply`'s operations
+/// (which even at frequency 1 and shift 0 turn `−0` into `+0`).
+#[inline(always)]
+fn columns_at<S: Simd, const D: usize>(
+    s: S,
+    tables: &Tables<'_, S, D>,
+    xs: &[f64; STAGE],
+    chunks: usize,
+    octave: Option<(f64, f64)>,
+) -> GridColumns<S, D> {
+    let mut lanes = *xs;
+    if let Some((frequency, shift)) = octave {
+        for l in &mut lanes {
+            *l = *l * frequency + shift;
+        }
+    }
+    let mut xb = s.block(s.splat(0.0));
+    for (c, l) in xb.as_mut().iter_mut().zip(lanes.chunks_exact(S::LANES)) {
+        *c = s.load(l);
+    }
+    kernel::grid_columns::<S, D, 0>(s, tables, &xb, chunks)
+}
+
+/// `eval.row(row, values)` for every row of the block of `n` columns from `x0`, rows in storage
+/// order with `row` their coordinates (the first not read); each row's values (the first `n`
+/// of `values`) go to [`GridRows::put_row`] with the mask `eval` returns.
+#[inline(always)]
+fn each_row<const D: usize>(
+    rows: &mut dyn GridRows<D>,
+    field: Field<'_>,
+    (x0, n): (usize, usize),
+    values: &mut [f64; STAGE],
+    eval: &mut impl RowValues<D>,
+) {
+    let size = rows.size();
+    let count: usize = size.iter().skip(1).product();
+    let mut index = [0usize; D];
+    let mut row_at = [0.0; D];
+    for (e, y) in row_at.iter_mut().enumerate().skip(1) {
+        *y = rows.coordinate(e, 0);
+    }
+    for row in 0..count {
+        let computed = eval.row(row_at, values);
+        rows.put_row(field, row, x0, values.get(..n).unwrap_or(&[]), computed);
+        // The next row: the axes after the first, the second fastest.
+        for e in 1..D {
+            index[e] += 1;
+            if index[e] < size[e] {
+                row_at[e] = rows.coordinate(e, index[e]);
+                break;
+            }
+            index[e] = 0;
+            row_at[e] = rows.coordinate(e, 0);
+        }
+    }
+}
+
+/// One row of an fBm grid's block of columns into `values`: `Σ amplitude · noise` over the
+/// octaves in order, from `+0`, each at `row · frequency + shift` (`Fbm::fbm2`'s sum, operation
+/// for operation). Returns the elements every octave computed.
+#[inline(always)]
+fn fbm_row<S: Simd, const D: usize>(
+    s: S,
+    tables: &Tables<'_, S, D>,
+    layers: &mut [Option<(Octave, GridColumns<S, D>)>; GRID_OCTAVES],
+    row: [f64; D],
+    chunks: usize,
+    values: &mut [f64; STAGE],
+) -> u64 {
+    let mut octave = [0.0; STAGE];
+    let mut computed = u64::MAX;
+    for v in values.iter_mut() {
+        *v = 0.0;
+    }
+    for (o, columns) in layers.iter_mut().flatten() {
+        let mut at = row;
+        for (a, shift) in at.iter_mut().zip(o.shift).skip(1) {
+            *a = *a * o.frequency + shift;
+        }
+        let r = kernel::grid_noise::<S, D, 0>(s, tables, columns, at);
+        for (c, out) in r.value.as_ref().iter().take(chunks).zip(octave.chunks_mut(S::LANES)) {
+            s.store(*c, out);
+        }
+        for (v, &x) in values.iter_mut().zip(&octave).take(chunks * S::LANES) {
+            *v += o.amplitude * x;
+        }
+        computed &= r.computed;
+    }
+    computed
 }

@@ -347,6 +347,17 @@ fn grids_give_the_pointwise_values_on_every_backend() {
             }
         }
     }
+    // The most octaves the grid job takes for an fBm point grid, and one more (the batch
+    // driver's), on the first shapes.
+    for octaves in [16, 17] {
+        let n = Perlin::improved();
+        let f = Fbm::new(n, octaves, 1.7, 0.6).unwrap();
+        for case in cases.iter().take(3) {
+            for b in supported_backends() {
+                ok(grids_agree(&n, &f, b, case));
+            }
+        }
+    }
 }
 
 /// Footprint batches against the scalar footprint means, bit for bit, on every backend: random

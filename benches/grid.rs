@@ -53,6 +53,25 @@ fn grid(c: &mut Criterion) {
     }
     g.finish();
 
+    let mut grads = vec![[0.0f32; 2]; g2.len()];
+    let mut g = c.benchmark_group("grid_noise2_deriv_512^2");
+    g.throughput(Throughput::Elements(g2.len() as u64));
+    g.sample_size(20);
+    g.bench_function("scalar core per point", |b| {
+        b.iter(|| {
+            for ((p, o), d) in g2.points().zip(out.iter_mut()).zip(grads.iter_mut()) {
+                (*o, *d) = n.noise2_deriv(black_box(p));
+            }
+        })
+    });
+    for backend in backends() {
+        let batch = Batch::with_backend(&n, backend).expect("listed as supported");
+        g.bench_function(format!("grid/{backend}"), |b| {
+            b.iter(|| batch.noise2_deriv_grid(black_box(&g2), &mut out, &mut grads))
+        });
+    }
+    g.finish();
+
     let mut g = c.benchmark_group("grid_inoise2_512^2");
     g.throughput(Throughput::Elements(g2.len() as u64));
     g.sample_size(20);

@@ -114,7 +114,7 @@ macro_rules! grid_entry_impl {
             $(
                 fn $noise(b: Backend, f: &Perlin, grid: &Grid<Self, $d>, out: &mut [Self]) {
                     let grads: &mut [$gt] = &mut [];
-                    grid_points::<$d>(b, Field::Perlin(f), &mut GridSlices { grid, out, grads });
+                    grid_points::<$d, 0>(b, Field::Perlin(f), &mut GridSlices { grid, out, grads });
                 }
                 fn $inoise(_: Backend, f: &Perlin, grid: &Grid<Self, $d>, out: &mut [Self]) {
                     // The separable texel means of the scalar core: the same on every backend
@@ -124,7 +124,7 @@ macro_rules! grid_entry_impl {
                     debug_assert!(checked.is_ok());
                 }
                 fn $nd(b: Backend, f: &Perlin, grid: &Grid<Self, $d>, out: &mut [Self], grads: &mut [$gt]) {
-                    run::<Points, $d, $d>(b, Field::Perlin(f), &mut GridSlices { grid, out, grads });
+                    grid_points::<$d, $d>(b, Field::Perlin(f), &mut GridSlices { grid, out, grads });
                 }
                 fn $id(b: Backend, f: &Perlin, grid: &Grid<Self, $d>, out: &mut [Self], grads: &mut [$gt]) {
                     run::<Boxes, $d, $d>(b, Field::Perlin(f), &mut GridSlices { grid, out, grads });
@@ -133,7 +133,7 @@ macro_rules! grid_entry_impl {
                     let grads: &mut [$gt] = &mut [];
                     let rows = &mut GridSlices { grid, out, grads };
                     if takes_fbm::<$d>(f) {
-                        grid_points::<$d>(b, Field::Fbm(f), rows);
+                        grid_points::<$d, 0>(b, Field::Fbm(f), rows);
                     } else {
                         run::<Points, $d, 0>(b, Field::Fbm(f), rows);
                     }
@@ -143,7 +143,12 @@ macro_rules! grid_entry_impl {
                     debug_assert!(checked.is_ok());
                 }
                 fn $fd(b: Backend, f: &Fbm, grid: &Grid<Self, $d>, out: &mut [Self], grads: &mut [$gt]) {
-                    run::<Points, $d, $d>(b, Field::Fbm(f), &mut GridSlices { grid, out, grads });
+                    let rows = &mut GridSlices { grid, out, grads };
+                    if takes_fbm::<$d>(f) {
+                        grid_points::<$d, $d>(b, Field::Fbm(f), rows);
+                    } else {
+                        run::<Points, $d, $d>(b, Field::Fbm(f), rows);
+                    }
                 }
                 fn $ifd(b: Backend, f: &Fbm, grid: &Grid<Self, $d>, out: &mut [Self], grads: &mut [$gt]) {
                     run::<Boxes, $d, $d>(b, Field::Fbm(f), &mut GridSlices { grid, out, grads });
@@ -157,8 +162,8 @@ macro_rules! grid_entry_impl {
 /// takes, `drive::takes_fbm`); a field periodic on one of the `D` axes on the scalar core,
 /// point by point.
 #[inline(never)]
-fn grid_points<const D: usize>(b: Backend, field: Field<'_>, rows: &mut dyn GridRows<D>) {
-    let job = GridRun::<D> { field, rows };
+fn grid_points<const D: usize, const G: usize>(b: Backend, field: Field<'_>, rows: &mut dyn GridRows<D>) {
+    let job = GridRun::<D, G> { field, rows };
     if field.is_periodic_in::<D>() {
         job.on_scalar();
     } else {

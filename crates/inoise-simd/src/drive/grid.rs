@@ -20,9 +20,18 @@ pub(crate) trait GridRows<const D: usize> {
     /// Coordinate `i` of axis `axis`, in `f64`.
     fn coordinate(&self, axis: usize, i: usize) -> f64;
     /// The values of elements `x0..x0 + values.len()` of row `row` (the rows numbered over the
-    /// axes after the first, in storage order); those whose bit in `computed` is clear are
-    /// taken from the scalar core instead.
-    fn put_row(&mut self, field: Field<'_>, row: usize, x0: usize, values: &[f64], computed: u64);
+    /// axes after the first, in storage order) and, where the grid has a slice of gradients,
+    /// their gradients from `grads` (a row of each component, as many as `values`); those
+    /// whose bit in `computed` is clear are taken from the scalar core instead.
+    fn put_row(
+        &mut self,
+        field: Field<'_>,
+        row: usize,
+        x0: usize,
+        values: &[f64],
+        grads: &[[f64; STAGE]],
+        computed: u64,
+    );
     /// Every element from the pointwise function, in storage order.
     fn pointwise(&mut self, field: Field<'_>);
 }
@@ -36,46 +45,98 @@ impl<T: BatchFloat, G: GradElement<T, D>, const D: usize> GridRows<D> for GridSl
         self.grid.coordinate(axis, i).map_or(0.0, |x| x.to_f64())
     }
 
-    fn put_row(&mut self, field: Field<'_>, row: usize, x0: usize, values: &[f64], computed: u64) {
+    fn put_row(
+        &mut self,
+        field: Field<'_>,
+        row: usize,
+        x0: usize,
+        values: &[f64],
+        grads: &[[f64; STAGE]],
+        computed: u64,
+    ) {
         let size = self.grid.size();
         let start = row.saturating_mul(size[0]).saturating_add(x0);
         let Some(out) = self.out.get_mut(start..) else { return };
         let n = values.len().min(out.len());
         let all = if n >= 64 { u64::MAX } else { (1 << n) - 1 };
+        let slots = self.grads.get_mut(start..).unwrap_or(&mut []);
         if computed & all == all {
-            // The usual case, as a loop the compiler vectorises.
+            // The usual case, as loops the compiler vectorises.
             for (o, &v) in out.iter_mut().zip(values) {
                 *o = T::from_f64(v);
+            }
+            for (e, component) in grads.iter().enumerate() {
+                for (slot, &g) in slots.iter_mut().zip(component).take(n) {
+                    slot.set(e, g);
+                }
             }
             return;
         }
         for (i, (o, &v)) in out.iter_mut().zip(values).enumerate() {
+            let slot = slots.get_mut(i);
             if i < 64 && computed >> i & 1 == 1 {
                 *o = T::from_f64(v);
+                if let Some(slot) = slot {
+                    for (e, component) in grads.iter().enumerate() {
+                        slot.set(e, component.get(i).copied().unwrap_or(f64::NAN));
+                    }
+                }
             } else if let Some(index) = self.grid.index(start + i) {
-                *o = point_noise(field, self.grid.point(index));
+                *o = point_value(field, self.grid.point(index), slot);
             }
         }
     }
 
     fn pointwise(&mut self, field: Field<'_>) {
+        let mut slots = self.grads.iter_mut();
         for (o, p) in self.out.iter_mut().zip(self.grid.points()) {
-            *o = point_noise(field, p);
+            *o = point_value(field, p, slots.next());
         }
     }
 }
 
 /// The pointwise value of a grid's point: `noise2(p)` or `noise3(p)` of a plain field,
-/// `fbm2(p)` or `fbm3(p)` of an fBm.
+/// `fbm2(p)` or `fbm3(p)` of an fBm; with a gradient slot, the `_deriv` function's value and
+/// gradient.
 #[inline(always)]
-fn point_noise<T: BatchFloat, const D: usize>(field: Field<'_>, p: [T; D]) -> T {
+fn point_value<T: BatchFloat, G: GradElement<T, D>, const D: usize>(
+    field: Field<'_>,
+    p: [T; D],
+    grad: Option<&mut G>,
+) -> T {
     const { assert!(D == 2 || D == 3, "grids of points are 2D or 3D") };
     let at = |e: usize| p.get(e).copied().unwrap_or(p[0]);
-    match (field, D) {
-        (Field::Perlin(n), 2) => n.noise2([at(0), at(1)]),
-        (Field::Perlin(n), _) => n.noise3([at(0), at(1), at(2)]),
-        (Field::Fbm(f), 2) => f.fbm2([at(0), at(1)]),
-        (Field::Fbm(f), _) => f.fbm3([at(0), at(1), at(2)]),
+    let (p2, p3) = ([at(0), at(1)], [at(0), at(1), at(2)]);
+    let Some(slot) = grad else {
+        return match (field, D) {
+            (Field::Perlin(n), 2) => n.noise2(p2),
+            (Field::Perlin(n), _) => n.noise3(p3),
+            (Field::Fbm(f), 2) => f.fbm2(p2),
+            (Field::Fbm(f), _) => f.fbm3(p3),
+        };
+    };
+    let (v, g): (T, [T; 3]) = match (field, D) {
+        (Field::Perlin(n), 2) => n.noise2_deriv(p2).map_grad(),
+        (Field::Perlin(n), _) => n.noise3_deriv(p3).map_grad(),
+        (Field::Fbm(f), 2) => f.fbm2_deriv(p2).map_grad(),
+        (Field::Fbm(f), _) => f.fbm3_deriv(p3).map_grad(),
+    };
+    for (e, c) in g.into_iter().enumerate().take(D) {
+        slot.set(e, c.to_f64());
+    }
+    v
+}
+
+/// A value and its gradient of 2 or 3 components, the gradient padded to 3.
+trait MapGrad<T> {
+    fn map_grad(self) -> (T, [T; 3]);
+}
+
+impl<T: BatchFloat, const N: usize> MapGrad<T> for (T, [T; N]) {
+    #[inline(always)]
+    fn map_grad(self) -> (T, [T; 3]) {
+        let (v, g) = self;
+        (v, core::array::from_fn(|e| g.get(e).copied().unwrap_or(v)))
     }
 }
 
@@ -99,14 +160,14 @@ pub(crate) fn takes_fbm<const D: usize>(fbm: &Fbm) -> bool {
         && fbm.octaves().all(|o| fbm.octave_noise(&o).period().iter().take(D).all(|&p| p == 256))
 }
 
-/// The noise over a grid: what the grid entry points dispatch to a backend. An fBm must be one
-/// the grid job takes ([`takes_fbm`]).
-pub(crate) struct GridRun<'a, const D: usize> {
+/// The noise over a grid (with `G = D`, its gradient too): what the grid entry points
+/// dispatch to a backend. An fBm must be one the grid job takes ([`takes_fbm`]).
+pub(crate) struct GridRun<'a, const D: usize, const G: usize> {
     pub(crate) field: Field<'a>,
     pub(crate) rows: &'a mut dyn GridRows<D>,
 }
 
-impl<const D: usize> Batchable for GridRun<'_, D> {
+impl<const D: usize, const G: usize> Batchable for GridRun<'_, D, G> {
     fn on<S: Simd>(self, s: S) {
         let noise: Perlin = match self.field {
             Field::Perlin(n) => *n,
@@ -121,7 +182,7 @@ impl<const D: usize> Batchable for GridRun<'_, D> {
             }
         }
         let tables = s.run(Prepare::<D> { perm: noise.permutation(), fade: noise.fade() });
-        s.run(GridPoints { tables: &tables, field: self.field, octaves, rows: self.rows });
+        s.run(GridPoints::<S, D, G> { tables: &tables, field: self.field, octaves, rows: self.rows });
     }
 
     /// Point by point on the scalar core.
@@ -131,7 +192,7 @@ impl<const D: usize> Batchable for GridRun<'_, D> {
 }
 
 /// The [`Job`] that evaluates a whole grid: for each block of columns, every row.
-struct GridPoints<'a, 't, S: Simd, const D: usize> {
+struct GridPoints<'a, 't, S: Simd, const D: usize, const G: usize> {
     tables: &'a Tables<'t, S, D>,
     field: Field<'a>,
     /// An fBm's octaves (all `None` for a plain field).
@@ -139,14 +200,14 @@ struct GridPoints<'a, 't, S: Simd, const D: usize> {
     rows: &'a mut dyn GridRows<D>,
 }
 
-impl<S: Simd, const D: usize> Job<S> for GridPoints<'_, '_, S, D> {
+impl<S: Simd, const D: usize, const G: usize> Job<S> for GridPoints<'_, '_, S, D, G> {
     type Output = ();
     #[inline(always)]
     fn run(self, s: S) {
         let size = self.rows.size();
         let block = S::LANES * S::CHUNKS;
         let mut xs = [0.0; STAGE];
-        let mut values = [0.0; STAGE];
+        let mut out = RowOut { values: [0.0; STAGE], grads: [[0.0; STAGE]; G] };
         let mut x0 = 0;
         while x0 < size[0] {
             let n = (size[0] - x0).min(block);
@@ -168,26 +229,33 @@ impl<S: Simd, const D: usize> Job<S> for GridPoints<'_, '_, S, D> {
                 let mut layers: [Option<(Octave, GridColumns<S, D>)>; GRID_OCTAVES] = [None; GRID_OCTAVES];
                 for (layer, o) in layers.iter_mut().zip(&self.octaves) {
                     if let Some(o) = o {
-                        let at = columns_at(s, tables, &xs, chunks, Some((o.frequency, o.shift[0])));
+                        let at =
+                            columns_at::<S, D, G>(s, tables, &xs, chunks, Some((o.frequency, o.shift[0])));
                         *layer = Some((*o, at));
                     }
                 }
-                each_row(rows, field, (x0, n), &mut values, &mut FbmRows { s, tables, layers, chunks });
+                each_row(rows, field, (x0, n), &mut out, &mut FbmRows { s, tables, layers, chunks });
             } else {
-                let columns = columns_at(s, tables, &xs, chunks, None);
-                each_row(rows, field, (x0, n), &mut values, &mut PlainRows { s, tables, columns, chunks });
+                let columns = columns_at::<S, D, G>(s, tables, &xs, chunks, None);
+                each_row(rows, field, (x0, n), &mut out, &mut PlainRows { s, tables, columns, chunks });
             }
             x0 += block;
         }
     }
 }
 
-/// The values of a block of columns along one row, into `values`; returns the elements
+/// A row of a block of columns: each element's value and, for `G = D`, gradient.
+struct RowOut<const G: usize> {
+    values: [f64; STAGE],
+    grads: [[f64; STAGE]; G],
+}
+
+/// The values of a block of columns along one row, into `out`; returns the elements
 /// computed. (A trait, not a closure: its methods are inlined into the backend's job, whose
 /// instructions a closure called out of line would not have.)
-trait RowValues<const D: usize> {
+trait RowValues<const D: usize, const G: usize> {
     /// The row whose coordinates after the first are `row[1..]`.
-    fn row(&mut self, row: [f64; D], values: &mut [f64; STAGE]) -> u64;
+    fn row(&mut self, row: [f64; D], out: &mut RowOut<G>) -> u64;
 }
 
 /// A plain field's rows.
@@ -198,16 +266,33 @@ struct PlainRows<'a, 't, S: Simd, const D: usize> {
     chunks: usize,
 }
 
-impl<S: Simd, const D: usize> RowValues<D> for PlainRows<'_, '_, S, D> {
+impl<S: Simd, const D: usize, const G: usize> RowValues<D, G> for PlainRows<'_, '_, S, D> {
     #[inline(always)]
-    fn row(&mut self, row: [f64; D], values: &mut [f64; STAGE]) -> u64 {
-        let s = self.s;
-        let r = kernel::grid_noise::<S, D, 0>(s, self.tables, &mut self.columns, row);
-        for (c, o) in r.value.as_ref().iter().take(self.chunks).zip(values.chunks_mut(S::LANES)) {
+    fn row(&mut self, row: [f64; D], out: &mut RowOut<G>) -> u64 {
+        grid_row(self.s, self.tables, &mut self.columns, row, self.chunks, out)
+    }
+}
+
+/// [`kernel::grid_noise`] on one row into `out`; returns the elements computed.
+#[inline(always)]
+fn grid_row<S: Simd, const D: usize, const G: usize>(
+    s: S,
+    tables: &Tables<'_, S, D>,
+    columns: &mut GridColumns<S, D>,
+    row: [f64; D],
+    chunks: usize,
+    out: &mut RowOut<G>,
+) -> u64 {
+    let r = kernel::grid_noise::<S, D, G>(s, tables, columns, row);
+    for (c, o) in r.value.as_ref().iter().take(chunks).zip(out.values.chunks_mut(S::LANES)) {
+        s.store(*c, o);
+    }
+    for (component, g) in out.grads.iter_mut().zip(&r.grad) {
+        for (c, o) in g.as_ref().iter().take(chunks).zip(component.chunks_mut(S::LANES)) {
             s.store(*c, o);
         }
-        r.computed
     }
+    r.computed
 }
 
 /// An fBm's rows, each octave with its columns.
@@ -218,10 +303,42 @@ struct FbmRows<'a, 't, S: Simd, const D: usize> {
     chunks: usize,
 }
 
-impl<S: Simd, const D: usize> RowValues<D> for FbmRows<'_, '_, S, D> {
+impl<S: Simd, const D: usize, const G: usize> RowValues<D, G> for FbmRows<'_, '_, S, D> {
+    /// `Σ amplitude · noise` over the octaves in order, from `+0`, each at `row · frequency +
+    /// shift`, and for `G = D` the gradients summed with `amplitude · frequency`:
+    /// `Fbm::fbm2_deriv`'s sums, operation for operation. Returns the elements every octave
+    /// computed.
     #[inline(always)]
-    fn row(&mut self, row: [f64; D], values: &mut [f64; STAGE]) -> u64 {
-        fbm_row(self.s, self.tables, &mut self.layers, row, self.chunks, values)
+    fn row(&mut self, row: [f64; D], out: &mut RowOut<G>) -> u64 {
+        let (s, chunks) = (self.s, self.chunks);
+        let mut octave = RowOut { values: [0.0; STAGE], grads: [[0.0; STAGE]; G] };
+        let mut computed = u64::MAX;
+        for v in &mut out.values {
+            *v = 0.0;
+        }
+        for component in &mut out.grads {
+            for g in component.iter_mut() {
+                *g = 0.0;
+            }
+        }
+        let lanes = chunks * S::LANES;
+        for (o, columns) in self.layers.iter_mut().flatten() {
+            let mut at = row;
+            for (a, shift) in at.iter_mut().zip(o.shift).skip(1) {
+                *a = *a * o.frequency + shift;
+            }
+            computed &= grid_row(s, self.tables, columns, at, chunks, &mut octave);
+            for (v, &x) in out.values.iter_mut().zip(&octave.values).take(lanes) {
+                *v += o.amplitude * x;
+            }
+            let scale = o.amplitude * o.frequency;
+            for (total, component) in out.grads.iter_mut().zip(&octave.grads) {
+                for (t, &g) in total.iter_mut().zip(component).take(lanes) {
+                    *t += scale * g;
+                }
+            }
+        }
+        computed
     }
 }
 
@@ -229,7 +346,7 @@ impl<S: Simd, const D: usize> RowValues<D> for FbmRows<'_, '_, S, D> {
 /// shift))`, as an octave samples them: `x · frequency + shift`, `Octave::apply`'s operations
 /// (which even at frequency 1 and shift 0 turn `−0` into `+0`).
 #[inline(always)]
-fn columns_at<S: Simd, const D: usize>(
+fn columns_at<S: Simd, const D: usize, const G: usize>(
     s: S,
     tables: &Tables<'_, S, D>,
     xs: &[f64; STAGE],
@@ -246,19 +363,19 @@ fn columns_at<S: Simd, const D: usize>(
     for (c, l) in xb.as_mut().iter_mut().zip(lanes.chunks_exact(S::LANES)) {
         *c = s.load(l);
     }
-    kernel::grid_columns::<S, D, 0>(s, tables, &xb, chunks)
+    kernel::grid_columns::<S, D, G>(s, tables, &xb, chunks)
 }
 
-/// `eval.row(row, values)` for every row of the block of `n` columns from `x0`, rows in storage
-/// order with `row` their coordinates (the first not read); each row's values (the first `n`
-/// of `values`) go to [`GridRows::put_row`] with the mask `eval` returns.
+/// `eval.row(row, out)` for every row of the block of `n` columns from `x0`, rows in storage
+/// order with `row` their coordinates (the first not read); each row's values and gradients
+/// (the first `n` of each) go to [`GridRows::put_row`] with the mask `eval` returns.
 #[inline(always)]
-fn each_row<const D: usize>(
+fn each_row<const D: usize, const G: usize>(
     rows: &mut dyn GridRows<D>,
     field: Field<'_>,
     (x0, n): (usize, usize),
-    values: &mut [f64; STAGE],
-    eval: &mut impl RowValues<D>,
+    out: &mut RowOut<G>,
+    eval: &mut impl RowValues<D, G>,
 ) {
     let size = rows.size();
     let count: usize = size.iter().skip(1).product();
@@ -268,8 +385,8 @@ fn each_row<const D: usize>(
         *y = rows.coordinate(e, 0);
     }
     for row in 0..count {
-        let computed = eval.row(row_at, values);
-        rows.put_row(field, row, x0, values.get(..n).unwrap_or(&[]), computed);
+        let computed = eval.row(row_at, out);
+        rows.put_row(field, row, x0, out.values.get(..n).unwrap_or(&[]), &out.grads, computed);
         // The next row: the axes after the first, the second fastest.
         for e in 1..D {
             index[e] += 1;
@@ -281,38 +398,4 @@ fn each_row<const D: usize>(
             row_at[e] = rows.coordinate(e, 0);
         }
     }
-}
-
-/// One row of an fBm grid's block of columns into `values`: `Σ amplitude · noise` over the
-/// octaves in order, from `+0`, each at `row · frequency + shift` (`Fbm::fbm2`'s sum, operation
-/// for operation). Returns the elements every octave computed.
-#[inline(always)]
-fn fbm_row<S: Simd, const D: usize>(
-    s: S,
-    tables: &Tables<'_, S, D>,
-    layers: &mut [Option<(Octave, GridColumns<S, D>)>; GRID_OCTAVES],
-    row: [f64; D],
-    chunks: usize,
-    values: &mut [f64; STAGE],
-) -> u64 {
-    let mut octave = [0.0; STAGE];
-    let mut computed = u64::MAX;
-    for v in values.iter_mut() {
-        *v = 0.0;
-    }
-    for (o, columns) in layers.iter_mut().flatten() {
-        let mut at = row;
-        for (a, shift) in at.iter_mut().zip(o.shift).skip(1) {
-            *a = *a * o.frequency + shift;
-        }
-        let r = kernel::grid_noise::<S, D, 0>(s, tables, columns, at);
-        for (c, out) in r.value.as_ref().iter().take(chunks).zip(octave.chunks_mut(S::LANES)) {
-            s.store(*c, out);
-        }
-        for (v, &x) in values.iter_mut().zip(&octave).take(chunks * S::LANES) {
-            *v += o.amplitude * x;
-        }
-        computed &= r.computed;
-    }
-    computed
 }

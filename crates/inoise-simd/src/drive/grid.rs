@@ -208,6 +208,9 @@ impl<S: Simd, const D: usize, const G: usize> Job<S> for GridPoints<'_, '_, S, D
         let block = S::LANES * S::CHUNKS;
         let mut xs = [0.0; STAGE];
         let mut out = RowOut { values: [0.0; STAGE], grads: [[0.0; STAGE]; G] };
+        let mut octave = RowOut { values: [0.0; STAGE], grads: [[0.0; STAGE]; G] };
+        // Each block's layers, in place (they are large: moved, they would be copied).
+        let mut layers: [Option<(Octave, GridColumns<S, D>)>; GRID_OCTAVES] = [None; GRID_OCTAVES];
         let mut x0 = 0;
         while x0 < size[0] {
             let n = (size[0] - x0).min(block);
@@ -221,24 +224,34 @@ impl<S: Simd, const D: usize, const G: usize> Job<S> for GridPoints<'_, '_, S, D
             for x in xs.iter_mut().take(chunks * S::LANES).skip(n) {
                 *x = last;
             }
-            let (tables, field) = (self.tables, self.field);
-            let rows = &mut *self.rows;
-            if let Field::Fbm(_) = field {
-                // Each octave's columns, at `x · frequency + shift` (`Octave::apply`'s
-                // operations); made only for an fBm.
-                let mut layers: [Option<(Octave, GridColumns<S, D>)>; GRID_OCTAVES] = [None; GRID_OCTAVES];
-                for (layer, o) in layers.iter_mut().zip(&self.octaves) {
-                    if let Some(o) = o {
-                        let at =
-                            columns_at::<S, D, G>(s, tables, &xs, chunks, Some((o.frequency, o.shift[0])));
-                        *layer = Some((*o, at));
-                    }
+            // A plain field is one layer, its columns as they are; an fBm one per octave, at
+            // `x · frequency + shift` (`Octave::apply`'s operations). One code path for both,
+            // so each backend compiles the row kernel once per dimension and gradient count.
+            let plain = matches!(self.field, Field::Perlin(_));
+            let identity = Octave { frequency: 1.0, shift: [0.0; 4], amplitude: 1.0 };
+            // A count known only at run time, so the compiler does not unroll these loops
+            // into a copy of the kernel per octave.
+            let count = if plain { 1 } else { self.octaves.iter().flatten().count() };
+            for (k, (layer, o)) in layers.iter_mut().zip(&self.octaves).enumerate().take(count) {
+                let sampled = match o {
+                    Some(o) => Some((*o, Some((o.frequency, o.shift[0])))),
+                    None if plain && k == 0 => Some((identity, None)),
+                    None => None,
+                };
+                if let Some((o, scale)) = sampled {
+                    *layer = Some((o, columns_at::<S, D, G>(s, self.tables, &xs, chunks, scale)));
                 }
-                each_row(rows, field, (x0, n), &mut out, &mut FbmRows { s, tables, layers, chunks });
-            } else {
-                let columns = columns_at::<S, D, G>(s, tables, &xs, chunks, None);
-                each_row(rows, field, (x0, n), &mut out, &mut PlainRows { s, tables, columns, chunks });
             }
+            let mut eval = LayerRows {
+                s,
+                tables: self.tables,
+                layers: &mut layers,
+                count,
+                plain,
+                chunks,
+                octave: &mut octave,
+            };
+            each_row(&mut *self.rows, self.field, (x0, n), &mut out, &mut eval);
             x0 += block;
         }
     }
@@ -250,26 +263,85 @@ struct RowOut<const G: usize> {
     grads: [[f64; STAGE]; G],
 }
 
-/// The values of a block of columns along one row, into `out`; returns the elements
-/// computed. (A trait, not a closure: its methods are inlined into the backend's job, whose
-/// instructions a closure called out of line would not have.)
-trait RowValues<const D: usize, const G: usize> {
-    /// The row whose coordinates after the first are `row[1..]`.
-    fn row(&mut self, row: [f64; D], out: &mut RowOut<G>) -> u64;
-}
-
-/// A plain field's rows.
-struct PlainRows<'a, 't, S: Simd, const D: usize> {
+/// A block of columns of every layer (one for a plain field, each octave's for an fBm), row
+/// by row.
+struct LayerRows<'a, 't, S: Simd, const D: usize, const G: usize> {
     s: S,
     tables: &'a Tables<'t, S, D>,
-    columns: GridColumns<S, D>,
+    layers: &'a mut [Option<(Octave, GridColumns<S, D>)>; GRID_OCTAVES],
+    /// The layers in use, the first `count`.
+    count: usize,
+    /// A plain field: its one layer's values are the row's, as they are.
+    plain: bool,
     chunks: usize,
+    /// One octave's row, for an fBm.
+    octave: &'a mut RowOut<G>,
 }
 
-impl<S: Simd, const D: usize, const G: usize> RowValues<D, G> for PlainRows<'_, '_, S, D> {
+impl<S: Simd, const D: usize, const G: usize> LayerRows<'_, '_, S, D, G> {
+    /// The row whose coordinates after the first are `row[1..]`, into `out`; returns the
+    /// elements computed. For an fBm, `Σ amplitude · noise` over the octaves in order, from
+    /// `+0`, each at `row · frequency + shift`, and for `G = D` the gradients summed with
+    /// `amplitude · frequency`: `Fbm::fbm2_deriv`'s sums, operation for operation.
     #[inline(always)]
     fn row(&mut self, row: [f64; D], out: &mut RowOut<G>) -> u64 {
-        grid_row(self.s, self.tables, &mut self.columns, row, self.chunks, out)
+        let (s, chunks, plain) = (self.s, self.chunks, self.plain);
+        let octave = &mut *self.octave;
+        let mut computed = u64::MAX;
+        if !plain {
+            for v in &mut out.values {
+                *v = 0.0;
+            }
+            for component in &mut out.grads {
+                for g in component.iter_mut() {
+                    *g = 0.0;
+                }
+            }
+        }
+        let lanes = chunks * S::LANES;
+        for (o, columns) in self.layers.iter_mut().take(self.count).flatten() {
+            let mut at = row;
+            if !plain {
+                for (a, shift) in at.iter_mut().zip(o.shift).skip(1) {
+                    *a = *a * o.frequency + shift;
+                }
+            }
+            // One call of the row kernel for both: a plain field's straight into `out`.
+            let target = if plain { &mut *out } else { &mut *octave };
+            computed &= s.run(RowJob { tables: self.tables, columns, row: at, chunks, out: target });
+            if plain {
+                continue;
+            }
+            for (v, &x) in out.values.iter_mut().zip(&octave.values).take(lanes) {
+                *v += o.amplitude * x;
+            }
+            let scale = o.amplitude * o.frequency;
+            for (total, component) in out.grads.iter_mut().zip(&octave.grads) {
+                for (t, &g) in total.iter_mut().zip(component).take(lanes) {
+                    *t += scale * g;
+                }
+            }
+        }
+        computed
+    }
+}
+
+/// [`grid_row`] as a stage of its own ([`Simd::run`]): the row kernel compiled once per
+/// backend, dimension and gradient count, apart from the loops over rows and octaves that
+/// call it once per row of a block (LLVM's time grows faster than the size of a function).
+struct RowJob<'a, 't, S: Simd, const D: usize, const G: usize> {
+    tables: &'a Tables<'t, S, D>,
+    columns: &'a mut GridColumns<S, D>,
+    row: [f64; D],
+    chunks: usize,
+    out: &'a mut RowOut<G>,
+}
+
+impl<S: Simd, const D: usize, const G: usize> Job<S> for RowJob<'_, '_, S, D, G> {
+    type Output = u64;
+    #[inline(always)]
+    fn run(self, s: S) -> u64 {
+        grid_row(s, self.tables, self.columns, self.row, self.chunks, self.out)
     }
 }
 
@@ -293,53 +365,6 @@ fn grid_row<S: Simd, const D: usize, const G: usize>(
         }
     }
     r.computed
-}
-
-/// An fBm's rows, each octave with its columns.
-struct FbmRows<'a, 't, S: Simd, const D: usize> {
-    s: S,
-    tables: &'a Tables<'t, S, D>,
-    layers: [Option<(Octave, GridColumns<S, D>)>; GRID_OCTAVES],
-    chunks: usize,
-}
-
-impl<S: Simd, const D: usize, const G: usize> RowValues<D, G> for FbmRows<'_, '_, S, D> {
-    /// `Σ amplitude · noise` over the octaves in order, from `+0`, each at `row · frequency +
-    /// shift`, and for `G = D` the gradients summed with `amplitude · frequency`:
-    /// `Fbm::fbm2_deriv`'s sums, operation for operation. Returns the elements every octave
-    /// computed.
-    #[inline(always)]
-    fn row(&mut self, row: [f64; D], out: &mut RowOut<G>) -> u64 {
-        let (s, chunks) = (self.s, self.chunks);
-        let mut octave = RowOut { values: [0.0; STAGE], grads: [[0.0; STAGE]; G] };
-        let mut computed = u64::MAX;
-        for v in &mut out.values {
-            *v = 0.0;
-        }
-        for component in &mut out.grads {
-            for g in component.iter_mut() {
-                *g = 0.0;
-            }
-        }
-        let lanes = chunks * S::LANES;
-        for (o, columns) in self.layers.iter_mut().flatten() {
-            let mut at = row;
-            for (a, shift) in at.iter_mut().zip(o.shift).skip(1) {
-                *a = *a * o.frequency + shift;
-            }
-            computed &= grid_row(s, self.tables, columns, at, chunks, &mut octave);
-            for (v, &x) in out.values.iter_mut().zip(&octave.values).take(lanes) {
-                *v += o.amplitude * x;
-            }
-            let scale = o.amplitude * o.frequency;
-            for (total, component) in out.grads.iter_mut().zip(&octave.grads) {
-                for (t, &g) in total.iter_mut().zip(component).take(lanes) {
-                    *t += scale * g;
-                }
-            }
-        }
-        computed
-    }
 }
 
 /// The block's columns `xs` (`chunks` chunks of them) as they are or, with `Some((frequency,
@@ -370,12 +395,12 @@ fn columns_at<S: Simd, const D: usize, const G: usize>(
 /// order with `row` their coordinates (the first not read); each row's values and gradients
 /// (the first `n` of each) go to [`GridRows::put_row`] with the mask `eval` returns.
 #[inline(always)]
-fn each_row<const D: usize, const G: usize>(
+fn each_row<S: Simd, const D: usize, const G: usize>(
     rows: &mut dyn GridRows<D>,
     field: Field<'_>,
     (x0, n): (usize, usize),
     out: &mut RowOut<G>,
-    eval: &mut impl RowValues<D, G>,
+    eval: &mut LayerRows<'_, '_, S, D, G>,
 ) {
     let size = rows.size();
     let count: usize = size.iter().skip(1).product();

@@ -151,7 +151,7 @@ pub(crate) fn chain_rest<const D: usize>(raw: &[u8; 256], first: u8, residue: &[
 
 /// One axis of a block of points split at the lattice, with its fade weights: everything of
 /// the point kernel that depends on one coordinate alone, so a grid computes it once per row
-/// or column ([`noise_of_axes`]).
+/// or column ([`noise_of_gradients`]).
 #[derive(Clone, Copy)]
 pub(crate) struct PointAxis<S: Simd> {
     /// The fraction `t` in the cell.

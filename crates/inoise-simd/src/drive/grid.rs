@@ -21,8 +21,9 @@ pub(crate) trait GridRows<const D: usize> {
     fn coordinate(&self, axis: usize, i: usize) -> f64;
     /// The values of elements `x0..x0 + values.len()` of row `row` (the rows numbered over the
     /// axes after the first, in storage order) and, where the grid has a slice of gradients,
-    /// their gradients from `grads` (a row of each component, as many as `values`); those
-    /// whose bit in `computed` is clear are taken from the scalar core instead.
+    /// their gradients from `grads` (one row per component, of which the first
+    /// `values.len()` are read; empty without gradients); those whose bit in `computed` is
+    /// clear are taken from the scalar core instead.
     fn put_row(
         &mut self,
         field: Field<'_>,
@@ -136,7 +137,8 @@ impl<T: BatchFloat, const N: usize> MapGrad<T> for (T, [T; N]) {
     #[inline(always)]
     fn map_grad(self) -> (T, [T; 3]) {
         let (v, g) = self;
-        (v, core::array::from_fn(|e| g.get(e).copied().unwrap_or(v)))
+        // A 2D gradient's third component is never read (`take(D)`).
+        (v, core::array::from_fn(|e| g.get(e).copied().unwrap_or_else(|| T::from_f64(0.0))))
     }
 }
 

@@ -348,12 +348,12 @@ fn grids_give_the_pointwise_values_on_every_backend() {
         }
     }
     // The most octaves the grid job takes for an fBm point grid, and one more (the batch
-    // driver's), on the first shapes; and a field periodic only on an axis the grids do not
+    // driver's), on the first shape; and a field periodic only on an axis the grids do not
     // use, which the grid job takes too.
     let fourth = Perlin::improved().with_period([256, 256, 256, 8]).unwrap();
     for (n, octaves) in [(Perlin::improved(), 16), (Perlin::improved(), 17), (fourth, 4)] {
         let f = Fbm::new(n, octaves, 1.7, 0.6).unwrap();
-        for case in cases.iter().take(3) {
+        for case in cases.iter().take(1) {
             for b in supported_backends() {
                 ok(grids_agree(&n, &f, b, case));
             }

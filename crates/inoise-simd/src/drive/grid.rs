@@ -7,9 +7,9 @@
 //! of the grid's axes (see `entry.rs`).
 
 use inoise_core::kernel::{self, GridColumns, Job, Simd, Tables};
-use inoise_core::{Fbm, Perlin};
+use inoise_core::{Fbm, Octave, Perlin};
 
-use super::{Field, GradElement, GridSlices, Prepare, STAGE};
+use super::{Field, GradElement, GridSlices, Prepare, STAGE, add_octave};
 use crate::backend::Batchable;
 use crate::batch::BatchFloat;
 
@@ -116,44 +116,35 @@ fn point_value<T: BatchFloat, G: GradElement<T, D>, const D: usize>(
             (Field::Fbm(f), _) => f.fbm3(p3),
         };
     };
-    let (v, g): (T, [T; 3]) = match (field, D) {
-        (Field::Perlin(n), 2) => n.noise2_deriv(p2).map_grad(),
-        (Field::Perlin(n), _) => n.noise3_deriv(p3).map_grad(),
-        (Field::Fbm(f), 2) => f.fbm2_deriv(p2).map_grad(),
-        (Field::Fbm(f), _) => f.fbm3_deriv(p3).map_grad(),
+    let mut put = |v: T, g: &[T]| {
+        for (e, c) in g.iter().enumerate() {
+            slot.set(e, c.to_f64());
+        }
+        v
     };
-    for (e, c) in g.into_iter().enumerate().take(D) {
-        slot.set(e, c.to_f64());
-    }
-    v
-}
-
-/// A value and its gradient of 2 or 3 components, the gradient padded to 3.
-trait MapGrad<T> {
-    fn map_grad(self) -> (T, [T; 3]);
-}
-
-impl<T: BatchFloat, const N: usize> MapGrad<T> for (T, [T; N]) {
-    #[inline(always)]
-    fn map_grad(self) -> (T, [T; 3]) {
-        let (v, g) = self;
-        // A 2D gradient's third component is never read (`take(D)`).
-        (v, core::array::from_fn(|e| g.get(e).copied().unwrap_or_else(|| T::from_f64(0.0))))
+    match (field, D) {
+        (Field::Perlin(n), 2) => {
+            let (v, g) = n.noise2_deriv(p2);
+            put(v, &g)
+        }
+        (Field::Perlin(n), _) => {
+            let (v, g) = n.noise3_deriv(p3);
+            put(v, &g)
+        }
+        (Field::Fbm(f), 2) => {
+            let (v, g) = f.fbm2_deriv(p2);
+            put(v, &g)
+        }
+        (Field::Fbm(f), _) => {
+            let (v, g) = f.fbm3_deriv(p3);
+            put(v, &g)
+        }
     }
 }
 
 /// The most octaves an fBm grid keeps a block of columns for: a longer fBm takes the batch
 /// driver (`entry.rs`).
 pub(crate) const GRID_OCTAVES: usize = 16;
-
-/// One octave of an fBm grid: the noise at `p · frequency + shift` (each axis), weighed by
-/// `amplitude`.
-#[derive(Clone, Copy)]
-struct Octave {
-    frequency: f64,
-    shift: [f64; 4],
-    amplitude: f64,
-}
 
 /// Whether the grid job takes `fbm` over `D` axes: at most [`GRID_OCTAVES`] octaves, none of
 /// them periodic on those axes (whose grids the kernels do not evaluate).
@@ -175,16 +166,8 @@ impl<const D: usize, const G: usize> Batchable for GridRun<'_, D, G> {
             Field::Perlin(n) => *n,
             Field::Fbm(f) => f.noise(),
         };
-        // A plain field is its noise as it is; an fBm its octaves, lowest first.
-        let mut octaves = [None; GRID_OCTAVES];
-        if let Field::Fbm(f) = self.field {
-            for (slot, o) in octaves.iter_mut().zip(f.octaves()) {
-                *slot =
-                    Some(Octave { frequency: o.frequency, shift: o.shift::<4>(), amplitude: o.amplitude });
-            }
-        }
         let tables = s.run(Prepare::<D> { perm: noise.permutation(), fade: noise.fade() });
-        s.run(GridPoints::<S, D, G> { tables: &tables, field: self.field, octaves, rows: self.rows });
+        s.run(GridPoints::<S, D, G> { tables: &tables, field: self.field, rows: self.rows });
     }
 
     /// Point by point on the scalar core.
@@ -197,8 +180,6 @@ impl<const D: usize, const G: usize> Batchable for GridRun<'_, D, G> {
 struct GridPoints<'a, 't, S: Simd, const D: usize, const G: usize> {
     tables: &'a Tables<'t, S, D>,
     field: Field<'a>,
-    /// An fBm's octaves (all `None` for a plain field).
-    octaves: [Option<Octave>; GRID_OCTAVES],
     rows: &'a mut dyn GridRows<D>,
 }
 
@@ -212,7 +193,7 @@ impl<S: Simd, const D: usize, const G: usize> Job<S> for GridPoints<'_, '_, S, D
         let mut out = RowOut { values: [0.0; STAGE], grads: [[0.0; STAGE]; G] };
         let mut octave = RowOut { values: [0.0; STAGE], grads: [[0.0; STAGE]; G] };
         // Each block's layers, in place (they are large: moved, they would be copied).
-        let mut layers: [Option<(Octave, GridColumns<S, D>)>; GRID_OCTAVES] = [None; GRID_OCTAVES];
+        let mut layers: [Option<(Option<Octave>, GridColumns<S, D>)>; GRID_OCTAVES] = [None; GRID_OCTAVES];
         let mut x0 = 0;
         while x0 < size[0] {
             let n = (size[0] - x0).min(block);
@@ -226,33 +207,22 @@ impl<S: Simd, const D: usize, const G: usize> Job<S> for GridPoints<'_, '_, S, D
             for x in xs.iter_mut().take(chunks * S::LANES).skip(n) {
                 *x = last;
             }
-            // A plain field is one layer, its columns as they are; an fBm one per octave, at
-            // `x · frequency + shift` (`Octave::apply`'s operations). One code path for both,
-            // so each backend compiles the row kernel once per dimension and gradient count.
-            let plain = matches!(self.field, Field::Perlin(_));
-            let identity = Octave { frequency: 1.0, shift: [0.0; 4], amplitude: 1.0 };
-            // A count known only at run time, so the compiler does not unroll these loops
-            // into a copy of the kernel per octave.
-            let count = if plain { 1 } else { self.octaves.iter().flatten().count() };
-            for (k, (layer, o)) in layers.iter_mut().zip(&self.octaves).enumerate().take(count) {
-                let sampled = match o {
-                    Some(o) => Some((*o, Some((o.frequency, o.shift[0])))),
-                    None if plain && k == 0 => Some((identity, None)),
-                    None => None,
-                };
-                if let Some((o, scale)) = sampled {
-                    *layer = Some((o, columns_at::<S, D, G>(s, self.tables, &xs, chunks, scale)));
-                }
-            }
-            let mut eval = LayerRows {
-                s,
-                tables: self.tables,
-                layers: &mut layers,
-                count,
-                plain,
-                chunks,
-                octave: &mut octave,
+            // An fBm is one layer per octave, lowest first; a plain field one layer without
+            // an octave, its columns as they are. One loop for both, whose count is known
+            // only at run time, so the compiler neither unrolls it into a copy of the kernel
+            // per octave nor compiles the columns twice.
+            let octaves = match self.field {
+                Field::Fbm(f) => Some(f.octaves()),
+                Field::Perlin(_) => None,
             };
+            let plain = octaves.is_none().then_some(None);
+            let mut count = 0;
+            for (layer, o) in layers.iter_mut().zip(octaves.into_iter().flatten().map(Some).chain(plain)) {
+                *layer = Some((o, columns_at::<S, D, G>(s, self.tables, &xs, chunks, o.as_ref())));
+                count += 1;
+            }
+            let mut eval =
+                LayerRows { s, tables: self.tables, layers: &mut layers, count, chunks, octave: &mut octave };
             each_row(&mut *self.rows, self.field, (x0, n), &mut out, &mut eval);
             x0 += block;
         }
@@ -270,11 +240,10 @@ struct RowOut<const G: usize> {
 struct LayerRows<'a, 't, S: Simd, const D: usize, const G: usize> {
     s: S,
     tables: &'a Tables<'t, S, D>,
-    layers: &'a mut [Option<(Octave, GridColumns<S, D>)>; GRID_OCTAVES],
+    /// Each layer's octave (`None`: a plain field's one layer) and columns.
+    layers: &'a mut [Option<(Option<Octave>, GridColumns<S, D>)>; GRID_OCTAVES],
     /// The layers in use, the first `count`.
     count: usize,
-    /// A plain field: its one layer's values are the row's, as they are.
-    plain: bool,
     chunks: usize,
     /// One octave's row, for an fBm.
     octave: &'a mut RowOut<G>,
@@ -287,42 +256,28 @@ impl<S: Simd, const D: usize, const G: usize> LayerRows<'_, '_, S, D, G> {
     /// `amplitude · frequency`: `Fbm::fbm2_deriv`'s sums, operation for operation.
     #[inline(always)]
     fn row(&mut self, row: [f64; D], out: &mut RowOut<G>) -> u64 {
-        let (s, chunks, plain) = (self.s, self.chunks, self.plain);
+        let (s, chunks) = (self.s, self.chunks);
         let octave = &mut *self.octave;
         let mut computed = u64::MAX;
-        if !plain {
-            for v in &mut out.values {
-                *v = 0.0;
-            }
-            for component in &mut out.grads {
-                for g in component.iter_mut() {
-                    *g = 0.0;
-                }
-            }
-        }
-        let lanes = chunks * S::LANES;
-        for (o, columns) in self.layers.iter_mut().take(self.count).flatten() {
-            let mut at = row;
-            if !plain {
-                for (a, shift) in at.iter_mut().zip(o.shift).skip(1) {
-                    *a = *a * o.frequency + shift;
-                }
-            }
-            // One call of the row kernel for both: a plain field's straight into `out`.
-            let target = if plain { &mut *out } else { &mut *octave };
-            computed &= s.run(RowJob { tables: self.tables, columns, row: at, chunks, out: target });
-            if plain {
+        for (k, (o, columns)) in self.layers.iter_mut().take(self.count).flatten().enumerate() {
+            let Some(o) = o else {
+                // A plain field's layer: its values are the row's, as they are.
+                computed &= s.run(RowJob { tables: self.tables, columns, row, chunks, out: &mut *out });
                 continue;
-            }
-            for (v, &x) in out.values.iter_mut().zip(&octave.values).take(lanes) {
-                *v += o.amplitude * x;
-            }
-            let scale = o.amplitude * o.frequency;
-            for (total, component) in out.grads.iter_mut().zip(&octave.grads) {
-                for (t, &g) in total.iter_mut().zip(component).take(lanes) {
-                    *t += scale * g;
+            };
+            if k == 0 {
+                for v in out.values.iter_mut().chain(out.grads.iter_mut().flatten()) {
+                    *v = 0.0;
                 }
             }
+            let at = o.apply(row);
+            computed &= s.run(RowJob { tables: self.tables, columns, row: at, chunks, out: &mut *octave });
+            add_octave(
+                (&mut out.values, &mut out.grads),
+                o,
+                (&octave.values, &octave.grads),
+                chunks * S::LANES,
+            );
         }
         computed
     }
@@ -369,21 +324,21 @@ fn grid_row<S: Simd, const D: usize, const G: usize>(
     r.computed
 }
 
-/// The block's columns `xs` (`chunks` chunks of them) as they are or, with `Some((frequency,
-/// shift))`, as an octave samples them: `x · frequency + shift`, `Octave::apply`'s operations
-/// (which even at frequency 1 and shift 0 turn `−0` into `+0`).
+/// The block's columns `xs` (`chunks` chunks of them) as they are or, with an octave, as it
+/// samples them ([`Octave::apply`] on the first axis, which even at frequency 1 and shift 0
+/// turns `−0` into `+0`).
 #[inline(always)]
 fn columns_at<S: Simd, const D: usize, const G: usize>(
     s: S,
     tables: &Tables<'_, S, D>,
     xs: &[f64; STAGE],
     chunks: usize,
-    octave: Option<(f64, f64)>,
+    octave: Option<&Octave>,
 ) -> GridColumns<S, D> {
     let mut lanes = *xs;
-    if let Some((frequency, shift)) = octave {
+    if let Some(o) = octave {
         for l in &mut lanes {
-            *l = *l * frequency + shift;
+            [*l] = o.apply([*l]);
         }
     }
     let mut xb = s.block(s.splat(0.0));

@@ -423,7 +423,7 @@ fn texel_grids_give_the_pinned_bits_on_every_platform() {
 }
 
 /// The digest of [`texel_digest`] as of this release (x86-64; aarch64 and wasm32 in CI).
-const PINNED_TEXELS: u64 = 0x3632_1151_1f08_4ca9;
+const PINNED_TEXELS: u64 = 0x5f45_0ff4_2612_b5fe;
 
 #[test]
 fn the_field_gives_the_coarse_values_it_always_gave() {

@@ -252,7 +252,7 @@ impl Fade {
     }
 
     /// Corner weights averaged over `[0, u]` (see [`mean_from_zero`]).
-    #[cfg(test)]
+    #[inline]
     pub(crate) fn mean_from_zero(self, u: f64) -> CornerWeights {
         mean_from_zero(Scalar, self, u)
     }

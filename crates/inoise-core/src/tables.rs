@@ -72,6 +72,19 @@ impl<'a> Tables2<'a> {
     pub(crate) fn run1(self, y: u8, start: u8, len: u8) -> f64 {
         0.5 * f64::from(window(&self.t1[usize::from(y)], start, len))
     }
+
+    /// `Σ_{i<r} g₀(P[i])`: a run from 0, where [`Self::run0`] is the difference of two.
+    #[inline(always)]
+    pub(crate) fn prefix0(self, r: u8) -> f64 {
+        0.5 * f64::from(self.s0[usize::from(r)])
+    }
+
+    /// `Σ_{x<r} g₁(P[(P[x] + y) mod 256])`: a run from 0, where [`Self::run1`] is the
+    /// difference of two.
+    #[inline(always)]
+    pub(crate) fn prefix1(self, y: u8, r: u8) -> f64 {
+        0.5 * f64::from(self.t1[usize::from(y)][usize::from(r)])
+    }
 }
 
 #[cfg(feature = "tables")]

@@ -22,7 +22,9 @@
 //! with them to rounding, not to the bit.
 
 use crate::axis::{AxisWeights, Weight};
-use crate::grad::grad_of;
+use crate::fade::{CornerWeights, Fade};
+use crate::grad::{grad_of, grad2};
+use crate::lattice::split;
 use crate::period::Period;
 use crate::tables::Tables2;
 use crate::{Fbm, Float, Grid, GridError, Perlin};
@@ -37,6 +39,15 @@ const ROWS: usize = 16;
 /// 2D texels on a tabled field take [`Mode::Tabled`], the others the large-box strategies on
 /// the tile's weights, both in constant time per texel.
 const SEPARABLE: f64 = 2.0;
+/// The smallest step, in cells of a layer on both axes, that takes [`Mode::Summed`]. A texel's
+/// mean there is a difference of four corner values divided by its area, so the corner
+/// values' rounding (they are of the size of the tables' prefix sums, at most a few hundred)
+/// is divided by the area too: at a cell or more it stays far below the contract's 1e-12.
+const SUMMED: f64 = 1.0;
+/// The smallest texel width, in cells, that [`Mode::Summed`] takes (coordinates rounded to
+/// `T` may leave a texel narrower than its step); a tile with a narrower one takes the other
+/// modes.
+const SUMMED_WIDTH: f64 = 0.5;
 
 /// One term of a sum of noise: the field, where it samples (`x · frequency + shift` on each
 /// axis) and its weight in the sum; a plain field is one layer with frequency 1, shift 0.
@@ -247,7 +258,14 @@ fn add_layer<T: Float, const D: usize>(
         weights(field, period, layer.frequency, shift, coordinate(axis, i), coordinate(axis, i + 1))
     };
     let accel = field.reference_accel();
-    let mode = if grid.step().iter().all(|s| s.to_f64().abs() * layer.frequency.abs() <= SEPARABLE) {
+    let steps = grid.step().map(|s| s.to_f64().abs() * layer.frequency.abs());
+    if let (2, Some(tables), false) = (D, accel.two, field.is_periodic_in::<D>())
+        && steps.iter().all(|&s| s >= SUMMED)
+        && add_summed_layer(grid, tile, layer, tables, acc)
+    {
+        return;
+    }
+    let mode = if steps.iter().all(|&s| s <= SEPARABLE) {
         Mode::Separable
     } else if let (Some(tables), false) = (accel.two.filter(|_| D == 2), field.is_periodic_in::<D>()) {
         Mode::Tabled(tables)
@@ -331,6 +349,125 @@ fn add_layer<T: Float, const D: usize>(
     }
 }
 
+/// A grid line of a 2D layer as [`corner_value`] needs it: the residue `r` of the cell it
+/// falls in, the cell and the fraction `t` in it (for the texels' widths), and the integrals
+/// from −∞ to the line of the weights of the cell's lattice points `r` and `r + 1`:
+/// `∫w(s − L) ds` in `w`, `∫(s − L)·w(s − L) ds` in `psi`. (Points below `r` have all their
+/// support before the line: `1` and `0`; points above `r + 1` none of it.)
+#[derive(Clone, Copy)]
+struct Line {
+    residue: u8,
+    cell: f64,
+    t: f64,
+    w: [f64; 2],
+    psi: [f64; 2],
+}
+
+impl Line {
+    const NAN: Self = Self { residue: 0, cell: f64::NAN, t: f64::NAN, w: [f64::NAN; 2], psi: [f64::NAN; 2] };
+
+    /// The line at `x` (NaN throughout where `x` is not finite), with `full` the fade's
+    /// whole-cell weights: point `r` has the whole cell below it (as its high corner) and
+    /// `[0, t]` of its own, point `r + 1` that piece only.
+    #[inline]
+    fn at(fade: Fade, full: CornerWeights, x: f64) -> Self {
+        let s = split(x);
+        let m = fade.mean_from_zero(s.t);
+        let t = s.t;
+        Self {
+            residue: s.residue,
+            cell: s.cell,
+            t,
+            w: [full.w_hi + t * m.w_lo, t * m.w_hi],
+            psi: [full.psi_hi + t * m.psi_lo, t * m.psi_hi],
+        }
+    }
+
+    /// The signed width from this line to `to`, in cells.
+    #[inline]
+    fn width_to(&self, to: &Self) -> f64 {
+        (to.cell - self.cell) + (to.t - self.t)
+    }
+}
+
+/// The integral of the 2D field over `(−∞, x] × (−∞, y]` at the lines `x` and `y`, up to terms
+/// that depend on `x` alone or on `y` alone, which cancel from a texel's four corners
+/// (docs/MATH.md §9): `Σ_a Ψx(a)·Cx(a) + Σ_b Ψy(b)·Cy(b)` over the cells' lattice points
+/// `a ∈ {rx, rx + 1}`, `b ∈ {ry, ry + 1}`, where `Cx(a) = Σ_{Ly} g₀(a, Ly)·Wy(Ly)` is a
+/// prefix sum of the column (the points below `ry`, weight 1) plus its two edge points, and
+/// `Cy(b)` the same along the row. Prefix sums from 0, not from −∞: they differ by a constant
+/// of the column (or row), and the whole periods between sum to zero (docs/MATH.md §4).
+#[inline(always)]
+fn corner_value(perm: &[u8; 256], tables: Tables2<'_>, x: &Line, y: &Line) -> f64 {
+    let p = |r: u8| perm[usize::from(r)];
+    let hx = [p(x.residue), p(x.residue.wrapping_add(1))];
+    let (y0, y1) = (y.residue, y.residue.wrapping_add(1));
+    let [g00, g01, g10, g11] =
+        [(hx[0], y0), (hx[0], y1), (hx[1], y0), (hx[1], y1)].map(|(h, r)| grad2(p(h.wrapping_add(r))));
+    let cx0 = tables.prefix0(hx[0].wrapping_add(y0)) + (y.w[0] * g00[0] + y.w[1] * g01[0]);
+    let cx1 = tables.prefix0(hx[1].wrapping_add(y0)) + (y.w[0] * g10[0] + y.w[1] * g11[0]);
+    let cy0 = tables.prefix1(y0, x.residue) + (x.w[0] * g00[1] + x.w[1] * g10[1]);
+    let cy1 = tables.prefix1(y1, x.residue) + (x.w[0] * g01[1] + x.w[1] * g11[1]);
+    (x.psi[0] * cx0 + x.psi[1] * cx1) + (y.psi[0] * cy0 + y.psi[1] * cy1)
+}
+
+/// Adds a 2D `layer`'s texel means over `tile` to `acc` as [`Mode::Summed`]: each texel's
+/// mean is its four corners' [`corner_value`]s differenced and divided by its area, every
+/// corner shared by the texels around it. Returns `false`, leaving `acc` alone, where a texel
+/// is narrower than [`SUMMED_WIDTH`] (coordinates rounded to `T`, or zero widths where they no
+/// longer resolve the step): those take the other modes.
+fn add_summed_layer<T: Float, const D: usize>(
+    grid: &Grid<T, D>,
+    tile: &Tile,
+    layer: &Layer<'_, D>,
+    tables: Tables2<'_>,
+    acc: &mut [[f64; COLUMNS]; ROWS],
+) -> bool {
+    let fade = layer.field.fade();
+    let full = fade.full_cell();
+    let line = |axis: usize, i: usize| {
+        let shift = layer.shift.get(axis).copied().unwrap_or(f64::NAN);
+        let x = grid.coordinate(axis, i).map_or(f64::NAN, Float::to_f64);
+        Line::at(fade, full, x * layer.frequency + shift)
+    };
+    let (mut xs, mut ys) = ([Line::NAN; COLUMNS + 1], [Line::NAN; ROWS + 1]);
+    for (i, l) in xs.iter_mut().enumerate().take(tile.cols + 1) {
+        *l = line(0, tile.col0 + i);
+    }
+    for (i, l) in ys.iter_mut().enumerate().take(tile.rows + 1) {
+        *l = line(1, tile.row0 + i);
+    }
+    // The reciprocal widths; a NaN one (a coordinate not finite) makes its texels NaN.
+    let (mut inv_x, mut inv_y) = ([0.0; COLUMNS], [0.0; ROWS]);
+    for (inv, lines, n) in [(&mut inv_x[..], &xs[..], tile.cols), (&mut inv_y[..], &ys[..], tile.rows)] {
+        for (v, (a, b)) in inv.iter_mut().zip(lines.iter().zip(lines.iter().skip(1))).take(n) {
+            let width = a.width_to(b);
+            if width.abs() < SUMMED_WIDTH {
+                return false;
+            }
+            *v = 1.0 / width;
+        }
+    }
+    let perm = layer.field.permutation();
+    let corners = |y: &Line, out: &mut [f64; COLUMNS + 1]| {
+        for (v, x) in out.iter_mut().zip(&xs).take(tile.cols + 1) {
+            *v = corner_value(perm, tables, x, y);
+        }
+    };
+    let (mut below, mut above) = ([0.0; COLUMNS + 1], [0.0; COLUMNS + 1]);
+    corners(&ys[0], &mut below);
+    for ((acc_row, y), &inv_h) in acc.iter_mut().zip(ys.iter().skip(1)).zip(&inv_y).take(tile.rows) {
+        corners(y, &mut above);
+        let scale = layer.amplitude * inv_h;
+        let pairs = above.iter().zip(above.iter().skip(1)).zip(below.iter().zip(below.iter().skip(1)));
+        for ((v, &inv_w), ((a0, a1), (b0, b1))) in acc_row.iter_mut().zip(&inv_x).zip(pairs).take(tile.cols) {
+            *v += scale * (((a1 - a0) - (b1 - b0)) * inv_w);
+        }
+        below = above;
+    }
+    true
+}
+
 /// The merged entries of a row's axes after the first (the unused second slot, in 2D, a copy
 /// of the first), if each has at most [`MERGED`].
 #[inline(always)]
@@ -364,7 +501,8 @@ fn tabled_texel(
     m + run.weight * inner
 }
 
-/// How a layer's texels are summed.
+/// How a layer's texels are summed. (Before these, 2D texels of a cell or more on a field
+/// with prefix-sum tables take `add_summed_layer`: differences of corner values.)
 enum Mode {
     /// Each row's `A` and `B` over every lattice column its tile's texels touch.
     Separable,

@@ -211,11 +211,14 @@ fn texel_means<T: Float, const D: usize>(
     let size = grid.size();
     let width = size.first().copied().unwrap_or(0);
     let rows = size.iter().skip(1).product::<usize>();
+    // Each row's sums by lattice column, written before they are read (once for the call:
+    // zeroing 4 KB per tile and layer cost more than a texel's sum).
+    let mut sums = RowSums { a: [0.0; 256], b: [0.0; 256] };
     for row0 in (0..rows).step_by(ROWS) {
         for col0 in (0..width).step_by(COLUMNS) {
             let tile = Tile { col0, cols: COLUMNS.min(width - col0), row0, rows: ROWS.min(rows - row0) };
             let mut acc = [[0.0f64; COLUMNS]; ROWS];
-            layers(&mut |layer: &Layer<'_, D>| add_layer(grid, &tile, layer, &mut acc));
+            layers(&mut |layer: &Layer<'_, D>| add_layer(grid, &tile, layer, &mut acc, &mut sums));
             for (q, acc_row) in acc.iter().enumerate().take(tile.rows) {
                 let start = (row0 + q) * width + col0;
                 if let Some(dst) = out.get_mut(start..start + tile.cols) {
@@ -227,6 +230,12 @@ fn texel_means<T: Float, const D: usize>(
         }
     }
     Ok(())
+}
+
+/// `A` and `B` of the docs above for each lattice column of a row, by residue.
+struct RowSums {
+    a: [f64; 256],
+    b: [f64; 256],
 }
 
 /// A tile of texels: `cols` columns from `col0`, `rows` rows from `row0` (rows count every
@@ -244,7 +253,9 @@ fn add_layer<T: Float, const D: usize>(
     tile: &Tile,
     layer: &Layer<'_, D>,
     acc: &mut [[f64; COLUMNS]; ROWS],
+    sums: &mut RowSums,
 ) {
+    let RowSums { a: sum_a, b: sum_b } = sums;
     let field = layer.field;
     let period = Period::of::<D>(field.period());
     let perm = field.permutation();
@@ -286,13 +297,42 @@ fn add_layer<T: Float, const D: usize>(
             _ => {}
         }
     }
-    let (mut sum_a, mut sum_b) = ([0.0f64; 256], [0.0f64; 256]);
+    // Whether every column with finite ends has its entries merged: the separable rows can
+    // then take the short loop below, which reads the merged entries only.
+    let columns_merged = columns.iter().zip(&merged).take(tile.cols).all(|(c, m)| c.is_none() || m.is_some());
     for (q, acc_row) in acc.iter_mut().enumerate().take(tile.rows) {
         let row = tile.row0 + q;
+        let (iy, iz) = (row % ny, row / ny);
+        if let (Mode::Separable, true) = (&mode, columns_merged) {
+            // The row's merged entries straight from its weights; a row without them (an end
+            // not finite, or too many entries) takes the general loop below.
+            let y = ends(1, iy).as_ref().and_then(Merged::of);
+            let z = if D == 3 { ends(2, iz).as_ref().and_then(Merged::of) } else { y };
+            if let (Some(y), Some(z)) = (y, z) {
+                let rest = [y, z];
+                let rest = rest.get(..D - 1).unwrap_or(&[]);
+                needed.for_each(|r| {
+                    let (a, b) = row_sums::<D>(perm, rest, r);
+                    sum_a[usize::from(r)] = a;
+                    sum_b[usize::from(r)] = b;
+                });
+                for (v, m) in acc_row.iter_mut().zip(&merged).take(tile.cols) {
+                    let mean = m.as_ref().map_or(f64::NAN, |cm| {
+                        let mut m = 0.0;
+                        for (r, w, psi) in cm.iter() {
+                            m += psi * sum_a[usize::from(r)] + w * sum_b[usize::from(r)];
+                        }
+                        m
+                    });
+                    *v += layer.amplitude * mean;
+                }
+                continue;
+            }
+        }
         let mut axes = [AxisWeights::NOTHING; D];
         let mut finite = true;
         for (k, slot) in axes.iter_mut().enumerate().skip(1) {
-            let i = if k == 1 { row % ny } else { row / ny };
+            let i = if k == 1 { iy } else { iz };
             match ends(k, i) {
                 Some(axis) => *slot = axis,
                 None => finite = false,
@@ -334,7 +374,7 @@ fn add_layer<T: Float, const D: usize>(
                     }
                     m
                 }
-                (Mode::Tabled(tables), [y], _, _) => tabled_texel(*tables, axis, y, &sum_a, &sum_b),
+                (Mode::Tabled(tables), [y], _, _) => tabled_texel(*tables, axis, y, sum_a, sum_b),
                 _ => {
                     // The large-box strategies (windowed sums) on the shared weights.
                     let mut all = axes;

@@ -14,12 +14,18 @@ pub(crate) type Prefix0 = Row;
 /// `t1[y][r] = Σ_{x<r} 2·g₁(P[(P[x] + y) mod 256])`: 128 KiB.
 pub(crate) type Prefix1 = Rows;
 
-/// A view of the two tables of one permutation, wherever they live (read-only data for the
+/// `points[i] = (Σ_{j<i} g₀(P[j]), g₀(P[i]), g₁(P[i]))` for `i = P[x] + y`: the prefix sum of
+/// a column `x` up to row `y` and the gradient of lattice point `(x, y)`, the three things the
+/// texel grids' corner values read there, in one entry (6 KiB).
+pub(crate) type Points2 = [[f64; 3]; 256];
+
+/// A view of the tables of one permutation, wherever they live (read-only data for the
 /// reference permutation, the heap for [`crate::TabledPerlin`]).
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Tables2<'a> {
     s0: &'a Prefix0,
     t1: &'a Prefix1,
+    points: &'a Points2,
 }
 
 /// Twice component `k` of each 2D gradient, as an integer (components are ±1 and ±½).
@@ -50,15 +56,25 @@ pub(crate) const fn fill_prefix0(perm: &[u8; 256], s0: &mut Prefix0) {
     fill_row(perm, &TWICE[0], s0);
 }
 
+/// Fills `points` for `perm` from its filled `s0`.
+pub(crate) const fn fill_points2(perm: &[u8; 256], s0: &Prefix0, points: &mut Points2) {
+    let mut i = 0;
+    while i < 256 {
+        let g = grad2(perm[i]);
+        points[i] = [0.5 * s0[i] as f64, g[0], g[1]];
+        i += 1;
+    }
+}
+
 /// Fills `t1` for `perm` in place.
 pub(crate) const fn fill_prefix1(perm: &[u8; 256], t1: &mut Prefix1) {
     fill_rows(perm, &TWICE[1], t1);
 }
 
 impl<'a> Tables2<'a> {
-    /// The view of two filled tables.
-    pub(crate) const fn new(s0: &'a Prefix0, t1: &'a Prefix1) -> Self {
-        Self { s0, t1 }
+    /// The view of filled tables.
+    pub(crate) const fn new(s0: &'a Prefix0, t1: &'a Prefix1, points: &'a Points2) -> Self {
+        Self { s0, t1, points }
     }
 
     /// `Σ_{j<len} g₀(P[start + j])`, cyclic.
@@ -73,10 +89,11 @@ impl<'a> Tables2<'a> {
         0.5 * f64::from(window(&self.t1[usize::from(y)], start, len))
     }
 
-    /// `Σ_{i<r} g₀(P[i])`: a run from 0, where [`Self::run0`] is the difference of two.
+    /// Entry `i` of [`Points2`]: `Σ_{j<i} g₀(P[j])`, a run from 0 (where [`Self::run0`] is
+    /// the difference of two), and the gradient `g(P[i])`.
     #[inline(always)]
-    pub(crate) fn prefix0(self, r: u8) -> f64 {
-        0.5 * f64::from(self.s0[usize::from(r)])
+    pub(crate) fn point(self, i: u8) -> [f64; 3] {
+        self.points[usize::from(i)]
     }
 
     /// `Σ_{x<r} g₁(P[(P[x] + y) mod 256])`: a run from 0, where [`Self::run1`] is the
@@ -89,13 +106,19 @@ impl<'a> Tables2<'a> {
 
 #[cfg(feature = "tables")]
 mod reference {
-    use super::{Prefix0, Prefix1, fill_prefix0, fill_prefix1};
+    use super::{Points2, Prefix0, Prefix1, fill_points2, fill_prefix0, fill_prefix1};
     use crate::perm::REFERENCE_PERMUTATION;
 
     pub(super) static S0: Prefix0 = {
         let mut s0 = [0; 256];
         fill_prefix0(&REFERENCE_PERMUTATION, &mut s0);
         s0
+    };
+
+    pub(super) static POINTS: Points2 = {
+        let mut points = [[0.0; 3]; 256];
+        fill_points2(&REFERENCE_PERMUTATION, &S0, &mut points);
+        points
     };
 
     // Only ever evaluated at compile time, into a static: the large local never hits a stack.
@@ -109,7 +132,8 @@ mod reference {
 
 /// The tables of [`crate::REFERENCE_PERMUTATION`], built at compile time.
 #[cfg(feature = "tables")]
-pub(crate) const REFERENCE_TABLES2: Tables2<'static> = Tables2::new(&reference::S0, &reference::T1);
+pub(crate) const REFERENCE_TABLES2: Tables2<'static> =
+    Tables2::new(&reference::S0, &reference::T1, &reference::POINTS);
 
 /// The 2D box mean from its two axes in O(1), with `perm` the permutation `tables` was built
 /// for: `Σ_{x,y} g₀(H) Ψ̂x Ŵy + g₁(H) Ŵx Ψ̂y`, `H = P[(P[x] + y) mod 256]`, where `Ψ̂` is

@@ -23,7 +23,7 @@
 
 use crate::axis::{AxisWeights, Weight};
 use crate::fade::{CornerWeights, Fade};
-use crate::grad::{grad_of, grad2};
+use crate::grad::grad_of;
 use crate::lattice::split;
 use crate::period::Period;
 use crate::tables::Tables2;
@@ -439,15 +439,14 @@ impl Line {
 /// of the column (or row), and the whole periods between sum to zero (docs/MATH.md §4).
 #[inline(always)]
 fn corner_value(perm: &[u8; 256], tables: Tables2<'_>, x: &Line, y: &Line) -> f64 {
-    let p = |r: u8| perm[usize::from(r)];
-    let hx = [p(x.residue), p(x.residue.wrapping_add(1))];
-    let (y0, y1) = (y.residue, y.residue.wrapping_add(1));
-    let [g00, g01, g10, g11] =
-        [(hx[0], y0), (hx[0], y1), (hx[1], y0), (hx[1], y1)].map(|(h, r)| grad2(p(h.wrapping_add(r))));
-    let cx0 = tables.prefix0(hx[0].wrapping_add(y0)) + (y.w[0] * g00[0] + y.w[1] * g01[0]);
-    let cx1 = tables.prefix0(hx[1].wrapping_add(y0)) + (y.w[0] * g10[0] + y.w[1] * g11[0]);
-    let cy0 = tables.prefix1(y0, x.residue) + (x.w[0] * g00[1] + x.w[1] * g10[1]);
-    let cy1 = tables.prefix1(y1, x.residue) + (x.w[0] * g01[1] + x.w[1] * g11[1]);
+    let first = |r: u8| perm[usize::from(r)];
+    // The four lattice points as indices `P[x] + y` into the tables' points.
+    let (i00, i10) = (first(x.residue).wrapping_add(y.residue), first(x.residue.wrapping_add(1)).wrapping_add(y.residue));
+    let [p00, p01, p10, p11] = [i00, i00.wrapping_add(1), i10, i10.wrapping_add(1)].map(|i| tables.point(i));
+    let cx0 = p00[0] + (y.w[0] * p00[1] + y.w[1] * p01[1]);
+    let cx1 = p10[0] + (y.w[0] * p10[1] + y.w[1] * p11[1]);
+    let cy0 = tables.prefix1(y.residue, x.residue) + (x.w[0] * p00[2] + x.w[1] * p10[2]);
+    let cy1 = tables.prefix1(y.residue.wrapping_add(1), x.residue) + (x.w[0] * p01[2] + x.w[1] * p11[2]);
     (x.psi[0] * cx0 + x.psi[1] * cx1) + (y.psi[0] * cy0 + y.psi[1] * cy1)
 }
 

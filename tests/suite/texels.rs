@@ -50,8 +50,8 @@ fn texel_grids_agree_with_the_pointwise_means() {
             let sy = STEPS[(k + 3) % STEPS.len()];
             let sz = STEPS[(k + 5) % STEPS.len()];
             let origin = [rng.f64() * 600.0 - 300.0, rng.f64() * 600.0 - 300.0, rng.f64() * 20.0];
-            // Rows past one tile (16 × 16) on x and y.
-            let g2 = Grid::new([origin[0], origin[1]], [sx, sy], [19, 18]).unwrap();
+            // Rows past one tile (32 × 32) on x and y.
+            let g2 = Grid::new([origin[0], origin[1]], [sx, sy], [35, 34]).unwrap();
             let mut out = vec![0.0; g2.len()];
             n.inoise2_grid(&g2, &mut out).unwrap();
             check("inoise2_grid", &g2, &out, |lo, hi| n.inoise2(lo, hi));
@@ -80,9 +80,9 @@ fn texel_grids_agree_with_the_pointwise_means() {
 fn texel_grids_across_tiles_and_past_the_merged_entries() {
     let n = Perlin::improved();
     let f = Fbm::new(n, 3, 2.0, 0.5).unwrap();
-    // 3D texels within 2 cells (the separable sums on every axis), 5 · 4 = 20 rows: past one
-    // tile of 16, so rows of a tile span several `z`.
-    let g3 = Grid::new([0.3, -7.7, 2.2], [0.125, 0.37, -0.9], [17, 5, 4]).unwrap();
+    // 3D texels within 2 cells (the separable sums on every axis), 7 · 5 = 35 rows: past one
+    // tile of 32, so rows of a tile span several `z`.
+    let g3 = Grid::new([0.3, -7.7, 2.2], [0.125, 0.37, -0.9], [35, 7, 5]).unwrap();
     let mut out = vec![0.0; g3.len()];
     n.inoise3_grid(&g3, &mut out).unwrap();
     check("inoise3_grid", &g3, &out, |lo, hi| n.inoise3(lo, hi));
@@ -98,6 +98,42 @@ fn texel_grids_across_tiles_and_past_the_merged_entries() {
     n.inoise2_grid(&g2, &mut out).unwrap();
     check("inoise2_grid", &g2, &out, |lo, hi| n.inoise2(lo, hi));
     assert!(g2.cells().any(|(lo, hi)| (hi[1] - lo[1]).abs() == 8.0), "texels 8 cells high");
+}
+
+#[test]
+fn texels_of_a_cell_or_more_as_corner_differences() {
+    // 2D texels of at least a cell on both axes on the tabled fields (the improved and the
+    // classic permutation) are differences of corner values: near the origin, far from it,
+    // negative steps, whole periods, tiles past the first on both axes; and an 8-octave fBm
+    // at 1/8 cell, whose octaves from the fourth on take that form and the first three the
+    // row sums.
+    let mut rng = fastrand::Rng::with_seed(3);
+    for n in [Perlin::improved(), Perlin::classic()] {
+        for (origin, step) in [
+            ([0.3, -7.7], [1.0, 1.0]),
+            ([rng.f64() * 600.0 - 300.0, rng.f64() * 600.0 - 300.0], [-1.37, 4.5]),
+            ([1e6 + 0.5, -3e7 - 0.25], [16.0, -2.75]),
+            ([1e13 + 0.375, 2.5], [1.5, 300.25]),
+            ([-2.5, 0.75], [256.25, 1.0]),
+        ] {
+            let g = Grid::new(origin, step, [35, 34]).unwrap();
+            let mut out = vec![0.0; g.len()];
+            n.inoise2_grid(&g, &mut out).unwrap();
+            check("inoise2_grid", &g, &out, |lo, hi| n.inoise2(lo, hi));
+        }
+        let f = Fbm::new(n, 8, 2.0, 0.5).unwrap();
+        let g = Grid::new([rng.f64() * 100.0, rng.f64() * 100.0], [0.125, -0.125], [35, 33]).unwrap();
+        let mut out = vec![0.0; g.len()];
+        f.ifbm2_grid(&g, &mut out).unwrap();
+        check("ifbm2_grid", &g, &out, |lo, hi| f.ifbm2(lo, hi));
+        // In f32 at 2^24 + 4, where f32 steps by 2, a step of 1 leaves texels of 0 or 2 cells:
+        // the tiles with one narrower than half a cell take the row sums instead.
+        let g = Grid::new([16_777_220.0f32, 0.5], [1.0, 1.0], [35, 34]).unwrap();
+        assert!(g.cells().any(|(lo, hi)| hi[0] == lo[0]), "texels of zero width");
+        let mut out = vec![0.0f32; g.len()];
+        n.inoise2_grid(&g, &mut out).unwrap();
+        check("inoise2_grid f32", &g, &out, |lo, hi| n.inoise2(lo, hi));
+    }
 }
 
 #[test]

@@ -30,9 +30,9 @@ use crate::tables::Tables2;
 use crate::{Fbm, Float, Grid, GridError, Perlin};
 
 /// Texel columns per tile.
-const COLUMNS: usize = 16;
+const COLUMNS: usize = 32;
 /// Texel rows per tile (in 3D, rows of every `(y, z)`, `y` fastest).
-const ROWS: usize = 16;
+const ROWS: usize = 32;
 /// The largest step, in cells of a layer, that takes the separable sums: a row's sums cover
 /// the lattice columns its tile's texels touch, about `COLUMNS · step` of them, each over the
 /// row's lattice points, so their cost per texel grows with the square of the step. Beyond,
@@ -247,8 +247,30 @@ struct Tile {
     rows: usize,
 }
 
-/// Adds `layer`'s texel means over `tile` to `acc`.
+/// Adds `layer`'s texel means over `tile` to `acc`: as differences of corner values where
+/// they apply ([`add_summed_layer`]), else through the row sums ([`add_row_sums_layer`]). The
+/// two do not share a stack frame.
+#[inline]
 fn add_layer<T: Float, const D: usize>(
+    grid: &Grid<T, D>,
+    tile: &Tile,
+    layer: &Layer<'_, D>,
+    acc: &mut [[f64; COLUMNS]; ROWS],
+    sums: &mut RowSums,
+) {
+    let field = layer.field;
+    if let (2, Some(tables), false) = (D, field.reference_accel().two, field.is_periodic_in::<D>())
+        && grid.step().iter().all(|s| s.to_f64().abs() * layer.frequency.abs() >= SUMMED)
+        && add_summed_layer(grid, tile, layer, tables, acc)
+    {
+        return;
+    }
+    add_row_sums_layer(grid, tile, layer, acc, sums);
+}
+
+/// Adds `layer`'s texel means over `tile` to `acc` by one of the [`Mode`]s.
+#[inline(never)]
+fn add_row_sums_layer<T: Float, const D: usize>(
     grid: &Grid<T, D>,
     tile: &Tile,
     layer: &Layer<'_, D>,
@@ -269,37 +291,35 @@ fn add_layer<T: Float, const D: usize>(
         weights(field, period, layer.frequency, shift, coordinate(axis, i), coordinate(axis, i + 1))
     };
     let accel = field.reference_accel();
-    let steps = grid.step().map(|s| s.to_f64().abs() * layer.frequency.abs());
-    if let (2, Some(tables), false) = (D, accel.two, field.is_periodic_in::<D>())
-        && steps.iter().all(|&s| s >= SUMMED)
-        && add_summed_layer(grid, tile, layer, tables, acc)
-    {
-        return;
-    }
-    let mode = if steps.iter().all(|&s| s <= SEPARABLE) {
+    let mode = if grid.step().iter().all(|s| s.to_f64().abs() * layer.frequency.abs() <= SEPARABLE) {
         Mode::Separable
     } else if let (Some(tables), false) = (accel.two.filter(|_| D == 2), field.is_periodic_in::<D>()) {
         Mode::Tabled(tables)
     } else {
         Mode::PerTexel
     };
-    let mut columns = [None; COLUMNS];
-    let mut merged = [None; COLUMNS];
+    let mut columns = [Column::Nan; COLUMNS];
     let mut needed = Residues([0; 4]);
-    for ((c, column), m) in columns.iter_mut().enumerate().zip(&mut merged).take(tile.cols) {
-        *column = ends(0, tile.col0 + c);
-        match (&mode, &*column) {
-            (Mode::Separable, Some(axis)) => {
-                *m = Merged::of(axis);
-                m.iter().flat_map(Merged::iter).for_each(|(r, _, _)| needed.insert(r));
+    for (c, column) in columns.iter_mut().enumerate().take(tile.cols) {
+        let Some(axis) = ends(0, tile.col0 + c) else { continue };
+        *column = match &mode {
+            Mode::Separable => match Merged::of(&axis) {
+                Some(m) => {
+                    m.iter().for_each(|(r, _, _)| needed.insert(r));
+                    Column::Merged(m)
+                }
+                None => Column::Axis(axis),
+            },
+            Mode::Tabled(_) => {
+                axis.edges().iter().for_each(|e| needed.insert(e.residue));
+                Column::Axis(axis)
             }
-            (Mode::Tabled(_), Some(axis)) => axis.edges().iter().for_each(|e| needed.insert(e.residue)),
-            _ => {}
-        }
+            Mode::PerTexel => Column::Axis(axis),
+        };
     }
     // Whether every column with finite ends has its entries merged: the separable rows can
     // then take the short loop below, which reads the merged entries only.
-    let columns_merged = columns.iter().zip(&merged).take(tile.cols).all(|(c, m)| c.is_none() || m.is_some());
+    let columns_merged = columns.iter().take(tile.cols).all(|c| !matches!(c, Column::Axis(_)));
     for (q, acc_row) in acc.iter_mut().enumerate().take(tile.rows) {
         let row = tile.row0 + q;
         let (iy, iz) = (row % ny, row / ny);
@@ -316,14 +336,17 @@ fn add_layer<T: Float, const D: usize>(
                     sum_a[usize::from(r)] = a;
                     sum_b[usize::from(r)] = b;
                 });
-                for (v, m) in acc_row.iter_mut().zip(&merged).take(tile.cols) {
-                    let mean = m.as_ref().map_or(f64::NAN, |cm| {
-                        let mut m = 0.0;
-                        for (r, w, psi) in cm.iter() {
-                            m += psi * sum_a[usize::from(r)] + w * sum_b[usize::from(r)];
+                for (v, column) in acc_row.iter_mut().zip(&columns).take(tile.cols) {
+                    let mean = match column {
+                        Column::Merged(cm) => {
+                            let mut m = 0.0;
+                            for (r, w, psi) in cm.iter() {
+                                m += psi * sum_a[usize::from(r)] + w * sum_b[usize::from(r)];
+                            }
+                            m
                         }
-                        m
-                    });
+                        _ => f64::NAN,
+                    };
                     *v += layer.amplitude * mean;
                 }
                 continue;
@@ -365,8 +388,19 @@ fn add_layer<T: Float, const D: usize>(
             }),
             _ => {}
         }
-        for ((v, column), col_merged) in acc_row.iter_mut().zip(&columns).zip(&merged).take(tile.cols) {
-            let mean = column.as_ref().map_or(f64::NAN, |axis| match (&mode, rest, col_merged, row_merged) {
+        for (c, (v, column)) in acc_row.iter_mut().zip(&columns).enumerate().take(tile.cols) {
+            // A merged column's weights again where this row cannot take the merged entries.
+            let axis = match column {
+                Column::Nan => None,
+                Column::Merged(_) if row_merged.is_some() => Some(AxisWeights::NOTHING),
+                Column::Merged(_) => ends(0, tile.col0 + c),
+                Column::Axis(axis) => Some(*axis),
+            };
+            let col_merged = match column {
+                Column::Merged(m) => Some(m),
+                _ => None,
+            };
+            let mean = axis.as_ref().map_or(f64::NAN, |axis| match (&mode, rest, col_merged, row_merged) {
                 (Mode::Separable, _, Some(cm), Some(_)) => {
                     let mut m = 0.0;
                     for (r, w, psi) in cm.iter() {
@@ -441,7 +475,8 @@ impl Line {
 fn corner_value(perm: &[u8; 256], tables: Tables2<'_>, x: &Line, y: &Line) -> f64 {
     let first = |r: u8| perm[usize::from(r)];
     // The four lattice points as indices `P[x] + y` into the tables' points.
-    let (i00, i10) = (first(x.residue).wrapping_add(y.residue), first(x.residue.wrapping_add(1)).wrapping_add(y.residue));
+    let (i00, i10) =
+        (first(x.residue).wrapping_add(y.residue), first(x.residue.wrapping_add(1)).wrapping_add(y.residue));
     let [p00, p01, p10, p11] = [i00, i00.wrapping_add(1), i10, i10.wrapping_add(1)].map(|i| tables.point(i));
     let cx0 = p00[0] + (y.w[0] * p00[1] + y.w[1] * p01[1]);
     let cx1 = p10[0] + (y.w[0] * p10[1] + y.w[1] * p11[1]);
@@ -455,6 +490,7 @@ fn corner_value(perm: &[u8; 256], tables: Tables2<'_>, x: &Line, y: &Line) -> f6
 /// corner shared by the texels around it. Returns `false`, leaving `acc` alone, where a texel
 /// is narrower than [`SUMMED_WIDTH`] (coordinates rounded to `T`, or zero widths where they no
 /// longer resolve the step): those take the other modes.
+#[inline(never)]
 fn add_summed_layer<T: Float, const D: usize>(
     grid: &Grid<T, D>,
     tile: &Tile,
@@ -540,8 +576,19 @@ fn tabled_texel(
     m + run.weight * inner
 }
 
-/// How a layer's texels are summed. (Before these, 2D texels of a cell or more on a field
-/// with prefix-sum tables take `add_summed_layer`: differences of corner values.)
+/// A tile column's weights, as its layer's [`Mode`] reads them.
+#[derive(Clone, Copy)]
+enum Column {
+    /// An end not finite: the column's texels are NaN.
+    Nan,
+    /// The separable sums' merged entries.
+    Merged(Merged),
+    /// The weights themselves: the other modes, and separable columns with too many entries.
+    Axis(AxisWeights),
+}
+
+/// How [`add_row_sums_layer`] sums a layer's texels. (2D texels of a cell or more on a field
+/// with prefix-sum tables take [`add_summed_layer`] before these.)
 enum Mode {
     /// Each row's `A` and `B` over every lattice column its tile's texels touch.
     Separable,

@@ -11,7 +11,7 @@ use crate::perlin::{Accel, Perlin};
 use crate::tables::{Points2, Prefix0, Prefix1, Tables2, fill_points2, fill_prefix0, fill_prefix1};
 use crate::tables3::{Inner2, Outer, Tables3, fill_inner, fill_outer};
 
-/// A [`Perlin`] field with its 2D and 3D gradient prefix sums built at run time (384.5 KiB on
+/// A [`Perlin`] field with its 2D and 3D gradient prefix sums built at run time (390.5 KiB on
 /// the heap), so [`inoise2`](Self::inoise2) costs O(1) for boxes of any size and
 /// [`inoise3`](Self::inoise3) O(min(n, 256)), whatever the permutation. Use
 /// [`perlin`](Self::perlin) for everything else (1D and 4D have no tables).

@@ -13,13 +13,17 @@
 //! lattice columns its texels touch, and each texel costs two multiply-adds per lattice column
 //! of its `x` interval. The weights are [`AxisWeights`], the large-box path's own (any size,
 //! whole periods dropped, periodic fields folded), so any grid can be summed this way; texels
-//! of more than [`SEPARABLE`] cells take cheaper forms ([`Mode`]).
+//! of more than [`SEPARABLE`] cells take cheaper forms ([`Mode`]). 2D texels of a cell or
+//! more on a field with prefix-sum tables are differences of corner values instead
+//! ([`add_summed_layer`], docs/MATH.md §9): each grid corner's integral from −∞, shared by
+//! the four texels around it.
 //!
-//! The texels are taken in tiles of [`COLUMNS`] × [`ROWS`]: a tile's column weights are
-//! computed once per octave and its sums kept in `f64` across the octaves, on the stack
-//! (about 12 KB with the row sums; the large-box strategies of [`Mode::PerTexel`] add what
-//! they need). The sums run in another order than the pointwise functions', so results agree
-//! with them to rounding, not to the bit.
+//! The texels are taken in tiles of [`COLUMNS`] × [`ROWS`]: a tile's column weights (or grid
+//! lines) are computed once per octave and its sums kept in `f64` across the octaves, on the
+//! stack: about 12 KB for the tile's sums and the row sums, and 7 KB more for either form's
+//! weights (the large-box strategies of [`Mode::PerTexel`] add what they need). Smaller tiles
+//! spent a third of an fBm's time on the per-tile weights. The sums run in another order
+//! than the pointwise functions', so results agree with them to rounding, not to the bit.
 
 use crate::axis::{AxisWeights, Weight};
 use crate::fade::{CornerWeights, Fade};

@@ -242,6 +242,28 @@ struct RowSums {
     b: [f64; 256],
 }
 
+impl RowSums {
+    /// `(A, B)` from `f` at every residue of `needed`.
+    #[inline(always)]
+    fn fill(&mut self, needed: &Residues, mut f: impl FnMut(u8) -> (f64, f64)) {
+        needed.for_each(|r| {
+            let (a, b) = f(r);
+            self.a[usize::from(r)] = a;
+            self.b[usize::from(r)] = b;
+        });
+    }
+
+    /// A separable texel's mean from its column's merged entries: two multiply-adds each.
+    #[inline(always)]
+    fn texel(&self, column: &Merged) -> f64 {
+        let mut m = 0.0;
+        for (r, w, psi) in column.iter() {
+            m += psi * self.a[usize::from(r)] + w * self.b[usize::from(r)];
+        }
+        m
+    }
+}
+
 /// A tile of texels: `cols` columns from `col0`, `rows` rows from `row0` (rows count every
 /// axis after the first, `y` fastest).
 struct Tile {
@@ -281,7 +303,6 @@ fn add_row_sums_layer<T: Float, const D: usize>(
     acc: &mut [[f64; COLUMNS]; ROWS],
     sums: &mut RowSums,
 ) {
-    let RowSums { a: sum_a, b: sum_b } = sums;
     let field = layer.field;
     let period = Period::of::<D>(field.period());
     let perm = field.permutation();
@@ -302,25 +323,7 @@ fn add_row_sums_layer<T: Float, const D: usize>(
     } else {
         Mode::PerTexel
     };
-    let mut columns = [Column::Nan; COLUMNS];
-    let mut needed = Residues([0; 4]);
-    for (c, column) in columns.iter_mut().enumerate().take(tile.cols) {
-        let Some(axis) = ends(0, tile.col0 + c) else { continue };
-        *column = match &mode {
-            Mode::Separable => match Merged::of(&axis) {
-                Some(m) => {
-                    m.iter().for_each(|(r, _, _)| needed.insert(r));
-                    Column::Merged(m)
-                }
-                None => Column::Axis(axis),
-            },
-            Mode::Tabled(_) => {
-                axis.edges().iter().for_each(|e| needed.insert(e.residue));
-                Column::Axis(axis)
-            }
-            Mode::PerTexel => Column::Axis(axis),
-        };
-    }
+    let (columns, needed) = tile_columns(&mode, tile, |c| ends(0, c));
     // Whether every column with finite ends has its entries merged: the separable rows can
     // then take the short loop below, which reads the merged entries only.
     let columns_merged = columns.iter().take(tile.cols).all(|c| !matches!(c, Column::Axis(_)));
@@ -335,20 +338,10 @@ fn add_row_sums_layer<T: Float, const D: usize>(
             if let (Some(y), Some(z)) = (y, z) {
                 let rest = [y, z];
                 let rest = rest.get(..D - 1).unwrap_or(&[]);
-                needed.for_each(|r| {
-                    let (a, b) = row_sums::<D>(perm, rest, r);
-                    sum_a[usize::from(r)] = a;
-                    sum_b[usize::from(r)] = b;
-                });
+                sums.fill(&needed, |r| row_sums::<D>(perm, rest, r));
                 for (v, column) in acc_row.iter_mut().zip(&columns).take(tile.cols) {
                     let mean = match column {
-                        Column::Merged(cm) => {
-                            let mut m = 0.0;
-                            for (r, w, psi) in cm.iter() {
-                                m += psi * sum_a[usize::from(r)] + w * sum_b[usize::from(r)];
-                            }
-                            m
-                        }
+                        Column::Merged(cm) => sums.texel(cm),
                         _ => f64::NAN,
                     };
                     *v += layer.amplitude * mean;
@@ -380,16 +373,8 @@ fn add_row_sums_layer<T: Float, const D: usize>(
         };
         let row_merged = row_merged.as_ref().and_then(|m| m.get(..D - 1));
         match (&mode, rest, row_merged) {
-            (Mode::Separable, _, Some(rm)) => needed.for_each(|r| {
-                let (a, b) = row_sums::<D>(perm, rm, r);
-                sum_a[usize::from(r)] = a;
-                sum_b[usize::from(r)] = b;
-            }),
-            (Mode::Tabled(tables), [y], _) => needed.for_each(|r| {
-                let (a, b) = tabled_row_sums(perm, *tables, y, r);
-                sum_a[usize::from(r)] = a;
-                sum_b[usize::from(r)] = b;
-            }),
+            (Mode::Separable, _, Some(rm)) => sums.fill(&needed, |r| row_sums::<D>(perm, rm, r)),
+            (Mode::Tabled(tables), [y], _) => sums.fill(&needed, |r| tabled_row_sums(perm, *tables, y, r)),
             _ => {}
         }
         for (c, (v, column)) in acc_row.iter_mut().zip(&columns).enumerate().take(tile.cols) {
@@ -405,14 +390,8 @@ fn add_row_sums_layer<T: Float, const D: usize>(
                 _ => None,
             };
             let mean = axis.as_ref().map_or(f64::NAN, |axis| match (&mode, rest, col_merged, row_merged) {
-                (Mode::Separable, _, Some(cm), Some(_)) => {
-                    let mut m = 0.0;
-                    for (r, w, psi) in cm.iter() {
-                        m += psi * sum_a[usize::from(r)] + w * sum_b[usize::from(r)];
-                    }
-                    m
-                }
-                (Mode::Tabled(tables), [y], _, _) => tabled_texel(*tables, axis, y, sum_a, sum_b),
+                (Mode::Separable, _, Some(cm), Some(_)) => sums.texel(cm),
+                (Mode::Tabled(tables), [y], _, _) => tabled_texel(*tables, axis, y, sums),
                 _ => {
                     // The large-box strategies (windowed sums) on the shared weights.
                     let mut all = axes;
@@ -425,6 +404,36 @@ fn add_row_sums_layer<T: Float, const D: usize>(
             *v += layer.amplitude * mean;
         }
     }
+}
+
+/// The weights of `tile`'s columns as `mode` reads them, from `ends` of each column's index,
+/// and the lattice columns whose row sums they read.
+#[inline(always)]
+fn tile_columns(
+    mode: &Mode,
+    tile: &Tile,
+    ends: impl Fn(usize) -> Option<AxisWeights>,
+) -> ([Column; COLUMNS], Residues) {
+    let mut columns = [Column::Nan; COLUMNS];
+    let mut needed = Residues([0; 4]);
+    for (c, column) in columns.iter_mut().enumerate().take(tile.cols) {
+        let Some(axis) = ends(tile.col0 + c) else { continue };
+        *column = match mode {
+            Mode::Separable => match Merged::of(&axis) {
+                Some(m) => {
+                    m.iter().for_each(|(r, _, _)| needed.insert(r));
+                    Column::Merged(m)
+                }
+                None => Column::Axis(axis),
+            },
+            Mode::Tabled(_) => {
+                axis.edges().iter().for_each(|e| needed.insert(e.residue));
+                Column::Axis(axis)
+            }
+            Mode::PerTexel => Column::Axis(axis),
+        };
+    }
+    (columns, needed)
 }
 
 /// A grid line of a 2D layer as [`corner_value`] needs it: the residue `r` of the cell it
@@ -561,16 +570,10 @@ fn row_entries(rest: &[AxisWeights]) -> Option<[Merged; 2]> {
 /// A 2D texel of several cells through the tables: its `x` edges through the row's sums, its
 /// interior run (whose `Ψ̂` is 0) through `B` summed over it, one window per edge of `y`.
 #[inline]
-fn tabled_texel(
-    tables: Tables2<'_>,
-    x: &AxisWeights,
-    y: &AxisWeights,
-    sum_a: &[f64; 256],
-    sum_b: &[f64; 256],
-) -> f64 {
+fn tabled_texel(tables: Tables2<'_>, x: &AxisWeights, y: &AxisWeights, sums: &RowSums) -> f64 {
     let mut m = 0.0;
     for e in x.edges() {
-        m += e.psi * sum_a[usize::from(e.residue)] + e.w * sum_b[usize::from(e.residue)];
+        m += e.psi * sums.a[usize::from(e.residue)] + e.w * sums.b[usize::from(e.residue)];
     }
     let run = x.run();
     let mut inner = 0.0;

@@ -92,8 +92,8 @@
 //! # `no_std` and features
 //!
 //! This crate is `#![no_std]`, uses no allocation and no `unsafe`, and depends only on
-//! `libm` (for `floor`). Feature `tables` (default): 390.5 KiB of prefix-summed gradients for
-//! the reference permutation (134 KiB for 2D, 256.5 KiB for 3D), built at compile time into
+//! `libm` (for `floor`). Feature `tables` (default): 391.5 KiB of prefix-summed gradients for
+//! the reference permutation (134.5 KiB for 2D, 257 KiB for 3D), built at compile time into
 //! read-only data. Without it the same results (within the accuracy contract, tested) come
 //! from the table-free path and the state is 266 bytes. Feature `alloc`: `TabledPerlin`,
 //! the 2D and 3D tables of any permutation on the heap.

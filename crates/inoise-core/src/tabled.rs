@@ -8,10 +8,10 @@ use core::fmt;
 
 use crate::float::Float;
 use crate::perlin::{Accel, Perlin};
-use crate::tables::{Points2, Prefix0, Prefix1, Tables2, fill_points2, fill_prefix0, fill_prefix1};
+use crate::tables::{Prefix0, Prefix1, Tables2, fill_prefix0, fill_prefix1};
 use crate::tables3::{Inner2, Outer, Tables3, fill_inner, fill_outer};
 
-/// A [`Perlin`] field with its 2D and 3D gradient prefix sums built at run time (390.5 KiB on
+/// A [`Perlin`] field with its 2D and 3D gradient prefix sums built at run time (385.5 KiB on
 /// the heap), so [`inoise2`](Self::inoise2) costs O(1) for boxes of any size and
 /// [`inoise3`](Self::inoise3) O(min(n, 256)), whatever the permutation. Use
 /// [`perlin`](Self::perlin) for everything else (1D and 4D have no tables).
@@ -37,13 +37,11 @@ pub struct TabledPerlin {
     heap: Option<Heap>,
 }
 
-/// The tables of one permutation: 2D (`s0`, `t1`, `points`) and 3D (`s3`, `t0`, `t2`),
-/// 390.5 KiB.
+/// The tables of one permutation: 2D (`s0`, `t1`) and 3D (`s3`, `t0`, `t2`), 385.5 KiB.
 #[derive(Clone)]
 struct Heap {
     s0: Prefix0,
     t1: Box<Prefix1>,
-    points: Box<Points2>,
     s3: Outer,
     t0: Box<Inner2>,
     t2: Box<Inner2>,
@@ -81,12 +79,10 @@ impl TabledPerlin {
             let (mut s0, mut s3) = ([0; 256], [[0; 256]; 2]);
             fill_prefix0(perm, &mut s0);
             fill_prefix1(perm, &mut t1);
-            let mut points = Box::new([[0.0; 3]; 256]);
-            fill_points2(perm, &s0, &mut points);
             fill_outer(perm, &mut s3);
             fill_inner(perm, 0, &mut t0);
             fill_inner(perm, 2, &mut t2);
-            Some(Heap { s0, t1, points, s3, t0, t2 })
+            Some(Heap { s0, t1, s3, t0, t2 })
         };
         Self { noise, heap }
     }
@@ -105,7 +101,7 @@ impl TabledPerlin {
     fn accel(&self) -> Accel<'_> {
         match &self.heap {
             Some(h) => Accel {
-                two: Some(Tables2::new(&h.s0, &h.t1, &h.points)),
+                two: Some(Tables2::new(&h.s0, &h.t1, None)),
                 three: Some(Tables3::new(self.noise.permutation(), &h.s3, &h.t0, &h.t2)),
             },
             None => self.noise.reference_accel(),

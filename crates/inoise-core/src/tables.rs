@@ -25,7 +25,9 @@ pub(crate) type Points2 = [[f64; 3]; 256];
 pub(crate) struct Tables2<'a> {
     s0: &'a Prefix0,
     t1: &'a Prefix1,
-    points: &'a Points2,
+    /// The reference permutation's only: the texel grids, its one reader, take the reference
+    /// tables alone.
+    points: Option<&'a Points2>,
 }
 
 /// Twice component `k` of each 2D gradient, as an integer (components are ±1 and ±½).
@@ -57,7 +59,8 @@ pub(crate) const fn fill_prefix0(perm: &[u8; 256], s0: &mut Prefix0) {
 }
 
 /// Fills `points` for `perm` from its filled `s0`.
-pub(crate) const fn fill_points2(perm: &[u8; 256], s0: &Prefix0, points: &mut Points2) {
+#[cfg(feature = "tables")]
+const fn fill_points2(perm: &[u8; 256], s0: &Prefix0, points: &mut Points2) {
     let mut i = 0;
     while i < 256 {
         let g = grad2(perm[i]);
@@ -73,7 +76,7 @@ pub(crate) const fn fill_prefix1(perm: &[u8; 256], t1: &mut Prefix1) {
 
 impl<'a> Tables2<'a> {
     /// The view of filled tables.
-    pub(crate) const fn new(s0: &'a Prefix0, t1: &'a Prefix1, points: &'a Points2) -> Self {
+    pub(crate) const fn new(s0: &'a Prefix0, t1: &'a Prefix1, points: Option<&'a Points2>) -> Self {
         Self { s0, t1, points }
     }
 
@@ -89,11 +92,10 @@ impl<'a> Tables2<'a> {
         0.5 * f64::from(window(&self.t1[usize::from(y)], start, len))
     }
 
-    /// Entry `i` of [`Points2`]: `Σ_{j<i} g₀(P[j])`, a run from 0 (where [`Self::run0`] is
-    /// the difference of two), and the gradient `g(P[i])`.
+    /// The [`Points2`] table, where these tables have one.
     #[inline(always)]
-    pub(crate) fn point(self, i: u8) -> [f64; 3] {
-        self.points[usize::from(i)]
+    pub(crate) fn points(self) -> Option<&'a Points2> {
+        self.points
     }
 
     /// `Σ_{x<r} g₁(P[(P[x] + y) mod 256])`: a run from 0, where [`Self::run1`] is the
@@ -133,7 +135,7 @@ mod reference {
 /// The tables of [`crate::REFERENCE_PERMUTATION`], built at compile time.
 #[cfg(feature = "tables")]
 pub(crate) const REFERENCE_TABLES2: Tables2<'static> =
-    Tables2::new(&reference::S0, &reference::T1, &reference::POINTS);
+    Tables2::new(&reference::S0, &reference::T1, Some(&reference::POINTS));
 
 /// The 2D box mean from its two axes in O(1), with `perm` the permutation `tables` was built
 /// for: `Σ_{x,y} g₀(H) Ψ̂x Ŵy + g₁(H) Ŵx Ψ̂y`, `H = P[(P[x] + y) mod 256]`, where `Ψ̂` is

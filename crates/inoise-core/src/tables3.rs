@@ -12,7 +12,7 @@
 //! `A0` (interior ones have `Ψ̂x = 0`); its run-by-run term loops over the `y` run.
 //!
 //! Components are ±1 or 0, so every entry is an exact integer (`|T| ≤ 256`, an `i16`), and
-//! each sums to zero over a whole period (`grad.rs`), so windows wrap freely. 256.5 KiB.
+//! each sums to zero over a whole period (`grad.rs`), so windows wrap freely. 257 KiB.
 
 use crate::axis::{AxisWeights, Run, Weight};
 use crate::grad::grad3;

@@ -30,7 +30,7 @@ use crate::fade::{CornerWeights, Fade};
 use crate::grad::grad_of;
 use crate::lattice::split;
 use crate::period::Period;
-use crate::tables::Tables2;
+use crate::tables::{Points2, Tables2};
 use crate::{Fbm, Float, Grid, GridError, Perlin};
 
 /// Texel columns per tile.
@@ -40,15 +40,17 @@ const ROWS: usize = 32;
 /// The largest step, in cells of a layer, that takes the separable sums: a row's sums cover
 /// the lattice columns its tile's texels touch, about `COLUMNS · step` of them, each over the
 /// row's lattice points, so their cost per texel grows with the square of the step. Beyond,
-/// 2D texels on a tabled field take [`Mode::Tabled`], the others the large-box strategies on
-/// the tile's weights, both in constant time per texel.
+/// 2D texels on a tabled field take [`Mode::Tabled`] (or, with both steps of a cell or more,
+/// [`add_summed_layer`] before it), the others the large-box strategies on the tile's
+/// weights, all in constant time per texel.
 const SEPARABLE: f64 = 2.0;
-/// The smallest step, in cells of a layer on both axes, that takes [`Mode::Summed`]. A texel's
-/// mean there is a difference of four corner values divided by its area, so the corner
-/// values' rounding (they are of the size of the tables' prefix sums, at most a few hundred)
-/// is divided by the area too: at a cell or more it stays far below the contract's 1e-12.
+/// The smallest step, in cells of a layer on both axes, that takes [`add_summed_layer`]. A
+/// texel's mean there is a difference of four corner values divided by its area, so the
+/// corner values' rounding is divided by the area too; the values stay within about 5 for the
+/// reference permutation, whose prefix sums stay within 23 (docs/MATH.md §9), so at a cell or
+/// more the error stays of order 1e-15, far below the contract's 1e-12.
 const SUMMED: f64 = 1.0;
-/// The smallest texel width, in cells, that [`Mode::Summed`] takes (coordinates rounded to
+/// The smallest texel width, in cells, that [`add_summed_layer`] takes (coordinates rounded to
 /// `T` may leave a texel narrower than its step); a tile with a narrower one takes the other
 /// modes.
 const SUMMED_WIDTH: f64 = 0.5;
@@ -485,12 +487,13 @@ impl Line {
 /// `Cy(b)` the same along the row. Prefix sums from 0, not from −∞: they differ by a constant
 /// of the column (or row), and the whole periods between sum to zero (docs/MATH.md §4).
 #[inline(always)]
-fn corner_value(perm: &[u8; 256], tables: Tables2<'_>, x: &Line, y: &Line) -> f64 {
+fn corner_value(perm: &[u8; 256], tables: Tables2<'_>, points: &Points2, x: &Line, y: &Line) -> f64 {
     let first = |r: u8| perm[usize::from(r)];
     // The four lattice points as indices `P[x] + y` into the tables' points.
     let (i00, i10) =
         (first(x.residue).wrapping_add(y.residue), first(x.residue.wrapping_add(1)).wrapping_add(y.residue));
-    let [p00, p01, p10, p11] = [i00, i00.wrapping_add(1), i10, i10.wrapping_add(1)].map(|i| tables.point(i));
+    let [p00, p01, p10, p11] =
+        [i00, i00.wrapping_add(1), i10, i10.wrapping_add(1)].map(|i| points[usize::from(i)]);
     let cx0 = p00[0] + (y.w[0] * p00[1] + y.w[1] * p01[1]);
     let cx1 = p10[0] + (y.w[0] * p10[1] + y.w[1] * p11[1]);
     let cy0 = tables.prefix1(y.residue, x.residue) + (x.w[0] * p00[2] + x.w[1] * p10[2]);
@@ -498,10 +501,10 @@ fn corner_value(perm: &[u8; 256], tables: Tables2<'_>, x: &Line, y: &Line) -> f6
     (x.psi[0] * cx0 + x.psi[1] * cx1) + (y.psi[0] * cy0 + y.psi[1] * cy1)
 }
 
-/// Adds a 2D `layer`'s texel means over `tile` to `acc` as [`Mode::Summed`]: each texel's
+/// Adds a 2D `layer`'s texel means over `tile` to `acc` by differences of corner values: each texel's
 /// mean is its four corners' [`corner_value`]s differenced and divided by its area, every
-/// corner shared by the texels around it. Returns `false`, leaving `acc` alone, where a texel
-/// is narrower than [`SUMMED_WIDTH`] (coordinates rounded to `T`, or zero widths where they no
+/// corner shared by the texels around it. Returns `false`, leaving `acc` alone, where the
+/// tables have no [`Points2`] or a texel is narrower than [`SUMMED_WIDTH`] (coordinates rounded to `T`, or zero widths where they no
 /// longer resolve the step): those take the other modes.
 #[inline(never)]
 fn add_summed_layer<T: Float, const D: usize>(
@@ -511,6 +514,7 @@ fn add_summed_layer<T: Float, const D: usize>(
     tables: Tables2<'_>,
     acc: &mut [[f64; COLUMNS]; ROWS],
 ) -> bool {
+    let Some(points) = tables.points() else { return false };
     let fade = layer.field.fade();
     let full = fade.full_cell();
     let line = |axis: usize, i: usize| {
@@ -539,7 +543,7 @@ fn add_summed_layer<T: Float, const D: usize>(
     let perm = layer.field.permutation();
     let corners = |y: &Line, out: &mut [f64; COLUMNS + 1]| {
         for (v, x) in out.iter_mut().zip(&xs).take(tile.cols + 1) {
-            *v = corner_value(perm, tables, x, y);
+            *v = corner_value(perm, tables, points, x, y);
         }
     };
     let (mut below, mut above) = ([0.0; COLUMNS + 1], [0.0; COLUMNS + 1]);

@@ -395,6 +395,9 @@ fn texel_digest() -> u64 {
         ([0.3, -7.7, 2.2], [0.125, 0.37, -0.9]),
         ([1e6 + 0.5, 3.25, -40.0], [1.7, -3.0, 0.5]),
         ([-2.5, 0.75, 9.0], [300.0, 2.5, 11.0]),
+        // Between half a cell and a cell: the row sums, though corner differences would be
+        // accurate there too (this pins where the form changes).
+        ([-3.3, 5.1, 1.0], [0.7, -0.8, 0.6]),
     ];
     for n in fields {
         let f = Fbm::new(n, 4, 2.0, 0.5).unwrap();
@@ -423,7 +426,7 @@ fn texel_grids_give_the_pinned_bits_on_every_platform() {
 }
 
 /// The digest of [`texel_digest`] as of this release (x86-64; aarch64 and wasm32 in CI).
-const PINNED_TEXELS: u64 = 0x5f45_0ff4_2612_b5fe;
+const PINNED_TEXELS: u64 = 0x2cb1_2e94_97b3_cb02;
 
 #[test]
 fn the_field_gives_the_coarse_values_it_always_gave() {

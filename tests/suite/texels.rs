@@ -102,13 +102,13 @@ fn texel_grids_across_tiles_and_past_the_merged_entries() {
 
 #[test]
 fn texels_of_a_cell_or_more_as_corner_differences() {
-    // 2D texels of at least a cell on both axes on the tabled fields (the improved and the
-    // classic permutation) are differences of corner values: near the origin, far from it,
-    // negative steps, whole periods, tiles past the first on both axes; and an 8-octave fBm
-    // at 1/8 cell, whose octaves from the fourth on take that form and the first three the
-    // row sums.
+    // 2D texels of at least a cell on both axes are differences of corner values, from the
+    // reference tables (the improved and the classic permutation) or from sums computed per
+    // tile (a seeded one): near the origin, far from it, negative steps, whole periods, tiles
+    // past the first on both axes; and an 8-octave fBm at 1/8 cell, whose octaves from the
+    // fourth on take that form and the first three the row sums.
     let mut rng = fastrand::Rng::with_seed(3);
-    for n in [Perlin::improved(), Perlin::classic()] {
+    for n in [Perlin::improved(), Perlin::classic(), Perlin::seeded(rng.u64(..))] {
         for (origin, step) in [
             ([0.3, -7.7], [1.0, 1.0]),
             ([rng.f64() * 600.0 - 300.0, rng.f64() * 600.0 - 300.0], [-1.37, 4.5]),

@@ -426,7 +426,7 @@ fn texel_grids_give_the_pinned_bits_on_every_platform() {
 }
 
 /// The digest of [`texel_digest`] as of this release (x86-64; aarch64 and wasm32 in CI).
-const PINNED_TEXELS: u64 = 0x2cb1_2e94_97b3_cb02;
+const PINNED_TEXELS: u64 = 0x78bb_654f_341b_f1fd;
 
 #[test]
 fn the_field_gives_the_coarse_values_it_always_gave() {

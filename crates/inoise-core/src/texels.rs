@@ -27,7 +27,7 @@
 
 use crate::axis::{AxisWeights, Weight};
 use crate::fade::{CornerWeights, Fade};
-use crate::grad::grad_of;
+use crate::grad::{grad_of, grad2};
 use crate::lattice::split;
 use crate::period::Period;
 use crate::tables::{Points2, Tables2};
@@ -287,9 +287,9 @@ fn add_layer<T: Float, const D: usize>(
     sums: &mut RowSums,
 ) {
     let field = layer.field;
-    if let (2, Some(tables), false) = (D, field.reference_accel().two, field.is_periodic_in::<D>())
+    if let (2, false) = (D, field.is_periodic_in::<D>())
         && grid.step().iter().all(|s| s.to_f64().abs() * layer.frequency.abs() >= SUMMED)
-        && add_summed_layer(grid, tile, layer, tables, acc)
+        && add_summed_layer(grid, tile, layer, field.reference_accel().two, acc)
     {
         return;
     }
@@ -325,7 +325,8 @@ fn add_row_sums_layer<T: Float, const D: usize>(
     } else {
         Mode::PerTexel
     };
-    let (columns, needed) = tile_columns(&mode, tile, |c| ends(0, c));
+    let mut columns = [Column::Nan; COLUMNS];
+    let needed = tile_columns(&mode, tile, |c| ends(0, c), &mut columns);
     // Whether every column with finite ends has its entries merged: the separable rows can
     // then take the short loop below, which reads the merged entries only.
     let columns_merged = columns.iter().take(tile.cols).all(|c| !matches!(c, Column::Axis(_)));
@@ -408,15 +409,16 @@ fn add_row_sums_layer<T: Float, const D: usize>(
     }
 }
 
-/// The weights of `tile`'s columns as `mode` reads them, from `ends` of each column's index,
-/// and the lattice columns whose row sums they read.
+/// The weights of `tile`'s columns as `mode` reads them into `columns`, from `ends` of each
+/// column's index; returns the lattice columns whose row sums they read. (Into a slot, not
+/// returned: a returned array of 5 KB was copied.)
 #[inline(always)]
 fn tile_columns(
     mode: &Mode,
     tile: &Tile,
     ends: impl Fn(usize) -> Option<AxisWeights>,
-) -> ([Column; COLUMNS], Residues) {
-    let mut columns = [Column::Nan; COLUMNS];
+    columns: &mut [Column; COLUMNS],
+) -> Residues {
     let mut needed = Residues([0; 4]);
     for (c, column) in columns.iter_mut().enumerate().take(tile.cols) {
         let Some(axis) = ends(tile.col0 + c) else { continue };
@@ -435,7 +437,7 @@ fn tile_columns(
             Mode::PerTexel => Column::Axis(axis),
         };
     }
-    (columns, needed)
+    needed
 }
 
 /// A grid line of a 2D layer as [`corner_value`] needs it: the residue `r` of the cell it
@@ -487,18 +489,110 @@ impl Line {
 /// `Cy(b)` the same along the row. Prefix sums from 0, not from −∞: they differ by a constant
 /// of the column (or row), and the whole periods between sum to zero (docs/MATH.md §4).
 #[inline(always)]
-fn corner_value(perm: &[u8; 256], tables: Tables2<'_>, points: &Points2, x: &Line, y: &Line) -> f64 {
+fn corner_value(perm: &[u8; 256], sums: &impl CornerSums, x: &Line, y: &Line) -> f64 {
     let first = |r: u8| perm[usize::from(r)];
-    // The four lattice points as indices `P[x] + y` into the tables' points.
+    // The four lattice points as indices `P[x] + y` into the points.
     let (i00, i10) =
         (first(x.residue).wrapping_add(y.residue), first(x.residue.wrapping_add(1)).wrapping_add(y.residue));
-    let [p00, p01, p10, p11] =
-        [i00, i00.wrapping_add(1), i10, i10.wrapping_add(1)].map(|i| points[usize::from(i)]);
+    let [p00, p01, p10, p11] = [i00, i00.wrapping_add(1), i10, i10.wrapping_add(1)].map(|i| sums.point(i));
+    let [row0, row1] = sums.row_prefix(y.residue, x.residue);
     let cx0 = p00[0] + (y.w[0] * p00[1] + y.w[1] * p01[1]);
     let cx1 = p10[0] + (y.w[0] * p10[1] + y.w[1] * p11[1]);
-    let cy0 = tables.prefix1(y.residue, x.residue) + (x.w[0] * p00[2] + x.w[1] * p10[2]);
-    let cy1 = tables.prefix1(y.residue.wrapping_add(1), x.residue) + (x.w[0] * p01[2] + x.w[1] * p11[2]);
+    let cy0 = row0 + (x.w[0] * p00[2] + x.w[1] * p10[2]);
+    let cy1 = row1 + (x.w[0] * p01[2] + x.w[1] * p11[2]);
     (x.psi[0] * cx0 + x.psi[1] * cx1) + (y.psi[0] * cy0 + y.psi[1] * cy1)
+}
+
+/// The prefix sums [`corner_value`] reads: from the reference tables, or for any other
+/// permutation computed as a tile's grid lines need them ([`LocalSums`]). Both give the same
+/// exact sums (of halves and ones), so the same bits for the same permutation.
+trait CornerSums {
+    /// Makes the row prefix sums of cell rows `y` and `y + 1` readable: called before the
+    /// corners on each grid line, the lines of a tile in order.
+    fn rows(&mut self, perm: &[u8; 256], y: u8);
+    /// Entry `i` of [`Points2`]: `(Σ_{j<i} g₀(P[j]), g₀(P[i]), g₁(P[i]))`.
+    fn point(&self, i: u8) -> [f64; 3];
+    /// `Σ_{x<r} g₁(P[(P[x] + y') mod 256])` for `y'` = `y` and `y + 1`, `y` the last row given
+    /// to [`Self::rows`].
+    fn row_prefix(&self, y: u8, r: u8) -> [f64; 2];
+}
+
+/// The reference permutation's tables.
+struct TableSums<'a> {
+    tables: Tables2<'a>,
+    points: &'a Points2,
+}
+
+impl CornerSums for TableSums<'_> {
+    #[inline(always)]
+    fn rows(&mut self, _perm: &[u8; 256], _y: u8) {}
+
+    #[inline(always)]
+    fn point(&self, i: u8) -> [f64; 3] {
+        self.points[usize::from(i)]
+    }
+
+    #[inline(always)]
+    fn row_prefix(&self, y: u8, r: u8) -> [f64; 2] {
+        [self.tables.prefix1(y, r), self.tables.prefix1(y.wrapping_add(1), r)]
+    }
+}
+
+/// The sums of a permutation without tables (a seeded field): the column prefix sums built
+/// once per tile and octave (256 additions), the two rows of a grid line when it needs them
+/// (256 additions each, one when the line below shares a row). 6 KB.
+struct LocalSums<'a> {
+    perm: &'a [u8; 256],
+    prefix0: [f64; 256],
+    /// The row prefix sums of cell rows `row` and `row + 1`.
+    rows: [[f64; 256]; 2],
+    row: Option<u8>,
+}
+
+impl<'a> LocalSums<'a> {
+    fn new(perm: &'a [u8; 256]) -> Self {
+        let mut prefix0 = [0.0; 256];
+        let mut sum = 0.0;
+        for (p, &h) in prefix0.iter_mut().zip(perm) {
+            *p = sum;
+            sum += grad2(h)[0];
+        }
+        Self { perm, prefix0, rows: [[0.0; 256]; 2], row: None }
+    }
+
+    /// `out[r] = Σ_{x<r} g₁(P[(P[x] + y) mod 256])`.
+    fn fill_row(perm: &[u8; 256], y: u8, out: &mut [f64; 256]) {
+        let mut sum = 0.0;
+        for (o, &px) in out.iter_mut().zip(perm) {
+            *o = sum;
+            sum += grad2(perm[usize::from(px.wrapping_add(y))])[1];
+        }
+    }
+}
+
+impl CornerSums for LocalSums<'_> {
+    fn rows(&mut self, perm: &[u8; 256], y: u8) {
+        let [first, second] = &mut self.rows;
+        match self.row {
+            Some(r) if r == y => return,
+            Some(r) if r.wrapping_add(1) == y => core::mem::swap(first, second),
+            _ => Self::fill_row(perm, y, first),
+        }
+        Self::fill_row(perm, y.wrapping_add(1), second);
+        self.row = Some(y);
+    }
+
+    #[inline(always)]
+    fn point(&self, i: u8) -> [f64; 3] {
+        let g = grad2(self.perm[usize::from(i)]);
+        [self.prefix0[usize::from(i)], g[0], g[1]]
+    }
+
+    #[inline(always)]
+    fn row_prefix(&self, _y: u8, r: u8) -> [f64; 2] {
+        let [first, second] = &self.rows;
+        [first[usize::from(r)], second[usize::from(r)]]
+    }
 }
 
 /// Adds a 2D `layer`'s texel means over `tile` to `acc` by differences of corner values: each texel's
@@ -511,10 +605,36 @@ fn add_summed_layer<T: Float, const D: usize>(
     grid: &Grid<T, D>,
     tile: &Tile,
     layer: &Layer<'_, D>,
-    tables: Tables2<'_>,
+    tables: Option<Tables2<'_>>,
     acc: &mut [[f64; COLUMNS]; ROWS],
 ) -> bool {
-    let Some(points) = tables.points() else { return false };
+    match tables.and_then(|t| Some(TableSums { tables: t, points: t.points()? })) {
+        Some(mut sums) => add_summed_layer_with(grid, tile, layer, &mut sums, acc),
+        None => add_summed_layer_local(grid, tile, layer, acc),
+    }
+}
+
+/// [`add_summed_layer`] for a permutation without tables, in a frame of its own (the sums
+/// are 6 KB).
+#[inline(never)]
+fn add_summed_layer_local<T: Float, const D: usize>(
+    grid: &Grid<T, D>,
+    tile: &Tile,
+    layer: &Layer<'_, D>,
+    acc: &mut [[f64; COLUMNS]; ROWS],
+) -> bool {
+    add_summed_layer_with(grid, tile, layer, &mut LocalSums::new(layer.field.permutation()), acc)
+}
+
+/// [`add_summed_layer`] on `sums`.
+#[inline(always)]
+fn add_summed_layer_with<T: Float, const D: usize>(
+    grid: &Grid<T, D>,
+    tile: &Tile,
+    layer: &Layer<'_, D>,
+    sums: &mut impl CornerSums,
+    acc: &mut [[f64; COLUMNS]; ROWS],
+) -> bool {
     let fade = layer.field.fade();
     let full = fade.full_cell();
     let line = |axis: usize, i: usize| {
@@ -541,9 +661,10 @@ fn add_summed_layer<T: Float, const D: usize>(
         }
     }
     let perm = layer.field.permutation();
-    let corners = |y: &Line, out: &mut [f64; COLUMNS + 1]| {
+    let mut corners = |y: &Line, out: &mut [f64; COLUMNS + 1]| {
+        sums.rows(perm, y.residue);
         for (v, x) in out.iter_mut().zip(&xs).take(tile.cols + 1) {
-            *v = corner_value(perm, tables, points, x, y);
+            *v = corner_value(perm, &*sums, x, y);
         }
     };
     let (mut below, mut above) = ([0.0; COLUMNS + 1], [0.0; COLUMNS + 1]);

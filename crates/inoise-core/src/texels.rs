@@ -14,14 +14,16 @@
 //! of its `x` interval. The weights are [`AxisWeights`], the large-box path's own (any size,
 //! whole periods dropped, periodic fields folded), so any grid can be summed this way; texels
 //! of more than [`SEPARABLE`] cells take cheaper forms ([`Mode`]). 2D texels of a cell or
-//! more on a field with prefix-sum tables are differences of corner values instead
-//! ([`add_summed_layer`], docs/MATH.md §9): each grid corner's integral from −∞, shared by
-//! the four texels around it.
+//! more (period 256) are differences of corner values instead ([`add_summed_layer`],
+//! docs/MATH.md §9): each grid corner's integral from −∞, shared by the four texels around
+//! it, from the reference tables or, for another permutation, prefix sums computed per tile.
 //!
 //! The texels are taken in tiles of [`COLUMNS`] × [`ROWS`]: a tile's column weights (or grid
 //! lines) are computed once per octave and its sums kept in `f64` across the octaves, on the
-//! stack: about 12 KB for the tile's sums and the row sums, and 7 KB more for either form's
-//! weights (the large-box strategies of [`Mode::PerTexel`] add what they need). Smaller tiles
+//! stack: 12.5 KB for the tile's sums and the row sums, and 7–9 KB more for either form's
+//! weights and lines, 13 KB for the corner form on a permutation without tables: about 21 KB
+//! in all, 26 KB on a seeded field (the large-box strategies of [`Mode::PerTexel`] add what
+//! they need). Smaller tiles
 //! spent a third of an fBm's time on the per-tile weights. The sums run in another order
 //! than the pointwise functions', so results agree with them to rounding, not to the bit.
 
@@ -751,7 +753,7 @@ macro_rules! perlin_grids {
     ($(($name:ident, $d:literal, $pointwise:ident)),*) => {
         impl Perlin {
             $(
-                #[doc = concat!("[`", stringify!($pointwise), "`](Self::", stringify!($pointwise), ") over every texel of `grid` ([`Grid::cells`]) into `out`, in the grid's order, computed separably: each row's sums are shared by its texels, so a texel of up to 2 cells costs a few multiply-adds once its row's are done; in 2D on the reference permutation with period 256, a texel of a cell or more is the difference of its four corners' integrals, each shared by the texels around it (docs/MATH.md §9).\n\nThe values agree with the texel-by-texel `", stringify!($pointwise), "` to rounding (well within the accuracy contract's 1e-12 in `f64`; in `f32` the same value or a neighbour), for any grid, field and origin (a texel with a coordinate that is not finite is NaN); the same on every platform. No allocation.\n\n# Errors\n[`GridError::OutputLength`] if `out.len() != grid.len()`.\n\n```\nuse inoise_core::{Grid, Perlin};\nlet n = Perlin::improved();\nlet grid = Grid::new([0.3f64; ", stringify!($d), "], [0.125; ", stringify!($d), "], [9; ", stringify!($d), "])?;\nlet mut out = vec![0.0; grid.len()];\nn.", stringify!($name), "(&grid, &mut out)?;\nfor ((lo, hi), v) in grid.cells().zip(&out) {\n    assert!((v - n.", stringify!($pointwise), "(lo, hi)).abs() < 1e-12);\n}\n# Ok::<(), inoise_core::GridError>(())\n```")]
+                #[doc = concat!("[`", stringify!($pointwise), "`](Self::", stringify!($pointwise), ") over every texel of `grid` ([`Grid::cells`]) into `out`, in the grid's order, computed separably: each row's sums are shared by its texels, so a texel of up to 2 cells costs a few multiply-adds once its row's are done; in 2D with period 256, a texel of a cell or more is the difference of its four corners' integrals, each shared by the texels around it (docs/MATH.md §9).\n\nThe values agree with the texel-by-texel `", stringify!($pointwise), "` to rounding (well within the accuracy contract's 1e-12 in `f64`; in `f32` the same value or a neighbour), for any grid, field and origin (a texel with a coordinate that is not finite is NaN); the same on every platform. No allocation.\n\n# Errors\n[`GridError::OutputLength`] if `out.len() != grid.len()`.\n\n```\nuse inoise_core::{Grid, Perlin};\nlet n = Perlin::improved();\nlet grid = Grid::new([0.3f64; ", stringify!($d), "], [0.125; ", stringify!($d), "], [9; ", stringify!($d), "])?;\nlet mut out = vec![0.0; grid.len()];\nn.", stringify!($name), "(&grid, &mut out)?;\nfor ((lo, hi), v) in grid.cells().zip(&out) {\n    assert!((v - n.", stringify!($pointwise), "(lo, hi)).abs() < 1e-12);\n}\n# Ok::<(), inoise_core::GridError>(())\n```")]
                 pub fn $name<T: Float>(&self, grid: &Grid<T, $d>, out: &mut [T]) -> Result<(), GridError> {
                     texel_means(grid, out, &|visit| {
                         visit(&Layer { field: self, frequency: 1.0, shift: [0.0; $d], amplitude: 1.0 });

@@ -8,9 +8,8 @@
 //! [`Fbm::fbm3`] and for the derivatives, points and texels. The texel means (`inoise2`,
 //! `inoise3`, `ifbm2`, `ifbm3`) are the scalar core's separable sums
 //! ([`Perlin::inoise2_grid`], [`Fbm::ifbm2_grid`] and the 3D ones), which share each row's
-//! sums between its texels (and, for 2D texels of a cell or more on the reference
-//! permutation with period 256, each grid corner's integral between the four texels around
-//! it): the same bits on every backend and platform, within
+//! sums between its texels (and, for 2D texels of a cell or more with period 256, each grid
+//! corner's integral between the four texels around it): the same bits on every backend and platform, within
 //! `inoise_core::testing::tolerance::MEAN_F64` of `n.inoise3(lo, hi)` for the `k`-th texel
 //! `(lo, hi)` of [`Grid::cells`] in `f64` (in `f32`, that value or a neighbour). Each
 //! function panics only if an output slice's length is not the grid's.

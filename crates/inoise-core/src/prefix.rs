@@ -26,14 +26,20 @@ pub(crate) const fn fill_row(perm: &[u8; 256], comp: &[i16; 256], row: &mut Row)
 pub(crate) const fn fill_rows(perm: &[u8; 256], comp: &[i16; 256], rows: &mut Rows) {
     let mut y = 0;
     while y < 256 {
-        rows[y][0] = 0;
-        let mut r = 1;
-        while r < 256 {
-            let h = perm[(perm[r - 1] as usize + y) & 255];
-            rows[y][r] = rows[y][r - 1] + comp[h as usize];
-            r += 1;
-        }
+        #[allow(clippy::cast_possible_truncation)] // y < 256
+        fill_row_at(perm, comp, y as u8, &mut rows[y]);
         y += 1;
+    }
+}
+
+/// Row `y` of [`fill_rows`]: `row[r] = Σ_{i<r} comp[P[(P[i] + y) mod 256]]`.
+pub(crate) const fn fill_row_at(perm: &[u8; 256], comp: &[i16; 256], y: u8, row: &mut Row) {
+    row[0] = 0;
+    let mut r = 1;
+    while r < 256 {
+        let h = perm[(perm[r - 1] as usize + y as usize) & 255];
+        row[r] = row[r - 1] + comp[h as usize];
+        r += 1;
     }
 }
 

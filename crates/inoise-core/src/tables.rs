@@ -7,7 +7,7 @@
 
 use crate::axis::AxisWeights;
 use crate::grad::grad2;
-use crate::prefix::{Row, Rows, fill_row, fill_rows, window};
+use crate::prefix::{Row, Rows, fill_row, fill_row_at, fill_rows, window};
 
 /// `s0[r] = Σ_{i<r} 2·g₀(P[i])`, one entry per residue.
 pub(crate) type Prefix0 = Row;
@@ -67,6 +67,12 @@ const fn fill_points2(perm: &[u8; 256], s0: &Prefix0, points: &mut Points2) {
         points[i] = [0.5 * s0[i] as f64, g[0], g[1]];
         i += 1;
     }
+}
+
+/// Fills row `y` of `t1` for `perm` alone (for a permutation without tables, the rows it
+/// needs).
+pub(crate) const fn fill_prefix1_row(perm: &[u8; 256], y: u8, row: &mut Row) {
+    fill_row_at(perm, &TWICE[1], y, row);
 }
 
 /// Fills `t1` for `perm` in place.

@@ -21,8 +21,8 @@
 //! The texels are taken in tiles of [`COLUMNS`] × [`ROWS`]: a tile's column weights (or grid
 //! lines) are computed once per octave and its sums kept in `f64` across the octaves, on the
 //! stack: 12.5 KB for the tile's sums and the row sums, and 7–9 KB more for either form's
-//! weights and lines, 13 KB for the corner form on a permutation without tables: about 21 KB
-//! in all, 26 KB on a seeded field (the large-box strategies of [`Mode::PerTexel`] add what
+//! weights and lines (the corner form on a permutation without tables computing its 1.5 KB
+//! of prefix sums too): about 21 KB in all (the large-box strategies of [`Mode::PerTexel`] add what
 //! they need). Smaller tiles
 //! spent a third of an fBm's time on the per-tile weights. The sums run in another order
 //! than the pointwise functions', so results agree with them to rounding, not to the bit.
@@ -32,7 +32,8 @@ use crate::fade::{CornerWeights, Fade};
 use crate::grad::{grad_of, grad2};
 use crate::lattice::split;
 use crate::period::Period;
-use crate::tables::{Points2, Tables2};
+use crate::prefix::Row;
+use crate::tables::{Points2, Prefix0, Tables2, fill_prefix0, fill_prefix1_row};
 use crate::{Fbm, Float, Grid, GridError, Perlin};
 
 /// Texel columns per tile.
@@ -511,7 +512,7 @@ fn corner_value(perm: &[u8; 256], sums: &impl CornerSums, x: &Line, y: &Line) ->
 trait CornerSums {
     /// Makes the row prefix sums of cell rows `y` and `y + 1` readable: called before the
     /// corners on each grid line, the lines of a tile in order.
-    fn rows(&mut self, perm: &[u8; 256], y: u8);
+    fn rows(&mut self, y: u8);
     /// Entry `i` of [`Points2`]: `(Σ_{j<i} g₀(P[j]), g₀(P[i]), g₁(P[i]))`.
     fn point(&self, i: u8) -> [f64; 3];
     /// `Σ_{x<r} g₁(P[(P[x] + y') mod 256])` for `y'` = `y` and `y + 1`, `y` the last row given
@@ -527,7 +528,7 @@ struct TableSums<'a> {
 
 impl CornerSums for TableSums<'_> {
     #[inline(always)]
-    fn rows(&mut self, _perm: &[u8; 256], _y: u8) {}
+    fn rows(&mut self, _y: u8) {}
 
     #[inline(always)]
     fn point(&self, i: u8) -> [f64; 3] {
@@ -540,60 +541,48 @@ impl CornerSums for TableSums<'_> {
     }
 }
 
-/// The sums of a permutation without tables (a seeded field): the column prefix sums built
-/// once per tile and octave (256 additions), the two rows of a grid line when it needs them
-/// (256 additions each, one when the line below shares a row). 6 KB.
+/// The sums of a permutation without tables (a seeded field), as the tables hold them
+/// (twice the sums, as integers): the column prefix sums built once per tile and octave, the
+/// two rows of a grid line when it needs them (one when the line below shares a row), 256
+/// additions each. 1.5 KB.
 struct LocalSums<'a> {
     perm: &'a [u8; 256],
-    prefix0: [f64; 256],
-    /// The row prefix sums of cell rows `row` and `row + 1`.
-    rows: [[f64; 256]; 2],
+    prefix0: Prefix0,
+    /// The rows of `t1` for cell rows `row` and `row + 1`.
+    rows: [Row; 2],
     row: Option<u8>,
 }
 
 impl<'a> LocalSums<'a> {
     fn new(perm: &'a [u8; 256]) -> Self {
-        let mut prefix0 = [0.0; 256];
-        let mut sum = 0.0;
-        for (p, &h) in prefix0.iter_mut().zip(perm) {
-            *p = sum;
-            sum += grad2(h)[0];
-        }
-        Self { perm, prefix0, rows: [[0.0; 256]; 2], row: None }
-    }
-
-    /// `out[r] = Σ_{x<r} g₁(P[(P[x] + y) mod 256])`.
-    fn fill_row(perm: &[u8; 256], y: u8, out: &mut [f64; 256]) {
-        let mut sum = 0.0;
-        for (o, &px) in out.iter_mut().zip(perm) {
-            *o = sum;
-            sum += grad2(perm[usize::from(px.wrapping_add(y))])[1];
-        }
+        let mut prefix0 = [0; 256];
+        fill_prefix0(perm, &mut prefix0);
+        Self { perm, prefix0, rows: [[0; 256]; 2], row: None }
     }
 }
 
 impl CornerSums for LocalSums<'_> {
-    fn rows(&mut self, perm: &[u8; 256], y: u8) {
+    fn rows(&mut self, y: u8) {
         let [first, second] = &mut self.rows;
         match self.row {
             Some(r) if r == y => return,
             Some(r) if r.wrapping_add(1) == y => core::mem::swap(first, second),
-            _ => Self::fill_row(perm, y, first),
+            _ => fill_prefix1_row(self.perm, y, first),
         }
-        Self::fill_row(perm, y.wrapping_add(1), second);
+        fill_prefix1_row(self.perm, y.wrapping_add(1), second);
         self.row = Some(y);
     }
 
     #[inline(always)]
     fn point(&self, i: u8) -> [f64; 3] {
         let g = grad2(self.perm[usize::from(i)]);
-        [self.prefix0[usize::from(i)], g[0], g[1]]
+        [0.5 * f64::from(self.prefix0[usize::from(i)]), g[0], g[1]]
     }
 
     #[inline(always)]
     fn row_prefix(&self, _y: u8, r: u8) -> [f64; 2] {
         let [first, second] = &self.rows;
-        [first[usize::from(r)], second[usize::from(r)]]
+        [0.5 * f64::from(first[usize::from(r)]), 0.5 * f64::from(second[usize::from(r)])]
     }
 }
 
@@ -616,8 +605,7 @@ fn add_summed_layer<T: Float, const D: usize>(
     }
 }
 
-/// [`add_summed_layer`] for a permutation without tables, in a frame of its own (the sums
-/// are 6 KB).
+/// [`add_summed_layer`] for a permutation without tables, in a frame of its own.
 #[inline(never)]
 fn add_summed_layer_local<T: Float, const D: usize>(
     grid: &Grid<T, D>,
@@ -664,7 +652,7 @@ fn add_summed_layer_with<T: Float, const D: usize>(
     }
     let perm = layer.field.permutation();
     let mut corners = |y: &Line, out: &mut [f64; COLUMNS + 1]| {
-        sums.rows(perm, y.residue);
+        sums.rows(y.residue);
         for (v, x) in out.iter_mut().zip(&xs).take(tile.cols + 1) {
             *v = corner_value(perm, &*sums, x, y);
         }

@@ -138,7 +138,8 @@ fn filtered(scene: &Scene) -> Vec<f64> {
         let (columns, footprints) = scene.row_footprints(y);
         values.resize(footprints.len(), 0.0);
         grads.resize(footprints.len(), [0.0; 2]);
-        inoise::simd::batch::ifbm2_footprint_deriv(scene.fbm(), &footprints, &mut values, &mut grads);
+        inoise::simd::batch::ifbm2_footprint_deriv(scene.fbm(), &footprints, &mut values, &mut grads)
+            .expect("one value and gradient per footprint");
         for (&x, g) in columns.iter().zip(&grads) {
             if scene.texture_point(x as f64 + 0.5, y as f64 + 0.5).is_some() {
                 row[x] = shade(*g);

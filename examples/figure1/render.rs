@@ -167,7 +167,8 @@ impl Scene {
         for (y, row) in values.chunks_mut(self.width).enumerate() {
             let (columns, footprints) = self.row_footprints(y);
             means.resize(footprints.len(), 0.0);
-            inoise::simd::batch::ifbm2_footprint(&self.fbm, &footprints, &mut means);
+            inoise::simd::batch::ifbm2_footprint(&self.fbm, &footprints, &mut means)
+                .expect("one mean per footprint");
             for (&x, &m) in columns.iter().zip(&means) {
                 row[x] = m;
             }

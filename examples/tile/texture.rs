@@ -59,7 +59,7 @@ impl Spec {
     pub fn box_filtered(&self, fbm: &Fbm) -> Result<Vec<f64>, String> {
         let grid = self.grid()?;
         let mut out = vec![0.0; grid.len()];
-        inoise::simd::grid::ifbm2(fbm, &grid, &mut out);
+        inoise::simd::grid::ifbm2(fbm, &grid, &mut out).map_err(|e| e.to_string())?;
         Ok(out)
     }
 

@@ -468,7 +468,7 @@ fn batches_give_the_scalar_bits_on_periodic_fields() {
         let batch = Batch::new(&n);
         let pts: Vec<[f64; 2]> = lo.iter().map(|p| [p[0], p[1]]).collect();
         let mut out = vec![0.0; len];
-        batch.noise2(&pts, &mut out);
+        batch.noise2(&pts, &mut out).unwrap();
         for (o, p) in out.iter().zip(&pts) {
             assert_eq!(o.to_bits(), n.noise2(*p).to_bits());
         }

@@ -10,7 +10,7 @@
 
 use inoise::simd::wide::{f32x4, f32x8, f64x4, f64x8};
 use inoise::simd::{Backend, Batch, batch};
-use inoise::{Fbm, Perlin};
+use inoise::{Fbm, LengthError, Perlin};
 use inoise_props::{batches_agree, fbm_batches_agree, lanes_agree, slope_batches_agree, supported_backends};
 use proptest::prelude::*;
 
@@ -204,8 +204,8 @@ fn inoise_simd_chooses_the_active_backend() {
     let n = Perlin::improved();
     let pts = [[0.3f64, 0.7, 1.9], [f64::NAN, 0.0, 0.0], [1e300, 2.0, 3.0]];
     let (mut a, mut b) = ([0.0; 3], [0.0; 3]);
-    batch::noise3(&n, &pts, &mut a);
-    Batch::with_backend(&n, active).expect("active is supported").noise3(&pts, &mut b);
+    batch::noise3(&n, &pts, &mut a).unwrap();
+    Batch::with_backend(&n, active).expect("active is supported").noise3(&pts, &mut b).unwrap();
     assert_eq!(a.map(f64::to_bits), b.map(f64::to_bits));
 }
 
@@ -286,19 +286,51 @@ fn backends_have_their_names_and_refuse_when_unsupported() {
     assert_eq!(Backend::detected(), Backend::Neon);
 }
 
+/// A sentinel no noise function returns: an output still holding it was not written.
+const UNWRITTEN: f64 = 1234.5;
+
 #[test]
-#[should_panic(expected = "input has 3 elements but output has 2")]
-fn mismatched_lengths_panic_with_a_message() {
-    let mut out = [0.0f64; 2];
-    batch::noise2(&Perlin::improved(), &[[0.0, 0.0]; 3], &mut out);
+fn mismatched_lengths_are_an_error_and_write_nothing() {
+    let n = Perlin::improved();
+    let mut out = [UNWRITTEN; 2];
+    let err = batch::noise2(&n, &[[0.25, 0.5]; 3], &mut out).unwrap_err();
+    assert_eq!(err, LengthError { argument: "out", expected: 3, found: 2 });
+    assert_eq!(err.to_string(), "`out` has 2 elements, expected 3 (one per input element)");
+    assert_eq!(out, [UNWRITTEN; 2]);
+    // Boxes: `hi` is checked against `lo` before `out`.
+    let err = batch::inoise3(&n, &[[0.25; 3]; 2], &[[0.5; 3]; 1], &mut out).unwrap_err();
+    assert_eq!(err, LengthError { argument: "hi", expected: 2, found: 1 });
+    let err = batch::inoise3(&n, &[[0.25; 3]; 3], &[[0.5; 3]; 3], &mut out).unwrap_err();
+    assert_eq!(err, LengthError { argument: "out", expected: 3, found: 2 });
+    // With gradients, each output slice on its own.
+    let (mut v, mut g) = ([UNWRITTEN; 2], [[UNWRITTEN; 2]; 1]);
+    let err = batch::noise2_deriv(&n, &[[0.25, 0.5]; 2], &mut v, &mut g).unwrap_err();
+    assert_eq!(err, LengthError { argument: "grads", expected: 2, found: 1 });
+    assert_eq!((v, g), ([UNWRITTEN; 2], [[UNWRITTEN; 2]; 1]));
+    let f = inoise::Fbm::new(n, 4, 2.0, 0.5).unwrap();
+    let err = batch::ifbm2_deriv(&f, &[[0.25; 2]; 1], &[[0.5; 2]; 1], &mut v, &mut g).unwrap_err();
+    assert_eq!(err, LengthError { argument: "values", expected: 1, found: 2 });
+    assert_eq!(v, [UNWRITTEN; 2]);
+    // On a fixed backend too.
+    let err = Batch::with_backend(&n, Backend::Scalar).unwrap().noise1(&[0.5f64; 4], &mut out).unwrap_err();
+    assert_eq!(err, LengthError { argument: "out", expected: 4, found: 2 });
+    assert_eq!(out, [UNWRITTEN; 2]);
 }
 
 #[test]
-#[should_panic(expected = "grid::inoise3: the grid has 8 elements but the output has 7")]
-fn grids_panic_on_an_output_of_another_length() {
+fn grids_refuse_an_output_of_another_length_and_write_nothing() {
+    let n = Perlin::improved();
     let grid = inoise::Grid::new([0.0f32; 3], [0.5; 3], [2, 2, 2]).unwrap();
-    let mut out = [0.0f32; 7];
-    inoise::simd::grid::inoise3(&Perlin::improved(), &grid, &mut out);
+    let mut out = [UNWRITTEN as f32; 7];
+    let err = inoise::simd::grid::inoise3(&n, &grid, &mut out).unwrap_err();
+    assert_eq!(err, inoise::GridError::OutputLength { expected: 8, found: 7 });
+    assert_eq!(out, [UNWRITTEN as f32; 7]);
+    // The core's grid method reports the same error.
+    assert_eq!(n.inoise3_grid(&grid, &mut out), Err(err));
+    let (mut v, mut g) = ([UNWRITTEN as f32; 8], [[UNWRITTEN as f32; 3]; 9]);
+    let err = inoise::simd::grid::noise3_deriv(&n, &grid, &mut v, &mut g).unwrap_err();
+    assert_eq!(err, inoise::GridError::OutputLength { expected: 8, found: 9 });
+    assert_eq!(v, [UNWRITTEN as f32; 8]);
 }
 
 /// Every grid function against the pointwise functions on every backend, bit for bit (the
@@ -411,11 +443,11 @@ fn footprint_batches_give_the_scalar_bits_on_every_backend() {
             vec![0.0; quads.len()],
             vec![0.0; quads.len()],
         );
-        Batch::with_backend(&n, b).unwrap().inoise2_footprint(&fp2, &mut a);
-        Batch::with_backend(&n, b).unwrap().inoise3_footprint(&fp3, &mut a3);
-        Batch::with_backend(&n, b).unwrap().inoise2_footprint(&fp2f, &mut af);
-        Batch::with_backend(&f, b).unwrap().ifbm2_footprint(&fp2, &mut fa);
-        Batch::with_backend(&f, b).unwrap().ifbm3_footprint(&fp3, &mut fa3);
+        Batch::with_backend(&n, b).unwrap().inoise2_footprint(&fp2, &mut a).unwrap();
+        Batch::with_backend(&n, b).unwrap().inoise3_footprint(&fp3, &mut a3).unwrap();
+        Batch::with_backend(&n, b).unwrap().inoise2_footprint(&fp2f, &mut af).unwrap();
+        Batch::with_backend(&f, b).unwrap().ifbm2_footprint(&fp2, &mut fa).unwrap();
+        Batch::with_backend(&f, b).unwrap().ifbm3_footprint(&fp3, &mut fa3).unwrap();
         let want: Vec<f64> = fp2.iter().map(|fp| n.inoise2_footprint(fp)).collect();
         assert_eq!(bits(&a), bits(&want), "{b}: inoise2_footprint");
         let want: Vec<f64> = fp3.iter().map(|fp| n.inoise3_footprint(fp)).collect();
@@ -428,7 +460,7 @@ fn footprint_batches_give_the_scalar_bits_on_every_backend() {
         assert_eq!(bits(&fa3), bits(&want), "{b}: ifbm3_footprint");
         // Gradients: values and every component, f64 and f32.
         let (mut v, mut g) = (vec![0.0; quads.len()], vec![[0.0; 2]; quads.len()]);
-        Batch::with_backend(&n, b).unwrap().inoise2_footprint_deriv(&fp2, &mut v, &mut g);
+        Batch::with_backend(&n, b).unwrap().inoise2_footprint_deriv(&fp2, &mut v, &mut g).unwrap();
         for (k, fp) in fp2.iter().enumerate() {
             let (wv, wg) = n.inoise2_footprint_deriv(fp);
             assert_eq!(
@@ -437,7 +469,7 @@ fn footprint_batches_give_the_scalar_bits_on_every_backend() {
                 "{b}: inoise2_footprint_deriv {k}"
             );
         }
-        Batch::with_backend(&f, b).unwrap().ifbm2_footprint_deriv(&fp2, &mut v, &mut g);
+        Batch::with_backend(&f, b).unwrap().ifbm2_footprint_deriv(&fp2, &mut v, &mut g).unwrap();
         for (k, fp) in fp2.iter().enumerate() {
             let (wv, wg) = f.ifbm2_footprint_deriv(fp);
             assert_eq!(
@@ -447,7 +479,7 @@ fn footprint_batches_give_the_scalar_bits_on_every_backend() {
             );
         }
         let (mut v32, mut g32) = (vec![0.0f32; quads.len()], vec![[0.0f32; 2]; quads.len()]);
-        Batch::with_backend(&f, b).unwrap().ifbm2_footprint_deriv(&fp2f, &mut v32, &mut g32);
+        Batch::with_backend(&f, b).unwrap().ifbm2_footprint_deriv(&fp2f, &mut v32, &mut g32).unwrap();
         for (k, fp) in fp2f.iter().enumerate() {
             let (wv, wg) = f.ifbm2_footprint_deriv(fp);
             assert_eq!(
@@ -459,14 +491,16 @@ fn footprint_batches_give_the_scalar_bits_on_every_backend() {
     }
     // The free functions take the active backend.
     let mut free = vec![0.0; quads.len()];
-    batch::inoise2_footprint(&n, &fp2, &mut free);
+    batch::inoise2_footprint(&n, &fp2, &mut free).unwrap();
     let want: Vec<f64> = fp2.iter().map(|fp| n.inoise2_footprint(fp)).collect();
     assert_eq!(bits(&free), bits(&want));
 }
 
 #[test]
-#[should_panic(expected = "inoise2_footprint: input has 2 elements but output has 1")]
-fn footprint_batches_panic_on_an_output_of_another_length() {
-    let fp = inoise::Footprint::from_corners([[0.0f64, 0.0]; 4]);
-    batch::inoise2_footprint(&Perlin::improved(), &[fp; 2], &mut [0.0; 1]);
+fn footprint_batches_refuse_an_output_of_another_length_and_write_nothing() {
+    let fp = inoise::Footprint::from_corners([[0.0f64, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]);
+    let mut out = [UNWRITTEN; 1];
+    let err = batch::inoise2_footprint(&Perlin::improved(), &[fp; 2], &mut out).unwrap_err();
+    assert_eq!(err, LengthError { argument: "out", expected: 2, found: 1 });
+    assert_eq!(out, [UNWRITTEN; 1]);
 }

@@ -282,16 +282,16 @@ fn batches_agree_in<T: inoise::simd::batch::BatchFloat>(
         ($d:literal, $noise:ident, $inoise:ident) => {{
             let a: Vec<[T; $d]> = l.iter().map(|p| first::<T, $d>(*p)).collect();
             let b: Vec<[T; $d]> = h.iter().map(|p| first::<T, $d>(*p)).collect();
-            batch.$noise(&a, &mut out);
+            batch.$noise(&a, &mut out).map_err(|e| e.to_string())?;
             check(stringify!($noise), &out, &|i| n.$noise(a[i]))?;
-            batch.$inoise(&a, &b, &mut out);
+            batch.$inoise(&a, &b, &mut out).map_err(|e| e.to_string())?;
             check(stringify!($inoise), &out, &|i| n.$inoise(a[i], b[i]))?;
         }};
     }
     let (a, b): (Vec<T>, Vec<T>) = l.iter().zip(&h).map(|(p, q)| (p[0], q[0])).unzip();
-    batch.noise1(&a, &mut out);
+    batch.noise1(&a, &mut out).map_err(|e| e.to_string())?;
     check("noise1", &out, &|i| n.noise1(a[i]))?;
-    batch.inoise1(&a, &b, &mut out);
+    batch.inoise1(&a, &b, &mut out).map_err(|e| e.to_string())?;
     check("inoise1", &out, &|i| n.inoise1(a[i], b[i]))?;
     dim!(2, noise2, inoise2);
     dim!(3, noise3, inoise3);
@@ -330,16 +330,16 @@ pub fn fbm_batches_agree(
         ($d:literal, $fbm:ident, $ifbm:ident) => {{
             let a: Vec<[f64; $d]> = lo[..len].iter().map(|p| first::<f64, $d>(*p)).collect();
             let b: Vec<[f64; $d]> = hi[..len].iter().map(|p| first::<f64, $d>(*p)).collect();
-            batch.$fbm(&a, &mut out);
+            batch.$fbm(&a, &mut out).map_err(|e| e.to_string())?;
             check(stringify!($fbm), &out, &|i| fbm.$fbm(a[i]))?;
-            batch.$ifbm(&a, &b, &mut out);
+            batch.$ifbm(&a, &b, &mut out).map_err(|e| e.to_string())?;
             check(stringify!($ifbm), &out, &|i| fbm.$ifbm(a[i], b[i]))?;
         }};
     }
     let (a, b): (Vec<f64>, Vec<f64>) = lo[..len].iter().zip(&hi[..len]).map(|(p, q)| (p[0], q[0])).unzip();
-    batch.fbm1(&a, &mut out);
+    batch.fbm1(&a, &mut out).map_err(|e| e.to_string())?;
     check("fbm1", &out, &|i| fbm.fbm1(a[i]))?;
-    batch.ifbm1(&a, &b, &mut out);
+    batch.ifbm1(&a, &b, &mut out).map_err(|e| e.to_string())?;
     check("ifbm1", &out, &|i| fbm.ifbm1(a[i], b[i]))?;
     dim!(2, fbm2, ifbm2);
     dim!(3, fbm3, ifbm3);
@@ -382,28 +382,28 @@ pub fn slope_batches_agree(
             let a: Vec<[f64; $d]> = lo.iter().map(|p| first::<f64, $d>(*p)).collect();
             let b: Vec<[f64; $d]> = hi.iter().map(|p| first::<f64, $d>(*p)).collect();
             let mut grads = vec![[0.0f64; $d]; len];
-            batch.$noise(&a, &mut values, &mut grads);
+            batch.$noise(&a, &mut values, &mut grads).map_err(|e| e.to_string())?;
             for i in 0..len {
                 let (v, g) = n.$noise(a[i]);
                 if !agree((values[i], &grads[i]), (v, &g)) {
                     return Err(fail(stringify!($noise), i, (values[i], &grads[i]), (v, &g)));
                 }
             }
-            batch.$inoise(&a, &b, &mut values, &mut grads);
+            batch.$inoise(&a, &b, &mut values, &mut grads).map_err(|e| e.to_string())?;
             for i in 0..len {
                 let (v, g) = n.$inoise(a[i], b[i]);
                 if !agree((values[i], &grads[i]), (v, &g)) {
                     return Err(fail(stringify!($inoise), i, (values[i], &grads[i]), (v, &g)));
                 }
             }
-            fbatch.$fbm(&a, &mut values, &mut grads);
+            fbatch.$fbm(&a, &mut values, &mut grads).map_err(|e| e.to_string())?;
             for i in 0..len {
                 let (v, g) = fbm.$fbm(a[i]);
                 if !agree((values[i], &grads[i]), (v, &g)) {
                     return Err(fail(stringify!($fbm), i, (values[i], &grads[i]), (v, &g)));
                 }
             }
-            fbatch.$ifbm(&a, &b, &mut values, &mut grads);
+            fbatch.$ifbm(&a, &b, &mut values, &mut grads).map_err(|e| e.to_string())?;
             for i in 0..len {
                 let (v, g) = fbm.$ifbm(a[i], b[i]);
                 if !agree((values[i], &grads[i]), (v, &g)) {
@@ -414,14 +414,14 @@ pub fn slope_batches_agree(
     }
     let (a, b): (Vec<f64>, Vec<f64>) = lo.iter().zip(hi).map(|(p, q)| (p[0], q[0])).unzip();
     let mut grads = vec![0.0f64; len];
-    batch.noise1_deriv(&a, &mut values, &mut grads);
+    batch.noise1_deriv(&a, &mut values, &mut grads).map_err(|e| e.to_string())?;
     for i in 0..len {
         let (v, g) = n.noise1_deriv(a[i]);
         if !agree((values[i], &[grads[i]]), (v, &[g])) {
             return Err(fail("noise1_deriv", i, (values[i], &[grads[i]]), (v, &[g])));
         }
     }
-    batch.inoise1_deriv(&a, &b, &mut values, &mut grads);
+    batch.inoise1_deriv(&a, &b, &mut values, &mut grads).map_err(|e| e.to_string())?;
     for i in 0..len {
         let (v, g) = n.inoise1_deriv(a[i], b[i]);
         if !agree((values[i], &[grads[i]]), (v, &[g])) {
@@ -526,7 +526,7 @@ fn grids_agree_in<T: BatchFloat>(
         }};
         (@ value, $grid:ident, $len:ident, $fail:ident, $name:ident, $b:ident, $scalar:ident, $iter:ident, $d:literal) => {{
             let mut out = vec![T::default(); $len];
-            $b.$name(&$grid, &mut out);
+            $b.$name(&$grid, &mut out).map_err(|e| e.to_string())?;
             for (k, (x, got)) in $grid.$iter().zip(&out).enumerate() {
                 let want = dim!(@ call, $b, $scalar, $iter, x);
                 if !same_bits(got.to_f64(), want.to_f64()) {
@@ -536,9 +536,9 @@ fn grids_agree_in<T: BatchFloat>(
         }};
         (@ mean, $grid:ident, $len:ident, $fail:ident, $name:ident, $b:ident, $scalar:ident, $iter:ident, $d:literal) => {{
             let mut out = vec![T::default(); $len];
-            $b.$name(&$grid, &mut out);
+            $b.$name(&$grid, &mut out).map_err(|e| e.to_string())?;
             let mut on_scalar = vec![T::default(); $len];
-            dim!(@ scalar, $b).$name(&$grid, &mut on_scalar);
+            dim!(@ scalar, $b).$name(&$grid, &mut on_scalar).map_err(|e| e.to_string())?;
             for (k, ((x, got), reference)) in $grid.$iter().zip(&out).zip(&on_scalar).enumerate() {
                 let want = dim!(@ call, $b, $scalar, $iter, x);
                 if !same_bits(got.to_f64(), reference.to_f64()) {
@@ -553,7 +553,7 @@ fn grids_agree_in<T: BatchFloat>(
         (@ scalar, fbatch) => { fscalar };
         (@ slope, $grid:ident, $len:ident, $fail:ident, $name:ident, $b:ident, $scalar:ident, $iter:ident, $d:literal) => {{
             let (mut values, mut grads) = (vec![T::default(); $len], vec![[T::default(); $d]; $len]);
-            $b.$name(&$grid, &mut values, &mut grads);
+            $b.$name(&$grid, &mut values, &mut grads).map_err(|e| e.to_string())?;
             for (k, (x, (got, got_grad))) in $grid.$iter().zip(values.iter().zip(&grads)).enumerate() {
                 let (want, want_grad) = dim!(@ call, $b, $scalar, $iter, x);
                 let same = same_bits(got.to_f64(), want.to_f64())
@@ -641,7 +641,7 @@ pub fn footprints_agree(
     let show3 = |k: usize| {
         lifted[k].corners().iter().map(|c| format!("[{}]", show(*c))).collect::<Vec<_>>().join(", ")
     };
-    batch.inoise2_footprint(&flat, &mut out);
+    batch.inoise2_footprint(&flat, &mut out).map_err(|e| e.to_string())?;
     check("inoise2_footprint", &out, &|k| n.inoise2_footprint(&flat[k]), &show2)?;
     for (k, fp) in flat.iter().enumerate() {
         let finite = fp.corners().iter().flatten().all(|v| v.is_finite());
@@ -651,7 +651,7 @@ pub fn footprints_agree(
     }
     // fBm footprints share the gathering and combining with these, their boxes being the fBm
     // batches checked beside this; tests/suite/simd.rs compares them too.
-    batch.inoise3_footprint(&lifted, &mut out);
+    batch.inoise3_footprint(&lifted, &mut out).map_err(|e| e.to_string())?;
     check("inoise3_footprint", &out, &|k| n.inoise3_footprint(&lifted[k]), &show3)
 }
 

@@ -1,7 +1,8 @@
 //! Noise, box means and fBm over slices of `f32` or `f64`, any length, no allocation, on the
 //! best backend this CPU supports ([`Backend::active`]) or one you choose ([`Batch`]). Every
-//! backend gives the scalar core's results bit for bit. Each function panics only if its
-//! slices' lengths differ.
+//! backend gives the scalar core's results bit for bit. Each function checks its slices'
+//! lengths before it writes anything and returns [`LengthError`] if they differ; it never
+//! panics.
 //!
 //! Elements run a block at a time through the core's kernels (32 elements with AVX2, 64
 //! with AVX-512 VBMI, 16 with NEON); the elements a kernel leaves, boxes crossing two or more
@@ -17,7 +18,7 @@ pub use footprint::{
     inoise3_footprint,
 };
 
-use inoise_core::{Fbm, Float, Perlin};
+use inoise_core::{Fbm, Float, LengthError, Perlin};
 
 use crate::backend::{Backend, Unsupported};
 
@@ -37,11 +38,11 @@ impl BatchFloat for f64 {}
 /// let n = inoise_core::Perlin::improved();
 /// let pts = [[0.5f64, 0.5, 0.5], [1.25, 2.5, -3.75]];
 /// let mut fast = [0.0; 2];
-/// Batch::new(&n).noise3(&pts, &mut fast);
+/// Batch::new(&n).noise3(&pts, &mut fast)?;
 /// let mut plain = [0.0; 2];
-/// Batch::with_backend(&n, Backend::Scalar)?.noise3(&pts, &mut plain);
+/// Batch::with_backend(&n, Backend::Scalar)?.noise3(&pts, &mut plain)?;
 /// assert_eq!(fast, plain);
-/// # Ok::<(), inoise_simd::Unsupported>(())
+/// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 #[derive(Clone, Copy, Debug)]
 pub struct Batch<'a, F = Perlin> {
@@ -105,32 +106,34 @@ macro_rules! slope_batches {
     ($field:ident, $what:literal; $(($noise:ident, $inoise:ident, $d:literal, $pt:ty, $gt:ty, $example:literal, $box_example:literal)),* $(,)?) => {
         impl Batch<'_, $field> {
             $(
-                #[doc = concat!("[`", stringify!($field), "::", stringify!($noise), "`] of every `input[i]`: the value into `values[i]`, the gradient into `grads[i]`, ", $what, ".\n\n```\n", $example, "\n```\n\n# Panics\nIf the slices' lengths differ.")]
-                pub fn $noise<T: BatchFloat>(&self, input: &[$pt], values: &mut [T], grads: &mut [$gt]) {
-                    check(stringify!($noise), input.len(), values.len());
-                    check(stringify!($noise), grads.len(), values.len());
+                #[doc = concat!("[`", stringify!($field), "::", stringify!($noise), "`] of every `input[i]`: the value into `values[i]`, the gradient into `grads[i]`, ", $what, ".\n\n```\n", $example, "\n```\n\n# Errors\n[`LengthError`] if `values` or `grads` is not as long as `input` (nothing is written).")]
+                pub fn $noise<T: BatchFloat>(&self, input: &[$pt], values: &mut [T], grads: &mut [$gt]) -> Result<(), LengthError> {
+                    LengthError::check("values", input.len(), values.len())?;
+                    LengthError::check("grads", input.len(), grads.len())?;
                     T::$noise(self.backend, self.field, input, values, grads);
+                    Ok(())
                 }
 
-                #[doc = concat!("[`", stringify!($field), "::", stringify!($inoise), "`] of every box `[lo[i], hi[i]]`: the mean into `values[i]`, its gradient into `grads[i]`, ", $what, ".\n\n```\n", $box_example, "\n```\n\n# Panics\nIf the slices' lengths differ.")]
-                pub fn $inoise<T: BatchFloat>(&self, lo: &[$pt], hi: &[$pt], values: &mut [T], grads: &mut [$gt]) {
-                    check(stringify!($inoise), lo.len(), values.len());
-                    check(stringify!($inoise), hi.len(), values.len());
-                    check(stringify!($inoise), grads.len(), values.len());
+                #[doc = concat!("[`", stringify!($field), "::", stringify!($inoise), "`] of every box `[lo[i], hi[i]]`: the mean into `values[i]`, its gradient into `grads[i]`, ", $what, ".\n\n```\n", $box_example, "\n```\n\n# Errors\n[`LengthError`] if `hi`, `values` or `grads` is not as long as `lo` (nothing is written).")]
+                pub fn $inoise<T: BatchFloat>(&self, lo: &[$pt], hi: &[$pt], values: &mut [T], grads: &mut [$gt]) -> Result<(), LengthError> {
+                    check_boxes(lo.len(), hi.len())?;
+                    LengthError::check("values", lo.len(), values.len())?;
+                    LengthError::check("grads", lo.len(), grads.len())?;
                     T::$inoise(self.backend, self.field, lo, hi, values, grads);
+                    Ok(())
                 }
             )*
         }
 
         $(
-            #[doc = concat!("[`", stringify!($field), "::", stringify!($noise), "`] of every `input[i]` into `values[i]` and `grads[i]`, on [`Backend::active`].\n\n```\n", $example, "\n```\n\n# Panics\nIf the slices' lengths differ.")]
-            pub fn $noise<T: BatchFloat>(field: &$field, input: &[$pt], values: &mut [T], grads: &mut [$gt]) {
-                Batch::new(field).$noise(input, values, grads);
+            #[doc = concat!("[`", stringify!($field), "::", stringify!($noise), "`] of every `input[i]` into `values[i]` and `grads[i]`, on [`Backend::active`].\n\n```\n", $example, "\n```\n\n# Errors\n[`LengthError`] if `values` or `grads` is not as long as `input` (nothing is written).")]
+            pub fn $noise<T: BatchFloat>(field: &$field, input: &[$pt], values: &mut [T], grads: &mut [$gt]) -> Result<(), LengthError> {
+                Batch::new(field).$noise(input, values, grads)
             }
 
-            #[doc = concat!("[`", stringify!($field), "::", stringify!($inoise), "`] of every box `[lo[i], hi[i]]` into `values[i]` and `grads[i]`, on [`Backend::active`].\n\n```\n", $box_example, "\n```\n\n# Panics\nIf the slices' lengths differ.")]
-            pub fn $inoise<T: BatchFloat>(field: &$field, lo: &[$pt], hi: &[$pt], values: &mut [T], grads: &mut [$gt]) {
-                Batch::new(field).$inoise(lo, hi, values, grads);
+            #[doc = concat!("[`", stringify!($field), "::", stringify!($inoise), "`] of every box `[lo[i], hi[i]]` into `values[i]` and `grads[i]`, on [`Backend::active`].\n\n```\n", $box_example, "\n```\n\n# Errors\n[`LengthError`] if `hi`, `values` or `grads` is not as long as `lo` (nothing is written).")]
+            pub fn $inoise<T: BatchFloat>(field: &$field, lo: &[$pt], hi: &[$pt], values: &mut [T], grads: &mut [$gt]) -> Result<(), LengthError> {
+                Batch::new(field).$inoise(lo, hi, values, grads)
             }
         )*
     };
@@ -138,21 +141,22 @@ macro_rules! slope_batches {
 
 slope_batches!(Perlin, "the scalar core's bits";
     (noise1_deriv, inoise1_deriv, 1, T, T,
-     "let n = inoise_core::Perlin::improved();\nlet (mut v, mut g) = ([0.0f64; 2], [0.0f64; 2]);\ninoise_simd::batch::noise1_deriv(&n, &[0.5, 2.25], &mut v, &mut g);\nassert_eq!((v[1], g[1]), n.noise1_deriv(2.25));",
-     "let n = inoise_core::Perlin::improved();\nlet (mut v, mut g) = ([0.0f64; 1], [0.0f64; 1]);\ninoise_simd::batch::inoise1_deriv(&n, &[0.25], &[1.5], &mut v, &mut g);\nassert_eq!((v[0], g[0]), n.inoise1_deriv(0.25, 1.5));"),
+     "let n = inoise_core::Perlin::improved();\nlet (mut v, mut g) = ([0.0f64; 2], [0.0f64; 2]);\ninoise_simd::batch::noise1_deriv(&n, &[0.5, 2.25], &mut v, &mut g)?;\nassert_eq!((v[1], g[1]), n.noise1_deriv(2.25));\n# Ok::<(), Box<dyn std::error::Error>>(())",
+     "let n = inoise_core::Perlin::improved();\nlet (mut v, mut g) = ([0.0f64; 1], [0.0f64; 1]);\ninoise_simd::batch::inoise1_deriv(&n, &[0.25], &[1.5], &mut v, &mut g)?;\nassert_eq!((v[0], g[0]), n.inoise1_deriv(0.25, 1.5));\n# Ok::<(), Box<dyn std::error::Error>>(())"),
     (noise2_deriv, inoise2_deriv, 2, [T; 2], [T; 2],
-     "let n = inoise_core::Perlin::improved();\nlet (mut v, mut g) = ([0.0f32; 1], [[0.0f32; 2]; 1]);\ninoise_simd::batch::noise2_deriv(&n, &[[0.3, 0.7]], &mut v, &mut g);\nassert_eq!((v[0], g[0]), n.noise2_deriv([0.3f32, 0.7]));",
-     "let n = inoise_core::Perlin::improved();\nlet (mut v, mut g) = ([0.0f64; 1], [[0.0f64; 2]; 1]);\ninoise_simd::batch::inoise2_deriv(&n, &[[0.1, 0.2]], &[[0.6, 0.5]], &mut v, &mut g);\nassert_eq!((v[0], g[0]), n.inoise2_deriv([0.1, 0.2], [0.6, 0.5]));"),
+     "let n = inoise_core::Perlin::improved();\nlet (mut v, mut g) = ([0.0f32; 1], [[0.0f32; 2]; 1]);\ninoise_simd::batch::noise2_deriv(&n, &[[0.3, 0.7]], &mut v, &mut g)?;\nassert_eq!((v[0], g[0]), n.noise2_deriv([0.3f32, 0.7]));\n# Ok::<(), Box<dyn std::error::Error>>(())",
+     "let n = inoise_core::Perlin::improved();\nlet (mut v, mut g) = ([0.0f64; 1], [[0.0f64; 2]; 1]);\ninoise_simd::batch::inoise2_deriv(&n, &[[0.1, 0.2]], &[[0.6, 0.5]], &mut v, &mut g)?;\nassert_eq!((v[0], g[0]), n.inoise2_deriv([0.1, 0.2], [0.6, 0.5]));\n# Ok::<(), Box<dyn std::error::Error>>(())"),
     (noise3_deriv, inoise3_deriv, 3, [T; 3], [T; 3],
-     "let n = inoise_core::Perlin::improved();\nlet (mut v, mut g) = ([0.0f64; 1], [[0.0f64; 3]; 1]);\ninoise_simd::batch::noise3_deriv(&n, &[[0.3, 0.7, 1.9]], &mut v, &mut g);\nassert_eq!((v[0], g[0]), n.noise3_deriv([0.3, 0.7, 1.9]));",
-     "let n = inoise_core::Perlin::improved();\nlet (mut v, mut g) = ([0.0f64; 1], [[0.0f64; 3]; 1]);\ninoise_simd::batch::inoise3_deriv(&n, &[[0.1; 3]], &[[0.4; 3]], &mut v, &mut g);\nassert_eq!((v[0], g[0]), n.inoise3_deriv([0.1; 3], [0.4; 3]));"),
+     "let n = inoise_core::Perlin::improved();\nlet (mut v, mut g) = ([0.0f64; 1], [[0.0f64; 3]; 1]);\ninoise_simd::batch::noise3_deriv(&n, &[[0.3, 0.7, 1.9]], &mut v, &mut g)?;\nassert_eq!((v[0], g[0]), n.noise3_deriv([0.3, 0.7, 1.9]));\n# Ok::<(), Box<dyn std::error::Error>>(())",
+     "let n = inoise_core::Perlin::improved();\nlet (mut v, mut g) = ([0.0f64; 1], [[0.0f64; 3]; 1]);\ninoise_simd::batch::inoise3_deriv(&n, &[[0.1; 3]], &[[0.4; 3]], &mut v, &mut g)?;\nassert_eq!((v[0], g[0]), n.inoise3_deriv([0.1; 3], [0.4; 3]));\n# Ok::<(), Box<dyn std::error::Error>>(())"),
     (noise4_deriv, inoise4_deriv, 4, [T; 4], [T; 4],
-     "let n = inoise_core::Perlin::improved();\nlet (mut v, mut g) = ([0.0f64; 1], [[0.0f64; 4]; 1]);\ninoise_simd::batch::noise4_deriv(&n, &[[0.3, 0.7, 1.9, -2.0]], &mut v, &mut g);\nassert_eq!((v[0], g[0]), n.noise4_deriv([0.3, 0.7, 1.9, -2.0]));",
-     "let n = inoise_core::Perlin::improved();\nlet (mut v, mut g) = ([0.0f64; 1], [[0.0f64; 4]; 1]);\ninoise_simd::batch::inoise4_deriv(&n, &[[0.1; 4]], &[[0.4; 4]], &mut v, &mut g);\nassert_eq!((v[0], g[0]), n.inoise4_deriv([0.1; 4], [0.4; 4]));"),
+     "let n = inoise_core::Perlin::improved();\nlet (mut v, mut g) = ([0.0f64; 1], [[0.0f64; 4]; 1]);\ninoise_simd::batch::noise4_deriv(&n, &[[0.3, 0.7, 1.9, -2.0]], &mut v, &mut g)?;\nassert_eq!((v[0], g[0]), n.noise4_deriv([0.3, 0.7, 1.9, -2.0]));\n# Ok::<(), Box<dyn std::error::Error>>(())",
+     "let n = inoise_core::Perlin::improved();\nlet (mut v, mut g) = ([0.0f64; 1], [[0.0f64; 4]; 1]);\ninoise_simd::batch::inoise4_deriv(&n, &[[0.1; 4]], &[[0.4; 4]], &mut v, &mut g)?;\nassert_eq!((v[0], g[0]), n.inoise4_deriv([0.1; 4], [0.4; 4]));\n# Ok::<(), Box<dyn std::error::Error>>(())"),
 );
 
-pub(crate) fn check(what: &str, a: usize, b: usize) {
-    assert!(a == b, "inoise_simd::batch::{what}: input has {a} elements but output has {b}");
+/// `hi` must hold one corner per corner of `lo`.
+pub(crate) const fn check_boxes(lo: usize, hi: usize) -> Result<(), LengthError> {
+    LengthError::check("hi", lo, hi)
 }
 
 /// The batch methods of `Batch<$field>` and the free functions that call them, for a
@@ -161,30 +165,32 @@ macro_rules! value_batches {
     ($field:ident, $what:literal; $(($noise:ident, $inoise:ident, $d:literal, $pt:ty, $example:literal, $box_example:literal)),* $(,)?) => {
         impl Batch<'_, $field> {
             $(
-                #[doc = concat!("[`", stringify!($field), "::", stringify!($noise), "`] of every `input[i]` into `out[i]`.\n\n```\n", $example, "\n```\n\n# Panics\nIf `input.len() != out.len()`.")]
-                pub fn $noise<T: BatchFloat>(&self, input: &[$pt], out: &mut [T]) {
-                    check(stringify!($noise), input.len(), out.len());
+                #[doc = concat!("[`", stringify!($field), "::", stringify!($noise), "`] of every `input[i]` into `out[i]`.\n\n```\n", $example, "\n```\n\n# Errors\n[`LengthError`] if `out.len() != input.len()` (nothing is written).")]
+                pub fn $noise<T: BatchFloat>(&self, input: &[$pt], out: &mut [T]) -> Result<(), LengthError> {
+                    LengthError::check("out", input.len(), out.len())?;
                     T::$noise(self.backend, self.field, input, out);
+                    Ok(())
                 }
 
-                #[doc = concat!("[`", stringify!($field), "::", stringify!($inoise), "`] of every box `[lo[i], hi[i]]` into `out[i]`.\n\n```\n", $box_example, "\n```\n\n# Panics\nIf the three slices' lengths differ.")]
-                pub fn $inoise<T: BatchFloat>(&self, lo: &[$pt], hi: &[$pt], out: &mut [T]) {
-                    check(stringify!($inoise), lo.len(), out.len());
-                    check(stringify!($inoise), hi.len(), out.len());
+                #[doc = concat!("[`", stringify!($field), "::", stringify!($inoise), "`] of every box `[lo[i], hi[i]]` into `out[i]`.\n\n```\n", $box_example, "\n```\n\n# Errors\n[`LengthError`] if `hi` or `out` is not as long as `lo` (nothing is written).")]
+                pub fn $inoise<T: BatchFloat>(&self, lo: &[$pt], hi: &[$pt], out: &mut [T]) -> Result<(), LengthError> {
+                    check_boxes(lo.len(), hi.len())?;
+                    LengthError::check("out", lo.len(), out.len())?;
                     T::$inoise(self.backend, self.field, lo, hi, out);
+                    Ok(())
                 }
             )*
         }
 
         $(
-            #[doc = concat!("[`", stringify!($field), "::", stringify!($noise), "`] of every `input[i]` into `out[i]`, on [`Backend::active`].\n\n```\n", $example, "\n```\n\n# Panics\nIf `input.len() != out.len()`.")]
-            pub fn $noise<T: BatchFloat>(field: &$field, input: &[$pt], out: &mut [T]) {
-                Batch::new(field).$noise(input, out);
+            #[doc = concat!("[`", stringify!($field), "::", stringify!($noise), "`] of every `input[i]` into `out[i]`, on [`Backend::active`].\n\n```\n", $example, "\n```\n\n# Errors\n[`LengthError`] if `out.len() != input.len()` (nothing is written).")]
+            pub fn $noise<T: BatchFloat>(field: &$field, input: &[$pt], out: &mut [T]) -> Result<(), LengthError> {
+                Batch::new(field).$noise(input, out)
             }
 
-            #[doc = concat!("[`", stringify!($field), "::", stringify!($inoise), "`] of every box `[lo[i], hi[i]]` into `out[i]`, on [`Backend::active`].\n\n```\n", $box_example, "\n```\n\n# Panics\nIf the three slices' lengths differ.")]
-            pub fn $inoise<T: BatchFloat>(field: &$field, lo: &[$pt], hi: &[$pt], out: &mut [T]) {
-                Batch::new(field).$inoise(lo, hi, out);
+            #[doc = concat!("[`", stringify!($field), "::", stringify!($inoise), "`] of every box `[lo[i], hi[i]]` into `out[i]`, on [`Backend::active`].\n\n```\n", $box_example, "\n```\n\n# Errors\n[`LengthError`] if `hi` or `out` is not as long as `lo` (nothing is written).")]
+            pub fn $inoise<T: BatchFloat>(field: &$field, lo: &[$pt], hi: &[$pt], out: &mut [T]) -> Result<(), LengthError> {
+                Batch::new(field).$inoise(lo, hi, out)
             }
         )*
     };
@@ -192,17 +198,17 @@ macro_rules! value_batches {
 
 value_batches!(Perlin, "the scalar core's bits";
     (noise1, inoise1, 1, T,
-     "let n = inoise_core::Perlin::improved();\nlet mut out = [0.0f32; 3];\ninoise_simd::batch::noise1(&n, &[0.5f32, 1.0, 2.25], &mut out);\nassert_eq!(out, [n.noise1(0.5f32), 0.0, n.noise1(2.25f32)]);",
-     "let n = inoise_core::Perlin::improved();\nlet mut out = [1.0f64; 2];\ninoise_simd::batch::inoise1(&n, &[0.0, 0.25], &[256.0, 0.25], &mut out);\nassert_eq!(out, [n.inoise1(0.0, 256.0), n.noise1(0.25)]);"),
+     "let n = inoise_core::Perlin::improved();\nlet mut out = [0.0f32; 3];\ninoise_simd::batch::noise1(&n, &[0.5f32, 1.0, 2.25], &mut out)?;\nassert_eq!(out, [n.noise1(0.5f32), 0.0, n.noise1(2.25f32)]);\n# Ok::<(), Box<dyn std::error::Error>>(())",
+     "let n = inoise_core::Perlin::improved();\nlet mut out = [1.0f64; 2];\ninoise_simd::batch::inoise1(&n, &[0.0, 0.25], &[256.0, 0.25], &mut out)?;\nassert_eq!(out, [n.inoise1(0.0, 256.0), n.noise1(0.25)]);\n# Ok::<(), Box<dyn std::error::Error>>(())"),
     (noise2, inoise2, 2, [T; 2],
-     "let n = inoise_core::Perlin::improved();\nlet mut out = [0.0f64; 2];\ninoise_simd::batch::noise2(&n, &[[0.5, 0.5], [3.0, 4.0]], &mut out);\nassert_eq!(out, [n.noise2([0.5, 0.5]), 0.0]);",
-     "let n = inoise_core::Perlin::improved();\nlet mut out = [0.0f32; 1];\ninoise_simd::batch::inoise2(&n, &[[0.1, 0.2]], &[[0.6, 0.5]], &mut out);\nassert_eq!(out[0], n.inoise2([0.1f32, 0.2], [0.6, 0.5]));"),
+     "let n = inoise_core::Perlin::improved();\nlet mut out = [0.0f64; 2];\ninoise_simd::batch::noise2(&n, &[[0.5, 0.5], [3.0, 4.0]], &mut out)?;\nassert_eq!(out, [n.noise2([0.5, 0.5]), 0.0]);\n# Ok::<(), Box<dyn std::error::Error>>(())",
+     "let n = inoise_core::Perlin::improved();\nlet mut out = [0.0f32; 1];\ninoise_simd::batch::inoise2(&n, &[[0.1, 0.2]], &[[0.6, 0.5]], &mut out)?;\nassert_eq!(out[0], n.inoise2([0.1f32, 0.2], [0.6, 0.5]));\n# Ok::<(), Box<dyn std::error::Error>>(())"),
     (noise3, inoise3, 3, [T; 3],
-     "let n = inoise_core::Perlin::improved();\nlet mut out = [0.0f32; 9];\ninoise_simd::batch::noise3(&n, &[[0.5f32; 3]; 9], &mut out);\nassert_eq!(out, [-0.25; 9]);",
-     "let n = inoise_core::Perlin::improved();\nlet mut out = [0.0f64; 1];\ninoise_simd::batch::inoise3(&n, &[[0.1; 3]], &[[0.4; 3]], &mut out);\nassert_eq!(out[0], n.inoise3([0.1f64; 3], [0.4; 3]));"),
+     "let n = inoise_core::Perlin::improved();\nlet mut out = [0.0f32; 9];\ninoise_simd::batch::noise3(&n, &[[0.5f32; 3]; 9], &mut out)?;\nassert_eq!(out, [-0.25; 9]);\n# Ok::<(), Box<dyn std::error::Error>>(())",
+     "let n = inoise_core::Perlin::improved();\nlet mut out = [0.0f64; 1];\ninoise_simd::batch::inoise3(&n, &[[0.1; 3]], &[[0.4; 3]], &mut out)?;\nassert_eq!(out[0], n.inoise3([0.1f64; 3], [0.4; 3]));\n# Ok::<(), Box<dyn std::error::Error>>(())"),
     (noise4, inoise4, 4, [T; 4],
-     "let n = inoise_core::Perlin::improved();\nlet mut out = [1.0f64; 1];\ninoise_simd::batch::noise4(&n, &[[2.0, 3.0, 4.0, 5.0]], &mut out);\nassert_eq!(out, [0.0]);",
-     "let n = inoise_core::Perlin::improved();\nlet mut out = [0.0f64; 1];\ninoise_simd::batch::inoise4(&n, &[[0.1; 4]], &[[0.4; 4]], &mut out);\nassert_eq!(out[0], n.inoise4([0.1f64; 4], [0.4; 4]));"),
+     "let n = inoise_core::Perlin::improved();\nlet mut out = [1.0f64; 1];\ninoise_simd::batch::noise4(&n, &[[2.0, 3.0, 4.0, 5.0]], &mut out)?;\nassert_eq!(out, [0.0]);\n# Ok::<(), Box<dyn std::error::Error>>(())",
+     "let n = inoise_core::Perlin::improved();\nlet mut out = [0.0f64; 1];\ninoise_simd::batch::inoise4(&n, &[[0.1; 4]], &[[0.4; 4]], &mut out)?;\nassert_eq!(out[0], n.inoise4([0.1f64; 4], [0.4; 4]));\n# Ok::<(), Box<dyn std::error::Error>>(())"),
 );
 
 // fBm over slices: each octave's coordinates mapped exactly as the scalar `Fbm` maps them
@@ -211,32 +217,32 @@ value_batches!(Perlin, "the scalar core's bits";
 
 slope_batches!(Fbm, "the scalar `Fbm`'s bits";
     (fbm1_deriv, ifbm1_deriv, 1, T, T,
-     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;\nlet (mut v, mut g) = ([0.0f64; 1], [0.0f64; 1]);\ninoise_simd::batch::fbm1_deriv(&f, &[0.25], &mut v, &mut g);\nassert_eq!((v[0], g[0]), f.fbm1_deriv(0.25));\n# Ok::<(), inoise_core::FbmError>(())",
-     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5)?;\nlet (mut v, mut g) = ([0.0f64; 1], [0.0f64; 1]);\ninoise_simd::batch::ifbm1_deriv(&f, &[0.25], &[1.5], &mut v, &mut g);\nassert_eq!((v[0], g[0]), f.ifbm1_deriv(0.25, 1.5));\n# Ok::<(), inoise_core::FbmError>(())"),
+     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;\nlet (mut v, mut g) = ([0.0f64; 1], [0.0f64; 1]);\ninoise_simd::batch::fbm1_deriv(&f, &[0.25], &mut v, &mut g)?;\nassert_eq!((v[0], g[0]), f.fbm1_deriv(0.25));\n# Ok::<(), Box<dyn std::error::Error>>(())",
+     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5)?;\nlet (mut v, mut g) = ([0.0f64; 1], [0.0f64; 1]);\ninoise_simd::batch::ifbm1_deriv(&f, &[0.25], &[1.5], &mut v, &mut g)?;\nassert_eq!((v[0], g[0]), f.ifbm1_deriv(0.25, 1.5));\n# Ok::<(), Box<dyn std::error::Error>>(())"),
     (fbm2_deriv, ifbm2_deriv, 2, [T; 2], [T; 2],
-     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;\nlet (mut v, mut g) = ([0.0f32; 1], [[0.0f32; 2]; 1]);\ninoise_simd::batch::fbm2_deriv(&f, &[[0.3, 0.7]], &mut v, &mut g);\nassert_eq!((v[0], g[0]), f.fbm2_deriv([0.3f32, 0.7]));\n# Ok::<(), inoise_core::FbmError>(())",
-     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5)?;\nlet (mut v, mut g) = ([0.0f64; 1], [[0.0f64; 2]; 1]);\ninoise_simd::batch::ifbm2_deriv(&f, &[[0.1; 2]], &[[0.4; 2]], &mut v, &mut g);\nassert_eq!((v[0], g[0]), f.ifbm2_deriv([0.1; 2], [0.4; 2]));\n# Ok::<(), inoise_core::FbmError>(())"),
+     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;\nlet (mut v, mut g) = ([0.0f32; 1], [[0.0f32; 2]; 1]);\ninoise_simd::batch::fbm2_deriv(&f, &[[0.3, 0.7]], &mut v, &mut g)?;\nassert_eq!((v[0], g[0]), f.fbm2_deriv([0.3f32, 0.7]));\n# Ok::<(), Box<dyn std::error::Error>>(())",
+     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5)?;\nlet (mut v, mut g) = ([0.0f64; 1], [[0.0f64; 2]; 1]);\ninoise_simd::batch::ifbm2_deriv(&f, &[[0.1; 2]], &[[0.4; 2]], &mut v, &mut g)?;\nassert_eq!((v[0], g[0]), f.ifbm2_deriv([0.1; 2], [0.4; 2]));\n# Ok::<(), Box<dyn std::error::Error>>(())"),
     (fbm3_deriv, ifbm3_deriv, 3, [T; 3], [T; 3],
-     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;\nlet (mut v, mut g) = ([0.0f64; 1], [[0.0f64; 3]; 1]);\ninoise_simd::batch::fbm3_deriv(&f, &[[0.3, 0.7, 1.1]], &mut v, &mut g);\nassert_eq!((v[0], g[0]), f.fbm3_deriv([0.3, 0.7, 1.1]));\n# Ok::<(), inoise_core::FbmError>(())",
-     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5)?;\nlet (mut v, mut g) = ([0.0f64; 1], [[0.0f64; 3]; 1]);\ninoise_simd::batch::ifbm3_deriv(&f, &[[0.1; 3]], &[[0.4; 3]], &mut v, &mut g);\nassert_eq!((v[0], g[0]), f.ifbm3_deriv([0.1; 3], [0.4; 3]));\n# Ok::<(), inoise_core::FbmError>(())"),
+     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;\nlet (mut v, mut g) = ([0.0f64; 1], [[0.0f64; 3]; 1]);\ninoise_simd::batch::fbm3_deriv(&f, &[[0.3, 0.7, 1.1]], &mut v, &mut g)?;\nassert_eq!((v[0], g[0]), f.fbm3_deriv([0.3, 0.7, 1.1]));\n# Ok::<(), Box<dyn std::error::Error>>(())",
+     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5)?;\nlet (mut v, mut g) = ([0.0f64; 1], [[0.0f64; 3]; 1]);\ninoise_simd::batch::ifbm3_deriv(&f, &[[0.1; 3]], &[[0.4; 3]], &mut v, &mut g)?;\nassert_eq!((v[0], g[0]), f.ifbm3_deriv([0.1; 3], [0.4; 3]));\n# Ok::<(), Box<dyn std::error::Error>>(())"),
     (fbm4_deriv, ifbm4_deriv, 4, [T; 4], [T; 4],
-     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;\nlet (mut v, mut g) = ([0.0f64; 1], [[0.0f64; 4]; 1]);\ninoise_simd::batch::fbm4_deriv(&f, &[[0.3, 0.7, 1.1, -2.0]], &mut v, &mut g);\nassert_eq!((v[0], g[0]), f.fbm4_deriv([0.3, 0.7, 1.1, -2.0]));\n# Ok::<(), inoise_core::FbmError>(())",
-     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5)?;\nlet (mut v, mut g) = ([0.0f64; 1], [[0.0f64; 4]; 1]);\ninoise_simd::batch::ifbm4_deriv(&f, &[[0.1; 4]], &[[0.4; 4]], &mut v, &mut g);\nassert_eq!((v[0], g[0]), f.ifbm4_deriv([0.1; 4], [0.4; 4]));\n# Ok::<(), inoise_core::FbmError>(())"),
+     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;\nlet (mut v, mut g) = ([0.0f64; 1], [[0.0f64; 4]; 1]);\ninoise_simd::batch::fbm4_deriv(&f, &[[0.3, 0.7, 1.1, -2.0]], &mut v, &mut g)?;\nassert_eq!((v[0], g[0]), f.fbm4_deriv([0.3, 0.7, 1.1, -2.0]));\n# Ok::<(), Box<dyn std::error::Error>>(())",
+     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5)?;\nlet (mut v, mut g) = ([0.0f64; 1], [[0.0f64; 4]; 1]);\ninoise_simd::batch::ifbm4_deriv(&f, &[[0.1; 4]], &[[0.4; 4]], &mut v, &mut g)?;\nassert_eq!((v[0], g[0]), f.ifbm4_deriv([0.1; 4], [0.4; 4]));\n# Ok::<(), Box<dyn std::error::Error>>(())"),
 );
 
 value_batches!(Fbm, "the scalar `Fbm`'s bits";
     (fbm1, ifbm1, 1, T,
-     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;\nlet mut out = [0.0f64; 3];\ninoise_simd::batch::fbm1(&f, &[0.25, 1.5, -7.75], &mut out);\nassert_eq!(out[2], f.fbm1(-7.75f64));\n# Ok::<(), inoise_core::FbmError>(())",
-     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;\nlet mut out = [0.0f64; 2];\ninoise_simd::batch::ifbm1(&f, &[0.25, 3.0], &[0.75, 3.0], &mut out);\nassert_eq!(out, [f.ifbm1(0.25, 0.75), f.fbm1(3.0)]);\n# Ok::<(), inoise_core::FbmError>(())"),
+     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;\nlet mut out = [0.0f64; 3];\ninoise_simd::batch::fbm1(&f, &[0.25, 1.5, -7.75], &mut out)?;\nassert_eq!(out[2], f.fbm1(-7.75f64));\n# Ok::<(), Box<dyn std::error::Error>>(())",
+     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;\nlet mut out = [0.0f64; 2];\ninoise_simd::batch::ifbm1(&f, &[0.25, 3.0], &[0.75, 3.0], &mut out)?;\nassert_eq!(out, [f.ifbm1(0.25, 0.75), f.fbm1(3.0)]);\n# Ok::<(), Box<dyn std::error::Error>>(())"),
     (fbm2, ifbm2, 2, [T; 2],
-     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;\nlet mut out = [0.0f32; 1];\ninoise_simd::batch::fbm2(&f, &[[0.3, 0.7]], &mut out);\nassert_eq!(out[0], f.fbm2([0.3f32, 0.7]));\n# Ok::<(), inoise_core::FbmError>(())",
-     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 8, 2.0, 0.5)?;\nlet mut out = [0.0f32; 1];\ninoise_simd::batch::ifbm2(&f, &[[0.1, 0.2]], &[[0.35, 0.3]], &mut out);\nassert_eq!(out[0], f.ifbm2([0.1f32, 0.2], [0.35, 0.3]));\n# Ok::<(), inoise_core::FbmError>(())"),
+     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;\nlet mut out = [0.0f32; 1];\ninoise_simd::batch::fbm2(&f, &[[0.3, 0.7]], &mut out)?;\nassert_eq!(out[0], f.fbm2([0.3f32, 0.7]));\n# Ok::<(), Box<dyn std::error::Error>>(())",
+     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 8, 2.0, 0.5)?;\nlet mut out = [0.0f32; 1];\ninoise_simd::batch::ifbm2(&f, &[[0.1, 0.2]], &[[0.35, 0.3]], &mut out)?;\nassert_eq!(out[0], f.ifbm2([0.1f32, 0.2], [0.35, 0.3]));\n# Ok::<(), Box<dyn std::error::Error>>(())"),
     (fbm3, ifbm3, 3, [T; 3],
-     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;\nlet mut out = [0.0f64; 1];\ninoise_simd::batch::fbm3(&f, &[[0.3, 0.7, 1.1]], &mut out);\nassert_eq!(out[0], f.fbm3([0.3f64, 0.7, 1.1]));\n# Ok::<(), inoise_core::FbmError>(())",
-     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 5, 2.0, 0.5)?;\nlet mut out = [0.0f64; 1];\ninoise_simd::batch::ifbm3(&f, &[[0.1; 3]], &[[0.4; 3]], &mut out);\nassert_eq!(out[0], f.ifbm3([0.1f64; 3], [0.4; 3]));\n# Ok::<(), inoise_core::FbmError>(())"),
+     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;\nlet mut out = [0.0f64; 1];\ninoise_simd::batch::fbm3(&f, &[[0.3, 0.7, 1.1]], &mut out)?;\nassert_eq!(out[0], f.fbm3([0.3f64, 0.7, 1.1]));\n# Ok::<(), Box<dyn std::error::Error>>(())",
+     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 5, 2.0, 0.5)?;\nlet mut out = [0.0f64; 1];\ninoise_simd::batch::ifbm3(&f, &[[0.1; 3]], &[[0.4; 3]], &mut out)?;\nassert_eq!(out[0], f.ifbm3([0.1f64; 3], [0.4; 3]));\n# Ok::<(), Box<dyn std::error::Error>>(())"),
     (fbm4, ifbm4, 4, [T; 4],
-     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;\nlet mut out = [0.0f64; 1];\ninoise_simd::batch::fbm4(&f, &[[0.3, 0.7, 1.1, -2.0]], &mut out);\nassert_eq!(out[0], f.fbm4([0.3f64, 0.7, 1.1, -2.0]));\n# Ok::<(), inoise_core::FbmError>(())",
-     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 3, 2.0, 0.5)?;\nlet mut out = [0.0f64; 1];\ninoise_simd::batch::ifbm4(&f, &[[0.1; 4]], &[[0.4; 4]], &mut out);\nassert_eq!(out[0], f.ifbm4([0.1f64; 4], [0.4; 4]));\n# Ok::<(), inoise_core::FbmError>(())"),
+     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;\nlet mut out = [0.0f64; 1];\ninoise_simd::batch::fbm4(&f, &[[0.3, 0.7, 1.1, -2.0]], &mut out)?;\nassert_eq!(out[0], f.fbm4([0.3f64, 0.7, 1.1, -2.0]));\n# Ok::<(), Box<dyn std::error::Error>>(())",
+     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 3, 2.0, 0.5)?;\nlet mut out = [0.0f64; 1];\ninoise_simd::batch::ifbm4(&f, &[[0.1; 4]], &[[0.4; 4]], &mut out)?;\nassert_eq!(out[0], f.ifbm4([0.1f64; 4], [0.4; 4]));\n# Ok::<(), Box<dyn std::error::Error>>(())"),
 );
 
 /// Parallel versions of the batch functions (feature `rayon`): the slices are cut into
@@ -245,7 +251,7 @@ value_batches!(Fbm, "the scalar `Fbm`'s bits";
 #[cfg(feature = "rayon")]
 pub mod par {
     use super::BatchFloat;
-    use inoise_core::{Fbm, Perlin};
+    use inoise_core::{Fbm, LengthError, Perlin};
     use rayon::prelude::*;
 
     /// Elements per parallel task.
@@ -255,23 +261,23 @@ pub mod par {
     // that builds one as `n`.
     macro_rules! par_points {
         ($name:ident, $field:ty, $make:literal, $in:ty) => {
-            #[doc = concat!("[`super::", stringify!($name), "`] across threads.\n\n```\n", $make, "\nlet input = vec![Default::default(); 10_000];\nlet mut a = vec![0.0f64; 10_000];\nlet mut b = a.clone();\ninoise_simd::batch::par::", stringify!($name), "(&n, &input, &mut a);\ninoise_simd::batch::", stringify!($name), "(&n, &input, &mut b);\nassert_eq!(a, b);\n```\n\n# Panics\nIf the slices' lengths differ.")]
-            pub fn $name<T: BatchFloat + Send + Sync>(field: &$field, input: &[$in], out: &mut [T]) {
-                super::check(stringify!($name), input.len(), out.len());
-                input.par_chunks(CHUNK).zip(out.par_chunks_mut(CHUNK)).for_each(|(i, o)| super::$name(field, i, o));
+            #[doc = concat!("[`super::", stringify!($name), "`] across threads.\n\n```\n", $make, "\nlet input = vec![Default::default(); 10_000];\nlet mut a = vec![0.0f64; 10_000];\nlet mut b = a.clone();\ninoise_simd::batch::par::", stringify!($name), "(&n, &input, &mut a)?;\ninoise_simd::batch::", stringify!($name), "(&n, &input, &mut b)?;\nassert_eq!(a, b);\n# Ok::<(), Box<dyn std::error::Error>>(())\n```\n\n# Errors\n[`LengthError`] if `out.len() != input.len()` (nothing is written).")]
+            pub fn $name<T: BatchFloat + Send + Sync>(field: &$field, input: &[$in], out: &mut [T]) -> Result<(), LengthError> {
+                LengthError::check("out", input.len(), out.len())?;
+                input.par_chunks(CHUNK).zip(out.par_chunks_mut(CHUNK)).try_for_each(|(i, o)| super::$name(field, i, o))
             }
         };
     }
     macro_rules! par_boxes {
         ($name:ident, $field:ty, $make:literal, $in:ty) => {
-            #[doc = concat!("[`super::", stringify!($name), "`] across threads.\n\n```\n", $make, "\nlet lo = vec![Default::default(); 10_000];\nlet hi = lo.clone();\nlet mut a = vec![0.0f64; 10_000];\nlet mut b = a.clone();\ninoise_simd::batch::par::", stringify!($name), "(&n, &lo, &hi, &mut a);\ninoise_simd::batch::", stringify!($name), "(&n, &lo, &hi, &mut b);\nassert_eq!(a, b);\n```\n\n# Panics\nIf the slices' lengths differ.")]
-            pub fn $name<T: BatchFloat + Send + Sync>(field: &$field, lo: &[$in], hi: &[$in], out: &mut [T]) {
-                super::check(stringify!($name), lo.len(), out.len());
-                super::check(stringify!($name), hi.len(), out.len());
+            #[doc = concat!("[`super::", stringify!($name), "`] across threads.\n\n```\n", $make, "\nlet lo = vec![Default::default(); 10_000];\nlet hi = lo.clone();\nlet mut a = vec![0.0f64; 10_000];\nlet mut b = a.clone();\ninoise_simd::batch::par::", stringify!($name), "(&n, &lo, &hi, &mut a)?;\ninoise_simd::batch::", stringify!($name), "(&n, &lo, &hi, &mut b)?;\nassert_eq!(a, b);\n# Ok::<(), Box<dyn std::error::Error>>(())\n```\n\n# Errors\n[`LengthError`] if `hi` or `out` is not as long as `lo` (nothing is written).")]
+            pub fn $name<T: BatchFloat + Send + Sync>(field: &$field, lo: &[$in], hi: &[$in], out: &mut [T]) -> Result<(), LengthError> {
+                super::check_boxes(lo.len(), hi.len())?;
+                LengthError::check("out", lo.len(), out.len())?;
                 lo.par_chunks(CHUNK)
                     .zip(hi.par_chunks(CHUNK))
                     .zip(out.par_chunks_mut(CHUNK))
-                    .for_each(|((l, h), o)| super::$name(field, l, h, o));
+                    .try_for_each(|((l, h), o)| super::$name(field, l, h, o))
             }
         };
     }

@@ -9,8 +9,9 @@
 //! let n = Perlin::improved();
 //! let pts = vec![[0.5f64, 0.5, 0.5]; 10];
 //! let mut out = vec![0.0; 10];
-//! batch::noise3(&n, &pts, &mut out);
+//! batch::noise3(&n, &pts, &mut out)?;
 //! assert!(out.iter().all(|&v| v == n.noise3([0.5, 0.5, 0.5])));
+//! # Ok::<(), inoise_core::LengthError>(())
 //! ```
 //!
 //! With `lanes`:

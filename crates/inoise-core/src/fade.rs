@@ -11,7 +11,8 @@ use crate::kernel::lanes::{Scalar, Simd};
 /// corners sum to 1.
 ///
 /// ```
-/// use inoise_core::{Fade, Perlin};
+/// # extern crate inoise_core as inoise;
+/// use inoise::{Fade, Perlin};
 /// assert_eq!(Perlin::improved().fade(), Fade::Quintic);
 /// assert_eq!(Perlin::classic().fade(), Fade::Cubic);
 /// assert_eq!(Fade::Quintic.eval(0.5), 0.5);
@@ -213,7 +214,8 @@ impl Fade {
     /// The fade's steepest slope, `max f′`: `15/8` (quintic, at `t = 1/2`) or `3/2` (cubic).
     ///
     /// ```
-    /// use inoise_core::Fade;
+    /// # extern crate inoise_core as inoise;
+    /// use inoise::Fade;
     /// assert_eq!((Fade::Quintic.max_slope(), Fade::Cubic.max_slope()), (1.875, 1.5));
     /// ```
     #[must_use]
@@ -228,7 +230,8 @@ impl Fade {
     /// by `value_bound` (`BOUND_1D`…): `1 + 2·max_slope·value_bound` (see [`SLOPE_3D`]).
     ///
     /// ```
-    /// use inoise_core::{Fade, BOUND_3D, SLOPE_3D};
+    /// # extern crate inoise_core as inoise;
+    /// use inoise::{Fade, BOUND_3D, SLOPE_3D};
     /// assert_eq!(Fade::Quintic.slope_bound(BOUND_3D), SLOPE_3D);
     /// assert_eq!(Fade::Cubic.slope_bound(BOUND_3D), 7.0);
     /// ```

@@ -39,7 +39,8 @@ impl core::error::Error for FbmError {}
 /// themselves: no frequency clamping.
 ///
 /// ```
-/// use inoise_core::{Fbm, Perlin};
+/// # extern crate inoise_core as inoise;
+/// use inoise::{Fbm, Perlin};
 /// let f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;
 /// let v: f64 = f.fbm2([0.3, 0.7]);
 /// let m: f64 = f.ifbm2([0.0, 0.5], [0.6, 0.9]);
@@ -47,7 +48,7 @@ impl core::error::Error for FbmError {}
 /// // Over a footprint many cells wide the fine octaves vanish, and so does most of the sum.
 /// let wide: f64 = f.ifbm2([0.0, 0.0], [300.0, 300.0]);
 /// assert!(wide.abs() < 0.01);
-/// # Ok::<(), inoise_core::FbmError>(())
+/// # Ok::<(), inoise::FbmError>(())
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Fbm {
@@ -66,7 +67,8 @@ impl Fbm {
     /// where every octave is zero, at once.
     ///
     /// ```
-    /// assert_eq!(inoise_core::Fbm::OCTAVE_SHIFT[0], 0.318_309_886);
+    /// # extern crate inoise_core as inoise;
+    /// assert_eq!(inoise::Fbm::OCTAVE_SHIFT[0], 0.318_309_886);
     /// ```
     // Written to 9 digits on purpose: the values are part of the field's definition.
     #[allow(clippy::approx_constant)]
@@ -78,7 +80,8 @@ impl Fbm {
     /// An fBm with `octaves` octaves, frequency × `lacunarity` and amplitude × `gain` per octave.
     ///
     /// ```
-    /// use inoise_core::{Fbm, FbmError, Perlin};
+    /// # extern crate inoise_core as inoise;
+    /// use inoise::{Fbm, FbmError, Perlin};
     /// assert!(Fbm::new(Perlin::improved(), 8, 2.0, 0.5).is_ok());
     /// assert_eq!(Fbm::new(Perlin::improved(), 0, 2.0, 0.5), Err(FbmError::Octaves(0)));
     /// assert!(Fbm::new(Perlin::improved(), 4, f64::NAN, 0.5).is_err());
@@ -106,7 +109,8 @@ impl Fbm {
     /// The underlying noise field.
     ///
     /// ```
-    /// # use inoise_core::{Fbm, Perlin};
+    /// # extern crate inoise_core as inoise;
+    /// # use inoise::{Fbm, Perlin};
     /// let f = Fbm::new(Perlin::classic(), 3, 2.0, 0.5).unwrap();
     /// assert_eq!(f.noise(), Perlin::classic());
     /// ```
@@ -119,9 +123,10 @@ impl Fbm {
     /// `Σ |gain|ⁱ · BOUND`.
     ///
     /// ```
-    /// # use inoise_core::{Fbm, Perlin};
+    /// # extern crate inoise_core as inoise;
+    /// # use inoise::{Fbm, Perlin};
     /// let f = Fbm::new(Perlin::improved(), 2, 2.0, 0.5).unwrap();
-    /// assert_eq!(f.bound::<3>(), 1.5 * inoise_core::BOUND_3D);
+    /// assert_eq!(f.bound::<3>(), 1.5 * inoise::BOUND_3D);
     /// ```
     #[must_use]
     pub fn bound<const D: usize>(&self) -> f64 {
@@ -136,9 +141,10 @@ impl Fbm {
     /// [`Fade::slope_bound`]).
     ///
     /// ```
-    /// # use inoise_core::{Fbm, Perlin};
+    /// # extern crate inoise_core as inoise;
+    /// # use inoise::{Fbm, Perlin};
     /// let f = Fbm::new(Perlin::improved(), 2, 2.0, 0.5).unwrap();
-    /// assert_eq!(f.slope_bound::<3>(), 2.0 * inoise_core::SLOPE_3D);
+    /// assert_eq!(f.slope_bound::<3>(), 2.0 * inoise::SLOPE_3D);
     /// ```
     ///
     /// [`Fade::slope_bound`]: crate::Fade::slope_bound
@@ -152,7 +158,8 @@ impl Fbm {
     /// The number of octaves.
     ///
     /// ```
-    /// # use inoise_core::{Fbm, Perlin};
+    /// # extern crate inoise_core as inoise;
+    /// # use inoise::{Fbm, Perlin};
     /// assert_eq!(Fbm::new(Perlin::improved(), 6, 2.0, 0.5).unwrap().octave_count(), 6);
     /// ```
     #[must_use]
@@ -164,7 +171,8 @@ impl Fbm {
     /// The frequency ratio between consecutive octaves.
     ///
     /// ```
-    /// # use inoise_core::{Fbm, Perlin};
+    /// # extern crate inoise_core as inoise;
+    /// # use inoise::{Fbm, Perlin};
     /// assert_eq!(Fbm::new(Perlin::improved(), 6, 2.5, 0.5).unwrap().lacunarity(), 2.5);
     /// ```
     #[must_use]
@@ -190,7 +198,8 @@ impl Fbm {
     /// two sides agree within about 1e-12, not bit for bit.
     ///
     /// ```
-    /// use inoise_core::{Fbm, Perlin};
+    /// # extern crate inoise_core as inoise;
+    /// use inoise::{Fbm, Perlin};
     /// let field = Perlin::improved().with_period([16, 16, 256, 256])?;
     /// let f = Fbm::new(field, 5, 2.0, 0.5)?;
     /// assert!(f.tiles());
@@ -210,7 +219,8 @@ impl Fbm {
     /// ([`Octave::period`]).
     ///
     /// ```
-    /// use inoise_core::{Fbm, Perlin};
+    /// # extern crate inoise_core as inoise;
+    /// use inoise::{Fbm, Perlin};
     /// let f = Fbm::new(Perlin::improved().with_period([8, 100, 256, 256])?, 4, 2.0, 0.5)?;
     /// let periods: Vec<[u16; 4]> = f.octaves().map(|o| f.octave_noise(&o).period()).collect();
     /// assert_eq!(periods, [[8, 100, 256, 256], [16, 200, 256, 256], [32, 200, 256, 256], [64, 200, 256, 256]]);
@@ -224,7 +234,8 @@ impl Fbm {
     /// The amplitude ratio between consecutive octaves.
     ///
     /// ```
-    /// # use inoise_core::{Fbm, Perlin};
+    /// # extern crate inoise_core as inoise;
+    /// # use inoise::{Fbm, Perlin};
     /// assert_eq!(Fbm::new(Perlin::improved(), 6, 2.0, -0.4).unwrap().gain(), -0.4);
     /// ```
     #[must_use]
@@ -237,7 +248,8 @@ impl Fbm {
     /// that other evaluators (SIMD batches) produce the same coordinates bit for bit.
     ///
     /// ```
-    /// # use inoise_core::{Fbm, Perlin};
+    /// # extern crate inoise_core as inoise;
+    /// # use inoise::{Fbm, Perlin};
     /// let f = Fbm::new(Perlin::improved(), 3, 2.0, 0.5).unwrap();
     /// let p = [0.25f64, 0.5];
     /// let sum: f64 = f.octaves().map(|o| o.amplitude * f.noise().noise2(o.apply(p))).sum();
@@ -308,7 +320,8 @@ impl Fbm {
 /// sample by `amplitude`.
 ///
 /// ```
-/// # use inoise_core::{Fbm, Perlin};
+/// # extern crate inoise_core as inoise;
+/// # use inoise::{Fbm, Perlin};
 /// let f = Fbm::new(Perlin::improved(), 3, 2.0, 0.5).unwrap();
 /// let third = f.octaves().last().unwrap();
 /// assert_eq!((third.frequency, third.amplitude), (4.0, 0.25));
@@ -331,7 +344,8 @@ impl Octave {
     /// `i · Fbm::OCTAVE_SHIFT[axis]` for octave `i`.
     ///
     /// ```
-    /// # use inoise_core::{Fbm, Perlin};
+    /// # extern crate inoise_core as inoise;
+    /// # use inoise::{Fbm, Perlin};
     /// let f = Fbm::new(Perlin::improved(), 3, 2.0, 0.5).unwrap();
     /// let third = f.octaves().last().unwrap();
     /// assert_eq!(third.shift::<2>(), [2.0 * Fbm::OCTAVE_SHIFT[0], 2.0 * Fbm::OCTAVE_SHIFT[1]]);
@@ -345,7 +359,8 @@ impl Octave {
     /// The period of each axis of the field this octave samples ([`Fbm::octave_noise`]).
     ///
     /// ```
-    /// # use inoise_core::{Fbm, Perlin};
+    /// # extern crate inoise_core as inoise;
+    /// # use inoise::{Fbm, Perlin};
     /// let f = Fbm::new(Perlin::improved().with_period([4; 4]).unwrap(), 3, 3.0, 0.5).unwrap();
     /// let p: Vec<u16> = f.octaves().map(|o| o.period()[0]).collect();
     /// assert_eq!(p, [4, 12, 36]);
@@ -358,7 +373,8 @@ impl Octave {
     /// `p · frequency + shift` on each axis: where this octave samples the noise.
     ///
     /// ```
-    /// # use inoise_core::{Fbm, Perlin};
+    /// # extern crate inoise_core as inoise;
+    /// # use inoise::{Fbm, Perlin};
     /// let f = Fbm::new(Perlin::improved(), 2, 2.0, 0.5).unwrap();
     /// let second = f.octaves().nth(1).unwrap();
     /// assert_eq!(second.apply([1.0]), [2.0 + Fbm::OCTAVE_SHIFT[0]]);
@@ -377,7 +393,8 @@ impl Octave {
 /// The iterator of [`Fbm::octaves`]: exactly [`Fbm::octave_count`] octaves.
 ///
 /// ```
-/// # use inoise_core::{Fbm, Perlin};
+/// # extern crate inoise_core as inoise;
+/// # use inoise::{Fbm, Perlin};
 /// let f = Fbm::new(Perlin::improved(), 5, 1.5, 0.5).unwrap();
 /// assert_eq!(f.octaves().len(), 5);
 /// let freqs: Vec<f64> = f.octaves().map(|o| o.frequency).collect();
@@ -502,22 +519,22 @@ fbm_deriv_dim!(
     2,
     fbm2_deriv,
     ifbm2_deriv,
-    "[`Fbm::fbm2`] and its gradient: each octave's gradient scaled by its frequency and amplitude; the value is `fbm2`'s bits.\n\n```\n# use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nlet (v, g): (f64, [f64; 2]) = f.fbm2_deriv([0.25, 0.5]);\nassert_eq!(v, f.fbm2([0.25f64, 0.5]));\nassert!(g.iter().all(|c| c.abs() <= f.slope_bound::<2>()));\n```",
-    "[`Fbm::ifbm2`] and its gradient for a shift of the box; the value is `ifbm2`'s bits.\n\n```\n# use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nlet (m, _): (f64, [f64; 2]) = f.ifbm2_deriv([0.0, 0.0], [0.5, 0.5]);\nassert_eq!(m, f.ifbm2([0.0f64, 0.0], [0.5, 0.5]));\n```"
+    "[`Fbm::fbm2`] and its gradient: each octave's gradient scaled by its frequency and amplitude; the value is `fbm2`'s bits.\n\n```\n# extern crate inoise_core as inoise;\n# use inoise::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nlet (v, g): (f64, [f64; 2]) = f.fbm2_deriv([0.25, 0.5]);\nassert_eq!(v, f.fbm2([0.25f64, 0.5]));\nassert!(g.iter().all(|c| c.abs() <= f.slope_bound::<2>()));\n```",
+    "[`Fbm::ifbm2`] and its gradient for a shift of the box; the value is `ifbm2`'s bits.\n\n```\n# extern crate inoise_core as inoise;\n# use inoise::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nlet (m, _): (f64, [f64; 2]) = f.ifbm2_deriv([0.0, 0.0], [0.5, 0.5]);\nassert_eq!(m, f.ifbm2([0.0f64, 0.0], [0.5, 0.5]));\n```"
 );
 fbm_deriv_dim!(
     3,
     fbm3_deriv,
     ifbm3_deriv,
-    "[`Fbm::fbm3`] and its gradient: each octave's gradient scaled by its frequency and amplitude; the value is `fbm3`'s bits.\n\n```\n# use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nlet (v, _): (f64, [f64; 3]) = f.fbm3_deriv([0.25, 0.5, 0.75]);\nassert_eq!(v, f.fbm3([0.25f64, 0.5, 0.75]));\n```",
-    "[`Fbm::ifbm3`] and its gradient for a shift of the box; the value is `ifbm3`'s bits.\n\n```\n# use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nlet (m, _): (f64, [f64; 3]) = f.ifbm3_deriv([0.0; 3], [0.5; 3]);\nassert_eq!(m, f.ifbm3([0.0f64; 3], [0.5; 3]));\n```"
+    "[`Fbm::fbm3`] and its gradient: each octave's gradient scaled by its frequency and amplitude; the value is `fbm3`'s bits.\n\n```\n# extern crate inoise_core as inoise;\n# use inoise::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nlet (v, _): (f64, [f64; 3]) = f.fbm3_deriv([0.25, 0.5, 0.75]);\nassert_eq!(v, f.fbm3([0.25f64, 0.5, 0.75]));\n```",
+    "[`Fbm::ifbm3`] and its gradient for a shift of the box; the value is `ifbm3`'s bits.\n\n```\n# extern crate inoise_core as inoise;\n# use inoise::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nlet (m, _): (f64, [f64; 3]) = f.ifbm3_deriv([0.0; 3], [0.5; 3]);\nassert_eq!(m, f.ifbm3([0.0f64; 3], [0.5; 3]));\n```"
 );
 fbm_deriv_dim!(
     4,
     fbm4_deriv,
     ifbm4_deriv,
-    "[`Fbm::fbm4`] and its gradient: each octave's gradient scaled by its frequency and amplitude; the value is `fbm4`'s bits.\n\n```\n# use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nlet (v, _): (f64, [f64; 4]) = f.fbm4_deriv([0.25; 4]);\nassert_eq!(v, f.fbm4([0.25f64; 4]));\n```",
-    "[`Fbm::ifbm4`] and its gradient for a shift of the box; the value is `ifbm4`'s bits.\n\n```\n# use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nlet (m, _): (f64, [f64; 4]) = f.ifbm4_deriv([0.0; 4], [0.5; 4]);\nassert_eq!(m, f.ifbm4([0.0f64; 4], [0.5; 4]));\n```"
+    "[`Fbm::fbm4`] and its gradient: each octave's gradient scaled by its frequency and amplitude; the value is `fbm4`'s bits.\n\n```\n# extern crate inoise_core as inoise;\n# use inoise::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nlet (v, _): (f64, [f64; 4]) = f.fbm4_deriv([0.25; 4]);\nassert_eq!(v, f.fbm4([0.25f64; 4]));\n```",
+    "[`Fbm::ifbm4`] and its gradient for a shift of the box; the value is `ifbm4`'s bits.\n\n```\n# extern crate inoise_core as inoise;\n# use inoise::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nlet (m, _): (f64, [f64; 4]) = f.ifbm4_deriv([0.0; 4], [0.5; 4]);\nassert_eq!(m, f.ifbm4([0.0f64; 4], [0.5; 4]));\n```"
 );
 
 fbm_dim!(
@@ -526,8 +543,8 @@ fbm_dim!(
     ifbm2,
     noise2,
     inoise2,
-    "2D fBm at `p`.\n\n```\n# use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nassert!(f.fbm2([0.25f64, 0.5]).abs() <= f.bound::<2>());\n```",
-    "The exact mean of [`Fbm::fbm2`] over the box `[lo, hi]`.\n\n```\n# use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nassert!(f.ifbm2([0.0f64, 0.0], [0.5, 0.5]).abs() <= f.bound::<2>());\n```"
+    "2D fBm at `p`.\n\n```\n# extern crate inoise_core as inoise;\n# use inoise::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nassert!(f.fbm2([0.25f64, 0.5]).abs() <= f.bound::<2>());\n```",
+    "The exact mean of [`Fbm::fbm2`] over the box `[lo, hi]`.\n\n```\n# extern crate inoise_core as inoise;\n# use inoise::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nassert!(f.ifbm2([0.0f64, 0.0], [0.5, 0.5]).abs() <= f.bound::<2>());\n```"
 );
 fbm_dim!(
     3,
@@ -535,8 +552,8 @@ fbm_dim!(
     ifbm3,
     noise3,
     inoise3,
-    "3D fBm at `p`.\n\n```\n# use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nassert!(f.fbm3([0.25f64, 0.5, 0.75]).abs() <= f.bound::<3>());\n```",
-    "The exact mean of [`Fbm::fbm3`] over the box `[lo, hi]`.\n\n```\n# use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nassert!(f.ifbm3([0.0f64; 3], [0.5; 3]).abs() <= f.bound::<3>());\n```"
+    "3D fBm at `p`.\n\n```\n# extern crate inoise_core as inoise;\n# use inoise::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nassert!(f.fbm3([0.25f64, 0.5, 0.75]).abs() <= f.bound::<3>());\n```",
+    "The exact mean of [`Fbm::fbm3`] over the box `[lo, hi]`.\n\n```\n# extern crate inoise_core as inoise;\n# use inoise::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nassert!(f.ifbm3([0.0f64; 3], [0.5; 3]).abs() <= f.bound::<3>());\n```"
 );
 fbm_dim!(
     4,
@@ -544,8 +561,8 @@ fbm_dim!(
     ifbm4,
     noise4,
     inoise4,
-    "4D fBm at `p`.\n\n```\n# use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nassert!(f.fbm4([0.25f64; 4]).abs() <= f.bound::<4>());\n```",
-    "The exact mean of [`Fbm::fbm4`] over the box `[lo, hi]`.\n\n```\n# use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nassert!(f.ifbm4([0.0f64; 4], [0.5; 4]).abs() <= f.bound::<4>());\n```"
+    "4D fBm at `p`.\n\n```\n# extern crate inoise_core as inoise;\n# use inoise::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nassert!(f.fbm4([0.25f64; 4]).abs() <= f.bound::<4>());\n```",
+    "The exact mean of [`Fbm::fbm4`] over the box `[lo, hi]`.\n\n```\n# extern crate inoise_core as inoise;\n# use inoise::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();\nassert!(f.ifbm4([0.0f64; 4], [0.5; 4]).abs() <= f.bound::<4>());\n```"
 );
 
 /// 1D takes and returns scalars, as [`Perlin::noise1`] does.
@@ -555,7 +572,8 @@ impl Fbm {
     /// 1D fBm at `x`.
     ///
     /// ```
-    /// # use inoise_core::{Fbm, Perlin};
+    /// # extern crate inoise_core as inoise;
+    /// # use inoise::{Fbm, Perlin};
     /// let f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();
     /// let v: f64 = f.fbm1(0.25);
     /// assert!(v.abs() <= f.bound::<1>());
@@ -570,7 +588,8 @@ impl Fbm {
     /// The exact mean of [`Fbm::fbm1`] over `[lo, hi]`.
     ///
     /// ```
-    /// # use inoise_core::{Fbm, Perlin};
+    /// # extern crate inoise_core as inoise;
+    /// # use inoise::{Fbm, Perlin};
     /// let f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();
     /// assert_eq!(f.ifbm1(0.25, 0.25), f.fbm1(0.25f64));
     /// ```
@@ -585,7 +604,8 @@ impl Fbm {
     /// amplitude; the value is `fbm1`'s bits.
     ///
     /// ```
-    /// # use inoise_core::{Fbm, Perlin};
+    /// # extern crate inoise_core as inoise;
+    /// # use inoise::{Fbm, Perlin};
     /// let f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();
     /// let (v, d): (f64, f64) = f.fbm1_deriv(0.25);
     /// assert_eq!(v, f.fbm1(0.25f64));
@@ -604,7 +624,8 @@ impl Fbm {
     /// bits.
     ///
     /// ```
-    /// # use inoise_core::{Fbm, Perlin};
+    /// # extern crate inoise_core as inoise;
+    /// # use inoise::{Fbm, Perlin};
     /// let f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).unwrap();
     /// assert_eq!(f.ifbm1_deriv(0.25, 0.25), f.fbm1_deriv(0.25f64));
     /// ```

@@ -30,7 +30,8 @@ pub(crate) mod sealed {
 /// the `f64` kernel's error.
 ///
 /// ```
-/// use inoise_core::{Float, Perlin};
+/// # extern crate inoise_core as inoise;
+/// use inoise::{Float, Perlin};
 /// fn sample<T: Float>(p: [T; 3]) -> T {
 ///     Perlin::improved().noise3(p)
 /// }

@@ -11,7 +11,8 @@ use crate::{Fbm, Perlin};
 /// Why [`Footprint::with_max_probes`] refused a setting.
 ///
 /// ```
-/// use inoise_core::{Footprint, FootprintError};
+/// # extern crate inoise_core as inoise;
+/// use inoise::{Footprint, FootprintError};
 /// let fp = Footprint::from_corners([[0.0f64, 0.0]; 4]);
 /// let err = fp.with_max_probes(65).unwrap_err();
 /// assert_eq!(err, FootprintError::MaxProbes(65));
@@ -52,7 +53,8 @@ impl core::error::Error for FootprintError {}
 /// most [`Footprint::max_probes`] (default [`Footprint::DEFAULT_MAX_PROBES`]).
 ///
 /// ```
-/// use inoise_core::{Footprint, Perlin};
+/// # extern crate inoise_core as inoise;
+/// use inoise::{Footprint, Perlin};
 /// let n = Perlin::improved();
 /// // A rectangle: one probe, the box mean itself.
 /// let rect = Footprint::from_corners([[0.1, 0.2], [0.9, 0.2], [0.9, 0.7], [0.1, 0.7]]);
@@ -60,7 +62,7 @@ impl core::error::Error for FootprintError {}
 /// // A pixel seen at an angle: a parallelogram from the screen-space derivatives.
 /// let fp = Footprint::from_derivatives([10.0f64, 20.0], [0.6, 0.3], [-0.1, 0.4]);
 /// let m = n.inoise2_footprint(&fp);
-/// assert!(m.abs() <= inoise_core::BOUND_2D);
+/// assert!(m.abs() <= inoise::BOUND_2D);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Footprint<T, const D: usize> {
@@ -73,7 +75,8 @@ impl<T: Float, const D: usize> Footprint<T, D> {
     /// The most probes a footprint can be given.
     ///
     /// ```
-    /// use inoise_core::Footprint;
+    /// # extern crate inoise_core as inoise;
+    /// use inoise::Footprint;
     /// let fp = Footprint::from_corners([[0.0f64, 0.0]; 4]);
     /// assert!(fp.with_max_probes(Footprint::<f64, 2>::MAX_PROBES).is_ok());
     /// ```
@@ -81,7 +84,8 @@ impl<T: Float, const D: usize> Footprint<T, D> {
     /// The probes a footprint may use unless [`Footprint::with_max_probes`] says otherwise.
     ///
     /// ```
-    /// use inoise_core::Footprint;
+    /// # extern crate inoise_core as inoise;
+    /// use inoise::Footprint;
     /// let fp = Footprint::from_derivatives([0.0f64; 3], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]);
     /// assert_eq!(fp.max_probes(), Footprint::<f64, 3>::DEFAULT_MAX_PROBES);
     /// ```
@@ -95,7 +99,8 @@ impl<T: Float, const D: usize> Footprint<T, D> {
     /// give the point value.
     ///
     /// ```
-    /// use inoise_core::Footprint;
+    /// # extern crate inoise_core as inoise;
+    /// use inoise::Footprint;
     /// let fp = Footprint::from_corners([[0.0f32, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]);
     /// assert_eq!(fp.corners()[2], [1.0, 1.0]);
     /// ```
@@ -109,7 +114,8 @@ impl<T: Float, const D: usize> Footprint<T, D> {
     /// `Dx`/`Dy`). Computed in `f64`.
     ///
     /// ```
-    /// use inoise_core::Footprint;
+    /// # extern crate inoise_core as inoise;
+    /// use inoise::Footprint;
     /// let fp = Footprint::from_derivatives([1.0f64, 2.0], [0.5, 0.0], [0.0, 0.25]);
     /// assert_eq!(fp.corners(), [[0.75, 1.875], [1.25, 1.875], [1.25, 2.125], [0.75, 2.125]]);
     /// ```
@@ -136,7 +142,8 @@ impl<T: Float, const D: usize> Footprint<T, D> {
     /// spread.
     ///
     /// ```
-    /// use inoise_core::{Footprint, FootprintError};
+    /// # extern crate inoise_core as inoise;
+    /// use inoise::{Footprint, FootprintError};
     /// let fp = Footprint::from_corners([[0.0f64, 0.0], [1.0, 0.5], [0.5, 1.5], [-0.5, 1.0]]);
     /// assert_eq!(fp.with_max_probes(4)?.max_probes(), 4);
     /// assert_eq!(fp.with_max_probes(0), Err(FootprintError::MaxProbes(0)));
@@ -155,7 +162,8 @@ impl<T: Float, const D: usize> Footprint<T, D> {
     /// The most box means this footprint's mean may take.
     ///
     /// ```
-    /// use inoise_core::Footprint;
+    /// # extern crate inoise_core as inoise;
+    /// use inoise::Footprint;
     /// let fp = Footprint::from_corners([[0.0f64, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]);
     /// assert_eq!(fp.max_probes(), Footprint::<f64, 2>::DEFAULT_MAX_PROBES);
     /// ```
@@ -167,7 +175,8 @@ impl<T: Float, const D: usize> Footprint<T, D> {
     /// The corners, widened to `f64`, in the order given.
     ///
     /// ```
-    /// use inoise_core::Footprint;
+    /// # extern crate inoise_core as inoise;
+    /// use inoise::Footprint;
     /// let fp = Footprint::from_corners([[0.5f32, 0.25], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]);
     /// assert_eq!(fp.corners()[0], [0.5, 0.25]);
     /// ```
@@ -179,7 +188,8 @@ impl<T: Float, const D: usize> Footprint<T, D> {
     /// Whether every corner is finite (otherwise the footprint's means are NaN).
     ///
     /// ```
-    /// use inoise_core::Footprint;
+    /// # extern crate inoise_core as inoise;
+    /// use inoise::Footprint;
     /// assert!(Footprint::from_corners([[0.0f64, 1.0]; 4]).is_finite());
     /// assert!(!Footprint::from_corners([[0.0f64, f64::NAN]; 4]).is_finite());
     /// ```
@@ -192,7 +202,8 @@ impl<T: Float, const D: usize> Footprint<T, D> {
 /// One box of a footprint's mean: the mean is `Σ weight · inoise(lo, hi)` over its probes.
 ///
 /// ```
-/// use inoise_core::{Footprint, Perlin};
+/// # extern crate inoise_core as inoise;
+/// use inoise::{Footprint, Perlin};
 /// let rect = Footprint::from_corners([[0.0f64, 0.0], [2.0, 0.0], [2.0, 1.0], [0.0, 1.0]]);
 /// let probes = Perlin::improved().footprint_probes(&rect);
 /// let p = probes.as_slice()[0];
@@ -212,10 +223,11 @@ pub struct Probe<const D: usize> {
 /// weighted means are summed ([`Perlin::footprint_probes`], [`Fbm::footprint_probes`]).
 ///
 /// ```
-/// use inoise_core::{Footprint, Perlin};
+/// # extern crate inoise_core as inoise;
+/// use inoise::{Footprint, Perlin};
 /// let fp = Footprint::from_derivatives([0.0f64; 2], [3.0, 3.0], [-0.3, 0.3]).with_max_probes(8)?;
 /// assert!(Perlin::improved().footprint_probes(&fp).len() <= 8);
-/// # Ok::<(), inoise_core::FootprintError>(())
+/// # Ok::<(), inoise::FootprintError>(())
 /// ```
 #[derive(Clone, Copy, Debug)]
 pub struct Probes<const D: usize> {
@@ -242,7 +254,8 @@ impl<const D: usize> Probes<D> {
     /// The probes, in order.
     ///
     /// ```
-    /// use inoise_core::{Footprint, Perlin};
+    /// # extern crate inoise_core as inoise;
+    /// use inoise::{Footprint, Perlin};
     /// let n = Perlin::improved();
     /// let fp = Footprint::from_derivatives([3.0f64, 4.0], [1.0, 1.0], [-0.3, 0.3]);
     /// let probes = n.footprint_probes(&fp);
@@ -257,7 +270,8 @@ impl<const D: usize> Probes<D> {
     /// How many probes there are (at least 1 for a footprint's).
     ///
     /// ```
-    /// use inoise_core::{Footprint, Perlin};
+    /// # extern crate inoise_core as inoise;
+    /// use inoise::{Footprint, Perlin};
     /// let rect = Footprint::from_corners([[0.0f64, 0.0], [2.0, 0.0], [2.0, 1.0], [0.0, 1.0]]);
     /// assert_eq!(Perlin::improved().footprint_probes(&rect).len(), 1);
     /// ```
@@ -269,7 +283,8 @@ impl<const D: usize> Probes<D> {
     /// Whether there are none (never, for a footprint's probes).
     ///
     /// ```
-    /// use inoise_core::{Footprint, Perlin};
+    /// # extern crate inoise_core as inoise;
+    /// use inoise::{Footprint, Perlin};
     /// let fp = Footprint::from_derivatives([0.0f64; 2], [1.0, 1.0], [-1.0, 1.0]);
     /// assert!(!Perlin::improved().footprint_probes(&fp).is_empty());
     /// ```
@@ -282,7 +297,8 @@ impl<const D: usize> Probes<D> {
     /// mean's bits. The footprint means are this over their probes.
     ///
     /// ```
-    /// use inoise_core::{Footprint, Perlin};
+    /// # extern crate inoise_core as inoise;
+    /// use inoise::{Footprint, Perlin};
     /// let n = Perlin::improved();
     /// let fp = Footprint::from_derivatives([5.0f64, 6.0], [0.8, 0.3], [-0.2, 0.5]);
     /// let m = n.footprint_probes(&fp).combine(|p| n.inoise2(p.lo, p.hi));
@@ -304,7 +320,8 @@ impl<const D: usize> Probes<D> {
     /// [`Probes::combine`] of values and their gradients: both weighted alike, in probe order.
     ///
     /// ```
-    /// use inoise_core::{Footprint, Perlin};
+    /// # extern crate inoise_core as inoise;
+    /// use inoise::{Footprint, Perlin};
     /// let n = Perlin::improved();
     /// let fp = Footprint::from_derivatives([1.0f64, 2.0], [0.5, 0.5], [-0.2, 0.4]);
     /// let (v, g) = n.footprint_probes(&fp).combine_deriv(|p| n.inoise2_deriv(p.lo, p.hi));
@@ -746,7 +763,8 @@ impl Perlin {
     /// footprints of extent below a cell, where the shape matters less, fewer.
     ///
     /// ```
-    /// use inoise_core::{Footprint, Perlin};
+    /// # extern crate inoise_core as inoise;
+    /// use inoise::{Footprint, Perlin};
     /// let n = Perlin::improved();
     /// let rotated = Footprint::from_derivatives([0.0f64, 0.0], [1.5, 1.5], [-1.5, 1.5]);
     /// assert!(n.footprint_probes(&rotated).len() > 1);
@@ -763,11 +781,12 @@ impl Perlin {
     /// [`inoise2`](Self::inoise2)'s bits. NaN if a corner is not finite.
     ///
     /// ```
-    /// use inoise_core::{Footprint, Perlin};
+    /// # extern crate inoise_core as inoise;
+    /// use inoise::{Footprint, Perlin};
     /// let n = Perlin::improved();
     /// let fp = Footprint::from_corners([[0.0f32, 0.0], [1.0, 0.2], [1.2, 1.2], [0.2, 1.0]]);
     /// let m: f32 = n.inoise2_footprint(&fp);
-    /// assert!(m.abs() <= inoise_core::BOUND_2D as f32);
+    /// assert!(m.abs() <= inoise::BOUND_2D as f32);
     /// ```
     #[must_use]
     pub fn inoise2_footprint<T: Float>(&self, footprint: &Footprint<T, 2>) -> T {
@@ -779,7 +798,8 @@ impl Perlin {
     /// gradients, weighted as their means are), for normals of a filtered height field.
     ///
     /// ```
-    /// use inoise_core::{Footprint, Perlin};
+    /// # extern crate inoise_core as inoise;
+    /// use inoise::{Footprint, Perlin};
     /// let n = Perlin::improved();
     /// let rect = Footprint::from_corners([[0.1f64, 0.2], [0.6, 0.2], [0.6, 0.7], [0.1, 0.7]]);
     /// assert_eq!(n.inoise2_footprint_deriv(&rect), n.inoise2_deriv([0.1, 0.2], [0.6, 0.7]));
@@ -799,10 +819,11 @@ impl Perlin {
     /// centroid and spread on all three axes.
     ///
     /// ```
-    /// use inoise_core::{Footprint, Perlin};
+    /// # extern crate inoise_core as inoise;
+    /// use inoise::{Footprint, Perlin};
     /// let n = Perlin::improved();
     /// let fp = Footprint::from_derivatives([0.5f64, 0.5, 0.5], [0.3, 0.0, 0.3], [0.0, 0.4, 0.0]);
-    /// assert!(n.inoise3_footprint(&fp).abs() <= inoise_core::BOUND_3D);
+    /// assert!(n.inoise3_footprint(&fp).abs() <= inoise::BOUND_3D);
     /// ```
     #[must_use]
     pub fn inoise3_footprint<T: Float>(&self, footprint: &Footprint<T, 3>) -> T {
@@ -816,11 +837,12 @@ impl Fbm {
     /// cell size.
     ///
     /// ```
-    /// use inoise_core::{Fbm, Footprint, Perlin};
+    /// # extern crate inoise_core as inoise;
+    /// use inoise::{Fbm, Footprint, Perlin};
     /// let f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;
     /// let fp = Footprint::from_derivatives([0.0f64, 0.0], [0.3, 0.3], [-0.3, 0.3]);
     /// assert!(f.footprint_probes(&fp).len() >= 1);
-    /// # Ok::<(), inoise_core::FbmError>(())
+    /// # Ok::<(), inoise::FbmError>(())
     /// ```
     #[must_use]
     pub fn footprint_probes<T: Float, const D: usize>(&self, footprint: &Footprint<T, D>) -> Probes<D> {
@@ -842,11 +864,12 @@ impl Fbm {
     /// [`Fbm::ifbm2`] of its probes; an axis-aligned rectangle gives `ifbm2`'s bits.
     ///
     /// ```
-    /// use inoise_core::{Fbm, Footprint, Perlin};
+    /// # extern crate inoise_core as inoise;
+    /// use inoise::{Fbm, Footprint, Perlin};
     /// let f = Fbm::new(Perlin::improved(), 8, 2.0, 0.5)?;
     /// let rect = Footprint::from_corners([[0.1f64, 0.2], [0.4, 0.2], [0.4, 0.3], [0.1, 0.3]]);
     /// assert_eq!(f.ifbm2_footprint(&rect), f.ifbm2([0.1, 0.2], [0.4, 0.3]));
-    /// # Ok::<(), inoise_core::FbmError>(())
+    /// # Ok::<(), inoise::FbmError>(())
     /// ```
     #[must_use]
     pub fn ifbm2_footprint<T: Float>(&self, footprint: &Footprint<T, 2>) -> T {
@@ -857,13 +880,14 @@ impl Fbm {
     /// the normals of a height field filtered over each pixel's footprint.
     ///
     /// ```
-    /// use inoise_core::{Fbm, Footprint, Perlin};
+    /// # extern crate inoise_core as inoise;
+    /// use inoise::{Fbm, Footprint, Perlin};
     /// let f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;
     /// let fp = Footprint::from_derivatives([3.0f64, 1.0], [0.2, 0.1], [-0.1, 0.3]);
     /// let (v, g) = f.ifbm2_footprint_deriv(&fp);
     /// assert_eq!(v, f.ifbm2_footprint(&fp));
     /// assert!(g[0].abs() <= f.slope_bound::<2>() && g[1].abs() <= f.slope_bound::<2>());
-    /// # Ok::<(), inoise_core::FbmError>(())
+    /// # Ok::<(), inoise::FbmError>(())
     /// ```
     #[must_use]
     pub fn ifbm2_footprint_deriv<T: Float>(&self, footprint: &Footprint<T, 2>) -> (T, [T; 2]) {
@@ -873,11 +897,12 @@ impl Fbm {
     /// The mean of [`Fbm::fbm3`] over a footprint in 3D, as [`Perlin::inoise3_footprint`].
     ///
     /// ```
-    /// use inoise_core::{Fbm, Footprint, Perlin};
+    /// # extern crate inoise_core as inoise;
+    /// use inoise::{Fbm, Footprint, Perlin};
     /// let f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5)?;
     /// let fp = Footprint::from_derivatives([0.5f64; 3], [0.2, 0.1, 0.0], [0.0, 0.1, 0.2]);
     /// assert!(f.ifbm3_footprint(&fp).abs() <= f.bound::<3>());
-    /// # Ok::<(), inoise_core::FbmError>(())
+    /// # Ok::<(), inoise::FbmError>(())
     /// ```
     #[must_use]
     pub fn ifbm3_footprint<T: Float>(&self, footprint: &Footprint<T, 3>) -> T {

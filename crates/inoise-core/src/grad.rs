@@ -24,7 +24,8 @@ const GRAD1: [f64; 16] = {
 /// 1D gradients, by table so the hot loop has no data-dependent branch.
 ///
 /// ```
-/// use inoise_core::gradients::grad1;
+/// # extern crate inoise_core as inoise;
+/// use inoise::gradients::grad1;
 /// assert_eq!((grad1(0), grad1(7), grad1(8)), ([0.125], [1.0], [-0.125]));
 /// ```
 #[must_use]
@@ -39,7 +40,8 @@ const GRAD2: [[f64; 2]; 8] =
 /// 2D: eight directions at alternating 36.9° and 53.1° spacing, all of length √5/2.
 ///
 /// ```
-/// use inoise_core::gradients::grad2;
+/// # extern crate inoise_core as inoise;
+/// use inoise::gradients::grad2;
 /// assert_eq!((grad2(0), grad2(7), grad2(8)), ([1.0, 0.5], [-0.5, -1.0], [1.0, 0.5]));
 /// ```
 #[must_use]
@@ -72,7 +74,8 @@ const GRAD3: [[f64; 3]; 16] = [
 /// 3D: Perlin's reference gradients, so `noise3` reproduces `ImprovedNoise`.
 ///
 /// ```
-/// use inoise_core::gradients::grad3;
+/// # extern crate inoise_core as inoise;
+/// use inoise::gradients::grad3;
 /// assert_eq!((grad3(13), grad3(14)), ([0.0, -1.0, 1.0], [-1.0, 1.0, 0.0]));
 /// ```
 #[must_use]
@@ -110,7 +113,8 @@ const GRAD4: [[f64; 4]; 32] = {
 /// 4D gradients, by table so the hot loop has no data-dependent branch.
 ///
 /// ```
-/// use inoise_core::gradients::grad4;
+/// # extern crate inoise_core as inoise;
+/// use inoise::gradients::grad4;
 /// assert_eq!((grad4(0), grad4(31)), ([0.0, 1.0, 1.0, 1.0], [-1.0, -1.0, -1.0, 0.0]));
 /// ```
 #[must_use]

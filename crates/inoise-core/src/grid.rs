@@ -53,7 +53,8 @@ impl core::error::Error for GridError {}
 /// the texels of a grid tile its region with neither gap nor overlap.
 ///
 /// ```
-/// use inoise_core::{Grid, Perlin};
+/// # extern crate inoise_core as inoise;
+/// use inoise::{Grid, Perlin};
 /// let grid = Grid::new([0.0f32, 10.0], [0.125, -0.25], [64, 32])?;
 /// assert_eq!(grid.len(), 64 * 32);
 /// assert_eq!(grid.point([3, 2]), [0.375, 9.5]);
@@ -62,7 +63,7 @@ impl core::error::Error for GridError {}
 /// let n = Perlin::improved();
 /// let values: Vec<f32> = grid.points().map(|p| n.noise2(p)).collect();
 /// assert_eq!(values[3 + 64 * 2], n.noise2([0.375f32, 9.5]));
-/// # Ok::<(), inoise_core::GridError>(())
+/// # Ok::<(), inoise::GridError>(())
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Grid<T, const D: usize> {
@@ -79,7 +80,8 @@ impl<T: Float, const D: usize> Grid<T, D> {
     /// of such points is NaN). A size of zero on some axis gives an empty grid.
     ///
     /// ```
-    /// use inoise_core::{Grid, GridError};
+    /// # extern crate inoise_core as inoise;
+    /// use inoise::{Grid, GridError};
     /// assert!(Grid::new([0.0f64; 3], [0.5; 3], [4, 4, 4]).is_ok());
     /// assert_eq!(Grid::new([0.0f64; 2], [0.5, 0.0], [4, 4]), Err(GridError::ZeroStep(1)));
     /// assert_eq!(Grid::new([0.0f32; 2], [f32::NAN, 1.0], [4, 4]), Err(GridError::NonFiniteStep(0)));
@@ -106,9 +108,10 @@ impl<T: Float, const D: usize> Grid<T, D> {
     /// The first point.
     ///
     /// ```
-    /// let g = inoise_core::Grid::new([1.5f64, 2.0], [0.5; 2], [2, 2])?;
+    /// # extern crate inoise_core as inoise;
+    /// let g = inoise::Grid::new([1.5f64, 2.0], [0.5; 2], [2, 2])?;
     /// assert_eq!(g.origin(), [1.5, 2.0]);
-    /// # Ok::<(), inoise_core::GridError>(())
+    /// # Ok::<(), inoise::GridError>(())
     /// ```
     #[must_use]
     pub fn origin(&self) -> [T; D] {
@@ -118,9 +121,10 @@ impl<T: Float, const D: usize> Grid<T, D> {
     /// The spacing of the points on each axis.
     ///
     /// ```
-    /// let g = inoise_core::Grid::new([0.0f64; 2], [0.5, -1.0], [2, 2])?;
+    /// # extern crate inoise_core as inoise;
+    /// let g = inoise::Grid::new([0.0f64; 2], [0.5, -1.0], [2, 2])?;
     /// assert_eq!(g.step(), [0.5, -1.0]);
-    /// # Ok::<(), inoise_core::GridError>(())
+    /// # Ok::<(), inoise::GridError>(())
     /// ```
     #[must_use]
     pub fn step(&self) -> [T; D] {
@@ -130,9 +134,10 @@ impl<T: Float, const D: usize> Grid<T, D> {
     /// The number of points on each axis.
     ///
     /// ```
-    /// let g = inoise_core::Grid::new([0.0f64; 3], [0.5; 3], [8, 4, 2])?;
+    /// # extern crate inoise_core as inoise;
+    /// let g = inoise::Grid::new([0.0f64; 3], [0.5; 3], [8, 4, 2])?;
     /// assert_eq!(g.size(), [8, 4, 2]);
-    /// # Ok::<(), inoise_core::GridError>(())
+    /// # Ok::<(), inoise::GridError>(())
     /// ```
     #[must_use]
     pub fn size(&self) -> [usize; D] {
@@ -142,9 +147,10 @@ impl<T: Float, const D: usize> Grid<T, D> {
     /// The number of points (or texels): the product of the sizes.
     ///
     /// ```
-    /// let g = inoise_core::Grid::new([0.0f64; 3], [0.5; 3], [8, 4, 2])?;
+    /// # extern crate inoise_core as inoise;
+    /// let g = inoise::Grid::new([0.0f64; 3], [0.5; 3], [8, 4, 2])?;
     /// assert_eq!(g.len(), 64);
-    /// # Ok::<(), inoise_core::GridError>(())
+    /// # Ok::<(), inoise::GridError>(())
     /// ```
     #[must_use]
     pub fn len(&self) -> usize {
@@ -154,9 +160,10 @@ impl<T: Float, const D: usize> Grid<T, D> {
     /// Whether the grid has no points (a size of zero on some axis).
     ///
     /// ```
-    /// let g = inoise_core::Grid::new([0.0f64; 2], [0.5; 2], [8, 0])?;
+    /// # extern crate inoise_core as inoise;
+    /// let g = inoise::Grid::new([0.0f64; 2], [0.5; 2], [8, 0])?;
     /// assert!(g.is_empty());
-    /// # Ok::<(), inoise_core::GridError>(())
+    /// # Ok::<(), inoise::GridError>(())
     /// ```
     #[must_use]
     pub fn is_empty(&self) -> bool {
@@ -169,9 +176,10 @@ impl<T: Float, const D: usize> Grid<T, D> {
     /// mantissa.
     ///
     /// ```
-    /// let g = inoise_core::Grid::new([0.1f64, 0.0], [0.1, 1.0], [10, 10])?;
+    /// # extern crate inoise_core as inoise;
+    /// let g = inoise::Grid::new([0.1f64, 0.0], [0.1, 1.0], [10, 10])?;
     /// assert_eq!(g.point([2, 3]), [0.1 + 0.1 * 2.0, 3.0]);
-    /// # Ok::<(), inoise_core::GridError>(())
+    /// # Ok::<(), inoise::GridError>(())
     /// ```
     #[must_use]
     #[inline]
@@ -188,10 +196,11 @@ impl<T: Float, const D: usize> Grid<T, D> {
     /// its own index alone); `None` for an axis the grid does not have.
     ///
     /// ```
-    /// let g = inoise_core::Grid::new([0.1f64, 0.0], [0.1, 1.0], [10, 10])?;
+    /// # extern crate inoise_core as inoise;
+    /// let g = inoise::Grid::new([0.1f64, 0.0], [0.1, 1.0], [10, 10])?;
     /// assert_eq!(g.coordinate(0, 2), Some(g.point([2, 7])[0]));
     /// assert_eq!(g.coordinate(2, 0), None);
-    /// # Ok::<(), inoise_core::GridError>(())
+    /// # Ok::<(), inoise::GridError>(())
     /// ```
     #[must_use]
     #[inline]
@@ -204,11 +213,12 @@ impl<T: Float, const D: usize> Grid<T, D> {
     /// treat as the swapped interval).
     ///
     /// ```
-    /// let g = inoise_core::Grid::new([0.0f64; 2], [0.25; 2], [4, 4])?;
+    /// # extern crate inoise_core as inoise;
+    /// let g = inoise::Grid::new([0.0f64; 2], [0.25; 2], [4, 4])?;
     /// assert_eq!(g.cell([1, 3]), ([0.25, 0.75], [0.5, 1.0]));
     /// // Neighbouring texels share their faces exactly.
     /// assert_eq!(g.cell([1, 3]).1[0], g.cell([2, 3]).0[0]);
-    /// # Ok::<(), inoise_core::GridError>(())
+    /// # Ok::<(), inoise::GridError>(())
     /// ```
     #[must_use]
     #[inline]
@@ -223,12 +233,13 @@ impl<T: Float, const D: usize> Grid<T, D> {
     /// The index of the element stored at `position` (`x` fastest), or `None` past the end.
     ///
     /// ```
-    /// let g = inoise_core::Grid::new([0.0f64; 3], [1.0; 3], [4, 3, 2])?;
+    /// # extern crate inoise_core as inoise;
+    /// let g = inoise::Grid::new([0.0f64; 3], [1.0; 3], [4, 3, 2])?;
     /// assert_eq!(g.index(0), Some([0, 0, 0]));
     /// assert_eq!(g.index(5), Some([1, 1, 0]));
     /// assert_eq!(g.index(23), Some([3, 2, 1]));
     /// assert_eq!(g.index(24), None);
-    /// # Ok::<(), inoise_core::GridError>(())
+    /// # Ok::<(), inoise::GridError>(())
     /// ```
     #[must_use]
     pub fn index(&self, position: usize) -> Option<[usize; D]> {
@@ -248,10 +259,11 @@ impl<T: Float, const D: usize> Grid<T, D> {
     /// Every point in storage order (`x` fastest).
     ///
     /// ```
-    /// let g = inoise_core::Grid::new([0.0f64; 2], [0.5; 2], [2, 2])?;
+    /// # extern crate inoise_core as inoise;
+    /// let g = inoise::Grid::new([0.0f64; 2], [0.5; 2], [2, 2])?;
     /// let points: Vec<[f64; 2]> = g.points().collect();
     /// assert_eq!(points, [[0.0, 0.0], [0.5, 0.0], [0.0, 0.5], [0.5, 0.5]]);
-    /// # Ok::<(), inoise_core::GridError>(())
+    /// # Ok::<(), inoise::GridError>(())
     /// ```
     pub fn points(&self) -> impl ExactSizeIterator<Item = [T; D]> + '_ {
         self.indices().map(|i| self.point(i))
@@ -260,13 +272,14 @@ impl<T: Float, const D: usize> Grid<T, D> {
     /// Every texel in storage order (`x` fastest), as [`Grid::cell`] gives them.
     ///
     /// ```
-    /// use inoise_core::{Grid, Perlin};
+    /// # extern crate inoise_core as inoise;
+    /// use inoise::{Grid, Perlin};
     /// let g = Grid::new([0.0f64; 2], [0.5; 2], [2, 2])?;
     /// let n = Perlin::improved();
     /// // The pointwise definition of a grid of exact texel means.
     /// let means: Vec<f64> = g.cells().map(|(lo, hi)| n.inoise2(lo, hi)).collect();
     /// assert_eq!(means[1], n.inoise2([0.5, 0.0], [1.0, 0.5]));
-    /// # Ok::<(), inoise_core::GridError>(())
+    /// # Ok::<(), inoise::GridError>(())
     /// ```
     pub fn cells(&self) -> impl ExactSizeIterator<Item = ([T; D], [T; D])> + '_ {
         self.indices().map(|i| self.cell(i))

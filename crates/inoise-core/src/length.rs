@@ -8,7 +8,8 @@ use core::fmt;
 /// touched.
 ///
 /// ```
-/// use inoise_core::LengthError;
+/// # extern crate inoise_core as inoise;
+/// use inoise::LengthError;
 /// let err = LengthError { argument: "out", expected: 4, found: 3 };
 /// assert_eq!(err.to_string(), "`out` has 3 elements, expected 4 (one per input element)");
 /// ```
@@ -26,7 +27,8 @@ impl LengthError {
     /// `Ok` if `found == expected`, else the error for `argument`.
     ///
     /// ```
-    /// use inoise_core::LengthError;
+    /// # extern crate inoise_core as inoise;
+    /// use inoise::LengthError;
     /// assert!(LengthError::check("out", 2, 2).is_ok());
     /// assert_eq!(LengthError::check("hi", 2, 5), Err(LengthError { argument: "hi", expected: 2, found: 5 }));
     /// ```

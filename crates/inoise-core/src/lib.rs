@@ -7,14 +7,15 @@
 //! themselves, so the texture does not alias and no frequency clamping is needed.
 //!
 //! ```
-//! use inoise_core::Perlin;
+//! # extern crate inoise_core as inoise;
+//! use inoise::Perlin;
 //! let n = Perlin::improved();
 //! // Point noise reproduces Ken Perlin's ImprovedNoise.
 //! let v: f64 = n.noise3([3.14, 42.0, 7.0]);
 //! assert!((v - 0.13691995878400012).abs() < 1e-14);
 //! // The mean over a box; a zero-width box is the point value.
 //! let m: f64 = n.inoise3([0.2, 0.3, 0.4], [0.9, 1.7, 0.45]);
-//! assert!(m.abs() <= inoise_core::BOUND_3D);
+//! assert!(m.abs() <= inoise::BOUND_3D);
 //! assert_eq!(n.inoise3([0.5; 3], [0.5; 3]), n.noise3([0.5; 3]));
 //! ```
 //!
@@ -38,7 +39,8 @@
 //! baked from texel means over one period tiles without a seam and without aliasing.
 //!
 //! ```
-//! use inoise_core::{Fbm, Perlin};
+//! # extern crate inoise_core as inoise;
+//! use inoise::{Fbm, Perlin};
 //! let field = Perlin::improved().with_period([4, 4, 256, 256])?;
 //! let tile = Fbm::new(field, 5, 2.0, 0.5)?;
 //! // The texel left of the origin is the texel at the far edge of the period.
@@ -156,7 +158,8 @@ pub use tabled::TabledPerlin;
 /// crate docs), for code that evaluates this noise its own way, such as `inoise-simd`.
 ///
 /// ```
-/// assert_eq!(inoise_core::gradients::grad3(0), [1.0, 1.0, 0.0]);
+/// # extern crate inoise_core as inoise;
+/// assert_eq!(inoise::gradients::grad3(0), [1.0, 1.0, 0.0]);
 /// ```
 pub mod gradients {
     pub use crate::grad::{grad1, grad2, grad3, grad4};

@@ -14,7 +14,8 @@ pub(crate) const PLAIN: [u16; 4] = [256; 4];
 /// Why [`Perlin::with_period`](crate::Perlin::with_period) rejected a period.
 ///
 /// ```
-/// use inoise_core::{Perlin, PeriodError};
+/// # extern crate inoise_core as inoise;
+/// use inoise::{Perlin, PeriodError};
 /// let err = Perlin::improved().with_period([16, 0, 16, 16]).unwrap_err();
 /// assert_eq!(err, PeriodError { axis: 1, value: 0 });
 /// assert_eq!(err.to_string(), "the period of axis 1 must be in 1..=256, got 0");

@@ -35,11 +35,12 @@ pub(crate) struct Accel<'a> {
 /// of your choice ([`Perlin::with_period`]). 266 bytes, `Copy`, no allocation.
 ///
 /// ```
-/// use inoise_core::Perlin;
+/// # extern crate inoise_core as inoise;
+/// use inoise::Perlin;
 /// let n = Perlin::improved();
 /// let point: f64 = n.noise2([1.25, 3.5]);
 /// let mean: f64 = n.inoise2([1.0, 3.0], [1.5, 4.0]); // average over a 0.5 × 1 box
-/// assert!(point.abs() <= inoise_core::BOUND_2D && mean.abs() <= inoise_core::BOUND_2D);
+/// assert!(point.abs() <= inoise::BOUND_2D && mean.abs() <= inoise::BOUND_2D);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct Perlin {
@@ -64,7 +65,8 @@ impl Perlin {
     /// `ImprovedNoise` (2002).
     ///
     /// ```
-    /// let n = inoise_core::Perlin::improved();
+    /// # extern crate inoise_core as inoise;
+    /// let n = inoise::Perlin::improved();
     /// assert_eq!(n.noise3([0.5, 0.5, 0.5]), -0.25);
     /// ```
     #[must_use]
@@ -75,8 +77,9 @@ impl Perlin {
     /// Perlin's reference permutation with the cubic fade of the original (1985) noise.
     ///
     /// ```
-    /// let c = inoise_core::Perlin::classic();
-    /// assert_eq!(c.fade(), inoise_core::Fade::Cubic);
+    /// # extern crate inoise_core as inoise;
+    /// let c = inoise::Perlin::classic();
+    /// assert_eq!(c.fade(), inoise::Fade::Cubic);
     /// ```
     #[must_use]
     pub const fn classic() -> Self {
@@ -91,7 +94,8 @@ impl Perlin {
     /// `j = ((r >> 32) * (i + 1)) >> 32`, and swap entries `i` and `j`.
     ///
     /// ```
-    /// use inoise_core::Perlin;
+    /// # extern crate inoise_core as inoise;
+    /// use inoise::Perlin;
     /// let a = Perlin::seeded(7);
     /// assert_eq!(a, Perlin::seeded(7));
     /// assert_ne!(a.permutation(), Perlin::seeded(8).permutation());
@@ -106,7 +110,8 @@ impl Perlin {
     /// `0..=255` exactly once.
     ///
     /// ```
-    /// use inoise_core::{Perlin, PermutationError};
+    /// # extern crate inoise_core as inoise;
+    /// use inoise::{Perlin, PermutationError};
     /// let identity: Vec<u8> = (0..=255).collect();
     /// assert!(Perlin::from_permutation(&identity).is_ok());
     /// assert_eq!(Perlin::from_permutation(&[1, 2, 3]), Err(PermutationError::WrongLength(3)));
@@ -123,7 +128,8 @@ impl Perlin {
     /// The same permutation with another fade curve.
     ///
     /// ```
-    /// use inoise_core::{Fade, Perlin};
+    /// # extern crate inoise_core as inoise;
+    /// use inoise::{Fade, Perlin};
     /// assert_eq!(Perlin::improved().with_fade(Fade::Cubic), Perlin::classic());
     /// ```
     #[must_use]
@@ -132,7 +138,8 @@ impl Perlin {
     }
 
     /// The same field made periodic: axis `e` (of `noise1`..`noise4` alike) repeats every
-    /// `period[e]` cells, `period[e]` in `1..=256`.
+    /// `period[e]` cells, `period[e]` a `u16` in `1..=256`. Give one period per axis you use
+    /// (`[8, 8]` for a 2D tile); the axes not given keep 256.
     ///
     /// The gradient at lattice point `L` is the one this field has at `(L_e mod period_e)`, so
     /// `noise(p + k·period_e·ê) == noise(p)` bit for bit wherever the shifted coordinate is
@@ -145,8 +152,10 @@ impl Perlin {
     /// the small-box kernels, on every backend: a point costs about as much as a small box.
     ///
     /// ```
-    /// use inoise_core::{Perlin, PeriodError};
-    /// let tile = Perlin::improved().with_period([8, 8, 256, 256])?;
+    /// # extern crate inoise_core as inoise;
+    /// use inoise::{Perlin, PeriodError};
+    /// let tile = Perlin::improved().with_period([8, 8])?;
+    /// assert_eq!(tile.period(), [8, 8, 256, 256]);
     /// let (p, q) = ([1.25, 3.5], [1.25 + 8.0, 3.5 - 16.0]);
     /// assert_eq!(tile.noise2::<f64>(p), tile.noise2(q));
     /// // One whole period on every axis averages to zero.
@@ -158,15 +167,21 @@ impl Perlin {
     ///
     /// # Errors
     /// [`PeriodError`] naming the first axis whose period is 0 or above 256.
-    pub fn with_period(self, period: [u16; 4]) -> Result<Self, PeriodError> {
-        let period = period::validate(period)?;
+    pub fn with_period<const N: usize>(self, period: [u16; N]) -> Result<Self, PeriodError> {
+        const { assert!(N >= 1 && N <= 4, "periods are given for 1 to 4 axes") };
+        let mut all = period::PLAIN;
+        for (a, p) in all.iter_mut().zip(period) {
+            *a = p;
+        }
+        let period = period::validate(all)?;
         Ok(Self { period, ..self })
     }
 
     /// The period of each axis: `[256; 4]` unless set by [`Perlin::with_period`].
     ///
     /// ```
-    /// use inoise_core::Perlin;
+    /// # extern crate inoise_core as inoise;
+    /// use inoise::Perlin;
     /// assert_eq!(Perlin::improved().period(), [256; 4]);
     /// assert_eq!(Perlin::seeded(3).with_period([5, 6, 7, 8]).map(|p| p.period()), Ok([5, 6, 7, 8]));
     /// ```
@@ -183,7 +198,8 @@ impl Perlin {
     /// The permutation table.
     ///
     /// ```
-    /// assert_eq!(inoise_core::Perlin::improved().permutation()[0], 151);
+    /// # extern crate inoise_core as inoise;
+    /// assert_eq!(inoise::Perlin::improved().permutation()[0], 151);
     /// ```
     #[must_use]
     pub const fn permutation(&self) -> &[u8; 256] {
@@ -193,7 +209,8 @@ impl Perlin {
     /// The fade curve.
     ///
     /// ```
-    /// assert_eq!(inoise_core::Perlin::improved().fade(), inoise_core::Fade::Quintic);
+    /// # extern crate inoise_core as inoise;
+    /// assert_eq!(inoise::Perlin::improved().fade(), inoise::Fade::Quintic);
     /// ```
     #[must_use]
     pub const fn fade(&self) -> Fade {
@@ -438,9 +455,10 @@ impl Perlin {
     /// 1D noise at `x`.
     ///
     /// ```
-    /// let n = inoise_core::Perlin::improved();
+    /// # extern crate inoise_core as inoise;
+    /// let n = inoise::Perlin::improved();
     /// assert_eq!(n.noise1(3.0), 0.0); // zero at every lattice point
-    /// assert!(n.noise1(3.5f32).abs() <= inoise_core::BOUND_1D as f32);
+    /// assert!(n.noise1(3.5f32).abs() <= inoise::BOUND_1D as f32);
     /// ```
     #[must_use]
     #[inline]
@@ -451,7 +469,8 @@ impl Perlin {
     /// 2D noise at `p`.
     ///
     /// ```
-    /// let n = inoise_core::Perlin::improved();
+    /// # extern crate inoise_core as inoise;
+    /// let n = inoise::Perlin::improved();
     /// assert_eq!(n.noise2([-4.0, 9.0]), 0.0);
     /// ```
     #[must_use]
@@ -463,7 +482,8 @@ impl Perlin {
     /// 3D noise at `p`: Perlin's `ImprovedNoise.noise(x, y, z)` for [`Perlin::improved`].
     ///
     /// ```
-    /// let n = inoise_core::Perlin::improved();
+    /// # extern crate inoise_core as inoise;
+    /// let n = inoise::Perlin::improved();
     /// let v: f64 = n.noise3([-3.14, -42.5, 7.25]);
     /// assert!((v + 0.7063475021053753).abs() < 1e-14);
     /// ```
@@ -476,8 +496,9 @@ impl Perlin {
     /// 4D noise at `p`.
     ///
     /// ```
-    /// let n = inoise_core::Perlin::improved();
-    /// assert!(n.noise4([0.1f64, 0.2, 0.3, 0.4]).abs() <= inoise_core::BOUND_4D);
+    /// # extern crate inoise_core as inoise;
+    /// let n = inoise::Perlin::improved();
+    /// assert!(n.noise4([0.1f64, 0.2, 0.3, 0.4]).abs() <= inoise::BOUND_4D);
     /// assert!(n.noise4([f64::NAN, 0.0, 0.0, 0.0]).is_nan());
     /// ```
     #[must_use]
@@ -491,7 +512,8 @@ impl Perlin {
     /// (see the crate docs). NaN or ±∞ gives NaN in both.
     ///
     /// ```
-    /// let n = inoise_core::Perlin::improved();
+    /// # extern crate inoise_core as inoise;
+    /// let n = inoise::Perlin::improved();
     /// let (v, d): (f64, f64) = n.noise1_deriv(3.0);
     /// assert_eq!((v, d), (0.0, n.noise1_deriv(3.0).1)); // at a lattice point: the gradient
     /// assert_eq!(n.noise1_deriv(0.3f64).0, n.noise1(0.3));
@@ -508,13 +530,14 @@ impl Perlin {
     /// [`SLOPE_2D`](crate::SLOPE_2D).
     ///
     /// ```
-    /// let n = inoise_core::Perlin::improved();
+    /// # extern crate inoise_core as inoise;
+    /// let n = inoise::Perlin::improved();
     /// let (v, [dx, dy]): (f64, [f64; 2]) = n.noise2_deriv([1.25, 3.5]);
     /// assert_eq!(v, n.noise2([1.25, 3.5]));
     /// // The gradient is the slope of the value: a central difference agrees.
     /// let h = 1e-6;
     /// let fd = (n.noise2([1.25 + h, 3.5]) - n.noise2([1.25 - h, 3.5])) / (2.0 * h);
-    /// assert!((dx - fd).abs() < 1e-6 && dy.abs() <= inoise_core::SLOPE_2D);
+    /// assert!((dx - fd).abs() < 1e-6 && dy.abs() <= inoise::SLOPE_2D);
     /// ```
     #[must_use]
     #[inline]
@@ -526,10 +549,11 @@ impl Perlin {
     /// bit; each component is bounded by [`SLOPE_3D`](crate::SLOPE_3D).
     ///
     /// ```
-    /// let n = inoise_core::Perlin::improved();
+    /// # extern crate inoise_core as inoise;
+    /// let n = inoise::Perlin::improved();
     /// let (v, g): (f32, [f32; 3]) = n.noise3_deriv([0.5f32, 0.5, 0.5]);
     /// assert_eq!(v, -0.25);
-    /// assert!(g.iter().all(|c| c.abs() <= inoise_core::SLOPE_3D as f32));
+    /// assert!(g.iter().all(|c| c.abs() <= inoise::SLOPE_3D as f32));
     /// ```
     #[must_use]
     #[inline]
@@ -541,7 +565,8 @@ impl Perlin {
     /// bit; each component is bounded by [`SLOPE_4D`](crate::SLOPE_4D).
     ///
     /// ```
-    /// let n = inoise_core::Perlin::improved();
+    /// # extern crate inoise_core as inoise;
+    /// let n = inoise::Perlin::improved();
     /// let (v, g): (f64, [f64; 4]) = n.noise4_deriv([0.1, f64::NAN, 0.3, 0.4]);
     /// assert!(v.is_nan() && g.iter().all(|c| c.is_nan()));
     /// ```
@@ -554,7 +579,8 @@ impl Perlin {
     /// The exact mean of [`noise1`](Self::noise1) over `[lo, hi]`.
     ///
     /// ```
-    /// let n = inoise_core::Perlin::improved();
+    /// # extern crate inoise_core as inoise;
+    /// let n = inoise::Perlin::improved();
     /// // A whole period averages to zero; a degenerate interval is the point value.
     /// assert!(n.inoise1(0.0f64, 256.0).abs() < 1e-15);
     /// assert_eq!(n.inoise1(0.3, 0.3), n.noise1(0.3));
@@ -571,7 +597,8 @@ impl Perlin {
     /// is `inoise1`'s bits; a reversed interval gives the same pair.
     ///
     /// ```
-    /// let n = inoise_core::Perlin::improved();
+    /// # extern crate inoise_core as inoise;
+    /// let n = inoise::Perlin::improved();
     /// let (m, d): (f64, f64) = n.inoise1_deriv(0.25, 1.5);
     /// assert_eq!(m, n.inoise1(0.25, 1.5));
     /// let fd = (n.noise1(1.5f64) - n.noise1(0.25)) / 1.25;
@@ -587,7 +614,8 @@ impl Perlin {
     /// The exact mean of [`noise2`](Self::noise2) over the box `[lo, hi]`.
     ///
     /// ```
-    /// let n = inoise_core::Perlin::improved();
+    /// # extern crate inoise_core as inoise;
+    /// let n = inoise::Perlin::improved();
     /// let m = n.inoise2([0.0, 0.0], [0.5, 0.25]);
     /// assert_eq!(m, n.inoise2([0.5, 0.25], [0.0, 0.0])); // corners in any order
     /// ```
@@ -605,13 +633,14 @@ impl Perlin {
     /// component is bounded by [`SLOPE_2D`](crate::SLOPE_2D).
     ///
     /// ```
-    /// let n = inoise_core::Perlin::improved();
+    /// # extern crate inoise_core as inoise;
+    /// let n = inoise::Perlin::improved();
     /// let (lo, hi) = ([0.1, 0.2], [0.6, 0.7]);
     /// let (m, [dx, dy]): (f64, [f64; 2]) = n.inoise2_deriv(lo, hi);
     /// assert_eq!(m, n.inoise2(lo, hi));
     /// // The x component is the difference of the faces' means over the width.
     /// let faces = (n.inoise2([0.6, 0.2], [0.6, 0.7]) - n.inoise2([0.1, 0.2], [0.1, 0.7])) / 0.5;
-    /// assert!((dx - faces).abs() < 1e-12 && dy.abs() <= inoise_core::SLOPE_2D);
+    /// assert!((dx - faces).abs() < 1e-12 && dy.abs() <= inoise::SLOPE_2D);
     /// ```
     #[must_use]
     #[inline]
@@ -622,7 +651,8 @@ impl Perlin {
     /// The exact mean of [`noise3`](Self::noise3) over the box `[lo, hi]`.
     ///
     /// ```
-    /// let n = inoise_core::Perlin::improved();
+    /// # extern crate inoise_core as inoise;
+    /// let n = inoise::Perlin::improved();
     /// let m = n.inoise3([0.1f32, 0.2, 0.3], [0.2, 0.3, 0.4]);
     /// assert!(m.abs() <= 2.0);
     /// assert!(n.inoise3([0.0, 0.0, 0.0], [f64::INFINITY, 1.0, 1.0]).is_nan());
@@ -641,7 +671,8 @@ impl Perlin {
     /// component is bounded by [`SLOPE_3D`](crate::SLOPE_3D).
     ///
     /// ```
-    /// let n = inoise_core::Perlin::improved();
+    /// # extern crate inoise_core as inoise;
+    /// let n = inoise::Perlin::improved();
     /// let (m, g): (f64, [f64; 3]) = n.inoise3_deriv([0.5; 3], [0.5; 3]);
     /// assert_eq!((m, g), n.noise3_deriv([0.5; 3])); // a point: the point gradient
     /// ```
@@ -654,7 +685,8 @@ impl Perlin {
     /// The exact mean of [`noise4`](Self::noise4) over the box `[lo, hi]`.
     ///
     /// ```
-    /// let n = inoise_core::Perlin::improved();
+    /// # extern crate inoise_core as inoise;
+    /// let n = inoise::Perlin::improved();
     /// let whole = n.inoise4([-f64::MAX; 4], [f64::MAX; 4]);
     /// assert!(whole.abs() < 1e-12); // the noise averages to zero over whole periods
     /// ```
@@ -672,7 +704,8 @@ impl Perlin {
     /// component is bounded by [`SLOPE_4D`](crate::SLOPE_4D).
     ///
     /// ```
-    /// let n = inoise_core::Perlin::improved();
+    /// # extern crate inoise_core as inoise;
+    /// let n = inoise::Perlin::improved();
     /// let (m, g): (f64, [f64; 4]) = n.inoise4_deriv([0.0; 4], [f64::INFINITY; 4]);
     /// assert!(m.is_nan() && g.iter().all(|c| c.is_nan()));
     /// ```
@@ -790,8 +823,9 @@ fn scalar_any(perlin: &Perlin, lo: &[f64], hi: Option<&[f64]>, grad: &mut [f64])
 /// kernels leave). Compiled once, in this crate.
 ///
 /// ```
-/// let n = inoise_core::Perlin::improved();
-/// assert_eq!(inoise_core::kernel::scalar_noise(&n, [0.3, 0.7]), n.noise2([0.3, 0.7]));
+/// # extern crate inoise_core as inoise;
+/// let n = inoise::Perlin::improved();
+/// assert_eq!(inoise::kernel::scalar_noise(&n, [0.3, 0.7]), n.noise2([0.3, 0.7]));
 /// ```
 #[must_use]
 #[inline]
@@ -804,9 +838,10 @@ pub fn scalar_noise<const D: usize>(perlin: &Perlin, p: [f64; D]) -> f64 {
 /// apply). Compiled once, in this crate.
 ///
 /// ```
-/// let n = inoise_core::Perlin::improved();
+/// # extern crate inoise_core as inoise;
+/// let n = inoise::Perlin::improved();
 /// let (lo, hi) = ([0.3, 0.7, 2.0], [9.5, 0.8, 2.5]);
-/// assert_eq!(inoise_core::kernel::scalar_box_mean(&n, lo, hi), n.inoise3(lo, hi));
+/// assert_eq!(inoise::kernel::scalar_box_mean(&n, lo, hi), n.inoise3(lo, hi));
 /// ```
 #[must_use]
 #[inline]
@@ -821,9 +856,10 @@ pub fn scalar_box_mean<const D: usize>(perlin: &Perlin, lo: [f64; D], hi: [f64; 
 /// the small-box kernel would try them again. Compiled once, in this crate.
 ///
 /// ```
-/// let n = inoise_core::Perlin::improved();
+/// # extern crate inoise_core as inoise;
+/// let n = inoise::Perlin::improved();
 /// let (lo, hi) = ([0.3, 0.7, 2.0], [9.5, 0.8, 2.5]);
-/// assert_eq!(inoise_core::kernel::scalar_box_mean_left(&n, lo, hi), n.inoise3(lo, hi));
+/// assert_eq!(inoise::kernel::scalar_box_mean_left(&n, lo, hi), n.inoise3(lo, hi));
 /// ```
 #[must_use]
 #[inline]
@@ -835,8 +871,9 @@ pub fn scalar_box_mean_left<const D: usize>(perlin: &Perlin, lo: [f64; D], hi: [
 /// `D = 3` and so on. Compiled once, in this crate.
 ///
 /// ```
-/// let n = inoise_core::Perlin::improved();
-/// assert_eq!(inoise_core::kernel::scalar_noise_deriv(&n, [0.3, 0.7]), n.noise2_deriv([0.3, 0.7]));
+/// # extern crate inoise_core as inoise;
+/// let n = inoise::Perlin::improved();
+/// assert_eq!(inoise::kernel::scalar_noise_deriv(&n, [0.3, 0.7]), n.noise2_deriv([0.3, 0.7]));
 /// ```
 #[must_use]
 #[inline]
@@ -849,9 +886,10 @@ pub fn scalar_noise_deriv<const D: usize>(perlin: &Perlin, p: [f64; D]) -> (f64,
 /// box: `inoise3_deriv` for `D = 3` and so on. Compiled once, in this crate.
 ///
 /// ```
-/// let n = inoise_core::Perlin::improved();
+/// # extern crate inoise_core as inoise;
+/// let n = inoise::Perlin::improved();
 /// let (lo, hi) = ([0.3, 0.7, 2.0], [9.5, 0.8, 2.5]);
-/// assert_eq!(inoise_core::kernel::scalar_box_mean_deriv(&n, lo, hi), n.inoise3_deriv(lo, hi));
+/// assert_eq!(inoise::kernel::scalar_box_mean_deriv(&n, lo, hi), n.inoise3_deriv(lo, hi));
 /// ```
 #[must_use]
 #[inline]
@@ -864,9 +902,10 @@ pub fn scalar_box_mean_deriv<const D: usize>(perlin: &Perlin, lo: [f64; D], hi: 
 /// for the values: the same bits. Compiled once, in this crate.
 ///
 /// ```
-/// let n = inoise_core::Perlin::improved();
+/// # extern crate inoise_core as inoise;
+/// let n = inoise::Perlin::improved();
 /// let (lo, hi) = ([0.3, 0.7, 2.0], [9.5, 0.8, 2.5]);
-/// assert_eq!(inoise_core::kernel::scalar_box_mean_deriv_left(&n, lo, hi), n.inoise3_deriv(lo, hi));
+/// assert_eq!(inoise::kernel::scalar_box_mean_deriv_left(&n, lo, hi), n.inoise3_deriv(lo, hi));
 /// ```
 #[must_use]
 #[inline]

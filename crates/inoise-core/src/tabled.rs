@@ -20,7 +20,8 @@ use crate::tables3::{Inner2, Outer, Tables3, fill_inner, fill_outer};
 /// shared and nothing is allocated.
 ///
 /// ```
-/// use inoise_core::{Perlin, TabledPerlin};
+/// # extern crate inoise_core as inoise;
+/// use inoise::{Perlin, TabledPerlin};
 /// let plain = Perlin::seeded(7);
 /// let tabled = TabledPerlin::new(plain);
 /// let (lo, hi) = ([-300.25, 12.5], [411.0, 913.75]);
@@ -65,8 +66,9 @@ impl TabledPerlin {
     /// results as [`Perlin`]'s); a field periodic on axis 0 or 1 gets no tables at all.
     ///
     /// ```
-    /// let t = inoise_core::TabledPerlin::new(inoise_core::Perlin::seeded(1));
-    /// assert_eq!(t.perlin(), &inoise_core::Perlin::seeded(1));
+    /// # extern crate inoise_core as inoise;
+    /// let t = inoise::TabledPerlin::new(inoise::Perlin::seeded(1));
+    /// assert_eq!(t.perlin(), &inoise::Perlin::seeded(1));
     /// ```
     #[must_use]
     pub fn new(noise: Perlin) -> Self {
@@ -90,7 +92,8 @@ impl TabledPerlin {
     /// The wrapped field.
     ///
     /// ```
-    /// use inoise_core::{Perlin, TabledPerlin};
+    /// # extern crate inoise_core as inoise;
+    /// use inoise::{Perlin, TabledPerlin};
     /// assert_eq!(TabledPerlin::new(Perlin::classic()).perlin(), &Perlin::classic());
     /// ```
     #[must_use]
@@ -111,7 +114,8 @@ impl TabledPerlin {
     /// [`Perlin::noise2`] of the wrapped field.
     ///
     /// ```
-    /// use inoise_core::{Perlin, TabledPerlin};
+    /// # extern crate inoise_core as inoise;
+    /// use inoise::{Perlin, TabledPerlin};
     /// let n = Perlin::seeded(3);
     /// assert_eq!(TabledPerlin::new(n).noise2([0.3, 0.7]), n.noise2([0.3, 0.7]));
     /// ```
@@ -125,7 +129,8 @@ impl TabledPerlin {
     /// box; the same contract as [`Perlin::inoise2`].
     ///
     /// ```
-    /// use inoise_core::{Perlin, TabledPerlin};
+    /// # extern crate inoise_core as inoise;
+    /// use inoise::{Perlin, TabledPerlin};
     /// let t = TabledPerlin::new(Perlin::seeded(11));
     /// let whole: f64 = t.inoise2([-f64::MAX, -f64::MAX], [f64::MAX, f64::MAX]);
     /// assert!(whole.abs() < 1e-12); // whole periods average to zero
@@ -140,7 +145,8 @@ impl TabledPerlin {
     /// [`Perlin::noise3`] of the wrapped field.
     ///
     /// ```
-    /// use inoise_core::{Perlin, TabledPerlin};
+    /// # extern crate inoise_core as inoise;
+    /// use inoise::{Perlin, TabledPerlin};
     /// let n = Perlin::seeded(3);
     /// assert_eq!(TabledPerlin::new(n).noise3([0.3, 0.7, 0.1]), n.noise3([0.3, 0.7, 0.1]));
     /// ```
@@ -155,7 +161,8 @@ impl TabledPerlin {
     /// [`Perlin::inoise3`].
     ///
     /// ```
-    /// use inoise_core::{Perlin, TabledPerlin};
+    /// # extern crate inoise_core as inoise;
+    /// use inoise::{Perlin, TabledPerlin};
     /// let n = Perlin::seeded(5);
     /// let t = TabledPerlin::new(n);
     /// let (lo, hi) = ([0.25, -3.5, 10.0], [40.5, 2.0, 31.75]);
@@ -173,7 +180,8 @@ impl TabledPerlin {
     /// [`Perlin::noise2_deriv`] of the wrapped field.
     ///
     /// ```
-    /// use inoise_core::{Perlin, TabledPerlin};
+    /// # extern crate inoise_core as inoise;
+    /// use inoise::{Perlin, TabledPerlin};
     /// let n = Perlin::seeded(3);
     /// assert_eq!(TabledPerlin::new(n).noise2_deriv([0.3, 0.7]), n.noise2_deriv([0.3, 0.7]));
     /// ```
@@ -187,7 +195,8 @@ impl TabledPerlin {
     /// included.
     ///
     /// ```
-    /// use inoise_core::{Perlin, TabledPerlin};
+    /// # extern crate inoise_core as inoise;
+    /// use inoise::{Perlin, TabledPerlin};
     /// let n = Perlin::seeded(11);
     /// let t = TabledPerlin::new(n);
     /// let (lo, hi) = ([-300.25, 12.5], [411.0, 913.75]);
@@ -203,7 +212,8 @@ impl TabledPerlin {
     /// [`Perlin::noise3_deriv`] of the wrapped field.
     ///
     /// ```
-    /// use inoise_core::{Perlin, TabledPerlin};
+    /// # extern crate inoise_core as inoise;
+    /// use inoise::{Perlin, TabledPerlin};
     /// let n = Perlin::seeded(3);
     /// assert_eq!(TabledPerlin::new(n).noise3_deriv([0.3, 0.7, 0.1]), n.noise3_deriv([0.3, 0.7, 0.1]));
     /// ```
@@ -216,7 +226,8 @@ impl TabledPerlin {
     /// [`Perlin::inoise3_deriv`] with this field's tables, gradient included.
     ///
     /// ```
-    /// use inoise_core::{Perlin, TabledPerlin};
+    /// # extern crate inoise_core as inoise;
+    /// use inoise::{Perlin, TabledPerlin};
     /// let n = Perlin::seeded(5);
     /// let t = TabledPerlin::new(n);
     /// let (lo, hi) = ([0.25, -3.5, 10.0], [40.5, 2.0, 31.75]);

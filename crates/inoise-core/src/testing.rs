@@ -4,8 +4,9 @@
 //! stable API: it changes with the tests.
 //!
 //! ```
-//! use inoise_core::testing::{edge_coordinates, tolerance};
-//! let n = inoise_core::Perlin::improved();
+//! # extern crate inoise_core as inoise;
+//! use inoise::testing::{edge_coordinates, tolerance};
+//! let n = inoise::Perlin::improved();
 //! for x in edge_coordinates() {
 //!     let v: f64 = n.inoise1(x, x + 0.5);
 //!     assert_eq!(v.is_nan(), !x.is_finite()); // NaN in, NaN out; finite in, finite out
@@ -302,8 +303,9 @@ fn same(a: f64, b: f64) -> bool {
 /// the backend's instructions are enabled (inside its `#[target_feature]` function).
 ///
 /// ```
-/// use inoise_core::kernel::Scalar;
-/// assert_eq!(inoise_core::testing::check_lanes(Scalar), Ok(()));
+/// # extern crate inoise_core as inoise;
+/// use inoise::kernel::Scalar;
+/// assert_eq!(inoise::testing::check_lanes(Scalar), Ok(()));
 /// ```
 ///
 /// # Errors
@@ -506,8 +508,9 @@ pub fn check_lanes<S: crate::kernel::Simd>(s: S) -> Result<(), LaneError> {
 /// where the backend's instructions are enabled.
 ///
 /// ```
-/// use inoise_core::kernel::Scalar;
-/// assert_eq!(inoise_core::testing::check_scalar_hashes(Scalar), Ok(()));
+/// # extern crate inoise_core as inoise;
+/// use inoise::kernel::Scalar;
+/// assert_eq!(inoise::testing::check_scalar_hashes(Scalar), Ok(()));
 /// ```
 ///
 /// # Errors

@@ -18,7 +18,8 @@ use crate::arch::{avx2::Avx2, avx512::Avx512Vbmi};
 /// results bit for bit; they differ only in speed.
 ///
 /// ```
-/// use inoise_simd::Backend;
+/// # mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }
+/// use inoise::simd::Backend;
 /// let b = Backend::detected();
 /// assert!(b.is_supported() && Backend::Scalar.is_supported());
 /// assert_eq!(b.to_string().parse::<Backend>(), Ok(b));
@@ -43,7 +44,8 @@ pub enum Backend {
 /// `simd128`.
 ///
 /// ```
-/// assert!("sse9".parse::<inoise_simd::Backend>().is_err());
+/// # mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }
+/// assert!("sse9".parse::<inoise::simd::Backend>().is_err());
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct UnknownBackend;
@@ -60,8 +62,9 @@ impl core::error::Error for UnknownBackend {}
 /// this build) cannot run; holds it.
 ///
 /// ```
-/// use inoise_simd::{Backend, Batch};
-/// let n = inoise_core::Perlin::improved();
+/// # mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }
+/// use inoise::simd::{Backend, Batch};
+/// let n = inoise::Perlin::improved();
 /// for b in Backend::ALL {
 ///     assert_eq!(Batch::with_backend(&n, b).is_ok(), b.is_supported());
 /// }
@@ -84,7 +87,8 @@ impl Backend {
     /// The name, as [`Display`](fmt::Display) writes it and `INOISE_SIMD` takes it.
     ///
     /// ```
-    /// assert_eq!(inoise_simd::Backend::Avx512Vbmi.name(), "avx512vbmi");
+    /// # mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }
+    /// assert_eq!(inoise::simd::Backend::Avx512Vbmi.name(), "avx512vbmi");
     /// ```
     #[must_use]
     pub const fn name(self) -> &'static str {
@@ -101,7 +105,8 @@ impl Backend {
     /// feature (x86-64), fixed at compile time otherwise and on aarch64 and wasm32.
     ///
     /// ```
-    /// assert!(inoise_simd::Backend::Scalar.is_supported());
+    /// # mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }
+    /// assert!(inoise::simd::Backend::Scalar.is_supported());
     /// ```
     #[must_use]
     pub fn is_supported(self) -> bool {
@@ -123,7 +128,8 @@ impl Backend {
     /// The fastest backend this CPU supports.
     ///
     /// ```
-    /// assert!(inoise_simd::Backend::detected().is_supported());
+    /// # mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }
+    /// assert!(inoise::simd::Backend::detected().is_supported());
     /// ```
     #[must_use]
     pub fn detected() -> Self {
@@ -138,9 +144,10 @@ impl Backend {
     /// [`Backend::detected`]. Chosen on first use and kept.
     ///
     /// ```
-    /// let b = inoise_simd::Backend::active();
+    /// # mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }
+    /// let b = inoise::simd::Backend::active();
     /// assert!(b.is_supported());
-    /// assert_eq!(b, inoise_simd::Backend::active());
+    /// assert_eq!(b, inoise::simd::Backend::active());
     /// ```
     #[must_use]
     pub fn active() -> Self {

@@ -34,8 +34,9 @@ impl BatchFloat for f64 {}
 /// the free functions `fbm1..4` and `ifbm1..4`, with the same results.
 ///
 /// ```
-/// use inoise_simd::{Backend, Batch};
-/// let n = inoise_core::Perlin::improved();
+/// # mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }
+/// use inoise::simd::{Backend, Batch};
+/// let n = inoise::Perlin::improved();
 /// let pts = [[0.5f64, 0.5, 0.5], [1.25, 2.5, -3.75]];
 /// let mut fast = [0.0; 2];
 /// Batch::new(&n).noise3(&pts, &mut fast)?;
@@ -54,8 +55,9 @@ impl<'a, F> Batch<'a, F> {
     /// Batches on `field` with [`Backend::active`].
     ///
     /// ```
-    /// let n = inoise_core::Perlin::improved();
-    /// assert_eq!(inoise_simd::Batch::new(&n).backend(), inoise_simd::Backend::active());
+    /// # mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }
+    /// let n = inoise::Perlin::improved();
+    /// assert_eq!(inoise::simd::Batch::new(&n).backend(), inoise::simd::Backend::active());
     /// ```
     #[must_use]
     pub fn new(field: &'a F) -> Self {
@@ -65,10 +67,11 @@ impl<'a, F> Batch<'a, F> {
     /// Batches on `field` with `backend`.
     ///
     /// ```
-    /// use inoise_simd::{Backend, Batch};
-    /// let n = inoise_core::Perlin::improved();
+    /// # mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }
+    /// use inoise::simd::{Backend, Batch};
+    /// let n = inoise::Perlin::improved();
     /// assert_eq!(Batch::with_backend(&n, Backend::Scalar)?.backend(), Backend::Scalar);
-    /// # Ok::<(), inoise_simd::Unsupported>(())
+    /// # Ok::<(), inoise::simd::Unsupported>(())
     /// ```
     ///
     /// # Errors
@@ -80,8 +83,9 @@ impl<'a, F> Batch<'a, F> {
     /// The backend these batches run on.
     ///
     /// ```
-    /// let n = inoise_core::Perlin::improved();
-    /// assert!(inoise_simd::Batch::new(&n).backend().is_supported());
+    /// # mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }
+    /// let n = inoise::Perlin::improved();
+    /// assert!(inoise::simd::Batch::new(&n).backend().is_supported());
     /// ```
     #[must_use]
     pub fn backend(&self) -> Backend {
@@ -91,8 +95,9 @@ impl<'a, F> Batch<'a, F> {
     /// The field.
     ///
     /// ```
-    /// let n = inoise_core::Perlin::classic();
-    /// assert_eq!(inoise_simd::Batch::new(&n).field(), &n);
+    /// # mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }
+    /// let n = inoise::Perlin::classic();
+    /// assert_eq!(inoise::simd::Batch::new(&n).field(), &n);
     /// ```
     #[must_use]
     pub fn field(&self) -> &'a F {
@@ -106,7 +111,7 @@ macro_rules! slope_batches {
     ($field:ident, $what:literal; $(($noise:ident, $inoise:ident, $d:literal, $pt:ty, $gt:ty, $example:literal, $box_example:literal)),* $(,)?) => {
         impl Batch<'_, $field> {
             $(
-                #[doc = concat!("[`", stringify!($field), "::", stringify!($noise), "`] of every `input[i]`: the value into `values[i]`, the gradient into `grads[i]`, ", $what, ".\n\n```\n", $example, "\n```\n\n# Errors\n[`LengthError`] if `values` or `grads` is not as long as `input` (nothing is written).")]
+                #[doc = concat!("[`", stringify!($field), "::", stringify!($noise), "`] of every `input[i]`: the value into `values[i]`, the gradient into `grads[i]`, ", $what, ".\n\n```\n# mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }\n", $example, "\n```\n\n# Errors\n[`LengthError`] if `values` or `grads` is not as long as `input` (nothing is written).")]
                 pub fn $noise<T: BatchFloat>(&self, input: &[$pt], values: &mut [T], grads: &mut [$gt]) -> Result<(), LengthError> {
                     LengthError::check("values", input.len(), values.len())?;
                     LengthError::check("grads", input.len(), grads.len())?;
@@ -114,7 +119,7 @@ macro_rules! slope_batches {
                     Ok(())
                 }
 
-                #[doc = concat!("[`", stringify!($field), "::", stringify!($inoise), "`] of every box `[lo[i], hi[i]]`: the mean into `values[i]`, its gradient into `grads[i]`, ", $what, ".\n\n```\n", $box_example, "\n```\n\n# Errors\n[`LengthError`] if `hi`, `values` or `grads` is not as long as `lo` (nothing is written).")]
+                #[doc = concat!("[`", stringify!($field), "::", stringify!($inoise), "`] of every box `[lo[i], hi[i]]`: the mean into `values[i]`, its gradient into `grads[i]`, ", $what, ".\n\n```\n# mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }\n", $box_example, "\n```\n\n# Errors\n[`LengthError`] if `hi`, `values` or `grads` is not as long as `lo` (nothing is written).")]
                 pub fn $inoise<T: BatchFloat>(&self, lo: &[$pt], hi: &[$pt], values: &mut [T], grads: &mut [$gt]) -> Result<(), LengthError> {
                     check_boxes(lo.len(), hi.len())?;
                     LengthError::check("values", lo.len(), values.len())?;
@@ -126,12 +131,12 @@ macro_rules! slope_batches {
         }
 
         $(
-            #[doc = concat!("[`", stringify!($field), "::", stringify!($noise), "`] of every `input[i]` into `values[i]` and `grads[i]`, on [`Backend::active`].\n\n```\n", $example, "\n```\n\n# Errors\n[`LengthError`] if `values` or `grads` is not as long as `input` (nothing is written).")]
+            #[doc = concat!("[`", stringify!($field), "::", stringify!($noise), "`] of every `input[i]` into `values[i]` and `grads[i]`, on [`Backend::active`].\n\n```\n# mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }\n", $example, "\n```\n\n# Errors\n[`LengthError`] if `values` or `grads` is not as long as `input` (nothing is written).")]
             pub fn $noise<T: BatchFloat>(field: &$field, input: &[$pt], values: &mut [T], grads: &mut [$gt]) -> Result<(), LengthError> {
                 Batch::new(field).$noise(input, values, grads)
             }
 
-            #[doc = concat!("[`", stringify!($field), "::", stringify!($inoise), "`] of every box `[lo[i], hi[i]]` into `values[i]` and `grads[i]`, on [`Backend::active`].\n\n```\n", $box_example, "\n```\n\n# Errors\n[`LengthError`] if `hi`, `values` or `grads` is not as long as `lo` (nothing is written).")]
+            #[doc = concat!("[`", stringify!($field), "::", stringify!($inoise), "`] of every box `[lo[i], hi[i]]` into `values[i]` and `grads[i]`, on [`Backend::active`].\n\n```\n# mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }\n", $box_example, "\n```\n\n# Errors\n[`LengthError`] if `hi`, `values` or `grads` is not as long as `lo` (nothing is written).")]
             pub fn $inoise<T: BatchFloat>(field: &$field, lo: &[$pt], hi: &[$pt], values: &mut [T], grads: &mut [$gt]) -> Result<(), LengthError> {
                 Batch::new(field).$inoise(lo, hi, values, grads)
             }
@@ -141,17 +146,17 @@ macro_rules! slope_batches {
 
 slope_batches!(Perlin, "the scalar core's bits";
     (noise1_deriv, inoise1_deriv, 1, T, T,
-     "let n = inoise_core::Perlin::improved();\nlet (mut v, mut g) = ([0.0f64; 2], [0.0f64; 2]);\ninoise_simd::batch::noise1_deriv(&n, &[0.5, 2.25], &mut v, &mut g)?;\nassert_eq!((v[1], g[1]), n.noise1_deriv(2.25));\n# Ok::<(), Box<dyn std::error::Error>>(())",
-     "let n = inoise_core::Perlin::improved();\nlet (mut v, mut g) = ([0.0f64; 1], [0.0f64; 1]);\ninoise_simd::batch::inoise1_deriv(&n, &[0.25], &[1.5], &mut v, &mut g)?;\nassert_eq!((v[0], g[0]), n.inoise1_deriv(0.25, 1.5));\n# Ok::<(), Box<dyn std::error::Error>>(())"),
+     "let n = inoise::Perlin::improved();\nlet (mut v, mut g) = ([0.0f64; 2], [0.0f64; 2]);\ninoise_simd::batch::noise1_deriv(&n, &[0.5, 2.25], &mut v, &mut g)?;\nassert_eq!((v[1], g[1]), n.noise1_deriv(2.25));\n# Ok::<(), Box<dyn std::error::Error>>(())",
+     "let n = inoise::Perlin::improved();\nlet (mut v, mut g) = ([0.0f64; 1], [0.0f64; 1]);\ninoise_simd::batch::inoise1_deriv(&n, &[0.25], &[1.5], &mut v, &mut g)?;\nassert_eq!((v[0], g[0]), n.inoise1_deriv(0.25, 1.5));\n# Ok::<(), Box<dyn std::error::Error>>(())"),
     (noise2_deriv, inoise2_deriv, 2, [T; 2], [T; 2],
-     "let n = inoise_core::Perlin::improved();\nlet (mut v, mut g) = ([0.0f32; 1], [[0.0f32; 2]; 1]);\ninoise_simd::batch::noise2_deriv(&n, &[[0.3, 0.7]], &mut v, &mut g)?;\nassert_eq!((v[0], g[0]), n.noise2_deriv([0.3f32, 0.7]));\n# Ok::<(), Box<dyn std::error::Error>>(())",
-     "let n = inoise_core::Perlin::improved();\nlet (mut v, mut g) = ([0.0f64; 1], [[0.0f64; 2]; 1]);\ninoise_simd::batch::inoise2_deriv(&n, &[[0.1, 0.2]], &[[0.6, 0.5]], &mut v, &mut g)?;\nassert_eq!((v[0], g[0]), n.inoise2_deriv([0.1, 0.2], [0.6, 0.5]));\n# Ok::<(), Box<dyn std::error::Error>>(())"),
+     "let n = inoise::Perlin::improved();\nlet (mut v, mut g) = ([0.0f32; 1], [[0.0f32; 2]; 1]);\ninoise_simd::batch::noise2_deriv(&n, &[[0.3, 0.7]], &mut v, &mut g)?;\nassert_eq!((v[0], g[0]), n.noise2_deriv([0.3f32, 0.7]));\n# Ok::<(), Box<dyn std::error::Error>>(())",
+     "let n = inoise::Perlin::improved();\nlet (mut v, mut g) = ([0.0f64; 1], [[0.0f64; 2]; 1]);\ninoise_simd::batch::inoise2_deriv(&n, &[[0.1, 0.2]], &[[0.6, 0.5]], &mut v, &mut g)?;\nassert_eq!((v[0], g[0]), n.inoise2_deriv([0.1, 0.2], [0.6, 0.5]));\n# Ok::<(), Box<dyn std::error::Error>>(())"),
     (noise3_deriv, inoise3_deriv, 3, [T; 3], [T; 3],
-     "let n = inoise_core::Perlin::improved();\nlet (mut v, mut g) = ([0.0f64; 1], [[0.0f64; 3]; 1]);\ninoise_simd::batch::noise3_deriv(&n, &[[0.3, 0.7, 1.9]], &mut v, &mut g)?;\nassert_eq!((v[0], g[0]), n.noise3_deriv([0.3, 0.7, 1.9]));\n# Ok::<(), Box<dyn std::error::Error>>(())",
-     "let n = inoise_core::Perlin::improved();\nlet (mut v, mut g) = ([0.0f64; 1], [[0.0f64; 3]; 1]);\ninoise_simd::batch::inoise3_deriv(&n, &[[0.1; 3]], &[[0.4; 3]], &mut v, &mut g)?;\nassert_eq!((v[0], g[0]), n.inoise3_deriv([0.1; 3], [0.4; 3]));\n# Ok::<(), Box<dyn std::error::Error>>(())"),
+     "let n = inoise::Perlin::improved();\nlet (mut v, mut g) = ([0.0f64; 1], [[0.0f64; 3]; 1]);\ninoise_simd::batch::noise3_deriv(&n, &[[0.3, 0.7, 1.9]], &mut v, &mut g)?;\nassert_eq!((v[0], g[0]), n.noise3_deriv([0.3, 0.7, 1.9]));\n# Ok::<(), Box<dyn std::error::Error>>(())",
+     "let n = inoise::Perlin::improved();\nlet (mut v, mut g) = ([0.0f64; 1], [[0.0f64; 3]; 1]);\ninoise_simd::batch::inoise3_deriv(&n, &[[0.1; 3]], &[[0.4; 3]], &mut v, &mut g)?;\nassert_eq!((v[0], g[0]), n.inoise3_deriv([0.1; 3], [0.4; 3]));\n# Ok::<(), Box<dyn std::error::Error>>(())"),
     (noise4_deriv, inoise4_deriv, 4, [T; 4], [T; 4],
-     "let n = inoise_core::Perlin::improved();\nlet (mut v, mut g) = ([0.0f64; 1], [[0.0f64; 4]; 1]);\ninoise_simd::batch::noise4_deriv(&n, &[[0.3, 0.7, 1.9, -2.0]], &mut v, &mut g)?;\nassert_eq!((v[0], g[0]), n.noise4_deriv([0.3, 0.7, 1.9, -2.0]));\n# Ok::<(), Box<dyn std::error::Error>>(())",
-     "let n = inoise_core::Perlin::improved();\nlet (mut v, mut g) = ([0.0f64; 1], [[0.0f64; 4]; 1]);\ninoise_simd::batch::inoise4_deriv(&n, &[[0.1; 4]], &[[0.4; 4]], &mut v, &mut g)?;\nassert_eq!((v[0], g[0]), n.inoise4_deriv([0.1; 4], [0.4; 4]));\n# Ok::<(), Box<dyn std::error::Error>>(())"),
+     "let n = inoise::Perlin::improved();\nlet (mut v, mut g) = ([0.0f64; 1], [[0.0f64; 4]; 1]);\ninoise_simd::batch::noise4_deriv(&n, &[[0.3, 0.7, 1.9, -2.0]], &mut v, &mut g)?;\nassert_eq!((v[0], g[0]), n.noise4_deriv([0.3, 0.7, 1.9, -2.0]));\n# Ok::<(), Box<dyn std::error::Error>>(())",
+     "let n = inoise::Perlin::improved();\nlet (mut v, mut g) = ([0.0f64; 1], [[0.0f64; 4]; 1]);\ninoise_simd::batch::inoise4_deriv(&n, &[[0.1; 4]], &[[0.4; 4]], &mut v, &mut g)?;\nassert_eq!((v[0], g[0]), n.inoise4_deriv([0.1; 4], [0.4; 4]));\n# Ok::<(), Box<dyn std::error::Error>>(())"),
 );
 
 /// `hi` must hold one corner per corner of `lo`.
@@ -165,14 +170,14 @@ macro_rules! value_batches {
     ($field:ident, $what:literal; $(($noise:ident, $inoise:ident, $d:literal, $pt:ty, $example:literal, $box_example:literal)),* $(,)?) => {
         impl Batch<'_, $field> {
             $(
-                #[doc = concat!("[`", stringify!($field), "::", stringify!($noise), "`] of every `input[i]` into `out[i]`.\n\n```\n", $example, "\n```\n\n# Errors\n[`LengthError`] if `out.len() != input.len()` (nothing is written).")]
+                #[doc = concat!("[`", stringify!($field), "::", stringify!($noise), "`] of every `input[i]` into `out[i]`.\n\n```\n# mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }\n", $example, "\n```\n\n# Errors\n[`LengthError`] if `out.len() != input.len()` (nothing is written).")]
                 pub fn $noise<T: BatchFloat>(&self, input: &[$pt], out: &mut [T]) -> Result<(), LengthError> {
                     LengthError::check("out", input.len(), out.len())?;
                     T::$noise(self.backend, self.field, input, out);
                     Ok(())
                 }
 
-                #[doc = concat!("[`", stringify!($field), "::", stringify!($inoise), "`] of every box `[lo[i], hi[i]]` into `out[i]`.\n\n```\n", $box_example, "\n```\n\n# Errors\n[`LengthError`] if `hi` or `out` is not as long as `lo` (nothing is written).")]
+                #[doc = concat!("[`", stringify!($field), "::", stringify!($inoise), "`] of every box `[lo[i], hi[i]]` into `out[i]`.\n\n```\n# mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }\n", $box_example, "\n```\n\n# Errors\n[`LengthError`] if `hi` or `out` is not as long as `lo` (nothing is written).")]
                 pub fn $inoise<T: BatchFloat>(&self, lo: &[$pt], hi: &[$pt], out: &mut [T]) -> Result<(), LengthError> {
                     check_boxes(lo.len(), hi.len())?;
                     LengthError::check("out", lo.len(), out.len())?;
@@ -183,12 +188,12 @@ macro_rules! value_batches {
         }
 
         $(
-            #[doc = concat!("[`", stringify!($field), "::", stringify!($noise), "`] of every `input[i]` into `out[i]`, on [`Backend::active`].\n\n```\n", $example, "\n```\n\n# Errors\n[`LengthError`] if `out.len() != input.len()` (nothing is written).")]
+            #[doc = concat!("[`", stringify!($field), "::", stringify!($noise), "`] of every `input[i]` into `out[i]`, on [`Backend::active`].\n\n```\n# mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }\n", $example, "\n```\n\n# Errors\n[`LengthError`] if `out.len() != input.len()` (nothing is written).")]
             pub fn $noise<T: BatchFloat>(field: &$field, input: &[$pt], out: &mut [T]) -> Result<(), LengthError> {
                 Batch::new(field).$noise(input, out)
             }
 
-            #[doc = concat!("[`", stringify!($field), "::", stringify!($inoise), "`] of every box `[lo[i], hi[i]]` into `out[i]`, on [`Backend::active`].\n\n```\n", $box_example, "\n```\n\n# Errors\n[`LengthError`] if `hi` or `out` is not as long as `lo` (nothing is written).")]
+            #[doc = concat!("[`", stringify!($field), "::", stringify!($inoise), "`] of every box `[lo[i], hi[i]]` into `out[i]`, on [`Backend::active`].\n\n```\n# mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }\n", $box_example, "\n```\n\n# Errors\n[`LengthError`] if `hi` or `out` is not as long as `lo` (nothing is written).")]
             pub fn $inoise<T: BatchFloat>(field: &$field, lo: &[$pt], hi: &[$pt], out: &mut [T]) -> Result<(), LengthError> {
                 Batch::new(field).$inoise(lo, hi, out)
             }
@@ -198,17 +203,17 @@ macro_rules! value_batches {
 
 value_batches!(Perlin, "the scalar core's bits";
     (noise1, inoise1, 1, T,
-     "let n = inoise_core::Perlin::improved();\nlet mut out = [0.0f32; 3];\ninoise_simd::batch::noise1(&n, &[0.5f32, 1.0, 2.25], &mut out)?;\nassert_eq!(out, [n.noise1(0.5f32), 0.0, n.noise1(2.25f32)]);\n# Ok::<(), Box<dyn std::error::Error>>(())",
-     "let n = inoise_core::Perlin::improved();\nlet mut out = [1.0f64; 2];\ninoise_simd::batch::inoise1(&n, &[0.0, 0.25], &[256.0, 0.25], &mut out)?;\nassert_eq!(out, [n.inoise1(0.0, 256.0), n.noise1(0.25)]);\n# Ok::<(), Box<dyn std::error::Error>>(())"),
+     "let n = inoise::Perlin::improved();\nlet mut out = [0.0f32; 3];\ninoise_simd::batch::noise1(&n, &[0.5f32, 1.0, 2.25], &mut out)?;\nassert_eq!(out, [n.noise1(0.5f32), 0.0, n.noise1(2.25f32)]);\n# Ok::<(), Box<dyn std::error::Error>>(())",
+     "let n = inoise::Perlin::improved();\nlet mut out = [1.0f64; 2];\ninoise_simd::batch::inoise1(&n, &[0.0, 0.25], &[256.0, 0.25], &mut out)?;\nassert_eq!(out, [n.inoise1(0.0, 256.0), n.noise1(0.25)]);\n# Ok::<(), Box<dyn std::error::Error>>(())"),
     (noise2, inoise2, 2, [T; 2],
-     "let n = inoise_core::Perlin::improved();\nlet mut out = [0.0f64; 2];\ninoise_simd::batch::noise2(&n, &[[0.5, 0.5], [3.0, 4.0]], &mut out)?;\nassert_eq!(out, [n.noise2([0.5, 0.5]), 0.0]);\n# Ok::<(), Box<dyn std::error::Error>>(())",
-     "let n = inoise_core::Perlin::improved();\nlet mut out = [0.0f32; 1];\ninoise_simd::batch::inoise2(&n, &[[0.1, 0.2]], &[[0.6, 0.5]], &mut out)?;\nassert_eq!(out[0], n.inoise2([0.1f32, 0.2], [0.6, 0.5]));\n# Ok::<(), Box<dyn std::error::Error>>(())"),
+     "let n = inoise::Perlin::improved();\nlet mut out = [0.0f64; 2];\ninoise_simd::batch::noise2(&n, &[[0.5, 0.5], [3.0, 4.0]], &mut out)?;\nassert_eq!(out, [n.noise2([0.5, 0.5]), 0.0]);\n# Ok::<(), Box<dyn std::error::Error>>(())",
+     "let n = inoise::Perlin::improved();\nlet mut out = [0.0f32; 1];\ninoise_simd::batch::inoise2(&n, &[[0.1, 0.2]], &[[0.6, 0.5]], &mut out)?;\nassert_eq!(out[0], n.inoise2([0.1f32, 0.2], [0.6, 0.5]));\n# Ok::<(), Box<dyn std::error::Error>>(())"),
     (noise3, inoise3, 3, [T; 3],
-     "let n = inoise_core::Perlin::improved();\nlet mut out = [0.0f32; 9];\ninoise_simd::batch::noise3(&n, &[[0.5f32; 3]; 9], &mut out)?;\nassert_eq!(out, [-0.25; 9]);\n# Ok::<(), Box<dyn std::error::Error>>(())",
-     "let n = inoise_core::Perlin::improved();\nlet mut out = [0.0f64; 1];\ninoise_simd::batch::inoise3(&n, &[[0.1; 3]], &[[0.4; 3]], &mut out)?;\nassert_eq!(out[0], n.inoise3([0.1f64; 3], [0.4; 3]));\n# Ok::<(), Box<dyn std::error::Error>>(())"),
+     "let n = inoise::Perlin::improved();\nlet mut out = [0.0f32; 9];\ninoise_simd::batch::noise3(&n, &[[0.5f32; 3]; 9], &mut out)?;\nassert_eq!(out, [-0.25; 9]);\n# Ok::<(), Box<dyn std::error::Error>>(())",
+     "let n = inoise::Perlin::improved();\nlet mut out = [0.0f64; 1];\ninoise_simd::batch::inoise3(&n, &[[0.1; 3]], &[[0.4; 3]], &mut out)?;\nassert_eq!(out[0], n.inoise3([0.1f64; 3], [0.4; 3]));\n# Ok::<(), Box<dyn std::error::Error>>(())"),
     (noise4, inoise4, 4, [T; 4],
-     "let n = inoise_core::Perlin::improved();\nlet mut out = [1.0f64; 1];\ninoise_simd::batch::noise4(&n, &[[2.0, 3.0, 4.0, 5.0]], &mut out)?;\nassert_eq!(out, [0.0]);\n# Ok::<(), Box<dyn std::error::Error>>(())",
-     "let n = inoise_core::Perlin::improved();\nlet mut out = [0.0f64; 1];\ninoise_simd::batch::inoise4(&n, &[[0.1; 4]], &[[0.4; 4]], &mut out)?;\nassert_eq!(out[0], n.inoise4([0.1f64; 4], [0.4; 4]));\n# Ok::<(), Box<dyn std::error::Error>>(())"),
+     "let n = inoise::Perlin::improved();\nlet mut out = [1.0f64; 1];\ninoise_simd::batch::noise4(&n, &[[2.0, 3.0, 4.0, 5.0]], &mut out)?;\nassert_eq!(out, [0.0]);\n# Ok::<(), Box<dyn std::error::Error>>(())",
+     "let n = inoise::Perlin::improved();\nlet mut out = [0.0f64; 1];\ninoise_simd::batch::inoise4(&n, &[[0.1; 4]], &[[0.4; 4]], &mut out)?;\nassert_eq!(out[0], n.inoise4([0.1f64; 4], [0.4; 4]));\n# Ok::<(), Box<dyn std::error::Error>>(())"),
 );
 
 // fBm over slices: each octave's coordinates mapped exactly as the scalar `Fbm` maps them
@@ -217,32 +222,32 @@ value_batches!(Perlin, "the scalar core's bits";
 
 slope_batches!(Fbm, "the scalar `Fbm`'s bits";
     (fbm1_deriv, ifbm1_deriv, 1, T, T,
-     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;\nlet (mut v, mut g) = ([0.0f64; 1], [0.0f64; 1]);\ninoise_simd::batch::fbm1_deriv(&f, &[0.25], &mut v, &mut g)?;\nassert_eq!((v[0], g[0]), f.fbm1_deriv(0.25));\n# Ok::<(), Box<dyn std::error::Error>>(())",
-     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5)?;\nlet (mut v, mut g) = ([0.0f64; 1], [0.0f64; 1]);\ninoise_simd::batch::ifbm1_deriv(&f, &[0.25], &[1.5], &mut v, &mut g)?;\nassert_eq!((v[0], g[0]), f.ifbm1_deriv(0.25, 1.5));\n# Ok::<(), Box<dyn std::error::Error>>(())"),
+     "use inoise::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;\nlet (mut v, mut g) = ([0.0f64; 1], [0.0f64; 1]);\ninoise_simd::batch::fbm1_deriv(&f, &[0.25], &mut v, &mut g)?;\nassert_eq!((v[0], g[0]), f.fbm1_deriv(0.25));\n# Ok::<(), Box<dyn std::error::Error>>(())",
+     "use inoise::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5)?;\nlet (mut v, mut g) = ([0.0f64; 1], [0.0f64; 1]);\ninoise_simd::batch::ifbm1_deriv(&f, &[0.25], &[1.5], &mut v, &mut g)?;\nassert_eq!((v[0], g[0]), f.ifbm1_deriv(0.25, 1.5));\n# Ok::<(), Box<dyn std::error::Error>>(())"),
     (fbm2_deriv, ifbm2_deriv, 2, [T; 2], [T; 2],
-     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;\nlet (mut v, mut g) = ([0.0f32; 1], [[0.0f32; 2]; 1]);\ninoise_simd::batch::fbm2_deriv(&f, &[[0.3, 0.7]], &mut v, &mut g)?;\nassert_eq!((v[0], g[0]), f.fbm2_deriv([0.3f32, 0.7]));\n# Ok::<(), Box<dyn std::error::Error>>(())",
-     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5)?;\nlet (mut v, mut g) = ([0.0f64; 1], [[0.0f64; 2]; 1]);\ninoise_simd::batch::ifbm2_deriv(&f, &[[0.1; 2]], &[[0.4; 2]], &mut v, &mut g)?;\nassert_eq!((v[0], g[0]), f.ifbm2_deriv([0.1; 2], [0.4; 2]));\n# Ok::<(), Box<dyn std::error::Error>>(())"),
+     "use inoise::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;\nlet (mut v, mut g) = ([0.0f32; 1], [[0.0f32; 2]; 1]);\ninoise_simd::batch::fbm2_deriv(&f, &[[0.3, 0.7]], &mut v, &mut g)?;\nassert_eq!((v[0], g[0]), f.fbm2_deriv([0.3f32, 0.7]));\n# Ok::<(), Box<dyn std::error::Error>>(())",
+     "use inoise::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5)?;\nlet (mut v, mut g) = ([0.0f64; 1], [[0.0f64; 2]; 1]);\ninoise_simd::batch::ifbm2_deriv(&f, &[[0.1; 2]], &[[0.4; 2]], &mut v, &mut g)?;\nassert_eq!((v[0], g[0]), f.ifbm2_deriv([0.1; 2], [0.4; 2]));\n# Ok::<(), Box<dyn std::error::Error>>(())"),
     (fbm3_deriv, ifbm3_deriv, 3, [T; 3], [T; 3],
-     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;\nlet (mut v, mut g) = ([0.0f64; 1], [[0.0f64; 3]; 1]);\ninoise_simd::batch::fbm3_deriv(&f, &[[0.3, 0.7, 1.1]], &mut v, &mut g)?;\nassert_eq!((v[0], g[0]), f.fbm3_deriv([0.3, 0.7, 1.1]));\n# Ok::<(), Box<dyn std::error::Error>>(())",
-     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5)?;\nlet (mut v, mut g) = ([0.0f64; 1], [[0.0f64; 3]; 1]);\ninoise_simd::batch::ifbm3_deriv(&f, &[[0.1; 3]], &[[0.4; 3]], &mut v, &mut g)?;\nassert_eq!((v[0], g[0]), f.ifbm3_deriv([0.1; 3], [0.4; 3]));\n# Ok::<(), Box<dyn std::error::Error>>(())"),
+     "use inoise::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;\nlet (mut v, mut g) = ([0.0f64; 1], [[0.0f64; 3]; 1]);\ninoise_simd::batch::fbm3_deriv(&f, &[[0.3, 0.7, 1.1]], &mut v, &mut g)?;\nassert_eq!((v[0], g[0]), f.fbm3_deriv([0.3, 0.7, 1.1]));\n# Ok::<(), Box<dyn std::error::Error>>(())",
+     "use inoise::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5)?;\nlet (mut v, mut g) = ([0.0f64; 1], [[0.0f64; 3]; 1]);\ninoise_simd::batch::ifbm3_deriv(&f, &[[0.1; 3]], &[[0.4; 3]], &mut v, &mut g)?;\nassert_eq!((v[0], g[0]), f.ifbm3_deriv([0.1; 3], [0.4; 3]));\n# Ok::<(), Box<dyn std::error::Error>>(())"),
     (fbm4_deriv, ifbm4_deriv, 4, [T; 4], [T; 4],
-     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;\nlet (mut v, mut g) = ([0.0f64; 1], [[0.0f64; 4]; 1]);\ninoise_simd::batch::fbm4_deriv(&f, &[[0.3, 0.7, 1.1, -2.0]], &mut v, &mut g)?;\nassert_eq!((v[0], g[0]), f.fbm4_deriv([0.3, 0.7, 1.1, -2.0]));\n# Ok::<(), Box<dyn std::error::Error>>(())",
-     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5)?;\nlet (mut v, mut g) = ([0.0f64; 1], [[0.0f64; 4]; 1]);\ninoise_simd::batch::ifbm4_deriv(&f, &[[0.1; 4]], &[[0.4; 4]], &mut v, &mut g)?;\nassert_eq!((v[0], g[0]), f.ifbm4_deriv([0.1; 4], [0.4; 4]));\n# Ok::<(), Box<dyn std::error::Error>>(())"),
+     "use inoise::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;\nlet (mut v, mut g) = ([0.0f64; 1], [[0.0f64; 4]; 1]);\ninoise_simd::batch::fbm4_deriv(&f, &[[0.3, 0.7, 1.1, -2.0]], &mut v, &mut g)?;\nassert_eq!((v[0], g[0]), f.fbm4_deriv([0.3, 0.7, 1.1, -2.0]));\n# Ok::<(), Box<dyn std::error::Error>>(())",
+     "use inoise::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5)?;\nlet (mut v, mut g) = ([0.0f64; 1], [[0.0f64; 4]; 1]);\ninoise_simd::batch::ifbm4_deriv(&f, &[[0.1; 4]], &[[0.4; 4]], &mut v, &mut g)?;\nassert_eq!((v[0], g[0]), f.ifbm4_deriv([0.1; 4], [0.4; 4]));\n# Ok::<(), Box<dyn std::error::Error>>(())"),
 );
 
 value_batches!(Fbm, "the scalar `Fbm`'s bits";
     (fbm1, ifbm1, 1, T,
-     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;\nlet mut out = [0.0f64; 3];\ninoise_simd::batch::fbm1(&f, &[0.25, 1.5, -7.75], &mut out)?;\nassert_eq!(out[2], f.fbm1(-7.75f64));\n# Ok::<(), Box<dyn std::error::Error>>(())",
-     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;\nlet mut out = [0.0f64; 2];\ninoise_simd::batch::ifbm1(&f, &[0.25, 3.0], &[0.75, 3.0], &mut out)?;\nassert_eq!(out, [f.ifbm1(0.25, 0.75), f.fbm1(3.0)]);\n# Ok::<(), Box<dyn std::error::Error>>(())"),
+     "use inoise::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;\nlet mut out = [0.0f64; 3];\ninoise_simd::batch::fbm1(&f, &[0.25, 1.5, -7.75], &mut out)?;\nassert_eq!(out[2], f.fbm1(-7.75f64));\n# Ok::<(), Box<dyn std::error::Error>>(())",
+     "use inoise::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;\nlet mut out = [0.0f64; 2];\ninoise_simd::batch::ifbm1(&f, &[0.25, 3.0], &[0.75, 3.0], &mut out)?;\nassert_eq!(out, [f.ifbm1(0.25, 0.75), f.fbm1(3.0)]);\n# Ok::<(), Box<dyn std::error::Error>>(())"),
     (fbm2, ifbm2, 2, [T; 2],
-     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;\nlet mut out = [0.0f32; 1];\ninoise_simd::batch::fbm2(&f, &[[0.3, 0.7]], &mut out)?;\nassert_eq!(out[0], f.fbm2([0.3f32, 0.7]));\n# Ok::<(), Box<dyn std::error::Error>>(())",
-     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 8, 2.0, 0.5)?;\nlet mut out = [0.0f32; 1];\ninoise_simd::batch::ifbm2(&f, &[[0.1, 0.2]], &[[0.35, 0.3]], &mut out)?;\nassert_eq!(out[0], f.ifbm2([0.1f32, 0.2], [0.35, 0.3]));\n# Ok::<(), Box<dyn std::error::Error>>(())"),
+     "use inoise::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;\nlet mut out = [0.0f32; 1];\ninoise_simd::batch::fbm2(&f, &[[0.3, 0.7]], &mut out)?;\nassert_eq!(out[0], f.fbm2([0.3f32, 0.7]));\n# Ok::<(), Box<dyn std::error::Error>>(())",
+     "use inoise::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 8, 2.0, 0.5)?;\nlet mut out = [0.0f32; 1];\ninoise_simd::batch::ifbm2(&f, &[[0.1, 0.2]], &[[0.35, 0.3]], &mut out)?;\nassert_eq!(out[0], f.ifbm2([0.1f32, 0.2], [0.35, 0.3]));\n# Ok::<(), Box<dyn std::error::Error>>(())"),
     (fbm3, ifbm3, 3, [T; 3],
-     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;\nlet mut out = [0.0f64; 1];\ninoise_simd::batch::fbm3(&f, &[[0.3, 0.7, 1.1]], &mut out)?;\nassert_eq!(out[0], f.fbm3([0.3f64, 0.7, 1.1]));\n# Ok::<(), Box<dyn std::error::Error>>(())",
-     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 5, 2.0, 0.5)?;\nlet mut out = [0.0f64; 1];\ninoise_simd::batch::ifbm3(&f, &[[0.1; 3]], &[[0.4; 3]], &mut out)?;\nassert_eq!(out[0], f.ifbm3([0.1f64; 3], [0.4; 3]));\n# Ok::<(), Box<dyn std::error::Error>>(())"),
+     "use inoise::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;\nlet mut out = [0.0f64; 1];\ninoise_simd::batch::fbm3(&f, &[[0.3, 0.7, 1.1]], &mut out)?;\nassert_eq!(out[0], f.fbm3([0.3f64, 0.7, 1.1]));\n# Ok::<(), Box<dyn std::error::Error>>(())",
+     "use inoise::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 5, 2.0, 0.5)?;\nlet mut out = [0.0f64; 1];\ninoise_simd::batch::ifbm3(&f, &[[0.1; 3]], &[[0.4; 3]], &mut out)?;\nassert_eq!(out[0], f.ifbm3([0.1f64; 3], [0.4; 3]));\n# Ok::<(), Box<dyn std::error::Error>>(())"),
     (fbm4, ifbm4, 4, [T; 4],
-     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;\nlet mut out = [0.0f64; 1];\ninoise_simd::batch::fbm4(&f, &[[0.3, 0.7, 1.1, -2.0]], &mut out)?;\nassert_eq!(out[0], f.fbm4([0.3f64, 0.7, 1.1, -2.0]));\n# Ok::<(), Box<dyn std::error::Error>>(())",
-     "use inoise_core::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 3, 2.0, 0.5)?;\nlet mut out = [0.0f64; 1];\ninoise_simd::batch::ifbm4(&f, &[[0.1; 4]], &[[0.4; 4]], &mut out)?;\nassert_eq!(out[0], f.ifbm4([0.1f64; 4], [0.4; 4]));\n# Ok::<(), Box<dyn std::error::Error>>(())"),
+     "use inoise::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;\nlet mut out = [0.0f64; 1];\ninoise_simd::batch::fbm4(&f, &[[0.3, 0.7, 1.1, -2.0]], &mut out)?;\nassert_eq!(out[0], f.fbm4([0.3f64, 0.7, 1.1, -2.0]));\n# Ok::<(), Box<dyn std::error::Error>>(())",
+     "use inoise::{Fbm, Perlin};\nlet f = Fbm::new(Perlin::improved(), 3, 2.0, 0.5)?;\nlet mut out = [0.0f64; 1];\ninoise_simd::batch::ifbm4(&f, &[[0.1; 4]], &[[0.4; 4]], &mut out)?;\nassert_eq!(out[0], f.ifbm4([0.1f64; 4], [0.4; 4]));\n# Ok::<(), Box<dyn std::error::Error>>(())"),
 );
 
 /// Parallel versions of the batch functions (feature `rayon`): the slices are cut into
@@ -261,7 +266,7 @@ pub mod par {
     // that builds one as `n`.
     macro_rules! par_points {
         ($name:ident, $field:ty, $make:literal, $in:ty) => {
-            #[doc = concat!("[`super::", stringify!($name), "`] across threads.\n\n```\n", $make, "\nlet input = vec![Default::default(); 10_000];\nlet mut a = vec![0.0f64; 10_000];\nlet mut b = a.clone();\ninoise_simd::batch::par::", stringify!($name), "(&n, &input, &mut a)?;\ninoise_simd::batch::", stringify!($name), "(&n, &input, &mut b)?;\nassert_eq!(a, b);\n# Ok::<(), Box<dyn std::error::Error>>(())\n```\n\n# Errors\n[`LengthError`] if `out.len() != input.len()` (nothing is written).")]
+            #[doc = concat!("[`super::", stringify!($name), "`] across threads.\n\n```\n# mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }\n", $make, "\nlet input = vec![Default::default(); 10_000];\nlet mut a = vec![0.0f64; 10_000];\nlet mut b = a.clone();\ninoise_simd::batch::par::", stringify!($name), "(&n, &input, &mut a)?;\ninoise_simd::batch::", stringify!($name), "(&n, &input, &mut b)?;\nassert_eq!(a, b);\n# Ok::<(), Box<dyn std::error::Error>>(())\n```\n\n# Errors\n[`LengthError`] if `out.len() != input.len()` (nothing is written).")]
             pub fn $name<T: BatchFloat + Send + Sync>(field: &$field, input: &[$in], out: &mut [T]) -> Result<(), LengthError> {
                 LengthError::check("out", input.len(), out.len())?;
                 input.par_chunks(CHUNK).zip(out.par_chunks_mut(CHUNK)).try_for_each(|(i, o)| super::$name(field, i, o))
@@ -270,7 +275,7 @@ pub mod par {
     }
     macro_rules! par_boxes {
         ($name:ident, $field:ty, $make:literal, $in:ty) => {
-            #[doc = concat!("[`super::", stringify!($name), "`] across threads.\n\n```\n", $make, "\nlet lo = vec![Default::default(); 10_000];\nlet hi = lo.clone();\nlet mut a = vec![0.0f64; 10_000];\nlet mut b = a.clone();\ninoise_simd::batch::par::", stringify!($name), "(&n, &lo, &hi, &mut a)?;\ninoise_simd::batch::", stringify!($name), "(&n, &lo, &hi, &mut b)?;\nassert_eq!(a, b);\n# Ok::<(), Box<dyn std::error::Error>>(())\n```\n\n# Errors\n[`LengthError`] if `hi` or `out` is not as long as `lo` (nothing is written).")]
+            #[doc = concat!("[`super::", stringify!($name), "`] across threads.\n\n```\n# mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }\n", $make, "\nlet lo = vec![Default::default(); 10_000];\nlet hi = lo.clone();\nlet mut a = vec![0.0f64; 10_000];\nlet mut b = a.clone();\ninoise_simd::batch::par::", stringify!($name), "(&n, &lo, &hi, &mut a)?;\ninoise_simd::batch::", stringify!($name), "(&n, &lo, &hi, &mut b)?;\nassert_eq!(a, b);\n# Ok::<(), Box<dyn std::error::Error>>(())\n```\n\n# Errors\n[`LengthError`] if `hi` or `out` is not as long as `lo` (nothing is written).")]
             pub fn $name<T: BatchFloat + Send + Sync>(field: &$field, lo: &[$in], hi: &[$in], out: &mut [T]) -> Result<(), LengthError> {
                 super::check_boxes(lo.len(), hi.len())?;
                 LengthError::check("out", lo.len(), out.len())?;
@@ -281,60 +286,50 @@ pub mod par {
             }
         };
     }
-    par_points!(noise1, Perlin, "let n = inoise_core::Perlin::improved();", T);
-    par_points!(noise2, Perlin, "let n = inoise_core::Perlin::improved();", [T; 2]);
-    par_points!(noise3, Perlin, "let n = inoise_core::Perlin::improved();", [T; 3]);
-    par_points!(noise4, Perlin, "let n = inoise_core::Perlin::improved();", [T; 4]);
-    par_boxes!(inoise1, Perlin, "let n = inoise_core::Perlin::improved();", T);
-    par_boxes!(inoise2, Perlin, "let n = inoise_core::Perlin::improved();", [T; 2]);
-    par_boxes!(inoise3, Perlin, "let n = inoise_core::Perlin::improved();", [T; 3]);
-    par_boxes!(inoise4, Perlin, "let n = inoise_core::Perlin::improved();", [T; 4]);
-    par_points!(
-        fbm1,
-        Fbm,
-        "let n = inoise_core::Fbm::new(inoise_core::Perlin::improved(), 6, 2.0, 0.5).unwrap();",
-        T
-    );
+    par_points!(noise1, Perlin, "let n = inoise::Perlin::improved();", T);
+    par_points!(noise2, Perlin, "let n = inoise::Perlin::improved();", [T; 2]);
+    par_points!(noise3, Perlin, "let n = inoise::Perlin::improved();", [T; 3]);
+    par_points!(noise4, Perlin, "let n = inoise::Perlin::improved();", [T; 4]);
+    par_boxes!(inoise1, Perlin, "let n = inoise::Perlin::improved();", T);
+    par_boxes!(inoise2, Perlin, "let n = inoise::Perlin::improved();", [T; 2]);
+    par_boxes!(inoise3, Perlin, "let n = inoise::Perlin::improved();", [T; 3]);
+    par_boxes!(inoise4, Perlin, "let n = inoise::Perlin::improved();", [T; 4]);
+    par_points!(fbm1, Fbm, "let n = inoise::Fbm::new(inoise::Perlin::improved(), 6, 2.0, 0.5).unwrap();", T);
     par_points!(
         fbm2,
         Fbm,
-        "let n = inoise_core::Fbm::new(inoise_core::Perlin::improved(), 6, 2.0, 0.5).unwrap();",
+        "let n = inoise::Fbm::new(inoise::Perlin::improved(), 6, 2.0, 0.5).unwrap();",
         [T; 2]
     );
     par_points!(
         fbm3,
         Fbm,
-        "let n = inoise_core::Fbm::new(inoise_core::Perlin::improved(), 6, 2.0, 0.5).unwrap();",
+        "let n = inoise::Fbm::new(inoise::Perlin::improved(), 6, 2.0, 0.5).unwrap();",
         [T; 3]
     );
     par_points!(
         fbm4,
         Fbm,
-        "let n = inoise_core::Fbm::new(inoise_core::Perlin::improved(), 6, 2.0, 0.5).unwrap();",
+        "let n = inoise::Fbm::new(inoise::Perlin::improved(), 6, 2.0, 0.5).unwrap();",
         [T; 4]
     );
-    par_boxes!(
-        ifbm1,
-        Fbm,
-        "let n = inoise_core::Fbm::new(inoise_core::Perlin::improved(), 6, 2.0, 0.5).unwrap();",
-        T
-    );
+    par_boxes!(ifbm1, Fbm, "let n = inoise::Fbm::new(inoise::Perlin::improved(), 6, 2.0, 0.5).unwrap();", T);
     par_boxes!(
         ifbm2,
         Fbm,
-        "let n = inoise_core::Fbm::new(inoise_core::Perlin::improved(), 6, 2.0, 0.5).unwrap();",
+        "let n = inoise::Fbm::new(inoise::Perlin::improved(), 6, 2.0, 0.5).unwrap();",
         [T; 2]
     );
     par_boxes!(
         ifbm3,
         Fbm,
-        "let n = inoise_core::Fbm::new(inoise_core::Perlin::improved(), 6, 2.0, 0.5).unwrap();",
+        "let n = inoise::Fbm::new(inoise::Perlin::improved(), 6, 2.0, 0.5).unwrap();",
         [T; 3]
     );
     par_boxes!(
         ifbm4,
         Fbm,
-        "let n = inoise_core::Fbm::new(inoise_core::Perlin::improved(), 6, 2.0, 0.5).unwrap();",
+        "let n = inoise::Fbm::new(inoise::Perlin::improved(), 6, 2.0, 0.5).unwrap();",
         [T; 4]
     );
 }

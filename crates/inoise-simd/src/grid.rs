@@ -16,15 +16,16 @@
 //! before it writes anything, as the core's `*_grid` methods do; it never panics.
 //!
 //! ```
-//! use inoise_core::{Grid, Perlin};
+//! # mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }
+//! use inoise::{Grid, Perlin};
 //! let n = Perlin::improved();
 //! // A 256 × 256 texture over 32 × 32 cells: each value the exact mean over its texel.
 //! let grid = Grid::new([0.0f64; 2], [0.125; 2], [256, 256])?;
 //! let mut texture = vec![0.0; grid.len()];
-//! inoise_simd::grid::inoise2(&n, &grid, &mut texture)?;
+//! inoise::simd::grid::inoise2(&n, &grid, &mut texture)?;
 //! let (lo, hi) = grid.cell([17, 3]);
 //! assert!((texture[17 + 256 * 3] - n.inoise2(lo, hi)).abs() < 1e-12);
-//! # Ok::<(), inoise_core::GridError>(())
+//! # Ok::<(), inoise::GridError>(())
 //! ```
 
 use inoise_core::{Fbm, Grid, GridError, Perlin};
@@ -44,7 +45,7 @@ macro_rules! value_grids {
     ($field:ident, $make:literal; $(($name:ident, $method:ident, $entry:ident, $d:literal, $scalar:ident, $iter:literal, $pat:literal, $args:literal, $pre:literal, $post:literal)),* $(,)?) => {
         impl Batch<'_, $field> {
             $(
-                #[doc = concat!("[`", stringify!($field), "::", stringify!($scalar), "`] over every ", $iter, " of `grid` into `out`, in the grid's order: [`grid::", stringify!($name), "`](crate::grid::", stringify!($name), ") on this backend.\n\n```\nuse inoise_core::{Fbm, Grid, Perlin};\nuse inoise_simd::{Backend, Batch};\n", $make, "\nlet grid = Grid::new([-0.3f64; ", stringify!($d), "], [0.375; ", stringify!($d), "], [7; ", stringify!($d), "])?;\nlet mut out = vec![0.0; grid.len()];\nBatch::with_backend(&n, Backend::Scalar)?.", stringify!($method), "(&grid, &mut out)?;\nassert!(grid.", $iter, "s().zip(&out).all(|(", $pat, ", &v)| ", $pre, "n.", stringify!($scalar), "(", $args, ")", $post, "));\n# Ok::<(), Box<dyn std::error::Error>>(())\n```\n\n# Errors\n[`GridError::OutputLength`] if `out.len() != grid.len()` (nothing is written).")]
+                #[doc = concat!("[`", stringify!($field), "::", stringify!($scalar), "`] over every ", $iter, " of `grid` into `out`, in the grid's order: [`grid::", stringify!($name), "`](crate::grid::", stringify!($name), ") on this backend.\n\n```\n# mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }\nuse inoise::{Fbm, Grid, Perlin};\nuse inoise::simd::{Backend, Batch};\n", $make, "\nlet grid = Grid::new([-0.3f64; ", stringify!($d), "], [0.375; ", stringify!($d), "], [7; ", stringify!($d), "])?;\nlet mut out = vec![0.0; grid.len()];\nBatch::with_backend(&n, Backend::Scalar)?.", stringify!($method), "(&grid, &mut out)?;\nassert!(grid.", $iter, "s().zip(&out).all(|(", $pat, ", &v)| ", $pre, "n.", stringify!($scalar), "(", $args, ")", $post, "));\n# Ok::<(), Box<dyn std::error::Error>>(())\n```\n\n# Errors\n[`GridError::OutputLength`] if `out.len() != grid.len()` (nothing is written).")]
                 pub fn $method<T: BatchFloat>(&self, grid: &Grid<T, $d>, out: &mut [T]) -> Result<(), GridError> {
                     check(grid.len(), out.len())?;
                     T::$entry(self.backend, self.field, grid, out);
@@ -54,7 +55,7 @@ macro_rules! value_grids {
         }
 
         $(
-            #[doc = concat!("[`", stringify!($field), "::", stringify!($scalar), "`] over every ", $iter, " of `grid` into `out`, in the grid's order, on [`Backend::active`](crate::Backend::active).\n\n```\nuse inoise_core::{Fbm, Grid, Perlin};\n", $make, "\nlet grid = Grid::new([0.1f32; ", stringify!($d), "], [0.125; ", stringify!($d), "], [9; ", stringify!($d), "])?;\nlet mut out = vec![0.0; grid.len()];\ninoise_simd::grid::", stringify!($name), "(&n, &grid, &mut out);\nassert!(grid.", $iter, "s().zip(&out).all(|(", $pat, ", &v)| ", $pre, "n.", stringify!($scalar), "(", $args, ")", $post, "));\n# Ok::<(), Box<dyn std::error::Error>>(())\n```\n\n# Errors\n[`GridError::OutputLength`] if `out.len() != grid.len()` (nothing is written).")]
+            #[doc = concat!("[`", stringify!($field), "::", stringify!($scalar), "`] over every ", $iter, " of `grid` into `out`, in the grid's order, on [`Backend::active`](crate::Backend::active).\n\n```\n# mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }\nuse inoise::{Fbm, Grid, Perlin};\n", $make, "\nlet grid = Grid::new([0.1f32; ", stringify!($d), "], [0.125; ", stringify!($d), "], [9; ", stringify!($d), "])?;\nlet mut out = vec![0.0; grid.len()];\ninoise_simd::grid::", stringify!($name), "(&n, &grid, &mut out);\nassert!(grid.", $iter, "s().zip(&out).all(|(", $pat, ", &v)| ", $pre, "n.", stringify!($scalar), "(", $args, ")", $post, "));\n# Ok::<(), Box<dyn std::error::Error>>(())\n```\n\n# Errors\n[`GridError::OutputLength`] if `out.len() != grid.len()` (nothing is written).")]
             pub fn $name<T: BatchFloat>(field: &$field, grid: &Grid<T, $d>, out: &mut [T]) -> Result<(), GridError> {
                 Batch::new(field).$method(grid, out)
             }
@@ -67,7 +68,7 @@ macro_rules! slope_grids {
     ($field:ident, $make:literal; $(($name:ident, $method:ident, $entry:ident, $d:literal, $scalar:ident, $iter:literal, $pat:literal, $args:literal)),* $(,)?) => {
         impl Batch<'_, $field> {
             $(
-                #[doc = concat!("[`", stringify!($field), "::", stringify!($scalar), "`] over every ", $iter, " of `grid`: the values into `values`, the gradients into `grads`, in the grid's order: [`grid::", stringify!($name), "`](crate::grid::", stringify!($name), ") on this backend.\n\n```\nuse inoise_core::{Fbm, Grid, Perlin};\nuse inoise_simd::{Backend, Batch};\n", $make, "\nlet grid = Grid::new([-0.3f64; ", stringify!($d), "], [0.375; ", stringify!($d), "], [5; ", stringify!($d), "])?;\nlet (mut v, mut g) = (vec![0.0; grid.len()], vec![[0.0; ", stringify!($d), "]; grid.len()]);\nBatch::with_backend(&n, Backend::Scalar)?.", stringify!($method), "(&grid, &mut v, &mut g)?;\nassert!(grid.", $iter, "s().zip(v.iter().zip(&g)).all(|(", $pat, ", (&v, &g))| (v, g) == n.", stringify!($scalar), "(", $args, ")));\n# Ok::<(), Box<dyn std::error::Error>>(())\n```\n\n# Errors\n[`GridError::OutputLength`] if `values` or `grads` is not of the grid's length (nothing is written).")]
+                #[doc = concat!("[`", stringify!($field), "::", stringify!($scalar), "`] over every ", $iter, " of `grid`: the values into `values`, the gradients into `grads`, in the grid's order: [`grid::", stringify!($name), "`](crate::grid::", stringify!($name), ") on this backend.\n\n```\n# mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }\nuse inoise::{Fbm, Grid, Perlin};\nuse inoise::simd::{Backend, Batch};\n", $make, "\nlet grid = Grid::new([-0.3f64; ", stringify!($d), "], [0.375; ", stringify!($d), "], [5; ", stringify!($d), "])?;\nlet (mut v, mut g) = (vec![0.0; grid.len()], vec![[0.0; ", stringify!($d), "]; grid.len()]);\nBatch::with_backend(&n, Backend::Scalar)?.", stringify!($method), "(&grid, &mut v, &mut g)?;\nassert!(grid.", $iter, "s().zip(v.iter().zip(&g)).all(|(", $pat, ", (&v, &g))| (v, g) == n.", stringify!($scalar), "(", $args, ")));\n# Ok::<(), Box<dyn std::error::Error>>(())\n```\n\n# Errors\n[`GridError::OutputLength`] if `values` or `grads` is not of the grid's length (nothing is written).")]
                 pub fn $method<T: BatchFloat>(&self, grid: &Grid<T, $d>, values: &mut [T], grads: &mut [[T; $d]]) -> Result<(), GridError> {
                     check(grid.len(), values.len())?;
                     check(grid.len(), grads.len())?;
@@ -78,7 +79,7 @@ macro_rules! slope_grids {
         }
 
         $(
-            #[doc = concat!("[`", stringify!($field), "::", stringify!($scalar), "`] over every ", $iter, " of `grid` into `values` and `grads`, in the grid's order, on [`Backend::active`](crate::Backend::active).\n\n```\nuse inoise_core::{Fbm, Grid, Perlin};\n", $make, "\nlet grid = Grid::new([0.1f32; ", stringify!($d), "], [0.125; ", stringify!($d), "], [6; ", stringify!($d), "])?;\nlet (mut v, mut g) = (vec![0.0; grid.len()], vec![[0.0; ", stringify!($d), "]; grid.len()]);\ninoise_simd::grid::", stringify!($name), "(&n, &grid, &mut v, &mut g);\nassert!(grid.", $iter, "s().zip(v.iter().zip(&g)).all(|(", $pat, ", (&v, &g))| (v, g) == n.", stringify!($scalar), "(", $args, ")));\n# Ok::<(), Box<dyn std::error::Error>>(())\n```\n\n# Errors\n[`GridError::OutputLength`] if `values` or `grads` is not of the grid's length (nothing is written).")]
+            #[doc = concat!("[`", stringify!($field), "::", stringify!($scalar), "`] over every ", $iter, " of `grid` into `values` and `grads`, in the grid's order, on [`Backend::active`](crate::Backend::active).\n\n```\n# mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }\nuse inoise::{Fbm, Grid, Perlin};\n", $make, "\nlet grid = Grid::new([0.1f32; ", stringify!($d), "], [0.125; ", stringify!($d), "], [6; ", stringify!($d), "])?;\nlet (mut v, mut g) = (vec![0.0; grid.len()], vec![[0.0; ", stringify!($d), "]; grid.len()]);\ninoise_simd::grid::", stringify!($name), "(&n, &grid, &mut v, &mut g);\nassert!(grid.", $iter, "s().zip(v.iter().zip(&g)).all(|(", $pat, ", (&v, &g))| (v, g) == n.", stringify!($scalar), "(", $args, ")));\n# Ok::<(), Box<dyn std::error::Error>>(())\n```\n\n# Errors\n[`GridError::OutputLength`] if `values` or `grads` is not of the grid's length (nothing is written).")]
             pub fn $name<T: BatchFloat>(field: &$field, grid: &Grid<T, $d>, values: &mut [T], grads: &mut [[T; $d]]) -> Result<(), GridError> {
                 Batch::new(field).$method(grid, values, grads)
             }

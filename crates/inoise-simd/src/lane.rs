@@ -20,7 +20,8 @@ mod sealed {
 /// interact.
 ///
 /// ```
-/// use inoise_simd::{wide::f32x8, Lane};
+/// # mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }
+/// use inoise::simd::{wide::f32x8, Lane};
 /// let v = f32x8::from_array([0.5; 8]);
 /// assert_eq!(v.to_array()[3], 0.5);
 /// ```

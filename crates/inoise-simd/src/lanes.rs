@@ -191,8 +191,9 @@ impl<S: Simd, const D: usize, const BOXES: bool> Job<S> for VectorJob<'_, '_, D,
 /// [`Perlin::noise1`] per lane.
 ///
 /// ```
-/// use inoise_simd::{lanes, wide::f64x4, Lane};
-/// let n = inoise_core::Perlin::improved();
+/// # mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }
+/// use inoise::simd::{lanes, wide::f64x4, Lane};
+/// let n = inoise::Perlin::improved();
 /// let v = lanes::noise1(&n, f64x4::from_array([0.25, 1.0, -3.5, 7.75])).to_array();
 /// assert_eq!(v, [n.noise1(0.25), 0.0, n.noise1(-3.5), n.noise1(7.75)]);
 /// ```
@@ -206,8 +207,9 @@ pub fn noise1<L: Lane>(perlin: &Perlin, x: L) -> L {
 /// [`Perlin::noise2`] per lane.
 ///
 /// ```
-/// use inoise_simd::{lanes, wide::f32x4, Lane};
-/// let n = inoise_core::Perlin::improved();
+/// # mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }
+/// use inoise::simd::{lanes, wide::f32x4, Lane};
+/// let n = inoise::Perlin::improved();
 /// let x = f32x4::from_array([0.25, 1.5, -3.5, f32::NAN]);
 /// let v = lanes::noise2(&n, [x, x]).to_array();
 /// assert!(v[0] == n.noise2([0.25f32, 0.25]) && v[3].is_nan());
@@ -222,8 +224,9 @@ pub fn noise2<L: Lane>(perlin: &Perlin, p: [L; 2]) -> L {
 /// [`Perlin::noise3`] per lane.
 ///
 /// ```
-/// use inoise_simd::{lanes, wide::f32x8, Lane};
-/// let n = inoise_core::Perlin::improved();
+/// # mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }
+/// use inoise::simd::{lanes, wide::f32x8, Lane};
+/// let n = inoise::Perlin::improved();
 /// let h = f32x8::from_array([0.5; 8]);
 /// assert_eq!(lanes::noise3(&n, [h, h, h]).to_array(), [-0.25; 8]);
 /// ```
@@ -237,8 +240,9 @@ pub fn noise3<L: Lane>(perlin: &Perlin, p: [L; 3]) -> L {
 /// [`Perlin::noise4`] per lane.
 ///
 /// ```
-/// use inoise_simd::{lanes, wide::f64x4, Lane};
-/// let n = inoise_core::Perlin::improved();
+/// # mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }
+/// use inoise::simd::{lanes, wide::f64x4, Lane};
+/// let n = inoise::Perlin::improved();
 /// let x = f64x4::from_array([0.1, 0.2, 0.3, 0.4]);
 /// let v = lanes::noise4(&n, [x, x, x, x]).to_array();
 /// assert_eq!(v[2], n.noise4([0.3f64; 4]));
@@ -253,8 +257,9 @@ pub fn noise4<L: Lane>(perlin: &Perlin, p: [L; 4]) -> L {
 /// [`Perlin::inoise1`] per lane.
 ///
 /// ```
-/// use inoise_simd::{lanes, wide::f64x4, Lane};
-/// let n = inoise_core::Perlin::improved();
+/// # mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }
+/// use inoise::simd::{lanes, wide::f64x4, Lane};
+/// let n = inoise::Perlin::improved();
 /// let lo = f64x4::from_array([0.25, 1.0, -3.5, 0.0]);
 /// let hi = f64x4::from_array([0.5, 1.0, 300.0, 256.0]);
 /// let v = lanes::inoise1(&n, lo, hi).to_array();
@@ -270,8 +275,9 @@ pub fn inoise1<L: Lane>(perlin: &Perlin, lo: L, hi: L) -> L {
 /// [`Perlin::inoise2`] per lane.
 ///
 /// ```
-/// use inoise_simd::{lanes, wide::f32x8, Lane};
-/// let n = inoise_core::Perlin::improved();
+/// # mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }
+/// use inoise::simd::{lanes, wide::f32x8, Lane};
+/// let n = inoise::Perlin::improved();
 /// let lo = f32x8::from_array([0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8]);
 /// let hi = lo + f32x8::splat(0.5);
 /// let v = lanes::inoise2(&n, [lo, lo], [hi, hi]).to_array();
@@ -287,8 +293,9 @@ pub fn inoise2<L: Lane>(perlin: &Perlin, lo: [L; 2], hi: [L; 2]) -> L {
 /// [`Perlin::inoise3`] per lane.
 ///
 /// ```
-/// use inoise_simd::{lanes, wide::f64x4, Lane};
-/// let n = inoise_core::Perlin::improved();
+/// # mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }
+/// use inoise::simd::{lanes, wide::f64x4, Lane};
+/// let n = inoise::Perlin::improved();
 /// let lo = f64x4::from_array([0.1, 0.2, 0.3, 0.4]);
 /// let hi = f64x4::from_array([0.6, 0.2, 9.3, 0.45]);
 /// let v = lanes::inoise3(&n, [lo; 3], [hi; 3]).to_array();
@@ -304,8 +311,9 @@ pub fn inoise3<L: Lane>(perlin: &Perlin, lo: [L; 3], hi: [L; 3]) -> L {
 /// [`Perlin::inoise4`] per lane.
 ///
 /// ```
-/// use inoise_simd::{lanes, wide::f64x4, Lane};
-/// let n = inoise_core::Perlin::improved();
+/// # mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }
+/// use inoise::simd::{lanes, wide::f64x4, Lane};
+/// let n = inoise::Perlin::improved();
 /// let lo = f64x4::from_array([0.1, 0.2, 0.3, 0.4]);
 /// let hi = f64x4::from_array([0.6, 0.7, 0.8, 0.9]);
 /// let v = lanes::inoise4(&n, [lo; 4], [hi; 4]).to_array();

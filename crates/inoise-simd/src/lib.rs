@@ -4,22 +4,24 @@
 //! fastest instruction set the CPU has, with the scalar core's results bit for bit.
 //!
 //! ```
-//! use inoise_simd::batch;
-//! use inoise_core::Perlin;
+//! # mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }
+//! use inoise::simd::batch;
+//! use inoise::Perlin;
 //! let n = Perlin::improved();
 //! let pts = vec![[0.5f64, 0.5, 0.5]; 10];
 //! let mut out = vec![0.0; 10];
 //! batch::noise3(&n, &pts, &mut out)?;
 //! assert!(out.iter().all(|&v| v == n.noise3([0.5, 0.5, 0.5])));
-//! # Ok::<(), inoise_core::LengthError>(())
+//! # Ok::<(), inoise::LengthError>(())
 //! ```
 //!
 //! With `lanes`:
 //!
 //! ```
+//! # mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }
 //! # #[cfg(feature = "lanes")] {
-//! use inoise_simd::{lanes, wide::f32x8, Lane};
-//! let n = inoise_core::Perlin::improved();
+//! use inoise::simd::{lanes, wide::f32x8, Lane};
+//! let n = inoise::Perlin::improved();
 //! let x = f32x8::from_array([0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8]);
 //! let v = lanes::noise3(&n, [x, x, x]).to_array();
 //! assert_eq!(v[4], n.noise3([0.5f32, 0.5, 0.5]));

@@ -21,8 +21,9 @@ use crate::fade::Curve;
 /// [`noise`](super::noise) gives it.
 ///
 /// ```
-/// use inoise_core::kernel::{self, Scalar, Tables};
-/// let n = inoise_core::Perlin::classic();
+/// # extern crate inoise_core as inoise;
+/// use inoise::kernel::{self, Scalar, Tables};
+/// let n = inoise::Perlin::classic();
 /// let t = Tables::<Scalar, 3>::new(Scalar, n.permutation(), n.fade());
 /// let r = kernel::box_mean::<_, 3, 0>(Scalar, &t, &[[0.1], [0.2], [0.3]], &[[0.6], [1.5], [0.3]], 1);
 /// assert_eq!((r.value[0], r.computed), (n.inoise3([0.1, 0.2, 0.3], [0.6, 1.5, 0.3]), 1));

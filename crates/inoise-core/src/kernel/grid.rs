@@ -118,8 +118,9 @@ fn row_hashes<S: Simd, const D: usize>(
 /// columns of a grid, with `G` gradient components to come (0, or `D`).
 ///
 /// ```
-/// use inoise_core::kernel::{self, Scalar, Tables};
-/// let n = inoise_core::Perlin::improved();
+/// # extern crate inoise_core as inoise;
+/// use inoise::kernel::{self, Scalar, Tables};
+/// let n = inoise::Perlin::improved();
 /// let t = Tables::<Scalar, 2>::new(Scalar, n.permutation(), n.fade());
 /// let mut columns = kernel::grid_columns::<_, 2, 0>(Scalar, &t, &[0.25], 1);
 /// let r = kernel::grid_noise::<_, 2, 0>(Scalar, &t, &mut columns, [0.0, 3.5]);
@@ -153,8 +154,9 @@ pub fn grid_columns<S: Simd, const D: usize, const G: usize>(
 /// same bits, a grid's order (rows of one cell in turn) the fewest lookups.
 ///
 /// ```
-/// use inoise_core::kernel::{self, Scalar, Tables};
-/// let n = inoise_core::Perlin::classic();
+/// # extern crate inoise_core as inoise;
+/// use inoise::kernel::{self, Scalar, Tables};
+/// let n = inoise::Perlin::classic();
 /// let t = Tables::<Scalar, 3>::new(Scalar, n.permutation(), n.fade());
 /// let mut columns = kernel::grid_columns::<_, 3, 3>(Scalar, &t, &[-7.125], 1);
 /// let r = kernel::grid_noise::<_, 3, 3>(Scalar, &t, &mut columns, [0.0, 1.5, 2.75]);

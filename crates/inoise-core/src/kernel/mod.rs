@@ -14,8 +14,9 @@
 //! ([`scalar_noise`] and the others); zero-width boxes take the point kernel's value.
 //!
 //! ```
-//! use inoise_core::kernel::{self, Scalar, Tables};
-//! use inoise_core::Perlin;
+//! # extern crate inoise_core as inoise;
+//! use inoise::kernel::{self, Scalar, Tables};
+//! use inoise::Perlin;
 //! let n = Perlin::improved();
 //! let tables = Tables::<Scalar, 3>::new(Scalar, n.permutation(), n.fade());
 //! let r = kernel::noise::<_, 3, 0>(Scalar, &tables, &[[0.5], [0.5], [0.5]], 1);

@@ -43,8 +43,9 @@ macro_rules! lerp {
 /// on [`Scalar`](super::Scalar), which computes every element).
 ///
 /// ```
-/// use inoise_core::kernel::{self, Scalar, Tables};
-/// let n = inoise_core::Perlin::improved();
+/// # extern crate inoise_core as inoise;
+/// use inoise::kernel::{self, Scalar, Tables};
+/// let n = inoise::Perlin::improved();
 /// let t = Tables::<Scalar, 2>::new(Scalar, n.permutation(), n.fade());
 /// let r = kernel::noise::<_, 2, 0>(Scalar, &t, &[[1.25], [3.5]], 1);
 /// assert_eq!((r.value[0], r.computed), (n.noise2([1.25, 3.5]), 1));
@@ -83,8 +84,9 @@ pub(crate) fn noise_with<S: Simd, C: Curve, const D: usize, const G: usize>(
 /// not computed.
 ///
 /// ```
-/// use inoise_core::kernel::{self, Scalar, Tables};
-/// let n = inoise_core::Perlin::improved();
+/// # extern crate inoise_core as inoise;
+/// use inoise::kernel::{self, Scalar, Tables};
+/// let n = inoise::Perlin::improved();
 /// let t = Tables::<Scalar, 3>::new(Scalar, n.permutation(), n.fade());
 /// let r = kernel::noise_scalar_hashes::<_, 3, 0>(Scalar, &t, &[[1.25], [3.5], [-0.75]], 1);
 /// assert_eq!((r.value[0], r.computed), (n.noise3([1.25, 3.5, -0.75]), 1));

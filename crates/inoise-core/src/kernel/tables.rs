@@ -13,8 +13,9 @@ use crate::grad::COMPONENTS;
 /// callers use the scalar core, which handles periods.
 ///
 /// ```
-/// use inoise_core::kernel::{Scalar, Tables};
-/// let n = inoise_core::Perlin::improved();
+/// # extern crate inoise_core as inoise;
+/// use inoise::kernel::{Scalar, Tables};
+/// let n = inoise::Perlin::improved();
 /// let tables = Tables::<Scalar, 3>::new(Scalar, n.permutation(), n.fade());
 /// assert_eq!(tables.fade(), n.fade());
 /// ```

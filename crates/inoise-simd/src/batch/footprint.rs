@@ -111,7 +111,7 @@ macro_rules! footprint_batches {
     ($field:ident, $probes:ident; $(($name:ident, $d:literal, $boxes:ident, $example:literal)),* $(,)?) => {
         impl Batch<'_, $field> {
             $(
-                #[doc = concat!("[`", stringify!($field), "::", stringify!($name), "`] of every footprint into `out[i]`, the scalar core's bits: each footprint's probes gathered with its neighbours' into batches of box means.\n\n```\n", $example, "\n```\n\n# Errors\n[`LengthError`] if `out.len() != footprints.len()` (nothing is written).")]
+                #[doc = concat!("[`", stringify!($field), "::", stringify!($name), "`] of every footprint into `out[i]`, the scalar core's bits: each footprint's probes gathered with its neighbours' into batches of box means.\n\n```\n# mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }\n", $example, "\n```\n\n# Errors\n[`LengthError`] if `out.len() != footprints.len()` (nothing is written).")]
                 pub fn $name<T: BatchFloat>(&self, footprints: &[Footprint<T, $d>], out: &mut [T]) -> Result<(), LengthError> {
                     LengthError::check("out", footprints.len(), out.len())?;
                     let field = self.field;
@@ -124,7 +124,7 @@ macro_rules! footprint_batches {
         }
 
         $(
-            #[doc = concat!("[`", stringify!($field), "::", stringify!($name), "`] of every footprint into `out[i]`, on [`Backend::active`](crate::Backend::active).\n\n```\n", $example, "\n```\n\n# Errors\n[`LengthError`] if `out.len() != footprints.len()` (nothing is written).")]
+            #[doc = concat!("[`", stringify!($field), "::", stringify!($name), "`] of every footprint into `out[i]`, on [`Backend::active`](crate::Backend::active).\n\n```\n# mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }\n", $example, "\n```\n\n# Errors\n[`LengthError`] if `out.len() != footprints.len()` (nothing is written).")]
             pub fn $name<T: BatchFloat>(field: &$field, footprints: &[Footprint<T, $d>], out: &mut [T]) -> Result<(), LengthError> {
                 Batch::new(field).$name(footprints, out)
             }
@@ -134,16 +134,16 @@ macro_rules! footprint_batches {
 
 footprint_batches!(Perlin, footprint_probes;
     (inoise2_footprint, 2, inoise2,
-     "use inoise_core::{Footprint, Perlin};\nlet n = Perlin::improved();\nlet fps = [Footprint::from_derivatives([0.5f32, 0.5], [1.0, 0.5], [-0.5, 1.0]); 3];\nlet mut out = [0.0f32; 3];\ninoise_simd::batch::inoise2_footprint(&n, &fps, &mut out)?;\nassert_eq!(out[2], n.inoise2_footprint(&fps[2]));\n# Ok::<(), Box<dyn std::error::Error>>(())"),
+     "use inoise::{Footprint, Perlin};\nlet n = Perlin::improved();\nlet fps = [Footprint::from_derivatives([0.5f32, 0.5], [1.0, 0.5], [-0.5, 1.0]); 3];\nlet mut out = [0.0f32; 3];\ninoise_simd::batch::inoise2_footprint(&n, &fps, &mut out)?;\nassert_eq!(out[2], n.inoise2_footprint(&fps[2]));\n# Ok::<(), Box<dyn std::error::Error>>(())"),
     (inoise3_footprint, 3, inoise3,
-     "use inoise_core::{Footprint, Perlin};\nlet n = Perlin::improved();\nlet fps = [Footprint::from_derivatives([0.5f64; 3], [1.0, 0.5, 0.0], [0.0, 0.5, 1.0])];\nlet mut out = [0.0f64; 1];\ninoise_simd::batch::inoise3_footprint(&n, &fps, &mut out)?;\nassert_eq!(out[0], n.inoise3_footprint(&fps[0]));\n# Ok::<(), Box<dyn std::error::Error>>(())"),
+     "use inoise::{Footprint, Perlin};\nlet n = Perlin::improved();\nlet fps = [Footprint::from_derivatives([0.5f64; 3], [1.0, 0.5, 0.0], [0.0, 0.5, 1.0])];\nlet mut out = [0.0f64; 1];\ninoise_simd::batch::inoise3_footprint(&n, &fps, &mut out)?;\nassert_eq!(out[0], n.inoise3_footprint(&fps[0]));\n# Ok::<(), Box<dyn std::error::Error>>(())"),
 );
 
 footprint_batches!(Fbm, footprint_probes;
     (ifbm2_footprint, 2, ifbm2,
-     "use inoise_core::{Fbm, Footprint, Perlin};\nlet f = Fbm::new(Perlin::improved(), 8, 2.0, 0.5)?;\nlet fps = [Footprint::from_corners([[0.0f64, 0.0], [0.3, 0.1], [0.35, 0.4], [0.05, 0.3]])];\nlet mut out = [0.0f64; 1];\ninoise_simd::batch::ifbm2_footprint(&f, &fps, &mut out)?;\nassert_eq!(out[0], f.ifbm2_footprint(&fps[0]));\n# Ok::<(), Box<dyn std::error::Error>>(())"),
+     "use inoise::{Fbm, Footprint, Perlin};\nlet f = Fbm::new(Perlin::improved(), 8, 2.0, 0.5)?;\nlet fps = [Footprint::from_corners([[0.0f64, 0.0], [0.3, 0.1], [0.35, 0.4], [0.05, 0.3]])];\nlet mut out = [0.0f64; 1];\ninoise_simd::batch::ifbm2_footprint(&f, &fps, &mut out)?;\nassert_eq!(out[0], f.ifbm2_footprint(&fps[0]));\n# Ok::<(), Box<dyn std::error::Error>>(())"),
     (ifbm3_footprint, 3, ifbm3,
-     "use inoise_core::{Fbm, Footprint, Perlin};\nlet f = Fbm::new(Perlin::improved(), 5, 2.0, 0.5)?;\nlet fps = [Footprint::from_derivatives([0.5f64; 3], [0.3, 0.1, 0.0], [0.0, 0.1, 0.3])];\nlet mut out = [0.0f64; 1];\ninoise_simd::batch::ifbm3_footprint(&f, &fps, &mut out)?;\nassert_eq!(out[0], f.ifbm3_footprint(&fps[0]));\n# Ok::<(), Box<dyn std::error::Error>>(())"),
+     "use inoise::{Fbm, Footprint, Perlin};\nlet f = Fbm::new(Perlin::improved(), 5, 2.0, 0.5)?;\nlet fps = [Footprint::from_derivatives([0.5f64; 3], [0.3, 0.1, 0.0], [0.0, 0.1, 0.3])];\nlet mut out = [0.0f64; 1];\ninoise_simd::batch::ifbm3_footprint(&f, &fps, &mut out)?;\nassert_eq!(out[0], f.ifbm3_footprint(&fps[0]));\n# Ok::<(), Box<dyn std::error::Error>>(())"),
 );
 
 /// The footprint gradient batches of `Batch<$field>` and the free functions that call them.
@@ -151,7 +151,7 @@ macro_rules! footprint_slope_batches {
     ($field:ident; $(($name:ident, $boxes:ident, $example:literal)),* $(,)?) => {
         impl Batch<'_, $field> {
             $(
-                #[doc = concat!("[`", stringify!($field), "::", stringify!($name), "`] of every footprint into `values[i]` and `grads[i]`, the scalar core's bits.\n\n```\n", $example, "\n```\n\n# Errors\n[`LengthError`] if `values` or `grads` is not as long as `footprints` (nothing is written).")]
+                #[doc = concat!("[`", stringify!($field), "::", stringify!($name), "`] of every footprint into `values[i]` and `grads[i]`, the scalar core's bits.\n\n```\n# mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }\n", $example, "\n```\n\n# Errors\n[`LengthError`] if `values` or `grads` is not as long as `footprints` (nothing is written).")]
                 pub fn $name<T: BatchFloat>(&self, footprints: &[Footprint<T, 2>], values: &mut [T], grads: &mut [[T; 2]]) -> Result<(), LengthError> {
                     LengthError::check("values", footprints.len(), values.len())?;
                     LengthError::check("grads", footprints.len(), grads.len())?;
@@ -165,7 +165,7 @@ macro_rules! footprint_slope_batches {
         }
 
         $(
-            #[doc = concat!("[`", stringify!($field), "::", stringify!($name), "`] of every footprint, on [`Backend::active`](crate::Backend::active).\n\n```\n", $example, "\n```\n\n# Errors\n[`LengthError`] if `values` or `grads` is not as long as `footprints` (nothing is written).")]
+            #[doc = concat!("[`", stringify!($field), "::", stringify!($name), "`] of every footprint, on [`Backend::active`](crate::Backend::active).\n\n```\n# mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }\n", $example, "\n```\n\n# Errors\n[`LengthError`] if `values` or `grads` is not as long as `footprints` (nothing is written).")]
             pub fn $name<T: BatchFloat>(field: &$field, footprints: &[Footprint<T, 2>], values: &mut [T], grads: &mut [[T; 2]]) -> Result<(), LengthError> {
                 Batch::new(field).$name(footprints, values, grads)
             }
@@ -175,10 +175,10 @@ macro_rules! footprint_slope_batches {
 
 footprint_slope_batches!(Perlin;
     (inoise2_footprint_deriv, inoise2_deriv,
-     "use inoise_core::{Footprint, Perlin};\nlet n = Perlin::improved();\nlet fps = [Footprint::from_derivatives([0.5f64, 0.5], [1.0, 0.5], [-0.5, 1.0])];\nlet (mut v, mut g) = ([0.0; 1], [[0.0; 2]; 1]);\ninoise_simd::batch::inoise2_footprint_deriv(&n, &fps, &mut v, &mut g)?;\nassert_eq!((v[0], g[0]), n.inoise2_footprint_deriv(&fps[0]));\n# Ok::<(), Box<dyn std::error::Error>>(())"),
+     "use inoise::{Footprint, Perlin};\nlet n = Perlin::improved();\nlet fps = [Footprint::from_derivatives([0.5f64, 0.5], [1.0, 0.5], [-0.5, 1.0])];\nlet (mut v, mut g) = ([0.0; 1], [[0.0; 2]; 1]);\ninoise_simd::batch::inoise2_footprint_deriv(&n, &fps, &mut v, &mut g)?;\nassert_eq!((v[0], g[0]), n.inoise2_footprint_deriv(&fps[0]));\n# Ok::<(), Box<dyn std::error::Error>>(())"),
 );
 
 footprint_slope_batches!(Fbm;
     (ifbm2_footprint_deriv, ifbm2_deriv,
-     "use inoise_core::{Fbm, Footprint, Perlin};\nlet f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;\nlet fps = [Footprint::from_corners([[0.0f32, 0.0], [0.3, 0.1], [0.35, 0.4], [0.05, 0.3]])];\nlet (mut v, mut g) = ([0.0f32; 1], [[0.0f32; 2]; 1]);\ninoise_simd::batch::ifbm2_footprint_deriv(&f, &fps, &mut v, &mut g)?;\nassert_eq!((v[0], g[0]), f.ifbm2_footprint_deriv(&fps[0]));\n# Ok::<(), Box<dyn std::error::Error>>(())"),
+     "use inoise::{Fbm, Footprint, Perlin};\nlet f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;\nlet fps = [Footprint::from_corners([[0.0f32, 0.0], [0.3, 0.1], [0.35, 0.4], [0.05, 0.3]])];\nlet (mut v, mut g) = ([0.0f32; 1], [[0.0f32; 2]; 1]);\ninoise_simd::batch::ifbm2_footprint_deriv(&f, &fps, &mut v, &mut g)?;\nassert_eq!((v[0], g[0]), f.ifbm2_footprint_deriv(&fps[0]));\n# Ok::<(), Box<dyn std::error::Error>>(())"),
 );

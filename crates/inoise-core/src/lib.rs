@@ -1,23 +1,39 @@
 //! Perlin gradient noise and its **exact box-filtered mean**, after Ian Stephenson's
-//! SIGGRAPH 2001 sketch *`AntiAliasing` Perlin Noise*.
-//!
-//! [`Perlin::inoise3`] returns the average of [`Perlin::noise3`] over an axis-aligned box —
-//! a pixel's footprint in texture space — computed from the lattice gradients, not by
-//! sampling. Footprints much larger than a lattice cell average out to near zero by
-//! themselves, so the texture does not alias and no frequency clamping is needed.
+//! SIGGRAPH 2001 sketch *`AntiAliasing` Perlin Noise*: the `no_std`, allocation-free,
+//! `forbid(unsafe_code)` scalar core of the `inoise` crate.
 //!
 //! ```
 //! # extern crate inoise_core as inoise;
-//! use inoise::Perlin;
+//! use inoise::{Fbm, Perlin};
 //! let n = Perlin::improved();
 //! // Point noise reproduces Ken Perlin's ImprovedNoise.
-//! let v: f64 = n.noise3([3.14, 42.0, 7.0]);
-//! assert!((v - 0.13691995878400012).abs() < 1e-14);
+//! assert_eq!(n.noise3([3.14f64, 42.0, 7.0]), 0.13691995878400012);
 //! // The mean over a box; a zero-width box is the point value.
 //! let m: f64 = n.inoise3([0.2, 0.3, 0.4], [0.9, 1.7, 0.45]);
 //! assert!(m.abs() <= inoise::BOUND_3D);
 //! assert_eq!(n.inoise3([0.5; 3], [0.5; 3]), n.noise3([0.5; 3]));
+//! // Filtered fBm: octaves finer than the box average out by themselves.
+//! let f = Fbm::new(n, 8, 2.0, 0.5)?;
+//! assert!(f.ifbm2([0.0f64, 0.0], [300.0, 300.0]).abs() < 0.01);
+//! # Ok::<(), inoise::FbmError>(())
 //! ```
+//!
+//! The examples use the paths of the `inoise` facade, which re-exports this crate: with
+//! `inoise-core` alone, `inoise::X` is `inoise_core::X`.
+//!
+//! # Map
+//!
+//! | item | what |
+//! | --- | --- |
+//! | [`Perlin`] | a field: `noise1..4`, exact box means `inoise1..4`, `_deriv` forms, [`Perlin::with_period`], texel grids `inoise2_grid`, `inoise3_grid` |
+//! | [`Fbm`], [`Octave`] | fBm: `fbm1..4`, filtered `ifbm1..4`, derivatives, texel grids; each octave's frequency, amplitude, shift |
+//! | [`Footprint`], [`Probe`] | a pixel's footprint from corners or derivatives, and the box means that estimate its mean |
+//! | [`Grid`] | a regular grid of points and texels, the layout of the grid functions |
+//! | [`Fade`], [`Float`] | the fade curves; `f32` and `f64` |
+//! | [`gradients`], [`REFERENCE_PERMUTATION`], `BOUND_*`, `SLOPE_*` | the gradient sets, Perlin's table, value and slope bounds |
+//! | [`kernel`] | the kernels, generic over a lane type, that `inoise-simd` runs on every backend |
+//! | `TabledPerlin` | any permutation with the prefix-sum tables on the heap (feature `alloc`) |
+//! | [`FbmError`], [`PeriodError`], [`PermutationError`], [`FootprintError`], [`GridError`], [`LengthError`] | refused configurations and mismatched slices, as values |
 //!
 //! # The noise
 //!
@@ -28,6 +44,16 @@
 //! [`Perlin::classic`]), a documented shuffle of it ([`Perlin::seeded`]), or a table of
 //! your own ([`Perlin::from_permutation`]). So the field has period 256 on every axis,
 //! for every finite input however large.
+//!
+//! | dim | gradients | `|n| ≤` |
+//! | --- | --- | --- |
+//! | 1 | `±1/8, ±2/8, …, ±1` by `h & 15` | [`BOUND_1D`] = 1 |
+//! | 2 | `(±1, ±½)`, `(±½, ±1)` by `h & 7` | [`BOUND_2D`] = 1.5 |
+//! | 3 | Perlin's reference `grad()`: 12 cube edges, 4 repeated, by `h & 15` | [`BOUND_3D`] = 2 |
+//! | 4 | the 32 tesseract edges (one zero, three `±1`) by `h & 31` | [`BOUND_4D`] = 3 |
+//!
+//! The bounds follow from `|g·(p − L)| ≤ ‖g‖₁` for the corners that contribute and
+//! `Σ_L Π_e w = 1`; they hold for box means too. They are safe, not tight.
 //!
 //! # Periodic fields
 //!
@@ -41,23 +67,13 @@
 //! ```
 //! # extern crate inoise_core as inoise;
 //! use inoise::{Fbm, Perlin};
-//! let field = Perlin::improved().with_period([4, 4, 256, 256])?;
+//! let field = Perlin::improved().with_period([4, 4])?;
 //! let tile = Fbm::new(field, 5, 2.0, 0.5)?;
 //! // The texel left of the origin is the texel at the far edge of the period.
 //! let (a, b): (f64, f64) = (tile.ifbm2([-0.25, 0.0], [0.0, 0.25]), tile.ifbm2([3.75, 0.0], [4.0, 0.25]));
 //! assert!((a - b).abs() < 1e-12);
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
-//!
-//! | dim | gradients | `|n| ≤` |
-//! | --- | --- | --- |
-//! | 1 | `±1/8, ±2/8, …, ±1` by `h & 15` | [`BOUND_1D`] = 1 |
-//! | 2 | `(±1, ±½)`, `(±½, ±1)` by `h & 7` | [`BOUND_2D`] = 1.5 |
-//! | 3 | Perlin's reference `grad()`: 12 cube edges, 4 repeated, by `h & 15` | [`BOUND_3D`] = 2 |
-//! | 4 | the 32 tesseract edges (one zero, three `±1`) by `h & 31` | [`BOUND_4D`] = 3 |
-//!
-//! The bounds follow from `|g·(p − L)| ≤ ‖g‖₁` for the corners that contribute and
-//! `Σ_L Π_e w = 1`; they hold for box means too. They are safe, not tight.
 //!
 //! # Conventions
 //!
@@ -83,13 +99,11 @@
 //! # Cost
 //!
 //! A box crossing at most one lattice line per axis (most pixel footprints) costs a few
-//! point samples. Larger boxes never loop over their lattice cells: whole periods of an axis
-//! contribute exactly nothing and drop out, the rest is at most 255 consecutive residues per
-//! axis, and runs of them are windows of prefix sums, so every box — up to
-//! `[-f64::MAX, f64::MAX]` — costs a bounded amount (tens of µs at worst in 4D, see the
-//! workspace README). With the `tables` feature and the reference permutation, 2D boxes of
-//! any size cost O(1) and 3D boxes O(min(n, 256)) in their first axis's length `n`.
-//! Boxes spanning many cells in 3D and 4D otherwise use four 10 KiB tables on the stack.
+//! point samples. Larger boxes never loop over their lattice cells (whole periods fold away,
+//! runs of residues are windows of prefix sums), so every box up to `[-f64::MAX, f64::MAX]`
+//! costs a bounded amount. With the `tables` feature and the reference permutation, 2D boxes
+//! of any size cost O(1) and 3D boxes O(min(n, 256)) in their first axis's length `n`; boxes
+//! spanning many cells in 3D and 4D otherwise use four 10 KiB tables on the stack.
 //!
 //! # `no_std` and features
 //!

@@ -1,18 +1,22 @@
-//! **inoise-simd**: [`inoise_core`]'s noise, exact box means and fBm over whole slices
-//! ([`batch`]), over regular grids of points and texels ([`grid`], on an
-//! [`inoise_core::Grid`]) and, with feature `lanes`, on `wide` vectors (`lanes`), on the
-//! fastest instruction set the CPU has, with the scalar core's results bit for bit.
+//! **inoise-simd**: the noise, exact box means, fBm, derivatives and footprint means of
+//! `inoise-core` over whole slices ([`batch`]), over regular grids of points and texels
+//! ([`grid`]) and, with feature `lanes`, on `wide` vectors (`lanes`), on the fastest
+//! instruction set the CPU has, with the scalar core's results bit for bit. The `inoise`
+//! crate re-exports it as `inoise::simd`; the examples use those paths.
 //!
 //! ```
 //! # mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }
-//! use inoise::simd::batch;
-//! use inoise::Perlin;
+//! use inoise::{Grid, Perlin, simd::{batch, grid}};
 //! let n = Perlin::improved();
 //! let pts = vec![[0.5f64, 0.5, 0.5]; 10];
 //! let mut out = vec![0.0; 10];
 //! batch::noise3(&n, &pts, &mut out)?;
 //! assert!(out.iter().all(|&v| v == n.noise3([0.5, 0.5, 0.5])));
-//! # Ok::<(), inoise::LengthError>(())
+//! // A 64 × 64 texture of exact texel means.
+//! let g = Grid::new([0.0f32; 2], [0.25; 2], [64, 64])?;
+//! let mut texture = vec![0.0f32; g.len()];
+//! grid::inoise2(&n, &g, &mut texture)?;
+//! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 //!
 //! With `lanes`:
@@ -27,6 +31,20 @@
 //! assert_eq!(v[4], n.noise3([0.5f32, 0.5, 0.5]));
 //! # }
 //! ```
+//!
+//! # Map
+//!
+//! | item | what |
+//! | --- | --- |
+//! | [`batch`] | `noise1..4`, `inoise1..4`, `fbm1..4`, `ifbm1..4`, their `_deriv` forms and the footprint means over slices; `batch::par` with feature `rayon` |
+//! | [`grid`] | point grids and exact texel means over an [`inoise_core::Grid`] |
+//! | `lanes`, `Lane` | one `wide` vector of points or boxes (feature `lanes`) |
+//! | [`Batch`] | the batch and grid functions on a backend you choose |
+//! | [`Backend`], [`Unsupported`], [`UnknownBackend`] | the backends, which one runs, and why one cannot |
+//!
+//! Every batch and grid function checks its slices' lengths before it writes anything and
+//! returns [`inoise_core::LengthError`] (batches) or [`inoise_core::GridError`] (grids) on a
+//! mismatch; none panics.
 //!
 //! # Backends
 //!

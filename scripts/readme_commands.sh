@@ -1,0 +1,70 @@
+#!/usr/bin/env bash
+# Runs every `cargo run --example` and `cargo bench` command the README quotes for its
+# figures, so that a renamed flag, example or benchmark fails CI instead of leaving the README
+# wrong. Examples run as quoted, with flags appended that shrink them (a later flag wins) and
+# send their images to a temporary directory; benches run in criterion's `--test` mode (each
+# benchmark once, not timed). Needs the Rust toolchain only. Run from anywhere in the clone.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+# Each command inside backticks, a span broken over lines joined again; `N` stands for a
+# number the README varies, taken as 4.
+commands=$(python3 - <<'EOF'
+import re
+text = open("README.md").read()
+spans = []
+# Shell blocks: one command per line, comments dropped; other code blocks are not commands.
+for lang, body in re.findall(r"^```(\w*)\n(.*?)^```", text, flags=re.S | re.M):
+    if lang in ("sh", "bash"):
+        spans += [line.split("#")[0] for line in body.splitlines()]
+prose = re.sub(r"^```.*?^```", "", text, flags=re.S | re.M)
+spans += re.findall(r"`([^`]+)`", prose)
+for span in spans:
+    cmd = " ".join(span.split())
+    if re.match(r"cargo (run|bench) ", cmd):
+        print(cmd.replace(" N ", " 4 "))
+EOF
+)
+[ -n "$commands" ] || { echo "no cargo run or cargo bench commands found in README.md"; exit 1; }
+
+# Flags that make each example's run small; every example must be listed here.
+shrink() {
+  case "$1" in
+    figure1) echo "--width 40 --height 25 --truth 4 --repeat 1 --out $tmp/figure1.png" ;;
+    bump) echo "--width 40 --height 25 --truth 4 --out $tmp/bump.png" ;;
+    tile) echo "--size 16 --truth 4 --out $tmp/tile.png" ;;
+    quickstart) echo "" ;;
+    *) echo "README quotes example '$1', which scripts/readme_commands.sh does not know" >&2; return 1 ;;
+  esac
+}
+
+count=0
+while IFS= read -r cmd; do
+  count=$((count + 1))
+  read -r -a words <<<"$cmd"
+  # `-q` right after `cargo run`/`cargo bench`, before any `--`.
+  words=("${words[0]}" "${words[1]}" -q "${words[@]:2}")
+  if [ "${words[1]}" = run ]; then
+    example=""
+    for ((i = 0; i < ${#words[@]}; i++)); do
+      [ "${words[i]}" = --example ] && example=${words[i + 1]}
+    done
+    extra=$(shrink "$example")
+    has_sep=""
+    for w in "${words[@]}"; do [ "$w" = -- ] && has_sep=1; done
+    if [ -n "$has_sep" ]; then run=("${words[@]}"); else run=("${words[@]}" --); fi
+    # shellcheck disable=SC2206
+    run+=($extra)
+    echo "-- ${run[*]}"
+    "${run[@]}" </dev/null >/dev/null 2>"$tmp/err" || { cat "$tmp/err"; echo "README command failed: $cmd"; exit 1; }
+  else
+    if [[ " $cmd " == *" -- "* ]]; then run=("${words[@]}" --test); else run=("${words[@]}" -- --test); fi
+    echo "-- ${run[*]}"
+    out=$("${run[@]}" </dev/null 2>"$tmp/err") || { cat "$tmp/err"; echo "README command failed: $cmd"; exit 1; }
+    # A filter that matches nothing runs nothing: that is a stale command too.
+    grep -q "Success" <<<"$out" || { echo "$out"; echo "README command ran no benchmark: $cmd"; exit 1; }
+  fi
+done <<<"$commands"
+echo "all $count cargo run/bench commands quoted in README.md ran"

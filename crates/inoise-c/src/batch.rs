@@ -1,0 +1,312 @@
+//! Batches over caller buffers, through the SIMD dispatch of `inoise_simd::batch`: the scalar
+//! functions' bits on every backend.
+
+use inoise_core::LengthError;
+use inoise_simd::batch;
+
+use crate::ffi::{Handle, buffer, disjoint, exports, slice, slice_mut, status};
+use crate::fields::{inoise_fbm, inoise_perlin};
+use crate::result::inoise_result;
+
+/// An element of a batch: a coordinate (`D` = 1) or a point of `D` coordinates of `T`, laid
+/// out as `D` consecutive `T`.
+pub(crate) trait Elem {
+    /// The number of coordinates.
+    const D: usize;
+}
+
+macro_rules! elems {
+    ($($t:ty),*) => {
+        $(
+            impl Elem for $t { const D: usize = 1; }
+            impl Elem for [$t; 2] { const D: usize = 2; }
+            impl Elem for [$t; 3] { const D: usize = 3; }
+            impl Elem for [$t; 4] { const D: usize = 4; }
+        )*
+    };
+}
+elems!(f32, f64);
+
+/// The number of `T` in `n` elements of `E`.
+fn scalars<E: Elem>(n: usize) -> Result<usize, inoise_result> {
+    n.checked_mul(E::D).ok_or(inoise_result::TOO_LARGE)
+}
+
+/// `grads_len` scalars as elements of `E`: a length that is not a whole number of elements
+/// cannot match.
+fn elements<E: Elem>(grads_len: usize) -> Result<usize, inoise_result> {
+    if grads_len % E::D == 0 { Ok(grads_len / E::D) } else { Err(inoise_result::LENGTH_MISMATCH) }
+}
+
+/// `run(field, points, out)` over the caller's buffers, after every check.
+///
+/// # Safety
+/// `field` is NULL or a live handle; each non-NULL buffer holds the elements its length says.
+pub(crate) unsafe fn run_points<H: Handle, T, E: Elem>(
+    field: *const H,
+    points: *const T,
+    n: usize,
+    out: *mut T,
+    out_len: usize,
+    run: impl FnOnce(&H::Field, &[E], &mut [T]) -> Result<(), LengthError>,
+) -> inoise_result {
+    status(|| {
+        // SAFETY: the caller passes NULL or a live handle.
+        let field = unsafe { H::get(field) }?;
+        let input = buffer(points, scalars::<E>(n)?)?;
+        let output = buffer(out, out_len)?;
+        disjoint(&[&output], &[&input])?;
+        // SAFETY: checked (not NULL, aligned, in range, disjoint); sizes are the caller's.
+        let (input, out) = unsafe { (slice(points.cast::<E>(), n), slice_mut(out, out_len)) };
+        Ok(run(field, input, out)?)
+    })
+}
+
+/// `run(field, lo, hi, out)` over the caller's buffers, after every check.
+///
+/// # Safety
+/// As [`run_points`].
+pub(crate) unsafe fn run_boxes<H: Handle, T, E: Elem>(
+    field: *const H,
+    lo: *const T,
+    hi: *const T,
+    n: usize,
+    out: *mut T,
+    out_len: usize,
+    run: impl FnOnce(&H::Field, &[E], &[E], &mut [T]) -> Result<(), LengthError>,
+) -> inoise_result {
+    status(|| {
+        // SAFETY: the caller passes NULL or a live handle.
+        let field = unsafe { H::get(field) }?;
+        let count = scalars::<E>(n)?;
+        let (low, high) = (buffer(lo, count)?, buffer(hi, count)?);
+        let output = buffer(out, out_len)?;
+        disjoint(&[&output], &[&low, &high])?;
+        // SAFETY: as in `run_points`.
+        let (lo, hi, out) =
+            unsafe { (slice(lo.cast::<E>(), n), slice(hi.cast::<E>(), n), slice_mut(out, out_len)) };
+        Ok(run(field, lo, hi, out)?)
+    })
+}
+
+/// `run(field, points, values, grads)` over the caller's buffers, after every check.
+///
+/// # Safety
+/// As [`run_points`].
+#[allow(clippy::too_many_arguments)]
+pub(crate) unsafe fn run_points_deriv<H: Handle, T, E: Elem>(
+    field: *const H,
+    points: *const T,
+    n: usize,
+    values: *mut T,
+    values_len: usize,
+    grads: *mut T,
+    grads_len: usize,
+    run: impl FnOnce(&H::Field, &[E], &mut [T], &mut [E]) -> Result<(), LengthError>,
+) -> inoise_result {
+    status(|| {
+        // SAFETY: the caller passes NULL or a live handle.
+        let field = unsafe { H::get(field) }?;
+        let input = buffer(points, scalars::<E>(n)?)?;
+        let (v, g) = (buffer(values, values_len)?, buffer(grads, grads_len)?);
+        let grad_elems = elements::<E>(grads_len)?;
+        disjoint(&[&v, &g], &[&input])?;
+        // SAFETY: as in `run_points`.
+        let (input, values, grads) = unsafe {
+            (
+                slice(points.cast::<E>(), n),
+                slice_mut(values, values_len),
+                slice_mut(grads.cast::<E>(), grad_elems),
+            )
+        };
+        Ok(run(field, input, values, grads)?)
+    })
+}
+
+/// `run(field, lo, hi, values, grads)` over the caller's buffers, after every check.
+///
+/// # Safety
+/// As [`run_points`].
+#[allow(clippy::too_many_arguments)]
+pub(crate) unsafe fn run_boxes_deriv<H: Handle, T, E: Elem>(
+    field: *const H,
+    lo: *const T,
+    hi: *const T,
+    n: usize,
+    values: *mut T,
+    values_len: usize,
+    grads: *mut T,
+    grads_len: usize,
+    run: impl FnOnce(&H::Field, &[E], &[E], &mut [T], &mut [E]) -> Result<(), LengthError>,
+) -> inoise_result {
+    status(|| {
+        // SAFETY: the caller passes NULL or a live handle.
+        let field = unsafe { H::get(field) }?;
+        let count = scalars::<E>(n)?;
+        let (low, high) = (buffer(lo, count)?, buffer(hi, count)?);
+        let (v, g) = (buffer(values, values_len)?, buffer(grads, grads_len)?);
+        let grad_elems = elements::<E>(grads_len)?;
+        disjoint(&[&v, &g], &[&low, &high])?;
+        // SAFETY: as in `run_points`.
+        let (lo, hi, values, grads) = unsafe {
+            (
+                slice(lo.cast::<E>(), n),
+                slice(hi.cast::<E>(), n),
+                slice_mut(values, values_len),
+                slice_mut(grads.cast::<E>(), grad_elems),
+            )
+        };
+        Ok(run(field, lo, hi, values, grads)?)
+    })
+}
+
+/// What every batch says about its errors.
+macro_rules! batch_errors {
+    () => {
+        "\n\nErrors (nothing is written on any): `INOISE_NULL_ARGUMENT` or `INOISE_MISALIGNED_ARGUMENT` for a handle or buffer, `INOISE_TOO_LARGE` if a buffer's size overflows, `INOISE_OVERLAPPING_BUFFERS` if an output overlaps an input or the other output, `INOISE_LENGTH_MISMATCH` unless each length is as stated."
+    };
+}
+
+/// Point batches: `points` holds `n` points of `$d` interleaved coordinates, `out_len` must be `n`.
+macro_rules! point_batches {
+    ($table:ident; $(($name64:ident, $name32:ident, $h:ident, $d:literal, $rust:path, $what:literal)),* $(,)?) => {
+        exports! { $table; $(
+            #[doc = concat!("`", $what, "` of every point: `points` holds `n` points of ", stringify!($d), " coordinates each (`points[", stringify!($d), " * i + axis]`), `out[i]` receives point `i`'s value; `out_len` (the doubles at `out`) must be `n`. Runs on `inoise_simd_backend()`, with the bits of one call per point.", batch_errors!())]
+            fn $name64(field: *const $h, points: *const f64, n: usize, out: *mut f64, out_len: usize) -> inoise_result {
+                // SAFETY: the caller's pointers, checked by `run_points`.
+                unsafe { run_points::<$h, f64, <f64 as Dim<$d>>::E>(field, points, n, out, out_len, $rust) }
+            }
+
+            #[doc = concat!("`", stringify!($name64), "` in `float` (`out_len` counts floats).")]
+            fn $name32(field: *const $h, points: *const f32, n: usize, out: *mut f32, out_len: usize) -> inoise_result {
+                // SAFETY: as in the double version.
+                unsafe { run_points::<$h, f32, <f32 as Dim<$d>>::E>(field, points, n, out, out_len, $rust) }
+            }
+        )* }
+    };
+}
+
+/// Box batches: `lo` and `hi` hold `n` corners each.
+macro_rules! box_batches {
+    ($table:ident; $(($name64:ident, $name32:ident, $h:ident, $d:literal, $rust:path, $what:literal)),* $(,)?) => {
+        exports! { $table; $(
+            #[doc = concat!("`", $what, "` of every box: box `i` spans `lo[", stringify!($d), " * i + axis]` to `hi[", stringify!($d), " * i + axis]` on each axis (`n` corners in each array), `out[i]` receives its mean; `out_len` must be `n`. Runs on `inoise_simd_backend()`, with the bits of one call per box.", batch_errors!())]
+            fn $name64(field: *const $h, lo: *const f64, hi: *const f64, n: usize, out: *mut f64, out_len: usize) -> inoise_result {
+                // SAFETY: the caller's pointers, checked by `boxes`.
+                unsafe { run_boxes::<$h, f64, <f64 as Dim<$d>>::E>(field, lo, hi, n, out, out_len, $rust) }
+            }
+
+            #[doc = concat!("`", stringify!($name64), "` in `float` (`out_len` counts floats).")]
+            fn $name32(field: *const $h, lo: *const f32, hi: *const f32, n: usize, out: *mut f32, out_len: usize) -> inoise_result {
+                // SAFETY: as in the double version.
+                unsafe { run_boxes::<$h, f32, <f32 as Dim<$d>>::E>(field, lo, hi, n, out, out_len, $rust) }
+            }
+        )* }
+    };
+}
+
+/// Point batches with gradients.
+macro_rules! point_slope_batches {
+    ($table:ident; $(($name64:ident, $name32:ident, $h:ident, $d:literal, $rust:path, $what:literal)),* $(,)?) => {
+        exports! { $table; $(
+            #[doc = concat!("`", $what, "` of every point, laid out as in the batch without gradients: `values[i]` receives point `i`'s value and `grads[", stringify!($d), " * i + axis]` its gradient; `values_len` must be `n` and `grads_len` `", stringify!($d), " * n`.", batch_errors!())]
+            fn $name64(field: *const $h, points: *const f64, n: usize, values: *mut f64, values_len: usize, grads: *mut f64, grads_len: usize) -> inoise_result {
+                // SAFETY: the caller's pointers, checked by `points_deriv`.
+                unsafe { run_points_deriv::<$h, f64, <f64 as Dim<$d>>::E>(field, points, n, values, values_len, grads, grads_len, $rust) }
+            }
+
+            #[doc = concat!("`", stringify!($name64), "` in `float`.")]
+            fn $name32(field: *const $h, points: *const f32, n: usize, values: *mut f32, values_len: usize, grads: *mut f32, grads_len: usize) -> inoise_result {
+                // SAFETY: as in the double version.
+                unsafe { run_points_deriv::<$h, f32, <f32 as Dim<$d>>::E>(field, points, n, values, values_len, grads, grads_len, $rust) }
+            }
+        )* }
+    };
+}
+
+/// Box batches with gradients.
+macro_rules! box_slope_batches {
+    ($table:ident; $(($name64:ident, $name32:ident, $h:ident, $d:literal, $rust:path, $what:literal)),* $(,)?) => {
+        exports! { $table; $(
+            #[doc = concat!("`", $what, "` of every box, laid out as in the batch without gradients: `values[i]` receives box `i`'s mean and `grads[", stringify!($d), " * i + axis]` its gradient; `values_len` must be `n` and `grads_len` `", stringify!($d), " * n`.", batch_errors!())]
+            fn $name64(field: *const $h, lo: *const f64, hi: *const f64, n: usize, values: *mut f64, values_len: usize, grads: *mut f64, grads_len: usize) -> inoise_result {
+                // SAFETY: the caller's pointers, checked by `boxes_deriv`.
+                unsafe { run_boxes_deriv::<$h, f64, <f64 as Dim<$d>>::E>(field, lo, hi, n, values, values_len, grads, grads_len, $rust) }
+            }
+
+            #[doc = concat!("`", stringify!($name64), "` in `float`.")]
+            fn $name32(field: *const $h, lo: *const f32, hi: *const f32, n: usize, values: *mut f32, values_len: usize, grads: *mut f32, grads_len: usize) -> inoise_result {
+                // SAFETY: as in the double version.
+                unsafe { run_boxes_deriv::<$h, f32, <f32 as Dim<$d>>::E>(field, lo, hi, n, values, values_len, grads, grads_len, $rust) }
+            }
+        )* }
+    };
+}
+
+/// The element type of dimension `D` over `Self`: `Self` in 1D (the Rust batches take plain
+/// coordinates there), `[Self; D]` otherwise.
+pub(crate) trait Dim<const D: usize> {
+    type E: Elem;
+}
+
+impl<T> Dim<1> for T
+where
+    T: Elem,
+{
+    type E = T;
+}
+
+macro_rules! dims {
+    ($($t:ty),*) => {
+        $(
+            impl Dim<2> for $t { type E = [$t; 2]; }
+            impl Dim<3> for $t { type E = [$t; 3]; }
+            impl Dim<4> for $t { type E = [$t; 4]; }
+        )*
+    };
+}
+dims!(f32, f64);
+
+point_batches! { NOISE_BATCHES;
+    (inoise_noise1_batch, inoise_noise1_batchf, inoise_perlin, 1, batch::noise1, "inoise_noise1"),
+    (inoise_noise2_batch, inoise_noise2_batchf, inoise_perlin, 2, batch::noise2, "inoise_noise2"),
+    (inoise_noise3_batch, inoise_noise3_batchf, inoise_perlin, 3, batch::noise3, "inoise_noise3"),
+    (inoise_noise4_batch, inoise_noise4_batchf, inoise_perlin, 4, batch::noise4, "inoise_noise4"),
+    (inoise_fbm1_batch, inoise_fbm1_batchf, inoise_fbm, 1, batch::fbm1, "inoise_fbm1"),
+    (inoise_fbm2_batch, inoise_fbm2_batchf, inoise_fbm, 2, batch::fbm2, "inoise_fbm2"),
+    (inoise_fbm3_batch, inoise_fbm3_batchf, inoise_fbm, 3, batch::fbm3, "inoise_fbm3"),
+    (inoise_fbm4_batch, inoise_fbm4_batchf, inoise_fbm, 4, batch::fbm4, "inoise_fbm4"),
+}
+
+box_batches! { BOX_BATCHES;
+    (inoise_inoise1_batch, inoise_inoise1_batchf, inoise_perlin, 1, batch::inoise1, "inoise_inoise1"),
+    (inoise_inoise2_batch, inoise_inoise2_batchf, inoise_perlin, 2, batch::inoise2, "inoise_inoise2"),
+    (inoise_inoise3_batch, inoise_inoise3_batchf, inoise_perlin, 3, batch::inoise3, "inoise_inoise3"),
+    (inoise_inoise4_batch, inoise_inoise4_batchf, inoise_perlin, 4, batch::inoise4, "inoise_inoise4"),
+    (inoise_ifbm1_batch, inoise_ifbm1_batchf, inoise_fbm, 1, batch::ifbm1, "inoise_ifbm1"),
+    (inoise_ifbm2_batch, inoise_ifbm2_batchf, inoise_fbm, 2, batch::ifbm2, "inoise_ifbm2"),
+    (inoise_ifbm3_batch, inoise_ifbm3_batchf, inoise_fbm, 3, batch::ifbm3, "inoise_ifbm3"),
+    (inoise_ifbm4_batch, inoise_ifbm4_batchf, inoise_fbm, 4, batch::ifbm4, "inoise_ifbm4"),
+}
+
+point_slope_batches! { NOISE_DERIV_BATCHES;
+    (inoise_noise1_deriv_batch, inoise_noise1_deriv_batchf, inoise_perlin, 1, batch::noise1_deriv, "inoise_noise1_deriv"),
+    (inoise_noise2_deriv_batch, inoise_noise2_deriv_batchf, inoise_perlin, 2, batch::noise2_deriv, "inoise_noise2_deriv"),
+    (inoise_noise3_deriv_batch, inoise_noise3_deriv_batchf, inoise_perlin, 3, batch::noise3_deriv, "inoise_noise3_deriv"),
+    (inoise_noise4_deriv_batch, inoise_noise4_deriv_batchf, inoise_perlin, 4, batch::noise4_deriv, "inoise_noise4_deriv"),
+    (inoise_fbm1_deriv_batch, inoise_fbm1_deriv_batchf, inoise_fbm, 1, batch::fbm1_deriv, "inoise_fbm1_deriv"),
+    (inoise_fbm2_deriv_batch, inoise_fbm2_deriv_batchf, inoise_fbm, 2, batch::fbm2_deriv, "inoise_fbm2_deriv"),
+    (inoise_fbm3_deriv_batch, inoise_fbm3_deriv_batchf, inoise_fbm, 3, batch::fbm3_deriv, "inoise_fbm3_deriv"),
+    (inoise_fbm4_deriv_batch, inoise_fbm4_deriv_batchf, inoise_fbm, 4, batch::fbm4_deriv, "inoise_fbm4_deriv"),
+}
+
+box_slope_batches! { BOX_DERIV_BATCHES;
+    (inoise_inoise1_deriv_batch, inoise_inoise1_deriv_batchf, inoise_perlin, 1, batch::inoise1_deriv, "inoise_inoise1_deriv"),
+    (inoise_inoise2_deriv_batch, inoise_inoise2_deriv_batchf, inoise_perlin, 2, batch::inoise2_deriv, "inoise_inoise2_deriv"),
+    (inoise_inoise3_deriv_batch, inoise_inoise3_deriv_batchf, inoise_perlin, 3, batch::inoise3_deriv, "inoise_inoise3_deriv"),
+    (inoise_inoise4_deriv_batch, inoise_inoise4_deriv_batchf, inoise_perlin, 4, batch::inoise4_deriv, "inoise_inoise4_deriv"),
+    (inoise_ifbm1_deriv_batch, inoise_ifbm1_deriv_batchf, inoise_fbm, 1, batch::ifbm1_deriv, "inoise_ifbm1_deriv"),
+    (inoise_ifbm2_deriv_batch, inoise_ifbm2_deriv_batchf, inoise_fbm, 2, batch::ifbm2_deriv, "inoise_ifbm2_deriv"),
+    (inoise_ifbm3_deriv_batch, inoise_ifbm3_deriv_batchf, inoise_fbm, 3, batch::ifbm3_deriv, "inoise_ifbm3_deriv"),
+    (inoise_ifbm4_deriv_batch, inoise_ifbm4_deriv_batchf, inoise_fbm, 4, batch::ifbm4_deriv, "inoise_ifbm4_deriv"),
+}

@@ -1,0 +1,296 @@
+//! What every exported function shares: the panic boundary, the checks that turn C pointers
+//! into references and slices, and each Rust type's C spelling, from which the header is
+//! written.
+
+use core::ffi::c_char;
+use core::ops::Range;
+use core::panic::AssertUnwindSafe;
+
+use inoise_core::{Fbm, Perlin};
+
+use crate::footprint::{inoise_footprint2, inoise_footprint3};
+use crate::result::inoise_result;
+
+/// The value an exported function returns if its body panicked.
+pub(crate) trait OnPanic {
+    fn on_panic() -> Self;
+}
+
+impl OnPanic for f64 {
+    fn on_panic() -> Self {
+        Self::NAN
+    }
+}
+
+impl OnPanic for f32 {
+    fn on_panic() -> Self {
+        Self::NAN
+    }
+}
+
+impl OnPanic for u32 {
+    fn on_panic() -> Self {
+        0
+    }
+}
+
+impl OnPanic for () {
+    fn on_panic() -> Self {}
+}
+
+impl OnPanic for inoise_result {
+    fn on_panic() -> Self {
+        Self::PANIC
+    }
+}
+
+impl OnPanic for *const c_char {
+    fn on_panic() -> Self {
+        inoise_result::PANIC.message().as_ptr()
+    }
+}
+
+impl<T> OnPanic for *mut T {
+    fn on_panic() -> Self {
+        core::ptr::null_mut()
+    }
+}
+
+/// The panic boundary: `f`'s value, or [`OnPanic::on_panic`] if it panicked, so that no
+/// unwinding reaches C. The library has no panic path; this is the guarantee if it had one.
+pub(crate) fn guard<R: OnPanic>(f: impl FnOnce() -> R) -> R {
+    std::panic::catch_unwind(AssertUnwindSafe(f)).unwrap_or_else(|_| R::on_panic())
+}
+
+/// `Ok` as `INOISE_OK`, an error as its code: the bodies of the fallible functions use `?`.
+pub(crate) fn status(f: impl FnOnce() -> Result<(), inoise_result>) -> inoise_result {
+    match f() {
+        Ok(()) => inoise_result::OK,
+        Err(e) => e,
+    }
+}
+
+/// The C spelling of a type, as the header writes it.
+pub(crate) trait CType {
+    const C: &'static str;
+}
+
+macro_rules! c_types {
+    ($($t:ty => $c:literal),* $(,)?) => {
+        $(impl CType for $t { const C: &'static str = $c; })*
+    };
+}
+
+c_types!(
+    () => "void",
+    f64 => "double",
+    f32 => "float",
+    usize => "size_t",
+    u16 => "uint16_t",
+    u32 => "uint32_t",
+    u64 => "uint64_t",
+    inoise_result => "inoise_result",
+    *const f64 => "const double *",
+    *mut f64 => "double *",
+    *const f32 => "const float *",
+    *mut f32 => "float *",
+    *const u8 => "const uint8_t *",
+    *const c_char => "const char *",
+    *const crate::fields::inoise_perlin => "const inoise_perlin *",
+    *mut crate::fields::inoise_perlin => "inoise_perlin *",
+    *mut *mut crate::fields::inoise_perlin => "inoise_perlin **",
+    *const crate::fields::inoise_fbm => "const inoise_fbm *",
+    *mut crate::fields::inoise_fbm => "inoise_fbm *",
+    *mut *mut crate::fields::inoise_fbm => "inoise_fbm **",
+    *const inoise_footprint2 => "const inoise_footprint2 *",
+    *mut inoise_footprint2 => "inoise_footprint2 *",
+    *const inoise_footprint3 => "const inoise_footprint3 *",
+    *mut inoise_footprint3 => "inoise_footprint3 *",
+);
+
+/// One exported function as the header declares it.
+#[cfg_attr(not(test), allow(dead_code))]
+pub(crate) struct Decl {
+    pub name: &'static str,
+    pub ret: &'static str,
+    pub args: &'static [(&'static str, &'static str)],
+    /// The doc comment, one string per `///` line (or a generated one with newlines).
+    pub doc: &'static [&'static str],
+}
+
+/// Exports each function (`#[no_mangle] extern "C"`, its body behind the panic boundary)
+/// and lists it in the table `$table` for the header.
+macro_rules! exports {
+    ($table:ident; $(
+        $(#[doc = $doc:expr])*
+        fn $name:ident($($arg:ident: $ty:ty),* $(,)?) -> $ret:ty $body:block
+    )*) => {
+        $(
+            $(#[doc = $doc])*
+            #[doc = ""]
+            #[doc = "# Safety"]
+            #[doc = ""]
+            #[doc = "Each pointer argument is NULL or valid for what `include/inoise.h` says this function reads and writes."]
+            #[unsafe(no_mangle)]
+            #[allow(clippy::unused_unit)]
+            pub unsafe extern "C" fn $name($($arg: $ty),*) -> $ret {
+                $crate::ffi::guard(move || $body)
+            }
+        )*
+
+        /// The declarations of this module's exported functions, for the header.
+        #[cfg_attr(not(test), allow(dead_code))]
+        pub(crate) const $table: &[$crate::ffi::Decl] = &[$(
+            $crate::ffi::Decl {
+                name: stringify!($name),
+                ret: <$ret as $crate::ffi::CType>::C,
+                args: &[$((stringify!($arg), <$ty as $crate::ffi::CType>::C)),*],
+                doc: &[$($doc),*],
+            }
+        ),*];
+    };
+}
+pub(crate) use exports;
+
+/// A handle type: the opaque C struct around a field.
+pub(crate) trait Handle {
+    /// The field behind the handle.
+    type Field;
+    /// The field behind `handle`.
+    ///
+    /// # Safety
+    /// `handle` is NULL or a live handle this library returned.
+    unsafe fn get<'a>(handle: *const Self) -> Result<&'a Self::Field, inoise_result>;
+}
+
+impl Handle for crate::fields::inoise_perlin {
+    type Field = Perlin;
+    unsafe fn get<'a>(handle: *const Self) -> Result<&'a Perlin, inoise_result> {
+        pointer(handle)?;
+        // SAFETY: not NULL, aligned, and (the caller's contract) a live handle, never written
+        // after creation.
+        Ok(unsafe { &(*handle).0 })
+    }
+}
+
+impl Handle for crate::fields::inoise_fbm {
+    type Field = Fbm;
+    unsafe fn get<'a>(handle: *const Self) -> Result<&'a Fbm, inoise_result> {
+        pointer(handle)?;
+        // SAFETY: as for `inoise_perlin`.
+        Ok(unsafe { &(*handle).0 })
+    }
+}
+
+/// `p` is not NULL and is aligned for `T`.
+pub(crate) fn pointer<T>(p: *const T) -> Result<(), inoise_result> {
+    if p.is_null() {
+        Err(inoise_result::NULL_ARGUMENT)
+    } else if !p.is_aligned() {
+        Err(inoise_result::MISALIGNED_ARGUMENT)
+    } else {
+        Ok(())
+    }
+}
+
+/// The address range of `len` elements of `T` at `p`, after the checks every buffer gets:
+/// not NULL, aligned, at most `isize::MAX` bytes, not wrapping around the address space.
+pub(crate) fn buffer<T>(p: *const T, len: usize) -> Result<Range<usize>, inoise_result> {
+    pointer(p)?;
+    let bytes = len
+        .checked_mul(size_of::<T>())
+        .filter(|&b| isize::try_from(b).is_ok())
+        .ok_or(inoise_result::TOO_LARGE)?;
+    let start = p.addr();
+    let end = start.checked_add(bytes).ok_or(inoise_result::TOO_LARGE)?;
+    Ok(start..end)
+}
+
+/// No output range overlaps an input range or another output range (empty ranges overlap
+/// nothing): what Rust's `&` and `&mut` need of the slices made from them.
+pub(crate) fn disjoint(outputs: &[&Range<usize>], inputs: &[&Range<usize>]) -> Result<(), inoise_result> {
+    let meets = |a: &Range<usize>, b: &Range<usize>| {
+        !a.is_empty() && !b.is_empty() && a.start < b.end && b.start < a.end
+    };
+    for (i, o) in outputs.iter().enumerate() {
+        let others = outputs.iter().skip(i + 1).chain(inputs);
+        if others.into_iter().any(|r| meets(o, r)) {
+            return Err(inoise_result::OVERLAPPING_BUFFERS);
+        }
+    }
+    Ok(())
+}
+
+/// The slice of `len` elements at `p`.
+///
+/// # Safety
+/// `buffer(p, len)` succeeded, the caller's buffer holds `len` initialised elements, and no
+/// output slice overlaps it (`disjoint`).
+pub(crate) unsafe fn slice<'a, T>(p: *const T, len: usize) -> &'a [T] {
+    // SAFETY: the caller's contract above.
+    unsafe { core::slice::from_raw_parts(p, len) }
+}
+
+/// The mutable slice of `len` elements at `p`.
+///
+/// # Safety
+/// As [`slice`], and nothing else reads or writes the buffer during the call.
+pub(crate) unsafe fn slice_mut<'a, T>(p: *mut T, len: usize) -> &'a mut [T] {
+    // SAFETY: the caller's contract above.
+    unsafe { core::slice::from_raw_parts_mut(p, len) }
+}
+
+/// Writes `value` to `*p`, which `pointer(p)` accepted.
+///
+/// # Safety
+/// `p` is valid for a write of `T`.
+pub(crate) unsafe fn put<T>(p: *mut T, value: T) {
+    // SAFETY: the caller's contract above; a raw write, so `p` may alias anything the
+    // function has already read.
+    unsafe { p.write(value) }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn buffers_are_checked_before_they_become_slices() {
+        let data = [0.0f64; 8];
+        let p = data.as_ptr();
+        assert_eq!(buffer(p, 8), Ok(p.addr()..p.addr() + 64));
+        assert_eq!(buffer(core::ptr::null::<f64>(), 0), Err(inoise_result::NULL_ARGUMENT));
+        assert_eq!(
+            buffer(p.cast::<u8>().wrapping_add(1).cast::<f64>(), 1),
+            Err(inoise_result::MISALIGNED_ARGUMENT)
+        );
+        assert_eq!(buffer(p, usize::MAX / 4), Err(inoise_result::TOO_LARGE));
+        assert_eq!(buffer(p, (isize::MAX as usize) / 8 + 1), Err(inoise_result::TOO_LARGE));
+        let (a, b, c) = (0..16, 8..24, 16..32);
+        assert_eq!(disjoint(&[&a], &[&c]), Ok(()));
+        assert_eq!(disjoint(&[&a], &[&b]), Err(inoise_result::OVERLAPPING_BUFFERS));
+        assert_eq!(disjoint(&[&a, &b], &[]), Err(inoise_result::OVERLAPPING_BUFFERS));
+        assert_eq!(disjoint(&[&(8..8)], &[&a]), Ok(()), "an empty range overlaps nothing");
+        assert_eq!(disjoint(&[], &[&a, &b]), Ok(()), "inputs may overlap each other");
+    }
+
+    /// A panic inside an exported function's body comes out as the type's panic value.
+    #[test]
+    fn the_panic_boundary_turns_a_panic_into_its_code() {
+        // The same boundary the `exports!` functions use, around a body that panics; the
+        // default hook would print the panic, which is expected here.
+        let hook = std::panic::take_hook();
+        std::panic::set_hook(Box::new(|_| {}));
+        let code = guard(|| -> inoise_result { panic!("a test of the boundary") });
+        let value = guard(|| -> f64 { panic!("a test of the boundary") });
+        let value32 = guard(|| -> f32 { panic!("a test of the boundary") });
+        let handle = guard(|| -> *mut crate::fields::inoise_perlin { panic!("a test of the boundary") });
+        let text = guard(|| -> *const c_char { panic!("a test of the boundary") });
+        std::panic::set_hook(hook);
+        assert_eq!(code, inoise_result::PANIC);
+        assert!(value.is_nan() && value32.is_nan());
+        assert!(handle.is_null());
+        assert_eq!(text, inoise_result::PANIC.message().as_ptr());
+        assert_eq!(guard(|| 2.5f64), 2.5, "no panic, the body's value");
+    }
+}

@@ -14,6 +14,8 @@ mod value_stability;
 mod vectors;
 
 #[cfg(not(inoise_emulated))]
+mod binding_vectors;
+#[cfg(not(inoise_emulated))]
 mod derivatives;
 #[cfg(not(inoise_emulated))]
 mod fbm;

@@ -323,6 +323,7 @@ macro_rules! dimension {
      $value:literal, $deriv:literal, $batch:literal, $deriv_batch:literal, $m:ident, $md:ident,
      $bm:path, $bmd:path, points) => {{
         let inputs = points::<$t, $d>(&mut $rng);
+        let extra: Vec<[$t; $d]> = (0..3).flat_map(|_| points::<$t, $d>(&mut $rng)).collect();
         for (spec, f) in $fields {
             for p in &inputs {
                 let v: $t = call!($d, f.$m(*p));
@@ -336,6 +337,8 @@ macro_rules! dimension {
                     &[&[v][..], &g[..]].concat().iter().map(|x| x.tok()).collect::<Vec<_>>(),
                 );
             }
+            // More than a block of the widest backend (64), with a tail.
+            let inputs: Vec<[$t; $d]> = inputs.iter().copied().chain(extra.iter().copied()).collect();
             let n = inputs.len() as u64;
             let mut values = vec![<$t>::default(); inputs.len()];
             $bm(f, elems!($d, &inputs[..]), &mut values).expect("lengths match");
@@ -352,6 +355,7 @@ macro_rules! dimension {
      $value:literal, $deriv:literal, $batch:literal, $deriv_batch:literal, $m:ident, $md:ident,
      $bm:path, $bmd:path, boxes) => {{
         let inputs = boxes::<$t, $d>(&mut $rng);
+        let extra: Vec<([$t; $d], [$t; $d])> = (0..2).flat_map(|_| boxes::<$t, $d>(&mut $rng)).collect();
         for (spec, f) in $fields {
             for (lo, hi) in &inputs {
                 let args = [toks(lo), toks(hi)].concat();
@@ -366,16 +370,17 @@ macro_rules! dimension {
                     &[&[v][..], &g[..]].concat().iter().map(|x| x.tok()).collect::<Vec<_>>(),
                 );
             }
-            let (lo, hi): (Vec<[$t; $d]>, Vec<[$t; $d]>) = inputs.iter().copied().unzip();
-            let n = inputs.len() as u64;
-            let mut values = vec![<$t>::default(); inputs.len()];
+            // More than a block of the widest backend (64), with a tail.
+            let (lo, hi): (Vec<[$t; $d]>, Vec<[$t; $d]>) = inputs.iter().chain(&extra).copied().unzip();
+            let n = lo.len() as u64;
+            let mut values = vec![<$t>::default(); lo.len()];
             $bm(f, elems!($d, &lo[..]), elems!($d, &hi[..]), &mut values).expect("lengths match");
             let input: Vec<Tok> = std::iter::once(Tok::Int(n))
                 .chain(toks(lo.as_flattened()))
                 .chain(toks(hi.as_flattened()))
                 .collect();
             $out.record($batch, spec, <$t>::DTYPE, &input, &toks(&values));
-            let mut grads = vec![[<$t>::default(); $d]; inputs.len()];
+            let mut grads = vec![[<$t>::default(); $d]; lo.len()];
             $bmd(f, elems!($d, &lo[..]), elems!($d, &hi[..]), &mut values, elems!($dm, &mut grads[..]))
                 .expect("lengths match");
             let outputs: Vec<Tok> = toks(&values).into_iter().chain(toks(grads.as_flattened())).collect();

@@ -28,6 +28,7 @@ struct Args {
     repeat: usize,
     check_truth: bool,
     json: bool,
+    dump_inoise: Option<PathBuf>,
 }
 
 fn parse() -> Result<Args, String> {
@@ -42,6 +43,7 @@ fn parse() -> Result<Args, String> {
         repeat: 5,
         check_truth: false,
         json: false,
+        dump_inoise: None,
     };
     let mut it = std::env::args().skip(1);
     while let Some(flag) = it.next() {
@@ -63,9 +65,12 @@ fn parse() -> Result<Args, String> {
             "--repeat" => a.repeat = number(value()?)?,
             "--check-truth" => a.check_truth = true,
             "--json" => a.json = true,
+            "--dump-inoise" => a.dump_inoise = Some(PathBuf::from(value()?)),
             "--help" | "-h" => {
                 return Err("usage: figure1 [--width W] [--height H] [--out PNG] [--crop PNG] \
-                            [--truth N] [--yaw DEGREES] [--probes 1..64] [--repeat N] [--check-truth] [--json]"
+                            [--truth N] [--yaw DEGREES] [--probes 1..64] [--repeat N] [--check-truth] [--json] \
+                            [--dump-inoise FILE]\n  --dump-inoise FILE: also write the inoise panel's values, \
+                            row by row, as little-endian f64 (what crates/inoise-c/examples/figure1.c checks)"
                     .into());
             }
             other => return Err(format!("unknown flag {other} (try --help)")),
@@ -126,6 +131,10 @@ fn run() -> Result<(), String> {
     let r = args.repeat;
     let [(point, point_ms), (inoise, inoise_ms), (ss4, ss4_ms)] =
         timed_rounds(r, [&|| scene.point(), &|| scene.inoise(), &|| scene.supersampled(4, 4, 4)]);
+    if let Some(path) = &args.dump_inoise {
+        let bytes: Vec<u8> = inoise.values.iter().flat_map(|v| v.to_le_bytes()).collect();
+        std::fs::write(path, bytes).map_err(|e| format!("{}: {e}", path.display()))?;
+    }
     let (ss8, ss8_ms) = timed(1, || scene.supersampled(8, 8, 8));
     note("point, inoise, 4×4 and 8×8 done; ground truth next");
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get());

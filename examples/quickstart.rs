@@ -27,7 +27,7 @@ fn main() {
         println!("{width:>17}  {point:>12.6}  {mean:>9.6}");
     }
 
-    // One row of a receding texture: sampling at pixel centres aliases once a pixel covers
+    // One row of a receding texture: sampling at pixel centers aliases once a pixel covers
     // more than a cell; the box mean does not.
     let shade = |v: f64| b" .:-=+*#%@"[((v * 0.5 + 0.5).clamp(0.0, 0.999) * 10.0) as usize] as char;
     let (mut sampled, mut filtered) = (String::new(), String::new());

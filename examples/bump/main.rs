@@ -1,6 +1,6 @@
 //! Figure 2, filtered bump mapping: the receding plane of Figure 1 as a height field
 //! `h = AMPLITUDE · fbm(u, v)`, lit by one distant light (Lambert, `max(0, n·l)`), four ways:
-//! normals from the point gradient at each pixel centre (top left); normals from the gradient
+//! normals from the point gradient at each pixel center (top left); normals from the gradient
 //! of the mean over each pixel's footprint, `ifbm2_footprint_deriv` (top right); 4×4 supersampled
 //! shading with point normals (bottom left); and a dense supersampled ground truth (bottom
 //! right). Prints each method's RMSE against the truth and its render time.
@@ -130,7 +130,7 @@ fn supersampled(scene: &Scene, x: usize, y: usize, n: usize, seed: u64) -> f64 {
 
 /// Shading from the gradient of the mean over each pixel's footprint (the footprint of its
 /// four corners' hits, as figure1's inoise panel takes it), a row at a time through the batch
-/// function; pixels whose centre misses the plane see the flat far field.
+/// function; pixels whose center misses the plane see the flat far field.
 fn filtered(scene: &Scene) -> Vec<f64> {
     let mut shades = vec![flat(); scene.width * scene.height];
     let (mut values, mut grads) = (Vec::new(), Vec::new());

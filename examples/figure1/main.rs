@@ -1,5 +1,5 @@
 //! Figure 1 of Stephenson's sketch, re-created: a plane receding to the horizon, textured
-//! with fBm, point-sampled at pixel centres (top left) against the fBm's mean over each
+//! with fBm, point-sampled at pixel centers (top left) against the fBm's mean over each
 //! pixel's footprint (top right; `ifbm2_footprint` from the four corners' hits); below, 4×4
 //! supersampling (left) and a dense supersampled ground truth (right). Prints each method's
 //! RMSE against the truth and its render time (the median of `--repeat` rounds, the three

@@ -143,7 +143,7 @@ impl Scene {
         Image { values, ground }
     }
 
-    /// Point sampling at pixel centres.
+    /// Point sampling at pixel centers.
     pub fn point(&self) -> Image {
         self.render(|x, y| self.shade(x as f64 + 0.5, y as f64 + 0.5))
     }
@@ -291,7 +291,7 @@ impl Scene {
     }
 }
 
-/// RMS difference over the pixels whose centre sees the ground.
+/// RMS difference over the pixels whose center sees the ground.
 pub fn rmse(a: &Image, b: &Image) -> f64 {
     let (mut sum, mut n) = (0.0, 0usize);
     for ((x, y), g) in a.values.iter().zip(&b.values).zip(&a.ground) {

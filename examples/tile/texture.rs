@@ -1,5 +1,5 @@
 //! A tileable fBm texture: one period of a periodic field, each texel the exact mean of the
-//! fBm over its square (`ifbm2`, baked over a `Grid`), or for comparison a point sample at its centre or a
+//! fBm over its square (`ifbm2`, baked over a `Grid`), or for comparison a point sample at its center or a
 //! supersampled mean. Shared by `examples/tile` and `tests/suite/tile.rs`.
 
 use inoise::{Fbm, Grid, Perlin};
@@ -68,12 +68,12 @@ impl Spec {
         self.texels(|lo, hi| fbm.ifbm2(lo, hi))
     }
 
-    /// Each texel the fBm at its centre.
+    /// Each texel the fBm at its center.
     pub fn point_sampled(&self, fbm: &Fbm) -> Vec<f64> {
         self.texels(|lo, hi| fbm.fbm2([0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1])]))
     }
 
-    /// Each texel the mean of `k × k` point samples at the centres of a regular grid over it:
+    /// Each texel the mean of `k × k` point samples at the centers of a regular grid over it:
     /// the ground truth the other two are measured against.
     pub fn supersampled(&self, fbm: &Fbm, k: usize) -> Vec<f64> {
         self.texels(|lo, hi| {

@@ -187,7 +187,7 @@ fn box_gradients_are_the_mean_of_the_point_gradient() {
 }
 
 /// Boxes `c ± ε` inside a cell, `c` on a 2⁻²⁰ grid and `ε` a power of two so the corners are
-/// exact and the centre is `c`: the mean is the point's first-order expansion to second order
+/// exact and the center is `c`: the mean is the point's first-order expansion to second order
 /// (here the first-order term vanishes) and the box gradient the point gradient to second
 /// order, both within the bounds derived in `tolerance::tiny_box*`.
 #[test]

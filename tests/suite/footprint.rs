@@ -55,7 +55,7 @@ fn corners<const D: usize>(c: &[[f64; D]; 4]) -> String {
 /// at `shear` to it and no longer, and its height across the long edge `length / anisotropy`:
 /// `shear` is taken into the range where that edge is no longer than the first.
 fn parallelogram(
-    centre: [f64; 2],
+    center: [f64; 2],
     length: f64,
     anisotropy: f64,
     angle: f64,
@@ -66,7 +66,7 @@ fn parallelogram(
     let b = [length * angle.cos(), length * angle.sin()];
     let side = length / anisotropy / shear.sin();
     let c = [side * (angle + shear).cos(), side * (angle + shear).sin()];
-    (centre, b, c)
+    (center, b, c)
 }
 
 #[test]
@@ -128,17 +128,17 @@ fn derivatives_are_the_parallelogram_of_their_corners() {
     let n = Perlin::improved();
     let mut rng = fastrand::Rng::with_seed(5);
     for _ in 0..200 {
-        let centre = [uniform(&mut rng, -30.0, 30.0), uniform(&mut rng, -30.0, 30.0)];
+        let center = [uniform(&mut rng, -30.0, 30.0), uniform(&mut rng, -30.0, 30.0)];
         let dx = [uniform(&mut rng, -2.0, 2.0), uniform(&mut rng, -2.0, 2.0)];
         let dy = [uniform(&mut rng, -2.0, 2.0), uniform(&mut rng, -2.0, 2.0)];
-        let fp = Footprint::from_derivatives(centre, dx, dy);
+        let fp = Footprint::from_derivatives(center, dx, dy);
         let again = Footprint::from_corners(fp.corners());
         assert_eq!(n.inoise2_footprint(&fp).to_bits(), n.inoise2_footprint(&again).to_bits());
         // The corners are the parallelogram's, to rounding.
         let c = fp.corners();
         for e in 0..2 {
-            assert!((c[2][e] - (centre[e] + 0.5 * dx[e] + 0.5 * dy[e])).abs() < 1e-12);
-            assert!((c[1][e] - (centre[e] + 0.5 * dx[e] - 0.5 * dy[e])).abs() < 1e-12);
+            assert!((c[2][e] - (center[e] + 0.5 * dx[e] + 0.5 * dy[e])).abs() < 1e-12);
+            assert!((c[1][e] - (center[e] + 0.5 * dx[e] - 0.5 * dy[e])).abs() < 1e-12);
         }
     }
 }
@@ -150,12 +150,12 @@ fn parallelograms_2d(max_probes: usize, cases: usize, tol: f64) -> f64 {
     let mut rng = fastrand::Rng::with_seed(max_probes as u64);
     let mut worst = 0.0f64;
     for _ in 0..cases {
-        let centre = [uniform(&mut rng, -100.0, 100.0), uniform(&mut rng, -100.0, 100.0)];
+        let center = [uniform(&mut rng, -100.0, 100.0), uniform(&mut rng, -100.0, 100.0)];
         let (length, anisotropy) = (uniform(&mut rng, 1.0, 4.0), uniform(&mut rng, 1.0, 10.0));
         let angle = uniform(&mut rng, 0.0, std::f64::consts::TAU);
         let shear = uniform(&mut rng, 0.0, std::f64::consts::PI);
-        let (centre, b, c) = parallelogram(centre, length, anisotropy, angle, shear);
-        let fp = Footprint::from_derivatives(centre, b, c).with_max_probes(max_probes).unwrap();
+        let (center, b, c) = parallelogram(center, length, anisotropy, angle, shear);
+        let fp = Footprint::from_derivatives(center, b, c).with_max_probes(max_probes).unwrap();
         assert!(n.footprint_probes(&fp).len() <= max_probes);
         let got = n.inoise2_footprint(&fp);
         let want = reference(&fp.corners(), 24, |p| n.noise2(p));
@@ -189,7 +189,7 @@ fn tilted_patches_3d(max_probes: usize, cases: usize, tol: f64) -> f64 {
     let mut rng = fastrand::Rng::with_seed(3 + max_probes as u64);
     let mut worst = 0.0f64;
     for _ in 0..cases {
-        let centre = [
+        let center = [
             uniform(&mut rng, -100.0, 100.0),
             uniform(&mut rng, -100.0, 100.0),
             uniform(&mut rng, -9.0, 9.0),
@@ -200,7 +200,7 @@ fn tilted_patches_3d(max_probes: usize, cases: usize, tol: f64) -> f64 {
         let tilt = uniform(&mut rng, 0.1, 3.0);
         let (_, b, c) = parallelogram([0.0; 2], length, anisotropy, angle, shear);
         let lift = |v: [f64; 2]| [v[0], v[1] * tilt.cos(), v[1] * tilt.sin()];
-        let fp = Footprint::from_derivatives(centre, lift(b), lift(c)).with_max_probes(max_probes).unwrap();
+        let fp = Footprint::from_derivatives(center, lift(b), lift(c)).with_max_probes(max_probes).unwrap();
         let got = n.inoise3_footprint(&fp);
         let want = reference(&fp.corners(), 24, |p| n.noise3(p));
         let err = (got - want).abs();
@@ -228,11 +228,11 @@ fn warped_quads_within_the_documented_error() {
     let mut rng = fastrand::Rng::with_seed(77);
     let mut worst = 0.0f64;
     for _ in 0..150 {
-        let centre = [uniform(&mut rng, -100.0, 100.0), uniform(&mut rng, -100.0, 100.0)];
+        let center = [uniform(&mut rng, -100.0, 100.0), uniform(&mut rng, -100.0, 100.0)];
         let (length, anisotropy) = (uniform(&mut rng, 0.2, 4.0), uniform(&mut rng, 1.0, 10.0));
         let angle = uniform(&mut rng, 0.0, std::f64::consts::TAU);
-        let (centre, b, c) = parallelogram(centre, length, anisotropy, angle, std::f64::consts::FRAC_PI_2);
-        let mut q = Footprint::from_derivatives(centre, b, c).corners();
+        let (center, b, c) = parallelogram(center, length, anisotropy, angle, std::f64::consts::FRAC_PI_2);
+        let mut q = Footprint::from_derivatives(center, b, c).corners();
         for p in &mut q {
             for v in p.iter_mut() {
                 *v += uniform(&mut rng, -0.3, 0.3) * length / anisotropy;
@@ -256,13 +256,13 @@ fn fbm_footprints_within_the_documented_error() {
     let mut rng = fastrand::Rng::with_seed(99);
     let mut worst = 0.0f64;
     for _ in 0..40 {
-        let centre = [uniform(&mut rng, -100.0, 100.0), uniform(&mut rng, -100.0, 100.0)];
+        let center = [uniform(&mut rng, -100.0, 100.0), uniform(&mut rng, -100.0, 100.0)];
         let length = 10f64.powf(uniform(&mut rng, -2.0, 0.3));
         let anisotropy = uniform(&mut rng, 1.0, 10.0);
         let angle = uniform(&mut rng, 0.0, std::f64::consts::TAU);
         let shear = uniform(&mut rng, 0.0, std::f64::consts::PI);
-        let (centre, b, c) = parallelogram(centre, length, anisotropy, angle, shear);
-        let fp = Footprint::from_derivatives(centre, b, c);
+        let (center, b, c) = parallelogram(center, length, anisotropy, angle, shear);
+        let fp = Footprint::from_derivatives(center, b, c);
         let got = f.ifbm2_footprint(&fp);
         // 32 sub-squares: the finest octave has 32 times the base frequency.
         let want = reference(&fp.corners(), 48, |p| f.fbm2(p));
@@ -280,13 +280,13 @@ proptest! {
     /// mean is theirs; the mean respects the noise's bound.
     #[test]
     fn probes_partition_the_footprint(
-        centre in proptest::array::uniform2(-1e3f64..1e3),
+        center in proptest::array::uniform2(-1e3f64..1e3),
         dx in proptest::array::uniform2(-5f64..5.0),
         dy in proptest::array::uniform2(-5f64..5.0),
         max in 1usize..=64,
     ) {
         let n = Perlin::improved();
-        let fp = Footprint::from_derivatives(centre, dx, dy).with_max_probes(max).unwrap();
+        let fp = Footprint::from_derivatives(center, dx, dy).with_max_probes(max).unwrap();
         let probes = n.footprint_probes(&fp);
         prop_assert!(!probes.is_empty() && probes.len() <= max);
         let total: f64 = probes.as_slice().iter().map(|p| p.weight).sum();
@@ -308,12 +308,12 @@ fn footprint_gradients_against_quadrature() {
     let mut rng = fastrand::Rng::with_seed(123);
     let mut worst = [0.0f64; 2];
     for k in 0..24 {
-        let centre = [uniform(&mut rng, -50.0, 50.0), uniform(&mut rng, -50.0, 50.0)];
+        let center = [uniform(&mut rng, -50.0, 50.0), uniform(&mut rng, -50.0, 50.0)];
         let (length, anisotropy) = (uniform(&mut rng, 0.3, 3.0), uniform(&mut rng, 1.0, 6.0));
         let angle = uniform(&mut rng, 0.0, std::f64::consts::TAU);
         let shear = uniform(&mut rng, 0.0, std::f64::consts::PI);
-        let (centre, b, c) = parallelogram(centre, length, anisotropy, angle, shear);
-        let fp = Footprint::from_derivatives(centre, b, c);
+        let (center, b, c) = parallelogram(center, length, anisotropy, angle, shear);
+        let fp = Footprint::from_derivatives(center, b, c);
         let q = fp.corners();
         let (v, g) = n.inoise2_footprint_deriv(&fp);
         assert_eq!(v.to_bits(), n.inoise2_footprint(&fp).to_bits());

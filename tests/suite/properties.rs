@@ -74,7 +74,7 @@ macro_rules! per_dimension {
                 #[test]
                 fn shrinking_boxes_converge_to_the_point(p in proptest::array::uniform::<_, $d>(-1e6f64..1e6), n in perlin()) {
                     // Second order: the mean is the point's first-order expansion about the
-                    // box's centre within ½·H·reach² (`tolerance::tiny_box`).
+                    // box's center within ½·H·reach² (`tolerance::tiny_box`).
                     let (v, grad) = noise_deriv(&n, p);
                     for eps in [1e-2, 1e-4, 1e-6, 1e-8] {
                         let lo = p.map(|x| x - eps);

@@ -109,7 +109,7 @@ impl<T: Float, const D: usize> Footprint<T, D> {
         Self { corners: corners.map(widen), max_probes: Self::DEFAULT_MAX_PROBES, output: PhantomData }
     }
 
-    /// The parallelogram `center ± dpdx/2 ± dpdy/2`: a pixel's footprint from its centre's
+    /// The parallelogram `center ± dpdx/2 ± dpdy/2`: a pixel's footprint from its center's
     /// texture coordinates and their screen-space derivatives (GLSL's `textureGrad`, OSL's
     /// `Dx`/`Dy`). Computed in `f64`.
     ///
@@ -374,10 +374,10 @@ fn map<const D: usize>(f: impl Fn(usize) -> f64) -> [f64; D] {
     out
 }
 
-/// A piece of a footprint as a bilinear patch `centre + s·b + t·c + s·t·d`, `s, t ∈ [−½, ½]`.
+/// A piece of a footprint as a bilinear patch `center + s·b + t·c + s·t·d`, `s, t ∈ [−½, ½]`.
 #[derive(Clone, Copy)]
 struct Patch<const D: usize> {
-    centre: [f64; D],
+    center: [f64; D],
     b: [f64; D],
     c: [f64; D],
     d: [f64; D],
@@ -387,7 +387,7 @@ impl<const D: usize> Patch<D> {
     fn of(q: &[[f64; D]; 4]) -> Self {
         let [q0, q1, q2, q3] = q;
         Self {
-            centre: map(|e| 0.25 * ((at(q0, e) + at(q1, e)) + (at(q2, e) + at(q3, e)))),
+            center: map(|e| 0.25 * ((at(q0, e) + at(q1, e)) + (at(q2, e) + at(q3, e)))),
             b: map(|e| 0.5 * ((at(q1, e) + at(q2, e)) - (at(q0, e) + at(q3, e)))),
             c: map(|e| 0.5 * ((at(q3, e) + at(q2, e)) - (at(q0, e) + at(q1, e)))),
             d: map(|e| (at(q2, e) - at(q1, e)) - (at(q3, e) - at(q0, e))),
@@ -397,7 +397,7 @@ impl<const D: usize> Patch<D> {
     /// `Q(s, t)` for `s, t ∈ [0, 1]`.
     fn at(&self, s: f64, t: f64) -> [f64; D] {
         let (s, t) = (s - 0.5, t - 0.5);
-        map(|e| at(&self.centre, e) + s * at(&self.b, e) + t * at(&self.c, e) + s * t * at(&self.d, e))
+        map(|e| at(&self.center, e) + s * at(&self.b, e) + t * at(&self.c, e) + s * t * at(&self.d, e))
     }
 
     /// The plane the patch is cut in: the two axes its area projects onto most (for `D = 2`,
@@ -490,7 +490,7 @@ fn slab_count<const D: usize>(
     (most, if slivers(most, i, j) <= slivers(most, j, i) { i } else { j })
 }
 
-/// The parallelogram `centre + s·b + t·c` (`s, t ∈ [−½, ½]`) of a density piece of weight
+/// The parallelogram `center + s·b + t·c` (`s, t ∈ [−½, ½]`) of a density piece of weight
 /// `share`, as `n` slabs across axis `a` of its plane (`n = 1`: one box of its centroid and
 /// spread), into `out`. Any axis outside the plane is constant over the piece.
 fn slabs<const D: usize>(
@@ -507,15 +507,15 @@ fn slabs<const D: usize>(
         let spread: [f64; D] = map(|e| {
             libm::sqrt(at(b, e) * at(b, e) + at(c, e) * at(c, e) + at(&piece.d, e) * at(&piece.d, e) / 12.0)
         });
-        let lo = map(|e| at(&piece.centre, e) - 0.5 * at(&spread, e));
-        let hi = map(|e| at(&piece.centre, e) + 0.5 * at(&spread, e));
+        let lo = map(|e| at(&piece.center, e) - 0.5 * at(&spread, e));
+        let hi = map(|e| at(&piece.center, e) + 0.5 * at(&spread, e));
         out.push(Probe { lo, hi, weight: share });
         return;
     }
     let o = if a == plane.0 { plane.1 } else { plane.0 };
-    let centre = &piece.centre;
+    let center = &piece.center;
     let vertex = |s: f64, t: f64| {
-        [at(centre, a) + s * at(b, a) + t * at(c, a), at(centre, o) + s * at(b, o) + t * at(c, o)]
+        [at(center, a) + s * at(b, a) + t * at(c, a), at(center, o) + s * at(b, o) + t * at(c, o)]
     };
     let v = [vertex(-0.5, -0.5), vertex(0.5, -0.5), vertex(0.5, 0.5), vertex(-0.5, 0.5)];
     let area = cross(b, c, (a, o)).abs();
@@ -585,8 +585,8 @@ fn slabs<const D: usize>(
             if weight.partial_cmp(&0.0) != Some(core::cmp::Ordering::Greater) {
                 continue;
             }
-            let mut lo = *centre;
-            let mut hi = *centre;
+            let mut lo = *center;
+            let mut hi = *center;
             let mut set = |e: usize, l: f64, h: f64| {
                 if let (Some(lo), Some(hi)) = (lo.get_mut(e), hi.get_mut(e)) {
                     (*lo, *hi) = (l, h);
@@ -616,7 +616,7 @@ fn probes_with<const D: usize>(
     }
     let whole = Patch::of(corners);
     let finite = |v: &[f64; D]| v.iter().all(|x| x.is_finite());
-    let measurable = finite(&whole.centre)
+    let measurable = finite(&whole.center)
         && finite(&whole.b)
         && finite(&whole.c)
         && finite(&whole.d)

@@ -122,7 +122,7 @@ pub mod tolerance {
         0.5 * second_derivative_bound(fade, b) * reach * reach + MEAN_F64 + POINT_F64 + ROUNDING
     }
 
-    /// A box gradient over `[c − ε, c + ε]` (corners exact, so its centre is `c`) against the
+    /// A box gradient over `[c − ε, c + ε]` (corners exact, so its center is `c`) against the
     /// point gradient at `c`, the box inside one cell: the first-order term averages out over
     /// the symmetric box, the remainder is `½·T·(D·ε)²` ([`third_derivative_bound`]), plus
     /// the two gradients' own errors.
@@ -135,9 +135,9 @@ pub mod tolerance {
     pub const MEAN_DERIV_F64: f64 = MEAN_F64;
 }
 
-/// Lattice lines and switch points the walks centre on: 0, ±1, ±255, ±256 (residue wrap),
+/// Lattice lines and switch points the walks center on: 0, ±1, ±255, ±256 (residue wrap),
 /// the rounding split's end 2⁵¹ and 2⁵² (every double an integer beyond), a far 10¹⁵.
-pub const CENTRES: [f64; 10] = [
+pub const CENTERS: [f64; 10] = [
     0.0,
     1.0,
     -1.0,
@@ -179,13 +179,13 @@ fn ulps(x: f64, k: i64) -> f64 {
 }
 
 /// How many values [`edge_coordinates`] gives.
-pub const EDGE_COUNT: usize = CENTRES.len() * 9 + SPECIAL.len();
+pub const EDGE_COUNT: usize = CENTERS.len() * 9 + SPECIAL.len();
 
 /// The edge-case coordinates: 4-ulp walks on both sides of every lattice line and switch
-/// point in [`CENTRES`], then the [`SPECIAL`] values: [`EDGE_COUNT`] values, the same every
+/// point in [`CENTERS`], then the [`SPECIAL`] values: [`EDGE_COUNT`] values, the same every
 /// run.
 pub fn edge_coordinates() -> impl Iterator<Item = f64> {
-    CENTRES.into_iter().flat_map(|c| (-4..=4).map(move |k| ulps(c, k))).chain(SPECIAL)
+    CENTERS.into_iter().flat_map(|c| (-4..=4).map(move |k| ulps(c, k))).chain(SPECIAL)
 }
 
 /// Boxes that are hard as a whole (4D corners; lower dimensions use the leading axes): a

@@ -848,7 +848,7 @@ pub fn tiny_boxes(input: &Point) -> Result<(), String> {
                 let hi: [f64; $d] = core::array::from_fn(|e| c[e] + eps);
                 // The box as rounded: its half-widths bound the distance to the point.
                 let reach: f64 = (0..$d).map(|e| (hi[e] - c[e]).max(c[e] - lo[e])).sum();
-                // ∇v·(mid − c), the centre's offset from the rounded corners' exact offsets.
+                // ∇v·(mid − c), the center's offset from the rounded corners' exact offsets.
                 let linear: f64 = (0..$d).map(|e| grad[e] * 0.5 * ((hi[e] - c[e]) + (lo[e] - c[e]))).sum();
                 let m = inoise(&n, lo, hi);
                 let tol = tolerance::tiny_box(n.fade(), BOUNDS[$d - 1], reach);

@@ -28,6 +28,8 @@ mod fuzz_replay;
 #[cfg(not(inoise_emulated))]
 mod glam_interop;
 #[cfg(not(inoise_emulated))]
+mod moments;
+#[cfg(not(inoise_emulated))]
 mod periodic;
 #[cfg(not(inoise_emulated))]
 mod properties;

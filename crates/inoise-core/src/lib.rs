@@ -138,6 +138,7 @@ mod grid;
 pub mod kernel;
 mod lattice;
 mod length;
+mod moments;
 mod period;
 mod perlin;
 mod perm;

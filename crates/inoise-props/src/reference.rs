@@ -14,12 +14,30 @@ pub const GL4: [(f64, f64); 4] = [
     (0.861_136_311_594_052_6, 0.347_854_845_137_453_9),
 ];
 
+/// 7-point Gauss–Legendre nodes and weights on [-1, 1] (Abramowitz & Stegun, Table 25.4):
+/// exact for polynomials of degree ≤ 13, and the square of the noise, or a product of two of
+/// its slopes, is degree ≤ 12 per axis inside a cell.
+pub const GL7: [(f64, f64); 7] = [
+    (-0.949_107_912_342_759, 0.129_484_966_168_870),
+    (-0.741_531_185_599_394, 0.279_705_391_489_277),
+    (-0.405_845_151_377_397, 0.381_830_050_505_119),
+    (0.0, 0.417_959_183_673_469),
+    (0.405_845_151_377_397, 0.381_830_050_505_119),
+    (0.741_531_185_599_394, 0.279_705_391_489_277),
+    (0.949_107_912_342_759, 0.129_484_966_168_870),
+];
+
 /// Quadrature nodes for the mean over `[lo, hi]` along one axis of period `period` (256 for
 /// a plain field): `(x, weight)`, weights summing to 1. The interval is split at lattice
 /// lines and each piece integrated in its cell's local coordinate, placed at
 /// `cell mod period` (the field repeats with its period) so node positions round by at most
 /// ulp(256)/2 ≈ 3e-14. A degenerate interval is the single node `lo`.
 pub fn axis_nodes(lo: f64, hi: f64, period: u16) -> Vec<(f64, f64)> {
+    axis_nodes_with(lo, hi, period, &GL4)
+}
+
+/// [`axis_nodes`] with the rule `rule` in each piece.
+pub fn axis_nodes_with(lo: f64, hi: f64, period: u16, rule: &[(f64, f64)]) -> Vec<(f64, f64)> {
     let (lo, hi) = if lo <= hi { (lo, hi) } else { (hi, lo) };
     if lo == hi {
         return vec![(lo, 1.0)];
@@ -40,12 +58,15 @@ pub fn axis_nodes(lo: f64, hi: f64, period: u16) -> Vec<(f64, f64)> {
         c += 1.0;
     }
     let total: f64 = pieces.iter().map(|p| p.2).sum();
-    let mut nodes = Vec::with_capacity(4 * pieces.len());
+    let mut nodes = Vec::with_capacity(rule.len() * pieces.len());
     for (base, u0, len) in pieces {
         // Share before halving: a subnormal piece's half-length may round to 0.
         let share = len / total;
-        for (xi, w) in GL4 {
-            nodes.push((base + (u0 + 0.5 * len * (1.0 + xi)), 0.5 * w * share));
+        // The weights of a 15-digit rule sum to 1 only to about 1e-15: normalised, so that a
+        // constant integrates to itself.
+        let sum: f64 = rule.iter().map(|r| r.1).sum();
+        for &(xi, w) in rule {
+            nodes.push((base + (u0 + 0.5 * len * (1.0 + xi)), w / sum * share));
         }
     }
     nodes
@@ -83,6 +104,41 @@ pub fn quad_mean<const D: usize>(
 ) -> f64 {
     let axes: Vec<Vec<(f64, f64)>> = (0..D).map(|e| axis_nodes(lo[e], hi[e], period[e])).collect();
     tensor_sum(&axes, f)
+}
+
+/// The second-moment reference: the tensor-product 7-point quadrature mean of `f` over the
+/// box, for a field of the given periods.
+pub fn quad_mean7<const D: usize>(
+    lo: [f64; D],
+    hi: [f64; D],
+    period: [u16; 4],
+    f: impl Fn([f64; D]) -> f64,
+) -> f64 {
+    let axes: Vec<Vec<(f64, f64)>> = (0..D).map(|e| axis_nodes_with(lo[e], hi[e], period[e], &GL7)).collect();
+    tensor_sum(&axes, f)
+}
+
+/// The mean of `n²` over the box by 7-point quadrature of the point noise (of [`definition`]
+/// for a periodic field), and the mean of each product of two slope components
+/// (`[a][b]`), independent of the crate's moments.
+pub fn reference_moments<const D: usize>(n: &Perlin, lo: [f64; D], hi: [f64; D]) -> (f64, [[f64; D]; D]) {
+    let point = |p: [f64; D]| if periodic(n) { definition(n, p) } else { noise_deriv(n, p) };
+    let second = quad_mean7(lo, hi, n.period(), |p| {
+        let v = point(p).0;
+        v * v
+    });
+    let mut slopes = [[0.0; D]; D];
+    for a in 0..D {
+        for b in a..D {
+            let m = quad_mean7(lo, hi, n.period(), |p| {
+                let g = point(p).1;
+                g[a] * g[b]
+            });
+            slopes[a][b] = m;
+            slopes[b][a] = m;
+        }
+    }
+    (second, slopes)
 }
 
 /// `Σ Π w_e · f(x)` over the tensor product of per-axis nodes.

@@ -60,6 +60,10 @@ nm "$lib/libinoise.a" 2>/dev/null | awk '$2 == "T" && $3 ~ /^inoise_/ {print $3}
   { echo "libinoise.a and libinoise.so export different functions"; exit 1; }
 echo "$(echo "$declared" | wc -l) functions declared and exported by both libraries"
 
+step "the Rust docs of inoise-c (-D warnings; a target directory of their own, as they share the facade's doc path)"
+cargo rustdoc -q -p inoise-c --lib --target-dir "$work/rustdoc" -- -D warnings
+echo "cargo rustdoc -p inoise-c: no warnings"
+
 step "the header compiles as C99 and C++11 (-Wall -Wextra -Werror -pedantic)"
 printf '#include "inoise.h"\n#include "inoise.h"\nint main(void) { return inoise_version() == INOISE_VERSION ? 0 : 1; }\n' >"$work/h.c"
 cc "${cflags[@]}" -Wconversion -Wstrict-prototypes -c "$work/h.c" -o "$work/h.o"

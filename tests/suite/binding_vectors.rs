@@ -36,6 +36,9 @@
 //! Example: `inoise_noise3 improved f64 0x40091eb851eb851f 0x4045000000000000
 //! 0x401c000000000000 -> 0x3fc186…` is Perlin's published `noise3(3.14, 42, 7)`.
 
+// 3.14 is Perlin's published input, not an approximation of π.
+#![allow(clippy::approx_constant)]
+
 use std::fmt::Write as _;
 use std::io::Write as _;
 

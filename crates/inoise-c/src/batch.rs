@@ -35,7 +35,7 @@ fn scalars<E: Elem>(n: usize) -> Result<usize, inoise_result> {
 /// `grads_len` scalars as elements of `E`: a length that is not a whole number of elements
 /// cannot match.
 fn elements<E: Elem>(grads_len: usize) -> Result<usize, inoise_result> {
-    if grads_len % E::D == 0 { Ok(grads_len / E::D) } else { Err(inoise_result::LENGTH_MISMATCH) }
+    if grads_len.is_multiple_of(E::D) { Ok(grads_len / E::D) } else { Err(inoise_result::LENGTH_MISMATCH) }
 }
 
 /// `run(field, points, out)` over the caller's buffers, after every check.

@@ -150,10 +150,10 @@ unsafe fn means<H: Handle, F: CFootprint>(
             None => disjoint(&[&v], &[&input])?,
         }
         LengthError::check("values", n, values_len)?;
-        if let Some((_, _, len)) = g {
-            if Some(len) != n.checked_mul(2) {
-                return Err(inoise_result::LENGTH_MISMATCH);
-            }
+        if let Some((_, _, len)) = g
+            && Some(len) != n.checked_mul(2)
+        {
+            return Err(inoise_result::LENGTH_MISMATCH);
         }
         // SAFETY: checked (not NULL, aligned, in range, disjoint); sizes are the caller's.
         let fps = unsafe { slice(fps, n) };
@@ -350,7 +350,7 @@ exports! { FOOTPRINT_BATCHES;
     #[doc = concat!("`inoise_inoise2_footprint_deriv` of each of the `n` footprints: `values[i]` and `grads[2 * i + axis]` (`values_len` must be `n`, `grads_len` `2 * n`).", footprint_errors!())]
     fn inoise_inoise2_footprint_deriv_batch(field: *const inoise_perlin, fps: *const inoise_footprint2, n: usize, values: *mut f64, values_len: usize, grads: *mut f64, grads_len: usize) -> inoise_result {
         // SAFETY: the caller's pointers, checked by `means`.
-        unsafe { means(field, fps, n, values, values_len, Some((grads, grads_len)), |f, fp, v, g| batch::inoise2_footprint_deriv(f, fp, v, g)) }
+        unsafe { means(field, fps, n, values, values_len, Some((grads, grads_len)), batch::inoise2_footprint_deriv) }
     }
 
     #[doc = concat!("`inoise_inoise3_footprint` of each of the `n` footprints at `fps` into `out[i]` (`out_len` must be `n`).", footprint_errors!())]
@@ -368,7 +368,7 @@ exports! { FOOTPRINT_BATCHES;
     #[doc = concat!("`inoise_ifbm2_footprint_deriv` of each of the `n` footprints: `values[i]` and `grads[2 * i + axis]` (`values_len` must be `n`, `grads_len` `2 * n`).", footprint_errors!())]
     fn inoise_ifbm2_footprint_deriv_batch(fbm: *const inoise_fbm, fps: *const inoise_footprint2, n: usize, values: *mut f64, values_len: usize, grads: *mut f64, grads_len: usize) -> inoise_result {
         // SAFETY: the caller's pointers, checked by `means`.
-        unsafe { means(fbm, fps, n, values, values_len, Some((grads, grads_len)), |f, fp, v, g| batch::ifbm2_footprint_deriv(f, fp, v, g)) }
+        unsafe { means(fbm, fps, n, values, values_len, Some((grads, grads_len)), batch::ifbm2_footprint_deriv) }
     }
 
     #[doc = concat!("`inoise_ifbm3_footprint` of each of the `n` footprints at `fps` into `out[i]` (`out_len` must be `n`).", footprint_errors!())]

@@ -56,7 +56,7 @@ unsafe fn slopes<H: Handle, T: Float, const D: usize>(
         let g = buffer(grads, grads_len)?;
         disjoint(&[&v, &g], &[])?;
         let grid = Grid::new(origin, step, size)?;
-        if grads_len % D != 0 {
+        if !grads_len.is_multiple_of(D) {
             return Err(inoise_result::LENGTH_MISMATCH);
         }
         // SAFETY: checked (not NULL, aligned, in range, disjoint); the lengths are the caller's.

@@ -108,8 +108,7 @@ fn ascii(text: &str) -> String {
         .replace('±', "+-")
         .replace('∞', "infinity")
         .replace('×', "x")
-        .replace('−', "-")
-        .replace('–', "-")
+        .replace(['−', '–'], "-")
         .replace('∂', "d")
 }
 

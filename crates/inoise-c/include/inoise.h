@@ -2,7 +2,7 @@
  * inoise.h: the C ABI of inoise, exact box-filtered Perlin noise: the mean of the noise over
  * a box (a pixel's footprint), computed from the lattice gradients.
  *
- * GENERATED from crates/inoise-c/src by its test `header::the_header_is_up_to_date`; do not
+ * GENERATED from crates/inoise-c/src by its test `the_header_is_up_to_date`; do not
  * edit (`INOISE_BLESS=1 cargo test -p inoise-c header` rewrites it).
  *
  * Link: libinoise.a (with the system libraries in crates/inoise-c/README.md) or libinoise.so,

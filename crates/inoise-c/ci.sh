@@ -41,7 +41,7 @@ step "the test binaries of cargo test --workspace (built already; nothing is reb
 artifacts=$(cargo test -q --workspace --no-run --message-format=json)
 executable() { # executable PACKAGE_DIR TARGET: the test binary of target TARGET of the package at PACKAGE_DIR
   printf '%s\n' "$artifacts" | grep "\"manifest_path\":\"[^\"]*$1/Cargo.toml\"" |
-    sed -n "s/.*\"target\":{[^}]*\"name\":\"$2\"[^}]*}.*\"executable\":\"\([^\"]*\)\".*/\1/p" | head -n 1
+    sed -n "s/.*\"target\":{[^}]*\"name\":\"$2\"[^}]*}.*\"executable\":\"\([^\"]*\)\".*/\1/p" | awk 'NR == 1'
 }
 abi_unit=$(executable crates/inoise-c inoise)
 suite=$(executable "$PWD" suite)
@@ -87,7 +87,9 @@ for kind in static shared; do
   cc "${cflags[@]}" -pthread "$tests/threads.c" "${link[@]}" -o "$work/threads-$kind"
   c++ "${cxxflags[@]}" "$tests/raii.cpp" "${link[@]}" -o "$work/raii-$kind"
   if [ "$kind" = shared ]; then
-    ldd "$work/api-$kind" | grep -q "$lib_abs/libinoise.so" || { echo "the shared test does not load libinoise.so"; exit 1; }
+    # Captured first: `ldd | grep -q` fails under pipefail when grep's early exit stops ldd.
+    deps=$(ldd "$work/api-$kind")
+    [[ $deps == *"$lib_abs/libinoise.so"* ]] || { echo "the shared test does not load libinoise.so"; exit 1; }
   fi
   for t in vectors api threads raii; do
     echo "-- $t ($kind)"
@@ -118,7 +120,7 @@ if command -v pkg-config >/dev/null 2>&1; then
     cmake -S crates/inoise-c/cmake -B "$work/cmake" -DCMAKE_BUILD_TYPE=Release >"$work/cmake.log" 2>&1 || { cat "$work/cmake.log"; exit 1; }
     cmake --build "$work/cmake" >>"$work/cmake.log" 2>&1 || { cat "$work/cmake.log"; exit 1; }
     "$work/cmake/inoise_consumer"
-    echo "the CMake snippet (pkg_check_modules) configured, built and ran ($(cmake --version | head -n 1))"
+    echo "the CMake snippet (pkg_check_modules) configured, built and ran ($(cmake --version | awk 'NR == 1'))"
   else
     skip "CMake snippet: cmake is missing and could not be installed"
   fi

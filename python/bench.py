@@ -1,0 +1,211 @@
+"""Side-by-side timings, in one process: inoise from Python against the same Rust batch and grid
+calls (timed inside the extension, on the same inputs, into an output allocated once), and
+against the other noise packages that import here (noise, opensimplex, pyfastnoiselite,
+pyfastnoisesimd), on a 1024 x 1024 point grid and 10^6 random 3D points; then the texel
+means, which none of them has.
+
+    python bench.py [--rounds 15] [--json]
+
+Inputs are random and generated before any timing; each round times every case once, the
+cases alternating (Python, then Rust, then the next case); the table gives medians. The other
+packages run single-threaded, as inoise does unless told otherwise.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import platform
+import statistics
+import time
+
+import numpy as np
+
+import inoise
+from inoise import _inoise
+
+N_POINTS = 1_000_000
+SIDE = 1024
+
+
+def cpu_name() -> str:
+    try:
+        with open("/proc/cpuinfo") as fh:
+            for line in fh:
+                if line.startswith("model name"):
+                    return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or platform.machine()
+
+
+def timed(f) -> float:
+    t = time.perf_counter()
+    f()
+    return time.perf_counter() - t
+
+
+class Case:
+    """One row: a package's call on one task, timed once per round."""
+
+    def __init__(self, task: str, package: str, run, elements: int, note: str = "", rust=None):
+        self.task, self.package, self.run, self.elements, self.note = task, package, run, elements, note
+        self.rust = rust  # a callable giving the seconds of one Rust call, for inoise's rows
+        self.times: list = []
+        self.rust_times: list = []
+
+
+def other_packages(pts32: np.ndarray, xs: np.ndarray, loop_points: int) -> list:
+    """The other packages' cases that can run here, each on the same task as inoise's."""
+    cases = []
+    sub = pts32[:loop_points].astype(np.float64)
+    scale = N_POINTS / loop_points
+    try:
+        import noise  # the `noise` package: C functions called per point
+
+        def noise_points():
+            f = noise.pnoise3
+            for x, y, z in sub:
+                f(x, y, z)
+
+        def noise_grid():
+            f = noise.pnoise2
+            for y in xs[: SIDE // 16]:
+                for x in xs:
+                    f(x, y)
+
+        cases.append(Case("random points (3D)", "noise (pnoise3 per point)", noise_points, loop_points,
+                          f"loop over {loop_points:,} points, x{scale:g}" if scale != 1 else ""))
+        cases.append(Case("point grid (2D)", "noise (pnoise2 per point)", noise_grid, SIDE * SIDE // 16,
+                          "loop over 1/16 of the grid, x16"))
+    except ImportError:
+        pass
+    try:
+        import opensimplex
+
+        opensimplex.seed(1234)
+        ys = xs.astype(np.float64)
+
+        def os_grid():
+            opensimplex.noise2array(ys, ys)
+
+        def os_points():
+            f = opensimplex.noise3
+            for x, y, z in sub:
+                f(x, y, z)
+
+        cases.append(Case("point grid (2D)", "opensimplex (noise2array)", os_grid, SIDE * SIDE,
+                          "OpenSimplex, not Perlin"))
+        cases.append(Case("random points (3D)", "opensimplex (noise3 per point)", os_points, loop_points,
+                          f"OpenSimplex; loop over {loop_points:,} points, x{scale:g}"))
+    except ImportError:
+        pass
+    try:
+        import pyfastnoiselite.pyfastnoiselite as fnl
+
+        gen = fnl.FastNoiseLite(1234)
+        gen.noise_type = fnl.NoiseType.NoiseType_Perlin
+        gen.frequency = 1.0
+        coords = np.ascontiguousarray(pts32.T, dtype=np.float32)
+        gx, gy = np.meshgrid(xs, xs)
+        grid_coords = np.ascontiguousarray(np.stack([gx.ravel(), gy.ravel()]), dtype=np.float32)
+
+        cases.append(Case("random points (3D)", "pyfastnoiselite (gen_from_coords)",
+                          lambda: gen.gen_from_coords(coords), N_POINTS, "Perlin"))
+        cases.append(Case("point grid (2D)", "pyfastnoiselite (gen_from_coords)",
+                          lambda: gen.gen_from_coords(grid_coords), SIDE * SIDE, "Perlin, coordinates given"))
+    except ImportError:
+        pass
+    try:
+        import pyfastnoisesimd as fns
+
+        fns.num_virtual_cores()
+        gen = fns.Noise(seed=1234, numWorkers=1)
+        gen.noiseType = fns.NoiseType.Perlin
+        gen.frequency = 1.0
+        coords = fns.empty_coords(N_POINTS)
+        coords[:] = pts32.T
+
+        cases.append(Case("random points (3D)", "pyfastnoisesimd (genFromCoords)",
+                          lambda: gen.genFromCoords(coords), N_POINTS, f"Perlin, {fns.extension_name() if hasattr(fns, 'extension_name') else 'SIMD'}"))
+        cases.append(Case("point grid (2D)", "pyfastnoisesimd (genAsGrid)",
+                          lambda: gen.genAsGrid(shape=[1, SIDE, SIDE]), SIDE * SIDE, "Perlin"))
+    except ImportError:
+        pass
+    return cases
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--rounds", type=int, default=15)
+    ap.add_argument("--loop-points", type=int, default=100_000,
+                    help="points the per-point Python loops of other packages take (scaled to 10^6)")
+    ap.add_argument("--json", action="store_true", help="print the medians as JSON too")
+    args = ap.parse_args()
+
+    rng = np.random.default_rng(2026)
+    pts64 = rng.uniform(-100.0, 100.0, (N_POINTS, 3))
+    pts32 = pts64.astype(np.float32)
+    xs = (np.arange(SIDE) / 64).astype(np.float32)
+    p = inoise.Perlin.improved()
+    fbm = inoise.Fbm(p, 8, 2.0, 0.5)
+    field, ffield = p._field, fbm._field
+    grid = dict(origin=[0.0, 0.0], size=[SIDE, SIDE])
+    lo2 = np.ascontiguousarray(pts32[:, :2])
+    hi2 = lo2 + rng.uniform(0, 0.6, (N_POINTS, 2)).astype(np.float32)
+
+    cases = [
+        Case("random points (3D)", "inoise noise, float32", lambda: p.noise(pts32), N_POINTS,
+             rust=lambda: _inoise.time_batch(field, pts32, None, 1)[0]),
+        Case("random points (3D)", "inoise noise, float64", lambda: p.noise(pts64), N_POINTS,
+             rust=lambda: _inoise.time_batch(field, pts64, None, 1)[0]),
+        Case("random points (3D)", "inoise noise, float32, threads=2", lambda: p.noise(pts32, threads=2), N_POINTS),
+        Case("point grid (2D)", "inoise noise_grid, float32", lambda: p.noise_grid((0, 0), 1 / 64, (SIDE, SIDE), dtype=np.float32),
+             SIDE * SIDE, rust=lambda: _inoise.time_grid(field, False, grid["origin"], [1 / 64] * 2, grid["size"], True, 1)[0]),
+        Case("texel means (2D)", "inoise inoise_grid, float32, 1/8 cell", lambda: p.inoise_grid((0, 0), 1 / 8, (SIDE, SIDE), dtype=np.float32),
+             SIDE * SIDE, rust=lambda: _inoise.time_grid(field, True, grid["origin"], [1 / 8] * 2, grid["size"], True, 1)[0]),
+        Case("texel means (2D)", "inoise inoise_grid, float64, 1/8 cell", lambda: p.inoise_grid((0, 0), 1 / 8, (SIDE, SIDE)),
+             SIDE * SIDE, rust=lambda: _inoise.time_grid(field, True, grid["origin"], [1 / 8] * 2, grid["size"], False, 1)[0]),
+        Case("texel means (2D)", "inoise inoise_grid, float32, threads=2", lambda: p.inoise_grid((0, 0), 1 / 8, (SIDE, SIDE), dtype=np.float32, threads=2),
+             SIDE * SIDE),
+        Case("texel means (2D)", "inoise ifbm_grid 8 octaves, float32, 1/64 cell", lambda: fbm.ifbm_grid((0, 0), 1 / 64, (SIDE, SIDE), dtype=np.float32),
+             SIDE * SIDE, rust=lambda: _inoise.time_grid(ffield, True, grid["origin"], [1 / 64] * 2, grid["size"], True, 1)[0]),
+        Case("texel means (2D)", "inoise inoise, float32, 10^6 random boxes <= 0.6 cells",
+             lambda: p.inoise(lo2, hi2), N_POINTS, rust=lambda: _inoise.time_batch(field, lo2, hi2, 1)[0]),
+    ]
+    cases += other_packages(pts32, xs, args.loop_points)
+
+    for c in cases:  # warm up every call once
+        c.run()
+        if c.rust:
+            c.rust()
+    for _ in range(args.rounds):
+        for c in cases:
+            c.times.append(timed(c.run))
+            if c.rust:
+                c.rust_times.append(c.rust())
+
+    print(f"CPU: {cpu_name()} ({inoise.backend()}), Python {platform.python_version()}, numpy {np.__version__}; "
+          f"medians of {args.rounds} rounds")
+    print()
+    print("| task | package | time | per element | vs the Rust call | note |")
+    print("| --- | --- | --- | --- | --- | --- |")
+    rows = []
+    for c in cases:
+        med = statistics.median(c.times)
+        scale = N_POINTS / c.elements if c.task == "random points (3D)" else SIDE * SIDE / c.elements
+        total = med * scale
+        per = med / c.elements * 1e9
+        vs = ""
+        rust_med = None
+        if c.rust_times:
+            rust_med = statistics.median(c.rust_times)
+            vs = f"{med / rust_med:.3f}x ({rust_med * 1e3:.2f} ms)"
+        print(f"| {c.task} | {c.package} | {total * 1e3:.2f} ms | {per:.2f} ns | {vs} | {c.note} |")
+        rows.append(dict(task=c.task, package=c.package, ms=total * 1e3, ns=per,
+                         rust_ms=None if rust_med is None else rust_med * 1e3, note=c.note))
+    if args.json:
+        print(json.dumps(dict(cpu=cpu_name(), backend=inoise.backend(), rounds=args.rounds, rows=rows), indent=1))
+
+if __name__ == "__main__":
+    main()

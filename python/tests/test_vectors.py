@@ -94,7 +94,8 @@ class Record:
         tokens = line.split()
         arrow = tokens.index("->")
         self.line, self.number = line, number
-        self.name, self.spec, self.dtype = tokens[0], tokens[1], np.dtype(tokens[2])
+        self.name, self.spec = tokens[0], tokens[1]
+        self.dtype = np.dtype({"f64": np.float64, "f32": np.float32}[tokens[2]])
         self.inputs = [token(t) for t in tokens[3:arrow]]
         self.outputs = [token(t) for t in tokens[arrow + 1 :]]
 

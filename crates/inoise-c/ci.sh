@@ -116,6 +116,13 @@ if command -v pkg-config >/dev/null 2>&1; then
   # shellcheck disable=SC2046
   cc "${cflags[@]}" crates/inoise-c/cmake/main.c $(pkg-config --cflags --libs inoise) -Wl,-rpath,"$work/prefix/lib" -o "$work/pc-consumer"
   "$work/pc-consumer"
+  # The README's static link through pkg-config: the archive for -linoise, nothing else changed.
+  # shellcheck disable=SC2046
+  cc "${cflags[@]}" crates/inoise-c/cmake/main.c $(pkg-config --cflags inoise) -L"$work/prefix/lib" \
+    -Wl,-Bstatic -linoise -Wl,-Bdynamic "${static_libs[@]}" -o "$work/pc-static"
+  deps=$(ldd "$work/pc-static")
+  [[ $deps != *libinoise* ]] || { echo "the static pkg-config link loads libinoise.so"; exit 1; }
+  "$work/pc-static" >/dev/null
   if command -v cmake >/dev/null 2>&1; then
     cmake -S crates/inoise-c/cmake -B "$work/cmake" -DCMAKE_BUILD_TYPE=Release >"$work/cmake.log" 2>&1 || { cat "$work/cmake.log"; exit 1; }
     cmake --build "$work/cmake" >>"$work/cmake.log" 2>&1 || { cat "$work/cmake.log"; exit 1; }

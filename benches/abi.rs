@@ -234,8 +234,15 @@ fn alternate(cases: &mut [Case<'_>]) {
 }
 
 fn main() {
+    // Criterion's `--test` mode (each benchmark once, as CI runs the README's bench commands):
+    // no timed rounds, and a library not built yet is a skip, not a failure.
+    let test_mode = std::env::args().any(|a| a == "--test");
     let abi = match load() {
         Ok(abi) => abi,
+        Err(e) if test_mode => {
+            println!("SKIPPED: abi bench: {e}");
+            return;
+        }
         Err(e) => {
             eprintln!("abi bench: {e}");
             std::process::exit(1);
@@ -258,7 +265,9 @@ fn main() {
     }
     {
         let mut cases = cases(&abi, &n, &input, &mut out);
-        alternate(&mut cases);
+        if !test_mode {
+            alternate(&mut cases);
+        }
         let mut c = Criterion::default().configure_from_args();
         let mut group = c.benchmark_group("abi");
         for case in &mut cases {

@@ -15,14 +15,21 @@ from __future__ import annotations
 
 import argparse
 import json
+import pathlib
 import platform
 import statistics
+import sys
 import time
 
 import numpy as np
 
-import inoise
-from inoise import _inoise
+# Run as `python bench.py` in python/, this directory (the package's sources, without the
+# compiled module) would shadow the installed package.
+_here = pathlib.Path(__file__).resolve().parent
+sys.path[:] = [p for p in sys.path if pathlib.Path(p or ".").resolve() != _here]
+
+import inoise  # noqa: E402
+from inoise import _inoise  # noqa: E402
 
 N_POINTS = 1_000_000
 SIDE = 1024
@@ -103,33 +110,36 @@ def other_packages(pts32: np.ndarray, xs: np.ndarray, loop_points: int) -> list:
     try:
         import pyfastnoiselite.pyfastnoiselite as fnl
 
-        gen = fnl.FastNoiseLite(1234)
-        gen.noise_type = fnl.NoiseType.NoiseType_Perlin
-        gen.frequency = 1.0
-        coords = np.ascontiguousarray(pts32.T, dtype=np.float32)
+        lite = fnl.FastNoiseLite(1234)
+        lite.noise_type = fnl.NoiseType.NoiseType_Perlin
+        lite.frequency = 1.0
+        lite_coords = np.ascontiguousarray(pts32.T, dtype=np.float32)
         gx, gy = np.meshgrid(xs, xs)
-        grid_coords = np.ascontiguousarray(np.stack([gx.ravel(), gy.ravel()]), dtype=np.float32)
+        lite_grid = np.ascontiguousarray(np.stack([gx.ravel(), gy.ravel()]), dtype=np.float32)
 
         cases.append(Case("random points (3D)", "pyfastnoiselite (gen_from_coords)",
-                          lambda: gen.gen_from_coords(coords), N_POINTS, "Perlin"))
+                          lambda: lite.gen_from_coords(lite_coords), N_POINTS, "Perlin"))
         cases.append(Case("point grid (2D)", "pyfastnoiselite (gen_from_coords)",
-                          lambda: gen.gen_from_coords(grid_coords), SIDE * SIDE, "Perlin, coordinates given"))
+                          lambda: lite.gen_from_coords(lite_grid), SIDE * SIDE, "Perlin, coordinates given"))
     except ImportError:
         pass
     try:
+        # pyfastnoisesimd 0.4.2 calls np.product, which numpy 2 removed (np.prod is the same).
+        if not hasattr(np, "product"):
+            np.product = np.prod
         import pyfastnoisesimd as fns
 
-        fns.num_virtual_cores()
-        gen = fns.Noise(seed=1234, numWorkers=1)
-        gen.noiseType = fns.NoiseType.Perlin
-        gen.frequency = 1.0
-        coords = fns.empty_coords(N_POINTS)
-        coords[:] = pts32.T
+        simd_gen = fns.Noise(seed=1234, numWorkers=1)
+        simd_gen.noiseType = fns.NoiseType.Perlin
+        simd_gen.frequency = 1.0
+        simd_coords = fns.empty_coords(N_POINTS)
+        simd_coords[:, :N_POINTS] = pts32.T
+        simd = f"SIMD alignment {fns.extension.SIMD_ALIGNMENT} B"
 
         cases.append(Case("random points (3D)", "pyfastnoisesimd (genFromCoords)",
-                          lambda: gen.genFromCoords(coords), N_POINTS, f"Perlin, {fns.extension_name() if hasattr(fns, 'extension_name') else 'SIMD'}"))
+                          lambda: simd_gen.genFromCoords(simd_coords), N_POINTS, f"Perlin, {simd}"))
         cases.append(Case("point grid (2D)", "pyfastnoisesimd (genAsGrid)",
-                          lambda: gen.genAsGrid(shape=[1, SIDE, SIDE]), SIDE * SIDE, "Perlin"))
+                          lambda: simd_gen.genAsGrid(shape=[1, SIDE, SIDE]), SIDE * SIDE, f"Perlin, {simd}"))
     except ImportError:
         pass
     return cases

@@ -31,6 +31,8 @@ Conventions, for every function:
   found values, before anything is computed.
 * Computation releases the GIL. ``threads=n`` splits a large call over ``n`` threads
   (``0``: one per core) with the single-thread bits.
+* The value forms take ``out=``, a C-contiguous array of the result's shape and dtype to
+  write into (and return) instead of a new one, as numpy's functions do.
 """
 
 from __future__ import annotations
@@ -123,6 +125,23 @@ def _threads(threads) -> int:
     return t
 
 
+def _output(out, shape: tuple, dt: np.dtype) -> np.ndarray:
+    """A new array for the result, or ``out`` checked to be one."""
+    if out is None:
+        return np.empty(shape, dt)
+    if not isinstance(out, np.ndarray):
+        raise TypeError(f"out must be a numpy array; found {type(out).__name__}")
+    if out.dtype != dt:
+        raise TypeError(f"out has dtype {out.dtype}; this call gives {dt}")
+    if out.shape != tuple(shape):
+        raise ValueError(f"out has shape {out.shape}; this call gives shape {tuple(shape)}")
+    if not out.flags.c_contiguous:
+        raise ValueError("out must be C-contiguous")
+    if not out.flags.writeable:
+        raise ValueError("out is read-only")
+    return out
+
+
 def _result(values: np.ndarray):
     """A 0-d result as a numpy scalar, as numpy's own functions return it."""
     return values[()] if values.ndim == 0 else values
@@ -139,19 +158,21 @@ def _broadcast(arrays: list, names: list) -> list:
         raise ValueError(f"{' and '.join(names)} must broadcast to one shape; {found}") from None
 
 
-def _points_call(field, points, deriv: bool, threads) -> object:
+def _points_call(field, points, deriv: bool, threads, out=None) -> object:
     p = _array(points, "points")
     dt = _common_dtype(p)
     _check_dim(p.shape, "points", (1, 2, 3, 4))
     t = _threads(threads)
     p = np.ascontiguousarray(p, dtype=dt)
-    values = np.empty(p.shape[:-1], dt)
+    values = _output(out, p.shape[:-1], dt)
     grads = np.empty(p.shape, dt) if deriv else None
     _inoise.points(field, p, values, grads, t)
+    if out is not None:
+        return out
     return (_result(values), grads) if deriv else _result(values)
 
 
-def _boxes_call(field, lo, hi, deriv: bool, threads) -> object:
+def _boxes_call(field, lo, hi, deriv: bool, threads, out=None) -> object:
     lo, hi = _array(lo, "lo"), _array(hi, "hi")
     dt = _common_dtype(lo, hi)
     lo, hi = _broadcast([lo, hi], ["lo", "hi"])
@@ -159,9 +180,11 @@ def _boxes_call(field, lo, hi, deriv: bool, threads) -> object:
     t = _threads(threads)
     lo = np.ascontiguousarray(lo, dtype=dt)
     hi = np.ascontiguousarray(hi, dtype=dt)
-    values = np.empty(lo.shape[:-1], dt)
+    values = _output(out, lo.shape[:-1], dt)
     grads = np.empty(lo.shape, dt) if deriv else None
     _inoise.boxes(field, lo, hi, values, grads, t)
+    if out is not None:
+        return out
     return (_result(values), grads) if deriv else _result(values)
 
 
@@ -181,7 +204,7 @@ def _probes(max_probes, shape: tuple) -> np.ndarray:
     return np.ascontiguousarray(mp, dtype=np.int64)
 
 
-def _footprint_call(field, args: tuple, deriv: bool, max_probes, threads, name: str) -> object:
+def _footprint_call(field, args: tuple, deriv: bool, max_probes, threads, name: str, out=None) -> object:
     if len(args) == 1:
         c = _array(args[0], "corners")
         dt = _common_dtype(c)
@@ -211,9 +234,11 @@ def _footprint_call(field, args: tuple, deriv: bool, max_probes, threads, name: 
         )
     mp = _probes(max_probes, batch)
     t = _threads(threads)
-    values = np.empty(batch, dt)
+    values = _output(out, batch, dt)
     grads = np.empty(batch + (d,), dt) if deriv else None
     _inoise.footprints(field, d, *inputs, mp, values, grads, t)
+    if out is not None:
+        return out
     return (_result(values), grads) if deriv else _result(values)
 
 
@@ -254,14 +279,14 @@ def _grid_shape(shape) -> tuple:
     return s
 
 
-def _grid_call(field, texels: bool, deriv: bool, origin, step, shape, dtype, threads) -> object:
+def _grid_call(field, texels: bool, deriv: bool, origin, step, shape, dtype, threads, out=None) -> object:
     s = _grid_shape(shape)
     d = len(s)
     dt = _grid_dtype(dtype)
     o = _per_axis(origin, d, "origin")
     st = _per_axis(step, d, "step")
     t = _threads(threads)
-    values = np.empty(s, dt)
+    values = _output(out, s, dt)
     grads = np.empty(s + (d,), dt) if deriv else None
     _inoise.grid_fill(field, texels, o, st, list(reversed(s)), values, grads, t)
     return (values, grads) if deriv else values
@@ -399,25 +424,25 @@ class Perlin:
 
     # ---- points and boxes
 
-    def noise(self, points, *, threads: int = 1):
+    def noise(self, points, *, threads: int = 1, out=None):
         """The noise at ``points``, shape ``(..., D)`` with ``D`` in 1-4 (``x, y, z, w`` last).
 
         Returns shape ``(...)`` (a numpy scalar for one point), in the points' float dtype.
         NaN or infinite coordinates give NaN."""
-        return _points_call(self._field, points, False, threads)
+        return _points_call(self._field, points, False, threads, out)
 
     def noise_deriv(self, points, *, threads: int = 1):
         """``(values, gradients)`` at ``points`` ``(..., D)``: the values are :meth:`noise`'s
         bits, the gradients shape ``(..., D)`` (``d/dx, d/dy, ...``), exact."""
         return _points_call(self._field, points, True, threads)
 
-    def inoise(self, lo, hi, *, threads: int = 1):
+    def inoise(self, lo, hi, *, threads: int = 1, out=None):
         """The exact mean of the noise over each box ``[lo, hi]``.
 
         ``lo`` and ``hi`` broadcast to one shape ``(..., D)``, ``D`` in 1-4; returns ``(...)``.
         A reversed axis gives the swapped box's mean, a zero-width axis the point value along
         it, a box of any finite size a bounded cost; NaN or infinite corners give NaN."""
-        return _boxes_call(self._field, lo, hi, False, threads)
+        return _boxes_call(self._field, lo, hi, False, threads, out)
 
     def inoise_deriv(self, lo, hi, *, threads: int = 1):
         """``(means, gradients)`` over the boxes ``[lo, hi]``: the means are :meth:`inoise`'s
@@ -426,7 +451,7 @@ class Perlin:
 
     # ---- pixel footprints
 
-    def inoise_footprint(self, *footprint, max_probes=DEFAULT_MAX_PROBES, threads: int = 1):
+    def inoise_footprint(self, *footprint, max_probes=DEFAULT_MAX_PROBES, threads: int = 1, out=None):
         """The mean of the noise over pixel footprints in texture space.
 
         Either ``inoise_footprint(corners)``, the points seen through each pixel's four corners
@@ -437,7 +462,7 @@ class Perlin:
         The mean is over the pixel in screen space, a weighted sum of at most ``max_probes``
         exact box means (an int or an integer array broadcasting to ``(...)``, each 1 to 64;
         default 16): an axis-aligned rectangle is one probe, its :meth:`inoise` bits."""
-        return _footprint_call(self._field, footprint, False, max_probes, threads, "inoise_footprint")
+        return _footprint_call(self._field, footprint, False, max_probes, threads, "inoise_footprint", out)
 
     def inoise_footprint_deriv(self, *footprint, max_probes=DEFAULT_MAX_PROBES, threads: int = 1):
         """``(means, gradients)`` of 2D footprints (as :meth:`inoise_footprint`, ``D`` = 2):
@@ -448,20 +473,20 @@ class Perlin:
 
     # ---- grids
 
-    def noise_grid(self, origin, step, shape, *, dtype=np.float64, threads: int = 1) -> np.ndarray:
+    def noise_grid(self, origin, step, shape, *, dtype=np.float64, threads: int = 1, out=None) -> np.ndarray:
         """The noise at every point of a regular grid (a heightmap or volume) in one call:
         the bits of :meth:`noise` at each point."""
-        return _grid_call(self._field, False, False, origin, step, shape, dtype, threads)
+        return _grid_call(self._field, False, False, origin, step, shape, dtype, threads, out)
 
     def noise_grid_deriv(self, origin, step, shape, *, dtype=np.float64, threads: int = 1):
         """``(values, gradients)`` at every point of a grid (as :meth:`noise_grid`)."""
         return _grid_call(self._field, False, True, origin, step, shape, dtype, threads)
 
-    def inoise_grid(self, origin, step, shape, *, dtype=np.float64, threads: int = 1) -> np.ndarray:
+    def inoise_grid(self, origin, step, shape, *, dtype=np.float64, threads: int = 1, out=None) -> np.ndarray:
         """The exact mean of the noise over every texel of a grid: a texture or heightmap of
         texel means in one call, sharing each row's sums (within 1e-13 of :meth:`inoise` of
         each texel in float64; the same value or a neighbour in float32)."""
-        return _grid_call(self._field, True, False, origin, step, shape, dtype, threads)
+        return _grid_call(self._field, True, False, origin, step, shape, dtype, threads, out)
 
     def inoise_grid_deriv(self, origin, step, shape, *, dtype=np.float64, threads: int = 1):
         """``(means, gradients)`` over every texel of a grid (as :meth:`inoise_grid`)."""
@@ -543,27 +568,27 @@ class Fbm:
         o, lac, g = self._field.fbm_parameters
         return (Fbm, (self._perlin, o, lac, g))
 
-    def fbm(self, points, *, threads: int = 1):
+    def fbm(self, points, *, threads: int = 1, out=None):
         """The fBm at ``points`` ``(..., D)``, ``D`` in 1-4; returns ``(...)``."""
-        return _points_call(self._field, points, False, threads)
+        return _points_call(self._field, points, False, threads, out)
 
     def fbm_deriv(self, points, *, threads: int = 1):
         """``(values, gradients)`` of the fBm at ``points``; gradients ``(..., D)``."""
         return _points_call(self._field, points, True, threads)
 
-    def ifbm(self, lo, hi, *, threads: int = 1):
+    def ifbm(self, lo, hi, *, threads: int = 1, out=None):
         """Filtered fBm: the exact mean of the fBm over each box ``[lo, hi]`` (broadcast,
         ``(..., D)``); returns ``(...)``."""
-        return _boxes_call(self._field, lo, hi, False, threads)
+        return _boxes_call(self._field, lo, hi, False, threads, out)
 
     def ifbm_deriv(self, lo, hi, *, threads: int = 1):
         """``(means, gradients)`` of the filtered fBm over the boxes ``[lo, hi]``."""
         return _boxes_call(self._field, lo, hi, True, threads)
 
-    def ifbm_footprint(self, *footprint, max_probes=DEFAULT_MAX_PROBES, threads: int = 1):
+    def ifbm_footprint(self, *footprint, max_probes=DEFAULT_MAX_PROBES, threads: int = 1, out=None):
         """Filtered fBm over pixel footprints: from ``corners`` ``(..., 4, D)`` or from
         ``center, dpdx, dpdy`` (as :meth:`Perlin.inoise_footprint`)."""
-        return _footprint_call(self._field, footprint, False, max_probes, threads, "ifbm_footprint")
+        return _footprint_call(self._field, footprint, False, max_probes, threads, "ifbm_footprint", out)
 
     def ifbm_footprint_deriv(self, *footprint, max_probes=DEFAULT_MAX_PROBES, threads: int = 1):
         """``(means, gradients)`` of the filtered fBm over 2D footprints."""
@@ -571,18 +596,18 @@ class Fbm:
             self._field, footprint, True, max_probes, threads, "ifbm_footprint_deriv"
         )
 
-    def fbm_grid(self, origin, step, shape, *, dtype=np.float64, threads: int = 1) -> np.ndarray:
+    def fbm_grid(self, origin, step, shape, *, dtype=np.float64, threads: int = 1, out=None) -> np.ndarray:
         """The fBm at every point of a regular grid: the bits of :meth:`fbm` at each point."""
-        return _grid_call(self._field, False, False, origin, step, shape, dtype, threads)
+        return _grid_call(self._field, False, False, origin, step, shape, dtype, threads, out)
 
     def fbm_grid_deriv(self, origin, step, shape, *, dtype=np.float64, threads: int = 1):
         """``(values, gradients)`` of the fBm at every point of a grid."""
         return _grid_call(self._field, False, True, origin, step, shape, dtype, threads)
 
-    def ifbm_grid(self, origin, step, shape, *, dtype=np.float64, threads: int = 1) -> np.ndarray:
+    def ifbm_grid(self, origin, step, shape, *, dtype=np.float64, threads: int = 1, out=None) -> np.ndarray:
         """Filtered fBm over every texel of a grid: a heightmap of exact texel means in one
         call (within 1e-13 of :meth:`ifbm` of each texel in float64)."""
-        return _grid_call(self._field, True, False, origin, step, shape, dtype, threads)
+        return _grid_call(self._field, True, False, origin, step, shape, dtype, threads, out)
 
     def ifbm_grid_deriv(self, origin, step, shape, *, dtype=np.float64, threads: int = 1):
         """``(means, gradients)`` of the filtered fBm over every texel of a grid."""

@@ -1,6 +1,6 @@
 """inoise: Perlin noise and its exact box-filtered mean, on numpy arrays (see __init__.py)."""
 
-from typing import Any, Sequence, Tuple, Union, overload
+from typing import Any, Optional, Sequence, Tuple, Union, overload
 
 import numpy as np
 import numpy.typing as npt
@@ -20,6 +20,8 @@ _Probes = Union[int, npt.ArrayLike]
 _DType = npt.DTypeLike
 _Grid = npt.NDArray[np.floating[Any]]
 _GridDeriv = Tuple[_Grid, _Grid]
+# out=: a C-contiguous array of the result's shape and dtype, written into and returned.
+_OutArg = Optional[npt.NDArray[np.floating[Any]]]
 
 def backend() -> str:
     """The SIMD backend in use: "avx512vbmi", "avx2", "neon", "simd128" or "scalar" (INOISE_SIMD
@@ -58,23 +60,33 @@ class Perlin:
     @property
     def period(self) -> Tuple[int, int, int, int]:
         """The period of each axis (256 unless set)."""
-    def noise(self, points: _Array, *, threads: int = 1) -> _Out:
+    def noise(self, points: _Array, *, threads: int = 1, out: _OutArg = None) -> _Out:
         """The noise at points (..., D), D in 1-4 (coordinates last); returns (...). float32 in, float32 out;
         float64 or integers, float64. NaN or infinite coordinates give NaN."""
     def noise_deriv(self, points: _Array, *, threads: int = 1) -> _Deriv:
         """(values, gradients (..., D)) at points (..., D); the values are noise()'s bits."""
-    def inoise(self, lo: _Array, hi: _Array, *, threads: int = 1) -> _Out:
+    def inoise(self, lo: _Array, hi: _Array, *, threads: int = 1, out: _OutArg = None) -> _Out:
         """The exact mean of the noise over each box [lo, hi]; lo and hi broadcast to (..., D). A reversed
         axis gives the swapped box's mean, a zero-width one the point value along it."""
     def inoise_deriv(self, lo: _Array, hi: _Array, *, threads: int = 1) -> _Deriv:
         """(means, gradients (..., D)) over the boxes [lo, hi]; the means are inoise()'s bits."""
     @overload
-    def inoise_footprint(self, corners: _Array, /, *, max_probes: _Probes = 16, threads: int = 1) -> _Out:
+    def inoise_footprint(
+        self, corners: _Array, /, *, max_probes: _Probes = 16, threads: int = 1, out: _OutArg = None
+    ) -> _Out:
         """The mean over pixel footprints from their corners (..., 4, D), D = 2 or 3, in the order
         (x0, y0), (x1, y0), (x1, y1), (x0, y1); at most max_probes (1-64) box means each."""
     @overload
     def inoise_footprint(
-        self, center: _Array, dpdx: _Array, dpdy: _Array, /, *, max_probes: _Probes = 16, threads: int = 1
+        self,
+        center: _Array,
+        dpdx: _Array,
+        dpdy: _Array,
+        /,
+        *,
+        max_probes: _Probes = 16,
+        threads: int = 1,
+        out: _OutArg = None,
     ) -> _Out:
         """The mean over the parallelograms center +- dpdx/2 +- dpdy/2 (each (..., D), broadcast)."""
     @overload
@@ -88,7 +100,14 @@ class Perlin:
     ) -> _Deriv:
         """(means, gradients (..., 2)) over 2D parallelogram footprints."""
     def noise_grid(
-        self, origin: _Array, step: _Array, shape: Sequence[int], *, dtype: _DType = ..., threads: int = 1
+        self,
+        origin: _Array,
+        step: _Array,
+        shape: Sequence[int],
+        *,
+        dtype: _DType = ...,
+        threads: int = 1,
+        out: _OutArg = None,
     ) -> _Grid:
         """The noise at every point of a grid, C-contiguous of shape `shape` (numpy order: (ny, nx) or
         (nz, ny, nx)). origin and step are per axis in x, y[, z] order (a number: every axis). Grid point
@@ -100,7 +119,14 @@ class Perlin:
     ) -> _GridDeriv:
         """(values, gradients of shape + (D,)) at every point of a grid (as noise_grid)."""
     def inoise_grid(
-        self, origin: _Array, step: _Array, shape: Sequence[int], *, dtype: _DType = ..., threads: int = 1
+        self,
+        origin: _Array,
+        step: _Array,
+        shape: Sequence[int],
+        *,
+        dtype: _DType = ...,
+        threads: int = 1,
+        out: _OutArg = None,
     ) -> _Grid:
         """The exact mean over every texel of a grid (shape in numpy order; origin, step per axis x, y[, z]).
         Grid point index is origin + step * index: those are the texels' corners, texel [j, i] the box from
@@ -131,20 +157,30 @@ class Fbm:
         """Whether the sum tiles with the field's periods (a whole-number lacunarity)."""
     def bound(self, dim: int) -> float:
         """A bound on |fbm| and every box mean in dimension dim (1-4)."""
-    def fbm(self, points: _Array, *, threads: int = 1) -> _Out:
+    def fbm(self, points: _Array, *, threads: int = 1, out: _OutArg = None) -> _Out:
         """The fBm at points (..., D), D in 1-4; returns (...)."""
     def fbm_deriv(self, points: _Array, *, threads: int = 1) -> _Deriv:
         """(values, gradients (..., D)) of the fBm at points."""
-    def ifbm(self, lo: _Array, hi: _Array, *, threads: int = 1) -> _Out:
+    def ifbm(self, lo: _Array, hi: _Array, *, threads: int = 1, out: _OutArg = None) -> _Out:
         """Filtered fBm: the exact mean over each box [lo, hi] (broadcast to (..., D))."""
     def ifbm_deriv(self, lo: _Array, hi: _Array, *, threads: int = 1) -> _Deriv:
         """(means, gradients (..., D)) of the filtered fBm over the boxes."""
     @overload
-    def ifbm_footprint(self, corners: _Array, /, *, max_probes: _Probes = 16, threads: int = 1) -> _Out:
+    def ifbm_footprint(
+        self, corners: _Array, /, *, max_probes: _Probes = 16, threads: int = 1, out: _OutArg = None
+    ) -> _Out:
         """Filtered fBm over footprints from their corners (..., 4, D), D = 2 or 3."""
     @overload
     def ifbm_footprint(
-        self, center: _Array, dpdx: _Array, dpdy: _Array, /, *, max_probes: _Probes = 16, threads: int = 1
+        self,
+        center: _Array,
+        dpdx: _Array,
+        dpdy: _Array,
+        /,
+        *,
+        max_probes: _Probes = 16,
+        threads: int = 1,
+        out: _OutArg = None,
     ) -> _Out:
         """Filtered fBm over the parallelograms center +- dpdx/2 +- dpdy/2."""
     @overload
@@ -158,7 +194,14 @@ class Fbm:
     ) -> _Deriv:
         """(means, gradients (..., 2)) of the filtered fBm over 2D parallelograms."""
     def fbm_grid(
-        self, origin: _Array, step: _Array, shape: Sequence[int], *, dtype: _DType = ..., threads: int = 1
+        self,
+        origin: _Array,
+        step: _Array,
+        shape: Sequence[int],
+        *,
+        dtype: _DType = ...,
+        threads: int = 1,
+        out: _OutArg = None,
     ) -> _Grid:
         """The fBm at every point of a grid (as Perlin.noise_grid: grid point index is origin + step * index,
         the texels' corners; shift by step / 2 for texel centres). fbm()'s bits at each point."""
@@ -167,7 +210,14 @@ class Fbm:
     ) -> _GridDeriv:
         """(values, gradients of shape + (D,)) of the fBm at every point of a grid."""
     def ifbm_grid(
-        self, origin: _Array, step: _Array, shape: Sequence[int], *, dtype: _DType = ..., threads: int = 1
+        self,
+        origin: _Array,
+        step: _Array,
+        shape: Sequence[int],
+        *,
+        dtype: _DType = ...,
+        threads: int = 1,
+        out: _OutArg = None,
     ) -> _Grid:
         """Filtered fBm over every texel of a grid: a heightmap of exact texel means (as
         Perlin.inoise_grid: the points origin + step * index are the texels' corners)."""

@@ -566,3 +566,51 @@ def test_a_long_call_releases_the_gil(call):
     # Holding the GIL, the call would stop this thread for its whole length.
     assert gap < 0.5 * length, f"this thread stood still for {gap:.4f} s of a {length:.4f} s call"
     assert len(inside) > 100, f"{len(inside)} iterations of this thread during a {length:.4f} s call"
+
+
+# ---- out=
+
+
+def test_out_is_written_and_returned():
+    pts = RNG.uniform(-5, 5, (4, 25, 3))
+    out = np.empty((4, 25))
+    assert P.noise(pts, out=out) is out
+    assert_same_bits(out, P.noise(pts), "noise out=")
+    lo = pts.astype(np.float32)
+    out32 = np.empty((4, 25), np.float32)
+    assert F.ifbm(lo, lo + np.float32(0.5), out=out32) is out32
+    assert_same_bits(out32, F.ifbm(lo, lo + np.float32(0.5)), "ifbm out=")
+    texture = np.empty((6, 7), np.float32)
+    assert F.ifbm_grid((0, 0), 0.25, (6, 7), dtype=np.float32, out=texture) is texture
+    assert_same_bits(texture, F.ifbm_grid((0, 0), 0.25, (6, 7), dtype=np.float32), "ifbm_grid out=")
+    corners = RNG.uniform(-3, 3, (5, 4, 2))
+    means = np.empty(5)
+    assert P.inoise_footprint(corners, out=means) is means
+    assert_same_bits(means, P.inoise_footprint(corners), "footprint out=")
+
+
+def test_a_wrong_out_is_refused_and_left_alone():
+    pts = RNG.uniform(-5, 5, (10, 2))
+    out = np.full(10, 7.0, np.float32)
+    with pytest.raises(TypeError, match="out has dtype float32; this call gives float64"):
+        P.noise(pts, out=out)
+    out = np.full(9, 7.0)
+    with pytest.raises(ValueError, match=r"out has shape \(9,\); this call gives shape \(10,\)"):
+        P.noise(pts, out=out)
+    assert (out == 7.0).all()
+    with pytest.raises(ValueError, match="C-contiguous"):
+        P.noise(pts, out=np.full(20, 7.0)[::2])
+    frozen = np.full(10, 7.0)
+    frozen.flags.writeable = False
+    with pytest.raises(ValueError, match="read-only"):
+        P.noise(pts, out=frozen)
+    with pytest.raises(TypeError, match="out must be a numpy array; found list"):
+        P.noise(pts, out=[0.0] * 10)
+    with pytest.raises(ValueError, match=r"this call gives shape \(4, 4\)"):
+        P.inoise_grid(0, 1, (4, 4), out=np.zeros((4, 5)))
+    # An out that is the input itself: refused before anything is written.
+    same = RNG.uniform(-5, 5, 10)
+    keep = same.copy()
+    with pytest.raises(ValueError, match="values"):
+        P.noise(same.reshape(10, 1), out=same)
+    assert_same_bits(same, keep, "aliased input")

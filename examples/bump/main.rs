@@ -1,18 +1,21 @@
 //! Figure 2, filtered bump mapping: the receding plane of Figure 1 as a height field
-//! `h = AMPLITUDE · fbm(u, v)`, lit by one distant light (Lambert, `max(0, n·l)`), four ways:
-//! normals from the point gradient at each pixel center (top left); normals from the gradient
-//! of the mean over each pixel's footprint, `ifbm2_footprint_deriv` (top right); 4×4 supersampled
+//! `h = AMPLITUDE · fbm(u, v)`, lit by one distant light (Lambert, `max(0, n·l)`): normals from
+//! the point gradient at each pixel center (top left); shading from the slopes' mean and
+//! covariance over each pixel's footprint, `BumpFilter::lambert` (top right); 4×4 supersampled
 //! shading with point normals (bottom left); and a dense supersampled ground truth (bottom
-//! right). Prints each method's RMSE against the truth and its render time.
+//! right). Also renders, without showing it, the shading of the footprint's mean normal
+//! (`ifbm2_footprint_deriv`). Prints each method's RMSE against the truth and its render time
+//! (the median of `--repeat` rounds, the methods timed in turn in each).
 //!
 //! Run: `cargo run --release --example bump [-- --width 320 --height 200 --out figure2.png
-//!       --truth 24 --json]`
+//!       --truth 24 --yaw 0 --probes 6 --far 4 --repeat 3 --json]`
 
 // The scene of Figure 1; its texture renderings serve `figure1`, not this example.
 #[allow(dead_code)]
 #[path = "../figure1/render.rs"]
 mod render;
 
+use inoise::BumpFilter;
 use render::{Image, Scene, rmse, write_grid};
 use std::path::PathBuf;
 use std::time::Instant;
@@ -27,7 +30,10 @@ struct Args {
     height: usize,
     out: PathBuf,
     truth: usize,
+    yaw: f64,
     probes: usize,
+    far: f64,
+    repeat: usize,
     json: bool,
 }
 
@@ -37,7 +43,10 @@ fn parse() -> Result<Args, String> {
         height: 200,
         out: PathBuf::from("figure2.png"),
         truth: 24,
+        yaw: 0.0,
         probes: render::DEFAULT_PROBES,
+        far: BumpFilter::DEFAULT_FAR_CELLS,
+        repeat: 3,
         json: false,
     };
     let mut it = std::env::args().skip(1);
@@ -49,18 +58,28 @@ fn parse() -> Result<Args, String> {
             "--height" => a.height = number(value()?)?,
             "--out" => a.out = PathBuf::from(value()?),
             "--truth" => a.truth = number(value()?)?,
+            "--yaw" => {
+                a.yaw = value()?.parse::<f64>().map_err(|e| format!("--yaw: {e}"))?;
+                if !a.yaw.is_finite() {
+                    return Err("--yaw must be a finite number of degrees".into());
+                }
+            }
             "--probes" => a.probes = number(value()?)?,
+            "--far" => a.far = value()?.parse::<f64>().map_err(|e| format!("--far: {e}"))?,
+            "--repeat" => a.repeat = number(value()?)?,
             "--json" => a.json = true,
             "--help" | "-h" => {
-                return Err("usage: bump [--width W] [--height H] [--out PNG] [--truth N] [--probes 1..64] [--json]\n\
-                            Renders Figure 2 (filtered bump mapping) and prints RMSE and times."
+                return Err("usage: bump [--width W] [--height H] [--out PNG] [--truth N] [--yaw DEGREES] \
+                            [--probes 1..64] [--far CELLS] [--repeat N] [--json]\n\
+                            Renders Figure 2 (filtered bump mapping) and prints RMSE and times; --far is \
+                            BumpFilter's threshold for stationary octaves."
                     .into());
             }
             other => return Err(format!("unknown flag {other} (try --help)")),
         }
     }
-    if a.width < 4 || a.height < 4 || a.truth == 0 {
-        return Err("width and height must be at least 4, truth at least 1".into());
+    if a.width < 4 || a.height < 4 || a.truth == 0 || a.repeat == 0 {
+        return Err("width and height must be at least 4, truth and repeat at least 1".into());
     }
     Ok(a)
 }
@@ -149,10 +168,39 @@ fn filtered(scene: &Scene) -> Vec<f64> {
     shades
 }
 
-fn timed(f: impl FnOnce() -> Vec<f64>) -> (Vec<f64>, f64) {
-    let t = Instant::now();
-    let v = f();
-    (v, t.elapsed().as_secs_f64() * 1e3)
+/// Shading from the slopes' mean and covariance over each pixel's footprint
+/// (`BumpFilter::lambert`); pixels whose center misses the plane see the flat far field.
+fn moments(scene: &Scene, filter: &BumpFilter) -> Vec<f64> {
+    let mut shades = vec![flat(); scene.width * scene.height];
+    for (y, row) in shades.chunks_mut(scene.width).enumerate() {
+        let (columns, footprints) = scene.row_footprints(y);
+        for (&x, fp) in columns.iter().zip(&footprints) {
+            if scene.texture_point(x as f64 + 0.5, y as f64 + 0.5).is_some() {
+                row[x] = filter.lambert(fp, AMPLITUDE, LIGHT);
+            }
+        }
+    }
+    shades
+}
+
+/// Each method's shading and median render time in ms over `rounds` rounds, the methods timed
+/// in turn within each round so that a change in the machine's speed reaches all of them.
+fn timed_rounds<const N: usize>(rounds: usize, methods: [&dyn Fn() -> Vec<f64>; N]) -> [(Vec<f64>, f64); N] {
+    let mut times = [(); N].map(|()| Vec::with_capacity(rounds));
+    let mut images: [Vec<f64>; N] = [(); N].map(|()| Vec::new());
+    for _ in 0..rounds.max(1) {
+        for ((method, t), img) in methods.iter().zip(&mut times).zip(&mut images) {
+            let start = Instant::now();
+            *img = method();
+            t.push(start.elapsed().as_secs_f64() * 1e3);
+        }
+    }
+    let mut out = [(); N].map(|()| (Vec::new(), 0.0));
+    for ((o, img), t) in out.iter_mut().zip(images).zip(&mut times) {
+        t.sort_by(f64::total_cmp);
+        *o = (img, t[t.len() / 2]);
+    }
+    out
 }
 
 /// Shading (0–1) as 8-bit grey.
@@ -162,38 +210,45 @@ fn grey(values: &[f64]) -> Vec<u8> {
 
 fn run() -> Result<(), String> {
     let args = parse()?;
-    let scene = Scene::new(args.width, args.height)
+    let scene = Scene::with_yaw(args.width, args.height, args.yaw)
         .with_max_probes(args.probes)
         .map_err(|e| format!("--probes: {e}"))?;
+    let filter = BumpFilter::new(*scene.fbm()).with_far_cells(args.far).map_err(|e| format!("--far: {e}"))?;
     let all = 0..scene.height;
-    let (point, point_ms) =
-        timed(|| render(&scene, all.clone(), &|x, y| point_shade(&scene, x as f64 + 0.5, y as f64 + 0.5)));
-    let (inoise, inoise_ms) = timed(|| filtered(&scene));
-    let (ss4, ss4_ms) = timed(|| render(&scene, all.clone(), &|x, y| supersampled(&scene, x, y, 4, 4)));
+    let [(point, point_ms), (mom, moments_ms), (mean, mean_ms), (ss4, ss4_ms)] = timed_rounds(
+        args.repeat,
+        [
+            &|| render(&scene, all.clone(), &|x, y| point_shade(&scene, x as f64 + 0.5, y as f64 + 0.5)),
+            &|| moments(&scene, &filter),
+            &|| filtered(&scene),
+            &|| render(&scene, all.clone(), &|x, y| supersampled(&scene, x, y, 4, 4)),
+        ],
+    );
     if !args.json {
         eprintln!("ground truth, {0}×{0} samples per pixel…", args.truth);
     }
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
     let truth = render_parallel(&scene, threads, &|x, y| supersampled(&scene, x, y, args.truth, 32));
-    let (point, inoise, ss4, truth) =
-        (image(&scene, point), image(&scene, inoise), image(&scene, ss4), image(&scene, truth));
-    let (point_rmse, inoise_rmse, ss4_rmse) =
-        (rmse(&point, &truth), rmse(&inoise, &truth), rmse(&ss4, &truth));
-    let panels = [&point, &inoise, &ss4, &truth].map(|img| grey(&img.values));
+    let [point, mom, mean, ss4, truth] = [point, mom, mean, ss4, truth].map(|v| image(&scene, v));
+    let [point_rmse, moments_rmse, mean_rmse, ss4_rmse] =
+        [&point, &mom, &mean, &ss4].map(|img| rmse(img, &truth));
+    let panels = [&point, &mom, &ss4, &truth].map(|img| grey(&img.values));
     let panels: Vec<&[u8]> = panels.iter().map(Vec::as_slice).collect();
     write_grid(&args.out, &panels, args.width, args.height, 2)?;
     if args.json {
         println!(
-            "{{\"width\": {}, \"height\": {}, \"truth\": {}, \"point_rmse\": {point_rmse:.6}, \
-             \"inoise_rmse\": {inoise_rmse:.6}, \"ss4_rmse\": {ss4_rmse:.6}, \"point_ms\": {point_ms:.1}, \
-             \"inoise_ms\": {inoise_ms:.1}, \"ss4_ms\": {ss4_ms:.1}}}",
-            args.width, args.height, args.truth
+            "{{\"width\": {}, \"height\": {}, \"truth\": {}, \"yaw\": {}, \"max_probes\": {}, \"far_cells\": {}, \
+             \"point_rmse\": {point_rmse:.6}, \"moments_rmse\": {moments_rmse:.6}, \"mean_rmse\": {mean_rmse:.6}, \
+             \"ss4_rmse\": {ss4_rmse:.6}, \"point_ms\": {point_ms:.1}, \"moments_ms\": {moments_ms:.1}, \
+             \"mean_ms\": {mean_ms:.1}, \"ss4_ms\": {ss4_ms:.1}}}",
+            args.width, args.height, args.truth, args.yaw, args.probes, args.far
         );
     } else {
-        println!("{:<28} {:>8} {:>10}", "method", "RMSE", "time (ms)");
-        println!("{:<28} {point_rmse:>8.4} {point_ms:>10.1}", "point-gradient normals");
-        println!("{:<28} {inoise_rmse:>8.4} {inoise_ms:>10.1}", "footprint-mean normals");
-        println!("{:<28} {ss4_rmse:>8.4} {ss4_ms:>10.1}", "4×4 supersampled shading");
+        println!("{:<34} {:>8} {:>10}", "method", "RMSE", "time (ms)");
+        println!("{:<34} {point_rmse:>8.4} {point_ms:>10.1}", "point-gradient normals");
+        println!("{:<34} {moments_rmse:>8.4} {moments_ms:>10.1}", "footprint slope moments");
+        println!("{:<34} {mean_rmse:>8.4} {mean_ms:>10.1}", "footprint-mean normals (not shown)");
+        println!("{:<34} {ss4_rmse:>8.4} {ss4_ms:>10.1}", "4×4 supersampled shading");
         println!("wrote {}", args.out.display());
     }
     Ok(())

@@ -219,3 +219,180 @@ fn conventions_reversed_degenerate_non_finite_and_f32() {
         );
     }
 }
+
+#[test]
+fn slope_stats_are_the_mean_gradient_and_the_moments_less_its_square() {
+    let mut r = uniform(21);
+    for n in [Perlin::improved(), Perlin::seeded(3).with_period([5, 7]).unwrap()] {
+        for _ in 0..100 {
+            let lo = [20.0 * r() - 10.0, 20.0 * r() - 10.0];
+            let hi = [lo[0] + 3.0 * r(), lo[1] + 3.0 * r()];
+            let s = n.inoise2_slope_stats(lo, hi);
+            let (_, g): (f64, [f64; 2]) = n.inoise2_deriv(lo, hi);
+            let m: [[f64; 2]; 2] = n.inoise2_slope_moments(lo, hi);
+            for a in 0..2 {
+                assert!(
+                    (s.mean[a] - g[a]).abs() <= TOL,
+                    "mean[{a}] {:e} vs {:e}: {} .. {}",
+                    s.mean[a],
+                    g[a],
+                    show(lo),
+                    show(hi)
+                );
+                for b in 0..2 {
+                    let want = m[a][b] - g[a] * g[b];
+                    assert!(
+                        (s.covariance[a][b] - want).abs() <= TOL,
+                        "cov[{a}][{b}]: {} .. {}",
+                        show(lo),
+                        show(hi)
+                    );
+                }
+            }
+        }
+    }
+}
+
+/// The fBm's gradient covariance over a box by quadrature of `fbm2_deriv`, each axis split at
+/// every octave's lattice lines (where `frequency · x + shift` is an integer) and 7-point
+/// Gauss–Legendre on each piece: every octave is a polynomial of degree ≤ 6 per axis there,
+/// so the products integrate exactly. Also the mean gradient.
+fn fbm_slope_reference(f: &inoise::Fbm, lo: [f64; 2], hi: [f64; 2]) -> ([f64; 2], [[f64; 2]; 2]) {
+    let nodes = |e: usize| {
+        let mut cuts = vec![lo[e], hi[e]];
+        for o in f.octaves() {
+            let s = o.shift::<2>()[e];
+            let (a, b) = (lo[e] * o.frequency + s, hi[e] * o.frequency + s);
+            let mut k = a.floor() + 1.0;
+            while k < b {
+                cuts.push((k - s) / o.frequency);
+                k += 1.0;
+            }
+        }
+        cuts.sort_by(f64::total_cmp);
+        let width = hi[e] - lo[e];
+        cuts.windows(2)
+            .flat_map(|w| {
+                let (a, b) = (w[0], w[1]);
+                inoise_props::reference::GL7
+                    .map(move |(x, wt)| (a + 0.5 * (b - a) * (1.0 + x), 0.5 * wt * (b - a) / width))
+            })
+            .collect::<Vec<_>>()
+    };
+    let (nx, ny) = (nodes(0), nodes(1));
+    let (mut mean, mut second) = ([0.0; 2], [[0.0; 2]; 2]);
+    for &(x, wx) in &nx {
+        for &(y, wy) in &ny {
+            let g = f.fbm2_deriv([x, y]).1;
+            for a in 0..2 {
+                mean[a] += wx * wy * g[a];
+                for b in 0..2 {
+                    second[a][b] += wx * wy * g[a] * g[b];
+                }
+            }
+        }
+    }
+    let mut cov = second;
+    for a in 0..2 {
+        for b in 0..2 {
+            cov[a][b] -= mean[a] * mean[b];
+        }
+    }
+    (mean, cov)
+}
+
+#[test]
+fn fbm_slopes_over_footprints_against_quadrature() {
+    // Rectangles (one probe each) of the sizes a pixel of Figure 1 spans, from well inside a
+    // coarse cell to many fine ones, on the figure's fBm. With `far` beyond every octave the
+    // mean is exact and the covariance exact but for the octaves' cross-covariances, which
+    // are modelled; with the default threshold the far octaves are stationary too.
+    let f = inoise::Fbm::new(Perlin::improved(), 8, 2.0, 0.5).unwrap();
+    let exact = inoise::BumpFilter::new(f).with_far_cells(1e300).unwrap();
+    let default = inoise::BumpFilter::new(f);
+    let mut r = uniform(9);
+    let (mut worst_exact, mut worst_default): (f64, f64) = (0.0, 0.0);
+    for size in [0.003, 0.01, 0.03, 0.1, 0.3, 1.0] {
+        for _ in 0..4 {
+            let lo = [100.0 * r(), 100.0 * r()];
+            let hi = [lo[0] + size * (0.5 + r()), lo[1] + size * (0.5 + r())];
+            let fp = inoise::Footprint::from_corners([lo, [hi[0], lo[1]], hi, [lo[0], hi[1]]]);
+            let (mean, cov) = fbm_slope_reference(&f, lo, hi);
+            let s = exact.slopes(&fp);
+            let (_, g): (f64, [f64; 2]) = f.ifbm2_deriv(lo, hi);
+            for a in 0..2 {
+                assert!(
+                    (s.mean[a] - g[a]).abs() <= 1e-10,
+                    "mean[{a}] {:e} vs ifbm2_deriv {:e}",
+                    s.mean[a],
+                    g[a]
+                );
+                assert!(
+                    (s.mean[a] - mean[a]).abs() <= 1e-10,
+                    "mean[{a}] {:e} vs quadrature {:e}",
+                    s.mean[a],
+                    mean[a]
+                );
+            }
+            let trace = cov[0][0] + cov[1][1];
+            let rel =
+                |s: &inoise::SlopeStats<2>| ((s.covariance[0][0] + s.covariance[1][1]) - trace).abs() / trace;
+            worst_exact = worst_exact.max(rel(&s));
+            worst_default = worst_default.max(rel(&default.slopes(&fp)));
+        }
+    }
+    eprintln!(
+        "worst relative error of the slope variance: cross terms modelled {worst_exact:.4}, with stationary far octaves {worst_default:.4}"
+    );
+    // The documented bound (docs/MATH.md §10) on what modelling the octaves' cross-covariances
+    // costs (worst 0.41 over these boxes; the stationary far octaves add little to it).
+    assert!(worst_exact <= 0.5, "octaves' cross terms modelled: {worst_exact}");
+    assert!(worst_default <= 0.5, "with stationary far octaves: {worst_default}");
+}
+
+#[test]
+fn lambert_from_slope_stats() {
+    let light: [f64; 3] = [-0.55, 0.45, 0.7];
+    let shade = |s: [f64; 2], a: f64| {
+        let n = [-a * s[0], -a * s[1], 1.0];
+        let nl = (n[0] * n[0] + n[1] * n[1] + 1.0).sqrt();
+        let ll = (light[0] * light[0] + light[1] * light[1] + light[2] * light[2]).sqrt();
+        ((n[0] * light[0] + n[1] * light[1] + n[2] * light[2]) / (nl * ll)).max(0.0)
+    };
+    // No spread: the shading of the mean slope.
+    let s = inoise::SlopeStats { mean: [0.7, -1.3], covariance: [[0.0; 2]; 2] };
+    assert!((s.lambert(0.12, light) - shade(s.mean, 0.12)).abs() < 1e-14);
+    // A spread: the Gaussian expectation by dense quadrature (a 400 × 400 grid over ±6σ of
+    // the decorrelated variables), against the 5 × 5 Gauss–Hermite rule.
+    for (mean, cov, amp) in [
+        ([0.2, 0.1], [[2.0, 0.3], [0.3, 1.0]], 0.12),
+        ([0.0, 0.0], [[8.0, 0.0], [0.0, 8.0]], 0.12),
+        ([1.0, -2.0], [[0.5, -0.2], [-0.2, 0.3]], 0.5),
+    ] {
+        let s = inoise::SlopeStats { mean, covariance: cov };
+        let l00 = cov[0][0].sqrt();
+        let l10 = cov[1][0] / l00;
+        let l11 = (cov[1][1] - l10 * l10).sqrt();
+        let (k, span) = (400, 6.0);
+        let mut acc = 0.0;
+        let pdf = |z: f64| (-0.5 * z * z).exp() / (2.0 * std::f64::consts::PI).sqrt();
+        let h = 2.0 * span / k as f64;
+        for i in 0..k {
+            let z0 = -span + h * (i as f64 + 0.5);
+            for j in 0..k {
+                let z1 = -span + h * (j as f64 + 0.5);
+                acc += pdf(z0)
+                    * pdf(z1)
+                    * h
+                    * h
+                    * shade([mean[0] + l00 * z0, mean[1] + l10 * z0 + l11 * z1], amp);
+            }
+        }
+        let got = s.lambert(amp, light);
+        assert!((got - acc).abs() <= 2e-3, "mean {mean:?} cov {cov:?}: Gauss-Hermite {got} vs {acc}");
+    }
+    assert!(
+        inoise::SlopeStats { mean: [f64::NAN, 0.0], covariance: [[0.0; 2]; 2] }.lambert(1.0, light).is_nan()
+    );
+    assert!(inoise::SlopeStats::<2>::FLAT.lambert(1.0, [0.0; 3]).is_nan());
+}

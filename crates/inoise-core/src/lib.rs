@@ -144,6 +144,7 @@ mod perlin;
 mod perm;
 #[cfg_attr(not(any(feature = "tables", feature = "alloc")), allow(dead_code))]
 mod prefix;
+mod slopes;
 mod sum;
 #[cfg(feature = "alloc")]
 mod tabled;
@@ -166,6 +167,7 @@ pub use length::LengthError;
 pub use period::PeriodError;
 pub use perlin::Perlin;
 pub use perm::{PermutationError, REFERENCE_PERMUTATION};
+pub use slopes::{BumpFilter, FarCellsError, SlopeStats};
 #[cfg(feature = "alloc")]
 pub use tabled::TabledPerlin;
 

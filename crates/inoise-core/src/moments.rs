@@ -45,10 +45,18 @@ const WEIGHTS: [f64; 7] = [
     0.064_742_483_084_434_846_635_305_716_340,
 ];
 
-/// The means over a piece of a cell of the products of two basis functions: indices 0..4 the
-/// basis `w_lo, w_hi, ψ_lo, ψ_hi`, 4..8 their derivatives (filled only when slopes are
-/// asked for).
-type Products = [[f64; 8]; 8];
+/// Means over a piece of a cell: `products[p][q]` of the products of two basis functions and
+/// `means[p]` of one, indices 0..4 the basis `w_lo, w_hi, ψ_lo, ψ_hi` and 4..8 their
+/// derivatives (filled only when slopes are asked for).
+#[derive(Clone, Copy, Debug)]
+struct Products {
+    products: [[f64; 8]; 8],
+    means: [f64; 8],
+}
+
+impl Products {
+    const ZERO: Self = Self { products: [[0.0; 8]; 8], means: [0.0; 8] };
+}
 
 /// The basis (and with `SLOPES` its derivatives) at `t` in a cell.
 #[inline(always)]
@@ -63,10 +71,12 @@ fn basis<const SLOPES: bool>(fade: Fade, t: f64) -> [f64; 8] {
 /// positive, so no cancellation).
 fn products<const SLOPES: bool>(fade: Fade, u0: f64, u1: f64) -> Products {
     let n = if SLOPES { 8 } else { 4 };
-    let mut out = [[0.0; 8]; 8];
+    let mut out = Products::ZERO;
     let mut add = |weight: f64, b: &[f64; 8]| {
-        for (row, &bp) in out.iter_mut().zip(b).take(n) {
-            for (o, &bq) in row.iter_mut().zip(b).take(n) {
+        for (p, &bp) in b.iter().enumerate().take(n) {
+            out.means[p] += weight * bp;
+            // The upper triangle; the lower one is copied below.
+            for (o, &bq) in out.products[p].iter_mut().zip(b).skip(p).take(n - p) {
                 *o += weight * bp * bq;
             }
         }
@@ -77,6 +87,11 @@ fn products<const SLOPES: bool>(fade: Fade, u0: f64, u1: f64) -> Products {
         let h = u1 - u0;
         for (&x, &w) in NODES.iter().zip(&WEIGHTS) {
             add(w, &basis::<SLOPES>(fade, u0 + h * x));
+        }
+    }
+    for p in 0..n {
+        for q in 0..p {
+            out.products[p][q] = out.products[q][p];
         }
     }
     out
@@ -112,7 +127,7 @@ impl Axis {
             if period == Period::PLAIN { s.residue } else { period.residue(s.cell) }
         };
         let (a, b) = (split(lo), split(hi));
-        let mut axis = Self { period, segments: [Segment::EMPTY; 4], tables: [[[0.0; 8]; 8]; 3] };
+        let mut axis = Self { period, segments: [Segment::EMPTY; 4], tables: [Products::ZERO; 3] };
         if a.cell == b.cell {
             // One piece, or one point.
             axis.tables[1] = products::<SLOPES>(fade, a.t, b.t);
@@ -122,8 +137,13 @@ impl Axis {
         let width = hi - lo;
         let (ra, rb) = (residue(&a), residue(&b));
         axis.tables[0] = products::<SLOPES>(fade, 0.0, 1.0);
-        axis.tables[1] = products::<SLOPES>(fade, a.t, 1.0);
-        axis.segments[0] = Segment { start: ra, len: 1, weight: (1.0 - a.t) / width, table: 1 };
+        let first = if a.t == 0.0 {
+            0
+        } else {
+            axis.tables[1] = products::<SLOPES>(fade, a.t, 1.0);
+            1
+        };
+        axis.segments[0] = Segment { start: ra, len: 1, weight: (1.0 - a.t) / width, table: first };
         if b.t > 0.0 {
             axis.tables[2] = products::<SLOPES>(fade, 0.0, b.t);
             axis.segments[1] = Segment { start: rb, len: 1, weight: b.t / width, table: 2 };
@@ -175,7 +195,7 @@ fn quadratic<const D: usize>(
     let mut y = *c;
     for e in 0..D {
         let stride = 1 << (2 * (D - 1 - e));
-        let t = tables[e];
+        let t = &tables[e].products;
         let (r0, c0) = (rows[e], cols[e]);
         for base in 0..n {
             if !(base / stride).is_multiple_of(4) {
@@ -194,25 +214,51 @@ fn quadratic<const D: usize>(
     c.iter().zip(&y).take(n).map(|(a, b)| a * b).sum()
 }
 
-/// The moments of one cell with the given per-axis tables: with `SLOPES`, the upper triangle
-/// of `∫ ∂ₐn ∂ᵦn` (row by row) into `out[1..]`; always `∫ n²` into `out[0]`.
+/// `Σ_P C[P] Π_e means_e[P_e + offset_e]`: the integral of a product of per-axis factors,
+/// each the mean of the basis (offset 0) or of its derivative (offset 4).
+#[inline(always)]
+fn linear<const D: usize>(c: &[f64; 256], tables: [&Products; D], offsets: [usize; D]) -> f64 {
+    let mut sum = 0.0;
+    for (index, &ci) in c.iter().enumerate().take(size::<D>()) {
+        if ci == 0.0 {
+            continue;
+        }
+        let mut term = ci;
+        for e in 0..D {
+            let digit = (index >> (2 * (D - 1 - e))) & 3;
+            term *= tables[e].means[digit + offsets[e]];
+        }
+        sum += term;
+    }
+    sum
+}
+
+/// The moments of one cell with the given per-axis tables into `out`: without `SLOPES`,
+/// `∫ n²` in `out[0]`; with `SLOPES`, `∫ ∇n` in `out[..D]` and then the upper triangle of
+/// `∫ ∇n ∇nᵀ`, row by row.
 #[inline(always)]
 fn cell_moments<const D: usize, const SLOPES: bool>(
     c: &[f64; 256],
     tables: [&Products; D],
-    out: &mut [f64; 11],
+    out: &mut [f64; 14],
 ) {
-    out[0] = quadratic::<D>(c, tables, [0; D], [0; D]);
-    if SLOPES {
-        let mut k = 1;
-        for a in 0..D {
-            for b in a..D {
-                let (mut rows, mut cols) = ([0; D], [0; D]);
-                rows[a] = 4;
-                cols[b] = 4;
-                out[k] = quadratic::<D>(c, tables, rows, cols);
-                k += 1;
-            }
+    if !SLOPES {
+        out[0] = quadratic::<D>(c, tables, [0; D], [0; D]);
+        return;
+    }
+    for a in 0..D {
+        let mut offsets = [0; D];
+        offsets[a] = 4;
+        out[a] = linear::<D>(c, tables, offsets);
+    }
+    let mut k = D;
+    for a in 0..D {
+        for b in a..D {
+            let (mut rows, mut cols) = ([0; D], [0; D]);
+            rows[a] = 4;
+            cols[b] = 4;
+            out[k] = quadratic::<D>(c, tables, rows, cols);
+            k += 1;
         }
     }
 }
@@ -244,21 +290,20 @@ fn coefficients<const D: usize>(perm: &[u8; 256], periods: &[Period; D], low: [u
     c
 }
 
-/// The box moments in `f64`: `out[0]` the mean of `n²`, and with `SLOPES` `out[1..]` the
-/// upper triangle of the mean of `∇n ∇nᵀ`, row by row. NaN everywhere if a coordinate is
-/// not finite.
-fn box_moments<const D: usize, const SLOPES: bool>(perlin: &Perlin, lo: [f64; D], hi: [f64; D]) -> [f64; 11] {
+/// The box moments in `f64`, as [`cell_moments`] lays them out, but means over the box. NaN
+/// everywhere if a coordinate is not finite.
+fn box_moments<const D: usize, const SLOPES: bool>(perlin: &Perlin, lo: [f64; D], hi: [f64; D]) -> [f64; 14] {
     const { assert!(D >= 1 && D <= 4, "dimensions are 1 to 4") };
     if lo.iter().chain(&hi).any(|x| !x.is_finite()) {
-        return [f64::NAN; 11];
+        return [f64::NAN; 14];
     }
     let periods = Period::of::<D>(perlin.period());
     let axes: [Axis; D] = core::array::from_fn(|e| {
         let (a, b) = if lo[e] <= hi[e] { (lo[e], hi[e]) } else { (hi[e], lo[e]) };
         Axis::new::<SLOPES>(perlin.fade(), periods[e], a, b)
     });
-    let mut total = [0.0; 11];
-    let mut cell = [0.0; 11];
+    let mut total = [0.0; 14];
+    let mut cell = [0.0; 14];
     let mut visit = |low: [u8; D], weight: f64, tables: [&Products; D]| {
         let c = coefficients::<D>(perlin.permutation(), &periods, low);
         cell_moments::<D, SLOPES>(&c, tables, &mut cell);
@@ -302,17 +347,29 @@ impl Perlin {
         box_moments::<D, false>(self, lo, hi)[0]
     }
 
-    /// The mean of `∇n ∇nᵀ` over the box `[lo, hi]` in `f64`, as a symmetric matrix.
-    pub(crate) fn slope_moments_any<const D: usize>(&self, lo: [f64; D], hi: [f64; D]) -> [[f64; D]; D] {
+    /// The mean gradient and the mean of `∇n ∇nᵀ` over the box `[lo, hi]` in `f64`, the latter
+    /// as a symmetric matrix.
+    pub(crate) fn slope_stats_any<const D: usize>(
+        &self,
+        lo: [f64; D],
+        hi: [f64; D],
+    ) -> ([f64; D], [[f64; D]; D]) {
         let m = box_moments::<D, true>(self, lo, hi);
-        // `m[1..]` is the upper triangle row by row: entry `(a, b)`, `a ≤ b`, is at
-        // `1 + a·D − a(a−1)/2 + (b − a)`.
-        core::array::from_fn(|a| {
+        let mean = core::array::from_fn(|a| m.get(a).copied().unwrap_or(f64::NAN));
+        // `m[D..]` is the upper triangle row by row: entry `(a, b)`, `a ≤ b`, is at
+        // `D + a·D − a(a−1)/2 + (b − a)`.
+        let second = core::array::from_fn(|a| {
             core::array::from_fn(|b| {
                 let (i, j) = if a <= b { (a, b) } else { (b, a) };
-                m.get(1 + i * D - i * i.saturating_sub(1) / 2 + (j - i)).copied().unwrap_or(f64::NAN)
+                m.get(D + i * D - i * i.saturating_sub(1) / 2 + (j - i)).copied().unwrap_or(f64::NAN)
             })
-        })
+        });
+        (mean, second)
+    }
+
+    /// The mean of `∇n ∇nᵀ` over the box `[lo, hi]` in `f64`, as a symmetric matrix.
+    pub(crate) fn slope_moments_any<const D: usize>(&self, lo: [f64; D], hi: [f64; D]) -> [[f64; D]; D] {
+        self.slope_stats_any(lo, hi).1
     }
 }
 

@@ -55,8 +55,11 @@ def timed(f) -> float:
 class Case:
     """One row: a package's call on one task, timed once per round."""
 
-    def __init__(self, task: str, package: str, run, elements: int, note: str = "", rust=None):
+    def __init__(self, task: str, package: str, run, elements: int, note: str = "", rust=None, warm=True):
         self.task, self.package, self.run, self.elements, self.note = task, package, run, elements, note
+        # Whether each timed call follows an untimed one, as the Rust side's does: both then
+        # time a call whose output is in cache, as in a loop of calls.
+        self.warm = warm
         self.rust = rust  # a callable giving the seconds of one Rust call, for inoise's rows
         self.times: list = []
         self.rust_times: list = []
@@ -81,15 +84,22 @@ def other_packages(pts32: np.ndarray, xs: np.ndarray, loop_points: int) -> list:
                 for x in xs:
                     f(x, y)
 
-        cases.append(Case("random points (3D)", "noise (pnoise3 per point)", noise_points, loop_points,
-                          f"loop over {loop_points:,} points, x{scale:g}" if scale != 1 else ""))
+        loop = f"a Python loop over {loop_points:,} points, x{scale:g}"
+        cases.append(Case("random points (3D)", "noise (pnoise3 per point)", noise_points, loop_points, loop,
+                          warm=False))
         cases.append(Case("point grid (2D)", "noise (pnoise2 per point)", noise_grid, SIDE * SIDE // 16,
-                          "loop over 1/16 of the grid, x16"))
+                          "a Python loop over 1/16 of the grid, x16", warm=False))
     except ImportError:
         pass
     try:
         import opensimplex
 
+        try:
+            import numba  # noqa: F401  (opensimplex compiles its loops with it when installed)
+
+            jit = ", numba"
+        except ImportError:
+            jit = ", no numba"
         opensimplex.seed(1234)
         ys = xs.astype(np.float64)
 
@@ -102,9 +112,9 @@ def other_packages(pts32: np.ndarray, xs: np.ndarray, loop_points: int) -> list:
                 f(x, y, z)
 
         cases.append(Case("point grid (2D)", "opensimplex (noise2array)", os_grid, SIDE * SIDE,
-                          "OpenSimplex, not Perlin"))
+                          f"OpenSimplex, not Perlin{jit}; an outer-product grid"))
         cases.append(Case("random points (3D)", "opensimplex (noise3 per point)", os_points, loop_points,
-                          f"OpenSimplex; loop over {loop_points:,} points, x{scale:g}"))
+                          f"OpenSimplex{jit}; a Python loop over {loop_points:,} points, x{scale:g}", warm=False))
     except ImportError:
         pass
     try:
@@ -164,22 +174,35 @@ def main() -> None:
     lo2 = np.ascontiguousarray(pts32[:, :2])
     hi2 = lo2 + rng.uniform(0, 0.6, (N_POINTS, 2)).astype(np.float32)
 
+    out_pts = np.empty(N_POINTS, np.float32)
+    out_grid = np.empty((SIDE, SIDE), np.float32)
+    t_pts32 = lambda: _inoise.time_batch(field, pts32, None, 1)[0]  # noqa: E731
+    t_pgrid = lambda: _inoise.time_grid(field, False, grid["origin"], [1 / 64] * 2, grid["size"], True, 1)[0]  # noqa: E731
+    t_tgrid = lambda: _inoise.time_grid(field, True, grid["origin"], [1 / 8] * 2, grid["size"], True, 1)[0]  # noqa: E731
     cases = [
-        Case("random points (3D)", "inoise noise, float32", lambda: p.noise(pts32), N_POINTS,
-             rust=lambda: _inoise.time_batch(field, pts32, None, 1)[0]),
+        Case("random points (3D)", "inoise noise, float32", lambda: p.noise(pts32), N_POINTS, rust=t_pts32),
+        Case("random points (3D)", "inoise noise, float32, out=", lambda: p.noise(pts32, out=out_pts), N_POINTS,
+             rust=t_pts32),
         Case("random points (3D)", "inoise noise, float64", lambda: p.noise(pts64), N_POINTS,
              rust=lambda: _inoise.time_batch(field, pts64, None, 1)[0]),
         Case("random points (3D)", "inoise noise, float32, threads=2", lambda: p.noise(pts32, threads=2), N_POINTS),
-        Case("point grid (2D)", "inoise noise_grid, float32", lambda: p.noise_grid((0, 0), 1 / 64, (SIDE, SIDE), dtype=np.float32),
-             SIDE * SIDE, rust=lambda: _inoise.time_grid(field, False, grid["origin"], [1 / 64] * 2, grid["size"], True, 1)[0]),
-        Case("texel means (2D)", "inoise inoise_grid, float32, 1/8 cell", lambda: p.inoise_grid((0, 0), 1 / 8, (SIDE, SIDE), dtype=np.float32),
-             SIDE * SIDE, rust=lambda: _inoise.time_grid(field, True, grid["origin"], [1 / 8] * 2, grid["size"], True, 1)[0]),
+        Case("point grid (2D)", "inoise noise_grid, float32",
+             lambda: p.noise_grid((0, 0), 1 / 64, (SIDE, SIDE), dtype=np.float32), SIDE * SIDE, rust=t_pgrid),
+        Case("point grid (2D)", "inoise noise_grid, float32, out=",
+             lambda: p.noise_grid((0, 0), 1 / 64, (SIDE, SIDE), dtype=np.float32, out=out_grid), SIDE * SIDE,
+             rust=t_pgrid),
+        Case("texel means (2D)", "inoise inoise_grid, float32, 1/8 cell",
+             lambda: p.inoise_grid((0, 0), 1 / 8, (SIDE, SIDE), dtype=np.float32), SIDE * SIDE, rust=t_tgrid),
+        Case("texel means (2D)", "inoise inoise_grid, float32, 1/8 cell, out=",
+             lambda: p.inoise_grid((0, 0), 1 / 8, (SIDE, SIDE), dtype=np.float32, out=out_grid), SIDE * SIDE,
+             rust=t_tgrid),
         Case("texel means (2D)", "inoise inoise_grid, float64, 1/8 cell", lambda: p.inoise_grid((0, 0), 1 / 8, (SIDE, SIDE)),
              SIDE * SIDE, rust=lambda: _inoise.time_grid(field, True, grid["origin"], [1 / 8] * 2, grid["size"], False, 1)[0]),
-        Case("texel means (2D)", "inoise inoise_grid, float32, threads=2", lambda: p.inoise_grid((0, 0), 1 / 8, (SIDE, SIDE), dtype=np.float32, threads=2),
-             SIDE * SIDE),
-        Case("texel means (2D)", "inoise ifbm_grid 8 octaves, float32, 1/64 cell", lambda: fbm.ifbm_grid((0, 0), 1 / 64, (SIDE, SIDE), dtype=np.float32),
-             SIDE * SIDE, rust=lambda: _inoise.time_grid(ffield, True, grid["origin"], [1 / 64] * 2, grid["size"], True, 1)[0]),
+        Case("texel means (2D)", "inoise inoise_grid, float32, threads=2",
+             lambda: p.inoise_grid((0, 0), 1 / 8, (SIDE, SIDE), dtype=np.float32, threads=2), SIDE * SIDE),
+        Case("texel means (2D)", "inoise ifbm_grid 8 octaves, float32, 1/64 cell",
+             lambda: fbm.ifbm_grid((0, 0), 1 / 64, (SIDE, SIDE), dtype=np.float32), SIDE * SIDE,
+             rust=lambda: _inoise.time_grid(ffield, True, grid["origin"], [1 / 64] * 2, grid["size"], True, 1)[0]),
         Case("texel means (2D)", "inoise inoise, float32, 10^6 random boxes <= 0.6 cells",
              lambda: p.inoise(lo2, hi2), N_POINTS, rust=lambda: _inoise.time_batch(field, lo2, hi2, 1)[0]),
     ]
@@ -191,6 +214,8 @@ def main() -> None:
             c.rust()
     for _ in range(args.rounds):
         for c in cases:
+            if c.warm:
+                c.run()
             c.times.append(timed(c.run))
             if c.rust:
                 c.rust_times.append(c.rust())

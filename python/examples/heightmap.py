@@ -8,9 +8,11 @@ from PIL import Image
 import inoise
 
 fbm = inoise.Fbm(inoise.Perlin.improved(), 8, 2.0, 0.5)
-# 768 x 512 texels of 1/128 cell: each value the exact mean of 8-octave fBm over its texel.
-height, grad = fbm.ifbm_grid_deriv((0.0, 0.0), 1 / 128, (512, 768), dtype=np.float32)
-level = (height - height.min()) / (height.max() - height.min())
-shade = np.clip(0.75 + 0.06 * (grad[..., 1] - grad[..., 0]), 0, 1)  # lit from the top left
-rgb = np.stack([0.35 + 0.6 * level, 0.3 + 0.55 * level, 0.25 + 0.35 * level], -1) * shade[..., None]
-Image.fromarray((255 * rgb).astype(np.uint8)).save(sys.argv[1] if len(sys.argv) > 1 else "heightmap.png")
+# 768 x 512 texels of 1/64 cell: each value the exact mean of the fBm over its texel.
+h, grad = fbm.ifbm_grid_deriv((0.0, 0.0), 1 / 64, (512, 768), dtype=np.float32)
+h = (h - h.min()) / np.ptp(h)  # heights in [0, 1]
+shade = np.where(h > 0.45, np.clip(1 + 0.05 * (grad[..., 1] - grad[..., 0]), 0.5, 1.3), 1)  # lit from top left
+stops = [0, 0.45, 0.47, 0.6, 0.78, 1]  # deep and shallow water, sand, grass, rock, snow
+ramp = [[20, 40, 90], [60, 120, 180], [200, 190, 140], [70, 130, 50], [120, 110, 100], [250, 250, 255]]
+rgb = np.stack([np.interp(h, stops, [c[k] for c in ramp]) for k in range(3)], -1) * shade[..., None]
+Image.fromarray(np.clip(rgb, 0, 255).astype(np.uint8)).save(sys.argv[1] if len(sys.argv) > 1 else "heightmap.png")

@@ -8,8 +8,8 @@ from PIL import Image
 import inoise
 
 fbm = inoise.Fbm(inoise.Perlin.improved(), 8, 2.0, 0.5)
-# 768 x 512 texels of 1/64 cell: each value the exact mean of the fBm over its texel.
-h, grad = fbm.ifbm_grid_deriv((0.0, 0.0), 1 / 64, (512, 768), dtype=np.float32)
+# 576 x 384 texels of 1/48 cell: each value the exact mean of the fBm over its texel.
+h, grad = fbm.ifbm_grid_deriv((0.0, 0.0), 1 / 48, (384, 576), dtype=np.float32)
 h = (h - h.min()) / np.ptp(h)  # heights in [0, 1]
 shade = np.where(h > 0.45, np.clip(1 + 0.05 * (grad[..., 1] - grad[..., 0]), 0.5, 1.3), 1)  # lit from top left
 stops = [0, 0.45, 0.47, 0.6, 0.78, 1]  # deep and shallow water, sand, grass, rock, snow

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs every `cargo run --example` and `cargo bench` command the README quotes for its
-# figures, so that a renamed flag, example or benchmark fails CI instead of leaving the README
-# wrong. Examples run as quoted, with flags appended that shrink them (a later flag wins) and
+# figures, and builds and runs its C example, so that a renamed flag, example, benchmark or C
+# function fails CI instead of leaving the README wrong. Examples run as quoted, with flags appended that shrink them (a later flag wins) and
 # send their images to a temporary directory; benches run in criterion's `--test` mode (each
 # benchmark once, not timed). Needs the Rust toolchain only. Run from anywhere in the clone.
 set -euo pipefail
@@ -68,3 +68,33 @@ while IFS= read -r cmd; do
   fi
 done <<<"$commands"
 echo "all $count cargo run/bench commands quoted in README.md ran"
+
+# The C section: its example, wrapped in a main, built with the README's two link lines (the
+# static and the shared library) and run. Needs the libraries (crates/inoise-c/ci.sh builds
+# them) and a C compiler.
+if [ -f target/release/libinoise.a ] && [ -f target/release/libinoise.so ] && command -v cc >/dev/null 2>&1; then
+  python3 - "$tmp" <<'EOF'
+import re, sys
+tmp = sys.argv[1]
+text = open("README.md").read()
+section = text[text.index("### From C and C++"):]
+section = section[: section.index("\n#", 1)]
+(example,) = re.findall(r"^```c\n(.*?)^```", section, flags=re.S | re.M)
+with open(f"{tmp}/app.c", "w") as f:
+    f.write("#include <stdio.h>\n#include <inoise.h>\nint main(void) {\n" + example + "return 0;\n}\n")
+shell = re.findall(r"^```sh\n(.*?)^```", section, flags=re.S | re.M)[0]
+links = [l.split("#")[0].strip() for l in shell.splitlines()]
+with open(f"{tmp}/link.sh", "w") as f:
+    for l in links:
+        if l.startswith("cc "):
+            f.write(l.replace("app.c", f"{tmp}/app.c").replace("-o app", f"-o {tmp}/app") + f" -Wall -Wextra -Werror && {tmp}/app\n")
+EOF
+  while IFS= read -r line; do
+    echo "-- ${line%% && *}"
+    out=$(bash -c "$line" </dev/null) || { echo "README's C example failed to build or run"; exit 1; }
+    [[ "$out" =~ ^-?[0-9] ]] || { echo "README's C example printed '$out', not a number"; exit 1; }
+  done <"$tmp/link.sh"
+  echo "README's C example built against both libraries and ran"
+else
+  echo "SKIPPED: README's C example (no target/release/libinoise.{a,so} or no cc; crates/inoise-c/ci.sh builds them)"
+fi

@@ -122,7 +122,8 @@ def _threads(threads) -> int:
             t = len(os.sched_getaffinity(0))
         except AttributeError:
             t = os.cpu_count() or 1
-    return t
+    # More threads than this only split the work finer than it pays.
+    return min(t, 1024)
 
 
 def _output(out, shape: tuple, dt: np.dtype) -> np.ndarray:

@@ -493,6 +493,20 @@ def test_fields_compare_hash_and_pickle():
     assert F.bound(2) == pytest.approx(1.5 * sum(0.5**i for i in range(8)))
 
 
+def test_the_docstring_examples_run():
+    import doctest
+    import importlib
+
+    modules = [inoise]
+    try:
+        modules.append(importlib.import_module("inoise.dask"))  # its docstring builds a lazy array
+    except ImportError:
+        pass
+    for module in modules:
+        result = doctest.testmod(module)
+        assert result.failed == 0 and result.attempted > 0, f"{module.__name__}: {result}"
+
+
 def test_backend_is_one_of_the_names():
     assert inoise.backend() in {"avx512vbmi", "avx2", "neon", "simd128", "scalar"}
 

@@ -26,17 +26,26 @@ def bits(a) -> np.ndarray:
     return a.view(f"u{a.dtype.itemsize}")
 
 
-def assert_same_bits(got, expected, what=""):
+def show(values) -> str:
+    """Values in decimal and as their bits."""
+    a = np.atleast_1d(np.asarray(values))
+    return "[" + ", ".join(f"{float(v)!r} ({hex(int(bits(v)))})" for v in a.ravel()) + "]"
+
+
+def assert_same_bits(got, expected, what="", inputs=None):
+    """Equal bits (NaN matching NaN); on failure, the first differing element and, given the
+    inputs (elements along the result's leading axes), its input, in decimal and hex."""
     got, expected = np.asarray(got), np.asarray(expected)
     assert got.dtype == expected.dtype, f"{what}: dtype {got.dtype}, expected {expected.dtype}"
     assert got.shape == expected.shape, f"{what}: shape {got.shape}, expected {expected.shape}"
     equal = (bits(got) == bits(expected)) | (np.isnan(got) & np.isnan(expected))
     if not equal.all():
-        k = np.argwhere(~equal)[0]
-        g, e = got[tuple(k)], expected[tuple(k)]
+        k = tuple(int(i) for i in np.argwhere(~equal)[0])
+        shown = ""
+        if inputs is not None:
+            shown = ", input " + " / ".join(show(np.asarray(a)[k[: np.ndim(a) - 1] or k]) for a in inputs)
         raise AssertionError(
-            f"{what}: at {tuple(k)} got {float(g)!r} ({hex(int(bits(np.array(g))))}), "
-            f"expected {float(e)!r} ({hex(int(bits(np.array(e))))})"
+            f"{what}: {(~equal).sum()} differ; at {k}{shown}: got {show(got[k])}, expected {show(expected[k])}"
         )
 
 
@@ -96,13 +105,13 @@ def test_empty_arrays():
 
 def test_a_point_box_is_the_point():
     p = RNG.uniform(-50, 50, (100, 3))
-    assert_same_bits(P.inoise(p, p), P.noise(p), "inoise(p, p) vs noise(p)")
+    assert_same_bits(P.inoise(p, p), P.noise(p), "inoise(p, p) vs noise(p)", inputs=[p])
 
 
 def test_a_reversed_box_is_the_box():
     lo = RNG.uniform(-50, 50, (100, 2))
     hi = lo + RNG.uniform(0, 3, (100, 2))
-    assert_same_bits(P.inoise(hi, lo), P.inoise(lo, hi), "reversed box")
+    assert_same_bits(P.inoise(hi, lo), P.inoise(lo, hi), "reversed box", inputs=[lo, hi])
 
 
 # ---- dtypes
@@ -114,7 +123,7 @@ def test_float32_stays_float32_and_is_the_f32_path():
     v32 = P.noise(p32)
     assert v32.dtype == np.float32
     # The f32 path widens exactly and rounds the f64 result once.
-    assert_same_bits(v32, P.noise(p32.astype(np.float64)).astype(np.float32), "f32 vs rounded f64")
+    assert_same_bits(v32, P.noise(p32.astype(np.float64)).astype(np.float32), "f32 vs rounded f64", inputs=[p32])
 
 
 def test_integers_become_float64():
@@ -171,7 +180,7 @@ def test_non_contiguous_and_negative_strides_work():
     }
     for what, arr in cases.items():
         assert not arr.flags.c_contiguous or what == "transposed"
-        assert_same_bits(P.noise(arr), P.noise(np.ascontiguousarray(arr)), what)
+        assert_same_bits(P.noise(arr), P.noise(np.ascontiguousarray(arr)), what, inputs=[arr])
         assert_same_bits(F.ifbm(arr, arr[::-1] + 0.5), F.ifbm(arr.copy(), arr[::-1].copy() + 0.5), what)
 
 
@@ -397,7 +406,7 @@ def test_a_rectangle_footprint_is_its_box_mean():
     corners = np.stack(
         [lo, np.stack([hi[:, 0], lo[:, 1]], -1), hi, np.stack([lo[:, 0], hi[:, 1]], -1)], axis=1
     )
-    assert_same_bits(F.ifbm_footprint(corners), F.ifbm(lo, hi), "rectangle footprint vs ifbm")
+    assert_same_bits(F.ifbm_footprint(corners), F.ifbm(lo, hi), "rectangle footprint vs ifbm", inputs=[lo, hi])
 
 
 def test_float32_footprints_are_the_float64_ones_rounded():
@@ -428,7 +437,8 @@ def test_grid_points_are_origin_plus_step_times_index(dtype):
     j, i = np.meshgrid(np.arange(7), np.arange(9), indexing="ij")
     x = o[0] + s[0] * i.astype(dtype)
     y = o[1] + s[1] * j.astype(dtype)
-    assert_same_bits(got, P.noise(np.stack([x, y], -1)), "noise_grid vs noise at the points")
+    pts = np.stack([x, y], -1)
+    assert_same_bits(got, P.noise(pts), "noise_grid vs noise at the points", inputs=[pts])
     v, g = F.fbm_grid_deriv(origin, step, (7, 9), dtype=dtype)
     assert_same_bits(v, F.fbm(np.stack([x, y], -1)), "fbm_grid_deriv vs fbm")
     assert g.shape == (7, 9, 2)

@@ -1,5 +1,5 @@
 # The compiled module: called by inoise/__init__.py with checked, C-contiguous arrays.
-from typing import Optional
+from typing import Optional, final
 
 import numpy as np
 
@@ -7,6 +7,7 @@ MAX_OCTAVES: int
 MAX_PROBES: int
 DEFAULT_MAX_PROBES: int
 
+@final
 class Field:
     @staticmethod
     def improved() -> Field: ...

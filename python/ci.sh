@@ -2,8 +2,8 @@
 # CI for the Python package (python/): a virtual environment with maturin, numpy, pytest,
 # dask, distributed and zarr; `pip install ./python` (the README's command); the pytest suite
 # (the Rust bits on the binding vector file, the API, the GIL, threads, the Dask seam on a
-# two-process LocalCluster); `maturin build --release` and a check that the wheel is abi3 and
-# works. Prints `SKIPPED: <reason>` for what this machine cannot do. Run from the repository
+# two-process LocalCluster); mypy's stubtest on the type stubs; `maturin build --release` and
+# a check that the wheel is abi3 and works. Prints `SKIPPED: <reason>` for what this machine cannot do. Run from the repository
 # root as `bash python/ci.sh`, after `cargo test --workspace` (which writes the vector file;
 # pytest writes it otherwise).
 set -euo pipefail
@@ -32,12 +32,12 @@ fi
 py="$venv/bin/python"
 "$py" --version
 
-step "pip install maturin numpy pytest dask distributed zarr"
+step "pip install maturin numpy pytest dask distributed zarr mypy"
 if ! "$py" -m pip index versions maturin >/dev/null 2>&1; then
   skip "the Python package: pip cannot reach the package index (PyPI)"
   exit 0
 fi
-"$py" -m pip install -q --disable-pip-version-check "maturin>=1.9.4,<2" numpy pytest "dask[array]" distributed zarr
+"$py" -m pip install -q --disable-pip-version-check "maturin>=1.9.4,<2" numpy pytest "dask[array]" distributed zarr mypy
 
 step "pip install ./python (builds the extension with maturin, release)"
 "$py" -m pip install -q --disable-pip-version-check --force-reinstall --no-deps ./python
@@ -45,6 +45,9 @@ step "pip install ./python (builds the extension with maturin, release)"
 
 step "pytest python/tests (vector file, API, GIL, threads, Dask seam on 2 worker processes)"
 "$py" -m pytest -q -p no:cacheprovider python/tests
+
+step "stubtest: the type stubs (.pyi) agree with the installed package"
+(cd python/target && "../../$py" -m mypy.stubtest inoise --ignore-missing-stub)
 
 step "maturin build --release: one abi3 wheel for CPython >= 3.9"
 rm -rf python/target/wheels

@@ -874,7 +874,9 @@ fn grid_parts<T: Float, const D: usize>(grid: &Grid<T, D>, parts: usize) -> Opti
     if k <= 1 {
         return None;
     }
-    let mut bounds: Vec<usize> = (0..=k).map(|i| (n * i / k) / unit * unit).collect();
+    // `n * i / k` without overflow: below `n`, so it fits a `usize` again.
+    let share = |i: usize| usize::try_from(n as u128 * i as u128 / k as u128).unwrap_or(n);
+    let mut bounds: Vec<usize> = (0..=k).map(|i| share(i) / unit * unit).collect();
     if let Some(b) = bounds.last_mut() {
         *b = n;
     }

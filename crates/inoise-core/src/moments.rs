@@ -11,9 +11,10 @@
 //! many of the box's cells have it, so a box of any size visits at most `P_e + 2` cells per
 //! axis (`P_e` its period).
 
-use crate::fade::Fade;
+use crate::fade::{Fade, slope};
 use crate::float::{Float, widen};
 use crate::grad::grad_of;
+use crate::kernel::lanes::Scalar;
 use crate::lattice::split;
 use crate::period::Period;
 use crate::perlin::Perlin;
@@ -58,44 +59,171 @@ impl Products {
     const ZERO: Self = Self { products: [[0.0; 8]; 8], means: [0.0; 8] };
 }
 
-/// The basis (and with `SLOPES` its derivatives) at `t` in a cell.
-#[inline(always)]
-fn basis<const SLOPES: bool>(fade: Fade, t: f64) -> [f64; 8] {
-    let v = fade.at(t).to_array();
-    let d = if SLOPES { fade.at_slope(t).to_array() } else { [0.0; 4] };
-    [v[0], v[1], v[2], v[3], d[0], d[1], d[2], d[3]]
+/// [`Products`] over `[u0, u1]` (`u0 ≤ u1` in `[0, 1]`) into `out`, from the means of the
+/// products of the monomials `(1, t, f, f·t, f′, f′·t)` of the cell coordinate `t` and the fade
+/// `f` (at the point for `u0 == u1`, else by Gauss–Legendre on the piece, exact for these
+/// polynomials up to rounding, every weight positive): each basis function is a combination of
+/// those monomials (`w_lo = 1 − f`, `ψ_lo = t − f·t`, `ψ_lo′ = 1 − f − f′·t`, …), and so each
+/// product of two is one of their products. The combinations lose no more than an `f64`'s
+/// rounding of their largest term: the box moments' error is absolute, as the contract's.
+fn products<const SLOPES: bool>(fade: Fade, u0: f64, u1: f64, out: &mut Products) {
+    assemble::<SLOPES>(&monomial_means::<SLOPES>(fade, u0, u1), out);
 }
 
-/// [`Products`] over `[u0, u1]` (`u0 ≤ u1` in `[0, 1]`): at the point for `u0 == u1`, else
-/// by Gauss–Legendre on the piece, exact for these polynomials up to rounding (every weight
-/// positive, so no cancellation).
-fn products<const SLOPES: bool>(fade: Fade, u0: f64, u1: f64) -> Products {
-    let n = if SLOPES { 8 } else { 4 };
-    let mut out = Products::ZERO;
-    let mut add = |weight: f64, b: &[f64; 8]| {
-        for (p, &bp) in b.iter().enumerate().take(n) {
-            out.means[p] += weight * bp;
-            // The upper triangle; the lower one is copied below.
-            for (o, &bq) in out.products[p].iter_mut().zip(b).skip(p).take(n - p) {
-                *o += weight * bp * bq;
-            }
-        }
+/// The means over `[u0, u1]` of the products of two of the monomials `(1, t, f, f·t, f′, f′·t)`
+/// (the first four without `SLOPES`), upper triangle.
+// Node and monomial indices into several arrays at once.
+#[allow(clippy::needless_range_loop)]
+fn monomial_means<const SLOPES: bool>(fade: Fade, u0: f64, u1: f64) -> [[f64; 6]; 6] {
+    const fn count(slopes: bool) -> usize {
+        if slopes { 6 } else { 4 }
+    }
+    let n = count(SLOPES);
+    // The monomials at each node (at the point for a zero-width piece), then each mean of a
+    // product summed over the nodes in one go.
+    let mono = |t: f64| {
+        let f = fade.eval(t);
+        let d = if SLOPES { slope(Scalar, fade, t) } else { 0.0 };
+        [1.0, t, f, f * t, d, d * t]
     };
-    if u0 == u1 {
-        add(1.0, &basis::<SLOPES>(fade, u0));
+    let mut v = [[0.0; 6]; 7];
+    let mut w = [0.0; 7];
+    let nodes = if u0 == u1 {
+        (v[0], w[0]) = (mono(u0), 1.0);
+        1
     } else {
         let h = u1 - u0;
-        for (&x, &w) in NODES.iter().zip(&WEIGHTS) {
-            add(w, &basis::<SLOPES>(fade, u0 + h * x));
+        for k in 0..NODES.len() {
+            (v[k], w[k]) = (mono(u0 + h * NODES[k]), WEIGHTS[k]);
+        }
+        NODES.len()
+    };
+    let mut x = [[0.0; 6]; 6];
+    for i in 0..n {
+        let mut wi = [0.0; 7];
+        for k in 0..nodes {
+            wi[k] = w[k] * v[k][i];
+        }
+        for j in i..n {
+            let mut sum = 0.0;
+            for k in 0..nodes {
+                sum += wi[k] * v[k][j];
+            }
+            x[i][j] = sum;
         }
     }
-    for p in 0..n {
+    x
+}
+
+/// The basis products and means from the monomials' (see [`products`]).
+// Written out from the basis in monomials: each entry a short signed sum.
+#[allow(clippy::needless_range_loop)]
+fn assemble<const SLOPES: bool>(x: &[[f64; 6]; 6], out: &mut Products) {
+    let (b, m) = (&mut out.products, &mut out.means);
+    if SLOPES {
+        b[0][0] = x[0][0] - 2.0 * x[0][2] + x[2][2];
+        b[0][1] = x[0][2] - x[2][2];
+        b[0][2] = x[0][1] - x[0][3] - x[1][2] + x[2][3];
+        b[0][3] = -x[0][2] + x[0][3] + x[2][2] - x[2][3];
+        b[0][4] = -x[0][4] + x[2][4];
+        b[0][5] = x[0][4] - x[2][4];
+        b[0][6] = x[0][0] - 2.0 * x[0][2] - x[0][5] + x[2][2] + x[2][5];
+        b[0][7] = x[0][2] - x[0][4] + x[0][5] - x[2][2] + x[2][4] - x[2][5];
+        b[1][1] = x[2][2];
+        b[1][2] = x[1][2] - x[2][3];
+        b[1][3] = -x[2][2] + x[2][3];
+        b[1][4] = -x[2][4];
+        b[1][5] = x[2][4];
+        b[1][6] = x[0][2] - x[2][2] - x[2][5];
+        b[1][7] = x[2][2] - x[2][4] + x[2][5];
+        b[2][2] = x[1][1] - 2.0 * x[1][3] + x[3][3];
+        b[2][3] = -x[1][2] + x[1][3] + x[2][3] - x[3][3];
+        b[2][4] = -x[1][4] + x[3][4];
+        b[2][5] = x[1][4] - x[3][4];
+        b[2][6] = x[0][1] - x[0][3] - x[1][2] - x[1][5] + x[2][3] + x[3][5];
+        b[2][7] = x[1][2] - x[1][4] + x[1][5] - x[2][3] + x[3][4] - x[3][5];
+        b[3][3] = x[2][2] - 2.0 * x[2][3] + x[3][3];
+        b[3][4] = x[2][4] - x[3][4];
+        b[3][5] = -x[2][4] + x[3][4];
+        b[3][6] = -x[0][2] + x[0][3] + x[2][2] - x[2][3] + x[2][5] - x[3][5];
+        b[3][7] = -x[2][2] + x[2][3] + x[2][4] - x[2][5] - x[3][4] + x[3][5];
+        b[4][4] = x[4][4];
+        b[4][5] = -x[4][4];
+        b[4][6] = -x[0][4] + x[2][4] + x[4][5];
+        b[4][7] = -x[2][4] + x[4][4] - x[4][5];
+        b[5][5] = x[4][4];
+        b[5][6] = x[0][4] - x[2][4] - x[4][5];
+        b[5][7] = x[2][4] - x[4][4] + x[4][5];
+        b[6][6] = x[0][0] - 2.0 * x[0][2] - 2.0 * x[0][5] + x[2][2] + 2.0 * x[2][5] + x[5][5];
+        b[6][7] = x[0][2] - x[0][4] + x[0][5] - x[2][2] + x[2][4] - 2.0 * x[2][5] + x[4][5] - x[5][5];
+        b[7][7] = x[2][2] - 2.0 * x[2][4] + 2.0 * x[2][5] + x[4][4] - 2.0 * x[4][5] + x[5][5];
+        m[0] = x[0][0] - x[0][2];
+        m[1] = x[0][2];
+        m[2] = x[0][1] - x[0][3];
+        m[3] = -x[0][2] + x[0][3];
+        m[4] = -x[0][4];
+        m[5] = x[0][4];
+        m[6] = x[0][0] - x[0][2] - x[0][5];
+        m[7] = x[0][2] - x[0][4] + x[0][5];
+    } else {
+        b[0][0] = x[0][0] - 2.0 * x[0][2] + x[2][2];
+        b[0][1] = x[0][2] - x[2][2];
+        b[0][2] = x[0][1] - x[0][3] - x[1][2] + x[2][3];
+        b[0][3] = -x[0][2] + x[0][3] + x[2][2] - x[2][3];
+        b[1][1] = x[2][2];
+        b[1][2] = x[1][2] - x[2][3];
+        b[1][3] = -x[2][2] + x[2][3];
+        b[2][2] = x[1][1] - 2.0 * x[1][3] + x[3][3];
+        b[2][3] = -x[1][2] + x[1][3] + x[2][3] - x[3][3];
+        b[3][3] = x[2][2] - 2.0 * x[2][3] + x[3][3];
+        m[0] = x[0][0] - x[0][2];
+        m[1] = x[0][2];
+        m[2] = x[0][1] - x[0][3];
+        m[3] = -x[0][2] + x[0][3];
+    }
+    let k = if SLOPES { 8 } else { 4 };
+    for p in 0..k {
         for q in 0..p {
-            out.products[p][q] = out.products[q][p];
+            b[p][q] = b[q][p];
         }
+    }
+}
+
+/// [`basis`] with slopes, in a form constants can use: the same polynomials.
+const fn basis_const(quintic: bool, t: f64) -> [f64; 8] {
+    let (f, d) = if quintic {
+        let u = t * (t - 1.0);
+        (t * t * t * (t * (t * 6.0 - 15.0) + 10.0), 30.0 * u * u)
+    } else {
+        (t * t * (3.0 - 2.0 * t), 6.0 * t * (1.0 - t))
+    };
+    [1.0 - f, f, t * (1.0 - f), (t - 1.0) * f, -d, d, 1.0 - f - t * d, f + (t - 1.0) * d]
+}
+
+/// [`products`] over a whole cell, with slopes, computed once at compile time.
+const fn whole_cell(quintic: bool) -> Products {
+    let mut out = Products::ZERO;
+    let mut k = 0;
+    while k < NODES.len() {
+        let b = basis_const(quintic, NODES[k]);
+        let w = WEIGHTS[k];
+        let mut p = 0;
+        while p < 8 {
+            out.means[p] += w * b[p];
+            let mut q = 0;
+            while q < 8 {
+                out.products[p][q] += w * b[p] * b[q];
+                q += 1;
+            }
+            p += 1;
+        }
+        k += 1;
     }
     out
 }
+
+/// [`whole_cell`] of the quintic and the cubic fade.
+const WHOLE: [Products; 2] = [whole_cell(true), whole_cell(false)];
 
 /// A run of consecutive residues along an axis, each cell of it weighing `weight` (its share
 /// of the box's width, times how many of the box's cells have that residue), all with the
@@ -117,36 +245,46 @@ impl Segment {
 struct Axis {
     period: Period,
     segments: [Segment; 4],
-    tables: [Products; 3],
+    /// The tables of whole cells (`table` 0) and of the partial cells (1 and 2).
+    whole: &'static Products,
+    partial: [Option<Products>; 2],
 }
 
 impl Axis {
-    /// The cells of `[lo, hi]` (finite, `lo ≤ hi`) along an axis of period `period`.
-    fn new<const SLOPES: bool>(fade: Fade, period: Period, lo: f64, hi: f64) -> Self {
+    const EMPTY: Self = Self {
+        period: Period::PLAIN,
+        segments: [Segment::EMPTY; 4],
+        whole: &WHOLE[0],
+        partial: [None, None],
+    };
+
+    /// The cells of `[lo, hi]` (finite, `lo ≤ hi`) along an axis of period `period`, into
+    /// `self` (fresh from [`Axis::EMPTY`]).
+    fn fill<const SLOPES: bool>(&mut self, fade: Fade, period: Period, lo: f64, hi: f64) {
         let residue = |s: &crate::lattice::Split| {
             if period == Period::PLAIN { s.residue } else { period.residue(s.cell) }
         };
         let (a, b) = (split(lo), split(hi));
-        let mut axis = Self { period, segments: [Segment::EMPTY; 4], tables: [Products::ZERO; 3] };
+        self.period = period;
+        self.whole = &WHOLE[usize::from(fade == Fade::Cubic)];
         if a.cell == b.cell {
             // One piece, or one point.
-            axis.tables[1] = products::<SLOPES>(fade, a.t, b.t);
-            axis.segments[0] = Segment { start: residue(&a), len: 1, weight: 1.0, table: 1 };
-            return axis;
+            products::<SLOPES>(fade, a.t, b.t, self.partial[0].insert(Products::ZERO));
+            self.segments[0] = Segment { start: residue(&a), len: 1, weight: 1.0, table: 1 };
+            return;
         }
         let width = hi - lo;
         let (ra, rb) = (residue(&a), residue(&b));
-        axis.tables[0] = products::<SLOPES>(fade, 0.0, 1.0);
         let first = if a.t == 0.0 {
             0
         } else {
-            axis.tables[1] = products::<SLOPES>(fade, a.t, 1.0);
+            products::<SLOPES>(fade, a.t, 1.0, self.partial[0].insert(Products::ZERO));
             1
         };
-        axis.segments[0] = Segment { start: ra, len: 1, weight: (1.0 - a.t) / width, table: first };
+        self.segments[0] = Segment { start: ra, len: 1, weight: (1.0 - a.t) / width, table: first };
         if b.t > 0.0 {
-            axis.tables[2] = products::<SLOPES>(fade, 0.0, b.t);
-            axis.segments[1] = Segment { start: rb, len: 1, weight: b.t / width, table: 2 };
+            products::<SLOPES>(fade, 0.0, b.t, self.partial[1].insert(Products::ZERO));
+            self.segments[1] = Segment { start: rb, len: 1, weight: b.t / width, table: 2 };
         }
         // The whole cells between: `q` full periods and `m` residues more, from the one above
         // `a`'s cell. `b.cell − a.cell − 1` is an integer-valued float (any magnitude).
@@ -157,20 +295,24 @@ impl Axis {
             let q = (count - f64::from(m)) / f64::from(p);
             let first = period.add(ra, 1);
             if m > 0 {
-                axis.segments[2] = Segment { start: first, len: m, weight: (q + 1.0) / width, table: 0 };
+                self.segments[2] = Segment { start: first, len: m, weight: (q + 1.0) / width, table: 0 };
             }
             if q > 0.0 {
                 let rest = period.add(first, m);
-                axis.segments[3] = Segment { start: rest, len: p - m, weight: q / width, table: 0 };
+                self.segments[3] = Segment { start: rest, len: p - m, weight: q / width, table: 0 };
             }
         }
-        axis
     }
 
     /// Every cell with a weight: its residue, weight and table.
     fn cells(&self) -> impl Iterator<Item = (u8, f64, &Products)> + '_ {
         self.segments.iter().filter(|s| s.len > 0 && s.weight != 0.0).flat_map(move |s| {
-            let table = &self.tables[usize::from(s.table)];
+            let table = match s.table {
+                0 => self.whole,
+                // A segment names a partial table only once `fill` has made it.
+                1 => self.partial[0].as_ref().unwrap_or(self.whole),
+                _ => self.partial[1].as_ref().unwrap_or(self.whole),
+            };
             (0..s.len).map(move |i| (self.period.add(s.start, i), s.weight, table))
         })
     }
@@ -185,8 +327,8 @@ const fn size<const D: usize>() -> usize {
 /// table applied along its axis of `C` (axis 0 the most significant index digit), then the
 /// dot product with `C`.
 #[inline(always)]
-fn quadratic<const D: usize>(
-    c: &[f64; 256],
+fn quadratic<const D: usize, const N: usize>(
+    c: &[f64; N],
     tables: [&Products; D],
     rows: [usize; D],
     cols: [usize; D],
@@ -217,7 +359,7 @@ fn quadratic<const D: usize>(
 /// `Σ_P C[P] Π_e means_e[P_e + offset_e]`: the integral of a product of per-axis factors,
 /// each the mean of the basis (offset 0) or of its derivative (offset 4).
 #[inline(always)]
-fn linear<const D: usize>(c: &[f64; 256], tables: [&Products; D], offsets: [usize; D]) -> f64 {
+fn linear<const D: usize, const N: usize>(c: &[f64; N], tables: [&Products; D], offsets: [usize; D]) -> f64 {
     let mut sum = 0.0;
     for (index, &ci) in c.iter().enumerate().take(size::<D>()) {
         if ci == 0.0 {
@@ -237,19 +379,19 @@ fn linear<const D: usize>(c: &[f64; 256], tables: [&Products; D], offsets: [usiz
 /// `∫ n²` in `out[0]`; with `SLOPES`, `∫ ∇n` in `out[..D]` and then the upper triangle of
 /// `∫ ∇n ∇nᵀ`, row by row.
 #[inline(always)]
-fn cell_moments<const D: usize, const SLOPES: bool>(
-    c: &[f64; 256],
+fn cell_moments<const D: usize, const N: usize, const SLOPES: bool>(
+    c: &[f64; N],
     tables: [&Products; D],
     out: &mut [f64; 14],
 ) {
     if !SLOPES {
-        out[0] = quadratic::<D>(c, tables, [0; D], [0; D]);
+        out[0] = quadratic::<D, N>(c, tables, [0; D], [0; D]);
         return;
     }
     for a in 0..D {
         let mut offsets = [0; D];
         offsets[a] = 4;
-        out[a] = linear::<D>(c, tables, offsets);
+        out[a] = linear::<D, N>(c, tables, offsets);
     }
     let mut k = D;
     for a in 0..D {
@@ -257,7 +399,7 @@ fn cell_moments<const D: usize, const SLOPES: bool>(
             let (mut rows, mut cols) = ([0; D], [0; D]);
             rows[a] = 4;
             cols[b] = 4;
-            out[k] = quadratic::<D>(c, tables, rows, cols);
+            out[k] = quadratic::<D, N>(c, tables, rows, cols);
             k += 1;
         }
     }
@@ -267,8 +409,12 @@ fn cell_moments<const D: usize, const SLOPES: bool>(
 /// (axis `e` up where bit `D − 1 − e` is set) and gradient component `k`, `g_k` at the index
 /// whose digit is `2 + up` on axis `k` (`ψ`) and `up` elsewhere (`w`).
 #[inline(always)]
-fn coefficients<const D: usize>(perm: &[u8; 256], periods: &[Period; D], low: [u8; D]) -> [f64; 256] {
-    let mut c = [0.0; 256];
+fn coefficients<const D: usize, const N: usize>(
+    perm: &[u8; 256],
+    periods: &[Period; D],
+    low: [u8; D],
+) -> [f64; N] {
+    let mut c = [0.0; N];
     for corner in 0..(1usize << D) {
         let up = |e: usize| (corner >> (D - 1 - e)) & 1;
         let mut hash = 0u8;
@@ -290,23 +436,84 @@ fn coefficients<const D: usize>(perm: &[u8; 256], periods: &[Period; D], low: [u
     c
 }
 
+/// [`cell_moments`] with slopes in 2D, for the cell whose corners' gradients are `g` (corner
+/// `2·δx + δy`): the same sums, taking the coefficient matrix's zeros out (each row of
+/// `C[px][py]` has two: a `w` row holds `g_y` under `ψ`, a `ψ` row `g_x` under `w`).
+#[inline(always)]
+fn cell_slopes2(g: [[f64; 2]; 4], tx: &Products, ty: &Products, out: &mut [f64; 14]) {
+    // Row p of C: its two nonzero columns and their values.
+    let rows: [([usize; 2], [f64; 2]); 4] = [
+        ([2, 3], [g[0][1], g[1][1]]),
+        ([2, 3], [g[2][1], g[3][1]]),
+        ([0, 1], [g[0][0], g[1][0]]),
+        ([0, 1], [g[2][0], g[3][0]]),
+    ];
+    // `Σ C[p][q] C[r][s] X[p][r] Y[q][s]` with X from `tx` at offsets (rx, cx), Y from `ty`.
+    let form = |rx: usize, cx: usize, ry: usize, cy: usize| {
+        // K = C Y
+        let mut k = [[0.0; 4]; 4];
+        for (kp, (cols, vals)) in k.iter_mut().zip(&rows) {
+            for (s, ks) in kp.iter_mut().enumerate() {
+                *ks =
+                    vals[0] * ty.products[ry + cols[0]][cy + s] + vals[1] * ty.products[ry + cols[1]][cy + s];
+            }
+        }
+        let mut sum = 0.0;
+        for (p, kp) in k.iter().enumerate() {
+            for (r, (cols, vals)) in rows.iter().enumerate() {
+                sum += tx.products[rx + p][cx + r] * (kp[cols[0]] * vals[0] + kp[cols[1]] * vals[1]);
+            }
+        }
+        sum
+    };
+    // ∫ ∂x n and ∫ ∂y n: C against the means, the derivative's on the differentiated axis.
+    let mut dx = 0.0;
+    let mut dy = 0.0;
+    for (p, (cols, vals)) in rows.iter().enumerate() {
+        for (&q, &v) in cols.iter().zip(vals) {
+            dx += v * tx.means[4 + p] * ty.means[q];
+            dy += v * tx.means[p] * ty.means[4 + q];
+        }
+    }
+    out[0] = dx;
+    out[1] = dy;
+    out[2] = form(4, 4, 0, 0);
+    out[3] = form(4, 0, 0, 4);
+    out[4] = form(0, 0, 4, 4);
+}
+
 /// The box moments in `f64`, as [`cell_moments`] lays them out, but means over the box. NaN
 /// everywhere if a coordinate is not finite.
-fn box_moments<const D: usize, const SLOPES: bool>(perlin: &Perlin, lo: [f64; D], hi: [f64; D]) -> [f64; 14] {
-    const { assert!(D >= 1 && D <= 4, "dimensions are 1 to 4") };
+fn box_moments<const D: usize, const N: usize, const SLOPES: bool>(
+    perlin: &Perlin,
+    lo: [f64; D],
+    hi: [f64; D],
+) -> [f64; 14] {
+    const { assert!(D >= 1 && D <= 4 && N == size::<D>(), "dimensions are 1 to 4, N = 4^D") };
     if lo.iter().chain(&hi).any(|x| !x.is_finite()) {
         return [f64::NAN; 14];
     }
     let periods = Period::of::<D>(perlin.period());
-    let axes: [Axis; D] = core::array::from_fn(|e| {
+    let mut axes = [Axis::EMPTY; D];
+    for (e, axis) in axes.iter_mut().enumerate() {
         let (a, b) = if lo[e] <= hi[e] { (lo[e], hi[e]) } else { (hi[e], lo[e]) };
-        Axis::new::<SLOPES>(perlin.fade(), periods[e], a, b)
-    });
+        axis.fill::<SLOPES>(perlin.fade(), periods[e], a, b);
+    }
     let mut total = [0.0; 14];
     let mut cell = [0.0; 14];
+    let perm = perlin.permutation();
     let mut visit = |low: [u8; D], weight: f64, tables: [&Products; D]| {
-        let c = coefficients::<D>(perlin.permutation(), &periods, low);
-        cell_moments::<D, SLOPES>(&c, tables, &mut cell);
+        if let (true, [rx, ry], [tx, ty]) = (D == 2 && SLOPES, low.as_slice(), tables.as_slice()) {
+            let (px, py) = (periods[0], periods[1 % D]);
+            let h = [perm[usize::from(*rx)], perm[usize::from(px.add(*rx, 1))]];
+            let y = [*ry, py.add(*ry, 1)];
+            let g = [0, 1, 2, 3]
+                .map(|c: usize| grad_of::<2>(perm[usize::from(h[c >> 1].wrapping_add(y[c & 1]))]));
+            cell_slopes2(g, tx, ty, &mut cell);
+        } else {
+            let c = coefficients::<D, N>(perm, &periods, low);
+            cell_moments::<D, N, SLOPES>(&c, tables, &mut cell);
+        }
         for (t, v) in total.iter_mut().zip(&cell) {
             *t += weight * v;
         }
@@ -336,15 +543,28 @@ fn for_each_cell<const D: usize>(axes: &[Axis; D], visit: &mut impl FnMut([u8; D
             walk(axes, e + 1, low, weight * w, tables, visit);
         }
     }
-    let zero = &axes[0].tables[0];
-    let mut tables = [zero; D];
+    let mut tables = [&WHOLE[0]; D];
     walk(axes, 0, &mut [0; D], 1.0, &mut tables, visit);
+}
+
+/// [`box_moments`] with its coefficient tensor's size, `4^D`, chosen for `D` (a match on a
+/// constant: only the arm of `D` is kept).
+fn moments_of<const D: usize, const SLOPES: bool>(perlin: &Perlin, lo: [f64; D], hi: [f64; D]) -> [f64; 14] {
+    fn to<const D: usize, const E: usize>(x: [f64; D]) -> [f64; E] {
+        core::array::from_fn(|e| x.get(e).copied().unwrap_or(0.0))
+    }
+    match D {
+        1 => box_moments::<1, 4, SLOPES>(perlin, to(lo), to(hi)),
+        2 => box_moments::<2, 16, SLOPES>(perlin, to(lo), to(hi)),
+        3 => box_moments::<3, 64, SLOPES>(perlin, to(lo), to(hi)),
+        _ => box_moments::<4, 256, SLOPES>(perlin, to(lo), to(hi)),
+    }
 }
 
 impl Perlin {
     /// The mean of `n²` over the box `[lo, hi]` in `f64`.
     pub(crate) fn second_moment_any<const D: usize>(&self, lo: [f64; D], hi: [f64; D]) -> f64 {
-        box_moments::<D, false>(self, lo, hi)[0]
+        moments_of::<D, false>(self, lo, hi)[0]
     }
 
     /// The mean gradient and the mean of `∇n ∇nᵀ` over the box `[lo, hi]` in `f64`, the latter
@@ -354,7 +574,7 @@ impl Perlin {
         lo: [f64; D],
         hi: [f64; D],
     ) -> ([f64; D], [[f64; D]; D]) {
-        let m = box_moments::<D, true>(self, lo, hi);
+        let m = moments_of::<D, true>(self, lo, hi);
         let mean = core::array::from_fn(|a| m.get(a).copied().unwrap_or(f64::NAN));
         // `m[D..]` is the upper triangle row by row: entry `(a, b)`, `a ≤ b`, is at
         // `D + a·D − a(a−1)/2 + (b − a)`.

@@ -1,4 +1,5 @@
-//! Cost of one box against its size, 1D–4D, and `inoise2` against supersampling.
+//! Cost of one box against its size, 1D–4D, the second moments' (`moments_2d`, `moments_3d`),
+//! and `inoise2` against supersampling.
 //!
 //! Each size cycles through 256 pre-generated boxes of that many cells per axis at random
 //! positions. Run: `cargo bench -p inoise-bench --bench scaling`.
@@ -90,6 +91,45 @@ fn scaling(c: &mut Criterion) {
     seeded_dim!(3, "scaling_3d_seeded", inoise3).finish();
 }
 
+/// The second moments of one box against its size: `inoise2_second_moment`,
+/// `inoise2_slope_stats` and `inoise3_second_moment`, from inside a cell to whole periods
+/// (3D up to 64 cells: its cost grows with the volume below the period).
+fn moments(c: &mut Criterion) {
+    let n = Perlin::improved();
+    let mut g = c.benchmark_group("moments_2d");
+    for cells in [0.3, 1.0, 4.0, 16.0, 64.0, 256.0, 1024.0] {
+        let bs = boxes::<2>(21, cells);
+        g.bench_function(BenchmarkId::new("second_moment", cells), |b| {
+            let mut i = 0;
+            b.iter(|| {
+                i = (i + 1) % BOXES;
+                n.inoise2_second_moment::<f64>(black_box(bs[i].0), black_box(bs[i].1))
+            })
+        });
+        g.bench_function(BenchmarkId::new("slope_stats", cells), |b| {
+            let mut i = 0;
+            b.iter(|| {
+                i = (i + 1) % BOXES;
+                n.inoise2_slope_stats::<f64>(black_box(bs[i].0), black_box(bs[i].1))
+            })
+        });
+    }
+    g.finish();
+    let mut g = c.benchmark_group("moments_3d");
+    g.sample_size(10);
+    for cells in [0.3, 1.0, 4.0, 16.0, 64.0] {
+        let bs = boxes::<3>(23, cells);
+        g.bench_function(BenchmarkId::new("second_moment", cells), |b| {
+            let mut i = 0;
+            b.iter(|| {
+                i = (i + 1) % BOXES;
+                n.inoise3_second_moment::<f64>(black_box(bs[i].0), black_box(bs[i].1))
+            })
+        });
+    }
+    g.finish();
+}
+
 /// `inoise2` over a 4×4-cell box against the mean of k×k point samples at cell-stratified
 /// jittered positions, with the smallest k whose error stays within 1e-3 on every box here
 /// (found by increasing k; printed once).
@@ -140,5 +180,5 @@ fn versus_supersampling(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, scaling, versus_supersampling);
+criterion_group!(benches, scaling, moments, versus_supersampling);
 criterion_main!(benches);

@@ -6,8 +6,9 @@ means, which none of them has.
 
     python bench.py [--rounds 15] [--json]
 
-Inputs are random and generated before any timing; each round times every case once, the
-cases alternating (Python, then Rust, then the next case); the table gives medians. The other
+Inputs are random and generated before any timing; each round times every case once after an
+untimed call, Python and Rust alternating (every other round in reverse order, Rust first);
+the table gives medians. The other
 packages run single-threaded, as inoise does unless told otherwise.
 """
 
@@ -212,13 +213,22 @@ def main() -> None:
         c.run()
         if c.rust:
             c.rust()
-    for _ in range(args.rounds):
-        for c in cases:
-            if c.warm:
-                c.run()
-            c.times.append(timed(c.run))
-            if c.rust:
-                c.rust_times.append(c.rust())
+    def python_side(c):
+        if c.warm:
+            c.run()
+        c.times.append(timed(c.run))
+
+    def rust_side(c):
+        if c.rust:
+            c.rust_times.append(c.rust())
+
+    for r in range(args.rounds):
+        # Every other round the cases run in reverse order, Rust before Python: neither side
+        # always follows the same call.
+        forward = r % 2 == 0
+        for c in cases if forward else cases[::-1]:
+            for side in (python_side, rust_side) if forward else (rust_side, python_side):
+                side(c)
 
     print(f"CPU: {cpu_name()} ({inoise.backend()}), Python {platform.python_version()}, numpy {np.__version__}; "
           f"medians of {args.rounds} rounds")

@@ -1,7 +1,7 @@
 //! Figure 2, filtered bump mapping: the receding plane of Figure 1 as a height field
 //! `h = AMPLITUDE · fbm(u, v)`, lit by one distant light (Lambert, `max(0, n·l)`): normals from
 //! the point gradient at each pixel center (top left); shading from the slopes' mean and
-//! covariance over each pixel's footprint, `BumpFilter::lambert` (top right); 4×4 supersampled
+//! covariance over each pixel's footprint, `FbmFilter::lambert` (top right); 4×4 supersampled
 //! shading with point normals (bottom left); and a dense supersampled ground truth (bottom
 //! right). Also renders, without showing it, the shading of the footprint's mean normal
 //! (`ifbm2_footprint_deriv`). Prints each method's RMSE against the truth and its render time
@@ -15,7 +15,7 @@
 #[path = "../figure1/render.rs"]
 mod render;
 
-use inoise::BumpFilter;
+use inoise::FbmFilter;
 use render::{Image, Scene, rmse, write_grid};
 use std::path::PathBuf;
 use std::time::Instant;
@@ -45,7 +45,7 @@ fn parse() -> Result<Args, String> {
         truth: 24,
         yaw: 0.0,
         probes: render::DEFAULT_PROBES,
-        far: BumpFilter::DEFAULT_FAR_CELLS,
+        far: FbmFilter::DEFAULT_FAR_CELLS,
         repeat: 3,
         json: false,
     };
@@ -72,7 +72,7 @@ fn parse() -> Result<Args, String> {
                 return Err("usage: bump [--width W] [--height H] [--out PNG] [--truth N] [--yaw DEGREES] \
                             [--probes 1..64] [--far CELLS] [--repeat N] [--json]\n\
                             Renders Figure 2 (filtered bump mapping) and prints RMSE and times; --far is \
-                            BumpFilter's threshold for stationary octaves."
+                            FbmFilter's threshold for stationary octaves."
                     .into());
             }
             other => return Err(format!("unknown flag {other} (try --help)")),
@@ -169,8 +169,8 @@ fn filtered(scene: &Scene) -> Vec<f64> {
 }
 
 /// Shading from the slopes' mean and covariance over each pixel's footprint
-/// (`BumpFilter::lambert`); pixels whose center misses the plane see the flat far field.
-fn moments(scene: &Scene, filter: &BumpFilter) -> Vec<f64> {
+/// (`FbmFilter::lambert`); pixels whose center misses the plane see the flat far field.
+fn moments(scene: &Scene, filter: &FbmFilter) -> Vec<f64> {
     let mut shades = vec![flat(); scene.width * scene.height];
     for (y, row) in shades.chunks_mut(scene.width).enumerate() {
         let (columns, footprints) = scene.row_footprints(y);
@@ -213,7 +213,7 @@ fn run() -> Result<(), String> {
     let scene = Scene::with_yaw(args.width, args.height, args.yaw)
         .with_max_probes(args.probes)
         .map_err(|e| format!("--probes: {e}"))?;
-    let filter = BumpFilter::new(*scene.fbm()).with_far_cells(args.far).map_err(|e| format!("--far: {e}"))?;
+    let filter = FbmFilter::new(*scene.fbm()).with_far_cells(args.far).map_err(|e| format!("--far: {e}"))?;
     let all = 0..scene.height;
     let [(point, point_ms), (mom, moments_ms), (mean, mean_ms), (ss4, ss4_ms)] = timed_rounds(
         args.repeat,

@@ -308,8 +308,8 @@ fn fbm_slopes_over_footprints_against_quadrature() {
     // mean is exact and the covariance exact but for the octaves' cross-covariances, which
     // are modelled; with the default threshold the far octaves are stationary too.
     let f = inoise::Fbm::new(Perlin::improved(), 8, 2.0, 0.5).unwrap();
-    let exact = inoise::BumpFilter::new(f).with_far_cells(1e300).unwrap();
-    let default = inoise::BumpFilter::new(f);
+    let exact = inoise::FbmFilter::new(f).with_far_cells(1e300).unwrap();
+    let default = inoise::FbmFilter::new(f);
     let mut r = uniform(9);
     let (mut worst_exact, mut worst_default): (f64, f64) = (0.0, 0.0);
     for size in [0.003, 0.01, 0.03, 0.1, 0.3, 1.0] {
@@ -395,4 +395,139 @@ fn lambert_from_slope_stats() {
         inoise::SlopeStats { mean: [f64::NAN, 0.0], covariance: [[0.0; 2]; 2] }.lambert(1.0, light).is_nan()
     );
     assert!(inoise::SlopeStats::<2>::FLAT.lambert(1.0, [0.0; 3]).is_nan());
+}
+
+/// `E[f(X)]` for `X` normal by a dense midpoint rule over ±10 standard deviations.
+fn gaussian_mean(mean: f64, var: f64, f: impl Fn(f64) -> f64) -> f64 {
+    let s = var.sqrt();
+    let k = 200_000;
+    let h = 20.0 / k as f64;
+    let mut acc = 0.0;
+    for i in 0..k {
+        let z = -10.0 + h * (i as f64 + 0.5);
+        acc += h * (-0.5 * z * z).exp() / (2.0 * std::f64::consts::PI).sqrt() * f(mean + s * z);
+    }
+    acc
+}
+
+#[test]
+fn value_stats_functions_are_the_gaussian_expectations() {
+    let ramp = [(-0.6, 0.1), (-0.1, 0.3), (0.1, 0.3), (0.45, 0.95), (0.45, 0.2), (0.8, 0.6)];
+    let curve = |x: f64| {
+        if x <= ramp[0].0 {
+            return ramp[0].1;
+        }
+        for w in ramp.windows(2) {
+            if x <= w[1].0 && w[1].0 > w[0].0 {
+                return w[0].1 + (w[1].1 - w[0].1) * (x - w[0].0) / (w[1].0 - w[0].0);
+            }
+        }
+        ramp[ramp.len() - 1].1
+    };
+    for (mean, var) in [(0.0, 0.04), (0.3, 0.01), (-0.7, 0.2), (0.45, 1e-6), (2.0, 5.0)] {
+        let v = inoise::ValueStats { mean, variance: var };
+        let abs = gaussian_mean(mean, var, f64::abs);
+        assert!((v.abs() - abs).abs() < 1e-9, "abs {mean} {var}: {} vs {abs}", v.abs());
+        let sin = gaussian_mean(mean, var, |x| (0.7 + x).sin());
+        assert!((v.sin(0.7) - sin).abs() < 1e-9, "sin {mean} {var}");
+        let r = gaussian_mean(mean, var, curve);
+        // The midpoint rule meets the curve's jump at 0.45 with an error of its step.
+        assert!((v.ramp(&ramp) - r).abs() < 1e-5, "ramp {mean} {var}: {} vs {r}", v.ramp(&ramp));
+    }
+    let point = inoise::ValueStats { mean: 0.3, variance: 0.0 };
+    assert_eq!(point.ramp(&ramp), curve(0.3));
+    assert!(point.ramp(&[]).is_nan() && point.ramp(&[(1.0, 0.0), (0.0, 1.0)]).is_nan());
+    assert!(inoise::ValueStats { mean: f64::NAN, variance: 0.1 }.abs().is_nan());
+}
+
+/// The fBm's mean, variance and turbulence `Σ aᵢ|nᵢ|` over a box by quadrature split at every
+/// octave's lattice lines (exact for the mean and variance; for `|n|` converged, with 4 × 4
+/// sub-pieces per piece, to well below the model's error).
+fn fbm_value_reference(f: &inoise::Fbm, lo: [f64; 2], hi: [f64; 2]) -> (f64, f64, f64) {
+    let nodes = |e: usize, split: usize| {
+        let mut cuts = vec![lo[e], hi[e]];
+        for o in f.octaves() {
+            let s = o.shift::<2>()[e];
+            let (a, b) = (lo[e] * o.frequency + s, hi[e] * o.frequency + s);
+            let mut k = a.floor() + 1.0;
+            while k < b {
+                cuts.push((k - s) / o.frequency);
+                k += 1.0;
+            }
+        }
+        cuts.sort_by(f64::total_cmp);
+        let width = hi[e] - lo[e];
+        let mut out = Vec::new();
+        for w in cuts.windows(2) {
+            let h = (w[1] - w[0]) / split as f64;
+            for i in 0..split {
+                let a = w[0] + h * i as f64;
+                for (x, wt) in inoise_props::reference::GL7 {
+                    out.push((a + 0.5 * h * (1.0 + x), 0.5 * wt * h / width));
+                }
+            }
+        }
+        out
+    };
+    let (nx, ny) = (nodes(0, 4), nodes(1, 4));
+    let octaves: Vec<_> = f.octaves().map(|o| (o, f.octave_noise(&o))).collect();
+    let (mut mean, mut second, mut turb) = (0.0, 0.0, 0.0);
+    for &(x, wx) in &nx {
+        for &(y, wy) in &ny {
+            let w = wx * wy;
+            let v = f.fbm2([x, y]);
+            mean += w * v;
+            second += w * v * v;
+            turb += w * octaves
+                .iter()
+                .map(|(o, n)| o.amplitude * n.noise2::<f64>(o.apply([x, y])).abs())
+                .sum::<f64>();
+        }
+    }
+    (mean, second - mean * mean, turb)
+}
+
+#[test]
+fn fbm_values_and_turbulence_over_footprints_against_quadrature() {
+    let f = inoise::Fbm::new(Perlin::improved(), 6, 2.0, 0.5).unwrap();
+    let filter = inoise::FbmFilter::new(f);
+    let exact = filter.with_far_cells(1e300).unwrap();
+    let mut r = uniform(31);
+    let (mut worst_var, mut worst_turb): (f64, f64) = (0.0, 0.0);
+    for size in [0.01, 0.03, 0.1, 0.3, 1.0] {
+        for _ in 0..3 {
+            let lo = [100.0 * r(), 100.0 * r()];
+            let hi = [lo[0] + size * (0.5 + r()), lo[1] + size * (0.5 + r())];
+            let fp = inoise::Footprint::from_corners([lo, [hi[0], lo[1]], hi, [lo[0], hi[1]]]);
+            let (mean, var, turb) = fbm_value_reference(&f, lo, hi);
+            // With no octave stationary the mean is the exact box mean.
+            let m = exact.values(&fp).mean;
+            assert!((m - mean).abs() <= 1e-10, "mean {m:e} vs {mean:e}: {} .. {}", show(lo), show(hi));
+            let v = filter.values(&fp);
+            worst_var = worst_var.max((v.variance - var).abs() / var);
+            worst_turb = worst_turb.max((filter.turbulence(&fp) - turb).abs() / turb);
+        }
+    }
+    eprintln!(
+        "worst relative error over pixel-sized boxes: variance {worst_var:.4}, turbulence {worst_turb:.4}"
+    );
+    // The documented bounds (docs/MATH.md §10) of the models: the octaves' cross terms for
+    // the variance (worst 1.24 here: the cross terms between the coarse octaves, about linear,
+    // and those of a cell or more are left out), the normal value with the field's own tails
+    // for turbulence (worst 0.029: no cross terms there).
+    assert!(worst_var <= 1.5, "variance: {worst_var}");
+    assert!(worst_turb <= 0.05, "turbulence: {worst_turb}");
+    // A point-sized footprint is the point: the value, no variance, turbulence Σ aᵢ|nᵢ|.
+    let p = [31.7, -8.2];
+    let point = inoise::Footprint::from_corners([p; 4]);
+    let v = filter.values(&point);
+    assert!((v.mean - f.fbm2(p)).abs() < 1e-12 && v.variance.abs() < 1e-12);
+    let want: f64 =
+        f.octaves().map(|o| o.amplitude * f.octave_noise(&o).noise2::<f64>(o.apply(p)).abs()).sum();
+    assert!((filter.turbulence(&point) - want).abs() < 1e-12);
+    // Far beyond every octave's cells: the stationary moments, which frequency clamping
+    // would have faded to nothing.
+    let huge = inoise::Footprint::from_corners([[0.0, 0.0], [4096.0, 0.0], [4096.0, 4096.0], [0.0, 4096.0]]);
+    assert!(filter.turbulence(&huge) > 0.15 && filter.values(&huge).variance > 0.05);
+    assert!(filter.values(&inoise::Footprint::from_corners([[f64::NAN, 0.0]; 4])).mean.is_nan());
 }

@@ -24,7 +24,7 @@ use crate::perlin::Perlin;
 /// Values from the roots of the Legendre polynomial `P₇`, to 30 digits (each literal rounds
 /// to the nearest `f64`).
 #[allow(clippy::excessive_precision)]
-const NODES: [f64; 7] = [
+pub(crate) const NODES: [f64; 7] = [
     0.025_446_043_828_620_737_736_905_157_976,
     0.129_234_407_200_302_780_068_067_613_360,
     0.297_077_424_311_301_416_546_696_793_962,
@@ -36,7 +36,7 @@ const NODES: [f64; 7] = [
 
 /// The Gauss–Legendre weights of [`NODES`], summing to 1.
 #[allow(clippy::excessive_precision)]
-const WEIGHTS: [f64; 7] = [
+pub(crate) const WEIGHTS: [f64; 7] = [
     0.064_742_483_084_434_846_635_305_716_340,
     0.139_852_695_744_638_333_950_733_885_712,
     0.190_915_025_252_559_472_475_184_887_744,
@@ -377,13 +377,24 @@ fn linear<const D: usize, const N: usize>(c: &[f64; N], tables: [&Products; D], 
 
 /// The moments of one cell with the given per-axis tables into `out`: without `SLOPES`,
 /// `∫ n²` in `out[0]`; with `SLOPES`, `∫ ∇n` in `out[..D]` and then the upper triangle of
-/// `∫ ∇n ∇nᵀ`, row by row.
+/// `∫ ∇n ∇nᵀ`, row by row; with `VALUES` (and `SLOPES`' tables), `∫ n`, `∫ ∇n` and `∫ n²` in
+/// `out[0]`, `out[1..=D]` and `out[D + 1]`.
 #[inline(always)]
-fn cell_moments<const D: usize, const N: usize, const SLOPES: bool>(
+fn cell_moments<const D: usize, const N: usize, const SLOPES: bool, const VALUES: bool>(
     c: &[f64; N],
     tables: [&Products; D],
     out: &mut [f64; 14],
 ) {
+    if VALUES {
+        out[0] = linear::<D, N>(c, tables, [0; D]);
+        for a in 0..D {
+            let mut offsets = [0; D];
+            offsets[a] = 4;
+            out[1 + a] = linear::<D, N>(c, tables, offsets);
+        }
+        out[D + 1] = quadratic::<D, N>(c, tables, [0; D], [0; D]);
+        return;
+    }
     if !SLOPES {
         out[0] = quadratic::<D, N>(c, tables, [0; D], [0; D]);
         return;
@@ -484,7 +495,7 @@ fn cell_slopes2(g: [[f64; 2]; 4], tx: &Products, ty: &Products, out: &mut [f64; 
 
 /// The box moments in `f64`, as [`cell_moments`] lays them out, but means over the box. NaN
 /// everywhere if a coordinate is not finite.
-fn box_moments<const D: usize, const N: usize, const SLOPES: bool>(
+fn box_moments<const D: usize, const N: usize, const SLOPES: bool, const VALUES: bool>(
     perlin: &Perlin,
     lo: [f64; D],
     hi: [f64; D],
@@ -503,7 +514,7 @@ fn box_moments<const D: usize, const N: usize, const SLOPES: bool>(
     let mut cell = [0.0; 14];
     let perm = perlin.permutation();
     let mut visit = |low: [u8; D], weight: f64, tables: [&Products; D]| {
-        if let (true, [rx, ry], [tx, ty]) = (D == 2 && SLOPES, low.as_slice(), tables.as_slice()) {
+        if let (true, [rx, ry], [tx, ty]) = (D == 2 && SLOPES && !VALUES, low.as_slice(), tables.as_slice()) {
             let (px, py) = (periods[0], periods[1 % D]);
             let h = [perm[usize::from(*rx)], perm[usize::from(px.add(*rx, 1))]];
             let y = [*ry, py.add(*ry, 1)];
@@ -512,7 +523,7 @@ fn box_moments<const D: usize, const N: usize, const SLOPES: bool>(
             cell_slopes2(g, tx, ty, &mut cell);
         } else {
             let c = coefficients::<D, N>(perm, &periods, low);
-            cell_moments::<D, N, SLOPES>(&c, tables, &mut cell);
+            cell_moments::<D, N, SLOPES, VALUES>(&c, tables, &mut cell);
         }
         for (t, v) in total.iter_mut().zip(&cell) {
             *t += weight * v;
@@ -549,22 +560,26 @@ fn for_each_cell<const D: usize>(axes: &[Axis; D], visit: &mut impl FnMut([u8; D
 
 /// [`box_moments`] with its coefficient tensor's size, `4^D`, chosen for `D` (a match on a
 /// constant: only the arm of `D` is kept).
-fn moments_of<const D: usize, const SLOPES: bool>(perlin: &Perlin, lo: [f64; D], hi: [f64; D]) -> [f64; 14] {
+fn moments_of<const D: usize, const SLOPES: bool, const VALUES: bool>(
+    perlin: &Perlin,
+    lo: [f64; D],
+    hi: [f64; D],
+) -> [f64; 14] {
     fn to<const D: usize, const E: usize>(x: [f64; D]) -> [f64; E] {
         core::array::from_fn(|e| x.get(e).copied().unwrap_or(0.0))
     }
     match D {
-        1 => box_moments::<1, 4, SLOPES>(perlin, to(lo), to(hi)),
-        2 => box_moments::<2, 16, SLOPES>(perlin, to(lo), to(hi)),
-        3 => box_moments::<3, 64, SLOPES>(perlin, to(lo), to(hi)),
-        _ => box_moments::<4, 256, SLOPES>(perlin, to(lo), to(hi)),
+        1 => box_moments::<1, 4, SLOPES, VALUES>(perlin, to(lo), to(hi)),
+        2 => box_moments::<2, 16, SLOPES, VALUES>(perlin, to(lo), to(hi)),
+        3 => box_moments::<3, 64, SLOPES, VALUES>(perlin, to(lo), to(hi)),
+        _ => box_moments::<4, 256, SLOPES, VALUES>(perlin, to(lo), to(hi)),
     }
 }
 
 impl Perlin {
     /// The mean of `n²` over the box `[lo, hi]` in `f64`.
     pub(crate) fn second_moment_any<const D: usize>(&self, lo: [f64; D], hi: [f64; D]) -> f64 {
-        moments_of::<D, false>(self, lo, hi)[0]
+        moments_of::<D, false, false>(self, lo, hi)[0]
     }
 
     /// The mean gradient and the mean of `∇n ∇nᵀ` over the box `[lo, hi]` in `f64`, the latter
@@ -574,7 +589,7 @@ impl Perlin {
         lo: [f64; D],
         hi: [f64; D],
     ) -> ([f64; D], [[f64; D]; D]) {
-        let m = moments_of::<D, true>(self, lo, hi);
+        let m = moments_of::<D, true, false>(self, lo, hi);
         let mean = core::array::from_fn(|a| m.get(a).copied().unwrap_or(f64::NAN));
         // `m[D..]` is the upper triangle row by row: entry `(a, b)`, `a ≤ b`, is at
         // `D + a·D − a(a−1)/2 + (b − a)`.
@@ -585,6 +600,13 @@ impl Perlin {
             })
         });
         (mean, second)
+    }
+
+    /// The mean, mean gradient and mean of `n²` over the box `[lo, hi]` in `f64`, in one pass.
+    pub(crate) fn value_stats_any<const D: usize>(&self, lo: [f64; D], hi: [f64; D]) -> (f64, [f64; D], f64) {
+        let m = moments_of::<D, true, true>(self, lo, hi);
+        let grad = core::array::from_fn(|a| m.get(1 + a).copied().unwrap_or(f64::NAN));
+        (m[0], grad, m.get(D + 1).copied().unwrap_or(f64::NAN))
     }
 
     /// The mean of `∇n ∇nᵀ` over the box `[lo, hi]` in `f64`, as a symmetric matrix.

@@ -1,6 +1,7 @@
-//! Slope statistics of a height field over a box or a pixel's footprint, and the filtered
-//! shading they give (docs/MATH.md §10): the mean and covariance of the noise's or an fBm's
-//! gradient, from the exact box means and second moments of the slopes.
+//! Statistics of the noise and of fBm over a box or a pixel's footprint, and the filtered
+//! nonlinear functions they give (docs/MATH.md §10): the mean and variance of the values,
+//! the mean and covariance of the slopes, from the exact box means and second moments; and
+//! from them filtered bump shading, turbulence, transfer curves and `sin`.
 
 use core::fmt;
 
@@ -11,7 +12,7 @@ use crate::perlin::Perlin;
 
 /// The mean and covariance of a slope field (a height field's gradient) over a box or a
 /// pixel's footprint: what filtered bump shading needs (LEAN mapping's first and second
-/// moments), from [`Perlin::inoise2_slope_stats`] or [`BumpFilter::slopes`].
+/// moments), from [`Perlin::inoise2_slope_stats`] or [`FbmFilter::slopes`].
 ///
 /// ```
 /// # extern crate inoise_core as inoise;
@@ -96,6 +97,136 @@ impl SlopeStats<2> {
     }
 }
 
+/// The mean and variance of a value over a box or a pixel's footprint, from
+/// [`Perlin::inoise2_value_stats`] or [`FbmFilter::values`]: with them, nonlinear functions of
+/// the value filter as their expectation for a normal value of that mean and variance.
+///
+/// ```
+/// # extern crate inoise_core as inoise;
+/// use inoise::ValueStats;
+/// let v = ValueStats { mean: 0.2, variance: 0.0 };
+/// assert_eq!(v.abs(), 0.2);
+/// assert!((v.sin(1.0) - 1.2f64.sin()).abs() < 1e-15);
+/// // A spread value: |x| averages above |mean|, sin(x) shrinks by exp(−variance / 2).
+/// let spread = ValueStats { mean: 0.2, variance: 0.09 };
+/// assert!(spread.abs() > 0.2);
+/// assert!((spread.sin(1.0) - 1.2f64.sin() * (-0.045f64).exp()).abs() < 1e-15);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ValueStats {
+    /// The mean.
+    pub mean: f64,
+    /// The variance (not negative, up to rounding).
+    pub variance: f64,
+}
+
+impl ValueStats {
+    /// The standard deviation, from a variance taken as zero where rounding made it negative.
+    fn sigma(&self) -> f64 {
+        libm::sqrt(self.variance.max(0.0))
+    }
+
+    /// `E[|X|]` for `X` normal with this mean and variance (the folded normal's mean);
+    /// `|mean|` for a variance of zero.
+    #[must_use]
+    pub fn abs(&self) -> f64 {
+        let (m, s) = (self.mean, self.sigma());
+        if s == 0.0 || m.is_nan() {
+            return if s.is_nan() { f64::NAN } else { m.abs() };
+        }
+        let z = m / s;
+        s * FRAC_2_SQRT_2PI * libm::exp(-0.5 * z * z) + m * (1.0 - 2.0 * normal_cdf(-z))
+    }
+
+    /// `E[sin(phase + X)]` for `X` normal with this mean and variance:
+    /// `sin(phase + mean) · exp(−variance / 2)`, exactly (marble-like patterns,
+    /// `sin(x + fbm)`, filtered).
+    #[must_use]
+    pub fn sin(&self, phase: f64) -> f64 {
+        libm::sin(phase + self.mean) * libm::exp(-0.5 * self.variance.max(0.0))
+    }
+
+    /// `E[curve(X)]` for `X` normal with this mean and variance, `curve` the piecewise-linear
+    /// function through the `(x, y)` points `stops` (sorted by `x`, constant beyond the first
+    /// and the last): a transfer curve or one channel of a colour ramp, filtered exactly for
+    /// that normal value, in closed form per segment. NaN for no stops, stops out of order
+    /// or not finite, or NaN statistics.
+    ///
+    /// ```
+    /// # extern crate inoise_core as inoise;
+    /// use inoise::ValueStats;
+    /// let ramp = [(-0.5, 0.0), (0.0, 0.2), (0.5, 1.0)];
+    /// // No spread: the curve at the mean.
+    /// assert!((ValueStats { mean: 0.25, variance: 0.0 }.ramp(&ramp) - 0.6).abs() < 1e-15);
+    /// // A wide spread tends to the mean of the ends.
+    /// assert!((ValueStats { mean: 0.0, variance: 1e6 }.ramp(&ramp) - 0.5).abs() < 1e-3);
+    /// ```
+    #[must_use]
+    pub fn ramp(&self, stops: &[(f64, f64)]) -> f64 {
+        let ordered = stops.windows(2).all(|w| w[0].0 <= w[1].0);
+        let finite = stops.iter().all(|&(x, y)| x.is_finite() && y.is_finite());
+        let (Some(&(x0, y0)), Some(&(xn, yn))) = (stops.first(), stops.last()) else {
+            return f64::NAN;
+        };
+        if !(ordered && finite) || self.mean.is_nan() || self.variance.is_nan() {
+            return f64::NAN;
+        }
+        let (m, s) = (self.mean, self.sigma());
+        if s == 0.0 {
+            return curve_at(stops, m);
+        }
+        let z = |x: f64| (x - m) / s;
+        // The tails: the ends' values times their probabilities.
+        let mut sum = y0 * normal_cdf(z(x0)) + yn * normal_cdf(-z(xn));
+        for w in stops.windows(2) {
+            let ((xa, ya), (xb, yb)) = (w[0], w[1]);
+            if xb <= xa {
+                continue;
+            }
+            let slope = (yb - ya) / (xb - xa);
+            let (za, zb) = (z(xa), z(xb));
+            // P(a < X < b) and E[X; a < X < b] = m·P − s·(φ(z_b) − φ(z_a)).
+            let p = normal_cdf(zb) - normal_cdf(za);
+            let first = m * p - s * (normal_pdf(zb) - normal_pdf(za));
+            sum += (ya - slope * xa) * p + slope * first;
+        }
+        sum
+    }
+}
+
+/// The piecewise-linear curve through `stops` at `x`, constant beyond the ends.
+fn curve_at(stops: &[(f64, f64)], x: f64) -> f64 {
+    let (Some(&(x0, y0)), Some(&(xn, yn))) = (stops.first(), stops.last()) else {
+        return f64::NAN;
+    };
+    if x <= x0 {
+        return y0;
+    }
+    if x >= xn {
+        return yn;
+    }
+    for w in stops.windows(2) {
+        let ((xa, ya), (xb, yb)) = (w[0], w[1]);
+        if x <= xb && xb > xa {
+            return ya + (yb - ya) * (x - xa) / (xb - xa);
+        }
+    }
+    yn
+}
+
+/// `√(2/π)`: `E|Z|` for a standard normal `Z`.
+const FRAC_2_SQRT_2PI: f64 = 0.797_884_560_802_865_4;
+
+/// The standard normal distribution function, from `erfc` (accurate in both tails).
+fn normal_cdf(z: f64) -> f64 {
+    0.5 * libm::erfc(-z * core::f64::consts::FRAC_1_SQRT_2)
+}
+
+/// The standard normal density.
+fn normal_pdf(z: f64) -> f64 {
+    0.398_942_280_401_432_7 * libm::exp(-0.5 * z * z)
+}
+
 /// Gauss–Hermite nodes and weights for `E[f(Z)]`, `Z` standard normal, 5 points (the
 /// probabilists' rule: nodes `0`, `±√(5 ± √10)`, weights summing to 1).
 #[allow(clippy::excessive_precision)]
@@ -132,7 +263,26 @@ impl Perlin {
     }
 }
 
-/// Why [`BumpFilter::with_far_cells`] refused a threshold.
+impl Perlin {
+    /// The mean and variance of [`noise2`](Self::noise2) over the box `[lo, hi]`: the mean is
+    /// [`inoise2`](Self::inoise2)'s (to rounding), the variance from
+    /// [`inoise2_second_moment`](Self::inoise2_second_moment), both exact, in one pass.
+    ///
+    /// ```
+    /// # extern crate inoise_core as inoise;
+    /// let n = inoise::Perlin::improved();
+    /// let v = n.inoise2_value_stats([0.3, 0.2], [2.8, 1.1]);
+    /// assert!((v.mean - n.inoise2::<f64>([0.3, 0.2], [2.8, 1.1])).abs() < 1e-15);
+    /// assert!(v.variance > 0.0);
+    /// ```
+    #[must_use]
+    pub fn inoise2_value_stats<T: Float>(&self, lo: impl Into<[T; 2]>, hi: impl Into<[T; 2]>) -> ValueStats {
+        let (mean, _, second) = self.value_stats_any::<2>(widen(lo.into()), widen(hi.into()));
+        ValueStats { mean, variance: second - mean * mean }
+    }
+}
+
+/// Why [`FbmFilter::with_far_cells`] refused a threshold.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct FarCellsError(pub f64);
 
@@ -144,61 +294,126 @@ impl fmt::Display for FarCellsError {
 
 impl core::error::Error for FarCellsError {}
 
-/// The slopes of a 2D fBm height field over pixel footprints, and the filtered bump shading
-/// they give: per octave, the footprint in that octave's coordinates and its own probes
-/// ([`Perlin::footprint_probes`]), each probe's exact slope mean and moments
-/// ([`Perlin::inoise2_slope_stats`]), the probes combined as a mixture; octaves whose
-/// footprint spans more than [`far_cells`](Self::far_cells) cells take their field's
-/// stationary slope moments (its exact moments over a whole period, computed once by
-/// [`BumpFilter::new`]), where a footprint's own would cost most and differ least. The mean
-/// is exact, and so is each octave's own covariance; the covariances between octaves are
-/// modelled: octaves whose footprint lies within a cell vary about linearly across it, so
-/// their cross terms are those of their linear parts (from each octave's mean Hessian over
-/// the footprint's bounding box, and the box's spread), and larger octaves are taken as
-/// independent. Against quadrature of the fBm's gradient the variance is within 0.41 of its
-/// value (relative, worst over pixel-sized boxes; docs/MATH.md §10).
+/// Filtered nonlinear functions of a 2D fBm over pixel footprints: the mean and variance of
+/// its values ([`values`](Self::values)), the mean and covariance of its slopes
+/// ([`slopes`](Self::slopes)) and from them bump shading ([`lambert`](Self::lambert)),
+/// turbulence ([`turbulence`](Self::turbulence)), transfer curves and `sin`
+/// ([`ValueStats`]).
+///
+/// Per octave, the footprint in that octave's coordinates takes its own probes
+/// ([`Perlin::footprint_probes`]) and each probe's exact statistics
+/// ([`Perlin::inoise2_value_stats`], [`Perlin::inoise2_slope_stats`]), the probes combined as a
+/// mixture; octaves whose footprint spans more than [`far_cells`](Self::far_cells) of their
+/// cells take their field's stationary moments (its exact moments over a whole period,
+/// computed once by [`FbmFilter::new`]), where a footprint's own would cost most and differ
+/// least. The means are exact, and so is each octave's own variance; the covariances between
+/// octaves are modelled: octaves whose footprint lies within a cell vary about linearly across
+/// it, so their cross terms are those of their linear parts (from each octave's mean gradient,
+/// or mean Hessian for the slopes, over the footprint's bounding box, and the box's spread),
+/// and larger octaves are taken as independent. Against quadrature of the fBm over pixel-sized
+/// boxes, the slopes' variance is within 0.41 of its value (relative, worst case; docs/MATH.md
+/// §10).
 ///
 /// ```
 /// # extern crate inoise_core as inoise;
-/// use inoise::{BumpFilter, Fbm, Footprint, Perlin};
+/// use inoise::{FbmFilter, Fbm, Footprint, Perlin};
 /// let fbm = Fbm::new(Perlin::improved(), 8, 2.0, 0.5)?;
-/// let filter = BumpFilter::new(fbm);
+/// let filter = FbmFilter::new(fbm);
 /// let pixel = Footprint::from_derivatives([10.0, 20.0], [0.02, 0.0], [0.005, 0.03]);
 /// let s = filter.slopes(&pixel);
 /// assert!(s.covariance[0][0] > 0.0);
 /// let shade = filter.lambert(&pixel, 0.12, [-0.55, 0.45, 0.7]);
 /// assert!((0.0..=1.0).contains(&shade));
+/// // On a rectangle (one probe for every octave) the mean is the box mean.
+/// let rect = Footprint::from_derivatives([10.0, 20.0], [0.02, 0.0], [0.0, 0.03]);
+/// let v = filter.values(&rect);
+/// assert!((v.mean - fbm.ifbm2([9.99, 19.985], [10.01, 20.015])).abs() < 1e-12 && v.variance >= 0.0);
+/// assert!(filter.turbulence(&rect) >= v.abs() - 1e-12);
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct BumpFilter {
+pub struct FbmFilter {
     fbm: Fbm,
     far: f64,
-    /// Each octave's stationary mean of `∇n ∇nᵀ`, by octave index.
-    stationary: [[[f64; 2]; 2]; Fbm::MAX_OCTAVES as usize],
+    /// Each octave's field's stationary statistics, by octave index.
+    stationary: [Stationary; Fbm::MAX_OCTAVES as usize],
 }
 
-impl BumpFilter {
+/// A field's moments over a whole period.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Stationary {
+    /// The mean of `∇n ∇nᵀ`.
+    slopes: [[f64; 2]; 2],
+    /// The mean of `n²` (the mean of `n` is 0).
+    variance: f64,
+    /// The mean of `|n|`.
+    abs: f64,
+}
+
+impl Stationary {
+    const ZERO: Self = Self { slopes: [[0.0; 2]; 2], variance: 0.0, abs: 0.0 };
+
+    /// The stationary moments of `n`, of period `period` on the first two axes: exact over
+    /// the period for `n²` and the slopes; for `|n|`, 7 × 7-point Gauss–Legendre per cell,
+    /// exact but where the zero line crosses a cell (its kink), converged to about 1e-5.
+    fn of(n: &Perlin, period: [u16; 4]) -> Self {
+        let whole = [f64::from(period[0]), f64::from(period[1])];
+        let slopes = n.slope_moments_any::<2>([0.0; 2], whole);
+        let variance = n.second_moment_any::<2>([0.0; 2], whole);
+        let mut abs = 0.0;
+        for cx in 0..period[0] {
+            for cy in 0..period[1] {
+                for (&x, &wx) in NODES_7.iter().zip(&WEIGHTS_7) {
+                    for (&y, &wy) in NODES_7.iter().zip(&WEIGHTS_7) {
+                        let v = n.point_any::<2, 0>([f64::from(cx) + x, f64::from(cy) + y]).0;
+                        abs += wx * wy * v.abs();
+                    }
+                }
+            }
+        }
+        Self { slopes, variance, abs: abs / (whole[0] * whole[1]) }
+    }
+}
+
+/// Gauss–Legendre on `[0, 1]`, 7 points (the second moments' rule).
+const NODES_7: [f64; 7] = crate::moments::NODES;
+/// The weights of [`NODES_7`].
+const WEIGHTS_7: [f64; 7] = crate::moments::WEIGHTS;
+
+/// One octave's view of a footprint.
+struct OctaveView {
+    /// The octave's weight in the fBm: its amplitude.
+    amplitude: f64,
+    /// Its frequency: a texture-space gradient is `amplitude · frequency` times its own.
+    frequency: f64,
+    /// The octave's field.
+    noise: Perlin,
+    /// The footprint in the octave's coordinates.
+    footprint: Footprint<f64, 2>,
+    /// Its bounding box there.
+    lo: [f64; 2],
+    hi: [f64; 2],
+    /// Its size there, in cells (the bounding box's longer side).
+    size: f64,
+}
+
+impl FbmFilter {
     /// The footprint size beyond which an octave takes its stationary moments, in that
     /// octave's cells, unless [`with_far_cells`](Self::with_far_cells) says otherwise.
     pub const DEFAULT_FAR_CELLS: f64 = 4.0;
 
-    /// The filter of `fbm`: its octaves' stationary slope moments, each over its field's whole
-    /// period (the exact moments over `[0, P₀] × [0, P₁]`; about 6 ms for a plain field of
-    /// period 256, computed once per distinct period).
+    /// The filter of `fbm`: its octaves' stationary moments, each over its field's whole
+    /// period (computed once per distinct period: about 50 ms for a plain field of period 256,
+    /// most of it the mean of `|n|`).
     #[must_use]
     pub fn new(fbm: Fbm) -> Self {
-        let mut stationary = [[[0.0; 2]; 2]; Fbm::MAX_OCTAVES as usize];
-        let mut last: Option<([u16; 4], [[f64; 2]; 2])> = None;
+        let mut stationary = [Stationary::ZERO; Fbm::MAX_OCTAVES as usize];
+        let mut last: Option<([u16; 4], Stationary)> = None;
         for (slot, octave) in stationary.iter_mut().zip(fbm.octaves()) {
             let period = octave.period();
             let m = match last {
                 Some((p, m)) if p[..2] == period[..2] => m,
-                _ => {
-                    let n = fbm.octave_noise(&octave);
-                    let whole = [f64::from(period[0]), f64::from(period[1])];
-                    n.slope_moments_any::<2>([0.0; 2], whole)
-                }
+                _ => Stationary::of(&fbm.octave_noise(&octave), period),
             };
             last = Some((period, m));
             *slot = m;
@@ -211,8 +426,8 @@ impl BumpFilter {
     ///
     /// ```
     /// # extern crate inoise_core as inoise;
-    /// use inoise::{BumpFilter, Fbm, Perlin};
-    /// let filter = BumpFilter::new(Fbm::new(Perlin::improved(), 4, 2.0, 0.5)?);
+    /// use inoise::{FbmFilter, Fbm, Perlin};
+    /// let filter = FbmFilter::new(Fbm::new(Perlin::improved(), 4, 2.0, 0.5)?);
     /// assert_eq!(filter.with_far_cells(2.0)?.far_cells(), 2.0);
     /// assert!(filter.with_far_cells(0.0).is_err());
     /// # Ok::<(), Box<dyn std::error::Error>>(())
@@ -241,31 +456,12 @@ impl BumpFilter {
         &self.fbm
     }
 
-    /// The mean and covariance of the fBm's gradient over the pixel footprint `fp`, the
-    /// probes as [`Fbm::ifbm2_footprint`] weighs them. NaN for a non-finite footprint.
-    #[must_use]
-    pub fn slopes<T: Float>(&self, fp: &Footprint<T, 2>) -> SlopeStats<2> {
-        if !fp.is_finite() {
-            return SlopeStats::NAN;
-        }
-        let mut out = SlopeStats::<2>::FLAT;
-        // The sum of the near octaves' mean Hessians (in texture coordinates, scaled by their
-        // weights) and of their own linear parts' covariances, for the cross terms.
-        let mut hessian = [[0.0; 2]; 2];
-        let mut linear_own = [[0.0; 2]; 2];
-        let spread = {
-            let c = fp.corners();
-            let (mut lo, mut hi) = (c[0], c[0]);
-            for q in &c {
-                for e in 0..2 {
-                    lo[e] = lo[e].min(q[e]);
-                    hi[e] = hi[e].max(q[e]);
-                }
-            }
-            [(hi[0] - lo[0]) * (hi[0] - lo[0]) / 12.0, (hi[1] - lo[1]) * (hi[1] - lo[1]) / 12.0]
-        };
-        for (octave, stationary) in self.fbm.octaves().zip(&self.stationary) {
-            let c = octave.amplitude * octave.frequency;
+    /// Each octave's view of `fp`, with its stationary moments.
+    fn octaves<'a, T: Float>(
+        &'a self,
+        fp: &'a Footprint<T, 2>,
+    ) -> impl Iterator<Item = (OctaveView, &'a Stationary)> + 'a {
+        self.fbm.octaves().zip(&self.stationary).map(move |(octave, stationary)| {
             let corners = fp.corners().map(|q| octave.apply(q));
             let (mut lo, mut hi) = (corners[0], corners[0]);
             for q in &corners {
@@ -274,19 +470,126 @@ impl BumpFilter {
                     hi[e] = hi[e].max(q[e]);
                 }
             }
-            let size = (hi[0] - lo[0]).max(hi[1] - lo[1]);
-            if size > self.far {
-                for (o, s) in out.covariance.iter_mut().flatten().zip(stationary.iter().flatten()) {
-                    *o += c * c * s;
+            let footprint = Footprint::<f64, 2>::from_corners(corners);
+            let view = OctaveView {
+                amplitude: octave.amplitude,
+                frequency: octave.frequency,
+                noise: self.fbm.octave_noise(&octave),
+                footprint: footprint.with_max_probes(fp.max_probes()).unwrap_or(footprint),
+                lo,
+                hi,
+                size: (hi[0] - lo[0]).max(hi[1] - lo[1]),
+            };
+            (view, stationary)
+        })
+    }
+
+    /// The spread of `fp`'s bounding box, `diag(w²/12)`, in texture coordinates.
+    fn spread<T: Float>(fp: &Footprint<T, 2>) -> [f64; 2] {
+        let c = fp.corners();
+        let (mut lo, mut hi) = (c[0], c[0]);
+        for q in &c {
+            for e in 0..2 {
+                lo[e] = lo[e].min(q[e]);
+                hi[e] = hi[e].max(q[e]);
+            }
+        }
+        [(hi[0] - lo[0]) * (hi[0] - lo[0]) / 12.0, (hi[1] - lo[1]) * (hi[1] - lo[1]) / 12.0]
+    }
+
+    /// The mean and variance of the fBm over the pixel footprint `fp`: the mean is the
+    /// screen-space mean [`Fbm::ifbm2_footprint`] estimates, from each octave's own probes
+    /// (the same where the footprint is a rectangle), the variance exact per octave, its cross
+    /// terms modelled (see the type's documentation). NaN for a non-finite footprint.
+    #[must_use]
+    pub fn values<T: Float>(&self, fp: &Footprint<T, 2>) -> ValueStats {
+        if !fp.is_finite() {
+            return ValueStats { mean: f64::NAN, variance: f64::NAN };
+        }
+        let spread = Self::spread(fp);
+        let (mut mean, mut variance) = (0.0, 0.0);
+        // The near octaves' summed linear parts, and their own variances.
+        let (mut linear, mut linear_own) = ([0.0; 2], 0.0);
+        for (o, stationary) in self.octaves(fp) {
+            let a = o.amplitude;
+            if o.size > self.far {
+                variance += a * a * stationary.variance;
+                continue;
+            }
+            let (m, v) = mixture(&o, |lo, hi| {
+                let (m, _, second) = o.noise.value_stats_any::<2>(lo, hi);
+                (m, second)
+            });
+            mean += a * m;
+            variance += a * a * v;
+            if o.size < 1.0 {
+                // The gradient of the octave's mean over its bounding box, in texture units.
+                let (_, g) = o.noise.box_mean_deriv::<f64, 2>(o.lo, o.hi, None);
+                let g = g.map(|g| g * a * o.frequency);
+                for e in 0..2 {
+                    linear[e] += g[e];
+                    linear_own += g[e] * g[e] * spread[e];
+                }
+            }
+        }
+        let joint: f64 = (0..2).map(|e| linear[e] * linear[e] * spread[e]).sum();
+        ValueStats { mean, variance: variance + joint - linear_own }
+    }
+
+    /// Filtered turbulence, `E[Σᵢ aᵢ |nᵢ|]` over the pixel footprint `fp` (`aᵢ` the octaves'
+    /// amplitudes): per octave the mean of `|n|` for a value of the octave's exact mean and
+    /// variance over its footprint, normal but for its tails: the folded normal's mean scaled
+    /// towards the field's own stationary `E|n|` as the variance nears the stationary one
+    /// (docs/MATH.md §10). Exact for point-sized footprints (`|mean|`) and for footprints of
+    /// many cells (the stationary mean), where frequency clamping would fade the octave to 0.
+    /// NaN for a non-finite footprint.
+    #[must_use]
+    pub fn turbulence<T: Float>(&self, fp: &Footprint<T, 2>) -> f64 {
+        if !fp.is_finite() {
+            return f64::NAN;
+        }
+        let mut sum = 0.0;
+        for (o, stationary) in self.octaves(fp) {
+            let a = o.amplitude.abs();
+            if o.size > self.far {
+                sum += a * stationary.abs;
+                continue;
+            }
+            let (m, v) = mixture(&o, |lo, hi| {
+                let (m, _, second) = o.noise.value_stats_any::<2>(lo, hi);
+                (m, second)
+            });
+            sum += a * turbulent_abs(ValueStats { mean: m, variance: v }, stationary);
+        }
+        sum
+    }
+
+    /// The mean and covariance of the fBm's gradient over the pixel footprint `fp`, the
+    /// probes as [`Fbm::ifbm2_footprint`] weighs them. NaN for a non-finite footprint.
+    #[must_use]
+    // Axis indices into the Hessian, the spread and the faces at once.
+    #[allow(clippy::needless_range_loop)]
+    pub fn slopes<T: Float>(&self, fp: &Footprint<T, 2>) -> SlopeStats<2> {
+        if !fp.is_finite() {
+            return SlopeStats::NAN;
+        }
+        let spread = Self::spread(fp);
+        let mut out = SlopeStats::<2>::FLAT;
+        // The near octaves' summed mean Hessians (in texture coordinates, scaled by their
+        // weights) and their own linear parts' covariances, for the cross terms.
+        let mut hessian = [[0.0; 2]; 2];
+        let mut linear_own = [[0.0; 2]; 2];
+        for (o, stationary) in self.octaves(fp) {
+            let c = o.amplitude * o.frequency;
+            if o.size > self.far {
+                for (v, s) in out.covariance.iter_mut().flatten().zip(stationary.slopes.iter().flatten()) {
+                    *v += c * c * s;
                 }
                 continue;
             }
-            let n = self.fbm.octave_noise(&octave);
-            let scaled = Footprint::<f64, 2>::from_corners(corners);
-            let scaled = scaled.with_max_probes(fp.max_probes()).unwrap_or(scaled);
             let (mut mean, mut second, mut total) = ([0.0; 2], [[0.0; 2]; 2], 0.0);
-            for probe in n.footprint_probes(&scaled).as_slice() {
-                let (g, m) = n.slope_stats_any::<2>(probe.lo, probe.hi);
+            for probe in o.noise.footprint_probes(&o.footprint).as_slice() {
+                let (g, m) = o.noise.slope_stats_any::<2>(probe.lo, probe.hi);
                 for a in 0..2 {
                     mean[a] += probe.weight * g[a];
                     for b in 0..2 {
@@ -295,27 +598,27 @@ impl BumpFilter {
                 }
                 total += probe.weight;
             }
-            let octave_stats =
+            let octave =
                 SlopeStats::from_moments(mean.map(|v| v / total), second.map(|r| r.map(|v| v / total)));
             for a in 0..2 {
-                out.mean[a] += c * octave_stats.mean[a];
+                out.mean[a] += c * octave.mean[a];
                 for b in 0..2 {
-                    out.covariance[a][b] += c * c * octave_stats.covariance[a][b];
+                    out.covariance[a][b] += c * c * octave.covariance[a][b];
                 }
             }
-            if size < 1.0 {
+            if o.size < 1.0 {
                 // The octave's mean Hessian over its bounding box, from face means of the
                 // gradient (divergence theorem), in texture coordinates.
                 let mut h = [[0.0; 2]; 2];
                 for b in 0..2 {
-                    let (mut flo, mut fhi) = ((lo, hi), (lo, hi));
-                    flo.1[b] = lo[b];
-                    fhi.0[b] = hi[b];
-                    let (_, g_lo) = n.box_mean_deriv::<f64, 2>(flo.0, flo.1, None);
-                    let (_, g_hi) = n.box_mean_deriv::<f64, 2>(fhi.0, fhi.1, None);
-                    let w = hi[b] - lo[b];
+                    let (mut face_lo, mut face_hi) = ((o.lo, o.hi), (o.lo, o.hi));
+                    face_lo.1[b] = o.lo[b];
+                    face_hi.0[b] = o.hi[b];
+                    let (_, g_lo) = o.noise.box_mean_deriv::<f64, 2>(face_lo.0, face_lo.1, None);
+                    let (_, g_hi) = o.noise.box_mean_deriv::<f64, 2>(face_hi.0, face_hi.1, None);
+                    let w = o.hi[b] - o.lo[b];
                     for a in 0..2 {
-                        h[a][b] = if w > 0.0 { (g_hi[a] - g_lo[a]) / w } else { 0.0 } * c * octave.frequency;
+                        h[a][b] = if w > 0.0 { (g_hi[a] - g_lo[a]) / w } else { 0.0 } * c * o.frequency;
                     }
                 }
                 for a in 0..2 {
@@ -332,10 +635,7 @@ impl BumpFilter {
         // of the summed linear part less the octaves' own.
         for a in 0..2 {
             for b in 0..2 {
-                let mut joint = 0.0;
-                for k in 0..2 {
-                    joint += hessian[a][k] * spread[k] * hessian[b][k];
-                }
+                let joint: f64 = (0..2).map(|k| hessian[a][k] * spread[k] * hessian[b][k]).sum();
                 out.covariance[a][b] += joint - linear_own[a][b];
             }
         }
@@ -349,4 +649,32 @@ impl BumpFilter {
     pub fn lambert<T: Float>(&self, fp: &Footprint<T, 2>, amplitude: f64, light: [f64; 3]) -> f64 {
         self.slopes(fp).lambert(amplitude, light)
     }
+}
+
+/// The mean and variance of an octave over its footprint: `box_stats(lo, hi)`'s mean and mean
+/// of `n²` per probe, combined as a mixture.
+fn mixture(o: &OctaveView, box_stats: impl Fn([f64; 2], [f64; 2]) -> (f64, f64)) -> (f64, f64) {
+    let (mut mean, mut second, mut total) = (0.0, 0.0, 0.0);
+    for probe in o.noise.footprint_probes(&o.footprint).as_slice() {
+        let (m, s) = box_stats(probe.lo, probe.hi);
+        mean += probe.weight * m;
+        second += probe.weight * s;
+        total += probe.weight;
+    }
+    let mean = mean / total;
+    (mean, second / total - mean * mean)
+}
+
+/// `E|n|` of an octave whose value over the footprint has these statistics: the folded
+/// normal's mean, times `1 + (κ − 1)·min(1, variance / stationary variance)` with `κ` the
+/// field's stationary `E|n|` over the folded normal's of the stationary variance, so that
+/// no spread gives `|mean|` and the stationary spread the field's own `E|n|`.
+fn turbulent_abs(v: ValueStats, stationary: &Stationary) -> f64 {
+    let gaussian = ValueStats { mean: 0.0, variance: stationary.variance }.abs();
+    if gaussian.is_nan() || gaussian <= 0.0 {
+        return v.abs();
+    }
+    let kappa = stationary.abs / gaussian;
+    let share = (v.variance / stationary.variance).clamp(0.0, 1.0);
+    v.abs() * (1.0 + (kappa - 1.0) * share)
 }

@@ -18,17 +18,22 @@
  *   exactly, compute in double and round once.
  * - NaN or +-infinity in an input gives NaN in the outputs it reaches. Nothing else is an
  *   error: huge coordinates (up to +-DBL_MAX) are exact and cost no more.
- * - Functions returning a value (double or float) return NaN for a NULL handle. The others
- *   return an inoise_result: INOISE_OK (0) or an error code, and on any error write nothing
- *   to any output. Buffers are passed with their lengths (in elements of their type); a NULL
- *   pointer is INOISE_NULL_ARGUMENT even where the length is 0.
+ * - Functions returning a value (double or float) return NaN for a NULL or misaligned
+ *   handle. The others return an inoise_result: INOISE_OK (0) or an error code, and on any
+ *   error write nothing to any output. Buffers are passed with their lengths (in elements of
+ *   their type); a buffer of length 0 may be NULL (as the data() of an empty std::vector), a
+ *   NULL pointer with a nonzero length is INOISE_NULL_ARGUMENT.
  * - Outputs must not overlap inputs or each other (INOISE_OVERLAPPING_BUFFERS); inputs may
- *   overlap each other.
+ *   overlap each other. No other thread may write an input or touch an output during the
+ *   call. Outputs need not be initialised: every element is written, none is read.
  * - Handles (inoise_perlin, inoise_fbm) are immutable once made: one handle may be used from
  *   any number of threads at once, with no locking. Free each with its free function once
  *   no thread uses it.
  * - The library never unwinds into C: every function has a panic boundary. It has no panic
- *   path; if one were reached, the function would return INOISE_PANIC (or NaN, or NULL).
+ *   path; if one were reached, a function returning an inoise_result would return
+ *   INOISE_PANIC, one returning a value NaN, and inoise_perlin_seeded NULL. (The handles of
+ *   inoise_perlin_improved and inoise_perlin_classic are static, so those two cannot fail.)
+ *   A build of the library that aborts on a panic is refused at compile time.
  */
 #ifndef INOISE_H
 #define INOISE_H
@@ -76,8 +81,10 @@ typedef struct inoise_footprint3 {
 
 /** The probes a footprint takes unless told otherwise (Rust: Footprint::DEFAULT_MAX_PROBES). */
 #define INOISE_DEFAULT_MAX_PROBES 16
-/** The most probes a footprint can take. */
+/** The most probes a footprint can take (Rust: Footprint::MAX_PROBES). */
 #define INOISE_MAX_PROBES 64
+/** The most octaves an fBm can have (Rust: Fbm::MAX_OCTAVES). */
+#define INOISE_MAX_OCTAVES 64
 
 /** The result codes (inoise_result_message gives each one's message). */
 enum inoise_result_code {
@@ -126,8 +133,9 @@ inoise_perlin *inoise_perlin_classic(void);
 
 /**
  * The reference permutation shuffled by `seed` (SplitMix64 and Fisher-Yates, specified in the
- * Rust docs of `Perlin::seeded`: the same field on every platform), quintic fade. Never NULL
- * (an allocation failure aborts, as in Rust); free it with `inoise_perlin_free`.
+ * Rust docs of `Perlin::seeded`: the same field on every platform), quintic fade. Never NULL:
+ * nothing in it can fail (an allocation failure aborts, as in Rust), so the panic boundary's
+ * NULL has no path here. Free it with `inoise_perlin_free`.
  */
 inoise_perlin *inoise_perlin_seeded(uint64_t seed);
 
@@ -136,8 +144,11 @@ inoise_perlin *inoise_perlin_seeded(uint64_t seed);
  * of 0..255 exactly once (so `len` is 256). On success `*out` is the new handle (free it with
  * `inoise_perlin_free`).
  *
- * Errors: `INOISE_NULL_ARGUMENT` (`table` or `out` NULL), `INOISE_INVALID_PERMUTATION` (not a
- * permutation of 0..255); `*out` is then left as it was.
+ * Errors: `INOISE_NULL_ARGUMENT` (`out` NULL, or `table` NULL with a nonzero `len`),
+ * `INOISE_MISALIGNED_ARGUMENT` (`out` not aligned for a pointer), `INOISE_TOO_LARGE` (`len`
+ * above `PTRDIFF_MAX`, or `table + len` past the end of the address space),
+ * `INOISE_INVALID_PERMUTATION` (not a permutation of 0..255, which any `len` but 256 is);
+ * `*out` is then left as it was.
  */
 inoise_result inoise_perlin_from_permutation(
     const uint8_t *table,
@@ -151,8 +162,8 @@ inoise_result inoise_perlin_from_permutation(
  * box means stay exact at any size. On success `*out` is a new handle (free it with
  * `inoise_perlin_free`); `field` is unchanged.
  *
- * Errors: `INOISE_NULL_ARGUMENT`, `INOISE_INVALID_PERIOD` (a period 0 or above 256); `*out` is
- * then left as it was.
+ * Errors: `INOISE_NULL_ARGUMENT`, `INOISE_MISALIGNED_ARGUMENT` (`field` or `out`),
+ * `INOISE_INVALID_PERIOD` (a period 0 or above 256); `*out` is then left as it was.
  */
 inoise_result inoise_perlin_with_period(
     const inoise_perlin *field,
@@ -171,11 +182,13 @@ void inoise_perlin_free(inoise_perlin *field);
 
 /**
  * fBm over `field`: `fbm(p) = sum over i < octaves of gain^i * noise(lacunarity^i * p + i * s)`
- * with a fixed per-axis shift `s` (the Rust docs of `Fbm`). `octaves` in 1..64, `lacunarity`
- * finite and positive, `gain` finite. On success `*out` is the new handle (free it with
- * `inoise_fbm_free`); it holds a copy of the field, which may be freed.
+ * with a fixed per-axis shift `s` (the Rust docs of `Fbm`). `octaves` in 1 to
+ * `INOISE_MAX_OCTAVES`, `lacunarity` finite and positive, `gain` finite. On success `*out` is
+ * the new handle (free it with `inoise_fbm_free`); it holds a copy of the field, which may be
+ * freed.
  *
- * Errors: `INOISE_NULL_ARGUMENT`, `INOISE_INVALID_FBM`; `*out` is then left as it was.
+ * Errors: `INOISE_NULL_ARGUMENT`, `INOISE_MISALIGNED_ARGUMENT` (`field` or `out`),
+ * `INOISE_INVALID_FBM`; `*out` is then left as it was.
  */
 inoise_result inoise_fbm_new(
     const inoise_perlin *field,
@@ -218,7 +231,7 @@ const char *inoise_simd_backend(void);
 /**
  * The noise of `field` at `x` (Rust: `Perlin::noise1`). Coordinates are in lattice cells; the
  * field has period 256 on every axis (or its own, `inoise_perlin_with_period`); |value| <= 1.
- * NaN if `field` is NULL or an input is NaN or +-infinity.
+ * NaN if `field` is NULL or misaligned, or an input is NaN or +-infinity.
  */
 double inoise_noise1(const inoise_perlin *field, double x);
 
@@ -230,7 +243,7 @@ float inoise_noise1f(const inoise_perlin *field, float x);
 
 /**
  * The noise of `field` at `(x, y)` (Rust: `Perlin::noise2`), in lattice cells; |value| <= 1.5.
- * NaN if `field` is NULL or an input is NaN or +-infinity.
+ * NaN if `field` is NULL or misaligned, or an input is NaN or +-infinity.
  */
 double inoise_noise2(const inoise_perlin *field, double x, double y);
 
@@ -243,7 +256,8 @@ float inoise_noise2f(const inoise_perlin *field, float x, float y);
 /**
  * The noise of `field` at `(x, y, z)` (Rust: `Perlin::noise3`), in lattice cells; |value| <= 2.
  * On `inoise_perlin_improved()` this is Ken Perlin's `ImprovedNoise`: `inoise_noise3(p, 3.14,
- * 42, 7)` is 0.13691995878400012. NaN if `field` is NULL or an input is NaN or +-infinity.
+ * 42, 7)` is 0.13691995878400012. NaN if `field` is NULL or misaligned, or an input is NaN or
+ * +-infinity.
  */
 double inoise_noise3(const inoise_perlin *field, double x, double y, double z);
 
@@ -255,7 +269,7 @@ float inoise_noise3f(const inoise_perlin *field, float x, float y, float z);
 
 /**
  * The noise of `field` at `(x, y, z, w)` (Rust: `Perlin::noise4`), in lattice cells; |value| <=
- * 3. NaN if `field` is NULL or an input is NaN or +-infinity.
+ * 3. NaN if `field` is NULL or misaligned, or an input is NaN or +-infinity.
  */
 double inoise_noise4(const inoise_perlin *field, double x, double y, double z, double w);
 
@@ -268,8 +282,8 @@ float inoise_noise4f(const inoise_perlin *field, float x, float y, float z, floa
 /**
  * The exact mean of `inoise_noise1` over `[x0, x1]` (Rust: `Perlin::inoise1`): `x0 > x1` gives
  * the mean over `[x1, x0]`, `x0 == x1` the point value. Exact and bounded in cost for any
- * finite interval, up to `[-DBL_MAX, DBL_MAX]`. NaN if `field` is NULL or an input is NaN or
- * +-infinity.
+ * finite interval, up to `[-DBL_MAX, DBL_MAX]`. NaN if `field` is NULL or misaligned, or an
+ * input is NaN or +-infinity.
  */
 double inoise_inoise1(const inoise_perlin *field, double x0, double x1);
 
@@ -283,7 +297,7 @@ float inoise_inoise1f(const inoise_perlin *field, float x0, float x1);
  * The exact mean of `inoise_noise2` over the box `[x0, x1] x [y0, y1]` (Rust:
  * `Perlin::inoise2`): a pixel's footprint in texture space, in lattice cells. A reversed axis
  * gives the swapped box's mean, a zero-width axis the point value along it; exact for any
- * finite box. NaN if `field` is NULL or an input is NaN or +-infinity.
+ * finite box. NaN if `field` is NULL or misaligned, or an input is NaN or +-infinity.
  */
 double inoise_inoise2(const inoise_perlin *field, double x0, double y0, double x1, double y1);
 
@@ -295,8 +309,8 @@ float inoise_inoise2f(const inoise_perlin *field, float x0, float y0, float x1, 
 
 /**
  * The exact mean of `inoise_noise3` over the box `[x0, x1] x [y0, y1] x [z0, z1]` (Rust:
- * `Perlin::inoise3`), axes as in `inoise_inoise2`. NaN if `field` is NULL or an input is NaN or
- * +-infinity.
+ * `Perlin::inoise3`), axes as in `inoise_inoise2`. NaN if `field` is NULL or misaligned, or an
+ * input is NaN or +-infinity.
  */
 double inoise_inoise3(
     const inoise_perlin *field,
@@ -322,8 +336,8 @@ float inoise_inoise3f(
 
 /**
  * The exact mean of `inoise_noise4` over the box from `(x0, y0, z0, w0)` to `(x1, y1, z1, w1)`
- * (Rust: `Perlin::inoise4`), axes as in `inoise_inoise2`. NaN if `field` is NULL or an input is
- * NaN or +-infinity.
+ * (Rust: `Perlin::inoise4`), axes as in `inoise_inoise2`. NaN if `field` is NULL or misaligned,
+ * or an input is NaN or +-infinity.
  */
 double inoise_inoise4(
     const inoise_perlin *field,
@@ -359,7 +373,7 @@ float inoise_inoise4f(
  * component first). Each component is NaN where an input is NaN or +-infinity.
  *
  * Errors: `INOISE_NULL_ARGUMENT` or `INOISE_MISALIGNED_ARGUMENT` for `field`, `value` or
- * `grad`; nothing is written.
+ * `grad`, `INOISE_OVERLAPPING_BUFFERS` if `value` and `grad` overlap; nothing is written.
  */
 inoise_result inoise_noise1_deriv(
     const inoise_perlin *field,
@@ -383,7 +397,7 @@ inoise_result inoise_noise1_derivf(
  * component first). Each component is NaN where an input is NaN or +-infinity.
  *
  * Errors: `INOISE_NULL_ARGUMENT` or `INOISE_MISALIGNED_ARGUMENT` for `field`, `value` or
- * `grad`; nothing is written.
+ * `grad`, `INOISE_OVERLAPPING_BUFFERS` if `value` and `grad` overlap; nothing is written.
  */
 inoise_result inoise_noise2_deriv(
     const inoise_perlin *field,
@@ -409,7 +423,7 @@ inoise_result inoise_noise2_derivf(
  * component first). Each component is NaN where an input is NaN or +-infinity.
  *
  * Errors: `INOISE_NULL_ARGUMENT` or `INOISE_MISALIGNED_ARGUMENT` for `field`, `value` or
- * `grad`; nothing is written.
+ * `grad`, `INOISE_OVERLAPPING_BUFFERS` if `value` and `grad` overlap; nothing is written.
  */
 inoise_result inoise_noise3_deriv(
     const inoise_perlin *field,
@@ -437,7 +451,7 @@ inoise_result inoise_noise3_derivf(
  * component first). Each component is NaN where an input is NaN or +-infinity.
  *
  * Errors: `INOISE_NULL_ARGUMENT` or `INOISE_MISALIGNED_ARGUMENT` for `field`, `value` or
- * `grad`; nothing is written.
+ * `grad`, `INOISE_OVERLAPPING_BUFFERS` if `value` and `grad` overlap; nothing is written.
  */
 inoise_result inoise_noise4_deriv(
     const inoise_perlin *field,
@@ -468,7 +482,7 @@ inoise_result inoise_noise4_derivf(
  * where an input is NaN or +-infinity.
  *
  * Errors: `INOISE_NULL_ARGUMENT` or `INOISE_MISALIGNED_ARGUMENT` for `field`, `value` or
- * `grad`; nothing is written.
+ * `grad`, `INOISE_OVERLAPPING_BUFFERS` if `value` and `grad` overlap; nothing is written.
  */
 inoise_result inoise_inoise1_deriv(
     const inoise_perlin *field,
@@ -496,7 +510,7 @@ inoise_result inoise_inoise1_derivf(
  * input is NaN or +-infinity.
  *
  * Errors: `INOISE_NULL_ARGUMENT` or `INOISE_MISALIGNED_ARGUMENT` for `field`, `value` or
- * `grad`; nothing is written.
+ * `grad`, `INOISE_OVERLAPPING_BUFFERS` if `value` and `grad` overlap; nothing is written.
  */
 inoise_result inoise_inoise2_deriv(
     const inoise_perlin *field,
@@ -526,7 +540,7 @@ inoise_result inoise_inoise2_derivf(
  * component first). Each component is NaN where an input is NaN or +-infinity.
  *
  * Errors: `INOISE_NULL_ARGUMENT` or `INOISE_MISALIGNED_ARGUMENT` for `field`, `value` or
- * `grad`; nothing is written.
+ * `grad`, `INOISE_OVERLAPPING_BUFFERS` if `value` and `grad` overlap; nothing is written.
  */
 inoise_result inoise_inoise3_deriv(
     const inoise_perlin *field,
@@ -560,7 +574,7 @@ inoise_result inoise_inoise3_derivf(
  * component first). Each component is NaN where an input is NaN or +-infinity.
  *
  * Errors: `INOISE_NULL_ARGUMENT` or `INOISE_MISALIGNED_ARGUMENT` for `field`, `value` or
- * `grad`; nothing is written.
+ * `grad`, `INOISE_OVERLAPPING_BUFFERS` if `value` and `grad` overlap; nothing is written.
  */
 inoise_result inoise_inoise4_deriv(
     const inoise_perlin *field,
@@ -596,7 +610,7 @@ inoise_result inoise_inoise4_derivf(
 
 /**
  * The fBm `fbm` at `x` (Rust: `Fbm::fbm1`): the sum of its octaves of the noise. NaN if `field`
- * is NULL or an input is NaN or +-infinity.
+ * is NULL or misaligned, or an input is NaN or +-infinity.
  */
 double inoise_fbm1(const inoise_fbm *field, double x);
 
@@ -607,8 +621,8 @@ double inoise_fbm1(const inoise_fbm *field, double x);
 float inoise_fbm1f(const inoise_fbm *field, float x);
 
 /**
- * The fBm `fbm` at `(x, y)` (Rust: `Fbm::fbm2`). NaN if `field` is NULL or an input is NaN or
- * +-infinity.
+ * The fBm `fbm` at `(x, y)` (Rust: `Fbm::fbm2`). NaN if `field` is NULL or misaligned, or an
+ * input is NaN or +-infinity.
  */
 double inoise_fbm2(const inoise_fbm *field, double x, double y);
 
@@ -619,8 +633,8 @@ double inoise_fbm2(const inoise_fbm *field, double x, double y);
 float inoise_fbm2f(const inoise_fbm *field, float x, float y);
 
 /**
- * The fBm `fbm` at `(x, y, z)` (Rust: `Fbm::fbm3`). NaN if `field` is NULL or an input is NaN
- * or +-infinity.
+ * The fBm `fbm` at `(x, y, z)` (Rust: `Fbm::fbm3`). NaN if `field` is NULL or misaligned, or an
+ * input is NaN or +-infinity.
  */
 double inoise_fbm3(const inoise_fbm *field, double x, double y, double z);
 
@@ -631,8 +645,8 @@ double inoise_fbm3(const inoise_fbm *field, double x, double y, double z);
 float inoise_fbm3f(const inoise_fbm *field, float x, float y, float z);
 
 /**
- * The fBm `fbm` at `(x, y, z, w)` (Rust: `Fbm::fbm4`). NaN if `field` is NULL or an input is
- * NaN or +-infinity.
+ * The fBm `fbm` at `(x, y, z, w)` (Rust: `Fbm::fbm4`). NaN if `field` is NULL or misaligned, or
+ * an input is NaN or +-infinity.
  */
 double inoise_fbm4(const inoise_fbm *field, double x, double y, double z, double w);
 
@@ -645,7 +659,7 @@ float inoise_fbm4f(const inoise_fbm *field, float x, float y, float z, float w);
 /**
  * The exact mean of `inoise_fbm1` over `[x0, x1]` (Rust: `Fbm::ifbm1`): each octave's exact
  * mean over the interval scaled by its frequency, so octaves finer than the interval average
- * out by themselves. NaN if `field` is NULL or an input is NaN or +-infinity.
+ * out by themselves. NaN if `field` is NULL or misaligned, or an input is NaN or +-infinity.
  */
 double inoise_ifbm1(const inoise_fbm *field, double x0, double x1);
 
@@ -657,8 +671,8 @@ float inoise_ifbm1f(const inoise_fbm *field, float x0, float x1);
 
 /**
  * The exact mean of `inoise_fbm2` over the box `[x0, x1] x [y0, y1]` (Rust: `Fbm::ifbm2`):
- * filtered fBm, axes as in `inoise_inoise2`. NaN if `field` is NULL or an input is NaN or
- * +-infinity.
+ * filtered fBm, axes as in `inoise_inoise2`. NaN if `field` is NULL or misaligned, or an input
+ * is NaN or +-infinity.
  */
 double inoise_ifbm2(const inoise_fbm *field, double x0, double y0, double x1, double y1);
 
@@ -670,7 +684,7 @@ float inoise_ifbm2f(const inoise_fbm *field, float x0, float y0, float x1, float
 
 /**
  * The exact mean of `inoise_fbm3` over a box (Rust: `Fbm::ifbm3`), axes as in `inoise_inoise2`.
- * NaN if `field` is NULL or an input is NaN or +-infinity.
+ * NaN if `field` is NULL or misaligned, or an input is NaN or +-infinity.
  */
 double inoise_ifbm3(
     const inoise_fbm *field,
@@ -696,7 +710,7 @@ float inoise_ifbm3f(
 
 /**
  * The exact mean of `inoise_fbm4` over a box (Rust: `Fbm::ifbm4`), axes as in `inoise_inoise2`.
- * NaN if `field` is NULL or an input is NaN or +-infinity.
+ * NaN if `field` is NULL or misaligned, or an input is NaN or +-infinity.
  */
 double inoise_ifbm4(
     const inoise_fbm *field,
@@ -732,7 +746,7 @@ float inoise_ifbm4f(
  * component first). Each component is NaN where an input is NaN or +-infinity.
  *
  * Errors: `INOISE_NULL_ARGUMENT` or `INOISE_MISALIGNED_ARGUMENT` for `field`, `value` or
- * `grad`; nothing is written.
+ * `grad`, `INOISE_OVERLAPPING_BUFFERS` if `value` and `grad` overlap; nothing is written.
  */
 inoise_result inoise_fbm1_deriv(
     const inoise_fbm *field,
@@ -752,7 +766,7 @@ inoise_result inoise_fbm1_derivf(const inoise_fbm *field, float x, float *value,
  * or +-infinity.
  *
  * Errors: `INOISE_NULL_ARGUMENT` or `INOISE_MISALIGNED_ARGUMENT` for `field`, `value` or
- * `grad`; nothing is written.
+ * `grad`, `INOISE_OVERLAPPING_BUFFERS` if `value` and `grad` overlap; nothing is written.
  */
 inoise_result inoise_fbm2_deriv(
     const inoise_fbm *field,
@@ -778,7 +792,7 @@ inoise_result inoise_fbm2_derivf(
  * or +-infinity.
  *
  * Errors: `INOISE_NULL_ARGUMENT` or `INOISE_MISALIGNED_ARGUMENT` for `field`, `value` or
- * `grad`; nothing is written.
+ * `grad`, `INOISE_OVERLAPPING_BUFFERS` if `value` and `grad` overlap; nothing is written.
  */
 inoise_result inoise_fbm3_deriv(
     const inoise_fbm *field,
@@ -806,7 +820,7 @@ inoise_result inoise_fbm3_derivf(
  * or +-infinity.
  *
  * Errors: `INOISE_NULL_ARGUMENT` or `INOISE_MISALIGNED_ARGUMENT` for `field`, `value` or
- * `grad`; nothing is written.
+ * `grad`, `INOISE_OVERLAPPING_BUFFERS` if `value` and `grad` overlap; nothing is written.
  */
 inoise_result inoise_fbm4_deriv(
     const inoise_fbm *field,
@@ -836,7 +850,7 @@ inoise_result inoise_fbm4_derivf(
  * component is NaN where an input is NaN or +-infinity.
  *
  * Errors: `INOISE_NULL_ARGUMENT` or `INOISE_MISALIGNED_ARGUMENT` for `field`, `value` or
- * `grad`; nothing is written.
+ * `grad`, `INOISE_OVERLAPPING_BUFFERS` if `value` and `grad` overlap; nothing is written.
  */
 inoise_result inoise_ifbm1_deriv(
     const inoise_fbm *field,
@@ -862,7 +876,7 @@ inoise_result inoise_ifbm1_derivf(
  * component first). Each component is NaN where an input is NaN or +-infinity.
  *
  * Errors: `INOISE_NULL_ARGUMENT` or `INOISE_MISALIGNED_ARGUMENT` for `field`, `value` or
- * `grad`; nothing is written.
+ * `grad`, `INOISE_OVERLAPPING_BUFFERS` if `value` and `grad` overlap; nothing is written.
  */
 inoise_result inoise_ifbm2_deriv(
     const inoise_fbm *field,
@@ -892,7 +906,7 @@ inoise_result inoise_ifbm2_derivf(
  * where an input is NaN or +-infinity.
  *
  * Errors: `INOISE_NULL_ARGUMENT` or `INOISE_MISALIGNED_ARGUMENT` for `field`, `value` or
- * `grad`; nothing is written.
+ * `grad`, `INOISE_OVERLAPPING_BUFFERS` if `value` and `grad` overlap; nothing is written.
  */
 inoise_result inoise_ifbm3_deriv(
     const inoise_fbm *field,
@@ -926,7 +940,7 @@ inoise_result inoise_ifbm3_derivf(
  * where an input is NaN or +-infinity.
  *
  * Errors: `INOISE_NULL_ARGUMENT` or `INOISE_MISALIGNED_ARGUMENT` for `field`, `value` or
- * `grad`; nothing is written.
+ * `grad`, `INOISE_OVERLAPPING_BUFFERS` if `value` and `grad` overlap; nothing is written.
  */
 inoise_result inoise_ifbm4_deriv(
     const inoise_fbm *field,
@@ -966,11 +980,11 @@ inoise_result inoise_ifbm4_derivf(
  * y1)`, `(x0, y1)` of the pixel (either orientation), in lattice cells; the means estimate the
  * mean over the pixel in screen space, the bilinear map of these corners (Rust:
  * `Footprint::from_corners`). Any corners are accepted: non-finite ones make the means NaN,
- * four equal ones give the point value. `max_probes` (1 to 64; `INOISE_DEFAULT_MAX_PROBES` is
- * 16) bounds the box means a mean takes.
+ * four equal ones give the point value. `max_probes` (1 to `INOISE_MAX_PROBES`;
+ * `INOISE_DEFAULT_MAX_PROBES` is the Rust API's default) bounds the box means a mean takes.
  *
- * Errors: `INOISE_NULL_ARGUMENT`, `INOISE_MISALIGNED_ARGUMENT`, `INOISE_INVALID_PROBES`; `*out`
- * is then left as it was.
+ * Errors: `INOISE_NULL_ARGUMENT`, `INOISE_MISALIGNED_ARGUMENT`, `INOISE_INVALID_PROBES`,
+ * `INOISE_OVERLAPPING_BUFFERS` if `*out` overlaps an input; `*out` is then left as it was.
  */
 inoise_result inoise_footprint2_from_corners(
     const double *corners,
@@ -1018,8 +1032,9 @@ inoise_result inoise_footprint3_from_derivatives(
  * axis-aligned rectangle gives `inoise_inoise2`'s bits. NaN if a corner is not finite. Written
  * to `*out`.
  *
- * Errors: `INOISE_NULL_ARGUMENT`, `INOISE_MISALIGNED_ARGUMENT`, `INOISE_INVALID_PROBES`;
- * nothing is written.
+ * Errors: `INOISE_NULL_ARGUMENT`, `INOISE_MISALIGNED_ARGUMENT`, `INOISE_INVALID_PROBES`,
+ * `INOISE_OVERLAPPING_BUFFERS` if an output overlaps `*fp` (or, with a gradient, the other
+ * output); nothing is written.
  */
 inoise_result inoise_inoise2_footprint(
     const inoise_perlin *field,
@@ -1094,7 +1109,7 @@ inoise_result inoise_ifbm3_footprint(
  * for a handle or buffer, `INOISE_TOO_LARGE` if a buffer's size overflows,
  * `INOISE_OVERLAPPING_BUFFERS` if an output overlaps the footprints or the other output,
  * `INOISE_LENGTH_MISMATCH` unless each length is as stated, `INOISE_INVALID_PROBES` if a
- * footprint's `max_probes` is 0 or above 64.
+ * footprint's `max_probes` is 0 or above `INOISE_MAX_PROBES`.
  */
 inoise_result inoise_inoise2_footprint_batch(
     const inoise_perlin *field,
@@ -1111,7 +1126,7 @@ inoise_result inoise_inoise2_footprint_batch(
  * for a handle or buffer, `INOISE_TOO_LARGE` if a buffer's size overflows,
  * `INOISE_OVERLAPPING_BUFFERS` if an output overlaps the footprints or the other output,
  * `INOISE_LENGTH_MISMATCH` unless each length is as stated, `INOISE_INVALID_PROBES` if a
- * footprint's `max_probes` is 0 or above 64.
+ * footprint's `max_probes` is 0 or above `INOISE_MAX_PROBES`.
  */
 inoise_result inoise_inoise2_footprint_deriv_batch(
     const inoise_perlin *field,
@@ -1130,7 +1145,7 @@ inoise_result inoise_inoise2_footprint_deriv_batch(
  * for a handle or buffer, `INOISE_TOO_LARGE` if a buffer's size overflows,
  * `INOISE_OVERLAPPING_BUFFERS` if an output overlaps the footprints or the other output,
  * `INOISE_LENGTH_MISMATCH` unless each length is as stated, `INOISE_INVALID_PROBES` if a
- * footprint's `max_probes` is 0 or above 64.
+ * footprint's `max_probes` is 0 or above `INOISE_MAX_PROBES`.
  */
 inoise_result inoise_inoise3_footprint_batch(
     const inoise_perlin *field,
@@ -1147,7 +1162,7 @@ inoise_result inoise_inoise3_footprint_batch(
  * for a handle or buffer, `INOISE_TOO_LARGE` if a buffer's size overflows,
  * `INOISE_OVERLAPPING_BUFFERS` if an output overlaps the footprints or the other output,
  * `INOISE_LENGTH_MISMATCH` unless each length is as stated, `INOISE_INVALID_PROBES` if a
- * footprint's `max_probes` is 0 or above 64.
+ * footprint's `max_probes` is 0 or above `INOISE_MAX_PROBES`.
  */
 inoise_result inoise_ifbm2_footprint_batch(
     const inoise_fbm *fbm,
@@ -1164,7 +1179,7 @@ inoise_result inoise_ifbm2_footprint_batch(
  * for a handle or buffer, `INOISE_TOO_LARGE` if a buffer's size overflows,
  * `INOISE_OVERLAPPING_BUFFERS` if an output overlaps the footprints or the other output,
  * `INOISE_LENGTH_MISMATCH` unless each length is as stated, `INOISE_INVALID_PROBES` if a
- * footprint's `max_probes` is 0 or above 64.
+ * footprint's `max_probes` is 0 or above `INOISE_MAX_PROBES`.
  */
 inoise_result inoise_ifbm2_footprint_deriv_batch(
     const inoise_fbm *fbm,
@@ -1183,7 +1198,7 @@ inoise_result inoise_ifbm2_footprint_deriv_batch(
  * for a handle or buffer, `INOISE_TOO_LARGE` if a buffer's size overflows,
  * `INOISE_OVERLAPPING_BUFFERS` if an output overlaps the footprints or the other output,
  * `INOISE_LENGTH_MISMATCH` unless each length is as stated, `INOISE_INVALID_PROBES` if a
- * footprint's `max_probes` is 0 or above 64.
+ * footprint's `max_probes` is 0 or above `INOISE_MAX_PROBES`.
  */
 inoise_result inoise_ifbm3_footprint_batch(
     const inoise_fbm *fbm,
@@ -2103,14 +2118,14 @@ inoise_result inoise_ifbm4_deriv_batchf(
  * of one call per point. The grid has `nx` points on the x axis from `x0` by `dx` (and so on):
  * point `(i, j)` is `(x0 + dx * i, y0 + dy * j)`, computed in the grid's type, one
  * multiplication and one addition each, rounded (no fused multiply-add); a negative step runs
- * the axis backwards. Element `i + nx * (j)` of the output is point `(i, j)`: x fastest, a
- * row-major image (`[y][x]`) or volume (`[z][y][x]`). Runs on `inoise_simd_backend()`.
+ * the axis backwards. Element `i + nx * j` of the output is point (or texel) `(i, j)`: x
+ * fastest, a row-major image (`[y][x]`). A grid with a count of 0 has no points and returns at
+ * once (its outputs may be NULL, with lengths of 0). Runs on `inoise_simd_backend()`.
  *
  * Errors (nothing is written on any): `INOISE_NULL_ARGUMENT` or `INOISE_MISALIGNED_ARGUMENT`
  * for the handle or an output, `INOISE_INVALID_GRID_STEP` for a step of zero, NaN or
  * +-infinity, `INOISE_TOO_LARGE` if the number of points or a buffer's size overflows,
- * `INOISE_OVERLAPPING_BUFFERS` if the two outputs overlap, `INOISE_LENGTH_MISMATCH` unless each
- * length is as stated.
+ * `INOISE_LENGTH_MISMATCH` unless each length is as stated.
  */
 inoise_result inoise_noise2_grid(
     const inoise_perlin *field,
@@ -2141,16 +2156,17 @@ inoise_result inoise_noise2_gridf(
 /**
  * `inoise_noise3` at every point of a grid into `out` (`out_len` must be `nx * ny * nz`): the
  * bits of one call per point. The grid has `nx` points on the x axis from `x0` by `dx` (and so
- * on): point `(i, j, k)` is `(x0 + dx * i, y0 + dy * j, k)`, computed in the grid's type, one
- * multiplication and one addition each, rounded (no fused multiply-add); a negative step runs
- * the axis backwards. Element `i + nx * (j, k)` of the output is point `(i, j, k)`: x fastest,
- * a row-major image (`[y][x]`) or volume (`[z][y][x]`). Runs on `inoise_simd_backend()`.
+ * on): point `(i, j, k)` is `(x0 + dx * i, y0 + dy * j, z0 + dz * k)`, computed in the grid's
+ * type, one multiplication and one addition each, rounded (no fused multiply-add); a negative
+ * step runs the axis backwards. Element `i + nx * (j + ny * k)` of the output is point (or
+ * texel) `(i, j, k)`: x fastest, a row-major volume (`[z][y][x]`). A grid with a count of 0 has
+ * no points and returns at once (its outputs may be NULL, with lengths of 0). Runs on
+ * `inoise_simd_backend()`.
  *
  * Errors (nothing is written on any): `INOISE_NULL_ARGUMENT` or `INOISE_MISALIGNED_ARGUMENT`
  * for the handle or an output, `INOISE_INVALID_GRID_STEP` for a step of zero, NaN or
  * +-infinity, `INOISE_TOO_LARGE` if the number of points or a buffer's size overflows,
- * `INOISE_OVERLAPPING_BUFFERS` if the two outputs overlap, `INOISE_LENGTH_MISMATCH` unless each
- * length is as stated.
+ * `INOISE_LENGTH_MISMATCH` unless each length is as stated.
  */
 inoise_result inoise_noise3_grid(
     const inoise_perlin *field,
@@ -2192,14 +2208,14 @@ inoise_result inoise_noise3_gridf(
  * value or a neighbour in float. The grid has `nx` points on the x axis from `x0` by `dx` (and
  * so on): point `(i, j)` is `(x0 + dx * i, y0 + dy * j)`, computed in the grid's type, one
  * multiplication and one addition each, rounded (no fused multiply-add); a negative step runs
- * the axis backwards. Element `i + nx * (j)` of the output is point `(i, j)`: x fastest, a
- * row-major image (`[y][x]`) or volume (`[z][y][x]`). Runs on `inoise_simd_backend()`.
+ * the axis backwards. Element `i + nx * j` of the output is point (or texel) `(i, j)`: x
+ * fastest, a row-major image (`[y][x]`). A grid with a count of 0 has no points and returns at
+ * once (its outputs may be NULL, with lengths of 0). Runs on `inoise_simd_backend()`.
  *
  * Errors (nothing is written on any): `INOISE_NULL_ARGUMENT` or `INOISE_MISALIGNED_ARGUMENT`
  * for the handle or an output, `INOISE_INVALID_GRID_STEP` for a step of zero, NaN or
  * +-infinity, `INOISE_TOO_LARGE` if the number of points or a buffer's size overflows,
- * `INOISE_OVERLAPPING_BUFFERS` if the two outputs overlap, `INOISE_LENGTH_MISMATCH` unless each
- * length is as stated.
+ * `INOISE_LENGTH_MISMATCH` unless each length is as stated.
  */
 inoise_result inoise_inoise2_grid(
     const inoise_perlin *field,
@@ -2230,17 +2246,17 @@ inoise_result inoise_inoise2_gridf(
 /**
  * The exact mean of `inoise_noise3` over every texel of a grid into `out` (`out_len` must be
  * `nx * ny * nz`), texels as in `inoise_inoise2_grid`. The grid has `nx` points on the x axis
- * from `x0` by `dx` (and so on): point `(i, j, k)` is `(x0 + dx * i, y0 + dy * j, k)`, computed
- * in the grid's type, one multiplication and one addition each, rounded (no fused
- * multiply-add); a negative step runs the axis backwards. Element `i + nx * (j, k)` of the
- * output is point `(i, j, k)`: x fastest, a row-major image (`[y][x]`) or volume (`[z][y][x]`).
- * Runs on `inoise_simd_backend()`.
+ * from `x0` by `dx` (and so on): point `(i, j, k)` is `(x0 + dx * i, y0 + dy * j, z0 + dz *
+ * k)`, computed in the grid's type, one multiplication and one addition each, rounded (no fused
+ * multiply-add); a negative step runs the axis backwards. Element `i + nx * (j + ny * k)` of
+ * the output is point (or texel) `(i, j, k)`: x fastest, a row-major volume (`[z][y][x]`). A
+ * grid with a count of 0 has no points and returns at once (its outputs may be NULL, with
+ * lengths of 0). Runs on `inoise_simd_backend()`.
  *
  * Errors (nothing is written on any): `INOISE_NULL_ARGUMENT` or `INOISE_MISALIGNED_ARGUMENT`
  * for the handle or an output, `INOISE_INVALID_GRID_STEP` for a step of zero, NaN or
  * +-infinity, `INOISE_TOO_LARGE` if the number of points or a buffer's size overflows,
- * `INOISE_OVERLAPPING_BUFFERS` if the two outputs overlap, `INOISE_LENGTH_MISMATCH` unless each
- * length is as stated.
+ * `INOISE_LENGTH_MISMATCH` unless each length is as stated.
  */
 inoise_result inoise_inoise3_grid(
     const inoise_perlin *field,
@@ -2279,14 +2295,14 @@ inoise_result inoise_inoise3_gridf(
  * one call per point. The grid has `nx` points on the x axis from `x0` by `dx` (and so on):
  * point `(i, j)` is `(x0 + dx * i, y0 + dy * j)`, computed in the grid's type, one
  * multiplication and one addition each, rounded (no fused multiply-add); a negative step runs
- * the axis backwards. Element `i + nx * (j)` of the output is point `(i, j)`: x fastest, a
- * row-major image (`[y][x]`) or volume (`[z][y][x]`). Runs on `inoise_simd_backend()`.
+ * the axis backwards. Element `i + nx * j` of the output is point (or texel) `(i, j)`: x
+ * fastest, a row-major image (`[y][x]`). A grid with a count of 0 has no points and returns at
+ * once (its outputs may be NULL, with lengths of 0). Runs on `inoise_simd_backend()`.
  *
  * Errors (nothing is written on any): `INOISE_NULL_ARGUMENT` or `INOISE_MISALIGNED_ARGUMENT`
  * for the handle or an output, `INOISE_INVALID_GRID_STEP` for a step of zero, NaN or
  * +-infinity, `INOISE_TOO_LARGE` if the number of points or a buffer's size overflows,
- * `INOISE_OVERLAPPING_BUFFERS` if the two outputs overlap, `INOISE_LENGTH_MISMATCH` unless each
- * length is as stated.
+ * `INOISE_LENGTH_MISMATCH` unless each length is as stated.
  */
 inoise_result inoise_fbm2_grid(
     const inoise_fbm *field,
@@ -2317,16 +2333,17 @@ inoise_result inoise_fbm2_gridf(
 /**
  * `inoise_fbm3` at every point of a grid into `out` (`out_len` must be `nx * ny * nz`): the
  * bits of one call per point. The grid has `nx` points on the x axis from `x0` by `dx` (and so
- * on): point `(i, j, k)` is `(x0 + dx * i, y0 + dy * j, k)`, computed in the grid's type, one
- * multiplication and one addition each, rounded (no fused multiply-add); a negative step runs
- * the axis backwards. Element `i + nx * (j, k)` of the output is point `(i, j, k)`: x fastest,
- * a row-major image (`[y][x]`) or volume (`[z][y][x]`). Runs on `inoise_simd_backend()`.
+ * on): point `(i, j, k)` is `(x0 + dx * i, y0 + dy * j, z0 + dz * k)`, computed in the grid's
+ * type, one multiplication and one addition each, rounded (no fused multiply-add); a negative
+ * step runs the axis backwards. Element `i + nx * (j + ny * k)` of the output is point (or
+ * texel) `(i, j, k)`: x fastest, a row-major volume (`[z][y][x]`). A grid with a count of 0 has
+ * no points and returns at once (its outputs may be NULL, with lengths of 0). Runs on
+ * `inoise_simd_backend()`.
  *
  * Errors (nothing is written on any): `INOISE_NULL_ARGUMENT` or `INOISE_MISALIGNED_ARGUMENT`
  * for the handle or an output, `INOISE_INVALID_GRID_STEP` for a step of zero, NaN or
  * +-infinity, `INOISE_TOO_LARGE` if the number of points or a buffer's size overflows,
- * `INOISE_OVERLAPPING_BUFFERS` if the two outputs overlap, `INOISE_LENGTH_MISMATCH` unless each
- * length is as stated.
+ * `INOISE_LENGTH_MISMATCH` unless each length is as stated.
  */
 inoise_result inoise_fbm3_grid(
     const inoise_fbm *field,
@@ -2366,15 +2383,15 @@ inoise_result inoise_fbm3_gridf(
  * amplitudes times 1e-12 of `inoise_ifbm2` per texel). The grid has `nx` points on the x axis
  * from `x0` by `dx` (and so on): point `(i, j)` is `(x0 + dx * i, y0 + dy * j)`, computed in
  * the grid's type, one multiplication and one addition each, rounded (no fused multiply-add); a
- * negative step runs the axis backwards. Element `i + nx * (j)` of the output is point `(i,
- * j)`: x fastest, a row-major image (`[y][x]`) or volume (`[z][y][x]`). Runs on
+ * negative step runs the axis backwards. Element `i + nx * j` of the output is point (or texel)
+ * `(i, j)`: x fastest, a row-major image (`[y][x]`). A grid with a count of 0 has no points and
+ * returns at once (its outputs may be NULL, with lengths of 0). Runs on
  * `inoise_simd_backend()`.
  *
  * Errors (nothing is written on any): `INOISE_NULL_ARGUMENT` or `INOISE_MISALIGNED_ARGUMENT`
  * for the handle or an output, `INOISE_INVALID_GRID_STEP` for a step of zero, NaN or
  * +-infinity, `INOISE_TOO_LARGE` if the number of points or a buffer's size overflows,
- * `INOISE_OVERLAPPING_BUFFERS` if the two outputs overlap, `INOISE_LENGTH_MISMATCH` unless each
- * length is as stated.
+ * `INOISE_LENGTH_MISMATCH` unless each length is as stated.
  */
 inoise_result inoise_ifbm2_grid(
     const inoise_fbm *field,
@@ -2405,17 +2422,17 @@ inoise_result inoise_ifbm2_gridf(
 /**
  * The exact mean of the fBm over every texel of a 3D grid into `out` (`out_len` must be `nx *
  * ny * nz`), texels as in `inoise_inoise2_grid`. The grid has `nx` points on the x axis from
- * `x0` by `dx` (and so on): point `(i, j, k)` is `(x0 + dx * i, y0 + dy * j, k)`, computed in
- * the grid's type, one multiplication and one addition each, rounded (no fused multiply-add); a
- * negative step runs the axis backwards. Element `i + nx * (j, k)` of the output is point `(i,
- * j, k)`: x fastest, a row-major image (`[y][x]`) or volume (`[z][y][x]`). Runs on
- * `inoise_simd_backend()`.
+ * `x0` by `dx` (and so on): point `(i, j, k)` is `(x0 + dx * i, y0 + dy * j, z0 + dz * k)`,
+ * computed in the grid's type, one multiplication and one addition each, rounded (no fused
+ * multiply-add); a negative step runs the axis backwards. Element `i + nx * (j + ny * k)` of
+ * the output is point (or texel) `(i, j, k)`: x fastest, a row-major volume (`[z][y][x]`). A
+ * grid with a count of 0 has no points and returns at once (its outputs may be NULL, with
+ * lengths of 0). Runs on `inoise_simd_backend()`.
  *
  * Errors (nothing is written on any): `INOISE_NULL_ARGUMENT` or `INOISE_MISALIGNED_ARGUMENT`
  * for the handle or an output, `INOISE_INVALID_GRID_STEP` for a step of zero, NaN or
  * +-infinity, `INOISE_TOO_LARGE` if the number of points or a buffer's size overflows,
- * `INOISE_OVERLAPPING_BUFFERS` if the two outputs overlap, `INOISE_LENGTH_MISMATCH` unless each
- * length is as stated.
+ * `INOISE_LENGTH_MISMATCH` unless each length is as stated.
  */
 inoise_result inoise_ifbm3_grid(
     const inoise_fbm *field,
@@ -2456,8 +2473,9 @@ inoise_result inoise_ifbm3_gridf(
  * element `p` (`values_len` must be `nx * ny`, `grads_len` twice that). The grid has `nx`
  * points on the x axis from `x0` by `dx` (and so on): point `(i, j)` is `(x0 + dx * i, y0 + dy
  * * j)`, computed in the grid's type, one multiplication and one addition each, rounded (no
- * fused multiply-add); a negative step runs the axis backwards. Element `i + nx * (j)` of the
- * output is point `(i, j)`: x fastest, a row-major image (`[y][x]`) or volume (`[z][y][x]`).
+ * fused multiply-add); a negative step runs the axis backwards. Element `i + nx * j` of the
+ * output is point (or texel) `(i, j)`: x fastest, a row-major image (`[y][x]`). A grid with a
+ * count of 0 has no points and returns at once (its outputs may be NULL, with lengths of 0).
  * Runs on `inoise_simd_backend()`.
  *
  * Errors (nothing is written on any): `INOISE_NULL_ARGUMENT` or `INOISE_MISALIGNED_ARGUMENT`
@@ -2500,10 +2518,11 @@ inoise_result inoise_noise2_deriv_gridf(
  * `inoise_noise3_deriv` at every point of a grid: `values[p]` and `grads[3 * p + axis]`
  * (`values_len` must be `nx * ny * nz`, `grads_len` three times that). The grid has `nx` points
  * on the x axis from `x0` by `dx` (and so on): point `(i, j, k)` is `(x0 + dx * i, y0 + dy * j,
- * k)`, computed in the grid's type, one multiplication and one addition each, rounded (no fused
- * multiply-add); a negative step runs the axis backwards. Element `i + nx * (j, k)` of the
- * output is point `(i, j, k)`: x fastest, a row-major image (`[y][x]`) or volume (`[z][y][x]`).
- * Runs on `inoise_simd_backend()`.
+ * z0 + dz * k)`, computed in the grid's type, one multiplication and one addition each, rounded
+ * (no fused multiply-add); a negative step runs the axis backwards. Element `i + nx * (j + ny *
+ * k)` of the output is point (or texel) `(i, j, k)`: x fastest, a row-major volume
+ * (`[z][y][x]`). A grid with a count of 0 has no points and returns at once (its outputs may be
+ * NULL, with lengths of 0). Runs on `inoise_simd_backend()`.
  *
  * Errors (nothing is written on any): `INOISE_NULL_ARGUMENT` or `INOISE_MISALIGNED_ARGUMENT`
  * for the handle or an output, `INOISE_INVALID_GRID_STEP` for a step of zero, NaN or
@@ -2553,8 +2572,9 @@ inoise_result inoise_noise3_deriv_gridf(
  * that). The grid has `nx` points on the x axis from `x0` by `dx` (and so on): point `(i, j)`
  * is `(x0 + dx * i, y0 + dy * j)`, computed in the grid's type, one multiplication and one
  * addition each, rounded (no fused multiply-add); a negative step runs the axis backwards.
- * Element `i + nx * (j)` of the output is point `(i, j)`: x fastest, a row-major image
- * (`[y][x]`) or volume (`[z][y][x]`). Runs on `inoise_simd_backend()`.
+ * Element `i + nx * j` of the output is point (or texel) `(i, j)`: x fastest, a row-major image
+ * (`[y][x]`). A grid with a count of 0 has no points and returns at once (its outputs may be
+ * NULL, with lengths of 0). Runs on `inoise_simd_backend()`.
  *
  * Errors (nothing is written on any): `INOISE_NULL_ARGUMENT` or `INOISE_MISALIGNED_ARGUMENT`
  * for the handle or an output, `INOISE_INVALID_GRID_STEP` for a step of zero, NaN or
@@ -2596,10 +2616,11 @@ inoise_result inoise_inoise2_deriv_gridf(
  * `inoise_inoise3_deriv` of every texel of a grid: `values[p]` and `grads[3 * p + axis]`
  * (`values_len` must be `nx * ny * nz`, `grads_len` three times that). The grid has `nx` points
  * on the x axis from `x0` by `dx` (and so on): point `(i, j, k)` is `(x0 + dx * i, y0 + dy * j,
- * k)`, computed in the grid's type, one multiplication and one addition each, rounded (no fused
- * multiply-add); a negative step runs the axis backwards. Element `i + nx * (j, k)` of the
- * output is point `(i, j, k)`: x fastest, a row-major image (`[y][x]`) or volume (`[z][y][x]`).
- * Runs on `inoise_simd_backend()`.
+ * z0 + dz * k)`, computed in the grid's type, one multiplication and one addition each, rounded
+ * (no fused multiply-add); a negative step runs the axis backwards. Element `i + nx * (j + ny *
+ * k)` of the output is point (or texel) `(i, j, k)`: x fastest, a row-major volume
+ * (`[z][y][x]`). A grid with a count of 0 has no points and returns at once (its outputs may be
+ * NULL, with lengths of 0). Runs on `inoise_simd_backend()`.
  *
  * Errors (nothing is written on any): `INOISE_NULL_ARGUMENT` or `INOISE_MISALIGNED_ARGUMENT`
  * for the handle or an output, `INOISE_INVALID_GRID_STEP` for a step of zero, NaN or
@@ -2648,8 +2669,9 @@ inoise_result inoise_inoise3_deriv_gridf(
  * (`values_len` must be `nx * ny`, `grads_len` twice that). The grid has `nx` points on the x
  * axis from `x0` by `dx` (and so on): point `(i, j)` is `(x0 + dx * i, y0 + dy * j)`, computed
  * in the grid's type, one multiplication and one addition each, rounded (no fused
- * multiply-add); a negative step runs the axis backwards. Element `i + nx * (j)` of the output
- * is point `(i, j)`: x fastest, a row-major image (`[y][x]`) or volume (`[z][y][x]`). Runs on
+ * multiply-add); a negative step runs the axis backwards. Element `i + nx * j` of the output is
+ * point (or texel) `(i, j)`: x fastest, a row-major image (`[y][x]`). A grid with a count of 0
+ * has no points and returns at once (its outputs may be NULL, with lengths of 0). Runs on
  * `inoise_simd_backend()`.
  *
  * Errors (nothing is written on any): `INOISE_NULL_ARGUMENT` or `INOISE_MISALIGNED_ARGUMENT`
@@ -2692,10 +2714,11 @@ inoise_result inoise_fbm2_deriv_gridf(
  * `inoise_fbm3_deriv` at every point of a grid: `values[p]` and `grads[3 * p + axis]`
  * (`values_len` must be `nx * ny * nz`, `grads_len` three times that). The grid has `nx` points
  * on the x axis from `x0` by `dx` (and so on): point `(i, j, k)` is `(x0 + dx * i, y0 + dy * j,
- * k)`, computed in the grid's type, one multiplication and one addition each, rounded (no fused
- * multiply-add); a negative step runs the axis backwards. Element `i + nx * (j, k)` of the
- * output is point `(i, j, k)`: x fastest, a row-major image (`[y][x]`) or volume (`[z][y][x]`).
- * Runs on `inoise_simd_backend()`.
+ * z0 + dz * k)`, computed in the grid's type, one multiplication and one addition each, rounded
+ * (no fused multiply-add); a negative step runs the axis backwards. Element `i + nx * (j + ny *
+ * k)` of the output is point (or texel) `(i, j, k)`: x fastest, a row-major volume
+ * (`[z][y][x]`). A grid with a count of 0 has no points and returns at once (its outputs may be
+ * NULL, with lengths of 0). Runs on `inoise_simd_backend()`.
  *
  * Errors (nothing is written on any): `INOISE_NULL_ARGUMENT` or `INOISE_MISALIGNED_ARGUMENT`
  * for the handle or an output, `INOISE_INVALID_GRID_STEP` for a step of zero, NaN or
@@ -2744,8 +2767,9 @@ inoise_result inoise_fbm3_deriv_gridf(
  * (`values_len` must be `nx * ny`, `grads_len` twice that). The grid has `nx` points on the x
  * axis from `x0` by `dx` (and so on): point `(i, j)` is `(x0 + dx * i, y0 + dy * j)`, computed
  * in the grid's type, one multiplication and one addition each, rounded (no fused
- * multiply-add); a negative step runs the axis backwards. Element `i + nx * (j)` of the output
- * is point `(i, j)`: x fastest, a row-major image (`[y][x]`) or volume (`[z][y][x]`). Runs on
+ * multiply-add); a negative step runs the axis backwards. Element `i + nx * j` of the output is
+ * point (or texel) `(i, j)`: x fastest, a row-major image (`[y][x]`). A grid with a count of 0
+ * has no points and returns at once (its outputs may be NULL, with lengths of 0). Runs on
  * `inoise_simd_backend()`.
  *
  * Errors (nothing is written on any): `INOISE_NULL_ARGUMENT` or `INOISE_MISALIGNED_ARGUMENT`
@@ -2788,10 +2812,11 @@ inoise_result inoise_ifbm2_deriv_gridf(
  * `inoise_ifbm3_deriv` of every texel of a grid: `values[p]` and `grads[3 * p + axis]`
  * (`values_len` must be `nx * ny * nz`, `grads_len` three times that). The grid has `nx` points
  * on the x axis from `x0` by `dx` (and so on): point `(i, j, k)` is `(x0 + dx * i, y0 + dy * j,
- * k)`, computed in the grid's type, one multiplication and one addition each, rounded (no fused
- * multiply-add); a negative step runs the axis backwards. Element `i + nx * (j, k)` of the
- * output is point `(i, j, k)`: x fastest, a row-major image (`[y][x]`) or volume (`[z][y][x]`).
- * Runs on `inoise_simd_backend()`.
+ * z0 + dz * k)`, computed in the grid's type, one multiplication and one addition each, rounded
+ * (no fused multiply-add); a negative step runs the axis backwards. Element `i + nx * (j + ny *
+ * k)` of the output is point (or texel) `(i, j, k)`: x fastest, a row-major volume
+ * (`[z][y][x]`). A grid with a count of 0 has no points and returns at once (its outputs may be
+ * NULL, with lengths of 0). Runs on `inoise_simd_backend()`.
  *
  * Errors (nothing is written on any): `INOISE_NULL_ARGUMENT` or `INOISE_MISALIGNED_ARGUMENT`
  * for the handle or an output, `INOISE_INVALID_GRID_STEP` for a step of zero, NaN or

@@ -4,30 +4,22 @@
 use inoise_core::LengthError;
 use inoise_simd::batch;
 
-use crate::ffi::{Handle, buffer, disjoint, exports, slice, slice_mut, status};
+use crate::ffi::{Elem, Handle, buffer, disjoint, exports, slice, slice_mut, status};
 use crate::fields::{inoise_fbm, inoise_perlin};
 use crate::result::inoise_result;
 
-/// An element of a batch: a coordinate (`D` = 1) or a point of `D` coordinates of `T`, laid
-/// out as `D` consecutive `T`.
-pub(crate) trait Elem {
-    /// The number of coordinates.
-    const D: usize;
-}
-
-macro_rules! elems {
-    ($($t:ty),*) => {
-        $(
-            impl Elem for $t { const D: usize = 1; }
-            impl Elem for [$t; 2] { const D: usize = 2; }
-            impl Elem for [$t; 3] { const D: usize = 3; }
-            impl Elem for [$t; 4] { const D: usize = 4; }
-        )*
+/// The element of a batch of dimension `$d` over `$t`: the plain coordinate in 1D (the Rust
+/// batches take `&[f64]` there), a point `[$t; $d]` otherwise.
+macro_rules! elem {
+    ($t:ty, 1) => {
+        $t
+    };
+    ($t:ty, $d:tt) => {
+        [$t; $d]
     };
 }
-elems!(f32, f64);
 
-/// The number of `T` in `n` elements of `E`.
+/// The number of scalars in `n` elements of `E`.
 fn scalars<E: Elem>(n: usize) -> Result<usize, inoise_result> {
     n.checked_mul(E::D).ok_or(inoise_result::TOO_LARGE)
 }
@@ -41,8 +33,9 @@ fn elements<E: Elem>(grads_len: usize) -> Result<usize, inoise_result> {
 /// `run(field, points, out)` over the caller's buffers, after every check.
 ///
 /// # Safety
-/// `field` is NULL or a live handle; each non-NULL buffer holds the elements its length says.
-pub(crate) unsafe fn run_points<H: Handle, T, E: Elem>(
+/// `field` is NULL or a live handle; each non-NULL buffer holds the elements its length says
+/// (`points` initialised, `out` writable).
+pub(crate) unsafe fn run_points<H: Handle, T: Elem<Scalar = T>, E: Elem<Scalar = T>>(
     field: *const H,
     points: *const T,
     n: usize,
@@ -56,7 +49,8 @@ pub(crate) unsafe fn run_points<H: Handle, T, E: Elem>(
         let input = buffer(points, scalars::<E>(n)?)?;
         let output = buffer(out, out_len)?;
         disjoint(&[&output], &[&input])?;
-        // SAFETY: checked (not NULL, aligned, in range, disjoint); sizes are the caller's.
+        // SAFETY: checked (NULL only if empty, aligned, in range, disjoint); sizes are the
+        // caller's; `E` is `E::D` consecutive `T`. `out` may be uninitialised: see `slice_mut`.
         let (input, out) = unsafe { (slice(points.cast::<E>(), n), slice_mut(out, out_len)) };
         Ok(run(field, input, out)?)
     })
@@ -66,7 +60,7 @@ pub(crate) unsafe fn run_points<H: Handle, T, E: Elem>(
 ///
 /// # Safety
 /// As [`run_points`].
-pub(crate) unsafe fn run_boxes<H: Handle, T, E: Elem>(
+pub(crate) unsafe fn run_boxes<H: Handle, T: Elem<Scalar = T>, E: Elem<Scalar = T>>(
     field: *const H,
     lo: *const T,
     hi: *const T,
@@ -94,7 +88,7 @@ pub(crate) unsafe fn run_boxes<H: Handle, T, E: Elem>(
 /// # Safety
 /// As [`run_points`].
 #[allow(clippy::too_many_arguments)]
-pub(crate) unsafe fn run_points_deriv<H: Handle, T, E: Elem>(
+pub(crate) unsafe fn run_points_deriv<H: Handle, T: Elem<Scalar = T>, E: Elem<Scalar = T>>(
     field: *const H,
     points: *const T,
     n: usize,
@@ -128,7 +122,7 @@ pub(crate) unsafe fn run_points_deriv<H: Handle, T, E: Elem>(
 /// # Safety
 /// As [`run_points`].
 #[allow(clippy::too_many_arguments)]
-pub(crate) unsafe fn run_boxes_deriv<H: Handle, T, E: Elem>(
+pub(crate) unsafe fn run_boxes_deriv<H: Handle, T: Elem<Scalar = T>, E: Elem<Scalar = T>>(
     field: *const H,
     lo: *const T,
     hi: *const T,
@@ -169,18 +163,18 @@ macro_rules! batch_errors {
 
 /// Point batches: `points` holds `n` points of `$d` interleaved coordinates, `out_len` must be `n`.
 macro_rules! point_batches {
-    ($table:ident; $(($name64:ident, $name32:ident, $h:ident, $d:literal, $rust:path, $what:literal)),* $(,)?) => {
+    ($table:ident; $(($name64:ident, $name32:ident, $h:ident, $d:tt, $rust:path, $what:literal)),* $(,)?) => {
         exports! { $table; $(
             #[doc = concat!("`", $what, "` of every point: `points` holds `n` points of ", stringify!($d), " coordinates each (`points[", stringify!($d), " * i + axis]`), `out[i]` receives point `i`'s value; `out_len` (the doubles at `out`) must be `n`. Runs on `inoise_simd_backend()`, with the bits of one call per point.", batch_errors!())]
             fn $name64(field: *const $h, points: *const f64, n: usize, out: *mut f64, out_len: usize) -> inoise_result {
                 // SAFETY: the caller's pointers, checked by `run_points`.
-                unsafe { run_points::<$h, f64, <f64 as Dim<$d>>::E>(field, points, n, out, out_len, $rust) }
+                unsafe { run_points::<$h, f64, elem!(f64, $d)>(field, points, n, out, out_len, $rust) }
             }
 
             #[doc = concat!("`", stringify!($name64), "` in `float` (`out_len` counts floats).")]
             fn $name32(field: *const $h, points: *const f32, n: usize, out: *mut f32, out_len: usize) -> inoise_result {
                 // SAFETY: as in the double version.
-                unsafe { run_points::<$h, f32, <f32 as Dim<$d>>::E>(field, points, n, out, out_len, $rust) }
+                unsafe { run_points::<$h, f32, elem!(f32, $d)>(field, points, n, out, out_len, $rust) }
             }
         )* }
     };
@@ -188,18 +182,18 @@ macro_rules! point_batches {
 
 /// Box batches: `lo` and `hi` hold `n` corners each.
 macro_rules! box_batches {
-    ($table:ident; $(($name64:ident, $name32:ident, $h:ident, $d:literal, $rust:path, $what:literal)),* $(,)?) => {
+    ($table:ident; $(($name64:ident, $name32:ident, $h:ident, $d:tt, $rust:path, $what:literal)),* $(,)?) => {
         exports! { $table; $(
             #[doc = concat!("`", $what, "` of every box: box `i` spans `lo[", stringify!($d), " * i + axis]` to `hi[", stringify!($d), " * i + axis]` on each axis (`n` corners in each array), `out[i]` receives its mean; `out_len` must be `n`. Runs on `inoise_simd_backend()`, with the bits of one call per box.", batch_errors!())]
             fn $name64(field: *const $h, lo: *const f64, hi: *const f64, n: usize, out: *mut f64, out_len: usize) -> inoise_result {
-                // SAFETY: the caller's pointers, checked by `boxes`.
-                unsafe { run_boxes::<$h, f64, <f64 as Dim<$d>>::E>(field, lo, hi, n, out, out_len, $rust) }
+                // SAFETY: the caller's pointers, checked by `run_boxes`.
+                unsafe { run_boxes::<$h, f64, elem!(f64, $d)>(field, lo, hi, n, out, out_len, $rust) }
             }
 
             #[doc = concat!("`", stringify!($name64), "` in `float` (`out_len` counts floats).")]
             fn $name32(field: *const $h, lo: *const f32, hi: *const f32, n: usize, out: *mut f32, out_len: usize) -> inoise_result {
                 // SAFETY: as in the double version.
-                unsafe { run_boxes::<$h, f32, <f32 as Dim<$d>>::E>(field, lo, hi, n, out, out_len, $rust) }
+                unsafe { run_boxes::<$h, f32, elem!(f32, $d)>(field, lo, hi, n, out, out_len, $rust) }
             }
         )* }
     };
@@ -207,18 +201,18 @@ macro_rules! box_batches {
 
 /// Point batches with gradients.
 macro_rules! point_slope_batches {
-    ($table:ident; $(($name64:ident, $name32:ident, $h:ident, $d:literal, $rust:path, $what:literal)),* $(,)?) => {
+    ($table:ident; $(($name64:ident, $name32:ident, $h:ident, $d:tt, $rust:path, $what:literal)),* $(,)?) => {
         exports! { $table; $(
             #[doc = concat!("`", $what, "` of every point, laid out as in the batch without gradients: `values[i]` receives point `i`'s value and `grads[", stringify!($d), " * i + axis]` its gradient; `values_len` must be `n` and `grads_len` `", stringify!($d), " * n`.", batch_errors!())]
             fn $name64(field: *const $h, points: *const f64, n: usize, values: *mut f64, values_len: usize, grads: *mut f64, grads_len: usize) -> inoise_result {
-                // SAFETY: the caller's pointers, checked by `points_deriv`.
-                unsafe { run_points_deriv::<$h, f64, <f64 as Dim<$d>>::E>(field, points, n, values, values_len, grads, grads_len, $rust) }
+                // SAFETY: the caller's pointers, checked by `run_points_deriv`.
+                unsafe { run_points_deriv::<$h, f64, elem!(f64, $d)>(field, points, n, values, values_len, grads, grads_len, $rust) }
             }
 
             #[doc = concat!("`", stringify!($name64), "` in `float`.")]
             fn $name32(field: *const $h, points: *const f32, n: usize, values: *mut f32, values_len: usize, grads: *mut f32, grads_len: usize) -> inoise_result {
                 // SAFETY: as in the double version.
-                unsafe { run_points_deriv::<$h, f32, <f32 as Dim<$d>>::E>(field, points, n, values, values_len, grads, grads_len, $rust) }
+                unsafe { run_points_deriv::<$h, f32, elem!(f32, $d)>(field, points, n, values, values_len, grads, grads_len, $rust) }
             }
         )* }
     };
@@ -226,46 +220,22 @@ macro_rules! point_slope_batches {
 
 /// Box batches with gradients.
 macro_rules! box_slope_batches {
-    ($table:ident; $(($name64:ident, $name32:ident, $h:ident, $d:literal, $rust:path, $what:literal)),* $(,)?) => {
+    ($table:ident; $(($name64:ident, $name32:ident, $h:ident, $d:tt, $rust:path, $what:literal)),* $(,)?) => {
         exports! { $table; $(
             #[doc = concat!("`", $what, "` of every box, laid out as in the batch without gradients: `values[i]` receives box `i`'s mean and `grads[", stringify!($d), " * i + axis]` its gradient; `values_len` must be `n` and `grads_len` `", stringify!($d), " * n`.", batch_errors!())]
             fn $name64(field: *const $h, lo: *const f64, hi: *const f64, n: usize, values: *mut f64, values_len: usize, grads: *mut f64, grads_len: usize) -> inoise_result {
-                // SAFETY: the caller's pointers, checked by `boxes_deriv`.
-                unsafe { run_boxes_deriv::<$h, f64, <f64 as Dim<$d>>::E>(field, lo, hi, n, values, values_len, grads, grads_len, $rust) }
+                // SAFETY: the caller's pointers, checked by `run_boxes_deriv`.
+                unsafe { run_boxes_deriv::<$h, f64, elem!(f64, $d)>(field, lo, hi, n, values, values_len, grads, grads_len, $rust) }
             }
 
             #[doc = concat!("`", stringify!($name64), "` in `float`.")]
             fn $name32(field: *const $h, lo: *const f32, hi: *const f32, n: usize, values: *mut f32, values_len: usize, grads: *mut f32, grads_len: usize) -> inoise_result {
                 // SAFETY: as in the double version.
-                unsafe { run_boxes_deriv::<$h, f32, <f32 as Dim<$d>>::E>(field, lo, hi, n, values, values_len, grads, grads_len, $rust) }
+                unsafe { run_boxes_deriv::<$h, f32, elem!(f32, $d)>(field, lo, hi, n, values, values_len, grads, grads_len, $rust) }
             }
         )* }
     };
 }
-
-/// The element type of dimension `D` over `Self`: `Self` in 1D (the Rust batches take plain
-/// coordinates there), `[Self; D]` otherwise.
-pub(crate) trait Dim<const D: usize> {
-    type E: Elem;
-}
-
-impl<T> Dim<1> for T
-where
-    T: Elem,
-{
-    type E = T;
-}
-
-macro_rules! dims {
-    ($($t:ty),*) => {
-        $(
-            impl Dim<2> for $t { type E = [$t; 2]; }
-            impl Dim<3> for $t { type E = [$t; 3]; }
-            impl Dim<4> for $t { type E = [$t; 4]; }
-        )*
-    };
-}
-dims!(f32, f64);
 
 point_batches! { NOISE_BATCHES;
     (inoise_noise1_batch, inoise_noise1_batchf, inoise_perlin, 1, batch::noise1, "inoise_noise1"),

@@ -194,8 +194,13 @@ pub(crate) fn pointer<T>(p: *const T) -> Result<(), inoise_result> {
 }
 
 /// The address range of `len` elements of `T` at `p`, after the checks every buffer gets:
-/// not NULL, aligned, at most `isize::MAX` bytes, not wrapping around the address space.
+/// aligned, at most `isize::MAX` bytes, not wrapping around the address space, and not NULL
+/// unless `len` is 0. An empty buffer may be NULL, as most C APIs allow (the `data()` of an
+/// empty `std::vector` is NULL); it is the empty range `0..0`, which overlaps nothing.
 pub(crate) fn buffer<T>(p: *const T, len: usize) -> Result<Range<usize>, inoise_result> {
+    if p.is_null() && len == 0 {
+        return Ok(0..0);
+    }
     pointer(p)?;
     let bytes = len
         .checked_mul(size_of::<T>())
@@ -221,26 +226,76 @@ pub(crate) fn disjoint(outputs: &[&Range<usize>], inputs: &[&Range<usize>]) -> R
     Ok(())
 }
 
-/// The slice of `len` elements at `p`.
+/// The error of a case that the checks before it exclude. Were it reached, it would be a
+/// bug of this library, so it is reported as one (the internal-error code), never as a
+/// caller's error such as a length mismatch.
+pub(crate) const BUG: inoise_result = inoise_result::PANIC;
+
+/// An element of a float buffer: `f32`, `f64`, or an array of them (a point or a gradient),
+/// laid out as `D` consecutive `Scalar`s with the alignment of one. Every bit pattern is a
+/// value of each of these types, which [`slice_mut`] relies on.
+pub(crate) trait Elem: Copy {
+    /// `f32` or `f64`.
+    type Scalar;
+    /// The number of scalars in one element.
+    const D: usize;
+}
+
+impl Elem for f64 {
+    type Scalar = f64;
+    const D: usize = 1;
+}
+
+impl Elem for f32 {
+    type Scalar = f32;
+    const D: usize = 1;
+}
+
+impl<T: Elem<Scalar = T>, const N: usize> Elem for [T; N] {
+    type Scalar = T;
+    const D: usize = N;
+}
+
+/// The slice of `len` elements at `p`: an input.
 ///
 /// # Safety
 /// `buffer(p, len)` succeeded, the caller's buffer holds `len` initialised elements, and no
 /// output slice overlaps it (`disjoint`).
 pub(crate) unsafe fn slice<'a, T>(p: *const T, len: usize) -> &'a [T] {
-    // SAFETY: the caller's contract above.
+    if p.is_null() {
+        // `buffer` accepts NULL only with a length of 0.
+        return &[];
+    }
+    // SAFETY: the caller's contract above: not NULL, aligned, `len` initialised elements
+    // within one allocation of at most `isize::MAX` bytes, not written during the call.
     unsafe { core::slice::from_raw_parts(p, len) }
 }
 
-/// The mutable slice of `len` elements at `p`.
+/// The mutable slice of `len` elements at `p`: an output, which the caller's C code may have
+/// left uninitialised (a `malloc`'d buffer).
 ///
 /// # Safety
-/// As [`slice`], and nothing else reads or writes the buffer during the call.
-pub(crate) unsafe fn slice_mut<'a, T>(p: *mut T, len: usize) -> &'a mut [T] {
+/// `buffer(p, len)` succeeded; the `len` elements are writable and exclusively this call's
+/// while it runs (no other slice overlaps them, `disjoint`, and by the header's contract no
+/// other thread touches them); and the slice is given only to the Rust functions of
+/// `inoise_core` and `inoise_simd`, which write every element before any read of it and never
+/// read an element they have not written.
+///
+/// The elements need not be initialised (nothing zeroes them first): `E` is [`Elem`], whose
+/// types have no invalid bit patterns, and nothing reads an element before writing it. Whether a `&mut [f64]` to uninitialised memory is
+/// itself undefined behaviour is, under the current Rust reference, not yet decided; Miri
+/// accepts it, and it is the contract users of `std::io::Read` rely on when they pass it
+/// uninitialised byte buffers.
+pub(crate) unsafe fn slice_mut<'a, E: Elem>(p: *mut E, len: usize) -> &'a mut [E] {
+    if p.is_null() {
+        // `buffer` accepts NULL only with a length of 0.
+        return &mut [];
+    }
     // SAFETY: the caller's contract above.
     unsafe { core::slice::from_raw_parts_mut(p, len) }
 }
 
-/// Writes `value` to `*p`, which `pointer(p)` accepted.
+/// Writes `value` to `*p`, which `pointer(p)` (or `buffer(p, 1)`) accepted.
 ///
 /// # Safety
 /// `p` is valid for a write of `T`.
@@ -259,7 +314,13 @@ mod tests {
         let data = [0.0f64; 8];
         let p = data.as_ptr();
         assert_eq!(buffer(p, 8), Ok(p.addr()..p.addr() + 64));
-        assert_eq!(buffer(core::ptr::null::<f64>(), 0), Err(inoise_result::NULL_ARGUMENT));
+        assert_eq!(buffer(core::ptr::null::<f64>(), 0), Ok(0..0), "an empty buffer may be NULL");
+        assert_eq!(buffer(core::ptr::null::<f64>(), 1), Err(inoise_result::NULL_ARGUMENT));
+        assert_eq!(disjoint(&[&(0..0)], &[&(0..0)]), Ok(()), "two NULL buffers overlap nothing");
+        // SAFETY: `buffer` accepted them (NULL with a length of 0).
+        let (empty, empty_mut) =
+            unsafe { (slice(core::ptr::null::<f64>(), 0), slice_mut(core::ptr::null_mut::<[f32; 2]>(), 0)) };
+        assert!(empty.is_empty() && empty_mut.is_empty());
         assert_eq!(
             buffer(p.cast::<u8>().wrapping_add(1).cast::<f64>(), 1),
             Err(inoise_result::MISALIGNED_ARGUMENT)

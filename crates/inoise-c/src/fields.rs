@@ -49,8 +49,8 @@ exports! { FIELDS;
 
     /// The reference permutation shuffled by `seed` (SplitMix64 and Fisher–Yates, specified in
     /// the Rust docs of `Perlin::seeded`: the same field on every platform), quintic fade.
-    /// Never NULL (an allocation failure aborts, as in Rust); free it with
-    /// `inoise_perlin_free`.
+    /// Never NULL: nothing in it can fail (an allocation failure aborts, as in Rust), so the
+    /// panic boundary's NULL has no path here. Free it with `inoise_perlin_free`.
     fn inoise_perlin_seeded(seed: u64) -> *mut inoise_perlin {
         boxed(inoise_perlin(Perlin::seeded(seed)))
     }
@@ -59,8 +59,11 @@ exports! { FIELDS;
     /// each of 0..255 exactly once (so `len` is 256). On success `*out` is the new handle (free
     /// it with `inoise_perlin_free`).
     ///
-    /// Errors: `INOISE_NULL_ARGUMENT` (`table` or `out` NULL), `INOISE_INVALID_PERMUTATION`
-    /// (not a permutation of 0..255); `*out` is then left as it was.
+    /// Errors: `INOISE_NULL_ARGUMENT` (`out` NULL, or `table` NULL with a nonzero `len`),
+    /// `INOISE_MISALIGNED_ARGUMENT` (`out` not aligned for a pointer), `INOISE_TOO_LARGE`
+    /// (`len` above `PTRDIFF_MAX`, or `table + len` past the end of the address space),
+    /// `INOISE_INVALID_PERMUTATION` (not a permutation of 0..255, which any `len` but 256 is);
+    /// `*out` is then left as it was.
     fn inoise_perlin_from_permutation(table: *const u8, len: usize, out: *mut *mut inoise_perlin) -> inoise_result {
         status(|| {
             buffer(table, len)?;
@@ -79,8 +82,8 @@ exports! { FIELDS;
     /// inherits the period; box means stay exact at any size. On success `*out` is a new
     /// handle (free it with `inoise_perlin_free`); `field` is unchanged.
     ///
-    /// Errors: `INOISE_NULL_ARGUMENT`, `INOISE_INVALID_PERIOD` (a period 0 or above 256);
-    /// `*out` is then left as it was.
+    /// Errors: `INOISE_NULL_ARGUMENT`, `INOISE_MISALIGNED_ARGUMENT` (`field` or `out`),
+    /// `INOISE_INVALID_PERIOD` (a period 0 or above 256); `*out` is then left as it was.
     fn inoise_perlin_with_period(
         field: *const inoise_perlin,
         px: u16,
@@ -111,11 +114,13 @@ exports! { FIELDS;
     }
 
     /// fBm over `field`: `fbm(p) = sum over i < octaves of gain^i * noise(lacunarity^i * p + i * s)`
-    /// with a fixed per-axis shift `s` (the Rust docs of `Fbm`). `octaves` in 1..64,
-    /// `lacunarity` finite and positive, `gain` finite. On success `*out` is the new handle
-    /// (free it with `inoise_fbm_free`); it holds a copy of the field, which may be freed.
+    /// with a fixed per-axis shift `s` (the Rust docs of `Fbm`). `octaves` in 1 to
+    /// `INOISE_MAX_OCTAVES`, `lacunarity` finite and positive, `gain` finite. On success `*out`
+    /// is the new handle (free it with `inoise_fbm_free`); it holds a copy of the field, which
+    /// may be freed.
     ///
-    /// Errors: `INOISE_NULL_ARGUMENT`, `INOISE_INVALID_FBM`; `*out` is then left as it was.
+    /// Errors: `INOISE_NULL_ARGUMENT`, `INOISE_MISALIGNED_ARGUMENT` (`field` or `out`),
+    /// `INOISE_INVALID_FBM`; `*out` is then left as it was.
     fn inoise_fbm_new(
         field: *const inoise_perlin,
         octaves: u32,

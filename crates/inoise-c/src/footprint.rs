@@ -4,20 +4,21 @@
 use inoise_core::{Footprint, LengthError};
 use inoise_simd::batch;
 
-use crate::ffi::{Handle, buffer, disjoint, exports, pointer, put, slice, slice_mut, status};
+use crate::ffi::{BUG, Handle, buffer, disjoint, exports, pointer, put, slice, slice_mut, status};
 use crate::fields::{inoise_fbm, inoise_perlin};
 use crate::result::inoise_result;
 
 /// A pixel's footprint in 2D texture space (C: `inoise_footprint2`, a plain struct): the
 /// texture points seen through the pixel's four corners, in the order `(x0, y0)`, `(x1, y0)`,
-/// `(x1, y1)`, `(x0, y1)` of the pixel, and the most box means its mean may take (1 to 64).
+/// `(x1, y1)`, `(x0, y1)` of the pixel, and the most box means its mean may take (1 to
+/// [`Footprint::MAX_PROBES`]).
 #[allow(non_camel_case_types)]
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct inoise_footprint2 {
     /// `corners[k][axis]`, in lattice cells.
     pub corners: [[f64; 2]; 4],
-    /// At most this many box means (probes), 1 to 64.
+    /// At most this many box means (probes), 1 to [`Footprint::MAX_PROBES`].
     pub max_probes: u32,
 }
 
@@ -29,16 +30,26 @@ pub struct inoise_footprint2 {
 pub struct inoise_footprint3 {
     /// `corners[k][axis]`, in lattice cells.
     pub corners: [[f64; 3]; 4],
-    /// At most this many box means (probes), 1 to 64.
+    /// At most this many box means (probes), 1 to [`Footprint::MAX_PROBES`].
     pub max_probes: u32,
 }
 
-/// The C struct of a footprint of dimension `D` and its Rust value.
+/// `max_probes` as the Rust API takes it, if it is in range (1 to [`Footprint::MAX_PROBES`]).
+fn probes(max_probes: u32) -> Result<usize, inoise_result> {
+    usize::try_from(max_probes)
+        .ok()
+        .filter(|p| (1..=Footprint::<f64, 2>::MAX_PROBES).contains(p))
+        .ok_or(inoise_result::INVALID_PROBES)
+}
+
+/// The C struct of a footprint and its Rust value.
 pub(crate) trait CFootprint: Copy {
     /// The Rust footprint.
     type Rust: Copy;
     /// A footprint to fill arrays with before they are overwritten.
     fn placeholder() -> Self::Rust;
+    /// The struct's `max_probes`.
+    fn max_probes(&self) -> u32;
     /// The Rust footprint, or `INOISE_INVALID_PROBES`.
     fn rust(&self) -> Result<Self::Rust, inoise_result>;
 }
@@ -50,9 +61,11 @@ macro_rules! c_footprint {
             fn placeholder() -> Self::Rust {
                 Footprint::from_corners([[0.0; $d]; 4])
             }
+            fn max_probes(&self) -> u32 {
+                self.max_probes
+            }
             fn rust(&self) -> Result<Self::Rust, inoise_result> {
-                let probes = usize::try_from(self.max_probes).map_err(|_| inoise_result::INVALID_PROBES)?;
-                Ok(Footprint::from_corners(self.corners).with_max_probes(probes)?)
+                Ok(Footprint::from_corners(self.corners).with_max_probes(probes(self.max_probes)?)?)
             }
         }
     };
@@ -86,10 +99,10 @@ unsafe fn mean<H: Handle, F: CFootprint>(
 ) -> inoise_result {
     status(|| {
         // SAFETY: the caller passes NULL or a live handle, and NULL or a readable `fp`.
-        let (field, fp) = unsafe { (H::get(field)?, read(fp)?) };
-        pointer(out)?;
+        let (field, rust) = unsafe { (H::get(field)?, read(fp)?) };
+        disjoint(&[&buffer(out, 1)?], &[&buffer(fp, 1)?])?;
         // SAFETY: `out` checked; the caller's.
-        unsafe { put(out, run(field, &fp)) };
+        unsafe { put(out, run(field, &rust)) };
         Ok(())
     })
 }
@@ -107,11 +120,11 @@ unsafe fn mean_deriv<H: Handle>(
 ) -> inoise_result {
     status(|| {
         // SAFETY: as in `mean`.
-        let (field, fp) = unsafe { (H::get(field)?, read(fp)?) };
-        pointer(value)?;
-        pointer(grad)?;
-        let (v, g) = run(field, &fp);
-        // SAFETY: checked; the caller's `value` holds one double, `grad` two.
+        let (field, rust) = unsafe { (H::get(field)?, read(fp)?) };
+        disjoint(&[&buffer(value, 1)?, &buffer(grad, 2)?], &[&buffer(fp, 1)?])?;
+        let (v, g) = run(field, &rust);
+        // SAFETY: checked (not NULL, aligned, apart); the caller's `value` holds one double,
+        // `grad` two.
         unsafe {
             put(value, v);
             put(grad.cast::<[f64; 2]>(), g);
@@ -121,10 +134,12 @@ unsafe fn mean_deriv<H: Handle>(
 }
 
 /// The checks of a footprint batch, then `run(field, chunk, out_chunk, grads_chunk)` over
-/// chunks of [`CHUNK`] footprints (`grads` empty without gradients).
+/// chunks of [`CHUNK`] footprints converted on the stack (`grads_chunk` empty without
+/// gradients).
 ///
 /// # Safety
-/// `field` NULL or a live handle; each non-NULL buffer holds the elements its length says.
+/// `field` NULL or a live handle; each non-NULL buffer holds the elements its length says
+/// (`fps` initialised, `values` and `grads` writable).
 #[allow(clippy::too_many_arguments)]
 unsafe fn means<H: Handle, F: CFootprint>(
     field: *const H,
@@ -140,42 +155,40 @@ unsafe fn means<H: Handle, F: CFootprint>(
         let field = unsafe { H::get(field) }?;
         let input = buffer(fps, n)?;
         let v = buffer(values, values_len)?;
-        let g = match grads {
-            Some((p, len)) => Some((buffer(p, len)?, p, len)),
-            None => None,
+        // Without gradients: no buffer (an empty range, which overlaps nothing) of no elements.
+        let (grads, grads_len, want) = match grads {
+            Some((p, len)) => (p, len, n.checked_mul(2)),
+            None => (core::ptr::null_mut(), 0, Some(0)),
         };
-        let g_range = g.as_ref().map(|(r, _, _)| r.clone());
-        match &g_range {
-            Some(r) => disjoint(&[&v, r], &[&input])?,
-            None => disjoint(&[&v], &[&input])?,
-        }
+        let g = buffer(grads, grads_len)?;
+        disjoint(&[&v, &g], &[&input])?;
         LengthError::check("values", n, values_len)?;
-        if let Some((_, _, len)) = g
-            && Some(len) != n.checked_mul(2)
-        {
+        if Some(grads_len) != want {
             return Err(inoise_result::LENGTH_MISMATCH);
         }
-        // SAFETY: checked (not NULL, aligned, in range, disjoint); sizes are the caller's.
-        let fps = unsafe { slice(fps, n) };
-        let mut converted = [F::placeholder(); CHUNK];
-        // Every footprint is checked before anything is written.
-        for fp in fps {
-            fp.rust()?;
-        }
-        // SAFETY: as above.
-        let values = unsafe { slice_mut(values, values_len) };
-        let grads: &mut [[f64; 2]] = match g {
-            // SAFETY: as above; `len` is `2 * n`.
-            Some((_, p, len)) => unsafe { slice_mut(p.cast::<[f64; 2]>(), len / 2) },
-            None => &mut [],
+        // SAFETY: checked (NULL only if empty, aligned, in range, disjoint); sizes are the
+        // caller's (`grads_len` is `2 * n` or 0); the outputs may be uninitialised (see
+        // `slice_mut`).
+        let (fps, values, grads) = unsafe {
+            (slice(fps, n), slice_mut(values, n), slice_mut(grads.cast::<[f64; 2]>(), grads_len / 2))
         };
-        let mut grad_chunks = grads.chunks_mut(CHUNK);
-        for (chunk, out) in fps.chunks(CHUNK).zip(values.chunks_mut(CHUNK)) {
+        // Every footprint is checked before anything is written, so that the conversions
+        // below cannot fail.
+        for fp in fps {
+            probes(fp.max_probes())?;
+        }
+        // With gradients there are as many chunks of them as of footprints; without, every
+        // chunk of footprints gets an empty slice.
+        let no_grads = core::iter::repeat_with(|| -> &mut [[f64; 2]] { &mut [] });
+        let grad_chunks = grads.chunks_mut(CHUNK).chain(no_grads);
+        let mut converted = [F::placeholder(); CHUNK];
+        for ((chunk, out), g) in fps.chunks(CHUNK).zip(values.chunks_mut(CHUNK)).zip(grad_chunks) {
             for (c, fp) in converted.iter_mut().zip(chunk) {
-                *c = fp.rust()?;
+                *c = fp.rust().map_err(|_| BUG)?;
             }
-            let g = grad_chunks.next().unwrap_or(&mut []);
-            run(field, converted.get(..chunk.len()).unwrap_or(&[]), out, g)?;
+            // A chunk holds at most `CHUNK` footprints, and its outputs are as many.
+            let converted = converted.get(..chunk.len()).ok_or(BUG)?;
+            run(field, converted, out, g).map_err(|_| BUG)?;
         }
         Ok(())
     })
@@ -184,7 +197,7 @@ unsafe fn means<H: Handle, F: CFootprint>(
 /// What every footprint batch says about its errors.
 macro_rules! footprint_errors {
     () => {
-        "\n\nErrors (nothing is written on any): `INOISE_NULL_ARGUMENT` or `INOISE_MISALIGNED_ARGUMENT` for a handle or buffer, `INOISE_TOO_LARGE` if a buffer's size overflows, `INOISE_OVERLAPPING_BUFFERS` if an output overlaps the footprints or the other output, `INOISE_LENGTH_MISMATCH` unless each length is as stated, `INOISE_INVALID_PROBES` if a footprint's `max_probes` is 0 or above 64."
+        "\n\nErrors (nothing is written on any): `INOISE_NULL_ARGUMENT` or `INOISE_MISALIGNED_ARGUMENT` for a handle or buffer, `INOISE_TOO_LARGE` if a buffer's size overflows, `INOISE_OVERLAPPING_BUFFERS` if an output overlaps the footprints or the other output, `INOISE_LENGTH_MISMATCH` unless each length is as stated, `INOISE_INVALID_PROBES` if a footprint's `max_probes` is 0 or above `INOISE_MAX_PROBES`."
     };
 }
 
@@ -194,15 +207,16 @@ exports! { FOOTPRINTS;
     /// `(x1, y0)`, `(x1, y1)`, `(x0, y1)` of the pixel (either orientation), in lattice cells;
     /// the means estimate the mean over the pixel in screen space, the bilinear map of these
     /// corners (Rust: `Footprint::from_corners`). Any corners are accepted: non-finite ones make
-    /// the means NaN, four equal ones give the point value. `max_probes` (1 to 64;
-    /// `INOISE_DEFAULT_MAX_PROBES` is 16) bounds the box means a mean takes.
+    /// the means NaN, four equal ones give the point value. `max_probes` (1 to
+    /// `INOISE_MAX_PROBES`; `INOISE_DEFAULT_MAX_PROBES` is the Rust API's default) bounds the
+    /// box means a mean takes.
     ///
-    /// Errors: `INOISE_NULL_ARGUMENT`, `INOISE_MISALIGNED_ARGUMENT`, `INOISE_INVALID_PROBES`;
-    /// `*out` is then left as it was.
+    /// Errors: `INOISE_NULL_ARGUMENT`, `INOISE_MISALIGNED_ARGUMENT`, `INOISE_INVALID_PROBES`,
+    /// `INOISE_OVERLAPPING_BUFFERS` if `*out` overlaps an input; `*out` is then left as it was.
     fn inoise_footprint2_from_corners(corners: *const f64, max_probes: u32, out: *mut inoise_footprint2) -> inoise_result {
         status(|| {
-            buffer(corners, 8)?;
-            pointer(out)?;
+            let input = buffer(corners, 8)?;
+            disjoint(&[&buffer(out, 1)?], &[&input])?;
             // SAFETY: checked; the caller's `corners` holds 8 doubles.
             let c = unsafe { corners.cast::<[[f64; 2]; 4]>().read() };
             let fp = inoise_footprint2 { corners: c, max_probes };
@@ -228,14 +242,11 @@ exports! { FOOTPRINTS;
         out: *mut inoise_footprint2,
     ) -> inoise_result {
         status(|| {
-            buffer(center, 2)?;
-            buffer(dpdx, 2)?;
-            buffer(dpdy, 2)?;
-            pointer(out)?;
+            let inputs = [buffer(center, 2)?, buffer(dpdx, 2)?, buffer(dpdy, 2)?];
+            disjoint(&[&buffer(out, 1)?], &[&inputs[0], &inputs[1], &inputs[2]])?;
             // SAFETY: checked; the caller's arrays hold 2 doubles each.
             let (c, dx, dy) = unsafe { (center.cast::<[f64; 2]>().read(), dpdx.cast::<[f64; 2]>().read(), dpdy.cast::<[f64; 2]>().read()) };
-            let probes = usize::try_from(max_probes).map_err(|_| inoise_result::INVALID_PROBES)?;
-            let fp = Footprint::<f64, 2>::from_derivatives(c, dx, dy).with_max_probes(probes)?;
+            let fp = Footprint::<f64, 2>::from_derivatives(c, dx, dy).with_max_probes(probes(max_probes)?)?;
             // SAFETY: checked; the caller's.
             unsafe { put(out, inoise_footprint2 { corners: fp.corners(), max_probes }) };
             Ok(())
@@ -246,8 +257,8 @@ exports! { FOOTPRINTS;
     /// points (a surface patch of a solid texture).
     fn inoise_footprint3_from_corners(corners: *const f64, max_probes: u32, out: *mut inoise_footprint3) -> inoise_result {
         status(|| {
-            buffer(corners, 12)?;
-            pointer(out)?;
+            let input = buffer(corners, 12)?;
+            disjoint(&[&buffer(out, 1)?], &[&input])?;
             // SAFETY: checked; the caller's `corners` holds 12 doubles.
             let c = unsafe { corners.cast::<[[f64; 3]; 4]>().read() };
             let fp = inoise_footprint3 { corners: c, max_probes };
@@ -268,14 +279,11 @@ exports! { FOOTPRINTS;
         out: *mut inoise_footprint3,
     ) -> inoise_result {
         status(|| {
-            buffer(center, 3)?;
-            buffer(dpdx, 3)?;
-            buffer(dpdy, 3)?;
-            pointer(out)?;
+            let inputs = [buffer(center, 3)?, buffer(dpdx, 3)?, buffer(dpdy, 3)?];
+            disjoint(&[&buffer(out, 1)?], &[&inputs[0], &inputs[1], &inputs[2]])?;
             // SAFETY: checked; the caller's arrays hold 3 doubles each.
             let (c, dx, dy) = unsafe { (center.cast::<[f64; 3]>().read(), dpdx.cast::<[f64; 3]>().read(), dpdy.cast::<[f64; 3]>().read()) };
-            let probes = usize::try_from(max_probes).map_err(|_| inoise_result::INVALID_PROBES)?;
-            let fp = Footprint::<f64, 3>::from_derivatives(c, dx, dy).with_max_probes(probes)?;
+            let fp = Footprint::<f64, 3>::from_derivatives(c, dx, dy).with_max_probes(probes(max_probes)?)?;
             // SAFETY: checked; the caller's.
             unsafe { put(out, inoise_footprint3 { corners: fp.corners(), max_probes }) };
             Ok(())
@@ -287,8 +295,9 @@ exports! { FOOTPRINTS;
     /// means; an axis-aligned rectangle gives `inoise_inoise2`'s bits. NaN if a corner is not
     /// finite. Written to `*out`.
     ///
-    /// Errors: `INOISE_NULL_ARGUMENT`, `INOISE_MISALIGNED_ARGUMENT`, `INOISE_INVALID_PROBES`;
-    /// nothing is written.
+    /// Errors: `INOISE_NULL_ARGUMENT`, `INOISE_MISALIGNED_ARGUMENT`, `INOISE_INVALID_PROBES`,
+    /// `INOISE_OVERLAPPING_BUFFERS` if an output overlaps `*fp` (or, with a gradient, the other
+    /// output); nothing is written.
     fn inoise_inoise2_footprint(field: *const inoise_perlin, fp: *const inoise_footprint2, out: *mut f64) -> inoise_result {
         // SAFETY: the caller's pointers, checked by `mean`.
         unsafe { mean(field, fp, out, |n, fp| n.inoise2_footprint(fp)) }

@@ -4,6 +4,8 @@
 
 use core::fmt::Write;
 
+use inoise_core::{Fbm, Footprint};
+
 use crate::ffi::Decl;
 use crate::result::CODES;
 
@@ -48,17 +50,22 @@ const PREAMBLE: &str = r"/*
  *   exactly, compute in double and round once.
  * - NaN or +-infinity in an input gives NaN in the outputs it reaches. Nothing else is an
  *   error: huge coordinates (up to +-DBL_MAX) are exact and cost no more.
- * - Functions returning a value (double or float) return NaN for a NULL handle. The others
- *   return an inoise_result: INOISE_OK (0) or an error code, and on any error write nothing
- *   to any output. Buffers are passed with their lengths (in elements of their type); a NULL
- *   pointer is INOISE_NULL_ARGUMENT even where the length is 0.
+ * - Functions returning a value (double or float) return NaN for a NULL or misaligned
+ *   handle. The others return an inoise_result: INOISE_OK (0) or an error code, and on any
+ *   error write nothing to any output. Buffers are passed with their lengths (in elements of
+ *   their type); a buffer of length 0 may be NULL (as the data() of an empty std::vector), a
+ *   NULL pointer with a nonzero length is INOISE_NULL_ARGUMENT.
  * - Outputs must not overlap inputs or each other (INOISE_OVERLAPPING_BUFFERS); inputs may
- *   overlap each other.
+ *   overlap each other. No other thread may write an input or touch an output during the
+ *   call. Outputs need not be initialised: every element is written, none is read.
  * - Handles (inoise_perlin, inoise_fbm) are immutable once made: one handle may be used from
  *   any number of threads at once, with no locking. Free each with its free function once
  *   no thread uses it.
  * - The library never unwinds into C: every function has a panic boundary. It has no panic
- *   path; if one were reached, the function would return INOISE_PANIC (or NaN, or NULL).
+ *   path; if one were reached, a function returning an inoise_result would return
+ *   INOISE_PANIC, one returning a value NaN, and inoise_perlin_seeded NULL. (The handles of
+ *   inoise_perlin_improved and inoise_perlin_classic are static, so those two cannot fail.)
+ *   A build of the library that aborts on a panic is refused at compile time.
  */
 #ifndef INOISE_H
 #define INOISE_H
@@ -95,12 +102,22 @@ typedef struct inoise_footprint3 {
     uint32_t max_probes;
 } inoise_footprint3;
 
-/** The probes a footprint takes unless told otherwise (Rust: Footprint::DEFAULT_MAX_PROBES). */
-#define INOISE_DEFAULT_MAX_PROBES 16
-/** The most probes a footprint can take. */
-#define INOISE_MAX_PROBES 64
-
 ";
+
+/// The limits the header defines, from the Rust API's constants.
+fn limits() -> String {
+    format!(
+        "/** The probes a footprint takes unless told otherwise (Rust: Footprint::DEFAULT_MAX_PROBES). */\n\
+         #define INOISE_DEFAULT_MAX_PROBES {}\n\
+         /** The most probes a footprint can take (Rust: Footprint::MAX_PROBES). */\n\
+         #define INOISE_MAX_PROBES {}\n\
+         /** The most octaves an fBm can have (Rust: Fbm::MAX_OCTAVES). */\n\
+         #define INOISE_MAX_OCTAVES {}\n\n",
+        Footprint::<f64, 2>::DEFAULT_MAX_PROBES,
+        Footprint::<f64, 2>::MAX_PROBES,
+        Fbm::MAX_OCTAVES,
+    )
+}
 
 /// `text` in ASCII, so that the header is plain C whatever the compiler's source charset.
 fn ascii(text: &str) -> String {
@@ -177,10 +194,11 @@ pub(crate) fn render() -> String {
         v.0, v.1, v.2
     );
     h += TYPES;
+    h += &limits();
     h += "/** The result codes (inoise_result_message gives each one's message). */\nenum inoise_result_code {\n";
-    for (name, value, message) in CODES {
-        h += &comment(&format!("{}.", capitalised(message)), "    ");
-        h += &format!("    {name} = {value},\n");
+    for (name, code, message) in CODES {
+        h += &comment(&format!("{}.", capitalised(message.to_str().unwrap_or_default())), "    ");
+        h += &format!("    {name} = {},\n", code.0);
     }
     h += "};\n";
     for (title, decls) in SECTIONS {

@@ -17,6 +17,13 @@
 // The C ABI spells its types in C's style, and its functions take what C passes.
 #![allow(non_camel_case_types, clippy::too_many_arguments)]
 
+// Every exported function's panic boundary is `catch_unwind`, which a panic that aborts never
+// reaches: such a build would kill the C caller's process where the header promises a code.
+#[cfg(panic = "abort")]
+compile_error!(
+    "inoise-c must be built with panic = \"unwind\": its panic boundary (catch_unwind in every exported function) cannot catch a panic that aborts"
+);
+
 mod ffi;
 
 mod batch;
@@ -98,7 +105,19 @@ mod tests {
         assert_eq!(code, inoise_result::PANIC);
         assert!(value.is_nan());
         assert_eq!((fine, one), (inoise_result::OK, 1.0));
-        assert_eq!(HOOKS.len(), 2);
+    }
+
+    /// `exports!` records each function as the header declares it: its name, its C return
+    /// and argument types, its doc comment.
+    #[test]
+    fn exports_records_the_c_declarations() {
+        let decls: Vec<_> = HOOKS.iter().map(|d| (d.name, d.ret, d.args)).collect();
+        let arg: &[(&str, &str)] = &[("panic", "uint32_t")];
+        assert_eq!(
+            decls,
+            [("inoise_test_panic", "inoise_result", arg), ("inoise_test_panic_value", "double", arg)]
+        );
+        assert!(HOOKS.iter().all(|d| d.doc.concat().contains("Panics when `panic` is not zero")));
     }
 
     /// The version functions give `Cargo.toml`'s version, read from the file itself.

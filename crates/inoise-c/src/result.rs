@@ -1,6 +1,8 @@
 //! The result codes: one table gives each code's name, value and message, for the Rust
 //! constants, `inoise_result_message` and the header.
 
+use core::ffi::CStr;
+
 use inoise_core::{FbmError, FootprintError, GridError, LengthError, PeriodError, PermutationError};
 
 /// What a fallible function returns: `INOISE_OK` (0) or one of the error codes below. A plain
@@ -11,79 +13,56 @@ use inoise_core::{FbmError, FootprintError, GridError, LengthError, PeriodError,
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct inoise_result(pub i32);
 
-/// Each code: its C name, value and message (the message is also its header comment).
-#[cfg_attr(not(test), allow(dead_code))]
-pub(crate) const CODES: &[(&str, i32, &str)] = &[
-    ("INOISE_OK", 0, "success"),
-    ("INOISE_NULL_ARGUMENT", 1, "a handle or pointer argument is NULL"),
-    ("INOISE_MISALIGNED_ARGUMENT", 2, "a pointer argument is not aligned for its type"),
-    ("INOISE_LENGTH_MISMATCH", 3, "an output length does not match the number of elements the inputs give"),
-    ("INOISE_TOO_LARGE", 4, "a count or grid size describes more bytes than an address space holds"),
-    ("INOISE_OVERLAPPING_BUFFERS", 5, "an output buffer overlaps an input or another output"),
-    ("INOISE_INVALID_PERIOD", 6, "a period is 0 or above 256"),
-    (
-        "INOISE_INVALID_PERMUTATION",
-        7,
-        "the permutation does not hold each of 0..255 exactly once in 256 entries",
-    ),
-    (
-        "INOISE_INVALID_FBM",
-        8,
-        "the fBm parameters are out of range: octaves 1..64, lacunarity finite and positive, gain finite",
-    ),
-    ("INOISE_INVALID_GRID_STEP", 9, "a grid step is zero, NaN or infinite"),
-    ("INOISE_INVALID_PROBES", 10, "a footprint's max_probes is 0 or above 64"),
-    ("INOISE_PANIC", 11, "internal error: the library panicked (a bug; please report it)"),
-];
+/// The message of a code that is none of the codes.
+pub(crate) const UNKNOWN: &CStr = c"unknown inoise_result code";
 
-/// The message of a code that is none of the above.
-pub(crate) const UNKNOWN: &core::ffi::CStr = c"unknown inoise_result code";
+/// `text`, which ends in its only NUL, as a C string (a test checks that no message is lost).
+const fn c_str(text: &'static str) -> &'static CStr {
+    match CStr::from_bytes_with_nul(text.as_bytes()) {
+        Ok(s) => s,
+        Err(_) => UNKNOWN,
+    }
+}
 
-/// The messages as C strings, in the order of [`CODES`] (checked by a test).
-pub(crate) const MESSAGES: &[&core::ffi::CStr] = &[
-    c"success",
-    c"a handle or pointer argument is NULL",
-    c"a pointer argument is not aligned for its type",
-    c"an output length does not match the number of elements the inputs give",
-    c"a count or grid size describes more bytes than an address space holds",
-    c"an output buffer overlaps an input or another output",
-    c"a period is 0 or above 256",
-    c"the permutation does not hold each of 0..255 exactly once in 256 entries",
-    c"the fBm parameters are out of range: octaves 1..64, lacunarity finite and positive, gain finite",
-    c"a grid step is zero, NaN or infinite",
-    c"a footprint's max_probes is 0 or above 64",
-    c"internal error: the library panicked (a bug; please report it)",
-];
+/// The codes, from one list of names, values and messages: the Rust constants (documented
+/// with the message), [`CODES`] for `inoise_result_message` and the header (which writes each
+/// message as its code's comment).
+macro_rules! codes {
+    ($($name:ident = $value:literal, $message:literal;)*) => {
+        impl inoise_result {
+            $(
+                #[doc = concat!("`INOISE_", stringify!($name), "`: ", $message, ".")]
+                pub const $name: Self = Self($value);
+            )*
+        }
+
+        /// Each code: its C name, the code and its message.
+        pub(crate) const CODES: &[(&str, inoise_result, &CStr)] =
+            &[$((concat!("INOISE_", stringify!($name)), inoise_result::$name, c_str(concat!($message, "\0")))),*];
+    };
+}
+
+// The numbers in the messages are the Rust API's limits (`Fbm::MAX_OCTAVES`,
+// `Footprint::MAX_PROBES`, the period of the lattice); a test checks them.
+codes! {
+    OK = 0, "success";
+    NULL_ARGUMENT = 1, "a handle or pointer argument is NULL";
+    MISALIGNED_ARGUMENT = 2, "a pointer argument is not aligned for its type";
+    LENGTH_MISMATCH = 3, "an output length does not match the number of elements the inputs give";
+    TOO_LARGE = 4, "a count or grid size describes more bytes than an address space holds";
+    OVERLAPPING_BUFFERS = 5, "an output buffer overlaps an input or another output";
+    INVALID_PERIOD = 6, "a period is 0 or above 256";
+    INVALID_PERMUTATION = 7, "the permutation does not hold each of 0..255 exactly once in 256 entries";
+    INVALID_FBM = 8, "the fBm parameters are out of range: octaves 1..64, lacunarity finite and positive, gain finite";
+    INVALID_GRID_STEP = 9, "a grid step is zero, NaN or infinite";
+    INVALID_PROBES = 10, "a footprint's max_probes is 0 or above 64";
+    PANIC = 11, "internal error: the library panicked (a bug; please report it)";
+}
 
 impl inoise_result {
-    /// Success.
-    pub const OK: Self = Self(0);
-    /// A handle or pointer argument is NULL.
-    pub const NULL_ARGUMENT: Self = Self(1);
-    /// A pointer argument is not aligned for its type.
-    pub const MISALIGNED_ARGUMENT: Self = Self(2);
-    /// An output length does not match the number of elements the inputs give.
-    pub const LENGTH_MISMATCH: Self = Self(3);
-    /// A count or grid size describes more bytes than an address space holds.
-    pub const TOO_LARGE: Self = Self(4);
-    /// An output buffer overlaps an input or another output.
-    pub const OVERLAPPING_BUFFERS: Self = Self(5);
-    /// A period is 0 or above 256.
-    pub const INVALID_PERIOD: Self = Self(6);
-    /// The permutation is not one of `0..=255`.
-    pub const INVALID_PERMUTATION: Self = Self(7);
-    /// fBm parameters out of range.
-    pub const INVALID_FBM: Self = Self(8);
-    /// A grid step is zero, NaN or infinite.
-    pub const INVALID_GRID_STEP: Self = Self(9);
-    /// A footprint's `max_probes` is out of range.
-    pub const INVALID_PROBES: Self = Self(10);
-    /// The library panicked; the panic boundary turned it into this code.
-    pub const PANIC: Self = Self(11);
-
     /// The static message of this code.
-    pub(crate) fn message(self) -> &'static core::ffi::CStr {
-        usize::try_from(self.0).ok().and_then(|i| MESSAGES.get(i)).copied().unwrap_or(UNKNOWN)
+    pub(crate) fn message(self) -> &'static CStr {
+        CODES.iter().find(|c| c.1 == self).map_or(UNKNOWN, |c| c.2)
     }
 }
 
@@ -132,30 +111,40 @@ mod tests {
     use super::*;
 
     #[test]
-    fn codes_messages_and_constants_agree() {
-        assert_eq!(CODES.len(), MESSAGES.len());
-        for (i, ((name, value, message), c)) in CODES.iter().zip(MESSAGES).enumerate() {
-            assert_eq!(usize::try_from(*value).ok(), Some(i), "{name}: codes are consecutive from 0");
-            assert_eq!(c.to_str().ok(), Some(*message), "{name}");
-            assert_eq!(inoise_result(*value).message(), *c, "{name}");
+    fn codes_are_consecutive_and_each_has_its_own_message() {
+        for (i, (name, code, message)) in CODES.iter().enumerate() {
+            assert_eq!(usize::try_from(code.0).ok(), Some(i), "{name}: codes are consecutive from 0");
+            assert_ne!(*message, UNKNOWN, "{name}: its message has a NUL inside");
+            assert!(!message.is_empty(), "{name}");
+            assert_eq!(code.message(), *message, "{name}");
+            assert_eq!(
+                CODES.iter().filter(|c| c.2 == *message).count(),
+                1,
+                "{name}: its message is another's too"
+            );
         }
-        let named = [
-            inoise_result::OK,
-            inoise_result::NULL_ARGUMENT,
-            inoise_result::MISALIGNED_ARGUMENT,
-            inoise_result::LENGTH_MISMATCH,
-            inoise_result::TOO_LARGE,
-            inoise_result::OVERLAPPING_BUFFERS,
-            inoise_result::INVALID_PERIOD,
-            inoise_result::INVALID_PERMUTATION,
-            inoise_result::INVALID_FBM,
-            inoise_result::INVALID_GRID_STEP,
-            inoise_result::INVALID_PROBES,
-            inoise_result::PANIC,
-        ];
-        assert_eq!(named.map(|r| r.0).to_vec(), CODES.iter().map(|c| c.1).collect::<Vec<_>>());
+        assert_eq!(inoise_result::OK.0, 0);
+        assert_eq!(CODES.last().map(|c| c.1), Some(inoise_result::PANIC), "INOISE_PANIC is the last code");
         for bad in [-1, 12, i32::MAX, i32::MIN] {
             assert_eq!(inoise_result(bad).message(), UNKNOWN, "{bad}");
         }
+    }
+
+    /// The limits the messages state are the Rust API's.
+    #[test]
+    fn the_messages_state_the_rust_limits() {
+        use inoise_core::{Fbm, Footprint, Perlin, REFERENCE_PERMUTATION};
+        let text = |r: inoise_result| r.message().to_str().unwrap_or_default();
+        let octaves = format!("octaves 1..{}", Fbm::MAX_OCTAVES);
+        assert!(text(inoise_result::INVALID_FBM).contains(&octaves), "{octaves}");
+        let probes = format!("0 or above {}", Footprint::<f64, 2>::MAX_PROBES);
+        assert!(text(inoise_result::INVALID_PROBES).contains(&probes), "{probes}");
+        // The largest period is the lattice's own, the permutation's length.
+        let lattice = REFERENCE_PERMUTATION.len();
+        assert!(text(inoise_result::INVALID_PERIOD).ends_with(&format!("above {lattice}")));
+        assert!(text(inoise_result::INVALID_PERMUTATION).contains(&format!("in {lattice} entries")));
+        let largest = u16::try_from(lattice).unwrap_or(0);
+        assert!(Perlin::improved().with_period([largest; 4]).is_ok());
+        assert!(Perlin::improved().with_period([largest + 1, 1, 1, 1]).is_err());
     }
 }

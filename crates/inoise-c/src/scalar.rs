@@ -1,7 +1,7 @@
 //! One point or one box per call: the noise, its box means, fBm and filtered fBm, with and
 //! without gradients, in `double` and `float`.
 
-use crate::ffi::{Handle, exports, pointer, put, status};
+use crate::ffi::{Handle, buffer, disjoint, exports, put, status};
 use crate::fields::{inoise_fbm, inoise_perlin};
 use crate::result::inoise_result;
 
@@ -13,11 +13,11 @@ macro_rules! f32_note {
 }
 
 /// Functions returning one value: `$name64` on `double`, `$name32` on `float`, both computing
-/// `$call` with the field bound to `$f`; NaN for a NULL (or misaligned) handle.
+/// `$call` with the field bound to `$f`; NaN for a NULL or misaligned handle.
 macro_rules! values {
     ($table:ident; $(($name64:ident, $name32:ident, $h:ident, ($($a:ident),+), $f:ident => $call:expr, $doc:literal)),* $(,)?) => {
         exports! { $table; $(
-            #[doc = concat!($doc, " NaN if `field` is NULL or an input is NaN or ±∞.")]
+            #[doc = concat!($doc, " NaN if `field` is NULL or misaligned, or an input is NaN or ±∞.")]
             fn $name64(field: *const $h, $($a: f64),+) -> f64 {
                 // SAFETY: the caller passes NULL or a live handle.
                 match unsafe { <$h as Handle>::get(field) } {
@@ -42,16 +42,15 @@ macro_rules! values {
 macro_rules! slopes {
     ($table:ident; $(($name64:ident, $name32:ident, $h:ident, $d:literal, ($($a:ident),+), $f:ident => $call:expr, $doc:literal)),* $(,)?) => {
         exports! { $table; $(
-            #[doc = concat!($doc, " Writes the value to `*value` and the gradient to `grad[0..", stringify!($d), "]` (x component first). Each component is NaN where an input is NaN or ±∞.\n\nErrors: `INOISE_NULL_ARGUMENT` or `INOISE_MISALIGNED_ARGUMENT` for `field`, `value` or `grad`; nothing is written.")]
+            #[doc = concat!($doc, " Writes the value to `*value` and the gradient to `grad[0..", stringify!($d), "]` (x component first). Each component is NaN where an input is NaN or ±∞.\n\nErrors: `INOISE_NULL_ARGUMENT` or `INOISE_MISALIGNED_ARGUMENT` for `field`, `value` or `grad`, `INOISE_OVERLAPPING_BUFFERS` if `value` and `grad` overlap; nothing is written.")]
             fn $name64(field: *const $h, $($a: f64,)+ value: *mut f64, grad: *mut f64) -> inoise_result {
                 status(|| {
                     // SAFETY: the caller passes NULL or a live handle.
                     let $f = unsafe { <$h as Handle>::get(field) }?;
-                    pointer(value)?;
-                    pointer(grad)?;
+                    disjoint(&[&buffer(value, 1)?, &buffer(grad, $d)?], &[])?;
                     let (v, g): (f64, [f64; $d]) = $call;
-                    // SAFETY: checked above; the caller's `value` holds one double and `grad`
-                    // as many as the dimension.
+                    // SAFETY: checked above (not NULL, aligned, apart); the caller's `value`
+                    // holds one double and `grad` as many as the dimension.
                     unsafe {
                         put(value, v);
                         put(grad.cast::<[f64; $d]>(), g);
@@ -65,8 +64,7 @@ macro_rules! slopes {
                 status(|| {
                     // SAFETY: the caller passes NULL or a live handle.
                     let $f = unsafe { <$h as Handle>::get(field) }?;
-                    pointer(value)?;
-                    pointer(grad)?;
+                    disjoint(&[&buffer(value, 1)?, &buffer(grad, $d)?], &[])?;
                     let (v, g): (f32, [f32; $d]) = $call;
                     // SAFETY: as in the double version.
                     unsafe {

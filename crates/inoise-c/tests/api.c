@@ -1,13 +1,15 @@
 /*
  * The ABI's contract beyond the vector file: Perlin's published value bit for bit, the
- * version, the messages, NaN in and out, the handles, and every error path: its code, and
- * every output left as it was (each is filled with a sentinel first).
+ * version, the messages, NaN in and out, the handles, empty buffers (which may be NULL) and
+ * empty grids, and every error path: its code, and every output left as it was (each is
+ * filled with a sentinel first).
  */
 #include <inttypes.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "inoise.h"
 
@@ -97,6 +99,14 @@ static void nan_in_nan_out_and_null_handles(void) {
     EXPECT(isnan(inoise_noise3f(NULL, 0.5f, 0.5f, 0.5f)));
     EXPECT(isnan(inoise_fbm2(NULL, 0.5, 0.5)));
     EXPECT(isnan(inoise_ifbm4f(NULL, 0, 0, 0, 0, 1, 1, 1, 1)));
+    {
+        /* A misaligned handle gives NaN too (an inoise_fbm is 8-byte aligned). */
+        inoise_fbm *f = NULL;
+        EXPECT(inoise_fbm_new(p, 3, 2.0, 0.5, &f) == INOISE_OK);
+        EXPECT(isnan(inoise_fbm2((const inoise_fbm *)(const void *)((const char *)f + 1), 0.5, 0.5)));
+        EXPECT(!isnan(inoise_fbm2(f, 0.5, 0.5)));
+        inoise_fbm_free(f);
+    }
     /* Freeing NULL and the shared handles does nothing. */
     inoise_perlin_free(NULL);
     inoise_fbm_free(NULL);
@@ -125,13 +135,19 @@ static void constructor_errors(void) {
     table[7] = table[8];
     EXPECT(inoise_perlin_from_permutation(table, 256, &out) == INOISE_INVALID_PERMUTATION && out == marker);
     EXPECT(inoise_perlin_from_permutation(NULL, 256, &out) == INOISE_NULL_ARGUMENT && out == marker);
+    /* An empty table may be NULL: it is no permutation. */
+    EXPECT(inoise_perlin_from_permutation(NULL, 0, &out) == INOISE_INVALID_PERMUTATION && out == marker);
+    EXPECT(inoise_perlin_from_permutation(table, SIZE_MAX, &out) == INOISE_TOO_LARGE && out == marker);
     for (i = 0; i < 256; i++) table[i] = (uint8_t)(255 - i);
     EXPECT(inoise_perlin_from_permutation(table, 256, NULL) == INOISE_NULL_ARGUMENT);
     EXPECT(inoise_perlin_from_permutation(table, 256, &out) == INOISE_OK && out != marker);
     inoise_perlin_free(out);
 
     EXPECT(inoise_fbm_new(p, 0, 2.0, 0.5, &fout) == INOISE_INVALID_FBM && fout == fmarker);
-    EXPECT(inoise_fbm_new(p, 65, 2.0, 0.5, &fout) == INOISE_INVALID_FBM && fout == fmarker);
+    EXPECT(inoise_fbm_new(p, INOISE_MAX_OCTAVES + 1, 2.0, 0.5, &fout) == INOISE_INVALID_FBM && fout == fmarker);
+    EXPECT(inoise_fbm_new(p, INOISE_MAX_OCTAVES, 2.0, 0.5, &fout) == INOISE_OK && fout != fmarker);
+    inoise_fbm_free(fout);
+    fout = fmarker;
     EXPECT(inoise_fbm_new(p, 8, 0.0, 0.5, &fout) == INOISE_INVALID_FBM && fout == fmarker);
     EXPECT(inoise_fbm_new(p, 8, -2.0, 0.5, &fout) == INOISE_INVALID_FBM && fout == fmarker);
     EXPECT(inoise_fbm_new(p, 8, NAN, 0.5, &fout) == INOISE_INVALID_FBM && fout == fmarker);
@@ -167,6 +183,47 @@ static void scalar_errors(void) {
     EXPECT(untouched(v, 4));
 }
 
+/* The value and the gradient of one call are two outputs: overlapping, they are refused. */
+static void overlapping_value_and_gradient(void) {
+    const inoise_perlin *p = inoise_perlin_improved();
+    inoise_fbm *f = NULL;
+    const double corners[8] = {0.0, 0.0, 1.0, 0.2, 1.2, 1.2, 0.2, 1.0};
+    inoise_footprint2 fp, kept;
+    double buf[8];
+    float *buf32 = (float *)buf;
+    EXPECT(inoise_fbm_new(p, 4, 2.0, 0.5, &f) == INOISE_OK);
+    EXPECT_ERROR(INOISE_OVERLAPPING_BUFFERS, inoise_noise3_deriv(p, 0.5, 0.25, 0.5, buf + 1, buf), buf, 8);
+    EXPECT_ERROR(INOISE_OVERLAPPING_BUFFERS, inoise_noise3_deriv(p, 0.5, 0.25, 0.5, buf + 2, buf), buf, 8);
+    EXPECT_ERROR(INOISE_OVERLAPPING_BUFFERS, inoise_inoise2_deriv(p, 0.1, 0.2, 0.6, 0.5, buf, buf), buf, 8);
+    EXPECT_ERROR(INOISE_OVERLAPPING_BUFFERS, inoise_ifbm4_deriv(f, 0, 0, 0, 0, 1, 1, 1, 1, buf + 4, buf + 1), buf, 8);
+    EXPECT_ERROR(INOISE_OVERLAPPING_BUFFERS, inoise_noise1_deriv(p, 0.3, buf + 3, buf + 3), buf, 8);
+    /* In float, the value inside the gradient's two floats (which span one double). */
+    EXPECT_ERROR(INOISE_OVERLAPPING_BUFFERS, inoise_fbm2_derivf(f, 0.5f, 0.25f, buf32 + 1, buf32), buf, 8);
+    /* Next to each other is fine. */
+    fill(buf, 8);
+    EXPECT(inoise_noise3_deriv(p, 0.5, 0.25, 0.5, buf + 3, buf) == INOISE_OK);
+    EXPECT(bits(buf[3]) == bits(inoise_noise3(p, 0.5, 0.25, 0.5)) && untouched(buf + 4, 4));
+    fill(buf, 8);
+    EXPECT(inoise_fbm2_derivf(f, 0.5f, 0.25f, buf32 + 2, buf32) == INOISE_OK);
+    EXPECT(buf32[2] == inoise_fbm2f(f, 0.5f, 0.25f) && untouched(buf + 2, 6));
+
+    /* A footprint mean's outputs: apart from each other and from the footprint. */
+    EXPECT(inoise_footprint2_from_corners(corners, 6, &fp) == INOISE_OK);
+    EXPECT_ERROR(INOISE_OVERLAPPING_BUFFERS, inoise_ifbm2_footprint_deriv(f, &fp, buf + 2, buf + 1), buf, 8);
+    EXPECT_ERROR(INOISE_OVERLAPPING_BUFFERS, inoise_inoise2_footprint_deriv(p, &fp, buf, buf), buf, 8);
+    kept = fp;
+    EXPECT(inoise_ifbm2_footprint(f, &fp, &fp.corners[1][0]) == INOISE_OVERLAPPING_BUFFERS);
+    EXPECT(inoise_inoise2_footprint_deriv(p, &fp, buf, &fp.corners[3][0]) == INOISE_OVERLAPPING_BUFFERS);
+    EXPECT(memcmp(&fp, &kept, sizeof fp) == 0);
+    /* A footprint made in place over its own corners. */
+    EXPECT(inoise_footprint2_from_corners(&fp.corners[0][0], 6, &fp) == INOISE_OVERLAPPING_BUFFERS);
+    EXPECT(memcmp(&fp, &kept, sizeof fp) == 0);
+    fill(buf, 8);
+    EXPECT(inoise_ifbm2_footprint_deriv(f, &fp, buf + 2, buf) == INOISE_OK);
+    EXPECT(inoise_ifbm2_footprint(f, &fp, buf + 7) == INOISE_OK && bits(buf[2]) == bits(buf[7]));
+    inoise_fbm_free(f);
+}
+
 static void batch_errors(void) {
     const inoise_perlin *p = inoise_perlin_improved();
     inoise_fbm *f = NULL;
@@ -185,7 +242,16 @@ static void batch_errors(void) {
     EXPECT_ERROR(INOISE_NULL_ARGUMENT, inoise_inoise2_batch(p, NULL, hi, N, out, N), out, N);
     EXPECT_ERROR(INOISE_NULL_ARGUMENT, inoise_inoise2_batch(p, lo, NULL, N, out, N), out, N);
     EXPECT(inoise_inoise2_batch(p, lo, hi, N, NULL, N) == INOISE_NULL_ARGUMENT);
-    EXPECT_ERROR(INOISE_NULL_ARGUMENT, inoise_inoise2_batch(p, NULL, NULL, 0, out, 0), out, N);
+    /* Empty buffers may be NULL (as an empty std::vector's data()); with a length they may not. */
+    EXPECT_ERROR(INOISE_OK, inoise_inoise2_batch(p, NULL, NULL, 0, out, 0), out, N);
+    EXPECT(inoise_inoise2_batch(p, NULL, NULL, 0, NULL, 0) == INOISE_OK);
+    EXPECT(inoise_noise3_batchf(p, NULL, 0, NULL, 0) == INOISE_OK);
+    EXPECT(inoise_ifbm2_deriv_batch(f, NULL, NULL, 0, NULL, 0, NULL, 0) == INOISE_OK);
+    EXPECT_ERROR(INOISE_LENGTH_MISMATCH, inoise_noise2_batch(p, NULL, 0, out, 1), out, N);
+    EXPECT(inoise_noise2_batch(p, lo, N, NULL, 0) == INOISE_LENGTH_MISMATCH);
+    EXPECT_ERROR(INOISE_NULL_ARGUMENT, inoise_noise2_batch(p, NULL, 1, out, 1), out, N);
+    EXPECT(inoise_noise2_batch(p, lo, 1, NULL, 1) == INOISE_NULL_ARGUMENT);
+    EXPECT_ERROR(INOISE_LENGTH_MISMATCH, inoise_ifbm2_deriv_batch(f, lo, hi, N, out, N, NULL, 0), out, N);
     EXPECT_ERROR(INOISE_LENGTH_MISMATCH, inoise_inoise2_batch(p, lo, hi, N, out, N - 1), out, N);
     EXPECT_ERROR(INOISE_LENGTH_MISMATCH, inoise_inoise2_batch(p, lo, hi, N - 1, out, N), out, N);
     EXPECT_ERROR(INOISE_TOO_LARGE, inoise_inoise2_batch(p, lo, hi, SIZE_MAX / 2, out, N), out, N);
@@ -245,6 +311,45 @@ static void grid_errors(void) {
     EXPECT_ERROR(INOISE_OVERLAPPING_BUFFERS, inoise_noise2_deriv_grid(p, 0, 0, 0.5, 0.5, 4, 4, grads, 16, grads + 8, 32), out, 0);
     EXPECT(untouched(grads, 8 * N));
     EXPECT(inoise_noise2_grid(p, 0, 0, 0.5, 0.5, 0, 4, out, 0) == INOISE_OK); /* an empty grid */
+    EXPECT_ERROR(INOISE_NULL_ARGUMENT, inoise_noise2_deriv_grid(p, 0, 0, 0.5, 0.5, 4, 4, out, 16, NULL, 32), out, 4 * N);
+    inoise_fbm_free(f);
+}
+
+/* A grid with no points returns at once, however long its other axes: the size of the first
+ * axis costs nothing (it once made the grid prepare every block of that axis). */
+static void empty_grids(void) {
+    const inoise_perlin *p = inoise_perlin_improved();
+    inoise_fbm *f = NULL;
+    double out[N], grads[3 * N];
+    float out32[N];
+    clock_t start;
+    double seconds;
+    int i;
+    EXPECT(inoise_fbm_new(p, 8, 2.0, 0.5, &f) == INOISE_OK);
+    fill(grads, 3 * N);
+    for (i = 0; i < N; i++) out32[i] = -7.5f;
+    start = clock();
+    EXPECT_ERROR(INOISE_OK, inoise_noise2_grid(p, 0.1, 0.2, 0.5, 0.5, SIZE_MAX, 0, out, 0), out, N);
+    EXPECT_ERROR(INOISE_OK, inoise_fbm2_grid(f, 0.1, 0.2, 0.5, 0.5, SIZE_MAX, 0, out, 0), out, N);
+    EXPECT_ERROR(INOISE_OK, inoise_inoise2_grid(p, 0.1, 0.2, 0.5, 0.5, SIZE_MAX / 2, 0, out, 0), out, N);
+    EXPECT_ERROR(INOISE_OK, inoise_ifbm2_grid(f, 0.1, 0.2, 0.5, 0.5, SIZE_MAX, 0, out, 0), out, N);
+    EXPECT_ERROR(INOISE_OK, inoise_noise3_grid(p, 0.1, 0.2, 0.3, 0.5, 0.5, 0.5, SIZE_MAX, 0, 7, out, 0), out, N);
+    EXPECT_ERROR(INOISE_OK, inoise_ifbm3_grid(f, 0.1, 0.2, 0.3, 0.5, 0.5, 0.5, SIZE_MAX, 0, SIZE_MAX, out, 0), out, N);
+    EXPECT_ERROR(INOISE_OK, inoise_noise2_deriv_grid(p, 0.1, 0.2, 0.5, 0.5, SIZE_MAX, 0, out, 0, grads, 0), out, N);
+    EXPECT_ERROR(INOISE_OK, inoise_ifbm3_deriv_grid(f, 0.1, 0.2, 0.3, 0.5, 0.5, 0.5, SIZE_MAX, 0, 3, out, 0, grads, 0), out, N);
+    EXPECT(untouched(grads, 3 * N));
+    EXPECT(inoise_noise2_gridf(p, 0.1f, 0.2f, 0.5f, 0.5f, SIZE_MAX, 0, out32, 0) == INOISE_OK);
+    EXPECT(out32[0] == -7.5f);
+    /* And with NULL outputs, as empty buffers may be. */
+    EXPECT(inoise_noise2_grid(p, 0.1, 0.2, 0.5, 0.5, SIZE_MAX, 0, NULL, 0) == INOISE_OK);
+    EXPECT(inoise_fbm2_deriv_grid(f, 0.1, 0.2, 0.5, 0.5, SIZE_MAX, 0, NULL, 0, NULL, 0) == INOISE_OK);
+    seconds = (double)(clock() - start) / CLOCKS_PER_SEC;
+    if (seconds >= 1.0) fprintf(stderr, "  the empty grids took %.2f s\n", seconds);
+    EXPECT(seconds < 1.0);
+    /* Empty, but with a length: a mismatch, still nothing written. */
+    EXPECT_ERROR(INOISE_LENGTH_MISMATCH, inoise_noise2_grid(p, 0.1, 0.2, 0.5, 0.5, SIZE_MAX, 0, out, 1), out, N);
+    /* A step is checked even when there are no points. */
+    EXPECT_ERROR(INOISE_INVALID_GRID_STEP, inoise_noise2_grid(p, 0.1, 0.2, 0.0, 0.5, SIZE_MAX, 0, out, 0), out, N);
     inoise_fbm_free(f);
 }
 
@@ -260,7 +365,7 @@ static void footprint_errors(void) {
     memset(&kept, 0x5a, sizeof kept);
     fp = kept;
     EXPECT(inoise_footprint2_from_corners(corners, 0, &fp) == INOISE_INVALID_PROBES);
-    EXPECT(inoise_footprint2_from_corners(corners, 65, &fp) == INOISE_INVALID_PROBES);
+    EXPECT(inoise_footprint2_from_corners(corners, INOISE_MAX_PROBES + 1, &fp) == INOISE_INVALID_PROBES);
     EXPECT(inoise_footprint2_from_derivatives(center, dx, dy, 0, &fp) == INOISE_INVALID_PROBES);
     EXPECT(inoise_footprint2_from_derivatives(center, NULL, dy, 6, &fp) == INOISE_NULL_ARGUMENT);
     EXPECT(inoise_footprint2_from_corners(NULL, 6, &fp) == INOISE_NULL_ARGUMENT);
@@ -280,8 +385,10 @@ static void footprint_errors(void) {
     fp.max_probes = 0;
     EXPECT_ERROR(INOISE_INVALID_PROBES, inoise_ifbm2_footprint(f, &fp, out), out, 1);
     EXPECT_ERROR(INOISE_INVALID_PROBES, inoise_inoise2_footprint_deriv(p, &fp, out, grads), out, 1);
-    fp.max_probes = 65;
+    fp.max_probes = INOISE_MAX_PROBES + 1;
     EXPECT_ERROR(INOISE_INVALID_PROBES, inoise_inoise2_footprint(p, &fp, out), out, 1);
+    fp.max_probes = INOISE_MAX_PROBES;
+    EXPECT(inoise_inoise2_footprint(p, &fp, out) == INOISE_OK);
     /* A batch with one bad footprint among good ones writes nothing. */
     fps[N - 1].max_probes = 0;
     EXPECT_ERROR(INOISE_INVALID_PROBES, inoise_ifbm2_footprint_batch(f, fps, N, out, N), out, N);
@@ -292,7 +399,28 @@ static void footprint_errors(void) {
     EXPECT(untouched(grads, 2 * N));
     EXPECT_ERROR(INOISE_OVERLAPPING_BUFFERS, inoise_ifbm2_footprint_batch(f, fps, N, (double *)fps, N), out, 0);
     EXPECT(fps[0].max_probes == 16);
-    EXPECT_ERROR(INOISE_NULL_ARGUMENT, inoise_inoise3_footprint_batch(p, NULL, 0, out, 0), out, N);
+    EXPECT_ERROR(INOISE_OK, inoise_inoise3_footprint_batch(p, NULL, 0, out, 0), out, N);
+    EXPECT(inoise_ifbm2_footprint_deriv_batch(f, NULL, 0, NULL, 0, NULL, 0) == INOISE_OK);
+    EXPECT_ERROR(INOISE_NULL_ARGUMENT, inoise_inoise3_footprint_batch(p, NULL, 3, out, 3), out, N);
+    fill(grads, 2 * N);
+    EXPECT_ERROR(INOISE_LENGTH_MISMATCH, inoise_ifbm2_footprint_deriv_batch(f, fps, N, out, N, NULL, 0), out, N);
+    EXPECT_ERROR(INOISE_OVERLAPPING_BUFFERS, inoise_ifbm2_footprint_deriv_batch(f, fps, N, grads, N, grads + N - 1, 2), out, 0);
+    EXPECT(untouched(grads, 2 * N));
+    /* One bad footprint in a later chunk (the library converts them 64 at a time): nothing written. */
+    {
+        enum { MANY = 150 };
+        static inoise_footprint2 many[MANY];
+        static double many_out[MANY];
+        for (i = 0; i < MANY; i++) many[i] = fps[i % N];
+        many[MANY - 3].max_probes = 0;
+        EXPECT_ERROR(INOISE_INVALID_PROBES, inoise_ifbm2_footprint_batch(f, many, MANY, many_out, MANY), many_out, MANY);
+        many[MANY - 3].max_probes = 16;
+        EXPECT(inoise_ifbm2_footprint_batch(f, many, MANY, many_out, MANY) == INOISE_OK);
+        for (i = 0; i < MANY; i += 37) {
+            double one = 0.0;
+            EXPECT(inoise_ifbm2_footprint(f, &many[i], &one) == INOISE_OK && bits(one) == bits(many_out[i]));
+        }
+    }
     EXPECT(inoise_ifbm2_footprint_batch(f, fps, N, out, N) == INOISE_OK);
     {
         double one = 0.0;
@@ -307,8 +435,10 @@ int main(void) {
     nan_in_nan_out_and_null_handles();
     constructor_errors();
     scalar_errors();
+    overlapping_value_and_gradient();
     batch_errors();
     grid_errors();
+    empty_grids();
     footprint_errors();
     printf("C ABI contract: %d checks on the %s backend\n", checks, inoise_simd_backend());
     printf("%d passed, %d failed\n", checks - failures, failures);

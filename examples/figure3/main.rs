@@ -1,0 +1,302 @@
+//! Figure 3, filtered turbulence: the receding plane of Figure 1 textured with turbulence,
+//! `Σᵢ gainⁱ·|noise(2ⁱ·p + i·s)|` over 8 octaves, six ways: point samples at pixel centers
+//! (top left); the classic frequency-clamped turbulence, each octave faded out as its cells
+//! shrink below the pixel (top middle; Advanced RenderMan's `filteredsnoise` fade,
+//! `1 − smoothstep(0.2, 0.75, width)`); `FbmFilter::turbulence` over each pixel's footprint
+//! (top right); 4×4 and 8×8 supersampling and a dense supersampled ground truth (bottom).
+//! Prints each method's RMSE against the truth, its render time (the median of `--repeat`
+//! rounds, the methods timed in turn in each), and the mean of the image's far half (the
+//! ground above the middle row), where clamping loses the fine octaves' mean.
+//!
+//! Run: `cargo run --release --example figure3 [-- --width 320 --height 200 --out figure3.png
+//!       --truth 24 --yaw 0 --probes 6 --far 4 --repeat 3 --json]`
+
+// The scene of Figure 1; its fBm renderings serve `figure1`.
+#[allow(dead_code)]
+#[path = "../figure1/render.rs"]
+mod render;
+
+use inoise::{Fbm, FbmFilter, Footprint};
+use render::{Image, Scene, rmse, write_grid};
+use std::path::PathBuf;
+use std::time::Instant;
+
+struct Args {
+    width: usize,
+    height: usize,
+    out: PathBuf,
+    truth: usize,
+    yaw: f64,
+    probes: usize,
+    far: f64,
+    repeat: usize,
+    json: bool,
+}
+
+const USAGE: &str = "usage: figure3 [--width W] [--height H] [--out PNG] [--truth N] [--yaw DEGREES] \
+                     [--probes 1..64] [--far CELLS] [--repeat N] [--json]\n\
+                     Renders Figure 3 (filtered turbulence) and prints RMSE, times and far-half means;\n\
+                     --far is FbmFilter's threshold for stationary octaves.";
+
+/// The arguments, or `None` for `--help`.
+fn parse() -> Result<Option<Args>, String> {
+    let mut a = Args {
+        width: 320,
+        height: 200,
+        out: PathBuf::from("figure3.png"),
+        truth: 24,
+        yaw: 0.0,
+        probes: render::DEFAULT_PROBES,
+        far: FbmFilter::DEFAULT_FAR_CELLS,
+        repeat: 3,
+        json: false,
+    };
+    let mut it = std::env::args().skip(1);
+    while let Some(flag) = it.next() {
+        let mut value = || it.next().ok_or(format!("{flag} needs a value (try --help)"));
+        let number = |v: String| v.parse::<usize>().map_err(|e| format!("{flag}: {e}"));
+        match flag.as_str() {
+            "--width" => a.width = number(value()?)?,
+            "--height" => a.height = number(value()?)?,
+            "--out" => a.out = PathBuf::from(value()?),
+            "--truth" => a.truth = number(value()?)?,
+            "--yaw" => {
+                a.yaw = value()?.parse::<f64>().map_err(|e| format!("--yaw: {e}"))?;
+                if !a.yaw.is_finite() {
+                    return Err("--yaw must be a finite number of degrees".into());
+                }
+            }
+            "--probes" => a.probes = number(value()?)?,
+            "--far" => a.far = value()?.parse::<f64>().map_err(|e| format!("--far: {e}"))?,
+            "--repeat" => a.repeat = number(value()?)?,
+            "--json" => a.json = true,
+            "--help" | "-h" => return Ok(None),
+            other => return Err(format!("unknown flag {other} (try --help)")),
+        }
+    }
+    if a.width < 4 || a.height < 4 || a.truth == 0 || a.repeat == 0 {
+        return Err("width and height must be at least 4, truth and repeat at least 1".into());
+    }
+    Ok(Some(a))
+}
+
+/// Turbulence at texture point `uv`, each octave faded by `fade(octave frequency)`.
+fn turbulence(fbm: &Fbm, uv: [f64; 2], fade: impl Fn(f64) -> f64) -> f64 {
+    fbm.octaves()
+        .map(|o| {
+            let f = fade(o.frequency);
+            if f == 0.0 {
+                0.0
+            } else {
+                f * o.amplitude * fbm.octave_noise(&o).noise2::<f64>(o.apply(uv)).abs()
+            }
+        })
+        .sum()
+}
+
+/// The far field (sky, and ground beyond the scene's range) shows the texture's mean.
+fn far_field(filter: &FbmFilter) -> f64 {
+    let huge = Footprint::from_corners([[0.0, 0.0], [1e6, 0.0], [1e6, 1e6], [0.0, 1e6]]);
+    filter.turbulence(&huge)
+}
+
+/// `1 − smoothstep(0.2, 0.75, w)`: the classic fade of an octave whose cells are `1 / w`
+/// pixels wide.
+fn clamp_fade(w: f64) -> f64 {
+    let t = ((w - 0.2) / (0.75 - 0.2)).clamp(0.0, 1.0);
+    1.0 - t * t * (3.0 - 2.0 * t)
+}
+
+/// The texture's width across pixel `(x, y)` in texture units: the longer side of its
+/// footprint's bounding box.
+fn pixel_width(fp: &Footprint<f64, 2>) -> f64 {
+    let c = fp.corners();
+    let span = |e: usize| {
+        let (lo, hi) =
+            c.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), q| (l.min(q[e]), h.max(q[e])));
+        hi - lo
+    };
+    span(0).max(span(1))
+}
+
+/// One value per pixel from its footprint (`None` for pixels whose center misses the plane).
+fn per_footprint(scene: &Scene, far: f64, f: &dyn Fn(&Footprint<f64, 2>) -> f64) -> Vec<f64> {
+    let mut out = vec![far; scene.width * scene.height];
+    for (y, row) in out.chunks_mut(scene.width).enumerate() {
+        let (columns, footprints) = scene.row_footprints(y);
+        for (&x, fp) in columns.iter().zip(&footprints) {
+            if scene.texture_point(x as f64 + 0.5, y as f64 + 0.5).is_some() {
+                row[x] = f(fp);
+            }
+        }
+    }
+    out
+}
+
+/// The mean of `n × n` stratified jittered point samples per pixel.
+fn supersampled(scene: &Scene, far: f64, x: usize, y: usize, n: usize, seed: u64) -> f64 {
+    let mut rng =
+        fastrand::Rng::with_seed(seed ^ ((y * scene.width + x) as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15));
+    let mut acc = 0.0;
+    for i in 0..n {
+        for j in 0..n {
+            let px = x as f64 + (i as f64 + rng.f64()) / n as f64;
+            let py = y as f64 + (j as f64 + rng.f64()) / n as f64;
+            acc += scene.texture_point(px, py).map_or(far, |uv| turbulence(scene.fbm(), uv, |_| 1.0));
+        }
+    }
+    acc / (n * n) as f64
+}
+
+fn render(
+    scene: &Scene,
+    rows: std::ops::Range<usize>,
+    pixel: &(dyn Fn(usize, usize) -> f64 + Sync),
+) -> Vec<f64> {
+    rows.flat_map(|y| (0..scene.width).map(move |x| pixel(x, y))).collect()
+}
+
+/// `pixel` over the image on `threads` threads, in bands of rows.
+fn render_parallel(scene: &Scene, threads: usize, pixel: &(dyn Fn(usize, usize) -> f64 + Sync)) -> Vec<f64> {
+    let band = scene.height.div_ceil(threads.max(1)).max(1);
+    std::thread::scope(|s| {
+        let handles: Vec<_> = (0..scene.height)
+            .step_by(band)
+            .map(|y0| s.spawn(move || render(scene, y0..(y0 + band).min(scene.height), pixel)))
+            .collect();
+        handles.into_iter().flat_map(|h| h.join().unwrap_or_default()).collect()
+    })
+}
+
+/// Each method's values and median render time in ms over `rounds` rounds, the methods timed
+/// in turn within each round.
+fn timed_rounds<const N: usize>(rounds: usize, methods: [&dyn Fn() -> Vec<f64>; N]) -> [(Vec<f64>, f64); N] {
+    let mut times = [(); N].map(|()| Vec::with_capacity(rounds));
+    let mut images: [Vec<f64>; N] = [(); N].map(|()| Vec::new());
+    for _ in 0..rounds.max(1) {
+        for ((method, t), img) in methods.iter().zip(&mut times).zip(&mut images) {
+            let start = Instant::now();
+            *img = method();
+            t.push(start.elapsed().as_secs_f64() * 1e3);
+        }
+    }
+    let mut out = [(); N].map(|()| (Vec::new(), 0.0));
+    for ((o, img), t) in out.iter_mut().zip(images).zip(&mut times) {
+        t.sort_by(f64::total_cmp);
+        *o = (img, t[t.len() / 2]);
+    }
+    out
+}
+
+fn image(scene: &Scene, values: Vec<f64>) -> Image {
+    let ground = (0..scene.width * scene.height)
+        .map(|i| {
+            scene.texture_point((i % scene.width) as f64 + 0.5, (i / scene.width) as f64 + 0.5).is_some()
+        })
+        .collect();
+    Image { values, ground }
+}
+
+/// The mean over the ground pixels above the middle row: the far half of the plane.
+fn far_mean(scene: &Scene, img: &Image) -> f64 {
+    let (mut sum, mut n) = (0.0, 0usize);
+    for (i, (v, g)) in img.values.iter().zip(&img.ground).enumerate() {
+        if *g && i / scene.width < scene.height / 2 {
+            sum += v;
+            n += 1;
+        }
+    }
+    sum / n.max(1) as f64
+}
+
+/// Turbulence (about 0–0.8) as 8-bit grey.
+fn grey(values: &[f64]) -> Vec<u8> {
+    values.iter().map(|v| (v * 1.6).clamp(0.0, 1.0).mul_add(255.0, 0.0).round() as u8).collect()
+}
+
+fn run() -> Result<(), String> {
+    let Some(args) = parse()? else {
+        println!("{USAGE}");
+        return Ok(());
+    };
+    let scene = Scene::with_yaw(args.width, args.height, args.yaw)
+        .with_max_probes(args.probes)
+        .map_err(|e| format!("--probes: {e}"))?;
+    let filter = FbmFilter::new(*scene.fbm()).with_far_cells(args.far).map_err(|e| format!("--far: {e}"))?;
+    let far = far_field(&filter);
+    let all = 0..scene.height;
+    let fbm = scene.fbm();
+    let point_at = |x: usize, y: usize| {
+        scene.texture_point(x as f64 + 0.5, y as f64 + 0.5).map_or(far, |uv| turbulence(fbm, uv, |_| 1.0))
+    };
+    let [(point, point_ms), (clamped, clamped_ms), (mom, moments_ms), (ss4, ss4_ms), (ss8, ss8_ms)] =
+        timed_rounds(
+            args.repeat,
+            [
+                &|| render(&scene, all.clone(), &point_at),
+                &|| {
+                    per_footprint(&scene, far, &|fp| {
+                        let (c, w) = (fp.corners(), pixel_width(fp));
+                        let center = [
+                            0.25 * (c[0][0] + c[1][0] + c[2][0] + c[3][0]),
+                            0.25 * (c[0][1] + c[1][1] + c[2][1] + c[3][1]),
+                        ];
+                        turbulence(fbm, center, |frequency| clamp_fade(w * frequency))
+                    })
+                },
+                &|| per_footprint(&scene, far, &|fp| filter.turbulence(fp)),
+                &|| render(&scene, all.clone(), &|x, y| supersampled(&scene, far, x, y, 4, 4)),
+                &|| render(&scene, all.clone(), &|x, y| supersampled(&scene, far, x, y, 8, 8)),
+            ],
+        );
+    if !args.json {
+        eprintln!("ground truth, {0}×{0} samples per pixel…", args.truth);
+    }
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let truth = render_parallel(&scene, threads, &|x, y| supersampled(&scene, far, x, y, args.truth, 32));
+    let [point, clamped, mom, ss4, ss8, truth] =
+        [point, clamped, mom, ss4, ss8, truth].map(|v| image(&scene, v));
+    let rms = [&point, &clamped, &mom, &ss4, &ss8].map(|img| rmse(img, &truth));
+    let [truth_far, moments_far, clamped_far, point_far] =
+        [&truth, &mom, &clamped, &point].map(|img| far_mean(&scene, img));
+    let panels = [&point, &clamped, &mom, &ss4, &ss8, &truth].map(|img| grey(&img.values));
+    let panels: Vec<&[u8]> = panels.iter().map(Vec::as_slice).collect();
+    write_grid(&args.out, &panels, args.width, args.height, 3)?;
+    if args.json {
+        println!(
+            "{{\"width\": {}, \"height\": {}, \"truth\": {}, \"yaw\": {}, \"max_probes\": {}, \
+             \"point_rmse\": {:.6}, \"clamped_rmse\": {:.6}, \"moments_rmse\": {:.6}, \"ss4_rmse\": {:.6}, \
+             \"ss8_rmse\": {:.6}, \"point_ms\": {point_ms:.1}, \"clamped_ms\": {clamped_ms:.1}, \
+             \"moments_ms\": {moments_ms:.1}, \"ss4_ms\": {ss4_ms:.1}, \"ss8_ms\": {ss8_ms:.1}, \
+             \"truth_far_mean\": {truth_far:.6}, \"moments_far_mean\": {moments_far:.6}, \
+             \"clamped_far_mean\": {clamped_far:.6}, \"point_far_mean\": {point_far:.6}}}",
+            args.width,
+            args.height,
+            args.truth,
+            args.yaw,
+            args.probes,
+            rms[0],
+            rms[1],
+            rms[2],
+            rms[3],
+            rms[4]
+        );
+    } else {
+        println!("{:<34} {:>8} {:>10} {:>10}", "method", "RMSE", "time (ms)", "far mean");
+        println!("{:<34} {:>8.4} {point_ms:>10.1} {point_far:>10.4}", "point sampling", rms[0]);
+        println!("{:<34} {:>8.4} {clamped_ms:>10.1} {clamped_far:>10.4}", "frequency clamping", rms[1]);
+        println!("{:<34} {:>8.4} {moments_ms:>10.1} {moments_far:>10.4}", "FbmFilter::turbulence", rms[2]);
+        println!("{:<34} {:>8.4} {ss4_ms:>10.1}", "4×4 supersampling", rms[3]);
+        println!("{:<34} {:>8.4} {ss8_ms:>10.1}", "8×8 supersampling", rms[4]);
+        println!("{:<34} {:>8} {:>10} {truth_far:>10.4}", "ground truth", "", "");
+        println!("wrote {}", args.out.display());
+    }
+    Ok(())
+}
+
+fn main() {
+    if let Err(e) = run() {
+        eprintln!("figure3: {e}");
+        std::process::exit(2);
+    }
+}

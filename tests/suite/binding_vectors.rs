@@ -200,6 +200,17 @@ fn fbm_fields() -> Vec<(String, Fbm)> {
     ]
 }
 
+/// The points of each point batch and the boxes of each box batch: above a block of the widest
+/// backend (64) and not a multiple of it, so that a partial block (the tail) is compared too.
+const BATCH_POINTS: usize = 131;
+const BATCH_BOXES: usize = 101;
+/// The footprints of each footprint batch: more than two of the C layer's chunks of 64 and not
+/// a multiple of them, so that its chunk loop and its last partial chunk are compared.
+const BATCH_FOOTPRINTS: usize = 150;
+const _: () = assert!(BATCH_POINTS > 64 && !BATCH_POINTS.is_multiple_of(64));
+const _: () = assert!(BATCH_BOXES > 64 && !BATCH_BOXES.is_multiple_of(64));
+const _: () = assert!(BATCH_FOOTPRINTS > 128 && !BATCH_FOOTPRINTS.is_multiple_of(64));
+
 /// Points: the edge coordinates cycled across the axes, and random ones.
 fn points<T: Real, const D: usize>(rng: &mut fastrand::Rng) -> Vec<[T; D]> {
     let edges = T::edges();
@@ -326,7 +337,10 @@ macro_rules! dimension {
      $value:literal, $deriv:literal, $batch:literal, $deriv_batch:literal, $m:ident, $md:ident,
      $bm:path, $bmd:path, points) => {{
         let inputs = points::<$t, $d>(&mut $rng);
-        let extra: Vec<[$t; $d]> = (0..3).flat_map(|_| points::<$t, $d>(&mut $rng)).collect();
+        let extra: Vec<[$t; $d]> = std::iter::repeat_with(|| points::<$t, $d>(&mut $rng))
+            .flatten()
+            .take(BATCH_POINTS - inputs.len())
+            .collect();
         for (spec, f) in $fields {
             for p in &inputs {
                 let v: $t = call!($d, f.$m(*p));
@@ -340,7 +354,7 @@ macro_rules! dimension {
                     &[&[v][..], &g[..]].concat().iter().map(|x| x.tok()).collect::<Vec<_>>(),
                 );
             }
-            // More than a block of the widest backend (64), with a tail.
+            // `BATCH_POINTS` points: whole blocks and a tail.
             let inputs: Vec<[$t; $d]> = inputs.iter().copied().chain(extra.iter().copied()).collect();
             let n = inputs.len() as u64;
             let mut values = vec![<$t>::default(); inputs.len()];
@@ -358,7 +372,10 @@ macro_rules! dimension {
      $value:literal, $deriv:literal, $batch:literal, $deriv_batch:literal, $m:ident, $md:ident,
      $bm:path, $bmd:path, boxes) => {{
         let inputs = boxes::<$t, $d>(&mut $rng);
-        let extra: Vec<([$t; $d], [$t; $d])> = (0..2).flat_map(|_| boxes::<$t, $d>(&mut $rng)).collect();
+        let extra: Vec<([$t; $d], [$t; $d])> = std::iter::repeat_with(|| boxes::<$t, $d>(&mut $rng))
+            .flatten()
+            .take(BATCH_BOXES - inputs.len())
+            .collect();
         for (spec, f) in $fields {
             for (lo, hi) in &inputs {
                 let args = [toks(lo), toks(hi)].concat();
@@ -373,7 +390,7 @@ macro_rules! dimension {
                     &[&[v][..], &g[..]].concat().iter().map(|x| x.tok()).collect::<Vec<_>>(),
                 );
             }
-            // More than a block of the widest backend (64), with a tail.
+            // `BATCH_BOXES` boxes: whole blocks and a tail.
             let (lo, hi): (Vec<[$t; $d]>, Vec<[$t; $d]>) = inputs.iter().chain(&extra).copied().unzip();
             let n = lo.len() as u64;
             let mut values = vec![<$t>::default(); lo.len()];
@@ -517,11 +534,26 @@ fn footprint_records(
             &footprint_toks(&fc3),
         );
     }
+    // The single calls take the first set of footprints; the batches more sets of them.
     let fp2 = footprints::<2>(rng);
     let fp3 = footprints::<3>(rng);
+    let b2: Vec<Footprint<f64, 2>> = fp2
+        .iter()
+        .copied()
+        .chain(std::iter::repeat_with(|| footprints::<2>(rng)).flatten())
+        .take(BATCH_FOOTPRINTS)
+        .collect();
+    let b3: Vec<Footprint<f64, 3>> = fp3
+        .iter()
+        .copied()
+        .chain(std::iter::repeat_with(|| footprints::<3>(rng)).flatten())
+        .take(BATCH_FOOTPRINTS)
+        .collect();
     let flat = |fps: &[Vec<Tok>]| -> Vec<Tok> { fps.iter().flatten().copied().collect() };
     let t2: Vec<Vec<Tok>> = fp2.iter().map(footprint_toks).collect();
     let t3: Vec<Vec<Tok>> = fp3.iter().map(footprint_toks).collect();
+    let bt2: Vec<Vec<Tok>> = b2.iter().map(footprint_toks).collect();
+    let bt3: Vec<Vec<Tok>> = b3.iter().map(footprint_toks).collect();
     let count = |n: usize, t: &[Vec<Tok>]| -> Vec<Tok> {
         std::iter::once(Tok::Int(n as u64)).chain(flat(t)).collect()
     };
@@ -534,16 +566,16 @@ fn footprint_records(
         for (fp, t) in fp3.iter().zip(&t3) {
             out.record("inoise_inoise3_footprint", spec, "f64", t, &[Tok::F64(n.inoise3_footprint(fp))]);
         }
-        let mut v2 = vec![0.0; fp2.len()];
-        batch::inoise2_footprint(n, &fp2, &mut v2).expect("lengths match");
-        out.record("inoise_inoise2_footprint_batch", spec, "f64", &count(fp2.len(), &t2), &toks(&v2));
-        let mut g2 = vec![[0.0; 2]; fp2.len()];
-        batch::inoise2_footprint_deriv(n, &fp2, &mut v2, &mut g2).expect("lengths match");
+        let mut v2 = vec![0.0; b2.len()];
+        batch::inoise2_footprint(n, &b2, &mut v2).expect("lengths match");
+        out.record("inoise_inoise2_footprint_batch", spec, "f64", &count(b2.len(), &bt2), &toks(&v2));
+        let mut g2 = vec![[0.0; 2]; b2.len()];
+        batch::inoise2_footprint_deriv(n, &b2, &mut v2, &mut g2).expect("lengths match");
         let outputs: Vec<Tok> = toks(&v2).into_iter().chain(toks(g2.as_flattened())).collect();
-        out.record("inoise_inoise2_footprint_deriv_batch", spec, "f64", &count(fp2.len(), &t2), &outputs);
-        let mut v3 = vec![0.0; fp3.len()];
-        batch::inoise3_footprint(n, &fp3, &mut v3).expect("lengths match");
-        out.record("inoise_inoise3_footprint_batch", spec, "f64", &count(fp3.len(), &t3), &toks(&v3));
+        out.record("inoise_inoise2_footprint_deriv_batch", spec, "f64", &count(b2.len(), &bt2), &outputs);
+        let mut v3 = vec![0.0; b3.len()];
+        batch::inoise3_footprint(n, &b3, &mut v3).expect("lengths match");
+        out.record("inoise_inoise3_footprint_batch", spec, "f64", &count(b3.len(), &bt3), &toks(&v3));
     }
     for (spec, f) in fbms {
         for (fp, t) in fp2.iter().zip(&t2) {
@@ -554,16 +586,16 @@ fn footprint_records(
         for (fp, t) in fp3.iter().zip(&t3) {
             out.record("inoise_ifbm3_footprint", spec, "f64", t, &[Tok::F64(f.ifbm3_footprint(fp))]);
         }
-        let mut v2 = vec![0.0; fp2.len()];
-        batch::ifbm2_footprint(f, &fp2, &mut v2).expect("lengths match");
-        out.record("inoise_ifbm2_footprint_batch", spec, "f64", &count(fp2.len(), &t2), &toks(&v2));
-        let mut g2 = vec![[0.0; 2]; fp2.len()];
-        batch::ifbm2_footprint_deriv(f, &fp2, &mut v2, &mut g2).expect("lengths match");
+        let mut v2 = vec![0.0; b2.len()];
+        batch::ifbm2_footprint(f, &b2, &mut v2).expect("lengths match");
+        out.record("inoise_ifbm2_footprint_batch", spec, "f64", &count(b2.len(), &bt2), &toks(&v2));
+        let mut g2 = vec![[0.0; 2]; b2.len()];
+        batch::ifbm2_footprint_deriv(f, &b2, &mut v2, &mut g2).expect("lengths match");
         let outputs: Vec<Tok> = toks(&v2).into_iter().chain(toks(g2.as_flattened())).collect();
-        out.record("inoise_ifbm2_footprint_deriv_batch", spec, "f64", &count(fp2.len(), &t2), &outputs);
-        let mut v3 = vec![0.0; fp3.len()];
-        batch::ifbm3_footprint(f, &fp3, &mut v3).expect("lengths match");
-        out.record("inoise_ifbm3_footprint_batch", spec, "f64", &count(fp3.len(), &t3), &toks(&v3));
+        out.record("inoise_ifbm2_footprint_deriv_batch", spec, "f64", &count(b2.len(), &bt2), &outputs);
+        let mut v3 = vec![0.0; b3.len()];
+        batch::ifbm3_footprint(f, &b3, &mut v3).expect("lengths match");
+        out.record("inoise_ifbm3_footprint_batch", spec, "f64", &count(b3.len(), &bt3), &toks(&v3));
     }
 }
 

@@ -4,8 +4,9 @@
  * inoise::Perlin and inoise::Fbm own their handle (moveable, not copyable; the handle is
  * freed by the destructor). Their methods are the C functions without the handle argument;
  * the constructors that can fail throw inoise::Error, which holds the inoise_result. The
- * batch and grid helpers take std::vector and throw inoise::Error on a bad length. Anything
- * not wrapped here is one C call on handle() away.
+ * batch and grid helpers take std::vector (empty ones too: the C functions accept the NULL
+ * data() of an empty vector with a length of 0) and throw inoise::Error on a bad length.
+ * Anything not wrapped here is one C call on handle() away.
  *
  *     inoise::Perlin field = inoise::Perlin::improved();
  *     inoise::Fbm fbm(field, 8, 2.0, 0.5);
@@ -14,7 +15,9 @@
 #ifndef INOISE_HPP
 #define INOISE_HPP
 
+#include <cstdint>
 #include <stdexcept>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -37,6 +40,21 @@ inline void check(inoise_result r) {
     if (r != INOISE_OK) throw Error(r);
 }
 
+namespace detail {
+/** nx * ny, or Error(INOISE_TOO_LARGE) where the product overflows. */
+inline size_t grid_len(size_t nx, size_t ny) {
+    if (ny != 0 && nx > SIZE_MAX / ny) throw Error(INOISE_TOO_LARGE);
+    return nx * ny;
+}
+
+/** Arithmetic arguments other than three floats (integers, say, or a mix): the double call. */
+template <typename X, typename Y, typename Z> struct double_call {
+    static const bool value =
+        std::is_arithmetic<X>::value && std::is_arithmetic<Y>::value && std::is_arithmetic<Z>::value &&
+        !(std::is_same<X, float>::value && std::is_same<Y, float>::value && std::is_same<Z, float>::value);
+};
+} // namespace detail
+
 /** A noise field (inoise_perlin), owned. */
 class Perlin {
   public:
@@ -49,7 +67,7 @@ class Perlin {
     /** Your own permutation of 0..255; throws Error(INOISE_INVALID_PERMUTATION) otherwise. */
     static Perlin from_permutation(const std::vector<uint8_t> &table) {
         inoise_perlin *p = nullptr;
-        check(inoise_perlin_from_permutation(table.empty() ? nullptr : table.data(), table.size(), &p));
+        check(inoise_perlin_from_permutation(table.data(), table.size(), &p));
         return Perlin(p);
     }
 
@@ -71,7 +89,14 @@ class Perlin {
 
     double noise2(double x, double y) const { return inoise_noise2(p_, x, y); }
     double noise3(double x, double y, double z) const { return inoise_noise3(p_, x, y, z); }
+    /** Three floats: inoise_noise3f. */
     float noise3(float x, float y, float z) const { return inoise_noise3f(p_, x, y, z); }
+    /** Any other arguments (noise3(3, 42, 7), or ints and floats mixed): in double, as noise3(double, double, double). */
+    template <typename X, typename Y, typename Z,
+              typename std::enable_if<detail::double_call<X, Y, Z>::value, int>::type = 0>
+    double noise3(X x, Y y, Z z) const {
+        return inoise_noise3(p_, static_cast<double>(x), static_cast<double>(y), static_cast<double>(z));
+    }
     /** The exact mean over [x0, x1] x [y0, y1]. */
     double inoise2(double x0, double y0, double x1, double y1) const { return inoise_inoise2(p_, x0, y0, x1, y1); }
     double inoise3(double x0, double y0, double z0, double x1, double y1, double z1) const {
@@ -88,7 +113,7 @@ class Perlin {
 
     /** inoise_inoise2_grid: nx * ny exact texel means, x fastest. */
     std::vector<double> inoise2_grid(double x0, double y0, double dx, double dy, size_t nx, size_t ny) const {
-        std::vector<double> out(nx * ny);
+        std::vector<double> out(detail::grid_len(nx, ny));
         check(inoise_inoise2_grid(p_, x0, y0, dx, dy, nx, ny, out.data(), out.size()));
         return out;
     }
@@ -131,7 +156,7 @@ class Fbm {
 
     /** inoise_ifbm2_grid: nx * ny texels of filtered fBm, x fastest. */
     std::vector<double> ifbm2_grid(double x0, double y0, double dx, double dy, size_t nx, size_t ny) const {
-        std::vector<double> out(nx * ny);
+        std::vector<double> out(detail::grid_len(nx, ny));
         check(inoise_ifbm2_grid(f_, x0, y0, dx, dy, nx, ny, out.data(), out.size()));
         return out;
     }

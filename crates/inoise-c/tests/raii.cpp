@@ -2,7 +2,9 @@
 // and throw inoise::Error with the C result code on a bad argument.
 #include <cmath>
 #include <cstdio>
+#include <cstdint>
 #include <cstring>
+#include <type_traits>
 #include <vector>
 
 #include "inoise.hpp"
@@ -48,6 +50,14 @@ int main() {
     EXPECT(bits(moved.noise3(1.5, 2.25, -3.0)) == bits(inoise_noise3(c, 1.5, 2.25, -3.0)));
     EXPECT(bits(moved.noise3(1.5f, 2.25f, -3.0f)) == bits(inoise_noise3f(c, 1.5f, 2.25f, -3.0f)));
     inoise_perlin_free(c);
+    // Integers pick the double call (not ambiguous between double and float), three floats the
+    // float one, a mix the double one.
+    EXPECT(bits(improved.noise3(3, 42, 7)) == bits(inoise_noise3(inoise_perlin_improved(), 3.0, 42.0, 7.0)));
+    EXPECT(bits(improved.noise3(1, 2.5f, 3.25)) == bits(inoise_noise3(inoise_perlin_improved(), 1.0, 2.5, 3.25)));
+    static_assert(std::is_same<decltype(improved.noise3(3, 42, 7)), double>::value, "integers: double");
+    static_assert(std::is_same<decltype(improved.noise3(3u, 42L, 'a')), double>::value, "any integers: double");
+    static_assert(std::is_same<decltype(improved.noise3(1.5f, 2.5f, 3.5f)), float>::value, "floats: float");
+    static_assert(std::is_same<decltype(improved.noise3(1.5f, 2, 3.5f)), double>::value, "a mix: double");
 
     inoise::Fbm fbm(improved, 8, 2.0, 0.5);
     inoise_fbm *cf = nullptr;
@@ -64,6 +74,16 @@ int main() {
     EXPECT(grid == cgrid);
     inoise_fbm_free(cf);
 
+    // Empty vectors (whose data() is NULL in the common standard libraries) are empty batches
+    // and grids, not errors.
+    const std::vector<double> none;
+    EXPECT(improved.inoise2(none, none).empty());
+    EXPECT(improved.inoise2_grid(0.0, 0.0, 0.5, 0.5, 0, 16).empty());
+    EXPECT(fbm.ifbm2_grid(0.0, 0.0, 0.5, 0.5, 16, 0).empty());
+    EXPECT(fbm.ifbm2_grid(0.0, 0.0, 0.5, 0.5, SIZE_MAX, 0).empty());
+    EXPECT(thrown([&] { fbm.ifbm2_grid(0.0, 0.0, 0.5, 0.5, SIZE_MAX, 2); }) == INOISE_TOO_LARGE);
+    EXPECT(thrown([&] { improved.inoise2_grid(0.0, 0.0, 0.0, 0.5, 0, 4); }) == INOISE_INVALID_GRID_STEP);
+
     std::vector<double> lo = {0.1, 0.2, 5.0, -3.0}, hi = {0.6, 0.5, 5.5, -2.0};
     std::vector<double> means = improved.inoise2(lo, hi);
     EXPECT(means.size() == 2 && bits(means[1]) == bits(improved.inoise2(5.0, -3.0, 5.5, -2.0)));
@@ -72,6 +92,7 @@ int main() {
     EXPECT(thrown([&] { inoise::Fbm bad(improved, 0, 2.0, 0.5); }) == INOISE_INVALID_FBM);
     EXPECT(thrown([&] { improved.with_period(8, 0, 8, 8); }) == INOISE_INVALID_PERIOD);
     EXPECT(thrown([] { inoise::Perlin::from_permutation(std::vector<uint8_t>(256, 7)); }) == INOISE_INVALID_PERMUTATION);
+    EXPECT(thrown([] { inoise::Perlin::from_permutation(std::vector<uint8_t>()); }) == INOISE_INVALID_PERMUTATION);
     EXPECT(thrown([&] { improved.inoise2(std::vector<double>(3), std::vector<double>(3)); }) == INOISE_LENGTH_MISMATCH);
     EXPECT(thrown([&] { improved.inoise2_grid(0.0, 0.0, 0.0, 1.0, 4, 4); }) == INOISE_INVALID_GRID_STEP);
     EXPECT(thrown([&] { inoise::footprint_from_corners(corners, 65); }) == INOISE_INVALID_PROBES);

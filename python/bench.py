@@ -162,6 +162,7 @@ def main() -> None:
     ap.add_argument("--loop-points", type=int, default=100_000,
                     help="points the per-point Python loops of other packages take (scaled to 10^6)")
     ap.add_argument("--json", action="store_true", help="print the medians as JSON too")
+    ap.add_argument("--inoise-only", action="store_true", help="skip the other packages")
     args = ap.parse_args()
 
     rng = np.random.default_rng(2026)
@@ -207,7 +208,8 @@ def main() -> None:
         Case("texel means (2D)", "inoise inoise, float32, 10^6 random boxes <= 0.6 cells",
              lambda: p.inoise(lo2, hi2), N_POINTS, rust=lambda: _inoise.time_batch(field, lo2, hi2, 1)[0]),
     ]
-    cases += other_packages(pts32, xs, args.loop_points)
+    if not args.inoise_only:
+        cases += other_packages(pts32, xs, args.loop_points)
 
     for c in cases:  # warm up every call once
         c.run()

@@ -16,9 +16,8 @@
 mod render;
 
 use inoise::FbmFilter;
-use render::{Image, Scene, rmse, write_grid};
+use render::{Scene, rmse, timed_rounds, write_grid};
 use std::path::PathBuf;
-use std::time::Instant;
 
 /// Height of the bumps per unit of fBm, in texture units.
 const AMPLITUDE: f64 = 0.12;
@@ -102,35 +101,6 @@ fn point_shade(scene: &Scene, px: f64, py: f64) -> f64 {
     scene.texture_point(px, py).map_or_else(flat, |uv| shade(scene.fbm().fbm2_deriv(uv).1))
 }
 
-fn render(
-    scene: &Scene,
-    rows: std::ops::Range<usize>,
-    pixel: &(dyn Fn(usize, usize) -> f64 + Sync),
-) -> Vec<f64> {
-    rows.flat_map(|y| (0..scene.width).map(move |x| pixel(x, y))).collect()
-}
-
-/// `pixel` over the image on `threads` threads, in bands of rows.
-fn render_parallel(scene: &Scene, threads: usize, pixel: &(dyn Fn(usize, usize) -> f64 + Sync)) -> Vec<f64> {
-    let band = scene.height.div_ceil(threads.max(1)).max(1);
-    std::thread::scope(|s| {
-        let handles: Vec<_> = (0..scene.height)
-            .step_by(band)
-            .map(|y0| s.spawn(move || render(scene, y0..(y0 + band).min(scene.height), pixel)))
-            .collect();
-        handles.into_iter().flat_map(|h| h.join().unwrap_or_default()).collect()
-    })
-}
-
-fn image(scene: &Scene, values: Vec<f64>) -> Image {
-    let ground = (0..scene.width * scene.height)
-        .map(|i| {
-            scene.texture_point((i % scene.width) as f64 + 0.5, (i / scene.width) as f64 + 0.5).is_some()
-        })
-        .collect();
-    Image { values, ground }
-}
-
 /// Shading from `n × n` stratified samples per pixel, point normals at each (jitter from `seed`
 /// and the pixel, so the bands of a parallel render do not matter).
 fn supersampled(scene: &Scene, x: usize, y: usize, n: usize, seed: u64) -> f64 {
@@ -183,26 +153,6 @@ fn moments(scene: &Scene, filter: &FbmFilter) -> Vec<f64> {
     shades
 }
 
-/// Each method's shading and median render time in ms over `rounds` rounds, the methods timed
-/// in turn within each round so that a change in the machine's speed reaches all of them.
-fn timed_rounds<const N: usize>(rounds: usize, methods: [&dyn Fn() -> Vec<f64>; N]) -> [(Vec<f64>, f64); N] {
-    let mut times = [(); N].map(|()| Vec::with_capacity(rounds));
-    let mut images: [Vec<f64>; N] = [(); N].map(|()| Vec::new());
-    for _ in 0..rounds.max(1) {
-        for ((method, t), img) in methods.iter().zip(&mut times).zip(&mut images) {
-            let start = Instant::now();
-            *img = method();
-            t.push(start.elapsed().as_secs_f64() * 1e3);
-        }
-    }
-    let mut out = [(); N].map(|()| (Vec::new(), 0.0));
-    for ((o, img), t) in out.iter_mut().zip(images).zip(&mut times) {
-        t.sort_by(f64::total_cmp);
-        *o = (img, t[t.len() / 2]);
-    }
-    out
-}
-
 /// Shading (0–1) as 8-bit grey.
 fn grey(values: &[f64]) -> Vec<u8> {
     values.iter().map(|v| (v.clamp(0.0, 1.0) * 255.0).round() as u8).collect()
@@ -218,18 +168,18 @@ fn run() -> Result<(), String> {
     let [(point, point_ms), (mom, moments_ms), (mean, mean_ms), (ss4, ss4_ms)] = timed_rounds(
         args.repeat,
         [
-            &|| render(&scene, all.clone(), &|x, y| point_shade(&scene, x as f64 + 0.5, y as f64 + 0.5)),
+            &|| scene.pixels(all.clone(), &|x, y| point_shade(&scene, x as f64 + 0.5, y as f64 + 0.5)),
             &|| moments(&scene, &filter),
             &|| filtered(&scene),
-            &|| render(&scene, all.clone(), &|x, y| supersampled(&scene, x, y, 4, 4)),
+            &|| scene.pixels(all.clone(), &|x, y| supersampled(&scene, x, y, 4, 4)),
         ],
     );
     if !args.json {
         eprintln!("ground truth, {0}×{0} samples per pixel…", args.truth);
     }
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
-    let truth = render_parallel(&scene, threads, &|x, y| supersampled(&scene, x, y, args.truth, 32));
-    let [point, mom, mean, ss4, truth] = [point, mom, mean, ss4, truth].map(|v| image(&scene, v));
+    let truth = scene.pixels_parallel(threads, &|x, y| supersampled(&scene, x, y, args.truth, 32));
+    let [point, mom, mean, ss4, truth] = [point, mom, mean, ss4, truth].map(|v| scene.image(v));
     let [point_rmse, moments_rmse, mean_rmse, ss4_rmse] =
         [&point, &mom, &mean, &ss4].map(|img| rmse(img, &truth));
     let panels = [&point, &mom, &ss4, &truth].map(|img| grey(&img.values));

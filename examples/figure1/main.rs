@@ -12,7 +12,7 @@
 
 mod render;
 
-use render::{Image, Scene, gray, rmse, write_grid};
+use render::{Image, Scene, gray, rmse, timed_rounds, write_grid};
 use std::io::Write;
 use std::path::PathBuf;
 use std::time::Instant;
@@ -80,27 +80,6 @@ fn parse() -> Result<Args, String> {
         return Err("width and height must be at least 4, truth and repeat at least 1".into());
     }
     Ok(a)
-}
-
-/// Each method's image and median render time in ms over `rounds` rounds, the methods timed
-/// in turn within each round so that a change in the machine's speed reaches all of them.
-fn timed_rounds<const N: usize>(rounds: usize, methods: [&dyn Fn() -> Image; N]) -> [(Image, f64); N] {
-    let mut times = [(); N].map(|()| Vec::with_capacity(rounds));
-    let mut images: [Option<Image>; N] = [(); N].map(|()| None);
-    for _ in 0..rounds.max(1) {
-        for ((method, t), img) in methods.iter().zip(&mut times).zip(&mut images) {
-            let start = Instant::now();
-            *img = Some(method());
-            t.push(start.elapsed().as_secs_f64() * 1e3);
-        }
-    }
-    let mut out = methods.map(|m| (Image { values: Vec::new(), ground: Vec::new() }, 0.0, m));
-    for ((o, img), t) in out.iter_mut().zip(images).zip(&mut times) {
-        t.sort_by(f64::total_cmp);
-        o.0 = img.unwrap_or_else(|| (o.2)());
-        o.1 = t[t.len() / 2];
-    }
-    out.map(|(img, ms, _)| (img, ms))
 }
 
 /// The image and the median of `repeat` render times in ms.

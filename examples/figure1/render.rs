@@ -69,6 +69,7 @@ pub struct Scene {
 pub const DEFAULT_PROBES: usize = 6;
 
 /// One rendering: texture values (not display values), row-major, and which pixels show ground.
+#[derive(Default)]
 pub struct Image {
     pub values: Vec<f64>,
     pub ground: Vec<bool>,
@@ -333,4 +334,63 @@ pub fn write_grid(
     enc.set_compression(png::Compression::High);
     let mut writer = enc.write_header().map_err(|e| e.to_string())?;
     writer.write_image_data(&pixels).map_err(|e| e.to_string())
+}
+
+/// Each method's result and median run time in ms over `rounds` rounds (at least one), the
+/// methods timed in turn within each round so that a change in the machine's speed reaches all
+/// of them.
+#[allow(dead_code)] // used by the examples, not by tests/suite/figure1.rs
+pub fn timed_rounds<T: Default, const N: usize>(
+    rounds: usize,
+    methods: [&dyn Fn() -> T; N],
+) -> [(T, f64); N] {
+    let mut times = [(); N].map(|()| Vec::with_capacity(rounds.max(1)));
+    let mut results: [T; N] = [(); N].map(|()| T::default());
+    for _ in 0..rounds.max(1) {
+        for ((method, t), r) in methods.iter().zip(&mut times).zip(&mut results) {
+            let start = std::time::Instant::now();
+            *r = method();
+            t.push(start.elapsed().as_secs_f64() * 1e3);
+        }
+    }
+    let mut out = [(); N].map(|()| (T::default(), 0.0));
+    for ((o, r), t) in out.iter_mut().zip(results).zip(&mut times) {
+        t.sort_by(f64::total_cmp);
+        *o = (r, t[t.len() / 2]);
+    }
+    out
+}
+
+impl Scene {
+    /// `pixel(x, y)` for every pixel of `rows`, row by row.
+    #[allow(dead_code)] // used by examples/bump and examples/figure3
+    pub fn pixels(
+        &self,
+        rows: std::ops::Range<usize>,
+        pixel: &(dyn Fn(usize, usize) -> f64 + Sync),
+    ) -> Vec<f64> {
+        rows.flat_map(|y| (0..self.width).map(move |x| pixel(x, y))).collect()
+    }
+
+    /// [`Self::pixels`] of the whole image on `threads` threads, in bands of rows.
+    #[allow(dead_code)] // used by examples/bump and examples/figure3
+    pub fn pixels_parallel(&self, threads: usize, pixel: &(dyn Fn(usize, usize) -> f64 + Sync)) -> Vec<f64> {
+        let band = self.height.div_ceil(threads.max(1)).max(1);
+        std::thread::scope(|s| {
+            let handles: Vec<_> = (0..self.height)
+                .step_by(band)
+                .map(|y0| s.spawn(move || self.pixels(y0..(y0 + band).min(self.height), pixel)))
+                .collect();
+            handles.into_iter().flat_map(|h| h.join().unwrap_or_default()).collect()
+        })
+    }
+
+    /// `values` (one per pixel) as an image, with the pixels whose center sees the ground.
+    #[allow(dead_code)] // used by examples/bump and examples/figure3
+    pub fn image(&self, values: Vec<f64>) -> Image {
+        let ground = (0..self.width * self.height)
+            .map(|i| self.hit((i % self.width) as f64 + 0.5, (i / self.width) as f64 + 0.5).is_some())
+            .collect();
+        Image { values, ground }
+    }
 }

@@ -17,9 +17,8 @@
 mod render;
 
 use inoise::{Fbm, FbmFilter, Footprint};
-use render::{Image, Scene, rmse, write_grid};
+use render::{Image, Scene, rmse, timed_rounds, write_grid};
 use std::path::PathBuf;
-use std::time::Instant;
 
 struct Args {
     width: usize,
@@ -148,55 +147,6 @@ fn supersampled(scene: &Scene, far: f64, x: usize, y: usize, n: usize, seed: u64
     acc / (n * n) as f64
 }
 
-fn render(
-    scene: &Scene,
-    rows: std::ops::Range<usize>,
-    pixel: &(dyn Fn(usize, usize) -> f64 + Sync),
-) -> Vec<f64> {
-    rows.flat_map(|y| (0..scene.width).map(move |x| pixel(x, y))).collect()
-}
-
-/// `pixel` over the image on `threads` threads, in bands of rows.
-fn render_parallel(scene: &Scene, threads: usize, pixel: &(dyn Fn(usize, usize) -> f64 + Sync)) -> Vec<f64> {
-    let band = scene.height.div_ceil(threads.max(1)).max(1);
-    std::thread::scope(|s| {
-        let handles: Vec<_> = (0..scene.height)
-            .step_by(band)
-            .map(|y0| s.spawn(move || render(scene, y0..(y0 + band).min(scene.height), pixel)))
-            .collect();
-        handles.into_iter().flat_map(|h| h.join().unwrap_or_default()).collect()
-    })
-}
-
-/// Each method's values and median render time in ms over `rounds` rounds, the methods timed
-/// in turn within each round.
-fn timed_rounds<const N: usize>(rounds: usize, methods: [&dyn Fn() -> Vec<f64>; N]) -> [(Vec<f64>, f64); N] {
-    let mut times = [(); N].map(|()| Vec::with_capacity(rounds));
-    let mut images: [Vec<f64>; N] = [(); N].map(|()| Vec::new());
-    for _ in 0..rounds.max(1) {
-        for ((method, t), img) in methods.iter().zip(&mut times).zip(&mut images) {
-            let start = Instant::now();
-            *img = method();
-            t.push(start.elapsed().as_secs_f64() * 1e3);
-        }
-    }
-    let mut out = [(); N].map(|()| (Vec::new(), 0.0));
-    for ((o, img), t) in out.iter_mut().zip(images).zip(&mut times) {
-        t.sort_by(f64::total_cmp);
-        *o = (img, t[t.len() / 2]);
-    }
-    out
-}
-
-fn image(scene: &Scene, values: Vec<f64>) -> Image {
-    let ground = (0..scene.width * scene.height)
-        .map(|i| {
-            scene.texture_point((i % scene.width) as f64 + 0.5, (i / scene.width) as f64 + 0.5).is_some()
-        })
-        .collect();
-    Image { values, ground }
-}
-
 /// The mean over the ground pixels above the middle row: the far half of the plane.
 fn far_mean(scene: &Scene, img: &Image) -> f64 {
     let (mut sum, mut n) = (0.0, 0usize);
@@ -233,7 +183,7 @@ fn run() -> Result<(), String> {
         timed_rounds(
             args.repeat,
             [
-                &|| render(&scene, all.clone(), &point_at),
+                &|| scene.pixels(all.clone(), &point_at),
                 &|| {
                     per_footprint(&scene, far, &|fp| {
                         let (c, w) = (fp.corners(), pixel_width(fp));
@@ -245,17 +195,17 @@ fn run() -> Result<(), String> {
                     })
                 },
                 &|| per_footprint(&scene, far, &|fp| filter.turbulence(fp)),
-                &|| render(&scene, all.clone(), &|x, y| supersampled(&scene, far, x, y, 4, 4)),
-                &|| render(&scene, all.clone(), &|x, y| supersampled(&scene, far, x, y, 8, 8)),
+                &|| scene.pixels(all.clone(), &|x, y| supersampled(&scene, far, x, y, 4, 4)),
+                &|| scene.pixels(all.clone(), &|x, y| supersampled(&scene, far, x, y, 8, 8)),
             ],
         );
     if !args.json {
         eprintln!("ground truth, {0}×{0} samples per pixel…", args.truth);
     }
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
-    let truth = render_parallel(&scene, threads, &|x, y| supersampled(&scene, far, x, y, args.truth, 32));
+    let truth = scene.pixels_parallel(threads, &|x, y| supersampled(&scene, far, x, y, args.truth, 32));
     let [point, clamped, mom, ss4, ss8, truth] =
-        [point, clamped, mom, ss4, ss8, truth].map(|v| image(&scene, v));
+        [point, clamped, mom, ss4, ss8, truth].map(|v| scene.image(v));
     let rms = [&point, &clamped, &mom, &ss4, &ss8].map(|img| rmse(img, &truth));
     let [truth_far, moments_far, clamped_far, point_far] =
         [&truth, &mom, &clamped, &point].map(|img| far_mean(&scene, img));

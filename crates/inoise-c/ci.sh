@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# CI of the C ABI, after `cargo test --workspace` (which writes the binding vectors and checks
-# the header against its generator): the release libraries, the header as C99 and C++11, the C
-# and C++ tests against the static and the shared library, the exported symbols against the
-# header, the CMake snippet through pkg-config, and Figure 1's inoise panel from C against the
-# Rust example, bit for bit. Uses the system cc and c++; installs cmake and pkg-config with
+# CI of the C ABI, after `cargo test --workspace` (whose test binaries it runs: the header
+# against its generator, the binding vectors): the release libraries, their static link flags
+# and soname, the header as C99 and C++11, the C and C++ tests against the static and the
+# shared library, the exported symbols against the header, install.sh, the CMake snippet
+# through pkg-config, and Figure 1's inoise panel from C against the Rust example, bit for bit. Uses the system cc and c++; installs cmake and pkg-config with
 # apt-get where they are missing, or says SKIPPED. Run from the repository root:
 # bash crates/inoise-c/ci.sh
 set -euo pipefail
@@ -29,21 +29,56 @@ trap 'rm -rf "$work"' EXIT
 cflags=(-std=c99 -D_POSIX_C_SOURCE=200809L -O2 -ffp-contract=off -Wall -Wextra -Werror -pedantic -I"$inc")
 cxxflags=(-std=c++11 -O2 -Wall -Wextra -Werror -pedantic -I"$inc")
 # What `cargo rustc --release -p inoise-c --crate-type staticlib -- --print native-static-libs`
-# prints on Linux (README.md); linking the static tests with exactly these checks them.
+# prints on Linux with glibc (README.md, install.sh); checked against that below, and linking
+# the static tests with exactly these checks that they suffice.
 static_libs=(-lgcc_s -lutil -lrt -lpthread -lm -ldl -lc)
+
+step "the static library's system libraries, as rustc prints them (README.md and install.sh state them)"
+# A build of inoise-c alone as a staticlib, in target/release as the others (its dependencies
+# are the release build's); cargo replays the note when the build is fresh.
+printed=$(cargo rustc -q --release -p inoise-c --crate-type staticlib -- --print native-static-libs 2>&1 |
+  sed -n 's/^.*native-static-libs: //p' | awk 'NR == 1')
+if [ "$printed" != "${static_libs[*]}" ]; then
+  echo "rustc prints the static library's system libraries as:  $printed"
+  echo "but README.md, install.sh and this script state:        ${static_libs[*]}"
+  echo "update the three to what rustc prints"; exit 1
+fi
+echo "native-static-libs: $printed (as stated)"
 
 step "cargo build --release -p inoise-c and the figure1 example (one build, shared crates)"
 cargo build -q --release -p inoise-c -p inoise-examples --example figure1 --lib
 ls -l "$lib/libinoise.a" "$lib/libinoise.so" | awk '{print $5, $9}'
 lib_abs=$(cd "$lib" && pwd)
+major=$(sed -n 's/^#define INOISE_VERSION_MAJOR \([0-9]*\)$/\1/p' "$inc/inoise.h")
+soname=$(readelf -d "$lib/libinoise.so" | sed -n 's/.*(SONAME).*\[\(.*\)\]$/\1/p')
+[ "$soname" = "libinoise.so.$major" ] || { echo "libinoise.so's soname is '$soname', not libinoise.so.$major"; exit 1; }
+# A program linked against the build tree asks for the soname at run time (README.md).
+ln -sf libinoise.so "$lib/libinoise.so.$major"
+echo "soname $soname (readelf -d), linked to libinoise.so in $lib"
 
-step "the test binaries of cargo test --workspace (built already; nothing is rebuilt)"
+step "the test binaries of cargo test --workspace (built by it already; on a fresh clone, this builds them)"
 artifacts=$(cargo test -q --workspace --no-run --message-format=json)
 executable() { # executable PACKAGE_DIR TARGET: the test binary of target TARGET of the package at PACKAGE_DIR
-  printf '%s\n' "$artifacts" | grep "\"manifest_path\":\"[^\"]*$1/Cargo.toml\"" |
-    sed -n "s/.*\"target\":{[^}]*\"name\":\"$2\"[^}]*}.*\"executable\":\"\([^\"]*\)\".*/\1/p" | awk 'NR == 1'
+  if command -v python3 >/dev/null 2>&1; then
+    printf '%s\n' "$artifacts" | python3 -c '
+import json, os, sys
+manifest = os.path.realpath(os.path.join(sys.argv[1], "Cargo.toml"))
+for line in sys.stdin:
+    try:
+        m = json.loads(line)
+    except ValueError:
+        continue
+    if (m.get("reason") == "compiler-artifact" and m.get("executable")
+            and m["target"]["name"] == sys.argv[2] and os.path.realpath(m["manifest_path"]) == manifest):
+        print(m["executable"])
+        break
+' "$1" "$2"
+  else
+    printf '%s\n' "$artifacts" | grep "\"manifest_path\":\"[^\"]*$1/Cargo.toml\"" |
+      sed -n "s/.*\"target\":{[^}]*\"name\":\"$2\"[^}]*}.*\"executable\":\"\([^\"]*\)\".*/\1/p" | awk 'NR == 1'
+  fi
 }
-abi_unit=$(executable crates/inoise-c inoise)
+abi_unit=$(executable "$PWD/crates/inoise-c" inoise)
 suite=$(executable "$PWD" suite)
 [ -x "$abi_unit" ] && [ -x "$suite" ] || { echo "the test binaries were not found"; exit 1; }
 
@@ -73,11 +108,11 @@ printf '#include "inoise.hpp"\nint main() { return inoise::Perlin::improved().no
 c++ "${cxxflags[@]}" -c "$work/w.cpp" -o "$work/w.o"
 echo "inoise.h compiles as C99 and C++11, inoise.hpp as C++11"
 
+step "the binding vectors, written afresh (the suite's binding_vectors test), so that they are this tree's"
 vectors=$target/tmp/binding-vectors.txt
-if [ ! -f "$vectors" ]; then
-  step "the binding vectors are missing: writing them (the suite's binding_vectors test)"
-  "$suite" -q binding_vectors
-fi
+rm -f "$vectors"
+"$suite" -q binding_vectors 2>&1 | grep -v '^$'
+[ -s "$vectors" ] || { echo "the suite's binding_vectors test did not write $vectors"; exit 1; }
 
 step "C and C++ tests against libinoise.a and libinoise.so"
 for kind in static shared; do
@@ -89,7 +124,8 @@ for kind in static shared; do
   if [ "$kind" = shared ]; then
     # Captured first: `ldd | grep -q` fails under pipefail when grep's early exit stops ldd.
     deps=$(ldd "$work/api-$kind")
-    [[ $deps == *"$lib_abs/libinoise.so"* ]] || { echo "the shared test does not load libinoise.so"; exit 1; }
+    [[ $deps == *"libinoise.so.$major => $lib_abs/libinoise.so.$major"* ]] ||
+      { echo "$deps"; echo "the shared test does not load $lib_abs/libinoise.so.$major"; exit 1; }
   fi
   for t in vectors api threads raii; do
     echo "-- $t ($kind)"
@@ -104,6 +140,14 @@ echo "every declared function is checked ($(echo "$listed" | wc -l) by the vecto
 
 step "install.sh, pkg-config and the CMake snippet"
 bash crates/inoise-c/install.sh "$work/prefix"
+version=$(sed -n 's/^#define INOISE_VERSION_\(MAJOR\|MINOR\|PATCH\) \([0-9]*\)$/\2/p' "$inc/inoise.h" | paste -sd.)
+[ -f "$work/prefix/lib/libinoise.so.$version" ] && [ ! -L "$work/prefix/lib/libinoise.so.$version" ] &&
+  [ "$(readlink "$work/prefix/lib/libinoise.so.$major")" = "libinoise.so.$version" ] &&
+  [ "$(readlink "$work/prefix/lib/libinoise.so")" = "libinoise.so.$major" ] ||
+  { ls -l "$work/prefix/lib"; echo "install.sh: not libinoise.so.$version with the links libinoise.so.$major and libinoise.so"; exit 1; }
+grep -qxF "Libs.private: ${static_libs[*]}" "$work/prefix/lib/pkgconfig/inoise.pc" ||
+  { echo "inoise.pc's Libs.private are not ${static_libs[*]}"; exit 1; }
+echo "libinoise.so.$version, libinoise.so.$major -> libinoise.so.$version, libinoise.so -> libinoise.so.$major"
 if ! command -v pkg-config >/dev/null 2>&1; then
   echo "installing pkg-config"; apt_install pkg-config || true
 fi
@@ -114,7 +158,11 @@ if command -v pkg-config >/dev/null 2>&1; then
   export PKG_CONFIG_PATH=$work/prefix/lib/pkgconfig
   echo "pkg-config: $(pkg-config --modversion inoise): $(pkg-config --cflags --libs inoise); --static: $(pkg-config --static --libs inoise)"
   # shellcheck disable=SC2046
+  # The README's shared link through pkg-config, with the rpath a prefix off the loader's path needs.
   cc "${cflags[@]}" crates/inoise-c/cmake/main.c $(pkg-config --cflags --libs inoise) -Wl,-rpath,"$work/prefix/lib" -o "$work/pc-consumer"
+  deps=$(ldd "$work/pc-consumer")
+  [[ $deps == *"libinoise.so.$major => $work/prefix/lib/libinoise.so.$major"* ]] ||
+    { echo "$deps"; echo "the pkg-config consumer does not load the installed libinoise.so.$major"; exit 1; }
   "$work/pc-consumer"
   # The README's static link through pkg-config: the archive for -linoise, nothing else changed.
   # shellcheck disable=SC2046

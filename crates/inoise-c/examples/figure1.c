@@ -6,8 +6,8 @@
  * the same camera, computed with the same IEEE operations in the same order (compile with
  * -ffp-contract=off, so that no multiply-add is fused), the same footprints, the same field.
  *
- *   cc -std=c99 -O2 -ffp-contract=off -I crates/inoise-c/include \
- *      crates/inoise-c/examples/figure1.c target/release/libinoise.a -lm -lpthread -ldl -o figure1
+ *   cc -std=c99 -O2 -ffp-contract=off -I crates/inoise-c/include crates/inoise-c/examples/figure1.c \
+ *      target/release/libinoise.a -lgcc_s -lutil -lrt -lpthread -lm -ldl -lc -o figure1
  *   ./figure1 [--width 320] [--height 200] [--yaw 0] [--probes 6] [--out figure1.pgm] [--values FILE]
  */
 #include <math.h>

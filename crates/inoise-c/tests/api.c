@@ -315,8 +315,8 @@ static void grid_errors(void) {
     inoise_fbm_free(f);
 }
 
-/* A grid with no points returns at once, however long its other axes: the size of the first
- * axis costs nothing (it once made the grid prepare every block of that axis). */
+/* A grid with no points returns at once, however long its other axes: nothing is prepared
+ * for the blocks of a long first axis when there are no rows. */
 static void empty_grids(void) {
     const inoise_perlin *p = inoise_perlin_improved();
     inoise_fbm *f = NULL;

@@ -33,7 +33,8 @@ EOF
 shrink() {
   case "$1" in
     figure1) echo "--width 40 --height 25 --truth 4 --repeat 1 --out $tmp/figure1.png" ;;
-    bump) echo "--width 40 --height 25 --truth 4 --out $tmp/bump.png" ;;
+    figure3) echo "--width 40 --height 25 --truth 4 --repeat 1 --out $tmp/figure3.png" ;;
+    bump) echo "--width 40 --height 25 --truth 4 --repeat 1 --out $tmp/bump.png" ;;
     tile) echo "--size 16 --truth 4 --out $tmp/tile.png" ;;
     quickstart) echo "" ;;
     *) echo "README quotes example '$1', which scripts/readme_commands.sh does not know" >&2; return 1 ;;
@@ -97,4 +98,22 @@ EOF
   echo "README's C example built against both libraries and ran"
 else
   echo "SKIPPED: README's C example (no target/release/libinoise.{a,so} or no cc; crates/inoise-c/ci.sh builds them)"
+fi
+
+# The Python section's example, in the venv python/ci.sh made (which installed the package).
+py=python/target/ci-venv/bin/python
+if [ -x "$py" ] && "$py" -c "import inoise" >/dev/null 2>&1; then
+  python3 - "$tmp" <<'EOF'
+import re, sys
+text = open("README.md").read()
+section = text[text.index("### From Python"):]
+section = section[: section.index("\n#", 1)]
+(example,) = re.findall(r"^```python\n(.*?)^```", section, flags=re.S | re.M)
+open(f"{sys.argv[1]}/example.py", "w").write(example)
+EOF
+  echo "-- the README's Python example"
+  "$py" "$tmp/example.py" </dev/null || { echo "README's Python example failed"; exit 1; }
+  echo "README's Python example ran"
+else
+  echo "SKIPPED: README's Python example (no python/target/ci-venv with inoise installed; python/ci.sh makes it)"
 fi

@@ -87,13 +87,17 @@ shell = re.findall(r"^```sh\n(.*?)^```", section, flags=re.S | re.M)[0]
 links = [l.split("#")[0].strip() for l in shell.splitlines()]
 with open(f"{tmp}/link.sh", "w") as f:
     for l in links:
+        if l.startswith("ln "):
+            f.write(l + "\n")
         if l.startswith("cc "):
             f.write(l.replace("app.c", f"{tmp}/app.c").replace("-o app", f"-o {tmp}/app") + f" -Wall -Wextra -Werror && {tmp}/app\n")
 EOF
   while IFS= read -r line; do
     echo "-- ${line%% && *}"
     out=$(bash -c "$line" </dev/null) || { echo "README's C example failed to build or run"; exit 1; }
-    [[ "$out" =~ ^-?[0-9] ]] || { echo "README's C example printed '$out', not a number"; exit 1; }
+    if [[ "$line" == *" && "* ]]; then
+      [[ "$out" =~ ^-?[0-9] ]] || { echo "README's C example printed '$out', not a number"; exit 1; }
+    fi
   done <"$tmp/link.sh"
   echo "README's C example built against both libraries and ran"
 else

@@ -36,8 +36,7 @@ def main() -> None:
         "--step",
         type=positive_fraction,
         default=1 / 64,
-        help="lattice cells per texel, a number or a fraction such as 1/64 (default 1/64); dyadic "
-        "steps make the chunks one grid call's bits",
+        help="lattice cells per texel, a number or a fraction such as 1/64 (default 1/64)",
     )
     ap.add_argument("--workers", type=int, default=2, help="worker processes of the LocalCluster (default 2)")
     ap.add_argument("--seed", type=int, default=None, help="a seeded field instead of Perlin's table")

@@ -280,16 +280,31 @@ def _grid_shape(shape) -> tuple:
     return s
 
 
-def _grid_call(field, texels: bool, deriv: bool, origin, step, shape, dtype, threads, out=None) -> object:
+def _grid_start(start, d: int) -> list:
+    if start is None:
+        return [0] * d
+    try:
+        s = [operator.index(v) for v in np.atleast_1d(np.asarray(start))]
+    except TypeError:
+        raise TypeError(f"start must be {d} ints (x, y[, z]); found {start!r}") from None
+    if len(s) == 1:
+        s = s * d
+    if len(s) != d or any(v < 0 for v in s):
+        raise ValueError(f"start must be {d} indices (x, y[, z]), none negative; found {start!r}")
+    return s
+
+
+def _grid_call(field, texels: bool, deriv: bool, origin, step, shape, dtype, threads, out=None, start=None) -> object:
     s = _grid_shape(shape)
     d = len(s)
     dt = _grid_dtype(dtype)
     o = _per_axis(origin, d, "origin")
     st = _per_axis(step, d, "step")
+    first = _grid_start(start, d)
     t = _threads(threads)
     values = _output(out, s, dt)
     grads = np.empty(s + (d,), dt) if deriv else None
-    _inoise.grid_fill(field, texels, o, st, list(reversed(s)), values, grads, t)
+    _inoise.grid_fill(field, texels, o, st, first, list(reversed(s)), values, grads, t)
     return (values, grads) if deriv else values
 
 
@@ -305,10 +320,13 @@ _GRID_DOC = """
         **centres**, shift the origin by ``step / 2``.
 
         ``dtype`` is float32 or float64 (``origin`` and ``step`` are rounded to it once).
-        Returns a new C-contiguous array of ``shape``{grads}. ``threads=n`` (0: one per core)
-        cuts the grid along its slowest axis where every part's coordinates are the whole
-        grid's bit for bit (a dyadic origin and step, such as 1/64, cut at whole tiles of 32
-        rows), and runs it on one thread otherwise: the same bits either way.
+        ``start`` (``x, y[, z]``, default 0) makes this grid the part of the larger grid from
+        ``origin`` by ``step`` whose first point is that grid's point ``start``: its points
+        are ``origin + step * (start + index)``, the larger grid's bits whatever the step, so
+        the parts of a grid (tiles, chunks, as :func:`inoise.dask.grid` cuts them) assemble
+        into one call's array. Returns a new C-contiguous array of ``shape``{grads}.
+        ``threads=n`` (0: one per core) cuts the grid along its slowest axis into such parts,
+        with the same bits.
         Raises ``ValueError`` for a zero or non-finite step or a shape not of 2 or 3 axes."""
 
 
@@ -474,24 +492,24 @@ class Perlin:
 
     # ---- grids
 
-    def noise_grid(self, origin, step, shape, *, dtype=np.float64, threads: int = 1, out=None) -> np.ndarray:
+    def noise_grid(self, origin, step, shape, *, dtype=np.float64, threads: int = 1, out=None, start=None) -> np.ndarray:
         """The noise at every point of a regular grid (a heightmap or volume) in one call:
         the bits of :meth:`noise` at each point."""
-        return _grid_call(self._field, False, False, origin, step, shape, dtype, threads, out)
+        return _grid_call(self._field, False, False, origin, step, shape, dtype, threads, out, start)
 
-    def noise_grid_deriv(self, origin, step, shape, *, dtype=np.float64, threads: int = 1):
+    def noise_grid_deriv(self, origin, step, shape, *, dtype=np.float64, threads: int = 1, start=None):
         """``(values, gradients)`` at every point of a grid (as :meth:`noise_grid`)."""
-        return _grid_call(self._field, False, True, origin, step, shape, dtype, threads)
+        return _grid_call(self._field, False, True, origin, step, shape, dtype, threads, None, start)
 
-    def inoise_grid(self, origin, step, shape, *, dtype=np.float64, threads: int = 1, out=None) -> np.ndarray:
+    def inoise_grid(self, origin, step, shape, *, dtype=np.float64, threads: int = 1, out=None, start=None) -> np.ndarray:
         """The exact mean of the noise over every texel of a grid: a texture or heightmap of
         texel means in one call, sharing each row's sums (within 1e-13 of :meth:`inoise` of
         each texel in float64; the same value or a neighbour in float32)."""
-        return _grid_call(self._field, True, False, origin, step, shape, dtype, threads, out)
+        return _grid_call(self._field, True, False, origin, step, shape, dtype, threads, out, start)
 
-    def inoise_grid_deriv(self, origin, step, shape, *, dtype=np.float64, threads: int = 1):
+    def inoise_grid_deriv(self, origin, step, shape, *, dtype=np.float64, threads: int = 1, start=None):
         """``(means, gradients)`` over every texel of a grid (as :meth:`inoise_grid`)."""
-        return _grid_call(self._field, True, True, origin, step, shape, dtype, threads)
+        return _grid_call(self._field, True, True, origin, step, shape, dtype, threads, None, start)
 
 
 def _perlin_from_parts(permutation: bytes, cubic: bool, period: tuple, label: str) -> Perlin:
@@ -597,22 +615,22 @@ class Fbm:
             self._field, footprint, True, max_probes, threads, "ifbm_footprint_deriv"
         )
 
-    def fbm_grid(self, origin, step, shape, *, dtype=np.float64, threads: int = 1, out=None) -> np.ndarray:
+    def fbm_grid(self, origin, step, shape, *, dtype=np.float64, threads: int = 1, out=None, start=None) -> np.ndarray:
         """The fBm at every point of a regular grid: the bits of :meth:`fbm` at each point."""
-        return _grid_call(self._field, False, False, origin, step, shape, dtype, threads, out)
+        return _grid_call(self._field, False, False, origin, step, shape, dtype, threads, out, start)
 
-    def fbm_grid_deriv(self, origin, step, shape, *, dtype=np.float64, threads: int = 1):
+    def fbm_grid_deriv(self, origin, step, shape, *, dtype=np.float64, threads: int = 1, start=None):
         """``(values, gradients)`` of the fBm at every point of a grid."""
-        return _grid_call(self._field, False, True, origin, step, shape, dtype, threads)
+        return _grid_call(self._field, False, True, origin, step, shape, dtype, threads, None, start)
 
-    def ifbm_grid(self, origin, step, shape, *, dtype=np.float64, threads: int = 1, out=None) -> np.ndarray:
+    def ifbm_grid(self, origin, step, shape, *, dtype=np.float64, threads: int = 1, out=None, start=None) -> np.ndarray:
         """Filtered fBm over every texel of a grid: a heightmap of exact texel means in one
         call (within 1e-13 of :meth:`ifbm` of each texel in float64)."""
-        return _grid_call(self._field, True, False, origin, step, shape, dtype, threads, out)
+        return _grid_call(self._field, True, False, origin, step, shape, dtype, threads, out, start)
 
-    def ifbm_grid_deriv(self, origin, step, shape, *, dtype=np.float64, threads: int = 1):
+    def ifbm_grid_deriv(self, origin, step, shape, *, dtype=np.float64, threads: int = 1, start=None):
         """``(means, gradients)`` of the filtered fBm over every texel of a grid."""
-        return _grid_call(self._field, True, True, origin, step, shape, dtype, threads)
+        return _grid_call(self._field, True, True, origin, step, shape, dtype, threads, None, start)
 
 
 for _cls in (Perlin, Fbm):

@@ -22,6 +22,7 @@ _Grid = npt.NDArray[np.floating[Any]]
 _GridDeriv = Tuple[_Grid, _Grid]
 # out=: a C-contiguous array of the result's shape and dtype, written into and returned.
 _OutArg = Optional[npt.NDArray[np.floating[Any]]]
+_Start = Optional[Union[int, Sequence[int]]]
 
 def backend() -> str:
     """The SIMD backend in use: "avx512vbmi", "avx2", "neon", "simd128" or "scalar" (INOISE_SIMD
@@ -108,6 +109,7 @@ class Perlin:
         dtype: _DType = ...,
         threads: int = 1,
         out: _OutArg = None,
+        start: _Start = None,
     ) -> _Grid:
         """The noise at every point of a grid, C-contiguous of shape `shape` (numpy order: (ny, nx) or
         (nz, ny, nx)). origin and step are per axis in x, y[, z] order (a number: every axis). Grid point
@@ -115,7 +117,7 @@ class Perlin:
         x = origin[0] + step[0] * i, y = origin[1] + step[1] * j. The points are the texels' corners; to
         sample at texel centres, shift the origin by step / 2. The bits of noise() at each point."""
     def noise_grid_deriv(
-        self, origin: _Array, step: _Array, shape: Sequence[int], *, dtype: _DType = ..., threads: int = 1
+        self, origin: _Array, step: _Array, shape: Sequence[int], *, dtype: _DType = ..., threads: int = 1, start: _Start = None
     ) -> _GridDeriv:
         """(values, gradients of shape + (D,)) at every point of a grid (as noise_grid)."""
     def inoise_grid(
@@ -127,13 +129,14 @@ class Perlin:
         dtype: _DType = ...,
         threads: int = 1,
         out: _OutArg = None,
+        start: _Start = None,
     ) -> _Grid:
         """The exact mean over every texel of a grid (shape in numpy order; origin, step per axis x, y[, z]).
         Grid point index is origin + step * index: those are the texels' corners, texel [j, i] the box from
         point (i, j) to point (i + 1, j + 1). (To point-sample at texel centres instead, shift the origin
         by step / 2.) Within 1e-13 of inoise() per texel in float64."""
     def inoise_grid_deriv(
-        self, origin: _Array, step: _Array, shape: Sequence[int], *, dtype: _DType = ..., threads: int = 1
+        self, origin: _Array, step: _Array, shape: Sequence[int], *, dtype: _DType = ..., threads: int = 1, start: _Start = None
     ) -> _GridDeriv:
         """(means, gradients of shape + (D,)) over every texel of a grid (as inoise_grid)."""
     def __eq__(self, other: object) -> bool: ...
@@ -202,11 +205,12 @@ class Fbm:
         dtype: _DType = ...,
         threads: int = 1,
         out: _OutArg = None,
+        start: _Start = None,
     ) -> _Grid:
         """The fBm at every point of a grid (as Perlin.noise_grid: grid point index is origin + step * index,
         the texels' corners; shift by step / 2 for texel centres). fbm()'s bits at each point."""
     def fbm_grid_deriv(
-        self, origin: _Array, step: _Array, shape: Sequence[int], *, dtype: _DType = ..., threads: int = 1
+        self, origin: _Array, step: _Array, shape: Sequence[int], *, dtype: _DType = ..., threads: int = 1, start: _Start = None
     ) -> _GridDeriv:
         """(values, gradients of shape + (D,)) of the fBm at every point of a grid."""
     def ifbm_grid(
@@ -218,11 +222,12 @@ class Fbm:
         dtype: _DType = ...,
         threads: int = 1,
         out: _OutArg = None,
+        start: _Start = None,
     ) -> _Grid:
         """Filtered fBm over every texel of a grid: a heightmap of exact texel means (as
         Perlin.inoise_grid: the points origin + step * index are the texels' corners)."""
     def ifbm_grid_deriv(
-        self, origin: _Array, step: _Array, shape: Sequence[int], *, dtype: _DType = ..., threads: int = 1
+        self, origin: _Array, step: _Array, shape: Sequence[int], *, dtype: _DType = ..., threads: int = 1, start: _Start = None
     ) -> _GridDeriv:
         """(means, gradients of shape + (D,)) of the filtered fBm over every texel of a grid."""
     def __eq__(self, other: object) -> bool: ...

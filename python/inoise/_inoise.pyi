@@ -61,6 +61,7 @@ def grid_fill(
     texels: bool,
     origin: list[float],
     step: list[float],
+    start: list[int],
     size: list[int],
     values: np.ndarray,
     grads: Optional[np.ndarray],

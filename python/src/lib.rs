@@ -847,20 +847,13 @@ fn footprint_corners(
     Ok(())
 }
 
-/// Whether two coordinates are the same bits (NaN matching NaN).
-fn same<T: Float>(a: T, b: T) -> bool {
-    let (a, b) = (a.to_f64(), b.to_f64());
-    a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan())
-}
-
 /// One part of a split grid: the sub-grid and the range of the output it fills.
 type GridPart<T, const D: usize> = (Grid<T, D>, usize, usize);
 
-/// `grid` cut along its last axis into up to `parts` sub-grids, each starting on a whole tile of
-/// rows ([`TILE_ROWS`]) and each with the whole grid's coordinates bit for bit on that axis
-/// (`origin + step·(start + j)` equal to the part's `origin' + step·j`, checked, also for the
-/// line past its last row, which texels end on). `None` where it cannot be cut that way: then
-/// the grid runs as one call.
+/// `grid` cut along its last axis into up to `parts` windows ([`Grid::window`], whose points
+/// are the grid's bit for bit), each starting on a whole tile of rows ([`TILE_ROWS`]), so that
+/// the core's per-tile choices match the whole grid's too; `None` where it is not worth
+/// cutting.
 fn grid_parts<T: Float, const D: usize>(grid: &Grid<T, D>, parts: usize) -> Option<Vec<GridPart<T, D>>> {
     let size = grid.size();
     let last = D.checked_sub(1)?;
@@ -884,17 +877,10 @@ fn grid_parts<T: Float, const D: usize>(grid: &Grid<T, D>, parts: usize) -> Opti
     let mut out = Vec::with_capacity(bounds.len());
     for w in bounds.windows(2) {
         let (&start, &end) = (w.first()?, w.get(1)?);
-        let mut origin = grid.origin();
-        *origin.get_mut(last)? = grid.coordinate(last, start)?;
-        let mut sub_size = size;
+        let (mut from, mut sub_size) = ([0; D], size);
+        *from.get_mut(last)? = start;
         *sub_size.get_mut(last)? = end - start;
-        let sub = Grid::new(origin, grid.step(), sub_size).ok()?;
-        for j in 0..=end - start {
-            if !same(sub.coordinate(last, j)?, grid.coordinate(last, start + j)?) {
-                return None;
-            }
-        }
-        out.push((sub, start * plane, (end - start) * plane));
+        out.push((grid.window(from, sub_size).ok()?, start * plane, (end - start) * plane));
     }
     Some(out)
 }
@@ -948,21 +934,16 @@ grid_calls!(
 type GridCall<T, const D: usize> =
     fn(Kind, GridOp, &Grid<T, D>, &mut [T], &mut [[T; D]]) -> Result<(), Failure>;
 
-/// The grid `op` of `kind` over the grid from `origin` by `step` of `size` points (x first),
-/// split over threads where [`grid_parts`] can.
-#[allow(clippy::too_many_arguments)]
+/// The grid `op` of `kind` over `grid`, split over threads where [`grid_parts`] can.
 fn run_grid<T: Real, const D: usize>(
     call: GridCall<T, D>,
     kind: Kind,
     op: GridOp,
-    origin: [T; D],
-    step: [T; D],
-    size: [usize; D],
+    grid: Grid<T, D>,
     v: &mut [T],
     g: &mut [T],
     threads: usize,
 ) -> Result<(), Failure> {
-    let grid = Grid::new(origin, step, size)?;
     let gs: &mut [[T; D]] = chunks_mut::<T, D>(g, "grads")?;
     // The grid functions' own check and error, before the output is cut into parts.
     for found in [v.len()].into_iter().chain(op.deriv.then_some(gs.len())) {
@@ -992,7 +973,7 @@ fn run_grid<T: Real, const D: usize>(
 /// A grid of points or texels: `origin`, `step` and `size` per axis, x first (2 or 3 axes), into
 /// `values` (and `grads`), whose dtype is the grid's.
 #[pyfunction]
-#[pyo3(signature = (field, texels, origin, step, size, values, grads, threads))]
+#[pyo3(signature = (field, texels, origin, step, start, size, values, grads, threads))]
 #[allow(clippy::too_many_arguments)]
 fn grid_fill(
     py: Python<'_>,
@@ -1000,16 +981,36 @@ fn grid_fill(
     texels: bool,
     origin: Vec<f64>,
     step: Vec<f64>,
+    start: Vec<usize>,
     size: Vec<usize>,
     values: &Bound<'_, PyAny>,
     grads: Option<&Bound<'_, PyAny>>,
     threads: usize,
 ) -> PyResult<()> {
     let op = GridOp { texels, deriv: grads.is_some() };
+    let axes = GridAxes { origin: &origin, step: &step, start: &start, size: &size };
     if is_f64(values)? {
-        grid_t::<f64>(py, field.kind, op, &origin, &step, &size, values, grads, threads)
+        grid_t::<f64>(py, field.kind, op, &axes, values, grads, threads)
     } else {
-        grid_t::<f32>(py, field.kind, op, &origin, &step, &size, values, grads, threads)
+        grid_t::<f32>(py, field.kind, op, &axes, values, grads, threads)
+    }
+}
+
+/// A grid as Python gives it: per axis, x first, the origin, step, first index (of a window of
+/// a larger grid) and number of points.
+struct GridAxes<'a> {
+    origin: &'a [f64],
+    step: &'a [f64],
+    start: &'a [usize],
+    size: &'a [usize],
+}
+
+impl GridAxes<'_> {
+    /// The grid, a window of the grid from `origin` by `step`.
+    fn grid<T: Real, const D: usize>(&self) -> Result<Grid<T, D>, Failure> {
+        let (origin, step) = (axes::<T, D>(self.origin, "origin")?, axes::<T, D>(self.step, "step")?);
+        let (start, size) = (axes_usize::<D>(self.start)?, axes_usize::<D>(self.size)?);
+        Ok(Grid::new(origin, step, size)?.window(start, size)?)
     }
 }
 
@@ -1019,14 +1020,11 @@ fn axes<T: Float, const D: usize>(v: &[f64], argument: &'static str) -> Result<[
     Ok(a.map(T::from_f64))
 }
 
-#[allow(clippy::too_many_arguments)]
 fn grid_t<T: Real>(
     py: Python<'_>,
     kind: Kind,
     op: GridOp,
-    origin: &[f64],
-    step: &[f64],
-    size: &[usize],
+    axes: &GridAxes<'_>,
     values: &Bound<'_, PyAny>,
     grads: Option<&Bound<'_, PyAny>>,
     threads: usize,
@@ -1039,29 +1037,9 @@ fn grid_t<T: Real>(
         None => &mut [],
     };
     py.detach(move || {
-        guarded(|| match size.len() {
-            2 => run_grid::<T, 2>(
-                grid_call2,
-                kind,
-                op,
-                axes(origin, "origin")?,
-                axes(step, "step")?,
-                axes_usize(size)?,
-                v,
-                g,
-                threads,
-            ),
-            3 => run_grid::<T, 3>(
-                grid_call3,
-                kind,
-                op,
-                axes(origin, "origin")?,
-                axes(step, "step")?,
-                axes_usize(size)?,
-                v,
-                g,
-                threads,
-            ),
+        guarded(|| match axes.size.len() {
+            2 => run_grid::<T, 2>(grid_call2, kind, op, axes.grid()?, v, g, threads),
+            3 => run_grid::<T, 3>(grid_call3, kind, op, axes.grid()?, v, g, threads),
             found => Err(Failure::Dim { argument: "shape", found, allowed: "2 or 3" }),
         })
     })?;

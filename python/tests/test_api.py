@@ -366,10 +366,10 @@ def test_the_compiled_module_checks_its_arguments_and_writes_nothing_on_error():
     assert (out3 == 7.0).all()
     grid_out = np.full((4, 4), 7.0)
     with pytest.raises(ValueError, match="grid step on axis 1 is zero"):
-        _inoise.grid_fill(f, True, [0.0, 0.0], [1.0, 0.0], [4, 4], grid_out, None, 1)
+        _inoise.grid_fill(f, True, [0.0, 0.0], [1.0, 0.0], [0, 0], [4, 4], grid_out, None, 1)
     assert (grid_out == 7.0).all()
     with pytest.raises(ValueError, match="the grid has 16 elements but the output has 15"):
-        _inoise.grid_fill(f, True, [0.0, 0.0], [1.0, 1.0], [4, 4], np.zeros(15), None, 1)
+        _inoise.grid_fill(f, True, [0.0, 0.0], [1.0, 1.0], [0, 0], [4, 4], np.zeros(15), None, 1)
 
 
 # ---- footprints
@@ -540,7 +540,7 @@ def _large_calls(threads):
         "footprint gradients": P.inoise_footprint_deriv(corners, threads=threads)[1],
         "texel grid (dyadic: split)": F.ifbm_grid((0.0, 0.0), 1 / 64, (300, 257), dtype=np.float32, threads=threads),
         "texel grid 3D": P.inoise_grid((0.5, 0.25, 0.0), 0.125, (40, 33, 31), threads=threads),
-        "texel grid (step 0.1: one thread)": F.ifbm_grid((0.3, 0.7), 0.1, (300, 257), threads=threads),
+        "texel grid (step 0.1: split too)": F.ifbm_grid((0.3, 0.7), 0.1, (300, 257), threads=threads),
         "point grid": P.noise_grid((-3.0, 1.0), (0.375, 0.5), (400, 300), threads=threads),
     }
 

@@ -35,13 +35,12 @@ def first_difference(a, b) -> str:
 
 @pytest.mark.parametrize(
     "dtype, origin, step",
-    [(np.float32, (0.0, 0.0), 1 / 64), (np.float64, (-3.25, 17.5), (3 / 128, 0.1875))],
+    [(np.float32, (0.0, 0.0), 1 / 64), (np.float64, (-3.25, 17.5), (3 / 128, 0.1875)), (np.float32, (0.1, -2.3), (0.1, 0.07)), (np.float64, (1e6 + 0.3, 0.0), 0.1)],
 )
 def test_irregular_chunks_on_two_processes_are_one_grid_call(client, dtype, origin, step):
     assert len(client.scheduler_info()["workers"]) == 2
     fbm = inoise.Fbm(inoise.Perlin.seeded(34), 8, 2.0, 0.5)
     shape, chunks = (1000, 777), (300, 250)
-    assert inoise.dask.exact(origin, step, shape, chunks, dtype)
     lazy = inoise.dask.grid(fbm.ifbm_grid, origin, step, shape, chunks=chunks, dtype=dtype)
     assert lazy.chunks == ((300, 300, 300, 100), (250, 250, 250, 27))
     chunked = client.compute(lazy).result()
@@ -59,11 +58,13 @@ def test_point_grids_and_3d_chunks_too(client):
     assert np.array_equal(client.compute(lazy).result(), p.noise_grid((0.0, 0.0), 0.375, (100, 90)))
 
 
-def test_inexact_chunk_origins_are_told():
-    fbm = inoise.Fbm(inoise.Perlin.improved(), 4, 2.0, 0.5)
-    assert not inoise.dask.exact((0.0, 0.0), 0.1, (100, 100), 30, np.float64)
-    with pytest.warns(UserWarning, match="do not restart exactly"):
-        lazy = inoise.dask.grid(fbm.ifbm_grid, (0.0, 0.0), 0.1, (100, 100), chunks=30)
-    # Still the texel means, to rounding.
-    whole = fbm.ifbm_grid((0.0, 0.0), 0.1, (100, 100))
-    assert np.abs(lazy.compute(scheduler="synchronous") - whole).max() < 1e-12
+def test_windows_are_the_grids_bits_for_any_step():
+    # Not dyadic: a grid restarted at a chunk's first point would round its coordinates anew.
+    p = inoise.Perlin.seeded(5)
+    whole = p.inoise_grid((0.1, 0.0), 0.1, (60, 50), dtype=np.float32)
+    part = p.inoise_grid((0.1, 0.0), 0.1, (20, 30), dtype=np.float32, start=(13, 29))
+    assert part.tobytes() == whole[29:49, 13:43].tobytes()
+    restarted = p.inoise_grid((0.1 + 0.1 * 13, 0.1 * 29), 0.1, (20, 30), dtype=np.float32)
+    assert restarted.tobytes() != part.tobytes()
+    with pytest.raises(ValueError, match="start must be 2 indices"):
+        p.inoise_grid((0.0, 0.0), 0.1, (4, 4), start=(1, -1))

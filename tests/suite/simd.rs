@@ -523,3 +523,51 @@ fn footprint_batches_refuse_an_output_of_another_length_and_write_nothing() {
     assert_eq!(err, LengthError { argument: "out", expected: 2, found: 1 });
     assert_eq!(out, [UNWRITTEN; 1]);
 }
+
+/// Grids of a grid's windows (tiles, chunks, a thread's share) are the whole grid's values
+/// bit for bit, whatever the step and however the windows cut the core's tiles.
+#[test]
+fn windows_of_a_grid_are_its_values() {
+    fn check<T: inoise::simd::batch::BatchFloat + std::fmt::Debug>(step: [T; 2], origin: [T; 2]) {
+        let n = Perlin::improved();
+        let f = Fbm::new(n, 8, 2.0, 0.5).unwrap();
+        let whole = inoise::Grid::new(origin, step, [70, 45]).unwrap();
+        for b in supported_backends() {
+            let (batch, fbatch) = (Batch::with_backend(&n, b).unwrap(), Batch::with_backend(&f, b).unwrap());
+            let run = |g: &inoise::Grid<T, 2>| {
+                let mut out = [
+                    vec![T::default(); g.len()],
+                    vec![T::default(); g.len()],
+                    vec![T::default(); g.len()],
+                    vec![T::default(); g.len()],
+                ];
+                batch.noise2_grid(g, &mut out[0]).unwrap();
+                batch.inoise2_grid(g, &mut out[1]).unwrap();
+                fbatch.fbm2_grid(g, &mut out[2]).unwrap();
+                fbatch.ifbm2_grid(g, &mut out[3]).unwrap();
+                out
+            };
+            let all = run(&whole);
+            for (start, size) in
+                [([13, 7], [31, 20]), ([0, 0], [70, 45]), ([64, 0], [6, 45]), ([33, 44], [37, 1])]
+            {
+                let w = whole.window(start, size).unwrap();
+                let part = run(&w);
+                for (k, (p, a)) in part.iter().zip(&all).enumerate() {
+                    for y in 0..size[1] {
+                        for x in 0..size[0] {
+                            let (got, want) = (p[x + size[0] * y], a[start[0] + x + 70 * (start[1] + y)]);
+                            assert!(
+                                got.to_f64().to_bits() == want.to_f64().to_bits(),
+                                "{b}: function {k}, window {start:?} {size:?}, texel ({x}, {y}): {got:?} vs {want:?}"
+                            );
+                        }
+                    }
+                }
+            }
+        }
+    }
+    check([0.1f64, 0.037], [-3.3, 17.9]);
+    check([0.1f32, 0.037], [-3.3, 17.9]);
+    check([1.7f64, 0.93], [0.45, -2.2]);
+}

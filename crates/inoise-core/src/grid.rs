@@ -67,8 +67,12 @@ impl core::error::Error for GridError {}
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Grid<T, const D: usize> {
+    /// The point of index 0 of the grid this one is a window of (itself, unless made by
+    /// [`Grid::window`]).
     origin: [T; D],
     step: [T; D],
+    /// This grid's first index in that grid's, per axis.
+    start: [usize; D],
     size: [usize; D],
     len: usize,
 }
@@ -86,6 +90,8 @@ impl<T: Float, const D: usize> Grid<T, D> {
     /// assert_eq!(Grid::new([0.0f64; 2], [0.5, 0.0], [4, 4]), Err(GridError::ZeroStep(1)));
     /// assert_eq!(Grid::new([0.0f32; 2], [f32::NAN, 1.0], [4, 4]), Err(GridError::NonFiniteStep(0)));
     /// assert_eq!(Grid::new([0.0f64; 2], [1.0; 2], [usize::MAX, 2]), Err(GridError::TooLarge));
+    /// assert!(Grid::new([0.0f64; 3], [1.0; 3], [usize::MAX, 2, 0])?.is_empty());
+    /// # Ok::<(), GridError>(())
     /// ```
     ///
     /// # Errors
@@ -101,21 +107,62 @@ impl<T: Float, const D: usize> Grid<T, D> {
                 return Err(GridError::ZeroStep(a));
             }
         }
-        let len = size.iter().try_fold(1usize, |n, &s| n.checked_mul(s)).ok_or(GridError::TooLarge)?;
-        Ok(Self { origin, step, size, len })
+        // An axis of no points empties the grid, however long the others.
+        let len = if size.contains(&0) {
+            0
+        } else {
+            size.iter().try_fold(1usize, |n, &s| n.checked_mul(s)).ok_or(GridError::TooLarge)?
+        };
+        Ok(Self { origin, step, start: [0; D], size, len })
     }
 
-    /// The first point.
+    /// The part of this grid of `size` points from index `start` (on each axis; it may reach
+    /// past this grid's own points): its points are this grid's, `origin + step · (start +
+    /// index)` computed as [`Grid::point`] computes them here, bit for bit, and its texels this
+    /// grid's texels. So grids of its windows (a tile, a chunk of a distributed array, a
+    /// thread's share) are this grid's values, whatever the step; a new grid from the window's
+    /// first point would round its coordinates anew.
+    ///
+    /// ```
+    /// # extern crate inoise_core as inoise;
+    /// let g = inoise::Grid::new([0.1f64, -3.0], [0.1, 0.3], [100, 50])?;
+    /// let w = g.window([17, 20], [10, 5])?;
+    /// assert_eq!(w.point([2, 3]), g.point([19, 23]));
+    /// assert_eq!(w.cell([0, 0]), g.cell([17, 20]));
+    /// assert_eq!((w.size(), w.len()), ([10, 5], 50));
+    /// # Ok::<(), inoise::GridError>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`GridError::TooLarge`] if an index of the window (`start + size` on some axis) or its
+    /// number of points does not fit in `usize`.
+    pub fn window(&self, start: [usize; D], size: [usize; D]) -> Result<Self, GridError> {
+        let mut first = self.start;
+        for ((f, &s), &n) in first.iter_mut().zip(&start).zip(&size) {
+            *f = f.checked_add(s).ok_or(GridError::TooLarge)?;
+            f.checked_add(n).ok_or(GridError::TooLarge)?;
+        }
+        let len = if size.contains(&0) {
+            0
+        } else {
+            size.iter().try_fold(1usize, |n, &s| n.checked_mul(s)).ok_or(GridError::TooLarge)?
+        };
+        Ok(Self { origin: self.origin, step: self.step, start: first, size, len })
+    }
+
+    /// The first point: the `origin` given to [`Grid::new`], or for a [`Grid::window`] its
+    /// grid's point at the window's start.
     ///
     /// ```
     /// # extern crate inoise_core as inoise;
     /// let g = inoise::Grid::new([1.5f64, 2.0], [0.5; 2], [2, 2])?;
     /// assert_eq!(g.origin(), [1.5, 2.0]);
+    /// assert_eq!(g.window([1, 0], [1, 2])?.origin(), [2.0, 2.0]);
     /// # Ok::<(), inoise::GridError>(())
     /// ```
     #[must_use]
     pub fn origin(&self) -> [T; D] {
-        self.origin
+        self.point([0; D])
     }
 
     /// The spacing of the points on each axis.
@@ -170,7 +217,8 @@ impl<T: Float, const D: usize> Grid<T, D> {
         self.len == 0
     }
 
-    /// Point `index`: `origin[a] + step[a] * (index[a] as T)` on each axis `a`, in `T`, each
+    /// Point `index`: `origin[a] + step[a] * (index[a] as T)` on each axis `a` (for a
+    /// [`Grid::window`], its grid's origin and index `start + index`), in `T`, each
     /// operation rounded (no fused multiply-add). Any index is accepted, inside the grid or
     /// not; `index[a] as T` rounds to the nearest `T` where the index has more bits than `T`'s
     /// mantissa.
@@ -185,8 +233,9 @@ impl<T: Float, const D: usize> Grid<T, D> {
     #[inline]
     pub fn point(&self, index: [usize; D]) -> [T; D] {
         let mut p = self.origin;
-        for ((pa, &s), &i) in p.iter_mut().zip(&self.step).zip(&index) {
-            *pa = <T as Sealed>::grid_coordinate(*pa, s, i);
+        for (((pa, &s), &i), &first) in p.iter_mut().zip(&self.step).zip(&index).zip(&self.start) {
+            // Past `usize` (an index far outside a window) the index saturates.
+            *pa = <T as Sealed>::grid_coordinate(*pa, s, first.saturating_add(i));
         }
         p
     }
@@ -205,6 +254,7 @@ impl<T: Float, const D: usize> Grid<T, D> {
     #[must_use]
     #[inline]
     pub fn coordinate(&self, axis: usize, i: usize) -> Option<T> {
+        let i = self.start.get(axis)?.saturating_add(i);
         Some(<T as Sealed>::grid_coordinate(*self.origin.get(axis)?, *self.step.get(axis)?, i))
     }
 

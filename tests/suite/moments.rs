@@ -531,3 +531,57 @@ fn fbm_values_and_turbulence_over_footprints_against_quadrature() {
     assert!(filter.turbulence(&huge) > 0.15 && filter.values(&huge).variance > 0.05);
     assert!(filter.values(&inoise::Footprint::from_corners([[f64::NAN, 0.0]; 4])).mean.is_nan());
 }
+
+#[test]
+fn boxes_across_zero_and_wider_than_f64_max() {
+    let n = Perlin::improved();
+    // A box straddling a lattice line just below it: the split rounds `1 + lo`, and the
+    // pieces' weights must still sum to 1.
+    for (lo, hi) in [(-1e-16, -5e-17), (-1e-16, 1e-16), (-1e-12, 1e-12), (-1e-12, 0.0), (-0.3, 1e-17)] {
+        let want = quad_mean7([lo, 0.3], [hi, 0.3], n.period(), |p| n.noise2(p).powi(2));
+        let got: f64 = n.inoise2_second_moment([lo, 0.3], [hi, 0.3]);
+        assert!((got - want).abs() <= TOL, "[{lo:e}, {hi:e}]: {got:e} vs {want:e}");
+        let v = n.inoise2_value_stats([lo, 0.3], [hi, 0.3]);
+        assert!((v.mean - n.inoise2::<f64>([lo, 0.3], [hi, 0.3])).abs() <= TOL && v.variance >= -TOL);
+    }
+    // Finite boxes whose width overflows: the stationary moments, not NaN.
+    let whole: f64 = n.inoise1_second_moment(0.0, 256.0);
+    for (lo, hi) in [(-1e308, 1e308), (-f64::MAX, f64::MAX), (f64::MAX, -f64::MAX)] {
+        let got: f64 = n.inoise1_second_moment(lo, hi);
+        assert!((got - whole).abs() <= 1e-12, "[{lo:e}, {hi:e}]: {got:e} vs {whole:e}");
+        let m: [[f64; 2]; 2] = n.inoise2_slope_moments([lo, 0.0], [hi, 1.0]);
+        assert!(m.iter().flatten().all(|v| v.is_finite()), "[{lo:e}, {hi:e}]: {m:?}");
+    }
+}
+
+#[test]
+fn filter_statistics_stay_variances_and_nan_propagates() {
+    // Thin diagonal footprints, where a bounding box's spread would overstate the cross terms.
+    let f = inoise::Fbm::new(Perlin::improved(), 3, 2.0, 0.9).unwrap();
+    let filter = inoise::FbmFilter::new(f);
+    for fp in [
+        inoise::Footprint::from_derivatives([6.35, 40.1], [0.1, 0.1], [-0.001, 0.001]),
+        inoise::Footprint::from_derivatives([33.5, 81.5], [-0.071, 0.071], [-0.00071, -0.00071]),
+    ] {
+        let s = filter.slopes(&fp);
+        let c = s.covariance;
+        assert!(
+            c[0][0] >= 0.0 && c[1][1] >= 0.0 && c[0][1] * c[0][1] <= c[0][0] * c[1][1] * (1.0 + 1e-12),
+            "{c:?}"
+        );
+        assert!(filter.values(&fp).variance >= 0.0);
+    }
+    // Far octaves keep their mean: with every octave far, the mean is the box mean.
+    let rect = inoise::Footprint::from_corners([[10.3, 20.7], [11.3, 20.7], [11.3, 21.7], [10.3, 21.7]]);
+    let far = inoise::FbmFilter::new(inoise::Fbm::new(Perlin::improved(), 6, 2.0, 0.5).unwrap())
+        .with_far_cells(1e-9)
+        .unwrap();
+    let (m, g): (f64, [f64; 2]) = far.fbm().ifbm2_deriv([10.3, 20.7], [11.3, 21.7]);
+    assert!((far.values(&rect).mean - m).abs() < 1e-12);
+    let s = far.slopes(&rect);
+    assert!((s.mean[0] - g[0]).abs() < 1e-12 && (s.mean[1] - g[1]).abs() < 1e-12);
+    // NaN in any statistic, or the amplitude, is NaN out.
+    let nan = inoise::ValueStats { mean: 0.2, variance: f64::NAN };
+    assert!(nan.abs().is_nan() && nan.sin(1.0).is_nan() && nan.ramp(&[(0.0, 0.0), (1.0, 1.0)]).is_nan());
+    assert!(inoise::SlopeStats::<2>::FLAT.lambert(f64::NAN, [0.0, 0.0, 1.0]).is_nan());
+}

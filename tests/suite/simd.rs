@@ -319,11 +319,11 @@ fn mismatched_lengths_are_an_error_and_write_nothing() {
 
 #[test]
 fn empty_grids_long_on_one_axis_return_at_once() {
-    // No rows but 2^40 columns: nothing to evaluate, and nothing prepared for the columns.
+    // No rows but half of usize of columns: nothing to evaluate, and nothing prepared for them.
     let n = Perlin::improved();
     let f = Fbm::new(n, 8, 2.0, 0.5).unwrap();
-    let g2 = inoise::Grid::new([0.0f64; 2], [0.5; 2], [1 << 40, 0]).unwrap();
-    let g3 = inoise::Grid::new([0.0f32; 3], [0.5; 3], [1 << 40, 3, 0]).unwrap();
+    let g2 = inoise::Grid::new([0.0f64; 2], [0.5; 2], [usize::MAX / 2, 0]).unwrap();
+    let g3 = inoise::Grid::new([0.0f32; 3], [0.5; 3], [usize::MAX / 2, 3, 0]).unwrap();
     for b in supported_backends() {
         let (batch, fbatch) = (Batch::with_backend(&n, b).unwrap(), Batch::with_backend(&f, b).unwrap());
         assert_eq!(batch.noise2_grid(&g2, &mut []), Ok(()));

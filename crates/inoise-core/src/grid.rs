@@ -162,7 +162,14 @@ impl<T: Float, const D: usize> Grid<T, D> {
     /// ```
     #[must_use]
     pub fn origin(&self) -> [T; D] {
-        self.point([0; D])
+        // A grid's own origin as given (`−0.0 + step · 0` would be `+0.0`).
+        let mut p = self.point([0; D]);
+        for ((pa, &o), &first) in p.iter_mut().zip(&self.origin).zip(&self.start) {
+            if first == 0 {
+                *pa = o;
+            }
+        }
+        p
     }
 
     /// The spacing of the points on each axis.

@@ -273,33 +273,39 @@ impl Axis {
             self.segments[0] = Segment { start: residue(&a), len: 1, weight: 1.0, table: 1 };
             return;
         }
-        let width = hi - lo;
         let (ra, rb) = (residue(&a), residue(&b));
+        // The pieces' lengths, in units of `scale` cells (halves where the number of cells
+        // overflows), normalised by their own sum: the weights sum to 1 even where a split
+        // rounded a fraction (`lo` just below 0 has `1 − t` a little off `−lo`).
+        let scale = if (b.cell - a.cell).is_finite() { 1.0 } else { 0.5 };
+        // The whole cells between, an integer-valued float times `scale`.
+        let count = scale * b.cell - scale * a.cell - scale;
+        let (first_len, last_len) = (scale * (1.0 - a.t), scale * b.t);
+        let total = first_len + count + last_len;
         let first = if a.t == 0.0 {
             0
         } else {
             products::<SLOPES>(fade, a.t, 1.0, self.partial[0].insert(Products::ZERO));
             1
         };
-        self.segments[0] = Segment { start: ra, len: 1, weight: (1.0 - a.t) / width, table: first };
+        self.segments[0] = Segment { start: ra, len: 1, weight: first_len / total, table: first };
         if b.t > 0.0 {
             products::<SLOPES>(fade, 0.0, b.t, self.partial[1].insert(Products::ZERO));
-            self.segments[1] = Segment { start: rb, len: 1, weight: b.t / width, table: 2 };
+            self.segments[1] = Segment { start: rb, len: 1, weight: last_len / total, table: 2 };
         }
-        // The whole cells between: `q` full periods and `m` residues more, from the one above
-        // `a`'s cell. `b.cell − a.cell − 1` is an integer-valued float (any magnitude).
-        let count = b.cell - a.cell - 1.0;
-        if count >= 1.0 {
+        // The whole cells: `q` full periods and `m` residues more, from the one above `a`'s
+        // cell; `m` from the residues, exact at any magnitude.
+        if count >= scale {
             let p = period.len();
-            let m = u16::from(period.residue(count));
-            let q = (count - f64::from(m)) / f64::from(p);
+            let m = (u16::from(rb) + 2 * p - u16::from(ra) - 1) % p;
+            let q = (count - scale * f64::from(m)) / f64::from(p);
             let first = period.add(ra, 1);
             if m > 0 {
-                self.segments[2] = Segment { start: first, len: m, weight: (q + 1.0) / width, table: 0 };
+                self.segments[2] = Segment { start: first, len: m, weight: (q + scale) / total, table: 0 };
             }
             if q > 0.0 {
                 let rest = period.add(first, m);
-                self.segments[3] = Segment { start: rest, len: p - m, weight: q / width, table: 0 };
+                self.segments[3] = Segment { start: rest, len: p - m, weight: q / total, table: 0 };
             }
         }
     }
@@ -619,7 +625,7 @@ macro_rules! second_moments {
     ($(($name:ident, $d:literal, $mean:ident)),*) => {
         impl Perlin {
             $(
-                #[doc = concat!("The exact mean of `n²` over the box `[lo, hi]`, `n` the field's [`noise", stringify!($d), "`](Self::noise", stringify!($d), "): with [`", stringify!($mean), "`](Self::", stringify!($mean), ") it gives the noise's variance over the box, `second_moment − mean²`.\n\nBoxes follow `", stringify!($mean), "`'s conventions: corners in any order, a zero-width axis the value along it, all zero-width the square of the point value, NaN or ±∞ anywhere NaN. Exact up to rounding for any finite box (docs/MATH.md §10). The cost grows with the number of lattice cells the box meets, at most the axis's period plus two per axis, so a box of any size costs a bounded amount.\n\n```\n# extern crate inoise_core as inoise;\nlet n = inoise::Perlin::improved();\nlet (lo, hi) = ([0.3; ", stringify!($d), "], [1.7; ", stringify!($d), "]);\nlet (mean, second): (f64, f64) = (n.", stringify!($mean), "(lo, hi), n.", stringify!($name), "(lo, hi));\nassert!(second >= mean * mean);\n// A point box is the square of the point value.\nlet v: f64 = n.noise", stringify!($d), "([0.3; ", stringify!($d), "]);\nassert!((n.", stringify!($name), "([0.3; ", stringify!($d), "], [0.3; ", stringify!($d), "]) - v * v).abs() < 1e-15);\n```")]
+                #[doc = concat!("The exact mean of `n²` over the box `[lo, hi]`, `n` the field's [`noise", stringify!($d), "`](Self::noise", stringify!($d), "): with [`", stringify!($mean), "`](Self::", stringify!($mean), ") it gives the noise's variance over the box, `second_moment − mean²`.\n\nBoxes follow `", stringify!($mean), "`'s conventions: corners in any order, a zero-width axis the value along it, all zero-width the square of the point value, NaN or ±∞ anywhere NaN. Exact up to rounding for any finite box (docs/MATH.md §10). The cost grows with the number of lattice cells the box meets, up to the period plus two per axis, `O(min(n, P)^D)` for `n` cells per axis: bounded, but not cheap for large boxes in 3D and 4D (in 2D about 0.3 µs for a box inside a cell and 4 ms from 256 cells per axis up; in 3D 74 ms at 64 cells per axis and seconds for whole periods; docs/PERFORMANCE.md).\n\n```\n# extern crate inoise_core as inoise;\nlet n = inoise::Perlin::improved();\nlet (lo, hi) = ([0.3; ", stringify!($d), "], [1.7; ", stringify!($d), "]);\nlet (mean, second): (f64, f64) = (n.", stringify!($mean), "(lo, hi), n.", stringify!($name), "(lo, hi));\nassert!(second >= mean * mean);\n// A point box is the square of the point value.\nlet v: f64 = n.noise", stringify!($d), "([0.3; ", stringify!($d), "]);\nassert!((n.", stringify!($name), "([0.3; ", stringify!($d), "], [0.3; ", stringify!($d), "]) - v * v).abs() < 1e-15);\n```")]
                 #[must_use]
                 pub fn $name<T: Float>(&self, lo: impl Into<[T; $d]>, hi: impl Into<[T; $d]>) -> T {
                     T::from_f64(self.second_moment_any::<$d>(widen(lo.into()), widen(hi.into())))

@@ -93,7 +93,8 @@ impl SlopeStats<2> {
             }
         }
         // NaN statistics give NaN (`max` would have hidden them).
-        if self.mean.iter().chain(cov.iter().flatten()).any(|v| v.is_nan()) { f64::NAN } else { sum }
+        let nan = amplitude.is_nan() || self.mean.iter().chain(cov.iter().flatten()).any(|v| v.is_nan());
+        if nan { f64::NAN } else { sum }
     }
 }
 
@@ -123,7 +124,7 @@ pub struct ValueStats {
 impl ValueStats {
     /// The standard deviation, from a variance taken as zero where rounding made it negative.
     fn sigma(&self) -> f64 {
-        libm::sqrt(self.variance.max(0.0))
+        libm::sqrt(non_negative(self.variance))
     }
 
     /// `E[|X|]` for `X` normal with this mean and variance (the folded normal's mean);
@@ -143,7 +144,7 @@ impl ValueStats {
     /// `sin(x + fbm)`, filtered).
     #[must_use]
     pub fn sin(&self, phase: f64) -> f64 {
-        libm::sin(phase + self.mean) * libm::exp(-0.5 * self.variance.max(0.0))
+        libm::sin(phase + self.mean) * libm::exp(-0.5 * non_negative(self.variance))
     }
 
     /// `E[curve(X)]` for `X` normal with this mean and variance, `curve` the piecewise-linear
@@ -306,11 +307,13 @@ impl core::error::Error for FarCellsError {}
 /// mixture; octaves whose footprint spans more than [`far_cells`](Self::far_cells) of their
 /// cells take their field's stationary moments (its exact moments over a whole period,
 /// computed once by [`FbmFilter::new`]), where a footprint's own would cost most and differ
-/// least. The means are exact, and so is each octave's own variance; the covariances between
+/// least. The means are exact (but for the far octaves', taken over their bounding box, where
+/// they are near zero), and so is each octave's own variance; the covariances between
 /// octaves are modelled: octaves whose footprint lies within a cell vary about linearly across
 /// it, so their cross terms are those of their linear parts (from each octave's mean gradient,
-/// or mean Hessian for the slopes, over the footprint's bounding box, and the box's spread),
-/// and larger octaves are taken as independent. Against quadrature of the fBm over pixel-sized
+/// or mean Hessian for the slopes, over the footprint's bounding box, and the footprint's
+/// spread), and larger octaves are taken as independent; the results are kept a variance and a
+/// covariance (not below zero). Against quadrature of the fBm over pixel-sized
 /// boxes, the slopes' variance is within 0.41 of its value (relative, worst case; docs/MATH.md
 /// §10).
 ///
@@ -484,23 +487,22 @@ impl FbmFilter {
         })
     }
 
-    /// The spread of `fp`'s bounding box, `diag(w²/12)`, in texture coordinates.
-    fn spread<T: Float>(fp: &Footprint<T, 2>) -> [f64; 2] {
+    /// The covariance of a point uniform over `fp` in screen space, in texture coordinates:
+    /// `(u uᵀ + v vᵀ) / 12` for the parallelogram of the footprint's mean edges `u` and `v`
+    /// (a rectangle's `diag(w²/12, h²/12)`).
+    fn spread<T: Float>(fp: &Footprint<T, 2>) -> [[f64; 2]; 2] {
         let c = fp.corners();
-        let (mut lo, mut hi) = (c[0], c[0]);
-        for q in &c {
-            for e in 0..2 {
-                lo[e] = lo[e].min(q[e]);
-                hi[e] = hi[e].max(q[e]);
-            }
-        }
-        [(hi[0] - lo[0]) * (hi[0] - lo[0]) / 12.0, (hi[1] - lo[1]) * (hi[1] - lo[1]) / 12.0]
+        let u = [0, 1].map(|e| 0.5 * ((c[1][e] - c[0][e]) + (c[2][e] - c[3][e])));
+        let v = [0, 1].map(|e| 0.5 * ((c[3][e] - c[0][e]) + (c[2][e] - c[1][e])));
+        [0, 1].map(|a| [0, 1].map(|b| (u[a] * u[b] + v[a] * v[b]) / 12.0))
     }
 
     /// The mean and variance of the fBm over the pixel footprint `fp`: the mean is the
     /// screen-space mean [`Fbm::ifbm2_footprint`] estimates, from each octave's own probes
-    /// (the same where the footprint is a rectangle), the variance exact per octave, its cross
-    /// terms modelled (see the type's documentation). NaN for a non-finite footprint.
+    /// (the same where the footprint is a rectangle; octaves beyond
+    /// [`far_cells`](Self::far_cells), near zero there, over their bounding box), the variance
+    /// exact per octave, its cross terms modelled (see the type's documentation). NaN for a
+    /// non-finite footprint.
     #[must_use]
     pub fn values<T: Float>(&self, fp: &Footprint<T, 2>) -> ValueStats {
         if !fp.is_finite() {
@@ -513,6 +515,7 @@ impl FbmFilter {
         for (o, stationary) in self.octaves(fp) {
             let a = o.amplitude;
             if o.size > self.far {
+                mean += a * o.noise.box_mean::<f64, 2>(o.lo, o.hi, None);
                 variance += a * a * stationary.variance;
                 continue;
             }
@@ -528,12 +531,13 @@ impl FbmFilter {
                 let g = g.map(|g| g * a * o.frequency);
                 for e in 0..2 {
                     linear[e] += g[e];
-                    linear_own += g[e] * g[e] * spread[e];
                 }
+                linear_own += form(g, &spread, g);
             }
         }
-        let joint: f64 = (0..2).map(|e| linear[e] * linear[e] * spread[e]).sum();
-        ValueStats { mean, variance: variance + joint - linear_own }
+        // The near octaves' cross terms, those of their linear parts; a model, so its
+        // variance is kept from going below zero.
+        ValueStats { mean, variance: non_negative(variance + form(linear, &spread, linear) - linear_own) }
     }
 
     /// Filtered turbulence, `E[Σᵢ aᵢ |nᵢ|]` over the pixel footprint `fp` (`aᵢ` the octaves'
@@ -582,6 +586,10 @@ impl FbmFilter {
         for (o, stationary) in self.octaves(fp) {
             let c = o.amplitude * o.frequency;
             if o.size > self.far {
+                let (_, g) = o.noise.box_mean_deriv::<f64, 2>(o.lo, o.hi, None);
+                for a in 0..2 {
+                    out.mean[a] += c * g[a];
+                }
                 for (v, s) in out.covariance.iter_mut().flatten().zip(stationary.slopes.iter().flatten()) {
                     *v += c * c * s;
                 }
@@ -618,15 +626,13 @@ impl FbmFilter {
                     let (_, g_hi) = o.noise.box_mean_deriv::<f64, 2>(face_hi.0, face_hi.1, None);
                     let w = o.hi[b] - o.lo[b];
                     for a in 0..2 {
-                        h[a][b] = if w > 0.0 { (g_hi[a] - g_lo[a]) / w } else { 0.0 } * c * o.frequency;
+                        h[a][b] = (if w > 0.0 { (g_hi[a] - g_lo[a]) / w } else { 0.0 }) * c * o.frequency;
                     }
                 }
                 for a in 0..2 {
                     for b in 0..2 {
                         hessian[a][b] += h[a][b];
-                        for k in 0..2 {
-                            linear_own[a][b] += h[a][k] * spread[k] * h[b][k];
-                        }
+                        linear_own[a][b] += form(h[a], &spread, h[b]);
                     }
                 }
             }
@@ -635,10 +641,22 @@ impl FbmFilter {
         // of the summed linear part less the octaves' own.
         for a in 0..2 {
             for b in 0..2 {
-                let joint: f64 = (0..2).map(|k| hessian[a][k] * spread[k] * hessian[b][k]).sum();
-                out.covariance[a][b] += joint - linear_own[a][b];
+                out.covariance[a][b] += form(hessian[a], &spread, hessian[b]) - linear_own[a][b];
             }
         }
+        // A model: kept a covariance (variances not below zero, the correlation within ±1).
+        let c = &mut out.covariance;
+        (c[0][0], c[1][1]) = (non_negative(c[0][0]), non_negative(c[1][1]));
+        let bound = libm::sqrt(c[0][0] * c[1][1]);
+        // Not `clamp`, which panics on a NaN bound: NaN stays NaN.
+        let off = if c[0][1] > bound {
+            bound
+        } else if c[0][1] < -bound {
+            -bound
+        } else {
+            c[0][1]
+        };
+        (c[0][1], c[1][0]) = (off, off);
         out
     }
 
@@ -663,6 +681,16 @@ fn mixture(o: &OctaveView, box_stats: impl Fn([f64; 2], [f64; 2]) -> (f64, f64))
     }
     let mean = mean / total;
     (mean, second / total - mean * mean)
+}
+
+/// `gᵀ S h`.
+fn form(g: [f64; 2], s: &[[f64; 2]; 2], h: [f64; 2]) -> f64 {
+    g[0] * (s[0][0] * h[0] + s[0][1] * h[1]) + g[1] * (s[1][0] * h[0] + s[1][1] * h[1])
+}
+
+/// `v`, or 0 where rounding (or a model) made it negative; NaN stays NaN.
+fn non_negative(v: f64) -> f64 {
+    if v < 0.0 { 0.0 } else { v }
 }
 
 /// `E|n|` of an octave whose value over the footprint has these statistics: the folded

@@ -10,6 +10,7 @@ use super::{Batch, BatchFloat};
 /// Boxes gathered before a batch call: at least one footprint's worth
 /// ([`Footprint::MAX_PROBES`]), enough that the per-call set-up is spread thin.
 const GATHER: usize = 256;
+const _: () = assert!(GATHER >= Footprint::<f64, 2>::MAX_PROBES, "a footprint's probes fit in one gathering");
 
 /// `out[i]` = the mean of footprint `i` and, where `grads` is not empty, `grads[i]` its
 /// gradient: non-finite footprints NaN, the rest the weighted means of `probes(footprint)`'s

@@ -16,72 +16,17 @@
 mod render;
 
 use inoise::FbmFilter;
-use render::{Scene, rmse, timed_rounds, write_grid};
-use std::path::PathBuf;
+use render::{FilterArgs, Scene, rmse, timed_rounds, write_grid};
 
 /// Height of the bumps per unit of fBm, in texture units.
 const AMPLITUDE: f64 = 0.12;
 /// Direction towards the light (texture `u`, texture `v`, height), normalised in `shade`.
 const LIGHT: [f64; 3] = [-0.55, 0.45, 0.7];
 
-struct Args {
-    width: usize,
-    height: usize,
-    out: PathBuf,
-    truth: usize,
-    yaw: f64,
-    probes: usize,
-    far: f64,
-    repeat: usize,
-    json: bool,
-}
-
-fn parse() -> Result<Args, String> {
-    let mut a = Args {
-        width: 320,
-        height: 200,
-        out: PathBuf::from("figure2.png"),
-        truth: 24,
-        yaw: 0.0,
-        probes: render::DEFAULT_PROBES,
-        far: FbmFilter::DEFAULT_FAR_CELLS,
-        repeat: 3,
-        json: false,
-    };
-    let mut it = std::env::args().skip(1);
-    while let Some(flag) = it.next() {
-        let mut value = || it.next().ok_or(format!("{flag} needs a value"));
-        let number = |v: String| v.parse::<usize>().map_err(|e| format!("{flag}: {e}"));
-        match flag.as_str() {
-            "--width" => a.width = number(value()?)?,
-            "--height" => a.height = number(value()?)?,
-            "--out" => a.out = PathBuf::from(value()?),
-            "--truth" => a.truth = number(value()?)?,
-            "--yaw" => {
-                a.yaw = value()?.parse::<f64>().map_err(|e| format!("--yaw: {e}"))?;
-                if !a.yaw.is_finite() {
-                    return Err("--yaw must be a finite number of degrees".into());
-                }
-            }
-            "--probes" => a.probes = number(value()?)?,
-            "--far" => a.far = value()?.parse::<f64>().map_err(|e| format!("--far: {e}"))?,
-            "--repeat" => a.repeat = number(value()?)?,
-            "--json" => a.json = true,
-            "--help" | "-h" => {
-                return Err("usage: bump [--width W] [--height H] [--out PNG] [--truth N] [--yaw DEGREES] \
-                            [--probes 1..64] [--far CELLS] [--repeat N] [--json]\n\
-                            Renders Figure 2 (filtered bump mapping) and prints RMSE and times; --far is \
-                            FbmFilter's threshold for stationary octaves."
-                    .into());
-            }
-            other => return Err(format!("unknown flag {other} (try --help)")),
-        }
-    }
-    if a.width < 4 || a.height < 4 || a.truth == 0 || a.repeat == 0 {
-        return Err("width and height must be at least 4, truth and repeat at least 1".into());
-    }
-    Ok(a)
-}
+const USAGE: &str = "usage: bump [--width W] [--height H] [--out PNG] [--truth N] [--yaw DEGREES] \
+                     [--probes 1..64] [--far CELLS] [--repeat N] [--json]\n\
+                     Renders Figure 2 (filtered bump mapping) and prints RMSE and times; --far is \
+                     FbmFilter's threshold for stationary octaves.";
 
 /// Lambert shading of the height field whose gradient (in texture units) is `grad`.
 fn shade(grad: [f64; 2]) -> f64 {
@@ -159,14 +104,17 @@ fn grey(values: &[f64]) -> Vec<u8> {
 }
 
 fn run() -> Result<(), String> {
-    let args = parse()?;
-    let scene = Scene::with_yaw(args.width, args.height, args.yaw)
-        .with_max_probes(args.probes)
+    let Some(args) = FilterArgs::parse("figure2.png")? else {
+        println!("{USAGE}");
+        return Ok(());
+    };
+    let scene = Scene::with_yaw(args.fig.width, args.fig.height, args.fig.yaw)
+        .with_max_probes(args.fig.probes)
         .map_err(|e| format!("--probes: {e}"))?;
     let filter = FbmFilter::new(*scene.fbm()).with_far_cells(args.far).map_err(|e| format!("--far: {e}"))?;
     let all = 0..scene.height;
     let [(point, point_ms), (mom, moments_ms), (mean, mean_ms), (ss4, ss4_ms)] = timed_rounds(
-        args.repeat,
+        args.fig.repeat,
         [
             &|| scene.pixels(all.clone(), &|x, y| point_shade(&scene, x as f64 + 0.5, y as f64 + 0.5)),
             &|| moments(&scene, &filter),
@@ -174,24 +122,24 @@ fn run() -> Result<(), String> {
             &|| scene.pixels(all.clone(), &|x, y| supersampled(&scene, x, y, 4, 4)),
         ],
     );
-    if !args.json {
-        eprintln!("ground truth, {0}×{0} samples per pixel…", args.truth);
+    if !args.fig.json {
+        eprintln!("ground truth, {0}×{0} samples per pixel…", args.fig.truth);
     }
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
-    let truth = scene.pixels_parallel(threads, &|x, y| supersampled(&scene, x, y, args.truth, 32));
+    let truth = scene.pixels_parallel(threads, &|x, y| supersampled(&scene, x, y, args.fig.truth, 32));
     let [point, mom, mean, ss4, truth] = [point, mom, mean, ss4, truth].map(|v| scene.image(v));
     let [point_rmse, moments_rmse, mean_rmse, ss4_rmse] =
         [&point, &mom, &mean, &ss4].map(|img| rmse(img, &truth));
     let panels = [&point, &mom, &ss4, &truth].map(|img| grey(&img.values));
     let panels: Vec<&[u8]> = panels.iter().map(Vec::as_slice).collect();
-    write_grid(&args.out, &panels, args.width, args.height, 2)?;
-    if args.json {
+    write_grid(&args.fig.out, &panels, args.fig.width, args.fig.height, 2)?;
+    if args.fig.json {
         println!(
             "{{\"width\": {}, \"height\": {}, \"truth\": {}, \"yaw\": {}, \"max_probes\": {}, \"far_cells\": {}, \
              \"point_rmse\": {point_rmse:.6}, \"moments_rmse\": {moments_rmse:.6}, \"mean_rmse\": {mean_rmse:.6}, \
              \"ss4_rmse\": {ss4_rmse:.6}, \"point_ms\": {point_ms:.1}, \"moments_ms\": {moments_ms:.1}, \
              \"mean_ms\": {mean_ms:.1}, \"ss4_ms\": {ss4_ms:.1}}}",
-            args.width, args.height, args.truth, args.yaw, args.probes, args.far
+            args.fig.width, args.fig.height, args.fig.truth, args.fig.yaw, args.fig.probes, args.far
         );
     } else {
         println!("{:<34} {:>8} {:>10}", "method", "RMSE", "time (ms)");
@@ -199,7 +147,7 @@ fn run() -> Result<(), String> {
         println!("{:<34} {moments_rmse:>8.4} {moments_ms:>10.1}", "footprint slope moments");
         println!("{:<34} {mean_rmse:>8.4} {mean_ms:>10.1}", "footprint-mean normals (not shown)");
         println!("{:<34} {ss4_rmse:>8.4} {ss4_ms:>10.1}", "4×4 supersampled shading");
-        println!("wrote {}", args.out.display());
+        println!("wrote {}", args.fig.out.display());
     }
     Ok(())
 }

@@ -12,74 +12,37 @@
 
 mod render;
 
-use render::{Image, Scene, gray, rmse, timed_rounds, write_grid};
+use render::{FigureArgs, Image, Scene, gray, rmse, timed_rounds, write_grid};
 use std::io::Write;
 use std::path::PathBuf;
 use std::time::Instant;
 
 struct Args {
-    width: usize,
-    height: usize,
-    out: PathBuf,
+    fig: FigureArgs,
     crop: Option<PathBuf>,
-    truth: usize,
-    yaw: f64,
-    probes: usize,
-    repeat: usize,
     check_truth: bool,
-    json: bool,
     dump_inoise: Option<PathBuf>,
 }
 
-fn parse() -> Result<Args, String> {
-    let mut a = Args {
-        width: 320,
-        height: 200,
-        out: PathBuf::from("figure1.png"),
-        crop: None,
-        truth: 48,
-        yaw: 0.0,
-        probes: render::DEFAULT_PROBES,
-        repeat: 5,
-        check_truth: false,
-        json: false,
-        dump_inoise: None,
-    };
-    let mut it = std::env::args().skip(1);
-    while let Some(flag) = it.next() {
-        let mut value = || it.next().ok_or(format!("{flag} needs a value"));
-        let number = |v: String| v.parse::<usize>().map_err(|e| format!("{flag}: {e}"));
-        match flag.as_str() {
-            "--width" => a.width = number(value()?)?,
-            "--height" => a.height = number(value()?)?,
-            "--out" => a.out = PathBuf::from(value()?),
-            "--crop" => a.crop = Some(PathBuf::from(value()?)),
-            "--truth" => a.truth = number(value()?)?,
-            "--yaw" => {
-                a.yaw = value()?.parse::<f64>().map_err(|e| format!("--yaw: {e}"))?;
-                if !a.yaw.is_finite() {
-                    return Err("--yaw must be a finite number of degrees".into());
-                }
-            }
-            "--probes" => a.probes = number(value()?)?,
-            "--repeat" => a.repeat = number(value()?)?,
-            "--check-truth" => a.check_truth = true,
-            "--json" => a.json = true,
-            "--dump-inoise" => a.dump_inoise = Some(PathBuf::from(value()?)),
-            "--help" | "-h" => {
-                return Err("usage: figure1 [--width W] [--height H] [--out PNG] [--crop PNG] \
-                            [--truth N] [--yaw DEGREES] [--probes 1..64] [--repeat N] [--check-truth] [--json] \
-                            [--dump-inoise FILE]\n  --dump-inoise FILE: also write the inoise panel's values, \
-                            row by row, as little-endian f64 (what crates/inoise-c/examples/figure1.c checks)"
-                    .into());
-            }
-            other => return Err(format!("unknown flag {other} (try --help)")),
+const USAGE: &str = "usage: figure1 [--width W] [--height H] [--out PNG] [--crop PNG] [--truth N] \
+                     [--yaw DEGREES] [--probes 1..64] [--repeat N] [--check-truth] [--json] \
+                     [--dump-inoise FILE]\n  \
+                     --dump-inoise FILE: also write the inoise panel's values, row by row, as \
+                     little-endian f64 (what crates/inoise-c/examples/figure1.c checks)";
+
+/// The arguments, or `None` for `--help`.
+fn parse() -> Result<Option<Args>, String> {
+    let (mut crop, mut check_truth, mut dump_inoise) = (None, false, None);
+    let fig = FigureArgs::new("figure1.png", 48, 5).parse(|flag, value| {
+        match flag {
+            "--crop" => crop = Some(PathBuf::from(value()?)),
+            "--check-truth" => check_truth = true,
+            "--dump-inoise" => dump_inoise = Some(PathBuf::from(value()?)),
+            _ => return Ok(false),
         }
-    }
-    if a.width < 4 || a.height < 4 || a.truth == 0 || a.repeat == 0 {
-        return Err("width and height must be at least 4, truth and repeat at least 1".into());
-    }
-    Ok(a)
+        Ok(true)
+    })?;
+    Ok(fig.map(|fig| Args { fig, crop, check_truth, dump_inoise }))
 }
 
 /// The image and the median of `repeat` render times in ms.
@@ -96,18 +59,21 @@ fn timed(repeat: usize, f: impl Fn() -> Image) -> (Image, f64) {
 }
 
 fn run() -> Result<(), String> {
-    let args = parse()?;
-    let scene = Scene::with_yaw(args.width, args.height, args.yaw)
-        .with_max_probes(args.probes)
+    let Some(args) = parse()? else {
+        println!("{USAGE}");
+        return Ok(());
+    };
+    let scene = Scene::with_yaw(args.fig.width, args.fig.height, args.fig.yaw)
+        .with_max_probes(args.fig.probes)
         .map_err(|e| format!("--probes: {e}"))?;
     let started = Instant::now();
     let note = |what: &str| {
-        if started.elapsed().as_secs_f64() > 1.0 && !args.json {
+        if started.elapsed().as_secs_f64() > 1.0 && !args.fig.json {
             eprintln!("[{:6.1} s] {what}", started.elapsed().as_secs_f64());
         }
     };
 
-    let r = args.repeat;
+    let r = args.fig.repeat;
     let [(point, point_ms), (inoise, inoise_ms), (ss4, ss4_ms)] =
         timed_rounds(r, [&|| scene.point(), &|| scene.inoise(), &|| scene.supersampled(4, 4, 4)]);
     if let Some(path) = &args.dump_inoise {
@@ -117,7 +83,7 @@ fn run() -> Result<(), String> {
     let (ss8, ss8_ms) = timed(1, || scene.supersampled(8, 8, 8));
     note("point, inoise, 4×4 and 8×8 done; ground truth next");
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
-    let height = args.height;
+    let height = args.fig.height;
     let last = std::sync::atomic::AtomicUsize::new(0);
     let progress = |rows: usize| {
         let pct = rows * 100 / height;
@@ -128,12 +94,12 @@ fn run() -> Result<(), String> {
         }
     };
     let (truth, truth_ms) =
-        timed(1, || scene.supersampled_parallel(args.truth, args.truth, 32, threads, &progress));
+        timed(1, || scene.supersampled_parallel(args.fig.truth, args.fig.truth, 32, threads, &progress));
     let (point_rmse, inoise_rmse, ss4_rmse, ss8_rmse) =
         (rmse(&point, &truth), rmse(&inoise, &truth), rmse(&ss4, &truth), rmse(&ss8, &truth));
     let convergence = if args.check_truth {
         note("second ground truth with twice the samples");
-        let finer = scene.supersampled_parallel(args.truth, 2 * args.truth, 64, threads, &|_| {});
+        let finer = scene.supersampled_parallel(args.fig.truth, 2 * args.fig.truth, 64, threads, &|_| {});
         Some(rmse(&truth, &finer))
     } else {
         None
@@ -141,21 +107,27 @@ fn run() -> Result<(), String> {
 
     let panels: Vec<Vec<u8>> =
         [&point, &inoise, &ss4, &truth].iter().map(|i| i.values.iter().map(|&v| gray(v)).collect()).collect();
-    write_grid(&args.out, &[&panels[0], &panels[1], &panels[2], &panels[3]], args.width, args.height, 2)?;
+    write_grid(
+        &args.fig.out,
+        &[&panels[0], &panels[1], &panels[2], &panels[3]],
+        args.fig.width,
+        args.fig.height,
+        2,
+    )?;
     // The horizon, where aliasing is worst: the top third of the ground, 3× nearest-neighbour.
     let crop_path = args.crop.clone().unwrap_or_else(|| {
-        args.out.with_file_name(format!(
+        args.fig.out.with_file_name(format!(
             "{}_horizon.png",
-            args.out.file_stem().map_or("figure1".into(), |s| s.to_string_lossy())
+            args.fig.out.file_stem().map_or("figure1".into(), |s| s.to_string_lossy())
         ))
     });
-    let (cw, ch, zoom) = (args.width / 2, args.height / 6, 3);
-    let (x0, y0) = (args.width / 4, args.height / 5);
+    let (cw, ch, zoom) = (args.fig.width / 2, args.fig.height / 6, 3);
+    let (x0, y0) = (args.fig.width / 4, args.fig.height / 5);
     let crop = |img: &[u8]| -> Vec<u8> {
         let mut out = Vec::with_capacity(cw * ch * zoom * zoom);
         for y in 0..ch * zoom {
             for x in 0..cw * zoom {
-                out.push(img[(y0 + y / zoom).min(args.height - 1) * args.width + x0 + x / zoom]);
+                out.push(img[(y0 + y / zoom).min(args.fig.height - 1) * args.fig.width + x0 + x / zoom]);
             }
         }
         out
@@ -168,17 +140,17 @@ fn run() -> Result<(), String> {
         3,
     )?;
 
-    if args.json {
+    if args.fig.json {
         let mut line = format!(
             "{{\"point_rmse\": {point_rmse}, \"inoise_rmse\": {inoise_rmse}, \"ss4_rmse\": {ss4_rmse}, \
              \"point_ms\": {point_ms:.3}, \"inoise_ms\": {inoise_ms:.3}, \"ss4_ms\": {ss4_ms:.3}, \
              \"truth_ms\": {truth_ms:.3}, \"width\": {}, \"height\": {}, \"truth_samples\": {}, \
              \"ss8_rmse\": {ss8_rmse}, \"ss8_ms\": {ss8_ms:.3}, \"yaw\": {}, \"max_probes\": {}",
-            args.width,
-            args.height,
-            args.truth * args.truth,
-            args.yaw,
-            args.probes
+            args.fig.width,
+            args.fig.height,
+            args.fig.truth * args.fig.truth,
+            args.fig.yaw,
+            args.fig.probes
         );
         if let Some(c) = convergence {
             line += &format!(", \"truth_doubling_rms\": {c}");
@@ -189,7 +161,7 @@ fn run() -> Result<(), String> {
         println!(
             "{}×{} pixels per panel, ground truth {}×{} jittered samples per pixel, yaw {}°, \
              at most {} probes per footprint",
-            args.width, args.height, args.truth, args.truth, args.yaw, args.probes
+            args.fig.width, args.fig.height, args.fig.truth, args.fig.truth, args.fig.yaw, args.fig.probes
         );
         println!("method        RMSE vs truth   time (ms, 1 thread, median of {r})");
         println!("point         {point_rmse:>12.5}   {point_ms:>10.1}");
@@ -203,7 +175,7 @@ fn run() -> Result<(), String> {
                 c / inoise_rmse
             );
         }
-        println!("wrote {} and {}", args.out.display(), crop_path.display());
+        println!("wrote {} and {}", args.fig.out.display(), crop_path.display());
     }
     std::io::stdout().flush().map_err(|e| e.to_string())
 }

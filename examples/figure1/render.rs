@@ -394,3 +394,107 @@ impl Scene {
         Image { values, ground }
     }
 }
+
+/// The flags the figure examples share.
+#[allow(dead_code)] // used by the examples, not by tests/suite/figure1.rs
+pub struct FigureArgs {
+    pub width: usize,
+    pub height: usize,
+    pub out: std::path::PathBuf,
+    pub truth: usize,
+    pub yaw: f64,
+    pub probes: usize,
+    pub repeat: usize,
+    pub json: bool,
+}
+
+/// What an example's own flag handler was given: the flag's value on demand.
+#[allow(dead_code)] // used by the examples, not by tests/suite/figure1.rs
+pub type NextValue<'a> = dyn FnMut() -> Result<String, String> + 'a;
+
+#[allow(dead_code)] // used by the examples, not by tests/suite/figure1.rs
+impl FigureArgs {
+    /// A 320×200 image written to `out`, with a `truth`×`truth` supersampled reference.
+    pub fn new(out: &str, truth: usize, repeat: usize) -> Self {
+        Self {
+            width: 320,
+            height: 200,
+            out: out.into(),
+            truth,
+            yaw: 0.0,
+            probes: DEFAULT_PROBES,
+            repeat,
+            json: false,
+        }
+    }
+
+    /// The command line parsed over these defaults; flags not shared go to `own(flag, value)`,
+    /// which returns whether it knew the flag. `Ok(None)` means `--help` was asked for.
+    pub fn parse(
+        mut self,
+        mut own: impl FnMut(&str, &mut NextValue) -> Result<bool, String>,
+    ) -> Result<Option<Self>, String> {
+        let mut it = std::env::args().skip(1);
+        while let Some(flag) = it.next() {
+            let mut value = || it.next().ok_or(format!("{flag} needs a value (try --help)"));
+            match flag.as_str() {
+                "--width" => self.width = parse_value(&flag, value()?)?,
+                "--height" => self.height = parse_value(&flag, value()?)?,
+                "--out" => self.out = value()?.into(),
+                "--truth" => self.truth = parse_value(&flag, value()?)?,
+                "--yaw" => {
+                    self.yaw = parse_value(&flag, value()?)?;
+                    if !self.yaw.is_finite() {
+                        return Err("--yaw must be a finite number of degrees".into());
+                    }
+                }
+                "--probes" => self.probes = parse_value(&flag, value()?)?,
+                "--repeat" => self.repeat = parse_value(&flag, value()?)?,
+                "--json" => self.json = true,
+                "--help" | "-h" => return Ok(None),
+                other => {
+                    if !own(other, &mut value)? {
+                        return Err(format!("unknown flag {other} (try --help)"));
+                    }
+                }
+            }
+        }
+        if self.width < 4 || self.height < 4 || self.truth == 0 || self.repeat == 0 {
+            return Err("width and height must be at least 4, truth and repeat at least 1".into());
+        }
+        Ok(Some(self))
+    }
+}
+
+/// `value` as the number `flag` takes, or an error naming the flag.
+#[allow(dead_code)] // used by the examples, not by tests/suite/figure1.rs
+pub fn parse_value<T: std::str::FromStr>(flag: &str, value: String) -> Result<T, String>
+where
+    T::Err: std::fmt::Display,
+{
+    value.parse().map_err(|e| format!("{flag}: {e} (found {value:?})"))
+}
+
+/// The shared flags and `--far`, [`inoise::FbmFilter`]'s threshold for stationary octaves: the
+/// arguments of the filtered figures (`bump`, `figure3`).
+#[allow(dead_code)] // used by examples/bump and examples/figure3
+pub struct FilterArgs {
+    pub fig: FigureArgs,
+    pub far: f64,
+}
+
+#[allow(dead_code)] // used by examples/bump and examples/figure3
+impl FilterArgs {
+    /// The command line, with a 24×24 truth and 3 rounds by default; `Ok(None)` for `--help`.
+    pub fn parse(out: &str) -> Result<Option<Self>, String> {
+        let mut far = inoise::FbmFilter::DEFAULT_FAR_CELLS;
+        let fig = FigureArgs::new(out, 24, 3).parse(|flag, value| {
+            if flag != "--far" {
+                return Ok(false);
+            }
+            far = parse_value(flag, value()?)?;
+            Ok(true)
+        })?;
+        Ok(fig.map(|fig| Self { fig, far }))
+    }
+}

@@ -17,67 +17,12 @@
 mod render;
 
 use inoise::{Fbm, FbmFilter, Footprint};
-use render::{Image, Scene, rmse, timed_rounds, write_grid};
-use std::path::PathBuf;
-
-struct Args {
-    width: usize,
-    height: usize,
-    out: PathBuf,
-    truth: usize,
-    yaw: f64,
-    probes: usize,
-    far: f64,
-    repeat: usize,
-    json: bool,
-}
+use render::{FilterArgs, Image, Scene, rmse, timed_rounds, write_grid};
 
 const USAGE: &str = "usage: figure3 [--width W] [--height H] [--out PNG] [--truth N] [--yaw DEGREES] \
                      [--probes 1..64] [--far CELLS] [--repeat N] [--json]\n\
                      Renders Figure 3 (filtered turbulence) and prints RMSE, times and far-half means;\n\
                      --far is FbmFilter's threshold for stationary octaves.";
-
-/// The arguments, or `None` for `--help`.
-fn parse() -> Result<Option<Args>, String> {
-    let mut a = Args {
-        width: 320,
-        height: 200,
-        out: PathBuf::from("figure3.png"),
-        truth: 24,
-        yaw: 0.0,
-        probes: render::DEFAULT_PROBES,
-        far: FbmFilter::DEFAULT_FAR_CELLS,
-        repeat: 3,
-        json: false,
-    };
-    let mut it = std::env::args().skip(1);
-    while let Some(flag) = it.next() {
-        let mut value = || it.next().ok_or(format!("{flag} needs a value (try --help)"));
-        let number = |v: String| v.parse::<usize>().map_err(|e| format!("{flag}: {e}"));
-        match flag.as_str() {
-            "--width" => a.width = number(value()?)?,
-            "--height" => a.height = number(value()?)?,
-            "--out" => a.out = PathBuf::from(value()?),
-            "--truth" => a.truth = number(value()?)?,
-            "--yaw" => {
-                a.yaw = value()?.parse::<f64>().map_err(|e| format!("--yaw: {e}"))?;
-                if !a.yaw.is_finite() {
-                    return Err("--yaw must be a finite number of degrees".into());
-                }
-            }
-            "--probes" => a.probes = number(value()?)?,
-            "--far" => a.far = value()?.parse::<f64>().map_err(|e| format!("--far: {e}"))?,
-            "--repeat" => a.repeat = number(value()?)?,
-            "--json" => a.json = true,
-            "--help" | "-h" => return Ok(None),
-            other => return Err(format!("unknown flag {other} (try --help)")),
-        }
-    }
-    if a.width < 4 || a.height < 4 || a.truth == 0 || a.repeat == 0 {
-        return Err("width and height must be at least 4, truth and repeat at least 1".into());
-    }
-    Ok(Some(a))
-}
 
 /// Turbulence at texture point `uv`, each octave faded by `fade(octave frequency)`.
 fn turbulence(fbm: &Fbm, uv: [f64; 2], fade: impl Fn(f64) -> f64) -> f64 {
@@ -165,12 +110,12 @@ fn grey(values: &[f64]) -> Vec<u8> {
 }
 
 fn run() -> Result<(), String> {
-    let Some(args) = parse()? else {
+    let Some(args) = FilterArgs::parse("figure3.png")? else {
         println!("{USAGE}");
         return Ok(());
     };
-    let scene = Scene::with_yaw(args.width, args.height, args.yaw)
-        .with_max_probes(args.probes)
+    let scene = Scene::with_yaw(args.fig.width, args.fig.height, args.fig.yaw)
+        .with_max_probes(args.fig.probes)
         .map_err(|e| format!("--probes: {e}"))?;
     let filter = FbmFilter::new(*scene.fbm()).with_far_cells(args.far).map_err(|e| format!("--far: {e}"))?;
     let far = far_field(&filter);
@@ -181,7 +126,7 @@ fn run() -> Result<(), String> {
     };
     let [(point, point_ms), (clamped, clamped_ms), (mom, moments_ms), (ss4, ss4_ms), (ss8, ss8_ms)] =
         timed_rounds(
-            args.repeat,
+            args.fig.repeat,
             [
                 &|| scene.pixels(all.clone(), &point_at),
                 &|| {
@@ -199,11 +144,11 @@ fn run() -> Result<(), String> {
                 &|| scene.pixels(all.clone(), &|x, y| supersampled(&scene, far, x, y, 8, 8)),
             ],
         );
-    if !args.json {
-        eprintln!("ground truth, {0}×{0} samples per pixel…", args.truth);
+    if !args.fig.json {
+        eprintln!("ground truth, {0}×{0} samples per pixel…", args.fig.truth);
     }
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
-    let truth = scene.pixels_parallel(threads, &|x, y| supersampled(&scene, far, x, y, args.truth, 32));
+    let truth = scene.pixels_parallel(threads, &|x, y| supersampled(&scene, far, x, y, args.fig.truth, 32));
     let [point, clamped, mom, ss4, ss8, truth] =
         [point, clamped, mom, ss4, ss8, truth].map(|v| scene.image(v));
     let rms = [&point, &clamped, &mom, &ss4, &ss8].map(|img| rmse(img, &truth));
@@ -211,8 +156,8 @@ fn run() -> Result<(), String> {
         [&truth, &mom, &clamped, &point].map(|img| far_mean(&scene, img));
     let panels = [&point, &clamped, &mom, &ss4, &ss8, &truth].map(|img| grey(&img.values));
     let panels: Vec<&[u8]> = panels.iter().map(Vec::as_slice).collect();
-    write_grid(&args.out, &panels, args.width, args.height, 3)?;
-    if args.json {
+    write_grid(&args.fig.out, &panels, args.fig.width, args.fig.height, 3)?;
+    if args.fig.json {
         println!(
             "{{\"width\": {}, \"height\": {}, \"truth\": {}, \"yaw\": {}, \"max_probes\": {}, \
              \"point_rmse\": {:.6}, \"clamped_rmse\": {:.6}, \"moments_rmse\": {:.6}, \"ss4_rmse\": {:.6}, \
@@ -220,11 +165,11 @@ fn run() -> Result<(), String> {
              \"moments_ms\": {moments_ms:.1}, \"ss4_ms\": {ss4_ms:.1}, \"ss8_ms\": {ss8_ms:.1}, \
              \"truth_far_mean\": {truth_far:.6}, \"moments_far_mean\": {moments_far:.6}, \
              \"clamped_far_mean\": {clamped_far:.6}, \"point_far_mean\": {point_far:.6}}}",
-            args.width,
-            args.height,
-            args.truth,
-            args.yaw,
-            args.probes,
+            args.fig.width,
+            args.fig.height,
+            args.fig.truth,
+            args.fig.yaw,
+            args.fig.probes,
             rms[0],
             rms[1],
             rms[2],
@@ -239,7 +184,7 @@ fn run() -> Result<(), String> {
         println!("{:<34} {:>8.4} {ss4_ms:>10.1}", "4×4 supersampling", rms[3]);
         println!("{:<34} {:>8.4} {ss8_ms:>10.1}", "8×8 supersampling", rms[4]);
         println!("{:<34} {:>8} {:>10} {truth_far:>10.4}", "ground truth", "", "");
-        println!("wrote {}", args.out.display());
+        println!("wrote {}", args.fig.out.display());
     }
     Ok(())
 }

@@ -12,7 +12,7 @@
 
 mod render;
 
-use render::{FigureArgs, Image, Scene, gray, rmse, timed_rounds, write_grid};
+use render::{FigureArgs, gray, rmse, timed_rounds, write_grid};
 use std::io::Write;
 use std::path::PathBuf;
 use std::time::Instant;
@@ -45,27 +45,12 @@ fn parse() -> Result<Option<Args>, String> {
     Ok(fig.map(|fig| Args { fig, crop, check_truth, dump_inoise }))
 }
 
-/// The image and the median of `repeat` render times in ms.
-fn timed(repeat: usize, f: impl Fn() -> Image) -> (Image, f64) {
-    let mut times = Vec::with_capacity(repeat);
-    let mut img = None;
-    for _ in 0..repeat {
-        let t = Instant::now();
-        img = Some(f());
-        times.push(t.elapsed().as_secs_f64() * 1e3);
-    }
-    times.sort_by(f64::total_cmp);
-    (img.unwrap_or_else(&f), times[times.len() / 2])
-}
-
 fn run() -> Result<(), String> {
     let Some(args) = parse()? else {
         println!("{USAGE}");
         return Ok(());
     };
-    let scene = Scene::with_yaw(args.fig.width, args.fig.height, args.fig.yaw)
-        .with_max_probes(args.fig.probes)
-        .map_err(|e| format!("--probes: {e}"))?;
+    let scene = args.fig.scene()?;
     let started = Instant::now();
     let note = |what: &str| {
         if started.elapsed().as_secs_f64() > 1.0 && !args.fig.json {
@@ -80,7 +65,7 @@ fn run() -> Result<(), String> {
         let bytes: Vec<u8> = inoise.values.iter().flat_map(|v| v.to_le_bytes()).collect();
         std::fs::write(path, bytes).map_err(|e| format!("{}: {e}", path.display()))?;
     }
-    let (ss8, ss8_ms) = timed(1, || scene.supersampled(8, 8, 8));
+    let [(ss8, ss8_ms)] = timed_rounds(1, [&|| scene.supersampled(8, 8, 8)]);
     note("point, inoise, 4×4 and 8×8 done; ground truth next");
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
     let height = args.fig.height;
@@ -93,8 +78,10 @@ fn run() -> Result<(), String> {
             eprintln!("[{:6.1} s] ground truth {pct}%", started.elapsed().as_secs_f64());
         }
     };
-    let (truth, truth_ms) =
-        timed(1, || scene.supersampled_parallel(args.fig.truth, args.fig.truth, 32, threads, &progress));
+    let [(truth, truth_ms)] = timed_rounds(
+        1,
+        [&|| scene.supersampled_parallel(args.fig.truth, args.fig.truth, 32, threads, &progress)],
+    );
     let (point_rmse, inoise_rmse, ss4_rmse, ss8_rmse) =
         (rmse(&point, &truth), rmse(&inoise, &truth), rmse(&ss4, &truth), rmse(&ss8, &truth));
     let convergence = if args.check_truth {

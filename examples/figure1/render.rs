@@ -133,15 +133,8 @@ impl Scene {
     }
 
     fn render(&self, mut pixel: impl FnMut(usize, usize) -> f64) -> Image {
-        let mut values = Vec::with_capacity(self.width * self.height);
-        let mut ground = Vec::with_capacity(self.width * self.height);
-        for y in 0..self.height {
-            for x in 0..self.width {
-                values.push(pixel(x, y));
-                ground.push(self.hit(x as f64 + 0.5, y as f64 + 0.5).is_some());
-            }
-        }
-        Image { values, ground }
+        let values = (0..self.width * self.height).map(|i| pixel(i % self.width, i / self.width)).collect();
+        self.image(values)
     }
 
     /// Point sampling at pixel centers.
@@ -386,7 +379,6 @@ impl Scene {
     }
 
     /// `values` (one per pixel) as an image, with the pixels whose center sees the ground.
-    #[allow(dead_code)] // used by examples/bump and examples/figure3
     pub fn image(&self, values: Vec<f64>) -> Image {
         let ground = (0..self.width * self.height)
             .map(|i| self.hit((i % self.width) as f64 + 0.5, (i / self.width) as f64 + 0.5).is_some())
@@ -464,6 +456,13 @@ impl FigureArgs {
         }
         Ok(Some(self))
     }
+
+    /// The scene these flags describe.
+    pub fn scene(&self) -> Result<Scene, String> {
+        Scene::with_yaw(self.width, self.height, self.yaw)
+            .with_max_probes(self.probes)
+            .map_err(|e| format!("--probes: {e}"))
+    }
 }
 
 /// `value` as the number `flag` takes, or an error naming the flag.
@@ -496,5 +495,14 @@ impl FilterArgs {
             Ok(true)
         })?;
         Ok(fig.map(|fig| Self { fig, far }))
+    }
+
+    /// The scene and the filter of its texture these flags describe.
+    pub fn scene(&self) -> Result<(Scene, inoise::FbmFilter), String> {
+        let scene = self.fig.scene()?;
+        let filter = inoise::FbmFilter::new(*scene.fbm())
+            .with_far_cells(self.far)
+            .map_err(|e| format!("--far: {e}"))?;
+        Ok((scene, filter))
     }
 }

@@ -114,10 +114,7 @@ fn run() -> Result<(), String> {
         println!("{USAGE}");
         return Ok(());
     };
-    let scene = Scene::with_yaw(args.fig.width, args.fig.height, args.fig.yaw)
-        .with_max_probes(args.fig.probes)
-        .map_err(|e| format!("--probes: {e}"))?;
-    let filter = FbmFilter::new(*scene.fbm()).with_far_cells(args.far).map_err(|e| format!("--far: {e}"))?;
+    let (scene, filter) = args.scene()?;
     let far = far_field(&filter);
     let all = 0..scene.height;
     let fbm = scene.fbm();

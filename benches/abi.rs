@@ -110,7 +110,6 @@ fn cases<'a>(abi: &'a Abi, n: &'a Perlin, input: &'a Inputs, out: &'a mut [Vec<f
     let [o1, o2, o3, o4, o5, o6] = out;
     let step = 0.125;
     let g = Grid::new(input.origin, [step; 2], [SIDE; 2]).expect("a valid grid");
-    let g2 = g;
     let [x0, y0] = input.origin;
     let (lo, hi) = (&input.lo, &input.hi);
     vec![
@@ -172,9 +171,7 @@ fn cases<'a>(abi: &'a Abi, n: &'a Perlin, input: &'a Inputs, out: &'a mut [Vec<f
         Case {
             name: "inoise2_grid, 512 x 512 texels",
             elements: SIDE * SIDE,
-            rust: Box::new(move || {
-                grid::inoise2(n, black_box(&g2), black_box(&mut o5[..])).expect("lengths")
-            }),
+            rust: Box::new(move || grid::inoise2(n, black_box(&g), black_box(&mut o5[..])).expect("lengths")),
             abi: Box::new(move || {
                 let out = black_box(&mut o6[..]);
                 // SAFETY: `out` holds SIDE² doubles.

@@ -4,7 +4,7 @@
 use inoise_core::LengthError;
 use inoise_simd::batch;
 
-use crate::ffi::{Elem, Handle, buffer, disjoint, exports, slice, slice_mut, status};
+use crate::ffi::{Elem, Handle, buffer, disjoint, elements, exports, slice, slice_mut, status};
 use crate::fields::{inoise_fbm, inoise_perlin};
 use crate::result::inoise_result;
 
@@ -19,18 +19,8 @@ macro_rules! elem {
     };
 }
 
-/// The number of scalars in `n` elements of `E`.
-fn scalars<E: Elem>(n: usize) -> Result<usize, inoise_result> {
-    n.checked_mul(E::D).ok_or(inoise_result::TOO_LARGE)
-}
-
-/// `grads_len` scalars as elements of `E`: a length that is not a whole number of elements
-/// cannot match.
-fn elements<E: Elem>(grads_len: usize) -> Result<usize, inoise_result> {
-    if grads_len.is_multiple_of(E::D) { Ok(grads_len / E::D) } else { Err(inoise_result::LENGTH_MISMATCH) }
-}
-
-/// `run(field, points, out)` over the caller's buffers, after every check.
+/// `run(field, points, out)` over the caller's buffers, after every check: [`run_points_deriv`]
+/// with no gradient buffer, whose checks an empty buffer passes.
 ///
 /// # Safety
 /// `field` is NULL or a live handle; each non-NULL buffer holds the elements its length says
@@ -43,20 +33,15 @@ pub(crate) unsafe fn run_points<H: Handle, T: Elem<Scalar = T>, E: Elem<Scalar =
     out_len: usize,
     run: impl FnOnce(&H::Field, &[E], &mut [T]) -> Result<(), LengthError>,
 ) -> inoise_result {
-    status(|| {
-        // SAFETY: the caller passes NULL or a live handle.
-        let field = unsafe { H::get(field) }?;
-        let input = buffer(points, scalars::<E>(n)?)?;
-        let output = buffer(out, out_len)?;
-        disjoint(&[&output], &[&input])?;
-        // SAFETY: checked (NULL only if empty, aligned, in range, disjoint); sizes are the
-        // caller's; `E` is `E::D` consecutive `T`. `out` may be uninitialised: see `slice_mut`.
-        let (input, out) = unsafe { (slice(points.cast::<E>(), n), slice_mut(out, out_len)) };
-        Ok(run(field, input, out)?)
-    })
+    let no_grads = core::ptr::null_mut();
+    // SAFETY: the caller's contract, and an empty gradient buffer.
+    unsafe {
+        run_points_deriv(field, points, n, out, out_len, no_grads, 0, |f, p, v, _: &mut [E]| run(f, p, v))
+    }
 }
 
-/// `run(field, lo, hi, out)` over the caller's buffers, after every check.
+/// `run(field, lo, hi, out)` over the caller's buffers, after every check: [`run_boxes_deriv`]
+/// with no gradient buffer.
 ///
 /// # Safety
 /// As [`run_points`].
@@ -69,18 +54,13 @@ pub(crate) unsafe fn run_boxes<H: Handle, T: Elem<Scalar = T>, E: Elem<Scalar = 
     out_len: usize,
     run: impl FnOnce(&H::Field, &[E], &[E], &mut [T]) -> Result<(), LengthError>,
 ) -> inoise_result {
-    status(|| {
-        // SAFETY: the caller passes NULL or a live handle.
-        let field = unsafe { H::get(field) }?;
-        let count = scalars::<E>(n)?;
-        let (low, high) = (buffer(lo, count)?, buffer(hi, count)?);
-        let output = buffer(out, out_len)?;
-        disjoint(&[&output], &[&low, &high])?;
-        // SAFETY: as in `run_points`.
-        let (lo, hi, out) =
-            unsafe { (slice(lo.cast::<E>(), n), slice(hi.cast::<E>(), n), slice_mut(out, out_len)) };
-        Ok(run(field, lo, hi, out)?)
-    })
+    let no_grads = core::ptr::null_mut();
+    // SAFETY: the caller's contract, and an empty gradient buffer.
+    unsafe {
+        run_boxes_deriv(field, lo, hi, n, out, out_len, no_grads, 0, |f, l, h, v, _: &mut [E]| {
+            run(f, l, h, v)
+        })
+    }
 }
 
 /// `run(field, points, values, grads)` over the caller's buffers, after every check.
@@ -101,17 +81,16 @@ pub(crate) unsafe fn run_points_deriv<H: Handle, T: Elem<Scalar = T>, E: Elem<Sc
     status(|| {
         // SAFETY: the caller passes NULL or a live handle.
         let field = unsafe { H::get(field) }?;
-        let input = buffer(points, scalars::<E>(n)?)?;
+        let points = points.cast::<E>();
+        let input = buffer(points, n)?;
         let (v, g) = (buffer(values, values_len)?, buffer(grads, grads_len)?);
         let grad_elems = elements::<E>(grads_len)?;
         disjoint(&[&v, &g], &[&input])?;
-        // SAFETY: as in `run_points`.
+        // SAFETY: checked (NULL only if empty, aligned, in range, disjoint); sizes are the
+        // caller's; `E` is `E::D` consecutive `T`. The outputs may be uninitialised: see
+        // `slice_mut`.
         let (input, values, grads) = unsafe {
-            (
-                slice(points.cast::<E>(), n),
-                slice_mut(values, values_len),
-                slice_mut(grads.cast::<E>(), grad_elems),
-            )
+            (slice(points, n), slice_mut(values, values_len), slice_mut(grads.cast::<E>(), grad_elems))
         };
         Ok(run(field, input, values, grads)?)
     })
@@ -136,16 +115,16 @@ pub(crate) unsafe fn run_boxes_deriv<H: Handle, T: Elem<Scalar = T>, E: Elem<Sca
     status(|| {
         // SAFETY: the caller passes NULL or a live handle.
         let field = unsafe { H::get(field) }?;
-        let count = scalars::<E>(n)?;
-        let (low, high) = (buffer(lo, count)?, buffer(hi, count)?);
+        let (lo, hi) = (lo.cast::<E>(), hi.cast::<E>());
+        let (low, high) = (buffer(lo, n)?, buffer(hi, n)?);
         let (v, g) = (buffer(values, values_len)?, buffer(grads, grads_len)?);
         let grad_elems = elements::<E>(grads_len)?;
         disjoint(&[&v, &g], &[&low, &high])?;
-        // SAFETY: as in `run_points`.
+        // SAFETY: as in `run_points_deriv`.
         let (lo, hi, values, grads) = unsafe {
             (
-                slice(lo.cast::<E>(), n),
-                slice(hi.cast::<E>(), n),
+                slice(lo, n),
+                slice(hi, n),
                 slice_mut(values, values_len),
                 slice_mut(grads.cast::<E>(), grad_elems),
             )

@@ -256,6 +256,12 @@ impl<T: Elem<Scalar = T>, const N: usize> Elem for [T; N] {
     const D: usize = N;
 }
 
+/// `grads_len` scalars as elements of `E`: a length that is not a whole number of elements
+/// cannot match.
+pub(crate) fn elements<E: Elem>(grads_len: usize) -> Result<usize, inoise_result> {
+    if grads_len.is_multiple_of(E::D) { Ok(grads_len / E::D) } else { Err(inoise_result::LENGTH_MISMATCH) }
+}
+
 /// The slice of `len` elements at `p`: an input.
 ///
 /// # Safety
@@ -303,6 +309,28 @@ pub(crate) unsafe fn put<T>(p: *mut T, value: T) {
     // SAFETY: the caller's contract above; a raw write, so `p` may alias anything the
     // function has already read.
     unsafe { p.write(value) }
+}
+
+/// `f()`'s value written to `*value` and its gradient to `grad[0..D]`, after checking both
+/// (each against the other and against `inputs`): nothing is written on an error.
+///
+/// # Safety
+/// `value` and `grad` are NULL or writable for one `T` and for `D` of them.
+pub(crate) unsafe fn put_slope<T, const D: usize>(
+    value: *mut T,
+    grad: *mut T,
+    inputs: &[&Range<usize>],
+    f: impl FnOnce() -> (T, [T; D]),
+) -> Result<(), inoise_result> {
+    disjoint(&[&buffer(value, 1)?, &buffer(grad, D)?], inputs)?;
+    let (v, g) = f();
+    // SAFETY: checked (not NULL, aligned, apart); the caller's `value` holds one `T` and
+    // `grad` `D`, and `[T; D]` is `D` consecutive `T`.
+    unsafe {
+        put(value, v);
+        put(grad.cast::<[T; D]>(), g);
+    }
+    Ok(())
 }
 
 #[cfg(test)]

@@ -4,7 +4,7 @@
 use inoise_core::{Footprint, LengthError};
 use inoise_simd::batch;
 
-use crate::ffi::{BUG, Handle, buffer, disjoint, exports, pointer, put, slice, slice_mut, status};
+use crate::ffi::{BUG, Handle, buffer, disjoint, exports, pointer, put, put_slope, slice, slice_mut, status};
 use crate::fields::{inoise_fbm, inoise_perlin};
 use crate::result::inoise_result;
 
@@ -34,12 +34,10 @@ pub struct inoise_footprint3 {
     pub max_probes: u32,
 }
 
-/// `max_probes` as the Rust API takes it, if it is in range (1 to [`Footprint::MAX_PROBES`]).
+/// `max_probes` as the Rust API takes it.
 fn probes(max_probes: u32) -> Result<usize, inoise_result> {
-    usize::try_from(max_probes)
-        .ok()
-        .filter(|p| (1..=Footprint::<f64, 2>::MAX_PROBES).contains(p))
-        .ok_or(inoise_result::INVALID_PROBES)
+    // `with_max_probes` checks the range.
+    usize::try_from(max_probes).map_err(|_| inoise_result::INVALID_PROBES)
 }
 
 /// The C struct of a footprint and its Rust value.
@@ -48,8 +46,6 @@ pub(crate) trait CFootprint: Copy {
     type Rust: Copy;
     /// A footprint to fill arrays with before they are overwritten.
     fn placeholder() -> Self::Rust;
-    /// The struct's `max_probes`.
-    fn max_probes(&self) -> u32;
     /// The Rust footprint, or `INOISE_INVALID_PROBES`.
     fn rust(&self) -> Result<Self::Rust, inoise_result>;
 }
@@ -60,9 +56,6 @@ macro_rules! c_footprint {
             type Rust = Footprint<f64, $d>;
             fn placeholder() -> Self::Rust {
                 Footprint::from_corners([[0.0; $d]; 4])
-            }
-            fn max_probes(&self) -> u32 {
-                self.max_probes
             }
             fn rust(&self) -> Result<Self::Rust, inoise_result> {
                 Ok(Footprint::from_corners(self.corners).with_max_probes(probes(self.max_probes)?)?)
@@ -121,15 +114,8 @@ unsafe fn mean_deriv<H: Handle>(
     status(|| {
         // SAFETY: as in `mean`.
         let (field, rust) = unsafe { (H::get(field)?, read(fp)?) };
-        disjoint(&[&buffer(value, 1)?, &buffer(grad, 2)?], &[&buffer(fp, 1)?])?;
-        let (v, g) = run(field, &rust);
-        // SAFETY: checked (not NULL, aligned, apart); the caller's `value` holds one double,
-        // `grad` two.
-        unsafe {
-            put(value, v);
-            put(grad.cast::<[f64; 2]>(), g);
-        }
-        Ok(())
+        // SAFETY: the caller passes NULL or writable `value` and `grad`.
+        unsafe { put_slope(value, grad, &[&buffer(fp, 1)?], || run(field, &rust)) }
     })
 }
 
@@ -175,7 +161,7 @@ unsafe fn means<H: Handle, F: CFootprint>(
         // Every footprint is checked before anything is written, so that the conversions
         // below cannot fail.
         for fp in fps {
-            probes(fp.max_probes())?;
+            fp.rust()?;
         }
         // With gradients there are as many chunks of them as of footprints; without, every
         // chunk of footprints gets an empty slice.

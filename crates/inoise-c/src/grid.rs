@@ -4,11 +4,12 @@
 use inoise_core::{Float, Grid, GridError};
 use inoise_simd::grid;
 
-use crate::ffi::{Elem, Handle, buffer, disjoint, exports, slice_mut, status};
+use crate::ffi::{Elem, Handle, buffer, disjoint, elements, exports, slice_mut, status};
 use crate::fields::{inoise_fbm, inoise_perlin};
 use crate::result::inoise_result;
 
-/// `run(field, grid, out)` after every check.
+/// `run(field, grid, out)` after every check: [`slopes`] with no gradient buffer, whose checks
+/// an empty buffer passes.
 ///
 /// # Safety
 /// `field` is NULL or a live handle; `out`, if not NULL, holds `out_len` writable elements.
@@ -21,16 +22,9 @@ unsafe fn values<H: Handle, T: Float + Elem<Scalar = T>, const D: usize>(
     out_len: usize,
     run: impl FnOnce(&H::Field, &Grid<T, D>, &mut [T]) -> Result<(), GridError>,
 ) -> inoise_result {
-    status(|| {
-        // SAFETY: the caller passes NULL or a live handle.
-        let field = unsafe { H::get(field) }?;
-        buffer(out, out_len)?;
-        let grid = Grid::new(origin, step, size)?;
-        // SAFETY: checked (NULL only if empty, aligned, in range); the length is the caller's.
-        // The only buffer, so nothing overlaps it; it may be uninitialised (see `slice_mut`).
-        let out = unsafe { slice_mut(out, out_len) };
-        Ok(run(field, &grid, out)?)
-    })
+    let no_grads = core::ptr::null_mut();
+    // SAFETY: the caller's contract, and an empty gradient buffer.
+    unsafe { slopes(field, origin, step, size, out, out_len, no_grads, 0, |f, g, v, _| run(f, g, v)) }
 }
 
 /// `run(field, grid, values, grads)` after every check.
@@ -56,14 +50,12 @@ unsafe fn slopes<H: Handle, T: Float + Elem<Scalar = T>, const D: usize>(
         let g = buffer(grads, grads_len)?;
         disjoint(&[&v, &g], &[])?;
         let grid = Grid::new(origin, step, size)?;
-        if !grads_len.is_multiple_of(D) {
-            return Err(inoise_result::LENGTH_MISMATCH);
-        }
+        let grad_elems = elements::<[T; D]>(grads_len)?;
         // SAFETY: checked (NULL only if empty, aligned, in range, disjoint); the lengths are
         // the caller's; `[T; D]` is `D` consecutive `T`. Both may be uninitialised (see
         // `slice_mut`).
         let (values, grads) =
-            unsafe { (slice_mut(values, values_len), slice_mut(grads.cast::<[T; D]>(), grads_len / D)) };
+            unsafe { (slice_mut(values, values_len), slice_mut(grads.cast::<[T; D]>(), grad_elems)) };
         Ok(run(field, &grid, values, grads)?)
     })
 }

@@ -1,7 +1,7 @@
 //! One point or one box per call: the noise, its box means, fBm and filtered fBm, with and
 //! without gradients, in `double` and `float`.
 
-use crate::ffi::{Handle, buffer, disjoint, exports, put, status};
+use crate::ffi::{Handle, exports, put_slope, status};
 use crate::fields::{inoise_fbm, inoise_perlin};
 use crate::result::inoise_result;
 
@@ -47,15 +47,8 @@ macro_rules! slopes {
                 status(|| {
                     // SAFETY: the caller passes NULL or a live handle.
                     let $f = unsafe { <$h as Handle>::get(field) }?;
-                    disjoint(&[&buffer(value, 1)?, &buffer(grad, $d)?], &[])?;
-                    let (v, g): (f64, [f64; $d]) = $call;
-                    // SAFETY: checked above (not NULL, aligned, apart); the caller's `value`
-                    // holds one double and `grad` as many as the dimension.
-                    unsafe {
-                        put(value, v);
-                        put(grad.cast::<[f64; $d]>(), g);
-                    }
-                    Ok(())
+                    // SAFETY: the caller passes NULL or writable `value` and `grad`.
+                    unsafe { put_slope::<f64, $d>(value, grad, &[], || $call) }
                 })
             }
 
@@ -64,14 +57,8 @@ macro_rules! slopes {
                 status(|| {
                     // SAFETY: the caller passes NULL or a live handle.
                     let $f = unsafe { <$h as Handle>::get(field) }?;
-                    disjoint(&[&buffer(value, 1)?, &buffer(grad, $d)?], &[])?;
-                    let (v, g): (f32, [f32; $d]) = $call;
-                    // SAFETY: as in the double version.
-                    unsafe {
-                        put(value, v);
-                        put(grad.cast::<[f32; $d]>(), g);
-                    }
-                    Ok(())
+                    // SAFETY: the caller passes NULL or writable `value` and `grad`.
+                    unsafe { put_slope::<f32, $d>(value, grad, &[], || $call) }
                 })
             }
         )* }

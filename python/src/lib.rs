@@ -29,11 +29,6 @@ use pyo3::types::PyBytes;
 /// about as much as a few thousand points.
 const MIN_PART: usize = 16_384;
 
-/// Rows of texels the core's texel grids take per tile (`inoise-core`'s `texels::ROWS`). Grid
-/// splits start on a multiple of it, so each part's tiles are the whole grid's tiles: the
-/// per-tile choices then match too, and a split grid gives the whole grid's bits.
-const TILE_ROWS: usize = 32;
-
 /// A field: a Perlin noise or an fBm of one.
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum Kind {
@@ -847,49 +842,27 @@ fn footprint_corners(
     Ok(())
 }
 
-/// One part of a split grid: the sub-grid and the range of the output it fills.
-type GridPart<T, const D: usize> = (Grid<T, D>, usize, usize);
-
-/// `grid` cut along its last axis into up to `parts` windows ([`Grid::window`], whose points
-/// are the grid's bit for bit), each starting on a whole tile of rows ([`TILE_ROWS`]), so that
-/// the core's per-tile choices match the whole grid's too; `None` where it is not worth
-/// cutting.
-fn grid_parts<T: Float, const D: usize>(grid: &Grid<T, D>, parts: usize) -> Option<Vec<GridPart<T, D>>> {
+/// `grid` cut along its last axis into up to `parts` windows ([`Grid::window`], whose values
+/// are the grid's bit for bit); `None` where it is not worth cutting.
+fn grid_parts<T: Float, const D: usize>(grid: &Grid<T, D>, parts: usize) -> Option<Vec<Grid<T, D>>> {
     let size = grid.size();
     let last = D.checked_sub(1)?;
     let n = *size.get(last)?;
-    // Elements per index of the last axis, and rows of the core's tiles per index.
-    let plane: usize = size.iter().take(last).product();
-    let rows: usize = size.iter().take(last).skip(1).product();
-    // Indices of the last axis per whole number of tiles of rows.
-    let unit = TILE_ROWS / gcd(TILE_ROWS, rows.max(1));
-    let k = parts.min(n / unit.max(1)).min(grid.len() / MIN_PART);
+    let k = parts.min(n).min(grid.len() / MIN_PART);
     if k <= 1 {
         return None;
     }
     // `n * i / k` without overflow: below `n`, so it fits a `usize` again.
     let share = |i: usize| usize::try_from(n as u128 * i as u128 / k as u128).unwrap_or(n);
-    let mut bounds: Vec<usize> = (0..=k).map(|i| share(i) / unit * unit).collect();
-    if let Some(b) = bounds.last_mut() {
-        *b = n;
-    }
-    bounds.dedup();
-    let mut out = Vec::with_capacity(bounds.len());
-    for w in bounds.windows(2) {
-        let (&start, &end) = (w.first()?, w.get(1)?);
+    let mut out = Vec::with_capacity(k);
+    for i in 0..k {
+        let (start, end) = (share(i), share(i + 1));
         let (mut from, mut sub_size) = ([0; D], size);
         *from.get_mut(last)? = start;
         *sub_size.get_mut(last)? = end - start;
-        out.push((grid.window(from, sub_size).ok()?, start * plane, (end - start) * plane));
+        out.push(grid.window(from, sub_size).ok()?);
     }
     Some(out)
-}
-
-fn gcd(mut a: usize, mut b: usize) -> usize {
-    while b != 0 {
-        (a, b) = (b, a % b);
-    }
-    a
 }
 
 /// Which grid function: points or texels.
@@ -956,7 +929,8 @@ fn run_grid<T: Real, const D: usize>(
     };
     let mut jobs = Vec::with_capacity(parts.len());
     let (mut v, mut gs) = (v, gs);
-    for (sub, _, len) in parts {
+    for sub in parts {
+        let len = sub.len();
         let (v0, v1) = std::mem::take(&mut v).split_at_mut_checked(len).ok_or(Failure::Internal)?;
         let gs_all = std::mem::take(&mut gs);
         let (g0, g1) = if op.deriv {

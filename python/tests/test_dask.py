@@ -68,3 +68,15 @@ def test_windows_are_the_grids_bits_for_any_step():
     assert restarted.tobytes() != part.tobytes()
     with pytest.raises(ValueError, match="start must be 2 indices"):
         p.inoise_grid((0.0, 0.0), 0.1, (4, 4), start=(1, -1))
+
+
+def test_windows_are_the_grids_bits_where_coordinates_round_coarser_than_the_step():
+    # Rows past 2**53 hold every other integer only: texels of 0 and 2 cells among texels of
+    # 1, which the tiles of a window (or of a thread's share) mix otherwise than the grid's.
+    p = inoise.Perlin.improved()
+    origin = (0.25, 2.0**53 - 48)
+    whole = p.inoise_grid(origin, 1.0, (300, 200))
+    for y0 in (5, 13):
+        part = p.inoise_grid(origin, 1.0, (300 - y0, 200), start=(0, y0))
+        assert part.tobytes() == whole[y0:].tobytes(), f"window from row {y0}"
+    assert p.inoise_grid(origin, 1.0, (300, 200), threads=3).tobytes() == whole.tobytes()

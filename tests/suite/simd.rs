@@ -548,9 +548,13 @@ fn windows_of_a_grid_are_its_values() {
                 out
             };
             let all = run(&whole);
-            for (start, size) in
-                [([13, 7], [31, 20]), ([0, 0], [70, 45]), ([64, 0], [6, 45]), ([33, 44], [37, 1])]
-            {
+            for (start, size) in [
+                ([13, 7], [31, 20]),
+                ([0, 0], [70, 45]),
+                ([64, 0], [6, 45]),
+                ([33, 44], [37, 1]),
+                ([5, 0], [40, 19]),
+            ] {
                 let w = whole.window(start, size).unwrap();
                 let part = run(&w);
                 for (k, (p, a)) in part.iter().zip(&all).enumerate() {
@@ -570,4 +574,8 @@ fn windows_of_a_grid_are_its_values() {
     check([0.1f64, 0.037], [-3.3, 17.9]);
     check([0.1f32, 0.037], [-3.3, 17.9]);
     check([1.7f64, 0.93], [0.45, -2.2]);
+    // Rows crossing 2^53 (2^24 in f32), where rounded coordinates leave texels of 0 or 2 cells
+    // among texels of one: the windows' tiles hold other mixes of them than the whole grid's.
+    check([1.0f64, 1.0], [0.25, 2f64.powi(53) - 20.0]);
+    check([1.0f32, 1.0], [0.25, 2f32.powi(24) - 20.0]);
 }

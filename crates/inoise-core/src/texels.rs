@@ -23,7 +23,7 @@
 //! stack: 12.5 KB for the tile's sums and the row sums, and 7–9 KB more for either form's
 //! weights and lines (the corner form on a permutation without tables computing its 1.5 KB
 //! of prefix sums too): about 21 KB in all (the large-box strategies of [`Mode::PerTexel`] add what
-//! they need). Smaller tiles
+//! they need, and a tile with texels narrower than [`SUMMED_WIDTH`] 8 KB for their means). Smaller tiles
 //! spent a third of an fBm's time on the per-tile weights. The sums run in another order
 //! than the pointwise functions', so results agree with them to rounding, not to the bit.
 
@@ -292,11 +292,51 @@ fn add_layer<T: Float, const D: usize>(
     let field = layer.field;
     if let (2, false) = (D, field.is_periodic_in::<D>())
         && grid.step().iter().all(|s| s.to_f64().abs() * layer.frequency.abs() >= SUMMED)
-        && add_summed_layer(grid, tile, layer, field.reference_accel().two, acc)
     {
+        let narrow = add_summed_layer(grid, tile, layer, field.reference_accel().two, acc);
+        if narrow.any() {
+            add_narrow_texels(grid, tile, layer, acc, sums, &narrow);
+        }
         return;
     }
     add_row_sums_layer(grid, tile, layer, acc, sums);
+}
+
+/// The texels of a tile that [`add_summed_layer`] leaves to the other modes: those in a
+/// column or a row narrower than [`SUMMED_WIDTH`]. Decided texel by texel, so that a texel's
+/// bits do not depend on the tile it falls in (a window of a grid cuts other tiles).
+struct Narrow {
+    columns: [bool; COLUMNS],
+    rows: [bool; ROWS],
+}
+
+impl Narrow {
+    fn any(&self) -> bool {
+        self.columns.iter().chain(&self.rows).any(|&n| n)
+    }
+}
+
+/// Adds `layer`'s means of the `narrow` texels of `tile` to `acc`, by the row sums (through
+/// a tile of their own, in a frame of its own: a rare path, for coordinates rounded coarser
+/// than the step).
+#[inline(never)]
+fn add_narrow_texels<T: Float, const D: usize>(
+    grid: &Grid<T, D>,
+    tile: &Tile,
+    layer: &Layer<'_, D>,
+    acc: &mut [[f64; COLUMNS]; ROWS],
+    sums: &mut RowSums,
+    narrow: &Narrow,
+) {
+    let mut means = [[0.0f64; COLUMNS]; ROWS];
+    add_row_sums_layer(grid, tile, layer, &mut means, sums);
+    for ((acc_row, row), &narrow_row) in acc.iter_mut().zip(&means).zip(&narrow.rows) {
+        for ((v, &m), &narrow_column) in acc_row.iter_mut().zip(row).zip(&narrow.columns) {
+            if narrow_row || narrow_column {
+                *v += m;
+            }
+        }
+    }
 }
 
 /// Adds `layer`'s texel means over `tile` to `acc` by one of the [`Mode`]s.
@@ -588,8 +628,8 @@ impl CornerSums for LocalSums<'_> {
 
 /// Adds a 2D `layer`'s texel means over `tile` to `acc` by differences of corner values: each texel's
 /// mean is its four corners' [`corner_value`]s differenced and divided by its area, every
-/// corner shared by the texels around it. Returns `false`, leaving `acc` alone, where the
-/// tables have no [`Points2`] or a texel is narrower than [`SUMMED_WIDTH`] (coordinates rounded to `T`, or zero widths where they no
+/// corner shared by the texels around it. Returns the texels it leaves alone, those narrower
+/// than [`SUMMED_WIDTH`] on an axis (coordinates rounded to `T`, or zero widths where they no
 /// longer resolve the step): those take the other modes.
 #[inline(never)]
 fn add_summed_layer<T: Float, const D: usize>(
@@ -598,7 +638,7 @@ fn add_summed_layer<T: Float, const D: usize>(
     layer: &Layer<'_, D>,
     tables: Option<Tables2<'_>>,
     acc: &mut [[f64; COLUMNS]; ROWS],
-) -> bool {
+) -> Narrow {
     match tables.and_then(|t| Some(TableSums { tables: t, points: t.points()? })) {
         Some(mut sums) => add_summed_layer_with(grid, tile, layer, &mut sums, acc),
         None => add_summed_layer_local(grid, tile, layer, acc),
@@ -612,7 +652,7 @@ fn add_summed_layer_local<T: Float, const D: usize>(
     tile: &Tile,
     layer: &Layer<'_, D>,
     acc: &mut [[f64; COLUMNS]; ROWS],
-) -> bool {
+) -> Narrow {
     add_summed_layer_with(grid, tile, layer, &mut LocalSums::new(layer.field.permutation()), acc)
 }
 
@@ -624,7 +664,7 @@ fn add_summed_layer_with<T: Float, const D: usize>(
     layer: &Layer<'_, D>,
     sums: &mut impl CornerSums,
     acc: &mut [[f64; COLUMNS]; ROWS],
-) -> bool {
+) -> Narrow {
     let fade = layer.field.fade();
     let full = fade.full_cell();
     let line = |axis: usize, i: usize| {
@@ -639,15 +679,20 @@ fn add_summed_layer_with<T: Float, const D: usize>(
     for (i, l) in ys.iter_mut().enumerate().take(tile.rows + 1) {
         *l = line(1, tile.row0 + i);
     }
-    // The reciprocal widths; a NaN one (a coordinate not finite) makes its texels NaN.
+    // The reciprocal widths; a NaN one (a coordinate not finite) makes its texels NaN. A
+    // narrow column's is 0, so that its texels get +0 here (sums of finite corner values).
     let (mut inv_x, mut inv_y) = ([0.0; COLUMNS], [0.0; ROWS]);
-    for (inv, lines, n) in [(&mut inv_x[..], &xs[..], tile.cols), (&mut inv_y[..], &ys[..], tile.rows)] {
-        for (v, (a, b)) in inv.iter_mut().zip(lines.iter().zip(lines.iter().skip(1))).take(n) {
+    let mut narrow = Narrow { columns: [false; COLUMNS], rows: [false; ROWS] };
+    for (inv, lines, n, narrow) in [
+        (&mut inv_x[..], &xs[..], tile.cols, &mut narrow.columns[..]),
+        (&mut inv_y[..], &ys[..], tile.rows, &mut narrow.rows[..]),
+    ] {
+        for ((v, (a, b)), narrow) in
+            inv.iter_mut().zip(lines.iter().zip(lines.iter().skip(1))).zip(narrow).take(n)
+        {
             let width = a.width_to(b);
-            if width.abs() < SUMMED_WIDTH {
-                return false;
-            }
-            *v = 1.0 / width;
+            *narrow = width.abs() < SUMMED_WIDTH;
+            *v = if *narrow { 0.0 } else { 1.0 / width };
         }
     }
     let perm = layer.field.permutation();
@@ -659,8 +704,14 @@ fn add_summed_layer_with<T: Float, const D: usize>(
     };
     let (mut below, mut above) = ([0.0; COLUMNS + 1], [0.0; COLUMNS + 1]);
     corners(&ys[0], &mut below);
-    for ((acc_row, y), &inv_h) in acc.iter_mut().zip(ys.iter().skip(1)).zip(&inv_y).take(tile.rows) {
+    for (((acc_row, y), &inv_h), &narrow_row) in
+        acc.iter_mut().zip(ys.iter().skip(1)).zip(&inv_y).zip(&narrow.rows).take(tile.rows)
+    {
         corners(y, &mut above);
+        if narrow_row {
+            below = above;
+            continue;
+        }
         let scale = layer.amplitude * inv_h;
         let pairs = above.iter().zip(above.iter().skip(1)).zip(below.iter().zip(below.iter().skip(1)));
         for ((v, &inv_w), ((a0, a1), (b0, b1))) in acc_row.iter_mut().zip(&inv_x).zip(pairs).take(tile.cols) {
@@ -668,7 +719,7 @@ fn add_summed_layer_with<T: Float, const D: usize>(
         }
         below = above;
     }
-    true
+    narrow
 }
 
 /// The merged entries of a row's axes after the first (the unused second slot, in 2D, a copy

@@ -681,7 +681,7 @@ fn probes_with<const D: usize>(
 }
 
 /// One probe: the corners' bounding box.
-fn bounds<const D: usize>(corners: &[[f64; D]; 4]) -> Probe<D> {
+pub(crate) fn bounds<const D: usize>(corners: &[[f64; D]; 4]) -> Probe<D> {
     let (mut lo, mut hi) = (corners[0], corners[0]);
     for c in corners {
         for ((l, h), &v) in lo.iter_mut().zip(hi.iter_mut()).zip(c) {

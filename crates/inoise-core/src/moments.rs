@@ -75,10 +75,7 @@ fn products<const SLOPES: bool>(fade: Fade, u0: f64, u1: f64, out: &mut Products
 // Node and monomial indices into several arrays at once.
 #[allow(clippy::needless_range_loop)]
 fn monomial_means<const SLOPES: bool>(fade: Fade, u0: f64, u1: f64) -> [[f64; 6]; 6] {
-    const fn count(slopes: bool) -> usize {
-        if slopes { 6 } else { 4 }
-    }
-    let n = count(SLOPES);
+    let n = if SLOPES { 6 } else { 4 };
     // The monomials at each node (at the point for a zero-width piece), then each mean of a
     // product summed over the nodes in one go.
     let mono = |t: f64| {
@@ -120,29 +117,33 @@ fn monomial_means<const SLOPES: bool>(fade: Fade, u0: f64, u1: f64) -> [[f64; 6]
 #[allow(clippy::needless_range_loop)]
 fn assemble<const SLOPES: bool>(x: &[[f64; 6]; 6], out: &mut Products) {
     let (b, m) = (&mut out.products, &mut out.means);
+    b[0][0] = x[0][0] - 2.0 * x[0][2] + x[2][2];
+    b[0][1] = x[0][2] - x[2][2];
+    b[0][2] = x[0][1] - x[0][3] - x[1][2] + x[2][3];
+    b[0][3] = -x[0][2] + x[0][3] + x[2][2] - x[2][3];
+    b[1][1] = x[2][2];
+    b[1][2] = x[1][2] - x[2][3];
+    b[1][3] = -x[2][2] + x[2][3];
+    b[2][2] = x[1][1] - 2.0 * x[1][3] + x[3][3];
+    b[2][3] = -x[1][2] + x[1][3] + x[2][3] - x[3][3];
+    b[3][3] = x[2][2] - 2.0 * x[2][3] + x[3][3];
+    m[0] = x[0][0] - x[0][2];
+    m[1] = x[0][2];
+    m[2] = x[0][1] - x[0][3];
+    m[3] = -x[0][2] + x[0][3];
     if SLOPES {
-        b[0][0] = x[0][0] - 2.0 * x[0][2] + x[2][2];
-        b[0][1] = x[0][2] - x[2][2];
-        b[0][2] = x[0][1] - x[0][3] - x[1][2] + x[2][3];
-        b[0][3] = -x[0][2] + x[0][3] + x[2][2] - x[2][3];
         b[0][4] = -x[0][4] + x[2][4];
         b[0][5] = x[0][4] - x[2][4];
         b[0][6] = x[0][0] - 2.0 * x[0][2] - x[0][5] + x[2][2] + x[2][5];
         b[0][7] = x[0][2] - x[0][4] + x[0][5] - x[2][2] + x[2][4] - x[2][5];
-        b[1][1] = x[2][2];
-        b[1][2] = x[1][2] - x[2][3];
-        b[1][3] = -x[2][2] + x[2][3];
         b[1][4] = -x[2][4];
         b[1][5] = x[2][4];
         b[1][6] = x[0][2] - x[2][2] - x[2][5];
         b[1][7] = x[2][2] - x[2][4] + x[2][5];
-        b[2][2] = x[1][1] - 2.0 * x[1][3] + x[3][3];
-        b[2][3] = -x[1][2] + x[1][3] + x[2][3] - x[3][3];
         b[2][4] = -x[1][4] + x[3][4];
         b[2][5] = x[1][4] - x[3][4];
         b[2][6] = x[0][1] - x[0][3] - x[1][2] - x[1][5] + x[2][3] + x[3][5];
         b[2][7] = x[1][2] - x[1][4] + x[1][5] - x[2][3] + x[3][4] - x[3][5];
-        b[3][3] = x[2][2] - 2.0 * x[2][3] + x[3][3];
         b[3][4] = x[2][4] - x[3][4];
         b[3][5] = -x[2][4] + x[3][4];
         b[3][6] = -x[0][2] + x[0][3] + x[2][2] - x[2][3] + x[2][5] - x[3][5];
@@ -157,29 +158,10 @@ fn assemble<const SLOPES: bool>(x: &[[f64; 6]; 6], out: &mut Products) {
         b[6][6] = x[0][0] - 2.0 * x[0][2] - 2.0 * x[0][5] + x[2][2] + 2.0 * x[2][5] + x[5][5];
         b[6][7] = x[0][2] - x[0][4] + x[0][5] - x[2][2] + x[2][4] - 2.0 * x[2][5] + x[4][5] - x[5][5];
         b[7][7] = x[2][2] - 2.0 * x[2][4] + 2.0 * x[2][5] + x[4][4] - 2.0 * x[4][5] + x[5][5];
-        m[0] = x[0][0] - x[0][2];
-        m[1] = x[0][2];
-        m[2] = x[0][1] - x[0][3];
-        m[3] = -x[0][2] + x[0][3];
         m[4] = -x[0][4];
         m[5] = x[0][4];
         m[6] = x[0][0] - x[0][2] - x[0][5];
         m[7] = x[0][2] - x[0][4] + x[0][5];
-    } else {
-        b[0][0] = x[0][0] - 2.0 * x[0][2] + x[2][2];
-        b[0][1] = x[0][2] - x[2][2];
-        b[0][2] = x[0][1] - x[0][3] - x[1][2] + x[2][3];
-        b[0][3] = -x[0][2] + x[0][3] + x[2][2] - x[2][3];
-        b[1][1] = x[2][2];
-        b[1][2] = x[1][2] - x[2][3];
-        b[1][3] = -x[2][2] + x[2][3];
-        b[2][2] = x[1][1] - 2.0 * x[1][3] + x[3][3];
-        b[2][3] = -x[1][2] + x[1][3] + x[2][3] - x[3][3];
-        b[3][3] = x[2][2] - 2.0 * x[2][3] + x[3][3];
-        m[0] = x[0][0] - x[0][2];
-        m[1] = x[0][2];
-        m[2] = x[0][1] - x[0][3];
-        m[3] = -x[0][2] + x[0][3];
     }
     let k = if SLOPES { 8 } else { 4 };
     for p in 0..k {
@@ -383,8 +365,7 @@ fn linear<const D: usize, const N: usize>(c: &[f64; N], tables: [&Products; D], 
 
 /// The moments of one cell with the given per-axis tables into `out`: without `SLOPES`,
 /// `∫ n²` in `out[0]`; with `SLOPES`, `∫ ∇n` in `out[..D]` and then the upper triangle of
-/// `∫ ∇n ∇nᵀ`, row by row; with `VALUES` (and `SLOPES`' tables), `∫ n`, `∫ ∇n` and `∫ n²` in
-/// `out[0]`, `out[1..=D]` and `out[D + 1]`.
+/// `∫ ∇n ∇nᵀ`, row by row; with `VALUES`, `∫ n` and `∫ n²` in `out[0]` and `out[1]`.
 #[inline(always)]
 fn cell_moments<const D: usize, const N: usize, const SLOPES: bool, const VALUES: bool>(
     c: &[f64; N],
@@ -393,12 +374,7 @@ fn cell_moments<const D: usize, const N: usize, const SLOPES: bool, const VALUES
 ) {
     if VALUES {
         out[0] = linear::<D, N>(c, tables, [0; D]);
-        for a in 0..D {
-            let mut offsets = [0; D];
-            offsets[a] = 4;
-            out[1 + a] = linear::<D, N>(c, tables, offsets);
-        }
-        out[D + 1] = quadratic::<D, N>(c, tables, [0; D], [0; D]);
+        out[1] = quadratic::<D, N>(c, tables, [0; D], [0; D]);
         return;
     }
     if !SLOPES {
@@ -432,11 +408,12 @@ fn coefficients<const D: usize, const N: usize>(
     low: [u8; D],
 ) -> [f64; N] {
     let mut c = [0.0; N];
+    let high: [u8; D] = core::array::from_fn(|e| periods[e].add(low[e], 1));
     for corner in 0..(1usize << D) {
         let up = |e: usize| (corner >> (D - 1 - e)) & 1;
         let mut hash = 0u8;
         for e in 0..D {
-            let r = if up(e) == 1 { periods[e].add(low[e], 1) } else { low[e] };
+            let r = if up(e) == 1 { high[e] } else { low[e] };
             hash = perm[usize::from(hash.wrapping_add(r))];
         }
         let g = grad_of::<D>(hash);
@@ -608,11 +585,10 @@ impl Perlin {
         (mean, second)
     }
 
-    /// The mean, mean gradient and mean of `n²` over the box `[lo, hi]` in `f64`, in one pass.
-    pub(crate) fn value_stats_any<const D: usize>(&self, lo: [f64; D], hi: [f64; D]) -> (f64, [f64; D], f64) {
-        let m = moments_of::<D, true, true>(self, lo, hi);
-        let grad = core::array::from_fn(|a| m.get(1 + a).copied().unwrap_or(f64::NAN));
-        (m[0], grad, m.get(D + 1).copied().unwrap_or(f64::NAN))
+    /// The mean and the mean of `n²` over the box `[lo, hi]` in `f64`, in one pass.
+    pub(crate) fn value_stats_any<const D: usize>(&self, lo: [f64; D], hi: [f64; D]) -> (f64, f64) {
+        let m = moments_of::<D, false, true>(self, lo, hi);
+        (m[0], m[1])
     }
 
     /// The mean of `∇n ∇nᵀ` over the box `[lo, hi]` in `f64`, as a symmetric matrix.

@@ -7,7 +7,8 @@ use core::fmt;
 
 use crate::fbm::Fbm;
 use crate::float::{Float, widen};
-use crate::footprint::Footprint;
+use crate::footprint::{Footprint, Probe, bounds};
+use crate::moments::{NODES, WEIGHTS};
 use crate::perlin::Perlin;
 
 /// The mean and covariance of a slope field (a height field's gradient) over a box or a
@@ -278,7 +279,7 @@ impl Perlin {
     /// ```
     #[must_use]
     pub fn inoise2_value_stats<T: Float>(&self, lo: impl Into<[T; 2]>, hi: impl Into<[T; 2]>) -> ValueStats {
-        let (mean, _, second) = self.value_stats_any::<2>(widen(lo.into()), widen(hi.into()));
+        let (mean, second) = self.value_stats_any::<2>(widen(lo.into()), widen(hi.into()));
         ValueStats { mean, variance: second - mean * mean }
     }
 }
@@ -351,10 +352,12 @@ struct Stationary {
     variance: f64,
     /// The mean of `|n|`.
     abs: f64,
+    /// The mean of `|x|` for a normal `x` of mean 0 and the variance `variance`.
+    gaussian_abs: f64,
 }
 
 impl Stationary {
-    const ZERO: Self = Self { slopes: [[0.0; 2]; 2], variance: 0.0, abs: 0.0 };
+    const ZERO: Self = Self { slopes: [[0.0; 2]; 2], variance: 0.0, abs: 0.0, gaussian_abs: 0.0 };
 
     /// The stationary moments of `n`, of period `period` on the first two axes: exact over
     /// the period for `n²` and the slopes; for `|n|`, 7 × 7-point Gauss–Legendre per cell,
@@ -366,22 +369,18 @@ impl Stationary {
         let mut abs = 0.0;
         for cx in 0..period[0] {
             for cy in 0..period[1] {
-                for (&x, &wx) in NODES_7.iter().zip(&WEIGHTS_7) {
-                    for (&y, &wy) in NODES_7.iter().zip(&WEIGHTS_7) {
+                for (&x, &wx) in NODES.iter().zip(&WEIGHTS) {
+                    for (&y, &wy) in NODES.iter().zip(&WEIGHTS) {
                         let v = n.point_any::<2, 0>([f64::from(cx) + x, f64::from(cy) + y]).0;
                         abs += wx * wy * v.abs();
                     }
                 }
             }
         }
-        Self { slopes, variance, abs: abs / (whole[0] * whole[1]) }
+        let gaussian_abs = ValueStats { mean: 0.0, variance }.abs();
+        Self { slopes, variance, abs: abs / (whole[0] * whole[1]), gaussian_abs }
     }
 }
-
-/// Gauss–Legendre on `[0, 1]`, 7 points (the second moments' rule).
-const NODES_7: [f64; 7] = crate::moments::NODES;
-/// The weights of [`NODES_7`].
-const WEIGHTS_7: [f64; 7] = crate::moments::WEIGHTS;
 
 /// One octave's view of a footprint.
 struct OctaveView {
@@ -466,13 +465,7 @@ impl FbmFilter {
     ) -> impl Iterator<Item = (OctaveView, &'a Stationary)> + 'a {
         self.fbm.octaves().zip(&self.stationary).map(move |(octave, stationary)| {
             let corners = fp.corners().map(|q| octave.apply(q));
-            let (mut lo, mut hi) = (corners[0], corners[0]);
-            for q in &corners {
-                for e in 0..2 {
-                    lo[e] = lo[e].min(q[e]);
-                    hi[e] = hi[e].max(q[e]);
-                }
-            }
+            let Probe { lo, hi, .. } = bounds(&corners);
             let footprint = Footprint::<f64, 2>::from_corners(corners);
             let view = OctaveView {
                 amplitude: octave.amplitude,
@@ -519,10 +512,7 @@ impl FbmFilter {
                 variance += a * a * stationary.variance;
                 continue;
             }
-            let (m, v) = mixture(&o, |lo, hi| {
-                let (m, _, second) = o.noise.value_stats_any::<2>(lo, hi);
-                (m, second)
-            });
+            let (m, v) = mixture(&o);
             mean += a * m;
             variance += a * a * v;
             if o.size < 1.0 {
@@ -559,10 +549,7 @@ impl FbmFilter {
                 sum += a * stationary.abs;
                 continue;
             }
-            let (m, v) = mixture(&o, |lo, hi| {
-                let (m, _, second) = o.noise.value_stats_any::<2>(lo, hi);
-                (m, second)
-            });
+            let (m, v) = mixture(&o);
             sum += a * turbulent_abs(ValueStats { mean: m, variance: v }, stationary);
         }
         sum
@@ -669,12 +656,12 @@ impl FbmFilter {
     }
 }
 
-/// The mean and variance of an octave over its footprint: `box_stats(lo, hi)`'s mean and mean
-/// of `n²` per probe, combined as a mixture.
-fn mixture(o: &OctaveView, box_stats: impl Fn([f64; 2], [f64; 2]) -> (f64, f64)) -> (f64, f64) {
+/// The mean and variance of an octave over its footprint: each probe's exact mean and mean
+/// of `n²`, combined as a mixture.
+fn mixture(o: &OctaveView) -> (f64, f64) {
     let (mut mean, mut second, mut total) = (0.0, 0.0, 0.0);
     for probe in o.noise.footprint_probes(&o.footprint).as_slice() {
-        let (m, s) = box_stats(probe.lo, probe.hi);
+        let (m, s) = o.noise.value_stats_any::<2>(probe.lo, probe.hi);
         mean += probe.weight * m;
         second += probe.weight * s;
         total += probe.weight;
@@ -698,7 +685,7 @@ fn non_negative(v: f64) -> f64 {
 /// field's stationary `E|n|` over the folded normal's of the stationary variance, so that
 /// no spread gives `|mean|` and the stationary spread the field's own `E|n|`.
 fn turbulent_abs(v: ValueStats, stationary: &Stationary) -> f64 {
-    let gaussian = ValueStats { mean: 0.0, variance: stationary.variance }.abs();
+    let gaussian = stationary.gaussian_abs;
     if gaussian.is_nan() || gaussian <= 0.0 {
         return v.abs();
     }

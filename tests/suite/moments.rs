@@ -253,33 +253,41 @@ fn slope_stats_are_the_mean_gradient_and_the_moments_less_its_square() {
     }
 }
 
+/// Quadrature nodes and weights on axis `e` of `[lo, hi]` for the fBm `f`: the axis split at
+/// every octave's lattice lines (where `frequency · x + shift` is an integer), each piece in
+/// `split` equal parts, 7-point Gauss–Legendre on each part; the weights sum to 1.
+fn octave_nodes(f: &inoise::Fbm, lo: [f64; 2], hi: [f64; 2], e: usize, split: usize) -> Vec<(f64, f64)> {
+    let mut cuts = vec![lo[e], hi[e]];
+    for o in f.octaves() {
+        let s = o.shift::<2>()[e];
+        let (a, b) = (lo[e] * o.frequency + s, hi[e] * o.frequency + s);
+        let mut k = a.floor() + 1.0;
+        while k < b {
+            cuts.push((k - s) / o.frequency);
+            k += 1.0;
+        }
+    }
+    cuts.sort_by(f64::total_cmp);
+    let width = hi[e] - lo[e];
+    let mut out = Vec::new();
+    for w in cuts.windows(2) {
+        let h = (w[1] - w[0]) / split as f64;
+        for i in 0..split {
+            let a = w[0] + h * i as f64;
+            for (x, wt) in inoise_props::reference::GL7 {
+                out.push((a + 0.5 * h * (1.0 + x), 0.5 * wt * h / width));
+            }
+        }
+    }
+    out
+}
+
 /// The fBm's gradient covariance over a box by quadrature of `fbm2_deriv`, each axis split at
 /// every octave's lattice lines (where `frequency · x + shift` is an integer) and 7-point
 /// Gauss–Legendre on each piece: every octave is a polynomial of degree ≤ 6 per axis there,
 /// so the products integrate exactly. Also the mean gradient.
 fn fbm_slope_reference(f: &inoise::Fbm, lo: [f64; 2], hi: [f64; 2]) -> ([f64; 2], [[f64; 2]; 2]) {
-    let nodes = |e: usize| {
-        let mut cuts = vec![lo[e], hi[e]];
-        for o in f.octaves() {
-            let s = o.shift::<2>()[e];
-            let (a, b) = (lo[e] * o.frequency + s, hi[e] * o.frequency + s);
-            let mut k = a.floor() + 1.0;
-            while k < b {
-                cuts.push((k - s) / o.frequency);
-                k += 1.0;
-            }
-        }
-        cuts.sort_by(f64::total_cmp);
-        let width = hi[e] - lo[e];
-        cuts.windows(2)
-            .flat_map(|w| {
-                let (a, b) = (w[0], w[1]);
-                inoise_props::reference::GL7
-                    .map(move |(x, wt)| (a + 0.5 * (b - a) * (1.0 + x), 0.5 * wt * (b - a) / width))
-            })
-            .collect::<Vec<_>>()
-    };
-    let (nx, ny) = (nodes(0), nodes(1));
+    let (nx, ny) = (octave_nodes(f, lo, hi, 0, 1), octave_nodes(f, lo, hi, 1, 1));
     let (mut mean, mut second) = ([0.0; 2], [[0.0; 2]; 2]);
     for &(x, wx) in &nx {
         for &(y, wy) in &ny {
@@ -444,32 +452,7 @@ fn value_stats_functions_are_the_gaussian_expectations() {
 /// octave's lattice lines (exact for the mean and variance; for `|n|` converged, with 4 × 4
 /// sub-pieces per piece, to well below the model's error).
 fn fbm_value_reference(f: &inoise::Fbm, lo: [f64; 2], hi: [f64; 2]) -> (f64, f64, f64) {
-    let nodes = |e: usize, split: usize| {
-        let mut cuts = vec![lo[e], hi[e]];
-        for o in f.octaves() {
-            let s = o.shift::<2>()[e];
-            let (a, b) = (lo[e] * o.frequency + s, hi[e] * o.frequency + s);
-            let mut k = a.floor() + 1.0;
-            while k < b {
-                cuts.push((k - s) / o.frequency);
-                k += 1.0;
-            }
-        }
-        cuts.sort_by(f64::total_cmp);
-        let width = hi[e] - lo[e];
-        let mut out = Vec::new();
-        for w in cuts.windows(2) {
-            let h = (w[1] - w[0]) / split as f64;
-            for i in 0..split {
-                let a = w[0] + h * i as f64;
-                for (x, wt) in inoise_props::reference::GL7 {
-                    out.push((a + 0.5 * h * (1.0 + x), 0.5 * wt * h / width));
-                }
-            }
-        }
-        out
-    };
-    let (nx, ny) = (nodes(0, 4), nodes(1, 4));
+    let (nx, ny) = (octave_nodes(f, lo, hi, 0, 4), octave_nodes(f, lo, hi, 1, 4));
     let octaves: Vec<_> = f.octaves().map(|o| (o, f.octave_noise(&o))).collect();
     let (mut mean, mut second, mut turb) = (0.0, 0.0, 0.0);
     for &(x, wx) in &nx {

@@ -107,13 +107,7 @@ impl<T: Float, const D: usize> Grid<T, D> {
                 return Err(GridError::ZeroStep(a));
             }
         }
-        // An axis of no points empties the grid, however long the others.
-        let len = if size.contains(&0) {
-            0
-        } else {
-            size.iter().try_fold(1usize, |n, &s| n.checked_mul(s)).ok_or(GridError::TooLarge)?
-        };
-        Ok(Self { origin, step, start: [0; D], size, len })
+        Ok(Self { origin, step, start: [0; D], size, len: Self::count(size)? })
     }
 
     /// The part of this grid of `size` points from index `start` (on each axis; it may reach
@@ -142,12 +136,17 @@ impl<T: Float, const D: usize> Grid<T, D> {
             *f = f.checked_add(s).ok_or(GridError::TooLarge)?;
             f.checked_add(n).ok_or(GridError::TooLarge)?;
         }
-        let len = if size.contains(&0) {
-            0
+        Ok(Self { origin: self.origin, step: self.step, start: first, size, len: Self::count(size)? })
+    }
+
+    /// The number of points of a grid of `size`: an axis of no points empties the grid,
+    /// however long the others.
+    fn count(size: [usize; D]) -> Result<usize, GridError> {
+        if size.contains(&0) {
+            Ok(0)
         } else {
-            size.iter().try_fold(1usize, |n, &s| n.checked_mul(s)).ok_or(GridError::TooLarge)?
-        };
-        Ok(Self { origin: self.origin, step: self.step, start: first, size, len })
+            size.iter().try_fold(1usize, |n, &s| n.checked_mul(s)).ok_or(GridError::TooLarge)
+        }
     }
 
     /// The first point: the `origin` given to [`Grid::new`], or for a [`Grid::window`] its

@@ -58,13 +58,13 @@ pub fn axis_nodes_with(lo: f64, hi: f64, period: u16, rule: &[(f64, f64)]) -> Ve
         c += 1.0;
     }
     let total: f64 = pieces.iter().map(|p| p.2).sum();
+    // The weights of a 15-digit rule sum to 1 only to about 1e-15: normalised, so that a
+    // constant integrates to itself.
+    let sum: f64 = rule.iter().map(|r| r.1).sum();
     let mut nodes = Vec::with_capacity(rule.len() * pieces.len());
     for (base, u0, len) in pieces {
         // Share before halving: a subnormal piece's half-length may round to 0.
         let share = len / total;
-        // The weights of a 15-digit rule sum to 1 only to about 1e-15: normalised, so that a
-        // constant integrates to itself.
-        let sum: f64 = rule.iter().map(|r| r.1).sum();
         for &(xi, w) in rule {
             nodes.push((base + (u0 + 0.5 * len * (1.0 + xi)), w / sum * share));
         }

@@ -48,10 +48,7 @@ macro_rules! value_grids {
                 #[doc = concat!("[`", stringify!($field), "::", stringify!($scalar), "`] over every ", $iter, " of `grid` into `out`, in the grid's order: [`grid::", stringify!($name), "`](crate::grid::", stringify!($name), ") on this backend.\n\n```\n# mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }\nuse inoise::{Fbm, Grid, Perlin};\nuse inoise::simd::{Backend, Batch};\n", $make, "\nlet grid = Grid::new([-0.3f64; ", stringify!($d), "], [0.375; ", stringify!($d), "], [7; ", stringify!($d), "])?;\nlet mut out = vec![0.0; grid.len()];\nBatch::with_backend(&n, Backend::Scalar)?.", stringify!($method), "(&grid, &mut out)?;\nassert!(grid.", $iter, "s().zip(&out).all(|(", $pat, ", &v)| ", $pre, "n.", stringify!($scalar), "(", $args, ")", $post, "));\n# Ok::<(), Box<dyn std::error::Error>>(())\n```\n\n# Errors\n[`GridError::OutputLength`] if `out.len() != grid.len()` (nothing is written).")]
                 pub fn $method<T: BatchFloat>(&self, grid: &Grid<T, $d>, out: &mut [T]) -> Result<(), GridError> {
                     check(grid.len(), out.len())?;
-                    // An empty grid may still be long on one axis: nothing to prepare.
-                    if !grid.is_empty() {
-                        T::$entry(self.backend, self.field, grid, out);
-                    }
+                    T::$entry(self.backend, self.field, grid, out);
                     Ok(())
                 }
             )*
@@ -75,9 +72,7 @@ macro_rules! slope_grids {
                 pub fn $method<T: BatchFloat>(&self, grid: &Grid<T, $d>, values: &mut [T], grads: &mut [[T; $d]]) -> Result<(), GridError> {
                     check(grid.len(), values.len())?;
                     check(grid.len(), grads.len())?;
-                    if !grid.is_empty() {
-                        T::$entry(self.backend, self.field, grid, values, grads);
-                    }
+                    T::$entry(self.backend, self.field, grid, values, grads);
                     Ok(())
                 }
             )*

@@ -163,6 +163,11 @@ macro_rules! grid_entry_impl {
 /// point by point.
 #[inline(never)]
 fn grid_points<const D: usize, const G: usize>(b: Backend, field: Field<'_>, rows: &mut dyn GridRows<D>) {
+    // A grid without points may still be long on one axis, whose blocks of columns would be
+    // prepared for no rows: nothing to do.
+    if rows.size().contains(&0) {
+        return;
+    }
     let job = GridRun::<D, G> { field, rows };
     if field.is_periodic_in::<D>() {
         job.on_scalar();

@@ -148,19 +148,15 @@ impl Real for f32 {
     }
 }
 
-/// The records, and the functions they cover.
+/// The records.
 struct Out {
     text: String,
-    functions: Vec<&'static str>,
 }
 
 impl Out {
     fn record(&mut self, name: &'static str, field: &str, dtype: &str, inputs: &[Tok], outputs: &[Tok]) {
         let join = |t: &[Tok]| t.iter().map(ToString::to_string).collect::<Vec<_>>().join(" ");
         let _ = writeln!(self.text, "{name} {field} {dtype} {} -> {}", join(inputs), join(outputs));
-        if self.functions.last() != Some(&name) && !self.functions.contains(&name) {
-            self.functions.push(name);
-        }
     }
 }
 
@@ -334,7 +330,7 @@ macro_rules! elems {
 /// Records of the value, derivative and batch functions of one dimension, for one precision.
 macro_rules! dimension {
     ($out:ident, $rng:ident, $t:ty, $fields:expr, $d:tt, $dm:tt;
-     $value:literal, $deriv:literal, $batch:literal, $deriv_batch:literal, $m:ident, $md:ident,
+     $value:expr, $deriv:expr, $batch:expr, $deriv_batch:expr, $m:ident, $md:ident,
      $bm:path, $bmd:path, points) => {{
         let inputs = points::<$t, $d>(&mut $rng);
         let extra: Vec<[$t; $d]> = std::iter::repeat_with(|| points::<$t, $d>(&mut $rng))
@@ -369,7 +365,7 @@ macro_rules! dimension {
         }
     }};
     ($out:ident, $rng:ident, $t:ty, $fields:expr, $d:tt, $dm:tt;
-     $value:literal, $deriv:literal, $batch:literal, $deriv_batch:literal, $m:ident, $md:ident,
+     $value:expr, $deriv:expr, $batch:expr, $deriv_batch:expr, $m:ident, $md:ident,
      $bm:path, $bmd:path, boxes) => {{
         let inputs = boxes::<$t, $d>(&mut $rng);
         let extra: Vec<([$t; $d], [$t; $d])> = std::iter::repeat_with(|| boxes::<$t, $d>(&mut $rng))
@@ -412,11 +408,16 @@ macro_rules! dimension {
 /// Records of every point and box function of a field type, in both precisions.
 macro_rules! all_dimensions {
     ($out:ident, $rng:ident, $fields:expr;
-     $(($d:tt, $dm:tt, $kind:ident, $m:ident, $md:ident, $bm:ident, $bmd:ident,
-        $v64:literal, $v32:literal, $dv64:literal, $dv32:literal, $b64:literal, $b32:literal, $db64:literal, $db32:literal)),* $(,)?) => {
+     $(($d:tt, $dm:tt, $kind:ident, $m:ident, $md:ident)),* $(,)?) => {
         $(
-            dimension!($out, $rng, f64, $fields, $d, $dm; $v64, $dv64, $b64, $db64, $m, $md, batch::$bm, batch::$bmd, $kind);
-            dimension!($out, $rng, f32, $fields, $d, $dm; $v32, $dv32, $b32, $db32, $m, $md, batch::$bm, batch::$bmd, $kind);
+            dimension!($out, $rng, f64, $fields, $d, $dm;
+                concat!("inoise_", stringify!($m)), concat!("inoise_", stringify!($md)),
+                concat!("inoise_", stringify!($m), "_batch"), concat!("inoise_", stringify!($md), "_batch"),
+                $m, $md, batch::$m, batch::$md, $kind);
+            dimension!($out, $rng, f32, $fields, $d, $dm;
+                concat!("inoise_", stringify!($m), "f"), concat!("inoise_", stringify!($md), "f"),
+                concat!("inoise_", stringify!($m), "_batchf"), concat!("inoise_", stringify!($md), "_batchf"),
+                $m, $md, batch::$m, batch::$md, $kind);
         )*
     };
 }
@@ -457,13 +458,15 @@ fn grid_toks<T: Real, const D: usize>(g: &inoise::Grid<T, D>) -> Vec<Tok> {
 
 /// Records of one grid function pair (values, then values and gradients), both precisions.
 macro_rules! grids {
-    ($out:ident, $fields:expr, $make:ident, $d:literal; $(($value:ident, $v64:literal, $v32:literal, $deriv:ident, $d64:literal, $d32:literal)),* $(,)?) => {
+    ($out:ident, $fields:expr, $make:ident, $d:literal; $(($value:ident, $deriv:ident)),* $(,)?) => {
         $(
-            grids!(@one $out, $fields, $make, $d, f64, $value, $v64, $deriv, $d64);
-            grids!(@one $out, $fields, $make, $d, f32, $value, $v32, $deriv, $d32);
+            grids!(@one $out, $fields, $make, $d, f64, $value, concat!("inoise_", stringify!($value), "_grid"),
+                   $deriv, concat!("inoise_", stringify!($deriv), "_grid"));
+            grids!(@one $out, $fields, $make, $d, f32, $value, concat!("inoise_", stringify!($value), "_gridf"),
+                   $deriv, concat!("inoise_", stringify!($deriv), "_gridf"));
         )*
     };
-    (@one $out:ident, $fields:expr, $make:ident, $d:literal, $t:ty, $value:ident, $vn:literal, $deriv:ident, $dn:literal) => {
+    (@one $out:ident, $fields:expr, $make:ident, $d:literal, $t:ty, $value:ident, $vn:expr, $deriv:ident, $dn:expr) => {
         for (spec, f) in $fields {
             for g in $make::<$t>() {
                 let mut values = vec![<$t>::default(); g.len()];
@@ -557,46 +560,58 @@ fn footprint_records(
     let count = |n: usize, t: &[Vec<Tok>]| -> Vec<Tok> {
         std::iter::once(Tok::Int(n as u64)).chain(flat(t)).collect()
     };
-    for (spec, n) in perlins {
-        for (fp, t) in fp2.iter().zip(&t2) {
-            out.record("inoise_inoise2_footprint", spec, "f64", t, &[Tok::F64(n.inoise2_footprint(fp))]);
-            let (v, g) = n.inoise2_footprint_deriv(fp);
-            out.record("inoise_inoise2_footprint_deriv", spec, "f64", t, &[v, g[0], g[1]].map(Tok::F64));
-        }
-        for (fp, t) in fp3.iter().zip(&t3) {
-            out.record("inoise_inoise3_footprint", spec, "f64", t, &[Tok::F64(n.inoise3_footprint(fp))]);
-        }
-        let mut v2 = vec![0.0; b2.len()];
-        batch::inoise2_footprint(n, &b2, &mut v2).expect("lengths match");
-        out.record("inoise_inoise2_footprint_batch", spec, "f64", &count(b2.len(), &bt2), &toks(&v2));
-        let mut g2 = vec![[0.0; 2]; b2.len()];
-        batch::inoise2_footprint_deriv(n, &b2, &mut v2, &mut g2).expect("lengths match");
-        let outputs: Vec<Tok> = toks(&v2).into_iter().chain(toks(g2.as_flattened())).collect();
-        out.record("inoise_inoise2_footprint_deriv_batch", spec, "f64", &count(b2.len(), &bt2), &outputs);
-        let mut v3 = vec![0.0; b3.len()];
-        batch::inoise3_footprint(n, &b3, &mut v3).expect("lengths match");
-        out.record("inoise_inoise3_footprint_batch", spec, "f64", &count(b3.len(), &bt3), &toks(&v3));
+    // The means of one kind of field: `$m2` and `$m3` one footprint at a time, their batches,
+    // and `$m2d` with gradients.
+    macro_rules! means {
+        ($fields:expr; $m2:ident, $m2d:ident, $m3:ident) => {
+            for (spec, f) in $fields {
+                for (fp, t) in fp2.iter().zip(&t2) {
+                    out.record(concat!("inoise_", stringify!($m2)), spec, "f64", t, &[Tok::F64(f.$m2(fp))]);
+                    let (v, g) = f.$m2d(fp);
+                    out.record(
+                        concat!("inoise_", stringify!($m2d)),
+                        spec,
+                        "f64",
+                        t,
+                        &[v, g[0], g[1]].map(Tok::F64),
+                    );
+                }
+                for (fp, t) in fp3.iter().zip(&t3) {
+                    out.record(concat!("inoise_", stringify!($m3)), spec, "f64", t, &[Tok::F64(f.$m3(fp))]);
+                }
+                let mut v2 = vec![0.0; b2.len()];
+                batch::$m2(f, &b2, &mut v2).expect("lengths match");
+                out.record(
+                    concat!("inoise_", stringify!($m2), "_batch"),
+                    spec,
+                    "f64",
+                    &count(b2.len(), &bt2),
+                    &toks(&v2),
+                );
+                let mut g2 = vec![[0.0; 2]; b2.len()];
+                batch::$m2d(f, &b2, &mut v2, &mut g2).expect("lengths match");
+                let outputs: Vec<Tok> = toks(&v2).into_iter().chain(toks(g2.as_flattened())).collect();
+                out.record(
+                    concat!("inoise_", stringify!($m2d), "_batch"),
+                    spec,
+                    "f64",
+                    &count(b2.len(), &bt2),
+                    &outputs,
+                );
+                let mut v3 = vec![0.0; b3.len()];
+                batch::$m3(f, &b3, &mut v3).expect("lengths match");
+                out.record(
+                    concat!("inoise_", stringify!($m3), "_batch"),
+                    spec,
+                    "f64",
+                    &count(b3.len(), &bt3),
+                    &toks(&v3),
+                );
+            }
+        };
     }
-    for (spec, f) in fbms {
-        for (fp, t) in fp2.iter().zip(&t2) {
-            out.record("inoise_ifbm2_footprint", spec, "f64", t, &[Tok::F64(f.ifbm2_footprint(fp))]);
-            let (v, g) = f.ifbm2_footprint_deriv(fp);
-            out.record("inoise_ifbm2_footprint_deriv", spec, "f64", t, &[v, g[0], g[1]].map(Tok::F64));
-        }
-        for (fp, t) in fp3.iter().zip(&t3) {
-            out.record("inoise_ifbm3_footprint", spec, "f64", t, &[Tok::F64(f.ifbm3_footprint(fp))]);
-        }
-        let mut v2 = vec![0.0; b2.len()];
-        batch::ifbm2_footprint(f, &b2, &mut v2).expect("lengths match");
-        out.record("inoise_ifbm2_footprint_batch", spec, "f64", &count(b2.len(), &bt2), &toks(&v2));
-        let mut g2 = vec![[0.0; 2]; b2.len()];
-        batch::ifbm2_footprint_deriv(f, &b2, &mut v2, &mut g2).expect("lengths match");
-        let outputs: Vec<Tok> = toks(&v2).into_iter().chain(toks(g2.as_flattened())).collect();
-        out.record("inoise_ifbm2_footprint_deriv_batch", spec, "f64", &count(b2.len(), &bt2), &outputs);
-        let mut v3 = vec![0.0; b3.len()];
-        batch::ifbm3_footprint(f, &b3, &mut v3).expect("lengths match");
-        out.record("inoise_ifbm3_footprint_batch", spec, "f64", &count(b3.len(), &bt3), &toks(&v3));
-    }
+    means!(perlins; inoise2_footprint, inoise2_footprint_deriv, inoise3_footprint);
+    means!(fbms; ifbm2_footprint, ifbm2_footprint_deriv, ifbm3_footprint);
 }
 
 /// Writes the vector file, then reads it back: every record has the documented shape, and
@@ -604,7 +619,7 @@ fn footprint_records(
 #[test]
 fn binding_vectors_cover_every_function() {
     let mut rng = fastrand::Rng::with_seed(0x1b1d_0033);
-    let mut out = Out { text: String::new(), functions: Vec::new() };
+    let mut out = Out { text: String::new() };
     out.text += "# inoise binding vectors: see tests/suite/binding_vectors.rs for the format\n";
     let perlins = perlin_fields();
     let fbms = fbm_fields();
@@ -617,53 +632,45 @@ fn binding_vectors_cover_every_function() {
         &[Tok::F64(Perlin::improved().noise3([3.14, 42.0, 7.0]))],
     );
     all_dimensions!(out, rng, &perlins;
-        (1, m1, points, noise1, noise1_deriv, noise1, noise1_deriv, "inoise_noise1", "inoise_noise1f", "inoise_noise1_deriv", "inoise_noise1_derivf", "inoise_noise1_batch", "inoise_noise1_batchf", "inoise_noise1_deriv_batch", "inoise_noise1_deriv_batchf"),
-        (2, 2, points, noise2, noise2_deriv, noise2, noise2_deriv, "inoise_noise2", "inoise_noise2f", "inoise_noise2_deriv", "inoise_noise2_derivf", "inoise_noise2_batch", "inoise_noise2_batchf", "inoise_noise2_deriv_batch", "inoise_noise2_deriv_batchf"),
-        (3, 3, points, noise3, noise3_deriv, noise3, noise3_deriv, "inoise_noise3", "inoise_noise3f", "inoise_noise3_deriv", "inoise_noise3_derivf", "inoise_noise3_batch", "inoise_noise3_batchf", "inoise_noise3_deriv_batch", "inoise_noise3_deriv_batchf"),
-        (4, 4, points, noise4, noise4_deriv, noise4, noise4_deriv, "inoise_noise4", "inoise_noise4f", "inoise_noise4_deriv", "inoise_noise4_derivf", "inoise_noise4_batch", "inoise_noise4_batchf", "inoise_noise4_deriv_batch", "inoise_noise4_deriv_batchf"),
-        (1, m1, boxes, inoise1, inoise1_deriv, inoise1, inoise1_deriv, "inoise_inoise1", "inoise_inoise1f", "inoise_inoise1_deriv", "inoise_inoise1_derivf", "inoise_inoise1_batch", "inoise_inoise1_batchf", "inoise_inoise1_deriv_batch", "inoise_inoise1_deriv_batchf"),
-        (2, 2, boxes, inoise2, inoise2_deriv, inoise2, inoise2_deriv, "inoise_inoise2", "inoise_inoise2f", "inoise_inoise2_deriv", "inoise_inoise2_derivf", "inoise_inoise2_batch", "inoise_inoise2_batchf", "inoise_inoise2_deriv_batch", "inoise_inoise2_deriv_batchf"),
-        (3, 3, boxes, inoise3, inoise3_deriv, inoise3, inoise3_deriv, "inoise_inoise3", "inoise_inoise3f", "inoise_inoise3_deriv", "inoise_inoise3_derivf", "inoise_inoise3_batch", "inoise_inoise3_batchf", "inoise_inoise3_deriv_batch", "inoise_inoise3_deriv_batchf"),
-        (4, 4, boxes, inoise4, inoise4_deriv, inoise4, inoise4_deriv, "inoise_inoise4", "inoise_inoise4f", "inoise_inoise4_deriv", "inoise_inoise4_derivf", "inoise_inoise4_batch", "inoise_inoise4_batchf", "inoise_inoise4_deriv_batch", "inoise_inoise4_deriv_batchf"),
+        (1, m1, points, noise1, noise1_deriv),
+        (2, 2, points, noise2, noise2_deriv),
+        (3, 3, points, noise3, noise3_deriv),
+        (4, 4, points, noise4, noise4_deriv),
+        (1, m1, boxes, inoise1, inoise1_deriv),
+        (2, 2, boxes, inoise2, inoise2_deriv),
+        (3, 3, boxes, inoise3, inoise3_deriv),
+        (4, 4, boxes, inoise4, inoise4_deriv),
     );
     all_dimensions!(out, rng, &fbms;
-        (1, m1, points, fbm1, fbm1_deriv, fbm1, fbm1_deriv, "inoise_fbm1", "inoise_fbm1f", "inoise_fbm1_deriv", "inoise_fbm1_derivf", "inoise_fbm1_batch", "inoise_fbm1_batchf", "inoise_fbm1_deriv_batch", "inoise_fbm1_deriv_batchf"),
-        (2, 2, points, fbm2, fbm2_deriv, fbm2, fbm2_deriv, "inoise_fbm2", "inoise_fbm2f", "inoise_fbm2_deriv", "inoise_fbm2_derivf", "inoise_fbm2_batch", "inoise_fbm2_batchf", "inoise_fbm2_deriv_batch", "inoise_fbm2_deriv_batchf"),
-        (3, 3, points, fbm3, fbm3_deriv, fbm3, fbm3_deriv, "inoise_fbm3", "inoise_fbm3f", "inoise_fbm3_deriv", "inoise_fbm3_derivf", "inoise_fbm3_batch", "inoise_fbm3_batchf", "inoise_fbm3_deriv_batch", "inoise_fbm3_deriv_batchf"),
-        (4, 4, points, fbm4, fbm4_deriv, fbm4, fbm4_deriv, "inoise_fbm4", "inoise_fbm4f", "inoise_fbm4_deriv", "inoise_fbm4_derivf", "inoise_fbm4_batch", "inoise_fbm4_batchf", "inoise_fbm4_deriv_batch", "inoise_fbm4_deriv_batchf"),
-        (1, m1, boxes, ifbm1, ifbm1_deriv, ifbm1, ifbm1_deriv, "inoise_ifbm1", "inoise_ifbm1f", "inoise_ifbm1_deriv", "inoise_ifbm1_derivf", "inoise_ifbm1_batch", "inoise_ifbm1_batchf", "inoise_ifbm1_deriv_batch", "inoise_ifbm1_deriv_batchf"),
-        (2, 2, boxes, ifbm2, ifbm2_deriv, ifbm2, ifbm2_deriv, "inoise_ifbm2", "inoise_ifbm2f", "inoise_ifbm2_deriv", "inoise_ifbm2_derivf", "inoise_ifbm2_batch", "inoise_ifbm2_batchf", "inoise_ifbm2_deriv_batch", "inoise_ifbm2_deriv_batchf"),
-        (3, 3, boxes, ifbm3, ifbm3_deriv, ifbm3, ifbm3_deriv, "inoise_ifbm3", "inoise_ifbm3f", "inoise_ifbm3_deriv", "inoise_ifbm3_derivf", "inoise_ifbm3_batch", "inoise_ifbm3_batchf", "inoise_ifbm3_deriv_batch", "inoise_ifbm3_deriv_batchf"),
-        (4, 4, boxes, ifbm4, ifbm4_deriv, ifbm4, ifbm4_deriv, "inoise_ifbm4", "inoise_ifbm4f", "inoise_ifbm4_deriv", "inoise_ifbm4_derivf", "inoise_ifbm4_batch", "inoise_ifbm4_batchf", "inoise_ifbm4_deriv_batch", "inoise_ifbm4_deriv_batchf"),
+        (1, m1, points, fbm1, fbm1_deriv),
+        (2, 2, points, fbm2, fbm2_deriv),
+        (3, 3, points, fbm3, fbm3_deriv),
+        (4, 4, points, fbm4, fbm4_deriv),
+        (1, m1, boxes, ifbm1, ifbm1_deriv),
+        (2, 2, boxes, ifbm2, ifbm2_deriv),
+        (3, 3, boxes, ifbm3, ifbm3_deriv),
+        (4, 4, boxes, ifbm4, ifbm4_deriv),
     );
     footprint_records(&mut out, &mut rng, &perlins, &fbms);
     grids!(out, &perlins, grids2, 2;
-        (noise2, "inoise_noise2_grid", "inoise_noise2_gridf", noise2_deriv, "inoise_noise2_deriv_grid", "inoise_noise2_deriv_gridf"),
-        (inoise2, "inoise_inoise2_grid", "inoise_inoise2_gridf", inoise2_deriv, "inoise_inoise2_deriv_grid", "inoise_inoise2_deriv_gridf"),
+        (noise2, noise2_deriv),
+        (inoise2, inoise2_deriv),
     );
     grids!(out, &perlins, grids3, 3;
-        (noise3, "inoise_noise3_grid", "inoise_noise3_gridf", noise3_deriv, "inoise_noise3_deriv_grid", "inoise_noise3_deriv_gridf"),
-        (inoise3, "inoise_inoise3_grid", "inoise_inoise3_gridf", inoise3_deriv, "inoise_inoise3_deriv_grid", "inoise_inoise3_deriv_gridf"),
+        (noise3, noise3_deriv),
+        (inoise3, inoise3_deriv),
     );
     grids!(out, &fbms, grids2, 2;
-        (fbm2, "inoise_fbm2_grid", "inoise_fbm2_gridf", fbm2_deriv, "inoise_fbm2_deriv_grid", "inoise_fbm2_deriv_gridf"),
-        (ifbm2, "inoise_ifbm2_grid", "inoise_ifbm2_gridf", ifbm2_deriv, "inoise_ifbm2_deriv_grid", "inoise_ifbm2_deriv_gridf"),
+        (fbm2, fbm2_deriv),
+        (ifbm2, ifbm2_deriv),
     );
     grids!(out, &fbms, grids3, 3;
-        (fbm3, "inoise_fbm3_grid", "inoise_fbm3_gridf", fbm3_deriv, "inoise_fbm3_deriv_grid", "inoise_fbm3_deriv_gridf"),
-        (ifbm3, "inoise_ifbm3_grid", "inoise_ifbm3_gridf", ifbm3_deriv, "inoise_ifbm3_deriv_grid", "inoise_ifbm3_deriv_gridf"),
+        (fbm3, fbm3_deriv),
+        (ifbm3, ifbm3_deriv),
     );
 
     let path = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("binding-vectors.txt");
     std::fs::write(&path, &out.text).unwrap_or_else(|e| panic!("writing {}: {e}", path.display()));
-    // Straight to stderr, past the test harness's capture: the path is for the C tests.
-    let _ = writeln!(
-        std::io::stderr(),
-        "binding vectors: {} records of {} functions in {}",
-        out.text.lines().count() - 1,
-        out.functions.len(),
-        path.display()
-    );
 
     // Read back: the documented grammar, line by line.
     let text = std::fs::read_to_string(&path).unwrap_or_default();
@@ -684,6 +691,14 @@ fn binding_vectors_cover_every_function() {
         }
         names.insert(tokens[0].to_string());
     }
+    // Straight to stderr, past the test harness's capture: the path is for the C tests.
+    let _ = writeln!(
+        std::io::stderr(),
+        "binding vectors: {} records of {} functions in {}",
+        out.text.lines().count() - 1,
+        names.len(),
+        path.display()
+    );
     // The 176 value functions of the header: 64 point and box functions (noise, inoise, fbm,
     // ifbm in 1D to 4D, values and gradients, f64 and f32), 64 batches of them, 32 grids, 4
     // footprint constructors and 12 footprint means (6 functions, one at a time and batched).

@@ -58,7 +58,7 @@ __all__ = [
 ]
 
 #: ``|noise| <= BOUNDS[D - 1]`` for every point and box of a ``D``-dimensional field.
-BOUNDS = (1.0, 1.5, 2.0, 3.0)
+BOUNDS: tuple = _inoise.BOUNDS
 #: The most octaves an :class:`Fbm` takes.
 MAX_OCTAVES: int = _inoise.MAX_OCTAVES
 #: The most probes (box means) a footprint's mean may take.

@@ -25,10 +25,11 @@ __all__ = ["grid"]
 
 
 def _axes(origin, step, shape):
+    """Origin and step as tuples of one float per axis (errors at graph build, not compute)."""
     d = len(shape)
     o = np.broadcast_to(np.asarray(origin, dtype=np.float64), (d,))
     s = np.broadcast_to(np.asarray(step, dtype=np.float64), (d,))
-    return o, s
+    return tuple(float(v) for v in o), tuple(float(v) for v in s)
 
 
 def grid(method, origin, step, shape, *, chunks="auto", dtype=np.float64, threads: int = 1):
@@ -51,6 +52,6 @@ def grid(method, origin, step, shape, *, chunks="auto", dtype=np.float64, thread
         # from its first index.
         start = tuple(int(where[d - 1 - a][0]) for a in range(d))
         chunk_shape = tuple(stop - begin for begin, stop in where)
-        return method(tuple(float(v) for v in o), tuple(float(v) for v in s), chunk_shape, dtype=dt, threads=threads, start=start)
+        return method(o, s, chunk_shape, dtype=dt, threads=threads, start=start)
 
     return da.map_blocks(block, chunks=norm, dtype=dt, meta=np.empty((0,) * d, dt))

@@ -192,12 +192,6 @@ impl Field {
             .map_err(|e| PyValueError::new_err(e.to_string()))
     }
 
-    /// Whether this is an fBm.
-    #[getter]
-    fn is_fbm(&self) -> bool {
-        matches!(self.kind, Kind::Fbm(_))
-    }
-
     /// The permutation table (of the fBm's field for an fBm).
     #[getter]
     fn permutation<'py>(&self, py: Python<'py>) -> Bound<'py, PyBytes> {
@@ -215,12 +209,6 @@ impl Field {
     fn period(&self) -> (u16, u16, u16, u16) {
         let [a, b, c, d] = perlin_of(&self.kind).period();
         (a, b, c, d)
-    }
-
-    /// The fBm's field (a Perlin field is its own).
-    #[getter]
-    fn noise(&self) -> Self {
-        Self { kind: Kind::Perlin(perlin_of(&self.kind)) }
     }
 
     /// The fBm's octaves, lacunarity and gain (`None` for a Perlin field).
@@ -298,6 +286,29 @@ fn slice<'a, T: Real>(a: &'a PyReadonlyArrayDyn<'_, T>, name: &str) -> PyResult<
 
 fn slice_mut<'a, T: Real>(a: &'a mut PyReadwriteArrayDyn<'_, T>, name: &str) -> PyResult<&'a mut [T]> {
     a.as_slice_mut().map_err(|e| PyValueError::new_err(format!("`{name}`: {e}")))
+}
+
+/// The output arrays of a call: the values and, if given, the gradients, kept borrowed.
+struct Outputs<'py, T: Real> {
+    values: PyReadwriteArrayDyn<'py, T>,
+    grads: Option<PyReadwriteArrayDyn<'py, T>>,
+}
+
+impl<'py, T: Real> Outputs<'py, T> {
+    fn of(values: &Bound<'py, PyAny>, grads: Option<&Bound<'py, PyAny>>) -> PyResult<Self> {
+        let values = readwrite::<T>(values, "values")?;
+        Ok(Self { values, grads: grads.map(|g| readwrite::<T>(g, "grads")).transpose()? })
+    }
+
+    /// The values and the gradients (empty without them) as slices.
+    fn slices(&mut self) -> PyResult<(&mut [T], &mut [T])> {
+        let v = slice_mut(&mut self.values, "values")?;
+        let g: &mut [T] = match &mut self.grads {
+            Some(g) => slice_mut(g, "grads")?,
+            None => &mut [],
+        };
+        Ok((v, g))
+    }
 }
 
 /// The last axis of an input array: its coordinates per element.
@@ -381,14 +392,15 @@ fn part_count(n: usize, threads: usize) -> usize {
     threads.min(n / MIN_PART).max(1)
 }
 
-/// The elements of one part of a batch: inputs `a` (points, corners or `lo`), `b` (`hi`, or
-/// empty), values `v` and gradients `g` (empty without them).
+/// The elements of one part of a batch: inputs `a` (points, footprints or `lo`), `b` (`hi`,
+/// or `a` again where there is no second input), values `v` and gradients `g` (empty without
+/// them).
 type Part<'a, A, B, V, G> = (&'a [A], &'a [B], &'a mut [V], &'a mut [G]);
 
 /// A batch function over one part: `(inputs, second inputs, values, gradients)`.
 type PartFn<'f, A, B, V, G> = dyn Fn(&[A], &[B], &mut [V], &mut [G]) -> Result<(), Failure> + Sync + 'f;
 
-/// `f` over `a`, `b`, `v`, `g` (each of `n` elements, `b` and `g` possibly empty), split into
+/// `f` over `a`, `b`, `v`, `g` (each of `n` elements, `g` possibly empty), split into
 /// contiguous parts run on up to `threads` threads. Element-wise batches give the same bits
 /// however they are split.
 fn split<A: Sync, B: Sync, V: Send, G: Send>(
@@ -400,10 +412,8 @@ fn split<A: Sync, B: Sync, V: Send, G: Send>(
     f: &PartFn<'_, A, B, V, G>,
 ) -> Result<(), Failure> {
     let n = a.len();
+    LengthError::check("hi", n, b.len())?;
     LengthError::check("values", n, v.len())?;
-    if !b.is_empty() {
-        LengthError::check("hi", n, b.len())?;
-    }
     if !g.is_empty() {
         LengthError::check("grads", n, g.len())?;
     }
@@ -417,7 +427,7 @@ fn split<A: Sync, B: Sync, V: Send, G: Send>(
     while !a.is_empty() {
         let m = size.min(a.len());
         let (a0, a1) = a.split_at_checked(m).ok_or(Failure::Internal)?;
-        let (b0, b1) = if b.is_empty() { (b, b) } else { b.split_at_checked(m).ok_or(Failure::Internal)? };
+        let (b0, b1) = b.split_at_checked(m).ok_or(Failure::Internal)?;
         let (v0, v1) = std::mem::take(&mut v).split_at_mut_checked(m).ok_or(Failure::Internal)?;
         let all = std::mem::take(&mut g);
         let (g0, g1) = if all.is_empty() {
@@ -463,22 +473,19 @@ fn run_points<T: Real>(
         ($d:tt, $n:ident, $nd:ident, $f:ident, $fd:ident) => {{
             let i = chunks::<T, $d>(inp, "points")?;
             let gs = chunks_mut::<T, $d>(g, "grads")?;
-            let none: &[[T; $d]] = &[];
             match (kind, deriv) {
                 (Kind::Perlin(p), false) => {
-                    split(threads, i, none, v, &mut [] as &mut [[T; $d]], &|i, _, o, _| {
+                    split(threads, i, i, v, &mut [] as &mut [[T; $d]], &|i, _, o, _| {
                         Ok(batch::$n(&p, flat!($d, i), o)?)
                     })
                 }
-                (Kind::Perlin(p), true) => split(threads, i, none, v, gs, &|i, _, o, g| {
+                (Kind::Perlin(p), true) => split(threads, i, i, v, gs, &|i, _, o, g| {
                     Ok(batch::$nd(&p, flat!($d, i), o, flat_mut!($d, g))?)
                 }),
-                (Kind::Fbm(f), false) => {
-                    split(threads, i, none, v, &mut [] as &mut [[T; $d]], &|i, _, o, _| {
-                        Ok(batch::$f(&f, flat!($d, i), o)?)
-                    })
-                }
-                (Kind::Fbm(f), true) => split(threads, i, none, v, gs, &|i, _, o, g| {
+                (Kind::Fbm(f), false) => split(threads, i, i, v, &mut [] as &mut [[T; $d]], &|i, _, o, _| {
+                    Ok(batch::$f(&f, flat!($d, i), o)?)
+                }),
+                (Kind::Fbm(f), true) => split(threads, i, i, v, gs, &|i, _, o, g| {
                     Ok(batch::$fd(&f, flat!($d, i), o, flat_mut!($d, g))?)
                 }),
             }
@@ -509,11 +516,6 @@ fn run_boxes<T: Real>(
         ($d:tt, $n:ident, $nd:ident, $f:ident, $fd:ident) => {{
             let l = chunks::<T, $d>(lo, "lo")?;
             let h = chunks::<T, $d>(hi, "hi")?;
-            // An empty `hi` would mean "no second input" to `split`.
-            LengthError::check("hi", l.len(), h.len())?;
-            if l.is_empty() {
-                return LengthError::check("values", 0, v.len()).map_err(Failure::from);
-            }
             let gs = chunks_mut::<T, $d>(g, "grads")?;
             match (kind, deriv) {
                 (Kind::Perlin(p), false) => {
@@ -572,14 +574,9 @@ fn points_t<T: Real>(
     let input = readonly::<T>(input, "points")?;
     let dim = last_axis(&input);
     let inp = slice(&input, "points")?;
-    let mut values = readwrite::<T>(values, "values")?;
-    let v = slice_mut(&mut values, "values")?;
     let deriv = grads.is_some();
-    let mut grads = grads.map(|g| readwrite::<T>(g, "grads")).transpose()?;
-    let g: &mut [T] = match &mut grads {
-        Some(g) => slice_mut(g, "grads")?,
-        None => &mut [],
-    };
+    let mut outputs = Outputs::<T>::of(values, grads)?;
+    let (v, g) = outputs.slices()?;
     if deriv {
         LengthError::check("grads", inp.len(), g.len()).map_err(Failure::from)?;
     }
@@ -627,14 +624,9 @@ fn boxes_t<T: Real>(
         )));
     }
     let (l, h) = (slice(&lo, "lo")?, slice(&hi, "hi")?);
-    let mut values = readwrite::<T>(values, "values")?;
-    let v = slice_mut(&mut values, "values")?;
     let deriv = grads.is_some();
-    let mut grads = grads.map(|g| readwrite::<T>(g, "grads")).transpose()?;
-    let g: &mut [T] = match &mut grads {
-        Some(g) => slice_mut(g, "grads")?,
-        None => &mut [],
-    };
+    let mut outputs = Outputs::<T>::of(values, grads)?;
+    let (v, g) = outputs.slices()?;
     if deriv {
         LengthError::check("grads", l.len(), g.len()).map_err(Failure::from)?;
     }
@@ -697,11 +689,10 @@ fn run_footprints<T: Real>(
     g: &mut [T],
     threads: usize,
 ) -> Result<(), Failure> {
-    let none2: &[[T; 2]] = &[];
     match (dim, deriv) {
         (2, false) => {
             let fps = build_footprints::<T, 2>(shapes, probes)?;
-            split(threads, &fps, none2, v, &mut [] as &mut [[T; 2]], &|fp, _, o, _| match kind {
+            split(threads, &fps, &fps, v, &mut [] as &mut [[T; 2]], &|fp, _, o, _| match kind {
                 Kind::Perlin(p) => Ok(batch::inoise2_footprint(&p, fp, o)?),
                 Kind::Fbm(f) => Ok(batch::ifbm2_footprint(&f, fp, o)?),
             })
@@ -710,14 +701,14 @@ fn run_footprints<T: Real>(
             let fps = build_footprints::<T, 2>(shapes, probes)?;
             let gs = chunks_mut::<T, 2>(g, "grads")?;
             LengthError::check("grads", fps.len(), gs.len())?;
-            split(threads, &fps, none2, v, gs, &|fp, _, o, g| match kind {
+            split(threads, &fps, &fps, v, gs, &|fp, _, o, g| match kind {
                 Kind::Perlin(p) => Ok(batch::inoise2_footprint_deriv(&p, fp, o, g)?),
                 Kind::Fbm(f) => Ok(batch::ifbm2_footprint_deriv(&f, fp, o, g)?),
             })
         }
         (3, false) => {
             let fps = build_footprints::<T, 3>(shapes, probes)?;
-            split(threads, &fps, none2, v, &mut [] as &mut [[T; 2]], &|fp, _, o, _| match kind {
+            split(threads, &fps, &fps, v, &mut [] as &mut [[T; 2]], &|fp, _, o, _| match kind {
                 Kind::Perlin(p) => Ok(batch::inoise3_footprint(&p, fp, o)?),
                 Kind::Fbm(f) => Ok(batch::ifbm3_footprint(&f, fp, o)?),
             })
@@ -773,17 +764,19 @@ fn footprints_t<T: Real>(
     grads: Option<&Bound<'_, PyAny>>,
     threads: usize,
 ) -> PyResult<()> {
-    let arrays: Vec<PyReadonlyArrayDyn<'_, T>> = match inputs {
-        (Some(c), None, None, None) => vec![readonly::<T>(c, "corners")?],
-        (None, Some(c), Some(dx), Some(dy)) => {
-            vec![readonly::<T>(c, "center")?, readonly::<T>(dx, "dpdx")?, readonly::<T>(dy, "dpdy")?]
+    // The input arrays, kept borrowed while their slices are in use.
+    let (corners, derivatives);
+    let shapes = match inputs {
+        (Some(c), None, None, None) => {
+            corners = readonly::<T>(c, "corners")?;
+            Shapes::Corners(slice(&corners, "corners")?)
         }
-        _ => return Err(PyTypeError::new_err("footprints take corners, or center, dpdx and dpdy")),
-    };
-    let flats = arrays.iter().map(|a| slice(a, "footprint input")).collect::<PyResult<Vec<&[T]>>>()?;
-    let shapes = match *flats.as_slice() {
-        [c] => Shapes::Corners(c),
-        [c, dx, dy] => Shapes::Derivatives(c, dx, dy),
+        (None, Some(c), Some(dx), Some(dy)) => {
+            derivatives =
+                [readonly::<T>(c, "center")?, readonly::<T>(dx, "dpdx")?, readonly::<T>(dy, "dpdy")?];
+            let [c, dx, dy] = &derivatives;
+            Shapes::Derivatives(slice(c, "center")?, slice(dx, "dpdx")?, slice(dy, "dpdy")?)
+        }
         _ => return Err(PyTypeError::new_err("footprints take corners, or center, dpdx and dpdy")),
     };
     let probes_arr = max_probes
@@ -792,14 +785,9 @@ fn footprints_t<T: Real>(
         .try_readonly()
         .map_err(|e| PyValueError::new_err(format!("`max_probes`: {e}")))?;
     let probes = probes_arr.as_slice().map_err(|e| PyValueError::new_err(format!("`max_probes`: {e}")))?;
-    let mut values = readwrite::<T>(values, "values")?;
-    let v = slice_mut(&mut values, "values")?;
     let deriv = grads.is_some();
-    let mut grads = grads.map(|g| readwrite::<T>(g, "grads")).transpose()?;
-    let g: &mut [T] = match &mut grads {
-        Some(g) => slice_mut(g, "grads")?,
-        None => &mut [],
-    };
+    let mut outputs = Outputs::<T>::of(values, grads)?;
+    let (v, g) = outputs.slices()?;
     py.detach(move || guarded(|| run_footprints(kind, deriv, dim, &shapes, probes, v, g, threads)))?;
     Ok(())
 }
@@ -1003,13 +991,8 @@ fn grid_t<T: Real>(
     grads: Option<&Bound<'_, PyAny>>,
     threads: usize,
 ) -> PyResult<()> {
-    let mut values = readwrite::<T>(values, "values")?;
-    let v = slice_mut(&mut values, "values")?;
-    let mut grads = grads.map(|g| readwrite::<T>(g, "grads")).transpose()?;
-    let g: &mut [T] = match &mut grads {
-        Some(g) => slice_mut(g, "grads")?,
-        None => &mut [],
-    };
+    let mut outputs = Outputs::<T>::of(values, grads)?;
+    let (v, g) = outputs.slices()?;
     py.detach(move || {
         guarded(|| match axes.size.len() {
             2 => run_grid::<T, 2>(grid_call2, kind, op, axes.grid()?, v, g, threads),
@@ -1140,6 +1123,7 @@ fn _inoise(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(grid_fill, m)?)?;
     m.add_function(wrap_pyfunction!(time_batch, m)?)?;
     m.add_function(wrap_pyfunction!(time_grid, m)?)?;
+    m.add("BOUNDS", (inoise::BOUND_1D, inoise::BOUND_2D, inoise::BOUND_3D, inoise::BOUND_4D))?;
     m.add("MAX_OCTAVES", Fbm::MAX_OCTAVES)?;
     m.add("MAX_PROBES", Footprint::<f64, 2>::MAX_PROBES)?;
     m.add("DEFAULT_MAX_PROBES", Footprint::<f64, 2>::DEFAULT_MAX_PROBES)?;

@@ -92,7 +92,7 @@ fn scaling(c: &mut Criterion) {
 }
 
 /// The second moments of one box against its size: `inoise2_second_moment`,
-/// `inoise2_slope_stats` and `inoise3_second_moment`, from inside a cell to whole periods
+/// `inoise2_value_stats`, `inoise2_slope_stats` and `inoise3_second_moment`, from inside a cell to whole periods
 /// (3D up to 64 cells: its cost grows with the volume below the period).
 fn moments(c: &mut Criterion) {
     let n = Perlin::improved();
@@ -104,6 +104,13 @@ fn moments(c: &mut Criterion) {
             b.iter(|| {
                 i = (i + 1) % BOXES;
                 n.inoise2_second_moment::<f64>(black_box(bs[i].0), black_box(bs[i].1))
+            })
+        });
+        g.bench_function(BenchmarkId::new("value_stats", cells), |b| {
+            let mut i = 0;
+            b.iter(|| {
+                i = (i + 1) % BOXES;
+                n.inoise2_value_stats::<f64>(black_box(bs[i].0), black_box(bs[i].1))
             })
         });
         g.bench_function(BenchmarkId::new("slope_stats", cells), |b| {

@@ -430,50 +430,74 @@ fn coefficients<const D: usize, const N: usize>(
     c
 }
 
-/// [`cell_moments`] with slopes in 2D, for the cell whose corners' gradients are `g` (corner
-/// `2·δx + δy`): the same sums, taking the coefficient matrix's zeros out (each row of
-/// `C[px][py]` has two: a `w` row holds `g_y` under `ψ`, a `ψ` row `g_x` under `w`).
-#[inline(always)]
-fn cell_slopes2(g: [[f64; 2]; 4], tx: &Products, ty: &Products, out: &mut [f64; 14]) {
-    // Row p of C: its two nonzero columns and their values.
-    let rows: [([usize; 2], [f64; 2]); 4] = [
+/// A 2D cell's coefficient matrix `C[px][py]` by rows, its zeros taken out: each row has two
+/// nonzero columns (a `w` row holds `g_y` under `ψ`, a `ψ` row `g_x` under `w`), for the cell
+/// whose corners' gradients are `g` (corner `2·δx + δy`).
+type SparseRows = [([usize; 2], [f64; 2]); 4];
+
+fn sparse_rows(g: [[f64; 2]; 4]) -> SparseRows {
+    [
         ([2, 3], [g[0][1], g[1][1]]),
         ([2, 3], [g[2][1], g[3][1]]),
         ([0, 1], [g[0][0], g[1][0]]),
         ([0, 1], [g[2][0], g[3][0]]),
-    ];
-    // `Σ C[p][q] C[r][s] X[p][r] Y[q][s]` with X from `tx` at offsets (rx, cx), Y from `ty`.
-    let form = |rx: usize, cx: usize, ry: usize, cy: usize| {
-        // K = C Y
-        let mut k = [[0.0; 4]; 4];
-        for (kp, (cols, vals)) in k.iter_mut().zip(&rows) {
-            for (s, ks) in kp.iter_mut().enumerate() {
-                *ks =
-                    vals[0] * ty.products[ry + cols[0]][cy + s] + vals[1] * ty.products[ry + cols[1]][cy + s];
-            }
-        }
-        let mut sum = 0.0;
-        for (p, kp) in k.iter().enumerate() {
-            for (r, (cols, vals)) in rows.iter().enumerate() {
-                sum += tx.products[rx + p][cx + r] * (kp[cols[0]] * vals[0] + kp[cols[1]] * vals[1]);
-            }
-        }
-        sum
-    };
-    // ∫ ∂x n and ∫ ∂y n: C against the means, the derivative's on the differentiated axis.
-    let mut dx = 0.0;
-    let mut dy = 0.0;
-    for (p, (cols, vals)) in rows.iter().enumerate() {
-        for (&q, &v) in cols.iter().zip(vals) {
-            dx += v * tx.means[4 + p] * ty.means[q];
-            dy += v * tx.means[p] * ty.means[4 + q];
+    ]
+}
+
+/// `Σ C[p][q] C[r][s] X[p][r] Y[q][s]`, `X` from `tx` at offsets `(rx, cx)` (0 the basis, 4
+/// its derivative), `Y` from `ty` at `(ry, cy)`: [`quadratic`] in 2D without `C`'s zeros.
+#[inline(always)]
+fn sparse_form(rows: &SparseRows, tx: &Products, ty: &Products, [rx, cx, ry, cy]: [usize; 4]) -> f64 {
+    // K = C Y
+    let mut k = [[0.0; 4]; 4];
+    for (kp, (cols, vals)) in k.iter_mut().zip(rows) {
+        for (s, ks) in kp.iter_mut().enumerate() {
+            *ks = vals[0] * ty.products[ry + cols[0]][cy + s] + vals[1] * ty.products[ry + cols[1]][cy + s];
         }
     }
-    out[0] = dx;
-    out[1] = dy;
-    out[2] = form(4, 4, 0, 0);
-    out[3] = form(4, 0, 0, 4);
-    out[4] = form(0, 0, 4, 4);
+    let mut sum = 0.0;
+    for (p, kp) in k.iter().enumerate() {
+        for (r, (cols, vals)) in rows.iter().enumerate() {
+            sum += tx.products[rx + p][cx + r] * (kp[cols[0]] * vals[0] + kp[cols[1]] * vals[1]);
+        }
+    }
+    sum
+}
+
+/// `Σ C[p][q] X[p] Y[q]` with `X`, `Y` the means of `tx`, `ty` at offsets `ox`, `oy`:
+/// [`linear`] in 2D without `C`'s zeros.
+#[inline(always)]
+fn sparse_linear(rows: &SparseRows, tx: &Products, ty: &Products, ox: usize, oy: usize) -> f64 {
+    let mut sum = 0.0;
+    for (p, (cols, vals)) in rows.iter().enumerate() {
+        for (&q, &v) in cols.iter().zip(vals) {
+            sum += v * tx.means[ox + p] * ty.means[oy + q];
+        }
+    }
+    sum
+}
+
+/// [`cell_moments`] in 2D from the sparse rows of `C`, the same layout.
+#[inline(always)]
+fn cell_moments2<const SLOPES: bool, const VALUES: bool>(
+    rows: &SparseRows,
+    tx: &Products,
+    ty: &Products,
+    out: &mut [f64; 14],
+) {
+    if VALUES {
+        out[0] = sparse_linear(rows, tx, ty, 0, 0);
+        out[1] = sparse_form(rows, tx, ty, [0; 4]);
+    } else if !SLOPES {
+        out[0] = sparse_form(rows, tx, ty, [0; 4]);
+    } else {
+        // ∫ ∂x n and ∫ ∂y n: the derivative's means on the differentiated axis.
+        out[0] = sparse_linear(rows, tx, ty, 4, 0);
+        out[1] = sparse_linear(rows, tx, ty, 0, 4);
+        out[2] = sparse_form(rows, tx, ty, [4, 4, 0, 0]);
+        out[3] = sparse_form(rows, tx, ty, [4, 0, 0, 4]);
+        out[4] = sparse_form(rows, tx, ty, [0, 0, 4, 4]);
+    }
 }
 
 /// The box moments in `f64`, as [`cell_moments`] lays them out, but means over the box. NaN
@@ -497,13 +521,13 @@ fn box_moments<const D: usize, const N: usize, const SLOPES: bool, const VALUES:
     let mut cell = [0.0; 14];
     let perm = perlin.permutation();
     let mut visit = |low: [u8; D], weight: f64, tables: [&Products; D]| {
-        if let (true, [rx, ry], [tx, ty]) = (D == 2 && SLOPES && !VALUES, low.as_slice(), tables.as_slice()) {
+        if let ([rx, ry], [tx, ty]) = (low.as_slice(), tables.as_slice()) {
             let (px, py) = (periods[0], periods[1 % D]);
             let h = [perm[usize::from(*rx)], perm[usize::from(px.add(*rx, 1))]];
             let y = [*ry, py.add(*ry, 1)];
             let g = [0, 1, 2, 3]
                 .map(|c: usize| grad_of::<2>(perm[usize::from(h[c >> 1].wrapping_add(y[c & 1]))]));
-            cell_slopes2(g, tx, ty, &mut cell);
+            cell_moments2::<SLOPES, VALUES>(&sparse_rows(g), tx, ty, &mut cell);
         } else {
             let c = coefficients::<D, N>(perm, &periods, low);
             cell_moments::<D, N, SLOPES, VALUES>(&c, tables, &mut cell);

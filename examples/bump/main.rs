@@ -104,7 +104,7 @@ fn grey(values: &[f64]) -> Vec<u8> {
 }
 
 fn run() -> Result<(), String> {
-    let Some(args) = FilterArgs::parse("figure2.png")? else {
+    let Some(args) = FilterArgs::parse("figure2.png", |_, _| Ok(false))? else {
         println!("{USAGE}");
         return Ok(());
     };

@@ -303,7 +303,8 @@ pub fn gray(v: f64) -> u8 {
 }
 
 #[allow(dead_code)] // used by the examples, not by tests/suite/figure1.rs
-/// Writes 8-bit grey panels side by side (`cols` per row), 2-pixel white gutters.
+/// Writes 8-bit panels side by side (`cols` per row), 2-pixel white gutters: grey, or RGB
+/// where the panels hold three bytes a pixel.
 pub fn write_grid(
     path: &std::path::Path,
     panels: &[&[u8]],
@@ -312,17 +313,18 @@ pub fn write_grid(
     cols: usize,
 ) -> Result<(), String> {
     let rows = panels.len().div_ceil(cols);
+    let c = if panels.first().is_some_and(|p| p.len() == 3 * w * h) { 3 } else { 1 };
     let (gw, gh) = (cols * w + (cols - 1) * 2, rows * h + (rows - 1) * 2);
-    let mut pixels = vec![255u8; gw * gh];
+    let mut pixels = vec![255u8; c * gw * gh];
     for (k, panel) in panels.iter().enumerate() {
         let (ox, oy) = ((k % cols) * (w + 2), (k / cols) * (h + 2));
         for y in 0..h {
-            pixels[(oy + y) * gw + ox..][..w].copy_from_slice(&panel[y * w..][..w]);
+            pixels[c * ((oy + y) * gw + ox)..][..c * w].copy_from_slice(&panel[c * y * w..][..c * w]);
         }
     }
     let file = std::fs::File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
     let mut enc = png::Encoder::new(std::io::BufWriter::new(file), gw as u32, gh as u32);
-    enc.set_color(png::ColorType::Grayscale);
+    enc.set_color(if c == 3 { png::ColorType::Rgb } else { png::ColorType::Grayscale });
     enc.set_depth(png::BitDepth::Eight);
     enc.set_compression(png::Compression::High);
     let mut writer = enc.write_header().map_err(|e| e.to_string())?;
@@ -357,17 +359,21 @@ pub fn timed_rounds<T: Default, const N: usize>(
 impl Scene {
     /// `pixel(x, y)` for every pixel of `rows`, row by row.
     #[allow(dead_code)] // used by examples/bump and examples/figure3
-    pub fn pixels(
+    pub fn pixels<T>(
         &self,
         rows: std::ops::Range<usize>,
-        pixel: &(dyn Fn(usize, usize) -> f64 + Sync),
-    ) -> Vec<f64> {
+        pixel: &(dyn Fn(usize, usize) -> T + Sync),
+    ) -> Vec<T> {
         rows.flat_map(|y| (0..self.width).map(move |x| pixel(x, y))).collect()
     }
 
     /// [`Self::pixels`] of the whole image on `threads` threads, in bands of rows.
     #[allow(dead_code)] // used by examples/bump and examples/figure3
-    pub fn pixels_parallel(&self, threads: usize, pixel: &(dyn Fn(usize, usize) -> f64 + Sync)) -> Vec<f64> {
+    pub fn pixels_parallel<T: Send>(
+        &self,
+        threads: usize,
+        pixel: &(dyn Fn(usize, usize) -> T + Sync),
+    ) -> Vec<T> {
         let band = self.height.div_ceil(threads.max(1)).max(1);
         std::thread::scope(|s| {
             let handles: Vec<_> = (0..self.height)
@@ -484,12 +490,16 @@ pub struct FilterArgs {
 
 #[allow(dead_code)] // used by examples/bump and examples/figure3
 impl FilterArgs {
-    /// The command line, with a 24×24 truth and 3 rounds by default; `Ok(None)` for `--help`.
-    pub fn parse(out: &str) -> Result<Option<Self>, String> {
+    /// The command line, with a 24×24 truth and 3 rounds by default, flags of the example's
+    /// own to `own` (as [`FigureArgs::parse`]); `Ok(None)` for `--help`.
+    pub fn parse(
+        out: &str,
+        mut own: impl FnMut(&str, &mut NextValue) -> Result<bool, String>,
+    ) -> Result<Option<Self>, String> {
         let mut far = inoise::FbmFilter::DEFAULT_FAR_CELLS;
         let fig = FigureArgs::new(out, 24, 3).parse(|flag, value| {
             if flag != "--far" {
-                return Ok(false);
+                return own(flag, value);
             }
             far = parse_value(flag, value()?)?;
             Ok(true)

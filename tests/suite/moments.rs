@@ -442,32 +442,58 @@ fn value_stats_functions_are_the_gaussian_expectations() {
         // The midpoint rule meets the curve's jump at 0.45 with an error of its step.
         assert!((v.ramp(&ramp) - r).abs() < 1e-5, "ramp {mean} {var}: {} vs {r}", v.ramp(&ramp));
     }
+    // A colour ramp: each channel the Gaussian expectation of its own curve.
+    let colors: Vec<(f64, [f64; 3])> =
+        ramp.iter().enumerate().map(|(i, &(x, y))| (x, [y, 1.0 - y, 0.1 * i as f64])).collect();
+    for (mean, var) in [(0.0, 0.04), (0.45, 1e-6), (2.0, 5.0)] {
+        let v = inoise::ValueStats { mean, variance: var };
+        let rgb = v.ramp_colors(&colors);
+        for c in 0..3 {
+            let channel: Vec<(f64, f64)> = colors.iter().map(|&(x, y)| (x, y[c])).collect();
+            let want = gaussian_mean(mean, var, |x| {
+                let at = |k: usize| channel[k];
+                if x <= at(0).0 {
+                    return at(0).1;
+                }
+                (1..channel.len())
+                    .find(|&k| x <= at(k).0 && at(k).0 > at(k - 1).0)
+                    .map_or(at(channel.len() - 1).1, |k| {
+                        at(k - 1).1 + (at(k).1 - at(k - 1).1) * (x - at(k - 1).0) / (at(k).0 - at(k - 1).0)
+                    })
+            });
+            assert!((rgb[c] - want).abs() < 1e-5, "channel {c} at {mean} {var}: {} vs {want}", rgb[c]);
+        }
+    }
     let point = inoise::ValueStats { mean: 0.3, variance: 0.0 };
     assert_eq!(point.ramp(&ramp), curve(0.3));
+    assert_eq!(point.ramp_colors(&colors)[0], curve(0.3));
+    assert!(point.ramp_colors::<3>(&[]).iter().all(|c| c.is_nan()));
     assert!(point.ramp(&[]).is_nan() && point.ramp(&[(1.0, 0.0), (0.0, 1.0)]).is_nan());
     assert!(inoise::ValueStats { mean: f64::NAN, variance: 0.1 }.abs().is_nan());
 }
 
-/// The fBm's mean, variance and turbulence `Σ aᵢ|nᵢ|` over a box by quadrature split at every
-/// octave's lattice lines (exact for the mean and variance; for `|n|` converged, with 4 × 4
-/// sub-pieces per piece, to well below the model's error).
-fn fbm_value_reference(f: &inoise::Fbm, lo: [f64; 2], hi: [f64; 2]) -> (f64, f64, f64) {
+/// The fBm's mean and variance and turbulence `Σ aᵢ|nᵢ|`'s mean and variance over a box by
+/// quadrature split at every octave's lattice lines (exact for the fBm; for `|n|` converged,
+/// with 4 × 4 sub-pieces per piece, to well below the models' error).
+fn fbm_value_reference(f: &inoise::Fbm, lo: [f64; 2], hi: [f64; 2]) -> (f64, f64, f64, f64) {
     let (nx, ny) = (octave_nodes(f, lo, hi, 0, 4), octave_nodes(f, lo, hi, 1, 4));
     let octaves: Vec<_> = f.octaves().map(|o| (o, f.octave_noise(&o))).collect();
-    let (mut mean, mut second, mut turb) = (0.0, 0.0, 0.0);
+    let (mut mean, mut second, mut turb, mut turb_second) = (0.0, 0.0, 0.0, 0.0);
     for &(x, wx) in &nx {
         for &(y, wy) in &ny {
             let w = wx * wy;
             let v = f.fbm2([x, y]);
             mean += w * v;
             second += w * v * v;
-            turb += w * octaves
+            let t = octaves
                 .iter()
                 .map(|(o, n)| o.amplitude * n.noise2::<f64>(o.apply([x, y])).abs())
                 .sum::<f64>();
+            turb += w * t;
+            turb_second += w * t * t;
         }
     }
-    (mean, second - mean * mean, turb)
+    (mean, second - mean * mean, turb, turb_second - turb * turb)
 }
 
 #[test]
@@ -476,23 +502,27 @@ fn fbm_values_and_turbulence_over_footprints_against_quadrature() {
     let filter = inoise::FbmFilter::new(f);
     let exact = filter.with_far_cells(1e300).unwrap();
     let mut r = uniform(31);
-    let (mut worst_var, mut worst_turb): (f64, f64) = (0.0, 0.0);
+    let (mut worst_var, mut worst_turb, mut worst_turb_var): (f64, f64, f64) = (0.0, 0.0, 0.0);
     for size in [0.01, 0.03, 0.1, 0.3, 1.0] {
         for _ in 0..3 {
             let lo = [100.0 * r(), 100.0 * r()];
             let hi = [lo[0] + size * (0.5 + r()), lo[1] + size * (0.5 + r())];
             let fp = inoise::Footprint::from_corners([lo, [hi[0], lo[1]], hi, [lo[0], hi[1]]]);
-            let (mean, var, turb) = fbm_value_reference(&f, lo, hi);
+            let (mean, var, turb, turb_var) = fbm_value_reference(&f, lo, hi);
             // With no octave stationary the mean is the exact box mean.
             let m = exact.values(&fp).mean;
             assert!((m - mean).abs() <= 1e-10, "mean {m:e} vs {mean:e}: {} .. {}", show(lo), show(hi));
             let v = filter.values(&fp);
             worst_var = worst_var.max((v.variance - var).abs() / var);
-            worst_turb = worst_turb.max((filter.turbulence(&fp) - turb).abs() / turb);
+            let t = filter.turbulence_stats(&fp);
+            assert_eq!(t.mean.to_bits(), filter.turbulence(&fp).to_bits());
+            worst_turb = worst_turb.max((t.mean - turb).abs() / turb);
+            worst_turb_var = worst_turb_var.max((t.variance - turb_var).abs() / turb_var);
         }
     }
     eprintln!(
-        "worst relative error over pixel-sized boxes: variance {worst_var:.4}, turbulence {worst_turb:.4}"
+        "worst relative error over pixel-sized boxes: variance {worst_var:.4}, turbulence \
+         {worst_turb:.4}, its variance {worst_turb_var:.4}"
     );
     // The documented bounds (docs/MATH.md §10) of the models: the octaves' cross terms for
     // the variance (worst 1.24 here: the cross terms between the coarse octaves, about linear,
@@ -500,6 +530,10 @@ fn fbm_values_and_turbulence_over_footprints_against_quadrature() {
     // for turbulence (worst 0.029: no cross terms there).
     assert!(worst_var <= 1.5, "variance: {worst_var}");
     assert!(worst_turb <= 0.05, "turbulence: {worst_turb}");
+    // Turbulence's variance: each octave's own from its exact second moment and modelled
+    // `E|n|`, the cross terms from the octaves' linear parts (worst 0.75 here, most within
+    // 0.25; without the cross terms 2.4).
+    assert!(worst_turb_var <= 0.8, "turbulence variance: {worst_turb_var}");
     // A point-sized footprint is the point: the value, no variance, turbulence Σ aᵢ|nᵢ|.
     let p = [31.7, -8.2];
     let point = inoise::Footprint::from_corners([p; 4]);

@@ -152,7 +152,8 @@ impl ValueStats {
     /// function through the `(x, y)` points `stops` (sorted by `x`, constant beyond the first
     /// and the last): a transfer curve or one channel of a colour ramp, filtered exactly for
     /// that normal value, in closed form per segment. NaN for no stops, stops out of order
-    /// or not finite, or NaN statistics.
+    /// or not finite, or NaN statistics. [`ramp_colors`](Self::ramp_colors) filters several
+    /// channels at once.
     ///
     /// ```
     /// # extern crate inoise_core as inoise;
@@ -165,55 +166,98 @@ impl ValueStats {
     /// ```
     #[must_use]
     pub fn ramp(&self, stops: &[(f64, f64)]) -> f64 {
-        let ordered = stops.windows(2).all(|w| w[0].0 <= w[1].0);
-        let finite = stops.iter().all(|&(x, y)| x.is_finite() && y.is_finite());
-        let (Some(&(x0, y0)), Some(&(xn, yn))) = (stops.first(), stops.last()) else {
-            return f64::NAN;
+        let [v] = self.ramp_with(stops.len(), |i| stops.get(i).map(|&(x, y)| (x, [y])));
+        v
+    }
+
+    /// [`ramp`](Self::ramp) for a colour ramp (or any `N` curves through the same `x`s): the
+    /// stops `(x, [y₀, …])` give each channel's curve, and each channel is filtered exactly
+    /// for this normal value. The normal's distribution at each stop is taken once for all
+    /// channels. NaN in every channel for no stops, stops out of order or not finite, or NaN
+    /// statistics.
+    ///
+    /// ```
+    /// # extern crate inoise_core as inoise;
+    /// use inoise::ValueStats;
+    /// // Black to orange to white.
+    /// let ramp = [(0.0, [0.0, 0.0, 0.0]), (0.3, [1.0, 0.5, 0.0]), (0.6, [1.0, 1.0, 1.0])];
+    /// let v = ValueStats { mean: 0.3, variance: 0.01 };
+    /// let rgb = v.ramp_colors(&ramp);
+    /// let red: Vec<(f64, f64)> = ramp.iter().map(|&(x, c)| (x, c[0])).collect();
+    /// assert!((rgb[0] - v.ramp(&red)).abs() < 1e-15);
+    /// // Spread around the orange stop pulls each channel towards its neighbours' mean.
+    /// assert!(rgb[0] < 1.0 && rgb[1] > 0.45 && rgb[2] > 0.0);
+    /// ```
+    #[must_use]
+    pub fn ramp_colors<const N: usize>(&self, stops: &[(f64, [f64; N])]) -> [f64; N] {
+        self.ramp_with(stops.len(), |i| stops.get(i).copied())
+    }
+
+    /// The filtered curves through the `count` stops `stop(i)`.
+    fn ramp_with<const N: usize>(
+        &self,
+        count: usize,
+        stop: impl Fn(usize) -> Option<(f64, [f64; N])>,
+    ) -> [f64; N] {
+        let stops = || (0..count).filter_map(&stop);
+        let ordered = stops().zip(stops().skip(1)).all(|(a, b)| a.0 <= b.0);
+        let finite = stops().all(|(x, y)| x.is_finite() && y.iter().all(|y| y.is_finite()));
+        let (Some((x0, y0)), Some((xn, yn))) = (stop(0), count.checked_sub(1).and_then(&stop)) else {
+            return [f64::NAN; N];
         };
         if !(ordered && finite) || self.mean.is_nan() || self.variance.is_nan() {
-            return f64::NAN;
+            return [f64::NAN; N];
         }
         let (m, s) = (self.mean, self.sigma());
         if s == 0.0 {
-            return curve_at(stops, m);
+            return curve_at(stops(), m);
         }
         let z = |x: f64| (x - m) / s;
         // The tails: the ends' values times their probabilities.
-        let mut sum = y0 * normal_cdf(z(x0)) + yn * normal_cdf(-z(xn));
-        for w in stops.windows(2) {
-            let ((xa, ya), (xb, yb)) = (w[0], w[1]);
-            if xb <= xa {
-                continue;
+        let (low, high) = (normal_cdf(z(x0)), normal_cdf(-z(xn)));
+        let mut sum: [f64; N] = core::array::from_fn(|c| y0[c] * low + yn[c] * high);
+        // Each segment: P(a < X < b) and E[X; a < X < b] = m·P − s·(φ(z_b) − φ(z_a)), the
+        // distribution at each stop taken once.
+        let at = |x: f64| {
+            let z = z(x);
+            (normal_cdf(z), normal_pdf(z))
+        };
+        let mut previous: Option<(f64, [f64; N], (f64, f64))> = None;
+        for (xb, yb) in stops() {
+            let b = at(xb);
+            if let Some((xa, ya, a)) = previous
+                && xb > xa
+            {
+                let p = b.0 - a.0;
+                let first = m * p - s * (b.1 - a.1);
+                for c in 0..N {
+                    let slope = (yb[c] - ya[c]) / (xb - xa);
+                    sum[c] += (ya[c] - slope * xa) * p + slope * first;
+                }
             }
-            let slope = (yb - ya) / (xb - xa);
-            let (za, zb) = (z(xa), z(xb));
-            // P(a < X < b) and E[X; a < X < b] = m·P − s·(φ(z_b) − φ(z_a)).
-            let p = normal_cdf(zb) - normal_cdf(za);
-            let first = m * p - s * (normal_pdf(zb) - normal_pdf(za));
-            sum += (ya - slope * xa) * p + slope * first;
+            previous = Some((xb, yb, b));
         }
         sum
     }
 }
 
-/// The piecewise-linear curve through `stops` at `x`, constant beyond the ends.
-fn curve_at(stops: &[(f64, f64)], x: f64) -> f64 {
-    let (Some(&(x0, y0)), Some(&(xn, yn))) = (stops.first(), stops.last()) else {
-        return f64::NAN;
-    };
-    if x <= x0 {
-        return y0;
-    }
-    if x >= xn {
-        return yn;
-    }
-    for w in stops.windows(2) {
-        let ((xa, ya), (xb, yb)) = (w[0], w[1]);
-        if x <= xb && xb > xa {
-            return ya + (yb - ya) * (x - xa) / (xb - xa);
+/// The piecewise-linear curves through `stops` at `x`, constant beyond the ends.
+fn curve_at<const N: usize>(stops: impl Iterator<Item = (f64, [f64; N])> + Clone, x: f64) -> [f64; N] {
+    let mut last: Option<(f64, [f64; N])> = None;
+    for (xb, yb) in stops {
+        match last {
+            // At or before the first stop: its value.
+            None if x <= xb => return yb,
+            Some(_) if x == xb => return yb,
+            Some((xa, ya)) if x <= xb && xb > xa => {
+                return core::array::from_fn(|c: usize| ya[c] + (yb[c] - ya[c]) * (x - xa) / (xb - xa));
+            }
+            _ => {}
         }
+        last = Some((xb, yb));
     }
-    yn
+    // Beyond the last stop (or none: NaN).
+    last.map_or([f64::NAN; N], |(_, y)| y)
 }
 
 /// `√(2/π)`: `E|Z|` for a standard normal `Z`.
@@ -503,8 +547,7 @@ impl FbmFilter {
         }
         let spread = Self::spread(fp);
         let (mut mean, mut variance) = (0.0, 0.0);
-        // The near octaves' summed linear parts, and their own variances.
-        let (mut linear, mut linear_own) = ([0.0; 2], 0.0);
+        let mut linear = Linear::default();
         for (o, stationary) in self.octaves(fp) {
             let a = o.amplitude;
             if o.size > self.far {
@@ -515,19 +558,9 @@ impl FbmFilter {
             let (m, v) = mixture(&o);
             mean += a * m;
             variance += a * a * v;
-            if o.size < 1.0 {
-                // The gradient of the octave's mean over its bounding box, in texture units.
-                let (_, g) = o.noise.box_mean_deriv::<f64, 2>(o.lo, o.hi, None);
-                let g = g.map(|g| g * a * o.frequency);
-                for e in 0..2 {
-                    linear[e] += g[e];
-                }
-                linear_own += form(g, &spread, g);
-            }
+            linear.add(&o, 1.0, &spread);
         }
-        // The near octaves' cross terms, those of their linear parts; a model, so its
-        // variance is kept from going below zero.
-        ValueStats { mean, variance: non_negative(variance + form(linear, &spread, linear) - linear_own) }
+        ValueStats { mean, variance: non_negative(variance + linear.cross_terms(&spread)) }
     }
 
     /// Filtered turbulence, `E[Σᵢ aᵢ |nᵢ|]` over the pixel footprint `fp` (`aᵢ` the octaves'
@@ -536,23 +569,67 @@ impl FbmFilter {
     /// towards the field's own stationary `E|n|` as the variance nears the stationary one
     /// (docs/MATH.md §10). Exact for point-sized footprints (`|mean|`) and for footprints of
     /// many cells (the stationary mean), where frequency clamping would fade the octave to 0.
-    /// NaN for a non-finite footprint.
+    /// NaN for a non-finite footprint. [`turbulence_stats`](Self::turbulence_stats) gives its
+    /// variance too.
     #[must_use]
     pub fn turbulence<T: Float>(&self, fp: &Footprint<T, 2>) -> f64 {
+        self.turbulence_with::<T, false>(fp).mean
+    }
+
+    /// The mean and variance of turbulence `Σᵢ aᵢ |nᵢ|` over the pixel footprint `fp`, for a
+    /// colour ramp or transfer curve applied to turbulence ([`ValueStats::ramp_colors`]): the
+    /// mean is [`turbulence`](Self::turbulence); the variance sums each octave's variance of
+    /// `|n|`, its exact mean of `n²` less the square of its modelled `E|n|` (the stationary
+    /// ones where the octave is far), and the octaves' cross terms are modelled as
+    /// [`values`](Self::values) models them, each octave's linear part scaled by the mean
+    /// slope of `|x|` for its normal value, `2Φ(mean/σ) − 1` (docs/MATH.md §10). A
+    /// point-sized footprint has none. NaN for a non-finite footprint.
+    ///
+    /// ```
+    /// # extern crate inoise_core as inoise;
+    /// use inoise::{FbmFilter, Fbm, Footprint, Perlin};
+    /// let filter = FbmFilter::new(Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?);
+    /// let pixel = Footprint::from_derivatives([10.0, 20.0], [0.3, 0.0], [0.1, 0.4]);
+    /// let t = filter.turbulence_stats(&pixel);
+    /// assert_eq!(t.mean, filter.turbulence(&pixel));
+    /// assert!(t.variance > 0.0);
+    /// let fire = [(0.0, [0.1, 0.0, 0.0]), (0.4, [1.0, 0.5, 0.0]), (0.8, [1.0, 1.0, 0.9])];
+    /// let rgb = t.ramp_colors(&fire);
+    /// assert!(rgb.iter().all(|c| (0.0..=1.0).contains(c)));
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    #[must_use]
+    pub fn turbulence_stats<T: Float>(&self, fp: &Footprint<T, 2>) -> ValueStats {
+        self.turbulence_with::<T, true>(fp)
+    }
+
+    /// [`turbulence_stats`](Self::turbulence_stats), its variance left 0 without `VARIANCE`.
+    fn turbulence_with<T: Float, const VARIANCE: bool>(&self, fp: &Footprint<T, 2>) -> ValueStats {
         if !fp.is_finite() {
-            return f64::NAN;
+            return ValueStats { mean: f64::NAN, variance: f64::NAN };
         }
-        let mut sum = 0.0;
+        let spread = Self::spread(fp);
+        let (mut mean, mut variance) = (0.0, 0.0);
+        let mut linear = Linear::default();
         for (o, stationary) in self.octaves(fp) {
             let a = o.amplitude.abs();
             if o.size > self.far {
-                sum += a * stationary.abs;
+                mean += a * stationary.abs;
+                variance += a * a * non_negative(stationary.variance - stationary.abs * stationary.abs);
                 continue;
             }
             let (m, v) = mixture(&o);
-            sum += a * turbulent_abs(ValueStats { mean: m, variance: v }, stationary);
+            let abs = turbulent_abs(ValueStats { mean: m, variance: v }, stationary);
+            mean += a * abs;
+            if VARIANCE {
+                variance += a * a * non_negative(v + m * m - abs * abs);
+                // The slope of `E|m + σZ|` in `m`: `|n|`'s linear part is `n`'s times it.
+                let sigma = libm::sqrt(non_negative(v));
+                let slope = if sigma > 0.0 { 1.0 - 2.0 * normal_cdf(-m / sigma) } else { m.signum() };
+                linear.add(&o, slope * a / o.amplitude, &spread);
+            }
         }
-        sum
+        ValueStats { mean, variance: non_negative(variance + linear.cross_terms(&spread)) }
     }
 
     /// The mean and covariance of the fBm's gradient over the pixel footprint `fp`, the
@@ -668,6 +745,34 @@ fn mixture(o: &OctaveView) -> (f64, f64) {
     }
     let mean = mean / total;
     (mean, second / total - mean * mean)
+}
+
+/// The near octaves' summed linear parts over a footprint, and the sum of their own
+/// covariances, for the cross terms between octaves (see [`FbmFilter`]).
+#[derive(Default)]
+struct Linear {
+    sum: [f64; 2],
+    own: f64,
+}
+
+impl Linear {
+    /// Adds octave `o`'s linear part times `scale`, if its footprint lies within a cell: the
+    /// gradient of its mean over its bounding box, in texture units, times its amplitude.
+    fn add(&mut self, o: &OctaveView, scale: f64, spread: &[[f64; 2]; 2]) {
+        if o.size < 1.0 {
+            let (_, g) = o.noise.box_mean_deriv::<f64, 2>(o.lo, o.hi, None);
+            let g = g.map(|g| g * scale * o.amplitude * o.frequency);
+            for (s, g) in self.sum.iter_mut().zip(g) {
+                *s += g;
+            }
+            self.own += form(g, spread, g);
+        }
+    }
+
+    /// The cross terms: the covariance of the summed linear part less the octaves' own.
+    fn cross_terms(&self, spread: &[[f64; 2]; 2]) -> f64 {
+        form(self.sum, spread, self.sum) - self.own
+    }
 }
 
 /// `gᵀ S h`.

@@ -602,3 +602,62 @@ fn filter_statistics_stay_variances_and_nan_propagates() {
     assert!(nan.abs().is_nan() && nan.sin(1.0).is_nan() && nan.ramp(&[(0.0, 0.0), (1.0, 1.0)]).is_nan());
     assert!(inoise::SlopeStats::<2>::FLAT.lambert(f64::NAN, [0.0, 0.0, 1.0]).is_nan());
 }
+
+#[test]
+fn filter_batches_are_the_calls_and_check_their_output_first() {
+    let f = inoise::Fbm::new(Perlin::improved(), 5, 2.0, 0.5).unwrap();
+    let filter = inoise::FbmFilter::new(f);
+    let mut r = uniform(47);
+    let mut fps: Vec<inoise::Footprint<f64, 2>> = (0..6)
+        .map(|_| {
+            inoise::Footprint::from_derivatives([50.0 * r(), 50.0 * r()], [0.2 * r(), 0.0], [0.05, 0.3 * r()])
+        })
+        .collect();
+    fps[3] = inoise::Footprint::from_corners([[f64::NAN, 0.0]; 4]);
+    let light = [-0.55, 0.45, 0.7];
+    let mut values = [inoise::ValueStats { mean: 7.0, variance: 7.0 }; 6];
+    let mut stats = values;
+    let mut slopes = [inoise::SlopeStats::<2>::FLAT; 6];
+    let (mut turb, mut shade) = ([7.0f64; 6], [7.0f64; 6]);
+    filter.values_batch(&fps, &mut values).unwrap();
+    filter.turbulence_stats_batch(&fps, &mut stats).unwrap();
+    filter.slopes_batch(&fps, &mut slopes).unwrap();
+    filter.turbulence_batch(&fps, &mut turb).unwrap();
+    filter.lambert_batch(&fps, 0.1, light, &mut shade).unwrap();
+    for (i, fp) in fps.iter().enumerate() {
+        if i == 3 {
+            assert!(
+                values[i].mean.is_nan()
+                    && stats[i].variance.is_nan()
+                    && turb[i].is_nan()
+                    && shade[i].is_nan()
+            );
+            assert!(slopes[i].mean[0].is_nan());
+        } else {
+            assert_eq!(
+                (values[i], stats[i], slopes[i]),
+                (filter.values(fp), filter.turbulence_stats(fp), filter.slopes(fp))
+            );
+            assert_eq!(turb[i].to_bits(), filter.turbulence(fp).to_bits(), "{i}");
+            assert_eq!(shade[i].to_bits(), filter.lambert(fp, 0.1, light).to_bits(), "{i}");
+        }
+    }
+    // f32 footprints: the f64 results rounded once.
+    let narrow: Vec<inoise::Footprint<f32, 2>> = fps
+        .iter()
+        .map(|fp| inoise::Footprint::from_corners(fp.corners().map(|c| c.map(|v| v as f32))))
+        .collect();
+    let mut t32 = [0.0f32; 6];
+    filter.turbulence_batch(&narrow, &mut t32).unwrap();
+    for (t, fp) in t32.iter().zip(&narrow) {
+        let want = filter.turbulence(fp) as f32;
+        assert!(t.to_bits() == want.to_bits() || (t.is_nan() && want.is_nan()));
+    }
+    // A short output is refused before anything is written.
+    let mut short = [7.0f64; 5];
+    assert_eq!(
+        filter.lambert_batch(&fps, 0.1, light, &mut short),
+        Err(inoise::LengthError { argument: "out", expected: 6, found: 5 })
+    );
+    assert!(short.iter().all(|&v| v == 7.0));
+}

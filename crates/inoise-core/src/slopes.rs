@@ -8,6 +8,7 @@ use core::fmt;
 use crate::fbm::Fbm;
 use crate::float::{Float, widen};
 use crate::footprint::{Footprint, Probe, bounds};
+use crate::length::LengthError;
 use crate::moments::{NODES, WEIGHTS};
 use crate::perlin::Perlin;
 
@@ -731,6 +732,104 @@ impl FbmFilter {
     pub fn lambert<T: Float>(&self, fp: &Footprint<T, 2>, amplitude: f64, light: [f64; 3]) -> f64 {
         self.slopes(fp).lambert(amplitude, light)
     }
+}
+
+/// The batch forms: one result per footprint, `f32` or `f64` footprints (the results in
+/// the footprints' type where they are one number). Each checks `out` before it writes
+/// anything; a non-finite footprint gives NaN in its own result only.
+///
+/// ```
+/// # extern crate inoise_core as inoise;
+/// use inoise::{FbmFilter, Fbm, Footprint, Perlin, LengthError};
+/// let filter = FbmFilter::new(Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?);
+/// let pixels: Vec<Footprint<f32, 2>> = (0..4)
+///     .map(|i| Footprint::from_derivatives([i as f32, 2.0], [0.05, 0.0], [0.0, 0.05]))
+///     .collect();
+/// let mut shade = [0.0f32; 4];
+/// filter.lambert_batch(&pixels, 0.12, [-0.55, 0.45, 0.7], &mut shade)?;
+/// assert_eq!(shade[2], filter.lambert(&pixels[2], 0.12, [-0.55, 0.45, 0.7]) as f32);
+/// let mut short = [0.0f32; 3];
+/// assert_eq!(
+///     filter.turbulence_batch(&pixels, &mut short),
+///     Err(LengthError { argument: "out", expected: 4, found: 3 })
+/// );
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+impl FbmFilter {
+    /// [`values`](Self::values) of each footprint.
+    ///
+    /// # Errors
+    /// [`LengthError`] unless `out` has one element per footprint.
+    pub fn values_batch<T: Float>(
+        &self,
+        fps: &[Footprint<T, 2>],
+        out: &mut [ValueStats],
+    ) -> Result<(), LengthError> {
+        each(fps, out, |fp| self.values(fp))
+    }
+
+    /// [`turbulence`](Self::turbulence) of each footprint, rounded to `T`.
+    ///
+    /// # Errors
+    /// [`LengthError`] unless `out` has one element per footprint.
+    pub fn turbulence_batch<T: Float>(
+        &self,
+        fps: &[Footprint<T, 2>],
+        out: &mut [T],
+    ) -> Result<(), LengthError> {
+        each(fps, out, |fp| T::from_f64(self.turbulence(fp)))
+    }
+
+    /// [`turbulence_stats`](Self::turbulence_stats) of each footprint.
+    ///
+    /// # Errors
+    /// [`LengthError`] unless `out` has one element per footprint.
+    pub fn turbulence_stats_batch<T: Float>(
+        &self,
+        fps: &[Footprint<T, 2>],
+        out: &mut [ValueStats],
+    ) -> Result<(), LengthError> {
+        each(fps, out, |fp| self.turbulence_stats(fp))
+    }
+
+    /// [`slopes`](Self::slopes) of each footprint.
+    ///
+    /// # Errors
+    /// [`LengthError`] unless `out` has one element per footprint.
+    pub fn slopes_batch<T: Float>(
+        &self,
+        fps: &[Footprint<T, 2>],
+        out: &mut [SlopeStats<2>],
+    ) -> Result<(), LengthError> {
+        each(fps, out, |fp| self.slopes(fp))
+    }
+
+    /// [`lambert`](Self::lambert) of each footprint, rounded to `T`.
+    ///
+    /// # Errors
+    /// [`LengthError`] unless `out` has one element per footprint.
+    pub fn lambert_batch<T: Float>(
+        &self,
+        fps: &[Footprint<T, 2>],
+        amplitude: f64,
+        light: [f64; 3],
+        out: &mut [T],
+    ) -> Result<(), LengthError> {
+        each(fps, out, |fp| T::from_f64(self.lambert(fp, amplitude, light)))
+    }
+}
+
+/// `f` of each footprint into `out`, once its length is checked.
+fn each<T: Float, O>(
+    fps: &[Footprint<T, 2>],
+    out: &mut [O],
+    f: impl Fn(&Footprint<T, 2>) -> O,
+) -> Result<(), LengthError> {
+    LengthError::check("out", fps.len(), out.len())?;
+    for (o, fp) in out.iter_mut().zip(fps) {
+        *o = f(fp);
+    }
+    Ok(())
 }
 
 /// The mean and variance of an octave over its footprint: each probe's exact mean and mean

@@ -208,7 +208,7 @@ pub const SLOPE_4D: f64 = 1.0 + 2.0 * 1.875 * BOUND_4D;
 
 /// A seeded uniform generator on `[0, 1)` for the unit tests (an LCG's high bits), so their
 /// inputs are the same every run.
-#[cfg(all(test, any(feature = "tables", feature = "alloc")))]
+#[cfg(test)]
 pub(crate) fn uniform_for_tests(mut seed: u64) -> impl FnMut() -> f64 {
     move || {
         seed = seed.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407);

@@ -940,6 +940,34 @@ mod tests {
     }
 
     #[test]
+    fn the_bounded_2d_windowed_sum_has_the_tables_bits() {
+        // Plain and periodic axes, mean and derivative weights, boxes of 1 to 1000 cells, so
+        // runs wrap, edges repeat residues and window ends coincide.
+        let mut next = crate::uniform_for_tests(7);
+        for n in [
+            Perlin::improved(),
+            Perlin::seeded(3),
+            Perlin::improved().with_period([5, 7]).unwrap_or_default(),
+        ] {
+            let periods = Period::of::<2>(n.period);
+            for i in 0..400 {
+                let lo = [next() * 2000.0 - 1000.0, next() * 2000.0 - 1000.0];
+                let w = [next() * 10f64.powf(3.0 * next()), next() * 10f64.powf(3.0 * next())];
+                let axes: [AxisWeights; 2] = core::array::from_fn(|e| {
+                    if i % 2 == 0 {
+                        AxisWeights::mean_in(n.fade, periods[e], lo[e], lo[e] + w[e])
+                    } else {
+                        AxisWeights::slope_in(n.fade, periods[e], lo[e], lo[e] + w[e])
+                    }
+                });
+                let bounded = sum::windowed_sum(&n.perm, &axes, crate::grad::grad2);
+                let tables = sum::windowed_tables(&n.perm, &axes, crate::grad::grad2);
+                assert_eq!(bounded.to_bits(), tables.to_bits(), "{lo:?} + {w:?}: {bounded} vs {tables}");
+            }
+        }
+    }
+
+    #[test]
     fn direct_and_windowed_sums_agree() {
         // Boxes of a few to a few hundred cells, so both strategies run on the same input.
         let n = Perlin::improved();

@@ -90,6 +90,18 @@ pub(crate) fn windowed_sum<const D: usize>(
     axes: &[AxisWeights; D],
     grad: impl Grad<D>,
 ) -> f64 {
+    if let [x, y] = axes.as_slice() {
+        return windowed_sum2(perm, x, y, grad);
+    }
+    windowed_tables(perm, axes, grad)
+}
+
+/// [`windowed_sum`] keeping every level's rows and prefix sums in tables (40 KB of stack).
+pub(crate) fn windowed_tables<const D: usize>(
+    perm: &[u8; 256],
+    axes: &[AxisWeights; D],
+    grad: impl Grad<D>,
+) -> f64 {
     // Level D is the gradients themselves (read through `grad`, not tabulated). Each level
     // below is computed in hash order, `a = P[0], P[1], …`, so the prefix sums the next level's
     // windows need accumulate in the same pass; tables alternate between two pairs of
@@ -119,17 +131,18 @@ pub(crate) fn windowed_sum<const D: usize>(
                 }
                 if $e == 0 {
                     return if top {
-                        level_row::<0>(perm, &edges, &runs, 0, leaf, prefix)[MIXED]
+                        level_row::<0>(perm, &edges, &runs, 0, leaf, |i| prefix[usize::from(i)])[MIXED]
                     } else {
-                        level_row::<0>(perm, &edges, &runs, 0, |h| below[usize::from(h)], prefix)[MIXED]
+                        level_row::<0>(perm, &edges, &runs, 0, |h| below[usize::from(h)], |i| prefix[usize::from(i)])
+                            [MIXED]
                     };
                 }
                 let mut acc = [0.0; ROW];
                 for (&a, p) in perm.iter().zip(next_prefix.iter_mut()) {
                     let row = if top {
-                        level_row::<$e>(perm, &edges, &runs, a, leaf, prefix)
+                        level_row::<$e>(perm, &edges, &runs, a, leaf, |i| prefix[usize::from(i)])
                     } else {
-                        level_row::<$e>(perm, &edges, &runs, a, |h| below[usize::from(h)], prefix)
+                        level_row::<$e>(perm, &edges, &runs, a, |h| below[usize::from(h)], |i| prefix[usize::from(i)])
                     };
                     level[usize::from(a)] = row;
                     // The next level (`$e − 1`) reads components `k < $e − 1` and the mixed one.
@@ -151,6 +164,78 @@ pub(crate) fn windowed_sum<const D: usize>(
         core::mem::swap(&mut prefix, &mut next_prefix);
     }
     0.0
+}
+
+/// [`windowed_tables`] in 2D in 1 KB of stack, to the same bits: the leaves' prefix sums, of
+/// the one component the top level reads, in `f32`, which holds them exactly (each gradient
+/// component is a multiple of ½ of magnitude at most 1, so every partial sum of at most 256 is
+/// a multiple of ½ below 2⁹); the last level needs only one row, so of the top level's rows it
+/// needs the four its edges name, computed again, and its prefix sums at the at most six
+/// window ends its runs name, recorded in the one pass over the rows in hash order.
+fn windowed_sum2<const D: usize>(
+    perm: &[u8; 256],
+    x: &AxisWeights,
+    y: &AxisWeights,
+    grad: impl Grad<D>,
+) -> f64 {
+    let leaf = |h: u8| {
+        let mut row = [0.0; ROW];
+        for (r, g) in row.iter_mut().zip(grad(h)) {
+            *r = g;
+        }
+        row
+    };
+    let edges_of = |axis: &AxisWeights| {
+        let mut edges = [Weight { residue: 0, w: 0.0, psi: 0.0 }; 4];
+        for (slot, en) in edges.iter_mut().zip(axis.edges()) {
+            *slot = *en;
+        }
+        edges
+    };
+    let (edges_y, runs_y) = (edges_of(y), y.runs());
+    let mut leaves = [0.0f32; 256];
+    let mut acc = 0.0;
+    for (p, &h) in leaves.iter_mut().zip(perm) {
+        // Exact: see above.
+        #[allow(clippy::cast_possible_truncation)]
+        {
+            *p = acc as f32;
+        }
+        acc += leaf(h)[0];
+    }
+    // The leaves' mixed component is zero: their prefix rows hold component 0 alone.
+    let leaf_prefix = |i: u8| {
+        let mut row = [0.0; ROW];
+        row[0] = f64::from(leaves[usize::from(i)]);
+        row
+    };
+    let top = |a: u8| level_row::<1>(perm, &edges_y, &runs_y, a, leaf, leaf_prefix);
+    // The window ends the last level reads, and the prefix sums there.
+    let (edges_x, runs_x) = (edges_of(x), x.runs());
+    let mut ends = [None::<u8>; 6];
+    for (pair, run) in ends.chunks_mut(2).zip(runs_x.iter().filter(|r| r.len > 0)) {
+        for (slot, end) in pair.iter_mut().zip([run.start, run.start.wrapping_add(run.len)]) {
+            *slot = Some(end);
+        }
+    }
+    let mut at_ends = [0.0; 6];
+    let mut acc = 0.0;
+    for (j, &a) in perm.iter().enumerate() {
+        for (end, value) in ends.iter().zip(at_ends.iter_mut()) {
+            if *end == u8::try_from(j).ok() {
+                *value = acc;
+            }
+        }
+        acc += top(a)[MIXED];
+    }
+    let prefix = |i: u8| {
+        let mut row = [0.0; ROW];
+        if let Some(k) = ends.iter().position(|e| *e == Some(i)) {
+            row[MIXED] = at_ends[k];
+        }
+        row
+    };
+    level_row::<0>(perm, &edges_x, &runs_x, 0, top, prefix)[MIXED]
 }
 
 /// `prefix[i] = Σ_{j<i} row(P[j])` for `i < 256` (the full sum is zero), in the components
@@ -178,7 +263,7 @@ fn level_row<const E: usize>(
     runs: &[Run; 3],
     a: u8,
     below: impl Fn(u8) -> Row,
-    prefix: &Table,
+    prefix: impl Fn(u8) -> Row,
 ) -> Row {
     let mut row = [0.0; ROW];
     for en in edges {
@@ -190,7 +275,7 @@ fn level_row<const E: usize>(
     }
     for run in runs.iter().filter(|r| r.len > 0) {
         let start = a.wrapping_add(run.start);
-        let (p0, p1) = (&prefix[usize::from(start)], &prefix[usize::from(start.wrapping_add(run.len))]);
+        let (p0, p1) = (prefix(start), prefix(start.wrapping_add(run.len)));
         for k in 0..E {
             row[k] += run.weight * (p1[k] - p0[k]);
         }

@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# Fails when a function of inoise-core takes more stack than its bound on a Cortex-M4F
+# (thumbv7em-none-eabihf, opt-level s, LTO): the frames the compiler reports
+# (`-Z emit-stack-sizes`, through RUSTC_BOOTSTRAP on a stable toolchain) for everything the
+# entry points of src/lib.rs link. One frame each, not the sum along a call chain.
+set -euo pipefail
+cd "$(dirname "$0")"
+# Every frame at most this many bytes, but for those listed below with their own bound.
+bound=4096
+# Known larger frames, by demangled-name pattern: 3D and 4D boxes of many cells on a field
+# without tables keep a table of 256 rows per lattice level (issue: embedded, bounded stack).
+exceptions=(
+  "sum::contract::<3,:52224"
+  "sum::contract::<4,:52224"
+  "sum::windowed_tables:52224"
+)
+RUSTC_BOOTSTRAP=1 RUSTFLAGS="-Z emit-stack-sizes" \
+  cargo build --quiet --release --target thumbv7em-none-eabihf
+lib=target/thumbv7em-none-eabihf/release/libinoise_stack_check.a
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+(cd "$dir" && ar x "$OLDPWD/$lib")
+llvm-readobj --stack-sizes "$dir"/inoise_stack_check*.o 2>/dev/null |
+  python3 -c '
+import re, subprocess, sys
+bound, exceptions = int(sys.argv[1]), [e.rsplit(":", 1) for e in sys.argv[2:]]
+text = sys.stdin.read()
+entries = re.findall(r"Functions: \[(.*?)\]\s*Size: (0x[0-9A-Fa-f]+)", text)
+if not entries:
+    sys.exit("no stack sizes found")
+names = subprocess.run(["c++filt"], input="\n".join(f for f, _ in entries), capture_output=True, text=True).stdout.split("\n")
+failed, rows = False, []
+for name, (_, size) in zip(names, entries):
+    if "inoise_core" not in name:
+        continue
+    size = int(size, 16)
+    name = re.sub(r"\[[0-9a-f]{16}\]", "", name).replace(": usize", "")
+    limit = next((int(b) for p, b in exceptions if p in name.replace(" ", "")), bound)
+    rows.append((size, limit, name))
+    failed |= size > limit
+for size, limit, name in sorted(rows, reverse=True)[:12]:
+    flag = "  OVER" if size > limit else ""
+    print(f"{size:>7} B (bound {limit:>5})  {name}{flag}")
+sys.exit(1 if failed else 0)
+' "$bound" "${exceptions[@]}"

@@ -758,6 +758,17 @@ impl FbmFilter {
 impl FbmFilter {
     /// [`values`](Self::values) of each footprint.
     ///
+    /// ```
+    /// # extern crate inoise_core as inoise;
+    /// use inoise::{FbmFilter, Fbm, Footprint, Perlin};
+    /// let filter = FbmFilter::new(Fbm::new(Perlin::improved(), 4, 2.0, 0.5)?);
+    /// let pixels = [Footprint::from_derivatives([1.0, 2.0], [0.1, 0.0], [0.0, 0.1]); 2];
+    /// let mut out = [inoise::ValueStats { mean: 0.0, variance: 0.0 }; 2];
+    /// filter.values_batch(&pixels, &mut out)?;
+    /// assert_eq!(out[1], filter.values(&pixels[1]));
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    ///
     /// # Errors
     /// [`LengthError`] unless `out` has one element per footprint.
     pub fn values_batch<T: Float>(
@@ -782,6 +793,17 @@ impl FbmFilter {
 
     /// [`turbulence_stats`](Self::turbulence_stats) of each footprint.
     ///
+    /// ```
+    /// # extern crate inoise_core as inoise;
+    /// use inoise::{FbmFilter, Fbm, Footprint, Perlin};
+    /// let filter = FbmFilter::new(Fbm::new(Perlin::improved(), 4, 2.0, 0.5)?);
+    /// let pixels = [Footprint::from_derivatives([1.0, 2.0], [0.1, 0.0], [0.0, 0.1]); 2];
+    /// let mut out = [inoise::ValueStats { mean: 0.0, variance: 0.0 }; 2];
+    /// filter.turbulence_stats_batch(&pixels, &mut out)?;
+    /// assert_eq!(out[1], filter.turbulence_stats(&pixels[1]));
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    ///
     /// # Errors
     /// [`LengthError`] unless `out` has one element per footprint.
     pub fn turbulence_stats_batch<T: Float>(
@@ -793,6 +815,17 @@ impl FbmFilter {
     }
 
     /// [`slopes`](Self::slopes) of each footprint.
+    ///
+    /// ```
+    /// # extern crate inoise_core as inoise;
+    /// use inoise::{FbmFilter, Fbm, Footprint, Perlin};
+    /// let filter = FbmFilter::new(Fbm::new(Perlin::improved(), 4, 2.0, 0.5)?);
+    /// let pixels = [Footprint::from_derivatives([1.0, 2.0], [0.1, 0.0], [0.0, 0.1]); 2];
+    /// let mut out = [inoise::SlopeStats::<2>::FLAT; 2];
+    /// filter.slopes_batch(&pixels, &mut out)?;
+    /// assert_eq!(out[1], filter.slopes(&pixels[1]));
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
     ///
     /// # Errors
     /// [`LengthError`] unless `out` has one element per footprint.

@@ -653,6 +653,14 @@ fn filter_batches_are_the_calls_and_check_their_output_first() {
         let want = filter.turbulence(fp) as f32;
         assert!(t.to_bits() == want.to_bits() || (t.is_nan() && want.is_nan()));
     }
+    // A gain of 0 leaves silent octaves, which add nothing (not NaN) to turbulence's variance.
+    let flat = inoise::FbmFilter::new(inoise::Fbm::new(Perlin::improved(), 4, 2.0, 0.0).unwrap());
+    let (t, one) = (
+        flat.turbulence_stats(&fps[0]),
+        inoise::FbmFilter::new(inoise::Fbm::new(Perlin::improved(), 1, 2.0, 0.5).unwrap())
+            .turbulence_stats(&fps[0]),
+    );
+    assert!(t.variance.is_finite() && (t.variance - one.variance).abs() < 1e-15, "{t:?} vs {one:?}");
     // A short output is refused before anything is written.
     let mut short = [7.0f64; 5];
     assert_eq!(

@@ -167,7 +167,7 @@ impl ValueStats {
     /// ```
     #[must_use]
     pub fn ramp(&self, stops: &[(f64, f64)]) -> f64 {
-        let [v] = self.ramp_with(stops.len(), |i| stops.get(i).map(|&(x, y)| (x, [y])));
+        let [v] = self.ramp_with(stops.iter().map(|&(x, y)| (x, [y])));
         v
     }
 
@@ -191,19 +191,14 @@ impl ValueStats {
     /// ```
     #[must_use]
     pub fn ramp_colors<const N: usize>(&self, stops: &[(f64, [f64; N])]) -> [f64; N] {
-        self.ramp_with(stops.len(), |i| stops.get(i).copied())
+        self.ramp_with(stops.iter().copied())
     }
 
-    /// The filtered curves through the `count` stops `stop(i)`.
-    fn ramp_with<const N: usize>(
-        &self,
-        count: usize,
-        stop: impl Fn(usize) -> Option<(f64, [f64; N])>,
-    ) -> [f64; N] {
-        let stops = || (0..count).filter_map(&stop);
-        let ordered = stops().zip(stops().skip(1)).all(|(a, b)| a.0 <= b.0);
-        let finite = stops().all(|(x, y)| x.is_finite() && y.iter().all(|y| y.is_finite()));
-        let (Some((x0, y0)), Some((xn, yn))) = (stop(0), count.checked_sub(1).and_then(&stop)) else {
+    /// The filtered curves through `stops`.
+    fn ramp_with<const N: usize>(&self, stops: impl Iterator<Item = (f64, [f64; N])> + Clone) -> [f64; N] {
+        let ordered = stops.clone().zip(stops.clone().skip(1)).all(|(a, b)| a.0 <= b.0);
+        let finite = stops.clone().all(|(x, y)| x.is_finite() && y.iter().all(|y| y.is_finite()));
+        let (Some((x0, y0)), Some((xn, yn))) = (stops.clone().next(), stops.clone().last()) else {
             return [f64::NAN; N];
         };
         if !(ordered && finite) || self.mean.is_nan() || self.variance.is_nan() {
@@ -211,7 +206,7 @@ impl ValueStats {
         }
         let (m, s) = (self.mean, self.sigma());
         if s == 0.0 {
-            return curve_at(stops(), m);
+            return curve_at(stops, m);
         }
         let z = |x: f64| (x - m) / s;
         // The tails: the ends' values times their probabilities.
@@ -224,7 +219,7 @@ impl ValueStats {
             (normal_cdf(z), normal_pdf(z))
         };
         let mut previous: Option<(f64, [f64; N], (f64, f64))> = None;
-        for (xb, yb) in stops() {
+        for (xb, yb) in stops {
             let b = at(xb);
             if let Some((xa, ya, a)) = previous
                 && xb > xa
@@ -243,7 +238,7 @@ impl ValueStats {
 }
 
 /// The piecewise-linear curves through `stops` at `x`, constant beyond the ends.
-fn curve_at<const N: usize>(stops: impl Iterator<Item = (f64, [f64; N])> + Clone, x: f64) -> [f64; N] {
+fn curve_at<const N: usize>(stops: impl Iterator<Item = (f64, [f64; N])>, x: f64) -> [f64; N] {
     let mut last: Option<(f64, [f64; N])> = None;
     for (xb, yb) in stops {
         match last {
@@ -559,7 +554,7 @@ impl FbmFilter {
             let (m, v) = mixture(&o);
             mean += a * m;
             variance += a * a * v;
-            linear.add(&o, 1.0, &spread);
+            linear.add(&o, a, &spread);
         }
         ValueStats { mean, variance: non_negative(variance + linear.cross_terms(&spread)) }
     }
@@ -620,14 +615,15 @@ impl FbmFilter {
                 continue;
             }
             let (m, v) = mixture(&o);
-            let abs = turbulent_abs(ValueStats { mean: m, variance: v }, stationary);
+            let stats = ValueStats { mean: m, variance: v };
+            let abs = turbulent_abs(stats, stationary);
             mean += a * abs;
             if VARIANCE {
                 variance += a * a * non_negative(v + m * m - abs * abs);
                 // The slope of `E|m + σZ|` in `m`: `|n|`'s linear part is `n`'s times it.
-                let sigma = libm::sqrt(non_negative(v));
+                let sigma = stats.sigma();
                 let slope = if sigma > 0.0 { 1.0 - 2.0 * normal_cdf(-m / sigma) } else { m.signum() };
-                linear.add(&o, slope * a / o.amplitude, &spread);
+                linear.add(&o, slope * a, &spread);
             }
         }
         ValueStats { mean, variance: non_negative(variance + linear.cross_terms(&spread)) }
@@ -888,12 +884,13 @@ struct Linear {
 }
 
 impl Linear {
-    /// Adds octave `o`'s linear part times `scale`, if its footprint lies within a cell: the
-    /// gradient of its mean over its bounding box, in texture units, times its amplitude.
-    fn add(&mut self, o: &OctaveView, scale: f64, spread: &[[f64; 2]; 2]) {
+    /// Adds octave `o`'s linear part times `weight` (its amplitude, or what multiplies the
+    /// octave in the sum), if its footprint lies within a cell: the gradient of its mean over
+    /// its bounding box, in texture units.
+    fn add(&mut self, o: &OctaveView, weight: f64, spread: &[[f64; 2]; 2]) {
         if o.size < 1.0 {
             let (_, g) = o.noise.box_mean_deriv::<f64, 2>(o.lo, o.hi, None);
-            let g = g.map(|g| g * scale * o.amplitude * o.frequency);
+            let g = g.map(|g| g * weight * o.frequency);
             for (s, g) in self.sum.iter_mut().zip(g) {
                 *s += g;
             }

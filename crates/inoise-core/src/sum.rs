@@ -106,24 +106,14 @@ pub(crate) fn windowed_tables<const D: usize>(
     // below is computed in hash order, `a = P[0], P[1], …`, so the prefix sums the next level's
     // windows need accumulate in the same pass; tables alternate between two pairs of
     // buffers, swapped by reference.
-    let leaf = |h: u8| {
-        let mut row = [0.0; ROW];
-        for (r, g) in row.iter_mut().zip(grad(h)) {
-            *r = g;
-        }
-        row
-    };
+    let leaf = |h: u8| leaf_row(grad(h));
     let (mut buf_a, mut buf_b): (Table, Table) = ([[0.0; ROW]; 256], [[0.0; ROW]; 256]);
     let (mut pre_a, mut pre_b): (Table, Table) = ([[0.0; ROW]; 256], [[0.0; ROW]; 256]);
     let (mut below, mut level) = (&mut buf_a, &mut buf_b);
     let (mut prefix, mut next_prefix) = (&mut pre_a, &mut pre_b);
     for (e, axis) in axes.iter().enumerate().rev() {
         let top = e + 1 == D;
-        let mut edges = [Weight { residue: 0, w: 0.0, psi: 0.0 }; 4];
-        for (slot, en) in edges.iter_mut().zip(axis.edges()) {
-            *slot = *en;
-        }
-        let runs = axis.runs();
+        let (edges, runs) = (padded_edges(axis), axis.runs());
         macro_rules! step {
             ($e:literal) => {{
                 if top {
@@ -178,21 +168,8 @@ fn windowed_sum2<const D: usize>(
     y: &AxisWeights,
     grad: impl Grad<D>,
 ) -> f64 {
-    let leaf = |h: u8| {
-        let mut row = [0.0; ROW];
-        for (r, g) in row.iter_mut().zip(grad(h)) {
-            *r = g;
-        }
-        row
-    };
-    let edges_of = |axis: &AxisWeights| {
-        let mut edges = [Weight { residue: 0, w: 0.0, psi: 0.0 }; 4];
-        for (slot, en) in edges.iter_mut().zip(axis.edges()) {
-            *slot = *en;
-        }
-        edges
-    };
-    let (edges_y, runs_y) = (edges_of(y), y.runs());
+    let leaf = |h: u8| leaf_row(grad(h));
+    let (edges_y, runs_y) = (padded_edges(y), y.runs());
     let mut leaves = [0.0f32; 256];
     let mut acc = 0.0;
     for (p, &h) in leaves.iter_mut().zip(perm) {
@@ -211,7 +188,7 @@ fn windowed_sum2<const D: usize>(
     };
     let top = |a: u8| level_row::<1>(perm, &edges_y, &runs_y, a, leaf, leaf_prefix);
     // The window ends the last level reads, and the prefix sums there.
-    let (edges_x, runs_x) = (edges_of(x), x.runs());
+    let (edges_x, runs_x) = (padded_edges(x), x.runs());
     let mut ends = [None::<u8>; 6];
     for (pair, run) in ends.chunks_mut(2).zip(runs_x.iter().filter(|r| r.len > 0)) {
         for (slot, end) in pair.iter_mut().zip([run.start, run.start.wrapping_add(run.len)]) {
@@ -236,6 +213,26 @@ fn windowed_sum2<const D: usize>(
         row
     };
     level_row::<0>(perm, &edges_x, &runs_x, 0, top, prefix)[MIXED]
+}
+
+/// The table row of a gradient: its components, the mixed sum zero.
+#[inline(always)]
+fn leaf_row<const D: usize>(g: [f64; D]) -> Row {
+    let mut row = [0.0; ROW];
+    for (r, g) in row.iter_mut().zip(g) {
+        *r = g;
+    }
+    row
+}
+
+/// An axis's boundary points, padded with zero weights to four (see [`level_row`]).
+#[inline(always)]
+fn padded_edges(axis: &AxisWeights) -> [Weight; 4] {
+    let mut edges = [Weight { residue: 0, w: 0.0, psi: 0.0 }; 4];
+    for (slot, en) in edges.iter_mut().zip(axis.edges()) {
+        *slot = *en;
+    }
+    edges
 }
 
 /// `prefix[i] = Σ_{j<i} row(P[j])` for `i < 256` (the full sum is zero), in the components

@@ -10,8 +10,8 @@ bound=4096
 # Known larger frames, by demangled-name pattern: 3D and 4D boxes of many cells on a field
 # without tables keep a table of 256 rows per lattice level (issue: embedded, bounded stack).
 exceptions=(
-  "sum::contract::<3,:52224"
-  "sum::contract::<4,:52224"
+  "sum::windowed_sum::<3,:52224"
+  "sum::windowed_sum::<4,:52224"
   "sum::windowed_tables:52224"
 )
 RUSTC_BOOTSTRAP=1 RUSTFLAGS="-Z emit-stack-sizes" \

@@ -36,7 +36,9 @@ fn from_axis(axis: &AxisWeights) -> Option<AxisBlock<Scalar, N>> {
     fits.then_some(out)
 }
 
-/// The box mean from its axes (`D` = 2 to 4) if every axis fits in [`N`] points.
+/// The box mean from its axes (`D` = 2 to 4) if every axis fits in [`N`] points. Out of
+/// line, so that its blocks are not in the frame of the general sums its caller falls back to.
+#[inline(never)]
 pub(crate) fn contract_few<const D: usize>(
     perm: &[u8; 256],
     fade: Fade,

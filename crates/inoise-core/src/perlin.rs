@@ -309,11 +309,31 @@ impl Perlin {
         accel: Option<&Accel<'_>>,
     ) -> (f64, [f64; G]) {
         if lo == hi {
-            return self.point_any::<D, G>(lo);
+            return self.box_at_point::<D, G>(lo);
         }
-        if self.is_periodic_in::<D>() {
-            return self.large_box_mean::<D, G>(lo, hi, self.accel_or_reference(accel));
+        if !self.is_periodic_in::<D>()
+            && let Some(r) = self.small_box_mean::<D, G>(lo, hi)
+        {
+            return r;
         }
+        self.large_box_mean::<D, G>(lo, hi, self.accel_or_reference(accel))
+    }
+
+    /// A box of zero width: the point's value. Out of line on targets without an operating
+    /// system, as [`Self::small_box_mean`] is.
+    #[cfg_attr(target_os = "none", inline(never))]
+    #[cfg_attr(not(target_os = "none"), inline(always))]
+    fn box_at_point<const D: usize, const G: usize>(&self, p: [f64; D]) -> (f64, [f64; G]) {
+        self.point_any::<D, G>(p)
+    }
+
+    /// The small-box kernel's mean, if it takes the box (at most one lattice line crossed per
+    /// axis). Out of line on targets without an operating system, so that the kernel's frame
+    /// is not on the stack under [`Self::large_box_mean`] (the stack bound of docs/EMBEDDED.md);
+    /// inline elsewhere, where the call would cost more than the frame.
+    #[cfg_attr(target_os = "none", inline(never))]
+    #[cfg_attr(not(target_os = "none"), inline(always))]
+    fn small_box_mean<const D: usize, const G: usize>(&self, lo: [f64; D], hi: [f64; D]) -> Option<(f64, [f64; G])> {
         let tables = Tables::new(Scalar, &self.perm, self.fade);
         let (l, h) = (lanes(lo), lanes(hi));
         let r = match self.fade {
@@ -322,10 +342,7 @@ impl Perlin {
             }
             Fade::Cubic => kernel::box_mean_with::<Scalar, Cubic, D, G>(Scalar, Cubic, &tables, &l, &h, 1),
         };
-        if r.computed == 0 {
-            return self.large_box_mean::<D, G>(lo, hi, self.accel_or_reference(accel));
-        }
-        (r.value[0], r.grad.map(|g| g[0]))
+        (r.computed != 0).then(|| (r.value[0], r.grad.map(|g| g[0])))
     }
 
     #[inline(always)]

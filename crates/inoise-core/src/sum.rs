@@ -85,6 +85,9 @@ fn walk<const D: usize>(
 /// over a whole period, `grad.rs`), so a window may wrap: it is `prefix[end] − prefix[start]`
 /// with `end = start + len mod 256`. Each level costs 256 rows of (edges + 1 window) whatever
 /// the box, so the cost of any box is bounded by a constant.
+///
+/// Out of line, so that its tables are not in the frame of [`contract`] on the direct path.
+#[inline(never)]
 pub(crate) fn windowed_sum<const D: usize>(
     perm: &[u8; 256],
     axes: &[AxisWeights; D],

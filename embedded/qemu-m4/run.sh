@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# Runs src/main.rs on a Cortex-M4F under QEMU (mps2-an386, semihosting) and on the host, and
+# fails unless every call gives the same bits on both, the run finished, and every call's
+# stack high-water mark is within its bound. Prints each call's stack and instructions.
+# Needs the thumbv7em-none-eabihf target and qemu-system-arm (.ci/run installs both).
+set -euo pipefail
+cd "$(dirname "$0")"
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+cargo build -q --release --target thumbv7em-none-eabihf
+cargo build -q --release
+timeout 900 cargo run -q --release --target thumbv7em-none-eabihf >"$out/m4.txt"
+cargo run -q --release >"$out/host.txt"
+python3 - "$out/m4.txt" "$out/host.txt" <<'PY'
+import sys
+# Stack bound per case family (the name before the slash): 4 KiB unless listed. Boxes of many
+# cells in 3D and 4D on a field without the tables keep a table of 256 rows per lattice
+# level; footprints and their filters hold up to 64 probes, the texel grids a row block
+# (docs/EMBEDDED.md).
+BOUND = 4096
+OWN = {
+    "inoise3/large": 57344, "inoise3/large-f32": 57344, "inoise3/periodic": 57344,
+    "inoise4/large": 57344, "inoise3_deriv/large": 57344, "ifbm3/small": 57344,
+    "inoise2_footprint": 12288, "ifbm2_footprint": 12288, "turbulence": 12288,
+    "turbulence_stats": 12288, "lambert": 12288,
+    "inoise2_grid": 28672, "ifbm2_grid": 28672,
+}
+m4 = open(sys.argv[1]).read().splitlines()
+host = open(sys.argv[2]).read().splitlines()
+if "done" not in m4:
+    sys.exit("the Cortex-M4 run did not finish:\n" + "\n".join(m4[-5:]))
+bits = lambda lines: [l for l in lines if l.startswith("bits ")]
+a, b = bits(m4), bits(host)
+failed = False
+if a != b:
+    failed = True
+    for x, y in zip(a, b):
+        if x != y:
+            print(f"DIFFERENT BITS\n  cortex-m4: {x}\n  host:      {y}")
+    if len(a) != len(b):
+        print(f"DIFFERENT CASES: {len(a)} on the Cortex-M4, {len(b)} on the host")
+else:
+    print(f"the same bits on the Cortex-M4 and the host: {len(a)} calls")
+stack = {l.split()[1]: int(l.split()[2]) for l in m4 if l.startswith("stack ")}
+insns = {l.split()[1]: int(l.split()[2]) for l in m4 if l.startswith("instructions ")}
+cal = next(int(l.split()[2]) for l in m4 if l.startswith("calibration "))
+if abs(cal - 1000) > 8:
+    failed = True
+    print(f"instruction count off scale: 1000 nops counted as {cal}")
+base_s, base_i = stack.pop("empty/none"), insns.pop("empty/none")
+print(f"{'call':<26} {'stack B':>8} {'bound':>6} {'instructions':>13}   (the probe's own {base_s} B, {base_i} instructions taken off)")
+for name, used in stack.items():
+    used -= base_s
+    limit = OWN.get(name, OWN.get(name.split("/")[0], BOUND))
+    over = used > limit
+    failed |= over
+    print(f"{name:<26} {used:>8} {limit:>6} {insns[name] - base_i:>13}{'  OVER' if over else ''}")
+sys.exit(1 if failed else 0)
+PY

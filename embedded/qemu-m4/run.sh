@@ -13,14 +13,13 @@ timeout 900 cargo run -q --release --target thumbv7em-none-eabihf >"$out/m4.txt"
 cargo run -q --release >"$out/host.txt"
 python3 - "$out/m4.txt" "$out/host.txt" <<'PY'
 import sys
-# Stack bound per case family (the name before the slash): 4 KiB unless listed. Boxes of many
-# cells in 3D and 4D on a field without the tables keep a table of 256 rows per lattice
-# level; footprints and their filters hold up to 64 probes, the texel grids a row block
+# Stack bound per case family (the name before the slash): 4 KiB unless listed. 4D boxes of
+# many cells on a field without the tables keep a table of 256 rows per lattice level;
+# footprints and their filters hold up to 64 probes, the texel grids a row block
 # (docs/EMBEDDED.md).
 BOUND = 4096
 OWN = {
-    "inoise3/large": 57344, "inoise3/large-f32": 57344, "inoise3/periodic": 57344,
-    "inoise4/large": 57344, "inoise3_deriv/large": 57344, "ifbm3/small": 57344,
+    "inoise4/large": 57344,
     "inoise2_footprint": 12288, "ifbm2_footprint": 12288, "turbulence": 12288,
     "turbulence_stats": 12288, "lambert": 12288,
     "inoise2_grid": 28672, "ifbm2_grid": 28672,

@@ -7,12 +7,10 @@ set -euo pipefail
 cd "$(dirname "$0")"
 # Every frame at most this many bytes, but for those listed below with their own bound.
 bound=4096
-# Known larger frames, by demangled-name pattern: 3D and 4D boxes of many cells on a field
-# without tables keep a table of 256 rows per lattice level (issue: embedded, bounded stack).
+# Known larger frames, by demangled-name pattern: 4D boxes of many cells on a field without
+# tables keep a table of 256 rows per lattice level (docs/EMBEDDED.md).
 exceptions=(
-  "sum::windowed_sum::<3,:52224"
   "sum::windowed_sum::<4,:52224"
-  "sum::windowed_tables:52224"
 )
 RUSTC_BOOTSTRAP=1 RUSTFLAGS="-Z emit-stack-sizes" \
   cargo build --quiet --release --target thumbv7em-none-eabihf

@@ -383,10 +383,16 @@ impl Perlin {
         let axes = self.axes(lo, hi, AxisWeights::mean_in);
         let mut grad = [0.0; G];
         if G > 0 {
-            let slopes = self.axes(lo, hi, AxisWeights::slope_in);
-            for (k, (g, slope)) in grad.iter_mut().zip(slopes).enumerate() {
+            // One axis's slopes at a time: less stack than all of them at once.
+            let periods = Period::of::<D>(self.period);
+            for (k, g) in grad.iter_mut().enumerate() {
                 let mut with_slope = axes;
-                with_slope[k] = slope;
+                if let (Some(axis), Some(&period), Some(&l), Some(&h)) =
+                    (with_slope.get_mut(k), periods.get(k), lo.get(k), hi.get(k))
+                {
+                    let (a, b) = if l <= h { (l, h) } else { (h, l) };
+                    *axis = AxisWeights::slope_in(self.fade, period, a, b);
+                }
                 *g = self.contract_axes(&with_slope, accel);
             }
         }
@@ -980,6 +986,41 @@ mod tests {
                 let bounded = sum::windowed_sum(&n.perm, &axes, crate::grad::grad2);
                 let tables = sum::windowed_tables(&n.perm, &axes, crate::grad::grad2);
                 assert_eq!(bounded.to_bits(), tables.to_bits(), "{lo:?} + {w:?}: {bounded} vs {tables}");
+            }
+        }
+    }
+
+    #[test]
+    fn the_bounded_3d_windowed_sum_has_the_tables_bits() {
+        // As in 2D: plain, seeded and periodic fields, mean and derivative weights, boxes of 1
+        // to 300 cells per axis.
+        let mut next = crate::uniform_for_tests(11);
+        for n in [
+            Perlin::improved(),
+            Perlin::seeded(5),
+            Perlin::improved().with_period([5, 7, 3]).unwrap_or_default(),
+        ] {
+            let periods = Period::of::<3>(n.period);
+            for i in 0..150 {
+                let lo: [f64; 3] = core::array::from_fn(|_| next() * 2000.0 - 1000.0);
+                let w: [f64; 3] = core::array::from_fn(|_| next() * 10f64.powf(2.5 * next()));
+                let axes: [AxisWeights; 3] = core::array::from_fn(|e| {
+                    if i % 4 == e {
+                        AxisWeights::slope_in(n.fade, periods[e], lo[e], lo[e] + w[e])
+                    } else {
+                        AxisWeights::mean_in(n.fade, periods[e], lo[e], lo[e] + w[e])
+                    }
+                });
+                let [x, y, z] = &axes;
+                let bounded = sum::windowed_sum3(&n.perm, x, y, z, grad3);
+                let tables = sum::windowed_tables(&n.perm, &axes, grad3);
+                assert_eq!(
+                    bounded.to_bits(),
+                    tables.to_bits(),
+                    "{lo:?} + {w:?} ({:#x?} + {:#x?}): {bounded} vs {tables}",
+                    lo.map(f64::to_bits),
+                    w.map(f64::to_bits)
+                );
             }
         }
     }

@@ -96,6 +96,11 @@ pub(crate) fn windowed_sum<const D: usize>(
     if let [x, y] = axes.as_slice() {
         return windowed_sum2(perm, x, y, grad);
     }
+    // Where stack is scarce, 3D in 2.1 KiB rather than 51 KiB, at about 4× the instructions.
+    #[cfg(target_os = "none")]
+    if let [x, y, z] = axes.as_slice() {
+        return windowed_sum3(perm, x, y, z, grad);
+    }
     windowed_tables(perm, axes, grad)
 }
 
@@ -217,6 +222,146 @@ fn windowed_sum2<const D: usize>(
     };
     level_row::<0>(perm, &edges_x, &runs_x, 0, top, prefix)[MIXED]
 }
+
+/// [`windowed_tables`] in 3D in 2.1 KiB of stack, to the same bits, for targets where stack
+/// is scarce (on others the tables are faster). As [`windowed_sum2`], but one level deeper:
+///
+/// - the leaves' prefix sums of the two components the top level reads, as `i8`: each is an
+///   integer in [−80, 80] (a 3D gradient component is ±1 at 80 of the 256 hash values of a
+///   permutation, 0 at the rest), so the table's `f64` sums come back exactly;
+/// - the top level's rows are computed where they are read, not kept;
+/// - of the middle level's prefix sums in hash order, the mixed component, which its windows
+///   read at every offset, is kept at every [`STRIDE`]-th one and completed from the top
+///   level's rows in between; component 0, which only the last level's four edges read, is
+///   recorded at the at most 24 window ends those edges name;
+/// - the middle level's rows are computed in hash order once, for the last level's window
+///   ends, and again at its four edges.
+///
+/// Each sum adds the same terms in the same order as the tables do, so the bits are theirs.
+#[cfg_attr(not(any(target_os = "none", test)), allow(dead_code))]
+#[inline(never)]
+pub(crate) fn windowed_sum3<const D: usize>(
+    perm: &[u8; 256],
+    x: &AxisWeights,
+    y: &AxisWeights,
+    z: &AxisWeights,
+    grad: impl Grad<D>,
+) -> f64 {
+    let leaf = |h: u8| leaf_row(grad(h));
+    let mut leaves = [[0i8; 2]; 256];
+    let mut acc = [0.0; 2];
+    for (p, &h) in leaves.iter_mut().zip(perm) {
+        // Exact: see above.
+        #[allow(clippy::cast_possible_truncation)]
+        {
+            *p = acc.map(|a| a as i8);
+        }
+        let g = leaf(h);
+        acc[0] += g[0];
+        acc[1] += g[1];
+    }
+    // The leaves' mixed component is zero, and the top level reads components 0 and 1.
+    let leaf_prefix = |i: u8| {
+        let [a, b] = leaves[usize::from(i)];
+        let mut row = [0.0; ROW];
+        row[0] = f64::from(a);
+        row[1] = f64::from(b);
+        row
+    };
+    let (edges_z, runs_z) = (padded_edges(z), z.runs());
+    let top = |a: u8| level_row::<2>(perm, &edges_z, &runs_z, a, leaf, leaf_prefix);
+    // Its mixed component alone, the same operations: the leaves' prefix sums of the mixed
+    // component are zero, and the others are not read.
+    let top_mixed = |a: u8| level_row::<2>(perm, &edges_z, &runs_z, a, leaf, |_| [0.0; ROW])[MIXED];
+
+    // The window ends of the middle level's rows at the last level's edges, and its own.
+    let (edges_y, runs_y) = (padded_edges(y), y.runs());
+    let (edges_x, runs_x) = (padded_edges(x), x.runs());
+    let mut ends0 = [None::<u8>; 24];
+    let mut slots = ends0.iter_mut();
+    for e in &edges_x {
+        let h = perm[usize::from(e.residue)];
+        for run in runs_y.iter().filter(|r| r.len > 0) {
+            let start = h.wrapping_add(run.start);
+            for end in [start, start.wrapping_add(run.len)] {
+                if let Some(slot) = slots.next() {
+                    *slot = Some(end);
+                }
+            }
+        }
+    }
+    // Every `STRIDE`-th of the mixed prefix sums; one in between is the one before plus the
+    // rows in between, added in the same order, so the same bits.
+    let mut middle_m = [0.0; 256 / STRIDE];
+    let mut at_ends0 = [0.0; 24];
+    let mut acc = [0.0; 2];
+    for (j, &a) in perm.iter().enumerate() {
+        if let Some(p) = middle_m.get_mut(j / STRIDE).filter(|_| j % STRIDE == 0) {
+            *p = acc[1];
+        }
+        let j = u8::try_from(j).ok();
+        for (end, value) in ends0.iter().zip(at_ends0.iter_mut()) {
+            if *end == j && end.is_some() {
+                *value = acc[0];
+            }
+        }
+        let row = top(a);
+        acc[0] += row[0];
+        acc[1] += row[MIXED];
+    }
+    let middle_at = |i: u8| {
+        let i = usize::from(i);
+        let mut sum = middle_m.get(i / STRIDE).copied().unwrap_or(0.0);
+        for &a in perm.get(i - i % STRIDE..i).unwrap_or(&[]) {
+            sum += top_mixed(a);
+        }
+        sum
+    };
+    let middle_prefix = |i: u8| {
+        let mut row = [0.0; ROW];
+        row[MIXED] = middle_at(i);
+        if let Some(k) = ends0.iter().position(|e| *e == Some(i)) {
+            row[0] = at_ends0[k];
+        }
+        row
+    };
+    // Only the mixed component is summed over the last level's windows: component 0 is not
+    // looked up here, and its unused sums are dropped by the compiler.
+    let middle_mixed_prefix = |i: u8| {
+        let mut row = [0.0; ROW];
+        row[MIXED] = middle_at(i);
+        row
+    };
+    let middle = |a: u8| level_row::<1>(perm, &edges_y, &runs_y, a, top, middle_prefix);
+
+    let mut ends = [None::<u8>; 6];
+    for (pair, run) in ends.chunks_mut(2).zip(runs_x.iter().filter(|r| r.len > 0)) {
+        for (slot, end) in pair.iter_mut().zip([run.start, run.start.wrapping_add(run.len)]) {
+            *slot = Some(end);
+        }
+    }
+    let mut at_ends = [0.0; 6];
+    let mut acc = 0.0;
+    for (j, &a) in perm.iter().enumerate() {
+        for (end, value) in ends.iter().zip(at_ends.iter_mut()) {
+            if *end == u8::try_from(j).ok() {
+                *value = acc;
+            }
+        }
+        acc += level_row::<1>(perm, &edges_y, &runs_y, a, top, middle_mixed_prefix)[MIXED];
+    }
+    let prefix = |i: u8| {
+        let mut row = [0.0; ROW];
+        if let Some(k) = ends.iter().position(|e| *e == Some(i)) {
+            row[MIXED] = at_ends[k];
+        }
+        row
+    };
+    level_row::<0>(perm, &edges_x, &runs_x, 0, middle, prefix)[MIXED]
+}
+
+/// How many of the middle level's prefix sums [`windowed_sum3`] keeps: one in `STRIDE`.
+const STRIDE: usize = 4;
 
 /// The table row of a gradient: its components, the mixed sum zero.
 #[inline(always)]

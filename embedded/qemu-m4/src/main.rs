@@ -106,13 +106,18 @@ mod target {
         cases::run(&mut Target);
         hprintln!("done");
         debug::exit(debug::EXIT_SUCCESS);
-        loop {}
+        // Not reached: QEMU ends at the exit call.
+        loop {
+            cortex_m::asm::wfi();
+        }
     }
 
     #[panic_handler]
     fn panic(info: &core::panic::PanicInfo) -> ! {
         hprintln!("panic: {}", info);
         debug::exit(debug::EXIT_FAILURE);
-        loop {}
+        loop {
+            cortex_m::asm::wfi();
+        }
     }
 }

@@ -37,8 +37,10 @@ fn from_axis(axis: &AxisWeights) -> Option<AxisBlock<Scalar, N>> {
 }
 
 /// The box mean from its axes (`D` = 2 to 4) if every axis fits in [`N`] points. Out of
-/// line, so that its blocks are not in the frame of the general sums its caller falls back to.
-#[inline(never)]
+/// line on targets without an operating system, so that its blocks are not in the frame of
+/// the general sums its caller falls back to (docs/EMBEDDED.md); elsewhere the compiler
+/// decides, and inlines it where that is faster.
+#[cfg_attr(target_os = "none", inline(never))]
 pub(crate) fn contract_few<const D: usize>(
     perm: &[u8; 256],
     fade: Fade,

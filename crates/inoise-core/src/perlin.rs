@@ -380,40 +380,39 @@ impl Perlin {
         if lo.iter().chain(&hi).any(|v| !v.is_finite()) {
             return (f64::NAN, [f64::NAN; G]);
         }
-        let axes = self.axes(lo, hi, AxisWeights::mean_in);
+        // Filled in place: a returned array was a second copy on the stack.
+        let mut axes = [AxisWeights::NOTHING; D];
+        self.fill_axes(&mut axes, lo, hi);
         let mut grad = [0.0; G];
         if G > 0 {
-            // One axis's slopes at a time: less stack than all of them at once.
+            // One axis's weights swapped for its slopes at a time, and back: less stack than
+            // a copy of every axis.
             let periods = Period::of::<D>(self.period);
             for (k, g) in grad.iter_mut().enumerate() {
-                let mut with_slope = axes;
+                let mut mean = None;
                 if let (Some(axis), Some(&period), Some(&l), Some(&h)) =
-                    (with_slope.get_mut(k), periods.get(k), lo.get(k), hi.get(k))
+                    (axes.get_mut(k), periods.get(k), lo.get(k), hi.get(k))
                 {
                     let (a, b) = if l <= h { (l, h) } else { (h, l) };
-                    *axis = AxisWeights::slope_in(self.fade, period, a, b);
+                    mean = Some(core::mem::replace(axis, AxisWeights::slope_in(self.fade, period, a, b)));
                 }
-                *g = self.contract_axes(&with_slope, accel);
+                *g = self.contract_axes(&axes, accel);
+                if let (Some(axis), Some(mean)) = (axes.get_mut(k), mean) {
+                    *axis = mean;
+                }
             }
         }
         (self.contract_axes(&axes, accel), grad)
     }
 
-    /// `weights(fade, period, a, b)` of every axis, each in order.
+    /// The mean weights of every axis, each with its ends in order.
     #[inline]
-    fn axes<const D: usize>(
-        &self,
-        lo: [f64; D],
-        hi: [f64; D],
-        weights: impl Fn(Fade, Period, f64, f64) -> AxisWeights,
-    ) -> [AxisWeights; D] {
+    fn fill_axes<const D: usize>(&self, axes: &mut [AxisWeights; D], lo: [f64; D], hi: [f64; D]) {
         let periods = Period::of::<D>(self.period);
-        let mut out = [AxisWeights::NOTHING; D];
-        for (e, o) in out.iter_mut().enumerate() {
+        for (e, axis) in axes.iter_mut().enumerate() {
             let (a, b) = if lo[e] <= hi[e] { (lo[e], hi[e]) } else { (hi[e], lo[e]) };
-            *o = weights(self.fade, periods[e], a, b);
+            *axis = AxisWeights::mean_in(self.fade, periods[e], a, b);
         }
-        out
     }
 
     /// `Σ_L Σ_k g_k(L) Ψ̂_k(L_k) Π_{e≠k} Ŵ_e(L_e)` for per-axis weights of any size, by the

@@ -114,6 +114,7 @@ pub fn run(p: &mut impl Probe) {
     p.case("inoise3/non-finite", &mut || d(&[n.inoise3([0.0, nan, 0.0], [1.0, 1.0, 1.0])]));
     p.case("inoise3/periodic", &mut || d(&[periodic.inoise3([-3.3, 5.1, -7.0], [40.7, 30.2, 25.5])]));
     p.case("inoise4/small", &mut || d(&[n.inoise4([0.1, 0.2, 0.3, 0.4], [0.6, 0.9, 0.45, 0.8])]));
+    p.case("inoise4/cells", &mut || d(&[n.inoise4([0.1, 0.2, 0.3, 0.4], [2.6, 3.9, 2.45, 3.8])]));
     p.case("inoise4/large", &mut || d(&[n.inoise4([-3.3, 5.1, -7.0, 2.0], [20.7, 15.2, 12.5, 9.0])]));
 
     // Box-mean derivatives.

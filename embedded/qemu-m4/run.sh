@@ -7,11 +7,15 @@ set -euo pipefail
 cd "$(dirname "$0")"
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
-cargo build -q --release --target thumbv7em-none-eabihf
-cargo build -q --release
-timeout 900 cargo run -q --release --target thumbv7em-none-eabihf --bin inoise-qemu-m4 >"$out/m4.txt"
-cargo run -q --release --bin inoise-qemu-m4 >"$out/host.txt"
-python3 - "$out/m4.txt" "$out/host.txt" <<'PY'
+status=0
+# Without the tables (the table-free paths) and with them (the tabled paths).
+for features in "" tables; do
+  dir=target/${features:-plain}
+  echo "-- ${features:-no} features"
+  timeout 900 cargo run -q --release --target thumbv7em-none-eabihf --target-dir "$dir" \
+    --features "$features" --bin inoise-qemu-m4 >"$out/m4.txt"
+  cargo run -q --release --target-dir "$dir" --features "$features" --bin inoise-qemu-m4 >"$out/host.txt"
+  python3 - "$out/m4.txt" "$out/host.txt" <<'PY' || status=1
 import sys
 # Stack bound per case family (the name before the slash): 4 KiB unless listed. 4D boxes of
 # many cells on a field without the tables keep a table of 256 rows per lattice level;
@@ -56,11 +60,12 @@ for name, used in stack.items():
     print(f"{name:<26} {used:>8} {limit:>6} {insns[name] - base_i:>13}{'  OVER' if over else ''}")
 sys.exit(1 if failed else 0)
 PY
+done
 # Flash of the smallest program (src/bin/minimal.rs), without and with the tables.
 if command -v llvm-size >/dev/null 2>&1; then
-  cargo build -q --release --target thumbv7em-none-eabihf --bin minimal
+  cargo build -q --release --target thumbv7em-none-eabihf --bin minimal --target-dir target/plain
   cargo build -q --release --target thumbv7em-none-eabihf --bin minimal --features tables --target-dir target/tables
-  for build in "without tables:target" "with tables:target/tables"; do
+  for build in "without tables:target/plain" "with tables:target/tables"; do
     llvm-size -A "${build#*:}/thumbv7em-none-eabihf/release/minimal" |
       awk -v what="${build%%:*}" '$1 == ".text" { t = $2 } $1 == ".rodata" { r = $2 }
         END { printf "flash of noise3 + inoise2 %s: .text %d B + .rodata %d B = %.1f KiB\n", what, t, r, (t + r) / 1024 }'
@@ -68,3 +73,4 @@ if command -v llvm-size >/dev/null 2>&1; then
 else
   echo "skipped: the flash figures (no llvm-size)"
 fi
+exit $status

@@ -17,13 +17,11 @@ for features in "" tables; do
   cargo run -q --release --target-dir "$dir" --features "$features" --bin inoise-qemu-m4 >"$out/host.txt"
   python3 - "$out/m4.txt" "$out/host.txt" <<'PY' || status=1
 import sys
-# Stack bound per case family (the name before the slash): 4 KiB unless listed. 4D boxes of
-# many cells on a field without the tables keep a table of 256 rows per lattice level;
-# footprints and their filters hold up to 64 probes, the texel grids a row block
+# Stack bound per case family (the name before the slash): 4 KiB unless listed. Footprints
+# and their filters hold up to 64 probes, the texel grids a block of row sums
 # (docs/EMBEDDED.md).
 BOUND = 4096
 OWN = {
-    "inoise4/large": 57344,
     "inoise2_footprint": 12288, "ifbm2_footprint": 12288, "turbulence": 12288,
     "turbulence_stats": 12288, "lambert": 12288,
     "inoise2_grid": 28672, "ifbm2_grid": 28672,

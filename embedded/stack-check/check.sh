@@ -7,11 +7,8 @@ set -euo pipefail
 cd "$(dirname "$0")"
 # Every frame at most this many bytes, but for those listed below with their own bound.
 bound=4096
-# Known larger frames, by demangled-name pattern: 4D boxes of many cells on a field without
-# tables keep a table of 256 rows per lattice level (docs/EMBEDDED.md).
-exceptions=(
-  "sum::windowed_sum::<4,:52224"
-)
+# Known larger frames, by demangled-name pattern, with their own bounds (none at present).
+exceptions=()
 RUSTC_BOOTSTRAP=1 RUSTFLAGS="-Z emit-stack-sizes" \
   cargo build --quiet --release --target thumbv7em-none-eabihf
 lib=target/thumbv7em-none-eabihf/release/libinoise_stack_check.a

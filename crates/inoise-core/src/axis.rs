@@ -48,36 +48,39 @@ pub(crate) struct AxisWeights {
 /// The boundary points of an axis: none (a box wider than `f64` can count), the two corners
 /// of one cell, the three points of an interval crossing one lattice line (merged so on
 /// periodic fields, whose sums do not merge them), or the four points around the two ends
-/// of a longer interval.
+/// of a longer interval. Kept in four slots, the unused ones zero weights at residue 0, so
+/// the windowed sums read all four in place ([`AxisWeights::padded_edges`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
-enum Edges {
-    Zero,
-    Two([Weight; 2]),
-    Three([Weight; 3]),
-    Four([Weight; 4]),
+struct Edges {
+    points: [Weight; 4],
+    len: u8,
 }
 
 impl Edges {
+    const UNUSED: Weight = Weight { residue: 0, w: 0.0, psi: 0.0 };
+    const ZERO: Self = Self { points: [Self::UNUSED; 4], len: 0 };
+
+    #[inline(always)]
+    fn two(lo: Weight, hi: Weight) -> Self {
+        Self { points: [lo, hi, Self::UNUSED, Self::UNUSED], len: 2 }
+    }
+
     /// The four boundary points of an interval; on a periodic field crossing one line, the
     /// middle two (the same lattice point) merged. The plain field keeps four: its sums and
     /// kernels give the bits they always have.
     #[inline(always)]
     fn of(e: [Weight; 4], period: Period, span: f64) -> Self {
         if period == Period::PLAIN || span != 1.0 {
-            return Self::Four(e);
+            return Self { points: e, len: 4 };
         }
         let [a, b, c, d] = e;
-        Self::Three([a, Weight { residue: b.residue, w: b.w + c.w, psi: b.psi + c.psi }, d])
+        let merged = Weight { residue: b.residue, w: b.w + c.w, psi: b.psi + c.psi };
+        Self { points: [a, merged, d, Self::UNUSED], len: 3 }
     }
 
     #[inline(always)]
     fn as_slice(&self) -> &[Weight] {
-        match self {
-            Self::Zero => &[],
-            Self::Two(e) => e,
-            Self::Three(e) => e,
-            Self::Four(e) => e,
-        }
+        self.points.get(..usize::from(self.len)).unwrap_or(&self.points)
     }
 }
 
@@ -97,11 +100,11 @@ impl AxisWeights {
     fn one_cell((residue, above): (u8, u8), c: CornerWeights) -> Self {
         let lo = Weight { residue, w: c.w_lo, psi: c.psi_lo };
         let hi = Weight { residue: above, w: c.w_hi, psi: c.psi_hi };
-        Self { edges: Edges::Two([lo, hi]), run: Run::EMPTY, extra: [Run::EMPTY; 2] }
+        Self { edges: Edges::two(lo, hi), run: Run::EMPTY, extra: [Run::EMPTY; 2] }
     }
 
     /// No lattice point with any weight (boxes wider than `f64` can count, on the plain field).
-    pub(crate) const NOTHING: Self = Self { edges: Edges::Zero, run: Run::EMPTY, extra: [Run::EMPTY; 2] };
+    pub(crate) const NOTHING: Self = Self { edges: Edges::ZERO, run: Run::EMPTY, extra: [Run::EMPTY; 2] };
 
     /// The mean weights over `[lo, hi]`, finite with `lo ≤ hi`.
     ///
@@ -258,6 +261,12 @@ impl AxisWeights {
     #[inline(always)]
     pub(crate) fn edges(&self) -> &[Weight] {
         self.edges.as_slice()
+    }
+
+    /// [`Self::edges`] padded to four with zero weights at residue 0.
+    #[inline(always)]
+    pub(crate) fn padded_edges(&self) -> &[Weight; 4] {
+        &self.edges.points
     }
 
     /// The interior points left after whole periods, on the plain field: the one run there

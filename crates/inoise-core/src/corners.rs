@@ -51,11 +51,19 @@ pub(crate) fn contract_few<const D: usize>(
     for (block, axis) in blocks.iter_mut().zip(axes) {
         *block = from_axis(axis)?;
     }
+    Some(contract_blocks(perm, fade, &blocks))
+}
+
+/// [`contract_few`]'s contraction, out of line where there is no OS (as `contract_few`), so
+/// that its frame is not on the stack while the axes are laid out, nor for boxes that do not
+/// fit.
+#[cfg_attr(target_os = "none", inline(never))]
+fn contract_blocks<const D: usize>(perm: &[u8; 256], fade: Fade, blocks: &[AxisBlock<Scalar, N>; D]) -> f64 {
     let tables = Tables::new(Scalar, perm, fade);
     let [value] = match D {
-        2 => contract::<Scalar, D, N, 64, 0>(Scalar, &tables, &blocks, &blocks, 1).0,
-        3 => contract::<Scalar, D, N, 512, 0>(Scalar, &tables, &blocks, &blocks, 1).0,
-        _ => contract::<Scalar, D, N, 4096, 0>(Scalar, &tables, &blocks, &blocks, 1).0,
+        2 => contract::<Scalar, D, N, 64, 0>(Scalar, &tables, blocks, blocks, 1).0,
+        3 => contract::<Scalar, D, N, 512, 0>(Scalar, &tables, blocks, blocks, 1).0,
+        _ => contract::<Scalar, D, N, 4096, 0>(Scalar, &tables, blocks, blocks, 1).0,
     };
-    Some(value)
+    value
 }

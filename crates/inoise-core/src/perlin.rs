@@ -333,7 +333,11 @@ impl Perlin {
     /// inline elsewhere, where the call would cost more than the frame.
     #[cfg_attr(target_os = "none", inline(never))]
     #[cfg_attr(not(target_os = "none"), inline(always))]
-    fn small_box_mean<const D: usize, const G: usize>(&self, lo: [f64; D], hi: [f64; D]) -> Option<(f64, [f64; G])> {
+    fn small_box_mean<const D: usize, const G: usize>(
+        &self,
+        lo: [f64; D],
+        hi: [f64; D],
+    ) -> Option<(f64, [f64; G])> {
         let tables = Tables::new(Scalar, &self.perm, self.fade);
         let (l, h) = (lanes(lo), lanes(hi));
         let r = match self.fade {
@@ -1013,6 +1017,35 @@ mod tests {
                 let [x, y, z] = &axes;
                 let bounded = sum::windowed_sum3(&n.perm, x, y, z, grad3);
                 let tables = sum::windowed_tables(&n.perm, &axes, grad3);
+                assert_eq!(
+                    bounded.to_bits(),
+                    tables.to_bits(),
+                    "{lo:?} + {w:?} ({:#x?} + {:#x?}): {bounded} vs {tables}",
+                    lo.map(f64::to_bits),
+                    w.map(f64::to_bits)
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn the_bounded_4d_windowed_sum_has_the_tables_bits() {
+        let mut next = crate::uniform_for_tests(13);
+        for n in [Perlin::improved(), Perlin::improved().with_period([5, 7, 3, 9]).unwrap_or_default()] {
+            let periods = Period::of::<4>(n.period);
+            for i in 0..20 {
+                let lo: [f64; 4] = core::array::from_fn(|_| next() * 2000.0 - 1000.0);
+                let w: [f64; 4] = core::array::from_fn(|_| next() * 10f64.powf(2.5 * next()));
+                let axes: [AxisWeights; 4] = core::array::from_fn(|e| {
+                    if i % 5 == e {
+                        AxisWeights::slope_in(n.fade, periods[e], lo[e], lo[e] + w[e])
+                    } else {
+                        AxisWeights::mean_in(n.fade, periods[e], lo[e], lo[e] + w[e])
+                    }
+                });
+                let [x, y, z, t] = &axes;
+                let bounded = sum::windowed_sum4(&n.perm, [x, y, z, t], grad4);
+                let tables = sum::windowed_tables(&n.perm, &axes, grad4);
                 assert_eq!(
                     bounded.to_bits(),
                     tables.to_bits(),

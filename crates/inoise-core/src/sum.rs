@@ -101,6 +101,11 @@ pub(crate) fn windowed_sum<const D: usize>(
     if let [x, y, z] = axes.as_slice() {
         return windowed_sum3(perm, x, y, z, grad);
     }
+    // And 4D in 2 KiB rather than 51 KiB, at a far higher cost (docs/EMBEDDED.md).
+    #[cfg(target_os = "none")]
+    if let [x, y, z, w] = axes.as_slice() {
+        return windowed_sum4(perm, [x, y, z, w], grad);
+    }
     windowed_tables(perm, axes, grad)
 }
 
@@ -121,7 +126,9 @@ pub(crate) fn windowed_tables<const D: usize>(
     let (mut prefix, mut next_prefix) = (&mut pre_a, &mut pre_b);
     for (e, axis) in axes.iter().enumerate().rev() {
         let top = e + 1 == D;
-        let (edges, runs) = (padded_edges(axis), axis.runs());
+        // A copy: read through a reference, the edges would be loaded again after every
+        // store to the tables.
+        let (edges, runs) = (*padded_edges(axis), axis.runs());
         macro_rules! step {
             ($e:literal) => {{
                 if top {
@@ -194,7 +201,7 @@ fn windowed_sum2<const D: usize>(
         row[0] = f64::from(leaves[usize::from(i)]);
         row
     };
-    let top = |a: u8| level_row::<1>(perm, &edges_y, &runs_y, a, leaf, leaf_prefix);
+    let top = |a: u8| level_row::<1>(perm, edges_y, &runs_y, a, leaf, leaf_prefix);
     // The window ends the last level reads, and the prefix sums there.
     let (edges_x, runs_x) = (padded_edges(x), x.runs());
     let mut ends = [None::<u8>; 6];
@@ -220,7 +227,7 @@ fn windowed_sum2<const D: usize>(
         }
         row
     };
-    level_row::<0>(perm, &edges_x, &runs_x, 0, top, prefix)[MIXED]
+    level_row::<0>(perm, edges_x, &runs_x, 0, top, prefix)[MIXED]
 }
 
 /// [`windowed_tables`] in 3D in 2.1 KiB of stack, to the same bits, for targets where stack
@@ -269,17 +276,17 @@ pub(crate) fn windowed_sum3<const D: usize>(
         row
     };
     let (edges_z, runs_z) = (padded_edges(z), z.runs());
-    let top = |a: u8| level_row::<2>(perm, &edges_z, &runs_z, a, leaf, leaf_prefix);
+    let top = |a: u8| level_row::<2>(perm, edges_z, &runs_z, a, leaf, leaf_prefix);
     // Its mixed component alone, the same operations: the leaves' prefix sums of the mixed
     // component are zero, and the others are not read.
-    let top_mixed = |a: u8| level_row::<2>(perm, &edges_z, &runs_z, a, leaf, |_| [0.0; ROW])[MIXED];
+    let top_mixed = |a: u8| level_row::<2>(perm, edges_z, &runs_z, a, leaf, |_| [0.0; ROW])[MIXED];
 
     // The window ends of the middle level's rows at the last level's edges, and its own.
     let (edges_y, runs_y) = (padded_edges(y), y.runs());
     let (edges_x, runs_x) = (padded_edges(x), x.runs());
     let mut ends0 = [None::<u8>; 24];
     let mut slots = ends0.iter_mut();
-    for e in &edges_x {
+    for e in edges_x {
         let h = perm[usize::from(e.residue)];
         for run in runs_y.iter().filter(|r| r.len > 0) {
             let start = h.wrapping_add(run.start);
@@ -332,7 +339,7 @@ pub(crate) fn windowed_sum3<const D: usize>(
         row[MIXED] = middle_at(i);
         row
     };
-    let middle = |a: u8| level_row::<1>(perm, &edges_y, &runs_y, a, top, middle_prefix);
+    let middle = |a: u8| level_row::<1>(perm, edges_y, &runs_y, a, top, middle_prefix);
 
     let mut ends = [None::<u8>; 6];
     for (pair, run) in ends.chunks_mut(2).zip(runs_x.iter().filter(|r| r.len > 0)) {
@@ -348,7 +355,7 @@ pub(crate) fn windowed_sum3<const D: usize>(
                 *value = acc;
             }
         }
-        acc += level_row::<1>(perm, &edges_y, &runs_y, a, top, middle_mixed_prefix)[MIXED];
+        acc += level_row::<1>(perm, edges_y, &runs_y, a, top, middle_mixed_prefix)[MIXED];
     }
     let prefix = |i: u8| {
         let mut row = [0.0; ROW];
@@ -357,8 +364,200 @@ pub(crate) fn windowed_sum3<const D: usize>(
         }
         row
     };
-    level_row::<0>(perm, &edges_x, &runs_x, 0, middle, prefix)[MIXED]
+    level_row::<0>(perm, edges_x, &runs_x, 0, middle, prefix)[MIXED]
 }
+
+/// [`windowed_tables`] in 4D in 2.3 KiB of stack, to the same bits, for targets where stack
+/// is scarce. Of the leaves' prefix sums and of the two middle levels', one in a stride
+/// ([`LEAF_STRIDE4`], [`TOP_STRIDE4`], [`SECOND_STRIDE4`]) is kept and the rest completed
+/// where read from the rows in between, added in the same
+/// order (the leaves' in `i8`: each component is ±1 at 96 of the 256 hash values and 0 at the
+/// rest, so they are integers in [−96, 96]); no level's rows are kept, each is computed where
+/// it is read. Bounded, but the lower levels' rows are computed again for every read of them:
+/// about 55 times the tables' instructions.
+#[cfg_attr(not(any(target_os = "none", test)), allow(dead_code))]
+#[inline(never)]
+pub(crate) fn windowed_sum4<const D: usize>(
+    perm: &[u8; 256],
+    [x, y, z, w]: [&AxisWeights; 4],
+    grad: impl Grad<D>,
+) -> f64 {
+    let mut leaves = [[0i8; 3]; 256 / LEAF_STRIDE4];
+    let mut acc = [0i8; 3];
+    for (j, &h) in perm.iter().enumerate() {
+        if let Some(p) = leaves.get_mut(j / LEAF_STRIDE4).filter(|_| j % LEAF_STRIDE4 == 0) {
+            *p = acc;
+        }
+        for (a, g) in acc.iter_mut().zip(grad(h)) {
+            *a = a.wrapping_add(unit(g));
+        }
+    }
+    let levels = Levels4::<_, D> {
+        perm,
+        grad,
+        leaves: &leaves,
+        axes: [padded_edges(y), padded_edges(z), padded_edges(w)],
+        weights: [y, z, w],
+    };
+    // Level 2 reads components 0, 1 and the mixed one of the top level's prefix sums; level 1
+    // component 0 and the mixed one of level 2's.
+    let mut at3: Strided<3, { 256 / TOP_STRIDE4 }> = [[0.0; 3]; 256 / TOP_STRIDE4];
+    strided_prefix(&mut at3, perm, |a| levels.top(a), |r| [r[0], r[1], r[MIXED]]);
+    let mut at2: Strided<2, { 256 / SECOND_STRIDE4 }> = [[0.0; 2]; 256 / SECOND_STRIDE4];
+    strided_prefix(&mut at2, perm, |a| levels.second(&at3, a), |r| [r[0], r[MIXED]]);
+    last_level(perm, padded_edges(x), &x.runs(), |a| levels.first(&at3, &at2, a))
+}
+
+/// What [`windowed_sum4`]'s levels read; each level's row out of line, so that the nested
+/// levels' temporaries are not all in one frame.
+struct Levels4<'a, G, const D: usize> {
+    perm: &'a [u8; 256],
+    grad: G,
+    /// Every [`LEAF_STRIDE4`]-th of the leaves' prefix sums.
+    leaves: &'a [[i8; 3]; 256 / LEAF_STRIDE4],
+    /// The axes below the last one, outermost first.
+    axes: [&'a [Weight; 4]; 3],
+    /// The same axes, for their runs (read where used: a copy is stack).
+    weights: [&'a AxisWeights; 3],
+}
+
+/// Every `S`-th prefix sum of a level's rows, in the components the level above reads.
+type Strided<const C: usize, const N: usize> = [[f64; C]; N];
+
+impl<const D: usize, G: Grad<D>> Levels4<'_, G, D> {
+    #[inline(never)]
+    fn top(&self, a: u8) -> Row {
+        let leaf = |h: u8| leaf_row((self.grad)(h));
+        // Integers, completed in integers: cheap where `f64` is software.
+        let leaf_prefix = |i: u8| {
+            let i = usize::from(i);
+            let mut sum = self.leaves.get(i / LEAF_STRIDE4).copied().unwrap_or([0; 3]);
+            for &h in self.perm.get(i - i % LEAF_STRIDE4..i).unwrap_or(&[]) {
+                for (s, g) in sum.iter_mut().zip((self.grad)(h)) {
+                    *s = s.wrapping_add(unit(g));
+                }
+            }
+            let mut row = [0.0; ROW];
+            for (r, &l) in row.iter_mut().zip(&sum) {
+                *r = f64::from(l);
+            }
+            row
+        };
+        level_row::<3>(self.perm, self.axes[2], &self.weights[2].runs(), a, leaf, leaf_prefix)
+    }
+
+    #[inline(never)]
+    fn second(&self, at3: &Strided<3, { 256 / TOP_STRIDE4 }>, a: u8) -> Row {
+        let prefix = |i: u8| {
+            let [p0, p1, m] = strided_at(self.perm, at3, i, |a| self.top(a), |r| [r[0], r[1], r[MIXED]]);
+            let mut row = [0.0; ROW];
+            (row[0], row[1], row[MIXED]) = (p0, p1, m);
+            row
+        };
+        level_row::<2>(self.perm, self.axes[1], &self.weights[1].runs(), a, |h| self.top(h), prefix)
+    }
+
+    #[inline(never)]
+    fn first(
+        &self,
+        at3: &Strided<3, { 256 / TOP_STRIDE4 }>,
+        at2: &Strided<2, { 256 / SECOND_STRIDE4 }>,
+        a: u8,
+    ) -> Row {
+        let prefix = |i: u8| {
+            let [p0, m] = strided_at(self.perm, at2, i, |a| self.second(at3, a), |r| [r[0], r[MIXED]]);
+            let mut row = [0.0; ROW];
+            (row[0], row[MIXED]) = (p0, m);
+            row
+        };
+        level_row::<1>(self.perm, self.axes[0], &self.weights[0].runs(), a, |h| self.second(at3, h), prefix)
+    }
+}
+
+/// A 4D gradient component (−1, 0 or 1) as an integer.
+#[inline(always)]
+fn unit(g: f64) -> i8 {
+    i8::from(g > 0.0) - i8::from(g < 0.0)
+}
+
+/// Prefix sums in hash order of the components `pick` takes from `row`, at every
+/// `S`-th prefix.
+#[inline(always)]
+fn strided_prefix<const C: usize, const N: usize>(
+    out: &mut [[f64; C]; N],
+    perm: &[u8; 256],
+    row: impl Fn(u8) -> Row,
+    pick: impl Fn(&Row) -> [f64; C],
+) {
+    let stride = 256 / N;
+    let mut acc = [0.0; C];
+    for (j, &a) in perm.iter().enumerate() {
+        if let Some(p) = out.get_mut(j / stride).filter(|_| j % stride == 0) {
+            *p = acc;
+        }
+        for (s, v) in acc.iter_mut().zip(pick(&row(a))) {
+            *s += v;
+        }
+    }
+}
+
+/// Prefix `i` from [`strided_prefix`]'s: the kept one before it plus the rows in between, in
+/// the same order, so the bits of the sum kept in full.
+#[inline(always)]
+fn strided_at<const C: usize, const N: usize>(
+    perm: &[u8; 256],
+    at: &[[f64; C]; N],
+    i: u8,
+    row: impl Fn(u8) -> Row,
+    pick: impl Fn(&Row) -> [f64; C],
+) -> [f64; C] {
+    let (i, stride) = (usize::from(i), 256 / N);
+    let mut acc = at.get(i / stride).copied().unwrap_or([0.0; C]);
+    for &a in perm.get(i - i % stride..i).unwrap_or(&[]) {
+        for (s, v) in acc.iter_mut().zip(pick(&row(a))) {
+            *s += v;
+        }
+    }
+    acc
+}
+
+/// The last level's one row, from the level below's rows: its prefix sums (mixed component)
+/// at the at most six window ends the runs name, recorded in one pass in hash order.
+#[inline(always)]
+fn last_level(perm: &[u8; 256], edges: &[Weight; 4], runs: &[Run; 3], below: impl Fn(u8) -> Row) -> f64 {
+    let mut ends = [None::<u8>; 6];
+    for (pair, run) in ends.chunks_mut(2).zip(runs.iter().filter(|r| r.len > 0)) {
+        for (slot, end) in pair.iter_mut().zip([run.start, run.start.wrapping_add(run.len)]) {
+            *slot = Some(end);
+        }
+    }
+    let mut at_ends = [0.0; 6];
+    let mut acc = 0.0;
+    for (j, &a) in perm.iter().enumerate() {
+        for (end, value) in ends.iter().zip(at_ends.iter_mut()) {
+            if *end == u8::try_from(j).ok() {
+                *value = acc;
+            }
+        }
+        acc += below(a)[MIXED];
+    }
+    let prefix = |i: u8| {
+        let mut row = [0.0; ROW];
+        if let Some(k) = ends.iter().position(|e| *e == Some(i)) {
+            row[MIXED] = at_ends[k];
+        }
+        row
+    };
+    level_row::<0>(perm, edges, runs, 0, below, prefix)[MIXED]
+}
+
+/// How many of the leaves' prefix sums [`windowed_sum4`] keeps: one in `LEAF_STRIDE4`
+/// (completed in integers, cheaply); of the top level's, one in `TOP_STRIDE4`; of the level
+/// below's, one in `SECOND_STRIDE4`. Each read of the top level's costs up to 15 of its rows,
+/// of the second's up to 7 of its rows; the other way round costs as much and takes more stack.
+const LEAF_STRIDE4: usize = 16;
+const TOP_STRIDE4: usize = 16;
+const SECOND_STRIDE4: usize = 8;
 
 /// How many of the middle level's prefix sums [`windowed_sum3`] keeps: one in `STRIDE`.
 const STRIDE: usize = 4;
@@ -373,14 +572,11 @@ fn leaf_row<const D: usize>(g: [f64; D]) -> Row {
     row
 }
 
-/// An axis's boundary points, padded with zero weights to four (see [`level_row`]).
+/// An axis's boundary points, padded with zero weights to four (see [`level_row`]), in
+/// place: a copy per axis would be stack.
 #[inline(always)]
-fn padded_edges(axis: &AxisWeights) -> [Weight; 4] {
-    let mut edges = [Weight { residue: 0, w: 0.0, psi: 0.0 }; 4];
-    for (slot, en) in edges.iter_mut().zip(axis.edges()) {
-        *slot = *en;
-    }
-    edges
+fn padded_edges(axis: &AxisWeights) -> &[Weight; 4] {
+    axis.padded_edges()
 }
 
 /// `prefix[i] = Σ_{j<i} row(P[j])` for `i < 256` (the full sum is zero), in the components

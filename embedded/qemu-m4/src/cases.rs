@@ -34,7 +34,11 @@ impl Bits {
 /// A NaN's sign and payload are not specified (x86 makes `0.0 * inf` negative, Arm positive),
 /// so every NaN is written as the positive quiet one; all other values bit for bit.
 fn wide(x: f64) -> u64 {
-    if x.is_nan() { f64::NAN.to_bits() } else { x.to_bits() }
+    if x.is_nan() {
+        f64::NAN.to_bits()
+    } else {
+        x.to_bits()
+    }
 }
 
 fn narrow(x: f32) -> u64 {
@@ -102,7 +106,9 @@ pub fn run(p: &mut impl Probe) {
     p.case("inoise2/large", &mut || d(&[n.inoise2([-3.3, 5.1], [120.7, 300.2])]));
     p.case("inoise2/large-f32", &mut || s(&[n.inoise2([-3.3f32, 5.1], [120.7, 300.2])]));
     p.case("inoise2/huge", &mut || d(&[n.inoise2([huge, -huge], [huge + 0.5, -huge + 0.75])]));
-    p.case("inoise2/non-finite", &mut || d(&[n.inoise2([nan, 0.0], [1.0, 1.0]), n.inoise2([0.0, 0.0], [inf, 1.0])]));
+    p.case("inoise2/non-finite", &mut || {
+        d(&[n.inoise2([nan, 0.0], [1.0, 1.0]), n.inoise2([0.0, 0.0], [inf, 1.0])])
+    });
     p.case("inoise2/periodic", &mut || d(&[periodic.inoise2([-3.3, 5.1], [120.7, 300.2])]));
     p.case("inoise2/seeded", &mut || d(&[seeded.inoise2([-3.3, 5.1], [120.7, 300.2])]));
     p.case("inoise3/small", &mut || d(&[n.inoise3([0.1, 0.2, 0.3], [0.6, 0.9, 0.45])]));
@@ -117,13 +123,24 @@ pub fn run(p: &mut impl Probe) {
     p.case("inoise4/cells", &mut || d(&[n.inoise4([0.1, 0.2, 0.3, 0.4], [2.6, 3.9, 2.45, 3.8])]));
     p.case("inoise4/large", &mut || d(&[n.inoise4([-3.3, 5.1, -7.0, 2.0], [20.7, 15.2, 12.5, 9.0])]));
 
+    p.case("noise4_deriv/f64", &mut || d1(n.noise4_deriv([0.3, 1.7, -2.2, 4.9])));
+
     // Box-mean derivatives.
+    p.case("inoise1_deriv/f64", &mut || {
+        let (v, g) = n.inoise1_deriv(-3.3, 700.2);
+        d(&[v, g])
+    });
     p.case("inoise2_deriv/small", &mut || d1(n.inoise2_deriv([0.1, 0.2], [0.6, 0.9])));
     p.case("inoise2_deriv/large", &mut || d1(n.inoise2_deriv([-3.3, 5.1], [120.7, 300.2])));
     p.case("inoise2_deriv/f32", &mut || s1(n.inoise2_deriv([0.1f32, 0.2], [0.6, 0.9])));
     p.case("inoise3_deriv/small", &mut || d1(n.inoise3_deriv([0.1, 0.2, 0.3], [0.6, 0.9, 0.45])));
     p.case("inoise3_deriv/large", &mut || d1(n.inoise3_deriv([-3.3, 5.1, -7.0], [40.7, 30.2, 25.5])));
     p.case("inoise3_deriv/f32", &mut || s1(n.inoise3_deriv([0.1f32, 0.2, 0.3], [0.6, 0.9, 0.45])));
+
+    p.case("inoise4_deriv/small", &mut || d1(n.inoise4_deriv([0.1, 0.2, 0.3, 0.4], [0.6, 0.9, 0.45, 0.8])));
+    p.case("inoise4_deriv/large", &mut || {
+        d1(n.inoise4_deriv([-3.3, 5.1, -7.0, 2.0], [20.7, 15.2, 12.5, 9.0]))
+    });
 
     // fBm, 8 octaves.
     let Ok(f) = Fbm::new(n, 8, 2.0, 0.5) else { return };
@@ -136,6 +153,7 @@ pub fn run(p: &mut impl Probe) {
     p.case("ifbm2/periodic", &mut || d(&[fp.ifbm2([-3.3, 5.1], [12.7, 30.2])]));
     p.case("ifbm2_deriv/small", &mut || d1(f.ifbm2_deriv([0.1, 0.2], [0.16, 0.23])));
     p.case("ifbm2_deriv/f32", &mut || s1(f.ifbm2_deriv([0.1f32, 0.2], [0.16, 0.23])));
+    p.case("fbm3/f64", &mut || d(&[f.fbm3([0.37, 1.25, -0.5])]));
     p.case("ifbm3/small", &mut || d(&[f.ifbm3([0.1, 0.2, 0.3], [0.16, 0.23, 0.35])]));
 
     // Footprints, their filtered functions, and texel grids.

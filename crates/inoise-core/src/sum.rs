@@ -96,12 +96,12 @@ pub(crate) fn windowed_sum<const D: usize>(
     if let [x, y] = axes.as_slice() {
         return windowed_sum2(perm, x, y, grad);
     }
-    // Where stack is scarce, 3D in 2.1 KiB rather than 51 KiB, at about 4× the instructions.
+    // Where stack is scarce, 3D and 4D within a few KiB rather than 51, at a higher cost
+    // (docs/EMBEDDED.md).
     #[cfg(target_os = "none")]
     if let [x, y, z] = axes.as_slice() {
         return windowed_sum3(perm, x, y, z, grad);
     }
-    // And 4D in 2 KiB rather than 51 KiB, at a far higher cost (docs/EMBEDDED.md).
     #[cfg(target_os = "none")]
     if let [x, y, z, w] = axes.as_slice() {
         return windowed_sum4(perm, [x, y, z, w], grad);
@@ -230,7 +230,7 @@ fn windowed_sum2<const D: usize>(
     level_row::<0>(perm, edges_x, &runs_x, 0, top, prefix)[MIXED]
 }
 
-/// [`windowed_tables`] in 3D in 2.1 KiB of stack, to the same bits, for targets where stack
+/// [`windowed_tables`] in 3D in under 2 KiB of stack, to the same bits, for targets where stack
 /// is scarce (on others the tables are faster). As [`windowed_sum2`], but one level deeper:
 ///
 /// - the leaves' prefix sums of the two components the top level reads, as `i8`: each is an
@@ -367,14 +367,14 @@ pub(crate) fn windowed_sum3<const D: usize>(
     level_row::<0>(perm, edges_x, &runs_x, 0, middle, prefix)[MIXED]
 }
 
-/// [`windowed_tables`] in 4D in 2.3 KiB of stack, to the same bits, for targets where stack
-/// is scarce. Of the leaves' prefix sums and of the two middle levels', one in a stride
-/// ([`LEAF_STRIDE4`], [`TOP_STRIDE4`], [`SECOND_STRIDE4`]) is kept and the rest completed
-/// where read from the rows in between, added in the same
-/// order (the leaves' in `i8`: each component is ±1 at 96 of the 256 hash values and 0 at the
-/// rest, so they are integers in [−96, 96]); no level's rows are kept, each is computed where
-/// it is read. Bounded, but the lower levels' rows are computed again for every read of them:
-/// about 55 times the tables' instructions.
+/// [`windowed_tables`] in 4D in under 2 KiB of stack, to the same bits, for targets where
+/// stack is scarce. Of the leaves' prefix sums and of the two middle levels', one in a stride
+/// ([`LEAF_STRIDE4`], [`TOP_STRIDE4`], [`SECOND_STRIDE4`]) is kept and the rest completed where
+/// read from the rows in between, added in the same order (the leaves' in `i8`: each
+/// component is ±1 at 96 of the 256 hash values and 0 at the rest, so they are integers in
+/// [−96, 96]); no level's rows are kept, each is computed where it is read. Bounded, but the
+/// lower levels' rows are computed again for every read of them, so it costs two orders of
+/// magnitude more than the tables (docs/EMBEDDED.md).
 #[cfg_attr(not(any(target_os = "none", test)), allow(dead_code))]
 #[inline(never)]
 pub(crate) fn windowed_sum4<const D: usize>(

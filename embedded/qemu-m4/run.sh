@@ -18,13 +18,13 @@ for features in "" tables; do
   python3 - "$out/m4.txt" "$out/host.txt" <<'PY' || status=1
 import sys
 # Stack bound per case family (the name before the slash): 4 KiB unless listed. Footprints
-# and their filters hold up to 64 probes, the texel grids a block of row sums
-# (docs/EMBEDDED.md).
+# and their filters hold up to 64 probes, the texel grids a tile of sums, and the grids'
+# cases their output too (docs/EMBEDDED.md).
 BOUND = 4096
 OWN = {
     "inoise2_footprint": 12288, "ifbm2_footprint": 12288, "turbulence": 12288,
     "turbulence_stats": 12288, "lambert": 12288,
-    "inoise2_grid": 28672, "ifbm2_grid": 28672,
+    "inoise2_grid": 16384, "ifbm2_grid": 16384, "inoise3_grid": 16384,
 }
 m4 = open(sys.argv[1]).read().splitlines()
 host = open(sys.argv[2]).read().splitlines()

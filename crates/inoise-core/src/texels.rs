@@ -36,10 +36,17 @@ use crate::prefix::Row;
 use crate::tables::{Points2, Prefix0, Tables2, fill_prefix0, fill_prefix1_row};
 use crate::{Fbm, Float, Grid, GridError, Perlin};
 
-/// Texel columns per tile.
+/// Texel columns per tile: where there is no OS, tiles of 8 × 8, whose buffers fit a small
+/// stack (docs/EMBEDDED.md); the same values either way.
+#[cfg(not(target_os = "none"))]
 const COLUMNS: usize = 32;
+#[cfg(target_os = "none")]
+const COLUMNS: usize = 8;
 /// Texel rows per tile (in 3D, rows of every `(y, z)`, `y` fastest).
+#[cfg(not(target_os = "none"))]
 const ROWS: usize = 32;
+#[cfg(target_os = "none")]
+const ROWS: usize = 8;
 /// The largest step, in cells of a layer, that takes the separable sums: a row's sums cover
 /// the lattice columns its tile's texels touch, about `COLUMNS · step` of them, each over the
 /// row's lattice points, so their cost per texel grows with the square of the step. Beyond,

@@ -168,19 +168,45 @@ pub fn run(p: &mut impl Probe) {
         d(&[v.mean, v.variance])
     });
     p.case("lambert/pixel", &mut || d(&[filter.lambert(&pixel, 0.3, [0.3, 0.4, 0.866])]));
-    let Ok(grid) = Grid::new([0.3f32, -1.2], [0.125, 0.25], [4, 4]) else { return };
-    p.case("inoise2_grid/4x4-f32", &mut || {
-        let mut out = [0.0f32; 16];
+    // Grids of several tiles (8 × 8 texels where there is no OS, 32 × 32 elsewhere).
+    let Ok(grid) = Grid::new([0.3f32, -1.2], [0.125, 0.25], [20, 12]) else { return };
+    let picks = [0, 9, 37, 100, 150, 199, 230, 239];
+    p.case("inoise2_grid/20x12-f32", &mut || {
+        let mut out = [0.0f32; 240];
         match n.inoise2_grid(&grid, &mut out) {
-            Ok(()) => s(&[out[0], out[5], out[10], out[15]]),
+            Ok(()) => s(&picks.map(|i| out.get(i).copied().unwrap_or(f32::NAN))),
             Err(_) => s(&[]),
         }
     });
-    p.case("ifbm2_grid/4x4-f32", &mut || {
-        let mut out = [0.0f32; 16];
+    p.case("ifbm2_grid/20x12-f32", &mut || {
+        let mut out = [0.0f32; 240];
         match f.ifbm2_grid(&grid, &mut out) {
-            Ok(()) => s(&[out[0], out[5], out[10], out[15]]),
+            Ok(()) => s(&picks.map(|i| out.get(i).copied().unwrap_or(f32::NAN))),
             Err(_) => s(&[]),
+        }
+    });
+    // Texels of a cell or more: the summed path (the corners' integrals).
+    let Ok(coarse) = Grid::new([-7.3f64, 2.9], [1.5, 2.25], [20, 12]) else { return };
+    p.case("inoise2_grid/coarse", &mut || {
+        let mut out = [0.0f64; 240];
+        match n.inoise2_grid(&coarse, &mut out) {
+            Ok(()) => d(&picks.map(|i| out.get(i).copied().unwrap_or(f64::NAN))),
+            Err(_) => d(&[]),
+        }
+    });
+    p.case("ifbm2_grid/coarse", &mut || {
+        let mut out = [0.0f64; 240];
+        match f.ifbm2_grid(&coarse, &mut out) {
+            Ok(()) => d(&picks.map(|i| out.get(i).copied().unwrap_or(f64::NAN))),
+            Err(_) => d(&[]),
+        }
+    });
+    let Ok(grid3) = Grid::new([0.3f64, -1.2, 0.7], [0.125, 0.25, 0.5], [10, 9, 3]) else { return };
+    p.case("inoise3_grid/10x9x3", &mut || {
+        let mut out = [0.0f64; 270];
+        match seeded.inoise3_grid(&grid3, &mut out) {
+            Ok(()) => d(&picks.map(|i| out.get(i).copied().unwrap_or(f64::NAN))),
+            Err(_) => d(&[]),
         }
     });
 }

@@ -12,17 +12,25 @@ status=0
 for features in "" tables; do
   dir=target/${features:-plain}
   echo "-- ${features:-no} features"
-  timeout 900 cargo run -q --release --target thumbv7em-none-eabihf --target-dir "$dir" \
-    --features "$features" --bin inoise-qemu-m4 >"$out/m4.txt"
+  if ! timeout 900 cargo run -q --release --target thumbv7em-none-eabihf --target-dir "$dir" \
+    --features "$features" --bin inoise-qemu-m4 >"$out/m4.txt"; then
+    echo "FAILED: the Cortex-M4 run (a panic, a fault or the 900 s timeout); its last lines:"
+    tail -n 20 "$out/m4.txt"
+    status=1
+    continue
+  fi
   cargo run -q --release --target-dir "$dir" --features "$features" --bin inoise-qemu-m4 >"$out/host.txt"
-  python3 - "$out/m4.txt" "$out/host.txt" <<'PY' || status=1
+  # Every case in the source, counted apart from the runs, so a dropped case fails too.
+  cases=$(grep -c 'p\.case(' src/cases.rs)
+  python3 - "$out/m4.txt" "$out/host.txt" "$cases" <<'PY' || status=1
 import sys
 # Stack bound per case family (the name before the slash): 4 KiB unless listed. Footprints
 # and their filters hold up to 64 probes, the texel grids a tile of sums, and the grids'
 # cases their output too (docs/EMBEDDED.md).
 BOUND = 4096
 OWN = {
-    "inoise2_footprint": 12288, "ifbm2_footprint": 12288, "turbulence": 12288,
+    "inoise2_footprint": 12288, "ifbm2_footprint": 12288, "inoise3_footprint": 12288,
+    "ifbm3_footprint": 12288, "turbulence": 12288,
     "turbulence_stats": 12288, "lambert": 12288,
     "inoise2_grid": 16384, "ifbm2_grid": 16384, "inoise3_grid": 16384,
 }
@@ -33,6 +41,9 @@ if "done" not in m4:
 bits = lambda lines: [l for l in lines if l.startswith("bits ")]
 a, b = bits(m4), bits(host)
 failed = False
+if len(b) != int(sys.argv[3]):
+    failed = True
+    print(f"MISSING CASES: the host ran {len(b)} of the {sys.argv[3]} in src/cases.rs")
 if a != b:
     failed = True
     for x, y in zip(a, b):
@@ -41,7 +52,7 @@ if a != b:
     if len(a) != len(b):
         print(f"DIFFERENT CASES: {len(a)} on the Cortex-M4, {len(b)} on the host")
 else:
-    print(f"the same bits on the Cortex-M4 and the host: {len(a)} calls")
+    print(f"the same bits on the Cortex-M4 and the host: {len(a) - 1} calls and the empty probe")
 stack = {l.split()[1]: int(l.split()[2]) for l in m4 if l.startswith("stack ")}
 insns = {l.split()[1]: int(l.split()[2]) for l in m4 if l.startswith("instructions ")}
 cal = next(int(l.split()[2]) for l in m4 if l.startswith("calibration "))

@@ -384,7 +384,7 @@ impl Perlin {
         if lo.iter().chain(&hi).any(|v| !v.is_finite()) {
             return (f64::NAN, [f64::NAN; G]);
         }
-        // Filled in place: a returned array was a second copy on the stack.
+        // Filled in place, so that no second copy is on the stack.
         let mut axes = [AxisWeights::NOTHING; D];
         self.fill_axes(&mut axes, lo, hi);
         let mut grad = [0.0; G];
@@ -973,7 +973,7 @@ mod tests {
         for n in [
             Perlin::improved(),
             Perlin::seeded(3),
-            Perlin::improved().with_period([5, 7]).unwrap_or_default(),
+            Perlin::improved().with_period([5, 7]).expect("a valid period"),
         ] {
             let periods = Period::of::<2>(n.period);
             for i in 0..400 {
@@ -1001,7 +1001,9 @@ mod tests {
         for n in [
             Perlin::improved(),
             Perlin::seeded(5),
-            Perlin::improved().with_period([5, 7, 3]).unwrap_or_default(),
+            Perlin::improved().with_period([5, 7, 3]).expect("a valid period"),
+            // Long periods: long wrapping runs on every axis.
+            Perlin::classic().with_period([200, 255, 131]).expect("a valid period"),
         ] {
             let periods = Period::of::<3>(n.period);
             for i in 0..150 {
@@ -1029,9 +1031,31 @@ mod tests {
     }
 
     #[test]
+    fn the_bounded_sums_leaf_prefix_sums_fit_in_i8() {
+        // Over any permutation, a prefix sum of a component lies between minus its count of
+        // −1s and its count of +1s over the 256 hash values: within i8 if both are ≤ 127.
+        fn check<const D: usize>(grad: impl Fn(u8) -> [f64; D]) {
+            for k in 0..D {
+                let values: std::vec::Vec<f64> = (0..=255u8).map(|h| grad(h)[k]).collect();
+                assert!(values.iter().all(|v| [-1.0, 0.0, 1.0].contains(v)), "{D}D component {k}");
+                let plus = values.iter().filter(|&&v| v > 0.0).count();
+                let minus = values.iter().filter(|&&v| v < 0.0).count();
+                assert!(plus <= 127 && minus <= 127, "{D}D component {k}: {plus} +1s, {minus} -1s");
+            }
+        }
+        check(grad3);
+        check(grad4);
+    }
+
+    #[test]
     fn the_bounded_4d_windowed_sum_has_the_tables_bits() {
         let mut next = crate::uniform_for_tests(13);
-        for n in [Perlin::improved(), Perlin::improved().with_period([5, 7, 3, 9]).unwrap_or_default()] {
+        for n in [
+            Perlin::improved(),
+            Perlin::seeded(9).with_fade(Fade::Cubic),
+            Perlin::improved().with_period([5, 7, 3, 9]).expect("a valid period"),
+            Perlin::improved().with_period([200, 255, 131, 77]).expect("a valid period"),
+        ] {
             let periods = Period::of::<4>(n.period);
             for i in 0..20 {
                 let lo: [f64; 4] = core::array::from_fn(|_| next() * 2000.0 - 1000.0);

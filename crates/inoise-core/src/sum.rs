@@ -171,7 +171,7 @@ pub(crate) fn windowed_tables<const D: usize>(
     0.0
 }
 
-/// [`windowed_tables`] in 2D in 1 KB of stack, to the same bits: the leaves' prefix sums, of
+/// [`windowed_tables`] in 2D in under 1.5 KiB of stack, to the same bits: the leaves' prefix sums, of
 /// the one component the top level reads, in `f32`, which holds them exactly (each gradient
 /// component is a multiple of ½ of magnitude at most 1, so every partial sum of at most 256 is
 /// a multiple of ½ below 2⁹); the last level needs only one row, so of the top level's rows it
@@ -234,8 +234,9 @@ fn windowed_sum2<const D: usize>(
 /// is scarce (on others the tables are faster). As [`windowed_sum2`], but one level deeper:
 ///
 /// - the leaves' prefix sums of the two components the top level reads, as `i8`: each is an
-///   integer in [−80, 80] (a 3D gradient component is ±1 at 80 of the 256 hash values of a
-///   permutation, 0 at the rest), so the table's `f64` sums come back exactly;
+///   integer in [−96, 96] (a 3D gradient component is +1 at at most 96 of the 256 hash values
+///   of a permutation, −1 at as many, 0 at the rest; `grad.rs`), so the table's `f64` sums
+///   come back exactly;
 /// - the top level's rows are computed where they are read, not kept;
 /// - of the middle level's prefix sums in hash order, the mixed component, which its windows
 ///   read at every offset, is kept at every [`STRIDE`]-th one and completed from the top
@@ -371,8 +372,8 @@ pub(crate) fn windowed_sum3<const D: usize>(
 /// stack is scarce. Of the leaves' prefix sums and of the two middle levels', one in a stride
 /// ([`LEAF_STRIDE4`], [`TOP_STRIDE4`], [`SECOND_STRIDE4`]) is kept and the rest completed where
 /// read from the rows in between, added in the same order (the leaves' in `i8`: each
-/// component is ±1 at 96 of the 256 hash values and 0 at the rest, so they are integers in
-/// [−96, 96]); no level's rows are kept, each is computed where it is read. Bounded, but the
+/// component is +1 at 96 of the 256 hash values, −1 at 96, 0 at the rest, so they are
+/// integers in [−96, 96]); no level's rows are kept, each is computed where it is read. Bounded, but the
 /// lower levels' rows are computed again for every read of them, so it costs two orders of
 /// magnitude more than the tables (docs/EMBEDDED.md).
 #[cfg_attr(not(any(target_os = "none", test)), allow(dead_code))]
@@ -558,6 +559,10 @@ fn last_level(perm: &[u8; 256], edges: &[Weight; 4], runs: &[Run; 3], below: imp
 const LEAF_STRIDE4: usize = 16;
 const TOP_STRIDE4: usize = 16;
 const SECOND_STRIDE4: usize = 8;
+// Every stride divides 256: the kept sums' last slot is then the one before prefix 255, and
+// no completion reads past it.
+const _: () = assert!(256 % STRIDE == 0 && 256 % LEAF_STRIDE4 == 0);
+const _: () = assert!(256 % TOP_STRIDE4 == 0 && 256 % SECOND_STRIDE4 == 0);
 
 /// How many of the middle level's prefix sums [`windowed_sum3`] keeps: one in `STRIDE`.
 const STRIDE: usize = 4;

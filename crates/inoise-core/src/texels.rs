@@ -20,11 +20,9 @@
 //!
 //! The texels are taken in tiles of [`COLUMNS`] × [`ROWS`]: a tile's column weights (or grid
 //! lines) are computed once per octave and its sums kept in `f64` across the octaves, on the
-//! stack: 12.5 KB for the tile's sums and the row sums, and 7–9 KB more for either form's
-//! weights and lines (the corner form on a permutation without tables computing its 1.5 KB
-//! of prefix sums too): about 21 KB in all (the large-box strategies of [`Mode::PerTexel`] add what
-//! they need, and a tile with texels narrower than [`SUMMED_WIDTH`] 8 KB for their means). Smaller tiles
-//! spent a third of an fBm's time on the per-tile weights. The sums run in another order
+//! stack, so the tile size sets the stack: 32 × 32 (about 21–25 KiB), or where there is no
+//! OS 8 × 8 (about 10 KiB, at more time spent on the per-tile weights; docs/EMBEDDED.md).
+//! The sums run in another order
 //! than the pointwise functions', so results agree with them to rounding, not to the bit.
 
 use crate::axis::{AxisWeights, Weight};

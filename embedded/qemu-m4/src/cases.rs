@@ -119,6 +119,10 @@ pub fn run(p: &mut impl Probe) {
     p.case("inoise3/huge", &mut || d(&[n.inoise3([huge, -huge, 3.5], [huge + 0.5, -huge + 0.75, 9.5])]));
     p.case("inoise3/non-finite", &mut || d(&[n.inoise3([0.0, nan, 0.0], [1.0, 1.0, 1.0])]));
     p.case("inoise3/periodic", &mut || d(&[periodic.inoise3([-3.3, 5.1, -7.0], [40.7, 30.2, 25.5])]));
+    p.case("inoise3/seeded-large", &mut || d(&[seeded.inoise3([-3.3, 5.1, -7.0], [40.7, 30.2, 25.5])]));
+    p.case("inoise4/periodic", &mut || {
+        d(&[periodic.inoise4([-3.3, 5.1, -7.0, 2.0], [20.7, 15.2, 12.5, 9.0])])
+    });
     p.case("inoise4/small", &mut || d(&[n.inoise4([0.1, 0.2, 0.3, 0.4], [0.6, 0.9, 0.45, 0.8])]));
     p.case("inoise4/cells", &mut || d(&[n.inoise4([0.1, 0.2, 0.3, 0.4], [2.6, 3.9, 2.45, 3.8])]));
     p.case("inoise4/large", &mut || d(&[n.inoise4([-3.3, 5.1, -7.0, 2.0], [20.7, 15.2, 12.5, 9.0])]));
@@ -154,6 +158,8 @@ pub fn run(p: &mut impl Probe) {
     p.case("ifbm2_deriv/small", &mut || d1(f.ifbm2_deriv([0.1, 0.2], [0.16, 0.23])));
     p.case("ifbm2_deriv/f32", &mut || s1(f.ifbm2_deriv([0.1f32, 0.2], [0.16, 0.23])));
     p.case("fbm3/f64", &mut || d(&[f.fbm3([0.37, 1.25, -0.5])]));
+    p.case("ifbm3/large", &mut || d(&[f.ifbm3([-3.3, 5.1, -7.0], [40.7, 30.2, 25.5])]));
+    p.case("ifbm3_deriv/small", &mut || d1(f.ifbm3_deriv([0.1, 0.2, 0.3], [0.16, 0.23, 0.35])));
     p.case("ifbm3/small", &mut || d(&[f.ifbm3([0.1, 0.2, 0.3], [0.16, 0.23, 0.35])]));
 
     // Footprints, their filtered functions, and texel grids.
@@ -161,6 +167,9 @@ pub fn run(p: &mut impl Probe) {
     let far = Footprint::from_derivatives([0.3, 1.7], [3.0, 0.4], [-0.3, 9.0]);
     p.case("inoise2_footprint/pixel", &mut || d(&[n.inoise2_footprint(&pixel)]));
     p.case("ifbm2_footprint/pixel", &mut || d(&[f.ifbm2_footprint(&pixel), f.ifbm2_footprint(&far)]));
+    let pixel3 = Footprint::from_derivatives([0.3, 1.7, 0.2], [0.02, 0.004, 0.01], [-0.003, 0.05, 0.0]);
+    p.case("inoise3_footprint/pixel", &mut || d(&[n.inoise3_footprint(&pixel3)]));
+    p.case("ifbm3_footprint/pixel", &mut || d(&[f.ifbm3_footprint(&pixel3)]));
     let filter = FbmFilter::new(f);
     p.case("turbulence/pixel", &mut || d(&[filter.turbulence(&pixel), filter.turbulence(&far)]));
     p.case("turbulence_stats/pixel", &mut || {

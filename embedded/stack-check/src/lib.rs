@@ -12,7 +12,11 @@ fn panic(_: &core::panic::PanicInfo) -> ! {
 
 fn field(seed: u64, period: u16) -> Perlin {
     let n = Perlin::seeded(seed);
-    if period == 0 { n } else { n.with_period([period; 4]).unwrap_or(n) }
+    if period == 0 {
+        n
+    } else {
+        n.with_period([period; 4]).unwrap_or(n)
+    }
 }
 
 #[no_mangle]
@@ -44,7 +48,8 @@ pub extern "C" fn stack_boxes_f32(seed: u64, lo: &[f32; 3], hi: &[f32; 3], out: 
 pub extern "C" fn stack_derivatives(seed: u64, lo: &[f64; 3], hi: &[f64; 3], out: &mut [f64; 2]) {
     let n = field(seed, 0);
     out[0] = n.inoise2_deriv([lo[0], lo[1]], [hi[0], hi[1]]).1[1];
-    out[1] = n.inoise3_deriv(*lo, *hi).1[2];
+    out[1] = n.inoise3_deriv(*lo, *hi).1[2]
+        + n.inoise4_deriv([lo[0], lo[1], lo[2], 0.5], [hi[0], hi[1], hi[2], 9.5]).1[3];
 }
 
 #[no_mangle]
@@ -54,5 +59,6 @@ pub extern "C" fn stack_fbm(seed: u64, lo: &[f64; 3], hi: &[f64; 3], out: &mut [
     };
     out[0] = f.fbm2([lo[0], lo[1]]);
     out[1] = f.ifbm2([lo[0], lo[1]], [hi[0], hi[1]]);
-    out[2] = f.ifbm3(*lo, *hi) + f.ifbm2_deriv([lo[0], lo[1]], [hi[0], hi[1]]).1[0];
+    out[2] =
+        f.ifbm3(*lo, *hi) + f.ifbm2_deriv([lo[0], lo[1]], [hi[0], hi[1]]).1[0] + f.ifbm3_deriv(*lo, *hi).1[1];
 }

@@ -202,32 +202,7 @@ fn windowed_sum2<const D: usize>(
         row
     };
     let top = |a: u8| level_row::<1>(perm, edges_y, &runs_y, a, leaf, leaf_prefix);
-    // The window ends the last level reads, and the prefix sums there.
-    let (edges_x, runs_x) = (padded_edges(x), x.runs());
-    let mut ends = [None::<u8>; 6];
-    for (pair, run) in ends.chunks_mut(2).zip(runs_x.iter().filter(|r| r.len > 0)) {
-        for (slot, end) in pair.iter_mut().zip([run.start, run.start.wrapping_add(run.len)]) {
-            *slot = Some(end);
-        }
-    }
-    let mut at_ends = [0.0; 6];
-    let mut acc = 0.0;
-    for (j, &a) in perm.iter().enumerate() {
-        for (end, value) in ends.iter().zip(at_ends.iter_mut()) {
-            if *end == u8::try_from(j).ok() {
-                *value = acc;
-            }
-        }
-        acc += top(a)[MIXED];
-    }
-    let prefix = |i: u8| {
-        let mut row = [0.0; ROW];
-        if let Some(k) = ends.iter().position(|e| *e == Some(i)) {
-            row[MIXED] = at_ends[k];
-        }
-        row
-    };
-    level_row::<0>(perm, edges_x, &runs_x, 0, top, prefix)[MIXED]
+    last_level(perm, padded_edges(x), &x.runs(), top, |a| top(a)[MIXED])
 }
 
 /// [`windowed_tables`] in 3D in under 2 KiB of stack, to the same bits, for targets where stack
@@ -341,31 +316,8 @@ pub(crate) fn windowed_sum3<const D: usize>(
         row
     };
     let middle = |a: u8| level_row::<1>(perm, edges_y, &runs_y, a, top, middle_prefix);
-
-    let mut ends = [None::<u8>; 6];
-    for (pair, run) in ends.chunks_mut(2).zip(runs_x.iter().filter(|r| r.len > 0)) {
-        for (slot, end) in pair.iter_mut().zip([run.start, run.start.wrapping_add(run.len)]) {
-            *slot = Some(end);
-        }
-    }
-    let mut at_ends = [0.0; 6];
-    let mut acc = 0.0;
-    for (j, &a) in perm.iter().enumerate() {
-        for (end, value) in ends.iter().zip(at_ends.iter_mut()) {
-            if *end == u8::try_from(j).ok() {
-                *value = acc;
-            }
-        }
-        acc += level_row::<1>(perm, edges_y, &runs_y, a, top, middle_mixed_prefix)[MIXED];
-    }
-    let prefix = |i: u8| {
-        let mut row = [0.0; ROW];
-        if let Some(k) = ends.iter().position(|e| *e == Some(i)) {
-            row[MIXED] = at_ends[k];
-        }
-        row
-    };
-    level_row::<0>(perm, edges_x, &runs_x, 0, middle, prefix)[MIXED]
+    let middle_mixed = |a: u8| level_row::<1>(perm, edges_y, &runs_y, a, top, middle_mixed_prefix)[MIXED];
+    last_level(perm, edges_x, &runs_x, middle, middle_mixed)
 }
 
 /// [`windowed_tables`] in 4D in under 2 KiB of stack, to the same bits, for targets where
@@ -406,7 +358,8 @@ pub(crate) fn windowed_sum4<const D: usize>(
     strided_prefix(&mut at3, perm, |a| levels.top(a), |r| [r[0], r[1], r[MIXED]]);
     let mut at2: Strided<2, { 256 / SECOND_STRIDE4 }> = [[0.0; 2]; 256 / SECOND_STRIDE4];
     strided_prefix(&mut at2, perm, |a| levels.second(&at3, a), |r| [r[0], r[MIXED]]);
-    last_level(perm, padded_edges(x), &x.runs(), |a| levels.first(&at3, &at2, a))
+    let first = |a: u8| levels.first(&at3, &at2, a);
+    last_level(perm, padded_edges(x), &x.runs(), first, |a| first(a)[MIXED])
 }
 
 /// What [`windowed_sum4`]'s levels read; each level's row out of line, so that the nested
@@ -522,10 +475,17 @@ fn strided_at<const C: usize, const N: usize>(
     acc
 }
 
-/// The last level's one row, from the level below's rows: its prefix sums (mixed component)
-/// at the at most six window ends the runs name, recorded in one pass in hash order.
+/// The last level's one row, from the level below's rows (`below`, read at the four edges):
+/// their mixed component's prefix sums (`mixed`, the same component, perhaps computed more
+/// cheaply) at the at most six window ends the runs name, recorded in one pass in hash order.
 #[inline(always)]
-fn last_level(perm: &[u8; 256], edges: &[Weight; 4], runs: &[Run; 3], below: impl Fn(u8) -> Row) -> f64 {
+fn last_level(
+    perm: &[u8; 256],
+    edges: &[Weight; 4],
+    runs: &[Run; 3],
+    below: impl Fn(u8) -> Row,
+    mixed: impl Fn(u8) -> f64,
+) -> f64 {
     let mut ends = [None::<u8>; 6];
     for (pair, run) in ends.chunks_mut(2).zip(runs.iter().filter(|r| r.len > 0)) {
         for (slot, end) in pair.iter_mut().zip([run.start, run.start.wrapping_add(run.len)]) {
@@ -540,7 +500,7 @@ fn last_level(perm: &[u8; 256], edges: &[Weight; 4], runs: &[Run; 3], below: imp
                 *value = acc;
             }
         }
-        acc += below(a)[MIXED];
+        acc += mixed(a);
     }
     let prefix = |i: u8| {
         let mut row = [0.0; ROW];

@@ -16,7 +16,7 @@
 mod render;
 
 use inoise::FbmFilter;
-use render::{FilterArgs, Scene, rmse, timed_rounds, write_grid};
+use render::{FilterArgs, Scene, rmse, timed_rounds, worst_and_median, write_grid};
 
 /// Height of the bumps per unit of fBm, in texture units.
 const AMPLITUDE: f64 = 0.12;
@@ -24,9 +24,10 @@ const AMPLITUDE: f64 = 0.12;
 const LIGHT: [f64; 3] = [-0.55, 0.45, 0.7];
 
 const USAGE: &str = "usage: bump [--width W] [--height H] [--out PNG] [--truth N] [--yaw DEGREES] \
-                     [--probes 1..64] [--far CELLS] [--repeat N] [--json]\n\
+                     [--probes 1..64] [--far CELLS] [--repeat N] [--variance N] [--json]\n\
                      Renders Figure 2 (filtered bump mapping) and prints RMSE and times; --far is \
-                     FbmFilter's threshold for stationary octaves.";
+                     FbmFilter's threshold for stationary octaves; --variance N renders nothing and \
+                     checks the slopes' variance against quadrature over every Nth pixel.";
 
 /// Lambert shading of the height field whose gradient (in texture units) is `grad`.
 fn shade(grad: [f64; 2]) -> f64 {
@@ -103,12 +104,47 @@ fn grey(values: &[f64]) -> Vec<u8> {
     values.iter().map(|v| (v.clamp(0.0, 1.0) * 255.0).round() as u8).collect()
 }
 
+/// `--variance`: the slopes' variance (the covariance's trace) and mean over sampled pixel
+/// footprints, `FbmFilter::slopes` against quadrature of the fBm's gradient over the pixel.
+fn variance_check(scene: &Scene, filter: &FbmFilter, every: usize, json: bool) -> Result<(), String> {
+    let fbm = scene.fbm();
+    let (mut variance, mut mean) = (Vec::new(), Vec::new());
+    for (x, y, fp) in scene.sampled_footprints(every) {
+        let [gx, gy] = scene.pixel_stats(x, y, &|uv| fbm.fbm2_deriv(uv).1);
+        let s = filter.slopes(&fp);
+        let truth = gx.1 + gy.1;
+        variance.push((s.covariance[0][0] + s.covariance[1][1] - truth).abs() / truth);
+        mean.push(((s.mean[0] - gx.0).hypot(s.mean[1] - gy.0)) / truth.sqrt());
+    }
+    let n = variance.len();
+    let ((worst, median), (mean_worst, mean_median)) =
+        (worst_and_median(&mut variance), worst_and_median(&mut mean));
+    if json {
+        println!(
+            "{{\"footprints\": {n}, \"far_cells\": {}, \"slope_variance_worst\": {worst:.4}, \
+             \"slope_variance_median\": {median:.4}, \"slope_mean_worst\": {mean_worst:.4}, \
+             \"slope_mean_median\": {mean_median:.4}}}",
+            filter.far_cells()
+        );
+    } else {
+        println!("{n} footprints, FbmFilter::slopes against quadrature over each pixel:");
+        println!("  variance (trace), relative error: worst {worst:.4}, median {median:.4}");
+        println!(
+            "  mean gradient, error over the truth's standard deviation: worst {mean_worst:.4}, median {mean_median:.4}"
+        );
+    }
+    Ok(())
+}
+
 fn run() -> Result<(), String> {
     let Some(args) = FilterArgs::parse("figure2.png", |_, _| Ok(false))? else {
         println!("{USAGE}");
         return Ok(());
     };
     let (scene, filter) = args.scene()?;
+    if let Some(every) = args.variance {
+        return variance_check(&scene, &filter, every, args.fig.json);
+    }
     let all = 0..scene.height;
     let [(point, point_ms), (mom, moments_ms), (mean, mean_ms), (ss4, ss4_ms)] = timed_rounds(
         args.fig.repeat,

@@ -285,6 +285,69 @@ impl Scene {
     }
 }
 
+/// Sub-pixel samples per axis of [`Scene::pixel_stats`]: at the figures' finest octaves (about
+/// 3 cells per pixel near the camera) some 20 per cell, where doubling them moves the
+/// variances by under 0.1 %.
+pub const VARIANCE_SAMPLES: usize = 64;
+
+#[allow(dead_code)] // used by examples/bump and examples/figure3
+impl Scene {
+    /// Every `every`th pixel (row by row) whose four corners see the ground, with its
+    /// footprint: the pixels a variance check measures.
+    pub fn sampled_footprints(&self, every: usize) -> Vec<(usize, usize, Footprint<f64, 2>)> {
+        let mut out = Vec::new();
+        let mut k = 0usize;
+        for y in 0..self.height {
+            let (above, below) = (self.corner_row(y), self.corner_row(y + 1));
+            for x in 0..self.width {
+                if [above[x], above[x + 1], below[x], below[x + 1]].iter().all(Option::is_some) {
+                    if k.is_multiple_of(every) {
+                        out.push((x, y, self.footprint_of(&above, &below, x)));
+                    }
+                    k += 1;
+                }
+            }
+        }
+        out
+    }
+
+    /// The mean and variance over pixel `(x, y)` of each of `f`'s outputs at the texture
+    /// points of its `VARIANCE_SAMPLES²` sub-pixel midpoints (the pixel's corners all on the
+    /// ground, so every point is).
+    pub fn pixel_stats<const K: usize>(
+        &self,
+        x: usize,
+        y: usize,
+        f: &dyn Fn([f64; 2]) -> [f64; K],
+    ) -> [(f64, f64); K] {
+        let m = VARIANCE_SAMPLES;
+        let (mut sum, mut squares) = ([0.0; K], [0.0; K]);
+        for i in 0..m {
+            for j in 0..m {
+                let (px, py) =
+                    (x as f64 + (i as f64 + 0.5) / m as f64, y as f64 + (j as f64 + 0.5) / m as f64);
+                let v = self.hit(px, py).map_or([f64::NAN; K], f);
+                for k in 0..K {
+                    sum[k] += v[k];
+                    squares[k] += v[k] * v[k];
+                }
+            }
+        }
+        let n = (m * m) as f64;
+        core::array::from_fn(|k| {
+            let mean = sum[k] / n;
+            (mean, squares[k] / n - mean * mean)
+        })
+    }
+}
+
+/// The worst and the median of relative errors `|model − truth| / truth` (sorted in place).
+#[allow(dead_code)] // used by examples/bump and examples/figure3
+pub fn worst_and_median(errors: &mut [f64]) -> (f64, f64) {
+    errors.sort_by(f64::total_cmp);
+    (errors.last().copied().unwrap_or(f64::NAN), errors.get(errors.len() / 2).copied().unwrap_or(f64::NAN))
+}
+
 /// RMS difference over the pixels whose center sees the ground.
 pub fn rmse(a: &Image, b: &Image) -> f64 {
     let (mut sum, mut n) = (0.0, 0usize);
@@ -486,6 +549,9 @@ where
 pub struct FilterArgs {
     pub fig: FigureArgs,
     pub far: f64,
+    /// `--variance N`: check the filter's variances against quadrature over every `N`th
+    /// footprint instead of rendering.
+    pub variance: Option<usize>,
 }
 
 #[allow(dead_code)] // used by examples/bump and examples/figure3
@@ -496,15 +562,23 @@ impl FilterArgs {
         out: &str,
         mut own: impl FnMut(&str, &mut NextValue) -> Result<bool, String>,
     ) -> Result<Option<Self>, String> {
-        let mut far = inoise::FbmFilter::DEFAULT_FAR_CELLS;
-        let fig = FigureArgs::new(out, 24, 3).parse(|flag, value| {
-            if flag != "--far" {
-                return own(flag, value);
+        let (mut far, mut variance) = (inoise::FbmFilter::DEFAULT_FAR_CELLS, None);
+        let fig = FigureArgs::new(out, 24, 3).parse(|flag, value| match flag {
+            "--far" => {
+                far = parse_value(flag, value()?)?;
+                Ok(true)
             }
-            far = parse_value(flag, value()?)?;
-            Ok(true)
+            "--variance" => {
+                let every: usize = parse_value(flag, value()?)?;
+                if every == 0 {
+                    return Err("--variance needs a stride of at least 1, found 0".into());
+                }
+                variance = Some(every);
+                Ok(true)
+            }
+            _ => own(flag, value),
         })?;
-        Ok(fig.map(|fig| Self { fig, far }))
+        Ok(fig.map(|fig| Self { fig, far, variance }))
     }
 
     /// The scene and the filter of its texture these flags describe.

@@ -21,12 +21,14 @@
 mod render;
 
 use inoise::{Fbm, FbmFilter, Footprint, ValueStats};
-use render::{FilterArgs, Image, Scene, rmse, timed_rounds, write_grid};
+use render::{FilterArgs, Image, Scene, rmse, timed_rounds, worst_and_median, write_grid};
 
 const USAGE: &str = "usage: figure3 [--width W] [--height H] [--out PNG] [--truth N] [--yaw DEGREES] \
-                     [--probes 1..64] [--far CELLS] [--repeat N] [--ramp] [--json]\n\
+                     [--probes 1..64] [--far CELLS] [--repeat N] [--ramp] [--variance N] [--json]\n\
                      Renders Figure 3 (filtered turbulence) and prints RMSE, times and far-half means;\n\
-                     --far is FbmFilter's threshold for stationary octaves, --ramp colours the turbulence.";
+                     --far is FbmFilter's threshold for stationary octaves, --ramp colours the turbulence;\n\
+                     --variance N renders nothing and checks turbulence's mean and variance and the fBm's\n\
+                     variance against quadrature over every Nth pixel.";
 
 /// A pixel's colour: grey turbulence in every channel, or the ramp's colour.
 type Rgb = [f64; 3];
@@ -172,6 +174,40 @@ fn bytes(look: Look, colours: &[Rgb]) -> Vec<u8> {
     }
 }
 
+/// `--variance`: over sampled pixel footprints, turbulence's mean and variance
+/// (`FbmFilter::turbulence_stats`, what `--ramp` maps) and the fBm's variance
+/// (`FbmFilter::values`) against quadrature over the pixel.
+fn variance_check(scene: &Scene, filter: &FbmFilter, every: usize, json: bool) -> Result<(), String> {
+    let fbm = scene.fbm();
+    let (mut turbulence_mean, mut turbulence_variance, mut values_variance) =
+        (Vec::new(), Vec::new(), Vec::new());
+    for (x, y, fp) in scene.sampled_footprints(every) {
+        let [t, v] = scene.pixel_stats(x, y, &|uv| [turbulence(fbm, uv, |_| 1.0), fbm.fbm2(uv)]);
+        let (ts, vs) = (filter.turbulence_stats(&fp), filter.values(&fp));
+        turbulence_mean.push((ts.mean - t.0).abs() / t.0);
+        turbulence_variance.push((ts.variance - t.1).abs() / t.1);
+        values_variance.push((vs.variance - v.1).abs() / v.1);
+    }
+    let n = values_variance.len();
+    let [(tm_worst, tm_median), (tv_worst, tv_median), (vv_worst, vv_median)] =
+        [&mut turbulence_mean, &mut turbulence_variance, &mut values_variance].map(|e| worst_and_median(e));
+    if json {
+        println!(
+            "{{\"footprints\": {n}, \"far_cells\": {}, \"turbulence_mean_worst\": {tm_worst:.4}, \
+             \"turbulence_mean_median\": {tm_median:.4}, \"turbulence_variance_worst\": {tv_worst:.4}, \
+             \"turbulence_variance_median\": {tv_median:.4}, \"values_variance_worst\": {vv_worst:.4}, \
+             \"values_variance_median\": {vv_median:.4}}}",
+            filter.far_cells()
+        );
+    } else {
+        println!("{n} footprints, relative errors against quadrature over each pixel (worst, median):");
+        println!("  turbulence's mean (FbmFilter::turbulence_stats):     {tm_worst:.4}, {tm_median:.4}");
+        println!("  turbulence's variance (FbmFilter::turbulence_stats): {tv_worst:.4}, {tv_median:.4}");
+        println!("  the fBm's variance (FbmFilter::values):              {vv_worst:.4}, {vv_median:.4}");
+    }
+    Ok(())
+}
+
 fn run() -> Result<(), String> {
     let mut look = Look::Grey;
     let Some(args) = FilterArgs::parse("figure3.png", |flag, _| {
@@ -186,6 +222,9 @@ fn run() -> Result<(), String> {
         return Ok(());
     };
     let (scene, filter) = args.scene()?;
+    if let Some(every) = args.variance {
+        return variance_check(&scene, &filter, every, args.fig.json);
+    }
     let far = far_field(&filter, look);
     let all = 0..scene.height;
     let fbm = scene.fbm();

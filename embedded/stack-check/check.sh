@@ -2,7 +2,8 @@
 # Fails when a function of inoise-core takes more stack than its bound on a Cortex-M4F
 # (thumbv7em-none-eabihf, opt-level s, LTO): the frames the compiler reports
 # (`-Z emit-stack-sizes`, through RUSTC_BOOTSTRAP on a stable toolchain) for everything the
-# entry points of src/lib.rs link. One frame each, not the sum along a call chain.
+# entry points of src/lib.rs link. One frame each, not the sum along a call chain. Also fails
+# where the f32 evaluation (`stack_single`) reaches a software-f64 routine.
 set -euo pipefail
 cd "$(dirname "$0")"
 # Every frame at most this many bytes, but for those listed below with their own bound.
@@ -38,3 +39,30 @@ for size, limit, name in sorted(rows, reverse=True)[:12]:
     print(f"{size:>7} B (bound {limit:>5})  {name}{flag}")
 sys.exit(1 if failed else 0)
 ' "$bound" "${exceptions[@]}"
+# The f32 evaluation must not call software f64: no `__aeabi_d*` routine reachable from
+# `stack_single` (calls and tail calls followed through the disassembly).
+llvm-objdump -dr --no-show-raw-insn "$dir"/inoise_stack_check*.o 2>/dev/null | python3 -c '
+import re, sys
+calls, current = {}, None
+for line in sys.stdin:
+    m = re.match(r"^[0-9a-f]+ <(.+)>:", line)
+    if m:
+        current = m.group(1)
+        calls.setdefault(current, set())
+        continue
+    m = re.search(r"R_ARM_THM_(?:CALL|JUMP24)\s+(\S+)", line)
+    if m and current:
+        calls[current].add(m.group(1))
+if "stack_single" not in calls:
+    sys.exit("stack_single not found in the disassembly")
+seen, todo = set(), ["stack_single"]
+while todo:
+    for callee in calls.get(todo.pop(), ()):
+        if callee not in seen:
+            seen.add(callee)
+            todo.append(callee)
+soft = sorted(c for c in seen if c.startswith("__aeabi_d"))
+if soft:
+    sys.exit("the f32 evaluation calls software f64: " + ", ".join(soft))
+print(f"the f32 evaluation (stack_single) reaches {len(seen)} functions, no __aeabi_d* among them")
+'

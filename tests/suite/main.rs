@@ -36,6 +36,8 @@ mod properties;
 #[cfg(not(inoise_emulated))]
 mod quadrature;
 #[cfg(not(inoise_emulated))]
+mod single;
+#[cfg(not(inoise_emulated))]
 mod texels;
 #[cfg(not(inoise_emulated))]
 mod tile;

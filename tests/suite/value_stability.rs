@@ -5,7 +5,8 @@
 //!
 //! Two kinds of pin:
 //!
-//! - **Fine** ([`PINNED`], [`PINNED_PERIODIC`], [`PINNED_DERIV`], [`PINNED_TEXELS`]): every bit of every result.
+//! - **Fine** ([`PINNED`], [`PINNED_PERIODIC`], [`PINNED_DERIV`], [`PINNED_TEXELS`],
+//!   [`PINNED_SINGLE`]): every bit of every result.
 //!   A change is a change of the noise's outputs, if only in the last bits (a new evaluation
 //!   order within the accuracy contract may do that in a minor release): re-pinning one needs
 //!   a CHANGELOG.md entry naming the new digest spelled as here, `0x` and four underscored
@@ -374,6 +375,46 @@ fn the_scalar_core_gives_the_pinned_bits_on_every_platform() {
 /// The digest of [`digest`] as of this release (x86-64, aarch64 under qemu and wasm32 agree).
 const PINNED: u64 = 0x7cb0_1234_189e_7c11;
 
+/// The `f32` evaluation ([`Perlin::single`]), every bit: `noise1..noise4` and the 2D and 3D
+/// derivatives at the inputs' lower corners rounded to `f32`, on plain, seeded, cubic and
+/// periodic fields.
+fn single_digest() -> u64 {
+    let mut h = Fnv::new();
+    let cases = inputs(2000);
+    let fields = [
+        Perlin::improved(),
+        Perlin::classic(),
+        Perlin::seeded(42).with_fade(Fade::Cubic),
+        Perlin::improved().with_period([7, 16, 100, 255]).expect("valid periods"),
+    ];
+    for n in fields {
+        let s = n.single();
+        for (lo, _) in &cases {
+            let l = lo.map(|x| x as f32);
+            h.add(f64::from(s.noise1(l[0])));
+            h.add(f64::from(s.noise2([l[0], l[1]])));
+            h.add(f64::from(s.noise3([l[0], l[1], l[2]])));
+            h.add(f64::from(s.noise4(l)));
+            let (v, g) = s.noise2_deriv([l[0], l[1]]);
+            h.add(f64::from(v));
+            h.add_all(g.map(f64::from));
+            let (v, g) = s.noise3_deriv([l[0], l[1], l[2]]);
+            h.add(f64::from(v));
+            h.add_all(g.map(f64::from));
+        }
+    }
+    h.0
+}
+
+#[test]
+fn the_single_evaluation_gives_the_pinned_bits_on_every_platform() {
+    let got = single_digest();
+    assert_eq!(got, PINNED_SINGLE, "{}", fine_mismatch("the f32 evaluation", got, PINNED_SINGLE));
+}
+
+/// The digest of [`single_digest`] as of this release (x86-64; aarch64 and wasm32 in CI).
+const PINNED_SINGLE: u64 = 0x81e8_8882_c2cc_499b;
+
 #[test]
 fn derivatives_give_the_pinned_bits_on_every_platform() {
     let got = deriv_digest();
@@ -463,6 +504,7 @@ fn the_changelog_names_every_pinned_digest() {
         ("PINNED_DERIV", PINNED_DERIV),
         ("PINNED_TEXELS", PINNED_TEXELS),
         ("PINNED_COARSE", PINNED_COARSE),
+        ("PINNED_SINGLE", PINNED_SINGLE),
     ] {
         let s = spelled(digest);
         assert!(

@@ -18,7 +18,7 @@ pub(crate) const ROUNDABLE: f64 = 2_251_799_813_685_248.0;
 /// be 1; `x` is taken as the lattice point 0, a displacement below `2^−54`. `−0.0` is 0.
 #[inline(always)]
 pub(crate) fn split_near<S: Simd>(s: S, x: S::F) -> (S::F, S::F) {
-    let (one, zero, rounder) = (s.splat(1.0), s.splat(0.0), s.splat(ROUNDER));
+    let (one, zero, rounder) = (s.splat(1.0), s.splat(0.0), s.splat(S::ROUNDER));
     let nearest = (x + rounder) - rounder;
     // The sign bit, not `x < nearest`: it also catches −0.0 (fixed by the carry below). A
     // coin flip for random input, so a mask, never a branch.
@@ -49,18 +49,10 @@ pub(crate) struct BlockSplit<S: Simd> {
 #[inline(always)]
 pub(crate) fn split_block<S: Simd>(s: S, x: &S::Block, chunks: usize) -> BlockSplit<S> {
     if S::LANES * S::CHUNKS == 1 {
-        // `Scalar`: one element, moved through `f64` (free once inlined).
-        let mut v = [0.0];
-        if let Some(&x0) = x.as_ref().first() {
-            s.store(x0, &mut v);
-        }
-        let one = split(v[0]);
-        return BlockSplit {
-            cell: s.block(s.load(&[one.cell])),
-            t: s.block(s.load(&[one.t])),
-            residue: s.u8_splat(one.residue),
-            ok: 1,
-        };
+        // A one-lane backend: its own split of every input.
+        let x0 = x.as_ref().first().copied().unwrap_or_else(|| s.splat(f64::NAN));
+        let (cell, t, residue) = s.split_one(x0);
+        return BlockSplit { cell: s.block(cell), t: s.block(t), residue: s.u8_splat(residue), ok: 1 };
     }
     let (mut cell, mut t, mut biased) = (*x, *x, *x);
     let mut ok = 0;
@@ -68,8 +60,8 @@ pub(crate) fn split_block<S: Simd>(s: S, x: &S::Block, chunks: usize) -> BlockSp
     for (k, ((c, f), b)) in parts.enumerate().take(chunks) {
         let xk = *b;
         let (ck, tk) = split_near(s, xk);
-        ok |= s.bits(s.lt(s.abs(xk), s.splat(ROUNDABLE))) << (k * S::LANES);
-        *b = ck + s.splat(ROUNDER);
+        ok |= s.bits(s.lt(s.abs(xk), s.splat(S::ROUNDABLE))) << (k * S::LANES);
+        *b = ck + s.splat(S::ROUNDER);
         *c = ck;
         *f = tk;
     }

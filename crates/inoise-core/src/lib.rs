@@ -144,6 +144,7 @@ mod perlin;
 mod perm;
 #[cfg_attr(not(any(feature = "tables", feature = "alloc")), allow(dead_code))]
 mod prefix;
+mod single;
 mod slopes;
 mod sum;
 #[cfg(feature = "alloc")]
@@ -167,6 +168,7 @@ pub use length::LengthError;
 pub use period::PeriodError;
 pub use perlin::Perlin;
 pub use perm::{PermutationError, REFERENCE_PERMUTATION};
+pub use single::Single;
 pub use slopes::{FarCellsError, FbmFilter, SlopeStats, ValueStats};
 #[cfg(feature = "alloc")]
 pub use tabled::TabledPerlin;

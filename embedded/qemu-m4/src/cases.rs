@@ -1,6 +1,7 @@
 //! The calls, one per named case, each returning the bits of its results. The same list runs
 //! on the Cortex-M4 and on the host; `run.sh` compares the two.
 
+use core::hint::black_box;
 use inoise_core::{Fbm, FbmFilter, Footprint, Grid, Perlin};
 
 /// A case's results as bits: `f32` ones as 8 hex digits, `f64` ones as 16.
@@ -83,7 +84,7 @@ pub fn run(p: &mut impl Probe) {
     p.case("noise1/f64", &mut || d(&[n.noise1(0.37), n.noise1(-1e9 - 0.5)]));
     p.case("noise2/f64", &mut || d(&[n.noise2([0.37, 1.25]), periodic.noise2([-9.1, 13.6])]));
     p.case("noise3/f64", &mut || d(&[n.noise3([0.3, 1.7, -2.2])]));
-    p.case("noise3/f32", &mut || s(&[n.noise3([0.3f32, 1.7, -2.2])]));
+    p.case("noise3/f32", &mut || s(&[n.noise3(black_box([0.3f32, 1.7, -2.2]))]));
     p.case("noise3/huge", &mut || d(&[n.noise3([huge, -3.0e9 - 0.75, 7.0e15])]));
     p.case("noise3/huge-f32", &mut || s(&[n.noise3([1.0e7f32 + 0.5, -3.0e9, 7.0e15])]));
     p.case("noise3/non-finite", &mut || d(&[n.noise3([nan, 0.0, 0.0]), n.noise3([0.5, inf, 0.0])]));
@@ -91,6 +92,19 @@ pub fn run(p: &mut impl Probe) {
     p.case("noise3/seeded", &mut || d(&[seeded.noise3([0.3, 1.7, -2.2])]));
     p.case("noise3/classic", &mut || d(&[classic.noise3([0.3, 1.7, -2.2])]));
     p.case("noise4/f64", &mut || d(&[n.noise4([0.3, 1.7, -2.2, 4.9])]));
+    // The f32 evaluation: the same points in f32 arithmetic (no soft-double routine). Inputs
+    // through `black_box`, so that no f32 arithmetic is folded at compile time.
+    let single = black_box(n.single());
+    p.case("noise2/f32", &mut || s(&[n.noise2(black_box([0.37f32, 1.25]))]));
+    p.case("single_noise2/f32", &mut || s(&[single.noise2(black_box([0.37f32, 1.25]))]));
+    p.case("single_noise3/f32", &mut || s(&[single.noise3(black_box([0.3f32, 1.7, -2.2]))]));
+    p.case("single_noise3/huge-f32", &mut || {
+        s(&[single.noise3(black_box([1.0e7f32 + 0.5, -3.0e9, 7.0e15]))])
+    });
+    p.case("single_noise3/periodic", &mut || {
+        s(&[black_box(periodic).single().noise3(black_box([-9.1f32, 13.6, 27.2]))])
+    });
+    p.case("single_noise3_deriv/f32", &mut || s1(single.noise3_deriv(black_box([0.3f32, 1.7, -2.2]))));
 
     // Point derivatives.
     p.case("noise3_deriv/f64", &mut || d1(n.noise3_deriv([0.3, 1.7, -2.2])));

@@ -28,6 +28,16 @@ pub extern "C" fn stack_points(seed: u64, p: &[f32; 4], out: &mut [f32; 4]) {
     out[3] = n.noise4(*p) + n.noise3_deriv([p[0], p[1], p[2]]).1[0];
 }
 
+/// The `f32` evaluation's points, on a plain and a periodic field.
+#[no_mangle]
+pub extern "C" fn stack_single(seed: u64, period: u16, p: &[f32; 4], out: &mut [f32; 4]) {
+    let n = field(seed, period).single();
+    out[0] = n.noise2([p[0], p[1]]);
+    out[1] = n.noise3([p[0], p[1], p[2]]);
+    out[2] = n.noise4(*p);
+    out[3] = n.noise3_deriv([p[0], p[1], p[2]]).1[0] + n.noise2_deriv([p[0], p[1]]).1[1];
+}
+
 #[no_mangle]
 pub extern "C" fn stack_boxes(seed: u64, period: u16, lo: &[f64; 4], hi: &[f64; 4], out: &mut [f64; 4]) {
     let n = field(seed, period);

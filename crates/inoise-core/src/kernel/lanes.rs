@@ -40,6 +40,19 @@ pub trait Simd: Copy + 'static {
 
     /// Lanes of [`Self::F`].
     const LANES: usize;
+    /// `1.5 · 2^m` for the lanes' `m`-bit mantissa: adding it to `|x| < ` [`Self::ROUNDABLE`]
+    /// rounds `x` to an integer held in the sum's low mantissa bits (docs/MATH.md §6). The
+    /// default is `f64`'s.
+    const ROUNDER: f64 = crate::lattice::ROUNDER;
+    /// Below this magnitude the rounding split is exact: `2^(m − 1)`, `f64`'s by default.
+    const ROUNDABLE: f64 = crate::lattice::ROUNDABLE;
+    /// Whether a point's fade weights come from the nearer side of the cell, `f(t)` and
+    /// `1 − f(t)` for `t < ½` and `1 − f(1 − t)` and `f(1 − t)` above (the same polynomial
+    /// values, the fades being symmetric), rather than `f(t)` and `1 − f(t)` throughout: in
+    /// `f32` the quintic's Horner form cancels near `t = 1` (`t(6t − 15) + 10`), about 16 ulps
+    /// of 1 in both weights; from the nearer side the small weight is accurate relative to
+    /// itself and the large one to half an ulp. `f64` keeps the one-sided form (and its bits).
+    const FADE_BOTH_SIDES: bool = false;
     /// [`Self::F`] values per [`Self::Block`]; a block holds `LANES × CHUNKS` elements.
     const CHUNKS: usize;
 
@@ -97,6 +110,18 @@ pub trait Simd: Copy + 'static {
     /// kernels pass it as a compile-time constant (it follows from the dimension), so a backend
     /// whose tables hold integers as they are can branch on it for free.
     fn grad_chunk(self, table: &Self::Grad<'_>, g: &Self::GradBytes, k: usize, integers: bool) -> Self::F;
+
+    /// A one-element block split at the lattice, for every input (the one-lane backends'
+    /// split; lanes take the rounding split of docs/MATH.md §6 and leave huge and
+    /// non-finite elements to the scalar core): `(cell, t, cell mod 256)`. The default goes
+    /// through [`f64`] and its far path.
+    #[inline(always)]
+    fn split_one(self, x: Self::F) -> (Self::F, Self::F, u8) {
+        let mut v = [0.0];
+        self.store(x, &mut v);
+        let one = crate::lattice::split(v[0]);
+        (self.load(&[one.cell]), self.load(&[one.t]), one.residue)
+    }
 
     /// Whether every lane of `m` is set.
     #[inline(always)]
@@ -247,6 +272,159 @@ impl Simd for Scalar {
     #[inline(always)]
     fn grad_chunk(self, table: &&[f64; 32], g: &u8, _k: usize, _integers: bool) -> f64 {
         table[usize::from(g & 31)]
+    }
+}
+
+/// The one-lane backend of the `f32` evaluation ([`crate::Single`]): plain `f32` arithmetic,
+/// the same kernels as [`Scalar`] in single precision. Constants and inputs arrive as `f64`
+/// and are rounded to `f32` once (the kernels' constants are exact in `f32`); gradient
+/// components come from their exact eighths, so no `f64` operation runs.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Scalar32;
+
+/// `1.5 · 2^23`, [`Simd::ROUNDER`] for `f32`.
+const ROUNDER32: f32 = 12_582_912.0;
+/// `2^22`, [`Simd::ROUNDABLE`] for `f32`.
+const ROUNDABLE32: f32 = 4_194_304.0;
+
+impl Simd for Scalar32 {
+    type F = f32;
+    /// All ones or all zeros, as [`Scalar`]'s.
+    type M = u32;
+    type U8 = u8;
+    type Block = [f32; 1];
+    type Perm<'a> = &'a [u8; 256];
+    type Grad<'a> = &'a [i8; 32];
+    type GradBytes = u8;
+    const LANES: usize = 1;
+    const CHUNKS: usize = 1;
+    const ROUNDER: f64 = 12_582_912.0;
+    const ROUNDABLE: f64 = 4_194_304.0;
+    const FADE_BOTH_SIDES: bool = true;
+
+    #[inline(always)]
+    #[allow(clippy::cast_possible_truncation)]
+    fn splat(self, v: f64) -> f32 {
+        v as f32
+    }
+    #[inline(always)]
+    #[allow(clippy::cast_possible_truncation)]
+    fn load(self, x: &[f64]) -> f32 {
+        x.first().map_or(f32::NAN, |&v| v as f32)
+    }
+    #[inline(always)]
+    fn store(self, v: f32, out: &mut [f64]) {
+        if let Some(o) = out.first_mut() {
+            *o = f64::from(v);
+        }
+    }
+    #[inline(always)]
+    fn block(self, v: f32) -> [f32; 1] {
+        [v]
+    }
+    #[inline(always)]
+    fn abs(self, a: f32) -> f32 {
+        libm::fabsf(a)
+    }
+    #[inline(always)]
+    fn lt(self, a: f32, b: f32) -> u32 {
+        u32::from(a < b).wrapping_neg()
+    }
+    #[inline(always)]
+    fn le(self, a: f32, b: f32) -> u32 {
+        u32::from(a <= b).wrapping_neg()
+    }
+    #[inline(always)]
+    fn eq(self, a: f32, b: f32) -> u32 {
+        u32::from(a == b).wrapping_neg()
+    }
+    #[inline(always)]
+    #[allow(clippy::cast_possible_wrap, clippy::cast_sign_loss)]
+    fn sign(self, a: f32) -> u32 {
+        ((a.to_bits() as i32) >> 31) as u32
+    }
+    #[inline(always)]
+    fn select(self, m: u32, a: f32, b: f32) -> f32 {
+        if m == 0 { b } else { a }
+    }
+    #[inline(always)]
+    fn mask(self, m: u32, a: f32) -> f32 {
+        f32::from_bits(a.to_bits() & m)
+    }
+    #[inline(always)]
+    fn bits(self, m: u32) -> u64 {
+        u64::from(m & 1)
+    }
+    #[inline(always)]
+    fn u8_splat(self, v: u8) -> u8 {
+        v
+    }
+    #[inline(always)]
+    fn u8_add(self, a: u8, b: u8) -> u8 {
+        a.wrapping_add(b)
+    }
+    #[inline(always)]
+    #[allow(clippy::cast_possible_truncation)]
+    fn low_bytes(self, v: &[f32; 1]) -> u8 {
+        v[0].to_bits() as u8
+    }
+    #[inline(always)]
+    fn store_bytes(self, v: u8, out: &mut [u8]) {
+        if let Some(o) = out.first_mut() {
+            *o = v;
+        }
+    }
+    #[inline(always)]
+    fn load_bytes(self, bytes: &[u8; 16]) -> u8 {
+        bytes[0]
+    }
+    #[inline(always)]
+    fn perm(self, table: &[u8; 256]) -> &[u8; 256] {
+        table
+    }
+    #[inline(always)]
+    fn lookup(self, table: &&[u8; 256], i: u8) -> u8 {
+        table[usize::from(i)]
+    }
+    #[inline(always)]
+    fn lookup16(self, table: &[u8; 16], i: u8) -> u8 {
+        table[usize::from(i & 15)]
+    }
+    #[inline(always)]
+    fn grad(self, component: &'static Component) -> &'static [i8; 32] {
+        &component.eighths
+    }
+    #[inline(always)]
+    fn grad_lookup(self, _table: &&[i8; 32], h: u8) -> u8 {
+        h
+    }
+    #[inline(always)]
+    fn grad_chunk(self, table: &&[i8; 32], g: &u8, _k: usize, integers: bool) -> f32 {
+        let e = table[usize::from(g & 31)];
+        // Exact either way: eighths of at most 8 in magnitude.
+        if integers { f32::from(e / 8) } else { f32::from(e) * 0.125 }
+    }
+
+    /// The lanes' rounding split (docs/MATH.md §6) in `f32` below `2^22`, so the one-lane
+    /// split is the lanes' own there; beyond, every `f32` is a multiple of ½, so `floor` and
+    /// `x − floor(x)` are exact, and the residue comes from an exact `fmod`.
+    #[inline(always)]
+    fn split_one(self, x: f32) -> (f32, f32, u8) {
+        if libm::fabsf(x) < ROUNDABLE32 {
+            let (cell, t) = crate::lattice::split_near(self, x);
+            #[allow(clippy::cast_possible_truncation)]
+            let residue = (cell + ROUNDER32).to_bits() as u8;
+            return (cell, t, residue);
+        }
+        if !x.is_finite() {
+            return (x, f32::NAN, 0);
+        }
+        let cell = libm::floorf(x);
+        let r = libm::fmodf(cell, 256.0);
+        let r = if r < 0.0 { r + 256.0 } else { r };
+        #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+        let residue = r as u8;
+        (cell, x - cell, residue)
     }
 }
 

@@ -58,7 +58,7 @@ pub use crate::perlin::{
 };
 pub use boxes::box_mean;
 pub use grid::{GridColumns, grid_columns, grid_noise};
-pub use lanes::{Job, Scalar, Simd};
+pub use lanes::{Job, Scalar, Scalar32, Simd};
 pub use output::Evaluated;
 pub use point::{noise, noise_scalar_hashes};
 pub use tables::Tables;

@@ -173,7 +173,7 @@ pub(crate) struct PointAxis<S: Simd> {
 /// Every axis of a block of points ([`point_axis`]). (Not `array::from_fn`, which made the
 /// scalar core far slower.)
 #[inline(always)]
-fn point_axes<S: Simd, C: Curve, const D: usize, const G: usize>(
+pub(crate) fn point_axes<S: Simd, C: Curve, const D: usize, const G: usize>(
     s: S,
     c: C,
     x: &[S::Block; D],
@@ -200,9 +200,17 @@ pub(crate) fn point_axis<S: Simd, C: Curve, const G: usize>(
     let (mut w0, mut w1, mut slopes) = (split.t, split.t, split.t);
     let parts = w0.as_mut().iter_mut().zip(w1.as_mut()).zip(slopes.as_mut()).zip(split.t.as_ref());
     for (((w0k, w1k), sk), &t) in parts.take(chunks) {
-        let f = curve(s, c, t);
-        *w1k = f;
-        *w0k = one - f;
+        if S::FADE_BOTH_SIDES {
+            // The fade from the nearer side of the cell (`1 − t` is exact for `t ≥ ½`), its
+            // complement for the other weight.
+            let near = s.lt(t, s.splat(0.5));
+            let f = curve(s, c, s.select(near, t, one - t));
+            (*w1k, *w0k) = (s.select(near, f, one - f), s.select(near, one - f, f));
+        } else {
+            let f = curve(s, c, t);
+            *w1k = f;
+            *w0k = one - f;
+        }
         *sk = if G > 0 { slope(s, c, t) } else { one };
     }
     PointAxis { t: split.t, w0, w1, slope: slopes, residue: split.residue, ok: split.ok }

@@ -1,0 +1,210 @@
+//! The `f32` evaluation: the point kernels run in single precision ([`Scalar32`]), for
+//! speed where `f32` is the native width (lanes of twice as many elements, FPUs of `f32`
+//! only, GPU shaders), beside the default contract of `f64` arithmetic rounded once
+//! (docs/MATH.md §11).
+
+use crate::fade::{Cubic, Fade, Quintic};
+use crate::kernel::lanes::{Scalar32, Simd};
+use crate::kernel::point::{CORNERS, noise_of_hashes, point_axes};
+use crate::kernel::{self, Tables};
+use crate::perlin::Perlin;
+
+/// A field evaluated in `f32` arithmetic: the kernels of [`Perlin`]'s methods, every
+/// operation in single precision in the same order (no fused multiply-add), so the same
+/// bits on every platform. Made by [`Perlin::single`].
+///
+/// The default methods of [`Perlin`] compute in `f64` and round once, within half an `f32`
+/// ulp of the exact noise; these are within a few `f32` ulps of it (the bounds are in
+/// docs/MATH.md §11 and tested), and cost less where `f64` is slow or half as wide.
+/// Coordinates keep their `f32` meaning at any magnitude: beyond `2^22` a cell holds at most
+/// two `f32` values (its corner and its middle), beyond `2^23` only its corner, where the
+/// noise is 0.
+///
+/// ```
+/// # extern crate inoise_core as inoise;
+/// let n = inoise::Perlin::improved();
+/// let single = n.single();
+/// let fast = single.noise3([1.25f32, 3.5, -0.75]);
+/// let exact: f64 = n.noise3([1.25, 3.5, -0.75]);
+/// assert!((f64::from(fast) - exact).abs() < 1e-6);
+/// // Lattice points are exact zeros; NaN in gives NaN out.
+/// assert_eq!(single.noise2([3.0, -7.0]), 0.0);
+/// assert!(single.noise2([f32::NAN, 0.0]).is_nan());
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Single {
+    perlin: Perlin,
+}
+
+impl Perlin {
+    /// This field evaluated in `f32` arithmetic ([`Single`]).
+    #[must_use]
+    pub const fn single(&self) -> Single {
+        Single { perlin: *self }
+    }
+}
+
+impl Single {
+    /// The field.
+    #[must_use]
+    pub const fn perlin(&self) -> &Perlin {
+        &self.perlin
+    }
+
+    /// [`Perlin::noise1`] in `f32` arithmetic.
+    ///
+    /// ```
+    /// # extern crate inoise_core as inoise;
+    /// let n = inoise::Perlin::improved();
+    /// assert!((f64::from(n.single().noise1(0.3)) - n.noise1::<f64>(0.3)).abs() < 1e-7);
+    /// ```
+    #[must_use]
+    pub fn noise1(&self, x: f32) -> f32 {
+        self.point::<1, 0>([x]).0
+    }
+
+    /// [`Perlin::noise2`] in `f32` arithmetic.
+    ///
+    /// ```
+    /// # extern crate inoise_core as inoise;
+    /// let n = inoise::Perlin::improved();
+    /// assert!((f64::from(n.single().noise2([0.3, 1.7])) - n.noise2::<f64>([0.3, 1.7])).abs() < 1e-7);
+    /// ```
+    #[must_use]
+    pub fn noise2(&self, p: impl Into<[f32; 2]>) -> f32 {
+        self.point::<2, 0>(p.into()).0
+    }
+
+    /// [`Perlin::noise3`] in `f32` arithmetic.
+    ///
+    /// ```
+    /// # extern crate inoise_core as inoise;
+    /// let n = inoise::Perlin::improved();
+    /// let p = [0.3, 1.7, -2.2];
+    /// assert!((f64::from(n.single().noise3(p)) - n.noise3::<f64>(p.map(f64::from))).abs() < 1e-6);
+    /// ```
+    #[must_use]
+    pub fn noise3(&self, p: impl Into<[f32; 3]>) -> f32 {
+        self.point::<3, 0>(p.into()).0
+    }
+
+    /// [`Perlin::noise4`] in `f32` arithmetic.
+    ///
+    /// ```
+    /// # extern crate inoise_core as inoise;
+    /// let n = inoise::Perlin::improved();
+    /// let p = [0.3, 1.7, -2.2, 5.1];
+    /// assert!((f64::from(n.single().noise4(p)) - n.noise4::<f64>(p.map(f64::from))).abs() < 1e-6);
+    /// ```
+    #[must_use]
+    pub fn noise4(&self, p: impl Into<[f32; 4]>) -> f32 {
+        self.point::<4, 0>(p.into()).0
+    }
+
+    /// [`Perlin::noise2_deriv`] in `f32` arithmetic: the value ([`noise2`](Self::noise2)'s
+    /// bits) and the gradient.
+    ///
+    /// ```
+    /// # extern crate inoise_core as inoise;
+    /// let n = inoise::Perlin::improved();
+    /// let (v, g) = n.single().noise2_deriv([0.3f32, 1.7]);
+    /// let (_, want): (f64, [f64; 2]) = n.noise2_deriv([0.3, 1.7]);
+    /// assert_eq!(v, n.single().noise2([0.3, 1.7]));
+    /// assert!((f64::from(g[0]) - want[0]).abs() < 1e-5 && (f64::from(g[1]) - want[1]).abs() < 1e-5);
+    /// ```
+    #[must_use]
+    pub fn noise2_deriv(&self, p: impl Into<[f32; 2]>) -> (f32, [f32; 2]) {
+        self.point::<2, 2>(p.into())
+    }
+
+    /// [`Perlin::noise3_deriv`] in `f32` arithmetic: the value ([`noise3`](Self::noise3)'s
+    /// bits) and the gradient.
+    ///
+    /// ```
+    /// # extern crate inoise_core as inoise;
+    /// let n = inoise::Perlin::improved();
+    /// let (v, _) = n.single().noise3_deriv([0.3f32, 1.7, -2.2]);
+    /// assert_eq!(v, n.single().noise3([0.3, 1.7, -2.2]));
+    /// ```
+    #[must_use]
+    pub fn noise3_deriv(&self, p: impl Into<[f32; 3]>) -> (f32, [f32; 3]) {
+        self.point::<3, 3>(p.into())
+    }
+
+    /// The point value and, for `G = D`, the gradient: the point kernel on [`Scalar32`], its
+    /// fade chosen at compile time; a periodic field's corners hashed from their residues mod
+    /// the periods and then the same arithmetic.
+    #[inline(always)]
+    fn point<const D: usize, const G: usize>(&self, p: [f32; D]) -> (f32, [f32; G]) {
+        let s = Scalar32;
+        let n = &self.perlin;
+        let tables = Tables::<Scalar32, D>::new(s, n.permutation(), n.fade());
+        let x = p.map(|v| [v]);
+        let r = if n.is_periodic_in::<D>() {
+            let hash = periodic_hashes::<D>(n, &p);
+            match n.fade() {
+                Fade::Quintic => {
+                    let axes = point_axes::<Scalar32, Quintic, D, G>(s, Quintic, &x, 1);
+                    noise_of_hashes(s, &tables, axes.each_ref(), &hash, 1)
+                }
+                Fade::Cubic => {
+                    let axes = point_axes::<Scalar32, Cubic, D, G>(s, Cubic, &x, 1);
+                    noise_of_hashes(s, &tables, axes.each_ref(), &hash, 1)
+                }
+            }
+        } else {
+            match n.fade() {
+                Fade::Quintic => kernel::noise_with::<Scalar32, Quintic, D, G>(s, Quintic, &tables, &x, 1),
+                Fade::Cubic => kernel::noise_with::<Scalar32, Cubic, D, G>(s, Cubic, &tables, &x, 1),
+            }
+        };
+        (r.value[0], r.grad.map(|g| g[0]))
+    }
+}
+
+/// The hashes of the corners of `p`'s cell on a periodic field, in the kernel's corner order
+/// (bit `D − 1 − e`: axis `e` at the cell's high side), each chained as `P[… P[P[X] + Y] …]`
+/// from the corner's residues mod the axes' periods.
+fn periodic_hashes<const D: usize>(n: &Perlin, p: &[f32; D]) -> [u8; CORNERS] {
+    let perm = n.permutation();
+    let period = n.period();
+    let mut low = [0u8; D];
+    let mut high = [0u8; D];
+    for e in 0..D {
+        let (cell, _, _) = Scalar32.split_one(p[e]);
+        let len = period[e];
+        low[e] = residue(cell, len);
+        high[e] = if u16::from(low[e]) + 1 >= len { 0 } else { low[e] + 1 };
+    }
+    let mut hash = [0u8; CORNERS];
+    for (corner, h) in hash.iter_mut().enumerate().take(1 << D) {
+        let mut chain = 0u8;
+        for e in 0..D {
+            let r = if (corner >> (D - 1 - e)) & 1 == 1 { high[e] } else { low[e] };
+            chain = perm[usize::from(chain.wrapping_add(r))];
+        }
+        *h = chain;
+    }
+    hash
+}
+
+/// `cell mod period` for an integer-valued `cell` (`period` in `1..=256`): by integers below
+/// `2^24`, where every `f32` integer converts exactly, and by an exact `fmod` beyond. NaN
+/// gives 0 (its fraction is NaN, and so is the result).
+fn residue(cell: f32, period: u16) -> u8 {
+    let p = i32::from(period);
+    let r = if libm::fabsf(cell) < 16_777_216.0 {
+        #[allow(clippy::cast_possible_truncation)]
+        let c = cell as i32;
+        c.rem_euclid(p)
+    } else {
+        let pf = f32::from(period);
+        let r = libm::fmodf(cell, pf);
+        #[allow(clippy::cast_possible_truncation)]
+        let r = (if r < 0.0 { r + pf } else { r }) as i32;
+        r
+    };
+    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+    let r = r as u8; // in [0, period) ⊂ [0, 255]
+    r
+}

@@ -1,0 +1,165 @@
+//! The `f32` evaluation (`Perlin::single`) against the default `f64` path at the same `f32`
+//! coordinates, within the first-order bounds of docs/MATH.md §11; its special values,
+//! periodic fields and derivatives. Its bits are pinned in `value_stability.rs`.
+
+use inoise::{Fade, Perlin};
+
+/// The unit roundoff of `f32`, `2^−24`.
+const U: f64 = 5.960_464_477_539_063e-8;
+
+/// docs/MATH.md §11: a value's rounding error is at most `γ_k · S` along its longest chain
+/// of `k = 11 + 4D` rounded operations (split, fade, dot product, `D` lerps), `S ≤ 2D` the
+/// sum of the terms' magnitudes (the weights sum to 1, a corner's dot product is at most the
+/// gradient's L1 norm, at most `D`, the fade's Horner terms at most twice the fade), plus the
+/// rounding of `t = x + 1` for `x` in `(−1, 0)`, at most `u` times the slope on each axis.
+fn value_bound(d: usize, fade: Fade) -> f64 {
+    let k = (11 + 4 * d) as f64;
+    let slope = fade.slope_bound(d as f64);
+    (2.0 * d as f64 * k + d as f64 * slope) * U
+}
+
+/// The same for a gradient component: three operations more on its chain (the fade's slope and
+/// its product), terms of at most `f′max · D + 1` (`f′·dot` and `w·g`), and the rounding of
+/// `t` times the second derivative's bound, `f″max · (D + 1)` with `f″max ≤ 6`.
+fn gradient_bound(d: usize, fade: Fade) -> f64 {
+    let k = (14 + 4 * d) as f64;
+    (2.0 * k * (fade.max_slope() * d as f64 + 1.0) + d as f64 * 6.0 * (d as f64 + 1.0)) * U
+}
+
+fn show(p: &[f32]) -> String {
+    p.iter().map(|x| format!("{x:e} ({:#010x})", x.to_bits())).collect::<Vec<_>>().join(", ")
+}
+
+/// Random `f32` coordinates at several scales, from inside a cell to where `f32` no longer
+/// resolves it (beyond `2^22` a cell holds two values, beyond `2^23` one).
+fn points(count: usize, seed: u64) -> Vec<[f32; 4]> {
+    let mut rng = fastrand::Rng::with_seed(seed);
+    let scales = [1.0f32, 8.0, 256.0, 65_536.0, 4.0e6, 1.6e7, 1e9, 1e30];
+    (0..count)
+        .map(|i| {
+            let scale = scales[i % scales.len()];
+            core::array::from_fn(|_| (rng.f32() - 0.5) * 2.0 * scale)
+        })
+        .collect()
+}
+
+fn fields() -> [(&'static str, Perlin); 5] {
+    [
+        ("improved", Perlin::improved()),
+        ("classic", Perlin::classic()),
+        ("seeded cubic", Perlin::seeded(9).with_fade(Fade::Cubic)),
+        ("periodic", Perlin::improved().with_period([7, 16, 100, 255]).expect("valid periods")),
+        ("periodic 1", Perlin::seeded(3).with_period([1, 2, 3, 5]).expect("valid periods")),
+    ]
+}
+
+#[test]
+fn values_are_within_the_f32_bound_of_the_f64_path() {
+    for (name, n) in fields() {
+        let s = n.single();
+        let bounds: [f64; 4] = core::array::from_fn(|d| value_bound(d + 1, n.fade()));
+        let mut worst = [0.0f64; 4];
+        for p in points(40_000, 1) {
+            let q = p.map(f64::from);
+            let got = [s.noise1(p[0]), s.noise2([p[0], p[1]]), s.noise3([p[0], p[1], p[2]]), s.noise4(p)];
+            let want =
+                [n.noise1(q[0]), n.noise2([q[0], q[1]]), n.noise3([q[0], q[1], q[2]]), n.noise4::<f64>(q)];
+            for d in 0..4 {
+                let err = (f64::from(got[d]) - want[d]).abs();
+                assert!(
+                    err <= bounds[d],
+                    "{name} noise{} at [{}]: f32 {:e}, f64 {:e}, error {err:e} > {:e}",
+                    d + 1,
+                    show(&p[..=d]),
+                    got[d],
+                    want[d],
+                    bounds[d]
+                );
+                worst[d] = worst[d].max(err);
+            }
+        }
+        // The bound is first order and loose; the errors seen are a few ulps of 1. A kernel
+        // that lost precision (the quintic's Horner form near t = 1 alone gave 16–38 ulps)
+        // shows here first.
+        for (d, w) in worst.iter().enumerate() {
+            assert!(*w <= 6.0 * U, "{name} noise{}: worst error {w:e}, over 6 ulps of 1", d + 1);
+        }
+    }
+}
+
+#[test]
+fn gradients_are_within_the_f32_bound_and_values_are_the_points() {
+    for (name, n) in fields() {
+        let s = n.single();
+        let (b2, b3) = (gradient_bound(2, n.fade()), gradient_bound(3, n.fade()));
+        for p in points(20_000, 2) {
+            let q = p.map(f64::from);
+            let (v2, g2) = s.noise2_deriv([p[0], p[1]]);
+            let (v3, g3) = s.noise3_deriv([p[0], p[1], p[2]]);
+            assert_eq!(v2.to_bits(), s.noise2([p[0], p[1]]).to_bits(), "{name} at [{}]", show(&p[..2]));
+            assert_eq!(v3.to_bits(), s.noise3([p[0], p[1], p[2]]).to_bits(), "{name} at [{}]", show(&p[..3]));
+            let (_, w2): (f64, [f64; 2]) = n.noise2_deriv([q[0], q[1]]);
+            let (_, w3): (f64, [f64; 3]) = n.noise3_deriv([q[0], q[1], q[2]]);
+            for (e, (&g, &w)) in g2.iter().zip(&w2).enumerate() {
+                let err = (f64::from(g) - w).abs();
+                assert!(
+                    err <= b2,
+                    "{name} ∂{e} noise2 at [{}]: {g:e} vs {w:e}, {err:e} > {b2:e}",
+                    show(&p[..2])
+                );
+            }
+            for (e, (&g, &w)) in g3.iter().zip(&w3).enumerate() {
+                let err = (f64::from(g) - w).abs();
+                assert!(
+                    err <= b3,
+                    "{name} ∂{e} noise3 at [{}]: {g:e} vs {w:e}, {err:e} > {b3:e}",
+                    show(&p[..3])
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn special_values() {
+    for (name, n) in fields() {
+        let s = n.single();
+        for bad in [f32::NAN, f32::INFINITY, f32::NEG_INFINITY] {
+            assert!(s.noise1(bad).is_nan(), "{name} {bad}");
+            assert!(s.noise2([0.5, bad]).is_nan(), "{name} {bad}");
+            assert!(s.noise3([bad, 0.5, 0.25]).is_nan(), "{name} {bad}");
+            assert!(s.noise4([0.5, 0.25, 0.125, bad]).is_nan(), "{name} {bad}");
+            let (v, g) = s.noise3_deriv([0.5, bad, 0.25]);
+            assert!(v.is_nan() && g.iter().all(|g| g.is_nan()), "{name} {bad}");
+        }
+        // Lattice points, at any magnitude (every f32 beyond 2^23 is one): exactly 0.
+        for x in [0.0f32, -0.0, 3.0, -7.0, 8_388_608.0, -1e20, f32::MAX] {
+            assert_eq!(s.noise3([x, -x, 5.0]), 0.0, "{name} at {x:e}");
+        }
+        // Just below a lattice line from the negative side: `x + 1` rounds to 1, taken as the
+        // line itself, as the lanes' split does.
+        let tiny = -1e-30f32;
+        assert_eq!(s.noise2([tiny, 0.5]).to_bits(), s.noise2([0.0, 0.5]).to_bits(), "{name}");
+    }
+}
+
+#[test]
+fn periodic_fields_repeat_bit_for_bit() {
+    let n = Perlin::improved().with_period([7, 16, 100, 255]).expect("valid periods");
+    let s = n.single();
+    let mut rng = fastrand::Rng::with_seed(3);
+    for _ in 0..5000 {
+        // Multiples of 1/64 up to ±512: shifting by whole periods keeps them exact, so the
+        // fraction in the cell, and every bit, must repeat.
+        let p: [f32; 3] = core::array::from_fn(|_| (rng.i32(-32_768..32_768) as f32) / 64.0);
+        let k: [f32; 3] = core::array::from_fn(|_| rng.i32(-20..20) as f32);
+        let shifted = [p[0] + 7.0 * k[0], p[1] + 16.0 * k[1], p[2] + 100.0 * k[2]];
+        assert_eq!(
+            s.noise3(p).to_bits(),
+            s.noise3(shifted).to_bits(),
+            "at [{}] and [{}]",
+            show(&p),
+            show(&shifted)
+        );
+    }
+}

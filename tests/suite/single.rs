@@ -1,30 +1,13 @@
 //! The `f32` evaluation (`Perlin::single`) against the default `f64` path at the same `f32`
-//! coordinates, within the first-order bounds of docs/MATH.md §11; its special values,
+//! coordinates, within the first-order bounds of docs/MATH.md §11
+//! (`inoise_core::testing::single_value_bound`); its special values,
 //! periodic fields and derivatives. Its bits are pinned in `value_stability.rs`.
 
 use inoise::{Fade, Perlin};
+use inoise_core::testing::{single_gradient_bound as gradient_bound, single_value_bound as value_bound};
 
 /// The unit roundoff of `f32`, `2^−24`.
 const U: f64 = 5.960_464_477_539_063e-8;
-
-/// docs/MATH.md §11: a value's rounding error is at most `γ_k · S` along its longest chain
-/// of `k = 11 + 4D` rounded operations (split, fade, dot product, `D` lerps), `S ≤ 2D` the
-/// sum of the terms' magnitudes (the weights sum to 1, a corner's dot product is at most the
-/// gradient's L1 norm, at most `D`, the fade's Horner terms at most twice the fade), plus the
-/// rounding of `t = x + 1` for `x` in `(−1, 0)`, at most `u` times the slope on each axis.
-fn value_bound(d: usize, fade: Fade) -> f64 {
-    let k = (11 + 4 * d) as f64;
-    let slope = fade.slope_bound(d as f64);
-    (2.0 * d as f64 * k + d as f64 * slope) * U
-}
-
-/// The same for a gradient component: three operations more on its chain (the fade's slope and
-/// its product), terms of at most `f′max · D + 1` (`f′·dot` and `w·g`), and the rounding of
-/// `t` times the second derivative's bound, `f″max · (D + 1)` with `f″max ≤ 6`.
-fn gradient_bound(d: usize, fade: Fade) -> f64 {
-    let k = (14 + 4 * d) as f64;
-    (2.0 * k * (fade.max_slope() * d as f64 + 1.0) + d as f64 * 6.0 * (d as f64 + 1.0)) * U
-}
 
 fn show(p: &[f32]) -> String {
     p.iter().map(|x| format!("{x:e} ({:#010x})", x.to_bits())).collect::<Vec<_>>().join(", ")

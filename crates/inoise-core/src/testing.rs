@@ -135,6 +135,34 @@ pub mod tolerance {
     pub const MEAN_DERIV_F64: f64 = MEAN_F64;
 }
 
+/// The unit roundoff of `f32`, `2^−24`.
+const F32_UNIT: f64 = 5.960_464_477_539_063e-8;
+
+/// The first-order bound on a value of the `f32` evaluation ([`crate::Single`]) of dimension
+/// `d` against the `f64` path at the same coordinates (docs/MATH.md §11): `γ_k · S` along the
+/// longest chain of `k = 11 + 4d` rounded operations (split, fade, dot product, `d` lerps),
+/// `S ≤ 2d` the sum of the terms' magnitudes (the weights sum to 1, a corner's dot product is
+/// at most the gradient's L1 norm, at most `d`, the fade's Horner terms at most twice the
+/// fade), plus the rounding of `t = x + 1` for `x` in `(−1, 0)`, at most `u` times the slope
+/// bound on each axis.
+#[must_use]
+#[allow(clippy::cast_precision_loss)]
+pub fn single_value_bound(d: usize, fade: crate::Fade) -> f64 {
+    let (d, k) = (d as f64, (11 + 4 * d) as f64);
+    (2.0 * d * k + d * fade.slope_bound(d)) * F32_UNIT
+}
+
+/// [`single_value_bound`] for a gradient component: three operations more on the chain (the
+/// fade's slope and its product), terms of at most `f′max · d + 1` (`f′·dot` and `w·g`), and
+/// the rounding of `t` times the second derivative's bound, `f″max · (d + 1)` with
+/// `f″max ≤ 6`.
+#[must_use]
+#[allow(clippy::cast_precision_loss)]
+pub fn single_gradient_bound(d: usize, fade: crate::Fade) -> f64 {
+    let (d, k) = (d as f64, (14 + 4 * d) as f64);
+    (2.0 * k * (fade.max_slope() * d + 1.0) + d * 6.0 * (d + 1.0)) * F32_UNIT
+}
+
 /// Lattice lines and switch points the walks center on: 0, ±1, ±255, ±256 (residue wrap),
 /// the rounding split's end 2⁵¹ and 2⁵² (every double an integer beyond), a far 10¹⁵.
 pub const CENTERS: [f64; 10] = [

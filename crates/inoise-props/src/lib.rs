@@ -738,11 +738,73 @@ fn floor_log2(x: f64) -> i32 {
 /// For finite boxes, on plain and periodic fields: the mean is finite and within the noise's
 /// bound and swapping the corners keeps it; and the box rounded to a grid on which a whole
 /// number of periods shifts it exactly ([`exact_shift`], every axis moved where it can be,
-/// at least one) has the same mean, bit for bit, as its shifted twin.
+/// at least one) has the same mean, bit for bit, as its shifted twin. And the `f32`
+/// evaluation's points at the same corners ([`single_points`]).
 ///
 /// # Errors
 /// The first failure, replayable.
 pub fn huge_coords(input: &Boxes) -> Result<(), String> {
+    single_points(input)?;
+    huge_coords_f64(input)
+}
+
+/// The `f32` evaluation ([`Perlin::single`]) at the low corners rounded to `f32`, any bits:
+/// NaN exactly where the `f64` path gives NaN, otherwise within
+/// [`inoise_core::testing::single_value_bound`] of it (and the gradients within
+/// `single_gradient_bound`), a derivative's value the point's bits.
+///
+/// # Errors
+/// The first failure, replayable.
+pub fn single_points(input: &Boxes) -> Result<(), String> {
+    use inoise_core::testing::{single_gradient_bound, single_value_bound};
+    let n = input.perlin()?;
+    let s = n.single();
+    let fade = n.fade();
+    for a in &input.lo {
+        #[allow(clippy::cast_possible_truncation)]
+        let p = bits(*a).map(|x| x as f32);
+        let q = p.map(f64::from);
+        let show32 = |d: usize| {
+            p[..d].iter().map(|x| format!("{x:e} ({:#010x})", x.to_bits())).collect::<Vec<_>>().join(", ")
+        };
+        let values = [
+            (1, f64::from(s.noise1(p[0])), n.noise1::<f64>(q[0])),
+            (2, f64::from(s.noise2([p[0], p[1]])), n.noise2::<f64>([q[0], q[1]])),
+            (3, f64::from(s.noise3([p[0], p[1], p[2]])), n.noise3::<f64>([q[0], q[1], q[2]])),
+            (4, f64::from(s.noise4(p)), n.noise4::<f64>(q)),
+        ];
+        for (d, got, want) in values {
+            let ok = if want.is_nan() { got.is_nan() } else { (got - want).abs() <= single_value_bound(d, fade) };
+            if !ok {
+                return Err(format!(
+                    "{:?} single noise{d} at [{}]: {got:e}, the f64 path {want:e}",
+                    input.field,
+                    show32(d)
+                ));
+            }
+        }
+        let (v, g) = s.noise3_deriv([p[0], p[1], p[2]]);
+        let (_, w): (f64, [f64; 3]) = n.noise3_deriv([q[0], q[1], q[2]]);
+        if v.to_bits() != s.noise3([p[0], p[1], p[2]]).to_bits() && !v.is_nan() {
+            return Err(format!("{:?} single noise3_deriv's value at [{}] is not noise3's", input.field, show32(3)));
+        }
+        for (e, (&ge, &we)) in g.iter().zip(&w).enumerate() {
+            let ge = f64::from(ge);
+            let ok = if we.is_nan() { ge.is_nan() } else { (ge - we).abs() <= single_gradient_bound(3, fade) };
+            if !ok {
+                return Err(format!(
+                    "{:?} single noise3_deriv ∂{e} at [{}]: {ge:e}, the f64 path {we:e}",
+                    input.field,
+                    show32(3)
+                ));
+            }
+        }
+    }
+    Ok(())
+}
+
+/// [`huge_coords`]'s property of the `f64` path.
+fn huge_coords_f64(input: &Boxes) -> Result<(), String> {
     let n = input.perlin()?;
     for (a, b) in input.lo.iter().zip(&input.hi) {
         let (lo, hi) = (bits(*a), bits(*b));

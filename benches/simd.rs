@@ -110,6 +110,27 @@ fn simd(c: &mut Criterion) {
             x.iter().map(|v| lanes::noise3(&n, black_box(*v)).to_array().iter().sum::<f32>()).sum::<f32>()
         })
     });
+    // The f32 evaluation: `Single::noise3` element by element and `lanes::single_noise3`.
+    let single = n.single();
+    g.bench_function("single_noise3/scalar core", |b| {
+        b.iter(|| {
+            let mut acc = 0.0f32;
+            for v in &x {
+                for i in 0..8 {
+                    acc +=
+                        single.noise3(black_box(core::array::from_fn::<f32, 3, _>(|e| v[e].to_array()[i])));
+                }
+            }
+            acc
+        })
+    });
+    g.bench_function(format!("single_noise3/{}", Backend::active()), |b| {
+        b.iter(|| {
+            x.iter()
+                .map(|v| lanes::single_noise3(&single, black_box(*v)).to_array().iter().sum::<f32>())
+                .sum::<f32>()
+        })
+    });
     // Boxes: `lanes::inoise2` on pairs of `f32x8` corners, the same boxes as `simd_f32`.
     let pack = |v: &[[f32; 2]]| -> Vec<[f32x8; 2]> {
         v.chunks_exact(8)

@@ -237,6 +237,40 @@ pub fn lanes_agree<L: Lane>(
     Ok(())
 }
 
+/// The `f32` evaluation's lane functions (`lanes::single_noise2`, `single_noise3`, on the
+/// active backend) against its scalar core (`Single::noise2`, `noise3`), bit for bit: lane `i`
+/// takes the point `(start + i) mod len` of `points`, rounded to `f32`.
+///
+/// # Errors
+/// The first disagreement, replayable.
+pub fn single_lanes_agree(n: &Perlin, points: &[[f64; 4]], start: usize) -> Result<(), String> {
+    let single = n.single();
+    let len = points.len().max(1);
+    #[allow(clippy::cast_possible_truncation)]
+    let axis = |e: usize| -> [f32; 8] {
+        core::array::from_fn(|i| points.get((start + i) % len).map_or(0.0, |p| p[e] as f32))
+    };
+    let a = [axis(0), axis(1), axis(2)];
+    let v = a.map(f32x8::from);
+    let (two, three) = (lanes::single_noise2(&single, [v[0], v[1]]), lanes::single_noise3(&single, v));
+    for (lane, (g2, g3)) in two.to_array().into_iter().zip(three.to_array()).enumerate() {
+        let (w2, w3) =
+            (single.noise2([a[0][lane], a[1][lane]]), single.noise3([a[0][lane], a[1][lane], a[2][lane]]));
+        for (d, g, w) in [(2, g2, w2), (3, g3, w3)] {
+            if !same_bits(f64::from(g), f64::from(w)) {
+                let p: Vec<String> =
+                    (0..d).map(|e| format!("{:e} ({:#010x})", a[e][lane], a[e][lane].to_bits())).collect();
+                return Err(format!(
+                    "single_noise{d} lane {lane} on {}: {g:e} vs scalar {w:e} at [{}]",
+                    Backend::active(),
+                    p.join(", ")
+                ));
+            }
+        }
+    }
+    Ok(())
+}
+
 /// All eight batch functions on `backend` against the scalar core, bit for bit, in `f64` and
 /// in `f32`, over the boxes `lo[i]..hi[i]` (4D corners; lower dimensions use leading axes;
 /// points are the low corners).
@@ -673,6 +707,7 @@ pub fn simd_vs_scalar(input: &Boxes) -> Result<(), String> {
     lanes_agree::<f64x8>(&n, &lo, &hi, 0)?;
     lanes_agree::<f32x8>(&n, &lo, &hi, 0)?;
     lanes_agree::<f32x4>(&n, &lo, &hi, 0)?;
+    single_lanes_agree(&n, &lo, 0)?;
     // Two octaves check the octave mapping and summation order; more would only widen the
     // boxes into the scalar core's large-box path, which every backend shares.
     let fbm = Fbm::new(n, 2, 2.0, 0.5).map_err(|e| e.to_string())?;
@@ -774,7 +809,8 @@ pub fn single_points(input: &Boxes) -> Result<(), String> {
             (4, f64::from(s.noise4(p)), n.noise4::<f64>(q)),
         ];
         for (d, got, want) in values {
-            let ok = if want.is_nan() { got.is_nan() } else { (got - want).abs() <= single_value_bound(d, fade) };
+            let ok =
+                if want.is_nan() { got.is_nan() } else { (got - want).abs() <= single_value_bound(d, fade) };
             if !ok {
                 return Err(format!(
                     "{:?} single noise{d} at [{}]: {got:e}, the f64 path {want:e}",
@@ -786,11 +822,16 @@ pub fn single_points(input: &Boxes) -> Result<(), String> {
         let (v, g) = s.noise3_deriv([p[0], p[1], p[2]]);
         let (_, w): (f64, [f64; 3]) = n.noise3_deriv([q[0], q[1], q[2]]);
         if v.to_bits() != s.noise3([p[0], p[1], p[2]]).to_bits() && !v.is_nan() {
-            return Err(format!("{:?} single noise3_deriv's value at [{}] is not noise3's", input.field, show32(3)));
+            return Err(format!(
+                "{:?} single noise3_deriv's value at [{}] is not noise3's",
+                input.field,
+                show32(3)
+            ));
         }
         for (e, (&ge, &we)) in g.iter().zip(&w).enumerate() {
             let ge = f64::from(ge);
-            let ok = if we.is_nan() { ge.is_nan() } else { (ge - we).abs() <= single_gradient_bound(3, fade) };
+            let ok =
+                if we.is_nan() { ge.is_nan() } else { (ge - we).abs() <= single_gradient_bound(3, fade) };
             if !ok {
                 return Err(format!(
                     "{:?} single noise3_deriv ∂{e} at [{}]: {ge:e}, the f64 path {we:e}",

@@ -10,7 +10,8 @@
 //! the used axes take the scalar core.
 
 use inoise_core::kernel::{self, Job, Simd, Tables};
-use inoise_core::{Fade, Float, Perlin};
+use inoise_core::{Fade, Float, Perlin, Single};
+use wide::f32x8;
 
 use crate::backend::Backend;
 use crate::lane::Lane;
@@ -324,4 +325,100 @@ pub fn inoise3<L: Lane>(perlin: &Perlin, lo: [L; 3], hi: [L; 3]) -> L {
 pub fn inoise4<L: Lane>(perlin: &Perlin, lo: [L; 4], hi: [L; 4]) -> L {
     let (lo, hi) = (coordinates(lo), coordinates(hi));
     finish::<L, 4>(perlin, &lo, Some(&hi), vector_box4(perlin, &lo, &hi, L::LANES))
+}
+
+/// The `f32` evaluation's point kernel ([`Single`]) on eight points: on AVX2 (and on the
+/// CPUs with AVX-512, which have it) the eight `f32` lanes at once, their values and the mask
+/// of the lanes computed; elsewhere, and for fields periodic on one of the used axes, `None`
+/// (the caller's scalar loop computes every lane).
+fn single_vector<const D: usize>(single: &Single, x: &[[f32; 8]; D]) -> Option<([f32; 8], u64)> {
+    let perlin = single.perlin();
+    #[cfg(target_arch = "x86_64")]
+    if perlin.period().iter().take(D).all(|&p| p == 256)
+        && matches!(Backend::active(), Backend::Avx2 | Backend::Avx512Vbmi)
+        && let Some(s) = crate::arch::avx2::Avx2Single::new()
+    {
+        return Some(s.run(SingleJob::<D> { perm: perlin.permutation(), fade: perlin.fade(), x }));
+    }
+    let _ = (perlin, x);
+    None
+}
+
+/// The `f32` point kernel on one vector of [`Avx2Single`](crate::arch::avx2::Avx2Single), its
+/// corners hashed on the scalar core.
+#[cfg(target_arch = "x86_64")]
+struct SingleJob<'a, 'x, const D: usize> {
+    perm: &'a [u8; 256],
+    fade: Fade,
+    x: &'x [[f32; 8]; D],
+}
+
+#[cfg(target_arch = "x86_64")]
+impl<const D: usize> Job<crate::arch::avx2::Avx2Single> for SingleJob<'_, '_, D> {
+    type Output = ([f32; 8], u64);
+    #[inline(always)]
+    fn run(self, s: crate::arch::avx2::Avx2Single) -> Self::Output {
+        let tables = Tables::<_, D>::new(s, self.perm, self.fade);
+        let x = self.x.map(|axis| s.lanes(&axis));
+        let r = kernel::noise_scalar_hashes::<_, D, 0>(s, &tables, &x, 1);
+        (s.to_array(r.value), r.computed & 0xff)
+    }
+}
+
+/// The eight lanes of `p` as arrays.
+#[inline(always)]
+fn single_lanes<const D: usize>(p: [f32x8; D]) -> [[f32; 8]; D] {
+    p.map(|v| v.to_array())
+}
+
+/// The vector kernel's lanes where it computed them, `scalar`'s elsewhere.
+#[inline(always)]
+fn single_finish(vector: Option<([f32; 8], u64)>, scalar: impl Fn(usize) -> f32) -> f32x8 {
+    let (values, computed) = vector.unwrap_or(([0.0; 8], 0));
+    if computed == 0xff {
+        return f32x8::from(values);
+    }
+    let mut out = values;
+    for (i, o) in out.iter_mut().enumerate() {
+        if computed >> i & 1 == 0 {
+            *o = scalar(i);
+        }
+    }
+    f32x8::from(out)
+}
+
+/// [`Single::noise2`] per lane: the `f32` evaluation, its bits, eight points at a time on
+/// AVX2.
+///
+/// ```
+/// # mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }
+/// use inoise::simd::{lanes, wide::f32x8};
+/// let single = inoise::Perlin::improved().single();
+/// let x = f32x8::from([0.25, 1.5, -3.5, f32::NAN, 7.0, 1e9, 0.5, 2.75]);
+/// let v = lanes::single_noise2(&single, [x, x]).to_array();
+/// assert_eq!(v[0].to_bits(), single.noise2([0.25, 0.25]).to_bits());
+/// assert!(v[3].is_nan());
+/// ```
+#[must_use]
+#[inline]
+pub fn single_noise2(single: &Single, p: [f32x8; 2]) -> f32x8 {
+    let a = single_lanes(p);
+    single_finish(single_vector::<2>(single, &a), |i| single.noise2([a[0][i], a[1][i]]))
+}
+
+/// [`Single::noise3`] per lane: the `f32` evaluation, its bits, eight points at a time on
+/// AVX2.
+///
+/// ```
+/// # mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }
+/// use inoise::simd::{lanes, wide::f32x8};
+/// let single = inoise::Perlin::improved().single();
+/// let h = f32x8::from([0.5; 8]);
+/// assert_eq!(lanes::single_noise3(&single, [h, h, h]).to_array(), [-0.25; 8]);
+/// ```
+#[must_use]
+#[inline]
+pub fn single_noise3(single: &Single, p: [f32x8; 3]) -> f32x8 {
+    let a = single_lanes(p);
+    single_finish(single_vector::<3>(single, &a), |i| single.noise3([a[0][i], a[1][i], a[2][i]]))
 }

@@ -278,7 +278,7 @@ impl Simd for Scalar {
 /// The one-lane backend of the `f32` evaluation ([`crate::Single`]): plain `f32` arithmetic,
 /// the same kernels as [`Scalar`] in single precision. Constants and inputs arrive as `f64`
 /// and are rounded to `f32` once (the kernels' constants are exact in `f32`); gradient
-/// components come from their exact eighths, so no `f64` operation runs.
+/// components come from their `f32` tables, so no `f64` operation runs.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Scalar32;
 
@@ -289,12 +289,12 @@ const ROUNDABLE32: f32 = 4_194_304.0;
 
 impl Simd for Scalar32 {
     type F = f32;
-    /// All ones or all zeros, as [`Scalar`]'s.
+    /// All ones or all zeros.
     type M = u32;
     type U8 = u8;
     type Block = [f32; 1];
     type Perm<'a> = &'a [u8; 256];
-    type Grad<'a> = &'a [i8; 32];
+    type Grad<'a> = &'a [f32; 32];
     type GradBytes = u8;
     const LANES: usize = 1;
     const CHUNKS: usize = 1;
@@ -324,7 +324,7 @@ impl Simd for Scalar32 {
     }
     #[inline(always)]
     fn abs(self, a: f32) -> f32 {
-        libm::fabsf(a)
+        a.abs()
     }
     #[inline(always)]
     fn lt(self, a: f32, b: f32) -> u32 {
@@ -343,9 +343,11 @@ impl Simd for Scalar32 {
     fn sign(self, a: f32) -> u32 {
         ((a.to_bits() as i32) >> 31) as u32
     }
+    /// Bitwise, without a branch: the kernels' selects here (the fade's nearer side) are coin
+    /// flips for random input.
     #[inline(always)]
     fn select(self, m: u32, a: f32, b: f32) -> f32 {
-        if m == 0 { b } else { a }
+        f32::from_bits((a.to_bits() & m) | (b.to_bits() & !m))
     }
     #[inline(always)]
     fn mask(self, m: u32, a: f32) -> f32 {
@@ -391,18 +393,16 @@ impl Simd for Scalar32 {
         table[usize::from(i & 15)]
     }
     #[inline(always)]
-    fn grad(self, component: &'static Component) -> &'static [i8; 32] {
-        &component.eighths
+    fn grad(self, component: &'static Component) -> &'static [f32; 32] {
+        &component.values32
     }
     #[inline(always)]
-    fn grad_lookup(self, _table: &&[i8; 32], h: u8) -> u8 {
+    fn grad_lookup(self, _table: &&[f32; 32], h: u8) -> u8 {
         h
     }
     #[inline(always)]
-    fn grad_chunk(self, table: &&[i8; 32], g: &u8, _k: usize, integers: bool) -> f32 {
-        let e = table[usize::from(g & 31)];
-        // Exact either way: eighths of at most 8 in magnitude.
-        if integers { f32::from(e / 8) } else { f32::from(e) * 0.125 }
+    fn grad_chunk(self, table: &&[f32; 32], g: &u8, _k: usize, _integers: bool) -> f32 {
+        table[usize::from(g & 31)]
     }
 
     /// The lanes' rounding split (docs/MATH.md §6) in `f32` below `2^22`, so the one-lane
@@ -410,7 +410,7 @@ impl Simd for Scalar32 {
     /// `x − floor(x)` are exact, and the residue comes from an exact `fmod`.
     #[inline(always)]
     fn split_one(self, x: f32) -> (f32, f32, u8) {
-        if libm::fabsf(x) < ROUNDABLE32 {
+        if x.abs() < ROUNDABLE32 {
             let (cell, t) = crate::lattice::split_near(self, x);
             #[allow(clippy::cast_possible_truncation)]
             let residue = (cell + ROUNDER32).to_bits() as u8;

@@ -24,6 +24,13 @@ use core::arch::x86_64::{
     _mm256_storeu_si256, _mm256_sub_epi8, _mm256_sub_pd, _mm256_xor_pd, _mm256_xor_si256,
     _mm256_zextsi128_si256,
 };
+#[cfg(feature = "lanes")]
+use core::arch::x86_64::{
+    __m256, _mm_cvtsi64_si128, _mm256_add_ps, _mm256_and_ps, _mm256_blendv_ps, _mm256_castps_si256,
+    _mm256_castsi256_ps, _mm256_cmp_ps, _mm256_cvtepi8_epi32, _mm256_cvtepi32_ps, _mm256_div_ps,
+    _mm256_loadu_ps, _mm256_movemask_ps, _mm256_mul_ps, _mm256_or_ps, _mm256_permutevar8x32_epi32,
+    _mm256_set1_epi32, _mm256_set1_ps, _mm256_setr_epi32, _mm256_storeu_ps, _mm256_sub_ps, _mm256_xor_ps,
+};
 use core::ops::Not;
 
 use inoise_core::kernel::{Component, Job, Simd};
@@ -484,5 +491,239 @@ impl Simd for Avx2Eight {
     fn run<J: Job<Self>>(self, job: J) -> J::Output {
         // SAFETY: `self` exists, so AVX2 was detected on this CPU (`Avx2Eight::new`).
         unsafe { run_avx2_eight(self, job) }
+    }
+}
+
+/// Eight `f32` lanes, for the `f32` evaluation ([`inoise_core::Single`]).
+#[cfg(feature = "lanes")]
+#[derive(Clone, Copy)]
+pub(crate) struct F32x8(__m256);
+
+/// Eight lane conditions, in the sign bit of each lane (what `vblendvps` and `vmovmskps` read;
+/// comparisons set every bit).
+#[cfg(feature = "lanes")]
+#[derive(Clone, Copy)]
+pub(crate) struct Mask8(__m256);
+
+#[cfg(feature = "lanes")]
+binary_ops!(F32x8, avx2: (Add, add, _mm256_add_ps), (Sub, sub, _mm256_sub_ps), (Mul, mul, _mm256_mul_ps), (Div, div, _mm256_div_ps));
+#[cfg(feature = "lanes")]
+binary_ops!(Mask8, avx2: (BitAnd, bitand, _mm256_and_ps), (BitOr, bitor, _mm256_or_ps));
+
+#[cfg(feature = "lanes")]
+impl Not for Mask8 {
+    type Output = Self;
+    #[inline(always)]
+    fn not(self) -> Self {
+        Self(avx2!(_mm256_xor_ps(self.0, _mm256_castsi256_ps(_mm256_set1_epi32(-1)))))
+    }
+}
+
+/// AVX2 in `f32`: one `f32x8` of the `f32` evaluation's `lanes` functions, eight lanes in one
+/// chunk, the kernels' operations in single precision (the same as [`inoise_core::kernel::Scalar32`],
+/// so the same bits). Its bytes and gradient tables are [`Avx2`]'s; its permutation lookups are
+/// byte by byte, as [`Avx2Eight`]'s (its kernels hash on the scalar core).
+#[cfg(feature = "lanes")]
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Avx2Single {
+    _private: (),
+}
+
+#[cfg(feature = "lanes")]
+impl Avx2Single {
+    /// The token, if this CPU has AVX2.
+    #[inline]
+    pub(crate) fn new() -> Option<Self> {
+        Avx2::new().map(|_| Self { _private: () })
+    }
+
+    /// The `f64` token: this one exists only once AVX2 was detected.
+    #[inline(always)]
+    fn wide(self) -> Avx2 {
+        Avx2 { _private: () }
+    }
+
+    /// Eight `f32` lanes as they are (no `f64` round trip).
+    #[inline(always)]
+    pub(crate) fn lanes(self, x: &[f32; 8]) -> [F32x8; 1] {
+        // SAFETY: AVX2 was detected (the token `self`), and `x` holds 8 `f32`.
+        [F32x8(unsafe { _mm256_loadu_ps(x.as_ptr()) })]
+    }
+
+    /// The lanes of `v`.
+    #[inline(always)]
+    pub(crate) fn to_array(self, v: [F32x8; 1]) -> [f32; 8] {
+        let mut out = [0.0f32; 8];
+        // SAFETY: AVX2 was detected (the token `self`), and `out` holds 8 `f32`.
+        unsafe { _mm256_storeu_ps(out.as_mut_ptr(), v[0].0) };
+        out
+    }
+}
+
+/// A job compiled for AVX2 in `f32`, as [`run_avx2`].
+#[cfg(feature = "lanes")]
+#[inline(never)]
+#[target_feature(enable = "avx2")]
+fn run_avx2_single<J: Job<Avx2Single>>(s: Avx2Single, job: J) -> J::Output {
+    job.run(s)
+}
+
+/// `vpshufb` control moving the low byte of each 32-bit lane of a 128-bit half to its first
+/// four bytes (the rest cleared).
+#[cfg(feature = "lanes")]
+const LOW_BYTES_32: [u8; 32] = {
+    let mut c = [0x80; 32];
+    let mut i = 0;
+    while i < 4 {
+        c[i] = 4 * i as u8;
+        c[16 + i] = 4 * i as u8;
+        i += 1;
+    }
+    c
+};
+
+#[cfg(feature = "lanes")]
+impl Simd for Avx2Single {
+    type F = F32x8;
+    type M = Mask8;
+    type U8 = __m256i;
+    type Block = [F32x8; 1];
+    type Perm<'a> = &'a [u8; 256];
+    type Grad<'a> = GradTable;
+    /// The eight elements' component bytes.
+    type GradBytes = i64;
+    const LANES: usize = 8;
+    const CHUNKS: usize = 1;
+    const ROUNDER: f64 = 12_582_912.0;
+    const ROUNDABLE: f64 = 4_194_304.0;
+    const FADE_BOTH_SIDES: bool = true;
+
+    #[inline(always)]
+    #[allow(clippy::cast_possible_truncation)]
+    fn splat(self, v: f64) -> F32x8 {
+        F32x8(avx2!(_mm256_set1_ps(v as f32)))
+    }
+    #[inline(always)]
+    #[allow(clippy::cast_possible_truncation)]
+    fn load(self, x: &[f64]) -> F32x8 {
+        let mut lanes = [f32::NAN; 8];
+        for (l, v) in lanes.iter_mut().zip(x) {
+            *l = *v as f32;
+        }
+        // SAFETY: AVX2 was detected (the token `self`), and `lanes` holds 8 `f32`.
+        F32x8(unsafe { _mm256_loadu_ps(lanes.as_ptr()) })
+    }
+    #[inline(always)]
+    fn store(self, v: F32x8, out: &mut [f64]) {
+        let mut lanes = [0.0f32; 8];
+        // SAFETY: AVX2 was detected (the token `self`), and `lanes` holds 8 `f32`.
+        unsafe { _mm256_storeu_ps(lanes.as_mut_ptr(), v.0) };
+        for (o, l) in out.iter_mut().zip(lanes) {
+            *o = f64::from(l);
+        }
+    }
+    #[inline(always)]
+    fn block(self, v: F32x8) -> [F32x8; 1] {
+        [v]
+    }
+    #[inline(always)]
+    fn abs(self, a: F32x8) -> F32x8 {
+        F32x8(avx2!(_mm256_and_ps(a.0, _mm256_castsi256_ps(_mm256_set1_epi32(i32::MAX)))))
+    }
+    #[inline(always)]
+    fn lt(self, a: F32x8, b: F32x8) -> Mask8 {
+        Mask8(avx2!(_mm256_cmp_ps::<_CMP_LT_OQ>(a.0, b.0)))
+    }
+    #[inline(always)]
+    fn le(self, a: F32x8, b: F32x8) -> Mask8 {
+        Mask8(avx2!(_mm256_cmp_ps::<_CMP_LE_OQ>(a.0, b.0)))
+    }
+    #[inline(always)]
+    fn eq(self, a: F32x8, b: F32x8) -> Mask8 {
+        Mask8(avx2!(_mm256_cmp_ps::<_CMP_EQ_OQ>(a.0, b.0)))
+    }
+    #[inline(always)]
+    fn sign(self, a: F32x8) -> Mask8 {
+        Mask8(a.0)
+    }
+    #[inline(always)]
+    fn select(self, m: Mask8, a: F32x8, b: F32x8) -> F32x8 {
+        F32x8(avx2!(_mm256_blendv_ps(b.0, a.0, m.0)))
+    }
+    #[inline(always)]
+    fn mask(self, m: Mask8, a: F32x8) -> F32x8 {
+        F32x8(avx2!(_mm256_blendv_ps(_mm256_set1_ps(0.0), a.0, m.0)))
+    }
+    #[inline(always)]
+    fn bits(self, m: Mask8) -> u64 {
+        #[allow(clippy::cast_sign_loss)]
+        let b = avx2!(_mm256_movemask_ps(m.0)) as u64;
+        b
+    }
+    #[inline(always)]
+    fn u8_splat(self, v: u8) -> __m256i {
+        self.wide().u8_splat(v)
+    }
+    #[inline(always)]
+    fn u8_add(self, a: __m256i, b: __m256i) -> __m256i {
+        self.wide().u8_add(a, b)
+    }
+    /// Each half's four low bytes gathered to its first four, then the halves' first dwords
+    /// side by side.
+    #[inline(always)]
+    fn low_bytes(self, v: &[F32x8; 1]) -> __m256i {
+        // SAFETY: AVX2 was detected (the token `self`), and `LOW_BYTES_32` holds 32 bytes.
+        let c = unsafe { _mm256_loadu_si256(LOW_BYTES_32.as_ptr().cast()) };
+        let packed = avx2!(_mm256_shuffle_epi8(_mm256_castps_si256(v[0].0), c));
+        avx2!(_mm256_permutevar8x32_epi32(packed, _mm256_setr_epi32(0, 4, 2, 3, 1, 5, 6, 7)))
+    }
+    #[inline(always)]
+    fn store_bytes(self, v: __m256i, out: &mut [u8]) {
+        self.wide().store_bytes(v, out);
+    }
+    #[inline(always)]
+    fn load_bytes(self, bytes: &[u8; 16]) -> __m256i {
+        self.wide().load_bytes(bytes)
+    }
+    #[inline(always)]
+    fn perm(self, table: &[u8; 256]) -> &[u8; 256] {
+        table
+    }
+    /// The bytes of this token's 8 elements looked up one by one, the rest 0.
+    #[inline(always)]
+    fn lookup(self, table: &&[u8; 256], i: __m256i) -> __m256i {
+        let mut bytes = [0u8; 32];
+        self.store_bytes(i, &mut bytes);
+        let mut out = [0u8; 16];
+        for (o, b) in out.iter_mut().zip(&bytes).take(8) {
+            *o = table[usize::from(*b)];
+        }
+        self.load_bytes(&out)
+    }
+    #[inline(always)]
+    fn lookup16(self, table: &[u8; 16], i: __m256i) -> __m256i {
+        self.wide().lookup16(table, i)
+    }
+    #[inline(always)]
+    fn grad(self, component: &'static Component) -> GradTable {
+        self.wide().grad(component)
+    }
+    #[inline(always)]
+    fn grad_lookup(self, table: &GradTable, h: __m256i) -> i64 {
+        let Bytes32(all) = self.wide().grad_lookup(table, h);
+        #[allow(clippy::cast_sign_loss)]
+        let low = i64::from(all[0] as u32);
+        low | (i64::from(all[1]) << 32)
+    }
+    #[inline(always)]
+    fn grad_chunk(self, _table: &GradTable, g: &i64, _k: usize, integers: bool) -> F32x8 {
+        let v = F32x8(avx2!(_mm256_cvtepi32_ps(_mm256_cvtepi8_epi32(_mm_cvtsi64_si128(*g)))));
+        if integers { v } else { v * self.splat(0.125) }
+    }
+    /// Runs `job` compiled for AVX2.
+    #[inline]
+    fn run<J: Job<Self>>(self, job: J) -> J::Output {
+        // SAFETY: `self` exists, so AVX2 was detected on this CPU (`Avx2Single::new`).
+        unsafe { run_avx2_single(self, job) }
     }
 }

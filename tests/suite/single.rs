@@ -146,3 +146,46 @@ fn periodic_fields_repeat_bit_for_bit() {
         );
     }
 }
+
+#[test]
+fn fbm_values_are_within_the_f32_bound_of_the_f64_path() {
+    use inoise::Fbm;
+    use inoise_core::testing::single_fbm_bound;
+    let tile = Perlin::improved().with_period([8, 8, 256, 256]).expect("valid periods");
+    let fbms = [
+        ("8 octaves", Fbm::new(Perlin::improved(), 8, 2.0, 0.5)),
+        ("seeded, lacunarity 1.9", Fbm::new(Perlin::seeded(4), 6, 1.9, 0.6)),
+        ("tiling", Fbm::new(tile, 5, 2.0, 0.5)),
+    ];
+    let mut rng = fastrand::Rng::with_seed(8);
+    for (name, f) in fbms {
+        let f = f.expect("valid fBm");
+        let s = f.single();
+        let mut worst = 0.0f64;
+        for i in 0..20_000 {
+            let scale = [1.0f32, 16.0, 300.0, 1e4][i % 4];
+            let p: [f32; 3] = core::array::from_fn(|_| (rng.f32() - 0.5) * 2.0 * scale);
+            let q = p.map(f64::from);
+            let m = q.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            for (d, got, want) in
+                [(2, s.fbm2([p[0], p[1]]), f.fbm2::<f64>([q[0], q[1]])), (3, s.fbm3(p), f.fbm3::<f64>(q))]
+            {
+                let (err, bound) = ((f64::from(got) - want).abs(), single_fbm_bound(&f, d, m));
+                assert!(
+                    err <= bound,
+                    "{name} fbm{d} at [{}]: {got:e} vs {want:e}, {err:e} > {bound:e}",
+                    show(&p[..d])
+                );
+                if m <= 1.0 {
+                    worst = worst.max(err);
+                }
+            }
+            let (v, _) = s.fbm3_deriv(p);
+            assert_eq!(v.to_bits(), s.fbm3(p).to_bits(), "{name} at [{}]", show(&p));
+        }
+        // Near the origin, where the coordinates are exact enough, a few ulps of the sum.
+        assert!(worst <= 16.0 * U, "{name}: worst error {worst:e} near the origin");
+    }
+    let f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).expect("valid fBm").single();
+    assert!(f.fbm2([f32::NAN, 0.0]).is_nan() && f.fbm3([0.0, f32::INFINITY, 0.0]).is_nan());
+}

@@ -375,9 +375,9 @@ fn the_scalar_core_gives_the_pinned_bits_on_every_platform() {
 /// The digest of [`digest`] as of this release (x86-64, aarch64 under qemu and wasm32 agree).
 const PINNED: u64 = 0x7cb0_1234_189e_7c11;
 
-/// The `f32` evaluation ([`Perlin::single`]), every bit: `noise1..noise4` and the 2D and 3D
-/// derivatives at the inputs' lower corners rounded to `f32`, on plain, seeded, cubic and
-/// periodic fields.
+/// The `f32` evaluation ([`Perlin::single`], [`Fbm::single`]), every bit: `noise1..noise4`
+/// and the 2D and 3D derivatives at the inputs' lower corners rounded to `f32`, on plain,
+/// seeded, cubic and periodic fields; `fbm2` and `fbm3_deriv` of a plain and a tiling fBm.
 fn single_digest() -> u64 {
     let mut h = Fnv::new();
     let cases = inputs(2000);
@@ -403,6 +403,17 @@ fn single_digest() -> u64 {
             h.add_all(g.map(f64::from));
         }
     }
+    let tile = Perlin::improved().with_period([8, 8, 256, 256]).expect("valid periods");
+    for f in [Fbm::new(Perlin::improved(), 6, 2.0, 0.5), Fbm::new(tile, 4, 2.0, 0.5)] {
+        let f = f.expect("valid fBm").single();
+        for (lo, _) in cases.iter().take(500) {
+            let l = lo.map(|x| x as f32);
+            h.add(f64::from(f.fbm2([l[0], l[1]])));
+            let (v, g) = f.fbm3_deriv([l[0], l[1], l[2]]);
+            h.add(f64::from(v));
+            h.add_all(g.map(f64::from));
+        }
+    }
     h.0
 }
 
@@ -413,7 +424,7 @@ fn the_single_evaluation_gives_the_pinned_bits_on_every_platform() {
 }
 
 /// The digest of [`single_digest`] as of this release (x86-64; aarch64 and wasm32 in CI).
-const PINNED_SINGLE: u64 = 0x81e8_8882_c2cc_499b;
+const PINNED_SINGLE: u64 = 0xfd57_bc30_16bd_875e;
 
 #[test]
 fn derivatives_give_the_pinned_bits_on_every_platform() {

@@ -273,7 +273,7 @@ impl Fbm {
     /// `f(field, octave)` for each octave, with the octave's field: the fBm's own unless the
     /// octave's period differs (no copy in the usual case).
     #[inline(always)]
-    fn each_octave(&self, mut f: impl FnMut(&Perlin, &Octave)) {
+    pub(crate) fn each_octave(&self, mut f: impl FnMut(&Perlin, &Octave)) {
         let base = self.noise.period();
         for octave in self.octaves() {
             let scaled;

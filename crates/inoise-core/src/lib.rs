@@ -168,7 +168,7 @@ pub use length::LengthError;
 pub use period::PeriodError;
 pub use perlin::Perlin;
 pub use perm::{PermutationError, REFERENCE_PERMUTATION};
-pub use single::Single;
+pub use single::{Single, SingleFbm};
 pub use slopes::{FarCellsError, FbmFilter, SlopeStats, ValueStats};
 #[cfg(feature = "alloc")]
 pub use tabled::TabledPerlin;

@@ -4,6 +4,7 @@
 //! (docs/MATH.md §11).
 
 use crate::fade::{Cubic, Fade, Quintic};
+use crate::fbm::Fbm;
 use crate::kernel::lanes::{Scalar32, Simd};
 use crate::kernel::point::{CORNERS, noise_of_hashes, point_axes};
 use crate::kernel::{self, Tables};
@@ -131,34 +132,154 @@ impl Single {
         self.point::<3, 3>(p.into())
     }
 
-    /// The point value and, for `G = D`, the gradient: the point kernel on [`Scalar32`], its
-    /// fade chosen at compile time; a periodic field's corners hashed from their residues mod
-    /// the periods and then the same arithmetic.
     #[inline(always)]
     fn point<const D: usize, const G: usize>(&self, p: [f32; D]) -> (f32, [f32; G]) {
-        let s = Scalar32;
-        let n = &self.perlin;
-        let tables = Tables::<Scalar32, D>::new(s, n.permutation(), n.fade());
-        let x = p.map(|v| [v]);
-        let r = if n.is_periodic_in::<D>() {
-            let hash = periodic_hashes::<D>(n, &p);
-            match n.fade() {
-                Fade::Quintic => {
-                    let axes = point_axes::<Scalar32, Quintic, D, G>(s, Quintic, &x, 1);
-                    noise_of_hashes(s, &tables, axes.each_ref(), &hash, 1)
-                }
-                Fade::Cubic => {
-                    let axes = point_axes::<Scalar32, Cubic, D, G>(s, Cubic, &x, 1);
-                    noise_of_hashes(s, &tables, axes.each_ref(), &hash, 1)
-                }
+        point(&self.perlin, p)
+    }
+}
+
+/// The point value of `n` at `p` and, for `G = D`, the gradient, in `f32`: the point kernel on
+/// [`Scalar32`], its fade chosen at compile time; a periodic field's corners hashed from their
+/// residues mod the periods and then the same arithmetic.
+#[inline(always)]
+fn point<const D: usize, const G: usize>(n: &Perlin, p: [f32; D]) -> (f32, [f32; G]) {
+    let s = Scalar32;
+    let tables = Tables::<Scalar32, D>::new(s, n.permutation(), n.fade());
+    let x = p.map(|v| [v]);
+    let r = if n.is_periodic_in::<D>() {
+        let hash = periodic_hashes::<D>(n, &p);
+        match n.fade() {
+            Fade::Quintic => {
+                let axes = point_axes::<Scalar32, Quintic, D, G>(s, Quintic, &x, 1);
+                noise_of_hashes(s, &tables, axes.each_ref(), &hash, 1)
             }
-        } else {
-            match n.fade() {
-                Fade::Quintic => kernel::noise_with::<Scalar32, Quintic, D, G>(s, Quintic, &tables, &x, 1),
-                Fade::Cubic => kernel::noise_with::<Scalar32, Cubic, D, G>(s, Cubic, &tables, &x, 1),
+            Fade::Cubic => {
+                let axes = point_axes::<Scalar32, Cubic, D, G>(s, Cubic, &x, 1);
+                noise_of_hashes(s, &tables, axes.each_ref(), &hash, 1)
             }
-        };
-        (r.value[0], r.grad.map(|g| g[0]))
+        }
+    } else {
+        match n.fade() {
+            Fade::Quintic => kernel::noise_with::<Scalar32, Quintic, D, G>(s, Quintic, &tables, &x, 1),
+            Fade::Cubic => kernel::noise_with::<Scalar32, Cubic, D, G>(s, Cubic, &tables, &x, 1),
+        }
+    };
+    (r.value[0], r.grad.map(|g| g[0]))
+}
+
+/// An fBm evaluated in `f32` arithmetic ([`Fbm::single`]): each octave's coordinates
+/// `p · frequency + shift` and its noise ([`Single`]) in `f32`, the octaves summed in `f32` in
+/// the default path's order. The octaves' frequencies, amplitudes and shifts are the default
+/// path's `f64` values rounded to `f32`, taken per call (a few `f64` operations per octave).
+///
+/// Besides the point noise's error, each octave's coordinates round to `f32`: at `|p|` of
+/// 100 and a frequency of 128 an `f32` coordinate resolves about 1/1000 of a cell, so the
+/// finer octaves of a large-coordinate fBm differ from the `f64` path's by up to their
+/// amplitude times their slope times that (docs/MATH.md §11).
+///
+/// ```
+/// # extern crate inoise_core as inoise;
+/// use inoise::{Fbm, Perlin};
+/// let f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;
+/// let v = f.single().fbm2([1.25f32, 3.5]);
+/// assert!((f64::from(v) - f.fbm2::<f64>([1.25, 3.5])).abs() < 1e-5);
+/// assert!(f.single().fbm3([f32::NAN, 0.0, 0.0]).is_nan());
+/// # Ok::<(), inoise::FbmError>(())
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SingleFbm {
+    fbm: Fbm,
+}
+
+impl Fbm {
+    /// This fBm evaluated in `f32` arithmetic ([`SingleFbm`]).
+    #[must_use]
+    pub const fn single(&self) -> SingleFbm {
+        SingleFbm { fbm: *self }
+    }
+}
+
+impl SingleFbm {
+    /// The fBm.
+    #[must_use]
+    pub const fn fbm(&self) -> &Fbm {
+        &self.fbm
+    }
+
+    /// [`Fbm::fbm2`] in `f32` arithmetic.
+    ///
+    /// ```
+    /// # extern crate inoise_core as inoise;
+    /// let f = inoise::Fbm::new(inoise::Perlin::improved(), 4, 2.0, 0.5)?;
+    /// assert!((f64::from(f.single().fbm2([0.3, 0.7])) - f.fbm2::<f64>([0.3, 0.7])).abs() < 1e-6);
+    /// # Ok::<(), inoise::FbmError>(())
+    /// ```
+    #[must_use]
+    pub fn fbm2(&self, p: impl Into<[f32; 2]>) -> f32 {
+        self.sum::<2, 0>(p.into()).0
+    }
+
+    /// [`Fbm::fbm3`] in `f32` arithmetic.
+    ///
+    /// ```
+    /// # extern crate inoise_core as inoise;
+    /// let f = inoise::Fbm::new(inoise::Perlin::improved(), 4, 2.0, 0.5)?;
+    /// let p = [0.3, 0.7, -1.1];
+    /// assert!((f64::from(f.single().fbm3(p)) - f.fbm3::<f64>(p.map(f64::from))).abs() < 1e-6);
+    /// # Ok::<(), inoise::FbmError>(())
+    /// ```
+    #[must_use]
+    pub fn fbm3(&self, p: impl Into<[f32; 3]>) -> f32 {
+        self.sum::<3, 0>(p.into()).0
+    }
+
+    /// [`Fbm::fbm2_deriv`] in `f32` arithmetic: the value ([`fbm2`](Self::fbm2)'s bits) and
+    /// the gradient, each octave's scaled by its amplitude times its frequency.
+    ///
+    /// ```
+    /// # extern crate inoise_core as inoise;
+    /// let f = inoise::Fbm::new(inoise::Perlin::improved(), 4, 2.0, 0.5)?;
+    /// let (v, _) = f.single().fbm2_deriv([0.3f32, 0.7]);
+    /// assert_eq!(v, f.single().fbm2([0.3, 0.7]));
+    /// # Ok::<(), inoise::FbmError>(())
+    /// ```
+    #[must_use]
+    pub fn fbm2_deriv(&self, p: impl Into<[f32; 2]>) -> (f32, [f32; 2]) {
+        self.sum::<2, 2>(p.into())
+    }
+
+    /// [`Fbm::fbm3_deriv`] in `f32` arithmetic: the value ([`fbm3`](Self::fbm3)'s bits) and
+    /// the gradient.
+    ///
+    /// ```
+    /// # extern crate inoise_core as inoise;
+    /// let f = inoise::Fbm::new(inoise::Perlin::improved(), 4, 2.0, 0.5)?;
+    /// let (v, _) = f.single().fbm3_deriv([0.3f32, 0.7, -1.1]);
+    /// assert_eq!(v, f.single().fbm3([0.3, 0.7, -1.1]));
+    /// # Ok::<(), inoise::FbmError>(())
+    /// ```
+    #[must_use]
+    pub fn fbm3_deriv(&self, p: impl Into<[f32; 3]>) -> (f32, [f32; 3]) {
+        self.sum::<3, 3>(p.into())
+    }
+
+    /// `Σ amplitude · noise(p · frequency + shift)` over the octaves in `f32`, and for `G = D`
+    /// the gradient, `Σ (amplitude · frequency) · ∇noise`.
+    #[allow(clippy::cast_possible_truncation)]
+    fn sum<const D: usize, const G: usize>(&self, p: [f32; D]) -> (f32, [f32; G]) {
+        let (mut total, mut grad) = (0.0f32, [0.0f32; G]);
+        self.fbm.each_octave(|field, octave| {
+            let (f, a) = (octave.frequency as f32, octave.amplitude as f32);
+            let shift = octave.shift::<D>();
+            let q: [f32; D] = core::array::from_fn(|e| p[e] * f + shift[e] as f32);
+            let (v, g) = point::<D, G>(field, q);
+            total += a * v;
+            let scale = a * f;
+            for (t, ge) in grad.iter_mut().zip(g) {
+                *t += scale * ge;
+            }
+        });
+        (total, grad)
     }
 }
 

@@ -152,6 +152,29 @@ pub fn single_value_bound(d: usize, fade: crate::Fade) -> f64 {
     (2.0 * d * k + d * fade.slope_bound(d)) * F32_UNIT
 }
 
+/// The first-order bound on [`crate::SingleFbm`]'s value of dimension `d` against the `f64`
+/// path at a point whose coordinates are at most `p_max` in magnitude (docs/MATH.md §11): per
+/// octave of amplitude `a`, frequency `f` and shift `s`, the point's own bound, the rounding
+/// of its coordinates `p · f + s` to `f32` (at most `u · (3 |p| f + 2 |s|)` on each axis,
+/// the frequency and shift rounded too) times the slope bound on each axis, and of its
+/// amplitude; and the sum's rounding, `u` times the sum of `|a|·D` per octave and step.
+#[must_use]
+#[allow(clippy::cast_precision_loss)]
+pub fn single_fbm_bound(fbm: &crate::Fbm, d: usize, p_max: f64) -> f64 {
+    let fade = fbm.noise().fade();
+    let (df, u) = (d as f64, F32_UNIT);
+    let (mut bound, mut weight) = (0.0, 0.0);
+    for o in fbm.octaves() {
+        let (a, f) = (o.amplitude.abs(), o.frequency.abs());
+        let s = o.shift::<4>().iter().take(d).fold(0.0f64, |m, v| m.max(v.abs()));
+        let coordinates = 3.0 * p_max * f + 2.0 * s;
+        bound +=
+            a * (single_value_bound(d, fade) + df * fade.slope_bound(df) * u * coordinates + 2.0 * u * df);
+        weight += a * df;
+    }
+    bound + f64::from(fbm.octave_count()) * u * weight
+}
+
 /// [`single_value_bound`] for a gradient component: three operations more on the chain (the
 /// fade's slope and its product), terms of at most `f′max · d + 1` (`f′·dot` and `w·g`), and
 /// the rounding of `t` times the second derivative's bound, `f″max · (d + 1)` with

@@ -172,6 +172,9 @@ pub fn run(p: &mut impl Probe) {
     p.case("ifbm2_deriv/small", &mut || d1(f.ifbm2_deriv([0.1, 0.2], [0.16, 0.23])));
     p.case("ifbm2_deriv/f32", &mut || s1(f.ifbm2_deriv([0.1f32, 0.2], [0.16, 0.23])));
     p.case("fbm3/f64", &mut || d(&[f.fbm3([0.37, 1.25, -0.5])]));
+    p.case("fbm3/f32", &mut || s(&[f.fbm3(black_box([0.37f32, 1.25, -0.5]))]));
+    let single_fbm = black_box(f.single());
+    p.case("single_fbm3/f32", &mut || s(&[single_fbm.fbm3(black_box([0.37f32, 1.25, -0.5]))]));
     p.case("ifbm3/large", &mut || d(&[f.ifbm3([-3.3, 5.1, -7.0], [40.7, 30.2, 25.5])]));
     p.case("ifbm3_deriv/small", &mut || d1(f.ifbm3_deriv([0.1, 0.2, 0.3], [0.16, 0.23, 0.35])));
     p.case("ifbm3/small", &mut || d(&[f.ifbm3([0.1, 0.2, 0.3], [0.16, 0.23, 0.35])]));

@@ -4,10 +4,9 @@
 //! periodic fields and derivatives. Its bits are pinned in `value_stability.rs`.
 
 use inoise::{Fade, Perlin};
-use inoise_core::testing::{single_gradient_bound as gradient_bound, single_value_bound as value_bound};
-
-/// The unit roundoff of `f32`, `2^−24`.
-const U: f64 = 5.960_464_477_539_063e-8;
+use inoise_core::testing::{
+    F32_UNIT as U, single_gradient_bound as gradient_bound, single_guard, single_value_bound as value_bound,
+};
 
 fn show(p: &[f32]) -> String {
     p.iter().map(|x| format!("{x:e} ({:#010x})", x.to_bits())).collect::<Vec<_>>().join(", ")
@@ -61,11 +60,10 @@ fn values_are_within_the_f32_bound_of_the_f64_path() {
                 worst[d] = worst[d].max(err);
             }
         }
-        // The bound is first order and loose; the errors seen are a few ulps of 1. A kernel
-        // that lost precision (the quintic's Horner form near t = 1 alone gave 16–38 ulps)
-        // shows here first.
+        // The bound is first order and loose; the guard is what a lost digit would fail.
         for (d, w) in worst.iter().enumerate() {
-            assert!(*w <= 6.0 * U, "{name} noise{}: worst error {w:e}, over 6 ulps of 1", d + 1);
+            let guard = single_guard::VALUE_ULPS * U;
+            assert!(*w <= guard, "{name} noise{}: worst error {w:e}, over {guard:e}", d + 1);
         }
     }
 }
@@ -75,6 +73,7 @@ fn gradients_are_within_the_f32_bound_and_values_are_the_points() {
     for (name, n) in fields() {
         let s = n.single();
         let (b2, b3) = (gradient_bound(2, n.fade()), gradient_bound(3, n.fade()));
+        let mut worst = 0.0f64;
         for p in points(20_000, 2) {
             let q = p.map(f64::from);
             let (v2, g2) = s.noise2_deriv([p[0], p[1]]);
@@ -90,6 +89,7 @@ fn gradients_are_within_the_f32_bound_and_values_are_the_points() {
                     "{name} ∂{e} noise2 at [{}]: {g:e} vs {w:e}, {err:e} > {b2:e}",
                     show(&p[..2])
                 );
+                worst = worst.max(err);
             }
             for (e, (&g, &w)) in g3.iter().zip(&w3).enumerate() {
                 let err = (f64::from(g) - w).abs();
@@ -98,8 +98,11 @@ fn gradients_are_within_the_f32_bound_and_values_are_the_points() {
                     "{name} ∂{e} noise3 at [{}]: {g:e} vs {w:e}, {err:e} > {b3:e}",
                     show(&p[..3])
                 );
+                worst = worst.max(err);
             }
         }
+        let guard = single_guard::GRADIENT_ULPS * U;
+        assert!(worst <= guard, "{name}: worst gradient error {worst:e}, over {guard:e}");
     }
 }
 
@@ -170,7 +173,7 @@ fn fbm_values_are_within_the_f32_bound_of_the_f64_path() {
             for (d, got, want) in
                 [(2, s.fbm2([p[0], p[1]]), f.fbm2::<f64>([q[0], q[1]])), (3, s.fbm3(p), f.fbm3::<f64>(q))]
             {
-                let (err, bound) = ((f64::from(got) - want).abs(), single_fbm_bound(&f, d, m));
+                let (err, (bound, _)) = ((f64::from(got) - want).abs(), single_fbm_bound(&f, d, m));
                 assert!(
                     err <= bound,
                     "{name} fbm{d} at [{}]: {got:e} vs {want:e}, {err:e} > {bound:e}",
@@ -180,11 +183,17 @@ fn fbm_values_are_within_the_f32_bound_of_the_f64_path() {
                     worst = worst.max(err);
                 }
             }
-            let (v, _) = s.fbm3_deriv(p);
+            let (v, g) = s.fbm3_deriv(p);
             assert_eq!(v.to_bits(), s.fbm3(p).to_bits(), "{name} at [{}]", show(&p));
+            let (_, w): (f64, [f64; 3]) = f.fbm3_deriv(q);
+            let (_, gb) = single_fbm_bound(&f, 3, m);
+            for (e, (&ge, &we)) in g.iter().zip(&w).enumerate() {
+                let err = (f64::from(ge) - we).abs();
+                assert!(err <= gb, "{name} ∂{e} fbm3 at [{}]: {ge:e} vs {we:e}, {err:e} > {gb:e}", show(&p));
+            }
         }
-        // Near the origin, where the coordinates are exact enough, a few ulps of the sum.
-        assert!(worst <= 16.0 * U, "{name}: worst error {worst:e} near the origin");
+        let guard = single_guard::FBM_NEAR_ULPS * U;
+        assert!(worst <= guard, "{name}: worst error {worst:e} near the origin, over {guard:e}");
     }
     let f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).expect("valid fBm").single();
     assert!(f.fbm2([f32::NAN, 0.0]).is_nan() && f.fbm3([0.0, f32::INFINITY, 0.0]).is_nan());

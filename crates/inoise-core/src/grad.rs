@@ -132,8 +132,6 @@ pub struct Component {
     pub values: [f64; 32],
     /// `eighths[h] = 8 · values[h]`, exactly.
     pub eighths: [i8; 32],
-    /// `values` in `f32`, exactly: for the `f32` evaluation's one-lane backend.
-    pub values32: [f32; 32],
     /// Whether every value is an integer (`−1`, `0` or `1`: 3D and 4D), so `values[h]` is
     /// `eighths[h] / 8` and also simply `values[h] as i8`.
     pub integers: bool,
@@ -143,20 +141,16 @@ impl Component {
     /// From the values (multiples of 1/8 in `[−1, 1]`, which every gradient set here has).
     const fn new(values: [f64; 32]) -> Self {
         let mut eighths = [0; 32];
-        let mut values32 = [0.0; 32];
         let mut integers = true;
         let mut h = 0;
         while h < 32 {
             #[allow(clippy::cast_possible_truncation)]
             let e = (values[h] * 8.0) as i8;
             eighths[h] = e;
-            #[allow(clippy::cast_possible_truncation)]
-            let v = values[h] as f32;
-            values32[h] = v;
             integers &= e % 8 == 0;
             h += 1;
         }
-        Self { values, eighths, values32, integers }
+        Self { values, eighths, integers }
     }
 }
 

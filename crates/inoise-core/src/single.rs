@@ -15,8 +15,9 @@ use crate::perlin::Perlin;
 /// bits on every platform. Made by [`Perlin::single`].
 ///
 /// The default methods of [`Perlin`] compute in `f64` and round once, within half an `f32`
-/// ulp of the exact noise; these are within a few `f32` ulps of it (the bounds are in
-/// docs/MATH.md §11 and tested), and cost less where `f64` is slow or half as wide.
+/// ulp of the exact noise; these are within a few ulps of 1 of it, absolutely (values about
+/// 3, gradients about 12; the bounds are in docs/MATH.md §11 and tested), and cost less where
+/// `f64` is slow or half as wide.
 /// Coordinates keep their `f32` meaning at any magnitude: beyond `2^22` a cell holds at most
 /// two `f32` values (its corner and its middle), beyond `2^23` only its corner, where the
 /// noise is 0.
@@ -39,6 +40,12 @@ pub struct Single {
 
 impl Perlin {
     /// This field evaluated in `f32` arithmetic ([`Single`]).
+    ///
+    /// ```
+    /// # extern crate inoise_core as inoise;
+    /// let n = inoise::Perlin::seeded(7);
+    /// assert_eq!(n.single().perlin(), &n);
+    /// ```
     #[must_use]
     pub const fn single(&self) -> Single {
         Single { perlin: *self }
@@ -47,6 +54,12 @@ impl Perlin {
 
 impl Single {
     /// The field.
+    ///
+    /// ```
+    /// # extern crate inoise_core as inoise;
+    /// let n = inoise::Perlin::classic();
+    /// assert_eq!(n.single().perlin().fade(), inoise::Fade::Cubic);
+    /// ```
     #[must_use]
     pub const fn perlin(&self) -> &Perlin {
         &self.perlin
@@ -193,6 +206,13 @@ pub struct SingleFbm {
 
 impl Fbm {
     /// This fBm evaluated in `f32` arithmetic ([`SingleFbm`]).
+    ///
+    /// ```
+    /// # extern crate inoise_core as inoise;
+    /// let f = inoise::Fbm::new(inoise::Perlin::improved(), 4, 2.0, 0.5)?;
+    /// assert_eq!(f.single().fbm(), &f);
+    /// # Ok::<(), inoise::FbmError>(())
+    /// ```
     #[must_use]
     pub const fn single(&self) -> SingleFbm {
         SingleFbm { fbm: *self }
@@ -201,6 +221,13 @@ impl Fbm {
 
 impl SingleFbm {
     /// The fBm.
+    ///
+    /// ```
+    /// # extern crate inoise_core as inoise;
+    /// let f = inoise::Fbm::new(inoise::Perlin::improved(), 6, 2.0, 0.5)?;
+    /// assert_eq!(f.single().fbm().octave_count(), 6);
+    /// # Ok::<(), inoise::FbmError>(())
+    /// ```
     #[must_use]
     pub const fn fbm(&self) -> &Fbm {
         &self.fbm

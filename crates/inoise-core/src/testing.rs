@@ -136,54 +136,100 @@ pub mod tolerance {
 }
 
 /// The unit roundoff of `f32`, `2^−24`.
-const F32_UNIT: f64 = 5.960_464_477_539_063e-8;
+pub const F32_UNIT: f64 = 5.960_464_477_539_063e-8;
 
 /// The first-order bound on a value of the `f32` evaluation ([`crate::Single`]) of dimension
-/// `d` against the `f64` path at the same coordinates (docs/MATH.md §11): `γ_k · S` along the
-/// longest chain of `k = 11 + 4d` rounded operations (split, fade, dot product, `d` lerps),
-/// `S ≤ 2d` the sum of the terms' magnitudes (the weights sum to 1, a corner's dot product is
-/// at most the gradient's L1 norm, at most `d`, the fade's Horner terms at most twice the
-/// fade), plus the rounding of `t = x + 1` for `x` in `(−1, 0)`, at most `u` times the slope
-/// bound on each axis.
+/// `d` (1 to 4) against the `f64` path at the same coordinates (docs/MATH.md §11): `k · u ·
+/// S` along the longest chain of `k = 11 + 4d` rounded operations (split, fade, dot product,
+/// `d` lerps), `S ≤ 2d` the sum of the terms' magnitudes (the weights sum to 1, a corner's dot
+/// product is at most the gradient's L1 norm, at most `d`, the fade's Horner terms at most
+/// twice the fade), plus the rounding of `t = x + 1` for `x` in `(−1, 0)`, at most `u` times
+/// the slope bound (`Fade::slope_bound` of the dimension's value bound) on each axis.
+///
+/// ```
+/// # extern crate inoise_core as inoise;
+/// use inoise::{Fade, testing::single_value_bound};
+/// let n = inoise::Perlin::improved();
+/// let err = (f64::from(n.single().noise3([0.3f32, 1.7, -2.2])) - n.noise3::<f64>([0.3f32, 1.7, -2.2].map(f64::from))).abs();
+/// assert!(err <= single_value_bound(3, Fade::Quintic));
+/// ```
 #[must_use]
 #[allow(clippy::cast_precision_loss)]
 pub fn single_value_bound(d: usize, fade: crate::Fade) -> f64 {
-    let (d, k) = (d as f64, (11 + 4 * d) as f64);
-    (2.0 * d * k + d * fade.slope_bound(d)) * F32_UNIT
-}
-
-/// The first-order bound on [`crate::SingleFbm`]'s value of dimension `d` against the `f64`
-/// path at a point whose coordinates are at most `p_max` in magnitude (docs/MATH.md §11): per
-/// octave of amplitude `a`, frequency `f` and shift `s`, the point's own bound, the rounding
-/// of its coordinates `p · f + s` to `f32` (at most `u · (3 |p| f + 2 |s|)` on each axis,
-/// the frequency and shift rounded too) times the slope bound on each axis, and of its
-/// amplitude; and the sum's rounding, `u` times the sum of `|a|·D` per octave and step.
-#[must_use]
-#[allow(clippy::cast_precision_loss)]
-pub fn single_fbm_bound(fbm: &crate::Fbm, d: usize, p_max: f64) -> f64 {
-    let fade = fbm.noise().fade();
-    let (df, u) = (d as f64, F32_UNIT);
-    let (mut bound, mut weight) = (0.0, 0.0);
-    for o in fbm.octaves() {
-        let (a, f) = (o.amplitude.abs(), o.frequency.abs());
-        let s = o.shift::<4>().iter().take(d).fold(0.0f64, |m, v| m.max(v.abs()));
-        let coordinates = 3.0 * p_max * f + 2.0 * s;
-        bound +=
-            a * (single_value_bound(d, fade) + df * fade.slope_bound(df) * u * coordinates + 2.0 * u * df);
-        weight += a * df;
-    }
-    bound + f64::from(fbm.octave_count()) * u * weight
+    let (df, k) = (d as f64, (11 + 4 * d) as f64);
+    let b = crate::grad::L1_BOUND.get(d.wrapping_sub(1)).copied().unwrap_or(f64::NAN);
+    (2.0 * df * k + df * fade.slope_bound(b)) * F32_UNIT
 }
 
 /// [`single_value_bound`] for a gradient component: three operations more on the chain (the
 /// fade's slope and its product), terms of at most `f′max · d + 1` (`f′·dot` and `w·g`), and
-/// the rounding of `t` times the second derivative's bound, `f″max · (d + 1)` with
-/// `f″max ≤ 6`.
+/// the rounding of `t` times the second derivative's bound on each axis
+/// ([`tolerance::second_derivative_bound`]).
+///
+/// ```
+/// # extern crate inoise_core as inoise;
+/// use inoise::{Fade, testing::{single_gradient_bound, single_value_bound}};
+/// assert!(single_gradient_bound(2, Fade::Quintic) > single_value_bound(2, Fade::Quintic));
+/// ```
 #[must_use]
 #[allow(clippy::cast_precision_loss)]
 pub fn single_gradient_bound(d: usize, fade: crate::Fade) -> f64 {
-    let (d, k) = (d as f64, (14 + 4 * d) as f64);
-    (2.0 * k * (fade.max_slope() * d + 1.0) + d * 6.0 * (d + 1.0)) * F32_UNIT
+    let (df, k) = (d as f64, (14 + 4 * d) as f64);
+    let b = crate::grad::L1_BOUND.get(d.wrapping_sub(1)).copied().unwrap_or(f64::NAN);
+    (2.0 * k * (fade.max_slope() * df + 1.0) + df * tolerance::second_derivative_bound(fade, b)) * F32_UNIT
+}
+
+/// The first-order bound on [`crate::SingleFbm`]'s value of dimension `d` against the `f64`
+/// path at a point whose coordinates are at most `p_max` in magnitude (docs/MATH.md §11), and
+/// on each gradient component: per octave of amplitude `a`, frequency `f` and shift `s`, the
+/// point's own bound, the rounding of its coordinates `p · f + s` to `f32` (at most
+/// `u · (3|p|f + 2|s|)` on each axis, the frequency and shift rounded too) times the slope
+/// (for the gradient, the second derivative) bound on each axis, and of its amplitude; and the
+/// sum's rounding, `u` per octave times the sum of the octaves' terms' bounds. The gradient's
+/// terms are the value's times `f` (the chain rule).
+///
+/// ```
+/// # extern crate inoise_core as inoise;
+/// use inoise::{Fbm, Perlin, testing::single_fbm_bound};
+/// let f = Fbm::new(Perlin::improved(), 6, 2.0, 0.5)?;
+/// let p = [1.25f32, 3.5];
+/// let (value_bound, _) = single_fbm_bound(&f, 2, 3.5);
+/// assert!((f64::from(f.single().fbm2(p)) - f.fbm2::<f64>(p.map(f64::from))).abs() <= value_bound);
+/// # Ok::<(), inoise::FbmError>(())
+/// ```
+#[must_use]
+#[allow(clippy::cast_precision_loss)]
+pub fn single_fbm_bound(fbm: &crate::Fbm, d: usize, p_max: f64) -> (f64, f64) {
+    let fade = fbm.noise().fade();
+    let (df, u) = (d as f64, F32_UNIT);
+    let b = crate::grad::L1_BOUND.get(d.wrapping_sub(1)).copied().unwrap_or(f64::NAN);
+    let (slope, second) = (fade.slope_bound(b), tolerance::second_derivative_bound(fade, b));
+    let (mut value, mut gradient, mut value_terms, mut gradient_terms) = (0.0, 0.0, 0.0, 0.0);
+    for o in fbm.octaves() {
+        let (a, f) = (o.amplitude.abs(), o.frequency.abs());
+        let s = o.shift::<4>().iter().take(d).fold(0.0f64, |m, v| m.max(v.abs()));
+        let coordinates = df * u * (3.0 * p_max * f + 2.0 * s);
+        value += a * (single_value_bound(d, fade) + slope * coordinates + u * b);
+        gradient += a * f * (single_gradient_bound(d, fade) + second * coordinates + 2.0 * u * slope);
+        value_terms += a * b;
+        gradient_terms += a * f * slope;
+    }
+    let steps = f64::from(fbm.octave_count()) * u;
+    (value + steps * value_terms, gradient + steps * gradient_terms)
+}
+
+/// Regression guards of the `f32` evaluation below its first-order bounds: the worst errors
+/// seen are 3.3 ulps of 1 for values and 11.8 for gradients (docs/MATH.md §11); a kernel that
+/// lost precision (the quintic's Horner form cancelling near `t = 1` in both weights reaches
+/// 16–38 ulps) fails these. In ulps of 1 ([`F32_UNIT`]).
+pub mod single_guard {
+    /// Points' values, any coordinates.
+    pub const VALUE_ULPS: f64 = 6.0;
+    /// Points' gradient components, any coordinates.
+    pub const GRADIENT_ULPS: f64 = 16.0;
+    /// An fBm's value within a cell of the origin, where the octaves' coordinates are exact
+    /// to about `|p| · f · u`: the points' guard times the octaves' amplitudes' sum, at most 2.
+    pub const FBM_NEAR_ULPS: f64 = 2.0 * VALUE_ULPS;
 }
 
 /// Lattice lines and switch points the walks center on: 0, ±1, ±255, ±256 (residue wrap),

@@ -14,7 +14,8 @@ use crate::grad::Component;
 /// ones. A value of a backend's types should exist only where its instructions run (a
 /// token type proves it), so the methods can be safe.
 pub trait Simd: Copy + 'static {
-    /// [`Self::LANES`] `f64` lanes.
+    /// [`Self::LANES`] lanes of `f64` (of `f32` for the `f32` evaluation's backends, which
+    /// run the point kernels only).
     type F: Copy
         + Add<Output = Self::F>
         + Sub<Output = Self::F>
@@ -51,7 +52,7 @@ pub trait Simd: Copy + 'static {
     /// values, the fades being symmetric), rather than `f(t)` and `1 − f(t)` throughout: in
     /// `f32` the quintic's Horner form cancels near `t = 1` (`t(6t − 15) + 10`), about 16 ulps
     /// of 1 in both weights; from the nearer side the small weight is accurate relative to
-    /// itself and the large one to half an ulp. `f64` keeps the one-sided form (and its bits).
+    /// itself and the large one to about an ulp. `f64` keeps the one-sided form (and its bits).
     const FADE_BOTH_SIDES: bool = false;
     /// [`Self::F`] values per [`Self::Block`]; a block holds `LANES × CHUNKS` elements.
     const CHUNKS: usize;
@@ -86,7 +87,8 @@ pub trait Simd: Copy + 'static {
     /// `a + b` mod 256, byte by byte.
     fn u8_add(self, a: Self::U8, b: Self::U8) -> Self::U8;
     /// Byte `i` of the result is the low byte of the bits of element `i` of `v`: the
-    /// residue mod 256 of a lattice cell `c` when `v` holds `c + 1.5·2^52` with `|c| < 2^51`.
+    /// residue mod 256 of a lattice cell `c` when `v` holds `c +` [`Self::ROUNDER`] with
+    /// `|c| <` [`Self::ROUNDABLE`].
     fn low_bytes(self, v: &Self::Block) -> Self::U8;
     /// Writes byte `i` of `v` to `out[i]`, as many as fit (for tests, and for the grid
     /// kernel's look at a block's cells once per block of columns).
@@ -105,7 +107,7 @@ pub trait Simd: Copy + 'static {
     fn grad(self, component: &'static Component) -> Self::Grad<'static>;
     /// The gradient component of every hash byte `h` (taken mod 32).
     fn grad_lookup(self, table: &Self::Grad<'_>, h: Self::U8) -> Self::GradBytes;
-    /// Chunk `k` of a [`Self::grad_lookup`] result as `f64` lanes (the table's values exactly).
+    /// Chunk `k` of a [`Self::grad_lookup`] result as lanes (the table's values exactly).
     /// `integers` is [`Component::integers`] of the component `table` was prepared from: the
     /// kernels pass it as a compile-time constant (it follows from the dimension), so a backend
     /// whose tables hold integers as they are can branch on it for free.
@@ -276,11 +278,26 @@ impl Simd for Scalar {
 }
 
 /// The one-lane backend of the `f32` evaluation ([`crate::Single`]): plain `f32` arithmetic,
-/// the same kernels as [`Scalar`] in single precision. Constants and inputs arrive as `f64`
+/// the same point kernels as [`Scalar`] in single precision (the grid and box kernels assume
+/// `f64` lanes and are not run on it). Constants and inputs arrive as `f64`
 /// and are rounded to `f32` once (the kernels' constants are exact in `f32`); gradient
-/// components come from their `f32` tables, so no `f64` operation runs.
+/// components from their exact eighths through a 17-entry `f32` table, so no `f64`
+/// operation runs.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct Scalar32;
+pub(crate) struct Scalar32;
+
+/// `EIGHTHS32[e + 8] = e / 8` for the eighths `e` in `−8..=8` a gradient component can be
+/// (the rest 0, never read).
+#[allow(clippy::cast_precision_loss)]
+const EIGHTHS32: [f32; 32] = {
+    let mut t = [0.0; 32];
+    let mut i = 0;
+    while i <= 16 {
+        t[i] = (i as f32 - 8.0) / 8.0;
+        i += 1;
+    }
+    t
+};
 
 /// `1.5 · 2^23`, [`Simd::ROUNDER`] for `f32`.
 const ROUNDER32: f32 = 12_582_912.0;
@@ -294,7 +311,7 @@ impl Simd for Scalar32 {
     type U8 = u8;
     type Block = [f32; 1];
     type Perm<'a> = &'a [u8; 256];
-    type Grad<'a> = &'a [f32; 32];
+    type Grad<'a> = &'a [i8; 32];
     type GradBytes = u8;
     const LANES: usize = 1;
     const CHUNKS: usize = 1;
@@ -393,16 +410,20 @@ impl Simd for Scalar32 {
         table[usize::from(i & 15)]
     }
     #[inline(always)]
-    fn grad(self, component: &'static Component) -> &'static [f32; 32] {
-        &component.values32
+    fn grad(self, component: &'static Component) -> &'static [i8; 32] {
+        &component.eighths
     }
     #[inline(always)]
-    fn grad_lookup(self, _table: &&[f32; 32], h: u8) -> u8 {
+    fn grad_lookup(self, _table: &&[i8; 32], h: u8) -> u8 {
         h
     }
+    /// The component's eighth looked up as an `f32` (`EIGHTHS32`): a load, cheaper than
+    /// converting the integer at every corner (`cvtsi2ss` has a false dependency on x86-64).
     #[inline(always)]
-    fn grad_chunk(self, table: &&[f32; 32], g: &u8, _k: usize, _integers: bool) -> f32 {
-        table[usize::from(g & 31)]
+    #[allow(clippy::cast_sign_loss)]
+    fn grad_chunk(self, table: &&[i8; 32], g: &u8, _k: usize, _integers: bool) -> f32 {
+        let e = table[usize::from(g & 31)];
+        EIGHTHS32[usize::from((e as u8).wrapping_add(8) & 31)]
     }
 
     /// The lanes' rounding split (docs/MATH.md §6) in `f32` below `2^22`, so the one-lane

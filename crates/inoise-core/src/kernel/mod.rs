@@ -9,7 +9,8 @@
 //! [`Simd::LANES`]` × `[`Simd::CHUNKS`] points or boxes: coordinates come in as one
 //! [`Simd::Block`] per axis, results go out as an [`Evaluated`]: values, gradients if asked
 //! for, and bit masks of the elements computed exactly and of the boxes of zero width. The
-//! other elements (coordinates of magnitude `2^51` or more, NaN, ±∞, boxes crossing two or
+//! other elements (coordinates of magnitude [`Simd::ROUNDABLE`], `2^51` for `f64` lanes, or
+//! more, NaN, ±∞, boxes crossing two or
 //! more lattice lines on an axis) are for the caller to evaluate with the scalar core
 //! ([`scalar_noise`] and the others); zero-width boxes take the point kernel's value.
 //!
@@ -58,7 +59,7 @@ pub use crate::perlin::{
 };
 pub use boxes::box_mean;
 pub use grid::{GridColumns, grid_columns, grid_noise};
-pub use lanes::{Job, Scalar, Scalar32, Simd};
+pub use lanes::{Job, Scalar, Simd};
 pub use output::Evaluated;
 pub use point::{noise, noise_scalar_hashes};
 pub use tables::Tables;

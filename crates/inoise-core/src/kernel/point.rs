@@ -39,7 +39,8 @@ macro_rules! lerp {
 /// The noise of dimension `D` at every element of a block (`x[e]` holds coordinate `e`), with
 /// `G = D` also its gradient (`G = 0`: none), on the field's fade. Only the first `chunks`
 /// chunks are computed (at least 1, at most [`Simd::CHUNKS`]); the others are left at zero.
-/// Elements with a coordinate of magnitude `2^51` or more, NaN or ±∞ are not computed (except
+/// Elements with a coordinate of magnitude [`Simd::ROUNDABLE`] (`2^51` for `f64` lanes) or
+/// more, NaN or ±∞ are not computed (except
 /// on [`Scalar`](super::Scalar), which computes every element).
 ///
 /// ```

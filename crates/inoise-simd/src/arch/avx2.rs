@@ -520,8 +520,8 @@ impl Not for Mask8 {
 }
 
 /// AVX2 in `f32`: one `f32x8` of the `f32` evaluation's `lanes` functions, eight lanes in one
-/// chunk, the kernels' operations in single precision (the same as [`inoise_core::kernel::Scalar32`],
-/// so the same bits). Its bytes and gradient tables are [`Avx2`]'s; its permutation lookups are
+/// chunk, the point kernels' operations in single precision (those of the `f32` evaluation's
+/// one-lane backend, so its bits). Its bytes and gradient tables are [`Avx2`]'s; its permutation lookups are
 /// byte by byte, as [`Avx2Eight`]'s (its kernels hash on the scalar core).
 #[cfg(feature = "lanes")]
 #[derive(Clone, Copy, Debug)]

@@ -3,7 +3,7 @@
 //! only, GPU shaders), beside the default contract of `f64` arithmetic rounded once
 //! (docs/MATH.md §11).
 
-use crate::fade::{Cubic, Fade, Quintic};
+use crate::fade::Fade;
 use crate::fbm::Fbm;
 use crate::kernel::lanes::{Scalar32, Simd};
 use crate::kernel::point::{CORNERS, noise_of_hashes, point_axes};
@@ -152,30 +152,22 @@ impl Single {
 }
 
 /// The point value of `n` at `p` and, for `G = D`, the gradient, in `f32`: the point kernel on
-/// [`Scalar32`], its fade chosen at compile time; a periodic field's corners hashed from their
-/// residues mod the periods and then the same arithmetic.
+/// [`Scalar32`]; a periodic field's corners hashed from their residues mod the periods and
+/// then the same arithmetic.
 #[inline(always)]
 fn point<const D: usize, const G: usize>(n: &Perlin, p: [f32; D]) -> (f32, [f32; G]) {
     let s = Scalar32;
     let tables = Tables::<Scalar32, D>::new(s, n.permutation(), n.fade());
     let x = p.map(|v| [v]);
+    // The fade at run time: one kernel for both fades (the same bits as one per fade), half
+    // the code to compile.
+    let fade = n.fade();
     let r = if n.is_periodic_in::<D>() {
         let hash = periodic_hashes::<D>(n, &p);
-        match n.fade() {
-            Fade::Quintic => {
-                let axes = point_axes::<Scalar32, Quintic, D, G>(s, Quintic, &x, 1);
-                noise_of_hashes(s, &tables, axes.each_ref(), &hash, 1)
-            }
-            Fade::Cubic => {
-                let axes = point_axes::<Scalar32, Cubic, D, G>(s, Cubic, &x, 1);
-                noise_of_hashes(s, &tables, axes.each_ref(), &hash, 1)
-            }
-        }
+        let axes = point_axes::<Scalar32, Fade, D, G>(s, fade, &x, 1);
+        noise_of_hashes(s, &tables, axes.each_ref(), &hash, 1)
     } else {
-        match n.fade() {
-            Fade::Quintic => kernel::noise_with::<Scalar32, Quintic, D, G>(s, Quintic, &tables, &x, 1),
-            Fade::Cubic => kernel::noise_with::<Scalar32, Cubic, D, G>(s, Cubic, &tables, &x, 1),
-        }
+        kernel::noise_with::<Scalar32, Fade, D, G>(s, fade, &tables, &x, 1)
     };
     (r.value[0], r.grad.map(|g| g[0]))
 }

@@ -157,6 +157,43 @@ pub(crate) const fn lanes_mask(n: usize) -> u64 {
     if n >= 64 { u64::MAX } else { (1 << n) - 1 }
 }
 
+/// The byte operations of a one-lane backend ([`Scalar`], [`Scalar32`]): one byte per block,
+/// the permutation indexed directly.
+macro_rules! one_lane_bytes {
+    () => {
+        #[inline(always)]
+        fn u8_splat(self, v: u8) -> u8 {
+            v
+        }
+        #[inline(always)]
+        fn u8_add(self, a: u8, b: u8) -> u8 {
+            a.wrapping_add(b)
+        }
+        #[inline(always)]
+        fn store_bytes(self, v: u8, out: &mut [u8]) {
+            if let Some(o) = out.first_mut() {
+                *o = v;
+            }
+        }
+        #[inline(always)]
+        fn load_bytes(self, bytes: &[u8; 16]) -> u8 {
+            bytes[0]
+        }
+        #[inline(always)]
+        fn perm(self, table: &[u8; 256]) -> &[u8; 256] {
+            table
+        }
+        #[inline(always)]
+        fn lookup(self, table: &&[u8; 256], i: u8) -> u8 {
+            table[usize::from(i)]
+        }
+        #[inline(always)]
+        fn lookup16(self, table: &[u8; 16], i: u8) -> u8 {
+            table[usize::from(i & 15)]
+        }
+    };
+}
+
 /// The one-lane backend: plain `f64` arithmetic and the permutation indexed directly. Its
 /// blocks are split with the far path too (`lattice::split_block`), so every input is
 /// handled here.
@@ -228,40 +265,11 @@ impl Simd for Scalar {
     fn bits(self, m: u64) -> u64 {
         m & 1
     }
-    #[inline(always)]
-    fn u8_splat(self, v: u8) -> u8 {
-        v
-    }
-    #[inline(always)]
-    fn u8_add(self, a: u8, b: u8) -> u8 {
-        a.wrapping_add(b)
-    }
+    one_lane_bytes!();
     #[inline(always)]
     #[allow(clippy::cast_possible_truncation)]
     fn low_bytes(self, v: &[f64; 1]) -> u8 {
         v[0].to_bits() as u8
-    }
-    #[inline(always)]
-    fn store_bytes(self, v: u8, out: &mut [u8]) {
-        if let Some(o) = out.first_mut() {
-            *o = v;
-        }
-    }
-    #[inline(always)]
-    fn load_bytes(self, bytes: &[u8; 16]) -> u8 {
-        bytes[0]
-    }
-    #[inline(always)]
-    fn perm(self, table: &[u8; 256]) -> &[u8; 256] {
-        table
-    }
-    #[inline(always)]
-    fn lookup(self, table: &&[u8; 256], i: u8) -> u8 {
-        table[usize::from(i)]
-    }
-    #[inline(always)]
-    fn lookup16(self, table: &[u8; 16], i: u8) -> u8 {
-        table[usize::from(i & 15)]
     }
     #[inline(always)]
     fn grad(self, component: &'static Component) -> &'static [f64; 32] {
@@ -374,40 +382,11 @@ impl Simd for Scalar32 {
     fn bits(self, m: u32) -> u64 {
         u64::from(m & 1)
     }
-    #[inline(always)]
-    fn u8_splat(self, v: u8) -> u8 {
-        v
-    }
-    #[inline(always)]
-    fn u8_add(self, a: u8, b: u8) -> u8 {
-        a.wrapping_add(b)
-    }
+    one_lane_bytes!();
     #[inline(always)]
     #[allow(clippy::cast_possible_truncation)]
     fn low_bytes(self, v: &[f32; 1]) -> u8 {
         v[0].to_bits() as u8
-    }
-    #[inline(always)]
-    fn store_bytes(self, v: u8, out: &mut [u8]) {
-        if let Some(o) = out.first_mut() {
-            *o = v;
-        }
-    }
-    #[inline(always)]
-    fn load_bytes(self, bytes: &[u8; 16]) -> u8 {
-        bytes[0]
-    }
-    #[inline(always)]
-    fn perm(self, table: &[u8; 256]) -> &[u8; 256] {
-        table
-    }
-    #[inline(always)]
-    fn lookup(self, table: &&[u8; 256], i: u8) -> u8 {
-        table[usize::from(i)]
-    }
-    #[inline(always)]
-    fn lookup16(self, table: &[u8; 16], i: u8) -> u8 {
-        table[usize::from(i & 15)]
     }
     #[inline(always)]
     fn grad(self, component: &'static Component) -> &'static [i8; 32] {

@@ -363,6 +363,21 @@ impl Avx2Eight {
     }
 }
 
+/// The first 8 bytes of `i` looked up in `table` one by one, the rest 0: the lookup of the
+/// blocks of 8 ([`Avx2Eight`], [`Avx2Single`]), for which the 16-shuffle chain costs as much
+/// as for 32.
+#[cfg(feature = "lanes")]
+#[inline(always)]
+fn lookup_eight(s: Avx2, table: &[u8; 256], i: __m256i) -> __m256i {
+    let mut bytes = [0u8; 32];
+    s.store_bytes(i, &mut bytes);
+    let mut out = [0u8; 16];
+    for (o, b) in out.iter_mut().zip(&bytes).take(8) {
+        *o = table[usize::from(*b)];
+    }
+    s.load_bytes(&out)
+}
+
 /// A job compiled for AVX2 on blocks of 8, as [`run_avx2`].
 #[cfg(feature = "lanes")]
 #[inline(never)]
@@ -459,13 +474,7 @@ impl Simd for Avx2Eight {
     /// The bytes of this token's 8 elements looked up one by one, the rest 0.
     #[inline(always)]
     fn lookup(self, table: &&[u8; 256], i: __m256i) -> __m256i {
-        let mut bytes = [0u8; 32];
-        self.store_bytes(i, &mut bytes);
-        let mut out = [0u8; 16];
-        for (o, b) in out.iter_mut().zip(&bytes).take(8) {
-            *o = table[usize::from(*b)];
-        }
-        self.load_bytes(&out)
+        lookup_eight(self.wide(), table, i)
     }
     #[inline(always)]
     fn lookup16(self, table: &[u8; 16], i: __m256i) -> __m256i {
@@ -692,13 +701,7 @@ impl Simd for Avx2Single {
     /// The bytes of this token's 8 elements looked up one by one, the rest 0.
     #[inline(always)]
     fn lookup(self, table: &&[u8; 256], i: __m256i) -> __m256i {
-        let mut bytes = [0u8; 32];
-        self.store_bytes(i, &mut bytes);
-        let mut out = [0u8; 16];
-        for (o, b) in out.iter_mut().zip(&bytes).take(8) {
-            *o = table[usize::from(*b)];
-        }
-        self.load_bytes(&out)
+        lookup_eight(self.wide(), table, i)
     }
     #[inline(always)]
     fn lookup16(self, table: &[u8; 16], i: __m256i) -> __m256i {

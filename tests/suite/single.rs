@@ -198,3 +198,105 @@ fn fbm_values_are_within_the_f32_bound_of_the_f64_path() {
     let f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5).expect("valid fBm").single();
     assert!(f.fbm2([f32::NAN, 0.0]).is_nan() && f.fbm3([0.0, f32::INFINITY, 0.0]).is_nan());
 }
+
+/// Boxes at the scales of [`points`]: corners `p` and `p + w`, each axis's width 0 (a tenth of
+/// them), tiny (up to 1e-4), or up to 1.5 cells (within a cell, across one line, across two).
+fn boxes(count: usize, seed: u64) -> Vec<([f32; 3], [f32; 3])> {
+    let mut rng = fastrand::Rng::with_seed(seed);
+    points(count, seed ^ 0x5eed)
+        .into_iter()
+        .map(|p| {
+            let lo = [p[0], p[1], p[2]];
+            let hi = core::array::from_fn(|e| {
+                let u = rng.f32();
+                let w = if u < 0.1 {
+                    0.0
+                } else if u < 0.3 {
+                    u * 1e-4
+                } else {
+                    u * 1.5
+                };
+                lo[e] + w
+            });
+            (lo, hi)
+        })
+        .collect()
+}
+
+#[test]
+fn box_means_are_within_the_f32_bound_of_the_f64_path() {
+    use inoise_core::testing::single_box_bound;
+    for (name, n) in fields() {
+        let s = n.single();
+        let (mut worst_value, mut worst_gradient) = (0.0f64, 0.0f64);
+        let bounds =
+            [single_box_bound(1, n.fade()), single_box_bound(2, n.fade()), single_box_bound(3, n.fade())];
+        for (lo, hi) in boxes(30_000, 11) {
+            let (l, h) = (lo.map(f64::from), hi.map(f64::from));
+            let case = format!("{name} box [{}] to [{}]", show(&lo), show(&hi));
+            let (v2, g2) = s.inoise2_deriv([lo[0], lo[1]], [hi[0], hi[1]]);
+            let (w2, e2): (f64, [f64; 2]) = n.inoise2_deriv([l[0], l[1]], [h[0], h[1]]);
+            let (v3, g3) = s.inoise3_deriv(lo, hi);
+            let (w3, e3): (f64, [f64; 3]) = n.inoise3_deriv(l, h);
+            let v1 = s.inoise1(lo[0], hi[0]);
+            let w1 = n.inoise1::<f64>(l[0], h[0]);
+            for (d, got, want) in [(1, v1, w1), (2, v2, w2), (3, v3, w3)] {
+                let (err, bound) = ((f64::from(got) - want).abs(), bounds[d - 1].0);
+                assert!(err <= bound, "{case}: inoise{d} {got:e} vs {want:e}, error {err:e} > {bound:e}");
+                worst_value = worst_value.max(err);
+            }
+            let grads =
+                g2.iter().zip(&e2).map(|(g, e)| (2, g, e)).chain(g3.iter().zip(&e3).map(|(g, e)| (3, g, e)));
+            for (d, &got, &want) in grads {
+                let (err, bound) = ((f64::from(got) - want).abs(), bounds[d - 1].1);
+                assert!(err <= bound, "{case}: ∇inoise{d} {got:e} vs {want:e}, error {err:e} > {bound:e}");
+                worst_gradient = worst_gradient.max(err);
+            }
+            assert_eq!(v2.to_bits(), s.inoise2([lo[0], lo[1]], [hi[0], hi[1]]).to_bits(), "{case}");
+            assert_eq!(v3.to_bits(), s.inoise3(lo, hi).to_bits(), "{case}");
+        }
+        let (gv, gg) = (single_guard::BOX_VALUE_ULPS * U, single_guard::BOX_GRADIENT_ULPS * U);
+        assert!(worst_value <= gv, "{name}: worst box mean error {worst_value:e}, over {gv:e}");
+        assert!(worst_gradient <= gg, "{name}: worst box gradient error {worst_gradient:e}, over {gg:e}");
+    }
+}
+
+#[test]
+fn box_means_keep_their_identities() {
+    for (name, n) in fields() {
+        let s = n.single();
+        for (lo, hi) in boxes(5000, 12) {
+            let case = format!("{name} box [{}] to [{}]", show(&lo), show(&hi));
+            // Corners in any order; a box of zero width is the point, bit for bit.
+            let m = s.inoise3(lo, hi);
+            assert_eq!(m.to_bits(), s.inoise3(hi, lo).to_bits(), "{case}");
+            assert_eq!(
+                m.to_bits(),
+                s.inoise3([hi[0], lo[1], hi[2]], [lo[0], hi[1], lo[2]]).to_bits(),
+                "{case}"
+            );
+            assert_eq!(s.inoise3(lo, lo).to_bits(), s.noise3(lo).to_bits(), "{case}");
+            assert_eq!(
+                s.inoise2([lo[0], lo[1]], [lo[0], lo[1]]).to_bits(),
+                s.noise2([lo[0], lo[1]]).to_bits(),
+                "{case}"
+            );
+            assert_eq!(s.inoise1(lo[0], lo[0]).to_bits(), s.noise1(lo[0]).to_bits(), "{case}");
+            // Boxes the f32 kernel does not take (two lines crossed, or a periodic field) are
+            // the default path's f32 result, the f64 mean rounded once (where `f32` still
+            // resolves a few cells).
+            let wide = [lo[0] + 2.5, lo[1] + 0.25];
+            if lo[0].abs() < 1e6 {
+                let want: f32 = n.inoise2([lo[0], lo[1]], wide);
+                assert_eq!(s.inoise2([lo[0], lo[1]], wide).to_bits(), want.to_bits(), "{case}");
+            }
+        }
+        for bad in [f32::NAN, f32::INFINITY, f32::NEG_INFINITY] {
+            assert!(s.inoise1(0.25, bad).is_nan(), "{name} {bad}");
+            assert!(s.inoise2([0.25, bad], [0.5, 0.5]).is_nan(), "{name} {bad}");
+            assert!(s.inoise3([0.25, 0.5, 0.5], [bad, 0.5, 0.75]).is_nan(), "{name} {bad}");
+            let (v, g) = s.inoise3_deriv([bad, 0.5, 0.5], [0.25, 0.5, 0.75]);
+            assert!(v.is_nan() && g.iter().all(|g| g.is_nan()), "{name} {bad}");
+        }
+    }
+}

@@ -6,7 +6,7 @@
 //! Two kinds of pin:
 //!
 //! - **Fine** ([`PINNED`], [`PINNED_PERIODIC`], [`PINNED_DERIV`], [`PINNED_TEXELS`],
-//!   [`PINNED_SINGLE`]): every bit of every result.
+//!   [`PINNED_SINGLE`], [`PINNED_SINGLE_BOX`]): every bit of every result.
 //!   A change is a change of the noise's outputs, if only in the last bits (a new evaluation
 //!   order within the accuracy contract may do that in a minor release): re-pinning one needs
 //!   a CHANGELOG.md entry naming the new digest spelled as here, `0x` and four underscored
@@ -426,6 +426,43 @@ fn the_single_evaluation_gives_the_pinned_bits_on_every_platform() {
 /// The digest of [`single_digest`] as of this release (x86-64; aarch64 and wasm32 in CI).
 const PINNED_SINGLE: u64 = 0xfd57_bc30_16bd_875e;
 
+/// The `f32` evaluation's box means (`Single::inoise1`–`inoise3` and the derivatives) on
+/// [`single_digest`]'s fields, over the fixed boxes.
+fn single_box_digest() -> u64 {
+    let mut h = Fnv::new();
+    let cases = inputs(2000);
+    let fields = [
+        Perlin::improved(),
+        Perlin::classic(),
+        Perlin::seeded(42).with_fade(Fade::Cubic),
+        Perlin::improved().with_period([7, 16, 100, 255]).expect("valid periods"),
+    ];
+    for n in fields {
+        let s = n.single();
+        for (lo, hi) in &cases {
+            let (l, u) = (lo.map(|x| x as f32), hi.map(|x| x as f32));
+            h.add(f64::from(s.inoise1(l[0], u[0])));
+            h.add(f64::from(s.inoise2([l[0], l[1]], [u[0], u[1]])));
+            let (v, g) = s.inoise2_deriv([l[0], l[1]], [u[0], u[1]]);
+            h.add(f64::from(v));
+            h.add_all(g.map(f64::from));
+            let (v, g) = s.inoise3_deriv([l[0], l[1], l[2]], [u[0], u[1], u[2]]);
+            h.add(f64::from(v));
+            h.add_all(g.map(f64::from));
+        }
+    }
+    h.0
+}
+
+#[test]
+fn the_single_box_means_give_the_pinned_bits_on_every_platform() {
+    let got = single_box_digest();
+    assert_eq!(got, PINNED_SINGLE_BOX, "{}", fine_mismatch("the f32 box means", got, PINNED_SINGLE_BOX));
+}
+
+/// The digest of [`single_box_digest`] as of this release (x86-64; aarch64 and wasm32 in CI).
+const PINNED_SINGLE_BOX: u64 = 0xe946_8125_8026_7b06;
+
 #[test]
 fn derivatives_give_the_pinned_bits_on_every_platform() {
     let got = deriv_digest();
@@ -516,6 +553,7 @@ fn the_changelog_names_every_pinned_digest() {
         ("PINNED_TEXELS", PINNED_TEXELS),
         ("PINNED_COARSE", PINNED_COARSE),
         ("PINNED_SINGLE", PINNED_SINGLE),
+        ("PINNED_SINGLE_BOX", PINNED_SINGLE_BOX),
     ] {
         let s = spelled(digest);
         assert!(

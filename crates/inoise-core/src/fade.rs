@@ -104,6 +104,16 @@ pub(crate) fn curve<S: Simd, C: Curve>(s: S, c: C, t: S::F) -> S::F {
 /// Corner weights at the point `t` of a cell.
 #[inline(always)]
 pub(crate) fn at<S: Simd, C: Curve>(s: S, c: C, t: S::F) -> CornerWeights<S::F> {
+    if S::FADE_BOTH_SIDES {
+        let far = !s.lt(t, s.splat(0.5));
+        return mirrored(s, far, at_one_sided(s, c, s.select(far, s.splat(1.0) - t, t)), false);
+    }
+    at_one_sided(s, c, t)
+}
+
+/// [`at`] from `t`'s side of the cell.
+#[inline(always)]
+fn at_one_sided<S: Simd, C: Curve>(s: S, c: C, t: S::F) -> CornerWeights<S::F> {
     let f = curve(s, c, t);
     let w_lo = s.splat(1.0) - f;
     CornerWeights { w_lo, w_hi: f, psi_lo: t * w_lo, psi_hi: (t - s.splat(1.0)) * f }
@@ -116,6 +126,16 @@ pub(crate) fn at<S: Simd, C: Curve>(s: S, c: C, t: S::F) -> CornerWeights<S::F> 
 /// `u0 = u1 = u`, so a degenerate piece gives the point value (up to rounding).
 #[inline(always)]
 pub(crate) fn mean<S: Simd, C: Curve>(s: S, c: C, u0: S::F, u1: S::F) -> CornerWeights<S::F> {
+    if S::FADE_BOTH_SIDES {
+        let (far, v0, v1) = nearer_piece(s, u0, u1);
+        return mirrored(s, far, mean_one_sided(s, c, v0, v1), false);
+    }
+    mean_one_sided(s, c, u0, u1)
+}
+
+/// [`mean`] from the piece's own side of the cell.
+#[inline(always)]
+fn mean_one_sided<S: Simd, C: Curve>(s: S, c: C, u0: S::F, u1: S::F) -> CornerWeights<S::F> {
     // s_k = u1·s_{k−1} + u0^k unrolled twice, s_k = u1²·s_{k−2} + u0^(k−1)·s_1, so the
     // even and odd chains run side by side: half the latency, still no subtraction.
     let s1 = u1 + u0;
@@ -171,6 +191,16 @@ pub(crate) fn slope<S: Simd, C: Curve>(s: S, c: C, t: S::F) -> S::F {
 /// `1 − f − t f′`, `f + (t − 1) f′`.
 #[inline(always)]
 pub(crate) fn at_slope<S: Simd, C: Curve>(s: S, c: C, t: S::F) -> CornerWeights<S::F> {
+    if S::FADE_BOTH_SIDES {
+        let far = !s.lt(t, s.splat(0.5));
+        return mirrored(s, far, at_slope_one_sided(s, c, s.select(far, s.splat(1.0) - t, t)), true);
+    }
+    at_slope_one_sided(s, c, t)
+}
+
+/// [`at_slope`] from `t`'s side of the cell.
+#[inline(always)]
+fn at_slope_one_sided<S: Simd, C: Curve>(s: S, c: C, t: S::F) -> CornerWeights<S::F> {
     let (f, d) = (curve(s, c, t), slope(s, c, t));
     let one = s.splat(1.0);
     CornerWeights { w_lo: s.splat(0.0) - d, w_hi: d, psi_lo: one - f - t * d, psi_hi: f + (t - one) * d }
@@ -181,6 +211,16 @@ pub(crate) fn at_slope<S: Simd, C: Curve>(s: S, c: C, t: S::F) -> CornerWeights<
 /// cancellation for short pieces), equal to [`at_slope`] when `u0 = u1`.
 #[inline(always)]
 pub(crate) fn mean_slope<S: Simd, C: Curve>(s: S, c: C, u0: S::F, u1: S::F) -> CornerWeights<S::F> {
+    if S::FADE_BOTH_SIDES {
+        let (far, v0, v1) = nearer_piece(s, u0, u1);
+        return mirrored(s, far, mean_slope_one_sided(s, c, v0, v1), true);
+    }
+    mean_slope_one_sided(s, c, u0, u1)
+}
+
+/// [`mean_slope`] from the piece's own side of the cell.
+#[inline(always)]
+fn mean_slope_one_sided<S: Simd, C: Curve>(s: S, c: C, u0: S::F, u1: S::F) -> CornerWeights<S::F> {
     let s1 = u1 + u0;
     let (p2, q2) = (u0 * u0, u1 * u1);
     let p3 = p2 * u0;
@@ -201,6 +241,36 @@ pub(crate) fn mean_slope<S: Simd, C: Curve>(s: S, c: C, u0: S::F, u1: S::F) -> C
     };
     let one = s.splat(1.0);
     CornerWeights { w_lo: s.splat(0.0) - d, w_hi: d, psi_lo: one - f - td, psi_hi: f + td - d }
+}
+
+/// The piece `[u0, u1]` from the nearer side of the cell, for lanes that take the fades from
+/// both sides ([`Simd::FADE_BOTH_SIDES`]): where `u0 + u1 > 1`, `[1 − u1, 1 − u0]`, whose
+/// polynomial sums `s_k` stay below 1 instead of cancelling near `(k + 1)·u^k`. Returns the
+/// lanes mirrored and the piece.
+#[inline(always)]
+fn nearer_piece<S: Simd>(s: S, u0: S::F, u1: S::F) -> (S::M, S::F, S::F) {
+    let one = s.splat(1.0);
+    let far = s.lt(one, u0 + u1);
+    (far, s.select(far, one - u1, u0), s.select(far, one - u0, u1))
+}
+
+/// Weights computed at the mirror image `1 − t` of the cell, taken back where `far`: the
+/// fades' symmetry `f(1 − t) = 1 − f(t)` swaps the corners and negates the wavelets, `ψ_lo(1 − t)
+/// = −ψ_hi(t)`; for the weights' derivatives (`derivative`) the chain rule negates all four.
+#[inline(always)]
+fn mirrored<S: Simd>(s: S, far: S::M, m: CornerWeights<S::F>, derivative: bool) -> CornerWeights<S::F> {
+    let zero = s.splat(0.0);
+    let (w_lo, w_hi, psi_lo, psi_hi) = if derivative {
+        (zero - m.w_hi, zero - m.w_lo, m.psi_hi, m.psi_lo)
+    } else {
+        (m.w_hi, m.w_lo, zero - m.psi_hi, zero - m.psi_lo)
+    };
+    CornerWeights {
+        w_lo: s.select(far, w_lo, m.w_lo),
+        w_hi: s.select(far, w_hi, m.w_hi),
+        psi_lo: s.select(far, psi_lo, m.psi_lo),
+        psi_hi: s.select(far, psi_hi, m.psi_hi),
+    }
 }
 
 impl Fade {

@@ -145,10 +145,137 @@ impl Single {
         self.point::<3, 3>(p.into())
     }
 
+    /// [`Perlin::inoise1`] in `f32` arithmetic: the exact mean of the noise over `[lo, hi]`.
+    /// Intervals crossing two or more lattice lines, and every interval of a periodic field,
+    /// take the default path's mean rounded to `f32` (see [`inoise2`](Self::inoise2)).
+    ///
+    /// ```
+    /// # extern crate inoise_core as inoise;
+    /// let n = inoise::Perlin::improved();
+    /// let m = n.single().inoise1(0.25, 0.75);
+    /// assert!((f64::from(m) - n.inoise1::<f64>(0.25, 0.75)).abs() < 1e-6);
+    /// assert_eq!(n.single().inoise1(0.3, 0.3), n.single().noise1(0.3));
+    /// ```
+    #[must_use]
+    pub fn inoise1(&self, lo: f32, hi: f32) -> f32 {
+        self.box_mean::<1, 0>([lo], [hi]).0
+    }
+
+    /// [`Perlin::inoise2`] in `f32` arithmetic: the exact mean of the noise over the box
+    /// `[lo, hi]` (corners in any order), within a few ulps of 1 of the default path's.
+    ///
+    /// Boxes crossing at most one lattice line per axis (a pixel's footprint on noise of a
+    /// cell or more per pixel) run the small-box kernel in `f32`. The others (boxes of several
+    /// cells, whose mean is small) and every box of a periodic field take the default path's
+    /// mean, computed in `f64` from its tables and rounded to `f32`. A box of zero width is
+    /// [`noise2`](Self::noise2)'s value, bit for bit.
+    ///
+    /// ```
+    /// # extern crate inoise_core as inoise;
+    /// let n = inoise::Perlin::improved();
+    /// let single = n.single();
+    /// let (lo, hi) = ([0.25f32, 1.5], [0.75, 2.25]);
+    /// let m = single.inoise2(lo, hi);
+    /// assert!((f64::from(m) - n.inoise2::<f64>(lo.map(f64::from), hi.map(f64::from))).abs() < 1e-6);
+    /// assert_eq!(single.inoise2(hi, lo), m);
+    /// assert_eq!(single.inoise2(lo, lo), single.noise2(lo));
+    /// assert!(single.inoise2([0.0, f32::NAN], hi).is_nan());
+    /// ```
+    #[must_use]
+    pub fn inoise2(&self, lo: impl Into<[f32; 2]>, hi: impl Into<[f32; 2]>) -> f32 {
+        self.box_mean::<2, 0>(lo.into(), hi.into()).0
+    }
+
+    /// [`Perlin::inoise3`] in `f32` arithmetic, as [`inoise2`](Self::inoise2) is in 2D.
+    ///
+    /// ```
+    /// # extern crate inoise_core as inoise;
+    /// let n = inoise::Perlin::improved();
+    /// let (lo, hi) = ([0.25f32, 1.5, -0.5], [0.75, 2.25, 0.125]);
+    /// let m = n.single().inoise3(lo, hi);
+    /// assert!((f64::from(m) - n.inoise3::<f64>(lo.map(f64::from), hi.map(f64::from))).abs() < 1e-6);
+    /// ```
+    #[must_use]
+    pub fn inoise3(&self, lo: impl Into<[f32; 3]>, hi: impl Into<[f32; 3]>) -> f32 {
+        self.box_mean::<3, 0>(lo.into(), hi.into()).0
+    }
+
+    /// [`Perlin::inoise2_deriv`] in `f32` arithmetic: the mean ([`inoise2`](Self::inoise2)'s
+    /// bits) and its derivative for a shift of the box along each axis.
+    ///
+    /// ```
+    /// # extern crate inoise_core as inoise;
+    /// let n = inoise::Perlin::improved();
+    /// let (lo, hi) = ([0.25f32, 1.5], [0.75, 2.25]);
+    /// let (m, g) = n.single().inoise2_deriv(lo, hi);
+    /// let (_, want): (f64, [f64; 2]) = n.inoise2_deriv(lo.map(f64::from), hi.map(f64::from));
+    /// assert_eq!(m, n.single().inoise2(lo, hi));
+    /// assert!((f64::from(g[0]) - want[0]).abs() < 1e-5 && (f64::from(g[1]) - want[1]).abs() < 1e-5);
+    /// ```
+    #[must_use]
+    pub fn inoise2_deriv(&self, lo: impl Into<[f32; 2]>, hi: impl Into<[f32; 2]>) -> (f32, [f32; 2]) {
+        self.box_mean::<2, 2>(lo.into(), hi.into())
+    }
+
+    /// [`Perlin::inoise3_deriv`] in `f32` arithmetic: the mean ([`inoise3`](Self::inoise3)'s
+    /// bits) and its gradient.
+    ///
+    /// ```
+    /// # extern crate inoise_core as inoise;
+    /// let n = inoise::Perlin::improved();
+    /// let (lo, hi) = ([0.25f32, 1.5, -0.5], [0.75, 2.25, 0.125]);
+    /// let (m, _) = n.single().inoise3_deriv(lo, hi);
+    /// assert_eq!(m, n.single().inoise3(lo, hi));
+    /// ```
+    #[must_use]
+    pub fn inoise3_deriv(&self, lo: impl Into<[f32; 3]>, hi: impl Into<[f32; 3]>) -> (f32, [f32; 3]) {
+        self.box_mean::<3, 3>(lo.into(), hi.into())
+    }
+
     #[inline(always)]
     fn point<const D: usize, const G: usize>(&self, p: [f32; D]) -> (f32, [f32; G]) {
         point(&self.perlin, p)
     }
+
+    #[inline(always)]
+    fn box_mean<const D: usize, const G: usize>(&self, lo: [f32; D], hi: [f32; D]) -> (f32, [f32; G]) {
+        box_mean(&self.perlin, lo, hi)
+    }
+}
+
+/// The mean of `n` over the box `[lo, hi]` in `f32` and, for `G = D`, its gradient: the point
+/// where the box has zero width, the small-box kernel on [`Scalar32`] where it takes the box,
+/// else the default path's `f64` mean rounded.
+#[inline(always)]
+fn box_mean<const D: usize, const G: usize>(n: &Perlin, lo: [f32; D], hi: [f32; D]) -> (f32, [f32; G]) {
+    if lo == hi {
+        return point(n, lo);
+    }
+    if !n.is_periodic_in::<D>() {
+        let s = Scalar32;
+        let tables = Tables::<Scalar32, D>::new(s, n.permutation(), n.fade());
+        let r = kernel::box_mean_with::<Scalar32, Fade, D, G>(
+            s,
+            n.fade(),
+            &tables,
+            &lo.map(|v| [v]),
+            &hi.map(|v| [v]),
+            1,
+        );
+        if r.computed != 0 {
+            return (r.value[0], r.grad.map(|g| g[0]));
+        }
+    }
+    large_box_mean(n, lo, hi)
+}
+
+/// The default path's mean (and gradient) of a box the `f32` kernel does not take, rounded to
+/// `f32`. Out of line: it is the `f64` path's whole large-box machinery.
+#[inline(never)]
+#[allow(clippy::cast_possible_truncation)]
+fn large_box_mean<const D: usize, const G: usize>(n: &Perlin, lo: [f32; D], hi: [f32; D]) -> (f32, [f32; G]) {
+    let (v, g) = n.box_mean_any::<D, G>(lo.map(f64::from), hi.map(f64::from), None);
+    (v as f32, g.map(|c| c as f32))
 }
 
 /// The point value of `n` at `p` and, for `G = D`, the gradient, in `f32`: the point kernel on

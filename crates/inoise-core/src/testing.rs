@@ -179,6 +179,35 @@ pub fn single_gradient_bound(d: usize, fade: crate::Fade) -> f64 {
     (2.0 * k * (fade.max_slope() * df + 1.0) + df * tolerance::second_derivative_bound(fade, b)) * F32_UNIT
 }
 
+/// The first-order bound on a box mean of the `f32` evaluation ([`crate::Single::inoise2`] and
+/// the others) of dimension `d` (1 to 4) against the `f64` path at the same coordinates, and
+/// on each gradient component (docs/MATH.md §11): `k · u · S` along the longest chain of
+/// `k = 20 + 4d` rounded operations (split, the piece's power sums, the weights' polynomial,
+/// the pieces' lengths, the contraction's `d` levels), `S` the terms' magnitudes: the
+/// weights' polynomials sum terms of at most 6.5 (their derivatives' 31) against power sums
+/// at most 1 (the piece is taken from the nearer side, `u0 + u1 ≤ 1`), times the gradient's
+/// L1 norm, at most `d`; plus the rounding of the fraction for `x` in `(−1, 0)` and of the
+/// mirrored end `1 − u0`, `u` each times the slope (for the gradient, the second
+/// derivative's) bound on each axis.
+///
+/// ```
+/// # extern crate inoise_core as inoise;
+/// use inoise::{Fade, testing::single_box_bound};
+/// let n = inoise::Perlin::improved();
+/// let (lo, hi) = ([0.3f32, 1.7], [0.9, 2.2]);
+/// let err = f64::from(n.single().inoise2(lo, hi)) - n.inoise2::<f64>(lo.map(f64::from), hi.map(f64::from));
+/// assert!(err.abs() <= single_box_bound(2, Fade::Quintic).0);
+/// ```
+#[must_use]
+#[allow(clippy::cast_precision_loss)]
+pub fn single_box_bound(d: usize, fade: crate::Fade) -> (f64, f64) {
+    let (df, k) = (d as f64, (20 + 4 * d) as f64);
+    let b = crate::grad::L1_BOUND.get(d.wrapping_sub(1)).copied().unwrap_or(f64::NAN);
+    let value = k * 6.5 * df + 2.0 * df * fade.slope_bound(b);
+    let gradient = k * 31.0 * df + 2.0 * df * tolerance::second_derivative_bound(fade, b);
+    (value * F32_UNIT, gradient * F32_UNIT)
+}
+
 /// The first-order bound on [`crate::SingleFbm`]'s value of dimension `d` against the `f64`
 /// path at a point whose coordinates are at most `p_max` in magnitude (docs/MATH.md §11), and
 /// on each gradient component: per octave of amplitude `a`, frequency `f` and shift `s`, the
@@ -227,6 +256,11 @@ pub mod single_guard {
     pub const VALUE_ULPS: f64 = 6.0;
     /// Points' gradient components, any coordinates.
     pub const GRADIENT_ULPS: f64 = 16.0;
+    /// Box means' values, any coordinates: the worst seen is 21 (the weights' polynomials sum
+    /// larger terms than the point's fade); from one side of the cell only, 120.
+    pub const BOX_VALUE_ULPS: f64 = 32.0;
+    /// Box means' gradient components: the worst seen is 98; from one side only, 570.
+    pub const BOX_GRADIENT_ULPS: f64 = 128.0;
     /// An fBm's value within a cell of the origin, where the octaves' coordinates are exact
     /// to about `|p| · f · u`: the points' guard times the octaves' amplitudes' sum, at most 2.
     pub const FBM_NEAR_ULPS: f64 = 2.0 * VALUE_ULPS;

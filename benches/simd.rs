@@ -24,6 +24,31 @@ fn narrow<const D: usize>(v: &[[f64; D]]) -> Vec<[f32; D]> {
     v.iter().map(|p| p.map(|x| x as f32)).collect()
 }
 
+/// `f` summed over every box of `lo`/`hi`, element by element (the scalar core).
+fn per_element<const D: usize>(
+    lo: &[[f32x8; D]],
+    hi: &[[f32x8; D]],
+    f: impl Fn([f32; D], [f32; D]) -> f32,
+) -> f32 {
+    let mut acc = 0.0f32;
+    for (l, h) in lo.iter().zip(hi) {
+        for i in 0..8 {
+            let corner = |v: &[f32x8; D]| core::array::from_fn::<f32, D, _>(|e| v[e].to_array()[i]);
+            acc += f(corner(l), corner(h));
+        }
+    }
+    acc
+}
+
+/// `f` summed over every lane of every vector of boxes of `lo`/`hi`.
+fn per_vector<const D: usize>(
+    lo: &[[f32x8; D]],
+    hi: &[[f32x8; D]],
+    f: impl Fn([f32x8; D], [f32x8; D]) -> f32x8,
+) -> f32 {
+    lo.iter().zip(hi).map(|(l, h)| f(*l, *h).to_array().iter().sum::<f32>()).sum()
+}
+
 fn backends() -> impl Iterator<Item = Backend> {
     Backend::ALL.into_iter().filter(|b| b.is_supported())
 }
@@ -82,7 +107,7 @@ fn simd(c: &mut Criterion) {
     g.finish();
     let mut g = c.benchmark_group("simd_f64");
     g.throughput(Throughput::Elements(N as u64));
-    group::<f64>(&mut g, &n, &(p3.clone(), h3), &(p2.clone(), h2.clone()));
+    group::<f64>(&mut g, &n, &(p3.clone(), h3.clone()), &(p2.clone(), h2.clone()));
     g.finish();
 
     // One `f32x8` at a time through `lanes::noise3` and `lanes::inoise2` (on the active
@@ -157,6 +182,32 @@ fn simd(c: &mut Criterion) {
                 .map(|(l, h)| lanes::inoise2(&n, black_box(*l), *h).to_array().iter().sum::<f32>())
                 .sum::<f32>()
         })
+    });
+    // The f32 evaluation's boxes: `Single::inoise2`/`inoise3` element by element, their lanes,
+    // and the default path's (`Perlin::inoise3` element by element, `lanes::inoise3`).
+    let pack3 = |v: &[[f32; 3]]| -> Vec<[f32x8; 3]> {
+        v.chunks_exact(8)
+            .map(|c| core::array::from_fn(|e| f32x8::from_array(core::array::from_fn(|i| c[i][e]))))
+            .collect()
+    };
+    let (cl, ch) = (pack3(&narrow(&p3)), pack3(&narrow(&h3)));
+    g.bench_function("single_inoise2/scalar core", |b| {
+        b.iter(|| per_element(&bl, &bh, |l, h| single.inoise2(black_box(l), h)))
+    });
+    g.bench_function(format!("single_inoise2/{}", Backend::active()), |b| {
+        b.iter(|| per_vector(&bl, &bh, |l, h| lanes::single_inoise2(&single, black_box(l), h)))
+    });
+    g.bench_function("inoise3/scalar core", |b| {
+        b.iter(|| per_element(&cl, &ch, |l, h| n.inoise3(black_box(l), h)))
+    });
+    g.bench_function(format!("inoise3/{}", Backend::active()), |b| {
+        b.iter(|| per_vector(&cl, &ch, |l, h| lanes::inoise3(&n, black_box(l), h)))
+    });
+    g.bench_function("single_inoise3/scalar core", |b| {
+        b.iter(|| per_element(&cl, &ch, |l, h| single.inoise3(black_box(l), h)))
+    });
+    g.bench_function(format!("single_inoise3/{}", Backend::active()), |b| {
+        b.iter(|| per_vector(&cl, &ch, |l, h| lanes::single_inoise3(&single, black_box(l), h)))
     });
     g.finish();
 

@@ -156,22 +156,28 @@ fn lanes_of_every_width_give_the_scalar_bits() {
 
 #[test]
 fn single_lanes_give_the_single_bits() {
-    let (lo, _) = hard();
+    let (lo, hi) = hard();
     // Coordinates where f32 has just two values per cell (2^22..2^23) or one, and the tiny
-    // negatives whose fraction rounds to 1 in f32.
+    // negatives whose fraction rounds to 1 in f32; as points and as boxes.
     let extra =
         [[4_194_304.5, -6e6, 8_388_609.0, 0.0], [-1e-30, -2.9802322e-8, 1e-38, 0.0], [1e30, -1e38, 0.5, 0.0]];
-    let cases: Vec<[f64; 4]> = lo.into_iter().chain(extra).collect();
+    let extra_hi =
+        [[4_194_305.0, -6e6 + 0.5, 8_388_610.0, 0.0], [-1e-30, 0.75, 0.5, 0.0], [1e30, -1e38, 1.5, 0.0]];
+    let lo: Vec<[f64; 4]> = lo.into_iter().chain(extra).chain(extra).collect();
+    let hi: Vec<[f64; 4]> = hi.into_iter().chain(extra).chain(extra_hi).collect();
     let periodic = Perlin::seeded(9).with_period([256, 7, 12, 256]).expect("valid periods");
     let mut rng = fastrand::Rng::with_seed(5);
+    // Boxes within a cell, across one line, across two, and of zero width on some axes.
     let random: Vec<[f64; 4]> =
         (0..4000).map(|i| core::array::from_fn(|_| (rng.f64() - 0.5) * [2.0, 600.0, 1e6][i % 3])).collect();
+    let random_hi: Vec<[f64; 4]> =
+        random.iter().map(|p| p.map(|x| x + [0.0, 1e-5, 0.3, 0.9, 1.4, 2.2][rng.usize(0..6)])).collect();
     for n in fields().into_iter().chain([periodic, Perlin::improved().with_fade(inoise::Fade::Cubic)]) {
-        for start in 0..cases.len() {
-            ok(inoise_props::single_lanes_agree(&n, &cases, start));
+        for start in 0..lo.len() {
+            ok(inoise_props::single_lanes_agree(&n, &lo, &hi, start));
         }
         for start in (0..random.len()).step_by(8) {
-            ok(inoise_props::single_lanes_agree(&n, &random, start));
+            ok(inoise_props::single_lanes_agree(&n, &random, &random_hi, start));
         }
     }
 }

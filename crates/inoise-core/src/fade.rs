@@ -254,23 +254,53 @@ fn nearer_piece<S: Simd>(s: S, u0: S::F, u1: S::F) -> (S::M, S::F, S::F) {
     (far, s.select(far, one - u1, u0), s.select(far, one - u0, u1))
 }
 
-/// Weights computed at the mirror image `1 − t` of the cell, taken back where `far`: the
-/// fades' symmetry `f(1 − t) = 1 − f(t)` swaps the corners and negates the wavelets, `ψ_lo(1 − t)
-/// = −ψ_hi(t)`; for the weights' derivatives (`derivative`) the chain rule negates all four.
+/// Weights computed at the mirror image `1 − t` of the cell, taken back: the fades' symmetry
+/// `f(1 − t) = 1 − f(t)` swaps the corners and negates the wavelets, `ψ_lo(1 − t) = −ψ_hi(t)`;
+/// for the weights' derivatives (`derivative`) the chain rule negates all four.
+#[inline(always)]
+fn mirror<S: Simd>(s: S, m: CornerWeights<S::F>, derivative: bool) -> CornerWeights<S::F> {
+    let zero = s.splat(0.0);
+    if derivative {
+        CornerWeights { w_lo: zero - m.w_hi, w_hi: zero - m.w_lo, psi_lo: m.psi_hi, psi_hi: m.psi_lo }
+    } else {
+        CornerWeights { w_lo: m.w_hi, w_hi: m.w_lo, psi_lo: zero - m.psi_hi, psi_hi: zero - m.psi_lo }
+    }
+}
+
+/// [`mirror`] where `far`, `m` itself elsewhere.
 #[inline(always)]
 fn mirrored<S: Simd>(s: S, far: S::M, m: CornerWeights<S::F>, derivative: bool) -> CornerWeights<S::F> {
-    let zero = s.splat(0.0);
-    let (w_lo, w_hi, psi_lo, psi_hi) = if derivative {
-        (zero - m.w_hi, zero - m.w_lo, m.psi_hi, m.psi_lo)
-    } else {
-        (m.w_hi, m.w_lo, zero - m.psi_hi, zero - m.psi_lo)
-    };
+    let back = mirror(s, m, derivative);
     CornerWeights {
-        w_lo: s.select(far, w_lo, m.w_lo),
-        w_hi: s.select(far, w_hi, m.w_hi),
-        psi_lo: s.select(far, psi_lo, m.psi_lo),
-        psi_hi: s.select(far, psi_hi, m.psi_hi),
+        w_lo: s.select(far, back.w_lo, m.w_lo),
+        w_hi: s.select(far, back.w_hi, m.w_hi),
+        psi_lo: s.select(far, back.psi_lo, m.psi_lo),
+        psi_hi: s.select(far, back.psi_hi, m.psi_hi),
     }
+}
+
+/// [`mean`] over `[u, 1]`; from both sides, always the mirror image of `[0, 1 − u]`.
+#[inline(always)]
+pub(crate) fn mean_to_one<S: Simd, C: Curve>(s: S, c: C, u: S::F) -> CornerWeights<S::F> {
+    if S::FADE_BOTH_SIDES {
+        return mirror(s, mean_from_zero(s, c, s.splat(1.0) - u), false);
+    }
+    mean(s, c, u, s.splat(1.0))
+}
+
+/// [`mean_slope`] over `[u, 1]`, as [`mean_to_one`].
+#[inline(always)]
+pub(crate) fn mean_slope_to_one<S: Simd, C: Curve>(s: S, c: C, u: S::F) -> CornerWeights<S::F> {
+    if S::FADE_BOTH_SIDES {
+        return mirror(s, mean_slope_one_sided(s, c, s.splat(0.0), s.splat(1.0) - u), true);
+    }
+    mean_slope(s, c, u, s.splat(1.0))
+}
+
+/// [`mean_slope`] over `[0, u]`: on the nearer side already.
+#[inline(always)]
+pub(crate) fn mean_slope_from_zero<S: Simd, C: Curve>(s: S, c: C, u: S::F) -> CornerWeights<S::F> {
+    mean_slope_one_sided(s, c, s.splat(0.0), u)
 }
 
 impl Fade {

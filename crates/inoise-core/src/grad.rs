@@ -132,6 +132,8 @@ pub struct Component {
     pub values: [f64; 32],
     /// `eighths[h] = 8 · values[h]`, exactly.
     pub eighths: [i8; 32],
+    /// `singles[h] = values[h]` as `f32`, exactly: the `f32` evaluation's table.
+    pub singles: [f32; 32],
     /// Whether every value is an integer (`−1`, `0` or `1`: 3D and 4D), so `values[h]` is
     /// `eighths[h] / 8` and also simply `values[h] as i8`.
     pub integers: bool,
@@ -141,16 +143,20 @@ impl Component {
     /// From the values (multiples of 1/8 in `[−1, 1]`, which every gradient set here has).
     const fn new(values: [f64; 32]) -> Self {
         let mut eighths = [0; 32];
+        let mut singles = [0.0; 32];
         let mut integers = true;
         let mut h = 0;
         while h < 32 {
             #[allow(clippy::cast_possible_truncation)]
             let e = (values[h] * 8.0) as i8;
             eighths[h] = e;
+            #[allow(clippy::cast_possible_truncation)]
+            let single = values[h] as f32;
+            singles[h] = single;
             integers &= e % 8 == 0;
             h += 1;
         }
-        Self { values, eighths, integers }
+        Self { values, eighths, singles, integers }
     }
 }
 

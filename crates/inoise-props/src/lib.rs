@@ -237,33 +237,53 @@ pub fn lanes_agree<L: Lane>(
     Ok(())
 }
 
-/// The `f32` evaluation's lane functions (`lanes::single_noise2`, `single_noise3`, on the
-/// active backend) against its scalar core (`Single::noise2`, `noise3`), bit for bit: lane `i`
-/// takes the point `(start + i) mod len` of `points`, rounded to `f32`.
+/// The `f32` evaluation's lane functions (`lanes::single_noise2`, `single_noise3`,
+/// `single_inoise2`, `single_inoise3`, on the active backend) against its scalar core
+/// (`Single::noise2` and the others), bit for bit: lane `i` takes the point or box `(start +
+/// i) mod len` of `lo` (to `hi`), rounded to `f32`.
 ///
 /// # Errors
 /// The first disagreement, replayable.
-pub fn single_lanes_agree(n: &Perlin, points: &[[f64; 4]], start: usize) -> Result<(), String> {
+pub fn single_lanes_agree(n: &Perlin, lo: &[[f64; 4]], hi: &[[f64; 4]], start: usize) -> Result<(), String> {
     let single = n.single();
-    let len = points.len().max(1);
+    let len = lo.len().min(hi.len()).max(1);
     #[allow(clippy::cast_possible_truncation)]
-    let axis = |e: usize| -> [f32; 8] {
-        core::array::from_fn(|i| points.get((start + i) % len).map_or(0.0, |p| p[e] as f32))
+    let axis = |src: &[[f64; 4]], e: usize| -> [f32; 8] {
+        core::array::from_fn(|i| src.get((start + i) % len).map_or(0.0, |p| p[e] as f32))
     };
-    let a = [axis(0), axis(1), axis(2)];
-    let v = a.map(f32x8::from);
-    let (two, three) = (lanes::single_noise2(&single, [v[0], v[1]]), lanes::single_noise3(&single, v));
-    for (lane, (g2, g3)) in two.to_array().into_iter().zip(three.to_array()).enumerate() {
-        let (w2, w3) =
-            (single.noise2([a[0][lane], a[1][lane]]), single.noise3([a[0][lane], a[1][lane], a[2][lane]]));
-        for (d, g, w) in [(2, g2, w2), (3, g3, w3)] {
+    let (a, b) = ([0, 1, 2].map(|e| axis(lo, e)), [0, 1, 2].map(|e| axis(hi, e)));
+    let (v, w) = (a.map(f32x8::from), b.map(f32x8::from));
+    let got = [
+        lanes::single_noise2(&single, [v[0], v[1]]),
+        lanes::single_noise3(&single, v),
+        lanes::single_inoise2(&single, [v[0], v[1]], [w[0], w[1]]),
+        lanes::single_inoise3(&single, v, w),
+    ];
+    for lane in 0..8 {
+        let (p, q) = (a.map(|x| x[lane]), b.map(|x| x[lane]));
+        let want = [
+            single.noise2([p[0], p[1]]),
+            single.noise3(p),
+            single.inoise2([p[0], p[1]], [q[0], q[1]]),
+            single.inoise3(p, q),
+        ];
+        let names = ["single_noise2", "single_noise3", "single_inoise2", "single_inoise3"];
+        for (f, (g, w)) in got.iter().map(|g| g.to_array()[lane]).zip(want).enumerate() {
             if !same_bits(f64::from(g), f64::from(w)) {
-                let p: Vec<String> =
-                    (0..d).map(|e| format!("{:e} ({:#010x})", a[e][lane], a[e][lane].to_bits())).collect();
+                let d = if f % 2 == 0 { 2 } else { 3 };
+                let show = |c: [f32; 3]| -> String {
+                    c[..d]
+                        .iter()
+                        .map(|x| format!("{x:e} ({:#010x})", x.to_bits()))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                };
                 return Err(format!(
-                    "single_noise{d} lane {lane} on {}: {g:e} vs scalar {w:e} at [{}]",
+                    "{} lane {lane} on {}: {g:e} vs scalar {w:e} at [{}] (to [{}] for boxes)",
+                    names[f],
                     Backend::active(),
-                    p.join(", ")
+                    show(p),
+                    show(q)
                 ));
             }
         }
@@ -707,7 +727,7 @@ pub fn simd_vs_scalar(input: &Boxes) -> Result<(), String> {
     lanes_agree::<f64x8>(&n, &lo, &hi, 0)?;
     lanes_agree::<f32x8>(&n, &lo, &hi, 0)?;
     lanes_agree::<f32x4>(&n, &lo, &hi, 0)?;
-    single_lanes_agree(&n, &lo, 0)?;
+    single_lanes_agree(&n, &lo, &hi, 0)?;
     // Two octaves check the octave mapping and summation order; more would only widen the
     // boxes into the scalar core's large-box path, which every backend shares.
     let fbm = Fbm::new(n, 2, 2.0, 0.5).map_err(|e| e.to_string())?;

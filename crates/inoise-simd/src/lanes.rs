@@ -365,6 +365,48 @@ impl<const D: usize> Job<crate::arch::avx2::Avx2Single> for SingleJob<'_, '_, D>
     }
 }
 
+/// The `f32` evaluation's small-box kernel ([`Single::inoise2`]) on eight boxes, as
+/// [`single_vector`]: the lanes computed (at most one lattice line crossed per axis, not of
+/// zero width) and their mask; `None` where the vector kernel does not run.
+fn single_box_vector<const D: usize>(
+    single: &Single,
+    lo: &[[f32; 8]; D],
+    hi: &[[f32; 8]; D],
+) -> Option<([f32; 8], u64)> {
+    let perlin = single.perlin();
+    #[cfg(target_arch = "x86_64")]
+    if perlin.period().iter().take(D).all(|&p| p == 256)
+        && matches!(Backend::active(), Backend::Avx2 | Backend::Avx512Vbmi)
+        && let Some(s) = crate::arch::avx2::Avx2Single::new()
+    {
+        return Some(s.run(SingleBoxJob::<D> { perm: perlin.permutation(), fade: perlin.fade(), lo, hi }));
+    }
+    let _ = (perlin, lo, hi);
+    None
+}
+
+/// The `f32` small-box kernel on one vector of [`Avx2Single`](crate::arch::avx2::Avx2Single).
+#[cfg(target_arch = "x86_64")]
+struct SingleBoxJob<'a, 'x, const D: usize> {
+    perm: &'a [u8; 256],
+    fade: Fade,
+    lo: &'x [[f32; 8]; D],
+    hi: &'x [[f32; 8]; D],
+}
+
+#[cfg(target_arch = "x86_64")]
+impl<const D: usize> Job<crate::arch::avx2::Avx2Single> for SingleBoxJob<'_, '_, D> {
+    type Output = ([f32; 8], u64);
+    #[inline(always)]
+    fn run(self, s: crate::arch::avx2::Avx2Single) -> Self::Output {
+        let tables = Tables::<_, D>::new(s, self.perm, self.fade);
+        let lo = self.lo.map(|axis| s.lanes(&axis));
+        let hi = self.hi.map(|axis| s.lanes(&axis));
+        let r = kernel::box_mean::<_, D, 0>(s, &tables, &lo, &hi, 1);
+        (s.to_array(r.value), r.computed & 0xff)
+    }
+}
+
 /// The eight lanes of `p` as arrays.
 #[inline(always)]
 fn single_lanes<const D: usize>(p: [f32x8; D]) -> [[f32; 8]; D] {
@@ -421,4 +463,48 @@ pub fn single_noise2(single: &Single, p: [f32x8; 2]) -> f32x8 {
 pub fn single_noise3(single: &Single, p: [f32x8; 3]) -> f32x8 {
     let a = single_lanes(p);
     single_finish(single_vector::<3>(single, &a), |i| single.noise3([a[0][i], a[1][i], a[2][i]]))
+}
+
+/// [`Single::inoise2`] per lane: the `f32` evaluation's box means, their bits, eight boxes
+/// at a time on AVX2 (boxes crossing at most one lattice line per axis; the others, and
+/// boxes of zero width, through [`Single::inoise2`] lane by lane).
+///
+/// ```
+/// # mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }
+/// use inoise::simd::{lanes, wide::f32x8};
+/// let single = inoise::Perlin::improved().single();
+/// let lo = f32x8::from([0.25, 1.5, -3.5, f32::NAN, 7.0, 1e9, 0.5, 2.75]);
+/// let hi = lo + f32x8::from([0.5, 0.25, 3.0, 0.5, 0.0, 1.0, 0.125, 1e-3]);
+/// let v = lanes::single_inoise2(&single, [lo, lo], [hi, hi]).to_array();
+/// assert_eq!(v[0].to_bits(), single.inoise2([0.25, 0.25], [0.75, 0.75]).to_bits());
+/// assert_eq!(v[2].to_bits(), single.inoise2([-3.5, -3.5], [-0.5, -0.5]).to_bits());
+/// assert!(v[3].is_nan());
+/// ```
+#[must_use]
+#[inline]
+pub fn single_inoise2(single: &Single, lo: [f32x8; 2], hi: [f32x8; 2]) -> f32x8 {
+    let (l, h) = (single_lanes(lo), single_lanes(hi));
+    single_finish(single_box_vector::<2>(single, &l, &h), |i| {
+        single.inoise2([l[0][i], l[1][i]], [h[0][i], h[1][i]])
+    })
+}
+
+/// [`Single::inoise3`] per lane, as [`single_inoise2`] in 2D.
+///
+/// ```
+/// # mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }
+/// use inoise::simd::{lanes, wide::f32x8};
+/// let single = inoise::Perlin::improved().single();
+/// let lo = f32x8::from([0.25, 1.5, -3.5, 0.0, 7.0, 1e9, 0.5, 2.75]);
+/// let hi = lo + f32x8::from([0.5; 8]);
+/// let v = lanes::single_inoise3(&single, [lo; 3], [hi; 3]).to_array();
+/// assert_eq!(v[1].to_bits(), single.inoise3([1.5; 3], [2.0; 3]).to_bits());
+/// ```
+#[must_use]
+#[inline]
+pub fn single_inoise3(single: &Single, lo: [f32x8; 3], hi: [f32x8; 3]) -> f32x8 {
+    let (l, h) = (single_lanes(lo), single_lanes(hi));
+    single_finish(single_box_vector::<3>(single, &l, &h), |i| {
+        single.inoise3([l[0][i], l[1][i], l[2][i]], [h[0][i], h[1][i], h[2][i]])
+    })
 }

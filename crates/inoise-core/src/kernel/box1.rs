@@ -5,7 +5,9 @@ use super::lanes::{Simd, lanes_mask, pick};
 use super::output::Evaluated;
 use super::small_axis::order;
 use super::tables::Tables;
-use crate::fade::{Curve, mean, mean_from_zero, mean_slope};
+use crate::fade::{
+    Curve, mean, mean_from_zero, mean_slope, mean_slope_from_zero, mean_slope_to_one, mean_to_one,
+};
 use crate::lattice::split_block;
 
 /// The 1D box mean of every element of a block, with `G = 1` also its derivative for a shift
@@ -63,10 +65,10 @@ pub(crate) fn box_mean1<S: Simd, C: Curve, const G: usize>(
                 let la = one - ta;
                 let lb = b - (cell + one);
                 let lb = s.select(s.lt(lb, zero), zero, lb);
-                let (ma, mb) = (mean(s, c, ta, one), mean_from_zero(s, c, lb));
+                let (ma, mb) = (mean_to_one(s, c, ta), mean_from_zero(s, c, lb));
                 let sum = la * (g0 * ma.psi_lo + g1 * ma.psi_hi) + lb * (g1 * mb.psi_lo + g2 * mb.psi_hi);
                 let d = if G > 0 {
-                    let (ma, mb) = (mean_slope(s, c, ta, one), mean_slope(s, c, zero, lb));
+                    let (ma, mb) = (mean_slope_to_one(s, c, ta), mean_slope_from_zero(s, c, lb));
                     (la * (g0 * ma.psi_lo + g1 * ma.psi_hi) + lb * (g1 * mb.psi_lo + g2 * mb.psi_hi))
                         / (la + lb)
                 } else {

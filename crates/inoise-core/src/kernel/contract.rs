@@ -84,11 +84,15 @@ macro_rules! nest {
         let mut rows = [[zero; ROW]; 5];
         let mut lattice = $s.u8_add($h, $ax.residue);
         for (i, (w, psi)) in $ax.w.iter().zip(&$ax.psi).enumerate().take($ax.points) {
-            let inline: [S::GradBytes; D];
+            let mut inline = [S::GradBytes::default(); D];
             let leaf = if S::CHUNKS == 1 {
                 let h = $s.lookup(&$tables.perm, lattice);
                 lattice = $s.u8_add(lattice, $s.u8_splat(1));
-                inline = core::array::from_fn(|j| $s.grad_lookup(&$tables.grad[j], h));
+                // A loop, not `from_fn`: a closure's body is compiled outside the backend's
+                // `#[target_feature]` function, and its lookups would not be inlined.
+                for (bytes, table) in inline.iter_mut().zip(&$tables.grad) {
+                    *bytes = $s.grad_lookup(table, h);
+                }
                 Some(&inline)
             } else {
                 $leaves.get($idx * N + i)

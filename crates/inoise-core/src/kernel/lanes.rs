@@ -289,23 +289,9 @@ impl Simd for Scalar {
 /// the same point kernels as [`Scalar`] in single precision (the grid and box kernels assume
 /// `f64` lanes and are not run on it). Constants and inputs arrive as `f64`
 /// and are rounded to `f32` once (the kernels' constants are exact in `f32`); gradient
-/// components from their exact eighths through a 17-entry `f32` table, so no `f64`
-/// operation runs.
+/// components from an `f32` table ([`Component::singles`]), so no `f64` operation runs.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub(crate) struct Scalar32;
-
-/// `EIGHTHS32[e + 8] = e / 8` for the eighths `e` in `−8..=8` a gradient component can be
-/// (the rest 0, never read).
-#[allow(clippy::cast_precision_loss)]
-const EIGHTHS32: [f32; 32] = {
-    let mut t = [0.0; 32];
-    let mut i = 0;
-    while i <= 16 {
-        t[i] = (i as f32 - 8.0) / 8.0;
-        i += 1;
-    }
-    t
-};
 
 /// `1.5 · 2^23`, [`Simd::ROUNDER`] for `f32`.
 const ROUNDER32: f32 = 12_582_912.0;
@@ -319,7 +305,7 @@ impl Simd for Scalar32 {
     type U8 = u8;
     type Block = [f32; 1];
     type Perm<'a> = &'a [u8; 256];
-    type Grad<'a> = &'a [i8; 32];
+    type Grad<'a> = &'a [f32; 32];
     type GradBytes = u8;
     const LANES: usize = 1;
     const CHUNKS: usize = 1;
@@ -389,20 +375,16 @@ impl Simd for Scalar32 {
         v[0].to_bits() as u8
     }
     #[inline(always)]
-    fn grad(self, component: &'static Component) -> &'static [i8; 32] {
-        &component.eighths
+    fn grad(self, component: &'static Component) -> &'static [f32; 32] {
+        &component.singles
     }
     #[inline(always)]
-    fn grad_lookup(self, _table: &&[i8; 32], h: u8) -> u8 {
+    fn grad_lookup(self, _table: &&[f32; 32], h: u8) -> u8 {
         h
     }
-    /// The component's eighth looked up as an `f32` (`EIGHTHS32`): a load, cheaper than
-    /// converting the integer at every corner (`cvtsi2ss` has a false dependency on x86-64).
     #[inline(always)]
-    #[allow(clippy::cast_sign_loss)]
-    fn grad_chunk(self, table: &&[i8; 32], g: &u8, _k: usize, _integers: bool) -> f32 {
-        let e = table[usize::from(g & 31)];
-        EIGHTHS32[usize::from((e as u8).wrapping_add(8) & 31)]
+    fn grad_chunk(self, table: &&[f32; 32], g: &u8, _k: usize, _integers: bool) -> f32 {
+        table[usize::from(g & 31)]
     }
 
     /// The lanes' rounding split (docs/MATH.md §6) in `f32` below `2^22`, so the one-lane

@@ -3,7 +3,10 @@
 //! points it touches, when it crosses at most one lattice line (docs/MATH.md §3, §7).
 
 use super::lanes::{Job, Simd, lanes_mask, pick};
-use crate::fade::{CornerWeights, Curve, at, at_slope, mean, mean_from_zero, mean_slope};
+use crate::fade::{
+    CornerWeights, Curve, at, at_slope, mean, mean_from_zero, mean_slope, mean_slope_from_zero,
+    mean_slope_to_one, mean_to_one,
+};
 use crate::lattice::split_block;
 
 /// One axis of a block of boxes: up to `N` consecutive lattice points from `residue` (mod
@@ -116,7 +119,7 @@ pub(crate) fn small_axis<S: Simd, C: Curve, const G: usize>(
             same,
             in_cell(zero, pick!(s, s.eq(ta, tb), at(s, c, ta).to_array(), mean(s, c, ta, tb).to_array())),
             {
-                let (ma, mb) = (mean(s, c, ta, one), mean_from_zero(s, c, tb));
+                let (ma, mb) = (mean_to_one(s, c, ta), mean_from_zero(s, c, tb));
                 across_line(s, ta, tb, ma, mb)
             }
         );
@@ -137,7 +140,7 @@ pub(crate) fn small_axis<S: Simd, C: Curve, const G: usize>(
                     )
                 ),
                 {
-                    let (ma, mb) = (mean_slope(s, c, ta, one), mean_slope(s, c, zero, tb));
+                    let (ma, mb) = (mean_slope_to_one(s, c, ta), mean_slope_from_zero(s, c, tb));
                     across_line(s, ta, tb, ma, mb)
                 }
             );

@@ -334,17 +334,38 @@ pub fn inoise4<L: Lane>(perlin: &Perlin, lo: [L; 4], hi: [L; 4]) -> L {
 fn single_vector<const D: usize>(single: &Single, x: &[[f32; 8]; D]) -> Option<([f32; 8], u64)> {
     let perlin = single.perlin();
     #[cfg(target_arch = "x86_64")]
-    if perlin.period().iter().take(D).all(|&p| p == 256)
-        && matches!(Backend::active(), Backend::Avx2 | Backend::Avx512Vbmi)
-        && let Some(s) = crate::arch::avx2::Avx2Single::new()
-    {
-        return Some(s.run(SingleJob::<D> { perm: perlin.permutation(), fade: perlin.fade(), x }));
+    if perlin.period().iter().take(D).all(|&p| p == 256) {
+        let job = SingleJob::<D> { perm: perlin.permutation(), fade: perlin.fade(), x };
+        return single_run(job);
     }
     let _ = (perlin, x);
     None
 }
 
-/// The `f32` point kernel on one vector of [`Avx2Single`](crate::arch::avx2::Avx2Single), its
+#[cfg(target_arch = "x86_64")]
+use crate::arch::avx2::{Avx2Single, Lookups};
+
+/// `job` on the active backend's eight-lane `f32` backend: [`Avx2Single`] with VBMI's
+/// lookups on the `avx512vbmi` backend, byte by byte on `avx2`; `None` on the others.
+#[cfg(target_arch = "x86_64")]
+fn single_run<J>(job: J) -> Option<([f32; 8], u64)>
+where
+    J: Job<Avx2Single, Output = ([f32; 8], u64)>
+        + Job<Avx2Single<crate::arch::avx2::Vbmi>, Output = ([f32; 8], u64)>,
+{
+    match Backend::active() {
+        Backend::Avx512Vbmi => {
+            if let Some(s) = Avx2Single::vbmi() {
+                return Some(s.run(job));
+            }
+            Avx2Single::new().map(|s| s.run(job))
+        }
+        Backend::Avx2 => Avx2Single::new().map(|s| s.run(job)),
+        _ => None,
+    }
+}
+
+/// The `f32` point kernel on one vector of [`Avx2Single`], its
 /// corners hashed on the scalar core.
 #[cfg(target_arch = "x86_64")]
 struct SingleJob<'a, 'x, const D: usize> {
@@ -354,10 +375,10 @@ struct SingleJob<'a, 'x, const D: usize> {
 }
 
 #[cfg(target_arch = "x86_64")]
-impl<const D: usize> Job<crate::arch::avx2::Avx2Single> for SingleJob<'_, '_, D> {
+impl<L: Lookups, const D: usize> Job<Avx2Single<L>> for SingleJob<'_, '_, D> {
     type Output = ([f32; 8], u64);
     #[inline(always)]
-    fn run(self, s: crate::arch::avx2::Avx2Single) -> Self::Output {
+    fn run(self, s: Avx2Single<L>) -> Self::Output {
         let tables = Tables::<_, D>::new(s, self.perm, self.fade);
         let x = self.x.map(|axis| s.lanes(&axis));
         let r = kernel::noise_scalar_hashes::<_, D, 0>(s, &tables, &x, 1);
@@ -375,17 +396,14 @@ fn single_box_vector<const D: usize>(
 ) -> Option<([f32; 8], u64)> {
     let perlin = single.perlin();
     #[cfg(target_arch = "x86_64")]
-    if perlin.period().iter().take(D).all(|&p| p == 256)
-        && matches!(Backend::active(), Backend::Avx2 | Backend::Avx512Vbmi)
-        && let Some(s) = crate::arch::avx2::Avx2Single::new()
-    {
-        return Some(s.run(SingleBoxJob::<D> { perm: perlin.permutation(), fade: perlin.fade(), lo, hi }));
+    if perlin.period().iter().take(D).all(|&p| p == 256) {
+        return single_run(SingleBoxJob::<D> { perm: perlin.permutation(), fade: perlin.fade(), lo, hi });
     }
     let _ = (perlin, lo, hi);
     None
 }
 
-/// The `f32` small-box kernel on one vector of [`Avx2Single`](crate::arch::avx2::Avx2Single).
+/// The `f32` small-box kernel on one vector of [`Avx2Single`].
 #[cfg(target_arch = "x86_64")]
 struct SingleBoxJob<'a, 'x, const D: usize> {
     perm: &'a [u8; 256],
@@ -395,10 +413,10 @@ struct SingleBoxJob<'a, 'x, const D: usize> {
 }
 
 #[cfg(target_arch = "x86_64")]
-impl<const D: usize> Job<crate::arch::avx2::Avx2Single> for SingleBoxJob<'_, '_, D> {
+impl<L: Lookups, const D: usize> Job<Avx2Single<L>> for SingleBoxJob<'_, '_, D> {
     type Output = ([f32; 8], u64);
     #[inline(always)]
-    fn run(self, s: crate::arch::avx2::Avx2Single) -> Self::Output {
+    fn run(self, s: Avx2Single<L>) -> Self::Output {
         let tables = Tables::<_, D>::new(s, self.perm, self.fade);
         let lo = self.lo.map(|axis| s.lanes(&axis));
         let hi = self.hi.map(|axis| s.lanes(&axis));

@@ -530,12 +530,54 @@ impl Not for Mask8 {
 
 /// AVX2 in `f32`: one `f32x8` of the `f32` evaluation's `lanes` functions, eight lanes in one
 /// chunk, the point kernels' operations in single precision (those of the `f32` evaluation's
-/// one-lane backend, so its bits). Its bytes and gradient tables are [`Avx2`]'s; its permutation lookups are
-/// byte by byte, as [`Avx2Eight`]'s (its kernels hash on the scalar core).
+/// one-lane backend, so its bits). Its bytes and gradient tables are [`Avx2`]'s. Its
+/// permutation lookups are byte by byte, as [`Avx2Eight`]'s ([`Bytewise`]), or on a CPU with
+/// AVX-512 VBMI ([`Vbmi`]) two `vpermi2b` over the whole table, which cost the same for 8 bytes
+/// as for 64.
 #[cfg(feature = "lanes")]
 #[derive(Clone, Copy, Debug)]
-pub(crate) struct Avx2Single {
-    _private: (),
+pub(crate) struct Avx2Single<L = Bytewise> {
+    _lookups: L,
+}
+
+/// How an [`Avx2Single`] looks up the permutation, and what its jobs are compiled for.
+#[cfg(feature = "lanes")]
+pub(crate) trait Lookups: Copy + core::fmt::Debug + 'static {
+    /// Whether the lookups are VBMI's.
+    const VBMI: bool;
+    /// Runs `job` in a function compiled for these lookups' instructions.
+    fn run<J: Job<Avx2Single<Self>>>(s: Avx2Single<Self>, job: J) -> J::Output;
+}
+
+/// Byte-by-byte lookups, AVX2 only.
+#[cfg(feature = "lanes")]
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Bytewise(());
+
+/// VBMI's lookups: made only once AVX-512 F, BW and VBMI were detected.
+#[cfg(feature = "lanes")]
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Vbmi(());
+
+#[cfg(feature = "lanes")]
+impl Lookups for Bytewise {
+    const VBMI: bool = false;
+    #[inline]
+    fn run<J: Job<Avx2Single<Self>>>(s: Avx2Single<Self>, job: J) -> J::Output {
+        // SAFETY: `s` exists, so AVX2 was detected on this CPU (`Avx2Single::new`).
+        unsafe { run_avx2_single(s, job) }
+    }
+}
+
+#[cfg(feature = "lanes")]
+impl Lookups for Vbmi {
+    const VBMI: bool = true;
+    #[inline]
+    fn run<J: Job<Avx2Single<Self>>>(s: Avx2Single<Self>, job: J) -> J::Output {
+        // SAFETY: `s` exists with `Vbmi`, so AVX2 and AVX-512 F, BW and VBMI were detected
+        // (`Avx2Single::vbmi`).
+        unsafe { run_vbmi_single(s, job) }
+    }
 }
 
 #[cfg(feature = "lanes")]
@@ -543,9 +585,19 @@ impl Avx2Single {
     /// The token, if this CPU has AVX2.
     #[inline]
     pub(crate) fn new() -> Option<Self> {
-        Avx2::new().map(|_| Self { _private: () })
+        Avx2::new().map(|_| Self { _lookups: Bytewise(()) })
     }
 
+    /// The token with VBMI's lookups, if this CPU has AVX2 and AVX-512 F, BW and VBMI.
+    #[inline]
+    pub(crate) fn vbmi() -> Option<Avx2Single<Vbmi>> {
+        let vbmi = super::avx512::Avx512Vbmi::new().is_some();
+        Avx2::new().filter(|_| vbmi).map(|_| Avx2Single { _lookups: Vbmi(()) })
+    }
+}
+
+#[cfg(feature = "lanes")]
+impl<L: Lookups> Avx2Single<L> {
     /// The `f64` token: this one exists only once AVX2 was detected.
     #[inline(always)]
     fn wide(self) -> Avx2 {
@@ -573,7 +625,15 @@ impl Avx2Single {
 #[cfg(feature = "lanes")]
 #[inline(never)]
 #[target_feature(enable = "avx2")]
-fn run_avx2_single<J: Job<Avx2Single>>(s: Avx2Single, job: J) -> J::Output {
+fn run_avx2_single<J: Job<Avx2Single<Bytewise>>>(s: Avx2Single<Bytewise>, job: J) -> J::Output {
+    job.run(s)
+}
+
+/// A job compiled for AVX2 in `f32` with AVX-512 VBMI's lookups.
+#[cfg(feature = "lanes")]
+#[inline(never)]
+#[target_feature(enable = "avx2,avx512f,avx512bw,avx512vbmi")]
+fn run_vbmi_single<J: Job<Avx2Single<Vbmi>>>(s: Avx2Single<Vbmi>, job: J) -> J::Output {
     job.run(s)
 }
 
@@ -592,7 +652,7 @@ const LOW_BYTES_32: [u8; 32] = {
 };
 
 #[cfg(feature = "lanes")]
-impl Simd for Avx2Single {
+impl<L: Lookups> Simd for Avx2Single<L> {
     type F = F32x8;
     type M = Mask8;
     type U8 = __m256i;
@@ -698,9 +758,15 @@ impl Simd for Avx2Single {
     fn perm(self, table: &[u8; 256]) -> &[u8; 256] {
         table
     }
-    /// The bytes of this token's 8 elements looked up one by one, the rest 0.
+    /// The bytes of this token's 8 elements looked up one by one, the rest 0; with VBMI,
+    /// every byte through the whole table.
     #[inline(always)]
     fn lookup(self, table: &&[u8; 256], i: __m256i) -> __m256i {
+        if L::VBMI {
+            // SAFETY: an `Avx2Single<Vbmi>` exists only once AVX-512 F, BW and VBMI were
+            // detected (`Avx2Single::vbmi`).
+            return unsafe { super::avx512::lookup_vbmi_256(table, i) };
+        }
         lookup_eight(self.wide(), table, i)
     }
     #[inline(always)]
@@ -723,10 +789,9 @@ impl Simd for Avx2Single {
         let v = F32x8(avx2!(_mm256_cvtepi32_ps(_mm256_cvtepi8_epi32(_mm_cvtsi64_si128(*g)))));
         if integers { v } else { v * self.splat(0.125) }
     }
-    /// Runs `job` compiled for AVX2.
+    /// Runs `job` compiled for AVX2 (and with VBMI, for AVX-512 VBMI too).
     #[inline]
     fn run<J: Job<Self>>(self, job: J) -> J::Output {
-        // SAFETY: `self` exists, so AVX2 was detected on this CPU (`Avx2Single::new`).
-        unsafe { run_avx2_single(self, job) }
+        L::run(self, job)
     }
 }

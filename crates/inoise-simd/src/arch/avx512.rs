@@ -329,3 +329,31 @@ impl<const VBMI: bool> Simd for Avx512<VBMI> {
         }
     }
 }
+
+/// `table[i]` for each of the 32 bytes of `i`: two `vpermi2b` over the table's halves, the
+/// high bit of each byte choosing between them. For the eight-lane `f32` backend
+/// ([`Avx2Single`](super::avx2::Avx2Single)) on CPUs with VBMI.
+///
+/// # Safety
+/// AVX-512 F, BW and VBMI must have been detected on this CPU; inlined into a function
+/// compiled for them.
+#[cfg(feature = "lanes")]
+#[inline(always)]
+pub(crate) unsafe fn lookup_vbmi_256(
+    table: &[u8; 256],
+    i: core::arch::x86_64::__m256i,
+) -> core::arch::x86_64::__m256i {
+    use core::arch::x86_64::{_mm512_castsi256_si512, _mm512_castsi512_si256};
+    // SAFETY: the caller's contract: AVX-512 F, BW and VBMI were detected; `table` holds 256
+    // bytes, four 64-byte loads.
+    unsafe {
+        // Four loads written out: a closure's body would not be compiled for AVX-512.
+        let at = |o: usize| table.as_ptr().add(o).cast();
+        let (t0, t1) = (_mm512_loadu_si512(at(0)), _mm512_loadu_si512(at(64)));
+        let (t2, t3) = (_mm512_loadu_si512(at(128)), _mm512_loadu_si512(at(192)));
+        let idx = _mm512_castsi256_si512(i);
+        let low = _mm512_permutex2var_epi8(t0, idx, t1);
+        let high = _mm512_permutex2var_epi8(t2, idx, t3);
+        _mm512_castsi512_si256(_mm512_mask_blend_epi8(_mm512_movepi8_mask(idx), low, high))
+    }
+}

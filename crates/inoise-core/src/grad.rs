@@ -132,8 +132,9 @@ pub struct Component {
     pub values: [f64; 32],
     /// `eighths[h] = 8 · values[h]`, exactly.
     pub eighths: [i8; 32],
-    /// `singles[h] = values[h]` as `f32`, exactly: the `f32` evaluation's table.
-    pub singles: [f32; 32],
+    /// Which component this is, `[D − 1, e]`: where the `f32` evaluation finds its table
+    /// ([`SINGLES`]), kept apart so that programs without it do not carry it.
+    pub(crate) index: [u8; 2],
     /// Whether every value is an integer (`−1`, `0` or `1`: 3D and 4D), so `values[h]` is
     /// `eighths[h] / 8` and also simply `values[h] as i8`.
     pub integers: bool,
@@ -143,20 +144,16 @@ impl Component {
     /// From the values (multiples of 1/8 in `[−1, 1]`, which every gradient set here has).
     const fn new(values: [f64; 32]) -> Self {
         let mut eighths = [0; 32];
-        let mut singles = [0.0; 32];
         let mut integers = true;
         let mut h = 0;
         while h < 32 {
             #[allow(clippy::cast_possible_truncation)]
             let e = (values[h] * 8.0) as i8;
             eighths[h] = e;
-            #[allow(clippy::cast_possible_truncation)]
-            let single = values[h] as f32;
-            singles[h] = single;
             integers &= e % 8 == 0;
             h += 1;
         }
-        Self { values, eighths, singles, integers }
+        Self { values, eighths, index: [0, 0], integers }
     }
 }
 
@@ -196,6 +193,31 @@ pub(crate) const COMPONENTS: [[Component; 4]; 4] = {
         let mut e = 0;
         while e < 4 {
             out[d][e] = Component::new(t[d][e]);
+            #[allow(clippy::cast_possible_truncation)]
+            let index = [d as u8, e as u8];
+            out[d][e].index = index;
+            e += 1;
+        }
+        d += 1;
+    }
+    out
+};
+
+/// `SINGLES[D − 1][e]` is [`COMPONENTS`]`[D − 1][e]`'s values as `f32` (exact: multiples of
+/// 1/8), the `f32` evaluation's gradient tables.
+pub(crate) static SINGLES: [[[f32; 32]; 4]; 4] = {
+    let mut out = [[[0.0; 32]; 4]; 4];
+    let mut d = 0;
+    while d < 4 {
+        let mut e = 0;
+        while e < 4 {
+            let mut h = 0;
+            while h < 32 {
+                #[allow(clippy::cast_possible_truncation)]
+                let v = COMPONENTS[d][e].values[h] as f32;
+                out[d][e][h] = v;
+                h += 1;
+            }
             e += 1;
         }
         d += 1;

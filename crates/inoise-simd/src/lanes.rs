@@ -327,8 +327,8 @@ pub fn inoise4<L: Lane>(perlin: &Perlin, lo: [L; 4], hi: [L; 4]) -> L {
     finish::<L, 4>(perlin, &lo, Some(&hi), vector_box4(perlin, &lo, &hi, L::LANES))
 }
 
-/// The `f32` evaluation's point kernel ([`Single`]) on eight points: on AVX2 (and on the
-/// CPUs with AVX-512, which have it) the eight `f32` lanes at once, their values and the mask
+/// The `f32` evaluation's point kernel ([`Single`]) on eight points: on the `avx2` and
+/// `avx512vbmi` backends the eight `f32` lanes at once ([`single_run`]), their values and the mask
 /// of the lanes computed; elsewhere, and for fields periodic on one of the used axes, `None`
 /// (the caller's scalar loop computes every lane).
 fn single_vector<const D: usize>(single: &Single, x: &[[f32; 8]; D]) -> Option<([f32; 8], u64)> {

@@ -289,7 +289,7 @@ impl Simd for Scalar {
 /// the same point kernels as [`Scalar`] in single precision (the grid and box kernels assume
 /// `f64` lanes and are not run on it). Constants and inputs arrive as `f64`
 /// and are rounded to `f32` once (the kernels' constants are exact in `f32`); gradient
-/// components from an `f32` table ([`Component::singles`]), so no `f64` operation runs.
+/// components from their own `f32` tables, so no `f64` operation runs.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub(crate) struct Scalar32;
 
@@ -376,7 +376,9 @@ impl Simd for Scalar32 {
     }
     #[inline(always)]
     fn grad(self, component: &'static Component) -> &'static [f32; 32] {
-        &component.singles
+        let [d, e] = component.index.map(usize::from);
+        // Every component's index is in range (`COMPONENTS`); the first table otherwise.
+        crate::grad::SINGLES.get(d).and_then(|t| t.get(e)).unwrap_or(&crate::grad::SINGLES[0][0])
     }
     #[inline(always)]
     fn grad_lookup(self, _table: &&[f32; 32], h: u8) -> u8 {

@@ -105,6 +105,13 @@ pub trait Simd: Copy + 'static {
     fn lookup16(self, table: &[u8; 16], i: Self::U8) -> Self::U8;
     /// A gradient component prepared for lookups.
     fn grad(self, component: &'static Component) -> Self::Grad<'static>;
+    /// Component `e` of the `d`-dimensional gradients prepared for lookups: [`Self::grad`] of
+    /// it (`d` in `1..=4`, `e < d`; the kernels pass constants).
+    #[inline(always)]
+    fn grad_at(self, d: usize, e: usize) -> Self::Grad<'static> {
+        let c = &crate::grad::COMPONENTS;
+        self.grad(c.get(d.wrapping_sub(1)).and_then(|t| t.get(e)).unwrap_or(&c[0][0]))
+    }
     /// The gradient component of every hash byte `h` (taken mod 32).
     fn grad_lookup(self, table: &Self::Grad<'_>, h: Self::U8) -> Self::GradBytes;
     /// Chunk `k` of a [`Self::grad_lookup`] result as lanes (the table's values exactly).
@@ -379,6 +386,12 @@ impl Simd for Scalar32 {
         let [d, e] = component.index.map(usize::from);
         // Every component's index is in range (`COMPONENTS`); the first table otherwise.
         crate::grad::SINGLES.get(d).and_then(|t| t.get(e)).unwrap_or(&crate::grad::SINGLES[0][0])
+    }
+    /// Straight to the `f32` table: the kernels' `d` and `e` are constants.
+    #[inline(always)]
+    fn grad_at(self, d: usize, e: usize) -> &'static [f32; 32] {
+        let t = &crate::grad::SINGLES;
+        t.get(d.wrapping_sub(1)).and_then(|t| t.get(e)).unwrap_or(&t[0][0])
     }
     #[inline(always)]
     fn grad_lookup(self, _table: &&[f32; 32], h: u8) -> u8 {

@@ -3,7 +3,6 @@
 
 use super::lanes::Simd;
 use crate::fade::Fade;
-use crate::grad::COMPONENTS;
 
 /// A field's permutation and dimension-`D` gradients prepared for backend `S`, and its fade.
 ///
@@ -32,11 +31,10 @@ impl<'a, S: Simd + 'a, const D: usize> Tables<'a, S, D> {
     #[inline(always)]
     pub fn new(s: S, perm: &'a [u8; 256], fade: Fade) -> Self {
         const { assert!(D >= 1 && D <= 4, "dimensions are 1 to 4") };
-        let components = &COMPONENTS[D - 1];
-        let mut grad = [s.grad(&components[0]); D];
+        let mut grad = [s.grad_at(D, 0); D];
         // An index loop: `zip(..).skip(1)` is not always inlined. `e < D ≤ 4`.
         for e in 1..D {
-            grad[e] = s.grad(&components[e]);
+            grad[e] = s.grad_at(D, e);
         }
         Self { perm: s.perm(perm), raw: perm, grad, fade }
     }

@@ -1,0 +1,121 @@
+//! The `f32` evaluation's lanes (`lanes::single_noise3`, `single_inoise2`, `single_inoise3`)
+//! against the scalar cores per element, timed in one process with the calls alternating: 30
+//! rounds, each timing every function over the same 4096 random points or boxes (corners in
+//! ±100, widths up to `--width` cells, 0.6 by default), the ratio to the default scalar core
+//! taken per round, so each ratio saw one clock, and its median printed. The backend is the
+//! active one (`INOISE_SIMD=avx2` to cap it).
+
+use std::hint::black_box;
+use std::time::Instant;
+
+use inoise::Perlin;
+use inoise::simd::{Backend, lanes, wide::f32x8};
+
+const N: usize = 4096;
+const ROUNDS: usize = 30;
+
+fn pack<const D: usize>(v: &[[f32; D]]) -> Vec<[f32x8; D]> {
+    v.chunks_exact(8)
+        .map(|c| core::array::from_fn(|e| f32x8::from(core::array::from_fn::<f32, 8, _>(|i| c[i][e]))))
+        .collect()
+}
+
+fn per_element<const D: usize>(
+    lo: &[[f32x8; D]],
+    hi: &[[f32x8; D]],
+    f: impl Fn([f32; D], [f32; D]) -> f32,
+) -> f32 {
+    let mut acc = 0.0f32;
+    for (l, h) in lo.iter().zip(hi) {
+        for i in 0..8 {
+            let corner = |v: &[f32x8; D]| core::array::from_fn::<f32, D, _>(|e| v[e].to_array()[i]);
+            acc += f(corner(l), corner(h));
+        }
+    }
+    acc
+}
+
+fn per_vector<const D: usize>(
+    lo: &[[f32x8; D]],
+    hi: &[[f32x8; D]],
+    f: impl Fn([f32x8; D], [f32x8; D]) -> f32x8,
+) -> f32 {
+    lo.iter().zip(hi).map(|(l, h)| f(*l, *h).to_array().iter().sum::<f32>()).sum()
+}
+
+fn seconds(f: &mut dyn FnMut() -> f32) -> f64 {
+    let t = Instant::now();
+    for _ in 0..20 {
+        black_box(f());
+    }
+    t.elapsed().as_secs_f64() / 20.0
+}
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+fn main() {
+    let mut args = std::env::args().skip(1).filter(|a| a != "--bench");
+    let mut width = 0.6;
+    while let Some(a) = args.next() {
+        match a.as_str() {
+            "--width" => match args.next().and_then(|w| w.parse().ok()) {
+                Some(w) => width = w,
+                None => return eprintln!("--width needs a number of cells"),
+            },
+            "--help" | "-h" => {
+                return println!(
+                    "single_probe [--width CELLS]: the f32 lanes against the scalar cores, alternating"
+                );
+            }
+            other => return eprintln!("unknown argument {other}; see --help"),
+        }
+    }
+    let mut rng = fastrand::Rng::with_seed(7);
+    let (n, s) = (Perlin::improved(), Perlin::improved().single());
+    let lo3: Vec<[f32; 3]> = (0..N).map(|_| core::array::from_fn(|_| rng.f32() * 200.0 - 100.0)).collect();
+    let hi3: Vec<[f32; 3]> = lo3.iter().map(|p| p.map(|x| x + width * rng.f32())).collect();
+    let two = |v: &[[f32; 3]]| -> Vec<[f32; 2]> { v.iter().map(|p| [p[0], p[1]]).collect() };
+    let (a2, b2, a3, b3) = (pack(&two(&lo3)), pack(&two(&hi3)), pack(&lo3), pack(&hi3));
+    // Groups of four: the default scalar core first (the ratios' base), then `Single`'s
+    // scalar core, the f32 lanes and the default path's lanes.
+    let rows: Vec<(&str, Box<dyn FnMut() -> f32 + '_>)> = vec![
+        ("inoise2, default scalar", Box::new(|| per_element(&a2, &b2, |l, h| n.inoise2(black_box(l), h)))),
+        ("inoise2, Single scalar", Box::new(|| per_element(&a2, &b2, |l, h| s.inoise2(black_box(l), h)))),
+        (
+            "lanes::single_inoise2",
+            Box::new(|| per_vector(&a2, &b2, |l, h| lanes::single_inoise2(&s, black_box(l), h))),
+        ),
+        ("lanes::inoise2", Box::new(|| per_vector(&a2, &b2, |l, h| lanes::inoise2(&n, black_box(l), h)))),
+        ("inoise3, default scalar", Box::new(|| per_element(&a3, &b3, |l, h| n.inoise3(black_box(l), h)))),
+        ("inoise3, Single scalar", Box::new(|| per_element(&a3, &b3, |l, h| s.inoise3(black_box(l), h)))),
+        (
+            "lanes::single_inoise3",
+            Box::new(|| per_vector(&a3, &b3, |l, h| lanes::single_inoise3(&s, black_box(l), h))),
+        ),
+        ("lanes::inoise3", Box::new(|| per_vector(&a3, &b3, |l, h| lanes::inoise3(&n, black_box(l), h)))),
+        ("noise3, default scalar", Box::new(|| per_element(&a3, &b3, |l, _| n.noise3(black_box(l))))),
+        ("noise3, Single scalar", Box::new(|| per_element(&a3, &b3, |l, _| s.noise3(black_box(l))))),
+        (
+            "lanes::single_noise3",
+            Box::new(|| per_vector(&a3, &b3, |l, _| lanes::single_noise3(&s, black_box(l)))),
+        ),
+        ("lanes::noise3", Box::new(|| per_vector(&a3, &b3, |l, _| lanes::noise3(&n, black_box(l))))),
+    ];
+    let (names, mut fs): (Vec<&str>, Vec<_>) = rows.into_iter().unzip();
+    let mut t = vec![Vec::with_capacity(ROUNDS); fs.len()];
+    for _ in 0..ROUNDS {
+        for (ti, f) in t.iter_mut().zip(fs.iter_mut()) {
+            ti.push(seconds(f.as_mut()));
+        }
+    }
+    println!("backend {}, widths up to {width} cells, {ROUNDS} rounds, medians", Backend::active());
+    for (i, name) in names.iter().enumerate() {
+        let base = i - i % 4;
+        let ratio = median((0..ROUNDS).map(|k| t[base][k] / t[i][k]).collect());
+        let ns = median(t[i].clone()) * 1e9 / N as f64;
+        println!("{name:26} {ns:7.1} ns per element, {ratio:.2}x the default scalar core");
+    }
+}

@@ -14,6 +14,9 @@ use inoise::simd::{Backend, lanes, wide::f32x8};
 const N: usize = 4096;
 const ROUNDS: usize = 30;
 
+/// One timed function: its name and the call that returns a sum of its results.
+type Row<'a> = (&'static str, Box<dyn FnMut() -> f32 + 'a>);
+
 fn pack<const D: usize>(v: &[[f32; D]]) -> Vec<[f32x8; D]> {
     v.chunks_exact(8)
         .map(|c| core::array::from_fn(|e| f32x8::from(core::array::from_fn::<f32, 8, _>(|i| c[i][e]))))
@@ -81,7 +84,7 @@ fn main() {
     let (a2, b2, a3, b3) = (pack(&two(&lo3)), pack(&two(&hi3)), pack(&lo3), pack(&hi3));
     // Groups of four: the default scalar core first (the ratios' base), then `Single`'s
     // scalar core, the f32 lanes and the default path's lanes.
-    let rows: Vec<(&str, Box<dyn FnMut() -> f32 + '_>)> = vec![
+    let rows: Vec<Row<'_>> = vec![
         ("inoise2, default scalar", Box::new(|| per_element(&a2, &b2, |l, h| n.inoise2(black_box(l), h)))),
         ("inoise2, Single scalar", Box::new(|| per_element(&a2, &b2, |l, h| s.inoise2(black_box(l), h)))),
         (

@@ -33,6 +33,7 @@ impl<'a, S: Simd + 'a, const D: usize> Tables<'a, S, D> {
         const { assert!(D >= 1 && D <= 4, "dimensions are 1 to 4") };
         let mut grad = [s.grad_at(D, 0); D];
         // An index loop: `zip(..).skip(1)` is not always inlined. `e < D ≤ 4`.
+        #[allow(clippy::needless_range_loop)]
         for e in 1..D {
             grad[e] = s.grad_at(D, e);
         }

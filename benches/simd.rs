@@ -110,6 +110,40 @@ fn simd(c: &mut Criterion) {
     group::<f64>(&mut g, &n, &(p3.clone(), h3.clone()), &(p2.clone(), h2.clone()));
     g.finish();
 
+    // The f32 evaluation's batches (`Batch<Single>`), every backend, against `Single` element by
+    // element (`single scalar core`), on the same inputs as `simd_f32`.
+    let single = n.single();
+    let (s3, t3, s2, t2) = (narrow(&p3), narrow(&h3), narrow(&p2), narrow(&h2));
+    let mut out = vec![0.0f32; N];
+    let mut g = c.benchmark_group("simd_single");
+    g.throughput(Throughput::Elements(N as u64));
+    g.bench_function("noise3/single scalar core", |bench| {
+        bench.iter(|| out.iter_mut().zip(black_box(&s3)).for_each(|(o, p)| *o = single.noise3(*p)))
+    });
+    g.bench_function("inoise2/single scalar core", |bench| {
+        bench.iter(|| {
+            out.iter_mut().zip(black_box(&s2)).zip(&t2).for_each(|((o, l), h)| *o = single.inoise2(*l, *h))
+        })
+    });
+    g.bench_function("inoise3/single scalar core", |bench| {
+        bench.iter(|| {
+            out.iter_mut().zip(black_box(&s3)).zip(&t3).for_each(|((o, l), h)| *o = single.inoise3(*l, *h))
+        })
+    });
+    for b in backends() {
+        let batch = Batch::with_backend(&single, b).expect("listed as supported");
+        g.bench_function(format!("noise3/{b}"), |bench| {
+            bench.iter(|| batch.noise3(black_box(&s3), &mut out))
+        });
+        g.bench_function(format!("inoise2/{b}"), |bench| {
+            bench.iter(|| batch.inoise2(black_box(&s2), &t2, &mut out))
+        });
+        g.bench_function(format!("inoise3/{b}"), |bench| {
+            bench.iter(|| batch.inoise3(black_box(&s3), &t3, &mut out))
+        });
+    }
+    g.finish();
+
     // One `f32x8` at a time through `lanes::noise3` and `lanes::inoise2` (on the active
     // backend) against the scalar core element by element.
     let x: Vec<[f32x8; 3]> = narrow(&p3)

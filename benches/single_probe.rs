@@ -9,10 +9,12 @@ use std::hint::black_box;
 use std::time::Instant;
 
 use inoise::Perlin;
-use inoise::simd::{Backend, lanes, wide::f32x8};
+use inoise::simd::{Backend, Batch, lanes, wide::f32x8};
 
 const N: usize = 4096;
 const ROUNDS: usize = 30;
+/// Rows per function (see `main`).
+const GROUP: usize = 6;
 
 /// One timed function: its name and the call that returns a sum of its results.
 type Row<'a> = (&'static str, Box<dyn FnMut() -> f32 + 'a>);
@@ -44,6 +46,15 @@ fn per_vector<const D: usize>(
     f: impl Fn([f32x8; D], [f32x8; D]) -> f32x8,
 ) -> f32 {
     lo.iter().zip(hi).map(|(l, h)| f(*l, *h).to_array().iter().sum::<f32>()).sum()
+}
+
+/// A batch into an output of its own, its results summed as the other rows sum theirs (NaN
+/// on a length error, which these inputs never give).
+fn batch_row<'a>(
+    mut f: impl FnMut(&mut [f32]) -> Result<(), inoise::LengthError> + 'a,
+) -> Box<dyn FnMut() -> f32 + 'a> {
+    let mut out = vec![0.0f32; N];
+    Box::new(move || if f(&mut out).is_ok() { out.iter().sum() } else { f32::NAN })
 }
 
 fn seconds(f: &mut dyn FnMut() -> f32) -> f64 {
@@ -82,8 +93,12 @@ fn main() {
     let hi3: Vec<[f32; 3]> = lo3.iter().map(|p| p.map(|x| x + width * rng.f32())).collect();
     let two = |v: &[[f32; 3]]| -> Vec<[f32; 2]> { v.iter().map(|p| [p[0], p[1]]).collect() };
     let (a2, b2, a3, b3) = (pack(&two(&lo3)), pack(&two(&hi3)), pack(&lo3), pack(&hi3));
-    // Groups of four: the default scalar core first (the ratios' base), then `Single`'s
-    // scalar core, the f32 lanes and the default path's lanes.
+    let single_batch = Batch::new(&s);
+    let batch = Batch::new(&n);
+    let (l2, h2, l3, h3) = (two(&lo3), two(&hi3), lo3.clone(), hi3.clone());
+    // Groups of GROUP: the default scalar core first (the ratios' base), then `Single`'s
+    // scalar core, the f32 lanes, the default path's lanes, the f32 evaluation's batch and the
+    // default path's batch (on `f32` slices).
     let rows: Vec<Row<'_>> = vec![
         ("inoise2, default scalar", Box::new(|| per_element(&a2, &b2, |l, h| n.inoise2(black_box(l), h)))),
         ("inoise2, Single scalar", Box::new(|| per_element(&a2, &b2, |l, h| s.inoise2(black_box(l), h)))),
@@ -92,6 +107,8 @@ fn main() {
             Box::new(|| per_vector(&a2, &b2, |l, h| lanes::single_inoise2(&s, black_box(l), h))),
         ),
         ("lanes::inoise2", Box::new(|| per_vector(&a2, &b2, |l, h| lanes::inoise2(&n, black_box(l), h)))),
+        ("Batch<Single>::inoise2", batch_row(|out| single_batch.inoise2(black_box(&l2), &h2, out))),
+        ("Batch::inoise2", batch_row(|out| batch.inoise2(black_box(&l2), &h2, out))),
         ("inoise3, default scalar", Box::new(|| per_element(&a3, &b3, |l, h| n.inoise3(black_box(l), h)))),
         ("inoise3, Single scalar", Box::new(|| per_element(&a3, &b3, |l, h| s.inoise3(black_box(l), h)))),
         (
@@ -99,6 +116,8 @@ fn main() {
             Box::new(|| per_vector(&a3, &b3, |l, h| lanes::single_inoise3(&s, black_box(l), h))),
         ),
         ("lanes::inoise3", Box::new(|| per_vector(&a3, &b3, |l, h| lanes::inoise3(&n, black_box(l), h)))),
+        ("Batch<Single>::inoise3", batch_row(|out| single_batch.inoise3(black_box(&l3), &h3, out))),
+        ("Batch::inoise3", batch_row(|out| batch.inoise3(black_box(&l3), &h3, out))),
         ("noise3, default scalar", Box::new(|| per_element(&a3, &b3, |l, _| n.noise3(black_box(l))))),
         ("noise3, Single scalar", Box::new(|| per_element(&a3, &b3, |l, _| s.noise3(black_box(l))))),
         (
@@ -106,6 +125,8 @@ fn main() {
             Box::new(|| per_vector(&a3, &b3, |l, _| lanes::single_noise3(&s, black_box(l)))),
         ),
         ("lanes::noise3", Box::new(|| per_vector(&a3, &b3, |l, _| lanes::noise3(&n, black_box(l))))),
+        ("Batch<Single>::noise3", batch_row(|out| single_batch.noise3(black_box(&l3), out))),
+        ("Batch::noise3", batch_row(|out| batch.noise3(black_box(&l3), out))),
     ];
     let (names, mut fs): (Vec<&str>, Vec<_>) = rows.into_iter().unzip();
     let mut t = vec![Vec::with_capacity(ROUNDS); fs.len()];
@@ -116,7 +137,7 @@ fn main() {
     }
     println!("backend {}, widths up to {width} cells, {ROUNDS} rounds, medians", Backend::active());
     for (i, name) in names.iter().enumerate() {
-        let base = i - i % 4;
+        let base = i - i % GROUP;
         let ratio = median((0..ROUNDS).map(|k| t[base][k] / t[i][k]).collect());
         let ns = median(t[i].clone()) * 1e9 / N as f64;
         println!("{name:26} {ns:7.1} ns per element, {ratio:.2}x the default scalar core");

@@ -182,6 +182,38 @@ fn single_lanes_give_the_single_bits() {
     }
 }
 
+#[test]
+fn single_batches_give_the_single_bits_on_every_backend() {
+    let (lo, hi) = hard();
+    let mut rng = fastrand::Rng::with_seed(6);
+    let random: Vec<[f64; 4]> =
+        (0..3000).map(|i| core::array::from_fn(|_| (rng.f64() - 0.5) * [2.0, 600.0, 1e6][i % 3])).collect();
+    let random_hi: Vec<[f64; 4]> =
+        random.iter().map(|p| p.map(|x| x + [0.0, 1e-5, 0.3, 0.9, 1.4, 2.2][rng.usize(0..6)])).collect();
+    let periodic = Perlin::seeded(9).with_period([256, 7, 12, 256]).expect("valid periods");
+    for n in fields().into_iter().chain([periodic, Perlin::improved().with_fade(inoise::Fade::Cubic)]) {
+        for b in supported_backends() {
+            ok(inoise_props::single_batches_agree(&n, b, &spread(&lo, 200), &spread(&hi, 200)));
+            ok(inoise_props::single_batches_agree(&n, b, &random, &random_hi));
+            // Every length up to two vectors and a half: the last vector's padding.
+            for len in 0..21 {
+                ok(inoise_props::single_batches_agree(&n, b, &random[..len], &random_hi[..len]));
+            }
+        }
+    }
+}
+
+#[test]
+fn single_batches_check_lengths_before_writing() {
+    let single = Perlin::improved().single();
+    let batch = inoise::simd::Batch::new(&single);
+    let mut out = [7.0f32; 3];
+    assert!(batch.noise3(&[[0.5; 3]; 2], &mut out).is_err());
+    assert!(batch.inoise2(&[[0.5; 2]; 3], &[[0.7; 2]; 2], &mut out).is_err());
+    assert!(batch.inoise3(&[[0.5; 3]; 2], &[[0.7; 3]; 2], &mut out).is_err());
+    assert_eq!(out, [7.0; 3], "nothing is written on a length error");
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(200))]
 

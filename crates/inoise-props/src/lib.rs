@@ -291,6 +291,53 @@ pub fn single_lanes_agree(n: &Perlin, lo: &[[f64; 4]], hi: &[[f64; 4]], start: u
     Ok(())
 }
 
+/// The `f32` evaluation's batches (`Batch<Single>`: `noise2`, `noise3`, `inoise2`, `inoise3`)
+/// on `backend` against `Single` element by element, bit for bit, over the boxes `lo[i]..hi[i]`
+/// rounded to `f32` (points are the low corners).
+///
+/// # Errors
+/// The first disagreement, replayable.
+pub fn single_batches_agree(
+    n: &Perlin,
+    backend: Backend,
+    lo: &[[f64; 4]],
+    hi: &[[f64; 4]],
+) -> Result<(), String> {
+    let single = n.single();
+    let batch = Batch::with_backend(&single, backend).map_err(|e| e.to_string())?;
+    let len = lo.len().min(hi.len());
+    #[allow(clippy::cast_possible_truncation)]
+    let narrow = |v: &[[f64; 4]]| -> Vec<[f32; 4]> { v[..len].iter().map(|p| p.map(|x| x as f32)).collect() };
+    let (l, h) = (narrow(lo), narrow(hi));
+    let two = |v: &[[f32; 4]]| -> Vec<[f32; 2]> { v.iter().map(|p| [p[0], p[1]]).collect() };
+    let three = |v: &[[f32; 4]]| -> Vec<[f32; 3]> { v.iter().map(|p| [p[0], p[1], p[2]]).collect() };
+    let (l2, h2, l3, h3) = (two(&l), two(&h), three(&l), three(&h));
+    let mut out = vec![0.0f32; len];
+    let show =
+        |p: &[f32]| p.iter().map(|x| format!("{x:e} ({:#010x})", x.to_bits())).collect::<Vec<_>>().join(", ");
+    let check = |what: &str, out: &[f32], want: &dyn Fn(usize) -> f32| -> Result<(), String> {
+        for (i, &g) in out.iter().enumerate() {
+            let w = want(i);
+            if !same_bits(f64::from(g), f64::from(w)) {
+                return Err(format!(
+                    "Batch<Single>::{what} on {backend}, element {i} of {len}: {g:e} vs Single {w:e}\n lo = [{}]\n hi = [{}]",
+                    show(&l[i]),
+                    show(&h[i])
+                ));
+            }
+        }
+        Ok(())
+    };
+    batch.noise2(&l2, &mut out).map_err(|e| e.to_string())?;
+    check("noise2", &out, &|i| single.noise2(l2[i]))?;
+    batch.noise3(&l3, &mut out).map_err(|e| e.to_string())?;
+    check("noise3", &out, &|i| single.noise3(l3[i]))?;
+    batch.inoise2(&l2, &h2, &mut out).map_err(|e| e.to_string())?;
+    check("inoise2", &out, &|i| single.inoise2(l2[i], h2[i]))?;
+    batch.inoise3(&l3, &h3, &mut out).map_err(|e| e.to_string())?;
+    check("inoise3", &out, &|i| single.inoise3(l3[i], h3[i]))
+}
+
 /// All eight batch functions on `backend` against the scalar core, bit for bit, in `f64` and
 /// in `f32`, over the boxes `lo[i]..hi[i]` (4D corners; lower dimensions use leading axes;
 /// points are the low corners).
@@ -733,6 +780,7 @@ pub fn simd_vs_scalar(input: &Boxes) -> Result<(), String> {
     let fbm = Fbm::new(n, 2, 2.0, 0.5).map_err(|e| e.to_string())?;
     for backend in supported_backends() {
         batches_agree(&n, backend, &lo, &hi)?;
+        single_batches_agree(&n, backend, &lo, &hi)?;
         fbm_batches_agree(&fbm, backend, &lo, &hi)?;
         slope_batches_agree(&n, &fbm, backend, &lo, &hi)?;
         footprints_agree(&n, backend, &lo, &hi)?;

@@ -12,6 +12,7 @@
 
 pub(crate) mod entry;
 mod footprint;
+mod single;
 
 pub use footprint::{
     ifbm2_footprint, ifbm2_footprint_deriv, ifbm3_footprint, inoise2_footprint, inoise2_footprint_deriv,

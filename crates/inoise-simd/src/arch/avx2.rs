@@ -24,7 +24,6 @@ use core::arch::x86_64::{
     _mm256_storeu_si256, _mm256_sub_epi8, _mm256_sub_pd, _mm256_xor_pd, _mm256_xor_si256,
     _mm256_zextsi128_si256,
 };
-#[cfg(feature = "lanes")]
 use core::arch::x86_64::{
     __m256, _mm_cvtsi64_si128, _mm256_add_ps, _mm256_and_ps, _mm256_blendv_ps, _mm256_castps_si256,
     _mm256_castsi256_ps, _mm256_cmp_ps, _mm256_cvtepi8_epi32, _mm256_cvtepi32_ps, _mm256_div_ps,
@@ -366,7 +365,6 @@ impl Avx2Eight {
 /// The first 8 bytes of `i` looked up in `table` one by one, the rest 0: the lookup of the
 /// blocks of 8 ([`Avx2Eight`], [`Avx2Single`]), for which the 16-shuffle chain costs as much
 /// as for 32.
-#[cfg(feature = "lanes")]
 #[inline(always)]
 fn lookup_eight(s: Avx2, table: &[u8; 256], i: __m256i) -> __m256i {
     let mut bytes = [0u8; 32];
@@ -504,22 +502,17 @@ impl Simd for Avx2Eight {
 }
 
 /// Eight `f32` lanes, for the `f32` evaluation ([`inoise_core::Single`]).
-#[cfg(feature = "lanes")]
 #[derive(Clone, Copy)]
 pub(crate) struct F32x8(__m256);
 
 /// Eight lane conditions, in the sign bit of each lane (what `vblendvps` and `vmovmskps` read;
 /// comparisons set every bit).
-#[cfg(feature = "lanes")]
 #[derive(Clone, Copy)]
 pub(crate) struct Mask8(__m256);
 
-#[cfg(feature = "lanes")]
 binary_ops!(F32x8, avx2: (Add, add, _mm256_add_ps), (Sub, sub, _mm256_sub_ps), (Mul, mul, _mm256_mul_ps), (Div, div, _mm256_div_ps));
-#[cfg(feature = "lanes")]
 binary_ops!(Mask8, avx2: (BitAnd, bitand, _mm256_and_ps), (BitOr, bitor, _mm256_or_ps));
 
-#[cfg(feature = "lanes")]
 impl Not for Mask8 {
     type Output = Self;
     #[inline(always)]
@@ -534,14 +527,12 @@ impl Not for Mask8 {
 /// permutation lookups are byte by byte, as [`Avx2Eight`]'s ([`Bytewise`]), or on a CPU with
 /// AVX-512 VBMI ([`Vbmi`]) two `vpermi2b` over the whole table, which cost the same for 8 bytes
 /// as for 64.
-#[cfg(feature = "lanes")]
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Avx2Single<L = Bytewise> {
     _lookups: L,
 }
 
 /// How an [`Avx2Single`] looks up the permutation, and what its jobs are compiled for.
-#[cfg(feature = "lanes")]
 pub(crate) trait Lookups: Copy + core::fmt::Debug + 'static {
     /// Whether the lookups are VBMI's.
     const VBMI: bool;
@@ -550,16 +541,13 @@ pub(crate) trait Lookups: Copy + core::fmt::Debug + 'static {
 }
 
 /// Byte-by-byte lookups, AVX2 only.
-#[cfg(feature = "lanes")]
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Bytewise(());
 
 /// VBMI's lookups: made only once AVX-512 F, BW and VBMI were detected.
-#[cfg(feature = "lanes")]
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Vbmi(());
 
-#[cfg(feature = "lanes")]
 impl Lookups for Bytewise {
     const VBMI: bool = false;
     #[inline]
@@ -569,7 +557,6 @@ impl Lookups for Bytewise {
     }
 }
 
-#[cfg(feature = "lanes")]
 impl Lookups for Vbmi {
     const VBMI: bool = true;
     #[inline]
@@ -580,7 +567,6 @@ impl Lookups for Vbmi {
     }
 }
 
-#[cfg(feature = "lanes")]
 impl Avx2Single {
     /// The token, if this CPU has AVX2.
     #[inline]
@@ -596,7 +582,6 @@ impl Avx2Single {
     }
 }
 
-#[cfg(feature = "lanes")]
 impl<L: Lookups> Avx2Single<L> {
     /// The `f64` token: this one exists only once AVX2 was detected.
     #[inline(always)]
@@ -622,7 +607,6 @@ impl<L: Lookups> Avx2Single<L> {
 }
 
 /// A job compiled for AVX2 in `f32`, as [`run_avx2`].
-#[cfg(feature = "lanes")]
 #[inline(never)]
 #[target_feature(enable = "avx2")]
 fn run_avx2_single<J: Job<Avx2Single<Bytewise>>>(s: Avx2Single<Bytewise>, job: J) -> J::Output {
@@ -630,7 +614,6 @@ fn run_avx2_single<J: Job<Avx2Single<Bytewise>>>(s: Avx2Single<Bytewise>, job: J
 }
 
 /// A job compiled for AVX2 in `f32` with AVX-512 VBMI's lookups.
-#[cfg(feature = "lanes")]
 #[inline(never)]
 #[target_feature(enable = "avx2,avx512f,avx512bw,avx512vbmi")]
 fn run_vbmi_single<J: Job<Avx2Single<Vbmi>>>(s: Avx2Single<Vbmi>, job: J) -> J::Output {
@@ -639,7 +622,6 @@ fn run_vbmi_single<J: Job<Avx2Single<Vbmi>>>(s: Avx2Single<Vbmi>, job: J) -> J::
 
 /// `vpshufb` control moving the low byte of each 32-bit lane of a 128-bit half to its first
 /// four bytes (the rest cleared).
-#[cfg(feature = "lanes")]
 const LOW_BYTES_32: [u8; 32] = {
     let mut c = [0x80; 32];
     let mut i = 0;
@@ -651,7 +633,6 @@ const LOW_BYTES_32: [u8; 32] = {
     c
 };
 
-#[cfg(feature = "lanes")]
 impl<L: Lookups> Simd for Avx2Single<L> {
     type F = F32x8;
     type M = Mask8;

@@ -1,0 +1,157 @@
+//! The `f32` evaluation's batches: [`Batch`]`<`[`Single`]`>`, with `Single`'s bits. On the
+//! `avx2` and `avx512vbmi` backends eight elements at a time on one AVX2 register of `f32`
+//! lanes (`Avx2Single`, with VBMI's lookups where the backend has them), the whole slice in
+//! one call compiled for the backend; the elements the kernels leave (boxes crossing two or
+//! more lattice lines on an axis, boxes of zero width, huge or non-finite coordinates) and
+//! every element on the other backends or of a periodic field take `Single` itself.
+
+use inoise_core::{LengthError, Single};
+
+use super::{Batch, check_boxes};
+use crate::backend::Backend;
+
+/// The batch methods of the `f32` evaluation.
+macro_rules! single_batches {
+    ($(($noise:ident, $inoise:ident, $d:literal, $example:literal, $box_example:literal)),* $(,)?) => {
+        impl Batch<'_, Single> {
+            $(
+                #[doc = concat!("[`Single::", stringify!($noise), "`] of every `input[i]` into `out[i]`, its bits.\n\n```\n# mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }\n", $example, "\n```\n\n# Errors\n[`LengthError`] if `out.len() != input.len()` (nothing is written).")]
+                pub fn $noise(&self, input: &[[f32; $d]], out: &mut [f32]) -> Result<(), LengthError> {
+                    LengthError::check("out", input.len(), out.len())?;
+                    run::<$d, false>(self, input, input, out);
+                    Ok(())
+                }
+
+                #[doc = concat!("[`Single::", stringify!($inoise), "`] of every box `[lo[i], hi[i]]` into `out[i]`, its bits.\n\n```\n# mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }\n", $box_example, "\n```\n\n# Errors\n[`LengthError`] if `hi` or `out` is not as long as `lo` (nothing is written).")]
+                pub fn $inoise(&self, lo: &[[f32; $d]], hi: &[[f32; $d]], out: &mut [f32]) -> Result<(), LengthError> {
+                    check_boxes(lo.len(), hi.len())?;
+                    LengthError::check("out", lo.len(), out.len())?;
+                    run::<$d, true>(self, lo, hi, out);
+                    Ok(())
+                }
+            )*
+        }
+    };
+}
+
+single_batches!(
+    (
+        noise2,
+        inoise2,
+        2,
+        "use inoise::simd::Batch;\nlet single = inoise::Perlin::improved().single();\nlet mut out = [0.0f32; 2];\nBatch::new(&single).noise2(&[[0.25, 0.5], [3.0, 4.0]], &mut out)?;\nassert_eq!(out, [single.noise2([0.25, 0.5]), 0.0]);\n# Ok::<(), Box<dyn std::error::Error>>(())",
+        "use inoise::simd::Batch;\nlet single = inoise::Perlin::improved().single();\nlet (lo, hi) = ([[0.1f32, 0.2], [0.0, 0.0]], [[0.6, 0.5], [3.5, 0.5]]);\nlet mut out = [0.0f32; 2];\nBatch::new(&single).inoise2(&lo, &hi, &mut out)?;\nassert_eq!(out, [single.inoise2(lo[0], hi[0]), single.inoise2(lo[1], hi[1])]);\nassert!(Batch::new(&single).inoise2(&lo, &hi[..1], &mut out).is_err());\n# Ok::<(), Box<dyn std::error::Error>>(())"
+    ),
+    (
+        noise3,
+        inoise3,
+        3,
+        "use inoise::simd::Batch;\nlet single = inoise::Perlin::improved().single();\nlet mut out = [0.0f32; 9];\nBatch::new(&single).noise3(&[[0.5; 3]; 9], &mut out)?;\nassert_eq!(out, [-0.25; 9]);\n# Ok::<(), Box<dyn std::error::Error>>(())",
+        "use inoise::simd::Batch;\nlet single = inoise::Perlin::improved().single();\nlet mut out = [0.0f32; 1];\nBatch::new(&single).inoise3(&[[0.1; 3]], &[[0.4; 3]], &mut out)?;\nassert_eq!(out[0], single.inoise3([0.1; 3], [0.4; 3]));\n# Ok::<(), Box<dyn std::error::Error>>(())"
+    ),
+);
+
+/// Every element of `lo` (to `hi` for boxes) into `out`, the lengths checked.
+fn run<const D: usize, const BOXES: bool>(
+    batch: &Batch<'_, Single>,
+    lo: &[[f32; D]],
+    hi: &[[f32; D]],
+    out: &mut [f32],
+) {
+    let single = batch.field;
+    #[cfg(target_arch = "x86_64")]
+    if single.perlin().period().iter().take(D).all(|&p| p == 256) {
+        use crate::arch::avx2::Avx2Single;
+        use inoise_core::kernel::Simd;
+        let vbmi = if batch.backend == Backend::Avx512Vbmi { Avx2Single::vbmi() } else { None };
+        if let Some(s) = vbmi {
+            return s.run(vectors::Job::<D, BOXES> { single, lo, hi, out });
+        }
+        if matches!(batch.backend, Backend::Avx2 | Backend::Avx512Vbmi)
+            && let Some(s) = Avx2Single::new()
+        {
+            return s.run(vectors::Job::<D, BOXES> { single, lo, hi, out });
+        }
+    }
+    let _ = batch;
+    for ((o, l), h) in out.iter_mut().zip(lo).zip(hi) {
+        *o = one::<D, BOXES>(single, *l, *h);
+    }
+}
+
+/// One element by `Single` itself. Out of line: one copy, not one per backend's loop.
+#[inline(never)]
+fn one<const D: usize, const BOXES: bool>(single: &Single, lo: [f32; D], hi: [f32; D]) -> f32 {
+    let at = |p: &[f32; D], e: usize| p.get(e).copied().unwrap_or(0.0);
+    let (l2, h2) = ([at(&lo, 0), at(&lo, 1)], [at(&hi, 0), at(&hi, 1)]);
+    let (l3, h3) = ([l2[0], l2[1], at(&lo, 2)], [h2[0], h2[1], at(&hi, 2)]);
+    match (D, BOXES) {
+        (2, false) => single.noise2(l2),
+        (2, true) => single.inoise2(l2, h2),
+        (_, false) => single.noise3(l3),
+        _ => single.inoise3(l3, h3),
+    }
+}
+
+/// The vector loop on the eight-lane `f32` backend.
+#[cfg(target_arch = "x86_64")]
+mod vectors {
+    use inoise_core::Single;
+    use inoise_core::kernel::{self, Tables};
+
+    use crate::arch::avx2::{Avx2Single, Lookups};
+
+    /// A whole slice, eight elements per vector.
+    pub(super) struct Job<'a, const D: usize, const BOXES: bool> {
+        pub single: &'a Single,
+        pub lo: &'a [[f32; D]],
+        pub hi: &'a [[f32; D]],
+        pub out: &'a mut [f32],
+    }
+
+    impl<L: Lookups, const D: usize, const BOXES: bool> kernel::Job<Avx2Single<L>> for Job<'_, D, BOXES> {
+        type Output = ();
+        #[inline(always)]
+        fn run(self, s: Avx2Single<L>) {
+            let perlin = self.single.perlin();
+            let tables = Tables::<_, D>::new(s, perlin.permutation(), perlin.fade());
+            for (k, out) in self.out.chunks_mut(8).enumerate() {
+                let (lo, hi) = (axes(self.lo, k * 8), axes(self.hi, k * 8));
+                let zero = s.lanes(&[0.0; 8]);
+                let (mut l, mut h) = ([zero; D], [zero; D]);
+                // A loop, not `map`: a closure's body would not be compiled for the backend.
+                for e in 0..D {
+                    (l[e], h[e]) = (s.lanes(&lo[e]), s.lanes(&hi[e]));
+                }
+                let r = if BOXES {
+                    kernel::box_mean::<_, D, 0>(s, &tables, &l, &h, 1)
+                } else {
+                    kernel::noise_scalar_hashes::<_, D, 0>(s, &tables, &l, 1)
+                };
+                let values = s.to_array(r.value);
+                for (i, o) in out.iter_mut().enumerate() {
+                    *o = if r.computed >> i & 1 == 1 {
+                        values[i]
+                    } else {
+                        let element = |a: &[[f32; 8]; D]| -> [f32; D] { core::array::from_fn(|e| a[e][i]) };
+                        super::one::<D, BOXES>(self.single, element(&lo), element(&hi))
+                    };
+                }
+            }
+        }
+    }
+
+    /// Elements `start..start + 8` of `v` axis by axis, the last element repeated past the end.
+    #[inline(always)]
+    fn axes<const D: usize>(v: &[[f32; D]], start: usize) -> [[f32; 8]; D] {
+        let mut out = [[0.0; 8]; D];
+        for i in 0..8 {
+            if let Some(p) = v.get(start + i).or(v.last()) {
+                for (o, &x) in out.iter_mut().zip(p) {
+                    o[i] = x;
+                }
+            }
+        }
+        out
+    }
+}

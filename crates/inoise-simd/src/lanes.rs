@@ -381,7 +381,12 @@ impl<L: Lookups, const D: usize> Job<Avx2Single<L>> for SingleJob<'_, '_, D> {
     fn run(self, s: Avx2Single<L>) -> Self::Output {
         let tables = Tables::<_, D>::new(s, self.perm, self.fade);
         let x = self.x.map(|axis| s.lanes(&axis));
-        let r = kernel::noise_scalar_hashes::<_, D, 0>(s, &tables, &x, 1);
+        // VBMI's lookups cost as little for eight bytes as the scalar hashes.
+        let r = if L::VBMI {
+            kernel::noise::<_, D, 0>(s, &tables, &x, 1)
+        } else {
+            kernel::noise_scalar_hashes::<_, D, 0>(s, &tables, &x, 1)
+        };
         (s.to_array(r.value), r.computed & 0xff)
     }
 }

@@ -125,6 +125,9 @@ mod vectors {
                 }
                 let r = if BOXES {
                     kernel::box_mean::<_, D, 0>(s, &tables, &l, &h, 1)
+                } else if L::VBMI {
+                    // VBMI's lookups cost as little for eight bytes as the scalar hashes.
+                    kernel::noise::<_, D, 0>(s, &tables, &l, 1)
                 } else {
                     kernel::noise_scalar_hashes::<_, D, 0>(s, &tables, &l, 1)
                 };

@@ -545,6 +545,7 @@ pub(crate) trait Lookups: Copy + core::fmt::Debug + 'static {
 pub(crate) struct Bytewise(());
 
 /// VBMI's lookups: made only once AVX-512 F, BW and VBMI were detected.
+#[cfg(feature = "lanes")]
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Vbmi(());
 
@@ -557,6 +558,7 @@ impl Lookups for Bytewise {
     }
 }
 
+#[cfg(feature = "lanes")]
 impl Lookups for Vbmi {
     const VBMI: bool = true;
     #[inline]
@@ -575,6 +577,7 @@ impl Avx2Single {
     }
 
     /// The token with VBMI's lookups, if this CPU has AVX2 and AVX-512 F, BW and VBMI.
+    #[cfg(feature = "lanes")]
     #[inline]
     pub(crate) fn vbmi() -> Option<Avx2Single<Vbmi>> {
         let vbmi = super::avx512::Avx512Vbmi::new().is_some();
@@ -614,6 +617,7 @@ fn run_avx2_single<J: Job<Avx2Single<Bytewise>>>(s: Avx2Single<Bytewise>, job: J
 }
 
 /// A job compiled for AVX2 in `f32` with AVX-512 VBMI's lookups.
+#[cfg(feature = "lanes")]
 #[inline(never)]
 #[target_feature(enable = "avx2,avx512f,avx512bw,avx512vbmi")]
 fn run_vbmi_single<J: Job<Avx2Single<Vbmi>>>(s: Avx2Single<Vbmi>, job: J) -> J::Output {

@@ -16,14 +16,18 @@
 #![allow(unsafe_code)]
 
 use core::arch::x86_64::{
-    __m512d, __m512i, __mmask8, _CMP_EQ_OQ, _CMP_LE_OQ, _CMP_LT_OQ, _mm_cvtsi64_si128, _mm_cvtsi128_si64,
-    _mm_loadu_si128, _mm256_cvtepi8_epi32, _mm512_abs_pd, _mm512_add_epi8, _mm512_add_pd, _mm512_and_si512,
-    _mm512_broadcast_i32x4, _mm512_castpd_si512, _mm512_cmp_pd_mask, _mm512_cmplt_epi64_mask,
-    _mm512_cvtepi32_pd, _mm512_cvtepi64_epi8, _mm512_div_pd, _mm512_loadu_pd, _mm512_loadu_si512,
-    _mm512_mask_blend_epi8, _mm512_mask_blend_pd, _mm512_maskz_mov_pd, _mm512_movepi8_mask, _mm512_mul_pd,
-    _mm512_permutex2var_epi8, _mm512_permutexvar_epi8, _mm512_set1_epi8, _mm512_set1_pd,
-    _mm512_setzero_si512, _mm512_shuffle_epi8, _mm512_storeu_pd, _mm512_storeu_si512, _mm512_sub_epi8,
-    _mm512_sub_pd, _mm512_test_epi8_mask, _mm512_xor_si512, _mm512_zextsi128_si512,
+    __m512, __m512d, __m512i, __mmask8, __mmask16, _CMP_EQ_OQ, _CMP_LE_OQ, _CMP_LT_OQ, _mm_cvtsi64_si128,
+    _mm_cvtsi128_si64, _mm_loadu_si128, _mm_storeu_si128, _mm256_cvtepi8_epi32, _mm512_abs_pd, _mm512_abs_ps,
+    _mm512_add_epi8, _mm512_add_pd, _mm512_add_ps, _mm512_and_si512, _mm512_broadcast_i32x4,
+    _mm512_castpd_si512, _mm512_castps_si512, _mm512_cmp_pd_mask, _mm512_cmp_ps_mask,
+    _mm512_cmplt_epi32_mask, _mm512_cmplt_epi64_mask, _mm512_cvtepi8_epi32, _mm512_cvtepi32_epi8,
+    _mm512_cvtepi32_pd, _mm512_cvtepi32_ps, _mm512_cvtepi64_epi8, _mm512_div_pd, _mm512_div_ps,
+    _mm512_loadu_pd, _mm512_loadu_ps, _mm512_loadu_si512, _mm512_mask_blend_epi8, _mm512_mask_blend_pd,
+    _mm512_mask_blend_ps, _mm512_maskz_mov_pd, _mm512_maskz_mov_ps, _mm512_movepi8_mask, _mm512_mul_pd,
+    _mm512_mul_ps, _mm512_permutex2var_epi8, _mm512_permutexvar_epi8, _mm512_set1_epi8, _mm512_set1_pd,
+    _mm512_set1_ps, _mm512_setzero_si512, _mm512_shuffle_epi8, _mm512_storeu_pd, _mm512_storeu_ps,
+    _mm512_storeu_si512, _mm512_sub_epi8, _mm512_sub_pd, _mm512_sub_ps, _mm512_test_epi8_mask,
+    _mm512_xor_si512, _mm512_zextsi128_si512,
 };
 use core::ops::{BitAnd, BitOr, Not};
 
@@ -354,5 +358,222 @@ pub(crate) unsafe fn lookup_vbmi_256(
         let low = _mm512_permutex2var_epi8(t0, idx, t1);
         let high = _mm512_permutex2var_epi8(t2, idx, t3);
         _mm512_castsi512_si256(_mm512_mask_blend_epi8(_mm512_movepi8_mask(idx), low, high))
+    }
+}
+
+/// AVX-512 with VBMI in `f32`: sixteen `f32` lanes per register and blocks of four (64
+/// elements, as [`Avx512Vbmi`]'s blocks of eight `f64` registers), for the `f32` evaluation's
+/// batches. Its operations are the `f32` evaluation's one-lane backend's on sixteen lanes, so
+/// its bits; its bytes, permutation and gradient lookups are [`Avx512Vbmi`]'s.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Avx512Single {
+    _private: (),
+}
+
+impl Avx512Single {
+    /// The token, if this CPU has AVX-512 F, BW and VBMI.
+    #[inline]
+    pub(crate) fn new() -> Option<Self> {
+        Avx512Vbmi::new().map(|_| Self { _private: () })
+    }
+
+    /// The `f64` backend's token, for the byte operations: it exists once this one does.
+    #[inline(always)]
+    fn bytes(self) -> Avx512Vbmi {
+        Avx512 { _private: () }
+    }
+
+    /// Sixteen `f32` lanes as they are.
+    #[inline(always)]
+    pub(crate) fn lanes(self, x: &[f32; 16]) -> F32x16 {
+        // SAFETY: AVX-512 F was detected (the token `self`), and `x` holds 16 `f32`.
+        F32x16(unsafe { _mm512_loadu_ps(x.as_ptr()) })
+    }
+
+    /// The lanes of `v`.
+    #[inline(always)]
+    pub(crate) fn to_array(self, v: F32x16) -> [f32; 16] {
+        let mut out = [0.0f32; 16];
+        // SAFETY: AVX-512 F was detected (the token `self`), and `out` holds 16 `f32`.
+        unsafe { _mm512_storeu_ps(out.as_mut_ptr(), v.0) };
+        out
+    }
+}
+
+/// A job compiled for AVX-512 VBMI in `f32`.
+#[inline(never)]
+#[target_feature(enable = "avx2,avx512f,avx512bw,avx512vbmi")]
+fn run_vbmi_f32<J: Job<Avx512Single>>(s: Avx512Single, job: J) -> J::Output {
+    job.run(s)
+}
+
+/// Sixteen `f32` lanes.
+#[derive(Clone, Copy)]
+pub(crate) struct F32x16(__m512);
+
+/// Sixteen lane conditions, one bit each.
+#[derive(Clone, Copy)]
+pub(crate) struct Mask16(__mmask16);
+
+binary_ops!(F32x16, avx512: (Add, add, _mm512_add_ps), (Sub, sub, _mm512_sub_ps), (Mul, mul, _mm512_mul_ps), (Div, div, _mm512_div_ps));
+
+impl BitAnd for Mask16 {
+    type Output = Self;
+    #[inline(always)]
+    fn bitand(self, o: Self) -> Self {
+        Self(self.0 & o.0)
+    }
+}
+
+impl BitOr for Mask16 {
+    type Output = Self;
+    #[inline(always)]
+    fn bitor(self, o: Self) -> Self {
+        Self(self.0 | o.0)
+    }
+}
+
+impl Not for Mask16 {
+    type Output = Self;
+    #[inline(always)]
+    fn not(self) -> Self {
+        Self(!self.0)
+    }
+}
+
+impl Simd for Avx512Single {
+    type F = F32x16;
+    type M = Mask16;
+    type U8 = __m512i;
+    type Block = [F32x16; 4];
+    type Perm<'a> = [__m512i; 16];
+    type Grad<'a> = [__m512i; 2];
+    type GradBytes = Bytes64;
+    const LANES: usize = 16;
+    const CHUNKS: usize = 4;
+    const ROUNDER: f64 = 12_582_912.0;
+    const ROUNDABLE: f64 = 4_194_304.0;
+    const FADE_BOTH_SIDES: bool = true;
+
+    #[inline(always)]
+    #[allow(clippy::cast_possible_truncation)]
+    fn splat(self, v: f64) -> F32x16 {
+        F32x16(avx512!(_mm512_set1_ps(v as f32)))
+    }
+    #[inline(always)]
+    #[allow(clippy::cast_possible_truncation)]
+    fn load(self, x: &[f64]) -> F32x16 {
+        let mut lanes = [f32::NAN; 16];
+        for (l, v) in lanes.iter_mut().zip(x) {
+            *l = *v as f32;
+        }
+        self.lanes(&lanes)
+    }
+    #[inline(always)]
+    fn store(self, v: F32x16, out: &mut [f64]) {
+        for (o, l) in out.iter_mut().zip(self.to_array(v)) {
+            *o = f64::from(l);
+        }
+    }
+    #[inline(always)]
+    fn block(self, v: F32x16) -> [F32x16; 4] {
+        [v; 4]
+    }
+    #[inline(always)]
+    fn abs(self, a: F32x16) -> F32x16 {
+        F32x16(avx512!(_mm512_abs_ps(a.0)))
+    }
+    #[inline(always)]
+    fn lt(self, a: F32x16, b: F32x16) -> Mask16 {
+        Mask16(avx512!(_mm512_cmp_ps_mask::<_CMP_LT_OQ>(a.0, b.0)))
+    }
+    #[inline(always)]
+    fn le(self, a: F32x16, b: F32x16) -> Mask16 {
+        Mask16(avx512!(_mm512_cmp_ps_mask::<_CMP_LE_OQ>(a.0, b.0)))
+    }
+    #[inline(always)]
+    fn eq(self, a: F32x16, b: F32x16) -> Mask16 {
+        Mask16(avx512!(_mm512_cmp_ps_mask::<_CMP_EQ_OQ>(a.0, b.0)))
+    }
+    #[inline(always)]
+    fn sign(self, a: F32x16) -> Mask16 {
+        Mask16(avx512!(_mm512_cmplt_epi32_mask(_mm512_castps_si512(a.0), _mm512_setzero_si512())))
+    }
+    #[inline(always)]
+    fn select(self, m: Mask16, a: F32x16, b: F32x16) -> F32x16 {
+        F32x16(avx512!(_mm512_mask_blend_ps(m.0, b.0, a.0)))
+    }
+    #[inline(always)]
+    fn mask(self, m: Mask16, a: F32x16) -> F32x16 {
+        F32x16(avx512!(_mm512_maskz_mov_ps(m.0, a.0)))
+    }
+    #[inline(always)]
+    fn bits(self, m: Mask16) -> u64 {
+        u64::from(m.0)
+    }
+    #[inline(always)]
+    fn u8_splat(self, v: u8) -> __m512i {
+        self.bytes().u8_splat(v)
+    }
+    #[inline(always)]
+    fn u8_add(self, a: __m512i, b: __m512i) -> __m512i {
+        self.bytes().u8_add(a, b)
+    }
+    #[inline(always)]
+    fn store_bytes(self, v: __m512i, out: &mut [u8]) {
+        self.bytes().store_bytes(v, out);
+    }
+    #[inline(always)]
+    fn load_bytes(self, bytes: &[u8; 16]) -> __m512i {
+        self.bytes().load_bytes(bytes)
+    }
+    /// Each chunk's sixteen low bytes (`vpmovdb`), side by side.
+    #[inline(always)]
+    fn low_bytes(self, v: &[F32x16; 4]) -> __m512i {
+        let mut bytes = [0u8; 64];
+        for (chunk, out) in v.iter().zip(bytes.chunks_exact_mut(16)) {
+            let low = avx512!(_mm512_cvtepi32_epi8(_mm512_castps_si512(chunk.0)));
+            // SAFETY: AVX-512 F was detected (the token `self`), and `out` holds 16 bytes.
+            unsafe { _mm_storeu_si128(out.as_mut_ptr().cast(), low) };
+        }
+        // SAFETY: AVX-512 F was detected (the token `self`), and `bytes` holds 64 bytes.
+        unsafe { _mm512_loadu_si512(bytes.as_ptr().cast()) }
+    }
+    #[inline(always)]
+    fn perm(self, table: &[u8; 256]) -> [__m512i; 16] {
+        self.bytes().perm(table)
+    }
+    #[inline(always)]
+    fn lookup(self, table: &[__m512i; 16], i: __m512i) -> __m512i {
+        self.bytes().lookup(table, i)
+    }
+    #[inline(always)]
+    fn lookup16(self, table: &[u8; 16], i: __m512i) -> __m512i {
+        self.bytes().lookup16(table, i)
+    }
+    #[inline(always)]
+    fn grad(self, component: &'static Component) -> [__m512i; 2] {
+        self.bytes().grad(component)
+    }
+    #[inline(always)]
+    fn grad_lookup(self, table: &[__m512i; 2], h: __m512i) -> Bytes64 {
+        self.bytes().grad_lookup(table, h)
+    }
+    /// Chunk `k`'s sixteen eighths as `f32`, divided by 8 (exact).
+    #[inline(always)]
+    fn grad_chunk(self, _table: &[__m512i; 2], g: &Bytes64, k: usize, _integers: bool) -> F32x16 {
+        // `k < CHUNKS = 4`: the mask only spares a bounds check.
+        let k = k & 3;
+        let sixteen = [g.0[2 * k], g.0[2 * k + 1]];
+        // SAFETY: AVX-512 F was detected (the token `self`), and `sixteen` holds 16 bytes.
+        let bytes = unsafe { _mm_loadu_si128(sixteen.as_ptr().cast()) };
+        let v = avx512!(_mm512_cvtepi32_ps(_mm512_cvtepi8_epi32(bytes)));
+        F32x16(v) * self.splat(0.125)
+    }
+    /// Runs `job` compiled for AVX-512 VBMI.
+    #[inline]
+    fn run<J: Job<Self>>(self, job: J) -> J::Output {
+        // SAFETY: `self` exists, so AVX-512 F, BW and VBMI were detected (`Avx512Single::new`).
+        unsafe { run_vbmi_f32(self, job) }
     }
 }

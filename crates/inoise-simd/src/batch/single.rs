@@ -1,6 +1,6 @@
 //! The `f32` evaluation's batches: [`Batch`]`<`[`Single`]`>`, with `Single`'s bits. On the
-//! `avx2` and `avx512vbmi` backends eight elements at a time on one AVX2 register of `f32`
-//! lanes (`Avx2Single`, with VBMI's lookups where the backend has them), the whole slice in
+//! `avx2` backend eight elements at a time on one register of `f32` lanes (`Avx2Single`), on
+//! `avx512vbmi` blocks of 64 in four registers of sixteen (`Avx512Single`), the whole slice in
 //! one call compiled for the backend; the elements the kernels leave (boxes crossing two or
 //! more lattice lines on an axis, boxes of zero width, huge or non-finite coordinates) and
 //! every element on the other backends or of a periodic field take `Single` itself.
@@ -62,8 +62,9 @@ fn run<const D: usize, const BOXES: bool>(
     #[cfg(target_arch = "x86_64")]
     if single.perlin().period().iter().take(D).all(|&p| p == 256) {
         use crate::arch::avx2::Avx2Single;
+        use crate::arch::avx512::Avx512Single;
         use inoise_core::kernel::Simd;
-        let vbmi = if batch.backend == Backend::Avx512Vbmi { Avx2Single::vbmi() } else { None };
+        let vbmi = if batch.backend == Backend::Avx512Vbmi { Avx512Single::new() } else { None };
         if let Some(s) = vbmi {
             return s.run(vectors::Job::<D, BOXES> { single, lo, hi, out });
         }
@@ -93,15 +94,69 @@ fn one<const D: usize, const BOXES: bool>(single: &Single, lo: [f32; D], hi: [f3
     }
 }
 
-/// The vector loop on the eight-lane `f32` backend.
+/// The vector loop on the `f32` backends.
 #[cfg(target_arch = "x86_64")]
 mod vectors {
     use inoise_core::Single;
-    use inoise_core::kernel::{self, Tables};
+    use inoise_core::kernel::{self, Simd, Tables};
 
     use crate::arch::avx2::{Avx2Single, Lookups};
+    use crate::arch::avx512::Avx512Single;
 
-    /// A whole slice, eight elements per vector.
+    /// The most elements a block of an `f32` backend holds.
+    const MOST: usize = 64;
+
+    /// An `f32` backend's blocks from and to `f32` values.
+    pub(super) trait F32Lanes: Simd {
+        /// Whether the point kernel hashes its corners on the vector (cheap lookups) rather
+        /// than on the scalar core.
+        const VECTOR_CHAIN: bool;
+        /// A block from `LANES × CHUNKS` values.
+        fn block_of(self, x: &[f32; MOST]) -> Self::Block;
+        /// A block's `LANES × CHUNKS` values.
+        fn values_of(self, v: &Self::Block) -> [f32; MOST];
+    }
+
+    impl<L: Lookups> F32Lanes for Avx2Single<L> {
+        const VECTOR_CHAIN: bool = L::VBMI;
+        #[inline(always)]
+        fn block_of(self, x: &[f32; MOST]) -> Self::Block {
+            let mut eight = [0.0; 8];
+            eight.copy_from_slice(&x[..8]);
+            self.lanes(&eight)
+        }
+        #[inline(always)]
+        fn values_of(self, v: &Self::Block) -> [f32; MOST] {
+            let mut out = [0.0; MOST];
+            out[..8].copy_from_slice(&self.to_array(*v));
+            out
+        }
+    }
+
+    impl F32Lanes for Avx512Single {
+        const VECTOR_CHAIN: bool = true;
+        #[inline(always)]
+        fn block_of(self, x: &[f32; MOST]) -> Self::Block {
+            let mut block = [self.splat(0.0); 4];
+            // A loop, not `map`: a closure's body would not be compiled for the backend.
+            for (b, sixteen) in block.iter_mut().zip(x.chunks_exact(16)) {
+                let mut lanes = [0.0; 16];
+                lanes.copy_from_slice(sixteen);
+                *b = self.lanes(&lanes);
+            }
+            block
+        }
+        #[inline(always)]
+        fn values_of(self, v: &Self::Block) -> [f32; MOST] {
+            let mut out = [0.0; MOST];
+            for (o, chunk) in out.chunks_exact_mut(16).zip(v) {
+                o.copy_from_slice(&self.to_array(*chunk));
+            }
+            out
+        }
+    }
+
+    /// A whole slice, a block at a time.
     pub(super) struct Job<'a, const D: usize, const BOXES: bool> {
         pub single: &'a Single,
         pub lo: &'a [[f32; D]],
@@ -109,34 +164,36 @@ mod vectors {
         pub out: &'a mut [f32],
     }
 
-    impl<L: Lookups, const D: usize, const BOXES: bool> kernel::Job<Avx2Single<L>> for Job<'_, D, BOXES> {
+    impl<S: F32Lanes, const D: usize, const BOXES: bool> kernel::Job<S> for Job<'_, D, BOXES> {
         type Output = ();
         #[inline(always)]
-        fn run(self, s: Avx2Single<L>) {
+        fn run(self, s: S) {
             let perlin = self.single.perlin();
             let tables = Tables::<_, D>::new(s, perlin.permutation(), perlin.fade());
-            for (k, out) in self.out.chunks_mut(8).enumerate() {
-                let (lo, hi) = (axes(self.lo, k * 8), axes(self.hi, k * 8));
-                let zero = s.lanes(&[0.0; 8]);
+            let per_block = (S::LANES * S::CHUNKS).min(MOST);
+            for (k, out) in self.out.chunks_mut(per_block).enumerate() {
+                let (lo, hi) = (axes(self.lo, k * per_block), axes(self.hi, k * per_block));
+                let zero = s.block(s.splat(0.0));
                 let (mut l, mut h) = ([zero; D], [zero; D]);
                 // A loop, not `map`: a closure's body would not be compiled for the backend.
                 for e in 0..D {
-                    (l[e], h[e]) = (s.lanes(&lo[e]), s.lanes(&hi[e]));
+                    (l[e], h[e]) = (s.block_of(&lo[e]), s.block_of(&hi[e]));
                 }
+                let chunks = out.len().div_ceil(S::LANES);
                 let r = if BOXES {
-                    kernel::box_mean::<_, D, 0>(s, &tables, &l, &h, 1)
-                } else if L::VBMI {
-                    // VBMI's lookups cost as little for eight bytes as the scalar hashes.
-                    kernel::noise::<_, D, 0>(s, &tables, &l, 1)
+                    kernel::box_mean::<_, D, 0>(s, &tables, &l, &h, chunks)
+                } else if S::VECTOR_CHAIN {
+                    kernel::noise::<_, D, 0>(s, &tables, &l, chunks)
                 } else {
-                    kernel::noise_scalar_hashes::<_, D, 0>(s, &tables, &l, 1)
+                    kernel::noise_scalar_hashes::<_, D, 0>(s, &tables, &l, chunks)
                 };
-                let values = s.to_array(r.value);
-                for (i, o) in out.iter_mut().enumerate() {
+                let values = s.values_of(&r.value);
+                for (i, (o, &v)) in out.iter_mut().zip(&values).enumerate() {
                     *o = if r.computed >> i & 1 == 1 {
-                        values[i]
+                        v
                     } else {
-                        let element = |a: &[[f32; 8]; D]| -> [f32; D] { core::array::from_fn(|e| a[e][i]) };
+                        let element =
+                            |a: &[[f32; MOST]; D]| -> [f32; D] { core::array::from_fn(|e| a[e][i]) };
                         super::one::<D, BOXES>(self.single, element(&lo), element(&hi))
                     };
                 }
@@ -144,11 +201,12 @@ mod vectors {
         }
     }
 
-    /// Elements `start..start + 8` of `v` axis by axis, the last element repeated past the end.
+    /// Elements `start..start + MOST` of `v` axis by axis, the last element repeated past the
+    /// end.
     #[inline(always)]
-    fn axes<const D: usize>(v: &[[f32; D]], start: usize) -> [[f32; 8]; D] {
-        let mut out = [[0.0; 8]; D];
-        for i in 0..8 {
+    fn axes<const D: usize>(v: &[[f32; D]], start: usize) -> [[f32; MOST]; D] {
+        let mut out = [[0.0; MOST]; D];
+        for i in 0..MOST {
             if let Some(p) = v.get(start + i).or(v.last()) {
                 for (o, &x) in out.iter_mut().zip(p) {
                     o[i] = x;

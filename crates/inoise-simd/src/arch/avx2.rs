@@ -25,10 +25,11 @@ use core::arch::x86_64::{
     _mm256_zextsi128_si256,
 };
 use core::arch::x86_64::{
-    __m256, _mm_cvtsi64_si128, _mm256_add_ps, _mm256_and_ps, _mm256_blendv_ps, _mm256_castps_si256,
-    _mm256_castsi256_ps, _mm256_cmp_ps, _mm256_cvtepi8_epi32, _mm256_cvtepi32_ps, _mm256_div_ps,
-    _mm256_loadu_ps, _mm256_movemask_ps, _mm256_mul_ps, _mm256_or_ps, _mm256_permutevar8x32_epi32,
-    _mm256_set1_epi32, _mm256_set1_ps, _mm256_setr_epi32, _mm256_storeu_ps, _mm256_sub_ps, _mm256_xor_ps,
+    __m256, _mm_cvtsi64_si128, _mm_cvtsi128_si64, _mm256_add_ps, _mm256_and_ps, _mm256_blendv_ps,
+    _mm256_castps_si256, _mm256_castsi256_ps, _mm256_castsi256_si128, _mm256_cmp_ps, _mm256_cvtepi8_epi32,
+    _mm256_cvtepi32_ps, _mm256_div_ps, _mm256_loadu_ps, _mm256_movemask_ps, _mm256_mul_ps, _mm256_or_ps,
+    _mm256_permutevar8x32_epi32, _mm256_set1_epi32, _mm256_set1_ps, _mm256_setr_epi32, _mm256_storeu_ps,
+    _mm256_sub_ps, _mm256_xor_ps,
 };
 use core::ops::Not;
 
@@ -365,6 +366,7 @@ impl Avx2Eight {
 /// The first 8 bytes of `i` looked up in `table` one by one, the rest 0: the lookup of the
 /// blocks of 8 ([`Avx2Eight`], [`Avx2Single`]), for which the 16-shuffle chain costs as much
 /// as for 32.
+#[cfg(feature = "lanes")]
 #[inline(always)]
 fn lookup_eight(s: Avx2, table: &[u8; 256], i: __m256i) -> __m256i {
     let mut bytes = [0u8; 32];
@@ -521,18 +523,85 @@ impl Not for Mask8 {
     }
 }
 
+/// The `f32` lane operations of the eight-lane `f32` backends ([`Avx2Single`],
+/// [`Avx2Single32`]): IEEE single precision on one AVX2 register, lane by lane.
+macro_rules! f32x8_ops {
+    () => {
+        #[inline(always)]
+        #[allow(clippy::cast_possible_truncation)]
+        fn splat(self, v: f64) -> F32x8 {
+            F32x8(avx2!(_mm256_set1_ps(v as f32)))
+        }
+        #[inline(always)]
+        #[allow(clippy::cast_possible_truncation)]
+        fn load(self, x: &[f64]) -> F32x8 {
+            let mut lanes = [f32::NAN; 8];
+            for (l, v) in lanes.iter_mut().zip(x) {
+                *l = *v as f32;
+            }
+            // SAFETY: AVX2 was detected (the token `self`), and `lanes` holds 8 `f32`.
+            F32x8(unsafe { _mm256_loadu_ps(lanes.as_ptr()) })
+        }
+        #[inline(always)]
+        fn store(self, v: F32x8, out: &mut [f64]) {
+            let mut lanes = [0.0f32; 8];
+            // SAFETY: AVX2 was detected (the token `self`), and `lanes` holds 8 `f32`.
+            unsafe { _mm256_storeu_ps(lanes.as_mut_ptr(), v.0) };
+            for (o, l) in out.iter_mut().zip(lanes) {
+                *o = f64::from(l);
+            }
+        }
+        #[inline(always)]
+        fn abs(self, a: F32x8) -> F32x8 {
+            F32x8(avx2!(_mm256_and_ps(a.0, _mm256_castsi256_ps(_mm256_set1_epi32(i32::MAX)))))
+        }
+        #[inline(always)]
+        fn lt(self, a: F32x8, b: F32x8) -> Mask8 {
+            Mask8(avx2!(_mm256_cmp_ps::<_CMP_LT_OQ>(a.0, b.0)))
+        }
+        #[inline(always)]
+        fn le(self, a: F32x8, b: F32x8) -> Mask8 {
+            Mask8(avx2!(_mm256_cmp_ps::<_CMP_LE_OQ>(a.0, b.0)))
+        }
+        #[inline(always)]
+        fn eq(self, a: F32x8, b: F32x8) -> Mask8 {
+            Mask8(avx2!(_mm256_cmp_ps::<_CMP_EQ_OQ>(a.0, b.0)))
+        }
+        #[inline(always)]
+        fn sign(self, a: F32x8) -> Mask8 {
+            Mask8(a.0)
+        }
+        #[inline(always)]
+        fn select(self, m: Mask8, a: F32x8, b: F32x8) -> F32x8 {
+            F32x8(avx2!(_mm256_blendv_ps(b.0, a.0, m.0)))
+        }
+        #[inline(always)]
+        fn mask(self, m: Mask8, a: F32x8) -> F32x8 {
+            F32x8(avx2!(_mm256_blendv_ps(_mm256_set1_ps(0.0), a.0, m.0)))
+        }
+        #[inline(always)]
+        fn bits(self, m: Mask8) -> u64 {
+            #[allow(clippy::cast_sign_loss)]
+            let b = avx2!(_mm256_movemask_ps(m.0)) as u64;
+            b
+        }
+    };
+}
+
 /// AVX2 in `f32`: one `f32x8` of the `f32` evaluation's `lanes` functions, eight lanes in one
 /// chunk, the point kernels' operations in single precision (those of the `f32` evaluation's
 /// one-lane backend, so its bits). Its bytes and gradient tables are [`Avx2`]'s. Its
 /// permutation lookups are byte by byte, as [`Avx2Eight`]'s ([`Bytewise`]), or on a CPU with
 /// AVX-512 VBMI ([`Vbmi`]) two `vpermi2b` over the whole table, which cost the same for 8 bytes
 /// as for 64.
+#[cfg(feature = "lanes")]
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Avx2Single<L = Bytewise> {
     _lookups: L,
 }
 
 /// How an [`Avx2Single`] looks up the permutation, and what its jobs are compiled for.
+#[cfg(feature = "lanes")]
 pub(crate) trait Lookups: Copy + core::fmt::Debug + 'static {
     /// Whether the lookups are VBMI's.
     const VBMI: bool;
@@ -541,6 +610,7 @@ pub(crate) trait Lookups: Copy + core::fmt::Debug + 'static {
 }
 
 /// Byte-by-byte lookups, AVX2 only.
+#[cfg(feature = "lanes")]
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Bytewise(());
 
@@ -549,6 +619,7 @@ pub(crate) struct Bytewise(());
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Vbmi(());
 
+#[cfg(feature = "lanes")]
 impl Lookups for Bytewise {
     const VBMI: bool = false;
     #[inline]
@@ -569,6 +640,7 @@ impl Lookups for Vbmi {
     }
 }
 
+#[cfg(feature = "lanes")]
 impl Avx2Single {
     /// The token, if this CPU has AVX2.
     #[inline]
@@ -585,6 +657,7 @@ impl Avx2Single {
     }
 }
 
+#[cfg(feature = "lanes")]
 impl<L: Lookups> Avx2Single<L> {
     /// The `f64` token: this one exists only once AVX2 was detected.
     #[inline(always)]
@@ -610,6 +683,7 @@ impl<L: Lookups> Avx2Single<L> {
 }
 
 /// A job compiled for AVX2 in `f32`, as [`run_avx2`].
+#[cfg(feature = "lanes")]
 #[inline(never)]
 #[target_feature(enable = "avx2")]
 fn run_avx2_single<J: Job<Avx2Single<Bytewise>>>(s: Avx2Single<Bytewise>, job: J) -> J::Output {
@@ -637,6 +711,7 @@ const LOW_BYTES_32: [u8; 32] = {
     c
 };
 
+#[cfg(feature = "lanes")]
 impl<L: Lookups> Simd for Avx2Single<L> {
     type F = F32x8;
     type M = Mask8;
@@ -652,67 +727,10 @@ impl<L: Lookups> Simd for Avx2Single<L> {
     const ROUNDABLE: f64 = 4_194_304.0;
     const FADE_BOTH_SIDES: bool = true;
 
-    #[inline(always)]
-    #[allow(clippy::cast_possible_truncation)]
-    fn splat(self, v: f64) -> F32x8 {
-        F32x8(avx2!(_mm256_set1_ps(v as f32)))
-    }
-    #[inline(always)]
-    #[allow(clippy::cast_possible_truncation)]
-    fn load(self, x: &[f64]) -> F32x8 {
-        let mut lanes = [f32::NAN; 8];
-        for (l, v) in lanes.iter_mut().zip(x) {
-            *l = *v as f32;
-        }
-        // SAFETY: AVX2 was detected (the token `self`), and `lanes` holds 8 `f32`.
-        F32x8(unsafe { _mm256_loadu_ps(lanes.as_ptr()) })
-    }
-    #[inline(always)]
-    fn store(self, v: F32x8, out: &mut [f64]) {
-        let mut lanes = [0.0f32; 8];
-        // SAFETY: AVX2 was detected (the token `self`), and `lanes` holds 8 `f32`.
-        unsafe { _mm256_storeu_ps(lanes.as_mut_ptr(), v.0) };
-        for (o, l) in out.iter_mut().zip(lanes) {
-            *o = f64::from(l);
-        }
-    }
+    f32x8_ops!();
     #[inline(always)]
     fn block(self, v: F32x8) -> [F32x8; 1] {
         [v]
-    }
-    #[inline(always)]
-    fn abs(self, a: F32x8) -> F32x8 {
-        F32x8(avx2!(_mm256_and_ps(a.0, _mm256_castsi256_ps(_mm256_set1_epi32(i32::MAX)))))
-    }
-    #[inline(always)]
-    fn lt(self, a: F32x8, b: F32x8) -> Mask8 {
-        Mask8(avx2!(_mm256_cmp_ps::<_CMP_LT_OQ>(a.0, b.0)))
-    }
-    #[inline(always)]
-    fn le(self, a: F32x8, b: F32x8) -> Mask8 {
-        Mask8(avx2!(_mm256_cmp_ps::<_CMP_LE_OQ>(a.0, b.0)))
-    }
-    #[inline(always)]
-    fn eq(self, a: F32x8, b: F32x8) -> Mask8 {
-        Mask8(avx2!(_mm256_cmp_ps::<_CMP_EQ_OQ>(a.0, b.0)))
-    }
-    #[inline(always)]
-    fn sign(self, a: F32x8) -> Mask8 {
-        Mask8(a.0)
-    }
-    #[inline(always)]
-    fn select(self, m: Mask8, a: F32x8, b: F32x8) -> F32x8 {
-        F32x8(avx2!(_mm256_blendv_ps(b.0, a.0, m.0)))
-    }
-    #[inline(always)]
-    fn mask(self, m: Mask8, a: F32x8) -> F32x8 {
-        F32x8(avx2!(_mm256_blendv_ps(_mm256_set1_ps(0.0), a.0, m.0)))
-    }
-    #[inline(always)]
-    fn bits(self, m: Mask8) -> u64 {
-        #[allow(clippy::cast_sign_loss)]
-        let b = avx2!(_mm256_movemask_ps(m.0)) as u64;
-        b
     }
     #[inline(always)]
     fn u8_splat(self, v: u8) -> __m256i {
@@ -778,5 +796,138 @@ impl<L: Lookups> Simd for Avx2Single<L> {
     #[inline]
     fn run<J: Job<Self>>(self, job: J) -> J::Output {
         L::run(self, job)
+    }
+}
+
+/// AVX2 in `f32` on blocks of four registers (32 elements, as [`Avx2`]'s blocks of eight
+/// `f64` registers), for the `f32` evaluation's batches: [`Avx2Single`]'s operations, with
+/// [`Avx2`]'s 16-shuffle permutation lookup, which costs the same for 32 bytes as for 8.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Avx2Single32 {
+    _private: (),
+}
+
+impl Avx2Single32 {
+    /// The token, if this CPU has AVX2.
+    #[inline]
+    pub(crate) fn new() -> Option<Self> {
+        Avx2::new().map(|_| Self { _private: () })
+    }
+
+    /// The `f64` token: this one exists only once AVX2 was detected.
+    #[inline(always)]
+    fn wide(self) -> Avx2 {
+        Avx2 { _private: () }
+    }
+
+    /// Eight `f32` lanes as they are.
+    #[inline(always)]
+    pub(crate) fn lanes(self, x: &[f32; 8]) -> F32x8 {
+        // SAFETY: AVX2 was detected (the token `self`), and `x` holds 8 `f32`.
+        F32x8(unsafe { _mm256_loadu_ps(x.as_ptr()) })
+    }
+
+    /// The lanes of `v`.
+    #[inline(always)]
+    pub(crate) fn to_array(self, v: F32x8) -> [f32; 8] {
+        let mut out = [0.0f32; 8];
+        // SAFETY: AVX2 was detected (the token `self`), and `out` holds 8 `f32`.
+        unsafe { _mm256_storeu_ps(out.as_mut_ptr(), v.0) };
+        out
+    }
+}
+
+/// A job compiled for AVX2 in `f32` on blocks of 32.
+#[inline(never)]
+#[target_feature(enable = "avx2")]
+fn run_avx2_single32<J: Job<Avx2Single32>>(s: Avx2Single32, job: J) -> J::Output {
+    job.run(s)
+}
+
+impl Simd for Avx2Single32 {
+    type F = F32x8;
+    type M = Mask8;
+    type U8 = __m256i;
+    type Block = [F32x8; 4];
+    type Perm<'a> = [__m256i; 16];
+    type Grad<'a> = GradTable;
+    type GradBytes = Bytes32;
+    const LANES: usize = 8;
+    const CHUNKS: usize = 4;
+    const ROUNDER: f64 = 12_582_912.0;
+    const ROUNDABLE: f64 = 4_194_304.0;
+    const FADE_BOTH_SIDES: bool = true;
+
+    f32x8_ops!();
+    #[inline(always)]
+    fn block(self, v: F32x8) -> [F32x8; 4] {
+        [v; 4]
+    }
+    #[inline(always)]
+    fn u8_splat(self, v: u8) -> __m256i {
+        self.wide().u8_splat(v)
+    }
+    #[inline(always)]
+    fn u8_add(self, a: __m256i, b: __m256i) -> __m256i {
+        self.wide().u8_add(a, b)
+    }
+    /// Each chunk's eight low bytes ([`Avx2Single`]'s gather), side by side.
+    #[inline(always)]
+    fn low_bytes(self, v: &[F32x8; 4]) -> __m256i {
+        // SAFETY: AVX2 was detected (the token `self`), and `LOW_BYTES_32` holds 32 bytes.
+        let c = unsafe { _mm256_loadu_si256(LOW_BYTES_32.as_ptr().cast()) };
+        let mut eights = [0i64; 4];
+        for (e, chunk) in eights.iter_mut().zip(v) {
+            let packed = avx2!(_mm256_shuffle_epi8(_mm256_castps_si256(chunk.0), c));
+            let low = avx2!(_mm256_permutevar8x32_epi32(packed, _mm256_setr_epi32(0, 4, 2, 3, 1, 5, 6, 7)));
+            *e = avx2!(_mm_cvtsi128_si64(_mm256_castsi256_si128(low)));
+        }
+        // SAFETY: AVX2 was detected (the token `self`), and `eights` holds 32 bytes.
+        unsafe { _mm256_loadu_si256(eights.as_ptr().cast()) }
+    }
+    #[inline(always)]
+    fn store_bytes(self, v: __m256i, out: &mut [u8]) {
+        self.wide().store_bytes(v, out);
+    }
+    #[inline(always)]
+    fn load_bytes(self, bytes: &[u8; 16]) -> __m256i {
+        self.wide().load_bytes(bytes)
+    }
+    #[inline(always)]
+    fn perm(self, table: &[u8; 256]) -> [__m256i; 16] {
+        self.wide().perm(table)
+    }
+    #[inline(always)]
+    fn lookup(self, table: &[__m256i; 16], i: __m256i) -> __m256i {
+        self.wide().lookup(table, i)
+    }
+    #[inline(always)]
+    fn lookup16(self, table: &[u8; 16], i: __m256i) -> __m256i {
+        self.wide().lookup16(table, i)
+    }
+    #[inline(always)]
+    fn grad(self, component: &'static Component) -> GradTable {
+        self.wide().grad(component)
+    }
+    #[inline(always)]
+    fn grad_lookup(self, table: &GradTable, h: __m256i) -> Bytes32 {
+        self.wide().grad_lookup(table, h)
+    }
+    /// Chunk `k`'s eight component bytes as `f32` (the table's integers, or eighths divided
+    /// by 8: exact).
+    #[inline(always)]
+    fn grad_chunk(self, _table: &GradTable, g: &Bytes32, k: usize, integers: bool) -> F32x8 {
+        // `k < CHUNKS = 4`: the mask only spares a bounds check.
+        let k = k & 3;
+        #[allow(clippy::cast_sign_loss)]
+        let eight = i64::from(g.0[2 * k] as u32) | (i64::from(g.0[2 * k + 1]) << 32);
+        let v = F32x8(avx2!(_mm256_cvtepi32_ps(_mm256_cvtepi8_epi32(_mm_cvtsi64_si128(eight)))));
+        if integers { v } else { v * self.splat(0.125) }
+    }
+    /// Runs `job` compiled for AVX2.
+    #[inline]
+    fn run<J: Job<Self>>(self, job: J) -> J::Output {
+        // SAFETY: `self` exists, so AVX2 was detected on this CPU (`Avx2Single32::new`).
+        unsafe { run_avx2_single32(self, job) }
     }
 }

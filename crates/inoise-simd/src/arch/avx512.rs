@@ -341,6 +341,7 @@ impl<const VBMI: bool> Simd for Avx512<VBMI> {
 /// # Safety
 /// AVX-512 F, BW and VBMI must have been detected on this CPU; inlined into a function
 /// compiled for them.
+#[cfg(feature = "lanes")]
 #[inline(always)]
 pub(crate) unsafe fn lookup_vbmi_256(
     table: &[u8; 256],

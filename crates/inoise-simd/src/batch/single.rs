@@ -1,5 +1,5 @@
 //! The `f32` evaluation's batches: [`Batch`]`<`[`Single`]`>`, with `Single`'s bits. On the
-//! `avx2` backend eight elements at a time on one register of `f32` lanes (`Avx2Single`), on
+//! `avx2` backend blocks of 32 in four registers of eight `f32` lanes (`Avx2Single32`), on
 //! `avx512vbmi` blocks of 64 in four registers of sixteen (`Avx512Single`), the whole slice in
 //! one call compiled for the backend; the elements the kernels leave (boxes crossing two or
 //! more lattice lines on an axis, boxes of zero width, huge or non-finite coordinates) and
@@ -61,7 +61,7 @@ fn run<const D: usize, const BOXES: bool>(
     let single = batch.field;
     #[cfg(target_arch = "x86_64")]
     if single.perlin().period().iter().take(D).all(|&p| p == 256) {
-        use crate::arch::avx2::Avx2Single;
+        use crate::arch::avx2::Avx2Single32;
         use crate::arch::avx512::Avx512Single;
         use inoise_core::kernel::Simd;
         let vbmi = if batch.backend == Backend::Avx512Vbmi { Avx512Single::new() } else { None };
@@ -69,7 +69,7 @@ fn run<const D: usize, const BOXES: bool>(
             return s.run(vectors::Job::<D, BOXES> { single, lo, hi, out });
         }
         if matches!(batch.backend, Backend::Avx2 | Backend::Avx512Vbmi)
-            && let Some(s) = Avx2Single::new()
+            && let Some(s) = Avx2Single32::new()
         {
             return s.run(vectors::Job::<D, BOXES> { single, lo, hi, out });
         }
@@ -100,7 +100,7 @@ mod vectors {
     use inoise_core::Single;
     use inoise_core::kernel::{self, Simd, Tables};
 
-    use crate::arch::avx2::{Avx2Single, Lookups};
+    use crate::arch::avx2::Avx2Single32;
     use crate::arch::avx512::Avx512Single;
 
     /// The most elements a block of an `f32` backend holds.
@@ -117,18 +117,25 @@ mod vectors {
         fn values_of(self, v: &Self::Block) -> [f32; MOST];
     }
 
-    impl<L: Lookups> F32Lanes for Avx2Single<L> {
-        const VECTOR_CHAIN: bool = L::VBMI;
+    impl F32Lanes for Avx2Single32 {
+        const VECTOR_CHAIN: bool = true;
         #[inline(always)]
         fn block_of(self, x: &[f32; MOST]) -> Self::Block {
-            let mut eight = [0.0; 8];
-            eight.copy_from_slice(&x[..8]);
-            self.lanes(&eight)
+            let mut block = [self.splat(0.0); 4];
+            // A loop, not `map`: a closure's body would not be compiled for the backend.
+            for (b, eight) in block.iter_mut().zip(x.chunks_exact(8)) {
+                let mut lanes = [0.0; 8];
+                lanes.copy_from_slice(eight);
+                *b = self.lanes(&lanes);
+            }
+            block
         }
         #[inline(always)]
         fn values_of(self, v: &Self::Block) -> [f32; MOST] {
             let mut out = [0.0; MOST];
-            out[..8].copy_from_slice(&self.to_array(*v));
+            for (o, chunk) in out.chunks_exact_mut(8).zip(v) {
+                o.copy_from_slice(&self.to_array(*chunk));
+            }
             out
         }
     }
@@ -188,6 +195,14 @@ mod vectors {
                     kernel::noise_scalar_hashes::<_, D, 0>(s, &tables, &l, chunks)
                 };
                 let values = s.values_of(&r.value);
+                let all = if out.len() >= 64 { u64::MAX } else { (1 << out.len()) - 1 };
+                if r.computed & all == all {
+                    // Every element computed: a plain copy.
+                    for (o, &v) in out.iter_mut().zip(&values) {
+                        *o = v;
+                    }
+                    continue;
+                }
                 for (i, (o, &v)) in out.iter_mut().zip(&values).enumerate() {
                     *o = if r.computed >> i & 1 == 1 {
                         v
@@ -206,6 +221,15 @@ mod vectors {
     #[inline(always)]
     fn axes<const D: usize>(v: &[[f32; D]], start: usize) -> [[f32; MOST]; D] {
         let mut out = [[0.0; MOST]; D];
+        if let Some(full) = v.get(start..).and_then(|rest| rest.first_chunk::<MOST>()) {
+            // A whole block: no per-element test, so the copy can be vectorised.
+            for (i, p) in full.iter().enumerate() {
+                for (o, &x) in out.iter_mut().zip(p) {
+                    o[i] = x;
+                }
+            }
+            return out;
+        }
         for i in 0..MOST {
             if let Some(p) = v.get(start + i).or(v.last()) {
                 for (o, &x) in out.iter_mut().zip(p) {

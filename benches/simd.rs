@@ -9,6 +9,7 @@ use criterion::measurement::WallTime;
 use criterion::{BenchmarkGroup, Criterion, Throughput, criterion_group, criterion_main};
 use inoise::simd::{Backend, Batch, Lane, lanes, wide::f32x8};
 use inoise::{Fbm, Perlin};
+use inoise_bench::{per_element, per_vector};
 use std::hint::black_box;
 
 const N: usize = 4096;
@@ -22,31 +23,6 @@ fn inputs<const D: usize>(seed: u64) -> (Vec<[f64; D]>, Vec<[f64; D]>) {
 
 fn narrow<const D: usize>(v: &[[f64; D]]) -> Vec<[f32; D]> {
     v.iter().map(|p| p.map(|x| x as f32)).collect()
-}
-
-/// `f` summed over every box of `lo`/`hi`, element by element (the scalar core).
-fn per_element<const D: usize>(
-    lo: &[[f32x8; D]],
-    hi: &[[f32x8; D]],
-    f: impl Fn([f32; D], [f32; D]) -> f32,
-) -> f32 {
-    let mut acc = 0.0f32;
-    for (l, h) in lo.iter().zip(hi) {
-        for i in 0..8 {
-            let corner = |v: &[f32x8; D]| core::array::from_fn::<f32, D, _>(|e| v[e].to_array()[i]);
-            acc += f(corner(l), corner(h));
-        }
-    }
-    acc
-}
-
-/// `f` summed over every lane of every vector of boxes of `lo`/`hi`.
-fn per_vector<const D: usize>(
-    lo: &[[f32x8; D]],
-    hi: &[[f32x8; D]],
-    f: impl Fn([f32x8; D], [f32x8; D]) -> f32x8,
-) -> f32 {
-    lo.iter().zip(hi).map(|(l, h)| f(*l, *h).to_array().iter().sum::<f32>()).sum()
 }
 
 fn backends() -> impl Iterator<Item = Backend> {

@@ -10,6 +10,7 @@ use std::time::Instant;
 
 use inoise::Perlin;
 use inoise::simd::{Backend, Batch, lanes, wide::f32x8};
+use inoise_bench::{per_element, per_vector};
 
 const N: usize = 4096;
 const ROUNDS: usize = 30;
@@ -23,29 +24,6 @@ fn pack<const D: usize>(v: &[[f32; D]]) -> Vec<[f32x8; D]> {
     v.chunks_exact(8)
         .map(|c| core::array::from_fn(|e| f32x8::from(core::array::from_fn::<f32, 8, _>(|i| c[i][e]))))
         .collect()
-}
-
-fn per_element<const D: usize>(
-    lo: &[[f32x8; D]],
-    hi: &[[f32x8; D]],
-    f: impl Fn([f32; D], [f32; D]) -> f32,
-) -> f32 {
-    let mut acc = 0.0f32;
-    for (l, h) in lo.iter().zip(hi) {
-        for i in 0..8 {
-            let corner = |v: &[f32x8; D]| core::array::from_fn::<f32, D, _>(|e| v[e].to_array()[i]);
-            acc += f(corner(l), corner(h));
-        }
-    }
-    acc
-}
-
-fn per_vector<const D: usize>(
-    lo: &[[f32x8; D]],
-    hi: &[[f32x8; D]],
-    f: impl Fn([f32x8; D], [f32x8; D]) -> f32x8,
-) -> f32 {
-    lo.iter().zip(hi).map(|(l, h)| f(*l, *h).to_array().iter().sum::<f32>()).sum()
 }
 
 /// A batch into an output of its own, its results summed as the other rows sum theirs (NaN

@@ -375,18 +375,23 @@ fn the_scalar_core_gives_the_pinned_bits_on_every_platform() {
 /// The digest of [`digest`] as of this release (x86-64, aarch64 under qemu and wasm32 agree).
 const PINNED: u64 = 0x7cb0_1234_189e_7c11;
 
+/// The fields of the `f32` evaluation's digests: plain, classic, seeded with the cubic fade,
+/// periodic.
+fn single_fields() -> [Perlin; 4] {
+    [
+        Perlin::improved(),
+        Perlin::classic(),
+        Perlin::seeded(42).with_fade(Fade::Cubic),
+        Perlin::improved().with_period([7, 16, 100, 255]).expect("valid periods"),
+    ]
+}
 /// The `f32` evaluation ([`Perlin::single`], [`Fbm::single`]), every bit: `noise1..noise4`
 /// and the 2D and 3D derivatives at the inputs' lower corners rounded to `f32`, on plain,
 /// seeded, cubic and periodic fields; `fbm2` and `fbm3_deriv` of a plain and a tiling fBm.
 fn single_digest() -> u64 {
     let mut h = Fnv::new();
     let cases = inputs(2000);
-    let fields = [
-        Perlin::improved(),
-        Perlin::classic(),
-        Perlin::seeded(42).with_fade(Fade::Cubic),
-        Perlin::improved().with_period([7, 16, 100, 255]).expect("valid periods"),
-    ];
+    let fields = single_fields();
     for n in fields {
         let s = n.single();
         for (lo, _) in &cases {
@@ -431,12 +436,7 @@ const PINNED_SINGLE: u64 = 0xfd57_bc30_16bd_875e;
 fn single_box_digest() -> u64 {
     let mut h = Fnv::new();
     let cases = inputs(2000);
-    let fields = [
-        Perlin::improved(),
-        Perlin::classic(),
-        Perlin::seeded(42).with_fade(Fade::Cubic),
-        Perlin::improved().with_period([7, 16, 100, 255]).expect("valid periods"),
-    ];
+    let fields = single_fields();
     for n in fields {
         let s = n.single();
         for (lo, hi) in &cases {

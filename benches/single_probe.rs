@@ -26,6 +26,22 @@ fn pack<const D: usize>(v: &[[f32; D]]) -> Vec<[f32x8; D]> {
         .collect()
 }
 
+/// `Fbm::fbm2` point by point into `out`.
+fn scalar_fbm(f: &inoise::Fbm, p: &[[f32; 2]], out: &mut [f32]) -> Result<(), inoise::LengthError> {
+    for (o, q) in out.iter_mut().zip(black_box(p)) {
+        *o = f.fbm2(*q);
+    }
+    Ok(())
+}
+
+/// `SingleFbm::fbm2` point by point into `out`.
+fn single_fbm(f: &inoise::SingleFbm, p: &[[f32; 2]], out: &mut [f32]) -> Result<(), inoise::LengthError> {
+    for (o, q) in out.iter_mut().zip(black_box(p)) {
+        *o = f.fbm2(*q);
+    }
+    Ok(())
+}
+
 /// A batch into an output of its own, its results summed as the other rows sum theirs (NaN
 /// on a length error, which these inputs never give).
 fn batch_row<'a>(
@@ -74,6 +90,9 @@ fn main() {
     let single_batch = Batch::new(&s);
     let batch = Batch::new(&n);
     let (l2, h2, l3, h3) = (two(&lo3), two(&hi3), lo3.clone(), hi3.clone());
+    let f = inoise::Fbm::new(n, 8, 2.0, 0.5).expect("constant fBm parameters are valid");
+    let sf = f.single();
+    let (fbm_batch, fbm_single_batch) = (Batch::new(&f), Batch::new(&sf));
     // Groups of GROUP: the default scalar core first (the ratios' base), then `Single`'s
     // scalar core, the f32 lanes, the default path's lanes, the f32 evaluation's batch and the
     // default path's batch (on `f32` slices).
@@ -105,6 +124,14 @@ fn main() {
         ("lanes::noise3", Box::new(|| per_vector(&a3, &b3, |l, _| lanes::noise3(&n, black_box(l))))),
         ("Batch<Single>::noise3", batch_row(|out| single_batch.noise3(black_box(&l3), out))),
         ("Batch::noise3", batch_row(|out| batch.noise3(black_box(&l3), out))),
+        // 8-octave fBm at the 2D points: the default scalar core, `SingleFbm`'s, their batches
+        // (the last two rows of the group repeat the batches, to keep the groups' shape).
+        ("fbm2 8 octaves, default scalar", batch_row(|out| scalar_fbm(&f, &l2, out))),
+        ("fbm2 8 octaves, Single scalar", batch_row(|out| single_fbm(&sf, &l2, out))),
+        ("Batch<SingleFbm>::fbm2", batch_row(|out| fbm_single_batch.fbm2(black_box(&l2), out))),
+        ("Batch::fbm2", batch_row(|out| fbm_batch.fbm2(black_box(&l2), out))),
+        ("Batch<SingleFbm>::fbm2 (again)", batch_row(|out| fbm_single_batch.fbm2(black_box(&l2), out))),
+        ("Batch::fbm2 (again)", batch_row(|out| fbm_batch.fbm2(black_box(&l2), out))),
     ];
     let (names, mut fs): (Vec<&str>, Vec<_>) = rows.into_iter().unzip();
     let mut t = vec![Vec::with_capacity(ROUNDS); fs.len()];

@@ -204,6 +204,31 @@ fn single_batches_give_the_single_bits_on_every_backend() {
 }
 
 #[test]
+fn single_fbm_batches_give_the_single_bits_on_every_backend() {
+    let (lo, _) = hard();
+    let mut rng = fastrand::Rng::with_seed(8);
+    let random: Vec<[f64; 4]> = (0..2000)
+        .map(|i| core::array::from_fn(|_| (rng.f64() - 0.5) * [2.0, 300.0, 1e4, 1e7][i % 4]))
+        .collect();
+    let tile = Perlin::improved().with_period([8, 8, 256, 256]).expect("valid periods");
+    let fbms = [
+        inoise::Fbm::new(Perlin::improved(), 8, 2.0, 0.5),
+        inoise::Fbm::new(Perlin::seeded(4).with_fade(inoise::Fade::Cubic), 6, 1.9, 0.6),
+        inoise::Fbm::new(tile, 5, 2.0, 0.5),
+    ];
+    for f in fbms {
+        let f = f.expect("valid fBm");
+        for b in supported_backends() {
+            ok(inoise_props::single_fbm_batches_agree(&f, b, &spread(&lo, 130)));
+            ok(inoise_props::single_fbm_batches_agree(&f, b, &random));
+            for len in 0..21 {
+                ok(inoise_props::single_fbm_batches_agree(&f, b, &random[..len]));
+            }
+        }
+    }
+}
+
+#[test]
 fn single_batches_check_lengths_before_writing() {
     let single = Perlin::improved().single();
     let batch = inoise::simd::Batch::new(&single);

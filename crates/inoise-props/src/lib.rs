@@ -338,6 +338,44 @@ pub fn single_batches_agree(
     check("inoise3", &out, &|i| single.inoise3(l3[i], h3[i]))
 }
 
+/// The `f32` evaluation's fBm batches (`Batch<SingleFbm>`: `fbm2`, `fbm3`) on `backend`
+/// against `SingleFbm` point by point, bit for bit, at the points of `lo` rounded to `f32`.
+///
+/// # Errors
+/// The first disagreement, replayable.
+pub fn single_fbm_batches_agree(fbm: &Fbm, backend: Backend, lo: &[[f64; 4]]) -> Result<(), String> {
+    let single = fbm.single();
+    let batch = Batch::with_backend(&single, backend).map_err(|e| e.to_string())?;
+    #[allow(clippy::cast_possible_truncation)]
+    let p: Vec<[f32; 4]> = lo.iter().map(|p| p.map(|x| x as f32)).collect();
+    let p2: Vec<[f32; 2]> = p.iter().map(|q| [q[0], q[1]]).collect();
+    let p3: Vec<[f32; 3]> = p.iter().map(|q| [q[0], q[1], q[2]]).collect();
+    let mut out = vec![0.0f32; p.len()];
+    let show =
+        |q: &[f32]| q.iter().map(|x| format!("{x:e} ({:#010x})", x.to_bits())).collect::<Vec<_>>().join(", ");
+    batch.fbm2(&p2, &mut out).map_err(|e| e.to_string())?;
+    for (i, &g) in out.iter().enumerate() {
+        let w = single.fbm2(p2[i]);
+        if !same_bits(f64::from(g), f64::from(w)) {
+            return Err(format!(
+                "Batch<SingleFbm>::fbm2 on {backend}, element {i}: {g:e} vs {w:e} at [{}]",
+                show(&p2[i])
+            ));
+        }
+    }
+    batch.fbm3(&p3, &mut out).map_err(|e| e.to_string())?;
+    for (i, &g) in out.iter().enumerate() {
+        let w = single.fbm3(p3[i]);
+        if !same_bits(f64::from(g), f64::from(w)) {
+            return Err(format!(
+                "Batch<SingleFbm>::fbm3 on {backend}, element {i}: {g:e} vs {w:e} at [{}]",
+                show(&p3[i])
+            ));
+        }
+    }
+    Ok(())
+}
+
 /// All eight batch functions on `backend` against the scalar core, bit for bit, in `f64` and
 /// in `f32`, over the boxes `lo[i]..hi[i]` (4D corners; lower dimensions use leading axes;
 /// points are the low corners).
@@ -782,6 +820,7 @@ pub fn simd_vs_scalar(input: &Boxes) -> Result<(), String> {
         batches_agree(&n, backend, &lo, &hi)?;
         single_batches_agree(&n, backend, &lo, &hi)?;
         fbm_batches_agree(&fbm, backend, &lo, &hi)?;
+        single_fbm_batches_agree(&fbm, backend, &lo)?;
         slope_batches_agree(&n, &fbm, backend, &lo, &hi)?;
         footprints_agree(&n, backend, &lo, &hi)?;
     }

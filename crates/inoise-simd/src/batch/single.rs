@@ -5,7 +5,7 @@
 //! more lattice lines on an axis, boxes of zero width, huge or non-finite coordinates) and
 //! every element on the other backends or of a periodic field take `Single` itself.
 
-use inoise_core::{LengthError, Single};
+use inoise_core::{LengthError, Single, SingleFbm};
 
 use super::{Batch, check_boxes};
 use crate::backend::Backend;
@@ -51,6 +51,84 @@ single_batches!(
     ),
 );
 
+impl Batch<'_, SingleFbm> {
+    /// [`SingleFbm::fbm2`] of every `input[i]` into `out[i]`, its bits: the octaves in the
+    /// same order and arithmetic, each a block at a time.
+    ///
+    /// ```
+    /// # mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }
+    /// use inoise::{Fbm, Perlin, simd::Batch};
+    /// let f = Fbm::new(Perlin::improved(), 8, 2.0, 0.5)?.single();
+    /// let pts: Vec<[f32; 2]> = (0..100).map(|i| [i as f32 * 0.37, 1.5]).collect();
+    /// let mut out = vec![0.0f32; 100];
+    /// Batch::new(&f).fbm2(&pts, &mut out)?;
+    /// assert_eq!(out[42], f.fbm2(pts[42]));
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`LengthError`] if `out.len() != input.len()` (nothing is written).
+    pub fn fbm2(&self, input: &[[f32; 2]], out: &mut [f32]) -> Result<(), LengthError> {
+        LengthError::check("out", input.len(), out.len())?;
+        run_fbm::<2>(self, input, out);
+        Ok(())
+    }
+
+    /// [`SingleFbm::fbm3`] of every `input[i]` into `out[i]`, its bits.
+    ///
+    /// ```
+    /// # mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }
+    /// use inoise::{Fbm, Perlin, simd::Batch};
+    /// let f = Fbm::new(Perlin::seeded(3), 5, 2.0, 0.5)?.single();
+    /// let mut out = [0.0f32; 2];
+    /// Batch::new(&f).fbm3(&[[0.3, 0.7, -1.1], [f32::NAN, 0.0, 0.0]], &mut out)?;
+    /// assert_eq!(out[0], f.fbm3([0.3, 0.7, -1.1]));
+    /// assert!(out[1].is_nan());
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`LengthError`] if `out.len() != input.len()` (nothing is written).
+    pub fn fbm3(&self, input: &[[f32; 3]], out: &mut [f32]) -> Result<(), LengthError> {
+        LengthError::check("out", input.len(), out.len())?;
+        run_fbm::<3>(self, input, out);
+        Ok(())
+    }
+}
+
+/// Every point of `input` into `out` (the lengths checked): the vector octaves where the
+/// field has period 256 on the axes used (so every octave's field is the fBm's own), else
+/// `SingleFbm` element by element.
+fn run_fbm<const D: usize>(batch: &Batch<'_, SingleFbm>, input: &[[f32; D]], out: &mut [f32]) {
+    let fbm = batch.field;
+    #[cfg(target_arch = "x86_64")]
+    if fbm.fbm().noise().period().iter().take(D).all(|&p| p == 256) {
+        use crate::arch::avx2::Avx2Single32;
+        use crate::arch::avx512::Avx512Single;
+        use inoise_core::kernel::Simd;
+        let vbmi = if batch.backend == Backend::Avx512Vbmi { Avx512Single::new() } else { None };
+        if let Some(s) = vbmi {
+            return s.run(vectors::FbmJob::<D> { fbm, input, out });
+        }
+        if matches!(batch.backend, Backend::Avx2 | Backend::Avx512Vbmi)
+            && let Some(s) = Avx2Single32::new()
+        {
+            return s.run(vectors::FbmJob::<D> { fbm, input, out });
+        }
+    }
+    let _ = batch;
+    for (o, p) in out.iter_mut().zip(input) {
+        *o = one_fbm::<D>(fbm, *p);
+    }
+}
+
+/// One fBm value by `SingleFbm` itself, out of line.
+#[inline(never)]
+fn one_fbm<const D: usize>(fbm: &SingleFbm, p: [f32; D]) -> f32 {
+    let at = |e: usize| p.get(e).copied().unwrap_or(0.0);
+    if D == 2 { fbm.fbm2([at(0), at(1)]) } else { fbm.fbm3([at(0), at(1), at(2)]) }
+}
+
 /// Every element of `lo` (to `hi` for boxes) into `out`, the lengths checked.
 fn run<const D: usize, const BOXES: bool>(
     batch: &Batch<'_, Single>,
@@ -80,6 +158,12 @@ fn run<const D: usize, const BOXES: bool>(
     }
 }
 
+/// One point of `single` (the noise of one octave), out of line.
+#[inline(never)]
+fn one_point<const D: usize>(single: &Single, p: [f32; D]) -> f32 {
+    one::<D, false>(single, p, p)
+}
+
 /// One element by `Single` itself. Out of line: one copy, not one per backend's loop.
 #[inline(never)]
 fn one<const D: usize, const BOXES: bool>(single: &Single, lo: [f32; D], hi: [f32; D]) -> f32 {
@@ -97,8 +181,8 @@ fn one<const D: usize, const BOXES: bool>(single: &Single, lo: [f32; D], hi: [f3
 /// The vector loop on the `f32` backends.
 #[cfg(target_arch = "x86_64")]
 mod vectors {
-    use inoise_core::Single;
     use inoise_core::kernel::{self, Simd, Tables};
+    use inoise_core::{Single, SingleFbm};
 
     use crate::arch::avx2::Avx2Single32;
     use crate::arch::avx512::Avx512Single;
@@ -211,6 +295,68 @@ mod vectors {
                             |a: &[[f32; MOST]; D]| -> [f32; D] { core::array::from_fn(|e| a[e][i]) };
                         super::one::<D, BOXES>(self.single, element(&lo), element(&hi))
                     };
+                }
+            }
+        }
+    }
+
+    /// A whole slice of fBm points, a block at a time, octave by octave.
+    pub(super) struct FbmJob<'a, const D: usize> {
+        pub fbm: &'a SingleFbm,
+        pub input: &'a [[f32; D]],
+        pub out: &'a mut [f32],
+    }
+
+    impl<S: F32Lanes, const D: usize> kernel::Job<S> for FbmJob<'_, D> {
+        type Output = ();
+        #[inline(always)]
+        #[allow(clippy::cast_possible_truncation)]
+        fn run(self, s: S) {
+            let (fbm, noise) = (self.fbm.fbm(), self.fbm.fbm().noise());
+            let single = noise.single();
+            let tables = Tables::<_, D>::new(s, noise.permutation(), noise.fade());
+            let per_block = (S::LANES * S::CHUNKS).min(MOST);
+            for (k, out) in self.out.chunks_mut(per_block).enumerate() {
+                let p = axes(self.input, k * per_block);
+                let zero = s.block(s.splat(0.0));
+                let mut x = [zero; D];
+                for e in 0..D {
+                    x[e] = s.block_of(&p[e]);
+                }
+                let chunks = out.len().div_ceil(S::LANES);
+                let all = if out.len() >= 64 { u64::MAX } else { (1 << out.len()) - 1 };
+                let mut total = zero;
+                for octave in fbm.octaves() {
+                    // `SingleFbm`'s arithmetic: `p · f + shift` and `total + a · v` in `f32`.
+                    let (f, a, shift) =
+                        (octave.frequency as f32, octave.amplitude as f32, octave.shift::<D>());
+                    let mut q = [zero; D];
+                    for e in 0..D {
+                        let (fv, sv) = (s.splat(f64::from(f)), s.splat(f64::from(shift[e] as f32)));
+                        for c in 0..chunks {
+                            q[e].as_mut()[c] = x[e].as_ref()[c] * fv + sv;
+                        }
+                    }
+                    let r = kernel::noise::<_, D, 0>(s, &tables, &q, chunks);
+                    let mut v = r.value;
+                    if r.computed & all != all {
+                        let mut values = s.values_of(&v);
+                        let q_values: [[f32; MOST]; D] = core::array::from_fn(|e| s.values_of(&q[e]));
+                        for (i, slot) in values.iter_mut().enumerate().take(out.len()) {
+                            if r.computed >> i & 1 == 0 {
+                                *slot =
+                                    super::one_point::<D>(&single, core::array::from_fn(|e| q_values[e][i]));
+                            }
+                        }
+                        v = s.block_of(&values);
+                    }
+                    let av = s.splat(f64::from(a));
+                    for c in 0..chunks {
+                        total.as_mut()[c] = total.as_ref()[c] + av * v.as_ref()[c];
+                    }
+                }
+                for (o, &t) in out.iter_mut().zip(&s.values_of(&total)) {
+                    *o = t;
                 }
             }
         }

@@ -3,7 +3,7 @@
 //! only, GPU shaders), beside the default contract of `f64` arithmetic rounded once
 //! (docs/MATH.md §11).
 
-use crate::fade::{Cubic, Fade, Quintic};
+use crate::fade::Fade;
 use crate::fbm::Fbm;
 use crate::kernel::lanes::{Scalar32, Simd};
 use crate::kernel::point::{CORNERS, noise_of_hashes, point_axes};
@@ -255,10 +255,8 @@ fn box_mean<const D: usize, const G: usize>(n: &Perlin, lo: [f32; D], hi: [f32; 
         let s = Scalar32;
         let tables = Tables::<Scalar32, D>::new(s, n.permutation(), n.fade());
         let (l, h) = (lo.map(|v| [v]), hi.map(|v| [v]));
-        let r = match n.fade() {
-            Fade::Quintic => kernel::box_mean_with::<Scalar32, Quintic, D, G>(s, Quintic, &tables, &l, &h, 1),
-            Fade::Cubic => kernel::box_mean_with::<Scalar32, Cubic, D, G>(s, Cubic, &tables, &l, &h, 1),
-        };
+        // The fade at run time, as for the points: one kernel for both.
+        let r = kernel::box_mean_with::<Scalar32, Fade, D, G>(s, n.fade(), &tables, &l, &h, 1);
         if r.computed != 0 {
             return (r.value[0], r.grad.map(|g| g[0]));
         }

@@ -273,10 +273,8 @@ mod vectors {
                 let chunks = out.len().div_ceil(S::LANES);
                 let r = if BOXES {
                     kernel::box_mean::<_, D, 0>(s, &tables, &l, &h, chunks)
-                } else if S::VECTOR_CHAIN {
-                    kernel::noise::<_, D, 0>(s, &tables, &l, chunks)
                 } else {
-                    kernel::noise_scalar_hashes::<_, D, 0>(s, &tables, &l, chunks)
+                    s.run(Points { tables: &tables, x: &l, chunks })
                 };
                 let values = s.values_of(&r.value);
                 let all = if out.len() >= 64 { u64::MAX } else { (1 << out.len()) - 1 };
@@ -296,6 +294,26 @@ mod vectors {
                         super::one::<D, BOXES>(self.single, element(&lo), element(&hi))
                     };
                 }
+            }
+        }
+    }
+
+    /// The point kernel on one block, a stage of its own ([`Simd::run`]): one copy per backend
+    /// and dimension, shared by the points' and the fBm's loops.
+    struct Points<'a, 't, S: Simd, const D: usize> {
+        tables: &'a Tables<'t, S, D>,
+        x: &'a [S::Block; D],
+        chunks: usize,
+    }
+
+    impl<S: F32Lanes, const D: usize> kernel::Job<S> for Points<'_, '_, S, D> {
+        type Output = kernel::Evaluated<S, 0>;
+        #[inline(always)]
+        fn run(self, s: S) -> Self::Output {
+            if S::VECTOR_CHAIN {
+                kernel::noise::<_, D, 0>(s, self.tables, self.x, self.chunks)
+            } else {
+                kernel::noise_scalar_hashes::<_, D, 0>(s, self.tables, self.x, self.chunks)
             }
         }
     }
@@ -337,7 +355,7 @@ mod vectors {
                             q[e].as_mut()[c] = x[e].as_ref()[c] * fv + sv;
                         }
                     }
-                    let r = kernel::noise::<_, D, 0>(s, &tables, &q, chunks);
+                    let r = s.run(Points { tables: &tables, x: &q, chunks });
                     let mut v = r.value;
                     if r.computed & all != all {
                         let mut values = s.values_of(&v);

@@ -156,7 +156,8 @@ pub const F32_UNIT: f64 = 5.960_464_477_539_063e-8;
 #[must_use]
 #[allow(clippy::cast_precision_loss)]
 pub fn single_value_bound(d: usize, fade: crate::Fade) -> f64 {
-    let (df, k) = (d as f64, (11 + 4 * d) as f64);
+    let df = d as f64;
+    let k = 11.0 + 4.0 * df;
     let b = crate::grad::L1_BOUND.get(d.wrapping_sub(1)).copied().unwrap_or(f64::NAN);
     (2.0 * df * k + df * fade.slope_bound(b)) * F32_UNIT
 }
@@ -174,7 +175,8 @@ pub fn single_value_bound(d: usize, fade: crate::Fade) -> f64 {
 #[must_use]
 #[allow(clippy::cast_precision_loss)]
 pub fn single_gradient_bound(d: usize, fade: crate::Fade) -> f64 {
-    let (df, k) = (d as f64, (14 + 4 * d) as f64);
+    let df = d as f64;
+    let k = 14.0 + 4.0 * df;
     let b = crate::grad::L1_BOUND.get(d.wrapping_sub(1)).copied().unwrap_or(f64::NAN);
     (2.0 * k * (fade.max_slope() * df + 1.0) + df * tolerance::second_derivative_bound(fade, b)) * F32_UNIT
 }
@@ -201,7 +203,8 @@ pub fn single_gradient_bound(d: usize, fade: crate::Fade) -> f64 {
 #[must_use]
 #[allow(clippy::cast_precision_loss)]
 pub fn single_box_bound(d: usize, fade: crate::Fade) -> (f64, f64) {
-    let (df, k) = (d as f64, (20 + 4 * d) as f64);
+    let df = d as f64;
+    let k = 20.0 + 4.0 * df;
     let b = crate::grad::L1_BOUND.get(d.wrapping_sub(1)).copied().unwrap_or(f64::NAN);
     let value = k * 6.5 * df + 2.0 * df * fade.slope_bound(b);
     let gradient = k * 31.0 * df + 2.0 * df * tolerance::second_derivative_bound(fade, b);
@@ -257,7 +260,7 @@ pub mod single_guard {
     /// Points' gradient components, any coordinates.
     pub const GRADIENT_ULPS: f64 = 16.0;
     /// Box means' values, any coordinates: the worst seen is 21 (the weights' polynomials sum
-    /// larger terms than the point's fade); from one side of the cell only, 120.
+    /// larger terms than the point's fade); from one side of the cell only, 124.
     pub const BOX_VALUE_ULPS: f64 = 32.0;
     /// Box means' gradient components: the worst seen is 98; from one side only, 570.
     pub const BOX_GRADIENT_ULPS: f64 = 128.0;

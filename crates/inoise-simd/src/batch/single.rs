@@ -263,7 +263,8 @@ mod vectors {
             let tables = Tables::<_, D>::new(s, perlin.permutation(), perlin.fade());
             let per_block = (S::LANES * S::CHUNKS).min(MOST);
             for (k, out) in self.out.chunks_mut(per_block).enumerate() {
-                let (lo, hi) = (axes(self.lo, k * per_block), axes(self.hi, k * per_block));
+                let (lo, hi) =
+                    (axes(self.lo, k * per_block, per_block), axes(self.hi, k * per_block, per_block));
                 let zero = s.block(s.splat(0.0));
                 let (mut l, mut h) = ([zero; D], [zero; D]);
                 // A loop, not `map`: a closure's body would not be compiled for the backend.
@@ -335,7 +336,7 @@ mod vectors {
             let tables = Tables::<_, D>::new(s, noise.permutation(), noise.fade());
             let per_block = (S::LANES * S::CHUNKS).min(MOST);
             for (k, out) in self.out.chunks_mut(per_block).enumerate() {
-                let p = axes(self.input, k * per_block);
+                let p = axes(self.input, k * per_block, per_block);
                 let zero = s.block(s.splat(0.0));
                 let mut x = [zero; D];
                 for e in 0..D {
@@ -380,12 +381,12 @@ mod vectors {
         }
     }
 
-    /// Elements `start..start + MOST` of `v` axis by axis, the last element repeated past the
-    /// end.
+    /// Elements `start..start + per_block` (at most `MOST`) of `v` axis by axis, the last element
+    /// repeated past the end of `v`.
     #[inline(always)]
-    fn axes<const D: usize>(v: &[[f32; D]], start: usize) -> [[f32; MOST]; D] {
+    fn axes<const D: usize>(v: &[[f32; D]], start: usize, per_block: usize) -> [[f32; MOST]; D] {
         let mut out = [[0.0; MOST]; D];
-        if let Some(full) = v.get(start..).and_then(|rest| rest.first_chunk::<MOST>()) {
+        if let Some(full) = v.get(start..start.saturating_add(per_block)).filter(|f| f.len() == per_block) {
             // A whole block: no per-element test, so the copy can be vectorised.
             for (i, p) in full.iter().enumerate() {
                 for (o, &x) in out.iter_mut().zip(p) {

@@ -132,9 +132,6 @@ pub struct Component {
     pub values: [f64; 32],
     /// `eighths[h] = 8 · values[h]`, exactly.
     pub eighths: [i8; 32],
-    /// Which component this is, `[D − 1, e]`: where the `f32` evaluation finds its table
-    /// ([`SINGLES`]), kept apart so that programs without it do not carry it.
-    pub(crate) index: [u8; 2],
     /// Whether every value is an integer (`−1`, `0` or `1`: 3D and 4D), so `values[h]` is
     /// `eighths[h] / 8` and also simply `values[h] as i8`.
     pub integers: bool,
@@ -153,7 +150,7 @@ impl Component {
             integers &= e % 8 == 0;
             h += 1;
         }
-        Self { values, eighths, index: [0, 0], integers }
+        Self { values, eighths, integers }
     }
 }
 
@@ -193,9 +190,6 @@ pub(crate) const COMPONENTS: [[Component; 4]; 4] = {
         let mut e = 0;
         while e < 4 {
             out[d][e] = Component::new(t[d][e]);
-            #[allow(clippy::cast_possible_truncation)]
-            let index = [d as u8, e as u8];
-            out[d][e].index = index;
             e += 1;
         }
         d += 1;

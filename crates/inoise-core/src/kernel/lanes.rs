@@ -381,11 +381,20 @@ impl Simd for Scalar32 {
     fn low_bytes(self, v: &[f32; 1]) -> u8 {
         v[0].to_bits() as u8
     }
-    #[inline(always)]
+    /// The `f32` table of the same dimension and axis as `component` (the kernels ask by
+    /// position, [`Simd::grad_at`]; this finds the position); the first table for a
+    /// component not among the crate's.
+    #[inline]
     fn grad(self, component: &'static Component) -> &'static [f32; 32] {
-        let [d, e] = component.index.map(usize::from);
-        // Every component's index is in range (`COMPONENTS`); the first table otherwise.
-        crate::grad::SINGLES.get(d).and_then(|t| t.get(e)).unwrap_or(&crate::grad::SINGLES[0][0])
+        let t = &crate::grad::SINGLES;
+        for (d, dim) in crate::grad::COMPONENTS.iter().enumerate() {
+            for (e, c) in dim.iter().enumerate() {
+                if c == component {
+                    return t.get(d).and_then(|t| t.get(e)).unwrap_or(&t[0][0]);
+                }
+            }
+        }
+        &t[0][0]
     }
     /// Straight to the `f32` table: the kernels' `d` and `e` are constants.
     #[inline(always)]

@@ -523,8 +523,39 @@ impl Not for Mask8 {
     }
 }
 
-/// The `f32` lane operations of the eight-lane `f32` backends ([`Avx2Single`],
-/// [`Avx2Single32`]): IEEE single precision on one AVX2 register, lane by lane.
+/// The low bytes of a register's eight `f32` lanes, in its first eight bytes: each half's
+/// four gathered to its first dword (`LOW_BYTES_32`), then the halves' first dwords side by
+/// side.
+#[inline(always)]
+fn low_bytes_of(v: F32x8) -> __m256i {
+    // SAFETY: AVX2 was detected (a value of `F32x8` exists only through an AVX2 token), and
+    // `LOW_BYTES_32` holds 32 bytes.
+    let c = unsafe { _mm256_loadu_si256(LOW_BYTES_32.as_ptr().cast()) };
+    let packed = avx2!(_mm256_shuffle_epi8(_mm256_castps_si256(v.0), c));
+    avx2!(_mm256_permutevar8x32_epi32(packed, _mm256_setr_epi32(0, 4, 2, 3, 1, 5, 6, 7)))
+}
+
+/// Chunk `k`'s eight component bytes (of eight lanes) of a [`Bytes32`].
+#[inline(always)]
+fn eight_bytes(g: &Bytes32, k: usize) -> i64 {
+    // `k < 4`: the mask only spares a bounds check.
+    let k = k & 3;
+    #[allow(clippy::cast_sign_loss)]
+    let low = i64::from(g.0[2 * k] as u32);
+    low | (i64::from(g.0[2 * k + 1]) << 32)
+}
+
+/// Eight component bytes as `f32` lanes: the table's integers as they are, eighths divided
+/// by 8 (exact either way).
+#[inline(always)]
+fn f32_components(_token: Avx2, eight: i64, integers: bool) -> F32x8 {
+    let v = F32x8(avx2!(_mm256_cvtepi32_ps(_mm256_cvtepi8_epi32(_mm_cvtsi64_si128(eight)))));
+    if integers { v } else { v * F32x8(avx2!(_mm256_set1_ps(0.125))) }
+}
+
+/// The operations the eight-lane `f32` backends ([`Avx2Single`], [`Avx2Single32`]) share: IEEE
+/// single precision on one AVX2 register, lane by lane, and [`Avx2`]'s byte operations and
+/// gradient tables.
 macro_rules! f32x8_ops {
     () => {
         #[inline(always)]
@@ -584,6 +615,30 @@ macro_rules! f32x8_ops {
             #[allow(clippy::cast_sign_loss)]
             let b = avx2!(_mm256_movemask_ps(m.0)) as u64;
             b
+        }
+        #[inline(always)]
+        fn u8_splat(self, v: u8) -> __m256i {
+            self.wide().u8_splat(v)
+        }
+        #[inline(always)]
+        fn u8_add(self, a: __m256i, b: __m256i) -> __m256i {
+            self.wide().u8_add(a, b)
+        }
+        #[inline(always)]
+        fn store_bytes(self, v: __m256i, out: &mut [u8]) {
+            self.wide().store_bytes(v, out);
+        }
+        #[inline(always)]
+        fn load_bytes(self, bytes: &[u8; 16]) -> __m256i {
+            self.wide().load_bytes(bytes)
+        }
+        #[inline(always)]
+        fn lookup16(self, table: &[u8; 16], i: __m256i) -> __m256i {
+            self.wide().lookup16(table, i)
+        }
+        #[inline(always)]
+        fn grad(self, component: &'static Component) -> GradTable {
+            self.wide().grad(component)
         }
     };
 }
@@ -732,30 +787,11 @@ impl<L: Lookups> Simd for Avx2Single<L> {
     fn block(self, v: F32x8) -> [F32x8; 1] {
         [v]
     }
-    #[inline(always)]
-    fn u8_splat(self, v: u8) -> __m256i {
-        self.wide().u8_splat(v)
-    }
-    #[inline(always)]
-    fn u8_add(self, a: __m256i, b: __m256i) -> __m256i {
-        self.wide().u8_add(a, b)
-    }
     /// Each half's four low bytes gathered to its first four, then the halves' first dwords
     /// side by side.
     #[inline(always)]
     fn low_bytes(self, v: &[F32x8; 1]) -> __m256i {
-        // SAFETY: AVX2 was detected (the token `self`), and `LOW_BYTES_32` holds 32 bytes.
-        let c = unsafe { _mm256_loadu_si256(LOW_BYTES_32.as_ptr().cast()) };
-        let packed = avx2!(_mm256_shuffle_epi8(_mm256_castps_si256(v[0].0), c));
-        avx2!(_mm256_permutevar8x32_epi32(packed, _mm256_setr_epi32(0, 4, 2, 3, 1, 5, 6, 7)))
-    }
-    #[inline(always)]
-    fn store_bytes(self, v: __m256i, out: &mut [u8]) {
-        self.wide().store_bytes(v, out);
-    }
-    #[inline(always)]
-    fn load_bytes(self, bytes: &[u8; 16]) -> __m256i {
-        self.wide().load_bytes(bytes)
+        low_bytes_of(v[0])
     }
     #[inline(always)]
     fn perm(self, table: &[u8; 256]) -> &[u8; 256] {
@@ -773,24 +809,12 @@ impl<L: Lookups> Simd for Avx2Single<L> {
         lookup_eight(self.wide(), table, i)
     }
     #[inline(always)]
-    fn lookup16(self, table: &[u8; 16], i: __m256i) -> __m256i {
-        self.wide().lookup16(table, i)
-    }
-    #[inline(always)]
-    fn grad(self, component: &'static Component) -> GradTable {
-        self.wide().grad(component)
-    }
-    #[inline(always)]
     fn grad_lookup(self, table: &GradTable, h: __m256i) -> i64 {
-        let Bytes32(all) = self.wide().grad_lookup(table, h);
-        #[allow(clippy::cast_sign_loss)]
-        let low = i64::from(all[0] as u32);
-        low | (i64::from(all[1]) << 32)
+        eight_bytes(&self.wide().grad_lookup(table, h), 0)
     }
     #[inline(always)]
     fn grad_chunk(self, _table: &GradTable, g: &i64, _k: usize, integers: bool) -> F32x8 {
-        let v = F32x8(avx2!(_mm256_cvtepi32_ps(_mm256_cvtepi8_epi32(_mm_cvtsi64_si128(*g)))));
-        if integers { v } else { v * self.splat(0.125) }
+        f32_components(self.wide(), *g, integers)
     }
     /// Runs `job` compiled for AVX2 (and with VBMI, for AVX-512 VBMI too).
     #[inline]
@@ -863,35 +887,15 @@ impl Simd for Avx2Single32 {
     fn block(self, v: F32x8) -> [F32x8; 4] {
         [v; 4]
     }
-    #[inline(always)]
-    fn u8_splat(self, v: u8) -> __m256i {
-        self.wide().u8_splat(v)
-    }
-    #[inline(always)]
-    fn u8_add(self, a: __m256i, b: __m256i) -> __m256i {
-        self.wide().u8_add(a, b)
-    }
     /// Each chunk's eight low bytes ([`Avx2Single`]'s gather), side by side.
     #[inline(always)]
     fn low_bytes(self, v: &[F32x8; 4]) -> __m256i {
-        // SAFETY: AVX2 was detected (the token `self`), and `LOW_BYTES_32` holds 32 bytes.
-        let c = unsafe { _mm256_loadu_si256(LOW_BYTES_32.as_ptr().cast()) };
         let mut eights = [0i64; 4];
         for (e, chunk) in eights.iter_mut().zip(v) {
-            let packed = avx2!(_mm256_shuffle_epi8(_mm256_castps_si256(chunk.0), c));
-            let low = avx2!(_mm256_permutevar8x32_epi32(packed, _mm256_setr_epi32(0, 4, 2, 3, 1, 5, 6, 7)));
-            *e = avx2!(_mm_cvtsi128_si64(_mm256_castsi256_si128(low)));
+            *e = avx2!(_mm_cvtsi128_si64(_mm256_castsi256_si128(low_bytes_of(*chunk))));
         }
         // SAFETY: AVX2 was detected (the token `self`), and `eights` holds 32 bytes.
         unsafe { _mm256_loadu_si256(eights.as_ptr().cast()) }
-    }
-    #[inline(always)]
-    fn store_bytes(self, v: __m256i, out: &mut [u8]) {
-        self.wide().store_bytes(v, out);
-    }
-    #[inline(always)]
-    fn load_bytes(self, bytes: &[u8; 16]) -> __m256i {
-        self.wide().load_bytes(bytes)
     }
     #[inline(always)]
     fn perm(self, table: &[u8; 256]) -> [__m256i; 16] {
@@ -902,14 +906,6 @@ impl Simd for Avx2Single32 {
         self.wide().lookup(table, i)
     }
     #[inline(always)]
-    fn lookup16(self, table: &[u8; 16], i: __m256i) -> __m256i {
-        self.wide().lookup16(table, i)
-    }
-    #[inline(always)]
-    fn grad(self, component: &'static Component) -> GradTable {
-        self.wide().grad(component)
-    }
-    #[inline(always)]
     fn grad_lookup(self, table: &GradTable, h: __m256i) -> Bytes32 {
         self.wide().grad_lookup(table, h)
     }
@@ -917,12 +913,7 @@ impl Simd for Avx2Single32 {
     /// by 8: exact).
     #[inline(always)]
     fn grad_chunk(self, _table: &GradTable, g: &Bytes32, k: usize, integers: bool) -> F32x8 {
-        // `k < CHUNKS = 4`: the mask only spares a bounds check.
-        let k = k & 3;
-        #[allow(clippy::cast_sign_loss)]
-        let eight = i64::from(g.0[2 * k] as u32) | (i64::from(g.0[2 * k + 1]) << 32);
-        let v = F32x8(avx2!(_mm256_cvtepi32_ps(_mm256_cvtepi8_epi32(_mm_cvtsi64_si128(eight)))));
-        if integers { v } else { v * self.splat(0.125) }
+        f32_components(self.wide(), eight_bytes(g, k), integers)
     }
     /// Runs `job` compiled for AVX2.
     #[inline]

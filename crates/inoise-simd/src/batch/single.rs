@@ -8,7 +8,6 @@
 use inoise_core::{LengthError, Single, SingleFbm};
 
 use super::{Batch, check_boxes};
-use crate::backend::Backend;
 
 /// The batch methods of the `f32` evaluation.
 macro_rules! single_batches {
@@ -102,19 +101,10 @@ impl Batch<'_, SingleFbm> {
 fn run_fbm<const D: usize>(batch: &Batch<'_, SingleFbm>, input: &[[f32; D]], out: &mut [f32]) {
     let fbm = batch.field;
     #[cfg(target_arch = "x86_64")]
-    if fbm.fbm().noise().period().iter().take(D).all(|&p| p == 256) {
-        use crate::arch::avx2::Avx2Single32;
-        use crate::arch::avx512::Avx512Single;
-        use inoise_core::kernel::Simd;
-        let vbmi = if batch.backend == Backend::Avx512Vbmi { Avx512Single::new() } else { None };
-        if let Some(s) = vbmi {
-            return s.run(vectors::FbmJob::<D> { fbm, input, out });
-        }
-        if matches!(batch.backend, Backend::Avx2 | Backend::Avx512Vbmi)
-            && let Some(s) = Avx2Single32::new()
-        {
-            return s.run(vectors::FbmJob::<D> { fbm, input, out });
-        }
+    if fbm.fbm().noise().period().iter().take(D).all(|&p| p == 256)
+        && vectors::on_f32_backend(batch.backend, vectors::FbmJob::<D> { fbm, input, out: &mut *out })
+    {
+        return;
     }
     let _ = batch;
     for (o, p) in out.iter_mut().zip(input) {
@@ -138,19 +128,10 @@ fn run<const D: usize, const BOXES: bool>(
 ) {
     let single = batch.field;
     #[cfg(target_arch = "x86_64")]
-    if single.perlin().period().iter().take(D).all(|&p| p == 256) {
-        use crate::arch::avx2::Avx2Single32;
-        use crate::arch::avx512::Avx512Single;
-        use inoise_core::kernel::Simd;
-        let vbmi = if batch.backend == Backend::Avx512Vbmi { Avx512Single::new() } else { None };
-        if let Some(s) = vbmi {
-            return s.run(vectors::Job::<D, BOXES> { single, lo, hi, out });
-        }
-        if matches!(batch.backend, Backend::Avx2 | Backend::Avx512Vbmi)
-            && let Some(s) = Avx2Single32::new()
-        {
-            return s.run(vectors::Job::<D, BOXES> { single, lo, hi, out });
-        }
+    if single.perlin().period().iter().take(D).all(|&p| p == 256)
+        && vectors::on_f32_backend(batch.backend, vectors::Job::<D, BOXES> { single, lo, hi, out: &mut *out })
+    {
+        return;
     }
     let _ = batch;
     for ((o, l), h) in out.iter_mut().zip(lo).zip(hi) {
@@ -186,65 +167,84 @@ mod vectors {
 
     use crate::arch::avx2::Avx2Single32;
     use crate::arch::avx512::Avx512Single;
+    use crate::backend::Backend;
 
     /// The most elements a block of an `f32` backend holds.
     const MOST: usize = 64;
 
-    /// An `f32` backend's blocks from and to `f32` values.
+    /// An `f32` backend's registers from and to `f32` values, and its blocks through them.
     pub(super) trait F32Lanes: Simd {
-        /// Whether the point kernel hashes its corners on the vector (cheap lookups) rather
-        /// than on the scalar core.
-        const VECTOR_CHAIN: bool;
-        /// A block from `LANES × CHUNKS` values.
-        fn block_of(self, x: &[f32; MOST]) -> Self::Block;
-        /// A block's `LANES × CHUNKS` values.
-        fn values_of(self, v: &Self::Block) -> [f32; MOST];
-    }
+        /// A register from `LANES` values.
+        fn register(self, x: &[f32]) -> Self::F;
+        /// A register's `LANES` values into `out`.
+        fn register_values(self, v: Self::F, out: &mut [f32]);
 
-    impl F32Lanes for Avx2Single32 {
-        const VECTOR_CHAIN: bool = true;
+        /// A block from `LANES × CHUNKS` values.
         #[inline(always)]
         fn block_of(self, x: &[f32; MOST]) -> Self::Block {
-            let mut block = [self.splat(0.0); 4];
+            let mut block = self.block(self.splat(0.0));
             // A loop, not `map`: a closure's body would not be compiled for the backend.
-            for (b, eight) in block.iter_mut().zip(x.chunks_exact(8)) {
-                let mut lanes = [0.0; 8];
-                lanes.copy_from_slice(eight);
-                *b = self.lanes(&lanes);
+            for (b, lanes) in block.as_mut().iter_mut().zip(x.chunks_exact(Self::LANES)) {
+                *b = self.register(lanes);
             }
             block
         }
+        /// A block's `LANES × CHUNKS` values.
         #[inline(always)]
         fn values_of(self, v: &Self::Block) -> [f32; MOST] {
             let mut out = [0.0; MOST];
-            for (o, chunk) in out.chunks_exact_mut(8).zip(v) {
-                o.copy_from_slice(&self.to_array(*chunk));
+            for (o, chunk) in out.chunks_exact_mut(Self::LANES).zip(v.as_ref()) {
+                self.register_values(*chunk, o);
             }
             out
+        }
+    }
+
+    impl F32Lanes for Avx2Single32 {
+        #[inline(always)]
+        fn register(self, x: &[f32]) -> Self::F {
+            let mut lanes = [0.0; 8];
+            lanes.copy_from_slice(x);
+            self.lanes(&lanes)
+        }
+        #[inline(always)]
+        fn register_values(self, v: Self::F, out: &mut [f32]) {
+            out.copy_from_slice(&self.to_array(v));
         }
     }
 
     impl F32Lanes for Avx512Single {
-        const VECTOR_CHAIN: bool = true;
         #[inline(always)]
-        fn block_of(self, x: &[f32; MOST]) -> Self::Block {
-            let mut block = [self.splat(0.0); 4];
-            // A loop, not `map`: a closure's body would not be compiled for the backend.
-            for (b, sixteen) in block.iter_mut().zip(x.chunks_exact(16)) {
-                let mut lanes = [0.0; 16];
-                lanes.copy_from_slice(sixteen);
-                *b = self.lanes(&lanes);
-            }
-            block
+        fn register(self, x: &[f32]) -> Self::F {
+            let mut lanes = [0.0; 16];
+            lanes.copy_from_slice(x);
+            self.lanes(&lanes)
         }
         #[inline(always)]
-        fn values_of(self, v: &Self::Block) -> [f32; MOST] {
-            let mut out = [0.0; MOST];
-            for (o, chunk) in out.chunks_exact_mut(16).zip(v) {
-                o.copy_from_slice(&self.to_array(*chunk));
-            }
-            out
+        fn register_values(self, v: Self::F, out: &mut [f32]) {
+            out.copy_from_slice(&self.to_array(v));
         }
+    }
+
+    /// Runs `job` on `backend`'s `f32` backend (`Avx512Single` on `avx512vbmi`,
+    /// `Avx2Single32` on `avx2`), if it has one and this CPU runs it: whether it ran.
+    pub(super) fn on_f32_backend<J>(backend: Backend, job: J) -> bool
+    where
+        J: kernel::Job<Avx512Single, Output = ()> + kernel::Job<Avx2Single32, Output = ()>,
+    {
+        if backend == Backend::Avx512Vbmi
+            && let Some(s) = Avx512Single::new()
+        {
+            s.run(job);
+            return true;
+        }
+        if matches!(backend, Backend::Avx2 | Backend::Avx512Vbmi)
+            && let Some(s) = Avx2Single32::new()
+        {
+            s.run(job);
+            return true;
+        }
+        false
     }
 
     /// A whole slice, a block at a time.
@@ -311,11 +311,7 @@ mod vectors {
         type Output = kernel::Evaluated<S, 0>;
         #[inline(always)]
         fn run(self, s: S) -> Self::Output {
-            if S::VECTOR_CHAIN {
-                kernel::noise::<_, D, 0>(s, self.tables, self.x, self.chunks)
-            } else {
-                kernel::noise_scalar_hashes::<_, D, 0>(s, self.tables, self.x, self.chunks)
-            }
+            kernel::noise::<_, D, 0>(s, self.tables, self.x, self.chunks)
         }
     }
 

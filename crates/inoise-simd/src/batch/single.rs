@@ -377,18 +377,30 @@ mod vectors {
         }
     }
 
+    /// The `N` elements of `block` axis by axis into `out`.
+    #[inline(always)]
+    fn whole_block<const D: usize, const N: usize>(block: &[[f32; D]; N], out: &mut [[f32; MOST]; D]) {
+        for (i, p) in block.iter().enumerate() {
+            for (o, &x) in out.iter_mut().zip(p) {
+                o[i] = x;
+            }
+        }
+    }
+
     /// Elements `start..start + per_block` (at most `MOST`) of `v` axis by axis, the last element
     /// repeated past the end of `v`.
     #[inline(always)]
     fn axes<const D: usize>(v: &[[f32; D]], start: usize, per_block: usize) -> [[f32; MOST]; D] {
         let mut out = [[0.0; MOST]; D];
-        if let Some(full) = v.get(start..start.saturating_add(per_block)).filter(|f| f.len() == per_block) {
-            // A whole block: no per-element test, so the copy can be vectorised.
-            for (i, p) in full.iter().enumerate() {
-                for (o, &x) in out.iter_mut().zip(p) {
-                    o[i] = x;
-                }
-            }
+        let rest = v.get(start..).unwrap_or(&[]);
+        // A whole block, of a length known at compile time: no per-element test, so the copy
+        // is vectorised.
+        let whole = match per_block {
+            MOST => rest.first_chunk::<MOST>().map(|b| whole_block(b, &mut out)),
+            32 => rest.first_chunk::<32>().map(|b| whole_block(b, &mut out)),
+            _ => None,
+        };
+        if whole.is_some() {
             return out;
         }
         for i in 0..MOST {

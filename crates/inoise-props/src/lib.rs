@@ -627,7 +627,53 @@ pub fn grids_agree(n: &Perlin, fbm: &Fbm, backend: Backend, case: &GridCase) -> 
     grids_agree_in::<f64>(n, fbm, backend, case, case.origin, case.step)?;
     #[allow(clippy::cast_possible_truncation)]
     let narrow = |v: [f64; 3]| v.map(|x| x as f32);
-    grids_agree_in::<f32>(n, fbm, backend, case, narrow(case.origin), narrow(case.step))
+    grids_agree_in::<f32>(n, fbm, backend, case, narrow(case.origin), narrow(case.step))?;
+    single_grids_agree(n, fbm, backend, case)
+}
+
+/// The `f32` evaluation's grids (`Batch<Single>::noise2_grid`, `noise3_grid`,
+/// `Batch<SingleFbm>::fbm2_grid`, `fbm3_grid`) on `backend` against `Single` and `SingleFbm`
+/// over [`Grid::points`], bit for bit, on the case's grid rounded to `f32` (a grid
+/// [`Grid::new`] refuses is skipped: [`grids_agree`] checks the refusal).
+///
+/// # Errors
+/// The first disagreement, replayable.
+pub fn single_grids_agree(n: &Perlin, fbm: &Fbm, backend: Backend, case: &GridCase) -> Result<(), String> {
+    #[allow(clippy::cast_possible_truncation)]
+    let narrow = |v: [f64; 3]| v.map(|x| x as f32);
+    let (origin, step) = (narrow(case.origin), narrow(case.step));
+    let (single, single_fbm) = (n.single(), fbm.single());
+    let batch = Batch::with_backend(&single, backend).map_err(|e| e.to_string())?;
+    let fbatch = Batch::with_backend(&single_fbm, backend).map_err(|e| e.to_string())?;
+    let check = |what: &str, out: &[f32], want: &mut dyn Iterator<Item = f32>| -> Result<(), String> {
+        for (k, (&got, w)) in out.iter().zip(want).enumerate() {
+            if !same_bits(f64::from(got), f64::from(w)) {
+                return Err(format!(
+                    "{what} on {backend}, element {k} of {}: {got:e} ({:#010x}) vs pointwise {w:e} ({:#010x})\n {}",
+                    out.len(),
+                    got.to_bits(),
+                    w.to_bits(),
+                    case.show()
+                ));
+            }
+        }
+        Ok(())
+    };
+    if let Ok(grid) = Grid::new(lead::<f32, 2>(origin), lead::<f32, 2>(step), lead::<usize, 2>(case.size)) {
+        let mut out = vec![0.0f32; grid.len()];
+        batch.noise2_grid(&grid, &mut out).map_err(|e| e.to_string())?;
+        check("Batch<Single>::noise2_grid", &out, &mut grid.points().map(|p| single.noise2(p)))?;
+        fbatch.fbm2_grid(&grid, &mut out).map_err(|e| e.to_string())?;
+        check("Batch<SingleFbm>::fbm2_grid", &out, &mut grid.points().map(|p| single_fbm.fbm2(p)))?;
+    }
+    if let Ok(grid) = Grid::new(origin, step, case.size) {
+        let mut out = vec![0.0f32; grid.len()];
+        batch.noise3_grid(&grid, &mut out).map_err(|e| e.to_string())?;
+        check("Batch<Single>::noise3_grid", &out, &mut grid.points().map(|p| single.noise3(p)))?;
+        fbatch.fbm3_grid(&grid, &mut out).map_err(|e| e.to_string())?;
+        check("Batch<SingleFbm>::fbm3_grid", &out, &mut grid.points().map(|p| single_fbm.fbm3(p)))?;
+    }
+    Ok(())
 }
 
 fn grids_agree_in<T: BatchFloat>(

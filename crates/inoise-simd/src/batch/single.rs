@@ -5,9 +5,10 @@
 //! more lattice lines on an axis, boxes of zero width, huge or non-finite coordinates) and
 //! every element on the other backends or of a periodic field take `Single` itself.
 
-use inoise_core::{LengthError, Single, SingleFbm};
+use inoise_core::{Grid, GridError, LengthError, Single, SingleFbm};
 
 use super::{Batch, check_boxes};
+use crate::backend::Backend;
 
 /// The batch methods of the `f32` evaluation.
 macro_rules! single_batches {
@@ -95,6 +96,176 @@ impl Batch<'_, SingleFbm> {
     }
 }
 
+impl Batch<'_, Single> {
+    /// [`Single::noise2`] of every point of `grid` into `out`, in the grid's order
+    /// ([`Grid::points`]), its bits: the points a block at a time through
+    /// [`noise2`](Self::noise2).
+    ///
+    /// ```
+    /// # mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }
+    /// use inoise::{Grid, Perlin, simd::Batch};
+    /// let single = Perlin::improved().single();
+    /// let grid = Grid::new([-3.0f32, 0.5], [0.125; 2], [40, 9])?;
+    /// let mut out = vec![0.0; grid.len()];
+    /// Batch::new(&single).noise2_grid(&grid, &mut out)?;
+    /// assert!(grid.points().zip(&out).all(|(p, &v)| v == single.noise2(p)));
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`GridError::OutputLength`] if `out.len() != grid.len()` (nothing is written).
+    pub fn noise2_grid(&self, grid: &Grid<f32, 2>, out: &mut [f32]) -> Result<(), GridError> {
+        grid_run(self.backend, self.field, None, grid, out, |p, o| run::<2, false>(self, p, p, o))
+    }
+
+    /// [`Single::noise3`] of every point of `grid` into `out`, in the grid's order, its bits.
+    ///
+    /// ```
+    /// # mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }
+    /// use inoise::{Grid, Perlin, simd::Batch};
+    /// let single = Perlin::seeded(7).single();
+    /// let grid = Grid::new([0.1f32; 3], [0.125; 3], [17, 5, 3])?;
+    /// let mut out = vec![0.0; grid.len()];
+    /// Batch::new(&single).noise3_grid(&grid, &mut out)?;
+    /// assert!(grid.points().zip(&out).all(|(p, &v)| v == single.noise3(p)));
+    /// assert!(Batch::new(&single).noise3_grid(&grid, &mut out[1..]).is_err());
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`GridError::OutputLength`] if `out.len() != grid.len()` (nothing is written).
+    pub fn noise3_grid(&self, grid: &Grid<f32, 3>, out: &mut [f32]) -> Result<(), GridError> {
+        grid_run(self.backend, self.field, None, grid, out, |p, o| run::<3, false>(self, p, p, o))
+    }
+}
+
+impl Batch<'_, SingleFbm> {
+    /// [`SingleFbm::fbm2`] of every point of `grid` into `out`, in the grid's order, its bits.
+    ///
+    /// ```
+    /// # mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }
+    /// use inoise::{Fbm, Grid, Perlin, simd::Batch};
+    /// let f = Fbm::new(Perlin::improved(), 8, 2.0, 0.5)?.single();
+    /// let grid = Grid::new([0.0f32; 2], [0.125; 2], [33, 20])?;
+    /// let mut out = vec![0.0; grid.len()];
+    /// Batch::new(&f).fbm2_grid(&grid, &mut out)?;
+    /// assert!(grid.points().zip(&out).all(|(p, &v)| v == f.fbm2(p)));
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`GridError::OutputLength`] if `out.len() != grid.len()` (nothing is written).
+    pub fn fbm2_grid(&self, grid: &Grid<f32, 2>, out: &mut [f32]) -> Result<(), GridError> {
+        let single = self.field.fbm().noise().single();
+        grid_run(self.backend, &single, Some(self.field), grid, out, |p, o| run_fbm::<2>(self, p, o))
+    }
+
+    /// [`SingleFbm::fbm3`] of every point of `grid` into `out`, in the grid's order, its bits.
+    ///
+    /// ```
+    /// # mod inoise { pub use inoise_core::*; pub use inoise_simd as simd; }
+    /// use inoise::{Fbm, Grid, Perlin, simd::Batch};
+    /// let f = Fbm::new(Perlin::improved(), 4, 2.0, 0.5)?.single();
+    /// let grid = Grid::new([-1.0f32; 3], [0.25; 3], [9, 4, 4])?;
+    /// let mut out = vec![0.0; grid.len()];
+    /// Batch::new(&f).fbm3_grid(&grid, &mut out)?;
+    /// assert!(grid.points().zip(&out).all(|(p, &v)| v == f.fbm3(p)));
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`GridError::OutputLength`] if `out.len() != grid.len()` (nothing is written).
+    pub fn fbm3_grid(&self, grid: &Grid<f32, 3>, out: &mut [f32]) -> Result<(), GridError> {
+        let single = self.field.fbm().noise().single();
+        grid_run(self.backend, &single, Some(self.field), grid, out, |p, o| run_fbm::<3>(self, p, o))
+    }
+}
+
+/// The most octaves the grid kernel keeps a block of columns for; a longer fBm's grid goes
+/// through the batch loops.
+const GRID_OCTAVES: usize = 16;
+
+/// A grid of `single` (the noise of an fBm's octaves, with `fbm`) into `out`: on an `f32`
+/// backend the grid kernel (each block of columns split and hashed once, down every row),
+/// where the field has period 256 on the grid's axes and the fBm at most `GRID_OCTAVES`
+/// octaves; else the points `GRID_CHUNK` at a time through `batch`.
+fn grid_run<const D: usize>(
+    backend: Backend,
+    single: &Single,
+    fbm: Option<&SingleFbm>,
+    grid: &Grid<f32, D>,
+    out: &mut [f32],
+    batch: impl FnMut(&[[f32; D]], &mut [f32]),
+) -> Result<(), GridError> {
+    if out.len() != grid.len() {
+        return Err(GridError::OutputLength { expected: grid.len(), found: out.len() });
+    }
+    #[cfg(target_arch = "x86_64")]
+    if single.perlin().period().iter().take(D).all(|&p| p == 256)
+        && fbm.is_none_or(|f| f.fbm().octaves().count() <= GRID_OCTAVES)
+        && vectors::on_f32_backend(backend, vectors::GridJob::<D> { single, fbm, grid, out: &mut *out })
+    {
+        return Ok(());
+    }
+    let _ = (backend, single, fbm);
+    by_chunks(grid, out, batch)
+}
+
+/// Points of a grid per call of the batch loops: whole blocks of every `f32` backend, and few
+/// enough to stay in the first-level cache.
+const GRID_CHUNK: usize = 256;
+
+/// Every point of `grid`, in storage order, `GRID_CHUNK` at a time through `eval` into the
+/// matching elements of `out`, once its length is checked.
+fn by_chunks<const D: usize>(
+    grid: &Grid<f32, D>,
+    out: &mut [f32],
+    mut eval: impl FnMut(&[[f32; D]], &mut [f32]),
+) -> Result<(), GridError> {
+    if out.len() != grid.len() {
+        return Err(GridError::OutputLength { expected: grid.len(), found: out.len() });
+    }
+    let size = grid.size();
+    let (mut points, mut n) = ([[0.0f32; D]; GRID_CHUNK], 0);
+    let mut rest = out;
+    let mut flush = |points: &[[f32; D]], rest: &mut &mut [f32]| {
+        let whole = core::mem::take(rest);
+        let (done, later) = whole.split_at_mut(points.len().min(whole.len()));
+        eval(points, done);
+        *rest = later;
+    };
+    let mut index = [0usize; D];
+    let rows = grid.len().checked_div(size[0]).unwrap_or(0);
+    for _ in 0..rows {
+        // The row's other coordinates once.
+        let mut p = [0.0f32; D];
+        for (e, (c, &i)) in p.iter_mut().zip(&index).enumerate().skip(1) {
+            *c = grid.coordinate(e, i).unwrap_or(f32::NAN);
+        }
+        for x in 0..size[0] {
+            p[0] = grid.coordinate(0, x).unwrap_or(f32::NAN);
+            if let Some(slot) = points.get_mut(n) {
+                *slot = p;
+            }
+            n += 1;
+            if n == GRID_CHUNK {
+                flush(&points, &mut rest);
+                n = 0;
+            }
+        }
+        // The next row's index on the axes after the first.
+        for (i, &s) in index.iter_mut().zip(&size).skip(1) {
+            *i += 1;
+            if *i < s {
+                break;
+            }
+            *i = 0;
+        }
+    }
+    flush(points.get(..n).unwrap_or(&[]), &mut rest);
+    Ok(())
+}
+
 /// Every point of `input` into `out` (the lengths checked): the vector octaves where the
 /// field has period 256 on the axes used (so every octave's field is the fBm's own), else
 /// `SingleFbm` element by element.
@@ -162,8 +333,8 @@ fn one<const D: usize, const BOXES: bool>(single: &Single, lo: [f32; D], hi: [f3
 /// The vector loop on the `f32` backends.
 #[cfg(target_arch = "x86_64")]
 mod vectors {
-    use inoise_core::kernel::{self, Simd, Tables};
-    use inoise_core::{Single, SingleFbm};
+    use inoise_core::kernel::{self, GridColumns, Simd, Tables};
+    use inoise_core::{Grid, Single, SingleFbm};
 
     use crate::arch::avx2::Avx2Single32;
     use crate::arch::avx512::Avx512Single;
@@ -374,6 +545,133 @@ mod vectors {
                     *o = t;
                 }
             }
+        }
+    }
+
+    /// A whole grid of points: for each block of columns, every row, through the grid kernel.
+    pub(super) struct GridJob<'a, const D: usize> {
+        /// The field, or an fBm's octaves' field.
+        pub single: &'a Single,
+        /// The fBm, summed as `SingleFbm` sums it; `None` for the plain field.
+        pub fbm: Option<&'a SingleFbm>,
+        pub grid: &'a Grid<f32, D>,
+        pub out: &'a mut [f32],
+    }
+
+    /// One layer of a grid's block of columns: an fBm's octave (`f32` frequency, amplitude and
+    /// shift, as `SingleFbm` rounds them) or `None` for the plain field, and its columns.
+    type Layer<S, const D: usize> = (Option<(f32, f32, [f32; D])>, [f32; MOST], GridColumns<S, D>);
+
+    impl<S: F32Lanes, const D: usize> kernel::Job<S> for GridJob<'_, D> {
+        type Output = ();
+        #[inline(always)]
+        #[allow(clippy::cast_possible_truncation)]
+        fn run(self, s: S) {
+            let perlin = self.single.perlin();
+            let tables = Tables::<_, D>::new(s, perlin.permutation(), perlin.fade());
+            let size = self.grid.size();
+            let per_block = (S::LANES * S::CHUNKS).min(MOST);
+            let rows = self.grid.len().checked_div(size[0]).unwrap_or(0);
+            let octaves = self.fbm.map(|f| {
+                f.fbm().octaves().map(|o| {
+                    let shift = o.shift::<D>();
+                    (o.frequency as f32, o.amplitude as f32, core::array::from_fn(|e| shift[e] as f32))
+                })
+            });
+            let plain = octaves.is_none().then_some(None);
+            let mut layers: [Option<Layer<S, D>>; super::GRID_OCTAVES] = [None; super::GRID_OCTAVES];
+            let mut x0 = 0;
+            while x0 < size[0] {
+                let n = (size[0] - x0).min(per_block);
+                let chunks = n.div_ceil(S::LANES);
+                // The lanes past the grid repeat its last column, so they lie in its cells.
+                let mut xs = [0.0f32; MOST];
+                for (i, x) in xs.iter_mut().enumerate() {
+                    *x = self.grid.coordinate(0, x0 + i.min(n - 1)).unwrap_or(f32::NAN);
+                }
+                let mut count = 0;
+                for (layer, o) in
+                    layers.iter_mut().zip(octaves.clone().into_iter().flatten().map(Some).chain(plain))
+                {
+                    let mut cx = xs;
+                    if let Some((f, _, shift)) = o {
+                        for x in &mut cx {
+                            *x = *x * f + shift[0];
+                        }
+                    }
+                    let columns = kernel::grid_columns::<S, D, 0>(s, &tables, &s.block_of(&cx), chunks);
+                    *layer = Some((o, cx, columns));
+                    count += 1;
+                }
+                let mut index = [0usize; D];
+                for row in 0..rows {
+                    let mut p = [0.0f32; D];
+                    for (e, (c, &i)) in p.iter_mut().zip(&index).enumerate().skip(1) {
+                        *c = self.grid.coordinate(e, i).unwrap_or(f32::NAN);
+                    }
+                    let mut total = s.block(s.splat(0.0));
+                    for (o, cx, columns) in layers.iter_mut().take(count).flatten() {
+                        let mut q = p;
+                        if let Some((f, _, shift)) = o {
+                            for (c, &sh) in q.iter_mut().zip(&*shift).skip(1) {
+                                *c = *c * *f + sh;
+                            }
+                        }
+                        let r = s.run(GridRow { tables: &tables, columns, row: q.map(f64::from) });
+                        let mut v = r.value;
+                        let all = if n >= 64 { u64::MAX } else { (1 << n) - 1 };
+                        if r.computed & all != all {
+                            let mut values = s.values_of(&v);
+                            for (i, slot) in values.iter_mut().enumerate().take(n) {
+                                if r.computed >> i & 1 == 0 {
+                                    let mut point = q;
+                                    point[0] = cx[i];
+                                    *slot = super::one_point::<D>(self.single, point);
+                                }
+                            }
+                            v = s.block_of(&values);
+                        }
+                        match o {
+                            None => total = v,
+                            Some((_, a, _)) => {
+                                let av = s.splat(f64::from(*a));
+                                for c in 0..chunks {
+                                    total.as_mut()[c] = total.as_ref()[c] + av * v.as_ref()[c];
+                                }
+                            }
+                        }
+                    }
+                    let start = row * size[0] + x0;
+                    if let Some(out) = self.out.get_mut(start..start + n) {
+                        out.copy_from_slice(&s.values_of(&total)[..n]);
+                    }
+                    // The next row's index on the axes after the first.
+                    for (i, &sz) in index.iter_mut().zip(&size).skip(1) {
+                        *i += 1;
+                        if *i < sz {
+                            break;
+                        }
+                        *i = 0;
+                    }
+                }
+                x0 += per_block;
+            }
+        }
+    }
+
+    /// [`kernel::grid_noise`] on one row, a stage of its own ([`Simd::run`]): the row kernel
+    /// compiled once per backend and dimension, apart from the loops over rows and octaves.
+    struct GridRow<'a, 't, S: Simd, const D: usize> {
+        tables: &'a Tables<'t, S, D>,
+        columns: &'a mut GridColumns<S, D>,
+        row: [f64; D],
+    }
+
+    impl<S: F32Lanes, const D: usize> kernel::Job<S> for GridRow<'_, '_, S, D> {
+        type Output = kernel::Evaluated<S, 0>;
+        #[inline(always)]
+        fn run(self, s: S) -> Self::Output {
+            kernel::grid_noise::<S, D, 0>(s, self.tables, self.columns, self.row)
         }
     }
 

@@ -1,0 +1,266 @@
+//! inoise's `f32` grids beside FastNoise2's uniform grids, in one process with the calls
+//! alternating: each round times every row once, in an order that alternates between rounds,
+//! and each ratio to FastNoise2 is taken within a round (one clock), then the medians printed.
+//!
+//! The cases are the issue's: a 64³ `noise3` grid, a 512² `noise2` grid and a 256² 8-octave
+//! `fbm2` grid, all at 1/8-cell steps, each at the best SIMD level both libraries have on this
+//! CPU and with both capped at AVX2. The rows are inoise's `f32` evaluation (`Single`,
+//! `SingleFbm`), inoise's default `f32` grids (the `f64` path rounded) and FastNoise2's
+//! `Perlin` and `FractalFBm` at feature scale 1.
+
+use std::hint::black_box;
+use std::os::raw::{c_int, c_void};
+use std::time::Instant;
+
+use inoise::simd::{Backend, Batch};
+use inoise::{Fbm, Grid, Perlin};
+
+unsafe extern "C" {
+    fn fn2_perlin(avx2_only: c_int) -> *mut c_void;
+    fn fn2_fbm(avx2_only: c_int, octaves: c_int) -> *mut c_void;
+    fn fn2_level(node: *const c_void) -> u32;
+    fn fn2_free(node: *mut c_void);
+    fn fn2_grid2(node: *const c_void, out: *mut f32, x0: f32, y0: f32, nx: c_int, ny: c_int, step: f32);
+    fn fn2_grid3(
+        node: *const c_void,
+        out: *mut f32,
+        x0: f32,
+        y0: f32,
+        z0: f32,
+        nx: c_int,
+        ny: c_int,
+        nz: c_int,
+        step: f32,
+    );
+}
+
+/// A FastNoise2 node, freed when dropped.
+struct Node(*mut c_void);
+
+impl Node {
+    fn new(node: *mut c_void) -> Option<Self> {
+        (!node.is_null()).then_some(Self(node))
+    }
+    fn level(&self) -> u32 {
+        // SAFETY: `self.0` is a live node made by the shim.
+        unsafe { fn2_level(self.0) }
+    }
+    fn grid2(&self, out: &mut [f32], origin: [f32; 2], n: usize, step: f32) {
+        assert_eq!(out.len(), n * n);
+        // SAFETY: a live node, and `out` holds the n × n floats the call writes.
+        unsafe { fn2_grid2(self.0, out.as_mut_ptr(), origin[0], origin[1], n as c_int, n as c_int, step) }
+    }
+    fn grid3(&self, out: &mut [f32], origin: [f32; 3], n: usize, step: f32) {
+        assert_eq!(out.len(), n * n * n);
+        // SAFETY: a live node, and `out` holds the n³ floats the call writes.
+        unsafe {
+            fn2_grid3(
+                self.0,
+                out.as_mut_ptr(),
+                origin[0],
+                origin[1],
+                origin[2],
+                n as c_int,
+                n as c_int,
+                n as c_int,
+                step,
+            )
+        }
+    }
+}
+
+impl Drop for Node {
+    fn drop(&mut self) {
+        // SAFETY: made by the shim, freed once.
+        unsafe { fn2_free(self.0) }
+    }
+}
+
+/// One timed call: a name and the call, which returns a checksum of what it wrote.
+type Row<'a> = (String, Box<dyn FnMut() -> f64 + 'a>);
+
+fn median(v: &mut [f64]) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+fn sum(v: &[f32]) -> f64 {
+    v.iter().map(|&x| f64::from(x)).sum()
+}
+
+fn main() {
+    let mut rounds = 41;
+    let mut args = std::env::args().skip(1);
+    while let Some(a) = args.next() {
+        match a.as_str() {
+            "--rounds" => match args.next().and_then(|r| r.parse().ok()) {
+                Some(r) if r > 0 => rounds = r,
+                _ => {
+                    eprintln!("--rounds takes a positive number");
+                    std::process::exit(2);
+                }
+            },
+            "-h" | "--help" => {
+                println!(
+                    "inoise-fastnoise2 [--rounds N]\n\nTimes inoise's f32 grids beside FastNoise2's (64³ noise3, 512² noise2, 256² fbm2 of\n8 octaves, 1/8-cell steps) at the best SIMD level and at AVX2, the calls alternating,\nN rounds (41 by default); prints the medians of the times per point and of the ratios\nto FastNoise2 taken round by round."
+                );
+                return;
+            }
+            other => {
+                eprintln!("unknown argument {other:?}; see --help");
+                std::process::exit(2);
+            }
+        }
+    }
+    let perlin = Perlin::improved();
+    let single = perlin.single();
+    let fbm = Fbm::new(perlin, 8, 2.0, 0.5).expect("8 octaves, lacunarity 2, gain 0.5 is a valid fBm");
+    let single_fbm = fbm.single();
+    let step = 0.125f32;
+    let (o3, o2) = ([-3.7f32, 1.3, 5.1], [-3.7f32, 1.3]);
+    let g3 = Grid::new(o3, [step; 3], [64; 3]).expect("a valid grid");
+    let g2 = Grid::new(o2, [step; 2], [512; 2]).expect("a valid grid");
+    let gf = Grid::new(o2, [step; 2], [256; 2]).expect("a valid grid");
+    let best = Backend::active();
+    println!("inoise's best backend: {best}; rounds: {rounds}");
+
+    for (level_name, backend, fn2_cap) in [("best", best, 0), ("avx2", Backend::Avx2, 1)] {
+        // SAFETY: the shim's constructors take any feature set and return null if unsupported.
+        let (Some(p), Some(f)) =
+            (Node::new(unsafe { fn2_perlin(fn2_cap) }), Node::new(unsafe { fn2_fbm(fn2_cap, 8) }))
+        else {
+            println!("{level_name}: FastNoise2 has no node at this level; skipped");
+            continue;
+        };
+        let (Ok(b_single), Ok(b_fbm), Ok(b_perlin), Ok(b_dfbm)) = (
+            Batch::with_backend(&single, backend),
+            Batch::with_backend(&single_fbm, backend),
+            Batch::with_backend(&perlin, backend),
+            Batch::with_backend(&fbm, backend),
+        ) else {
+            println!("{level_name}: inoise's {backend} backend does not run here; skipped");
+            continue;
+        };
+        println!("\n{level_name}: inoise {backend}, FastNoise2 feature set {:#x}", p.level());
+        let cases: Vec<(&str, usize, Vec<Row<'_>>)> = vec![
+            ("noise3 64³", g3.len(), {
+                let (mut a, mut b, mut c) = (vec![0.0; g3.len()], vec![0.0; g3.len()], vec![0.0; g3.len()]);
+                vec![
+                    (
+                        "inoise Single".into(),
+                        Box::new(move || {
+                            b_single.noise3_grid(black_box(&g3), &mut a).expect("sized");
+                            sum(&a)
+                        }) as Box<dyn FnMut() -> f64>,
+                    ),
+                    (
+                        "inoise default f32".into(),
+                        Box::new(move || {
+                            b_perlin.noise3_grid(black_box(&g3), &mut b).expect("sized");
+                            sum(&b)
+                        }),
+                    ),
+                    (
+                        "FastNoise2".into(),
+                        Box::new({
+                            let p = &p;
+                            move || {
+                                p.grid3(&mut c, black_box(o3), 64, step);
+                                sum(&c)
+                            }
+                        }),
+                    ),
+                ]
+            }),
+            ("noise2 512²", g2.len(), {
+                let (mut a, mut b, mut c) = (vec![0.0; g2.len()], vec![0.0; g2.len()], vec![0.0; g2.len()]);
+                vec![
+                    (
+                        "inoise Single".into(),
+                        Box::new(move || {
+                            b_single.noise2_grid(black_box(&g2), &mut a).expect("sized");
+                            sum(&a)
+                        }) as Box<dyn FnMut() -> f64>,
+                    ),
+                    (
+                        "inoise default f32".into(),
+                        Box::new(move || {
+                            b_perlin.noise2_grid(black_box(&g2), &mut b).expect("sized");
+                            sum(&b)
+                        }),
+                    ),
+                    (
+                        "FastNoise2".into(),
+                        Box::new({
+                            let p = &p;
+                            move || {
+                                p.grid2(&mut c, black_box(o2), 512, step);
+                                sum(&c)
+                            }
+                        }),
+                    ),
+                ]
+            }),
+            ("fbm2 256², 8 octaves", gf.len(), {
+                let (mut a, mut b, mut c) = (vec![0.0; gf.len()], vec![0.0; gf.len()], vec![0.0; gf.len()]);
+                vec![
+                    (
+                        "inoise SingleFbm".into(),
+                        Box::new(move || {
+                            b_fbm.fbm2_grid(black_box(&gf), &mut a).expect("sized");
+                            sum(&a)
+                        }) as Box<dyn FnMut() -> f64>,
+                    ),
+                    (
+                        "inoise default f32".into(),
+                        Box::new(move || {
+                            b_dfbm.fbm2_grid(black_box(&gf), &mut b).expect("sized");
+                            sum(&b)
+                        }),
+                    ),
+                    (
+                        "FastNoise2".into(),
+                        Box::new({
+                            let f = &f;
+                            move || {
+                                f.grid2(&mut c, black_box(o2), 256, step);
+                                sum(&c)
+                            }
+                        }),
+                    ),
+                ]
+            }),
+        ];
+        for (name, points, mut rows) in cases {
+            let k = rows.len();
+            let mut times = vec![Vec::new(); k];
+            let mut ratios = vec![Vec::new(); k];
+            for round in 0..rounds + 1 {
+                let mut t = vec![0.0; k];
+                let order: Vec<usize> =
+                    if round % 2 == 0 { (0..k).collect() } else { (0..k).rev().collect() };
+                for &r in &order {
+                    let start = Instant::now();
+                    black_box((rows[r].1)());
+                    t[r] = start.elapsed().as_secs_f64();
+                }
+                if round == 0 {
+                    continue; // warm-up
+                }
+                for r in 0..k {
+                    times[r].push(t[r] * 1e9 / points as f64);
+                    ratios[r].push(t[r] / t[k - 1]);
+                }
+            }
+            println!("  {name}:");
+            for r in 0..k {
+                println!(
+                    "    {:<20} {:>7.3} ns/point   {:>5.2}× FastNoise2's time",
+                    rows[r].0,
+                    median(&mut times[r]),
+                    median(&mut ratios[r])
+                );
+            }
+        }
+    }
+}

@@ -6,15 +6,15 @@
 //! are kept for the next row, which reuses them where it lies in the same cells. The rest is
 //! [`noise`](super::noise)'s, operation for operation.
 
-use super::lanes::{Simd, lanes_mask};
+use super::lanes::{Scalar, Simd, lanes_mask};
 use super::output::Evaluated;
 use super::point::{
     CORNERS, Gradients, PointAxis, chain_rest, corner_gradients, corner_hashes, first_hashes,
     noise_of_gradients, point_axis,
 };
 use super::tables::Tables;
-use crate::fade::Fade;
-use crate::lattice::split;
+use crate::fade::{Fade, curve, slope};
+use crate::lattice::{ROUNDABLE, split};
 
 /// A block of a grid's first-axis coordinates, split and weighted, what its rows start their
 /// corners' hashes from, and the last row's corner gradients: what [`grid_noise`] shares
@@ -196,22 +196,37 @@ pub fn grid_noise<S: Simd, const D: usize, const G: usize>(
     noise_of_gradients(s, tables, axes, &columns.gradients, columns.chunks)
 }
 
-/// One coordinate shared by every element, split and weighted once on one register of the
-/// lanes (an `f32` backend's precision and fades are not the scalar core's `f64`) and
-/// broadcast, with its residue: the same bits as the point kernel's. Not computed (`ok`
-/// clear) from [`Simd::ROUNDABLE`] in magnitude, as the lanes' split would not be.
+/// One coordinate shared by every element, split and weighted once and broadcast, with its
+/// residue: the same bits as the point kernel's. `f64` lanes do it on the scalar core (the
+/// same operations); `f32` lanes on one register of their own (their precision and fades are
+/// not the scalar core's). Not computed (`ok` clear) from [`Simd::ROUNDABLE`] in magnitude, as
+/// the lanes' split would not be.
 #[inline(always)]
 fn row_axis<S: Simd, const G: usize>(s: S, fade: Fade, y: f64) -> (PointAxis<S>, u8) {
-    let first = point_axis::<S, _, G>(s, fade, &s.block(s.splat(y)), 1);
-    let all = |b: &S::Block| s.block(b.as_ref().first().copied().unwrap_or_else(|| s.splat(f64::NAN)));
-    let residue = split(y).residue;
+    let all = |v: f64| s.block(s.splat(v));
+    let part = split(y);
+    if S::ROUNDABLE == ROUNDABLE && !S::FADE_BOTH_SIDES {
+        let f = curve(Scalar, fade, part.t);
+        let d = if G > 0 { slope(Scalar, fade, part.t) } else { 1.0 };
+        let axis = PointAxis {
+            t: all(part.t),
+            w0: all(1.0 - f),
+            w1: all(f),
+            slope: all(d),
+            residue: s.u8_splat(part.residue),
+            ok: if y.abs() < ROUNDABLE { u64::MAX } else { 0 },
+        };
+        return (axis, part.residue);
+    }
+    let first = point_axis::<S, _, G>(s, fade, &all(y), 1);
+    let broadcast = |b: &S::Block| s.block(b.as_ref().first().copied().unwrap_or_else(|| s.splat(f64::NAN)));
     let axis = PointAxis {
-        t: all(&first.t),
-        w0: all(&first.w0),
-        w1: all(&first.w1),
-        slope: all(&first.slope),
-        residue: s.u8_splat(residue),
+        t: broadcast(&first.t),
+        w0: broadcast(&first.w0),
+        w1: broadcast(&first.w1),
+        slope: broadcast(&first.slope),
+        residue: s.u8_splat(part.residue),
         ok: if first.ok & 1 == 1 { u64::MAX } else { 0 },
     };
-    (axis, residue)
+    (axis, part.residue)
 }

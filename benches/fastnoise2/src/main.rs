@@ -76,16 +76,12 @@ impl Drop for Node {
     }
 }
 
-/// One timed call: a name and the call, which returns a checksum of what it wrote.
-type Row<'a> = (String, Box<dyn FnMut() -> f64 + 'a>);
+/// One timed call: a name and the call (its output kept from the optimiser by `black_box`).
+type Row<'a> = (String, Box<dyn FnMut() + 'a>);
 
 fn median(v: &mut [f64]) -> f64 {
     v.sort_by(f64::total_cmp);
     v[v.len() / 2]
-}
-
-fn sum(v: &[f32]) -> f64 {
-    v.iter().map(|&x| f64::from(x)).sum()
 }
 
 fn main() {
@@ -150,14 +146,14 @@ fn main() {
                         "inoise Single".into(),
                         Box::new(move || {
                             b_single.noise3_grid(black_box(&g3), &mut a).expect("sized");
-                            sum(&a)
-                        }) as Box<dyn FnMut() -> f64>,
+                            black_box(&a);
+                        }) as Box<dyn FnMut()>,
                     ),
                     (
                         "inoise default f32".into(),
                         Box::new(move || {
                             b_perlin.noise3_grid(black_box(&g3), &mut b).expect("sized");
-                            sum(&b)
+                            black_box(&b);
                         }),
                     ),
                     (
@@ -166,7 +162,7 @@ fn main() {
                             let p = &p;
                             move || {
                                 p.grid3(&mut c, black_box(o3), 64, step);
-                                sum(&c)
+                                black_box(&c);
                             }
                         }),
                     ),
@@ -179,14 +175,14 @@ fn main() {
                         "inoise Single".into(),
                         Box::new(move || {
                             b_single.noise2_grid(black_box(&g2), &mut a).expect("sized");
-                            sum(&a)
-                        }) as Box<dyn FnMut() -> f64>,
+                            black_box(&a);
+                        }) as Box<dyn FnMut()>,
                     ),
                     (
                         "inoise default f32".into(),
                         Box::new(move || {
                             b_perlin.noise2_grid(black_box(&g2), &mut b).expect("sized");
-                            sum(&b)
+                            black_box(&b);
                         }),
                     ),
                     (
@@ -195,7 +191,7 @@ fn main() {
                             let p = &p;
                             move || {
                                 p.grid2(&mut c, black_box(o2), 512, step);
-                                sum(&c)
+                                black_box(&c);
                             }
                         }),
                     ),
@@ -208,14 +204,14 @@ fn main() {
                         "inoise SingleFbm".into(),
                         Box::new(move || {
                             b_fbm.fbm2_grid(black_box(&gf), &mut a).expect("sized");
-                            sum(&a)
-                        }) as Box<dyn FnMut() -> f64>,
+                            black_box(&a);
+                        }) as Box<dyn FnMut()>,
                     ),
                     (
                         "inoise default f32".into(),
                         Box::new(move || {
                             b_dfbm.fbm2_grid(black_box(&gf), &mut b).expect("sized");
-                            sum(&b)
+                            black_box(&b);
                         }),
                     ),
                     (
@@ -224,7 +220,7 @@ fn main() {
                             let f = &f;
                             move || {
                                 f.grid2(&mut c, black_box(o2), 256, step);
-                                sum(&c)
+                                black_box(&c);
                             }
                         }),
                     ),
@@ -241,7 +237,7 @@ fn main() {
                     if round % 2 == 0 { (0..k).collect() } else { (0..k).rev().collect() };
                 for &r in &order {
                     let start = Instant::now();
-                    black_box((rows[r].1)());
+                    (rows[r].1)();
                     t[r] = start.elapsed().as_secs_f64();
                 }
                 if round == 0 {

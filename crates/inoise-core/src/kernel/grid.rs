@@ -9,7 +9,7 @@
 use super::lanes::{Scalar, Simd, lanes_mask};
 use super::output::Evaluated;
 use super::point::{
-    CORNERS, Gradients, PointAxis, chain_rest, corner_gradients, corner_hashes, first_hashes,
+    CORNERS, Gradients, PointAxis, chain_rest, corner_gradients_into, corner_hashes, first_hashes,
     noise_of_gradients, point_axis,
 };
 use super::tables::Tables;
@@ -190,8 +190,10 @@ pub fn grid_noise<S: Simd, const D: usize, const G: usize>(
             ColumnHashes::Near(near) => row_hashes(s, tables, near, residue),
             ColumnHashes::Chain(first) => corner_hashes(s, tables, *first, axes),
         };
-        let gradients = corner_gradients(s, tables, &hash);
-        (columns.row, columns.gradients) = (Some(residue), gradients);
+        // In place: a backend's gradients can be kilobytes (converted to floats), whose copy
+        // from a returned array cost more than their lookups.
+        corner_gradients_into(s, tables, &hash, &mut columns.gradients);
+        columns.row = Some(residue);
     }
     noise_of_gradients(s, tables, axes, &columns.gradients, columns.chunks)
 }

@@ -408,10 +408,21 @@ pub(crate) fn corner_gradients<S: Simd, const D: usize>(
     hash: &[S::U8; CORNERS],
 ) -> Gradients<S, D> {
     let mut grads = [[S::GradBytes::default(); D]; CORNERS];
+    corner_gradients_into(s, tables, hash, &mut grads);
+    grads
+}
+
+/// [`corner_gradients`] into `grads`.
+#[inline(always)]
+pub(crate) fn corner_gradients_into<S: Simd, const D: usize>(
+    s: S,
+    tables: &Tables<'_, S, D>,
+    hash: &[S::U8; CORNERS],
+    grads: &mut Gradients<S, D>,
+) {
     for (g, &h) in grads.iter_mut().zip(hash).take(1 << D) {
         for (ge, table) in g.iter_mut().zip(&tables.grad) {
             *ge = s.grad_lookup(table, h);
         }
     }
-    grads
 }

@@ -365,17 +365,24 @@ pub(crate) unsafe fn lookup_vbmi_256(
 /// AVX-512 with VBMI in `f32`: sixteen `f32` lanes per register and blocks of four (64
 /// elements, as [`Avx512Vbmi`]'s blocks of eight `f64` registers), for the `f32` evaluation's
 /// batches. Its operations are the `f32` evaluation's one-lane backend's on sixteen lanes, so
-/// its bits; its bytes, permutation and gradient lookups are [`Avx512Vbmi`]'s.
+/// its bits; its bytes, permutation and gradient lookups are [`Avx512Vbmi`]'s. With
+/// `FLOAT_GRADS` it keeps the gradients it looks up as `f32` ([`GradsAs`]), for the grids.
 #[derive(Clone, Copy, Debug)]
-pub(crate) struct Avx512Single {
+pub(crate) struct Avx512Single<const FLOAT_GRADS: bool = false> {
     _private: (),
 }
 
-impl Avx512Single {
+impl<const FLOAT_GRADS: bool> Avx512Single<FLOAT_GRADS> {
     /// The token, if this CPU has AVX-512 F, BW and VBMI.
     #[inline]
     pub(crate) fn new() -> Option<Self> {
         Avx512Vbmi::new().map(|_| Self { _private: () })
+    }
+
+    /// This backend keeping its gradients as `f32`: it exists once this one does.
+    #[inline(always)]
+    pub(crate) fn with_float_grads(self) -> Avx512Single<true> {
+        Avx512Single { _private: () }
     }
 
     /// The `f64` backend's token, for the byte operations: it exists once this one does.
@@ -404,7 +411,10 @@ impl Avx512Single {
 /// A job compiled for AVX-512 VBMI in `f32`.
 #[inline(never)]
 #[target_feature(enable = "avx2,avx512f,avx512bw,avx512vbmi")]
-fn run_vbmi_f32<J: Job<Avx512Single>>(s: Avx512Single, job: J) -> J::Output {
+fn run_vbmi_f32<const FLOAT_GRADS: bool, J: Job<Avx512Single<FLOAT_GRADS>>>(
+    s: Avx512Single<FLOAT_GRADS>,
+    job: J,
+) -> J::Output {
     job.run(s)
 }
 
@@ -442,14 +452,74 @@ impl Not for Mask16 {
     }
 }
 
-impl Simd for Avx512Single {
+/// How [`Avx512Single`] keeps a lattice point's gradient components from the lookup to the
+/// dot products: as the table's bytes (`GradsAs<false>`, for the batches, which read each
+/// once) or converted to `f32` (`GradsAs<true>`, for the grids, whose rows in the cells of the
+/// row before read them again, where converting bytes took a third of the row kernel's
+/// instructions).
+pub(crate) struct GradsAs<const FLOATS: bool>;
+
+/// A store of one gradient component for the 64 lanes ([`GradsAs`]).
+pub(crate) trait GradStore {
+    /// The store.
+    type Store: Copy + Default;
+    /// The store of the 64 eighths `bytes`.
+    fn store<const F: bool>(s: Avx512Single<F>, bytes: Bytes64) -> Self::Store;
+    /// Chunk `k`'s sixteen components (`k < 4`), divided by 8 (exact).
+    fn chunk<const F: bool>(s: Avx512Single<F>, g: &Self::Store, k: usize) -> F32x16;
+}
+
+/// Chunk `k`'s sixteen eighths of `bytes` as `f32`, divided by 8 (exact).
+#[inline(always)]
+fn eighths<const F: bool>(_: Avx512Single<F>, bytes: &Bytes64, k: usize) -> F32x16 {
+    // `k < CHUNKS = 4`: the mask only spares a bounds check.
+    let k = k & 3;
+    let sixteen = [bytes.0[2 * k], bytes.0[2 * k + 1]];
+    // SAFETY: AVX-512 F was detected (the token), and `sixteen` holds 16 bytes.
+    let b = unsafe { _mm_loadu_si128(sixteen.as_ptr().cast()) };
+    F32x16(avx512!(_mm512_cvtepi32_ps(_mm512_cvtepi8_epi32(b)))) * F32x16(avx512!(_mm512_set1_ps(0.125)))
+}
+
+impl GradStore for GradsAs<false> {
+    type Store = Bytes64;
+    #[inline(always)]
+    fn store<const F: bool>(_: Avx512Single<F>, bytes: Bytes64) -> Bytes64 {
+        bytes
+    }
+    #[inline(always)]
+    fn chunk<const F: bool>(s: Avx512Single<F>, g: &Bytes64, k: usize) -> F32x16 {
+        eighths(s, g, k)
+    }
+}
+
+impl GradStore for GradsAs<true> {
+    type Store = [[f32; 16]; 4];
+    #[inline(always)]
+    fn store<const F: bool>(s: Avx512Single<F>, bytes: Bytes64) -> [[f32; 16]; 4] {
+        let mut out = [[0.0; 16]; 4];
+        for (k, o) in out.iter_mut().enumerate() {
+            *o = s.to_array(eighths(s, &bytes, k));
+        }
+        out
+    }
+    #[inline(always)]
+    fn chunk<const F: bool>(s: Avx512Single<F>, g: &[[f32; 16]; 4], k: usize) -> F32x16 {
+        // `k < CHUNKS = 4`: the mask only spares a bounds check.
+        s.lanes(&g[k & 3])
+    }
+}
+
+impl<const FLOAT_GRADS: bool> Simd for Avx512Single<FLOAT_GRADS>
+where
+    GradsAs<FLOAT_GRADS>: GradStore,
+{
     type F = F32x16;
     type M = Mask16;
     type U8 = __m512i;
     type Block = [F32x16; 4];
     type Perm<'a> = [__m512i; 16];
     type Grad<'a> = [__m512i; 2];
-    type GradBytes = Bytes64;
+    type GradBytes = <GradsAs<FLOAT_GRADS> as GradStore>::Store;
     const LANES: usize = 16;
     const CHUNKS: usize = 4;
     const ROUNDER: f64 = 12_582_912.0;
@@ -557,19 +627,13 @@ impl Simd for Avx512Single {
         self.bytes().grad(component)
     }
     #[inline(always)]
-    fn grad_lookup(self, table: &[__m512i; 2], h: __m512i) -> Bytes64 {
-        self.bytes().grad_lookup(table, h)
+    fn grad_lookup(self, table: &[__m512i; 2], h: __m512i) -> Self::GradBytes {
+        GradsAs::<FLOAT_GRADS>::store(self, self.bytes().grad_lookup(table, h))
     }
-    /// Chunk `k`'s sixteen eighths as `f32`, divided by 8 (exact).
+    /// Chunk `k`'s sixteen gradient components.
     #[inline(always)]
-    fn grad_chunk(self, _table: &[__m512i; 2], g: &Bytes64, k: usize, _integers: bool) -> F32x16 {
-        // `k < CHUNKS = 4`: the mask only spares a bounds check.
-        let k = k & 3;
-        let sixteen = [g.0[2 * k], g.0[2 * k + 1]];
-        // SAFETY: AVX-512 F was detected (the token `self`), and `sixteen` holds 16 bytes.
-        let bytes = unsafe { _mm_loadu_si128(sixteen.as_ptr().cast()) };
-        let v = avx512!(_mm512_cvtepi32_ps(_mm512_cvtepi8_epi32(bytes)));
-        F32x16(v) * self.splat(0.125)
+    fn grad_chunk(self, _table: &[__m512i; 2], g: &Self::GradBytes, k: usize, _integers: bool) -> F32x16 {
+        GradsAs::<FLOAT_GRADS>::chunk(self, g, k)
     }
     /// Runs `job` compiled for AVX-512 VBMI.
     #[inline]

@@ -203,7 +203,10 @@ fn grid_run<const D: usize>(
     #[cfg(target_arch = "x86_64")]
     if single.perlin().period().iter().take(D).all(|&p| p == 256)
         && fbm.is_none_or(|f| f.fbm().octaves().count() <= GRID_OCTAVES)
-        && vectors::on_f32_backend(backend, vectors::GridJob::<D> { single, fbm, grid, out: &mut *out })
+        && vectors::on_f32_backend::<false, _>(
+            backend,
+            vectors::GridJob::<D> { single, fbm, grid, out: &mut *out },
+        )
     {
         return Ok(());
     }
@@ -273,7 +276,10 @@ fn run_fbm<const D: usize>(batch: &Batch<'_, SingleFbm>, input: &[[f32; D]], out
     let fbm = batch.field;
     #[cfg(target_arch = "x86_64")]
     if fbm.fbm().noise().period().iter().take(D).all(|&p| p == 256)
-        && vectors::on_f32_backend(batch.backend, vectors::FbmJob::<D> { fbm, input, out: &mut *out })
+        && vectors::on_f32_backend::<false, _>(
+            batch.backend,
+            vectors::FbmJob::<D> { fbm, input, out: &mut *out },
+        )
     {
         return;
     }
@@ -300,7 +306,10 @@ fn run<const D: usize, const BOXES: bool>(
     let single = batch.field;
     #[cfg(target_arch = "x86_64")]
     if single.perlin().period().iter().take(D).all(|&p| p == 256)
-        && vectors::on_f32_backend(batch.backend, vectors::Job::<D, BOXES> { single, lo, hi, out: &mut *out })
+        && vectors::on_f32_backend::<false, _>(
+            batch.backend,
+            vectors::Job::<D, BOXES> { single, lo, hi, out: &mut *out },
+        )
     {
         return;
     }
@@ -337,7 +346,7 @@ mod vectors {
     use inoise_core::{Grid, Single, SingleFbm};
 
     use crate::arch::avx2::Avx2Single32;
-    use crate::arch::avx512::Avx512Single;
+    use crate::arch::avx512::{Avx512Single, GradStore, GradsAs};
     use crate::backend::Backend;
 
     /// The most elements a block of an `f32` backend holds.
@@ -345,6 +354,11 @@ mod vectors {
 
     /// An `f32` backend's registers from and to `f32` values, and its blocks through them.
     pub(super) trait F32Lanes: Simd {
+        /// This backend keeping the gradients it looks up as `f32`, for grid rows that reuse
+        /// them (itself where it has no such form).
+        type FloatGrads: F32Lanes + Simd<Block = Self::Block>;
+        /// The [`FloatGrads`](Self::FloatGrads) token: it exists once this one does.
+        fn float_grads(self) -> Self::FloatGrads;
         /// A register from `LANES` values.
         fn register(self, x: &[f32]) -> Self::F;
         /// A register's `LANES` values into `out`.
@@ -372,6 +386,11 @@ mod vectors {
     }
 
     impl F32Lanes for Avx2Single32 {
+        type FloatGrads = Self;
+        #[inline(always)]
+        fn float_grads(self) -> Self {
+            self
+        }
         #[inline(always)]
         fn register(self, x: &[f32]) -> Self::F {
             let mut lanes = [0.0; 8];
@@ -384,7 +403,15 @@ mod vectors {
         }
     }
 
-    impl F32Lanes for Avx512Single {
+    impl<const FLOAT_GRADS: bool> F32Lanes for Avx512Single<FLOAT_GRADS>
+    where
+        GradsAs<FLOAT_GRADS>: GradStore,
+    {
+        type FloatGrads = Avx512Single<true>;
+        #[inline(always)]
+        fn float_grads(self) -> Avx512Single<true> {
+            self.with_float_grads()
+        }
         #[inline(always)]
         fn register(self, x: &[f32]) -> Self::F {
             let mut lanes = [0.0; 16];
@@ -397,14 +424,16 @@ mod vectors {
         }
     }
 
-    /// Runs `job` on `backend`'s `f32` backend (`Avx512Single` on `avx512vbmi`,
-    /// `Avx2Single32` on `avx2`), if it has one and this CPU runs it: whether it ran.
-    pub(super) fn on_f32_backend<J>(backend: Backend, job: J) -> bool
+    /// Runs `job` on `backend`'s `f32` backend (`Avx512Single` on `avx512vbmi`, keeping its
+    /// gradients as `f32` with `FLOAT_GRADS`; `Avx2Single32` on `avx2`), if it has one and
+    /// this CPU runs it: whether it ran.
+    pub(super) fn on_f32_backend<const FLOAT_GRADS: bool, J>(backend: Backend, job: J) -> bool
     where
-        J: kernel::Job<Avx512Single, Output = ()> + kernel::Job<Avx2Single32, Output = ()>,
+        GradsAs<FLOAT_GRADS>: GradStore,
+        J: kernel::Job<Avx512Single<FLOAT_GRADS>, Output = ()> + kernel::Job<Avx2Single32, Output = ()>,
     {
         if backend == Backend::Avx512Vbmi
-            && let Some(s) = Avx512Single::new()
+            && let Some(s) = Avx512Single::<FLOAT_GRADS>::new()
         {
             s.run(job);
             return true;
@@ -559,8 +588,17 @@ mod vectors {
     }
 
     /// One layer of a grid's block of columns: an fBm's octave (`f32` frequency, amplitude and
-    /// shift, as `SingleFbm` rounds them) or `None` for the plain field, and its columns.
-    type Layer<S, const D: usize> = (Option<(f32, f32, [f32; D])>, [f32; MOST], GridColumns<S, D>);
+    /// shift, as `SingleFbm` rounds them) or `None` for the plain field, its columns'
+    /// coordinates and its columns.
+    type Layer<S, const D: usize> = (Option<(f32, f32, [f32; D])>, [f32; MOST], Columns<S, D>);
+
+    /// A layer's columns, keeping their gradients as `f32` where the grid's rows reuse them
+    /// (rows at most half a cell apart), as bytes where each row's are new.
+    #[derive(Clone, Copy)]
+    enum Columns<S: F32Lanes, const D: usize> {
+        Bytes(GridColumns<S, D>),
+        Floats(GridColumns<S::FloatGrads, D>),
+    }
 
     impl<S: F32Lanes, const D: usize> kernel::Job<S> for GridJob<'_, D> {
         type Output = ();
@@ -569,7 +607,15 @@ mod vectors {
         fn run(self, s: S) {
             let perlin = self.single.perlin();
             let tables = Tables::<_, D>::new(s, perlin.permutation(), perlin.fade());
+            let fs = s.float_grads();
+            let float_tables = Tables::<_, D>::new(fs, perlin.permutation(), perlin.fade());
             let size = self.grid.size();
+            // How far apart the rows are in cells, at frequency 1.
+            let row_step = if size.get(1).is_some_and(|&n| n > 1) {
+                self.grid.step().get(1).map_or(f32::INFINITY, |s| s.abs())
+            } else {
+                f32::INFINITY
+            };
             let per_block = (S::LANES * S::CHUNKS).min(MOST);
             let rows = self.grid.len().checked_div(size[0]).unwrap_or(0);
             let octaves = self.fbm.map(|f| {
@@ -594,12 +640,19 @@ mod vectors {
                     layers.iter_mut().zip(octaves.clone().into_iter().flatten().map(Some).chain(plain))
                 {
                     let mut cx = xs;
+                    let mut frequency = 1.0;
                     if let Some((f, _, shift)) = o {
                         for x in &mut cx {
                             *x = *x * f + shift[0];
                         }
+                        frequency = f;
                     }
-                    let columns = kernel::grid_columns::<S, D, 0>(s, &tables, &s.block_of(&cx), chunks);
+                    let block = s.block_of(&cx);
+                    let columns = if row_step * frequency <= 0.5 {
+                        Columns::Floats(kernel::grid_columns::<_, D, 0>(fs, &float_tables, &block, chunks))
+                    } else {
+                        Columns::Bytes(kernel::grid_columns::<_, D, 0>(s, &tables, &block, chunks))
+                    };
                     *layer = Some((o, cx, columns));
                     count += 1;
                 }
@@ -617,13 +670,22 @@ mod vectors {
                                 *c = *c * *f + sh;
                             }
                         }
-                        let r = s.run(GridRow { tables: &tables, columns, row: q.map(f64::from) });
-                        let mut v = r.value;
+                        let row = q.map(f64::from);
+                        let (mut v, computed) = match columns {
+                            Columns::Bytes(c) => {
+                                let r = kernel::grid_noise::<_, D, 0>(s, &tables, c, row);
+                                (r.value, r.computed)
+                            }
+                            Columns::Floats(c) => {
+                                let r = kernel::grid_noise::<_, D, 0>(fs, &float_tables, c, row);
+                                (r.value, r.computed)
+                            }
+                        };
                         let all = if n >= 64 { u64::MAX } else { (1 << n) - 1 };
-                        if r.computed & all != all {
+                        if computed & all != all {
                             let mut values = s.values_of(&v);
                             for (i, slot) in values.iter_mut().enumerate().take(n) {
-                                if r.computed >> i & 1 == 0 {
+                                if computed >> i & 1 == 0 {
                                     let mut point = q;
                                     point[0] = cx[i];
                                     *slot = super::one_point::<D>(self.single, point);
@@ -656,22 +718,6 @@ mod vectors {
                 }
                 x0 += per_block;
             }
-        }
-    }
-
-    /// [`kernel::grid_noise`] on one row, a stage of its own ([`Simd::run`]): the row kernel
-    /// compiled once per backend and dimension, apart from the loops over rows and octaves.
-    struct GridRow<'a, 't, S: Simd, const D: usize> {
-        tables: &'a Tables<'t, S, D>,
-        columns: &'a mut GridColumns<S, D>,
-        row: [f64; D],
-    }
-
-    impl<S: F32Lanes, const D: usize> kernel::Job<S> for GridRow<'_, '_, S, D> {
-        type Output = kernel::Evaluated<S, 0>;
-        #[inline(always)]
-        fn run(self, s: S) -> Self::Output {
-            kernel::grid_noise::<S, D, 0>(s, self.tables, self.columns, self.row)
         }
     }
 

@@ -763,12 +763,12 @@ fn lift<const K: usize, const G: usize>((v, g): (f64, [f64; K])) -> (f64, [f64; 
 /// in this crate (they are not `#[inline]`, so other crates call them, as they call
 /// [`scalar_box_mean`]).
 macro_rules! concrete_box_means {
-    ($(($name:ident, $d:literal, $g:literal, [$($l:ident),+], [$($h:ident),+])),+) => {
+    ($(($inline:meta, $name:ident, $d:literal, $g:literal, [$($l:ident),+], [$($h:ident),+])),+) => {
         impl Perlin {
             $(
                 // The corners as separate `f64` arguments, so they come in registers, not
                 // through memory.
-                #[inline(never)]
+                #[$inline]
                 #[allow(clippy::too_many_arguments)]
                 fn $name(&self, $($l: f64,)+ $($h: f64,)+ accel: Option<&Accel<'_>>) -> (f64, [f64; $g]) {
                     self.box_mean_with::<$d, $g>([$($l),+], [$($h),+], accel)
@@ -779,14 +779,15 @@ macro_rules! concrete_box_means {
 }
 
 concrete_box_means!(
-    (box1, 1, 0, [x0], [x1]),
-    (box1_deriv, 1, 1, [x0], [x1]),
-    (box2, 2, 0, [x0, y0], [x1, y1]),
-    (box2_deriv, 2, 2, [x0, y0], [x1, y1]),
-    (box3, 3, 0, [x0, y0, z0], [x1, y1, z1]),
-    (box3_deriv, 3, 3, [x0, y0, z0], [x1, y1, z1]),
-    (box4, 4, 0, [x0, y0, z0, w0], [x1, y1, z1, w1]),
-    (box4_deriv, 4, 4, [x0, y0, z0, w0], [x1, y1, z1, w1])
+    // The 1D kernel is small: inlined into the caller, where the call cost a sixth of it.
+    (inline, box1, 1, 0, [x0], [x1]),
+    (inline, box1_deriv, 1, 1, [x0], [x1]),
+    (inline(never), box2, 2, 0, [x0, y0], [x1, y1]),
+    (inline(never), box2_deriv, 2, 2, [x0, y0], [x1, y1]),
+    (inline(never), box3, 3, 0, [x0, y0, z0], [x1, y1, z1]),
+    (inline(never), box3_deriv, 3, 3, [x0, y0, z0], [x1, y1, z1]),
+    (inline(never), box4, 4, 0, [x0, y0, z0, w0], [x1, y1, z1, w1]),
+    (inline(never), box4_deriv, 4, 4, [x0, y0, z0, w0], [x1, y1, z1, w1])
 );
 
 /// Whether some axis of the box crosses two lattice lines or more (or is not finite): boxes

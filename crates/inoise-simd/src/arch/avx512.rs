@@ -20,14 +20,14 @@ use core::arch::x86_64::{
     _mm_cvtsi128_si64, _mm_loadu_si128, _mm_storeu_si128, _mm256_cvtepi8_epi32, _mm512_abs_pd, _mm512_abs_ps,
     _mm512_add_epi8, _mm512_add_pd, _mm512_add_ps, _mm512_and_si512, _mm512_broadcast_i32x4,
     _mm512_castpd_si512, _mm512_castps_si512, _mm512_cmp_pd_mask, _mm512_cmp_ps_mask,
-    _mm512_cmplt_epi32_mask, _mm512_cmplt_epi64_mask, _mm512_cvtepi8_epi32, _mm512_cvtepi32_epi8,
-    _mm512_cvtepi32_pd, _mm512_cvtepi32_ps, _mm512_cvtepi64_epi8, _mm512_div_pd, _mm512_div_ps,
-    _mm512_loadu_pd, _mm512_loadu_ps, _mm512_loadu_si512, _mm512_mask_blend_epi8, _mm512_mask_blend_pd,
-    _mm512_mask_blend_ps, _mm512_maskz_mov_pd, _mm512_maskz_mov_ps, _mm512_movepi8_mask, _mm512_mul_pd,
-    _mm512_mul_ps, _mm512_permutex2var_epi8, _mm512_permutexvar_epi8, _mm512_set1_epi8, _mm512_set1_pd,
-    _mm512_set1_ps, _mm512_setzero_si512, _mm512_shuffle_epi8, _mm512_storeu_pd, _mm512_storeu_ps,
-    _mm512_storeu_si512, _mm512_sub_epi8, _mm512_sub_pd, _mm512_sub_ps, _mm512_test_epi8_mask,
-    _mm512_xor_si512, _mm512_zextsi128_si512,
+    _mm512_cmplt_epi32_mask, _mm512_cmplt_epi64_mask, _mm512_cvtepi32_epi8, _mm512_cvtepi32_pd,
+    _mm512_cvtepi64_epi8, _mm512_cvtepu8_epi32, _mm512_div_pd, _mm512_div_ps, _mm512_loadu_pd,
+    _mm512_loadu_ps, _mm512_loadu_si512, _mm512_mask_blend_epi8, _mm512_mask_blend_pd, _mm512_mask_blend_ps,
+    _mm512_maskz_mov_pd, _mm512_maskz_mov_ps, _mm512_movepi8_mask, _mm512_mul_pd, _mm512_mul_ps,
+    _mm512_permutex2var_epi8, _mm512_permutex2var_ps, _mm512_permutexvar_epi8, _mm512_set1_epi8,
+    _mm512_set1_pd, _mm512_set1_ps, _mm512_setzero_si512, _mm512_shuffle_epi8, _mm512_storeu_pd,
+    _mm512_storeu_ps, _mm512_storeu_si512, _mm512_sub_epi8, _mm512_sub_pd, _mm512_sub_ps,
+    _mm512_test_epi8_mask, _mm512_xor_si512, _mm512_zextsi128_si512,
 };
 use core::ops::{BitAnd, BitOr, Not};
 
@@ -453,59 +453,80 @@ impl Not for Mask16 {
 }
 
 /// How [`Avx512Single`] keeps a lattice point's gradient components from the lookup to the
-/// dot products: as the table's bytes (`GradsAs<false>`, for the batches, which read each
-/// once) or converted to `f32` (`GradsAs<true>`, for the grids, whose rows in the cells of the
-/// row before read them again, where converting bytes took a third of the row kernel's
-/// instructions).
+/// dot products. The gradient tables are `f32` (32 entries in two registers, indexed by the
+/// hash's low five bits: every dimension's set), so a chunk's components are one `vpermi2ps`
+/// of its hashes. `GradsAs<false>` (the batches, which read each once) keeps the hashes and
+/// looks the components up at each read; `GradsAs<true>` (the grids, whose rows in the cells
+/// of the row before read them again) keeps the components.
 pub(crate) struct GradsAs<const FLOATS: bool>;
 
 /// A store of one gradient component for the 64 lanes ([`GradsAs`]).
 pub(crate) trait GradStore {
     /// The store.
     type Store: Copy + Default;
-    /// The store of the 64 eighths `bytes`.
-    fn store<const F: bool>(s: Avx512Single<F>, bytes: Bytes64) -> Self::Store;
-    /// Chunk `k`'s sixteen components (`k < 4`), divided by 8 (exact).
-    fn chunk<const F: bool>(s: Avx512Single<F>, g: &Self::Store, k: usize) -> F32x16;
+    /// The store of the components `table` gives the 64 hashes `h`.
+    fn store<const F: bool>(s: Avx512Single<F>, table: &[F32x16; 2], h: __m512i) -> Self::Store;
+    /// Chunk `k`'s sixteen components (`k < 4`).
+    fn chunk<const F: bool>(s: Avx512Single<F>, table: &[F32x16; 2], g: &Self::Store, k: usize) -> F32x16;
 }
 
-/// Chunk `k`'s sixteen eighths of `bytes` as `f32`, divided by 8 (exact).
+/// The components `table` gives the sixteen hashes `h[16k..16k + 16]` (`k < 4`).
 #[inline(always)]
-fn eighths<const F: bool>(_: Avx512Single<F>, bytes: &Bytes64, k: usize) -> F32x16 {
+fn components<const F: bool>(_: Avx512Single<F>, table: &[F32x16; 2], h: &[u8; 64], k: usize) -> F32x16 {
     // `k < CHUNKS = 4`: the mask only spares a bounds check.
     let k = k & 3;
-    let sixteen = [bytes.0[2 * k], bytes.0[2 * k + 1]];
-    // SAFETY: AVX-512 F was detected (the token), and `sixteen` holds 16 bytes.
-    let b = unsafe { _mm_loadu_si128(sixteen.as_ptr().cast()) };
-    F32x16(avx512!(_mm512_cvtepi32_ps(_mm512_cvtepi8_epi32(b)))) * F32x16(avx512!(_mm512_set1_ps(0.125)))
+    // SAFETY: AVX-512 F was detected (the token), and `h[16k..]` holds 16 bytes.
+    let bytes = unsafe { _mm_loadu_si128(h[16 * k..].as_ptr().cast()) };
+    F32x16(avx512!(_mm512_permutex2var_ps(table[0].0, _mm512_cvtepu8_epi32(bytes), table[1].0)))
+}
+
+/// The 64 bytes of `h`.
+#[inline(always)]
+fn hash_bytes(h: __m512i) -> [u8; 64] {
+    let mut out = [0u8; 64];
+    // SAFETY: AVX-512 F was detected (a value of this module's types exists), and `out` holds
+    // 64 bytes.
+    unsafe { _mm512_storeu_si512(out.as_mut_ptr().cast(), h) };
+    out
 }
 
 impl GradStore for GradsAs<false> {
-    type Store = Bytes64;
+    type Store = Hashes64;
     #[inline(always)]
-    fn store<const F: bool>(_: Avx512Single<F>, bytes: Bytes64) -> Bytes64 {
-        bytes
+    fn store<const F: bool>(_: Avx512Single<F>, _: &[F32x16; 2], h: __m512i) -> Hashes64 {
+        Hashes64(hash_bytes(h))
     }
     #[inline(always)]
-    fn chunk<const F: bool>(s: Avx512Single<F>, g: &Bytes64, k: usize) -> F32x16 {
-        eighths(s, g, k)
+    fn chunk<const F: bool>(s: Avx512Single<F>, table: &[F32x16; 2], g: &Hashes64, k: usize) -> F32x16 {
+        components(s, table, &g.0, k)
     }
 }
 
 impl GradStore for GradsAs<true> {
     type Store = [[f32; 16]; 4];
     #[inline(always)]
-    fn store<const F: bool>(s: Avx512Single<F>, bytes: Bytes64) -> [[f32; 16]; 4] {
+    fn store<const F: bool>(s: Avx512Single<F>, table: &[F32x16; 2], h: __m512i) -> [[f32; 16]; 4] {
+        let h = hash_bytes(h);
         let mut out = [[0.0; 16]; 4];
         for (k, o) in out.iter_mut().enumerate() {
-            *o = s.to_array(eighths(s, &bytes, k));
+            *o = s.to_array(components(s, table, &h, k));
         }
         out
     }
     #[inline(always)]
-    fn chunk<const F: bool>(s: Avx512Single<F>, g: &[[f32; 16]; 4], k: usize) -> F32x16 {
+    fn chunk<const F: bool>(s: Avx512Single<F>, _: &[F32x16; 2], g: &[[f32; 16]; 4], k: usize) -> F32x16 {
         // `k < CHUNKS = 4`: the mask only spares a bounds check.
         s.lanes(&g[k & 3])
+    }
+}
+
+/// The 64 hashes of a lattice point's lanes, for [`GradsAs<false>`].
+#[derive(Clone, Copy)]
+pub(crate) struct Hashes64([u8; 64]);
+
+impl Default for Hashes64 {
+    fn default() -> Self {
+        Self([0; 64])
     }
 }
 
@@ -518,7 +539,7 @@ where
     type U8 = __m512i;
     type Block = [F32x16; 4];
     type Perm<'a> = [__m512i; 16];
-    type Grad<'a> = [__m512i; 2];
+    type Grad<'a> = [F32x16; 2];
     type GradBytes = <GradsAs<FLOAT_GRADS> as GradStore>::Store;
     const LANES: usize = 16;
     const CHUNKS: usize = 4;
@@ -623,17 +644,30 @@ where
         self.bytes().lookup16(table, i)
     }
     #[inline(always)]
-    fn grad(self, component: &'static Component) -> [__m512i; 2] {
-        self.bytes().grad(component)
+    /// The component's 32 values as `f32` (exact: multiples of 1/8).
+    fn grad(self, component: &'static Component) -> [F32x16; 2] {
+        let mut values = [0.0f32; 32];
+        for (v, &e) in values.iter_mut().zip(&component.values) {
+            #[allow(clippy::cast_possible_truncation)]
+            let x = e as f32;
+            *v = x;
+        }
+        let (low, high) = values.split_at(16);
+        let half = |h: &[f32]| {
+            let mut lanes = [0.0; 16];
+            lanes.copy_from_slice(h);
+            self.lanes(&lanes)
+        };
+        [half(low), half(high)]
     }
     #[inline(always)]
-    fn grad_lookup(self, table: &[__m512i; 2], h: __m512i) -> Self::GradBytes {
-        GradsAs::<FLOAT_GRADS>::store(self, self.bytes().grad_lookup(table, h))
+    fn grad_lookup(self, table: &[F32x16; 2], h: __m512i) -> Self::GradBytes {
+        GradsAs::<FLOAT_GRADS>::store(self, table, h)
     }
     /// Chunk `k`'s sixteen gradient components.
     #[inline(always)]
-    fn grad_chunk(self, _table: &[__m512i; 2], g: &Self::GradBytes, k: usize, _integers: bool) -> F32x16 {
-        GradsAs::<FLOAT_GRADS>::chunk(self, g, k)
+    fn grad_chunk(self, table: &[F32x16; 2], g: &Self::GradBytes, k: usize, _integers: bool) -> F32x16 {
+        GradsAs::<FLOAT_GRADS>::chunk(self, table, g, k)
     }
     /// Runs `job` compiled for AVX-512 VBMI.
     #[inline]

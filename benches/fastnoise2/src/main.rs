@@ -76,6 +76,26 @@ impl Drop for Node {
     }
 }
 
+/// An output buffer starting on a 64-byte boundary, so neither library's vector stores split
+/// cache lines (a large `Vec`'s allocation is 16 bytes past a page boundary), which made
+/// FastNoise2's time vary by half from one run to the next.
+struct Aligned {
+    buf: Vec<f32>,
+    start: usize,
+    len: usize,
+}
+
+impl Aligned {
+    fn new(len: usize) -> Self {
+        let buf = vec![0.0f32; len + 16];
+        let start = buf.as_ptr().align_offset(64).min(16);
+        Self { buf, start, len }
+    }
+    fn get(&mut self) -> &mut [f32] {
+        &mut self.buf[self.start..self.start + self.len]
+    }
+}
+
 /// One timed call: a name and the call (its output kept from the optimiser by `black_box`).
 type Row<'a> = (String, Box<dyn FnMut() + 'a>);
 
@@ -140,19 +160,20 @@ fn main() {
         println!("\n{level_name}: inoise {backend}, FastNoise2 feature set {:#x}", p.level());
         let cases: Vec<(&str, usize, Vec<Row<'_>>)> = vec![
             ("noise3 64³", g3.len(), {
-                let (mut a, mut b, mut c) = (vec![0.0; g3.len()], vec![0.0; g3.len()], vec![0.0; g3.len()]);
+                let (mut a, mut b, mut c) =
+                    (Aligned::new(g3.len()), Aligned::new(g3.len()), Aligned::new(g3.len()));
                 vec![
                     (
                         "inoise Single".into(),
                         Box::new(move || {
-                            b_single.noise3_grid(black_box(&g3), &mut a).expect("sized");
+                            b_single.noise3_grid(black_box(&g3), a.get()).expect("sized");
                             black_box(&a);
                         }) as Box<dyn FnMut()>,
                     ),
                     (
                         "inoise default f32".into(),
                         Box::new(move || {
-                            b_perlin.noise3_grid(black_box(&g3), &mut b).expect("sized");
+                            b_perlin.noise3_grid(black_box(&g3), b.get()).expect("sized");
                             black_box(&b);
                         }),
                     ),
@@ -161,7 +182,7 @@ fn main() {
                         Box::new({
                             let p = &p;
                             move || {
-                                p.grid3(&mut c, black_box(o3), 64, step);
+                                p.grid3(c.get(), black_box(o3), 64, step);
                                 black_box(&c);
                             }
                         }),
@@ -169,19 +190,20 @@ fn main() {
                 ]
             }),
             ("noise2 512²", g2.len(), {
-                let (mut a, mut b, mut c) = (vec![0.0; g2.len()], vec![0.0; g2.len()], vec![0.0; g2.len()]);
+                let (mut a, mut b, mut c) =
+                    (Aligned::new(g2.len()), Aligned::new(g2.len()), Aligned::new(g2.len()));
                 vec![
                     (
                         "inoise Single".into(),
                         Box::new(move || {
-                            b_single.noise2_grid(black_box(&g2), &mut a).expect("sized");
+                            b_single.noise2_grid(black_box(&g2), a.get()).expect("sized");
                             black_box(&a);
                         }) as Box<dyn FnMut()>,
                     ),
                     (
                         "inoise default f32".into(),
                         Box::new(move || {
-                            b_perlin.noise2_grid(black_box(&g2), &mut b).expect("sized");
+                            b_perlin.noise2_grid(black_box(&g2), b.get()).expect("sized");
                             black_box(&b);
                         }),
                     ),
@@ -190,7 +212,7 @@ fn main() {
                         Box::new({
                             let p = &p;
                             move || {
-                                p.grid2(&mut c, black_box(o2), 512, step);
+                                p.grid2(c.get(), black_box(o2), 512, step);
                                 black_box(&c);
                             }
                         }),
@@ -198,19 +220,20 @@ fn main() {
                 ]
             }),
             ("fbm2 256², 8 octaves", gf.len(), {
-                let (mut a, mut b, mut c) = (vec![0.0; gf.len()], vec![0.0; gf.len()], vec![0.0; gf.len()]);
+                let (mut a, mut b, mut c) =
+                    (Aligned::new(gf.len()), Aligned::new(gf.len()), Aligned::new(gf.len()));
                 vec![
                     (
                         "inoise SingleFbm".into(),
                         Box::new(move || {
-                            b_fbm.fbm2_grid(black_box(&gf), &mut a).expect("sized");
+                            b_fbm.fbm2_grid(black_box(&gf), a.get()).expect("sized");
                             black_box(&a);
                         }) as Box<dyn FnMut()>,
                     ),
                     (
                         "inoise default f32".into(),
                         Box::new(move || {
-                            b_dfbm.fbm2_grid(black_box(&gf), &mut b).expect("sized");
+                            b_dfbm.fbm2_grid(black_box(&gf), b.get()).expect("sized");
                             black_box(&b);
                         }),
                     ),
@@ -219,7 +242,7 @@ fn main() {
                         Box::new({
                             let f = &f;
                             move || {
-                                f.grid2(&mut c, black_box(o2), 256, step);
+                                f.grid2(c.get(), black_box(o2), 256, step);
                                 black_box(&c);
                             }
                         }),
@@ -246,6 +269,15 @@ fn main() {
                 for r in 0..k {
                     times[r].push(t[r] * 1e9 / points as f64);
                     ratios[r].push(t[r] / t[k - 1]);
+                }
+            }
+            if std::env::var_os("FN2_RAW").is_some() {
+                for r in 0..k {
+                    println!(
+                        "    raw {}: {:?}",
+                        rows[r].0,
+                        times[r].iter().map(|t| (t * 100.0).round() / 100.0).collect::<Vec<_>>()
+                    );
                 }
             }
             println!("  {name}:");

@@ -6,7 +6,7 @@
 //! are kept for the next row, which reuses them where it lies in the same cells. The rest is
 //! [`noise`](super::noise)'s, operation for operation.
 
-use super::lanes::{Scalar, Simd, lanes_mask};
+use super::lanes::{Scalar, Scalar32, Simd, lanes_mask};
 use super::output::Evaluated;
 use super::point::{
     CORNERS, Gradients, PointAxis, chain_rest, corner_gradients_into, corner_hashes, first_hashes,
@@ -198,16 +198,16 @@ pub fn grid_noise<S: Simd, const D: usize, const G: usize>(
     noise_of_gradients(s, tables, axes, &columns.gradients, columns.chunks)
 }
 
-/// One coordinate shared by every element, split and weighted once and broadcast, with its
-/// residue: the same bits as the point kernel's. `f64` lanes do it on the scalar core (the
-/// same operations); `f32` lanes on one register of their own (their precision and fades are
-/// not the scalar core's). Not computed (`ok` clear) from [`Simd::ROUNDABLE`] in magnitude, as
-/// the lanes' split would not be.
+/// One coordinate shared by every element, split and weighted once on the one-lane backend of
+/// the lanes' precision (the scalar core for `f64` lanes, [`Scalar32`] for `f32` lanes: the
+/// same operations, so the same bits) and broadcast, with its residue. Not computed (`ok`
+/// clear) from [`Simd::ROUNDABLE`] in magnitude, as the lanes' split would not be.
 #[inline(always)]
 fn row_axis<S: Simd, const G: usize>(s: S, fade: Fade, y: f64) -> (PointAxis<S>, u8) {
     let all = |v: f64| s.block(s.splat(v));
-    let part = split(y);
+    let ok = if y.abs() < S::ROUNDABLE { u64::MAX } else { 0 };
     if S::ROUNDABLE == ROUNDABLE && !S::FADE_BOTH_SIDES {
+        let part = split(y);
         let f = curve(Scalar, fade, part.t);
         let d = if G > 0 { slope(Scalar, fade, part.t) } else { 1.0 };
         let axis = PointAxis {
@@ -216,19 +216,21 @@ fn row_axis<S: Simd, const G: usize>(s: S, fade: Fade, y: f64) -> (PointAxis<S>,
             w1: all(f),
             slope: all(d),
             residue: s.u8_splat(part.residue),
-            ok: if y.abs() < ROUNDABLE { u64::MAX } else { 0 },
+            ok,
         };
         return (axis, part.residue);
     }
-    let first = point_axis::<S, _, G>(s, fade, &all(y), 1);
-    let broadcast = |b: &S::Block| s.block(b.as_ref().first().copied().unwrap_or_else(|| s.splat(f64::NAN)));
+    // `f32` lanes: `y` is an `f32` (a grid's coordinate), so the cast is exact.
+    #[allow(clippy::cast_possible_truncation)]
+    let one = point_axis::<Scalar32, _, G>(Scalar32, fade, &[y as f32], 1);
+    let lane = |v: [f32; 1]| all(f64::from(v[0]));
     let axis = PointAxis {
-        t: broadcast(&first.t),
-        w0: broadcast(&first.w0),
-        w1: broadcast(&first.w1),
-        slope: broadcast(&first.slope),
-        residue: s.u8_splat(part.residue),
-        ok: if first.ok & 1 == 1 { u64::MAX } else { 0 },
+        t: lane(one.t),
+        w0: lane(one.w0),
+        w1: lane(one.w1),
+        slope: lane(one.slope),
+        residue: s.u8_splat(one.residue),
+        ok,
     };
-    (axis, part.residue)
+    (axis, one.residue)
 }

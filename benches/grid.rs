@@ -2,7 +2,8 @@
 //! point by point (texel by texel) over the same grid, in one run, `f32`:
 //! `cargo bench -p inoise-bench --bench grid` (default build flags). The grids' origins are
 //! random (seeded), their steps 1/8 cell, the sizes those of the README's "Grids" table.
-//! `-- --list` shows the cases.
+//! The `f32` evaluation's grids (`Batch<Single>`, `Batch<SingleFbm>`) are rows of the point
+//! grids' groups. `-- --list` shows the cases.
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use inoise::simd::{Backend, Batch};
@@ -35,6 +36,13 @@ fn grid(c: &mut Criterion) {
             b.iter(|| batch.noise3_grid(black_box(&g3), &mut out))
         });
     }
+    let single = n.single();
+    for backend in backends() {
+        let batch = Batch::with_backend(&single, backend).expect("listed as supported");
+        g.bench_function(format!("Single grid/{backend}"), |b| {
+            b.iter(|| batch.noise3_grid(black_box(&g3), &mut out))
+        });
+    }
     g.finish();
 
     let g2 = Grid::new(origin::<2>(&mut rng), [0.125; 2], [512, 512]).expect("valid grid");
@@ -48,6 +56,12 @@ fn grid(c: &mut Criterion) {
     for backend in backends() {
         let batch = Batch::with_backend(&n, backend).expect("listed as supported");
         g.bench_function(format!("grid/{backend}"), |b| {
+            b.iter(|| batch.noise2_grid(black_box(&g2), &mut out))
+        });
+    }
+    for backend in backends() {
+        let batch = Batch::with_backend(&single, backend).expect("listed as supported");
+        g.bench_function(format!("Single grid/{backend}"), |b| {
             b.iter(|| batch.noise2_grid(black_box(&g2), &mut out))
         });
     }
@@ -130,6 +144,13 @@ fn grid(c: &mut Criterion) {
     for backend in backends() {
         let batch = Batch::with_backend(&f, backend).expect("listed as supported");
         g.bench_function(format!("grid/{backend}"), |b| b.iter(|| batch.fbm2_grid(black_box(&t2), &mut out)));
+    }
+    let single_fbm = f.single();
+    for backend in backends() {
+        let batch = Batch::with_backend(&single_fbm, backend).expect("listed as supported");
+        g.bench_function(format!("SingleFbm grid/{backend}"), |b| {
+            b.iter(|| batch.fbm2_grid(black_box(&t2), &mut out))
+        });
     }
     g.finish();
 }

@@ -118,7 +118,7 @@ fn main() {
             },
             "-h" | "--help" => {
                 println!(
-                    "inoise-fastnoise2 [--rounds N]\n\nTimes inoise's f32 grids beside FastNoise2's (64³ noise3, 512² noise2, 256² fbm2 of\n8 octaves, 1/8-cell steps) at the best SIMD level and at AVX2, the calls alternating,\nN rounds (41 by default); prints the medians of the times per point and of the ratios\nto FastNoise2 taken round by round."
+                    "inoise-fastnoise2 [--rounds N]\n\nTimes inoise's f32 grids beside FastNoise2's (64³ noise3, 512² noise2, 256² fbm2 of\n8 octaves, 1/8-cell steps) at the best SIMD level and at AVX2, the calls alternating,\nN rounds (41 by default); prints the medians of the times per point and of the ratios\nto FastNoise2 taken round by round. FN2_RAW=1 also prints every round's times."
                 );
                 return;
             }

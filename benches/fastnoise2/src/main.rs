@@ -99,6 +99,43 @@ impl Aligned {
 /// One timed call: a name and the call (its output kept from the optimiser by `black_box`).
 type Row<'a> = (String, Box<dyn FnMut() + 'a>);
 
+/// A case's three rows (inoise's `f32` evaluation, inoise's default `f32` grid, FastNoise2),
+/// each call writing `points` values into an aligned buffer of its own.
+fn rows3<'a>(
+    name: &'a str,
+    single: &str,
+    points: usize,
+    mut a: impl FnMut(&mut [f32]) + 'a,
+    mut b: impl FnMut(&mut [f32]) + 'a,
+    mut c: impl FnMut(&mut [f32]) + 'a,
+) -> (&'a str, usize, Vec<Row<'a>>) {
+    let (mut oa, mut ob, mut oc) = (Aligned::new(points), Aligned::new(points), Aligned::new(points));
+    let rows: Vec<Row<'a>> = vec![
+        (
+            single.into(),
+            Box::new(move || {
+                a(oa.get());
+                black_box(&oa);
+            }),
+        ),
+        (
+            "inoise default f32".into(),
+            Box::new(move || {
+                b(ob.get());
+                black_box(&ob);
+            }),
+        ),
+        (
+            "FastNoise2".into(),
+            Box::new(move || {
+                c(oc.get());
+                black_box(&oc);
+            }),
+        ),
+    ];
+    (name, points, rows)
+}
+
 fn median(v: &mut [f64]) -> f64 {
     v.sort_by(f64::total_cmp);
     v[v.len() / 2]
@@ -158,97 +195,32 @@ fn main() {
             continue;
         };
         println!("\n{level_name}: inoise {backend}, FastNoise2 feature set {:#x}", p.level());
+        let (p, f) = (&p, &f);
         let cases: Vec<(&str, usize, Vec<Row<'_>>)> = vec![
-            ("noise3 64³", g3.len(), {
-                let (mut a, mut b, mut c) =
-                    (Aligned::new(g3.len()), Aligned::new(g3.len()), Aligned::new(g3.len()));
-                vec![
-                    (
-                        "inoise Single".into(),
-                        Box::new(move || {
-                            b_single.noise3_grid(black_box(&g3), a.get()).expect("sized");
-                            black_box(&a);
-                        }) as Box<dyn FnMut()>,
-                    ),
-                    (
-                        "inoise default f32".into(),
-                        Box::new(move || {
-                            b_perlin.noise3_grid(black_box(&g3), b.get()).expect("sized");
-                            black_box(&b);
-                        }),
-                    ),
-                    (
-                        "FastNoise2".into(),
-                        Box::new({
-                            let p = &p;
-                            move || {
-                                p.grid3(c.get(), black_box(o3), 64, step);
-                                black_box(&c);
-                            }
-                        }),
-                    ),
-                ]
-            }),
-            ("noise2 512²", g2.len(), {
-                let (mut a, mut b, mut c) =
-                    (Aligned::new(g2.len()), Aligned::new(g2.len()), Aligned::new(g2.len()));
-                vec![
-                    (
-                        "inoise Single".into(),
-                        Box::new(move || {
-                            b_single.noise2_grid(black_box(&g2), a.get()).expect("sized");
-                            black_box(&a);
-                        }) as Box<dyn FnMut()>,
-                    ),
-                    (
-                        "inoise default f32".into(),
-                        Box::new(move || {
-                            b_perlin.noise2_grid(black_box(&g2), b.get()).expect("sized");
-                            black_box(&b);
-                        }),
-                    ),
-                    (
-                        "FastNoise2".into(),
-                        Box::new({
-                            let p = &p;
-                            move || {
-                                p.grid2(c.get(), black_box(o2), 512, step);
-                                black_box(&c);
-                            }
-                        }),
-                    ),
-                ]
-            }),
-            ("fbm2 256², 8 octaves", gf.len(), {
-                let (mut a, mut b, mut c) =
-                    (Aligned::new(gf.len()), Aligned::new(gf.len()), Aligned::new(gf.len()));
-                vec![
-                    (
-                        "inoise SingleFbm".into(),
-                        Box::new(move || {
-                            b_fbm.fbm2_grid(black_box(&gf), a.get()).expect("sized");
-                            black_box(&a);
-                        }) as Box<dyn FnMut()>,
-                    ),
-                    (
-                        "inoise default f32".into(),
-                        Box::new(move || {
-                            b_dfbm.fbm2_grid(black_box(&gf), b.get()).expect("sized");
-                            black_box(&b);
-                        }),
-                    ),
-                    (
-                        "FastNoise2".into(),
-                        Box::new({
-                            let f = &f;
-                            move || {
-                                f.grid2(c.get(), black_box(o2), 256, step);
-                                black_box(&c);
-                            }
-                        }),
-                    ),
-                ]
-            }),
+            rows3(
+                "noise3 64³",
+                "inoise Single",
+                g3.len(),
+                move |o| b_single.noise3_grid(black_box(&g3), o).expect("sized"),
+                move |o| b_perlin.noise3_grid(black_box(&g3), o).expect("sized"),
+                move |o| p.grid3(o, black_box(o3), 64, step),
+            ),
+            rows3(
+                "noise2 512²",
+                "inoise Single",
+                g2.len(),
+                move |o| b_single.noise2_grid(black_box(&g2), o).expect("sized"),
+                move |o| b_perlin.noise2_grid(black_box(&g2), o).expect("sized"),
+                move |o| p.grid2(o, black_box(o2), 512, step),
+            ),
+            rows3(
+                "fbm2 256², 8 octaves",
+                "inoise SingleFbm",
+                gf.len(),
+                move |o| b_fbm.fbm2_grid(black_box(&gf), o).expect("sized"),
+                move |o| b_dfbm.fbm2_grid(black_box(&gf), o).expect("sized"),
+                move |o| f.grid2(o, black_box(o2), 256, step),
+            ),
         ];
         for (name, points, mut rows) in cases {
             let k = rows.len();

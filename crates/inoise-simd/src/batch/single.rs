@@ -705,7 +705,15 @@ mod vectors {
                     }
                     let start = row * size[0] + x0;
                     if let Some(out) = self.out.get_mut(start..start + n) {
-                        out.copy_from_slice(&s.values_of(&total)[..n]);
+                        if n == per_block {
+                            // A whole block: each register into its place, no copy of a
+                            // run-time length.
+                            for (o, &r) in out.chunks_exact_mut(S::LANES).zip(total.as_ref()) {
+                                s.register_values(r, o);
+                            }
+                        } else {
+                            out.copy_from_slice(&s.values_of(&total)[..n]);
+                        }
                     }
                     // The next row's index on the axes after the first.
                     for (i, &sz) in index.iter_mut().zip(&size).skip(1) {

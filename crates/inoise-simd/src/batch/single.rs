@@ -656,28 +656,29 @@ mod vectors {
                     *layer = Some((o, cx, columns));
                     count += 1;
                 }
-                let mut index = [0usize; D];
-                for row in 0..rows {
-                    let mut p = [0.0f32; D];
-                    for (e, (c, &i)) in p.iter_mut().zip(&index).enumerate().skip(1) {
-                        *c = self.grid.coordinate(e, i).unwrap_or(f32::NAN);
-                    }
-                    let mut total = s.block(s.splat(0.0));
-                    for (o, cx, columns) in layers.iter_mut().take(count).flatten() {
-                        let mut q = p;
+                // Layer by layer, each down every row: a layer's columns stay in registers
+                // across its rows. An fBm sums into the output in its octaves' order, from
+                // `+0` as `SingleFbm` does.
+                for (k, (o, cx, columns)) in layers.iter_mut().take(count).flatten().enumerate() {
+                    let mut index = [0usize; D];
+                    for row in 0..rows {
+                        let mut q = [0.0f32; D];
+                        for (e, (c, &i)) in q.iter_mut().zip(&index).enumerate().skip(1) {
+                            *c = self.grid.coordinate(e, i).unwrap_or(f32::NAN);
+                        }
                         if let Some((f, _, shift)) = o {
                             for (c, &sh) in q.iter_mut().zip(&*shift).skip(1) {
                                 *c = *c * *f + sh;
                             }
                         }
-                        let row = q.map(f64::from);
+                        let row_at = q.map(f64::from);
                         let (mut v, computed) = match columns {
                             Columns::Bytes(c) => {
-                                let r = kernel::grid_noise::<_, D, 0>(s, &tables, c, row);
+                                let r = kernel::grid_noise::<_, D, 0>(s, &tables, c, row_at);
                                 (r.value, r.computed)
                             }
                             Columns::Floats(c) => {
-                                let r = kernel::grid_noise::<_, D, 0>(fs, &float_tables, c, row);
+                                let r = kernel::grid_noise::<_, D, 0>(fs, &float_tables, c, row_at);
                                 (r.value, r.computed)
                             }
                         };
@@ -693,35 +694,44 @@ mod vectors {
                             }
                             v = s.block_of(&values);
                         }
-                        match o {
-                            None => total = v,
-                            Some((_, a, _)) => {
-                                let av = s.splat(f64::from(*a));
-                                for c in 0..chunks {
-                                    total.as_mut()[c] = total.as_ref()[c] + av * v.as_ref()[c];
+                        let start = row * size[0] + x0;
+                        if let Some(out) = self.out.get_mut(start..start + n) {
+                            let mut total = s.block(s.splat(0.0));
+                            if k > 0 {
+                                if n == per_block {
+                                    for (t, o) in total.as_mut().iter_mut().zip(out.chunks_exact(S::LANES)) {
+                                        *t = s.register(o);
+                                    }
+                                } else {
+                                    let mut lanes = [0.0f32; MOST];
+                                    lanes[..n].copy_from_slice(out);
+                                    total = s.block_of(&lanes);
                                 }
                             }
-                        }
-                    }
-                    let start = row * size[0] + x0;
-                    if let Some(out) = self.out.get_mut(start..start + n) {
-                        if n == per_block {
-                            // A whole block: each register into its place, no copy of a
-                            // run-time length.
-                            for (o, &r) in out.chunks_exact_mut(S::LANES).zip(total.as_ref()) {
-                                s.register_values(r, o);
+                            match o {
+                                None => total = v,
+                                Some((_, a, _)) => {
+                                    let av = s.splat(f64::from(*a));
+                                    for c in 0..chunks {
+                                        total.as_mut()[c] = total.as_ref()[c] + av * v.as_ref()[c];
+                                    }
+                                }
                             }
-                        } else {
-                            out.copy_from_slice(&s.values_of(&total)[..n]);
+                            if n == per_block {
+                                for (o, &r) in out.chunks_exact_mut(S::LANES).zip(total.as_ref()) {
+                                    s.register_values(r, o);
+                                }
+                            } else {
+                                out.copy_from_slice(&s.values_of(&total)[..n]);
+                            }
                         }
-                    }
-                    // The next row's index on the axes after the first.
-                    for (i, &sz) in index.iter_mut().zip(&size).skip(1) {
-                        *i += 1;
-                        if *i < sz {
-                            break;
+                        for (i, &sz) in index.iter_mut().zip(&size).skip(1) {
+                            *i += 1;
+                            if *i < sz {
+                                break;
+                            }
+                            *i = 0;
                         }
-                        *i = 0;
                     }
                 }
                 x0 += per_block;

@@ -30,7 +30,9 @@ fn main() {
         .define("FASTNOISE_STATIC_LIB", None)
         .file("shim.cpp")
         .compile("fn2shim");
-    println!("cargo:rustc-link-search=native={}", build.join("Release/lib").display());
+    let lib = build.join("Release/lib");
+    println!("cargo:rerun-if-changed={}", lib.join("libFastNoise.a").display());
+    println!("cargo:rustc-link-search=native={}", lib.display());
+    // After the shim (whose `cc` build links the C++ standard library).
     println!("cargo:rustc-link-lib=static=FastNoise");
-    println!("cargo:rustc-link-lib=dylib=stdc++");
 }

@@ -419,6 +419,18 @@ fn empty_grids_long_on_one_axis_return_at_once() {
         assert_eq!(batch.noise3_grid(&g3, &mut []), Ok(()));
         assert_eq!(fbatch.fbm3_deriv_grid(&g3, &mut [], &mut []), Ok(()));
     }
+    // The f32 evaluation's grids too, with a row axis of usize::MAX columns.
+    let (single, single_fbm) = (n.single(), f.single());
+    let s2 = inoise::Grid::new([0.0f32; 2], [0.5; 2], [usize::MAX, 0]).unwrap();
+    let s3 = inoise::Grid::new([0.0f32; 3], [0.5; 3], [usize::MAX, 2, 0]).unwrap();
+    for b in supported_backends() {
+        let (batch, fbatch) =
+            (Batch::with_backend(&single, b).unwrap(), Batch::with_backend(&single_fbm, b).unwrap());
+        assert_eq!(batch.noise2_grid(&s2, &mut []), Ok(()));
+        assert_eq!(batch.noise3_grid(&s3, &mut []), Ok(()));
+        assert_eq!(fbatch.fbm2_grid(&s2, &mut []), Ok(()));
+        assert_eq!(fbatch.fbm3_grid(&s3, &mut []), Ok(()));
+    }
 }
 
 #[test]
@@ -435,6 +447,30 @@ fn grids_refuse_an_output_of_another_length_and_write_nothing() {
     let err = inoise::simd::grid::noise3_deriv(&n, &grid, &mut v, &mut g).unwrap_err();
     assert_eq!(err, inoise::GridError::OutputLength { expected: 8, found: 9 });
     assert_eq!(v, [UNWRITTEN as f32; 8]);
+    // The f32 evaluation's grids, on every backend.
+    let (single, f) = (n.single(), Fbm::new(n, 5, 2.0, 0.5).unwrap().single());
+    let plane = inoise::Grid::new([0.0f32; 2], [0.5; 2], [3, 3]).unwrap();
+    for b in supported_backends() {
+        let (batch, fbatch) = (Batch::with_backend(&single, b).unwrap(), Batch::with_backend(&f, b).unwrap());
+        let mut out = [UNWRITTEN as f32; 7];
+        assert_eq!(
+            batch.noise3_grid(&grid, &mut out),
+            Err(inoise::GridError::OutputLength { expected: 8, found: 7 })
+        );
+        assert_eq!(
+            fbatch.fbm3_grid(&grid, &mut out),
+            Err(inoise::GridError::OutputLength { expected: 8, found: 7 })
+        );
+        assert_eq!(
+            batch.noise2_grid(&plane, &mut out),
+            Err(inoise::GridError::OutputLength { expected: 9, found: 7 })
+        );
+        assert_eq!(
+            fbatch.fbm2_grid(&plane, &mut out),
+            Err(inoise::GridError::OutputLength { expected: 9, found: 7 })
+        );
+        assert_eq!(out, [UNWRITTEN as f32; 7]);
+    }
 }
 
 /// Every grid function against the pointwise functions on every backend, bit for bit (the

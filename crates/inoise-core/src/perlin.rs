@@ -760,8 +760,8 @@ fn lift<const K: usize, const G: usize>((v, g): (f64, [f64; K])) -> (f64, [f64; 
 }
 
 /// The box means of one dimension and gradient count as non-generic functions, compiled once
-/// in this crate (they are not `#[inline]`, so other crates call them, as they call
-/// [`scalar_box_mean`]).
+/// in this crate (2D to 4D are `#[inline(never)]`, so other crates call them, as they call
+/// [`scalar_box_mean`]; the small 1D kernel is `#[inline]`, into its callers).
 macro_rules! concrete_box_means {
     ($(($inline:meta, $name:ident, $d:literal, $g:literal, [$($l:ident),+], [$($h:ident),+])),+) => {
         impl Perlin {

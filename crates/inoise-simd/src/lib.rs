@@ -39,7 +39,7 @@
 //! | [`batch`] | `noise1..4`, `inoise1..4`, `fbm1..4`, `ifbm1..4`, their `_deriv` forms and the footprint means over slices; `batch::par` with feature `rayon` |
 //! | [`grid`] | point grids and exact texel means over an [`inoise_core::Grid`] |
 //! | `lanes`, `Lane` | one `wide` vector of points or boxes (feature `lanes`) |
-//! | [`Batch`] | the batch and grid functions on a backend you choose; `Batch<`[`inoise_core::Single`]`>` and `Batch<`[`inoise_core::SingleFbm`]`>` the `f32` evaluation's (`noise2`, `noise3`, `inoise2`, `inoise3`; `fbm2`, `fbm3`), with its bits |
+//! | [`Batch`] | the batch and grid functions on a backend you choose; `Batch<`[`inoise_core::Single`]`>` and `Batch<`[`inoise_core::SingleFbm`]`>` the `f32` evaluation's (`noise2`, `noise3`, `inoise2`, `inoise3` and the `noise2_grid`, `noise3_grid`; `fbm2`, `fbm3`, `fbm2_grid`, `fbm3_grid`), with its bits |
 //! | [`Backend`], [`Unsupported`], [`UnknownBackend`] | the backends, which one runs, and why one cannot |
 //!
 //! Every batch and grid function checks its slices' lengths before it writes anything and

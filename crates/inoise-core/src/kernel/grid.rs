@@ -147,7 +147,7 @@ pub fn grid_columns<S: Simd, const D: usize, const G: usize>(
 /// coordinate is each element of `columns` and whose others are `row[1..]` (`row[0]` is not
 /// read): one row of a grid's block of columns. The same bits as [`noise`](super::noise) at
 /// those points. Elements are computed where the columns' coordinates and every `row[e]` are
-/// below `2^51` in magnitude.
+/// below [`Simd::ROUNDABLE`] in magnitude (`2^51` for `f64` lanes, `2^22` for `f32` lanes).
 ///
 /// The corners' hashes and gradients depend on the row only through its cells, so a row in
 /// the cells of the one before (`columns` keeps them) skips both: any order of rows gives the
@@ -206,6 +206,8 @@ pub fn grid_noise<S: Simd, const D: usize, const G: usize>(
 fn row_axis<S: Simd, const G: usize>(s: S, fade: Fade, y: f64) -> (PointAxis<S>, u8) {
     let all = |v: f64| s.block(s.splat(v));
     let ok = if y.abs() < S::ROUNDABLE { u64::MAX } else { 0 };
+    // `f64` lanes are those that split as the scalar core does (to `2^51`, fades from the low
+    // side); the `f32` backends split to `2^22` and fade from the nearer side.
     if S::ROUNDABLE == ROUNDABLE && !S::FADE_BOTH_SIDES {
         let part = split(y);
         let f = curve(Scalar, fade, part.t);

@@ -293,8 +293,8 @@ impl Simd for Scalar {
 }
 
 /// The one-lane backend of the `f32` evaluation ([`crate::Single`]): plain `f32` arithmetic,
-/// the same point and small-box kernels as [`Scalar`] in single precision (the grid kernel
-/// assumes `f64` lanes and is not run on it). Constants and inputs arrive as `f64`
+/// the same point and small-box kernels as [`Scalar`] in single precision (and the grid
+/// kernel's split of a row shared by every lane of an `f32` backend). Constants and inputs arrive as `f64`
 /// and are rounded to `f32` once (the kernels' constants are exact in `f32`); gradient
 /// components from their own `f32` tables, so no `f64` operation runs.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]

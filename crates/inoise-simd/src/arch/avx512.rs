@@ -365,8 +365,9 @@ pub(crate) unsafe fn lookup_vbmi_256(
 /// AVX-512 with VBMI in `f32`: sixteen `f32` lanes per register and blocks of four (64
 /// elements, as [`Avx512Vbmi`]'s blocks of eight `f64` registers), for the `f32` evaluation's
 /// batches. Its operations are the `f32` evaluation's one-lane backend's on sixteen lanes, so
-/// its bits; its bytes, permutation and gradient lookups are [`Avx512Vbmi`]'s. With
-/// `FLOAT_GRADS` it keeps the gradients it looks up as `f32` ([`GradsAs`]), for the grids.
+/// its bits; its bytes and permutation lookups are [`Avx512Vbmi`]'s, its gradient tables `f32`
+/// (one `vpermi2ps` per chunk, [`GradStore`]). With `FLOAT_GRADS` it keeps the gradients it
+/// looks up as `f32` ([`GradsAs`]), for the grids.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Avx512Single<const FLOAT_GRADS: bool = false> {
     _private: (),
@@ -482,10 +483,9 @@ fn components<const F: bool>(_: Avx512Single<F>, table: &[F32x16; 2], h: &[u8; 6
 
 /// The 64 bytes of `h`.
 #[inline(always)]
-fn hash_bytes(h: __m512i) -> [u8; 64] {
+fn hash_bytes<const F: bool>(_: Avx512Single<F>, h: __m512i) -> [u8; 64] {
     let mut out = [0u8; 64];
-    // SAFETY: AVX-512 F was detected (a value of this module's types exists), and `out` holds
-    // 64 bytes.
+    // SAFETY: AVX-512 F was detected (the token), and `out` holds 64 bytes.
     unsafe { _mm512_storeu_si512(out.as_mut_ptr().cast(), h) };
     out
 }
@@ -493,8 +493,8 @@ fn hash_bytes(h: __m512i) -> [u8; 64] {
 impl GradStore for GradsAs<false> {
     type Store = Hashes64;
     #[inline(always)]
-    fn store<const F: bool>(_: Avx512Single<F>, _: &[F32x16; 2], h: __m512i) -> Hashes64 {
-        Hashes64(hash_bytes(h))
+    fn store<const F: bool>(s: Avx512Single<F>, _: &[F32x16; 2], h: __m512i) -> Hashes64 {
+        Hashes64(hash_bytes(s, h))
     }
     #[inline(always)]
     fn chunk<const F: bool>(s: Avx512Single<F>, table: &[F32x16; 2], g: &Hashes64, k: usize) -> F32x16 {
@@ -506,7 +506,7 @@ impl GradStore for GradsAs<true> {
     type Store = [[f32; 16]; 4];
     #[inline(always)]
     fn store<const F: bool>(s: Avx512Single<F>, table: &[F32x16; 2], h: __m512i) -> [[f32; 16]; 4] {
-        let h = hash_bytes(h);
+        let h = hash_bytes(s, h);
         let mut out = [[0.0; 16]; 4];
         for (k, o) in out.iter_mut().enumerate() {
             *o = s.to_array(components(s, table, &h, k));

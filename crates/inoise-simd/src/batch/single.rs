@@ -155,6 +155,11 @@ impl Batch<'_, SingleFbm> {
     ///
     /// # Errors
     /// [`GridError::OutputLength`] if `out.len() != grid.len()` (nothing is written).
+    ///
+    /// # Stack
+    /// On `avx512vbmi` the job keeps each octave's block of columns on the stack: about
+    /// 190 KiB in 2D, 320 KiB in 3D ([`fbm3_grid`](Self::fbm3_grid)), within a Rust thread's
+    /// default 2 MiB; give a thread with a smaller stack at least that much.
     pub fn fbm2_grid(&self, grid: &Grid<f32, 2>, out: &mut [f32]) -> Result<(), GridError> {
         let single = self.field.fbm().noise().single();
         grid_run(self.backend, &single, Some(self.field), grid, out, |p, o| run_fbm::<2>(self, p, o))
@@ -200,18 +205,41 @@ fn grid_run<const D: usize>(
     if out.len() != grid.len() {
         return Err(GridError::OutputLength { expected: grid.len(), found: out.len() });
     }
+    if grid.is_empty() {
+        // No rows, however many columns: nothing to prepare them for.
+        return Ok(());
+    }
     #[cfg(target_arch = "x86_64")]
     if single.perlin().period().iter().take(D).all(|&p| p == 256)
         && fbm.is_none_or(|f| f.fbm().octaves().count() <= GRID_OCTAVES)
-        && vectors::on_f32_backend::<false, _>(
-            backend,
-            vectors::GridJob::<D> { single, fbm, grid, out: &mut *out },
-        )
+        && on_grid_backend(backend, single, fbm, grid, &mut *out)
     {
         return Ok(());
     }
     let _ = (backend, single, fbm);
     by_chunks(grid, out, batch)
+}
+
+/// The grid job on `backend`'s `f32` backend, if it has one (whether it ran): with one layer
+/// for a plain field, `GRID_OCTAVES` for an fBm. Each layer is up to 14 KB of stack (its
+/// gradients as `f32`); an fBm's grid job takes about 200 KB (2D) to 320 KB (3D).
+#[cfg(target_arch = "x86_64")]
+fn on_grid_backend<const D: usize>(
+    backend: Backend,
+    single: &Single,
+    fbm: Option<&SingleFbm>,
+    grid: &Grid<f32, D>,
+    out: &mut [f32],
+) -> bool {
+    match fbm {
+        None => {
+            vectors::on_f32_backend::<false, _>(backend, vectors::GridJob::<D, 1> { single, fbm, grid, out })
+        }
+        Some(_) => vectors::on_f32_backend::<false, _>(
+            backend,
+            vectors::GridJob::<D, GRID_OCTAVES> { single, fbm, grid, out },
+        ),
+    }
 }
 
 /// Points of a grid per call of the batch loops: whole blocks of every `f32` backend, and few
@@ -578,7 +606,8 @@ mod vectors {
     }
 
     /// A whole grid of points: for each block of columns, every row, through the grid kernel.
-    pub(super) struct GridJob<'a, const D: usize> {
+    /// `L` layers at most: 1 for a plain field, an fBm's octaves.
+    pub(super) struct GridJob<'a, const D: usize, const L: usize> {
         /// The field, or an fBm's octaves' field.
         pub single: &'a Single,
         /// The fBm, summed as `SingleFbm` sums it; `None` for the plain field.
@@ -600,7 +629,7 @@ mod vectors {
         Floats(GridColumns<S::FloatGrads, D>),
     }
 
-    impl<S: F32Lanes, const D: usize> kernel::Job<S> for GridJob<'_, D> {
+    impl<S: F32Lanes, const D: usize, const L: usize> kernel::Job<S> for GridJob<'_, D, L> {
         type Output = ();
         #[inline(always)]
         #[allow(clippy::cast_possible_truncation)]
@@ -625,7 +654,7 @@ mod vectors {
                 })
             });
             let plain = octaves.is_none().then_some(None);
-            let mut layers: [Option<Layer<S, D>>; super::GRID_OCTAVES] = [None; super::GRID_OCTAVES];
+            let mut layers: [Option<Layer<S, D>>; L] = [None; L];
             let mut x0 = 0;
             while x0 < size[0] {
                 let n = (size[0] - x0).min(per_block);

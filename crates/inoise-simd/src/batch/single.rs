@@ -155,11 +155,6 @@ impl Batch<'_, SingleFbm> {
     ///
     /// # Errors
     /// [`GridError::OutputLength`] if `out.len() != grid.len()` (nothing is written).
-    ///
-    /// # Stack
-    /// On `avx512vbmi` the job keeps each octave's block of columns on the stack: about
-    /// 190 KiB in 2D, 320 KiB in 3D ([`fbm3_grid`](Self::fbm3_grid)), within a Rust thread's
-    /// default 2 MiB; give a thread with a smaller stack at least that much.
     pub fn fbm2_grid(&self, grid: &Grid<f32, 2>, out: &mut [f32]) -> Result<(), GridError> {
         let single = self.field.fbm().noise().single();
         grid_run(self.backend, &single, Some(self.field), grid, out, |p, o| run_fbm::<2>(self, p, o))
@@ -186,14 +181,10 @@ impl Batch<'_, SingleFbm> {
     }
 }
 
-/// The most octaves the grid kernel keeps a block of columns for; a longer fBm's grid goes
-/// through the batch loops.
-const GRID_OCTAVES: usize = 16;
-
 /// A grid of `single` (the noise of an fBm's octaves, with `fbm`) into `out`: on an `f32`
 /// backend the grid kernel (each block of columns split and hashed once, down every row),
-/// where the field has period 256 on the grid's axes and the fBm at most `GRID_OCTAVES`
-/// octaves; else the points `GRID_CHUNK` at a time through `batch`.
+/// where the field has period 256 on the grid's axes; else the points `GRID_CHUNK` at a time
+/// through `batch`.
 fn grid_run<const D: usize>(
     backend: Backend,
     single: &Single,
@@ -211,90 +202,37 @@ fn grid_run<const D: usize>(
     }
     #[cfg(target_arch = "x86_64")]
     if single.perlin().period().iter().take(D).all(|&p| p == 256)
-        && fbm.is_none_or(|f| f.fbm().octaves().count() <= GRID_OCTAVES)
-        && on_grid_backend(backend, single, fbm, grid, &mut *out)
+        && vectors::on_f32_backend::<false, _>(
+            backend,
+            vectors::GridJob::<D> { single, fbm, grid, out: &mut *out },
+        )
     {
         return Ok(());
     }
     let _ = (backend, single, fbm);
-    by_chunks(grid, out, batch)
-}
-
-/// The grid job on `backend`'s `f32` backend, if it has one (whether it ran): with one layer
-/// for a plain field, `GRID_OCTAVES` for an fBm. Each layer is up to 14 KB of stack (its
-/// gradients as `f32`); an fBm's grid job takes about 200 KB (2D) to 320 KB (3D).
-#[cfg(target_arch = "x86_64")]
-fn on_grid_backend<const D: usize>(
-    backend: Backend,
-    single: &Single,
-    fbm: Option<&SingleFbm>,
-    grid: &Grid<f32, D>,
-    out: &mut [f32],
-) -> bool {
-    match fbm {
-        None => {
-            vectors::on_f32_backend::<false, _>(backend, vectors::GridJob::<D, 1> { single, fbm, grid, out })
-        }
-        Some(_) => vectors::on_f32_backend::<false, _>(
-            backend,
-            vectors::GridJob::<D, GRID_OCTAVES> { single, fbm, grid, out },
-        ),
-    }
+    by_chunks(grid, out, batch);
+    Ok(())
 }
 
 /// Points of a grid per call of the batch loops: whole blocks of every `f32` backend, and few
 /// enough to stay in the first-level cache.
 const GRID_CHUNK: usize = 256;
 
-/// Every point of `grid`, in storage order, `GRID_CHUNK` at a time through `eval` into the
-/// matching elements of `out`, once its length is checked.
+/// Every point of `grid` ([`Grid::points`], storage order), `GRID_CHUNK` at a time through
+/// `eval` into the matching elements of `out` (of the grid's length).
 fn by_chunks<const D: usize>(
     grid: &Grid<f32, D>,
     out: &mut [f32],
     mut eval: impl FnMut(&[[f32; D]], &mut [f32]),
-) -> Result<(), GridError> {
-    if out.len() != grid.len() {
-        return Err(GridError::OutputLength { expected: grid.len(), found: out.len() });
+) {
+    let mut points = grid.points();
+    let mut chunk = [[0.0f32; D]; GRID_CHUNK];
+    for o in out.chunks_mut(GRID_CHUNK) {
+        for (c, p) in chunk.iter_mut().zip(&mut points) {
+            *c = p;
+        }
+        eval(chunk.get(..o.len()).unwrap_or(&[]), o);
     }
-    let size = grid.size();
-    let (mut points, mut n) = ([[0.0f32; D]; GRID_CHUNK], 0);
-    let mut rest = out;
-    let mut flush = |points: &[[f32; D]], rest: &mut &mut [f32]| {
-        let whole = core::mem::take(rest);
-        let (done, later) = whole.split_at_mut(points.len().min(whole.len()));
-        eval(points, done);
-        *rest = later;
-    };
-    let mut index = [0usize; D];
-    let rows = grid.len().checked_div(size[0]).unwrap_or(0);
-    for _ in 0..rows {
-        // The row's other coordinates once.
-        let mut p = [0.0f32; D];
-        for (e, (c, &i)) in p.iter_mut().zip(&index).enumerate().skip(1) {
-            *c = grid.coordinate(e, i).unwrap_or(f32::NAN);
-        }
-        for x in 0..size[0] {
-            p[0] = grid.coordinate(0, x).unwrap_or(f32::NAN);
-            if let Some(slot) = points.get_mut(n) {
-                *slot = p;
-            }
-            n += 1;
-            if n == GRID_CHUNK {
-                flush(&points, &mut rest);
-                n = 0;
-            }
-        }
-        // The next row's index on the axes after the first.
-        for (i, &s) in index.iter_mut().zip(&size).skip(1) {
-            *i += 1;
-            if *i < s {
-                break;
-            }
-            *i = 0;
-        }
-    }
-    flush(points.get(..n).unwrap_or(&[]), &mut rest);
-    Ok(())
 }
 
 /// Every point of `input` into `out` (the lengths checked): the vector octaves where the
@@ -606,8 +544,7 @@ mod vectors {
     }
 
     /// A whole grid of points: for each block of columns, every row, through the grid kernel.
-    /// `L` layers at most: 1 for a plain field, an fBm's octaves.
-    pub(super) struct GridJob<'a, const D: usize, const L: usize> {
+    pub(super) struct GridJob<'a, const D: usize> {
         /// The field, or an fBm's octaves' field.
         pub single: &'a Single,
         /// The fBm, summed as `SingleFbm` sums it; `None` for the plain field.
@@ -615,11 +552,6 @@ mod vectors {
         pub grid: &'a Grid<f32, D>,
         pub out: &'a mut [f32],
     }
-
-    /// One layer of a grid's block of columns: an fBm's octave (`f32` frequency, amplitude and
-    /// shift, as `SingleFbm` rounds them) or `None` for the plain field, its columns'
-    /// coordinates and its columns.
-    type Layer<S, const D: usize> = (Option<(f32, f32, [f32; D])>, [f32; MOST], Columns<S, D>);
 
     /// A layer's columns, keeping their gradients as `f32` where the grid's rows reuse them
     /// (rows at most half a cell apart), as bytes where each row's are new.
@@ -629,7 +561,7 @@ mod vectors {
         Floats(GridColumns<S::FloatGrads, D>),
     }
 
-    impl<S: F32Lanes, const D: usize, const L: usize> kernel::Job<S> for GridJob<'_, D, L> {
+    impl<S: F32Lanes, const D: usize> kernel::Job<S> for GridJob<'_, D> {
         type Output = ();
         #[inline(always)]
         #[allow(clippy::cast_possible_truncation)]
@@ -653,21 +585,24 @@ mod vectors {
                     (o.frequency as f32, o.amplitude as f32, core::array::from_fn(|e| shift[e] as f32))
                 })
             });
-            let plain = octaves.is_none().then_some(None);
-            let mut layers: [Option<Layer<S, D>>; L] = [None; L];
+            // An fBm's octaves in `f32` (frequency, amplitude, shift, as `SingleFbm` rounds them),
+            // or the plain field's one layer without an octave.
+            let plain: Option<Option<(f32, f32, [f32; D])>> = octaves.is_none().then_some(None);
             let mut x0 = 0;
             while x0 < size[0] {
                 let n = (size[0] - x0).min(per_block);
                 let chunks = n.div_ceil(S::LANES);
+                let all = if n >= 64 { u64::MAX } else { (1 << n) - 1 };
                 // The lanes past the grid repeat its last column, so they lie in its cells.
                 let mut xs = [0.0f32; MOST];
                 for (i, x) in xs.iter_mut().enumerate() {
                     *x = self.grid.coordinate(0, x0 + i.min(n - 1)).unwrap_or(f32::NAN);
                 }
-                let mut count = 0;
-                for (layer, o) in
-                    layers.iter_mut().zip(octaves.clone().into_iter().flatten().map(Some).chain(plain))
-                {
+                // Layer by layer (an fBm's octaves, lowest first; a plain field's one layer,
+                // its columns as they are), each down every row: a layer's columns stay in
+                // registers across its rows, and only one is on the stack. An fBm sums into
+                // the output in its octaves' order, from `+0` as `SingleFbm` does.
+                for (k, o) in octaves.clone().into_iter().flatten().map(Some).chain(plain).enumerate() {
                     let mut cx = xs;
                     let mut frequency = 1.0;
                     if let Some((f, _, shift)) = o {
@@ -677,18 +612,11 @@ mod vectors {
                         frequency = f;
                     }
                     let block = s.block_of(&cx);
-                    let columns = if row_step * frequency <= 0.5 {
+                    let mut columns = if row_step * frequency <= 0.5 {
                         Columns::Floats(kernel::grid_columns::<_, D, 0>(fs, &float_tables, &block, chunks))
                     } else {
                         Columns::Bytes(kernel::grid_columns::<_, D, 0>(s, &tables, &block, chunks))
                     };
-                    *layer = Some((o, cx, columns));
-                    count += 1;
-                }
-                // Layer by layer, each down every row: a layer's columns stay in registers
-                // across its rows. An fBm sums into the output in its octaves' order, from
-                // `+0` as `SingleFbm` does.
-                for (k, (o, cx, columns)) in layers.iter_mut().take(count).flatten().enumerate() {
                     let mut index = [0usize; D];
                     for row in 0..rows {
                         let mut q = [0.0f32; D];
@@ -696,12 +624,12 @@ mod vectors {
                             *c = self.grid.coordinate(e, i).unwrap_or(f32::NAN);
                         }
                         if let Some((f, _, shift)) = o {
-                            for (c, &sh) in q.iter_mut().zip(&*shift).skip(1) {
-                                *c = *c * *f + sh;
+                            for (c, &sh) in q.iter_mut().zip(&shift).skip(1) {
+                                *c = *c * f + sh;
                             }
                         }
                         let row_at = q.map(f64::from);
-                        let (mut v, computed) = match columns {
+                        let (mut v, computed) = match &mut columns {
                             Columns::Bytes(c) => {
                                 let r = kernel::grid_noise::<_, D, 0>(s, &tables, c, row_at);
                                 (r.value, r.computed)
@@ -711,7 +639,6 @@ mod vectors {
                                 (r.value, r.computed)
                             }
                         };
-                        let all = if n >= 64 { u64::MAX } else { (1 << n) - 1 };
                         if computed & all != all {
                             let mut values = s.values_of(&v);
                             for (i, slot) in values.iter_mut().enumerate().take(n) {
@@ -740,7 +667,7 @@ mod vectors {
                             match o {
                                 None => total = v,
                                 Some((_, a, _)) => {
-                                    let av = s.splat(f64::from(*a));
+                                    let av = s.splat(f64::from(a));
                                     for c in 0..chunks {
                                         total.as_mut()[c] = total.as_ref()[c] + av * v.as_ref()[c];
                                     }

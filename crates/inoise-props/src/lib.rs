@@ -353,27 +353,21 @@ pub fn single_fbm_batches_agree(fbm: &Fbm, backend: Backend, lo: &[[f64; 4]]) ->
     let mut out = vec![0.0f32; p.len()];
     let show =
         |q: &[f32]| q.iter().map(|x| format!("{x:e} ({:#010x})", x.to_bits())).collect::<Vec<_>>().join(", ");
+    let check = |what: &str, out: &[f32], want: &dyn Fn(usize) -> (f32, String)| -> Result<(), String> {
+        for (i, &g) in out.iter().enumerate() {
+            let (w, at) = want(i);
+            if !same_bits(f64::from(g), f64::from(w)) {
+                return Err(format!(
+                    "Batch<SingleFbm>::{what} on {backend}, element {i}: {g:e} vs {w:e} at [{at}]"
+                ));
+            }
+        }
+        Ok(())
+    };
     batch.fbm2(&p2, &mut out).map_err(|e| e.to_string())?;
-    for (i, &g) in out.iter().enumerate() {
-        let w = single.fbm2(p2[i]);
-        if !same_bits(f64::from(g), f64::from(w)) {
-            return Err(format!(
-                "Batch<SingleFbm>::fbm2 on {backend}, element {i}: {g:e} vs {w:e} at [{}]",
-                show(&p2[i])
-            ));
-        }
-    }
+    check("fbm2", &out, &|i| (single.fbm2(p2[i]), show(&p2[i])))?;
     batch.fbm3(&p3, &mut out).map_err(|e| e.to_string())?;
-    for (i, &g) in out.iter().enumerate() {
-        let w = single.fbm3(p3[i]);
-        if !same_bits(f64::from(g), f64::from(w)) {
-            return Err(format!(
-                "Batch<SingleFbm>::fbm3 on {backend}, element {i}: {g:e} vs {w:e} at [{}]",
-                show(&p3[i])
-            ));
-        }
-    }
-    Ok(())
+    check("fbm3", &out, &|i| (single.fbm3(p3[i]), show(&p3[i])))
 }
 
 /// All eight batch functions on `backend` against the scalar core, bit for bit, in `f64` and

@@ -8,6 +8,10 @@ use inoise_core::testing::{
     F32_UNIT as U, single_gradient_bound as gradient_bound, single_guard, single_value_bound as value_bound,
 };
 
+fn bits2((v, g): (f32, [f32; 2])) -> [u32; 3] {
+    [v.to_bits(), g[0].to_bits(), g[1].to_bits()]
+}
+
 fn show(p: &[f32]) -> String {
     p.iter().map(|x| format!("{x:e} ({:#010x})", x.to_bits())).collect::<Vec<_>>().join(", ")
 }
@@ -282,13 +286,19 @@ fn box_means_keep_their_identities() {
                 "{case}"
             );
             assert_eq!(s.inoise1(lo[0], lo[0]).to_bits(), s.noise1(lo[0]).to_bits(), "{case}");
-            // Boxes the f32 kernel does not take (two lines crossed, or a periodic field) are
-            // the default path's f32 result, the f64 mean rounded once (where `f32` still
+            // Boxes the f32 kernel does not take (two lines crossed, or a periodic field): in
+            // 1D and 2D the general sums in f32, whose corners too may come in any order; in
+            // 3D the default path's f32 result, the f64 mean rounded once (where `f32` still
             // resolves a few cells).
             let wide = [lo[0] + 2.5, lo[1] + 0.25];
+            let m = s.inoise2_deriv([lo[0], lo[1]], wide);
+            assert_eq!(bits2(m), bits2(s.inoise2_deriv(wide, [lo[0], lo[1]])), "{case}");
+            assert_eq!(bits2(m), bits2(s.inoise2_deriv([wide[0], lo[1]], [lo[0], wide[1]])), "{case}");
+            assert_eq!(s.inoise1(lo[0], wide[0]).to_bits(), s.inoise1(wide[0], lo[0]).to_bits(), "{case}");
             if lo[0].abs() < 1e6 {
-                let want: f32 = n.inoise2([lo[0], lo[1]], wide);
-                assert_eq!(s.inoise2([lo[0], lo[1]], wide).to_bits(), want.to_bits(), "{case}");
+                let wide3 = [lo[0] + 2.5, lo[1] + 0.25, lo[2]];
+                let want: f32 = n.inoise3(lo, wide3);
+                assert_eq!(s.inoise3(lo, wide3).to_bits(), want.to_bits(), "{case}");
             }
         }
         for bad in [f32::NAN, f32::INFINITY, f32::NEG_INFINITY] {
@@ -298,5 +308,58 @@ fn box_means_keep_their_identities() {
             let (v, g) = s.inoise3_deriv([bad, 0.5, 0.5], [0.25, 0.5, 0.75]);
             assert!(v.is_nan() && g.iter().all(|g| g.is_nan()), "{name} {bad}");
         }
+    }
+}
+
+/// 2D boxes whose axes are each 0, under a cell, or 2 to `10^5` cells wide, at the scales of
+/// [`points`].
+fn wide_boxes(count: usize, seed: u64) -> Vec<([f32; 2], [f32; 2])> {
+    let mut rng = fastrand::Rng::with_seed(seed);
+    let widths = [0.0f32, 0.7, 3.0, 12.0, 300.0, 5000.0, 1e5];
+    points(count, seed ^ 0xb0c5)
+        .into_iter()
+        .map(|p| {
+            let lo = [p[0], p[1]];
+            let hi = core::array::from_fn(|e| lo[e] + rng.f32() * widths[rng.usize(..widths.len())]);
+            (lo, hi)
+        })
+        .collect()
+}
+
+#[test]
+fn wide_box_means_are_within_the_f32_bound_of_the_f64_path() {
+    use inoise_core::testing::single_box_bound;
+    for (name, n) in fields() {
+        let s = n.single();
+        let (b1, b2) = (single_box_bound(1, n.fade()), single_box_bound(2, n.fade()));
+        let (mut worst, mut worst_zero) = ([0.0f64; 4], 0.0f64);
+        for (lo, hi) in wide_boxes(40_000, 21) {
+            let (l, h) = (lo.map(f64::from), hi.map(f64::from));
+            let case = format!("{name} box [{}] to [{}]", show(&lo), show(&hi));
+            let (v, g) = s.inoise2_deriv(lo, hi);
+            let (w, e): (f64, [f64; 2]) = n.inoise2_deriv(l, h);
+            let v1 = s.inoise1(lo[0], hi[0]);
+            let w1: f64 = n.inoise1(l[0], h[0]);
+            for (k, got, want, bound) in
+                [(0, v1, w1, b1.0), (1, v, w, b2.0), (2, g[0], e[0], b2.1), (3, g[1], e[1], b2.1)]
+            {
+                let err = (f64::from(got) - want).abs();
+                assert!(err <= bound, "{case}: #{k} {got:e} vs {want:e}, error {err:e} > {bound:e}");
+                worst[k] = worst[k].max(err);
+            }
+            assert_eq!(v.to_bits(), s.inoise2(lo, hi).to_bits(), "{case}");
+            // The plain field integrates to zero over 256 cells along either axis (whole
+            // periods), whatever the other: exact corners, a mean within the bound of 0.
+            if n.period() == [256; 4] && lo[0].abs() < 1e3 {
+                let x = (lo[0] * 1024.0).round() / 1024.0;
+                for (a, b) in [([x, lo[1]], [x + 256.0, hi[1]]), ([lo[1], x], [hi[1], x - 256.0])] {
+                    let m = s.inoise2(a, b);
+                    assert!(f64::from(m.abs()) <= b2.0, "{case}: 256 cells from {x}, mean {m:e}");
+                    worst_zero = worst_zero.max(f64::from(m.abs()));
+                }
+            }
+        }
+        eprintln!("{name}: worst mean over 256 cells, in u: {}", worst_zero / U);
+        eprintln!("{name}: worst in u {:?}", worst.map(|w| w / U));
     }
 }

@@ -461,7 +461,7 @@ fn the_single_box_means_give_the_pinned_bits_on_every_platform() {
 }
 
 /// The digest of [`single_box_digest`] as of this release (x86-64; aarch64 and wasm32 in CI).
-const PINNED_SINGLE_BOX: u64 = 0xa748_e770_8e92_c633;
+const PINNED_SINGLE_BOX: u64 = 0xe4f0_7eb4_5dbd_81e9;
 
 #[test]
 fn derivatives_give_the_pinned_bits_on_every_platform() {

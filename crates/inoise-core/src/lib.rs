@@ -145,6 +145,7 @@ mod perm;
 #[cfg_attr(not(any(feature = "tables", feature = "alloc")), allow(dead_code))]
 mod prefix;
 mod single;
+mod single_boxes;
 mod slopes;
 mod sum;
 #[cfg(feature = "alloc")]

@@ -246,7 +246,8 @@ impl Single {
 
 /// The mean of `n` over the box `[lo, hi]` in `f32` and, for `G = D`, its gradient: the point
 /// where the box has zero width, the small-box kernel on [`Scalar32`] where it takes the box,
-/// else the default path's `f64` mean rounded.
+/// else in 1D and 2D the general sums in `f32` (`single_boxes.rs`), in 3D the default path's
+/// `f64` mean rounded.
 #[inline(always)]
 fn box_mean<const D: usize, const G: usize>(n: &Perlin, lo: [f32; D], hi: [f32; D]) -> (f32, [f32; G]) {
     if lo == hi {
@@ -265,11 +266,14 @@ fn box_mean<const D: usize, const G: usize>(n: &Perlin, lo: [f32; D], hi: [f32; 
     large_box_mean(n, lo, hi)
 }
 
-/// The default path's mean (and gradient) of a box the `f32` kernel does not take, rounded to
-/// `f32`. Out of line: it is the `f64` path's whole large-box machinery.
+/// The mean (and gradient) of a box the `f32` kernel does not take. Out of line: the small
+/// boxes' path stays compact.
 #[inline(never)]
 #[allow(clippy::cast_possible_truncation)]
 fn large_box_mean<const D: usize, const G: usize>(n: &Perlin, lo: [f32; D], hi: [f32; D]) -> (f32, [f32; G]) {
+    if D <= 2 {
+        return crate::single_boxes::large_box_mean(n, lo, hi);
+    }
     let (v, g) = n.box_mean_any::<D, G>(lo.map(f64::from), hi.map(f64::from), None);
     (v as f32, g.map(|c| c as f32))
 }
@@ -454,7 +458,7 @@ fn periodic_hashes<const D: usize>(n: &Perlin, p: &[f32; D]) -> [u8; CORNERS] {
 /// `cell mod period` for an integer-valued `cell` (`period` in `1..=256`): by integers below
 /// `2^24`, where every `f32` integer converts exactly, and by an exact `fmod` beyond. NaN
 /// gives 0 (its fraction is NaN, and so is the result).
-fn residue(cell: f32, period: u16) -> u8 {
+pub(crate) fn residue(cell: f32, period: u16) -> u8 {
     let p = i32::from(period);
     let r = if libm::fabsf(cell) < 16_777_216.0 {
         #[allow(clippy::cast_possible_truncation)]

@@ -40,7 +40,8 @@ for size, limit, name in sorted(rows, reverse=True)[:12]:
 sys.exit(1 if failed else 0)
 ' "$bound" "${exceptions[@]}"
 # The f32 evaluation must not call software f64: no `__aeabi_d*` routine reachable from
-# `stack_single` (calls and tail calls followed through the disassembly).
+# `stack_single` or `stack_single_boxes` (calls and tail calls followed through the
+# disassembly).
 llvm-objdump -dr --no-show-raw-insn "$dir"/inoise_stack_check*.o 2>/dev/null | python3 -c '
 import re, sys
 calls, current = {}, None
@@ -53,16 +54,17 @@ for line in sys.stdin:
     m = re.search(r"R_ARM_THM_(?:CALL|JUMP24)\s+(\S+)", line)
     if m and current:
         calls[current].add(m.group(1))
-if "stack_single" not in calls:
-    sys.exit("stack_single not found in the disassembly")
-seen, todo = set(), ["stack_single"]
-while todo:
-    for callee in calls.get(todo.pop(), ()):
-        if callee not in seen:
-            seen.add(callee)
-            todo.append(callee)
-soft = sorted(c for c in seen if c.startswith("__aeabi_d"))
-if soft:
-    sys.exit("the f32 evaluation calls software f64: " + ", ".join(soft))
-print(f"the f32 evaluation (stack_single) reaches {len(seen)} functions, no __aeabi_d* among them")
+for root in ("stack_single", "stack_single_boxes"):
+    if root not in calls:
+        sys.exit(root + " not found in the disassembly")
+    seen, todo = set(), [root]
+    while todo:
+        for callee in calls.get(todo.pop(), ()):
+            if callee not in seen:
+                seen.add(callee)
+                todo.append(callee)
+    soft = sorted(c for c in seen if c.startswith("__aeabi_d"))
+    if soft:
+        sys.exit(f"the f32 evaluation ({root}) calls software f64: " + ", ".join(soft))
+    print(f"the f32 evaluation ({root}) reaches {len(seen)} functions, no __aeabi_d* among them")
 '

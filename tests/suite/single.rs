@@ -359,7 +359,8 @@ fn wide_box_means_are_within_the_f32_bound_of_the_f64_path() {
                 }
             }
         }
-        eprintln!("{name}: worst mean over 256 cells, in u: {}", worst_zero / U);
-        eprintln!("{name}: worst in u {:?}", worst.map(|w| w / U));
+        let (gv, gg) = (single_guard::BOX_VALUE_ULPS * U, single_guard::BOX_GRADIENT_ULPS * U);
+        assert!(worst[..2].iter().all(|&w| w <= gv), "{name}: worst wide box means {worst:?}, over {gv:e}");
+        assert!(worst[2..].iter().all(|&w| w <= gg), "{name}: worst wide box gradients {worst:?}, over {gg:e}");
     }
 }

@@ -145,9 +145,8 @@ impl Single {
         self.point::<3, 3>(p.into())
     }
 
-    /// [`Perlin::inoise1`] in `f32` arithmetic: the exact mean of the noise over `[lo, hi]`.
-    /// Intervals crossing two or more lattice lines, and every interval of a periodic field,
-    /// take the default path's mean rounded to `f32` (see [`inoise2`](Self::inoise2)).
+    /// [`Perlin::inoise1`] in `f32` arithmetic: the exact mean of the noise over `[lo, hi]`,
+    /// any interval (see [`inoise2`](Self::inoise2)).
     ///
     /// ```
     /// # extern crate inoise_core as inoise;
@@ -167,8 +166,9 @@ impl Single {
     ///
     /// Boxes crossing at most one lattice line per axis (a pixel's footprint on noise of a
     /// cell or more per pixel) run the small-box kernel in `f32`. The others (boxes of several
-    /// cells, whose mean is small) and every box of a periodic field take the default path's
-    /// mean, computed in `f64` from its tables and rounded to `f32`. A box of zero width is
+    /// cells, whose mean is small) and every box of a periodic field take the general sums in
+    /// `f32`: boundary points and interior runs, at most about 2 000 terms whatever the box
+    /// (docs/MATH.md §11). No `f64` operation either way. A box of zero width is
     /// [`noise2`](Self::noise2)'s value, bit for bit.
     ///
     /// ```
@@ -187,7 +187,9 @@ impl Single {
         self.box_mean::<2, 0>(lo.into(), hi.into()).0
     }
 
-    /// [`Perlin::inoise3`] in `f32` arithmetic, as [`inoise2`](Self::inoise2) is in 2D.
+    /// [`Perlin::inoise3`] in `f32` arithmetic, as [`inoise2`](Self::inoise2) is in 2D, but
+    /// for boxes crossing two or more lattice lines on an axis, and every box of a periodic
+    /// field: those take the default path's `f64` mean rounded to `f32`.
     ///
     /// ```
     /// # extern crate inoise_core as inoise;

@@ -105,17 +105,27 @@ pub fn run(p: &mut impl Probe) {
         s(&[black_box(periodic).single().noise3(black_box([-9.1f32, 13.6, 27.2]))])
     });
     p.case("single_noise3_deriv/f32", &mut || s1(single.noise3_deriv(black_box([0.3f32, 1.7, -2.2]))));
-    // Its box means: within a cell and across one line per axis in f32, and a box of many
-    // cells (the default path's mean, rounded).
+    // Its box means: within a cell and across one line per axis (the small-box kernel), a few
+    // and many cells and a periodic field's box (the general sums), all in f32.
     p.case("single_inoise2/small", &mut || {
         s(&[single.inoise2(black_box([0.1f32, 0.2]), black_box([0.6, 0.9]))])
     });
     p.case("single_inoise2/across", &mut || {
         s(&[single.inoise2(black_box([0.7f32, -0.2]), black_box([1.4, 0.3]))])
     });
+    p.case("single_inoise2/few", &mut || {
+        s(&[single.inoise2(black_box([-3.3f32, 5.1]), black_box([1.7, 12.2]))])
+    });
     p.case("single_inoise2/large", &mut || {
         s(&[single.inoise2(black_box([-3.3f32, 5.1]), black_box([120.7, 300.2]))])
     });
+    p.case("single_inoise2/periodic", &mut || {
+        s(&[black_box(periodic).single().inoise2(black_box([-9.1f32, 13.6]), black_box([-8.7, 14.1]))])
+    });
+    p.case("single_inoise2_deriv/large", &mut || {
+        s1(single.inoise2_deriv(black_box([-3.3f32, 5.1]), black_box([120.7, 300.2])))
+    });
+    p.case("single_inoise1/large", &mut || s(&[single.inoise1(black_box(-3.3f32), black_box(700.2))]));
     p.case("single_inoise3/small", &mut || {
         s(&[single.inoise3(black_box([0.1f32, 0.2, -0.7]), black_box([0.6, 0.9, -0.2]))])
     });

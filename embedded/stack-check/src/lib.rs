@@ -38,6 +38,18 @@ pub extern "C" fn stack_single(seed: u64, period: u16, p: &[f32; 4], out: &mut [
     out[3] = n.noise3_deriv([p[0], p[1], p[2]]).1[0] + n.noise2_deriv([p[0], p[1]]).1[1];
 }
 
+/// The `f32` evaluation's 1D and 2D box means, every size (the small-box kernel and the
+/// general sums), on a plain and a periodic field.
+#[no_mangle]
+pub extern "C" fn stack_single_boxes(seed: u64, period: u16, lo: &[f32; 2], hi: &[f32; 2], out: &mut [f32; 4]) {
+    let n = field(seed, period).single();
+    out[0] = n.inoise1(lo[0], hi[0]);
+    out[1] = n.inoise2(*lo, *hi);
+    let (v, g) = n.inoise2_deriv(*lo, *hi);
+    out[2] = v + g[0];
+    out[3] = g[1];
+}
+
 #[no_mangle]
 pub extern "C" fn stack_boxes(seed: u64, period: u16, lo: &[f64; 4], hi: &[f64; 4], out: &mut [f64; 4]) {
     let n = field(seed, period);

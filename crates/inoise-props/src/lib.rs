@@ -927,7 +927,55 @@ fn floor_log2(x: f64) -> i32 {
 /// The first failure, replayable.
 pub fn huge_coords(input: &Boxes) -> Result<(), String> {
     single_points(input)?;
+    single_boxes(input)?;
     huge_coords_f64(input)
+}
+
+/// The `f32` evaluation's box means (1D to 3D, the 2D gradient) over the boxes rounded to
+/// `f32`, any bits and any size: NaN exactly where the `f64` path gives NaN, otherwise within
+/// [`inoise_core::testing::single_box_bound`] of it.
+///
+/// # Errors
+/// The first failure, replayable.
+pub fn single_boxes(input: &Boxes) -> Result<(), String> {
+    use inoise_core::testing::single_box_bound;
+    let n = input.perlin()?;
+    let s = n.single();
+    let bounds: [(f64, f64); 3] = core::array::from_fn(|d| single_box_bound(d + 1, n.fade()));
+    for (a, b) in input.lo.iter().zip(&input.hi) {
+        #[allow(clippy::cast_possible_truncation)]
+        let (p, q) = (bits(*a).map(|x| x as f32), bits(*b).map(|x| x as f32));
+        let (l, h) = (p.map(f64::from), q.map(f64::from));
+        let (v2, g2) = s.inoise2_deriv([p[0], p[1]], [q[0], q[1]]);
+        let (w2, e2): (f64, [f64; 2]) = n.inoise2_deriv([l[0], l[1]], [h[0], h[1]]);
+        let checks = [
+            ("inoise1", f64::from(s.inoise1(p[0], q[0])), n.inoise1::<f64>(l[0], h[0]), bounds[0].0),
+            ("inoise2", f64::from(v2), w2, bounds[1].0),
+            ("∂x inoise2", f64::from(g2[0]), e2[0], bounds[1].1),
+            ("∂y inoise2", f64::from(g2[1]), e2[1], bounds[1].1),
+            (
+                "inoise3",
+                f64::from(s.inoise3([p[0], p[1], p[2]], [q[0], q[1], q[2]])),
+                n.inoise3::<f64>([l[0], l[1], l[2]], [h[0], h[1], h[2]]),
+                bounds[2].0,
+            ),
+        ];
+        for (name, got, want, bound) in checks {
+            let ok = if want.is_nan() { got.is_nan() } else { (got - want).abs() <= bound };
+            if !ok {
+                let show = |v: &[f32; 4]| {
+                    v.iter().map(|x| format!("{x:e} ({:#010x})", x.to_bits())).collect::<Vec<_>>().join(", ")
+                };
+                return Err(format!(
+                    "{:?} single {name} over [{}] to [{}]: {got:e}, the f64 path {want:e}",
+                    input.field,
+                    show(&p),
+                    show(&q)
+                ));
+            }
+        }
+    }
+    Ok(())
 }
 
 /// The `f32` evaluation ([`Perlin::single`]) at the low corners rounded to `f32`, any bits:

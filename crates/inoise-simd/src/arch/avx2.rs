@@ -312,11 +312,7 @@ impl Simd for Avx2 {
     }
     #[inline(always)]
     fn grad_lookup(self, table: &GradTable, h: __m256i) -> Bytes32 {
-        let low4 = avx2!(_mm256_and_si256(h, _mm256_set1_epi8(15)));
-        let [t0, t1] = table.halves;
-        let (a, b) = avx2!((_mm256_shuffle_epi8(t0, low4), _mm256_shuffle_epi8(t1, low4)));
-        // Bit 4 of each byte moved to bit 7, where `vpblendvb` reads it.
-        let g = avx2!(_mm256_blendv_epi8(a, b, _mm256_slli_epi16::<3>(h)));
+        let g = grad_bytes(self, table, h);
         let mut out = Bytes32::default();
         // SAFETY: AVX2 was detected (the token `self`), and `out` holds 32 bytes.
         unsafe { _mm256_storeu_si256(out.0.as_mut_ptr().cast(), g) };
@@ -533,6 +529,16 @@ fn low_bytes_of(v: F32x8) -> __m256i {
     let c = unsafe { _mm256_loadu_si256(LOW_BYTES_32.as_ptr().cast()) };
     let packed = avx2!(_mm256_shuffle_epi8(_mm256_castps_si256(v.0), c));
     avx2!(_mm256_permutevar8x32_epi32(packed, _mm256_setr_epi32(0, 4, 2, 3, 1, 5, 6, 7)))
+}
+
+/// The gradient component byte of every hash byte of `h` (taken mod 32).
+#[inline(always)]
+fn grad_bytes(_token: Avx2, table: &GradTable, h: __m256i) -> __m256i {
+    let low4 = avx2!(_mm256_and_si256(h, _mm256_set1_epi8(15)));
+    let [t0, t1] = table.halves;
+    let (a, b) = avx2!((_mm256_shuffle_epi8(t0, low4), _mm256_shuffle_epi8(t1, low4)));
+    // Bit 4 of each byte moved to bit 7, where `vpblendvb` reads it.
+    avx2!(_mm256_blendv_epi8(a, b, _mm256_slli_epi16::<3>(h)))
 }
 
 /// Chunk `k`'s eight component bytes (of eight lanes) of a [`Bytes32`].
@@ -808,9 +814,10 @@ impl<L: Lookups> Simd for Avx2Single<L> {
         }
         lookup_eight(self.wide(), table, i)
     }
+    /// The eight lanes' bytes moved to a general register, not stored and reloaded.
     #[inline(always)]
     fn grad_lookup(self, table: &GradTable, h: __m256i) -> i64 {
-        eight_bytes(&self.wide().grad_lookup(table, h), 0)
+        avx2!(_mm_cvtsi128_si64(_mm256_castsi256_si128(grad_bytes(self.wide(), table, h))))
     }
     #[inline(always)]
     fn grad_chunk(self, _table: &GradTable, g: &i64, _k: usize, integers: bool) -> F32x8 {

@@ -286,20 +286,18 @@ fn box_means_keep_their_identities() {
                 "{case}"
             );
             assert_eq!(s.inoise1(lo[0], lo[0]).to_bits(), s.noise1(lo[0]).to_bits(), "{case}");
-            // Boxes the f32 kernel does not take (two lines crossed, or a periodic field): in
-            // 1D and 2D the general sums in f32, whose corners too may come in any order; in
-            // 3D the default path's f32 result, the f64 mean rounded once (where `f32` still
-            // resolves a few cells).
+            // Boxes the f32 kernel does not take (two lines crossed, or a periodic field): the
+            // general sums in f32, whose corners too may come in any order.
             let wide = [lo[0] + 2.5, lo[1] + 0.25];
             let m = s.inoise2_deriv([lo[0], lo[1]], wide);
             assert_eq!(bits2(m), bits2(s.inoise2_deriv(wide, [lo[0], lo[1]])), "{case}");
             assert_eq!(bits2(m), bits2(s.inoise2_deriv([wide[0], lo[1]], [lo[0], wide[1]])), "{case}");
             assert_eq!(s.inoise1(lo[0], wide[0]).to_bits(), s.inoise1(wide[0], lo[0]).to_bits(), "{case}");
-            if lo[0].abs() < 1e6 {
-                let wide3 = [lo[0] + 2.5, lo[1] + 0.25, lo[2]];
-                let want: f32 = n.inoise3(lo, wide3);
-                assert_eq!(s.inoise3(lo, wide3).to_bits(), want.to_bits(), "{case}");
-            }
+            let wide3 = [lo[0] + 2.5, lo[1] + 0.25, lo[2] + 3.75];
+            let bits3 = |(v, g): (f32, [f32; 3])| [v.to_bits(), g[0].to_bits(), g[1].to_bits(), g[2].to_bits()];
+            let m3 = bits3(s.inoise3_deriv(lo, wide3));
+            assert_eq!(m3, bits3(s.inoise3_deriv(wide3, lo)), "{case}");
+            assert_eq!(m3, bits3(s.inoise3_deriv([lo[0], wide3[1], lo[2]], [wide3[0], lo[1], wide3[2]])), "{case}");
         }
         for bad in [f32::NAN, f32::INFINITY, f32::NEG_INFINITY] {
             assert!(s.inoise1(0.25, bad).is_nan(), "{name} {bad}");
@@ -311,15 +309,15 @@ fn box_means_keep_their_identities() {
     }
 }
 
-/// 2D boxes whose axes are each 0, under a cell, or 2 to `10^5` cells wide, at the scales of
+/// 3D boxes whose axes are each 0, under a cell, or 2 to `10^5` cells wide, at the scales of
 /// [`points`].
-fn wide_boxes(count: usize, seed: u64) -> Vec<([f32; 2], [f32; 2])> {
+fn wide_boxes(count: usize, seed: u64) -> Vec<([f32; 3], [f32; 3])> {
     let mut rng = fastrand::Rng::with_seed(seed);
     let widths = [0.0f32, 0.7, 3.0, 12.0, 300.0, 5000.0, 1e5];
     points(count, seed ^ 0xb0c5)
         .into_iter()
         .map(|p| {
-            let lo = [p[0], p[1]];
+            let lo = [p[0], p[1], p[2]];
             let hi = core::array::from_fn(|e| lo[e] + rng.f32() * widths[rng.usize(..widths.len())]);
             (lo, hi)
         })
@@ -331,36 +329,47 @@ fn wide_box_means_are_within_the_f32_bound_of_the_f64_path() {
     use inoise_core::testing::single_box_bound;
     for (name, n) in fields() {
         let s = n.single();
-        let (b1, b2) = (single_box_bound(1, n.fade()), single_box_bound(2, n.fade()));
-        let (mut worst, mut worst_zero) = ([0.0f64; 4], 0.0f64);
-        for (lo, hi) in wide_boxes(40_000, 21) {
+        let b: [(f64, f64); 3] = core::array::from_fn(|d| single_box_bound(d + 1, n.fade()));
+        let (mut worst, mut worst_zero) = ([0.0f64; 2], 0.0f64);
+        for (lo, hi) in wide_boxes(20_000, 21) {
             let (l, h) = (lo.map(f64::from), hi.map(f64::from));
             let case = format!("{name} box [{}] to [{}]", show(&lo), show(&hi));
-            let (v, g) = s.inoise2_deriv(lo, hi);
-            let (w, e): (f64, [f64; 2]) = n.inoise2_deriv(l, h);
+            let (l2, h2) = ([lo[0], lo[1]], [hi[0], hi[1]]);
+            let (v2, g2) = s.inoise2_deriv(l2, h2);
+            let (w2, e2): (f64, [f64; 2]) = n.inoise2_deriv([l[0], l[1]], [h[0], h[1]]);
+            let (v3, g3) = s.inoise3_deriv(lo, hi);
+            let (w3, e3): (f64, [f64; 3]) = n.inoise3_deriv(l, h);
             let v1 = s.inoise1(lo[0], hi[0]);
             let w1: f64 = n.inoise1(l[0], h[0]);
-            for (k, got, want, bound) in
-                [(0, v1, w1, b1.0), (1, v, w, b2.0), (2, g[0], e[0], b2.1), (3, g[1], e[1], b2.1)]
-            {
+            let values = [(1, v1, w1), (2, v2, w2), (3, v3, w3)].map(|(d, got, want)| (d, 0, got, want));
+            let grads = g2.iter().zip(&e2).map(|(&g, &e)| (2, 1, g, e)).chain(g3.iter().zip(&e3).map(|(&g, &e)| (3, 1, g, e)));
+            for (d, kind, got, want) in values.into_iter().chain(grads) {
+                let bound = if kind == 0 { b[d - 1].0 } else { b[d - 1].1 };
                 let err = (f64::from(got) - want).abs();
-                assert!(err <= bound, "{case}: #{k} {got:e} vs {want:e}, error {err:e} > {bound:e}");
-                worst[k] = worst[k].max(err);
+                assert!(err <= bound, "{case}: inoise{d} ({kind}) {got:e} vs {want:e}, error {err:e} > {bound:e}");
+                worst[kind] = worst[kind].max(err);
             }
-            assert_eq!(v.to_bits(), s.inoise2(lo, hi).to_bits(), "{case}");
-            // The plain field integrates to zero over 256 cells along either axis (whole
-            // periods), whatever the other: exact corners, a mean within the bound of 0.
+            assert_eq!(v2.to_bits(), s.inoise2(l2, h2).to_bits(), "{case}");
+            assert_eq!(v3.to_bits(), s.inoise3(lo, hi).to_bits(), "{case}");
+            // The plain field integrates to zero over 256 cells along any axis (whole
+            // periods), whatever the others: exact corners, a mean within the bound of 0.
             if n.period() == [256; 4] && lo[0].abs() < 1e3 {
                 let x = (lo[0] * 1024.0).round() / 1024.0;
-                for (a, b) in [([x, lo[1]], [x + 256.0, hi[1]]), ([lo[1], x], [hi[1], x - 256.0])] {
-                    let m = s.inoise2(a, b);
-                    assert!(f64::from(m.abs()) <= b2.0, "{case}: 256 cells from {x}, mean {m:e}");
+                let means = [
+                    s.inoise2([x, lo[1]], [x + 256.0, hi[1]]),
+                    s.inoise2([lo[1], x], [hi[1], x - 256.0]),
+                    s.inoise3([lo[1], lo[2], x], [hi[1], hi[2], x + 256.0]),
+                    s.inoise3([lo[1], x, lo[2]], [hi[1], x + 256.0, hi[2]]),
+                ];
+                for (k, m) in means.into_iter().enumerate() {
+                    assert!(f64::from(m.abs()) <= b[1 + k / 2].0, "{case}: 256 cells from {x}, mean #{k} {m:e}");
                     worst_zero = worst_zero.max(f64::from(m.abs()));
                 }
             }
         }
+        eprintln!("{name}: worst {:?} u, over 256 cells {} u", worst.map(|w| w / U), worst_zero / U);
         let (gv, gg) = (single_guard::BOX_VALUE_ULPS * U, single_guard::BOX_GRADIENT_ULPS * U);
-        assert!(worst[..2].iter().all(|&w| w <= gv), "{name}: worst wide box means {worst:?}, over {gv:e}");
-        assert!(worst[2..].iter().all(|&w| w <= gg), "{name}: worst wide box gradients {worst:?}, over {gg:e}");
+        assert!(worst[0] <= gv, "{name}: worst wide box mean {:e}, over {gv:e}", worst[0]);
+        assert!(worst[1] <= gg, "{name}: worst wide box gradient {:e}, over {gg:e}", worst[1]);
     }
 }

@@ -187,9 +187,8 @@ impl Single {
         self.box_mean::<2, 0>(lo.into(), hi.into()).0
     }
 
-    /// [`Perlin::inoise3`] in `f32` arithmetic, as [`inoise2`](Self::inoise2) is in 2D, but
-    /// for boxes crossing two or more lattice lines on an axis, and every box of a periodic
-    /// field: those take the default path's `f64` mean rounded to `f32`.
+    /// [`Perlin::inoise3`] in `f32` arithmetic, as [`inoise2`](Self::inoise2) is in 2D (the
+    /// general sums at most about 25 000 terms).
     ///
     /// ```
     /// # extern crate inoise_core as inoise;
@@ -248,8 +247,7 @@ impl Single {
 
 /// The mean of `n` over the box `[lo, hi]` in `f32` and, for `G = D`, its gradient: the point
 /// where the box has zero width, the small-box kernel on [`Scalar32`] where it takes the box,
-/// else in 1D and 2D the general sums in `f32` (`single_boxes.rs`), in 3D the default path's
-/// `f64` mean rounded.
+/// else the general sums in `f32` (`single_boxes.rs`).
 #[inline(always)]
 fn box_mean<const D: usize, const G: usize>(n: &Perlin, lo: [f32; D], hi: [f32; D]) -> (f32, [f32; G]) {
     if lo == hi {
@@ -271,13 +269,8 @@ fn box_mean<const D: usize, const G: usize>(n: &Perlin, lo: [f32; D], hi: [f32; 
 /// The mean (and gradient) of a box the `f32` kernel does not take. Out of line: the small
 /// boxes' path stays compact.
 #[inline(never)]
-#[allow(clippy::cast_possible_truncation)]
 fn large_box_mean<const D: usize, const G: usize>(n: &Perlin, lo: [f32; D], hi: [f32; D]) -> (f32, [f32; G]) {
-    if D <= 2 {
-        return crate::single_boxes::large_box_mean(n, lo, hi);
-    }
-    let (v, g) = n.box_mean_any::<D, G>(lo.map(f64::from), hi.map(f64::from), None);
-    (v as f32, g.map(|c| c as f32))
+    crate::single_boxes::large_box_mean(n, lo, hi)
 }
 
 /// The point value of `n` at `p` and, for `G = D`, the gradient, in `f32`: the point kernel on

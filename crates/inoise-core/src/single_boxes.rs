@@ -1,15 +1,18 @@
-//! The `f32` evaluation's box means in 1D and 2D that the small-box kernel does not take:
+//! The `f32` evaluation's box means that the small-box kernel does not take:
 //! intervals crossing two or more lattice lines, and every box of a periodic field
 //! (docs/MATH.md §11). Each axis is the default path's decomposition (§4, §5) in `f32`: up
 //! to four boundary points with their mean weights `Ŵ`, `Ψ̂`, and the interior's runs of
 //! points at weight `1 / width` and `Ψ̂ = 0`, folded mod the axis's period. The contraction
-//! takes each pair of parts apart, at a cost bounded whatever the box:
+//! takes each combination of parts apart, at a cost bounded whatever the box; in 2D:
 //!
 //! - boundary × boundary: at most 16 lattice points, directly;
 //! - boundary in x × a run in y: the run's gradients are consecutive entries of the last
 //!   hash, `P[P[x] + y]`, so one prefix sum over `P[0], P[1], …` gives each run in two reads;
 //! - a run in x × boundary in y: at most 4 points per run residue, so ≤ 4 · 2 · 255 directly;
 //! - run × run: both have `Ψ̂ = 0`, so they add nothing.
+//!
+//! 3D ([`contract3`]) adds runs in two axes: along z, windows as above; in x and y, the
+//! boundary of z folded into one value per hash prefix, whose prefix sums give the runs in y.
 //!
 //! Everything is `f32`, so an `f32`-only FPU runs it in hardware.
 
@@ -186,7 +189,7 @@ fn axis<const SLOPE: bool>(fade: Fade, period: Period, lo: f32, hi: f32) -> Axis
     out
 }
 
-/// The mean of `n` over `[lo, hi]` (1D or 2D) and, for `G = D`, its gradient, in `f32`: the
+/// The mean of `n` over `[lo, hi]` (1D to 3D) and, for `G = D`, its gradient, in `f32`: the
 /// boxes the small-box kernel does not take (any box is right here, at more cost). NaN where
 /// a corner is not finite.
 pub(crate) fn large_box_mean<const D: usize, const G: usize>(
@@ -228,7 +231,8 @@ fn contract<const D: usize>(perm: &[u8; 256], axes: &[Axis; D]) -> f32 {
             acc
         }
         [x, y] => contract2(perm, [&grads[1][0], &grads[1][1]], x, y),
-        _ => f32::NAN, // only 1D and 2D boxes come here
+        [x, y, z] => contract3(perm, [&grads[2][0], &grads[2][1], &grads[2][2]], [x, y, z]),
+        _ => f32::NAN, // only 1D to 3D boxes come here
     }
 }
 
@@ -245,25 +249,13 @@ fn contract2(perm: &[u8; 256], [gx, gy]: [&[f32; 32]; 2], x: &Axis, y: &Axis) ->
         }
     }
     // Boundary in x × runs in y: Σ_j gx(P[a + j]) over a run is a window of the prefix sums
-    // of gx(P[k]) in k. Those are multiples of ½ below 256 in magnitude (exact in f32), and
-    // sum to zero over all 256 k, so a window that wraps is the same difference.
+    // of gx(P[k]) in k (`LastAxis`).
     let mut by_x = 0.0f32;
-    if y.runs.iter().any(|r| r.len > 0) {
-        let mut prefix = [0.0f32; 256];
-        let mut acc = 0.0f32;
-        for (slot, &h) in prefix.iter_mut().zip(perm) {
-            *slot = acc;
-            acc += g(gx, h);
-        }
-        let at = |k: u8| prefix[usize::from(k)];
+    if has_runs(y) {
+        let mut sums = LastAxis::EMPTY;
+        sums.fill(perm, gx);
         for px in x.points() {
-            let a = perm[usize::from(px.residue)];
-            let mut sum = 0.0f32;
-            for run in &y.runs {
-                let from = a.wrapping_add(run.start);
-                sum += run.weight * (at(from.wrapping_add(run.len)) - at(from));
-            }
-            by_x += px.psi * sum;
+            by_x += px.psi * sums.runs(perm[usize::from(px.residue)], y);
         }
     }
     // Runs in x × boundary in y: every point of the run, directly.
@@ -280,4 +272,194 @@ fn contract2(perm: &[u8; 256], [gx, gy]: [&[f32; 32]; 2], x: &Axis, y: &Axis) ->
         by_y += run.weight * sum;
     }
     edges + by_x + by_y
+}
+
+/// Whether an axis has interior points.
+#[inline]
+fn has_runs(a: &Axis) -> bool {
+    a.runs.iter().any(|r| r.len > 0)
+}
+
+/// The prefix sums `S[k] = Σ_{q<k} g(P[q])` of one gradient component over the last hash
+/// lookup, for runs along the last axis: `Σ_j g(P[a + j])` over a run is `S[end] − S[start]`.
+/// The entries are multiples of ⅛ below 256 in magnitude (exact in `f32`) and sum to zero over
+/// all 256 `q`, so a run that wraps past 255 is the same difference.
+struct LastAxis([f32; 256]);
+
+impl LastAxis {
+    const EMPTY: Self = Self([0.0; 256]);
+
+    /// Filled in place, for a component (one table on the stack, not a copy of it).
+    #[inline]
+    fn fill(&mut self, perm: &[u8; 256], g: &[f32; 32]) {
+        let mut acc = 0.0f32;
+        for (slot, &h) in self.0.iter_mut().zip(perm) {
+            *slot = acc;
+            acc += g[usize::from(h & 31)];
+        }
+    }
+
+    /// `Σ_run weight · Σ_{j in run} g(P[a + j])` over the axis's runs.
+    #[inline]
+    fn runs(&self, a: u8, axis: &Axis) -> f32 {
+        let at = |k: u8| self.0[usize::from(k)];
+        let mut sum = 0.0f32;
+        for run in &axis.runs {
+            let from = a.wrapping_add(run.start);
+            sum += run.weight * (at(from.wrapping_add(run.len)) - at(from));
+        }
+        sum
+    }
+}
+
+/// [`contract`] in 3D, the hash of lattice point `(i, j, k)` being `P[P[P[i] + j] + k]`: the
+/// seven combinations of boundary points and runs with a boundary point somewhere (runs have
+/// `Ψ̂ = 0`, so three runs add nothing), each at a bounded cost ([`runs_in_z`],
+/// [`runs_in_xy`], the others directly).
+fn contract3(perm: &[u8; 256], [gx, gy, gz]: [&[f32; 32]; 3], [x, y, z]: [&Axis; 3]) -> f32 {
+    let p = |i: u8| perm[usize::from(i)];
+    let g = |table: &[f32; 32], h: u8| table[usize::from(h & 31)];
+    let mut total = 0.0f32;
+    // Boundary everywhere: at most 64 points.
+    for px in x.points() {
+        for py in y.points() {
+            let a = p(p(px.residue).wrapping_add(py.residue));
+            for pz in z.points() {
+                let h = p(a.wrapping_add(pz.residue));
+                total += g(gx, h) * (px.psi * py.w * pz.w)
+                    + g(gy, h) * (px.w * py.psi * pz.w)
+                    + g(gz, h) * (px.w * py.w * pz.psi);
+            }
+        }
+    }
+    if has_runs(z) {
+        total += runs_in_z(perm, [gx, gy], [x, y, z]);
+    }
+    // Runs in y, the boundary of x and z: every point of the run, directly.
+    for px in x.points() {
+        let b = p(px.residue);
+        for run in &y.runs {
+            let mut sum = 0.0f32;
+            let mut j = run.start;
+            for _ in 0..run.len {
+                let a = p(b.wrapping_add(j));
+                for pz in z.points() {
+                    let h = p(a.wrapping_add(pz.residue));
+                    sum += g(gx, h) * (px.psi * pz.w) + g(gz, h) * (px.w * pz.psi);
+                }
+                j = j.wrapping_add(1);
+            }
+            total += run.weight * sum;
+        }
+    }
+    // Runs in x, the boundary of y and z: directly.
+    for run in &x.runs {
+        let mut sum = 0.0f32;
+        let mut i = run.start;
+        for _ in 0..run.len {
+            let b = p(i);
+            for py in y.points() {
+                let a = p(b.wrapping_add(py.residue));
+                for pz in z.points() {
+                    let h = p(a.wrapping_add(pz.residue));
+                    sum += g(gy, h) * (py.psi * pz.w) + g(gz, h) * (py.w * pz.psi);
+                }
+            }
+            i = i.wrapping_add(1);
+        }
+        total += run.weight * sum;
+    }
+    if has_runs(x) && has_runs(y) {
+        total += runs_in_xy(perm, gz, [x, y, z]);
+    }
+    total
+}
+
+/// [`contract3`]'s terms with runs in z: windows of the last lookup's prefix sums, next to the
+/// boundary of x and y (two components) and to runs in y (x's `Ψ̂`) or in x (y's). One table
+/// at a time, x's component then y's, and out of line: a small frame where stack is scarce.
+#[inline(never)]
+fn runs_in_z(perm: &[u8; 256], [gx, gy]: [&[f32; 32]; 2], [x, y, z]: [&Axis; 3]) -> f32 {
+    let p = |i: u8| perm[usize::from(i)];
+    let mut total = 0.0f32;
+    let mut sums = LastAxis::EMPTY;
+    sums.fill(perm, gx);
+    for px in x.points() {
+        let b = p(px.residue);
+        for py in y.points() {
+            total += (px.psi * py.w) * sums.runs(p(b.wrapping_add(py.residue)), z);
+        }
+        let mut by_y = 0.0f32;
+        for run in &y.runs {
+            let mut sum = 0.0f32;
+            let mut j = run.start;
+            for _ in 0..run.len {
+                sum += sums.runs(p(b.wrapping_add(j)), z);
+                j = j.wrapping_add(1);
+            }
+            by_y += run.weight * sum;
+        }
+        total += px.psi * by_y;
+    }
+    sums.fill(perm, gy);
+    for px in x.points() {
+        let b = p(px.residue);
+        for py in y.points() {
+            total += (px.w * py.psi) * sums.runs(p(b.wrapping_add(py.residue)), z);
+        }
+    }
+    for run in &x.runs {
+        let mut sum = 0.0f32;
+        let mut i = run.start;
+        for _ in 0..run.len {
+            let b = p(i);
+            for py in y.points() {
+                sum += py.psi * sums.runs(p(b.wrapping_add(py.residue)), z);
+            }
+            i = i.wrapping_add(1);
+        }
+        total += run.weight * sum;
+    }
+    total
+}
+
+/// [`contract3`]'s terms with runs in x and y, next to the boundary of z: only z's `Ψ̂`. With
+/// `m = P[i] + j` the point's hashes are `P[P[m] + k]`, so the boundary of z folds into one
+/// value per `m`, `H(m) = Σ_k Ψ̂_z(k) gz(P[P[m] + k])`, and a run in y is a window of H's
+/// prefix sums in `m`. These are not exact, so a window that wraps takes both pieces. Out of
+/// line, as [`runs_in_z`].
+#[inline(never)]
+fn runs_in_xy(perm: &[u8; 256], gz: &[f32; 32], [x, y, z]: [&Axis; 3]) -> f32 {
+    let p = |i: u8| perm[usize::from(i)];
+    let mut prefix = [0.0f32; 257];
+    let mut acc = 0.0f32;
+    for (m, slot) in (0..=255u8).zip(prefix.iter_mut()) {
+        *slot = acc;
+        let a = p(m);
+        for pz in z.points() {
+            acc += pz.psi * gz[usize::from(p(a.wrapping_add(pz.residue)) & 31)];
+        }
+    }
+    if let Some(last) = prefix.last_mut() {
+        *last = acc;
+    }
+    let at = |k: usize| prefix.get(k).copied().unwrap_or(0.0);
+    let window = |from: u8, len: u8| {
+        let (from, end) = (usize::from(from), usize::from(from) + usize::from(len));
+        if end <= 256 { at(end) - at(from) } else { (at(256) - at(from)) + at(end - 256) }
+    };
+    let mut total = 0.0f32;
+    for run_x in &x.runs {
+        let mut sum = 0.0f32;
+        let mut i = run_x.start;
+        for _ in 0..run_x.len {
+            let b = p(i);
+            for run_y in &y.runs {
+                sum += run_y.weight * window(b.wrapping_add(run_y.start), run_y.len);
+            }
+            i = i.wrapping_add(1);
+        }
+        total += run_x.weight * sum;
+    }
+    total
 }

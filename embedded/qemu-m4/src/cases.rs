@@ -129,6 +129,15 @@ pub fn run(p: &mut impl Probe) {
     p.case("single_inoise3/small", &mut || {
         s(&[single.inoise3(black_box([0.1f32, 0.2, -0.7]), black_box([0.6, 0.9, -0.2]))])
     });
+    p.case("single_inoise3/large", &mut || {
+        s(&[single.inoise3(black_box([-3.3f32, 5.1, 0.4]), black_box([40.7, 30.2, 33.9]))])
+    });
+    p.case("single_inoise3/periodic", &mut || {
+        s(&[black_box(periodic).single().inoise3(black_box([-9.1f32, 13.6, 2.2]), black_box([3.7, 14.1, 9.9]))])
+    });
+    p.case("single_inoise3_deriv/large", &mut || {
+        s1(single.inoise3_deriv(black_box([-3.3f32, 5.1, 0.4]), black_box([40.7, 30.2, 33.9])))
+    });
 
     // Point derivatives.
     p.case("noise3_deriv/f64", &mut || d1(n.noise3_deriv([0.3, 1.7, -2.2])));

@@ -38,16 +38,18 @@ pub extern "C" fn stack_single(seed: u64, period: u16, p: &[f32; 4], out: &mut [
     out[3] = n.noise3_deriv([p[0], p[1], p[2]]).1[0] + n.noise2_deriv([p[0], p[1]]).1[1];
 }
 
-/// The `f32` evaluation's 1D and 2D box means, every size (the small-box kernel and the
-/// general sums), on a plain and a periodic field.
+/// The `f32` evaluation's box means, every size (the small-box kernel and the general sums),
+/// on a plain and a periodic field.
 #[no_mangle]
-pub extern "C" fn stack_single_boxes(seed: u64, period: u16, lo: &[f32; 2], hi: &[f32; 2], out: &mut [f32; 4]) {
+pub extern "C" fn stack_single_boxes(seed: u64, period: u16, lo: &[f32; 3], hi: &[f32; 3], out: &mut [f32; 4]) {
     let n = field(seed, period).single();
-    out[0] = n.inoise1(lo[0], hi[0]);
-    out[1] = n.inoise2(*lo, *hi);
-    let (v, g) = n.inoise2_deriv(*lo, *hi);
-    out[2] = v + g[0];
-    out[3] = g[1];
+    let (l2, h2) = ([lo[0], lo[1]], [hi[0], hi[1]]);
+    out[0] = n.inoise1(lo[0], hi[0]) + n.inoise3(*lo, *hi);
+    out[1] = n.inoise2(l2, h2);
+    let (v, g) = n.inoise2_deriv(l2, h2);
+    let (w, e) = n.inoise3_deriv(*lo, *hi);
+    out[2] = v + g[0] + w + e[0];
+    out[3] = g[1] + e[1] + e[2];
 }
 
 #[no_mangle]

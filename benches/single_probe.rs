@@ -66,20 +66,26 @@ fn median(mut v: Vec<f64>) -> f64 {
 
 fn main() {
     let mut args = std::env::args().skip(1).filter(|a| a != "--bench");
-    let mut width = 0.6;
+    let (mut width, mut box_point_probe) = (0.6f32, false);
     while let Some(a) = args.next() {
         match a.as_str() {
+            "--box-point" => box_point_probe = true,
             "--width" => match args.next().and_then(|w| w.parse().ok()) {
                 Some(w) => width = w,
                 None => return eprintln!("--width needs a number of cells"),
             },
             "--help" | "-h" => {
                 return println!(
-                    "single_probe [--width CELLS]: the f32 lanes against the scalar cores, alternating"
+                    "single_probe [--width CELLS] [--box-point]: the f32 lanes against the scalar cores, \
+                     alternating; with --box-point, the default scalar core's small box against its point \
+                     in 1D to 4D instead"
                 );
             }
             other => return eprintln!("unknown argument {other}; see --help"),
         }
+    }
+    if box_point_probe {
+        return box_point(f64::from(width));
     }
     let mut rng = fastrand::Rng::with_seed(7);
     let (n, s) = (Perlin::improved(), Perlin::improved().single());
@@ -146,5 +152,39 @@ fn main() {
         let ratio = median((0..ROUNDS).map(|k| t[base][k] / t[i][k]).collect());
         let ns = median(t[i].clone()) * 1e9 / N as f64;
         println!("{name:26} {ns:7.1} ns per element, {ratio:.2}x the default scalar core");
+    }
+}
+
+/// The sketch's cost measure: the default scalar core's box mean over boxes up to `width`
+/// cells against its point sample at their low corners, `f64`, 1D to 4D, the eight calls
+/// alternating over 200 rounds, the ratio taken per round and its median printed.
+fn box_point(width: f64) {
+    const BOX_ROUNDS: usize = 200;
+    let mut rng = fastrand::Rng::with_seed(11);
+    let lo: Vec<[f64; 4]> = (0..N).map(|_| core::array::from_fn(|_| rng.f64() * 200.0 - 100.0)).collect();
+    let hi: Vec<[f64; 4]> = lo.iter().map(|p| p.map(|x| x + width * rng.f64())).collect();
+    let n = Perlin::improved();
+    let (two, three) = (|p: &[f64; 4]| [p[0], p[1]], |p: &[f64; 4]| [p[0], p[1], p[2]]);
+    let mut ratios = vec![Vec::with_capacity(BOX_ROUNDS); 4];
+    // Each call's own loop, so nothing is called through a pointer per element.
+    macro_rules! pair {
+        ($r:expr, |$l:ident, $h:ident| $point:expr, $mean:expr) => {{
+            let t = Instant::now();
+            black_box(lo.iter().zip(&hi).map(|($l, $h)| { let _ = $h; $point }).sum::<f64>());
+            let p = t.elapsed().as_secs_f64();
+            let t = Instant::now();
+            black_box(lo.iter().zip(&hi).map(|($l, $h)| $mean).sum::<f64>());
+            $r.push(t.elapsed().as_secs_f64() / p);
+        }};
+    }
+    for _ in 0..BOX_ROUNDS {
+        pair!(ratios[0], |l, h| n.noise1(black_box(l[0])), n.inoise1(black_box(l[0]), h[0]));
+        pair!(ratios[1], |l, h| n.noise2(black_box(two(l))), n.inoise2(black_box(two(l)), two(h)));
+        pair!(ratios[2], |l, h| n.noise3(black_box(three(l))), n.inoise3(black_box(three(l)), three(h)));
+        pair!(ratios[3], |l, h| n.noise4(black_box(*l)), n.inoise4(black_box(*l), *h));
+    }
+    println!("the default scalar core, f64, boxes up to {width:.2} cells, {BOX_ROUNDS} rounds, medians");
+    for (d, r) in ratios.into_iter().enumerate() {
+        println!("{}D box / point: {:.2}", d + 1, median(r));
     }
 }

@@ -165,7 +165,7 @@ fn box_point(width: f64) {
     let hi: Vec<[f64; 4]> = lo.iter().map(|p| p.map(|x| x + width * rng.f64())).collect();
     let n = Perlin::improved();
     let (two, three) = (|p: &[f64; 4]| [p[0], p[1]], |p: &[f64; 4]| [p[0], p[1], p[2]]);
-    let mut ratios = vec![Vec::with_capacity(BOX_ROUNDS); 4];
+    let mut ratios: [Vec<f64>; 4] = core::array::from_fn(|_| Vec::with_capacity(BOX_ROUNDS));
     // Each call's own loop, so nothing is called through a pointer per element.
     macro_rules! pair {
         ($r:expr, |$l:ident, $h:ident| $point:expr, $mean:expr) => {{

@@ -170,7 +170,15 @@ fn box_point(width: f64) {
     macro_rules! pair {
         ($r:expr, |$l:ident, $h:ident| $point:expr, $mean:expr) => {{
             let t = Instant::now();
-            black_box(lo.iter().zip(&hi).map(|($l, $h)| { let _ = $h; $point }).sum::<f64>());
+            black_box(
+                lo.iter()
+                    .zip(&hi)
+                    .map(|($l, $h)| {
+                        let _ = $h;
+                        $point
+                    })
+                    .sum::<f64>(),
+            );
             let p = t.elapsed().as_secs_f64();
             let t = Instant::now();
             black_box(lo.iter().zip(&hi).map(|($l, $h)| $mean).sum::<f64>());

@@ -294,10 +294,15 @@ fn box_means_keep_their_identities() {
             assert_eq!(bits2(m), bits2(s.inoise2_deriv([wide[0], lo[1]], [lo[0], wide[1]])), "{case}");
             assert_eq!(s.inoise1(lo[0], wide[0]).to_bits(), s.inoise1(wide[0], lo[0]).to_bits(), "{case}");
             let wide3 = [lo[0] + 2.5, lo[1] + 0.25, lo[2] + 3.75];
-            let bits3 = |(v, g): (f32, [f32; 3])| [v.to_bits(), g[0].to_bits(), g[1].to_bits(), g[2].to_bits()];
+            let bits3 =
+                |(v, g): (f32, [f32; 3])| [v.to_bits(), g[0].to_bits(), g[1].to_bits(), g[2].to_bits()];
             let m3 = bits3(s.inoise3_deriv(lo, wide3));
             assert_eq!(m3, bits3(s.inoise3_deriv(wide3, lo)), "{case}");
-            assert_eq!(m3, bits3(s.inoise3_deriv([lo[0], wide3[1], lo[2]], [wide3[0], lo[1], wide3[2]])), "{case}");
+            assert_eq!(
+                m3,
+                bits3(s.inoise3_deriv([lo[0], wide3[1], lo[2]], [wide3[0], lo[1], wide3[2]])),
+                "{case}"
+            );
         }
         for bad in [f32::NAN, f32::INFINITY, f32::NEG_INFINITY] {
             assert!(s.inoise1(0.25, bad).is_nan(), "{name} {bad}");
@@ -342,11 +347,18 @@ fn wide_box_means_are_within_the_f32_bound_of_the_f64_path() {
             let v1 = s.inoise1(lo[0], hi[0]);
             let w1: f64 = n.inoise1(l[0], h[0]);
             let values = [(1, v1, w1), (2, v2, w2), (3, v3, w3)].map(|(d, got, want)| (d, 0, got, want));
-            let grads = g2.iter().zip(&e2).map(|(&g, &e)| (2, 1, g, e)).chain(g3.iter().zip(&e3).map(|(&g, &e)| (3, 1, g, e)));
+            let grads = g2
+                .iter()
+                .zip(&e2)
+                .map(|(&g, &e)| (2, 1, g, e))
+                .chain(g3.iter().zip(&e3).map(|(&g, &e)| (3, 1, g, e)));
             for (d, kind, got, want) in values.into_iter().chain(grads) {
                 let bound = if kind == 0 { b[d - 1].0 } else { b[d - 1].1 };
                 let err = (f64::from(got) - want).abs();
-                assert!(err <= bound, "{case}: inoise{d} ({kind}) {got:e} vs {want:e}, error {err:e} > {bound:e}");
+                assert!(
+                    err <= bound,
+                    "{case}: inoise{d} ({kind}) {got:e} vs {want:e}, error {err:e} > {bound:e}"
+                );
                 worst[kind] = worst[kind].max(err);
             }
             assert_eq!(v2.to_bits(), s.inoise2(l2, h2).to_bits(), "{case}");
@@ -362,7 +374,10 @@ fn wide_box_means_are_within_the_f32_bound_of_the_f64_path() {
                     s.inoise3([lo[1], x, lo[2]], [hi[1], x + 256.0, hi[2]]),
                 ];
                 for (k, m) in means.into_iter().enumerate() {
-                    assert!(f64::from(m.abs()) <= b[1 + k / 2].0, "{case}: 256 cells from {x}, mean #{k} {m:e}");
+                    assert!(
+                        f64::from(m.abs()) <= b[1 + k / 2].0,
+                        "{case}: 256 cells from {x}, mean #{k} {m:e}"
+                    );
                     worst_zero = worst_zero.max(f64::from(m.abs()));
                 }
             }

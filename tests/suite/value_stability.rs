@@ -461,7 +461,7 @@ fn the_single_box_means_give_the_pinned_bits_on_every_platform() {
 }
 
 /// The digest of [`single_box_digest`] as of this release (x86-64; aarch64 and wasm32 in CI).
-const PINNED_SINGLE_BOX: u64 = 0xdfa8_7480_4dbb_ae34;
+const PINNED_SINGLE_BOX: u64 = 0x8010_1fa6_2885_b3bd;
 
 #[test]
 fn derivatives_give_the_pinned_bits_on_every_platform() {

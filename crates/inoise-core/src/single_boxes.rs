@@ -17,8 +17,8 @@
 //! Everything is `f32`, so an `f32`-only FPU runs it in hardware.
 
 use crate::fade::{
-    CornerWeights, Fade, at, at_slope, mean, mean_from_zero, mean_slope, mean_slope_from_zero, mean_slope_to_one,
-    mean_to_one,
+    CornerWeights, Fade, at, at_slope, mean, mean_from_zero, mean_slope, mean_slope_from_zero,
+    mean_slope_to_one, mean_to_one,
 };
 use crate::kernel::lanes::{Scalar32, Simd};
 use crate::perlin::Perlin;
@@ -104,7 +104,11 @@ fn edges(
 ) -> [Point; 4] {
     [
         Point { residue: ra, w: la * ma.w_lo * inv, psi: la * ma.psi_lo * inv },
-        Point { residue: ra1, w: (la * ma.w_hi + full.w_lo) * inv, psi: (la * ma.psi_hi + full.psi_lo) * inv },
+        Point {
+            residue: ra1,
+            w: (la * ma.w_hi + full.w_lo) * inv,
+            psi: (la * ma.psi_hi + full.psi_lo) * inv,
+        },
         Point { residue: rb, w: (lb * mb.w_lo + full.w_hi) * inv, psi: (lb * mb.psi_lo + full.psi_hi) * inv },
         Point { residue: rb1, w: lb * mb.w_hi * inv, psi: lb * mb.psi_hi * inv },
     ]
@@ -259,19 +263,29 @@ fn contract2(perm: &[u8; 256], [gx, gy]: [&[f32; 32]; 2], x: &Axis, y: &Axis) ->
         }
     }
     // Runs in x × boundary in y: every point of the run, directly.
-    let mut by_y = 0.0f32;
-    for run in &x.runs {
+    let by_y = over_runs(x, |i| {
         let mut sum = 0.0f32;
-        let mut i = run.start;
+        for py in y.points() {
+            sum += py.psi * g(gy, hash(i, py.residue));
+        }
+        sum
+    });
+    edges + by_x + by_y
+}
+
+/// `Σ_run weight · Σ_{i in run} f(i)` over an axis's runs, each run's residues in order.
+#[inline(always)]
+fn over_runs(axis: &Axis, mut f: impl FnMut(u8) -> f32) -> f32 {
+    let mut total = 0.0f32;
+    for run in &axis.runs {
+        let (mut sum, mut i) = (0.0f32, run.start);
         for _ in 0..run.len {
-            for py in y.points() {
-                sum += py.psi * g(gy, hash(i, py.residue));
-            }
+            sum += f(i);
             i = i.wrapping_add(1);
         }
-        by_y += run.weight * sum;
+        total += run.weight * sum;
     }
-    edges + by_x + by_y
+    total
 }
 
 /// Whether an axis has interior points.
@@ -338,37 +352,27 @@ fn contract3(perm: &[u8; 256], [gx, gy, gz]: [&[f32; 32]; 3], [x, y, z]: [&Axis;
     // Runs in y, the boundary of x and z: every point of the run, directly.
     for px in x.points() {
         let b = p(px.residue);
-        for run in &y.runs {
-            let mut sum = 0.0f32;
-            let mut j = run.start;
-            for _ in 0..run.len {
-                let a = p(b.wrapping_add(j));
-                for pz in z.points() {
-                    let h = p(a.wrapping_add(pz.residue));
-                    sum += g(gx, h) * (px.psi * pz.w) + g(gz, h) * (px.w * pz.psi);
-                }
-                j = j.wrapping_add(1);
+        total += over_runs(y, |j| {
+            let (a, mut sum) = (p(b.wrapping_add(j)), 0.0f32);
+            for pz in z.points() {
+                let h = p(a.wrapping_add(pz.residue));
+                sum += g(gx, h) * (px.psi * pz.w) + g(gz, h) * (px.w * pz.psi);
             }
-            total += run.weight * sum;
-        }
+            sum
+        });
     }
     // Runs in x, the boundary of y and z: directly.
-    for run in &x.runs {
-        let mut sum = 0.0f32;
-        let mut i = run.start;
-        for _ in 0..run.len {
-            let b = p(i);
-            for py in y.points() {
-                let a = p(b.wrapping_add(py.residue));
-                for pz in z.points() {
-                    let h = p(a.wrapping_add(pz.residue));
-                    sum += g(gy, h) * (py.psi * pz.w) + g(gz, h) * (py.w * pz.psi);
-                }
+    total += over_runs(x, |i| {
+        let (b, mut sum) = (p(i), 0.0f32);
+        for py in y.points() {
+            let a = p(b.wrapping_add(py.residue));
+            for pz in z.points() {
+                let h = p(a.wrapping_add(pz.residue));
+                sum += g(gy, h) * (py.psi * pz.w) + g(gz, h) * (py.w * pz.psi);
             }
-            i = i.wrapping_add(1);
         }
-        total += run.weight * sum;
-    }
+        sum
+    });
     if has_runs(x) && has_runs(y) {
         total += runs_in_xy(perm, gz, [x, y, z]);
     }
@@ -389,17 +393,7 @@ fn runs_in_z(perm: &[u8; 256], [gx, gy]: [&[f32; 32]; 2], [x, y, z]: [&Axis; 3])
         for py in y.points() {
             total += (px.psi * py.w) * sums.runs(p(b.wrapping_add(py.residue)), z);
         }
-        let mut by_y = 0.0f32;
-        for run in &y.runs {
-            let mut sum = 0.0f32;
-            let mut j = run.start;
-            for _ in 0..run.len {
-                sum += sums.runs(p(b.wrapping_add(j)), z);
-                j = j.wrapping_add(1);
-            }
-            by_y += run.weight * sum;
-        }
-        total += px.psi * by_y;
+        total += px.psi * over_runs(y, |j| sums.runs(p(b.wrapping_add(j)), z));
     }
     sums.fill(perm, gy);
     for px in x.points() {
@@ -408,18 +402,13 @@ fn runs_in_z(perm: &[u8; 256], [gx, gy]: [&[f32; 32]; 2], [x, y, z]: [&Axis; 3])
             total += (px.w * py.psi) * sums.runs(p(b.wrapping_add(py.residue)), z);
         }
     }
-    for run in &x.runs {
-        let mut sum = 0.0f32;
-        let mut i = run.start;
-        for _ in 0..run.len {
-            let b = p(i);
-            for py in y.points() {
-                sum += py.psi * sums.runs(p(b.wrapping_add(py.residue)), z);
-            }
-            i = i.wrapping_add(1);
+    total += over_runs(x, |i| {
+        let (b, mut sum) = (p(i), 0.0f32);
+        for py in y.points() {
+            sum += py.psi * sums.runs(p(b.wrapping_add(py.residue)), z);
         }
-        total += run.weight * sum;
-    }
+        sum
+    });
     total
 }
 
@@ -448,18 +437,11 @@ fn runs_in_xy(perm: &[u8; 256], gz: &[f32; 32], [x, y, z]: [&Axis; 3]) -> f32 {
         let (from, end) = (usize::from(from), usize::from(from) + usize::from(len));
         if end <= 256 { at(end) - at(from) } else { (at(256) - at(from)) + at(end - 256) }
     };
-    let mut total = 0.0f32;
-    for run_x in &x.runs {
-        let mut sum = 0.0f32;
-        let mut i = run_x.start;
-        for _ in 0..run_x.len {
-            let b = p(i);
-            for run_y in &y.runs {
-                sum += run_y.weight * window(b.wrapping_add(run_y.start), run_y.len);
-            }
-            i = i.wrapping_add(1);
+    over_runs(x, |i| {
+        let (b, mut sum) = (p(i), 0.0f32);
+        for run in &y.runs {
+            sum += run.weight * window(b.wrapping_add(run.start), run.len);
         }
-        total += run_x.weight * sum;
-    }
-    total
+        sum
+    })
 }

@@ -294,8 +294,6 @@ fn box_means_keep_their_identities() {
             assert_eq!(bits2(m), bits2(s.inoise2_deriv([wide[0], lo[1]], [lo[0], wide[1]])), "{case}");
             assert_eq!(s.inoise1(lo[0], wide[0]).to_bits(), s.inoise1(wide[0], lo[0]).to_bits(), "{case}");
             let wide3 = [lo[0] + 2.5, lo[1] + 0.25, lo[2] + 3.75];
-            let bits3 =
-                |(v, g): (f32, [f32; 3])| [v.to_bits(), g[0].to_bits(), g[1].to_bits(), g[2].to_bits()];
             let m3 = bits3(s.inoise3_deriv(lo, wide3));
             assert_eq!(m3, bits3(s.inoise3_deriv(wide3, lo)), "{case}");
             assert_eq!(
@@ -329,13 +327,21 @@ fn wide_boxes(count: usize, seed: u64) -> Vec<([f32; 3], [f32; 3])> {
         .collect()
 }
 
+/// How far from 0 a mean over 256 whole cells may come, in `u`: a regression guard (the worst
+/// seen is 0.62 in 300 000 boxes per field).
+const ZERO_GUARD: f64 = 2.0;
+
+fn bits3((v, g): (f32, [f32; 3])) -> [u32; 4] {
+    [v.to_bits(), g[0].to_bits(), g[1].to_bits(), g[2].to_bits()]
+}
+
 #[test]
 fn wide_box_means_are_within_the_f32_bound_of_the_f64_path() {
     use inoise_core::testing::single_box_bound;
     for (name, n) in fields() {
         let s = n.single();
         let b: [(f64, f64); 3] = core::array::from_fn(|d| single_box_bound(d + 1, n.fade()));
-        let (mut worst, mut worst_zero) = ([0.0f64; 2], 0.0f64);
+        let (mut worst, mut worst_zero) = ([0.0f64; 2], None);
         for (lo, hi) in wide_boxes(20_000, 21) {
             let (l, h) = (lo.map(f64::from), hi.map(f64::from));
             let case = format!("{name} box [{}] to [{}]", show(&lo), show(&hi));
@@ -364,7 +370,9 @@ fn wide_box_means_are_within_the_f32_bound_of_the_f64_path() {
             assert_eq!(v2.to_bits(), s.inoise2(l2, h2).to_bits(), "{case}");
             assert_eq!(v3.to_bits(), s.inoise3(lo, hi).to_bits(), "{case}");
             // The plain field integrates to zero over 256 cells along any axis (whole
-            // periods), whatever the others: exact corners, a mean within the bound of 0.
+            // periods), whatever the others: exact corners, a mean within a guard of 0 (a few
+            // `u`: the boundary's terms at ~1/256 each; a run's window off by one point or a
+            // wrap taken wrongly is hundreds of `u`).
             if n.period() == [256; 4] && lo[0].abs() < 1e3 {
                 let x = (lo[0] * 1024.0).round() / 1024.0;
                 let means = [
@@ -375,14 +383,28 @@ fn wide_box_means_are_within_the_f32_bound_of_the_f64_path() {
                 ];
                 for (k, m) in means.into_iter().enumerate() {
                     assert!(
-                        f64::from(m.abs()) <= b[1 + k / 2].0,
+                        f64::from(m.abs()) <= ZERO_GUARD * U,
                         "{case}: 256 cells from {x}, mean #{k} {m:e}"
                     );
-                    worst_zero = worst_zero.max(f64::from(m.abs()));
+                    worst_zero = Some(worst_zero.unwrap_or(0.0f64).max(f64::from(m.abs())));
                 }
             }
+            // A periodic field's box moved by whole periods is the same box, bit for bit (the
+            // same fractions, residues and widths): corners on a 1/1024 grid, moved exactly.
+            let period = n.period();
+            if period != [256; 4] && lo.iter().all(|v| v.abs() < 1e3) {
+                let on_grid = |v: [f32; 3]| v.map(|c| (c * 1024.0).round() / 1024.0);
+                let (a, z) = (on_grid(lo), on_grid(hi.map(|c| c.clamp(-1e4, 1e4))));
+                let moved = |v: [f32; 3]| core::array::from_fn(|e| v[e] + 3.0 * f32::from(period[e]));
+                assert_eq!(
+                    bits3(s.inoise3_deriv(a, z)),
+                    bits3(s.inoise3_deriv(moved(a), moved(z))),
+                    "{case}: moved by three periods"
+                );
+            }
         }
-        eprintln!("{name}: worst {:?} u, over 256 cells {} u", worst.map(|w| w / U), worst_zero / U);
+        let zero = worst_zero.map_or("n/a (a periodic field)".to_string(), |w| format!("{} u", w / U));
+        eprintln!("{name}: worst {:?} u, over 256 cells {zero}", worst.map(|w| w / U));
         let (gv, gg) = (single_guard::BOX_VALUE_ULPS * U, single_guard::BOX_GRADIENT_ULPS * U);
         assert!(worst[0] <= gv, "{name}: worst wide box mean {:e}, over {gv:e}", worst[0]);
         assert!(worst[1] <= gg, "{name}: worst wide box gradient {:e}, over {gg:e}", worst[1]);

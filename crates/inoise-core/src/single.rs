@@ -16,7 +16,7 @@ use crate::perlin::Perlin;
 ///
 /// The default methods of [`Perlin`] compute in `f64` and round once, within half an `f32`
 /// ulp of the exact noise; these are within a few ulps of 1 of it, absolutely (points' values
-/// about 3, gradients about 12; box means' values about 21, gradients about 98; the bounds
+/// about 3, gradients about 12; box means' values about 21, gradients about 105; the bounds
 /// are in docs/MATH.md §11 and tested), and cost less where `f64` is slow or half as wide.
 /// Coordinates keep their `f32` meaning at any magnitude: beyond `2^22` a cell holds at most
 /// two `f32` values (its corner and its middle), beyond `2^23` only its corner, where the
@@ -162,7 +162,7 @@ impl Single {
 
     /// [`Perlin::inoise2`] in `f32` arithmetic: the exact mean of the noise over the box
     /// `[lo, hi]` (corners in any order), within about 21 ulps of 1 (`2^−24`) of the default
-    /// path's, its gradient ([`inoise2_deriv`](Self::inoise2_deriv)) within about 98.
+    /// path's, its gradient ([`inoise2_deriv`](Self::inoise2_deriv)) within about 105.
     ///
     /// Boxes crossing at most one lattice line per axis (a pixel's footprint on noise of a
     /// cell or more per pixel) run the small-box kernel in `f32`. The others (boxes of several

@@ -221,7 +221,7 @@ pub(crate) fn large_box_mean<const D: usize, const G: usize>(
     (contract(n.permutation(), &means), grad)
 }
 
-/// `Σ_L Σ_k g_k(L) Ψ̂_k(L_k) Π_{e≠k} Ŵ_e(L_e)` over the axes (1 or 2 of them).
+/// `Σ_L Σ_k g_k(L) Ψ̂_k(L_k) Π_{e≠k} Ŵ_e(L_e)` over the axes (1 to 3 of them).
 fn contract<const D: usize>(perm: &[u8; 256], axes: &[Axis; D]) -> f32 {
     let grads = &crate::grad::SINGLES;
     match axes.as_slice() {
@@ -296,8 +296,9 @@ fn has_runs(a: &Axis) -> bool {
 
 /// The prefix sums `S[k] = Σ_{q<k} g(P[q])` of one gradient component over the last hash
 /// lookup, for runs along the last axis: `Σ_j g(P[a + j])` over a run is `S[end] − S[start]`.
-/// The entries are multiples of ⅛ below 256 in magnitude (exact in `f32`) and sum to zero over
-/// all 256 `q`, so a run that wraps past 255 is the same difference.
+/// The 2D and 3D components are ±½, ±1 or 0, so the sums are multiples of ½ below 256 (exact
+/// in `f32`), and every component sums to zero over the 256 hashes, so over all 256 `q`: a run
+/// that wraps past 255 is the same difference.
 struct LastAxis([f32; 256]);
 
 impl LastAxis {

@@ -190,7 +190,9 @@ pub fn single_gradient_bound(d: usize, fade: crate::Fade) -> f64 {
 /// at most 1 (the piece is taken from the nearer side, `u0 + u1 ≤ 1`), times the gradient's
 /// L1 norm, at most `d`; plus the rounding of the fraction for `x` in `(−1, 0)` and of the
 /// mirrored end `1 − u0`, `u` each times the slope (for the gradient, the second
-/// derivative's) bound on each axis.
+/// derivative's) bound on each axis. Boxes beyond the kernel's reach take longer sums, whose
+/// terms each carry a boundary weight of about `1 / width` or less: the bound is claimed for
+/// them on that basis (docs/MATH.md §11).
 ///
 /// ```
 /// # extern crate inoise_core as inoise;
@@ -262,7 +264,8 @@ pub mod single_guard {
     /// Box means' values, any coordinates: the worst seen is 21 (the weights' polynomials sum
     /// larger terms than the point's fade); from one side of the cell only, 124.
     pub const BOX_VALUE_ULPS: f64 = 32.0;
-    /// Box means' gradient components: the worst seen is 98; from one side only, 570.
+    /// Box means' gradient components: the worst seen is 104 (a periodic field's; 102 on the
+    /// plain field); from one side only, 570.
     pub const BOX_GRADIENT_ULPS: f64 = 128.0;
     /// An fBm's value within a cell of the origin, where the octaves' coordinates are exact
     /// to about `|p| · f · u`: the points' guard times the octaves' amplitudes' sum, at most 2.

@@ -285,7 +285,9 @@ fn run<const D: usize, const BOXES: bool>(
     }
 }
 
-/// One point of `single` (the noise of one octave), out of line.
+/// One point of `single` (the noise of one octave), out of line: for the grid jobs' points
+/// the vector kernel leaves.
+#[cfg(target_arch = "x86_64")]
 #[inline(never)]
 fn one_point<const D: usize>(single: &Single, p: [f32; D]) -> f32 {
     one::<D, false>(single, p, p)

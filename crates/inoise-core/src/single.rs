@@ -8,6 +8,7 @@ use crate::fbm::Fbm;
 use crate::kernel::lanes::{Scalar32, Simd};
 use crate::kernel::point::{CORNERS, noise_of_hashes, point_axes};
 use crate::kernel::{self, Tables};
+use crate::period::Period;
 use crate::perlin::Perlin;
 
 /// A field evaluated in `f32` arithmetic: the kernels of [`Perlin`]'s methods, every
@@ -263,13 +264,6 @@ fn box_mean<const D: usize, const G: usize>(n: &Perlin, lo: [f32; D], hi: [f32; 
             return (r.value[0], r.grad.map(|g| g[0]));
         }
     }
-    large_box_mean(n, lo, hi)
-}
-
-/// The mean (and gradient) of a box the `f32` kernel does not take. Out of line: the small
-/// boxes' path stays compact.
-#[inline(never)]
-fn large_box_mean<const D: usize, const G: usize>(n: &Perlin, lo: [f32; D], hi: [f32; D]) -> (f32, [f32; G]) {
     crate::single_boxes::large_box_mean(n, lo, hi)
 }
 
@@ -429,14 +423,12 @@ impl SingleFbm {
 /// from the corner's residues mod the axes' periods.
 fn periodic_hashes<const D: usize>(n: &Perlin, p: &[f32; D]) -> [u8; CORNERS] {
     let perm = n.permutation();
-    let period = n.period();
+    let periods = Period::of::<D>(n.period());
     let mut low = [0u8; D];
     let mut high = [0u8; D];
     for e in 0..D {
-        let (cell, _, _) = Scalar32.split_one(p[e]);
-        let len = period[e];
-        low[e] = residue(cell, len);
-        high[e] = if u16::from(low[e]) + 1 >= len { 0 } else { low[e] + 1 };
+        let (cell, _, byte) = Scalar32.split_one(p[e]);
+        (low[e], high[e]) = cell_residues(periods[e], cell, byte);
     }
     let mut hash = [0u8; CORNERS];
     for (corner, h) in hash.iter_mut().enumerate().take(1 << D) {
@@ -450,10 +442,21 @@ fn periodic_hashes<const D: usize>(n: &Perlin, p: &[f32; D]) -> [u8; CORNERS] {
     hash
 }
 
+/// The residues mod `period` of an integer-valued `cell`, whose residue mod 256 is `byte`, and
+/// of the cell above it.
+#[inline]
+pub(crate) fn cell_residues(period: Period, cell: f32, byte: u8) -> (u8, u8) {
+    if period == Period::PLAIN {
+        return (byte, byte.wrapping_add(1));
+    }
+    let r = residue(cell, period.len());
+    (r, period.add(r, 1))
+}
+
 /// `cell mod period` for an integer-valued `cell` (`period` in `1..=256`): by integers below
 /// `2^24`, where every `f32` integer converts exactly, and by an exact `fmod` beyond. NaN
 /// gives 0 (its fraction is NaN, and so is the result).
-pub(crate) fn residue(cell: f32, period: u16) -> u8 {
+fn residue(cell: f32, period: u16) -> u8 {
     let p = i32::from(period);
     let r = if libm::fabsf(cell) < 16_777_216.0 {
         #[allow(clippy::cast_possible_truncation)]

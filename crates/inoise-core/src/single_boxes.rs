@@ -21,8 +21,9 @@ use crate::fade::{
     mean_slope_to_one, mean_to_one,
 };
 use crate::kernel::lanes::{Scalar32, Simd};
+use crate::period::Period;
 use crate::perlin::Perlin;
-use crate::single::residue;
+use crate::single::cell_residues;
 
 /// One lattice point's share of an axis, divided by the box's width on it.
 #[derive(Clone, Copy)]
@@ -58,33 +59,6 @@ impl Axis {
     #[inline]
     fn points(&self) -> &[Point] {
         self.points.get(..self.count).unwrap_or(&self.points)
-    }
-}
-
-/// An axis's period (1 to 256; 256 is the plain field's) and residue arithmetic mod it.
-#[derive(Clone, Copy)]
-struct Period(u16);
-
-impl Period {
-    const PLAIN: u16 = 256;
-
-    /// A cell's residue (`low_byte` is its residue mod 256) and the one above it.
-    #[inline]
-    fn residues(self, cell: f32, low_byte: u8) -> (u8, u8) {
-        if self.0 >= Self::PLAIN {
-            return (low_byte, low_byte.wrapping_add(1));
-        }
-        let r = residue(cell, self.0);
-        (r, self.add(r, 1))
-    }
-
-    /// `(r + k) mod period`, for `r` below the period and `k` at most twice it.
-    #[inline]
-    fn add(self, r: u8, k: u16) -> u8 {
-        let sum = (u16::from(r) + k) % self.0.max(1);
-        #[allow(clippy::cast_possible_truncation)] // below the period, at most 256 (then 0..=255)
-        let sum = sum as u8;
-        sum
     }
 }
 
@@ -130,7 +104,7 @@ const ZERO_CELL: CornerWeights<f32> = CornerWeights { w_lo: 0.0, w_hi: 0.0, psi_
 fn axis<const SLOPE: bool>(fade: Fade, period: Period, lo: f32, hi: f32) -> Axis {
     let s = Scalar32;
     let ((ca, ta, ba), (cb, tb, bb)) = (s.split_one(lo), s.split_one(hi));
-    let ra = period.residues(ca, ba);
+    let ra = cell_residues(period, ca, ba);
     if ca == cb {
         // A degenerate axis takes the point weights themselves.
         let c = match (SLOPE, ta == tb) {
@@ -145,14 +119,14 @@ fn axis<const SLOPE: bool>(fade: Fade, period: Period, lo: f32, hi: f32) -> Axis
     if span == f32::INFINITY {
         // Wider than f32 can count: the boundary weighs ~1/span ≈ 0 and the rest is whole
         // periods, which add nothing on the plain field and weigh 1/P per residue otherwise.
-        if SLOPE || period.0 >= Period::PLAIN {
+        if SLOPE || period == Period::PLAIN {
             return NOTHING;
         }
         #[allow(clippy::cast_possible_truncation)] // below 256 here
-        let all = Run { start: 0, len: period.0 as u8, weight: 1.0 / f32::from(period.0) };
+        let all = Run { start: 0, len: period.len() as u8, weight: 1.0 / f32::from(period.len()) };
         return Axis { runs: [all, EMPTY, EMPTY], ..NOTHING };
     }
-    let rb = period.residues(cb, bb);
+    let rb = cell_residues(period, cb, bb);
     let (la, lb) = (1.0 - ta, tb);
     let whole = span >= 2.0;
     let (ma, mb, full) = if SLOPE {
@@ -169,7 +143,7 @@ fn axis<const SLOPE: bool>(fade: Fade, period: Period, lo: f32, hi: f32) -> Axis
     if SLOPE || span < 3.0 {
         return out;
     }
-    if period.0 >= Period::PLAIN {
+    if period == Period::PLAIN {
         // span − 2 interior points from ia + 2; whole periods of them add nothing, and the
         // remainder comes exactly from the residues.
         let len = rb.0.wrapping_sub(ra.0).wrapping_sub(2);
@@ -177,7 +151,7 @@ fn axis<const SLOPE: bool>(fade: Fade, period: Period, lo: f32, hi: f32) -> Axis
         return out;
     }
     // span − 2 = q·P + m interior points from residue ia + 2 (mod P).
-    let p = period.0;
+    let p = period.len();
     let start = period.add(ra.0, 2);
     let m = period.add(rb.0, 2 * p - 2 - u16::from(ra.0));
     let q = ((span - 2.0) - f32::from(m)) / f32::from(p); // exact below 2^24
@@ -195,7 +169,8 @@ fn axis<const SLOPE: bool>(fade: Fade, period: Period, lo: f32, hi: f32) -> Axis
 
 /// The mean of `n` over `[lo, hi]` (1D to 3D) and, for `G = D`, its gradient, in `f32`: the
 /// boxes the small-box kernel does not take (any box is right here, at more cost). NaN where
-/// a corner is not finite.
+/// a corner is not finite. Out of line: the small boxes' path stays compact.
+#[inline(never)]
 pub(crate) fn large_box_mean<const D: usize, const G: usize>(
     n: &Perlin,
     lo: [f32; D],
@@ -204,18 +179,18 @@ pub(crate) fn large_box_mean<const D: usize, const G: usize>(
     if lo.iter().chain(&hi).any(|v| !v.is_finite()) {
         return (f32::NAN, [f32::NAN; G]);
     }
-    let period = n.period();
+    let periods = Period::of::<D>(n.period());
     let ends = |e: usize| if lo[e] <= hi[e] { (lo[e], hi[e]) } else { (hi[e], lo[e]) };
     let means: [Axis; D] = core::array::from_fn(|e| {
         let (a, b) = ends(e);
-        axis::<false>(n.fade(), Period(period[e]), a, b)
+        axis::<false>(n.fade(), periods[e], a, b)
     });
     let mut grad = [0.0f32; G];
     for (k, g) in grad.iter_mut().enumerate().take(D) {
         // Axis k's weights swapped for their derivatives.
         let (a, b) = ends(k);
         let mut axes = means;
-        axes[k] = axis::<true>(n.fade(), Period(period[k]), a, b);
+        axes[k] = axis::<true>(n.fade(), periods[k], a, b);
         *g = contract(n.permutation(), &axes);
     }
     (contract(n.permutation(), &means), grad)

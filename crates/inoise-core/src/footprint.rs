@@ -356,6 +356,17 @@ const HUGE: f64 = 1e150;
 /// may misplace ("slivers", see [`slab_count`]), `SLIVERS / max_probes`.
 const SLIVERS: f64 = 0.6;
 
+/// The relative margin by which one choice must beat another to win over the first one:
+/// symmetric footprints make exact ties (two stretches of a parallelogram of one length; both
+/// slab axes misplacing `width_a · width_o / (4 · area · n)` once every edge spans a slab), and
+/// without a margin rounding decides them, differently in `f64` and in the shaders' `f32`.
+const TIE: f64 = 1.0 + 1.0 / 65_536.0;
+
+/// Added to a stretch's share of the slabs before rounding it down: a share that is a whole
+/// number in exact arithmetic (symmetric footprints) stays one under rounding, in `f64` and
+/// in `f32` alike.
+const SHARE_SLACK: f64 = 1.0 / 1024.0;
+
 /// `a × b` in the plane of axes `(i, j)`.
 fn cross<const D: usize>(a: &[f64; D], b: &[f64; D], (i, j): (usize, usize)) -> f64 {
     at(a, i) * at(b, j) - at(a, j) * at(b, i)
@@ -487,7 +498,7 @@ fn slab_count<const D: usize>(
             return (n, j);
         }
     }
-    (most, if slivers(most, i, j) <= slivers(most, j, i) { i } else { j })
+    (most, if slivers(most, i, j) <= slivers(most, j, i) * TIE { i } else { j })
 }
 
 /// The parallelogram `center + s·b + t·c` (`s, t ∈ [−½, ½]`) of a density piece of weight
@@ -553,7 +564,7 @@ fn slabs<const D: usize>(
     for (k, (l, r)) in counts.iter_mut().zip(&stretches) {
         if r > l {
             #[allow(clippy::cast_precision_loss, clippy::cast_possible_truncation, clippy::cast_sign_loss)]
-            let share = libm::floor((n - nonempty) as f64 * (r - l) / width) as usize;
+            let share = libm::floor((n - nonempty) as f64 * (r - l) / width + SHARE_SLACK) as usize;
             *k = 1 + share;
             given += *k;
         }
@@ -564,7 +575,7 @@ fn slabs<const D: usize>(
         for (idx, (l, r)) in stretches.iter().enumerate() {
             #[allow(clippy::cast_precision_loss)]
             let len = (r - l) / counts.get(idx).map_or(1, |&k| k.max(1)) as f64;
-            if r > l && best.is_none_or(|(_, b)| len > b) {
+            if r > l && best.is_none_or(|(_, b)| len > b * TIE) {
                 best = Some((idx, len));
             }
         }

@@ -68,6 +68,21 @@ pub struct Scene {
 /// supersampling's at about its cost.
 pub const DEFAULT_PROBES: usize = 6;
 
+/// The scene's camera and texture mapping, for renderers of the same scene elsewhere
+/// (crates/inoise-gpu's `gpu_figure1`): rays through image points as [`Scene`] traces them.
+#[allow(dead_code)] // used by crates/inoise-gpu/examples/gpu_figure1.rs
+pub struct Camera {
+    pub eye: [f64; 3],
+    pub forward: [f64; 3],
+    pub right: [f64; 3],
+    pub up: [f64; 3],
+    pub tan_half_fov: f64,
+    /// Lattice cells per world unit.
+    pub texture_scale: f64,
+    /// Rays meeting the plane beyond this distance miss it.
+    pub far: f64,
+}
+
 /// One rendering: texture values (not display values), row-major, and which pixels show ground.
 #[derive(Default)]
 pub struct Image {
@@ -105,6 +120,21 @@ impl Scene {
             up,
             tan_half_fov,
             max_probes: DEFAULT_PROBES,
+        }
+    }
+
+    /// The camera.
+    #[allow(dead_code)] // used by crates/inoise-gpu/examples/gpu_figure1.rs
+    pub fn camera(&self) -> Camera {
+        let v = |d: DVec3| [d.x, d.y, d.z];
+        Camera {
+            eye: v(self.eye),
+            forward: v(self.forward),
+            right: v(self.right),
+            up: v(self.up),
+            tan_half_fov: self.tan_half_fov,
+            texture_scale: TEXTURE_SCALE,
+            far: FAR,
         }
     }
 

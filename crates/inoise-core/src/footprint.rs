@@ -367,6 +367,10 @@ const TIE: f64 = 1.0 + 1.0 / 65_536.0;
 /// in `f32` alike.
 const SHARE_SLACK: f64 = 1.0 / 1024.0;
 
+/// The shortest stretch between a parallelogram's vertices that gets slabs, as a share of its
+/// width (see [`slabs`]).
+const STRETCH_MIN: f64 = 1.0 / 1024.0;
+
 /// `a × b` in the plane of axes `(i, j)`.
 fn cross<const D: usize>(a: &[f64; D], b: &[f64; D], (i, j): (usize, usize)) -> f64 {
     at(a, i) * at(b, j) - at(a, j) * at(b, i)
@@ -556,13 +560,19 @@ fn slabs<const D: usize>(
     // so a slab's box (its mid-line's extent) has the slab's area: each stretch its share of
     // the `n`, at least one.
     let stretches = [(x0, x1), (x1, x2), (x2, x3)];
+    // A stretch shorter than `STRETCH_MIN` of the width is taken as empty: vertices that
+    // share a position in exact arithmetic (a trapezoid's parallel edges, seen from a camera
+    // without roll) differ by rounding only, and slabs there would waste the budget on slivers
+    // of no area. Its area, at most that share, is left out and the weights renormalised.
+    let tiny = width * STRETCH_MIN;
+    let long = |l: f64, r: f64| r - l > tiny;
     // At least 3 slabs come here (`slab_count`), so every stretch has one.
-    let nonempty = stretches.iter().filter(|(l, r)| r > l).count();
+    let nonempty = stretches.iter().filter(|&&(l, r)| long(l, r)).count();
     let n = n.max(nonempty);
     let mut counts = [0usize; 3];
     let mut given = 0;
-    for (k, (l, r)) in counts.iter_mut().zip(&stretches) {
-        if r > l {
+    for (k, &(l, r)) in counts.iter_mut().zip(&stretches) {
+        if long(l, r) {
             #[allow(clippy::cast_precision_loss, clippy::cast_possible_truncation, clippy::cast_sign_loss)]
             let share = libm::floor((n - nonempty) as f64 * (r - l) / width + SHARE_SLACK) as usize;
             *k = 1 + share;
@@ -575,7 +585,7 @@ fn slabs<const D: usize>(
         for (idx, (l, r)) in stretches.iter().enumerate() {
             #[allow(clippy::cast_precision_loss)]
             let len = (r - l) / counts.get(idx).map_or(1, |&k| k.max(1)) as f64;
-            if r > l && best.is_none_or(|(_, b)| len > b * TIE) {
+            if long(*l, *r) && best.is_none_or(|(_, b)| len > b * TIE) {
                 best = Some((idx, len));
             }
         }

@@ -995,9 +995,12 @@ fn inoise_slabs(acc: InoiseProbes, piece: InoisePatch, n_in: u32, a: u32, share:
         }
     }
     let width = xs.w - xs.x;
+    // Stretches under 1/1024 of the width are empty (the CPU's STRETCH_MIN): vertices that
+    // coincide in exact arithmetic differ by rounding only.
+    let tiny = width * 0.0009765625;
     var nonempty = 0u;
     for (var k = 0u; k < 3u; k = k + 1u) {
-        if (xs[k + 1u] > xs[k]) {
+        if (xs[k + 1u] - xs[k] > tiny) {
             nonempty = nonempty + 1u;
         }
     }
@@ -1007,7 +1010,7 @@ fn inoise_slabs(acc: InoiseProbes, piece: InoisePatch, n_in: u32, a: u32, share:
     for (var k = 0u; k < 3u; k = k + 1u) {
         let l = xs[k];
         let rr = xs[k + 1u];
-        if (rr > l) {
+        if (rr - l > tiny) {
             // A whole share in exact arithmetic stays whole (the CPU's SHARE_SLACK).
             counts[k] = 1u + u32(floor(f32(n - nonempty) * (rr - l) / width + 0.0009765625));
             given = given + counts[k];
@@ -1021,7 +1024,7 @@ fn inoise_slabs(acc: InoiseProbes, piece: InoisePatch, n_in: u32, a: u32, share:
             let l = xs[k];
             let rr = xs[k + 1u];
             let len = (rr - l) / f32(max(counts[k], 1u));
-            if (rr > l && (best == 3u || len > best_len * 1.0000152587890625)) {
+            if (rr - l > tiny && (best == 3u || len > best_len * 1.0000152587890625)) {
                 best = k;
                 best_len = len;
             }

@@ -156,7 +156,9 @@ pub enum GpuError {
 impl fmt::Display for GpuError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Self::Octaves(n) => write!(f, "the shaders take 1 to {} octaves, not {n}", FbmBuffer::MAX_OCTAVES),
+            Self::Octaves(n) => {
+                write!(f, "the shaders take 1 to {} octaves, not {n}", FbmBuffer::MAX_OCTAVES)
+            }
         }
     }
 }

@@ -12,12 +12,14 @@
 //! Without an adapter the test prints `SKIPPED` and passes, unless `INOISE_GPU_REQUIRED` is
 //! set (CI sets it where it installed lavapipe).
 
+#[path = "support/bounds.rs"]
+mod bounds;
 #[path = "support/gpu.rs"]
 mod gpu;
 
 use gpu::{Func, Gpu};
-use inoise_core::testing::{F32_UNIT, single_box_bound, single_fbm_bound, single_gradient_bound, single_value_bound};
 use inoise::{Fade, Fbm, Footprint, Perlin};
+use inoise_core::testing::{F32_UNIT, single_fbm_bound, single_gradient_bound, single_value_bound};
 
 /// One input: up to two `vec4`s (a point; a box's corners; a footprint's four corners).
 type Input = [[f32; 4]; 2];
@@ -58,7 +60,11 @@ fn classify(t: &mut Tally, what: &str, input: &Input, got: [f32; 4], want: &Expe
         if got.iter().take(n).all(|v| v.is_nan()) {
             t.within += 1;
         } else {
-            t.mismatch.push(format!("{what}: non-finite input {} gave {}", hex(&input.concat()), hex(&got[..n])));
+            t.mismatch.push(format!(
+                "{what}: non-finite input {} gave {}",
+                hex(&input.concat()),
+                hex(&got[..n])
+            ));
         }
         return;
     }
@@ -112,38 +118,6 @@ fn pack64(v: f64, g: &[f64]) -> [f64; 4] {
     out
 }
 
-/// The shader's box bound: the CPU `f32` path's (`k = 20 + 4d` rounded operations along the
-/// chain) with four more for the one division, which WGSL allows 2.5 ulp instead of ½.
-fn gpu_box_bound(d: usize, fade: Fade) -> (f64, f64) {
-    let k = 20.0 + 4.0 * d as f64;
-    let (v, g) = single_box_bound(d, fade);
-    (v * (k + 4.0) / k, g * (k + 4.0) / k)
-}
-
-/// The bound on a box fBm against the `f64` path, as `single_fbm_bound` is for points: per
-/// octave the box's own bound, the rounding of both corners' `p · f + s` times the slope (the
-/// second derivative for gradients), of the amplitude, and the sum's rounding.
-fn gpu_ifbm_bound(fbm: &Fbm, d: usize, p_max: f64) -> (f64, f64) {
-    let fade = fbm.noise().fade();
-    let b = [1.0, 1.5, 2.0, 3.0][d - 1];
-    let (slope, second) =
-        (fade.slope_bound(b), inoise_core::testing::tolerance::second_derivative_bound(fade, b));
-    let (bv, bg) = gpu_box_bound(d, fade);
-    let u = F32_UNIT;
-    let (mut value, mut gradient, mut value_terms, mut gradient_terms) = (0.0, 0.0, 0.0, 0.0);
-    for o in fbm.octaves() {
-        let (a, f) = (o.amplitude.abs(), o.frequency.abs());
-        let s = o.shift::<4>().iter().take(d).fold(0.0f64, |m, v| m.max(v.abs()));
-        let coordinates = d as f64 * u * (3.0 * p_max * f + 2.0 * s);
-        value += a * (bv + slope * coordinates + u * b);
-        gradient += a * f * (bg + second * coordinates + 2.0 * u * slope);
-        value_terms += a * b;
-        gradient_terms += a * f * slope;
-    }
-    let steps = f64::from(fbm.octave_count()) * u;
-    (value + steps * value_terms, gradient + steps * gradient_terms)
-}
-
 struct Vectors {
     points: Vec<Input>,
     boxes: Vec<Input>,
@@ -164,7 +138,8 @@ fn vectors(rng: &mut fastrand::Rng, per: usize) -> Vectors {
             points.push([v, [0.0; 4]]);
         }
     }
-    let lattice = [0.0f32, -0.0, 1.0, -1.0, 255.0, 256.0, -256.0, 0.5, -0.5, -1e-30, -3e-8, 1e-30, 16_777_216.0];
+    let lattice =
+        [0.0f32, -0.0, 1.0, -1.0, 255.0, 256.0, -256.0, 0.5, -0.5, -1e-30, -3e-8, 1e-30, 16_777_216.0];
     for _ in 0..per {
         let v = [(); 4].map(|()| lattice[rng.usize(..lattice.len())] + rng.i32(-3..3) as f32);
         points.push([v, [0.0; 4]]);
@@ -266,7 +241,10 @@ fn the_shaders_agree_with_the_cpu() {
     let gpu = match Gpu::new() {
         Ok(g) => g,
         Err(e) => {
-            assert!(std::env::var_os("INOISE_GPU_REQUIRED").is_none(), "INOISE_GPU_REQUIRED is set, but: {e}");
+            assert!(
+                std::env::var_os("INOISE_GPU_REQUIRED").is_none(),
+                "INOISE_GPU_REQUIRED is set, but: {e}"
+            );
             println!("SKIPPED: GPU conformance: {e}");
             return;
         }
@@ -281,36 +259,88 @@ fn the_shaders_agree_with_the_cpu() {
         let (v2, g2) = (single_value_bound(2, fade), single_gradient_bound(2, fade));
         let (v3, g3) = (single_value_bound(3, fade), single_gradient_bound(3, fade));
         let points: Vec<Input> = v.points.iter().chain(&v.special).copied().collect();
-        check(&gpu, &mut report, "noise2_deriv", field_name, &field, None, Func::Noise2Deriv, &points, 3, &|p| {
-            let (s, sg) = single.noise2_deriv(narrow::<2>(&p[0]));
-            let (e, eg): (f64, [f64; 2]) = field.noise2_deriv(widen::<2>(&p[0]));
-            Expected { single: Some(pack(s, &sg)), exact: pack64(e, &eg), bounds: (v2, g2) }
-        });
-        check(&gpu, &mut report, "noise3_deriv", field_name, &field, None, Func::Noise3Deriv, &points, 4, &|p| {
-            let (s, sg) = single.noise3_deriv(narrow::<3>(&p[0]));
-            let (e, eg): (f64, [f64; 3]) = field.noise3_deriv(widen::<3>(&p[0]));
-            Expected { single: Some(pack(s, &sg)), exact: pack64(e, &eg), bounds: (v3, g3) }
-        });
+        check(
+            &gpu,
+            &mut report,
+            "noise2_deriv",
+            field_name,
+            &field,
+            None,
+            Func::Noise2Deriv,
+            &points,
+            3,
+            &|p| {
+                let (s, sg) = single.noise2_deriv(narrow::<2>(&p[0]));
+                let (e, eg): (f64, [f64; 2]) = field.noise2_deriv(widen::<2>(&p[0]));
+                Expected { single: Some(pack(s, &sg)), exact: pack64(e, &eg), bounds: (v2, g2) }
+            },
+        );
+        check(
+            &gpu,
+            &mut report,
+            "noise3_deriv",
+            field_name,
+            &field,
+            None,
+            Func::Noise3Deriv,
+            &points,
+            4,
+            &|p| {
+                let (s, sg) = single.noise3_deriv(narrow::<3>(&p[0]));
+                let (e, eg): (f64, [f64; 3]) = field.noise3_deriv(widen::<3>(&p[0]));
+                Expected { single: Some(pack(s, &sg)), exact: pack64(e, &eg), bounds: (v3, g3) }
+            },
+        );
         check(&gpu, &mut report, "noise2", field_name, &field, None, Func::Noise2, &points, 1, &|p| {
             let s = single.noise2(narrow::<2>(&p[0]));
-            Expected { single: Some(pack(s, &[])), exact: pack64(field.noise2(widen::<2>(&p[0])), &[]), bounds: (v2, g2) }
+            Expected {
+                single: Some(pack(s, &[])),
+                exact: pack64(field.noise2(widen::<2>(&p[0])), &[]),
+                bounds: (v2, g2),
+            }
         });
         check(&gpu, &mut report, "noise3", field_name, &field, None, Func::Noise3, &points, 1, &|p| {
             let s = single.noise3(narrow::<3>(&p[0]));
-            Expected { single: Some(pack(s, &[])), exact: pack64(field.noise3(widen::<3>(&p[0])), &[]), bounds: (v3, g3) }
+            Expected {
+                single: Some(pack(s, &[])),
+                exact: pack64(field.noise3(widen::<3>(&p[0])), &[]),
+                bounds: (v3, g3),
+            }
         });
-        let (b2, b3) = (gpu_box_bound(2, fade), gpu_box_bound(3, fade));
+        let (b2, b3) = (bounds::box_bound(2, fade), bounds::box_bound(3, fade));
         let boxes: Vec<Input> = v.boxes.iter().chain(&v.wide).chain(&v.special).copied().collect();
-        check(&gpu, &mut report, "mean2_deriv", field_name, &field, None, Func::Mean2Deriv, &boxes, 3, &|p| {
-            let (s, sg) = single.inoise2_deriv(narrow::<2>(&p[0]), narrow::<2>(&p[1]));
-            let (e, eg): (f64, [f64; 2]) = field.inoise2_deriv(widen::<2>(&p[0]), widen::<2>(&p[1]));
-            Expected { single: Some(pack(s, &sg)), exact: pack64(e, &eg), bounds: b2 }
-        });
-        check(&gpu, &mut report, "mean3_deriv", field_name, &field, None, Func::Mean3Deriv, &boxes, 4, &|p| {
-            let (s, sg) = single.inoise3_deriv(narrow::<3>(&p[0]), narrow::<3>(&p[1]));
-            let (e, eg): (f64, [f64; 3]) = field.inoise3_deriv(widen::<3>(&p[0]), widen::<3>(&p[1]));
-            Expected { single: Some(pack(s, &sg)), exact: pack64(e, &eg), bounds: b3 }
-        });
+        check(
+            &gpu,
+            &mut report,
+            "mean2_deriv",
+            field_name,
+            &field,
+            None,
+            Func::Mean2Deriv,
+            &boxes,
+            3,
+            &|p| {
+                let (s, sg) = single.inoise2_deriv(narrow::<2>(&p[0]), narrow::<2>(&p[1]));
+                let (e, eg): (f64, [f64; 2]) = field.inoise2_deriv(widen::<2>(&p[0]), widen::<2>(&p[1]));
+                Expected { single: Some(pack(s, &sg)), exact: pack64(e, &eg), bounds: b2 }
+            },
+        );
+        check(
+            &gpu,
+            &mut report,
+            "mean3_deriv",
+            field_name,
+            &field,
+            None,
+            Func::Mean3Deriv,
+            &boxes,
+            4,
+            &|p| {
+                let (s, sg) = single.inoise3_deriv(narrow::<3>(&p[0]), narrow::<3>(&p[1]));
+                let (e, eg): (f64, [f64; 3]) = field.inoise3_deriv(widen::<3>(&p[0]), widen::<3>(&p[1]));
+                Expected { single: Some(pack(s, &sg)), exact: pack64(e, &eg), bounds: b3 }
+            },
+        );
         check(&gpu, &mut report, "mean2", field_name, &field, None, Func::Mean2, &boxes, 1, &|p| {
             let s = single.inoise2(narrow::<2>(&p[0]), narrow::<2>(&p[1]));
             let e: f64 = field.inoise2(widen::<2>(&p[0]), widen::<2>(&p[1]));
@@ -324,26 +354,52 @@ fn the_shaders_agree_with_the_cpu() {
     }
     for (fbm_name, fbm) in [
         ("fBm, 8 octaves", Fbm::new(Perlin::improved(), 8, 2.0, 0.5).expect("valid")),
-        ("periodic fBm [4, 4, 4], 8 octaves", Fbm::new(Perlin::seeded(5).with_period([4, 4, 4]).expect("valid"), 8, 2.0, 0.5).expect("valid")),
+        (
+            "periodic fBm [4, 4, 4], 8 octaves",
+            Fbm::new(Perlin::seeded(5).with_period([4, 4, 4]).expect("valid"), 8, 2.0, 0.5).expect("valid"),
+        ),
     ] {
         let field = fbm.noise();
         let single = fbm.single();
         // Points within 300 of the origin (beyond, the finer octaves' coordinates round to
         // fractions of a cell, as any f32 implementation's do).
-        let points: Vec<Input> = v.points.iter().filter(|p| p[0].iter().all(|c| c.abs() <= 300.0)).copied().collect();
+        let points: Vec<Input> =
+            v.points.iter().filter(|p| p[0].iter().all(|c| c.abs() <= 300.0)).copied().collect();
         let p_max = 300.0;
         let (fv2, fg2) = single_fbm_bound(&fbm, 2, p_max);
         let (fv3, fg3) = single_fbm_bound(&fbm, 3, p_max);
-        check(&gpu, &mut report, "fbm2_deriv", fbm_name, &field, Some(&fbm), Func::Fbm2Deriv, &points, 3, &|p| {
-            let (s, sg) = single.fbm2_deriv(narrow::<2>(&p[0]));
-            let (e, eg): (f64, [f64; 2]) = fbm.fbm2_deriv(widen::<2>(&p[0]));
-            Expected { single: Some(pack(s, &sg)), exact: pack64(e, &eg), bounds: (fv2, fg2) }
-        });
-        check(&gpu, &mut report, "fbm3_deriv", fbm_name, &field, Some(&fbm), Func::Fbm3Deriv, &points, 4, &|p| {
-            let (s, sg) = single.fbm3_deriv(narrow::<3>(&p[0]));
-            let (e, eg): (f64, [f64; 3]) = fbm.fbm3_deriv(widen::<3>(&p[0]));
-            Expected { single: Some(pack(s, &sg)), exact: pack64(e, &eg), bounds: (fv3, fg3) }
-        });
+        check(
+            &gpu,
+            &mut report,
+            "fbm2_deriv",
+            fbm_name,
+            &field,
+            Some(&fbm),
+            Func::Fbm2Deriv,
+            &points,
+            3,
+            &|p| {
+                let (s, sg) = single.fbm2_deriv(narrow::<2>(&p[0]));
+                let (e, eg): (f64, [f64; 2]) = fbm.fbm2_deriv(widen::<2>(&p[0]));
+                Expected { single: Some(pack(s, &sg)), exact: pack64(e, &eg), bounds: (fv2, fg2) }
+            },
+        );
+        check(
+            &gpu,
+            &mut report,
+            "fbm3_deriv",
+            fbm_name,
+            &field,
+            Some(&fbm),
+            Func::Fbm3Deriv,
+            &points,
+            4,
+            &|p| {
+                let (s, sg) = single.fbm3_deriv(narrow::<3>(&p[0]));
+                let (e, eg): (f64, [f64; 3]) = fbm.fbm3_deriv(widen::<3>(&p[0]));
+                Expected { single: Some(pack(s, &sg)), exact: pack64(e, &eg), bounds: (fv3, fg3) }
+            },
+        );
         let boxes: Vec<Input> = v
             .boxes
             .iter()
@@ -351,8 +407,8 @@ fn the_shaders_agree_with_the_cpu() {
             .filter(|b| b.iter().flatten().all(|c| c.abs() <= 2000.0))
             .copied()
             .collect();
-        let (iv2, ig2) = gpu_ifbm_bound(&fbm, 2, 2000.0);
-        let (iv3, ig3) = gpu_ifbm_bound(&fbm, 3, 2000.0);
+        let (iv2, ig2) = bounds::ifbm_bound(&fbm, 2, 2000.0);
+        let (iv3, ig3) = bounds::ifbm_bound(&fbm, 3, 2000.0);
         // The Rust f32 functions' sum in the shader's order: Σ a · Single::inoise (lo·f + s, hi·f + s).
         let octave_sum = |lo: &[f32; 4], hi: &[f32; 4], d: usize| -> f32 {
             let mut total = 0.0f32;
@@ -372,23 +428,45 @@ fn the_shaders_agree_with_the_cpu() {
         };
         check(&gpu, &mut report, "ifbm2", fbm_name, &field, Some(&fbm), Func::Ifbm2, &boxes, 1, &|p| {
             let e: f64 = fbm.ifbm2(widen::<2>(&p[0]), widen::<2>(&p[1]));
-            Expected { single: Some(pack(octave_sum(&p[0], &p[1], 2), &[])), exact: pack64(e, &[]), bounds: (iv2, ig2) }
+            Expected {
+                single: Some(pack(octave_sum(&p[0], &p[1], 2), &[])),
+                exact: pack64(e, &[]),
+                bounds: (iv2, ig2),
+            }
         });
-        check(&gpu, &mut report, "ifbm2_deriv", fbm_name, &field, Some(&fbm), Func::Ifbm2Deriv, &boxes, 3, &|p| {
-            let (e, eg): (f64, [f64; 2]) = fbm.ifbm2_deriv(widen::<2>(&p[0]), widen::<2>(&p[1]));
-            Expected { single: None, exact: pack64(e, &eg), bounds: (iv2, ig2) }
-        });
+        check(
+            &gpu,
+            &mut report,
+            "ifbm2_deriv",
+            fbm_name,
+            &field,
+            Some(&fbm),
+            Func::Ifbm2Deriv,
+            &boxes,
+            3,
+            &|p| {
+                let (e, eg): (f64, [f64; 2]) = fbm.ifbm2_deriv(widen::<2>(&p[0]), widen::<2>(&p[1]));
+                Expected { single: None, exact: pack64(e, &eg), bounds: (iv2, ig2) }
+            },
+        );
         let boxes3: Vec<Input> = boxes.iter().step_by(4).copied().collect();
         check(&gpu, &mut report, "ifbm3", fbm_name, &field, Some(&fbm), Func::Ifbm3, &boxes3, 1, &|p| {
             let e: f64 = fbm.ifbm3(widen::<3>(&p[0]), widen::<3>(&p[1]));
-            Expected { single: Some(pack(octave_sum(&p[0], &p[1], 3), &[])), exact: pack64(e, &[]), bounds: (iv3, ig3) }
+            Expected {
+                single: Some(pack(octave_sum(&p[0], &p[1], 3), &[])),
+                exact: pack64(e, &[]),
+                bounds: (iv3, ig3),
+            }
         });
         // Footprints: parallelograms and perspective quadrilaterals of 0.01 to 30 cells.
         let mut quads = Vec::new();
         for _ in 0..2000 {
             let c = [(rng.f32() * 2.0 - 1.0) * 100.0, (rng.f32() * 2.0 - 1.0) * 100.0];
             let size = 10f32.powf(rng.f32() * 3.5 - 2.0);
-            let (dx, dy) = ([size * (rng.f32() - 0.5), size * (rng.f32() - 0.5)], [size * (rng.f32() - 0.5), size * (rng.f32() - 0.5)]);
+            let (dx, dy) = (
+                [size * (rng.f32() - 0.5), size * (rng.f32() - 0.5)],
+                [size * (rng.f32() - 0.5), size * (rng.f32() - 0.5)],
+            );
             let taper = 1.0 + rng.f32();
             let q = [
                 [c[0] - dx[0] - dy[0], c[1] - dx[1] - dy[1]],
@@ -398,14 +476,31 @@ fn the_shaders_agree_with_the_cpu() {
             ];
             quads.push([[q[0][0], q[0][1], q[1][0], q[1][1]], [q[2][0], q[2][1], q[3][0], q[3][1]]]);
         }
-        let (pv, _) = gpu_ifbm_bound(&fbm, 2, 200.0);
-        check(&gpu, &mut report, "footprint2", fbm_name, &field, Some(&fbm), Func::Footprint2, &quads, 1, &|p| {
-            let corners = [[p[0][0], p[0][1]], [p[0][2], p[0][3]], [p[1][0], p[1][1]], [p[1][2], p[1][3]]];
-            let fp = Footprint::from_corners(corners.map(|c| c.map(f64::from))).with_max_probes(6).expect("6 probes");
-            Expected { single: None, exact: pack64(fbm.ifbm2_footprint(&fp), &[]), bounds: (pv, 0.0) }
-        });
+        let pv = bounds::footprint_bound(&fbm, 200.0, 0.0);
+        check(
+            &gpu,
+            &mut report,
+            "footprint2",
+            fbm_name,
+            &field,
+            Some(&fbm),
+            Func::Footprint2,
+            &quads,
+            1,
+            &|p| {
+                let corners =
+                    [[p[0][0], p[0][1]], [p[0][2], p[0][3]], [p[1][0], p[1][1]], [p[1][2], p[1][3]]];
+                let fp = Footprint::from_corners(corners.map(|c| c.map(f64::from)))
+                    .with_max_probes(6)
+                    .expect("6 probes");
+                Expected { single: None, exact: pack64(fbm.ifbm2_footprint(&fp), &[]), bounds: (pv, 0.0) }
+            },
+        );
     }
-    println!("{:<14} {:<34} {:>7} {:>10} {:>12} {:>9} {:>12} {:>12}", "function", "field", "inputs", "bit-equal", "within bound", "mismatch", "worst value", "worst grad.");
+    println!(
+        "{:<14} {:<34} {:>7} {:>10} {:>12} {:>9} {:>12} {:>12}",
+        "function", "field", "inputs", "bit-equal", "within bound", "mismatch", "worst value", "worst grad."
+    );
     let mut mismatches = Vec::new();
     for (func, field, t) in &report.rows {
         println!(

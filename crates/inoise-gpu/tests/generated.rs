@@ -34,7 +34,9 @@ const CALLS: [&str; 22] = [
 
 fn module() -> (naga::Module, naga::valid::ModuleInfo) {
     let mut src = String::from(inoise_gpu::WGSL);
-    src.push_str("\n@fragment\nfn inoise_generated(@builtin(position) p: vec4<f32>) -> @location(0) vec4<f32> {\n");
+    src.push_str(
+        "\n@fragment\nfn inoise_generated(@builtin(position) p: vec4<f32>) -> @location(0) vec4<f32> {\n",
+    );
     src.push_str("    let q = p.yxwz;\n    var s = 0.0;\n");
     for call in CALLS {
         let call = if call.starts_with("inoise_residue") || call.starts_with("inoise_perm") {
@@ -46,9 +48,10 @@ fn module() -> (naga::Module, naga::valid::ModuleInfo) {
     }
     src.push_str("    return vec4<f32>(s);\n}\n");
     let module = naga::front::wgsl::parse_str(&src).unwrap_or_else(|e| panic!("{}", e.emit_to_string(&src)));
-    let info = naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::all())
-        .validate(&module)
-        .unwrap_or_else(|e| panic!("{}", e.emit_to_string(&src)));
+    let info =
+        naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::all())
+            .validate(&module)
+            .unwrap_or_else(|e| panic!("{}", e.emit_to_string(&src)));
     (module, info)
 }
 
@@ -118,9 +121,9 @@ fn hlsl() -> String {
         .write(&module, &info, None)
         .unwrap_or_else(|e| panic!("HLSL: {e}"));
     // The entry point's input struct, written before the functions, goes too.
-    let input = out.find("struct FragmentInput_inoise_generated").and_then(|start| {
-        out[start..].find("};\n").map(|end| (start, start + end + 3))
-    });
+    let input = out
+        .find("struct FragmentInput_inoise_generated")
+        .and_then(|start| out[start..].find("};\n").map(|end| (start, start + end + 3)));
     if let Some((start, end)) = input {
         out.replace_range(start..end, "");
     }
@@ -176,7 +179,10 @@ fn the_generated_shaders_are_up_to_date() {
 #[test]
 fn the_glsl_translations_compile() {
     if std::process::Command::new("glslangValidator").arg("--version").output().is_err() {
-        assert!(std::env::var_os("INOISE_GPU_REQUIRED").is_none(), "INOISE_GPU_REQUIRED is set, but glslangValidator is missing");
+        assert!(
+            std::env::var_os("INOISE_GPU_REQUIRED").is_none(),
+            "INOISE_GPU_REQUIRED is set, but glslangValidator is missing"
+        );
         println!("SKIPPED: compiling the GLSL: no glslangValidator (Debian: glslang-tools)");
         return;
     }
@@ -188,7 +194,10 @@ fn the_glsl_translations_compile() {
     for (name, text) in [("450", inoise_gpu::GLSL_450), ("es300", inoise_gpu::GLSL_ES300)] {
         let path = dir.join(format!("inoise.{name}.frag"));
         std::fs::write(&path, format!("{text}{main}")).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-        let out = std::process::Command::new("glslangValidator").arg(&path).output().expect("glslangValidator runs");
+        let out = std::process::Command::new("glslangValidator")
+            .arg(&path)
+            .output()
+            .expect("glslangValidator runs");
         assert!(
             out.status.success(),
             "GLSL {name} does not compile:\n{}{}",

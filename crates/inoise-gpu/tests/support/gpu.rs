@@ -75,11 +75,6 @@ fn inoise_check_main(@builtin(global_invocation_id) id: vec3<u32>) {
 }
 ";
 
-/// The check shader's full source.
-pub fn check_source() -> String {
-    format!("{}\n{ENTRY}", inoise_gpu::WGSL)
-}
-
 pub struct Gpu {
     device: wgpu::Device,
     queue: wgpu::Queue,
@@ -88,8 +83,14 @@ pub struct Gpu {
 }
 
 impl Gpu {
-    /// The first adapter wgpu finds (Vulkan), or why there is none.
+    /// The check shader on the first adapter wgpu finds (Vulkan), or why there is none.
     pub fn new() -> Result<Self, String> {
+        Self::with_entry(ENTRY, "inoise_check_main")
+    }
+
+    /// The library with `entry` (WGSL using bindings 2, 3 and 4 as the check shader does: a
+    /// read-only storage array of `vec4`, the output array, a uniform) and its entry point.
+    pub fn with_entry(entry: &str, name: &str) -> Result<Self, String> {
         let instance = wgpu::Instance::new(&wgpu::InstanceDescriptor {
             backends: wgpu::Backends::VULKAN,
             ..Default::default()
@@ -105,13 +106,13 @@ impl Gpu {
         .map_err(|e| format!("no device on {}: {e}", info.name))?;
         let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("inoise check"),
-            source: wgpu::ShaderSource::Wgsl(check_source().into()),
+            source: wgpu::ShaderSource::Wgsl(format!("{}\n{entry}", inoise_gpu::WGSL).into()),
         });
         let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
             label: Some("inoise check"),
             layout: None,
             module: &module,
-            entry_point: Some("inoise_check_main"),
+            entry_point: Some(name),
             compilation_options: Default::default(),
             cache: None,
         });
@@ -143,6 +144,31 @@ impl Gpu {
         max_probes: u32,
         inputs: &[[[f32; 4]; 2]],
     ) -> Vec<[f32; 4]> {
+        let input_bytes: Vec<u8> = inputs.iter().flatten().flatten().flat_map(|v| v.to_le_bytes()).collect();
+        let params: Vec<u8> =
+            [func as u32, inputs.len() as u32, max_probes, 0].iter().flat_map(|v| v.to_le_bytes()).collect();
+        let groups = inputs.len().div_ceil(64) as u32;
+        self.dispatch(
+            field,
+            fbm,
+            &params,
+            &input_bytes,
+            inputs.len(),
+            [groups.min(65535), groups.div_ceil(65535)],
+        )
+    }
+
+    /// One dispatch of `groups` workgroups with the field's and the fBm's buffers, `params`
+    /// (binding 4) and `inputs` (binding 2), reading back `count` `vec4`s (binding 3).
+    pub fn dispatch(
+        &self,
+        field: &inoise::Perlin,
+        fbm: Option<&inoise::Fbm>,
+        params: &[u8],
+        inputs: &[u8],
+        count: usize,
+        groups: [u32; 2],
+    ) -> Vec<[f32; 4]> {
         let d = &self.device;
         let init = |label: &str, contents: &[u8], usage| {
             d.create_buffer_init(&wgpu::util::BufferInitDescriptor { label: Some(label), contents, usage })
@@ -153,9 +179,9 @@ impl Gpu {
             None => vec![0; FbmBuffer::SIZE],
         };
         let fbm_buf = init("fbm", &fbm_bytes, wgpu::BufferUsages::UNIFORM);
-        let input_bytes: Vec<u8> = inputs.iter().flatten().flatten().flat_map(|v| v.to_le_bytes()).collect();
-        let in_buf = init("in", &input_bytes, wgpu::BufferUsages::STORAGE);
-        let size = (inputs.len().max(1) * 16) as u64;
+        let in_buf =
+            init("in", if inputs.is_empty() { &[0; 16] } else { inputs }, wgpu::BufferUsages::STORAGE);
+        let size = (count.max(1) * 16) as u64;
         let out_buf = d.create_buffer(&wgpu::BufferDescriptor {
             label: Some("out"),
             size,
@@ -168,22 +194,24 @@ impl Gpu {
             usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
-        let params: Vec<u8> =
-            [func as u32, inputs.len() as u32, max_probes, 0].iter().flat_map(|v| v.to_le_bytes()).collect();
-        let param_buf = init("params", &params, wgpu::BufferUsages::UNIFORM);
+        let param_buf = init("params", params, wgpu::BufferUsages::UNIFORM);
         let layout = self.pipeline.get_bind_group_layout(0);
-        let entries: Vec<wgpu::BindGroupEntry> = [(0, &field_buf), (1, &fbm_buf), (2, &in_buf), (3, &out_buf), (4, &param_buf)]
-            .into_iter()
-            .map(|(binding, b)| wgpu::BindGroupEntry { binding, resource: b.as_entire_binding() })
-            .collect();
-        let bind = d.create_bind_group(&wgpu::BindGroupDescriptor { label: None, layout: &layout, entries: &entries });
+        let entries: Vec<wgpu::BindGroupEntry> =
+            [(0, &field_buf), (1, &fbm_buf), (2, &in_buf), (3, &out_buf), (4, &param_buf)]
+                .into_iter()
+                .map(|(binding, b)| wgpu::BindGroupEntry { binding, resource: b.as_entire_binding() })
+                .collect();
+        let bind = d.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: None,
+            layout: &layout,
+            entries: &entries,
+        });
         let mut enc = d.create_command_encoder(&wgpu::CommandEncoderDescriptor::default());
         {
             let mut pass = enc.begin_compute_pass(&wgpu::ComputePassDescriptor::default());
             pass.set_pipeline(&self.pipeline);
             pass.set_bind_group(0, &bind, &[]);
-            let groups = inputs.len().div_ceil(64) as u32;
-            pass.dispatch_workgroups(groups.min(65535), groups.div_ceil(65535), 1);
+            pass.dispatch_workgroups(groups[0], groups[1], 1);
         }
         enc.copy_buffer_to_buffer(&out_buf, 0, &read_buf, 0, size);
         self.queue.submit([enc.finish()]);
@@ -193,7 +221,7 @@ impl Gpu {
         let data = slice.get_mapped_range();
         let out = data
             .chunks_exact(16)
-            .take(inputs.len())
+            .take(count)
             .map(|c| {
                 let f = |k: usize| f32::from_le_bytes([c[4 * k], c[4 * k + 1], c[4 * k + 2], c[4 * k + 3]]);
                 [f(0), f(1), f(2), f(3)]

@@ -1740,69 +1740,70 @@ InoiseProbes inoise_slabs(InoiseProbes acc_1, InoisePatch piece, uint n_in, uint
     float _e129 = xs.w;
     float _e131 = xs.x;
     float width_1 = (_e129 - _e131);
+    float tiny = (width_1 * 0.0009765625);
     bool loop_init_31 = true;
     while(true) {
         if (!loop_init_31) {
-            uint _e152 = k_8;
-            k_8 = (_e152 + 1u);
+            uint _e155 = k_8;
+            k_8 = (_e155 + 1u);
         }
         loop_init_31 = false;
-        uint _e137 = k_8;
-        if ((_e137 < 3u)) {
+        uint _e139 = k_8;
+        if ((_e139 < 3u)) {
         } else {
             break;
         }
         {
-            uint _e140 = k_8;
-            float _e144 = xs[(_e140 + 1u)];
-            uint _e145 = k_8;
-            float _e147 = xs[_e145];
-            if ((_e144 > _e147)) {
-                uint _e149 = nonempty;
-                nonempty = (_e149 + 1u);
+            uint _e142 = k_8;
+            float _e146 = xs[(_e142 + 1u)];
+            uint _e147 = k_8;
+            float _e149 = xs[_e147];
+            if (((_e146 - _e149) > tiny)) {
+                uint _e152 = nonempty;
+                nonempty = (_e152 + 1u);
             }
         }
     }
-    uint _e155 = nonempty;
-    uint n_3 = max(n_in, _e155);
+    uint _e158 = nonempty;
+    uint n_3 = max(n_in, _e158);
     bool loop_init_32 = true;
     while(true) {
         if (!loop_init_32) {
-            uint _e195 = k_9;
-            k_9 = (_e195 + 1u);
+            uint _e199 = k_9;
+            k_9 = (_e199 + 1u);
         }
         loop_init_32 = false;
-        uint _e164 = k_9;
-        if ((_e164 < 3u)) {
+        uint _e167 = k_9;
+        if ((_e167 < 3u)) {
         } else {
             break;
         }
         {
-            uint _e167 = k_9;
-            float l_1 = xs[_e167];
             uint _e170 = k_9;
-            float rr = xs[(_e170 + 1u)];
-            if ((rr > l_1)) {
-                uint _e176 = k_9;
-                uint _e179 = nonempty;
-                counts[_e176] = (1u + uint(floor((((float((n_3 - _e179)) * (rr - l_1)) / width_1) + 0.0009765625))));
-                uint _e190 = given;
-                uint _e191 = k_9;
-                uint _e193 = counts[_e191];
-                given = (_e190 + _e193);
+            float l_1 = xs[_e170];
+            uint _e173 = k_9;
+            float rr = xs[(_e173 + 1u)];
+            if (((rr - l_1) > tiny)) {
+                uint _e180 = k_9;
+                uint _e183 = nonempty;
+                counts[_e180] = (1u + uint(floor((((float((n_3 - _e183)) * (rr - l_1)) / width_1) + 0.0009765625))));
+                uint _e194 = given;
+                uint _e195 = k_9;
+                uint _e197 = counts[_e195];
+                given = (_e194 + _e197);
             }
         }
     }
     bool loop_init_33 = true;
     while(true) {
         if (!loop_init_33) {
-            uint _e258 = guard;
-            guard = (_e258 + 1u);
+            uint _e263 = guard;
+            guard = (_e263 + 1u);
         }
         loop_init_33 = false;
-        uint _e200 = given;
-        uint _e202 = guard;
-        if (((_e200 < n_3) && (_e202 < 64u))) {
+        uint _e204 = given;
+        uint _e206 = guard;
+        if (((_e204 < n_3) && (_e206 < 64u))) {
         } else {
             break;
         }
@@ -1813,115 +1814,115 @@ InoiseProbes inoise_slabs(InoiseProbes acc_1, InoisePatch piece, uint n_in, uint
             bool loop_init_34 = true;
             while(true) {
                 if (!loop_init_34) {
-                    uint _e242 = k_10;
-                    k_10 = (_e242 + 1u);
+                    uint _e247 = k_10;
+                    k_10 = (_e247 + 1u);
                 }
                 loop_init_34 = false;
-                uint _e212 = k_10;
-                if ((_e212 < 3u)) {
+                uint _e216 = k_10;
+                if ((_e216 < 3u)) {
                 } else {
                     break;
                 }
                 {
-                    uint _e215 = k_10;
-                    float l_2 = xs[_e215];
-                    uint _e218 = k_10;
-                    float rr_1 = xs[(_e218 + 1u)];
-                    uint _e224 = k_10;
-                    uint _e226 = counts[_e224];
-                    float len_1 = ((rr_1 - l_2) / float(max(_e226, 1u)));
-                    uint _e232 = best;
-                    float _e235 = best_len;
-                    if (((rr_1 > l_2) && ((_e232 == 3u) || (len_1 > (_e235 * 1.0000153))))) {
-                        uint _e241 = k_10;
-                        best = _e241;
+                    uint _e219 = k_10;
+                    float l_2 = xs[_e219];
+                    uint _e222 = k_10;
+                    float rr_1 = xs[(_e222 + 1u)];
+                    uint _e228 = k_10;
+                    uint _e230 = counts[_e228];
+                    float len_1 = ((rr_1 - l_2) / float(max(_e230, 1u)));
+                    uint _e237 = best;
+                    float _e240 = best_len;
+                    if ((((rr_1 - l_2) > tiny) && ((_e237 == 3u) || (len_1 > (_e240 * 1.0000153))))) {
+                        uint _e246 = k_10;
+                        best = _e246;
                         best_len = len_1;
                     }
                 }
             }
-            uint _e245 = best;
-            if ((_e245 == 3u)) {
+            uint _e250 = best;
+            if ((_e250 == 3u)) {
                 break;
             }
-            uint _e248 = best;
-            uint _e250 = best;
-            uint _e252 = counts[_e250];
-            counts[_e248] = (_e252 + 1u);
-            uint _e255 = given;
-            given = (_e255 + 1u);
+            uint _e253 = best;
+            uint _e255 = best;
+            uint _e257 = counts[_e255];
+            counts[_e253] = (_e257 + 1u);
+            uint _e260 = given;
+            given = (_e260 + 1u);
         }
     }
     bool loop_init_35 = true;
     while(true) {
         if (!loop_init_35) {
-            uint _e339 = k_11;
-            k_11 = (_e339 + 1u);
+            uint _e344 = k_11;
+            k_11 = (_e344 + 1u);
         }
         loop_init_35 = false;
-        uint _e263 = k_11;
-        if ((_e263 < 3u)) {
+        uint _e268 = k_11;
+        if ((_e268 < 3u)) {
         } else {
             break;
         }
         {
-            uint _e266 = k_11;
-            float l_3 = xs[_e266];
-            uint _e269 = k_11;
-            float rr_2 = xs[(_e269 + 1u)];
+            uint _e271 = k_11;
+            float l_3 = xs[_e271];
             uint _e274 = k_11;
-            uint _e276 = counts[_e274];
-            float kf = float(_e276);
+            float rr_2 = xs[(_e274 + 1u)];
+            uint _e279 = k_11;
+            uint _e281 = counts[_e279];
+            float kf = float(_e281);
             i_11 = 0u;
             bool loop_init_36 = true;
             while(true) {
                 if (!loop_init_36) {
-                    uint _e336 = i_11;
-                    i_11 = (_e336 + 1u);
+                    uint _e341 = i_11;
+                    i_11 = (_e341 + 1u);
                 }
                 loop_init_36 = false;
-                uint _e280 = i_11;
-                uint _e281 = k_11;
-                uint _e283 = counts[_e281];
-                if ((_e280 < _e283)) {
+                uint _e285 = i_11;
+                uint _e286 = k_11;
+                uint _e288 = counts[_e286];
+                if ((_e285 < _e288)) {
                 } else {
                     break;
                 }
                 {
-                    uint _e285 = i_11;
-                    float fi = float(_e285);
+                    uint _e290 = i_11;
+                    float fi = float(_e290);
                     float sl_1 = (l_3 + ((rr_2 - l_3) * (fi / kf)));
                     sr = (l_3 + ((rr_2 - l_3) * ((fi + 1.0) / kf)));
-                    uint _e298 = i_11;
-                    uint _e301 = k_11;
-                    uint _e303 = counts[_e301];
-                    if (((_e298 + 1u) == _e303)) {
+                    uint _e303 = i_11;
+                    uint _e306 = k_11;
+                    uint _e308 = counts[_e306];
+                    if (((_e303 + 1u) == _e308)) {
                         sr = rr_2;
                     }
-                    float _e305 = sr;
-                    vec2 _e309 = inoise_extent(v_4, (0.5 * (sl_1 + _e305)));
                     float _e310 = sr;
-                    float weight_1 = (((_e310 - sl_1) * (_e309.y - _e309.x)) / area_2);
+                    vec2 _e314 = inoise_extent(v_4, (0.5 * (sl_1 + _e310)));
+                    float _e315 = sr;
+                    float weight_1 = (((_e315 - sl_1) * (_e314.y - _e314.x)) / area_2);
                     if (!((weight_1 > 0.0))) {
                         continue;
                     }
                     lo_15 = piece.center;
                     hi_15 = piece.center;
                     lo_15[a_2] = sl_1;
-                    float _e326 = sr;
-                    hi_15[a_2] = _e326;
-                    lo_15[o_6] = _e309.x;
-                    hi_15[o_6] = _e309.y;
-                    InoiseProbes _e331 = r_6;
-                    vec2 _e332 = lo_15;
-                    vec2 _e333 = hi_15;
-                    InoiseProbes _e335 = inoise_probe(_e331, _e332, _e333, (share * weight_1));
-                    r_6 = _e335;
+                    float _e331 = sr;
+                    hi_15[a_2] = _e331;
+                    lo_15[o_6] = _e314.x;
+                    hi_15[o_6] = _e314.y;
+                    InoiseProbes _e336 = r_6;
+                    vec2 _e337 = lo_15;
+                    vec2 _e338 = hi_15;
+                    InoiseProbes _e340 = inoise_probe(_e336, _e337, _e338, (share * weight_1));
+                    r_6 = _e340;
                 }
             }
         }
     }
-    InoiseProbes _e342 = r_6;
-    return _e342;
+    InoiseProbes _e347 = r_6;
+    return _e347;
 }
 
 float inoise_bounds_mean(vec2 q0_1, vec2 q1_1, vec2 q2_1, vec2 q3_1) {

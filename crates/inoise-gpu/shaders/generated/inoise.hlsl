@@ -1992,62 +1992,63 @@ InoiseProbes inoise_slabs(InoiseProbes acc_1, InoisePatch piece, uint n_in, uint
     float _e129 = xs.w;
     float _e131 = xs.x;
     float width_1 = (_e129 - _e131);
+    float tiny = (width_1 * 0.0009765625);
     uint2 loop_bound_32 = uint2(4294967295u, 4294967295u);
     bool loop_init_31 = true;
     while(true) {
         if (all(loop_bound_32 == uint2(0u, 0u))) { break; }
         loop_bound_32 -= uint2(loop_bound_32.y == 0u, 1u);
         if (!loop_init_31) {
-            uint _e152 = k_8;
-            k_8 = (_e152 + 1u);
+            uint _e155 = k_8;
+            k_8 = (_e155 + 1u);
         }
         loop_init_31 = false;
-        uint _e137 = k_8;
-        if ((_e137 < 3u)) {
+        uint _e139 = k_8;
+        if ((_e139 < 3u)) {
         } else {
             break;
         }
         {
-            uint _e140 = k_8;
-            float _e144 = xs[min(uint((_e140 + 1u)), 3u)];
-            uint _e145 = k_8;
-            float _e147 = xs[min(uint(_e145), 3u)];
-            if ((_e144 > _e147)) {
-                uint _e149 = nonempty;
-                nonempty = (_e149 + 1u);
+            uint _e142 = k_8;
+            float _e146 = xs[min(uint((_e142 + 1u)), 3u)];
+            uint _e147 = k_8;
+            float _e149 = xs[min(uint(_e147), 3u)];
+            if (((_e146 - _e149) > tiny)) {
+                uint _e152 = nonempty;
+                nonempty = (_e152 + 1u);
             }
         }
     }
-    uint _e155 = nonempty;
-    uint n_3 = max(n_in, _e155);
+    uint _e158 = nonempty;
+    uint n_3 = max(n_in, _e158);
     uint2 loop_bound_33 = uint2(4294967295u, 4294967295u);
     bool loop_init_32 = true;
     while(true) {
         if (all(loop_bound_33 == uint2(0u, 0u))) { break; }
         loop_bound_33 -= uint2(loop_bound_33.y == 0u, 1u);
         if (!loop_init_32) {
-            uint _e195 = k_9;
-            k_9 = (_e195 + 1u);
+            uint _e199 = k_9;
+            k_9 = (_e199 + 1u);
         }
         loop_init_32 = false;
-        uint _e164 = k_9;
-        if ((_e164 < 3u)) {
+        uint _e167 = k_9;
+        if ((_e167 < 3u)) {
         } else {
             break;
         }
         {
-            uint _e167 = k_9;
-            float l_1 = xs[min(uint(_e167), 3u)];
             uint _e170 = k_9;
-            float rr = xs[min(uint((_e170 + 1u)), 3u)];
-            if ((rr > l_1)) {
-                uint _e176 = k_9;
-                uint _e179 = nonempty;
-                counts[min(uint(_e176), 2u)] = (1u + naga_f2u32(floor((((float((n_3 - _e179)) * (rr - l_1)) / width_1) + 0.0009765625))));
-                uint _e190 = given;
-                uint _e191 = k_9;
-                uint _e193 = counts[min(uint(_e191), 2u)];
-                given = (_e190 + _e193);
+            float l_1 = xs[min(uint(_e170), 3u)];
+            uint _e173 = k_9;
+            float rr = xs[min(uint((_e173 + 1u)), 3u)];
+            if (((rr - l_1) > tiny)) {
+                uint _e180 = k_9;
+                uint _e183 = nonempty;
+                counts[min(uint(_e180), 2u)] = (1u + naga_f2u32(floor((((float((n_3 - _e183)) * (rr - l_1)) / width_1) + 0.0009765625))));
+                uint _e194 = given;
+                uint _e195 = k_9;
+                uint _e197 = counts[min(uint(_e195), 2u)];
+                given = (_e194 + _e197);
             }
         }
     }
@@ -2057,13 +2058,13 @@ InoiseProbes inoise_slabs(InoiseProbes acc_1, InoisePatch piece, uint n_in, uint
         if (all(loop_bound_34 == uint2(0u, 0u))) { break; }
         loop_bound_34 -= uint2(loop_bound_34.y == 0u, 1u);
         if (!loop_init_33) {
-            uint _e258 = guard;
-            guard = (_e258 + 1u);
+            uint _e263 = guard;
+            guard = (_e263 + 1u);
         }
         loop_init_33 = false;
-        uint _e200 = given;
-        uint _e202 = guard;
-        if (((_e200 < n_3) && (_e202 < 64u))) {
+        uint _e204 = given;
+        uint _e206 = guard;
+        if (((_e204 < n_3) && (_e206 < 64u))) {
         } else {
             break;
         }
@@ -2077,42 +2078,42 @@ InoiseProbes inoise_slabs(InoiseProbes acc_1, InoisePatch piece, uint n_in, uint
                 if (all(loop_bound_35 == uint2(0u, 0u))) { break; }
                 loop_bound_35 -= uint2(loop_bound_35.y == 0u, 1u);
                 if (!loop_init_34) {
-                    uint _e242 = k_10;
-                    k_10 = (_e242 + 1u);
+                    uint _e247 = k_10;
+                    k_10 = (_e247 + 1u);
                 }
                 loop_init_34 = false;
-                uint _e212 = k_10;
-                if ((_e212 < 3u)) {
+                uint _e216 = k_10;
+                if ((_e216 < 3u)) {
                 } else {
                     break;
                 }
                 {
-                    uint _e215 = k_10;
-                    float l_2 = xs[min(uint(_e215), 3u)];
-                    uint _e218 = k_10;
-                    float rr_1 = xs[min(uint((_e218 + 1u)), 3u)];
-                    uint _e224 = k_10;
-                    uint _e226 = counts[min(uint(_e224), 2u)];
-                    float len_1 = ((rr_1 - l_2) / float(max(_e226, 1u)));
-                    uint _e232 = best;
-                    float _e235 = best_len;
-                    if (((rr_1 > l_2) && ((_e232 == 3u) || (len_1 > (_e235 * 1.0000153))))) {
-                        uint _e241 = k_10;
-                        best = _e241;
+                    uint _e219 = k_10;
+                    float l_2 = xs[min(uint(_e219), 3u)];
+                    uint _e222 = k_10;
+                    float rr_1 = xs[min(uint((_e222 + 1u)), 3u)];
+                    uint _e228 = k_10;
+                    uint _e230 = counts[min(uint(_e228), 2u)];
+                    float len_1 = ((rr_1 - l_2) / float(max(_e230, 1u)));
+                    uint _e237 = best;
+                    float _e240 = best_len;
+                    if ((((rr_1 - l_2) > tiny) && ((_e237 == 3u) || (len_1 > (_e240 * 1.0000153))))) {
+                        uint _e246 = k_10;
+                        best = _e246;
                         best_len = len_1;
                     }
                 }
             }
-            uint _e245 = best;
-            if ((_e245 == 3u)) {
+            uint _e250 = best;
+            if ((_e250 == 3u)) {
                 break;
             }
-            uint _e248 = best;
-            uint _e250 = best;
-            uint _e252 = counts[min(uint(_e250), 2u)];
-            counts[min(uint(_e248), 2u)] = (_e252 + 1u);
-            uint _e255 = given;
-            given = (_e255 + 1u);
+            uint _e253 = best;
+            uint _e255 = best;
+            uint _e257 = counts[min(uint(_e255), 2u)];
+            counts[min(uint(_e253), 2u)] = (_e257 + 1u);
+            uint _e260 = given;
+            given = (_e260 + 1u);
         }
     }
     uint2 loop_bound_36 = uint2(4294967295u, 4294967295u);
@@ -2121,23 +2122,23 @@ InoiseProbes inoise_slabs(InoiseProbes acc_1, InoisePatch piece, uint n_in, uint
         if (all(loop_bound_36 == uint2(0u, 0u))) { break; }
         loop_bound_36 -= uint2(loop_bound_36.y == 0u, 1u);
         if (!loop_init_35) {
-            uint _e339 = k_11;
-            k_11 = (_e339 + 1u);
+            uint _e344 = k_11;
+            k_11 = (_e344 + 1u);
         }
         loop_init_35 = false;
-        uint _e263 = k_11;
-        if ((_e263 < 3u)) {
+        uint _e268 = k_11;
+        if ((_e268 < 3u)) {
         } else {
             break;
         }
         {
-            uint _e266 = k_11;
-            float l_3 = xs[min(uint(_e266), 3u)];
-            uint _e269 = k_11;
-            float rr_2 = xs[min(uint((_e269 + 1u)), 3u)];
+            uint _e271 = k_11;
+            float l_3 = xs[min(uint(_e271), 3u)];
             uint _e274 = k_11;
-            uint _e276 = counts[min(uint(_e274), 2u)];
-            float kf = float(_e276);
+            float rr_2 = xs[min(uint((_e274 + 1u)), 3u)];
+            uint _e279 = k_11;
+            uint _e281 = counts[min(uint(_e279), 2u)];
+            float kf = float(_e281);
             i_11 = 0u;
             uint2 loop_bound_37 = uint2(4294967295u, 4294967295u);
             bool loop_init_36 = true;
@@ -2145,53 +2146,53 @@ InoiseProbes inoise_slabs(InoiseProbes acc_1, InoisePatch piece, uint n_in, uint
                 if (all(loop_bound_37 == uint2(0u, 0u))) { break; }
                 loop_bound_37 -= uint2(loop_bound_37.y == 0u, 1u);
                 if (!loop_init_36) {
-                    uint _e336 = i_11;
-                    i_11 = (_e336 + 1u);
+                    uint _e341 = i_11;
+                    i_11 = (_e341 + 1u);
                 }
                 loop_init_36 = false;
-                uint _e280 = i_11;
-                uint _e281 = k_11;
-                uint _e283 = counts[min(uint(_e281), 2u)];
-                if ((_e280 < _e283)) {
+                uint _e285 = i_11;
+                uint _e286 = k_11;
+                uint _e288 = counts[min(uint(_e286), 2u)];
+                if ((_e285 < _e288)) {
                 } else {
                     break;
                 }
                 {
-                    uint _e285 = i_11;
-                    float fi = float(_e285);
+                    uint _e290 = i_11;
+                    float fi = float(_e290);
                     float sl_1 = (l_3 + ((rr_2 - l_3) * (fi / kf)));
                     sr = (l_3 + ((rr_2 - l_3) * ((fi + 1.0) / kf)));
-                    uint _e298 = i_11;
-                    uint _e301 = k_11;
-                    uint _e303 = counts[min(uint(_e301), 2u)];
-                    if (((_e298 + 1u) == _e303)) {
+                    uint _e303 = i_11;
+                    uint _e306 = k_11;
+                    uint _e308 = counts[min(uint(_e306), 2u)];
+                    if (((_e303 + 1u) == _e308)) {
                         sr = rr_2;
                     }
-                    float _e305 = sr;
-                    const float2 _e309 = inoise_extent(v_4, (0.5 * (sl_1 + _e305)));
                     float _e310 = sr;
-                    float weight_1 = (((_e310 - sl_1) * (_e309.y - _e309.x)) / area_2);
+                    const float2 _e314 = inoise_extent(v_4, (0.5 * (sl_1 + _e310)));
+                    float _e315 = sr;
+                    float weight_1 = (((_e315 - sl_1) * (_e314.y - _e314.x)) / area_2);
                     if (!((weight_1 > 0.0))) {
                         continue;
                     }
                     lo_15 = piece.center_;
                     hi_15 = piece.center_;
                     lo_15[min(uint(a_2), 1u)] = sl_1;
-                    float _e326 = sr;
-                    hi_15[min(uint(a_2), 1u)] = _e326;
-                    lo_15[min(uint(o_6), 1u)] = _e309.x;
-                    hi_15[min(uint(o_6), 1u)] = _e309.y;
-                    InoiseProbes _e331 = r_6;
-                    float2 _e332 = lo_15;
-                    float2 _e333 = hi_15;
-                    const InoiseProbes _e335 = inoise_probe(_e331, _e332, _e333, (share * weight_1));
-                    r_6 = _e335;
+                    float _e331 = sr;
+                    hi_15[min(uint(a_2), 1u)] = _e331;
+                    lo_15[min(uint(o_6), 1u)] = _e314.x;
+                    hi_15[min(uint(o_6), 1u)] = _e314.y;
+                    InoiseProbes _e336 = r_6;
+                    float2 _e337 = lo_15;
+                    float2 _e338 = hi_15;
+                    const InoiseProbes _e340 = inoise_probe(_e336, _e337, _e338, (share * weight_1));
+                    r_6 = _e340;
                 }
             }
         }
     }
-    InoiseProbes _e342 = r_6;
-    const InoiseProbes inoiseprobes_2 = _e342;
+    InoiseProbes _e347 = r_6;
+    const InoiseProbes inoiseprobes_2 = _e347;
     return inoiseprobes_2;
 }
 

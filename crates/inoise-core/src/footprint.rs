@@ -563,7 +563,8 @@ fn slabs<const D: usize>(
     // A stretch shorter than `STRETCH_MIN` of the width is taken as empty: vertices that
     // share a position in exact arithmetic (a trapezoid's parallel edges, seen from a camera
     // without roll) differ by rounding only, and slabs there would waste the budget on slivers
-    // of no area. Its area, at most that share, is left out and the weights renormalised.
+    // of no area. Its area, at most half that share, is left out, the other slabs' weights
+    // scaled to the piece's.
     let tiny = width * STRETCH_MIN;
     let long = |l: f64, r: f64| r - l > tiny;
     // At least 3 slabs come here (`slab_count`), so every stretch has one.
@@ -595,15 +596,37 @@ fn slabs<const D: usize>(
         }
         given += 1;
     }
-    for ((l, r), &k) in stretches.iter().zip(&counts) {
+    // Slab `i` of the `k` of a stretch: its ends along `a`, its extent along `o` and its share
+    // of the piece's area.
+    let slab = |(l, r): (f64, f64), k: usize, i: usize| {
+        #[allow(clippy::cast_precision_loss)]
+        let (kf, fi) = (k as f64, i as f64);
+        let (sl, sr) = (l + (r - l) * (fi / kf), if i + 1 == k { r } else { l + (r - l) * ((fi + 1.0) / kf) });
+        let (lo_o, hi_o) = extent(0.5 * (sl + sr));
+        (sl, sr, lo_o, hi_o, (sr - sl) * (hi_o - lo_o) / area)
+    };
+    let positive = |w: f64| w.partial_cmp(&0.0) == Some(core::cmp::Ordering::Greater);
+    // Where a short stretch was left out, the others' shares scaled to the whole piece's.
+    let dropped = stretches.iter().any(|&(l, r)| r > l && !long(l, r));
+    let mut scale = 1.0;
+    if dropped {
+        let mut total = 0.0;
+        for (&stretch, &k) in stretches.iter().zip(&counts) {
+            for i in 0..k {
+                let w = slab(stretch, k, i).4;
+                if positive(w) {
+                    total += w;
+                }
+            }
+        }
+        if positive(total) {
+            scale = 1.0 / total;
+        }
+    }
+    for (&stretch, &k) in stretches.iter().zip(&counts) {
         for i in 0..k {
-            #[allow(clippy::cast_precision_loss)]
-            let (kf, fi) = (k as f64, i as f64);
-            let (sl, sr) =
-                (l + (r - l) * (fi / kf), if i + 1 == k { *r } else { l + (r - l) * ((fi + 1.0) / kf) });
-            let (lo_o, hi_o) = extent(0.5 * (sl + sr));
-            let weight = (sr - sl) * (hi_o - lo_o) / area;
-            if weight.partial_cmp(&0.0) != Some(core::cmp::Ordering::Greater) {
+            let (sl, sr, lo_o, hi_o, weight) = slab(stretch, k, i);
+            if !positive(weight) {
                 continue;
             }
             let mut lo = *center;
@@ -615,7 +638,7 @@ fn slabs<const D: usize>(
             };
             set(a, sl, sr);
             set(o, lo_o, hi_o);
-            out.push(Probe { lo, hi, weight: share * weight });
+            out.push(Probe { lo, hi, weight: share * weight * scale });
         }
     }
 }

@@ -962,6 +962,28 @@ fn inoise_extent(v: array<vec2<f32>, 4>, x: f32) -> vec2<f32> {
     return vec2<f32>(x, x);
 }
 
+// A slab: its ends along the cut axis a, its extent along the other, its share of the area.
+struct InoiseSlab {
+    lo: f32,
+    hi: f32,
+    lo_o: f32,
+    hi_o: f32,
+    weight: f32,
+}
+
+// Slab i of the k of the stretch [l, r].
+fn inoise_slab(v: array<vec2<f32>, 4>, area: f32, l: f32, r: f32, k: u32, i: u32) -> InoiseSlab {
+    let kf = f32(k);
+    let fi = f32(i);
+    let sl = l + (r - l) * (fi / kf);
+    var sr = l + (r - l) * ((fi + 1.0) / kf);
+    if (i + 1u == k) {
+        sr = r;
+    }
+    let ext = inoise_extent(v, 0.5 * (sl + sr));
+    return InoiseSlab(sl, sr, ext.x, ext.y, (sr - sl) * (ext.y - ext.x) / area);
+}
+
 // A density piece of weight `share` as n slabs across axis a (n = 1: one box of its
 // centroid and spread).
 fn inoise_slabs(acc: InoiseProbes, piece: InoisePatch, n_in: u32, a: u32, share: f32) -> InoiseProbes {
@@ -1035,29 +1057,40 @@ fn inoise_slabs(acc: InoiseProbes, piece: InoisePatch, n_in: u32, a: u32, share:
         counts[best] = counts[best] + 1u;
         given = given + 1u;
     }
+    // Where a short stretch was left out, the others' shares scaled to the whole piece's.
+    var dropped = false;
     for (var k = 0u; k < 3u; k = k + 1u) {
-        let l = xs[k];
-        let rr = xs[k + 1u];
-        let kf = f32(counts[k]);
-        for (var i = 0u; i < counts[k]; i = i + 1u) {
-            let fi = f32(i);
-            let sl = l + (rr - l) * (fi / kf);
-            var sr = l + (rr - l) * ((fi + 1.0) / kf);
-            if (i + 1u == counts[k]) {
-                sr = rr;
+        let len = xs[k + 1u] - xs[k];
+        dropped = dropped || (len > 0.0 && !(len > tiny));
+    }
+    var scale = 1.0;
+    if (dropped) {
+        var total = 0.0;
+        for (var k = 0u; k < 3u; k = k + 1u) {
+            for (var i = 0u; i < counts[k]; i = i + 1u) {
+                let w = inoise_slab(v, area, xs[k], xs[k + 1u], counts[k], i).weight;
+                if (w > 0.0) {
+                    total = total + w;
+                }
             }
-            let ext = inoise_extent(v, 0.5 * (sl + sr));
-            let weight = (sr - sl) * (ext.y - ext.x) / area;
-            if (!(weight > 0.0)) {
+        }
+        if (total > 0.0) {
+            scale = 1.0 / total;
+        }
+    }
+    for (var k = 0u; k < 3u; k = k + 1u) {
+        for (var i = 0u; i < counts[k]; i = i + 1u) {
+            let sl = inoise_slab(v, area, xs[k], xs[k + 1u], counts[k], i);
+            if (!(sl.weight > 0.0)) {
                 continue;
             }
             var lo = piece.center;
             var hi = piece.center;
-            lo[a] = sl;
-            hi[a] = sr;
-            lo[o] = ext.x;
-            hi[o] = ext.y;
-            r = inoise_probe(r, lo, hi, share * weight);
+            lo[a] = sl.lo;
+            hi[a] = sl.hi;
+            lo[o] = sl.lo_o;
+            hi[o] = sl.hi_o;
+            r = inoise_probe(r, lo, hi, share * sl.weight * scale);
         }
     }
     return r;

@@ -72,8 +72,8 @@ fn classify(t: &mut Tally, what: &str, input: &Input, got: [f32; 4], want: &Expe
         t.bit_equal += 1;
     }
     let mut ok = true;
-    for k in 0..n {
-        let err = (f64::from(got[k]) - want.exact[k]).abs();
+    for (k, (&g, &e)) in got.iter().zip(&want.exact).enumerate().take(n) {
+        let err = (f64::from(g) - e).abs();
         let bound = if k == 0 { want.bounds.0 } else { want.bounds.1 };
         let units = err / F32_UNIT;
         if k == 0 {

@@ -65,25 +65,32 @@ struct InoiseProbes {
     float total;
     uint count;
 };
+struct InoiseSlab {
+    float lo;
+    float hi;
+    float lo_o;
+    float hi_o;
+    float weight;
+};
 layout(std140) uniform InoiseFieldBlock { InoiseField inoise_field; };
 
 layout(std140) uniform InoiseFbmBlock { InoiseFbm inoise_fbm; };
 
 uint inoise_perm(uint i) {
-    uint k_13 = (i & 255u);
-    uint _e11 = inoise_field.perm[(k_13 >> 2u)][(k_13 & 3u)];
+    uint k_16 = (i & 255u);
+    uint _e11 = inoise_field.perm[(k_16 >> 2u)][(k_16 & 3u)];
     return _e11;
 }
 
 vec2 inoise_grad2_(uint h) {
     vec2 g = vec2(0.0);
-    uint k_14 = (h & 7u);
-    g = ((k_14 >= 4u) ? vec2(0.5, 1.0) : vec2(1.0, 0.5));
-    if (((k_14 & 1u) != 0u)) {
+    uint k_17 = (h & 7u);
+    g = ((k_17 >= 4u) ? vec2(0.5, 1.0) : vec2(1.0, 0.5));
+    if (((k_17 & 1u) != 0u)) {
         float _e19 = g.x;
         g.x = -(_e19);
     }
-    if (((k_14 & 2u) != 0u)) {
+    if (((k_17 & 2u) != 0u)) {
         float _e27 = g.y;
         g.y = -(_e27);
     }
@@ -93,18 +100,18 @@ vec2 inoise_grad2_(uint h) {
 
 vec3 inoise_grad3_(uint h_1) {
     vec3 g_1 = vec3(0.0, 0.0, 0.0);
-    uint k_15 = (h_1 & 15u);
-    float su = (((k_15 & 1u) != 0u) ? -1.0 : 1.0);
-    float sv = (((k_15 & 2u) != 0u) ? -1.0 : 1.0);
-    if ((k_15 < 8u)) {
+    uint k_18 = (h_1 & 15u);
+    float su = (((k_18 & 1u) != 0u) ? -1.0 : 1.0);
+    float sv = (((k_18 & 2u) != 0u) ? -1.0 : 1.0);
+    if ((k_18 < 8u)) {
         g_1.x = su;
     } else {
         g_1.y = su;
     }
-    if ((k_15 < 4u)) {
+    if ((k_18 < 4u)) {
         g_1.y = sv;
     } else {
-        if (((k_15 == 12u) || (k_15 == 14u))) {
+        if (((k_18 == 12u) || (k_18 == 14u))) {
             g_1.x = sv;
         } else {
             g_1.z = sv;
@@ -149,7 +156,7 @@ uint inoise_residue(float cell_1, uint period) {
     } else {
         uint bits = floatBitsToUint(a_3);
         uint m_3 = ((bits & 8388607u) | 8388608u);
-        uint k_16 = min((((bits >> 23u) & 255u) - 150u), 105u);
+        uint k_19 = min((((bits >> 23u) & 255u) - 150u), 105u);
         p2_ = (1u % period);
         bool loop_init = true;
         while(true) {
@@ -159,7 +166,7 @@ uint inoise_residue(float cell_1, uint period) {
             }
             loop_init = false;
             uint _e27 = i_1;
-            if ((_e27 < k_16)) {
+            if ((_e27 < k_19)) {
             } else {
                 break;
             }
@@ -212,20 +219,20 @@ vec4 inoise_mirror_slope(vec4 m_1) {
 
 vec4 inoise_at(float t_3) {
     bool far = !((t_3 < 0.5));
-    float v_1 = (far ? (1.0 - t_3) : t_3);
-    float _e7 = inoise_curve(v_1);
+    float v_2 = (far ? (1.0 - t_3) : t_3);
+    float _e7 = inoise_curve(v_2);
     float w_lo = (1.0 - _e7);
-    vec4 m_4 = vec4(w_lo, _e7, (v_1 * w_lo), ((v_1 - 1.0) * _e7));
+    vec4 m_4 = vec4(w_lo, _e7, (v_2 * w_lo), ((v_2 - 1.0) * _e7));
     vec4 _e15 = inoise_mirror(m_4);
     return (far ? _e15 : m_4);
 }
 
 vec4 inoise_at_slope(float t_4) {
     bool far_1 = !((t_4 < 0.5));
-    float v_2 = (far_1 ? (1.0 - t_4) : t_4);
-    float _e7 = inoise_curve(v_2);
-    float _e8 = inoise_curve_slope(v_2);
-    vec4 m_5 = vec4((0.0 - _e8), _e8, ((1.0 - _e7) - (v_2 * _e8)), (_e7 + ((v_2 - 1.0) * _e8)));
+    float v_3 = (far_1 ? (1.0 - t_4) : t_4);
+    float _e7 = inoise_curve(v_3);
+    float _e8 = inoise_curve_slope(v_3);
+    vec4 m_5 = vec4((0.0 - _e8), _e8, ((1.0 - _e7) - (v_3 * _e8)), (_e7 + ((v_3 - 1.0) * _e8)));
     vec4 _e20 = inoise_mirror_slope(m_5);
     return (far_1 ? _e20 : m_5);
 }
@@ -1298,9 +1305,9 @@ vec3 inoise_fbm2_at(vec2 p_3) {
             vec3 _e27 = inoise_point2_(((p_3 * o.frequency) + o.shift.xy), o.period.xy);
             float _e28 = total;
             total = (_e28 + (o.amplitude * _e27.x));
-            float scale = (o.amplitude * o.frequency);
+            float scale_1 = (o.amplitude * o.frequency);
             vec2 _e36 = grad_2;
-            grad_2 = (_e36 + (scale * _e27.yz));
+            grad_2 = (_e36 + (scale_1 * _e27.yz));
         }
     }
     float _e43 = total;
@@ -1331,9 +1338,9 @@ vec4 inoise_fbm3_at(vec3 p_4) {
             vec4 _e27 = inoise_point3_(((p_4 * o_1.frequency) + o_1.shift.xyz), o_1.period.xyz);
             float _e28 = total_1;
             total_1 = (_e28 + (o_1.amplitude * _e27.x));
-            float scale_1 = (o_1.amplitude * o_1.frequency);
+            float scale_2 = (o_1.amplitude * o_1.frequency);
             vec3 _e36 = grad_3;
-            grad_3 = (_e36 + (scale_1 * _e27.yzw));
+            grad_3 = (_e36 + (scale_2 * _e27.yzw));
         }
     }
     float _e43 = total_1;
@@ -1499,8 +1506,8 @@ InoisePatch inoise_patch(vec2 q0_, vec2 q1_, vec2 q2_, vec2 q3_) {
 
 vec2 inoise_patch_at(InoisePatch p_13, float s_2, float t_5) {
     float u_6 = (s_2 - 0.5);
-    float v_3 = (t_5 - 0.5);
-    return (((p_13.center + (u_6 * p_13.b)) + (v_3 * p_13.c)) + ((u_6 * v_3) * p_13.d));
+    float v_4 = (t_5 - 0.5);
+    return (((p_13.center + (u_6 * p_13.b)) + (v_4 * p_13.c)) + ((u_6 * v_4) * p_13.d));
 }
 
 float inoise_patch_size(InoisePatch p_14) {
@@ -1558,20 +1565,20 @@ float inoise_slivers(vec2 b_1, vec2 c_3, float area, uint n_1, uint a_1) {
 uvec2 inoise_slab_count(vec2 b_2, vec2 c_4, float goal, uint budget) {
     uint n_2 = 1u;
     float _e4 = inoise_cross(b_2, c_4);
-    float area_1 = abs(_e4);
-    if (!((area_1 > 0.0))) {
+    float area_2 = abs(_e4);
+    if (!((area_2 > 0.0))) {
         return uvec2(1u, 0u);
     }
     uint most = ((budget >= 3u) ? budget : 1u);
     while(true) {
         uint _e18 = n_2;
-        float _e20 = inoise_slivers(b_2, c_4, area_1, _e18, 0u);
+        float _e20 = inoise_slivers(b_2, c_4, area_2, _e18, 0u);
         if ((_e20 <= goal)) {
             uint _e22 = n_2;
             return uvec2(_e22, 0u);
         }
         uint _e25 = n_2;
-        float _e27 = inoise_slivers(b_2, c_4, area_1, _e25, 1u);
+        float _e27 = inoise_slivers(b_2, c_4, area_2, _e25, 1u);
         if ((_e27 <= goal)) {
             uint _e29 = n_2;
             return uvec2(_e29, 1u);
@@ -1584,8 +1591,8 @@ uvec2 inoise_slab_count(vec2 b_2, vec2 c_4, float goal, uint budget) {
         uint _e38 = n_2;
         n_2 = ((_e38 == 1u) ? 3u : (_e34 + 1u));
     }
-    float _e45 = inoise_slivers(b_2, c_4, area_1, most, 0u);
-    float _e47 = inoise_slivers(b_2, c_4, area_1, most, 1u);
+    float _e45 = inoise_slivers(b_2, c_4, area_2, most, 0u);
+    float _e47 = inoise_slivers(b_2, c_4, area_2, most, 1u);
     uint a_8 = ((_e45 <= (_e47 * 1.0000153)) ? 0u : 1u);
     return uvec2(most, a_8);
 }
@@ -1656,31 +1663,52 @@ vec2 inoise_extent(vec2 v[4], float x_6) {
     return vec2(x_6, x_6);
 }
 
+InoiseSlab inoise_slab(vec2 v_1[4], float area_1, float l_1, float r_6, uint k_8, uint i_10) {
+    float sr = 0.0;
+    float kf = float(k_8);
+    float fi = float(i_10);
+    float sl_1 = (l_1 + ((r_6 - l_1) * (fi / kf)));
+    sr = (l_1 + ((r_6 - l_1) * ((fi + 1.0) / kf)));
+    if (((i_10 + 1u) == k_8)) {
+        sr = r_6;
+    }
+    float _e22 = sr;
+    vec2 _e26 = inoise_extent(v_1, (0.5 * (sl_1 + _e22)));
+    float _e27 = sr;
+    float _e30 = sr;
+    return InoiseSlab(sl_1, _e27, _e26.x, _e26.y, (((_e30 - sl_1) * (_e26.y - _e26.x)) / area_1));
+}
+
 InoiseProbes inoise_slabs(InoiseProbes acc_1, InoisePatch piece, uint n_in, uint a_2, float share) {
-    InoiseProbes r_6 = InoiseProbes(0.0, 0.0, 0u);
+    InoiseProbes r_7 = InoiseProbes(0.0, 0.0, 0u);
     vec4 xs = vec4(0.0);
-    uint i_10 = 0u;
+    uint i_11 = 0u;
     uint j_5 = 0u;
     uint nonempty = 0u;
-    uint k_8 = 0u;
+    uint k_9 = 0u;
     uvec3 counts = uvec3(0u);
     uint given = 0u;
-    uint k_9 = 0u;
+    uint k_10 = 0u;
     uint guard = 0u;
     uint best = 0u;
     float best_len = 0.0;
-    uint k_10 = 0u;
     uint k_11 = 0u;
-    uint i_11 = 0u;
-    float sr = 0.0;
+    bool dropped = false;
+    uint k_12 = 0u;
+    float scale = 1.0;
+    float total_5 = 0.0;
+    uint k_13 = 0u;
+    uint i_12 = 0u;
+    uint k_14 = 0u;
+    uint i_13 = 0u;
     vec2 lo_15 = vec2(0.0);
     vec2 hi_15 = vec2(0.0);
-    r_6 = acc_1;
+    r_7 = acc_1;
     vec2 b_7 = piece.b;
     vec2 c_6 = piece.c;
     if ((n_in <= 1u)) {
         vec2 spread = sqrt((((b_7 * b_7) + (c_6 * c_6)) + ((piece.d * piece.d) / vec2(12.0))));
-        InoiseProbes _e21 = r_6;
+        InoiseProbes _e21 = r_7;
         InoiseProbes _e30 = inoise_probe(_e21, (piece.center - (0.5 * spread)), (piece.center + (0.5 * spread)), share);
         return _e30;
     }
@@ -1688,17 +1716,17 @@ InoiseProbes inoise_slabs(InoiseProbes acc_1, InoisePatch piece, uint n_in, uint
     vec2 ce = vec2(piece.center[a_2], piece.center[o_6]);
     vec2 be = vec2(b_7[a_2], b_7[o_6]);
     vec2 cv = vec2(c_6[a_2], c_6[o_6]);
-    vec2 v_4[4] = vec2[4](((ce + (-0.5 * be)) + (-0.5 * cv)), ((ce + (0.5 * be)) + (-0.5 * cv)), ((ce + (0.5 * be)) + (0.5 * cv)), ((ce + (-0.5 * be)) + (0.5 * cv)));
-    float area_2 = abs(((be.x * cv.y) - (be.y * cv.x)));
-    xs = vec4(v_4[0].x, v_4[1].x, v_4[2].x, v_4[3].x);
+    vec2 v_5[4] = vec2[4](((ce + (-0.5 * be)) + (-0.5 * cv)), ((ce + (0.5 * be)) + (-0.5 * cv)), ((ce + (0.5 * be)) + (0.5 * cv)), ((ce + (-0.5 * be)) + (0.5 * cv)));
+    float area_3 = abs(((be.x * cv.y) - (be.y * cv.x)));
+    xs = vec4(v_5[0].x, v_5[1].x, v_5[2].x, v_5[3].x);
     bool loop_init_29 = true;
     while(true) {
         if (!loop_init_29) {
-            uint _e125 = i_10;
-            i_10 = (_e125 + 1u);
+            uint _e125 = i_11;
+            i_11 = (_e125 + 1u);
         }
         loop_init_29 = false;
-        uint _e89 = i_10;
+        uint _e89 = i_11;
         if ((_e89 < 3u)) {
         } else {
             break;
@@ -1713,7 +1741,7 @@ InoiseProbes inoise_slabs(InoiseProbes acc_1, InoisePatch piece, uint n_in, uint
                 }
                 loop_init_30 = false;
                 uint _e94 = j_5;
-                uint _e96 = i_10;
+                uint _e96 = i_11;
                 if ((_e94 < (3u - _e96))) {
                 } else {
                     break;
@@ -1744,19 +1772,19 @@ InoiseProbes inoise_slabs(InoiseProbes acc_1, InoisePatch piece, uint n_in, uint
     bool loop_init_31 = true;
     while(true) {
         if (!loop_init_31) {
-            uint _e155 = k_8;
-            k_8 = (_e155 + 1u);
+            uint _e155 = k_9;
+            k_9 = (_e155 + 1u);
         }
         loop_init_31 = false;
-        uint _e139 = k_8;
+        uint _e139 = k_9;
         if ((_e139 < 3u)) {
         } else {
             break;
         }
         {
-            uint _e142 = k_8;
+            uint _e142 = k_9;
             float _e146 = xs[(_e142 + 1u)];
-            uint _e147 = k_8;
+            uint _e147 = k_9;
             float _e149 = xs[_e147];
             if (((_e146 - _e149) > tiny)) {
                 uint _e152 = nonempty;
@@ -1769,26 +1797,26 @@ InoiseProbes inoise_slabs(InoiseProbes acc_1, InoisePatch piece, uint n_in, uint
     bool loop_init_32 = true;
     while(true) {
         if (!loop_init_32) {
-            uint _e199 = k_9;
-            k_9 = (_e199 + 1u);
+            uint _e199 = k_10;
+            k_10 = (_e199 + 1u);
         }
         loop_init_32 = false;
-        uint _e167 = k_9;
+        uint _e167 = k_10;
         if ((_e167 < 3u)) {
         } else {
             break;
         }
         {
-            uint _e170 = k_9;
-            float l_1 = xs[_e170];
-            uint _e173 = k_9;
+            uint _e170 = k_10;
+            float l_2 = xs[_e170];
+            uint _e173 = k_10;
             float rr = xs[(_e173 + 1u)];
-            if (((rr - l_1) > tiny)) {
-                uint _e180 = k_9;
+            if (((rr - l_2) > tiny)) {
+                uint _e180 = k_10;
                 uint _e183 = nonempty;
-                counts[_e180] = (1u + uint(floor((((float((n_3 - _e183)) * (rr - l_1)) / width_1) + 0.0009765625))));
+                counts[_e180] = (1u + uint(floor((((float((n_3 - _e183)) * (rr - l_2)) / width_1) + 0.0009765625))));
                 uint _e194 = given;
-                uint _e195 = k_9;
+                uint _e195 = k_10;
                 uint _e197 = counts[_e195];
                 given = (_e194 + _e197);
             }
@@ -1810,31 +1838,31 @@ InoiseProbes inoise_slabs(InoiseProbes acc_1, InoisePatch piece, uint n_in, uint
         {
             best = 3u;
             best_len = 0.0;
-            k_10 = 0u;
+            k_11 = 0u;
             bool loop_init_34 = true;
             while(true) {
                 if (!loop_init_34) {
-                    uint _e247 = k_10;
-                    k_10 = (_e247 + 1u);
+                    uint _e247 = k_11;
+                    k_11 = (_e247 + 1u);
                 }
                 loop_init_34 = false;
-                uint _e216 = k_10;
+                uint _e216 = k_11;
                 if ((_e216 < 3u)) {
                 } else {
                     break;
                 }
                 {
-                    uint _e219 = k_10;
-                    float l_2 = xs[_e219];
-                    uint _e222 = k_10;
+                    uint _e219 = k_11;
+                    float l_3 = xs[_e219];
+                    uint _e222 = k_11;
                     float rr_1 = xs[(_e222 + 1u)];
-                    uint _e228 = k_10;
+                    uint _e228 = k_11;
                     uint _e230 = counts[_e228];
-                    float len_1 = ((rr_1 - l_2) / float(max(_e230, 1u)));
+                    float len_1 = ((rr_1 - l_3) / float(max(_e230, 1u)));
                     uint _e237 = best;
                     float _e240 = best_len;
-                    if ((((rr_1 - l_2) > tiny) && ((_e237 == 3u) || (len_1 > (_e240 * 1.0000153))))) {
-                        uint _e246 = k_10;
+                    if ((((rr_1 - l_3) > tiny) && ((_e237 == 3u) || (len_1 > (_e240 * 1.0000153))))) {
+                        uint _e246 = k_11;
                         best = _e246;
                         best_len = len_1;
                     }
@@ -1855,74 +1883,137 @@ InoiseProbes inoise_slabs(InoiseProbes acc_1, InoisePatch piece, uint n_in, uint
     bool loop_init_35 = true;
     while(true) {
         if (!loop_init_35) {
-            uint _e344 = k_11;
-            k_11 = (_e344 + 1u);
+            uint _e289 = k_12;
+            k_12 = (_e289 + 1u);
         }
         loop_init_35 = false;
-        uint _e268 = k_11;
-        if ((_e268 < 3u)) {
+        uint _e270 = k_12;
+        if ((_e270 < 3u)) {
         } else {
             break;
         }
         {
-            uint _e271 = k_11;
-            float l_3 = xs[_e271];
-            uint _e274 = k_11;
-            float rr_2 = xs[(_e274 + 1u)];
-            uint _e279 = k_11;
-            uint _e281 = counts[_e279];
-            float kf = float(_e281);
-            i_11 = 0u;
-            bool loop_init_36 = true;
-            while(true) {
-                if (!loop_init_36) {
-                    uint _e341 = i_11;
-                    i_11 = (_e341 + 1u);
+            uint _e273 = k_12;
+            float _e277 = xs[(_e273 + 1u)];
+            uint _e278 = k_12;
+            float _e280 = xs[_e278];
+            float len_2 = (_e277 - _e280);
+            bool _e282 = dropped;
+            dropped = (_e282 || ((len_2 > 0.0) && !((len_2 > tiny))));
+        }
+    }
+    bool _e294 = dropped;
+    if (_e294) {
+        bool loop_init_36 = true;
+        while(true) {
+            if (!loop_init_36) {
+                uint _e330 = k_13;
+                k_13 = (_e330 + 1u);
+            }
+            loop_init_36 = false;
+            uint _e299 = k_13;
+            if ((_e299 < 3u)) {
+            } else {
+                break;
+            }
+            {
+                i_12 = 0u;
+                bool loop_init_37 = true;
+                while(true) {
+                    if (!loop_init_37) {
+                        uint _e327 = i_12;
+                        i_12 = (_e327 + 1u);
+                    }
+                    loop_init_37 = false;
+                    uint _e304 = i_12;
+                    uint _e305 = k_13;
+                    uint _e307 = counts[_e305];
+                    if ((_e304 < _e307)) {
+                    } else {
+                        break;
+                    }
+                    {
+                        uint _e309 = k_13;
+                        float _e311 = xs[_e309];
+                        uint _e312 = k_13;
+                        float _e316 = xs[(_e312 + 1u)];
+                        uint _e317 = k_13;
+                        uint _e319 = counts[_e317];
+                        uint _e320 = i_12;
+                        InoiseSlab _e321 = inoise_slab(v_5, area_3, _e311, _e316, _e319, _e320);
+                        float w_1 = _e321.weight;
+                        if ((w_1 > 0.0)) {
+                            float _e325 = total_5;
+                            total_5 = (_e325 + w_1);
+                        }
+                    }
                 }
-                loop_init_36 = false;
-                uint _e285 = i_11;
-                uint _e286 = k_11;
-                uint _e288 = counts[_e286];
-                if ((_e285 < _e288)) {
+            }
+        }
+        float _e333 = total_5;
+        if ((_e333 > 0.0)) {
+            float _e336 = total_5;
+            scale = (1.0 / _e336);
+        }
+    }
+    bool loop_init_38 = true;
+    while(true) {
+        if (!loop_init_38) {
+            uint _e391 = k_14;
+            k_14 = (_e391 + 1u);
+        }
+        loop_init_38 = false;
+        uint _e341 = k_14;
+        if ((_e341 < 3u)) {
+        } else {
+            break;
+        }
+        {
+            i_13 = 0u;
+            bool loop_init_39 = true;
+            while(true) {
+                if (!loop_init_39) {
+                    uint _e388 = i_13;
+                    i_13 = (_e388 + 1u);
+                }
+                loop_init_39 = false;
+                uint _e346 = i_13;
+                uint _e347 = k_14;
+                uint _e349 = counts[_e347];
+                if ((_e346 < _e349)) {
                 } else {
                     break;
                 }
                 {
-                    uint _e290 = i_11;
-                    float fi = float(_e290);
-                    float sl_1 = (l_3 + ((rr_2 - l_3) * (fi / kf)));
-                    sr = (l_3 + ((rr_2 - l_3) * ((fi + 1.0) / kf)));
-                    uint _e303 = i_11;
-                    uint _e306 = k_11;
-                    uint _e308 = counts[_e306];
-                    if (((_e303 + 1u) == _e308)) {
-                        sr = rr_2;
-                    }
-                    float _e310 = sr;
-                    vec2 _e314 = inoise_extent(v_4, (0.5 * (sl_1 + _e310)));
-                    float _e315 = sr;
-                    float weight_1 = (((_e315 - sl_1) * (_e314.y - _e314.x)) / area_2);
-                    if (!((weight_1 > 0.0))) {
+                    uint _e351 = k_14;
+                    float _e353 = xs[_e351];
+                    uint _e354 = k_14;
+                    float _e358 = xs[(_e354 + 1u)];
+                    uint _e359 = k_14;
+                    uint _e361 = counts[_e359];
+                    uint _e362 = i_13;
+                    InoiseSlab _e363 = inoise_slab(v_5, area_3, _e353, _e358, _e361, _e362);
+                    if (!((_e363.weight > 0.0))) {
                         continue;
                     }
                     lo_15 = piece.center;
                     hi_15 = piece.center;
-                    lo_15[a_2] = sl_1;
-                    float _e331 = sr;
-                    hi_15[a_2] = _e331;
-                    lo_15[o_6] = _e314.x;
-                    hi_15[o_6] = _e314.y;
-                    InoiseProbes _e336 = r_6;
-                    vec2 _e337 = lo_15;
-                    vec2 _e338 = hi_15;
-                    InoiseProbes _e340 = inoise_probe(_e336, _e337, _e338, (share * weight_1));
-                    r_6 = _e340;
+                    lo_15[a_2] = _e363.lo;
+                    hi_15[a_2] = _e363.hi;
+                    lo_15[o_6] = _e363.lo_o;
+                    hi_15[o_6] = _e363.hi_o;
+                    InoiseProbes _e380 = r_7;
+                    vec2 _e381 = lo_15;
+                    vec2 _e382 = hi_15;
+                    float _e385 = scale;
+                    InoiseProbes _e387 = inoise_probe(_e380, _e381, _e382, ((share * _e363.weight) * _e385));
+                    r_7 = _e387;
                 }
             }
         }
     }
-    InoiseProbes _e347 = r_6;
-    return _e347;
+    InoiseProbes _e394 = r_7;
+    return _e394;
 }
 
 float inoise_bounds_mean(vec2 q0_1, vec2 q1_1, vec2 q2_1, vec2 q3_1) {
@@ -1934,13 +2025,13 @@ bool inoise_is_box(vec2 q0_2, vec2 q1_2, vec2 q2_2, vec2 q3_2) {
     uint along_s = 0u;
     uint along_t = 0u;
     uint e_2 = 0u;
-    bool loop_init_37 = true;
+    bool loop_init_40 = true;
     while(true) {
-        if (!loop_init_37) {
+        if (!loop_init_40) {
             uint _e39 = e_2;
             e_2 = (_e39 + 1u);
         }
-        loop_init_37 = false;
+        loop_init_40 = false;
         uint _e10 = e_2;
         if ((_e10 < 2u)) {
         } else {
@@ -1977,7 +2068,7 @@ bool inoise_is_box(vec2 q0_2, vec2 q1_2, vec2 q2_2, vec2 q3_2) {
 }
 
 float inoise_footprint2_(vec2 q0_3, vec2 q1_3, vec2 q2_3, vec2 q3_3, uint max_probes) {
-    uint k_12 = 0u;
+    uint k_15 = 0u;
     uint ks = 1u;
     uint kt = 1u;
     InoiseProbes acc_2 = InoiseProbes(-0.0, 0.0, 0u);
@@ -1985,22 +2076,22 @@ float inoise_footprint2_(vec2 q0_3, vec2 q1_3, vec2 q2_3, vec2 q3_3, uint max_pr
     uint js = 0u;
     InoisePatch piece_1 = InoisePatch(vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0));
     vec2 all_[4] = vec2[4](q0_3, q1_3, q2_3, q3_3);
-    bool loop_init_38 = true;
+    bool loop_init_41 = true;
     while(true) {
-        if (!loop_init_38) {
-            uint _e23 = k_12;
-            k_12 = (_e23 + 1u);
+        if (!loop_init_41) {
+            uint _e23 = k_15;
+            k_15 = (_e23 + 1u);
         }
-        loop_init_38 = false;
-        uint _e8 = k_12;
+        loop_init_41 = false;
+        uint _e8 = k_15;
         if ((_e8 < 4u)) {
         } else {
             break;
         }
         {
-            uint _e11 = k_12;
+            uint _e11 = k_15;
             bool _e14 = inoise_is_finite(all_[_e11].x);
-            uint _e16 = k_12;
+            uint _e16 = k_15;
             bool _e19 = inoise_is_finite(all_[_e16].y);
             if ((!(_e14) || !(_e19))) {
                 float _e22 = inoise_nan();
@@ -2065,13 +2156,13 @@ float inoise_footprint2_(vec2 q0_3, vec2 q1_3, vec2 q2_3, vec2 q3_3, uint max_pr
     uint _e102 = kt;
     float ft = float(_e102);
     float share_1 = (1.0 / (fs * ft));
-    bool loop_init_39 = true;
+    bool loop_init_42 = true;
     while(true) {
-        if (!loop_init_39) {
+        if (!loop_init_42) {
             uint _e169 = jt;
             jt = (_e169 + 1u);
         }
-        loop_init_39 = false;
+        loop_init_42 = false;
         uint _e114 = jt;
         uint _e115 = kt;
         if ((_e114 < _e115)) {
@@ -2080,13 +2171,13 @@ float inoise_footprint2_(vec2 q0_3, vec2 q1_3, vec2 q2_3, vec2 q3_3, uint max_pr
         }
         {
             js = 0u;
-            bool loop_init_40 = true;
+            bool loop_init_43 = true;
             while(true) {
-                if (!loop_init_40) {
+                if (!loop_init_43) {
                     uint _e166 = js;
                     js = (_e166 + 1u);
                 }
-                loop_init_40 = false;
+                loop_init_43 = false;
                 uint _e119 = js;
                 uint _e120 = ks;
                 if ((_e119 < _e120)) {
@@ -2116,10 +2207,10 @@ float inoise_footprint2_(vec2 q0_3, vec2 q1_3, vec2 q2_3, vec2 q3_3, uint max_pr
                     InoisePatch _e149 = piece_1;
                     float _e150 = inoise_patch_size(_e149);
                     float _e151 = inoise_sensitivity(_e150);
-                    float weight_2 = clamp(_e151, 1e-30, 1.0);
+                    float weight_1 = clamp(_e151, 1e-30, 1.0);
                     vec2 _e156 = piece_1.b;
                     vec2 _e158 = piece_1.c;
-                    uvec2 _e160 = inoise_slab_count(_e156, _e158, (goal_1 / weight_2), budget_1);
+                    uvec2 _e160 = inoise_slab_count(_e156, _e158, (goal_1 / weight_1), budget_1);
                     InoiseProbes _e161 = acc_2;
                     InoisePatch _e162 = piece_1;
                     InoiseProbes _e165 = inoise_slabs(_e161, _e162, _e160.x, _e160.y, share_1);

@@ -73,14 +73,22 @@ struct InoiseProbes {
     uint count;
 };
 
+struct InoiseSlab {
+    float lo;
+    float hi;
+    float lo_o;
+    float hi_o;
+    float weight;
+};
+
 cbuffer inoise_field : register(b0) { InoiseField inoise_field; }
 cbuffer inoise_fbm : register(b1) { InoiseFbm inoise_fbm; }
 
 
 uint inoise_perm(uint i)
 {
-    uint k_13 = (i & 255u);
-    uint _e11 = inoise_field.perm[(k_13 >> 2u)][(k_13 & 3u)];
+    uint k_16 = (i & 255u);
+    uint _e11 = inoise_field.perm[(k_16 >> 2u)][(k_16 & 3u)];
     return _e11;
 }
 
@@ -88,13 +96,13 @@ float2 inoise_grad2_(uint h)
 {
     float2 g = (float2)0;
 
-    uint k_14 = (h & 7u);
-    g = ((k_14 >= 4u) ? float2(0.5, 1.0) : float2(1.0, 0.5));
-    if (((k_14 & 1u) != 0u)) {
+    uint k_17 = (h & 7u);
+    g = ((k_17 >= 4u) ? float2(0.5, 1.0) : float2(1.0, 0.5));
+    if (((k_17 & 1u) != 0u)) {
         float _e19 = g.x;
         g.x = -(_e19);
     }
-    if (((k_14 & 2u) != 0u)) {
+    if (((k_17 & 2u) != 0u)) {
         float _e27 = g.y;
         g.y = -(_e27);
     }
@@ -106,18 +114,18 @@ float3 inoise_grad3_(uint h_1)
 {
     float3 g_1 = float3(0.0, 0.0, 0.0);
 
-    uint k_15 = (h_1 & 15u);
-    float su = (((k_15 & 1u) != 0u) ? -1.0 : 1.0);
-    float sv = (((k_15 & 2u) != 0u) ? -1.0 : 1.0);
-    if ((k_15 < 8u)) {
+    uint k_18 = (h_1 & 15u);
+    float su = (((k_18 & 1u) != 0u) ? -1.0 : 1.0);
+    float sv = (((k_18 & 2u) != 0u) ? -1.0 : 1.0);
+    if ((k_18 < 8u)) {
         g_1.x = su;
     } else {
         g_1.y = su;
     }
-    if ((k_15 < 4u)) {
+    if ((k_18 < 4u)) {
         g_1.y = sv;
     } else {
-        if (((k_15 == 12u) || (k_15 == 14u))) {
+        if (((k_18 == 12u) || (k_18 == 14u))) {
             g_1.x = sv;
         } else {
             g_1.z = sv;
@@ -184,7 +192,7 @@ uint inoise_residue(float cell_1, uint period)
     } else {
         uint bits = asuint(a_3);
         uint m_3 = ((bits & 8388607u) | 8388608u);
-        uint k_16 = min((((bits >> 23u) & 255u) - 150u), 105u);
+        uint k_19 = min((((bits >> 23u) & 255u) - 150u), 105u);
         p2_ = naga_mod(1u, period);
         uint2 loop_bound = uint2(4294967295u, 4294967295u);
         bool loop_init = true;
@@ -197,7 +205,7 @@ uint inoise_residue(float cell_1, uint period)
             }
             loop_init = false;
             uint _e27 = i_1;
-            if ((_e27 < k_16)) {
+            if ((_e27 < k_19)) {
             } else {
                 break;
             }
@@ -256,10 +264,10 @@ float4 inoise_mirror_slope(float4 m_1)
 float4 inoise_at(float t_3)
 {
     bool far = !((t_3 < 0.5));
-    float v_1 = (far ? (1.0 - t_3) : t_3);
-    const float _e7 = inoise_curve(v_1);
+    float v_2 = (far ? (1.0 - t_3) : t_3);
+    const float _e7 = inoise_curve(v_2);
     float w_lo = (1.0 - _e7);
-    float4 m_4 = float4(w_lo, _e7, (v_1 * w_lo), ((v_1 - 1.0) * _e7));
+    float4 m_4 = float4(w_lo, _e7, (v_2 * w_lo), ((v_2 - 1.0) * _e7));
     const float4 _e15 = inoise_mirror(m_4);
     return (far ? _e15 : m_4);
 }
@@ -267,10 +275,10 @@ float4 inoise_at(float t_3)
 float4 inoise_at_slope(float t_4)
 {
     bool far_1 = !((t_4 < 0.5));
-    float v_2 = (far_1 ? (1.0 - t_4) : t_4);
-    const float _e7 = inoise_curve(v_2);
-    const float _e8 = inoise_curve_slope(v_2);
-    float4 m_5 = float4((0.0 - _e8), _e8, ((1.0 - _e7) - (v_2 * _e8)), (_e7 + ((v_2 - 1.0) * _e8)));
+    float v_3 = (far_1 ? (1.0 - t_4) : t_4);
+    const float _e7 = inoise_curve(v_3);
+    const float _e8 = inoise_curve_slope(v_3);
+    float4 m_5 = float4((0.0 - _e8), _e8, ((1.0 - _e7) - (v_3 * _e8)), (_e7 + ((v_3 - 1.0) * _e8)));
     const float4 _e20 = inoise_mirror_slope(m_5);
     return (far_1 ? _e20 : m_5);
 }
@@ -1471,9 +1479,9 @@ float3 inoise_fbm2_at(float2 p_3)
             const float3 _e27 = inoise_point2_(((p_3 * o.frequency) + o.shift.xy), o.period.xy);
             float _e28 = total;
             total = (_e28 + (o.amplitude * _e27.x));
-            float scale = (o.amplitude * o.frequency);
+            float scale_1 = (o.amplitude * o.frequency);
             float2 _e36 = grad_2;
-            grad_2 = (_e36 + (scale * _e27.yz));
+            grad_2 = (_e36 + (scale_1 * _e27.yz));
         }
     }
     float _e43 = total;
@@ -1509,9 +1517,9 @@ float4 inoise_fbm3_at(float3 p_4)
             const float4 _e27 = inoise_point3_(((p_4 * o_1.frequency) + o_1.shift.xyz), o_1.period.xyz);
             float _e28 = total_1;
             total_1 = (_e28 + (o_1.amplitude * _e27.x));
-            float scale_1 = (o_1.amplitude * o_1.frequency);
+            float scale_2 = (o_1.amplitude * o_1.frequency);
             float3 _e36 = grad_3;
-            grad_3 = (_e36 + (scale_1 * _e27.yzw));
+            grad_3 = (_e36 + (scale_2 * _e27.yzw));
         }
     }
     float _e43 = total_1;
@@ -1715,8 +1723,8 @@ InoisePatch inoise_patch(float2 q0_, float2 q1_, float2 q2_, float2 q3_)
 float2 inoise_patch_at(InoisePatch p_13, float s_2, float t_5)
 {
     float u_6 = (s_2 - 0.5);
-    float v_3 = (t_5 - 0.5);
-    return (((p_13.center_ + (u_6 * p_13.b)) + (v_3 * p_13.c)) + ((u_6 * v_3) * p_13.d));
+    float v_4 = (t_5 - 0.5);
+    return (((p_13.center_ + (u_6 * p_13.b)) + (v_4 * p_13.c)) + ((u_6 * v_4) * p_13.d));
 }
 
 float inoise_patch_size(InoisePatch p_14)
@@ -1784,8 +1792,8 @@ uint2 inoise_slab_count(float2 b_2, float2 c_4, float goal, uint budget)
     uint n_2 = 1u;
 
     const float _e4 = inoise_cross(b_2, c_4);
-    float area_1 = abs(_e4);
-    if (!((area_1 > 0.0))) {
+    float area_2 = abs(_e4);
+    if (!((area_2 > 0.0))) {
         return uint2(1u, 0u);
     }
     uint most = ((budget >= 3u) ? budget : 1u);
@@ -1794,13 +1802,13 @@ uint2 inoise_slab_count(float2 b_2, float2 c_4, float goal, uint budget)
         if (all(loop_bound_28 == uint2(0u, 0u))) { break; }
         loop_bound_28 -= uint2(loop_bound_28.y == 0u, 1u);
         uint _e18 = n_2;
-        const float _e20 = inoise_slivers(b_2, c_4, area_1, _e18, 0u);
+        const float _e20 = inoise_slivers(b_2, c_4, area_2, _e18, 0u);
         if ((_e20 <= goal)) {
             uint _e22 = n_2;
             return uint2(_e22, 0u);
         }
         uint _e25 = n_2;
-        const float _e27 = inoise_slivers(b_2, c_4, area_1, _e25, 1u);
+        const float _e27 = inoise_slivers(b_2, c_4, area_2, _e25, 1u);
         if ((_e27 <= goal)) {
             uint _e29 = n_2;
             return uint2(_e29, 1u);
@@ -1813,8 +1821,8 @@ uint2 inoise_slab_count(float2 b_2, float2 c_4, float goal, uint budget)
         uint _e38 = n_2;
         n_2 = ((_e38 == 1u) ? 3u : (_e34 + 1u));
     }
-    const float _e45 = inoise_slivers(b_2, c_4, area_1, most, 0u);
-    const float _e47 = inoise_slivers(b_2, c_4, area_1, most, 1u);
+    const float _e45 = inoise_slivers(b_2, c_4, area_2, most, 0u);
+    const float _e47 = inoise_slivers(b_2, c_4, area_2, most, 1u);
     uint a_8 = ((_e45 <= (_e47 * 1.0000153)) ? 0u : 1u);
     return uint2(most, a_8);
 }
@@ -1893,6 +1901,35 @@ float2 inoise_extent(float2 v[4], float x_6)
     return float2(x_6, x_6);
 }
 
+InoiseSlab ConstructInoiseSlab(float arg0, float arg1, float arg2, float arg3, float arg4) {
+    InoiseSlab ret = (InoiseSlab)0;
+    ret.lo = arg0;
+    ret.hi = arg1;
+    ret.lo_o = arg2;
+    ret.hi_o = arg3;
+    ret.weight = arg4;
+    return ret;
+}
+
+InoiseSlab inoise_slab(float2 v_1[4], float area_1, float l_1, float r_6, uint k_8, uint i_10)
+{
+    float sr = (float)0;
+
+    float kf = float(k_8);
+    float fi = float(i_10);
+    float sl_1 = (l_1 + ((r_6 - l_1) * (fi / kf)));
+    sr = (l_1 + ((r_6 - l_1) * ((fi + 1.0) / kf)));
+    if (((i_10 + 1u) == k_8)) {
+        sr = r_6;
+    }
+    float _e22 = sr;
+    const float2 _e26 = inoise_extent(v_1, (0.5 * (sl_1 + _e22)));
+    float _e27 = sr;
+    float _e30 = sr;
+    const InoiseSlab inoiseslab = ConstructInoiseSlab(sl_1, _e27, _e26.x, _e26.y, (((_e30 - sl_1) * (_e26.y - _e26.x)) / area_1));
+    return inoiseslab;
+}
+
 typedef float2 ret_Constructarray4_float2_[4];
 ret_Constructarray4_float2_ Constructarray4_float2_(float2 arg0, float2 arg1, float2 arg2, float2 arg3) {
     float2 ret[4] = { arg0, arg1, arg2, arg3 };
@@ -1901,31 +1938,36 @@ ret_Constructarray4_float2_ Constructarray4_float2_(float2 arg0, float2 arg1, fl
 
 InoiseProbes inoise_slabs(InoiseProbes acc_1, InoisePatch piece, uint n_in, uint a_2, float share)
 {
-    InoiseProbes r_6 = (InoiseProbes)0;
+    InoiseProbes r_7 = (InoiseProbes)0;
     float4 xs = (float4)0;
-    uint i_10 = 0u;
+    uint i_11 = 0u;
     uint j_5 = (uint)0;
     uint nonempty = 0u;
-    uint k_8 = 0u;
+    uint k_9 = 0u;
     uint3 counts = (0u).xxx;
     uint given = 0u;
-    uint k_9 = 0u;
+    uint k_10 = 0u;
     uint guard = 0u;
     uint best = (uint)0;
     float best_len = (float)0;
-    uint k_10 = (uint)0;
-    uint k_11 = 0u;
-    uint i_11 = (uint)0;
-    float sr = (float)0;
+    uint k_11 = (uint)0;
+    bool dropped = false;
+    uint k_12 = 0u;
+    float scale = 1.0;
+    float total_5 = 0.0;
+    uint k_13 = 0u;
+    uint i_12 = (uint)0;
+    uint k_14 = 0u;
+    uint i_13 = (uint)0;
     float2 lo_15 = (float2)0;
     float2 hi_15 = (float2)0;
 
-    r_6 = acc_1;
+    r_7 = acc_1;
     float2 b_7 = piece.b;
     float2 c_6 = piece.c;
     if ((n_in <= 1u)) {
         float2 spread = sqrt((((b_7 * b_7) + (c_6 * c_6)) + ((piece.d * piece.d) / (12.0).xx)));
-        InoiseProbes _e21 = r_6;
+        InoiseProbes _e21 = r_7;
         const InoiseProbes _e30 = inoise_probe(_e21, (piece.center_ - (0.5 * spread)), (piece.center_ + (0.5 * spread)), share);
         const InoiseProbes inoiseprobes_1 = _e30;
         return inoiseprobes_1;
@@ -1934,20 +1976,20 @@ InoiseProbes inoise_slabs(InoiseProbes acc_1, InoisePatch piece, uint n_in, uint
     float2 ce = float2(piece.center_[min(uint(a_2), 1u)], piece.center_[min(uint(o_6), 1u)]);
     float2 be = float2(b_7[min(uint(a_2), 1u)], b_7[min(uint(o_6), 1u)]);
     float2 cv = float2(c_6[min(uint(a_2), 1u)], c_6[min(uint(o_6), 1u)]);
-    float2 v_4[4] = Constructarray4_float2_(((ce + (-0.5 * be)) + (-0.5 * cv)), ((ce + (0.5 * be)) + (-0.5 * cv)), ((ce + (0.5 * be)) + (0.5 * cv)), ((ce + (-0.5 * be)) + (0.5 * cv)));
-    float area_2 = abs(((be.x * cv.y) - (be.y * cv.x)));
-    xs = float4(v_4[0].x, v_4[1].x, v_4[2].x, v_4[3].x);
+    float2 v_5[4] = Constructarray4_float2_(((ce + (-0.5 * be)) + (-0.5 * cv)), ((ce + (0.5 * be)) + (-0.5 * cv)), ((ce + (0.5 * be)) + (0.5 * cv)), ((ce + (-0.5 * be)) + (0.5 * cv)));
+    float area_3 = abs(((be.x * cv.y) - (be.y * cv.x)));
+    xs = float4(v_5[0].x, v_5[1].x, v_5[2].x, v_5[3].x);
     uint2 loop_bound_30 = uint2(4294967295u, 4294967295u);
     bool loop_init_29 = true;
     while(true) {
         if (all(loop_bound_30 == uint2(0u, 0u))) { break; }
         loop_bound_30 -= uint2(loop_bound_30.y == 0u, 1u);
         if (!loop_init_29) {
-            uint _e125 = i_10;
-            i_10 = (_e125 + 1u);
+            uint _e125 = i_11;
+            i_11 = (_e125 + 1u);
         }
         loop_init_29 = false;
-        uint _e89 = i_10;
+        uint _e89 = i_11;
         if ((_e89 < 3u)) {
         } else {
             break;
@@ -1965,7 +2007,7 @@ InoiseProbes inoise_slabs(InoiseProbes acc_1, InoisePatch piece, uint n_in, uint
                 }
                 loop_init_30 = false;
                 uint _e94 = j_5;
-                uint _e96 = i_10;
+                uint _e96 = i_11;
                 if ((_e94 < (3u - _e96))) {
                 } else {
                     break;
@@ -1999,19 +2041,19 @@ InoiseProbes inoise_slabs(InoiseProbes acc_1, InoisePatch piece, uint n_in, uint
         if (all(loop_bound_32 == uint2(0u, 0u))) { break; }
         loop_bound_32 -= uint2(loop_bound_32.y == 0u, 1u);
         if (!loop_init_31) {
-            uint _e155 = k_8;
-            k_8 = (_e155 + 1u);
+            uint _e155 = k_9;
+            k_9 = (_e155 + 1u);
         }
         loop_init_31 = false;
-        uint _e139 = k_8;
+        uint _e139 = k_9;
         if ((_e139 < 3u)) {
         } else {
             break;
         }
         {
-            uint _e142 = k_8;
+            uint _e142 = k_9;
             float _e146 = xs[min(uint((_e142 + 1u)), 3u)];
-            uint _e147 = k_8;
+            uint _e147 = k_9;
             float _e149 = xs[min(uint(_e147), 3u)];
             if (((_e146 - _e149) > tiny)) {
                 uint _e152 = nonempty;
@@ -2027,26 +2069,26 @@ InoiseProbes inoise_slabs(InoiseProbes acc_1, InoisePatch piece, uint n_in, uint
         if (all(loop_bound_33 == uint2(0u, 0u))) { break; }
         loop_bound_33 -= uint2(loop_bound_33.y == 0u, 1u);
         if (!loop_init_32) {
-            uint _e199 = k_9;
-            k_9 = (_e199 + 1u);
+            uint _e199 = k_10;
+            k_10 = (_e199 + 1u);
         }
         loop_init_32 = false;
-        uint _e167 = k_9;
+        uint _e167 = k_10;
         if ((_e167 < 3u)) {
         } else {
             break;
         }
         {
-            uint _e170 = k_9;
-            float l_1 = xs[min(uint(_e170), 3u)];
-            uint _e173 = k_9;
+            uint _e170 = k_10;
+            float l_2 = xs[min(uint(_e170), 3u)];
+            uint _e173 = k_10;
             float rr = xs[min(uint((_e173 + 1u)), 3u)];
-            if (((rr - l_1) > tiny)) {
-                uint _e180 = k_9;
+            if (((rr - l_2) > tiny)) {
+                uint _e180 = k_10;
                 uint _e183 = nonempty;
-                counts[min(uint(_e180), 2u)] = (1u + naga_f2u32(floor((((float((n_3 - _e183)) * (rr - l_1)) / width_1) + 0.0009765625))));
+                counts[min(uint(_e180), 2u)] = (1u + naga_f2u32(floor((((float((n_3 - _e183)) * (rr - l_2)) / width_1) + 0.0009765625))));
                 uint _e194 = given;
-                uint _e195 = k_9;
+                uint _e195 = k_10;
                 uint _e197 = counts[min(uint(_e195), 2u)];
                 given = (_e194 + _e197);
             }
@@ -2071,34 +2113,34 @@ InoiseProbes inoise_slabs(InoiseProbes acc_1, InoisePatch piece, uint n_in, uint
         {
             best = 3u;
             best_len = 0.0;
-            k_10 = 0u;
+            k_11 = 0u;
             uint2 loop_bound_35 = uint2(4294967295u, 4294967295u);
             bool loop_init_34 = true;
             while(true) {
                 if (all(loop_bound_35 == uint2(0u, 0u))) { break; }
                 loop_bound_35 -= uint2(loop_bound_35.y == 0u, 1u);
                 if (!loop_init_34) {
-                    uint _e247 = k_10;
-                    k_10 = (_e247 + 1u);
+                    uint _e247 = k_11;
+                    k_11 = (_e247 + 1u);
                 }
                 loop_init_34 = false;
-                uint _e216 = k_10;
+                uint _e216 = k_11;
                 if ((_e216 < 3u)) {
                 } else {
                     break;
                 }
                 {
-                    uint _e219 = k_10;
-                    float l_2 = xs[min(uint(_e219), 3u)];
-                    uint _e222 = k_10;
+                    uint _e219 = k_11;
+                    float l_3 = xs[min(uint(_e219), 3u)];
+                    uint _e222 = k_11;
                     float rr_1 = xs[min(uint((_e222 + 1u)), 3u)];
-                    uint _e228 = k_10;
+                    uint _e228 = k_11;
                     uint _e230 = counts[min(uint(_e228), 2u)];
-                    float len_1 = ((rr_1 - l_2) / float(max(_e230, 1u)));
+                    float len_1 = ((rr_1 - l_3) / float(max(_e230, 1u)));
                     uint _e237 = best;
                     float _e240 = best_len;
-                    if ((((rr_1 - l_2) > tiny) && ((_e237 == 3u) || (len_1 > (_e240 * 1.0000153))))) {
-                        uint _e246 = k_10;
+                    if ((((rr_1 - l_3) > tiny) && ((_e237 == 3u) || (len_1 > (_e240 * 1.0000153))))) {
+                        uint _e246 = k_11;
                         best = _e246;
                         best_len = len_1;
                     }
@@ -2122,77 +2164,149 @@ InoiseProbes inoise_slabs(InoiseProbes acc_1, InoisePatch piece, uint n_in, uint
         if (all(loop_bound_36 == uint2(0u, 0u))) { break; }
         loop_bound_36 -= uint2(loop_bound_36.y == 0u, 1u);
         if (!loop_init_35) {
-            uint _e344 = k_11;
-            k_11 = (_e344 + 1u);
+            uint _e289 = k_12;
+            k_12 = (_e289 + 1u);
         }
         loop_init_35 = false;
-        uint _e268 = k_11;
-        if ((_e268 < 3u)) {
+        uint _e270 = k_12;
+        if ((_e270 < 3u)) {
         } else {
             break;
         }
         {
-            uint _e271 = k_11;
-            float l_3 = xs[min(uint(_e271), 3u)];
-            uint _e274 = k_11;
-            float rr_2 = xs[min(uint((_e274 + 1u)), 3u)];
-            uint _e279 = k_11;
-            uint _e281 = counts[min(uint(_e279), 2u)];
-            float kf = float(_e281);
-            i_11 = 0u;
-            uint2 loop_bound_37 = uint2(4294967295u, 4294967295u);
-            bool loop_init_36 = true;
-            while(true) {
-                if (all(loop_bound_37 == uint2(0u, 0u))) { break; }
-                loop_bound_37 -= uint2(loop_bound_37.y == 0u, 1u);
-                if (!loop_init_36) {
-                    uint _e341 = i_11;
-                    i_11 = (_e341 + 1u);
+            uint _e273 = k_12;
+            float _e277 = xs[min(uint((_e273 + 1u)), 3u)];
+            uint _e278 = k_12;
+            float _e280 = xs[min(uint(_e278), 3u)];
+            float len_2 = (_e277 - _e280);
+            bool _e282 = dropped;
+            dropped = (_e282 || ((len_2 > 0.0) && !((len_2 > tiny))));
+        }
+    }
+    bool _e294 = dropped;
+    if (_e294) {
+        uint2 loop_bound_37 = uint2(4294967295u, 4294967295u);
+        bool loop_init_36 = true;
+        while(true) {
+            if (all(loop_bound_37 == uint2(0u, 0u))) { break; }
+            loop_bound_37 -= uint2(loop_bound_37.y == 0u, 1u);
+            if (!loop_init_36) {
+                uint _e330 = k_13;
+                k_13 = (_e330 + 1u);
+            }
+            loop_init_36 = false;
+            uint _e299 = k_13;
+            if ((_e299 < 3u)) {
+            } else {
+                break;
+            }
+            {
+                i_12 = 0u;
+                uint2 loop_bound_38 = uint2(4294967295u, 4294967295u);
+                bool loop_init_37 = true;
+                while(true) {
+                    if (all(loop_bound_38 == uint2(0u, 0u))) { break; }
+                    loop_bound_38 -= uint2(loop_bound_38.y == 0u, 1u);
+                    if (!loop_init_37) {
+                        uint _e327 = i_12;
+                        i_12 = (_e327 + 1u);
+                    }
+                    loop_init_37 = false;
+                    uint _e304 = i_12;
+                    uint _e305 = k_13;
+                    uint _e307 = counts[min(uint(_e305), 2u)];
+                    if ((_e304 < _e307)) {
+                    } else {
+                        break;
+                    }
+                    {
+                        uint _e309 = k_13;
+                        float _e311 = xs[min(uint(_e309), 3u)];
+                        uint _e312 = k_13;
+                        float _e316 = xs[min(uint((_e312 + 1u)), 3u)];
+                        uint _e317 = k_13;
+                        uint _e319 = counts[min(uint(_e317), 2u)];
+                        uint _e320 = i_12;
+                        const InoiseSlab _e321 = inoise_slab(v_5, area_3, _e311, _e316, _e319, _e320);
+                        float w_1 = _e321.weight;
+                        if ((w_1 > 0.0)) {
+                            float _e325 = total_5;
+                            total_5 = (_e325 + w_1);
+                        }
+                    }
                 }
-                loop_init_36 = false;
-                uint _e285 = i_11;
-                uint _e286 = k_11;
-                uint _e288 = counts[min(uint(_e286), 2u)];
-                if ((_e285 < _e288)) {
+            }
+        }
+        float _e333 = total_5;
+        if ((_e333 > 0.0)) {
+            float _e336 = total_5;
+            scale = (1.0 / _e336);
+        }
+    }
+    uint2 loop_bound_39 = uint2(4294967295u, 4294967295u);
+    bool loop_init_38 = true;
+    while(true) {
+        if (all(loop_bound_39 == uint2(0u, 0u))) { break; }
+        loop_bound_39 -= uint2(loop_bound_39.y == 0u, 1u);
+        if (!loop_init_38) {
+            uint _e391 = k_14;
+            k_14 = (_e391 + 1u);
+        }
+        loop_init_38 = false;
+        uint _e341 = k_14;
+        if ((_e341 < 3u)) {
+        } else {
+            break;
+        }
+        {
+            i_13 = 0u;
+            uint2 loop_bound_40 = uint2(4294967295u, 4294967295u);
+            bool loop_init_39 = true;
+            while(true) {
+                if (all(loop_bound_40 == uint2(0u, 0u))) { break; }
+                loop_bound_40 -= uint2(loop_bound_40.y == 0u, 1u);
+                if (!loop_init_39) {
+                    uint _e388 = i_13;
+                    i_13 = (_e388 + 1u);
+                }
+                loop_init_39 = false;
+                uint _e346 = i_13;
+                uint _e347 = k_14;
+                uint _e349 = counts[min(uint(_e347), 2u)];
+                if ((_e346 < _e349)) {
                 } else {
                     break;
                 }
                 {
-                    uint _e290 = i_11;
-                    float fi = float(_e290);
-                    float sl_1 = (l_3 + ((rr_2 - l_3) * (fi / kf)));
-                    sr = (l_3 + ((rr_2 - l_3) * ((fi + 1.0) / kf)));
-                    uint _e303 = i_11;
-                    uint _e306 = k_11;
-                    uint _e308 = counts[min(uint(_e306), 2u)];
-                    if (((_e303 + 1u) == _e308)) {
-                        sr = rr_2;
-                    }
-                    float _e310 = sr;
-                    const float2 _e314 = inoise_extent(v_4, (0.5 * (sl_1 + _e310)));
-                    float _e315 = sr;
-                    float weight_1 = (((_e315 - sl_1) * (_e314.y - _e314.x)) / area_2);
-                    if (!((weight_1 > 0.0))) {
+                    uint _e351 = k_14;
+                    float _e353 = xs[min(uint(_e351), 3u)];
+                    uint _e354 = k_14;
+                    float _e358 = xs[min(uint((_e354 + 1u)), 3u)];
+                    uint _e359 = k_14;
+                    uint _e361 = counts[min(uint(_e359), 2u)];
+                    uint _e362 = i_13;
+                    const InoiseSlab _e363 = inoise_slab(v_5, area_3, _e353, _e358, _e361, _e362);
+                    if (!((_e363.weight > 0.0))) {
                         continue;
                     }
                     lo_15 = piece.center_;
                     hi_15 = piece.center_;
-                    lo_15[min(uint(a_2), 1u)] = sl_1;
-                    float _e331 = sr;
-                    hi_15[min(uint(a_2), 1u)] = _e331;
-                    lo_15[min(uint(o_6), 1u)] = _e314.x;
-                    hi_15[min(uint(o_6), 1u)] = _e314.y;
-                    InoiseProbes _e336 = r_6;
-                    float2 _e337 = lo_15;
-                    float2 _e338 = hi_15;
-                    const InoiseProbes _e340 = inoise_probe(_e336, _e337, _e338, (share * weight_1));
-                    r_6 = _e340;
+                    lo_15[min(uint(a_2), 1u)] = _e363.lo;
+                    hi_15[min(uint(a_2), 1u)] = _e363.hi;
+                    lo_15[min(uint(o_6), 1u)] = _e363.lo_o;
+                    hi_15[min(uint(o_6), 1u)] = _e363.hi_o;
+                    InoiseProbes _e380 = r_7;
+                    float2 _e381 = lo_15;
+                    float2 _e382 = hi_15;
+                    float _e385 = scale;
+                    const InoiseProbes _e387 = inoise_probe(_e380, _e381, _e382, ((share * _e363.weight) * _e385));
+                    r_7 = _e387;
                 }
             }
         }
     }
-    InoiseProbes _e347 = r_6;
-    const InoiseProbes inoiseprobes_2 = _e347;
+    InoiseProbes _e394 = r_7;
+    const InoiseProbes inoiseprobes_2 = _e394;
     return inoiseprobes_2;
 }
 
@@ -2208,16 +2322,16 @@ bool inoise_is_box(float2 q0_2, float2 q1_2, float2 q2_2, float2 q3_2)
     uint along_t = 0u;
     uint e_2 = 0u;
 
-    uint2 loop_bound_38 = uint2(4294967295u, 4294967295u);
-    bool loop_init_37 = true;
+    uint2 loop_bound_41 = uint2(4294967295u, 4294967295u);
+    bool loop_init_40 = true;
     while(true) {
-        if (all(loop_bound_38 == uint2(0u, 0u))) { break; }
-        loop_bound_38 -= uint2(loop_bound_38.y == 0u, 1u);
-        if (!loop_init_37) {
+        if (all(loop_bound_41 == uint2(0u, 0u))) { break; }
+        loop_bound_41 -= uint2(loop_bound_41.y == 0u, 1u);
+        if (!loop_init_40) {
             uint _e39 = e_2;
             e_2 = (_e39 + 1u);
         }
-        loop_init_37 = false;
+        loop_init_40 = false;
         uint _e10 = e_2;
         if ((_e10 < 2u)) {
         } else {
@@ -2263,7 +2377,7 @@ InoiseProbes ConstructInoiseProbes(float arg0, float arg1, uint arg2) {
 
 float inoise_footprint2_(float2 q0_3, float2 q1_3, float2 q2_3, float2 q3_3, uint max_probes)
 {
-    uint k_12 = 0u;
+    uint k_15 = 0u;
     uint ks = 1u;
     uint kt = 1u;
     InoiseProbes acc_2 = ConstructInoiseProbes(-0.0, 0.0, 0u);
@@ -2272,25 +2386,25 @@ float inoise_footprint2_(float2 q0_3, float2 q1_3, float2 q2_3, float2 q3_3, uin
     InoisePatch piece_1 = (InoisePatch)0;
 
     float2 all_[4] = Constructarray4_float2_(q0_3, q1_3, q2_3, q3_3);
-    uint2 loop_bound_39 = uint2(4294967295u, 4294967295u);
-    bool loop_init_38 = true;
+    uint2 loop_bound_42 = uint2(4294967295u, 4294967295u);
+    bool loop_init_41 = true;
     while(true) {
-        if (all(loop_bound_39 == uint2(0u, 0u))) { break; }
-        loop_bound_39 -= uint2(loop_bound_39.y == 0u, 1u);
-        if (!loop_init_38) {
-            uint _e23 = k_12;
-            k_12 = (_e23 + 1u);
+        if (all(loop_bound_42 == uint2(0u, 0u))) { break; }
+        loop_bound_42 -= uint2(loop_bound_42.y == 0u, 1u);
+        if (!loop_init_41) {
+            uint _e23 = k_15;
+            k_15 = (_e23 + 1u);
         }
-        loop_init_38 = false;
-        uint _e8 = k_12;
+        loop_init_41 = false;
+        uint _e8 = k_15;
         if ((_e8 < 4u)) {
         } else {
             break;
         }
         {
-            uint _e11 = k_12;
+            uint _e11 = k_15;
             const bool _e14 = inoise_is_finite(all_[min(uint(_e11), 3u)].x);
-            uint _e16 = k_12;
+            uint _e16 = k_15;
             const bool _e19 = inoise_is_finite(all_[min(uint(_e16), 3u)].y);
             if ((!(_e14) || !(_e19))) {
                 const float _e22 = inoise_nan();
@@ -2327,10 +2441,10 @@ float inoise_footprint2_(float2 q0_3, float2 q1_3, float2 q2_3, float2 q3_3, uin
             kt = naga_f2u32(ceil(min(k_t, 64.0)));
         }
     }
-    uint2 loop_bound_40 = uint2(4294967295u, 4294967295u);
+    uint2 loop_bound_43 = uint2(4294967295u, 4294967295u);
     while(true) {
-        if (all(loop_bound_40 == uint2(0u, 0u))) { break; }
-        loop_bound_40 -= uint2(loop_bound_40.y == 0u, 1u);
+        if (all(loop_bound_43 == uint2(0u, 0u))) { break; }
+        loop_bound_43 -= uint2(loop_bound_43.y == 0u, 1u);
         uint _e80 = ks;
         uint _e81 = kt;
         if (((_e80 * _e81) > probes)) {
@@ -2358,16 +2472,16 @@ float inoise_footprint2_(float2 q0_3, float2 q1_3, float2 q2_3, float2 q3_3, uin
     uint _e102 = kt;
     float ft = float(_e102);
     float share_1 = (1.0 / (fs * ft));
-    uint2 loop_bound_41 = uint2(4294967295u, 4294967295u);
-    bool loop_init_39 = true;
+    uint2 loop_bound_44 = uint2(4294967295u, 4294967295u);
+    bool loop_init_42 = true;
     while(true) {
-        if (all(loop_bound_41 == uint2(0u, 0u))) { break; }
-        loop_bound_41 -= uint2(loop_bound_41.y == 0u, 1u);
-        if (!loop_init_39) {
+        if (all(loop_bound_44 == uint2(0u, 0u))) { break; }
+        loop_bound_44 -= uint2(loop_bound_44.y == 0u, 1u);
+        if (!loop_init_42) {
             uint _e169 = jt;
             jt = (_e169 + 1u);
         }
-        loop_init_39 = false;
+        loop_init_42 = false;
         uint _e114 = jt;
         uint _e115 = kt;
         if ((_e114 < _e115)) {
@@ -2376,16 +2490,16 @@ float inoise_footprint2_(float2 q0_3, float2 q1_3, float2 q2_3, float2 q3_3, uin
         }
         {
             js = 0u;
-            uint2 loop_bound_42 = uint2(4294967295u, 4294967295u);
-            bool loop_init_40 = true;
+            uint2 loop_bound_45 = uint2(4294967295u, 4294967295u);
+            bool loop_init_43 = true;
             while(true) {
-                if (all(loop_bound_42 == uint2(0u, 0u))) { break; }
-                loop_bound_42 -= uint2(loop_bound_42.y == 0u, 1u);
-                if (!loop_init_40) {
+                if (all(loop_bound_45 == uint2(0u, 0u))) { break; }
+                loop_bound_45 -= uint2(loop_bound_45.y == 0u, 1u);
+                if (!loop_init_43) {
                     uint _e166 = js;
                     js = (_e166 + 1u);
                 }
-                loop_init_40 = false;
+                loop_init_43 = false;
                 uint _e119 = js;
                 uint _e120 = ks;
                 if ((_e119 < _e120)) {
@@ -2415,10 +2529,10 @@ float inoise_footprint2_(float2 q0_3, float2 q1_3, float2 q2_3, float2 q3_3, uin
                     InoisePatch _e149 = piece_1;
                     const float _e150 = inoise_patch_size(_e149);
                     const float _e151 = inoise_sensitivity(_e150);
-                    float weight_2 = clamp(_e151, 1e-30, 1.0);
+                    float weight_1 = clamp(_e151, 1e-30, 1.0);
                     float2 _e156 = piece_1.b;
                     float2 _e158 = piece_1.c;
-                    const uint2 _e160 = inoise_slab_count(_e156, _e158, (goal_1 / weight_2), budget_1);
+                    const uint2 _e160 = inoise_slab_count(_e156, _e158, (goal_1 / weight_1), budget_1);
                     InoiseProbes _e161 = acc_2;
                     InoisePatch _e162 = piece_1;
                     const InoiseProbes _e165 = inoise_slabs(_e161, _e162, _e160.x, _e160.y, share_1);

@@ -30,6 +30,9 @@ else
   echo "SKIPPED: the GPU parts of the tests and the example: no lavapipe (Debian: mesa-vulkan-drivers)"
 fi
 
+# glslang, if installed, must then be used (the test skips without it otherwise).
+command -v glslangValidator >/dev/null 2>&1 && export INOISE_GLSLANG_REQUIRED=1
+
 note "cargo test --release (the translations, glslang, the conformance suite, doc tests)"
 cargo test -q --release -- --nocapture 2>&1 | grep -v "^$\|^running\|^test result: ok. 0 passed" || exit 1
 

@@ -601,7 +601,8 @@ fn slabs<const D: usize>(
     let slab = |(l, r): (f64, f64), k: usize, i: usize| {
         #[allow(clippy::cast_precision_loss)]
         let (kf, fi) = (k as f64, i as f64);
-        let (sl, sr) = (l + (r - l) * (fi / kf), if i + 1 == k { r } else { l + (r - l) * ((fi + 1.0) / kf) });
+        let (sl, sr) =
+            (l + (r - l) * (fi / kf), if i + 1 == k { r } else { l + (r - l) * ((fi + 1.0) / kf) });
         let (lo_o, hi_o) = extent(0.5 * (sl + sr));
         (sl, sr, lo_o, hi_o, (sr - sl) * (hi_o - lo_o) / area)
     };

@@ -396,8 +396,6 @@ struct InoiseAxis {
     run_start: vec3<u32>,
     run_len: vec3<u32>,
     run_w: vec3<f32>,
-    // Whether the interval crosses at most one lattice line (the small-box kernel's axis).
-    small: bool,
 }
 
 fn inoise_across(ta: f32, tb: f32, ma: vec4<f32>, mb: vec4<f32>) -> array<vec3<f32>, 2> {
@@ -426,8 +424,8 @@ fn inoise_axis(lo: f32, hi: f32, period: u32) -> InoiseAxis {
     let ta = sa.t;
     let tb = sb.t;
     let same = sa.cell == sb.cell;
-    ax.small = same || (sb.cell - sa.cell == 1.0);
-    if (ax.small) {
+    // At most one lattice line crossed: the small-box kernel's 2 or 3 points.
+    if (same || sb.cell - sa.cell == 1.0) {
         ax.r = vec4<u32>(ra, (ra + 1u) % period, (ra + 2u) % period, 0u);
         var w: vec3<f32>;
         var psi: vec3<f32>;
@@ -888,12 +886,14 @@ fn inoise_sensitivity(x: f32) -> f32 {
 
 // The share of a parallelogram's area its n slabs across axis a misplace (the slanted
 // edges' slivers).
-fn inoise_slivers(b: vec2<f32>, c: vec2<f32>, area: f32, n: u32, a: u32) -> f32 {
-    let o = 1u - a;
-    let width = abs(b[a]) + abs(c[a]);
-    let sb = max(f32(n) * abs(b[a]) / width, 1.0);
-    let sc = max(f32(n) * abs(c[a]) / width, 1.0);
-    return abs(b[a]) * abs(b[o]) / (4.0 * area * sb) + abs(c[a]) * abs(c[o]) / (4.0 * area * sc);
+fn inoise_slivers(b_in: vec2<f32>, c_in: vec2<f32>, area: f32, n: u32, a: u32) -> f32 {
+    // The edges in (a, o) order.
+    let b = abs(select(b_in, b_in.yx, a == 1u));
+    let c = abs(select(c_in, c_in.yx, a == 1u));
+    let width = b.x + c.x;
+    let sb = max(f32(n) * b.x / width, 1.0);
+    let sc = max(f32(n) * c.x / width, 1.0);
+    return b.x * b.y / (4.0 * area * sb) + c.x * c.y / (4.0 * area * sc);
 }
 
 // The fewest slabs (1, or 3 up to the budget) that keep the slivers within target, and
@@ -904,37 +904,44 @@ fn inoise_slab_count(b: vec2<f32>, c: vec2<f32>, goal: f32, budget: u32) -> vec2
         return vec2<u32>(1u, 0u);
     }
     let most = select(1u, budget, budget >= 3u);
+    // The counts 1, 3, 4, … most in turn, axis 0 before axis 1.
+    var found = vec2<u32>(0u, 0u);
     var n = 1u;
-    loop {
+    for (var step = 0u; step < 64u && found.x == 0u; step = step + 1u) {
         if (inoise_slivers(b, c, area, n, 0u) <= goal) {
-            return vec2<u32>(n, 0u);
-        }
-        if (inoise_slivers(b, c, area, n, 1u) <= goal) {
-            return vec2<u32>(n, 1u);
-        }
-        if (n >= most) {
-            break;
+            found = vec2<u32>(n, 0u);
+        } else if (inoise_slivers(b, c, area, n, 1u) <= goal) {
+            found = vec2<u32>(n, 1u);
+        } else if (n >= most) {
+            // Ties (exact once every edge spans a slab) go to the first axis, by a margin
+            // rounding cannot cross (the CPU's TIE).
+            let tie = inoise_slivers(b, c, area, most, 0u) <= inoise_slivers(b, c, area, most, 1u) * 1.0000152587890625;
+            found = vec2<u32>(most, select(1u, 0u, tie));
         }
         n = select(n + 1u, 3u, n == 1u);
     }
-    // Ties (exact once every edge spans a slab) go to the first axis, by a margin rounding
-    // cannot cross (the CPU's TIE).
-    let a = select(1u, 0u, inoise_slivers(b, c, area, most, 0u) <= inoise_slivers(b, c, area, most, 1u) * 1.0000152587890625);
-    return vec2<u32>(most, a);
+    return found;
 }
 
-// The running Σ weight · mean and Σ weight of a footprint's probes.
+// A footprint's probes: their boxes and weights, gathered first and their means taken after,
+// in order. (Taken inside the slabs' loops, some of lavapipe's invocations left the pieces'
+// loop early when their neighbours in a SIMD group cut slabs: a miscompile of loops whose
+// trip counts differ between invocations, reproduced with groups of 8 and not of 1.)
+var<private> inoise_probe_box: array<vec4<f32>, 64>;
+var<private> inoise_probe_weight: array<f32, 64>;
+
+// How many probes are gathered.
 struct InoiseProbes {
-    sum: f32,
-    total: f32,
     count: u32,
 }
 
 fn inoise_probe(acc: InoiseProbes, lo: vec2<f32>, hi: vec2<f32>, weight: f32) -> InoiseProbes {
     var r = acc;
-    r.sum = r.sum + weight * inoise_ifbm2_at(lo, hi, false).x;
-    r.total = r.total + weight;
-    r.count = r.count + 1u;
+    if (r.count < 64u) {
+        inoise_probe_box[r.count] = vec4<f32>(lo, hi);
+        inoise_probe_weight[r.count] = weight;
+        r.count = r.count + 1u;
+    }
     return r;
 }
 
@@ -988,16 +995,26 @@ fn inoise_slab(v: array<vec2<f32>, 4>, area: f32, l: f32, r: f32, k: u32, i: u32
 // centroid and spread).
 fn inoise_slabs(acc: InoiseProbes, piece: InoisePatch, n_in: u32, a: u32, share: f32) -> InoiseProbes {
     var r = acc;
+    if (n_in <= 1u) {
+        let b = piece.b;
+        let c = piece.c;
+        let spread = sqrt(b * b + c * c + piece.d * piece.d / 12.0);
+        r = inoise_probe(acc, piece.center - 0.5 * spread, piece.center + 0.5 * spread, share);
+    } else {
+        r = inoise_slab_probes(acc, piece, n_in, a, share);
+    }
+    return r;
+}
+
+// inoise_slabs for n ≥ 2.
+fn inoise_slab_probes(acc: InoiseProbes, piece: InoisePatch, n_in: u32, a: u32, share: f32) -> InoiseProbes {
+    var r = acc;
     let b = piece.b;
     let c = piece.c;
-    if (n_in <= 1u) {
-        let spread = sqrt(b * b + c * c + piece.d * piece.d / 12.0);
-        return inoise_probe(r, piece.center - 0.5 * spread, piece.center + 0.5 * spread, share);
-    }
-    let o = 1u - a;
-    let ce = vec2<f32>(piece.center[a], piece.center[o]);
-    let be = vec2<f32>(b[a], b[o]);
-    let cv = vec2<f32>(c[a], c[o]);
+    // The piece in (a, o) coordinates.
+    let ce = select(piece.center, piece.center.yx, a == 1u);
+    let be = select(b, b.yx, a == 1u);
+    let cv = select(c, c.yx, a == 1u);
     let v = array<vec2<f32>, 4>(
         ce + -0.5 * be + -0.5 * cv,
         ce + 0.5 * be + -0.5 * cv,
@@ -1006,7 +1023,7 @@ fn inoise_slabs(acc: InoiseProbes, piece: InoisePatch, n_in: u32, a: u32, share:
     );
     let area = abs(be.x * cv.y - be.y * cv.x);
     // The vertices' positions along a, sorted.
-    var xs = vec4<f32>(v[0].x, v[1].x, v[2].x, v[3].x);
+    var xs = array<f32, 4>(v[0].x, v[1].x, v[2].x, v[3].x);
     for (var i = 0u; i < 3u; i = i + 1u) {
         for (var j = 0u; j < 3u - i; j = j + 1u) {
             if (xs[j] > xs[j + 1u]) {
@@ -1016,7 +1033,7 @@ fn inoise_slabs(acc: InoiseProbes, piece: InoisePatch, n_in: u32, a: u32, share:
             }
         }
     }
-    let width = xs.w - xs.x;
+    let width = xs[3] - xs[0];
     // Stretches under 1/1024 of the width are empty (the CPU's STRETCH_MIN): vertices that
     // coincide in exact arithmetic differ by rounding only.
     let tiny = width * 0.0009765625;
@@ -1027,7 +1044,7 @@ fn inoise_slabs(acc: InoiseProbes, piece: InoisePatch, n_in: u32, a: u32, share:
         }
     }
     let n = max(n_in, nonempty);
-    var counts = vec3<u32>(0u);
+    var counts = array<u32, 3>(0u, 0u, 0u);
     var given = 0u;
     for (var k = 0u; k < 3u; k = k + 1u) {
         let l = xs[k];
@@ -1039,7 +1056,10 @@ fn inoise_slabs(acc: InoiseProbes, piece: InoisePatch, n_in: u32, a: u32, share:
         }
     }
     // The rest from rounding down, one each to the longest stretches per slab.
-    for (var guard = 0u; given < n && guard < 64u; guard = guard + 1u) {
+    for (var guard = 0u; guard < 64u; guard = guard + 1u) {
+        if (given >= n) {
+            continue;
+        }
         var best = 3u;
         var best_len = 0.0;
         for (var k = 0u; k < 3u; k = k + 1u) {
@@ -1051,10 +1071,10 @@ fn inoise_slabs(acc: InoiseProbes, piece: InoisePatch, n_in: u32, a: u32, share:
                 best_len = len;
             }
         }
-        if (best == 3u) {
-            break;
+        // (A stretch always qualifies: one is at least a third of the width.)
+        if (best < 3u) {
+            counts[best] = counts[best] + 1u;
         }
-        counts[best] = counts[best] + 1u;
         given = given + 1u;
     }
     // Where a short stretch was left out, the others' shares scaled to the whole piece's.
@@ -1064,33 +1084,37 @@ fn inoise_slabs(acc: InoiseProbes, piece: InoisePatch, n_in: u32, a: u32, share:
         dropped = dropped || (len > 0.0 && !(len > tiny));
     }
     var scale = 1.0;
+    // The slabs in one loop, stretch by stretch.
+    let slabs = counts[0] + counts[1] + counts[2];
     if (dropped) {
         var total = 0.0;
-        for (var k = 0u; k < 3u; k = k + 1u) {
-            for (var i = 0u; i < counts[k]; i = i + 1u) {
-                let w = inoise_slab(v, area, xs[k], xs[k + 1u], counts[k], i).weight;
-                if (w > 0.0) {
-                    total = total + w;
-                }
+        for (var j = 0u; j < slabs; j = j + 1u) {
+            let k = select(select(2u, 1u, j < counts[0] + counts[1]), 0u, j < counts[0]);
+            let i = j - select(select(counts[0] + counts[1], counts[0], k == 1u), 0u, k == 0u);
+            let w = inoise_slab(v, area, xs[k], xs[k + 1u], counts[k], i).weight;
+            if (w > 0.0) {
+                total = total + w;
             }
         }
         if (total > 0.0) {
             scale = 1.0 / total;
         }
     }
-    for (var k = 0u; k < 3u; k = k + 1u) {
-        for (var i = 0u; i < counts[k]; i = i + 1u) {
+    for (var j = 0u; j < slabs; j = j + 1u) {
+        let k = select(select(2u, 1u, j < counts[0] + counts[1]), 0u, j < counts[0]);
+        let i = j - select(select(counts[0] + counts[1], counts[0], k == 1u), 0u, k == 0u);
+        {
             let sl = inoise_slab(v, area, xs[k], xs[k + 1u], counts[k], i);
-            if (!(sl.weight > 0.0)) {
-                continue;
+            if (sl.weight > 0.0) {
+                // (Both axes are set: the box is the slab's along a, its extent along o.)
+                var lo = vec2<f32>(sl.lo, sl.lo_o);
+                var hi = vec2<f32>(sl.hi, sl.hi_o);
+                if (a == 1u) {
+                    lo = lo.yx;
+                    hi = hi.yx;
+                }
+                r = inoise_probe(r, lo, hi, share * sl.weight * scale);
             }
-            var lo = piece.center;
-            var hi = piece.center;
-            lo[a] = sl.lo;
-            hi[a] = sl.hi;
-            lo[o] = sl.lo_o;
-            hi[o] = sl.hi_o;
-            r = inoise_probe(r, lo, hi, share * sl.weight * scale);
         }
     }
     return r;
@@ -1162,30 +1186,39 @@ fn inoise_footprint2(q0: vec2<f32>, q1: vec2<f32>, q2: vec2<f32>, q3: vec2<f32>,
     let fs = f32(ks);
     let ft = f32(kt);
     let share = 1.0 / (fs * ft);
-    var acc = InoiseProbes(-0.0, 0.0, 0u);
-    for (var jt = 0u; jt < kt; jt = jt + 1u) {
-        for (var js = 0u; js < ks; js = js + 1u) {
-            let s0 = f32(js) / fs;
-            let s1 = f32(js + 1u) / fs;
-            let t0 = f32(jt) / ft;
-            let t1 = f32(jt + 1u) / ft;
-            var piece = whole;
-            if (ks * kt != 1u) {
-                piece = inoise_patch(inoise_patch_at(whole, s0, t0), inoise_patch_at(whole, s1, t0),
-                                     inoise_patch_at(whole, s1, t1), inoise_patch_at(whole, s0, t1));
-            }
-            let weight = clamp(inoise_sensitivity(inoise_patch_size(piece)), 1e-30, 1.0);
-            let sc = inoise_slab_count(piece.b, piece.c, goal / weight, budget);
-            acc = inoise_slabs(acc, piece, sc.x, sc.y, share);
+    var acc = InoiseProbes(0u);
+    // One loop over the pieces, js fastest.
+    for (var p = 0u; p < ks * kt; p = p + 1u) {
+        let js = p % ks;
+        let jt = p / ks;
+        let s0 = f32(js) / fs;
+        let s1 = f32(js + 1u) / fs;
+        let t0 = f32(jt) / ft;
+        let t1 = f32(jt + 1u) / ft;
+        var piece = whole;
+        if (ks * kt != 1u) {
+            piece = inoise_patch(inoise_patch_at(whole, s0, t0), inoise_patch_at(whole, s1, t0),
+                                 inoise_patch_at(whole, s1, t1), inoise_patch_at(whole, s0, t1));
         }
+        let weight = clamp(inoise_sensitivity(inoise_patch_size(piece)), 1e-30, 1.0);
+        let sc = inoise_slab_count(piece.b, piece.c, goal / weight, budget);
+        acc = inoise_slabs(acc, piece, sc.x, sc.y, share);
     }
     if (acc.count == 0u) {
         return inoise_bounds_mean(q0, q1, q2, q3);
     }
-    if (acc.total == 1.0) {
-        return acc.sum;
+    // Σ weight · mean / Σ weight in probe order, from −0 (the CPU's `Probes::combine`).
+    var sum = -0.0;
+    var total = 0.0;
+    for (var k = 0u; k < acc.count; k = k + 1u) {
+        let b = inoise_probe_box[k];
+        sum = sum + inoise_probe_weight[k] * inoise_ifbm2_at(b.xy, b.zw, false).x;
+        total = total + inoise_probe_weight[k];
     }
-    return acc.sum / acc.total;
+    if (total == 1.0) {
+        return sum;
+    }
+    return sum / total;
 }
 
 // inoise_footprint2 of the parallelogram center ± dpdx/2 ± dpdy/2: a fragment shader's

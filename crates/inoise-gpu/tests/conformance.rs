@@ -231,7 +231,15 @@ fn check(
     let got = gpu.run(field, fbm, func, 6, inputs);
     let mut t = Tally::default();
     for (input, &g) in inputs.iter().zip(&got) {
+        let before = t.mismatch.len();
         classify(&mut t, &format!("{name} on {field_name}"), input, g, &expect(input), n);
+        if t.mismatch.len() > before {
+            // The same input alone: whether the batch around it mattered.
+            let alone = gpu.run(field, fbm, func, 6, &[*input])[0];
+            if let Some(m) = t.mismatch.last_mut() {
+                m.push_str(&format!("; alone it gives {}", hex(&alone[..n])));
+            }
+        }
     }
     report.add(name, field_name, t);
 }
@@ -251,7 +259,7 @@ fn the_shaders_agree_with_the_cpu() {
     };
     println!("adapter: {} ({:?}, {})", gpu.adapter.name, gpu.adapter.device_type, gpu.adapter.driver_info);
     let mut rng = fastrand::Rng::with_seed(0x1_9e37_79b9);
-    let v = vectors(&mut rng, 2000);
+    let v = vectors(&mut rng, 1000);
     let mut report = Report { rows: Vec::new() };
     for (field_name, field) in fields() {
         let fade = field.fade();
@@ -341,16 +349,43 @@ fn the_shaders_agree_with_the_cpu() {
                 Expected { single: Some(pack(s, &sg)), exact: pack64(e, &eg), bounds: b3 }
             },
         );
-        check(&gpu, &mut report, "mean2", field_name, &field, None, Func::Mean2, &boxes, 1, &|p| {
-            let s = single.inoise2(narrow::<2>(&p[0]), narrow::<2>(&p[1]));
-            let e: f64 = field.inoise2(widen::<2>(&p[0]), widen::<2>(&p[1]));
-            Expected { single: Some(pack(s, &[])), exact: pack64(e, &[]), bounds: b2 }
-        });
-        check(&gpu, &mut report, "mean3", field_name, &field, None, Func::Mean3, &boxes, 1, &|p| {
-            let s = single.inoise3(narrow::<3>(&p[0]), narrow::<3>(&p[1]));
-            let e: f64 = field.inoise3(widen::<3>(&p[0]), widen::<3>(&p[1]));
-            Expected { single: Some(pack(s, &[])), exact: pack64(e, &[]), bounds: b3 }
-        });
+        // Value-only means: the small boxes, then boxes of 1 to 1 024 cells apart (the general
+        // sums: the error of the shaders' handling of large boxes, docs/GPU.md).
+        let small: Vec<Input> = v.boxes.iter().chain(&v.special).copied().collect();
+        for (suffix, set) in [("", &small), (" 1–1024 cells", &v.wide)] {
+            check(
+                &gpu,
+                &mut report,
+                &format!("mean2{suffix}"),
+                field_name,
+                &field,
+                None,
+                Func::Mean2,
+                set,
+                1,
+                &|p| {
+                    let s = single.inoise2(narrow::<2>(&p[0]), narrow::<2>(&p[1]));
+                    let e: f64 = field.inoise2(widen::<2>(&p[0]), widen::<2>(&p[1]));
+                    Expected { single: Some(pack(s, &[])), exact: pack64(e, &[]), bounds: b2 }
+                },
+            );
+            check(
+                &gpu,
+                &mut report,
+                &format!("mean3{suffix}"),
+                field_name,
+                &field,
+                None,
+                Func::Mean3,
+                set,
+                1,
+                &|p| {
+                    let s = single.inoise3(narrow::<3>(&p[0]), narrow::<3>(&p[1]));
+                    let e: f64 = field.inoise3(widen::<3>(&p[0]), widen::<3>(&p[1]));
+                    Expected { single: Some(pack(s, &[])), exact: pack64(e, &[]), bounds: b3 }
+                },
+            );
+        }
     }
     for (fbm_name, fbm) in [
         ("fBm, 8 octaves", Fbm::new(Perlin::improved(), 8, 2.0, 0.5).expect("valid")),
@@ -498,13 +533,13 @@ fn the_shaders_agree_with_the_cpu() {
         );
     }
     println!(
-        "{:<14} {:<34} {:>7} {:>10} {:>12} {:>9} {:>12} {:>12}",
+        "{:<20} {:<34} {:>7} {:>10} {:>12} {:>9} {:>12} {:>12}",
         "function", "field", "inputs", "bit-equal", "within bound", "mismatch", "worst value", "worst grad."
     );
     let mut mismatches = Vec::new();
     for (func, field, t) in &report.rows {
         println!(
-            "{func:<14} {field:<34} {:>7} {:>10} {:>12} {:>9} {:>10.1} u {:>10.1} u",
+            "{func:<20} {field:<34} {:>7} {:>10} {:>12} {:>9} {:>10.1} u {:>10.1} u",
             t.total(),
             t.bit_equal,
             t.within,

@@ -48,7 +48,6 @@ struct InoiseAxis {
     uvec3 run_start;
     uvec3 run_len;
     vec3 run_w;
-    bool small;
 };
 struct InoisePatch {
     vec2 center;
@@ -57,8 +56,6 @@ struct InoisePatch {
     vec2 d;
 };
 struct InoiseProbes {
-    float sum;
-    float total;
     uint count;
 };
 struct InoiseSlab {
@@ -72,21 +69,25 @@ layout(std140, binding = 0) uniform InoiseFieldBlock { InoiseField inoise_field;
 
 layout(std140, binding = 1) uniform InoiseFbmBlock { InoiseFbm inoise_fbm; };
 
+vec4 inoise_probe_box[64] = vec4[64](vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0));
+
+float inoise_probe_weight[64] = float[64](0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+
 uint inoise_perm(uint i) {
-    uint k_16 = (i & 255u);
-    uint _e11 = inoise_field.perm[(k_16 >> 2u)][(k_16 & 3u)];
+    uint k_15 = (i & 255u);
+    uint _e11 = inoise_field.perm[(k_15 >> 2u)][(k_15 & 3u)];
     return _e11;
 }
 
 vec2 inoise_grad2_(uint h) {
     vec2 g = vec2(0.0);
-    uint k_17 = (h & 7u);
-    g = ((k_17 >= 4u) ? vec2(0.5, 1.0) : vec2(1.0, 0.5));
-    if (((k_17 & 1u) != 0u)) {
+    uint k_16 = (h & 7u);
+    g = ((k_16 >= 4u) ? vec2(0.5, 1.0) : vec2(1.0, 0.5));
+    if (((k_16 & 1u) != 0u)) {
         float _e19 = g.x;
         g.x = -(_e19);
     }
-    if (((k_17 & 2u) != 0u)) {
+    if (((k_16 & 2u) != 0u)) {
         float _e27 = g.y;
         g.y = -(_e27);
     }
@@ -96,18 +97,18 @@ vec2 inoise_grad2_(uint h) {
 
 vec3 inoise_grad3_(uint h_1) {
     vec3 g_1 = vec3(0.0, 0.0, 0.0);
-    uint k_18 = (h_1 & 15u);
-    float su = (((k_18 & 1u) != 0u) ? -1.0 : 1.0);
-    float sv = (((k_18 & 2u) != 0u) ? -1.0 : 1.0);
-    if ((k_18 < 8u)) {
+    uint k_17 = (h_1 & 15u);
+    float su = (((k_17 & 1u) != 0u) ? -1.0 : 1.0);
+    float sv = (((k_17 & 2u) != 0u) ? -1.0 : 1.0);
+    if ((k_17 < 8u)) {
         g_1.x = su;
     } else {
         g_1.y = su;
     }
-    if ((k_18 < 4u)) {
+    if ((k_17 < 4u)) {
         g_1.y = sv;
     } else {
-        if (((k_18 == 12u) || (k_18 == 14u))) {
+        if (((k_17 == 12u) || (k_17 == 14u))) {
             g_1.x = sv;
         } else {
             g_1.z = sv;
@@ -146,13 +147,13 @@ uint inoise_residue(float cell_1, uint period) {
     uint r = 0u;
     uint p2_ = 0u;
     uint i_1 = 0u;
-    float a_3 = abs(cell_1);
-    if ((a_3 < 16777216.0)) {
-        r = (uint(a_3) % period);
+    float a_4 = abs(cell_1);
+    if ((a_4 < 16777216.0)) {
+        r = (uint(a_4) % period);
     } else {
-        uint bits = floatBitsToUint(a_3);
+        uint bits = floatBitsToUint(a_4);
         uint m_3 = ((bits & 8388607u) | 8388608u);
-        uint k_19 = min((((bits >> 23u) & 255u) - 150u), 105u);
+        uint k_18 = min((((bits >> 23u) & 255u) - 150u), 105u);
         p2_ = (1u % period);
         bool loop_init = true;
         while(true) {
@@ -162,7 +163,7 @@ uint inoise_residue(float cell_1, uint period) {
             }
             loop_init = false;
             uint _e27 = i_1;
-            if ((_e27 < k_19)) {
+            if ((_e27 < k_18)) {
             } else {
                 break;
             }
@@ -419,9 +420,9 @@ vec3 inoise_point2_(vec2 p_1, uvec2 period_2) {
         }
         {
             uint _e74 = j;
-            float a_4 = dots[(2u * _e74)];
+            float a_5 = dots[(2u * _e74)];
             uint _e79 = j;
-            float b_3 = dots[((2u * _e79) + 1u)];
+            float b_2 = dots[((2u * _e79) + 1u)];
             uint _e87 = j;
             float _e91 = g_2[(2u * _e87)].x;
             uint _e95 = j;
@@ -432,25 +433,25 @@ vec3 inoise_point2_(vec2 p_1, uvec2 period_2) {
             float _e120 = g_2[((2u * _e114) + 1u)].y;
             gj = vec2(((_e16.w0_ * _e91) + (_e16.w1_ * _e101)), ((_e16.w0_ * _e110) + (_e16.w1_ * _e120)));
             float _e127 = gj.y;
-            gj.y = (_e127 + (_e16.slope * (b_3 - a_4)));
+            gj.y = (_e127 + (_e16.slope * (b_2 - a_5)));
             uint _e132 = j;
             vec2 _e134 = gj;
             g2_[_e132] = _e134;
             uint _e135 = j;
-            d2_[_e135] = ((_e16.w0_ * a_4) + (_e16.w1_ * b_3));
+            d2_[_e135] = ((_e16.w0_ * a_5) + (_e16.w1_ * b_2));
         }
     }
-    float a_5 = d2_[0];
-    float b_4 = d2_[1];
+    float a_6 = d2_[0];
+    float b_3 = d2_[1];
     float _e152 = g2_[0].x;
     float _e157 = g2_[1].x;
     float _e163 = g2_[0].y;
     float _e168 = g2_[1].y;
     gr = vec2(((_e13.w0_ * _e152) + (_e13.w1_ * _e157)), ((_e13.w0_ * _e163) + (_e13.w1_ * _e168)));
     float _e175 = gr.x;
-    gr.x = (_e175 + (_e13.slope * (b_4 - a_5)));
+    gr.x = (_e175 + (_e13.slope * (b_3 - a_6)));
     vec2 _e185 = gr;
-    return vec3(((_e13.w0_ * a_5) + (_e13.w1_ * b_4)), _e185);
+    return vec3(((_e13.w0_ * a_6) + (_e13.w1_ * b_3)), _e185);
 }
 
 vec4 inoise_point3_(vec3 p_2, uvec3 period_3) {
@@ -550,9 +551,9 @@ vec4 inoise_point3_(vec3 p_2, uvec3 period_3) {
                 }
                 {
                     uint _e123 = j_1;
-                    float a_6 = dots_1[(2u * _e123)];
+                    float a_7 = dots_1[(2u * _e123)];
                     uint _e128 = j_1;
-                    float b_5 = dots_1[((2u * _e128) + 1u)];
+                    float b_4 = dots_1[((2u * _e128) + 1u)];
                     uint _e135 = j_1;
                     vec3 ga = g_3[(2u * _e135)];
                     uint _e140 = j_1;
@@ -566,14 +567,14 @@ vec4 inoise_point3_(vec3 p_2, uvec3 period_3) {
                     gj_1 = vec3(((_e146 * ga.x) + (_e149 * gb.x)), ((_e153 * ga.y) + (_e156 * gb.y)), ((_e160 * ga.z) + (_e163 * gb.z)));
                     float _e171 = gj_1[axis];
                     float _e172 = sl;
-                    gj_1[axis] = (_e171 + (_e172 * (b_5 - a_6)));
+                    gj_1[axis] = (_e171 + (_e172 * (b_4 - a_7)));
                     uint _e176 = j_1;
                     vec3 _e178 = gj_1;
                     g_3[_e176] = _e178;
                     uint _e179 = j_1;
                     float _e181 = w0_;
                     float _e183 = w1_;
-                    dots_1[_e179] = ((_e181 * a_6) + (_e183 * b_5));
+                    dots_1[_e179] = ((_e181 * a_7) + (_e183 * b_4));
                 }
             }
             uint _e189 = n;
@@ -594,7 +595,7 @@ vec3[2] inoise_across(float ta, float tb, vec4 ma, vec4 mb) {
 }
 
 InoiseAxis inoise_axis(float lo, float hi, uint period_4) {
-    InoiseAxis ax = InoiseAxis(uvec4(0u), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), 0u, uvec3(0u), uvec3(0u), vec3(0.0), false);
+    InoiseAxis ax = InoiseAxis(uvec4(0u), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), 0u, uvec3(0u), uvec3(0u), vec3(0.0));
     vec3 w = vec3(0.0);
     vec3 psi = vec3(0.0);
     vec3 dw = vec3(0.0);
@@ -606,95 +607,93 @@ InoiseAxis inoise_axis(float lo, float hi, uint period_4) {
     ax.run_start = uvec3(0u);
     ax.run_w = vec3(0.0);
     bool le = (lo <= hi);
-    float a_7 = (le ? lo : hi);
-    float b_6 = (le ? hi : lo);
-    InoiseSplit _e16 = inoise_split(a_7);
-    InoiseSplit _e17 = inoise_split(b_6);
+    float a_8 = (le ? lo : hi);
+    float b_5 = (le ? hi : lo);
+    InoiseSplit _e16 = inoise_split(a_8);
+    InoiseSplit _e17 = inoise_split(b_5);
     uint _e19 = inoise_residue(_e16.cell, period_4);
     float ta_1 = _e16.t;
     float lb = _e17.t;
     bool same = (_e16.cell == _e17.cell);
-    ax.small = (same || ((_e17.cell - _e16.cell) == 1.0));
-    bool _e33 = ax.small;
-    if (_e33) {
+    if ((same || ((_e17.cell - _e16.cell) == 1.0))) {
         ax.r = uvec4(_e19, ((_e19 + 1u) % period_4), ((_e19 + 2u) % period_4), 0u);
         if (same) {
             ax.n = 2u;
-            vec4 _e49 = inoise_mean(ta_1, lb);
-            m_2 = _e49;
-            vec4 _e51 = inoise_mean_slope(ta_1, lb);
-            s_1 = _e51;
+            vec4 _e46 = inoise_mean(ta_1, lb);
+            m_2 = _e46;
+            vec4 _e48 = inoise_mean_slope(ta_1, lb);
+            s_1 = _e48;
             if ((ta_1 == lb)) {
-                vec4 _e54 = inoise_at(ta_1);
-                m_2 = _e54;
-                vec4 _e55 = inoise_at_slope(ta_1);
-                s_1 = _e55;
+                vec4 _e51 = inoise_at(ta_1);
+                m_2 = _e51;
+                vec4 _e52 = inoise_at_slope(ta_1);
+                s_1 = _e52;
             }
-            float _e57 = m_2.x;
-            float _e59 = m_2.y;
-            w = vec3(_e57, _e59, 0.0);
-            float _e63 = m_2.z;
-            float _e65 = m_2.w;
-            psi = vec3(_e63, _e65, 0.0);
-            float _e69 = s_1.x;
-            float _e71 = s_1.y;
-            dw = vec3(_e69, _e71, 0.0);
-            float _e75 = s_1.z;
-            float _e77 = s_1.w;
-            dpsi = vec3(_e75, _e77, 0.0);
+            float _e54 = m_2.x;
+            float _e56 = m_2.y;
+            w = vec3(_e54, _e56, 0.0);
+            float _e60 = m_2.z;
+            float _e62 = m_2.w;
+            psi = vec3(_e60, _e62, 0.0);
+            float _e66 = s_1.x;
+            float _e68 = s_1.y;
+            dw = vec3(_e66, _e68, 0.0);
+            float _e72 = s_1.z;
+            float _e74 = s_1.w;
+            dpsi = vec3(_e72, _e74, 0.0);
         } else {
             ax.n = 3u;
-            vec4 _e82 = inoise_mean_to_one(ta_1);
-            vec4 _e83 = inoise_mean_from_zero(lb);
+            vec4 _e79 = inoise_mean_to_one(ta_1);
+            vec4 _e80 = inoise_mean_from_zero(lb);
+            vec3 _e81[2] = inoise_across(ta_1, lb, _e79, _e80);
+            vec4 _e82 = inoise_mean_slope_to_one(ta_1);
+            vec4 _e83 = inoise_mean_slope_from_zero(lb);
             vec3 _e84[2] = inoise_across(ta_1, lb, _e82, _e83);
-            vec4 _e85 = inoise_mean_slope_to_one(ta_1);
-            vec4 _e86 = inoise_mean_slope_from_zero(lb);
-            vec3 _e87[2] = inoise_across(ta_1, lb, _e85, _e86);
-            w = _e84[0];
-            psi = _e84[1];
-            dw = _e87[0];
-            dpsi = _e87[1];
+            w = _e81[0];
+            psi = _e81[1];
+            dw = _e84[0];
+            dpsi = _e84[1];
         }
-        vec3 _e93 = w;
-        ax.w = vec4(_e93, 0.0);
-        vec3 _e97 = psi;
-        ax.psi = vec4(_e97, 0.0);
-        vec3 _e101 = dw;
-        ax.dw = vec4(_e101, 0.0);
-        vec3 _e105 = dpsi;
-        ax.dpsi = vec4(_e105, 0.0);
-        InoiseAxis _e108 = ax;
-        return _e108;
+        vec3 _e90 = w;
+        ax.w = vec4(_e90, 0.0);
+        vec3 _e94 = psi;
+        ax.psi = vec4(_e94, 0.0);
+        vec3 _e98 = dw;
+        ax.dw = vec4(_e98, 0.0);
+        vec3 _e102 = dpsi;
+        ax.dpsi = vec4(_e102, 0.0);
+        InoiseAxis _e105 = ax;
+        return _e105;
     }
-    uint _e110 = inoise_residue(_e17.cell, period_4);
-    float run_w = (0.5 / ((0.5 * b_6) - (0.5 * a_7)));
+    uint _e107 = inoise_residue(_e17.cell, period_4);
+    float run_w = (0.5 / ((0.5 * b_5) - (0.5 * a_8)));
     float la_1 = (1.0 - ta_1);
-    vec4 _e120 = inoise_mean_to_one(ta_1);
-    vec4 _e121 = inoise_mean_from_zero(lb);
-    vec4 _e122 = inoise_mean_slope_to_one(ta_1);
-    vec4 _e123 = inoise_mean_slope_from_zero(lb);
-    bool _e126 = inoise_quintic();
-    float c_5 = (_e126 ? 0.14285715 : 0.15);
+    vec4 _e117 = inoise_mean_to_one(ta_1);
+    vec4 _e118 = inoise_mean_from_zero(lb);
+    vec4 _e119 = inoise_mean_slope_to_one(ta_1);
+    vec4 _e120 = inoise_mean_slope_from_zero(lb);
+    bool _e123 = inoise_quintic();
+    float c_4 = (_e123 ? 0.14285715 : 0.15);
     ax.n = 4u;
-    ax.r = uvec4(_e19, ((_e19 + 1u) % period_4), _e110, ((_e110 + 1u) % period_4));
-    ax.w = (vec4((la_1 * _e120.x), ((la_1 * _e120.y) + 0.5), (0.5 + (lb * _e121.x)), (lb * _e121.y)) * run_w);
-    ax.psi = (vec4((la_1 * _e120.z), ((la_1 * _e120.w) + c_5), ((lb * _e121.z) - c_5), (lb * _e121.w)) * run_w);
-    ax.dw = (vec4((la_1 * _e122.x), ((la_1 * _e122.y) - 1.0), (1.0 + (lb * _e123.x)), (lb * _e123.y)) * run_w);
-    ax.dpsi = (vec4((la_1 * _e122.z), (la_1 * _e122.w), (lb * _e123.z), (lb * _e123.w)) * run_w);
+    ax.r = uvec4(_e19, ((_e19 + 1u) % period_4), _e107, ((_e107 + 1u) % period_4));
+    ax.w = (vec4((la_1 * _e117.x), ((la_1 * _e117.y) + 0.5), (0.5 + (lb * _e118.x)), (lb * _e118.y)) * run_w);
+    ax.psi = (vec4((la_1 * _e117.z), ((la_1 * _e117.w) + c_4), ((lb * _e118.z) - c_4), (lb * _e118.w)) * run_w);
+    ax.dw = (vec4((la_1 * _e119.x), ((la_1 * _e119.y) - 1.0), (1.0 + (lb * _e120.x)), (lb * _e120.y)) * run_w);
+    ax.dpsi = (vec4((la_1 * _e119.z), (la_1 * _e119.w), (lb * _e120.z), (lb * _e120.w)) * run_w);
     uint start_1 = ((_e19 + 2u) % period_4);
-    uint rest = ((((_e110 + (2u * period_4)) - _e19) - 2u) % period_4);
+    uint rest = ((((_e107 + (2u * period_4)) - _e19) - 2u) % period_4);
     if ((period_4 < 256u)) {
         float count = ((_e17.cell - _e16.cell) - 2.0);
         whole = max(roundEven(((count - float(rest)) / float(period_4))), 0.0);
     }
-    float _e218 = whole;
-    float whole_w = min((_e218 * run_w), (1.0 / float(period_4)));
+    float _e215 = whole;
+    float whole_w = min((_e215 * run_w), (1.0 / float(period_4)));
     uint first = min(rest, (period_4 - start_1));
     ax.run_start = uvec3(start_1, 0u, 0u);
     ax.run_len = uvec3(first, (rest - first), ((whole_w != 0.0) ? period_4 : 0u));
     ax.run_w = vec3(run_w, run_w, whole_w);
-    InoiseAxis _e239 = ax;
-    return _e239;
+    InoiseAxis _e236 = ax;
+    return _e236;
 }
 
 float inoise_window(uint start, uint len, uint dim, uint c_2) {
@@ -1550,61 +1549,83 @@ float inoise_sensitivity(float x_5) {
     return 1.0;
 }
 
-float inoise_slivers(vec2 b_1, vec2 c_3, float area, uint n_1, uint a_1) {
-    uint o_5 = (1u - a_1);
-    float width = (abs(b_1[a_1]) + abs(c_3[a_1]));
-    float sb = max(((float(n_1) * abs(b_1[a_1])) / width), 1.0);
-    float sc = max(((float(n_1) * abs(c_3[a_1])) / width), 1.0);
-    return (((abs(b_1[a_1]) * abs(b_1[o_5])) / ((4.0 * area) * sb)) + ((abs(c_3[a_1]) * abs(c_3[o_5])) / ((4.0 * area) * sc)));
+float inoise_slivers(vec2 b_in, vec2 c_in, float area, uint n_1, uint a_1) {
+    vec2 b_6 = abs(((a_1 == 1u) ? b_in.yx : b_in));
+    vec2 c_5 = abs(((a_1 == 1u) ? c_in.yx : c_in));
+    float width = (b_6.x + c_5.x);
+    float sb = max(((float(n_1) * b_6.x) / width), 1.0);
+    float sc = max(((float(n_1) * c_5.x) / width), 1.0);
+    return (((b_6.x * b_6.y) / ((4.0 * area) * sb)) + ((c_5.x * c_5.y) / ((4.0 * area) * sc)));
 }
 
-uvec2 inoise_slab_count(vec2 b_2, vec2 c_4, float goal, uint budget) {
+uvec2 inoise_slab_count(vec2 b_1, vec2 c_3, float goal, uint budget) {
+    uvec2 found = uvec2(0u, 0u);
     uint n_2 = 1u;
-    float _e4 = inoise_cross(b_2, c_4);
+    uint step_ = 0u;
+    float _e4 = inoise_cross(b_1, c_3);
     float area_2 = abs(_e4);
     if (!((area_2 > 0.0))) {
         return uvec2(1u, 0u);
     }
     uint most = ((budget >= 3u) ? budget : 1u);
+    bool loop_init_28 = true;
     while(true) {
-        uint _e18 = n_2;
-        float _e20 = inoise_slivers(b_2, c_4, area_2, _e18, 0u);
-        if ((_e20 <= goal)) {
-            uint _e22 = n_2;
-            return uvec2(_e22, 0u);
+        if (!loop_init_28) {
+            uint _e67 = step_;
+            step_ = (_e67 + 1u);
         }
-        uint _e25 = n_2;
-        float _e27 = inoise_slivers(b_2, c_4, area_2, _e25, 1u);
-        if ((_e27 <= goal)) {
-            uint _e29 = n_2;
-            return uvec2(_e29, 1u);
-        }
-        uint _e32 = n_2;
-        if ((_e32 >= most)) {
+        loop_init_28 = false;
+        uint _e24 = step_;
+        uint _e28 = found.x;
+        if (((_e24 < 64u) && (_e28 == 0u))) {
+        } else {
             break;
         }
-        uint _e34 = n_2;
-        uint _e38 = n_2;
-        n_2 = ((_e38 == 1u) ? 3u : (_e34 + 1u));
+        {
+            uint _e32 = n_2;
+            float _e34 = inoise_slivers(b_1, c_3, area_2, _e32, 0u);
+            if ((_e34 <= goal)) {
+                uint _e36 = n_2;
+                found = uvec2(_e36, 0u);
+            } else {
+                uint _e39 = n_2;
+                float _e41 = inoise_slivers(b_1, c_3, area_2, _e39, 1u);
+                if ((_e41 <= goal)) {
+                    uint _e43 = n_2;
+                    found = uvec2(_e43, 1u);
+                } else {
+                    uint _e46 = n_2;
+                    if ((_e46 >= most)) {
+                        float _e49 = inoise_slivers(b_1, c_3, area_2, most, 0u);
+                        float _e51 = inoise_slivers(b_1, c_3, area_2, most, 1u);
+                        bool tie = (_e49 <= (_e51 * 1.0000153));
+                        found = uvec2(most, (tie ? 0u : 1u));
+                    }
+                }
+            }
+            uint _e59 = n_2;
+            uint _e63 = n_2;
+            n_2 = ((_e63 == 1u) ? 3u : (_e59 + 1u));
+        }
     }
-    float _e45 = inoise_slivers(b_2, c_4, area_2, most, 0u);
-    float _e47 = inoise_slivers(b_2, c_4, area_2, most, 1u);
-    uint a_8 = ((_e45 <= (_e47 * 1.0000153)) ? 0u : 1u);
-    return uvec2(most, a_8);
+    uvec2 _e70 = found;
+    return _e70;
 }
 
 InoiseProbes inoise_probe(InoiseProbes acc, vec2 lo_13, vec2 hi_13, float weight) {
-    InoiseProbes r_5 = InoiseProbes(0.0, 0.0, 0u);
+    InoiseProbes r_5 = InoiseProbes(0u);
     r_5 = acc;
-    float _e7 = r_5.sum;
-    vec3 _e9 = inoise_ifbm2_at(lo_13, hi_13, false);
-    r_5.sum = (_e7 + (weight * _e9.x));
-    float _e15 = r_5.total;
-    r_5.total = (_e15 + weight);
-    uint _e19 = r_5.count;
-    r_5.count = (_e19 + 1u);
-    InoiseProbes _e22 = r_5;
-    return _e22;
+    uint _e6 = r_5.count;
+    if ((_e6 < 64u)) {
+        uint _e11 = r_5.count;
+        inoise_probe_box[_e11] = vec4(lo_13, hi_13);
+        uint _e16 = r_5.count;
+        inoise_probe_weight[_e16] = weight;
+        uint _e20 = r_5.count;
+        r_5.count = (_e20 + 1u);
+    }
+    InoiseProbes _e23 = r_5;
+    return _e23;
 }
 
 vec2 inoise_extent(vec2 v[4], float x_6) {
@@ -1614,13 +1635,13 @@ vec2 inoise_extent(vec2 v[4], float x_6) {
     lo_14 = uintBitsToFloat(2139095040u);
     float _e5 = lo_14;
     hi_14 = -(_e5);
-    bool loop_init_28 = true;
+    bool loop_init_29 = true;
     while(true) {
-        if (!loop_init_28) {
+        if (!loop_init_29) {
             uint _e59 = k_7;
             k_7 = (_e59 + 1u);
         }
-        loop_init_28 = false;
+        loop_init_29 = false;
         uint _e10 = k_7;
         if ((_e10 < 4u)) {
         } else {
@@ -1628,19 +1649,19 @@ vec2 inoise_extent(vec2 v[4], float x_6) {
         }
         {
             uint _e13 = k_7;
-            vec2 p_15 = v[_e13];
+            vec2 p_16 = v[_e13];
             uint _e15 = k_7;
             vec2 q_1 = v[((_e15 + 1u) % 4u)];
-            if ((p_15.x == q_1.x)) {
-                if ((p_15.x == x_6)) {
+            if ((p_16.x == q_1.x)) {
+                if ((p_16.x == x_6)) {
                     float _e26 = lo_14;
-                    lo_14 = min(_e26, min(p_15.y, q_1.y));
+                    lo_14 = min(_e26, min(p_16.y, q_1.y));
                     float _e31 = hi_14;
-                    hi_14 = max(_e31, max(p_15.y, q_1.y));
+                    hi_14 = max(_e31, max(p_16.y, q_1.y));
                 }
             } else {
-                if ((((p_15.x - x_6) * (q_1.x - x_6)) <= 0.0)) {
-                    float y_3 = (p_15.y + ((q_1.y - p_15.y) * ((x_6 - p_15.x) / (q_1.x - p_15.x))));
+                if ((((p_16.x - x_6) * (q_1.x - x_6)) <= 0.0)) {
+                    float y_3 = (p_16.y + ((q_1.y - p_16.y) * ((x_6 - p_16.x) / (q_1.x - p_16.x))));
                     float _e55 = lo_14;
                     lo_14 = min(_e55, y_3);
                     float _e57 = hi_14;
@@ -1675,14 +1696,14 @@ InoiseSlab inoise_slab(vec2 v_1[4], float area_1, float l_1, float r_6, uint k_8
     return InoiseSlab(sl_1, _e27, _e26.x, _e26.y, (((_e30 - sl_1) * (_e26.y - _e26.x)) / area_1));
 }
 
-InoiseProbes inoise_slabs(InoiseProbes acc_1, InoisePatch piece, uint n_in, uint a_2, float share) {
-    InoiseProbes r_7 = InoiseProbes(0.0, 0.0, 0u);
-    vec4 xs = vec4(0.0);
+InoiseProbes inoise_slab_probes(InoiseProbes acc_1, InoisePatch piece, uint n_in, uint a_2, float share) {
+    InoiseProbes r_7 = InoiseProbes(0u);
+    float xs[4] = float[4](0.0, 0.0, 0.0, 0.0);
     uint i_11 = 0u;
     uint j_5 = 0u;
     uint nonempty = 0u;
     uint k_9 = 0u;
-    uvec3 counts = uvec3(0u);
+    uint counts[3] = uint[3](0u, 0u, 0u);
     uint given = 0u;
     uint k_10 = 0u;
     uint guard = 0u;
@@ -1693,323 +1714,318 @@ InoiseProbes inoise_slabs(InoiseProbes acc_1, InoisePatch piece, uint n_in, uint
     uint k_12 = 0u;
     float scale = 1.0;
     float total_5 = 0.0;
-    uint k_13 = 0u;
-    uint i_12 = 0u;
-    uint k_14 = 0u;
-    uint i_13 = 0u;
+    uint j_6 = 0u;
+    uint j_7 = 0u;
     vec2 lo_15 = vec2(0.0);
     vec2 hi_15 = vec2(0.0);
     r_7 = acc_1;
     vec2 b_7 = piece.b;
     vec2 c_6 = piece.c;
-    if ((n_in <= 1u)) {
-        vec2 spread = sqrt((((b_7 * b_7) + (c_6 * c_6)) + ((piece.d * piece.d) / vec2(12.0))));
-        InoiseProbes _e21 = r_7;
-        InoiseProbes _e30 = inoise_probe(_e21, (piece.center - (0.5 * spread)), (piece.center + (0.5 * spread)), share);
-        return _e30;
-    }
-    uint o_6 = (1u - a_2);
-    vec2 ce = vec2(piece.center[a_2], piece.center[o_6]);
-    vec2 be = vec2(b_7[a_2], b_7[o_6]);
-    vec2 cv = vec2(c_6[a_2], c_6[o_6]);
+    vec2 ce = ((a_2 == 1u) ? piece.center.yx : piece.center);
+    vec2 be = ((a_2 == 1u) ? b_7.yx : b_7);
+    vec2 cv = ((a_2 == 1u) ? c_6.yx : c_6);
     vec2 v_5[4] = vec2[4](((ce + (-0.5 * be)) + (-0.5 * cv)), ((ce + (0.5 * be)) + (-0.5 * cv)), ((ce + (0.5 * be)) + (0.5 * cv)), ((ce + (-0.5 * be)) + (0.5 * cv)));
     float area_3 = abs(((be.x * cv.y) - (be.y * cv.x)));
-    xs = vec4(v_5[0].x, v_5[1].x, v_5[2].x, v_5[3].x);
-    bool loop_init_29 = true;
+    xs = float[4](v_5[0].x, v_5[1].x, v_5[2].x, v_5[3].x);
+    bool loop_init_30 = true;
     while(true) {
-        if (!loop_init_29) {
-            uint _e125 = i_11;
-            i_11 = (_e125 + 1u);
+        if (!loop_init_30) {
+            uint _e103 = i_11;
+            i_11 = (_e103 + 1u);
         }
-        loop_init_29 = false;
-        uint _e89 = i_11;
-        if ((_e89 < 3u)) {
+        loop_init_30 = false;
+        uint _e67 = i_11;
+        if ((_e67 < 3u)) {
         } else {
             break;
         }
         {
             j_5 = 0u;
-            bool loop_init_30 = true;
+            bool loop_init_31 = true;
             while(true) {
-                if (!loop_init_30) {
-                    uint _e122 = j_5;
-                    j_5 = (_e122 + 1u);
+                if (!loop_init_31) {
+                    uint _e100 = j_5;
+                    j_5 = (_e100 + 1u);
                 }
-                loop_init_30 = false;
-                uint _e94 = j_5;
-                uint _e96 = i_11;
-                if ((_e94 < (3u - _e96))) {
+                loop_init_31 = false;
+                uint _e72 = j_5;
+                uint _e74 = i_11;
+                if ((_e72 < (3u - _e74))) {
                 } else {
                     break;
                 }
                 {
-                    uint _e99 = j_5;
-                    float _e101 = xs[_e99];
-                    uint _e102 = j_5;
-                    float _e106 = xs[(_e102 + 1u)];
-                    if ((_e101 > _e106)) {
-                        uint _e108 = j_5;
-                        float t_7 = xs[_e108];
-                        uint _e111 = j_5;
-                        uint _e113 = j_5;
-                        float _e117 = xs[(_e113 + 1u)];
-                        xs[_e111] = _e117;
-                        uint _e118 = j_5;
-                        xs[(_e118 + 1u)] = t_7;
+                    uint _e77 = j_5;
+                    float _e79 = xs[_e77];
+                    uint _e80 = j_5;
+                    float _e84 = xs[(_e80 + 1u)];
+                    if ((_e79 > _e84)) {
+                        uint _e86 = j_5;
+                        float t_7 = xs[_e86];
+                        uint _e89 = j_5;
+                        uint _e91 = j_5;
+                        float _e95 = xs[(_e91 + 1u)];
+                        xs[_e89] = _e95;
+                        uint _e96 = j_5;
+                        xs[(_e96 + 1u)] = t_7;
                     }
                 }
             }
         }
     }
-    float _e129 = xs.w;
-    float _e131 = xs.x;
-    float width_1 = (_e129 - _e131);
+    float _e107 = xs[3];
+    float _e109 = xs[0];
+    float width_1 = (_e107 - _e109);
     float tiny = (width_1 * 0.0009765625);
-    bool loop_init_31 = true;
-    while(true) {
-        if (!loop_init_31) {
-            uint _e155 = k_9;
-            k_9 = (_e155 + 1u);
-        }
-        loop_init_31 = false;
-        uint _e139 = k_9;
-        if ((_e139 < 3u)) {
-        } else {
-            break;
-        }
-        {
-            uint _e142 = k_9;
-            float _e146 = xs[(_e142 + 1u)];
-            uint _e147 = k_9;
-            float _e149 = xs[_e147];
-            if (((_e146 - _e149) > tiny)) {
-                uint _e152 = nonempty;
-                nonempty = (_e152 + 1u);
-            }
-        }
-    }
-    uint _e158 = nonempty;
-    uint n_3 = max(n_in, _e158);
     bool loop_init_32 = true;
     while(true) {
         if (!loop_init_32) {
-            uint _e199 = k_10;
-            k_10 = (_e199 + 1u);
+            uint _e133 = k_9;
+            k_9 = (_e133 + 1u);
         }
         loop_init_32 = false;
-        uint _e167 = k_10;
-        if ((_e167 < 3u)) {
+        uint _e117 = k_9;
+        if ((_e117 < 3u)) {
         } else {
             break;
         }
         {
-            uint _e170 = k_10;
-            float l_2 = xs[_e170];
-            uint _e173 = k_10;
-            float rr = xs[(_e173 + 1u)];
-            if (((rr - l_2) > tiny)) {
-                uint _e180 = k_10;
-                uint _e183 = nonempty;
-                counts[_e180] = (1u + uint(floor((((float((n_3 - _e183)) * (rr - l_2)) / width_1) + 0.0009765625))));
-                uint _e194 = given;
-                uint _e195 = k_10;
-                uint _e197 = counts[_e195];
-                given = (_e194 + _e197);
+            uint _e120 = k_9;
+            float _e124 = xs[(_e120 + 1u)];
+            uint _e125 = k_9;
+            float _e127 = xs[_e125];
+            if (((_e124 - _e127) > tiny)) {
+                uint _e130 = nonempty;
+                nonempty = (_e130 + 1u);
             }
         }
     }
+    uint _e136 = nonempty;
+    uint n_3 = max(n_in, _e136);
     bool loop_init_33 = true;
     while(true) {
         if (!loop_init_33) {
-            uint _e263 = guard;
-            guard = (_e263 + 1u);
+            uint _e179 = k_10;
+            k_10 = (_e179 + 1u);
         }
         loop_init_33 = false;
-        uint _e204 = given;
-        uint _e206 = guard;
-        if (((_e204 < n_3) && (_e206 < 64u))) {
+        uint _e147 = k_10;
+        if ((_e147 < 3u)) {
         } else {
             break;
         }
         {
+            uint _e150 = k_10;
+            float l_2 = xs[_e150];
+            uint _e153 = k_10;
+            float rr = xs[(_e153 + 1u)];
+            if (((rr - l_2) > tiny)) {
+                uint _e160 = k_10;
+                uint _e163 = nonempty;
+                counts[_e160] = (1u + uint(floor((((float((n_3 - _e163)) * (rr - l_2)) / width_1) + 0.0009765625))));
+                uint _e174 = given;
+                uint _e175 = k_10;
+                uint _e177 = counts[_e175];
+                given = (_e174 + _e177);
+            }
+        }
+    }
+    bool loop_init_34 = true;
+    while(true) {
+        if (!loop_init_34) {
+            uint _e242 = guard;
+            guard = (_e242 + 1u);
+        }
+        loop_init_34 = false;
+        uint _e184 = guard;
+        if ((_e184 < 64u)) {
+        } else {
+            break;
+        }
+        {
+            uint _e187 = given;
+            if ((_e187 >= n_3)) {
+                continue;
+            }
             best = 3u;
             best_len = 0.0;
             k_11 = 0u;
-            bool loop_init_34 = true;
+            bool loop_init_35 = true;
             while(true) {
-                if (!loop_init_34) {
-                    uint _e247 = k_11;
-                    k_11 = (_e247 + 1u);
+                if (!loop_init_35) {
+                    uint _e226 = k_11;
+                    k_11 = (_e226 + 1u);
                 }
-                loop_init_34 = false;
-                uint _e216 = k_11;
-                if ((_e216 < 3u)) {
+                loop_init_35 = false;
+                uint _e195 = k_11;
+                if ((_e195 < 3u)) {
                 } else {
                     break;
                 }
                 {
-                    uint _e219 = k_11;
-                    float l_3 = xs[_e219];
-                    uint _e222 = k_11;
-                    float rr_1 = xs[(_e222 + 1u)];
-                    uint _e228 = k_11;
-                    uint _e230 = counts[_e228];
-                    float len_1 = ((rr_1 - l_3) / float(max(_e230, 1u)));
-                    uint _e237 = best;
-                    float _e240 = best_len;
-                    if ((((rr_1 - l_3) > tiny) && ((_e237 == 3u) || (len_1 > (_e240 * 1.0000153))))) {
-                        uint _e246 = k_11;
-                        best = _e246;
+                    uint _e198 = k_11;
+                    float l_3 = xs[_e198];
+                    uint _e201 = k_11;
+                    float rr_1 = xs[(_e201 + 1u)];
+                    uint _e207 = k_11;
+                    uint _e209 = counts[_e207];
+                    float len_1 = ((rr_1 - l_3) / float(max(_e209, 1u)));
+                    uint _e216 = best;
+                    float _e219 = best_len;
+                    if ((((rr_1 - l_3) > tiny) && ((_e216 == 3u) || (len_1 > (_e219 * 1.0000153))))) {
+                        uint _e225 = k_11;
+                        best = _e225;
                         best_len = len_1;
                     }
                 }
             }
-            uint _e250 = best;
-            if ((_e250 == 3u)) {
-                break;
+            uint _e229 = best;
+            if ((_e229 < 3u)) {
+                uint _e232 = best;
+                uint _e234 = best;
+                uint _e236 = counts[_e234];
+                counts[_e232] = (_e236 + 1u);
             }
-            uint _e253 = best;
-            uint _e255 = best;
-            uint _e257 = counts[_e255];
-            counts[_e253] = (_e257 + 1u);
-            uint _e260 = given;
-            given = (_e260 + 1u);
+            uint _e239 = given;
+            given = (_e239 + 1u);
         }
     }
-    bool loop_init_35 = true;
+    bool loop_init_36 = true;
     while(true) {
-        if (!loop_init_35) {
-            uint _e289 = k_12;
-            k_12 = (_e289 + 1u);
+        if (!loop_init_36) {
+            uint _e268 = k_12;
+            k_12 = (_e268 + 1u);
         }
-        loop_init_35 = false;
-        uint _e270 = k_12;
-        if ((_e270 < 3u)) {
+        loop_init_36 = false;
+        uint _e249 = k_12;
+        if ((_e249 < 3u)) {
         } else {
             break;
         }
         {
-            uint _e273 = k_12;
-            float _e277 = xs[(_e273 + 1u)];
-            uint _e278 = k_12;
-            float _e280 = xs[_e278];
-            float len_2 = (_e277 - _e280);
-            bool _e282 = dropped;
-            dropped = (_e282 || ((len_2 > 0.0) && !((len_2 > tiny))));
+            uint _e252 = k_12;
+            float _e256 = xs[(_e252 + 1u)];
+            uint _e257 = k_12;
+            float _e259 = xs[_e257];
+            float len_2 = (_e256 - _e259);
+            bool _e261 = dropped;
+            dropped = (_e261 || ((len_2 > 0.0) && !((len_2 > tiny))));
         }
     }
-    bool _e294 = dropped;
-    if (_e294) {
-        bool loop_init_36 = true;
+    uint _e274 = counts[0];
+    uint _e276 = counts[1];
+    uint _e279 = counts[2];
+    uint slabs = ((_e274 + _e276) + _e279);
+    bool _e281 = dropped;
+    if (_e281) {
+        bool loop_init_37 = true;
         while(true) {
-            if (!loop_init_36) {
-                uint _e330 = k_13;
-                k_13 = (_e330 + 1u);
+            if (!loop_init_37) {
+                uint _e334 = j_6;
+                j_6 = (_e334 + 1u);
             }
-            loop_init_36 = false;
-            uint _e299 = k_13;
-            if ((_e299 < 3u)) {
+            loop_init_37 = false;
+            uint _e286 = j_6;
+            if ((_e286 < slabs)) {
             } else {
                 break;
             }
             {
-                i_12 = 0u;
-                bool loop_init_37 = true;
-                while(true) {
-                    if (!loop_init_37) {
-                        uint _e327 = i_12;
-                        i_12 = (_e327 + 1u);
-                    }
-                    loop_init_37 = false;
-                    uint _e304 = i_12;
-                    uint _e305 = k_13;
-                    uint _e307 = counts[_e305];
-                    if ((_e304 < _e307)) {
-                    } else {
-                        break;
-                    }
-                    {
-                        uint _e309 = k_13;
-                        float _e311 = xs[_e309];
-                        uint _e312 = k_13;
-                        float _e316 = xs[(_e312 + 1u)];
-                        uint _e317 = k_13;
-                        uint _e319 = counts[_e317];
-                        uint _e320 = i_12;
-                        InoiseSlab _e321 = inoise_slab(v_5, area_3, _e311, _e316, _e319, _e320);
-                        float w_1 = _e321.weight;
-                        if ((w_1 > 0.0)) {
-                            float _e325 = total_5;
-                            total_5 = (_e325 + w_1);
-                        }
-                    }
+                uint _e290 = j_6;
+                uint _e292 = counts[0];
+                uint _e294 = counts[1];
+                uint _e299 = j_6;
+                uint _e301 = counts[0];
+                uint k_19 = ((_e299 < _e301) ? 0u : ((_e290 < (_e292 + _e294)) ? 1u : 2u));
+                uint _e304 = j_6;
+                uint _e306 = counts[0];
+                uint _e308 = counts[1];
+                uint _e311 = counts[0];
+                uint i_12 = (_e304 - ((k_19 == 0u) ? 0u : ((k_19 == 1u) ? _e311 : (_e306 + _e308))));
+                float _e321 = xs[k_19];
+                float _e325 = xs[(k_19 + 1u)];
+                uint _e327 = counts[k_19];
+                InoiseSlab _e328 = inoise_slab(v_5, area_3, _e321, _e325, _e327, i_12);
+                float w_1 = _e328.weight;
+                if ((w_1 > 0.0)) {
+                    float _e332 = total_5;
+                    total_5 = (_e332 + w_1);
                 }
             }
         }
-        float _e333 = total_5;
-        if ((_e333 > 0.0)) {
-            float _e336 = total_5;
-            scale = (1.0 / _e336);
+        float _e337 = total_5;
+        if ((_e337 > 0.0)) {
+            float _e340 = total_5;
+            scale = (1.0 / _e340);
         }
     }
     bool loop_init_38 = true;
     while(true) {
         if (!loop_init_38) {
-            uint _e391 = k_14;
-            k_14 = (_e391 + 1u);
+            uint _e413 = j_7;
+            j_7 = (_e413 + 1u);
         }
         loop_init_38 = false;
-        uint _e341 = k_14;
-        if ((_e341 < 3u)) {
+        uint _e345 = j_7;
+        if ((_e345 < slabs)) {
         } else {
             break;
         }
         {
-            i_13 = 0u;
-            bool loop_init_39 = true;
-            while(true) {
-                if (!loop_init_39) {
-                    uint _e388 = i_13;
-                    i_13 = (_e388 + 1u);
-                }
-                loop_init_39 = false;
-                uint _e346 = i_13;
-                uint _e347 = k_14;
-                uint _e349 = counts[_e347];
-                if ((_e346 < _e349)) {
-                } else {
-                    break;
-                }
-                {
-                    uint _e351 = k_14;
-                    float _e353 = xs[_e351];
-                    uint _e354 = k_14;
-                    float _e358 = xs[(_e354 + 1u)];
-                    uint _e359 = k_14;
-                    uint _e361 = counts[_e359];
-                    uint _e362 = i_13;
-                    InoiseSlab _e363 = inoise_slab(v_5, area_3, _e353, _e358, _e361, _e362);
-                    if (!((_e363.weight > 0.0))) {
-                        continue;
+            uint _e349 = j_7;
+            uint _e351 = counts[0];
+            uint _e353 = counts[1];
+            uint _e358 = j_7;
+            uint _e360 = counts[0];
+            uint k_20 = ((_e358 < _e360) ? 0u : ((_e349 < (_e351 + _e353)) ? 1u : 2u));
+            uint _e363 = j_7;
+            uint _e365 = counts[0];
+            uint _e367 = counts[1];
+            uint _e370 = counts[0];
+            uint i_13 = (_e363 - ((k_20 == 0u) ? 0u : ((k_20 == 1u) ? _e370 : (_e365 + _e367))));
+            {
+                float _e380 = xs[k_20];
+                float _e384 = xs[(k_20 + 1u)];
+                uint _e386 = counts[k_20];
+                InoiseSlab _e387 = inoise_slab(v_5, area_3, _e380, _e384, _e386, i_13);
+                if ((_e387.weight > 0.0)) {
+                    lo_15 = vec2(_e387.lo, _e387.lo_o);
+                    hi_15 = vec2(_e387.hi, _e387.hi_o);
+                    if ((a_2 == 1u)) {
+                        vec2 _e401 = lo_15;
+                        lo_15 = _e401.yx;
+                        vec2 _e403 = hi_15;
+                        hi_15 = _e403.yx;
                     }
-                    lo_15 = piece.center;
-                    hi_15 = piece.center;
-                    lo_15[a_2] = _e363.lo;
-                    hi_15[a_2] = _e363.hi;
-                    lo_15[o_6] = _e363.lo_o;
-                    hi_15[o_6] = _e363.hi_o;
-                    InoiseProbes _e380 = r_7;
-                    vec2 _e381 = lo_15;
-                    vec2 _e382 = hi_15;
-                    float _e385 = scale;
-                    InoiseProbes _e387 = inoise_probe(_e380, _e381, _e382, ((share * _e363.weight) * _e385));
-                    r_7 = _e387;
+                    InoiseProbes _e405 = r_7;
+                    vec2 _e406 = lo_15;
+                    vec2 _e407 = hi_15;
+                    float _e410 = scale;
+                    InoiseProbes _e412 = inoise_probe(_e405, _e406, _e407, ((share * _e387.weight) * _e410));
+                    r_7 = _e412;
                 }
             }
         }
     }
-    InoiseProbes _e394 = r_7;
-    return _e394;
+    InoiseProbes _e416 = r_7;
+    return _e416;
+}
+
+InoiseProbes inoise_slabs(InoiseProbes acc_2, InoisePatch piece_1, uint n_in_1, uint a_3, float share_1) {
+    InoiseProbes r_8 = InoiseProbes(0u);
+    r_8 = acc_2;
+    if ((n_in_1 <= 1u)) {
+        vec2 b_8 = piece_1.b;
+        vec2 c_7 = piece_1.c;
+        vec2 spread = sqrt((((b_8 * b_8) + (c_7 * c_7)) + ((piece_1.d * piece_1.d) / vec2(12.0))));
+        InoiseProbes _e29 = inoise_probe(acc_2, (piece_1.center - (0.5 * spread)), (piece_1.center + (0.5 * spread)), share_1);
+        r_8 = _e29;
+    } else {
+        InoiseProbes _e30 = inoise_slab_probes(acc_2, piece_1, n_in_1, a_3, share_1);
+        r_8 = _e30;
+    }
+    InoiseProbes _e31 = r_8;
+    return _e31;
 }
 
 float inoise_bounds_mean(vec2 q0_1, vec2 q1_1, vec2 q2_1, vec2 q3_1) {
@@ -2021,13 +2037,13 @@ bool inoise_is_box(vec2 q0_2, vec2 q1_2, vec2 q2_2, vec2 q3_2) {
     uint along_s = 0u;
     uint along_t = 0u;
     uint e_2 = 0u;
-    bool loop_init_40 = true;
+    bool loop_init_39 = true;
     while(true) {
-        if (!loop_init_40) {
+        if (!loop_init_39) {
             uint _e39 = e_2;
             e_2 = (_e39 + 1u);
         }
-        loop_init_40 = false;
+        loop_init_39 = false;
         uint _e10 = e_2;
         if ((_e10 < 2u)) {
         } else {
@@ -2037,19 +2053,19 @@ bool inoise_is_box(vec2 q0_2, vec2 q1_2, vec2 q2_2, vec2 q3_2) {
             uint _e13 = e_2;
             float a_9 = q0_2[_e13];
             uint _e15 = e_2;
-            float b_8 = q1_2[_e15];
+            float b_9 = q1_2[_e15];
             uint _e17 = e_2;
-            float c_7 = q2_2[_e17];
+            float c_8 = q2_2[_e17];
             uint _e19 = e_2;
             float d_1 = q3_2[_e19];
-            if ((((a_9 == b_8) && (b_8 == c_7)) && (c_7 == d_1))) {
+            if ((((a_9 == b_9) && (b_9 == c_8)) && (c_8 == d_1))) {
                 continue;
             }
-            if (((a_9 == d_1) && (b_8 == c_7))) {
+            if (((a_9 == d_1) && (b_9 == c_8))) {
                 uint _e29 = along_s;
                 along_s = (_e29 + 1u);
             } else {
-                if (((a_9 == b_8) && (c_7 == d_1))) {
+                if (((a_9 == b_9) && (c_8 == d_1))) {
                     uint _e35 = along_t;
                     along_t = (_e35 + 1u);
                 } else {
@@ -2064,30 +2080,32 @@ bool inoise_is_box(vec2 q0_2, vec2 q1_2, vec2 q2_2, vec2 q3_2) {
 }
 
 float inoise_footprint2_(vec2 q0_3, vec2 q1_3, vec2 q2_3, vec2 q3_3, uint max_probes) {
-    uint k_15 = 0u;
+    uint k_13 = 0u;
     uint ks = 1u;
     uint kt = 1u;
-    InoiseProbes acc_2 = InoiseProbes(-0.0, 0.0, 0u);
-    uint jt = 0u;
-    uint js = 0u;
-    InoisePatch piece_1 = InoisePatch(vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0));
+    InoiseProbes acc_3 = InoiseProbes(0u);
+    uint p_15 = 0u;
+    InoisePatch piece_2 = InoisePatch(vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0));
+    float sum_2 = -0.0;
+    float total_6 = 0.0;
+    uint k_14 = 0u;
     vec2 all_[4] = vec2[4](q0_3, q1_3, q2_3, q3_3);
-    bool loop_init_41 = true;
+    bool loop_init_40 = true;
     while(true) {
-        if (!loop_init_41) {
-            uint _e23 = k_15;
-            k_15 = (_e23 + 1u);
+        if (!loop_init_40) {
+            uint _e23 = k_13;
+            k_13 = (_e23 + 1u);
         }
-        loop_init_41 = false;
-        uint _e8 = k_15;
+        loop_init_40 = false;
+        uint _e8 = k_13;
         if ((_e8 < 4u)) {
         } else {
             break;
         }
         {
-            uint _e11 = k_15;
+            uint _e11 = k_13;
             bool _e14 = inoise_is_finite(all_[_e11].x);
-            uint _e16 = k_15;
+            uint _e16 = k_13;
             bool _e19 = inoise_is_finite(all_[_e16].y);
             if ((!(_e14) || !(_e19))) {
                 float _e22 = inoise_nan();
@@ -2151,83 +2169,96 @@ float inoise_footprint2_(vec2 q0_3, vec2 q1_3, vec2 q2_3, vec2 q3_3, uint max_pr
     float fs = float(_e100);
     uint _e102 = kt;
     float ft = float(_e102);
-    float share_1 = (1.0 / (fs * ft));
-    bool loop_init_42 = true;
+    float share_2 = (1.0 / (fs * ft));
+    bool loop_init_41 = true;
     while(true) {
-        if (!loop_init_42) {
-            uint _e169 = jt;
-            jt = (_e169 + 1u);
+        if (!loop_init_41) {
+            uint _e163 = p_15;
+            p_15 = (_e163 + 1u);
         }
-        loop_init_42 = false;
-        uint _e114 = jt;
-        uint _e115 = kt;
-        if ((_e114 < _e115)) {
+        loop_init_41 = false;
+        uint _e112 = p_15;
+        uint _e113 = ks;
+        uint _e114 = kt;
+        if ((_e112 < (_e113 * _e114))) {
         } else {
             break;
         }
         {
-            js = 0u;
-            bool loop_init_43 = true;
-            while(true) {
-                if (!loop_init_43) {
-                    uint _e166 = js;
-                    js = (_e166 + 1u);
-                }
-                loop_init_43 = false;
-                uint _e119 = js;
-                uint _e120 = ks;
-                if ((_e119 < _e120)) {
-                } else {
-                    break;
-                }
-                {
-                    uint _e122 = js;
-                    float s0_ = (float(_e122) / fs);
-                    uint _e125 = js;
-                    float s1_2 = (float((_e125 + 1u)) / fs);
-                    uint _e130 = jt;
-                    float t0_ = (float(_e130) / ft);
-                    uint _e133 = jt;
-                    float t1_ = (float((_e133 + 1u)) / ft);
-                    piece_1 = _e33;
-                    uint _e139 = ks;
-                    uint _e140 = kt;
-                    if (((_e139 * _e140) != 1u)) {
-                        vec2 _e144 = inoise_patch_at(_e33, s0_, t0_);
-                        vec2 _e145 = inoise_patch_at(_e33, s1_2, t0_);
-                        vec2 _e146 = inoise_patch_at(_e33, s1_2, t1_);
-                        vec2 _e147 = inoise_patch_at(_e33, s0_, t1_);
-                        InoisePatch _e148 = inoise_patch(_e144, _e145, _e146, _e147);
-                        piece_1 = _e148;
-                    }
-                    InoisePatch _e149 = piece_1;
-                    float _e150 = inoise_patch_size(_e149);
-                    float _e151 = inoise_sensitivity(_e150);
-                    float weight_1 = clamp(_e151, 1e-30, 1.0);
-                    vec2 _e156 = piece_1.b;
-                    vec2 _e158 = piece_1.c;
-                    uvec2 _e160 = inoise_slab_count(_e156, _e158, (goal_1 / weight_1), budget_1);
-                    InoiseProbes _e161 = acc_2;
-                    InoisePatch _e162 = piece_1;
-                    InoiseProbes _e165 = inoise_slabs(_e161, _e162, _e160.x, _e160.y, share_1);
-                    acc_2 = _e165;
-                }
+            uint _e117 = p_15;
+            uint _e118 = ks;
+            uint js = (_e117 % _e118);
+            uint _e120 = p_15;
+            uint _e121 = ks;
+            uint jt = (_e120 / _e121);
+            float s0_ = (float(js) / fs);
+            float s1_2 = (float((js + 1u)) / fs);
+            float t0_ = (float(jt) / ft);
+            float t1_ = (float((jt + 1u)) / ft);
+            piece_2 = _e33;
+            uint _e136 = ks;
+            uint _e137 = kt;
+            if (((_e136 * _e137) != 1u)) {
+                vec2 _e141 = inoise_patch_at(_e33, s0_, t0_);
+                vec2 _e142 = inoise_patch_at(_e33, s1_2, t0_);
+                vec2 _e143 = inoise_patch_at(_e33, s1_2, t1_);
+                vec2 _e144 = inoise_patch_at(_e33, s0_, t1_);
+                InoisePatch _e145 = inoise_patch(_e141, _e142, _e143, _e144);
+                piece_2 = _e145;
             }
+            InoisePatch _e146 = piece_2;
+            float _e147 = inoise_patch_size(_e146);
+            float _e148 = inoise_sensitivity(_e147);
+            float weight_1 = clamp(_e148, 1e-30, 1.0);
+            vec2 _e153 = piece_2.b;
+            vec2 _e155 = piece_2.c;
+            uvec2 _e157 = inoise_slab_count(_e153, _e155, (goal_1 / weight_1), budget_1);
+            InoiseProbes _e158 = acc_3;
+            InoisePatch _e159 = piece_2;
+            InoiseProbes _e162 = inoise_slabs(_e158, _e159, _e157.x, _e157.y, share_2);
+            acc_3 = _e162;
         }
     }
-    uint _e173 = acc_2.count;
-    if ((_e173 == 0u)) {
-        float _e176 = inoise_bounds_mean(q0_3, q1_3, q2_3, q3_3);
-        return _e176;
+    uint _e167 = acc_3.count;
+    if ((_e167 == 0u)) {
+        float _e170 = inoise_bounds_mean(q0_3, q1_3, q2_3, q3_3);
+        return _e170;
     }
-    float _e178 = acc_2.total;
-    if ((_e178 == 1.0)) {
-        float _e182 = acc_2.sum;
-        return _e182;
+    bool loop_init_42 = true;
+    while(true) {
+        if (!loop_init_42) {
+            uint _e203 = k_14;
+            k_14 = (_e203 + 1u);
+        }
+        loop_init_42 = false;
+        uint _e177 = k_14;
+        uint _e179 = acc_3.count;
+        if ((_e177 < _e179)) {
+        } else {
+            break;
+        }
+        {
+            uint _e182 = k_14;
+            vec4 b_10 = inoise_probe_box[_e182];
+            float _e185 = sum_2;
+            uint _e187 = k_14;
+            float _e189 = inoise_probe_weight[_e187];
+            vec3 _e193 = inoise_ifbm2_at(b_10.xy, b_10.zw, false);
+            sum_2 = (_e185 + (_e189 * _e193.x));
+            float _e197 = total_6;
+            uint _e199 = k_14;
+            float _e201 = inoise_probe_weight[_e199];
+            total_6 = (_e197 + _e201);
+        }
     }
-    float _e184 = acc_2.sum;
-    float _e186 = acc_2.total;
-    return (_e184 / _e186);
+    float _e206 = total_6;
+    if ((_e206 == 1.0)) {
+        float _e209 = sum_2;
+        return _e209;
+    }
+    float _e210 = sum_2;
+    float _e211 = total_6;
+    return (_e210 / _e211);
 }
 
 float inoise_footprint2_grad(vec2 center, vec2 dx, vec2 dy, uint max_probes_1) {

@@ -560,42 +560,7 @@ fn slabs<const D: usize>(
     // so a slab's box (its mid-line's extent) has the slab's area: each stretch its share of
     // the `n`, at least one.
     let stretches = [(x0, x1), (x1, x2), (x2, x3)];
-    // A stretch shorter than `STRETCH_MIN` of the width is taken as empty: vertices that
-    // share a position in exact arithmetic (a trapezoid's parallel edges, seen from a camera
-    // without roll) differ by rounding only, and slabs there would waste the budget on slivers
-    // of no area. Its area, at most half that share, is left out, the other slabs' weights
-    // scaled to the piece's.
-    let tiny = width * STRETCH_MIN;
-    let long = |l: f64, r: f64| r - l > tiny;
-    // At least 3 slabs come here (`slab_count`), so every stretch has one.
-    let nonempty = stretches.iter().filter(|&&(l, r)| long(l, r)).count();
-    let n = n.max(nonempty);
-    let mut counts = [0usize; 3];
-    let mut given = 0;
-    for (k, &(l, r)) in counts.iter_mut().zip(&stretches) {
-        if long(l, r) {
-            #[allow(clippy::cast_precision_loss, clippy::cast_possible_truncation, clippy::cast_sign_loss)]
-            let share = libm::floor((n - nonempty) as f64 * (r - l) / width + SHARE_SLACK) as usize;
-            *k = 1 + share;
-            given += *k;
-        }
-    }
-    // The rest (from rounding down) to the longest stretches, one each.
-    while given < n {
-        let mut best = None;
-        for (idx, (l, r)) in stretches.iter().enumerate() {
-            #[allow(clippy::cast_precision_loss)]
-            let len = (r - l) / counts.get(idx).map_or(1, |&k| k.max(1)) as f64;
-            if long(*l, *r) && best.is_none_or(|(_, b)| len > b * TIE) {
-                best = Some((idx, len));
-            }
-        }
-        match best.and_then(|(idx, _)| counts.get_mut(idx)) {
-            Some(k) => *k += 1,
-            None => break,
-        }
-        given += 1;
-    }
+    let (counts, dropped) = stretch_counts(&stretches, n, width);
     // Slab `i` of the `k` of a stretch: its ends along `a`, its extent along `o` and its share
     // of the piece's area.
     let slab = |(l, r): (f64, f64), k: usize, i: usize| {
@@ -608,7 +573,6 @@ fn slabs<const D: usize>(
     };
     let positive = |w: f64| w.partial_cmp(&0.0) == Some(core::cmp::Ordering::Greater);
     // Where a short stretch was left out, the others' shares scaled to the whole piece's.
-    let dropped = stretches.iter().any(|&(l, r)| r > l && !long(l, r));
     let mut scale = 1.0;
     if dropped {
         let mut total = 0.0;
@@ -642,6 +606,50 @@ fn slabs<const D: usize>(
             out.push(Probe { lo, hi, weight: share * weight * scale });
         }
     }
+}
+
+/// How many of `n` slabs each stretch between a parallelogram's vertices gets: its share of
+/// the width rounded down, at least one, the rest one each to the longest per slab; and
+/// whether a stretch was left out.
+///
+/// A stretch shorter than `STRETCH_MIN` of the width is taken as empty: vertices that share a
+/// position in exact arithmetic (a trapezoid's parallel edges, seen from a camera without
+/// roll) differ by rounding only, and slabs there would waste the budget on slivers of no
+/// area. Its area, at most half that share, is left out, the other slabs' weights scaled to the
+/// piece's ([`slabs`]).
+fn stretch_counts(stretches: &[(f64, f64); 3], n: usize, width: f64) -> ([usize; 3], bool) {
+    let tiny = width * STRETCH_MIN;
+    let long = |l: f64, r: f64| r - l > tiny;
+    // At least 3 slabs come here (`slab_count`), so every stretch has one.
+    let nonempty = stretches.iter().filter(|&&(l, r)| long(l, r)).count();
+    let n = n.max(nonempty);
+    let mut counts = [0usize; 3];
+    let mut given = 0;
+    for (k, &(l, r)) in counts.iter_mut().zip(stretches) {
+        if long(l, r) {
+            #[allow(clippy::cast_precision_loss, clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+            let share = libm::floor((n - nonempty) as f64 * (r - l) / width + SHARE_SLACK) as usize;
+            *k = 1 + share;
+            given += *k;
+        }
+    }
+    // The rest (from rounding down) to the longest stretches, one each.
+    while given < n {
+        let mut best = None;
+        for (idx, &(l, r)) in stretches.iter().enumerate() {
+            #[allow(clippy::cast_precision_loss)]
+            let len = (r - l) / counts.get(idx).map_or(1, |&k| k.max(1)) as f64;
+            if long(l, r) && best.is_none_or(|(_, b)| len > b * TIE) {
+                best = Some((idx, len));
+            }
+        }
+        match best.and_then(|(idx, _)| counts.get_mut(idx)) {
+            Some(k) => *k += 1,
+            None => break,
+        }
+        given += 1;
+    }
+    (counts, stretches.iter().any(|&(l, r)| r > l && !long(l, r)))
 }
 
 /// The probes of a footprint whose shape error at extent `x` (in lattice cells) is weighted by

@@ -8,8 +8,10 @@ cd "$(dirname "$0")"
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 status=0
-# Without the tables (the table-free paths) and with them (the tabled paths).
-for features in "" tables; do
+# Without the tables (the table-free paths) and with them (the tabled paths); INOISE_M4_CONFIGS
+# picks some (`plain`, `tables`).
+for config in ${INOISE_M4_CONFIGS:-plain tables}; do
+  features=${config#plain}
   dir=target/${features:-plain}
   echo "-- ${features:-no} features"
   if ! timeout 900 cargo run -q --release --target thumbv7em-none-eabihf --target-dir "$dir" \

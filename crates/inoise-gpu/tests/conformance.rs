@@ -531,6 +531,41 @@ fn the_shaders_agree_with_the_cpu() {
                 Expected { single: None, exact: pack64(fbm.ifbm2_footprint(&fp), &[]), bounds: (pv, 0.0) }
             },
         );
+        // From derivatives, as a fragment shader calls it: the corners `uv ± dpdx/2 ± dpdy/2`
+        // taken in f32 (three more roundings each).
+        let grads: Vec<Input> = quads
+            .iter()
+            .map(|q| {
+                let (c, dx, dy) = (
+                    [q[0][0], q[0][1]],
+                    [q[0][2] - q[0][0], q[0][3] - q[0][1]],
+                    [q[1][0] - q[0][0], q[1][1] - q[0][1]],
+                );
+                [[c[0], c[1], dx[0], dx[1]], [dy[0], dy[1], 0.0, 0.0]]
+            })
+            .collect();
+        let gv = bounds::footprint_bound(&fbm, 200.0, 3.0);
+        check(
+            &gpu,
+            &mut report,
+            "footprint2_grad",
+            fbm_name,
+            &field,
+            Some(&fbm),
+            Func::Footprint2Grad,
+            &grads,
+            1,
+            &|p| {
+                let fp = Footprint::from_derivatives(
+                    [p[0][0], p[0][1]].map(f64::from),
+                    [p[0][2], p[0][3]].map(f64::from),
+                    [p[1][0], p[1][1]].map(f64::from),
+                )
+                .with_max_probes(6)
+                .expect("6 probes");
+                Expected { single: None, exact: pack64(fbm.ifbm2_footprint(&fp), &[]), bounds: (gv, 0.0) }
+            },
+        );
     }
     println!(
         "{:<20} {:<34} {:>7} {:>10} {:>12} {:>9} {:>12} {:>12}",

@@ -29,6 +29,8 @@ pub enum Func {
     Ifbm3,
     /// The footprint fBm from four corners (inputs: two `vec4`s, the corners' xy pairs).
     Footprint2,
+    /// The footprint fBm from derivatives (inputs: center and `dpdx`, then `dpdy`).
+    Footprint2Grad,
 }
 
 const ENTRY: &str = r"
@@ -69,6 +71,7 @@ fn inoise_check_main(@builtin(global_invocation_id) id: vec3<u32>) {
         case 14u: { r.x = inoise_ifbm2(a.xy, b.xy); }
         case 15u: { r.x = inoise_ifbm3(a.xyz, b.xyz); }
         case 16u: { r.x = inoise_footprint2(a.xy, a.zw, b.xy, b.zw, inoise_check.max_probes); }
+        case 17u: { r.x = inoise_footprint2_grad(a.xy, a.zw, b.xy, inoise_check.max_probes); }
         default: {}
     }
     inoise_check_out[i] = r;

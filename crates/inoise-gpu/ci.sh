@@ -18,7 +18,8 @@ RUSTDOCFLAGS="-D warnings" cargo doc -q --no-deps --lib
 
 # Lavapipe, if installed: the adapter the tests must find (INOISE_GPU_REQUIRED turns a
 # missing adapter into a failure); a real GPU on the machine is not used.
-icd=$(ls /usr/share/vulkan/icd.d/lvp_icd*.json 2>/dev/null | head -n 1 || true)
+icd=/usr/share/vulkan/icd.d/lvp_icd.$(uname -m).json
+[ -f "$icd" ] || icd=""
 if [ -n "$icd" ]; then
   export VK_ICD_FILENAMES="$icd" INOISE_GPU_REQUIRED=1
   # Mesa's window-system code warns without one; nothing here draws to a window.

@@ -487,8 +487,11 @@ fn inoise_axis(lo: f32, hi: f32, period: u32) -> InoiseAxis {
         whole = max(round((count - f32(rest)) / f32(period)), 0.0);
     }
     let run_w = inv;
-    // At most 1 / period: a count beyond f32's range (its rounding) weighs each residue so.
-    let whole_w = min(whole * inv, 1.0 / f32(period));
+    // At most 1 / period: a count beyond f32's range (its rounding) weighs each residue so,
+    // and so does a box wider than 2^100 cells, whose 1 / width a GPU may flush to 0.
+    let huge = 0.5 * b - 0.5 * a > 1.0e30;
+    let every = select(0.0, 1.0 / f32(period), period < 256u);
+    let whole_w = select(min(whole * inv, 1.0 / f32(period)), every, huge);
     let first = min(rest, period - start);
     ax.run_start = vec3<u32>(start, 0u, 0u);
     ax.run_len = vec3<u32>(first, rest - first, select(0u, period, whole_w != 0.0));
@@ -519,7 +522,8 @@ fn inoise_weights(ax: InoiseAxis, i: u32, slope: bool) -> vec2<f32> {
 // (`sx`, `sy`; the runs' derivatives are 0).
 fn inoise_contract2(x: InoiseAxis, y: InoiseAxis, sx: bool, sy: bool) -> f32 {
     var mixed = 0.0;
-    for (var i = 0u; i < x.n; i = i + 1u) {
+    for (var i = 0u; i < 4u; i = i + 1u) {
+        if (i < x.n) {
         let hx = inoise_perm(x.r[i]);
         // Σ_y Ŵ_y g_x and Σ_y Ψ̂_y g_y below this point.
         var r0 = 0.0;
@@ -540,16 +544,19 @@ fn inoise_contract2(x: InoiseAxis, y: InoiseAxis, sx: bool, sy: bool) -> f32 {
         let wx = inoise_weights(x, i, sx);
         mixed = mixed + (wx.x * rm + wx.y * r0);
     }
+    }
     if (!sx) {
         // Runs in x (Ψ̂ = 0) meet y's boundary points only.
         for (var k = 0u; k < 3u; k = k + 1u) {
             var sum = 0.0;
             for (var r = x.run_start[k]; r < x.run_start[k] + x.run_len[k]; r = r + 1u) {
                 let hx = inoise_perm(r);
-                for (var j = 0u; j < y.n; j = j + 1u) {
+                for (var j = 0u; j < 4u; j = j + 1u) {
+        if (j < y.n) {
                     let g = inoise_grad2(inoise_perm(hx + y.r[j]));
                     sum = sum + inoise_weights(y, j, sy).y * g.y;
                 }
+    }
             }
             if (x.run_len[k] > 0u) {
                 mixed = mixed + x.run_w[k] * sum;
@@ -562,12 +569,14 @@ fn inoise_contract2(x: InoiseAxis, y: InoiseAxis, sx: bool, sy: bool) -> f32 {
 // The innermost level in 3D at hash prefix h: (Σ Ŵ_z g_x, Σ Ŵ_z g_y, Σ Ψ̂_z g_z).
 fn inoise_rows_z(z: InoiseAxis, h: u32, sz: bool) -> vec3<f32> {
     var r = vec3<f32>(0.0);
-    for (var k = 0u; k < z.n; k = k + 1u) {
+    for (var k = 0u; k < 4u; k = k + 1u) {
+        if (k < z.n) {
         let g = inoise_grad3(inoise_perm(h + z.r[k]));
         let wz = inoise_weights(z, k, sz);
         r.x = r.x + wz.x * g.x;
         r.y = r.y + wz.x * g.y;
         r.z = r.z + wz.y * g.z;
+    }
     }
     if (!sz) {
         for (var k = 0u; k < 3u; k = k + 1u) {
@@ -585,18 +594,21 @@ fn inoise_rows_z(z: InoiseAxis, h: u32, sz: bool) -> vec3<f32> {
 fn inoise_rows_y_points(y: InoiseAxis, z: InoiseAxis, h: u32, sy: bool, sz: bool) -> vec2<f32> {
     var r0 = 0.0;
     var rm = 0.0;
-    for (var j = 0u; j < y.n; j = j + 1u) {
+    for (var j = 0u; j < 4u; j = j + 1u) {
+        if (j < y.n) {
         let sub = inoise_rows_z(z, inoise_perm(h + y.r[j]), sz);
         let wy = inoise_weights(y, j, sy);
         r0 = r0 + wy.x * sub.x;
         rm = rm + (wy.x * sub.z + wy.y * sub.y);
+    }
     }
     return vec2<f32>(r0, rm);
 }
 
 fn inoise_contract3(x: InoiseAxis, y: InoiseAxis, z: InoiseAxis, sx: bool, sy: bool, sz: bool) -> f32 {
     var mixed = 0.0;
-    for (var i = 0u; i < x.n; i = i + 1u) {
+    for (var i = 0u; i < 4u; i = i + 1u) {
+        if (i < x.n) {
         let hx = inoise_perm(x.r[i]);
         var rows = inoise_rows_y_points(y, z, hx, sy, sz);
         if (!sy) {
@@ -616,6 +628,7 @@ fn inoise_contract3(x: InoiseAxis, y: InoiseAxis, z: InoiseAxis, sx: bool, sy: b
         let wx = inoise_weights(x, i, sx);
         mixed = mixed + (wx.x * rows.y + wx.y * rows.x);
     }
+    }
     if (sx || (x.run_len.x + x.run_len.y + x.run_len.z) == 0u) {
         return mixed;
     }
@@ -628,9 +641,11 @@ fn inoise_contract3(x: InoiseAxis, y: InoiseAxis, z: InoiseAxis, sx: bool, sy: b
         for (var u = 0u; u < 256u; u = u + 1u) {
             let m = inoise_perm(u);
             var hm = 0.0;
-            for (var k = 0u; k < z.n; k = k + 1u) {
+            for (var k = 0u; k < 4u; k = k + 1u) {
+        if (k < z.n) {
                 hm = hm + inoise_weights(z, k, sz).y * inoise_grad3(inoise_perm(m + z.r[k])).z;
             }
+    }
             q[u + 1u] = q[u] + hm;
         }
     }
@@ -844,13 +859,25 @@ struct InoisePatch {
     d: vec2<f32>,
 }
 
+// The edges from the corners' differences (the CPU's sums regrouped): in f32 they keep the
+// footprint's shape to its own size's precision, not to the coordinates'.
 fn inoise_patch(q0: vec2<f32>, q1: vec2<f32>, q2: vec2<f32>, q3: vec2<f32>) -> InoisePatch {
     return InoisePatch(
         0.25 * ((q0 + q1) + (q2 + q3)),
-        0.5 * ((q1 + q2) - (q0 + q3)),
-        0.5 * ((q3 + q2) - (q0 + q1)),
+        0.5 * ((q1 - q0) + (q2 - q3)),
+        0.5 * ((q3 - q0) + (q2 - q1)),
         (q2 - q1) - (q3 - q0),
     );
+}
+
+// A piece [s0, s1] × [t0, t1] of a patch, its corners taken relative to the patch's center.
+fn inoise_piece(p: InoisePatch, s0: f32, s1: f32, t0: f32, t1: f32) -> InoisePatch {
+    var rel = p;
+    rel.center = vec2<f32>(0.0);
+    var piece = inoise_patch(inoise_patch_at(rel, s0, t0), inoise_patch_at(rel, s1, t0),
+                             inoise_patch_at(rel, s1, t1), inoise_patch_at(rel, s0, t1));
+    piece.center = piece.center + p.center;
+    return piece;
 }
 
 // Q(s, t) for s, t in [0, 1].
@@ -907,8 +934,9 @@ fn inoise_slab_count(b: vec2<f32>, c: vec2<f32>, goal: f32, budget: u32) -> vec2
     // The counts 1, 3, 4, … most in turn, axis 0 before axis 1.
     var found = vec2<u32>(0u, 0u);
     var n = 1u;
-    for (var step = 0u; step < 64u && found.x == 0u; step = step + 1u) {
-        if (inoise_slivers(b, c, area, n, 0u) <= goal) {
+    for (var step = 0u; step < 64u; step = step + 1u) {
+        if (found.x != 0u) {
+        } else if (inoise_slivers(b, c, area, n, 0u) <= goal) {
             found = vec2<u32>(n, 0u);
         } else if (inoise_slivers(b, c, area, n, 1u) <= goal) {
             found = vec2<u32>(n, 1u);
@@ -947,7 +975,8 @@ fn inoise_probe(acc: InoiseProbes, lo: vec2<f32>, hi: vec2<f32>, weight: f32) ->
 
 // The extent along o of the parallelogram (vertices v, in (a, o) coordinates) at x.
 fn inoise_extent(v: array<vec2<f32>, 4>, x: f32) -> vec2<f32> {
-    var lo = bitcast<f32>(0x7f800000u);
+    // ±f32::MAX, not infinities (which a compiler may assume never occur).
+    var lo = 3.40282347e38;
     var hi = -lo;
     for (var k = 0u; k < 4u; k = k + 1u) {
         let p = v[k];
@@ -1011,8 +1040,10 @@ fn inoise_slab_probes(acc: InoiseProbes, piece: InoisePatch, n_in: u32, a: u32, 
     var r = acc;
     let b = piece.b;
     let c = piece.c;
-    // The piece in (a, o) coordinates.
-    let ce = select(piece.center, piece.center.yx, a == 1u);
+    // The piece in (a, o) coordinates, relative to its center (the vertices' order and the
+    // stretches' lengths to the piece's own precision; the center added back to each box).
+    let ce = vec2<f32>(0.0);
+    let center = select(piece.center, piece.center.yx, a == 1u);
     let be = select(b, b.yx, a == 1u);
     let cv = select(c, c.yx, a == 1u);
     let v = array<vec2<f32>, 4>(
@@ -1088,7 +1119,10 @@ fn inoise_slab_probes(acc: InoiseProbes, piece: InoisePatch, n_in: u32, a: u32, 
     let slabs = counts[0] + counts[1] + counts[2];
     if (dropped) {
         var total = 0.0;
-        for (var j = 0u; j < slabs; j = j + 1u) {
+        for (var j = 0u; j < 64u; j = j + 1u) {
+            if (j >= slabs) {
+                continue;
+            }
             let k = select(select(2u, 1u, j < counts[0] + counts[1]), 0u, j < counts[0]);
             let i = j - select(select(counts[0] + counts[1], counts[0], k == 1u), 0u, k == 0u);
             let w = inoise_slab(v, area, xs[k], xs[k + 1u], counts[k], i).weight;
@@ -1100,15 +1134,18 @@ fn inoise_slab_probes(acc: InoiseProbes, piece: InoisePatch, n_in: u32, a: u32, 
             scale = 1.0 / total;
         }
     }
-    for (var j = 0u; j < slabs; j = j + 1u) {
+    for (var j = 0u; j < 64u; j = j + 1u) {
+        if (j >= slabs) {
+            continue;
+        }
         let k = select(select(2u, 1u, j < counts[0] + counts[1]), 0u, j < counts[0]);
         let i = j - select(select(counts[0] + counts[1], counts[0], k == 1u), 0u, k == 0u);
         {
             let sl = inoise_slab(v, area, xs[k], xs[k + 1u], counts[k], i);
             if (sl.weight > 0.0) {
                 // (Both axes are set: the box is the slab's along a, its extent along o.)
-                var lo = vec2<f32>(sl.lo, sl.lo_o);
-                var hi = vec2<f32>(sl.hi, sl.hi_o);
+                var lo = center + vec2<f32>(sl.lo, sl.lo_o);
+                var hi = center + vec2<f32>(sl.hi, sl.hi_o);
                 if (a == 1u) {
                     lo = lo.yx;
                     hi = hi.yx;
@@ -1188,7 +1225,10 @@ fn inoise_footprint2(q0: vec2<f32>, q1: vec2<f32>, q2: vec2<f32>, q3: vec2<f32>,
     let share = 1.0 / (fs * ft);
     var acc = InoiseProbes(0u);
     // One loop over the pieces, js fastest.
-    for (var p = 0u; p < ks * kt; p = p + 1u) {
+    for (var p = 0u; p < 64u; p = p + 1u) {
+        if (p >= ks * kt) {
+            continue;
+        }
         let js = p % ks;
         let jt = p / ks;
         let s0 = f32(js) / fs;
@@ -1197,8 +1237,7 @@ fn inoise_footprint2(q0: vec2<f32>, q1: vec2<f32>, q2: vec2<f32>, q3: vec2<f32>,
         let t1 = f32(jt + 1u) / ft;
         var piece = whole;
         if (ks * kt != 1u) {
-            piece = inoise_patch(inoise_patch_at(whole, s0, t0), inoise_patch_at(whole, s1, t0),
-                                 inoise_patch_at(whole, s1, t1), inoise_patch_at(whole, s0, t1));
+            piece = inoise_piece(whole, s0, s1, t0, t1);
         }
         let weight = clamp(inoise_sensitivity(inoise_patch_size(piece)), 1e-30, 1.0);
         let sc = inoise_slab_count(piece.b, piece.c, goal / weight, budget);
@@ -1210,7 +1249,10 @@ fn inoise_footprint2(q0: vec2<f32>, q1: vec2<f32>, q2: vec2<f32>, q3: vec2<f32>,
     // Σ weight · mean / Σ weight in probe order, from −0 (the CPU's `Probes::combine`).
     var sum = -0.0;
     var total = 0.0;
-    for (var k = 0u; k < acc.count; k = k + 1u) {
+    for (var k = 0u; k < 64u; k = k + 1u) {
+        if (k >= acc.count) {
+            continue;
+        }
         let b = inoise_probe_box[k];
         sum = sum + inoise_probe_weight[k] * inoise_ifbm2_at(b.xy, b.zw, false).x;
         total = total + inoise_probe_weight[k];

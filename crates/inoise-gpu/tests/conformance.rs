@@ -201,6 +201,7 @@ fn fields() -> Vec<(&'static str, Perlin)> {
         ("seeded 7, cubic", Perlin::seeded(7).with_fade(Fade::Cubic)),
         ("periodic [7, 16, 100]", periodic),
         ("periodic [1, 2, 3]", tiny),
+        ("periodic [255, 200, 129]", Perlin::classic().with_period([255, 200, 129]).expect("valid periods")),
     ]
 }
 
@@ -228,14 +229,31 @@ fn check(
     n: usize,
     expect: &dyn Fn(&Input) -> Expected,
 ) {
-    let got = gpu.run(field, fbm, func, 6, inputs);
+    check_probes(gpu, report, name, field_name, field, fbm, (func, 6), inputs, n, expect);
+}
+
+/// [`check`] with the footprints' probe budget.
+#[allow(clippy::too_many_arguments)]
+fn check_probes(
+    gpu: &Gpu,
+    report: &mut Report,
+    name: &str,
+    field_name: &str,
+    field: &Perlin,
+    fbm: Option<&Fbm>,
+    (func, probes): (Func, u32),
+    inputs: &[Input],
+    n: usize,
+    expect: &dyn Fn(&Input) -> Expected,
+) {
+    let got = gpu.run(field, fbm, func, probes, inputs);
     let mut t = Tally::default();
     for (input, &g) in inputs.iter().zip(&got) {
         let before = t.mismatch.len();
         classify(&mut t, &format!("{name} on {field_name}"), input, g, &expect(input), n);
         if t.mismatch.len() > before {
             // The same input alone: whether the batch around it mattered.
-            let alone = gpu.run(field, fbm, func, 6, &[*input])[0];
+            let alone = gpu.run(field, fbm, func, probes, &[*input])[0];
             if let Some(m) = t.mismatch.last_mut() {
                 m.push_str(&format!("; alone it gives {}", hex(&alone[..n])));
             }
@@ -400,9 +418,8 @@ fn the_shaders_agree_with_the_cpu() {
         // fractions of a cell, as any f32 implementation's do).
         let points: Vec<Input> =
             v.points.iter().filter(|p| p[0].iter().all(|c| c.abs() <= 300.0)).copied().collect();
-        let p_max = 300.0;
-        let (fv2, fg2) = single_fbm_bound(&fbm, 2, p_max);
-        let (fv3, fg3) = single_fbm_bound(&fbm, 3, p_max);
+        // Each input's bound at its own magnitude.
+        let magnitude = |p: &Input| p.iter().flatten().fold(1.0f64, |m, v| m.max(f64::from(v.abs())));
         check(
             &gpu,
             &mut report,
@@ -416,7 +433,11 @@ fn the_shaders_agree_with_the_cpu() {
             &|p| {
                 let (s, sg) = single.fbm2_deriv(narrow::<2>(&p[0]));
                 let (e, eg): (f64, [f64; 2]) = fbm.fbm2_deriv(widen::<2>(&p[0]));
-                Expected { single: Some(pack(s, &sg)), exact: pack64(e, &eg), bounds: (fv2, fg2) }
+                Expected {
+                    single: Some(pack(s, &sg)),
+                    exact: pack64(e, &eg),
+                    bounds: single_fbm_bound(&fbm, 2, magnitude(p)),
+                }
             },
         );
         check(
@@ -432,7 +453,11 @@ fn the_shaders_agree_with_the_cpu() {
             &|p| {
                 let (s, sg) = single.fbm3_deriv(narrow::<3>(&p[0]));
                 let (e, eg): (f64, [f64; 3]) = fbm.fbm3_deriv(widen::<3>(&p[0]));
-                Expected { single: Some(pack(s, &sg)), exact: pack64(e, &eg), bounds: (fv3, fg3) }
+                Expected {
+                    single: Some(pack(s, &sg)),
+                    exact: pack64(e, &eg),
+                    bounds: single_fbm_bound(&fbm, 3, magnitude(p)),
+                }
             },
         );
         let boxes: Vec<Input> = v
@@ -442,8 +467,6 @@ fn the_shaders_agree_with_the_cpu() {
             .filter(|b| b.iter().flatten().all(|c| c.abs() <= 2000.0))
             .copied()
             .collect();
-        let (iv2, ig2) = bounds::ifbm_bound(&fbm, 2, 2000.0);
-        let (iv3, ig3) = bounds::ifbm_bound(&fbm, 3, 2000.0);
         // The Rust f32 functions' sum in the shader's order: Σ a · Single::inoise (lo·f + s, hi·f + s).
         let octave_sum = |lo: &[f32; 4], hi: &[f32; 4], d: usize| -> f32 {
             let mut total = 0.0f32;
@@ -466,7 +489,7 @@ fn the_shaders_agree_with_the_cpu() {
             Expected {
                 single: Some(pack(octave_sum(&p[0], &p[1], 2), &[])),
                 exact: pack64(e, &[]),
-                bounds: (iv2, ig2),
+                bounds: bounds::ifbm_bound(&fbm, 2, magnitude(p)),
             }
         });
         check(
@@ -481,7 +504,11 @@ fn the_shaders_agree_with_the_cpu() {
             3,
             &|p| {
                 let (e, eg): (f64, [f64; 2]) = fbm.ifbm2_deriv(widen::<2>(&p[0]), widen::<2>(&p[1]));
-                Expected { single: None, exact: pack64(e, &eg), bounds: (iv2, ig2) }
+                Expected {
+                    single: None,
+                    exact: pack64(e, &eg),
+                    bounds: bounds::ifbm_bound(&fbm, 2, magnitude(p)),
+                }
             },
         );
         let boxes3: Vec<Input> = boxes.iter().step_by(4).copied().collect();
@@ -490,7 +517,7 @@ fn the_shaders_agree_with_the_cpu() {
             Expected {
                 single: Some(pack(octave_sum(&p[0], &p[1], 3), &[])),
                 exact: pack64(e, &[]),
-                bounds: (iv3, ig3),
+                bounds: bounds::ifbm_bound(&fbm, 3, magnitude(p)),
             }
         });
         // Footprints: parallelograms and perspective quadrilaterals of 0.01 to 30 cells.
@@ -511,28 +538,8 @@ fn the_shaders_agree_with_the_cpu() {
             ];
             quads.push([[q[0][0], q[0][1], q[1][0], q[1][1]], [q[2][0], q[2][1], q[3][0], q[3][1]]]);
         }
-        let pv = bounds::footprint_bound(&fbm, 200.0, 0.0);
-        check(
-            &gpu,
-            &mut report,
-            "footprint2",
-            fbm_name,
-            &field,
-            Some(&fbm),
-            Func::Footprint2,
-            &quads,
-            1,
-            &|p| {
-                let corners =
-                    [[p[0][0], p[0][1]], [p[0][2], p[0][3]], [p[1][0], p[1][1]], [p[1][2], p[1][3]]];
-                let fp = Footprint::from_corners(corners.map(|c| c.map(f64::from)))
-                    .with_max_probes(6)
-                    .expect("6 probes");
-                Expected { single: None, exact: pack64(fbm.ifbm2_footprint(&fp), &[]), bounds: (pv, 0.0) }
-            },
-        );
-        // From derivatives, as a fragment shader calls it: the corners `uv ± dpdx/2 ± dpdy/2`
-        // taken in f32 (three more roundings each).
+        // The derivatives' form, as a fragment shader calls it: the corners `uv ± dpdx/2 ±
+        // dpdy/2` taken in f32 (three more roundings each).
         let grads: Vec<Input> = quads
             .iter()
             .map(|q| {
@@ -544,28 +551,63 @@ fn the_shaders_agree_with_the_cpu() {
                 [[c[0], c[1], dx[0], dx[1]], [dy[0], dy[1], 0.0, 0.0]]
             })
             .collect();
-        let gv = bounds::footprint_bound(&fbm, 200.0, 3.0);
-        check(
-            &gpu,
-            &mut report,
-            "footprint2_grad",
-            fbm_name,
-            &field,
-            Some(&fbm),
-            Func::Footprint2Grad,
-            &grads,
-            1,
-            &|p| {
-                let fp = Footprint::from_derivatives(
-                    [p[0][0], p[0][1]].map(f64::from),
-                    [p[0][2], p[0][3]].map(f64::from),
-                    [p[1][0], p[1][1]].map(f64::from),
-                )
-                .with_max_probes(6)
-                .expect("6 probes");
-                Expected { single: None, exact: pack64(fbm.ifbm2_footprint(&fp), &[]), bounds: (gv, 0.0) }
-            },
-        );
+        // Each footprint's bound at its own magnitude (the largest corner coordinate).
+        let magnitude = |p: &Input| p.iter().flatten().fold(1.0f64, |m, v| m.max(f64::from(v.abs())));
+        // 6 (figure1's) and 16 (the CPU's default). At 64, lavapipe gives 13 of 4 000 of these
+        // footprints wrong in a dispatch of many (each right alone): docs/GPU.md.
+        for probes in [6u32, 16] {
+            let (name, grad_name) = (format!("footprint2 ({probes})"), format!("footprint2_grad ({probes})"));
+            check_probes(
+                &gpu,
+                &mut report,
+                &name,
+                fbm_name,
+                &field,
+                Some(&fbm),
+                (Func::Footprint2, probes),
+                &quads,
+                1,
+                &|p| {
+                    let corners =
+                        [[p[0][0], p[0][1]], [p[0][2], p[0][3]], [p[1][0], p[1][1]], [p[1][2], p[1][3]]];
+                    let fp = Footprint::from_corners(corners.map(|c| c.map(f64::from)))
+                        .with_max_probes(probes as usize)
+                        .expect("1 to 64 probes");
+                    let bound = bounds::footprint_bound(&fbm, magnitude(p), 0.0);
+                    Expected {
+                        single: None,
+                        exact: pack64(fbm.ifbm2_footprint(&fp), &[]),
+                        bounds: (bound, 0.0),
+                    }
+                },
+            );
+            check_probes(
+                &gpu,
+                &mut report,
+                &grad_name,
+                fbm_name,
+                &field,
+                Some(&fbm),
+                (Func::Footprint2Grad, probes),
+                &grads,
+                1,
+                &|p| {
+                    let (c, dx, dy) = ([p[0][0], p[0][1]], [p[0][2], p[0][3]], [p[1][0], p[1][1]]);
+                    let fp =
+                        Footprint::from_derivatives(c.map(f64::from), dx.map(f64::from), dy.map(f64::from))
+                            .with_max_probes(probes as usize)
+                            .expect("1 to 64 probes");
+                    // The corners' magnitude: the center's plus the derivatives'.
+                    let m = c.iter().chain(&dx).chain(&dy).fold(1.0f64, |m, v| m + f64::from(v.abs()));
+                    let bound = bounds::footprint_bound(&fbm, m, 3.0);
+                    Expected {
+                        single: None,
+                        exact: pack64(fbm.ifbm2_footprint(&fp), &[]),
+                        bounds: (bound, 0.0),
+                    }
+                },
+            );
+        }
     }
     println!(
         "{:<20} {:<34} {:>7} {:>10} {:>12} {:>9} {:>12} {:>12}",

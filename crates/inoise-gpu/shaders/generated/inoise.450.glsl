@@ -237,25 +237,25 @@ vec4 inoise_at_slope(float t_4) {
 vec4 inoise_mean_one_sided(float u0_, float u1_) {
     float f = 0.0;
     float tf = 0.0;
-    float s1_ = (u1_ + u0_);
+    float s1_1 = (u1_ + u0_);
     float p2_1 = (u0_ * u0_);
     float q2_4 = (u1_ * u1_);
     float p3_ = (p2_1 * u0_);
-    float s2_ = (q2_4 + (u0_ * s1_));
-    float s3_ = ((q2_4 + p2_1) * s1_);
-    float s4_ = ((q2_4 * s2_) + (p3_ * s1_));
+    float s2_ = (q2_4 + (u0_ * s1_1));
+    float s3_ = ((q2_4 + p2_1) * s1_1);
+    float s4_ = ((q2_4 * s2_) + (p3_ * s1_1));
     bool _e17 = inoise_quintic();
     if (_e17) {
         float p4_ = (p2_1 * p2_1);
-        float s5_ = ((q2_4 * s3_) + (p4_ * s1_));
-        float s6_ = ((q2_4 * s4_) + ((p4_ * u0_) * s1_));
+        float s5_ = ((q2_4 * s3_) + (p4_ * s1_1));
+        float s6_ = ((q2_4 * s4_) + ((p4_ * u0_) * s1_1));
         f = (((2.5 * s3_) - (3.0 * s4_)) + s5_);
         tf = (((2.0 * s4_) - (2.5 * s5_)) + (0.85714287 * s6_));
     } else {
         f = (s2_ - (0.5 * s3_));
         tf = ((0.75 * s3_) - (0.4 * s4_));
     }
-    float t_6 = (0.5 * s1_);
+    float t_6 = (0.5 * s1_1);
     float _e50 = f;
     float _e53 = f;
     float _e54 = tf;
@@ -302,23 +302,23 @@ vec4 inoise_mean_slope_one_sided(float u0_2, float u1_2) {
     float f_2 = 0.0;
     float d = 0.0;
     float td = 0.0;
-    float s1_1 = (u1_2 + u0_2);
+    float s1_2 = (u1_2 + u0_2);
     float p2_2 = (u0_2 * u0_2);
     float q2_5 = (u1_2 * u1_2);
     float p3_1 = (p2_2 * u0_2);
-    float s2_1 = (q2_5 + (u0_2 * s1_1));
-    float s3_1 = ((q2_5 + p2_2) * s1_1);
+    float s2_1 = (q2_5 + (u0_2 * s1_2));
+    float s3_1 = ((q2_5 + p2_2) * s1_2);
     bool _e16 = inoise_quintic();
     if (_e16) {
-        float s4_1 = ((q2_5 * s2_1) + (p3_1 * s1_1));
+        float s4_1 = ((q2_5 * s2_1) + (p3_1 * s1_2));
         float p4_1 = (p2_2 * p2_2);
-        float s5_1 = ((q2_5 * s3_1) + (p4_1 * s1_1));
+        float s5_1 = ((q2_5 * s3_1) + (p4_1 * s1_2));
         f_2 = (((2.5 * s3_1) - (3.0 * s4_1)) + s5_1);
         d = (((6.0 * s4_1) - (15.0 * s3_1)) + (10.0 * s2_1));
         td = (((5.0 * s5_1) - (12.0 * s4_1)) + (7.5 * s3_1));
     } else {
         f_2 = (s2_1 - (0.5 * s3_1));
-        d = ((3.0 * s1_1) - (2.0 * s2_1));
+        d = ((3.0 * s1_2) - (2.0 * s2_1));
         td = ((2.0 * s2_1) - (1.5 * s3_1));
     }
     float _e59 = d;
@@ -686,14 +686,16 @@ InoiseAxis inoise_axis(float lo, float hi, uint period_4) {
         float count = ((_e17.cell - _e16.cell) - 2.0);
         whole = max(roundEven(((count - float(rest)) / float(period_4))), 0.0);
     }
-    float _e215 = whole;
-    float whole_w = min((_e215 * run_w), (1.0 / float(period_4)));
+    bool huge = (((0.5 * b_5) - (0.5 * a_8)) > 1e30);
+    float every = ((period_4 < 256u) ? (1.0 / float(period_4)) : 0.0);
+    float _e229 = whole;
+    float whole_w = (huge ? every : min((_e229 * run_w), (1.0 / float(period_4))));
     uint first = min(rest, (period_4 - start_1));
     ax.run_start = uvec3(start_1, 0u, 0u);
     ax.run_len = uvec3(first, (rest - first), ((whole_w != 0.0) ? period_4 : 0u));
     ax.run_w = vec3(run_w, run_w, whole_w);
-    InoiseAxis _e236 = ax;
-    return _e236;
+    InoiseAxis _e251 = ax;
+    return _e251;
 }
 
 float inoise_window(uint start, uint len, uint dim, uint c_2) {
@@ -738,151 +740,157 @@ float inoise_contract2_(InoiseAxis x_3, InoiseAxis y, bool sx, bool sy) {
     bool loop_init_6 = true;
     while(true) {
         if (!loop_init_6) {
-            uint _e86 = i_3;
-            i_3 = (_e86 + 1u);
+            uint _e89 = i_3;
+            i_3 = (_e89 + 1u);
         }
         loop_init_6 = false;
         uint _e8 = i_3;
-        if ((_e8 < x_3.n)) {
+        if ((_e8 < 4u)) {
         } else {
             break;
         }
         {
-            uint _e12 = i_3;
-            uint _e14 = inoise_perm(x_3.r[_e12]);
-            r0_ = 0.0;
-            rm = 0.0;
-            j_2 = 0u;
-            bool loop_init_7 = true;
-            while(true) {
-                if (!loop_init_7) {
-                    uint _e42 = j_2;
-                    j_2 = (_e42 + 1u);
-                }
-                loop_init_7 = false;
-                uint _e21 = j_2;
-                if ((_e21 < y.n)) {
-                } else {
-                    break;
-                }
-                {
-                    uint _e25 = j_2;
-                    uint _e28 = inoise_perm((_e14 + y.r[_e25]));
-                    vec2 _e29 = inoise_grad2_(_e28);
-                    uint _e30 = j_2;
-                    vec2 _e31 = inoise_weights(y, _e30, sy);
-                    float _e32 = r0_;
-                    r0_ = (_e32 + (_e31.x * _e29.x));
-                    float _e37 = rm;
-                    rm = (_e37 + (_e31.y * _e29.y));
-                }
-            }
-            if (!(sy)) {
-                k = 0u;
-                bool loop_init_8 = true;
+            uint _e11 = i_3;
+            if ((_e11 < x_3.n)) {
+                uint _e15 = i_3;
+                uint _e17 = inoise_perm(x_3.r[_e15]);
+                r0_ = 0.0;
+                rm = 0.0;
+                j_2 = 0u;
+                bool loop_init_7 = true;
                 while(true) {
-                    if (!loop_init_8) {
-                        uint _e72 = k;
-                        k = (_e72 + 1u);
+                    if (!loop_init_7) {
+                        uint _e45 = j_2;
+                        j_2 = (_e45 + 1u);
                     }
-                    loop_init_8 = false;
-                    uint _e48 = k;
-                    if ((_e48 < 3u)) {
+                    loop_init_7 = false;
+                    uint _e24 = j_2;
+                    if ((_e24 < y.n)) {
                     } else {
                         break;
                     }
                     {
-                        uint _e52 = k;
-                        if ((y.run_len[_e52] > 0u)) {
-                            float _e56 = r0_;
-                            uint _e58 = k;
-                            uint _e61 = k;
-                            uint _e65 = k;
-                            float _e69 = inoise_window((_e14 + y.run_start[_e61]), y.run_len[_e65], 2u, 0u);
-                            r0_ = (_e56 + (y.run_w[_e58] * _e69));
+                        uint _e28 = j_2;
+                        uint _e31 = inoise_perm((_e17 + y.r[_e28]));
+                        vec2 _e32 = inoise_grad2_(_e31);
+                        uint _e33 = j_2;
+                        vec2 _e34 = inoise_weights(y, _e33, sy);
+                        float _e35 = r0_;
+                        r0_ = (_e35 + (_e34.x * _e32.x));
+                        float _e40 = rm;
+                        rm = (_e40 + (_e34.y * _e32.y));
+                    }
+                }
+                if (!(sy)) {
+                    k = 0u;
+                    bool loop_init_8 = true;
+                    while(true) {
+                        if (!loop_init_8) {
+                            uint _e75 = k;
+                            k = (_e75 + 1u);
+                        }
+                        loop_init_8 = false;
+                        uint _e51 = k;
+                        if ((_e51 < 3u)) {
+                        } else {
+                            break;
+                        }
+                        {
+                            uint _e55 = k;
+                            if ((y.run_len[_e55] > 0u)) {
+                                float _e59 = r0_;
+                                uint _e61 = k;
+                                uint _e64 = k;
+                                uint _e68 = k;
+                                float _e72 = inoise_window((_e17 + y.run_start[_e64]), y.run_len[_e68], 2u, 0u);
+                                r0_ = (_e59 + (y.run_w[_e61] * _e72));
+                            }
                         }
                     }
                 }
+                uint _e78 = i_3;
+                vec2 _e79 = inoise_weights(x_3, _e78, sx);
+                float _e80 = mixed;
+                float _e82 = rm;
+                float _e85 = r0_;
+                mixed = (_e80 + ((_e79.x * _e82) + (_e79.y * _e85)));
             }
-            uint _e75 = i_3;
-            vec2 _e76 = inoise_weights(x_3, _e75, sx);
-            float _e77 = mixed;
-            float _e79 = rm;
-            float _e82 = r0_;
-            mixed = (_e77 + ((_e76.x * _e79) + (_e76.y * _e82)));
         }
     }
     if (!(sx)) {
         bool loop_init_9 = true;
         while(true) {
             if (!loop_init_9) {
-                uint _e148 = k_1;
-                k_1 = (_e148 + 1u);
+                uint _e154 = k_1;
+                k_1 = (_e154 + 1u);
             }
             loop_init_9 = false;
-            uint _e92 = k_1;
-            if ((_e92 < 3u)) {
+            uint _e95 = k_1;
+            if ((_e95 < 3u)) {
             } else {
                 break;
             }
             {
                 sum = 0.0;
-                uint _e98 = k_1;
-                r_1 = x_3.run_start[_e98];
+                uint _e101 = k_1;
+                r_1 = x_3.run_start[_e101];
                 bool loop_init_10 = true;
                 while(true) {
                     if (!loop_init_10) {
-                        uint _e133 = r_1;
-                        r_1 = (_e133 + 1u);
+                        uint _e139 = r_1;
+                        r_1 = (_e139 + 1u);
                     }
                     loop_init_10 = false;
-                    uint _e101 = r_1;
-                    uint _e103 = k_1;
+                    uint _e104 = r_1;
                     uint _e106 = k_1;
-                    if ((_e101 < (x_3.run_start[_e103] + x_3.run_len[_e106]))) {
+                    uint _e109 = k_1;
+                    if ((_e104 < (x_3.run_start[_e106] + x_3.run_len[_e109]))) {
                     } else {
                         break;
                     }
                     {
-                        uint _e110 = r_1;
-                        uint _e111 = inoise_perm(_e110);
+                        uint _e113 = r_1;
+                        uint _e114 = inoise_perm(_e113);
                         j_3 = 0u;
                         bool loop_init_11 = true;
                         while(true) {
                             if (!loop_init_11) {
-                                uint _e130 = j_3;
-                                j_3 = (_e130 + 1u);
+                                uint _e136 = j_3;
+                                j_3 = (_e136 + 1u);
                             }
                             loop_init_11 = false;
-                            uint _e114 = j_3;
-                            if ((_e114 < y.n)) {
+                            uint _e117 = j_3;
+                            if ((_e117 < 4u)) {
                             } else {
                                 break;
                             }
                             {
-                                uint _e118 = j_3;
-                                uint _e121 = inoise_perm((_e111 + y.r[_e118]));
-                                vec2 _e122 = inoise_grad2_(_e121);
-                                float _e123 = sum;
-                                uint _e124 = j_3;
-                                vec2 _e125 = inoise_weights(y, _e124, sy);
-                                sum = (_e123 + (_e125.y * _e122.y));
+                                uint _e120 = j_3;
+                                if ((_e120 < y.n)) {
+                                    uint _e124 = j_3;
+                                    uint _e127 = inoise_perm((_e114 + y.r[_e124]));
+                                    vec2 _e128 = inoise_grad2_(_e127);
+                                    float _e129 = sum;
+                                    uint _e130 = j_3;
+                                    vec2 _e131 = inoise_weights(y, _e130, sy);
+                                    sum = (_e129 + (_e131.y * _e128.y));
+                                }
                             }
                         }
                     }
                 }
-                uint _e137 = k_1;
-                if ((x_3.run_len[_e137] > 0u)) {
-                    float _e141 = mixed;
-                    uint _e143 = k_1;
-                    float _e145 = sum;
-                    mixed = (_e141 + (x_3.run_w[_e143] * _e145));
+                uint _e143 = k_1;
+                if ((x_3.run_len[_e143] > 0u)) {
+                    float _e147 = mixed;
+                    uint _e149 = k_1;
+                    float _e151 = sum;
+                    mixed = (_e147 + (x_3.run_w[_e149] * _e151));
                 }
             }
         }
     }
-    float _e151 = mixed;
-    return _e151;
+    float _e157 = mixed;
+    return _e157;
 }
 
 vec3 inoise_rows_z(InoiseAxis z, uint h_2, bool sz) {
@@ -892,63 +900,66 @@ vec3 inoise_rows_z(InoiseAxis z, uint h_2, bool sz) {
     bool loop_init_12 = true;
     while(true) {
         if (!loop_init_12) {
-            uint _e40 = k_2;
-            k_2 = (_e40 + 1u);
+            uint _e43 = k_2;
+            k_2 = (_e43 + 1u);
         }
         loop_init_12 = false;
         uint _e8 = k_2;
-        if ((_e8 < z.n)) {
+        if ((_e8 < 4u)) {
         } else {
             break;
         }
         {
-            uint _e12 = k_2;
-            uint _e15 = inoise_perm((h_2 + z.r[_e12]));
-            vec3 _e16 = inoise_grad3_(_e15);
-            uint _e17 = k_2;
-            vec2 _e18 = inoise_weights(z, _e17, sz);
-            float _e21 = r_2.x;
-            r_2.x = (_e21 + (_e18.x * _e16.x));
-            float _e28 = r_2.y;
-            r_2.y = (_e28 + (_e18.x * _e16.y));
-            float _e35 = r_2.z;
-            r_2.z = (_e35 + (_e18.y * _e16.z));
+            uint _e11 = k_2;
+            if ((_e11 < z.n)) {
+                uint _e15 = k_2;
+                uint _e18 = inoise_perm((h_2 + z.r[_e15]));
+                vec3 _e19 = inoise_grad3_(_e18);
+                uint _e20 = k_2;
+                vec2 _e21 = inoise_weights(z, _e20, sz);
+                float _e24 = r_2.x;
+                r_2.x = (_e24 + (_e21.x * _e19.x));
+                float _e31 = r_2.y;
+                r_2.y = (_e31 + (_e21.x * _e19.y));
+                float _e38 = r_2.z;
+                r_2.z = (_e38 + (_e21.y * _e19.z));
+            }
         }
     }
     if (!(sz)) {
         bool loop_init_13 = true;
         while(true) {
             if (!loop_init_13) {
-                uint _e90 = k_3;
-                k_3 = (_e90 + 1u);
+                uint _e93 = k_3;
+                k_3 = (_e93 + 1u);
             }
             loop_init_13 = false;
-            uint _e46 = k_3;
-            if ((_e46 < 3u)) {
+            uint _e49 = k_3;
+            if ((_e49 < 3u)) {
             } else {
                 break;
             }
             {
-                uint _e50 = k_3;
-                if ((z.run_len[_e50] > 0u)) {
-                    float _e56 = r_2.x;
-                    uint _e58 = k_3;
+                uint _e53 = k_3;
+                if ((z.run_len[_e53] > 0u)) {
+                    float _e59 = r_2.x;
                     uint _e61 = k_3;
-                    uint _e65 = k_3;
-                    float _e69 = inoise_window((h_2 + z.run_start[_e61]), z.run_len[_e65], 3u, 0u);
-                    r_2.x = (_e56 + (z.run_w[_e58] * _e69));
-                    float _e74 = r_2.y;
-                    uint _e76 = k_3;
+                    uint _e64 = k_3;
+                    uint _e68 = k_3;
+                    float _e72 = inoise_window((h_2 + z.run_start[_e64]), z.run_len[_e68], 3u, 0u);
+                    r_2.x = (_e59 + (z.run_w[_e61] * _e72));
+                    float _e77 = r_2.y;
                     uint _e79 = k_3;
-                    uint _e83 = k_3;
-                    float _e87 = inoise_window((h_2 + z.run_start[_e79]), z.run_len[_e83], 3u, 1u);
-                    r_2.y = (_e74 + (z.run_w[_e76] * _e87));
+                    uint _e82 = k_3;
+                    uint _e86 = k_3;
+                    float _e90 = inoise_window((h_2 + z.run_start[_e82]), z.run_len[_e86], 3u, 1u);
+                    r_2.y = (_e77 + (z.run_w[_e79] * _e90));
                 }
             }
         }
     }
-    vec3 _e93 = r_2;
-    return _e93;
+    vec3 _e96 = r_2;
+    return _e96;
 }
 
 vec2 inoise_rows_y_points(InoiseAxis y_1, InoiseAxis z_1, uint h_3, bool sy_1, bool sz_1) {
@@ -958,30 +969,33 @@ vec2 inoise_rows_y_points(InoiseAxis y_1, InoiseAxis z_1, uint h_3, bool sy_1, b
     bool loop_init_14 = true;
     while(true) {
         if (!loop_init_14) {
-            uint _e36 = j_4;
-            j_4 = (_e36 + 1u);
+            uint _e39 = j_4;
+            j_4 = (_e39 + 1u);
         }
         loop_init_14 = false;
         uint _e11 = j_4;
-        if ((_e11 < y_1.n)) {
+        if ((_e11 < 4u)) {
         } else {
             break;
         }
         {
-            uint _e15 = j_4;
-            uint _e18 = inoise_perm((h_3 + y_1.r[_e15]));
-            vec3 _e19 = inoise_rows_z(z_1, _e18, sz_1);
-            uint _e20 = j_4;
-            vec2 _e21 = inoise_weights(y_1, _e20, sy_1);
-            float _e22 = r0_1;
-            r0_1 = (_e22 + (_e21.x * _e19.x));
-            float _e27 = rm_1;
-            rm_1 = (_e27 + ((_e21.x * _e19.z) + (_e21.y * _e19.y)));
+            uint _e14 = j_4;
+            if ((_e14 < y_1.n)) {
+                uint _e18 = j_4;
+                uint _e21 = inoise_perm((h_3 + y_1.r[_e18]));
+                vec3 _e22 = inoise_rows_z(z_1, _e21, sz_1);
+                uint _e23 = j_4;
+                vec2 _e24 = inoise_weights(y_1, _e23, sy_1);
+                float _e25 = r0_1;
+                r0_1 = (_e25 + (_e24.x * _e22.x));
+                float _e30 = rm_1;
+                rm_1 = (_e30 + ((_e24.x * _e22.z) + (_e24.y * _e22.y)));
+            }
         }
     }
-    float _e39 = r0_1;
-    float _e40 = rm_1;
-    return vec2(_e39, _e40);
+    float _e42 = r0_1;
+    float _e43 = rm_1;
+    return vec2(_e42, _e43);
 }
 
 float inoise_contract3_(InoiseAxis x_4, InoiseAxis y_2, InoiseAxis z_2, bool sx_1, bool sy_2, bool sz_2) {
@@ -1005,85 +1019,88 @@ float inoise_contract3_(InoiseAxis x_4, InoiseAxis y_2, InoiseAxis z_2, bool sx_
     bool loop_init_15 = true;
     while(true) {
         if (!loop_init_15) {
-            uint _e85 = i_4;
-            i_4 = (_e85 + 1u);
+            uint _e88 = i_4;
+            i_4 = (_e88 + 1u);
         }
         loop_init_15 = false;
         uint _e10 = i_4;
-        if ((_e10 < x_4.n)) {
+        if ((_e10 < 4u)) {
         } else {
             break;
         }
         {
-            uint _e14 = i_4;
-            uint _e16 = inoise_perm(x_4.r[_e14]);
-            vec2 _e17 = inoise_rows_y_points(y_2, z_2, _e16, sy_2, sz_2);
-            rows = _e17;
-            if (!(sy_2)) {
-                k_4 = 0u;
-                bool loop_init_16 = true;
-                while(true) {
-                    if (!loop_init_16) {
-                        uint _e69 = k_4;
-                        k_4 = (_e69 + 1u);
-                    }
-                    loop_init_16 = false;
-                    uint _e22 = k_4;
-                    if ((_e22 < 3u)) {
-                    } else {
-                        break;
-                    }
-                    {
-                        r0_2 = 0.0;
-                        rm_2 = 0.0;
-                        uint _e30 = k_4;
-                        r_3 = y_2.run_start[_e30];
-                        bool loop_init_17 = true;
-                        while(true) {
-                            if (!loop_init_17) {
-                                uint _e52 = r_3;
-                                r_3 = (_e52 + 1u);
-                            }
-                            loop_init_17 = false;
-                            uint _e33 = r_3;
-                            uint _e35 = k_4;
-                            uint _e38 = k_4;
-                            if ((_e33 < (y_2.run_start[_e35] + y_2.run_len[_e38]))) {
-                            } else {
-                                break;
-                            }
-                            {
-                                uint _e42 = r_3;
-                                uint _e44 = inoise_perm((_e16 + _e42));
-                                vec3 _e45 = inoise_rows_z(z_2, _e44, sz_2);
-                                float _e46 = r0_2;
-                                r0_2 = (_e46 + _e45.x);
-                                float _e49 = rm_2;
-                                rm_2 = (_e49 + _e45.z);
-                            }
+            uint _e13 = i_4;
+            if ((_e13 < x_4.n)) {
+                uint _e17 = i_4;
+                uint _e19 = inoise_perm(x_4.r[_e17]);
+                vec2 _e20 = inoise_rows_y_points(y_2, z_2, _e19, sy_2, sz_2);
+                rows = _e20;
+                if (!(sy_2)) {
+                    k_4 = 0u;
+                    bool loop_init_16 = true;
+                    while(true) {
+                        if (!loop_init_16) {
+                            uint _e72 = k_4;
+                            k_4 = (_e72 + 1u);
                         }
-                        uint _e56 = k_4;
-                        if ((y_2.run_len[_e56] > 0u)) {
-                            vec2 _e60 = rows;
-                            uint _e62 = k_4;
-                            float _e64 = r0_2;
-                            float _e65 = rm_2;
-                            rows = (_e60 + (y_2.run_w[_e62] * vec2(_e64, _e65)));
+                        loop_init_16 = false;
+                        uint _e25 = k_4;
+                        if ((_e25 < 3u)) {
+                        } else {
+                            break;
+                        }
+                        {
+                            r0_2 = 0.0;
+                            rm_2 = 0.0;
+                            uint _e33 = k_4;
+                            r_3 = y_2.run_start[_e33];
+                            bool loop_init_17 = true;
+                            while(true) {
+                                if (!loop_init_17) {
+                                    uint _e55 = r_3;
+                                    r_3 = (_e55 + 1u);
+                                }
+                                loop_init_17 = false;
+                                uint _e36 = r_3;
+                                uint _e38 = k_4;
+                                uint _e41 = k_4;
+                                if ((_e36 < (y_2.run_start[_e38] + y_2.run_len[_e41]))) {
+                                } else {
+                                    break;
+                                }
+                                {
+                                    uint _e45 = r_3;
+                                    uint _e47 = inoise_perm((_e19 + _e45));
+                                    vec3 _e48 = inoise_rows_z(z_2, _e47, sz_2);
+                                    float _e49 = r0_2;
+                                    r0_2 = (_e49 + _e48.x);
+                                    float _e52 = rm_2;
+                                    rm_2 = (_e52 + _e48.z);
+                                }
+                            }
+                            uint _e59 = k_4;
+                            if ((y_2.run_len[_e59] > 0u)) {
+                                vec2 _e63 = rows;
+                                uint _e65 = k_4;
+                                float _e67 = r0_2;
+                                float _e68 = rm_2;
+                                rows = (_e63 + (y_2.run_w[_e65] * vec2(_e67, _e68)));
+                            }
                         }
                     }
                 }
+                uint _e75 = i_4;
+                vec2 _e76 = inoise_weights(x_4, _e75, sx_1);
+                float _e77 = mixed_1;
+                float _e80 = rows.y;
+                float _e84 = rows.x;
+                mixed_1 = (_e77 + ((_e76.x * _e80) + (_e76.y * _e84)));
             }
-            uint _e72 = i_4;
-            vec2 _e73 = inoise_weights(x_4, _e72, sx_1);
-            float _e74 = mixed_1;
-            float _e77 = rows.y;
-            float _e81 = rows.x;
-            mixed_1 = (_e74 + ((_e73.x * _e77) + (_e73.y * _e81)));
         }
     }
     if ((sx_1 || (((x_4.run_len.x + x_4.run_len.y) + x_4.run_len.z) == 0u))) {
-        float _e99 = mixed_1;
-        return _e99;
+        float _e102 = mixed_1;
+        return _e102;
     }
     bool y_runs = (!(sy_2) && (((y_2.run_len.x + y_2.run_len.y) + y_2.run_len.z) > 0u));
     q[0] = 0.0;
@@ -1091,138 +1108,141 @@ float inoise_contract3_(InoiseAxis x_4, InoiseAxis y_2, InoiseAxis z_2, bool sx_
         bool loop_init_18 = true;
         while(true) {
             if (!loop_init_18) {
-                uint _e154 = u_4;
-                u_4 = (_e154 + 1u);
+                uint _e160 = u_4;
+                u_4 = (_e160 + 1u);
             }
             loop_init_18 = false;
-            uint _e117 = u_4;
-            if ((_e117 < 256u)) {
+            uint _e120 = u_4;
+            if ((_e120 < 256u)) {
             } else {
                 break;
             }
             {
-                uint _e120 = u_4;
-                uint _e121 = inoise_perm(_e120);
+                uint _e123 = u_4;
+                uint _e124 = inoise_perm(_e123);
                 hm = 0.0;
                 k_5 = 0u;
                 bool loop_init_19 = true;
                 while(true) {
                     if (!loop_init_19) {
-                        uint _e142 = k_5;
-                        k_5 = (_e142 + 1u);
+                        uint _e148 = k_5;
+                        k_5 = (_e148 + 1u);
                     }
                     loop_init_19 = false;
-                    uint _e126 = k_5;
-                    if ((_e126 < z_2.n)) {
+                    uint _e129 = k_5;
+                    if ((_e129 < 4u)) {
                     } else {
                         break;
                     }
                     {
-                        float _e129 = hm;
-                        uint _e130 = k_5;
-                        vec2 _e131 = inoise_weights(z_2, _e130, sz_2);
-                        uint _e134 = k_5;
-                        uint _e137 = inoise_perm((_e121 + z_2.r[_e134]));
-                        vec3 _e138 = inoise_grad3_(_e137);
-                        hm = (_e129 + (_e131.y * _e138.z));
+                        uint _e132 = k_5;
+                        if ((_e132 < z_2.n)) {
+                            float _e135 = hm;
+                            uint _e136 = k_5;
+                            vec2 _e137 = inoise_weights(z_2, _e136, sz_2);
+                            uint _e140 = k_5;
+                            uint _e143 = inoise_perm((_e124 + z_2.r[_e140]));
+                            vec3 _e144 = inoise_grad3_(_e143);
+                            hm = (_e135 + (_e137.y * _e144.z));
+                        }
                     }
                 }
-                uint _e145 = u_4;
-                uint _e149 = u_4;
-                float _e151 = q[_e149];
-                float _e152 = hm;
-                q[(_e145 + 1u)] = (_e151 + _e152);
+                uint _e151 = u_4;
+                uint _e155 = u_4;
+                float _e157 = q[_e155];
+                float _e158 = hm;
+                q[(_e151 + 1u)] = (_e157 + _e158);
             }
         }
     }
     bool loop_init_20 = true;
     while(true) {
         if (!loop_init_20) {
-            uint _e246 = k_6;
-            k_6 = (_e246 + 1u);
+            uint _e252 = k_6;
+            k_6 = (_e252 + 1u);
         }
         loop_init_20 = false;
-        uint _e159 = k_6;
-        if ((_e159 < 3u)) {
+        uint _e165 = k_6;
+        if ((_e165 < 3u)) {
         } else {
             break;
         }
         {
             sum_1 = 0.0;
-            uint _e165 = k_6;
-            r_4 = x_4.run_start[_e165];
+            uint _e171 = k_6;
+            r_4 = x_4.run_start[_e171];
             bool loop_init_21 = true;
             while(true) {
                 if (!loop_init_21) {
-                    uint _e231 = r_4;
-                    r_4 = (_e231 + 1u);
+                    uint _e237 = r_4;
+                    r_4 = (_e237 + 1u);
                 }
                 loop_init_21 = false;
-                uint _e168 = r_4;
-                uint _e170 = k_6;
-                uint _e173 = k_6;
-                if ((_e168 < (x_4.run_start[_e170] + x_4.run_len[_e173]))) {
+                uint _e174 = r_4;
+                uint _e176 = k_6;
+                uint _e179 = k_6;
+                if ((_e174 < (x_4.run_start[_e176] + x_4.run_len[_e179]))) {
                 } else {
                     break;
                 }
                 {
-                    uint _e177 = r_4;
-                    uint _e178 = inoise_perm(_e177);
-                    vec2 _e179 = inoise_rows_y_points(y_2, z_2, _e178, sy_2, sz_2);
-                    rm_3 = _e179.y;
+                    uint _e183 = r_4;
+                    uint _e184 = inoise_perm(_e183);
+                    vec2 _e185 = inoise_rows_y_points(y_2, z_2, _e184, sy_2, sz_2);
+                    rm_3 = _e185.y;
                     if (y_runs) {
                         l = 0u;
                         bool loop_init_22 = true;
                         while(true) {
                             if (!loop_init_22) {
-                                uint _e225 = l;
-                                l = (_e225 + 1u);
+                                uint _e231 = l;
+                                l = (_e231 + 1u);
                             }
                             loop_init_22 = false;
-                            uint _e184 = l;
-                            if ((_e184 < 3u)) {
+                            uint _e190 = l;
+                            if ((_e190 < 3u)) {
                             } else {
                                 break;
                             }
                             {
-                                uint _e188 = l;
-                                if ((y_2.run_len[_e188] > 0u)) {
-                                    uint _e193 = l;
-                                    uint s_5 = ((_e178 + y_2.run_start[_e193]) & 255u);
+                                uint _e194 = l;
+                                if ((y_2.run_len[_e194] > 0u)) {
                                     uint _e199 = l;
-                                    uint e_3 = (s_5 + y_2.run_len[_e199]);
-                                    float _e205 = q[min(e_3, 256u)];
-                                    float _e207 = q[s_5];
-                                    win = (_e205 - _e207);
+                                    uint s_5 = ((_e184 + y_2.run_start[_e199]) & 255u);
+                                    uint _e205 = l;
+                                    uint e_3 = (s_5 + y_2.run_len[_e205]);
+                                    float _e211 = q[min(e_3, 256u)];
+                                    float _e213 = q[s_5];
+                                    win = (_e211 - _e213);
                                     if ((e_3 > 256u)) {
-                                        float _e212 = win;
-                                        float _e216 = q[(e_3 - 256u)];
-                                        win = (_e212 + _e216);
+                                        float _e218 = win;
+                                        float _e222 = q[(e_3 - 256u)];
+                                        win = (_e218 + _e222);
                                     }
-                                    float _e218 = rm_3;
-                                    uint _e220 = l;
-                                    float _e222 = win;
-                                    rm_3 = (_e218 + (y_2.run_w[_e220] * _e222));
+                                    float _e224 = rm_3;
+                                    uint _e226 = l;
+                                    float _e228 = win;
+                                    rm_3 = (_e224 + (y_2.run_w[_e226] * _e228));
                                 }
                             }
                         }
                     }
-                    float _e228 = sum_1;
-                    float _e229 = rm_3;
-                    sum_1 = (_e228 + _e229);
+                    float _e234 = sum_1;
+                    float _e235 = rm_3;
+                    sum_1 = (_e234 + _e235);
                 }
             }
-            uint _e235 = k_6;
-            if ((x_4.run_len[_e235] > 0u)) {
-                float _e239 = mixed_1;
-                uint _e241 = k_6;
-                float _e243 = sum_1;
-                mixed_1 = (_e239 + (x_4.run_w[_e241] * _e243));
+            uint _e241 = k_6;
+            if ((x_4.run_len[_e241] > 0u)) {
+                float _e245 = mixed_1;
+                uint _e247 = k_6;
+                float _e249 = sum_1;
+                mixed_1 = (_e245 + (x_4.run_w[_e247] * _e249));
             }
         }
     }
-    float _e249 = mixed_1;
-    return _e249;
+    float _e255 = mixed_1;
+    return _e255;
 }
 
 vec3 inoise_box2_(vec2 lo_1, vec2 hi_1, uvec2 period_5, bool grad) {
@@ -1496,7 +1516,7 @@ vec4 inoise_ifbm3_deriv(vec3 lo_12, vec3 hi_12) {
 }
 
 InoisePatch inoise_patch(vec2 q0_, vec2 q1_, vec2 q2_, vec2 q3_) {
-    return InoisePatch((0.25 * ((q0_ + q1_) + (q2_ + q3_))), (0.5 * ((q1_ + q2_) - (q0_ + q3_))), (0.5 * ((q3_ + q2_) - (q0_ + q1_))), ((q2_ - q1_) - (q3_ - q0_)));
+    return InoisePatch((0.25 * ((q0_ + q1_) + (q2_ + q3_))), (0.5 * ((q1_ - q0_) + (q2_ - q3_))), (0.5 * ((q3_ - q0_) + (q2_ - q1_))), ((q2_ - q1_) - (q3_ - q0_)));
 }
 
 vec2 inoise_patch_at(InoisePatch p_13, float s_2, float t_5) {
@@ -1505,8 +1525,29 @@ vec2 inoise_patch_at(InoisePatch p_13, float s_2, float t_5) {
     return (((p_13.center + (u_6 * p_13.b)) + (v_4 * p_13.c)) + ((u_6 * v_4) * p_13.d));
 }
 
-float inoise_patch_size(InoisePatch p_14) {
-    vec2 e_4 = (abs(p_14.b) + abs(p_14.c));
+InoisePatch inoise_piece(InoisePatch p_14, float s0_, float s1_, float t0_, float t1_) {
+    InoisePatch rel = InoisePatch(vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0));
+    InoisePatch piece = InoisePatch(vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0));
+    rel = p_14;
+    rel.center = vec2(0.0);
+    InoisePatch _e9 = rel;
+    vec2 _e10 = inoise_patch_at(_e9, s0_, t0_);
+    InoisePatch _e11 = rel;
+    vec2 _e12 = inoise_patch_at(_e11, s1_, t0_);
+    InoisePatch _e13 = rel;
+    vec2 _e14 = inoise_patch_at(_e13, s1_, t1_);
+    InoisePatch _e15 = rel;
+    vec2 _e16 = inoise_patch_at(_e15, s0_, t1_);
+    InoisePatch _e17 = inoise_patch(_e10, _e12, _e14, _e16);
+    piece = _e17;
+    vec2 _e21 = piece.center;
+    piece.center = (_e21 + p_14.center);
+    InoisePatch _e24 = piece;
+    return _e24;
+}
+
+float inoise_patch_size(InoisePatch p_15) {
+    vec2 e_4 = (abs(p_15.b) + abs(p_15.c));
     return max(e_4.x, e_4.y);
 }
 
@@ -1571,45 +1612,48 @@ uvec2 inoise_slab_count(vec2 b_1, vec2 c_3, float goal, uint budget) {
     bool loop_init_28 = true;
     while(true) {
         if (!loop_init_28) {
-            uint _e67 = step_;
-            step_ = (_e67 + 1u);
+            uint _e66 = step_;
+            step_ = (_e66 + 1u);
         }
         loop_init_28 = false;
         uint _e24 = step_;
-        uint _e28 = found.x;
-        if (((_e24 < 64u) && (_e28 == 0u))) {
+        if ((_e24 < 64u)) {
         } else {
             break;
         }
         {
-            uint _e32 = n_2;
-            float _e34 = inoise_slivers(b_1, c_3, area_2, _e32, 0u);
-            if ((_e34 <= goal)) {
-                uint _e36 = n_2;
-                found = uvec2(_e36, 0u);
+            uint _e28 = found.x;
+            if ((_e28 != 0u)) {
             } else {
-                uint _e39 = n_2;
-                float _e41 = inoise_slivers(b_1, c_3, area_2, _e39, 1u);
-                if ((_e41 <= goal)) {
-                    uint _e43 = n_2;
-                    found = uvec2(_e43, 1u);
+                uint _e31 = n_2;
+                float _e33 = inoise_slivers(b_1, c_3, area_2, _e31, 0u);
+                if ((_e33 <= goal)) {
+                    uint _e35 = n_2;
+                    found = uvec2(_e35, 0u);
                 } else {
-                    uint _e46 = n_2;
-                    if ((_e46 >= most)) {
-                        float _e49 = inoise_slivers(b_1, c_3, area_2, most, 0u);
-                        float _e51 = inoise_slivers(b_1, c_3, area_2, most, 1u);
-                        bool tie = (_e49 <= (_e51 * 1.0000153));
-                        found = uvec2(most, (tie ? 0u : 1u));
+                    uint _e38 = n_2;
+                    float _e40 = inoise_slivers(b_1, c_3, area_2, _e38, 1u);
+                    if ((_e40 <= goal)) {
+                        uint _e42 = n_2;
+                        found = uvec2(_e42, 1u);
+                    } else {
+                        uint _e45 = n_2;
+                        if ((_e45 >= most)) {
+                            float _e48 = inoise_slivers(b_1, c_3, area_2, most, 0u);
+                            float _e50 = inoise_slivers(b_1, c_3, area_2, most, 1u);
+                            bool tie = (_e48 <= (_e50 * 1.0000153));
+                            found = uvec2(most, (tie ? 0u : 1u));
+                        }
                     }
                 }
             }
-            uint _e59 = n_2;
-            uint _e63 = n_2;
-            n_2 = ((_e63 == 1u) ? 3u : (_e59 + 1u));
+            uint _e58 = n_2;
+            uint _e62 = n_2;
+            n_2 = ((_e62 == 1u) ? 3u : (_e58 + 1u));
         }
     }
-    uvec2 _e70 = found;
-    return _e70;
+    uvec2 _e69 = found;
+    return _e69;
 }
 
 InoiseProbes inoise_probe(InoiseProbes acc, vec2 lo_13, vec2 hi_13, float weight) {
@@ -1629,53 +1673,52 @@ InoiseProbes inoise_probe(InoiseProbes acc, vec2 lo_13, vec2 hi_13, float weight
 }
 
 vec2 inoise_extent(vec2 v[4], float x_6) {
-    float lo_14 = 0.0;
+    float lo_14 = 3.4028235e38;
     float hi_14 = 0.0;
     uint k_7 = 0u;
-    lo_14 = uintBitsToFloat(2139095040u);
-    float _e5 = lo_14;
-    hi_14 = -(_e5);
+    float _e4 = lo_14;
+    hi_14 = -(_e4);
     bool loop_init_29 = true;
     while(true) {
         if (!loop_init_29) {
-            uint _e59 = k_7;
-            k_7 = (_e59 + 1u);
+            uint _e58 = k_7;
+            k_7 = (_e58 + 1u);
         }
         loop_init_29 = false;
-        uint _e10 = k_7;
-        if ((_e10 < 4u)) {
+        uint _e9 = k_7;
+        if ((_e9 < 4u)) {
         } else {
             break;
         }
         {
-            uint _e13 = k_7;
-            vec2 p_16 = v[_e13];
-            uint _e15 = k_7;
-            vec2 q_1 = v[((_e15 + 1u) % 4u)];
-            if ((p_16.x == q_1.x)) {
-                if ((p_16.x == x_6)) {
-                    float _e26 = lo_14;
-                    lo_14 = min(_e26, min(p_16.y, q_1.y));
-                    float _e31 = hi_14;
-                    hi_14 = max(_e31, max(p_16.y, q_1.y));
+            uint _e12 = k_7;
+            vec2 p_17 = v[_e12];
+            uint _e14 = k_7;
+            vec2 q_1 = v[((_e14 + 1u) % 4u)];
+            if ((p_17.x == q_1.x)) {
+                if ((p_17.x == x_6)) {
+                    float _e25 = lo_14;
+                    lo_14 = min(_e25, min(p_17.y, q_1.y));
+                    float _e30 = hi_14;
+                    hi_14 = max(_e30, max(p_17.y, q_1.y));
                 }
             } else {
-                if ((((p_16.x - x_6) * (q_1.x - x_6)) <= 0.0)) {
-                    float y_3 = (p_16.y + ((q_1.y - p_16.y) * ((x_6 - p_16.x) / (q_1.x - p_16.x))));
-                    float _e55 = lo_14;
-                    lo_14 = min(_e55, y_3);
-                    float _e57 = hi_14;
-                    hi_14 = max(_e57, y_3);
+                if ((((p_17.x - x_6) * (q_1.x - x_6)) <= 0.0)) {
+                    float y_3 = (p_17.y + ((q_1.y - p_17.y) * ((x_6 - p_17.x) / (q_1.x - p_17.x))));
+                    float _e54 = lo_14;
+                    lo_14 = min(_e54, y_3);
+                    float _e56 = hi_14;
+                    hi_14 = max(_e56, y_3);
                 }
             }
         }
     }
-    float _e62 = lo_14;
-    float _e63 = hi_14;
-    if ((_e62 <= _e63)) {
-        float _e65 = lo_14;
-        float _e66 = hi_14;
-        return vec2(_e65, _e66);
+    float _e61 = lo_14;
+    float _e62 = hi_14;
+    if ((_e61 <= _e62)) {
+        float _e64 = lo_14;
+        float _e65 = hi_14;
+        return vec2(_e64, _e65);
     }
     return vec2(x_6, x_6);
 }
@@ -1696,7 +1739,7 @@ InoiseSlab inoise_slab(vec2 v_1[4], float area_1, float l_1, float r_6, uint k_8
     return InoiseSlab(sl_1, _e27, _e26.x, _e26.y, (((_e30 - sl_1) * (_e26.y - _e26.x)) / area_1));
 }
 
-InoiseProbes inoise_slab_probes(InoiseProbes acc_1, InoisePatch piece, uint n_in, uint a_2, float share) {
+InoiseProbes inoise_slab_probes(InoiseProbes acc_1, InoisePatch piece_1, uint n_in, uint a_2, float share) {
     InoiseProbes r_7 = InoiseProbes(0u);
     float xs[4] = float[4](0.0, 0.0, 0.0, 0.0);
     uint i_11 = 0u;
@@ -1719,9 +1762,10 @@ InoiseProbes inoise_slab_probes(InoiseProbes acc_1, InoisePatch piece, uint n_in
     vec2 lo_15 = vec2(0.0);
     vec2 hi_15 = vec2(0.0);
     r_7 = acc_1;
-    vec2 b_7 = piece.b;
-    vec2 c_6 = piece.c;
-    vec2 ce = ((a_2 == 1u) ? piece.center.yx : piece.center);
+    vec2 b_7 = piece_1.b;
+    vec2 c_6 = piece_1.c;
+    vec2 ce = vec2(0.0);
+    vec2 center_1 = ((a_2 == 1u) ? piece_1.center.yx : piece_1.center);
     vec2 be = ((a_2 == 1u) ? b_7.yx : b_7);
     vec2 cv = ((a_2 == 1u) ? c_6.yx : c_6);
     vec2 v_5[4] = vec2[4](((ce + (-0.5 * be)) + (-0.5 * cv)), ((ce + (0.5 * be)) + (-0.5 * cv)), ((ce + (0.5 * be)) + (0.5 * cv)), ((ce + (-0.5 * be)) + (0.5 * cv)));
@@ -1730,12 +1774,12 @@ InoiseProbes inoise_slab_probes(InoiseProbes acc_1, InoisePatch piece, uint n_in
     bool loop_init_30 = true;
     while(true) {
         if (!loop_init_30) {
-            uint _e103 = i_11;
-            i_11 = (_e103 + 1u);
+            uint _e105 = i_11;
+            i_11 = (_e105 + 1u);
         }
         loop_init_30 = false;
-        uint _e67 = i_11;
-        if ((_e67 < 3u)) {
+        uint _e69 = i_11;
+        if ((_e69 < 3u)) {
         } else {
             break;
         }
@@ -1744,107 +1788,107 @@ InoiseProbes inoise_slab_probes(InoiseProbes acc_1, InoisePatch piece, uint n_in
             bool loop_init_31 = true;
             while(true) {
                 if (!loop_init_31) {
-                    uint _e100 = j_5;
-                    j_5 = (_e100 + 1u);
+                    uint _e102 = j_5;
+                    j_5 = (_e102 + 1u);
                 }
                 loop_init_31 = false;
-                uint _e72 = j_5;
-                uint _e74 = i_11;
-                if ((_e72 < (3u - _e74))) {
+                uint _e74 = j_5;
+                uint _e76 = i_11;
+                if ((_e74 < (3u - _e76))) {
                 } else {
                     break;
                 }
                 {
-                    uint _e77 = j_5;
-                    float _e79 = xs[_e77];
-                    uint _e80 = j_5;
-                    float _e84 = xs[(_e80 + 1u)];
-                    if ((_e79 > _e84)) {
-                        uint _e86 = j_5;
-                        float t_7 = xs[_e86];
-                        uint _e89 = j_5;
+                    uint _e79 = j_5;
+                    float _e81 = xs[_e79];
+                    uint _e82 = j_5;
+                    float _e86 = xs[(_e82 + 1u)];
+                    if ((_e81 > _e86)) {
+                        uint _e88 = j_5;
+                        float t_7 = xs[_e88];
                         uint _e91 = j_5;
-                        float _e95 = xs[(_e91 + 1u)];
-                        xs[_e89] = _e95;
-                        uint _e96 = j_5;
-                        xs[(_e96 + 1u)] = t_7;
+                        uint _e93 = j_5;
+                        float _e97 = xs[(_e93 + 1u)];
+                        xs[_e91] = _e97;
+                        uint _e98 = j_5;
+                        xs[(_e98 + 1u)] = t_7;
                     }
                 }
             }
         }
     }
-    float _e107 = xs[3];
-    float _e109 = xs[0];
-    float width_1 = (_e107 - _e109);
+    float _e109 = xs[3];
+    float _e111 = xs[0];
+    float width_1 = (_e109 - _e111);
     float tiny = (width_1 * 0.0009765625);
     bool loop_init_32 = true;
     while(true) {
         if (!loop_init_32) {
-            uint _e133 = k_9;
-            k_9 = (_e133 + 1u);
+            uint _e135 = k_9;
+            k_9 = (_e135 + 1u);
         }
         loop_init_32 = false;
-        uint _e117 = k_9;
-        if ((_e117 < 3u)) {
+        uint _e119 = k_9;
+        if ((_e119 < 3u)) {
         } else {
             break;
         }
         {
-            uint _e120 = k_9;
-            float _e124 = xs[(_e120 + 1u)];
-            uint _e125 = k_9;
-            float _e127 = xs[_e125];
-            if (((_e124 - _e127) > tiny)) {
-                uint _e130 = nonempty;
-                nonempty = (_e130 + 1u);
+            uint _e122 = k_9;
+            float _e126 = xs[(_e122 + 1u)];
+            uint _e127 = k_9;
+            float _e129 = xs[_e127];
+            if (((_e126 - _e129) > tiny)) {
+                uint _e132 = nonempty;
+                nonempty = (_e132 + 1u);
             }
         }
     }
-    uint _e136 = nonempty;
-    uint n_3 = max(n_in, _e136);
+    uint _e138 = nonempty;
+    uint n_3 = max(n_in, _e138);
     bool loop_init_33 = true;
     while(true) {
         if (!loop_init_33) {
-            uint _e179 = k_10;
-            k_10 = (_e179 + 1u);
+            uint _e181 = k_10;
+            k_10 = (_e181 + 1u);
         }
         loop_init_33 = false;
-        uint _e147 = k_10;
-        if ((_e147 < 3u)) {
+        uint _e149 = k_10;
+        if ((_e149 < 3u)) {
         } else {
             break;
         }
         {
-            uint _e150 = k_10;
-            float l_2 = xs[_e150];
-            uint _e153 = k_10;
-            float rr = xs[(_e153 + 1u)];
+            uint _e152 = k_10;
+            float l_2 = xs[_e152];
+            uint _e155 = k_10;
+            float rr = xs[(_e155 + 1u)];
             if (((rr - l_2) > tiny)) {
-                uint _e160 = k_10;
-                uint _e163 = nonempty;
-                counts[_e160] = (1u + uint(floor((((float((n_3 - _e163)) * (rr - l_2)) / width_1) + 0.0009765625))));
-                uint _e174 = given;
-                uint _e175 = k_10;
-                uint _e177 = counts[_e175];
-                given = (_e174 + _e177);
+                uint _e162 = k_10;
+                uint _e165 = nonempty;
+                counts[_e162] = (1u + uint(floor((((float((n_3 - _e165)) * (rr - l_2)) / width_1) + 0.0009765625))));
+                uint _e176 = given;
+                uint _e177 = k_10;
+                uint _e179 = counts[_e177];
+                given = (_e176 + _e179);
             }
         }
     }
     bool loop_init_34 = true;
     while(true) {
         if (!loop_init_34) {
-            uint _e242 = guard;
-            guard = (_e242 + 1u);
+            uint _e244 = guard;
+            guard = (_e244 + 1u);
         }
         loop_init_34 = false;
-        uint _e184 = guard;
-        if ((_e184 < 64u)) {
+        uint _e186 = guard;
+        if ((_e186 < 64u)) {
         } else {
             break;
         }
         {
-            uint _e187 = given;
-            if ((_e187 >= n_3)) {
+            uint _e189 = given;
+            if ((_e189 >= n_3)) {
                 continue;
             }
             best = 3u;
@@ -1853,175 +1897,183 @@ InoiseProbes inoise_slab_probes(InoiseProbes acc_1, InoisePatch piece, uint n_in
             bool loop_init_35 = true;
             while(true) {
                 if (!loop_init_35) {
-                    uint _e226 = k_11;
-                    k_11 = (_e226 + 1u);
+                    uint _e228 = k_11;
+                    k_11 = (_e228 + 1u);
                 }
                 loop_init_35 = false;
-                uint _e195 = k_11;
-                if ((_e195 < 3u)) {
+                uint _e197 = k_11;
+                if ((_e197 < 3u)) {
                 } else {
                     break;
                 }
                 {
-                    uint _e198 = k_11;
-                    float l_3 = xs[_e198];
-                    uint _e201 = k_11;
-                    float rr_1 = xs[(_e201 + 1u)];
-                    uint _e207 = k_11;
-                    uint _e209 = counts[_e207];
-                    float len_1 = ((rr_1 - l_3) / float(max(_e209, 1u)));
-                    uint _e216 = best;
-                    float _e219 = best_len;
-                    if ((((rr_1 - l_3) > tiny) && ((_e216 == 3u) || (len_1 > (_e219 * 1.0000153))))) {
-                        uint _e225 = k_11;
-                        best = _e225;
+                    uint _e200 = k_11;
+                    float l_3 = xs[_e200];
+                    uint _e203 = k_11;
+                    float rr_1 = xs[(_e203 + 1u)];
+                    uint _e209 = k_11;
+                    uint _e211 = counts[_e209];
+                    float len_1 = ((rr_1 - l_3) / float(max(_e211, 1u)));
+                    uint _e218 = best;
+                    float _e221 = best_len;
+                    if ((((rr_1 - l_3) > tiny) && ((_e218 == 3u) || (len_1 > (_e221 * 1.0000153))))) {
+                        uint _e227 = k_11;
+                        best = _e227;
                         best_len = len_1;
                     }
                 }
             }
-            uint _e229 = best;
-            if ((_e229 < 3u)) {
-                uint _e232 = best;
+            uint _e231 = best;
+            if ((_e231 < 3u)) {
                 uint _e234 = best;
-                uint _e236 = counts[_e234];
-                counts[_e232] = (_e236 + 1u);
+                uint _e236 = best;
+                uint _e238 = counts[_e236];
+                counts[_e234] = (_e238 + 1u);
             }
-            uint _e239 = given;
-            given = (_e239 + 1u);
+            uint _e241 = given;
+            given = (_e241 + 1u);
         }
     }
     bool loop_init_36 = true;
     while(true) {
         if (!loop_init_36) {
-            uint _e268 = k_12;
-            k_12 = (_e268 + 1u);
+            uint _e270 = k_12;
+            k_12 = (_e270 + 1u);
         }
         loop_init_36 = false;
-        uint _e249 = k_12;
-        if ((_e249 < 3u)) {
+        uint _e251 = k_12;
+        if ((_e251 < 3u)) {
         } else {
             break;
         }
         {
-            uint _e252 = k_12;
-            float _e256 = xs[(_e252 + 1u)];
-            uint _e257 = k_12;
-            float _e259 = xs[_e257];
-            float len_2 = (_e256 - _e259);
-            bool _e261 = dropped;
-            dropped = (_e261 || ((len_2 > 0.0) && !((len_2 > tiny))));
+            uint _e254 = k_12;
+            float _e258 = xs[(_e254 + 1u)];
+            uint _e259 = k_12;
+            float _e261 = xs[_e259];
+            float len_2 = (_e258 - _e261);
+            bool _e263 = dropped;
+            dropped = (_e263 || ((len_2 > 0.0) && !((len_2 > tiny))));
         }
     }
-    uint _e274 = counts[0];
-    uint _e276 = counts[1];
-    uint _e279 = counts[2];
-    uint slabs = ((_e274 + _e276) + _e279);
-    bool _e281 = dropped;
-    if (_e281) {
+    uint _e276 = counts[0];
+    uint _e278 = counts[1];
+    uint _e281 = counts[2];
+    uint slabs = ((_e276 + _e278) + _e281);
+    bool _e283 = dropped;
+    if (_e283) {
         bool loop_init_37 = true;
         while(true) {
             if (!loop_init_37) {
-                uint _e334 = j_6;
-                j_6 = (_e334 + 1u);
+                uint _e339 = j_6;
+                j_6 = (_e339 + 1u);
             }
             loop_init_37 = false;
-            uint _e286 = j_6;
-            if ((_e286 < slabs)) {
+            uint _e288 = j_6;
+            if ((_e288 < 64u)) {
             } else {
                 break;
             }
             {
-                uint _e290 = j_6;
-                uint _e292 = counts[0];
-                uint _e294 = counts[1];
-                uint _e299 = j_6;
-                uint _e301 = counts[0];
-                uint k_19 = ((_e299 < _e301) ? 0u : ((_e290 < (_e292 + _e294)) ? 1u : 2u));
+                uint _e291 = j_6;
+                if ((_e291 >= slabs)) {
+                    continue;
+                }
+                uint _e295 = j_6;
+                uint _e297 = counts[0];
+                uint _e299 = counts[1];
                 uint _e304 = j_6;
                 uint _e306 = counts[0];
-                uint _e308 = counts[1];
+                uint k_19 = ((_e304 < _e306) ? 0u : ((_e295 < (_e297 + _e299)) ? 1u : 2u));
+                uint _e309 = j_6;
                 uint _e311 = counts[0];
-                uint i_12 = (_e304 - ((k_19 == 0u) ? 0u : ((k_19 == 1u) ? _e311 : (_e306 + _e308))));
-                float _e321 = xs[k_19];
-                float _e325 = xs[(k_19 + 1u)];
-                uint _e327 = counts[k_19];
-                InoiseSlab _e328 = inoise_slab(v_5, area_3, _e321, _e325, _e327, i_12);
-                float w_1 = _e328.weight;
+                uint _e313 = counts[1];
+                uint _e316 = counts[0];
+                uint i_12 = (_e309 - ((k_19 == 0u) ? 0u : ((k_19 == 1u) ? _e316 : (_e311 + _e313))));
+                float _e326 = xs[k_19];
+                float _e330 = xs[(k_19 + 1u)];
+                uint _e332 = counts[k_19];
+                InoiseSlab _e333 = inoise_slab(v_5, area_3, _e326, _e330, _e332, i_12);
+                float w_1 = _e333.weight;
                 if ((w_1 > 0.0)) {
-                    float _e332 = total_5;
-                    total_5 = (_e332 + w_1);
+                    float _e337 = total_5;
+                    total_5 = (_e337 + w_1);
                 }
             }
         }
-        float _e337 = total_5;
-        if ((_e337 > 0.0)) {
-            float _e340 = total_5;
-            scale = (1.0 / _e340);
+        float _e342 = total_5;
+        if ((_e342 > 0.0)) {
+            float _e345 = total_5;
+            scale = (1.0 / _e345);
         }
     }
     bool loop_init_38 = true;
     while(true) {
         if (!loop_init_38) {
-            uint _e413 = j_7;
-            j_7 = (_e413 + 1u);
+            uint _e423 = j_7;
+            j_7 = (_e423 + 1u);
         }
         loop_init_38 = false;
-        uint _e345 = j_7;
-        if ((_e345 < slabs)) {
+        uint _e350 = j_7;
+        if ((_e350 < 64u)) {
         } else {
             break;
         }
         {
-            uint _e349 = j_7;
-            uint _e351 = counts[0];
-            uint _e353 = counts[1];
-            uint _e358 = j_7;
-            uint _e360 = counts[0];
-            uint k_20 = ((_e358 < _e360) ? 0u : ((_e349 < (_e351 + _e353)) ? 1u : 2u));
-            uint _e363 = j_7;
-            uint _e365 = counts[0];
-            uint _e367 = counts[1];
-            uint _e370 = counts[0];
-            uint i_13 = (_e363 - ((k_20 == 0u) ? 0u : ((k_20 == 1u) ? _e370 : (_e365 + _e367))));
+            uint _e353 = j_7;
+            if ((_e353 >= slabs)) {
+                continue;
+            }
+            uint _e357 = j_7;
+            uint _e359 = counts[0];
+            uint _e361 = counts[1];
+            uint _e366 = j_7;
+            uint _e368 = counts[0];
+            uint k_20 = ((_e366 < _e368) ? 0u : ((_e357 < (_e359 + _e361)) ? 1u : 2u));
+            uint _e371 = j_7;
+            uint _e373 = counts[0];
+            uint _e375 = counts[1];
+            uint _e378 = counts[0];
+            uint i_13 = (_e371 - ((k_20 == 0u) ? 0u : ((k_20 == 1u) ? _e378 : (_e373 + _e375))));
             {
-                float _e380 = xs[k_20];
-                float _e384 = xs[(k_20 + 1u)];
-                uint _e386 = counts[k_20];
-                InoiseSlab _e387 = inoise_slab(v_5, area_3, _e380, _e384, _e386, i_13);
-                if ((_e387.weight > 0.0)) {
-                    lo_15 = vec2(_e387.lo, _e387.lo_o);
-                    hi_15 = vec2(_e387.hi, _e387.hi_o);
+                float _e388 = xs[k_20];
+                float _e392 = xs[(k_20 + 1u)];
+                uint _e394 = counts[k_20];
+                InoiseSlab _e395 = inoise_slab(v_5, area_3, _e388, _e392, _e394, i_13);
+                if ((_e395.weight > 0.0)) {
+                    lo_15 = (center_1 + vec2(_e395.lo, _e395.lo_o));
+                    hi_15 = (center_1 + vec2(_e395.hi, _e395.hi_o));
                     if ((a_2 == 1u)) {
-                        vec2 _e401 = lo_15;
-                        lo_15 = _e401.yx;
-                        vec2 _e403 = hi_15;
-                        hi_15 = _e403.yx;
+                        vec2 _e411 = lo_15;
+                        lo_15 = _e411.yx;
+                        vec2 _e413 = hi_15;
+                        hi_15 = _e413.yx;
                     }
-                    InoiseProbes _e405 = r_7;
-                    vec2 _e406 = lo_15;
-                    vec2 _e407 = hi_15;
-                    float _e410 = scale;
-                    InoiseProbes _e412 = inoise_probe(_e405, _e406, _e407, ((share * _e387.weight) * _e410));
-                    r_7 = _e412;
+                    InoiseProbes _e415 = r_7;
+                    vec2 _e416 = lo_15;
+                    vec2 _e417 = hi_15;
+                    float _e420 = scale;
+                    InoiseProbes _e422 = inoise_probe(_e415, _e416, _e417, ((share * _e395.weight) * _e420));
+                    r_7 = _e422;
                 }
             }
         }
     }
-    InoiseProbes _e416 = r_7;
-    return _e416;
+    InoiseProbes _e426 = r_7;
+    return _e426;
 }
 
-InoiseProbes inoise_slabs(InoiseProbes acc_2, InoisePatch piece_1, uint n_in_1, uint a_3, float share_1) {
+InoiseProbes inoise_slabs(InoiseProbes acc_2, InoisePatch piece_2, uint n_in_1, uint a_3, float share_1) {
     InoiseProbes r_8 = InoiseProbes(0u);
     r_8 = acc_2;
     if ((n_in_1 <= 1u)) {
-        vec2 b_8 = piece_1.b;
-        vec2 c_7 = piece_1.c;
-        vec2 spread = sqrt((((b_8 * b_8) + (c_7 * c_7)) + ((piece_1.d * piece_1.d) / vec2(12.0))));
-        InoiseProbes _e29 = inoise_probe(acc_2, (piece_1.center - (0.5 * spread)), (piece_1.center + (0.5 * spread)), share_1);
+        vec2 b_8 = piece_2.b;
+        vec2 c_7 = piece_2.c;
+        vec2 spread = sqrt((((b_8 * b_8) + (c_7 * c_7)) + ((piece_2.d * piece_2.d) / vec2(12.0))));
+        InoiseProbes _e29 = inoise_probe(acc_2, (piece_2.center - (0.5 * spread)), (piece_2.center + (0.5 * spread)), share_1);
         r_8 = _e29;
     } else {
-        InoiseProbes _e30 = inoise_slab_probes(acc_2, piece_1, n_in_1, a_3, share_1);
+        InoiseProbes _e30 = inoise_slab_probes(acc_2, piece_2, n_in_1, a_3, share_1);
         r_8 = _e30;
     }
     InoiseProbes _e31 = r_8;
@@ -2084,8 +2136,8 @@ float inoise_footprint2_(vec2 q0_3, vec2 q1_3, vec2 q2_3, vec2 q3_3, uint max_pr
     uint ks = 1u;
     uint kt = 1u;
     InoiseProbes acc_3 = InoiseProbes(0u);
-    uint p_15 = 0u;
-    InoisePatch piece_2 = InoisePatch(vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0));
+    uint p_16 = 0u;
+    InoisePatch piece_3 = InoisePatch(vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0));
     float sum_2 = -0.0;
     float total_6 = 0.0;
     uint k_14 = 0u;
@@ -2173,92 +2225,96 @@ float inoise_footprint2_(vec2 q0_3, vec2 q1_3, vec2 q2_3, vec2 q3_3, uint max_pr
     bool loop_init_41 = true;
     while(true) {
         if (!loop_init_41) {
-            uint _e163 = p_15;
-            p_15 = (_e163 + 1u);
+            uint _e162 = p_16;
+            p_16 = (_e162 + 1u);
         }
         loop_init_41 = false;
-        uint _e112 = p_15;
-        uint _e113 = ks;
-        uint _e114 = kt;
-        if ((_e112 < (_e113 * _e114))) {
+        uint _e112 = p_16;
+        if ((_e112 < 64u)) {
         } else {
             break;
         }
         {
-            uint _e117 = p_15;
-            uint _e118 = ks;
-            uint js = (_e117 % _e118);
-            uint _e120 = p_15;
-            uint _e121 = ks;
-            uint jt = (_e120 / _e121);
-            float s0_ = (float(js) / fs);
-            float s1_2 = (float((js + 1u)) / fs);
-            float t0_ = (float(jt) / ft);
-            float t1_ = (float((jt + 1u)) / ft);
-            piece_2 = _e33;
-            uint _e136 = ks;
-            uint _e137 = kt;
-            if (((_e136 * _e137) != 1u)) {
-                vec2 _e141 = inoise_patch_at(_e33, s0_, t0_);
-                vec2 _e142 = inoise_patch_at(_e33, s1_2, t0_);
-                vec2 _e143 = inoise_patch_at(_e33, s1_2, t1_);
-                vec2 _e144 = inoise_patch_at(_e33, s0_, t1_);
-                InoisePatch _e145 = inoise_patch(_e141, _e142, _e143, _e144);
-                piece_2 = _e145;
+            uint _e115 = p_16;
+            uint _e116 = ks;
+            uint _e117 = kt;
+            if ((_e115 >= (_e116 * _e117))) {
+                continue;
             }
-            InoisePatch _e146 = piece_2;
-            float _e147 = inoise_patch_size(_e146);
-            float _e148 = inoise_sensitivity(_e147);
-            float weight_1 = clamp(_e148, 1e-30, 1.0);
-            vec2 _e153 = piece_2.b;
-            vec2 _e155 = piece_2.c;
-            uvec2 _e157 = inoise_slab_count(_e153, _e155, (goal_1 / weight_1), budget_1);
-            InoiseProbes _e158 = acc_3;
-            InoisePatch _e159 = piece_2;
-            InoiseProbes _e162 = inoise_slabs(_e158, _e159, _e157.x, _e157.y, share_2);
-            acc_3 = _e162;
+            uint _e120 = p_16;
+            uint _e121 = ks;
+            uint js = (_e120 % _e121);
+            uint _e123 = p_16;
+            uint _e124 = ks;
+            uint jt = (_e123 / _e124);
+            float s0_1 = (float(js) / fs);
+            float s1_3 = (float((js + 1u)) / fs);
+            float t0_1 = (float(jt) / ft);
+            float t1_1 = (float((jt + 1u)) / ft);
+            piece_3 = _e33;
+            uint _e139 = ks;
+            uint _e140 = kt;
+            if (((_e139 * _e140) != 1u)) {
+                InoisePatch _e144 = inoise_piece(_e33, s0_1, s1_3, t0_1, t1_1);
+                piece_3 = _e144;
+            }
+            InoisePatch _e145 = piece_3;
+            float _e146 = inoise_patch_size(_e145);
+            float _e147 = inoise_sensitivity(_e146);
+            float weight_1 = clamp(_e147, 1e-30, 1.0);
+            vec2 _e152 = piece_3.b;
+            vec2 _e154 = piece_3.c;
+            uvec2 _e156 = inoise_slab_count(_e152, _e154, (goal_1 / weight_1), budget_1);
+            InoiseProbes _e157 = acc_3;
+            InoisePatch _e158 = piece_3;
+            InoiseProbes _e161 = inoise_slabs(_e157, _e158, _e156.x, _e156.y, share_2);
+            acc_3 = _e161;
         }
     }
-    uint _e167 = acc_3.count;
-    if ((_e167 == 0u)) {
-        float _e170 = inoise_bounds_mean(q0_3, q1_3, q2_3, q3_3);
-        return _e170;
+    uint _e166 = acc_3.count;
+    if ((_e166 == 0u)) {
+        float _e169 = inoise_bounds_mean(q0_3, q1_3, q2_3, q3_3);
+        return _e169;
     }
     bool loop_init_42 = true;
     while(true) {
         if (!loop_init_42) {
-            uint _e203 = k_14;
-            k_14 = (_e203 + 1u);
+            uint _e205 = k_14;
+            k_14 = (_e205 + 1u);
         }
         loop_init_42 = false;
-        uint _e177 = k_14;
-        uint _e179 = acc_3.count;
-        if ((_e177 < _e179)) {
+        uint _e176 = k_14;
+        if ((_e176 < 64u)) {
         } else {
             break;
         }
         {
-            uint _e182 = k_14;
-            vec4 b_10 = inoise_probe_box[_e182];
-            float _e185 = sum_2;
-            uint _e187 = k_14;
-            float _e189 = inoise_probe_weight[_e187];
-            vec3 _e193 = inoise_ifbm2_at(b_10.xy, b_10.zw, false);
-            sum_2 = (_e185 + (_e189 * _e193.x));
-            float _e197 = total_6;
-            uint _e199 = k_14;
-            float _e201 = inoise_probe_weight[_e199];
-            total_6 = (_e197 + _e201);
+            uint _e179 = k_14;
+            uint _e181 = acc_3.count;
+            if ((_e179 >= _e181)) {
+                continue;
+            }
+            uint _e184 = k_14;
+            vec4 b_10 = inoise_probe_box[_e184];
+            float _e187 = sum_2;
+            uint _e189 = k_14;
+            float _e191 = inoise_probe_weight[_e189];
+            vec3 _e195 = inoise_ifbm2_at(b_10.xy, b_10.zw, false);
+            sum_2 = (_e187 + (_e191 * _e195.x));
+            float _e199 = total_6;
+            uint _e201 = k_14;
+            float _e203 = inoise_probe_weight[_e201];
+            total_6 = (_e199 + _e203);
         }
     }
-    float _e206 = total_6;
-    if ((_e206 == 1.0)) {
-        float _e209 = sum_2;
-        return _e209;
+    float _e208 = total_6;
+    if ((_e208 == 1.0)) {
+        float _e211 = sum_2;
+        return _e211;
     }
-    float _e210 = sum_2;
-    float _e211 = total_6;
-    return (_e210 / _e211);
+    float _e212 = sum_2;
+    float _e213 = total_6;
+    return (_e212 / _e213);
 }
 
 float inoise_footprint2_grad(vec2 center, vec2 dx, vec2 dy, uint max_probes_1) {

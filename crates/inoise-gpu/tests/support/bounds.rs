@@ -13,13 +13,15 @@ fn value_bound(d: usize) -> f64 {
 }
 
 /// A box mean's bound (value, gradient component): the `f32` path's (`k = 20 + 4d` rounded
-/// operations along the chain) with four more for the one division, which WGSL allows
-/// 2.5 ulp instead of ½. A fused multiply-add rounds once where the CPU rounds twice, so
-/// contraction only removes terms from the first-order sum.
+/// operations along the chain) with four more for each axis's weight's division, which WGSL
+/// allows 2.5 ulp instead of ½ (a term multiplies `d` weights). A fused multiply-add rounds
+/// once where the CPU rounds twice, so contraction only removes terms from the first-order
+/// sum.
 pub fn box_bound(d: usize, fade: Fade) -> (f64, f64) {
-    let k = 20.0 + 4.0 * d as f64;
+    let df = d as f64;
+    let k = 20.0 + 4.0 * df;
     let (v, g) = single_box_bound(d, fade);
-    (v * (k + 4.0) / k, g * (k + 4.0) / k)
+    (v * (k + 4.0 * df) / k, g * (k + 4.0 * df) / k)
 }
 
 /// A box fBm's bound at coordinates up to `p_max`, as `single_fbm_bound` is for points: per

@@ -1190,6 +1190,11 @@ fn inoise_is_box(q0: vec2<f32>, q1: vec2<f32>, q2: vec2<f32>, q3: vec2<f32>) -> 
 // (x1, y1), (x0, y1) see the texture points q0 … q3, from at most `max_probes` box means
 // (1 to 64; the CPU's default is 16). NaN if a corner is not finite.
 fn inoise_footprint2(q0: vec2<f32>, q1: vec2<f32>, q2: vec2<f32>, q3: vec2<f32>, max_probes: u32) -> f32 {
+    return inoise_footprint_of(inoise_patch(q0, q1, q2, q3), q0, q1, q2, q3, max_probes);
+}
+
+// The footprint mean of the patch `whole` whose corners are q0 … q3.
+fn inoise_footprint_of(whole: InoisePatch, q0: vec2<f32>, q1: vec2<f32>, q2: vec2<f32>, q3: vec2<f32>, max_probes: u32) -> f32 {
     let all = array<vec2<f32>, 4>(q0, q1, q2, q3);
     for (var k = 0u; k < 4u; k = k + 1u) {
         if (!inoise_is_finite(all[k].x) || !inoise_is_finite(all[k].y)) {
@@ -1200,7 +1205,6 @@ fn inoise_footprint2(q0: vec2<f32>, q1: vec2<f32>, q2: vec2<f32>, q3: vec2<f32>,
     if (inoise_is_box(q0, q1, q2, q3)) {
         return inoise_ifbm2_at(q0, q2, false).x;
     }
-    let whole = inoise_patch(q0, q1, q2, q3);
     // Extents whose products could overflow f32: the corners' bounds (whose mean is near 0).
     if (!(inoise_patch_size(whole) < 1e18)) {
         return inoise_bounds_mean(q0, q1, q2, q3);
@@ -1268,5 +1272,8 @@ fn inoise_footprint2(q0: vec2<f32>, q1: vec2<f32>, q2: vec2<f32>, q3: vec2<f32>,
 fn inoise_footprint2_grad(center: vec2<f32>, dx: vec2<f32>, dy: vec2<f32>, max_probes: u32) -> f32 {
     let hx = 0.5 * dx;
     let hy = 0.5 * dy;
-    return inoise_footprint2(center - hx - hy, center + hx - hy, center + hx + hy, center - hx + hy, max_probes);
+    // The patch from the derivatives themselves (the corners' f32 rounding would blur a small
+    // footprint's shape far from the origin); the corners for the box test and the bounds.
+    let whole = InoisePatch(center, dx, dy, vec2<f32>(0.0));
+    return inoise_footprint_of(whole, center - hx - hy, center + hx - hy, center + hx + hy, center - hx + hy, max_probes);
 }

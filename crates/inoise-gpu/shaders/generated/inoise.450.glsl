@@ -239,16 +239,16 @@ vec4 inoise_mean_one_sided(float u0_, float u1_) {
     float tf = 0.0;
     float s1_1 = (u1_ + u0_);
     float p2_1 = (u0_ * u0_);
-    float q2_4 = (u1_ * u1_);
+    float q2_5 = (u1_ * u1_);
     float p3_ = (p2_1 * u0_);
-    float s2_ = (q2_4 + (u0_ * s1_1));
-    float s3_ = ((q2_4 + p2_1) * s1_1);
-    float s4_ = ((q2_4 * s2_) + (p3_ * s1_1));
+    float s2_ = (q2_5 + (u0_ * s1_1));
+    float s3_ = ((q2_5 + p2_1) * s1_1);
+    float s4_ = ((q2_5 * s2_) + (p3_ * s1_1));
     bool _e17 = inoise_quintic();
     if (_e17) {
         float p4_ = (p2_1 * p2_1);
-        float s5_ = ((q2_4 * s3_) + (p4_ * s1_1));
-        float s6_ = ((q2_4 * s4_) + ((p4_ * u0_) * s1_1));
+        float s5_ = ((q2_5 * s3_) + (p4_ * s1_1));
+        float s6_ = ((q2_5 * s4_) + ((p4_ * u0_) * s1_1));
         f = (((2.5 * s3_) - (3.0 * s4_)) + s5_);
         tf = (((2.0 * s4_) - (2.5 * s5_)) + (0.85714287 * s6_));
     } else {
@@ -304,15 +304,15 @@ vec4 inoise_mean_slope_one_sided(float u0_2, float u1_2) {
     float td = 0.0;
     float s1_2 = (u1_2 + u0_2);
     float p2_2 = (u0_2 * u0_2);
-    float q2_5 = (u1_2 * u1_2);
+    float q2_6 = (u1_2 * u1_2);
     float p3_1 = (p2_2 * u0_2);
-    float s2_1 = (q2_5 + (u0_2 * s1_2));
-    float s3_1 = ((q2_5 + p2_2) * s1_2);
+    float s2_1 = (q2_6 + (u0_2 * s1_2));
+    float s3_1 = ((q2_6 + p2_2) * s1_2);
     bool _e16 = inoise_quintic();
     if (_e16) {
-        float s4_1 = ((q2_5 * s2_1) + (p3_1 * s1_2));
+        float s4_1 = ((q2_6 * s2_1) + (p3_1 * s1_2));
         float p4_1 = (p2_2 * p2_2);
-        float s5_1 = ((q2_5 * s3_1) + (p4_1 * s1_2));
+        float s5_1 = ((q2_6 * s3_1) + (p4_1 * s1_2));
         f_2 = (((2.5 * s3_1) - (3.0 * s4_1)) + s5_1);
         d = (((6.0 * s4_1) - (15.0 * s3_1)) + (10.0 * s2_1));
         td = (((5.0 * s5_1) - (12.0 * s4_1)) + (7.5 * s3_1));
@@ -2131,7 +2131,7 @@ bool inoise_is_box(vec2 q0_2, vec2 q1_2, vec2 q2_2, vec2 q3_2) {
     return ((_e42 <= 1u) && (_e45 <= 1u));
 }
 
-float inoise_footprint2_(vec2 q0_3, vec2 q1_3, vec2 q2_3, vec2 q3_3, uint max_probes) {
+float inoise_footprint_of(InoisePatch whole_1, vec2 q0_3, vec2 q1_3, vec2 q2_3, vec2 q3_3, uint max_probes) {
     uint k_13 = 0u;
     uint ks = 1u;
     uint kt = 1u;
@@ -2145,47 +2145,46 @@ float inoise_footprint2_(vec2 q0_3, vec2 q1_3, vec2 q2_3, vec2 q3_3, uint max_pr
     bool loop_init_40 = true;
     while(true) {
         if (!loop_init_40) {
-            uint _e23 = k_13;
-            k_13 = (_e23 + 1u);
+            uint _e24 = k_13;
+            k_13 = (_e24 + 1u);
         }
         loop_init_40 = false;
-        uint _e8 = k_13;
-        if ((_e8 < 4u)) {
+        uint _e9 = k_13;
+        if ((_e9 < 4u)) {
         } else {
             break;
         }
         {
-            uint _e11 = k_13;
-            bool _e14 = inoise_is_finite(all_[_e11].x);
-            uint _e16 = k_13;
-            bool _e19 = inoise_is_finite(all_[_e16].y);
-            if ((!(_e14) || !(_e19))) {
-                float _e22 = inoise_nan();
-                return _e22;
+            uint _e12 = k_13;
+            bool _e15 = inoise_is_finite(all_[_e12].x);
+            uint _e17 = k_13;
+            bool _e20 = inoise_is_finite(all_[_e17].y);
+            if ((!(_e15) || !(_e20))) {
+                float _e23 = inoise_nan();
+                return _e23;
             }
         }
     }
     uint probes = min(max(max_probes, 1u), 64u);
-    bool _e29 = inoise_is_box(q0_3, q1_3, q2_3, q3_3);
-    if (_e29) {
-        vec3 _e31 = inoise_ifbm2_at(q0_3, q2_3, false);
-        return _e31.x;
+    bool _e30 = inoise_is_box(q0_3, q1_3, q2_3, q3_3);
+    if (_e30) {
+        vec3 _e32 = inoise_ifbm2_at(q0_3, q2_3, false);
+        return _e32.x;
     }
-    InoisePatch _e33 = inoise_patch(q0_3, q1_3, q2_3, q3_3);
-    float _e34 = inoise_patch_size(_e33);
+    float _e34 = inoise_patch_size(whole_1);
     if (!((_e34 < 1e18))) {
         float _e38 = inoise_bounds_mean(q0_3, q1_3, q2_3, q3_3);
         return _e38;
     }
-    float _e41 = inoise_cross(_e33.b, _e33.c);
+    float _e41 = inoise_cross(whole_1.b, whole_1.c);
     float jacobian = abs(_e41);
-    float _e43 = inoise_patch_size(_e33);
+    float _e43 = inoise_patch_size(whole_1);
     float _e44 = inoise_sensitivity(_e43);
     float allowed = (0.15 / clamp(_e44, 1e-30, 1.0));
     if ((jacobian > 0.0)) {
-        float _e58 = inoise_cross(_e33.b, _e33.d);
+        float _e58 = inoise_cross(whole_1.b, whole_1.d);
         float k_s = (abs(_e58) / (jacobian * allowed));
-        float _e64 = inoise_cross(_e33.d, _e33.c);
+        float _e64 = inoise_cross(whole_1.d, whole_1.c);
         float k_t = (abs(_e64) / (jacobian * allowed));
         if ((k_s > 1.0)) {
             ks = uint(ceil(min(k_s, 64.0)));
@@ -2251,11 +2250,11 @@ float inoise_footprint2_(vec2 q0_3, vec2 q1_3, vec2 q2_3, vec2 q3_3, uint max_pr
             float s1_3 = (float((js + 1u)) / fs);
             float t0_1 = (float(jt) / ft);
             float t1_1 = (float((jt + 1u)) / ft);
-            piece_3 = _e33;
+            piece_3 = whole_1;
             uint _e139 = ks;
             uint _e140 = kt;
             if (((_e139 * _e140) != 1u)) {
-                InoisePatch _e144 = inoise_piece(_e33, s0_1, s1_3, t0_1, t1_1);
+                InoisePatch _e144 = inoise_piece(whole_1, s0_1, s1_3, t0_1, t1_1);
                 piece_3 = _e144;
             }
             InoisePatch _e145 = piece_3;
@@ -2317,9 +2316,16 @@ float inoise_footprint2_(vec2 q0_3, vec2 q1_3, vec2 q2_3, vec2 q3_3, uint max_pr
     return (_e212 / _e213);
 }
 
-float inoise_footprint2_grad(vec2 center, vec2 dx, vec2 dy, uint max_probes_1) {
+float inoise_footprint2_(vec2 q0_4, vec2 q1_4, vec2 q2_4, vec2 q3_4, uint max_probes_1) {
+    InoisePatch _e5 = inoise_patch(q0_4, q1_4, q2_4, q3_4);
+    float _e6 = inoise_footprint_of(_e5, q0_4, q1_4, q2_4, q3_4, max_probes_1);
+    return _e6;
+}
+
+float inoise_footprint2_grad(vec2 center, vec2 dx, vec2 dy, uint max_probes_2) {
     vec2 hx_2 = (0.5 * dx);
     vec2 hy_2 = (0.5 * dy);
-    float _e16 = inoise_footprint2_(((center - hx_2) - hy_2), ((center + hx_2) - hy_2), ((center + hx_2) + hy_2), ((center - hx_2) + hy_2), max_probes_1);
-    return _e16;
+    InoisePatch whole_2 = InoisePatch(center, dx, dy, vec2(0.0));
+    float _e19 = inoise_footprint_of(whole_2, ((center - hx_2) - hy_2), ((center + hx_2) - hy_2), ((center + hx_2) + hy_2), ((center - hx_2) + hy_2), max_probes_2);
+    return _e19;
 }

@@ -553,9 +553,9 @@ fn the_shaders_agree_with_the_cpu() {
             .collect();
         // Each footprint's bound at its own magnitude (the largest corner coordinate).
         let magnitude = |p: &Input| p.iter().flatten().fold(1.0f64, |m, v| m.max(f64::from(v.abs())));
-        // 6 (figure1's) and 16 (the CPU's default). At 64, lavapipe gives 13 of 4 000 of these
-        // footprints wrong in a dispatch of many (each right alone): docs/GPU.md.
-        for probes in [6u32, 16] {
+        // 6 (figure1's), 16 (the CPU's default) and 32. At 64, lavapipe gives 14 of 8 000 of
+        // these footprints wrong in a dispatch of many (each right alone): docs/GPU.md.
+        for probes in [6u32, 16, 32] {
             let (name, grad_name) = (format!("footprint2 ({probes})"), format!("footprint2_grad ({probes})"));
             check_probes(
                 &gpu,

@@ -3,10 +3,10 @@
 //! ([`GLSL_450`], [`GLSL_ES300`]) and HLSL ([`HLSL`]) generated from it, and the uniform
 //! buffers a field and an fBm are read from ([`FieldBuffer`], [`FbmBuffer`]).
 //!
-//! The shaders compute in `f32`: points and boxes of a cell or so give the bits of
-//! [`inoise_core::Single`] where the shader compiler keeps the operations as written (no
-//! fused multiply-add); everywhere they are within the bounds docs/GPU.md derives and the
-//! conformance suite checks on a software GPU.
+//! The shaders compute in `f32`: points, fBm and the boxes of a cell or so on plain fields
+//! give the bits of [`inoise_core::Single`] where the shader compiler keeps the operations as
+//! written (no fused multiply-add); everywhere they are within the bounds docs/GPU.md derives
+//! and the conformance suite checks on a software GPU.
 //!
 //! ```
 //! use inoise_gpu::{FieldBuffer, WGSL};

@@ -296,6 +296,33 @@ proptest! {
         prop_assert!(m.abs() <= inoise::BOUND_2D);
         prop_assert_eq!(m.to_bits(), probes.combine(|p| n.inoise2(p.lo, p.hi)).to_bits());
     }
+
+    /// The same for trapezoids with their parallel edges along x, a pixel of a camera without
+    /// roll, whose vertices coincide in pairs to rounding (the stretches a footprint leaves out,
+    /// the others' weights scaled to the piece): built in f64 from f32-rounded corners, as a
+    /// renderer in f32 gives them.
+    #[test]
+    fn trapezoid_probes_partition_the_footprint(
+        x in -1e3f32..1e3,
+        y in -1e3f32..1e3,
+        near in 0.01f32..5.0,
+        far in 0.01f32..5.0,
+        height in 0.01f32..5.0,
+        lean in -3f32..3.0,
+        tilt in 0f32..5e-4,
+        max in 1usize..=64,
+    ) {
+        let n = Perlin::improved();
+        // `tilt` lifts one far corner by under 1/1024 of the height: a stretch left out.
+        let corners =
+            [[x, y], [x + near, y], [x + lean + far, y + height], [x + lean, y + height * (1.0 + tilt)]];
+        let fp = Footprint::from_corners(corners).with_max_probes(max).unwrap();
+        let probes = n.footprint_probes(&fp);
+        prop_assert!(!probes.is_empty() && probes.len() <= max);
+        let total: f64 = probes.as_slice().iter().map(|p| p.weight).sum();
+        prop_assert!((total - 1.0).abs() < 1e-9, "weights sum to {total}");
+        prop_assert!(probes.as_slice().iter().all(|p| p.weight > 0.0));
+    }
 }
 
 /// The gradient of the footprint mean, for a shift of the whole footprint, is the mean of the

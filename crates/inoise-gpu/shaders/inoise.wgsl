@@ -295,11 +295,12 @@ fn inoise_point2(p: vec2<f32>, period: vec2<u32>) -> vec3<f32> {
     let ay = inoise_point_axis(p.y, period.y);
     var dots: array<f32, 4>;
     var g: array<vec2<f32>, 4>;
+    // The hash chain's first level, once per side of x.
+    let h0 = array<u32, 2>(inoise_perm(ax.lo), inoise_perm(ax.hi));
     for (var c = 0u; c < 4u; c = c + 1u) {
         let hx = (c & 2u) != 0u;
         let hy = (c & 1u) != 0u;
-        let h0 = inoise_perm(select(ax.lo, ax.hi, hx));
-        let h = inoise_perm(h0 + select(ay.lo, ay.hi, hy));
+        let h = inoise_perm(h0[c >> 1u] + select(ay.lo, ay.hi, hy));
         let gr = inoise_grad2(h);
         let dx = select(ax.t, ax.t - 1.0, hx);
         let dy = select(ay.t, ay.t - 1.0, hy);
@@ -335,13 +336,17 @@ fn inoise_point3(p: vec3<f32>, period: vec3<u32>) -> vec4<f32> {
     let az = inoise_point_axis(p.z, period.z);
     var dots: array<f32, 8>;
     var g: array<vec3<f32>, 8>;
+    // The hash chain's first two levels, once per side of x and of (x, y).
+    let h0 = array<u32, 2>(inoise_perm(ax.lo), inoise_perm(ax.hi));
+    var h1: array<u32, 4>;
+    for (var i = 0u; i < 4u; i = i + 1u) {
+        h1[i] = inoise_perm(h0[i >> 1u] + select(ay.lo, ay.hi, (i & 1u) != 0u));
+    }
     for (var c = 0u; c < 8u; c = c + 1u) {
         let hx = (c & 4u) != 0u;
         let hy = (c & 2u) != 0u;
         let hz = (c & 1u) != 0u;
-        let h0 = inoise_perm(select(ax.lo, ax.hi, hx));
-        let h1 = inoise_perm(h0 + select(ay.lo, ay.hi, hy));
-        let h = inoise_perm(h1 + select(az.lo, az.hi, hz));
+        let h = inoise_perm(h1[c >> 1u] + select(az.lo, az.hi, hz));
         let gr = inoise_grad3(h);
         let dx = select(ax.t, ax.t - 1.0, hx);
         let dy = select(ay.t, ay.t - 1.0, hy);

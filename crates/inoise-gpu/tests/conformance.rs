@@ -98,6 +98,11 @@ fn classify(t: &mut Tally, what: &str, input: &Input, got: [f32; 4], want: &Expe
     }
 }
 
+/// The largest coordinate of an input, at least 1: the magnitude its bound is taken at.
+fn magnitude(p: &Input) -> f64 {
+    p.iter().flatten().fold(1.0f64, |m, v| m.max(f64::from(v.abs())))
+}
+
 fn widen<const D: usize>(v: &[f32; 4]) -> [f64; D] {
     core::array::from_fn(|e| f64::from(v[e]))
 }
@@ -418,8 +423,6 @@ fn the_shaders_agree_with_the_cpu() {
         // fractions of a cell, as any f32 implementation's do).
         let points: Vec<Input> =
             v.points.iter().filter(|p| p[0].iter().all(|c| c.abs() <= 300.0)).copied().collect();
-        // Each input's bound at its own magnitude.
-        let magnitude = |p: &Input| p.iter().flatten().fold(1.0f64, |m, v| m.max(f64::from(v.abs())));
         check(
             &gpu,
             &mut report,
@@ -551,8 +554,6 @@ fn the_shaders_agree_with_the_cpu() {
                 [[c[0], c[1], dx[0], dx[1]], [dy[0], dy[1], 0.0, 0.0]]
             })
             .collect();
-        // Each footprint's bound at its own magnitude (the largest corner coordinate).
-        let magnitude = |p: &Input| p.iter().flatten().fold(1.0f64, |m, v| m.max(f64::from(v.abs())));
         // 6 (figure1's), 16 (the CPU's default) and 32. At 64, lavapipe gives 14 of 8 000 of
         // these footprints wrong in a dispatch of many (each right alone): docs/GPU.md.
         for probes in [6u32, 16, 32] {

@@ -434,6 +434,12 @@ InoisePointAxis inoise_point_axis(float x_2, uint period_1)
     return inoisepointaxis;
 }
 
+typedef uint ret_Constructarray2_uint_[2];
+ret_Constructarray2_uint_ Constructarray2_uint_(uint arg0, uint arg1) {
+    uint ret[2] = { arg0, arg1 };
+    return ret;
+}
+
 float3 inoise_point2_(float2 p_1, uint2 period_2)
 {
     float dots[4] = (float[4])0;
@@ -453,35 +459,38 @@ float3 inoise_point2_(float2 p_1, uint2 period_2)
     }
     const InoisePointAxis _e13 = inoise_point_axis(p_1.x, period_2.x);
     const InoisePointAxis _e16 = inoise_point_axis(p_1.y, period_2.y);
+    const uint _e20 = inoise_perm(_e13.lo);
+    const uint _e22 = inoise_perm(_e13.hi);
+    uint h0_[2] = Constructarray2_uint_(_e20, _e22);
     uint2 loop_bound_1 = uint2(4294967295u, 4294967295u);
     bool loop_init_1 = true;
     while(true) {
         if (all(loop_bound_1 == uint2(0u, 0u))) { break; }
         loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
         if (!loop_init_1) {
-            uint _e63 = c;
-            c = (_e63 + 1u);
+            uint _e68 = c;
+            c = (_e68 + 1u);
         }
         loop_init_1 = false;
-        uint _e21 = c;
-        if ((_e21 < 4u)) {
+        uint _e26 = c;
+        if ((_e26 < 4u)) {
         } else {
             break;
         }
         {
-            uint _e24 = c;
-            bool hx = ((_e24 & 2u) != 0u);
             uint _e29 = c;
-            bool hy = ((_e29 & 1u) != 0u);
-            const uint _e37 = inoise_perm((hx ? _e13.hi : _e13.lo));
-            const uint _e42 = inoise_perm((_e37 + (hy ? _e16.hi : _e16.lo)));
-            const float2 _e43 = inoise_grad2_(_e42);
+            bool hx = ((_e29 & 2u) != 0u);
+            uint _e34 = c;
+            bool hy = ((_e34 & 1u) != 0u);
+            uint _e39 = c;
+            const uint _e47 = inoise_perm((h0_[min(uint((_e39 >> 1u)), 1u)] + (hy ? _e16.hi : _e16.lo)));
+            const float2 _e48 = inoise_grad2_(_e47);
             float dx_1 = (hx ? (_e13.t - 1.0) : _e13.t);
             float dy_1 = (hy ? (_e16.t - 1.0) : _e16.t);
-            uint _e54 = c;
-            dots[min(uint(_e54), 3u)] = ((_e43.x * dx_1) + (_e43.y * dy_1));
-            uint _e61 = c;
-            g_2[min(uint(_e61), 3u)] = _e43;
+            uint _e59 = c;
+            dots[min(uint(_e59), 3u)] = ((_e48.x * dx_1) + (_e48.y * dy_1));
+            uint _e66 = c;
+            g_2[min(uint(_e66), 3u)] = _e48;
         }
     }
     uint2 loop_bound_2 = uint2(4294967295u, 4294967295u);
@@ -490,49 +499,49 @@ float3 inoise_point2_(float2 p_1, uint2 period_2)
         if (all(loop_bound_2 == uint2(0u, 0u))) { break; }
         loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
         if (!loop_init_2) {
-            uint _e142 = j;
-            j = (_e142 + 1u);
+            uint _e147 = j;
+            j = (_e147 + 1u);
         }
         loop_init_2 = false;
-        uint _e70 = j;
-        if ((_e70 < 2u)) {
+        uint _e75 = j;
+        if ((_e75 < 2u)) {
         } else {
             break;
         }
         {
-            uint _e74 = j;
-            float a_5 = dots[min(uint((2u * _e74)), 3u)];
             uint _e79 = j;
-            float b_2 = dots[min(uint(((2u * _e79) + 1u)), 3u)];
-            uint _e87 = j;
-            float _e91 = g_2[min(uint((2u * _e87)), 3u)].x;
-            uint _e95 = j;
-            float _e101 = g_2[min(uint(((2u * _e95) + 1u)), 3u)].x;
-            uint _e106 = j;
-            float _e110 = g_2[min(uint((2u * _e106)), 3u)].y;
-            uint _e114 = j;
-            float _e120 = g_2[min(uint(((2u * _e114) + 1u)), 3u)].y;
-            gj = float2(((_e16.w0_ * _e91) + (_e16.w1_ * _e101)), ((_e16.w0_ * _e110) + (_e16.w1_ * _e120)));
-            float _e127 = gj.y;
-            gj.y = (_e127 + (_e16.slope * (b_2 - a_5)));
-            uint _e132 = j;
-            float2 _e134 = gj;
-            g2_[min(uint(_e132), 1u)] = _e134;
-            uint _e135 = j;
-            d2_[min(uint(_e135), 1u)] = ((_e16.w0_ * a_5) + (_e16.w1_ * b_2));
+            float a_5 = dots[min(uint((2u * _e79)), 3u)];
+            uint _e84 = j;
+            float b_2 = dots[min(uint(((2u * _e84) + 1u)), 3u)];
+            uint _e92 = j;
+            float _e96 = g_2[min(uint((2u * _e92)), 3u)].x;
+            uint _e100 = j;
+            float _e106 = g_2[min(uint(((2u * _e100) + 1u)), 3u)].x;
+            uint _e111 = j;
+            float _e115 = g_2[min(uint((2u * _e111)), 3u)].y;
+            uint _e119 = j;
+            float _e125 = g_2[min(uint(((2u * _e119) + 1u)), 3u)].y;
+            gj = float2(((_e16.w0_ * _e96) + (_e16.w1_ * _e106)), ((_e16.w0_ * _e115) + (_e16.w1_ * _e125)));
+            float _e132 = gj.y;
+            gj.y = (_e132 + (_e16.slope * (b_2 - a_5)));
+            uint _e137 = j;
+            float2 _e139 = gj;
+            g2_[min(uint(_e137), 1u)] = _e139;
+            uint _e140 = j;
+            d2_[min(uint(_e140), 1u)] = ((_e16.w0_ * a_5) + (_e16.w1_ * b_2));
         }
     }
     float a_6 = d2_[0];
     float b_3 = d2_[1];
-    float _e152 = g2_[0].x;
-    float _e157 = g2_[1].x;
-    float _e163 = g2_[0].y;
-    float _e168 = g2_[1].y;
-    gr = float2(((_e13.w0_ * _e152) + (_e13.w1_ * _e157)), ((_e13.w0_ * _e163) + (_e13.w1_ * _e168)));
-    float _e175 = gr.x;
-    gr.x = (_e175 + (_e13.slope * (b_3 - a_6)));
-    float2 _e185 = gr;
-    return float3(((_e13.w0_ * a_6) + (_e13.w1_ * b_3)), _e185);
+    float _e157 = g2_[0].x;
+    float _e162 = g2_[1].x;
+    float _e168 = g2_[0].y;
+    float _e173 = g2_[1].y;
+    gr = float2(((_e13.w0_ * _e157) + (_e13.w1_ * _e162)), ((_e13.w0_ * _e168) + (_e13.w1_ * _e173)));
+    float _e180 = gr.x;
+    gr.x = (_e180 + (_e13.slope * (b_3 - a_6)));
+    float2 _e190 = gr;
+    return float3(((_e13.w0_ * a_6) + (_e13.w1_ * b_3)), _e190);
 }
 
 uint naga_div(uint lhs, uint rhs) {
@@ -543,6 +552,8 @@ float4 inoise_point3_(float3 p_2, uint3 period_3)
 {
     float dots_1[8] = (float[8])0;
     float3 g_3[8] = (float3[8])0;
+    uint h1_[4] = (uint[4])0;
+    uint i_2 = 0u;
     uint c_1 = 0u;
     uint n = 4u;
     uint e = 0u;
@@ -562,39 +573,30 @@ float4 inoise_point3_(float3 p_2, uint3 period_3)
     const InoisePointAxis _e17 = inoise_point_axis(p_2.x, period_3.x);
     const InoisePointAxis _e20 = inoise_point_axis(p_2.y, period_3.y);
     const InoisePointAxis _e23 = inoise_point_axis(p_2.z, period_3.z);
+    const uint _e27 = inoise_perm(_e17.lo);
+    const uint _e29 = inoise_perm(_e17.hi);
+    uint h0_1[2] = Constructarray2_uint_(_e27, _e29);
     uint2 loop_bound_3 = uint2(4294967295u, 4294967295u);
     bool loop_init_3 = true;
     while(true) {
         if (all(loop_bound_3 == uint2(0u, 0u))) { break; }
         loop_bound_3 -= uint2(loop_bound_3.y == 0u, 1u);
         if (!loop_init_3) {
-            uint _e88 = c_1;
-            c_1 = (_e88 + 1u);
+            uint _e53 = i_2;
+            i_2 = (_e53 + 1u);
         }
         loop_init_3 = false;
-        uint _e28 = c_1;
-        if ((_e28 < 8u)) {
+        uint _e34 = i_2;
+        if ((_e34 < 4u)) {
         } else {
             break;
         }
         {
-            uint _e31 = c_1;
-            bool hx_1 = ((_e31 & 4u) != 0u);
-            uint _e36 = c_1;
-            bool hy_1 = ((_e36 & 2u) != 0u);
-            uint _e41 = c_1;
-            bool hz = ((_e41 & 1u) != 0u);
-            const uint _e49 = inoise_perm((hx_1 ? _e17.hi : _e17.lo));
-            const uint _e54 = inoise_perm((_e49 + (hy_1 ? _e20.hi : _e20.lo)));
-            const uint _e59 = inoise_perm((_e54 + (hz ? _e23.hi : _e23.lo)));
-            const float3 _e60 = inoise_grad3_(_e59);
-            float dx_2 = (hx_1 ? (_e17.t - 1.0) : _e17.t);
-            float dy_2 = (hy_1 ? (_e20.t - 1.0) : _e20.t);
-            float dz = (hz ? (_e23.t - 1.0) : _e23.t);
-            uint _e76 = c_1;
-            dots_1[min(uint(_e76), 7u)] = (((_e60.x * dx_2) + (_e60.y * dy_2)) + (_e60.z * dz));
-            uint _e86 = c_1;
-            g_3[min(uint(_e86), 7u)] = _e60;
+            uint _e37 = i_2;
+            uint _e39 = i_2;
+            uint _e45 = i_2;
+            const uint _e52 = inoise_perm((h0_1[min(uint((_e39 >> 1u)), 1u)] + (((_e45 & 1u) != 0u) ? _e20.hi : _e20.lo)));
+            h1_[min(uint(_e37), 3u)] = _e52;
         }
     }
     uint2 loop_bound_4 = uint2(4294967295u, 4294967295u);
@@ -603,18 +605,53 @@ float4 inoise_point3_(float3 p_2, uint3 period_3)
         if (all(loop_bound_4 == uint2(0u, 0u))) { break; }
         loop_bound_4 -= uint2(loop_bound_4.y == 0u, 1u);
         if (!loop_init_4) {
-            uint _e192 = e;
-            e = (_e192 + 1u);
+            uint _e114 = c_1;
+            c_1 = (_e114 + 1u);
         }
         loop_init_4 = false;
-        uint _e95 = e;
-        if ((_e95 < 3u)) {
+        uint _e58 = c_1;
+        if ((_e58 < 8u)) {
         } else {
             break;
         }
         {
-            uint _e99 = e;
-            uint axis = (2u - _e99);
+            uint _e61 = c_1;
+            bool hx_1 = ((_e61 & 4u) != 0u);
+            uint _e66 = c_1;
+            bool hy_1 = ((_e66 & 2u) != 0u);
+            uint _e71 = c_1;
+            bool hz = ((_e71 & 1u) != 0u);
+            uint _e76 = c_1;
+            uint _e80 = h1_[min(uint((_e76 >> 1u)), 3u)];
+            const uint _e85 = inoise_perm((_e80 + (hz ? _e23.hi : _e23.lo)));
+            const float3 _e86 = inoise_grad3_(_e85);
+            float dx_2 = (hx_1 ? (_e17.t - 1.0) : _e17.t);
+            float dy_2 = (hy_1 ? (_e20.t - 1.0) : _e20.t);
+            float dz = (hz ? (_e23.t - 1.0) : _e23.t);
+            uint _e102 = c_1;
+            dots_1[min(uint(_e102), 7u)] = (((_e86.x * dx_2) + (_e86.y * dy_2)) + (_e86.z * dz));
+            uint _e112 = c_1;
+            g_3[min(uint(_e112), 7u)] = _e86;
+        }
+    }
+    uint2 loop_bound_5 = uint2(4294967295u, 4294967295u);
+    bool loop_init_5 = true;
+    while(true) {
+        if (all(loop_bound_5 == uint2(0u, 0u))) { break; }
+        loop_bound_5 -= uint2(loop_bound_5.y == 0u, 1u);
+        if (!loop_init_5) {
+            uint _e218 = e;
+            e = (_e218 + 1u);
+        }
+        loop_init_5 = false;
+        uint _e121 = e;
+        if ((_e121 < 3u)) {
+        } else {
+            break;
+        }
+        {
+            uint _e125 = e;
+            uint axis = (2u - _e125);
             w0_ = _e23.w0_;
             w1_ = _e23.w1_;
             sl = _e23.slope;
@@ -629,57 +666,57 @@ float4 inoise_point3_(float3 p_2, uint3 period_3)
                 sl = _e17.slope;
             }
             j_1 = 0u;
-            uint2 loop_bound_5 = uint2(4294967295u, 4294967295u);
-            bool loop_init_5 = true;
+            uint2 loop_bound_6 = uint2(4294967295u, 4294967295u);
+            bool loop_init_6 = true;
             while(true) {
-                if (all(loop_bound_5 == uint2(0u, 0u))) { break; }
-                loop_bound_5 -= uint2(loop_bound_5.y == 0u, 1u);
-                if (!loop_init_5) {
-                    uint _e186 = j_1;
-                    j_1 = (_e186 + 1u);
+                if (all(loop_bound_6 == uint2(0u, 0u))) { break; }
+                loop_bound_6 -= uint2(loop_bound_6.y == 0u, 1u);
+                if (!loop_init_6) {
+                    uint _e212 = j_1;
+                    j_1 = (_e212 + 1u);
                 }
-                loop_init_5 = false;
-                uint _e119 = j_1;
-                uint _e120 = n;
-                if ((_e119 < _e120)) {
+                loop_init_6 = false;
+                uint _e145 = j_1;
+                uint _e146 = n;
+                if ((_e145 < _e146)) {
                 } else {
                     break;
                 }
                 {
-                    uint _e123 = j_1;
-                    float a_7 = dots_1[min(uint((2u * _e123)), 7u)];
-                    uint _e128 = j_1;
-                    float b_4 = dots_1[min(uint(((2u * _e128) + 1u)), 7u)];
-                    uint _e135 = j_1;
-                    float3 ga = g_3[min(uint((2u * _e135)), 7u)];
-                    uint _e140 = j_1;
-                    float3 gb = g_3[min(uint(((2u * _e140) + 1u)), 7u)];
-                    float _e146 = w0_;
-                    float _e149 = w1_;
-                    float _e153 = w0_;
-                    float _e156 = w1_;
-                    float _e160 = w0_;
-                    float _e163 = w1_;
-                    gj_1 = float3(((_e146 * ga.x) + (_e149 * gb.x)), ((_e153 * ga.y) + (_e156 * gb.y)), ((_e160 * ga.z) + (_e163 * gb.z)));
-                    float _e171 = gj_1[min(uint(axis), 2u)];
-                    float _e172 = sl;
-                    gj_1[min(uint(axis), 2u)] = (_e171 + (_e172 * (b_4 - a_7)));
-                    uint _e176 = j_1;
-                    float3 _e178 = gj_1;
-                    g_3[min(uint(_e176), 7u)] = _e178;
-                    uint _e179 = j_1;
-                    float _e181 = w0_;
-                    float _e183 = w1_;
-                    dots_1[min(uint(_e179), 7u)] = ((_e181 * a_7) + (_e183 * b_4));
+                    uint _e149 = j_1;
+                    float a_7 = dots_1[min(uint((2u * _e149)), 7u)];
+                    uint _e154 = j_1;
+                    float b_4 = dots_1[min(uint(((2u * _e154) + 1u)), 7u)];
+                    uint _e161 = j_1;
+                    float3 ga = g_3[min(uint((2u * _e161)), 7u)];
+                    uint _e166 = j_1;
+                    float3 gb = g_3[min(uint(((2u * _e166) + 1u)), 7u)];
+                    float _e172 = w0_;
+                    float _e175 = w1_;
+                    float _e179 = w0_;
+                    float _e182 = w1_;
+                    float _e186 = w0_;
+                    float _e189 = w1_;
+                    gj_1 = float3(((_e172 * ga.x) + (_e175 * gb.x)), ((_e179 * ga.y) + (_e182 * gb.y)), ((_e186 * ga.z) + (_e189 * gb.z)));
+                    float _e197 = gj_1[min(uint(axis), 2u)];
+                    float _e198 = sl;
+                    gj_1[min(uint(axis), 2u)] = (_e197 + (_e198 * (b_4 - a_7)));
+                    uint _e202 = j_1;
+                    float3 _e204 = gj_1;
+                    g_3[min(uint(_e202), 7u)] = _e204;
+                    uint _e205 = j_1;
+                    float _e207 = w0_;
+                    float _e209 = w1_;
+                    dots_1[min(uint(_e205), 7u)] = ((_e207 * a_7) + (_e209 * b_4));
                 }
             }
-            uint _e189 = n;
-            n = naga_div(_e189, 2u);
+            uint _e215 = n;
+            n = naga_div(_e215, 2u);
         }
     }
-    float _e196 = dots_1[0];
-    float3 _e198 = g_3[0];
-    return float4(_e196, _e198);
+    float _e222 = dots_1[0];
+    float3 _e224 = g_3[0];
+    return float4(_e222, _e224);
 }
 
 typedef float3 ret_Constructarray2_float3_[2];
@@ -829,18 +866,18 @@ float inoise_window(uint start, uint len, uint dim, uint c_2)
     return (_e33 - _e38);
 }
 
-float2 inoise_weights(InoiseAxis ax_1, uint i_2, bool slope)
+float2 inoise_weights(InoiseAxis ax_1, uint i_3, bool slope)
 {
     if (slope) {
-        return float2(ax_1.dw[min(uint(i_2), 3u)], ax_1.dpsi[min(uint(i_2), 3u)]);
+        return float2(ax_1.dw[min(uint(i_3), 3u)], ax_1.dpsi[min(uint(i_3), 3u)]);
     }
-    return float2(ax_1.w[min(uint(i_2), 3u)], ax_1.psi[min(uint(i_2), 3u)]);
+    return float2(ax_1.w[min(uint(i_3), 3u)], ax_1.psi[min(uint(i_3), 3u)]);
 }
 
 float inoise_contract2_(InoiseAxis x_3, InoiseAxis y, bool sx, bool sy)
 {
     float mixed = 0.0;
-    uint i_3 = 0u;
+    uint i_4 = 0u;
     float r0_ = (float)0;
     float rm = (float)0;
     uint j_2 = (uint)0;
@@ -850,39 +887,39 @@ float inoise_contract2_(InoiseAxis x_3, InoiseAxis y, bool sx, bool sy)
     uint r_1 = (uint)0;
     uint j_3 = (uint)0;
 
-    uint2 loop_bound_6 = uint2(4294967295u, 4294967295u);
-    bool loop_init_6 = true;
+    uint2 loop_bound_7 = uint2(4294967295u, 4294967295u);
+    bool loop_init_7 = true;
     while(true) {
-        if (all(loop_bound_6 == uint2(0u, 0u))) { break; }
-        loop_bound_6 -= uint2(loop_bound_6.y == 0u, 1u);
-        if (!loop_init_6) {
-            uint _e89 = i_3;
-            i_3 = (_e89 + 1u);
+        if (all(loop_bound_7 == uint2(0u, 0u))) { break; }
+        loop_bound_7 -= uint2(loop_bound_7.y == 0u, 1u);
+        if (!loop_init_7) {
+            uint _e89 = i_4;
+            i_4 = (_e89 + 1u);
         }
-        loop_init_6 = false;
-        uint _e8 = i_3;
+        loop_init_7 = false;
+        uint _e8 = i_4;
         if ((_e8 < 4u)) {
         } else {
             break;
         }
         {
-            uint _e11 = i_3;
+            uint _e11 = i_4;
             if ((_e11 < x_3.n)) {
-                uint _e15 = i_3;
+                uint _e15 = i_4;
                 const uint _e17 = inoise_perm(x_3.r[min(uint(_e15), 3u)]);
                 r0_ = 0.0;
                 rm = 0.0;
                 j_2 = 0u;
-                uint2 loop_bound_7 = uint2(4294967295u, 4294967295u);
-                bool loop_init_7 = true;
+                uint2 loop_bound_8 = uint2(4294967295u, 4294967295u);
+                bool loop_init_8 = true;
                 while(true) {
-                    if (all(loop_bound_7 == uint2(0u, 0u))) { break; }
-                    loop_bound_7 -= uint2(loop_bound_7.y == 0u, 1u);
-                    if (!loop_init_7) {
+                    if (all(loop_bound_8 == uint2(0u, 0u))) { break; }
+                    loop_bound_8 -= uint2(loop_bound_8.y == 0u, 1u);
+                    if (!loop_init_8) {
                         uint _e45 = j_2;
                         j_2 = (_e45 + 1u);
                     }
-                    loop_init_7 = false;
+                    loop_init_8 = false;
                     uint _e24 = j_2;
                     if ((_e24 < y.n)) {
                     } else {
@@ -902,16 +939,16 @@ float inoise_contract2_(InoiseAxis x_3, InoiseAxis y, bool sx, bool sy)
                 }
                 if (!(sy)) {
                     k = 0u;
-                    uint2 loop_bound_8 = uint2(4294967295u, 4294967295u);
-                    bool loop_init_8 = true;
+                    uint2 loop_bound_9 = uint2(4294967295u, 4294967295u);
+                    bool loop_init_9 = true;
                     while(true) {
-                        if (all(loop_bound_8 == uint2(0u, 0u))) { break; }
-                        loop_bound_8 -= uint2(loop_bound_8.y == 0u, 1u);
-                        if (!loop_init_8) {
+                        if (all(loop_bound_9 == uint2(0u, 0u))) { break; }
+                        loop_bound_9 -= uint2(loop_bound_9.y == 0u, 1u);
+                        if (!loop_init_9) {
                             uint _e75 = k;
                             k = (_e75 + 1u);
                         }
-                        loop_init_8 = false;
+                        loop_init_9 = false;
                         uint _e51 = k;
                         if ((_e51 < 3u)) {
                         } else {
@@ -930,7 +967,7 @@ float inoise_contract2_(InoiseAxis x_3, InoiseAxis y, bool sx, bool sy)
                         }
                     }
                 }
-                uint _e78 = i_3;
+                uint _e78 = i_4;
                 const float2 _e79 = inoise_weights(x_3, _e78, sx);
                 float _e80 = mixed;
                 float _e82 = rm;
@@ -940,16 +977,16 @@ float inoise_contract2_(InoiseAxis x_3, InoiseAxis y, bool sx, bool sy)
         }
     }
     if (!(sx)) {
-        uint2 loop_bound_9 = uint2(4294967295u, 4294967295u);
-        bool loop_init_9 = true;
+        uint2 loop_bound_10 = uint2(4294967295u, 4294967295u);
+        bool loop_init_10 = true;
         while(true) {
-            if (all(loop_bound_9 == uint2(0u, 0u))) { break; }
-            loop_bound_9 -= uint2(loop_bound_9.y == 0u, 1u);
-            if (!loop_init_9) {
+            if (all(loop_bound_10 == uint2(0u, 0u))) { break; }
+            loop_bound_10 -= uint2(loop_bound_10.y == 0u, 1u);
+            if (!loop_init_10) {
                 uint _e154 = k_1;
                 k_1 = (_e154 + 1u);
             }
-            loop_init_9 = false;
+            loop_init_10 = false;
             uint _e95 = k_1;
             if ((_e95 < 3u)) {
             } else {
@@ -959,16 +996,16 @@ float inoise_contract2_(InoiseAxis x_3, InoiseAxis y, bool sx, bool sy)
                 sum = 0.0;
                 uint _e101 = k_1;
                 r_1 = x_3.run_start[min(uint(_e101), 2u)];
-                uint2 loop_bound_10 = uint2(4294967295u, 4294967295u);
-                bool loop_init_10 = true;
+                uint2 loop_bound_11 = uint2(4294967295u, 4294967295u);
+                bool loop_init_11 = true;
                 while(true) {
-                    if (all(loop_bound_10 == uint2(0u, 0u))) { break; }
-                    loop_bound_10 -= uint2(loop_bound_10.y == 0u, 1u);
-                    if (!loop_init_10) {
+                    if (all(loop_bound_11 == uint2(0u, 0u))) { break; }
+                    loop_bound_11 -= uint2(loop_bound_11.y == 0u, 1u);
+                    if (!loop_init_11) {
                         uint _e139 = r_1;
                         r_1 = (_e139 + 1u);
                     }
-                    loop_init_10 = false;
+                    loop_init_11 = false;
                     uint _e104 = r_1;
                     uint _e106 = k_1;
                     uint _e109 = k_1;
@@ -980,16 +1017,16 @@ float inoise_contract2_(InoiseAxis x_3, InoiseAxis y, bool sx, bool sy)
                         uint _e113 = r_1;
                         const uint _e114 = inoise_perm(_e113);
                         j_3 = 0u;
-                        uint2 loop_bound_11 = uint2(4294967295u, 4294967295u);
-                        bool loop_init_11 = true;
+                        uint2 loop_bound_12 = uint2(4294967295u, 4294967295u);
+                        bool loop_init_12 = true;
                         while(true) {
-                            if (all(loop_bound_11 == uint2(0u, 0u))) { break; }
-                            loop_bound_11 -= uint2(loop_bound_11.y == 0u, 1u);
-                            if (!loop_init_11) {
+                            if (all(loop_bound_12 == uint2(0u, 0u))) { break; }
+                            loop_bound_12 -= uint2(loop_bound_12.y == 0u, 1u);
+                            if (!loop_init_12) {
                                 uint _e136 = j_3;
                                 j_3 = (_e136 + 1u);
                             }
-                            loop_init_11 = false;
+                            loop_init_12 = false;
                             uint _e117 = j_3;
                             if ((_e117 < 4u)) {
                             } else {
@@ -1030,16 +1067,16 @@ float3 inoise_rows_z(InoiseAxis z, uint h_2, bool sz)
     uint k_2 = 0u;
     uint k_3 = 0u;
 
-    uint2 loop_bound_12 = uint2(4294967295u, 4294967295u);
-    bool loop_init_12 = true;
+    uint2 loop_bound_13 = uint2(4294967295u, 4294967295u);
+    bool loop_init_13 = true;
     while(true) {
-        if (all(loop_bound_12 == uint2(0u, 0u))) { break; }
-        loop_bound_12 -= uint2(loop_bound_12.y == 0u, 1u);
-        if (!loop_init_12) {
+        if (all(loop_bound_13 == uint2(0u, 0u))) { break; }
+        loop_bound_13 -= uint2(loop_bound_13.y == 0u, 1u);
+        if (!loop_init_13) {
             uint _e43 = k_2;
             k_2 = (_e43 + 1u);
         }
-        loop_init_12 = false;
+        loop_init_13 = false;
         uint _e8 = k_2;
         if ((_e8 < 4u)) {
         } else {
@@ -1063,16 +1100,16 @@ float3 inoise_rows_z(InoiseAxis z, uint h_2, bool sz)
         }
     }
     if (!(sz)) {
-        uint2 loop_bound_13 = uint2(4294967295u, 4294967295u);
-        bool loop_init_13 = true;
+        uint2 loop_bound_14 = uint2(4294967295u, 4294967295u);
+        bool loop_init_14 = true;
         while(true) {
-            if (all(loop_bound_13 == uint2(0u, 0u))) { break; }
-            loop_bound_13 -= uint2(loop_bound_13.y == 0u, 1u);
-            if (!loop_init_13) {
+            if (all(loop_bound_14 == uint2(0u, 0u))) { break; }
+            loop_bound_14 -= uint2(loop_bound_14.y == 0u, 1u);
+            if (!loop_init_14) {
                 uint _e93 = k_3;
                 k_3 = (_e93 + 1u);
             }
-            loop_init_13 = false;
+            loop_init_14 = false;
             uint _e49 = k_3;
             if ((_e49 < 3u)) {
             } else {
@@ -1107,16 +1144,16 @@ float2 inoise_rows_y_points(InoiseAxis y_1, InoiseAxis z_1, uint h_3, bool sy_1,
     float rm_1 = 0.0;
     uint j_4 = 0u;
 
-    uint2 loop_bound_14 = uint2(4294967295u, 4294967295u);
-    bool loop_init_14 = true;
+    uint2 loop_bound_15 = uint2(4294967295u, 4294967295u);
+    bool loop_init_15 = true;
     while(true) {
-        if (all(loop_bound_14 == uint2(0u, 0u))) { break; }
-        loop_bound_14 -= uint2(loop_bound_14.y == 0u, 1u);
-        if (!loop_init_14) {
+        if (all(loop_bound_15 == uint2(0u, 0u))) { break; }
+        loop_bound_15 -= uint2(loop_bound_15.y == 0u, 1u);
+        if (!loop_init_15) {
             uint _e39 = j_4;
             j_4 = (_e39 + 1u);
         }
-        loop_init_14 = false;
+        loop_init_15 = false;
         uint _e11 = j_4;
         if ((_e11 < 4u)) {
         } else {
@@ -1145,7 +1182,7 @@ float2 inoise_rows_y_points(InoiseAxis y_1, InoiseAxis z_1, uint h_3, bool sy_1,
 float inoise_contract3_(InoiseAxis x_4, InoiseAxis y_2, InoiseAxis z_2, bool sx_1, bool sy_2, bool sz_2)
 {
     float mixed_1 = 0.0;
-    uint i_4 = 0u;
+    uint i_5 = 0u;
     float2 rows = (float2)0;
     uint k_4 = (uint)0;
     float r0_2 = (float)0;
@@ -1162,40 +1199,40 @@ float inoise_contract3_(InoiseAxis x_4, InoiseAxis y_2, InoiseAxis z_2, bool sx_
     uint l = (uint)0;
     float win = (float)0;
 
-    uint2 loop_bound_15 = uint2(4294967295u, 4294967295u);
-    bool loop_init_15 = true;
+    uint2 loop_bound_16 = uint2(4294967295u, 4294967295u);
+    bool loop_init_16 = true;
     while(true) {
-        if (all(loop_bound_15 == uint2(0u, 0u))) { break; }
-        loop_bound_15 -= uint2(loop_bound_15.y == 0u, 1u);
-        if (!loop_init_15) {
-            uint _e88 = i_4;
-            i_4 = (_e88 + 1u);
+        if (all(loop_bound_16 == uint2(0u, 0u))) { break; }
+        loop_bound_16 -= uint2(loop_bound_16.y == 0u, 1u);
+        if (!loop_init_16) {
+            uint _e88 = i_5;
+            i_5 = (_e88 + 1u);
         }
-        loop_init_15 = false;
-        uint _e10 = i_4;
+        loop_init_16 = false;
+        uint _e10 = i_5;
         if ((_e10 < 4u)) {
         } else {
             break;
         }
         {
-            uint _e13 = i_4;
+            uint _e13 = i_5;
             if ((_e13 < x_4.n)) {
-                uint _e17 = i_4;
+                uint _e17 = i_5;
                 const uint _e19 = inoise_perm(x_4.r[min(uint(_e17), 3u)]);
                 const float2 _e20 = inoise_rows_y_points(y_2, z_2, _e19, sy_2, sz_2);
                 rows = _e20;
                 if (!(sy_2)) {
                     k_4 = 0u;
-                    uint2 loop_bound_16 = uint2(4294967295u, 4294967295u);
-                    bool loop_init_16 = true;
+                    uint2 loop_bound_17 = uint2(4294967295u, 4294967295u);
+                    bool loop_init_17 = true;
                     while(true) {
-                        if (all(loop_bound_16 == uint2(0u, 0u))) { break; }
-                        loop_bound_16 -= uint2(loop_bound_16.y == 0u, 1u);
-                        if (!loop_init_16) {
+                        if (all(loop_bound_17 == uint2(0u, 0u))) { break; }
+                        loop_bound_17 -= uint2(loop_bound_17.y == 0u, 1u);
+                        if (!loop_init_17) {
                             uint _e72 = k_4;
                             k_4 = (_e72 + 1u);
                         }
-                        loop_init_16 = false;
+                        loop_init_17 = false;
                         uint _e25 = k_4;
                         if ((_e25 < 3u)) {
                         } else {
@@ -1206,16 +1243,16 @@ float inoise_contract3_(InoiseAxis x_4, InoiseAxis y_2, InoiseAxis z_2, bool sx_
                             rm_2 = 0.0;
                             uint _e33 = k_4;
                             r_3 = y_2.run_start[min(uint(_e33), 2u)];
-                            uint2 loop_bound_17 = uint2(4294967295u, 4294967295u);
-                            bool loop_init_17 = true;
+                            uint2 loop_bound_18 = uint2(4294967295u, 4294967295u);
+                            bool loop_init_18 = true;
                             while(true) {
-                                if (all(loop_bound_17 == uint2(0u, 0u))) { break; }
-                                loop_bound_17 -= uint2(loop_bound_17.y == 0u, 1u);
-                                if (!loop_init_17) {
+                                if (all(loop_bound_18 == uint2(0u, 0u))) { break; }
+                                loop_bound_18 -= uint2(loop_bound_18.y == 0u, 1u);
+                                if (!loop_init_18) {
                                     uint _e55 = r_3;
                                     r_3 = (_e55 + 1u);
                                 }
-                                loop_init_17 = false;
+                                loop_init_18 = false;
                                 uint _e36 = r_3;
                                 uint _e38 = k_4;
                                 uint _e41 = k_4;
@@ -1244,7 +1281,7 @@ float inoise_contract3_(InoiseAxis x_4, InoiseAxis y_2, InoiseAxis z_2, bool sx_
                         }
                     }
                 }
-                uint _e75 = i_4;
+                uint _e75 = i_5;
                 const float2 _e76 = inoise_weights(x_4, _e75, sx_1);
                 float _e77 = mixed_1;
                 float _e80 = rows.y;
@@ -1260,16 +1297,16 @@ float inoise_contract3_(InoiseAxis x_4, InoiseAxis y_2, InoiseAxis z_2, bool sx_
     bool y_runs = (!(sy_2) && (((y_2.run_len.x + y_2.run_len.y) + y_2.run_len.z) > 0u));
     q[0] = 0.0;
     if (y_runs) {
-        uint2 loop_bound_18 = uint2(4294967295u, 4294967295u);
-        bool loop_init_18 = true;
+        uint2 loop_bound_19 = uint2(4294967295u, 4294967295u);
+        bool loop_init_19 = true;
         while(true) {
-            if (all(loop_bound_18 == uint2(0u, 0u))) { break; }
-            loop_bound_18 -= uint2(loop_bound_18.y == 0u, 1u);
-            if (!loop_init_18) {
+            if (all(loop_bound_19 == uint2(0u, 0u))) { break; }
+            loop_bound_19 -= uint2(loop_bound_19.y == 0u, 1u);
+            if (!loop_init_19) {
                 uint _e160 = u_4;
                 u_4 = (_e160 + 1u);
             }
-            loop_init_18 = false;
+            loop_init_19 = false;
             uint _e120 = u_4;
             if ((_e120 < 256u)) {
             } else {
@@ -1280,16 +1317,16 @@ float inoise_contract3_(InoiseAxis x_4, InoiseAxis y_2, InoiseAxis z_2, bool sx_
                 const uint _e124 = inoise_perm(_e123);
                 hm = 0.0;
                 k_5 = 0u;
-                uint2 loop_bound_19 = uint2(4294967295u, 4294967295u);
-                bool loop_init_19 = true;
+                uint2 loop_bound_20 = uint2(4294967295u, 4294967295u);
+                bool loop_init_20 = true;
                 while(true) {
-                    if (all(loop_bound_19 == uint2(0u, 0u))) { break; }
-                    loop_bound_19 -= uint2(loop_bound_19.y == 0u, 1u);
-                    if (!loop_init_19) {
+                    if (all(loop_bound_20 == uint2(0u, 0u))) { break; }
+                    loop_bound_20 -= uint2(loop_bound_20.y == 0u, 1u);
+                    if (!loop_init_20) {
                         uint _e148 = k_5;
                         k_5 = (_e148 + 1u);
                     }
-                    loop_init_19 = false;
+                    loop_init_20 = false;
                     uint _e129 = k_5;
                     if ((_e129 < 4u)) {
                     } else {
@@ -1316,16 +1353,16 @@ float inoise_contract3_(InoiseAxis x_4, InoiseAxis y_2, InoiseAxis z_2, bool sx_
             }
         }
     }
-    uint2 loop_bound_20 = uint2(4294967295u, 4294967295u);
-    bool loop_init_20 = true;
+    uint2 loop_bound_21 = uint2(4294967295u, 4294967295u);
+    bool loop_init_21 = true;
     while(true) {
-        if (all(loop_bound_20 == uint2(0u, 0u))) { break; }
-        loop_bound_20 -= uint2(loop_bound_20.y == 0u, 1u);
-        if (!loop_init_20) {
+        if (all(loop_bound_21 == uint2(0u, 0u))) { break; }
+        loop_bound_21 -= uint2(loop_bound_21.y == 0u, 1u);
+        if (!loop_init_21) {
             uint _e252 = k_6;
             k_6 = (_e252 + 1u);
         }
-        loop_init_20 = false;
+        loop_init_21 = false;
         uint _e165 = k_6;
         if ((_e165 < 3u)) {
         } else {
@@ -1335,16 +1372,16 @@ float inoise_contract3_(InoiseAxis x_4, InoiseAxis y_2, InoiseAxis z_2, bool sx_
             sum_1 = 0.0;
             uint _e171 = k_6;
             r_4 = x_4.run_start[min(uint(_e171), 2u)];
-            uint2 loop_bound_21 = uint2(4294967295u, 4294967295u);
-            bool loop_init_21 = true;
+            uint2 loop_bound_22 = uint2(4294967295u, 4294967295u);
+            bool loop_init_22 = true;
             while(true) {
-                if (all(loop_bound_21 == uint2(0u, 0u))) { break; }
-                loop_bound_21 -= uint2(loop_bound_21.y == 0u, 1u);
-                if (!loop_init_21) {
+                if (all(loop_bound_22 == uint2(0u, 0u))) { break; }
+                loop_bound_22 -= uint2(loop_bound_22.y == 0u, 1u);
+                if (!loop_init_22) {
                     uint _e237 = r_4;
                     r_4 = (_e237 + 1u);
                 }
-                loop_init_21 = false;
+                loop_init_22 = false;
                 uint _e174 = r_4;
                 uint _e176 = k_6;
                 uint _e179 = k_6;
@@ -1359,16 +1396,16 @@ float inoise_contract3_(InoiseAxis x_4, InoiseAxis y_2, InoiseAxis z_2, bool sx_
                     rm_3 = _e185.y;
                     if (y_runs) {
                         l = 0u;
-                        uint2 loop_bound_22 = uint2(4294967295u, 4294967295u);
-                        bool loop_init_22 = true;
+                        uint2 loop_bound_23 = uint2(4294967295u, 4294967295u);
+                        bool loop_init_23 = true;
                         while(true) {
-                            if (all(loop_bound_22 == uint2(0u, 0u))) { break; }
-                            loop_bound_22 -= uint2(loop_bound_22.y == 0u, 1u);
-                            if (!loop_init_22) {
+                            if (all(loop_bound_23 == uint2(0u, 0u))) { break; }
+                            loop_bound_23 -= uint2(loop_bound_23.y == 0u, 1u);
+                            if (!loop_init_23) {
                                 uint _e231 = l;
                                 l = (_e231 + 1u);
                             }
-                            loop_init_22 = false;
+                            loop_init_23 = false;
                             uint _e190 = l;
                             if ((_e190 < 3u)) {
                             } else {
@@ -1473,44 +1510,6 @@ float3 inoise_fbm2_at(float2 p_3)
 {
     float total = 0.0;
     float2 grad_2 = (0.0).xx;
-    uint i_5 = 0u;
-
-    uint2 loop_bound_23 = uint2(4294967295u, 4294967295u);
-    bool loop_init_23 = true;
-    while(true) {
-        if (all(loop_bound_23 == uint2(0u, 0u))) { break; }
-        loop_bound_23 -= uint2(loop_bound_23.y == 0u, 1u);
-        if (!loop_init_23) {
-            uint _e40 = i_5;
-            i_5 = (_e40 + 1u);
-        }
-        loop_init_23 = false;
-        uint _e8 = i_5;
-        uint _e11 = inoise_fbm.octaves;
-        if ((_e8 < min(_e11, 16u))) {
-        } else {
-            break;
-        }
-        {
-            uint _e17 = i_5;
-            InoiseOctave o = inoise_fbm.octave[_e17];
-            const float3 _e27 = inoise_point2_(((p_3 * o.frequency) + o.shift.xy), o.period.xy);
-            float _e28 = total;
-            total = (_e28 + (o.amplitude * _e27.x));
-            float scale_1 = (o.amplitude * o.frequency);
-            float2 _e36 = grad_2;
-            grad_2 = (_e36 + (scale_1 * _e27.yz));
-        }
-    }
-    float _e43 = total;
-    float2 _e44 = grad_2;
-    return float3(_e43, _e44);
-}
-
-float4 inoise_fbm3_at(float3 p_4)
-{
-    float total_1 = 0.0;
-    float3 grad_3 = (0.0).xxx;
     uint i_6 = 0u;
 
     uint2 loop_bound_24 = uint2(4294967295u, 4294967295u);
@@ -1531,6 +1530,44 @@ float4 inoise_fbm3_at(float3 p_4)
         }
         {
             uint _e17 = i_6;
+            InoiseOctave o = inoise_fbm.octave[_e17];
+            const float3 _e27 = inoise_point2_(((p_3 * o.frequency) + o.shift.xy), o.period.xy);
+            float _e28 = total;
+            total = (_e28 + (o.amplitude * _e27.x));
+            float scale_1 = (o.amplitude * o.frequency);
+            float2 _e36 = grad_2;
+            grad_2 = (_e36 + (scale_1 * _e27.yz));
+        }
+    }
+    float _e43 = total;
+    float2 _e44 = grad_2;
+    return float3(_e43, _e44);
+}
+
+float4 inoise_fbm3_at(float3 p_4)
+{
+    float total_1 = 0.0;
+    float3 grad_3 = (0.0).xxx;
+    uint i_7 = 0u;
+
+    uint2 loop_bound_25 = uint2(4294967295u, 4294967295u);
+    bool loop_init_25 = true;
+    while(true) {
+        if (all(loop_bound_25 == uint2(0u, 0u))) { break; }
+        loop_bound_25 -= uint2(loop_bound_25.y == 0u, 1u);
+        if (!loop_init_25) {
+            uint _e40 = i_7;
+            i_7 = (_e40 + 1u);
+        }
+        loop_init_25 = false;
+        uint _e8 = i_7;
+        uint _e11 = inoise_fbm.octaves;
+        if ((_e8 < min(_e11, 16u))) {
+        } else {
+            break;
+        }
+        {
+            uint _e17 = i_7;
             InoiseOctave o_1 = inoise_fbm.octave[_e17];
             const float4 _e27 = inoise_point3_(((p_4 * o_1.frequency) + o_1.shift.xyz), o_1.period.xyz);
             float _e28 = total_1;
@@ -1549,43 +1586,6 @@ float3 inoise_ifbm2_at(float2 lo_3, float2 hi_3, bool grad_4)
 {
     float total_2 = 0.0;
     float2 g_4 = (0.0).xx;
-    uint i_7 = 0u;
-
-    uint2 loop_bound_25 = uint2(4294967295u, 4294967295u);
-    bool loop_init_25 = true;
-    while(true) {
-        if (all(loop_bound_25 == uint2(0u, 0u))) { break; }
-        loop_bound_25 -= uint2(loop_bound_25.y == 0u, 1u);
-        if (!loop_init_25) {
-            uint _e47 = i_7;
-            i_7 = (_e47 + 1u);
-        }
-        loop_init_25 = false;
-        uint _e10 = i_7;
-        uint _e13 = inoise_fbm.octaves;
-        if ((_e10 < min(_e13, 16u))) {
-        } else {
-            break;
-        }
-        {
-            uint _e19 = i_7;
-            InoiseOctave o_2 = inoise_fbm.octave[_e19];
-            const float3 _e34 = inoise_box2_(((lo_3 * o_2.frequency) + o_2.shift.xy), ((hi_3 * o_2.frequency) + o_2.shift.xy), o_2.period.xy, grad_4);
-            float _e35 = total_2;
-            total_2 = (_e35 + (o_2.amplitude * _e34.x));
-            float2 _e40 = g_4;
-            g_4 = (_e40 + ((o_2.amplitude * o_2.frequency) * _e34.yz));
-        }
-    }
-    float _e50 = total_2;
-    float2 _e51 = g_4;
-    return float3(_e50, _e51);
-}
-
-float4 inoise_ifbm3_at(float3 lo_4, float3 hi_4, bool grad_5)
-{
-    float total_3 = 0.0;
-    float3 g_5 = (0.0).xxx;
     uint i_8 = 0u;
 
     uint2 loop_bound_26 = uint2(4294967295u, 4294967295u);
@@ -1606,6 +1606,43 @@ float4 inoise_ifbm3_at(float3 lo_4, float3 hi_4, bool grad_5)
         }
         {
             uint _e19 = i_8;
+            InoiseOctave o_2 = inoise_fbm.octave[_e19];
+            const float3 _e34 = inoise_box2_(((lo_3 * o_2.frequency) + o_2.shift.xy), ((hi_3 * o_2.frequency) + o_2.shift.xy), o_2.period.xy, grad_4);
+            float _e35 = total_2;
+            total_2 = (_e35 + (o_2.amplitude * _e34.x));
+            float2 _e40 = g_4;
+            g_4 = (_e40 + ((o_2.amplitude * o_2.frequency) * _e34.yz));
+        }
+    }
+    float _e50 = total_2;
+    float2 _e51 = g_4;
+    return float3(_e50, _e51);
+}
+
+float4 inoise_ifbm3_at(float3 lo_4, float3 hi_4, bool grad_5)
+{
+    float total_3 = 0.0;
+    float3 g_5 = (0.0).xxx;
+    uint i_9 = 0u;
+
+    uint2 loop_bound_27 = uint2(4294967295u, 4294967295u);
+    bool loop_init_27 = true;
+    while(true) {
+        if (all(loop_bound_27 == uint2(0u, 0u))) { break; }
+        loop_bound_27 -= uint2(loop_bound_27.y == 0u, 1u);
+        if (!loop_init_27) {
+            uint _e47 = i_9;
+            i_9 = (_e47 + 1u);
+        }
+        loop_init_27 = false;
+        uint _e10 = i_9;
+        uint _e13 = inoise_fbm.octaves;
+        if ((_e10 < min(_e13, 16u))) {
+        } else {
+            break;
+        }
+        {
+            uint _e19 = i_9;
             InoiseOctave o_3 = inoise_fbm.octave[_e19];
             const float4 _e34 = inoise_box3_(((lo_4 * o_3.frequency) + o_3.shift.xyz), ((hi_4 * o_3.frequency) + o_3.shift.xyz), o_3.period.xyz, grad_5);
             float _e35 = total_3;
@@ -1784,26 +1821,26 @@ float inoise_sensitivity(float x_5)
 {
     float s_3 = 0.0;
     float total_4 = 0.0;
-    uint i_9 = 0u;
+    uint i_10 = 0u;
 
-    uint2 loop_bound_27 = uint2(4294967295u, 4294967295u);
-    bool loop_init_27 = true;
+    uint2 loop_bound_28 = uint2(4294967295u, 4294967295u);
+    bool loop_init_28 = true;
     while(true) {
-        if (all(loop_bound_27 == uint2(0u, 0u))) { break; }
-        loop_bound_27 -= uint2(loop_bound_27.y == 0u, 1u);
-        if (!loop_init_27) {
-            uint _e32 = i_9;
-            i_9 = (_e32 + 1u);
+        if (all(loop_bound_28 == uint2(0u, 0u))) { break; }
+        loop_bound_28 -= uint2(loop_bound_28.y == 0u, 1u);
+        if (!loop_init_28) {
+            uint _e32 = i_10;
+            i_10 = (_e32 + 1u);
         }
-        loop_init_27 = false;
-        uint _e7 = i_9;
+        loop_init_28 = false;
+        uint _e7 = i_10;
         uint _e10 = inoise_fbm.octaves;
         if ((_e7 < min(_e10, 16u))) {
         } else {
             break;
         }
         {
-            uint _e16 = i_9;
+            uint _e16 = i_10;
             InoiseOctave o_4 = inoise_fbm.octave[_e16];
             float _e19 = s_3;
             s_3 = (_e19 + (abs(o_4.amplitude) * min((x_5 * o_4.frequency), 1.0)));
@@ -1842,16 +1879,16 @@ uint2 inoise_slab_count(float2 b_1, float2 c_3, float goal, uint budget)
         return uint2(1u, 0u);
     }
     uint most = ((budget >= 3u) ? budget : 1u);
-    uint2 loop_bound_28 = uint2(4294967295u, 4294967295u);
-    bool loop_init_28 = true;
+    uint2 loop_bound_29 = uint2(4294967295u, 4294967295u);
+    bool loop_init_29 = true;
     while(true) {
-        if (all(loop_bound_28 == uint2(0u, 0u))) { break; }
-        loop_bound_28 -= uint2(loop_bound_28.y == 0u, 1u);
-        if (!loop_init_28) {
+        if (all(loop_bound_29 == uint2(0u, 0u))) { break; }
+        loop_bound_29 -= uint2(loop_bound_29.y == 0u, 1u);
+        if (!loop_init_29) {
             uint _e66 = step_;
             step_ = (_e66 + 1u);
         }
-        loop_init_28 = false;
+        loop_init_29 = false;
         uint _e24 = step_;
         if ((_e24 < 64u)) {
         } else {
@@ -1919,16 +1956,16 @@ float2 inoise_extent(float2 v[4], float x_6)
 
     float _e4 = lo_14;
     hi_14 = -(_e4);
-    uint2 loop_bound_29 = uint2(4294967295u, 4294967295u);
-    bool loop_init_29 = true;
+    uint2 loop_bound_30 = uint2(4294967295u, 4294967295u);
+    bool loop_init_30 = true;
     while(true) {
-        if (all(loop_bound_29 == uint2(0u, 0u))) { break; }
-        loop_bound_29 -= uint2(loop_bound_29.y == 0u, 1u);
-        if (!loop_init_29) {
+        if (all(loop_bound_30 == uint2(0u, 0u))) { break; }
+        loop_bound_30 -= uint2(loop_bound_30.y == 0u, 1u);
+        if (!loop_init_30) {
             uint _e58 = k_7;
             k_7 = (_e58 + 1u);
         }
-        loop_init_29 = false;
+        loop_init_30 = false;
         uint _e9 = k_7;
         if ((_e9 < 4u)) {
         } else {
@@ -1977,15 +2014,15 @@ InoiseSlab ConstructInoiseSlab(float arg0, float arg1, float arg2, float arg3, f
     return ret;
 }
 
-InoiseSlab inoise_slab(float2 v_1[4], float area_1, float l_1, float r_6, uint k_8, uint i_10)
+InoiseSlab inoise_slab(float2 v_1[4], float area_1, float l_1, float r_6, uint k_8, uint i_11)
 {
     float sr = (float)0;
 
     float kf = float(k_8);
-    float fi = float(i_10);
+    float fi = float(i_11);
     float sl_1 = (l_1 + ((r_6 - l_1) * (fi / kf)));
     sr = (l_1 + ((r_6 - l_1) * ((fi + 1.0) / kf)));
-    if (((i_10 + 1u) == k_8)) {
+    if (((i_11 + 1u) == k_8)) {
         sr = r_6;
     }
     float _e22 = sr;
@@ -2018,7 +2055,7 @@ InoiseProbes inoise_slab_probes(InoiseProbes acc_1, InoisePatch piece_1, uint n_
 {
     InoiseProbes r_7 = (InoiseProbes)0;
     float xs[4] = (float[4])0;
-    uint i_11 = 0u;
+    uint i_12 = 0u;
     uint j_5 = (uint)0;
     uint nonempty = 0u;
     uint k_9 = 0u;
@@ -2048,35 +2085,35 @@ InoiseProbes inoise_slab_probes(InoiseProbes acc_1, InoisePatch piece_1, uint n_
     float2 v_5[4] = Constructarray4_float2_(((ce + (-0.5 * be)) + (-0.5 * cv)), ((ce + (0.5 * be)) + (-0.5 * cv)), ((ce + (0.5 * be)) + (0.5 * cv)), ((ce + (-0.5 * be)) + (0.5 * cv)));
     float area_3 = abs(((be.x * cv.y) - (be.y * cv.x)));
     xs = Constructarray4_float_(v_5[0].x, v_5[1].x, v_5[2].x, v_5[3].x);
-    uint2 loop_bound_30 = uint2(4294967295u, 4294967295u);
-    bool loop_init_30 = true;
+    uint2 loop_bound_31 = uint2(4294967295u, 4294967295u);
+    bool loop_init_31 = true;
     while(true) {
-        if (all(loop_bound_30 == uint2(0u, 0u))) { break; }
-        loop_bound_30 -= uint2(loop_bound_30.y == 0u, 1u);
-        if (!loop_init_30) {
-            uint _e105 = i_11;
-            i_11 = (_e105 + 1u);
+        if (all(loop_bound_31 == uint2(0u, 0u))) { break; }
+        loop_bound_31 -= uint2(loop_bound_31.y == 0u, 1u);
+        if (!loop_init_31) {
+            uint _e105 = i_12;
+            i_12 = (_e105 + 1u);
         }
-        loop_init_30 = false;
-        uint _e69 = i_11;
+        loop_init_31 = false;
+        uint _e69 = i_12;
         if ((_e69 < 3u)) {
         } else {
             break;
         }
         {
             j_5 = 0u;
-            uint2 loop_bound_31 = uint2(4294967295u, 4294967295u);
-            bool loop_init_31 = true;
+            uint2 loop_bound_32 = uint2(4294967295u, 4294967295u);
+            bool loop_init_32 = true;
             while(true) {
-                if (all(loop_bound_31 == uint2(0u, 0u))) { break; }
-                loop_bound_31 -= uint2(loop_bound_31.y == 0u, 1u);
-                if (!loop_init_31) {
+                if (all(loop_bound_32 == uint2(0u, 0u))) { break; }
+                loop_bound_32 -= uint2(loop_bound_32.y == 0u, 1u);
+                if (!loop_init_32) {
                     uint _e102 = j_5;
                     j_5 = (_e102 + 1u);
                 }
-                loop_init_31 = false;
+                loop_init_32 = false;
                 uint _e74 = j_5;
-                uint _e76 = i_11;
+                uint _e76 = i_12;
                 if ((_e74 < (3u - _e76))) {
                 } else {
                     break;
@@ -2104,16 +2141,16 @@ InoiseProbes inoise_slab_probes(InoiseProbes acc_1, InoisePatch piece_1, uint n_
     float _e111 = xs[0];
     float width_1 = (_e109 - _e111);
     float tiny = (width_1 * 0.0009765625);
-    uint2 loop_bound_32 = uint2(4294967295u, 4294967295u);
-    bool loop_init_32 = true;
+    uint2 loop_bound_33 = uint2(4294967295u, 4294967295u);
+    bool loop_init_33 = true;
     while(true) {
-        if (all(loop_bound_32 == uint2(0u, 0u))) { break; }
-        loop_bound_32 -= uint2(loop_bound_32.y == 0u, 1u);
-        if (!loop_init_32) {
+        if (all(loop_bound_33 == uint2(0u, 0u))) { break; }
+        loop_bound_33 -= uint2(loop_bound_33.y == 0u, 1u);
+        if (!loop_init_33) {
             uint _e135 = k_9;
             k_9 = (_e135 + 1u);
         }
-        loop_init_32 = false;
+        loop_init_33 = false;
         uint _e119 = k_9;
         if ((_e119 < 3u)) {
         } else {
@@ -2132,16 +2169,16 @@ InoiseProbes inoise_slab_probes(InoiseProbes acc_1, InoisePatch piece_1, uint n_
     }
     uint _e138 = nonempty;
     uint n_3 = max(n_in, _e138);
-    uint2 loop_bound_33 = uint2(4294967295u, 4294967295u);
-    bool loop_init_33 = true;
+    uint2 loop_bound_34 = uint2(4294967295u, 4294967295u);
+    bool loop_init_34 = true;
     while(true) {
-        if (all(loop_bound_33 == uint2(0u, 0u))) { break; }
-        loop_bound_33 -= uint2(loop_bound_33.y == 0u, 1u);
-        if (!loop_init_33) {
+        if (all(loop_bound_34 == uint2(0u, 0u))) { break; }
+        loop_bound_34 -= uint2(loop_bound_34.y == 0u, 1u);
+        if (!loop_init_34) {
             uint _e181 = k_10;
             k_10 = (_e181 + 1u);
         }
-        loop_init_33 = false;
+        loop_init_34 = false;
         uint _e149 = k_10;
         if ((_e149 < 3u)) {
         } else {
@@ -2163,16 +2200,16 @@ InoiseProbes inoise_slab_probes(InoiseProbes acc_1, InoisePatch piece_1, uint n_
             }
         }
     }
-    uint2 loop_bound_34 = uint2(4294967295u, 4294967295u);
-    bool loop_init_34 = true;
+    uint2 loop_bound_35 = uint2(4294967295u, 4294967295u);
+    bool loop_init_35 = true;
     while(true) {
-        if (all(loop_bound_34 == uint2(0u, 0u))) { break; }
-        loop_bound_34 -= uint2(loop_bound_34.y == 0u, 1u);
-        if (!loop_init_34) {
+        if (all(loop_bound_35 == uint2(0u, 0u))) { break; }
+        loop_bound_35 -= uint2(loop_bound_35.y == 0u, 1u);
+        if (!loop_init_35) {
             uint _e244 = guard;
             guard = (_e244 + 1u);
         }
-        loop_init_34 = false;
+        loop_init_35 = false;
         uint _e186 = guard;
         if ((_e186 < 64u)) {
         } else {
@@ -2186,16 +2223,16 @@ InoiseProbes inoise_slab_probes(InoiseProbes acc_1, InoisePatch piece_1, uint n_
             best = 3u;
             best_len = 0.0;
             k_11 = 0u;
-            uint2 loop_bound_35 = uint2(4294967295u, 4294967295u);
-            bool loop_init_35 = true;
+            uint2 loop_bound_36 = uint2(4294967295u, 4294967295u);
+            bool loop_init_36 = true;
             while(true) {
-                if (all(loop_bound_35 == uint2(0u, 0u))) { break; }
-                loop_bound_35 -= uint2(loop_bound_35.y == 0u, 1u);
-                if (!loop_init_35) {
+                if (all(loop_bound_36 == uint2(0u, 0u))) { break; }
+                loop_bound_36 -= uint2(loop_bound_36.y == 0u, 1u);
+                if (!loop_init_36) {
                     uint _e228 = k_11;
                     k_11 = (_e228 + 1u);
                 }
-                loop_init_35 = false;
+                loop_init_36 = false;
                 uint _e197 = k_11;
                 if ((_e197 < 3u)) {
                 } else {
@@ -2229,16 +2266,16 @@ InoiseProbes inoise_slab_probes(InoiseProbes acc_1, InoisePatch piece_1, uint n_
             given = (_e241 + 1u);
         }
     }
-    uint2 loop_bound_36 = uint2(4294967295u, 4294967295u);
-    bool loop_init_36 = true;
+    uint2 loop_bound_37 = uint2(4294967295u, 4294967295u);
+    bool loop_init_37 = true;
     while(true) {
-        if (all(loop_bound_36 == uint2(0u, 0u))) { break; }
-        loop_bound_36 -= uint2(loop_bound_36.y == 0u, 1u);
-        if (!loop_init_36) {
+        if (all(loop_bound_37 == uint2(0u, 0u))) { break; }
+        loop_bound_37 -= uint2(loop_bound_37.y == 0u, 1u);
+        if (!loop_init_37) {
             uint _e270 = k_12;
             k_12 = (_e270 + 1u);
         }
-        loop_init_36 = false;
+        loop_init_37 = false;
         uint _e251 = k_12;
         if ((_e251 < 3u)) {
         } else {
@@ -2260,16 +2297,16 @@ InoiseProbes inoise_slab_probes(InoiseProbes acc_1, InoisePatch piece_1, uint n_
     uint slabs = ((_e276 + _e278) + _e281);
     bool _e283 = dropped;
     if (_e283) {
-        uint2 loop_bound_37 = uint2(4294967295u, 4294967295u);
-        bool loop_init_37 = true;
+        uint2 loop_bound_38 = uint2(4294967295u, 4294967295u);
+        bool loop_init_38 = true;
         while(true) {
-            if (all(loop_bound_37 == uint2(0u, 0u))) { break; }
-            loop_bound_37 -= uint2(loop_bound_37.y == 0u, 1u);
-            if (!loop_init_37) {
+            if (all(loop_bound_38 == uint2(0u, 0u))) { break; }
+            loop_bound_38 -= uint2(loop_bound_38.y == 0u, 1u);
+            if (!loop_init_38) {
                 uint _e339 = j_6;
                 j_6 = (_e339 + 1u);
             }
-            loop_init_37 = false;
+            loop_init_38 = false;
             uint _e288 = j_6;
             if ((_e288 < 64u)) {
             } else {
@@ -2290,11 +2327,11 @@ InoiseProbes inoise_slab_probes(InoiseProbes acc_1, InoisePatch piece_1, uint n_
                 uint _e311 = counts[0];
                 uint _e313 = counts[1];
                 uint _e316 = counts[0];
-                uint i_12 = (_e309 - ((k_19 == 0u) ? 0u : ((k_19 == 1u) ? _e316 : (_e311 + _e313))));
+                uint i_13 = (_e309 - ((k_19 == 0u) ? 0u : ((k_19 == 1u) ? _e316 : (_e311 + _e313))));
                 float _e326 = xs[min(uint(k_19), 3u)];
                 float _e330 = xs[min(uint((k_19 + 1u)), 3u)];
                 uint _e332 = counts[min(uint(k_19), 2u)];
-                const InoiseSlab _e333 = inoise_slab(v_5, area_3, _e326, _e330, _e332, i_12);
+                const InoiseSlab _e333 = inoise_slab(v_5, area_3, _e326, _e330, _e332, i_13);
                 float w_1 = _e333.weight;
                 if ((w_1 > 0.0)) {
                     float _e337 = total_5;
@@ -2308,16 +2345,16 @@ InoiseProbes inoise_slab_probes(InoiseProbes acc_1, InoisePatch piece_1, uint n_
             scale = (1.0 / _e345);
         }
     }
-    uint2 loop_bound_38 = uint2(4294967295u, 4294967295u);
-    bool loop_init_38 = true;
+    uint2 loop_bound_39 = uint2(4294967295u, 4294967295u);
+    bool loop_init_39 = true;
     while(true) {
-        if (all(loop_bound_38 == uint2(0u, 0u))) { break; }
-        loop_bound_38 -= uint2(loop_bound_38.y == 0u, 1u);
-        if (!loop_init_38) {
+        if (all(loop_bound_39 == uint2(0u, 0u))) { break; }
+        loop_bound_39 -= uint2(loop_bound_39.y == 0u, 1u);
+        if (!loop_init_39) {
             uint _e423 = j_7;
             j_7 = (_e423 + 1u);
         }
-        loop_init_38 = false;
+        loop_init_39 = false;
         uint _e350 = j_7;
         if ((_e350 < 64u)) {
         } else {
@@ -2338,12 +2375,12 @@ InoiseProbes inoise_slab_probes(InoiseProbes acc_1, InoisePatch piece_1, uint n_
             uint _e373 = counts[0];
             uint _e375 = counts[1];
             uint _e378 = counts[0];
-            uint i_13 = (_e371 - ((k_20 == 0u) ? 0u : ((k_20 == 1u) ? _e378 : (_e373 + _e375))));
+            uint i_14 = (_e371 - ((k_20 == 0u) ? 0u : ((k_20 == 1u) ? _e378 : (_e373 + _e375))));
             {
                 float _e388 = xs[min(uint(k_20), 3u)];
                 float _e392 = xs[min(uint((k_20 + 1u)), 3u)];
                 uint _e394 = counts[min(uint(k_20), 2u)];
-                const InoiseSlab _e395 = inoise_slab(v_5, area_3, _e388, _e392, _e394, i_13);
+                const InoiseSlab _e395 = inoise_slab(v_5, area_3, _e388, _e392, _e394, i_14);
                 if ((_e395.weight > 0.0)) {
                     lo_15 = (center_1 + float2(_e395.lo, _e395.lo_o));
                     hi_15 = (center_1 + float2(_e395.hi, _e395.hi_o));
@@ -2400,16 +2437,16 @@ bool inoise_is_box(float2 q0_2, float2 q1_2, float2 q2_2, float2 q3_2)
     uint along_t = 0u;
     uint e_2 = 0u;
 
-    uint2 loop_bound_39 = uint2(4294967295u, 4294967295u);
-    bool loop_init_39 = true;
+    uint2 loop_bound_40 = uint2(4294967295u, 4294967295u);
+    bool loop_init_40 = true;
     while(true) {
-        if (all(loop_bound_39 == uint2(0u, 0u))) { break; }
-        loop_bound_39 -= uint2(loop_bound_39.y == 0u, 1u);
-        if (!loop_init_39) {
+        if (all(loop_bound_40 == uint2(0u, 0u))) { break; }
+        loop_bound_40 -= uint2(loop_bound_40.y == 0u, 1u);
+        if (!loop_init_40) {
             uint _e39 = e_2;
             e_2 = (_e39 + 1u);
         }
-        loop_init_39 = false;
+        loop_init_40 = false;
         uint _e10 = e_2;
         if ((_e10 < 2u)) {
         } else {
@@ -2464,16 +2501,16 @@ float inoise_footprint_of(InoisePatch whole_1, float2 q0_3, float2 q1_3, float2 
     uint k_14 = 0u;
 
     float2 all_[4] = Constructarray4_float2_(q0_3, q1_3, q2_3, q3_3);
-    uint2 loop_bound_40 = uint2(4294967295u, 4294967295u);
-    bool loop_init_40 = true;
+    uint2 loop_bound_41 = uint2(4294967295u, 4294967295u);
+    bool loop_init_41 = true;
     while(true) {
-        if (all(loop_bound_40 == uint2(0u, 0u))) { break; }
-        loop_bound_40 -= uint2(loop_bound_40.y == 0u, 1u);
-        if (!loop_init_40) {
+        if (all(loop_bound_41 == uint2(0u, 0u))) { break; }
+        loop_bound_41 -= uint2(loop_bound_41.y == 0u, 1u);
+        if (!loop_init_41) {
             uint _e24 = k_13;
             k_13 = (_e24 + 1u);
         }
-        loop_init_40 = false;
+        loop_init_41 = false;
         uint _e9 = k_13;
         if ((_e9 < 4u)) {
         } else {
@@ -2518,10 +2555,10 @@ float inoise_footprint_of(InoisePatch whole_1, float2 q0_3, float2 q1_3, float2 
             kt = naga_f2u32(ceil(min(k_t, 64.0)));
         }
     }
-    uint2 loop_bound_41 = uint2(4294967295u, 4294967295u);
+    uint2 loop_bound_42 = uint2(4294967295u, 4294967295u);
     while(true) {
-        if (all(loop_bound_41 == uint2(0u, 0u))) { break; }
-        loop_bound_41 -= uint2(loop_bound_41.y == 0u, 1u);
+        if (all(loop_bound_42 == uint2(0u, 0u))) { break; }
+        loop_bound_42 -= uint2(loop_bound_42.y == 0u, 1u);
         uint _e80 = ks;
         uint _e81 = kt;
         if (((_e80 * _e81) > probes)) {
@@ -2549,16 +2586,16 @@ float inoise_footprint_of(InoisePatch whole_1, float2 q0_3, float2 q1_3, float2 
     uint _e102 = kt;
     float ft = float(_e102);
     float share_2 = (1.0 / (fs * ft));
-    uint2 loop_bound_42 = uint2(4294967295u, 4294967295u);
-    bool loop_init_41 = true;
+    uint2 loop_bound_43 = uint2(4294967295u, 4294967295u);
+    bool loop_init_42 = true;
     while(true) {
-        if (all(loop_bound_42 == uint2(0u, 0u))) { break; }
-        loop_bound_42 -= uint2(loop_bound_42.y == 0u, 1u);
-        if (!loop_init_41) {
+        if (all(loop_bound_43 == uint2(0u, 0u))) { break; }
+        loop_bound_43 -= uint2(loop_bound_43.y == 0u, 1u);
+        if (!loop_init_42) {
             uint _e162 = p_16;
             p_16 = (_e162 + 1u);
         }
-        loop_init_41 = false;
+        loop_init_42 = false;
         uint _e112 = p_16;
         if ((_e112 < 64u)) {
         } else {
@@ -2606,16 +2643,16 @@ float inoise_footprint_of(InoisePatch whole_1, float2 q0_3, float2 q1_3, float2 
         const float _e169 = inoise_bounds_mean(q0_3, q1_3, q2_3, q3_3);
         return _e169;
     }
-    uint2 loop_bound_43 = uint2(4294967295u, 4294967295u);
-    bool loop_init_42 = true;
+    uint2 loop_bound_44 = uint2(4294967295u, 4294967295u);
+    bool loop_init_43 = true;
     while(true) {
-        if (all(loop_bound_43 == uint2(0u, 0u))) { break; }
-        loop_bound_43 -= uint2(loop_bound_43.y == 0u, 1u);
-        if (!loop_init_42) {
+        if (all(loop_bound_44 == uint2(0u, 0u))) { break; }
+        loop_bound_44 -= uint2(loop_bound_44.y == 0u, 1u);
+        if (!loop_init_43) {
             uint _e205 = k_14;
             k_14 = (_e205 + 1u);
         }
-        loop_init_42 = false;
+        loop_init_43 = false;
         uint _e176 = k_14;
         if ((_e176 < 64u)) {
         } else {

@@ -5,11 +5,11 @@
 #![allow(dead_code)]
 
 use inoise_core::testing::{F32_UNIT, single_box_bound, tolerance::second_derivative_bound};
-use inoise_core::{Fade, Fbm};
+use inoise_core::{BOUND_1D, BOUND_2D, BOUND_3D, BOUND_4D, Fade, Fbm};
 
-/// The dimension's value bound (`BOUND_1D` …).
+/// The dimension's value bound.
 fn value_bound(d: usize) -> f64 {
-    [1.0, 1.5, 2.0, 3.0][d - 1]
+    [BOUND_1D, BOUND_2D, BOUND_3D, BOUND_4D][d - 1]
 }
 
 /// A box mean's bound (value, gradient component): the `f32` path's (`k = 20 + 4d` rounded

@@ -134,31 +134,22 @@ impl Gpu {
         let mut out = Vec::with_capacity(inputs.len());
         // Chunks small enough that one dispatch of the costliest boxes stays short.
         for chunk in inputs.chunks(1 << 16) {
-            out.extend(self.run_chunk(field, fbm, func, max_probes, chunk));
+            let bytes: Vec<u8> = chunk.iter().flatten().flatten().flat_map(|v| v.to_le_bytes()).collect();
+            let params: Vec<u8> = [func as u32, chunk.len() as u32, max_probes, 0]
+                .iter()
+                .flat_map(|v| v.to_le_bytes())
+                .collect();
+            let groups = chunk.len().div_ceil(64) as u32;
+            out.extend(self.dispatch(
+                field,
+                fbm,
+                &params,
+                &bytes,
+                chunk.len(),
+                [groups.min(65535), groups.div_ceil(65535)],
+            ));
         }
         out
-    }
-
-    fn run_chunk(
-        &self,
-        field: &inoise::Perlin,
-        fbm: Option<&inoise::Fbm>,
-        func: Func,
-        max_probes: u32,
-        inputs: &[[[f32; 4]; 2]],
-    ) -> Vec<[f32; 4]> {
-        let input_bytes: Vec<u8> = inputs.iter().flatten().flatten().flat_map(|v| v.to_le_bytes()).collect();
-        let params: Vec<u8> =
-            [func as u32, inputs.len() as u32, max_probes, 0].iter().flat_map(|v| v.to_le_bytes()).collect();
-        let groups = inputs.len().div_ceil(64) as u32;
-        self.dispatch(
-            field,
-            fbm,
-            &params,
-            &input_bytes,
-            inputs.len(),
-            [groups.min(65535), groups.div_ceil(65535)],
-        )
     }
 
     /// One dispatch of `groups` workgroups with the field's and the fBm's buffers, `params`
